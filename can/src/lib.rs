@@ -1,0 +1,1 @@
+//! Allegro Hand v4 CAN protocol, transports.

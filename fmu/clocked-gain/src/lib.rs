@@ -1,0 +1,1 @@
+//! Test fixture FMU exercising the FMI layer: clocked gain.

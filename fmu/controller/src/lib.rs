@@ -1,0 +1,1 @@
+//! BlindGraspController FMU: adapter over the blind-grasp control law.

@@ -1,0 +1,1 @@
+//! HandObjectPlant FMU: adapter over the hand-object plant.

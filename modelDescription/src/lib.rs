@@ -1,0 +1,2 @@
+//! model-description
+FMI 3.0 modelDescription.xml schema as serde types over quick-xml.

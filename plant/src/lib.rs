@@ -1,0 +1,1 @@
+//! Hand-object plant: dynamics, contact, sensors, integrators, scenarios.

@@ -1,0 +1,1 @@
+//! Co-simulation master over the fmi crate, and the HIL runner.
