@@ -1,1 +1,29 @@
-//! Allegro Hand v4 CAN protocol, transports.
+//! Allegro Hand v4 CAN protocol, transports and HIL building blocks.
+//!
+//! * [`frame`]: [`CanFrame`], the frame type of every transport;
+//! * [`protocol`]: encode/decode of every v4 message and of the project's
+//!   tactile frames ([`protocol::tactile`]); CONFIG is deliberately not
+//!   encodable;
+//! * [`scaling`]: counts ↔ angle, torque → duty with clamps;
+//! * [`transport`]: the [`Transport`] trait; SocketCAN, python-can UDP
+//!   multicast and in-memory (virtual time) backends;
+//! * [`session`]: the cycle assembler, watchdog and safe stop;
+//! * [`startup`]: the v4 startup handshake;
+//! * [`sim`]: a simulated hand for the in-memory bus.
+//!
+//! The DBC files in `can/dbc/` describe the same frames (device id 0).
+
+#![deny(clippy::unwrap_used)]
+#![cfg_attr(test, allow(clippy::unwrap_used))]
+
+pub mod frame;
+pub mod protocol;
+pub mod scaling;
+pub mod session;
+pub mod sim;
+pub mod startup;
+pub mod transport;
+
+pub use frame::CanFrame;
+pub use protocol::{Codec, DeviceId, Finger, Message};
+pub use transport::{Transport, TransportError};

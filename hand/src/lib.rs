@@ -4,18 +4,59 @@
 //! - `P`: the palm / inertial frame (the URDF `palm_link`). Fingers point along +z,
 //!   flexion curls the tips toward +x, the index finger is on +y.
 //! - `F_i`: the fingertip base frame of finger i: the frame of the distal link that
-//!   carries the hemispherical tip. `p_ft` is the fixed vector F_i → tip centre.
+//!   carries the hemispherical tip (URDF `link_3.0`, `link_7.0`, `link_11.0`,
+//!   `link_15.0`, after the locked joint(s)). `p_ft` is the fixed vector F_i → tip
+//!   centre, `(0, 0, 0.0267)` (fingers) or `(0, 0, 0.0423)` (thumb) times the length
+//!   scale.
 //!
 //! Equation (2) of the paper: `M_h(q) q̈ + C_h(q, q̇) q̇ + g(q) = u − J_hᵀ f_c + τ_e`,
 //! with `g(q) = ∂V/∂q` the generalised gravity force (so gravity *compensation* adds
 //! `+g` to the command, as the paper's `+ĝ` in (11) and (19)).
 //!
+//! Joint conventions: q holds the actuated joints finger by finger, in the order of
+//! [`HandConfig::fingers`], three per finger in increasing joint order: finger i owns
+//! `q[3i..3i+3]`. Angles and signs are the URDF's (`joint_0.0` … `joint_15.0`):
+//! finger j0 about +z of its base (ab/adduction), j1–j3 about +y (positive flexion
+//! curls toward +x, the palm side); thumb j12 about −x, j13 about +z, j14 and j15
+//! about +y. Locked joints sit at [`FingerSelection::locked_angles_rad`] and their links
+//! are merged into the composite rigid body of the preceding actuated joint.
+//!
+//! Parameter sources: see the `params` module (kinematics from the URDF, masses and
+//! inertias from Drake's SPD set, centres of mass from MuJoCo menagerie). Lengths are
+//! multiplied by `length_scale`, masses by `mass_scale`, inertias by
+//! `mass_scale · length_scale²`.
+//!
 //! This file fixes the public API that the control law and the plant are written
-//! against. Everything is SI inside (m, kg, rad, N, N m).
+//! against. Everything is SI inside (m, kg, rad, N, N m). Per-tick calls
+//! (`forward_kinematics`, Jacobians, `mass_matrix`, `coriolis`, `gravity_torques`,
+//! `forward_dynamics`) allocate nothing and never panic.
 
 #![allow(non_snake_case)]
+// Index loops mirror the equations (joint j, body b); iterator forms obscure them.
+#![allow(clippy::needless_range_loop)]
 
-use nalgebra::{DMatrix, DVector, Isometry3, Matrix3, Vector3};
+mod ik;
+mod params;
+
+pub use ik::{IkOptions, IkSolution};
+
+use nalgebra::{
+    DMatrix, DVector, Isometry3, Matrix3, Point3, Translation3, Unit, UnitQuaternion, Vector3,
+};
+
+use params::{AllegroParams, FingerData};
+
+/// The parameter file shipped with the crate (a copy of
+/// `shared/data/allegro_params.json`), embedded at compile time.
+pub const ALLEGRO_PARAMS_JSON: &str = include_str!("../data/allegro_params.json");
+
+/// Fingertip hemisphere radius of the real Allegro Hand [m] (plant.md).
+pub const FINGERTIP_RADIUS_M: f64 = 0.012;
+
+/// Home pose of index/middle/ring [deg] (j0, j1, j2, j3), from plant.md.
+pub const HOME_FINGER_DEG: [f64; 4] = [0.0, -10.0, 45.0, 45.0];
+/// Home pose of the thumb [deg] (j12, j13, j14, j15), from plant.md.
+pub const HOME_THUMB_DEG: [f64; 4] = [60.0, 25.0, 15.0, 45.0];
 
 /// Errors of the hand model. Construction validates everything; per-tick calls only
 /// fail on bad input (wrong length, non-finite values).
@@ -49,6 +90,31 @@ pub enum FingerName {
     Thumb,
 }
 
+impl FingerName {
+    /// All four, in Allegro joint-number order.
+    pub const ALL: [FingerName; 4] = [
+        FingerName::Index,
+        FingerName::Middle,
+        FingerName::Ring,
+        FingerName::Thumb,
+    ];
+
+    /// Allegro number of the finger's first joint (index 0, middle 4, ring 8, thumb 12).
+    pub fn first_joint(self) -> usize {
+        4 * params::finger_slot(self)
+    }
+
+    /// Home pose of this finger's four joints [rad] (plant.md).
+    pub fn home_angles_rad(self) -> [f64; 4] {
+        let d = if self == FingerName::Thumb {
+            HOME_THUMB_DEG
+        } else {
+            HOME_FINGER_DEG
+        };
+        d.map(f64::to_radians)
+    }
+}
+
 /// Which joints of one finger are actuated (exactly three, so that m = 3n holds and
 /// J_h is square) and the angles at which the others are locked.
 #[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
@@ -61,6 +127,19 @@ pub struct FingerSelection {
     /// Angle [rad] of each of the finger's four joints used when that joint is locked
     /// (entries of actuated joints are ignored).
     pub locked_angles_rad: [f64; 4],
+}
+
+impl FingerSelection {
+    /// The paper-default selection of one finger: joints {0, 1, 2} actuated (j0–j2,
+    /// or j12–j14 on the thumb), the fourth locked; `locked_angles_rad` holds the whole
+    /// home pose (so [`HandConfig::nominal_q`] is the home pose).
+    pub fn paper_default(finger: FingerName) -> Self {
+        Self {
+            finger,
+            actuated: [0, 1, 2],
+            locked_angles_rad: finger.home_angles_rad(),
+        }
+    }
 }
 
 /// Hand configuration: which fingers, the length scale and the mass scale.
@@ -77,11 +156,109 @@ pub struct HandConfig {
 
 impl HandConfig {
     /// The paper's default: index, middle, thumb; {j0, j1, j2} on index and middle
-    /// (j3 locked), {j12, j13, j14} on the thumb (j15 locked).
+    /// (j3 locked), {j12, j13, j14} on the thumb (j15 locked). Locked joints at the
+    /// home pose (j3 = 45°, j15 = 45°), masses kept.
     pub fn paper_default(length_scale: f64) -> Self {
-        let _ = length_scale;
-        todo!("hand model helper")
+        Self {
+            length_scale,
+            mass_scale: 1.0,
+            fingers: [FingerName::Index, FingerName::Middle, FingerName::Thumb]
+                .into_iter()
+                .map(FingerSelection::paper_default)
+                .collect(),
+        }
     }
+
+    /// Four fingers: index, middle, ring, thumb (n = 4, m = 12), paper-style selection.
+    pub fn four_finger(length_scale: f64) -> Self {
+        Self {
+            length_scale,
+            mass_scale: 1.0,
+            fingers: [
+                FingerName::Index,
+                FingerName::Middle,
+                FingerName::Ring,
+                FingerName::Thumb,
+            ]
+            .into_iter()
+            .map(FingerSelection::paper_default)
+            .collect(),
+        }
+    }
+
+    /// Parses a configuration from JSON (unknown fields rejected) and validates it.
+    pub fn from_json(s: &str) -> Result<Self, HandError> {
+        let c: Self = serde_json::from_str(s).map_err(|e| HandError::Config(e.to_string()))?;
+        c.validate()?;
+        Ok(c)
+    }
+
+    /// Checks the configuration; errors name the offending field. (Joint-limit checks of
+    /// the locked angles need the parameters and happen in [`HandModel::allegro`].)
+    pub fn validate(&self) -> Result<(), HandError> {
+        let cfg = |s: String| Err(HandError::Config(s));
+        if !(self.length_scale.is_finite() && self.length_scale > 0.0) {
+            return cfg(format!(
+                "length_scale must be finite and > 0, got {}",
+                self.length_scale
+            ));
+        }
+        if !(self.mass_scale.is_finite() && self.mass_scale > 0.0) {
+            return cfg(format!(
+                "mass_scale must be finite and > 0, got {}",
+                self.mass_scale
+            ));
+        }
+        if self.fingers.is_empty() {
+            return cfg("fingers must not be empty".into());
+        }
+        for (i, f) in self.fingers.iter().enumerate() {
+            if let Some(k) = self.fingers[..i].iter().position(|g| g.finger == f.finger) {
+                return cfg(format!(
+                    "fingers[{i}].finger: duplicate finger {:?} (also fingers[{k}])",
+                    f.finger
+                ));
+            }
+            let a = f.actuated;
+            if !(a[0] < a[1] && a[1] < a[2] && a[2] < 4) {
+                return cfg(format!(
+                    "fingers[{i}].actuated must be strictly increasing joint indices in 0..4, got {a:?}"
+                ));
+            }
+            for (k, x) in f.locked_angles_rad.iter().enumerate() {
+                if !x.is_finite() {
+                    return cfg(format!(
+                        "fingers[{i}].locked_angles_rad[{k}] is not finite ({x})"
+                    ));
+                }
+            }
+        }
+        Ok(())
+    }
+
+    /// The angles stored in `locked_angles_rad` at the actuated joints, in q order (for
+    /// the default configurations: the home pose of plant.md).
+    pub fn nominal_q(&self) -> Vec<f64> {
+        self.fingers
+            .iter()
+            .flat_map(|f| f.actuated.map(|a| f.locked_angles_rad[a]))
+            .collect()
+    }
+}
+
+/// Parameter perturbation for an estimate model (the controller's Ĵ_h, ĝ): every
+/// length (joint offsets, CoMs, p_ft) is multiplied by `1 + length_rel·u` and every
+/// mass (with its inertia) by `1 + mass_rel·u`, with independent u uniform in [−1, 1]
+/// drawn deterministically from `seed`.
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Perturbation {
+    /// Relative length error bound, in [0, 1).
+    pub length_rel: f64,
+    /// Relative mass error bound, in [0, 1).
+    pub mass_rel: f64,
+    /// Seed of the deterministic generator.
+    pub seed: u64,
 }
 
 /// Per-finger pose results of forward kinematics, filled in place.
@@ -93,61 +270,462 @@ pub struct FingerFrames {
     pub p_t_P: Vector3<f64>,
 }
 
+/// Per-finger kinematic state in P (joint origins and axes, body CoMs, inertias).
+#[derive(Debug, Clone)]
+struct FingerState {
+    /// Origin of actuated joint k in P.
+    o: [Vector3<f64>; 3],
+    /// Unit axis of actuated joint k in P.
+    z: [Vector3<f64>; 3],
+    /// CoM of composite body k in P.
+    com: [Vector3<f64>; 3],
+    /// Rotational inertia of composite body k about its CoM, in P axes.
+    Iw: [Matrix3<f64>; 3],
+}
+
+impl Default for FingerState {
+    fn default() -> Self {
+        Self {
+            o: [Vector3::zeros(); 3],
+            z: [Vector3::zeros(); 3],
+            com: [Vector3::zeros(); 3],
+            Iw: [Matrix3::zeros(); 3],
+        }
+    }
+}
+
 /// Preallocated buffers for one hand model: per-tick calls allocate nothing.
 #[derive(Debug, Clone)]
 pub struct HandWorkspace {
     /// Per-finger frames after [`HandModel::forward_kinematics`].
     pub frames: Vec<FingerFrames>,
-    // private per-link buffers are added by the implementation
+    states: Vec<FingerState>,
+    q: Vec<f64>,
+}
+
+impl HandWorkspace {
+    /// The joint angles of the last forward kinematics.
+    pub fn q(&self) -> &[f64] {
+        &self.q
+    }
+}
+
+/// A composite rigid body (one actuated joint's link plus the links locked to it).
+#[derive(Debug, Clone)]
+struct Body {
+    mass: f64,
+    /// CoM in the body frame.
+    com: Vector3<f64>,
+    /// Rotational inertia about the CoM, body axes.
+    inertia: Matrix3<f64>,
+}
+
+/// One finger's reduced chain: three actuated revolute joints.
+#[derive(Debug, Clone)]
+struct Chain {
+    /// Previous body frame (P for k = 0) → frame of joint k before its rotation.
+    X_prev: [Isometry3<f64>; 3],
+    /// Axis of joint k in its own frame.
+    axis: [Unit<Vector3<f64>>; 3],
+    body: [Body; 3],
+    /// Last body frame → F (the distal link frame).
+    X_BF: Isometry3<f64>,
+    p_ft_F: Vector3<f64>,
+}
+
+impl Chain {
+    fn build(fd: &FingerData, sel: &FingerSelection, ls: f64, ms: f64) -> Self {
+        let mut T = Isometry3::identity();
+        let mut k = 0usize;
+        let mut X_prev = [Isometry3::identity(); 3];
+        let mut axis = [Vector3::z_axis(); 3];
+        let mut link_in_body: [Option<(usize, Isometry3<f64>)>; 4] = [None; 4];
+        for a in 0..4 {
+            let j = &fd.joints[a];
+            let origin = Isometry3::from_parts(
+                Translation3::from(j.xyz * ls),
+                UnitQuaternion::from_euler_angles(j.rpy.x, j.rpy.y, j.rpy.z),
+            );
+            T *= origin;
+            let ax = Unit::new_normalize(j.axis);
+            if k < 3 && sel.actuated[k] == a {
+                X_prev[k] = T;
+                axis[k] = ax;
+                T = Isometry3::identity();
+                k += 1;
+            } else {
+                T *= Isometry3::from_parts(
+                    Translation3::identity(),
+                    UnitQuaternion::from_axis_angle(&ax, sel.locked_angles_rad[a]),
+                );
+            }
+            if k > 0 {
+                link_in_body[a] = Some((k - 1, T));
+            }
+        }
+        let body = std::array::from_fn(|b| {
+            let mut m = 0.0;
+            let mut mc = Vector3::zeros();
+            for a in 0..4 {
+                if let Some((bb, X)) = link_in_body[a]
+                    && bb == b
+                {
+                    let l = &fd.links[a];
+                    let p = X * Point3::from(l.com * ls);
+                    m += l.mass * ms;
+                    mc += p.coords * (l.mass * ms);
+                }
+            }
+            let com = mc / m;
+            let mut I = Matrix3::zeros();
+            for a in 0..4 {
+                if let Some((bb, X)) = link_in_body[a]
+                    && bb == b
+                {
+                    let l = &fd.links[a];
+                    let ml = l.mass * ms;
+                    let R = X.rotation.to_rotation_matrix();
+                    let Il = Matrix3::from_diagonal(&(l.inertia_diag * (ms * ls * ls)));
+                    let d = (X * Point3::from(l.com * ls)).coords - com;
+                    I += R.matrix() * Il * R.matrix().transpose()
+                        + (Matrix3::identity() * d.dot(&d) - d * d.transpose()) * ml;
+                }
+            }
+            Body {
+                mass: m,
+                com,
+                inertia: (I + I.transpose()) * 0.5,
+            }
+        });
+        Self {
+            X_prev,
+            axis,
+            body,
+            X_BF: T,
+            p_ft_F: fd.tip_offset * ls,
+        }
+    }
+
+    /// Forward kinematics of one finger for its three joint angles.
+    fn fk(&self, q: &[f64], st: &mut FingerState, fr: &mut FingerFrames) {
+        let mut T = Isometry3::identity();
+        for k in 0..3 {
+            let Tj = T * self.X_prev[k];
+            st.o[k] = Tj.translation.vector;
+            st.z[k] = Tj.rotation * self.axis[k].into_inner();
+            T = Tj
+                * Isometry3::from_parts(
+                    Translation3::identity(),
+                    UnitQuaternion::from_axis_angle(&self.axis[k], q[k]),
+                );
+            st.com[k] = (T * Point3::from(self.body[k].com)).coords;
+            let R = T.rotation.to_rotation_matrix();
+            st.Iw[k] = R.matrix() * self.body[k].inertia * R.matrix().transpose();
+        }
+        fr.X_PF = T * self.X_BF;
+        fr.p_t_P = (fr.X_PF * Point3::from(self.p_ft_F)).coords;
+    }
+
+    /// J_v, J_w of a point p (in P) on the distal body.
+    fn point_jac(st: &FingerState, p: &Vector3<f64>) -> (Matrix3<f64>, Matrix3<f64>) {
+        let mut Jv = Matrix3::zeros();
+        let mut Jw = Matrix3::zeros();
+        for j in 0..3 {
+            Jv.set_column(j, &st.z[j].cross(&(p - st.o[j])));
+            Jw.set_column(j, &st.z[j]);
+        }
+        (Jv, Jw)
+    }
+
+    /// The 3 × 3 block of M_h: Σ_b m_b J_v,bᵀ J_v,b + J_w,bᵀ I_b J_w,b.
+    fn mass(&self, st: &FingerState) -> Matrix3<f64> {
+        let mut M = Matrix3::zeros();
+        for b in 0..3 {
+            let mut Jv = Matrix3::zeros();
+            let mut Jw = Matrix3::zeros();
+            for j in 0..=b {
+                Jv.set_column(j, &st.z[j].cross(&(st.com[b] - st.o[j])));
+                Jw.set_column(j, &st.z[j]);
+            }
+            M += Jv.transpose() * Jv * self.body[b].mass + Jw.transpose() * st.Iw[b] * Jw;
+        }
+        (M + M.transpose()) * 0.5
+    }
+
+    /// g = ∂V/∂q = −Σ_b m_b J_v,bᵀ g_P.
+    fn gravity(&self, st: &FingerState, g_P: &Vector3<f64>) -> Vector3<f64> {
+        let mut g = Vector3::zeros();
+        for j in 0..3 {
+            for b in j..3 {
+                g[j] -= self.body[b].mass * st.z[j].cross(&(st.com[b] - st.o[j])).dot(g_P);
+            }
+        }
+        g
+    }
+
+    /// C_h q̇ = Σ_b J_v,bᵀ m_b (J̇_v,b q̇) + J_w,bᵀ (I_b J̇_w,b q̇ + ω_b × I_b ω_b).
+    fn coriolis(&self, st: &FingerState, qd: &[f64]) -> Vector3<f64> {
+        // body angular velocities and the velocity-product angular accelerations
+        let mut w = [Vector3::zeros(); 3];
+        let mut alpha = [Vector3::zeros(); 3];
+        let mut zdot = [Vector3::zeros(); 3]; // ż_j q̇_j = (ω_{j−1} × z_j) q̇_j
+        let mut w_prev = Vector3::zeros();
+        let mut a_prev = Vector3::zeros();
+        for k in 0..3 {
+            zdot[k] = w_prev.cross(&st.z[k]) * qd[k];
+            w[k] = w_prev + st.z[k] * qd[k];
+            alpha[k] = a_prev + zdot[k];
+            w_prev = w[k];
+            a_prev = alpha[k];
+        }
+        // velocity of point p moved by joints 0..=last
+        let vel = |p: &Vector3<f64>, last: usize| -> Vector3<f64> {
+            let mut v = Vector3::zeros();
+            for i in 0..=last {
+                v += st.z[i].cross(&(p - st.o[i])) * qd[i];
+            }
+            v
+        };
+        let mut c = Vector3::zeros();
+        for b in 0..3 {
+            let cb = st.com[b];
+            let vb = vel(&cb, b);
+            let mut a = Vector3::zeros();
+            for j in 0..=b {
+                let vo = if j == 0 {
+                    Vector3::zeros()
+                } else {
+                    vel(&st.o[j], j - 1)
+                };
+                a += zdot[j].cross(&(cb - st.o[j])) + st.z[j].cross(&(vb - vo)) * qd[j];
+            }
+            let f = a * self.body[b].mass;
+            let Iw = &st.Iw[b];
+            let n = Iw * alpha[b] + w[b].cross(&(Iw * w[b]));
+            for j in 0..=b {
+                c[j] += st.z[j].cross(&(cb - st.o[j])).dot(&f) + st.z[j].dot(&n);
+            }
+        }
+        c
+    }
+
+    fn potential(&self, st: &FingerState, g_P: &Vector3<f64>) -> f64 {
+        (0..3)
+            .map(|b| -self.body[b].mass * g_P.dot(&st.com[b]))
+            .sum()
+    }
 }
 
 /// The constant hand model (kinematic tree, inertias, limits). Built once, shared.
 #[derive(Debug, Clone)]
-pub struct HandModel {}
+pub struct HandModel {
+    config: HandConfig,
+    chains: Vec<Chain>,
+    limits: Vec<(f64, f64)>,
+    joint_names: Vec<String>,
+    radius: f64,
+}
+
+fn check_len(what: &'static str, got: usize, expected: usize) -> Result<(), HandError> {
+    if got == expected {
+        Ok(())
+    } else {
+        Err(HandError::Length {
+            what,
+            expected,
+            got,
+        })
+    }
+}
+
+fn check_finite(what: &'static str, x: &[f64]) -> Result<(), HandError> {
+    if x.iter().all(|v| v.is_finite()) {
+        Ok(())
+    } else {
+        Err(HandError::NonFinite(what))
+    }
+}
+
+/// splitmix64 → uniform in [−1, 1].
+struct SplitMix(u64);
+impl SplitMix {
+    fn next_sym(&mut self) -> f64 {
+        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        let mut z = self.0;
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        z ^= z >> 31;
+        (z >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
+    }
+}
 
 impl HandModel {
     /// Builds the Allegro model from the shipped parameter data (`allegro_params.json`,
     /// embedded at compile time) and a configuration. Validates everything.
     pub fn allegro(config: &HandConfig) -> Result<Self, HandError> {
-        let _ = config;
-        todo!("hand model helper")
+        Self::allegro_with_params(config, ALLEGRO_PARAMS_JSON)
+    }
+
+    /// As [`HandModel::allegro`] from a parameter JSON text in the format of
+    /// `hand/data/allegro_params.json`.
+    pub fn allegro_with_params(config: &HandConfig, params_json: &str) -> Result<Self, HandError> {
+        let p = params::parse(params_json)?;
+        Self::build(config, &p)
+    }
+
+    /// An estimate model with perturbed lengths and masses (see [`Perturbation`]), for
+    /// the controller's Ĵ_h and ĝ. The fingertip radius is not perturbed.
+    pub fn allegro_perturbed(config: &HandConfig, pert: &Perturbation) -> Result<Self, HandError> {
+        for (name, v) in [("length_rel", pert.length_rel), ("mass_rel", pert.mass_rel)] {
+            if !(v.is_finite() && (0.0..1.0).contains(&v)) {
+                return Err(HandError::Config(format!(
+                    "perturbation.{name} must be in [0, 1), got {v}"
+                )));
+            }
+        }
+        let mut p = params::parse(ALLEGRO_PARAMS_JSON)?;
+        let mut rng = SplitMix(pert.seed);
+        for f in p.fingers.iter_mut() {
+            for j in f.joints.iter_mut() {
+                j.xyz *= 1.0 + pert.length_rel * rng.next_sym();
+            }
+            for l in f.links.iter_mut() {
+                l.com *= 1.0 + pert.length_rel * rng.next_sym();
+                let s = 1.0 + pert.mass_rel * rng.next_sym();
+                l.mass *= s;
+                l.inertia_diag *= s;
+            }
+            f.tip_offset *= 1.0 + pert.length_rel * rng.next_sym();
+        }
+        Self::build(config, &p)
+    }
+
+    fn build(config: &HandConfig, p: &AllegroParams) -> Result<Self, HandError> {
+        config.validate()?;
+        let ls = config.length_scale;
+        let ms = config.mass_scale;
+        let mut chains = Vec::with_capacity(config.fingers.len());
+        let mut limits = Vec::with_capacity(3 * config.fingers.len());
+        let mut joint_names = Vec::with_capacity(3 * config.fingers.len());
+        for (i, sel) in config.fingers.iter().enumerate() {
+            let fd = p.finger(sel.finger);
+            for a in 0..4 {
+                let j = &fd.joints[a];
+                if sel.actuated.contains(&a) {
+                    limits.push((j.lower, j.upper));
+                    joint_names.push(j.name.clone());
+                } else {
+                    let x = sel.locked_angles_rad[a];
+                    if x < j.lower - 1e-9 || x > j.upper + 1e-9 {
+                        return Err(HandError::Config(format!(
+                            "fingers[{i}].locked_angles_rad[{a}] = {x} rad is outside the limits [{}, {}] of {}",
+                            j.lower, j.upper, j.name
+                        )));
+                    }
+                }
+            }
+            chains.push(Chain::build(fd, sel, ls, ms));
+        }
+        Ok(Self {
+            config: config.clone(),
+            chains,
+            limits,
+            joint_names,
+            radius: FINGERTIP_RADIUS_M * ls,
+        })
+    }
+
+    /// The configuration this model was built from.
+    pub fn config(&self) -> &HandConfig {
+        &self.config
+    }
+    /// URDF names of the actuated joints, in q order (e.g. `joint_0.0`).
+    pub fn joint_names(&self) -> &[String] {
+        &self.joint_names
+    }
+    /// The finger of contact i.
+    pub fn finger_name(&self, finger: usize) -> FingerName {
+        self.config.fingers[finger].finger
+    }
+    /// Nominal joint angles (home pose for the default configurations), in q order.
+    pub fn nominal_q(&self) -> Vec<f64> {
+        self.config.nominal_q()
     }
 
     /// Number of fingers (contacts) n.
     pub fn n_fingers(&self) -> usize {
-        todo!()
+        self.chains.len()
     }
     /// Number of actuated joints m = 3n.
     pub fn n_joints(&self) -> usize {
-        todo!()
+        3 * self.chains.len()
     }
     /// Fingertip hemisphere radius [m] (scaled).
     pub fn fingertip_radius(&self) -> f64 {
-        todo!()
+        self.radius
     }
     /// F_i → fingertip centre, in F_i [m] (scaled).
     pub fn p_ft_F(&self, finger: usize) -> Vector3<f64> {
-        let _ = finger;
-        todo!()
+        self.chains[finger].p_ft_F
     }
     /// Joint limits [rad] of the actuated joints, in q order.
     pub fn joint_limits(&self) -> &[(f64, f64)] {
-        todo!()
+        &self.limits
     }
     /// The finger index (0..n) that actuated joint j belongs to; joints of finger i
     /// are q[3i..3i+3].
     pub fn finger_of_joint(&self, j: usize) -> usize {
         j / 3
     }
-    /// Fresh workspace sized for this model.
+    /// Total mass of the moving composite bodies of finger i [kg] (scaled).
+    pub fn finger_mass(&self, finger: usize) -> f64 {
+        self.chains[finger].body.iter().map(|b| b.mass).sum()
+    }
+    /// Fresh workspace sized for this model, holding the forward kinematics of the
+    /// nominal pose (clamped to the limits), so every query is valid from the start.
     pub fn workspace(&self) -> HandWorkspace {
-        todo!()
+        let n = self.n_fingers();
+        let mut ws = HandWorkspace {
+            frames: vec![
+                FingerFrames {
+                    X_PF: Isometry3::identity(),
+                    p_t_P: Vector3::zeros(),
+                };
+                n
+            ],
+            states: vec![FingerState::default(); n],
+            q: vec![0.0; 3 * n],
+        };
+        let q: Vec<f64> = self
+            .nominal_q()
+            .iter()
+            .zip(&self.limits)
+            .map(|(x, (lo, hi))| x.clamp(*lo, *hi))
+            .collect();
+        self.fk_unchecked(&q, &mut ws);
+        ws
     }
 
-    /// Forward kinematics for q (length m): fills `ws.frames` and internal link poses.
+    fn check_ws(&self, ws: &HandWorkspace) -> Result<(), HandError> {
+        check_len("workspace fingers", ws.states.len(), self.n_fingers())?;
+        check_len("workspace frames", ws.frames.len(), self.n_fingers())
+    }
+
+    fn fk_unchecked(&self, q: &[f64], ws: &mut HandWorkspace) {
+        for (i, ch) in self.chains.iter().enumerate() {
+            ch.fk(&q[3 * i..3 * i + 3], &mut ws.states[i], &mut ws.frames[i]);
+        }
+        ws.q.copy_from_slice(q);
+    }
+
+    /// Forward kinematics for q (length m): fills `ws.frames` (F_i and p_t,i of (6))
+    /// and internal link poses used by the Jacobian and dynamics calls.
     pub fn forward_kinematics(&self, q: &[f64], ws: &mut HandWorkspace) -> Result<(), HandError> {
-        let _ = (q, ws);
-        todo!()
+        check_len("q", q.len(), self.n_joints())?;
+        check_finite("q", q)?;
+        self.check_ws(ws)?;
+        self.fk_unchecked(q, ws);
+        Ok(())
     }
 
     /// Contact Jacobian J_h (3n × m): rows 3i..3i+3 map q̇ to the P-frame velocity of the
@@ -159,13 +737,26 @@ impl HandModel {
         p_fc_F: &[Vector3<f64>],
         J_h: &mut DMatrix<f64>,
     ) -> Result<(), HandError> {
-        let _ = (ws, p_fc_F, J_h);
-        todo!()
+        let n = self.n_fingers();
+        check_len("p_fc_F", p_fc_F.len(), n)?;
+        for p in p_fc_F {
+            check_finite("p_fc_F", p.as_slice())?;
+        }
+        check_len("J_h rows", J_h.nrows(), 3 * n)?;
+        check_len("J_h columns", J_h.ncols(), 3 * n)?;
+        self.check_ws(ws)?;
+        J_h.fill(0.0);
+        for i in 0..n {
+            let p = (ws.frames[i].X_PF * Point3::from(p_fc_F[i])).coords;
+            let (Jv, _) = Chain::point_jac(&ws.states[i], &p);
+            J_h.fixed_view_mut::<3, 3>(3 * i, 3 * i).copy_from(&Jv);
+        }
+        Ok(())
     }
 
     /// Translational (3 × 3) and rotational (3 × 3) Jacobians of finger i's distal link
     /// at the point `p_P` (given in P), with respect to that finger's three actuated
-    /// joints q[3i..3i+3].
+    /// joints q[3i..3i+3]. A finger index out of range gives NaN matrices.
     pub fn distal_point_jacobian(
         &self,
         ws: &HandWorkspace,
@@ -174,28 +765,173 @@ impl HandModel {
         J_v: &mut Matrix3<f64>,
         J_w: &mut Matrix3<f64>,
     ) {
-        let _ = (ws, finger, p_P, J_v, J_w);
-        todo!()
+        match ws.states.get(finger) {
+            Some(st) if finger < self.n_fingers() => {
+                let (a, b) = Chain::point_jac(st, p_P);
+                *J_v = a;
+                *J_w = b;
+            }
+            _ => {
+                J_v.fill(f64::NAN);
+                J_w.fill(f64::NAN);
+            }
+        }
     }
 
-    /// Joint-space mass matrix M_h(q) (m × m, block-diagonal by finger, symmetric
-    /// positive definite). Requires a prior `forward_kinematics` on `ws`.
+    /// Resizes an output only if its shape is wrong (misuse; allocates once).
+    fn ensure_vec(v: &mut DVector<f64>, m: usize) {
+        if v.len() != m {
+            *v = DVector::zeros(m);
+        }
+    }
+
+    /// Joint-space mass matrix M_h(q) of (2) (m × m, block-diagonal by finger,
+    /// symmetric positive definite). Requires a prior `forward_kinematics` on `ws`.
+    /// `M` is resized (allocating) only if its shape is not m × m.
     pub fn mass_matrix(&self, ws: &mut HandWorkspace, M: &mut DMatrix<f64>) {
-        let _ = (ws, M);
-        todo!()
+        let m = self.n_joints();
+        if M.shape() != (m, m) {
+            *M = DMatrix::zeros(m, m);
+        }
+        M.fill(0.0);
+        for (i, ch) in self.chains.iter().enumerate() {
+            M.fixed_view_mut::<3, 3>(3 * i, 3 * i)
+                .copy_from(&ch.mass(&ws.states[i]));
+        }
     }
 
-    /// Coriolis/centrifugal torques C_h(q, q̇) q̇ (length m).
+    /// The 3 × 3 diagonal block of M_h for finger i (q[3i..3i+3]).
+    pub fn finger_mass_matrix(&self, ws: &HandWorkspace, finger: usize) -> Matrix3<f64> {
+        self.chains[finger].mass(&ws.states[finger])
+    }
+
+    /// Coriolis/centrifugal torques C_h(q, q̇) q̇ of (2) (length m), at the q of the last
+    /// `forward_kinematics`. A `qd` of wrong length or non-finite gives NaN (use
+    /// [`HandModel::try_coriolis`] for an error instead); `c` is resized only if its
+    /// length is wrong.
     pub fn coriolis(&self, ws: &mut HandWorkspace, qd: &[f64], c: &mut DVector<f64>) {
-        let _ = (ws, qd, c);
-        todo!()
+        if self.try_coriolis(ws, qd, c).is_err() {
+            Self::ensure_vec(c, self.n_joints());
+            c.fill(f64::NAN);
+        }
+    }
+
+    /// As [`HandModel::coriolis`] with input validation reported as an error.
+    pub fn try_coriolis(
+        &self,
+        ws: &HandWorkspace,
+        qd: &[f64],
+        c: &mut DVector<f64>,
+    ) -> Result<(), HandError> {
+        check_len("qd", qd.len(), self.n_joints())?;
+        check_finite("qd", qd)?;
+        self.check_ws(ws)?;
+        Self::ensure_vec(c, self.n_joints());
+        for (i, ch) in self.chains.iter().enumerate() {
+            c.fixed_rows_mut::<3>(3 * i)
+                .copy_from(&ch.coriolis(&ws.states[i], &qd[3 * i..3 * i + 3]));
+        }
+        Ok(())
     }
 
     /// Generalised gravity force g(q) = ∂V/∂q for the gravity acceleration vector
-    /// `g_P` [m/s²] in P (e.g. 9.81 · n_g).
-    pub fn gravity_torques(&self, ws: &mut HandWorkspace, g_P: &Vector3<f64>, g: &mut DVector<f64>) {
-        let _ = (ws, g_P, g);
-        todo!()
+    /// `g_P` [m/s²] in P (e.g. 9.81 · n_g); the torque that holds the hand still
+    /// against gravity is +g. `g` is resized only if its length is wrong.
+    pub fn gravity_torques(
+        &self,
+        ws: &mut HandWorkspace,
+        g_P: &Vector3<f64>,
+        g: &mut DVector<f64>,
+    ) {
+        Self::ensure_vec(g, self.n_joints());
+        for (i, ch) in self.chains.iter().enumerate() {
+            g.fixed_rows_mut::<3>(3 * i)
+                .copy_from(&ch.gravity(&ws.states[i], g_P));
+        }
+    }
+
+    /// Gravitational potential energy V(q) = −Σ m_b g_Pᵀ c_b [J] of the moving bodies
+    /// (zero at the P origin), at the q of the last `forward_kinematics`.
+    pub fn potential_energy(&self, ws: &HandWorkspace, g_P: &Vector3<f64>) -> f64 {
+        self.chains
+            .iter()
+            .zip(&ws.states)
+            .map(|(ch, st)| ch.potential(st, g_P))
+            .sum()
+    }
+
+    /// Forward dynamics of (2) with a generalised force: q̈ = M_h⁻¹ (τ − C_h q̇ − g(q)),
+    /// per finger (3 × 3 Cholesky), at the q of the last `forward_kinematics`. `tau` is
+    /// the total joint torque (u − J_hᵀ f_c + other τ_e).
+    pub fn forward_dynamics(
+        &self,
+        ws: &HandWorkspace,
+        qd: &[f64],
+        tau: &[f64],
+        g_P: &Vector3<f64>,
+        qdd: &mut DVector<f64>,
+    ) -> Result<(), HandError> {
+        let m = self.n_joints();
+        check_len("qd", qd.len(), m)?;
+        check_len("tau", tau.len(), m)?;
+        check_len("qdd", qdd.len(), m)?;
+        check_finite("qd", qd)?;
+        check_finite("tau", tau)?;
+        check_finite("g_P", g_P.as_slice())?;
+        self.check_ws(ws)?;
+        for (i, ch) in self.chains.iter().enumerate() {
+            let st = &ws.states[i];
+            let s = 3 * i..3 * i + 3;
+            let rhs = Vector3::from_column_slice(&tau[s.clone()])
+                - ch.coriolis(st, &qd[s])
+                - ch.gravity(st, g_P);
+            let chol = ch
+                .mass(st)
+                .cholesky()
+                .ok_or(HandError::NonFinite("M_h (not positive definite)"))?;
+            qdd.fixed_rows_mut::<3>(3 * i).copy_from(&chol.solve(&rhs));
+        }
+        Ok(())
+    }
+
+    /// Inverse dynamics of (2): τ = M_h q̈ + C_h q̇ + g(q), at the q of the last
+    /// `forward_kinematics`.
+    pub fn inverse_dynamics(
+        &self,
+        ws: &HandWorkspace,
+        qd: &[f64],
+        qdd: &[f64],
+        g_P: &Vector3<f64>,
+        tau: &mut DVector<f64>,
+    ) -> Result<(), HandError> {
+        let m = self.n_joints();
+        check_len("qd", qd.len(), m)?;
+        check_len("qdd", qdd.len(), m)?;
+        check_len("tau", tau.len(), m)?;
+        check_finite("qd", qd)?;
+        check_finite("qdd", qdd)?;
+        self.check_ws(ws)?;
+        for (i, ch) in self.chains.iter().enumerate() {
+            let st = &ws.states[i];
+            let s = 3 * i..3 * i + 3;
+            let t = ch.mass(st) * Vector3::from_column_slice(&qdd[s.clone()])
+                + ch.coriolis(st, &qd[s])
+                + ch.gravity(st, g_P);
+            tau.fixed_rows_mut::<3>(3 * i).copy_from(&t);
+        }
+        Ok(())
+    }
+
+    /// Kinetic energy ½ q̇ᵀ M_h q̇ [J] at the q of the last `forward_kinematics`.
+    pub fn kinetic_energy(&self, ws: &HandWorkspace, qd: &[f64]) -> f64 {
+        self.chains
+            .iter()
+            .enumerate()
+            .map(|(i, ch)| {
+                let v = Vector3::from_column_slice(&qd[3 * i..3 * i + 3]);
+                0.5 * v.dot(&(ch.mass(&ws.states[i]) * v))
+            })
+            .sum()
     }
 }
 
@@ -212,4 +948,34 @@ pub struct HandSensors {
     pub contact_valid: Vec<bool>,
     /// Unit gravity direction in P.
     pub n_g_P: Vector3<f64>,
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn composite_bodies_are_physical_for_any_lock() {
+        let p = params::parse(ALLEGRO_PARAMS_JSON).unwrap();
+        for name in FingerName::ALL {
+            for actuated in [[0, 1, 2], [0, 1, 3], [0, 2, 3], [1, 2, 3]] {
+                for lock in [-0.1, 0.0, 0.7, 1.5] {
+                    let sel = FingerSelection {
+                        finger: name,
+                        actuated,
+                        locked_angles_rad: [lock; 4],
+                    };
+                    let ch = Chain::build(p.finger(name), &sel, 10.0, 1.0);
+                    for b in &ch.body {
+                        assert!(b.mass > 0.0);
+                        let e = b.inertia.symmetric_eigen().eigenvalues;
+                        assert!(e.min() > 0.0);
+                        // triangle inequality of the principal moments
+                        let s = e.sum();
+                        assert!(e.iter().all(|&x| x <= 0.5 * s * (1.0 + 1e-12)));
+                    }
+                }
+            }
+        }
+    }
 }

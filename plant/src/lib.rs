@@ -1,1 +1,70 @@
 //! Hand-object plant: dynamics, contact, sensors, integrators, scenarios.
+//!
+//! The plant the blind-grasping controller (Shaw-Cortez et al., RA-L 2018) is tested
+//! against. It integrates the hand (2) `M_h q̈ + C_h q̇ + g = u − J_hᵀ f_c − b q̇` with
+//! the `hand-model` crate as truth, and the object (3) `M_o ẍ_o + C_o ẋ_o = G f_c + w_e`
+//! as a Newton–Euler rigid body with a unit quaternion. Fingertip contacts are
+//! compliant (Hunt–Crossley normal) with a stick-anchor tangential spring and a Coulomb
+//! cap, so that an object inside the friction cones (1) stays put and one outside them
+//! slips. See [`contact`] for the model and `plant/README.md` for the choices made.
+//!
+//! - [`PlantModel`] is constant (`&self`), [`PlantState`] mutable (`&mut`).
+//! - [`PlantModel::step`] advances by any dt with fixed-step RK4 substeps
+//!   (deterministic, allocation-free) or the adaptive Dormand–Prince 5(4) reference.
+//! - [`scenario::Scenario`] loads the TOML scenario files (`examples/scenarios/`),
+//!   embedded by name or read from a path, and builds the model and an initial grasp
+//!   from an inverse-kinematics solve.
+//! - [`hold::HoldingController`]: a joint-space PD + gravity + squeeze helper.
+//!
+//! No FMI here. SI units inside; units are in names at the boundaries.
+
+#![allow(non_snake_case)]
+
+pub mod contact;
+pub mod grasp;
+pub mod hand;
+pub mod hold;
+pub mod model;
+pub mod object;
+pub mod rng;
+pub mod scenario;
+
+pub use contact::{ContactParams, ContactReport, Mode};
+pub use hand::{HandKind, PointFingers};
+pub use hold::HoldingController;
+pub use model::{
+    ContactState, Integrator, PlantConfig, PlantInput, PlantModel, PlantState, StepInfo,
+    TactileNoise, WrenchEvent,
+};
+pub use object::{ObjectParams, ObjectState, Shape};
+pub use scenario::{Scenario, ScenarioFile};
+
+/// Errors of the plant.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum PlantError {
+    /// A configuration value is invalid; the string names the field and why.
+    #[error("invalid plant configuration: {0}")]
+    Config(String),
+    /// A scenario file could not be read or parsed; names the file and the field.
+    #[error("scenario {file}: {msg}")]
+    Scenario { file: String, msg: String },
+    /// A per-step input or state vector has the wrong length.
+    #[error("{what}: expected length {expected}, got {got}")]
+    Length {
+        what: &'static str,
+        expected: usize,
+        got: usize,
+    },
+    /// A per-step input or state value is NaN or infinite.
+    #[error("{0} is not finite")]
+    NonFinite(String),
+    /// The integration failed (state left unchanged).
+    #[error("integration failed: {0}")]
+    Diverged(&'static str),
+    /// The initial grasp could not be constructed.
+    #[error("initial grasp: {0}")]
+    Grasp(String),
+    /// An error of the hand model.
+    #[error(transparent)]
+    Hand(#[from] hand_model::HandError),
+}

@@ -1,1 +1,41 @@
-//! Co-simulation master over the fmi crate, and the HIL runner.
+//! `grasp-runner`: the co-simulation master over the `fmi` crate (the project's
+//! second FMI importer, next to fmpy), and later the HIL runner.
+//!
+//! - [`fmu3::Fmu3Cs`]: one FMI 3.0 Co-Simulation instance, variables by name,
+//!   arrays, clocks, the spec's clock-tick call sequence ([`fmu3::Fmu3Cs::clock_tick`]).
+//! - [`hand::Hand`]: what the controller sees of a hand; [`hand::PlantFmuHand`] over
+//!   the `HandObjectPlant` FMU (a CAN hand implements it for HIL).
+//! - [`controller::SampledController`]: a controller updated once per tick;
+//!   [`controller::ControllerFmu`] over the `BlindGraspController` FMU.
+//! - [`master::run_closed_loop`]: the master loop (integer ticks, Gauss–Seidel),
+//!   recording every output each tick ([`record::Recording`], CSV).
+//! - [`paper`]: one run of the FMU pair and the paper job (table, CSVs, figures
+//!   via the dependency-free [`svg`] module).
+//!
+//! **Hook for "linked directly as libraries"** (the performance baseline): implement
+//! [`controller::SampledController`] over the control-law crate and [`hand::Hand`]
+//! over the plant crate, then call [`master::run_closed_loop`] with the same
+//! [`master::RunOptions`]: the loop, recorder and tick grid are shared, so the
+//! timing difference to [`paper::run_pair`] is the FMI overhead. This crate does not
+//! depend on the math crates, so that glue lives with its user (a benchmark or an
+//! example).
+#![deny(clippy::unwrap_used)]
+
+pub mod config;
+pub mod controller;
+pub mod error;
+pub mod fmu3;
+pub mod hand;
+pub mod master;
+pub mod paper;
+pub mod record;
+pub mod schedule;
+pub mod svg;
+
+pub use controller::{ControllerConfig, ControllerFmu, SampledController};
+pub use error::{Result, RunnerError};
+pub use fmu3::{Fmu3Cs, LoadOptions, Var, VarType};
+pub use hand::{Hand, HandDims, PlantConfig, PlantFmuHand, SensorSample};
+pub use master::{RunOptions, run_closed_loop};
+pub use record::Recording;
+pub use schedule::TickGrid;

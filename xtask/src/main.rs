@@ -1,1 +1,60 @@
-fn main() {}
+//! `cargo xtask <task>`: build tasks of the workspace.
+//!
+//! - `cargo xtask fmu [--check-reproducible]`: release-builds every FMU crate
+//!   listed in `fmus.rs` and writes `<target dir>/fmu/<modelIdentifier>.fmu`.
+
+mod docs;
+mod fmus;
+mod fmuzip;
+mod mock;
+mod package;
+
+use std::process::ExitCode;
+
+/// Error type of the xtask: any error, with a message.
+pub type Result<T, E = Box<dyn std::error::Error>> = std::result::Result<T, E>;
+
+const USAGE: &str = "\
+usage: cargo xtask <task>
+
+tasks:
+  fmu [--check-reproducible]   release-build the FMU crates and write
+                               <target dir>/fmu/<modelIdentifier>.fmu
+                               --check-reproducible: then zip again, clean-
+                               rebuild the FMU crates, package again and fail
+                               unless every .so and .fmu is byte-identical
+  help                         this text";
+
+fn run(args: &[String]) -> Result<()> {
+    match args.first().map(String::as_str) {
+        Some("fmu") => {
+            let mut opts = package::Options::default();
+            for a in &args[1..] {
+                match a.as_str() {
+                    "--check-reproducible" => opts.check_reproducible = true,
+                    other => return Err(format!("unknown option `{other}`\n{USAGE}").into()),
+                }
+            }
+            let written = package::run(fmus::FMUS, opts)?;
+            eprintln!("xtask: wrote {} FMU(s)", written.len());
+            Ok(())
+        }
+        Some("help" | "-h" | "--help") => {
+            println!("{USAGE}");
+            Ok(())
+        }
+        Some(other) => Err(format!("unknown task `{other}`\n{USAGE}").into()),
+        None => Err(USAGE.into()),
+    }
+}
+
+fn main() -> ExitCode {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    match run(&args) {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("xtask: error: {e}");
+            ExitCode::FAILURE
+        }
+    }
+}

@@ -1,0 +1,527 @@
+//! The control laws on pure nalgebra inputs: law A (11)+(12)+(13) and laws B/C
+//! (19)+(20)+(12), with reference handling, torque clamp and safe output.
+//!
+//! [`ControlCore`] needs no hand model: it consumes a [`GraspSample`] (fingertip
+//! centres, contact points, Ĵ_h, ĝ, all in P). [`crate::Controller`] is the thin layer
+//! that produces the sample from the hand model and the sensors.
+
+use std::time::Instant;
+
+use nalgebra::{DMatrix, DVector, Matrix3, Matrix6, Vector3, Vector6};
+
+use crate::error::{InputError, ParamError};
+use crate::friction::required_friction;
+use crate::geometry::{TangentRule, contact_frame, manipulation_matrix, task_frame};
+use crate::params::{ControllerParams, LawKind, SafeOutput};
+use crate::pid::Pid;
+use crate::qp::{GfoSpec, GraspForceQp, QpFailure, QpReport, QpStatus};
+
+/// One tick's geometric inputs, all in the palm frame P.
+#[derive(Debug, Clone, Copy)]
+pub struct GraspSample<'a> {
+    /// Fingertip centres p_t,i (n).
+    pub p_t: &'a [Vector3<f64>],
+    /// Measured contact points p_c,i (n).
+    pub p_c: &'a [Vector3<f64>],
+    /// Ĵ_h (3n × m) at the contact points.
+    pub J_h: &'a DMatrix<f64>,
+    /// ĝ (m), gravity torques to compensate.
+    pub g_hat: &'a DVector<f64>,
+}
+
+/// What happened in a tick.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum TickStatus {
+    /// Law A: computed. Laws B/C: the QP (20) solved, (14), (17), (18) hold.
+    Solved,
+    /// Laws B/C fallback: the hard QP was infeasible or failed; the soft-wrench QP
+    /// keeps (17) and (18), (14) holds only approximately (see
+    /// `diagnostics.wrench_residual`).
+    WrenchRelaxed,
+    /// Laws B/C fallback: also the margin ε had to be reduced (to
+    /// `diagnostics.margin_used` ≥ 0; the linearised cone still holds); (18) holds.
+    MarginRelaxed,
+    /// No usable QP point: `u` is the safe output ([`SafeOutput`]); z = f_c = 0.
+    SolverFailed(QpFailure),
+    /// Inputs rejected before any computation: `u` is the safe output, controller
+    /// state (PID, reference, x, e) unchanged; z = f_c = 0.
+    InvalidInput(InputError),
+}
+
+impl TickStatus {
+    /// True when `u` comes from the control law (solved or a relaxed QP).
+    pub fn is_law_output(&self) -> bool {
+        matches!(self, Self::Solved | Self::WrenchRelaxed | Self::MarginRelaxed)
+    }
+}
+
+/// Per-tick diagnostics.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Diagnostics {
+    /// QP report (laws B/C, valid-input ticks).
+    pub qp: Option<QpReport>,
+    /// QP iterations (hard + soft).
+    pub qp_iterations: u32,
+    /// clarabel solve time [s].
+    pub qp_solve_time_s: f64,
+    /// Wall time of the whole `step` [s].
+    pub tick_time_s: f64,
+    /// ‖W z − u_m‖∞ of the planned forces (law A: of its f_c).
+    pub wrench_residual: f64,
+    /// Friction margin the planned forces satisfy (ε, or less after relaxation).
+    pub margin_used: f64,
+    /// max_i β_i = ‖f_t,i‖/f_n,i of the planned contact forces.
+    pub max_required_friction: f64,
+    /// Whether the torque clamp changed u.
+    pub saturated: bool,
+}
+
+/// Output of one tick. On `InvalidInput` only `u` and `status` are new.
+#[derive(Debug, Clone, PartialEq)]
+pub struct TickOutput {
+    /// Joint torques u (m).
+    pub u: DVector<f64>,
+    /// Task state x = (p_a, γ_a).
+    pub x: Vector6<f64>,
+    /// Reference r.
+    pub r: Vector6<f64>,
+    /// Error e = x − r (orientation components wrapped to (−π, π]).
+    pub e: Vector6<f64>,
+    /// Manipulation term u_m (12).
+    pub u_m: Vector6<f64>,
+    /// Planned contact forces in the contact frames, (f_x, f_y, f_n) per contact.
+    pub z: DVector<f64>,
+    /// Planned contact forces in P, f_c = R_pc z.
+    pub f_c: DVector<f64>,
+    /// What happened.
+    pub status: TickStatus,
+    /// Diagnostics.
+    pub diagnostics: Diagnostics,
+}
+
+/// The control law on pure-math inputs. Built once; `step` allocates nothing.
+pub struct ControlCore {
+    law: LawKind,
+    n: usize,
+    m: usize,
+    kf: f64,
+    radius: f64,
+    radius_tol: f64,
+    rule: TangentRule,
+    safe: SafeOutput,
+    tau_min: Vec<f64>,
+    tau_max: Vec<f64>,
+    jh_mask: DMatrix<bool>,
+    pid: Pid,
+    reference: Option<Vector6<f64>>,
+    qp: Option<GraspForceQp>,
+    R_pc: Vec<Matrix3<f64>>,
+    ident: Vec<Matrix3<f64>>,
+    W: DMatrix<f64>,
+    u_last: DVector<f64>,
+    g_last: DVector<f64>,
+    have_g_last: bool,
+    out: TickOutput,
+}
+
+impl std::fmt::Debug for ControlCore {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("ControlCore")
+            .field("law", &self.law)
+            .field("n", &self.n)
+            .field("m", &self.m)
+            .field("reference", &self.reference)
+            .finish_non_exhaustive()
+    }
+}
+
+fn wrap_angle(a: f64) -> f64 {
+    let two_pi = std::f64::consts::TAU;
+    let w = a - two_pi * (a / two_pi).round();
+    if w <= -std::f64::consts::PI { w + two_pi } else { w }
+}
+
+impl ControlCore {
+    /// Builds the law for n contacts and m joints (n ≥ 3, m = 3n). `jh_mask` is the
+    /// structural pattern of Ĵ_h (3n × m; `None` = dense), `fingertip_radius` the
+    /// hemisphere radius [m].
+    pub fn new(
+        params: &ControllerParams,
+        n: usize,
+        m: usize,
+        jh_mask: Option<DMatrix<bool>>,
+        fingertip_radius: f64,
+    ) -> Result<Self, ParamError> {
+        params.validate()?;
+        if n < 3 {
+            return Err(ParamError::Size(format!("n = {n}: need at least 3 contacts")));
+        }
+        if m != 3 * n {
+            return Err(ParamError::Size(format!(
+                "m = {m}, n = {n}: Assumption 1 needs m = 3n"
+            )));
+        }
+        if !(fingertip_radius.is_finite() && fingertip_radius > 0.0) {
+            return Err(ParamError::invalid("fingertip_radius", "must be finite and > 0"));
+        }
+        let jh_mask = match jh_mask {
+            Some(mk) if mk.shape() == (3 * n, m) => mk,
+            Some(_) => return Err(ParamError::invalid("jh_mask", "must be 3n × m")),
+            None => DMatrix::from_element(3 * n, m, true),
+        };
+        let (tau_min, tau_max) = params.torque_limits.expand(m)?;
+        let diag = |v: &[f64; 6]| Matrix6::from_diagonal(&Vector6::from_column_slice(v));
+        let pid = Pid::new(
+            diag(&params.kp),
+            diag(&params.ki),
+            diag(&params.kd),
+            params.ts,
+            params.integral_stop,
+        );
+        let qp = match params.law {
+            LawKind::ConventionalCentroid => None,
+            LawKind::ConventionalGfo | LawKind::Proposed => {
+                let (epsilon, mu_tilde) = params.effective_margin_and_friction()?;
+                Some(GraspForceQp::new(GfoSpec {
+                    n,
+                    m,
+                    friction: params.friction_model,
+                    cost: params.cost,
+                    mu_tilde,
+                    epsilon,
+                    tau_min: tau_min.clone(),
+                    tau_max: tau_max.clone(),
+                    jh_mask: Some(jh_mask.clone()),
+                    settings: params.qp,
+                })?)
+            }
+        };
+        Ok(Self {
+            law: params.law,
+            n,
+            m,
+            kf: params.kf,
+            radius: fingertip_radius,
+            radius_tol: params.contact_radius_tol,
+            rule: params.tangent_rule,
+            safe: params.safe_output,
+            tau_min,
+            tau_max,
+            jh_mask,
+            pid,
+            reference: params.reference.map(|r| Vector6::from_column_slice(&r)),
+            qp,
+            R_pc: vec![Matrix3::identity(); n],
+            ident: vec![Matrix3::identity(); n],
+            W: DMatrix::zeros(6, 3 * n),
+            u_last: DVector::zeros(m),
+            g_last: DVector::zeros(m),
+            have_g_last: false,
+            out: TickOutput {
+                u: DVector::zeros(m),
+                x: Vector6::zeros(),
+                r: Vector6::zeros(),
+                e: Vector6::zeros(),
+                u_m: Vector6::zeros(),
+                z: DVector::zeros(3 * n),
+                f_c: DVector::zeros(3 * n),
+                status: TickStatus::InvalidInput(InputError::HandModel),
+                diagnostics: Diagnostics::default(),
+            },
+        })
+    }
+
+    /// Number of contacts n.
+    pub fn n(&self) -> usize {
+        self.n
+    }
+    /// Number of joints m.
+    pub fn m(&self) -> usize {
+        self.m
+    }
+    /// The last output.
+    pub fn output(&self) -> &TickOutput {
+        &self.out
+    }
+    /// The grasp-force QP (laws B/C).
+    pub fn qp(&self) -> Option<&GraspForceQp> {
+        self.qp.as_ref()
+    }
+    /// Mutable access to the QP (e.g. for allocation accounting in tests).
+    #[doc(hidden)]
+    pub fn qp_mut(&mut self) -> Option<&mut GraspForceQp> {
+        self.qp.as_mut()
+    }
+    /// The current reference, `None` until latched (hold-initial-pose mode).
+    pub fn reference(&self) -> Option<Vector6<f64>> {
+        self.reference
+    }
+
+    /// Sets a piecewise-constant reference r = (p, γ). The PID state is kept (a step in
+    /// r gives the derivative kick of (12), as in the paper).
+    pub fn set_reference(&mut self, r: Vector6<f64>) -> Result<(), ParamError> {
+        if !r.iter().all(|v| v.is_finite()) {
+            return Err(ParamError::invalid("reference", "must be finite"));
+        }
+        self.reference = Some(r);
+        Ok(())
+    }
+
+    /// Re-latches r = x at the next valid tick ("hold the current pose").
+    pub fn hold_next_pose(&mut self) {
+        self.reference = None;
+    }
+
+    /// Clears the PID state (sum, previous error) and the held torque.
+    pub fn reset(&mut self) {
+        self.pid.reset();
+        self.u_last.fill(0.0);
+        self.have_g_last = false;
+    }
+
+    /// Rejects this tick with `err` and emits the safe output (state unchanged).
+    pub fn reject(&mut self, err: InputError) -> &TickOutput {
+        let start = Instant::now();
+        self.emit_safe(false);
+        self.out.status = TickStatus::InvalidInput(err);
+        self.out.diagnostics = Diagnostics {
+            tick_time_s: start.elapsed().as_secs_f64(),
+            ..Diagnostics::default()
+        };
+        &self.out
+    }
+
+    fn emit_safe(&mut self, g_now: bool) {
+        match self.safe {
+            SafeOutput::HoldLast => self.out.u.copy_from(&self.u_last),
+            SafeOutput::GravityCompensation => {
+                if g_now || self.have_g_last {
+                    self.out.u.copy_from(&self.g_last);
+                } else {
+                    self.out.u.fill(0.0);
+                }
+            }
+        }
+        for j in 0..self.m {
+            self.out.u[j] = self.out.u[j].clamp(self.tau_min[j], self.tau_max[j]);
+        }
+        self.out.z.fill(0.0);
+        self.out.f_c.fill(0.0);
+    }
+
+    fn validate(&mut self, s: &GraspSample<'_>) -> Result<(), InputError> {
+        let (n, m) = (self.n, self.m);
+        let len = |what, expected, got| {
+            if expected == got {
+                Ok(())
+            } else {
+                Err(InputError::Length {
+                    what,
+                    expected,
+                    got,
+                })
+            }
+        };
+        len("p_t", n, s.p_t.len())?;
+        len("p_c", n, s.p_c.len())?;
+        len("J_h rows", 3 * n, s.J_h.nrows())?;
+        len("J_h columns", m, s.J_h.ncols())?;
+        len("g_hat", m, s.g_hat.len())?;
+        let fin3 = |v: &[Vector3<f64>]| v.iter().all(|p| p.iter().all(|x| x.is_finite()));
+        if !fin3(s.p_t) {
+            return Err(InputError::NonFinite("fingertip centre p_t"));
+        }
+        if !fin3(s.p_c) {
+            return Err(InputError::NonFinite("contact point p_c"));
+        }
+        if !s.J_h.iter().all(|x| x.is_finite()) {
+            return Err(InputError::NonFinite("J_h"));
+        }
+        if !s.g_hat.iter().all(|x| x.is_finite()) {
+            return Err(InputError::NonFinite("g_hat"));
+        }
+        for (v, &mk) in s.J_h.iter().zip(self.jh_mask.iter()) {
+            if !mk && v.abs() > 1e-12 {
+                return Err(InputError::JacobianStructure);
+            }
+        }
+        for i in 0..n {
+            self.R_pc[i] =
+                contact_frame(&s.p_t[i], &s.p_c[i], self.radius, self.radius_tol, &self.rule)?;
+        }
+        Ok(())
+    }
+
+    /// One control tick on a grasp sample. Never panics; allocation-free (clarabel's
+    /// own internal bookkeeping aside, see the crate docs).
+    pub fn step(&mut self, s: &GraspSample<'_>) -> &TickOutput {
+        let start = Instant::now();
+        if let Err(e) = self.validate(s) {
+            return self.reject(e);
+        }
+        let tf = match task_frame(s.p_t) {
+            Ok(tf) => tf,
+            Err(e) => return self.reject(e),
+        };
+        let x = tf.x();
+        let r = *self.reference.get_or_insert(x);
+        let mut e = x - r;
+        for k in 3..6 {
+            e[k] = wrap_angle(e[k]);
+        }
+        let u_m = self.pid.step(&e);
+        self.g_last.copy_from(s.g_hat);
+        self.have_g_last = true;
+        let out = &mut self.out;
+        out.x = x;
+        out.r = r;
+        out.e = e;
+        out.u_m = u_m;
+        let mut diag = Diagnostics::default();
+
+        let status = match self.law {
+            LawKind::ConventionalCentroid => {
+                // (11): f_c = (PᵀĜ)† u_m + u_f, u_f from (13)
+                manipulation_matrix(s.p_c, &tf.p_a, &tf.gamma, &self.ident, &mut self.W);
+                pinv_apply(&self.W, &u_m, &mut out.f_c);
+                centroid_squeeze_add(s.p_c, self.kf, &mut out.f_c);
+                for i in 0..self.n {
+                    let f = out.f_c.fixed_rows::<3>(3 * i).into_owned();
+                    out.z
+                        .fixed_rows_mut::<3>(3 * i)
+                        .copy_from(&(self.R_pc[i].transpose() * f));
+                }
+                // torque u = Ĵ_hᵀ f_c + ĝ
+                s.J_h.tr_mul_to(&out.f_c, &mut out.u);
+                out.u += s.g_hat;
+                let mut res: f64 = 0.0;
+                for k in 0..6 {
+                    let mut acc = -u_m[k];
+                    for c in 0..3 * self.n {
+                        acc += self.W[(k, c)] * out.f_c[c];
+                    }
+                    res = res.max(acc.abs());
+                }
+                diag.wrench_residual = res;
+                diag.margin_used = f64::NAN;
+                TickStatus::Solved
+            }
+            LawKind::ConventionalGfo | LawKind::Proposed => {
+                let Some(qp) = self.qp.as_mut() else {
+                    return self.reject(InputError::HandModel);
+                };
+                manipulation_matrix(s.p_c, &tf.p_a, &tf.gamma, &self.R_pc, &mut self.W);
+                let rep = qp.solve(&self.W, &self.R_pc, s.J_h, s.g_hat, &u_m);
+                diag.qp = Some(rep);
+                diag.qp_iterations = rep.iterations + rep.soft_iterations;
+                diag.qp_solve_time_s = rep.solve_time_s;
+                diag.wrench_residual = rep.wrench_residual;
+                diag.margin_used = rep.margin_used;
+                match rep.status {
+                    QpStatus::Failed(f) => TickStatus::SolverFailed(f),
+                    st => {
+                        out.z.copy_from(qp.z());
+                        for i in 0..self.n {
+                            let zi = out.z.fixed_rows::<3>(3 * i).into_owned();
+                            out.f_c
+                                .fixed_rows_mut::<3>(3 * i)
+                                .copy_from(&(self.R_pc[i] * zi));
+                        }
+                        // (19): u = Ĵ_hᵀ R_pc z + ĝ
+                        s.J_h.tr_mul_to(&out.f_c, &mut out.u);
+                        out.u += s.g_hat;
+                        match st {
+                            QpStatus::Solved => TickStatus::Solved,
+                            QpStatus::WrenchRelaxed => TickStatus::WrenchRelaxed,
+                            _ => TickStatus::MarginRelaxed,
+                        }
+                    }
+                }
+            }
+        };
+
+        if status.is_law_output() {
+            let out = &mut self.out;
+            let mut sat = false;
+            for j in 0..self.m {
+                let c = out.u[j].clamp(self.tau_min[j], self.tau_max[j]);
+                // the QP's box holds to its tolerance; only count real clamping
+                if (c - out.u[j]).abs() > 1e-9 * (1.0 + c.abs()) {
+                    sat = true;
+                }
+                out.u[j] = c;
+            }
+            diag.saturated = sat;
+            let mut beta: f64 = 0.0;
+            for i in 0..self.n {
+                beta = beta.max(required_friction(&out.z.fixed_rows::<3>(3 * i).into_owned()));
+            }
+            diag.max_required_friction = beta;
+            self.u_last.copy_from(&out.u);
+        } else {
+            self.emit_safe(true);
+        }
+        self.out.status = status;
+        diag.tick_time_s = start.elapsed().as_secs_f64();
+        self.out.diagnostics = diag;
+        &self.out
+    }
+}
+
+/// Applies the Moore–Penrose pseudo-inverse of a wide A (6 × k, (11)'s PᵀĜ):
+/// f = A† u = Aᵀ (A Aᵀ)† u, with (A Aᵀ)† from the symmetric eigen-decomposition
+/// (eigenvalues below 1e-12 λ_max are treated as zero). Allocation-free.
+pub fn pinv_apply(A: &DMatrix<f64>, u: &Vector6<f64>, f: &mut DVector<f64>) {
+    let k = A.ncols();
+    let mut M = Matrix6::zeros();
+    for a in 0..6 {
+        for b in a..6 {
+            let mut acc = 0.0;
+            for c in 0..k {
+                acc += A[(a, c)] * A[(b, c)];
+            }
+            M[(a, b)] = acc;
+            M[(b, a)] = acc;
+        }
+    }
+    let eig = M.symmetric_eigen();
+    let lmax = eig.eigenvalues.amax();
+    let mut y = Vector6::zeros();
+    if lmax > 0.0 && lmax.is_finite() {
+        for i in 0..6 {
+            let l = eig.eigenvalues[i];
+            if l > 1e-12 * lmax {
+                let v = eig.eigenvectors.column(i);
+                y += v * (v.dot(u) / l);
+            }
+        }
+    }
+    for c in 0..k {
+        let mut acc = 0.0;
+        for a in 0..6 {
+            acc += A[(a, c)] * y[a];
+        }
+        f[c] = acc;
+    }
+}
+
+/// Centroid squeeze (13): u_f = K_f (p̄_c − p_c1, …, p̄_c − p_cn), p̄_c = (1/n) Σ p_c,i,
+/// written into `u_f` (3n).
+pub fn centroid_squeeze(p_c: &[Vector3<f64>], kf: f64, u_f: &mut DVector<f64>) {
+    u_f.fill(0.0);
+    centroid_squeeze_add(p_c, kf, u_f);
+}
+
+fn centroid_squeeze_add(p_c: &[Vector3<f64>], kf: f64, f: &mut DVector<f64>) {
+    let mut c = Vector3::zeros();
+    for p in p_c {
+        c += p;
+    }
+    c /= p_c.len() as f64;
+    for (i, p) in p_c.iter().enumerate() {
+        let d = (c - p) * kf;
+        for k in 0..3 {
+            f[3 * i + k] += d[k];
+        }
+    }
+}

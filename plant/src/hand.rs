@@ -1,0 +1,208 @@
+//! The hand side of the plant: the Allegro model of `hand-model` (the truth the plant
+//! integrates, (2)), or a trivial stand-in of free point-mass fingertip spheres for
+//! tests of the contact model and the integrators.
+
+use hand_model::{HandModel, HandWorkspace};
+use nalgebra::{DMatrix, DVector, Isometry3, Matrix3, Vector3};
+
+use crate::PlantError;
+
+/// Free fingertip spheres: finger i has three translational joints q[3i..3i+3] = the
+/// sphere centre in P, mass `mass_kg`, F_i = a translation to the centre (identity
+/// rotation), so J = I, M = m I, C = 0, g(q) = −m g_P. No hemisphere limit.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PointFingers {
+    pub n_fingers: usize,
+    pub mass_kg: f64,
+    pub radius_m: f64,
+}
+
+/// The hand the plant integrates.
+#[derive(Debug, Clone)]
+pub enum HandKind {
+    /// The Allegro model of `hand-model` with its configuration.
+    Allegro(Box<HandModel>),
+    /// Point-mass fingertip spheres (tests, benchmarks of the contact model).
+    PointFingers(PointFingers),
+}
+
+impl HandKind {
+    pub fn n_fingers(&self) -> usize {
+        match self {
+            HandKind::Allegro(h) => h.n_fingers(),
+            HandKind::PointFingers(p) => p.n_fingers,
+        }
+    }
+    pub fn n_joints(&self) -> usize {
+        match self {
+            HandKind::Allegro(h) => h.n_joints(),
+            HandKind::PointFingers(p) => 3 * p.n_fingers,
+        }
+    }
+    pub fn fingertip_radius(&self) -> f64 {
+        match self {
+            HandKind::Allegro(h) => h.fingertip_radius(),
+            HandKind::PointFingers(p) => p.radius_m,
+        }
+    }
+    /// Unit axis of the fingertip hemisphere in F_i (F_i → tip centre), or `None`
+    /// (whole sphere) for point fingers.
+    pub fn hemisphere_axis_F(&self, i: usize) -> Option<Vector3<f64>> {
+        match self {
+            HandKind::Allegro(h) => {
+                let a = h.p_ft_F(i);
+                let n = a.norm();
+                (n > 0.0).then(|| a / n)
+            }
+            HandKind::PointFingers(_) => None,
+        }
+    }
+    pub(crate) fn validate(&self) -> Result<(), PlantError> {
+        if let HandKind::PointFingers(p) = self
+            && (p.n_fingers == 0
+                || !(p.mass_kg.is_finite() && p.mass_kg > 0.0)
+                || !(p.radius_m.is_finite() && p.radius_m > 0.0))
+        {
+            return Err(PlantError::Config(
+                "point_fingers: need n_fingers > 0, mass_kg > 0, radius_m > 0".into(),
+            ));
+        }
+        Ok(())
+    }
+}
+
+/// Preallocated hand buffers (one per state; the per-step path allocates nothing).
+#[derive(Debug, Clone)]
+pub(crate) struct HandScratch {
+    pub ws: Option<HandWorkspace>,
+    pub M: DMatrix<f64>,
+    pub c: DVector<f64>,
+    pub g: DVector<f64>,
+}
+
+impl HandScratch {
+    pub fn new(hand: &HandKind) -> Self {
+        let m = hand.n_joints();
+        Self {
+            ws: match hand {
+                HandKind::Allegro(h) => Some(h.workspace()),
+                HandKind::PointFingers(_) => None,
+            },
+            M: DMatrix::zeros(m, m),
+            c: DVector::zeros(m),
+            g: DVector::zeros(m),
+        }
+    }
+}
+
+/// Forward kinematics into the scratch.
+pub(crate) fn kinematics(hand: &HandKind, q: &[f64], hs: &mut HandScratch) -> Result<(), PlantError> {
+    if let HandKind::Allegro(h) = hand {
+        h.forward_kinematics(q, hs.ws.as_mut().expect("allegro workspace"))?;
+    }
+    Ok(())
+}
+
+/// Fingertip base frame F_i and tip centre of finger i after [`kinematics`].
+#[inline]
+pub(crate) fn finger_frame(
+    hand: &HandKind,
+    q: &[f64],
+    hs: &HandScratch,
+    i: usize,
+) -> (Isometry3<f64>, Vector3<f64>) {
+    match hand {
+        HandKind::Allegro(_) => {
+            let f = &hs.ws.as_ref().expect("allegro workspace").frames[i];
+            (f.X_PF, f.p_t_P)
+        }
+        HandKind::PointFingers(_) => {
+            let c = Vector3::new(q[3 * i], q[3 * i + 1], q[3 * i + 2]);
+            (Isometry3::translation(c.x, c.y, c.z), c)
+        }
+    }
+}
+
+/// Translational Jacobian (3 × 3, w.r.t. q[3i..3i+3]) of finger i's distal link at p_P.
+#[inline]
+pub(crate) fn point_jacobian(
+    hand: &HandKind,
+    hs: &HandScratch,
+    i: usize,
+    p_P: &Vector3<f64>,
+) -> Matrix3<f64> {
+    match hand {
+        HandKind::Allegro(h) => {
+            let mut Jv = Matrix3::zeros();
+            let mut Jw = Matrix3::zeros();
+            h.distal_point_jacobian(hs.ws.as_ref().expect("allegro workspace"), i, p_P, &mut Jv, &mut Jw);
+            Jv
+        }
+        HandKind::PointFingers(_) => Matrix3::identity(),
+    }
+}
+
+/// Joint accelerations from (2): M_h q̈ = u − C_h q̇ − g(q) − b q̇ − τ_c, with `tau`
+/// holding u − τ_c on entry. Solves block-wise (the palm is fixed, M_h is
+/// block-diagonal by finger). `qdd` receives q̈.
+pub(crate) fn joint_accelerations(
+    hand: &HandKind,
+    qd: &[f64],
+    g_P: &Vector3<f64>,
+    b: f64,
+    hs: &mut HandScratch,
+    tau: &mut [f64],
+    qdd: &mut [f64],
+) -> Result<(), PlantError> {
+    match hand {
+        HandKind::Allegro(h) => {
+            let ws = hs.ws.as_mut().expect("allegro workspace");
+            h.mass_matrix(ws, &mut hs.M);
+            h.coriolis(ws, qd, &mut hs.c);
+            h.gravity_torques(ws, g_P, &mut hs.g);
+            for j in 0..tau.len() {
+                tau[j] -= hs.c[j] + hs.g[j] + b * qd[j];
+            }
+            for i in 0..tau.len() / 3 {
+                let k = 3 * i;
+                let Mi = hs.M.fixed_view::<3, 3>(k, k).into_owned();
+                let rhs = Vector3::new(tau[k], tau[k + 1], tau[k + 2]);
+                let a = Mi
+                    .cholesky()
+                    .ok_or(PlantError::Diverged("hand mass matrix not positive definite"))?
+                    .solve(&rhs);
+                qdd[k..k + 3].copy_from_slice(a.as_slice());
+            }
+        }
+        HandKind::PointFingers(p) => {
+            for j in 0..tau.len() {
+                qdd[j] = (tau[j] - b * qd[j]) / p.mass_kg + g_P[j % 3];
+            }
+        }
+    }
+    Ok(())
+}
+
+/// Generalised gravity force g(q) for gravity compensation (holding controller).
+pub(crate) fn gravity_torques(
+    hand: &HandKind,
+    q: &[f64],
+    g_P: &Vector3<f64>,
+    hs: &mut HandScratch,
+    out: &mut [f64],
+) -> Result<(), PlantError> {
+    match hand {
+        HandKind::Allegro(h) => {
+            let ws = hs.ws.as_mut().expect("allegro workspace");
+            h.forward_kinematics(q, ws)?;
+            h.gravity_torques(ws, g_P, &mut hs.g);
+            out.copy_from_slice(hs.g.as_slice());
+        }
+        HandKind::PointFingers(p) => {
+            for j in 0..out.len() {
+                out[j] = -p.mass_kg * g_P[j % 3];
+            }
+        }
+    }
+    Ok(())
+}

@@ -1,0 +1,3 @@
+//! Scenarios.
+pub struct Scenario;
+pub struct ScenarioFile;

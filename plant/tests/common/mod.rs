@@ -1,0 +1,94 @@
+#![allow(dead_code, non_snake_case)]
+use hand_object_plant::*;
+use nalgebra::{UnitQuaternion, Vector3, Vector6};
+
+pub fn contact(mu: f64, enforced: bool) -> ContactParams {
+    ContactParams {
+        mu,
+        friction_enforced: enforced,
+        k_n: 3e4,
+        exponent: 1.0,
+        c_r: 0.2,
+        k_t: 3e4,
+        d_t: 30.0,
+    }
+}
+
+pub fn paper_box() -> ObjectParams {
+    ObjectParams::new(
+        Shape::Box {
+            size_m: Vector3::new(2.0, 0.33, 0.33),
+        },
+        0.05,
+        None,
+        false,
+    )
+    .unwrap()
+}
+
+pub const R_TIP: f64 = 0.12;
+pub const M_TIP: f64 = 0.05;
+
+pub fn point_hand(n: usize) -> HandKind {
+    HandKind::PointFingers(PointFingers {
+        n_fingers: n,
+        mass_kg: M_TIP,
+        radius_m: R_TIP,
+    })
+}
+
+pub fn config(
+    object: ObjectParams,
+    contact: ContactParams,
+    g: Vector3<f64>,
+    wrench: Vec<WrenchEvent>,
+) -> PlantConfig {
+    PlantConfig {
+        object,
+        contact,
+        gravity_P_m_per_s2: g,
+        joint_damping_Nms_per_rad: 0.001,
+        wrench,
+        integrator: Integrator::Rk4Substeps(12),
+        tactile: TactileNoise::default(),
+    }
+}
+
+/// Three point fingertips pinching the paper box across its y thickness: fingers 1, 2
+/// on the +y face at x = ±s/2, finger 3 on the −y face at x = 0, pressing with f_n
+/// (fingers 1, 2) and 2 f_n (finger 3): a force-balanced initial grasp.
+pub fn pinch(model: &PlantModel, s: f64, f_n: f64) -> PlantState {
+    let cp = model.config().contact;
+    let h = 0.165;
+    let d1 = cp.penetration_for(f_n);
+    let d3 = cp.penetration_for(2.0 * f_n);
+    let y1 = h + R_TIP - d1;
+    let y3 = -(h + R_TIP - d3);
+    let q = vec![0.5 * s, y1, 0.0, -0.5 * s, y1, 0.0, 0.0, y3, 0.0];
+    let o = ObjectState::at_rest(Vector3::zeros(), UnitQuaternion::identity());
+    model.initial_state(&q, &[0.0; 9], o).unwrap()
+}
+
+pub fn step_wrench(w: [f64; 6]) -> Vec<WrenchEvent> {
+    vec![WrenchEvent::Step {
+        t_s: 0.0,
+        w: Vector6::from_row_slice(&w),
+    }]
+}
+
+/// Runs `steps` periods of `dt` under the holding controller, calling `f` after each.
+pub fn run_hold(
+    model: &PlantModel,
+    st: &mut PlantState,
+    hold: &mut HoldingController,
+    dt: f64,
+    steps: usize,
+    mut f: impl FnMut(usize, &PlantState),
+) {
+    let mut inp = PlantInput::zeros(model.n_joints());
+    for k in 0..steps {
+        hold.torques(model, st, &mut inp.u_Nm).unwrap();
+        model.step(st, &inp, dt).unwrap();
+        f(k, st);
+    }
+}

@@ -1,0 +1,211 @@
+//! [`SampledController`]: a controller updated once per sample period, and
+//! [`ControllerFmu`], the `BlindGraspController` FMU behind that trait.
+//!
+//! The same trait is the hook for the performance baseline "linked directly as
+//! libraries": implement `SampledController` over the control-law crate and
+//! [`crate::hand::Hand`] over the plant crate, and pass both to
+//! [`crate::master::run_closed_loop`]. The loop, the recorder and the tick grid are
+//! then the same code as for the FMUs, so a timing difference is the FMI overhead.
+
+use std::path::Path;
+
+use crate::error::{Result, RunnerError};
+use crate::fmu3::{Fmu3Cs, LoadOptions, Var, VarCausality, VarType};
+use crate::hand::{HandDims, SensorSample, column_names};
+
+/// A discrete-time controller closed over a [`crate::hand::Hand`].
+pub trait SampledController {
+    fn dims(&self) -> HandDims;
+    /// Initialise for [t0, t_end]; returns the sample period T_s [s].
+    fn start(&mut self, t0: f64, t_end: f64) -> Result<f64>;
+    /// The control update at tick k (t = t_k): sensors in, torques out.
+    fn tick(&mut self, k: u64, t: f64, sensors: &SensorSample, tau: &mut [f64]) -> Result<()>;
+    /// Let the controller's time run from `t` by `h` (FMU: `fmi3DoStep`).
+    fn advance(&mut self, t: f64, h: f64) -> Result<()>;
+    /// Names of the signals recorded each tick (`controller.tau[0]`, ...).
+    fn record_names(&self) -> Vec<String>;
+    /// Append the recorded values (read after the tick, in Step Mode for an FMU).
+    fn record(&mut self, out: &mut Vec<f64>) -> Result<()>;
+    fn stop(&mut self) -> Result<()>;
+}
+
+/// Settings of the controller FMU, applied before initialisation.
+#[derive(Debug, Clone, Default)]
+pub struct ControllerConfig {
+    /// `law`: 0 conventional-centroid, 1 conventional-gfo, 2 proposed; `None` = default.
+    pub law: Option<i64>,
+    /// Further parameter overrides by name, as text (see [`Fmu3Cs::set_from_str`]).
+    pub overrides: Vec<(String, String)>,
+}
+
+/// The `BlindGraspController` FMU (clocked Co-Simulation) as a [`SampledController`].
+pub struct ControllerFmu {
+    fmu: Fmu3Cs,
+    dims: HandDims,
+    joints_clock: Var,
+    contacts_clock: Var,
+    q: Var,
+    n_g: Var,
+    p_fc: Var,
+    contact_valid: Var,
+    tau: Var,
+    sample_period: Var,
+    /// The clocked `tau` of the last tick (recorded as `controller.tau[i]`).
+    tau_last: Vec<f64>,
+    /// Every output that is not clocked (readable in Step Mode), XML order.
+    outputs: Vec<Var>,
+    in_event_mode: bool,
+}
+
+impl std::fmt::Debug for ControllerFmu {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("ControllerFmu").field("dims", &self.dims).finish()
+    }
+}
+
+impl ControllerFmu {
+    pub fn load(path: &Path, cfg: &ControllerConfig) -> Result<Self> {
+        let fmu = Fmu3Cs::load(
+            path,
+            "controller",
+            &LoadOptions {
+                logging_on: false,
+                event_mode_used: Some(true),
+            },
+        )?;
+        Self::from_fmu(fmu, cfg)
+    }
+
+    pub fn from_fmu(mut fmu: Fmu3Cs, cfg: &ControllerConfig) -> Result<Self> {
+        let joints_clock = fmu.var_typed("joints_clock", VarType::Clock)?;
+        let contacts_clock = fmu.var_typed("contacts_clock", VarType::Clock)?;
+        let q = fmu.var_typed("q", VarType::Float64)?;
+        let n_g = fmu.var_typed("n_g", VarType::Float64)?;
+        let p_fc = fmu.var_typed("p_fc", VarType::Float64)?;
+        let contact_valid = fmu.var_typed("contact_valid", VarType::Boolean)?;
+        let tau = fmu.var_typed("tau", VarType::Float64)?;
+        let sample_period = fmu.var_typed("sample_period", VarType::Float64)?;
+        let dims = HandDims {
+            n_joints: q.size,
+            n_contacts: contact_valid.size,
+        };
+        if tau.size != dims.n_joints || p_fc.size != 3 * dims.n_contacts || n_g.size != 3 {
+            return Err(RunnerError::Protocol {
+                fmu: fmu.label().to_owned(),
+                what: format!(
+                    "inconsistent sizes: tau {}, q {}, p_fc {}, contact_valid {}, n_g {}",
+                    tau.size, q.size, p_fc.size, contact_valid.size, n_g.size
+                ),
+            });
+        }
+        let names: Vec<String> = fmu
+            .variables()
+            .iter()
+            .filter(|v| v.causality == VarCausality::Output && v.clocks.is_empty() && v.ty.is_numeric())
+            .map(|v| v.name.clone())
+            .collect();
+        let outputs = names.iter().map(|n| fmu.var(n)).collect::<Result<Vec<_>>>()?;
+        if let Some(law) = cfg.law {
+            let v = fmu.var_typed("law", VarType::Int64)?;
+            fmu.set_i64(v, &[law])?;
+        }
+        for (k, val) in &cfg.overrides {
+            fmu.set_from_str(k, val)?;
+        }
+        Ok(Self {
+            fmu,
+            dims,
+            joints_clock,
+            contacts_clock,
+            q,
+            n_g,
+            p_fc,
+            contact_valid,
+            tau,
+            sample_period,
+            tau_last: vec![0.0; dims.n_joints],
+            outputs,
+            in_event_mode: false,
+        })
+    }
+
+    pub fn fmu_mut(&mut self) -> &mut Fmu3Cs {
+        &mut self.fmu
+    }
+}
+
+impl SampledController for ControllerFmu {
+    fn dims(&self) -> HandDims {
+        self.dims
+    }
+
+    fn start(&mut self, t0: f64, t_end: f64) -> Result<f64> {
+        self.fmu.enter_initialization_mode(t0, Some(t_end))?;
+        // The fmi crate has no fmi3GetIntervalDecimal: the interval of the `fixed`
+        // periodic joints_clock is the parameter sample_period (INTERFACE.md).
+        let mut ts = [0.0];
+        self.fmu.get_f64(self.sample_period, &mut ts)?;
+        self.fmu.exit_initialization_mode()?;
+        // eventModeUsed: the FMU is now in Event Mode at t0.
+        self.in_event_mode = true;
+        Ok(ts[0])
+    }
+
+    fn tick(&mut self, _k: u64, _t: f64, s: &SensorSample, tau: &mut [f64]) -> Result<()> {
+        let (joints, contacts) = (self.joints_clock, self.contacts_clock);
+        let clocks_both = [joints, contacts];
+        let clocks: &[Var] = if s.contacts_fresh { &clocks_both } else { &clocks_both[..1] };
+        let (q, n_g, p_fc, valid, tau_v) = (self.q, self.n_g, self.p_fc, self.contact_valid, self.tau);
+        let flags = self.fmu.clock_tick(self.in_event_mode, clocks, |f| {
+            f.set_f64(q, &s.q)?;
+            f.set_f64(n_g, &s.n_g)?;
+            if s.contacts_fresh {
+                f.set_f64(p_fc, &s.p_fc)?;
+                f.set_bool(valid, &s.contact_valid)?;
+            }
+            f.get_f64(tau_v, tau)
+        })?;
+        self.in_event_mode = false;
+        self.tau_last.copy_from_slice(tau);
+        if flags.terminate_simulation {
+            return Err(RunnerError::Protocol {
+                fmu: self.fmu.label().to_owned(),
+                what: "fmi3UpdateDiscreteStates asked to terminate the simulation".into(),
+            });
+        }
+        Ok(())
+    }
+
+    fn advance(&mut self, t: f64, h: f64) -> Result<()> {
+        let s = self.fmu.do_step(t, h)?;
+        if s.terminate_simulation || s.early_return {
+            return Err(RunnerError::Protocol {
+                fmu: self.fmu.label().to_owned(),
+                what: format!("doStep at t = {t} asked to terminate or returned early"),
+            });
+        }
+        Ok(())
+    }
+
+    fn record_names(&self) -> Vec<String> {
+        let mut names = Vec::new();
+        column_names(&self.fmu, self.tau, "controller", &mut names);
+        for v in &self.outputs {
+            column_names(&self.fmu, *v, "controller", &mut names);
+        }
+        names
+    }
+
+    fn record(&mut self, out: &mut Vec<f64>) -> Result<()> {
+        out.extend_from_slice(&self.tau_last);
+        for i in 0..self.outputs.len() {
+            let v = self.outputs[i];
+            self.fmu.get_as_f64(v, out)?;
+        }
+        Ok(())
+    }
+
+    fn stop(&mut self) -> Result<()> {
+        self.fmu.terminate()
+    }
+}

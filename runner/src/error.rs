@@ -1,0 +1,57 @@
+//! The runner's one error type.
+
+use std::path::PathBuf;
+
+use fmi::fmi3::Fmi3Error;
+
+/// Everything that can go wrong while importing or mastering FMUs.
+#[derive(Debug, thiserror::Error)]
+pub enum RunnerError {
+    /// The `fmi` crate could not load, parse or instantiate the FMU.
+    #[error("loading FMU {path}: {source}")]
+    Load {
+        path: PathBuf,
+        #[source]
+        source: fmi::Error,
+    },
+    /// An `fmi3*` call returned Discard, Error or Fatal.
+    #[error("{fmu}: {call}{detail} returned {status:?}")]
+    Status {
+        fmu: String,
+        call: &'static str,
+        /// e.g. ` (q, vr 2001)`
+        detail: String,
+        status: Fmi3Error,
+    },
+    /// A variable name that is not in the model description.
+    #[error("{fmu}: no variable named `{name}` in modelDescription.xml")]
+    UnknownVariable { fmu: String, name: String },
+    /// A get/set with the wrong FMI type for the variable.
+    #[error("{fmu}: variable `{name}` is {actual}, not {expected}")]
+    TypeMismatch {
+        fmu: String,
+        name: String,
+        actual: String,
+        expected: &'static str,
+    },
+    /// A get/set with a buffer whose length is not the variable's size.
+    #[error("{fmu}: variable `{name}` has {expected} element(s), the buffer has {got}")]
+    SizeMismatch {
+        fmu: String,
+        name: String,
+        expected: usize,
+        got: usize,
+    },
+    /// The FMU asked for something this master does not do (early return,
+    /// terminate, an endless event iteration, ...).
+    #[error("{fmu}: {what}")]
+    Protocol { fmu: String, what: String },
+    /// Bad command line, config file or parameter value.
+    #[error("configuration: {0}")]
+    Config(String),
+    #[error(transparent)]
+    Io(#[from] std::io::Error),
+}
+
+/// Shorthand used throughout the crate.
+pub type Result<T, E = RunnerError> = std::result::Result<T, E>;

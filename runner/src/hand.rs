@@ -1,0 +1,256 @@
+//! [`Hand`]: what the controller sees of "a hand", and [`PlantFmuHand`], the
+//! simulated hand over the `HandObjectPlant` FMU.
+//!
+//! The master loop ([`crate::master::run_closed_loop`]) couples a
+//! [`crate::controller::SampledController`] to any `Hand`. Today: the plant FMU. Later:
+//! an Allegro hand over CAN (HIL), whose `advance` waits for the next period instead
+//! of integrating, and a plant linked directly as a library (the performance
+//! baseline).
+
+use std::path::Path;
+
+use crate::error::{Result, RunnerError};
+use crate::fmu3::{Fmu3Cs, LoadOptions, Var, VarCausality, VarType};
+
+/// Sizes shared by controller and hand.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct HandDims {
+    /// m, the number of actuated joints (length of q and tau).
+    pub n_joints: usize,
+    /// n, the number of contacts (p_fc has 3n entries).
+    pub n_contacts: usize,
+}
+
+/// One sensor sample of a hand, as the controller FMU's clocked inputs want it.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SensorSample {
+    /// Joint angles q [rad], m entries (`joints_clock`).
+    pub q: Vec<f64>,
+    /// Unit gravity direction in the palm frame P (`joints_clock`).
+    pub n_g: [f64; 3],
+    /// Contact points in the fingertip base frames F_i [m], 3n entries (`contacts_clock`).
+    pub p_fc: Vec<f64>,
+    /// Per-contact valid flags, n entries (`contacts_clock`).
+    pub contact_valid: Vec<bool>,
+    /// A new tactile sample arrived since the last read (ticks `contacts_clock`).
+    pub contacts_fresh: bool,
+}
+
+impl SensorSample {
+    pub fn zeros(d: HandDims) -> Self {
+        Self {
+            q: vec![0.0; d.n_joints],
+            n_g: [0.0, 0.0, -1.0],
+            p_fc: vec![0.0; 3 * d.n_contacts],
+            contact_valid: vec![false; d.n_contacts],
+            contacts_fresh: false,
+        }
+    }
+}
+
+/// A hand the controller can close the loop over.
+///
+/// Call order per tick k (time t_k): `read_sensors`, (controller update),
+/// `apply_torque(tau_k)`, `advance(t_k, h)`; `read_diagnostics` may be called any
+/// time between `start` and `stop`.
+pub trait Hand {
+    fn dims(&self) -> HandDims;
+    /// Bring the hand to t0 (initialise the plant; home and enable a real hand).
+    fn start(&mut self, t0: f64, t_end: f64) -> Result<()>;
+    /// Sensors at the current time.
+    fn read_sensors(&mut self, out: &mut SensorSample) -> Result<()>;
+    /// Joint torques [N.m] to hold over the next interval (zero-order hold).
+    fn apply_torque(&mut self, tau: &[f64]) -> Result<()>;
+    /// Advance from `t` by `h` seconds.
+    fn advance(&mut self, t: f64, h: f64) -> Result<()>;
+    /// Names of the extra signals recorded each tick (`plant.object_position[0]`, ...).
+    fn diagnostic_names(&self) -> Vec<String> {
+        Vec::new()
+    }
+    /// Append the diagnostic values, in [`Hand::diagnostic_names`] order.
+    fn read_diagnostics(&mut self, _out: &mut Vec<f64>) -> Result<()> {
+        Ok(())
+    }
+    /// End the run (terminate the FMU; disable torques on a real hand).
+    fn stop(&mut self) -> Result<()>;
+}
+
+/// Settings of the plant FMU, applied before initialisation.
+#[derive(Debug, Clone, Default)]
+pub struct PlantConfig {
+    /// `scenario` (a built-in name or a file path); `None` = the FMU's default.
+    pub scenario: Option<String>,
+    /// `friction_enforced` (false = the paper's no-slip method); `None` = default.
+    pub friction_enforced: Option<bool>,
+    /// Further parameter overrides by name, as text (see [`Fmu3Cs::set_from_str`]).
+    pub overrides: Vec<(String, String)>,
+}
+
+/// Column names for one variable (`prefix.name` or `prefix.name[i]`).
+pub(crate) fn column_names(fmu: &Fmu3Cs, v: Var, prefix: &str, out: &mut Vec<String>) {
+    let info = fmu.info(v);
+    if info.is_array {
+        out.extend((0..info.size).map(|i| format!("{prefix}.{}[{i}]", info.name)));
+    } else {
+        out.push(format!("{prefix}.{}", info.name));
+    }
+}
+
+/// The `HandObjectPlant` FMU as a [`Hand`] (Co-Simulation, no clocks, any step).
+pub struct PlantFmuHand {
+    fmu: Fmu3Cs,
+    dims: HandDims,
+    tau: Var,
+    q: Var,
+    n_g: Var,
+    p_fc: Var,
+    contact_valid: Var,
+    /// Every output, in XML order (recorded each tick).
+    outputs: Vec<Var>,
+}
+
+impl std::fmt::Debug for PlantFmuHand {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("PlantFmuHand").field("dims", &self.dims).finish()
+    }
+}
+
+impl PlantFmuHand {
+    /// Load the plant FMU and apply `cfg` (still in the Instantiated state).
+    pub fn load(path: &Path, cfg: &PlantConfig) -> Result<Self> {
+        let fmu = Fmu3Cs::load(path, "plant", &LoadOptions::default())?;
+        Self::from_fmu(fmu, cfg)
+    }
+
+    pub fn from_fmu(mut fmu: Fmu3Cs, cfg: &PlantConfig) -> Result<Self> {
+        let tau = fmu.var_typed("tau", VarType::Float64)?;
+        let q = fmu.var_typed("q", VarType::Float64)?;
+        let n_g = fmu.var_typed("n_g", VarType::Float64)?;
+        let p_fc = fmu.var_typed("p_fc", VarType::Float64)?;
+        let contact_valid = fmu.var_typed("contact_valid", VarType::Boolean)?;
+        let dims = HandDims {
+            n_joints: q.size,
+            n_contacts: contact_valid.size,
+        };
+        if tau.size != dims.n_joints || p_fc.size != 3 * dims.n_contacts || n_g.size != 3 {
+            return Err(RunnerError::Protocol {
+                fmu: fmu.label().to_owned(),
+                what: format!(
+                    "inconsistent sizes: tau {}, q {}, p_fc {}, contact_valid {}, n_g {}",
+                    tau.size, q.size, p_fc.size, contact_valid.size, n_g.size
+                ),
+            });
+        }
+        let outputs = fmu
+            .variables()
+            .iter()
+            .filter(|v| v.causality == VarCausality::Output && v.ty.is_numeric())
+            .map(|v| v.name.clone())
+            .collect::<Vec<_>>()
+            .iter()
+            .map(|n| fmu.var(n))
+            .collect::<Result<Vec<_>>>()?;
+        if let Some(s) = &cfg.scenario {
+            let v = fmu.var_typed("scenario", VarType::String)?;
+            fmu.set_string(v, s)?;
+        }
+        if let Some(fe) = cfg.friction_enforced {
+            let v = fmu.var_typed("friction_enforced", VarType::Boolean)?;
+            fmu.set_bool(v, &[fe])?;
+        }
+        for (k, val) in &cfg.overrides {
+            fmu.set_from_str(k, val)?;
+        }
+        Ok(Self {
+            fmu,
+            dims,
+            tau,
+            q,
+            n_g,
+            p_fc,
+            contact_valid,
+            outputs,
+        })
+    }
+
+    /// The plant's friction coefficient μ from its `mu` parameter, if that holds
+    /// a value (≥ 0; a negative value means "the scenario's", unknown here).
+    pub fn mu_parameter(&mut self) -> Result<Option<f64>> {
+        if !self.fmu.has("mu") {
+            return Ok(None);
+        }
+        let v = self.fmu.var_typed("mu", VarType::Float64)?;
+        let mut mu = [0.0];
+        self.fmu.get_f64(v, &mut mu)?;
+        Ok((mu[0].is_finite() && mu[0] >= 0.0).then_some(mu[0]))
+    }
+
+    pub fn fmu_mut(&mut self) -> &mut Fmu3Cs {
+        &mut self.fmu
+    }
+}
+
+impl Hand for PlantFmuHand {
+    fn dims(&self) -> HandDims {
+        self.dims
+    }
+
+    fn start(&mut self, t0: f64, t_end: f64) -> Result<()> {
+        self.fmu.enter_initialization_mode(t0, Some(t_end))?;
+        self.fmu.exit_initialization_mode()?;
+        if self.fmu.event_mode_used() {
+            // A plant with event mode: settle the initial event, then step.
+            self.fmu.update_discrete_states_until_settled(100)?;
+            self.fmu.enter_step_mode()?;
+        }
+        Ok(())
+    }
+
+    fn read_sensors(&mut self, out: &mut SensorSample) -> Result<()> {
+        self.fmu.get_f64(self.q, &mut out.q)?;
+        self.fmu.get_f64(self.n_g, &mut out.n_g)?;
+        self.fmu.get_f64(self.p_fc, &mut out.p_fc)?;
+        self.fmu.get_bool(self.contact_valid, &mut out.contact_valid)?;
+        // The simulated tactile sensors deliver a sample every control period.
+        out.contacts_fresh = true;
+        Ok(())
+    }
+
+    fn apply_torque(&mut self, tau: &[f64]) -> Result<()> {
+        self.fmu.set_f64(self.tau, tau)
+    }
+
+    fn advance(&mut self, t: f64, h: f64) -> Result<()> {
+        let s = self.fmu.do_step(t, h)?;
+        if s.terminate_simulation || s.early_return {
+            return Err(RunnerError::Protocol {
+                fmu: self.fmu.label().to_owned(),
+                what: format!(
+                    "doStep at t = {t} asked to terminate ({}) or returned early ({}) at {}",
+                    s.terminate_simulation, s.early_return, s.last_successful_time
+                ),
+            });
+        }
+        Ok(())
+    }
+
+    fn diagnostic_names(&self) -> Vec<String> {
+        let mut names = Vec::new();
+        for v in &self.outputs {
+            column_names(&self.fmu, *v, "plant", &mut names);
+        }
+        names
+    }
+
+    fn read_diagnostics(&mut self, out: &mut Vec<f64>) -> Result<()> {
+        for i in 0..self.outputs.len() {
+            let v = self.outputs[i];
+            self.fmu.get_as_f64(v, out)?;
+        }
+        Ok(())
+    }
+
+    fn stop(&mut self) -> Result<()> {
+        self.fmu.terminate()
+    }
+}

@@ -1,0 +1,93 @@
+//! The co-simulation master loop: a [`SampledController`] closed over a [`Hand`].
+//!
+//! Per tick k, t_k = t0 + k·T_s (integer ticks, [`TickGrid`]):
+//!
+//! 1. `hand.read_sensors()`: q, n_g, p_fc, contact_valid at t_k;
+//! 2. `controller.tick()`: for the FMU, Event Mode → `fmi3SetClock(joints_clock,
+//!    contacts_clock)` → set q, n_g, p_fc, contact_valid → get `tau` while the clocks
+//!    are active → `fmi3UpdateDiscreteStates` until settled → `fmi3EnterStepMode`;
+//! 3. record t_k, k, the controller's outputs (read in Step Mode) and the hand's;
+//! 4. `hand.apply_torque(tau_k)` and then `hand.advance(t_k, h)`,
+//!    `controller.advance(t_k, h)` over [t_k, t_{k+1}].
+//!
+//! Coupling: **Gauss–Seidel**, controller first. The plant integrates
+//! [t_k, t_{k+1}] with the torque computed from its own outputs at t_k (the
+//! sampled-data loop of the paper: a zero-order hold of tau_k, no extra delay);
+//! the controller's step only advances its time (its state changes at ticks).
+//! The last tick t_N = t_end is computed and recorded but not stepped over:
+//! N + 1 rows for N communication steps.
+
+use crate::controller::SampledController;
+use crate::error::{Result, RunnerError};
+use crate::hand::{Hand, SensorSample};
+use crate::record::Recording;
+use crate::schedule::TickGrid;
+
+/// Time span of a run.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct RunOptions {
+    pub t0: f64,
+    pub t_end: f64,
+}
+
+impl Default for RunOptions {
+    fn default() -> Self {
+        Self { t0: 0.0, t_end: 15.0 }
+    }
+}
+
+/// Run the closed loop over [t0, t_end] and return the recording
+/// (columns: `time`, `tick`, controller record names, hand diagnostic names).
+pub fn run_closed_loop(
+    controller: &mut dyn SampledController,
+    hand: &mut dyn Hand,
+    opts: &RunOptions,
+) -> Result<Recording> {
+    let (dc, dh) = (controller.dims(), hand.dims());
+    if dc != dh {
+        return Err(RunnerError::Config(format!(
+            "controller sizes {dc:?} do not match the hand's {dh:?}"
+        )));
+    }
+    let ts = controller.start(opts.t0, opts.t_end)?;
+    hand.start(opts.t0, opts.t_end)?;
+    let grid = TickGrid::new(opts.t0, ts, opts.t_end)?;
+
+    let mut columns = vec!["time".to_owned(), "tick".to_owned()];
+    columns.extend(controller.record_names());
+    columns.extend(hand.diagnostic_names());
+    let mut rec = Recording::new(columns, grid.n_steps() as usize + 1);
+
+    let mut sensors = SensorSample::zeros(dh);
+    let mut tau = vec![0.0; dh.n_joints];
+    let mut row: Vec<f64> = Vec::with_capacity(rec.columns().len());
+    let result = (|| -> Result<()> {
+        for k in 0..=grid.n_steps() {
+            let t = grid.time(k);
+            hand.read_sensors(&mut sensors)?;
+            controller.tick(k, t, &sensors, &mut tau)?;
+            row.clear();
+            row.push(t);
+            row.push(k as f64);
+            controller.record(&mut row)?;
+            hand.read_diagnostics(&mut row)?;
+            rec.push_row(&row)?;
+            if k == grid.n_steps() {
+                break;
+            }
+            let h = grid.step(k);
+            // Gauss–Seidel: the plant gets tau_k before it steps.
+            hand.apply_torque(&tau)?;
+            hand.advance(t, h)?;
+            controller.advance(t, h)?;
+        }
+        Ok(())
+    })();
+    // Terminate both even after an error; report the first error.
+    let stop_c = controller.stop();
+    let stop_h = hand.stop();
+    result?;
+    stop_c?;
+    stop_h?;
+    Ok(rec)
+}

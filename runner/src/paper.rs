@@ -1,0 +1,480 @@
+//! The pair of FMUs as one run ([`RunSpec`], [`run_pair`]), the per-run summary
+//! ([`Summary`]) and the paper job ([`paper_job`]): the paper scenario for the
+//! three laws, with `friction_enforced` false and true, a table, CSVs and the
+//! Fig. 6 / Fig. 7 style SVGs.
+
+use std::fmt::Write as _;
+use std::path::{Path, PathBuf};
+use std::time::Instant;
+
+use crate::controller::{ControllerConfig, ControllerFmu};
+use crate::error::{Result, RunnerError};
+use crate::hand::{PlantConfig, PlantFmuHand};
+use crate::master::{RunOptions, run_closed_loop};
+use crate::record::Recording;
+use crate::svg::{COLORS, Figure, Panel, Series};
+
+/// File names of the two FMUs in an FMU directory (`cargo xtask fmu` output).
+pub const CONTROLLER_FMU: &str = "BlindGraspController.fmu";
+pub const PLANT_FMU: &str = "HandObjectPlant.fmu";
+/// The paper's μ (Table I), used for the β plots when neither `--mu` nor the
+/// plant's `mu` parameter says otherwise.
+pub const PAPER_MU: f64 = 0.9;
+
+/// Law names by `law` value (INTERFACE.md).
+pub const LAW_NAMES: [&str; 3] = ["conventional-centroid", "conventional-gfo", "proposed"];
+
+/// `law` value from a number or a name.
+pub fn parse_law(s: &str) -> Result<i64> {
+    if let Ok(n) = s.trim().parse::<i64>() {
+        return Ok(n);
+    }
+    let key = s.trim().to_ascii_lowercase();
+    let alias = match key.as_str() {
+        "centroid" => "conventional-centroid",
+        "gfo" => "conventional-gfo",
+        other => other,
+    };
+    LAW_NAMES
+        .iter()
+        .position(|n| *n == alias)
+        .map(|i| i as i64)
+        .ok_or_else(|| RunnerError::Config(format!("unknown law `{s}` (0/1/2 or {LAW_NAMES:?})")))
+}
+
+pub fn law_name(law: i64) -> &'static str {
+    usize::try_from(law)
+        .ok()
+        .and_then(|i| LAW_NAMES.get(i))
+        .copied()
+        .unwrap_or("unknown-law")
+}
+
+/// One co-simulation of the controller FMU with the plant FMU.
+#[derive(Debug, Clone)]
+pub struct RunSpec {
+    pub controller_fmu: PathBuf,
+    pub plant_fmu: PathBuf,
+    pub law: Option<i64>,
+    pub scenario: Option<String>,
+    pub friction_enforced: Option<bool>,
+    pub t_end: f64,
+    pub controller_overrides: Vec<(String, String)>,
+    pub plant_overrides: Vec<(String, String)>,
+}
+
+impl RunSpec {
+    pub fn new(fmu_dir: &Path) -> Self {
+        Self {
+            controller_fmu: fmu_dir.join(CONTROLLER_FMU),
+            plant_fmu: fmu_dir.join(PLANT_FMU),
+            law: None,
+            scenario: None,
+            friction_enforced: None,
+            t_end: 15.0,
+            controller_overrides: Vec::new(),
+            plant_overrides: Vec::new(),
+        }
+    }
+}
+
+/// The result of [`run_pair`].
+#[derive(Debug)]
+pub struct RunOutput {
+    pub recording: Recording,
+    /// The plant's μ parameter, if it holds one (≥ 0).
+    pub plant_mu: Option<f64>,
+    pub wall_seconds: f64,
+}
+
+/// Load both FMUs, apply the spec and run the closed loop from 0 to `t_end`.
+pub fn run_pair(spec: &RunSpec) -> Result<RunOutput> {
+    let mut controller = ControllerFmu::load(
+        &spec.controller_fmu,
+        &ControllerConfig {
+            law: spec.law,
+            overrides: spec.controller_overrides.clone(),
+        },
+    )?;
+    let mut hand = PlantFmuHand::load(
+        &spec.plant_fmu,
+        &PlantConfig {
+            scenario: spec.scenario.clone(),
+            friction_enforced: spec.friction_enforced,
+            overrides: spec.plant_overrides.clone(),
+        },
+    )?;
+    let plant_mu = hand.mu_parameter()?;
+    let t = Instant::now();
+    let recording = run_closed_loop(
+        &mut controller,
+        &mut hand,
+        &RunOptions {
+            t0: 0.0,
+            t_end: spec.t_end,
+        },
+    )?;
+    Ok(RunOutput {
+        recording,
+        plant_mu,
+        wall_seconds: t.elapsed().as_secs_f64(),
+    })
+}
+
+/// Per-contact friction figures of one run.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ContactSummary {
+    /// max β_i over the run (finite samples).
+    pub max_beta: f64,
+    /// Time with β_i > μ [s] (ticks above μ × T_s).
+    pub time_above_mu: f64,
+    /// First time β_i > μ, if ever.
+    pub first_above_mu: Option<f64>,
+    /// Ticks where `contact_valid` was false.
+    pub invalid_ticks: usize,
+}
+
+/// What the table shows for one run.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Summary {
+    pub mu: f64,
+    pub contacts: Vec<ContactSummary>,
+    /// ‖task_error[0..3]‖ at the last tick [m].
+    pub final_position_error: f64,
+    /// ‖task_error[3..6]‖ at the last tick [rad].
+    pub final_orientation_error: f64,
+    /// ‖object_position(t_end) − object_position(0)‖ [m].
+    pub final_object_displacement: f64,
+    /// Ticks with a nonzero `solver_status`.
+    pub solver_nonzero_ticks: usize,
+}
+
+fn norm(xs: impl Iterator<Item = f64>) -> f64 {
+    xs.map(|x| x * x).sum::<f64>().sqrt()
+}
+
+impl Summary {
+    /// Compute from a recording with the runner's column names.
+    pub fn from_recording(rec: &Recording, mu: f64) -> Result<Self> {
+        let missing = |c: &str| RunnerError::Config(format!("recording has no column {c}"));
+        let time = rec.column("time").ok_or_else(|| missing("time"))?;
+        let n = time.len();
+        if n == 0 {
+            return Err(RunnerError::Config("empty recording".into()));
+        }
+        let ts = if n > 1 { (time[n - 1] - time[0]) / (n - 1) as f64 } else { 0.0 };
+        let beta = rec.array("plant.required_friction");
+        let valid = rec.array("plant.contact_valid");
+        let contacts = beta
+            .iter()
+            .enumerate()
+            .map(|(i, b)| {
+                let above: Vec<usize> = (0..n).filter(|&k| b[k].is_finite() && b[k] > mu).collect();
+                ContactSummary {
+                    max_beta: b.iter().copied().filter(|x| x.is_finite()).fold(f64::NAN, f64::max),
+                    time_above_mu: above.len() as f64 * ts,
+                    first_above_mu: above.first().map(|&k| time[k]),
+                    invalid_ticks: valid.get(i).map_or(0, |v| v.iter().filter(|x| **x == 0.0).count()),
+                }
+            })
+            .collect();
+        let err = rec.array("controller.task_error");
+        let last = |c: &Vec<f64>| c.last().copied().unwrap_or(f64::NAN);
+        let (fp, fo) = if err.len() >= 6 {
+            (norm(err[0..3].iter().map(last)), norm(err[3..6].iter().map(last)))
+        } else {
+            (f64::NAN, f64::NAN)
+        };
+        let pos = rec.array("plant.object_position");
+        let disp = if pos.len() == 3 {
+            norm(pos.iter().map(|c| last(c) - c.first().copied().unwrap_or(f64::NAN)))
+        } else {
+            f64::NAN
+        };
+        let solver_nonzero_ticks = rec
+            .column("controller.solver_status")
+            .map_or(0, |c| c.iter().filter(|x| **x != 0.0).count());
+        Ok(Self {
+            mu,
+            contacts,
+            final_position_error: fp,
+            final_orientation_error: fo,
+            final_object_displacement: disp,
+            solver_nonzero_ticks,
+        })
+    }
+}
+
+/// Options of the paper job.
+#[derive(Debug, Clone)]
+pub struct PaperOptions {
+    pub fmu_dir: PathBuf,
+    pub out_dir: PathBuf,
+    pub t_end: f64,
+    pub scenario: Option<String>,
+    /// μ for the β plots and the table; `None` = the plant's `mu`, else 0.9.
+    pub mu: Option<f64>,
+    pub laws: Vec<i64>,
+    /// Which `friction_enforced` settings to run.
+    pub friction: Vec<bool>,
+    pub controller_overrides: Vec<(String, String)>,
+    pub plant_overrides: Vec<(String, String)>,
+}
+
+impl PaperOptions {
+    pub fn new(fmu_dir: PathBuf, out_dir: PathBuf) -> Self {
+        Self {
+            fmu_dir,
+            out_dir,
+            t_end: 15.0,
+            scenario: Some("paper-sim".into()),
+            mu: None,
+            laws: vec![0, 1, 2],
+            friction: vec![false, true],
+            controller_overrides: Vec::new(),
+            plant_overrides: Vec::new(),
+        }
+    }
+}
+
+fn friction_tag(fe: bool) -> &'static str {
+    if fe { "friction-enforced" } else { "no-slip" }
+}
+
+/// CSV file name of one paper-job run.
+pub fn run_csv_name(law: i64, friction_enforced: bool) -> String {
+    format!("law{law}-{}-{}.csv", law_name(law), friction_tag(friction_enforced))
+}
+
+/// One finished run of the paper job.
+#[derive(Debug)]
+pub struct PaperRun {
+    pub law: i64,
+    pub friction_enforced: bool,
+    pub recording: Recording,
+    pub summary: Summary,
+    pub wall_seconds: f64,
+}
+
+/// Run the paper job: every (friction setting, law), CSVs, table, figures.
+/// Returns the finished runs and the text of the table; a failing run is
+/// reported in the table and as the error after all others have run.
+pub fn paper_job(opts: &PaperOptions) -> Result<(Vec<PaperRun>, String)> {
+    std::fs::create_dir_all(&opts.out_dir)?;
+    let mut runs = Vec::new();
+    let mut failures = Vec::new();
+    let mut mu_used = opts.mu;
+    let mut mu_source = if opts.mu.is_some() { "--mu" } else { "" };
+    for &fe in &opts.friction {
+        for &law in &opts.laws {
+            let mut spec = RunSpec::new(&opts.fmu_dir);
+            spec.law = Some(law);
+            spec.scenario = opts.scenario.clone();
+            spec.friction_enforced = Some(fe);
+            spec.t_end = opts.t_end;
+            spec.controller_overrides = opts.controller_overrides.clone();
+            spec.plant_overrides = opts.plant_overrides.clone();
+            match run_pair(&spec) {
+                Ok(out) => {
+                    if mu_used.is_none() {
+                        mu_used = out.plant_mu;
+                        mu_source = "the plant's `mu` parameter";
+                    }
+                    let mu = mu_used.unwrap_or(PAPER_MU);
+                    out.recording.write_csv(&opts.out_dir.join(run_csv_name(law, fe)))?;
+                    let summary = Summary::from_recording(&out.recording, mu)?;
+                    eprintln!(
+                        "ran law {law} ({}), friction_enforced = {fe}: {:.2} s wall",
+                        law_name(law),
+                        out.wall_seconds
+                    );
+                    runs.push(PaperRun {
+                        law,
+                        friction_enforced: fe,
+                        recording: out.recording,
+                        summary,
+                        wall_seconds: out.wall_seconds,
+                    });
+                }
+                Err(e) => {
+                    eprintln!("law {law}, friction_enforced = {fe}: FAILED: {e}");
+                    failures.push(format!("law {law}, friction_enforced = {fe}: {e}"));
+                }
+            }
+        }
+    }
+    let mu = mu_used.unwrap_or(PAPER_MU);
+    if mu_source.is_empty() {
+        mu_source = "the paper's Table I (the plant's `mu` parameter defers to its scenario)";
+    }
+    let table = format_table(&runs, mu, mu_source, &failures);
+    std::fs::write(opts.out_dir.join("summary.txt"), &table)?;
+    write_summary_csv(&runs, &opts.out_dir.join("summary.csv"))?;
+    for &fe in &opts.friction {
+        write_figures(&runs, fe, mu, &opts.out_dir)?;
+    }
+    if failures.is_empty() {
+        Ok((runs, table))
+    } else {
+        print!("{table}");
+        Err(RunnerError::Protocol {
+            fmu: "paper job".into(),
+            what: format!("{} run(s) failed: {}", failures.len(), failures.join("; ")),
+        })
+    }
+}
+
+/// The table: per law and contact, max β against μ, time above μ, final errors.
+pub fn format_table(runs: &[PaperRun], mu: f64, mu_source: &str, failures: &[String]) -> String {
+    let mut s = String::new();
+    let _ = writeln!(s, "mu = {mu} (from {mu_source})");
+    for fe in [false, true] {
+        let these: Vec<&PaperRun> = runs.iter().filter(|r| r.friction_enforced == fe).collect();
+        if these.is_empty() {
+            continue;
+        }
+        let _ = writeln!(
+            s,
+            "\nfriction_enforced = {fe} ({})",
+            if fe { "Coulomb cap: slip is real" } else { "the paper's no-slip method" }
+        );
+        let _ = writeln!(
+            s,
+            "{:<22} {:>3} {:>9} {:>6} {:>10} {:>9} {:>12} {:>12} {:>12} {:>8}",
+            "law", "c", "max beta", "<=mu", "t>mu [s]", "first>mu", "|e_p| [m]", "|e_o| [rad]", "|dp_o| [m]", "wall [s]"
+        );
+        for r in these {
+            for (i, c) in r.summary.contacts.iter().enumerate() {
+                let first = c.first_above_mu.map_or("-".to_owned(), |t| format!("{t:.3}"));
+                let (ep, eo, dp, wall) = if i == 0 {
+                    (
+                        format!("{:.3e}", r.summary.final_position_error),
+                        format!("{:.3e}", r.summary.final_orientation_error),
+                        format!("{:.3e}", r.summary.final_object_displacement),
+                        format!("{:.2}", r.wall_seconds),
+                    )
+                } else {
+                    Default::default()
+                };
+                let _ = writeln!(
+                    s,
+                    "{:<22} {:>3} {:>9.4} {:>6} {:>10.3} {:>9} {:>12} {:>12} {:>12} {:>8}",
+                    if i == 0 { format!("{} {}", r.law, law_name(r.law)) } else { String::new() },
+                    i + 1,
+                    c.max_beta,
+                    if c.max_beta <= mu { "yes" } else { "NO" },
+                    c.time_above_mu,
+                    first,
+                    ep,
+                    eo,
+                    dp,
+                    wall
+                );
+            }
+            if r.summary.solver_nonzero_ticks > 0 {
+                let _ = writeln!(s, "{:<22}     solver_status != 0 at {} tick(s)", "", r.summary.solver_nonzero_ticks);
+            }
+        }
+    }
+    for f in failures {
+        let _ = writeln!(s, "FAILED: {f}");
+    }
+    s
+}
+
+fn write_summary_csv(runs: &[PaperRun], path: &Path) -> Result<()> {
+    let mut s = String::from(
+        "law,law_name,friction_enforced,contact,mu,max_beta,time_above_mu,first_above_mu,invalid_ticks,final_position_error,final_orientation_error,final_object_displacement,wall_seconds\n",
+    );
+    for r in runs {
+        for (i, c) in r.summary.contacts.iter().enumerate() {
+            let _ = writeln!(
+                s,
+                "{},{},{},{},{},{},{},{},{},{},{},{},{}",
+                r.law,
+                law_name(r.law),
+                r.friction_enforced,
+                i + 1,
+                r.summary.mu,
+                c.max_beta,
+                c.time_above_mu,
+                c.first_above_mu.map_or(String::new(), |t| t.to_string()),
+                c.invalid_ticks,
+                r.summary.final_position_error,
+                r.summary.final_orientation_error,
+                r.summary.final_object_displacement,
+                r.wall_seconds
+            );
+        }
+    }
+    std::fs::write(path, s)?;
+    Ok(())
+}
+
+/// Fig. 6 (errors of the proposed law, all six components) and Fig. 7 (β per
+/// contact with the dashed μ line, one panel per law) for one friction setting.
+pub fn write_figures(runs: &[PaperRun], fe: bool, mu: f64, out: &Path) -> Result<()> {
+    let suffix = if fe { "_friction_enforced" } else { "" };
+    let these: Vec<&PaperRun> = runs.iter().filter(|r| r.friction_enforced == fe).collect();
+    if let Some(r) = these.iter().find(|r| r.law == 2) {
+        let t = r.recording.column("time").unwrap_or_default();
+        let e = r.recording.array("controller.task_error");
+        if e.len() >= 6 {
+            let mut f = Figure::new(format!(
+                "Fig. 6 style: task-frame errors, proposed law ({})",
+                friction_tag(fe)
+            ));
+            let pos = ["x", "y", "z"];
+            let ori = ["\u{3c6} (roll)", "\u{3b8} (pitch)", "\u{3c8} (yaw)"];
+            f.panels.push(Panel {
+                title: "position error".into(),
+                x_label: "time [s]".into(),
+                y_label: "e_p [m]".into(),
+                series: (0..3)
+                    .map(|i| Series::new(format!("e_{}", pos[i]), t.clone(), e[i].clone(), COLORS[i]))
+                    .collect(),
+                y_range: None,
+            });
+            f.panels.push(Panel {
+                title: "orientation error".into(),
+                x_label: "time [s]".into(),
+                y_label: "e_o [rad]".into(),
+                series: (0..3)
+                    .map(|i| Series::new(format!("e_{}", ori[i]), t.clone(), e[3 + i].clone(), COLORS[i]))
+                    .collect(),
+                y_range: None,
+            });
+            f.write(&out.join(format!("fig6_errors{suffix}.svg")))?;
+        }
+    }
+    let mut f = Figure::new(format!("Fig. 7 style: required friction \u{3b2} per contact ({})", friction_tag(fe)));
+    for r in &these {
+        let t = r.recording.column("time").unwrap_or_default();
+        let beta = r.recording.array("plant.required_friction");
+        let (t0, t1) = (t.first().copied().unwrap_or(0.0), t.last().copied().unwrap_or(1.0));
+        let mut series: Vec<Series> = beta
+            .iter()
+            .enumerate()
+            .map(|(i, b)| Series::new(format!("contact {}", i + 1), t.clone(), b.clone(), COLORS[i % COLORS.len()]))
+            .collect();
+        series.push(Series::hline(format!("\u{3bc} = {mu}"), mu, t0, t1, "black"));
+        // Keep the μ line in view and the axis readable when β spikes.
+        let ymax = beta
+            .iter()
+            .flat_map(|b| b.iter().copied())
+            .filter(|x| x.is_finite())
+            .fold(mu, f64::max)
+            .min(4.0 * mu);
+        f.panels.push(Panel {
+            title: format!("({}) law {} {}", (b'a' + f.panels.len() as u8) as char, r.law, law_name(r.law)),
+            x_label: "time [s]".into(),
+            y_label: "\u{3b2} = |f_t| / f_n".into(),
+            series,
+            y_range: Some((0.0, 1.05 * ymax)),
+        });
+    }
+    if !f.panels.is_empty() {
+        f.write(&out.join(format!("fig7_beta{suffix}.svg")))?;
+    }
+    Ok(())
+}

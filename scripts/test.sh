@@ -1,0 +1,44 @@
+#!/usr/bin/env bash
+# THE test command (README): every test, Rust and Python, with its own set-up.
+#
+#   1. .venv from the pinned requirements.txt (scripts/venv.sh)
+#   2. cargo fmt --all --check
+#   3. cargo clippy --workspace --all-targets -- -D warnings
+#   4. cargo xtask fmu          (release build + <target dir>/fmu/*.fmu;
+#                                before cargo test: Rust tests load the FMUs)
+#   5. cargo test --workspace
+#   6. .venv/bin/pytest tests/
+#
+# Stops at the first failing step with a non-zero exit. Works from any
+# directory; honours CARGO_TARGET_DIR and FMU_DIR.
+set -euo pipefail
+ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+# A relative CARGO_TARGET_DIR is taken from the caller's directory, as cargo does.
+if [[ -n "${CARGO_TARGET_DIR:-}" ]]; then
+    CARGO_TARGET_DIR="$(mkdir -p "$CARGO_TARGET_DIR" && cd "$CARGO_TARGET_DIR" && pwd)"
+    export CARGO_TARGET_DIR
+fi
+cd "$ROOT"
+
+step() { printf '\n==> %s\n' "$*"; }
+export FMU_DIR="${FMU_DIR:-${CARGO_TARGET_DIR:-$ROOT/target}/fmu}"
+
+step "python environment"
+bash scripts/venv.sh
+
+step "cargo fmt --all --check"
+cargo fmt --all --check
+
+step "cargo clippy --workspace --all-targets -- -D warnings"
+cargo clippy --workspace --all-targets -- -D warnings
+
+step "cargo xtask fmu --check-reproducible"
+cargo xtask fmu --check-reproducible
+
+step "cargo test --workspace"
+cargo test --workspace
+
+step ".venv/bin/pytest tests/ (FMU_DIR=$FMU_DIR)"
+.venv/bin/pytest tests/
+
+step "all tests passed"

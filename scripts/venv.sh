@@ -1,0 +1,41 @@
+#!/usr/bin/env bash
+# Makes sure <repo>/.venv exists and matches requirements.txt.
+#
+# The venv is (re)built when it is missing, broken, or when the sha256 of
+# requirements.txt (and the Python version) differs from the one stored in
+# .venv/.requirements.sha256 by the last successful install. The stamp is
+# written only after pip succeeded, so an interrupted install is redone.
+# Python: $PYTHON if set, else python3 (3.10 or newer).
+set -euo pipefail
+ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+cd "$ROOT"
+
+PYTHON="${PYTHON:-python3}"
+VENV="$ROOT/.venv"
+STAMP="$VENV/.requirements.sha256"
+
+if ! command -v "$PYTHON" >/dev/null 2>&1; then
+    echo "venv.sh: $PYTHON not found (set PYTHON=...)" >&2
+    exit 1
+fi
+if ! "$PYTHON" -c 'import sys; sys.exit(sys.version_info < (3, 10))'; then
+    echo "venv.sh: $PYTHON is older than 3.10" >&2
+    exit 1
+fi
+
+want="$( { cat requirements.txt; "$PYTHON" -c 'import sys; print(sys.version)'; } | sha256sum | cut -d' ' -f1)"
+have="$(cat "$STAMP" 2>/dev/null || true)"
+
+if [[ "$want" == "$have" ]] && "$VENV/bin/python" -c 'import fmpy, pytest' >/dev/null 2>&1; then
+    echo "venv.sh: .venv is up to date with requirements.txt"
+    exit 0
+fi
+
+echo "venv.sh: creating .venv from requirements.txt with $("$PYTHON" --version)"
+rm -rf "$VENV"
+"$PYTHON" -m venv "$VENV"
+"$VENV/bin/python" -m pip install --quiet --disable-pip-version-check --no-input \
+    -r requirements.txt
+"$VENV/bin/python" -c 'import fmpy, pytest, numpy'
+echo "$want" >"$STAMP"
+echo "venv.sh: .venv ready"

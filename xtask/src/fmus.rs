@@ -1,0 +1,124 @@
+//! THE list of FMUs in the workspace. Adding an FMU is one line here (plus
+//! its dependency line in `xtask/Cargo.toml`).
+//!
+//! Contract with each FMU crate, at its root:
+//! - `pub const MODEL_IDENTIFIER: &str`
+//! - `pub fn model_description_xml() -> String` (or `-> Result<String, E>`,
+//!   `E: Display`)
+//! - optionally `pub fn documentation_html() -> String` (or a `Result`): use
+//!   the `documentation` form of [`fmu!`]; without it an index.html is
+//!   generated from the modelDescription.
+
+/// One FMU crate.
+#[derive(Debug, Clone, Copy)]
+pub struct Fmu {
+    /// Cargo package name (`cargo build -p <package>`).
+    pub package: &'static str,
+    pub model_identifier: &'static str,
+    pub model_description: fn() -> Result<String, String>,
+    pub documentation: Option<fn() -> Result<String, String>>,
+}
+
+/// Accepts both `String` and `Result<String, E>` from the FMU crates.
+pub trait IntoText {
+    fn into_text(self) -> Result<String, String>;
+}
+
+impl IntoText for String {
+    fn into_text(self) -> Result<String, String> {
+        Ok(self)
+    }
+}
+
+impl<E: std::fmt::Display> IntoText for Result<String, E> {
+    fn into_text(self) -> Result<String, String> {
+        self.map_err(|e| e.to_string())
+    }
+}
+
+/// `fmu!("package-name", crate_path)` or
+/// `fmu!("package-name", crate_path, documentation)`.
+macro_rules! fmu {
+    ($package:literal, $krate:path) => {
+        Fmu {
+            package: $package,
+            model_identifier: {
+                use $krate as k;
+                k::MODEL_IDENTIFIER
+            },
+            model_description: || {
+                use $krate as k;
+                IntoText::into_text(k::model_description_xml())
+            },
+            documentation: None,
+        }
+    };
+    ($package:literal, $krate:path, documentation) => {
+        Fmu {
+            documentation: Some(|| {
+                use $krate as k;
+                IntoText::into_text(k::documentation_html())
+            }),
+            ..fmu!($package, $krate)
+        }
+    };
+}
+
+pub const FMUS: &[Fmu] = &[
+    fmu!("clocked-gain-fmu", crate::mock::clocked_gain),
+    // fmu!("blind-grasp-controller-fmu", BlindGraspController),
+    // fmu!("hand-object-plant-fmu", HandObjectPlant),
+];
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn list_is_consistent() {
+        let mut ids: Vec<&str> = FMUS.iter().map(|f| f.model_identifier).collect();
+        let mut packages: Vec<&str> = FMUS.iter().map(|f| f.package).collect();
+        ids.sort_unstable();
+        ids.dedup();
+        packages.sort_unstable();
+        packages.dedup();
+        assert_eq!(ids.len(), FMUS.len(), "duplicate model identifier");
+        assert_eq!(packages.len(), FMUS.len(), "duplicate package");
+        for f in FMUS {
+            let xml = (f.model_description)().expect("model description renders");
+            let summary = crate::docs::Summary::parse(&xml).expect("parses");
+            assert_eq!(summary.co_simulation_identifier(), Some(f.model_identifier));
+        }
+    }
+
+    mod with_docs {
+        pub const MODEL_IDENTIFIER: &str = "WithDocs";
+        pub fn model_description_xml() -> Result<String, std::fmt::Error> {
+            Ok("<fmiModelDescription/>".into())
+        }
+        pub fn documentation_html() -> String {
+            "<html>docs</html>".into()
+        }
+    }
+
+    #[test]
+    fn both_macro_forms() {
+        const PLAIN: Fmu = fmu!("with-docs", self::with_docs);
+        const DOCS: Fmu = fmu!("with-docs", self::with_docs, documentation);
+        assert!(PLAIN.documentation.is_none());
+        assert_eq!(DOCS.model_identifier, "WithDocs");
+        assert_eq!(
+            (DOCS.model_description)(),
+            Ok("<fmiModelDescription/>".into())
+        );
+        let docs = DOCS.documentation.expect("documentation fn");
+        assert_eq!(docs(), Ok("<html>docs</html>".into()));
+    }
+
+    #[test]
+    fn adapter_accepts_string_and_result() {
+        assert_eq!(String::from("x").into_text(), Ok("x".into()));
+        let r: Result<String, std::fmt::Error> = Err(std::fmt::Error);
+        assert!(r.into_text().is_err());
+    }
+}
