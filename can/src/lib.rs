@@ -16,6 +16,7 @@
 #![deny(clippy::unwrap_used)]
 #![cfg_attr(test, allow(clippy::unwrap_used))]
 
+pub mod dbc;
 pub mod frame;
 pub mod protocol;
 pub mod scaling;

@@ -287,6 +287,32 @@ mod tests {
         assert_eq!(ring.joints[0].rpy.x, 0.08726646255);
     }
 
+    /// The URDF joint origins equal the MJCF (menagerie) body positions: both sources
+    /// describe the same kinematic tree.
+    #[test]
+    fn urdf_and_mjcf_trees_agree() {
+        let v: Value = serde_json::from_str(crate::ALLEGRO_PARAMS_JSON).unwrap();
+        let p = parse(crate::ALLEGRO_PARAMS_JSON).unwrap();
+        let names = ["base", "proximal", "medial", "distal"];
+        for (f, pre) in p.fingers.iter().zip(["ff", "mf", "rf", "th"]) {
+            for a in 0..4 {
+                let b = &v["menagerie_compiled"]["bodies"][format!("{pre}_{}", names[a])];
+                let pos = vec3(&b["pos"], "pos", None).unwrap();
+                assert!((pos - f.joints[a].xyz).norm() < 1e-12, "{pre} {a}");
+                let q = b["quat"].as_array().unwrap();
+                let q = nalgebra::UnitQuaternion::from_quaternion(nalgebra::Quaternion::new(
+                    q[0].as_f64().unwrap(),
+                    q[1].as_f64().unwrap(),
+                    q[2].as_f64().unwrap(),
+                    q[3].as_f64().unwrap(),
+                ));
+                let r = f.joints[a].rpy;
+                let u = nalgebra::UnitQuaternion::from_euler_angles(r.x, r.y, r.z);
+                assert!(q.angle_to(&u) < 1e-5, "{pre} {a}: {}", q.angle_to(&u));
+            }
+        }
+    }
+
     #[test]
     fn missing_or_bad_fields_are_named() {
         let mut v: Value = serde_json::from_str(crate::ALLEGRO_PARAMS_JSON).unwrap();

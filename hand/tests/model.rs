@@ -314,13 +314,80 @@ fn mass_matrix_symmetric_positive_definite() {
     }
 }
 
-/// M_h(q) by finite differences of the kinetic energy: independent of the CRBA-style
-/// sum? Checks ½ q̇ᵀ M q̇ against the sum of body energies from point velocities.
+/// M_h by hand for the straight middle finger: the flexion diagonal entries are the
+/// moments of inertia about the joint axes, Σ_l (I_yy,l + m_l (x_l² + z_l²)) over the
+/// links beyond the joint (parallel-axis theorem with Drake's I_yy and the menagerie
+/// CoMs), and M[0][0] is Σ_l (I_zz,l + m_l (x_l² + y_l²)).
 #[test]
-fn kinetic_energy_from_point_velocities() {
-    // A point-mass check: the distal body's momentum-free test is hard to isolate, so
-    // verify T = ½q̇ᵀMq̇ grows quadratically and that M matches finite differences of
-    // T via the polarisation identity: q̇ᵀ M v = T(q̇ + v) − T(q̇) − T(v).
+fn mass_matrix_by_hand_straight_finger() {
+    let m = model(&single(FingerName::Middle, 1.0));
+    let mut ws = fk(&m, &[0.0; 3]);
+    let mut M = DMatrix::zeros(3, 3);
+    m.mass_matrix(&mut ws, &mut M);
+    // (mass, CoM (x, y, z) above the j1 origin, I_yy, I_zz); link 0 CoM is below j1
+    let c3 = [
+        (0.0096 * -0.0005208061494458402 + 0.0168 * -3.893121452535822e-19) / 0.0264,
+        (0.0096 * -3.324990719006197e-06 + 0.0168 * 1.8180142632124828e-19) / 0.0264,
+        (0.0096 * 0.007251289722540718 + 0.0168 * 0.026537503987435297) / 0.0264,
+    ];
+    let links = [
+        (
+            0.0119,
+            [
+                -0.0007781271910118962,
+                -1.0286743408841952e-05,
+                0.008282493391110582 - 0.0164,
+            ],
+            1.179e-06,
+            1.497e-06,
+        ),
+        (
+            0.065,
+            [
+                2.7523314156755777e-08,
+                -9.059553557254605e-05,
+                0.026999769560836905,
+            ],
+            7.438e-05,
+            0.5406e-05,
+        ),
+        (
+            0.0355,
+            [
+                -0.0001928815783625245,
+                -7.790416435507658e-05,
+                0.054 + 0.022586011487054032,
+            ],
+            3.105e-05,
+            0.3203e-05,
+        ),
+        (
+            0.0264,
+            [c3[0], c3[1], 0.054 + 0.0384 + c3[2]],
+            1.182e-05,
+            0.2484e-05,
+        ),
+    ];
+    let m00: f64 = links
+        .iter()
+        .map(|(ml, c, _, izz)| izz + ml * (c[0] * c[0] + c[1] * c[1]))
+        .sum();
+    let m11: f64 = links[1..]
+        .iter()
+        .map(|(ml, c, iyy, _)| iyy + ml * (c[0] * c[0] + c[2] * c[2]))
+        .sum();
+    let m22: f64 = links[2..]
+        .iter()
+        .map(|(ml, c, iyy, _)| iyy + ml * (c[0] * c[0] + (c[2] - 0.054) * (c[2] - 0.054)))
+        .sum();
+    assert!((M[(0, 0)] - m00).abs() < 1e-15, "{} vs {m00}", M[(0, 0)]);
+    assert!((M[(1, 1)] - m11).abs() < 1e-15, "{} vs {m11}", M[(1, 1)]);
+    assert!((M[(2, 2)] - m22).abs() < 1e-15, "{} vs {m22}", M[(2, 2)]);
+}
+
+/// Polarisation identity of the kinetic energy: q̇ᵀ M v = T(q̇ + v) − T(q̇) − T(v).
+#[test]
+fn kinetic_energy_polarisation() {
     let m = model(&HandConfig::paper_default(10.0));
     let mut rng = Lcg(11);
     let q = rng.q(&m);

@@ -1,3 +1,451 @@
-//! Scenarios.
-pub struct Scenario;
-pub struct ScenarioFile;
+//! Scenario files (TOML, `examples/scenarios/`): the plant, the initial grasp and the
+//! holding-controller gains. Embedded by name (`paper-sim`, `experiment-sphere`,
+//! `experiment-box`) or read from a path; unknown fields are refused and every error
+//! names the file and the field.
+
+use std::path::Path;
+
+use hand_model::{FingerSelection, HandConfig, HandModel};
+use nalgebra::{Vector3, Vector6};
+use serde::{Deserialize, Serialize};
+
+use crate::grasp::{GraspReport, GraspSpec, solve_grasp};
+use crate::{
+    ContactParams, HandKind, HoldingController, Integrator, ObjectParams, PlantConfig, PlantError,
+    PlantModel, PlantState, Shape, TactileNoise, WrenchEvent,
+};
+
+/// The embedded scenario files, by name.
+pub const EMBEDDED: [(&str, &str); 3] = [
+    ("paper-sim", include_str!("../../examples/scenarios/paper-sim.toml")),
+    (
+        "experiment-sphere",
+        include_str!("../../examples/scenarios/experiment-sphere.toml"),
+    ),
+    (
+        "experiment-box",
+        include_str!("../../examples/scenarios/experiment-box.toml"),
+    ),
+];
+
+/// A scenario file as written.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ScenarioFile {
+    pub name: String,
+    #[serde(default)]
+    pub description: String,
+    /// Simulated time [s].
+    pub duration_s: f64,
+    /// Controller sampling period T_s [s] (one plant step).
+    pub sample_period_s: f64,
+    pub hand: HandSection,
+    pub object: ObjectSection,
+    pub contact: ContactSection,
+    pub gravity: GravitySection,
+    #[serde(default)]
+    pub wrench: Vec<WrenchSection>,
+    pub integrator: IntegratorSection,
+    #[serde(default)]
+    pub sensors: SensorSection,
+    pub grasp: GraspSection,
+    pub hold: HoldSection,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct HandSection {
+    /// 10 for the paper's simulation, 1 for the real hand.
+    pub length_scale: f64,
+    #[serde(default = "one")]
+    pub mass_scale: f64,
+    /// Viscous joint friction b of τ_e = −b q̇ [N m s/rad].
+    pub joint_damping_Nms_per_rad: f64,
+    /// Finger selection (default: the paper's index, middle, thumb).
+    #[serde(default)]
+    pub fingers: Option<Vec<FingerSelection>>,
+}
+
+fn one() -> f64 {
+    1.0
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "shape", rename_all = "snake_case", deny_unknown_fields)]
+pub enum ObjectSection {
+    Box {
+        size_m: [f64; 3],
+        mass_kg: f64,
+        #[serde(default)]
+        inertia_kgm2: Option<[f64; 3]>,
+    },
+    Sphere {
+        radius_m: f64,
+        mass_kg: f64,
+        #[serde(default)]
+        inertia_kgm2: Option<[f64; 3]>,
+    },
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ContactSection {
+    pub mu: f64,
+    pub friction_enforced: bool,
+    pub k_n_N_per_m: f64,
+    #[serde(default = "one")]
+    pub exponent: f64,
+    pub c_r_s_per_m: f64,
+    pub k_t_N_per_m: f64,
+    pub d_t_Ns_per_m: f64,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct GravitySection {
+    pub acceleration_m_per_s2: f64,
+    /// Direction n_g in the palm frame (normalised on load).
+    pub direction: [f64; 3],
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "kind", rename_all = "snake_case", deny_unknown_fields)]
+pub enum WrenchSection {
+    /// (f_x, f_y, f_z, τ_x, τ_y, τ_z) [N, N m] in P at the centre of mass from t_s on.
+    Step { t_s: f64, w_N_Nm: [f64; 6] },
+    Ramp { t0_s: f64, t1_s: f64, w_N_Nm: [f64; 6] },
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "kind", rename_all = "snake_case", deny_unknown_fields)]
+pub enum IntegratorSection {
+    /// Exactly one of `substeps` (per sample period) and `max_substep_s`.
+    Rk4 {
+        #[serde(default)]
+        substeps: Option<usize>,
+        #[serde(default)]
+        max_substep_s: Option<f64>,
+    },
+    Dp45 {
+        rtol: f64,
+        atol: f64,
+        h_max_s: f64,
+        h_min_s: f64,
+    },
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SensorSection {
+    #[serde(default)]
+    pub tactile_noise_std_m: f64,
+    #[serde(default)]
+    pub tactile_bias_m: [f64; 3],
+    #[serde(default = "seed1")]
+    pub seed: u64,
+}
+
+fn seed1() -> u64 {
+    1
+}
+
+impl Default for SensorSection {
+    fn default() -> Self {
+        Self {
+            tactile_noise_std_m: 0.0,
+            tactile_bias_m: [0.0; 3],
+            seed: 1,
+        }
+    }
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct GraspSection {
+    /// palm_link origin in the paper's P frame [m] (axes parallel).
+    pub palm_in_paper_m: [f64; 3],
+    /// Target p_a in the paper's frame [m].
+    pub task_centroid_m: [f64; 3],
+    /// Target γ_a [rad].
+    pub task_orientation_rad: [f64; 3],
+    /// Paper's p_o (paper frame), matched where the contact geometry leaves it free.
+    #[serde(default)]
+    pub object_position_m: Option<[f64; 3]>,
+    pub finger_spacing_m: f64,
+    #[serde(default)]
+    pub thumb_offset_m: f64,
+    /// Initial normal force at index and middle [N] (thumb: the balancing force).
+    pub normal_force_N: f64,
+    #[serde(default)]
+    pub q_seed_rad: Option<Vec<f64>>,
+}
+
+/// Gains of the joint-space holding controller (tests, benchmarks).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct HoldSection {
+    pub kp_Nm_per_rad: f64,
+    pub kd_Nms_per_rad: f64,
+    #[serde(default = "one")]
+    pub squeeze_scale: f64,
+}
+
+impl ScenarioFile {
+    /// Parses TOML; `label` names the file in errors.
+    pub fn parse(text: &str, label: &str) -> Result<Self, PlantError> {
+        toml::from_str(text).map_err(|e| PlantError::Scenario {
+            file: label.to_string(),
+            msg: e.to_string().trim_end().to_string(),
+        })
+    }
+
+    /// The embedded file text of a scenario name.
+    pub fn embedded(name: &str) -> Option<&'static str> {
+        EMBEDDED.iter().find(|(n, _)| *n == name).map(|(_, t)| *t)
+    }
+
+    fn err(&self, label: &str, field: &str, why: &str) -> PlantError {
+        PlantError::Scenario {
+            file: label.into(),
+            msg: format!("{field}: {why}"),
+        }
+    }
+
+    /// Builds the hand configuration.
+    pub fn hand_config(&self) -> HandConfig {
+        let mut c = HandConfig::paper_default(self.hand.length_scale);
+        c.mass_scale = self.hand.mass_scale;
+        if let Some(f) = &self.hand.fingers {
+            c.fingers = f.clone();
+        }
+        c
+    }
+
+    /// Validates values and builds the plant configuration (errors name the field).
+    pub fn plant_config(&self, label: &str) -> Result<PlantConfig, PlantError> {
+        let pos = |v: f64| v.is_finite() && v > 0.0;
+        if !pos(self.duration_s) {
+            return Err(self.err(label, "duration_s", "must be finite and > 0"));
+        }
+        if !pos(self.sample_period_s) {
+            return Err(self.err(label, "sample_period_s", "must be finite and > 0"));
+        }
+        let (shape, mass, inertia) = match &self.object {
+            ObjectSection::Box {
+                size_m,
+                mass_kg,
+                inertia_kgm2,
+            } => (
+                Shape::Box {
+                    size_m: Vector3::from(*size_m),
+                },
+                *mass_kg,
+                *inertia_kgm2,
+            ),
+            ObjectSection::Sphere {
+                radius_m,
+                mass_kg,
+                inertia_kgm2,
+            } => (Shape::Sphere { radius_m: *radius_m }, *mass_kg, *inertia_kgm2),
+        };
+        let wrap = |e: PlantError| match e {
+            PlantError::Config(m) => PlantError::Scenario {
+                file: label.into(),
+                msg: m,
+            },
+            o => o,
+        };
+        let object = ObjectParams::new(shape, mass, inertia.map(Vector3::from), false).map_err(wrap)?;
+        let c = &self.contact;
+        let contact = ContactParams {
+            mu: c.mu,
+            friction_enforced: c.friction_enforced,
+            k_n: c.k_n_N_per_m,
+            exponent: c.exponent,
+            c_r: c.c_r_s_per_m,
+            k_t: c.k_t_N_per_m,
+            d_t: c.d_t_Ns_per_m,
+        };
+        contact.validate().map_err(wrap)?;
+        let g = &self.gravity;
+        let dir = Vector3::from(g.direction);
+        if !(g.acceleration_m_per_s2.is_finite() && g.acceleration_m_per_s2 >= 0.0) {
+            return Err(self.err(label, "gravity.acceleration_m_per_s2", "must be finite and >= 0"));
+        }
+        if !(dir.iter().all(|v| v.is_finite()) && dir.norm() > 0.0) {
+            return Err(self.err(label, "gravity.direction", "must be a finite non-zero vector"));
+        }
+        let wrench = self
+            .wrench
+            .iter()
+            .map(|w| match *w {
+                WrenchSection::Step { t_s, w_N_Nm } => WrenchEvent::Step {
+                    t_s,
+                    w: Vector6::from_row_slice(&w_N_Nm),
+                },
+                WrenchSection::Ramp { t0_s, t1_s, w_N_Nm } => WrenchEvent::Ramp {
+                    t0_s,
+                    t1_s,
+                    w: Vector6::from_row_slice(&w_N_Nm),
+                },
+            })
+            .collect();
+        let integrator = match self.integrator {
+            IntegratorSection::Rk4 {
+                substeps: Some(n),
+                max_substep_s: None,
+            } => Integrator::Rk4Substeps(n),
+            IntegratorSection::Rk4 {
+                substeps: None,
+                max_substep_s: Some(h),
+            } => Integrator::Rk4MaxSubstep(h),
+            IntegratorSection::Rk4 { .. } => {
+                return Err(self.err(
+                    label,
+                    "integrator",
+                    "rk4 needs exactly one of `substeps` and `max_substep_s`",
+                ));
+            }
+            IntegratorSection::Dp45 {
+                rtol,
+                atol,
+                h_max_s,
+                h_min_s,
+            } => Integrator::Dp45 {
+                rtol,
+                atol,
+                h_max_s,
+                h_min_s,
+            },
+        };
+        let s = &self.sensors;
+        let cfg = PlantConfig {
+            object,
+            contact,
+            gravity_P_m_per_s2: dir.normalize() * g.acceleration_m_per_s2,
+            joint_damping_Nms_per_rad: self.hand.joint_damping_Nms_per_rad,
+            wrench,
+            integrator,
+            tactile: TactileNoise {
+                std_m: s.tactile_noise_std_m,
+                bias_F_m: Vector3::from(s.tactile_bias_m),
+                seed: s.seed,
+            },
+        };
+        Ok(cfg)
+    }
+
+    fn grasp_spec(&self) -> GraspSpec {
+        let g = &self.grasp;
+        GraspSpec {
+            palm_in_paper_m: Vector3::from(g.palm_in_paper_m),
+            task_centroid_m: Vector3::from(g.task_centroid_m),
+            task_orientation_rad: Vector3::from(g.task_orientation_rad),
+            object_position_m: g.object_position_m.map(Vector3::from),
+            finger_spacing_m: g.finger_spacing_m,
+            thumb_offset_m: g.thumb_offset_m,
+            normal_force_N: g.normal_force_N,
+            q_seed_rad: g.q_seed_rad.clone(),
+        }
+    }
+}
+
+/// A built scenario: the model, the initial state and what the grasp matched.
+#[derive(Debug, Clone)]
+pub struct Scenario {
+    pub file: ScenarioFile,
+    pub model: PlantModel,
+    pub initial: PlantState,
+    pub grasp: GraspReport,
+}
+
+impl Scenario {
+    /// Names of the embedded scenarios.
+    pub fn names() -> impl Iterator<Item = &'static str> {
+        EMBEDDED.iter().map(|(n, _)| *n)
+    }
+
+    /// Builds an embedded scenario by name.
+    pub fn by_name(name: &str) -> Result<Self, PlantError> {
+        let text = ScenarioFile::embedded(name).ok_or_else(|| PlantError::Scenario {
+            file: name.into(),
+            msg: format!(
+                "no embedded scenario of that name (known: {})",
+                Self::names().collect::<Vec<_>>().join(", ")
+            ),
+        })?;
+        Self::from_toml(text, &format!("{name}.toml"))
+    }
+
+    /// Loads and builds a scenario file.
+    pub fn from_path(path: impl AsRef<Path>) -> Result<Self, PlantError> {
+        let p = path.as_ref();
+        let label = p.display().to_string();
+        let text = std::fs::read_to_string(p).map_err(|e| PlantError::Scenario {
+            file: label.clone(),
+            msg: e.to_string(),
+        })?;
+        Self::from_toml(&text, &label)
+    }
+
+    /// Parses and builds from TOML text (`label` names it in errors).
+    pub fn from_toml(text: &str, label: &str) -> Result<Self, PlantError> {
+        Self::build(ScenarioFile::parse(text, label)?, label)
+    }
+
+    /// Builds from a parsed file: hand model, plant model, IK initial grasp.
+    pub fn build(file: ScenarioFile, label: &str) -> Result<Self, PlantError> {
+        let cfg = file.plant_config(label)?;
+        let hand = HandModel::allegro(&file.hand_config()).map_err(|e| PlantError::Scenario {
+            file: label.into(),
+            msg: format!("hand: {e}"),
+        })?;
+        let grasp = solve_grasp(&hand, &cfg.object.shape, &cfg.contact, &file.grasp_spec()).map_err(|e| {
+            PlantError::Scenario {
+                file: label.into(),
+                msg: match e {
+                    PlantError::Config(m) => m,
+                    o => o.to_string(),
+                },
+            }
+        })?;
+        let model = PlantModel::new(cfg, HandKind::Allegro(Box::new(hand))).map_err(|e| PlantError::Scenario {
+            file: label.into(),
+            msg: e.to_string(),
+        })?;
+        let nj = model.n_joints();
+        let initial = model.initial_state(&grasp.q, &vec![0.0; nj], grasp.object)?;
+        let mut report = grasp.report;
+        report.penetration_m = initial.reports.iter().map(|r| r.penetration_m).collect();
+        report.normal_force_N = initial.reports.iter().map(|r| r.f_C_N.z).collect();
+        if let Some(i) = initial.reports.iter().position(|r| !r.active) {
+            return Err(PlantError::Scenario {
+                file: label.into(),
+                msg: format!("grasp: contact {i} is not touching the object in the initial grasp"),
+            });
+        }
+        Ok(Self {
+            file,
+            model,
+            initial,
+            grasp: report,
+        })
+    }
+
+    /// The holding controller of the file's `[hold]` gains, for the initial state.
+    pub fn holding_controller(&self) -> Result<HoldingController, PlantError> {
+        let mut st = self.initial.clone();
+        HoldingController::hold_state(
+            &self.model,
+            &mut st,
+            self.file.hold.kp_Nm_per_rad,
+            self.file.hold.kd_Nms_per_rad,
+            self.file.hold.squeeze_scale,
+        )
+    }
+
+    /// Number of sample periods in the scenario's duration.
+    pub fn n_periods(&self) -> usize {
+        (self.file.duration_s / self.file.sample_period_s).round() as usize
+    }
+}

@@ -1,22 +1,24 @@
 #![allow(non_snake_case, unused)]
-mod common;
-use common::*;
 use hand_object_plant::*;
+use hand_object_plant::scenario::*;
+use hand_model::*;
 use nalgebra::{UnitQuaternion, Vector3, Vector6};
 #[test]
-fn dbg_pinch() {
-    let G = Vector3::new(0.0, 0.0, -9.81);
-    let model = PlantModel::new(
-        config(paper_box(), contact(0.9, true), G, step_wrench([0.0, 0.0, -1.0, 0.0, 0.0, 0.0])),
-        point_hand(3),
-    ).unwrap();
-    let mut st = pinch(&model, 0.4, 3.0);
-    for r in &st.reports { println!("{:?} {:?} beta {} pen {}", r.f_C_N.as_slice(), r.f_P_N.as_slice(), r.beta, r.penetration_m); }
-    let mut hold = HoldingController::hold_state(&model, &mut st, 500.0, 5.0, 1.0).unwrap();
-    println!("tau_sq {:?}", hold.tau_sq);
-    run_hold(&model, &mut st, &mut hold, 0.003, 60, |k, s| {
-        if k % 3 == 0 {
-        println!("{k} z {:.6} {}", s.object.p_P_m.z, s.reports.iter().map(|r| format!("[{} {} b{:.3} fn{:.3}]", r.active as u8, r.slipping as u8, r.beta, r.f_C_N.z)).collect::<String>());
+fn dbg_scan() {
+    let text = ScenarioFile::embedded("paper-sim").unwrap();
+    let base = ScenarioFile::parse(text, "x").unwrap();
+    let mut best = vec![];
+    for ox in [-0.6f64, -0.4, -0.2, 0.0, 0.2, 0.4] { for oy in [-0.4f64, -0.2, 0.0, 0.2] { for oz in [-0.6f64, -0.4,-0.2, 0.0, 0.2] { for s in [0.3, 0.45, 0.6] {
+        let mut f = base.clone();
+        f.grasp.palm_in_paper_m = [ox, oy, oz];
+        f.grasp.finger_spacing_m = s;
+        match Scenario::build(f, "x") {
+            Ok(sc) => { let g = &sc.grasp; let h = g.hemisphere_angle_rad.iter().cloned().fold(0.0, f64::max);
+                best.push((h, g.joint_limit_margin_rad, [ox,oy,oz,s])); }
+            Err(e) => {}
         }
-    });
+    }}}}
+    best.sort_by(|a, b| a.0.partial_cmp(&b.0).unwrap());
+    for b in best.iter().take(25) { println!("{:?}", b); }
+    println!("{} feasible", best.len());
 }

@@ -283,16 +283,21 @@ impl Transport for VirtualNode {
             let wake = g.devices.iter().filter_map(|d| d.next_wakeup()).min();
             let frame_due = head.filter(|&t| t <= deadline);
             let wake_due = wake.filter(|&t| t <= deadline);
-            match (frame_due, wake_due) {
-                (Some(f), w) if w.is_none_or(|w| f < w) => {
-                    let node = g.nodes.get_mut(self.index).ok_or(TransportError::Closed)?;
-                    let p = node.queue.pop_front().ok_or(TransportError::Closed)?;
-                    node.stats.received += 1;
-                    g.now = g.now.max(f);
-                    return Ok(Some(p.frame.at(p.at)));
-                }
-                (_, Some(w)) => g.run_devices_until(w),
-                (None, None) => {
+            let take_frame = match (frame_due, wake_due) {
+                (Some(f), Some(w)) => f < w,
+                (Some(_), None) => true,
+                _ => false,
+            };
+            if take_frame {
+                let node = g.nodes.get_mut(self.index).ok_or(TransportError::Closed)?;
+                let p = node.queue.pop_front().ok_or(TransportError::Closed)?;
+                node.stats.received += 1;
+                g.now = g.now.max(p.at);
+                return Ok(Some(p.frame.at(p.at)));
+            }
+            match wake_due {
+                Some(w) => g.run_devices_until(w),
+                None => {
                     g.now = g.now.max(deadline);
                     return Ok(None);
                 }
