@@ -9,7 +9,12 @@ use crate::scaling::DEG_PER_COUNT;
 /// (a DBC cannot express RTR); they share the reply's name.
 pub fn message_name(m: &Message) -> &'static str {
     const F: [[&str; 4]; 4] = [
-        ["SET_TORQUE_F1", "SET_TORQUE_F2", "SET_TORQUE_F3", "SET_TORQUE_F4"],
+        [
+            "SET_TORQUE_F1",
+            "SET_TORQUE_F2",
+            "SET_TORQUE_F3",
+            "SET_TORQUE_F4",
+        ],
         ["POSITION_F1", "POSITION_F2", "POSITION_F3", "POSITION_F4"],
         [
             "TEMPERATURE_F1",

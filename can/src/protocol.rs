@@ -878,7 +878,8 @@ mod tests {
 
     #[test]
     fn tactile_metres() {
-        let s = TactileSample::from_metres(Finger::Thumb, [0.0123, -0.00001, 0.3], true, 7).unwrap();
+        let s =
+            TactileSample::from_metres(Finger::Thumb, [0.0123, -0.00001, 0.3], true, 7).unwrap();
         assert_eq!(s.p_fc, [1230, -1, 30000]);
         let back = s.p_fc_m();
         assert!((back[0] - 0.0123).abs() < 1e-9);
@@ -893,7 +894,11 @@ mod tests {
         assert_eq!(s.faults(Status::FAULT_MASK), 0x0A);
         assert_eq!(
             s.describe(),
-            ["servo on", "joint over-temperature", "joint communication timeout"]
+            [
+                "servo on",
+                "joint over-temperature",
+                "joint communication timeout"
+            ]
         );
     }
 }

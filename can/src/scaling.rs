@@ -248,6 +248,12 @@ mod tests {
     fn zero_command_messages() {
         let msgs = DutyCommand::ZERO.messages();
         assert_eq!(msgs.len(), 4);
-        assert!(msgs.iter().all(|m| matches!(m, Message::SetTorque { duty: [0, 0, 0, 0], .. })));
+        assert!(msgs.iter().all(|m| matches!(
+            m,
+            Message::SetTorque {
+                duty: [0, 0, 0, 0],
+                ..
+            }
+        )));
     }
 }

@@ -49,6 +49,9 @@ pub struct Cycle {
 }
 
 /// Something a runner has to act on.
+// The cycle is returned by value once per period: no allocation on the hot
+// path, so the size difference is deliberate.
+#[allow(clippy::large_enum_variant)]
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Event {
     /// A complete position set: compute and send torques.
@@ -93,7 +96,9 @@ impl std::fmt::Display for StopReason {
                 (*noticed_at - *last_complete).as_secs_f64() * 1e3
             ),
             StopReason::BusError(k) => write!(f, "CAN error frame: {k:?}"),
-            StopReason::StatusFault(s) => write!(f, "hand status fault: {}", s.describe().join(", ")),
+            StopReason::StatusFault(s) => {
+                write!(f, "hand status fault: {}", s.describe().join(", "))
+            }
             StopReason::ConfigSeen => f.write_str("CONFIG frame seen on the bus"),
             StopReason::ControllerFailure => f.write_str("controller output non-finite or failed"),
             StopReason::WriteFailure => f.write_str("CAN write failed"),
@@ -441,7 +446,14 @@ impl Watchdog {
 /// SERVO_OFF.
 pub fn safe_stop_messages() -> [Message; 6] {
     let [a, b, c, d] = DutyCommand::ZERO.messages();
-    [a, b, c, d, Message::SetPeriod(Periods::OFF), Message::ServoOff]
+    [
+        a,
+        b,
+        c,
+        d,
+        Message::SetPeriod(Periods::OFF),
+        Message::ServoOff,
+    ]
 }
 
 /// The safe-stop frames for `codec`'s device.
@@ -546,7 +558,10 @@ mod tests {
         bad.dlc = 5;
         assert_eq!(s.on_frame(&bad), None);
         assert_eq!(s.counters().corrupt, 1);
-        assert!(matches!(s.last_corrupt(), Some(DecodeError::WrongDlc { got: 5, .. })));
+        assert!(matches!(
+            s.last_corrupt(),
+            Some(DecodeError::WrongDlc { got: 5, .. })
+        ));
         let Some(Event::Cycle(cy)) = s.on_frame(&pos(&c, Finger::Thumb, 20, ms(4))) else {
             panic!("no cycle");
         };
@@ -638,7 +653,9 @@ mod tests {
         for f in Finger::ALL {
             last = s.on_frame(&pos(&c, f, 0, ms(3)));
         }
-        let Some(Event::Cycle(cy)) = last else { panic!() };
+        let Some(Event::Cycle(cy)) = last else {
+            panic!()
+        };
         let t = cy.tactile.unwrap();
         assert_eq!(t.seq, 2);
         assert_eq!(t.fingers[3].p_fc, [3, 2, 3]);
@@ -672,7 +689,10 @@ mod tests {
         let mut warn = [0u8; 8];
         warn[1] = 0x04;
         assert_eq!(
-            s.on_frame(&CanFrame::error(crate::frame::error_class::CONTROLLER, warn)),
+            s.on_frame(&CanFrame::error(
+                crate::frame::error_class::CONTROLLER,
+                warn
+            )),
             None
         );
         assert_eq!(

@@ -150,7 +150,10 @@ pub fn check_info(info: &Information, check: &InfoCheck) -> Result<(), String> {
     }
     let f = info.status.faults(check.status_fault_mask);
     if f != 0 {
-        return Err(format!("status faults: {}", Status(f).describe().join(", ")));
+        return Err(format!(
+            "status faults: {}",
+            Status(f).describe().join(", ")
+        ));
     }
     Ok(())
 }

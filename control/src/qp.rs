@@ -82,7 +82,7 @@ impl Default for QpSettings {
     fn default() -> Self {
         Self {
             max_iter: 50,
-            tol: 1e-8,
+            tol: 1e-10,
             time_limit_s: None,
             wrench_penalty: 1e3,
             margin_penalty: 1e5,
@@ -239,6 +239,11 @@ pub struct GraspForceQp {
     tz: DVector<f64>,
     z: DVector<f64>,
     row_kinds: Vec<RowKind>,
+    // active-set polishing buffers (pyramid only)
+    kkt: DMatrix<f64>,
+    kkt_rhs: DVector<f64>,
+    active: Vec<usize>,
+    polished: bool,
 }
 
 impl std::fmt::Debug for GraspForceQp {
@@ -393,7 +398,7 @@ impl GraspForceQp {
         }
         let (P_h, p_entries_h) = csc_from_mask(&q_mask, true);
         let (A_h_csc, a_entries_h) = csc_from_mask(&mask_h, false);
-        let b_h = placeholder_b(rows_h, &cones_h);
+        let b_h = placeholder_b(rows_h, 6);
         let hard = DefaultSolver::new(
             &P_h,
             &vec![0.0; nz],
@@ -448,7 +453,7 @@ impl GraspForceQp {
         p_mask_s.view_mut((0, 0), (nz, nz)).copy_from(&q_mask);
         let (P_s, p_entries_s) = csc_from_mask(&p_mask_s, true);
         let (A_s_csc, a_entries_s) = csc_from_mask(&mask_s, false);
-        let b_s = placeholder_b(rows_s, &cones_s);
+        let b_s = placeholder_b(rows_s, 0);
         let mut q_s = vec![0.0; cols_s];
         for v in q_s.iter_mut().skip(nz).take(6) {
             *v = settings.wrench_penalty;
@@ -509,6 +514,10 @@ impl GraspForceQp {
             tz: DVector::zeros(m),
             z: DVector::zeros(nz),
             row_kinds,
+            kkt: DMatrix::zeros(nz + rows_h, nz + rows_h),
+            kkt_rhs: DVector::zeros(nz + rows_h),
+            active: Vec::with_capacity(rows_h),
+            polished: false,
         })
     }
 
@@ -623,9 +632,13 @@ impl GraspForceQp {
         report.hard_status = sol.status;
         report.iterations = sol.iterations;
         report.solve_time_s = sol.solve_time;
+        self.polished = false;
         if ok && matches!(sol.status, SolverStatus::Solved | SolverStatus::AlmostSolved) {
             for (zi, xi) in self.z.iter_mut().zip(&sol.x) {
                 *zi = *xi;
+            }
+            if self.friction == FrictionModel::Pyramid {
+                self.polished = self.polish();
             }
             if self.verify(W, g_hat, u_m, self.epsilon) {
                 report.status = QpStatus::Solved;
@@ -843,6 +856,75 @@ impl GraspForceQp {
         true
     }
 
+    /// Whether the last hard solution was refined by the active-set KKT solve.
+    pub fn last_polished(&self) -> bool {
+        self.polished
+    }
+
+    /// Active-set polishing of the hard pyramid QP (like OSQP's "polish"): take the rows
+    /// whose clarabel dual exceeds its slack as active, solve the equality-constrained
+    /// KKT system [Q̂ Aₐᵀ; Aₐ 0][z; y] = [0; bₐ] (dense LU with partial pivoting, in
+    /// place), and accept the result only if it is primal feasible for every row and
+    /// the active inequality multipliers are ≥ 0 (i.e. it is the exact optimum).
+    /// Otherwise the interior-point z is kept. Allocation-free.
+    fn polish(&mut self) -> bool {
+        let nz = 3 * self.n;
+        let rows = self.hard_s.rows;
+        let (s, y) = (&self.hard.solution.s, &self.hard.solution.z);
+        self.active.clear();
+        for r in 0..rows {
+            if r < 6 || y[r] > s[r] {
+                self.active.push(r);
+            }
+        }
+        let k = self.active.len();
+        if k > nz {
+            return false;
+        }
+        let dim = nz + k;
+        let K = &mut self.kkt;
+        for a in 0..dim {
+            for b in 0..dim {
+                K[(a, b)] = if a < nz && b < nz { self.Q[(a, b)] } else { 0.0 };
+            }
+            self.kkt_rhs[a] = 0.0;
+        }
+        for (t, &r) in self.active.iter().enumerate() {
+            for c in 0..nz {
+                let v = self.A_h[(r, c)];
+                K[(nz + t, c)] = v;
+                K[(c, nz + t)] = v;
+            }
+            self.kkt_rhs[nz + t] = self.b_h[r];
+        }
+        if !lu_solve_in_place(K, &mut self.kkt_rhs, dim) {
+            return false;
+        }
+        let sol = &self.kkt_rhs;
+        let ymax = (nz..dim).map(|i| sol[i].abs()).fold(0.0, f64::max);
+        if !sol.rows(0, dim).iter().all(|v| v.is_finite()) {
+            return false;
+        }
+        for t in 6..k {
+            if sol[nz + t] < -1e-7 * (1.0 + ymax) {
+                return false;
+            }
+        }
+        for r in 6..rows {
+            let mut acc = 0.0;
+            for c in 0..nz {
+                acc += self.A_h[(r, c)] * sol[c];
+            }
+            if acc > self.b_h[r] + 1e-9 * (1.0 + self.b_h[r].abs()) {
+                return false;
+            }
+        }
+        for c in 0..nz {
+            self.z[c] = sol[c];
+        }
+        true
+    }
+
     /// Number of rows/columns of the hard and soft problems (for diagnostics/tests).
     pub fn dimensions(&self) -> [(usize, usize); 2] {
         [
@@ -850,6 +932,57 @@ impl GraspForceQp {
             (self.soft_s.rows, self.soft_s.cols),
         ]
     }
+}
+
+/// Solves K[..dim, ..dim] x = rhs[..dim] in place (Gaussian elimination with partial
+/// pivoting); `rhs` receives x. Returns false for a (numerically) singular K.
+fn lu_solve_in_place(K: &mut DMatrix<f64>, rhs: &mut DVector<f64>, dim: usize) -> bool {
+    let mut kmax: f64 = 0.0;
+    for a in 0..dim {
+        for b in 0..dim {
+            kmax = kmax.max(K[(a, b)].abs());
+        }
+    }
+    if !(kmax > 0.0 && kmax.is_finite()) {
+        return false;
+    }
+    let tiny = 1e-13 * kmax;
+    for col in 0..dim {
+        let mut p = col;
+        let mut best = K[(col, col)].abs();
+        for r in col + 1..dim {
+            let v = K[(r, col)].abs();
+            if v > best {
+                best = v;
+                p = r;
+            }
+        }
+        if best <= tiny {
+            return false;
+        }
+        if p != col {
+            K.swap_rows(p, col);
+            rhs.swap_rows(p, col);
+        }
+        let piv = K[(col, col)];
+        for r in col + 1..dim {
+            let f = K[(r, col)] / piv;
+            if f != 0.0 {
+                for c in col..dim {
+                    K[(r, c)] -= f * K[(col, c)];
+                }
+                rhs[r] -= f * rhs[col];
+            }
+        }
+    }
+    for col in (0..dim).rev() {
+        let mut acc = rhs[col];
+        for c in col + 1..dim {
+            acc -= K[(col, c)] * rhs[c];
+        }
+        rhs[col] = acc / K[(col, col)];
+    }
+    true
 }
 
 fn row_dot(M: &DMatrix<f64>, r: usize, v: &DVector<f64>) -> f64 {
@@ -878,20 +1011,11 @@ fn gather(M: &DMatrix<f64>, entries: &[(usize, usize)], out: &mut [f64]) {
     }
 }
 
-fn placeholder_b(rows: usize, cones: &[SupportedConeT<f64>]) -> Vec<f64> {
-    // strictly interior-ish placeholder: 1 for the first entry of each SOC, else 0/1
+fn placeholder_b(rows: usize, n_zero: usize) -> Vec<f64> {
+    // placeholder right-hand side: 0 on the equality rows, 1 elsewhere
     let mut b = vec![1.0; rows];
-    let mut r = 0;
-    for c in cones {
-        match c {
-            ZeroConeT(k) => {
-                for v in b.iter_mut().skip(r).take(*k) {
-                    *v = 0.0;
-                }
-                r += k;
-            }
-            other => r += other.nvars(),
-        }
+    for v in b.iter_mut().take(n_zero) {
+        *v = 0.0;
     }
     b
 }

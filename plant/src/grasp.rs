@@ -17,9 +17,9 @@
 //!   that balances them at the thumb (2f for a box), so the object starts in (normal)
 //!   force and moment balance.
 //!
-//! The paper's P-frame origin is not known; the palm frame here is the URDF
-//! `palm_link`, with axes taken parallel to the paper's P and its origin at
-//! `palm_in_paper_m` in the paper's frame: p_palm = p_paper − palm_in_paper_m.
+//! The paper's P frame (origin and axes) is not published; the palm frame here is the
+//! URDF `palm_link`, and the file's `[paper_frame]` gives the transform
+//! p_palm = R_palm_paper p_paper + origin_in_palm (see `plant/README.md`).
 
 use hand_model::{HandModel, IkOptions};
 use nalgebra::{Matrix3, Rotation3, UnitQuaternion, Vector3};
@@ -36,23 +36,55 @@ pub fn rot_xyz(g: &Vector3<f64>) -> Matrix3<f64> {
     .into_inner()
 }
 
+/// X-Y-Z Euler angles of (7): the inverse of [`rot_xyz`].
+pub fn euler_xyz(R: &Matrix3<f64>) -> Vector3<f64> {
+    let (rx, ry, rz) = (R.column(0), R.column(1), R.column(2));
+    let g1 = (-rz.y).atan2(rz.z);
+    let g2 = rz.x.atan2((1.0 - rz.x * rz.x).max(0.0).sqrt());
+    let g3 = (-ry.x).atan2(rx.x);
+    Vector3::new(g1, g2, g3)
+}
+
 /// The task frame (6), (7) from three fingertip centres: (p_a, R_pa, γ_a).
 pub fn task_frame(p_t: &[Vector3<f64>; 3]) -> (Vector3<f64>, Matrix3<f64>, Vector3<f64>) {
     let p_a = (p_t[0] + p_t[1] + p_t[2]) / 3.0;
     let ry = (p_t[0] - p_t[1]).normalize();
     let rz = (p_t[2] - p_t[0]).cross(&(p_t[1] - p_t[0])).normalize();
     let rx = ry.cross(&rz);
-    let g1 = (-rz.y).atan2(rz.z);
-    let g2 = rz.x.atan2((1.0 - rz.x * rz.x).max(0.0).sqrt());
-    let g3 = (-ry.x).atan2(rx.x);
-    (p_a, Matrix3::from_columns(&[rx, ry, rz]), Vector3::new(g1, g2, g3))
+    let R = Matrix3::from_columns(&[rx, ry, rz]);
+    (p_a, R, euler_xyz(&R))
+}
+
+/// The paper's P frame relative to the palm_link frame: p_palm = R_palm_paper p_paper +
+/// origin_in_palm. The paper's P origin and axes are not published.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PaperFrame {
+    pub R_palm_paper: Matrix3<f64>,
+    pub origin_in_palm_m: Vector3<f64>,
+}
+
+impl PaperFrame {
+    pub fn identity() -> Self {
+        Self {
+            R_palm_paper: Matrix3::identity(),
+            origin_in_palm_m: Vector3::zeros(),
+        }
+    }
+    /// Point from the paper frame into the palm frame.
+    pub fn to_palm(&self, p: &Vector3<f64>) -> Vector3<f64> {
+        self.R_palm_paper * p + self.origin_in_palm_m
+    }
+    /// Point from the palm frame into the paper frame.
+    pub fn to_paper(&self, p: &Vector3<f64>) -> Vector3<f64> {
+        self.R_palm_paper.transpose() * (p - self.origin_in_palm_m)
+    }
 }
 
 /// What the initial grasp asks for.
 #[derive(Debug, Clone, PartialEq)]
 pub struct GraspSpec {
-    /// palm_link origin in the paper's frame [m] (axes parallel).
-    pub palm_in_paper_m: Vector3<f64>,
+    /// The paper's frame relative to the palm.
+    pub paper_frame: PaperFrame,
     /// Target task-frame centroid p_a in the paper's frame [m].
     pub task_centroid_m: Vector3<f64>,
     /// Target γ_a [rad].
@@ -82,6 +114,8 @@ pub struct GraspReport {
     /// Object position the grasp uses (paper frame) and the paper's, if given.
     pub p_o_m: Vector3<f64>,
     pub p_o_paper_m: Option<Vector3<f64>>,
+    /// γ_a as the controller sees it (palm frame).
+    pub gamma_a_palm_rad: Vector3<f64>,
     /// p_o − p_o,paper in task-frame coordinates (ρ_x, ρ_y, ρ_z) [m]: the ρ_x part is
     /// fixed by the contact geometry, the others are matched.
     pub p_o_error_task_m: Option<Vector3<f64>>,
@@ -125,8 +159,9 @@ pub fn solve_grasp(
     if !(f.is_finite() && f > 0.0) {
         return Err(PlantError::Config("grasp.normal_force_N: must be > 0".into()));
     }
-    let R_pa = rot_xyz(&spec.task_orientation_rad);
-    let p_a = spec.task_centroid_m - spec.palm_in_paper_m;
+    let pf = spec.paper_frame;
+    let R_pa = pf.R_palm_paper * rot_xyz(&spec.task_orientation_rad); // task frame in the palm frame
+    let p_a = pf.to_palm(&spec.task_centroid_m);
     let d1 = contact.penetration_for(f);
     let e = -spec.thumb_offset_m / 3.0;
     let (t, c_A, R_PO, f3) = match *shape {
@@ -137,7 +172,7 @@ pub fn solve_grasp(
             let a = (2.0 * h + 2.0 * r - d1 - d3) / 3.0;
             let mut c = Vector3::new(a - r + d1 - h, 0.0, 0.0);
             if let Some(po) = spec.object_position_m {
-                let rel = R_pa.transpose() * (po - spec.task_centroid_m);
+                let rel = R_pa.transpose() * (pf.to_palm(&po) - p_a);
                 c.y = rel.y;
                 c.z = rel.z;
             }
@@ -183,14 +218,15 @@ pub fn solve_grasp(
     if sol.max_residual_m > tol {
         return Err(PlantError::Grasp(format!(
             "fingertip targets unreachable: IK residuals {:?} m (tolerance {tol:e}); \
-             adjust grasp.palm_in_paper_m, grasp.finger_spacing_m or grasp.q_seed_rad",
+             adjust paper_frame, grasp.finger_spacing_m or grasp.q_seed_rad",
             sol.residual_m
         )));
     }
     let mut ws = hand.workspace();
     hand.forward_kinematics(&sol.q, &mut ws)?;
     let tips: [Vector3<f64>; 3] = std::array::from_fn(|i| ws.frames[i].p_t_P);
-    let (pa_ach, _, ga_ach) = task_frame(&tips);
+    let (pa_ach, R_ach, ga_palm) = task_frame(&tips);
+    let ga_ach = euler_xyz(&(pf.R_palm_paper.transpose() * R_ach));
     let p_o = p_a + R_pa * c_A;
     let object = ObjectState::at_rest(
         p_o,
@@ -203,7 +239,7 @@ pub fn solve_grasp(
         .zip(lim)
         .map(|(q, (lo, hi))| (q - lo).min(hi - q))
         .fold(f64::INFINITY, f64::min);
-    let p_o_paper = p_o + spec.palm_in_paper_m;
+    let p_o_paper = pf.to_paper(&p_o);
     let hemi: Vec<f64> = (0..3)
         .map(|i| {
             let fr = &ws.frames[i];
@@ -222,12 +258,15 @@ pub fn solve_grasp(
         q_rad: sol.q.clone(),
         ik_residual_m: sol.max_residual_m,
         p_a_target_m: spec.task_centroid_m,
-        p_a_achieved_m: pa_ach + spec.palm_in_paper_m,
+        p_a_achieved_m: pf.to_paper(&pa_ach),
         gamma_a_target_rad: spec.task_orientation_rad,
         gamma_a_achieved_rad: ga_ach,
+        gamma_a_palm_rad: ga_palm,
         p_o_m: p_o_paper,
         p_o_paper_m: spec.object_position_m,
-        p_o_error_task_m: spec.object_position_m.map(|po| R_pa.transpose() * (p_o_paper - po)),
+        p_o_error_task_m: spec
+            .object_position_m
+            .map(|po| R_pa.transpose() * pf.R_palm_paper * (p_o_paper - po)),
         penetration_m: vec![],
         normal_force_N: vec![],
         joint_limit_margin_rad: margin,

@@ -9,7 +9,7 @@ use hand_model::{FingerSelection, HandConfig, HandModel};
 use nalgebra::{Vector3, Vector6};
 use serde::{Deserialize, Serialize};
 
-use crate::grasp::{GraspReport, GraspSpec, solve_grasp};
+use crate::grasp::{GraspReport, GraspSpec, PaperFrame, rot_xyz, solve_grasp};
 use crate::{
     ContactParams, HandKind, HoldingController, Integrator, ObjectParams, PlantConfig, PlantError,
     PlantModel, PlantState, Shape, TactileNoise, WrenchEvent,
@@ -48,8 +48,31 @@ pub struct ScenarioFile {
     pub integrator: IntegratorSection,
     #[serde(default)]
     pub sensors: SensorSection,
+    /// Where the paper's P frame sits in the palm frame. The grasp targets, the gravity
+    /// direction and the wrench schedule of the file are in the paper's frame.
+    #[serde(default)]
+    pub paper_frame: PaperFrameSection,
     pub grasp: GraspSection,
     pub hold: HoldSection,
+}
+
+/// p_palm = R_xyz(rpy_rad) p_paper + origin_in_palm_m.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
+#[serde(deny_unknown_fields)]
+pub struct PaperFrameSection {
+    #[serde(default)]
+    pub rpy_rad: [f64; 3],
+    #[serde(default)]
+    pub origin_in_palm_m: [f64; 3],
+}
+
+impl PaperFrameSection {
+    pub fn frame(&self) -> PaperFrame {
+        PaperFrame {
+            R_palm_paper: rot_xyz(&Vector3::from(self.rpy_rad)),
+            origin_in_palm_m: Vector3::from(self.origin_in_palm_m),
+        }
+    }
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -104,14 +127,15 @@ pub struct ContactSection {
 #[serde(deny_unknown_fields)]
 pub struct GravitySection {
     pub acceleration_m_per_s2: f64,
-    /// Direction n_g in the palm frame (normalised on load).
+    /// Direction n_g in the paper's frame (normalised on load).
     pub direction: [f64; 3],
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(tag = "kind", rename_all = "snake_case", deny_unknown_fields)]
 pub enum WrenchSection {
-    /// (f_x, f_y, f_z, τ_x, τ_y, τ_z) [N, N m] in P at the centre of mass from t_s on.
+    /// (f_x, f_y, f_z, τ_x, τ_y, τ_z) [N, N m] in the paper's frame, at the centre of
+    /// mass, from t_s on.
     Step { t_s: f64, w_N_Nm: [f64; 6] },
     Ramp { t0_s: f64, t1_s: f64, w_N_Nm: [f64; 6] },
 }
@@ -162,8 +186,6 @@ impl Default for SensorSection {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct GraspSection {
-    /// palm_link origin in the paper's P frame [m] (axes parallel).
-    pub palm_in_paper_m: [f64; 3],
     /// Target p_a in the paper's frame [m].
     pub task_centroid_m: [f64; 3],
     /// Target γ_a [rad].
@@ -275,18 +297,24 @@ impl ScenarioFile {
         if !(dir.iter().all(|v| v.is_finite()) && dir.norm() > 0.0) {
             return Err(self.err(label, "gravity.direction", "must be a finite non-zero vector"));
         }
+        let Rp = self.paper_frame.frame().R_palm_paper;
+        let rot6 = |w: &[f64; 6]| {
+            let f = Rp * Vector3::new(w[0], w[1], w[2]);
+            let t = Rp * Vector3::new(w[3], w[4], w[5]);
+            Vector6::new(f.x, f.y, f.z, t.x, t.y, t.z)
+        };
         let wrench = self
             .wrench
             .iter()
             .map(|w| match *w {
                 WrenchSection::Step { t_s, w_N_Nm } => WrenchEvent::Step {
                     t_s,
-                    w: Vector6::from_row_slice(&w_N_Nm),
+                    w: rot6(&w_N_Nm),
                 },
                 WrenchSection::Ramp { t0_s, t1_s, w_N_Nm } => WrenchEvent::Ramp {
                     t0_s,
                     t1_s,
-                    w: Vector6::from_row_slice(&w_N_Nm),
+                    w: rot6(&w_N_Nm),
                 },
             })
             .collect();
@@ -322,7 +350,7 @@ impl ScenarioFile {
         let cfg = PlantConfig {
             object,
             contact,
-            gravity_P_m_per_s2: dir.normalize() * g.acceleration_m_per_s2,
+            gravity_P_m_per_s2: Rp * dir.normalize() * g.acceleration_m_per_s2,
             joint_damping_Nms_per_rad: self.hand.joint_damping_Nms_per_rad,
             wrench,
             integrator,
@@ -338,7 +366,7 @@ impl ScenarioFile {
     fn grasp_spec(&self) -> GraspSpec {
         let g = &self.grasp;
         GraspSpec {
-            palm_in_paper_m: Vector3::from(g.palm_in_paper_m),
+            paper_frame: self.paper_frame.frame(),
             task_centroid_m: Vector3::from(g.task_centroid_m),
             task_orientation_rad: Vector3::from(g.task_orientation_rad),
             object_position_m: g.object_position_m.map(Vector3::from),

@@ -41,9 +41,9 @@ pub fn parse(text: &str) -> Result<Vec<Entry>> {
             section = name.trim().to_owned();
             continue;
         }
-        let (k, v) = line
-            .split_once('=')
-            .ok_or_else(|| RunnerError::Config(format!("line {}: expected `key = value`: {raw}", i + 1)))?;
+        let (k, v) = line.split_once('=').ok_or_else(|| {
+            RunnerError::Config(format!("line {}: expected `key = value`: {raw}", i + 1))
+        })?;
         let v = v.trim();
         let value = v
             .strip_prefix('"')
@@ -90,11 +90,21 @@ mod tests {
         )
         .expect("parse");
         assert_eq!(e.len(), 4);
-        assert_eq!((e[0].section.as_str(), e[0].key.as_str(), e[0].value.as_str()), ("", "law", "proposed"));
+        assert_eq!(
+            (
+                e[0].section.as_str(),
+                e[0].key.as_str(),
+                e[0].value.as_str()
+            ),
+            ("", "law", "proposed")
+        );
         assert_eq!(e[2].section, "controller");
         assert_eq!(e[2].value, "[1, 2, 3]");
         assert_eq!(e[3].value, "a#b");
         assert!(parse("nonsense").is_err());
-        assert_eq!(parse_assignment("mu=0.5").expect("kv"), ("mu".into(), "0.5".into()));
+        assert_eq!(
+            parse_assignment("mu=0.5").expect("kv"),
+            ("mu".into(), "0.5".into())
+        );
     }
 }

@@ -52,14 +52,16 @@ pub struct ControllerFmu {
     sample_period: Var,
     /// The clocked `tau` of the last tick (recorded as `controller.tau[i]`).
     tau_last: Vec<f64>,
-    /// Every output that is not clocked (readable in Step Mode), XML order.
+    /// Every output that is not clocked (readable in Step Mode), by value reference.
     outputs: Vec<Var>,
     in_event_mode: bool,
 }
 
 impl std::fmt::Debug for ControllerFmu {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.debug_struct("ControllerFmu").field("dims", &self.dims).finish()
+        f.debug_struct("ControllerFmu")
+            .field("dims", &self.dims)
+            .finish()
     }
 }
 
@@ -101,10 +103,18 @@ impl ControllerFmu {
         let names: Vec<String> = fmu
             .variables()
             .iter()
-            .filter(|v| v.causality == VarCausality::Output && v.clocks.is_empty() && v.ty.is_numeric())
+            .filter(|v| {
+                v.causality == VarCausality::Output && v.clocks.is_empty() && v.ty.is_numeric()
+            })
             .map(|v| v.name.clone())
             .collect();
-        let outputs = names.iter().map(|n| fmu.var(n)).collect::<Result<Vec<_>>>()?;
+        let outputs = names
+            .iter()
+            .map(|n| fmu.var(n))
+            .collect::<Result<Vec<_>>>()?;
+        // Recorded in value-reference order (the same columns as the Python master).
+        let mut outputs = outputs;
+        outputs.sort_by_key(|v| v.vr);
         if let Some(law) = cfg.law {
             let v = fmu.var_typed("law", VarType::Int64)?;
             fmu.set_i64(v, &[law])?;
@@ -154,8 +164,13 @@ impl SampledController for ControllerFmu {
     fn tick(&mut self, _k: u64, _t: f64, s: &SensorSample, tau: &mut [f64]) -> Result<()> {
         let (joints, contacts) = (self.joints_clock, self.contacts_clock);
         let clocks_both = [joints, contacts];
-        let clocks: &[Var] = if s.contacts_fresh { &clocks_both } else { &clocks_both[..1] };
-        let (q, n_g, p_fc, valid, tau_v) = (self.q, self.n_g, self.p_fc, self.contact_valid, self.tau);
+        let clocks: &[Var] = if s.contacts_fresh {
+            &clocks_both
+        } else {
+            &clocks_both[..1]
+        };
+        let (q, n_g, p_fc, valid, tau_v) =
+            (self.q, self.n_g, self.p_fc, self.contact_valid, self.tau);
         let flags = self.fmu.clock_tick(self.in_event_mode, clocks, |f| {
             f.set_f64(q, &s.q)?;
             f.set_f64(n_g, &s.n_g)?;

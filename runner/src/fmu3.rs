@@ -149,6 +149,7 @@ pub struct Fmu3Cs {
     model_identifier: String,
     event_mode_used: bool,
     can_get_and_set_fmu_state: bool,
+    schema_workarounds: Vec<String>,
     import: Fmi3Import,
 }
 
@@ -202,12 +203,15 @@ impl Fmu3Cs {
             path: path.to_path_buf(),
             source,
         };
-        let import: Fmi3Import = fmi::import::from_path(path).map_err(load_err)?;
+        let (import, schema_workarounds) = import_tolerant(path)?;
         let md = import.model_description();
-        let cs = md.co_simulation.as_ref().ok_or_else(|| RunnerError::Protocol {
-            fmu: instance_name.to_owned(),
-            what: format!("{} has no CoSimulation interface", path.display()),
-        })?;
+        let cs = md
+            .co_simulation
+            .as_ref()
+            .ok_or_else(|| RunnerError::Protocol {
+                fmu: instance_name.to_owned(),
+                what: format!("{} has no CoSimulation interface", path.display()),
+            })?;
         let model_identifier = cs.model_identifier.clone();
         let has_event_mode = cs.has_event_mode.unwrap_or(false);
         let can_get_and_set_fmu_state = cs.can_get_and_set_fmu_state.unwrap_or(false);
@@ -299,6 +303,7 @@ impl Fmu3Cs {
             model_identifier,
             event_mode_used,
             can_get_and_set_fmu_state,
+            schema_workarounds,
             import,
         })
     }
@@ -319,6 +324,13 @@ impl Fmu3Cs {
     /// `canGetAndSetFMUState` (the `fmi` crate cannot use it; the Python master does).
     pub fn can_get_and_set_fmu_state(&self) -> bool {
         self.can_get_and_set_fmu_state
+    }
+
+    /// Attributes removed from modelDescription.xml so that fmi-schema 0.8.0
+    /// (strict about unknown attributes) could parse it, e.g.
+    /// `Float64/@unit (12 elements)`. Empty when the XML parsed as shipped.
+    pub fn schema_workarounds(&self) -> &[String] {
+        &self.schema_workarounds
     }
 
     /// The parsed model description (fmi-schema types).
@@ -428,17 +440,116 @@ macro_rules! typed_access {
     };
 }
 
-typed_access!(get_f64, set_f64, f64, VarType::Float64, get_float64, set_float64, "fmi3GetFloat64", "fmi3SetFloat64");
-typed_access!(get_f32, set_f32, f32, VarType::Float32, get_float32, set_float32, "fmi3GetFloat32", "fmi3SetFloat32");
-typed_access!(get_bool, set_bool, bool, VarType::Boolean, get_boolean, set_boolean, "fmi3GetBoolean", "fmi3SetBoolean");
-typed_access!(get_i8, set_i8, i8, VarType::Int8, get_int8, set_int8, "fmi3GetInt8", "fmi3SetInt8");
-typed_access!(get_u8, set_u8, u8, VarType::UInt8, get_uint8, set_uint8, "fmi3GetUInt8", "fmi3SetUInt8");
-typed_access!(get_i16, set_i16, i16, VarType::Int16, get_int16, set_int16, "fmi3GetInt16", "fmi3SetInt16");
-typed_access!(get_u16, set_u16, u16, VarType::UInt16, get_uint16, set_uint16, "fmi3GetUInt16", "fmi3SetUInt16");
-typed_access!(get_i32, set_i32, i32, VarType::Int32, get_int32, set_int32, "fmi3GetInt32", "fmi3SetInt32");
-typed_access!(get_u32, set_u32, u32, VarType::UInt32, get_uint32, set_uint32, "fmi3GetUInt32", "fmi3SetUInt32");
-typed_access!(get_i64, set_i64, i64, VarType::Int64, get_int64, set_int64, "fmi3GetInt64", "fmi3SetInt64");
-typed_access!(get_u64, set_u64, u64, VarType::UInt64, get_uint64, set_uint64, "fmi3GetUInt64", "fmi3SetUInt64");
+typed_access!(
+    get_f64,
+    set_f64,
+    f64,
+    VarType::Float64,
+    get_float64,
+    set_float64,
+    "fmi3GetFloat64",
+    "fmi3SetFloat64"
+);
+typed_access!(
+    get_f32,
+    set_f32,
+    f32,
+    VarType::Float32,
+    get_float32,
+    set_float32,
+    "fmi3GetFloat32",
+    "fmi3SetFloat32"
+);
+typed_access!(
+    get_bool,
+    set_bool,
+    bool,
+    VarType::Boolean,
+    get_boolean,
+    set_boolean,
+    "fmi3GetBoolean",
+    "fmi3SetBoolean"
+);
+typed_access!(
+    get_i8,
+    set_i8,
+    i8,
+    VarType::Int8,
+    get_int8,
+    set_int8,
+    "fmi3GetInt8",
+    "fmi3SetInt8"
+);
+typed_access!(
+    get_u8,
+    set_u8,
+    u8,
+    VarType::UInt8,
+    get_uint8,
+    set_uint8,
+    "fmi3GetUInt8",
+    "fmi3SetUInt8"
+);
+typed_access!(
+    get_i16,
+    set_i16,
+    i16,
+    VarType::Int16,
+    get_int16,
+    set_int16,
+    "fmi3GetInt16",
+    "fmi3SetInt16"
+);
+typed_access!(
+    get_u16,
+    set_u16,
+    u16,
+    VarType::UInt16,
+    get_uint16,
+    set_uint16,
+    "fmi3GetUInt16",
+    "fmi3SetUInt16"
+);
+typed_access!(
+    get_i32,
+    set_i32,
+    i32,
+    VarType::Int32,
+    get_int32,
+    set_int32,
+    "fmi3GetInt32",
+    "fmi3SetInt32"
+);
+typed_access!(
+    get_u32,
+    set_u32,
+    u32,
+    VarType::UInt32,
+    get_uint32,
+    set_uint32,
+    "fmi3GetUInt32",
+    "fmi3SetUInt32"
+);
+typed_access!(
+    get_i64,
+    set_i64,
+    i64,
+    VarType::Int64,
+    get_int64,
+    set_int64,
+    "fmi3GetInt64",
+    "fmi3SetInt64"
+);
+typed_access!(
+    get_u64,
+    set_u64,
+    u64,
+    VarType::UInt64,
+    get_uint64,
+    set_uint64,
+    "fmi3GetUInt64",
+    "fmi3SetUInt64"
+);
 
 impl Fmu3Cs {
     /// `fmi3SetString` of a scalar String variable.
@@ -574,7 +685,10 @@ impl Fmu3Cs {
         if n > vrs.len() {
             return Err(RunnerError::Protocol {
                 fmu: self.label.clone(),
-                what: format!("at most {} clocks per fmi3SetClock call, got {n}", vrs.len()),
+                what: format!(
+                    "at most {} clocks per fmi3SetClock call, got {n}",
+                    vrs.len()
+                ),
             });
         }
         for (slot, c) in vrs.iter_mut().zip(clocks) {
@@ -597,7 +711,11 @@ impl Fmu3Cs {
 
     // ---- modes -------------------------------------------------------------
 
-    pub fn enter_initialization_mode(&mut self, start_time: f64, stop_time: Option<f64>) -> Result<()> {
+    pub fn enter_initialization_mode(
+        &mut self,
+        start_time: f64,
+        stop_time: Option<f64>,
+    ) -> Result<()> {
         let r = Common::enter_initialization_mode(&mut self.inst, None, start_time, stop_time);
         self.st("fmi3EnterInitializationMode", None, r)
     }
@@ -625,7 +743,10 @@ impl Fmu3Cs {
     /// `fmi3UpdateDiscreteStates` until `discreteStatesNeedUpdate` is false (at
     /// most `max_iterations` calls). Returns the last flags (the caller checks
     /// `terminate_simulation`).
-    pub fn update_discrete_states_until_settled(&mut self, max_iterations: usize) -> Result<EventFlags> {
+    pub fn update_discrete_states_until_settled(
+        &mut self,
+        max_iterations: usize,
+    ) -> Result<EventFlags> {
         for _ in 0..max_iterations {
             let flags = self.update_discrete_states()?;
             if !flags.discrete_states_need_update || flags.terminate_simulation {
@@ -634,7 +755,9 @@ impl Fmu3Cs {
         }
         Err(RunnerError::Protocol {
             fmu: self.label.clone(),
-            what: format!("event iteration did not settle in {max_iterations} fmi3UpdateDiscreteStates calls"),
+            what: format!(
+                "event iteration did not settle in {max_iterations} fmi3UpdateDiscreteStates calls"
+            ),
         })
     }
 
@@ -644,7 +767,12 @@ impl Fmu3Cs {
     /// clocked inputs, get the clocked outputs while the clocks are active), then
     /// `fmi3UpdateDiscreteStates` until `discreteStatesNeedUpdate` is false, then
     /// `fmi3EnterStepMode`. Returns the last event flags.
-    pub fn clock_tick<F>(&mut self, in_event_mode: bool, clocks: &[Var], io: F) -> Result<EventFlags>
+    pub fn clock_tick<F>(
+        &mut self,
+        in_event_mode: bool,
+        clocks: &[Var],
+        io: F,
+    ) -> Result<EventFlags>
     where
         F: FnOnce(&mut Self) -> Result<()>,
     {
@@ -696,6 +824,158 @@ impl Fmu3Cs {
     }
 }
 
+/// `fmi::import::from_path`, and if fmi-schema 0.8.0 rejects an attribute it does
+/// not model (its `FmiFloat64` has no `unit`, `displayUnit`, `quantity`,
+/// `nominal`, `unbounded`, `relativeQuantity`, all valid FMI 3.0), the same FMU
+/// re-zipped in memory with those attributes removed from the XML, one rejected
+/// attribute at a time. Everything else is parsed as shipped; the removed
+/// attributes are returned (and reported by [`Fmu3Cs::schema_workarounds`]).
+fn import_tolerant(path: &Path) -> Result<(Fmi3Import, Vec<String>)> {
+    use fmi::schema::traits::FmiModelDescription;
+    let load_err = |source| RunnerError::Load {
+        path: path.to_path_buf(),
+        source,
+    };
+    match fmi::import::from_path::<Fmi3Import>(path) {
+        Ok(i) => return Ok((i, Vec::new())),
+        Err(e) if unknown_field(&format!("{e:?}")).is_some() => {}
+        Err(e) => return Err(load_err(e)),
+    }
+    let bytes = std::fs::read(path)?;
+    let zip_err = |e: zip::result::ZipError| RunnerError::Protocol {
+        fmu: path.display().to_string(),
+        what: format!("re-zipping the FMU: {e}"),
+    };
+    let mut archive = zip::ZipArchive::new(std::io::Cursor::new(&bytes)).map_err(zip_err)?;
+    let mut xml = String::new();
+    {
+        use std::io::Read;
+        archive
+            .by_name("modelDescription.xml")
+            .map_err(zip_err)?
+            .read_to_string(&mut xml)?;
+    }
+    let mut removed = Vec::new();
+    for _ in 0..32 {
+        let err = match fmi::fmi3::schema::Fmi3ModelDescription::deserialize(&xml) {
+            Ok(_) => break,
+            Err(e) => e,
+        };
+        let dbg = format!("{err:?}");
+        let Some((name, field)) = unknown_field(&dbg) else {
+            return Err(load_err(fmi::Error::Schema(err)));
+        };
+        let tags = [
+            name.clone(),
+            name.trim_start_matches("Fmi3").to_owned(),
+            name.trim_start_matches("Fmi").to_owned(),
+            format!("fmi{}", name.trim_start_matches("Fmi3")),
+        ];
+        let mut n = 0;
+        for tag in &tags {
+            let (stripped, k) = strip_attribute(&xml, tag, &field);
+            if k > 0 {
+                xml = stripped;
+                n = k;
+                removed.push(format!("{tag}/@{field} ({k} element(s))"));
+                break;
+            }
+        }
+        if n == 0 {
+            return Err(load_err(fmi::Error::Schema(err)));
+        }
+    }
+    // re-zip in memory: every entry as is, the XML replaced
+    let mut out = zip::ZipWriter::new(std::io::Cursor::new(Vec::new()));
+    for i in 0..archive.len() {
+        let f = archive.by_index_raw(i).map_err(zip_err)?;
+        if f.name() == "modelDescription.xml" {
+            continue;
+        }
+        out.raw_copy_file(f).map_err(zip_err)?;
+    }
+    let opts = zip::write::SimpleFileOptions::default()
+        .compression_method(zip::CompressionMethod::Deflated);
+    out.start_file("modelDescription.xml", opts)
+        .map_err(zip_err)?;
+    {
+        use std::io::Write;
+        out.write_all(xml.as_bytes())?;
+    }
+    let cursor = out.finish().map_err(zip_err)?;
+    let cursor = std::io::Cursor::new(cursor.into_inner());
+    let import = fmi::import::new::<_, Fmi3Import>(cursor).map_err(load_err)?;
+    Ok((import, removed))
+}
+
+/// `(struct name, field)` of a hard-xml `UnknownField { name: "..", field: ".." }`
+/// in an error's Debug text.
+fn unknown_field(dbg: &str) -> Option<(String, String)> {
+    let i = dbg.find("UnknownField")?;
+    let rest = &dbg[i..];
+    let q = |key: &str| -> Option<String> {
+        let j = rest.find(key)? + key.len();
+        let r = &rest[j..];
+        let a = r.find('"')? + 1;
+        let b = a + r[a..].find('"')?;
+        Some(r[a..b].to_owned())
+    };
+    Some((q("name:")?, q("field:")?))
+}
+
+/// Remove attribute `attr` from every start tag `<tag ...>`; returns the new
+/// text and how many tags changed.
+pub fn strip_attribute(xml: &str, tag: &str, attr: &str) -> (String, usize) {
+    let open = format!("<{tag}");
+    let mut out = String::with_capacity(xml.len());
+    let mut rest = xml;
+    let mut count = 0;
+    while let Some(i) = rest.find(&open) {
+        let after = &rest[i + open.len()..];
+        if !after.starts_with(|c: char| c.is_whitespace() || c == '/' || c == '>') {
+            out.push_str(&rest[..i + open.len()]);
+            rest = after;
+            continue;
+        }
+        out.push_str(&rest[..i + open.len()]);
+        let end = after.find('>').unwrap_or(after.len());
+        let (head, tail) = after.split_at(end);
+        let (new_head, changed) = remove_attr(head, attr);
+        if changed {
+            count += 1;
+        }
+        out.push_str(&new_head);
+        rest = tail;
+    }
+    out.push_str(rest);
+    (out, count)
+}
+
+fn remove_attr(head: &str, attr: &str) -> (String, bool) {
+    let mut search = 0;
+    while let Some(j) = head[search..].find(attr) {
+        let start = search + j;
+        let before_ok = head[..start].ends_with(|c: char| c.is_whitespace());
+        let after = &head[start + attr.len()..];
+        let after_t = after.trim_start();
+        if before_ok && after_t.starts_with('=') {
+            let v = after_t[1..].trim_start();
+            if let Some(q) = v.chars().next().filter(|c| *c == '"' || *c == '\'') {
+                if let Some(close) = v[1..].find(q) {
+                    let consumed = head.len() - v.len() + 1 + close + 1;
+                    let ws_start = head[..start].trim_end().len();
+                    let mut s = String::with_capacity(head.len());
+                    s.push_str(&head[..ws_start]);
+                    s.push_str(&head[consumed..]);
+                    return (s, true);
+                }
+            }
+        }
+        search = start + attr.len();
+    }
+    (head.to_owned(), false)
+}
+
 fn parse_num<T: std::str::FromStr>(s: &str) -> Option<T> {
     s.parse().ok()
 }
@@ -731,7 +1011,10 @@ pub fn scan_enumerations(xml: &str) -> Vec<VarInfo> {
         let tag_end = rest.find('>').unwrap_or(rest.len());
         let tag = &rest[..tag_end];
         let self_closing = tag.ends_with('/');
-        let (name, vr) = match (attr(tag, "name"), attr(tag, "valueReference").and_then(|s| s.parse().ok())) {
+        let (name, vr) = match (
+            attr(tag, "name"),
+            attr(tag, "valueReference").and_then(|s| s.parse().ok()),
+        ) {
             (Some(n), Some(vr)) => (n, vr),
             _ => continue,
         };
@@ -745,9 +1028,16 @@ pub fn scan_enumerations(xml: &str) -> Vec<VarInfo> {
             _ => VarCausality::Local,
         };
         let variability = attr(tag, "variability");
-        let is_parameter_like = matches!(variability.as_deref(), Some("constant" | "fixed" | "tunable"));
+        let is_parameter_like = matches!(
+            variability.as_deref(),
+            Some("constant" | "fixed" | "tunable")
+        );
         let clocks = attr(tag, "clocks")
-            .map(|s| s.split_whitespace().filter_map(|x| x.parse().ok()).collect())
+            .map(|s| {
+                s.split_whitespace()
+                    .filter_map(|x| x.parse().ok())
+                    .collect()
+            })
             .unwrap_or_default();
         let mut size = 1usize;
         let mut is_array = false;
@@ -757,7 +1047,8 @@ pub fn scan_enumerations(xml: &str) -> Vec<VarInfo> {
             while let Some(j) = inner.find("<Dimension") {
                 inner = &inner[j + "<Dimension".len()..];
                 let dend = inner.find('>').unwrap_or(inner.len());
-                if let Some(s) = attr(&inner[..dend], "start").and_then(|s| s.parse::<usize>().ok()) {
+                if let Some(s) = attr(&inner[..dend], "start").and_then(|s| s.parse::<usize>().ok())
+                {
                     size *= s;
                     is_array = true;
                 }
@@ -808,6 +1099,24 @@ fn xml_unescape(s: &str) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn strips_one_attribute_from_one_tag_only() {
+        let xml = r#"<a><Float64 name="x" unit="m" start="1"/><Float64Type unit="s"/><Float64
+ unit='N' name="y"></Float64><Int32 unit="m"/></a>"#;
+        let (s, n) = strip_attribute(xml, "Float64", "unit");
+        assert_eq!(n, 2);
+        assert_eq!(
+            s,
+            r#"<a><Float64 name="x" start="1"/><Float64Type unit="s"/><Float64 name="y"></Float64><Int32 unit="m"/></a>"#
+        );
+        let dbg = r#"Schema(XmlParse(UnknownField { name: "FmiFloat64", field: "unit" }))"#;
+        assert_eq!(
+            unknown_field(dbg),
+            Some(("FmiFloat64".into(), "unit".into()))
+        );
+        assert_eq!(unknown_field("Io(..)"), None);
+    }
 
     #[test]
     fn scans_enumerations_the_schema_crate_skips() {

@@ -105,13 +105,15 @@ pub struct PlantFmuHand {
     n_g: Var,
     p_fc: Var,
     contact_valid: Var,
-    /// Every output, in XML order (recorded each tick).
+    /// Every numeric output, by value reference (recorded each tick).
     outputs: Vec<Var>,
 }
 
 impl std::fmt::Debug for PlantFmuHand {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.debug_struct("PlantFmuHand").field("dims", &self.dims).finish()
+        f.debug_struct("PlantFmuHand")
+            .field("dims", &self.dims)
+            .finish()
     }
 }
 
@@ -150,6 +152,9 @@ impl PlantFmuHand {
             .iter()
             .map(|n| fmu.var(n))
             .collect::<Result<Vec<_>>>()?;
+        // Recorded in value-reference order (the same columns as the Python master).
+        let mut outputs = outputs;
+        outputs.sort_by_key(|v| v.vr);
         if let Some(s) = &cfg.scenario {
             let v = fmu.var_typed("scenario", VarType::String)?;
             fmu.set_string(v, s)?;
@@ -210,7 +215,8 @@ impl Hand for PlantFmuHand {
         self.fmu.get_f64(self.q, &mut out.q)?;
         self.fmu.get_f64(self.n_g, &mut out.n_g)?;
         self.fmu.get_f64(self.p_fc, &mut out.p_fc)?;
-        self.fmu.get_bool(self.contact_valid, &mut out.contact_valid)?;
+        self.fmu
+            .get_bool(self.contact_valid, &mut out.contact_valid)?;
         // The simulated tactile sensors deliver a sample every control period.
         out.contacts_fresh = true;
         Ok(())

@@ -82,7 +82,9 @@ fn real_main(argv: &[String]) -> Result<()> {
             print!("{USAGE}");
             Ok(())
         }
-        other => Err(RunnerError::Config(format!("unknown command `{other}`\n\n{USAGE}"))),
+        other => Err(RunnerError::Config(format!(
+            "unknown command `{other}`\n\n{USAGE}"
+        ))),
     }
 }
 
@@ -107,17 +109,32 @@ fn cmd_paper(a: &mut Args) -> Result<()> {
                     "off" | "false" => vec![false],
                     "on" | "true" => vec![true],
                     "both" => vec![false, true],
-                    v => return Err(RunnerError::Config(format!("--friction off|on|both, got {v}"))),
+                    v => {
+                        return Err(RunnerError::Config(format!(
+                            "--friction off|on|both, got {v}"
+                        )));
+                    }
                 }
             }
-            "--set" => o.controller_overrides.push(config::parse_assignment(a.value(flag)?)?),
-            "--plant-set" => o.plant_overrides.push(config::parse_assignment(a.value(flag)?)?),
-            f => return Err(RunnerError::Config(format!("paper: unknown option {f}\n\n{USAGE}"))),
+            "--set" => o
+                .controller_overrides
+                .push(config::parse_assignment(a.value(flag)?)?),
+            "--plant-set" => o
+                .plant_overrides
+                .push(config::parse_assignment(a.value(flag)?)?),
+            f => {
+                return Err(RunnerError::Config(format!(
+                    "paper: unknown option {f}\n\n{USAGE}"
+                )));
+            }
         }
     }
     let (_, table) = paper::paper_job(&o)?;
     print!("{table}");
-    println!("\nwrote CSVs, summary.txt/csv and SVG figures to {}", o.out_dir.display());
+    println!(
+        "\nwrote CSVs, summary.txt/csv and SVG figures to {}",
+        o.out_dir.display()
+    );
     Ok(())
 }
 
@@ -132,8 +149,15 @@ fn cmd_run(a: &mut Args) -> Result<()> {
         let f = flag.as_str();
         match f {
             "--config" => config_file = Some(a.value(f)?.into()),
-            "--fmu-dir" | "--controller" | "--plant" | "--law" | "--scenario" | "--friction-enforced"
-            | "--t-end" | "--out" | "--mu" => {
+            "--fmu-dir"
+            | "--controller"
+            | "--plant"
+            | "--law"
+            | "--scenario"
+            | "--friction-enforced"
+            | "--t-end"
+            | "--out"
+            | "--mu" => {
                 let key = f.trim_start_matches("--").replace('-', "_");
                 cli.push((String::new(), key, a.value(f)?.to_owned()));
             }
@@ -145,13 +169,21 @@ fn cmd_run(a: &mut Args) -> Result<()> {
                 let (k, v) = config::parse_assignment(a.value(f)?)?;
                 cli.push(("plant".into(), k, v));
             }
-            other => return Err(RunnerError::Config(format!("run: unknown option {other}\n\n{USAGE}"))),
+            other => {
+                return Err(RunnerError::Config(format!(
+                    "run: unknown option {other}\n\n{USAGE}"
+                )));
+            }
         }
     }
     let mut entries: Vec<(String, String, String)> = Vec::new();
     if let Some(p) = &config_file {
         let text = std::fs::read_to_string(p)?;
-        entries.extend(config::parse(&text)?.into_iter().map(|e| (e.section, e.key, e.value)));
+        entries.extend(
+            config::parse(&text)?
+                .into_iter()
+                .map(|e| (e.section, e.key, e.value)),
+        );
     }
     entries.extend(cli);
     for (section, key, value) in entries {
@@ -165,7 +197,9 @@ fn cmd_run(a: &mut Args) -> Result<()> {
             ("", "plant" | "plant_fmu") => spec.plant_fmu = value.into(),
             ("", "law") => spec.law = Some(paper::parse_law(&value)?),
             ("", "scenario") => spec.scenario = Some(value),
-            ("", "friction_enforced") => spec.friction_enforced = Some(boolean("friction_enforced", &value)?),
+            ("", "friction_enforced") => {
+                spec.friction_enforced = Some(boolean("friction_enforced", &value)?)
+            }
             ("", "t_end") => spec.t_end = num("t_end", &value)?,
             ("", "out") => out = value.into(),
             ("", "mu") => mu = Some(num("mu", &value)?),

@@ -32,7 +32,10 @@ pub struct RunOptions {
 
 impl Default for RunOptions {
     fn default() -> Self {
-        Self { t0: 0.0, t_end: 15.0 }
+        Self {
+            t0: 0.0,
+            t_end: 15.0,
+        }
     }
 }
 

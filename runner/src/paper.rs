@@ -162,7 +162,11 @@ impl Summary {
         if n == 0 {
             return Err(RunnerError::Config("empty recording".into()));
         }
-        let ts = if n > 1 { (time[n - 1] - time[0]) / (n - 1) as f64 } else { 0.0 };
+        let ts = if n > 1 {
+            (time[n - 1] - time[0]) / (n - 1) as f64
+        } else {
+            0.0
+        };
         let beta = rec.array("plant.required_friction");
         let valid = rec.array("plant.contact_valid");
         let contacts = beta
@@ -171,23 +175,35 @@ impl Summary {
             .map(|(i, b)| {
                 let above: Vec<usize> = (0..n).filter(|&k| b[k].is_finite() && b[k] > mu).collect();
                 ContactSummary {
-                    max_beta: b.iter().copied().filter(|x| x.is_finite()).fold(f64::NAN, f64::max),
+                    max_beta: b
+                        .iter()
+                        .copied()
+                        .filter(|x| x.is_finite())
+                        .fold(f64::NAN, f64::max),
                     time_above_mu: above.len() as f64 * ts,
                     first_above_mu: above.first().map(|&k| time[k]),
-                    invalid_ticks: valid.get(i).map_or(0, |v| v.iter().filter(|x| **x == 0.0).count()),
+                    invalid_ticks: valid
+                        .get(i)
+                        .map_or(0, |v| v.iter().filter(|x| **x == 0.0).count()),
                 }
             })
             .collect();
         let err = rec.array("controller.task_error");
         let last = |c: &Vec<f64>| c.last().copied().unwrap_or(f64::NAN);
         let (fp, fo) = if err.len() >= 6 {
-            (norm(err[0..3].iter().map(last)), norm(err[3..6].iter().map(last)))
+            (
+                norm(err[0..3].iter().map(last)),
+                norm(err[3..6].iter().map(last)),
+            )
         } else {
             (f64::NAN, f64::NAN)
         };
         let pos = rec.array("plant.object_position");
         let disp = if pos.len() == 3 {
-            norm(pos.iter().map(|c| last(c) - c.first().copied().unwrap_or(f64::NAN)))
+            norm(
+                pos.iter()
+                    .map(|c| last(c) - c.first().copied().unwrap_or(f64::NAN)),
+            )
         } else {
             f64::NAN
         };
@@ -243,7 +259,11 @@ fn friction_tag(fe: bool) -> &'static str {
 
 /// CSV file name of one paper-job run.
 pub fn run_csv_name(law: i64, friction_enforced: bool) -> String {
-    format!("law{law}-{}-{}.csv", law_name(law), friction_tag(friction_enforced))
+    format!(
+        "law{law}-{}-{}.csv",
+        law_name(law),
+        friction_tag(friction_enforced)
+    )
 }
 
 /// One finished run of the paper job.
@@ -281,7 +301,8 @@ pub fn paper_job(opts: &PaperOptions) -> Result<(Vec<PaperRun>, String)> {
                         mu_source = "the plant's `mu` parameter";
                     }
                     let mu = mu_used.unwrap_or(PAPER_MU);
-                    out.recording.write_csv(&opts.out_dir.join(run_csv_name(law, fe)))?;
+                    out.recording
+                        .write_csv(&opts.out_dir.join(run_csv_name(law, fe)))?;
                     let summary = Summary::from_recording(&out.recording, mu)?;
                     eprintln!(
                         "ran law {law} ({}), friction_enforced = {fe}: {:.2} s wall",
@@ -336,16 +357,31 @@ pub fn format_table(runs: &[PaperRun], mu: f64, mu_source: &str, failures: &[Str
         let _ = writeln!(
             s,
             "\nfriction_enforced = {fe} ({})",
-            if fe { "Coulomb cap: slip is real" } else { "the paper's no-slip method" }
+            if fe {
+                "Coulomb cap: slip is real"
+            } else {
+                "the paper's no-slip method"
+            }
         );
         let _ = writeln!(
             s,
             "{:<22} {:>3} {:>9} {:>6} {:>10} {:>9} {:>12} {:>12} {:>12} {:>8}",
-            "law", "c", "max beta", "<=mu", "t>mu [s]", "first>mu", "|e_p| [m]", "|e_o| [rad]", "|dp_o| [m]", "wall [s]"
+            "law",
+            "c",
+            "max beta",
+            "<=mu",
+            "t>mu [s]",
+            "first>mu",
+            "|e_p| [m]",
+            "|e_o| [rad]",
+            "|dp_o| [m]",
+            "wall [s]"
         );
         for r in these {
             for (i, c) in r.summary.contacts.iter().enumerate() {
-                let first = c.first_above_mu.map_or("-".to_owned(), |t| format!("{t:.3}"));
+                let first = c
+                    .first_above_mu
+                    .map_or("-".to_owned(), |t| format!("{t:.3}"));
                 let (ep, eo, dp, wall) = if i == 0 {
                     (
                         format!("{:.3e}", r.summary.final_position_error),
@@ -359,7 +395,11 @@ pub fn format_table(runs: &[PaperRun], mu: f64, mu_source: &str, failures: &[Str
                 let _ = writeln!(
                     s,
                     "{:<22} {:>3} {:>9.4} {:>6} {:>10.3} {:>9} {:>12} {:>12} {:>12} {:>8}",
-                    if i == 0 { format!("{} {}", r.law, law_name(r.law)) } else { String::new() },
+                    if i == 0 {
+                        format!("{} {}", r.law, law_name(r.law))
+                    } else {
+                        String::new()
+                    },
                     i + 1,
                     c.max_beta,
                     if c.max_beta <= mu { "yes" } else { "NO" },
@@ -372,7 +412,11 @@ pub fn format_table(runs: &[PaperRun], mu: f64, mu_source: &str, failures: &[Str
                 );
             }
             if r.summary.solver_nonzero_ticks > 0 {
-                let _ = writeln!(s, "{:<22}     solver_status != 0 at {} tick(s)", "", r.summary.solver_nonzero_ticks);
+                let _ = writeln!(
+                    s,
+                    "{:<22}     solver_status != 0 at {} tick(s)",
+                    "", r.summary.solver_nonzero_ticks
+                );
             }
         }
     }
@@ -431,7 +475,9 @@ pub fn write_figures(runs: &[PaperRun], fe: bool, mu: f64, out: &Path) -> Result
                 x_label: "time [s]".into(),
                 y_label: "e_p [m]".into(),
                 series: (0..3)
-                    .map(|i| Series::new(format!("e_{}", pos[i]), t.clone(), e[i].clone(), COLORS[i]))
+                    .map(|i| {
+                        Series::new(format!("e_{}", pos[i]), t.clone(), e[i].clone(), COLORS[i])
+                    })
                     .collect(),
                 y_range: None,
             });
@@ -440,24 +486,50 @@ pub fn write_figures(runs: &[PaperRun], fe: bool, mu: f64, out: &Path) -> Result
                 x_label: "time [s]".into(),
                 y_label: "e_o [rad]".into(),
                 series: (0..3)
-                    .map(|i| Series::new(format!("e_{}", ori[i]), t.clone(), e[3 + i].clone(), COLORS[i]))
+                    .map(|i| {
+                        Series::new(
+                            format!("e_{}", ori[i]),
+                            t.clone(),
+                            e[3 + i].clone(),
+                            COLORS[i],
+                        )
+                    })
                     .collect(),
                 y_range: None,
             });
             f.write(&out.join(format!("fig6_errors{suffix}.svg")))?;
         }
     }
-    let mut f = Figure::new(format!("Fig. 7 style: required friction \u{3b2} per contact ({})", friction_tag(fe)));
+    let mut f = Figure::new(format!(
+        "Fig. 7 style: required friction \u{3b2} per contact ({})",
+        friction_tag(fe)
+    ));
     for r in &these {
         let t = r.recording.column("time").unwrap_or_default();
         let beta = r.recording.array("plant.required_friction");
-        let (t0, t1) = (t.first().copied().unwrap_or(0.0), t.last().copied().unwrap_or(1.0));
+        let (t0, t1) = (
+            t.first().copied().unwrap_or(0.0),
+            t.last().copied().unwrap_or(1.0),
+        );
         let mut series: Vec<Series> = beta
             .iter()
             .enumerate()
-            .map(|(i, b)| Series::new(format!("contact {}", i + 1), t.clone(), b.clone(), COLORS[i % COLORS.len()]))
+            .map(|(i, b)| {
+                Series::new(
+                    format!("contact {}", i + 1),
+                    t.clone(),
+                    b.clone(),
+                    COLORS[i % COLORS.len()],
+                )
+            })
             .collect();
-        series.push(Series::hline(format!("\u{3bc} = {mu}"), mu, t0, t1, "black"));
+        series.push(Series::hline(
+            format!("\u{3bc} = {mu}"),
+            mu,
+            t0,
+            t1,
+            "black",
+        ));
         // Keep the μ line in view and the axis readable when β spikes.
         let ymax = beta
             .iter()
@@ -466,7 +538,12 @@ pub fn write_figures(runs: &[PaperRun], fe: bool, mu: f64, out: &Path) -> Result
             .fold(mu, f64::max)
             .min(4.0 * mu);
         f.panels.push(Panel {
-            title: format!("({}) law {} {}", (b'a' + f.panels.len() as u8) as char, r.law, law_name(r.law)),
+            title: format!(
+                "({}) law {} {}",
+                (b'a' + f.panels.len() as u8) as char,
+                r.law,
+                law_name(r.law)
+            ),
             x_label: "time [s]".into(),
             y_label: "\u{3b2} = |f_t| / f_n".into(),
             series,

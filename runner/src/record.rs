@@ -39,7 +39,11 @@ impl Recording {
         if row.len() != self.columns.len() {
             return Err(RunnerError::Protocol {
                 fmu: "recorder".into(),
-                what: format!("row has {} values for {} columns", row.len(), self.columns.len()),
+                what: format!(
+                    "row has {} values for {} columns",
+                    row.len(),
+                    self.columns.len()
+                ),
             });
         }
         self.data.extend_from_slice(row);
@@ -89,7 +93,7 @@ impl Recording {
                     w.write_all(b",")?;
                 }
                 first = false;
-                write!(w, "{x}")?;
+                write_f64(&mut w, *x)?;
             }
             w.write_all(b"\n")?;
         }
@@ -114,13 +118,28 @@ impl Recording {
             row.clear();
             for cell in line.split(',') {
                 let x: f64 = cell.trim().parse().map_err(|_| {
-                    RunnerError::Config(format!("{}:{}: not a number: {cell}", path.display(), i + 2))
+                    RunnerError::Config(format!(
+                        "{}:{}: not a number: {cell}",
+                        path.display(),
+                        i + 2
+                    ))
                 })?;
                 row.push(x);
             }
             rec.push_row(&row)?;
         }
         Ok(rec)
+    }
+}
+
+/// Shortest round-trip text of an f64: plain decimal for moderate magnitudes,
+/// exponent form (`1e-300`) otherwise, so tiny values stay short.
+fn write_f64(w: &mut impl Write, x: f64) -> std::io::Result<()> {
+    let a = x.abs();
+    if x == 0.0 || !x.is_finite() || (1e-5..1e16).contains(&a) {
+        write!(w, "{x}")
+    } else {
+        write!(w, "{x:e}")
     }
 }
 
@@ -133,11 +152,20 @@ mod tests {
         let mut r = Recording::new(vec!["time".into(), "x[0]".into(), "x[1]".into()], 2);
         r.push_row(&[0.0, 0.1 + 0.2, -1e-300]).expect("row");
         r.push_row(&[0.003, f64::MAX, 1.0 / 3.0]).expect("row");
+        r.push_row(&[f64::NAN, 1e-7, -0.0]).expect("row");
         let p = std::env::temp_dir().join(format!("grasp-runner-rec-{}.csv", std::process::id()));
         r.write_csv(&p).expect("write");
         let back = Recording::read_csv(&p).expect("read");
         let _ = std::fs::remove_file(&p);
-        assert_eq!(back, r);
+        assert_eq!(back.columns(), r.columns());
+        for i in 0..r.n_rows() {
+            for (a, b) in back.row(i).iter().zip(r.row(i)) {
+                assert!(
+                    a.to_bits() == b.to_bits() || (a.is_nan() && b.is_nan()),
+                    "{a} vs {b}"
+                );
+            }
+        }
         assert_eq!(back.array("x").len(), 2);
         assert!(r.push_row(&[1.0]).is_err());
     }

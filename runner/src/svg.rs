@@ -97,7 +97,9 @@ fn fmt_tick(v: f64, step: f64) -> String {
 }
 
 fn esc(s: &str) -> String {
-    s.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;")
+    s.replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
 }
 
 impl Figure {
@@ -143,7 +145,9 @@ impl Figure {
     fn panel(&self, s: &mut String, p: &Panel, x0: f64, x1: f64, y0: f64, y1: f64) {
         let finite = |v: &&f64| v.is_finite();
         let xs = p.series.iter().flat_map(|se| se.x.iter()).filter(finite);
-        let (mut xmin, mut xmax) = xs.fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| (a.min(*v), b.max(*v)));
+        let (mut xmin, mut xmax) = xs.fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| {
+            (a.min(*v), b.max(*v))
+        });
         let (mut ymin, mut ymax) = match p.y_range {
             Some(r) => r,
             None => p
@@ -151,7 +155,9 @@ impl Figure {
                 .iter()
                 .flat_map(|se| se.y.iter())
                 .filter(finite)
-                .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| (a.min(*v), b.max(*v))),
+                .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| {
+                    (a.min(*v), b.max(*v))
+                }),
         };
         if !xmin.is_finite() {
             (xmin, xmax) = (0.0, 1.0);
@@ -297,7 +303,10 @@ mod tests {
 
     #[test]
     fn nice_ticks_are_round() {
-        assert_eq!(nice_ticks(0.0, 15.0, 8), vec![0.0, 2.0, 4.0, 6.0, 8.0, 10.0, 12.0, 14.0]);
+        assert_eq!(
+            nice_ticks(0.0, 15.0, 8),
+            vec![0.0, 2.0, 4.0, 6.0, 8.0, 10.0, 12.0, 14.0]
+        );
         let t = nice_ticks(-0.013, 0.021, 6);
         assert!(t.iter().all(|v| (-0.013..=0.021).contains(v)));
         assert!(t.len() >= 3);
@@ -311,7 +320,12 @@ mod tests {
             x_label: "t [s]".into(),
             y_label: "β".into(),
             series: vec![
-                Series::new("c1", vec![0.0, 1.0, 2.0], vec![0.1, 0.5, f64::NAN], COLORS[0]),
+                Series::new(
+                    "c1",
+                    vec![0.0, 1.0, 2.0],
+                    vec![0.1, 0.5, f64::NAN],
+                    COLORS[0],
+                ),
                 Series::hline("μ", 0.9, 0.0, 2.0, "black"),
             ],
             y_range: None,

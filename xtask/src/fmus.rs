@@ -36,6 +36,20 @@ impl<E: std::fmt::Display> IntoText for Result<String, E> {
     }
 }
 
+/// Calls an FMU crate's function; a panic (the layer's
+/// `model_description_xml()` panics on an invalid variable table) becomes an
+/// error instead of aborting the task.
+pub fn guarded(f: impl FnOnce() -> Result<String, String>) -> Result<String, String> {
+    std::panic::catch_unwind(std::panic::AssertUnwindSafe(f)).unwrap_or_else(|p| {
+        let msg = p
+            .downcast_ref::<&str>()
+            .map(|s| s.to_string())
+            .or_else(|| p.downcast_ref::<String>().cloned())
+            .unwrap_or_else(|| "non-string panic payload".into());
+        Err(format!("panicked: {msg}"))
+    })
+}
+
 /// `fmu!("package-name", crate_path)` or
 /// `fmu!("package-name", crate_path, documentation)`.
 macro_rules! fmu {
@@ -47,8 +61,10 @@ macro_rules! fmu {
                 k::MODEL_IDENTIFIER
             },
             model_description: || {
-                use $krate as k;
-                IntoText::into_text(k::model_description_xml())
+                guarded(|| {
+                    use $krate as k;
+                    IntoText::into_text(k::model_description_xml())
+                })
             },
             documentation: None,
         }
@@ -56,8 +72,10 @@ macro_rules! fmu {
     ($package:literal, $krate:path, documentation) => {
         Fmu {
             documentation: Some(|| {
-                use $krate as k;
-                IntoText::into_text(k::documentation_html())
+                guarded(|| {
+                    use $krate as k;
+                    IntoText::into_text(k::documentation_html())
+                })
             }),
             ..fmu!($package, $krate)
         }
@@ -113,6 +131,12 @@ mod tests {
         );
         let docs = DOCS.documentation.expect("documentation fn");
         assert_eq!(docs(), Ok("<html>docs</html>".into()));
+    }
+
+    #[test]
+    fn panics_become_errors() {
+        let e = guarded(|| panic!("invalid variable table: x")).expect_err("error");
+        assert!(e.contains("invalid variable table: x"), "{e}");
     }
 
     #[test]

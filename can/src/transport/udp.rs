@@ -384,9 +384,15 @@ mod tests {
         assert_eq!(&b[pos + 4..pos + 6], &[0xC4, 8]);
         assert_eq!(decode_datagram(&b), Datagram::Frame(f));
         let r = CanFrame::remote(0x200, 7).unwrap();
-        assert_eq!(decode_datagram(&encode_datagram(&r, 0.0).unwrap()), Datagram::Frame(r));
+        assert_eq!(
+            decode_datagram(&encode_datagram(&r, 0.0).unwrap()),
+            Datagram::Frame(r)
+        );
         let e = CanFrame::error(0x40, [0, 0x20, 0, 0, 0, 0, 0, 0]);
-        assert_eq!(decode_datagram(&encode_datagram(&e, 0.0).unwrap()), Datagram::Frame(e));
+        assert_eq!(
+            decode_datagram(&encode_datagram(&e, 0.0).unwrap()),
+            Datagram::Frame(e)
+        );
         assert_eq!(decode_datagram(b"\x01\x02"), Datagram::Malformed);
     }
 
@@ -396,7 +402,7 @@ mod tests {
         // Message(arbitration_id=0x184, data=[1,2], is_extended_id=False)},
         // use_bin_type=True), keys in python-can's order, timestamp 0.0.
         let mut b = vec![0x8B];
-        let mut key = |b: &mut Vec<u8>, k: &str| {
+        let key = |b: &mut Vec<u8>, k: &str| {
             b.push(0xA0 | k.len() as u8);
             b.extend_from_slice(k.as_bytes());
         };

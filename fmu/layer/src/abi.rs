@@ -2,7 +2,7 @@
 //! spec 2.2.2 and 2.2.3), written by hand with the same Rust spelling that bindgen
 //! gives them (as in `fmi-sys`), so a test can check every exported function
 //! against the header's `fmi3*TYPE` typedefs at compile time.
-#![allow(non_camel_case_types, non_upper_case_globals)]
+#![allow(non_camel_case_types, non_upper_case_globals, non_snake_case)]
 
 use std::ffi::{c_char, c_uint, c_void};
 

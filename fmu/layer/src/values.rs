@@ -57,6 +57,11 @@ impl Slot {
     }
 }
 
+fn type_error(info: &ModelInfo, vr: u32, wanted: &str) -> ModelError {
+    let ty = info.variable(vr).map_or("?", |v| v.ty.name());
+    ModelError::new(format!("value reference {vr} is {ty}, not {wanted}"))
+}
+
 /// All values of an instance, indexed like [`ModelInfo::variables`].
 #[derive(Clone, Debug)]
 pub struct Values {
@@ -70,7 +75,7 @@ macro_rules! numeric_accessors {
         pub fn $get(&self, vr: u32) -> Result<&[$t], ModelError> {
             match self.slot(vr)? {
                 Slot::$variant(v) => Ok(v),
-                _ => Err(self.type_error(vr, stringify!($variant))),
+                _ => Err(type_error(self.info, vr, stringify!($variant))),
             }
         }
         /// The elements of a variable of this type, mutable.
@@ -78,7 +83,7 @@ macro_rules! numeric_accessors {
             let i = self.index(vr)?;
             match &mut self.slots[i] {
                 Slot::$variant(v) => Ok(v),
-                _ => Err(self.type_error(vr, stringify!($variant))),
+                _ => Err(type_error(self.info, vr, stringify!($variant))),
             }
         }
         /// Overwrites all elements (the slice length must match).
@@ -123,10 +128,6 @@ impl Values {
         Ok(&self.slots[self.index(vr)?])
     }
 
-    fn type_error(&self, vr: u32, wanted: &str) -> ModelError {
-        let ty = self.info.variable(vr).map_or("?", |v| v.ty.name());
-        ModelError::new(format!("value reference {vr} is {ty}, not {wanted}"))
-    }
 
     numeric_accessors!(f64s, f64s_mut, set_f64s, f64, f64, Float64);
     numeric_accessors!(i32s, i32s_mut, set_i32s, i32, i32, Int32);
@@ -142,7 +143,7 @@ impl Values {
                 .ok_or_else(|| ModelError::new(format!("value reference {vr}: no element {k}")))?
                 .to_str()
                 .map_err(|e| ModelError::new(e.to_string())),
-            _ => Err(self.type_error(vr, "String")),
+            _ => Err(type_error(self.info, vr, "String")),
         }
     }
 
@@ -155,7 +156,7 @@ impl Values {
                 v[k] = c;
                 Ok(())
             }
-            _ => Err(self.type_error(vr, "String")),
+            _ => Err(type_error(self.info, vr, "String")),
         }
     }
 
@@ -166,7 +167,7 @@ impl Values {
                 .get(k)
                 .map(Vec::as_slice)
                 .ok_or_else(|| ModelError::new(format!("value reference {vr}: no element {k}"))),
-            _ => Err(self.type_error(vr, "Binary")),
+            _ => Err(type_error(self.info, vr, "Binary")),
         }
     }
 
@@ -179,7 +180,7 @@ impl Values {
                 v[k].extend_from_slice(b);
                 Ok(())
             }
-            _ => Err(self.type_error(vr, "Binary")),
+            _ => Err(type_error(self.info, vr, "Binary")),
         }
     }
 
@@ -187,7 +188,7 @@ impl Values {
     pub fn clock_active(&self, vr: u32) -> Result<bool, ModelError> {
         match self.slot(vr)? {
             Slot::Clock { active, .. } => Ok(*active),
-            _ => Err(self.type_error(vr, "Clock")),
+            _ => Err(type_error(self.info, vr, "Clock")),
         }
     }
 
@@ -201,6 +202,26 @@ impl Values {
             Slot::Clock { active, ticked } if is_output => {
                 *active = true;
                 *ticked = true;
+                Ok(())
+            }
+            _ => Err(ModelError::new(format!(
+                "value reference {vr} is not an output clock"
+            ))),
+        }
+    }
+
+    /// Sets an output clock active or inactive (e.g. re-evaluated after inputs
+    /// changed within the same Event Mode).
+    pub fn set_output_clock(&mut self, vr: u32, on: bool) -> Result<(), ModelError> {
+        if on {
+            return self.activate_output_clock(vr);
+        }
+        let i = self.index(vr)?;
+        let is_output =
+            self.info.variables[i].causality == model_description::Causality::Output;
+        match &mut self.slots[i] {
+            Slot::Clock { active, .. } if is_output => {
+                *active = false;
                 Ok(())
             }
             _ => Err(ModelError::new(format!(

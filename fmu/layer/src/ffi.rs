@@ -1,0 +1,1266 @@
+//! The generic bodies of the exported `fmi3*` functions.
+//!
+//! [`crate::export_fmu!`] emits one `extern "C"` symbol per function of
+//! `fmi3Functions.h`, each calling the function of the same name here. Each one:
+//! - checks the instance pointer (null, or not an instance of this FMU: `fmi3Error`),
+//! - checks every array pointer against its length (null with `n > 0`,
+//!   misaligned: `fmi3Error`, never a read past a buffer),
+//! - runs the operation inside `std::panic::catch_unwind`: a panic becomes
+//!   `fmi3Error` with a log message and puts the instance into the error state.
+//!
+//! # Safety
+//! All functions are `unsafe`: the caller (the importer) passes C pointers that
+//! must be valid for the lengths it states, as the FMI standard requires.
+
+use std::any::Any;
+use std::ffi::{CStr, CString, c_char};
+use std::panic::{AssertUnwindSafe, catch_unwind};
+use std::path::PathBuf;
+
+use crate::abi::*;
+use crate::instance::{Instance, MAGIC, Mode, Scalar};
+use crate::logger::Logger;
+use crate::snapshot::Snapshot;
+use crate::values::Values;
+use crate::{Exported, InstantiateContext};
+
+static NO_CATEGORIES: [String; 0] = [];
+
+fn panic_message(p: &(dyn Any + Send)) -> String {
+    if let Some(s) = p.downcast_ref::<&str>() {
+        (*s).to_string()
+    } else if let Some(s) = p.downcast_ref::<String>() {
+        s.clone()
+    } else {
+        "unknown panic payload".into()
+    }
+}
+
+/// The instance behind a handle, if it is one of this FMU type.
+///
+/// # Safety
+/// `p` must be null or a pointer that was returned by
+/// `fmi3InstantiateCoSimulation` of this FMU and not yet freed.
+unsafe fn check_instance<M: Exported>(p: fmi3Instance) -> Option<*mut Instance<M>> {
+    if p.is_null() || (p as usize) % std::mem::align_of::<Instance<M>>() != 0 {
+        return None;
+    }
+    let info = M::info().ok()?;
+    let i = p.cast::<Instance<M>>();
+    // SAFETY: per the contract, p points to a live Instance<M>; the magic and the
+    // info pointer guard against handles of other FMUs.
+    unsafe {
+        if (*i).magic != MAGIC || !std::ptr::eq((*i).info, info) {
+            return None;
+        }
+    }
+    Some(i)
+}
+
+/// Runs `f` on the instance, catching panics.
+unsafe fn with_instance<M: Exported>(
+    instance: fmi3Instance,
+    func: &'static str,
+    f: impl FnOnce(&mut Instance<M>) -> fmi3Status,
+) -> fmi3Status {
+    // SAFETY: forwarded contract.
+    let Some(p) = (unsafe { check_instance::<M>(instance) }) else {
+        return fmi3Error;
+    };
+    let r = catch_unwind(AssertUnwindSafe(|| {
+        // SAFETY: checked above; the importer makes no concurrent calls on one
+        // instance (spec 2.1.7).
+        let inst = unsafe { &mut *p };
+        f(inst)
+    }));
+    match r {
+        Ok(s) => s,
+        Err(payload) => {
+            let msg = panic_message(payload.as_ref());
+            let _ = catch_unwind(AssertUnwindSafe(|| {
+                // SAFETY: as above; the closure that panicked no longer borrows it.
+                let inst = unsafe { &mut *p };
+                inst.mode = Mode::Error;
+                inst.logger
+                    .error(&format!("{func}: panic inside the FMU: {msg}"));
+            }));
+            fmi3Error
+        }
+    }
+}
+
+fn status(r: Result<(), fmi3Status>) -> fmi3Status {
+    match r {
+        Ok(()) => fmi3OK,
+        Err(s) => s,
+    }
+}
+
+/// An input array.
+///
+/// # Safety
+/// `p` must be valid for `n` reads when non-null.
+unsafe fn input<'a, T>(p: *const T, n: usize, what: &str) -> Result<&'a [T], String> {
+    if n == 0 {
+        return Ok(&[]);
+    }
+    if p.is_null() {
+        return Err(format!("{what} is NULL but its length is {n}"));
+    }
+    if (p as usize) % std::mem::align_of::<T>() != 0 {
+        return Err(format!("{what} is misaligned"));
+    }
+    if n > isize::MAX as usize / std::mem::size_of::<T>().max(1) {
+        return Err(format!("{what}: length {n} is too large"));
+    }
+    // SAFETY: non-null, aligned, and valid for n elements per the contract.
+    Ok(unsafe { std::slice::from_raw_parts(p, n) })
+}
+
+/// An output array.
+///
+/// # Safety
+/// `p` must be valid for `n` writes when non-null.
+unsafe fn output<'a, T>(p: *mut T, n: usize, what: &str) -> Result<&'a mut [T], String> {
+    if n == 0 {
+        return Ok(&mut []);
+    }
+    if p.is_null() {
+        return Err(format!("{what} is NULL but its length is {n}"));
+    }
+    if (p as usize) % std::mem::align_of::<T>() != 0 {
+        return Err(format!("{what} is misaligned"));
+    }
+    if n > isize::MAX as usize / std::mem::size_of::<T>().max(1) {
+        return Err(format!("{what}: length {n} is too large"));
+    }
+    // SAFETY: non-null, aligned, and valid for n elements per the contract.
+    Ok(unsafe { std::slice::from_raw_parts_mut(p, n) })
+}
+
+/// A C `bool` array read as bytes first: anything but 0 or 1 is an error (a
+/// Rust `bool` with another bit pattern would be undefined behaviour).
+///
+/// # Safety
+/// As [`input`].
+unsafe fn input_bools<'a>(p: *const bool, n: usize, what: &str) -> Result<&'a [bool], String> {
+    // SAFETY: forwarded.
+    let bytes = unsafe { input(p.cast::<u8>(), n, what)? };
+    if let Some(b) = bytes.iter().find(|b| **b > 1) {
+        return Err(format!("{what} holds {b}, not fmi3True/fmi3False"));
+    }
+    // SAFETY: every byte is 0 or 1, valid bools.
+    Ok(unsafe { std::slice::from_raw_parts(p, n) })
+}
+
+/// Writes through a non-null out-pointer.
+///
+/// # Safety
+/// `p` must be null or valid for one write.
+unsafe fn put<T>(p: *mut T, v: T) {
+    if !p.is_null() {
+        // SAFETY: non-null and valid per the contract.
+        unsafe { p.write(v) };
+    }
+}
+
+/// `fmi3GetVersion` (spec 2.3.1).
+pub fn get_version() -> *const c_char {
+    fmi3Version.as_ptr()
+}
+
+/// `fmi3InstantiateModelExchange` / `ScheduledExecution`: not supported; returns
+/// NULL and logs why.
+pub fn refuse_instantiation(
+    env: fmi3InstanceEnvironment,
+    log: fmi3LogMessageCallback,
+    interface: &str,
+) -> fmi3Instance {
+    let _ = catch_unwind(AssertUnwindSafe(|| {
+        Logger::new(log, env, &NO_CATEGORIES, true).error(&format!(
+            "fmi3Instantiate{}: this FMU implements only Co-Simulation, not {interface}",
+            interface.replace(' ', "")
+        ));
+    }));
+    std::ptr::null_mut()
+}
+
+/// `fmi3InstantiateCoSimulation` (spec 4.2.1). Returns NULL, always with a log
+/// message saying why, on a bad instantiationToken, a missing or bad instance
+/// name, a bad resource location, `eventModeUsed = false` for an FMU with clocks,
+/// requested intermediate variables, or a failing model.
+///
+/// # Safety
+/// The string arguments must be null or NUL-terminated; the array must be valid
+/// for its length.
+#[allow(clippy::too_many_arguments)]
+pub unsafe fn instantiate_co_simulation<M: Exported>(
+    instance_name: fmi3String,
+    token: fmi3String,
+    resource_path: fmi3String,
+    _visible: fmi3Boolean,
+    logging_on: fmi3Boolean,
+    event_mode_used: fmi3Boolean,
+    _early_return_allowed: fmi3Boolean,
+    required_intermediate: *const fmi3ValueReference,
+    n_required_intermediate: usize,
+    env: fmi3InstanceEnvironment,
+    log: fmi3LogMessageCallback,
+    _intermediate_update: fmi3IntermediateUpdateCallback,
+) -> fmi3Instance {
+    const F: &str = "fmi3InstantiateCoSimulation";
+    let r = catch_unwind(AssertUnwindSafe(|| -> Result<fmi3Instance, String> {
+        let info = M::info().map_err(|e| format!("the FMU's variable table is invalid: {e}"))?;
+        let logger = Logger::new(log, env, &info.log_categories, logging_on);
+        let bad = |msg: String| -> Result<fmi3Instance, String> {
+            logger.error(&format!("{F}: {msg}; returning NULL"));
+            Ok(std::ptr::null_mut())
+        };
+        // SAFETY: per the contract.
+        let name = match unsafe { c_str(instance_name) } {
+            Ok(s) if !s.is_empty() => s.to_string(),
+            Ok(_) => return bad("instanceName is empty".into()),
+            Err(e) => return bad(format!("instanceName: {e}")),
+        };
+        // SAFETY: per the contract.
+        match unsafe { c_str(token) } {
+            Ok(t) if t == info.instantiation_token => {}
+            Ok(t) => {
+                return bad(format!(
+                    "instantiationToken {t:?} does not match this binary's {:?} (modelDescription.xml of another build?)",
+                    info.instantiation_token
+                ));
+            }
+            Err(e) => return bad(format!("instantiationToken: {e}")),
+        }
+        let resources = if resource_path.is_null() {
+            None
+        } else {
+            // SAFETY: per the contract.
+            match unsafe { c_str(resource_path) } {
+                Ok(s) => {
+                    let s = s.strip_prefix("file://").unwrap_or(s);
+                    Some(PathBuf::from(s))
+                }
+                Err(e) => return bad(format!("resourcePath: {e}")),
+            }
+        };
+        if info.description.needs_resources {
+            match &resources {
+                None => return bad("resourcePath is NULL but the FMU needs its resources".into()),
+                Some(p) if !p.is_dir() => {
+                    return bad(format!("resourcePath {p:?} is not an existing directory"));
+                }
+                Some(_) => {}
+            }
+        }
+        if info.needs_event_mode && !event_mode_used {
+            return bad(
+                "the FMU has clocks and needs Event Mode: instantiate with eventModeUsed = fmi3True"
+                    .into(),
+            );
+        }
+        if n_required_intermediate > 0 {
+            // SAFETY: per the contract.
+            let vrs = match unsafe { input(required_intermediate, n_required_intermediate, "requiredIntermediateVariables") } {
+                Ok(v) => v,
+                Err(e) => return bad(e),
+            };
+            return bad(format!(
+                "requiredIntermediateVariables {vrs:?}: this FMU provides no intermediate update variables"
+            ));
+        }
+        let values = Values::new(info);
+        let cx = InstantiateContext {
+            instance_name: &name,
+            resource_path: resources.as_deref(),
+            values: &values,
+        };
+        let model = match M::instantiate(&cx) {
+            Ok(m) => m,
+            Err(e) => return bad(format!("the model could not be created: {e}")),
+        };
+        let cname = CString::new(name.clone()).unwrap_or_default();
+        let inst = Box::new(Instance::new(
+            info,
+            logger,
+            cname,
+            event_mode_used,
+            resources,
+            model,
+            values,
+        ));
+        inst.logger
+            .event(&format!("instantiated {name:?} (eventModeUsed = {event_mode_used})"));
+        Ok(Box::into_raw(inst).cast())
+    }));
+    match r {
+        Ok(Ok(p)) => p,
+        Ok(Err(msg)) => {
+            Logger::new(log, env, &NO_CATEGORIES, true).error(&format!("{F}: {msg}; returning NULL"));
+            std::ptr::null_mut()
+        }
+        Err(payload) => {
+            let msg = panic_message(payload.as_ref());
+            let _ = catch_unwind(AssertUnwindSafe(|| {
+                Logger::new(log, env, &NO_CATEGORIES, true)
+                    .error(&format!("{F}: panic inside the FMU: {msg}; returning NULL"));
+            }));
+            std::ptr::null_mut()
+        }
+    }
+}
+
+/// # Safety
+/// `p` null or NUL-terminated.
+unsafe fn c_str<'a>(p: fmi3String) -> Result<&'a str, String> {
+    if p.is_null() {
+        return Err("NULL".into());
+    }
+    // SAFETY: non-null and NUL-terminated per the contract.
+    unsafe { CStr::from_ptr(p) }
+        .to_str()
+        .map_err(|e| format!("not UTF-8: {e}"))
+}
+
+/// `fmi3FreeInstance` (spec 2.3.1): frees the instance and every FMU state it
+/// handed out. NULL is ignored.
+///
+/// # Safety
+/// See the module.
+pub unsafe fn free_instance<M: Exported>(instance: fmi3Instance) {
+    // SAFETY: forwarded.
+    let Some(p) = (unsafe { check_instance::<M>(instance) }) else {
+        return;
+    };
+    let _ = catch_unwind(AssertUnwindSafe(|| {
+        // SAFETY: p came from Box::into_raw in instantiate and is live.
+        let mut b = unsafe { Box::from_raw(p) };
+        b.magic = 0;
+        b.logger.event("freeing instance");
+        for s in b.states.drain(..) {
+            // SAFETY: every registered state came from Box::into_raw.
+            drop(unsafe { Box::from_raw(s) });
+        }
+        drop(b);
+    }));
+}
+
+/// `fmi3SetDebugLogging` (spec 2.3.1).
+///
+/// # Safety
+/// See the module.
+pub unsafe fn set_debug_logging<M: Exported>(
+    instance: fmi3Instance,
+    on: fmi3Boolean,
+    n: usize,
+    categories: *const fmi3String,
+) -> fmi3Status {
+    const F: &str = "fmi3SetDebugLogging";
+    // SAFETY: forwarded.
+    unsafe {
+        with_instance::<M>(instance, F, |i| {
+            if i.mode == Mode::Fatal {
+                return fmi3Error;
+            }
+            let names = match input(categories, n, "categories") {
+                Ok(c) => c,
+                Err(e) => return i.fail(F, e),
+            };
+            let mut owned = Vec::with_capacity(n);
+            for &c in names {
+                match c_str(c) {
+                    Ok(s) => owned.push(s.to_string()),
+                    Err(e) => return i.fail(F, format!("category: {e}")),
+                }
+            }
+            match i.logger.set_debug_logging(on, &owned) {
+                Ok(()) => fmi3OK,
+                Err(e) => i.fail(F, e),
+            }
+        })
+    }
+}
+
+/// `fmi3EnterInitializationMode`.
+///
+/// # Safety
+/// See the module.
+pub unsafe fn enter_initialization_mode<M: Exported>(
+    instance: fmi3Instance,
+    tolerance_defined: fmi3Boolean,
+    tolerance: f64,
+    start_time: f64,
+    stop_time_defined: fmi3Boolean,
+    stop_time: f64,
+) -> fmi3Status {
+    // SAFETY: forwarded.
+    unsafe {
+        with_instance::<M>(instance, "fmi3EnterInitializationMode", |i| {
+            status(i.enter_initialization_mode(
+                tolerance_defined.then_some(tolerance),
+                start_time,
+                stop_time_defined.then_some(stop_time),
+            ))
+        })
+    }
+}
+
+macro_rules! simple {
+    ($(#[$m:meta])* $fn:ident, $name:literal, $method:ident) => {
+        $(#[$m])*
+        ///
+        /// # Safety
+        /// See the module.
+        pub unsafe fn $fn<M: Exported>(instance: fmi3Instance) -> fmi3Status {
+            // SAFETY: forwarded.
+            unsafe { with_instance::<M>(instance, $name, |i| status(i.$method())) }
+        }
+    };
+}
+simple!(
+    /// `fmi3ExitInitializationMode`.
+    exit_initialization_mode, "fmi3ExitInitializationMode", exit_initialization_mode);
+simple!(
+    /// `fmi3EnterEventMode`.
+    enter_event_mode, "fmi3EnterEventMode", enter_event_mode);
+simple!(
+    /// `fmi3EnterStepMode`.
+    enter_step_mode, "fmi3EnterStepMode", enter_step_mode);
+simple!(
+    /// `fmi3Terminate`.
+    terminate, "fmi3Terminate", terminate);
+simple!(
+    /// `fmi3Reset`.
+    reset, "fmi3Reset", reset);
+
+/// A function this FMU does not support (Model Exchange, Scheduled Execution,
+/// derivatives, configuration mode, ...): `fmi3Error` with a log message.
+///
+/// # Safety
+/// See the module.
+pub unsafe fn unsupported<M: Exported>(
+    instance: fmi3Instance,
+    func: &'static str,
+    why: &'static str,
+) -> fmi3Status {
+    // SAFETY: forwarded.
+    unsafe { with_instance::<M>(instance, func, |i| i.fail(func, format!("not supported: {why}"))) }
+}
+
+/// `fmi3Get{Float32..Boolean}` (spec 2.2.6.2).
+///
+/// # Safety
+/// See the module.
+pub unsafe fn get_numeric<M: Exported, T: Scalar>(
+    instance: fmi3Instance,
+    func: &'static str,
+    vrs: *const fmi3ValueReference,
+    n_vrs: usize,
+    values: *mut T,
+    n_values: usize,
+) -> fmi3Status {
+    // SAFETY: forwarded.
+    unsafe {
+        with_instance::<M>(instance, func, |i| {
+            let vrs = match input(vrs, n_vrs, "valueReferences") {
+                Ok(v) => v,
+                Err(e) => return i.fail(func, e),
+            };
+            let out = match output(values, n_values, "values") {
+                Ok(v) => v,
+                Err(e) => return i.fail(func, e),
+            };
+            status(i.get_numeric(func, vrs, out))
+        })
+    }
+}
+
+/// `fmi3Set{Float32..Boolean}` (spec 2.2.6.2).
+///
+/// # Safety
+/// See the module.
+pub unsafe fn set_numeric<M: Exported, T: Scalar>(
+    instance: fmi3Instance,
+    func: &'static str,
+    vrs: *const fmi3ValueReference,
+    n_vrs: usize,
+    values: *const T,
+    n_values: usize,
+) -> fmi3Status {
+    // SAFETY: forwarded.
+    unsafe {
+        with_instance::<M>(instance, func, |i| {
+            let vrs = match input(vrs, n_vrs, "valueReferences") {
+                Ok(v) => v,
+                Err(e) => return i.fail(func, e),
+            };
+            let vals = if T::NAME == "Boolean" {
+                input_bools(values.cast::<bool>(), n_values, "values")
+                    .map(|b| std::slice::from_raw_parts(b.as_ptr().cast::<T>(), b.len()))
+            } else {
+                input(values, n_values, "values")
+            };
+            let vals = match vals {
+                Ok(v) => v,
+                Err(e) => return i.fail(func, e),
+            };
+            status(i.set_numeric(func, vrs, vals))
+        })
+    }
+}
+
+/// `fmi3GetString`.
+///
+/// # Safety
+/// See the module.
+pub unsafe fn get_string<M: Exported>(
+    instance: fmi3Instance,
+    vrs: *const fmi3ValueReference,
+    n_vrs: usize,
+    values: *mut fmi3String,
+    n_values: usize,
+) -> fmi3Status {
+    const F: &str = "fmi3GetString";
+    // SAFETY: forwarded.
+    unsafe {
+        with_instance::<M>(instance, F, |i| {
+            let vrs = match input(vrs, n_vrs, "valueReferences") {
+                Ok(v) => v,
+                Err(e) => return i.fail(F, e),
+            };
+            let out = match output(values, n_values, "values") {
+                Ok(v) => v,
+                Err(e) => return i.fail(F, e),
+            };
+            status(i.get_string(F, vrs, out))
+        })
+    }
+}
+
+/// `fmi3SetString`: every string must be non-NULL UTF-8.
+///
+/// # Safety
+/// See the module.
+pub unsafe fn set_string<M: Exported>(
+    instance: fmi3Instance,
+    vrs: *const fmi3ValueReference,
+    n_vrs: usize,
+    values: *const fmi3String,
+    n_values: usize,
+) -> fmi3Status {
+    const F: &str = "fmi3SetString";
+    // SAFETY: forwarded.
+    unsafe {
+        with_instance::<M>(instance, F, |i| {
+            let vrs = match input(vrs, n_vrs, "valueReferences") {
+                Ok(v) => v,
+                Err(e) => return i.fail(F, e),
+            };
+            let ptrs = match input(values, n_values, "values") {
+                Ok(v) => v,
+                Err(e) => return i.fail(F, e),
+            };
+            let mut owned = Vec::with_capacity(ptrs.len());
+            for (k, &p) in ptrs.iter().enumerate() {
+                match c_str(p) {
+                    Ok(s) => owned.push(CString::new(s).unwrap_or_default()),
+                    Err(e) => return i.fail(F, format!("values[{k}]: {e}")),
+                }
+            }
+            status(i.set_string(F, vrs, owned))
+        })
+    }
+}
+
+/// `fmi3GetBinary`.
+///
+/// # Safety
+/// See the module.
+pub unsafe fn get_binary<M: Exported>(
+    instance: fmi3Instance,
+    vrs: *const fmi3ValueReference,
+    n_vrs: usize,
+    sizes: *mut usize,
+    values: *mut fmi3Binary,
+    n_values: usize,
+) -> fmi3Status {
+    const F: &str = "fmi3GetBinary";
+    // SAFETY: forwarded.
+    unsafe {
+        with_instance::<M>(instance, F, |i| {
+            let vrs = match input(vrs, n_vrs, "valueReferences") {
+                Ok(v) => v,
+                Err(e) => return i.fail(F, e),
+            };
+            let sizes = match output(sizes, n_values, "valueSizes") {
+                Ok(v) => v,
+                Err(e) => return i.fail(F, e),
+            };
+            let out = match output(values, n_values, "values") {
+                Ok(v) => v,
+                Err(e) => return i.fail(F, e),
+            };
+            status(i.get_binary(F, vrs, sizes, out))
+        })
+    }
+}
+
+/// `fmi3SetBinary`: the bytes are copied.
+///
+/// # Safety
+/// See the module.
+pub unsafe fn set_binary<M: Exported>(
+    instance: fmi3Instance,
+    vrs: *const fmi3ValueReference,
+    n_vrs: usize,
+    sizes: *const usize,
+    values: *const fmi3Binary,
+    n_values: usize,
+) -> fmi3Status {
+    const F: &str = "fmi3SetBinary";
+    // SAFETY: forwarded.
+    unsafe {
+        with_instance::<M>(instance, F, |i| {
+            let vrs = match input(vrs, n_vrs, "valueReferences") {
+                Ok(v) => v,
+                Err(e) => return i.fail(F, e),
+            };
+            let sizes = match input(sizes, n_values, "valueSizes") {
+                Ok(v) => v,
+                Err(e) => return i.fail(F, e),
+            };
+            let ptrs = match input(values, n_values, "values") {
+                Ok(v) => v,
+                Err(e) => return i.fail(F, e),
+            };
+            let mut owned = Vec::with_capacity(n_values);
+            for k in 0..n_values {
+                match input(ptrs[k], sizes[k], "values[k]") {
+                    Ok(b) => owned.push(b.to_vec()),
+                    Err(e) => return i.fail(F, format!("element {k}: {e}")),
+                }
+            }
+            status(i.set_binary(F, vrs, owned))
+        })
+    }
+}
+
+/// `fmi3GetClock`.
+///
+/// # Safety
+/// See the module.
+pub unsafe fn get_clock<M: Exported>(
+    instance: fmi3Instance,
+    vrs: *const fmi3ValueReference,
+    n_vrs: usize,
+    values: *mut fmi3Clock,
+) -> fmi3Status {
+    const F: &str = "fmi3GetClock";
+    // SAFETY: forwarded.
+    unsafe {
+        with_instance::<M>(instance, F, |i| {
+            let vrs = match input(vrs, n_vrs, "valueReferences") {
+                Ok(v) => v,
+                Err(e) => return i.fail(F, e),
+            };
+            let out = match output(values, n_vrs, "values") {
+                Ok(v) => v,
+                Err(e) => return i.fail(F, e),
+            };
+            status(i.get_clock(F, vrs, out))
+        })
+    }
+}
+
+/// `fmi3SetClock`.
+///
+/// # Safety
+/// See the module.
+pub unsafe fn set_clock<M: Exported>(
+    instance: fmi3Instance,
+    vrs: *const fmi3ValueReference,
+    n_vrs: usize,
+    values: *const fmi3Clock,
+) -> fmi3Status {
+    const F: &str = "fmi3SetClock";
+    // SAFETY: forwarded.
+    unsafe {
+        with_instance::<M>(instance, F, |i| {
+            let vrs = match input(vrs, n_vrs, "valueReferences") {
+                Ok(v) => v,
+                Err(e) => return i.fail(F, e),
+            };
+            let vals = match input_bools(values, n_vrs, "values") {
+                Ok(v) => v,
+                Err(e) => return i.fail(F, e),
+            };
+            status(i.set_clock(F, vrs, vals))
+        })
+    }
+}
+
+/// `fmi3GetIntervalDecimal`.
+///
+/// # Safety
+/// See the module.
+pub unsafe fn get_interval_decimal<M: Exported>(
+    instance: fmi3Instance,
+    vrs: *const fmi3ValueReference,
+    n: usize,
+    intervals: *mut f64,
+    qualifiers: *mut fmi3IntervalQualifier,
+) -> fmi3Status {
+    const F: &str = "fmi3GetIntervalDecimal";
+    // SAFETY: forwarded.
+    unsafe {
+        with_instance::<M>(instance, F, |i| {
+            let r = (|| -> Result<_, String> {
+                Ok((
+                    input(vrs, n, "valueReferences")?,
+                    output(intervals, n, "intervals")?,
+                    output(qualifiers, n, "qualifiers")?,
+                ))
+            })();
+            match r {
+                Ok((v, a, q)) => status(i.get_interval_decimal(F, v, a, q)),
+                Err(e) => i.fail(F, e),
+            }
+        })
+    }
+}
+
+/// `fmi3GetIntervalFraction`.
+///
+/// # Safety
+/// See the module.
+pub unsafe fn get_interval_fraction<M: Exported>(
+    instance: fmi3Instance,
+    vrs: *const fmi3ValueReference,
+    n: usize,
+    counters: *mut u64,
+    resolutions: *mut u64,
+    qualifiers: *mut fmi3IntervalQualifier,
+) -> fmi3Status {
+    const F: &str = "fmi3GetIntervalFraction";
+    // SAFETY: forwarded.
+    unsafe {
+        with_instance::<M>(instance, F, |i| {
+            let r = (|| -> Result<_, String> {
+                Ok((
+                    input(vrs, n, "valueReferences")?,
+                    output(counters, n, "counters")?,
+                    output(resolutions, n, "resolutions")?,
+                    output(qualifiers, n, "qualifiers")?,
+                ))
+            })();
+            match r {
+                Ok((v, c, res, q)) => status(i.get_interval_fraction(F, v, c, res, q)),
+                Err(e) => i.fail(F, e),
+            }
+        })
+    }
+}
+
+/// `fmi3GetShiftDecimal`.
+///
+/// # Safety
+/// See the module.
+pub unsafe fn get_shift_decimal<M: Exported>(
+    instance: fmi3Instance,
+    vrs: *const fmi3ValueReference,
+    n: usize,
+    shifts: *mut f64,
+) -> fmi3Status {
+    const F: &str = "fmi3GetShiftDecimal";
+    // SAFETY: forwarded.
+    unsafe {
+        with_instance::<M>(instance, F, |i| {
+            let r = (|| -> Result<_, String> {
+                Ok((input(vrs, n, "valueReferences")?, output(shifts, n, "shifts")?))
+            })();
+            match r {
+                Ok((v, s)) => status(i.get_shift_decimal(F, v, s)),
+                Err(e) => i.fail(F, e),
+            }
+        })
+    }
+}
+
+/// `fmi3GetShiftFraction`.
+///
+/// # Safety
+/// See the module.
+pub unsafe fn get_shift_fraction<M: Exported>(
+    instance: fmi3Instance,
+    vrs: *const fmi3ValueReference,
+    n: usize,
+    counters: *mut u64,
+    resolutions: *mut u64,
+) -> fmi3Status {
+    const F: &str = "fmi3GetShiftFraction";
+    // SAFETY: forwarded.
+    unsafe {
+        with_instance::<M>(instance, F, |i| {
+            let r = (|| -> Result<_, String> {
+                Ok((
+                    input(vrs, n, "valueReferences")?,
+                    output(counters, n, "counters")?,
+                    output(resolutions, n, "resolutions")?,
+                ))
+            })();
+            match r {
+                Ok((v, c, res)) => status(i.get_shift_fraction(F, v, c, res)),
+                Err(e) => i.fail(F, e),
+            }
+        })
+    }
+}
+
+/// `fmi3SetIntervalDecimal`.
+///
+/// # Safety
+/// See the module.
+pub unsafe fn set_interval_decimal<M: Exported>(
+    instance: fmi3Instance,
+    vrs: *const fmi3ValueReference,
+    n: usize,
+    intervals: *const f64,
+) -> fmi3Status {
+    const F: &str = "fmi3SetIntervalDecimal";
+    // SAFETY: forwarded.
+    unsafe {
+        with_instance::<M>(instance, F, |i| {
+            let r = (|| -> Result<_, String> {
+                Ok((input(vrs, n, "valueReferences")?, input(intervals, n, "intervals")?))
+            })();
+            match r {
+                Ok((v, x)) => status(i.set_intervals(F, v, x)),
+                Err(e) => i.fail(F, e),
+            }
+        })
+    }
+}
+
+fn fractions(counters: &[u64], resolutions: &[u64]) -> Result<Vec<f64>, String> {
+    counters
+        .iter()
+        .zip(resolutions)
+        .map(|(&c, &r)| {
+            if r == 0 {
+                Err("resolution 0".to_string())
+            } else {
+                #[allow(clippy::cast_precision_loss)]
+                Ok(c as f64 / r as f64)
+            }
+        })
+        .collect()
+}
+
+/// `fmi3SetIntervalFraction`.
+///
+/// # Safety
+/// See the module.
+pub unsafe fn set_interval_fraction<M: Exported>(
+    instance: fmi3Instance,
+    vrs: *const fmi3ValueReference,
+    n: usize,
+    counters: *const u64,
+    resolutions: *const u64,
+) -> fmi3Status {
+    const F: &str = "fmi3SetIntervalFraction";
+    // SAFETY: forwarded.
+    unsafe {
+        with_instance::<M>(instance, F, |i| {
+            let r = (|| -> Result<_, String> {
+                let v = input(vrs, n, "valueReferences")?;
+                let x = fractions(input(counters, n, "counters")?, input(resolutions, n, "resolutions")?)?;
+                Ok((v, x))
+            })();
+            match r {
+                Ok((v, x)) => status(i.set_intervals(F, v, &x)),
+                Err(e) => i.fail(F, e),
+            }
+        })
+    }
+}
+
+/// `fmi3SetShiftDecimal`.
+///
+/// # Safety
+/// See the module.
+pub unsafe fn set_shift_decimal<M: Exported>(
+    instance: fmi3Instance,
+    vrs: *const fmi3ValueReference,
+    n: usize,
+    shifts: *const f64,
+) -> fmi3Status {
+    const F: &str = "fmi3SetShiftDecimal";
+    // SAFETY: forwarded.
+    unsafe {
+        with_instance::<M>(instance, F, |i| {
+            let r = (|| -> Result<_, String> {
+                Ok((input(vrs, n, "valueReferences")?, input(shifts, n, "shifts")?))
+            })();
+            match r {
+                Ok((v, x)) => status(i.set_shifts(F, v, x)),
+                Err(e) => i.fail(F, e),
+            }
+        })
+    }
+}
+
+/// `fmi3SetShiftFraction`.
+///
+/// # Safety
+/// See the module.
+pub unsafe fn set_shift_fraction<M: Exported>(
+    instance: fmi3Instance,
+    vrs: *const fmi3ValueReference,
+    n: usize,
+    counters: *const u64,
+    resolutions: *const u64,
+) -> fmi3Status {
+    const F: &str = "fmi3SetShiftFraction";
+    // SAFETY: forwarded.
+    unsafe {
+        with_instance::<M>(instance, F, |i| {
+            let r = (|| -> Result<_, String> {
+                let v = input(vrs, n, "valueReferences")?;
+                let x = fractions(input(counters, n, "counters")?, input(resolutions, n, "resolutions")?)?;
+                Ok((v, x))
+            })();
+            match r {
+                Ok((v, x)) => status(i.set_shifts(F, v, &x)),
+                Err(e) => i.fail(F, e),
+            }
+        })
+    }
+}
+
+/// `fmi3UpdateDiscreteStates` (spec 2.3.5): all out-pointers are required.
+///
+/// # Safety
+/// See the module.
+pub unsafe fn update_discrete_states<M: Exported>(
+    instance: fmi3Instance,
+    need_update: *mut fmi3Boolean,
+    terminate: *mut fmi3Boolean,
+    nominals_changed: *mut fmi3Boolean,
+    values_changed: *mut fmi3Boolean,
+    next_defined: *mut fmi3Boolean,
+    next_time: *mut f64,
+) -> fmi3Status {
+    const F: &str = "fmi3UpdateDiscreteStates";
+    // SAFETY: forwarded.
+    unsafe {
+        with_instance::<M>(instance, F, |i| {
+            if need_update.is_null()
+                || terminate.is_null()
+                || nominals_changed.is_null()
+                || values_changed.is_null()
+                || next_defined.is_null()
+                || next_time.is_null()
+            {
+                return i.fail(F, "an out-pointer argument is NULL");
+            }
+            match i.update_discrete_states() {
+                Ok(r) => {
+                    put(need_update, r.discrete_states_need_update);
+                    put(terminate, r.terminate_simulation);
+                    put(nominals_changed, false);
+                    put(values_changed, false);
+                    put(next_defined, r.next_event_time.is_some());
+                    put(next_time, r.next_event_time.unwrap_or(0.0));
+                    fmi3OK
+                }
+                Err(s) => s,
+            }
+        })
+    }
+}
+
+/// `fmi3DoStep` (spec 4.2.4): all out-pointers are required.
+///
+/// # Safety
+/// See the module.
+#[allow(clippy::too_many_arguments)]
+pub unsafe fn do_step<M: Exported>(
+    instance: fmi3Instance,
+    current: f64,
+    h: f64,
+    _no_set_fmu_state_prior: fmi3Boolean,
+    event_needed: *mut fmi3Boolean,
+    terminate: *mut fmi3Boolean,
+    early_return: *mut fmi3Boolean,
+    last_time: *mut f64,
+) -> fmi3Status {
+    const F: &str = "fmi3DoStep";
+    // SAFETY: forwarded.
+    unsafe {
+        with_instance::<M>(instance, F, |i| {
+            if event_needed.is_null()
+                || terminate.is_null()
+                || early_return.is_null()
+                || last_time.is_null()
+            {
+                return i.fail(F, "an out-pointer argument is NULL");
+            }
+            match i.do_step(current, h) {
+                Ok((r, s)) => {
+                    put(event_needed, r.event_handling_needed);
+                    put(terminate, r.terminate_simulation);
+                    put(early_return, false);
+                    put(last_time, i.time);
+                    s
+                }
+                Err(s) => s,
+            }
+        })
+    }
+}
+
+const STATE_MODES: &[Mode] = &[
+    Mode::Instantiated,
+    Mode::InitializationMode,
+    Mode::EventMode,
+    Mode::StepMode,
+    Mode::Terminated,
+    Mode::Error,
+];
+
+impl<M: Exported> Instance<M> {
+    fn snapshot(&self) -> Snapshot {
+        let mut model = Vec::new();
+        if let Some(m) = &self.model {
+            m.serialize_state(&mut model);
+        }
+        Snapshot {
+            mode: self.mode,
+            time: self.time,
+            start_time: self.start_time,
+            stop_time: self.stop_time,
+            dirty: self.dirty,
+            slots: self.values.slots.clone(),
+            clocks: self.clocks.clone(),
+            model,
+        }
+    }
+
+    fn restore(&mut self, func: &str, s: &Snapshot) -> fmi3Status {
+        let Some(m) = self.model.as_mut() else {
+            return self.fail(func, "no model (fatal state)");
+        };
+        if let Err(e) = m.deserialize_state(&s.model) {
+            self.mode = Mode::Error;
+            return self.fail(func, format!("the model rejected the state: {e}"));
+        }
+        self.mode = s.mode;
+        self.time = s.time;
+        self.start_time = s.start_time;
+        self.stop_time = s.stop_time;
+        self.dirty = s.dirty;
+        self.values.slots.clone_from(&s.slots);
+        self.clocks.clone_from(&s.clocks);
+        fmi3OK
+    }
+
+    fn registered(&self, p: fmi3FMUState) -> Option<*mut Snapshot> {
+        let p = p.cast::<Snapshot>();
+        self.states.iter().copied().find(|s| std::ptr::eq(*s, p))
+    }
+}
+
+/// `fmi3GetFMUState` (spec 2.2.7.1): a new state, or overwrite `*FMUState` if it
+/// is a state of this instance.
+///
+/// # Safety
+/// See the module.
+pub unsafe fn get_fmu_state<M: Exported>(
+    instance: fmi3Instance,
+    state: *mut fmi3FMUState,
+) -> fmi3Status {
+    const F: &str = "fmi3GetFMUState";
+    // SAFETY: forwarded.
+    unsafe {
+        with_instance::<M>(instance, F, |i| {
+            if let Err(s) = i.require(F, STATE_MODES) {
+                return s;
+            }
+            if state.is_null() {
+                return i.fail(F, "FMUState is NULL");
+            }
+            let snap = i.snapshot();
+            let cur = *state;
+            if !cur.is_null() {
+                match i.registered(cur) {
+                    Some(p) => {
+                        *p = snap;
+                        return fmi3OK;
+                    }
+                    None => return i.fail(F, "*FMUState is not NULL and not a state of this instance"),
+                }
+            }
+            let p = Box::into_raw(Box::new(snap));
+            i.states.push(p);
+            *state = p.cast();
+            fmi3OK
+        })
+    }
+}
+
+/// `fmi3SetFMUState` (spec 2.2.7.1): restores mode, time, all variables, clocks
+/// and the model's state.
+///
+/// # Safety
+/// See the module.
+pub unsafe fn set_fmu_state<M: Exported>(instance: fmi3Instance, state: fmi3FMUState) -> fmi3Status {
+    const F: &str = "fmi3SetFMUState";
+    // SAFETY: forwarded.
+    unsafe {
+        with_instance::<M>(instance, F, |i| {
+            if let Err(s) = i.require(F, STATE_MODES) {
+                return s;
+            }
+            let Some(p) = i.registered(state) else {
+                return i.fail(F, "FMUState is NULL or not a state of this instance");
+            };
+            let snap = (*p).clone();
+            i.restore(F, &snap)
+        })
+    }
+}
+
+/// `fmi3FreeFMUState` (spec 2.2.7.1): `*FMUState == NULL` is ignored.
+///
+/// # Safety
+/// See the module.
+pub unsafe fn free_fmu_state<M: Exported>(
+    instance: fmi3Instance,
+    state: *mut fmi3FMUState,
+) -> fmi3Status {
+    const F: &str = "fmi3FreeFMUState";
+    // SAFETY: forwarded.
+    unsafe {
+        with_instance::<M>(instance, F, |i| {
+            if state.is_null() {
+                return i.fail(F, "FMUState is NULL");
+            }
+            let cur = *state;
+            if cur.is_null() {
+                return fmi3OK;
+            }
+            let Some(p) = i.registered(cur) else {
+                return i.fail(F, "not a state of this instance");
+            };
+            i.states.retain(|s| !std::ptr::eq(*s, p));
+            drop(Box::from_raw(p));
+            *state = std::ptr::null_mut();
+            fmi3OK
+        })
+    }
+}
+
+/// `fmi3SerializedFMUStateSize` (spec 2.2.7.2).
+///
+/// # Safety
+/// See the module.
+pub unsafe fn serialized_fmu_state_size<M: Exported>(
+    instance: fmi3Instance,
+    state: fmi3FMUState,
+    size: *mut usize,
+) -> fmi3Status {
+    const F: &str = "fmi3SerializedFMUStateSize";
+    // SAFETY: forwarded.
+    unsafe {
+        with_instance::<M>(instance, F, |i| {
+            let Some(p) = i.registered(state) else {
+                return i.fail(F, "FMUState is NULL or not a state of this instance");
+            };
+            if size.is_null() {
+                return i.fail(F, "size is NULL");
+            }
+            *size = (*p).serialize(i.info).len();
+            fmi3OK
+        })
+    }
+}
+
+/// `fmi3SerializeFMUState` (spec 2.2.7.2): `size` must be the serialised size.
+///
+/// # Safety
+/// See the module.
+pub unsafe fn serialize_fmu_state<M: Exported>(
+    instance: fmi3Instance,
+    state: fmi3FMUState,
+    buffer: *mut fmi3Byte,
+    size: usize,
+) -> fmi3Status {
+    const F: &str = "fmi3SerializeFMUState";
+    // SAFETY: forwarded.
+    unsafe {
+        with_instance::<M>(instance, F, |i| {
+            let Some(p) = i.registered(state) else {
+                return i.fail(F, "FMUState is NULL or not a state of this instance");
+            };
+            let bytes = (*p).serialize(i.info);
+            if size != bytes.len() {
+                return i.fail(
+                    F,
+                    format!("size {size} differs from the serialized size {}", bytes.len()),
+                );
+            }
+            match output(buffer, size, "serializedState") {
+                Ok(out) => {
+                    out.copy_from_slice(&bytes);
+                    fmi3OK
+                }
+                Err(e) => i.fail(F, e),
+            }
+        })
+    }
+}
+
+/// `fmi3DeserializeFMUState` (spec 2.2.7.2): a new state, or overwrite
+/// `*FMUState` if it is a state of this instance.
+///
+/// # Safety
+/// See the module.
+pub unsafe fn deserialize_fmu_state<M: Exported>(
+    instance: fmi3Instance,
+    buffer: *const fmi3Byte,
+    size: usize,
+    state: *mut fmi3FMUState,
+) -> fmi3Status {
+    const F: &str = "fmi3DeserializeFMUState";
+    // SAFETY: forwarded.
+    unsafe {
+        with_instance::<M>(instance, F, |i| {
+            if state.is_null() {
+                return i.fail(F, "FMUState is NULL");
+            }
+            let bytes = match input(buffer, size, "serializedState") {
+                Ok(b) => b,
+                Err(e) => return i.fail(F, e),
+            };
+            let snap = match Snapshot::deserialize(i.info, bytes) {
+                Ok(s) => s,
+                Err(e) => return i.fail(F, e),
+            };
+            let cur = *state;
+            if !cur.is_null() {
+                match i.registered(cur) {
+                    Some(p) => {
+                        *p = snap;
+                        return fmi3OK;
+                    }
+                    None => return i.fail(F, "*FMUState is not NULL and not a state of this instance"),
+                }
+            }
+            let p = Box::into_raw(Box::new(snap));
+            i.states.push(p);
+            *state = p.cast();
+            fmi3OK
+        })
+    }
+}

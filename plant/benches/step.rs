@@ -1,0 +1,39 @@
+//! One 3 ms period with three contacts, and the 15 s paper scenario under the holding
+//! controller. `cargo bench -p hand-object-plant --bench step`.
+use criterion::{Criterion, criterion_group, criterion_main};
+use hand_object_plant::*;
+use std::hint::black_box;
+
+fn bench(c: &mut Criterion) {
+    let sc = Scenario::by_name("paper-sim").unwrap();
+    let dt = sc.file.sample_period_s;
+    let mut hold = sc.holding_controller().unwrap();
+    let mut inp = PlantInput::zeros(sc.model.n_joints());
+    let mut st = sc.initial.clone();
+    hold.torques(&sc.model, &mut st, &mut inp.u_Nm).unwrap();
+    c.bench_function("paper-sim one 3 ms period (3 contacts, 4 RK4 substeps)", |b| {
+        b.iter(|| {
+            let mut s = sc.initial.clone();
+            sc.model.step(&mut s, black_box(&inp), dt).unwrap();
+            black_box(s.object.p_P_m)
+        })
+    });
+    let mut g = c.benchmark_group("paper-sim 15 s");
+    g.sample_size(10);
+    g.bench_function("15 s held by the joint-space holding controller", |b| {
+        b.iter(|| {
+            let mut s = sc.initial.clone();
+            let mut h = hold.clone();
+            let mut u = PlantInput::zeros(sc.model.n_joints());
+            for _ in 0..sc.n_periods() {
+                h.torques(&sc.model, &mut s, &mut u.u_Nm).unwrap();
+                sc.model.step(&mut s, &u, dt).unwrap();
+            }
+            black_box(s.object.p_P_m)
+        })
+    });
+    g.finish();
+}
+
+criterion_group!(benches, bench);
+criterion_main!(benches);

@@ -1,0 +1,36 @@
+"""blindgrasp_cosim: an fmpy co-simulation master for the BlindGraspController and
+HandObjectPlant FMUs (FMI 3.0 Co-Simulation; the controller is clocked).
+
+Quick use::
+
+    from blindgrasp_cosim import run
+    r = run("target/fmu/BlindGraspController.fmu", "target/fmu/HandObjectPlant.fmu",
+            scenario="paper-sim", law="proposed", friction_enforced=False, t_end=15.0)
+    r["plant.required_friction"]      # β per contact, shape (N+1, n)
+    r["controller.task_error"]        # task-frame error, shape (N+1, 6)
+    r.to_csv("out/proposed.csv")      # same format as `grasp-runner run --out`
+
+Step by step, with FMU state::
+
+    from blindgrasp_cosim import CoSimulation
+    with CoSimulation(ctrl, plant, law=2, friction_enforced=True) as cs:
+        cs.advance_to_tick(cs.tick_of(5.0))   # both FMUs in Step Mode at t = 5 s
+        s = cs.save_state()
+        a = cs.run()                          # to t_end
+        cs.restore_state(s)
+        b = cs.run()                          # identical to a
+
+The coupling: integer ticks t_k = t0 + k*T_s (T_s from fmi3GetIntervalDecimal of
+``joints_clock`` in Initialization Mode, checked against ``sample_period``);
+Gauss–Seidel, controller first; the spec's Event-Mode call sequence at every tick.
+See ``python/README.md``.
+"""
+
+from .cosim import (LAW_NAMES, CoSimState, CoSimulation, law_value, n_steps, run,
+                    save_restore_rerun)
+from .fmu import Block, Fmu3, call_status
+from .results import Results
+
+__all__ = ["run", "save_restore_rerun", "CoSimulation", "CoSimState", "Results", "Fmu3",
+           "Block", "call_status", "law_value", "n_steps", "LAW_NAMES"]
+__version__ = "0.1.0"

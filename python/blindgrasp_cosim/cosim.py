@@ -1,0 +1,359 @@
+"""The co-simulation master: BlindGraspController FMU + HandObjectPlant FMU.
+
+Coupling (the same as the Rust runner, ``grasp-runner``):
+
+* integer ticks: ``t_k = t0 + k*T_s`` (never accumulated), communication step
+  ``h_k = t_{k+1} - t_k``; ``N = floor((t_end - t0)/T_s + 1e-9)`` steps, ``N + 1``
+  recorded rows (the tick at ``t_end`` is computed and recorded, not stepped over);
+* per tick: read the plant's outputs at ``t_k`` → controller tick (Event Mode,
+  ``fmi3SetClock(joints_clock, contacts_clock)``, set ``q``, ``n_g``, ``p_fc``,
+  ``contact_valid``, get ``tau`` while the clocks are active,
+  ``fmi3UpdateDiscreteStates`` until settled, ``fmi3EnterStepMode``) → record →
+  set ``tau`` on the plant → ``fmi3DoStep`` plant, then controller, over
+  ``[t_k, t_{k+1}]``. **Gauss–Seidel**, controller first: the plant integrates
+  each interval with the torque computed from its own outputs at its start.
+* T_s: ``fmi3GetIntervalDecimal(joints_clock)`` in Initialization Mode, checked
+  against the ``sample_period`` parameter (fmpy's ``read_model_description``
+  leaves ``intervalDecimal`` None for a ``fixed`` clock).
+"""
+
+from __future__ import annotations
+
+import math
+from typing import Mapping
+
+import numpy as np
+
+from .fmu import Fmu3
+from .results import Results
+
+LAWS = {"conventional-centroid": 0, "conventional-gfo": 1, "proposed": 2,
+        "centroid": 0, "gfo": 1}
+LAW_NAMES = ["conventional-centroid", "conventional-gfo", "proposed"]
+TICK_TOLERANCE = 1e-9
+
+
+def law_value(law) -> int:
+    """``law`` parameter value from 0/1/2 or a name."""
+    if isinstance(law, (int, np.integer)):
+        return int(law)
+    s = str(law).strip().lower()
+    if s.isdigit():
+        return int(s)
+    if s not in LAWS:
+        raise ValueError(f"unknown law {law!r}: use 0/1/2 or {LAW_NAMES}")
+    return LAWS[s]
+
+
+def n_steps(t0: float, period: float, t_end: float) -> int:
+    """Communication steps of the tick grid (same rule as the Rust runner)."""
+    if not (math.isfinite(period) and period > 0):
+        raise ValueError(f"sample period must be finite and > 0, got {period}")
+    if not (t_end >= t0):
+        raise ValueError(f"need t0 <= t_end, got {t0}, {t_end}")
+    return int(math.floor((t_end - t0) / period + TICK_TOLERANCE))
+
+
+class CoSimState:
+    """A saved state of the pair (both FMU states, the tick, the recording length)."""
+
+    def __init__(self, k, controller_state, plant_state, tau):
+        self.k = k
+        self.controller_state = controller_state
+        self.plant_state = plant_state
+        self.tau = tau.copy()
+
+
+class CoSimulation:
+    """The pair of FMUs, initialised and stepped tick by tick.
+
+    Parameters
+    ----------
+    controller_fmu, plant_fmu : str
+        Paths of ``BlindGraspController.fmu`` and ``HandObjectPlant.fmu``.
+    scenario : str or None
+        The plant's ``scenario`` (a built-in name or a file path); None = default.
+    law : int or str or None
+        The controller's ``law``: 0/"conventional-centroid", 1/"conventional-gfo",
+        2/"proposed"; None = the FMU default.
+    friction_enforced : bool or None
+        The plant's ``friction_enforced`` (False = the paper's no-slip method).
+    controller_parameters, plant_parameters : dict
+        Further parameters by name (scalars broadcast to arrays).
+    parameters : dict
+        Parameters routed by name: to the controller if it has a variable of that
+        name, else to the plant (a name in both goes to both, e.g. none today).
+    t0, t_end : float
+    logging_on : bool
+        ``loggingOn`` of both instances; messages in ``.controller.log``/``.plant.log``.
+    """
+
+    def __init__(self, controller_fmu, plant_fmu, scenario: str | None = "paper-sim",
+                 law=None, friction_enforced: bool | None = False,
+                 controller_parameters: Mapping | None = None,
+                 plant_parameters: Mapping | None = None,
+                 parameters: Mapping | None = None,
+                 t0: float = 0.0, t_end: float = 15.0, logging_on: bool = False):
+        self.controller = Fmu3(controller_fmu, "controller", event_mode_used=True,
+                               logging_on=logging_on)
+        self.plant = Fmu3(plant_fmu, "plant", logging_on=logging_on)
+        c, p = self.controller, self.plant
+        self.t0, self.t_end = float(t0), float(t_end)
+
+        # -- resolve names once --------------------------------------------------
+        self.m = c.size("q")
+        self.n = c.size("contact_valid")
+        for name, fmu, size in (("tau", c, self.m), ("tau", p, self.m), ("q", p, self.m),
+                                ("p_fc", c, 3 * self.n), ("p_fc", p, 3 * self.n),
+                                ("contact_valid", p, self.n), ("n_g", c, 3), ("n_g", p, 3)):
+            if fmu.size(name) != size:
+                raise ValueError(f"{fmu.model_identifier}.{name}: size {fmu.size(name)}, expected {size}")
+        self._c_in_f64 = c.block(["q", "n_g", "p_fc"])
+        self._c_in_bool = c.block(["contact_valid"])
+        self._c_tau = c.block(["tau"])
+        self._p_tau = p.block(["tau"])
+        self._clocks = ["joints_clock", "contacts_clock"]
+
+        # -- recorded signals: time, tick, controller.tau, controller outputs that
+        #    are not clocked, plant outputs; each group sorted by value reference.
+        columns = ["time", "tick"]
+        columns += [f"controller.tau[{i}]" for i in range(self.m)]
+        self._blocks = []  # (fmu, Block, column indices)
+
+        def add_outputs(fmu, prefix, names):
+            by_type = {}
+            for nme in names:
+                t = fmu.variable(nme).type
+                by_type.setdefault("Int64" if t == "Enumeration" else t, []).append(nme)
+            start = len(columns)
+            for nme in names:
+                if fmu.is_array(nme):
+                    columns.extend(f"{prefix}.{nme}[{i}]" for i in range(fmu.size(nme)))
+                else:
+                    columns.append(f"{prefix}.{nme}")
+            # column index of every element, in name order
+            col_of, pos = {}, start
+            for nme in names:
+                col_of[nme] = np.arange(pos, pos + fmu.size(nme))
+                pos += fmu.size(nme)
+            for t, group in by_type.items():
+                b = fmu.block(group)
+                idx = np.concatenate([col_of[g] for g in group])
+                self._blocks.append((fmu, b, idx))
+            return by_type
+
+        add_outputs(c, "controller", c.outputs(clocked=False))
+        p_types = add_outputs(p, "plant", p.outputs())
+        self.columns = columns
+        # the plant's sensor signals inside its output blocks
+        self._p_f64 = next(b for f, b, _ in self._blocks if f is p and b.type == "Float64")
+        self._p_bool = next(b for f, b, _ in self._blocks if f is p and b.type == "Boolean")
+        for needed in ("q", "n_g", "p_fc"):
+            if needed not in self._p_f64.slices:
+                raise ValueError(f"plant output {needed} missing")
+        if "contact_valid" not in self._p_bool.slices:
+            raise ValueError("plant output contact_valid missing")
+        del p_types
+        self._sens = np.concatenate([np.arange(self._p_f64.n_values)[self._p_f64.slices[s]]
+                                     for s in ("q", "n_g", "p_fc")])
+        self._valid = self._p_bool.slices["contact_valid"]
+
+        # -- parameters (Instantiated state) -----------------------------------------
+        if law is not None:
+            c.set("law", law_value(law))
+        if scenario is not None:
+            p.set("scenario", scenario)
+        if friction_enforced is not None:
+            p.set("friction_enforced", bool(friction_enforced))
+        for k, v in (controller_parameters or {}).items():
+            c.set(k, v)
+        for k, v in (plant_parameters or {}).items():
+            p.set(k, v)
+        for k, v in (parameters or {}).items():
+            routed = False
+            if k in c.vars:
+                c.set(k, v)
+                routed = True
+            if k in p.vars:
+                p.set(k, v)
+                routed = True
+            if not routed:
+                raise KeyError(f"parameter {k!r} is in neither FMU")
+
+        # -- initialise ------------------------------------------------------------
+        c.slave.enterInitializationMode(startTime=self.t0, stopTime=self.t_end)
+        ts_param = float(c.get("sample_period"))
+        ts_iv = c.interval_decimal("joints_clock")
+        if ts_iv is not None and not math.isclose(ts_iv, ts_param, rel_tol=1e-12, abs_tol=0.0):
+            raise RuntimeError(f"getIntervalDecimal(joints_clock) = {ts_iv} but sample_period = {ts_param}")
+        self.sample_period = ts_iv if ts_iv is not None else ts_param
+        self.interval_from_fmu = ts_iv is not None
+        c.slave.exitInitializationMode()  # eventModeUsed: now in Event Mode at t0
+        p.slave.enterInitializationMode(startTime=self.t0, stopTime=self.t_end)
+        p.slave.exitInitializationMode()
+        if p.event_mode_used:
+            p.update_discrete_states_until_settled()
+            p.slave.fmi3EnterStepMode(p.slave.component)
+
+        self.n_steps = n_steps(self.t0, self.sample_period, self.t_end)
+        self.data = np.full((self.n_steps + 1, len(columns)), np.nan)
+        self.k = 0  # next tick to compute
+        self._in_event_mode = True
+        self._tau = np.zeros(self.m)
+        self._closed = False
+
+    # -- the loop ------------------------------------------------------------------
+
+    def time(self, k: int) -> float:
+        return self.t0 + k * self.sample_period
+
+    def _tick(self) -> None:
+        k = self.k
+        c = self.controller
+        f64 = self._p_f64.read()
+        sens = f64[self._sens]
+        pbool = self._p_bool.read()
+        valid = pbool[self._valid]
+        cin, cbool, ctau = self._c_in_f64, self._c_in_bool, self._c_tau
+
+        def io():
+            cin.write(sens)
+            cbool.write(valid)
+            self._tau[:] = ctau.read()
+
+        flags = c.clock_tick(self._clocks, io, in_event_mode=self._in_event_mode)
+        self._in_event_mode = False
+        if flags[1]:
+            raise RuntimeError(f"controller asked to terminate at t = {self.time(k)}")
+        row = self.data[k]
+        row[0] = self.time(k)
+        row[1] = k
+        row[2:2 + self.m] = self._tau
+        for fmu, b, idx in self._blocks:
+            if b is self._p_f64:
+                row[idx] = f64
+            elif b is self._p_bool:
+                row[idx] = pbool
+            else:
+                row[idx] = b.read()
+
+    def _step(self) -> None:
+        k = self.k
+        t = self.time(k)
+        h = self.time(k + 1) - t
+        self._p_tau.write(self._tau)  # Gauss–Seidel: the plant gets tau_k first
+        for fmu in (self.plant, self.controller):
+            _, terminate, early, last = fmu.do_step(t, h)
+            if terminate or early:
+                raise RuntimeError(f"{fmu.model_identifier}: doStep at t = {t} asked to terminate "
+                                   f"({terminate}) or returned early ({early}) at {last}")
+
+    def advance_to_tick(self, k_stop: int) -> None:
+        """Compute ticks up to (excluding) ``k_stop``, stepping after each, so that
+        both FMUs end in Step Mode at ``t_{k_stop}`` (``k_stop <= n_steps``)."""
+        if not (self.k <= k_stop <= self.n_steps):
+            raise ValueError(f"cannot advance from tick {self.k} to {k_stop} (n_steps {self.n_steps})")
+        while self.k < k_stop:
+            self._tick()
+            self._step()
+            self.k += 1
+
+    def tick_of(self, t: float) -> int:
+        """The tick at (or just before) time t."""
+        return min(self.n_steps, n_steps(self.t0, self.sample_period, max(t, self.t0)))
+
+    def run(self) -> Results:
+        """Run to ``t_end`` (including the last tick) and return the results."""
+        self.advance_to_tick(self.n_steps)
+        if self.k == self.n_steps:
+            self._tick()
+            self.k += 1
+        return self.results()
+
+    def results(self) -> Results:
+        return Results(self.columns, self.data[: self.k].copy())
+
+    # -- FMU state ---------------------------------------------------------------------
+
+    def save_state(self) -> CoSimState:
+        """Save both FMU states between ticks (both in Step Mode at ``t_k``)."""
+        for f in (self.controller, self.plant):
+            if not f.can_get_and_set_fmu_state:
+                raise RuntimeError(f"{f.model_identifier} does not declare canGetAndSetFMUState")
+        if self._in_event_mode or self.k > self.n_steps:
+            raise RuntimeError("save_state only between ticks, before the end")
+        return CoSimState(self.k, self.controller.slave.getFMUState(),
+                          self.plant.slave.getFMUState(), self._tau)
+
+    def restore_state(self, s: CoSimState) -> None:
+        """Restore a saved state; the recording is cut back to its tick."""
+        self.controller.slave.setFMUState(s.controller_state)
+        self.plant.slave.setFMUState(s.plant_state)
+        self.data[s.k:] = np.nan
+        self.k = s.k
+        self._tau[:] = s.tau
+        self._in_event_mode = False
+
+    def free_state(self, s: CoSimState) -> None:
+        self.controller.slave.freeFMUState(s.controller_state)
+        self.plant.slave.freeFMUState(s.plant_state)
+
+    # -- lifetime --------------------------------------------------------------------
+
+    def close(self) -> None:
+        if self._closed:
+            return
+        self._closed = True
+        for f in (self.controller, self.plant):
+            try:
+                f.terminate()
+            except Exception:
+                pass
+            f.free()
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc):
+        self.close()
+        return False
+
+
+def run(controller_fmu, plant_fmu, scenario: str | None = "paper-sim", law="proposed",
+        friction_enforced: bool | None = False, t_end: float = 15.0,
+        parameters: Mapping | None = None, controller_parameters: Mapping | None = None,
+        plant_parameters: Mapping | None = None, t0: float = 0.0,
+        logging_on: bool = False) -> Results:
+    """Co-simulate the pair from ``t0`` to ``t_end`` and return every output.
+
+    Example::
+
+        from blindgrasp_cosim import run
+        r = run("target/fmu/BlindGraspController.fmu", "target/fmu/HandObjectPlant.fmu",
+                scenario="paper-sim", law="proposed", friction_enforced=False, t_end=15.0,
+                parameters={"epsilon": 0.3})
+        beta = r["plant.required_friction"]        # (N+1, n) array
+        e = r["controller.task_error"]             # (N+1, 6)
+        r.to_csv("out/proposed.csv")
+    """
+    with CoSimulation(controller_fmu, plant_fmu, scenario=scenario, law=law,
+                      friction_enforced=friction_enforced, parameters=parameters,
+                      controller_parameters=controller_parameters,
+                      plant_parameters=plant_parameters, t0=t0, t_end=t_end,
+                      logging_on=logging_on) as cs:
+        return cs.run()
+
+
+def save_restore_rerun(controller_fmu, plant_fmu, t_save: float = 5.0, **kwargs):
+    """Run to ``t_save``, save both FMU states, run on to ``t_end`` (result A),
+    restore, rerun to ``t_end`` (result B). Returns ``(A, B, k_save)``; A and B
+    should be identical."""
+    with CoSimulation(controller_fmu, plant_fmu, **kwargs) as cs:
+        k_save = cs.tick_of(t_save)
+        cs.advance_to_tick(k_save)
+        state = cs.save_state()
+        a = cs.run()
+        cs.restore_state(state)
+        b = cs.run()
+        cs.free_state(state)
+        return a, b, k_save

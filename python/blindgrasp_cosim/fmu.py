@@ -1,0 +1,300 @@
+"""One FMI 3.0 Co-Simulation instance over fmpy's low-level ``FMU3Slave`` API.
+
+:class:`Fmu3` adds what a master needs on top of ``FMU3Slave``: variables by
+name, array sizes, *blocks* (several variables of one type read or written in a
+single ``fmi3Get*``/``fmi3Set*`` call into a preallocated ctypes buffer, viewed
+as a numpy array: this keeps the per-tick Python overhead low), clocks, the
+spec's call sequence at a clock tick (:meth:`Fmu3.clock_tick`), FMU state and
+the FMU's log messages (collected in :attr:`Fmu3.log`).
+
+fmpy raises :class:`fmpy.fmi1.FMICallException` (with ``.function`` and
+``.status``) whenever a call returns Discard, Error or Fatal; this module lets
+it propagate. :func:`call_status` turns a call into its status code, for tests
+that provoke errors on purpose.
+"""
+
+from __future__ import annotations
+
+import ctypes
+import math
+import shutil
+from typing import Callable, Iterable, Sequence
+
+import numpy as np
+from fmpy import extract, read_model_description
+from fmpy.fmi1 import FMICallException
+from fmpy.fmi3 import FMU3Slave, fmi3Boolean, fmi3Clock, fmi3Float64, fmi3ValueReference
+
+#: ctypes element type, fmpy raw function name suffix, numpy dtype, per FMI type
+_TYPES = {
+    "Float32": (ctypes.c_float, "Float32", np.float32),
+    "Float64": (ctypes.c_double, "Float64", np.float64),
+    "Int8": (ctypes.c_int8, "Int8", np.int8),
+    "UInt8": (ctypes.c_uint8, "UInt8", np.uint8),
+    "Int16": (ctypes.c_int16, "Int16", np.int16),
+    "UInt16": (ctypes.c_uint16, "UInt16", np.uint16),
+    "Int32": (ctypes.c_int32, "Int32", np.int32),
+    "UInt32": (ctypes.c_uint32, "UInt32", np.uint32),
+    "Int64": (ctypes.c_int64, "Int64", np.int64),
+    "UInt64": (ctypes.c_uint64, "UInt64", np.uint64),
+    "Enumeration": (ctypes.c_int64, "Int64", np.int64),
+    "Boolean": (fmi3Boolean, "Boolean", np.bool_),
+}
+
+#: FMI status codes
+OK, WARNING, DISCARD, ERROR, FATAL = range(5)
+
+MAX_EVENT_ITERATIONS = 100
+
+
+def call_status(fn: Callable[[], object]) -> int:
+    """Run ``fn`` and return the FMI status it produced (0 if it did not raise)."""
+    try:
+        fn()
+    except FMICallException as e:
+        return int(e.status)
+    return OK
+
+
+def variable_size(v) -> int:
+    """Flattened number of elements of an fmpy ``ModelVariable``."""
+    n = 1
+    for d in v.dimensions or []:
+        if d.start is not None:
+            n *= int(d.start)
+        elif d.variable is not None and d.variable.start is not None:
+            n *= int(d.variable.start)
+        else:
+            raise ValueError(f"{v.name}: cannot size dimension {d}")
+    return n
+
+
+class Block:
+    """Variables of one FMI type, read/written with one call each.
+
+    ``values`` is a numpy view on the ctypes buffer: valid until the next
+    :meth:`read` (copy it to keep it).
+    """
+
+    def __init__(self, fmu: "Fmu3", names: Sequence[str]):
+        if not names:
+            raise ValueError("empty block")
+        vs = [fmu.variable(n) for n in names]
+        types = {("Int64" if v.type == "Enumeration" else v.type) for v in vs}
+        if len(types) != 1:
+            raise ValueError(f"mixed types in one block: {names} {types}")
+        t = types.pop()
+        if t not in _TYPES:
+            raise TypeError(f"{names}: type {t} has no block access")
+        ctype, suffix, dtype = _TYPES[t]
+        self.type = t
+        self.names = list(names)
+        self.sizes = [variable_size(v) for v in vs]
+        self.n_values = sum(self.sizes)
+        self._vrs = (fmi3ValueReference * len(vs))(*[v.valueReference for v in vs])
+        self._n_vrs = len(vs)
+        self._buf = (ctype * self.n_values)()
+        self.values = np.ctypeslib.as_array(self._buf) if t != "Boolean" else None
+        self._get = getattr(fmu.slave, "fmi3Get" + suffix)
+        self._set = getattr(fmu.slave, "fmi3Set" + suffix)
+        self._fmu = fmu
+        offs = np.cumsum([0] + self.sizes)
+        #: name -> slice into the block's values
+        self.slices = {n: slice(int(offs[i]), int(offs[i + 1])) for i, n in enumerate(names)}
+
+    def read(self) -> np.ndarray:
+        """One ``fmi3Get<Type>`` for all variables; returns the values."""
+        self._get(self._fmu.slave.component, self._vrs, self._n_vrs, self._buf, self.n_values)
+        if self.values is None:  # Boolean: ctypes c_bool array → numpy bool copy
+            return np.array(self._buf[:], dtype=np.bool_)
+        return self.values
+
+    def write(self, values) -> None:
+        """One ``fmi3Set<Type>`` for all variables (``values``: n_values elements)."""
+        if len(values) != self.n_values:
+            raise ValueError(f"{self.names}: {len(values)} values for {self.n_values} elements")
+        if self.values is None:
+            for i, x in enumerate(values):
+                self._buf[i] = bool(x)
+        else:
+            self.values[:] = values
+        self._set(self._fmu.slave.component, self._vrs, self._n_vrs, self._buf, self.n_values)
+
+
+class Fmu3:
+    """An extracted, instantiated FMI 3.0 Co-Simulation FMU.
+
+    Parameters
+    ----------
+    path : str
+        The ``.fmu`` file.
+    instance_name : str
+    event_mode_used : bool or None
+        ``eventModeUsed``; ``None`` = the FMU's ``hasEventMode``.
+    logging_on : bool
+        ``loggingOn``; messages are appended to :attr:`log` (and printed if
+        ``print_log``).
+    """
+
+    def __init__(self, path, instance_name: str, event_mode_used: bool | None = None,
+                 logging_on: bool = False, print_log: bool = False):
+        self.path = str(path)
+        self.md = read_model_description(self.path)
+        cs = self.md.coSimulation
+        if cs is None:
+            raise ValueError(f"{path}: no CoSimulation interface")
+        self.model_identifier = cs.modelIdentifier
+        self.has_event_mode = bool(cs.hasEventMode)
+        self.can_get_and_set_fmu_state = bool(cs.canGetAndSetFMUState)
+        self.event_mode_used = self.has_event_mode if event_mode_used is None else event_mode_used
+        self.vars = {v.name: v for v in self.md.modelVariables}
+        self.log: list[tuple[int, str, str]] = []
+        self._print_log = print_log
+        self._unzipdir = extract(self.path)
+        self.slave = FMU3Slave(guid=self.md.guid, unzipDirectory=self._unzipdir,
+                               modelIdentifier=self.model_identifier, instanceName=instance_name)
+        self.slave.instantiate(loggingOn=logging_on, eventModeUsed=self.event_mode_used,
+                               logMessage=self._on_log)
+        self._freed = False
+
+    # -- logging ---------------------------------------------------------------
+
+    def _on_log(self, env, status, category, message):
+        cat = category.decode("utf-8", "replace") if category else ""
+        msg = message.decode("utf-8", "replace") if message else ""
+        self.log.append((int(status), cat, msg))
+        if self._print_log:
+            print(f"[{self.slave.instanceName}:{status}:{cat}] {msg}")
+
+    # -- variables ---------------------------------------------------------------
+
+    def variable(self, name: str):
+        try:
+            return self.vars[name]
+        except KeyError:
+            raise KeyError(f"{self.model_identifier}: no variable named {name!r}") from None
+
+    def vr(self, name: str) -> int:
+        return self.variable(name).valueReference
+
+    def size(self, name: str) -> int:
+        return variable_size(self.variable(name))
+
+    def is_array(self, name: str) -> bool:
+        return bool(self.variable(name).dimensions)
+
+    def block(self, names: Sequence[str]) -> Block:
+        return Block(self, names)
+
+    def get(self, name: str):
+        """Read one variable (numpy array for arrays, a scalar otherwise)."""
+        v = self.variable(name)
+        if v.type == "String":
+            return self.slave.getString([v.valueReference])[0]
+        if v.type == "Clock":
+            return bool(self.slave.getClock([v.valueReference])[0])
+        vals = Block(self, [name]).read().copy()
+        return vals if v.dimensions else vals[0].item()
+
+    def set(self, name: str, value) -> None:
+        """Set one variable from a Python value (scalars broadcast to arrays)."""
+        v = self.variable(name)
+        if v.type == "String":
+            self.slave.setString([v.valueReference], [str(value)])
+            return
+        n = variable_size(v)
+        if isinstance(value, str) and v.type == "Boolean":
+            value = value.strip().lower() in ("1", "true", "yes", "on")
+        arr = np.atleast_1d(np.asarray(value))
+        if arr.size == 1 and n > 1:
+            arr = np.full(n, arr.item())
+        Block(self, [name]).write(arr.ravel())
+
+    def outputs(self, clocked: bool | None = None, numeric_only: bool = True) -> list[str]:
+        """Output names sorted by value reference; ``clocked`` filters by having clocks."""
+        out = []
+        for v in sorted(self.md.modelVariables, key=lambda v: v.valueReference):
+            if v.causality != "output":
+                continue
+            if numeric_only and v.type not in _TYPES:
+                continue
+            if clocked is not None and bool(v.clocks) != clocked:
+                continue
+            out.append(v.name)
+        return out
+
+    # -- clocks and modes ----------------------------------------------------------
+
+    def interval_decimal(self, clock: str) -> float | None:
+        """``fmi3GetIntervalDecimal`` of one clock (Initialization Mode for ``fixed``);
+        None if the FMU refuses."""
+        vrs = (fmi3ValueReference * 1)(self.vr(clock))
+        iv = (fmi3Float64 * 1)()
+        q = (ctypes.c_int * 1)()
+        try:
+            self.slave.getIntervalDecimal(vrs, iv, q)
+        except FMICallException:
+            return None
+        return float(iv[0])
+
+    def set_clocks(self, names: Iterable[str]) -> None:
+        names = list(names)
+        vrs = (fmi3ValueReference * len(names))(*[self.vr(n) for n in names])
+        on = (fmi3Clock * len(names))(*([True] * len(names)))
+        self.slave.fmi3SetClock(self.slave.component, vrs, len(names), on)
+
+    def update_discrete_states_until_settled(self, max_iterations: int = MAX_EVENT_ITERATIONS):
+        """``fmi3UpdateDiscreteStates`` until ``discreteStatesNeedUpdate`` is false.
+        Returns fmpy's flag tuple of the last call."""
+        for _ in range(max_iterations):
+            flags = self.slave.updateDiscreteStates()
+            if not flags[0] or flags[1]:
+                return flags
+        raise RuntimeError(f"{self.model_identifier}: event iteration did not settle "
+                           f"in {max_iterations} calls")
+
+    def clock_tick(self, clocks: Sequence[str], io: Callable[[], None], in_event_mode: bool = False):
+        """The spec's call sequence at a clock tick (docs/fmi.md):
+        ``fmi3EnterEventMode`` (skipped if ``in_event_mode``, i.e. right after
+        ``fmi3ExitInitializationMode``), ``fmi3SetClock(clocks)``, ``io()`` (set the
+        clocked inputs, get the clocked outputs while the clocks are active),
+        ``fmi3UpdateDiscreteStates`` until settled, ``fmi3EnterStepMode``.
+        Returns the last update flags."""
+        s = self.slave
+        if not in_event_mode:
+            s.fmi3EnterEventMode(s.component)
+        if clocks:
+            self.set_clocks(clocks)
+        io()
+        flags = self.update_discrete_states_until_settled()
+        s.fmi3EnterStepMode(s.component)
+        return flags
+
+    def do_step(self, t: float, h: float):
+        """``fmi3DoStep(t, h, noSetFMUStatePriorToCurrentPoint=False)`` (False: the
+        master may restore earlier states). Returns fmpy's tuple."""
+        return self.slave.doStep(t, h, noSetFMUStatePriorToCurrentPoint=False)
+
+    # -- lifetime --------------------------------------------------------------------
+
+    def terminate(self) -> None:
+        self.slave.terminate()
+
+    def free(self) -> None:
+        if self._freed:
+            return
+        self._freed = True
+        try:
+            self.slave.freeInstance()
+        finally:
+            shutil.rmtree(self._unzipdir, ignore_errors=True)
+
+    def __del__(self):
+        try:
+            self.free()
+        except Exception:
+            pass
+
+
+def nan_to_none(x: float):
+    return None if x is None or (isinstance(x, float) and math.isnan(x)) else x
