@@ -16,6 +16,7 @@
 #![allow(non_snake_case)]
 
 pub mod controller;
+pub mod demo;
 pub mod error;
 pub mod friction;
 pub mod geometry;

@@ -110,7 +110,8 @@ fn huge_margin_gives_margin_relaxed_every_time() {
     }
 }
 
-/// ĝ alone outside the torque box: nothing can hold (18) → Failed, z = 0.
+/// ĝ such that (18) would need pulling contact forces (f_n ≈ −100 N): no z in the
+/// friction cones can hold the torque box → Failed(TorqueBoxInfeasible), z = 0.
 #[test]
 fn gravity_outside_box_fails_with_status() {
     let n = 3;
@@ -118,7 +119,11 @@ fn gravity_outside_box_fails_with_status() {
     let mut rng = Rng(5);
     for _ in 0..50 {
         let (mut g, R, W) = setup(&mut rng, n);
-        g.g_hat[rng.next_u64() as usize % (3 * n)] = 0.5;
+        for i in 0..n {
+            let Ji = g.J_h.view((3 * i, 3 * i), (3, 3)).into_owned();
+            let gi = Ji.transpose() * R[i] * Vector3::new(0.0, 0.0, 100.0);
+            g.g_hat.fixed_rows_mut::<3>(3 * i).copy_from(&gi);
+        }
         let u_m = random_um(&mut rng, 1.0);
         let rep = q.solve(&W, &R, &g.J_h, &g.g_hat, &u_m);
         assert_eq!(rep.status, QpStatus::Failed(QpFailure::TorqueBoxInfeasible), "{rep:?}");

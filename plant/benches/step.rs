@@ -11,13 +11,16 @@ fn bench(c: &mut Criterion) {
     let mut inp = PlantInput::zeros(sc.model.n_joints());
     let mut st = sc.initial.clone();
     hold.torques(&sc.model, &mut st, &mut inp.u_Nm).unwrap();
-    c.bench_function("paper-sim one 3 ms period (3 contacts, 4 RK4 substeps)", |b| {
-        b.iter(|| {
-            let mut s = sc.initial.clone();
-            sc.model.step(&mut s, black_box(&inp), dt).unwrap();
-            black_box(s.object.p_P_m)
-        })
-    });
+    c.bench_function(
+        "paper-sim one 3 ms period (3 contacts, 4 RK4 substeps)",
+        |b| {
+            b.iter(|| {
+                let mut s = sc.initial.clone();
+                sc.model.step(&mut s, black_box(&inp), dt).unwrap();
+                black_box(s.object.p_P_m)
+            })
+        },
+    );
     let mut g = c.benchmark_group("paper-sim 15 s");
     g.sample_size(10);
     g.bench_function("15 s held by the joint-space holding controller", |b| {

@@ -24,9 +24,9 @@
 use hand_model::{HandModel, IkOptions};
 use nalgebra::{Matrix3, Rotation3, UnitQuaternion, Vector3};
 
+use crate::PlantError;
 use crate::contact::ContactParams;
 use crate::object::{ObjectState, Shape};
-use crate::PlantError;
 
 /// R_pa = R_x(γ1) R_y(γ2) R_z(γ3) of (7).
 pub fn rot_xyz(g: &Vector3<f64>) -> Matrix3<f64> {
@@ -154,10 +154,14 @@ pub fn solve_grasp(
     let s = spec.finger_spacing_m;
     let f = spec.normal_force_N;
     if !(s.is_finite() && s > 0.0) {
-        return Err(PlantError::Config("grasp.finger_spacing_m: must be > 0".into()));
+        return Err(PlantError::Config(
+            "grasp.finger_spacing_m: must be > 0".into(),
+        ));
     }
     if !(f.is_finite() && f > 0.0) {
-        return Err(PlantError::Config("grasp.normal_force_N: must be > 0".into()));
+        return Err(PlantError::Config(
+            "grasp.normal_force_N: must be > 0".into(),
+        ));
     }
     let pf = spec.paper_frame;
     let R_pa = pf.R_palm_paper * rot_xyz(&spec.task_orientation_rad); // task frame in the palm frame
@@ -176,7 +180,9 @@ pub fn solve_grasp(
                 c.y = rel.y;
                 c.z = rel.z;
             }
-            let R_PO = R_pa * Rotation3::from_axis_angle(&Vector3::z_axis(), std::f64::consts::FRAC_PI_2).into_inner();
+            let R_PO = R_pa
+                * Rotation3::from_axis_angle(&Vector3::z_axis(), std::f64::consts::FRAC_PI_2)
+                    .into_inner();
             (a, c, R_PO, f3)
         }
         Shape::Sphere { radius_m } => {
@@ -228,10 +234,7 @@ pub fn solve_grasp(
     let (pa_ach, R_ach, ga_palm) = task_frame(&tips);
     let ga_ach = euler_xyz(&(pf.R_palm_paper.transpose() * R_ach));
     let p_o = p_a + R_pa * c_A;
-    let object = ObjectState::at_rest(
-        p_o,
-        UnitQuaternion::from_matrix(&R_PO),
-    );
+    let object = ObjectState::at_rest(p_o, UnitQuaternion::from_matrix(&R_PO));
     let lim = hand.joint_limits();
     let margin = sol
         .q
@@ -247,7 +250,11 @@ pub fn solve_grasp(
             // contact normal from the tip centre towards the object
             let n_c = match *shape {
                 Shape::Box { .. } => {
-                    if i < 2 { -R_pa.column(0).into_owned() } else { R_pa.column(0).into_owned() }
+                    if i < 2 {
+                        -R_pa.column(0).into_owned()
+                    } else {
+                        R_pa.column(0).into_owned()
+                    }
                 }
                 Shape::Sphere { .. } => (p_o - fr.p_t_P).normalize(),
             };

@@ -3,7 +3,7 @@
 //! tests of the contact model and the integrators.
 
 use hand_model::{HandModel, HandWorkspace};
-use nalgebra::{DMatrix, DVector, Isometry3, Matrix3, Vector3};
+use nalgebra::{DVector, Isometry3, Matrix3, Vector3};
 
 use crate::PlantError;
 
@@ -75,7 +75,6 @@ impl HandKind {
 #[derive(Debug, Clone)]
 pub(crate) struct HandScratch {
     pub ws: Option<HandWorkspace>,
-    pub M: DMatrix<f64>,
     pub c: DVector<f64>,
     pub g: DVector<f64>,
 }
@@ -88,7 +87,6 @@ impl HandScratch {
                 HandKind::Allegro(h) => Some(h.workspace()),
                 HandKind::PointFingers(_) => None,
             },
-            M: DMatrix::zeros(m, m),
             c: DVector::zeros(m),
             g: DVector::zeros(m),
         }
@@ -96,7 +94,11 @@ impl HandScratch {
 }
 
 /// Forward kinematics into the scratch.
-pub(crate) fn kinematics(hand: &HandKind, q: &[f64], hs: &mut HandScratch) -> Result<(), PlantError> {
+pub(crate) fn kinematics(
+    hand: &HandKind,
+    q: &[f64],
+    hs: &mut HandScratch,
+) -> Result<(), PlantError> {
     if let HandKind::Allegro(h) = hand {
         h.forward_kinematics(q, hs.ws.as_mut().expect("allegro workspace"))?;
     }
@@ -135,7 +137,13 @@ pub(crate) fn point_jacobian(
         HandKind::Allegro(h) => {
             let mut Jv = Matrix3::zeros();
             let mut Jw = Matrix3::zeros();
-            h.distal_point_jacobian(hs.ws.as_ref().expect("allegro workspace"), i, p_P, &mut Jv, &mut Jw);
+            h.distal_point_jacobian(
+                hs.ws.as_ref().expect("allegro workspace"),
+                i,
+                p_P,
+                &mut Jv,
+                &mut Jw,
+            );
             Jv
         }
         HandKind::PointFingers(_) => Matrix3::identity(),
@@ -156,23 +164,12 @@ pub(crate) fn joint_accelerations(
 ) -> Result<(), PlantError> {
     match hand {
         HandKind::Allegro(h) => {
-            let ws = hs.ws.as_mut().expect("allegro workspace");
-            h.mass_matrix(ws, &mut hs.M);
-            h.coriolis(ws, qd, &mut hs.c);
-            h.gravity_torques(ws, g_P, &mut hs.g);
+            let ws = hs.ws.as_ref().expect("allegro workspace");
             for j in 0..tau.len() {
-                tau[j] -= hs.c[j] + hs.g[j] + b * qd[j];
+                tau[j] -= b * qd[j];
             }
-            for i in 0..tau.len() / 3 {
-                let k = 3 * i;
-                let Mi = hs.M.fixed_view::<3, 3>(k, k).into_owned();
-                let rhs = Vector3::new(tau[k], tau[k + 1], tau[k + 2]);
-                let a = Mi
-                    .cholesky()
-                    .ok_or(PlantError::Diverged("hand mass matrix not positive definite"))?
-                    .solve(&rhs);
-                qdd[k..k + 3].copy_from_slice(a.as_slice());
-            }
+            h.forward_dynamics(ws, qd, tau, g_P, &mut hs.c)?;
+            qdd.copy_from_slice(hs.c.as_slice());
         }
         HandKind::PointFingers(p) => {
             for j in 0..tau.len() {

@@ -19,6 +19,8 @@
 //! No FMI here. SI units inside; units are in names at the boundaries.
 
 #![allow(non_snake_case)]
+// Index loops mirror the equations (state component j, stage l).
+#![allow(clippy::needless_range_loop)]
 
 pub mod contact;
 pub mod grasp;

@@ -24,7 +24,11 @@ pub enum WrenchEvent {
     /// w for t ≥ t_s (the paper: w_e = (0, 0, −1, 0, 0, 0) N, a step at t = 0).
     Step { t_s: f64, w: Vector6<f64> },
     /// Linear ramp from 0 at t0_s to w at t1_s, held afterwards.
-    Ramp { t0_s: f64, t1_s: f64, w: Vector6<f64> },
+    Ramp {
+        t0_s: f64,
+        t1_s: f64,
+        w: Vector6<f64>,
+    },
 }
 
 /// Integrator of [`PlantModel::step`].
@@ -197,8 +201,10 @@ impl PlantModel {
             }
         }
         match cfg.integrator {
-            Integrator::Rk4Substeps(n) if n == 0 => {
-                return Err(PlantError::Config("integrator.substeps: must be >= 1".into()));
+            Integrator::Rk4Substeps(0) => {
+                return Err(PlantError::Config(
+                    "integrator.substeps: must be >= 1".into(),
+                ));
             }
             Integrator::Rk4MaxSubstep(h) if !(h.is_finite() && h > 0.0) => {
                 return Err(PlantError::Config(
@@ -210,7 +216,11 @@ impl PlantModel {
                 atol,
                 h_max_s,
                 h_min_s,
-            } if !(rtol > 0.0 && atol > 0.0 && h_max_s > 0.0 && h_min_s > 0.0 && h_min_s < h_max_s) =>
+            } if !(rtol > 0.0
+                && atol > 0.0
+                && h_max_s > 0.0
+                && h_min_s > 0.0
+                && h_min_s < h_max_s) =>
             {
                 return Err(PlantError::Config(
                     "integrator: dp45 needs rtol, atol, h_max_s > h_min_s > 0".into(),
@@ -380,7 +390,8 @@ impl PlantModel {
         let b = 2 * m;
         let o = &mut st.object;
         o.p_P_m = Vector3::from_column_slice(&x[b..b + 3]);
-        o.q_PO = UnitQuaternion::new_normalize(Quaternion::new(x[b + 3], x[b + 4], x[b + 5], x[b + 6]));
+        o.q_PO =
+            UnitQuaternion::new_normalize(Quaternion::new(x[b + 3], x[b + 4], x[b + 5], x[b + 6]));
         o.v_P_m_per_s = Vector3::from_column_slice(&x[b + 7..b + 10]);
         o.w_P_rad_per_s = Vector3::from_column_slice(&x[b + 10..b + 13]);
         for (i, c) in st.contacts.iter_mut().enumerate() {
@@ -413,7 +424,8 @@ impl PlantModel {
         let cp = &self.cfg.contact;
         let obj = &self.cfg.object;
         let p_o = Vector3::new(x[b], x[b + 1], x[b + 2]);
-        let quat = UnitQuaternion::new_normalize(Quaternion::new(x[b + 3], x[b + 4], x[b + 5], x[b + 6]));
+        let quat =
+            UnitQuaternion::new_normalize(Quaternion::new(x[b + 3], x[b + 4], x[b + 5], x[b + 6]));
         let R = *quat.to_rotation_matrix().matrix();
         let v_o = Vector3::new(x[b + 7], x[b + 8], x[b + 9]);
         let w_o = Vector3::new(x[b + 10], x[b + 11], x[b + 12]);
@@ -462,7 +474,11 @@ impl PlantModel {
             if decide {
                 let ft_norm = f_t.norm();
                 if cp.friction_enforced && ft_norm > cap {
-                    let f_cap = if ft_norm > 0.0 { f_t * (cap / ft_norm) } else { f_t };
+                    let f_cap = if ft_norm > 0.0 {
+                        f_t * (cap / ft_norm)
+                    } else {
+                        f_t
+                    };
                     s_P = (f_cap - v_t * cp.d_t) / cp.k_t;
                     let s_new = R.transpose() * s_P;
                     x[ai..ai + 3].copy_from_slice(s_new.as_slice());
@@ -601,7 +617,9 @@ impl PlantModel {
         dt_s: f64,
     ) -> Result<StepInfo, PlantError> {
         if !(dt_s.is_finite() && dt_s > 0.0) {
-            return Err(PlantError::NonFinite(format!("dt_s = {dt_s} (must be finite and > 0)")));
+            return Err(PlantError::NonFinite(format!(
+                "dt_s = {dt_s} (must be finite and > 0)"
+            )));
         }
         self.check_vec("u_Nm", &input.u_Nm)?;
         if input.w_extra_P.iter().any(|v| !v.is_finite()) {
@@ -661,26 +679,72 @@ impl PlantModel {
             Integrator::Rk4Substeps(_) | Integrator::Rk4MaxSubstep(_) => {
                 let ns = match self.cfg.integrator {
                     Integrator::Rk4Substeps(n) => n,
-                    Integrator::Rk4MaxSubstep(h) => ((dt / h) * (1.0 - 1e-12)).ceil().max(1.0) as usize,
+                    Integrator::Rk4MaxSubstep(h) => {
+                        ((dt / h) * (1.0 - 1e-12)).ceil().max(1.0) as usize
+                    }
                     _ => unreachable!(),
                 };
                 let h = dt / ns as f64;
                 for s in 0..ns {
                     let t = t0 + s as f64 * h;
                     let [k1, k2, k3, k4, ..] = &mut sc.k;
-                    self.eval(t, x, w, u, &mut sc.hs, &mut sc.tau, &mut sc.modes, k1, true, None)?;
+                    self.eval(
+                        t,
+                        x,
+                        w,
+                        u,
+                        &mut sc.hs,
+                        &mut sc.tau,
+                        &mut sc.modes,
+                        k1,
+                        true,
+                        None,
+                    )?;
                     for j in 0..nx {
                         sc.tmp[j] = x[j] + 0.5 * h * k1[j];
                     }
-                    self.eval(t + 0.5 * h, &mut sc.tmp, w, u, &mut sc.hs, &mut sc.tau, &mut sc.modes, k2, false, None)?;
+                    self.eval(
+                        t + 0.5 * h,
+                        &mut sc.tmp,
+                        w,
+                        u,
+                        &mut sc.hs,
+                        &mut sc.tau,
+                        &mut sc.modes,
+                        k2,
+                        false,
+                        None,
+                    )?;
                     for j in 0..nx {
                         sc.tmp[j] = x[j] + 0.5 * h * k2[j];
                     }
-                    self.eval(t + 0.5 * h, &mut sc.tmp, w, u, &mut sc.hs, &mut sc.tau, &mut sc.modes, k3, false, None)?;
+                    self.eval(
+                        t + 0.5 * h,
+                        &mut sc.tmp,
+                        w,
+                        u,
+                        &mut sc.hs,
+                        &mut sc.tau,
+                        &mut sc.modes,
+                        k3,
+                        false,
+                        None,
+                    )?;
                     for j in 0..nx {
                         sc.tmp[j] = x[j] + h * k3[j];
                     }
-                    self.eval(t + h, &mut sc.tmp, w, u, &mut sc.hs, &mut sc.tau, &mut sc.modes, k4, false, None)?;
+                    self.eval(
+                        t + h,
+                        &mut sc.tmp,
+                        w,
+                        u,
+                        &mut sc.hs,
+                        &mut sc.tau,
+                        &mut sc.modes,
+                        k4,
+                        false,
+                        None,
+                    )?;
                     for j in 0..nx {
                         x[j] += h / 6.0 * (k1[j] + 2.0 * k2[j] + 2.0 * k3[j] + k4[j]);
                     }
@@ -700,7 +764,18 @@ impl PlantModel {
                 while t_end - t > 1e-15 * t_end.abs().max(1.0) {
                     let last = h >= t_end - t;
                     let hh = if last { t_end - t } else { h };
-                    self.eval(t, x, w, u, &mut sc.hs, &mut sc.tau, &mut sc.modes, &mut sc.k[0], true, None)?;
+                    self.eval(
+                        t,
+                        x,
+                        w,
+                        u,
+                        &mut sc.hs,
+                        &mut sc.tau,
+                        &mut sc.modes,
+                        &mut sc.k[0],
+                        true,
+                        None,
+                    )?;
                     for s in 1..7 {
                         for j in 0..nx {
                             let mut acc = x[j];
@@ -713,7 +788,18 @@ impl PlantModel {
                         }
                         let (ks, kr) = sc.k.split_at_mut(s);
                         let _ = ks;
-                        self.eval(t + DP_C[s] * hh, &mut sc.tmp, w, u, &mut sc.hs, &mut sc.tau, &mut sc.modes, &mut kr[0], false, None)?;
+                        self.eval(
+                            t + DP_C[s] * hh,
+                            &mut sc.tmp,
+                            w,
+                            u,
+                            &mut sc.hs,
+                            &mut sc.tau,
+                            &mut sc.modes,
+                            &mut kr[0],
+                            false,
+                            None,
+                        )?;
                     }
                     // 5th-order solution is the stage-7 argument (FSAL): tmp
                     let mut err2 = 0.0;
@@ -738,7 +824,11 @@ impl PlantModel {
                         }
                     } else {
                         info.rejected += 1;
-                        let fac = if err.is_finite() { (0.9 * err.powf(-0.2)).clamp(0.1, 0.9) } else { 0.1 };
+                        let fac = if err.is_finite() {
+                            (0.9 * err.powf(-0.2)).clamp(0.1, 0.9)
+                        } else {
+                            0.1
+                        };
                         h = hh * fac;
                         if h < h_min_s {
                             return Err(PlantError::Diverged("dp45 step size below h_min_s"));
@@ -749,7 +839,18 @@ impl PlantModel {
             }
         }
         // end of step: decide modes (return map) and report at t0 + dt
-        self.eval(t0 + dt, x, w, u, &mut sc.hs, &mut sc.tau, &mut sc.modes, &mut sc.k[0], true, Some(&mut sc.reports))?;
+        self.eval(
+            t0 + dt,
+            x,
+            w,
+            u,
+            &mut sc.hs,
+            &mut sc.tau,
+            &mut sc.modes,
+            &mut sc.k[0],
+            true,
+            Some(&mut sc.reports),
+        )?;
         Ok(info)
     }
 
@@ -760,7 +861,11 @@ impl PlantModel {
         out.q.as_mut_slice().copy_from_slice(&st.q);
         out.qd.as_mut_slice().copy_from_slice(&st.qd);
         let g = self.cfg.gravity_P_m_per_s2;
-        out.n_g_P = if g.norm() > 0.0 { g.normalize() } else { Vector3::zeros() };
+        out.n_g_P = if g.norm() > 0.0 {
+            g.normalize()
+        } else {
+            Vector3::zeros()
+        };
         let nz = self.cfg.tactile;
         let noisy = nz.std_m > 0.0 || nz.bias_F_m != Vector3::zeros();
         for i in 0..self.n {
@@ -792,8 +897,19 @@ impl PlantModel {
 
     /// Generalised gravity force g(q) of the hand (for gravity compensation) using the
     /// state's scratch. Allocation-free.
-    pub fn hand_gravity(&self, st: &mut PlantState, q: &[f64], out: &mut [f64]) -> Result<(), PlantError> {
-        hand::gravity_torques(&self.hand, q, &self.cfg.gravity_P_m_per_s2, &mut st.sc.hs, out)
+    pub fn hand_gravity(
+        &self,
+        st: &mut PlantState,
+        q: &[f64],
+        out: &mut [f64],
+    ) -> Result<(), PlantError> {
+        hand::gravity_torques(
+            &self.hand,
+            q,
+            &self.cfg.gravity_P_m_per_s2,
+            &mut st.sc.hs,
+            out,
+        )
     }
 
     /// `out = Σ_i J_v,iᵀ F_i`: joint torques that make finger i push with force `F_P[i]`
@@ -839,9 +955,30 @@ const DP_A: [[f64; 6]; 7] = [
     [1.0 / 5.0, 0.0, 0.0, 0.0, 0.0, 0.0],
     [3.0 / 40.0, 9.0 / 40.0, 0.0, 0.0, 0.0, 0.0],
     [44.0 / 45.0, -56.0 / 15.0, 32.0 / 9.0, 0.0, 0.0, 0.0],
-    [19372.0 / 6561.0, -25360.0 / 2187.0, 64448.0 / 6561.0, -212.0 / 729.0, 0.0, 0.0],
-    [9017.0 / 3168.0, -355.0 / 33.0, 46732.0 / 5247.0, 49.0 / 176.0, -5103.0 / 18656.0, 0.0],
-    [35.0 / 384.0, 0.0, 500.0 / 1113.0, 125.0 / 192.0, -2187.0 / 6784.0, 11.0 / 84.0],
+    [
+        19372.0 / 6561.0,
+        -25360.0 / 2187.0,
+        64448.0 / 6561.0,
+        -212.0 / 729.0,
+        0.0,
+        0.0,
+    ],
+    [
+        9017.0 / 3168.0,
+        -355.0 / 33.0,
+        46732.0 / 5247.0,
+        49.0 / 176.0,
+        -5103.0 / 18656.0,
+        0.0,
+    ],
+    [
+        35.0 / 384.0,
+        0.0,
+        500.0 / 1113.0,
+        125.0 / 192.0,
+        -2187.0 / 6784.0,
+        11.0 / 84.0,
+    ],
 ];
 // b5 − b4
 const DP_E: [f64; 7] = [

@@ -62,7 +62,10 @@ impl ObjectParams {
         let inertia_diag_kgm2 = match inertia {
             Some(i) => {
                 if !i.iter().all(|v| v.is_finite() && *v > 0.0) {
-                    return bad("object.inertia_kgm2", "all three moments must be finite and > 0");
+                    return bad(
+                        "object.inertia_kgm2",
+                        "all three moments must be finite and > 0",
+                    );
                 }
                 // triangle inequality of principal moments
                 if i.x > i.y + i.z + 1e-15 || i.y > i.x + i.z + 1e-15 || i.z > i.x + i.y + 1e-15 {

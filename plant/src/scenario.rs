@@ -17,7 +17,10 @@ use crate::{
 
 /// The embedded scenario files, by name.
 pub const EMBEDDED: [(&str, &str); 3] = [
-    ("paper-sim", include_str!("../../examples/scenarios/paper-sim.toml")),
+    (
+        "paper-sim",
+        include_str!("../../examples/scenarios/paper-sim.toml"),
+    ),
     (
         "experiment-sphere",
         include_str!("../../examples/scenarios/experiment-sphere.toml"),
@@ -137,7 +140,11 @@ pub enum WrenchSection {
     /// (f_x, f_y, f_z, τ_x, τ_y, τ_z) [N, N m] in the paper's frame, at the centre of
     /// mass, from t_s on.
     Step { t_s: f64, w_N_Nm: [f64; 6] },
-    Ramp { t0_s: f64, t1_s: f64, w_N_Nm: [f64; 6] },
+    Ramp {
+        t0_s: f64,
+        t1_s: f64,
+        w_N_Nm: [f64; 6],
+    },
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -268,7 +275,13 @@ impl ScenarioFile {
                 radius_m,
                 mass_kg,
                 inertia_kgm2,
-            } => (Shape::Sphere { radius_m: *radius_m }, *mass_kg, *inertia_kgm2),
+            } => (
+                Shape::Sphere {
+                    radius_m: *radius_m,
+                },
+                *mass_kg,
+                *inertia_kgm2,
+            ),
         };
         let wrap = |e: PlantError| match e {
             PlantError::Config(m) => PlantError::Scenario {
@@ -277,7 +290,8 @@ impl ScenarioFile {
             },
             o => o,
         };
-        let object = ObjectParams::new(shape, mass, inertia.map(Vector3::from), false).map_err(wrap)?;
+        let object =
+            ObjectParams::new(shape, mass, inertia.map(Vector3::from), false).map_err(wrap)?;
         let c = &self.contact;
         let contact = ContactParams {
             mu: c.mu,
@@ -292,10 +306,18 @@ impl ScenarioFile {
         let g = &self.gravity;
         let dir = Vector3::from(g.direction);
         if !(g.acceleration_m_per_s2.is_finite() && g.acceleration_m_per_s2 >= 0.0) {
-            return Err(self.err(label, "gravity.acceleration_m_per_s2", "must be finite and >= 0"));
+            return Err(self.err(
+                label,
+                "gravity.acceleration_m_per_s2",
+                "must be finite and >= 0",
+            ));
         }
         if !(dir.iter().all(|v| v.is_finite()) && dir.norm() > 0.0) {
-            return Err(self.err(label, "gravity.direction", "must be a finite non-zero vector"));
+            return Err(self.err(
+                label,
+                "gravity.direction",
+                "must be a finite non-zero vector",
+            ));
         }
         let Rp = self.paper_frame.frame().R_palm_paper;
         let rot6 = |w: &[f64; 6]| {
@@ -428,18 +450,19 @@ impl Scenario {
             file: label.into(),
             msg: format!("hand: {e}"),
         })?;
-        let grasp = solve_grasp(&hand, &cfg.object.shape, &cfg.contact, &file.grasp_spec()).map_err(|e| {
-            PlantError::Scenario {
+        let grasp = solve_grasp(&hand, &cfg.object.shape, &cfg.contact, &file.grasp_spec())
+            .map_err(|e| PlantError::Scenario {
                 file: label.into(),
                 msg: match e {
                     PlantError::Config(m) => m,
                     o => o.to_string(),
                 },
+            })?;
+        let model = PlantModel::new(cfg, HandKind::Allegro(Box::new(hand))).map_err(|e| {
+            PlantError::Scenario {
+                file: label.into(),
+                msg: e.to_string(),
             }
-        })?;
-        let model = PlantModel::new(cfg, HandKind::Allegro(Box::new(hand))).map_err(|e| PlantError::Scenario {
-            file: label.into(),
-            msg: e.to_string(),
         })?;
         let nj = model.n_joints();
         let initial = model.initial_state(&grasp.q, &vec![0.0; nj], grasp.object)?;

@@ -121,7 +121,9 @@ fn hold_drift(enforced: bool) -> (f64, f64, f64) {
 #[test]
 fn static_pinch_inside_the_cones_holds_without_creep() {
     let (drift, rel, beta) = hold_drift(true);
-    println!("drift after 1 s settling: object {drift:.3e} m, object vs fingertips {rel:.3e} m, beta max {beta:.3}");
+    println!(
+        "drift after 1 s settling: object {drift:.3e} m, object vs fingertips {rel:.3e} m, beta max {beta:.3}"
+    );
     assert!(drift < 1e-4 && rel < 1e-4);
     assert!(beta < 0.5);
 }
@@ -137,7 +139,12 @@ fn slip_starts_when_beta_reaches_mu() {
     }];
     let mk = |enf| {
         PlantModel::new(
-            config(paper_box(), contact(mu, enf), Vector3::zeros(), ramp.clone()),
+            config(
+                paper_box(),
+                contact(mu, enf),
+                Vector3::zeros(),
+                ramp.clone(),
+            ),
             point_hand(3),
         )
         .unwrap()
@@ -170,11 +177,18 @@ fn slip_starts_when_beta_reaches_mu() {
         }
     }
     let (tc, ts) = (t_cross.unwrap(), t_slip.unwrap());
-    println!("beta crosses mu at step {tc}, slip at step {ts}, beta one step before slip {beta_before:.5}");
+    println!(
+        "beta crosses mu at step {tc}, slip at step {ts}, beta one step before slip {beta_before:.5}"
+    );
     assert!((tc as i64 - ts as i64).abs() <= 1, "onset {tc} vs {ts}");
     assert!(beta_before <= mu && beta_before > mu - 0.01);
     // after the onset the object really slides (the ideal one does not)
-    assert!(a.object.p_P_m.z < b.object.p_P_m.z - 0.05, "capped {} ideal {}", a.object.p_P_m.z, b.object.p_P_m.z);
+    assert!(
+        a.object.p_P_m.z < b.object.p_P_m.z - 0.05,
+        "capped {} ideal {}",
+        a.object.p_P_m.z,
+        b.object.p_P_m.z
+    );
 }
 
 #[test]
@@ -264,7 +278,9 @@ fn non_finite_inputs_are_rejected_and_leave_the_state_untouched() {
     // a corrupted state is refused too
     let mut bad = st.clone();
     bad.q[2] = f64::NAN;
-    let e = model.step(&mut bad, &PlantInput::zeros(9), 0.003).unwrap_err();
+    let e = model
+        .step(&mut bad, &PlantInput::zeros(9), 0.003)
+        .unwrap_err();
     assert!(e.to_string().contains("state.q[2]"), "{e}");
 }
 
@@ -280,8 +296,11 @@ fn contact_breaks_and_makes_again_with_a_fresh_anchor() {
         true,
     )
     .unwrap();
-    let model =
-        PlantModel::new(config(fixed, contact(0.5, true), Vector3::zeros(), vec![]), point_hand(1)).unwrap();
+    let model = PlantModel::new(
+        config(fixed, contact(0.5, true), Vector3::zeros(), vec![]),
+        point_hand(1),
+    )
+    .unwrap();
     let z0 = 0.1 + R_TIP - 1e-4;
     let o = ObjectState::at_rest(Vector3::zeros(), UnitQuaternion::identity());
     let mut st = model.initial_state(&[0.0, 0.0, z0], &[0.0; 3], o).unwrap();

@@ -5,7 +5,12 @@ use hand_object_plant::scenario::{IntegratorSection, ScenarioFile};
 use hand_object_plant::*;
 use nalgebra::{DVector, Vector3};
 
-fn run(sc: &Scenario, model: &PlantModel, steps: usize, mut f: impl FnMut(usize, &PlantState)) -> PlantState {
+fn run(
+    sc: &Scenario,
+    model: &PlantModel,
+    steps: usize,
+    mut f: impl FnMut(usize, &PlantState),
+) -> PlantState {
     let mut st = sc.initial.clone();
     let mut hold = sc.holding_controller().unwrap();
     let mut inp = PlantInput::zeros(model.n_joints());
@@ -25,10 +30,23 @@ fn embedded_scenarios_build_with_the_paper_task_frame_matched() {
         let g = &sc.grasp;
         assert!(g.ik_residual_m < 1e-8, "{name}: {}", g.ik_residual_m);
         assert!((g.p_a_achieved_m - g.p_a_target_m).norm() < 1e-8, "{name}");
-        assert!((g.gamma_a_achieved_rad - g.gamma_a_target_rad).norm() < 1e-8, "{name}");
-        assert!(sc.initial.reports.iter().all(|r| r.active && r.on_hemisphere && r.on_face), "{name}");
-        println!("{name}: hemisphere angles {:?} rad, joint margin {:.3} rad, p_o error (task frame) {:?}",
-            g.hemisphere_angle_rad, g.joint_limit_margin_rad, g.p_o_error_task_m.map(|v| v.as_slice().to_vec()));
+        assert!(
+            (g.gamma_a_achieved_rad - g.gamma_a_target_rad).norm() < 1e-8,
+            "{name}"
+        );
+        assert!(
+            sc.initial
+                .reports
+                .iter()
+                .all(|r| r.active && r.on_hemisphere && r.on_face),
+            "{name}"
+        );
+        println!(
+            "{name}: hemisphere angles {:?} rad, joint margin {:.3} rad, p_o error (task frame) {:?}",
+            g.hemisphere_angle_rad,
+            g.joint_limit_margin_rad,
+            g.p_o_error_task_m.map(|v| v.as_slice().to_vec())
+        );
     }
     let sc = Scenario::by_name("paper-sim").unwrap();
     let e = sc.grasp.p_o_error_task_m.unwrap();
@@ -43,24 +61,52 @@ fn bad_scenario_files_are_rejected_naming_the_field() {
     let cases = [
         (good.replace("mu = 0.9", "mu = 0.9\nmuu = 1.0"), "muu"),
         (good.replace("mass_kg = 0.05", "mass_kg = -0.05"), "mass_kg"),
-        (good.replace("k_n_N_per_m = 3.0e4", "k_n_N_per_m = \"stiff\""), "k_n_N_per_m"),
+        (
+            good.replace("k_n_N_per_m = 3.0e4", "k_n_N_per_m = \"stiff\""),
+            "k_n_N_per_m",
+        ),
         (good.replace("shape = \"box\"", "shape = \"cone\""), "cone"),
-        (good.replace("substeps = 4", "substeps = 4\nmax_substep_s = 1e-4"), "max_substep_s"),
-        (good.replace("direction = [0.0, 0.0, -1.0]", "direction = [0.0, 0.0, 0.0]"), "gravity.direction"),
-        (good.replace("duration_s = 15.0", "duration_s = 0.0"), "duration_s"),
-        (good.replace("finger_spacing_m = 0.432", "finger_spacing_m = 9.0"), "unreachable"),
+        (
+            good.replace("substeps = 4", "substeps = 4\nmax_substep_s = 1e-4"),
+            "max_substep_s",
+        ),
+        (
+            good.replace(
+                "direction = [0.0, 0.0, -1.0]",
+                "direction = [0.0, 0.0, 0.0]",
+            ),
+            "gravity.direction",
+        ),
+        (
+            good.replace("duration_s = 15.0", "duration_s = 0.0"),
+            "duration_s",
+        ),
+        (
+            good.replace("finger_spacing_m = 0.432", "finger_spacing_m = 9.0"),
+            "unreachable",
+        ),
         (good.replace("kind = \"step\"", "kind = \"pulse\""), "pulse"),
     ];
     for (text, needle) in cases {
-        let e = Scenario::from_toml(&text, "bad.toml").unwrap_err().to_string();
-        assert!(e.contains(needle) && e.contains("bad.toml"), "expected `{needle}` in: {e}");
+        let e = Scenario::from_toml(&text, "bad.toml")
+            .unwrap_err()
+            .to_string();
+        assert!(
+            e.contains(needle) && e.contains("bad.toml"),
+            "expected `{needle}` in: {e}"
+        );
     }
     let e = Scenario::by_name("no-such").unwrap_err().to_string();
     assert!(e.contains("paper-sim"), "{e}");
-    let e = Scenario::from_path("/nonexistent/x.toml").unwrap_err().to_string();
+    let e = Scenario::from_path("/nonexistent/x.toml")
+        .unwrap_err()
+        .to_string();
     assert!(e.contains("/nonexistent/x.toml"), "{e}");
     // loading by path gives the same as by name
-    let p = concat!(env!("CARGO_MANIFEST_DIR"), "/../examples/scenarios/experiment-box.toml");
+    let p = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../examples/scenarios/experiment-box.toml"
+    );
     let a = Scenario::from_path(p).unwrap();
     let b = Scenario::by_name("experiment-box").unwrap();
     assert!(a.initial == b.initial);
@@ -90,7 +136,9 @@ fn paper_grasp_inside_the_cones_holds_over_15_s() {
             beta_max = beta_max.max(r.beta);
         }
     });
-    println!("paper-sim hold: object creep over 3..15 s {drift:.3e} m; largest object displacement from t=0 {total:.3e} m (the soft holding PD sags under the load); beta max {beta_max:.3} (mu 0.9)");
+    println!(
+        "paper-sim hold: object creep over 3..15 s {drift:.3e} m; largest object displacement from t=0 {total:.3e} m (the soft holding PD sags under the load); beta max {beta_max:.3} (mu 0.9)"
+    );
     assert!(drift < 1e-4);
 }
 
@@ -106,15 +154,21 @@ fn fixed_step_rk4_agrees_with_the_dp45_reference_on_the_paper_scenario() {
     let steps = 500; // 1.5 s: the step transient and the settling
     let mut a = Vec::new();
     let mut b = Vec::new();
-    run(&sc, &sc.model, steps, |_, s| a.push((s.object.p_P_m, s.object.q_PO, s.reports[1].beta)));
-    run(&sc, &dp, steps, |_, s| b.push((s.object.p_P_m, s.object.q_PO, s.reports[1].beta)));
+    run(&sc, &sc.model, steps, |_, s| {
+        a.push((s.object.p_P_m, s.object.q_PO, s.reports[1].beta))
+    });
+    run(&sc, &dp, steps, |_, s| {
+        b.push((s.object.p_P_m, s.object.q_PO, s.reports[1].beta))
+    });
     let (mut ep, mut er, mut eb) = (0.0f64, 0.0f64, 0.0f64);
     for (x, y) in a.iter().zip(&b) {
         ep = ep.max((x.0 - y.0).norm());
         er = er.max(x.1.angle_to(&y.1));
         eb = eb.max((x.2 - y.2).abs());
     }
-    println!("RK4 (4 x 0.75 ms) vs DP45 (rtol 1e-9): max position error {ep:.3e} m, orientation {er:.3e} rad, beta {eb:.3e}");
+    println!(
+        "RK4 (4 x 0.75 ms) vs DP45 (rtol 1e-9): max position error {ep:.3e} m, orientation {er:.3e} rad, beta {eb:.3e}"
+    );
     assert!(ep < 1e-5 && er < 1e-4 && eb < 1e-3);
 }
 
@@ -124,7 +178,12 @@ fn two_allegro_runs_give_identical_bits() {
     let a = run(&sc, &sc.model, 300, |_, _| {});
     let b = run(&sc, &sc.model, 300, |_, _| {});
     assert!(a == b);
-    let bits = |s: &PlantState| s.q.iter().chain(s.object.p_P_m.iter()).map(|v| v.to_bits()).collect::<Vec<_>>();
+    let bits = |s: &PlantState| {
+        s.q.iter()
+            .chain(s.object.p_P_m.iter())
+            .map(|v| v.to_bits())
+            .collect::<Vec<_>>()
+    };
     assert_eq!(bits(&a), bits(&b));
 }
 
@@ -133,14 +192,19 @@ fn two_allegro_runs_give_identical_bits() {
 #[test]
 fn finger_without_contact_follows_its_joint_space_dynamics() {
     let sc = Scenario::by_name("paper-sim").unwrap();
-    let HandKind::Allegro(hand) = sc.model.hand() else { panic!() };
+    let HandKind::Allegro(hand) = sc.model.hand() else {
+        panic!()
+    };
     let mut st = sc.initial.clone();
     st.object.p_P_m += Vector3::new(0.0, 0.0, 100.0); // far away: no contact
     sc.model.refresh(&mut st).unwrap();
     assert!(st.reports.iter().all(|r| !r.active));
     let m = sc.model.n_joints();
     let u: Vec<f64> = (0..m).map(|j| 0.05 * ((j % 3) as f64 - 1.0)).collect();
-    let inp = PlantInput { u_Nm: u.clone(), w_extra_P: Default::default() };
+    let inp = PlantInput {
+        u_Nm: u.clone(),
+        w_extra_P: Default::default(),
+    };
     let g = sc.model.config().gravity_P_m_per_s2;
     let b = sc.model.config().joint_damping_Nms_per_rad;
     let (mut q, mut qd) = (st.q.clone(), st.qd.clone());
@@ -173,7 +237,11 @@ fn finger_without_contact_follows_its_joint_space_dynamics() {
             }
         }
     }
-    let err = st.q.iter().zip(&q).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max);
+    let err =
+        st.q.iter()
+            .zip(&q)
+            .map(|(a, b)| (a - b).abs())
+            .fold(0.0, f64::max);
     println!("free fingers after 0.3 s: max joint-angle difference {err:.3e} rad");
     assert!(err < 1e-6, "{err}");
 }
@@ -184,13 +252,20 @@ fn finger_without_contact_follows_its_joint_space_dynamics() {
 #[test]
 fn rolling_fingertip_contact_points_match_the_geometry() {
     let mut f = ScenarioFile::parse(ScenarioFile::embedded("paper-sim").unwrap(), "p").unwrap();
-    f.integrator = IntegratorSection::Rk4 { substeps: Some(6), max_substep_s: None };
+    f.integrator = IntegratorSection::Rk4 {
+        substeps: Some(6),
+        max_substep_s: None,
+    };
     let sc = Scenario::build(f, "p").unwrap();
     let mut cfg = sc.model.config().clone();
     cfg.object.fixed = true;
-    let HandKind::Allegro(hand) = sc.model.hand() else { panic!() };
+    let HandKind::Allegro(hand) = sc.model.hand() else {
+        panic!()
+    };
     let model = PlantModel::new(cfg, HandKind::Allegro(hand.clone())).unwrap();
-    let mut st = model.initial_state(&sc.initial.q, &sc.initial.qd, sc.initial.object).unwrap();
+    let mut st = model
+        .initial_state(&sc.initial.q, &sc.initial.qd, sc.initial.object)
+        .unwrap();
     let mut hold = HoldingController::hold_state(&model, &mut st, 20.0, 0.5, 1.0).unwrap();
     let r = hand.fingertip_radius();
     let h = 0.165;
@@ -218,7 +293,10 @@ fn rolling_fingertip_contact_points_match_the_geometry() {
         assert!((c.p_co_O_m.y.abs() - (h - 0.5 * c.penetration_m)).abs() < 1e-12);
         moved = moved.max((c.p_fc_F_m - p0).norm());
     }
-    assert!(moved > 1e-3, "the contact point moved on the fingertip by {moved}");
+    assert!(
+        moved > 1e-3,
+        "the contact point moved on the fingertip by {moved}"
+    );
 }
 
 #[test]
@@ -231,11 +309,19 @@ fn sensors_report_contacts_and_seeded_noise_is_reproducible() {
     assert_eq!(s.p_fc_F[0], st.reports[0].p_fc_F_m);
     assert!((s.n_g_P.norm() - 1.0).abs() < 1e-12);
     let mut cfg = sc.model.config().clone();
-    cfg.tactile = TactileNoise { std_m: 1e-3, bias_F_m: Vector3::new(0.0, 0.0, 1e-3), seed: 7 };
-    let HandKind::Allegro(hand) = sc.model.hand() else { panic!() };
+    cfg.tactile = TactileNoise {
+        std_m: 1e-3,
+        bias_F_m: Vector3::new(0.0, 0.0, 1e-3),
+        seed: 7,
+    };
+    let HandKind::Allegro(hand) = sc.model.hand() else {
+        panic!()
+    };
     let noisy = PlantModel::new(cfg, HandKind::Allegro(hand.clone())).unwrap();
     let sample = || {
-        let mut st = noisy.initial_state(&sc.initial.q, &sc.initial.qd, sc.initial.object).unwrap();
+        let mut st = noisy
+            .initial_state(&sc.initial.q, &sc.initial.qd, sc.initial.object)
+            .unwrap();
         let mut s = noisy.sensors_buffer();
         noisy.sense(&mut st, &mut s);
         noisy.sense(&mut st, &mut s);

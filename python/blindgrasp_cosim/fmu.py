@@ -145,7 +145,7 @@ class Fmu3:
             raise ValueError(f"{path}: no CoSimulation interface")
         self.model_identifier = cs.modelIdentifier
         self.has_event_mode = bool(cs.hasEventMode)
-        self.can_get_and_set_fmu_state = bool(cs.canGetAndSetFMUState)
+        self.can_get_and_set_fmu_state = bool(getattr(cs, "canGetAndSetFMUstate", False))
         self.event_mode_used = self.has_event_mode if event_mode_used is None else event_mode_used
         self.vars = {v.name: v for v in self.md.modelVariables}
         self.log: list[tuple[int, str, str]] = []

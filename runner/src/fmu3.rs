@@ -960,15 +960,15 @@ fn remove_attr(head: &str, attr: &str) -> (String, bool) {
         let after_t = after.trim_start();
         if before_ok && after_t.starts_with('=') {
             let v = after_t[1..].trim_start();
-            if let Some(q) = v.chars().next().filter(|c| *c == '"' || *c == '\'') {
-                if let Some(close) = v[1..].find(q) {
-                    let consumed = head.len() - v.len() + 1 + close + 1;
-                    let ws_start = head[..start].trim_end().len();
-                    let mut s = String::with_capacity(head.len());
-                    s.push_str(&head[..ws_start]);
-                    s.push_str(&head[consumed..]);
-                    return (s, true);
-                }
+            if let Some(q) = v.chars().next().filter(|c| *c == '"' || *c == '\'')
+                && let Some(close) = v[1..].find(q)
+            {
+                let consumed = head.len() - v.len() + 1 + close + 1;
+                let ws_start = head[..start].trim_end().len();
+                let mut s = String::with_capacity(head.len());
+                s.push_str(&head[..ws_start]);
+                s.push_str(&head[consumed..]);
+                return (s, true);
             }
         }
         search = start + attr.len();

@@ -53,6 +53,23 @@ fn resolves_names_sizes_types_and_the_enumeration() {
     ));
     assert!(f.var_typed("u", VarType::Boolean).is_err());
     assert!(f.event_mode_used());
+    // fmi-schema 0.8.0 rejects valid FMI 3.0 attributes it does not model (e.g.
+    // Float64/@unit); the runner strips only those, and says so.
+    const VALID_FMI3: [&str; 6] = [
+        "unit",
+        "displayUnit",
+        "quantity",
+        "nominal",
+        "unbounded",
+        "relativeQuantity",
+    ];
+    for w in f.schema_workarounds() {
+        eprintln!("schema workaround: {w}");
+        assert!(
+            VALID_FMI3.iter().any(|a| w.contains(&format!("@{a} "))),
+            "{w}"
+        );
+    }
 }
 
 #[test]

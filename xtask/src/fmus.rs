@@ -83,7 +83,7 @@ macro_rules! fmu {
 }
 
 pub const FMUS: &[Fmu] = &[
-    fmu!("clocked-gain-fmu", crate::mock::clocked_gain),
+    fmu!("clocked-gain-fmu", ClockedGain, documentation),
     // fmu!("blind-grasp-controller-fmu", BlindGraspController),
     // fmu!("hand-object-plant-fmu", HandObjectPlant),
 ];

@@ -6,7 +6,6 @@
 mod docs;
 mod fmus;
 mod fmuzip;
-mod mock;
 mod package;
 
 use std::process::ExitCode;

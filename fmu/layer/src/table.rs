@@ -599,9 +599,10 @@ impl ModelInfo {
             unit_definitions: (!d.units.is_empty()).then(|| md::UnitDefinitions {
                 units: d.units.clone(),
             }),
-            type_definitions: (!d.type_definitions.is_empty()).then(|| md::TypeDefinitions {
-                types: d.type_definitions.clone(),
-            }),
+            type_definitions: {
+                let types = self.type_definitions();
+                (!types.is_empty()).then_some(md::TypeDefinitions { types })
+            },
             log_categories: Some(md::LogCategories { categories: cats }),
             default_experiment: d.default_experiment.map(|(t0, t1, h)| md::DefaultExperiment {
                 start_time: Some(md::Double(t0)),
@@ -614,6 +615,31 @@ impl ModelInfo {
             },
             model_structure: self.model_structure(),
         }
+    }
+
+    /// The model's type definitions plus one `Float64Type` per unit used by a
+    /// variable (spec 2.4.5). Units are carried by these declared types rather
+    /// than by a `unit` attribute on the variable, which the `fmi` crate's strict
+    /// schema (fmi-schema 0.8) does not accept on `<Float64>`.
+    fn type_definitions(&self) -> Vec<md::TypeDefinition> {
+        let mut types = self.description.type_definitions.clone();
+        for v in &self.variables {
+            if let Some(u) = &v.unit {
+                let name = unit_type_name(u);
+                let exists = types.iter().any(|t| match t {
+                    md::TypeDefinition::Float64Type(f) => f.name == name,
+                    _ => false,
+                });
+                if !exists {
+                    types.push(md::TypeDefinition::Float64Type(md::Float64Type {
+                        name,
+                        unit: Some(u.clone()),
+                        ..Default::default()
+                    }));
+                }
+            }
+        }
+        types
     }
 
     /// ModelStructure derived from the table (spec 2.4.8): every output in
@@ -916,6 +942,11 @@ fn legal_combination(v: &Variable) -> Result<(), TableError> {
     Ok(())
 }
 
+/// Name of the generated `Float64Type` that carries a unit.
+pub fn unit_type_name(unit: &str) -> String {
+    format!("Float64.{unit}")
+}
+
 fn opt_list<T: Clone>(s: &[T]) -> Option<md::List<T>> {
     Some(md::List(s.to_vec()))
 }
@@ -970,12 +1001,12 @@ fn render_variable(v: &Variable) -> md::ModelVariable {
             variability,
             can_handle_multiple_set_per_time_instant: None,
             clocks,
-            declared_type: None,
+            declared_type: v.unit.as_deref().map(unit_type_name),
             intermediate_update: None,
             previous: v.previous,
             initial: v.initial,
             quantity: None,
-            unit: v.unit.clone(),
+            unit: None,
             display_unit: None,
             relative_quantity: None,
             unbounded: None,

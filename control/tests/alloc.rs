@@ -1,0 +1,80 @@
+//! Counting global allocator: a tick allocates nothing of its own.
+#![allow(non_snake_case)]
+
+mod common;
+
+use std::alloc::{GlobalAlloc, Layout, System};
+use std::sync::atomic::{AtomicUsize, Ordering};
+
+use blind_grasp::{ControlCore, ControllerParams, FrictionModel, GraspSample, LawKind, TorqueLimits};
+use common::{Rng, block_mask, random_grasp};
+
+struct Counting;
+static ALLOCS: AtomicUsize = AtomicUsize::new(0);
+
+unsafe impl GlobalAlloc for Counting {
+    unsafe fn alloc(&self, l: Layout) -> *mut u8 {
+        ALLOCS.fetch_add(1, Ordering::Relaxed);
+        unsafe { System.alloc(l) }
+    }
+    unsafe fn dealloc(&self, p: *mut u8, l: Layout) {
+        unsafe { System.dealloc(p, l) }
+    }
+    unsafe fn realloc(&self, p: *mut u8, l: Layout, s: usize) -> *mut u8 {
+        ALLOCS.fetch_add(1, Ordering::Relaxed);
+        unsafe { System.realloc(p, l, s) }
+    }
+}
+
+#[global_allocator]
+static A: Counting = Counting;
+
+fn count<F: FnOnce()>(f: F) -> usize {
+    let a = ALLOCS.load(Ordering::SeqCst);
+    f();
+    ALLOCS.load(Ordering::SeqCst) - a
+}
+
+// One test function only: the counter is global and tests run in parallel threads.
+#[test]
+fn ticks_allocate_nothing_of_their_own() {
+    for n in [3usize, 4] {
+        let mut rng = Rng(123 + n as u64);
+        let g = random_grasp(&mut rng, n);
+        let s = GraspSample { p_t: &g.p_t, p_c: &g.p_c, J_h: &g.J_h, g_hat: &g.g_hat };
+        // law A: no solver at all → exactly zero
+        let p = ControllerParams { law: LawKind::ConventionalCentroid, ..ControllerParams::default() };
+        let mut a = ControlCore::new(&p, n, 3 * n, Some(block_mask(n)), 0.012).unwrap();
+        a.step(&s);
+        let k = count(|| {
+            for _ in 0..100 {
+                a.step(&s);
+            }
+        });
+        assert_eq!(k, 0, "law A allocated {k} times in 100 ticks");
+        // invalid input path: zero
+        let mut bad = g.p_t.clone();
+        bad[0].x = f64::NAN;
+        let sb = GraspSample { p_t: &bad, ..s };
+        assert_eq!(count(|| { a.step(&sb); }), 0);
+        // laws B/C: every allocation comes from inside clarabel's solve (its timers);
+        // compare one tick with a bare clarabel re-solve of the same data
+        for friction in [FrictionModel::Pyramid, FrictionModel::SecondOrderCone] {
+            let p = ControllerParams {
+                law: LawKind::Proposed,
+                friction_model: friction,
+                torque_limits: TorqueLimits::Symmetric(5.0),
+                ..ControllerParams::default()
+            };
+            let mut c = ControlCore::new(&p, n, 3 * n, Some(block_mask(n)), 0.012).unwrap();
+            c.step(&s);
+            c.step(&s);
+            let tick = count(|| {
+                c.step(&s);
+            });
+            let bare = count(|| c.qp_mut().unwrap().resolve_hard_only());
+            eprintln!("n={n} {friction:?}: tick allocations {tick}, bare clarabel solve {bare}");
+            assert_eq!(tick, bare, "the crate's own code allocated {} times", tick as i64 - bare as i64);
+        }
+    }
+}

@@ -1,0 +1,88 @@
+//! The runner on the real pair (BlindGraspController + HandObjectPlant), a short
+//! run; skips while the FMUs are not packaged (REQUIRE_FMUS=1: fail instead).
+#![allow(clippy::unwrap_used)]
+
+mod common;
+
+use fmi::fmi3::Fmi3Error;
+use grasp_runner::paper::{RunSpec, Summary, run_pair};
+use grasp_runner::{
+    ControllerConfig, ControllerFmu, Hand, PlantConfig, PlantFmuHand, RunnerError,
+    SampledController, SensorSample,
+};
+
+fn pair() -> Option<(std::path::PathBuf, std::path::PathBuf)> {
+    Some((
+        common::fmu("BlindGraspController")?,
+        common::fmu("HandObjectPlant")?,
+    ))
+}
+
+#[test]
+fn short_paper_run_records_every_output() {
+    let Some((c, p)) = pair() else { return };
+    let mut spec = RunSpec::new(std::path::Path::new("."));
+    spec.controller_fmu = c;
+    spec.plant_fmu = p;
+    spec.law = Some(2);
+    spec.scenario = Some("paper-sim".into());
+    spec.friction_enforced = Some(false);
+    spec.t_end = 0.3;
+    let out = run_pair(&spec).unwrap();
+    let rec = &out.recording;
+    assert_eq!(rec.n_rows(), 101);
+    for sig in [
+        "controller.tau",
+        "controller.tau_hold",
+        "controller.task_error",
+        "plant.q",
+        "plant.required_friction",
+        "plant.object_position",
+    ] {
+        let cols = rec.array(sig);
+        assert!(!cols.is_empty(), "{sig} not recorded");
+        assert!(
+            cols.iter().flatten().all(|x| x.is_finite()),
+            "{sig} not finite"
+        );
+    }
+    let s = Summary::from_recording(rec, 0.9).unwrap();
+    assert_eq!(s.contacts.len(), 3);
+}
+
+#[test]
+fn clocked_controller_variables_in_step_mode_are_error_statuses() {
+    let Some((c, p)) = pair() else { return };
+    let mut ctrl = ControllerFmu::load(&c, &ControllerConfig::default()).unwrap();
+    let mut hand = PlantFmuHand::load(&p, &PlantConfig::default()).unwrap();
+    ctrl.start(0.0, 1.0).unwrap();
+    hand.start(0.0, 1.0).unwrap();
+    let mut s = SensorSample::zeros(hand.dims());
+    let mut tau = vec![0.0; hand.dims().n_joints];
+    hand.read_sensors(&mut s).unwrap();
+    ctrl.tick(0, 0.0, &s, &mut tau).unwrap();
+    let f = ctrl.fmu_mut();
+    let (tau_v, q_v) = (f.var("tau").unwrap(), f.var("q").unwrap());
+    let mut buf = vec![0.0; tau_v.size];
+    let is_err = |r| {
+        matches!(
+            r,
+            Err(RunnerError::Status {
+                status: Fmi3Error::Error,
+                ..
+            })
+        )
+    };
+    assert!(is_err(f.get_f64(tau_v, &mut buf)), "get tau in Step Mode");
+    assert!(is_err(f.set_f64(q_v, &s.q)), "set q in Step Mode");
+    let hold = f.var("tau_hold").unwrap();
+    f.get_f64(hold, &mut buf).unwrap();
+    assert_eq!(buf, tau, "tau_hold holds the last tau");
+    // the loop goes on
+    ctrl.advance(0.0, 0.003).unwrap();
+    hand.apply_torque(&tau).unwrap();
+    hand.advance(0.0, 0.003).unwrap();
+    hand.read_sensors(&mut s).unwrap();
+    ctrl.tick(1, 0.003, &s, &mut tau).unwrap();
+    assert!(tau.iter().all(|x| x.is_finite()));
+}

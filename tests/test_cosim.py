@@ -1,0 +1,261 @@
+"""Issue 5, "Must show": the BlindGraspController + HandObjectPlant pair
+co-simulated with fmpy (python/blindgrasp_cosim) and with the Rust runner
+(grasp-runner, the fmi crate), on the paper scenario.
+
+Physical criteria, not recorded numbers. The figures each test measures are
+printed (run with ``-s`` to see them). Skips ONLY if an FMU file is missing
+(REQUIRE_FMUS=1 makes that a failure); everything else is a failure.
+
+Criteria and tolerances:
+- β ≤ μ "at every contact for all 15 s": max β ≤ μ + 1e-9 over all ticks.
+- errors converge: the final ‖e_p‖, ‖e_o‖ are below 5 % of their peaks, and
+  over the last second they are no larger than over the second before.
+- "exceeds μ": max β > μ (centroid at contacts 1 and 2; gfo at any contact
+  after t = 0, when the step disturbance hits).
+- gfo and proposed errors "coincide": max_t |e_gfo − e_prop| ≤ 2 % of max_t |e_prop|
+  per component group (position, orientation).
+- friction enforced: the proposed law holds (final object displacement below
+  1 cm and below 1/5 of the centroid law's), the centroid law slips (some
+  contact reports slipping and its object moves more).
+- the two masters agree: same columns, every value within 1e-9·(1 + |x|)
+  (both drive the same binaries through the same call sequence; identical
+  results are expected, the tolerance only absorbs CSV round-off).
+- FMU state: save at 5 s, run on, restore, rerun: bit-identical rows.
+"""
+
+import functools
+import math
+import os
+import pathlib
+import shutil
+import subprocess
+import sys
+import time
+
+import numpy as np
+import pytest
+
+ROOT = pathlib.Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT / "python"))
+
+from blindgrasp_cosim import CoSimulation, Results, call_status, run, save_restore_rerun  # noqa: E402
+from blindgrasp_cosim.fmu import ERROR  # noqa: E402
+
+T_END = 15.0
+PAPER_MU = 0.9  # Table I; used when the plant's `mu` parameter defers to its scenario
+SCENARIO = "paper-sim"
+LAWS = {"centroid": 0, "gfo": 1, "proposed": 2}
+
+
+# -- helpers (local to this file; tests/conftest.py belongs to the packaging) -------
+
+def _fmu_dirs():
+    dirs = []
+    if os.environ.get("FMU_DIR"):
+        dirs.append(pathlib.Path(os.environ["FMU_DIR"]))
+    if os.environ.get("CARGO_TARGET_DIR"):
+        dirs.append(pathlib.Path(os.environ["CARGO_TARGET_DIR"]) / "fmu")
+    dirs.append(ROOT / "target" / "fmu")
+    return dirs
+
+
+def _find(model_identifier):
+    for d in _fmu_dirs():
+        p = d / f"{model_identifier}.fmu"
+        if p.is_file():
+            return p
+    return None
+
+
+@pytest.fixture(scope="module")
+def fmus():
+    ctrl, plant = _find("BlindGraspController"), _find("HandObjectPlant")
+    missing = [n for n, p in (("BlindGraspController", ctrl), ("HandObjectPlant", plant)) if p is None]
+    if missing:
+        msg = (f"FMU(s) {missing} not found in {[str(d) for d in _fmu_dirs()]}: "
+               "build them with `cargo xtask fmu`")
+        if os.environ.get("REQUIRE_FMUS") == "1":
+            pytest.fail(msg)
+        pytest.skip(msg)
+    return str(ctrl), str(plant)
+
+
+@functools.lru_cache(maxsize=None)
+def _run(ctrl, plant, law, friction_enforced):
+    t = time.perf_counter()
+    r = run(ctrl, plant, scenario=SCENARIO, law=law, friction_enforced=friction_enforced, t_end=T_END)
+    return r, time.perf_counter() - t
+
+
+def sim(fmus, law, friction_enforced=False):
+    return _run(fmus[0], fmus[1], LAWS[law], friction_enforced)[0]
+
+
+@pytest.fixture(scope="module")
+def mu(fmus):
+    """The plant's μ: its `mu` parameter if it holds a value (≥ 0), else Table I's."""
+    cs = CoSimulation(*fmus, scenario=SCENARIO, t_end=0.0)
+    try:
+        m = float(cs.plant.get("mu"))
+    finally:
+        cs.close()
+    return m if m >= 0 else PAPER_MU
+
+
+def beta(r):
+    return r["plant.required_friction"]
+
+
+def err_norms(r):
+    e = r["controller.task_error"]
+    return np.linalg.norm(e[:, :3], axis=1), np.linalg.norm(e[:, 3:6], axis=1)
+
+
+def displacement(r):
+    p = r["plant.object_position"]
+    return float(np.linalg.norm(p[-1] - p[0]))
+
+
+def _assert_converges(name, en, r):
+    t = r["time"]
+    last = en[t >= t[-1] - 1.0]
+    before = en[(t >= t[-1] - 2.0) & (t < t[-1] - 1.0)]
+    print(f"{name}: peak {en.max():.4g}, final {en[-1]:.4g}")
+    assert np.all(np.isfinite(en)), f"{name}: non-finite error"
+    assert en[-1] <= 0.05 * en.max() + 1e-12, f"{name}: final {en[-1]} not below 5 % of peak {en.max()}"
+    assert last.max() <= before.max() + 1e-12, f"{name}: still growing in the last second"
+
+
+# -- Must show ------------------------------------------------------------------------
+
+def test_proposed_keeps_beta_below_mu_and_errors_converge(fmus, mu):
+    r = sim(fmus, "proposed")
+    b = beta(r)
+    print(f"proposed: max beta per contact {b.max(axis=0)} vs mu {mu}")
+    assert np.all(np.isfinite(b)), "β must be defined at every tick (all contacts held)"
+    assert b.max() <= mu + 1e-9, f"max β {b.max(axis=0)} > μ = {mu}"
+    ep, eo = err_norms(r)
+    _assert_converges("proposed |e_p| [m]", ep, r)
+    _assert_converges("proposed |e_o| [rad]", eo, r)
+
+
+def test_centroid_exceeds_mu_at_contacts_1_and_2(fmus, mu):
+    b = beta(sim(fmus, "centroid"))
+    mx = np.nanmax(b, axis=0)
+    print(f"centroid: max beta per contact {mx} vs mu {mu}")
+    assert mx[0] > mu and mx[1] > mu, f"centroid max β {mx} should exceed μ = {mu} at contacts 1 and 2"
+
+
+def test_gfo_exceeds_mu_after_the_disturbance(fmus, mu):
+    r = sim(fmus, "gfo")
+    b, t = beta(r), r["time"]
+    above = np.nanmax(b, axis=1) > mu
+    print(f"gfo: max beta per contact {np.nanmax(b, axis=0)}; "
+          f"above mu for {above.sum() * (t[1] - t[0]):.3f} s, first at "
+          f"{t[above][0] if above.any() else None} s")
+    assert above[t > 0].any(), "gfo should exceed μ after the step disturbance at t = 0"
+
+
+def test_gfo_and_proposed_error_trajectories_coincide(fmus):
+    eg = sim(fmus, "gfo")["controller.task_error"]
+    ep = sim(fmus, "proposed")["controller.task_error"]
+    assert eg.shape == ep.shape
+    for sl, name in ((slice(0, 3), "position"), (slice(3, 6), "orientation")):
+        d = np.abs(eg[:, sl] - ep[:, sl]).max()
+        scale = np.abs(ep[:, sl]).max()
+        print(f"{name}: max |e_gfo - e_prop| = {d:.3g}, max |e_prop| = {scale:.3g}")
+        assert d <= 0.02 * scale + 1e-12, f"{name} errors differ by {d} (2 % of {scale})"
+
+
+def test_friction_enforced_proposed_holds_and_centroid_slips(fmus):
+    rp, rc = sim(fmus, "proposed", True), sim(fmus, "centroid", True)
+    dp, dc = displacement(rp), displacement(rc)
+    slip_p = rp["plant.slipping"].any(axis=1).mean()
+    slip_c = rc["plant.slipping"].any(axis=1)
+    print(f"friction enforced: proposed displacement {dp:.4g} m (slipping {100 * slip_p:.2f} % of ticks), "
+          f"centroid displacement {dc:.4g} m (slipping at {slip_c.sum()} ticks)")
+    assert dp < 0.01, f"proposed law should hold the object, moved {dp} m"
+    assert slip_c.any(), "centroid law should slip at some contact"
+    assert dp < 0.2 * dc, f"centroid ({dc} m) should move the object far more than proposed ({dp} m)"
+
+
+def _runner_binary():
+    if os.environ.get("GRASP_RUNNER"):
+        return pathlib.Path(os.environ["GRASP_RUNNER"])
+    tdir = pathlib.Path(os.environ.get("CARGO_TARGET_DIR", ROOT / "target"))
+    for prof in ("release", "debug"):
+        p = tdir / prof / "grasp-runner"
+        if p.is_file():
+            return p
+    cargo = shutil.which("cargo")
+    assert cargo, "neither a grasp-runner binary nor cargo found (set GRASP_RUNNER)"
+    subprocess.run([cargo, "build", "--release", "-q", "-p", "grasp-runner"], cwd=ROOT, check=True)
+    return tdir / "release" / "grasp-runner"
+
+
+def test_the_two_masters_agree(fmus, tmp_path):
+    out = tmp_path / "rust.csv"
+    t = time.perf_counter()
+    subprocess.run([str(_runner_binary()), "run", "--controller", fmus[0], "--plant", fmus[1],
+                    "--law", "2", "--scenario", SCENARIO, "--friction-enforced", "false",
+                    "--t-end", str(T_END), "--out", str(out)], check=True, cwd=ROOT)
+    rust_wall = time.perf_counter() - t
+    rs = Results.from_csv(out)
+    py = sim(fmus, "proposed")
+    print(f"rust runner: {rust_wall:.2f} s wall (process), {len(rs)} rows, {len(rs.columns)} columns")
+    assert rs.columns == py.columns
+    assert rs.data.shape == py.data.shape
+    a, b = rs.data, py.data
+    both_nan = np.isnan(a) & np.isnan(b)
+    diff = np.where(both_nan, 0.0, np.abs(a - b))
+    tol = 1e-9 * (1.0 + np.abs(b))
+    bad = np.argwhere(~(diff <= tol))
+    print(f"max |rust - fmpy| = {np.nanmax(diff):.3g}")
+    assert bad.size == 0, f"first mismatch at row {bad[0][0]}, column {rs.columns[bad[0][1]]}"
+
+
+def test_clocked_variables_out_of_their_clock_give_an_error_status(fmus):
+    with CoSimulation(*fmus, scenario=SCENARIO, law=2, t_end=0.3) as cs:
+        cs.advance_to_tick(10)  # both FMUs in Step Mode
+        c = cs.controller
+        tau, q, p_fc = c.block(["tau"]), c.block(["q"]), c.block(["p_fc"])
+        assert call_status(tau.read) == ERROR, "get tau (clocked) in Step Mode"
+        assert call_status(lambda: q.write(np.zeros(cs.m))) == ERROR, "set q (clocked) in Step Mode"
+        held = c.get("tau_hold")
+        assert np.all(np.isfinite(held)), "tau_hold is readable in Step Mode"
+        s = c.slave
+        s.fmi3EnterEventMode(s.component)
+        c.set_clocks(["joints_clock"])
+        assert call_status(lambda: p_fc.write(np.zeros(3 * cs.n))) == ERROR, \
+            "set p_fc without contacts_clock"
+        # finish this tick properly and run on
+        c.block(["q", "n_g"]).write(np.concatenate([cs.plant.get("q"), cs.plant.get("n_g")]))
+        cs._tau[:] = tau.read()
+        cs.data[cs.k, :] = np.nan  # this tick is not recorded
+        c.update_discrete_states_until_settled()
+        s.fmi3EnterStepMode(s.component)
+        cs._in_event_mode = False
+        t = cs.time(cs.k)
+        for f in (cs.plant, c):
+            f.do_step(t, cs.time(cs.k + 1) - t)
+        cs.k += 1
+        r = cs.run()
+        assert np.all(np.isfinite(r.data[cs.k - 1])), "the run continues after the error statuses"
+
+
+def test_fmu_state_save_at_5s_restore_rerun_identical(fmus):
+    a, b, k = save_restore_rerun(*fmus, t_save=5.0, scenario=SCENARIO, law=2,
+                                 friction_enforced=False, t_end=8.0)
+    assert len(a) == len(b) and k > 0
+    print(f"saved at tick {k} (t = {a['time'][k]} s), compared {len(a) - k} rows after it")
+    np.testing.assert_array_equal(a.data[k:], b.data[k:])
+
+
+def test_benchmark_fmpy_master_wall_time(fmus):
+    """Issue 5: the 15 s scenario through the fmpy master in ≤ 2 s wall. Asserted
+    only with COSIM_BENCH=1 (the machine is shared while developing)."""
+    _, wall = _run(fmus[0], fmus[1], LAWS["proposed"], False)
+    print(f"fmpy master, proposed law, {T_END} s simulated: {wall:.2f} s wall")
+    if os.environ.get("COSIM_BENCH") == "1":
+        assert wall <= 2.0, f"{wall:.2f} s > 2 s"
+    assert math.isfinite(wall)
