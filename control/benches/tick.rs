@@ -20,7 +20,9 @@ fn trajectory(h: &HandModel, len: usize) -> Vec<HandSensors> {
             let q: Vec<f64> = q0
                 .iter()
                 .enumerate()
-                .map(|(j, v)| v + 1e-4 * (std::f64::consts::TAU * k as f64 / 256.0 + j as f64).sin())
+                .map(|(j, v)| {
+                    v + 1e-4 * (std::f64::consts::TAU * k as f64 / 256.0 + j as f64).sin()
+                })
                 .collect();
             pinch_sensors(h, &q).unwrap()
         })
@@ -31,9 +33,21 @@ fn bench(c: &mut Criterion) {
     let h = HandModel::allegro(&HandConfig::paper_default(SCALE)).unwrap();
     let traj = trajectory(&h, 256);
     for (name, law, friction) in [
-        ("tick/proposed-pyramid", LawKind::Proposed, FrictionModel::Pyramid),
-        ("tick/proposed-soc", LawKind::Proposed, FrictionModel::SecondOrderCone),
-        ("tick/conventional-centroid", LawKind::ConventionalCentroid, FrictionModel::Pyramid),
+        (
+            "tick/proposed-pyramid",
+            LawKind::Proposed,
+            FrictionModel::Pyramid,
+        ),
+        (
+            "tick/proposed-soc",
+            LawKind::Proposed,
+            FrictionModel::SecondOrderCone,
+        ),
+        (
+            "tick/conventional-centroid",
+            LawKind::ConventionalCentroid,
+            FrictionModel::Pyramid,
+        ),
     ] {
         let p = ControllerParams {
             law,

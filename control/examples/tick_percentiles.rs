@@ -21,16 +21,34 @@ fn main() {
             let q: Vec<f64> = q0
                 .iter()
                 .enumerate()
-                .map(|(j, v)| v + 1e-4 * (std::f64::consts::TAU * k as f64 / 256.0 + j as f64).sin())
+                .map(|(j, v)| {
+                    v + 1e-4 * (std::f64::consts::TAU * k as f64 / 256.0 + j as f64).sin()
+                })
                 .collect();
             pinch_sensors(&h, &q).unwrap()
         })
         .collect();
     for (name, law, friction) in [
-        ("proposed/pyramid", LawKind::Proposed, FrictionModel::Pyramid),
-        ("proposed/soc", LawKind::Proposed, FrictionModel::SecondOrderCone),
-        ("conventional-gfo/pyramid", LawKind::ConventionalGfo, FrictionModel::Pyramid),
-        ("conventional-centroid", LawKind::ConventionalCentroid, FrictionModel::Pyramid),
+        (
+            "proposed/pyramid",
+            LawKind::Proposed,
+            FrictionModel::Pyramid,
+        ),
+        (
+            "proposed/soc",
+            LawKind::Proposed,
+            FrictionModel::SecondOrderCone,
+        ),
+        (
+            "conventional-gfo/pyramid",
+            LawKind::ConventionalGfo,
+            FrictionModel::Pyramid,
+        ),
+        (
+            "conventional-centroid",
+            LawKind::ConventionalCentroid,
+            FrictionModel::Pyramid,
+        ),
     ] {
         let p = ControllerParams {
             law,

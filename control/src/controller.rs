@@ -39,14 +39,18 @@ impl Controller {
         let n = hand.n_fingers();
         let m = hand.n_joints();
         if m != 3 * n {
-            return Err(ParamError::Size(format!("hand has n = {n}, m = {m}; need m = 3n")));
+            return Err(ParamError::Size(format!(
+                "hand has n = {n}, m = {m}; need m = 3n"
+            )));
         }
         // Ĵ_h is block diagonal: joint j only moves the contact of its own finger
         let mut mask = DMatrix::from_element(3 * n, m, false);
         for j in 0..m {
             let i = hand.finger_of_joint(j);
             if i >= n {
-                return Err(ParamError::Size(format!("joint {j} maps to finger {i} ≥ n")));
+                return Err(ParamError::Size(format!(
+                    "joint {j} maps to finger {i} ≥ n"
+                )));
             }
             for k in 0..3 {
                 mask[(3 * i + k, j)] = true;
@@ -102,7 +106,11 @@ impl Controller {
             if expected == got {
                 Ok(())
             } else {
-                Err(InputError::Length { what, expected, got })
+                Err(InputError::Length {
+                    what,
+                    expected,
+                    got,
+                })
             }
         };
         len("q", m, s.q.len())?;

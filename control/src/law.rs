@@ -51,7 +51,10 @@ pub enum TickStatus {
 impl TickStatus {
     /// True when `u` comes from the control law (solved or a relaxed QP).
     pub fn is_law_output(&self) -> bool {
-        matches!(self, Self::Solved | Self::WrenchRelaxed | Self::MarginRelaxed)
+        matches!(
+            self,
+            Self::Solved | Self::WrenchRelaxed | Self::MarginRelaxed
+        )
     }
 }
 
@@ -138,7 +141,11 @@ impl std::fmt::Debug for ControlCore {
 fn wrap_angle(a: f64) -> f64 {
     let two_pi = std::f64::consts::TAU;
     let w = a - two_pi * (a / two_pi).round();
-    if w <= -std::f64::consts::PI { w + two_pi } else { w }
+    if w <= -std::f64::consts::PI {
+        w + two_pi
+    } else {
+        w
+    }
 }
 
 impl ControlCore {
@@ -154,7 +161,9 @@ impl ControlCore {
     ) -> Result<Self, ParamError> {
         params.validate()?;
         if n < 3 {
-            return Err(ParamError::Size(format!("n = {n}: need at least 3 contacts")));
+            return Err(ParamError::Size(format!(
+                "n = {n}: need at least 3 contacts"
+            )));
         }
         if m != 3 * n {
             return Err(ParamError::Size(format!(
@@ -162,7 +171,10 @@ impl ControlCore {
             )));
         }
         if !(fingertip_radius.is_finite() && fingertip_radius > 0.0) {
-            return Err(ParamError::invalid("fingertip_radius", "must be finite and > 0"));
+            return Err(ParamError::invalid(
+                "fingertip_radius",
+                "must be finite and > 0",
+            ));
         }
         let jh_mask = match jh_mask {
             Some(mk) if mk.shape() == (3 * n, m) => mk,
@@ -346,8 +358,13 @@ impl ControlCore {
             }
         }
         for i in 0..n {
-            self.R_pc[i] =
-                contact_frame(&s.p_t[i], &s.p_c[i], self.radius, self.radius_tol, &self.rule)?;
+            self.R_pc[i] = contact_frame(
+                &s.p_t[i],
+                &s.p_c[i],
+                self.radius,
+                self.radius_tol,
+                &self.rule,
+            )?;
         }
         Ok(())
     }
@@ -454,7 +471,9 @@ impl ControlCore {
             diag.saturated = sat;
             let mut beta: f64 = 0.0;
             for i in 0..self.n {
-                beta = beta.max(required_friction(&out.z.fixed_rows::<3>(3 * i).into_owned()));
+                beta = beta.max(required_friction(
+                    &out.z.fixed_rows::<3>(3 * i).into_owned(),
+                ));
             }
             diag.max_required_friction = beta;
             self.u_last.copy_from(&out.u);

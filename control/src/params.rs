@@ -229,13 +229,19 @@ impl ControllerParams {
             return Err(ParamError::invalid("reference", "must be finite"));
         }
         if !(self.contact_radius_tol.is_finite() && self.contact_radius_tol > 0.0) {
-            return Err(ParamError::invalid("contact_radius_tol", "must be finite and > 0"));
+            return Err(ParamError::invalid(
+                "contact_radius_tol",
+                "must be finite and > 0",
+            ));
         }
         let tr = &self.tangent_rule;
         let a = nalgebra::Vector3::from(tr.primary_P);
         let b = nalgebra::Vector3::from(tr.secondary_P);
         if !(a.iter().chain(b.iter()).all(|v| v.is_finite()) && a.norm() > 0.0 && b.norm() > 0.0) {
-            return Err(ParamError::invalid("tangent_rule", "axes must be finite and non-zero"));
+            return Err(ParamError::invalid(
+                "tangent_rule",
+                "axes must be finite and non-zero",
+            ));
         }
         if a.normalize().dot(&b.normalize()).abs() > 0.1 {
             return Err(ParamError::invalid(
@@ -244,7 +250,10 @@ impl ControllerParams {
             ));
         }
         if !(tr.switch_cos > 0.5 && tr.switch_cos < 0.99) {
-            return Err(ParamError::invalid("tangent_rule.switch_cos", "must be in (0.5, 0.99)"));
+            return Err(ParamError::invalid(
+                "tangent_rule.switch_cos",
+                "must be in (0.5, 0.99)",
+            ));
         }
         if self.joint_limit_tol.is_nan() || self.joint_limit_tol < 0.0 {
             return Err(ParamError::invalid("joint_limit_tol", "must be ≥ 0"));

@@ -292,7 +292,9 @@ impl GraspForceQp {
             settings,
         } = spec;
         if n < 3 {
-            return Err(ParamError::Size(format!("n = {n}: need at least 3 contacts")));
+            return Err(ParamError::Size(format!(
+                "n = {n}: need at least 3 contacts"
+            )));
         }
         if m == 0 {
             return Err(ParamError::Size("m = 0".into()));
@@ -434,13 +436,7 @@ impl GraspForceQp {
             }
         }
         let f0s = t0 + k_tau;
-        fill_friction_mask(
-            &mut mask_s,
-            f0s,
-            n,
-            friction,
-            has_sigma.then_some(nz + 6),
-        );
+        fill_friction_mask(&mut mask_s, f0s, n, friction, has_sigma.then_some(nz + 6));
         let mut cones_s: Vec<SupportedConeT<f64>> = Vec::new();
         match friction {
             FrictionModel::Pyramid => cones_s.push(NonnegativeConeT(12 + sig_rows + k_tau + 4 * n)),
@@ -523,7 +519,11 @@ impl GraspForceQp {
 
     /// Replaces the torque limits. Which bounds are finite must match construction
     /// (the row structure is fixed).
-    pub fn set_torque_limits(&mut self, tau_min: &[f64], tau_max: &[f64]) -> Result<(), ParamError> {
+    pub fn set_torque_limits(
+        &mut self,
+        tau_min: &[f64],
+        tau_max: &[f64],
+    ) -> Result<(), ParamError> {
         validate_limits(tau_min, tau_max, self.m)?;
         let same = tau_min
             .iter()
@@ -620,7 +620,11 @@ impl GraspForceQp {
             }
         }
         let tr = self.Q.trace();
-        let scale = if tr > 0.0 && tr.is_finite() { 1.0 / tr } else { 1.0 };
+        let scale = if tr > 0.0 && tr.is_finite() {
+            1.0 / tr
+        } else {
+            1.0
+        };
         self.Q *= scale;
 
         self.assemble_hard(W, g_hat, u_m);
@@ -633,7 +637,12 @@ impl GraspForceQp {
         report.iterations = sol.iterations;
         report.solve_time_s = sol.solve_time;
         self.polished = false;
-        if ok && matches!(sol.status, SolverStatus::Solved | SolverStatus::AlmostSolved) {
+        if ok
+            && matches!(
+                sol.status,
+                SolverStatus::Solved | SolverStatus::AlmostSolved
+            )
+        {
             for (zi, xi) in self.z.iter_mut().zip(&sol.x) {
                 *zi = *xi;
             }
@@ -657,7 +666,12 @@ impl GraspForceQp {
         report.soft_status = Some(sol.status);
         report.soft_iterations = sol.iterations;
         report.solve_time_s += sol.solve_time;
-        if ok && matches!(sol.status, SolverStatus::Solved | SolverStatus::AlmostSolved) {
+        if ok
+            && matches!(
+                sol.status,
+                SolverStatus::Solved | SolverStatus::AlmostSolved
+            )
+        {
             for (zi, xi) in self.z.iter_mut().zip(&sol.x) {
                 *zi = *xi;
             }
@@ -680,10 +694,12 @@ impl GraspForceQp {
                 return report;
             }
             report.status = QpStatus::Failed(QpFailure::Verification);
-        } else if ok && matches!(
-            sol.status,
-            SolverStatus::PrimalInfeasible | SolverStatus::AlmostPrimalInfeasible
-        ) {
+        } else if ok
+            && matches!(
+                sol.status,
+                SolverStatus::PrimalInfeasible | SolverStatus::AlmostPrimalInfeasible
+            )
+        {
             report.status = QpStatus::Failed(QpFailure::TorqueBoxInfeasible);
         } else {
             report.status = QpStatus::Failed(QpFailure::Solver(sol.status));
@@ -885,7 +901,11 @@ impl GraspForceQp {
         let K = &mut self.kkt;
         for a in 0..dim {
             for b in 0..dim {
-                K[(a, b)] = if a < nz && b < nz { self.Q[(a, b)] } else { 0.0 };
+                K[(a, b)] = if a < nz && b < nz {
+                    self.Q[(a, b)]
+                } else {
+                    0.0
+                };
             }
             self.kkt_rhs[a] = 0.0;
         }
@@ -1101,7 +1121,11 @@ fn fill_friction_rows(
     }
 }
 
-pub(crate) fn validate_limits(tau_min: &[f64], tau_max: &[f64], m: usize) -> Result<(), ParamError> {
+pub(crate) fn validate_limits(
+    tau_min: &[f64],
+    tau_max: &[f64],
+    m: usize,
+) -> Result<(), ParamError> {
     if tau_min.len() != m || tau_max.len() != m {
         return Err(ParamError::invalid(
             "torque_limits",
@@ -1109,7 +1133,11 @@ pub(crate) fn validate_limits(tau_min: &[f64], tau_max: &[f64], m: usize) -> Res
         ));
     }
     for (lo, hi) in tau_min.iter().zip(tau_max) {
-        if lo.is_nan() || hi.is_nan() || *lo == f64::INFINITY || *hi == f64::NEG_INFINITY || !(lo < hi)
+        if lo.is_nan()
+            || hi.is_nan()
+            || *lo == f64::INFINITY
+            || *hi == f64::NEG_INFINITY
+            || !(lo < hi)
         {
             return Err(ParamError::invalid(
                 "torque_limits",
@@ -1133,13 +1161,22 @@ fn validate_settings(s: &QpSettings) -> Result<(), ParamError> {
         return Err(ParamError::invalid("qp.time_limit_s", "must be > 0"));
     }
     if !(s.wrench_penalty.is_finite() && s.wrench_penalty > 0.0) {
-        return Err(ParamError::invalid("qp.wrench_penalty", "must be finite and > 0"));
+        return Err(ParamError::invalid(
+            "qp.wrench_penalty",
+            "must be finite and > 0",
+        ));
     }
     if !(s.margin_penalty.is_finite() && s.margin_penalty > 0.0) {
-        return Err(ParamError::invalid("qp.margin_penalty", "must be finite and > 0"));
+        return Err(ParamError::invalid(
+            "qp.margin_penalty",
+            "must be finite and > 0",
+        ));
     }
     if !(s.verify_tol.is_finite() && s.verify_tol > 0.0) {
-        return Err(ParamError::invalid("qp.verify_tol", "must be finite and > 0"));
+        return Err(ParamError::invalid(
+            "qp.verify_tol",
+            "must be finite and > 0",
+        ));
     }
     Ok(())
 }

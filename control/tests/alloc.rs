@@ -6,7 +6,9 @@ mod common;
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::sync::atomic::{AtomicUsize, Ordering};
 
-use blind_grasp::{ControlCore, ControllerParams, FrictionModel, GraspSample, LawKind, TorqueLimits};
+use blind_grasp::{
+    ControlCore, ControllerParams, FrictionModel, GraspSample, LawKind, TorqueLimits,
+};
 use common::{Rng, block_mask, random_grasp};
 
 struct Counting;
@@ -41,9 +43,17 @@ fn ticks_allocate_nothing_of_their_own() {
     for n in [3usize, 4] {
         let mut rng = Rng(123 + n as u64);
         let g = random_grasp(&mut rng, n);
-        let s = GraspSample { p_t: &g.p_t, p_c: &g.p_c, J_h: &g.J_h, g_hat: &g.g_hat };
+        let s = GraspSample {
+            p_t: &g.p_t,
+            p_c: &g.p_c,
+            J_h: &g.J_h,
+            g_hat: &g.g_hat,
+        };
         // law A: no solver at all → exactly zero
-        let p = ControllerParams { law: LawKind::ConventionalCentroid, ..ControllerParams::default() };
+        let p = ControllerParams {
+            law: LawKind::ConventionalCentroid,
+            ..ControllerParams::default()
+        };
         let mut a = ControlCore::new(&p, n, 3 * n, Some(block_mask(n)), 0.012).unwrap();
         a.step(&s);
         let k = count(|| {
@@ -56,7 +66,12 @@ fn ticks_allocate_nothing_of_their_own() {
         let mut bad = g.p_t.clone();
         bad[0].x = f64::NAN;
         let sb = GraspSample { p_t: &bad, ..s };
-        assert_eq!(count(|| { a.step(&sb); }), 0);
+        assert_eq!(
+            count(|| {
+                a.step(&sb);
+            }),
+            0
+        );
         // laws B/C: every allocation comes from inside clarabel's solve (its timers);
         // compare one tick with a bare clarabel re-solve of the same data
         for friction in [FrictionModel::Pyramid, FrictionModel::SecondOrderCone] {
@@ -74,7 +89,12 @@ fn ticks_allocate_nothing_of_their_own() {
             });
             let bare = count(|| c.qp_mut().unwrap().resolve_hard_only());
             eprintln!("n={n} {friction:?}: tick allocations {tick}, bare clarabel solve {bare}");
-            assert_eq!(tick, bare, "the crate's own code allocated {} times", tick as i64 - bare as i64);
+            assert_eq!(
+                tick,
+                bare,
+                "the crate's own code allocated {} times",
+                tick as i64 - bare as i64
+            );
         }
     }
 }

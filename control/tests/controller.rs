@@ -7,14 +7,22 @@ use hand_model::{HandConfig, HandModel};
 use nalgebra::{DVector, Point3};
 
 fn hand(four: bool, scale: f64) -> HandModel {
-    let cfg = if four { HandConfig::four_finger(scale) } else { HandConfig::paper_default(scale) };
+    let cfg = if four {
+        HandConfig::four_finger(scale)
+    } else {
+        HandConfig::paper_default(scale)
+    };
     HandModel::allegro(&cfg).unwrap()
 }
 
 #[test]
 fn tick_on_the_allegro_model_all_laws() {
     for four in [false, true] {
-        for law in [LawKind::ConventionalCentroid, LawKind::ConventionalGfo, LawKind::Proposed] {
+        for law in [
+            LawKind::ConventionalCentroid,
+            LawKind::ConventionalGfo,
+            LawKind::Proposed,
+        ] {
             let h = hand(four, 1.0);
             let q0 = h.nominal_q();
             let p = ControllerParams {
@@ -27,12 +35,20 @@ fn tick_on_the_allegro_model_all_laws() {
             let n = h.n_fingers();
             let m = h.n_joints();
             for k in 0..60 {
-                let q: Vec<f64> = q0.iter().enumerate().map(|(j, v)| v + 0.002 * ((k + j) as f64 * 0.1).sin()).collect();
+                let q: Vec<f64> = q0
+                    .iter()
+                    .enumerate()
+                    .map(|(j, v)| v + 0.002 * ((k + j) as f64 * 0.1).sin())
+                    .collect();
                 let s = pinch_sensors(&h, &q).unwrap();
                 let out = c.tick(&s).clone();
                 // the synthetic motion is not a physical object motion, so the manipulation
                 // wrench can leave the feasible set: any law output (solved or relaxed) is fine
-                assert!(out.status.is_law_output(), "law {law:?} four={four} tick {k}: {:?}", out.status);
+                assert!(
+                    out.status.is_law_output(),
+                    "law {law:?} four={four} tick {k}: {:?}",
+                    out.status
+                );
                 if k == 0 {
                     assert_eq!(out.status, TickStatus::Solved);
                 }
@@ -57,13 +73,21 @@ fn tick_on_the_allegro_model_all_laws() {
                 }
                 // the contact points fed to the law are on the hemispheres
                 for i in 0..n {
-                    let pc = ws.frames[i].X_PF.transform_point(&Point3::from(s.p_fc_F[i])).coords;
-                    assert!(((pc - ws.frames[i].p_t_P).norm() - h.fingertip_radius()).abs() < 1e-12);
+                    let pc = ws.frames[i]
+                        .X_PF
+                        .transform_point(&Point3::from(s.p_fc_F[i]))
+                        .coords;
+                    assert!(
+                        ((pc - ws.frames[i].p_t_P).norm() - h.fingertip_radius()).abs() < 1e-12
+                    );
                 }
                 if law == LawKind::Proposed && out.status == TickStatus::Solved {
                     // (17): every contact pushes with at least ε/μ̃′ of normal force
                     for i in 0..n {
-                        assert!(out.z[3 * i + 2] >= 0.3 / (0.9 * std::f64::consts::FRAC_1_SQRT_2) - 1e-6);
+                        assert!(
+                            out.z[3 * i + 2]
+                                >= 0.3 / (0.9 * std::f64::consts::FRAC_1_SQRT_2) - 1e-6
+                        );
                     }
                 }
             }
@@ -87,7 +111,10 @@ fn paper_scale_ten_and_reference_change() {
     // (12) at e = (−0.01, 0…): u_m,x = −K_p e − K_i T_s Σe − K_d/T_s Δe
     let expect = 10.02 * 0.01 + 4.0 * 0.003 * 0.01 + 4.05 / 0.003 * 0.01;
     assert!((o2.u_m[0] - expect).abs() < 1e-9);
-    assert!(c.set_reference(nalgebra::Vector6::repeat(f64::NAN)).is_err());
+    assert!(
+        c.set_reference(nalgebra::Vector6::repeat(f64::NAN))
+            .is_err()
+    );
 }
 
 #[test]
@@ -99,22 +126,40 @@ fn invalid_sensors_give_error_status_and_safe_output() {
     let mut s = good.clone();
     s.q[2] = f64::NAN;
     let o = c.tick(&s);
-    assert_eq!(o.status, TickStatus::InvalidInput(InputError::NonFinite("q")));
+    assert_eq!(
+        o.status,
+        TickStatus::InvalidInput(InputError::NonFinite("q"))
+    );
     assert_eq!(o.u, u0);
     let mut s = good.clone();
     s.contact_valid[1] = false;
-    assert_eq!(c.tick(&s).status, TickStatus::InvalidInput(InputError::ContactInvalid(1)));
+    assert_eq!(
+        c.tick(&s).status,
+        TickStatus::InvalidInput(InputError::ContactInvalid(1))
+    );
     let mut s = good.clone();
     s.q[0] = 3.0;
-    assert_eq!(c.tick(&s).status, TickStatus::InvalidInput(InputError::JointOutOfRange(0)));
+    assert_eq!(
+        c.tick(&s).status,
+        TickStatus::InvalidInput(InputError::JointOutOfRange(0))
+    );
     let mut s = good.clone();
     s.q = DVector::zeros(4);
-    assert!(matches!(c.tick(&s).status, TickStatus::InvalidInput(InputError::Length { .. })));
+    assert!(matches!(
+        c.tick(&s).status,
+        TickStatus::InvalidInput(InputError::Length { .. })
+    ));
     let mut s = good.clone();
     s.n_g_P = nalgebra::Vector3::zeros();
-    assert_eq!(c.tick(&s).status, TickStatus::InvalidInput(InputError::GravityDirection));
+    assert_eq!(
+        c.tick(&s).status,
+        TickStatus::InvalidInput(InputError::GravityDirection)
+    );
     let mut s = good.clone();
     s.p_fc_F[0] *= 3.0;
-    assert_eq!(c.tick(&s).status, TickStatus::InvalidInput(InputError::ContactOffFingertip));
+    assert_eq!(
+        c.tick(&s).status,
+        TickStatus::InvalidInput(InputError::ContactOffFingertip)
+    );
     assert_eq!(c.tick(&good).status, TickStatus::Solved);
 }

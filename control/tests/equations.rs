@@ -15,10 +15,18 @@ use nalgebra::{DMatrix, DVector, Matrix3, Matrix6, Vector3, Vector6};
 #[test]
 fn task_frame_hand_computed() {
     // ρ_y = e_y, (p3−p1)×(p2−p1) = (1,−1,0)×(0,−2,0) = (0,0,−2) → ρ_z = −e_z, ρ_x = −e_x
-    let p = [Vector3::new(0.0, 1.0, 0.0), Vector3::new(0.0, -1.0, 0.0), Vector3::new(1.0, 0.0, 0.0)];
+    let p = [
+        Vector3::new(0.0, 1.0, 0.0),
+        Vector3::new(0.0, -1.0, 0.0),
+        Vector3::new(1.0, 0.0, 0.0),
+    ];
     let tf = task_frame(&p).unwrap();
     assert_relative_eq!(tf.p_a, Vector3::new(1.0 / 3.0, 0.0, 0.0), epsilon = 1e-15);
-    assert_relative_eq!(tf.R_pa, Matrix3::from_diagonal(&Vector3::new(-1.0, 1.0, -1.0)), epsilon = 1e-15);
+    assert_relative_eq!(
+        tf.R_pa,
+        Matrix3::from_diagonal(&Vector3::new(-1.0, 1.0, -1.0)),
+        epsilon = 1e-15
+    );
     // γ1 = atan2(−ρ_z2, ρ_z3) = atan2(−0, −1) = −π (IEEE signed zero), γ2 = 0,
     // γ3 = atan2(−ρ_y1, ρ_x1) = atan2(−0, −1) = −π
     let pi = std::f64::consts::PI;
@@ -29,7 +37,11 @@ fn task_frame_hand_computed() {
 #[test]
 fn task_frame_identity_and_rotated() {
     // base configuration with R_pa = I: p1 − p2 ∥ +y, (p3−p1)×(p2−p1) ∥ +z
-    let base = [Vector3::new(0.0, 1.0, 0.0), Vector3::new(0.0, -1.0, 0.0), Vector3::new(-1.0, 0.0, 0.0)];
+    let base = [
+        Vector3::new(0.0, 1.0, 0.0),
+        Vector3::new(0.0, -1.0, 0.0),
+        Vector3::new(-1.0, 0.0, 0.0),
+    ];
     let tf = task_frame(&base).unwrap();
     assert_relative_eq!(tf.R_pa, Matrix3::identity(), epsilon = 1e-15);
     assert_relative_eq!(tf.gamma, Vector3::zeros(), epsilon = 1e-15);
@@ -40,26 +52,46 @@ fn task_frame_identity_and_rotated() {
     let moved: Vec<_> = base.iter().map(|p| R * p + t).collect();
     let tf = task_frame(&moved).unwrap();
     assert_relative_eq!(tf.gamma, gamma, epsilon = 1e-12);
-    assert_relative_eq!(tf.p_a, R * Vector3::new(-1.0 / 3.0, 0.0, 0.0) + t, epsilon = 1e-12);
+    assert_relative_eq!(
+        tf.p_a,
+        R * Vector3::new(-1.0 / 3.0, 0.0, 0.0) + t,
+        epsilon = 1e-12
+    );
     // four fingertips: the centroid is over all four, the orientation uses 1, 2, 3
     let mut four = moved.clone();
     four.push(R * Vector3::new(2.0, 0.0, 0.0) + t);
     let tf4 = task_frame(&four).unwrap();
     assert_relative_eq!(tf4.gamma, gamma, epsilon = 1e-12);
-    assert_relative_eq!(tf4.p_a, R * Vector3::new(0.25, 0.0, 0.0) + t, epsilon = 1e-12);
+    assert_relative_eq!(
+        tf4.p_a,
+        R * Vector3::new(0.25, 0.0, 0.0) + t,
+        epsilon = 1e-12
+    );
 }
 
 #[test]
 fn task_frame_degenerate() {
-    let col = [Vector3::new(0.0, 0.0, 0.0), Vector3::new(1.0, 0.0, 0.0), Vector3::new(2.0, 0.0, 0.0)];
+    let col = [
+        Vector3::new(0.0, 0.0, 0.0),
+        Vector3::new(1.0, 0.0, 0.0),
+        Vector3::new(2.0, 0.0, 0.0),
+    ];
     assert_eq!(task_frame(&col), Err(InputError::DegenerateTaskFrame));
-    let same = [Vector3::new(1.0, 0.0, 0.0), Vector3::new(1.0, 0.0, 0.0), Vector3::new(2.0, 1.0, 0.0)];
+    let same = [
+        Vector3::new(1.0, 0.0, 0.0),
+        Vector3::new(1.0, 0.0, 0.0),
+        Vector3::new(2.0, 1.0, 0.0),
+    ];
     assert_eq!(task_frame(&same), Err(InputError::DegenerateTaskFrame));
     assert_eq!(task_frame(&col[..2]), Err(InputError::TooFewContacts(2)));
     let nan = [Vector3::new(f64::NAN, 0.0, 0.0), col[1], col[2]];
     assert!(matches!(task_frame(&nan), Err(InputError::NonFinite(_))));
     // gimbal lock: ρ_z = e_x → γ2 = π/2
-    let gl = [Vector3::new(0.0, 1.0, 0.0), Vector3::new(0.0, -1.0, 0.0), Vector3::new(0.0, 0.0, 1.0)];
+    let gl = [
+        Vector3::new(0.0, 1.0, 0.0),
+        Vector3::new(0.0, -1.0, 0.0),
+        Vector3::new(0.0, 0.0, 1.0),
+    ];
     assert_eq!(task_frame(&gl), Err(InputError::OrientationSingular));
 }
 
@@ -67,7 +99,11 @@ fn task_frame_degenerate() {
 fn euler_round_trip() {
     let mut rng = Rng(7);
     for _ in 0..200 {
-        let g = Vector3::new(rng.range(-3.0, 3.0), rng.range(-1.5, 1.5), rng.range(-3.0, 3.0));
+        let g = Vector3::new(
+            rng.range(-3.0, 3.0),
+            rng.range(-1.5, 1.5),
+            rng.range(-3.0, 3.0),
+        );
         assert_relative_eq!(euler_xyz(&rotation_xyz(&g)), g, epsilon = 1e-9);
     }
 }
@@ -77,8 +113,16 @@ fn s_matrix_matches_numerical_derivative() {
     // ω× = Ṙ Rᵀ with Ṙ from a central difference along γ̇
     let mut rng = Rng(11);
     for _ in 0..100 {
-        let g = Vector3::new(rng.range(-3.0, 3.0), rng.range(-1.4, 1.4), rng.range(-3.0, 3.0));
-        let gd = Vector3::new(rng.range(-1.0, 1.0), rng.range(-1.0, 1.0), rng.range(-1.0, 1.0));
+        let g = Vector3::new(
+            rng.range(-3.0, 3.0),
+            rng.range(-1.4, 1.4),
+            rng.range(-3.0, 3.0),
+        );
+        let gd = Vector3::new(
+            rng.range(-1.0, 1.0),
+            rng.range(-1.0, 1.0),
+            rng.range(-1.0, 1.0),
+        );
         let h = 1e-6;
         let Rd = (rotation_xyz(&(g + gd * h)) - rotation_xyz(&(g - gd * h))) / (2.0 * h);
         let W = Rd * rotation_xyz(&g).transpose();
@@ -93,7 +137,11 @@ fn s_matrix_matches_numerical_derivative() {
     }
     // hand value at γ = (π/2, 0, ·): S = [[1,0,0],[0,0,−1],[0,1,0]]
     let S = s_matrix(&Vector3::new(std::f64::consts::FRAC_PI_2, 0.0, 0.3));
-    assert_relative_eq!(S, Matrix3::new(1.0, 0.0, 0.0, 0.0, 0.0, -1.0, 0.0, 1.0, 0.0), epsilon = 1e-15);
+    assert_relative_eq!(
+        S,
+        Matrix3::new(1.0, 0.0, 0.0, 0.0, 0.0, -1.0, 0.0, 1.0, 0.0),
+        epsilon = 1e-15
+    );
 }
 
 #[test]
@@ -145,13 +193,19 @@ fn pid_hand_computed_sequence() {
     // per-component gains act per component
     let kp = Matrix6::from_diagonal(&Vector6::new(1.0, 2.0, 3.0, 4.0, 5.0, 6.0));
     let mut pid = Pid::new(kp, Matrix6::zeros(), Matrix6::zeros(), 0.1, None);
-    assert_relative_eq!(pid.step(&Vector6::repeat(1.0)), -Vector6::new(1.0, 2.0, 3.0, 4.0, 5.0, 6.0));
+    assert_relative_eq!(
+        pid.step(&Vector6::repeat(1.0)),
+        -Vector6::new(1.0, 2.0, 3.0, 4.0, 5.0, 6.0)
+    );
 }
 
 #[test]
 fn pid_integral_stop() {
     let I = Matrix6::identity();
-    let stop = IntegralStop { v_p: 0.005, v_o: 0.07 };
+    let stop = IntegralStop {
+        v_p: 0.005,
+        v_o: 0.07,
+    };
     let mut pid = Pid::new(I, I, Matrix6::zeros(), 1.0, Some(stop));
     // outside (position error 0.01 > v_p): summed
     pid.step(&Vector6::new(0.01, 0.0, 0.0, 0.0, 0.0, 0.0));
@@ -173,15 +227,27 @@ fn pid_integral_stop() {
 fn friction_hand_computed() {
     assert_relative_eq!(effective_friction(0.9, 0.0).unwrap(), 0.9, epsilon = 1e-15);
     // tan(atan 0.9 − 0.1) = 0.7334352418741308
-    assert_relative_eq!(effective_friction(0.9, 0.1).unwrap(), 0.733_435_241_874_130_8, epsilon = 1e-14);
+    assert_relative_eq!(
+        effective_friction(0.9, 0.1).unwrap(),
+        0.733_435_241_874_130_8,
+        epsilon = 1e-14
+    );
     assert_eq!(effective_friction(0.9, 0.9_f64.atan()), None);
     assert_eq!(effective_friction(-1.0, 0.0), None);
     // μ̃′ = √2/2 · 0.9 = 0.6364 (Table I: 0.64)
-    assert_relative_eq!(linearised_friction(0.9), 0.636_396_103_067_892_8, epsilon = 1e-15);
+    assert_relative_eq!(
+        linearised_friction(0.9),
+        0.636_396_103_067_892_8,
+        epsilon = 1e-15
+    );
     let L = pyramid_block(0.5);
     let f = Vector3::new(0.1, -0.2, 1.0);
     let lz = L * f;
-    assert_relative_eq!(lz, nalgebra::Vector4::new(0.4, 0.6, 0.7, 0.3), epsilon = 1e-15);
+    assert_relative_eq!(
+        lz,
+        nalgebra::Vector4::new(0.4, 0.6, 0.7, 0.3),
+        epsilon = 1e-15
+    );
     assert_relative_eq!(soc_margin(0.3), 0.3 * 2f64.sqrt());
     assert_relative_eq!(required_friction(&Vector3::new(3.0, 4.0, 10.0)), 0.5);
     // pyramid with margin ⊂ SOC with √2 margin (the consistency argument of soc_margin)
@@ -189,7 +255,11 @@ fn friction_hand_computed() {
     let (mu, eps) = (0.9, 0.3);
     let mp = linearised_friction(mu);
     for _ in 0..2000 {
-        let f = Vector3::new(rng.range(-2.0, 2.0), rng.range(-2.0, 2.0), rng.range(0.0, 4.0));
+        let f = Vector3::new(
+            rng.range(-2.0, 2.0),
+            rng.range(-2.0, 2.0),
+            rng.range(0.0, 4.0),
+        );
         if (pyramid_block(mp) * f).iter().all(|&v| v >= eps) {
             assert!(soc_slack(&f, mu, soc_margin(eps)) >= -1e-12);
         }
@@ -203,7 +273,11 @@ fn contact_frame_hemisphere() {
     let p_t = Vector3::new(0.1, 0.0, 0.2);
     // contact on the +x side of the tip: normal +x (into the object), t_x = e_z, t_y = n × t_x = −e_y
     let R = contact_frame(&p_t, &(p_t + Vector3::new(r, 0.0, 0.0)), r, 0.5, &rule).unwrap();
-    assert_relative_eq!(R, Matrix3::new(0.0, 0.0, 1.0, 0.0, -1.0, 0.0, 1.0, 0.0, 0.0), epsilon = 1e-15);
+    assert_relative_eq!(
+        R,
+        Matrix3::new(0.0, 0.0, 1.0, 0.0, -1.0, 0.0, 1.0, 0.0, 0.0),
+        epsilon = 1e-15
+    );
     assert_relative_eq!(R.determinant(), 1.0, epsilon = 1e-15);
     // normal along the primary axis → secondary e_y: t_x = e_y, t_y = e_z × e_y = −e_x
     let R = contact_frame(&p_t, &(p_t + Vector3::new(0.0, 0.0, r)), r, 0.5, &rule).unwrap();
@@ -224,7 +298,10 @@ fn contact_frame_hemisphere() {
         contact_frame(&p_t, &(p_t + Vector3::new(0.03, 0.0, 0.0)), r, 0.5, &rule),
         Err(InputError::ContactOffFingertip)
     );
-    assert_eq!(contact_frame(&p_t, &p_t, r, 0.5, &rule), Err(InputError::ContactOffFingertip));
+    assert_eq!(
+        contact_frame(&p_t, &p_t, r, 0.5, &rule),
+        Err(InputError::ContactOffFingertip)
+    );
 }
 
 #[test]
@@ -248,12 +325,20 @@ fn pseudo_inverse_matches_svd() {
     let mut f = DVector::zeros(9);
     pinv_apply(&A, &u, &mut f);
     let pinv = A.clone().pseudo_inverse(1e-10).unwrap();
-    assert_relative_eq!(f, &pinv * DVector::from_column_slice(u.as_slice()), epsilon = 1e-8);
+    assert_relative_eq!(
+        f,
+        &pinv * DVector::from_column_slice(u.as_slice()),
+        epsilon = 1e-8
+    );
 }
 
 #[test]
 fn centroid_squeeze_hand_computed() {
-    let p = [Vector3::new(0.0, 0.0, 0.0), Vector3::new(3.0, 0.0, 0.0), Vector3::new(0.0, 3.0, 0.0)];
+    let p = [
+        Vector3::new(0.0, 0.0, 0.0),
+        Vector3::new(3.0, 0.0, 0.0),
+        Vector3::new(0.0, 3.0, 0.0),
+    ];
     let mut uf = DVector::zeros(9);
     centroid_squeeze(&p, 2.0, &mut uf);
     // p̄ = (1, 1, 0); u_f = 2 (p̄ − p_i)
@@ -271,13 +356,17 @@ fn params_defaults_serde_and_validation() {
     assert_eq!(p.kp, [10.02; 6]);
     assert_eq!(p.ki, [4.0; 6]);
     assert_eq!(p.kd, [4.05; 6]);
-    assert_eq!((p.kf, p.mu_hat, p.alpha_rad, p.epsilon, p.ts), (10.0, 0.9, 0.0, 0.3, 0.003));
+    assert_eq!(
+        (p.kf, p.mu_hat, p.alpha_rad, p.epsilon, p.ts),
+        (10.0, 0.9, 0.0, 0.3, 0.003)
+    );
     p.validate().unwrap();
     let js = serde_json::to_string(&p).unwrap();
     let back: ControllerParams = serde_json::from_str(&js).unwrap();
     assert_eq!(back, p);
     let partial: ControllerParams =
-        serde_json::from_str(r#"{"law":"conventional_gfo","torque_limits":{"symmetric":0.7}}"#).unwrap();
+        serde_json::from_str(r#"{"law":"conventional_gfo","torque_limits":{"symmetric":0.7}}"#)
+            .unwrap();
     assert_eq!(partial.law, LawKind::ConventionalGfo);
     assert_eq!(partial.torque_limits, TorqueLimits::Symmetric(0.7));
     assert!(serde_json::from_str::<ControllerParams>(r#"{"kpp":[1,1,1,1,1,1]}"#).is_err());
@@ -286,15 +375,49 @@ fn params_defaults_serde_and_validation() {
         f(&mut p);
         p.validate().unwrap_err()
     };
-    assert!(matches!(bad(|p| p.kp[2] = 0.0), ParamError::Invalid { field: "kp", .. }));
-    assert!(matches!(bad(|p| p.ts = -1.0), ParamError::Invalid { field: "ts", .. }));
-    assert!(matches!(bad(|p| p.mu_hat = f64::NAN), ParamError::Invalid { field: "mu_hat", .. }));
-    assert!(matches!(bad(|p| p.alpha_rad = 1.0), ParamError::Invalid { field: "alpha_rad", .. }));
-    assert!(matches!(bad(|p| p.epsilon = -0.1), ParamError::Invalid { field: "epsilon", .. }));
+    assert!(matches!(
+        bad(|p| p.kp[2] = 0.0),
+        ParamError::Invalid { field: "kp", .. }
+    ));
+    assert!(matches!(
+        bad(|p| p.ts = -1.0),
+        ParamError::Invalid { field: "ts", .. }
+    ));
+    assert!(matches!(
+        bad(|p| p.mu_hat = f64::NAN),
+        ParamError::Invalid {
+            field: "mu_hat",
+            ..
+        }
+    ));
+    assert!(matches!(
+        bad(|p| p.alpha_rad = 1.0),
+        ParamError::Invalid {
+            field: "alpha_rad",
+            ..
+        }
+    ));
+    assert!(matches!(
+        bad(|p| p.epsilon = -0.1),
+        ParamError::Invalid {
+            field: "epsilon",
+            ..
+        }
+    ));
     assert!(matches!(
         bad(|p| p.torque_limits = TorqueLimits::Symmetric(0.0)),
-        ParamError::Invalid { field: "torque_limits", .. }
+        ParamError::Invalid {
+            field: "torque_limits",
+            ..
+        }
     ));
-    assert!(TorqueLimits::PerJoint { min: vec![0.0; 9], max: vec![0.0; 9] }.expand(9).is_err());
+    assert!(
+        TorqueLimits::PerJoint {
+            min: vec![0.0; 9],
+            max: vec![0.0; 9]
+        }
+        .expand(9)
+        .is_err()
+    );
     assert!(TorqueLimits::Symmetric(0.7).expand(9).is_ok());
 }

@@ -8,8 +8,8 @@ use blind_grasp::friction::{linearised_friction, pyramid_block, soc_margin, soc_
 use blind_grasp::geometry::{TangentRule, contact_frame, manipulation_matrix, task_frame};
 use blind_grasp::qp::{CostKind, GfoSpec, GraspForceQp, QpFailure, QpSettings, QpStatus};
 use blind_grasp::{
-    ControlCore, ControllerParams, FrictionModel, GraspSample, InputError, LawKind, SafeOutput, TickStatus,
-    TorqueLimits,
+    ControlCore, ControllerParams, FrictionModel, GraspSample, InputError, LawKind, SafeOutput,
+    TickStatus, TorqueLimits,
 };
 use common::{Rng, block_mask, random_grasp, random_um};
 use nalgebra::{DMatrix, DVector, Matrix3, Vector3};
@@ -19,7 +19,9 @@ fn setup(rng: &mut Rng, n: usize) -> (common::Grasp, Vec<Matrix3<f64>>, DMatrix<
         let g = random_grasp(rng, n);
         let Ok(tf) = task_frame(&g.p_t) else { continue };
         let rule = TangentRule::default();
-        let R: Vec<_> = (0..n).map(|i| contact_frame(&g.p_t[i], &g.p_c[i], g.radius, 0.5, &rule).unwrap()).collect();
+        let R: Vec<_> = (0..n)
+            .map(|i| contact_frame(&g.p_t[i], &g.p_c[i], g.radius, 0.5, &rule).unwrap())
+            .collect();
         let mut W = DMatrix::zeros(6, 3 * n);
         manipulation_matrix(&g.p_c, &tf.p_a, &tf.gamma, &R, &mut W);
         return (g, R, W);
@@ -42,21 +44,35 @@ fn qp(n: usize, friction: FrictionModel, eps: f64, lim: f64) -> GraspForceQp {
     .unwrap()
 }
 
-fn check_fallback(q: &GraspForceQp, g: &common::Grasp, R: &[Matrix3<f64>], lim: f64, friction: FrictionModel, margin: f64) {
+fn check_fallback(
+    q: &GraspForceQp,
+    g: &common::Grasp,
+    R: &[Matrix3<f64>],
+    lim: f64,
+    friction: FrictionModel,
+    margin: f64,
+) {
     let n = g.n;
     let z = q.z();
     let mut f_c = DVector::zeros(3 * n);
     for i in 0..n {
-        f_c.fixed_rows_mut::<3>(3 * i).copy_from(&(R[i] * z.fixed_rows::<3>(3 * i)));
+        f_c.fixed_rows_mut::<3>(3 * i)
+            .copy_from(&(R[i] * z.fixed_rows::<3>(3 * i)));
     }
     let tau = g.J_h.transpose() * &f_c + &g.g_hat;
-    assert!(tau.amax() <= lim + 1e-6, "torque box violated: {}", tau.amax());
+    assert!(
+        tau.amax() <= lim + 1e-6,
+        "torque box violated: {}",
+        tau.amax()
+    );
     let mp = linearised_friction(0.9);
     for i in 0..n {
         let f = Vector3::new(z[3 * i], z[3 * i + 1], z[3 * i + 2]);
         match friction {
             FrictionModel::Pyramid => assert!((pyramid_block(mp) * f).min() >= margin - 1e-6),
-            FrictionModel::SecondOrderCone => assert!(soc_slack(&f, 0.9, soc_margin(margin)) >= -1e-6),
+            FrictionModel::SecondOrderCone => {
+                assert!(soc_slack(&f, 0.9, soc_margin(margin)) >= -1e-6)
+            }
         }
     }
 }
@@ -85,7 +101,10 @@ fn tight_torque_box_gives_wrench_relaxed_every_time() {
                 assert!((0.0..=0.3 + 1e-12).contains(&rep.margin_used));
                 check_fallback(&q, &g, &R, lim, friction, rep.margin_used);
             }
-            eprintln!("{friction:?} n={n}: wrench-relaxed {} margin-relaxed {}", counts[0], counts[1]);
+            eprintln!(
+                "{friction:?} n={n}: wrench-relaxed {} margin-relaxed {}",
+                counts[0], counts[1]
+            );
         }
     }
 }
@@ -126,7 +145,11 @@ fn gravity_outside_box_fails_with_status() {
         }
         let u_m = random_um(&mut rng, 1.0);
         let rep = q.solve(&W, &R, &g.J_h, &g.g_hat, &u_m);
-        assert_eq!(rep.status, QpStatus::Failed(QpFailure::TorqueBoxInfeasible), "{rep:?}");
+        assert_eq!(
+            rep.status,
+            QpStatus::Failed(QpFailure::TorqueBoxInfeasible),
+            "{rep:?}"
+        );
         assert_eq!(q.z().amax(), 0.0);
     }
 }
@@ -148,14 +171,22 @@ fn controller_solver_failure_gives_safe_output() {
     let g = random_grasp(&mut rng, n);
     for safe in [SafeOutput::HoldLast, SafeOutput::GravityCompensation] {
         let mut c = core(LawKind::Proposed, safe, 0.4, n);
-        let s = GraspSample { p_t: &g.p_t, p_c: &g.p_c, J_h: &g.J_h, g_hat: &g.g_hat };
+        let s = GraspSample {
+            p_t: &g.p_t,
+            p_c: &g.p_c,
+            J_h: &g.J_h,
+            g_hat: &g.g_hat,
+        };
         let good = c.step(&s).clone();
         assert_eq!(good.status, TickStatus::Solved);
         let mut bad_g = g.g_hat.clone();
         bad_g[0] = 2.0; // outside ±0.4
         let s2 = GraspSample { g_hat: &bad_g, ..s };
         let out = c.step(&s2).clone();
-        assert_eq!(out.status, TickStatus::SolverFailed(QpFailure::TorqueBoxInfeasible));
+        assert_eq!(
+            out.status,
+            TickStatus::SolverFailed(QpFailure::TorqueBoxInfeasible)
+        );
         match safe {
             SafeOutput::HoldLast => assert_eq!(out.u, good.u),
             SafeOutput::GravityCompensation => {
@@ -173,10 +204,19 @@ fn invalid_inputs_give_error_and_leave_state_untouched() {
     let n = 3;
     let mut rng = Rng(43);
     let g = random_grasp(&mut rng, n);
-    for law in [LawKind::ConventionalCentroid, LawKind::ConventionalGfo, LawKind::Proposed] {
+    for law in [
+        LawKind::ConventionalCentroid,
+        LawKind::ConventionalGfo,
+        LawKind::Proposed,
+    ] {
         let mut a = core(law, SafeOutput::HoldLast, 5.0, n);
         let mut b = core(law, SafeOutput::HoldLast, 5.0, n);
-        let s = GraspSample { p_t: &g.p_t, p_c: &g.p_c, J_h: &g.J_h, g_hat: &g.g_hat };
+        let s = GraspSample {
+            p_t: &g.p_t,
+            p_c: &g.p_c,
+            J_h: &g.J_h,
+            g_hat: &g.g_hat,
+        };
         let first = a.step(&s).clone();
         b.step(&s);
         assert!(first.status.is_law_output());
@@ -185,7 +225,10 @@ fn invalid_inputs_give_error_and_leave_state_untouched() {
         pt[1].x = f64::NAN;
         let bad = GraspSample { p_t: &pt, ..s };
         let out = a.step(&bad).clone();
-        assert!(matches!(out.status, TickStatus::InvalidInput(InputError::NonFinite(_))));
+        assert!(matches!(
+            out.status,
+            TickStatus::InvalidInput(InputError::NonFinite(_))
+        ));
         assert_eq!(out.u, first.u);
         // collinear fingertips (and contacts moved consistently)
         let mut pt = g.p_t.clone();
@@ -194,22 +237,38 @@ fn invalid_inputs_give_error_and_leave_state_untouched() {
         let shift = pt[0] + d * 2.0 - pt[2];
         pt[2] += shift;
         pc[2] += shift;
-        let bad = GraspSample { p_t: &pt, p_c: &pc, ..s };
-        assert_eq!(a.step(&bad).status, TickStatus::InvalidInput(InputError::DegenerateTaskFrame));
+        let bad = GraspSample {
+            p_t: &pt,
+            p_c: &pc,
+            ..s
+        };
+        assert_eq!(
+            a.step(&bad).status,
+            TickStatus::InvalidInput(InputError::DegenerateTaskFrame)
+        );
         // contact point not on the fingertip
         let mut pc = g.p_c.clone();
         pc[0].x += 0.05;
         let bad = GraspSample { p_c: &pc, ..s };
-        assert_eq!(a.step(&bad).status, TickStatus::InvalidInput(InputError::ContactOffFingertip));
+        assert_eq!(
+            a.step(&bad).status,
+            TickStatus::InvalidInput(InputError::ContactOffFingertip)
+        );
         // Jacobian outside its block structure
         let mut J = g.J_h.clone();
         J[(0, 5)] = 0.1;
         let bad = GraspSample { J_h: &J, ..s };
-        assert_eq!(a.step(&bad).status, TickStatus::InvalidInput(InputError::JacobianStructure));
+        assert_eq!(
+            a.step(&bad).status,
+            TickStatus::InvalidInput(InputError::JacobianStructure)
+        );
         // wrong sizes
         let short = DVector::zeros(2);
         let bad = GraspSample { g_hat: &short, ..s };
-        assert!(matches!(a.step(&bad).status, TickStatus::InvalidInput(InputError::Length { .. })));
+        assert!(matches!(
+            a.step(&bad).status,
+            TickStatus::InvalidInput(InputError::Length { .. })
+        ));
         // the PID state was not touched: a and b agree on the next valid tick
         let mut pt = g.p_t.clone();
         let mut pc = g.p_c.clone();
@@ -217,7 +276,11 @@ fn invalid_inputs_give_error_and_leave_state_untouched() {
             pt[i].x += 0.002;
             pc[i].x += 0.002;
         }
-        let s3 = GraspSample { p_t: &pt, p_c: &pc, ..s };
+        let s3 = GraspSample {
+            p_t: &pt,
+            p_c: &pc,
+            ..s
+        };
         let oa = a.step(&s3).clone();
         let ob = b.step(&s3).clone();
         assert_eq!(oa.u, ob.u);
@@ -232,7 +295,13 @@ fn construction_rejects_bad_sizes_and_params() {
     assert!(ControlCore::new(&p, 3, 8, None, 0.012).is_err());
     assert!(ControlCore::new(&p, 3, 9, None, 0.0).is_err());
     assert!(ControlCore::new(&p, 3, 9, Some(DMatrix::from_element(3, 3, true)), 0.012).is_err());
-    let bad = ControllerParams { torque_limits: TorqueLimits::PerJoint { min: vec![0.0; 4], max: vec![1.0; 4] }, ..p };
+    let bad = ControllerParams {
+        torque_limits: TorqueLimits::PerJoint {
+            min: vec![0.0; 4],
+            max: vec![1.0; 4],
+        },
+        ..p
+    };
     assert!(ControlCore::new(&bad, 3, 9, None, 0.012).is_err());
     // 4 and 5 fingers work
     for n in [4usize, 5] {

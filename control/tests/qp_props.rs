@@ -6,9 +6,13 @@ mod common;
 use std::cell::RefCell;
 
 use blind_grasp::friction::{linearised_friction, soc_margin, soc_slack};
-use blind_grasp::geometry::{TangentRule, contact_frame, grasp_map_hat, manipulation_matrix, p_matrix, task_frame};
+use blind_grasp::geometry::{
+    TangentRule, contact_frame, grasp_map_hat, manipulation_matrix, p_matrix, task_frame,
+};
 use blind_grasp::qp::{CostKind, GfoSpec, GraspForceQp, QpSettings, QpStatus, RowKind};
-use blind_grasp::{ControlCore, ControllerParams, FrictionModel, GraspSample, LawKind, TickStatus, TorqueLimits};
+use blind_grasp::{
+    ControlCore, ControllerParams, FrictionModel, GraspSample, LawKind, TickStatus, TorqueLimits,
+};
 use common::{Rng, block_mask, random_grasp, random_um};
 use nalgebra::{DMatrix, DVector, Matrix3, Vector3, Vector6};
 use proptest::prelude::*;
@@ -48,7 +52,15 @@ fn make_case(seed: u64, n: usize, lim_range: (f64, f64)) -> Option<Case> {
     assert!((&W - W2).amax() < 1e-12);
     let u_m = random_um(&mut rng, 2.0);
     let lim = rng.range(lim_range.0, lim_range.1);
-    Some(Case { g, R, W, u_m, lim, lo: vec![f64::NEG_INFINITY; 3 * n], hi: vec![f64::INFINITY; 3 * n] })
+    Some(Case {
+        g,
+        R,
+        W,
+        u_m,
+        lim,
+        lo: vec![f64::NEG_INFINITY; 3 * n],
+        hi: vec![f64::INFINITY; 3 * n],
+    })
 }
 
 fn spec(n: usize, friction: FrictionModel, cost: CostKind, eps: f64, limited: bool) -> GfoSpec {
@@ -97,7 +109,12 @@ fn check_constraints(
     let n = c.g.n;
     let w = &c.W * z;
     for k in 0..6 {
-        prop_assert!((w[k] - c.u_m[k]).abs() <= 1e-6, "(14) row {k}: {} vs {}", w[k], c.u_m[k]);
+        prop_assert!(
+            (w[k] - c.u_m[k]).abs() <= 1e-6,
+            "(14) row {k}: {} vs {}",
+            w[k],
+            c.u_m[k]
+        );
     }
     let mu_p = linearised_friction(0.9);
     for i in 0..n {
@@ -119,7 +136,13 @@ fn check_constraints(
     if limited {
         let tau = T_of(c) * z + &c.g.g_hat;
         for j in 0..3 * n {
-            prop_assert!(tau[j] <= c.hi[j] + 1e-6 && tau[j] >= c.lo[j] - 1e-6, "(18) joint {j}: {} vs [{}, {}]", tau[j], c.lo[j], c.hi[j]);
+            prop_assert!(
+                tau[j] <= c.hi[j] + 1e-6 && tau[j] >= c.lo[j] - 1e-6,
+                "(18) joint {j}: {} vs [{}, {}]",
+                tau[j],
+                c.lo[j],
+                c.hi[j]
+            );
         }
     }
     Ok(())
@@ -127,7 +150,12 @@ fn check_constraints(
 
 /// Independent optimality check: a KKT solve (nalgebra SVD) on the active set reported
 /// by clarabel's slacks/duals; returns the KKT z and checks the multiplier signs.
-fn kkt_check(c: &Case, qp: &GraspForceQp, eps: f64, cost: CostKind) -> Result<DVector<f64>, TestCaseError> {
+fn kkt_check(
+    c: &Case,
+    qp: &GraspForceQp,
+    eps: f64,
+    cost: CostKind,
+) -> Result<DVector<f64>, TestCaseError> {
     let n = c.g.n;
     let nz = 3 * n;
     let T = T_of(c);
@@ -157,7 +185,11 @@ fn kkt_check(c: &Case, qp: &GraspForceQp, eps: f64, cost: CostKind) -> Result<DV
             RowKind::Torque { joint, upper } => {
                 let sign = if upper { -1.0 } else { 1.0 };
                 let a: Vec<f64> = (0..nz).map(|col| sign * T[(joint, col)]).collect();
-                let rhs = if upper { -(c.hi[joint] - c.g.g_hat[joint]) } else { c.lo[joint] - c.g.g_hat[joint] };
+                let rhs = if upper {
+                    -(c.hi[joint] - c.g.g_hat[joint])
+                } else {
+                    c.lo[joint] - c.g.g_hat[joint]
+                };
                 rows.push((a, rhs));
             }
             RowKind::Soc { .. } => unreachable!(),
@@ -183,8 +215,16 @@ fn kkt_check(c: &Case, qp: &GraspForceQp, eps: f64, cost: CostKind) -> Result<DV
     let Ea = DMatrix::from_fn(k, nz, |r, col| rows[r].0[col]);
     let full_rank = k <= nz && Ea.svd(false, false).singular_values.min() > 1e-9;
     for r in (6..k).filter(|_| full_rank) {
-        prop_assert!(nu[r] >= -1e-6 * scale, "KKT multiplier of active row {r} negative: {} (nu {nu:?}) s/d {:?} polished {}", nu[r],
-            s.iter().zip(d).map(|(a,b)| (format!("{a:.1e}"), format!("{b:.1e}"))).collect::<Vec<_>>(), qp.last_polished());
+        prop_assert!(
+            nu[r] >= -1e-6 * scale,
+            "KKT multiplier of active row {r} negative: {} (nu {nu:?}) s/d {:?} polished {}",
+            nu[r],
+            s.iter()
+                .zip(d)
+                .map(|(a, b)| (format!("{a:.1e}"), format!("{b:.1e}")))
+                .collect::<Vec<_>>(),
+            qp.last_polished()
+        );
     }
     Ok(z)
 }
@@ -193,14 +233,29 @@ fn kkt_check(c: &Case, qp: &GraspForceQp, eps: f64, cost: CostKind) -> Result<DV
 /// optimum needs more are near-degenerate geometry and skipped (counted).
 const MAX_REALISTIC_FORCE: f64 = 30.0;
 
-fn run_props(n: usize, friction: FrictionModel, cost: CostKind, limited: bool, eps: f64, seed_base: u64) {
+fn run_props(
+    n: usize,
+    friction: FrictionModel,
+    cost: CostKind,
+    limited: bool,
+    eps: f64,
+    seed_base: u64,
+) {
     let free = RefCell::new(GraspForceQp::new(spec(n, friction, cost, eps, false)).unwrap());
-    let other_cost = if cost == CostKind::MinTorque { CostKind::MinForce } else { CostKind::MinTorque };
+    let other_cost = if cost == CostKind::MinTorque {
+        CostKind::MinForce
+    } else {
+        CostKind::MinTorque
+    };
     let other = RefCell::new(GraspForceQp::new(spec(n, friction, other_cost, eps, false)).unwrap());
     let qp = RefCell::new(GraspForceQp::new(spec(n, friction, cost, eps, limited)).unwrap());
     // solved, infeasible (fallback), degenerate (skipped), with active torque rows, worst KKT diff
     let stats = RefCell::new((0u32, 0u32, 0u32, 0u32, 0f64));
-    let mut runner = TestRunner::new(Config { cases: CASES, failure_persistence: None, ..Config::default() });
+    let mut runner = TestRunner::new(Config {
+        cases: CASES,
+        failure_persistence: None,
+        ..Config::default()
+    });
     runner
         .run(&any::<u64>(), |seed| {
             let Some(mut c) = make_case(seed ^ seed_base, n, (0.9, 1.6)) else {
@@ -244,20 +299,35 @@ fn run_props(n: usize, friction: FrictionModel, cost: CostKind, limited: bool, e
             let rep = qp.solve(&c.W, &c.R, &c.g.J_h, &c.g.g_hat, &c.u_m);
             if rep.status != QpStatus::Solved {
                 // every instance here is feasible by construction
-                prop_assert!(false, "feasible problem not solved: {:?} / {:?}", rep.status, rep.hard_status);
+                prop_assert!(
+                    false,
+                    "feasible problem not solved: {:?} / {:?}",
+                    rep.status,
+                    rep.hard_status
+                );
             }
             st.0 += 1;
             let z = qp.z().clone();
             check_constraints(&c, &z, friction, eps, limited)?;
             if friction == FrictionModel::Pyramid {
                 let (s, d) = qp.hard_slacks_duals();
-                if qp.hard_rows().iter().enumerate().any(|(i, k)| matches!(k, RowKind::Torque { .. }) && d[i] > s[i]) {
+                if qp
+                    .hard_rows()
+                    .iter()
+                    .enumerate()
+                    .any(|(i, k)| matches!(k, RowKind::Torque { .. }) && d[i] > s[i])
+                {
                     st.3 += 1;
                 }
                 let zk = kkt_check(&c, &qp, eps, cost)?;
                 let diff = (&zk - &z).amax();
                 st.4 = st.4.max(diff);
-                let amb = s.iter().zip(d).skip(6).map(|(a, b)| a.max(*b)).fold(f64::INFINITY, f64::min);
+                let amb = s
+                    .iter()
+                    .zip(d)
+                    .skip(6)
+                    .map(|(a, b)| a.max(*b))
+                    .fold(f64::INFINITY, f64::min);
                 prop_assert!(
                     diff <= 1e-6,
                     "KKT solve disagrees by {diff} N; min max(s,d) = {amb:.3e}; iterations {}",
@@ -277,14 +347,24 @@ fn run_props(n: usize, friction: FrictionModel, cost: CostKind, limited: bool, e
     assert!(st.2 <= CASES / 10, "too many degenerate draws: {st:?}");
     if limited {
         if friction == FrictionModel::Pyramid {
-            assert!(st.3 >= CASES / 10, "too few cases with an active torque row: {st:?}");
+            assert!(
+                st.3 >= CASES / 10,
+                "too few cases with an active torque row: {st:?}"
+            );
         }
     }
 }
 
 #[test]
 fn pyramid_min_torque_unlimited_n3() {
-    run_props(3, FrictionModel::Pyramid, CostKind::MinTorque, false, 0.3, 1);
+    run_props(
+        3,
+        FrictionModel::Pyramid,
+        CostKind::MinTorque,
+        false,
+        0.3,
+        1,
+    );
 }
 
 #[test]
@@ -309,19 +389,49 @@ fn pyramid_no_margin_n3() {
 
 #[test]
 fn soc_limited_n3_and_n4() {
-    run_props(3, FrictionModel::SecondOrderCone, CostKind::MinTorque, true, 0.3, 6);
-    run_props(4, FrictionModel::SecondOrderCone, CostKind::MinTorque, false, 0.3, 7);
+    run_props(
+        3,
+        FrictionModel::SecondOrderCone,
+        CostKind::MinTorque,
+        true,
+        0.3,
+        6,
+    );
+    run_props(
+        4,
+        FrictionModel::SecondOrderCone,
+        CostKind::MinTorque,
+        false,
+        0.3,
+        7,
+    );
 }
 
 /// The exact cone contains the pyramid set (soc_margin), so its optimum is never worse.
 #[test]
 fn soc_cost_never_above_pyramid() {
     let n = 3;
-    let mut pyr = GraspForceQp::new(spec(n, FrictionModel::Pyramid, CostKind::MinTorque, 0.3, false)).unwrap();
-    let mut soc = GraspForceQp::new(spec(n, FrictionModel::SecondOrderCone, CostKind::MinTorque, 0.3, false)).unwrap();
+    let mut pyr = GraspForceQp::new(spec(
+        n,
+        FrictionModel::Pyramid,
+        CostKind::MinTorque,
+        0.3,
+        false,
+    ))
+    .unwrap();
+    let mut soc = GraspForceQp::new(spec(
+        n,
+        FrictionModel::SecondOrderCone,
+        CostKind::MinTorque,
+        0.3,
+        false,
+    ))
+    .unwrap();
     let mut both = 0;
     for seed in 0..200u64 {
-        let Some(c) = make_case(seed * 7919 + 3, n, (1.0, 1.0)) else { continue };
+        let Some(c) = make_case(seed * 7919 + 3, n, (1.0, 1.0)) else {
+            continue;
+        };
         let a = pyr.solve(&c.W, &c.R, &c.g.J_h, &c.g.g_hat, &c.u_m);
         let b = soc.solve(&c.W, &c.R, &c.g.J_h, &c.g.g_hat, &c.u_m);
         if a.status == QpStatus::Solved && b.status == QpStatus::Solved {
@@ -361,7 +471,12 @@ fn laws_b_and_c_coincide_at_zero_margin() {
                 g.p_t[i] += shift;
                 g.p_c[i] += shift;
             }
-            let s = GraspSample { p_t: &g.p_t, p_c: &g.p_c, J_h: &g.J_h, g_hat: &g.g_hat };
+            let s = GraspSample {
+                p_t: &g.p_t,
+                p_c: &g.p_c,
+                J_h: &g.J_h,
+                g_hat: &g.g_hat,
+            };
             let ob = b.step(&s).clone();
             let oc = c.step(&s).clone();
             assert_eq!(ob.status, oc.status);
@@ -376,17 +491,32 @@ fn laws_b_and_c_coincide_at_zero_margin() {
 #[test]
 fn law_a_realises_um() {
     for n in [3usize, 4] {
-        let p = ControllerParams { law: LawKind::ConventionalCentroid, ..ControllerParams::default() };
+        let p = ControllerParams {
+            law: LawKind::ConventionalCentroid,
+            ..ControllerParams::default()
+        };
         let mut core = ControlCore::new(&p, n, 3 * n, Some(block_mask(n)), 0.012).unwrap();
         let mut rng = Rng(5 + n as u64);
         let g = random_grasp(&mut rng, n);
-        core.set_reference(Vector6::new(0.0, 0.0, 0.0, 0.0, 0.0, 0.0)).unwrap();
-        let s = GraspSample { p_t: &g.p_t, p_c: &g.p_c, J_h: &g.J_h, g_hat: &g.g_hat };
+        core.set_reference(Vector6::new(0.0, 0.0, 0.0, 0.0, 0.0, 0.0))
+            .unwrap();
+        let s = GraspSample {
+            p_t: &g.p_t,
+            p_c: &g.p_c,
+            J_h: &g.J_h,
+            g_hat: &g.g_hat,
+        };
         let out = core.step(&s).clone();
         assert_eq!(out.status, TickStatus::Solved);
         let tf = task_frame(&g.p_t).unwrap();
         let mut W = DMatrix::zeros(6, 3 * n);
-        manipulation_matrix(&g.p_c, &tf.p_a, &tf.gamma, &vec![Matrix3::identity(); n], &mut W);
+        manipulation_matrix(
+            &g.p_c,
+            &tf.p_a,
+            &tf.gamma,
+            &vec![Matrix3::identity(); n],
+            &mut W,
+        );
         let w = &W * &out.f_c;
         for k in 0..6 {
             assert!((w[k] - out.u_m[k]).abs() < 1e-9 * (1.0 + out.u_m[k].abs()));

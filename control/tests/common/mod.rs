@@ -24,7 +24,11 @@ impl Rng {
     }
     pub fn unit(&mut self) -> Vector3<f64> {
         loop {
-            let v = Vector3::new(self.range(-1., 1.), self.range(-1., 1.), self.range(-1., 1.));
+            let v = Vector3::new(
+                self.range(-1., 1.),
+                self.range(-1., 1.),
+                self.range(-1., 1.),
+            );
             let n = v.norm();
             if n > 0.1 && n <= 1.0 {
                 return v / n;
@@ -55,10 +59,18 @@ pub struct Grasp {
 /// Jacobian singular values 3–10 cm). Contacts 1, 2 on face +y, the others on −y.
 pub fn random_grasp(rng: &mut Rng, n: usize) -> Grasp {
     let radius = 0.012;
-    let half = Vector3::new(rng.range(0.02, 0.05), rng.range(0.015, 0.04), rng.range(0.02, 0.05));
+    let half = Vector3::new(
+        rng.range(0.02, 0.05),
+        rng.range(0.015, 0.04),
+        rng.range(0.02, 0.05),
+    );
     // keep the orientation away from the gimbal singularity of (7) most of the time:
     let R_o = rng.rotation();
-    let centre = Vector3::new(rng.range(0.05, 0.12), rng.range(-0.03, 0.03), rng.range(0.08, 0.15));
+    let centre = Vector3::new(
+        rng.range(0.05, 0.12),
+        rng.range(-0.03, 0.03),
+        rng.range(0.08, 0.15),
+    );
     let mut p_c = Vec::with_capacity(n);
     let mut p_t = Vec::with_capacity(n);
     for i in 0..n {
@@ -86,7 +98,8 @@ pub fn random_grasp(rng: &mut Rng, n: usize) -> Grasp {
             rng.range(0.03, 0.1),
             rng.range(0.03, 0.1),
         ));
-        J_h.view_mut((3 * i, 3 * i), (3, 3)).copy_from(&(U * s * V.transpose()));
+        J_h.view_mut((3 * i, 3 * i), (3, 3))
+            .copy_from(&(U * s * V.transpose()));
     }
     let g_hat = DVector::from_fn(m, |_, _| rng.range(-0.03, 0.03));
     Grasp {
