@@ -605,10 +605,10 @@ impl GraspForceQp {
             return report;
         }
         // T = Jᵀ R_pc (block i of columns: J[rows of i, :]ᵀ R_i)
-        for i in 0..self.n {
+        for (i, R) in R_pc.iter().enumerate() {
             let Ji = J_h.fixed_rows::<3>(3 * i);
             let mut Tb = self.T.fixed_columns_mut::<3>(3 * i);
-            Ji.tr_mul_to(&R_pc[i], &mut Tb);
+            Ji.tr_mul_to(R, &mut Tb);
         }
         // Q̂
         match self.cost {
@@ -828,7 +828,7 @@ impl GraspForceQp {
         let tol = self.settings.verify_tol;
         for r in 0..6 {
             let v = row_dot(W, r, &self.z) - u_m[r];
-            if !(v.abs() <= tol * (1.0 + u_m[r].abs())) {
+            if v.is_nan() || v.abs() > tol * (1.0 + u_m[r].abs()) {
                 return false;
             }
         }
@@ -884,12 +884,26 @@ impl GraspForceQp {
     /// the active inequality multipliers are ≥ 0 (i.e. it is the exact optimum).
     /// Otherwise the interior-point z is kept. Allocation-free.
     fn polish(&mut self) -> bool {
+        // candidate active sets, tried in order until one certifies optimality:
+        // 0: dual > slack; 1: same without weakly active rows (dual ≤ 1e-6 max dual);
+        // 2: nearly tight rows (slack ≤ 1e-7)
+        (0..3).any(|rule| self.polish_with(rule))
+    }
+
+    fn polish_with(&mut self, rule: u8) -> bool {
         let nz = 3 * self.n;
         let rows = self.hard_s.rows;
         let (s, y) = (&self.hard.solution.s, &self.hard.solution.z);
+        let dmax = y.iter().skip(6).fold(0.0_f64, |a, v| a.max(v.abs()));
         self.active.clear();
         for r in 0..rows {
-            if r < 6 || y[r] > s[r] {
+            let take = r < 6
+                || match rule {
+                    0 => y[r] > s[r],
+                    1 => y[r] > s[r] && y[r] > 1e-6 * dmax,
+                    _ => s[r] <= 1e-7,
+                };
+            if take {
                 self.active.push(r);
             }
         }
@@ -1137,7 +1151,7 @@ pub(crate) fn validate_limits(
             || hi.is_nan()
             || *lo == f64::INFINITY
             || *hi == f64::NEG_INFINITY
-            || !(lo < hi)
+            || lo >= hi
         {
             return Err(ParamError::invalid(
                 "torque_limits",
@@ -1156,7 +1170,7 @@ fn validate_settings(s: &QpSettings) -> Result<(), ParamError> {
         return Err(ParamError::invalid("qp.tol", "must be in (0, 1e-2)"));
     }
     if let Some(t) = s.time_limit_s
-        && !(t > 0.0)
+        && (t.is_nan() || t <= 0.0)
     {
         return Err(ParamError::invalid("qp.time_limit_s", "must be > 0"));
     }

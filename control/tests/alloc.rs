@@ -1,5 +1,5 @@
 //! Counting global allocator: a tick allocates nothing of its own.
-#![allow(non_snake_case)]
+#![allow(non_snake_case, clippy::needless_range_loop)]
 
 mod common;
 

@@ -1,5 +1,5 @@
 //! The hand-model layer: Controller::tick on the Allegro model (3 and 4 fingers).
-#![allow(non_snake_case)]
+#![allow(non_snake_case, clippy::needless_range_loop)]
 
 use blind_grasp::demo::pinch_sensors;
 use blind_grasp::{Controller, ControllerParams, InputError, LawKind, TickStatus, TorqueLimits};

@@ -1,5 +1,5 @@
 //! Unit tests of every equation group against hand-computed cases.
-#![allow(non_snake_case)]
+#![allow(non_snake_case, clippy::needless_range_loop)]
 
 mod common;
 

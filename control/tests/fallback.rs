@@ -1,6 +1,6 @@
 //! Infeasible instances return the documented fallback with its status, every time;
 //! invalid inputs return an error status and the safe output without touching state.
-#![allow(non_snake_case)]
+#![allow(non_snake_case, clippy::needless_range_loop)]
 
 mod common;
 

@@ -200,17 +200,29 @@ pub struct ModelDescription {
     /// Checked by `fmi3Instantiate*` (spec 2.4.1, 2.3.1).
     #[serde(rename = "@instantiationToken")]
     pub instantiation_token: String,
-    #[serde(rename = "@description", default, skip_serializing_if = "Option::is_none")]
+    #[serde(
+        rename = "@description",
+        default,
+        skip_serializing_if = "Option::is_none"
+    )]
     pub description: Option<String>,
     #[serde(rename = "@author", default, skip_serializing_if = "Option::is_none")]
     pub author: Option<String>,
     #[serde(rename = "@version", default, skip_serializing_if = "Option::is_none")]
     pub version: Option<String>,
-    #[serde(rename = "@copyright", default, skip_serializing_if = "Option::is_none")]
+    #[serde(
+        rename = "@copyright",
+        default,
+        skip_serializing_if = "Option::is_none"
+    )]
     pub copyright: Option<String>,
     #[serde(rename = "@license", default, skip_serializing_if = "Option::is_none")]
     pub license: Option<String>,
-    #[serde(rename = "@generationTool", default, skip_serializing_if = "Option::is_none")]
+    #[serde(
+        rename = "@generationTool",
+        default,
+        skip_serializing_if = "Option::is_none"
+    )]
     pub generation_tool: Option<String>,
     #[serde(
         rename = "@generationDateAndTime",
@@ -226,15 +238,35 @@ pub struct ModelDescription {
     pub variable_naming_convention: Option<VariableNamingConvention>,
     /// Co-Simulation interface (spec 2.4.3 and 4.3). Model Exchange and Scheduled
     /// Execution are not modelled: reading them is an error.
-    #[serde(rename = "CoSimulation", default, skip_serializing_if = "Option::is_none")]
+    #[serde(
+        rename = "CoSimulation",
+        default,
+        skip_serializing_if = "Option::is_none"
+    )]
     pub co_simulation: Option<CoSimulation>,
-    #[serde(rename = "UnitDefinitions", default, skip_serializing_if = "Option::is_none")]
+    #[serde(
+        rename = "UnitDefinitions",
+        default,
+        skip_serializing_if = "Option::is_none"
+    )]
     pub unit_definitions: Option<UnitDefinitions>,
-    #[serde(rename = "TypeDefinitions", default, skip_serializing_if = "Option::is_none")]
+    #[serde(
+        rename = "TypeDefinitions",
+        default,
+        skip_serializing_if = "Option::is_none"
+    )]
     pub type_definitions: Option<TypeDefinitions>,
-    #[serde(rename = "LogCategories", default, skip_serializing_if = "Option::is_none")]
+    #[serde(
+        rename = "LogCategories",
+        default,
+        skip_serializing_if = "Option::is_none"
+    )]
     pub log_categories: Option<LogCategories>,
-    #[serde(rename = "DefaultExperiment", default, skip_serializing_if = "Option::is_none")]
+    #[serde(
+        rename = "DefaultExperiment",
+        default,
+        skip_serializing_if = "Option::is_none"
+    )]
     pub default_experiment: Option<DefaultExperiment>,
     #[serde(rename = "ModelVariables")]
     pub model_variables: ModelVariables,
@@ -256,7 +288,11 @@ pub enum VariableNamingConvention {
 pub struct CoSimulation {
     #[serde(rename = "@modelIdentifier")]
     pub model_identifier: String,
-    #[serde(rename = "@needsExecutionTool", default, skip_serializing_if = "is_false")]
+    #[serde(
+        rename = "@needsExecutionTool",
+        default,
+        skip_serializing_if = "is_false"
+    )]
     pub needs_execution_tool: bool,
     #[serde(
         rename = "@canBeInstantiatedOnlyOncePerProcess",
@@ -264,9 +300,17 @@ pub struct CoSimulation {
         skip_serializing_if = "is_false"
     )]
     pub can_be_instantiated_only_once_per_process: bool,
-    #[serde(rename = "@canGetAndSetFMUState", default, skip_serializing_if = "is_false")]
+    #[serde(
+        rename = "@canGetAndSetFMUState",
+        default,
+        skip_serializing_if = "is_false"
+    )]
     pub can_get_and_set_fmu_state: bool,
-    #[serde(rename = "@canSerializeFMUState", default, skip_serializing_if = "is_false")]
+    #[serde(
+        rename = "@canSerializeFMUState",
+        default,
+        skip_serializing_if = "is_false"
+    )]
     pub can_serialize_fmu_state: bool,
     #[serde(
         rename = "@providesDirectionalDerivatives",
@@ -428,13 +472,21 @@ pub enum TypeDefinition {
 pub struct Float64Type {
     #[serde(rename = "@name")]
     pub name: String,
-    #[serde(rename = "@description", default, skip_serializing_if = "Option::is_none")]
+    #[serde(
+        rename = "@description",
+        default,
+        skip_serializing_if = "Option::is_none"
+    )]
     pub description: Option<String>,
     #[serde(rename = "@quantity", default, skip_serializing_if = "Option::is_none")]
     pub quantity: Option<String>,
     #[serde(rename = "@unit", default, skip_serializing_if = "Option::is_none")]
     pub unit: Option<String>,
-    #[serde(rename = "@displayUnit", default, skip_serializing_if = "Option::is_none")]
+    #[serde(
+        rename = "@displayUnit",
+        default,
+        skip_serializing_if = "Option::is_none"
+    )]
     pub display_unit: Option<String>,
     #[serde(rename = "@min", default, skip_serializing_if = "Option::is_none")]
     pub min: Option<Double>,
@@ -450,7 +502,11 @@ pub struct Float64Type {
 pub struct EnumerationType {
     #[serde(rename = "@name")]
     pub name: String,
-    #[serde(rename = "@description", default, skip_serializing_if = "Option::is_none")]
+    #[serde(
+        rename = "@description",
+        default,
+        skip_serializing_if = "Option::is_none"
+    )]
     pub description: Option<String>,
     #[serde(rename = "@quantity", default, skip_serializing_if = "Option::is_none")]
     pub quantity: Option<String>,
@@ -466,7 +522,11 @@ pub struct EnumerationItem {
     pub name: String,
     #[serde(rename = "@value")]
     pub value: i64,
-    #[serde(rename = "@description", default, skip_serializing_if = "Option::is_none")]
+    #[serde(
+        rename = "@description",
+        default,
+        skip_serializing_if = "Option::is_none"
+    )]
     pub description: Option<String>,
 }
 
@@ -476,25 +536,57 @@ pub struct EnumerationItem {
 pub struct ClockType {
     #[serde(rename = "@name")]
     pub name: String,
-    #[serde(rename = "@description", default, skip_serializing_if = "Option::is_none")]
+    #[serde(
+        rename = "@description",
+        default,
+        skip_serializing_if = "Option::is_none"
+    )]
     pub description: Option<String>,
-    #[serde(rename = "@canBeDeactivated", default, skip_serializing_if = "Option::is_none")]
+    #[serde(
+        rename = "@canBeDeactivated",
+        default,
+        skip_serializing_if = "Option::is_none"
+    )]
     pub can_be_deactivated: Option<bool>,
     #[serde(rename = "@priority", default, skip_serializing_if = "Option::is_none")]
     pub priority: Option<u32>,
     #[serde(rename = "@intervalVariability")]
     pub interval_variability: Option<IntervalVariability>,
-    #[serde(rename = "@intervalDecimal", default, skip_serializing_if = "Option::is_none")]
+    #[serde(
+        rename = "@intervalDecimal",
+        default,
+        skip_serializing_if = "Option::is_none"
+    )]
     pub interval_decimal: Option<Double>,
-    #[serde(rename = "@shiftDecimal", default, skip_serializing_if = "Option::is_none")]
+    #[serde(
+        rename = "@shiftDecimal",
+        default,
+        skip_serializing_if = "Option::is_none"
+    )]
     pub shift_decimal: Option<Double>,
-    #[serde(rename = "@supportsFraction", default, skip_serializing_if = "Option::is_none")]
+    #[serde(
+        rename = "@supportsFraction",
+        default,
+        skip_serializing_if = "Option::is_none"
+    )]
     pub supports_fraction: Option<bool>,
-    #[serde(rename = "@resolution", default, skip_serializing_if = "Option::is_none")]
+    #[serde(
+        rename = "@resolution",
+        default,
+        skip_serializing_if = "Option::is_none"
+    )]
     pub resolution: Option<u64>,
-    #[serde(rename = "@intervalCounter", default, skip_serializing_if = "Option::is_none")]
+    #[serde(
+        rename = "@intervalCounter",
+        default,
+        skip_serializing_if = "Option::is_none"
+    )]
     pub interval_counter: Option<u64>,
-    #[serde(rename = "@shiftCounter", default, skip_serializing_if = "Option::is_none")]
+    #[serde(
+        rename = "@shiftCounter",
+        default,
+        skip_serializing_if = "Option::is_none"
+    )]
     pub shift_counter: Option<u64>,
 }
 
@@ -516,7 +608,11 @@ pub struct LogCategories {
 pub struct Category {
     #[serde(rename = "@name")]
     pub name: String,
-    #[serde(rename = "@description", default, skip_serializing_if = "Option::is_none")]
+    #[serde(
+        rename = "@description",
+        default,
+        skip_serializing_if = "Option::is_none"
+    )]
     pub description: Option<String>,
 }
 
@@ -524,11 +620,19 @@ pub struct Category {
 #[derive(Clone, Debug, PartialEq, Default, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct DefaultExperiment {
-    #[serde(rename = "@startTime", default, skip_serializing_if = "Option::is_none")]
+    #[serde(
+        rename = "@startTime",
+        default,
+        skip_serializing_if = "Option::is_none"
+    )]
     pub start_time: Option<Double>,
     #[serde(rename = "@stopTime", default, skip_serializing_if = "Option::is_none")]
     pub stop_time: Option<Double>,
-    #[serde(rename = "@tolerance", default, skip_serializing_if = "Option::is_none")]
+    #[serde(
+        rename = "@tolerance",
+        default,
+        skip_serializing_if = "Option::is_none"
+    )]
     pub tolerance: Option<Double>,
     #[serde(rename = "@stepSize", default, skip_serializing_if = "Option::is_none")]
     pub step_size: Option<Double>,
@@ -590,7 +694,11 @@ pub enum IntervalVariability {
 pub struct Dimension {
     #[serde(rename = "@start", default, skip_serializing_if = "Option::is_none")]
     pub start: Option<u64>,
-    #[serde(rename = "@valueReference", default, skip_serializing_if = "Option::is_none")]
+    #[serde(
+        rename = "@valueReference",
+        default,
+        skip_serializing_if = "Option::is_none"
+    )]
     pub value_reference: Option<u32>,
 }
 
@@ -937,7 +1045,11 @@ impl ListItem for DependencyKind {
 pub struct Unknown {
     #[serde(rename = "@valueReference")]
     pub value_reference: u32,
-    #[serde(rename = "@dependencies", default, skip_serializing_if = "Option::is_none")]
+    #[serde(
+        rename = "@dependencies",
+        default,
+        skip_serializing_if = "Option::is_none"
+    )]
     pub dependencies: Option<List<u32>>,
     #[serde(
         rename = "@dependenciesKind",
@@ -969,11 +1081,23 @@ pub struct ModelStructure {
         skip_serializing_if = "Vec::is_empty"
     )]
     pub continuous_state_derivatives: Vec<Unknown>,
-    #[serde(rename = "ClockedState", default, skip_serializing_if = "Vec::is_empty")]
+    #[serde(
+        rename = "ClockedState",
+        default,
+        skip_serializing_if = "Vec::is_empty"
+    )]
     pub clocked_states: Vec<Unknown>,
-    #[serde(rename = "InitialUnknown", default, skip_serializing_if = "Vec::is_empty")]
+    #[serde(
+        rename = "InitialUnknown",
+        default,
+        skip_serializing_if = "Vec::is_empty"
+    )]
     pub initial_unknowns: Vec<Unknown>,
-    #[serde(rename = "EventIndicator", default, skip_serializing_if = "Vec::is_empty")]
+    #[serde(
+        rename = "EventIndicator",
+        default,
+        skip_serializing_if = "Vec::is_empty"
+    )]
     pub event_indicators: Vec<Unknown>,
 }
 
@@ -1093,13 +1217,13 @@ pub fn check(md: &ModelDescription) -> Result<()> {
                 u.value_reference
             )));
         }
-        if let (Some(d), Some(k)) = (&u.dependencies, &u.dependencies_kind) {
-            if d.0.len() != k.0.len() {
-                return Err(Error::Invalid(format!(
-                    "ModelStructure entry {}: dependencies and dependenciesKind differ in length",
-                    u.value_reference
-                )));
-            }
+        if let (Some(d), Some(k)) = (&u.dependencies, &u.dependencies_kind)
+            && d.0.len() != k.0.len()
+        {
+            return Err(Error::Invalid(format!(
+                "ModelStructure entry {}: dependencies and dependenciesKind differ in length",
+                u.value_reference
+            )));
         }
     }
     let listed: HashSet<u32> = ms.outputs.iter().map(|u| u.value_reference).collect();
@@ -1112,7 +1236,9 @@ pub fn check(md: &ModelDescription) -> Result<()> {
         }
     }
     if listed.len() != ms.outputs.len() {
-        return Err(Error::Invalid("duplicate ModelStructure/Output entry".into()));
+        return Err(Error::Invalid(
+            "duplicate ModelStructure/Output entry".into(),
+        ));
     }
     Ok(())
 }
@@ -1136,13 +1262,11 @@ pub fn to_hex(bytes: &[u8]) -> String {
 /// Decodes `xs:hexBinary`.
 pub fn from_hex(s: &str) -> Result<Vec<u8>> {
     let s = s.trim();
-    if s.len() % 2 != 0 || !s.bytes().all(|c| c.is_ascii_hexdigit()) {
+    if !s.len().is_multiple_of(2) || !s.bytes().all(|c| c.is_ascii_hexdigit()) {
         return Err(Error::Invalid(format!("{s:?} is not xs:hexBinary")));
     }
     (0..s.len())
         .step_by(2)
-        .map(|i| {
-            u8::from_str_radix(&s[i..i + 2], 16).map_err(|e| Error::Invalid(e.to_string()))
-        })
+        .map(|i| u8::from_str_radix(&s[i..i + 2], 16).map_err(|e| Error::Invalid(e.to_string())))
         .collect()
 }

@@ -234,7 +234,11 @@ fn unknown_attribute_is_an_error() {
     let bad = xml.replacen("<Float64 name=\"u\"", "<Float64 bogus=\"1\" name=\"u\"", 1);
     assert_ne!(bad, xml);
     assert!(parse(&bad).is_err());
-    let bad_root = xml.replacen("<fmiModelDescription ", "<fmiModelDescription foo=\"x\" ", 1);
+    let bad_root = xml.replacen(
+        "<fmiModelDescription ",
+        "<fmiModelDescription foo=\"x\" ",
+        1,
+    );
     assert!(parse(&bad_root).is_err());
 }
 
@@ -243,7 +247,11 @@ fn unknown_element_is_an_error() {
     let xml = render(&sample()).expect("render");
     let bad = xml.replacen("<ModelStructure>", "<Bogus/>\n  <ModelStructure>", 1);
     assert!(parse(&bad).is_err());
-    let bad_var = xml.replacen("<ModelVariables>", "<ModelVariables>\n<Float128 name=\"q\" valueReference=\"9\"/>", 1);
+    let bad_var = xml.replacen(
+        "<ModelVariables>",
+        "<ModelVariables>\n<Float128 name=\"q\" valueReference=\"9\"/>",
+        1,
+    );
     assert!(parse(&bad_var).is_err());
 }
 

@@ -107,6 +107,8 @@ pub struct PlantFmuHand {
     contact_valid: Var,
     /// Every numeric output, by value reference (recorded each tick).
     outputs: Vec<Var>,
+    /// The `mu` parameter, read after initialisation.
+    mu: Option<f64>,
 }
 
 impl std::fmt::Debug for PlantFmuHand {
@@ -175,12 +177,18 @@ impl PlantFmuHand {
             p_fc,
             contact_valid,
             outputs,
+            mu: None,
         })
     }
 
     /// The plant's friction coefficient μ from its `mu` parameter, if that holds
     /// a value (≥ 0; a negative value means "the scenario's", unknown here).
-    pub fn mu_parameter(&mut self) -> Result<Option<f64>> {
+    /// Read once after initialisation ([`Hand::start`]); `None` before.
+    pub fn mu_parameter(&self) -> Option<f64> {
+        self.mu
+    }
+
+    fn read_mu(&mut self) -> Result<Option<f64>> {
         if !self.fmu.has("mu") {
             return Ok(None);
         }
@@ -202,6 +210,7 @@ impl Hand for PlantFmuHand {
 
     fn start(&mut self, t0: f64, t_end: f64) -> Result<()> {
         self.fmu.enter_initialization_mode(t0, Some(t_end))?;
+        self.mu = self.read_mu()?;
         self.fmu.exit_initialization_mode()?;
         if self.fmu.event_mode_used() {
             // A plant with event mode: settle the initial event, then step.

@@ -104,7 +104,6 @@ pub fn run_pair(spec: &RunSpec) -> Result<RunOutput> {
             overrides: spec.plant_overrides.clone(),
         },
     )?;
-    let plant_mu = hand.mu_parameter()?;
     let t = Instant::now();
     let recording = run_closed_loop(
         &mut controller,
@@ -116,7 +115,7 @@ pub fn run_pair(spec: &RunSpec) -> Result<RunOutput> {
     )?;
     Ok(RunOutput {
         recording,
-        plant_mu,
+        plant_mu: hand.mu_parameter(),
         wall_seconds: t.elapsed().as_secs_f64(),
     })
 }

@@ -46,7 +46,12 @@ fn rendered_xml_parses_strictly_and_round_trips() {
     assert_eq!(cs.model_identifier, ClockedGain::MODEL_IDENTIFIER);
     assert!(cs.has_event_mode && cs.can_get_and_set_fmu_state && cs.can_serialize_fmu_state);
     // ModelStructure derived from the table
-    let outs: Vec<u32> = md.model_structure.outputs.iter().map(|u| u.value_reference).collect();
+    let outs: Vec<u32> = md
+        .model_structure
+        .outputs
+        .iter()
+        .map(|u| u.value_reference)
+        .collect();
     assert_eq!(outs, vec![1003, 3001, 3002, 3003, 3004, 3005, 3006]);
     let iu: Vec<u32> = md
         .model_structure
@@ -56,7 +61,12 @@ fn rendered_xml_parses_strictly_and_round_trips() {
         .collect();
     // output clock, unclocked outputs, calculated parameter; not the clocked y / y_sum
     assert_eq!(iu, vec![1003, 3002, 3003, 3005, 3006, 4006]);
-    let cs_: Vec<u32> = md.model_structure.clocked_states.iter().map(|u| u.value_reference).collect();
+    let cs_: Vec<u32> = md
+        .model_structure
+        .clocked_states
+        .iter()
+        .map(|u| u.value_reference)
+        .collect();
     assert_eq!(cs_, vec![5002]);
 }
 
@@ -84,22 +94,60 @@ fn token_changes_when_the_table_changes() {
 fn duplicate_and_misgrouped_value_references_are_rejected() {
     use fmi_layer::{FmuModel, TableError, Variable};
     let mut d = <ClockedGain::ClockedGain as FmuModel>::description();
-    d.variables.push(Variable::float64("dup", 2001).input().start_f64(&[0.0]));
+    d.variables
+        .push(Variable::float64("dup", 2001).input().start_f64(&[0.0]));
     assert!(matches!(
         fmi_layer::ModelInfo::build(d),
         Err(TableError::DuplicateValueReference { vr: 2001, .. })
     ));
     let mut d = <ClockedGain::ClockedGain as FmuModel>::description();
-    d.variables.push(Variable::float64("misplaced", 3999).input().start_f64(&[0.0]));
-    assert!(matches!(fmi_layer::ModelInfo::build(d), Err(TableError::WrongGroup { .. })));
+    d.variables.push(
+        Variable::float64("misplaced", 3999)
+            .input()
+            .start_f64(&[0.0]),
+    );
+    assert!(matches!(
+        fmi_layer::ModelInfo::build(d),
+        Err(TableError::WrongGroup { .. })
+    ));
     let mut d = <ClockedGain::ClockedGain as FmuModel>::description();
-    d.variables.push(Variable::float64("same_name", 5999).local().initial(fmi_layer::table::Initial::Exact).start_f64(&[0.0]));
-    d.variables.push(Variable::float64("same_name", 5998).local().initial(fmi_layer::table::Initial::Exact).start_f64(&[0.0]));
-    assert!(matches!(fmi_layer::ModelInfo::build(d), Err(TableError::DuplicateName(_))));
+    d.variables.push(
+        Variable::float64("same_name", 5999)
+            .local()
+            .initial(fmi_layer::table::Initial::Exact)
+            .start_f64(&[0.0]),
+    );
+    d.variables.push(
+        Variable::float64("same_name", 5998)
+            .local()
+            .initial(fmi_layer::table::Initial::Exact)
+            .start_f64(&[0.0]),
+    );
+    assert!(matches!(
+        fmi_layer::ModelInfo::build(d),
+        Err(TableError::DuplicateName(_))
+    ));
     let mut d = <ClockedGain::ClockedGain as FmuModel>::description();
-    d.variables.push(Variable::float64("bad_clock_ref", 2999).input().discrete().clocked_by(&[2001]).start_f64(&[0.0]));
-    assert!(matches!(fmi_layer::ModelInfo::build(d), Err(TableError::Invalid { .. })));
+    d.variables.push(
+        Variable::float64("bad_clock_ref", 2999)
+            .input()
+            .discrete()
+            .clocked_by(&[2001])
+            .start_f64(&[0.0]),
+    );
+    assert!(matches!(
+        fmi_layer::ModelInfo::build(d),
+        Err(TableError::Invalid { .. })
+    ));
     let mut d = <ClockedGain::ClockedGain as FmuModel>::description();
-    d.variables.push(Variable::float64("short_start", 2998).input().dims(&[2]).start_f64(&[0.0]));
-    assert!(matches!(fmi_layer::ModelInfo::build(d), Err(TableError::Invalid { .. })));
+    d.variables.push(
+        Variable::float64("short_start", 2998)
+            .input()
+            .dims(&[2])
+            .start_f64(&[0.0]),
+    );
+    assert!(matches!(
+        fmi_layer::ModelInfo::build(d),
+        Err(TableError::Invalid { .. })
+    ));
 }

@@ -30,13 +30,17 @@ fn fmi_crate_runs_the_clock_sequence() {
     let mut inst = import
         .instantiate_cs("importer", false, true, true, false, &[])
         .expect("instantiate");
-    inst.set_float64(&[vr::SAMPLE_PERIOD, vr::GAIN, vr::THRESHOLD], &[T_S, -3.0, 10.0])
-        .expect("parameters");
+    inst.set_float64(
+        &[vr::SAMPLE_PERIOD, vr::GAIN, vr::THRESHOLD],
+        &[T_S, -3.0, 10.0],
+    )
+    .expect("parameters");
     inst.set_int64(&[vr::MODE], &[ClockedGain::mode::NEGATE])
         .expect("mode");
     Common::enter_initialization_mode(&mut inst, None, 0.0, Some(1.0)).expect("init");
     let mut rate = [0.0];
-    inst.get_float64(&[vr::SAMPLE_RATE], &mut rate).expect("rate");
+    inst.get_float64(&[vr::SAMPLE_RATE], &mut rate)
+        .expect("rate");
     assert!((rate[0] - 1.0 / T_S).abs() < 1e-9);
     Common::exit_initialization_mode(&mut inst).expect("exit init"); // Event Mode
 
@@ -48,11 +52,14 @@ fn fmi_crate_runs_the_clock_sequence() {
         if k > 0 {
             Common::enter_event_mode(&mut inst).expect("enter event mode");
         }
-        inst.set_clock(&[vr::SAMPLE_CLOCK], &[true]).expect("set clock");
+        inst.set_clock(&[vr::SAMPLE_CLOCK], &[true])
+            .expect("set clock");
         let trigger = k % 4 == 2;
         if trigger {
-            inst.set_clock(&[vr::TRIGGER_CLOCK], &[true]).expect("trigger");
-            inst.set_float64(&[vr::OFFSET_IN], &[k as f64]).expect("offset");
+            inst.set_clock(&[vr::TRIGGER_CLOCK], &[true])
+                .expect("trigger");
+            inst.set_float64(&[vr::OFFSET_IN], &[k as f64])
+                .expect("offset");
         }
         inst.set_float64(&[vr::U], &u_of(k)).expect("u");
         let mut y = [0.0; 3];
@@ -60,7 +67,8 @@ fn fmi_crate_runs_the_clock_sequence() {
         let expected = u_of(k).map(|u| 3.0 * u + offset);
         assert_eq!(y, expected, "tick {k}");
         let mut ticked = [false];
-        inst.get_clock(&[vr::THRESHOLD_CLOCK], &mut ticked).expect("get clock");
+        inst.get_clock(&[vr::THRESHOLD_CLOCK], &mut ticked)
+            .expect("get clock");
         assert_eq!(ticked[0], expected.iter().sum::<f64>() > 10.0, "tick {k}");
         if ticked[0] {
             thresholds += 1;
@@ -87,7 +95,8 @@ fn fmi_crate_runs_the_clock_sequence() {
         inst.get_float64(&[vr::Y_HELD], &mut h).expect("held");
         assert_eq!(h, held);
         let mut count = [0u64];
-        inst.get_uint64(&[vr::TICK_COUNT], &mut count).expect("count");
+        inst.get_uint64(&[vr::TICK_COUNT], &mut count)
+            .expect("count");
         assert_eq!(count[0], k as u64 + 1);
         for j in 0..SUBSTEPS {
             let h = T_S / SUBSTEPS as f64;
@@ -99,9 +108,13 @@ fn fmi_crate_runs_the_clock_sequence() {
             assert!((last - (t + h)).abs() < 1e-12);
         }
     }
-    assert!(thresholds > 0 && thresholds < n, "threshold clock ticked {thresholds}×");
+    assert!(
+        thresholds > 0 && thresholds < n,
+        "threshold clock ticked {thresholds}×"
+    );
     let mut trig = [0i32];
-    inst.get_int32(&[vr::TRIGGER_COUNT], &mut trig).expect("trigger count");
+    inst.get_int32(&[vr::TRIGGER_COUNT], &mut trig)
+        .expect("trigger count");
     assert_eq!(trig[0], 2); // k % 4 == 2 for k < 10: ticks 2 and 6
     drop(inst);
     let _ = std::fs::remove_dir_all(&dir);

@@ -42,7 +42,7 @@ fn panic_message(p: &(dyn Any + Send)) -> String {
 /// `p` must be null or a pointer that was returned by
 /// `fmi3InstantiateCoSimulation` of this FMU and not yet freed.
 unsafe fn check_instance<M: Exported>(p: fmi3Instance) -> Option<*mut Instance<M>> {
-    if p.is_null() || (p as usize) % std::mem::align_of::<Instance<M>>() != 0 {
+    if p.is_null() || !(p as usize).is_multiple_of(std::mem::align_of::<Instance<M>>()) {
         return None;
     }
     let info = M::info().ok()?;
@@ -107,7 +107,7 @@ unsafe fn input<'a, T>(p: *const T, n: usize, what: &str) -> Result<&'a [T], Str
     if p.is_null() {
         return Err(format!("{what} is NULL but its length is {n}"));
     }
-    if (p as usize) % std::mem::align_of::<T>() != 0 {
+    if !(p as usize).is_multiple_of(std::mem::align_of::<T>()) {
         return Err(format!("{what} is misaligned"));
     }
     if n > isize::MAX as usize / std::mem::size_of::<T>().max(1) {
@@ -128,7 +128,7 @@ unsafe fn output<'a, T>(p: *mut T, n: usize, what: &str) -> Result<&'a mut [T], 
     if p.is_null() {
         return Err(format!("{what} is NULL but its length is {n}"));
     }
-    if (p as usize) % std::mem::align_of::<T>() != 0 {
+    if !(p as usize).is_multiple_of(std::mem::align_of::<T>()) {
         return Err(format!("{what} is misaligned"));
     }
     if n > isize::MAX as usize / std::mem::size_of::<T>().max(1) {
@@ -262,7 +262,13 @@ pub unsafe fn instantiate_co_simulation<M: Exported>(
         }
         if n_required_intermediate > 0 {
             // SAFETY: per the contract.
-            let vrs = match unsafe { input(required_intermediate, n_required_intermediate, "requiredIntermediateVariables") } {
+            let vrs = match unsafe {
+                input(
+                    required_intermediate,
+                    n_required_intermediate,
+                    "requiredIntermediateVariables",
+                )
+            } {
                 Ok(v) => v,
                 Err(e) => return bad(e),
             };
@@ -290,14 +296,16 @@ pub unsafe fn instantiate_co_simulation<M: Exported>(
             model,
             values,
         ));
-        inst.logger
-            .event(&format!("instantiated {name:?} (eventModeUsed = {event_mode_used})"));
+        inst.logger.event(&format!(
+            "instantiated {name:?} (eventModeUsed = {event_mode_used})"
+        ));
         Ok(Box::into_raw(inst).cast())
     }));
     match r {
         Ok(Ok(p)) => p,
         Ok(Err(msg)) => {
-            Logger::new(log, env, &NO_CATEGORIES, true).error(&format!("{F}: {msg}; returning NULL"));
+            Logger::new(log, env, &NO_CATEGORIES, true)
+                .error(&format!("{F}: {msg}; returning NULL"));
             std::ptr::null_mut()
         }
         Err(payload) => {
@@ -445,7 +453,11 @@ pub unsafe fn unsupported<M: Exported>(
     why: &'static str,
 ) -> fmi3Status {
     // SAFETY: forwarded.
-    unsafe { with_instance::<M>(instance, func, |i| i.fail(func, format!("not supported: {why}"))) }
+    unsafe {
+        with_instance::<M>(instance, func, |i| {
+            i.fail(func, format!("not supported: {why}"))
+        })
+    }
 }
 
 /// `fmi3Get{Float32..Boolean}` (spec 2.2.6.2).
@@ -777,7 +789,10 @@ pub unsafe fn get_shift_decimal<M: Exported>(
     unsafe {
         with_instance::<M>(instance, F, |i| {
             let r = (|| -> Result<_, String> {
-                Ok((input(vrs, n, "valueReferences")?, output(shifts, n, "shifts")?))
+                Ok((
+                    input(vrs, n, "valueReferences")?,
+                    output(shifts, n, "shifts")?,
+                ))
             })();
             match r {
                 Ok((v, s)) => status(i.get_shift_decimal(F, v, s)),
@@ -832,7 +847,10 @@ pub unsafe fn set_interval_decimal<M: Exported>(
     unsafe {
         with_instance::<M>(instance, F, |i| {
             let r = (|| -> Result<_, String> {
-                Ok((input(vrs, n, "valueReferences")?, input(intervals, n, "intervals")?))
+                Ok((
+                    input(vrs, n, "valueReferences")?,
+                    input(intervals, n, "intervals")?,
+                ))
             })();
             match r {
                 Ok((v, x)) => status(i.set_intervals(F, v, x)),
@@ -874,7 +892,10 @@ pub unsafe fn set_interval_fraction<M: Exported>(
         with_instance::<M>(instance, F, |i| {
             let r = (|| -> Result<_, String> {
                 let v = input(vrs, n, "valueReferences")?;
-                let x = fractions(input(counters, n, "counters")?, input(resolutions, n, "resolutions")?)?;
+                let x = fractions(
+                    input(counters, n, "counters")?,
+                    input(resolutions, n, "resolutions")?,
+                )?;
                 Ok((v, x))
             })();
             match r {
@@ -900,7 +921,10 @@ pub unsafe fn set_shift_decimal<M: Exported>(
     unsafe {
         with_instance::<M>(instance, F, |i| {
             let r = (|| -> Result<_, String> {
-                Ok((input(vrs, n, "valueReferences")?, input(shifts, n, "shifts")?))
+                Ok((
+                    input(vrs, n, "valueReferences")?,
+                    input(shifts, n, "shifts")?,
+                ))
             })();
             match r {
                 Ok((v, x)) => status(i.set_shifts(F, v, x)),
@@ -927,7 +951,10 @@ pub unsafe fn set_shift_fraction<M: Exported>(
         with_instance::<M>(instance, F, |i| {
             let r = (|| -> Result<_, String> {
                 let v = input(vrs, n, "valueReferences")?;
-                let x = fractions(input(counters, n, "counters")?, input(resolutions, n, "resolutions")?)?;
+                let x = fractions(
+                    input(counters, n, "counters")?,
+                    input(resolutions, n, "resolutions")?,
+                )?;
                 Ok((v, x))
             })();
             match r {
@@ -1098,7 +1125,9 @@ pub unsafe fn get_fmu_state<M: Exported>(
                         *p = snap;
                         return fmi3OK;
                     }
-                    None => return i.fail(F, "*FMUState is not NULL and not a state of this instance"),
+                    None => {
+                        return i.fail(F, "*FMUState is not NULL and not a state of this instance");
+                    }
                 }
             }
             let p = Box::into_raw(Box::new(snap));
@@ -1114,7 +1143,10 @@ pub unsafe fn get_fmu_state<M: Exported>(
 ///
 /// # Safety
 /// See the module.
-pub unsafe fn set_fmu_state<M: Exported>(instance: fmi3Instance, state: fmi3FMUState) -> fmi3Status {
+pub unsafe fn set_fmu_state<M: Exported>(
+    instance: fmi3Instance,
+    state: fmi3FMUState,
+) -> fmi3Status {
     const F: &str = "fmi3SetFMUState";
     // SAFETY: forwarded.
     unsafe {
@@ -1207,7 +1239,10 @@ pub unsafe fn serialize_fmu_state<M: Exported>(
             if size != bytes.len() {
                 return i.fail(
                     F,
-                    format!("size {size} differs from the serialized size {}", bytes.len()),
+                    format!(
+                        "size {size} differs from the serialized size {}",
+                        bytes.len()
+                    ),
                 );
             }
             match output(buffer, size, "serializedState") {
@@ -1254,7 +1289,9 @@ pub unsafe fn deserialize_fmu_state<M: Exported>(
                         *p = snap;
                         return fmi3OK;
                     }
-                    None => return i.fail(F, "*FMUState is not NULL and not a state of this instance"),
+                    None => {
+                        return i.fail(F, "*FMUState is not NULL and not a state of this instance");
+                    }
                 }
             }
             let p = Box::into_raw(Box::new(snap));

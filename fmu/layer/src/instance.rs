@@ -151,7 +151,9 @@ impl<M: Exported> Instance<M> {
             self.logger.log(
                 fmi3Fatal,
                 "logStatusFatal",
-                &format!("{func}: the instance is in the fatal state; only fmi3FreeInstance is allowed"),
+                &format!(
+                    "{func}: the instance is in the fatal state; only fmi3FreeInstance is allowed"
+                ),
             );
             Err(fmi3Fatal)
         } else {
@@ -257,22 +259,22 @@ impl<M: Exported> Instance<M> {
                     if v.clocks.is_empty() {
                         Ok(())
                     } else {
-                        deny("clocked inputs can only be set in Event Mode while their clock is active")
+                        deny(
+                            "clocked inputs can only be set in Event Mode while their clock is active",
+                        )
                     }
                 }
                 _ => deny("not in this mode"),
             },
-            Causality::Parameter | Causality::StructuralParameter => {
-                match (v.variability, m) {
-                    (_, Mode::Instantiated | Mode::InitializationMode) => Ok(()),
-                    (Variability::Tunable, Mode::EventMode) => Ok(()),
-                    (Variability::Tunable, Mode::StepMode) if !self.event_mode_used => Ok(()),
-                    (Variability::Fixed, _) => {
-                        deny("fixed parameters can only be set before fmi3ExitInitializationMode")
-                    }
-                    _ => deny("tunable parameters can only be set in Event Mode"),
+            Causality::Parameter | Causality::StructuralParameter => match (v.variability, m) {
+                (_, Mode::Instantiated | Mode::InitializationMode) => Ok(()),
+                (Variability::Tunable, Mode::EventMode) => Ok(()),
+                (Variability::Tunable, Mode::StepMode) if !self.event_mode_used => Ok(()),
+                (Variability::Fixed, _) => {
+                    deny("fixed parameters can only be set before fmi3ExitInitializationMode")
                 }
-            }
+                _ => deny("tunable parameters can only be set in Event Mode"),
+            },
             Causality::Output => deny("it is an output"),
             Causality::Local => deny("it is a local variable"),
             Causality::CalculatedParameter => deny("it is a calculated parameter"),
@@ -337,7 +339,10 @@ impl<M: Exported> Instance<M> {
         if total != out.len() {
             return Err(self.fail(
                 func,
-                format!("nValues = {} but the variables have {total} elements", out.len()),
+                format!(
+                    "nValues = {} but the variables have {total} elements",
+                    out.len()
+                ),
             ));
         }
         self.evaluate_if_dirty(func)?;
@@ -359,7 +364,10 @@ impl<M: Exported> Instance<M> {
         if total != vals.len() {
             return Err(self.fail(
                 func,
-                format!("nValues = {} but the variables have {total} elements", vals.len()),
+                format!(
+                    "nValues = {} but the variables have {total} elements",
+                    vals.len()
+                ),
             ));
         }
         let mut k = 0;
@@ -394,7 +402,10 @@ impl<M: Exported> Instance<M> {
         if total != out.len() {
             return Err(self.fail(
                 func,
-                format!("nValues = {} but the variables have {total} elements", out.len()),
+                format!(
+                    "nValues = {} but the variables have {total} elements",
+                    out.len()
+                ),
             ));
         }
         self.evaluate_if_dirty(func)?;
@@ -418,7 +429,10 @@ impl<M: Exported> Instance<M> {
         if total != vals.len() {
             return Err(self.fail(
                 func,
-                format!("nValues = {} but the variables have {total} elements", vals.len()),
+                format!(
+                    "nValues = {} but the variables have {total} elements",
+                    vals.len()
+                ),
             ));
         }
         let mut it = vals.into_iter();
@@ -449,7 +463,10 @@ impl<M: Exported> Instance<M> {
         if total != out.len() {
             return Err(self.fail(
                 func,
-                format!("nValues = {} but the variables have {total} elements", out.len()),
+                format!(
+                    "nValues = {} but the variables have {total} elements",
+                    out.len()
+                ),
             ));
         }
         self.evaluate_if_dirty(func)?;
@@ -474,7 +491,10 @@ impl<M: Exported> Instance<M> {
         if total != vals.len() {
             return Err(self.fail(
                 func,
-                format!("nValues = {} but the variables have {total} elements", vals.len()),
+                format!(
+                    "nValues = {} but the variables have {total} elements",
+                    vals.len()
+                ),
             ));
         }
         let mut k = 0;
@@ -546,13 +566,20 @@ impl<M: Exported> Instance<M> {
             if v.causality != Causality::Input {
                 return Err(self.fail(func, format!("{:?} is not an input clock", v.name)));
             }
-            if let Slot::Clock { ticked: true, active: false } = self.values.slots[i] {
-                if vals[k] && spec.is_periodic() {
-                    return Err(self.fail(
-                        func,
-                        format!("periodic clock {:?} already ticked in this Event Mode", v.name),
-                    ));
-                }
+            if let Slot::Clock {
+                ticked: true,
+                active: false,
+            } = self.values.slots[i]
+                && vals[k]
+                && spec.is_periodic()
+            {
+                return Err(self.fail(
+                    func,
+                    format!(
+                        "periodic clock {:?} already ticked in this Event Mode",
+                        v.name
+                    ),
+                ));
             }
         }
         for (k, &vr) in vrs.iter().enumerate() {
@@ -579,7 +606,10 @@ impl<M: Exported> Instance<M> {
         if !spec.is_periodic() {
             return Err(self.fail(
                 func,
-                format!("clock {name:?} is {:?}: it has no interval", spec.interval_variability),
+                format!(
+                    "clock {name:?} is {:?}: it has no interval",
+                    spec.interval_variability
+                ),
             ));
         }
         let x = if let Some(x) = self.clocks[i].interval {
@@ -587,9 +617,7 @@ impl<M: Exported> Instance<M> {
         } else if let Some(x) = spec.interval_decimal {
             x
         } else if let Some(p) = spec.interval_parameter {
-            self.values
-                .f64(p)
-                .map_err(|e| self.fail(func, e))?
+            self.values.f64(p).map_err(|e| self.fail(func, e))?
         } else {
             return Err(self.fail(func, format!("clock {name:?} has no interval")));
         };
@@ -644,7 +672,10 @@ impl<M: Exported> Instance<M> {
             let Some(r) = spec.resolution else {
                 return Err(self.fail(
                     func,
-                    format!("clock {:?} does not support fractions", self.info.variables[i].name),
+                    format!(
+                        "clock {:?} does not support fractions",
+                        self.info.variables[i].name
+                    ),
                 ));
             };
             let x = self.interval_of(func, i, spec)?;
@@ -667,7 +698,10 @@ impl<M: Exported> Instance<M> {
         if !spec.is_periodic() {
             return Err(self.fail(
                 func,
-                format!("clock {:?} is triggered: it has no shift", self.info.variables[i].name),
+                format!(
+                    "clock {:?} is triggered: it has no shift",
+                    self.info.variables[i].name
+                ),
             ));
         }
         Ok(self.clocks[i].shift.unwrap_or(spec.shift_decimal))
@@ -700,7 +734,10 @@ impl<M: Exported> Instance<M> {
             let Some(r) = spec.resolution else {
                 return Err(self.fail(
                     func,
-                    format!("clock {:?} does not support fractions", self.info.variables[i].name),
+                    format!(
+                        "clock {:?} does not support fractions",
+                        self.info.variables[i].name
+                    ),
                 ));
             };
             vals.push((to_counter(self.shift_of(func, i, spec)?, r), r));
@@ -779,15 +816,15 @@ impl<M: Exported> Instance<M> {
         if !start_time.is_finite() {
             return Err(self.fail(F, format!("startTime {start_time} is not finite")));
         }
-        if let Some(t) = tolerance {
-            if !(t.is_finite() && t > 0.0) {
-                return Err(self.fail(F, format!("tolerance {t} is not > 0")));
-            }
+        if let Some(t) = tolerance
+            && !(t.is_finite() && t > 0.0)
+        {
+            return Err(self.fail(F, format!("tolerance {t} is not > 0")));
         }
-        if let Some(t1) = stop_time {
-            if !(t1.is_finite() && t1 >= start_time) {
-                return Err(self.fail(F, format!("stopTime {t1} is before startTime {start_time}")));
-            }
+        if let Some(t1) = stop_time
+            && !(t1.is_finite() && t1 >= start_time)
+        {
+            return Err(self.fail(F, format!("stopTime {t1} is before startTime {start_time}")));
         }
         self.start_time = start_time;
         self.stop_time = stop_time;
@@ -806,10 +843,10 @@ impl<M: Exported> Instance<M> {
         self.require(F, &[Mode::InitializationMode])?;
         // periodic clocks need a valid interval now
         for &i in &self.info.clock_indices {
-            if let VarType::Clock(spec) = &self.info.variables[i].ty {
-                if spec.is_periodic() {
-                    self.interval_of(F, i, spec)?;
-                }
+            if let VarType::Clock(spec) = &self.info.variables[i].ty
+                && spec.is_periodic()
+            {
+                self.interval_of(F, i, spec)?;
             }
         }
         self.dirty = true;
@@ -822,7 +859,8 @@ impl<M: Exported> Instance<M> {
         } else {
             Mode::StepMode
         };
-        self.logger.event(&format!("exited Initialization Mode into {:?}", self.mode));
+        self.logger
+            .event(&format!("exited Initialization Mode into {:?}", self.mode));
         Ok(())
     }
 
@@ -845,7 +883,8 @@ impl<M: Exported> Instance<M> {
         self.reset_ticks();
         self.mode = Mode::EventMode;
         self.dirty = true;
-        self.logger.event(&format!("entered Event Mode at t = {}", self.time));
+        self.logger
+            .event(&format!("entered Event Mode at t = {}", self.time));
         Ok(())
     }
 
@@ -876,7 +915,8 @@ impl<M: Exported> Instance<M> {
         }
         self.mode = Mode::StepMode;
         self.dirty = true;
-        self.logger.event(&format!("entered Step Mode at t = {}", self.time));
+        self.logger
+            .event(&format!("entered Step Mode at t = {}", self.time));
         Ok(())
     }
 
@@ -885,14 +925,19 @@ impl<M: Exported> Instance<M> {
     fn tick_inside(&self, t: f64, t_end: f64) -> Option<(String, f64)> {
         for &i in &self.info.clock_indices {
             let v = &self.info.variables[i];
-            let VarType::Clock(spec) = &v.ty else { continue };
+            let VarType::Clock(spec) = &v.ty else {
+                continue;
+            };
             if !spec.is_periodic() || v.causality != Causality::Input {
                 continue;
             }
             let Some(period) = self.clocks[i]
                 .interval
                 .or(spec.interval_decimal)
-                .or_else(|| spec.interval_parameter.and_then(|p| self.values.f64(p).ok()))
+                .or_else(|| {
+                    spec.interval_parameter
+                        .and_then(|p| self.values.f64(p).ok())
+                })
             else {
                 continue;
             };
@@ -952,7 +997,12 @@ impl<M: Exported> Instance<M> {
         const F: &str = "fmi3Terminate";
         self.require(
             F,
-            &[Mode::EventMode, Mode::StepMode, Mode::Terminated, Mode::Error],
+            &[
+                Mode::EventMode,
+                Mode::StepMode,
+                Mode::Terminated,
+                Mode::Error,
+            ],
         )?;
         self.mode = Mode::Terminated;
         self.logger.event("terminated");

@@ -237,10 +237,8 @@ pub fn default_documentation_html(info: &ModelInfo) -> String {
 macro_rules! export_fmu {
     ($model:ty, $id:literal) => {
         impl $crate::Exported for $model {
-            fn info() -> ::std::result::Result<
-                &'static $crate::ModelInfo,
-                &'static $crate::TableError,
-            > {
+            fn info()
+            -> ::std::result::Result<&'static $crate::ModelInfo, &'static $crate::TableError> {
                 static INFO: ::std::sync::LazyLock<
                     ::std::result::Result<$crate::ModelInfo, $crate::TableError>,
                 > = ::std::sync::LazyLock::new(|| {

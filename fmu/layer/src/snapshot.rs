@@ -229,7 +229,8 @@ impl Snapshot {
                     5 => Slot::String(
                         (0..len)
                             .map(|_| {
-                                r.bytes().and_then(|b| CString::new(b).map_err(|e| e.to_string()))
+                                r.bytes()
+                                    .and_then(|b| CString::new(b).map_err(|e| e.to_string()))
                             })
                             .collect::<Result<_, _>>()?,
                     ),
@@ -256,7 +257,10 @@ impl Snapshot {
         }
         let model = r.bytes()?;
         if !r.0.is_empty() {
-            return Err(format!("{} trailing bytes in the serialized state", r.0.len()));
+            return Err(format!(
+                "{} trailing bytes in the serialized state",
+                r.0.len()
+            ));
         }
         Ok(Snapshot {
             mode,

@@ -604,12 +604,14 @@ impl ModelInfo {
                 (!types.is_empty()).then_some(md::TypeDefinitions { types })
             },
             log_categories: Some(md::LogCategories { categories: cats }),
-            default_experiment: d.default_experiment.map(|(t0, t1, h)| md::DefaultExperiment {
-                start_time: Some(md::Double(t0)),
-                stop_time: Some(md::Double(t1)),
-                tolerance: None,
-                step_size: Some(md::Double(h)),
-            }),
+            default_experiment: d
+                .default_experiment
+                .map(|(t0, t1, h)| md::DefaultExperiment {
+                    start_time: Some(md::Double(t0)),
+                    stop_time: Some(md::Double(t1)),
+                    tolerance: None,
+                    step_size: Some(md::Double(h)),
+                }),
             model_variables: md::ModelVariables {
                 variables: self.variables.iter().map(render_variable).collect(),
             },
@@ -777,27 +779,38 @@ fn validate(d: &FmuDescription, vars: &[Variable]) -> Result<(), TableError> {
         }
         if let VarType::Enumeration(t) = &v.ty {
             let Some(e) = enums.get(t.as_str()) else {
-                return Err(invalid(v, format!("declaredType {t:?} is not an EnumerationType")));
+                return Err(invalid(
+                    v,
+                    format!("declaredType {t:?} is not an EnumerationType"),
+                ));
             };
-            if let Some(Start::Int64(s)) = &v.start {
-                if let Some(bad) = s.iter().find(|x| !e.items.iter().any(|i| i.value == **x)) {
-                    return Err(invalid(v, format!("start {bad} is not an item of {t:?}")));
-                }
+            if let Some(Start::Int64(s)) = &v.start
+                && let Some(bad) = s.iter().find(|x| !e.items.iter().any(|i| i.value == **x))
+            {
+                return Err(invalid(v, format!("start {bad} is not an item of {t:?}")));
             }
         }
         for c in &v.clocks {
             match by_vr.get(c) {
                 Some(cv) if matches!(cv.ty, VarType::Clock(_)) => {}
-                _ => return Err(invalid(v, format!("clocks= refers to {c}, which is not a Clock"))),
+                _ => {
+                    return Err(invalid(
+                        v,
+                        format!("clocks= refers to {c}, which is not a Clock"),
+                    ));
+                }
             }
         }
         if !v.clocks.is_empty() && !matches!(v.variability, Variability::Discrete) {
             return Err(invalid(v, "clocked variables must be discrete"));
         }
-        if let Some(p) = v.previous {
-            if v.clocks.is_empty() || !by_vr.contains_key(&p) {
-                return Err(invalid(v, "previous= needs a clocked variable and an existing value reference"));
-            }
+        if let Some(p) = v.previous
+            && (v.clocks.is_empty() || !by_vr.contains_key(&p))
+        {
+            return Err(invalid(
+                v,
+                "previous= needs a clocked variable and an existing value reference",
+            ));
         }
         if let Some(c) = v.clock_spec() {
             if !v.dimensions.is_empty() || v.start.is_some() || !v.clocks.is_empty() {
@@ -807,34 +820,52 @@ fn validate(d: &FmuDescription, vars: &[Variable]) -> Result<(), TableError> {
             continue;
         }
         let needs_start = v.causality == Causality::Input
-            || matches!(v.effective_initial(), Some(Initial::Exact | Initial::Approx));
+            || matches!(
+                v.effective_initial(),
+                Some(Initial::Exact | Initial::Approx)
+            );
         match &v.start {
             Some(s) => {
                 if !s.fits(&v.ty) {
-                    return Err(invalid(v, format!("start values do not fit type {}", v.ty.name())));
+                    return Err(invalid(
+                        v,
+                        format!("start values do not fit type {}", v.ty.name()),
+                    ));
                 }
                 if s.len() != v.element_count() {
                     return Err(invalid(
                         v,
-                        format!("{} start values for {} elements", s.len(), v.element_count()),
+                        format!(
+                            "{} start values for {} elements",
+                            s.len(),
+                            v.element_count()
+                        ),
                     ));
                 }
                 if v.effective_initial() == Some(Initial::Calculated) {
                     return Err(invalid(v, "initial=calculated must not have a start value"));
                 }
-                if let Start::Float64(x) = s {
-                    if let Some(bad) = x.iter().find(|x| {
+                if let Start::Float64(x) = s
+                    && let Some(bad) = x.iter().find(|x| {
                         !x.is_finite()
                             || v.min.is_some_and(|m| **x < m)
                             || v.max.is_some_and(|m| **x > m)
-                    }) {
-                        return Err(invalid(v, format!("start {bad} is not finite or out of range")));
-                    }
+                    })
+                {
+                    return Err(invalid(
+                        v,
+                        format!("start {bad} is not finite or out of range"),
+                    ));
                 }
-                if let (Start::Binary(b), VarType::Binary { max_size: Some(m), .. }) = (s, &v.ty) {
-                    if b.iter().any(|x| x.len() > *m) {
-                        return Err(invalid(v, "binary start longer than maxSize"));
-                    }
+                if let (
+                    Start::Binary(b),
+                    VarType::Binary {
+                        max_size: Some(m), ..
+                    },
+                ) = (s, &v.ty)
+                    && b.iter().any(|x| x.len() > *m)
+                {
+                    return Err(invalid(v, "binary start longer than maxSize"));
                 }
             }
             None if needs_start => return Err(invalid(v, "a start value is required")),
@@ -886,7 +917,9 @@ fn check_clock(
         (cz, iv) => {
             return Err(invalid(
                 v,
-                format!("clocks with causality {cz} and intervalVariability {iv:?} are not supported"),
+                format!(
+                    "clocks with causality {cz} and intervalVariability {iv:?} are not supported"
+                ),
             ));
         }
     }
@@ -912,7 +945,9 @@ fn legal_combination(v: &Variable) -> Result<(), TableError> {
     }
     let i = v.effective_initial();
     let ok = match (v.causality, v.variability, i) {
-        (C::Parameter | C::StructuralParameter, V::Fixed | V::Tunable, Some(Initial::Exact)) => true,
+        (C::Parameter | C::StructuralParameter, V::Fixed | V::Tunable, Some(Initial::Exact)) => {
+            true
+        }
         (
             C::CalculatedParameter,
             V::Fixed | V::Tunable,

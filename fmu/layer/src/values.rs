@@ -21,7 +21,10 @@ pub enum Slot {
     String(Vec<CString>),
     Binary(Vec<Vec<u8>>),
     /// A clock: `active`, and `ticked` (activated in the current Event Mode).
-    Clock { active: bool, ticked: bool },
+    Clock {
+        active: bool,
+        ticked: bool,
+    },
 }
 
 impl Slot {
@@ -128,7 +131,6 @@ impl Values {
         Ok(&self.slots[self.index(vr)?])
     }
 
-
     numeric_accessors!(f64s, f64s_mut, set_f64s, f64, f64, Float64);
     numeric_accessors!(i32s, i32s_mut, set_i32s, i32, i32, Int32);
     numeric_accessors!(i64s, i64s_mut, set_i64s, i64, i64, Int64);
@@ -196,8 +198,7 @@ impl Values {
     /// importer learns it with `fmi3GetClock`). Input clocks are the importer's.
     pub fn activate_output_clock(&mut self, vr: u32) -> Result<(), ModelError> {
         let i = self.index(vr)?;
-        let is_output =
-            self.info.variables[i].causality == model_description::Causality::Output;
+        let is_output = self.info.variables[i].causality == model_description::Causality::Output;
         match &mut self.slots[i] {
             Slot::Clock { active, ticked } if is_output => {
                 *active = true;
@@ -217,8 +218,7 @@ impl Values {
             return self.activate_output_clock(vr);
         }
         let i = self.index(vr)?;
-        let is_output =
-            self.info.variables[i].causality == model_description::Causality::Output;
+        let is_output = self.info.variables[i].causality == model_description::Causality::Output;
         match &mut self.slots[i] {
             Slot::Clock { active, .. } if is_output => {
                 *active = false;
@@ -239,10 +239,10 @@ impl Values {
     }
 
     pub(crate) fn set_time(&mut self, t: f64) {
-        if let Some(Slot::Float64(v)) = self.slots.get_mut(self.info.time_index) {
-            if let Some(x) = v.first_mut() {
-                *x = t;
-            }
+        if let Some(Slot::Float64(v)) = self.slots.get_mut(self.info.time_index)
+            && let Some(x) = v.first_mut()
+        {
+            *x = t;
         }
     }
 }
