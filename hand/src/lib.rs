@@ -301,6 +301,17 @@ pub struct HandWorkspace {
     pub frames: Vec<FingerFrames>,
     states: Vec<FingerState>,
     q: Vec<f64>,
+    /// Per-finger q-only dynamics terms of [`HandModel::forward_dynamics_cached`],
+    /// cleared by every forward kinematics.
+    dyn_cache: Vec<Option<FingerDynCache>>,
+}
+
+/// The terms of finger i's forward dynamics that depend on q (and g_P) only.
+#[derive(Debug, Clone)]
+struct FingerDynCache {
+    g_P: Vector3<f64>,
+    g: Vector3<f64>,
+    chol: nalgebra::Cholesky<f64, nalgebra::U3>,
 }
 
 impl HandWorkspace {
@@ -410,14 +421,19 @@ impl Chain {
     fn fk(&self, q: &[f64], st: &mut FingerState, fr: &mut FingerFrames) {
         let mut T = Isometry3::identity();
         for k in 0..3 {
-            let Tj = T * self.X_prev[k];
+            // T_j = T X_prev,k (the palm frame is the identity for k = 0); then the joint
+            // rotation, a pure rotation (its zero translation contributes nothing).
+            let Tj = if k == 0 {
+                self.X_prev[0]
+            } else {
+                T * self.X_prev[k]
+            };
             st.o[k] = Tj.translation.vector;
             st.z[k] = Tj.rotation * self.axis[k].into_inner();
-            T = Tj
-                * Isometry3::from_parts(
-                    Translation3::identity(),
-                    UnitQuaternion::from_axis_angle(&self.axis[k], q[k]),
-                );
+            T = Isometry3::from_parts(
+                Tj.translation,
+                Tj.rotation * UnitQuaternion::from_axis_angle(&self.axis[k], q[k]),
+            );
             st.com[k] = (T * Point3::from(self.body[k].com)).coords;
             let R = T.rotation.to_rotation_matrix();
             st.Iw[k] = R.matrix() * self.body[k].inertia * R.matrix().transpose();
@@ -437,27 +453,66 @@ impl Chain {
         (Jv, Jw)
     }
 
+    /// The point Jacobian columns of the composite bodies' centres of mass,
+    /// `v[b][j] = z_j × (c_b − o_j)` for j ≤ b (zero for j > b), shared by
+    /// [`Chain::mass_with`], [`Chain::gravity_with`] and [`Chain::coriolis_with`].
+    #[inline]
+    fn com_jac(st: &FingerState) -> [[Vector3<f64>; 3]; 3] {
+        let mut v = [[Vector3::zeros(); 3]; 3];
+        for b in 0..3 {
+            for j in 0..=b {
+                v[b][j] = st.z[j].cross(&(st.com[b] - st.o[j]));
+            }
+        }
+        v
+    }
+
     /// The 3 × 3 block of M_h: Σ_b m_b J_v,bᵀ J_v,b + J_w,bᵀ I_b J_w,b.
     fn mass(&self, st: &FingerState) -> Matrix3<f64> {
-        let mut M = Matrix3::zeros();
+        self.mass_with(st, &Self::com_jac(st))
+    }
+
+    /// [`Chain::mass`] with the CoM Jacobian columns given. Only the non-zero columns of
+    /// J_v,b and J_w,b (j ≤ b) are visited, each entry summed in the order of the dense
+    /// 3 × 3 products `(J_vᵀ J_v) m + (J_wᵀ I) J_w`, so the result is bit-identical to
+    /// them.
+    #[inline]
+    fn mass_with(&self, st: &FingerState, v: &[[Vector3<f64>; 3]; 3]) -> Matrix3<f64> {
+        let z = &st.z;
+        let mut M = [[0.0f64; 3]; 3];
         for b in 0..3 {
-            let mut Jv = Matrix3::zeros();
-            let mut Jw = Matrix3::zeros();
-            for j in 0..=b {
-                Jv.set_column(j, &st.z[j].cross(&(st.com[b] - st.o[j])));
-                Jw.set_column(j, &st.z[j]);
+            let m = self.body[b].mass;
+            let I = &st.Iw[b];
+            // A_i = row i of J_wᵀ I (i ≤ b)
+            let mut A = [[0.0f64; 3]; 3];
+            for i in 0..=b {
+                for l in 0..3 {
+                    A[i][l] = z[i].x * I[(0, l)] + z[i].y * I[(1, l)] + z[i].z * I[(2, l)];
+                }
             }
-            M += Jv.transpose() * Jv * self.body[b].mass + Jw.transpose() * st.Iw[b] * Jw;
+            let vb = &v[b];
+            for i in 0..=b {
+                for j in 0..=b {
+                    let d = vb[i].x * vb[j].x + vb[i].y * vb[j].y + vb[i].z * vb[j].z;
+                    let w = A[i][0] * z[j].x + A[i][1] * z[j].y + A[i][2] * z[j].z;
+                    M[i][j] += d * m + w;
+                }
+            }
         }
-        (M + M.transpose()) * 0.5
+        Matrix3::from_fn(|i, j| (M[i][j] + M[j][i]) * 0.5)
     }
 
     /// g = ∂V/∂q = −Σ_b m_b J_v,bᵀ g_P.
     fn gravity(&self, st: &FingerState, g_P: &Vector3<f64>) -> Vector3<f64> {
+        self.gravity_with(&Self::com_jac(st), g_P)
+    }
+
+    #[inline]
+    fn gravity_with(&self, v: &[[Vector3<f64>; 3]; 3], g_P: &Vector3<f64>) -> Vector3<f64> {
         let mut g = Vector3::zeros();
         for j in 0..3 {
             for b in j..3 {
-                g[j] -= self.body[b].mass * st.z[j].cross(&(st.com[b] - st.o[j])).dot(g_P);
+                g[j] -= self.body[b].mass * v[b][j].dot(g_P);
             }
         }
         g
@@ -465,46 +520,49 @@ impl Chain {
 
     /// C_h q̇ = Σ_b J_v,bᵀ m_b (J̇_v,b q̇) + J_w,bᵀ (I_b J̇_w,b q̇ + ω_b × I_b ω_b).
     fn coriolis(&self, st: &FingerState, qd: &[f64]) -> Vector3<f64> {
-        // body angular velocities and the velocity-product angular accelerations
-        let mut w = [Vector3::zeros(); 3];
-        let mut alpha = [Vector3::zeros(); 3];
-        let mut zdot = [Vector3::zeros(); 3]; // ż_j q̇_j = (ω_{j−1} × z_j) q̇_j
+        self.coriolis_rnea(st, qd)
+    }
+
+    /// C_h q̇ by the recursive Newton–Euler algorithm with q̈ = 0 and no gravity:
+    /// forward pass for the body angular velocities ω_k, the velocity-product angular
+    /// accelerations α_k and the linear accelerations of the joint origins and centres
+    /// of mass; backward pass for the moments N_k about each joint origin, τ_k = z_k · N_k.
+    /// The same sum as Σ_b J_v,bᵀ m_b (J̇_v,b q̇) + J_w,bᵀ (I_b J̇_w,b q̇ + ω_b × I_b ω_b),
+    /// in about half the operations.
+    #[inline]
+    fn coriolis_rnea(&self, st: &FingerState, qd: &[f64]) -> Vector3<f64> {
+        let mut f = [Vector3::zeros(); 3];
+        let mut n = [Vector3::zeros(); 3];
+        let mut d = [Vector3::zeros(); 3];
         let mut w_prev = Vector3::zeros();
         let mut a_prev = Vector3::zeros();
+        let mut acc_o = Vector3::zeros(); // acceleration of joint origin k
         for k in 0..3 {
-            zdot[k] = w_prev.cross(&st.z[k]) * qd[k];
-            w[k] = w_prev + st.z[k] * qd[k];
-            alpha[k] = a_prev + zdot[k];
-            w_prev = w[k];
-            a_prev = alpha[k];
+            if k > 0 {
+                let r = st.o[k] - st.o[k - 1];
+                acc_o += a_prev.cross(&r) + w_prev.cross(&w_prev.cross(&r));
+            }
+            let zq = st.z[k] * qd[k];
+            let w = w_prev + zq;
+            let a = a_prev + w_prev.cross(&zq);
+            d[k] = st.com[k] - st.o[k];
+            let acc_c = acc_o + a.cross(&d[k]) + w.cross(&w.cross(&d[k]));
+            f[k] = acc_c * self.body[k].mass;
+            let Iw = &st.Iw[k];
+            n[k] = Iw * a + w.cross(&(Iw * w));
+            w_prev = w;
+            a_prev = a;
         }
-        // velocity of point p moved by joints 0..=last
-        let vel = |p: &Vector3<f64>, last: usize| -> Vector3<f64> {
-            let mut v = Vector3::zeros();
-            for i in 0..=last {
-                v += st.z[i].cross(&(p - st.o[i])) * qd[i];
-            }
-            v
-        };
         let mut c = Vector3::zeros();
-        for b in 0..3 {
-            let cb = st.com[b];
-            let vb = vel(&cb, b);
-            let mut a = Vector3::zeros();
-            for j in 0..=b {
-                let vo = if j == 0 {
-                    Vector3::zeros()
-                } else {
-                    vel(&st.o[j], j - 1)
-                };
-                a += zdot[j].cross(&(cb - st.o[j])) + st.z[j].cross(&(vb - vo)) * qd[j];
+        let mut F = Vector3::zeros();
+        let mut N = Vector3::zeros();
+        for k in (0..3).rev() {
+            if k < 2 {
+                N += (st.o[k + 1] - st.o[k]).cross(&F);
             }
-            let f = a * self.body[b].mass;
-            let Iw = &st.Iw[b];
-            let n = Iw * alpha[b] + w[b].cross(&(Iw * w[b]));
-            for j in 0..=b {
-                c[j] += st.z[j].cross(&(cb - st.o[j])).dot(&f) + st.z[j].dot(&n);
-            }
+            N += n[k] + d[k].cross(&f[k]);
+            F += f[k];
+            c[k] = st.z[k].dot(&N);
         }
         c
     }
@@ -695,6 +753,7 @@ impl HandModel {
             ],
             states: vec![FingerState::default(); n],
             q: vec![0.0; 3 * n],
+            dyn_cache: vec![None; n],
         };
         let q: Vec<f64> = self
             .nominal_q()
@@ -716,6 +775,7 @@ impl HandModel {
             ch.fk(&q[3 * i..3 * i + 3], &mut ws.states[i], &mut ws.frames[i]);
         }
         ws.q.copy_from_slice(q);
+        ws.dyn_cache.fill(None);
     }
 
     /// Forward kinematics for q (length m): fills `ws.frames` (F_i and p_t,i of (6))
@@ -882,14 +942,67 @@ impl HandModel {
         for (i, ch) in self.chains.iter().enumerate() {
             let st = &ws.states[i];
             let s = 3 * i..3 * i + 3;
+            let v = Chain::com_jac(st);
             let rhs = Vector3::from_column_slice(&tau[s.clone()])
-                - ch.coriolis(st, &qd[s])
-                - ch.gravity(st, g_P);
+                - ch.coriolis_rnea(st, &qd[s])
+                - ch.gravity_with(&v, g_P);
             let chol = ch
-                .mass(st)
+                .mass_with(st, &v)
                 .cholesky()
                 .ok_or(HandError::NonFinite("M_h (not positive definite)"))?;
             qdd.fixed_rows_mut::<3>(3 * i).copy_from(&chol.solve(&rhs));
+        }
+        Ok(())
+    }
+
+    /// As [`HandModel::forward_dynamics`] (bit-identical results), keeping the
+    /// q-only terms (the Cholesky factor of each M_h block and g(q)) in `ws` until the
+    /// next forward kinematics: repeated calls at the same q (e.g. integrator stages
+    /// whose q did not change) only recompute C_h q̇ and the solves.
+    pub fn forward_dynamics_cached(
+        &self,
+        ws: &mut HandWorkspace,
+        qd: &[f64],
+        tau: &[f64],
+        g_P: &Vector3<f64>,
+        qdd: &mut DVector<f64>,
+    ) -> Result<(), HandError> {
+        let m = self.n_joints();
+        check_len("qd", qd.len(), m)?;
+        check_len("tau", tau.len(), m)?;
+        check_len("qdd", qdd.len(), m)?;
+        check_finite("qd", qd)?;
+        check_finite("tau", tau)?;
+        check_finite("g_P", g_P.as_slice())?;
+        self.check_ws(ws)?;
+        check_len("workspace cache", ws.dyn_cache.len(), self.n_fingers())?;
+        let same_g = |c: &FingerDynCache| {
+            c.g_P
+                .iter()
+                .zip(g_P.iter())
+                .all(|(a, b)| a.to_bits() == b.to_bits())
+        };
+        for (i, ch) in self.chains.iter().enumerate() {
+            let st = &ws.states[i];
+            let s = 3 * i..3 * i + 3;
+            let cache = &mut ws.dyn_cache[i];
+            if !cache.as_ref().is_some_and(same_g) {
+                let v = Chain::com_jac(st);
+                let chol = ch
+                    .mass_with(st, &v)
+                    .cholesky()
+                    .ok_or(HandError::NonFinite("M_h (not positive definite)"))?;
+                *cache = Some(FingerDynCache {
+                    g_P: *g_P,
+                    g: ch.gravity_with(&v, g_P),
+                    chol,
+                });
+            }
+            let c = cache.as_ref().expect("filled above");
+            let rhs =
+                Vector3::from_column_slice(&tau[s.clone()]) - ch.coriolis_rnea(st, &qd[s]) - c.g;
+            qdd.fixed_rows_mut::<3>(3 * i)
+                .copy_from(&c.chol.solve(&rhs));
         }
         Ok(())
     }

@@ -100,9 +100,21 @@ pub(crate) fn kinematics(
     hs: &mut HandScratch,
 ) -> Result<(), PlantError> {
     if let HandKind::Allegro(h) = hand {
-        h.forward_kinematics(q, hs.ws.as_mut().expect("allegro workspace"))?;
+        let ws = hs.ws.as_mut().expect("allegro workspace");
+        if !same_bits(ws.q(), q) {
+            h.forward_kinematics(q, ws)?;
+        }
     }
     Ok(())
+}
+
+/// Whether the workspace already holds the kinematics of exactly these joint angles
+/// (bitwise; forward kinematics is a pure function of q, so reusing it changes nothing).
+/// The end-of-step report, the holding controller's g(q) and the first RK4 stage of
+/// the next step all evaluate the same q.
+#[inline]
+fn same_bits(a: &[f64], b: &[f64]) -> bool {
+    a.len() == b.len() && a.iter().zip(b).all(|(x, y)| x.to_bits() == y.to_bits())
 }
 
 /// Fingertip base frame F_i and tip centre of finger i after [`kinematics`].
@@ -164,17 +176,35 @@ pub(crate) fn joint_accelerations(
 ) -> Result<(), PlantError> {
     match hand {
         HandKind::Allegro(h) => {
-            let ws = hs.ws.as_ref().expect("allegro workspace");
+            let ws = hs.ws.as_mut().expect("allegro workspace");
             for j in 0..tau.len() {
                 tau[j] -= b * qd[j];
             }
-            h.forward_dynamics(ws, qd, tau, g_P, &mut hs.c)?;
+            h.forward_dynamics_cached(ws, qd, tau, g_P, &mut hs.c)?;
             qdd.copy_from_slice(hs.c.as_slice());
         }
         HandKind::PointFingers(p) => {
             for j in 0..tau.len() {
                 qdd[j] = (tau[j] - b * qd[j]) / p.mass_kg + g_P[j % 3];
             }
+        }
+    }
+    Ok(())
+}
+
+/// The input checks of [`joint_accelerations`] without the dynamics (report-only
+/// evaluations): the same errors for non-finite q̇ or τ.
+pub(crate) fn check_dynamics_inputs(
+    hand: &HandKind,
+    qd: &[f64],
+    tau: &[f64],
+) -> Result<(), PlantError> {
+    if let HandKind::Allegro(_) = hand {
+        if !qd.iter().all(|v| v.is_finite()) {
+            return Err(hand_model::HandError::NonFinite("qd").into());
+        }
+        if !tau.iter().all(|v| v.is_finite()) {
+            return Err(hand_model::HandError::NonFinite("tau").into());
         }
     }
     Ok(())
@@ -191,7 +221,9 @@ pub(crate) fn gravity_torques(
     match hand {
         HandKind::Allegro(h) => {
             let ws = hs.ws.as_mut().expect("allegro workspace");
-            h.forward_kinematics(q, ws)?;
+            if !same_bits(ws.q(), q) {
+                h.forward_kinematics(q, ws)?;
+            }
             h.gravity_torques(ws, g_P, &mut hs.g);
             out.copy_from_slice(hs.g.as_slice());
         }

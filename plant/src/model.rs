@@ -404,7 +404,8 @@ impl PlantModel {
     /// With `decide`, the stick/slip modes are decided here (start of a substep): open
     /// contacts get their anchor reset, contacts whose trial force exceeds the cone are
     /// return-mapped (x is modified) and set to slip; otherwise modes are frozen.
-    /// With `reports`, the per-contact reports are filled.
+    /// With `reports`, the per-contact reports are filled and `dx` is left partly
+    /// unwritten (callers with reports never read it).
     #[allow(clippy::too_many_arguments)]
     fn eval(
         &self,
@@ -530,6 +531,13 @@ impl PlantModel {
                     R_PC,
                 };
             }
+        }
+
+        if reports.is_some() {
+            // Report-only evaluation (end of a step, `refresh`): the derivative is never
+            // read, so the dynamics are skipped; only their input checks are kept so that
+            // the same errors surface.
+            return hand::check_dynamics_inputs(&self.hand, &x[m..2 * m], tau);
         }
 
         // hand (2)
@@ -700,9 +708,7 @@ impl PlantModel {
                         true,
                         None,
                     )?;
-                    for j in 0..nx {
-                        sc.tmp[j] = x[j] + 0.5 * h * k1[j];
-                    }
+                    axpy_to(&mut sc.tmp, x, 0.5 * h, k1);
                     self.eval(
                         t + 0.5 * h,
                         &mut sc.tmp,
@@ -715,9 +721,7 @@ impl PlantModel {
                         false,
                         None,
                     )?;
-                    for j in 0..nx {
-                        sc.tmp[j] = x[j] + 0.5 * h * k2[j];
-                    }
+                    axpy_to(&mut sc.tmp, x, 0.5 * h, k2);
                     self.eval(
                         t + 0.5 * h,
                         &mut sc.tmp,
@@ -730,9 +734,7 @@ impl PlantModel {
                         false,
                         None,
                     )?;
-                    for j in 0..nx {
-                        sc.tmp[j] = x[j] + h * k3[j];
-                    }
+                    axpy_to(&mut sc.tmp, x, h, k3);
                     self.eval(
                         t + h,
                         &mut sc.tmp,
@@ -745,8 +747,11 @@ impl PlantModel {
                         false,
                         None,
                     )?;
-                    for j in 0..nx {
-                        x[j] += h / 6.0 * (k1[j] + 2.0 * k2[j] + 2.0 * k3[j] + k4[j]);
+                    let h6 = h / 6.0;
+                    for ((((xj, a), b2), c), d) in
+                        x.iter_mut().zip(&*k1).zip(&*k2).zip(&*k3).zip(&*k4)
+                    {
+                        *xj += h6 * (a + 2.0 * b2 + 2.0 * c + d);
                     }
                     normalize_quat(&mut x[b + 3..b + 7]);
                 }
@@ -938,6 +943,14 @@ impl PlantModel {
         let I_P = R.matrix() * self.cfg.object.inertia_O() * R.matrix().transpose();
         0.5 * self.cfg.object.mass_kg * o.v_P_m_per_s.norm_squared()
             + 0.5 * o.w_P_rad_per_s.dot(&(I_P * o.w_P_rad_per_s))
+    }
+}
+
+/// `out = x + a k` (RK4 stage arguments), bounds-check free.
+#[inline]
+fn axpy_to(out: &mut [f64], x: &[f64], a: f64, k: &[f64]) {
+    for ((o, xj), kj) in out.iter_mut().zip(x).zip(k) {
+        *o = xj + a * kj;
     }
 }
 

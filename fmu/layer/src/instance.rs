@@ -1113,6 +1113,9 @@ impl Scalar for f64 {
     }
     fn check(&self, v: &Variable, _: &ModelInfo) -> Result<(), String> {
         if !self.is_finite() {
+            if v.accepts_non_finite {
+                return Ok(());
+            }
             return Err(format!("non-finite value {self}"));
         }
         check_range(*self, v)

@@ -189,6 +189,10 @@ pub struct Variable {
     pub start: Option<Start>,
     /// `previous` (spec 2.4.7.4): marks a clocked state (listed as ClockedState).
     pub previous: Option<u32>,
+    /// Float64 only: the layer passes NaN and ±∞ through to the model instead of
+    /// rejecting the `fmi3SetFloat64` call. For inputs whose non-finite values the
+    /// model handles itself (a sensor fault gives a status and a safe output).
+    pub accepts_non_finite: bool,
 }
 
 impl Variable {
@@ -218,6 +222,7 @@ impl Variable {
             dimensions: Vec::new(),
             start: None,
             previous: None,
+            accepts_non_finite: false,
         }
     }
     /// A Float64 variable.
@@ -335,6 +340,12 @@ impl Variable {
     /// Fixed array dimensions (`<Dimension start=".."/>`, spec 2.4.7.3).
     pub fn dims(mut self, dims: &[usize]) -> Self {
         self.dimensions = dims.to_vec();
+        self
+    }
+    /// Lets NaN and ±∞ through `fmi3SetFloat64` to the model (see
+    /// [`Variable::accepts_non_finite`]); by default they are rejected.
+    pub fn accept_non_finite(mut self) -> Self {
+        self.accepts_non_finite = true;
         self
     }
     /// `previous` value reference (a clocked state, spec 2.4.8 ClockedState).

@@ -1,0 +1,55 @@
+//! The 15 s paper scenario under the joint-space holding controller (the second
+//! benchmark of `benches/step.rs`) as a plain binary, for profilers
+//! (`valgrind --tool=callgrind`, `perf`). Prints the wall time, the final object
+//! position and a hash of the bits of every state along the run (a determinism and
+//! bit-identity fingerprint). With an argument `PATH`, writes the object position of
+//! every period to PATH (one line `t x y z`, full precision) for comparisons.
+use hand_object_plant::*;
+
+fn main() {
+    let out = std::env::args().nth(1);
+    let sc = Scenario::by_name("paper-sim").unwrap();
+    let dt = sc.file.sample_period_s;
+    let mut h = sc.holding_controller().unwrap();
+    let mut s = sc.initial.clone();
+    let mut u = PlantInput::zeros(sc.model.n_joints());
+    let mut hash: u64 = 0xcbf2_9ce4_8422_2325;
+    let mut mix = |x: f64| {
+        hash ^= x.to_bits();
+        hash = hash.wrapping_mul(0x0100_0000_01b3);
+    };
+    let mut log = String::new();
+    let t0 = std::time::Instant::now();
+    for _ in 0..sc.n_periods() {
+        h.torques(&sc.model, &mut s, &mut u.u_Nm).unwrap();
+        sc.model.step(&mut s, &u, dt).unwrap();
+        s.q.iter().chain(&s.qd).for_each(|&x| mix(x));
+        s.object.p_P_m.iter().for_each(|&x| mix(x));
+        s.object.q_PO.coords.iter().for_each(|&x| mix(x));
+        s.object.v_P_m_per_s.iter().for_each(|&x| mix(x));
+        s.object.w_P_rad_per_s.iter().for_each(|&x| mix(x));
+        for (c, r) in s.contacts.iter().zip(&s.reports) {
+            c.anchor_O_m.iter().for_each(|&x| mix(x));
+            r.f_C_N.iter().for_each(|&x| mix(x));
+            r.p_fc_F_m.iter().for_each(|&x| mix(x));
+        }
+        if out.is_some() {
+            let p = s.object.p_P_m;
+            log.push_str(&format!("{:e} {:e} {:e} {:e}\n", s.t_s, p.x, p.y, p.z));
+        }
+    }
+    let wall = t0.elapsed();
+    let p = s.object.p_P_m;
+    let d = p - sc.initial.object.p_P_m;
+    println!(
+        "15 s simulated in {:.1} ms wall; final p_o = ({:e}, {:e}, {:e}); drift {:.3e} m; state hash {hash:016x}",
+        wall.as_secs_f64() * 1e3,
+        p.x,
+        p.y,
+        p.z,
+        d.norm()
+    );
+    if let Some(path) = out {
+        std::fs::write(path, log).unwrap();
+    }
+}
