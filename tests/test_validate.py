@@ -11,8 +11,8 @@ from fmpy.validation import validate_fmu
 # The FMUs `cargo xtask fmu` must produce. Add one line per new FMU.
 EXPECTED_FMUS = [
     "ClockedGain",
-    # "BlindGraspController",
-    # "HandObjectPlant",
+    "BlindGraspController",
+    "HandObjectPlant",
 ]
 
 PLATFORM = "x86_64-linux"

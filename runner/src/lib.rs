@@ -9,6 +9,8 @@
 //!   [`controller::ControllerFmu`] over the `BlindGraspController` FMU.
 //! - [`master::run_closed_loop`]: the master loop (integer ticks, Gauss–Seidel),
 //!   recording every output each tick ([`record::Recording`], CSV).
+//! - [`hil`]: the HIL runner, the controller driving an Allegro hand over CAN
+//!   (`allegro_can` transports), its mapping file ([`hil_map`]) and CLI ([`hil_cli`]).
 //! - [`paper`]: one run of the FMU pair and the paper job (table, CSVs, figures
 //!   via the dependency-free [`svg`] module).
 //!
@@ -26,6 +28,9 @@ pub mod controller;
 pub mod error;
 pub mod fmu3;
 pub mod hand;
+pub mod hil;
+pub mod hil_cli;
+pub mod hil_map;
 pub mod master;
 pub mod paper;
 pub mod record;

@@ -9,7 +9,7 @@ use grasp_runner::config;
 use grasp_runner::paper::{self, PaperOptions, RunSpec, Summary};
 use grasp_runner::{Result, RunnerError};
 
-const USAGE: &str = "\
+const USAGE_HEAD: &str = "\
 grasp-runner: co-simulation master for the BlindGraspController + HandObjectPlant FMUs
 (FMI 3.0 Co-Simulation through the `fmi` crate; Gauss-Seidel, integer ticks t_k = k*T_s)
 
@@ -32,8 +32,15 @@ USAGE:
       --set sets a controller parameter, --plant-set a plant parameter (arrays:
       comma-separated, one value is broadcast). Command-line values override --config.
 
+";
+
+const USAGE_TAIL: &str = "
   grasp-runner help
 ";
+
+fn usage() -> String {
+    format!("{USAGE_HEAD}\n{}{USAGE_TAIL}", grasp_runner::hil_cli::USAGE)
+}
 
 fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
@@ -71,19 +78,27 @@ fn boolean(flag: &str, s: &str) -> Result<bool> {
 
 fn real_main(argv: &[String]) -> Result<()> {
     let Some((cmd, rest)) = argv.split_first() else {
-        print!("{USAGE}");
+        print!("{}", usage());
         return Ok(());
     };
     let mut a = Args { rest: rest.iter() };
     match cmd.as_str() {
         "paper" => cmd_paper(&mut a),
         "run" => cmd_run(&mut a),
+        "hil" => {
+            let code = grasp_runner::hil_cli::cmd_hil(rest)?;
+            if code != 0 {
+                std::process::exit(i32::from(code));
+            }
+            Ok(())
+        }
         "help" | "-h" | "--help" => {
-            print!("{USAGE}");
+            print!("{}", usage());
             Ok(())
         }
         other => Err(RunnerError::Config(format!(
-            "unknown command `{other}`\n\n{USAGE}"
+            "unknown command `{other}`\n\n{}",
+            usage()
         ))),
     }
 }
@@ -124,7 +139,8 @@ fn cmd_paper(a: &mut Args) -> Result<()> {
                 .push(config::parse_assignment(a.value(flag)?)?),
             f => {
                 return Err(RunnerError::Config(format!(
-                    "paper: unknown option {f}\n\n{USAGE}"
+                    "paper: unknown option {f}\n\n{}",
+                    usage()
                 )));
             }
         }
@@ -171,7 +187,8 @@ fn cmd_run(a: &mut Args) -> Result<()> {
             }
             other => {
                 return Err(RunnerError::Config(format!(
-                    "run: unknown option {other}\n\n{USAGE}"
+                    "run: unknown option {other}\n\n{}",
+                    usage()
                 )));
             }
         }

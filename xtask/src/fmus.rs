@@ -84,8 +84,8 @@ macro_rules! fmu {
 
 pub const FMUS: &[Fmu] = &[
     fmu!("clocked-gain-fmu", ClockedGain, documentation),
-    // fmu!("blind-grasp-controller-fmu", BlindGraspController),
-    // fmu!("hand-object-plant-fmu", HandObjectPlant),
+    fmu!("blind-grasp-controller-fmu", BlindGraspController, documentation),
+    fmu!("hand-object-plant-fmu", HandObjectPlant, documentation),
 ];
 
 #[cfg(test)]

@@ -1,0 +1,87 @@
+//! The paper's closed loop linked directly as libraries (no FMI): the
+//! `blind-grasp` controller and the `hand-object-plant` plant, coupled exactly as
+//! the co-simulation masters couple the two FMUs (Gauss–Seidel, controller first,
+//! ticks counted as integers, t_k = k·T_s).
+//!
+//! It is the baseline the FMU co-simulation is timed against:
+//!
+//!     cargo run --release -p grasp-examples --example paper_linked -- [law] [repeats]
+//!
+//! `law` is 0 (conventional-centroid), 1 (conventional-gfo) or 2 (proposed,
+//! default). Prints the wall time of each 15 s run, their median and the final
+//! task error and object displacement.
+
+use std::time::Instant;
+
+use blind_grasp::{Controller, ControllerParams, LawKind};
+use hand_model::{HandConfig, HandModel};
+use hand_object_plant::{PlantInput, Scenario};
+
+fn main() -> Result<(), Box<dyn std::error::Error>> {
+    let mut args = std::env::args().skip(1);
+    let law = match args.next().as_deref() {
+        None | Some("2") => LawKind::Proposed,
+        Some("1") => LawKind::ConventionalGfo,
+        Some("0") => LawKind::ConventionalCentroid,
+        Some(other) => return Err(format!("law must be 0, 1 or 2, not {other:?}").into()),
+    };
+    let repeats: usize = args.next().map(|s| s.parse()).transpose()?.unwrap_or(5);
+
+    let mut walls = Vec::with_capacity(repeats);
+    for _ in 0..repeats {
+        let (wall, summary) = run(law)?;
+        println!("{wall:.4} s  {summary}");
+        walls.push(wall);
+    }
+    walls.sort_by(f64::total_cmp);
+    println!(
+        "median wall time of the 15 s paper scenario, linked as libraries: {:.4} s (min {:.4}, max {:.4}, {} runs)",
+        walls[walls.len() / 2],
+        walls[0],
+        walls[walls.len() - 1],
+        walls.len()
+    );
+    Ok(())
+}
+
+/// One 15 s run; returns the wall time and a one-line summary.
+fn run(law: LawKind) -> Result<(f64, String), Box<dyn std::error::Error>> {
+    let start = Instant::now();
+    let sc = Scenario::by_name("paper-sim").map_err(|e| format!("scenario: {e}"))?;
+    eprintln!("scenario built");
+    let params = ControllerParams::table_i(law);
+    let ts = params.ts;
+    let hand = HandModel::allegro(&HandConfig::paper_default(10.0))?;
+    let mut ctrl = Controller::new(hand, params)?;
+    let model = &sc.model;
+    let mut st = sc.initial.clone();
+    let mut sensors = model.sensors_buffer();
+    let mut input = PlantInput::zeros(model.n_joints());
+    let p0 = st.object.p_P_m;
+    let n_steps = (sc.file.duration_s / ts).round() as u64;
+    let mut e_final = [0.0; 6];
+    for k in 0..=n_steps {
+        model.sense(&mut st, &mut sensors);
+        let out = ctrl.tick(&sensors);
+        if std::env::var_os("PAPER_LINKED_TRACE").is_some() && (k < 5 || k % 100 == 0) {
+            eprintln!(
+                "k={k} status={:?} |u|={:.3e} e={:?} qd_max={:.3e}",
+                out.status,
+                out.u.amax(),
+                out.e.as_slice(),
+                st.qd.iter().fold(0.0f64, |a, x| a.max(x.abs()))
+            );
+        }
+        input.u_Nm.copy_from_slice(out.u.as_slice());
+        e_final.copy_from_slice(out.e.as_slice());
+        model.step(&mut st, &input, ts)?;
+    }
+    let wall = start.elapsed().as_secs_f64();
+    let ep = (e_final[0].powi(2) + e_final[1].powi(2) + e_final[2].powi(2)).sqrt();
+    let eo = (e_final[3].powi(2) + e_final[4].powi(2) + e_final[5].powi(2)).sqrt();
+    let d = (st.object.p_P_m - p0).norm();
+    Ok((
+        wall,
+        format!("|e_p| = {ep:.3e} m, |e_o| = {eo:.3e} rad, object moved {d:.3e} m"),
+    ))
+}

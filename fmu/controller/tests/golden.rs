@@ -1,0 +1,86 @@
+//! The rendered modelDescription.xml against the committed golden copy, and two
+//! independent strict parses of it: the `model-description` crate (serde +
+//! quick-xml, `deny_unknown_fields`) and the `fmi` crate's fmi-schema (hard-xml).
+//!
+//! To accept an intended change: `UPDATE_GOLDEN=1 cargo test -p blind-grasp-controller-fmu --test golden`.
+
+use std::path::PathBuf;
+
+fn golden_path() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+        .join("../../modelDescription/golden/BlindGraspController.xml")
+}
+
+#[test]
+fn rendered_xml_matches_golden_copy() {
+    let xml = BlindGraspController::model_description_xml();
+    let path = golden_path();
+    if std::env::var_os("UPDATE_GOLDEN").is_some() {
+        std::fs::write(&path, &xml).expect("write golden");
+    }
+    let golden = std::fs::read_to_string(&path)
+        .unwrap_or_else(|e| panic!("{}: {e} (run with UPDATE_GOLDEN=1 once)", path.display()));
+    if golden != xml {
+        let line = golden
+            .lines()
+            .zip(xml.lines())
+            .position(|(a, b)| a != b)
+            .map_or(golden.lines().count().min(xml.lines().count()), |i| i);
+        panic!(
+            "modelDescription.xml drifted from {} at line {}:\n golden:   {:?}\n rendered: {:?}\n(run with UPDATE_GOLDEN=1 if intended)",
+            path.display(),
+            line + 1,
+            golden.lines().nth(line),
+            xml.lines().nth(line)
+        );
+    }
+}
+
+#[test]
+fn rendered_xml_parses_strictly_and_round_trips() {
+    let xml = BlindGraspController::model_description_xml();
+    let md = model_description::parse(&xml).expect("strict parse");
+    assert_eq!(
+        md.instantiation_token,
+        BlindGraspController::instantiation_token()
+    );
+    assert_eq!(model_description::render(&md).expect("render"), xml);
+    let cs = md.co_simulation.as_ref().expect("CoSimulation");
+    assert_eq!(cs.model_identifier, BlindGraspController::MODEL_IDENTIFIER);
+    assert!(cs.has_event_mode && cs.can_get_and_set_fmu_state && cs.can_serialize_fmu_state);
+    let outs: Vec<u32> = md
+        .model_structure
+        .outputs
+        .iter()
+        .map(|u| u.value_reference)
+        .collect();
+    assert_eq!(outs, (3001..=3008).collect::<Vec<_>>());
+    // clocked tau is not an InitialUnknown; the held outputs are
+    let iu: Vec<u32> = md
+        .model_structure
+        .initial_unknowns
+        .iter()
+        .map(|u| u.value_reference)
+        .collect();
+    assert_eq!(iu, (3002..=3008).collect::<Vec<_>>());
+}
+
+#[test]
+fn rendered_xml_parses_with_the_fmi_crate() {
+    let xml = BlindGraspController::model_description_xml();
+    let md: fmi::fmi3::schema::Fmi3ModelDescription =
+        fmi::schema::deserialize(&xml).expect("fmi-schema parse");
+    assert_eq!(md.model_name, "BlindGraspController");
+    assert_eq!(
+        md.instantiation_token,
+        BlindGraspController::instantiation_token()
+    );
+}
+
+#[test]
+fn documentation_lists_every_status_code() {
+    let h = BlindGraspController::documentation_html();
+    for (c, t) in BlindGraspController::status::CODES {
+        assert!(h.contains(&format!("<td>{c}</td><td>{t}</td>")), "{c}");
+    }
+}

@@ -1,0 +1,95 @@
+//! The rendered modelDescription.xml against the committed golden copy, and two
+//! independent strict parses of it: the `model-description` crate (serde +
+//! quick-xml, `deny_unknown_fields`) and the `fmi` crate's fmi-schema (hard-xml).
+//!
+//! To accept an intended change: `UPDATE_GOLDEN=1 cargo test -p hand-object-plant-fmu --test golden`.
+
+use std::path::PathBuf;
+
+fn golden_path() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+        .join("../../modelDescription/golden/HandObjectPlant.xml")
+}
+
+#[test]
+fn rendered_xml_matches_golden_copy() {
+    let xml = HandObjectPlant::model_description_xml();
+    let path = golden_path();
+    if std::env::var_os("UPDATE_GOLDEN").is_some() {
+        std::fs::write(&path, &xml).expect("write golden");
+    }
+    let golden = std::fs::read_to_string(&path)
+        .unwrap_or_else(|e| panic!("{}: {e} (run with UPDATE_GOLDEN=1 once)", path.display()));
+    if golden != xml {
+        let line = golden
+            .lines()
+            .zip(xml.lines())
+            .position(|(a, b)| a != b)
+            .map_or(golden.lines().count().min(xml.lines().count()), |i| i);
+        panic!(
+            "modelDescription.xml drifted from {} at line {}:\n golden:   {:?}\n rendered: {:?}\n(run with UPDATE_GOLDEN=1 if intended)",
+            path.display(),
+            line + 1,
+            golden.lines().nth(line),
+            xml.lines().nth(line)
+        );
+    }
+}
+
+#[test]
+fn rendered_xml_parses_strictly_and_round_trips() {
+    let xml = HandObjectPlant::model_description_xml();
+    let md = model_description::parse(&xml).expect("strict parse");
+    assert_eq!(
+        md.instantiation_token,
+        HandObjectPlant::instantiation_token()
+    );
+    assert_eq!(model_description::render(&md).expect("render"), xml);
+    let cs = md.co_simulation.as_ref().expect("CoSimulation");
+    assert_eq!(cs.model_identifier, HandObjectPlant::MODEL_IDENTIFIER);
+    assert!(!cs.has_event_mode, "no clocks: no Event Mode");
+    assert!(cs.can_get_and_set_fmu_state && cs.can_serialize_fmu_state);
+    assert!(cs.can_handle_variable_communication_step_size);
+    let outs: Vec<u32> = md
+        .model_structure
+        .outputs
+        .iter()
+        .map(|u| u.value_reference)
+        .collect();
+    assert_eq!(outs, (3001..=3010).collect::<Vec<_>>());
+    let iu: Vec<u32> = md
+        .model_structure
+        .initial_unknowns
+        .iter()
+        .map(|u| u.value_reference)
+        .collect();
+    assert_eq!(iu, (3001..=3010).collect::<Vec<_>>());
+    let de = md.default_experiment.as_ref().expect("DefaultExperiment");
+    assert_eq!(de.stop_time.map(|d| d.0), Some(15.0));
+    assert_eq!(de.step_size.map(|d| d.0), Some(0.003));
+}
+
+#[test]
+fn rendered_xml_parses_with_the_fmi_crate() {
+    let xml = HandObjectPlant::model_description_xml();
+    let md: fmi::fmi3::schema::Fmi3ModelDescription =
+        fmi::schema::deserialize(&xml).expect("fmi-schema parse");
+    assert_eq!(md.model_name, "HandObjectPlant");
+    assert_eq!(
+        md.instantiation_token,
+        HandObjectPlant::instantiation_token()
+    );
+}
+
+#[test]
+fn documentation_names_the_overrides() {
+    let h = HandObjectPlant::documentation_html();
+    for s in [
+        "scenario",
+        "friction_enforced",
+        "disturbance_override",
+        "substeps",
+    ] {
+        assert!(h.contains(s), "{s}");
+    }
+}
