@@ -47,8 +47,10 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
 /// One 15 s run; returns the wall time and a one-line summary.
 fn run(law: LawKind) -> Result<(f64, String), Box<dyn std::error::Error>> {
     let start = Instant::now();
-    let sc = Scenario::by_name("paper-sim").map_err(|e| format!("scenario: {e}"))?;
-    eprintln!("scenario built");
+    let sc = match std::env::var("PAPER_LINKED_SCENARIO") {
+        Ok(path) => Scenario::from_path(path)?,
+        Err(_) => Scenario::by_name("paper-sim")?,
+    };
     let params = ControllerParams::table_i(law);
     let ts = params.ts;
     let hand = HandModel::allegro(&HandConfig::paper_default(10.0))?;
@@ -63,6 +65,13 @@ fn run(law: LawKind) -> Result<(f64, String), Box<dyn std::error::Error>> {
     for k in 0..=n_steps {
         model.sense(&mut st, &mut sensors);
         let out = ctrl.tick(&sensors);
+        if std::env::var_os("PAPER_LINKED_TRACE2").is_some() && k < 12 {
+            let z: Vec<String> = out.z.iter().map(|v| format!("{v:.3}")).collect();
+            let um: Vec<String> = out.u_m.iter().map(|v| format!("{v:.3}")).collect();
+            let u: Vec<String> = out.u.iter().map(|v| format!("{v:.3}")).collect();
+            let fz: Vec<String> = st.reports.iter().map(|r| format!("{:.3}/{:.3}/{:.3}", r.f_C_N.x, r.f_C_N.y, r.f_C_N.z)).collect();
+            eprintln!("k={k} {:?}\n  u_m={um:?}\n  z={z:?}\n  u={u:?}\n  plant f_C={fz:?}", out.status);
+        }
         if std::env::var_os("PAPER_LINKED_TRACE").is_some() && (k < 5 || k % 100 == 0) {
             eprintln!(
                 "k={k} status={:?} |u|={:.3e} e={:?} qd_max={:.3e}",

@@ -17,6 +17,21 @@ Behaviour:
     (``--tactile``) TACTILE finger 1..4 with one sequence number;
   * CONFIG (0x1A0) is logged and counted, never acted on.
 
+Models (``--model``): ``joint-space`` (default, hand_model.JointSpaceModel)
+or ``plant-fmu``: the HandObjectPlant FMU through fmpy
+(plant_fmu_model.PlantFmuModel; ``--plant-fmu PATH --scenario paper-sim
+--joint-map examples/hil/paper_sim_joint_map.toml``), which also implies
+``--tactile --tactile-first``.
+
+Timing: the first position set after SET_PERIOD reports the initial state;
+every later one first steps the model by one period with the torques
+received. ``--lockstep`` makes the hand wait (at most
+``--lockstep-timeout-ms``) for the 4 SET_TORQUE frames answering a position
+set before it steps and sends the next one, so a host on a loaded machine
+sees the same sequence a real-time bus would give (the hand's time is
+cycles x period either way). ``--tactile-first`` sends a sample's TACTILE
+frames just before the POSITION frames of the same instant.
+
 Faults, scheduled on the command line (by position cycle) or sent as JSON
 lines on stdin (``--control stdin``):
   {"cmd": "stop_feedback"} / {"cmd": "resume_feedback"}
@@ -93,6 +108,9 @@ class HandEmulator:
         log_path: str | None = None,
         exit_after_safe_stop: bool = False,
         seed: int = 1,
+        tactile_first: bool = False,
+        lockstep: bool = False,
+        lockstep_timeout_s: float = 1.0,
     ):
         self.bus = bus
         self.model = model or JointSpaceModel()
@@ -102,6 +120,13 @@ class HandEmulator:
         self.serial = serial.ljust(8, b"\0")[:8]
         self.duty_per_nm = duty_per_nm
         self.tactile = tactile
+        self.tactile_first = tactile_first
+        self.lockstep = lockstep
+        self.lockstep_timeout_s = lockstep_timeout_s
+        self.torques_since_tx: set[int] = set()
+        self.position_tx_at: float | None = None  # monotonic, for lockstep
+        self.model_started = False
+        self.lockstep_timeouts = 0
         self.exit_after_safe_stop = exit_after_safe_stop
         self.rng = random.Random(seed)
         self.lock = threading.Lock()
@@ -195,6 +220,7 @@ class HandEmulator:
         elif name and name.startswith("SET_TORQUE_F") and sig is not None:
             f = int(name[-1]) - 1
             self.duty[f] = [int(sig[f"Duty{j + 1}"]) for j in range(4)]
+            self.torques_since_tx.add(f)
         else:
             self.counts["unknown"] += 1
 
@@ -265,7 +291,9 @@ class HandEmulator:
         tau = [0.0] * 16
         if self.servo_on:
             tau = [self.duty[j // 4][j % 4] / self.duty_per_nm for j in range(16)]
-        self.model.step(tau, dt)
+        if self.model_started:
+            self.model.step(tau, dt)
+        self.model_started = True
         with self.lock:
             f = self.faults
             errors, f.error_frames = f.error_frames, []
@@ -278,13 +306,15 @@ class HandEmulator:
             self.send(self._encode("STATUS", _status_signals(status_bits | (1 if self.servo_on else 0))))
         if not stopped:
             frames = self._position_frames()
-            if self.tactile:
-                frames += self._tactile_frames()
             with self.lock:
                 if f.corrupt_left > 0:
                     k = self.rng.randrange(4)
                     frames[k] = self._corrupt(frames[k], f.corrupt_mode)
                     f.corrupt_left -= 1
+            if self.tactile:
+                tactile = self._tactile_frames()
+                frames = tactile + frames if self.tactile_first else frames + tactile
+            with self.lock:
                 delay = 0.0
                 if f.delay_left > 0:
                     delay = f.delay_s
@@ -297,6 +327,8 @@ class HandEmulator:
                 for m in frames:
                     self.send(m)
                 self.last_position_tx = time.monotonic() - self.t0
+            self.torques_since_tx = set()
+            self.position_tx_at = time.monotonic()
         self.cycle += 1
 
     def _flush_pending(self):
@@ -322,7 +354,16 @@ class HandEmulator:
                     timers.pop(key, None)
                 elif key not in timers:
                     timers[key] = now + p / 1000.0
-            due = [k for k, t in timers.items() if t <= now]
+            blocked_until = None
+            if (self.lockstep and "PositionPeriod" in timers and self.servo_on
+                    and self.position_tx_at is not None and len(self.torques_since_tx) < 4):
+                limit = self.position_tx_at + self.lockstep_timeout_s
+                if now < limit:
+                    blocked_until = limit
+                elif timers["PositionPeriod"] <= now:
+                    self.lockstep_timeouts += 1
+            due = [k for k, t in timers.items() if t <= now
+                   and not (k == "PositionPeriod" and blocked_until is not None)]
             for k in due:
                 period = self.periods[k] / 1000.0
                 timers[k] = max(timers[k] + period, now + period / 4)
@@ -339,7 +380,10 @@ class HandEmulator:
                 elif k == "ImuPeriod":
                     self.send(self._encode("IMU", dict(QuatW=16384, QuatX=0, QuatY=0, QuatZ=0)))
             self._flush_pending()
-            waits = [t for t in timers.values()] + [p[0] for p in self.pending]
+            waits = [t for k, t in timers.items() if not (k == "PositionPeriod" and blocked_until is not None)]
+            waits += [p[0] for p in self.pending]
+            if blocked_until is not None:
+                waits.append(blocked_until)
             timeout = 0.05 if not waits else max(0.0, min(min(waits) - time.monotonic(), 0.05))
             msg = self.bus.recv(timeout)
             while msg is not None:
@@ -348,7 +392,10 @@ class HandEmulator:
         del last_position_step
 
     def summary(self) -> dict:
+        model = self.model.summary() if hasattr(self.model, "summary") else None
         return dict(
+            model=model,
+            lockstep_timeouts=self.lockstep_timeouts,
             counts=self.counts,
             cycles=self.cycle,
             servo_on=self.servo_on,
@@ -428,13 +475,44 @@ def main(argv=None) -> int:
     ap.add_argument("--status-bits", type=lambda s: int(s, 0), default=0x08)
     ap.add_argument("--error-frame-at-cycle", type=int)
     ap.add_argument("--error-class", type=lambda s: int(s, 0), default=0x40)
+    ap.add_argument("--model", choices=["joint-space", "plant-fmu"], default="joint-space")
+    ap.add_argument("--plant-fmu", help="HandObjectPlant.fmu (with --model plant-fmu)")
+    ap.add_argument("--scenario", default="paper-sim", help="plant scenario (name or file)")
+    ap.add_argument("--joint-map", default=str(REPO / "examples" / "hil" / "paper_sim_joint_map.toml"),
+                    help="joint-mapping file shared with the runner (plant-fmu model)")
+    ap.add_argument("--friction-enforced", choices=["default", "true", "false"], default="default")
+    ap.add_argument("--plant-set", action="append", default=[], metavar="NAME=VALUE")
+    ap.add_argument("--tactile-first", action="store_true")
+    ap.add_argument("--lockstep", action="store_true",
+                    help="wait for the 4 torque frames of a set before the next one")
+    ap.add_argument("--lockstep-timeout-ms", type=float, default=1000.0)
     a = ap.parse_args(argv)
+
+    model = None
+    if a.model == "plant-fmu":
+        if not a.plant_fmu:
+            ap.error("--model plant-fmu needs --plant-fmu PATH")
+        from plant_fmu_model import PlantFmuModel
+
+        params = {}
+        for kv in a.plant_set:
+            k, _, v = kv.partition("=")
+            try:
+                params[k.strip()] = float(v)
+            except ValueError:
+                params[k.strip()] = v.strip()
+        fe = None if a.friction_enforced == "default" else a.friction_enforced == "true"
+        model = PlantFmuModel(a.plant_fmu, a.joint_map, scenario=a.scenario, friction_enforced=fe,
+                              parameters=params)
+        a.tactile = True
+        a.tactile_first = True
 
     bus = loopbus.open_bus(a.port, a.group)
     emu = HandEmulator(
-        bus, device=a.device_id, hand=a.hand, fw_version=a.fw_version, hw_version=a.hw_version,
+        bus, model, device=a.device_id, hand=a.hand, fw_version=a.fw_version, hw_version=a.hw_version,
         duty_per_nm=a.duty_per_nm, tactile=a.tactile, log_path=a.log,
-        exit_after_safe_stop=a.exit_after_safe_stop,
+        exit_after_safe_stop=a.exit_after_safe_stop, tactile_first=a.tactile_first,
+        lockstep=a.lockstep, lockstep_timeout_s=a.lockstep_timeout_ms / 1000.0,
     )
     s = emu.faults.schedule
     if a.stop_feedback_at_cycle is not None:
