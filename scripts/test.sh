@@ -6,7 +6,7 @@
 #   3. cargo clippy --workspace --all-targets -- -D warnings
 #   4. cargo xtask fmu          (release build + <target dir>/fmu/*.fmu;
 #                                before cargo test: Rust tests load the FMUs)
-#   5. cargo test --workspace
+#   5. cargo build --workspace (the cdylibs the importer tests load), cargo test --workspace
 #   6. .venv/bin/pytest tests/
 #
 # Stops at the first failing step with a non-zero exit. Works from any
@@ -34,6 +34,11 @@ cargo clippy --workspace --all-targets -- -D warnings
 
 step "cargo xtask fmu --check-reproducible"
 cargo xtask fmu --check-reproducible
+
+# `cargo test` links the FMU crates' rlibs but does not rebuild their cdylibs,
+# which the importer tests load from <target dir>/debug: build them first.
+step "cargo build --workspace"
+cargo build --workspace
 
 step "cargo test --workspace"
 cargo test --workspace

@@ -84,7 +84,11 @@ macro_rules! fmu {
 
 pub const FMUS: &[Fmu] = &[
     fmu!("clocked-gain-fmu", ClockedGain, documentation),
-    fmu!("blind-grasp-controller-fmu", BlindGraspController, documentation),
+    fmu!(
+        "blind-grasp-controller-fmu",
+        BlindGraspController,
+        documentation
+    ),
     fmu!("hand-object-plant-fmu", HandObjectPlant, documentation),
 ];
 

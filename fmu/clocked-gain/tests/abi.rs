@@ -93,37 +93,36 @@ fn exported_signatures_match_the_header_types() {
     let _: b::fmi3ActivateModelPartitionTYPE = Some(cg::fmi3ActivateModelPartition);
 }
 
+/// The official header as shipped inside the `fmi-sys` crate's sources, found in
+/// cargo's registry (`$CARGO_HOME/registry/src/<index>/fmi-sys-<version>/`): the
+/// build that compiled this test downloaded it there. (`cargo metadata` would need
+/// every package of the lock file, Windows-only ones included, to be downloaded.)
 fn fmi_sys_header() -> std::path::PathBuf {
-    let out = std::process::Command::new(env!("CARGO"))
-        .args([
-            "metadata",
-            "--format-version",
-            "1",
-            "--offline",
-            "--manifest-path",
-        ])
-        .arg(std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("Cargo.toml"))
-        .output()
-        .expect("cargo metadata");
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    let json = String::from_utf8(out.stdout).expect("utf8");
-    let key = "\"manifest_path\":\"";
-    let manifest = json
-        .match_indices(key)
-        .map(|(i, _)| {
-            let rest = &json[i + key.len()..];
-            &rest[..rest.find('"').expect("closing quote")]
-        })
-        .find(|p| p.contains("fmi-sys-"))
-        .expect("fmi-sys in cargo metadata");
-    std::path::Path::new(manifest)
-        .parent()
-        .expect("dir")
-        .join("fmi-standard3/headers/fmi3Functions.h")
+    let cargo_home = std::env::var_os("CARGO_HOME")
+        .map(std::path::PathBuf::from)
+        .or_else(|| std::env::var_os("HOME").map(|h| std::path::Path::new(&h).join(".cargo")))
+        .expect("CARGO_HOME or HOME");
+    let src = cargo_home.join("registry").join("src");
+    let mut found = Vec::new();
+    for index in std::fs::read_dir(&src).expect("cargo registry sources") {
+        let index = index.expect("registry entry").path();
+        for krate in std::fs::read_dir(&index).into_iter().flatten().flatten() {
+            let name = krate.file_name().to_string_lossy().into_owned();
+            if name.starts_with("fmi-sys-") {
+                let h = krate.path().join("fmi-standard3/headers/fmi3Functions.h");
+                if h.is_file() {
+                    found.push(h);
+                }
+            }
+        }
+    }
+    found.sort();
+    found.pop().unwrap_or_else(|| {
+        panic!(
+            "no fmi-sys-*/fmi-standard3/headers/fmi3Functions.h under {}",
+            src.display()
+        )
+    })
 }
 
 #[test]
