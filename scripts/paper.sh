@@ -23,9 +23,14 @@ for f in "$FMU_DIR"/*.fmu; do
     printf '  %s (%s bytes)\n' "$f" "$(stat -c %s "$f")"
 done
 
-# ======================================================================
-# PAPER SCENARIO: to be extended by the lead (co-simulation of
-# BlindGraspController + HandObjectPlant, results and figures).
-# The Python environment is ready with:   scripts/venv.sh
-# and then e.g.:                          .venv/bin/python -m ... "$FMU_DIR"
-# ======================================================================
+# The paper's simulation (Table I, 15 s) through the two FMUs, co-simulated by
+# the Rust runner (the `fmi` crate importer): the three laws, with the paper's
+# no-slip method (friction_enforced = false) and with real slip (true). Prints
+# the table and writes CSVs, summary.{txt,csv} and the Fig. 6 / Fig. 7 style
+# SVG figures to OUT_DIR (default out/paper).
+OUT_DIR="${OUT_DIR:-$ROOT/out/paper}"
+echo
+echo "==> grasp-runner paper --fmu-dir $FMU_DIR --out $OUT_DIR"
+cargo run --release --quiet -p grasp-runner -- paper --fmu-dir "$FMU_DIR" --out "$OUT_DIR" "$@"
+echo
+echo "results in $OUT_DIR"

@@ -310,6 +310,7 @@ pub struct HandWorkspace {
 #[derive(Debug, Clone)]
 struct FingerDynCache {
     g_P: Vector3<f64>,
+    armature: f64,
     g: Vector3<f64>,
     chol: nalgebra::Cholesky<f64, nalgebra::U3>,
 }
@@ -967,6 +968,24 @@ impl HandModel {
         g_P: &Vector3<f64>,
         qdd: &mut DVector<f64>,
     ) -> Result<(), HandError> {
+        self.forward_dynamics_cached_with_armature(ws, qd, tau, g_P, 0.0, qdd)
+    }
+
+    /// As [`HandModel::forward_dynamics_cached`] with a joint armature: the reflected
+    /// drive inertia `armature` [kg m²] (rotor inertia × gear ratio²) added to every
+    /// diagonal entry of M_h, i.e. (M_h + a I) q̈ = τ − C_h q̇ − g(q). The armature only
+    /// adds kinetic energy ½ a ‖q̇‖² (no Coriolis or gravity terms, the rotors spin about
+    /// fixed axes of their links to first order). `armature` = 0 is bit-identical to
+    /// [`HandModel::forward_dynamics_cached`].
+    pub fn forward_dynamics_cached_with_armature(
+        &self,
+        ws: &mut HandWorkspace,
+        qd: &[f64],
+        tau: &[f64],
+        g_P: &Vector3<f64>,
+        armature: f64,
+        qdd: &mut DVector<f64>,
+    ) -> Result<(), HandError> {
         let m = self.n_joints();
         check_len("qd", qd.len(), m)?;
         check_len("tau", tau.len(), m)?;
@@ -974,26 +993,36 @@ impl HandModel {
         check_finite("qd", qd)?;
         check_finite("tau", tau)?;
         check_finite("g_P", g_P.as_slice())?;
+        if !(armature.is_finite() && armature >= 0.0) {
+            return Err(HandError::NonFinite("armature (must be finite and >= 0)"));
+        }
         self.check_ws(ws)?;
         check_len("workspace cache", ws.dyn_cache.len(), self.n_fingers())?;
-        let same_g = |c: &FingerDynCache| {
-            c.g_P
-                .iter()
-                .zip(g_P.iter())
-                .all(|(a, b)| a.to_bits() == b.to_bits())
+        let same = |c: &FingerDynCache| {
+            c.armature.to_bits() == armature.to_bits()
+                && c.g_P
+                    .iter()
+                    .zip(g_P.iter())
+                    .all(|(a, b)| a.to_bits() == b.to_bits())
         };
         for (i, ch) in self.chains.iter().enumerate() {
             let st = &ws.states[i];
             let s = 3 * i..3 * i + 3;
             let cache = &mut ws.dyn_cache[i];
-            if !cache.as_ref().is_some_and(same_g) {
+            if !cache.as_ref().is_some_and(same) {
                 let v = Chain::com_jac(st);
-                let chol = ch
-                    .mass_with(st, &v)
+                let mut M = ch.mass_with(st, &v);
+                if armature != 0.0 {
+                    for k in 0..3 {
+                        M[(k, k)] += armature;
+                    }
+                }
+                let chol = M
                     .cholesky()
                     .ok_or(HandError::NonFinite("M_h (not positive definite)"))?;
                 *cache = Some(FingerDynCache {
                     g_P: *g_P,
+                    armature,
                     g: ch.gravity_with(&v, g_P),
                     chol,
                 });

@@ -902,3 +902,43 @@ fn params_from_text() {
         Err(HandError::Params(_))
     ));
 }
+
+#[test]
+fn armature_zero_is_bit_identical_and_positive_armature_adds_to_the_diagonal() {
+    let hand = HandModel::allegro(&HandConfig::paper_default(10.0)).unwrap();
+    let q = hand.nominal_q();
+    let m = hand.n_joints();
+    let qd: Vec<f64> = (0..m).map(|j| 0.1 * (j as f64 + 1.0).sin()).collect();
+    let tau: Vec<f64> = (0..m).map(|j| 0.05 * (j as f64).cos()).collect();
+    let g = nalgebra::Vector3::new(0.0, 0.0, -9.81);
+    let mut ws = hand.workspace();
+    hand.forward_kinematics(&q, &mut ws).unwrap();
+    let (mut a0, mut a1, mut b) = (
+        nalgebra::DVector::zeros(m),
+        nalgebra::DVector::zeros(m),
+        nalgebra::DVector::zeros(m),
+    );
+    hand.forward_dynamics_cached(&mut ws, &qd, &tau, &g, &mut a0)
+        .unwrap();
+    hand.forward_dynamics_cached_with_armature(&mut ws, &qd, &tau, &g, 0.0, &mut a1)
+        .unwrap();
+    assert!(
+        a0.iter()
+            .zip(a1.iter())
+            .all(|(x, y)| x.to_bits() == y.to_bits())
+    );
+    // (M + a I) q̈ = τ − C q̇ − g: check against the plain mass matrix
+    let a = 0.01;
+    hand.forward_dynamics_cached_with_armature(&mut ws, &qd, &tau, &g, a, &mut b)
+        .unwrap();
+    let mut M = nalgebra::DMatrix::zeros(m, m);
+    hand.mass_matrix(&mut ws, &mut M);
+    // τ − C q̇ − g = M q̈₀ for the armature-free solution
+    let rhs = &M * &a0;
+    let lhs = (&M + nalgebra::DMatrix::identity(m, m) * a) * &b;
+    assert!((lhs - rhs).amax() < 1e-9);
+    assert!(
+        hand.forward_dynamics_cached_with_armature(&mut ws, &qd, &tau, &g, -1.0, &mut b)
+            .is_err()
+    );
+}

@@ -162,14 +162,16 @@ pub(crate) fn point_jacobian(
     }
 }
 
-/// Joint accelerations from (2): M_h q̈ = u − C_h q̇ − g(q) − b q̇ − τ_c, with `tau`
-/// holding u − τ_c on entry. Solves block-wise (the palm is fixed, M_h is
+/// Joint accelerations from (2): (M_h + a I) q̈ = u − C_h q̇ − g(q) − b q̇ − τ_c, with
+/// `tau` holding u − τ_c on entry and a the joint armature (reflected drive inertia). Solves block-wise (the palm is fixed, M_h is
 /// block-diagonal by finger). `qdd` receives q̈.
+#[allow(clippy::too_many_arguments)]
 pub(crate) fn joint_accelerations(
     hand: &HandKind,
     qd: &[f64],
     g_P: &Vector3<f64>,
     b: f64,
+    armature: f64,
     hs: &mut HandScratch,
     tau: &mut [f64],
     qdd: &mut [f64],
@@ -180,12 +182,16 @@ pub(crate) fn joint_accelerations(
             for j in 0..tau.len() {
                 tau[j] -= b * qd[j];
             }
-            h.forward_dynamics_cached(ws, qd, tau, g_P, &mut hs.c)?;
+            h.forward_dynamics_cached_with_armature(ws, qd, tau, g_P, armature, &mut hs.c)?;
             qdd.copy_from_slice(hs.c.as_slice());
         }
         HandKind::PointFingers(p) => {
             for j in 0..tau.len() {
-                qdd[j] = (tau[j] - b * qd[j]) / p.mass_kg + g_P[j % 3];
+                qdd[j] = if armature == 0.0 {
+                    (tau[j] - b * qd[j]) / p.mass_kg + g_P[j % 3]
+                } else {
+                    (tau[j] - b * qd[j] + p.mass_kg * g_P[j % 3]) / (p.mass_kg + armature)
+                };
             }
         }
     }

@@ -75,6 +75,9 @@ pub struct PlantConfig {
     pub gravity_P_m_per_s2: Vector3<f64>,
     /// Viscous joint friction b: τ_e = −b q̇ [N m s/rad] (paper: 0.001).
     pub joint_damping_Nms_per_rad: f64,
+    /// Joint armature a [kg m²]: reflected drive (rotor) inertia added to every diagonal
+    /// entry of M_h, (M_h + a I) q̈ = … (0 = links only).
+    pub joint_armature_kgm2: f64,
     pub wrench: Vec<WrenchEvent>,
     pub integrator: Integrator,
     pub tactile: TactileNoise,
@@ -182,6 +185,12 @@ impl PlantModel {
         if !(b.is_finite() && b >= 0.0) {
             return Err(PlantError::Config(
                 "hand.joint_damping_Nms_per_rad: must be finite and >= 0".into(),
+            ));
+        }
+        let a = cfg.joint_armature_kgm2;
+        if !(a.is_finite() && a >= 0.0) {
+            return Err(PlantError::Config(
+                "hand.joint_armature_kgm2: must be finite and >= 0".into(),
             ));
         }
         for (k, e) in cfg.wrench.iter().enumerate() {
@@ -548,6 +557,7 @@ impl PlantModel {
             &x[m..2 * m],
             &g_P,
             self.cfg.joint_damping_Nms_per_rad,
+            self.cfg.joint_armature_kgm2,
             hs,
             tau,
             &mut rest[..m],

@@ -87,6 +87,10 @@ pub struct HandSection {
     pub mass_scale: f64,
     /// Viscous joint friction b of τ_e = −b q̇ [N m s/rad].
     pub joint_damping_Nms_per_rad: f64,
+    /// Joint armature [kg m²] of the (scaled) hand: the drives' reflected rotor inertia,
+    /// added to the diagonal of M_h (plant/README.md). Default 0 (links only).
+    #[serde(default)]
+    pub joint_armature_kgm2: f64,
     /// Finger selection (default: the paper's index, middle, thumb).
     #[serde(default)]
     pub fingers: Option<Vec<FingerSelection>>,
@@ -374,6 +378,7 @@ impl ScenarioFile {
             contact,
             gravity_P_m_per_s2: Rp * dir.normalize() * g.acceleration_m_per_s2,
             joint_damping_Nms_per_rad: self.hand.joint_damping_Nms_per_rad,
+            joint_armature_kgm2: self.hand.joint_armature_kgm2,
             wrench,
             integrator,
             tactile: TactileNoise {

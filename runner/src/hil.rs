@@ -260,15 +260,26 @@ impl<T: Transport> Drop for SafeStopGuard<T> {
 /// The controller FMU reports the control law's tick status
 /// (`blind_grasp::TickStatus`): solved, wrench relaxed and margin relaxed
 /// are law outputs; solver failed and invalid input replace `tau` by the safe
-/// output. Default: 0, 1, 2 are fine, anything else trips the watchdog.
+/// output (codes in `fmu/controller/src/status.rs`: 10–13 QP failures, 20–29
+/// rejected inputs such as 22 = contact not valid, 30 non-finite output).
+/// Default: 0, 1, 2 are fine, anything else trips the watchdog; `None`
+/// accepts every code (diagnostics only: `--solver-ok any`).
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct SolverStatusCheck {
-    pub ok: Vec<i32>,
+    pub ok: Option<Vec<i32>>,
 }
 
 impl Default for SolverStatusCheck {
     fn default() -> Self {
-        Self { ok: vec![0, 1, 2] }
+        Self {
+            ok: Some(vec![0, 1, 2]),
+        }
+    }
+}
+
+impl SolverStatusCheck {
+    pub fn accepts(&self, status: i32) -> bool {
+        self.ok.as_ref().is_none_or(|ok| ok.contains(&status))
     }
 }
 
@@ -323,7 +334,7 @@ impl SampledController for HilControllerFmu {
             let mut st = [0i32];
             self.inner.fmu_mut().get_i32(v, &mut st)?;
             self.last_status = st[0];
-            if !self.check.ok.contains(&st[0]) {
+            if !self.check.accepts(st[0]) {
                 return Err(RunnerError::Protocol {
                     fmu: self.inner.fmu_mut().label().to_owned(),
                     what: format!(
@@ -398,9 +409,9 @@ impl SampledController for HoldController {
         if s.contacts_fresh {
             self.contacts_seen += 1;
         }
-        for j in 0..self.dims.n_joints {
+        for (j, t) in tau.iter_mut().enumerate().take(self.dims.n_joints) {
             let qd = (s.q[j] - self.q_prev[j]) / self.period;
-            tau[j] = self.kp * (self.q0[j] - s.q[j]) - self.kd * qd;
+            *t = self.kp * (self.q0[j] - s.q[j]) - self.kd * qd;
         }
         self.q_prev.copy_from_slice(&s.q);
         self.tau.copy_from_slice(tau);
@@ -547,7 +558,8 @@ pub fn run_hil<T: Transport>(
         cols.extend((0..HAND_JOINTS).map(|j| format!("hand.q[{j}]")));
         cols.extend((0..HAND_JOINTS).map(|j| format!("hand.duty[{j}]")));
         cols.extend(controller.record_names());
-        Some(Recording::new(cols, cap))
+        // rows beyond the hint grow the buffer (after the frames are sent)
+        Some(Recording::new(cols, cap.min(50_000)))
     } else {
         None
     };
@@ -632,7 +644,10 @@ fn cycle_loop<T: Transport>(
         if let Err(r) = st.watchdog.check(now) {
             return HilStop::Hand(r);
         }
-        let deadline = st.watchdog.deadline().min(now + opts.poll_slice);
+        // Just past the watchdog's deadline (so a virtual clock moves on and
+        // the next check trips), at most one poll slice ahead.
+        let deadline =
+            (st.watchdog.deadline() + Duration::from_micros(1)).min(now + opts.poll_slice);
         let frame = match bus.recv_until(deadline) {
             Ok(Some(f)) => f,
             Ok(None) => continue,
@@ -662,8 +677,8 @@ fn cycle_loop<T: Transport>(
             for (i, &finger) in map.fmu_contacts.iter().enumerate() {
                 let s = &t.fingers[finger];
                 let p = s.p_fc_m();
-                for k in 0..3 {
-                    sensors.p_fc[3 * i + k] = p[k] * map.length_scale;
+                for (dst, x) in sensors.p_fc[3 * i..3 * i + 3].iter_mut().zip(p) {
+                    *dst = x * map.length_scale;
                 }
                 sensors.contact_valid[i] = s.valid;
             }

@@ -26,13 +26,12 @@ use crate::hil::{
 use crate::hil_map::{JointMap, ScenarioCheck};
 use crate::paper;
 
-pub const USAGE: &str = "\
-  grasp-runner hil [--bus udp|udp:PORT|socketcan:IFACE]
+pub const USAGE: &str = "  grasp-runner hil [--bus udp|udp:PORT|socketcan:IFACE]
                    [--controller FMU|builtin:hold] [--joint-map FILE] [--scenario NAME|FILE]
                    [--device-id 0..3] [--tactile-id 0..3] [--period-ms 3] [--periods-timeout N]
                    [--duration S | --cycles N] [--law N|NAME] [--set NAME=VALUE]...
                    [--hand right|left] [--min-fw 0xVVVV] [--reply-timeout-ms 200]
-                   [--solver-ok 0,1,2] [--out FILE.csv] [--report-latency]
+                   [--solver-ok 0,1,2|any] [--out FILE.csv] [--report-latency]
       Hardware in the loop: the controller FMU drives an Allegro Hand v4 over CAN
       (docs/hil.md). Everything (joint map, scenario, FMU parameters) is checked
       before the first frame; then flush, SERVO_OFF, INFORMATION (checked), SERIAL,
@@ -91,7 +90,7 @@ struct Cli {
     hand: Option<u8>,
     min_fw: Option<u16>,
     reply_timeout_ms: u64,
-    solver_ok: Vec<i32>,
+    solver_ok: Option<Vec<i32>>,
     out: Option<PathBuf>,
     report_latency: bool,
 }
@@ -168,10 +167,15 @@ fn parse_cli(argv: &[String]) -> Result<Cli> {
             }
             "--reply-timeout-ms" => c.reply_timeout_ms = parse_int(f, v)?,
             "--solver-ok" => {
-                c.solver_ok = v
-                    .split(',')
-                    .map(|s| parse_int(f, s.trim()))
-                    .collect::<Result<_>>()?
+                c.solver_ok = if v == "any" {
+                    None
+                } else {
+                    Some(
+                        v.split(',')
+                            .map(|s| parse_int(f, s.trim()))
+                            .collect::<Result<_>>()?,
+                    )
+                }
             }
             "--out" => c.out = Some(v.into()),
             other => {

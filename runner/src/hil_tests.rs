@@ -10,7 +10,7 @@ use allegro_can::frame::{CanFrame, error_class};
 use allegro_can::protocol::{Codec, Finger, Message, Periods, Status, TactileSample};
 use allegro_can::session::is_safe_stop_sequence;
 use allegro_can::sim::SimHand;
-use allegro_can::transport::memory::{Device, Sender, VirtualBus};
+use allegro_can::transport::memory::{Device, Sender, VirtualBus, VirtualNode};
 
 use super::*;
 use crate::hil_map::JointMap;
@@ -158,6 +158,8 @@ impl SampledController for Mock {
 
 struct Rig {
     bus: VirtualBus,
+    /// The runner's node, made first so it is node 0 and hears injected frames.
+    node: Option<VirtualNode>,
     map: JointMap,
     opts: HilOptions,
     stop: Arc<AtomicBool>,
@@ -170,6 +172,7 @@ impl Rig {
 
     fn with_hand(f: impl FnOnce(&mut SimHand)) -> Self {
         let bus = VirtualBus::new(Duration::from_micros(50));
+        let node = Some(bus.node());
         let mut hand = SimHand::new(Codec::default());
         hand.counts = [[100, 200, 300, 400]; 4];
         f(&mut hand);
@@ -180,6 +183,7 @@ impl Rig {
         });
         Self {
             bus,
+            node,
             map: JointMap::from_toml(PAPER_MAP).unwrap(),
             opts: HilOptions {
                 max_cycles: Some(100),
@@ -192,8 +196,10 @@ impl Rig {
         }
     }
 
-    fn run(&self, c: &mut dyn SampledController) -> Result<HilReport> {
-        run_hil(self.bus.node(), c, &self.map, &self.opts, &self.stop)
+    fn run(&mut self, c: &mut dyn SampledController) -> Result<HilReport> {
+        let node = self.node.take().unwrap();
+        assert_eq!(node.index(), 0);
+        run_hil(node, c, &self.map, &self.opts, &self.stop)
     }
 
     /// Messages the host (node 0) sent, in order.
@@ -241,10 +247,10 @@ impl Rig {
 
 #[test]
 fn handshake_mapping_tactile_and_safe_stop() {
-    let rig = Rig::new();
+    let mut rig = Rig::new();
     let mut c = Mock::new(0.01);
     let r = rig.run(&mut c).unwrap();
-    assert_eq!(r.stop, HilStop::Completed, "{r:?}");
+    assert_eq!(r.stop, HilStop::Completed, "{:?} {:?}", r.stop, r.detail);
     assert_eq!(r.cycles, 100);
     assert!(c.stopped && c.started);
     assert!(r.safe_stop_complete);
@@ -290,8 +296,8 @@ fn handshake_mapping_tactile_and_safe_stop() {
     assert_eq!(c.fresh, 100);
     let want = [0.01 * 10.0, -0.02 * 10.0, 0.03 * 10.0];
     for i in 0..3 {
-        for k in 0..3 {
-            assert!((c.last_p_fc[3 * i + k] - want[k]).abs() < 1e-12);
+        for (k, w) in want.iter().enumerate() {
+            assert!((c.last_p_fc[3 * i + k] - w).abs() < 1e-12);
         }
     }
     assert_eq!(c.last_valid, vec![true, true, true]);
@@ -305,14 +311,15 @@ fn handshake_mapping_tactile_and_safe_stop() {
 
 #[test]
 fn feedback_stop_trips_within_the_deadline() {
-    let rig = Rig::with_hand(|h| h.faults.stop_feedback_at = Some(ms(300)));
-    let mut rig = rig;
+    let mut rig = Rig::with_hand(|h| h.faults.stop_feedback_at = Some(ms(300)));
     rig.opts.max_cycles = None;
     let mut c = Mock::new(0.01);
     let r = rig.run(&mut c).unwrap();
     assert!(
         matches!(r.stop, HilStop::Hand(StopReason::FeedbackTimeout { .. })),
-        "{r:?}"
+        "{:?} {:?}",
+        r.stop,
+        r.detail
     );
     let timeout = ms(15);
     assert_eq!(r.watchdog_timeout, timeout);
@@ -327,15 +334,16 @@ fn feedback_stop_trips_within_the_deadline() {
 fn truncated_frames_are_counted_and_ignored() {
     let mut rig = Rig::with_hand(|h| {
         h.faults.truncate_from_cycle = Some(20);
-        h.faults.truncate_count = 5;
+        // 3 sets lost in a row: below the 5-period watchdog
+        h.faults.truncate_count = 3;
     });
     rig.opts.max_cycles = Some(80);
     let mut c = Mock::new(0.01);
     let r = rig.run(&mut c).unwrap();
-    assert_eq!(r.stop, HilStop::Completed, "{r:?}");
-    assert_eq!(r.session.corrupt, 5);
+    assert_eq!(r.stop, HilStop::Completed, "{:?} {:?}", r.stop, r.detail);
+    assert_eq!(r.session.corrupt, 3);
     assert_eq!(r.cycles, 80);
-    assert!(r.missed_cycles >= 5, "{}", r.missed_cycles);
+    assert_eq!(r.missed_cycles, 3);
     let sets = rig.torque_sets();
     assert!(sets[..80].iter().all(|s| *s == sets[0]), "no torque jump");
 }
@@ -362,7 +370,7 @@ fn garbage_angles_are_gated_without_a_torque_jump() {
         0.0,
     );
     let r = rig.run(&mut c).unwrap();
-    assert_eq!(r.stop, HilStop::Completed, "{r:?}");
+    assert_eq!(r.stop, HilStop::Completed, "{:?} {:?}", r.stop, r.detail);
     assert!(r.session.implausible >= 3, "{:?}", r.session);
     let sets = rig.torque_sets();
     for s in &sets[..100] {
@@ -387,7 +395,7 @@ fn status_fault_and_error_frame_stop_with_safe_stop() {
         rig.bus.inject(ms(200), frame);
         let mut c = Mock::new(0.01);
         let r = rig.run(&mut c).unwrap();
-        assert_eq!(r.stop.kind(), kind, "{r:?}");
+        assert_eq!(r.stop.kind(), kind, "{:?} {:?}", r.stop, r.detail);
         assert!((60..=67).contains(&r.cycles), "{}", r.cycles);
         rig.assert_safe_stop_last();
     }
@@ -396,17 +404,22 @@ fn status_fault_and_error_frame_stop_with_safe_stop() {
 #[test]
 fn controller_failures_stop_before_a_bad_torque_is_sent() {
     // non-finite tau
-    let rig = Rig::new();
+    let mut rig = Rig::new();
     let mut c = Mock::new(0.01);
     c.nan_at = Some(30);
     let r = rig.run(&mut c).unwrap();
     assert_eq!(r.stop, HilStop::Hand(StopReason::ControllerFailure));
-    assert!(r.detail.as_deref().unwrap().contains("tau[4]"), "{r:?}");
+    assert!(
+        r.detail.as_deref().unwrap().contains("tau[4]"),
+        "{:?} {:?}",
+        r.stop,
+        r.detail
+    );
     assert_eq!(r.cycles, 30);
     assert_eq!(rig.torque_sets().len(), 31);
     rig.assert_safe_stop_last();
     // an fmi3 error status
-    let rig = Rig::new();
+    let mut rig = Rig::new();
     let mut c = Mock::new(0.01);
     c.err_at = Some(10);
     let r = rig.run(&mut c).unwrap();
@@ -418,7 +431,7 @@ fn controller_failures_stop_before_a_bad_torque_is_sent() {
 
 #[test]
 fn panic_in_the_loop_still_sends_the_safe_stop() {
-    let rig = Rig::new();
+    let mut rig = Rig::new();
     let mut c = Mock::new(0.01);
     c.panic_at = Some(25);
     let r = rig.run(&mut c).unwrap();
@@ -433,7 +446,7 @@ fn panic_in_the_loop_still_sends_the_safe_stop() {
 
 #[test]
 fn write_failure_stops_and_safe_stop_is_retried() {
-    let rig = Rig::new();
+    let mut rig = Rig::new();
     let bus = rig.bus.clone();
     let mut c = Mock::new(0.01);
     // node 0 is the runner's; the first torque frame of tick 40 fails
@@ -443,14 +456,20 @@ fn write_failure_stops_and_safe_stop_is_retried() {
         }
     }));
     let r = rig.run(&mut c).unwrap();
-    assert_eq!(r.stop, HilStop::Hand(StopReason::WriteFailure), "{r:?}");
+    assert_eq!(
+        r.stop,
+        HilStop::Hand(StopReason::WriteFailure),
+        "{:?} {:?}",
+        r.stop,
+        r.detail
+    );
     assert!(r.safe_stop_complete);
     rig.assert_safe_stop_last();
 }
 
 #[test]
 fn stop_flag_is_a_clean_stop_with_safe_stop() {
-    let rig = Rig::new();
+    let mut rig = Rig::new();
     let flag = Arc::clone(&rig.stop);
     let mut c = Mock::new(0.01);
     c.hook = Some(Box::new(move |k| {
@@ -458,7 +477,6 @@ fn stop_flag_is_a_clean_stop_with_safe_stop() {
             flag.store(true, Ordering::SeqCst);
         }
     }));
-    let mut rig = rig;
     rig.opts.max_cycles = None;
     let r = rig.run(&mut c).unwrap();
     assert_eq!(r.stop, HilStop::Signal);
@@ -470,7 +488,7 @@ fn stop_flag_is_a_clean_stop_with_safe_stop() {
 #[test]
 fn configuration_errors_send_nothing() {
     // the controller has 12 joints, the file maps 9
-    let rig = Rig::new();
+    let mut rig = Rig::new();
     let mut c = Mock::new(0.01);
     c.dims = HandDims {
         n_joints: 12,
@@ -481,7 +499,7 @@ fn configuration_errors_send_nothing() {
     assert!(rig.bus.log().is_empty());
     assert!(!c.started);
     // the controller's sample period is not the hand's
-    let rig = Rig::new();
+    let mut rig = Rig::new();
     let mut c = Mock::new(0.01);
     c.period = 0.004;
     let e = rig.run(&mut c).unwrap_err();
@@ -493,13 +511,15 @@ fn configuration_errors_send_nothing() {
 #[test]
 fn silent_hand_is_refused_before_servo_on() {
     // no device on the bus: nobody answers INFORMATION
-    let rig = Rig {
-        bus: VirtualBus::new(Duration::from_micros(50)),
+    let bus = VirtualBus::new(Duration::from_micros(50));
+    let mut rig = Rig {
+        node: Some(bus.node()),
+        bus,
         ..Rig::new()
     };
     let mut c = Mock::new(0.01);
     let r = rig.run(&mut c).unwrap();
-    assert_eq!(r.stop.kind(), "handshake", "{r:?}");
+    assert_eq!(r.stop.kind(), "handshake", "{:?} {:?}", r.stop, r.detail);
     let msgs = rig.host_messages();
     assert!(!msgs.contains(&Message::ServoOn));
     assert!(
@@ -568,4 +588,12 @@ fn latency_stats() {
         (100, 51.0, 99.0, 100.0)
     );
     assert_eq!(LatencyStats::from_samples(&mut []).n, 0);
+}
+
+#[test]
+fn solver_status_check() {
+    let d = SolverStatusCheck::default();
+    assert!(d.accepts(0) && d.accepts(1) && d.accepts(2));
+    assert!(!d.accepts(22) && !d.accepts(-1) && !d.accepts(11));
+    assert!(SolverStatusCheck { ok: None }.accepts(22));
 }

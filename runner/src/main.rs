@@ -39,7 +39,7 @@ const USAGE_TAIL: &str = "
 ";
 
 fn usage() -> String {
-    format!("{USAGE_HEAD}\n{}{USAGE_TAIL}", grasp_runner::hil_cli::USAGE)
+    format!("{USAGE_HEAD}{}{USAGE_TAIL}", grasp_runner::hil_cli::USAGE)
 }
 
 fn main() -> ExitCode {

@@ -111,6 +111,7 @@ class HandEmulator:
         tactile_first: bool = False,
         lockstep: bool = False,
         lockstep_timeout_s: float = 1.0,
+        freeze_model: bool = False,
     ):
         self.bus = bus
         self.model = model or JointSpaceModel()
@@ -126,6 +127,7 @@ class HandEmulator:
         self.torques_since_tx: set[int] = set()
         self.position_tx_at: float | None = None  # monotonic, for lockstep
         self.model_started = False
+        self.freeze_model = freeze_model
         self.lockstep_timeouts = 0
         self.exit_after_safe_stop = exit_after_safe_stop
         self.rng = random.Random(seed)
@@ -291,7 +293,7 @@ class HandEmulator:
         tau = [0.0] * 16
         if self.servo_on:
             tau = [self.duty[j // 4][j % 4] / self.duty_per_nm for j in range(16)]
-        if self.model_started:
+        if self.model_started and not self.freeze_model:
             self.model.step(tau, dt)
         self.model_started = True
         with self.lock:
@@ -486,6 +488,9 @@ def main(argv=None) -> int:
     ap.add_argument("--lockstep", action="store_true",
                     help="wait for the 4 torque frames of a set before the next one")
     ap.add_argument("--lockstep-timeout-ms", type=float, default=1000.0)
+    ap.add_argument("--freeze-model", action="store_true",
+                    help="never step the model: the hand reports its initial state (e.g. the grasp) "
+                         "every cycle (latency benchmark: every controller tick then solves its QP)")
     a = ap.parse_args(argv)
 
     model = None
@@ -513,6 +518,7 @@ def main(argv=None) -> int:
         duty_per_nm=a.duty_per_nm, tactile=a.tactile, log_path=a.log,
         exit_after_safe_stop=a.exit_after_safe_stop, tactile_first=a.tactile_first,
         lockstep=a.lockstep, lockstep_timeout_s=a.lockstep_timeout_ms / 1000.0,
+        freeze_model=a.freeze_model,
     )
     s = emu.faults.schedule
     if a.stop_feedback_at_cycle is not None:

@@ -114,9 +114,14 @@ class PlantFmuModel:
         except Exception as e:  # noqa: BLE001 - reported in the summary, the hand freezes
             self.failed = f"doStep at t = {self.t}: {e}"
             return
+        prev = (self.q, self.p_fc, self.object_position, self.valid)
+        self._read()
+        if not (np.all(np.isfinite(self.q)) and np.all(np.isfinite(self.p_fc))):
+            self.q, self.p_fc, self.object_position, self.valid = prev
+            self.failed = f"non-finite plant state after t = {self.t}"
+            return
         self.t += dt
         self.steps += 1
-        self._read()
         d = float(np.linalg.norm(self.object_position - self.object_position0))
         self.max_displacement = max(self.max_displacement, d)
 

@@ -39,3 +39,40 @@ def unique_port() -> int:
     the suite do not hear each other)."""
     _port[0] += 1
     return 20000 + (os.getpid() % 4000) * 8 + _port[0] % 8
+
+
+@lru_cache(maxsize=1)
+def grasp_runner() -> str:
+    """The ``grasp-runner`` binary (``GRASP_RUNNER`` overrides; otherwise built
+    with cargo into ``$CARGO_TARGET_DIR``, default ``<repo>/target``)."""
+    explicit = os.environ.get("GRASP_RUNNER")
+    if explicit:
+        return explicit
+    subprocess.run(
+        ["cargo", "build", "-q", "-p", "grasp-runner", "--bin", "grasp-runner"],
+        cwd=REPO,
+        check=True,
+    )
+    target = Path(os.environ.get("CARGO_TARGET_DIR", REPO / "target"))
+    if not target.is_absolute():
+        target = REPO / target
+    exe = target / "debug" / "grasp-runner"
+    if not exe.exists():
+        raise FileNotFoundError(exe)
+    return str(exe)
+
+
+def find_fmu(model_identifier: str) -> Path | None:
+    """``<id>.fmu`` from ``$FMU_DIR``, ``$CARGO_TARGET_DIR/fmu`` or
+    ``<repo>/target/fmu`` (the runner's tests search the same places)."""
+    dirs = []
+    if os.environ.get("FMU_DIR"):
+        dirs.append(Path(os.environ["FMU_DIR"]))
+    if os.environ.get("CARGO_TARGET_DIR"):
+        dirs.append(Path(os.environ["CARGO_TARGET_DIR"]) / "fmu")
+    dirs.append(REPO / "target" / "fmu")
+    for d in dirs:
+        p = d / f"{model_identifier}.fmu"
+        if p.is_file():
+            return p
+    return None

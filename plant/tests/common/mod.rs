@@ -48,6 +48,7 @@ pub fn config(
         contact,
         gravity_P_m_per_s2: g,
         joint_damping_Nms_per_rad: 0.001,
+        joint_armature_kgm2: 0.0,
         wrench,
         integrator: Integrator::Rk4Substeps(12),
         tactile: TactileNoise::default(),

@@ -1,0 +1,340 @@
+"""`grasp-runner hil` against the Python hand emulator on the loopback UDP bus.
+
+* With both FMUs (BlindGraspController, HandObjectPlant; found like the
+  runner's tests: $FMU_DIR, $CARGO_TARGET_DIR/fmu, target/fmu): the end-to-end
+  run (the proposed law holds the paper's object for 5 s of hand time, the
+  plant FMU running inside the emulator through fmpy) and the latency figure.
+  Without them these tests are reported as skipped, saying why; with
+  REQUIRE_FMUS=1 a missing FMU fails them.
+* Always: watchdog, corrupt frames, SIGTERM, bus faults, files rejected before
+  SERVO_ON, the SocketCAN error, with the runner's ``builtin:hold`` controller
+  and the emulator's joint-space model.
+
+The UDP bus on a loaded 2-core machine is not real time: the end-to-end run
+uses the emulator's lockstep mode (the hand waits for the torques of a set
+before it sends the next one) and a loose watchdog; the fault tests use a
+20-period (60 ms) watchdog and check sequences exactly, times loosely.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import signal
+import socket
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pytest
+
+HERE = Path(__file__).resolve().parent
+REPO = HERE.parents[1]
+sys.path.insert(0, str(HERE))
+from emulator import read_log, safe_stop_observed  # noqa: E402
+from rustbin import find_fmu, grasp_runner, unique_port  # noqa: E402
+
+EMULATOR = HERE / "emulator.py"
+REAL_MAP = REPO / "examples" / "hil" / "allegro_joint_map.toml"
+PAPER_MAP = REPO / "examples" / "hil" / "paper_sim_joint_map.toml"
+PERIOD_MS = 3
+
+
+def fmus():
+    c, p = find_fmu("BlindGraspController"), find_fmu("HandObjectPlant")
+    if c is None or p is None:
+        msg = "BlindGraspController.fmu / HandObjectPlant.fmu not built (cargo xtask fmu)"
+        if os.environ.get("REQUIRE_FMUS") == "1":
+            pytest.fail(msg)
+        pytest.skip(msg)
+    return c, p
+
+
+class Rig:
+    """Emulator first (until it prints ready), then the runner."""
+
+    def __init__(self, tmp_path: Path, emu_args=(), runner_args=(), max_seconds=120):
+        self.port = unique_port()
+        self.log = tmp_path / f"emu-{self.port}.jsonl"
+        self.emu = subprocess.Popen(
+            [sys.executable, str(EMULATOR), "--port", str(self.port), "--log", str(self.log),
+             "--exit-after-safe-stop", "--max-seconds", str(max_seconds), *emu_args],
+            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+        )
+        ready = json.loads(self.emu.stdout.readline() or "{}")
+        assert ready.get("ready"), self.emu.stderr.read()
+        self.runner = subprocess.Popen(
+            [grasp_runner(), "hil", "--bus", f"udp:{self.port}", "--period-ms", str(PERIOD_MS),
+             *runner_args],
+            cwd=REPO, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+        )
+
+    def finish(self, timeout=180, stop_emulator=False):
+        try:
+            out, err = self.runner.communicate(timeout=timeout)
+            if stop_emulator and self.emu.poll() is None:
+                self.emu.send_signal(signal.SIGTERM)
+            emu_out, emu_err = self.emu.communicate(timeout=60)
+        finally:
+            for p in (self.runner, self.emu):
+                if p.poll() is None:
+                    p.kill()
+        self.rc = self.runner.returncode
+        self.stderr = err
+        lines = [json.loads(x) for x in out.splitlines() if x.strip().startswith("{")]
+        report = lines[-1] if lines else {}
+        emu_lines = [json.loads(x) for x in emu_out.splitlines() if x.strip()]
+        summary = next((x["summary"] for x in reversed(emu_lines) if "summary" in x), None)
+        assert summary is not None, emu_out + emu_err
+        return report, summary, read_log(self.log)
+
+
+def rx(log, name):
+    return [r for r in log if r["dir"] == "rx" and r["name"] == name]
+
+
+def hold_args(*extra):
+    return ["--controller", "builtin:hold", "--joint-map", str(REAL_MAP), *extra]
+
+
+# -- end to end with both FMUs ---------------------------------------------------------------
+
+
+@pytest.fixture(scope="module")
+def e2e(tmp_path_factory):
+    c, p = fmus()
+    tmp = tmp_path_factory.mktemp("e2e")
+    csv = tmp / "hil.csv"
+    rig = Rig(tmp, emu_args=plant_emulator_args(p),
+              runner_args=paper_runner_args(c, "--duration", "5", "--out", str(csv), "--report-latency"),
+              max_seconds=300)
+    report, emu, log = rig.finish(timeout=400)
+    return dict(report=report, emu=emu, log=log, rc=rig.rc, stderr=rig.stderr, csv=csv)
+
+
+def test_e2e_proposed_law_holds_the_paper_object_for_5_s(e2e):
+    r, emu = e2e["report"], e2e["emu"]
+    assert r.get("stop_reason") == "completed", (r, e2e["stderr"][-3000:])
+    assert e2e["rc"] == 0
+    assert r["cycles"] == 1667 and r["hand_time_s"] >= 5.0
+    assert r["frames"]["corrupt"] == 0 and r["safe_stop_complete"]
+    m = emu["model"]
+    assert m["kind"] == "plant-fmu" and m["failed"] is None, m
+    # the hand stepped the plant once per answered set (the first set is the initial state)
+    assert m["steps"] >= 1666 and m["t"] >= 4.99, m
+    # the object is held: it stays within 2 cm (the 10x hand; box 2.0 x 0.33 x 0.33 m)
+    assert m["max_displacement"] < 0.02, m
+    assert all(m["contact_valid"]), m
+    assert safe_stop_observed(e2e["log"]) and emu["safe_stop_observed"]
+    assert emu["lockstep_timeouts"] == 0, emu
+    print(f"\nHIL e2e: object max displacement {m['max_displacement']:.2e} m over {m['t']:.3f} s; "
+          f"latency {r['latency_us']}; missed cycles {r['missed_cycles']}")
+
+
+def plant_emulator_args(plant):
+    return ["--model", "plant-fmu", "--plant-fmu", str(plant), "--scenario", "paper-sim",
+            "--joint-map", str(PAPER_MAP), "--lockstep"]
+
+
+def paper_runner_args(controller, *extra):
+    return ["--controller", str(controller), "--joint-map", str(PAPER_MAP), "--scenario", "paper-sim",
+            "--law", "proposed", "--periods-timeout", "50", *extra]
+
+
+def test_hil_reproduces_the_cosimulation(tmp_path):
+    """Over the bus (angles in 0.005 deg counts, contacts in 10 um, torques in
+    duty) the closed loop is the co-simulation's: the same controller output
+    tick by tick and the same object motion, within the bus quantisation."""
+    import numpy as np
+
+    c, p = fmus()
+    sys.path.insert(0, str(REPO / "python"))
+    from blindgrasp_cosim.cosim import run as cosim_run
+
+    n = 20  # 60 ms: short enough for a quick test, long enough to compare trajectories
+    # the emulator runs the scenario as written (friction enforced, as on a real hand)
+    ref = cosim_run(str(c), str(p), scenario="paper-sim", law="proposed", friction_enforced=True,
+                    t_end=(n - 1) * 0.003)
+    csv = tmp_path / "hil.csv"
+    rig = Rig(tmp_path, emu_args=plant_emulator_args(p),
+              runner_args=paper_runner_args(c, "--cycles", str(n), "--solver-ok", "any", "--out", str(csv)))
+    r, emu, log = rig.finish()
+    assert r["stop_reason"] == "completed" and r["cycles"] == n, r
+    rows = np.genfromtxt(csv, delimiter=",", names=True)
+    for j in range(9):
+        col = f"controllertau{j}"  # numpy strips the brackets and dots from the names
+        hil, cos = rows[col], ref[f"controller.tau[{j}]"][:n]
+        assert np.max(np.abs(hil - cos)) < 0.02, (j, np.max(np.abs(hil - cos)))
+    assert np.array_equal(rows["controllersolver_status"], ref["controller.solver_status"][:n])
+    # the emulator stepped the plant n - 1 times (the first set is the initial state)
+    m = emu["model"]
+    assert m["steps"] == n - 1
+    pos_ref = [ref[f"plant.object_position[{k}]"][n - 1] for k in range(3)]
+    assert np.max(np.abs(np.array(m["object_position"]) - pos_ref)) < 2e-3, (m["object_position"], pos_ref)
+    assert safe_stop_observed(log)
+
+
+def test_latency_benchmark_last_position_to_last_torque(tmp_path):
+    """Last POSITION frame received -> last SET_TORQUE frame sent, the FMU tick
+    included, on loopback against the emulator (2000 cycles). The emulated hand
+    reports the paper's initial grasp every cycle (--freeze-model), so every
+    tick has valid contacts and solves the law's QP (the expensive path). The
+    p99 figure is printed; only a generous bound on the median is asserted
+    (a shared, loaded machine)."""
+    c, p = fmus()
+    rig = Rig(tmp_path, emu_args=[*plant_emulator_args(p), "--freeze-model"],
+              runner_args=paper_runner_args(c, "--cycles", "2000", "--report-latency"))
+    r, emu, log = rig.finish(timeout=600)
+    assert r["stop_reason"] == "completed", r
+    lat, tick = r["latency_us"], r["tick_us"]
+    assert lat["n"] == r["cycles"] == 2000
+    # the tick is inside the latency window; the frames went out after it
+    assert 0 < tick["p50"] <= lat["p50"] <= lat["p99"] <= lat["max"]
+    assert "latency (last position frame received" in rig.stderr
+    print(f"\nlatency last POSITION rx -> last SET_TORQUE tx over {lat['n']} cycles: "
+          f"p50 {lat['p50']:.0f} us, p99 {lat['p99']:.0f} us, max {lat['max']:.0f} us "
+          f"(controller FMU tick p50 {tick['p50']:.0f} us, p99 {tick['p99']:.0f} us); target p99 <= 300 us")
+    assert lat["p50"] < 1000, lat
+
+
+def test_zero_torque_drops_the_object(tmp_path):
+    """The displacement check of the e2e test can fail: with the FMU joints
+    left limp (builtin:hold, kp = kd = 0) the same plant loses the object."""
+    _, p = fmus()
+    rig = Rig(tmp_path, emu_args=plant_emulator_args(p),
+              runner_args=["--controller", "builtin:hold", "--joint-map", str(PAPER_MAP), "--scenario",
+                           "paper-sim", "--duration", "1", "--periods-timeout", "50"])
+    r, emu, _ = rig.finish()
+    assert r["stop_reason"] == "completed", r
+    assert emu["model"]["max_displacement"] > 0.05, emu["model"]
+
+
+# -- faults (no FMU needed) ---------------------------------------------------------------------
+
+
+def test_feedback_stop_trips_the_watchdog_and_the_safe_stop_is_observed(tmp_path):
+    n = 20
+    rig = Rig(tmp_path, emu_args=["--tactile", "--stop-feedback-at-cycle", "150"],
+              runner_args=hold_args("--periods-timeout", str(n)))
+    r, emu, log = rig.finish()
+    assert r["stop_reason"] == "feedback_timeout", r
+    assert rig.rc == 3
+    deadline_ms = n * PERIOD_MS
+    assert r["watchdog_timeout_ms"] == deadline_ms
+    assert deadline_ms <= r["tripped_after_ms"] <= deadline_ms + 250, r
+    assert 100 <= r["cycles"] <= 150
+    assert safe_stop_observed(log) and emu["safe_stop_observed"] and not emu["servo_on"]
+    assert all(v == 0 for v in emu["periods"].values())
+    # on the emulator's clock: last position set sent -> SET_PERIOD(0) received
+    stop_at = next(x["t"] for x in rx(log, "SET_PERIOD") if not any(x["signals"].values()))
+    gap_ms = (stop_at - emu["last_position_tx"]) * 1e3
+    assert deadline_ms * 0.8 <= gap_ms <= deadline_ms + 500, gap_ms
+
+
+@pytest.mark.parametrize("mode", ["truncate", "garbage"])
+def test_corrupt_frames_are_counted_and_ignored_without_a_torque_jump(tmp_path, mode):
+    rig = Rig(tmp_path, emu_args=["--tactile", "--corrupt-at-cycle", "60", "--corrupt-count", "8",
+                                  "--corrupt-mode", mode],
+              runner_args=hold_args("--cycles", "200", "--periods-timeout", "40", "--set", "kp=0.5",
+                                    "--set", "kd=0.005"))
+    r, emu, log = rig.finish()
+    assert r["stop_reason"] == "completed", r
+    assert emu["counts"]["corrupt_sent"] == 8
+    f = r["frames"]
+    if mode == "truncate":
+        assert f["corrupt"] == 8, f
+    else:
+        assert f["corrupt"] + f["implausible"] >= 7, f  # random payloads; the step gate catches them
+    # a corrupt angle taken at face value would command hundreds of duty; the hold of
+    # a still hand (and the locked joints at their angles) stays near zero
+    assert emu["max_abs_duty"] < 20, emu
+    assert r["max_abs_duty"] < 20, r
+    assert safe_stop_observed(log)
+
+
+@pytest.mark.parametrize("emu_args, kind", [
+    (["--status-bits-at-cycle", "80", "--status-bits", "0x08"], "status_fault"),
+    (["--error-frame-at-cycle", "80", "--error-class", "0x40"], "bus_error"),
+])
+def test_bus_faults_stop_with_safe_stop(tmp_path, emu_args, kind):
+    rig = Rig(tmp_path, emu_args=["--tactile", *emu_args], runner_args=hold_args("--periods-timeout", "40"))
+    r, emu, log = rig.finish()
+    assert r["stop_reason"] == kind, r
+    assert 70 <= r["cycles"] <= 81, r
+    assert safe_stop_observed(log) and emu["safe_stop_observed"]
+
+
+def test_sigterm_sends_the_safe_stop(tmp_path):
+    rig = Rig(tmp_path, emu_args=["--tactile"], runner_args=hold_args("--periods-timeout", "40"))
+    deadline = time.monotonic() + 60
+    while time.monotonic() < deadline:
+        if rig.log.exists() and '"SERVO_ON"' in rig.log.read_text():
+            break
+        time.sleep(0.05)
+    time.sleep(0.5)
+    rig.runner.send_signal(signal.SIGTERM)
+    r, emu, log = rig.finish()
+    assert r["stop_reason"] == "signal", r
+    assert rig.rc == 0
+    assert r["cycles"] > 20
+    assert safe_stop_observed(log) and emu["safe_stop_observed"] and not emu["servo_on"]
+
+
+def _bad_files(tmp_path):
+    good = REAL_MAP.read_text()
+    dup = tmp_path / "dup.toml"
+    dup.write_text(good.replace("fmu_joints = [0, 1, 2,", "fmu_joints = [0, 0, 2,"))
+    uncovered = tmp_path / "uncovered.toml"
+    uncovered.write_text(good.replace("{ joint = 15, angle_deg = 45.0 },", ""))
+    scen = (REPO / "examples" / "scenarios" / "paper-sim.toml").read_text()
+    wrong_period = tmp_path / "period.toml"
+    wrong_period.write_text(scen.replace("sample_period_s = 0.003", "sample_period_s = 0.004"))
+    broken = tmp_path / "broken.toml"
+    broken.write_text(scen.replace("[hand]", "[hand"))
+    paper = ["--controller", "builtin:hold", "--joint-map", str(PAPER_MAP), "--scenario"]
+    return [
+        (hold_args()[:2] + ["--joint-map", str(dup)], "listed twice"),
+        (hold_args()[:2] + ["--joint-map", str(uncovered)], "neither in fmu_joints nor locked"),
+        (hold_args()[:2] + ["--joint-map", str(tmp_path / "missing.toml")], "cannot read"),
+        (paper + [str(wrong_period)], "sample_period_s"),
+        (paper + [str(broken)], "scenario"),
+        # the real-hand map (scale 1) with the 10x paper scenario
+        (hold_args("--scenario", "paper-sim"), "length_scale"),
+    ]
+
+
+def test_bad_joint_map_or_scenario_is_rejected_before_servo_on(tmp_path):
+    for args, needle in _bad_files(tmp_path):
+        rig = Rig(tmp_path, emu_args=["--tactile", "--max-seconds", "3"], runner_args=args, max_seconds=3)
+        r, emu, log = rig.finish(stop_emulator=True)
+        assert rig.rc == 1, (args, rig.stderr)
+        assert needle in rig.stderr, (needle, rig.stderr)
+        assert r == {}, r
+        assert not rx(log, "SERVO_ON") and not rx(log, "SET_PERIOD"), args
+        assert not emu["servo_on"]
+
+
+def test_socketcan_backend_reports_a_clear_error_here(tmp_path):
+    p = subprocess.run([grasp_runner(), "hil", "--bus", "socketcan:vcan0", *hold_args()],
+                       cwd=REPO, capture_output=True, text=True, timeout=60)
+    assert p.returncode == 1, p.stdout + p.stderr
+    try:
+        socket.socket(29, socket.SOCK_RAW, 1).close()  # AF_CAN, CAN_RAW
+        has_socketcan = True
+    except OSError:
+        has_socketcan = False
+    if has_socketcan:
+        assert "vcan0" in p.stderr, p.stderr
+    else:
+        assert "no SocketCAN in this kernel" in p.stderr, p.stderr
+
+
+def test_silent_hand_is_refused(tmp_path):
+    port = unique_port()
+    p = subprocess.run([grasp_runner(), "hil", "--bus", f"udp:{port}", "--reply-timeout-ms", "100",
+                        *hold_args()], cwd=REPO, capture_output=True, text=True, timeout=60)
+    assert p.returncode == 2, p.stdout + p.stderr
+    r = json.loads(p.stdout.splitlines()[-1])
+    assert r["stop_reason"] == "handshake" and "INFORMATION" in r["detail"], r
+    assert r["safe_stop_sent"] == 6
