@@ -22,6 +22,8 @@ cd "$ROOT"
 
 step() { printf '\n==> %s\n' "$*"; }
 export FMU_DIR="${FMU_DIR:-${CARGO_TARGET_DIR:-$ROOT/target}/fmu}"
+# The FMUs are packaged before the tests run: a test that cannot find one fails.
+export REQUIRE_FMUS=1
 
 step "python environment"
 bash scripts/venv.sh

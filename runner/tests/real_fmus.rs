@@ -24,9 +24,12 @@ fn short_paper_run_records_every_output() {
     let mut spec = RunSpec::new(std::path::Path::new("."));
     spec.controller_fmu = c;
     spec.plant_fmu = p;
-    spec.law = Some(2);
+    // The conventional-centroid law with friction enforced: the case that runs to the
+    // end (the paper's proposed loop diverges on this plant at ~0.3 s, see
+    // tests/test_cosim.py).
+    spec.law = Some(0);
     spec.scenario = Some("paper-sim".into());
-    spec.friction_enforced = Some(false);
+    spec.friction_enforced = Some(true);
     spec.t_end = 0.3;
     let out = run_pair(&spec).unwrap();
     let rec = &out.recording;
