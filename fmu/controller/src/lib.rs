@@ -34,7 +34,6 @@
 //! deterministic (bit-identical outputs). A state API in `blind-grasp` would make
 //! this O(1).
 
-pub mod codec;
 pub mod status;
 
 use blind_grasp::{
@@ -50,7 +49,7 @@ use fmi_layer::{
 use hand_model::{HandConfig, HandModel, HandSensors};
 use nalgebra::{DVector, Vector3, Vector6};
 
-use codec::{Reader, Writer};
+use fmi_layer::codec::{Reader, Writer};
 
 /// Number of contacts (fingers) the FMU is built for.
 pub const N: usize = 3;

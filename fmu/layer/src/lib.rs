@@ -27,6 +27,7 @@
 #![deny(clippy::unwrap_used)]
 
 pub mod abi;
+pub mod codec;
 pub mod ffi;
 pub mod instance;
 pub mod logger;

@@ -8,6 +8,7 @@
 
 use std::ffi::CString;
 
+use crate::codec::{Reader, Writer};
 use crate::instance::{ClockRuntime, Mode};
 use crate::table::ModelInfo;
 use crate::values::Slot;
@@ -27,77 +28,6 @@ pub struct Snapshot {
     pub(crate) model: Vec<u8>,
 }
 
-struct W(Vec<u8>);
-
-impl W {
-    fn u8(&mut self, x: u8) {
-        self.0.push(x);
-    }
-    fn u64(&mut self, x: u64) {
-        self.0.extend_from_slice(&x.to_le_bytes());
-    }
-    fn f64(&mut self, x: f64) {
-        self.u64(x.to_bits());
-    }
-    fn opt_f64(&mut self, x: Option<f64>) {
-        match x {
-            Some(v) => {
-                self.u8(1);
-                self.f64(v);
-            }
-            None => self.u8(0),
-        }
-    }
-    fn bytes(&mut self, b: &[u8]) {
-        self.u64(b.len() as u64);
-        self.0.extend_from_slice(b);
-    }
-}
-
-struct R<'a>(&'a [u8]);
-
-impl R<'_> {
-    fn take(&mut self, n: usize) -> Result<&[u8], String> {
-        if self.0.len() < n {
-            return Err("serialized FMU state is truncated".into());
-        }
-        let (a, b) = self.0.split_at(n);
-        self.0 = b;
-        Ok(a)
-    }
-    fn u8(&mut self) -> Result<u8, String> {
-        Ok(self.take(1)?[0])
-    }
-    fn u64(&mut self) -> Result<u64, String> {
-        let b = self.take(8)?;
-        let mut a = [0u8; 8];
-        a.copy_from_slice(b);
-        Ok(u64::from_le_bytes(a))
-    }
-    fn f64(&mut self) -> Result<f64, String> {
-        Ok(f64::from_bits(self.u64()?))
-    }
-    fn len(&mut self) -> Result<usize, String> {
-        let n = self.u64()?;
-        let n = usize::try_from(n).map_err(|_| "length overflow".to_string())?;
-        if n > self.0.len() {
-            return Err("serialized FMU state is truncated".into());
-        }
-        Ok(n)
-    }
-    fn opt_f64(&mut self) -> Result<Option<f64>, String> {
-        match self.u8()? {
-            0 => Ok(None),
-            1 => Ok(Some(self.f64()?)),
-            x => Err(format!("bad option tag {x}")),
-        }
-    }
-    fn bytes(&mut self) -> Result<Vec<u8>, String> {
-        let n = self.len()?;
-        Ok(self.take(n)?.to_vec())
-    }
-}
-
 fn token_hash(token: &str) -> u64 {
     let mut h: u64 = 0xcbf2_9ce4_8422_2325;
     for b in token.bytes() {
@@ -110,7 +40,8 @@ fn token_hash(token: &str) -> u64 {
 impl Snapshot {
     /// The serialised bytes.
     pub fn serialize(&self, info: &ModelInfo) -> Vec<u8> {
-        let mut w = W(Vec::with_capacity(256));
+        let mut buf = Vec::with_capacity(256);
+        let mut w = Writer(&mut buf);
         w.0.extend_from_slice(MAGIC);
         w.u64(token_hash(&info.instantiation_token));
         w.u8(self.mode.to_u8());
@@ -169,12 +100,12 @@ impl Snapshot {
             w.opt_f64(c.reported);
         }
         w.bytes(&self.model);
-        w.0
+        buf
     }
 
     /// Reads serialised bytes, checking they belong to this FMU and fit its table.
     pub fn deserialize(info: &ModelInfo, bytes: &[u8]) -> Result<Snapshot, String> {
-        let mut r = R(bytes);
+        let mut r = Reader(bytes);
         if r.take(8)? != MAGIC {
             return Err("not a serialized FMU state of this layer".into());
         }
@@ -186,7 +117,7 @@ impl Snapshot {
         let start_time = r.f64()?;
         let stop_time = r.opt_f64()?;
         let dirty = r.u8()? != 0;
-        let n = r.len()?;
+        let n = r.count()?;
         if n != info.variables.len() {
             return Err(format!(
                 "state has {n} variables, the FMU {}",
@@ -203,7 +134,7 @@ impl Snapshot {
                     ticked: f & 2 != 0,
                 }
             } else {
-                let len = r.len()?;
+                let len = r.count()?;
                 if len != v.element_count() {
                     return Err(format!("{:?}: {len} elements in the state", v.name));
                 }
@@ -234,7 +165,11 @@ impl Snapshot {
                             })
                             .collect::<Result<_, _>>()?,
                     ),
-                    6 => Slot::Binary((0..len).map(|_| r.bytes()).collect::<Result<_, _>>()?),
+                    6 => Slot::Binary(
+                        (0..len)
+                            .map(|_| r.bytes().map(<[u8]>::to_vec))
+                            .collect::<Result<_, _>>()?,
+                    ),
                     t => return Err(format!("bad slot tag {t}")),
                 }
             };
@@ -243,7 +178,7 @@ impl Snapshot {
             }
             slots.push(slot);
         }
-        let nc = r.len()?;
+        let nc = r.count()?;
         if nc != info.variables.len() {
             return Err("clock table size mismatch".into());
         }
@@ -255,7 +190,7 @@ impl Snapshot {
                 reported: r.opt_f64()?,
             });
         }
-        let model = r.bytes()?;
+        let model = r.bytes()?.to_vec();
         if !r.0.is_empty() {
             return Err(format!(
                 "{} trailing bytes in the serialized state",

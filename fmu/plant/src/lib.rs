@@ -18,8 +18,6 @@
 //! - FMU state: the full `PlantState` (bit-exact), and the parameters it was built
 //!   from.
 
-pub mod codec;
-
 use fmi_layer::model_description as md;
 use fmi_layer::table::Start;
 use fmi_layer::{
@@ -32,7 +30,7 @@ use hand_object_plant::{
 };
 use nalgebra::{Matrix3, Quaternion, UnitQuaternion, Vector3};
 
-use codec::{Reader, Writer};
+use fmi_layer::codec::{Reader, Writer};
 
 /// Number of contacts (fingers) the FMU is built for.
 pub const N: usize = 3;
