@@ -69,8 +69,15 @@ fn run(law: LawKind) -> Result<(f64, String), Box<dyn std::error::Error>> {
             let z: Vec<String> = out.z.iter().map(|v| format!("{v:.3}")).collect();
             let um: Vec<String> = out.u_m.iter().map(|v| format!("{v:.3}")).collect();
             let u: Vec<String> = out.u.iter().map(|v| format!("{v:.3}")).collect();
-            let fz: Vec<String> = st.reports.iter().map(|r| format!("{:.3}/{:.3}/{:.3}", r.f_C_N.x, r.f_C_N.y, r.f_C_N.z)).collect();
-            eprintln!("k={k} {:?}\n  u_m={um:?}\n  z={z:?}\n  u={u:?}\n  plant f_C={fz:?}", out.status);
+            let fz: Vec<String> = st
+                .reports
+                .iter()
+                .map(|r| format!("{:.3}/{:.3}/{:.3}", r.f_C_N.x, r.f_C_N.y, r.f_C_N.z))
+                .collect();
+            eprintln!(
+                "k={k} {:?}\n  u_m={um:?}\n  z={z:?}\n  u={u:?}\n  plant f_C={fz:?}",
+                out.status
+            );
         }
         if std::env::var_os("PAPER_LINKED_TRACE").is_some() && (k < 5 || k % 100 == 0) {
             eprintln!(
