@@ -8,8 +8,14 @@
 //!     cargo run --release -p grasp-examples --example paper_linked -- [law] [repeats]
 //!
 //! `law` is 0 (conventional-centroid), 1 (conventional-gfo) or 2 (proposed,
-//! default). Prints the wall time of each 15 s run, their median and the final
-//! task error and object displacement.
+//! default). Prints the wall time of each 15 s run, their median, the final task
+//! error, the object displacement, and per contact the largest β and the time
+//! spent above μ.
+//!
+//! Environment, for experiments: `PAPER_LINKED_SCENARIO` (a scenario TOML path
+//! instead of the built-in `paper-sim`), `PAPER_LINKED_MASS_SCALE` (the
+//! controller's hand-model mass scale, to match a scenario's `[hand] mass_scale`),
+//! `PAPER_LINKED_TRACE` / `PAPER_LINKED_TRACE2` (per-tick traces on stderr).
 
 use std::time::Instant;
 
@@ -53,7 +59,11 @@ fn run(law: LawKind) -> Result<(f64, String), Box<dyn std::error::Error>> {
     };
     let params = ControllerParams::table_i(law);
     let ts = params.ts;
-    let hand = HandModel::allegro(&HandConfig::paper_default(10.0))?;
+    let mut cfg = HandConfig::paper_default(10.0);
+    if let Ok(ms) = std::env::var("PAPER_LINKED_MASS_SCALE") {
+        cfg.mass_scale = ms.parse()?;
+    }
+    let hand = HandModel::allegro(&cfg)?;
     let mut ctrl = Controller::new(hand, params)?;
     let model = &sc.model;
     let mut st = sc.initial.clone();
@@ -62,6 +72,10 @@ fn run(law: LawKind) -> Result<(f64, String), Box<dyn std::error::Error>> {
     let p0 = st.object.p_P_m;
     let n_steps = (sc.file.duration_s / ts).round() as u64;
     let mut e_final = [0.0; 6];
+    let n = model.n_fingers();
+    let mut beta_max = vec![0.0f64; n];
+    let mut t_above = vec![0.0f64; n];
+    let mu = sc.file.contact.mu;
     for k in 0..=n_steps {
         model.sense(&mut st, &mut sensors);
         let out = ctrl.tick(&sensors);
@@ -91,6 +105,12 @@ fn run(law: LawKind) -> Result<(f64, String), Box<dyn std::error::Error>> {
         input.u_Nm.copy_from_slice(out.u.as_slice());
         e_final.copy_from_slice(out.e.as_slice());
         model.step(&mut st, &input, ts)?;
+        for (i, r) in st.reports.iter().enumerate() {
+            beta_max[i] = beta_max[i].max(r.beta);
+            if r.beta > mu {
+                t_above[i] += ts;
+            }
+        }
     }
     let wall = start.elapsed().as_secs_f64();
     let ep = (e_final[0].powi(2) + e_final[1].powi(2) + e_final[2].powi(2)).sqrt();
@@ -98,6 +118,8 @@ fn run(law: LawKind) -> Result<(f64, String), Box<dyn std::error::Error>> {
     let d = (st.object.p_P_m - p0).norm();
     Ok((
         wall,
-        format!("|e_p| = {ep:.3e} m, |e_o| = {eo:.3e} rad, object moved {d:.3e} m"),
+        format!(
+            "|e_p| = {ep:.3e} m, |e_o| = {eo:.3e} rad, object moved {d:.3e} m, max beta {beta_max:.3?} (mu {mu}), time above mu {t_above:.3?} s"
+        ),
     ))
 }
