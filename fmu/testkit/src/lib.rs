@@ -1,0 +1,337 @@
+//! Test support shared by the FMU crates' tests (a dev-dependency only): locating
+//! the built cdylib next to the test executable, the packaged FMU or one assembled
+//! from the cdylib and the rendered modelDescription.xml, and [`raw_driver!`], a
+//! thin driver over the exported C ABI for what the `fmi` crate's importer lacks
+//! (FMU state, interval queries).
+#![allow(clippy::missing_safety_doc)]
+
+use std::io::Write;
+use std::path::{Path, PathBuf};
+
+#[doc(hidden)]
+pub use fmi_layer;
+
+/// One FMU crate under test.
+#[derive(Debug, Clone, Copy)]
+pub struct Built {
+    /// The model identifier (also the cdylib's lib name).
+    pub model_identifier: &'static str,
+    /// The cargo package (for the hint in error messages).
+    pub package: &'static str,
+    /// The crate's rendered modelDescription.xml.
+    pub model_description_xml: fn() -> String,
+}
+
+/// `target/<profile>/lib<id>.so`, next to the test executable's `deps/`; refuses a
+/// cdylib older than the crate's rlib (`cargo test` rebuilds the rlib, not the
+/// cdylib).
+pub fn cdylib_path(b: &Built) -> PathBuf {
+    let exe = std::env::current_exe().expect("current_exe");
+    let profile_dir = exe
+        .parent()
+        .and_then(Path::parent)
+        .expect("target/<profile>/deps/<test>");
+    let so = profile_dir.join(format!("lib{}.so", b.model_identifier));
+    let hint = format!(
+        "run `cargo build -p {0}` before `cargo test -p {0}`",
+        b.package
+    );
+    assert!(so.is_file(), "{} not found: {hint}", so.display());
+    let mtime = |p: &Path| std::fs::metadata(p).and_then(|m| m.modified()).ok();
+    let prefix = format!("lib{}-", b.model_identifier);
+    let newest_rlib = std::fs::read_dir(profile_dir.join("deps"))
+        .into_iter()
+        .flatten()
+        .flatten()
+        .map(|e| e.path())
+        .filter(|p| {
+            p.file_name()
+                .and_then(|n| n.to_str())
+                .is_some_and(|n| n.starts_with(&prefix) && n.ends_with(".rlib"))
+        })
+        .filter_map(|p| mtime(&p))
+        .max();
+    if let (Some(so_t), Some(rlib_t)) = (mtime(&so), newest_rlib) {
+        assert!(
+            so_t + std::time::Duration::from_secs(5) >= rlib_t,
+            "{} is older than the crate's rlib: {hint}",
+            so.display()
+        );
+    }
+    so
+}
+
+/// A unique temporary directory `<tmp>/<prefix>-<tag>-<pid>-<ns>` (removed by the
+/// caller).
+pub fn temp_dir(prefix: &str, tag: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!(
+        "{prefix}-{tag}-{}-{:?}",
+        std::process::id(),
+        std::time::SystemTime::now()
+            .duration_since(std::time::UNIX_EPOCH)
+            .map(|d| d.as_nanos())
+            .unwrap_or(0)
+    ));
+    std::fs::create_dir_all(&d).expect("create temp dir");
+    d
+}
+
+/// The packaged FMU from `$FMU_DIR` (default `<repo>/target/fmu`) if it exists
+/// and matches this build; otherwise one assembled in `dir` from the built
+/// cdylib and the rendered modelDescription.xml.
+pub fn fmu_file(b: &Built, dir: &Path) -> PathBuf {
+    let repo = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../..");
+    let fmu_dir = std::env::var_os("FMU_DIR").map_or(repo.join("target/fmu"), PathBuf::from);
+    let name = format!("{}.fmu", b.model_identifier);
+    let xml = (b.model_description_xml)();
+    let packaged = fmu_dir.join(&name);
+    if packaged.is_file() && packaged_matches(&packaged, &xml) {
+        return packaged;
+    }
+    let path = dir.join(&name);
+    let file = std::fs::File::create(&path).expect("create fmu");
+    let mut z = zip::ZipWriter::new(file);
+    let opts = zip::write::SimpleFileOptions::default()
+        .compression_method(zip::CompressionMethod::Deflated);
+    z.start_file("modelDescription.xml", opts).expect("zip");
+    z.write_all(xml.as_bytes()).expect("zip");
+    z.start_file(
+        format!("binaries/x86_64-linux/{}.so", b.model_identifier),
+        opts,
+    )
+    .expect("zip");
+    z.write_all(&std::fs::read(cdylib_path(b)).expect("read cdylib"))
+        .expect("zip");
+    z.finish().expect("zip");
+    path
+}
+
+fn packaged_matches(fmu: &Path, xml: &str) -> bool {
+    let Ok(f) = std::fs::File::open(fmu) else {
+        return false;
+    };
+    let Ok(mut z) = zip::ZipArchive::new(f) else {
+        return false;
+    };
+    let Ok(mut md) = z.by_name("modelDescription.xml") else {
+        return false;
+    };
+    let mut s = String::new();
+    std::io::Read::read_to_string(&mut md, &mut s).is_ok() && s == xml
+}
+
+/// Expands to a thin driver over an FMU crate's exported `fmi3*` functions (the
+/// rlib, the same code as the cdylib): `Raw` (one instance, freed on drop) and its
+/// helpers. Invoke inside a test module: `pub mod raw { fmu_testkit::raw_driver!(MyFmu); }`.
+#[macro_export]
+macro_rules! raw_driver {
+    ($fmu:ident) => {
+        use std::ffi::{CStr, CString, c_void};
+        use std::ptr::{null, null_mut};
+        use std::sync::Mutex;
+        use $crate::fmi_layer::abi::*;
+        #[allow(unused_imports)]
+        use $fmu as fmu;
+
+        pub type Log = Mutex<Vec<(fmi3Status, String)>>;
+
+        unsafe extern "C" fn log_cb(
+            env: *mut c_void,
+            status: fmi3Status,
+            _cat: fmi3String,
+            msg: fmi3String,
+        ) {
+            // SAFETY: env is the Box<Log> given at instantiation; msg is NUL-terminated.
+            unsafe {
+                let log = &*(env as *const Log);
+                let m = CStr::from_ptr(msg).to_string_lossy().into_owned();
+                log.lock().expect("log").push((status, m));
+            }
+        }
+
+        /// One instance, freed on drop.
+        pub struct Raw {
+            pub inst: fmi3Instance,
+            pub log: Box<Log>,
+        }
+
+        impl Raw {
+            pub fn new(event_mode: bool) -> Raw {
+                let log: Box<Log> = Box::new(Mutex::new(Vec::new()));
+                let tok = CString::new(fmu::instantiation_token()).expect("token");
+                // SAFETY: valid strings, callback and environment (the boxed log outlives the instance).
+                let inst = unsafe {
+                    fmu::fmi3InstantiateCoSimulation(
+                        c"raw".as_ptr(),
+                        tok.as_ptr(),
+                        null(),
+                        false,
+                        true,
+                        event_mode,
+                        false,
+                        null(),
+                        0,
+                        &*log as *const Log as *mut c_void,
+                        Some(log_cb),
+                        None,
+                    )
+                };
+                assert!(
+                    !inst.is_null(),
+                    "instantiate: {:?}",
+                    log.lock().expect("log")
+                );
+                Raw { inst, log }
+            }
+
+            pub fn messages(&self) -> Vec<(fmi3Status, String)> {
+                self.log.lock().expect("log").clone()
+            }
+
+            pub fn set_f64(&self, vr: u32, v: &[f64]) -> fmi3Status {
+                // SAFETY: live instance, valid buffers.
+                unsafe { fmu::fmi3SetFloat64(self.inst, &vr, 1, v.as_ptr(), v.len()) }
+            }
+            pub fn get_f64(&self, vr: u32, n: usize) -> (fmi3Status, Vec<f64>) {
+                let mut v = vec![0.0; n];
+                // SAFETY: live instance, valid buffers.
+                let s = unsafe { fmu::fmi3GetFloat64(self.inst, &vr, 1, v.as_mut_ptr(), n) };
+                (s, v)
+            }
+            pub fn f64s(&self, vr: u32, n: usize) -> Vec<f64> {
+                let (s, v) = self.get_f64(vr, n);
+                assert_eq!(s, fmi3OK, "get {vr}: {:?}", self.messages());
+                v
+            }
+            pub fn set_bool(&self, vr: u32, v: &[bool]) -> fmi3Status {
+                // SAFETY: live instance, valid buffers.
+                unsafe { fmu::fmi3SetBoolean(self.inst, &vr, 1, v.as_ptr(), v.len()) }
+            }
+            pub fn bools(&self, vr: u32, n: usize) -> Vec<bool> {
+                let mut v = vec![false; n];
+                // SAFETY: live instance, valid buffers.
+                let s = unsafe { fmu::fmi3GetBoolean(self.inst, &vr, 1, v.as_mut_ptr(), n) };
+                assert_eq!(s, fmi3OK, "get {vr}: {:?}", self.messages());
+                v
+            }
+            pub fn set_i32(&self, vr: u32, v: i32) -> fmi3Status {
+                // SAFETY: live instance, valid buffers.
+                unsafe { fmu::fmi3SetInt32(self.inst, &vr, 1, &v, 1) }
+            }
+            pub fn set_i64(&self, vr: u32, v: i64) -> fmi3Status {
+                // SAFETY: live instance, valid buffers.
+                unsafe { fmu::fmi3SetInt64(self.inst, &vr, 1, &v, 1) }
+            }
+            pub fn i32(&self, vr: u32) -> i32 {
+                let mut v = 0;
+                // SAFETY: live instance, valid buffers.
+                let s = unsafe { fmu::fmi3GetInt32(self.inst, &vr, 1, &mut v, 1) };
+                assert_eq!(s, fmi3OK, "get {vr}: {:?}", self.messages());
+                v
+            }
+            pub fn u64(&self, vr: u32) -> u64 {
+                let mut v = 0;
+                // SAFETY: live instance, valid buffers.
+                let s = unsafe { fmu::fmi3GetUInt64(self.inst, &vr, 1, &mut v, 1) };
+                assert_eq!(s, fmi3OK, "get {vr}: {:?}", self.messages());
+                v
+            }
+            pub fn set_string(&self, vr: u32, v: &str) -> fmi3Status {
+                let c = CString::new(v).expect("string");
+                let p = c.as_ptr();
+                // SAFETY: live instance, valid buffers.
+                unsafe { fmu::fmi3SetString(self.inst, &vr, 1, &p, 1) }
+            }
+            pub fn set_clock(&self, vr: u32, on: bool) -> fmi3Status {
+                // SAFETY: live instance, valid buffers.
+                unsafe { fmu::fmi3SetClock(self.inst, &vr, 1, &on) }
+            }
+            pub fn interval(&self, vr: u32) -> (fmi3Status, f64) {
+                let mut x = 0.0;
+                let mut q: fmi3IntervalQualifier = 0;
+                // SAFETY: live instance, valid buffers.
+                let s = unsafe { fmu::fmi3GetIntervalDecimal(self.inst, &vr, 1, &mut x, &mut q) };
+                (s, x)
+            }
+            pub fn enter_init(&self, t0: f64, t1: f64) -> fmi3Status {
+                // SAFETY: live instance.
+                unsafe { fmu::fmi3EnterInitializationMode(self.inst, false, 0.0, t0, true, t1) }
+            }
+            pub fn exit_init(&self) -> fmi3Status {
+                // SAFETY: live instance.
+                unsafe { fmu::fmi3ExitInitializationMode(self.inst) }
+            }
+            pub fn enter_event(&self) -> fmi3Status {
+                // SAFETY: live instance.
+                unsafe { fmu::fmi3EnterEventMode(self.inst) }
+            }
+            pub fn enter_step(&self) -> fmi3Status {
+                // SAFETY: live instance.
+                unsafe { fmu::fmi3EnterStepMode(self.inst) }
+            }
+            pub fn update(&self) -> fmi3Status {
+                let (mut a, mut b, mut c, mut d, mut e, mut t) =
+                    (false, false, false, false, false, 0.0);
+                // SAFETY: live instance, valid out-pointers.
+                unsafe {
+                    fmu::fmi3UpdateDiscreteStates(
+                        self.inst, &mut a, &mut b, &mut c, &mut d, &mut e, &mut t,
+                    )
+                }
+            }
+            pub fn do_step(&self, t: f64, h: f64) -> fmi3Status {
+                let (mut ev, mut term, mut early, mut last) = (false, false, false, 0.0);
+                // SAFETY: live instance, valid out-pointers.
+                unsafe {
+                    fmu::fmi3DoStep(
+                        self.inst, t, h, true, &mut ev, &mut term, &mut early, &mut last,
+                    )
+                }
+            }
+            pub fn get_state(&self) -> fmi3FMUState {
+                let mut s: fmi3FMUState = null_mut();
+                // SAFETY: live instance, valid out-pointer.
+                assert_eq!(unsafe { fmu::fmi3GetFMUState(self.inst, &mut s) }, fmi3OK);
+                s
+            }
+            pub fn set_state(&self, s: fmi3FMUState) -> fmi3Status {
+                // SAFETY: live instance, a state of it.
+                unsafe { fmu::fmi3SetFMUState(self.inst, s) }
+            }
+            pub fn free_state(&self, mut s: fmi3FMUState) {
+                // SAFETY: live instance, a state of it.
+                assert_eq!(unsafe { fmu::fmi3FreeFMUState(self.inst, &mut s) }, fmi3OK);
+            }
+            pub fn serialize(&self, s: fmi3FMUState) -> Vec<u8> {
+                let mut n = 0usize;
+                // SAFETY: live instance, a state of it, buffers of the reported size.
+                unsafe {
+                    assert_eq!(
+                        fmu::fmi3SerializedFMUStateSize(self.inst, s, &mut n),
+                        fmi3OK
+                    );
+                    let mut b = vec![0u8; n];
+                    assert_eq!(
+                        fmu::fmi3SerializeFMUState(self.inst, s, b.as_mut_ptr(), n),
+                        fmi3OK
+                    );
+                    b
+                }
+            }
+            pub fn deserialize(&self, b: &[u8]) -> (fmi3Status, fmi3FMUState) {
+                let mut s: fmi3FMUState = null_mut();
+                // SAFETY: live instance, valid buffers.
+                let st =
+                    unsafe { fmu::fmi3DeserializeFMUState(self.inst, b.as_ptr(), b.len(), &mut s) };
+                (st, s)
+            }
+        }
+
+        impl Drop for Raw {
+            fn drop(&mut self) {
+                // SAFETY: the instance is live and freed once.
+                unsafe { fmu::fmi3FreeInstance(self.inst) }
+            }
+        }
+    };
+}
