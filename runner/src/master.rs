@@ -46,6 +46,22 @@ pub fn run_closed_loop(
     hand: &mut dyn Hand,
     opts: &RunOptions,
 ) -> Result<Recording> {
+    let (rec, failure) = run_closed_loop_partial(controller, hand, opts)?;
+    match failure {
+        Some(e) => Err(e),
+        None => Ok(rec),
+    }
+}
+
+/// As [`run_closed_loop`], but a failure after the loop has started (an FMU
+/// error mid-run, a plant that diverges) returns the rows recorded up to it
+/// together with the error, so that what came out can still be reported. Set-up
+/// failures (sizes, initialisation) are errors.
+pub fn run_closed_loop_partial(
+    controller: &mut dyn SampledController,
+    hand: &mut dyn Hand,
+    opts: &RunOptions,
+) -> Result<(Recording, Option<RunnerError>)> {
     let (dc, dh) = (controller.dims(), hand.dims());
     if dc != dh {
         return Err(RunnerError::Config(format!(
@@ -89,8 +105,5 @@ pub fn run_closed_loop(
     // Terminate both even after an error; report the first error.
     let stop_c = controller.stop();
     let stop_h = hand.stop();
-    result?;
-    stop_c?;
-    stop_h?;
-    Ok(rec)
+    Ok((rec, result.and(stop_c).and(stop_h).err()))
 }

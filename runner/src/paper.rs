@@ -10,7 +10,7 @@ use std::time::Instant;
 use crate::controller::{ControllerConfig, ControllerFmu};
 use crate::error::{Result, RunnerError};
 use crate::hand::{PlantConfig, PlantFmuHand};
-use crate::master::{RunOptions, run_closed_loop};
+use crate::master::{RunOptions, run_closed_loop_partial};
 use crate::record::Recording;
 use crate::svg::{COLORS, Figure, Panel, Series};
 
@@ -81,14 +81,28 @@ impl RunSpec {
 /// The result of [`run_pair`].
 #[derive(Debug)]
 pub struct RunOutput {
+    /// Every tick recorded (up to the failure, if there was one).
     pub recording: Recording,
+    /// Why the run stopped before `t_end`, if it did.
+    pub failure: Option<RunnerError>,
     /// The plant's μ parameter, if it holds one (≥ 0).
     pub plant_mu: Option<f64>,
     pub wall_seconds: f64,
 }
 
-/// Load both FMUs, apply the spec and run the closed loop from 0 to `t_end`.
+/// Load both FMUs, apply the spec and run the closed loop from 0 to `t_end`; a
+/// run that fails on the way is an error.
 pub fn run_pair(spec: &RunSpec) -> Result<RunOutput> {
+    let mut out = run_pair_partial(spec)?;
+    match out.failure.take() {
+        Some(e) => Err(e),
+        None => Ok(out),
+    }
+}
+
+/// As [`run_pair`], but a failure after the start keeps the rows recorded up to
+/// it (in [`RunOutput::failure`]).
+pub fn run_pair_partial(spec: &RunSpec) -> Result<RunOutput> {
     let mut controller = ControllerFmu::load(
         &spec.controller_fmu,
         &ControllerConfig {
@@ -105,7 +119,7 @@ pub fn run_pair(spec: &RunSpec) -> Result<RunOutput> {
         },
     )?;
     let t = Instant::now();
-    let recording = run_closed_loop(
+    let (recording, failure) = run_closed_loop_partial(
         &mut controller,
         &mut hand,
         &RunOptions {
@@ -115,6 +129,7 @@ pub fn run_pair(spec: &RunSpec) -> Result<RunOutput> {
     )?;
     Ok(RunOutput {
         recording,
+        failure,
         plant_mu: hand.mu_parameter(),
         wall_seconds: t.elapsed().as_secs_f64(),
     })
@@ -270,6 +285,8 @@ pub fn run_csv_name(law: i64, friction_enforced: bool) -> String {
 pub struct PaperRun {
     pub law: i64,
     pub friction_enforced: bool,
+    /// Why the run stopped early (its recording ends there), if it did.
+    pub failure: Option<String>,
     pub recording: Recording,
     pub summary: Summary,
     pub wall_seconds: f64,
@@ -293,8 +310,8 @@ pub fn paper_job(opts: &PaperOptions) -> Result<(Vec<PaperRun>, String)> {
             spec.t_end = opts.t_end;
             spec.controller_overrides = opts.controller_overrides.clone();
             spec.plant_overrides = opts.plant_overrides.clone();
-            match run_pair(&spec) {
-                Ok(out) => {
+            match run_pair_partial(&spec) {
+                Ok(out) if out.recording.n_rows() > 0 => {
                     if mu_used.is_none() {
                         mu_used = out.plant_mu;
                         mu_source = "the plant's `mu` parameter";
@@ -308,13 +325,29 @@ pub fn paper_job(opts: &PaperOptions) -> Result<(Vec<PaperRun>, String)> {
                         law_name(law),
                         out.wall_seconds
                     );
+                    let failure = out.failure.as_ref().map(|e| {
+                        let t_last = out.recording.column("time").and_then(|c| c.last().copied());
+                        let msg =
+                            format!("stopped after t = {:.3} s: {e}", t_last.unwrap_or(f64::NAN));
+                        eprintln!("law {law}, friction_enforced = {fe}: FAILED: {msg}");
+                        failures.push(format!("law {law}, friction_enforced = {fe}: {msg}"));
+                        msg
+                    });
                     runs.push(PaperRun {
                         law,
                         friction_enforced: fe,
+                        failure,
                         recording: out.recording,
                         summary,
                         wall_seconds: out.wall_seconds,
                     });
+                }
+                Ok(out) => {
+                    let e = out
+                        .failure
+                        .map_or("no tick recorded".to_owned(), |e| e.to_string());
+                    eprintln!("law {law}, friction_enforced = {fe}: FAILED: {e}");
+                    failures.push(format!("law {law}, friction_enforced = {fe}: {e}"));
                 }
                 Err(e) => {
                     eprintln!("law {law}, friction_enforced = {fe}: FAILED: {e}");
@@ -409,6 +442,9 @@ pub fn format_table(runs: &[PaperRun], mu: f64, mu_source: &str, failures: &[Str
                     dp,
                     wall
                 );
+            }
+            if let Some(f) = &r.failure {
+                let _ = writeln!(s, "{:<22}     run {f} (figures are at that time)", "");
             }
             if r.summary.solver_nonzero_ticks > 0 {
                 let _ = writeln!(
