@@ -762,62 +762,7 @@ impl BlindGraspController {
 }
 
 fn units() -> Vec<md::Unit> {
-    let u = |name: &str, b: md::BaseUnit| md::Unit {
-        name: name.into(),
-        base_unit: Some(b),
-        display_units: vec![],
-    };
-    let base = md::BaseUnit::default;
-    vec![
-        u(
-            "s",
-            md::BaseUnit {
-                s: Some(1),
-                ..base()
-            },
-        ),
-        u(
-            "rad",
-            md::BaseUnit {
-                rad: Some(1),
-                ..base()
-            },
-        ),
-        u(
-            "m",
-            md::BaseUnit {
-                m: Some(1),
-                ..base()
-            },
-        ),
-        u("1", base()),
-        u(
-            "N",
-            md::BaseUnit {
-                kg: Some(1),
-                m: Some(1),
-                s: Some(-2),
-                ..base()
-            },
-        ),
-        u(
-            "N.m",
-            md::BaseUnit {
-                kg: Some(1),
-                m: Some(2),
-                s: Some(-2),
-                ..base()
-            },
-        ),
-        u(
-            "m/s2",
-            md::BaseUnit {
-                m: Some(1),
-                s: Some(-2),
-                ..base()
-            },
-        ),
-    ]
+    fmi_layer::units::si(&["s", "rad", "m", "1", "N", "N.m", "m/s2"])
 }
 
 fn enum_type(name: &str, desc: &str, items: &[(&str, i64, &str)]) -> md::TypeDefinition {

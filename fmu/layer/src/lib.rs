@@ -33,6 +33,7 @@ pub mod instance;
 pub mod logger;
 pub mod snapshot;
 pub mod table;
+pub mod units;
 pub mod values;
 
 pub use model_description;

@@ -247,70 +247,7 @@ impl std::fmt::Debug for HandObjectPlant {
 }
 
 fn units() -> Vec<md::Unit> {
-    let u = |name: &str, b: md::BaseUnit| md::Unit {
-        name: name.into(),
-        base_unit: Some(b),
-        display_units: vec![],
-    };
-    let base = md::BaseUnit::default;
-    vec![
-        u(
-            "s",
-            md::BaseUnit {
-                s: Some(1),
-                ..base()
-            },
-        ),
-        u(
-            "rad",
-            md::BaseUnit {
-                rad: Some(1),
-                ..base()
-            },
-        ),
-        u(
-            "rad/s",
-            md::BaseUnit {
-                rad: Some(1),
-                s: Some(-1),
-                ..base()
-            },
-        ),
-        u(
-            "m",
-            md::BaseUnit {
-                m: Some(1),
-                ..base()
-            },
-        ),
-        u("1", base()),
-        u(
-            "N",
-            md::BaseUnit {
-                kg: Some(1),
-                m: Some(1),
-                s: Some(-2),
-                ..base()
-            },
-        ),
-        u(
-            "N.m",
-            md::BaseUnit {
-                kg: Some(1),
-                m: Some(2),
-                s: Some(-2),
-                ..base()
-            },
-        ),
-        u(
-            "N/m",
-            md::BaseUnit {
-                kg: Some(1),
-                s: Some(-2),
-                ..base()
-            },
-        ),
-    ]
+    fmi_layer::units::si(&["s", "rad", "rad/s", "m", "1", "N", "N.m", "N/m"])
 }
 
 /// DefaultExperiment of the default scenario: (0, duration, T_s).
