@@ -280,6 +280,43 @@ fn bad_statuses_give_a_safe_tau_and_are_logged_once_per_episode() {
     assert!(tau.iter().all(|x| x.is_finite() && x.abs() <= 1e-6));
 }
 
+/// A sensor fault reaches the controller through `fmi3SetFloat64` (the sensor
+/// inputs accept non-finite values): a documented status and a finite, safe tau,
+/// then recovery when the sensor is good again.
+#[test]
+fn non_finite_sensor_values_give_a_status_and_a_safe_tau_through_the_c_abi() {
+    let s = sensors();
+    let r = started(|_| {});
+    let (tau0, st) = tick(&r, &s, 0, true, true);
+    assert_eq!(st, status::SOLVED);
+    let mut bad = sensors();
+    bad.q[4] = f64::NAN;
+    let (tau1, st) = tick_with_q(&r, &bad, 1);
+    assert_eq!(st, status::Q_NON_FINITE, "{:?}", r.messages());
+    assert!(tau1.iter().all(|x| x.is_finite()));
+    assert_eq!(tau1, tau0, "the safe output holds the last law torque");
+    bad.q[4] = f64::INFINITY;
+    let (tau2, st) = tick_with_q(&r, &bad, 2);
+    assert_eq!(st, status::Q_NON_FINITE);
+    assert_eq!(tau2, tau0);
+    let (_, st) = tick(&r, &s, 3, false, false);
+    assert_eq!(st, status::SOLVED, "recovers with good sensors");
+}
+
+/// As [`tick`] without a contacts tick, with `s.q` as given (no perturbation).
+fn tick_with_q(r: &Raw, s: &Sensors, k: usize) -> (Vec<f64>, i32) {
+    assert_eq!(r.enter_event(), fmi3OK);
+    assert_eq!(r.set_clock(vr::JOINTS_CLOCK, true), fmi3OK);
+    assert_eq!(r.set_f64(vr::Q, &s.q), fmi3OK, "non-finite q is accepted");
+    assert_eq!(r.set_f64(vr::N_G, &s.ng), fmi3OK);
+    let tau = r.f64s(vr::TAU, M);
+    let st = r.i32(vr::SOLVER_STATUS);
+    assert_eq!(r.update(), fmi3OK);
+    assert_eq!(r.enter_step(), fmi3OK);
+    assert_eq!(r.do_step(k as f64 * T_S, T_S), fmi3OK);
+    (tau, st)
+}
+
 #[test]
 fn clocked_variables_without_their_clock_are_errors() {
     let s = sensors();
