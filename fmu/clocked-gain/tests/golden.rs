@@ -5,35 +5,13 @@
 //!
 //! To accept an intended change: `UPDATE_GOLDEN=1 cargo test -p clocked-gain-fmu --test golden`.
 
-use std::path::PathBuf;
-
-fn golden_path() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../modelDescription/golden/ClockedGain.xml")
-}
-
 #[test]
 fn rendered_xml_matches_golden_copy() {
-    let xml = ClockedGain::model_description_xml();
-    let path = golden_path();
-    if std::env::var_os("UPDATE_GOLDEN").is_some() {
-        std::fs::write(&path, &xml).expect("write golden");
-    }
-    let golden = std::fs::read_to_string(&path)
-        .unwrap_or_else(|e| panic!("{}: {e} (run with UPDATE_GOLDEN=1 once)", path.display()));
-    if golden != xml {
-        let line = golden
-            .lines()
-            .zip(xml.lines())
-            .position(|(a, b)| a != b)
-            .map_or(golden.lines().count().min(xml.lines().count()), |i| i);
-        panic!(
-            "modelDescription.xml drifted from {} at line {}:\n golden:   {:?}\n rendered: {:?}\n(run with UPDATE_GOLDEN=1 if intended)",
-            path.display(),
-            line + 1,
-            golden.lines().nth(line),
-            xml.lines().nth(line)
-        );
-    }
+    fmu_testkit::assert_matches_golden(&fmu_testkit::Built {
+        model_identifier: "ClockedGain",
+        package: "clocked-gain-fmu",
+        model_description_xml: ClockedGain::model_description_xml,
+    });
 }
 
 #[test]

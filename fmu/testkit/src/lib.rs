@@ -106,6 +106,36 @@ pub fn fmu_file(b: &Built, dir: &Path) -> PathBuf {
     path
 }
 
+/// Asserts that the crate's rendered modelDescription.xml equals the committed
+/// golden copy `modelDescription/golden/<id>.xml`, naming the first line that
+/// drifted. With `UPDATE_GOLDEN` set it first writes the rendered XML there (to
+/// accept an intended change).
+pub fn assert_matches_golden(b: &Built) {
+    let xml = (b.model_description_xml)();
+    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+        .join("../../modelDescription/golden")
+        .join(format!("{}.xml", b.model_identifier));
+    if std::env::var_os("UPDATE_GOLDEN").is_some() {
+        std::fs::write(&path, &xml).expect("write golden");
+    }
+    let golden = std::fs::read_to_string(&path)
+        .unwrap_or_else(|e| panic!("{}: {e} (run with UPDATE_GOLDEN=1 once)", path.display()));
+    if golden != xml {
+        let line = golden
+            .lines()
+            .zip(xml.lines())
+            .position(|(a, b)| a != b)
+            .map_or(golden.lines().count().min(xml.lines().count()), |i| i);
+        panic!(
+            "modelDescription.xml drifted from {} at line {}:\n golden:   {:?}\n rendered: {:?}\n(run with UPDATE_GOLDEN=1 if intended)",
+            path.display(),
+            line + 1,
+            golden.lines().nth(line),
+            xml.lines().nth(line)
+        );
+    }
+}
+
 fn packaged_matches(fmu: &Path, xml: &str) -> bool {
     let Ok(f) = std::fs::File::open(fmu) else {
         return false;
