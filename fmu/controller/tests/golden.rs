@@ -4,13 +4,11 @@
 //!
 //! To accept an intended change: `UPDATE_GOLDEN=1 cargo test -p blind-grasp-controller-fmu --test golden`.
 
+mod common;
+
 #[test]
 fn rendered_xml_matches_golden_copy() {
-    fmu_testkit::assert_matches_golden(&fmu_testkit::Built {
-        model_identifier: "BlindGraspController",
-        package: "blind-grasp-controller-fmu",
-        model_description_xml: BlindGraspController::model_description_xml,
-    });
+    fmu_testkit::assert_matches_golden(&common::BUILT);
 }
 
 #[test]

@@ -4,13 +4,11 @@
 //!
 //! To accept an intended change: `UPDATE_GOLDEN=1 cargo test -p hand-object-plant-fmu --test golden`.
 
+mod common;
+
 #[test]
 fn rendered_xml_matches_golden_copy() {
-    fmu_testkit::assert_matches_golden(&fmu_testkit::Built {
-        model_identifier: "HandObjectPlant",
-        package: "hand-object-plant-fmu",
-        model_description_xml: HandObjectPlant::model_description_xml,
-    });
+    fmu_testkit::assert_matches_golden(&common::BUILT);
 }
 
 #[test]
