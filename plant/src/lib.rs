@@ -22,6 +22,7 @@
 // Index loops mirror the equations (state component j, stage l).
 #![allow(clippy::needless_range_loop)]
 
+pub mod bond;
 pub mod contact;
 pub mod grasp;
 pub mod hand;

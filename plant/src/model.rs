@@ -13,6 +13,7 @@ use hand_model::HandSensors;
 use nalgebra::{Matrix3, Quaternion, UnitQuaternion, Vector3, Vector6};
 
 use crate::PlantError;
+use crate::bond::{self, Bond, ObjectFree};
 use crate::contact::{ContactParams, ContactReport, Mode, contact_frame, required_friction};
 use crate::hand::{self, HandKind, HandScratch};
 use crate::object::{ObjectParams, ObjectState, proximity};
@@ -447,12 +448,17 @@ impl PlantModel {
         let mut T = we.fixed_rows::<3>(3).into_owned();
         tau.copy_from_slice(u);
 
+        let bonded = !cp.friction_enforced;
+        let mut any_bond = false;
         for i in 0..self.n {
             let ai = b + 13 + 3 * i;
             let (X_PF, c) = hand::finger_frame(&self.hand, &x[..m], hs, i);
             let pr = proximity(&obj.shape, &p_o, &R, &c, self.r_tip);
-            let delta = (-pr.gap).max(0.0);
-            if delta <= 0.0 {
+            // A bonded contact, once made, stays: its "penetration" may go negative.
+            let bond = bonded && (modes[i] != Mode::Open || pr.gap < 0.0);
+            hs.bonds[i].on = false;
+            let delta = if bond { -pr.gap } else { (-pr.gap).max(0.0) };
+            if !bond && delta <= 0.0 {
                 dx[ai..ai + 3].fill(0.0);
                 if decide {
                     x[ai..ai + 3].fill(0.0);
@@ -473,10 +479,34 @@ impl PlantModel {
             let qd_i = Vector3::new(x[m + 3 * i], x[m + 3 * i + 1], x[m + 3 * i + 2]);
             let v_f = Jv * qd_i;
             let v_rel = v_f - (v_o + w_o.cross(&(p - p_o)));
+            let s_O = Vector3::new(x[ai], x[ai + 1], x[ai + 2]);
+            if bond {
+                if decide {
+                    modes[i] = Mode::Stick;
+                }
+                let Minv = hand::finger_mass_block(&self.hand, hs, i, self.cfg.joint_armature_kgm2)
+                    .try_inverse()
+                    .ok_or(PlantError::Diverged("finger mass matrix singular"))?;
+                hs.bonds[i] = Bond {
+                    on: true,
+                    p,
+                    p_F: X_PF.inverse_transform_point(&p.into()).coords,
+                    r: p - p_o,
+                    Jv,
+                    A: Jv * Minv * Jv.transpose(),
+                    v_rel,
+                    e: R * s_O,
+                    ..Bond::default()
+                };
+                // ė = v_rel (stored in O)
+                let sd = R.transpose() * v_rel;
+                dx[ai..ai + 3].copy_from_slice(sd.as_slice());
+                any_bond = true;
+                continue;
+            }
             let vn = n.dot(&v_rel);
             let v_t = v_rel - n * vn;
             let f_n = cp.normal_force(delta, -vn);
-            let s_O = Vector3::new(x[ai], x[ai + 1], x[ai + 2]);
             let mut s_P = R * s_O;
             s_P -= n * n.dot(&s_P);
             let mut f_t = s_P * cp.k_t + v_t * cp.d_t;
@@ -495,9 +525,6 @@ impl PlantModel {
                     f_t = f_cap;
                     modes[i] = Mode::Slip;
                 } else {
-                    if modes[i] == Mode::Open {
-                        // contact made: anchor starts at zero
-                    }
                     modes[i] = Mode::Stick;
                 }
             } else if modes[i] == Mode::Slip && cp.friction_enforced {
@@ -516,29 +543,71 @@ impl PlantModel {
             let sd = R.transpose() * v_t;
             dx[ai..ai + 3].copy_from_slice(sd.as_slice());
             if let Some(r) = reports.as_deref_mut() {
-                let R_PC = contact_frame(&(-n), &R);
-                let f_C = R_PC.transpose() * Fi;
-                let on_hemisphere = match self.hemi_F[i] {
-                    Some(a) => (X_PF.rotation * a).dot(&(-n)) >= 0.0,
-                    None => true,
-                };
                 let slipping = modes[i] == Mode::Slip;
-                r[i] = ContactReport {
-                    active: true,
-                    f_C_N: f_C,
-                    f_P_N: Fi,
-                    beta: required_friction(f_t.norm(), f_n),
-                    slipping,
-                    slip_speed_m_per_s: if slipping { v_t.norm() } else { 0.0 },
-                    penetration_m: delta,
-                    gap_m: pr.gap,
-                    on_hemisphere,
-                    on_face: pr.on_face,
-                    p_c_P_m: p,
-                    p_fc_F_m: X_PF.inverse_transform_point(&p.into()).coords,
-                    p_co_O_m: R.transpose() * (p - p_o),
-                    R_PC,
-                };
+                r[i] = self.report(i, &X_PF, &R, &p_o, &p, &n, &Fi, delta, &pr, slipping);
+                r[i].slip_speed_m_per_s = if slipping { v_t.norm() } else { 0.0 };
+            }
+        }
+
+        if any_bond {
+            // Contact-free accelerations of the hand (2) and the object (3), then the
+            // constraint forces of `crate::bond`.
+            hs.tau_free.copy_from_slice(tau);
+            let mut tau_free = std::mem::take(&mut hs.tau_free);
+            let mut qdd_free = std::mem::take(&mut hs.qdd_free);
+            let res = hand::joint_accelerations(
+                &self.hand,
+                &x[m..2 * m],
+                &g_P,
+                self.cfg.joint_damping_Nms_per_rad,
+                self.cfg.joint_armature_kgm2,
+                hs,
+                &mut tau_free,
+                &mut qdd_free,
+            )
+            .and_then(|()| hand::bond_bias_accelerations(&self.hand, &x[..m], &x[m..2 * m], hs));
+            for (i, bd) in hs.bonds.iter_mut().enumerate() {
+                if bd.on {
+                    let qdd_i = Vector3::new(qdd_free[3 * i], qdd_free[3 * i + 1], qdd_free[3 * i + 2]);
+                    bd.a_free = bd.Jv * qdd_i + bd.bias;
+                }
+            }
+            hs.tau_free = tau_free;
+            hs.qdd_free = qdd_free;
+            res?;
+            let free = if obj.fixed {
+                None
+            } else {
+                let I_P: Matrix3<f64> = R * obj.inertia_O() * R.transpose();
+                let I_P_inv = I_P
+                    .try_inverse()
+                    .ok_or(PlantError::Diverged("object inertia"))?;
+                Some(ObjectFree {
+                    inv_mass: 1.0 / obj.mass_kg,
+                    a: F / obj.mass_kg,
+                    wd: I_P_inv * (T - w_o.cross(&(I_P * w_o))),
+                    w: w_o,
+                    I_P_inv,
+                })
+            };
+            bond::solve(&mut hs.bonds, free.as_ref(), &mut hs.bond_k, &mut hs.bond_rhs)?;
+            for i in 0..self.n {
+                let bd = hs.bonds[i];
+                if !bd.on {
+                    continue;
+                }
+                let Fi = bd.f;
+                F += Fi;
+                T += bd.r.cross(&Fi);
+                let tq = bd.Jv.transpose() * Fi;
+                for k in 0..3 {
+                    tau[3 * i + k] -= tq[k];
+                }
+                if let Some(r) = reports.as_deref_mut() {
+                    let (X_PF, c) = hand::finger_frame(&self.hand, &x[..m], hs, i);
+                    let pr = proximity(&obj.shape, &p_o, &R, &c, self.r_tip);
+                    r[i] = self.report(i, &X_PF, &R, &p_o, &bd.p, &pr.n_P, &Fi, -pr.gap, &pr, false);
+                }
             }
         }
 
@@ -587,6 +656,45 @@ impl PlantModel {
             o[10..13].copy_from_slice(wd.as_slice());
         }
         Ok(())
+    }
+
+    /// The report of one touching contact with force `Fi` (finger on object, P).
+    #[allow(clippy::too_many_arguments)]
+    fn report(
+        &self,
+        i: usize,
+        X_PF: &nalgebra::Isometry3<f64>,
+        R: &Matrix3<f64>,
+        p_o: &Vector3<f64>,
+        p: &Vector3<f64>,
+        n: &Vector3<f64>,
+        Fi: &Vector3<f64>,
+        delta: f64,
+        pr: &crate::object::Proximity,
+        slipping: bool,
+    ) -> ContactReport {
+        let R_PC = contact_frame(&(-n), R);
+        let f_C = R_PC.transpose() * Fi;
+        let on_hemisphere = match self.hemi_F[i] {
+            Some(a) => (X_PF.rotation * a).dot(&(-n)) >= 0.0,
+            None => true,
+        };
+        ContactReport {
+            active: true,
+            f_C_N: f_C,
+            f_P_N: *Fi,
+            beta: required_friction(f_C.xy().norm(), f_C.z),
+            slipping,
+            slip_speed_m_per_s: 0.0,
+            penetration_m: delta,
+            gap_m: pr.gap,
+            on_hemisphere,
+            on_face: pr.on_face,
+            p_c_P_m: *p,
+            p_fc_F_m: X_PF.inverse_transform_point(&(*p).into()).coords,
+            p_co_O_m: R.transpose() * (p - p_o),
+            R_PC,
+        }
     }
 
     /// Recomputes the contact reports (and modes) of `state` at its current time

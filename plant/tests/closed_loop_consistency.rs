@@ -12,10 +12,16 @@ fn skew(v: &Vector3<f64>) -> Matrix3<f64> {
 }
 
 fn paper_sim_05() -> Scenario {
-    let text = ScenarioFile::embedded("paper-sim")
-        .unwrap()
-        .replace("normal_force_N = 5.0", "normal_force_N = 0.5");
-    Scenario::from_toml(&text, "paper-sim-0.5N").unwrap()
+    let sc = Scenario::by_name("paper-sim").unwrap();
+    assert_eq!(sc.file.grasp.normal_force_N, 0.5);
+    sc
+}
+
+/// The controller's nominal hand model at the scenario's scales.
+fn controller_hand(sc: &Scenario) -> HandModel {
+    let mut cfg = HandConfig::paper_default(sc.file.hand.length_scale);
+    cfg.mass_scale = sc.file.hand.mass_scale;
+    HandModel::allegro(&cfg).unwrap()
 }
 
 /// Hypothesis 1 of the investigation: with the object held fixed, u = Ĵ_hᵀ R_pc z + ĝ
@@ -31,7 +37,7 @@ fn fixed_object_equilibrium_reproduces_the_planned_contact_forces() {
     let mut st = model
         .initial_state(&sc.initial.q, &sc.initial.qd, sc.initial.object)
         .unwrap();
-    let hand = HandModel::allegro(&HandConfig::paper_default(10.0)).unwrap();
+    let hand = controller_hand(&sc);
     let mut ctrl = Controller::new(hand, ControllerParams::table_i(LawKind::Proposed)).unwrap();
     let mut sensors = model.sensors_buffer();
     model.sense(&mut st, &mut sensors);
@@ -61,7 +67,7 @@ fn fixed_object_equilibrium_reproduces_the_planned_contact_forces() {
     }
     let mut input = PlantInput::zeros(m);
     input.u_Nm.copy_from_slice(out.u.as_slice());
-    for _ in 0..500 {
+    for _ in 0..2000 {
         model.step(&mut st, &input, 0.003).unwrap();
     }
     for (i, r) in st.reports.iter().enumerate() {
@@ -83,7 +89,7 @@ fn reference_offset_pushes_the_object_toward_the_reference() {
     let w = -cfg.gravity_P_m_per_s2 * cfg.object.mass_kg;
     let model = PlantModel::new(cfg, sc.model.hand().clone()).unwrap();
     let mut st = sc.initial.clone();
-    let hand = HandModel::allegro(&HandConfig::paper_default(10.0)).unwrap();
+    let hand = controller_hand(&sc);
     let mut ctrl = Controller::new(hand, ControllerParams::table_i(LawKind::Proposed)).unwrap();
     let mut sensors = model.sensors_buffer();
     model.sense(&mut st, &mut sensors);
@@ -102,8 +108,16 @@ fn reference_offset_pushes_the_object_toward_the_reference() {
     input.w_extra_P.fixed_rows_mut::<3>(0).copy_from(&w);
     input.u_Nm.copy_from_slice(out.u.as_slice());
     let x0 = st.object.p_P_m.x;
-    model.step(&mut st, &input, 0.003).unwrap();
-    assert!(st.object.v_P_m_per_s.x > 0.0 && st.object.p_P_m.x > x0);
+    // the compliant contacts take a few periods to pass the new force on
+    for _ in 0..10 {
+        model.step(&mut st, &input, 0.003).unwrap();
+    }
+    assert!(
+        st.object.v_P_m_per_s.x > 0.0 && st.object.p_P_m.x > x0,
+        "{:?} {}",
+        st.object.v_P_m_per_s,
+        st.object.p_P_m.x - x0
+    );
 }
 
 /// Task-space inertia M_x of the rigid hand + object in (ṗ_a, ω) coordinates, with the
@@ -170,53 +184,65 @@ fn pid_spectral_radius(lam: f64, kp: f64, ki: f64, kd: f64, ts: f64) -> f64 {
         .fold(0.0, f64::max)
 }
 
-/// The root cause found for the no-load instability: the Euler derivative term
-/// (K_d/T_s)(e_k − e_{k−1}) of (12) on a rigid mode of inertia I has |z|² = K_d T_s/(2I),
-/// so Table I (K_d = 4.05, T_s = 3 ms) needs I ≥ 0.0061 in every task direction; the
-/// links-only 10× hand with the 0.05 kg box has a rotational mode of ≈ 0.0047 kg m².
-/// A joint armature of 0.01 kg m² (reflected drive inertia) lifts it above the limit.
+/// The root cause of the instability with the hand's masses kept: the Euler
+/// derivative term (K_d/T_s)(e_k − e_{k−1}) of (12) on a rigid mode of inertia I has
+/// |z|² = K_d T_s/(2I), so Table I (K_d = 4.05, T_s = 3 ms) needs I ≥ 0.0061 in every
+/// task direction. The 10× hand with its masses kept and the 0.05 kg box has a
+/// rotational mode of ≈ 0.0047 kg m²; with the masses ×10 (the shipped paper-sim) every
+/// mode is above the limit.
 #[test]
 fn table_i_derivative_term_needs_task_inertia_above_kd_ts_over_2() {
     let sc = paper_sim_05();
+    assert_eq!(sc.file.hand.mass_scale, 10.0);
+    let kept = Scenario::from_toml(
+        &ScenarioFile::embedded("paper-sim")
+            .unwrap()
+            .replace("mass_scale = 10.0", "mass_scale = 1.0"),
+        "paper-sim-masses-kept",
+    )
+    .unwrap();
     let (kp, ki, kd, ts) = (10.02, 4.0, 4.05, 0.003);
-    let min_eig = |a: f64| {
-        task_inertia(&sc, a)
+    let min_eig = |sc: &Scenario| {
+        task_inertia(sc, 0.0)
             .symmetric_eigen()
             .eigenvalues
             .iter()
             .copied()
             .fold(f64::INFINITY, f64::min)
     };
-    let bare = min_eig(0.0);
+    let bare = min_eig(&kept);
     assert!(bare < 0.5 * kd * ts, "{bare}");
     assert!(pid_spectral_radius(bare, kp, ki, kd, ts) > 1.05);
-    let with_drive = min_eig(0.01);
-    assert!(with_drive > 0.5 * kd * ts, "{with_drive}");
-    for l in task_inertia(&sc, 0.01).symmetric_eigen().eigenvalues.iter() {
+    let shipped = min_eig(&sc);
+    assert!(shipped > 0.5 * kd * ts, "{shipped}");
+    for l in task_inertia(&sc, 0.0).symmetric_eigen().eigenvalues.iter() {
         assert!(pid_spectral_radius(*l, kp, ki, kd, ts) < 1.0, "{l}");
     }
+    // a joint armature (reflected drive inertia) also lifts the masses-kept hand
+    let with_drive = task_inertia(&kept, 0.01)
+        .symmetric_eigen()
+        .eigenvalues
+        .iter()
+        .copied()
+        .fold(f64::INFINITY, f64::min);
+    assert!(with_drive > 0.5 * kd * ts, "{with_drive}");
 }
 
-/// The no-load closed loop (object gravity cancelled, no wrench) with the armature:
-/// stable for 3 s (it diverges within ~0.1 s without it).
+/// The no-load closed loop (object gravity cancelled, no wrench) on the shipped
+/// paper-sim with bonded contacts (the paper's method): stable for 3 s, the error stays
+/// at the origin.
 #[test]
-fn no_load_closed_loop_is_stable_with_drive_inertia() {
+fn no_load_closed_loop_is_stable_on_the_paper_hand() {
     let text = ScenarioFile::embedded("paper-sim")
         .unwrap()
-        .replace("normal_force_N = 5.0", "normal_force_N = 0.5")
-        .replace(
-            "joint_damping_Nms_per_rad = 0.001",
-            "joint_damping_Nms_per_rad = 0.001\njoint_armature_kgm2 = 0.01",
-        )
         .replace("friction_enforced = true", "friction_enforced = false");
-    let sc = Scenario::from_toml(&text, "paper-sim-armature").unwrap();
-    assert_eq!(sc.model.config().joint_armature_kgm2, 0.01);
+    let sc = Scenario::from_toml(&text, "paper-sim-bonded").unwrap();
     let mut cfg = sc.model.config().clone();
     cfg.wrench.clear();
     let w = -cfg.gravity_P_m_per_s2 * cfg.object.mass_kg;
     let model = PlantModel::new(cfg, sc.model.hand().clone()).unwrap();
     let mut st = sc.initial.clone();
-    let hand = HandModel::allegro(&HandConfig::paper_default(10.0)).unwrap();
+    let hand = controller_hand(&sc);
     let mut ctrl = Controller::new(hand, ControllerParams::table_i(LawKind::Proposed)).unwrap();
     let mut sensors = model.sensors_buffer();
     let mut input = PlantInput::zeros(model.n_joints());
@@ -230,4 +256,8 @@ fn no_load_closed_loop_is_stable_with_drive_inertia() {
     }
     let e = ctrl.output().e;
     assert!(e.amax() < 1e-6, "{e:?}");
+    // the bonds held: no drift of the contact points
+    for c in &st.contacts {
+        assert!(c.anchor_O_m.norm() < 1e-6, "{:?}", c.anchor_O_m);
+    }
 }

@@ -1,0 +1,210 @@
+//! Bonded (ideal) contacts: the paper's simulation method, `friction_enforced = false`.
+//!
+//! The paper's simulations "are not stopped if slip occurs": a fingertip that touches
+//! the object stays on it, rolling without slipping or separating, and the required
+//! friction β_i = ‖(f_x, f_y)‖ / f_n is read off the contact force that keeps it there.
+//! Here that force is a constraint force, not a spring: per bonded contact i, the
+//! material point of the distal link at the contact point p_i and the object's material
+//! point at p_i must have the same acceleration,
+//!
+//! ```text
+//!   J_v,i q̈_i + J̇_v,i q̇_i  =  a_o + ω̇_o × r_i + ω_o × (ω_o × r_i)  + a*_i,
+//!   a*_i = −2λ v_rel,i − λ² e_i                     (Baumgarte stabilisation)
+//! ```
+//!
+//! with r_i = p_i − p_o, v_rel,i the relative velocity of the two material points and
+//! e_i the integrated relative velocity since the contact was made (its normal part is
+//! the gap change exactly for a hemispherical tip on a face, its tangential part the
+//! slip). Hand (2), q̈_i = q̈_free,i − (M_h,i + aI)⁻¹ J_v,iᵀ f_i, and object (3),
+//! a_o = a_free + Σ f_j / m_o, ω̇_o = ω̇_free + I_P⁻¹ Σ r_j × f_j, give one symmetric
+//! positive-definite system (A + W) f = a_free,f − a_free,o − a* for the forces f_i the
+//! fingers apply on the object (P frame):
+//!
+//! ```text
+//!   A = blockdiag(J_v,i (M_h,i + aI)⁻¹ J_v,iᵀ),   W_ij = I₃/m_o − [r_i]× I_P⁻¹ [r_j]×.
+//! ```
+//!
+//! This is the rigid rolling-contact model of the paper's ode45 simulations: the
+//! hand-object system keeps m + 6 − 3n degrees of freedom and no contact modes, so the
+//! closed loop sees the rigid task-space inertia its gains were chosen for.
+
+use nalgebra::{Matrix3, Vector3};
+
+use crate::PlantError;
+
+/// Baumgarte rate λ [1/s] of the bond drift correction (critically damped, time
+/// constant 5 ms: well above the controller's bandwidth, well below the RK4 substep).
+pub const BAUMGARTE_RATE_PER_S: f64 = 200.0;
+
+/// One bonded contact's rows, filled by the plant's right-hand side.
+#[derive(Debug, Clone, Copy, Default)]
+pub(crate) struct Bond {
+    /// The contact is bonded in this evaluation.
+    pub on: bool,
+    /// Contact point in P and in the fingertip base frame F_i [m].
+    pub p: Vector3<f64>,
+    pub p_F: Vector3<f64>,
+    /// p − p_o [m].
+    pub r: Vector3<f64>,
+    /// Translational Jacobian of the distal link at p (3 × 3, finger i's joints).
+    pub Jv: Matrix3<f64>,
+    /// J_v (M_h,i + aI)⁻¹ J_vᵀ [1/kg].
+    pub A: Matrix3<f64>,
+    /// J̇_v q̇ at the material point [m/s²].
+    pub bias: Vector3<f64>,
+    /// Finger material-point acceleration without contact forces [m/s²].
+    pub a_free: Vector3<f64>,
+    /// Relative velocity finger − object at p [m/s] and integrated drift e [m].
+    pub v_rel: Vector3<f64>,
+    pub e: Vector3<f64>,
+    /// Constraint force the finger applies on the object, in P [N] (the solution).
+    pub f: Vector3<f64>,
+}
+
+/// Object terms of the bond system: `None` for a fixed object.
+pub(crate) struct ObjectFree {
+    pub inv_mass: f64,
+    pub I_P_inv: Matrix3<f64>,
+    /// Accelerations of the object without contact forces [m/s², rad/s²] and ω [rad/s].
+    pub a: Vector3<f64>,
+    pub wd: Vector3<f64>,
+    pub w: Vector3<f64>,
+}
+
+fn skew(v: &Vector3<f64>) -> Matrix3<f64> {
+    Matrix3::new(0.0, -v.z, v.y, v.z, 0.0, -v.x, -v.y, v.x, 0.0)
+}
+
+/// Assembles and solves the bond system; writes each active bond's `f`. `k` and `rhs`
+/// are scratch of at least (3n)² and 3n. Errors if the system is not positive definite
+/// (a singular finger configuration) or not finite.
+pub(crate) fn solve(
+    bonds: &mut [Bond],
+    object: Option<&ObjectFree>,
+    k: &mut [f64],
+    rhs: &mut [f64],
+) -> Result<(), PlantError> {
+    let lam = BAUMGARTE_RATE_PER_S;
+    let n = bonds.len();
+    let dim = 3 * n;
+    let k = &mut k[..dim * dim];
+    let rhs = &mut rhs[..dim];
+    k.fill(0.0);
+    // Inactive bonds keep an identity block and a zero right-hand side (f = 0).
+    for (i, bi) in bonds.iter().enumerate() {
+        if !bi.on {
+            for a in 0..3 {
+                k[(3 * i + a) * dim + 3 * i + a] = 1.0;
+                rhs[3 * i + a] = 0.0;
+            }
+            continue;
+        }
+        let a_o = match object {
+            Some(o) => o.a + o.wd.cross(&bi.r) + o.w.cross(&o.w.cross(&bi.r)),
+            None => Vector3::zeros(),
+        };
+        let target = -bi.v_rel * (2.0 * lam) - bi.e * (lam * lam);
+        let r = bi.a_free - a_o - target;
+        rhs[3 * i..3 * i + 3].copy_from_slice(r.as_slice());
+        for (j, bj) in bonds.iter().enumerate() {
+            if !bj.on {
+                continue;
+            }
+            let mut blk = match object {
+                Some(o) => {
+                    Matrix3::identity() * o.inv_mass - skew(&bi.r) * o.I_P_inv * skew(&bj.r)
+                }
+                None => Matrix3::zeros(),
+            };
+            if i == j {
+                blk += bi.A;
+            }
+            for a in 0..3 {
+                for b in 0..3 {
+                    k[(3 * i + a) * dim + 3 * j + b] = blk[(a, b)];
+                }
+            }
+        }
+    }
+    cholesky_solve(k, rhs, dim)?;
+    for (i, b) in bonds.iter_mut().enumerate() {
+        b.f = if b.on {
+            Vector3::new(rhs[3 * i], rhs[3 * i + 1], rhs[3 * i + 2])
+        } else {
+            Vector3::zeros()
+        };
+    }
+    Ok(())
+}
+
+/// In-place Cholesky solve of the dense SPD system `a x = b` (row-major n × n; `b`
+/// receives x). No allocation.
+fn cholesky_solve(a: &mut [f64], b: &mut [f64], n: usize) -> Result<(), PlantError> {
+    for j in 0..n {
+        let mut d = a[j * n + j];
+        for k in 0..j {
+            d -= a[j * n + k] * a[j * n + k];
+        }
+        if !(d.is_finite() && d > 0.0) {
+            return Err(PlantError::Diverged(
+                "bonded contacts: constraint system not positive definite",
+            ));
+        }
+        let d = d.sqrt();
+        a[j * n + j] = d;
+        for i in j + 1..n {
+            let mut s = a[i * n + j];
+            for k in 0..j {
+                s -= a[i * n + k] * a[j * n + k];
+            }
+            a[i * n + j] = s / d;
+        }
+    }
+    for i in 0..n {
+        let mut s = b[i];
+        for k in 0..i {
+            s -= a[i * n + k] * b[k];
+        }
+        b[i] = s / a[i * n + i];
+    }
+    for i in (0..n).rev() {
+        let mut s = b[i];
+        for k in i + 1..n {
+            s -= a[k * n + i] * b[k];
+        }
+        b[i] = s / a[i * n + i];
+    }
+    if b.iter().all(|v| v.is_finite()) {
+        Ok(())
+    } else {
+        Err(PlantError::Diverged("bonded contacts: non-finite force"))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn cholesky_solves_a_known_system() {
+        // A = L Lᵀ with L = [[2,0,0],[1,3,0],[0.5,-1,1]], x = (1, -2, 0.5)
+        let l = [[2.0, 0.0, 0.0], [1.0, 3.0, 0.0], [0.5, -1.0, 1.0]];
+        let mut a = vec![0.0; 9];
+        for i in 0..3 {
+            for j in 0..3 {
+                a[i * 3 + j] = (0..3).map(|k| l[i][k] * l[j][k]).sum();
+            }
+        }
+        let x = [1.0, -2.0, 0.5];
+        let mut b: Vec<f64> = (0..3)
+            .map(|i| (0..3).map(|j| a[i * 3 + j] * x[j]).sum())
+            .collect();
+        cholesky_solve(&mut a, &mut b, 3).expect("spd");
+        for i in 0..3 {
+            assert!((b[i] - x[i]).abs() < 1e-12, "{b:?}");
+        }
+        let mut singular = vec![1.0, 1.0, 1.0, 1.0];
+        let mut rhs = vec![1.0, 1.0];
+        assert!(cholesky_solve(&mut singular, &mut rhs, 2).is_err());
+    }
+}
