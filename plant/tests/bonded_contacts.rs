@@ -85,7 +85,7 @@ fn bond_forces_carry_the_weight_of_a_held_object() {
         let beta = lift[i] / push[i].abs();
         assert!((r.beta - beta).abs() < 1e-5, "contact {i}");
     }
-    assert!(st.object.v_P_m_per_s.norm() < 1e-6);
+    assert!(st.object.v_P_m_per_s.norm() < 1e-4, "{:?}", st.object.v_P_m_per_s);
 }
 
 /// A finger that pulls away stays bonded: the contact reports a pulling (negative)

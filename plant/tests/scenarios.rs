@@ -5,6 +5,16 @@ use hand_object_plant::scenario::{IntegratorSection, ScenarioFile};
 use hand_object_plant::*;
 use nalgebra::{DVector, Vector3};
 
+/// paper-sim with the 5 N squeeze these holding-controller tests were written for (the
+/// shipped 0.5 N is what the paper's law holds with; the joint-space holding PD needs
+/// more to keep the box inside the cones under the step).
+fn paper_sim_held() -> Scenario {
+    let text = ScenarioFile::embedded("paper-sim")
+        .unwrap()
+        .replace("normal_force_N = 0.5", "normal_force_N = 5.0");
+    Scenario::from_toml(&text, "paper-sim-5N").unwrap()
+}
+
 fn run(
     sc: &Scenario,
     model: &PlantModel,
@@ -116,12 +126,12 @@ fn bad_scenario_files_are_rejected_naming_the_field() {
 /// step's transient the object does not creep.
 #[test]
 fn paper_grasp_inside_the_cones_holds_over_15_s() {
-    let sc = Scenario::by_name("paper-sim").unwrap();
+    let sc = paper_sim_held();
     let mut p1 = Vector3::zeros();
     let (mut drift, mut beta_max, mut total) = (0.0f64, 0.0f64, 0.0f64);
     let p0 = sc.initial.object.p_P_m;
     let n = sc.n_periods();
-    let settle = 1000; // 3 s: the step transient and the holding PD have settled
+    let settle = 2000; // 6 s: the step transient and the holding PD (on the ×10-mass hand) have settled
     run(&sc, &sc.model, n, |k, s| {
         if k == settle {
             p1 = s.object.p_P_m;
@@ -137,14 +147,14 @@ fn paper_grasp_inside_the_cones_holds_over_15_s() {
         }
     });
     println!(
-        "paper-sim hold: object creep over 3..15 s {drift:.3e} m; largest object displacement from t=0 {total:.3e} m (the soft holding PD sags under the load); beta max {beta_max:.3} (mu 0.9)"
+        "paper-sim hold: object creep over 6..15 s {drift:.3e} m; largest object displacement from t=0 {total:.3e} m (the soft holding PD sags under the load); beta max {beta_max:.3} (mu 0.9)"
     );
     assert!(drift < 1e-4);
 }
 
 #[test]
 fn fixed_step_rk4_agrees_with_the_dp45_reference_on_the_paper_scenario() {
-    let sc = Scenario::by_name("paper-sim").unwrap();
+    let sc = paper_sim_held();
     let dp = sc.model.with_integrator(Integrator::Dp45 {
         rtol: 1e-9,
         atol: 1e-11,
@@ -174,7 +184,7 @@ fn fixed_step_rk4_agrees_with_the_dp45_reference_on_the_paper_scenario() {
 
 #[test]
 fn two_allegro_runs_give_identical_bits() {
-    let sc = Scenario::by_name("paper-sim").unwrap();
+    let sc = paper_sim_held();
     let a = run(&sc, &sc.model, 300, |_, _| {});
     let b = run(&sc, &sc.model, 300, |_, _| {});
     assert!(a == b);
@@ -191,7 +201,7 @@ fn two_allegro_runs_give_identical_bits() {
 /// independently with small Euler-free RK4 steps on the hand model alone).
 #[test]
 fn finger_without_contact_follows_its_joint_space_dynamics() {
-    let sc = Scenario::by_name("paper-sim").unwrap();
+    let sc = paper_sim_held();
     let HandKind::Allegro(hand) = sc.model.hand() else {
         panic!()
     };
@@ -301,7 +311,7 @@ fn rolling_fingertip_contact_points_match_the_geometry() {
 
 #[test]
 fn sensors_report_contacts_and_seeded_noise_is_reproducible() {
-    let sc = Scenario::by_name("paper-sim").unwrap();
+    let sc = paper_sim_held();
     let mut st = sc.initial.clone();
     let mut s = sc.model.sensors_buffer();
     sc.model.sense(&mut st, &mut s);
