@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="BlindGraspController" instantiationToken="{57f7b906-561f-625e-4fa1-5308a38b0aa7}" description="Tactile blind-grasping controller (Shaw-Cortez et al., RA-L 2018): task frame (6, 7), PID (12), laws A (11, 13) and B/C (19, 20)" version="0.1.0" generationTool="fmi-layer 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="BlindGraspController" instantiationToken="{602ca7d7-eb49-7939-2df4-7fc639c17c7c}" description="Tactile blind-grasping controller (Shaw-Cortez et al., RA-L 2018): task frame (6, 7), PID (12), laws A (11, 13) and B/C (19, 20)" version="0.1.0" generationTool="fmi-layer 0.1.0" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="BlindGraspController" canGetAndSetFMUState="true" canSerializeFMUState="true" canHandleVariableCommunicationStepSize="true" hasEventMode="true"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -118,7 +118,9 @@
     <Float64 name="error_bound_orientation" valueReference="4015" description="v_o: see error_bound_position" causality="parameter" variability="fixed" declaredType="Float64.rad" start="0"/>
     <Boolean name="hold_initial_pose" valueReference="4016" description="true: r = the task state of the first valid tick; false: r = the reference input" causality="parameter" variability="fixed" start="true"/>
     <Float64 name="length_scale" valueReference="4017" description="Length scale of the controller's Allegro hand model (10 the paper's simulation, 1 the real hand)" causality="parameter" variability="fixed" declaredType="Float64.1" start="10"/>
+    <Float64 name="mass_scale" valueReference="4019" description="Link-mass scale of the controller's hand model (10 the paper's simulation, 1 the real hand); inertias scale by mass_scale * length_scale^2" causality="parameter" variability="fixed" declaredType="Float64.1" start="10"/>
     <Float64 name="gravity" valueReference="4018" description="Gravity magnitude used with n_g for the gravity compensation g_hat" causality="parameter" variability="fixed" declaredType="Float64.m/s2" start="9.81"/>
+    <Float64 name="joint_limit_tolerance" valueReference="4020" description="q outside the Allegro joint limits by more than this is rejected (status 21); &lt; 0: no joint-range check (the paper's simulation has no joint limits)" causality="parameter" variability="fixed" declaredType="Float64.rad" start="0.05"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="3001"/>

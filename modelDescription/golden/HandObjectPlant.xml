@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="HandObjectPlant" instantiationToken="{17d04e0d-01e8-d437-19a1-7b461e382f5c}" description="Hand-object plant of the tactile blind-grasping paper: Allegro hand (2), object (3), compliant contacts with a Coulomb cap, sensors" version="0.1.0" generationTool="fmi-layer 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="HandObjectPlant" instantiationToken="{7104d82b-97b8-e725-b5cf-4f97622b85d4}" description="Hand-object plant of the tactile blind-grasping paper: Allegro hand (2), object (3), compliant contacts with a Coulomb cap, sensors" version="0.1.0" generationTool="fmi-layer 0.1.0" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="HandObjectPlant" canGetAndSetFMUState="true" canSerializeFMUState="true" canHandleVariableCommunicationStepSize="true"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -83,7 +83,7 @@
     <String name="scenario" valueReference="4001" description="Built-in scenario name (paper-sim, experiment-sphere, experiment-box) or a scenario TOML file path" causality="parameter" variability="fixed">
       <Start value="paper-sim"/>
     </String>
-    <Boolean name="friction_enforced" valueReference="4002" description="Coulomb cap on (contacts can slip); false = the paper's no-slip method (beta still reported). Overrides contact.friction_enforced" causality="parameter" variability="fixed" start="false"/>
+    <Boolean name="friction_enforced" valueReference="4002" description="true: compliant unilateral contacts with the Coulomb cap (contacts slip and open); false: the paper's method, touching contacts stay bonded (rigid rolling, no slip or separation; beta from the constraint forces). Overrides contact.friction_enforced" causality="parameter" variability="fixed" start="false"/>
     <Float64 name="mu" valueReference="4003" description="Friction coefficient override (contact.mu); &lt; 0 = the scenario's" causality="parameter" variability="fixed" declaredType="Float64.1" start="-1"/>
     <Float64 name="disturbance" valueReference="4004" description="Step wrench at t = 0 on the object (f_x, f_y, f_z [N], tau_x, tau_y, tau_z [N.m], scenario's paper frame); used when disturbance_override is true" causality="parameter" variability="fixed" start="0 0 0 0 0 0">
       <Dimension start="6"/>

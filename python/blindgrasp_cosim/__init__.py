@@ -3,9 +3,10 @@ HandObjectPlant FMUs (FMI 3.0 Co-Simulation; the controller is clocked).
 
 Quick use::
 
-    from blindgrasp_cosim import run
+    from blindgrasp_cosim import PAPER_CONTROLLER_PARAMETERS, run
     r = run("target/fmu/BlindGraspController.fmu", "target/fmu/HandObjectPlant.fmu",
-            scenario="paper-sim", law="proposed", friction_enforced=False, t_end=15.0)
+            scenario="paper-sim", law="proposed", friction_enforced=False, t_end=15.0,
+            controller_parameters=PAPER_CONTROLLER_PARAMETERS)
     r["plant.required_friction"]      # β per contact, shape (N+1, n)
     r["controller.task_error"]        # task-frame error, shape (N+1, 6)
     r.to_csv("out/proposed.csv")      # same format as `grasp-runner run --out`
@@ -26,11 +27,11 @@ Gauss–Seidel, controller first; the spec's Event-Mode call sequence at every t
 See ``python/README.md``.
 """
 
-from .cosim import (LAW_NAMES, CoSimState, CoSimulation, law_value, n_steps, run,
-                    save_restore_rerun)
+from .cosim import (LAW_NAMES, PAPER_CONTROLLER_PARAMETERS, CoSimState, CoSimulation,
+                    law_value, n_steps, run, save_restore_rerun)
 from .fmu import Block, Fmu3, call_status
 from .results import Results
 
-__all__ = ["run", "save_restore_rerun", "CoSimulation", "CoSimState", "Results", "Fmu3",
+__all__ = ["run", "save_restore_rerun", "PAPER_CONTROLLER_PARAMETERS", "CoSimulation", "CoSimState", "Results", "Fmu3",
            "Block", "call_status", "law_value", "n_steps", "LAW_NAMES"]
 __version__ = "0.1.0"

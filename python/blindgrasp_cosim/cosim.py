@@ -319,6 +319,12 @@ class CoSimulation:
         return False
 
 
+#: Controller settings of the paper job (`grasp-runner paper` uses the same): the
+#: joint-range check off, as the paper's model has no joint limits (the plant has no
+#: joint stops; the middle finger passes its Allegro range while rolling on the box).
+PAPER_CONTROLLER_PARAMETERS = {"joint_limit_tolerance": -1.0}
+
+
 def run(controller_fmu, plant_fmu, scenario: str | None = "paper-sim", law="proposed",
         friction_enforced: bool | None = False, t_end: float = 15.0,
         parameters: Mapping | None = None, controller_parameters: Mapping | None = None,
@@ -331,7 +337,8 @@ def run(controller_fmu, plant_fmu, scenario: str | None = "paper-sim", law="prop
         from blindgrasp_cosim import run
         r = run("target/fmu/BlindGraspController.fmu", "target/fmu/HandObjectPlant.fmu",
                 scenario="paper-sim", law="proposed", friction_enforced=False, t_end=15.0,
-                parameters={"epsilon": 0.3})
+                parameters={"epsilon": 0.3},
+                controller_parameters=PAPER_CONTROLLER_PARAMETERS)
         beta = r["plant.required_friction"]        # (N+1, n) array
         e = r["controller.task_error"]             # (N+1, 6)
         r.to_csv("out/proposed.csv")

@@ -22,7 +22,9 @@ USAGE:
       position/orientation error, final object displacement), writes one CSV per run,
       summary.{txt,csv}, fig6_errors*.svg and fig7_beta*.svg to --out.
       Defaults: --fmu-dir target/fmu --out out/paper --t-end 15 --scenario paper-sim;
-      mu from --mu, else the plant's `mu` parameter if >= 0, else 0.9 (Table I).
+      mu from --mu, else the plant's `mu` parameter if >= 0, else 0.9 (Table I);
+      the controller's joint-range check off (--set joint_limit_tolerance=-1: the
+      paper's model has no joint limits).
 
   grasp-runner run [--config FILE] [--fmu-dir DIR | --controller FMU --plant FMU]
                    [--law N|NAME] [--scenario NAME] [--friction-enforced true|false]

@@ -261,10 +261,18 @@ impl PaperOptions {
             mu: None,
             laws: vec![0, 1, 2],
             friction: vec![false, true],
-            controller_overrides: Vec::new(),
+            controller_overrides: paper_controller_overrides(),
             plant_overrides: Vec::new(),
         }
     }
+}
+
+/// Controller settings of the paper job on top of the FMU's defaults (Table I, hand
+/// at length and mass scale 10): the joint-range check is off, as the paper's model
+/// has no joint limits (the plant has no joint stops; during the transient the middle
+/// finger passes its Allegro range by up to 0.8 rad while rolling on the box).
+pub fn paper_controller_overrides() -> Vec<(String, String)> {
+    vec![("joint_limit_tolerance".to_owned(), "-1".to_owned())]
 }
 
 fn friction_tag(fe: bool) -> &'static str {

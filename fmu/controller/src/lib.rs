@@ -93,6 +93,8 @@ pub mod vr {
     pub const HOLD_INITIAL_POSE: u32 = 4016;
     pub const LENGTH_SCALE: u32 = 4017;
     pub const GRAVITY: u32 = 4018;
+    pub const MASS_SCALE: u32 = 4019;
+    pub const JOINT_LIMIT_TOLERANCE: u32 = 4020;
 }
 
 /// Items of the `Law` enumeration.
@@ -122,7 +124,7 @@ const R_PFC: usize = M + 3;
 const R_VALID: usize = M + 3 + 3 * N;
 const R_REF: usize = M + 3 + 4 * N;
 
-const STATE_MAGIC: &[u8; 8] = b"BGCTRL01";
+const STATE_MAGIC: &[u8; 8] = b"BGCTRL02";
 
 /// The FMU's parameters as set (defaults: the paper's Table I, law 2).
 #[derive(Debug, Clone, PartialEq)]
@@ -144,7 +146,10 @@ pub struct RawParams {
     pub error_bound_orientation: f64,
     pub hold_initial_pose: bool,
     pub length_scale: f64,
+    pub mass_scale: f64,
     pub gravity: f64,
+    /// Joint-range check tolerance [rad]; < 0 turns the check off.
+    pub joint_limit_tolerance: f64,
     /// The `reference` input at `fmi3ExitInitializationMode`.
     pub reference: [f64; 6],
 }
@@ -170,7 +175,9 @@ impl Default for RawParams {
             error_bound_orientation: 0.0,
             hold_initial_pose: true,
             length_scale: 10.0,
+            mass_scale: 10.0,
             gravity: t.gravity,
+            joint_limit_tolerance: t.joint_limit_tol,
             reference: [0.0; 6],
         }
     }
@@ -228,7 +235,9 @@ impl RawParams {
             error_bound_orientation: v.f64(vr::ERROR_BOUND_ORIENTATION)?,
             hold_initial_pose: v.bool(vr::HOLD_INITIAL_POSE)?,
             length_scale: v.f64(vr::LENGTH_SCALE)?,
+            mass_scale: v.f64(vr::MASS_SCALE)?,
             gravity: v.f64(vr::GRAVITY)?,
+            joint_limit_tolerance: v.f64(vr::JOINT_LIMIT_TOLERANCE)?,
             reference: arr(v.f64s(vr::REFERENCE)?)?,
         })
     }
@@ -310,6 +319,13 @@ impl RawParams {
                 TorqueLimits::PerJoint { min: lo, max: hi }
             };
         p.gravity = self.gravity;
+        let jt = self.joint_limit_tolerance;
+        if jt.is_nan() {
+            return Err(ModelError::new(
+                "invalid parameter `joint_limit_tolerance` = NaN: give a tolerance in rad, or < 0 for no check".to_owned(),
+            ));
+        }
+        p.joint_limit_tol = if jt < 0.0 { f64::INFINITY } else { jt };
         p.reference = (!self.hold_initial_pose).then_some(self.reference);
         p.validate().map_err(param_error)?;
         let ls = self.length_scale;
@@ -318,8 +334,17 @@ impl RawParams {
                 "invalid parameter `length_scale` = {ls}: must be finite and > 0"
             )));
         }
-        let hand = HandModel::allegro(&HandConfig::paper_default(ls))
-            .map_err(|e| ModelError::new(format!("invalid parameter `length_scale`: {e}")))?;
+        let ms = self.mass_scale;
+        if !(ms.is_finite() && ms > 0.0) {
+            return Err(ModelError::new(format!(
+                "invalid parameter `mass_scale` = {ms}: must be finite and > 0"
+            )));
+        }
+        let mut cfg = HandConfig::paper_default(ls);
+        cfg.mass_scale = ms;
+        let hand = HandModel::allegro(&cfg).map_err(|e| {
+            ModelError::new(format!("invalid parameter `length_scale`/`mass_scale`: {e}"))
+        })?;
         if hand.n_fingers() != N || hand.n_joints() != M {
             return Err(ModelError::new(format!(
                 "hand model has n = {}, m = {}; this FMU is built for n = {N}, m = {M}",
@@ -348,7 +373,9 @@ impl RawParams {
         w.f64(self.error_bound_orientation);
         w.bool(self.hold_initial_pose);
         w.f64(self.length_scale);
+        w.f64(self.mass_scale);
         w.f64(self.gravity);
+        w.f64(self.joint_limit_tolerance);
         w.f64s(&self.reference);
     }
 
@@ -373,7 +400,9 @@ impl RawParams {
         p.error_bound_orientation = r.f64()?;
         p.hold_initial_pose = r.bool()?;
         p.length_scale = r.f64()?;
+        p.mass_scale = r.f64()?;
         p.gravity = r.f64()?;
+        p.joint_limit_tolerance = r.f64()?;
         r.f64s(&mut p.reference)?;
         Ok(p)
     }
@@ -1023,11 +1052,21 @@ impl FmuModel for BlindGraspController {
                 .unit("1")
                 .start_f64(&[d0.length_scale])
                 .description("Length scale of the controller's Allegro hand model (10 the paper's simulation, 1 the real hand)"),
+            Variable::float64("mass_scale", MASS_SCALE)
+                .parameter()
+                .unit("1")
+                .start_f64(&[d0.mass_scale])
+                .description("Link-mass scale of the controller's hand model (10 the paper's simulation, 1 the real hand); inertias scale by mass_scale * length_scale^2"),
             Variable::float64("gravity", GRAVITY)
                 .parameter()
                 .unit("m/s2")
                 .start_f64(&[d0.gravity])
                 .description("Gravity magnitude used with n_g for the gravity compensation g_hat"),
+            Variable::float64("joint_limit_tolerance", JOINT_LIMIT_TOLERANCE)
+                .parameter()
+                .unit("rad")
+                .start_f64(&[d0.joint_limit_tolerance])
+                .description("q outside the Allegro joint limits by more than this is rejected (status 21); < 0: no joint-range check (the paper's simulation has no joint limits)"),
         ];
         d
     }
@@ -1080,8 +1119,8 @@ impl FmuModel for BlindGraspController {
         let raw = RawParams::from_values(cx.values)?;
         self.configure(&raw)?;
         cx.log_event(&format!(
-            "controller configured: law {}, T_s = {} s, length scale {}",
-            raw.law, raw.sample_period, raw.length_scale
+            "controller configured: law {}, T_s = {} s, length scale {}, mass scale {}",
+            raw.law, raw.sample_period, raw.length_scale, raw.mass_scale
         ));
         self.write_outputs(cx.values, false)
     }
@@ -1220,7 +1259,7 @@ fn documentation() -> String {
 <li><code>joints_clock</code>: periodic (fixed, interval = <code>sample_period</code>, answered by fmi3GetIntervalDecimal/Fraction in Initialization Mode). At a tick set <code>q</code> and <code>n_g</code>, read <code>tau</code> (this tick's value), then call fmi3UpdateDiscreteStates, which commits the tick exactly once. Inputs changed after <code>tau</code> was read are handled by recomputing the tick from the committed state.</li>\n\
 <li><code>contacts_clock</code>: triggered. <code>p_fc</code> and <code>contact_valid</code> are latched at fmi3UpdateDiscreteStates and used by the following control ticks; a contacts tick in the same Event Mode as a joints tick is used by that tick. Before the first sample the contacts count as invalid (status 22).</li>\n\
 <li><code>tau_hold</code> and the diagnostics are readable in Step Mode; clocked variables are not (fmi3Error).</li>\n\
-<li>The controller's hand model is the nominal Allegro hand at <code>length_scale</code> (index, middle, thumb; n = 3, m = 9), in the palm frame P.</li>\n\
+<li>The controller's hand model is the nominal Allegro hand at <code>length_scale</code> and <code>mass_scale</code> (index, middle, thumb; n = 3, m = 9), in the palm frame P. Set both to 1 for the real hand.</li>\n\
 <li>FMU state: parameters, latched contacts, held outputs, tick count and the input record of every tick; a restore rebuilds the controller and replays the records (identical outputs).</li>\n</ul>\n");
     table.replacen("</body>", &format!("{s}</body>"), 1)
 }

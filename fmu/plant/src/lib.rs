@@ -551,7 +551,7 @@ impl FmuModel for HandObjectPlant {
             Variable::boolean("friction_enforced", FRICTION_ENFORCED)
                 .parameter()
                 .start(Start::Boolean(vec![false]))
-                .description("Coulomb cap on (contacts can slip); false = the paper's no-slip method (beta still reported). Overrides contact.friction_enforced"),
+                .description("true: compliant unilateral contacts with the Coulomb cap (contacts slip and open); false: the paper's method, touching contacts stay bonded (rigid rolling, no slip or separation; beta from the constraint forces). Overrides contact.friction_enforced"),
             Variable::float64("mu", MU)
                 .parameter()
                 .unit("1")
@@ -657,7 +657,7 @@ fn documentation() -> String {
     let notes = "<h2>Notes</h2>\n<ul>\n\
 <li>Co-Simulation without clocks; any communication step size. The scenario's RK4 substeps per sample period T_s become a maximum substep T_s/substeps.</li>\n\
 <li><code>scenario</code>: a built-in name (paper-sim, experiment-sphere, experiment-box) or a TOML file path. Built at instantiation with the start values and rebuilt in Initialization Mode / at fmi3ExitInitializationMode when a parameter changed; errors are fmi3Error with a log naming the file and field.</li>\n\
-<li>Overrides: <code>friction_enforced</code> (always applied; false = the paper's no-slip method), <code>mu</code> (&lt; 0 = scenario's), <code>disturbance</code> with <code>disturbance_override</code>, <code>contact_stiffness</code> (normal k_n; &lt;= 0 = scenario's), <code>substeps</code> (&lt;= 0 = scenario's).</li>\n\
+<li>Overrides: <code>friction_enforced</code> (always applied; false = the paper's method, bonded contacts), <code>mu</code> (&lt; 0 = scenario's), <code>disturbance</code> with <code>disturbance_override</code>, <code>contact_stiffness</code> (normal k_n; &lt;= 0 = scenario's), <code>substeps</code> (&lt;= 0 = scenario's).</li>\n\
 <li>Frames: q, p_fc (fingertip base frames F_i) and n_g (palm frame P) are what the controller needs; the scenario's paper frame only positions the grasp, gravity and the wrench.</li>\n\
 <li>FMU state: the full plant state, bit-exact.</li>\n</ul>\n";
     table.replacen("</body>", &format!("{notes}</body>"), 1)
