@@ -58,6 +58,9 @@ fn run(law: LawKind) -> Result<(f64, String), Box<dyn std::error::Error>> {
         Err(_) => Scenario::by_name("paper-sim")?,
     };
     let mut params = ControllerParams::table_i(law);
+    if let Ok(v) = std::env::var("PAPER_LINKED_EPSILON") {
+        params.epsilon = v.parse()?;
+    }
     if let Ok(v) = std::env::var("PAPER_LINKED_JOINT_TOL") {
         params.joint_limit_tol = v.parse()?;
     }

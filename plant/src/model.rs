@@ -703,13 +703,6 @@ impl PlantModel {
         self.refresh_inner(st, None)
     }
 
-    /// As [`PlantModel::refresh`] with the joint torques `u_Nm` acting (bonded contacts'
-    /// forces depend on them; compliant contacts' do not). Checks the length.
-    pub fn refresh_with_input(&self, st: &mut PlantState, u_Nm: &[f64]) -> Result<(), PlantError> {
-        self.check_vec("u", u_Nm)?;
-        self.refresh_inner(st, Some(u_Nm))
-    }
-
     fn refresh_inner(&self, st: &mut PlantState, u_in: Option<&[f64]>) -> Result<(), PlantError> {
         let mut x = std::mem::take(&mut st.sc.x);
         self.pack(st, &mut x);

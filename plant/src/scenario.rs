@@ -470,25 +470,11 @@ impl Scenario {
             }
         })?;
         let nj = model.n_joints();
-        // The initial grasp is the compliant equilibrium the IK solved for. Bonded
-        // contacts (the paper's method) have no force without an input, so their state
-        // at t = 0 reports the forces under the holding torques that kept that grasp
-        // before the controller takes over.
+        // The initial grasp is the compliant equilibrium the IK solved for, built and
+        // reported (t = 0, before any input) with compliant contacts whatever the
+        // contact mode: bonded contacts take over from the first step.
         let compliant = model.with_friction_enforced(true);
-        let mut initial = compliant.initial_state(&grasp.q, &vec![0.0; nj], grasp.object)?;
-        if !model.config().contact.friction_enforced {
-            let mut probe = initial.clone();
-            let mut hold = HoldingController::hold_state(
-                &compliant,
-                &mut probe,
-                file.hold.kp_Nm_per_rad,
-                file.hold.kd_Nms_per_rad,
-                file.hold.squeeze_scale,
-            )?;
-            let mut u = vec![0.0; nj];
-            hold.torques(&compliant, &mut probe, &mut u)?;
-            model.refresh_with_input(&mut initial, &u)?;
-        }
+        let initial = compliant.initial_state(&grasp.q, &vec![0.0; nj], grasp.object)?;
         let mut report = grasp.report;
         report.penetration_m = initial.reports.iter().map(|r| r.penetration_m).collect();
         report.normal_force_N = initial.reports.iter().map(|r| r.f_C_N.z).collect();

@@ -3,6 +3,7 @@
 #![allow(non_snake_case)]
 mod common;
 use common::*;
+use hand_object_plant::scenario::ScenarioFile;
 use hand_object_plant::*;
 use nalgebra::{Vector3, Vector6};
 
@@ -128,4 +129,51 @@ fn the_same_pull_opens_a_real_contact() {
         model.step(&mut st, &inp, 0.003).unwrap();
     }
     assert!(!st.reports[0].active);
+}
+
+/// On the Allegro paper grasp with bonded contacts and no gravity or load, joint
+/// torques that apply a pure internal force (a squeeze in the null space of the grasp
+/// map: equal and opposite along the line between two contacts) move nothing: the
+/// rigid hand-object system has only the object's six degrees of freedom, and an
+/// internal force does no work on them. This is why laws B and C, which satisfy (14)
+/// with different internal forces, give the same motion.
+#[test]
+fn internal_forces_do_not_move_a_bonded_allegro_grasp() {
+    let text = ScenarioFile::embedded("paper-sim")
+        .unwrap()
+        .replace("friction_enforced = true", "friction_enforced = false");
+    let sc = Scenario::from_toml(&text, "paper-sim-bonded").unwrap();
+    let mut cfg = sc.model.config().clone();
+    cfg.wrench.clear();
+    cfg.gravity_P_m_per_s2 = Vector3::zeros();
+    cfg.joint_damping_Nms_per_rad = 0.0;
+    let model = PlantModel::new(cfg, sc.model.hand().clone()).unwrap();
+    let mut st = sc.initial.clone();
+    st.qd.iter_mut().for_each(|v| *v = 0.0);
+    let p: Vec<Vector3<f64>> = st.reports.iter().map(|r| r.p_c_P_m).collect();
+    let o0 = st.object;
+    let mut max_move = 0.0f64;
+    for (a, b, k) in [(0, 1, 2.0), (0, 2, 1.0), (1, 2, 3.0)] {
+        let mut f = vec![Vector3::zeros(); 3];
+        let d = (p[b] - p[a]).normalize() * k;
+        f[a] = -d; // finger a pushes away from b into the object ...
+        f[b] = d; // ... and b away from a: a squeeze, sum and moment zero
+        let mut u = vec![0.0; 9];
+        model.jacobian_transpose_times(&mut st, &p, &f, &mut u).unwrap();
+        let mut s = st.clone();
+        let inp = PlantInput {
+            u_Nm: u,
+            w_extra_P: Vector6::zeros(),
+        };
+        for _ in 0..200 {
+            model.step(&mut s, &inp, 0.003).unwrap();
+        }
+        max_move = max_move.max((s.object.p_P_m - o0.p_P_m).norm());
+        let qd = s.qd.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+        assert!(qd < 1e-6, "pair ({a}, {b}): joint speed {qd}");
+        // the contacts carry the squeeze
+        let fc = s.reports[a].f_P_N;
+        assert!((fc - f[a]).norm() < 1e-6 * k, "pair ({a}, {b}): {fc:?} vs {:?}", f[a]);
+    }
+    assert!(max_move < 1e-6, "object moved {max_move} m");
 }

@@ -77,7 +77,7 @@ fn bad_scenario_files_are_rejected_naming_the_field() {
         ),
         (good.replace("shape = \"box\"", "shape = \"cone\""), "cone"),
         (
-            good.replace("substeps = 4", "substeps = 4\nmax_substep_s = 1e-4"),
+            good.replace("substeps = 8", "substeps = 8\nmax_substep_s = 1e-4"),
             "max_substep_s",
         ),
         (
