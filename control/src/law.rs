@@ -124,6 +124,11 @@ pub struct ControlCore {
     u_last: DVector<f64>,
     g_last: DVector<f64>,
     have_g_last: bool,
+    /// `SafeOutput::HoldLast` repeats `u_last` for at most this many safe ticks in a
+    /// row, then falls back to gravity compensation.
+    hold_limit_ticks: u64,
+    /// Consecutive ticks that emitted the safe output.
+    safe_run: u64,
     out: TickOutput,
 }
 
@@ -229,6 +234,8 @@ impl ControlCore {
             u_last: DVector::zeros(m),
             g_last: DVector::zeros(m),
             have_g_last: false,
+            hold_limit_ticks: hold_limit_ticks(params.hold_last_max_s, params.ts),
+            safe_run: 0,
             out: TickOutput {
                 u: DVector::zeros(m),
                 x: Vector6::zeros(),
@@ -289,6 +296,7 @@ impl ControlCore {
         self.pid.reset();
         self.u_last.fill(0.0);
         self.have_g_last = false;
+        self.safe_run = 0;
     }
 
     /// Rejects this tick with `err` and emits the safe output (state unchanged).
@@ -304,9 +312,11 @@ impl ControlCore {
     }
 
     fn emit_safe(&mut self, g_now: bool) {
-        match self.safe {
-            SafeOutput::HoldLast => self.out.u.copy_from(&self.u_last),
-            SafeOutput::GravityCompensation => {
+        let hold = self.safe == SafeOutput::HoldLast && self.safe_run < self.hold_limit_ticks;
+        self.safe_run = self.safe_run.saturating_add(1);
+        match (self.safe, hold) {
+            (SafeOutput::HoldLast, true) => self.out.u.copy_from(&self.u_last),
+            _ => {
                 if g_now || self.have_g_last {
                     self.out.u.copy_from(&self.g_last);
                 } else {
@@ -477,6 +487,7 @@ impl ControlCore {
             }
             diag.max_required_friction = beta;
             self.u_last.copy_from(&out.u);
+            self.safe_run = 0;
         } else {
             self.emit_safe(true);
         }
@@ -484,6 +495,15 @@ impl ControlCore {
         diag.tick_time_s = start.elapsed().as_secs_f64();
         self.out.diagnostics = diag;
         &self.out
+    }
+}
+
+/// Safe ticks in a row that `SafeOutput::HoldLast` may hold the last torque for.
+fn hold_limit_ticks(max_s: f64, ts: f64) -> u64 {
+    if max_s.is_infinite() {
+        u64::MAX
+    } else {
+        (max_s / ts + 1e-9).floor() as u64
     }
 }
 

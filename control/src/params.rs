@@ -66,6 +66,8 @@ pub enum SafeOutput {
     /// Repeat the last torque that came from a successful (Solved / relaxed) tick,
     /// clamped to the torque box; zero before the first successful tick. Default: it
     /// keeps the current squeeze, so a one-sample sensor glitch does not drop the object.
+    /// After `hold_last_max_s` of safe ticks in a row it falls back to
+    /// `GravityCompensation` (a lost object must not leave the fingers pushing).
     #[default]
     HoldLast,
     /// Gravity compensation only, u = clamp(ĝ): ĝ of this tick when it could be
@@ -118,6 +120,9 @@ pub struct ControllerParams {
     pub joint_limit_tol: f64,
     /// Output when the law cannot be computed.
     pub safe_output: SafeOutput,
+    /// Longest run of safe ticks [s] for which `SafeOutput::HoldLast` repeats the last
+    /// torque before it falls back to gravity compensation (∞: hold for ever).
+    pub hold_last_max_s: f64,
     /// QP solver settings.
     pub qp: QpSettings,
 }
@@ -144,6 +149,7 @@ impl Default for ControllerParams {
             tangent_rule: TangentRule::default(),
             joint_limit_tol: 0.05,
             safe_output: SafeOutput::HoldLast,
+            hold_last_max_s: 0.1,
             qp: QpSettings::default(),
         }
     }
@@ -254,6 +260,9 @@ impl ControllerParams {
                 "tangent_rule.switch_cos",
                 "must be in (0.5, 0.99)",
             ));
+        }
+        if self.hold_last_max_s.is_nan() || self.hold_last_max_s < 0.0 {
+            return Err(ParamError::invalid("hold_last_max_s", "must be ≥ 0 (∞: hold for ever)"));
         }
         if self.joint_limit_tol.is_nan() || self.joint_limit_tol < 0.0 {
             return Err(ParamError::invalid("joint_limit_tol", "must be ≥ 0"));

@@ -163,3 +163,55 @@ fn invalid_sensors_give_error_status_and_safe_output() {
     );
     assert_eq!(c.tick(&good).status, TickStatus::Solved);
 }
+
+/// `SafeOutput::HoldLast` keeps the last law torque through a short dropout
+/// (`hold_last_max_s`, 0.1 s = 33 ticks at 3 ms), then falls back to gravity
+/// compensation: a lost object must not leave the fingers pushing for ever. A valid
+/// tick restarts the count.
+#[test]
+fn hold_last_falls_back_to_gravity_compensation_after_its_time_limit() {
+    let h = hand(false, 1.0);
+    let p = ControllerParams::default();
+    assert_eq!(p.hold_last_max_s, 0.1);
+    let mut c = Controller::new(h.clone(), p).unwrap();
+    let good = pinch_sensors(&h, &h.nominal_q()).unwrap();
+    let u_law = c.tick(&good).u.clone();
+    let mut lost = good.clone();
+    lost.contact_valid[0] = false;
+    for k in 0..33 {
+        assert_eq!(c.tick(&lost).u, u_law, "tick {k} holds");
+    }
+    // the gravity compensation of the last valid tick (the fingers stay up, no squeeze)
+    let g = {
+        let mut free = Controller::new(
+            h.clone(),
+            ControllerParams {
+                safe_output: blind_grasp::SafeOutput::GravityCompensation,
+                ..ControllerParams::default()
+            },
+        )
+        .unwrap();
+        free.tick(&good);
+        free.tick(&lost).u.clone()
+    };
+    let u = c.tick(&lost).u.clone();
+    assert_eq!(u, g);
+    assert!((u.clone() - u_law.clone()).amax() > 1e-6);
+    // a valid tick restarts the count
+    let u_law2 = c.tick(&good).u.clone();
+    assert_eq!(c.tick(&lost).u, u_law2);
+    assert!((u_law2 - g).amax() > 1e-6);
+    // ∞ holds for ever
+    let mut c = Controller::new(
+        h.clone(),
+        ControllerParams {
+            hold_last_max_s: f64::INFINITY,
+            ..ControllerParams::default()
+        },
+    )
+    .unwrap();
+    let u_law = c.tick(&good).u.clone();
+    for _ in 0..1000 {
+        assert_eq!(c.tick(&lost).u, u_law);
+    }
+}

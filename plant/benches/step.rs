@@ -5,14 +5,19 @@ use hand_object_plant::*;
 use std::hint::black_box;
 
 fn bench(c: &mut Criterion) {
-    let sc = Scenario::by_name("paper-sim").unwrap();
+    // paper-sim with a 5 N squeeze: the joint-space holding controller keeps the box
+    // with it (the shipped 0.5 N is what the paper's law starts from).
+    let text = hand_object_plant::scenario::ScenarioFile::embedded("paper-sim")
+        .unwrap()
+        .replace("normal_force_N = 0.5", "normal_force_N = 5.0");
+    let sc = Scenario::from_toml(&text, "paper-sim-5N").unwrap();
     let dt = sc.file.sample_period_s;
     let mut hold = sc.holding_controller().unwrap();
     let mut inp = PlantInput::zeros(sc.model.n_joints());
     let mut st = sc.initial.clone();
     hold.torques(&sc.model, &mut st, &mut inp.u_Nm).unwrap();
     c.bench_function(
-        "paper-sim one 3 ms period (3 contacts, 4 RK4 substeps)",
+        "paper-sim one 3 ms period (3 contacts, 24 RK4 substeps)",
         |b| {
             b.iter(|| {
                 let mut s = sc.initial.clone();

@@ -8,7 +8,12 @@ use hand_object_plant::*;
 
 fn main() {
     let out = std::env::args().nth(1);
-    let sc = Scenario::by_name("paper-sim").unwrap();
+    // paper-sim with a 5 N squeeze: the joint-space holding controller keeps the box
+    // with it (the shipped 0.5 N is what the paper's law starts from).
+    let text = hand_object_plant::scenario::ScenarioFile::embedded("paper-sim")
+        .unwrap()
+        .replace("normal_force_N = 0.5", "normal_force_N = 5.0");
+    let sc = Scenario::from_toml(&text, "paper-sim-5N").unwrap();
     let dt = sc.file.sample_period_s;
     let mut h = sc.holding_controller().unwrap();
     let mut s = sc.initial.clone();

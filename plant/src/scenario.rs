@@ -154,12 +154,16 @@ pub enum WrenchSection {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(tag = "kind", rename_all = "snake_case", deny_unknown_fields)]
 pub enum IntegratorSection {
-    /// Exactly one of `substeps` (per sample period) and `max_substep_s`.
+    /// Exactly one of `substeps` (per sample period) and `max_substep_s`;
+    /// `bonded_substeps` (per sample period) replaces them when the contacts are
+    /// bonded (`friction_enforced = false`: no contact stiffness, far fewer needed).
     Rk4 {
         #[serde(default)]
         substeps: Option<usize>,
         #[serde(default)]
         max_substep_s: Option<f64>,
+        #[serde(default)]
+        bonded_substeps: Option<usize>,
     },
     Dp45 {
         rtol: f64,
@@ -346,12 +350,18 @@ impl ScenarioFile {
             .collect();
         let integrator = match self.integrator {
             IntegratorSection::Rk4 {
+                bonded_substeps: Some(n),
+                ..
+            } if !self.contact.friction_enforced => Integrator::Rk4Substeps(n),
+            IntegratorSection::Rk4 {
                 substeps: Some(n),
                 max_substep_s: None,
+                ..
             } => Integrator::Rk4Substeps(n),
             IntegratorSection::Rk4 {
                 substeps: None,
                 max_substep_s: Some(h),
+                ..
             } => Integrator::Rk4MaxSubstep(h),
             IntegratorSection::Rk4 { .. } => {
                 return Err(self.err(

@@ -72,12 +72,12 @@ fn bad_scenario_files_are_rejected_naming_the_field() {
         (good.replace("mu = 0.9", "mu = 0.9\nmuu = 1.0"), "muu"),
         (good.replace("mass_kg = 0.05", "mass_kg = -0.05"), "mass_kg"),
         (
-            good.replace("k_n_N_per_m = 3.0e4", "k_n_N_per_m = \"stiff\""),
+            good.replace("k_n_N_per_m = 1.0e6", "k_n_N_per_m = \"stiff\""),
             "k_n_N_per_m",
         ),
         (good.replace("shape = \"box\"", "shape = \"cone\""), "cone"),
         (
-            good.replace("substeps = 8", "substeps = 8\nmax_substep_s = 1e-4"),
+            good.replace("substeps = 24", "substeps = 24\nmax_substep_s = 1e-4"),
             "max_substep_s",
         ),
         (
@@ -177,9 +177,10 @@ fn fixed_step_rk4_agrees_with_the_dp45_reference_on_the_paper_scenario() {
         eb = eb.max((x.2 - y.2).abs());
     }
     println!(
-        "RK4 (4 x 0.75 ms) vs DP45 (rtol 1e-9): max position error {ep:.3e} m, orientation {er:.3e} rad, beta {eb:.3e}"
+        "RK4 (24 x 0.125 ms) vs DP45 (rtol 1e-9): max position error {ep:.3e} m, orientation {er:.3e} rad, beta {eb:.3e}"
     );
-    assert!(ep < 1e-5 && er < 1e-4 && eb < 1e-3);
+    // β is a ratio of stiff-spring forces (k = 1e6 N/m): looser than the pose
+    assert!(ep < 1e-5 && er < 1e-4 && eb < 1e-2);
 }
 
 #[test]
@@ -265,6 +266,7 @@ fn rolling_fingertip_contact_points_match_the_geometry() {
     f.integrator = IntegratorSection::Rk4 {
         substeps: Some(6),
         max_substep_s: None,
+        bonded_substeps: None,
     };
     let sc = Scenario::build(f, "p").unwrap();
     let mut cfg = sc.model.config().clone();

@@ -731,7 +731,7 @@ impl BlindGraspController {
                     if status::is_law_output(code) {
                         "the law's (fallback) output"
                     } else {
-                        "the safe output (last law torque, clamped; zero before the first)"
+                        "the safe output (last law torque, clamped; zero before the first; gravity compensation after 0.1 s)"
                     }
                 )));
                 self.episode = code;
@@ -1254,7 +1254,7 @@ fn documentation() -> String {
     for (c, t) in status::CODES {
         s.push_str(&format!("<tr><td>{c}</td><td>{t}</td></tr>\n"));
     }
-    s.push_str("</table>\n<p>Codes 0-2: tau is the law's output. Other codes: tau is the safe output (the last law torque, clamped to the torque box; zero before the first), never NaN; the first tick of each episode with a non-zero status is logged as a warning, the return to 0 as an event.</p>\n");
+    s.push_str("</table>\n<p>Codes 0-2: tau is the law's output. Other codes: tau is the safe output (the last law torque, clamped to the torque box; zero before the first; after 0.1 s of safe ticks in a row, gravity compensation only), never NaN; the first tick of each episode with a non-zero status is logged as a warning, the return to 0 as an event.</p>\n");
     s.push_str("<h2>Clocks and ticks</h2>\n<ul>\n\
 <li><code>joints_clock</code>: periodic (fixed, interval = <code>sample_period</code>, answered by fmi3GetIntervalDecimal/Fraction in Initialization Mode). At a tick set <code>q</code> and <code>n_g</code>, read <code>tau</code> (this tick's value), then call fmi3UpdateDiscreteStates, which commits the tick exactly once. Inputs changed after <code>tau</code> was read are handled by recomputing the tick from the committed state.</li>\n\
 <li><code>contacts_clock</code>: triggered. <code>p_fc</code> and <code>contact_valid</code> are latched at fmi3UpdateDiscreteStates and used by the following control ticks; a contacts tick in the same Event Mode as a joints tick is used by that tick. Before the first sample the contacts count as invalid (status 22).</li>\n\

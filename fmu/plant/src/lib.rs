@@ -208,8 +208,13 @@ fn apply_overrides(file: &mut ScenarioFile, key: &Key) {
     } else {
         match file.integrator {
             IntegratorSection::Rk4 {
+                bonded_substeps: Some(n),
+                ..
+            } if !key.friction_enforced && n >= 1 => Some(n),
+            IntegratorSection::Rk4 {
                 substeps: Some(n),
                 max_substep_s: None,
+                ..
             } if n >= 1 => Some(n),
             _ => None,
         }
@@ -221,6 +226,7 @@ fn apply_overrides(file: &mut ScenarioFile, key: &Key) {
         file.integrator = IntegratorSection::Rk4 {
             substeps: None,
             max_substep_s: Some(ts / n as f64),
+            bonded_substeps: None,
         };
     }
 }
