@@ -15,12 +15,14 @@ grasp-runner: co-simulation master for the BlindGraspController + HandObjectPlan
 
 USAGE:
   grasp-runner paper [--fmu-dir DIR] [--out DIR] [--t-end S] [--mu MU] [--scenario NAME]
-                     [--laws 0,1,2] [--friction off|on|both]
+                     [--laws 0,1,2] [--friction off|on|both] [--margin-study E,...|none]
                      [--set NAME=VALUE]... [--plant-set NAME=VALUE]...
       The paper scenario for the three laws, friction_enforced false and true:
       prints the table (per law and contact: max beta vs mu, time above mu, final
       position/orientation error, final object displacement), writes one CSV per run,
-      summary.{txt,csv}, fig6_errors*.svg and fig7_beta*.svg to --out.
+      summary.{txt,csv}, fig6_errors*.svg and fig7_beta*.svg to --out. With law 2,
+      also runs the proposed law with each --margin-study epsilon (default 1.5:
+      Theorem 2's margin that this plant needs).
       Defaults: --fmu-dir target/fmu --out out/paper --t-end 15 --scenario paper-sim;
       mu from --mu, else the plant's `mu` parameter if >= 0, else 0.9 (Table I);
       the controller's joint-range check off (--set joint_limit_tolerance=-1: the
@@ -120,6 +122,25 @@ fn cmd_paper(a: &mut Args) -> Result<()> {
                     .split(',')
                     .map(paper::parse_law)
                     .collect::<Result<_>>()?
+            }
+            "--margin-study" => {
+                let v = a.value(flag)?;
+                o.margin_study = if v == "none" {
+                    Vec::new()
+                } else {
+                    v.split(',')
+                        .map(|x| {
+                            x.parse::<f64>()
+                                .ok()
+                                .filter(|e| e.is_finite() && *e >= 0.0)
+                                .ok_or_else(|| {
+                                    RunnerError::Config(format!(
+                                        "--margin-study: epsilon values >= 0 or `none`, got {x:?}"
+                                    ))
+                                })
+                        })
+                        .collect::<Result<_>>()?
+                };
             }
             "--friction" => {
                 o.friction = match a.value(flag)? {

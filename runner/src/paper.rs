@@ -249,6 +249,9 @@ pub struct PaperOptions {
     pub friction: Vec<bool>,
     pub controller_overrides: Vec<(String, String)>,
     pub plant_overrides: Vec<(String, String)>,
+    /// Extra runs of the proposed law (when law 2 is run) with these friction margins
+    /// ε (Theorem 2: the margin that covers what happens between samples).
+    pub margin_study: Vec<f64>,
 }
 
 impl PaperOptions {
@@ -263,6 +266,7 @@ impl PaperOptions {
             friction: vec![false, true],
             controller_overrides: paper_controller_overrides(),
             plant_overrides: Vec::new(),
+            margin_study: vec![1.5],
         }
     }
 }
@@ -279,19 +283,30 @@ fn friction_tag(fe: bool) -> &'static str {
     if fe { "friction-enforced" } else { "no-slip" }
 }
 
-/// CSV file name of one paper-job run.
-pub fn run_csv_name(law: i64, friction_enforced: bool) -> String {
+/// CSV file name of one paper-job run (`epsilon`: a margin-study run of law 2).
+pub fn run_csv_name(law: i64, epsilon: Option<f64>, friction_enforced: bool) -> String {
     format!(
-        "law{law}-{}-{}.csv",
+        "law{law}-{}{}-{}.csv",
         law_name(law),
+        epsilon.map_or(String::new(), |e| format!("-eps{e}")),
         friction_tag(friction_enforced)
     )
+}
+
+/// "2 proposed" or, for a margin-study run, "2 proposed eps=1.5".
+pub fn run_label(law: i64, epsilon: Option<f64>) -> String {
+    match epsilon {
+        None => format!("{law} {}", law_name(law)),
+        Some(e) => format!("{law} {} eps={e}", law_name(law)),
+    }
 }
 
 /// One finished run of the paper job.
 #[derive(Debug)]
 pub struct PaperRun {
     pub law: i64,
+    /// The ε of a margin-study run (`None`: the FMU's ε, Table I's 0.3 for law 2).
+    pub epsilon: Option<f64>,
     pub friction_enforced: bool,
     /// Why the run stopped early (its recording ends there), if it did.
     pub failure: Option<String>,
@@ -309,15 +324,24 @@ pub fn paper_job(opts: &PaperOptions) -> Result<(Vec<PaperRun>, String)> {
     let mut failures = Vec::new();
     let mut mu_used = opts.mu;
     let mut mu_source = if opts.mu.is_some() { "--mu" } else { "" };
+    let mut cases: Vec<(i64, Option<f64>)> = opts.laws.iter().map(|&l| (l, None)).collect();
+    if opts.laws.contains(&2) {
+        cases.extend(opts.margin_study.iter().map(|&e| (2, Some(e))));
+    }
     for &fe in &opts.friction {
-        for &law in &opts.laws {
+        for &(law, eps) in &cases {
             let mut spec = RunSpec::new(&opts.fmu_dir);
             spec.law = Some(law);
             spec.scenario = opts.scenario.clone();
             spec.friction_enforced = Some(fe);
             spec.t_end = opts.t_end;
             spec.controller_overrides = opts.controller_overrides.clone();
+            if let Some(e) = eps {
+                spec.controller_overrides
+                    .push(("epsilon".to_owned(), e.to_string()));
+            }
             spec.plant_overrides = opts.plant_overrides.clone();
+            let name = run_label(law, eps);
             match run_pair_partial(&spec) {
                 Ok(out) if out.recording.n_rows() > 0 => {
                     if mu_used.is_none() {
@@ -326,23 +350,23 @@ pub fn paper_job(opts: &PaperOptions) -> Result<(Vec<PaperRun>, String)> {
                     }
                     let mu = mu_used.unwrap_or(PAPER_MU);
                     out.recording
-                        .write_csv(&opts.out_dir.join(run_csv_name(law, fe)))?;
+                        .write_csv(&opts.out_dir.join(run_csv_name(law, eps, fe)))?;
                     let summary = Summary::from_recording(&out.recording, mu)?;
                     eprintln!(
-                        "ran law {law} ({}), friction_enforced = {fe}: {:.2} s wall",
-                        law_name(law),
+                        "ran law {name}, friction_enforced = {fe}: {:.2} s wall",
                         out.wall_seconds
                     );
                     let failure = out.failure.as_ref().map(|e| {
                         let t_last = out.recording.column("time").and_then(|c| c.last().copied());
                         let msg =
                             format!("stopped after t = {:.3} s: {e}", t_last.unwrap_or(f64::NAN));
-                        eprintln!("law {law}, friction_enforced = {fe}: FAILED: {msg}");
-                        failures.push(format!("law {law}, friction_enforced = {fe}: {msg}"));
+                        eprintln!("law {name}, friction_enforced = {fe}: FAILED: {msg}");
+                        failures.push(format!("law {name}, friction_enforced = {fe}: {msg}"));
                         msg
                     });
                     runs.push(PaperRun {
                         law,
+                        epsilon: eps,
                         friction_enforced: fe,
                         failure,
                         recording: out.recording,
@@ -354,12 +378,12 @@ pub fn paper_job(opts: &PaperOptions) -> Result<(Vec<PaperRun>, String)> {
                     let e = out
                         .failure
                         .map_or("no tick recorded".to_owned(), |e| e.to_string());
-                    eprintln!("law {law}, friction_enforced = {fe}: FAILED: {e}");
-                    failures.push(format!("law {law}, friction_enforced = {fe}: {e}"));
+                    eprintln!("law {name}, friction_enforced = {fe}: FAILED: {e}");
+                    failures.push(format!("law {name}, friction_enforced = {fe}: {e}"));
                 }
                 Err(e) => {
-                    eprintln!("law {law}, friction_enforced = {fe}: FAILED: {e}");
-                    failures.push(format!("law {law}, friction_enforced = {fe}: {e}"));
+                    eprintln!("law {name}, friction_enforced = {fe}: FAILED: {e}");
+                    failures.push(format!("law {name}, friction_enforced = {fe}: {e}"));
                 }
             }
         }
@@ -436,7 +460,7 @@ pub fn format_table(runs: &[PaperRun], mu: f64, mu_source: &str, failures: &[Str
                     s,
                     "{:<22} {:>3} {:>9.4} {:>6} {:>10.3} {:>9} {:>12} {:>12} {:>12} {:>8}",
                     if i == 0 {
-                        format!("{} {}", r.law, law_name(r.law))
+                        run_label(r.law, r.epsilon)
                     } else {
                         String::new()
                     },
@@ -471,15 +495,16 @@ pub fn format_table(runs: &[PaperRun], mu: f64, mu_source: &str, failures: &[Str
 
 fn write_summary_csv(runs: &[PaperRun], path: &Path) -> Result<()> {
     let mut s = String::from(
-        "law,law_name,friction_enforced,contact,mu,max_beta,time_above_mu,first_above_mu,invalid_ticks,final_position_error,final_orientation_error,final_object_displacement,wall_seconds\n",
+        "law,law_name,epsilon_override,friction_enforced,contact,mu,max_beta,time_above_mu,first_above_mu,invalid_ticks,final_position_error,final_orientation_error,final_object_displacement,wall_seconds\n",
     );
     for r in runs {
         for (i, c) in r.summary.contacts.iter().enumerate() {
             let _ = writeln!(
                 s,
-                "{},{},{},{},{},{},{},{},{},{},{},{},{}",
+                "{},{},{},{},{},{},{},{},{},{},{},{},{},{}",
                 r.law,
                 law_name(r.law),
+                r.epsilon.map_or(String::new(), |e| e.to_string()),
                 r.friction_enforced,
                 i + 1,
                 r.summary.mu,
@@ -503,7 +528,7 @@ fn write_summary_csv(runs: &[PaperRun], path: &Path) -> Result<()> {
 pub fn write_figures(runs: &[PaperRun], fe: bool, mu: f64, out: &Path) -> Result<()> {
     let suffix = if fe { "_friction_enforced" } else { "" };
     let these: Vec<&PaperRun> = runs.iter().filter(|r| r.friction_enforced == fe).collect();
-    if let Some(r) = these.iter().find(|r| r.law == 2) {
+    if let Some(r) = these.iter().find(|r| r.law == 2 && r.epsilon.is_none()) {
         let t = r.recording.column("time").unwrap_or_default();
         let e = r.recording.array("controller.task_error");
         if e.len() >= 6 {
@@ -582,10 +607,9 @@ pub fn write_figures(runs: &[PaperRun], fe: bool, mu: f64, out: &Path) -> Result
             .min(4.0 * mu);
         f.panels.push(Panel {
             title: format!(
-                "({}) law {} {}",
+                "({}) law {}",
                 (b'a' + f.panels.len() as u8) as char,
-                r.law,
-                law_name(r.law)
+                run_label(r.law, r.epsilon)
             ),
             x_label: "time [s]".into(),
             y_label: "\u{3b2} = |f_t| / f_n".into(),
