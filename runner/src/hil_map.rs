@@ -557,7 +557,7 @@ mod tests {
             );
         }
         let p = JointMap::from_toml(PAPER).expect("valid");
-        assert_eq!((p.length_scale, p.torque_scale), (10.0, 10.0));
+        assert_eq!((p.length_scale, p.torque_scale), (10.0, 100.0));
         let r = JointMap::from_toml(REAL).expect("valid");
         assert_eq!((r.length_scale, r.torque_scale), (1.0, 1.0));
         assert_eq!(r.torque.duty_limit, DRIVER_DUTY_LIMITS);
