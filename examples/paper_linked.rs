@@ -108,19 +108,58 @@ fn run(law: LawKind) -> Result<(f64, String), Box<dyn std::error::Error>> {
                 st.qd.iter().fold(0.0f64, |a, x| a.max(x.abs()))
             );
         }
-        if std::env::var_os("PAPER_LINKED_TRACE3").is_some() && (k % 50 == 0 && k < 800 || k % 500 == 0) {
-            let zp: Vec<String> = (0..n).map(|i| format!("{:.2}/{:.2}/{:.2}", out.z[3*i], out.z[3*i+1], out.z[3*i+2])).collect();
-            let fz: Vec<String> = st.reports.iter().map(|r| format!("{:.2}/{:.2}/{:.2}", r.f_C_N.x, r.f_C_N.y, r.f_C_N.z)).collect();
-            eprintln!("t={:.2} {:?} e={:.4?}\n  plan {zp:?}\n  real {fz:?}", k as f64 * ts, out.status, out.e.as_slice());
+        if std::env::var_os("PAPER_LINKED_TRACE3").is_some()
+            && (k % 50 == 0 && k < 800 || k % 500 == 0)
+        {
+            let zp: Vec<String> = (0..n)
+                .map(|i| {
+                    format!(
+                        "{:.2}/{:.2}/{:.2}",
+                        out.z[3 * i],
+                        out.z[3 * i + 1],
+                        out.z[3 * i + 2]
+                    )
+                })
+                .collect();
+            let fz: Vec<String> = st
+                .reports
+                .iter()
+                .map(|r| format!("{:.2}/{:.2}/{:.2}", r.f_C_N.x, r.f_C_N.y, r.f_C_N.z))
+                .collect();
+            eprintln!(
+                "t={:.2} {:?} e={:.4?}\n  plan {zp:?}\n  real {fz:?}",
+                k as f64 * ts,
+                out.status,
+                out.e.as_slice()
+            );
         }
         input.u_Nm.copy_from_slice(out.u.as_slice());
         e_final.copy_from_slice(out.e.as_slice());
         model.step(&mut st, &input, ts)?;
         if std::env::var_os("PAPER_LINKED_QTRACE").is_some() && k % 100 == 0 {
-            eprintln!("t={:.2} q={:.2?} pen={:.2e} pco1={:.3?} pfc1={:.3?} anchor1={:.2e}", k as f64 * ts, st.q, st.reports[1].penetration_m, st.reports[1].p_co_O_m.as_slice(), st.reports[1].p_fc_F_m.as_slice(), st.contacts[1].anchor_O_m.norm());
+            eprintln!(
+                "t={:.2} q={:.2?} pen={:.2e} pco1={:.3?} pfc1={:.3?} anchor1={:.2e}",
+                k as f64 * ts,
+                st.q,
+                st.reports[1].penetration_m,
+                st.reports[1].p_co_O_m.as_slice(),
+                st.reports[1].p_fc_F_m.as_slice(),
+                st.contacts[1].anchor_O_m.norm()
+            );
         }
-        if std::env::var_os("PAPER_LINKED_BTRACE").is_some() && st.reports.iter().any(|r| r.beta > mu) {
-            eprintln!("t={:.3} beta={:.3?} fC={:.2?} e={:.4?}", (k + 1) as f64 * ts, st.reports.iter().map(|r| r.beta).collect::<Vec<_>>(), st.reports.iter().map(|r| r.f_C_N.as_slice().to_vec()).collect::<Vec<_>>(), out.e.as_slice());
+        if std::env::var_os("PAPER_LINKED_BTRACE").is_some()
+            && st.reports.iter().any(|r| r.beta > mu)
+        {
+            eprintln!(
+                "t={:.3} beta={:.3?} fC={:.2?} e={:.4?}",
+                (k + 1) as f64 * ts,
+                st.reports.iter().map(|r| r.beta).collect::<Vec<_>>(),
+                st.reports
+                    .iter()
+                    .map(|r| r.f_C_N.as_slice().to_vec())
+                    .collect::<Vec<_>>(),
+                out.e.as_slice()
+            );
         }
         for (i, r) in st.reports.iter().enumerate() {
             beta_max[i] = beta_max[i].max(r.beta);

@@ -262,7 +262,10 @@ impl ControllerParams {
             ));
         }
         if self.hold_last_max_s.is_nan() || self.hold_last_max_s < 0.0 {
-            return Err(ParamError::invalid("hold_last_max_s", "must be ≥ 0 (∞: hold for ever)"));
+            return Err(ParamError::invalid(
+                "hold_last_max_s",
+                "must be ≥ 0 (∞: hold for ever)",
+            ));
         }
         if self.joint_limit_tol.is_nan() || self.joint_limit_tol < 0.0 {
             return Err(ParamError::invalid("joint_limit_tol", "must be ≥ 0"));

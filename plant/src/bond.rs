@@ -111,9 +111,7 @@ pub(crate) fn solve(
                 continue;
             }
             let mut blk = match object {
-                Some(o) => {
-                    Matrix3::identity() * o.inv_mass - skew(&bi.r) * o.I_P_inv * skew(&bj.r)
-                }
+                Some(o) => Matrix3::identity() * o.inv_mass - skew(&bi.r) * o.I_P_inv * skew(&bj.r),
                 None => Matrix3::zeros(),
             };
             if i == j {

@@ -568,7 +568,8 @@ impl PlantModel {
             .and_then(|()| hand::bond_bias_accelerations(&self.hand, &x[..m], &x[m..2 * m], hs));
             for (i, bd) in hs.bonds.iter_mut().enumerate() {
                 if bd.on {
-                    let qdd_i = Vector3::new(qdd_free[3 * i], qdd_free[3 * i + 1], qdd_free[3 * i + 2]);
+                    let qdd_i =
+                        Vector3::new(qdd_free[3 * i], qdd_free[3 * i + 1], qdd_free[3 * i + 2]);
                     bd.a_free = bd.Jv * qdd_i + bd.bias;
                 }
             }
@@ -590,7 +591,12 @@ impl PlantModel {
                     I_P_inv,
                 })
             };
-            bond::solve(&mut hs.bonds, free.as_ref(), &mut hs.bond_k, &mut hs.bond_rhs)?;
+            bond::solve(
+                &mut hs.bonds,
+                free.as_ref(),
+                &mut hs.bond_k,
+                &mut hs.bond_rhs,
+            )?;
             for i in 0..self.n {
                 let bd = hs.bonds[i];
                 if !bd.on {
@@ -606,7 +612,8 @@ impl PlantModel {
                 if let Some(r) = reports.as_deref_mut() {
                     let (X_PF, c) = hand::finger_frame(&self.hand, &x[..m], hs, i);
                     let pr = proximity(&obj.shape, &p_o, &R, &c, self.r_tip);
-                    r[i] = self.report(i, &X_PF, &R, &p_o, &bd.p, &pr.n_P, &Fi, -pr.gap, &pr, false);
+                    r[i] =
+                        self.report(i, &X_PF, &R, &p_o, &bd.p, &pr.n_P, &Fi, -pr.gap, &pr, false);
                 }
             }
         }

@@ -38,7 +38,11 @@ fn bonds_conserve_momentum_and_hold_the_contacts() {
     let inp = PlantInput::zeros(9);
     for _ in 0..300 {
         model.step(&mut st, &inp, 0.003).unwrap();
-        assert!((momentum(&st) - p0).norm() < 1e-10, "{:?}", momentum(&st) - p0);
+        assert!(
+            (momentum(&st) - p0).norm() < 1e-10,
+            "{:?}",
+            momentum(&st) - p0
+        );
         assert!(st.reports.iter().all(|r| r.active));
     }
     // after the 5 ms Baumgarte transient, the contact points move together
@@ -80,13 +84,24 @@ fn bond_forces_carry_the_weight_of_a_held_object() {
         model.step(&mut st, &inp, 0.003).unwrap();
     }
     let total: Vector3<f64> = st.reports.iter().map(|r| r.f_P_N).sum();
-    assert!((total - Vector3::new(0.0, 0.0, w_o)).norm() < 1e-5, "{total:?}");
+    assert!(
+        (total - Vector3::new(0.0, 0.0, w_o)).norm() < 1e-5,
+        "{total:?}"
+    );
     for (i, r) in st.reports.iter().enumerate() {
-        assert!((r.f_C_N.z - push[i].abs()).abs() < 1e-5, "contact {i}: {:?}", r.f_C_N);
+        assert!(
+            (r.f_C_N.z - push[i].abs()).abs() < 1e-5,
+            "contact {i}: {:?}",
+            r.f_C_N
+        );
         let beta = lift[i] / push[i].abs();
         assert!((r.beta - beta).abs() < 1e-5, "contact {i}");
     }
-    assert!(st.object.v_P_m_per_s.norm() < 1e-4, "{:?}", st.object.v_P_m_per_s);
+    assert!(
+        st.object.v_P_m_per_s.norm() < 1e-4,
+        "{:?}",
+        st.object.v_P_m_per_s
+    );
 }
 
 /// A finger that pulls away stays bonded: the contact reports a pulling (negative)
@@ -159,7 +174,9 @@ fn internal_forces_do_not_move_a_bonded_allegro_grasp() {
         f[a] = -d; // finger a pushes away from b into the object ...
         f[b] = d; // ... and b away from a: a squeeze, sum and moment zero
         let mut u = vec![0.0; 9];
-        model.jacobian_transpose_times(&mut st, &p, &f, &mut u).unwrap();
+        model
+            .jacobian_transpose_times(&mut st, &p, &f, &mut u)
+            .unwrap();
         let mut s = st.clone();
         let inp = PlantInput {
             u_Nm: u,
@@ -173,7 +190,11 @@ fn internal_forces_do_not_move_a_bonded_allegro_grasp() {
         assert!(qd < 1e-6, "pair ({a}, {b}): joint speed {qd}");
         // the contacts carry the squeeze
         let fc = s.reports[a].f_P_N;
-        assert!((fc - f[a]).norm() < 1e-6 * k, "pair ({a}, {b}): {fc:?} vs {:?}", f[a]);
+        assert!(
+            (fc - f[a]).norm() < 1e-6 * k,
+            "pair ({a}, {b}): {fc:?} vs {:?}",
+            f[a]
+        );
     }
     assert!(max_move < 1e-6, "object moved {max_move} m");
 }

@@ -343,7 +343,9 @@ impl RawParams {
         let mut cfg = HandConfig::paper_default(ls);
         cfg.mass_scale = ms;
         let hand = HandModel::allegro(&cfg).map_err(|e| {
-            ModelError::new(format!("invalid parameter `length_scale`/`mass_scale`: {e}"))
+            ModelError::new(format!(
+                "invalid parameter `length_scale`/`mass_scale`: {e}"
+            ))
         })?;
         if hand.n_fingers() != N || hand.n_joints() != M {
             return Err(ModelError::new(format!(
