@@ -5,17 +5,21 @@
 //!
 //! It is the baseline the FMU co-simulation is timed against:
 //!
-//!     cargo run --release -p grasp-examples --example paper_linked -- [law] [repeats]
+//!     cargo run --release -p grasp-examples --example paper_linked -- [law] [repeats] [contacts]
 //!
 //! `law` is 0 (conventional-centroid), 1 (conventional-gfo) or 2 (proposed,
-//! default). Prints the wall time of each 15 s run, their median, the final task
+//! default); `contacts` is `bonded` (the paper's method, `friction_enforced =
+//! false`, default) or `enforced`. Prints the wall time of each 15 s run, their median, the final task
 //! error, the object displacement, and per contact the largest β and the time
 //! spent above μ.
 //!
+//! The controller is set as the paper job sets the FMU: Table I, the hand model at
+//! the scenario's length and mass scale, no joint-range check.
+//!
 //! Environment, for experiments: `PAPER_LINKED_SCENARIO` (a scenario TOML path
-//! instead of the built-in `paper-sim`), `PAPER_LINKED_MASS_SCALE` (the
-//! controller's hand-model mass scale, to match a scenario's `[hand] mass_scale`),
-//! `PAPER_LINKED_TRACE` / `PAPER_LINKED_TRACE2` (per-tick traces on stderr).
+//! instead of the built-in `paper-sim`), `PAPER_LINKED_EPSILON` (the proposed law's
+//! margin ε), `PAPER_LINKED_TRACE` / `PAPER_LINKED_TRACE2` (per-tick traces on
+//! stderr).
 
 use std::time::Instant;
 
@@ -32,10 +36,17 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         Some(other) => return Err(format!("law must be 0, 1 or 2, not {other:?}").into()),
     };
     let repeats: usize = args.next().map(|s| s.parse()).transpose()?.unwrap_or(5);
+    let friction_enforced = match args.next().as_deref() {
+        None | Some("bonded") | Some("false") => false,
+        Some("enforced") | Some("true") => true,
+        Some(other) => {
+            return Err(format!("contacts must be `bonded` or `enforced`, not {other:?}").into());
+        }
+    };
 
     let mut walls = Vec::with_capacity(repeats);
     for _ in 0..repeats {
-        let (wall, summary) = run(law)?;
+        let (wall, summary) = run(law, friction_enforced)?;
         println!("{wall:.4} s  {summary}");
         walls.push(wall);
     }
@@ -51,24 +62,26 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
 }
 
 /// One 15 s run; returns the wall time and a one-line summary.
-fn run(law: LawKind) -> Result<(f64, String), Box<dyn std::error::Error>> {
+fn run(law: LawKind, friction_enforced: bool) -> Result<(f64, String), Box<dyn std::error::Error>> {
     let start = Instant::now();
     let sc = match std::env::var("PAPER_LINKED_SCENARIO") {
         Ok(path) => Scenario::from_path(path)?,
         Err(_) => Scenario::by_name("paper-sim")?,
     };
+    // the plant FMU's `friction_enforced` parameter: rebuild with that contact model
+    let mut file = sc.file.clone();
+    file.contact.friction_enforced = friction_enforced;
+    let sc = Scenario::build(file, "paper-sim")?;
     let mut params = ControllerParams::table_i(law);
+    // the paper job's setting: no joint-range check (the paper's model has no limits)
+    params.joint_limit_tol = f64::INFINITY;
     if let Ok(v) = std::env::var("PAPER_LINKED_EPSILON") {
         params.epsilon = v.parse()?;
     }
-    if let Ok(v) = std::env::var("PAPER_LINKED_JOINT_TOL") {
-        params.joint_limit_tol = v.parse()?;
-    }
     let ts = params.ts;
-    let mut cfg = HandConfig::paper_default(10.0);
-    if let Ok(ms) = std::env::var("PAPER_LINKED_MASS_SCALE") {
-        cfg.mass_scale = ms.parse()?;
-    }
+    // the controller's nominal hand at the scenario's scales (as the FMU's defaults)
+    let mut cfg = HandConfig::paper_default(sc.file.hand.length_scale);
+    cfg.mass_scale = sc.file.hand.mass_scale;
     let hand = HandModel::allegro(&cfg)?;
     let mut ctrl = Controller::new(hand, params)?;
     let model = &sc.model;
@@ -108,59 +121,9 @@ fn run(law: LawKind) -> Result<(f64, String), Box<dyn std::error::Error>> {
                 st.qd.iter().fold(0.0f64, |a, x| a.max(x.abs()))
             );
         }
-        if std::env::var_os("PAPER_LINKED_TRACE3").is_some()
-            && (k % 50 == 0 && k < 800 || k % 500 == 0)
-        {
-            let zp: Vec<String> = (0..n)
-                .map(|i| {
-                    format!(
-                        "{:.2}/{:.2}/{:.2}",
-                        out.z[3 * i],
-                        out.z[3 * i + 1],
-                        out.z[3 * i + 2]
-                    )
-                })
-                .collect();
-            let fz: Vec<String> = st
-                .reports
-                .iter()
-                .map(|r| format!("{:.2}/{:.2}/{:.2}", r.f_C_N.x, r.f_C_N.y, r.f_C_N.z))
-                .collect();
-            eprintln!(
-                "t={:.2} {:?} e={:.4?}\n  plan {zp:?}\n  real {fz:?}",
-                k as f64 * ts,
-                out.status,
-                out.e.as_slice()
-            );
-        }
         input.u_Nm.copy_from_slice(out.u.as_slice());
         e_final.copy_from_slice(out.e.as_slice());
         model.step(&mut st, &input, ts)?;
-        if std::env::var_os("PAPER_LINKED_QTRACE").is_some() && k % 100 == 0 {
-            eprintln!(
-                "t={:.2} q={:.2?} pen={:.2e} pco1={:.3?} pfc1={:.3?} anchor1={:.2e}",
-                k as f64 * ts,
-                st.q,
-                st.reports[1].penetration_m,
-                st.reports[1].p_co_O_m.as_slice(),
-                st.reports[1].p_fc_F_m.as_slice(),
-                st.contacts[1].anchor_O_m.norm()
-            );
-        }
-        if std::env::var_os("PAPER_LINKED_BTRACE").is_some()
-            && st.reports.iter().any(|r| r.beta > mu)
-        {
-            eprintln!(
-                "t={:.3} beta={:.3?} fC={:.2?} e={:.4?}",
-                (k + 1) as f64 * ts,
-                st.reports.iter().map(|r| r.beta).collect::<Vec<_>>(),
-                st.reports
-                    .iter()
-                    .map(|r| r.f_C_N.as_slice().to_vec())
-                    .collect::<Vec<_>>(),
-                out.e.as_slice()
-            );
-        }
         for (i, r) in st.reports.iter().enumerate() {
             beta_max[i] = beta_max[i].max(r.beta);
             if r.beta > mu {

@@ -310,6 +310,9 @@ pub fn cmd_hil(argv: &[String]) -> Result<u8> {
         if fmu.has("length_scale") && !user_sets("length_scale") {
             overrides.push(("length_scale".to_owned(), map.length_scale.to_string()));
         }
+        if fmu.has("mass_scale") && !user_sets("mass_scale") {
+            overrides.push(("mass_scale".to_owned(), map.mass_scale.to_string()));
+        }
         if let Some(sc) = &scenario
             && fmu.has("gravity")
             && !user_sets("gravity")

@@ -14,6 +14,7 @@
 //!
 //! [scale]            # FMU model / real hand (the bus always carries real-hand values)
 //! length = 1.0       # p_fc(FMU) = length * p_fc(tactile frame)
+//! mass = 1.0         # the controller's hand-model link-mass scale (`mass_scale`)
 //! torque = 1.0       # tau(bus, N m) = tau(FMU) / torque
 //!
 //! [torque]           # allegro-can TorqueMap, bus N m
@@ -73,6 +74,8 @@ struct ScaleSection {
     #[serde(default = "one")]
     length: f64,
     #[serde(default = "one")]
+    mass: f64,
+    #[serde(default = "one")]
     torque: f64,
 }
 
@@ -80,6 +83,7 @@ impl Default for ScaleSection {
     fn default() -> Self {
         Self {
             length: 1.0,
+            mass: 1.0,
             torque: 1.0,
         }
     }
@@ -182,6 +186,8 @@ pub struct JointMap {
     pub fmu_contacts: Vec<usize>,
     /// FMU lengths / real-hand lengths (p_fc on the bus is real-hand sized).
     pub length_scale: f64,
+    /// Link-mass scale of the hand behind the bus (the controller's `mass_scale`).
+    pub mass_scale: f64,
     /// FMU torques / bus torques.
     pub torque_scale: f64,
     /// Clamps in N m and duty (bus units).
@@ -305,6 +311,7 @@ impl JointMap {
             *s = true;
         }
         let length_scale = finite_pos("scale.length", f.scale.length)?;
+        let mass_scale = finite_pos("scale.mass", f.scale.mass)?;
         let torque_scale = finite_pos("scale.torque", f.scale.torque)?;
         let max_nm = match &f.torque.max_nm {
             None => [MAX_TORQUE_NM; HAND_JOINTS],
@@ -348,6 +355,7 @@ impl JointMap {
             fmu_joints: f.fmu_joints,
             fmu_contacts: f.fmu_contacts,
             length_scale,
+            mass_scale,
             torque_scale,
             torque,
             locked,
@@ -403,6 +411,8 @@ pub struct ScenarioCheck {
     pub name: String,
     pub sample_period_s: f64,
     pub length_scale: f64,
+    /// `hand.mass_scale` (1 when the file leaves it out).
+    pub mass_scale: f64,
     pub gravity_m_per_s2: f64,
     /// Unit gravity direction in the palm frame: R_xyz(paper_frame.rpy) · direction.
     pub n_g_palm: [f64; 3],
@@ -493,6 +503,13 @@ impl ScenarioCheck {
         if ls <= 0.0 {
             return Err("`hand.length_scale` must be > 0".into());
         }
+        let ms = match v.get("hand").and_then(|h| h.get("mass_scale")) {
+            None => 1.0,
+            Some(_) => get_f64(&v, "hand.mass_scale")?,
+        };
+        if ms <= 0.0 {
+            return Err("`hand.mass_scale` must be > 0".into());
+        }
         let g = get_f64(&v, "gravity.acceleration_m_per_s2")?;
         if g < 0.0 {
             return Err("`gravity.acceleration_m_per_s2` must be >= 0".into());
@@ -506,6 +523,7 @@ impl ScenarioCheck {
             name,
             sample_period_s: ts,
             length_scale: ls,
+            mass_scale: ms,
             gravity_m_per_s2: g,
             n_g_palm: rot_xyz(rpy, dir),
         })
@@ -523,6 +541,12 @@ impl ScenarioCheck {
             return Err(RunnerError::Config(format!(
                 "scenario {}: hand.length_scale {} differs from the joint map's scale.length {}",
                 self.name, self.length_scale, map.length_scale
+            )));
+        }
+        if (self.mass_scale - map.mass_scale).abs() > 1e-9 * self.mass_scale {
+            return Err(RunnerError::Config(format!(
+                "scenario {}: hand.mass_scale {} differs from the joint map's scale.mass {}",
+                self.name, self.mass_scale, map.mass_scale
             )));
         }
         Ok(())
@@ -557,9 +581,15 @@ mod tests {
             );
         }
         let p = JointMap::from_toml(PAPER).expect("valid");
-        assert_eq!((p.length_scale, p.torque_scale), (10.0, 100.0));
+        assert_eq!(
+            (p.length_scale, p.mass_scale, p.torque_scale),
+            (10.0, 10.0, 100.0)
+        );
         let r = JointMap::from_toml(REAL).expect("valid");
-        assert_eq!((r.length_scale, r.torque_scale), (1.0, 1.0));
+        assert_eq!(
+            (r.length_scale, r.mass_scale, r.torque_scale),
+            (1.0, 1.0, 1.0)
+        );
         assert_eq!(r.torque.duty_limit, DRIVER_DUTY_LIMITS);
     }
 
@@ -624,8 +654,8 @@ mod tests {
         let mut out = [0.0; 16];
         let qd = [0.0; 16];
         m.hand_torques(&tau9, &q16, &qd, &mut out);
-        assert_eq!(out[12], 6.0 / 10.0);
-        assert_eq!(out[5], 4.0 / 10.0);
+        assert_eq!(out[12], 6.0 / 100.0);
+        assert_eq!(out[5], 4.0 / 100.0);
         let l3 = m.locked.iter().find(|l| l.joint == 3).expect("j3");
         assert!((out[3] - l3.kp * (45f64.to_radians() - 0.03)).abs() < 1e-12);
     }
@@ -634,7 +664,7 @@ mod tests {
     fn scenario_gravity_in_palm() {
         let s = ScenarioCheck::load("paper-sim").expect("scenario");
         assert_eq!(s.sample_period_s, 0.003);
-        assert_eq!(s.length_scale, 10.0);
+        assert_eq!((s.length_scale, s.mass_scale), (10.0, 10.0));
         let n = s.n_g_palm;
         assert!(((n[0] * n[0] + n[1] * n[1] + n[2] * n[2]).sqrt() - 1.0).abs() < 1e-12);
         // R_x(a) R_y(b) R_z(c) (0,0,-1) = -(third column)
@@ -648,6 +678,11 @@ mod tests {
         assert!(s.check(0.004, &m).is_err());
         let real = JointMap::from_toml(REAL).expect("valid");
         assert!(s.check(0.003, &real).is_err());
+        // the same lengths with the masses of another hand
+        let light =
+            JointMap::from_toml(&replace(PAPER, "mass = 10.0", "mass = 1.0")).expect("valid");
+        let e = s.check(0.003, &light).expect_err("mass scale differs");
+        assert!(e.to_string().contains("mass_scale"), "{e}");
         assert!(ScenarioCheck::from_toml("name = \"x\"\nsample_period_s = 0.003\n").is_err());
         assert!(ScenarioCheck::from_toml("not toml [").is_err());
     }

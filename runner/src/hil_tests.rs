@@ -248,7 +248,7 @@ impl Rig {
 #[test]
 fn handshake_mapping_tactile_and_safe_stop() {
     let mut rig = Rig::new();
-    let mut c = Mock::new(0.01);
+    let mut c = Mock::new(0.1);
     let r = rig.run(&mut c).unwrap();
     assert_eq!(r.stop, HilStop::Completed, "{:?} {:?}", r.stop, r.detail);
     assert_eq!(r.cycles, 100);
@@ -271,9 +271,9 @@ fn handshake_mapping_tactile_and_safe_stop() {
     let sets = rig.torque_sets();
     assert_eq!(sets.len(), 101);
     let first = sets[0];
-    // FMU joint k (tau = 0.01 (k+1) N m on the 10x model) -> bus tau / 10 -> duty
+    // FMU joint k (tau = 0.1 (k+1) N m on the 10x model) -> bus tau / torque_scale -> duty
     for (k, &j) in rig.map.fmu_joints.iter().enumerate() {
-        let want = (0.01 * (k as f64 + 1.0) / 10.0 * 1200.0).round() as i16;
+        let want = (0.1 * (k as f64 + 1.0) / rig.map.torque_scale * 1200.0).round() as i16;
         assert_eq!(first[j / 4][j % 4], want, "fmu joint {k} -> hand joint {j}");
     }
     // locked joints: PD towards their angle from counts (100, 200, 300, 400)
