@@ -75,9 +75,17 @@ fn fmi_crate_runs_paper_sim() {
         ("object_position", &po[..]),
         ("object_orientation", &quat[..]),
         ("contact_force", &f[..]),
-        ("required_friction", &beta[..]),
     ] {
         assert!(finite(v), "{name}: {v:?}");
+    }
+    // β is +∞ exactly where a (bonded, the default paper method) contact pulls
+    for i in 0..N {
+        assert!(
+            beta[i].is_finite() || (beta[i] == f64::INFINITY && f[3 * i + 2] <= 0.0),
+            "required_friction[{i}] = {} with f_n = {}",
+            beta[i],
+            f[3 * i + 2]
+        );
     }
     assert!((ng.iter().map(|x| x * x).sum::<f64>() - 1.0).abs() < 1e-12);
     assert!((quat.iter().map(|x| x * x).sum::<f64>() - 1.0).abs() < 1e-9);
