@@ -14,9 +14,9 @@ Criteria and tolerances:
   after t = 0, when the step disturbance hits).
 - gfo and proposed errors "coincide": max_t |e_gfo − e_prop| ≤ 2 % of max_t |e_prop|
   per component group (position, orientation).
-- friction enforced: the proposed law holds (all contacts valid at 15 s, mean
-  object speed over the last second below 1 mm/s, displacement below 10 cm and
-  below 1/5 of the centroid law's); the centroid law slips (some contact reports
+- friction enforced: the proposed law holds (all contacts valid at 15 s, no
+  contact slipping over the last 5 s, final displacement below 10 cm and below
+  1/5 of the centroid law's); the centroid law slips (some contact reports
   slipping) and drops the object (it moves more than 1 m).
 - the two masters agree: same columns, every value equal or within 1e-9·(1 + |x|)
   (both drive the same binaries through the same call sequence; identical
@@ -231,16 +231,15 @@ def _friction_enforced_case(fmus, epsilon):
     dp, dc = displacement(rp), displacement(rc)
     slip_p = rp["plant.slipping"].any(axis=1).mean()
     slip_c = rc["plant.slipping"].any(axis=1)
-    p, t = rp["plant.object_position"], rp["time"]
-    k1 = int(np.searchsorted(t, t[-1] - 1.0))
-    v_end = float(np.linalg.norm(p[-1] - p[k1]) / (t[-1] - t[k1]))  # mean over the last second
+    t = rp["time"]
+    late_slip = int(rp["plant.slipping"][t >= t[-1] - 5.0].any(axis=1).sum())
     held = bool(rp["plant.contact_valid"][-1].all())
     print(f"friction enforced, eps {epsilon}: proposed displacement {dp:.4g} m (slipping "
-          f"{100 * slip_p:.2f} % of ticks, final speed {v_end:.3g} m/s, contacts valid at the "
+          f"{100 * slip_p:.2f} % of ticks, {late_slip} in the last 5 s, contacts valid at the "
           f"end: {held}); centroid displacement {dc:.4g} m (slipping at {slip_c.sum()} ticks)")
     assert slip_c.any(), "centroid law should slip at some contact"
     assert dc > 1.0, f"centroid law should lose the object, moved {dc} m"
-    assert held and v_end < 1e-3, "proposed law should still hold the object at 15 s"
+    assert held and late_slip == 0, "proposed law should still hold the object, not slipping, at 15 s"
     assert dp < 0.1 and dp < 0.2 * dc, f"proposed law should hold the object, moved {dp} m"
 
 
