@@ -10,7 +10,7 @@
 use std::path::Path;
 
 use crate::error::{Result, RunnerError};
-use crate::fmu3::{Fmu3Cs, LoadOptions, Var, VarCausality, VarType};
+use crate::fmu3::{Fmu3Cs, LoadOptions, OutputReader, Var, VarCausality, VarType};
 use crate::hand::{HandDims, SensorSample, column_names};
 
 /// A discrete-time controller closed over a [`crate::hand::Hand`].
@@ -54,6 +54,7 @@ pub struct ControllerFmu {
     tau_last: Vec<f64>,
     /// Every output that is not clocked (readable in Step Mode), by value reference.
     outputs: Vec<Var>,
+    reader: OutputReader,
     in_event_mode: bool,
 }
 
@@ -134,6 +135,7 @@ impl ControllerFmu {
             tau,
             sample_period,
             tau_last: vec![0.0; dims.n_joints],
+            reader: OutputReader::new(&outputs),
             outputs,
             in_event_mode: false,
         })
@@ -213,11 +215,7 @@ impl SampledController for ControllerFmu {
 
     fn record(&mut self, out: &mut Vec<f64>) -> Result<()> {
         out.extend_from_slice(&self.tau_last);
-        for i in 0..self.outputs.len() {
-            let v = self.outputs[i];
-            self.fmu.get_as_f64(v, out)?;
-        }
-        Ok(())
+        self.reader.read(&mut self.fmu, out)
     }
 
     fn stop(&mut self) -> Result<()> {

@@ -10,7 +10,7 @@
 use std::path::Path;
 
 use crate::error::{Result, RunnerError};
-use crate::fmu3::{Fmu3Cs, LoadOptions, Var, VarCausality, VarType};
+use crate::fmu3::{Fmu3Cs, LoadOptions, OutputReader, Var, VarCausality, VarType};
 
 /// Sizes shared by controller and hand.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -107,6 +107,7 @@ pub struct PlantFmuHand {
     contact_valid: Var,
     /// Every numeric output, by value reference (recorded each tick).
     outputs: Vec<Var>,
+    reader: OutputReader,
     /// The `mu` parameter, read after initialisation.
     mu: Option<f64>,
 }
@@ -176,6 +177,7 @@ impl PlantFmuHand {
             n_g,
             p_fc,
             contact_valid,
+            reader: OutputReader::new(&outputs),
             outputs,
             mu: None,
         })
@@ -258,11 +260,7 @@ impl Hand for PlantFmuHand {
     }
 
     fn read_diagnostics(&mut self, out: &mut Vec<f64>) -> Result<()> {
-        for i in 0..self.outputs.len() {
-            let v = self.outputs[i];
-            self.fmu.get_as_f64(v, out)?;
-        }
-        Ok(())
+        self.reader.read(&mut self.fmu, out)
     }
 
     fn stop(&mut self) -> Result<()> {

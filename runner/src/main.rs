@@ -32,7 +32,8 @@ USAGE:
                    [--law N|NAME] [--scenario NAME] [--friction-enforced true|false]
                    [--t-end S] [--out FILE.csv] [--mu MU]
                    [--set NAME=VALUE]... [--plant-set NAME=VALUE]...
-      One run; writes the recording as CSV (default out/run.csv) and prints its summary.
+      One run; writes the recording as CSV (default out/run.csv; `--out none`: kept in
+      memory only) and prints its summary.
       --set sets a controller parameter, --plant-set a plant parameter (arrays:
       comma-separated, one value is broadcast). Command-line values override --config.
 
@@ -249,14 +250,21 @@ fn cmd_run(a: &mut Args) -> Result<()> {
         }
     }
     let result = paper::run_pair(&spec)?;
-    result.recording.write_csv(&out)?;
+    let write = out.as_os_str() != "none";
+    if write {
+        result.recording.write_csv(&out)?;
+    }
     let mu = mu.or(result.plant_mu).unwrap_or(paper::PAPER_MU);
     let s = Summary::from_recording(&result.recording, mu)?;
     println!(
         "{} ticks in {:.3} s wall -> {}",
         result.recording.n_rows(),
         result.wall_seconds,
-        out.display()
+        if write {
+            out.display().to_string()
+        } else {
+            "(not written)".to_owned()
+        }
     );
     for (i, c) in s.contacts.iter().enumerate() {
         println!(
