@@ -839,6 +839,40 @@ impl HandModel {
         }
     }
 
+    /// J̇_v q̇ of finger i: the acceleration [m/s²] of the material point of its distal
+    /// link at `p_P` when q̈ = 0 (the velocity-product part of the point's
+    /// acceleration), for the joint rates `qd` = q̇[3i..3i+3], at the q of the last
+    /// `forward_kinematics`. Joint j's axis z_j and origin o_j ride on the link
+    /// before it: ż_j = ω_{j−1} × z_j, ȯ_j = Σ_{k<j} z_k × (o_j − o_k) q̇_k, and
+    /// J̇_v q̇ = Σ_j (ż_j × (p − o_j) + z_j × (ṗ − ȯ_j)) q̇_j. NaN for a bad finger.
+    pub fn distal_point_bias_acceleration(
+        &self,
+        ws: &HandWorkspace,
+        finger: usize,
+        p_P: &Vector3<f64>,
+        qd: &[f64; 3],
+    ) -> Vector3<f64> {
+        let Some(st) = ws.states.get(finger).filter(|_| finger < self.n_fingers()) else {
+            return Vector3::repeat(f64::NAN);
+        };
+        let mut p_dot = Vector3::zeros();
+        for k in 0..3 {
+            p_dot += st.z[k].cross(&(p_P - st.o[k])) * qd[k];
+        }
+        let mut a = Vector3::zeros();
+        let mut w = Vector3::zeros(); // ω of the link before joint j
+        for j in 0..3 {
+            let z_dot = w.cross(&st.z[j]);
+            let mut o_dot = Vector3::zeros();
+            for k in 0..j {
+                o_dot += st.z[k].cross(&(st.o[j] - st.o[k])) * qd[k];
+            }
+            a += (z_dot.cross(&(p_P - st.o[j])) + st.z[j].cross(&(p_dot - o_dot))) * qd[j];
+            w += st.z[j] * qd[j];
+        }
+        a
+    }
+
     /// Resizes an output only if its shape is wrong (misuse; allocates once).
     fn ensure_vec(v: &mut DVector<f64>, m: usize) {
         if v.len() != m {

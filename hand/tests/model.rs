@@ -284,6 +284,54 @@ fn jacobians_match_finite_differences() {
     }
 }
 
+/// J̇_v q̇ of a distal material point against a central difference in time of its
+/// velocity J_v(q(t)) q̇ along q(t) = q + t q̇ (q̈ = 0).
+#[test]
+fn bias_acceleration_matches_the_time_derivative_of_the_point_velocity() {
+    for cfg in [
+        HandConfig::paper_default(1.0),
+        HandConfig::four_finger(10.0),
+    ] {
+        let m = model(&cfg);
+        let n = m.n_fingers();
+        let mut rng = Lcg(11);
+        for _ in 0..20 {
+            let q = rng.q(&m);
+            let qd = rng.v(3 * n, 3.0);
+            let ws = fk(&m, &q);
+            let h = 1e-5;
+            let at = |t: f64| {
+                let qt: Vec<f64> = q.iter().zip(&qd).map(|(a, b)| a + t * b).collect();
+                fk(&m, &qt)
+            };
+            let (wp, wm) = (at(h), at(-h));
+            for i in 0..n {
+                let p_F = m.p_ft_F(i) + Vector3::new(0.3, -0.2, 0.5) * m.fingertip_radius();
+                let qd_i = [qd[3 * i], qd[3 * i + 1], qd[3 * i + 2]];
+                let v = |w: &HandWorkspace| {
+                    let p = (w.frames[i].X_PF * nalgebra::Point3::from(p_F)).coords;
+                    let (mut Jv, mut Jw) = (Matrix3::zeros(), Matrix3::zeros());
+                    m.distal_point_jacobian(w, i, &p, &mut Jv, &mut Jw);
+                    Jv * Vector3::from(qd_i)
+                };
+                let fd = (v(&wp) - v(&wm)) / (2.0 * h);
+                let p = (ws.frames[i].X_PF * nalgebra::Point3::from(p_F)).coords;
+                let an = m.distal_point_bias_acceleration(&ws, i, &p, &qd_i);
+                assert!(
+                    (fd - an).norm() < 1e-6 * (1.0 + an.norm()),
+                    "finger {i}: {fd:?} vs {an:?}"
+                );
+            }
+        }
+        let ws = fk(&m, &rng.q(&m));
+        assert!(
+            m.distal_point_bias_acceleration(&ws, n, &Vector3::zeros(), &[1.0; 3])
+                .iter()
+                .all(|x| x.is_nan())
+        );
+    }
+}
+
 #[test]
 fn mass_matrix_symmetric_positive_definite() {
     for cfg in [

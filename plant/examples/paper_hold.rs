@@ -3,16 +3,27 @@
 //! (`valgrind --tool=callgrind`, `perf`). Prints the wall time, the final object
 //! position and a hash of the bits of every state along the run (a determinism and
 //! bit-identity fingerprint). With an argument `PATH`, writes the object position of
-//! every period to PATH (one line `t x y z`, full precision) for comparisons.
+//! every period to PATH (one line `t x y z`, full precision) for comparisons. With
+//! `PAPER_HOLD_BONDED=1`, the contacts are bonded (the paper's method,
+//! `friction_enforced = false`, 4 substeps) instead of compliant (24 substeps).
 use hand_object_plant::*;
 
 fn main() {
     let out = std::env::args().nth(1);
+    let bonded = std::env::var_os("PAPER_HOLD_BONDED").is_some();
     // paper-sim with a 5 N squeeze: the joint-space holding controller keeps the box
     // with it (the shipped 0.5 N is what the paper's law starts from).
     let text = hand_object_plant::scenario::ScenarioFile::embedded("paper-sim")
         .unwrap()
-        .replace("normal_force_N = 0.5", "normal_force_N = 5.0");
+        .replace("normal_force_N = 0.5", "normal_force_N = 5.0")
+        .replace(
+            "friction_enforced = true",
+            if bonded {
+                "friction_enforced = false"
+            } else {
+                "friction_enforced = true"
+            },
+        );
     let sc = Scenario::from_toml(&text, "paper-sim-5N").unwrap();
     let dt = sc.file.sample_period_s;
     let mut h = sc.holding_controller().unwrap();

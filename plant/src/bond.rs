@@ -41,13 +41,14 @@ pub const BAUMGARTE_RATE_PER_S: f64 = 200.0;
 pub(crate) struct Bond {
     /// The contact is bonded in this evaluation.
     pub on: bool,
-    /// Contact point in P and in the fingertip base frame F_i [m].
+    /// Contact point in P [m].
     pub p: Vector3<f64>,
-    pub p_F: Vector3<f64>,
     /// p − p_o [m].
     pub r: Vector3<f64>,
     /// Translational Jacobian of the distal link at p (3 × 3, finger i's joints).
     pub Jv: Matrix3<f64>,
+    /// (M_h,i + aI)⁻¹ J_vᵀ (joint accelerations per unit contact force).
+    pub MinvJt: Matrix3<f64>,
     /// J_v (M_h,i + aI)⁻¹ J_vᵀ [1/kg].
     pub A: Matrix3<f64>,
     /// J̇_v q̇ at the material point [m/s²].

@@ -77,10 +77,6 @@ pub(crate) struct HandScratch {
     pub ws: Option<HandWorkspace>,
     pub c: DVector<f64>,
     pub g: DVector<f64>,
-    /// Second workspace for the finite-difference bias accelerations of bonded contacts.
-    pub ws_fd: Option<HandWorkspace>,
-    /// q + h q̇ for `ws_fd` (length m).
-    pub q_fd: Vec<f64>,
     /// Contact-free joint accelerations and their torque copy (length m).
     pub qdd_free: Vec<f64>,
     pub tau_free: Vec<f64>,
@@ -101,11 +97,6 @@ impl HandScratch {
             },
             c: DVector::zeros(m),
             g: DVector::zeros(m),
-            ws_fd: match hand {
-                HandKind::Allegro(h) => Some(h.workspace()),
-                HandKind::PointFingers(_) => None,
-            },
-            q_fd: vec![0.0; m],
             qdd_free: vec![0.0; m],
             tau_free: vec![0.0; m],
             bonds: vec![crate::bond::Bond::default(); n],
@@ -129,43 +120,20 @@ pub(crate) fn finger_mass_block(
     M + Matrix3::identity() * armature
 }
 
-/// Step of the forward difference that gives J̇_v q̇ (s): small enough that the O(h)
-/// error is ~1e-7 relative at the joint speeds of a grasp, large enough that the
-/// difference of two Jacobians keeps ~9 significant digits.
-const FD_STEP_S: f64 = 1e-6;
-
 /// Bias accelerations J̇_v q̇ of the bonded contacts' material points (the point of the
-/// distal link at `bonds[i].p_F`), by a forward difference of J_v(q) q̇ along q̇, in
-/// `bonds[i].bias`. Needs [`kinematics`] at q first. Point fingers have J = I: zero.
-pub(crate) fn bond_bias_accelerations(
-    hand: &HandKind,
-    q: &[f64],
-    qd: &[f64],
-    hs: &mut HandScratch,
-) -> Result<(), PlantError> {
-    let HandKind::Allegro(h) = hand else {
-        for b in hs.bonds.iter_mut() {
-            b.bias = Vector3::zeros();
-        }
-        return Ok(());
-    };
-    for j in 0..q.len() {
-        hs.q_fd[j] = q[j] + FD_STEP_S * qd[j];
-    }
-    let ws_fd = hs.ws_fd.as_mut().expect("allegro workspace");
-    h.forward_kinematics(&hs.q_fd, ws_fd)?;
-    let mut Jv = Matrix3::zeros();
-    let mut Jw = Matrix3::zeros();
+/// distal link at `bonds[i].p`), in `bonds[i].bias`, at the q of the last
+/// [`kinematics`]. Point fingers have J = I: zero.
+pub(crate) fn bond_bias_accelerations(hand: &HandKind, qd: &[f64], hs: &mut HandScratch) {
+    let ws = hs.ws.as_ref();
     for (i, b) in hs.bonds.iter_mut().enumerate() {
-        if !b.on {
-            continue;
-        }
-        let p1 = ws_fd.frames[i].X_PF.transform_point(&b.p_F.into()).coords;
-        h.distal_point_jacobian(ws_fd, i, &p1, &mut Jv, &mut Jw);
-        let qd_i = Vector3::new(qd[3 * i], qd[3 * i + 1], qd[3 * i + 2]);
-        b.bias = (Jv - b.Jv) * qd_i / FD_STEP_S;
+        b.bias = match (hand, ws) {
+            (HandKind::Allegro(h), Some(ws)) if b.on => {
+                let qd_i = [qd[3 * i], qd[3 * i + 1], qd[3 * i + 2]];
+                h.distal_point_bias_acceleration(ws, i, &b.p, &qd_i)
+            }
+            _ => Vector3::zeros(),
+        };
     }
-    Ok(())
 }
 
 /// Forward kinematics into the scratch.

@@ -487,13 +487,14 @@ impl PlantModel {
                 let Minv = hand::finger_mass_block(&self.hand, hs, i, self.cfg.joint_armature_kgm2)
                     .try_inverse()
                     .ok_or(PlantError::Diverged("finger mass matrix singular"))?;
+                let MinvJt = Minv * Jv.transpose();
                 hs.bonds[i] = Bond {
                     on: true,
                     p,
-                    p_F: X_PF.inverse_transform_point(&p.into()).coords,
                     r: p - p_o,
                     Jv,
-                    A: Jv * Minv * Jv.transpose(),
+                    A: Jv * MinvJt,
+                    MinvJt,
                     v_rel,
                     e: R * s_O,
                     ..Bond::default()
@@ -564,8 +565,8 @@ impl PlantModel {
                 hs,
                 &mut tau_free,
                 &mut qdd_free,
-            )
-            .and_then(|()| hand::bond_bias_accelerations(&self.hand, &x[..m], &x[m..2 * m], hs));
+            );
+            hand::bond_bias_accelerations(&self.hand, &x[m..2 * m], hs);
             for (i, bd) in hs.bonds.iter_mut().enumerate() {
                 if bd.on {
                     let qdd_i =
@@ -628,16 +629,29 @@ impl PlantModel {
         // hand (2)
         let (head, rest) = dx.split_at_mut(m);
         head.copy_from_slice(&x[m..2 * m]);
-        hand::joint_accelerations(
-            &self.hand,
-            &x[m..2 * m],
-            &g_P,
-            self.cfg.joint_damping_Nms_per_rad,
-            self.cfg.joint_armature_kgm2,
-            hs,
-            tau,
-            &mut rest[..m],
-        )?;
+        if any_bond {
+            // every contact force is a bond force: q̈ = q̈_free − (M_h,i + aI)⁻¹ J_v,iᵀ f_i
+            rest[..m].copy_from_slice(&hs.qdd_free);
+            for (i, bd) in hs.bonds.iter().enumerate() {
+                if bd.on {
+                    let d = bd.MinvJt * bd.f;
+                    for k in 0..3 {
+                        rest[3 * i + k] -= d[k];
+                    }
+                }
+            }
+        } else {
+            hand::joint_accelerations(
+                &self.hand,
+                &x[m..2 * m],
+                &g_P,
+                self.cfg.joint_damping_Nms_per_rad,
+                self.cfg.joint_armature_kgm2,
+                hs,
+                tau,
+                &mut rest[..m],
+            )?;
+        }
 
         // object (3): Newton–Euler, ω in P
         let o = &mut dx[b..b + 13];
