@@ -25,7 +25,8 @@ done
 
 # The paper's simulation (Table I, 15 s) through the two FMUs, co-simulated by
 # the Rust runner (the `fmi` crate importer): the three laws, with the paper's
-# no-slip method (friction_enforced = false) and with real slip (true). Prints
+# method (friction_enforced = false: bonded contacts) and with real slip (true),
+# plus the proposed law with epsilon = 1.5 (the margin study). Prints
 # the table and writes CSVs, summary.{txt,csv} and the Fig. 6 / Fig. 7 style
 # SVG figures to OUT_DIR (default out/paper).
 OUT_DIR="${OUT_DIR:-$ROOT/out/paper}"

@@ -148,7 +148,8 @@ impl FingerSelection {
 pub struct HandConfig {
     /// Length scale factor (1 = real Allegro, 10 = the paper's simulation).
     pub length_scale: f64,
-    /// Mass scale factor (1 = masses kept, as in the paper's simulation).
+    /// Mass scale factor of the links (1 = the real hand's masses; the shipped
+    /// paper-sim scenario uses 10, see plant/README.md).
     pub mass_scale: f64,
     /// The fingers in contact order (contact i belongs to `fingers[i]`).
     pub fingers: Vec<FingerSelection>,
@@ -157,7 +158,7 @@ pub struct HandConfig {
 impl HandConfig {
     /// The paper's default: index, middle, thumb; {j0, j1, j2} on index and middle
     /// (j3 locked), {j12, j13, j14} on the thumb (j15 locked). Locked joints at the
-    /// home pose (j3 = 45°, j15 = 45°), masses kept.
+    /// home pose (j3 = 45°, j15 = 45°), masses kept (`mass_scale` 1).
     pub fn paper_default(length_scale: f64) -> Self {
         Self {
             length_scale,

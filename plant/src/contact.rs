@@ -14,8 +14,9 @@
 //!   anchor is return-mapped so that k_t s + d_t v_t = f_t. Below μ the tangential
 //!   motion is only elastic: no creep.
 //!
-//! With `friction_enforced = false` the cap is off (the paper's simulations, "not
-//! stopped if slip occurs"); β = ‖f_t‖/f_n is reported against μ either way.
+//! With `friction_enforced = false` touching contacts are bonded instead (`crate::bond`,
+//! the paper's simulations, "not stopped if slip occurs"); β = ‖f_t‖/f_n is reported
+//! against μ either way.
 
 use nalgebra::{Matrix3, Vector3};
 
@@ -24,7 +25,8 @@ use nalgebra::{Matrix3, Vector3};
 pub struct ContactParams {
     /// True friction coefficient μ of (1).
     pub mu: f64,
-    /// Coulomb cap on (true) or the paper's ideal no-slip method (false).
+    /// Coulomb cap on (true), or the paper's method (false): touching contacts are
+    /// bonded (`crate::bond`) and this model is not used for them.
     pub friction_enforced: bool,
     /// Normal stiffness k_n [N/m^e].
     pub k_n: f64,

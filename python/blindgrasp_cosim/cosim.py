@@ -77,7 +77,7 @@ class CoSimulation:
         The controller's ``law``: 0/"conventional-centroid", 1/"conventional-gfo",
         2/"proposed"; None = the FMU default.
     friction_enforced : bool or None
-        The plant's ``friction_enforced`` (False = the paper's no-slip method).
+        The plant's ``friction_enforced`` (False = the paper's method: bonded contacts, no slip or separation).
     controller_parameters, plant_parameters : dict
         Further parameters by name (scalars broadcast to arrays).
     parameters : dict

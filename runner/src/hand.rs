@@ -80,7 +80,7 @@ pub trait Hand {
 pub struct PlantConfig {
     /// `scenario` (a built-in name or a file path); `None` = the FMU's default.
     pub scenario: Option<String>,
-    /// `friction_enforced` (false = the paper's no-slip method); `None` = default.
+    /// `friction_enforced` (false = the paper's method, bonded contacts); `None` = default.
     pub friction_enforced: Option<bool>,
     /// Further parameter overrides by name, as text (see [`Fmu3Cs::set_from_str`]).
     pub overrides: Vec<(String, String)>,

@@ -424,7 +424,7 @@ pub fn format_table(runs: &[PaperRun], mu: f64, mu_source: &str, failures: &[Str
             if fe {
                 "Coulomb cap: slip is real"
             } else {
-                "the paper's no-slip method"
+                "the paper's method: bonded contacts, no slip"
             }
         );
         let _ = writeln!(
