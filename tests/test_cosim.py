@@ -12,8 +12,9 @@ Criteria and tolerances:
   over the last second they are no larger than over the second before.
 - "exceeds μ": max β > μ (centroid at contacts 1 and 2; gfo at any contact
   after t = 0, when the step disturbance hits).
-- gfo and proposed errors "coincide": max_t |e_gfo − e_prop| ≤ 2 % of max_t |e_prop|
-  per component group (position, orientation).
+- gfo and proposed errors "coincide": max |e_gfo − e_prop| ≤ 1 % of max |e_prop|
+  over the first 5 s and ≤ 15 % over the 15 s, per component group (position,
+  orientation); see that test for why the two bounds.
 - friction enforced: the proposed law holds (all contacts valid at 15 s, no
   contact slipping over the last 5 s, final displacement below 10 cm and below
   1/5 of the centroid law's); the centroid law slips (some contact reports
@@ -29,14 +30,15 @@ constraint forces, as in the paper's ode45 simulations; with `friction_enforced`
 true the contacts are compliant and unilateral and really slip. The hand is the 10×
 Allegro with lengths and masses ×10 (plant/README.md says why).
 
-KNOWN FAILURE (issue 5 stays open on this point): with ε = 0.3 the proposed law
+KNOWN FAILURE (a paper result that does not come out here): with ε = 0.3 the proposed law
 exceeds μ at contact 2 for 0.39 s, from the step at t = 0 to t ≈ 0.33 s and briefly
 near t = 1.05 s. At t = 0 the unknown 1.49 N (step plus the object's weight) reaches
 the contacts before any sample has seen it; the 0.05 kg box is far lighter than the
 fingers' reflected mass, so almost all of it passes through the contacts into the
-hand, and the 0.47 N minimum squeeze that ε = 0.3 guarantees cannot carry it. That
-test is xfail(strict=True). Theorem 2's remedy, a larger ε, is tested separately: with
-ε = 1.5 β stays below μ for all 15 s.
+hand, and the 0.47 N minimum squeeze that ε = 0.3 guarantees cannot carry it; with
+friction enforced the box then slips out. Those two tests are xfail(strict=True).
+Theorem 2's remedy, a larger ε, is tested separately: with ε = 1.5 β stays below μ
+for all 15 s, and with friction enforced the box is held.
 """
 
 import functools
