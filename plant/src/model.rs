@@ -721,17 +721,10 @@ impl PlantModel {
     /// Recomputes the contact reports (and modes) of `state` at its current time
     /// without advancing it (e.g. after editing the state).
     pub fn refresh(&self, st: &mut PlantState) -> Result<(), PlantError> {
-        self.refresh_inner(st, None)
-    }
-
-    fn refresh_inner(&self, st: &mut PlantState, u_in: Option<&[f64]>) -> Result<(), PlantError> {
         let mut x = std::mem::take(&mut st.sc.x);
         self.pack(st, &mut x);
-        let mut uz = std::mem::take(&mut st.sc.y); // scratch for u
+        let mut uz = std::mem::take(&mut st.sc.y); // scratch for u = 0
         uz.fill(0.0);
-        if let Some(u) = u_in {
-            uz[..self.m].copy_from_slice(u);
-        }
         for i in 0..self.n {
             st.sc.modes[i] = st.contacts[i].mode;
         }
