@@ -69,9 +69,7 @@ fn run(law: LawKind, friction_enforced: bool) -> Result<(f64, String), Box<dyn s
         Err(_) => Scenario::by_name("paper-sim")?,
     };
     // the plant FMU's `friction_enforced` parameter: rebuild with that contact model
-    let mut file = sc.file.clone();
-    file.contact.friction_enforced = friction_enforced;
-    let sc = Scenario::build(file, "paper-sim")?;
+    let sc = sc.with_friction_enforced(friction_enforced)?;
     let mut params = ControllerParams::table_i(law);
     // the paper job's setting: no joint-range check (the paper's model has no limits)
     params.joint_limit_tol = f64::INFINITY;

@@ -458,6 +458,16 @@ impl Scenario {
         Self::build(ScenarioFile::parse(text, label)?, label)
     }
 
+    /// The same scenario with the other contact model (the plant FMU's
+    /// `friction_enforced`): rebuilt from its file, so the integrator follows the
+    /// contact model (`integrator.bonded_substeps`).
+    pub fn with_friction_enforced(&self, on: bool) -> Result<Self, PlantError> {
+        let mut file = self.file.clone();
+        file.contact.friction_enforced = on;
+        let label = file.name.clone();
+        Self::build(file, &label)
+    }
+
     /// Builds from a parsed file: hand model, plant model, IK initial grasp.
     pub fn build(file: ScenarioFile, label: &str) -> Result<Self, PlantError> {
         let cfg = file.plant_config(label)?;

@@ -3,7 +3,6 @@
 #![allow(non_snake_case)]
 mod common;
 use common::*;
-use hand_object_plant::scenario::ScenarioFile;
 use hand_object_plant::*;
 use nalgebra::{Vector3, Vector6};
 
@@ -154,10 +153,13 @@ fn the_same_pull_opens_a_real_contact() {
 /// with different internal forces, give the same motion.
 #[test]
 fn internal_forces_do_not_move_a_bonded_allegro_grasp() {
-    let text = ScenarioFile::embedded("paper-sim")
+    let sc = Scenario::by_name("paper-sim")
         .unwrap()
-        .replace("friction_enforced = true", "friction_enforced = false");
-    let sc = Scenario::from_toml(&text, "paper-sim-bonded").unwrap();
+        .with_friction_enforced(false)
+        .unwrap();
+    assert!(!sc.model.config().contact.friction_enforced);
+    // rebuilt from the file: the bonded integrator of paper-sim
+    assert_eq!(sc.model.config().integrator, Integrator::Rk4Substeps(4));
     let mut cfg = sc.model.config().clone();
     cfg.wrench.clear();
     cfg.gravity_P_m_per_s2 = Vector3::zeros();

@@ -233,10 +233,11 @@ fn table_i_derivative_term_needs_task_inertia_above_kd_ts_over_2() {
 /// at the origin.
 #[test]
 fn no_load_closed_loop_is_stable_on_the_paper_hand() {
-    let text = ScenarioFile::embedded("paper-sim")
+    let sc = Scenario::by_name("paper-sim")
         .unwrap()
-        .replace("friction_enforced = true", "friction_enforced = false");
-    let sc = Scenario::from_toml(&text, "paper-sim-bonded").unwrap();
+        .with_friction_enforced(false)
+        .unwrap();
+    assert!(!sc.model.config().contact.friction_enforced);
     let mut cfg = sc.model.config().clone();
     cfg.wrench.clear();
     let w = -cfg.gravity_P_m_per_s2 * cfg.object.mass_kg;
