@@ -4,7 +4,7 @@ use hand_model::{HandModel, HandSensors, HandWorkspace};
 use nalgebra::{DMatrix, DVector, Point3, Vector3, Vector6};
 
 use crate::error::{InputError, ParamError};
-use crate::law::{ControlCore, GraspSample, TickOutput};
+use crate::law::{ControlCore, ControllerState, GraspSample, TickOutput};
 use crate::params::ControllerParams;
 
 /// The blind-grasping controller on the hand model's estimates (Ĵ_h, ĝ).
@@ -99,6 +99,18 @@ impl Controller {
     pub fn output(&self) -> &TickOutput {
         self.core.output()
     }
+    /// The state the next tick depends on (plain data; see [`ControllerState`]).
+    pub fn state(&self) -> &ControllerState {
+        self.core.state()
+    }
+    /// Replaces the controller's own state (checked against the law's size).
+    pub fn set_state(&mut self, st: &ControllerState) -> Result<(), ParamError> {
+        self.core.set_state(st)
+    }
+    /// The state before the first tick.
+    pub fn initial_state(&self) -> ControllerState {
+        self.core.law().initial_state()
+    }
 
     fn prepare(&mut self, s: &HandSensors) -> Result<(), InputError> {
         let (n, m) = (self.core.n(), self.core.m());
@@ -164,5 +176,26 @@ impl Controller {
             g_hat: &self.g,
         };
         self.core.step(&sample)
+    }
+
+    /// Rejects a tick on an external state `st` with `err`: the safe output.
+    pub fn reject_with(&mut self, st: &mut ControllerState, err: InputError) -> &TickOutput {
+        self.core.parts_mut().0.reject(st, err)
+    }
+
+    /// One control tick on an external state `st` (the controller's own state is not
+    /// touched): the form for a host that saves and restores the state itself.
+    pub fn tick_with(&mut self, st: &mut ControllerState, sensors: &HandSensors) -> &TickOutput {
+        if let Err(e) = self.prepare(sensors) {
+            return self.core.parts_mut().0.reject(st, e);
+        }
+        let sample = GraspSample {
+            p_t: &self.p_t,
+            p_c: &self.p_c,
+            J_h: &self.J_h,
+            g_hat: &self.g,
+        };
+        let (law, _) = self.core.parts_mut();
+        law.step(st, &sample)
     }
 }

@@ -13,7 +13,7 @@ use crate::error::{InputError, ParamError};
 use crate::friction::required_friction;
 use crate::geometry::{TangentRule, contact_frame, manipulation_matrix, task_frame};
 use crate::params::{ControllerParams, LawKind, SafeOutput};
-use crate::pid::Pid;
+use crate::pid::{Pid, PidState};
 use crate::qp::{GfoSpec, GraspForceQp, QpFailure, QpReport, QpStatus};
 
 /// One tick's geometric inputs, all in the palm frame P.
@@ -102,8 +102,134 @@ pub struct TickOutput {
     pub diagnostics: Diagnostics,
 }
 
-/// The control law on pure-math inputs. Built once; `step` allocates nothing.
-pub struct ControlCore {
+/// Warm start of the grasp-force QP (20) carried from tick to tick (e.g. the
+/// active set of an active-set solver). Part of [`ControllerState`]; empty while the
+/// QP (clarabel, interior point) starts every tick cold.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize, serde::Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct QpWarmStart {}
+
+/// Everything the next tick of the law depends on, as plain data: the PID state of
+/// (12), the reference r, the last law torque and the last ĝ (safe output), the
+/// safe-run counter, the QP warm start. Constant size (m numbers for each torque
+/// vector), serde-serialisable, no history. Scratch buffers live in [`ControlLaw`].
+#[derive(Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ControllerState {
+    /// Σ e and e_{k−1} of (12).
+    pub pid: PidState,
+    /// r = (p_a [m], γ_a [rad]); `None` until latched (hold-initial-pose mode).
+    pub reference: Option<[f64; 6]>,
+    /// The last law torque u [N·m] (m), held by `SafeOutput::HoldLast`.
+    pub u_last: Vec<f64>,
+    /// The last ĝ [N·m] (m), the gravity-compensation safe output.
+    pub g_last: Vec<f64>,
+    /// Whether `g_last` holds a ĝ yet.
+    pub have_g_last: bool,
+    /// Consecutive ticks that emitted the safe output.
+    pub safe_run: u64,
+    /// QP warm start carried between ticks.
+    pub qp_warm: QpWarmStart,
+}
+
+impl Clone for ControllerState {
+    fn clone(&self) -> Self {
+        ControllerState {
+            pid: self.pid,
+            reference: self.reference,
+            u_last: self.u_last.clone(),
+            g_last: self.g_last.clone(),
+            have_g_last: self.have_g_last,
+            safe_run: self.safe_run,
+            qp_warm: self.qp_warm,
+        }
+    }
+    /// Reuses the vectors' storage (no allocation when the sizes match).
+    fn clone_from(&mut self, o: &Self) {
+        self.pid = o.pid;
+        self.reference = o.reference;
+        self.u_last.clone_from(&o.u_last);
+        self.g_last.clone_from(&o.g_last);
+        self.have_g_last = o.have_g_last;
+        self.safe_run = o.safe_run;
+        self.qp_warm = o.qp_warm;
+    }
+}
+
+impl ControllerState {
+    /// The state of a law for m joints before its first tick, with an optional
+    /// reference.
+    pub fn initial(m: usize, reference: Option<[f64; 6]>) -> Self {
+        ControllerState {
+            pid: PidState::default(),
+            reference,
+            u_last: vec![0.0; m],
+            g_last: vec![0.0; m],
+            have_g_last: false,
+            safe_run: 0,
+            qp_warm: QpWarmStart::default(),
+        }
+    }
+
+    /// The reference r, `None` until latched.
+    pub fn reference(&self) -> Option<Vector6<f64>> {
+        self.reference.map(Vector6::from)
+    }
+
+    /// Sets a piecewise-constant reference r = (p, γ). The PID state is kept (a step in
+    /// r gives the derivative kick of (12), as in the paper).
+    pub fn set_reference(&mut self, r: Vector6<f64>) -> Result<(), ParamError> {
+        if !r.iter().all(|v| v.is_finite()) {
+            return Err(ParamError::invalid("reference", "must be finite"));
+        }
+        self.reference = Some(r.into());
+        Ok(())
+    }
+
+    /// Re-latches r = x at the next valid tick ("hold the current pose").
+    pub fn hold_next_pose(&mut self) {
+        self.reference = None;
+    }
+
+    /// Clears the PID state (sum, previous error) and the held torque.
+    pub fn reset(&mut self) {
+        self.pid.reset();
+        self.u_last.fill(0.0);
+        self.have_g_last = false;
+        self.safe_run = 0;
+    }
+
+    /// Checks that the state fits a law with m joints and holds finite numbers where
+    /// the law needs them (a restored state is checked before use).
+    pub fn validate(&self, m: usize) -> Result<(), ParamError> {
+        if self.u_last.len() != m || self.g_last.len() != m {
+            return Err(ParamError::Size(format!(
+                "controller state has {} / {} torques, the law m = {m}",
+                self.u_last.len(),
+                self.g_last.len()
+            )));
+        }
+        let fin = |v: &[f64]| v.iter().all(|x| x.is_finite());
+        if !fin(&self.pid.sum)
+            || !self.pid.prev.is_none_or(|p| fin(&p))
+            || !self.reference.is_none_or(|r| fin(&r))
+            || !fin(&self.u_last)
+            || !fin(&self.g_last)
+        {
+            return Err(ParamError::invalid(
+                "controller state",
+                "non-finite PID sum, error, reference or torque",
+            ));
+        }
+        Ok(())
+    }
+}
+
+/// The control law on pure-math inputs: everything built once from the parameters
+/// (gains, limits, the QP solver) plus per-tick scratch; the tick
+/// [`ControlLaw::step`] reads and writes a [`ControllerState`]. `step` allocates
+/// nothing.
+pub struct ControlLaw {
     law: LawKind,
     n: usize,
     m: usize,
@@ -116,30 +242,120 @@ pub struct ControlCore {
     tau_max: Vec<f64>,
     jh_mask: DMatrix<bool>,
     pid: Pid,
-    reference: Option<Vector6<f64>>,
+    initial_reference: Option<[f64; 6]>,
     qp: Option<GraspForceQp>,
     R_pc: Vec<Matrix3<f64>>,
     ident: Vec<Matrix3<f64>>,
     W: DMatrix<f64>,
-    u_last: DVector<f64>,
-    g_last: DVector<f64>,
-    have_g_last: bool,
     /// `SafeOutput::HoldLast` repeats `u_last` for at most this many safe ticks in a
     /// row, then falls back to gravity compensation.
     hold_limit_ticks: u64,
-    /// Consecutive ticks that emitted the safe output.
-    safe_run: u64,
     out: TickOutput,
+}
+
+impl std::fmt::Debug for ControlLaw {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("ControlLaw")
+            .field("law", &self.law)
+            .field("n", &self.n)
+            .field("m", &self.m)
+            .finish_non_exhaustive()
+    }
+}
+
+/// A [`ControlLaw`] with its own [`ControllerState`] (the convenient form when the
+/// state need not be saved separately).
+pub struct ControlCore {
+    law: ControlLaw,
+    state: ControllerState,
 }
 
 impl std::fmt::Debug for ControlCore {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         f.debug_struct("ControlCore")
-            .field("law", &self.law)
-            .field("n", &self.n)
-            .field("m", &self.m)
-            .field("reference", &self.reference)
+            .field("law", &self.law.law)
+            .field("n", &self.law.n)
+            .field("m", &self.law.m)
+            .field("reference", &self.state.reference)
             .finish_non_exhaustive()
+    }
+}
+
+impl ControlCore {
+    /// Builds the law (see [`ControlLaw::new`]) and its initial state.
+    pub fn new(
+        params: &ControllerParams,
+        n: usize,
+        m: usize,
+        jh_mask: Option<DMatrix<bool>>,
+        fingertip_radius: f64,
+    ) -> Result<Self, ParamError> {
+        let law = ControlLaw::new(params, n, m, jh_mask, fingertip_radius)?;
+        let state = law.initial_state();
+        Ok(ControlCore { law, state })
+    }
+    /// The constant law.
+    pub fn law(&self) -> &ControlLaw {
+        &self.law
+    }
+    /// The law's state (what a save/restore keeps).
+    pub fn state(&self) -> &ControllerState {
+        &self.state
+    }
+    /// Replaces the state (checked against the law's size).
+    pub fn set_state(&mut self, st: &ControllerState) -> Result<(), ParamError> {
+        st.validate(self.law.m)?;
+        self.state.clone_from(st);
+        Ok(())
+    }
+    /// The law and its state, split (to tick on another state).
+    pub fn parts_mut(&mut self) -> (&mut ControlLaw, &mut ControllerState) {
+        (&mut self.law, &mut self.state)
+    }
+    /// Number of contacts n.
+    pub fn n(&self) -> usize {
+        self.law.n
+    }
+    /// Number of joints m.
+    pub fn m(&self) -> usize {
+        self.law.m
+    }
+    /// The last output.
+    pub fn output(&self) -> &TickOutput {
+        &self.law.out
+    }
+    /// The grasp-force QP (laws B/C).
+    pub fn qp(&self) -> Option<&GraspForceQp> {
+        self.law.qp.as_ref()
+    }
+    /// Mutable access to the QP (e.g. for allocation accounting in tests).
+    #[doc(hidden)]
+    pub fn qp_mut(&mut self) -> Option<&mut GraspForceQp> {
+        self.law.qp.as_mut()
+    }
+    /// The current reference, `None` until latched (hold-initial-pose mode).
+    pub fn reference(&self) -> Option<Vector6<f64>> {
+        self.state.reference()
+    }
+    /// See [`ControllerState::set_reference`].
+    pub fn set_reference(&mut self, r: Vector6<f64>) -> Result<(), ParamError> {
+        self.state.set_reference(r)
+    }
+    /// See [`ControllerState::hold_next_pose`].
+    pub fn hold_next_pose(&mut self) {
+        self.state.hold_next_pose();
+    }
+    /// See [`ControllerState::reset`].
+    pub fn reset(&mut self) {
+        self.state.reset();
+    }
+    /// Rejects this tick with `err` and emits the safe output.
+    pub fn reject(&mut self, err: InputError) -> &TickOutput {
+        self.law.reject(&mut self.state, err)
+    }
+    /// One control tick on a grasp sample (see [`ControlLaw::step`]).
+    pub fn step(&mut self, s: &GraspSample<'_>) -> &TickOutput {
+        self.law.step(&mut self.state, s)
     }
 }
 
@@ -153,7 +369,7 @@ fn wrap_angle(a: f64) -> f64 {
     }
 }
 
-impl ControlCore {
+impl ControlLaw {
     /// Builds the law for n contacts and m joints (n ≥ 3, m = 3n). `jh_mask` is the
     /// structural pattern of Ĵ_h (3n × m; `None` = dense), `fingertip_radius` the
     /// hemisphere radius [m].
@@ -226,16 +442,12 @@ impl ControlCore {
             tau_max,
             jh_mask,
             pid,
-            reference: params.reference.map(|r| Vector6::from_column_slice(&r)),
+            initial_reference: params.reference,
             qp,
             R_pc: vec![Matrix3::identity(); n],
             ident: vec![Matrix3::identity(); n],
             W: DMatrix::zeros(6, 3 * n),
-            u_last: DVector::zeros(m),
-            g_last: DVector::zeros(m),
-            have_g_last: false,
             hold_limit_ticks: hold_limit_ticks(params.hold_last_max_s, params.ts),
-            safe_run: 0,
             out: TickOutput {
                 u: DVector::zeros(m),
                 x: Vector6::zeros(),
@@ -250,6 +462,10 @@ impl ControlCore {
         })
     }
 
+    /// The state before the first tick (the parameters' reference, if any).
+    pub fn initial_state(&self) -> ControllerState {
+        ControllerState::initial(self.m, self.initial_reference)
+    }
     /// Number of contacts n.
     pub fn n(&self) -> usize {
         self.n
@@ -266,43 +482,12 @@ impl ControlCore {
     pub fn qp(&self) -> Option<&GraspForceQp> {
         self.qp.as_ref()
     }
-    /// Mutable access to the QP (e.g. for allocation accounting in tests).
-    #[doc(hidden)]
-    pub fn qp_mut(&mut self) -> Option<&mut GraspForceQp> {
-        self.qp.as_mut()
-    }
-    /// The current reference, `None` until latched (hold-initial-pose mode).
-    pub fn reference(&self) -> Option<Vector6<f64>> {
-        self.reference
-    }
 
-    /// Sets a piecewise-constant reference r = (p, γ). The PID state is kept (a step in
-    /// r gives the derivative kick of (12), as in the paper).
-    pub fn set_reference(&mut self, r: Vector6<f64>) -> Result<(), ParamError> {
-        if !r.iter().all(|v| v.is_finite()) {
-            return Err(ParamError::invalid("reference", "must be finite"));
-        }
-        self.reference = Some(r);
-        Ok(())
-    }
-
-    /// Re-latches r = x at the next valid tick ("hold the current pose").
-    pub fn hold_next_pose(&mut self) {
-        self.reference = None;
-    }
-
-    /// Clears the PID state (sum, previous error) and the held torque.
-    pub fn reset(&mut self) {
-        self.pid.reset();
-        self.u_last.fill(0.0);
-        self.have_g_last = false;
-        self.safe_run = 0;
-    }
-
-    /// Rejects this tick with `err` and emits the safe output (state unchanged).
-    pub fn reject(&mut self, err: InputError) -> &TickOutput {
+    /// Rejects this tick with `err` and emits the safe output (the PID state,
+    /// reference and ĝ unchanged; the safe-run counter counts the tick).
+    pub fn reject(&mut self, st: &mut ControllerState, err: InputError) -> &TickOutput {
         let start = Instant::now();
-        self.emit_safe(false);
+        self.emit_safe(st, false);
         self.out.status = TickStatus::InvalidInput(err);
         self.out.diagnostics = Diagnostics {
             tick_time_s: start.elapsed().as_secs_f64(),
@@ -311,14 +496,14 @@ impl ControlCore {
         &self.out
     }
 
-    fn emit_safe(&mut self, g_now: bool) {
-        let hold = self.safe == SafeOutput::HoldLast && self.safe_run < self.hold_limit_ticks;
-        self.safe_run = self.safe_run.saturating_add(1);
+    fn emit_safe(&mut self, st: &mut ControllerState, g_now: bool) {
+        let hold = self.safe == SafeOutput::HoldLast && st.safe_run < self.hold_limit_ticks;
+        st.safe_run = st.safe_run.saturating_add(1);
         match (self.safe, hold) {
-            (SafeOutput::HoldLast, true) => self.out.u.copy_from(&self.u_last),
+            (SafeOutput::HoldLast, true) => self.out.u.copy_from_slice(&st.u_last),
             _ => {
-                if g_now || self.have_g_last {
-                    self.out.u.copy_from(&self.g_last);
+                if g_now || st.have_g_last {
+                    self.out.u.copy_from_slice(&st.g_last);
                 } else {
                     self.out.u.fill(0.0);
                 }
@@ -379,26 +564,41 @@ impl ControlCore {
         Ok(())
     }
 
-    /// One control tick on a grasp sample. Never panics; allocation-free (clarabel's
-    /// own internal bookkeeping aside, see the crate docs).
-    pub fn step(&mut self, s: &GraspSample<'_>) -> &TickOutput {
+    /// One control tick on a grasp sample, advancing `st`. Never panics;
+    /// allocation-free (clarabel's own internal bookkeeping aside, see the crate
+    /// docs). `st` must fit the law ([`ControllerState::validate`]); a state of the
+    /// wrong size gives the safe output with `InvalidInput(Length)`.
+    pub fn step(&mut self, st: &mut ControllerState, s: &GraspSample<'_>) -> &TickOutput {
         let start = Instant::now();
+        if st.u_last.len() != self.m || st.g_last.len() != self.m {
+            let got = st.u_last.len();
+            st.u_last.resize(self.m, 0.0);
+            st.g_last.resize(self.m, 0.0);
+            return self.reject(
+                st,
+                InputError::Length {
+                    what: "controller state torques",
+                    expected: self.m,
+                    got,
+                },
+            );
+        }
         if let Err(e) = self.validate(s) {
-            return self.reject(e);
+            return self.reject(st, e);
         }
         let tf = match task_frame(s.p_t) {
             Ok(tf) => tf,
-            Err(e) => return self.reject(e),
+            Err(e) => return self.reject(st, e),
         };
         let x = tf.x();
-        let r = *self.reference.get_or_insert(x);
+        let r = Vector6::from(*st.reference.get_or_insert(x.into()));
         let mut e = x - r;
         for k in 3..6 {
             e[k] = wrap_angle(e[k]);
         }
-        let u_m = self.pid.step(&e);
-        self.g_last.copy_from(s.g_hat);
-        self.have_g_last = true;
+        let u_m = self.pid.step_with(&mut st.pid, &e);
+        st.g_last.copy_from_slice(s.g_hat.as_slice());
+        st.have_g_last = true;
         let out = &mut self.out;
         out.x = x;
         out.r = r;
@@ -435,7 +635,7 @@ impl ControlCore {
             }
             LawKind::ConventionalGfo | LawKind::Proposed => {
                 let Some(qp) = self.qp.as_mut() else {
-                    return self.reject(InputError::HandModel);
+                    return self.reject(st, InputError::HandModel);
                 };
                 manipulation_matrix(s.p_c, &tf.p_a, &tf.gamma, &self.R_pc, &mut self.W);
                 let rep = qp.solve(&self.W, &self.R_pc, s.J_h, s.g_hat, &u_m);
@@ -486,10 +686,10 @@ impl ControlCore {
                 ));
             }
             diag.max_required_friction = beta;
-            self.u_last.copy_from(&out.u);
-            self.safe_run = 0;
+            st.u_last.copy_from_slice(out.u.as_slice());
+            st.safe_run = 0;
         } else {
-            self.emit_safe(true);
+            self.emit_safe(st, true);
         }
         self.out.status = status;
         diag.tick_time_s = start.elapsed().as_secs_f64();

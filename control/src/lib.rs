@@ -28,7 +28,10 @@ pub mod qp;
 pub use controller::Controller;
 pub use error::{InputError, ParamError};
 pub use friction::FrictionModel;
-pub use law::{ControlCore, Diagnostics, GraspSample, TickOutput, TickStatus};
+pub use law::{
+    ControlCore, ControlLaw, ControllerState, Diagnostics, GraspSample, QpWarmStart, TickOutput,
+    TickStatus,
+};
 pub use params::{ControllerParams, LawKind, SafeOutput, TorqueLimits};
-pub use pid::IntegralStop;
+pub use pid::{IntegralStop, PidState};
 pub use qp::{CostKind, QpFailure, QpReport, QpSettings, QpStatus};

@@ -220,7 +220,7 @@ fn pid_integral_stop() {
     assert_relative_eq!(pid.sum()[0], 0.014, epsilon = 1e-15);
     assert_relative_eq!(pid.sum()[3], 0.08, epsilon = 1e-15);
     pid.reset();
-    assert_eq!(*pid.sum(), Vector6::zeros());
+    assert_eq!(pid.sum(), Vector6::zeros());
 }
 
 #[test]

@@ -87,7 +87,7 @@ impl ContactParams {
 }
 
 /// Stick/slip mode of one contact, frozen over an integration substep.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize, serde::Deserialize)]
 pub enum Mode {
     /// No contact (gap ≥ 0): no force, anchor reset.
     #[default]
@@ -99,7 +99,7 @@ pub enum Mode {
 }
 
 /// What the plant reports about one contact at the end of a step.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct ContactReport {
     /// Penetration > 0 (the fingertip touches the object).
     pub active: bool,

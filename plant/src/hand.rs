@@ -86,6 +86,22 @@ pub(crate) struct HandScratch {
     pub bond_rhs: Vec<f64>,
 }
 
+/// Empty buffers (a workspace not yet sized for a model).
+impl Default for HandScratch {
+    fn default() -> Self {
+        Self {
+            ws: None,
+            c: DVector::zeros(0),
+            g: DVector::zeros(0),
+            qdd_free: Vec::new(),
+            tau_free: Vec::new(),
+            bonds: Vec::new(),
+            bond_k: Vec::new(),
+            bond_rhs: Vec::new(),
+        }
+    }
+}
+
 impl HandScratch {
     pub fn new(hand: &HandKind) -> Self {
         let m = hand.n_joints();

@@ -113,7 +113,7 @@ impl PlantInput {
 }
 
 /// Per-contact persistent state.
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
+#[derive(Debug, Clone, Copy, PartialEq, Default, serde::Serialize, serde::Deserialize)]
 pub struct ContactState {
     /// Tangential anchor (elastic tangential displacement finger vs object) in O [m].
     pub anchor_O_m: Vector3<f64>,
@@ -127,8 +127,13 @@ pub struct StepInfo {
     pub rejected: usize,
 }
 
-/// The mutable plant state (with private preallocated scratch).
-#[derive(Debug, Clone)]
+/// The mutable plant state: plain data (serde), everything the next step depends
+/// on. The preallocated scratch ([`PlantWorkspace`]) rides along for the
+/// allocation-free step but is not part of the state: not serialised, not compared,
+/// never read before it is written; a de-serialised state gets a fresh workspace at
+/// its first use.
+#[derive(Debug, Clone, serde::Serialize, serde::Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct PlantState {
     pub t_s: f64,
     /// Actuated joint angles [rad].
@@ -143,7 +148,8 @@ pub struct PlantState {
     pub rng: u64,
     /// Last accepted DP45 step size (reference integrator).
     pub dp45_h_s: f64,
-    sc: Scratch,
+    #[serde(skip)]
+    sc: PlantWorkspace,
 }
 
 impl PartialEq for PlantState {
@@ -155,11 +161,13 @@ impl PartialEq for PlantState {
             && self.contacts == o.contacts
             && self.reports == o.reports
             && self.rng == o.rng
+            && self.dp45_h_s.to_bits() == o.dp45_h_s.to_bits()
     }
 }
 
-#[derive(Debug, Clone)]
-struct Scratch {
+/// Per-step scratch of the plant (buffers only; no value survives a step).
+#[derive(Debug, Clone, Default)]
+pub struct PlantWorkspace {
     hs: HandScratch,
     x: Vec<f64>,
     tmp: Vec<f64>,
@@ -298,17 +306,7 @@ impl PlantModel {
         object: ObjectState,
     ) -> Result<PlantState, PlantError> {
         let m = self.m;
-        let nx = self.nx();
-        let sc = Scratch {
-            hs: HandScratch::new(&self.hand),
-            x: vec![0.0; nx],
-            tmp: vec![0.0; nx],
-            k: std::array::from_fn(|_| vec![0.0; nx]),
-            y: vec![0.0; nx],
-            tau: vec![0.0; m],
-            modes: vec![Mode::Open; self.n],
-            reports: vec![ContactReport::default(); self.n],
-        };
+        let sc = self.workspace();
         let mut st = PlantState {
             t_s: 0.0,
             q: vec![0.0; m],
@@ -327,6 +325,59 @@ impl PlantModel {
         Self::check_object(&object)?;
         self.refresh(&mut st)?;
         Ok(st)
+    }
+
+    /// A workspace of the right sizes for this model.
+    pub fn workspace(&self) -> PlantWorkspace {
+        let nx = self.nx();
+        PlantWorkspace {
+            hs: HandScratch::new(&self.hand),
+            x: vec![0.0; nx],
+            tmp: vec![0.0; nx],
+            k: std::array::from_fn(|_| vec![0.0; nx]),
+            y: vec![0.0; nx],
+            tau: vec![0.0; self.m],
+            modes: vec![Mode::Open; self.n],
+            reports: vec![ContactReport::default(); self.n],
+        }
+    }
+
+    /// Gives a state (e.g. a de-serialised one) a workspace of this model's sizes
+    /// if it has none; allocation only then.
+    fn ensure_workspace(&self, st: &mut PlantState) {
+        let ws = &st.sc;
+        if ws.x.len() != self.nx()
+            || ws.tau.len() != self.m
+            || ws.modes.len() != self.n
+            || ws.reports.len() != self.n
+            || ws.hs.c.len() != self.m
+        {
+            st.sc = self.workspace();
+        }
+    }
+
+    /// Checks that a state (e.g. a de-serialised one) fits this model: sizes of the
+    /// joint, contact and report vectors, finite joint and object states.
+    pub fn check_state(&self, st: &PlantState) -> Result<(), PlantError> {
+        for (what, got) in [
+            ("state.contacts", st.contacts.len()),
+            ("state.reports", st.reports.len()),
+        ] {
+            if got != self.n {
+                return Err(PlantError::Length {
+                    what,
+                    expected: self.n,
+                    got,
+                });
+            }
+        }
+        self.check_vec("state.q", &st.q)?;
+        self.check_vec("state.qd", &st.qd)?;
+        Self::check_object(&st.object)?;
+        if !st.t_s.is_finite() {
+            return Err(PlantError::NonFinite("state.t_s".into()));
+        }
+        Ok(())
     }
 
     fn check_vec(&self, what: &'static str, v: &[f64]) -> Result<(), PlantError> {
@@ -721,6 +772,8 @@ impl PlantModel {
     /// Recomputes the contact reports (and modes) of `state` at its current time
     /// without advancing it (e.g. after editing the state).
     pub fn refresh(&self, st: &mut PlantState) -> Result<(), PlantError> {
+        self.check_state(st)?;
+        self.ensure_workspace(st);
         let mut x = std::mem::take(&mut st.sc.x);
         self.pack(st, &mut x);
         let mut uz = std::mem::take(&mut st.sc.y); // scratch for u = 0
@@ -772,16 +825,8 @@ impl PlantModel {
         if input.w_extra_P.iter().any(|v| !v.is_finite()) {
             return Err(PlantError::NonFinite("w_extra_P".into()));
         }
-        if state.contacts.len() != self.n || state.sc.x.len() != self.nx() {
-            return Err(PlantError::Length {
-                what: "state (built for another model)",
-                expected: self.nx(),
-                got: state.sc.x.len(),
-            });
-        }
-        self.check_vec("state.q", &state.q)?;
-        self.check_vec("state.qd", &state.qd)?;
-        Self::check_object(&state.object)?;
+        self.check_state(state)?;
+        self.ensure_workspace(state);
 
         let mut x = std::mem::take(&mut state.sc.x);
         let res = self.integrate(state, &mut x, input, dt_s);
@@ -1051,7 +1096,10 @@ impl PlantModel {
             &self.hand,
             q,
             &self.cfg.gravity_P_m_per_s2,
-            &mut st.sc.hs,
+            {
+                self.ensure_workspace(st);
+                &mut st.sc.hs
+            },
             out,
         )
     }
@@ -1066,6 +1114,7 @@ impl PlantModel {
         F_P: &[Vector3<f64>],
         out: &mut [f64],
     ) -> Result<(), PlantError> {
+        self.ensure_workspace(st);
         hand::kinematics(&self.hand, &st.q, &mut st.sc.hs)?;
         for i in 0..self.n {
             let J = hand::point_jacobian(&self.hand, &st.sc.hs, i, &p_P[i]);

@@ -93,7 +93,7 @@ impl ObjectParams {
 }
 
 /// The object's state: pose and twist of O in P.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct ObjectState {
     /// Centre of mass p_o in P [m].
     pub p_P_m: Vector3<f64>,

@@ -175,21 +175,8 @@ fn attributes(e: &BytesStart<'_>) -> Result<Attrs> {
     Ok(out)
 }
 
-/// HTML-escapes text and attribute values.
-pub fn esc(s: &str) -> String {
-    let mut o = String::with_capacity(s.len());
-    for c in s.chars() {
-        match c {
-            '&' => o.push_str("&amp;"),
-            '<' => o.push_str("&lt;"),
-            '>' => o.push_str("&gt;"),
-            '"' => o.push_str("&quot;"),
-            '\'' => o.push_str("&#39;"),
-            c => o.push(c),
-        }
-    }
-    o
-}
+/// HTML-escapes text and attribute values (the layer's one implementation).
+pub use fmi_layer::hash::html_escape as esc;
 
 #[cfg(test)]
 mod tests {

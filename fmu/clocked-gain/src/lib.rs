@@ -305,15 +305,15 @@ impl FmuModel for ClockedGain {
         Ok(StepResult::default())
     }
 
-    fn serialize_state(&self, out: &mut Vec<u8>) {
-        out.extend_from_slice(&self.evaluations.to_le_bytes());
+    /// The model-owned state: the evaluation counter.
+    type State = u64;
+
+    fn get_state(&self) -> u64 {
+        self.evaluations
     }
 
-    fn deserialize_state(&mut self, bytes: &[u8]) -> Result<(), ModelError> {
-        let b: [u8; 8] = bytes
-            .try_into()
-            .map_err(|_| ModelError::new(format!("expected 8 bytes, got {}", bytes.len())))?;
-        self.evaluations = u64::from_le_bytes(b);
+    fn set_state(&mut self, state: &u64) -> Result<(), ModelError> {
+        self.evaluations = *state;
         Ok(())
     }
 }

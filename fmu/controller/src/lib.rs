@@ -15,9 +15,9 @@
 //!   exactly once, in `fmi3UpdateDiscreteStates` (or, if an importer skips that, at
 //!   the next `fmi3DoStep`, with a warning).
 //! - If clocked inputs change after the tick was computed (within the same Event
-//!   Mode), the tick is recomputed from the committed state: the controller is
-//!   rebuilt and the committed ticks are replayed (see below), then the tick runs
-//!   on the new inputs.
+//!   Mode), the tick is recomputed from the committed state (a copy of the
+//!   committed [`blind_grasp::ControllerState`]; nothing is replayed), then the
+//!   tick runs on the new inputs.
 //! - `contacts_clock` (triggered): `p_fc` and `contact_valid` are latched in
 //!   `fmi3UpdateDiscreteStates` and used by every later control tick. A contacts
 //!   tick in the same Event Mode as a joints tick is used by that joints tick
@@ -26,13 +26,14 @@
 //!
 //! # FMU state
 //!
-//! The `blind-grasp` controller exposes no setter for its internal state (PID sum,
-//! previous error, latched reference, last law torque), so the model state is the
-//! parameters, the latched contact sample, the held outputs, the tick count, the
-//! pending tick and the input record of every committed tick (30 numbers per
-//! tick); restoring rebuilds the controller and replays the records, which is
-//! deterministic (bit-identical outputs). A state API in `blind-grasp` would make
-//! this O(1).
+//! The model state is [`ControllerFmuState`], plain data of constant size: the
+//! parameters the controller was built from, the committed
+//! [`blind_grasp::ControllerState`] (PID sum and previous error, reference, last
+//! torques, safe-output counter, QP warm start), the latched contact sample, the
+//! held outputs, the tick count, the log-episode counters and the pending tick
+//! (its inputs, outputs and the law state after it). The layer copies, serialises
+//! and restores it; restoring into an instance built from other parameters
+//! rebuilds the controller first. No tick history is kept.
 
 pub mod status;
 
@@ -49,7 +50,9 @@ use fmi_layer::{
 use hand_model::{HandConfig, HandModel, HandSensors};
 use nalgebra::{DVector, Vector3, Vector6};
 
-use fmi_layer::codec::{Reader, Writer};
+use serde::{Deserialize, Serialize};
+
+use blind_grasp::ControllerState;
 
 /// Number of contacts (fingers) the FMU is built for.
 pub const N: usize = 3;
@@ -124,10 +127,8 @@ const R_PFC: usize = M + 3;
 const R_VALID: usize = M + 3 + 3 * N;
 const R_REF: usize = M + 3 + 4 * N;
 
-const STATE_MAGIC: &[u8; 8] = b"BGCTRL02";
-
 /// The FMU's parameters as set (defaults: the paper's Table I, law 2).
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct RawParams {
     pub law: i64,
     pub sample_period: f64,
@@ -356,63 +357,11 @@ impl RawParams {
         }
         Ok((p, hand))
     }
-
-    fn write(&self, w: &mut Writer<'_>) {
-        w.u64(self.law as u64);
-        w.f64(self.sample_period);
-        w.f64s(&self.kp);
-        w.f64s(&self.ki);
-        w.f64s(&self.kd);
-        w.f64(self.kf);
-        w.f64(self.mu_hat);
-        w.f64(self.rolling_angle);
-        w.f64(self.epsilon);
-        w.f64s(&self.tau_min);
-        w.f64s(&self.tau_max);
-        w.u64(self.friction_cone as u64);
-        w.u64(self.cost as u64);
-        w.f64(self.error_bound_position);
-        w.f64(self.error_bound_orientation);
-        w.bool(self.hold_initial_pose);
-        w.f64(self.length_scale);
-        w.f64(self.mass_scale);
-        w.f64(self.gravity);
-        w.f64(self.joint_limit_tolerance);
-        w.f64s(&self.reference);
-    }
-
-    fn read(r: &mut Reader<'_>) -> Result<RawParams, String> {
-        let mut p = RawParams {
-            law: r.u64()? as i64,
-            sample_period: r.f64()?,
-            ..RawParams::default()
-        };
-        r.f64s(&mut p.kp)?;
-        r.f64s(&mut p.ki)?;
-        r.f64s(&mut p.kd)?;
-        p.kf = r.f64()?;
-        p.mu_hat = r.f64()?;
-        p.rolling_angle = r.f64()?;
-        p.epsilon = r.f64()?;
-        r.f64s(&mut p.tau_min)?;
-        r.f64s(&mut p.tau_max)?;
-        p.friction_cone = r.u64()? as i64;
-        p.cost = r.u64()? as i64;
-        p.error_bound_position = r.f64()?;
-        p.error_bound_orientation = r.f64()?;
-        p.hold_initial_pose = r.bool()?;
-        p.length_scale = r.f64()?;
-        p.mass_scale = r.f64()?;
-        p.gravity = r.f64()?;
-        p.joint_limit_tolerance = r.f64()?;
-        r.f64s(&mut p.reference)?;
-        Ok(p)
-    }
 }
 
 /// The outputs of one control tick (what `tau`, `tau_hold` and the diagnostics
 /// show).
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct Outputs {
     pub tau: [f64; M],
     pub task_state: [f64; 6],
@@ -463,26 +412,6 @@ impl Outputs {
         }
         o
     }
-
-    fn write(&self, w: &mut Writer<'_>) {
-        w.f64s(&self.tau);
-        w.f64s(&self.task_state);
-        w.f64s(&self.task_error);
-        w.f64s(&self.planned_contact_forces);
-        w.u64(u64::from(self.solver_status as u32));
-        w.f64(self.contact_sample_age);
-    }
-
-    fn read(r: &mut Reader<'_>) -> Result<Outputs, String> {
-        let mut o = Outputs::default();
-        r.f64s(&mut o.tau)?;
-        r.f64s(&mut o.task_state)?;
-        r.f64s(&mut o.task_error)?;
-        r.f64s(&mut o.planned_contact_forces)?;
-        o.solver_status = r.u64()? as u32 as i32;
-        o.contact_sample_age = r.f64()?;
-        Ok(o)
-    }
 }
 
 /// The clocked inputs of one control tick.
@@ -497,20 +426,66 @@ pub struct TickInputs {
     pub reference: [f64; 6],
 }
 
-#[derive(Debug, Clone, Copy)]
-struct Pending {
-    time: f64,
-    record: [f64; REC],
-    out: Outputs,
+/// A computed, not yet committed control tick.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Pending {
+    /// The tick's time [s].
+    pub time: f64,
+    /// Its inputs: q, n_g, p_fc, contact_valid, reference.
+    pub record: [f64; REC],
+    /// Its outputs.
+    pub out: Outputs,
+    /// The law state after the tick (becomes the committed state).
+    pub law: ControllerState,
+}
+
+/// The controller FMU's model state (the [`FmuModel::State`]): plain data, constant
+/// size, no history (see the crate docs).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct ControllerFmuState {
+    /// The parameters the controller was built from (`None` before
+    /// `fmi3ExitInitializationMode`).
+    pub raw: Option<RawParams>,
+    /// The committed law state (`Some` iff `raw` is).
+    pub law: Option<ControllerState>,
+    pub latched_p_fc: [f64; 3 * N],
+    pub latched_valid: [bool; N],
+    /// Time of the latched contact sample [s].
+    pub latch_time: Option<f64>,
+    /// The committed outputs.
+    pub held: Outputs,
+    pub tick_count: u64,
+    pub pending: Option<Pending>,
+    /// Status of the current logged episode (SOLVED when none).
+    pub episode: i32,
+    pub episode_start: u64,
+}
+
+impl Default for ControllerFmuState {
+    fn default() -> Self {
+        ControllerFmuState {
+            raw: None,
+            law: None,
+            latched_p_fc: [0.0; 3 * N],
+            latched_valid: [false; N],
+            latch_time: None,
+            held: Outputs::default(),
+            tick_count: 0,
+            pending: None,
+            episode: status::SOLVED,
+            episode_start: 0,
+        }
+    }
 }
 
 fn same_bits(a: &[f64], b: &[f64]) -> bool {
     a.len() == b.len() && a.iter().zip(b).all(|(x, y)| x.to_bits() == y.to_bits())
 }
 
-/// One tick of the law on a record (shared by the live path and the replay).
+/// One tick of the law on a record, advancing the law state `st`.
 fn apply<'a>(
     ctl: &'a mut Controller,
+    st: &mut ControllerState,
     sensors: &mut HandSensors,
     hold_initial_pose: bool,
     rec: &[f64],
@@ -524,11 +499,11 @@ fn apply<'a>(
     }
     if !hold_initial_pose {
         let r = Vector6::from_column_slice(&rec[R_REF..R_REF + 6]);
-        if ctl.set_reference(r).is_err() {
-            return ctl.core_mut().reject(InputError::NonFinite("reference"));
+        if st.set_reference(r).is_err() {
+            return ctl.reject_with(st, InputError::NonFinite("reference"));
         }
     }
-    ctl.tick(sensors)
+    ctl.tick_with(st, sensors)
 }
 
 /// What the adapter wants logged after a commit.
@@ -543,27 +518,19 @@ pub enum Note {
 /// The controller model behind the FMU. Its methods without `Context` are the
 /// adapter's logic, usable without the FMI layer (tests).
 pub struct BlindGraspController {
-    raw: Option<RawParams>,
-    setup: Option<(ControllerParams, HandModel)>,
+    st: ControllerFmuState,
+    /// The law built from `st.raw` (constant) with its scratch.
     ctl: Option<Controller>,
     sensors: HandSensors,
-    latched_p_fc: [f64; 3 * N],
-    latched_valid: [bool; N],
-    latch_time: Option<f64>,
-    held: Outputs,
-    tick_count: u64,
-    pending: Option<Pending>,
-    history: Vec<f64>,
-    /// Status of the current logged episode (SOLVED when none).
-    episode: i32,
-    episode_start: u64,
+    /// A pending-tick buffer kept across ticks (no allocation per tick).
+    spare: Option<Pending>,
 }
 
 impl std::fmt::Debug for BlindGraspController {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         f.debug_struct("BlindGraspController")
-            .field("tick_count", &self.tick_count)
-            .field("held", &self.held)
+            .field("tick_count", &self.st.tick_count)
+            .field("held", &self.st.held)
             .finish_non_exhaustive()
     }
 }
@@ -578,8 +545,7 @@ impl BlindGraspController {
     /// A model before `fmi3ExitInitializationMode` (no controller yet).
     pub fn new() -> Self {
         BlindGraspController {
-            raw: None,
-            setup: None,
+            st: ControllerFmuState::default(),
             ctl: None,
             sensors: HandSensors {
                 q: DVector::zeros(M),
@@ -588,15 +554,7 @@ impl BlindGraspController {
                 contact_valid: vec![false; N],
                 n_g_P: Vector3::zeros(),
             },
-            latched_p_fc: [0.0; 3 * N],
-            latched_valid: [false; N],
-            latch_time: None,
-            held: Outputs::default(),
-            tick_count: 0,
-            pending: None,
-            history: Vec::new(),
-            episode: status::SOLVED,
-            episode_start: 0,
+            spare: None,
         }
     }
 
@@ -604,29 +562,64 @@ impl BlindGraspController {
     /// (`fmi3ExitInitializationMode`); errors name the parameter.
     pub fn configure(&mut self, raw: &RawParams) -> Result<(), ModelError> {
         let (params, hand) = raw.to_setup()?;
-        let ctl = Controller::new(hand.clone(), params.clone()).map_err(param_error)?;
+        let ctl = Controller::new(hand, params).map_err(param_error)?;
+        self.st.law = Some(ctl.initial_state());
+        self.st.raw = Some(raw.clone());
+        self.st.pending = None;
         self.ctl = Some(ctl);
-        self.setup = Some((params, hand));
-        self.raw = Some(raw.clone());
-        self.history.clear();
-        // 8192 ticks (24.6 s at T_s = 3 ms) before the record buffer grows
-        self.history.reserve(8192 * REC);
         Ok(())
     }
 
     /// The committed (held) outputs.
     pub fn held(&self) -> &Outputs {
-        &self.held
+        &self.st.held
     }
 
     /// Committed control ticks.
     pub fn tick_count(&self) -> u64 {
-        self.tick_count
+        self.st.tick_count
+    }
+
+    /// The model state (what the FMU state holds besides the variables).
+    pub fn state(&self) -> &ControllerFmuState {
+        &self.st
+    }
+
+    /// Restores a model state: rebuilds the controller if the state's parameters
+    /// differ from the current ones, checks the law states against the law.
+    pub fn restore(&mut self, s: &ControllerFmuState) -> Result<(), ModelError> {
+        match &s.raw {
+            Some(raw) => {
+                if self.ctl.is_none() || self.st.raw.as_ref() != Some(raw) {
+                    self.configure(raw)?;
+                }
+                let bad = |e: ParamError| ModelError::new(format!("FMU state: {e}"));
+                let Some(law) = &s.law else {
+                    return Err(ModelError::new(
+                        "FMU state: parameters without a controller state",
+                    ));
+                };
+                law.validate(M).map_err(bad)?;
+                if let Some(p) = &s.pending {
+                    p.law.validate(M).map_err(bad)?;
+                }
+            }
+            None => {
+                if s.law.is_some() || s.pending.is_some() {
+                    return Err(ModelError::new(
+                        "FMU state: a controller state without parameters",
+                    ));
+                }
+                self.ctl = None;
+            }
+        }
+        self.st.clone_from(s);
+        Ok(())
     }
 
     /// The pending (computed, not yet committed) tick's outputs.
     pub fn pending(&self) -> Option<&Outputs> {
-        self.pending.as_ref().map(|p| &p.out)
+        self.st.pending.as_ref().map(|p| &p.out)
     }
 
     fn record_of(&self, inp: &TickInputs) -> [f64; REC] {
@@ -635,27 +628,13 @@ impl BlindGraspController {
         rec[R_NG..R_NG + 3].copy_from_slice(&inp.n_g);
         let (p, valid) = inp
             .contacts
-            .unwrap_or((self.latched_p_fc, self.latched_valid));
+            .unwrap_or((self.st.latched_p_fc, self.st.latched_valid));
         rec[R_PFC..R_PFC + 3 * N].copy_from_slice(&p);
         for i in 0..N {
             rec[R_VALID + i] = if valid[i] { 1.0 } else { 0.0 };
         }
         rec[R_REF..R_REF + 6].copy_from_slice(&inp.reference);
         rec
-    }
-
-    /// Rebuilds the controller and replays the committed ticks.
-    fn rebuild(&mut self) -> Result<(), ModelError> {
-        let Some((params, hand)) = &self.setup else {
-            return Err(ModelError::new("the controller is not configured"));
-        };
-        let hold = params.reference.is_none();
-        let mut ctl = Controller::new(hand.clone(), params.clone()).map_err(param_error)?;
-        for rec in self.history.chunks_exact(REC) {
-            apply(&mut ctl, &mut self.sensors, hold, rec);
-        }
-        self.ctl = Some(ctl);
-        Ok(())
     }
 
     /// Computes the control tick at `time` into the pending output (once per tick;
@@ -671,15 +650,14 @@ impl BlindGraspController {
         let age = if inp.contacts.is_some() {
             0.0
         } else {
-            self.latch_time.map_or(-1.0, |t| time - t)
+            self.st.latch_time.map_or(-1.0, |t| time - t)
         };
-        match &self.pending {
+        match &self.st.pending {
             Some(p) if p.time.to_bits() == time.to_bits() && same_bits(&p.record, &rec) => {}
             Some(p) => {
                 if p.time.to_bits() == time.to_bits() {
-                    // inputs changed within the tick: back to the committed state
-                    self.pending = None;
-                    self.rebuild()?;
+                    // inputs changed within the tick: recompute from the committed state
+                    self.spare = self.st.pending.take();
                 } else {
                     // a pending tick of an earlier instant was never committed
                     return Err(ModelError::new(format!(
@@ -691,23 +669,34 @@ impl BlindGraspController {
             }
             None => self.compute(time, rec, age)?,
         }
-        match &self.pending {
+        match &self.st.pending {
             Some(p) => Ok(&p.out),
             None => Err(ModelError::new("no pending tick")),
         }
     }
 
     fn compute(&mut self, time: f64, rec: [f64; REC], age: f64) -> Result<(), ModelError> {
-        let hold = self.raw.as_ref().is_none_or(|r| r.hold_initial_pose);
-        let Some(ctl) = self.ctl.as_mut() else {
+        let hold = self.st.raw.as_ref().is_none_or(|r| r.hold_initial_pose);
+        let (Some(ctl), Some(committed)) = (self.ctl.as_mut(), self.st.law.as_ref()) else {
             return Err(ModelError::new("the controller is not configured"));
         };
-        let out = apply(ctl, &mut self.sensors, hold, &rec);
-        self.pending = Some(Pending {
-            time,
-            record: rec,
-            out: Outputs::of(out, age),
-        });
+        let mut p = match self.spare.take() {
+            Some(mut p) => {
+                p.law.clone_from(committed);
+                p
+            }
+            None => Pending {
+                time,
+                record: rec,
+                out: Outputs::default(),
+                law: committed.clone(),
+            },
+        };
+        p.time = time;
+        p.record = rec;
+        let out = apply(ctl, &mut p.law, &mut self.sensors, hold, &rec);
+        p.out = Outputs::of(out, age);
+        self.st.pending = Some(p);
         Ok(())
     }
 
@@ -719,13 +708,15 @@ impl BlindGraspController {
         contacts: Option<([f64; 3 * N], [bool; N])>,
     ) -> Option<Note> {
         let mut note = None;
-        if let Some(p) = self.pending.take() {
-            self.history.extend_from_slice(&p.record);
-            self.held = p.out;
-            let k = self.tick_count;
-            self.tick_count += 1;
+        if let Some(p) = self.st.pending.take() {
+            if let Some(law) = self.st.law.as_mut() {
+                law.clone_from(&p.law);
+            }
+            self.st.held = p.out;
+            let k = self.st.tick_count;
+            self.st.tick_count += 1;
             let code = p.out.solver_status;
-            if code != status::SOLVED && code != self.episode {
+            if code != status::SOLVED && code != self.st.episode {
                 note = Some(Note::Warning(format!(
                     "tick {k} at t = {}: solver_status {code} ({}); tau = {}; not logged again until the status changes",
                     p.time,
@@ -736,30 +727,31 @@ impl BlindGraspController {
                         "the safe output (last law torque, clamped; zero before the first; gravity compensation after 0.1 s)"
                     }
                 )));
-                self.episode = code;
-                self.episode_start = k;
-            } else if code == status::SOLVED && self.episode != status::SOLVED {
+                self.st.episode = code;
+                self.st.episode_start = k;
+            } else if code == status::SOLVED && self.st.episode != status::SOLVED {
                 note = Some(Note::Event(format!(
                     "tick {k} at t = {}: solved again after {} ticks with solver_status {}",
                     p.time,
-                    k - self.episode_start,
-                    self.episode
+                    k - self.st.episode_start,
+                    self.st.episode
                 )));
-                self.episode = status::SOLVED;
+                self.st.episode = status::SOLVED;
             }
+            self.spare = Some(p);
         }
         if let Some((p, v)) = contacts {
-            self.latched_p_fc = p;
-            self.latched_valid = v;
-            self.latch_time = Some(time);
+            self.st.latched_p_fc = p;
+            self.st.latched_valid = v;
+            self.st.latch_time = Some(time);
         }
         note
     }
 
     fn write_outputs(&self, v: &mut Values, joints_active: bool) -> Result<(), ModelError> {
-        let (o, count) = match (&self.pending, joints_active) {
-            (Some(p), true) => (&p.out, self.tick_count + 1),
-            _ => (&self.held, self.tick_count),
+        let (o, count) = match (&self.st.pending, joints_active) {
+            (Some(p), true) => (&p.out, self.st.tick_count + 1),
+            _ => (&self.st.held, self.st.tick_count),
         };
         if joints_active {
             v.set_f64s(vr::TAU, &o.tau)?;
@@ -1128,7 +1120,7 @@ impl FmuModel for BlindGraspController {
     }
 
     fn do_step(&mut self, cx: &mut Context<'_>, _step_size: f64) -> Result<StepResult, ModelError> {
-        if self.pending.is_some() {
+        if self.st.pending.is_some() {
             cx.warn("fmi3UpdateDiscreteStates was not called after the control tick: committed at fmi3DoStep");
             let note = self.commit(cx.time, None);
             Self::note(cx, note);
@@ -1137,107 +1129,14 @@ impl FmuModel for BlindGraspController {
         Ok(StepResult::default())
     }
 
-    fn serialize_state(&self, out: &mut Vec<u8>) {
-        out.extend_from_slice(STATE_MAGIC);
-        let mut w = Writer(out);
-        match &self.raw {
-            Some(r) => {
-                w.bool(true);
-                r.write(&mut w);
-            }
-            None => w.bool(false),
-        }
-        w.f64s(&self.latched_p_fc);
-        for b in self.latched_valid {
-            w.bool(b);
-        }
-        match self.latch_time {
-            Some(t) => {
-                w.bool(true);
-                w.f64(t);
-            }
-            None => w.bool(false),
-        }
-        self.held.write(&mut w);
-        w.u64(self.tick_count);
-        w.u64(u64::from(self.episode as u32));
-        w.u64(self.episode_start);
-        match &self.pending {
-            Some(p) => {
-                w.bool(true);
-                w.f64(p.time);
-                w.f64s(&p.record);
-                p.out.write(&mut w);
-            }
-            None => w.bool(false),
-        }
-        w.u64(self.history.len() as u64);
-        w.f64s(&self.history);
+    type State = ControllerFmuState;
+
+    fn get_state(&self) -> ControllerFmuState {
+        self.st.clone()
     }
 
-    fn deserialize_state(&mut self, bytes: &[u8]) -> Result<(), ModelError> {
-        if bytes.len() < 8 || &bytes[..8] != STATE_MAGIC {
-            return Err(ModelError::new("not a BlindGraspController FMU state"));
-        }
-        let mut r = Reader(&bytes[8..]);
-        let raw = if r.bool()? {
-            Some(RawParams::read(&mut r)?)
-        } else {
-            None
-        };
-        let mut latched_p_fc = [0.0; 3 * N];
-        r.f64s(&mut latched_p_fc)?;
-        let mut latched_valid = [false; N];
-        for b in &mut latched_valid {
-            *b = r.bool()?;
-        }
-        let latch_time = if r.bool()? { Some(r.f64()?) } else { None };
-        let held = Outputs::read(&mut r)?;
-        let tick_count = r.u64()?;
-        let episode = r.u64()? as u32 as i32;
-        let episode_start = r.u64()?;
-        let pending = if r.bool()? {
-            let time = r.f64()?;
-            let mut record = [0.0; REC];
-            r.f64s(&mut record)?;
-            let out = Outputs::read(&mut r)?;
-            Some(Pending { time, record, out })
-        } else {
-            None
-        };
-        let n = usize::try_from(r.u64()?).map_err(|e| ModelError::new(e.to_string()))?;
-        if n % REC != 0 || n / REC != usize::try_from(tick_count).unwrap_or(usize::MAX) {
-            return Err(ModelError::new(format!(
-                "FMU state: {n} record values for {tick_count} ticks"
-            )));
-        }
-        let mut history = Vec::with_capacity(n.max(8192 * REC));
-        history.resize(n, 0.0);
-        r.f64s(&mut history)?;
-        r.finish()?;
-        // rebuild: configure from the saved parameters, replay, redo the pending tick
-        let mut fresh = BlindGraspController::new();
-        if let Some(raw) = &raw {
-            fresh.configure(raw)?;
-            fresh.history = history;
-            fresh.rebuild()?;
-            if let Some(p) = &pending {
-                let hold = raw.hold_initial_pose;
-                if let Some(ctl) = fresh.ctl.as_mut() {
-                    apply(ctl, &mut fresh.sensors, hold, &p.record);
-                }
-            }
-        }
-        fresh.latched_p_fc = latched_p_fc;
-        fresh.latched_valid = latched_valid;
-        fresh.latch_time = latch_time;
-        fresh.held = held;
-        fresh.tick_count = tick_count;
-        fresh.episode = episode;
-        fresh.episode_start = episode_start;
-        fresh.pending = pending;
-        *self = fresh;
-        Ok(())
+    fn set_state(&mut self, state: &ControllerFmuState) -> Result<(), ModelError> {
+        self.restore(state)
     }
 
     fn documentation_html() -> Option<String> {
@@ -1262,7 +1161,7 @@ fn documentation() -> String {
 <li><code>contacts_clock</code>: triggered. <code>p_fc</code> and <code>contact_valid</code> are latched at fmi3UpdateDiscreteStates and used by the following control ticks; a contacts tick in the same Event Mode as a joints tick is used by that tick. Before the first sample the contacts count as invalid (status 22).</li>\n\
 <li><code>tau_hold</code> and the diagnostics are readable in Step Mode; clocked variables are not (fmi3Error).</li>\n\
 <li>The controller's hand model is the nominal Allegro hand at <code>length_scale</code> and <code>mass_scale</code> (index, middle, thumb; n = 3, m = 9), in the palm frame P. Set both to 1 for the real hand.</li>\n\
-<li>FMU state: parameters, latched contacts, held outputs, tick count and the input record of every tick; a restore rebuilds the controller and replays the records (identical outputs).</li>\n</ul>\n");
+<li>FMU state: parameters, the controller state (PID sum and previous error, reference, last torques, safe-output counter), latched contacts, held outputs, tick count and the pending tick: constant size, no history; a restore gives identical outputs.</li>\n</ul>\n");
     table.replacen("</body>", &format!("{s}</body>"), 1)
 }
 

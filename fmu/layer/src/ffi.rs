@@ -20,7 +20,7 @@ use std::path::PathBuf;
 use crate::abi::*;
 use crate::instance::{Instance, MAGIC, Mode, Scalar};
 use crate::logger::Logger;
-use crate::snapshot::Snapshot;
+use crate::snapshot::{self, Snapshot};
 use crate::values::Values;
 use crate::{Exported, InstantiateContext};
 
@@ -1057,12 +1057,11 @@ const STATE_MODES: &[Mode] = &[
 ];
 
 impl<M: Exported> Instance<M> {
-    fn snapshot(&self) -> Snapshot {
-        let mut model = Vec::new();
-        if let Some(m) = &self.model {
-            m.serialize_state(&mut model);
-        }
-        Snapshot {
+    /// The instance as a snapshot (`None` without a model: fatal state). A plain
+    /// function of the instance, independent of the FMI 3.0 symbols.
+    pub fn snapshot(&self) -> Option<Snapshot<M::State>> {
+        let model = self.model.as_ref()?.get_state();
+        Some(Snapshot {
             mode: self.mode,
             time: self.time,
             start_time: self.start_time,
@@ -1071,14 +1070,16 @@ impl<M: Exported> Instance<M> {
             slots: self.values.slots.clone(),
             clocks: self.clocks.clone(),
             model,
-        }
+        })
     }
 
-    fn restore(&mut self, func: &str, s: &Snapshot) -> fmi3Status {
+    /// Restores a snapshot; a state the model refuses puts the instance into the
+    /// error state.
+    pub fn restore(&mut self, func: &str, s: &Snapshot<M::State>) -> fmi3Status {
         let Some(m) = self.model.as_mut() else {
             return self.fail(func, "no model (fatal state)");
         };
-        if let Err(e) = m.deserialize_state(&s.model) {
+        if let Err(e) = m.set_state(&s.model) {
             self.mode = Mode::Error;
             return self.fail(func, format!("the model rejected the state: {e}"));
         }
@@ -1092,8 +1093,8 @@ impl<M: Exported> Instance<M> {
         fmi3OK
     }
 
-    fn registered(&self, p: fmi3FMUState) -> Option<*mut Snapshot> {
-        let p = p.cast::<Snapshot>();
+    fn registered(&self, p: fmi3FMUState) -> Option<*mut Snapshot<M::State>> {
+        let p = p.cast::<Snapshot<M::State>>();
         self.states.iter().copied().find(|s| std::ptr::eq(*s, p))
     }
 }
@@ -1117,7 +1118,9 @@ pub unsafe fn get_fmu_state<M: Exported>(
             if state.is_null() {
                 return i.fail(F, "FMUState is NULL");
             }
-            let snap = i.snapshot();
+            let Some(snap) = i.snapshot() else {
+                return i.fail(F, "no model (fatal state)");
+            };
             let cur = *state;
             if !cur.is_null() {
                 match i.registered(cur) {
@@ -1212,8 +1215,13 @@ pub unsafe fn serialized_fmu_state_size<M: Exported>(
             if size.is_null() {
                 return i.fail(F, "size is NULL");
             }
-            *size = (*p).serialize(i.info).len();
-            fmi3OK
+            match snapshot::encode(i.info, &*p) {
+                Ok(b) => {
+                    *size = b.len();
+                    fmi3OK
+                }
+                Err(e) => i.fail(F, e),
+            }
         })
     }
 }
@@ -1235,7 +1243,10 @@ pub unsafe fn serialize_fmu_state<M: Exported>(
             let Some(p) = i.registered(state) else {
                 return i.fail(F, "FMUState is NULL or not a state of this instance");
             };
-            let bytes = (*p).serialize(i.info);
+            let bytes = match snapshot::encode(i.info, &*p) {
+                Ok(b) => b,
+                Err(e) => return i.fail(F, e),
+            };
             if size != bytes.len() {
                 return i.fail(
                     F,
@@ -1278,9 +1289,9 @@ pub unsafe fn deserialize_fmu_state<M: Exported>(
                 Ok(b) => b,
                 Err(e) => return i.fail(F, e),
             };
-            let snap = match Snapshot::deserialize(i.info, bytes) {
+            let snap = match snapshot::decode::<M::State>(i.info, bytes) {
                 Ok(s) => s,
-                Err(e) => return i.fail(F, e),
+                Err(e) => return i.fail(F, format!("state refused: {e}")),
             };
             let cur = *state;
             if !cur.is_null() {

@@ -83,7 +83,7 @@ pub struct Instance<M: Exported> {
     pub(crate) model: Option<M>,
     pub(crate) resource_path: Option<std::path::PathBuf>,
     /// FMU states handed out and not yet freed.
-    pub(crate) states: Vec<*mut crate::snapshot::Snapshot>,
+    pub(crate) states: Vec<*mut crate::snapshot::Snapshot<M::State>>,
 }
 
 impl<M: Exported> std::fmt::Debug for Instance<M> {

@@ -12,8 +12,9 @@
 //!    VR 0).
 //! 2. Implement [`FmuModel`] for the model type: `description()` returns that
 //!    table; `evaluate`, `update_discrete_states` and `do_step` read and write the
-//!    variables through [`Context::values`]; the model's own internal state is
-//!    serialised by `serialize_state`/`deserialize_state`.
+//!    variables through [`Context::values`]; the model's own internal state is a
+//!    plain-data [`FmuModel::State`] (serde) that the layer saves, restores and
+//!    serialises generically (`get_state`/`set_state`).
 //! 3. Invoke `fmi_layer::export_fmu!(MyModel);` once at the crate root. It emits
 //!    all `fmi3*` symbols (delegating to [`ffi`]) and the packaging contract:
 //!    `pub const MODEL_IDENTIFIER: &str`, `pub fn model_description_xml() ->
@@ -29,6 +30,7 @@
 pub mod abi;
 pub mod codec;
 pub mod ffi;
+pub mod hash;
 pub mod instance;
 pub mod logger;
 pub mod snapshot;
@@ -161,12 +163,21 @@ pub trait FmuModel: Sized + 'static {
     /// (spec 4.2.4). May activate output clocks.
     fn do_step(&mut self, cx: &mut Context<'_>, step_size: f64) -> Result<StepResult, ModelError>;
 
-    /// Appends the model's internal state (not the table's variables, which the
-    /// layer saves itself) to `out` (spec 2.2.7.2).
-    fn serialize_state(&self, out: &mut Vec<u8>);
+    /// The model's internal state as plain data: everything the model's future
+    /// behaviour depends on beyond the table's variables (which the layer saves
+    /// itself), of constant size, without scratch buffers. The layer copies it for
+    /// `fmi3GetFMUState` and serialises it (MessagePack inside the layer's
+    /// versioned, checksummed envelope, see [`snapshot`]) for
+    /// `fmi3SerializeFMUState` (spec 2.2.7).
+    type State: serde::Serialize + serde::de::DeserializeOwned + Clone + std::fmt::Debug + 'static;
 
-    /// Restores what `serialize_state` wrote.
-    fn deserialize_state(&mut self, bytes: &[u8]) -> Result<(), ModelError>;
+    /// A copy of the model's state.
+    fn get_state(&self) -> Self::State;
+
+    /// Restores a state from [`FmuModel::get_state`] (possibly of another instance
+    /// of the same FMU, after a serialise/de-serialise round trip). Validate what
+    /// the type does not guarantee; on error the instance goes to the error state.
+    fn set_state(&mut self, state: &Self::State) -> Result<(), ModelError>;
 
     /// Optional HTML page for the FMU's `documentation/index.html`.
     fn documentation_html() -> Option<String> {
@@ -183,12 +194,7 @@ pub trait Exported: FmuModel {
 
 /// Renders the documentation page from the table when the model has none.
 pub fn default_documentation_html(info: &ModelInfo) -> String {
-    fn esc(s: &str) -> String {
-        s.replace('&', "&amp;")
-            .replace('<', "&lt;")
-            .replace('>', "&gt;")
-            .replace('"', "&quot;")
-    }
+    use crate::hash::html_escape as esc;
     let d = &info.description;
     let mut h = String::new();
     h.push_str("<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>");

@@ -1,23 +1,46 @@
-//! FMU state: get, set, free, serialise, de-serialise (spec 2.2.7.1-2).
+//! FMU state: get, set, free, serialise, de-serialise (spec 2.2.7.1-2), generic
+//! over the model's plain-data state ([`crate::FmuModel::State`]).
 //!
-//! A snapshot holds everything an instance is: mode, time, all variable values
-//! (clock flags included), clock intervals/shifts, the re-evaluation flag and the
-//! model's own bytes. A round trip restores the instance exactly. The serialised
-//! form is a versioned little-endian byte string bound to the FMU's
-//! instantiationToken, so a state of another FMU is rejected.
+//! A [`Snapshot`] holds everything an instance is: mode, time, all variable values
+//! (clock flags included), clock intervals/shifts, the re-evaluation flag and a
+//! copy of the model's state. A round trip restores the instance exactly.
+//!
+//! # Serialised form (format version [`FORMAT_VERSION`])
+//!
+//! | bytes | field |
+//! |---|---|
+//! | 8 | magic `FMUSTATE` |
+//! | 4 | format version, u32 LE |
+//! | 2 + k | model identifier: u16 LE length, UTF-8 |
+//! | 8 | FNV-1a 64 of the instantiationToken |
+//! | 8 | payload length p, u64 LE |
+//! | p | payload: the layer's part (mode, times, variables, clocks) in the little-endian codec of [`crate::codec`], then the model state as MessagePack (length-prefixed) |
+//! | 8 | checksum: FNV-1a 64 over every byte before it |
+//!
+//! [`encode`] and [`decode`] are plain functions of the [`ModelInfo`] and bytes
+//! (no FMI 3.0 symbol involved), so any front end can reuse them. A truncated,
+//! corrupted, foreign or other-version state is refused with a message naming
+//! the first check that failed.
 
 use std::ffi::CString;
 
+use serde::Serialize;
+use serde::de::DeserializeOwned;
+
 use crate::codec::{Reader, Writer};
+use crate::hash::{FNV_OFFSET, fnv1a64};
 use crate::instance::{ClockRuntime, Mode};
 use crate::table::ModelInfo;
 use crate::values::Slot;
 
-const MAGIC: &[u8; 8] = b"FMI3STv1";
+/// The first 8 bytes of every serialised FMU state.
+pub const MAGIC: &[u8; 8] = b"FMUSTATE";
+/// The serialised form's version; another version is refused.
+pub const FORMAT_VERSION: u32 = 2;
 
-/// One saved FMU state.
+/// One saved FMU state; `S` is the model's state type.
 #[derive(Debug, Clone, PartialEq)]
-pub struct Snapshot {
+pub struct Snapshot<S> {
     pub(crate) mode: Mode,
     pub(crate) time: f64,
     pub(crate) start_time: f64,
@@ -25,187 +48,244 @@ pub struct Snapshot {
     pub(crate) dirty: bool,
     pub(crate) slots: Vec<Slot>,
     pub(crate) clocks: Vec<ClockRuntime>,
-    pub(crate) model: Vec<u8>,
+    pub(crate) model: S,
+}
+
+impl<S> Snapshot<S> {
+    /// The model's part.
+    pub fn model(&self) -> &S {
+        &self.model
+    }
 }
 
 fn token_hash(token: &str) -> u64 {
-    let mut h: u64 = 0xcbf2_9ce4_8422_2325;
-    for b in token.bytes() {
-        h ^= u64::from(b);
-        h = h.wrapping_mul(0x0000_0100_0000_01b3);
-    }
-    h
+    fnv1a64(token.as_bytes(), FNV_OFFSET)
 }
 
-impl Snapshot {
-    /// The serialised bytes.
-    pub fn serialize(&self, info: &ModelInfo) -> Vec<u8> {
-        let mut buf = Vec::with_capacity(256);
-        let mut w = Writer(&mut buf);
-        w.0.extend_from_slice(MAGIC);
-        w.u64(token_hash(&info.instantiation_token));
-        w.u8(self.mode.to_u8());
-        w.f64(self.time);
-        w.f64(self.start_time);
-        w.opt_f64(self.stop_time);
-        w.u8(u8::from(self.dirty));
-        w.u64(self.slots.len() as u64);
-        for s in &self.slots {
-            match s {
-                Slot::Float64(v) => {
-                    w.u8(0);
-                    w.u64(v.len() as u64);
-                    v.iter().for_each(|x| w.f64(*x));
-                }
-                Slot::Int32(v) => {
-                    w.u8(1);
-                    w.u64(v.len() as u64);
-                    v.iter().for_each(|x| w.u64(u64::from(*x as u32)));
-                }
-                Slot::Int64(v) => {
-                    w.u8(2);
-                    w.u64(v.len() as u64);
-                    v.iter().for_each(|x| w.u64(*x as u64));
-                }
-                Slot::UInt64(v) => {
-                    w.u8(3);
-                    w.u64(v.len() as u64);
-                    v.iter().for_each(|x| w.u64(*x));
-                }
-                Slot::Boolean(v) => {
-                    w.u8(4);
-                    w.u64(v.len() as u64);
-                    v.iter().for_each(|x| w.u8(u8::from(*x)));
-                }
-                Slot::String(v) => {
-                    w.u8(5);
-                    w.u64(v.len() as u64);
-                    v.iter().for_each(|x| w.bytes(x.as_bytes()));
-                }
-                Slot::Binary(v) => {
-                    w.u8(6);
-                    w.u64(v.len() as u64);
-                    v.iter().for_each(|x| w.bytes(x));
-                }
-                Slot::Clock { active, ticked } => {
-                    w.u8(7);
-                    w.u8(u8::from(*active) | (u8::from(*ticked) << 1));
-                }
+fn write_slots(w: &mut Writer<'_>, slots: &[Slot]) {
+    w.u64(slots.len() as u64);
+    for s in slots {
+        match s {
+            Slot::Float64(v) => {
+                w.u8(0);
+                w.u64(v.len() as u64);
+                v.iter().for_each(|x| w.f64(*x));
+            }
+            Slot::Int32(v) => {
+                w.u8(1);
+                w.u64(v.len() as u64);
+                v.iter().for_each(|x| w.u64(u64::from(*x as u32)));
+            }
+            Slot::Int64(v) => {
+                w.u8(2);
+                w.u64(v.len() as u64);
+                v.iter().for_each(|x| w.u64(*x as u64));
+            }
+            Slot::UInt64(v) => {
+                w.u8(3);
+                w.u64(v.len() as u64);
+                v.iter().for_each(|x| w.u64(*x));
+            }
+            Slot::Boolean(v) => {
+                w.u8(4);
+                w.u64(v.len() as u64);
+                v.iter().for_each(|x| w.u8(u8::from(*x)));
+            }
+            Slot::String(v) => {
+                w.u8(5);
+                w.u64(v.len() as u64);
+                v.iter().for_each(|x| w.bytes(x.as_bytes()));
+            }
+            Slot::Binary(v) => {
+                w.u8(6);
+                w.u64(v.len() as u64);
+                v.iter().for_each(|x| w.bytes(x));
+            }
+            Slot::Clock { active, ticked } => {
+                w.u8(7);
+                w.u8(u8::from(*active) | (u8::from(*ticked) << 1));
             }
         }
-        w.u64(self.clocks.len() as u64);
-        for c in &self.clocks {
-            w.opt_f64(c.interval);
-            w.opt_f64(c.shift);
-            w.opt_f64(c.reported);
-        }
-        w.bytes(&self.model);
-        buf
     }
+}
 
-    /// Reads serialised bytes, checking they belong to this FMU and fit its table.
-    pub fn deserialize(info: &ModelInfo, bytes: &[u8]) -> Result<Snapshot, String> {
-        let mut r = Reader(bytes);
-        if r.take(8)? != MAGIC {
-            return Err("not a serialized FMU state of this layer".into());
-        }
-        if r.u64()? != token_hash(&info.instantiation_token) {
-            return Err("the serialized FMU state belongs to another FMU".into());
-        }
-        let mode = Mode::from_u8(r.u8()?).ok_or("bad mode")?;
-        let time = r.f64()?;
-        let start_time = r.f64()?;
-        let stop_time = r.opt_f64()?;
-        let dirty = r.u8()? != 0;
-        let n = r.count()?;
-        if n != info.variables.len() {
-            return Err(format!(
-                "state has {n} variables, the FMU {}",
-                info.variables.len()
-            ));
-        }
-        let mut slots = Vec::with_capacity(n);
-        for v in &info.variables {
-            let tag = r.u8()?;
-            let slot = if tag == 7 {
-                let f = r.u8()?;
-                Slot::Clock {
-                    active: f & 1 != 0,
-                    ticked: f & 2 != 0,
-                }
-            } else {
-                let len = r.count()?;
-                if len != v.element_count() {
-                    return Err(format!("{:?}: {len} elements in the state", v.name));
-                }
-                match tag {
-                    0 => Slot::Float64((0..len).map(|_| r.f64()).collect::<Result<_, _>>()?),
-                    #[allow(clippy::cast_possible_truncation)]
-                    1 => Slot::Int32(
-                        (0..len)
-                            .map(|_| r.u64().map(|x| x as u32 as i32))
-                            .collect::<Result<_, _>>()?,
-                    ),
-                    2 => Slot::Int64(
-                        (0..len)
-                            .map(|_| r.u64().map(|x| x as i64))
-                            .collect::<Result<_, _>>()?,
-                    ),
-                    3 => Slot::UInt64((0..len).map(|_| r.u64()).collect::<Result<_, _>>()?),
-                    4 => Slot::Boolean(
-                        (0..len)
-                            .map(|_| r.u8().map(|x| x != 0))
-                            .collect::<Result<_, _>>()?,
-                    ),
-                    5 => Slot::String(
-                        (0..len)
-                            .map(|_| {
-                                r.bytes()
-                                    .and_then(|b| CString::new(b).map_err(|e| e.to_string()))
-                            })
-                            .collect::<Result<_, _>>()?,
-                    ),
-                    6 => Slot::Binary(
-                        (0..len)
-                            .map(|_| r.bytes().map(<[u8]>::to_vec))
-                            .collect::<Result<_, _>>()?,
-                    ),
-                    t => return Err(format!("bad slot tag {t}")),
-                }
-            };
-            if std::mem::discriminant(&slot) != std::mem::discriminant(&Slot::initial(v)) {
-                return Err(format!("{:?}: wrong type in the state", v.name));
-            }
-            slots.push(slot);
-        }
-        let nc = r.count()?;
-        if nc != info.variables.len() {
-            return Err("clock table size mismatch".into());
-        }
-        let mut clocks = Vec::with_capacity(nc);
-        for _ in 0..nc {
-            clocks.push(ClockRuntime {
-                interval: r.opt_f64()?,
-                shift: r.opt_f64()?,
-                reported: r.opt_f64()?,
-            });
-        }
-        let model = r.bytes()?.to_vec();
-        if !r.0.is_empty() {
-            return Err(format!(
-                "{} trailing bytes in the serialized state",
-                r.0.len()
-            ));
-        }
-        Ok(Snapshot {
-            mode,
-            time,
-            start_time,
-            stop_time,
-            dirty,
-            slots,
-            clocks,
-            model,
-        })
+fn read_slots(r: &mut Reader<'_>, info: &ModelInfo) -> Result<Vec<Slot>, String> {
+    let n = r.count()?;
+    if n != info.variables.len() {
+        return Err(format!(
+            "state has {n} variables, the FMU {}",
+            info.variables.len()
+        ));
     }
+    let mut slots = Vec::with_capacity(n);
+    for v in &info.variables {
+        let tag = r.u8()?;
+        let slot = if tag == 7 {
+            let f = r.u8()?;
+            if f > 3 {
+                return Err(format!("{:?}: bad clock flags {f}", v.name));
+            }
+            Slot::Clock {
+                active: f & 1 != 0,
+                ticked: f & 2 != 0,
+            }
+        } else {
+            let len = r.count()?;
+            if len != v.element_count() {
+                return Err(format!("{:?}: {len} elements in the state", v.name));
+            }
+            match tag {
+                0 => Slot::Float64((0..len).map(|_| r.f64()).collect::<Result<_, _>>()?),
+                #[allow(clippy::cast_possible_truncation)]
+                1 => Slot::Int32(
+                    (0..len)
+                        .map(|_| r.u64().map(|x| x as u32 as i32))
+                        .collect::<Result<_, _>>()?,
+                ),
+                2 => Slot::Int64(
+                    (0..len)
+                        .map(|_| r.u64().map(|x| x as i64))
+                        .collect::<Result<_, _>>()?,
+                ),
+                3 => Slot::UInt64((0..len).map(|_| r.u64()).collect::<Result<_, _>>()?),
+                4 => Slot::Boolean((0..len).map(|_| r.bool()).collect::<Result<_, _>>()?),
+                5 => Slot::String(
+                    (0..len)
+                        .map(|_| {
+                            r.bytes()
+                                .and_then(|b| CString::new(b).map_err(|e| e.to_string()))
+                        })
+                        .collect::<Result<_, _>>()?,
+                ),
+                6 => Slot::Binary(
+                    (0..len)
+                        .map(|_| r.bytes().map(<[u8]>::to_vec))
+                        .collect::<Result<_, _>>()?,
+                ),
+                t => return Err(format!("bad slot tag {t}")),
+            }
+        };
+        if std::mem::discriminant(&slot) != std::mem::discriminant(&Slot::initial(v)) {
+            return Err(format!("{:?}: wrong type in the state", v.name));
+        }
+        slots.push(slot);
+    }
+    Ok(slots)
+}
+
+/// The serialised bytes of a snapshot (see the module for the layout).
+pub fn encode<S: Serialize>(info: &ModelInfo, s: &Snapshot<S>) -> Result<Vec<u8>, String> {
+    let model = rmp_serde::to_vec(&s.model)
+        .map_err(|e| format!("the model state cannot be serialised: {e}"))?;
+    let mut payload = Vec::with_capacity(256 + model.len());
+    let mut w = Writer(&mut payload);
+    w.u8(s.mode.to_u8());
+    w.f64(s.time);
+    w.f64(s.start_time);
+    w.opt_f64(s.stop_time);
+    w.u8(u8::from(s.dirty));
+    write_slots(&mut w, &s.slots);
+    w.u64(s.clocks.len() as u64);
+    for c in &s.clocks {
+        w.opt_f64(c.interval);
+        w.opt_f64(c.shift);
+        w.opt_f64(c.reported);
+    }
+    w.bytes(&model);
+
+    let id = info.description.model_identifier.as_bytes();
+    let id_len = u16::try_from(id.len()).map_err(|_| "model identifier too long")?;
+    let mut buf = Vec::with_capacity(40 + id.len() + payload.len());
+    buf.extend_from_slice(MAGIC);
+    buf.extend_from_slice(&FORMAT_VERSION.to_le_bytes());
+    buf.extend_from_slice(&id_len.to_le_bytes());
+    buf.extend_from_slice(id);
+    buf.extend_from_slice(&token_hash(&info.instantiation_token).to_le_bytes());
+    buf.extend_from_slice(&(payload.len() as u64).to_le_bytes());
+    buf.extend_from_slice(&payload);
+    let sum = fnv1a64(&buf, FNV_OFFSET);
+    buf.extend_from_slice(&sum.to_le_bytes());
+    Ok(buf)
+}
+
+/// Reads serialised bytes, checking header, version, identity, length and
+/// checksum before anything else, then that the content fits this FMU's table.
+pub fn decode<S: DeserializeOwned>(info: &ModelInfo, bytes: &[u8]) -> Result<Snapshot<S>, String> {
+    let mut r = Reader(bytes);
+    let head = |e: String| format!("not a complete FMU state of this layer: {e}");
+    if r.take(8).map_err(head)? != MAGIC {
+        return Err("not a serialized FMU state of this layer (bad magic)".into());
+    }
+    let v = r.take(4).map_err(head)?;
+    let version = u32::from_le_bytes([v[0], v[1], v[2], v[3]]);
+    if version != FORMAT_VERSION {
+        return Err(format!(
+            "serialized FMU state format version {version}; this FMU reads version {FORMAT_VERSION}"
+        ));
+    }
+    let l = r.take(2).map_err(head)?;
+    let id_len = usize::from(u16::from_le_bytes([l[0], l[1]]));
+    let id = r.take(id_len).map_err(head)?;
+    let own = info.description.model_identifier.as_bytes();
+    if id != own {
+        return Err(format!(
+            "the serialized FMU state belongs to FMU {:?}, not {:?}",
+            String::from_utf8_lossy(id),
+            info.description.model_identifier
+        ));
+    }
+    if r.u64().map_err(head)? != token_hash(&info.instantiation_token) {
+        return Err(
+            "the serialized FMU state belongs to another build of this FMU (instantiationToken differs)"
+                .into(),
+        );
+    }
+    let p = r.u64().map_err(head)?;
+    let left = r.0.len() as u64;
+    if left < 8 || p != left - 8 {
+        return Err(format!(
+            "serialized FMU state truncated or extended: header says {p} payload bytes, {} present",
+            left.saturating_sub(8)
+        ));
+    }
+    let start = bytes.len() - r.0.len();
+    let body_len = bytes.len() - 8;
+    let mut sum = [0u8; 8];
+    sum.copy_from_slice(&bytes[body_len..]);
+    if u64::from_le_bytes(sum) != fnv1a64(&bytes[..body_len], FNV_OFFSET) {
+        return Err("serialized FMU state corrupted: checksum mismatch".into());
+    }
+    let mut r = Reader(&bytes[start..body_len]);
+    let mode = Mode::from_u8(r.u8()?).ok_or("bad mode")?;
+    let time = r.f64()?;
+    let start_time = r.f64()?;
+    let stop_time = r.opt_f64()?;
+    let dirty = r.bool()?;
+    let slots = read_slots(&mut r, info)?;
+    let nc = r.count()?;
+    if nc != info.variables.len() {
+        return Err("clock table size mismatch".into());
+    }
+    let mut clocks = Vec::with_capacity(nc);
+    for _ in 0..nc {
+        clocks.push(ClockRuntime {
+            interval: r.opt_f64()?,
+            shift: r.opt_f64()?,
+            reported: r.opt_f64()?,
+        });
+    }
+    let model_bytes = r.bytes()?;
+    r.finish()?;
+    let model = rmp_serde::from_slice(model_bytes)
+        .map_err(|e| format!("the model state does not decode: {e}"))?;
+    Ok(Snapshot {
+        mode,
+        time,
+        start_time,
+        stop_time,
+        dirty,
+        slots,
+        clocks,
+        model,
+    })
 }

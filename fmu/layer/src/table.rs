@@ -687,15 +687,8 @@ impl ModelInfo {
 
 /// FNV-1a over the bytes with two offsets, printed as a GUID-like token.
 fn token_of(xml: &str) -> String {
-    fn fnv(bytes: &[u8], offset: u64) -> u64 {
-        let mut h = offset;
-        for &b in bytes {
-            h ^= u64::from(b);
-            h = h.wrapping_mul(0x0000_0100_0000_01b3);
-        }
-        h
-    }
-    let a = fnv(xml.as_bytes(), 0xcbf2_9ce4_8422_2325);
+    use crate::hash::{FNV_OFFSET, fnv1a64 as fnv};
+    let a = fnv(xml.as_bytes(), FNV_OFFSET);
     let b = fnv(xml.as_bytes(), 0x6c62_272e_07bb_0142);
     format!(
         "{{{:08x}-{:04x}-{:04x}-{:04x}-{:012x}}}",

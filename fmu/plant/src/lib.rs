@@ -15,8 +15,8 @@
 //!   whose log names the file and the field.
 //! - Outputs are sensed once per build (Initialization Mode) and once after each
 //!   `fmi3DoStep` (the sensor noise generator, when on, advances once per sample).
-//! - FMU state: the full `PlantState` (bit-exact), and the parameters it was built
-//!   from.
+//! - FMU state ([`PlantFmuState`]): the plain-data `PlantState` (bit-exact, no
+//!   scratch) and the parameters it was built from; the layer serialises it.
 
 use fmi_layer::model_description as md;
 use fmi_layer::table::Start;
@@ -25,12 +25,8 @@ use fmi_layer::{
 };
 use hand_model::HandSensors;
 use hand_object_plant::scenario::{IntegratorSection, WrenchSection};
-use hand_object_plant::{
-    ContactState, Mode, PlantInput, PlantState, Scenario, ScenarioFile, contact::ContactReport,
-};
-use nalgebra::{Matrix3, Quaternion, UnitQuaternion, Vector3};
-
-use fmi_layer::codec::{Reader, Writer};
+use hand_object_plant::{PlantInput, PlantState, Scenario, ScenarioFile};
+use serde::{Deserialize, Serialize};
 
 /// Number of contacts (fingers) the FMU is built for.
 pub const N: usize = 3;
@@ -62,11 +58,9 @@ pub mod vr {
 /// The scenario built when `scenario` keeps its start value.
 pub const DEFAULT_SCENARIO: &str = "paper-sim";
 
-const STATE_MAGIC: &[u8; 8] = b"HOPLNT01";
-
 /// The parameters a scenario is built from.
-#[derive(Debug, Clone, PartialEq)]
-struct Key {
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Key {
     scenario: String,
     friction_enforced: bool,
     mu: f64,
@@ -88,36 +82,6 @@ impl Key {
             disturbance,
             contact_stiffness: v.f64(vr::CONTACT_STIFFNESS)?,
             substeps: v.i32(vr::SUBSTEPS)?,
-        })
-    }
-
-    fn write(&self, w: &mut Writer<'_>) {
-        w.bytes(self.scenario.as_bytes());
-        w.bool(self.friction_enforced);
-        w.f64(self.mu);
-        w.bool(self.disturbance_override);
-        w.f64s(&self.disturbance);
-        w.f64(self.contact_stiffness);
-        w.u64(u64::from(self.substeps as u32));
-    }
-
-    fn read(r: &mut Reader<'_>) -> Result<Key, String> {
-        let scenario = String::from_utf8(r.bytes()?.to_vec()).map_err(|e| e.to_string())?;
-        let friction_enforced = r.bool()?;
-        let mu = r.f64()?;
-        let disturbance_override = r.bool()?;
-        let mut disturbance = [0.0; 6];
-        r.f64s(&mut disturbance)?;
-        let contact_stiffness = r.f64()?;
-        let substeps = r.u64()? as u32 as i32;
-        Ok(Key {
-            scenario,
-            friction_enforced,
-            mu,
-            disturbance_override,
-            disturbance,
-            contact_stiffness,
-            substeps,
         })
     }
 
@@ -342,143 +306,15 @@ impl HandObjectPlant {
     }
 }
 
-fn write_v3(w: &mut Writer<'_>, v: &Vector3<f64>) {
-    w.f64s(v.as_slice());
-}
-
-fn read_v3(r: &mut Reader<'_>) -> Result<Vector3<f64>, String> {
-    let mut a = [0.0; 3];
-    r.f64s(&mut a)?;
-    Ok(Vector3::from(a))
-}
-
-fn mode_code(m: Mode) -> u8 {
-    match m {
-        Mode::Open => 0,
-        Mode::Stick => 1,
-        Mode::Slip => 2,
-    }
-}
-
-fn mode_of(c: u8) -> Result<Mode, String> {
-    match c {
-        0 => Ok(Mode::Open),
-        1 => Ok(Mode::Stick),
-        2 => Ok(Mode::Slip),
-        x => Err(format!("FMU state: bad contact mode {x}")),
-    }
-}
-
-fn write_report(w: &mut Writer<'_>, r: &ContactReport) {
-    w.bool(r.active);
-    write_v3(w, &r.f_C_N);
-    write_v3(w, &r.f_P_N);
-    w.f64(r.beta);
-    w.bool(r.slipping);
-    w.f64(r.slip_speed_m_per_s);
-    w.f64(r.penetration_m);
-    w.f64(r.gap_m);
-    w.bool(r.on_hemisphere);
-    w.bool(r.on_face);
-    write_v3(w, &r.p_c_P_m);
-    write_v3(w, &r.p_fc_F_m);
-    write_v3(w, &r.p_co_O_m);
-    w.f64s(r.R_PC.as_slice());
-}
-
-fn read_report(r: &mut Reader<'_>) -> Result<ContactReport, String> {
-    let active = r.bool()?;
-    let f_C_N = read_v3(r)?;
-    let f_P_N = read_v3(r)?;
-    let beta = r.f64()?;
-    let slipping = r.bool()?;
-    let slip_speed_m_per_s = r.f64()?;
-    let penetration_m = r.f64()?;
-    let gap_m = r.f64()?;
-    let on_hemisphere = r.bool()?;
-    let on_face = r.bool()?;
-    let p_c_P_m = read_v3(r)?;
-    let p_fc_F_m = read_v3(r)?;
-    let p_co_O_m = read_v3(r)?;
-    let mut R = [0.0; 9];
-    r.f64s(&mut R)?;
-    Ok(ContactReport {
-        active,
-        f_C_N,
-        f_P_N,
-        beta,
-        slipping,
-        slip_speed_m_per_s,
-        penetration_m,
-        gap_m,
-        on_hemisphere,
-        on_face,
-        p_c_P_m,
-        p_fc_F_m,
-        p_co_O_m,
-        R_PC: Matrix3::from_column_slice(&R),
-    })
-}
-
-/// Serialises every public field of the plant state (bit-exact).
-fn write_state(w: &mut Writer<'_>, st: &PlantState) {
-    w.f64(st.t_s);
-    w.f64s(&st.q);
-    w.f64s(&st.qd);
-    write_v3(w, &st.object.p_P_m);
-    let q = st.object.q_PO.quaternion();
-    w.f64s(&[q.w, q.i, q.j, q.k]);
-    write_v3(w, &st.object.v_P_m_per_s);
-    write_v3(w, &st.object.w_P_rad_per_s);
-    w.u64(st.contacts.len() as u64);
-    for c in &st.contacts {
-        write_v3(w, &c.anchor_O_m);
-        w.u8(mode_code(c.mode));
-    }
-    w.u64(st.reports.len() as u64);
-    for rep in &st.reports {
-        write_report(w, rep);
-    }
-    w.u64(st.rng);
-    w.f64(st.dp45_h_s);
-}
-
-/// Restores [`write_state`] into `st` (a state of the same model, for its buffers).
-fn read_state(r: &mut Reader<'_>, st: &mut PlantState) -> Result<(), String> {
-    st.t_s = r.f64()?;
-    r.f64s(&mut st.q)?;
-    r.f64s(&mut st.qd)?;
-    st.object.p_P_m = read_v3(r)?;
-    let mut q = [0.0; 4];
-    r.f64s(&mut q)?;
-    st.object.q_PO = UnitQuaternion::new_unchecked(Quaternion::new(q[0], q[1], q[2], q[3]));
-    st.object.v_P_m_per_s = read_v3(r)?;
-    st.object.w_P_rad_per_s = read_v3(r)?;
-    let nc = r.u64()?;
-    if nc != st.contacts.len() as u64 {
-        return Err(format!(
-            "FMU state has {nc} contacts, the model {}",
-            st.contacts.len()
-        ));
-    }
-    for c in &mut st.contacts {
-        let anchor_O_m = read_v3(r)?;
-        let mode = mode_of(r.u8()?)?;
-        *c = ContactState { anchor_O_m, mode };
-    }
-    let nr = r.u64()?;
-    if nr != st.reports.len() as u64 {
-        return Err(format!(
-            "FMU state has {nr} contact reports, the model {}",
-            st.reports.len()
-        ));
-    }
-    for rep in &mut st.reports {
-        *rep = read_report(r)?;
-    }
-    st.rng = r.u64()?;
-    st.dp45_h_s = r.f64()?;
-    Ok(())
+/// The plant FMU's model state (the [`FmuModel::State`]): plain data.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct PlantFmuState {
+    /// The parameters the scenario was built from.
+    pub key: Key,
+    /// `fmi3ExitInitializationMode` was called.
+    pub started: bool,
+    /// The plant state (bit-exact).
+    pub plant: PlantState,
 }
 
 impl FmuModel for HandObjectPlant {
@@ -619,32 +455,29 @@ impl FmuModel for HandObjectPlant {
         Ok(StepResult::default())
     }
 
-    fn serialize_state(&self, out: &mut Vec<u8>) {
-        out.extend_from_slice(STATE_MAGIC);
-        let mut w = Writer(out);
-        self.key.write(&mut w);
-        w.bool(self.started);
-        write_state(&mut w, &self.state);
+    type State = PlantFmuState;
+
+    fn get_state(&self) -> PlantFmuState {
+        PlantFmuState {
+            key: self.key.clone(),
+            started: self.started,
+            plant: self.state.clone(),
+        }
     }
 
-    fn deserialize_state(&mut self, bytes: &[u8]) -> Result<(), ModelError> {
-        if bytes.len() < 8 || &bytes[..8] != STATE_MAGIC {
-            return Err(ModelError::new("not a HandObjectPlant FMU state"));
-        }
-        let mut r = Reader(&bytes[8..]);
-        let key = Key::read(&mut r)?;
-        let started = r.bool()?;
-        if key != self.key {
-            let scenario = build(&key)?;
+    fn set_state(&mut self, s: &PlantFmuState) -> Result<(), ModelError> {
+        if s.key != self.key {
+            let scenario = build(&s.key)?;
             self.sensors = scenario.model.sensors_buffer();
             self.scenario = scenario;
-            self.key = key;
+            self.key = s.key.clone();
         }
-        let mut st = self.scenario.initial.clone();
-        read_state(&mut r, &mut st)?;
-        r.finish()?;
-        self.state = st;
-        self.started = started;
+        self.scenario
+            .model
+            .check_state(&s.plant)
+            .map_err(|e| ModelError::new(format!("FMU state: plant state: {e}")))?;
+        self.state.clone_from(&s.plant);
+        self.started = s.started;
         // the layer restores the output values with the state
         self.outputs_written = true;
         Ok(())
