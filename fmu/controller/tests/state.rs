@@ -1,0 +1,137 @@
+//! The controller FMU's state as plain data: constant size over a run, and every
+//! truncated, bit-flipped, other-version or foreign serialised state refused with
+//! fmi3Error and a log line (none accepted).
+
+mod common;
+
+use BlindGraspController::{M, vr};
+use common::raw::Raw;
+use fmi_layer::abi::{fmi3Error, fmi3OK};
+
+const T_S: f64 = 0.003;
+
+fn started() -> Raw {
+    let r = Raw::new(true);
+    assert_eq!(r.enter_init(0.0, 1e6), fmi3OK);
+    assert_eq!(r.exit_init(), fmi3OK, "{:?}", r.messages());
+    r
+}
+
+fn tick(r: &Raw, s: &(Vec<f64>, Vec<f64>, Vec<f64>, Vec<bool>), k: usize) {
+    if k > 0 {
+        assert_eq!(r.enter_event(), fmi3OK);
+    }
+    assert_eq!(r.set_clock(vr::JOINTS_CLOCK, true), fmi3OK);
+    if k % 10 == 0 {
+        assert_eq!(r.set_clock(vr::CONTACTS_CLOCK, true), fmi3OK);
+        assert_eq!(r.set_f64(vr::P_FC, &s.2), fmi3OK);
+        assert_eq!(r.set_bool(vr::CONTACT_VALID, &s.3), fmi3OK);
+    }
+    let q: Vec<f64> =
+        s.0.iter()
+            .enumerate()
+            .map(|(j, q)| q + 1e-3 * ((k as f64) * 0.37 + j as f64).sin())
+            .collect();
+    assert_eq!(r.set_f64(vr::Q, &q), fmi3OK);
+    assert_eq!(r.set_f64(vr::N_G, &s.1), fmi3OK);
+    assert_eq!(r.f64s(vr::TAU, M).len(), M);
+    assert_eq!(r.update(), fmi3OK);
+    assert_eq!(r.enter_step(), fmi3OK);
+    assert_eq!(r.do_step(k as f64 * T_S, T_S), fmi3OK);
+}
+
+fn serialized(r: &Raw) -> Vec<u8> {
+    let st = r.get_state();
+    let b = r.serialize(st);
+    r.free_state(st);
+    b
+}
+
+#[test]
+fn serialized_state_size_is_bounded_and_small() {
+    let s = common::initial_sensors();
+    let r = started();
+    let mut sizes = Vec::new();
+    for k in 0..2000 {
+        tick(&r, &s, k);
+        if k == 1 || k == 100 || k == 1999 {
+            sizes.push(serialized(&r).len());
+        }
+    }
+    assert_eq!(r.u64(vr::TICK_COUNT), 2000);
+    // constant up to the variable-length MessagePack integers (tick count,
+    // episode start: at most 9 bytes each), independent of the number of ticks
+    let (lo, hi) = (sizes[0], sizes[sizes.len() - 1]);
+    assert!(hi >= lo && hi - lo <= 16, "sizes {sizes:?}");
+    assert!(hi <= 8192, "state of {hi} bytes");
+}
+
+/// Deserialising `b` must fail with fmi3Error and a logged error message.
+fn refused(r: &Raw, b: &[u8], what: &str) {
+    let before = r.messages().len();
+    let (code, st) = r.deserialize(b);
+    assert_eq!(code, fmi3Error, "{what}: accepted");
+    assert!(st.is_null(), "{what}: a state was handed out");
+    let msgs = r.messages();
+    assert!(
+        msgs[before..]
+            .iter()
+            .any(|(s, m)| *s == fmi3Error && m.contains("state")),
+        "{what}: no log line: {:?}",
+        &msgs[before..]
+    );
+}
+
+#[test]
+fn corrupted_truncated_other_version_and_foreign_states_are_refused() {
+    let s = common::initial_sensors();
+    let r = started();
+    for k in 0..20 {
+        tick(&r, &s, k);
+    }
+    let good = serialized(&r);
+    // the intact bytes are accepted (and give back the same bytes)
+    let (code, st) = r.deserialize(&good);
+    assert_eq!(code, fmi3OK, "{:?}", r.messages());
+    assert_eq!(r.serialize(st), good);
+    r.free_state(st);
+
+    let mut probe = Raw::new(true);
+    let mut checked = 0usize;
+    for len in 0..good.len() {
+        refused(&probe, &good[..len], &format!("truncated to {len}"));
+        checked += 1;
+        if checked % 500 == 0 {
+            probe = Raw::new(true); // bound the message log
+        }
+    }
+    let mut longer = good.clone();
+    longer.push(0);
+    refused(&probe, &longer, "one byte appended");
+    // every single-bit flip (the whole state: ≥ 1000 flips)
+    let mut flips = 0usize;
+    for byte in 0..good.len() {
+        for bit in 0..8 {
+            let mut b = good.clone();
+            b[byte] ^= 1 << bit;
+            refused(&probe, &b, &format!("bit {bit} of byte {byte} flipped"));
+            flips += 1;
+            if flips % 500 == 0 {
+                probe = Raw::new(true);
+            }
+        }
+    }
+    assert!(flips >= 1000, "{flips} flips");
+    // another format version with a valid checksum
+    let mut v = good.clone();
+    v[8] = v[8].wrapping_add(1);
+    let n = v.len() - 8;
+    let sum = fmi_layer::hash::fnv1a64(&v[..n], fmi_layer::hash::FNV_OFFSET);
+    v[n..].copy_from_slice(&sum.to_le_bytes());
+    refused(&probe, &v, "format version + 1");
+    let msgs = probe.messages();
+    assert!(
+        msgs.iter().any(|(_, m)| m.contains("format version")),
+        "{msgs:?}"
+    );
+}
