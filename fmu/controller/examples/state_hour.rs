@@ -60,7 +60,7 @@ fn main() {
             assert_eq!(r.enter_event(), fmi3OK);
         }
         assert_eq!(r.set_clock(vr::JOINTS_CLOCK, true), fmi3OK);
-        if k % 10 == 0 {
+        if k.is_multiple_of(10) {
             assert_eq!(r.set_clock(vr::CONTACTS_CLOCK, true), fmi3OK);
             assert_eq!(r.set_f64(vr::P_FC, &p), fmi3OK);
             assert_eq!(r.set_bool(vr::CONTACT_VALID, &s.contact_valid), fmi3OK);
@@ -74,7 +74,7 @@ fn main() {
         assert_eq!(r.update(), fmi3OK);
         assert_eq!(r.enter_step(), fmi3OK);
         assert_eq!(r.do_step(k as f64 * ts, ts), fmi3OK);
-        if k % sample_every == 0 || k + 1 == ticks {
+        if k.is_multiple_of(sample_every) || k + 1 == ticks {
             let t = Instant::now();
             let st = r.get_state();
             let b = r.serialize(st);

@@ -22,7 +22,7 @@ fn tick(r: &Raw, s: &(Vec<f64>, Vec<f64>, Vec<f64>, Vec<bool>), k: usize) {
         assert_eq!(r.enter_event(), fmi3OK);
     }
     assert_eq!(r.set_clock(vr::JOINTS_CLOCK, true), fmi3OK);
-    if k % 10 == 0 {
+    if k.is_multiple_of(10) {
         assert_eq!(r.set_clock(vr::CONTACTS_CLOCK, true), fmi3OK);
         assert_eq!(r.set_f64(vr::P_FC, &s.2), fmi3OK);
         assert_eq!(r.set_bool(vr::CONTACT_VALID, &s.3), fmi3OK);
@@ -101,7 +101,7 @@ fn corrupted_truncated_other_version_and_foreign_states_are_refused() {
     for len in 0..good.len() {
         refused(&probe, &good[..len], &format!("truncated to {len}"));
         checked += 1;
-        if checked % 500 == 0 {
+        if checked.is_multiple_of(500) {
             probe = Raw::new(true); // bound the message log
         }
     }
@@ -116,7 +116,7 @@ fn corrupted_truncated_other_version_and_foreign_states_are_refused() {
             b[byte] ^= 1 << bit;
             refused(&probe, &b, &format!("bit {bit} of byte {byte} flipped"));
             flips += 1;
-            if flips % 500 == 0 {
+            if flips.is_multiple_of(500) {
                 probe = Raw::new(true);
             }
         }
