@@ -45,6 +45,11 @@ fn main() {
     let ng = s.n_g_P.as_slice().to_vec();
 
     let r = raw::Raw::new(true);
+    // debug logging off: the driver would keep every event message (its memory, not the FMU's)
+    // SAFETY: a live instance; no categories.
+    let off =
+        unsafe { BlindGraspController::fmi3SetDebugLogging(r.inst, false, 0, std::ptr::null()) };
+    assert_eq!(off, fmi3OK);
     assert_eq!(r.set_i64(vr::LAW, law), fmi3OK);
     assert_eq!(r.enter_init(0.0, 1e9), fmi3OK);
     assert_eq!(r.exit_init(), fmi3OK, "{:?}", r.messages());
@@ -101,6 +106,8 @@ fn main() {
         wall
     );
     println!("tick_count                 {}", r.u64(vr::TICK_COUNT));
+    // the test driver keeps every log message it receives (its own memory, not the FMU's)
+    println!("log messages kept by the driver {}", r.messages().len());
     println!(
         "serialized state [bytes]   min {smin} max {smax} ({} samples)",
         sizes.len()
