@@ -86,6 +86,13 @@ class CoSimulation:
     t0, t_end : float
     logging_on : bool
         ``loggingOn`` of both instances; messages in ``.controller.log``/``.plant.log``.
+    tactile_hook : callable or None
+        Optional measurement model between the plant's tactile outputs and the
+        controller's inputs: ``tactile_hook(k, t, p_fc, valid)`` is called at every
+        tick with copies of the plant's ``p_fc`` as an (n, 3) array [m, fingertip
+        frames] and ``contact_valid`` as an (n,) bool array, and may change both in
+        place; the controller receives the changed values, the recording keeps the
+        plant's. None (default): the controller gets the plant's outputs unchanged.
     """
 
     def __init__(self, controller_fmu, plant_fmu, scenario: str | None = "paper-sim",
@@ -93,7 +100,9 @@ class CoSimulation:
                  controller_parameters: Mapping | None = None,
                  plant_parameters: Mapping | None = None,
                  parameters: Mapping | None = None,
-                 t0: float = 0.0, t_end: float = 15.0, logging_on: bool = False):
+                 t0: float = 0.0, t_end: float = 15.0, logging_on: bool = False,
+                 tactile_hook=None):
+        self.tactile_hook = tactile_hook
         self.controller = Fmu3(controller_fmu, "controller", event_mode_used=True,
                                logging_on=logging_on)
         self.plant = Fmu3(plant_fmu, "plant", logging_on=logging_on)
@@ -157,6 +166,7 @@ class CoSimulation:
         self._sens = np.concatenate([np.arange(self._p_f64.n_values)[self._p_f64.slices[s]]
                                      for s in ("q", "n_g", "p_fc")])
         self._valid = self._p_bool.slices["contact_valid"]
+        self._p_fc_in_sens = slice(self.m + 3, self.m + 3 + 3 * self.n)
 
         # -- parameters (Instantiated state) -----------------------------------------
         if law is not None:
@@ -214,6 +224,11 @@ class CoSimulation:
         sens = f64[self._sens]
         pbool = self._p_bool.read()
         valid = pbool[self._valid]
+        if self.tactile_hook is not None:
+            valid = np.array(valid, dtype=bool)
+            p_fc = sens[self._p_fc_in_sens].reshape(self.n, 3)  # sens is a copy
+            self.tactile_hook(k, self.time(k), p_fc, valid)
+            sens[self._p_fc_in_sens] = p_fc.ravel()
         cin, cbool, ctau = self._c_in_f64, self._c_in_bool, self._c_tau
 
         def io():
@@ -329,7 +344,7 @@ def run(controller_fmu, plant_fmu, scenario: str | None = "paper-sim", law="prop
         friction_enforced: bool | None = False, t_end: float = 15.0,
         parameters: Mapping | None = None, controller_parameters: Mapping | None = None,
         plant_parameters: Mapping | None = None, t0: float = 0.0,
-        logging_on: bool = False) -> Results:
+        logging_on: bool = False, tactile_hook=None) -> Results:
     """Co-simulate the pair from ``t0`` to ``t_end`` and return every output.
 
     Example::
@@ -347,7 +362,7 @@ def run(controller_fmu, plant_fmu, scenario: str | None = "paper-sim", law="prop
                       friction_enforced=friction_enforced, parameters=parameters,
                       controller_parameters=controller_parameters,
                       plant_parameters=plant_parameters, t0=t0, t_end=t_end,
-                      logging_on=logging_on) as cs:
+                      logging_on=logging_on, tactile_hook=tactile_hook) as cs:
         return cs.run()
 
 

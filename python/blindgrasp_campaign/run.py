@@ -1,0 +1,405 @@
+"""One run of a campaign: one co-simulation of the controller FMU and the plant FMU,
+reduced to one row of metrics.
+
+Two engines do the co-simulation:
+
+* ``python`` (default): the fmpy master of :mod:`blindgrasp_cosim`, in the worker's
+  process. The tactile measurement model (noise, bias, dropouts) runs here, as the
+  master's ``tactile_hook`` between the plant's ``p_fc``/``contact_valid`` outputs and
+  the controller's inputs.
+* ``rust``: ``grasp-runner run`` as a subprocess per run (the ``fmi`` crate importer);
+  no tactile model (a spec that sets one is refused for this engine).
+
+:func:`execute` never raises for a failed co-simulation: the row then has
+``ok = False`` and ``error`` says why.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import math
+import os
+import subprocess
+import tempfile
+import time
+import tomllib
+import traceback
+from pathlib import Path
+
+import numpy as np
+
+from .spec import PARAMS, RunSpec
+
+REPO = Path(__file__).resolve().parents[2]
+SCENARIO_DIR = REPO / "examples" / "scenarios"
+BASE_SCENARIO = "paper-sim"
+N_CONTACTS = 3
+# Fingertip-centre offsets in the fingertip frames F_i (index, middle, thumb) of the
+# real Allegro [m] and its fingertip radius (the plant's hand data); times the length scale.
+TIP_CENTRE_F_M = np.array([[0.0, 0.0, 0.0267], [0.0, 0.0, 0.0267], [0.0, 0.0, 0.0423]])
+FINGERTIP_RADIUS_M = 0.012
+SOLVER_CODES = (-1, 0, 1, 2, 10, 11, 12, 13, 20, 21, 22, 23, 24, 25, 26, 27, 28, 29, 30)
+
+# -- scenario readings ----------------------------------------------------------------------
+
+
+def _toml_value(v) -> str:
+    if isinstance(v, bool):
+        return "true" if v else "false"
+    if isinstance(v, (int, np.integer)):
+        return str(int(v))
+    if isinstance(v, float):
+        return repr(v)
+    if isinstance(v, str):
+        return json.dumps(v)
+    if isinstance(v, (list, tuple)):
+        return "[" + ", ".join(_toml_value(x) for x in v) + "]"
+    raise TypeError(f"cannot write {v!r} to TOML")
+
+
+def to_toml(doc: dict) -> str:
+    """TOML text of a scenario-shaped dict (scalars, arrays, tables, arrays of tables)."""
+    out = []
+    for k, v in doc.items():
+        if not isinstance(v, (dict, list)) or (isinstance(v, list) and v and not isinstance(v[0], dict)):
+            out.append(f"{k} = {_toml_value(v)}")
+    for k, v in doc.items():
+        if isinstance(v, dict):
+            out.append(f"\n[{k}]")
+            out.extend(f"{kk} = {_toml_value(vv)}" for kk, vv in v.items())
+        elif isinstance(v, list) and v and isinstance(v[0], dict):
+            for item in v:
+                out.append(f"\n[[{k}]]")
+                out.extend(f"{kk} = {_toml_value(vv)}" for kk, vv in item.items())
+    return "\n".join(out) + "\n"
+
+
+def scenario_doc(name: str = BASE_SCENARIO) -> dict:
+    with open(SCENARIO_DIR / f"{name}.toml", "rb") as f:
+        return tomllib.load(f)
+
+
+def reading_scenario(params: dict, cache_dir: Path) -> str:
+    """The plant's ``scenario`` for a run: the built-in name when no reading changes it,
+    else a TOML file (content-addressed in ``cache_dir``) with the reading applied."""
+    edits = {}
+    if params.get("gravity_on", True) is False:
+        edits["gravity"] = False
+    if "hand_mass_scale" in params:
+        edits["hand_mass_scale"] = float(params["hand_mass_scale"])
+    if not edits:
+        return BASE_SCENARIO
+    doc = scenario_doc()
+    if edits.get("gravity") is False:
+        doc["gravity"]["acceleration_m_per_s2"] = 0.0
+        doc["name"] = doc["name"] + "-nogravity"
+    if "hand_mass_scale" in edits:
+        doc["hand"]["mass_scale"] = edits["hand_mass_scale"]
+        doc["name"] = doc["name"] + f"-mass{edits['hand_mass_scale']:g}"
+    text = to_toml(doc)
+    path = cache_dir / f"scenario-{hashlib.sha1(text.encode()).hexdigest()[:12]}.toml"
+    if not path.exists():
+        cache_dir.mkdir(parents=True, exist_ok=True)
+        tmp = path.with_suffix(f".{os.getpid()}.tmp")
+        tmp.write_text(text)
+        os.replace(tmp, path)
+    return str(path)
+
+
+def scenario_mu(params: dict) -> float:
+    if "mu" in params:
+        return float(params["mu"])
+    return float(scenario_doc()["contact"]["mu"])
+
+
+def fmu_settings(params: dict, cache_dir: Path):
+    """(law, friction_enforced, t_end, scenario, controller parameters, plant parameters)."""
+    from blindgrasp_cosim import PAPER_CONTROLLER_PARAMETERS
+
+    ctrl = dict(PAPER_CONTROLLER_PARAMETERS)
+    plant = {}
+    for k, v in params.items():
+        p = PARAMS[k]
+        if p.target == "controller":
+            if k == "tau_limit":
+                ctrl["tau_min"], ctrl["tau_max"] = -float(v), float(v)
+            elif k == "friction_cone":
+                ctrl[k] = {"pyramid": 0, "exact": 1}[v]
+            elif k == "cost":
+                ctrl[k] = {"torque": 0, "internal_force": 1}[v]
+            else:
+                ctrl[k] = v
+        elif p.target == "plant":
+            plant[k] = v
+    if params.get("gravity_on", True) is False:
+        ctrl["gravity"] = 0.0  # the controller's ĝ: no gravity in this reading either
+    if "hand_mass_scale" in params:
+        ctrl["mass_scale"] = float(params["hand_mass_scale"])
+    law = params.get("law", PARAMS["law"].default)
+    fe = bool(params.get("friction_enforced", PARAMS["friction_enforced"].default))
+    t_end = float(params.get("t_end", PARAMS["t_end"].default))
+    return law, fe, t_end, reading_scenario(params, cache_dir), ctrl, plant
+
+
+# -- tactile measurement model ----------------------------------------------------------------
+
+
+class TactileModel:
+    """p̃_fc = p_fc + b_i + N(0, σ² I) per tick and contact (the plant's own noise model,
+    done here so that bias directions, dropouts and seeds are per run); with probability
+    ``dropout`` per tick and contact the sample is lost and the controller gets the last
+    delivered one again (a stale sample). Seeded: the same seed gives the same errors."""
+
+    def __init__(self, noise_m: float, bias_m: float, dropout: float, seed: int,
+                 n: int = N_CONTACTS):
+        self.noise_m, self.bias_m, self.dropout = float(noise_m), float(bias_m), float(dropout)
+        self.rng = np.random.default_rng(seed)
+        d = self.rng.normal(size=(n, 3))
+        d /= np.linalg.norm(d, axis=1, keepdims=True)
+        self.bias = self.bias_m * d
+        self.last = None
+        self.dropped = 0
+        self.ticks = 0
+
+    @property
+    def active(self) -> bool:
+        return self.noise_m > 0 or self.bias_m > 0 or self.dropout > 0
+
+    def __call__(self, k, t, p_fc, valid):
+        n = p_fc.shape[0]
+        meas = p_fc + self.bias
+        if self.noise_m > 0:
+            meas += self.noise_m * self.rng.standard_normal((n, 3))
+        meas = np.where(valid[:, None], meas, p_fc)  # an invalid contact carries no reading
+        if self.dropout > 0 and self.last is not None:
+            lost = self.rng.random(n) < self.dropout
+            meas[lost] = self.last[lost]
+            self.dropped += int(lost.sum())
+        self.ticks += 1
+        self.last = meas.copy()
+        p_fc[:] = meas
+
+
+def tactile_model(params: dict, seed: int) -> TactileModel | None:
+    m = TactileModel(params.get("tactile_noise_m", 0.0), params.get("tactile_bias_m", 0.0),
+                     params.get("tactile_dropout", 0.0), seed)
+    return m if m.active else None
+
+
+# -- metrics ----------------------------------------------------------------------------------
+
+
+def metrics(r, mu: float) -> dict:
+    """The row's metrics from a recording (:class:`blindgrasp_cosim.Results`)."""
+    t = r["time"]
+    n_ticks = len(t)
+    ts = float(t[1] - t[0]) if n_ticks > 1 else float("nan")
+    beta = r["plant.required_friction"]
+    f = r["plant.contact_force"]
+    valid = r["plant.contact_valid"] > 0.5
+    out = {"n_ticks": n_ticks, "sample_period_s": ts, "mu": mu}
+    any_above = np.zeros(n_ticks, bool)
+    for i in range(beta.shape[1]):
+        b = beta[:, i]
+        fin = np.isfinite(b)
+        above = fin & (b > mu)
+        tension = (~fin & ~np.isnan(b)) | (f[:, 3 * i + 2] < 0)
+        any_above |= above | (tension & valid[:, i])
+        c = f"c{i + 1}"
+        out[f"max_beta_{c}"] = float(b[fin].max()) if fin.any() else float("nan")
+        out[f"time_above_mu_{c}"] = float(above.sum() * ts)
+        out[f"first_above_mu_{c}"] = float(t[above][0]) if above.any() else float("nan")
+        out[f"last_above_mu_{c}"] = float(t[above][-1]) if above.any() else float("nan")
+        out[f"tension_time_{c}"] = float(tension.sum() * ts)
+        out[f"invalid_ticks_{c}"] = int((~valid[:, i]).sum())
+    out["time_above_mu_any"] = float(any_above.sum() * ts)
+    out["first_above_mu_any"] = float(t[any_above][0]) if any_above.any() else float("nan")
+    out["last_above_mu_any"] = float(t[any_above][-1]) if any_above.any() else float("nan")
+    slipping = r["plant.slipping"] > 0.5
+    out["slipping_time"] = float(slipping.any(axis=1).sum() * ts)
+    e = r["controller.task_error"]
+    ep, eo = np.linalg.norm(e[:, :3], axis=1), np.linalg.norm(e[:, 3:6], axis=1)
+    out["final_position_error_m"] = float(ep[-1])
+    out["final_orientation_error_rad"] = float(eo[-1])
+    out["peak_position_error_m"] = float(np.nanmax(ep)) if np.isfinite(ep).any() else float("nan")
+    out["peak_orientation_error_rad"] = float(np.nanmax(eo)) if np.isfinite(eo).any() else float("nan")
+    out["converged"] = bool(_converges(t, ep) and _converges(t, eo))
+    pos = r["plant.object_position"]
+    out["object_displacement_m"] = float(np.linalg.norm(pos[-1] - pos[0]))
+    out["contacts_valid_at_end"] = bool(valid[-1].all())
+    tau = r["controller.tau"]
+    out["max_abs_tau_Nm"] = float(np.nanmax(np.abs(tau))) if np.isfinite(tau).any() else float("nan")
+    st = r["controller.solver_status"].astype(int)
+    codes, counts = np.unique(st, return_counts=True)
+    out["solver_status_hist"] = json.dumps({str(int(c)): int(n) for c, n in zip(codes, counts)})
+    out["solver_nonzero_ticks"] = int((st != 0).sum())
+    out["solver_fallback_ticks"] = int(np.isin(st, (1, 2)).sum())
+    out["solver_failed_ticks"] = int((st >= 10).sum())
+    # slip: above μ or in tension (bonded model), or really slipping (compliant model)
+    out["slipped"] = bool(out["time_above_mu_any"] > 0 or out["slipping_time"] > 0)
+    out["finite"] = bool(np.isfinite(r.data).all())
+    return out
+
+
+def _converges(t, en) -> bool:
+    """Final error below 5 % of its peak and, over the last second, no larger than over
+    the second before (the criterion of the co-simulation tests)."""
+    if not np.isfinite(en).all():
+        return False
+    if en[-1] > 0.05 * en.max() + 1e-12:
+        return False
+    last = en[t >= t[-1] - 1.0]
+    before = en[(t >= t[-1] - 2.0) & (t < t[-1] - 1.0)]
+    return bool(before.size == 0 or last.max() <= before.max() + 1e-12)
+
+
+# -- the engines ------------------------------------------------------------------------------
+
+
+def _simulate_python(params, seed, fmus, cache_dir):
+    from blindgrasp_cosim import run
+
+    law, fe, t_end, scen, ctrl, plant = fmu_settings(params, cache_dir)
+    hook = tactile_model(params, seed)
+    r = run(fmus[0], fmus[1], scenario=scen, law=law, friction_enforced=fe, t_end=t_end,
+            controller_parameters=ctrl, plant_parameters=plant, tactile_hook=hook)
+    extra = {"tactile_dropped": hook.dropped if hook else 0}
+    return r, extra
+
+
+def _arg(v) -> str:
+    if isinstance(v, bool):
+        return "true" if v else "false"
+    return repr(float(v)) if isinstance(v, float) else str(v)
+
+
+def rust_command(params, fmus, runner, cache_dir, out_csv):
+    law, fe, t_end, scen, ctrl, plant = fmu_settings(params, cache_dir)
+    cmd = [str(runner), "run", "--controller", str(fmus[0]), "--plant", str(fmus[1]),
+           "--law", str(law), "--scenario", scen, "--friction-enforced", _arg(fe),
+           "--t-end", _arg(t_end), "--out", str(out_csv)]
+    for k, v in ctrl.items():
+        cmd += ["--set", f"{k}={_arg(v)}"]
+    for k, v in plant.items():
+        cmd += ["--plant-set", f"{k}={_arg(v)}"]
+    return cmd
+
+
+def _simulate_rust(params, seed, fmus, cache_dir, runner):
+    from blindgrasp_cosim import Results
+
+    if any(PARAMS[k].target == "tactile" and v for k, v in params.items()):
+        raise ValueError("the rust engine has no tactile measurement model: use engine python")
+    with tempfile.TemporaryDirectory(prefix="campaign-run-") as d:
+        csv = Path(d) / "run.csv"
+        cmd = rust_command(params, fmus, runner, cache_dir, csv)
+        p = subprocess.run(cmd, capture_output=True, text=True)
+        if p.returncode != 0:
+            raise RuntimeError(f"grasp-runner exit {p.returncode}: {p.stderr.strip()[-400:]}")
+        return Results.from_csv(csv), {"tactile_dropped": 0}
+
+
+def simulate(run: RunSpec, fmus, cache_dir: Path, engine: str = "python", runner=None):
+    """(Results, metrics row) of one run; raises if the co-simulation fails."""
+    if engine == "python":
+        r, extra = _simulate_python(run.params, run.seed, fmus, cache_dir)
+    elif engine == "rust":
+        r, extra = _simulate_rust(run.params, run.seed, fmus, cache_dir, runner)
+    else:
+        raise ValueError(f"unknown engine {engine!r}")
+    m = metrics(r, scenario_mu(run.params))
+    m.update(extra)
+    return r, m
+
+
+def base_row(run: RunSpec) -> dict:
+    row = {"run_id": run.run_id, "run_index": run.index, "seed": run.seed}
+    for k, p in PARAMS.items():
+        row[f"p_{k}"] = run.params.get(k, p.default)
+    row["params"] = json.dumps(run.params, sort_keys=True)
+    return row
+
+
+def failed_row(run: RunSpec, error: str, wall_s: float = float("nan")) -> dict:
+    row = base_row(run)
+    row.update(ok=False, error=error, wall_s=wall_s, worker_pid=os.getpid())
+    return row
+
+
+def trace_table(r):
+    """A compact per-run trace: time, β, task error, object position, solver status."""
+    cols = {"time": r["time"]}
+    for name, sig in (("beta", "plant.required_friction"), ("task_error", "controller.task_error"),
+                      ("object_position", "plant.object_position"),
+                      ("contact_force", "plant.contact_force")):
+        a = r[sig]
+        for j in range(a.shape[1]):
+            cols[f"{name}_{j}"] = a[:, j]
+    cols["solver_status"] = r["controller.solver_status"]
+    return cols
+
+
+def execute(run: RunSpec, fmus, out_dir: str, engine: str = "python", runner=None,
+            traces: bool = False) -> dict:
+    """Run one co-simulation unless its row is already stored, store the row atomically
+    in ``out_dir/rows/<run_id>.json`` and return it. Failures are rows with ok = False."""
+    out = Path(out_dir)
+    rows = out / "rows"
+    done = rows / f"{run.run_id}.json"
+    if done.exists():  # completed before (a restart, or a result lost with a worker)
+        row = json.loads(done.read_text())
+        row["_from_store"] = True
+        return row
+    _log(out, "start", run.run_id)
+    t = time.perf_counter()
+    try:
+        r, m = simulate(run, fmus, out / "scenarios", engine, runner)
+        row = base_row(run)
+        row.update(ok=True, error="", **m)
+        if traces:
+            import pyarrow as pa
+            import pyarrow.parquet as pq
+
+            tdir = out / "traces"
+            tdir.mkdir(parents=True, exist_ok=True)
+            tmp = tdir / f".{run.run_id}.{os.getpid()}.tmp"
+            pq.write_table(pa.table(trace_table(r)), tmp)
+            os.replace(tmp, tdir / f"{run.run_id}.parquet")
+    except Exception as e:  # a failed run is a row, never a lost run
+        tb = traceback.format_exception_only(type(e), e)[-1].strip()
+        row = failed_row(run, tb[:2000])
+    row["wall_s"] = time.perf_counter() - t
+    row["worker_pid"] = os.getpid()
+    row["engine"] = engine
+    store_row(out, row)
+    _log(out, "done", run.run_id)
+    return row
+
+
+def store_row(out: Path, row: dict) -> None:
+    rows = out / "rows"
+    rows.mkdir(parents=True, exist_ok=True)
+    tmp = rows / f".{row['run_id']}.{os.getpid()}.tmp"
+    tmp.write_text(json.dumps(row, default=_jsonable))
+    os.replace(tmp, rows / f"{row['run_id']}.json")
+
+
+def _jsonable(o):
+    if isinstance(o, np.generic):
+        return o.item()
+    raise TypeError(repr(o))
+
+
+def _log(out: Path, what: str, run_id: str) -> None:
+    """One line per start/finish in ``executions.log`` (O_APPEND: whole lines)."""
+    line = f"{what} {run_id} {os.getpid()} {time.time():.6f}\n".encode()
+    fd = os.open(out / "executions.log", os.O_WRONLY | os.O_APPEND | os.O_CREAT, 0o644)
+    try:
+        os.write(fd, line)
+    finally:
+        os.close(fd)
+
+
+def nan_safe(x):
+    return None if isinstance(x, float) and math.isnan(x) else x

@@ -1,0 +1,376 @@
+"""Campaign specifications: a grid and/or a seeded random sample over controller
+parameters, plant parameters, scenario readings and the tactile measurement model.
+
+A spec is a mapping (Python dict, or a TOML/JSON file with the same keys)::
+
+    name = "eps-sweep"              # required, [A-Za-z0-9_.-]+
+    description = "..."             # optional
+    seed = 1                        # campaign seed (random sample, per-run seeds)
+    replicates = 1                  # runs per parameter point, each with its own seed
+    samples = 0                     # random draws per grid point (needs [random])
+    traces = false                  # write a per-run trace (Parquet) as well
+    [base]                          # fixed values for every run
+    law = "proposed"
+    t_end = 1.0
+    [grid]                          # cartesian product
+    epsilon = [0.3, 0.6, 1.5]
+    [random]                        # per draw: uniform / loguniform / choice / integers
+    tactile_noise_m = { uniform = [0.0, 0.005] }
+
+Every field is checked by :func:`validate` before any run: an unknown key or
+parameter, an empty grid, a bad range or a value outside its parameter's domain
+raises :class:`SpecError` naming the field (``grid.epsilon[2]``,
+``random.mu.uniform``, ...).
+"""
+
+from __future__ import annotations
+
+import hashlib
+import itertools
+import json
+import math
+import re
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, Callable, Mapping
+
+import numpy as np
+
+
+class SpecError(ValueError):
+    """A campaign spec that cannot run; ``field`` names the offending field."""
+
+    def __init__(self, field_name: str, message: str):
+        super().__init__(f"campaign spec: `{field_name}`: {message}")
+        self.field = field_name
+
+
+# -- the parameters a campaign can set -------------------------------------------------
+
+
+@dataclass(frozen=True)
+class Param:
+    name: str
+    target: str  # "run", "controller", "plant", "reading", "tactile"
+    kind: str  # "float", "int", "bool", "choice"
+    doc: str
+    lo: float | None = None  # domain (inclusive unless open)
+    hi: float | None = None
+    lo_open: bool = False
+    choices: tuple = ()
+    default: Any = None
+
+    def check(self, where: str, v) -> Any:
+        """The value, normalised; SpecError naming ``where`` if it is outside the domain."""
+        if self.kind == "bool":
+            if isinstance(v, (bool, np.bool_)):
+                return bool(v)
+            raise SpecError(where, f"{self.name} must be true or false, got {v!r}")
+        if self.kind == "choice":
+            key = v.strip().lower() if isinstance(v, str) else v
+            if key not in self.choices:
+                raise SpecError(where, f"{self.name} must be one of {list(self.choices)}, got {v!r}")
+            return key
+        if isinstance(v, bool) or not isinstance(v, (int, float, np.integer, np.floating)):
+            raise SpecError(where, f"{self.name} must be a number, got {v!r}")
+        if self.kind == "int":
+            if float(v) != int(v):
+                raise SpecError(where, f"{self.name} must be an integer, got {v!r}")
+            v = int(v)
+        else:
+            v = float(v)
+            if not math.isfinite(v):
+                raise SpecError(where, f"{self.name} must be finite, got {v!r}")
+        if self.lo is not None and (v < self.lo or (self.lo_open and v == self.lo)):
+            op = ">" if self.lo_open else ">="
+            raise SpecError(where, f"{self.name} must be {op} {self.lo}, got {v!r}")
+        if self.hi is not None and v > self.hi:
+            raise SpecError(where, f"{self.name} must be <= {self.hi}, got {v!r}")
+        return v
+
+
+LAW_CHOICES = ("proposed", "conventional-gfo", "conventional-centroid", "gfo", "centroid")
+
+_PARAMS = [
+    # the run
+    Param("law", "run", "choice", "controller law", choices=LAW_CHOICES, default="proposed"),
+    Param("t_end", "run", "float", "end time [s]", 0.0, 120.0, lo_open=True, default=15.0),
+    Param("friction_enforced", "run", "bool",
+          "plant contact model: false = bonded (the paper's method), true = real slip",
+          default=False),
+    # controller FMU parameters
+    Param("epsilon", "controller", "float", "friction-cone margin ε [N]", 0.0, 1e3),
+    Param("sample_period", "controller", "float", "T_s [s]", 0.0, 0.1, lo_open=True),
+    Param("Kp", "controller", "float", "K_p (all six diagonals)", 0.0, 1e6),
+    Param("Ki", "controller", "float", "K_i (all six diagonals)", 0.0, 1e6),
+    Param("Kd", "controller", "float", "K_d (all six diagonals)", 0.0, 1e6),
+    Param("Kf", "controller", "float", "K_f", 0.0, 1e6),
+    Param("mu_hat", "controller", "float", "the controller's friction estimate μ̂", 0.0, 10.0,
+          lo_open=True),
+    Param("rolling_angle", "controller", "float", "rolling margin α [rad]", 0.0, math.pi / 2),
+    Param("friction_cone", "controller", "choice", "QP friction model",
+          choices=("pyramid", "exact")),
+    Param("cost", "controller", "choice", "QP cost", choices=("torque", "internal_force")),
+    Param("tau_limit", "controller", "float",
+          "symmetric joint torque bound |τ| <= tau_limit in (18) [N m]", 0.0, 1e9, lo_open=True),
+    # plant FMU parameters
+    Param("mu", "plant", "float", "true friction coefficient μ", 0.0, 10.0, lo_open=True),
+    Param("substeps", "plant", "int", "RK4 substeps per T_s of the scenario", 1, 10000),
+    Param("contact_stiffness", "plant", "float", "normal stiffness k_n [N/m]", 0.0, 1e12,
+          lo_open=True),
+    # readings of the paper's unknowns (edit the scenario file and the controller's model)
+    Param("gravity_on", "reading", "bool",
+          "true: gravity acts on box and hand and the controller compensates it; "
+          "false: Table I literal, no gravity term", default=True),
+    Param("hand_mass_scale", "reading", "float",
+          "hand link-mass scale of plant and controller model (the paper's '10x scaled model')",
+          0.0, 1e4, lo_open=True),
+    # tactile measurement model, between the plant's outputs and the controller's inputs
+    Param("tactile_noise_m", "tactile", "float",
+          "contact-location noise, N(0, σ²) per component per tick [m]", 0.0, 0.1, default=0.0),
+    Param("tactile_bias_m", "tactile", "float",
+          "contact-location bias: a fixed vector of this length per contact, direction "
+          "drawn per run [m]", 0.0, 0.1, default=0.0),
+    Param("tactile_dropout", "tactile", "float",
+          "probability per tick and contact that the tactile sample is lost (the controller "
+          "gets the last delivered one)", 0.0, 1.0, default=0.0),
+]
+PARAMS: dict[str, Param] = {p.name: p for p in _PARAMS}
+
+TOP_KEYS = {"name", "description", "seed", "replicates", "samples", "traces", "base", "grid",
+            "random"}
+DISTRIBUTIONS = ("uniform", "loguniform", "choice", "integers")
+MAX_RUNS = 1_000_000
+
+
+@dataclass(frozen=True)
+class RunSpec:
+    """One run: every parameter value and its seed."""
+
+    run_id: str
+    index: int
+    params: dict
+    seed: int
+
+
+@dataclass
+class Campaign:
+    name: str
+    description: str
+    seed: int
+    replicates: int
+    samples: int
+    traces: bool
+    base: dict
+    grid: dict
+    random: dict
+    raw: dict = field(repr=False, default_factory=dict)
+
+    @property
+    def spec_hash(self) -> str:
+        return hashlib.sha256(canonical(self.raw).encode()).hexdigest()[:16]
+
+    def expand(self) -> list[RunSpec]:
+        """Every run of the campaign, in a fixed order, with stable ids."""
+        points = []
+        for g in getattr(self, "grids", [self.grid]):
+            names = list(g)
+            points += [dict(zip(names, vals)) for vals in itertools.product(*g.values())] \
+                if names else [{}]
+        rng = np.random.default_rng(self.seed)
+        runs: list[RunSpec] = []
+        seen: dict[str, int] = {}
+        for gp in points:
+            draws = [dict()] if not self.random else [
+                {k: _draw(rng, d) for k, d in self.random.items()} for _ in range(self.samples)]
+            for dp in draws:
+                for rep in range(self.replicates):
+                    params = {**self.base, **gp, **dp}
+                    idx = len(runs)
+                    # id and seed depend on the values, the replicate and the campaign
+                    # seed only (not on the order of the runs)
+                    rid = hashlib.sha1(canonical({"p": params, "rep": rep, "s": self.seed})
+                                       .encode()).hexdigest()[:16]
+                    seed = int(rid[:8], 16)
+                    if rid in seen:
+                        raise SpecError("grid", f"runs {seen[rid]} and {idx} are identical "
+                                                f"({params}): a grid lists a value twice")
+                    seen[rid] = idx
+                    runs.append(RunSpec(rid, idx, params, seed))
+        return runs
+
+
+def canonical(obj) -> str:
+    return json.dumps(obj, sort_keys=True, separators=(",", ":"), default=_json_default)
+
+
+def _json_default(o):
+    if isinstance(o, np.generic):
+        return o.item()
+    raise TypeError(f"not JSON: {o!r}")
+
+
+def _draw(rng: np.random.Generator, d: tuple):
+    kind, arg, param = d
+    if kind == "uniform":
+        v = float(rng.uniform(arg[0], arg[1]))
+    elif kind == "loguniform":
+        v = float(math.exp(rng.uniform(math.log(arg[0]), math.log(arg[1]))))
+    elif kind == "integers":
+        v = int(rng.integers(arg[0], arg[1] + 1))
+    else:
+        v = arg[int(rng.integers(0, len(arg)))]
+    return param.check("random." + param.name, v)
+
+
+def _param(where: str, name: str) -> Param:
+    if name not in PARAMS:
+        raise SpecError(where, f"unknown parameter {name!r}; known: {sorted(PARAMS)}")
+    return PARAMS[name]
+
+
+def validate(raw: Mapping) -> Campaign:
+    """Check a spec completely (before any run) and return the campaign."""
+    if not isinstance(raw, Mapping):
+        raise SpecError("<spec>", "must be a table/mapping")
+    for k in raw:
+        if k not in TOP_KEYS:
+            raise SpecError(k, f"unknown key; allowed: {sorted(TOP_KEYS)}")
+    name = raw.get("name")
+    if not isinstance(name, str) or not re.fullmatch(r"[A-Za-z0-9_.-]+", name):
+        raise SpecError("name", f"must be a non-empty [A-Za-z0-9_.-]+ string, got {name!r}")
+    desc = raw.get("description", "")
+    if not isinstance(desc, str):
+        raise SpecError("description", "must be a string")
+
+    def count(key, default, lo):
+        v = raw.get(key, default)
+        if isinstance(v, bool) or not isinstance(v, (int, np.integer)) or v < lo:
+            raise SpecError(key, f"must be an integer >= {lo}, got {v!r}")
+        return int(v)
+
+    seed = count("seed", 0, 0)
+    replicates = count("replicates", 1, 1)
+    samples = count("samples", 0, 0)
+    traces = raw.get("traces", False)
+    if not isinstance(traces, bool):
+        raise SpecError("traces", f"must be true or false, got {traces!r}")
+
+    def table(key):
+        v = raw.get(key, {})
+        if not isinstance(v, Mapping):
+            raise SpecError(key, "must be a table/mapping")
+        return v
+
+    base = {}
+    for k, v in table("base").items():
+        base[k] = _param(f"base.{k}", k).check(f"base.{k}", v)
+    # `grid` is one table (a cartesian product) or a list of tables (the union of
+    # their products, e.g. the conventional laws without ε plus the proposed law
+    # over ε)
+    graw = raw.get("grid", {})
+    if isinstance(graw, Mapping):
+        gtables, gname = [graw], lambda j: "grid"
+    elif isinstance(graw, (list, tuple)) and graw and all(isinstance(g, Mapping) for g in graw):
+        gtables, gname = list(graw), lambda j: f"grid[{j}]"
+    else:
+        raise SpecError("grid", "must be a table or a non-empty list of tables")
+    grids = []
+    for j, gt in enumerate(gtables):
+        grid = {}
+        gn = gname(j)
+        if not gt and len(gtables) > 1:
+            raise SpecError(gn, "empty grid table")
+        for k, vals in gt.items():
+            p = _param(f"{gn}.{k}", k)
+            if k in base:
+                raise SpecError(f"{gn}.{k}", "also set in [base]")
+            if isinstance(vals, (str, bytes, Mapping)) or not hasattr(vals, "__len__"):
+                raise SpecError(f"{gn}.{k}", f"must be a list of values, got {vals!r}")
+            if len(vals) == 0:
+                raise SpecError(f"{gn}.{k}", "empty grid: give at least one value")
+            checked = [p.check(f"{gn}.{k}[{i}]", v) for i, v in enumerate(vals)]
+            if len(set(map(canonical, checked))) != len(checked):
+                raise SpecError(f"{gn}.{k}", f"a value is listed twice: {list(vals)}")
+            grid[k] = checked
+        grids.append(grid)
+    grid = {k: v for g in grids for k, v in g.items()}
+    random = {}
+    for k, d in table("random").items():
+        where = f"random.{k}"
+        p = _param(where, k)
+        if k in base or k in grid:
+            raise SpecError(where, "also set in [base] or [grid]")
+        if not isinstance(d, Mapping) or len(d) != 1 or next(iter(d)) not in DISTRIBUTIONS:
+            raise SpecError(where, f"must be one of {{{', '.join(DISTRIBUTIONS)} = ...}}, got {d!r}")
+        kind, arg = next(iter(d.items()))
+        where = f"{where}.{kind}"
+        if kind == "choice":
+            if not isinstance(arg, (list, tuple)) or len(arg) == 0:
+                raise SpecError(where, "must be a non-empty list")
+            arg = [p.check(f"{where}[{i}]", v) for i, v in enumerate(arg)]
+        else:
+            if not isinstance(arg, (list, tuple)) or len(arg) != 2:
+                raise SpecError(where, f"must be [low, high], got {arg!r}")
+            if p.kind not in ("float", "int"):
+                raise SpecError(where, f"{k} is not numeric: use choice")
+            lo, hi = (p.check(f"{where}[{i}]", v) for i, v in enumerate(arg))
+            if not lo < hi:
+                raise SpecError(where, f"bad range: low {lo} must be < high {hi}")
+            if kind == "loguniform" and lo <= 0:
+                raise SpecError(where, f"bad range: loguniform needs low > 0, got {lo}")
+            if kind == "integers" and p.kind != "int":
+                raise SpecError(where, f"{k} is not an integer parameter: use uniform")
+            arg = (lo, hi)
+        random[k] = (kind, arg, p)
+    if random and samples == 0:
+        raise SpecError("samples", "a [random] table needs samples >= 1")
+    if samples and not random:
+        raise SpecError("samples", "samples > 0 needs a [random] table")
+    n = replicates * max(1, samples) * sum(math.prod(len(v) for v in g.values()) for g in grids)
+    if n > MAX_RUNS:
+        raise SpecError("grid", f"{n} runs exceed the limit of {MAX_RUNS}")
+    # cross-field checks on every combination that a grid can produce
+    values = {**{k: [v] for k, v in base.items()}, **grid}
+    if "sample_period" in values:
+        for ts in values["sample_period"]:
+            for te in values.get("t_end", [PARAMS["t_end"].default]):
+                if te < ts:
+                    raise SpecError("t_end", f"t_end = {te} is shorter than sample_period {ts}")
+    plain = json.loads(canonical(dict(raw)))
+    c = Campaign(name, desc, seed, replicates, samples, traces, base, grid, random, plain)
+    c.grids = grids
+    return c
+
+
+def load(path: str | Path) -> Campaign:
+    """A spec from a .toml or .json file."""
+    p = Path(path)
+    text = p.read_text()
+    if p.suffix == ".json":
+        raw = json.loads(text)
+    else:
+        import tomllib
+        try:
+            raw = tomllib.loads(text)
+        except tomllib.TOMLDecodeError as e:
+            raise SpecError("<file>", f"{p}: {e}") from None
+    return validate(raw)
+
+
+def describe_parameters() -> str:
+    """The parameter table, for the docs and ``--list-parameters``."""
+    lines = ["| name | goes to | kind | domain | meaning |", "|---|---|---|---|---|"]
+    for p in _PARAMS:
+        if p.kind == "choice":
+            dom = ", ".join(p.choices)
+        elif p.kind == "bool":
+            dom = "true/false"
+        else:
+            lo = "" if p.lo is None else (f"({p.lo}" if p.lo_open else f"[{p.lo}")
+            dom = f"{lo}, {p.hi}]"
+        lines.append(f"| `{p.name}` | {p.target} | {p.kind} | {dom} | {p.doc} |")
+    return "\n".join(lines)
+
+
+Check = Callable[[str, Any], Any]
