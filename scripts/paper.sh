@@ -35,3 +35,17 @@ echo "==> grasp-runner paper --fmu-dir $FMU_DIR --out $OUT_DIR"
 cargo run --release --quiet -p grasp-runner -- paper --fmu-dir "$FMU_DIR" --out "$OUT_DIR" "$@"
 echo
 echo "results in $OUT_DIR"
+
+# ---------------------------------------------------------------------------------
+# Studies (docs/studies.md): the small version of each campaign, on a Dask
+# LocalCluster of 2 workers (the full campaigns: scripts/campaign.sh STUDY).
+# Tables, Parquet results and figures in $OUT_DIR/studies/<study>/ (cleared first:
+# the main job recomputes; a campaign's own restart is for scripts/campaign.sh).
+# ---------------------------------------------------------------------------------
+for study in readings ts-sweep tactile torque; do
+    rm -rf "$OUT_DIR/studies/$study"
+    echo
+    echo "==> scripts/campaign.sh $study --small --workers 2 --out $OUT_DIR/studies/$study"
+    bash "$ROOT/scripts/campaign.sh" "$study" --small --workers 2 --no-progress \
+        --fmu-dir "$FMU_DIR" --out "$OUT_DIR/studies/$study"
+done

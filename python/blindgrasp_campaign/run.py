@@ -263,7 +263,8 @@ def _simulate_python(params, seed, fmus, cache_dir):
     law, fe, t_end, scen, ctrl, plant = fmu_settings(params, cache_dir)
     hook = tactile_model(params, seed)
     r = run(fmus[0], fmus[1], scenario=scen, law=law, friction_enforced=fe, t_end=t_end,
-            controller_parameters=ctrl, plant_parameters=plant, tactile_hook=hook)
+            controller_parameters=ctrl, plant_parameters=plant, tactile_hook=hook,
+            reuse_extracted=True)
     extra = {"tactile_dropped": hook.dropped if hook else 0}
     return r, extra
 

@@ -93,6 +93,8 @@ class CoSimulation:
         frames] and ``contact_valid`` as an (n,) bool array, and may change both in
         place; the controller receives the changed values, the recording keeps the
         plant's. None (default): the controller gets the plant's outputs unchanged.
+    reuse_extracted : bool
+        Extract each FMU file once per process and keep it (``Fmu3``); for campaigns.
     """
 
     def __init__(self, controller_fmu, plant_fmu, scenario: str | None = "paper-sim",
@@ -101,11 +103,12 @@ class CoSimulation:
                  plant_parameters: Mapping | None = None,
                  parameters: Mapping | None = None,
                  t0: float = 0.0, t_end: float = 15.0, logging_on: bool = False,
-                 tactile_hook=None):
+                 tactile_hook=None, reuse_extracted: bool = False):
         self.tactile_hook = tactile_hook
         self.controller = Fmu3(controller_fmu, "controller", event_mode_used=True,
-                               logging_on=logging_on)
-        self.plant = Fmu3(plant_fmu, "plant", logging_on=logging_on)
+                               logging_on=logging_on, reuse_extracted=reuse_extracted)
+        self.plant = Fmu3(plant_fmu, "plant", logging_on=logging_on,
+                          reuse_extracted=reuse_extracted)
         c, p = self.controller, self.plant
         self.t0, self.t_end = float(t0), float(t_end)
 
@@ -344,7 +347,7 @@ def run(controller_fmu, plant_fmu, scenario: str | None = "paper-sim", law="prop
         friction_enforced: bool | None = False, t_end: float = 15.0,
         parameters: Mapping | None = None, controller_parameters: Mapping | None = None,
         plant_parameters: Mapping | None = None, t0: float = 0.0,
-        logging_on: bool = False, tactile_hook=None) -> Results:
+        logging_on: bool = False, tactile_hook=None, reuse_extracted: bool = False) -> Results:
     """Co-simulate the pair from ``t0`` to ``t_end`` and return every output.
 
     Example::
@@ -362,7 +365,8 @@ def run(controller_fmu, plant_fmu, scenario: str | None = "paper-sim", law="prop
                       friction_enforced=friction_enforced, parameters=parameters,
                       controller_parameters=controller_parameters,
                       plant_parameters=plant_parameters, t0=t0, t_end=t_end,
-                      logging_on=logging_on, tactile_hook=tactile_hook) as cs:
+                      logging_on=logging_on, tactile_hook=tactile_hook,
+                      reuse_extracted=reuse_extracted) as cs:
         return cs.run()
 
 

@@ -134,12 +134,21 @@ class Fmu3:
     logging_on : bool
         ``loggingOn``; messages are appended to :attr:`log` (and printed if
         ``print_log``).
+    reuse_extracted : bool
+        False (default): extract the FMU into a fresh directory, removed by
+        :meth:`free`. True: use one extraction and one parsed modelDescription per
+        process and file (:func:`extracted`), kept until the process ends (for
+        campaigns that instantiate the same FMU thousands of times).
     """
 
     def __init__(self, path, instance_name: str, event_mode_used: bool | None = None,
-                 logging_on: bool = False, print_log: bool = False):
+                 logging_on: bool = False, print_log: bool = False,
+                 reuse_extracted: bool = False):
         self.path = str(path)
-        self.md = read_model_description(self.path)
+        if reuse_extracted:
+            unzipdir, self.md = extracted(self.path)
+        else:
+            self.md = read_model_description(self.path)
         cs = self.md.coSimulation
         if cs is None:
             raise ValueError(f"{path}: no CoSimulation interface")
@@ -150,7 +159,8 @@ class Fmu3:
         self.vars = {v.name: v for v in self.md.modelVariables}
         self.log: list[tuple[int, str, str]] = []
         self._print_log = print_log
-        self._unzipdir = extract(self.path)
+        self._owns_unzipdir = not reuse_extracted
+        self._unzipdir = unzipdir if reuse_extracted else extract(self.path)
         self.slave = FMU3Slave(guid=self.md.guid, unzipDirectory=self._unzipdir,
                                modelIdentifier=self.model_identifier, instanceName=instance_name)
         self.slave.instantiate(loggingOn=logging_on, eventModeUsed=self.event_mode_used,
@@ -287,13 +297,32 @@ class Fmu3:
         try:
             self.slave.freeInstance()
         finally:
-            shutil.rmtree(self._unzipdir, ignore_errors=True)
+            if self._owns_unzipdir:
+                shutil.rmtree(self._unzipdir, ignore_errors=True)
 
     def __del__(self):
         try:
             self.free()
         except Exception:
             pass
+
+
+_EXTRACTED: dict = {}
+
+
+def extracted(path: str):
+    """(unzip directory, modelDescription) of an FMU file, extracted once per process
+    and (path, size, mtime); the directory is removed when the process exits."""
+    import atexit
+    import os
+
+    st = os.stat(path)
+    key = (os.path.realpath(path), st.st_size, st.st_mtime_ns)
+    if key not in _EXTRACTED:
+        d = extract(path)
+        atexit.register(shutil.rmtree, d, True)
+        _EXTRACTED[key] = (d, read_model_description(path))
+    return _EXTRACTED[key]
 
 
 def nan_to_none(x: float):
