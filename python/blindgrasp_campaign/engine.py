@@ -59,9 +59,19 @@ def stored_ids(out: Path) -> set[str]:
     return {p.stem for p in d.glob("*.json")} if d.is_dir() else set()
 
 
+#: comm timeouts: generous, so that a loaded machine (the workers hold the CPU) does
+#: not read as a lost connection
+DASK_CONFIG = {"distributed.comm.timeouts.connect": "120s",
+               "distributed.comm.timeouts.tcp": "600s",
+               "distributed.scheduler.worker-ttl": "15 minutes"}
+MAX_RECONNECTS = 3
+
+
 def make_client(workers: int | None = None, scheduler: str | None = None):
+    import dask
     from distributed import Client, LocalCluster
 
+    dask.config.set(DASK_CONFIG)
     if scheduler:
         return Client(scheduler), None
     cluster = LocalCluster(n_workers=workers or os.cpu_count() or 1, threads_per_worker=1,
@@ -78,7 +88,9 @@ def run_campaign(campaign: Campaign, out_dir, fmus, *, workers: int | None = Non
 
     ``on_row(n_done, row, client)`` is called after each completed row (tests use it
     to kill a worker in the middle)."""
-    from distributed import as_completed
+    from concurrent.futures import CancelledError
+
+    from distributed import Client, as_completed
 
     out = Path(out_dir).resolve()
     runs = campaign.expand()
@@ -91,46 +103,75 @@ def run_campaign(campaign: Campaign, out_dir, fmus, *, workers: int | None = Non
     own = client is None
     cluster = None
     n_fail = 0
+    n = 0
+    interrupted = 0
     if todo:
         if own:
             client, cluster = make_client(workers, scheduler)
+        bar = _bar(len(todo), campaign.name, progress)
         try:
             n_workers = len(client.scheduler_info().get("workers", {}))
-            by_key = {}
-            futs = []
-            for r in todo:
-                fut = client.submit(execute, r, fmus, str(out), engine, runner, campaign.traces,
-                                    key=f"run-{campaign.name}-{r.run_id}", pure=False)
-                by_key[fut.key] = r
-                futs.append(fut)
-            bar = _bar(len(todo), campaign.name, progress)
-            n = 0
-            for fut in as_completed(futs):
-                r = by_key[fut.key]
-                try:
-                    row = fut.result()
-                except Exception as e:  # KilledWorker or a failure outside execute()
-                    row = failed_row(r, f"{type(e).__name__}: {e}"[:2000])
-                    row["engine"] = engine
-                    store_row(out, row)
-                n_fail += 0 if row.get("ok") else 1
-                n += 1
-                bar.update(1)
-                bar.set_postfix(failed=n_fail, refresh=False)
-                if on_row is not None:
-                    on_row(n, row, client)
-                fut.release()
-            bar.close()
+            for attempt in range(MAX_RECONNECTS + 1):
+                if attempt:  # the client lost the scheduler: reconnect, submit the rest
+                    now = stored_ids(out)
+                    todo = [r for r in todo if r.run_id not in now]
+                    if not todo:
+                        break
+                    client.close()
+                    client = Client(cluster) if cluster is not None else Client(scheduler)
+                by_key = {}
+                futs = []
+                for r in todo:
+                    fut = client.submit(execute, r, fmus, str(out), engine, runner,
+                                        campaign.traces, key=f"run-{campaign.name}-{r.run_id}",
+                                        pure=False)
+                    by_key[fut.key] = r
+                    futs.append(fut)
+                interrupted = 0
+                # results fetched in batches (one round trip for many completed runs)
+                done = as_completed(futs, with_results=True, raise_errors=False)
+                for batch in done.batches():
+                    for fut, res in batch:
+                        r = by_key[fut.key]
+                        if isinstance(res, CancelledError):
+                            # not the run's failure: the client lost the scheduler; the
+                            # run stays to do (its row, if it completed, is stored)
+                            interrupted += 1
+                            continue
+                        if isinstance(res, BaseException) or fut.status == "error":
+                            # KilledWorker (the run's worker died too often) or a failure
+                            # outside execute()
+                            row = failed_row(r, f"{type(res).__name__}: {res}"[:2000])
+                            row["engine"] = engine
+                            store_row(out, row)
+                        else:
+                            row = res
+                        n_fail += 0 if row.get("ok") else 1
+                        n += 1
+                        if on_row is not None:
+                            on_row(n, row, client)
+                        fut.release()
+                        bar.update(1)
+                    bar.set_postfix(failed=n_fail, refresh=False)
+                if not interrupted:
+                    break
         finally:
+            bar.close()
             if own:
                 client.close()
                 if cluster is not None:
                     cluster.close()
+    missing = [r.run_id for r in runs if r.run_id not in stored_ids(out)]
+    if missing:
+        raise RuntimeError(f"campaign {campaign.name}: {len(missing)} run(s) not done (the "
+                           f"client lost the scheduler {MAX_RECONNECTS + 1} times); run the "
+                           "same command again to continue")
     wall = time.perf_counter() - t0
     table = write_results(out, [r.run_id for r in runs])
-    summary = {"campaign": campaign.name, "runs": len(runs), "skipped_stored": len(runs) - len(todo),
-               "ran": len(todo), "failed_now": n_fail, "failed_total": int((~table["ok"]).sum()),
-               "wall_s": wall, "runs_per_s": (len(todo) / wall) if todo and wall > 0 else float("nan"),
+    summary = {"campaign": campaign.name, "runs": len(runs), "skipped_stored": len(have),
+               "ran": len(runs) - len(have), "failed_now": n_fail, "failed_total": int((~table["ok"]).sum()),
+               "wall_s": wall,
+               "runs_per_s": ((len(runs) - len(have)) / wall) if len(runs) > len(have) else float("nan"),
                "workers": n_workers, "engine": engine, "out": str(out)}
     (out / "last_summary.json").write_text(json.dumps(summary, indent=1))
     return summary

@@ -112,7 +112,7 @@ _PARAMS = [
           choices=("pyramid", "exact")),
     Param("cost", "controller", "choice", "QP cost", choices=("torque", "internal_force")),
     Param("tau_limit", "controller", "float",
-          "symmetric joint torque bound |τ| <= tau_limit in (18) [N m]", 0.0, 1e9, lo_open=True),
+          "symmetric joint torque bound −tau_limit ≤ τ_j ≤ tau_limit in (18) [N m]", 0.0, 1e9, lo_open=True),
     # plant FMU parameters
     Param("mu", "plant", "float", "true friction coefficient μ", 0.0, 10.0, lo_open=True),
     Param("substeps", "plant", "int", "RK4 substeps per T_s of the scenario", 1, 10000),

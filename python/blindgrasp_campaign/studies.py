@@ -30,12 +30,12 @@ def smoke(small=False):
 
 
 def throughput(small=False):
-    """≥ 2000 short runs (0.3 s, 100 ticks each), a seeded random sample over ε and
+    """≥ 2000 short runs (0.03 s, 11 ticks each: mostly the per-run cost of loading and initialising the two FMUs), a seeded random sample over ε and
     the tactile errors: the scaling figure (1 and 2 workers)."""
     return {"name": "throughput" + ("-small" if small else ""),
             "description": "short runs, random sample: runs/s on 1 and 2 workers",
             "seed": 7, "samples": 40 if small else 2000,
-            "base": {"t_end": 0.3},
+            "base": {"t_end": 0.03},
             "random": {"epsilon": {"uniform": [0.3, 3.0]},
                        "tactile_noise_m": {"uniform": [0.0, 0.005]},
                        "tactile_dropout": {"uniform": [0.0, 0.3]}}}

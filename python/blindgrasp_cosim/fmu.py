@@ -161,8 +161,14 @@ class Fmu3:
         self._print_log = print_log
         self._owns_unzipdir = not reuse_extracted
         self._unzipdir = unzipdir if reuse_extracted else extract(self.path)
-        self.slave = FMU3Slave(guid=self.md.guid, unzipDirectory=self._unzipdir,
-                               modelIdentifier=self.model_identifier, instanceName=instance_name)
+        self._pool_key = (self._unzipdir, instance_name) if reuse_extracted else None
+        pooled = _SLAVES.get(self._pool_key) if reuse_extracted else None
+        if pooled:
+            self.slave = pooled.pop()  # library loaded, previous instance freed
+        else:
+            self.slave = FMU3Slave(guid=self.md.guid, unzipDirectory=self._unzipdir,
+                                   modelIdentifier=self.model_identifier,
+                                   instanceName=instance_name)
         self.slave.instantiate(loggingOn=logging_on, eventModeUsed=self.event_mode_used,
                                logMessage=self._on_log)
         self._freed = False
@@ -295,7 +301,13 @@ class Fmu3:
             return
         self._freed = True
         try:
-            self.slave.freeInstance()
+            if self._pool_key is not None:
+                # keep the library loaded for the next instance of this process
+                self.slave.fmi3FreeInstance(self.slave.component)
+                self.slave.component = None
+                _SLAVES.setdefault(self._pool_key, []).append(self.slave)
+            else:
+                self.slave.freeInstance()
         finally:
             if self._owns_unzipdir:
                 shutil.rmtree(self._unzipdir, ignore_errors=True)
@@ -308,6 +320,9 @@ class Fmu3:
 
 
 _EXTRACTED: dict = {}
+#: loaded FMU libraries (fmpy FMU3Slave objects without an instance), per unzip
+#: directory and instance name, reused by ``Fmu3(..., reuse_extracted=True)``
+_SLAVES: dict = {}
 
 
 def extracted(path: str):
