@@ -39,6 +39,7 @@ N_CONTACTS = 3
 # real Allegro [m] and its fingertip radius (the plant's hand data); times the length scale.
 TIP_CENTRE_F_M = np.array([[0.0, 0.0, 0.0267], [0.0, 0.0, 0.0267], [0.0, 0.0, 0.0423]])
 FINGERTIP_RADIUS_M = 0.012
+NO_GRAVITY_M_PER_S2 = 1e-9
 SOLVER_CODES = (-1, 0, 1, 2, 10, 11, 12, 13, 20, 21, 22, 23, 24, 25, 26, 27, 28, 29, 30)
 
 # -- scenario readings ----------------------------------------------------------------------
@@ -92,7 +93,11 @@ def reading_scenario(params: dict, cache_dir: Path) -> str:
         return BASE_SCENARIO
     doc = scenario_doc()
     if edits.get("gravity") is False:
-        doc["gravity"]["acceleration_m_per_s2"] = 0.0
+        # No gravity term, but a defined n_g: the plant derives its n_g output from the
+        # gravity vector, and the controller rejects n_g = 0 (status 27) at every tick.
+        # 1e-9 m/s² keeps the direction with a weight of 5e-11 N on the box (the
+        # controller's own gravity is 0, so its ĝ is 0).
+        doc["gravity"]["acceleration_m_per_s2"] = NO_GRAVITY_M_PER_S2
         doc["name"] = doc["name"] + "-nogravity"
     if "hand_mass_scale" in edits:
         doc["hand"]["mass_scale"] = edits["hand_mass_scale"]
