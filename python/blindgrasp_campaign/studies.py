@@ -377,7 +377,7 @@ def analyse_torque(df, out: Path) -> str:
                     label=f"|τ| ≤ {lim:g} N m")
     axs[0].set_yscale("log")
     axs[0].set_ylabel("time with β > μ or tension [s] (+1 ms)")
-    axs[1].set_ylabel("fraction of ticks outside status 0 (ε reduced or box infeasible)")
+    axs[1].set_ylabel("share of ticks with solver status ≠ 0")
     for ax in axs:
         ax.set_xscale("log")
         ax.set_xlabel("ε [N]")
