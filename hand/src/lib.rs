@@ -321,6 +321,13 @@ impl HandWorkspace {
     pub fn q(&self) -> &[f64] {
         &self.q
     }
+
+    /// Origins of finger i's three actuated joints in P [m] after the last forward
+    /// kinematics (for drawing the links, e.g. the replay page); `None` if there is
+    /// no finger i.
+    pub fn joint_origins_P(&self, finger: usize) -> Option<[Vector3<f64>; 3]> {
+        self.states.get(finger).map(|s| s.o)
+    }
 }
 
 /// A composite rigid body (one actuated joint's link plus the links locked to it).

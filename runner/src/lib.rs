@@ -11,6 +11,7 @@
 //!   recording every output each tick ([`record::Recording`], CSV).
 //! - [`hil`]: the HIL runner, the controller driving an Allegro hand over CAN
 //!   (`allegro_can` transports), its mapping file ([`hil_map`]) and CLI ([`hil_cli`]).
+//! - [`replay`]: the 3D replay page (self-contained HTML, three.js) of a recording.
 //! - [`paper`]: one run of the FMU pair and the paper job (table, CSVs, figures
 //!   via the dependency-free [`svg`] module).
 //!
@@ -18,9 +19,9 @@
 //! [`controller::SampledController`] over the control-law crate and [`hand::Hand`]
 //! over the plant crate, then call [`master::run_closed_loop`] with the same
 //! [`master::RunOptions`]: the loop, recorder and tick grid are shared, so the
-//! timing difference to [`paper::run_pair`] is the FMI overhead. This crate does not
-//! depend on the math crates, so that glue lives with its user (a benchmark or an
-//! example).
+//! timing difference to [`paper::run_pair`] is the FMI overhead. The master loop
+//! does not use the math crates (only [`replay`]'s geometry does), so that glue
+//! lives with its user (a benchmark or an example).
 #![deny(clippy::unwrap_used)]
 
 pub mod config;
@@ -34,6 +35,7 @@ pub mod hil_map;
 pub mod master;
 pub mod paper;
 pub mod record;
+pub mod replay;
 pub mod schedule;
 pub mod svg;
 

@@ -44,7 +44,11 @@ const USAGE_TAIL: &str = "
 ";
 
 fn usage() -> String {
-    format!("{USAGE_HEAD}{}{USAGE_TAIL}", grasp_runner::hil_cli::USAGE)
+    format!(
+        "{USAGE_HEAD}{}{}{USAGE_TAIL}",
+        grasp_runner::hil_cli::USAGE,
+        grasp_runner::replay::USAGE
+    )
 }
 
 fn main() -> ExitCode {
@@ -97,6 +101,7 @@ fn real_main(argv: &[String]) -> Result<()> {
             }
             Ok(())
         }
+        "replay" => grasp_runner::replay::cmd_replay(rest),
         "help" | "-h" | "--help" => {
             print!("{}", usage());
             Ok(())

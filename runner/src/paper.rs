@@ -351,6 +351,13 @@ pub fn paper_job(opts: &PaperOptions) -> Result<(Vec<PaperRun>, String)> {
                     let mu = mu_used.unwrap_or(PAPER_MU);
                     out.recording
                         .write_csv(&opts.out_dir.join(run_csv_name(law, eps, fe)))?;
+                    crate::replay::write_paper_page(
+                        &opts.out_dir,
+                        &run_csv_name(law, eps, fe),
+                        &spec,
+                        mu,
+                        &out.recording,
+                    )?;
                     let summary = Summary::from_recording(&out.recording, mu)?;
                     eprintln!(
                         "ran law {name}, friction_enforced = {fe}: {:.2} s wall",
