@@ -161,13 +161,19 @@ def test_paper_page_draws_hand_and_object_and_shows_the_motion(paper_run):
     assert n_diff > 300, f"only {n_diff} pixels changed between t = 0 and t = 1 s"
     ob1 = st1["boxes"]["object"]
     assert ob1 != ob, "the object's screen box did not move"
+    # The object's silhouette moved, and object-coloured pixels are a large share of the change.
+    obj1 = _hue_mask(img1, (0xE8, 0x89, 0x1A))
+    moved = int((obj ^ obj1)[view].sum())
+    assert moved > 3000, f"the object's silhouette changed by {moved} px only"
+    at_obj = int((diff & (obj | obj1)).sum())
+    assert at_obj > 0.3 * n_diff, f"{at_obj} of {n_diff} changed pixels are object-coloured"
     union = np.zeros_like(diff)
     for b in (ob, ob1):
         union[max(b[1], 0):b[3], max(b[0], 0):b[2]] = True
     near = int((diff & union).sum())
     assert near > 0.5 * n_diff, f"{near} of {n_diff} changed pixels lie where the object is"
-    print(f"page {size / 1e6:.2f} MB; {n_diff} px changed, {near} of them at the object; "
-          f"object box {ob} -> {ob1}")
+    print(f"page {size / 1e6:.2f} MB; {n_diff} px changed, {near} in the object's boxes, "
+          f"{at_obj} object-coloured; silhouette change {moved} px; object box {ob} -> {ob1}")
 
 
 def test_tension_frame_is_labelled(paper_run):

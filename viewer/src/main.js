@@ -650,13 +650,15 @@ function main() {
         c.ring.position.copy(pc);
         c.ring.quaternion.setFromUnitVectors(new THREE.Vector3(0, 0, 1), n);
       }
-      c.cone.visible = true;
+      // A contact that does not touch (valid = 0): its point only, greyed.
+      const touching = valid !== 0;
+      c.cone.visible = touching;
       c.cone.position.copy(pc);
       c.cone.quaternion.setFromUnitVectors(NEG_Y, n);
-      setArrow(c.force, pc, fP);
+      setArrow(c.force, pc, touching ? fP : null);
       const pl = getVec(F.planned, k, 3 * nC, i);
-      setArrow(c.planned, pc, pl);
-      setPyramid(c, pc, n, getVec(F.tx, k, 3 * nC, i));
+      setArrow(c.planned, pc, touching ? pl : null);
+      setPyramid(c, pc, n, touching ? getVec(F.tx, k, 3 * nC, i) : null);
       // label
       if (renderer) {
         const v = pc.clone().project(camera);
