@@ -12,8 +12,8 @@ What is checked:
 - a frame where a contact is in tension (f_n < 0) is labelled as such;
 - bad input: missing columns and non-finite values give a clear error, or a page
   that marks the gap (never a blank page);
-- a 15 s recording's page stays under 5 MB (checked in the Rust paper job test
-  and here on the size per tick);
+- a 15 s recording's page stays under 5 MB;
+- the paper job writes one page per run into OUT_DIR/replay/;
 - the committed bundle `viewer/dist/replay.js` is what `npm ci && npm run build`
   makes from `viewer/package-lock.json` (needs `npm`, which `.ci/run` installs).
 
@@ -296,3 +296,17 @@ def test_committed_bundle_matches_a_fresh_build(tmp_path):
     committed = (ROOT / "viewer" / "dist" / "replay.js").read_bytes()
     assert fresh == committed, ("viewer/dist/replay.js is stale: run `npm ci && npm run build` "
                                 "in viewer/ and commit it")
+
+
+def test_paper_job_writes_one_page_per_run(tmp_path, fmu_dir):
+    out = tmp_path / "paper"
+    subprocess.run([str(_runner()), "paper", "--fmu-dir", str(fmu_dir), "--out", str(out),
+                    "--t-end", "0.3", "--laws", "1,2", "--friction", "off",
+                    "--margin-study", "1.5"], check=True, cwd=ROOT, capture_output=True)
+    pages = sorted(p.name for p in (out / "replay").glob("*.html"))
+    assert pages == ["law1-conventional-gfo-no-slip.html", "law2-proposed-eps1.5-no-slip.html",
+                     "law2-proposed-no-slip.html"]
+    st, err = _status(tmp_path, out / "replay" / "law2-proposed-eps1.5-no-slip.html", 0.1)
+    assert st["ready"] and st["errors"] == [] and _console_errors(err) == []
+    html = (out / "replay" / "law2-proposed-eps1.5-no-slip.html").read_text()
+    assert "\\u03b5 = 1.5 N (margin study)" in html or "\u03b5 = 1.5 N (margin study)" in html

@@ -1078,6 +1078,43 @@ mod tests {
         assert!(d.frames.links[..per].iter().all(Option::is_some));
     }
 
+    /// A `grasp-runner hil` recording: `hand.q[0..16]` through the joint map; no
+    /// object or contacts, said in the notes.
+    #[test]
+    fn hil_recordings_need_the_joint_map_and_draw_the_hand() {
+        let mut cols = vec!["time".to_owned()];
+        cols.extend((0..HAND_JOINTS).map(|j| format!("hand.q[{j}]")));
+        cols.extend((0..6).map(|j| format!("controller.task_error[{j}]")));
+        let c: Vec<&str> = cols.iter().map(String::as_str).collect();
+        let rows: Vec<Vec<f64>> = (0..3)
+            .map(|k| {
+                let mut r = vec![0.003 * k as f64];
+                r.extend((0..HAND_JOINTS).map(|j| 0.1 + 0.01 * j as f64));
+                r.extend([0.001; 6]);
+                r
+            })
+            .collect();
+        let rec = tiny(&c, &rows);
+        let e = page_data(&rec, &ReplayOptions::default()).expect_err("no map");
+        assert!(e.to_string().contains("pass --joint-map"), "{e}");
+        let map =
+            Path::new(env!("CARGO_MANIFEST_DIR")).join("../examples/hil/allegro_joint_map.toml");
+        let o = ReplayOptions {
+            joint_map: Some(map),
+            ..ReplayOptions::default()
+        };
+        let d = page_data(&rec, &o).expect("page");
+        assert_eq!(d.meta.n_contacts, 0);
+        assert!(d.meta.object.is_none());
+        assert!(d.frames.links.iter().all(Option::is_some));
+        assert_eq!(d.curves.err.len(), 6);
+        assert!(
+            d.notes.iter().any(|n| n.contains("no object drawn")),
+            "{:?}",
+            d.notes
+        );
+    }
+
     #[test]
     fn file_names_of_the_paper_job_give_law_and_epsilon() {
         let mut o = ReplayOptions::default();
