@@ -310,3 +310,25 @@ def test_paper_job_writes_one_page_per_run(tmp_path, fmu_dir):
     assert st["ready"] and st["errors"] == [] and _console_errors(err) == []
     html = (out / "replay" / "law2-proposed-eps1.5-no-slip.html").read_text()
     assert "\\u03b5 = 1.5 N (margin study)" in html or "\u03b5 = 1.5 N (margin study)" in html
+
+
+def test_python_master_recording_replays(tmp_path, fmu_dir):
+    """The fmpy master records the runner's columns, so its CSV replays the same way."""
+    import sys
+
+    sys.path.insert(0, str(ROOT / "python"))
+    import blindgrasp_cosim as bc
+
+    r = bc.run(fmu_dir / "BlindGraspController.fmu", fmu_dir / "HandObjectPlant.fmu",
+               scenario="paper-sim", law="proposed", friction_enforced=False, t_end=0.15,
+               controller_parameters=bc.PAPER_CONTROLLER_PARAMETERS)
+    csv = tmp_path / "python-master.csv"
+    r.to_csv(csv)
+    page = tmp_path / "python-master.html"
+    p = subprocess.run([str(_runner()), "replay", str(csv), "-o", str(page), "--law", "2"],
+                       cwd=ROOT, capture_output=True, text=True)
+    assert p.returncode == 0, p.stderr
+    st, err = _status(tmp_path, page, 0.1)
+    assert st["ready"] and st["errors"] == [] and _console_errors(err) == []
+    assert st["boxes"]["hand"] and st["boxes"]["object"]
+    assert len(st["contacts"]) == 3

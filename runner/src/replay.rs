@@ -297,7 +297,7 @@ fn plant_contact_frame(n_c: &Vector3<f64>, r_po: &Matrix3<f64>) -> Option<Matrix
     let e = r_po.column(best).into_owned();
     let t = e - n_c * n_c.dot(&e);
     let tn = t.norm();
-    if !(tn > 1e-12) {
+    if tn.is_nan() || tn <= 1e-12 {
         return None;
     }
     let t1 = t / tn;
@@ -855,7 +855,7 @@ fn page_data(rec: &Recording, opts: &ReplayOptions) -> Result<PageData> {
     let force_scale = 3.5 * radius / f95;
 
     // Object: from the scenario.
-    let object = has_object.then(|| match &scen.object {
+    let object = has_object.then_some(match &scen.object {
         ObjectSection::Box { size_m, .. } => ObjectJson::Box { size: *size_m },
         ObjectSection::Sphere { radius_m, .. } => ObjectJson::Sphere { radius: *radius_m },
     });
