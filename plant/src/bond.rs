@@ -60,6 +60,10 @@ pub(crate) struct Bond {
     pub e: Vector3<f64>,
     /// Constraint force the finger applies on the object, in P [N] (the solution).
     pub f: Vector3<f64>,
+    /// [`solve`] released this bond: the system was not positive definite with it
+    /// (a finger at a kinematic singularity along a direction the object cannot take
+    /// up either), so it carries no force and the contact is reported lost.
+    pub released: bool,
 }
 
 /// Object terms of the bond system: `None` for a fixed object.
@@ -77,14 +81,54 @@ fn skew(v: &Vector3<f64>) -> Matrix3<f64> {
 }
 
 /// Assembles and solves the bond system; writes each active bond's `f`. `k` and `rhs`
-/// are scratch of at least (3n)² and 3n. Errors if the system is not positive definite
-/// (a singular finger configuration) or not finite.
+/// are scratch of at least (3n)² and 3n.
+///
+/// A degenerate bond (the Cholesky pivot of one of its rows is not positive, relative
+/// to the system's scale: a finger at a kinematic singularity whose constraint the
+/// object cannot take up either) is released — `on = false`, `released = true`, no
+/// force — and the system is solved again without it: the physics of a contact that
+/// can no longer be held, never a dead plant. Errors only if the result is not finite.
 pub(crate) fn solve(
     bonds: &mut [Bond],
     object: Option<&ObjectFree>,
     k: &mut [f64],
     rhs: &mut [f64],
 ) -> Result<(), PlantError> {
+    for b in bonds.iter_mut() {
+        b.released = false;
+    }
+    for _ in 0..=bonds.len() {
+        assemble(bonds, object, k, rhs);
+        let dim = 3 * bonds.len();
+        match cholesky_solve(&mut k[..dim * dim], &mut rhs[..dim], dim)? {
+            None => {
+                for (i, b) in bonds.iter_mut().enumerate() {
+                    b.f = if b.on {
+                        Vector3::new(rhs[3 * i], rhs[3 * i + 1], rhs[3 * i + 2])
+                    } else {
+                        Vector3::zeros()
+                    };
+                }
+                return Ok(());
+            }
+            Some(row) => {
+                let b = &mut bonds[row / 3];
+                if !b.on {
+                    // an identity block cannot fail: not a bond to release
+                    break;
+                }
+                b.on = false;
+                b.released = true;
+                b.f = Vector3::zeros();
+            }
+        }
+    }
+    Err(PlantError::Diverged(
+        "bonded contacts: constraint system not positive definite",
+    ))
+}
+
+fn assemble(bonds: &[Bond], object: Option<&ObjectFree>, k: &mut [f64], rhs: &mut [f64]) {
     let lam = BAUMGARTE_RATE_PER_S;
     let n = bonds.len();
     let dim = 3 * n;
@@ -125,29 +169,27 @@ pub(crate) fn solve(
             }
         }
     }
-    cholesky_solve(k, rhs, dim)?;
-    for (i, b) in bonds.iter_mut().enumerate() {
-        b.f = if b.on {
-            Vector3::new(rhs[3 * i], rhs[3 * i + 1], rhs[3 * i + 2])
-        } else {
-            Vector3::zeros()
-        };
-    }
-    Ok(())
 }
 
+/// Relative pivot threshold of [`cholesky_solve`]: a pivot below this fraction of its
+/// diagonal entry means the row is (numerically) a combination of the earlier ones.
+const PIVOT_RTOL: f64 = 1e-10;
+
 /// In-place Cholesky solve of the dense SPD system `a x = b` (row-major n × n; `b`
-/// receives x). No allocation.
-fn cholesky_solve(a: &mut [f64], b: &mut [f64], n: usize) -> Result<(), PlantError> {
+/// receives x). `Ok(Some(j))`: the pivot of row j is not positive (relative to its
+/// diagonal entry, [`PIVOT_RTOL`]); `a` and `b` are then garbage. No allocation.
+fn cholesky_solve(a: &mut [f64], b: &mut [f64], n: usize) -> Result<Option<usize>, PlantError> {
     for j in 0..n {
-        let mut d = a[j * n + j];
+        let diag = a[j * n + j];
+        let mut d = diag;
         for k in 0..j {
             d -= a[j * n + k] * a[j * n + k];
         }
-        if !(d.is_finite() && d > 0.0) {
-            return Err(PlantError::Diverged(
-                "bonded contacts: constraint system not positive definite",
-            ));
+        if !d.is_finite() {
+            return Err(PlantError::Diverged("bonded contacts: non-finite system"));
+        }
+        if !(d > PIVOT_RTOL * diag.abs()) || d <= 0.0 {
+            return Ok(Some(j));
         }
         let d = d.sqrt();
         a[j * n + j] = d;
@@ -174,7 +216,7 @@ fn cholesky_solve(a: &mut [f64], b: &mut [f64], n: usize) -> Result<(), PlantErr
         b[i] = s / a[i * n + i];
     }
     if b.iter().all(|v| v.is_finite()) {
-        Ok(())
+        Ok(None)
     } else {
         Err(PlantError::Diverged("bonded contacts: non-finite force"))
     }
@@ -198,12 +240,12 @@ mod tests {
         let mut b: Vec<f64> = (0..3)
             .map(|i| (0..3).map(|j| a[i * 3 + j] * x[j]).sum())
             .collect();
-        cholesky_solve(&mut a, &mut b, 3).expect("spd");
+        assert_eq!(cholesky_solve(&mut a, &mut b, 3), Ok(None));
         for i in 0..3 {
             assert!((b[i] - x[i]).abs() < 1e-12, "{b:?}");
         }
         let mut singular = vec![1.0, 1.0, 1.0, 1.0];
         let mut rhs = vec![1.0, 1.0];
-        assert!(cholesky_solve(&mut singular, &mut rhs, 2).is_err());
+        assert_eq!(cholesky_solve(&mut singular, &mut rhs, 2), Ok(Some(1)));
     }
 }

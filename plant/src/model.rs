@@ -32,6 +32,15 @@ pub enum WrenchEvent {
     },
 }
 
+/// Most integrator substeps (RK4 substeps, or accepted plus rejected DP45 steps) one
+/// [`PlantModel::step`] may take: a longer step is refused before any work (bounded
+/// work per call, about a second of wall time at most).
+pub const MAX_SUBSTEPS_PER_STEP: usize = 200_000;
+/// Smallest RK4 maximum substep / DP45 minimum step [s].
+pub const MIN_SUBSTEP_S: f64 = 1e-9;
+/// Tightest DP45 tolerances accepted (relative, absolute).
+pub const DP45_MIN_TOL: (f64, f64) = (1e-12, 1e-14);
+
 /// Integrator of [`PlantModel::step`].
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Integrator {
@@ -211,30 +220,33 @@ impl PlantModel {
             }
         }
         match cfg.integrator {
-            Integrator::Rk4Substeps(0) => {
-                return Err(PlantError::Config(
-                    "integrator.substeps: must be >= 1".into(),
-                ));
+            Integrator::Rk4Substeps(n) if !(1..=MAX_SUBSTEPS_PER_STEP).contains(&n) => {
+                return Err(PlantError::Config(format!(
+                    "integrator.substeps: must lie in 1..={MAX_SUBSTEPS_PER_STEP}"
+                )));
             }
-            Integrator::Rk4MaxSubstep(h) if !(h.is_finite() && h > 0.0) => {
-                return Err(PlantError::Config(
-                    "integrator.max_substep_s: must be finite and > 0".into(),
-                ));
+            Integrator::Rk4MaxSubstep(h) if !(h.is_finite() && h >= MIN_SUBSTEP_S) => {
+                return Err(PlantError::Config(format!(
+                    "integrator.max_substep_s: must be finite and >= {MIN_SUBSTEP_S} s"
+                )));
             }
             Integrator::Dp45 {
                 rtol,
                 atol,
                 h_max_s,
                 h_min_s,
-            } if !(rtol > 0.0
-                && atol > 0.0
-                && h_max_s > 0.0
-                && h_min_s > 0.0
+            } if !(rtol.is_finite()
+                && atol.is_finite()
+                && h_max_s.is_finite()
+                && rtol >= DP45_MIN_TOL.0
+                && atol >= DP45_MIN_TOL.1
+                && h_min_s >= MIN_SUBSTEP_S
                 && h_min_s < h_max_s) =>
             {
-                return Err(PlantError::Config(
-                    "integrator: dp45 needs rtol, atol, h_max_s > h_min_s > 0".into(),
-                ));
+                return Err(PlantError::Config(format!(
+                    "integrator: dp45 needs rtol >= {}, atol >= {}, h_max_s > h_min_s >= {MIN_SUBSTEP_S} s (all finite)",
+                    DP45_MIN_TOL.0, DP45_MIN_TOL.1
+                )));
             }
             _ => {}
         }
@@ -600,6 +612,26 @@ impl PlantModel {
             )?;
             for i in 0..self.n {
                 let bd = hs.bonds[i];
+                if bd.released {
+                    // A degenerate bond (`bond::solve`): released, no force; the
+                    // contact is open from here (it bonds again when it touches anew).
+                    let ai = b + 13 + 3 * i;
+                    dx[ai..ai + 3].fill(0.0);
+                    if decide {
+                        x[ai..ai + 3].fill(0.0);
+                        modes[i] = Mode::Open;
+                    }
+                    if let Some(r) = reports.as_deref_mut() {
+                        let (_, c) = hand::finger_frame(&self.hand, &x[..m], hs, i);
+                        let pr = proximity(&obj.shape, &p_o, &R, &c, self.r_tip);
+                        r[i] = ContactReport {
+                            gap_m: pr.gap,
+                            on_face: pr.on_face,
+                            ..ContactReport::default()
+                        };
+                    }
+                    continue;
+                }
                 if !bd.on {
                     continue;
                 }
@@ -769,6 +801,13 @@ impl PlantModel {
             )));
         }
         self.check_vec("u_Nm", &input.u_Nm)?;
+        if let Integrator::Rk4MaxSubstep(h) = self.cfg.integrator
+            && dt_s / h > MAX_SUBSTEPS_PER_STEP as f64
+        {
+            return Err(PlantError::Config(format!(
+                "step of {dt_s} s needs more than {MAX_SUBSTEPS_PER_STEP} substeps of at most {h} s: use shorter communication steps"
+            )));
+        }
         if input.w_extra_P.iter().any(|v| !v.is_finite()) {
             return Err(PlantError::NonFinite("w_extra_P".into()));
         }
@@ -906,6 +945,11 @@ impl PlantModel {
                 let mut t = t0;
                 let mut h = st.dp45_h_s.clamp(h_min_s, h_max_s);
                 while t_end - t > 1e-15 * t_end.abs().max(1.0) {
+                    if info.substeps + info.rejected >= MAX_SUBSTEPS_PER_STEP {
+                        return Err(PlantError::Diverged(
+                            "dp45: more substeps in one step than MAX_SUBSTEPS_PER_STEP",
+                        ));
+                    }
                     let last = h >= t_end - t;
                     let hh = if last { t_end - t } else { h };
                     self.eval(

@@ -31,6 +31,50 @@ pub const EMBEDDED: [(&str, &str); 3] = [
     ),
 ];
 
+/// Largest scenario file read from a path [bytes] (the shipped ones are ~3 kB).
+pub const MAX_SCENARIO_FILE_BYTES: u64 = 1 << 20;
+
+/// Reads a scenario file's text: the path must name a regular file (not a FIFO, a
+/// device such as `/dev/zero`, or a directory) of at most
+/// [`MAX_SCENARIO_FILE_BYTES`], in UTF-8. Bounded work whatever the path.
+pub fn read_scenario_text(path: &Path) -> Result<String, PlantError> {
+    use std::io::Read;
+    let label = path.display().to_string();
+    let err = |msg: String| PlantError::Scenario {
+        file: label.clone(),
+        msg,
+    };
+    let meta = std::fs::metadata(path).map_err(|e| err(e.to_string()))?;
+    if !meta.is_file() {
+        return Err(err("not a regular file".into()));
+    }
+    if meta.len() > MAX_SCENARIO_FILE_BYTES {
+        return Err(err(format!(
+            "{} bytes: larger than the {MAX_SCENARIO_FILE_BYTES}-byte limit of a scenario file",
+            meta.len()
+        )));
+    }
+    let f = std::fs::File::open(path).map_err(|e| err(e.to_string()))?;
+    // `metadata` and `open` may see different files: read no more than the cap anyway.
+    let mut bytes = Vec::new();
+    f.take(MAX_SCENARIO_FILE_BYTES + 1)
+        .read_to_end(&mut bytes)
+        .map_err(|e| err(e.to_string()))?;
+    if bytes.len() as u64 > MAX_SCENARIO_FILE_BYTES {
+        return Err(err(format!(
+            "larger than the {MAX_SCENARIO_FILE_BYTES}-byte limit of a scenario file"
+        )));
+    }
+    String::from_utf8(bytes).map_err(|_| err("not UTF-8 text".into()))
+}
+
+/// Accepted range of `sample_period_s` [s].
+pub const SAMPLE_PERIOD_RANGE_S: (f64, f64) = (1e-5, 1.0);
+/// Largest `duration_s` [s] (about 11.6 days of simulated time).
+pub const MAX_DURATION_S: f64 = 1e6;
+/// Largest RK4 `substeps` / `bonded_substeps` per sample period.
+pub const MAX_SUBSTEPS_PER_PERIOD: usize = 10_000;
+
 /// A scenario file as written.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -261,11 +305,51 @@ impl ScenarioFile {
     /// Validates values and builds the plant configuration (errors name the field).
     pub fn plant_config(&self, label: &str) -> Result<PlantConfig, PlantError> {
         let pos = |v: f64| v.is_finite() && v > 0.0;
-        if !pos(self.duration_s) {
-            return Err(self.err(label, "duration_s", "must be finite and > 0"));
+        if !(pos(self.duration_s) && self.duration_s <= MAX_DURATION_S) {
+            return Err(self.err(
+                label,
+                "duration_s",
+                &format!("must be finite, > 0 and <= {MAX_DURATION_S}"),
+            ));
         }
-        if !pos(self.sample_period_s) {
-            return Err(self.err(label, "sample_period_s", "must be finite and > 0"));
+        let (ts_lo, ts_hi) = SAMPLE_PERIOD_RANGE_S;
+        if !(self.sample_period_s >= ts_lo && self.sample_period_s <= ts_hi) {
+            return Err(self.err(
+                label,
+                "sample_period_s",
+                &format!("must lie in [{ts_lo}, {ts_hi}] s"),
+            ));
+        }
+        if let IntegratorSection::Rk4 {
+            substeps,
+            max_substep_s,
+            bonded_substeps,
+        } = &self.integrator
+        {
+            for (name, v) in [("substeps", substeps), ("bonded_substeps", bonded_substeps)] {
+                if let Some(n) = *v
+                    && !(1..=MAX_SUBSTEPS_PER_PERIOD).contains(&n)
+                {
+                    return Err(self.err(
+                        label,
+                        &format!("integrator.{name}"),
+                        &format!("must lie in 1..={MAX_SUBSTEPS_PER_PERIOD}"),
+                    ));
+                }
+            }
+            if let Some(h) = *max_substep_s
+                && !(h.is_finite()
+                    && h > 0.0
+                    && self.sample_period_s / h <= MAX_SUBSTEPS_PER_PERIOD as f64)
+            {
+                return Err(self.err(
+                    label,
+                    "integrator.max_substep_s",
+                    &format!(
+                        "must be > 0 and >= sample_period_s / {MAX_SUBSTEPS_PER_PERIOD}"
+                    ),
+                ));
+            }
         }
         let (shape, mass, inertia) = match &self.object {
             ObjectSection::Box {
@@ -442,14 +526,11 @@ impl Scenario {
         Self::from_toml(text, &format!("{name}.toml"))
     }
 
-    /// Loads and builds a scenario file.
+    /// Loads and builds a scenario file ([`read_scenario_text`]).
     pub fn from_path(path: impl AsRef<Path>) -> Result<Self, PlantError> {
         let p = path.as_ref();
         let label = p.display().to_string();
-        let text = std::fs::read_to_string(p).map_err(|e| PlantError::Scenario {
-            file: label.clone(),
-            msg: e.to_string(),
-        })?;
+        let text = read_scenario_text(p)?;
         Self::from_toml(&text, &label)
     }
 

@@ -20,6 +20,9 @@ Coupling (the same as the Rust runner, ``grasp-runner``):
 from __future__ import annotations
 
 import math
+import os
+import re
+from pathlib import Path
 from typing import Mapping
 
 import numpy as np
@@ -43,6 +46,63 @@ def law_value(law) -> int:
     if s not in LAWS:
         raise ValueError(f"unknown law {law!r}: use 0/1/2 or {LAW_NAMES}")
     return LAWS[s]
+
+
+class ScaleMismatchError(ValueError):
+    """The controller's hand model (``length_scale``, ``mass_scale``) is not the
+    plant's (its scenario's ``hand.length_scale``, ``hand.mass_scale``). Raised
+    before the first tick; the message names both sets of values."""
+
+
+#: The plant FMU's default scenario (INTERFACE.md).
+DEFAULT_SCENARIO = "paper-sim"
+_SCENARIO_DIR = Path(__file__).resolve().parents[2] / "examples" / "scenarios"
+
+
+def scenario_scales(scenario: str | None):
+    """(length_scale, mass_scale) of a scenario's ``[hand]`` section: a file path or a
+    built-in name (read from the project's ``examples/scenarios``). None when the file
+    cannot be found (the plant FMU then reports its own error, or the check is left
+    out for a built-in name outside the project tree)."""
+    name = DEFAULT_SCENARIO if scenario is None else str(scenario)
+    path = Path(name)
+    if not path.is_file():
+        path = _SCENARIO_DIR / f"{name}.toml"
+        if not path.is_file():
+            return None
+    if os.path.getsize(path) > (1 << 20):
+        return None
+    text = path.read_text(encoding="utf-8", errors="replace")
+    try:
+        import tomllib
+        hand = tomllib.loads(text).get("hand", {})
+        ls, ms = hand.get("length_scale"), hand.get("mass_scale", 1.0)
+    except ImportError:  # Python < 3.11: the two plain numbers of [hand]
+        sec = re.search(r"^\[hand\]\s*$(.*?)(?=^\[|\Z)", text, re.M | re.S)
+        body = sec.group(1) if sec else ""
+        num = r"\s*=\s*([-+0-9.eE]+)"
+        m1 = re.search(r"^length_scale" + num, body, re.M)
+        m2 = re.search(r"^mass_scale" + num, body, re.M)
+        ls = float(m1.group(1)) if m1 else None
+        ms = float(m2.group(1)) if m2 else 1.0
+    except Exception:
+        return None
+    if not isinstance(ls, (int, float)) or not isinstance(ms, (int, float)):
+        return None
+    return float(ls), float(ms)
+
+
+def check_scales(controller_scales, plant_scales, scenario) -> None:
+    """Raise :class:`ScaleMismatchError` naming both values if they differ."""
+    if plant_scales is None:
+        return
+    (cl, cm), (pl, pm) = controller_scales, plant_scales
+    if not (math.isclose(cl, pl, rel_tol=1e-9) and math.isclose(cm, pm, rel_tol=1e-9)):
+        raise ScaleMismatchError(
+            f"scale mismatch: the controller's hand model has length_scale = {cl:g}, "
+            f"mass_scale = {cm:g}, but the plant's scenario {scenario or DEFAULT_SCENARIO!r} "
+            f"has hand.length_scale = {pl:g}, hand.mass_scale = {pm:g}; set the controller's "
+            f"length_scale and mass_scale to the scenario's")
 
 
 def n_steps(t0: float, period: float, t_end: float) -> int:
@@ -182,6 +242,14 @@ class CoSimulation:
 
         # -- initialise ------------------------------------------------------------
         c.slave.enterInitializationMode(startTime=self.t0, stopTime=self.t_end)
+        if "length_scale" in c.vars and "mass_scale" in c.vars:
+            ctl_scales = (float(c.get("length_scale")), float(c.get("mass_scale")))
+            try:
+                check_scales(ctl_scales, scenario_scales(scenario), scenario)
+            except ScaleMismatchError:
+                self._closed = False
+                self.close()
+                raise
         ts_param = float(c.get("sample_period"))
         ts_iv = c.interval_decimal("joints_clock")
         if ts_iv is not None and not math.isclose(ts_iv, ts_param, rel_tol=1e-12, abs_tol=0.0):

@@ -24,6 +24,11 @@ pub trait SampledController {
     fn advance(&mut self, t: f64, h: f64) -> Result<()>;
     /// Names of the signals recorded each tick (`controller.tau[0]`, ...).
     fn record_names(&self) -> Vec<String>;
+    /// (length_scale, mass_scale) of the controller's hand model, if known (after
+    /// `start`): checked against the hand's before the first tick.
+    fn hand_model_scales(&self) -> Option<(f64, f64)> {
+        None
+    }
     /// Append the recorded values (read after the tick, in Step Mode for an FMU).
     fn record(&mut self, out: &mut Vec<f64>) -> Result<()>;
     fn stop(&mut self) -> Result<()>;
@@ -56,6 +61,8 @@ pub struct ControllerFmu {
     outputs: Vec<Var>,
     reader: OutputReader,
     in_event_mode: bool,
+    /// `length_scale`, `mass_scale`, read in Initialization Mode.
+    scales: Option<(f64, f64)>,
 }
 
 impl std::fmt::Debug for ControllerFmu {
@@ -138,6 +145,7 @@ impl ControllerFmu {
             reader: OutputReader::new(&outputs),
             outputs,
             in_event_mode: false,
+            scales: None,
         })
     }
 
@@ -157,6 +165,16 @@ impl SampledController for ControllerFmu {
         // periodic joints_clock is the parameter sample_period (INTERFACE.md).
         let mut ts = [0.0];
         self.fmu.get_f64(self.sample_period, &mut ts)?;
+        if self.fmu.has("length_scale") && self.fmu.has("mass_scale") {
+            let (ls, ms) = (
+                self.fmu.var_typed("length_scale", VarType::Float64)?,
+                self.fmu.var_typed("mass_scale", VarType::Float64)?,
+            );
+            let (mut l, mut m) = ([0.0], [0.0]);
+            self.fmu.get_f64(ls, &mut l)?;
+            self.fmu.get_f64(ms, &mut m)?;
+            self.scales = Some((l[0], m[0]));
+        }
         self.fmu.exit_initialization_mode()?;
         // eventModeUsed: the FMU is now in Event Mode at t0.
         self.in_event_mode = true;
@@ -211,6 +229,10 @@ impl SampledController for ControllerFmu {
             column_names(&self.fmu, *v, "controller", &mut names);
         }
         names
+    }
+
+    fn hand_model_scales(&self) -> Option<(f64, f64)> {
+        self.scales
     }
 
     fn record(&mut self, out: &mut Vec<f64>) -> Result<()> {

@@ -73,6 +73,12 @@ pub trait Hand {
     }
     /// End the run (terminate the FMU; disable torques on a real hand).
     fn stop(&mut self) -> Result<()>;
+    /// Where the hand's (length_scale, mass_scale) come from (e.g. "scenario
+    /// experiment-box") and their values, if known: the controller's hand model must
+    /// match them (checked before the first tick).
+    fn hand_model_scales(&self) -> Option<(String, f64, f64)> {
+        None
+    }
 }
 
 /// Settings of the plant FMU, applied before initialisation.
@@ -110,6 +116,8 @@ pub struct PlantFmuHand {
     reader: OutputReader,
     /// The `mu` parameter, read after initialisation.
     mu: Option<f64>,
+    /// The scenario's name and hand scales (read by the runner from the file).
+    scales: Option<(String, f64, f64)>,
 }
 
 impl std::fmt::Debug for PlantFmuHand {
@@ -180,6 +188,13 @@ impl PlantFmuHand {
             reader: OutputReader::new(&outputs),
             outputs,
             mu: None,
+            scales: {
+                // the FMU's default scenario is paper-sim (INTERFACE.md)
+                let name = cfg.scenario.as_deref().unwrap_or("paper-sim");
+                crate::hil_map::ScenarioCheck::load(name)
+                    .ok()
+                    .map(|c| (format!("scenario {name}"), c.length_scale, c.mass_scale))
+            },
         })
     }
 
@@ -208,6 +223,10 @@ impl PlantFmuHand {
 impl Hand for PlantFmuHand {
     fn dims(&self) -> HandDims {
         self.dims
+    }
+
+    fn hand_model_scales(&self) -> Option<(String, f64, f64)> {
+        self.scales.clone()
     }
 
     fn start(&mut self, t0: f64, t_end: f64) -> Result<()> {

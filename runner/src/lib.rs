@@ -24,6 +24,7 @@
 #![deny(clippy::unwrap_used)]
 
 pub mod config;
+pub mod experiments;
 pub mod controller;
 pub mod error;
 pub mod fmu3;

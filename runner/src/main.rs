@@ -40,6 +40,13 @@ USAGE:
 ";
 
 const USAGE_TAIL: &str = "
+  grasp-runner experiments [--fmu-dir DIR] [--out DIR] [--t-end S]
+      Section IV-B on the real-size hand (scale 1, Table II, friction enforced):
+      centroid and proposed on the thermos lid and the glasses case, rotation
+      (r_psi = 0.1 rad) and translation (r_x = 0.01 m) tasks, and a range of true mu
+      on the glasses case. Prints the table, writes CSVs, summary.txt and
+      fig9_errors_*.svg. Defaults: --out out/experiments --t-end 10.
+
   grasp-runner help
 ";
 
@@ -90,6 +97,7 @@ fn real_main(argv: &[String]) -> Result<()> {
     match cmd.as_str() {
         "paper" => cmd_paper(&mut a),
         "run" => cmd_run(&mut a),
+        "experiments" => cmd_experiments(&mut a),
         "hil" => {
             let code = grasp_runner::hil_cli::cmd_hil(rest)?;
             if code != 0 {
@@ -178,6 +186,28 @@ fn cmd_paper(a: &mut Args) -> Result<()> {
     Ok(())
 }
 
+fn cmd_experiments(a: &mut Args) -> Result<()> {
+    use grasp_runner::experiments::{ExperimentOptions, experiments_job};
+    let mut o = ExperimentOptions::new(PathBuf::from("target/fmu"), PathBuf::from("out/experiments"));
+    while let Some(flag) = a.rest.next() {
+        match flag.as_str() {
+            "--fmu-dir" => o.fmu_dir = a.value(flag)?.into(),
+            "--out" => o.out_dir = a.value(flag)?.into(),
+            "--t-end" => o.t_end = num(flag, a.value(flag)?)?,
+            f => {
+                return Err(RunnerError::Config(format!(
+                    "experiments: unknown option {f}\n\n{}",
+                    usage()
+                )));
+            }
+        }
+    }
+    let (_, table) = experiments_job(&o)?;
+    print!("{table}");
+    println!("\nwrote CSVs, summary.txt and SVG figures to {}", o.out_dir.display());
+    Ok(())
+}
+
 fn cmd_run(a: &mut Args) -> Result<()> {
     let mut spec = RunSpec::new(&PathBuf::from("target/fmu"));
     let mut out = PathBuf::from("out/run.csv");
@@ -254,7 +284,11 @@ fn cmd_run(a: &mut Args) -> Result<()> {
     if write {
         result.recording.write_csv(&out)?;
     }
-    let mu = mu.or(result.plant_mu).unwrap_or(paper::PAPER_MU);
+    let mu = match mu.or(result.plant_mu) {
+        Some(m) => m,
+        None => grasp_runner::experiments::scenario_mu(spec.scenario.as_deref().unwrap_or("paper-sim"))
+            .unwrap_or(paper::PAPER_MU),
+    };
     let s = Summary::from_recording(&result.recording, mu)?;
     println!(
         "{} ticks in {:.3} s wall -> {}",
@@ -278,5 +312,5 @@ fn cmd_run(a: &mut Args) -> Result<()> {
         "final |e_p| {:.3e} m, |e_o| {:.3e} rad, object displacement {:.3e} m",
         s.final_position_error, s.final_orientation_error, s.final_object_displacement
     );
-    Ok(())
+    grasp_runner::experiments::check_rejections(&result.recording)
 }

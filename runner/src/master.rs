@@ -39,6 +39,26 @@ impl Default for RunOptions {
     }
 }
 
+/// The controller's hand model must be the hand's: `length_scale` and `mass_scale`
+/// equal (relative 1e-9) where both are known. An error naming both values otherwise
+/// (before the first tick: a scale-10 controller on a scale-1 plant rejects every tick).
+pub fn check_scales(controller: &dyn SampledController, hand: &dyn Hand) -> Result<()> {
+    let (Some((cl, cm)), Some((src, hl, hm))) =
+        (controller.hand_model_scales(), hand.hand_model_scales())
+    else {
+        return Ok(());
+    };
+    let differs = |a: f64, b: f64| !((a - b).abs() <= 1e-9 * a.abs().max(b.abs()));
+    if differs(cl, hl) || differs(cm, hm) {
+        return Err(RunnerError::Config(format!(
+            "scale mismatch: the controller's hand model has length_scale = {cl}, mass_scale = {cm}, \
+             but the plant's {src} has hand.length_scale = {hl}, hand.mass_scale = {hm}; \
+             set the controller's (e.g. --set length_scale={hl} --set mass_scale={hm})"
+        )));
+    }
+    Ok(())
+}
+
 /// Run the closed loop over [t0, t_end] and return the recording
 /// (columns: `time`, `tick`, controller record names, hand diagnostic names).
 pub fn run_closed_loop(
@@ -70,6 +90,11 @@ pub fn run_closed_loop_partial(
     }
     let ts = controller.start(opts.t0, opts.t_end)?;
     hand.start(opts.t0, opts.t_end)?;
+    if let Err(e) = check_scales(controller, hand) {
+        let _ = controller.stop();
+        let _ = hand.stop();
+        return Err(e);
+    }
     let grid = TickGrid::new(opts.t0, ts, opts.t_end)?;
 
     let mut columns = vec!["time".to_owned(), "tick".to_owned()];

@@ -153,7 +153,9 @@ impl Key {
 fn build(key: &Key) -> Result<Scenario, ModelError> {
     let (text, label) = match ScenarioFile::embedded(&key.scenario) {
         Some(t) => (t.to_string(), format!("{}.toml", key.scenario)),
-        None => match std::fs::read_to_string(&key.scenario) {
+        None => match hand_object_plant::scenario::read_scenario_text(std::path::Path::new(
+            &key.scenario,
+        )) {
             Ok(t) => (t, key.scenario.clone()),
             Err(e) => {
                 return Err(ModelError::new(format!(

@@ -1,0 +1,135 @@
+//! The real-size (scale 1) Allegro plant of the experiments (Section IV-B): stable and
+//! converged at T_s = 3 ms with both contact models, no creep of a held grasp, slip
+//! onset where β reaches μ. Held by the joint-space holding controller of the files.
+#![allow(non_snake_case)]
+use hand_object_plant::scenario::{IntegratorSection, ScenarioFile};
+use hand_object_plant::*;
+use nalgebra::Vector3;
+
+fn scenario(name: &str, edit: impl FnOnce(&mut ScenarioFile)) -> Scenario {
+    let mut f = ScenarioFile::parse(ScenarioFile::embedded(name).unwrap(), name).unwrap();
+    edit(&mut f);
+    Scenario::build(f, name).unwrap()
+}
+
+/// Holds the initial grasp for `steps` periods; calls `f` after every step.
+fn hold(sc: &Scenario, steps: usize, mut f: impl FnMut(usize, &PlantState)) -> PlantState {
+    let model = &sc.model;
+    let mut st = sc.initial.clone();
+    let mut hold = sc.holding_controller().unwrap();
+    let mut inp = PlantInput::zeros(model.n_joints());
+    let dt = sc.file.sample_period_s;
+    for k in 0..steps {
+        hold.torques(model, &mut st, &mut inp.u_Nm).unwrap();
+        model.step(&mut st, &inp, dt).unwrap();
+        f(k, &st);
+    }
+    st
+}
+
+fn set_substeps(f: &mut ScenarioFile, n: usize) {
+    if let IntegratorSection::Rk4 { substeps, .. } = &mut f.integrator {
+        *substeps = Some(n);
+    }
+}
+
+/// Both objects, friction enforced: after 1 s of settling the held object creeps less
+/// than 0.1 mm over the following 9 s, and no contact slips.
+#[test]
+fn scale1_held_grasps_do_not_creep_in_10_s() {
+    for name in ["experiment-sphere", "experiment-box"] {
+        let sc = scenario(name, |_| {});
+        assert_eq!(sc.file.hand.length_scale, 1.0);
+        assert!(sc.file.contact.friction_enforced);
+        let settle = 333;
+        let mut p1 = Vector3::zeros();
+        let (mut creep, mut slips) = (0.0f64, 0usize);
+        hold(&sc, 3334, |k, s| {
+            if k == settle {
+                p1 = s.object.p_P_m;
+            }
+            if k > settle {
+                creep = creep.max((s.object.p_P_m - p1).norm());
+                slips += s.reports.iter().filter(|r| r.slipping || !r.active).count();
+            }
+        });
+        println!("{name}: creep over 1..10 s {creep:.3e} m, slipping/open contact-steps {slips}");
+        assert!(creep < 1e-4, "{name}: creep {creep}");
+        assert_eq!(slips, 0, "{name}");
+    }
+}
+
+/// Halving the RK4 substep (24 → 48 per 3 ms) changes the object position at 10 s by
+/// less than 1e-4 m, with compliant (friction enforced) and with bonded contacts
+/// (4 → 8).
+#[test]
+fn scale1_halving_the_substep_changes_the_pose_at_10_s_by_less_than_0_1_mm() {
+    for name in ["experiment-sphere", "experiment-box"] {
+        for bonded in [false, true] {
+            let run = |n: usize| {
+                let sc = scenario(name, |f| {
+                    f.contact.friction_enforced = !bonded;
+                    if bonded {
+                        if let IntegratorSection::Rk4 {
+                            bonded_substeps, ..
+                        } = &mut f.integrator
+                        {
+                            *bonded_substeps = Some(n / 6);
+                        }
+                    } else {
+                        set_substeps(f, n);
+                    }
+                });
+                let st = hold(&sc, 3334, |_, _| {});
+                (st.object.p_P_m, st.object.q_PO)
+            };
+            let (pa, qa) = run(24);
+            let (pb, qb) = run(48);
+            let dp = (pa - pb).norm();
+            let dq = qa.angle_to(&qb);
+            println!("{name} bonded={bonded}: |dp_o| {dp:.3e} m, angle {dq:.3e} rad");
+            assert!(dp < 1e-4, "{name} bonded={bonded}: {dp}");
+        }
+    }
+}
+
+/// A ramped pull on the held glasses case: with friction enforced the first slip
+/// is at the step (±1) where the bonded model's β first reaches μ.
+#[test]
+fn scale1_slip_starts_at_the_step_where_beta_reaches_mu() {
+    let ramp = |f: &mut ScenarioFile| {
+        f.wrench = vec![hand_object_plant::scenario::WrenchSection::Ramp {
+            t0_s: 0.0,
+            t1_s: 3.0,
+            w_N_Nm: [0.0, 0.0, -6.0, 0.0, 0.0, 0.0],
+        }];
+    };
+    let capped = scenario("experiment-box", ramp);
+    let bonded = scenario("experiment-box", |f| {
+        ramp(f);
+        f.contact.friction_enforced = false;
+    });
+    let mu = capped.file.contact.mu;
+    let mut t_cross = None;
+    hold(&bonded, 1000, |k, s| {
+        let b = s.reports.iter().map(|r| r.beta).fold(0.0, f64::max);
+        if t_cross.is_none() && b >= mu {
+            t_cross = Some(k);
+        }
+    });
+    let mut t_slip = None;
+    let mut beta_before = 0.0;
+    hold(&capped, 1000, |k, s| {
+        if t_slip.is_none() {
+            if s.reports.iter().any(|r| r.slipping) {
+                t_slip = Some(k);
+            } else {
+                beta_before = s.reports.iter().map(|r| r.beta).fold(0.0, f64::max);
+            }
+        }
+    });
+    let (tc, ts) = (t_cross.unwrap(), t_slip.unwrap());
+    println!("beta reaches mu at step {tc} (bonded), first slip at step {ts}, beta before {beta_before:.4}");
+    assert!((tc as i64 - ts as i64).abs() <= 1, "onset {tc} vs {ts}");
+    assert!(beta_before <= mu && beta_before > mu - 0.05);
+}
