@@ -76,7 +76,13 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     }
     let sc = Scenario::build(file, &scen)?;
     let start = Instant::now();
-    let r = experiment::run(&sc, law, task, t_end, std::env::var_os("EXP_TRACE").is_some())?;
+    let r = experiment::run(
+        &sc,
+        law,
+        task,
+        t_end,
+        std::env::var_os("EXP_TRACE").is_some(),
+    )?;
     let wall = start.elapsed().as_secs_f64();
     println!("{wall:.3} s wall  {r}");
     Ok(())

@@ -35,3 +35,14 @@ echo "==> grasp-runner paper --fmu-dir $FMU_DIR --out $OUT_DIR"
 cargo run --release --quiet -p grasp-runner -- paper --fmu-dir "$FMU_DIR" --out "$OUT_DIR" "$@"
 echo
 echo "results in $OUT_DIR"
+
+# The experiments of Section IV-B on the real-size hand (scale 1, Table II,
+# friction enforced): centroid and proposed on the thermos lid and the glasses
+# case, rotation and translation tasks, a range of true mu. Table, CSVs and the
+# Fig. 9 style SVGs in $EXP_DIR (default OUT_DIR/../experiments, i.e. out/experiments).
+EXP_DIR="${EXP_DIR:-$(dirname "$OUT_DIR")/experiments}"
+echo
+echo "==> grasp-runner experiments --fmu-dir $FMU_DIR --out $EXP_DIR"
+cargo run --release --quiet -p grasp-runner -- experiments --fmu-dir "$FMU_DIR" --out "$EXP_DIR"
+echo
+echo "experiments in $EXP_DIR"

@@ -43,7 +43,10 @@ fn glasses_case_the_centroid_law_slips_and_drops_it() {
         assert!(!r.held, "{task:?}: {r}");
         assert!(r.time_slipping.iter().any(|t| *t > 0.0), "{task:?}: {r}");
         // it is lost within the first second, not by the end of a long drift
-        assert!(r.first_contact_lost_s.is_some_and(|t| t < 1.0), "{task:?}: {r}");
+        assert!(
+            r.first_contact_lost_s.is_some_and(|t| t < 1.0),
+            "{task:?}: {r}"
+        );
     }
 }
 
@@ -77,25 +80,27 @@ fn fig9_orientation_error_converges_into_v_o_position_error_stays_inside_v_p() {
         assert!(r.held, "{object}: {r}");
         // starts outside the bound (the task) ...
         let e0 = r.e[0];
-        assert!((e0[5] + R_PSI_RAD).abs() < 1e-9, "{object}: e_psi(0) {}", e0[5]);
+        assert!(
+            (e0[5] + R_PSI_RAD).abs() < 1e-9,
+            "{object}: e_psi(0) {}",
+            e0[5]
+        );
         // ... and is inside it for the last 5 s
-        let late: Vec<&[f64; 6]> = r
-            .t
-            .iter()
-            .zip(&r.e)
-            .filter(|(t, _)| **t >= T_END_S - 5.0)
-            .map(|(_, e)| e)
-            .collect();
+        let late: Vec<&[f64; 6]> =
+            r.t.iter()
+                .zip(&r.e)
+                .filter(|(t, _)| **t >= T_END_S - 5.0)
+                .map(|(_, e)| e)
+                .collect();
         assert!(!late.is_empty());
         for e in &late {
             let eo = e[3..].iter().fold(0.0f64, |a, x| a.max(x.abs()));
             assert!(eo <= V_O_RAD, "{object}: |e_o| {eo}");
         }
-        let ep_max = r
-            .e
-            .iter()
-            .map(|e| e[..3].iter().fold(0.0f64, |a, x| a.max(x.abs())))
-            .fold(0.0f64, f64::max);
+        let ep_max =
+            r.e.iter()
+                .map(|e| e[..3].iter().fold(0.0f64, |a, x| a.max(x.abs())))
+                .fold(0.0f64, f64::max);
         println!("{object}: max |e_p|inf over the run {ep_max:.3e} m (v_p {V_P_M})");
         assert!(ep_max <= V_P_M, "{object}: |e_p| {ep_max}");
     }

@@ -345,9 +345,7 @@ impl ScenarioFile {
                 return Err(self.err(
                     label,
                     "integrator.max_substep_s",
-                    &format!(
-                        "must be > 0 and >= sample_period_s / {MAX_SUBSTEPS_PER_PERIOD}"
-                    ),
+                    &format!("must be > 0 and >= sample_period_s / {MAX_SUBSTEPS_PER_PERIOD}"),
                 ));
             }
         }

@@ -129,7 +129,9 @@ fn scale1_slip_starts_at_the_step_where_beta_reaches_mu() {
         }
     });
     let (tc, ts) = (t_cross.unwrap(), t_slip.unwrap());
-    println!("beta reaches mu at step {tc} (bonded), first slip at step {ts}, beta before {beta_before:.4}");
+    println!(
+        "beta reaches mu at step {tc} (bonded), first slip at step {ts}, beta before {beta_before:.4}"
+    );
     assert!((tc as i64 - ts as i64).abs() <= 1, "onset {tc} vs {ts}");
     assert!(beta_before <= mu && beta_before > mu - 0.05);
 }

@@ -150,7 +150,10 @@ pub struct ExperimentSummary {
 }
 
 fn inf_norm(xs: impl Iterator<Item = f64>) -> f64 {
-    xs.fold(0.0f64, |a, x| if x.is_nan() { f64::NAN } else { a.max(x.abs()) })
+    xs.fold(
+        0.0f64,
+        |a, x| if x.is_nan() { f64::NAN } else { a.max(x.abs()) },
+    )
 }
 
 impl ExperimentSummary {
@@ -258,9 +261,7 @@ pub fn scenario_mu(name: &str) -> Result<f64> {
     v.get("contact")
         .and_then(|c| c.get("mu"))
         .and_then(|m| m.as_float().or_else(|| m.as_integer().map(|i| i as f64)))
-        .ok_or_else(|| {
-            RunnerError::Config(format!("scenario {}: no contact.mu", path.display()))
-        })
+        .ok_or_else(|| RunnerError::Config(format!("scenario {}: no contact.mu", path.display())))
 }
 
 /// x(0): the controller's task state at its first tick for this set-up.
@@ -398,7 +399,8 @@ pub fn experiments_job(opts: &ExperimentOptions) -> Result<(Vec<ExperimentRun>, 
         match run_experiment(opts, &o, law, task, mu) {
             Ok(r) => {
                 eprintln!("ran {label}: {:.2} s wall", r.wall_seconds);
-                r.recording.write_csv(&opts.out_dir.join(run_csv_name(&r)))?;
+                r.recording
+                    .write_csv(&opts.out_dir.join(run_csv_name(&r)))?;
                 runs.push(r);
             }
             Err(e) => {
@@ -474,9 +476,17 @@ pub fn format_table(runs: &[ExperimentRun], failures: &[String]) -> String {
             m.time_above_mu,
             m.time_slipping,
             m.final_e_p_inf,
-            if m.final_e_p_inf <= V_P_M { "yes" } else { "no" },
+            if m.final_e_p_inf <= V_P_M {
+                "yes"
+            } else {
+                "no"
+            },
             m.final_e_o_inf,
-            if m.final_e_o_inf <= V_O_RAD { "yes" } else { "no" },
+            if m.final_e_o_inf <= V_O_RAD {
+                "yes"
+            } else {
+                "no"
+            },
             m.displacement_m,
             format!("{}/{}", m.rejected_ticks, m.ticks),
             r.wall_seconds
@@ -515,7 +525,13 @@ pub fn write_figures(runs: &[ExperimentRun], out: &Path) -> Result<()> {
         let mut sp: Vec<Series> = (0..3)
             .map(|i| Series::new(pos[i], t.clone(), e[i].clone(), COLORS[i]))
             .collect();
-        sp.push(Series::hline(format!("\u{b1}v_p = {V_P_M} m"), V_P_M, t0, t1, "black"));
+        sp.push(Series::hline(
+            format!("\u{b1}v_p = {V_P_M} m"),
+            V_P_M,
+            t0,
+            t1,
+            "black",
+        ));
         sp.push(Series::hline("", -V_P_M, t0, t1, "black"));
         f.panels.push(Panel {
             title: "(a) position error".into(),

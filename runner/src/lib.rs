@@ -24,9 +24,9 @@
 #![deny(clippy::unwrap_used)]
 
 pub mod config;
-pub mod experiments;
 pub mod controller;
 pub mod error;
+pub mod experiments;
 pub mod fmu3;
 pub mod hand;
 pub mod hil;

@@ -188,7 +188,10 @@ fn cmd_paper(a: &mut Args) -> Result<()> {
 
 fn cmd_experiments(a: &mut Args) -> Result<()> {
     use grasp_runner::experiments::{ExperimentOptions, experiments_job};
-    let mut o = ExperimentOptions::new(PathBuf::from("target/fmu"), PathBuf::from("out/experiments"));
+    let mut o = ExperimentOptions::new(
+        PathBuf::from("target/fmu"),
+        PathBuf::from("out/experiments"),
+    );
     while let Some(flag) = a.rest.next() {
         match flag.as_str() {
             "--fmu-dir" => o.fmu_dir = a.value(flag)?.into(),
@@ -204,7 +207,10 @@ fn cmd_experiments(a: &mut Args) -> Result<()> {
     }
     let (_, table) = experiments_job(&o)?;
     print!("{table}");
-    println!("\nwrote CSVs, summary.txt and SVG figures to {}", o.out_dir.display());
+    println!(
+        "\nwrote CSVs, summary.txt and SVG figures to {}",
+        o.out_dir.display()
+    );
     Ok(())
 }
 
@@ -286,8 +292,10 @@ fn cmd_run(a: &mut Args) -> Result<()> {
     }
     let mu = match mu.or(result.plant_mu) {
         Some(m) => m,
-        None => grasp_runner::experiments::scenario_mu(spec.scenario.as_deref().unwrap_or("paper-sim"))
-            .unwrap_or(paper::PAPER_MU),
+        None => {
+            grasp_runner::experiments::scenario_mu(spec.scenario.as_deref().unwrap_or("paper-sim"))
+                .unwrap_or(paper::PAPER_MU)
+        }
     };
     let s = Summary::from_recording(&result.recording, mu)?;
     println!(

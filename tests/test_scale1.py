@@ -1,0 +1,92 @@
+"""The real-size hand (scale 1) through the Python master: a controller whose
+``length_scale``/``mass_scale`` do not match the plant's scenario is refused before
+the first tick with both values named, and the glasses case is rotated with Table
+II's gains (the same set-up as ``grasp-runner experiments``)."""
+
+import os
+import pathlib
+import sys
+
+import numpy as np
+import pytest
+
+ROOT = pathlib.Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT / "python"))
+
+from blindgrasp_cosim import (CoSimulation, ScaleMismatchError, run,  # noqa: E402
+                              scenario_scales)
+
+#: Table II (the names of the controller FMU), hand model at scale 1.
+TABLE_II = {
+    "Kp": [200, 200, 200, 1.15, 1.15, 1.15],
+    "Ki": [30, 30, 30, 0.4, 0.4, 0.4],
+    "Kd": [0.005, 0.005, 0.005, 0.05, 0.05, 0.05],
+    "Kf": 80.0, "mu_hat": 2.5, "rolling_angle": 0.0, "epsilon": 1.25,
+    "error_bound_position": 0.005, "error_bound_orientation": 0.07,
+    "length_scale": 1.0, "mass_scale": 1.0,
+}
+
+
+def _find(model_identifier):
+    dirs = [pathlib.Path(os.environ["FMU_DIR"])] if os.environ.get("FMU_DIR") else []
+    dirs.append(ROOT / "target" / "fmu")
+    for d in dirs:
+        p = d / f"{model_identifier}.fmu"
+        if p.is_file():
+            return str(p)
+    return None
+
+
+@pytest.fixture(scope="module")
+def fmus():
+    c, p = _find("BlindGraspController"), _find("HandObjectPlant")
+    if c is None or p is None:
+        msg = "FMUs not built (cargo xtask fmu)"
+        if os.environ.get("REQUIRE_FMUS") == "1":
+            pytest.fail(msg)
+        pytest.skip(msg)
+    return c, p
+
+
+def test_scenario_scales_are_read_from_the_files():
+    assert scenario_scales("paper-sim") == (10.0, 10.0)
+    assert scenario_scales("experiment-box") == (1.0, 1.0)
+    assert scenario_scales(str(ROOT / "examples" / "scenarios" / "experiment-sphere.toml")) == (1.0, 1.0)
+    assert scenario_scales(None) == (10.0, 10.0)  # the plant's default, paper-sim
+
+
+def test_mismatched_scales_are_refused_naming_both_values(fmus):
+    c, p = fmus
+    # the controller FMU's defaults are the 10x paper hand; the plant runs the real hand
+    with pytest.raises(ScaleMismatchError) as e:
+        CoSimulation(c, p, scenario="experiment-box", law="proposed", t_end=0.03)
+    msg = str(e.value)
+    assert "length_scale = 10" in msg and "hand.length_scale = 1" in msg, msg
+    assert "mass_scale = 10" in msg and "experiment-box" in msg, msg
+    # and only the mass scale wrong
+    with pytest.raises(ScaleMismatchError, match=r"mass_scale = 3.*hand.mass_scale = 1"):
+        CoSimulation(c, p, scenario="experiment-box", law="proposed", t_end=0.03,
+                     controller_parameters={"length_scale": 1.0, "mass_scale": 3.0})
+    # a ValueError for callers that catch those
+    assert issubclass(ScaleMismatchError, ValueError)
+
+
+def test_proposed_law_rotates_the_glasses_case_at_scale_1(fmus):
+    c, p = fmus
+    # x(0): the controller's task state at its first tick (hold_initial_pose), then
+    # r = x(0) + (0, 0, 0, 0, 0, 0.1) from the first tick on
+    probe = run(c, p, scenario="experiment-box", law="proposed", friction_enforced=True,
+                t_end=0.003, controller_parameters={**TABLE_II, "hold_initial_pose": True})
+    x0 = np.asarray(probe["controller.task_state"])[0]
+    r = run(c, p, scenario="experiment-box", law="proposed", friction_enforced=True, t_end=5.0,
+            controller_parameters={**TABLE_II, "hold_initial_pose": False,
+                                   "reference": list(x0 + [0, 0, 0, 0, 0, 0.1])})
+    status = np.asarray(r["controller.solver_status"])
+    valid = np.asarray(r["plant.contact_valid"])
+    e = np.asarray(r["controller.task_error"])
+    pos = np.asarray(r["plant.object_position"])
+    assert (status <= 2).all() or (status > 2).sum() <= 2, np.unique(status, return_counts=True)
+    assert valid[-1].all()
+    assert np.linalg.norm(pos[-1] - pos[0]) < 0.05
+    assert abs(e[0, 5] + 0.1) < 1e-3
+    assert np.abs(e[-500:, 3:]).max() <= 0.07
