@@ -244,6 +244,21 @@ mod tests {
         for i in 0..3 {
             assert!((b[i] - x[i]).abs() < 1e-12, "{b:?}");
         }
+        // a degenerate bond is released (no force, reported), the others are solved
+        let good = Bond {
+            on: true,
+            A: Matrix3::identity() * 2.0,
+            a_free: Vector3::new(2.0, 0.0, -4.0),
+            ..Bond::default()
+        };
+        let mut degenerate = good;
+        degenerate.A = Matrix3::from_diagonal(&Vector3::new(1.0, 1.0, 0.0)); // singular along z
+        let mut bonds = [good, degenerate];
+        let (mut k, mut rhs) = (vec![0.0; 36], vec![0.0; 6]);
+        solve(&mut bonds, None, &mut k, &mut rhs).expect("released, not an error");
+        assert!(bonds[0].on && !bonds[0].released);
+        assert!((bonds[0].f - Vector3::new(1.0, 0.0, -2.0)).norm() < 1e-12);
+        assert!(!bonds[1].on && bonds[1].released && bonds[1].f == Vector3::zeros());
         let mut singular = vec![1.0, 1.0, 1.0, 1.0];
         let mut rhs = vec![1.0, 1.0];
         assert_eq!(cholesky_solve(&mut singular, &mut rhs, 2), Ok(Some(1)));

@@ -2,7 +2,7 @@
 //! converged at T_s = 3 ms with both contact models, no creep of a held grasp, slip
 //! onset where β reaches μ. Held by the joint-space holding controller of the files.
 #![allow(non_snake_case)]
-use hand_object_plant::scenario::{IntegratorSection, ScenarioFile};
+use hand_object_plant::scenario::{self, IntegratorSection, ScenarioFile};
 use hand_object_plant::*;
 use nalgebra::Vector3;
 
@@ -134,4 +134,86 @@ fn scale1_slip_starts_at_the_step_where_beta_reaches_mu() {
     );
     assert!((tc as i64 - ts as i64).abs() <= 1, "onset {tc} vs {ts}");
     assert!(beta_before <= mu && beta_before > mu - 0.05);
+}
+
+/// Issue "unbounded work per step": out-of-range integrator settings and sample
+/// periods are refused naming the field; a FIFO, a device and a directory are not
+/// scenario files; a communication step needing too many substeps is refused before
+/// any work with the state intact.
+#[test]
+fn unbounded_work_is_refused_and_scenario_paths_must_be_small_regular_files() {
+    let base = ScenarioFile::embedded("experiment-box").unwrap();
+    for (from, to, field) in [
+        (
+            "substeps = 24",
+            "substeps = 100000000",
+            "integrator.substeps",
+        ),
+        (
+            "bonded_substeps = 4",
+            "bonded_substeps = 1000000000",
+            "integrator.bonded_substeps",
+        ),
+        (
+            "sample_period_s = 0.003",
+            "sample_period_s = 3e-9",
+            "sample_period_s",
+        ),
+        ("duration_s = 15.0", "duration_s = 1e300", "duration_s"),
+        (
+            "substeps = 24",
+            "max_substep_s = 1e-300",
+            "integrator.max_substep_s",
+        ),
+    ] {
+        let text = base.replace(from, to);
+        assert_ne!(text, base, "{from}");
+        let e = Scenario::from_toml(&text, "t").unwrap_err().to_string();
+        assert!(e.contains(field), "{to}: {e}");
+    }
+    let dp = base.replace(
+        "kind = \"rk4\"\nsubsteps = 24\nbonded_substeps = 4",
+        "kind = \"dp45\"\nrtol = 1e-300\natol = 1e-300\nh_max_s = 1e-3\nh_min_s = 1e-300",
+    );
+    assert_ne!(dp, base);
+    let e = Scenario::from_toml(&dp, "t").unwrap_err().to_string();
+    assert!(e.contains("dp45"), "{e}");
+
+    for p in ["/dev/zero", "/dev/null", "/tmp"] {
+        let e = Scenario::from_path(p).unwrap_err().to_string();
+        assert!(e.contains("not a regular file"), "{p}: {e}");
+    }
+    let dir = std::env::temp_dir().join(format!("scale1-fifo-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let fifo = dir.join("fifo.toml");
+    let _ = std::fs::remove_file(&fifo);
+    let ok = std::process::Command::new("mkfifo")
+        .arg(&fifo)
+        .status()
+        .is_ok_and(|s| s.success());
+    if ok {
+        let e = Scenario::from_path(&fifo).unwrap_err().to_string();
+        assert!(e.contains("not a regular file"), "{e}");
+    }
+    let big = dir.join("big.toml");
+    std::fs::write(
+        &big,
+        vec![b'#'; (scenario::MAX_SCENARIO_FILE_BYTES + 1) as usize],
+    )
+    .unwrap();
+    let e = Scenario::from_path(&big).unwrap_err().to_string();
+    assert!(e.contains("limit"), "{e}");
+    let _ = std::fs::remove_dir_all(&dir);
+
+    // one step that would need more than MAX_SUBSTEPS_PER_STEP substeps
+    let sc = Scenario::by_name("experiment-box").unwrap();
+    let model = sc.model.with_integrator(Integrator::Rk4MaxSubstep(1e-6));
+    let mut st = sc.initial.clone();
+    let before = st.clone();
+    let e = model
+        .step(&mut st, &PlantInput::zeros(model.n_joints()), 1.0)
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("substeps"), "{e}");
+    assert!(st == before);
 }

@@ -599,3 +599,48 @@ pub fn check_rejections(rec: &Recording) -> Result<()> {
     }
     Ok(())
 }
+
+#[cfg(test)]
+mod tests {
+    #![allow(clippy::unwrap_used)]
+    use super::*;
+
+    fn rec(statuses: &[f64]) -> Recording {
+        let mut r = Recording::new(
+            vec!["time".into(), "controller.solver_status".into()],
+            statuses.len(),
+        );
+        for (k, s) in statuses.iter().enumerate() {
+            r.push_row(&[k as f64 * 0.003, *s]).unwrap();
+        }
+        r
+    }
+
+    #[test]
+    fn mostly_rejected_ticks_are_an_error_with_the_status_histogram() {
+        let bad = rec(&[0.0, 21.0, 21.0, 24.0, 0.0]);
+        let e = check_rejections(&bad).unwrap_err().to_string();
+        assert!(e.contains("3 of 5 ticks"), "{e}");
+        assert!(
+            e.contains("status 0: 2 tick(s)")
+                && e.contains("status 21: 2 tick(s)")
+                && e.contains("status 24: 1 tick(s)"),
+            "{e}"
+        );
+        // half or fewer rejected, or fallbacks 1-2: a normal run
+        check_rejections(&rec(&[0.0, 1.0, 2.0, 21.0])).unwrap();
+        check_rejections(&rec(&[0.0, 21.0])).unwrap();
+    }
+
+    #[test]
+    fn table_ii_and_the_tasks() {
+        let o = table_ii_overrides();
+        let get = |k: &str| o.iter().find(|(n, _)| n == k).map(|(_, v)| v.as_str());
+        assert_eq!(get("Kp"), Some("200,200,200,1.15,1.15,1.15"));
+        assert_eq!(get("epsilon"), Some("1.25"));
+        assert_eq!(get("mu_hat"), Some("2.5"));
+        assert_eq!(get("length_scale"), Some("1"));
+        assert_eq!(Task::Rotate.delta_r(), [0.0, 0.0, 0.0, 0.0, 0.0, 0.1]);
+        assert_eq!(Task::Translate.delta_r()[0], R_X_M);
+    }
+}

@@ -89,3 +89,32 @@ fn clocked_controller_variables_in_step_mode_are_error_statuses() {
     ctrl.tick(1, 0.003, &s, &mut tau).unwrap();
     assert!(tau.iter().all(|x| x.is_finite()));
 }
+
+/// A scale-10 controller (the FMU's defaults) against the scale-1 plant scenario is
+/// refused before the first tick, naming both values; with the scales set it runs.
+#[test]
+fn mismatched_controller_and_plant_scales_are_refused_before_the_first_tick() {
+    let Some((c, p)) = pair() else { return };
+    let mut spec = RunSpec::new(std::path::Path::new("."));
+    spec.controller_fmu = c;
+    spec.plant_fmu = p;
+    spec.law = Some(2);
+    spec.scenario = Some("experiment-box".into());
+    spec.friction_enforced = Some(true);
+    spec.t_end = 0.03;
+    let e = run_pair(&spec).unwrap_err().to_string();
+    assert!(e.contains("scale mismatch"), "{e}");
+    assert!(
+        e.contains("length_scale = 10") && e.contains("hand.length_scale = 1"),
+        "{e}"
+    );
+    assert!(
+        e.contains("mass_scale = 10") && e.contains("hand.mass_scale = 1"),
+        "{e}"
+    );
+    assert!(e.contains("experiment-box"), "{e}");
+    spec.controller_overrides = grasp_runner::experiments::table_ii_overrides();
+    let out = run_pair(&spec).unwrap();
+    assert_eq!(out.recording.n_rows(), 11);
+    grasp_runner::experiments::check_rejections(&out.recording).unwrap();
+}
