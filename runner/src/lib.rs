@@ -27,6 +27,7 @@
 pub mod config;
 pub mod controller;
 pub mod error;
+pub mod experiments;
 pub mod fmu3;
 pub mod hand;
 pub mod hil;
