@@ -13,6 +13,10 @@ cd "$ROOT"
 FMU_DIR="${CARGO_TARGET_DIR:-$ROOT/target}/fmu"
 export FMU_DIR
 
+# System libraries the build needs (libclang for bindgen), installed on a
+# fresh machine when possible; a clear message otherwise.
+bash scripts/setup-deps.sh
+
 echo "==> cargo xtask fmu"
 cargo xtask fmu
 

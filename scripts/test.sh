@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # THE test command (README): every test, Rust and Python, with its own set-up.
 #
+#   0. system libraries (libclang for bindgen; scripts/setup-deps.sh)
 #   1. .venv from the pinned requirements.txt (scripts/venv.sh)
 #   2. cargo fmt --all --check
 #   3. cargo clippy --workspace --all-targets -- -D warnings
@@ -24,6 +25,9 @@ step() { printf '\n==> %s\n' "$*"; }
 export FMU_DIR="${FMU_DIR:-${CARGO_TARGET_DIR:-$ROOT/target}/fmu}"
 # The FMUs are packaged before the tests run: a test that cannot find one fails.
 export REQUIRE_FMUS=1
+
+step "system libraries"
+bash scripts/setup-deps.sh
 
 step "python environment"
 bash scripts/venv.sh

@@ -5,7 +5,8 @@
 # requirements.txt (and the Python version) differs from the one stored in
 # .venv/.requirements.sha256 by the last successful install. The stamp is
 # written only after pip succeeded, so an interrupted install is redone.
-# Python: $PYTHON if set, else python3 (3.10 or newer).
+# Python: $PYTHON if set, else python3 (3.11 or newer: the project's one
+# supported range, `requires-python` in python/pyproject.toml).
 set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$ROOT"
@@ -18,8 +19,8 @@ if ! command -v "$PYTHON" >/dev/null 2>&1; then
     echo "venv.sh: $PYTHON not found (set PYTHON=...)" >&2
     exit 1
 fi
-if ! "$PYTHON" -c 'import sys; sys.exit(sys.version_info < (3, 10))'; then
-    echo "venv.sh: $PYTHON is older than 3.10" >&2
+if ! "$PYTHON" -c 'import sys; sys.exit(sys.version_info < (3, 11))'; then
+    echo "venv.sh: $PYTHON is older than 3.11 (the supported range is Python >= 3.11)" >&2
     exit 1
 fi
 

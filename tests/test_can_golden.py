@@ -82,7 +82,7 @@ def test_cantools_encodes_the_same_bytes(golden, db):
 
 
 def test_known_bytes():
-    # independent of both codecs: the layouts of can.md spelled out
+    # independent of both codecs: the layouts of can/README.md spelled out
     frames = [
         dict(id=0x180, rtr=False, dlc=8, data="7800a30200000000"),
         dict(id=0x08C, rtr=False, dlc=8, data="0080ffff00000100"),

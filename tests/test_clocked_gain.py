@@ -1,7 +1,7 @@
 """Drive the packaged ClockedGain fixture FMU with fmpy's low-level FMU3Slave API.
 
 The event-mode call sequence follows FMI 3.0.2 (spec 4.2, "Co-Simulation with
-clocks"; see shared/docs/fmi.md):
+clocks"):
   doStep never over a tick -> enterEventMode -> setClock -> set clocked inputs ->
   get clocked outputs -> getClock (output clocks) -> updateDiscreteStates until
   no update is needed -> enterStepMode.

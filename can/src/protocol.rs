@@ -723,7 +723,7 @@ mod tests {
     }
 
     #[test]
-    fn ids_match_can_md_table() {
+    fn ids_match_the_protocol_table() {
         let c = Codec::default();
         assert_eq!(c.encode(&Message::ServoOn).id, 0x100);
         assert_eq!(c.encode(&Message::ServoOff).id, 0x104);

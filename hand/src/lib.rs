@@ -46,16 +46,16 @@ use nalgebra::{
 
 use params::{AllegroParams, FingerData};
 
-/// The parameter file shipped with the crate (a copy of
-/// `shared/data/allegro_params.json`), embedded at compile time.
+/// The parameter file shipped with the crate (`hand/data/allegro_params.json`,
+/// the Allegro link lengths, masses and inertias), embedded at compile time.
 pub const ALLEGRO_PARAMS_JSON: &str = include_str!("../data/allegro_params.json");
 
-/// Fingertip hemisphere radius of the real Allegro Hand [m] (plant.md).
+/// Fingertip hemisphere radius of the real Allegro Hand [m] (Allegro data sheet).
 pub const FINGERTIP_RADIUS_M: f64 = 0.012;
 
-/// Home pose of index/middle/ring [deg] (j0, j1, j2, j3), from plant.md.
+/// Home pose of index/middle/ring [deg] (j0, j1, j2, j3) (plant/README.md).
 pub const HOME_FINGER_DEG: [f64; 4] = [0.0, -10.0, 45.0, 45.0];
-/// Home pose of the thumb [deg] (j12, j13, j14, j15), from plant.md.
+/// Home pose of the thumb [deg] (j12, j13, j14, j15) (plant/README.md).
 pub const HOME_THUMB_DEG: [f64; 4] = [60.0, 25.0, 15.0, 45.0];
 
 /// Errors of the hand model. Construction validates everything; per-tick calls only
@@ -104,7 +104,7 @@ impl FingerName {
         4 * params::finger_slot(self)
     }
 
-    /// Home pose of this finger's four joints [rad] (plant.md).
+    /// Home pose of this finger's four joints [rad] (plant/README.md).
     pub fn home_angles_rad(self) -> [f64; 4] {
         let d = if self == FingerName::Thumb {
             HOME_THUMB_DEG
@@ -238,7 +238,7 @@ impl HandConfig {
     }
 
     /// The angles stored in `locked_angles_rad` at the actuated joints, in q order (for
-    /// the default configurations: the home pose of plant.md).
+    /// the default configurations: the home pose in plant/README.md).
     pub fn nominal_q(&self) -> Vec<f64> {
         self.fingers
             .iter()

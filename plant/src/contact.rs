@@ -1,7 +1,7 @@
 //! Fingertip-object contact: Hunt–Crossley normal force, stick-anchor tangential
 //! spring, Coulomb cap (the friction cone (1) of the paper), and the per-contact report.
 //!
-//! Model (per contact i, `../shared/docs/plant.md`): fingertip sphere centre c, radius
+//! Model (per contact i; the choices are in `plant/README.md`): fingertip sphere centre c, radius
 //! r, object outward normal n at the closest feature, gap g, penetration δ = max(0, −g),
 //! contact point p = c − (r − δ/2) n. Relative velocity v_rel = v_finger(p) −
 //! (v_o + ω_o × (p − p_o)), δ̇ = −n·v_rel, v_t = (I − nnᵀ) v_rel.

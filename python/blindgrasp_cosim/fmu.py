@@ -254,7 +254,7 @@ class Fmu3:
                            f"in {max_iterations} calls")
 
     def clock_tick(self, clocks: Sequence[str], io: Callable[[], None], in_event_mode: bool = False):
-        """The spec's call sequence at a clock tick (docs/fmi.md):
+        """The spec's call sequence at a clock tick (FMI 3.0 standard, section 4.2):
         ``fmi3EnterEventMode`` (skipped if ``in_event_mode``, i.e. right after
         ``fmi3ExitInitializationMode``), ``fmi3SetClock(clocks)``, ``io()`` (set the
         clocked inputs, get the clocked outputs while the clocks are active),

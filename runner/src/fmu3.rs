@@ -816,7 +816,7 @@ impl Fmu3Cs {
         })
     }
 
-    /// The spec's call sequence at a clock tick (fmi.md, "Call sequence at a tick"):
+    /// The spec's call sequence at a clock tick (FMI 3.0 standard, section 4.2, "Co-Simulation with clocks"):
     /// `fmi3EnterEventMode` (skipped when `in_event_mode`, i.e. at t0 right after
     /// `fmi3ExitInitializationMode`), `fmi3SetClock` for `clocks`, then `io` (set the
     /// clocked inputs, get the clocked outputs while the clocks are active), then

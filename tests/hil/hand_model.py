@@ -7,7 +7,7 @@ from __future__ import annotations
 import math
 from typing import Protocol, Sequence
 
-# plant.md home pose [deg]: fingers (0, -10, 45, 45), thumb (60, 25, 15, 45)
+# home pose [deg] (plant/README.md): fingers (0, -10, 45, 45), thumb (60, 25, 15, 45)
 HOME_DEG = [0, -10, 45, 45] * 3 + [60, 25, 15, 45]
 LIMIT_RAD = math.radians(166.6)
 

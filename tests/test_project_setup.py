@@ -1,0 +1,99 @@
+"""Set-up and docs (hardening items 12-14): the main command installs what it
+needs, the docs stand alone, one supported Python range."""
+
+from __future__ import annotations
+
+import os
+import re
+import subprocess
+import sys
+import tomllib
+from pathlib import Path
+
+REPO = Path(__file__).resolve().parent.parent
+
+
+def _stub(dir_: Path, name: str, body: str) -> None:
+    p = dir_ / name
+    p.write_text("#!/bin/sh\n" + body + "\n")
+    p.chmod(0o755)
+
+
+def test_both_commands_run_the_system_setup_before_cargo():
+    for script in ("scripts/paper.sh", "scripts/test.sh"):
+        text = (REPO / script).read_text()
+        setup = text.index("bash scripts/setup-deps.sh")
+        first_cargo = min(m.start() for m in re.finditer(r"^cargo ", text, re.M))
+        assert setup < first_cargo, script
+
+
+def test_setup_without_root_and_without_libclang_says_what_to_run(tmp_path):
+    stubs = tmp_path / "bin"
+    stubs.mkdir()
+    _stub(stubs, "id", 'echo 1000')          # not root
+    _stub(stubs, "ldconfig", "exit 0")       # the loader knows no libclang
+    env = {
+        "PATH": f"{stubs}:/usr/bin:/bin",
+        "SETUP_DEPS_LLVM_GLOB": str(tmp_path / "nowhere"),
+        "HOME": str(tmp_path),
+        "PYTHON": sys.executable,
+    }
+    if Path("/usr/bin/sudo").exists():
+        _stub(stubs, "sudo", "exit 1")       # sudo that needs a password
+    r = subprocess.run(["bash", str(REPO / "scripts/setup-deps.sh")], env=env,
+                       capture_output=True, text=True, timeout=60)
+    assert r.returncode == 1, r
+    assert "libclang-dev" in r.stderr and "apt-get install" in r.stderr, r.stderr
+
+
+def test_setup_finds_libclang_through_libclang_path(tmp_path):
+    (tmp_path / "libclang.so.1").write_text("")
+    stubs = tmp_path / "bin"
+    stubs.mkdir()
+    _stub(stubs, "ldconfig", "exit 0")
+    env = {"PATH": f"{stubs}:/usr/bin:/bin", "LIBCLANG_PATH": str(tmp_path),
+           "SETUP_DEPS_LLVM_GLOB": str(tmp_path / "nowhere"), "PYTHON": sys.executable}
+    r = subprocess.run(["bash", str(REPO / "scripts/setup-deps.sh")], env=env,
+                       capture_output=True, text=True, timeout=60)
+    assert r.returncode == 0, r.stderr
+    assert "present" in r.stdout
+
+
+def _project_text_files():
+    out = subprocess.run(["git", "ls-files"], cwd=REPO, capture_output=True, text=True,
+                         check=True).stdout.split()
+    for rel in out:
+        p = REPO / rel
+        if p.suffix in {".md", ".rs", ".py", ".toml", ".sh", ".txt", ".html", ""} and p.is_file():
+            try:
+                yield rel, p.read_text()
+            except UnicodeDecodeError:
+                continue
+
+
+def test_docs_stand_alone_no_link_outside_the_repository():
+    bad = []
+    this = Path(__file__).name
+    for rel, text in _project_text_files():
+        if rel.endswith(this):
+            continue
+        for i, line in enumerate(text.splitlines(), 1):
+            if re.search(r"(\.\./)+shared/|/work/shared|\bshared/(docs|data|paper)\b", line):
+                bad.append(f"{rel}:{i}: {line.strip()}")
+    assert not bad, "\n".join(bad)
+
+
+def test_one_supported_python_range():
+    proj = tomllib.loads((REPO / "python/pyproject.toml").read_text())["project"]
+    assert proj["requires-python"] == ">=3.11"
+    # the package does not force one fmpy release on its users
+    assert not any(d.replace(" ", "").startswith("fmpy==") for d in proj["dependencies"])
+    venv = (REPO / "scripts/venv.sh").read_text()
+    assert "sys.version_info < (3, 11)" in venv
+    readme = (REPO / "README.md").read_text()
+    assert "Python 3.11 or newer" in readme
+    # no other minimum is stated anywhere
+    for rel, text in _project_text_files():
+        for m in re.finditer(r"Python (3\.\d+)(?: or newer)?", text):
+            assert m.group(1) == "3.11", f"{rel}: {m.group(0)}"
+    assert sys.version_info >= (3, 11)
