@@ -80,6 +80,16 @@ pub enum StopReason {
     ControllerFailure,
     /// Writing a frame failed.
     WriteFailure,
+    /// Complete position sets arrive faster than the hand's period allows
+    /// (replayed or duplicated frames, or a second hand on the same device id):
+    /// more than [`Watchdog::MAX_BURST_CYCLES`] ahead of 1.25 × the elapsed time's
+    /// worth of periods.
+    FeedbackTooFast {
+        /// Complete sets counted since the first one.
+        cycles: u64,
+        /// Receive time since the first complete set.
+        elapsed: Duration,
+    },
     /// Operator request (Ctrl-C, SIGTERM) or end of the run.
     Requested,
 }
@@ -102,6 +112,12 @@ impl std::fmt::Display for StopReason {
             StopReason::ConfigSeen => f.write_str("CONFIG frame seen on the bus"),
             StopReason::ControllerFailure => f.write_str("controller output non-finite or failed"),
             StopReason::WriteFailure => f.write_str("CAN write failed"),
+            StopReason::FeedbackTooFast { cycles, elapsed } => write!(
+                f,
+                "watchdog: {cycles} complete position sets in {:.1} ms, faster than the hand's \
+                 period allows (replayed or duplicated frames, or two hands on one device id)",
+                elapsed.as_secs_f64() * 1e3
+            ),
             StopReason::Requested => f.write_str("stop requested"),
         }
     }
@@ -372,6 +388,9 @@ pub struct Watchdog {
     last_ok: Duration,
     missed: u64,
     tripped: Option<StopReason>,
+    /// Receive time of the first complete set, and complete sets since.
+    first_fed: Option<Duration>,
+    fed: u64,
 }
 
 impl Watchdog {
@@ -383,8 +402,14 @@ impl Watchdog {
             last_ok: start,
             missed: 0,
             tripped: None,
+            first_fed: None,
+            fed: 0,
         }
     }
+
+    /// Complete sets a burst may run ahead of the hand's clock (software-bus
+    /// jitter and a queue drained at once stay below it).
+    pub const MAX_BURST_CYCLES: u64 = 8;
 
     /// The allowed silence: `max_missed × period`.
     pub fn timeout(&self) -> Duration {
@@ -396,10 +421,28 @@ impl Watchdog {
         self.last_ok + self.timeout()
     }
 
-    /// A complete set arrived at `now`.
+    /// A complete set arrived at `now` (its receive time). Trips with
+    /// [`StopReason::FeedbackTooFast`] when the sets come faster than the period
+    /// allows: the hand is the clock, so n sets need about (n − 1) periods; more
+    /// than 1.25 × elapsed / period + [`Self::MAX_BURST_CYCLES`] sets are replayed
+    /// or duplicated frames, or a second hand on the same id.
     pub fn feed(&mut self, now: Duration) {
         if self.tripped.is_some() {
             return;
+        }
+        let first = *self.first_fed.get_or_insert(now);
+        self.fed += 1;
+        if !self.period.is_zero() {
+            let elapsed = now.saturating_sub(first);
+            let allowed =
+                1.25 * elapsed.as_secs_f64() / self.period.as_secs_f64() + Self::MAX_BURST_CYCLES as f64;
+            if self.fed as f64 > allowed + 1.0 {
+                self.tripped = Some(StopReason::FeedbackTooFast {
+                    cycles: self.fed,
+                    elapsed,
+                });
+                return;
+            }
         }
         let gap = now.saturating_sub(self.last_ok);
         if !self.period.is_zero() {
@@ -766,5 +809,51 @@ mod tests {
         bus.fail_sends(host.index(), 2);
         let report = safe_stop(&mut host, &c);
         assert_eq!((report.sent, report.errors.len()), (5, 1));
+    }
+
+    #[test]
+    fn watchdog_trips_when_sets_come_faster_than_the_period() {
+        let p = Duration::from_millis(3);
+        // on time, with jitter: never trips
+        let mut w = Watchdog::new(p, 5, Duration::ZERO);
+        for k in 0..10_000u64 {
+            let jitter = Duration::from_micros((k * 7919) % 2000);
+            w.feed(p * (k as u32) + jitter);
+            assert_eq!(w.tripped(), None, "cycle {k}");
+        }
+        // a burst of queued sets at once is tolerated up to MAX_BURST_CYCLES
+        let mut w = Watchdog::new(p, 5, Duration::ZERO);
+        for _ in 0..Watchdog::MAX_BURST_CYCLES {
+            w.feed(Duration::from_millis(1));
+        }
+        assert_eq!(w.tripped(), None);
+        // replayed frames: 10 000 sets in 0.45 s
+        let mut w = Watchdog::new(p, 5, Duration::ZERO);
+        let mut tripped_at = None;
+        for k in 0..10_000u32 {
+            w.feed(Duration::from_micros(45) * k);
+            if w.tripped().is_some() {
+                tripped_at = Some(k);
+                break;
+            }
+        }
+        let k = tripped_at.expect("replay must trip");
+        assert!(k < 20, "tripped after {k} sets");
+        assert!(matches!(
+            w.check(Duration::from_secs(1)),
+            Err(StopReason::FeedbackTooFast { .. })
+        ));
+        // two hands on one id: twice the rate trips within a few dozen periods
+        let mut w = Watchdog::new(p, 5, Duration::ZERO);
+        let mut n = 0;
+        for k in 0..1000u32 {
+            w.feed(p * k);
+            w.feed(p * k + Duration::from_micros(1500));
+            n = k;
+            if w.tripped().is_some() {
+                break;
+            }
+        }
+        assert!(w.tripped().is_some() && n < 40, "two hands: {n}");
     }
 }

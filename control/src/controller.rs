@@ -7,6 +7,9 @@ use crate::error::{InputError, ParamError};
 use crate::law::{ControlCore, GraspSample, TickOutput};
 use crate::params::ControllerParams;
 
+/// Largest |p_fc| component [m] looked at: no fingertip is a kilometre wide.
+const P_FC_MAX_M: f64 = 1.0e3;
+
 /// The blind-grasping controller on the hand model's estimates (Ĵ_h, ĝ).
 ///
 /// Per tick: validate the sensors, forward kinematics, contact points
@@ -129,6 +132,11 @@ impl Controller {
         }
         if !s.p_fc_F.iter().all(|p| p.iter().all(|v| v.is_finite())) {
             return Err(InputError::NonFinite("p_fc_F"));
+        }
+        // A finite contact point far off any fingertip (1e300) is off the
+        // hemisphere; caught here, before the transforms overflow.
+        if s.p_fc_F.iter().any(|p| p.iter().any(|v| v.abs() > P_FC_MAX_M)) {
+            return Err(InputError::ContactOffFingertip);
         }
         let ng = s.n_g_P;
         let ngn = ng.norm();

@@ -279,9 +279,9 @@ impl ControlCore {
     /// Sets a piecewise-constant reference r = (p, γ). The PID state is kept (a step in
     /// r gives the derivative kick of (12), as in the paper).
     pub fn set_reference(&mut self, r: Vector6<f64>) -> Result<(), ParamError> {
-        if !r.iter().all(|v| v.is_finite()) {
-            return Err(ParamError::invalid("reference", "must be finite"));
-        }
+        let mut a = [0.0; 6];
+        a.copy_from_slice(r.as_slice());
+        crate::params::check_reference(&a)?;
         self.reference = Some(r);
         Ok(())
     }
@@ -325,7 +325,14 @@ impl ControlCore {
             }
         }
         for j in 0..self.m {
-            self.out.u[j] = self.out.u[j].clamp(self.tau_min[j], self.tau_max[j]);
+            // The box contains zero (validated at construction), so a non-finite
+            // held or gravity torque becomes 0, which lies in it.
+            let u = self.out.u[j];
+            self.out.u[j] = if u.is_finite() {
+                u.clamp(self.tau_min[j], self.tau_max[j])
+            } else {
+                0.0
+            };
         }
         self.out.z.fill(0.0);
         self.out.f_c.fill(0.0);

@@ -54,8 +54,65 @@ impl TorqueLimits {
             Self::PerJoint { min, max } => (min.clone(), max.clone()),
         };
         crate::qp::validate_limits(&lo, &hi, m)?;
+        box_contains_zero(&lo, &hi)?;
         Ok((lo, hi))
     }
+}
+
+/// Largest |p_i| [m] of a reference position r = (p, γ): far beyond any hand's
+/// reach (the ×10 Allegro spans under 2 m), small enough that the task error and the
+/// PID sum (12) stay well inside f64.
+pub const REFERENCE_MAX_POSITION_M: f64 = 100.0;
+/// Largest |γ_i| [rad] of a reference orientation (7): one full turn.
+pub const REFERENCE_MAX_ANGLE_RAD: f64 = std::f64::consts::TAU;
+
+/// A reference r = (p [m], γ [rad]) must be finite with |p_i| ≤
+/// [`REFERENCE_MAX_POSITION_M`] and |γ_i| ≤ [`REFERENCE_MAX_ANGLE_RAD`]: a finite but
+/// absurd set-point (1e300) would otherwise poison the PID sum of (12) and leave
+/// every later QP unsolvable.
+pub fn check_reference(r: &[f64; 6]) -> Result<(), ParamError> {
+    if !r.iter().all(|v| v.is_finite()) {
+        return Err(ParamError::invalid("reference", "must be finite"));
+    }
+    if r[..3].iter().any(|p| p.abs() > REFERENCE_MAX_POSITION_M)
+        || r[3..].iter().any(|g| g.abs() > REFERENCE_MAX_ANGLE_RAD)
+    {
+        return Err(ParamError::invalid(
+            "reference",
+            format!(
+                "out of range: need |p_i| <= {REFERENCE_MAX_POSITION_M} m and |gamma_i| <= 2 pi rad, got {r:?}"
+            ),
+        ));
+    }
+    Ok(())
+}
+
+/// Refuses a torque box that excludes zero: the safe output (zero torque before the
+/// first law tick, then the held torque or gravity compensation, all clamped to the
+/// box) must lie in the box and start from zero, so every joint needs
+/// τ_min ≤ 0 ≤ τ_max (and no NaN). The error names the bound and the joint.
+pub fn box_contains_zero(tau_min: &[f64], tau_max: &[f64]) -> Result<(), ParamError> {
+    for (j, (lo, hi)) in tau_min.iter().zip(tau_max).enumerate() {
+        if lo.is_nan() || *lo > 0.0 {
+            return Err(ParamError::invalid(
+                "torque_limits.min",
+                format!(
+                    "joint {j}: τ_min = {lo} excludes zero; the box must contain zero \
+                     (the safe output is zero torque, then gravity compensation, clamped to the box)"
+                ),
+            ));
+        }
+        if hi.is_nan() || *hi < 0.0 {
+            return Err(ParamError::invalid(
+                "torque_limits.max",
+                format!(
+                    "joint {j}: τ_max = {hi} excludes zero; the box must contain zero \
+                     (the safe output is zero torque, then gravity compensation, clamped to the box)"
+                ),
+            ));
+        }
+    }
+    Ok(())
 }
 
 /// What the controller outputs when it cannot compute the law (invalid input or both
@@ -229,10 +286,8 @@ impl ControllerParams {
         if !(self.gravity.is_finite() && self.gravity >= 0.0) {
             return Err(ParamError::invalid("gravity", "must be finite and ≥ 0"));
         }
-        if let Some(r) = &self.reference
-            && !r.iter().all(|v| v.is_finite())
-        {
-            return Err(ParamError::invalid("reference", "must be finite"));
+        if let Some(r) = &self.reference {
+            check_reference(r)?;
         }
         if !(self.contact_radius_tol.is_finite() && self.contact_radius_tol > 0.0) {
             return Err(ParamError::invalid(
@@ -277,6 +332,19 @@ impl ControllerParams {
                 "torque_limits",
                 "symmetric limit must be finite and > 0",
             ));
+        }
+        if let TorqueLimits::PerJoint { min, max } = &self.torque_limits {
+            if min.len() != max.len() {
+                return Err(ParamError::invalid(
+                    "torque_limits",
+                    format!(
+                        "{} lower and {} upper bounds: need one of each per joint",
+                        min.len(),
+                        max.len()
+                    ),
+                ));
+            }
+            box_contains_zero(min, max)?;
         }
         Ok(())
     }

@@ -59,13 +59,41 @@ pub struct ScenarioFile {
     pub hold: HoldSection,
 }
 
+/// Fixed-size arrays read exactly: serde's `[f64; N]` takes the first N elements
+/// of a longer TOML array and drops the rest (a 4-entry `rpy_rad`, a string after
+/// the third `tactile_bias_m` entry); these refuse any length but N, and any
+/// element that is not a number.
+mod exact {
+    use serde::de::{Deserialize, Deserializer, Error};
+
+    fn array<'de, D: Deserializer<'de>, const N: usize>(v: Vec<f64>) -> Result<[f64; N], D::Error> {
+        let n = v.len();
+        v.try_into()
+            .map_err(|_| D::Error::custom(format!("expected exactly {N} numbers, got {n}")))
+    }
+
+    pub fn de<'de, D: Deserializer<'de>, const N: usize>(d: D) -> Result<[f64; N], D::Error> {
+        let v = Vec::<f64>::deserialize(d)?;
+        array::<D, N>(v)
+    }
+
+    pub fn opt<'de, D: Deserializer<'de>, const N: usize>(
+        d: D,
+    ) -> Result<Option<[f64; N]>, D::Error> {
+        match Option::<Vec<f64>>::deserialize(d)? {
+            None => Ok(None),
+            Some(v) => array::<D, N>(v).map(Some),
+        }
+    }
+}
+
 /// p_palm = R_xyz(rpy_rad) p_paper + origin_in_palm_m.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
 #[serde(deny_unknown_fields)]
 pub struct PaperFrameSection {
-    #[serde(default)]
+    #[serde(default, deserialize_with = "exact::de")]
     pub rpy_rad: [f64; 3],
-    #[serde(default)]
+    #[serde(default, deserialize_with = "exact::de")]
     pub origin_in_palm_m: [f64; 3],
 }
 
@@ -104,15 +132,16 @@ fn one() -> f64 {
 #[serde(tag = "shape", rename_all = "snake_case", deny_unknown_fields)]
 pub enum ObjectSection {
     Box {
+        #[serde(deserialize_with = "exact::de")]
         size_m: [f64; 3],
         mass_kg: f64,
-        #[serde(default)]
+        #[serde(default, deserialize_with = "exact::opt")]
         inertia_kgm2: Option<[f64; 3]>,
     },
     Sphere {
         radius_m: f64,
         mass_kg: f64,
-        #[serde(default)]
+        #[serde(default, deserialize_with = "exact::opt")]
         inertia_kgm2: Option<[f64; 3]>,
     },
 }
@@ -135,6 +164,7 @@ pub struct ContactSection {
 pub struct GravitySection {
     pub acceleration_m_per_s2: f64,
     /// Direction n_g in the paper's frame (normalised on load).
+    #[serde(deserialize_with = "exact::de")]
     pub direction: [f64; 3],
 }
 
@@ -143,10 +173,15 @@ pub struct GravitySection {
 pub enum WrenchSection {
     /// (f_x, f_y, f_z, τ_x, τ_y, τ_z) [N, N m] in the paper's frame, at the centre of
     /// mass, from t_s on.
-    Step { t_s: f64, w_N_Nm: [f64; 6] },
+    Step {
+        t_s: f64,
+        #[serde(deserialize_with = "exact::de")]
+        w_N_Nm: [f64; 6],
+    },
     Ramp {
         t0_s: f64,
         t1_s: f64,
+        #[serde(deserialize_with = "exact::de")]
         w_N_Nm: [f64; 6],
     },
 }
@@ -178,7 +213,7 @@ pub enum IntegratorSection {
 pub struct SensorSection {
     #[serde(default)]
     pub tactile_noise_std_m: f64,
-    #[serde(default)]
+    #[serde(default, deserialize_with = "exact::de")]
     pub tactile_bias_m: [f64; 3],
     #[serde(default = "seed1")]
     pub seed: u64,
@@ -202,11 +237,13 @@ impl Default for SensorSection {
 #[serde(deny_unknown_fields)]
 pub struct GraspSection {
     /// Target p_a in the paper's frame [m].
+    #[serde(deserialize_with = "exact::de")]
     pub task_centroid_m: [f64; 3],
     /// Target γ_a [rad].
+    #[serde(deserialize_with = "exact::de")]
     pub task_orientation_rad: [f64; 3],
     /// Paper's p_o (paper frame), matched where the contact geometry leaves it free.
-    #[serde(default)]
+    #[serde(default, deserialize_with = "exact::opt")]
     pub object_position_m: Option<[f64; 3]>,
     pub finger_spacing_m: f64,
     #[serde(default)]
@@ -320,13 +357,17 @@ impl ScenarioFile {
                 "must be finite and >= 0",
             ));
         }
-        if !(dir.iter().all(|v| v.is_finite()) && dir.norm() > 0.0) {
+        // Scaled by its largest entry before the norm: [1e300, 1e300, 1e300] has
+        // an infinite norm and would normalise to zero.
+        let amax = dir.amax();
+        if !(dir.iter().all(|v| v.is_finite()) && amax > 0.0) {
             return Err(self.err(
                 label,
                 "gravity.direction",
                 "must be a finite non-zero vector",
             ));
         }
+        let dir = dir / amax;
         let Rp = self.paper_frame.frame().R_palm_paper;
         let rot6 = |w: &[f64; 6]| {
             let f = Rp * Vector3::new(w[0], w[1], w[2]);
@@ -382,6 +423,17 @@ impl ScenarioFile {
                 h_min_s,
             },
         };
+        if matches!(integrator, Integrator::Rk4Substeps(0)) {
+            return Err(self.err(
+                label,
+                if self.contact.friction_enforced {
+                    "integrator.substeps"
+                } else {
+                    "integrator.bonded_substeps (or substeps)"
+                },
+                "must be >= 1",
+            ));
+        }
         let s = &self.sensors;
         let cfg = PlantConfig {
             object,

@@ -29,9 +29,9 @@ See ``python/README.md``.
 
 from .cosim import (LAW_NAMES, PAPER_CONTROLLER_PARAMETERS, CoSimState, CoSimulation,
                     law_value, n_steps, run, save_restore_rerun)
-from .fmu import Block, Fmu3, call_status
+from .fmu import Block, Fmu3, FmuError, call_status
 from .results import Results
 
 __all__ = ["run", "save_restore_rerun", "PAPER_CONTROLLER_PARAMETERS", "CoSimulation", "CoSimState", "Results", "Fmu3",
-           "Block", "call_status", "law_value", "n_steps", "LAW_NAMES"]
+           "Block", "FmuError", "call_status", "law_value", "n_steps", "LAW_NAMES"]
 __version__ = "0.1.0"

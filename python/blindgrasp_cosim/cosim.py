@@ -19,30 +19,78 @@ Coupling (the same as the Rust runner, ``grasp-runner``):
 
 from __future__ import annotations
 
+import contextlib
 import math
+import numbers
 from typing import Mapping
 
 import numpy as np
+from fmpy.fmi1 import FMICallException
 
-from .fmu import Fmu3
+from .fmu import Fmu3, FmuError
 from .results import Results
 
 LAWS = {"conventional-centroid": 0, "conventional-gfo": 1, "proposed": 2,
         "centroid": 0, "gfo": 1}
 LAW_NAMES = ["conventional-centroid", "conventional-gfo", "proposed"]
 TICK_TOLERANCE = 1e-9
+#: rows preallocated for the recording (it grows by doubling past this)
+_INITIAL_ROWS = 100_000
 
 
 def law_value(law) -> int:
     """``law`` parameter value from 0/1/2 or a name."""
+    if isinstance(law, (bool, np.bool_)):
+        raise TypeError(f"law: expected 0/1/2 or a name, got {law!r}")
     if isinstance(law, (int, np.integer)):
+        if int(law) not in (0, 1, 2):
+            raise ValueError(f"law: {law} is not 0, 1 or 2 ({LAW_NAMES})")
         return int(law)
-    s = str(law).strip().lower()
-    if s.isdigit():
+    if not isinstance(law, str):
+        raise TypeError(f"law: expected 0/1/2 or a name, got {law!r}")
+    s = law.strip().lower()
+    if s in ("0", "1", "2"):
         return int(s)
     if s not in LAWS:
-        raise ValueError(f"unknown law {law!r}: use 0/1/2 or {LAW_NAMES}")
+        raise ValueError(f"law: unknown law {law!r}: use 0/1/2 or {LAW_NAMES}")
     return LAWS[s]
+
+
+def _check_time(name: str, x) -> float:
+    if isinstance(x, (bool, np.bool_)) or not isinstance(x, numbers.Real):
+        raise TypeError(f"{name}: expected a number of seconds, got {x!r}")
+    x = float(x)
+    if not math.isfinite(x):
+        raise ValueError(f"{name}: must be finite, got {x}")
+    return x
+
+
+def _check_mapping(name: str, m) -> Mapping:
+    if m is None:
+        return {}
+    if not isinstance(m, Mapping):
+        raise TypeError(f"{name}: expected a dict of name -> value, got {type(m).__name__}")
+    for k in m:
+        if not isinstance(k, str):
+            raise TypeError(f"{name}: parameter names are strings, got {k!r}")
+    return m
+
+
+#: Variables each role needs: a controller FMU and a plant FMU given the wrong
+#: way round (or another FMU) are refused before anything runs.
+_CONTROLLER_NEEDS = ("joints_clock", "contacts_clock", "law", "sample_period", "q", "tau",
+                     "p_fc", "n_g", "contact_valid")
+_PLANT_NEEDS = ("scenario", "friction_enforced", "tau", "q", "p_fc", "n_g", "contact_valid")
+
+
+def _check_role(fmu: Fmu3, arg: str, needs, other: str) -> None:
+    missing = [n for n in needs if n not in fmu.vars]
+    if missing:
+        hint = (f" (it looks like the {other}: were the two FMUs swapped?)"
+                if all(n in fmu.vars for n in (_PLANT_NEEDS if other == "plant" else _CONTROLLER_NEEDS))
+                else "")
+        raise ValueError(f"{arg}: {fmu.path} ({fmu.model_identifier}) has no "
+                         f"{', '.join(missing)}{hint}")
 
 
 def n_steps(t0: float, period: float, t_end: float) -> int:
@@ -94,11 +142,54 @@ class CoSimulation:
                  plant_parameters: Mapping | None = None,
                  parameters: Mapping | None = None,
                  t0: float = 0.0, t_end: float = 15.0, logging_on: bool = False):
+        self._closed = True  # until fully set up: close() frees what exists
+        self.controller = self.plant = None
+        # -- argument checks, before any FMU is loaded ---------------------------------
+        self.t0, self.t_end = _check_time("t0", t0), _check_time("t_end", t_end)
+        if self.t_end < self.t0:
+            raise ValueError(f"t_end: must be >= t0, got t0 = {self.t0}, t_end = {self.t_end}")
+        if scenario is not None and not isinstance(scenario, str):
+            raise TypeError(f"scenario: expected a name or a path as str, got {scenario!r}")
+        if friction_enforced is not None and not isinstance(friction_enforced, (bool, np.bool_)):
+            raise TypeError(f"friction_enforced: expected True, False or None, got {friction_enforced!r}")
+        if not isinstance(logging_on, (bool, np.bool_)):
+            raise TypeError(f"logging_on: expected True or False, got {logging_on!r}")
+        law = None if law is None else law_value(law)
+        controller_parameters = _check_mapping("controller_parameters", controller_parameters)
+        plant_parameters = _check_mapping("plant_parameters", plant_parameters)
+        parameters = _check_mapping("parameters", parameters)
+        try:
+            self._setup(controller_fmu, plant_fmu, scenario, law, friction_enforced,
+                        controller_parameters, plant_parameters, parameters, bool(logging_on))
+        except BaseException:
+            self._free_all()
+            raise
+        self._closed = False
+
+    @contextlib.contextmanager
+    def _fmi(self, *fmus):
+        """FMI calls on ``fmus``: an ``FMICallException`` becomes :class:`FmuError`
+        with the reason the failing FMU logged."""
+        marks = [len(f.log) for f in fmus]
+        try:
+            yield
+        except FmuError:
+            raise
+        except FMICallException as e:
+            # the FMU that logged an error is the one that failed
+            for f, mk in zip(fmus, marks):
+                if any(m[0] >= 2 for m in f.log[mk:]):
+                    raise f.error_from(e, mk) from e
+            raise fmus[0].error_from(e, marks[0]) from e
+
+    def _setup(self, controller_fmu, plant_fmu, scenario, law, friction_enforced,
+               controller_parameters, plant_parameters, parameters, logging_on):
         self.controller = Fmu3(controller_fmu, "controller", event_mode_used=True,
                                logging_on=logging_on)
+        _check_role(self.controller, "controller_fmu", _CONTROLLER_NEEDS, "plant")
         self.plant = Fmu3(plant_fmu, "plant", logging_on=logging_on)
+        _check_role(self.plant, "plant_fmu", _PLANT_NEEDS, "controller")
         c, p = self.controller, self.plant
-        self.t0, self.t_end = float(t0), float(t_end)
 
         # -- resolve names once --------------------------------------------------
         self.m = c.size("q")
@@ -160,7 +251,7 @@ class CoSimulation:
 
         # -- parameters (Instantiated state) -----------------------------------------
         if law is not None:
-            c.set("law", law_value(law))
+            c.set("law", law)
         if scenario is not None:
             p.set("scenario", scenario)
         if friction_enforced is not None:
@@ -181,26 +272,33 @@ class CoSimulation:
                 raise KeyError(f"parameter {k!r} is in neither FMU")
 
         # -- initialise ------------------------------------------------------------
-        c.slave.enterInitializationMode(startTime=self.t0, stopTime=self.t_end)
-        ts_param = float(c.get("sample_period"))
-        ts_iv = c.interval_decimal("joints_clock")
-        if ts_iv is not None and not math.isclose(ts_iv, ts_param, rel_tol=1e-12, abs_tol=0.0):
-            raise RuntimeError(f"getIntervalDecimal(joints_clock) = {ts_iv} but sample_period = {ts_param}")
-        self.sample_period = ts_iv if ts_iv is not None else ts_param
-        self.interval_from_fmu = ts_iv is not None
-        c.slave.exitInitializationMode()  # eventModeUsed: now in Event Mode at t0
-        p.slave.enterInitializationMode(startTime=self.t0, stopTime=self.t_end)
-        p.slave.exitInitializationMode()
-        if p.event_mode_used:
-            p.update_discrete_states_until_settled()
-            p.slave.fmi3EnterStepMode(p.slave.component)
+        with self._fmi(c):
+            c.slave.enterInitializationMode(startTime=self.t0, stopTime=self.t_end)
+            ts_param = float(c.get("sample_period"))
+            ts_iv = c.interval_decimal("joints_clock")
+            if ts_iv is not None and not math.isclose(ts_iv, ts_param, rel_tol=1e-12, abs_tol=0.0):
+                raise RuntimeError(f"getIntervalDecimal(joints_clock) = {ts_iv} but sample_period = {ts_param}")
+            self.sample_period = ts_iv if ts_iv is not None else ts_param
+            self.interval_from_fmu = ts_iv is not None
+            c.slave.exitInitializationMode()  # eventModeUsed: now in Event Mode at t0
+        with self._fmi(p):
+            p.slave.enterInitializationMode(startTime=self.t0, stopTime=self.t_end)
+            p.slave.exitInitializationMode()
+            if p.event_mode_used:
+                p.update_discrete_states_until_settled()
+                p.slave.fmi3EnterStepMode(p.slave.component)
 
         self.n_steps = n_steps(self.t0, self.sample_period, self.t_end)
-        self.data = np.full((self.n_steps + 1, len(columns)), np.nan)
+        # rows are allocated as the run goes (doubling), not for t_end up front:
+        # a long t_end costs memory only for the ticks actually run
+        self.data = np.full((min(self.n_steps + 1, _INITIAL_ROWS), len(columns)), np.nan)
         self.k = 0  # next tick to compute
         self._in_event_mode = True
         self._tau = np.zeros(self.m)
-        self._closed = False
+
+    def _check_open(self) -> None:
+        if self._closed:
+            raise RuntimeError("CoSimulation is closed: its FMU instances were freed")
 
     # -- the loop ------------------------------------------------------------------
 
@@ -225,6 +323,10 @@ class CoSimulation:
         self._in_event_mode = False
         if flags[1]:
             raise RuntimeError(f"controller asked to terminate at t = {self.time(k)}")
+        if k >= self.data.shape[0]:
+            grown = np.full((min(self.n_steps + 1, 2 * self.data.shape[0]), self.data.shape[1]), np.nan)
+            grown[: self.data.shape[0]] = self.data
+            self.data = grown
         row = self.data[k]
         row[0] = self.time(k)
         row[1] = k
@@ -251,12 +353,16 @@ class CoSimulation:
     def advance_to_tick(self, k_stop: int) -> None:
         """Compute ticks up to (excluding) ``k_stop``, stepping after each, so that
         both FMUs end in Step Mode at ``t_{k_stop}`` (``k_stop <= n_steps``)."""
+        self._check_open()
+        if isinstance(k_stop, (bool, np.bool_)) or not isinstance(k_stop, (int, np.integer)):
+            raise TypeError(f"k_stop: expected a tick number, got {k_stop!r}")
         if not (self.k <= k_stop <= self.n_steps):
-            raise ValueError(f"cannot advance from tick {self.k} to {k_stop} (n_steps {self.n_steps})")
-        while self.k < k_stop:
-            self._tick()
-            self._step()
-            self.k += 1
+            raise ValueError(f"k_stop: cannot advance from tick {self.k} to {k_stop} (n_steps {self.n_steps})")
+        with self._fmi(self.controller, self.plant):
+            while self.k < k_stop:
+                self._tick()
+                self._step()
+                self.k += 1
 
     def tick_of(self, t: float) -> int:
         """The tick at (or just before) time t."""
@@ -266,7 +372,8 @@ class CoSimulation:
         """Run to ``t_end`` (including the last tick) and return the results."""
         self.advance_to_tick(self.n_steps)
         if self.k == self.n_steps:
-            self._tick()
+            with self._fmi(self.controller, self.plant):
+                self._tick()
             self.k += 1
         return self.results()
 
@@ -277,6 +384,7 @@ class CoSimulation:
 
     def save_state(self) -> CoSimState:
         """Save both FMU states between ticks (both in Step Mode at ``t_k``)."""
+        self._check_open()
         for f in (self.controller, self.plant):
             if not f.can_get_and_set_fmu_state:
                 raise RuntimeError(f"{f.model_identifier} does not declare canGetAndSetFMUState")
@@ -287,6 +395,9 @@ class CoSimulation:
 
     def restore_state(self, s: CoSimState) -> None:
         """Restore a saved state; the recording is cut back to its tick."""
+        self._check_open()
+        if not isinstance(s, CoSimState):
+            raise TypeError(f"s: expected a CoSimState from save_state(), got {type(s).__name__}")
         self.controller.slave.setFMUState(s.controller_state)
         self.plant.slave.setFMUState(s.plant_state)
         self.data[s.k:] = np.nan
@@ -295,6 +406,9 @@ class CoSimulation:
         self._in_event_mode = False
 
     def free_state(self, s: CoSimState) -> None:
+        self._check_open()
+        if not isinstance(s, CoSimState):
+            raise TypeError(f"s: expected a CoSimState from save_state(), got {type(s).__name__}")
         self.controller.slave.freeFMUState(s.controller_state)
         self.plant.slave.freeFMUState(s.plant_state)
 
@@ -304,7 +418,12 @@ class CoSimulation:
         if self._closed:
             return
         self._closed = True
+        self._free_all()
+
+    def _free_all(self) -> None:
         for f in (self.controller, self.plant):
+            if f is None or f.freed:
+                continue
             try:
                 f.terminate()
             except Exception:

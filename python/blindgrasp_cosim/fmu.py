@@ -8,9 +8,11 @@ spec's call sequence at a clock tick (:meth:`Fmu3.clock_tick`), FMU state and
 the FMU's log messages (collected in :attr:`Fmu3.log`).
 
 fmpy raises :class:`fmpy.fmi1.FMICallException` (with ``.function`` and
-``.status``) whenever a call returns Discard, Error or Fatal; this module lets
-it propagate. :func:`call_status` turns a call into its status code, for tests
-that provoke errors on purpose.
+``.status``) whenever a call returns Discard, Error or Fatal. The master turns it
+into :class:`FmuError` (a subclass), which also carries the reason the FMU logged
+(``.reason``, e.g. ``"object.mass_kg: must be finite and > 0"``) and the FMU's
+name. :func:`call_status` turns a call into its status code, for tests that
+provoke errors on purpose.
 """
 
 from __future__ import annotations
@@ -45,6 +47,74 @@ _TYPES = {
 OK, WARNING, DISCARD, ERROR, FATAL = range(5)
 
 MAX_EVENT_ITERATIONS = 100
+
+
+class FmuError(FMICallException):
+    """An FMI call returned Discard, Error or Fatal; carries what the FMU logged.
+
+    Attributes: ``fmu`` (model identifier), ``function`` (the ``fmi3*`` call),
+    ``status`` (FMI status code), ``reason`` (the FMU's logged messages, joined;
+    empty if it logged none) and ``messages`` (the (status, category, message)
+    tuples)."""
+
+    def __init__(self, fmu: str, function: str, status: int,
+                 messages: Sequence[tuple[int, str, str]]):
+        super().__init__(function, status)
+        self.fmu = fmu
+        self.messages = list(messages)
+        self.reason = "; ".join(m for _, _, m in self.messages)
+
+    def __str__(self) -> str:
+        names = {1: "Warning", 2: "Discard", 3: "Error", 4: "Fatal"}
+        st = names.get(int(self.status), str(self.status))
+        base = f"{self.fmu}: {self.function} returned {st}"
+        return f"{base}: {self.reason}" if self.reason else base
+
+
+#: The integer ranges of the FMI integer types, for range checks before a set.
+_INT_RANGES = {
+    "Int8": (-2**7, 2**7 - 1), "UInt8": (0, 2**8 - 1),
+    "Int16": (-2**15, 2**15 - 1), "UInt16": (0, 2**16 - 1),
+    "Int32": (-2**31, 2**31 - 1), "UInt32": (0, 2**32 - 1),
+    "Int64": (-2**63, 2**63 - 1), "UInt64": (0, 2**64 - 1),
+    "Enumeration": (-2**63, 2**63 - 1),
+}
+
+
+def check_value(name: str, fmi_type: str, value, n: int):
+    """``value`` as a flat numpy array of ``n`` elements of ``fmi_type``, or
+    TypeError/ValueError naming ``name``: no silent truncation, wrap-around,
+    rounding or truthiness (``"false"`` is not True)."""
+    if isinstance(value, (str, bytes)):
+        raise TypeError(f"{name}: expected a {fmi_type} value, got the string {value!r}")
+    arr = np.atleast_1d(np.asarray(value, dtype=object)).ravel()
+    if arr.size == 1 and n > 1:
+        arr = np.full(n, arr[0], dtype=object)
+    if arr.size != n:
+        raise ValueError(f"{name}: {arr.size} values for {n} element(s)")
+    out = []
+    for x in arr:
+        if fmi_type == "Boolean":
+            if not isinstance(x, (bool, np.bool_)):
+                raise TypeError(f"{name}: expected True or False, got {x!r}")
+            out.append(bool(x))
+        elif fmi_type in _INT_RANGES:
+            if isinstance(x, (bool, np.bool_)) or not isinstance(x, (int, np.integer)):
+                if isinstance(x, (float, np.floating)) and float(x).is_integer():
+                    x = int(x)
+                else:
+                    raise TypeError(f"{name}: expected an integer ({fmi_type}), got {x!r}")
+            lo, hi = _INT_RANGES[fmi_type]
+            if not lo <= int(x) <= hi:
+                raise ValueError(f"{name}: {int(x)} is outside the {fmi_type} range [{lo}, {hi}]")
+            out.append(int(x))
+        elif fmi_type in ("Float64", "Float32"):
+            if isinstance(x, (bool, np.bool_)) or not isinstance(x, (int, float, np.integer, np.floating)):
+                raise TypeError(f"{name}: expected a number, got {x!r}")
+            out.append(float(x))
+        else:
+            raise TypeError(f"{name}: type {fmi_type} cannot be set from {x!r}")
+    return out
 
 
 def call_status(fn: Callable[[], object]) -> int:
@@ -138,7 +208,12 @@ class Fmu3:
 
     def __init__(self, path, instance_name: str, event_mode_used: bool | None = None,
                  logging_on: bool = False, print_log: bool = False):
+        if not isinstance(path, (str, bytes)) and not hasattr(path, "__fspath__"):
+            raise TypeError(f"{instance_name} FMU: expected a path, got {path!r}")
         self.path = str(path)
+        import os
+        if not os.path.isfile(self.path):
+            raise FileNotFoundError(f"{instance_name} FMU: no file {self.path}")
         self.md = read_model_description(self.path)
         cs = self.md.coSimulation
         if cs is None:
@@ -150,12 +225,38 @@ class Fmu3:
         self.vars = {v.name: v for v in self.md.modelVariables}
         self.log: list[tuple[int, str, str]] = []
         self._print_log = print_log
+        self._freed = True  # until instantiated: free() has nothing to do
         self._unzipdir = extract(self.path)
         self.slave = FMU3Slave(guid=self.md.guid, unzipDirectory=self._unzipdir,
                                modelIdentifier=self.model_identifier, instanceName=instance_name)
-        self.slave.instantiate(loggingOn=logging_on, eventModeUsed=self.event_mode_used,
-                               logMessage=self._on_log)
+        mark = len(self.log)
+        try:
+            self.slave.instantiate(loggingOn=logging_on, eventModeUsed=self.event_mode_used,
+                                   logMessage=self._on_log)
+        except Exception as e:
+            shutil.rmtree(self._unzipdir, ignore_errors=True)
+            raise FmuError(self.model_identifier, "fmi3InstantiateCoSimulation", ERROR,
+                           self.messages_since(mark)) from e
         self._freed = False
+
+    @property
+    def freed(self) -> bool:
+        """Whether the instance was freed (any further call would use a dangling pointer)."""
+        return self._freed
+
+    def messages_since(self, mark: int) -> list[tuple[int, str, str]]:
+        """Log messages from index ``mark`` on with status Warning or worse, worst
+        first (Error/Fatal/Discard before Warning)."""
+        new = [m for m in self.log[mark:] if m[0] >= WARNING]
+        bad = [m for m in new if m[0] >= DISCARD]
+        return bad or new
+
+    def error_from(self, e: FMICallException, mark: int) -> FmuError:
+        """``e`` with the reason this FMU logged since ``mark``."""
+        if isinstance(e, FmuError):
+            return e
+        return FmuError(self.model_identifier, str(getattr(e, "function", "?")),
+                        int(getattr(e, "status", ERROR)), self.messages_since(mark))
 
     # -- logging ---------------------------------------------------------------
 
@@ -200,15 +301,17 @@ class Fmu3:
         """Set one variable from a Python value (scalars broadcast to arrays)."""
         v = self.variable(name)
         if v.type == "String":
-            self.slave.setString([v.valueReference], [str(value)])
+            if not isinstance(value, str):
+                raise TypeError(f"{name}: expected a string, got {value!r}")
+            self.slave.setString([v.valueReference], [value])
             return
         n = variable_size(v)
-        if isinstance(value, str) and v.type == "Boolean":
-            value = value.strip().lower() in ("1", "true", "yes", "on")
-        arr = np.atleast_1d(np.asarray(value))
-        if arr.size == 1 and n > 1:
-            arr = np.full(n, arr.item())
-        Block(self, [name]).write(arr.ravel())
+        values = check_value(name, v.type, value, n)
+        mark = len(self.log)
+        try:
+            Block(self, [name]).write(values)
+        except FMICallException as e:
+            raise self.error_from(e, mark) from e
 
     def outputs(self, clocked: bool | None = None, numeric_only: bool = True) -> list[str]:
         """Output names sorted by value reference; ``clocked`` filters by having clocks."""

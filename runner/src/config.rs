@@ -71,6 +71,27 @@ fn strip_comment(line: &str) -> &str {
     line
 }
 
+/// Largest config file read [bytes].
+pub const MAX_CONFIG_BYTES: u64 = 1 << 20;
+
+/// Reads a config file: a regular file (not a FIFO, device or directory) of at
+/// most [`MAX_CONFIG_BYTES`]; errors name the path.
+pub fn read_config_file(path: &std::path::Path) -> Result<String> {
+    let bad = |what: String| RunnerError::Config(format!("--config {}: {what}", path.display()));
+    let meta = std::fs::metadata(path).map_err(|e| bad(e.to_string()))?;
+    if !meta.is_file() {
+        return Err(bad("not a regular file".into()));
+    }
+    if meta.len() > MAX_CONFIG_BYTES {
+        return Err(bad(format!(
+            "{} bytes, more than the {MAX_CONFIG_BYTES} a config file may have",
+            meta.len()
+        )));
+    }
+    let bytes = std::fs::read(path).map_err(|e| bad(e.to_string()))?;
+    String::from_utf8(bytes).map_err(|_| bad("not UTF-8 text".into()))
+}
+
 /// `name=value` from the command line.
 pub fn parse_assignment(s: &str) -> Result<(String, String)> {
     let (k, v) = s

@@ -121,7 +121,7 @@ impl ControllerFmu {
             fmu.set_i64(v, &[law])?;
         }
         for (k, val) in &cfg.overrides {
-            fmu.set_from_str(k, val)?;
+            fmu.set_override(k, val, &["q", "n_g", "p_fc", "contact_valid"])?;
         }
         Ok(Self {
             fmu,

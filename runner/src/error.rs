@@ -14,14 +14,17 @@ pub enum RunnerError {
         #[source]
         source: fmi::Error,
     },
-    /// An `fmi3*` call returned Discard, Error or Fatal.
-    #[error("{fmu}: {call}{detail} returned {status:?}")]
+    /// An `fmi3*` call returned Discard, Error or Fatal. `reason` is what the FMU
+    /// logged through `fmi3LogMessageCallback` during the call (empty if nothing).
+    #[error("{fmu}: {call}{detail} returned {status:?}{}", reason_suffix(reason))]
     Status {
         fmu: String,
         call: &'static str,
         /// e.g. ` (q, vr 2001)`
         detail: String,
         status: Fmi3Error,
+        /// The FMU's own message(s), e.g. `object.mass_kg: must be finite and > 0`.
+        reason: String,
     },
     /// A variable name that is not in the model description.
     #[error("{fmu}: no variable named `{name}` in modelDescription.xml")]
@@ -51,6 +54,14 @@ pub enum RunnerError {
     Config(String),
     #[error(transparent)]
     Io(#[from] std::io::Error),
+}
+
+fn reason_suffix(reason: &str) -> String {
+    if reason.is_empty() {
+        String::new()
+    } else {
+        format!(": {reason}")
+    }
 }
 
 /// Shorthand used throughout the crate.

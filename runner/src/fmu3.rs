@@ -29,6 +29,95 @@ use fmi::traits::FmiImport;
 
 use crate::error::{Result, RunnerError};
 
+/// The FMUs' log messages, kept so that an error carries the FMU's reason.
+///
+/// The `fmi` crate passes every `fmi3LogMessageCallback` message to the `log`
+/// crate (target = category, module path `fmu`), without the instance. An FMU
+/// calls back on the thread that made the call, so a thread-local buffer of the
+/// last messages of Warning level or worse, drained when a call fails, holds the
+/// failing call's reason even with several runs on parallel threads.
+pub mod fmu_log {
+    use std::cell::RefCell;
+    use std::collections::VecDeque;
+
+    /// Messages kept per thread (the oldest are dropped).
+    const KEPT: usize = 16;
+
+    thread_local! {
+        static MESSAGES: RefCell<VecDeque<(log::Level, String)>> =
+            const { RefCell::new(VecDeque::new()) };
+    }
+
+    struct Capture;
+
+    impl log::Log for Capture {
+        fn enabled(&self, m: &log::Metadata<'_>) -> bool {
+            m.level() <= log::Level::Warn
+        }
+        fn log(&self, r: &log::Record<'_>) {
+            if r.module_path() != Some("fmu") || r.level() > log::Level::Warn {
+                return;
+            }
+            let text = r.args().to_string();
+            MESSAGES.with(|m| {
+                if let Ok(mut m) = m.try_borrow_mut() {
+                    if m.len() == KEPT {
+                        m.pop_front();
+                    }
+                    m.push_back((r.level(), text));
+                }
+            });
+        }
+        fn flush(&self) {}
+    }
+
+    static CAPTURE: Capture = Capture;
+
+    /// Installs the capture as the process's logger (once; if another logger is
+    /// already installed, errors carry no reason).
+    pub fn install() {
+        static ONCE: std::sync::Once = std::sync::Once::new();
+        ONCE.call_once(|| {
+            if log::set_logger(&CAPTURE).is_ok() {
+                log::set_max_level(log::LevelFilter::Warn);
+            }
+        });
+    }
+
+    /// The messages logged on this thread since the last call, errors first
+    /// (warnings only if there was no error), joined with `; `; clears them.
+    pub fn take_reason() -> String {
+        MESSAGES.with(|m| {
+            let Ok(mut m) = m.try_borrow_mut() else {
+                return String::new();
+            };
+            let all: Vec<(log::Level, String)> = m.drain(..).collect();
+            let errors: Vec<&str> = all
+                .iter()
+                .filter(|(l, _)| *l == log::Level::Error)
+                .map(|(_, s)| s.as_str())
+                .collect();
+            if errors.is_empty() {
+                all.iter()
+                    .map(|(_, s)| s.as_str())
+                    .collect::<Vec<_>>()
+                    .join("; ")
+            } else {
+                errors.join("; ")
+            }
+        })
+    }
+
+    /// Forgets this thread's messages (before a call whose reason is wanted).
+    pub fn clear() {
+        MESSAGES.with(|m| {
+            if let Ok(mut m) = m.try_borrow_mut() {
+                m.clear();
+            }
+        });
+    }
+}
+
 /// FMI 3 variable types (Enumeration is accessed as Int64).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum VarType {
@@ -199,6 +288,7 @@ impl Fmu3Cs {
     /// Load `path` (a `.fmu`), instantiate it for Co-Simulation as `instance_name`
     /// and build the variable table.
     pub fn load(path: &Path, instance_name: &str, opts: &LoadOptions) -> Result<Self> {
+        fmu_log::install();
         let load_err = |source| RunnerError::Load {
             path: path.to_path_buf(),
             source,
@@ -238,6 +328,7 @@ impl Fmu3Cs {
                     call: "fmi3GetUInt64",
                     detail: format!(" (dimension, vr {vr})"),
                     status,
+                    reason: fmu_log::take_reason(),
                 })?;
             Ok(v[0] as usize)
         };
@@ -413,6 +504,7 @@ impl Fmu3Cs {
             call,
             detail,
             status,
+            reason: fmu_log::take_reason(),
         }
     }
 
@@ -666,6 +758,30 @@ impl Fmu3Cs {
             }
         }
         Ok(())
+    }
+
+    /// A user's setting `name = text` (`--set`, `--plant-set`, config file):
+    /// only parameters and the inputs no master drives (not clocked, not in
+    /// `driven`) may be set; anything else is refused naming it.
+    pub fn set_override(&mut self, name: &str, text: &str, driven: &[&str]) -> Result<()> {
+        let v = self.var(name)?;
+        let info = &self.vars[v.index];
+        let why = match info.causality {
+            VarCausality::Parameter | VarCausality::StructuralParameter => None,
+            VarCausality::Input if info.clocks.is_empty() && !driven.contains(&name) => None,
+            VarCausality::Input => Some("an input the master sets every tick"),
+            VarCausality::CalculatedParameter => Some("a calculated parameter"),
+            VarCausality::Output => Some("an output"),
+            VarCausality::Local => Some("a local variable"),
+            VarCausality::Independent => Some("the independent variable"),
+        };
+        if let Some(why) = why {
+            return Err(RunnerError::Config(format!(
+                "{}: `{name}` is not a parameter ({why}); see the FMU's documentation for its parameters",
+                self.label
+            )));
+        }
+        self.set_from_str(name, text)
     }
 
     /// Set a variable from text, parsed by its type: numbers (arrays as

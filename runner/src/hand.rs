@@ -167,7 +167,7 @@ impl PlantFmuHand {
             fmu.set_bool(v, &[fe])?;
         }
         for (k, val) in &cfg.overrides {
-            fmu.set_from_str(k, val)?;
+            fmu.set_override(k, val, &["tau"])?;
         }
         Ok(Self {
             fmu,

@@ -134,6 +134,7 @@ impl HilStop {
                 StopReason::ConfigSeen => "config_seen",
                 StopReason::ControllerFailure => "controller_failure",
                 StopReason::WriteFailure => "write_failure",
+                StopReason::FeedbackTooFast { .. } => "feedback_too_fast",
                 StopReason::Requested => "requested",
             },
         }
@@ -378,6 +379,24 @@ pub struct HoldController {
 }
 
 impl HoldController {
+    /// As [`HoldController::new`], refusing gains that are not finite and ≥ 0
+    /// (a NaN gain would command NaN torque) and a period that is not finite and > 0.
+    pub fn try_new(dims: HandDims, period: f64, kp: f64, kd: f64) -> Result<Self> {
+        for (name, v) in [("kp", kp), ("kd", kd)] {
+            if !(v.is_finite() && v >= 0.0) {
+                return Err(RunnerError::Config(format!(
+                    "builtin:hold --set {name}: must be finite and >= 0, got {v}"
+                )));
+            }
+        }
+        if !(period.is_finite() && period > 0.0) {
+            return Err(RunnerError::Config(format!(
+                "builtin:hold: period must be finite and > 0, got {period}"
+            )));
+        }
+        Ok(Self::new(dims, period, kp, kd))
+    }
+
     pub fn new(dims: HandDims, period: f64, kp: f64, kd: f64) -> Self {
         Self {
             dims,
@@ -666,6 +685,9 @@ fn cycle_loop<T: Transport>(
             return HilStop::Hand(r);
         }
         st.watchdog.feed(c.completed_at);
+        if let Some(r) = st.watchdog.tripped() {
+            return HilStop::Hand(r);
+        }
         // sensors
         map.fmu_q(&c.q_rad, &mut sensors.q);
         sensors.contacts_fresh = false;

@@ -26,29 +26,6 @@ use crate::hil::{
 use crate::hil_map::{JointMap, ScenarioCheck};
 use crate::paper;
 
-pub const USAGE: &str = "  grasp-runner hil [--bus udp|udp:PORT|socketcan:IFACE]
-                   [--controller FMU|builtin:hold] [--joint-map FILE] [--scenario NAME|FILE]
-                   [--device-id 0..3] [--tactile-id 0..3] [--period-ms 3] [--periods-timeout N]
-                   [--duration S | --cycles N] [--law N|NAME] [--set NAME=VALUE]...
-                   [--hand right|left] [--min-fw 0xVVVV] [--reply-timeout-ms 200]
-                   [--solver-ok 0,1,2|any] [--out FILE.csv] [--report-latency]
-      Hardware in the loop: the controller FMU drives an Allegro Hand v4 over CAN
-      (docs/hil.md). Everything (joint map, scenario, FMU parameters) is checked
-      before the first frame; then flush, SERVO_OFF, INFORMATION (checked), SERIAL,
-      SET_PERIOD, SERVO_ON, one controller tick per complete position set, and the
-      safe stop (zero torque, period 0, servo off) on every exit: end of --duration
-      (hand time), Ctrl-C/SIGTERM (a second signal kills), watchdog (no position set
-      for --periods-timeout periods), CAN error frames, STATUS faults, controller
-      failure (fmi3 error, non-finite tau, solver_status not in --solver-ok), write
-      failure, panic. Prints one JSON report line (stop reason, cycles, missed cycles,
-      latency last position frame -> last torque frame p50/p99/max). Exit status:
-      0 clean stop, 2 handshake refused, 3 fault stop, 4 safe stop incomplete.
-      Defaults: --bus udp (python-can udp_multicast on 127.0.0.1:43113),
-      --controller target/fmu/BlindGraspController.fmu,
-      --joint-map examples/hil/allegro_joint_map.toml, --periods-timeout 5.
-      builtin:hold holds the first pose (--set kp=.. --set kd=.., FMU units; 0 by default).
-";
-
 /// Open `--bus`.
 pub fn open_bus(spec: &str) -> Result<Box<dyn Transport>> {
     let err = |e: String| RunnerError::Config(format!("--bus {spec}: {e}"));
@@ -57,7 +34,11 @@ pub fn open_bus(spec: &str) -> Result<Box<dyn Transport>> {
         return Ok(Box::new(b));
     }
     if let Some(port) = spec.strip_prefix("udp:") {
-        let port: u16 = port.parse().map_err(|_| err("bad port".into()))?;
+        let port: u16 = port
+            .parse()
+            .ok()
+            .filter(|p| *p != 0)
+            .ok_or_else(|| err("the port must be 1..=65535".into()))?;
         let b = UdpMulticastBus::open(UdpConfig::loopback(port)).map_err(|e| err(e.to_string()))?;
         return Ok(Box::new(b));
     }
@@ -73,122 +54,133 @@ pub fn open_bus(spec: &str) -> Result<Box<dyn Transport>> {
     Err(err("expected udp, udp:PORT or socketcan:IFACE".into()))
 }
 
-#[derive(Debug)]
-struct Cli {
-    bus: String,
-    controller: String,
-    joint_map: PathBuf,
-    scenario: Option<String>,
-    device_id: u8,
-    tactile_id: u8,
-    period_ms: u16,
-    periods_timeout: u32,
-    duration: Option<f64>,
-    cycles: Option<u64>,
-    law: Option<i64>,
-    sets: Vec<(String, String)>,
-    hand: Option<u8>,
-    min_fw: Option<u16>,
-    reply_timeout_ms: u64,
-    solver_ok: Option<Vec<i32>>,
-    out: Option<PathBuf>,
-    report_latency: bool,
+const HIL_LONG_ABOUT: &str = "\
+Hardware in the loop: the controller FMU drives an Allegro Hand v4 over CAN
+(docs/hil.md). Everything (joint map, scenario, FMU parameters, the --out path)
+is checked before the first frame; then flush, SERVO_OFF, INFORMATION (checked),
+SERIAL, SET_PERIOD, SERVO_ON, one controller tick per complete position set, and
+the safe stop (zero torque, period 0, servo off) on every exit: end of --duration
+(hand time), Ctrl-C/SIGTERM (a second signal kills), watchdog (no position set for
+--periods-timeout periods, or position frames that are replayed, duplicated or
+arrive faster than the hand's period allows), CAN error frames, STATUS faults,
+controller failure (fmi3 error, non-finite tau, solver_status not in --solver-ok),
+write failure, panic. Prints one JSON report line (stop reason, cycles, missed
+cycles, latency last position frame -> last torque frame p50/p99/max).
+
+Exit status: 0 clean stop, 2 handshake refused, 3 fault stop, 4 safe stop
+incomplete, 1 configuration error (nothing was sent).
+
+builtin:hold (as --controller) holds the first pose: --set kp=.. --set kd=..
+(finite, >= 0, FMU units; 0 by default).";
+
+/// `grasp-runner hil` options.
+#[derive(Debug, clap::Args)]
+#[command(long_about = HIL_LONG_ABOUT)]
+pub struct HilArgs {
+    /// The bus: udp (python-can udp_multicast on 127.0.0.1:43113), udp:PORT
+    /// (1..=65535) or socketcan:IFACE
+    #[arg(long, value_name = "BUS", default_value = "udp")]
+    pub bus: String,
+    /// The controller FMU, or builtin:hold [default: BlindGraspController.fmu in
+    /// the default FMU directory, see `grasp-runner --help`]
+    #[arg(long, value_name = "FMU|builtin:hold")]
+    pub controller: Option<String>,
+    /// The joint map [default: examples/hil/allegro_joint_map.toml, from the current
+    /// directory or else the source tree]
+    #[arg(long, value_name = "FILE")]
+    pub joint_map: Option<PathBuf>,
+    /// Scenario (name or file) whose gravity and object are checked against the map
+    #[arg(long, value_name = "NAME|FILE")]
+    pub scenario: Option<String>,
+    /// The hand's CAN device id
+    #[arg(long, value_name = "0..3", default_value_t = 0)]
+    pub device_id: u8,
+    /// The tactile sensor's device id
+    #[arg(long, value_name = "0..3", default_value_t = 0)]
+    pub tactile_id: u8,
+    /// Position report period [ms]
+    #[arg(long, value_name = "MS", default_value_t = 3, value_parser = clap::value_parser!(u16).range(1..))]
+    pub period_ms: u16,
+    /// Watchdog: periods without a complete position set before the safe stop
+    #[arg(long, value_name = "N", default_value_t = 5, value_parser = clap::value_parser!(u32).range(1..))]
+    pub periods_timeout: u32,
+    /// Run this long in hand time [s]
+    #[arg(long, value_name = "S", conflicts_with = "cycles", value_parser = positive_seconds)]
+    pub duration: Option<f64>,
+    /// Run this many cycles
+    #[arg(long, value_name = "N")]
+    pub cycles: Option<u64>,
+    /// The controller's law (0/1/2 or a name)
+    #[arg(long, value_name = "N|NAME", value_parser = law_arg)]
+    pub law: Option<i64>,
+    /// A controller parameter (repeatable)
+    #[arg(long = "set", value_name = "NAME=VALUE", value_parser = assignment_arg)]
+    pub sets: Vec<(String, String)>,
+    /// Expected hand side
+    #[arg(long, value_name = "right|left", value_parser = hand_arg)]
+    pub hand: Option<u8>,
+    /// Lowest accepted firmware version (decimal or 0x hex)
+    #[arg(long, value_name = "0xVVVV", value_parser = fw_arg)]
+    pub min_fw: Option<u16>,
+    /// Timeout of the INFORMATION / SERIAL replies [ms]
+    #[arg(long, value_name = "MS", default_value_t = 200)]
+    pub reply_timeout_ms: u64,
+    /// solver_status codes that let the loop go on, or `any`
+    #[arg(long, value_name = "0,1,2|any", default_value = "0,1,2", value_parser = solver_ok_arg)]
+    pub solver_ok: SolverOk,
+    /// Recording CSV (created before SERVO_ON: a bad path sends nothing)
+    #[arg(long, value_name = "FILE.csv")]
+    pub out: Option<PathBuf>,
+    /// Print latency percentiles to stderr
+    #[arg(long)]
+    pub report_latency: bool,
 }
 
-fn parse_int<T: std::str::FromStr>(flag: &str, s: &str) -> Result<T> {
-    s.parse()
-        .map_err(|_| RunnerError::Config(format!("{flag}: bad value {s}")))
+/// `--solver-ok`: the accepted codes, or None for any.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct SolverOk(pub Option<Vec<i32>>);
+
+fn solver_ok_arg(v: &str) -> std::result::Result<SolverOk, String> {
+    if v == "any" {
+        return Ok(SolverOk(None));
+    }
+    v.split(',')
+        .map(|s| s.trim().parse::<i32>().map_err(|_| format!("bad code {s}")))
+        .collect::<std::result::Result<Vec<_>, _>>()
+        .map(|c| SolverOk(Some(c)))
 }
 
-fn parse_cli(argv: &[String]) -> Result<Cli> {
-    let mut c = Cli {
-        bus: "udp".into(),
-        controller: "target/fmu/BlindGraspController.fmu".into(),
-        joint_map: "examples/hil/allegro_joint_map.toml".into(),
-        scenario: None,
-        device_id: 0,
-        tactile_id: 0,
-        period_ms: 3,
-        periods_timeout: 5,
-        duration: None,
-        cycles: None,
-        law: None,
-        sets: Vec::new(),
-        hand: None,
-        min_fw: None,
-        reply_timeout_ms: 200,
-        solver_ok: SolverStatusCheck::default().ok,
-        out: None,
-        report_latency: false,
+fn positive_seconds(v: &str) -> std::result::Result<f64, String> {
+    let d: f64 = v.parse().map_err(|_| format!("not a number: {v}"))?;
+    if d.is_finite() && d > 0.0 {
+        Ok(d)
+    } else {
+        Err(format!("must be > 0 s, got {v}"))
+    }
+}
+
+fn law_arg(v: &str) -> std::result::Result<i64, String> {
+    paper::parse_law(v).map_err(|e| e.to_string())
+}
+
+fn assignment_arg(v: &str) -> std::result::Result<(String, String), String> {
+    config::parse_assignment(v).map_err(|e| e.to_string())
+}
+
+fn hand_arg(v: &str) -> std::result::Result<u8, String> {
+    match v {
+        "right" | "0" => Ok(0),
+        "left" | "1" => Ok(1),
+        _ => Err(format!("right|left, got {v}")),
+    }
+}
+
+fn fw_arg(v: &str) -> std::result::Result<u16, String> {
+    let (t, radix) = match v.strip_prefix("0x") {
+        Some(t) => (t, 16),
+        None => (v, 10),
     };
-    let mut it = argv.iter();
-    while let Some(flag) = it.next() {
-        let f = flag.as_str();
-        if f == "--report-latency" {
-            c.report_latency = true;
-            continue;
-        }
-        let v = it
-            .next()
-            .ok_or_else(|| RunnerError::Config(format!("{f} needs a value")))?
-            .as_str();
-        match f {
-            "--bus" => c.bus = v.into(),
-            "--controller" => c.controller = v.into(),
-            "--joint-map" => c.joint_map = v.into(),
-            "--scenario" => c.scenario = Some(v.into()),
-            "--device-id" => c.device_id = parse_int(f, v)?,
-            "--tactile-id" => c.tactile_id = parse_int(f, v)?,
-            "--period-ms" => c.period_ms = parse_int(f, v)?,
-            "--periods-timeout" => c.periods_timeout = parse_int(f, v)?,
-            "--duration" => {
-                let d: f64 = parse_int(f, v)?;
-                if !(d.is_finite() && d > 0.0) {
-                    return Err(RunnerError::Config(format!("{f} must be > 0 s")));
-                }
-                c.duration = Some(d);
-            }
-            "--cycles" => c.cycles = Some(parse_int(f, v)?),
-            "--law" => c.law = Some(paper::parse_law(v)?),
-            "--set" => c.sets.push(config::parse_assignment(v)?),
-            "--hand" => {
-                c.hand = Some(match v {
-                    "right" | "0" => 0,
-                    "left" | "1" => 1,
-                    _ => return Err(RunnerError::Config(format!("{f} right|left, got {v}"))),
-                })
-            }
-            "--min-fw" => {
-                let t = v.trim_start_matches("0x");
-                c.min_fw = Some(
-                    u16::from_str_radix(t, if v.starts_with("0x") { 16 } else { 10 })
-                        .map_err(|_| RunnerError::Config(format!("{f}: bad version {v}")))?,
-                );
-            }
-            "--reply-timeout-ms" => c.reply_timeout_ms = parse_int(f, v)?,
-            "--solver-ok" => {
-                c.solver_ok = if v == "any" {
-                    None
-                } else {
-                    Some(
-                        v.split(',')
-                            .map(|s| parse_int(f, s.trim()))
-                            .collect::<Result<_>>()?,
-                    )
-                }
-            }
-            "--out" => c.out = Some(v.into()),
-            other => {
-                return Err(RunnerError::Config(format!(
-                    "hil: unknown option {other}\n\nUSAGE:\n{USAGE}"
-                )));
-            }
-        }
-    }
-    if c.periods_timeout == 0 {
-        return Err(RunnerError::Config("--periods-timeout must be >= 1".into()));
-    }
-    Ok(c)
+    u16::from_str_radix(t, radix).map_err(|_| format!("bad version {v}"))
 }
 
 fn stats_json(s: &LatencyStats) -> Value {
@@ -234,8 +226,8 @@ fn println_json(v: &Value) {
     let _ = out.flush();
 }
 
-/// Run `grasp-runner hil ARGS`; returns the process exit status.
-pub fn cmd_hil(argv: &[String]) -> Result<u8> {
+/// Run `grasp-runner hil`; returns the process exit status.
+pub fn cmd_hil(cli: HilArgs) -> Result<u8> {
     // Signals first: from here on Ctrl-C / SIGTERM raise the flag (a second
     // one terminates the process at once).
     let stop = Arc::new(AtomicBool::new(false));
@@ -243,9 +235,22 @@ pub fn cmd_hil(argv: &[String]) -> Result<u8> {
         signal_hook::flag::register_conditional_shutdown(sig, 130, Arc::clone(&stop))?;
         signal_hook::flag::register(sig, Arc::clone(&stop))?;
     }
-    let cli = parse_cli(argv)?;
-    // 1. the files, before anything else
-    let map = JointMap::load(&cli.joint_map)?;
+    // 1. the files, before anything else (the output too: a bad --out costs no run)
+    let joint_map = cli
+        .joint_map
+        .clone()
+        .unwrap_or_else(|| crate::project_path("examples/hil/allegro_joint_map.toml"));
+    let controller_path = cli.controller.clone().unwrap_or_else(|| {
+        crate::default_fmu_dir()
+            .join(paper::CONTROLLER_FMU)
+            .display()
+            .to_string()
+    });
+    let out_file = match &cli.out {
+        Some(p) => Some(crate::record::create_output_file(p)?),
+        None => None,
+    };
+    let map = JointMap::load(&joint_map)?;
     let period_s = f64::from(cli.period_ms) / 1e3;
     let scenario = match &cli.scenario {
         Some(s) => {
@@ -276,10 +281,12 @@ pub fn cmd_hil(argv: &[String]) -> Result<u8> {
             .map_err(|e| RunnerError::Config(format!("--tactile-id: {e}")))?,
     };
     // 2. the controller, parameters applied (unknown names and bad values fail here)
-    let mut controller: Box<dyn SampledController> = if cli.controller == "builtin:hold" {
+    let mut controller: Box<dyn SampledController> = if controller_path == "builtin:hold" {
         let (mut kp, mut kd) = (0.0, 0.0);
         for (k, v) in &cli.sets {
-            let x: f64 = parse_int(k, v)?;
+            let x: f64 = v
+                .parse()
+                .map_err(|_| RunnerError::Config(format!("--set {k}: not a number: {v}")))?;
             match k.as_str() {
                 "kp" => kp = x,
                 "kd" => kd = x,
@@ -294,9 +301,9 @@ pub fn cmd_hil(argv: &[String]) -> Result<u8> {
             n_joints: map.fmu_joints.len(),
             n_contacts: map.fmu_contacts.len(),
         };
-        Box::new(HoldController::new(dims, period_s, kp, kd))
+        Box::new(HoldController::try_new(dims, period_s, kp, kd)?)
     } else {
-        let path = PathBuf::from(&cli.controller);
+        let path = PathBuf::from(&controller_path);
         let fmu = Fmu3Cs::load(
             &path,
             "controller",
@@ -328,7 +335,7 @@ pub fn cmd_hil(argv: &[String]) -> Result<u8> {
         Box::new(HilControllerFmu::new(
             inner,
             SolverStatusCheck {
-                ok: cli.solver_ok.clone(),
+                ok: cli.solver_ok.0.clone(),
             },
         )?)
     };
@@ -350,7 +357,10 @@ pub fn cmd_hil(argv: &[String]) -> Result<u8> {
         ..HilOptions::default()
     };
     let report = run_hil(bus, controller.as_mut(), &map, &opts, &stop)?;
-    if let (Some(path), Some(rec)) = (&cli.out, &report.recording) {
+    // the report first: a failed write of the recording must not lose it
+    println_json(&report_json(&report));
+    if let (Some(path), Some(rec), Some(f)) = (&cli.out, &report.recording, out_file) {
+        drop(f);
         rec.write_csv(path)?;
     }
     if cli.report_latency {
@@ -366,7 +376,6 @@ pub fn cmd_hil(argv: &[String]) -> Result<u8> {
             report.tick_latency.p99_us
         );
     }
-    println_json(&report_json(&report));
     Ok(if !report.safe_stop_complete {
         4
     } else {

@@ -37,6 +37,27 @@ pub mod record;
 pub mod schedule;
 pub mod svg;
 
+/// The default FMU directory: `$FMU_DIR` if set; else `target/fmu` in the
+/// current directory if it exists; else `target/fmu` of the source tree this
+/// binary was built from (so the commands work from any directory).
+pub fn default_fmu_dir() -> std::path::PathBuf {
+    if let Some(d) = std::env::var_os("FMU_DIR").filter(|d| !d.is_empty()) {
+        return d.into();
+    }
+    project_path("target/fmu")
+}
+
+/// `rel` in the current directory if it exists there, else in the source tree
+/// this binary was built from (the defaults of paths that ship with the project).
+pub fn project_path(rel: &str) -> std::path::PathBuf {
+    let here = std::path::PathBuf::from(rel);
+    if here.exists() {
+        return here;
+    }
+    let tree = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("..").join(rel);
+    if tree.exists() { tree } else { here }
+}
+
 pub use controller::{ControllerConfig, ControllerFmu, SampledController};
 pub use error::{Result, RunnerError};
 pub use fmu3::{Fmu3Cs, LoadOptions, Var, VarType};

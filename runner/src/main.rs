@@ -1,56 +1,208 @@
 //! `grasp-runner`: co-simulate the BlindGraspController and HandObjectPlant FMUs
 //! through the `fmi` crate.
+//!
+//! The command line is clap's (derive): one [`Command`] variant per subcommand,
+//! each with its own `Args` struct and `--help`; a new subcommand is one more
+//! variant and one more `match` arm in [`real_main`].
 #![deny(clippy::unwrap_used)]
 
 use std::path::PathBuf;
 use std::process::ExitCode;
 
+use clap::{Args, Parser, Subcommand};
+
 use grasp_runner::config;
-use grasp_runner::paper::{self, PaperOptions, RunSpec, Summary};
+use grasp_runner::paper::{self, LoadedPair, PaperOptions, RunSpec, SummaryBuilder};
+use grasp_runner::record::{CsvSink, RowSink, Tee, check_output_dir};
 use grasp_runner::{Result, RunnerError};
 
-const USAGE_HEAD: &str = "\
-grasp-runner: co-simulation master for the BlindGraspController + HandObjectPlant FMUs
-(FMI 3.0 Co-Simulation through the `fmi` crate; Gauss-Seidel, integer ticks t_k = k*T_s)
+#[derive(Debug, Parser)]
+#[command(
+    name = "grasp-runner",
+    version,
+    about = "Co-simulation master for the BlindGraspController + HandObjectPlant FMUs",
+    long_about = "Co-simulation master for the BlindGraspController + HandObjectPlant FMUs \
+                  (FMI 3.0 Co-Simulation through the `fmi` crate; Gauss-Seidel, integer \
+                  ticks t_k = k*T_s), and the hardware-in-the-loop runner.\n\n\
+                  Default paths: --fmu-dir is $FMU_DIR if set, else target/fmu in the \
+                  current directory if it exists, else target/fmu of the source tree this \
+                  binary was built from; outputs are relative to the current directory.",
+    propagate_version = true
+)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
 
-USAGE:
-  grasp-runner paper [--fmu-dir DIR] [--out DIR] [--t-end S] [--mu MU] [--scenario NAME]
-                     [--laws 0,1,2] [--friction off|on|both] [--margin-study E,...|none]
-                     [--set NAME=VALUE]... [--plant-set NAME=VALUE]...
-      The paper scenario for the three laws, friction_enforced false and true:
-      prints the table (per law and contact: max beta vs mu, time above mu, final
-      position/orientation error, final object displacement), writes one CSV per run,
-      summary.{txt,csv}, fig6_errors*.svg and fig7_beta*.svg to --out. With law 2,
-      also runs the proposed law with each --margin-study epsilon (default 1.5:
-      Theorem 2's margin that this plant needs).
-      Defaults: --fmu-dir target/fmu --out out/paper --t-end 15 --scenario paper-sim;
-      mu from --mu, else the plant's `mu` parameter if >= 0, else 0.9 (Table I);
-      the controller's joint-range check off (--set joint_limit_tolerance=-1: the
-      paper's model has no joint limits).
+#[derive(Debug, Subcommand)]
+enum Command {
+    /// The paper job: Table I scenario for the three laws, both contact models;
+    /// table, CSVs, summary and Fig. 6 / Fig. 7 style SVGs.
+    Paper(PaperArgs),
+    /// One co-simulation run; streams the recording to a CSV and prints its summary.
+    Run(RunArgs),
+    /// Hardware in the loop: the controller FMU drives an Allegro Hand v4 over CAN
+    /// (docs/hil.md).
+    Hil(grasp_runner::hil_cli::HilArgs),
+}
 
-  grasp-runner run [--config FILE] [--fmu-dir DIR | --controller FMU --plant FMU]
-                   [--law N|NAME] [--scenario NAME] [--friction-enforced true|false]
-                   [--t-end S] [--out FILE.csv] [--mu MU]
-                   [--set NAME=VALUE]... [--plant-set NAME=VALUE]...
-      One run; writes the recording as CSV (default out/run.csv; `--out none`: kept in
-      memory only) and prints its summary.
-      --set sets a controller parameter, --plant-set a plant parameter (arrays:
-      comma-separated, one value is broadcast). Command-line values override --config.
+/// `NAME=VALUE`.
+fn assignment(s: &str) -> std::result::Result<(String, String), String> {
+    config::parse_assignment(s).map_err(|e| e.to_string())
+}
 
+/// A finite number.
+fn finite(s: &str) -> std::result::Result<f64, String> {
+    let x: f64 = s.trim().parse().map_err(|_| format!("not a number: {s}"))?;
+    if x.is_finite() {
+        Ok(x)
+    } else {
+        Err(format!("must be finite, got {s}"))
+    }
+}
+
+/// A finite, positive number of seconds.
+fn seconds(s: &str) -> std::result::Result<f64, String> {
+    let x = finite(s)?;
+    if x > 0.0 {
+        Ok(x)
+    } else {
+        Err(format!("must be > 0 s, got {s}"))
+    }
+}
+
+/// μ: finite and > 0.
+fn mu(s: &str) -> std::result::Result<f64, String> {
+    let x = finite(s)?;
+    if x > 0.0 {
+        Ok(x)
+    } else {
+        Err(format!("mu must be > 0, got {s}"))
+    }
+}
+
+fn law(s: &str) -> std::result::Result<i64, String> {
+    let l = paper::parse_law(s).map_err(|e| e.to_string())?;
+    if (0..=2).contains(&l) {
+        Ok(l)
+    } else {
+        Err(format!("law must be 0, 1 or 2 (or a name), got {s}"))
+    }
+}
+
+#[derive(Debug, Args)]
+struct PaperArgs {
+    /// Directory holding BlindGraspController.fmu and HandObjectPlant.fmu [default:
+    /// see `grasp-runner --help`]
+    #[arg(long, value_name = "DIR")]
+    fmu_dir: Option<PathBuf>,
+    /// Output directory (CSVs, summary.txt/csv, SVGs); checked before any run
+    #[arg(long, value_name = "DIR", default_value = "out/paper")]
+    out: PathBuf,
+    /// End time [s]
+    #[arg(long, value_name = "S", default_value = "15", value_parser = seconds)]
+    t_end: f64,
+    /// μ of the table and plots [default: the plant's `mu` parameter if >= 0, else
+    /// 0.9 (Table I)]
+    #[arg(long, value_name = "MU", value_parser = mu)]
+    mu: Option<f64>,
+    /// The plant's scenario (built-in name or file path)
+    #[arg(long, value_name = "NAME", default_value = "paper-sim")]
+    scenario: String,
+    /// Laws to run (0 centroid, 1 gfo, 2 proposed, or names)
+    #[arg(long, value_name = "L,..", value_delimiter = ',', default_value = "0,1,2", value_parser = law)]
+    laws: Vec<i64>,
+    /// Contact models: off (bonded, the paper's method), on (real slip) or both
+    #[arg(long, value_name = "off|on|both", default_value = "both")]
+    friction: String,
+    /// With law 2, extra runs with these friction margins ε, or `none` (Theorem 2's
+    /// margin this plant needs: 1.5)
+    #[arg(long, value_name = "E,..|none", default_value = "1.5")]
+    margin_study: String,
+    /// A controller FMU parameter (repeatable); the job already sets
+    /// joint_limit_tolerance=-1 (the paper's model has no joint limits)
+    #[arg(long = "set", value_name = "NAME=VALUE", value_parser = assignment)]
+    sets: Vec<(String, String)>,
+    /// A plant FMU parameter (repeatable)
+    #[arg(long = "plant-set", value_name = "NAME=VALUE", value_parser = assignment)]
+    plant_sets: Vec<(String, String)>,
+}
+
+const RUN_LONG_ABOUT: &str = "\
+One co-simulation run of the two FMUs. The recording is streamed to --out as CSV
+while the run goes (memory does not grow with --t-end); `--out none` keeps only
+the summary. The output path is checked (and the file created) before the run.
+
+--set sets a controller FMU parameter, --plant-set a plant FMU parameter, by name
+(arrays: comma-separated, one value is broadcast). Unknown names and bad values
+are refused with the FMU's own reason.
+
+CONFIG FILE (--config FILE): a TOML subset. Top-level keys are the options of this
+command without the dashes (`-` may be written `_`): fmu_dir, controller (or
+controller_fmu), plant (or plant_fmu), law, scenario, friction_enforced, t_end,
+out, mu. A [controller] and a [plant] section set FMU parameters by name. Strings
+in double quotes, arrays in brackets, comments with #. Command-line values
+override the file. Example:
+
+    law = \"proposed\"            # or 2
+    scenario = \"paper-sim\"
+    friction_enforced = false
+    t_end = 15.0
+    out = \"out/run.csv\"
+
+    [controller]
+    Kf = 10.0
+    Kp = [10.02, 10.02, 10.02, 10.02, 10.02, 10.02]
+
+    [plant]
+    mu = 0.9
 ";
 
-const USAGE_TAIL: &str = "
-  grasp-runner help
-";
-
-fn usage() -> String {
-    format!("{USAGE_HEAD}{}{USAGE_TAIL}", grasp_runner::hil_cli::USAGE)
+#[derive(Debug, Args)]
+#[command(long_about = RUN_LONG_ABOUT)]
+struct RunArgs {
+    /// Config file (format: see --help)
+    #[arg(long, value_name = "FILE")]
+    config: Option<PathBuf>,
+    /// Directory holding both FMUs [default: see `grasp-runner --help`]
+    #[arg(long, value_name = "DIR")]
+    fmu_dir: Option<PathBuf>,
+    /// The controller FMU (instead of --fmu-dir)
+    #[arg(long, value_name = "FMU")]
+    controller: Option<PathBuf>,
+    /// The plant FMU (instead of --fmu-dir)
+    #[arg(long, value_name = "FMU")]
+    plant: Option<PathBuf>,
+    /// Law: 0/conventional-centroid, 1/conventional-gfo, 2/proposed [default: the FMU's]
+    #[arg(long, value_name = "N|NAME")]
+    law: Option<String>,
+    /// The plant's scenario (built-in name or file path) [default: the FMU's]
+    #[arg(long, value_name = "NAME")]
+    scenario: Option<String>,
+    /// The plant's contact model: false = bonded (the paper's method), true = real slip
+    #[arg(long, value_name = "true|false")]
+    friction_enforced: Option<String>,
+    /// End time [s] [default: 15]
+    #[arg(long, value_name = "S")]
+    t_end: Option<String>,
+    /// Recording CSV, or `none` [default: out/run.csv]
+    #[arg(long, value_name = "FILE.csv|none")]
+    out: Option<String>,
+    /// μ of the summary [default: the plant's `mu` parameter if >= 0, else 0.9]
+    #[arg(long, value_name = "MU")]
+    mu: Option<String>,
+    /// A controller FMU parameter (repeatable)
+    #[arg(long = "set", value_name = "NAME=VALUE", value_parser = assignment)]
+    sets: Vec<(String, String)>,
+    /// A plant FMU parameter (repeatable)
+    #[arg(long = "plant-set", value_name = "NAME=VALUE", value_parser = assignment)]
+    plant_sets: Vec<(String, String)>,
 }
 
 fn main() -> ExitCode {
-    let args: Vec<String> = std::env::args().skip(1).collect();
-    match real_main(&args) {
-        Ok(()) => ExitCode::SUCCESS,
+    let cli = Cli::parse();
+    match real_main(cli) {
+        Ok(code) => code,
         Err(e) => {
             eprintln!("grasp-runner: error: {e}");
             ExitCode::FAILURE
@@ -58,117 +210,53 @@ fn main() -> ExitCode {
     }
 }
 
-struct Args<'a> {
-    rest: std::slice::Iter<'a, String>,
-}
-
-impl<'a> Args<'a> {
-    fn value(&mut self, flag: &str) -> Result<&'a str> {
-        self.rest
-            .next()
-            .map(String::as_str)
-            .ok_or_else(|| RunnerError::Config(format!("{flag} needs a value")))
+fn real_main(cli: Cli) -> Result<ExitCode> {
+    match cli.command {
+        Command::Paper(a) => cmd_paper(a).map(|()| ExitCode::SUCCESS),
+        Command::Run(a) => cmd_run(a).map(|()| ExitCode::SUCCESS),
+        Command::Hil(a) => grasp_runner::hil_cli::cmd_hil(a).map(ExitCode::from),
     }
 }
 
-fn num(flag: &str, s: &str) -> Result<f64> {
-    s.parse()
-        .map_err(|_| RunnerError::Config(format!("{flag}: not a number: {s}")))
+fn cfg_err(what: impl Into<String>) -> RunnerError {
+    RunnerError::Config(what.into())
 }
 
-fn boolean(flag: &str, s: &str) -> Result<bool> {
-    grasp_runner::fmu3::parse_bool_text(s)
-        .ok_or_else(|| RunnerError::Config(format!("{flag}: not a boolean: {s}")))
-}
-
-fn real_main(argv: &[String]) -> Result<()> {
-    let Some((cmd, rest)) = argv.split_first() else {
-        print!("{}", usage());
-        return Ok(());
+fn cmd_paper(a: PaperArgs) -> Result<()> {
+    let fmu_dir = a.fmu_dir.unwrap_or_else(grasp_runner::default_fmu_dir);
+    let mut o = PaperOptions::new(fmu_dir, a.out);
+    o.t_end = a.t_end;
+    o.mu = a.mu;
+    o.scenario = Some(a.scenario);
+    o.laws = a.laws;
+    o.friction = match a.friction.as_str() {
+        "off" | "false" => vec![false],
+        "on" | "true" => vec![true],
+        "both" => vec![false, true],
+        v => return Err(cfg_err(format!("--friction off|on|both, got {v}"))),
     };
-    let mut a = Args { rest: rest.iter() };
-    match cmd.as_str() {
-        "paper" => cmd_paper(&mut a),
-        "run" => cmd_run(&mut a),
-        "hil" => {
-            let code = grasp_runner::hil_cli::cmd_hil(rest)?;
-            if code != 0 {
-                std::process::exit(i32::from(code));
-            }
-            Ok(())
-        }
-        "help" | "-h" | "--help" => {
-            print!("{}", usage());
-            Ok(())
-        }
-        other => Err(RunnerError::Config(format!(
-            "unknown command `{other}`\n\n{}",
-            usage()
-        ))),
-    }
-}
-
-fn cmd_paper(a: &mut Args) -> Result<()> {
-    let mut o = PaperOptions::new(PathBuf::from("target/fmu"), PathBuf::from("out/paper"));
-    while let Some(flag) = a.rest.next() {
-        match flag.as_str() {
-            "--fmu-dir" => o.fmu_dir = a.value(flag)?.into(),
-            "--out" => o.out_dir = a.value(flag)?.into(),
-            "--t-end" => o.t_end = num(flag, a.value(flag)?)?,
-            "--mu" => o.mu = Some(num(flag, a.value(flag)?)?),
-            "--scenario" => o.scenario = Some(a.value(flag)?.to_owned()),
-            "--laws" => {
-                o.laws = a
-                    .value(flag)?
-                    .split(',')
-                    .map(paper::parse_law)
-                    .collect::<Result<_>>()?
-            }
-            "--margin-study" => {
-                let v = a.value(flag)?;
-                o.margin_study = if v == "none" {
-                    Vec::new()
-                } else {
-                    v.split(',')
-                        .map(|x| {
-                            x.parse::<f64>()
-                                .ok()
-                                .filter(|e| e.is_finite() && *e >= 0.0)
-                                .ok_or_else(|| {
-                                    RunnerError::Config(format!(
-                                        "--margin-study: epsilon values >= 0 or `none`, got {x:?}"
-                                    ))
-                                })
-                        })
-                        .collect::<Result<_>>()?
-                };
-            }
-            "--friction" => {
-                o.friction = match a.value(flag)? {
-                    "off" | "false" => vec![false],
-                    "on" | "true" => vec![true],
-                    "both" => vec![false, true],
-                    v => {
-                        return Err(RunnerError::Config(format!(
-                            "--friction off|on|both, got {v}"
-                        )));
-                    }
-                }
-            }
-            "--set" => o
-                .controller_overrides
-                .push(config::parse_assignment(a.value(flag)?)?),
-            "--plant-set" => o
-                .plant_overrides
-                .push(config::parse_assignment(a.value(flag)?)?),
-            f => {
-                return Err(RunnerError::Config(format!(
-                    "paper: unknown option {f}\n\n{}",
-                    usage()
-                )));
-            }
-        }
-    }
+    o.margin_study = if a.margin_study == "none" {
+        Vec::new()
+    } else {
+        a.margin_study
+            .split(',')
+            .map(|x| {
+                x.trim()
+                    .parse::<f64>()
+                    .ok()
+                    .filter(|e| e.is_finite() && *e >= 0.0)
+                    .ok_or_else(|| {
+                        cfg_err(format!(
+                            "--margin-study: epsilon values >= 0 or `none`, got {x:?}"
+                        ))
+                    })
+            })
+            .collect::<Result<_>>()?
+    };
+    o.controller_overrides.extend(a.sets);
+    o.plant_overrides.extend(a.plant_sets);
+    // every output path is checked before the first run
+    check_output_dir(&o.out_dir)?;
     let (_, table) = paper::paper_job(&o)?;
     print!("{table}");
     println!(
@@ -178,55 +266,53 @@ fn cmd_paper(a: &mut Args) -> Result<()> {
     Ok(())
 }
 
-fn cmd_run(a: &mut Args) -> Result<()> {
-    let mut spec = RunSpec::new(&PathBuf::from("target/fmu"));
-    let mut out = PathBuf::from("out/run.csv");
-    let mut mu: Option<f64> = None;
-    // command-line settings, applied after the config file
-    let mut cli: Vec<(String, String, String)> = Vec::new();
-    let mut config_file: Option<PathBuf> = None;
-    while let Some(flag) = a.rest.next() {
-        let f = flag.as_str();
-        match f {
-            "--config" => config_file = Some(a.value(f)?.into()),
-            "--fmu-dir"
-            | "--controller"
-            | "--plant"
-            | "--law"
-            | "--scenario"
-            | "--friction-enforced"
-            | "--t-end"
-            | "--out"
-            | "--mu" => {
-                let key = f.trim_start_matches("--").replace('-', "_");
-                cli.push((String::new(), key, a.value(f)?.to_owned()));
-            }
-            "--set" => {
-                let (k, v) = config::parse_assignment(a.value(f)?)?;
-                cli.push(("controller".into(), k, v));
-            }
-            "--plant-set" => {
-                let (k, v) = config::parse_assignment(a.value(f)?)?;
-                cli.push(("plant".into(), k, v));
-            }
-            other => {
-                return Err(RunnerError::Config(format!(
-                    "run: unknown option {other}\n\n{}",
-                    usage()
-                )));
-            }
-        }
-    }
+fn boolean(flag: &str, s: &str) -> Result<bool> {
+    grasp_runner::fmu3::parse_bool_text(s)
+        .ok_or_else(|| cfg_err(format!("{flag}: not a boolean: {s}")))
+}
+
+fn cmd_run(a: RunArgs) -> Result<()> {
+    let mut spec = RunSpec::new(&grasp_runner::default_fmu_dir());
+    let mut out = String::from("out/run.csv");
+    let mut mu_opt: Option<f64> = None;
+    // (section, key, value): the config file first, then the command line
     let mut entries: Vec<(String, String, String)> = Vec::new();
-    if let Some(p) = &config_file {
-        let text = std::fs::read_to_string(p)?;
+    if let Some(p) = &a.config {
+        let text = grasp_runner::config::read_config_file(p)?;
         entries.extend(
-            config::parse(&text)?
+            config::parse(&text)
+                .map_err(|e| cfg_err(format!("{}: {e}", p.display())))?
                 .into_iter()
-                .map(|e| (e.section, e.key, e.value)),
+                .map(|e| (e.section, e.key.replace('-', "_"), e.value)),
         );
     }
-    entries.extend(cli);
+    let top = |k: &str, v: &Option<String>| v.clone().map(|v| (String::new(), k.to_owned(), v));
+    let path = |p: &Option<PathBuf>| p.as_ref().map(|p| p.display().to_string());
+    entries.extend(
+        [
+            top("fmu_dir", &path(&a.fmu_dir)),
+            top("controller", &path(&a.controller)),
+            top("plant", &path(&a.plant)),
+            top("law", &a.law),
+            top("scenario", &a.scenario),
+            top("friction_enforced", &a.friction_enforced),
+            top("t_end", &a.t_end),
+            top("out", &a.out),
+            top("mu", &a.mu),
+        ]
+        .into_iter()
+        .flatten(),
+    );
+    entries.extend(
+        a.sets
+            .into_iter()
+            .map(|(k, v)| ("controller".to_owned(), k, v)),
+    );
+    entries.extend(
+        a.plant_sets
+            .into_iter()
+            .map(|(k, v)| ("plant".to_owned(), k, v)),
+    );
     for (section, key, value) in entries {
         match (section.as_str(), key.as_str()) {
             ("", "fmu_dir") => {
@@ -236,47 +322,105 @@ fn cmd_run(a: &mut Args) -> Result<()> {
             }
             ("", "controller" | "controller_fmu") => spec.controller_fmu = value.into(),
             ("", "plant" | "plant_fmu") => spec.plant_fmu = value.into(),
-            ("", "law") => spec.law = Some(paper::parse_law(&value)?),
+            ("", "law") => spec.law = Some(law(&value).map_err(|e| cfg_err(format!("law: {e}")))?),
             ("", "scenario") => spec.scenario = Some(value),
             ("", "friction_enforced") => {
                 spec.friction_enforced = Some(boolean("friction_enforced", &value)?)
             }
-            ("", "t_end") => spec.t_end = num("t_end", &value)?,
-            ("", "out") => out = value.into(),
-            ("", "mu") => mu = Some(num("mu", &value)?),
+            ("", "t_end") => {
+                spec.t_end = seconds(&value).map_err(|e| cfg_err(format!("t_end: {e}")))?
+            }
+            ("", "out") => out = value,
+            ("", "mu") => mu_opt = Some(mu(&value).map_err(|e| cfg_err(format!("mu: {e}")))?),
             ("controller", _) => spec.controller_overrides.push((key, value)),
             ("plant", _) => spec.plant_overrides.push((key, value)),
-            (s, k) => return Err(RunnerError::Config(format!("unknown setting [{s}] {k}"))),
+            (s, k) => return Err(cfg_err(format!("unknown setting [{s}] {k}"))),
         }
     }
-    let result = paper::run_pair(&spec)?;
-    let write = out.as_os_str() != "none";
-    if write {
-        result.recording.write_csv(&out)?;
+    // the output file is created before anything runs (a bad path costs no run)
+    let mut csv = if out == "none" {
+        None
+    } else {
+        Some(CsvSink::create(std::path::Path::new(&out))?)
+    };
+    let pair = LoadedPair::load(&spec)?;
+    let mu_v = mu_opt.or(pair.plant_mu()).unwrap_or(paper::PAPER_MU);
+    let mut summary = SummaryBuilder::new(mu_v);
+    let (failure, wall) = match csv.as_mut() {
+        Some(c) => pair.run_into(&mut Tee(c, &mut summary))?,
+        None => pair.run_into(&mut summary)?,
+    };
+    let rows = summary.rows();
+    let written = csv
+        .as_ref()
+        .map_or("(not written)".to_owned(), |c| c.path().display().to_string());
+    if let Some(e) = failure {
+        println!("{rows} ticks in {wall:.3} s wall -> {written} (run stopped early)");
+        return Err(e);
     }
-    let mu = mu.or(result.plant_mu).unwrap_or(paper::PAPER_MU);
-    let s = Summary::from_recording(&result.recording, mu)?;
-    println!(
-        "{} ticks in {:.3} s wall -> {}",
-        result.recording.n_rows(),
-        result.wall_seconds,
-        if write {
-            out.display().to_string()
-        } else {
-            "(not written)".to_owned()
-        }
-    );
+    let s = summary.summary()?;
+    println!("{rows} ticks in {wall:.3} s wall -> {written}");
     for (i, c) in s.contacts.iter().enumerate() {
+        let tension = if c.tension_ticks > 0 {
+            format!(" (tension, beta = inf, at {} tick(s))", c.tension_ticks)
+        } else {
+            String::new()
+        };
         println!(
-            "contact {}: max beta {:.4} (mu {mu}), {:.3} s above mu",
+            "contact {}: max beta {:.4} (mu {mu_v}), {:.3} s above mu{tension}{}",
             i + 1,
             c.max_beta,
-            c.time_above_mu
+            c.time_above_mu,
+            if c.lost_at_end { ", lost at the end" } else { "" }
         );
     }
-    println!(
-        "final |e_p| {:.3e} m, |e_o| {:.3e} rad, object displacement {:.3e} m",
-        s.final_position_error, s.final_orientation_error, s.final_object_displacement
-    );
+    if let Some(t) = s.dropped_at {
+        println!(
+            "object dropped: a contact lost from t = {t:.3} s to the end; object displacement {:.3e} m",
+            s.final_object_displacement
+        );
+    } else {
+        println!(
+            "final |e_p| {:.3e} m, |e_o| {:.3e} rad, object displacement {:.3e} m",
+            s.final_position_error, s.final_orientation_error, s.final_object_displacement
+        );
+    }
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use clap::CommandFactory;
+
+    #[test]
+    fn the_command_line_is_consistent() {
+        Cli::command().debug_assert();
+    }
+
+    #[test]
+    fn every_subcommand_has_help() {
+        for sub in ["paper", "run", "hil"] {
+            let e = Cli::try_parse_from(["grasp-runner", sub, "--help"]).unwrap_err();
+            assert_eq!(e.kind(), clap::error::ErrorKind::DisplayHelp, "{sub}");
+        }
+        let help = Cli::command()
+            .find_subcommand_mut("run")
+            .unwrap()
+            .render_long_help()
+            .to_string();
+        assert!(help.contains("CONFIG FILE"), "{help}");
+    }
+
+    #[test]
+    fn bad_numbers_are_refused_at_parse_time() {
+        for args in [
+            ["grasp-runner", "paper", "--mu", "nan"],
+            ["grasp-runner", "paper", "--mu", "-1"],
+            ["grasp-runner", "paper", "--t-end", "inf"],
+            ["grasp-runner", "paper", "--laws", "7"],
+        ] {
+            assert!(Cli::try_parse_from(args).is_err(), "{args:?}");
+        }
+    }
 }

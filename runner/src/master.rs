@@ -20,7 +20,7 @@
 use crate::controller::SampledController;
 use crate::error::{Result, RunnerError};
 use crate::hand::{Hand, SensorSample};
-use crate::record::Recording;
+use crate::record::{Recording, RowSink};
 use crate::schedule::TickGrid;
 
 /// Time span of a run.
@@ -62,6 +62,20 @@ pub fn run_closed_loop_partial(
     hand: &mut dyn Hand,
     opts: &RunOptions,
 ) -> Result<(Recording, Option<RunnerError>)> {
+    let mut rec = Recording::default();
+    let failure = run_closed_loop_into(controller, hand, opts, &mut rec)?;
+    Ok((rec, failure))
+}
+
+/// The loop itself, each row handed to `sink` as it is recorded (a streaming
+/// sink keeps memory flat: a 10⁵ s run needs no more than a 1 s one). Returns the
+/// failure after the start, if any; set-up failures are errors.
+pub fn run_closed_loop_into(
+    controller: &mut dyn SampledController,
+    hand: &mut dyn Hand,
+    opts: &RunOptions,
+    sink: &mut dyn RowSink,
+) -> Result<Option<RunnerError>> {
     let (dc, dh) = (controller.dims(), hand.dims());
     if dc != dh {
         return Err(RunnerError::Config(format!(
@@ -75,11 +89,11 @@ pub fn run_closed_loop_partial(
     let mut columns = vec!["time".to_owned(), "tick".to_owned()];
     columns.extend(controller.record_names());
     columns.extend(hand.diagnostic_names());
-    let mut rec = Recording::new(columns, grid.n_steps() as usize + 1);
+    sink.begin(&columns)?;
 
     let mut sensors = SensorSample::zeros(dh);
     let mut tau = vec![0.0; dh.n_joints];
-    let mut row: Vec<f64> = Vec::with_capacity(rec.columns().len());
+    let mut row: Vec<f64> = Vec::with_capacity(columns.len());
     let result = (|| -> Result<()> {
         for k in 0..=grid.n_steps() {
             let t = grid.time(k);
@@ -90,7 +104,7 @@ pub fn run_closed_loop_partial(
             row.push(k as f64);
             controller.record(&mut row)?;
             hand.read_diagnostics(&mut row)?;
-            rec.push_row(&row)?;
+            sink.push(&row)?;
             if k == grid.n_steps() {
                 break;
             }
@@ -105,5 +119,6 @@ pub fn run_closed_loop_partial(
     // Terminate both even after an error; report the first error.
     let stop_c = controller.stop();
     let stop_h = hand.stop();
-    Ok((rec, result.and(stop_c).and(stop_h).err()))
+    let finished = sink.finish();
+    Ok(result.and(stop_c).and(stop_h).and(finished).err())
 }

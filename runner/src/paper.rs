@@ -10,8 +10,8 @@ use std::time::Instant;
 use crate::controller::{ControllerConfig, ControllerFmu};
 use crate::error::{Result, RunnerError};
 use crate::hand::{PlantConfig, PlantFmuHand};
-use crate::master::{RunOptions, run_closed_loop_partial};
-use crate::record::Recording;
+use crate::master::{RunOptions, run_closed_loop_into, run_closed_loop_partial};
+use crate::record::{Recording, RowSink};
 use crate::svg::{COLORS, Figure, Panel, Series};
 
 /// File names of the two FMUs in an FMU directory (`cargo xtask fmu` output).
@@ -100,6 +100,61 @@ pub fn run_pair(spec: &RunSpec) -> Result<RunOutput> {
     }
 }
 
+/// Both FMUs of a [`RunSpec`], loaded and configured, not yet started.
+pub struct LoadedPair {
+    controller: ControllerFmu,
+    hand: PlantFmuHand,
+    t_end: f64,
+}
+
+impl LoadedPair {
+    /// Load both FMUs and apply the spec (bad parameters fail here or at the start).
+    pub fn load(spec: &RunSpec) -> Result<Self> {
+        let controller = ControllerFmu::load(
+            &spec.controller_fmu,
+            &ControllerConfig {
+                law: spec.law,
+                overrides: spec.controller_overrides.clone(),
+            },
+        )?;
+        let hand = PlantFmuHand::load(
+            &spec.plant_fmu,
+            &PlantConfig {
+                scenario: spec.scenario.clone(),
+                friction_enforced: spec.friction_enforced,
+                overrides: spec.plant_overrides.clone(),
+            },
+        )?;
+        Ok(Self {
+            controller,
+            hand,
+            t_end: spec.t_end,
+        })
+    }
+
+    /// The plant's μ parameter, if it holds one (≥ 0).
+    pub fn plant_mu(&self) -> Option<f64> {
+        self.hand.mu_parameter()
+    }
+
+    /// Run from 0 to `t_end`, each row into `sink` as it comes (memory does not
+    /// grow with the run when the sink streams). Returns the failure after the
+    /// start, if any, and the wall time.
+    pub fn run_into(mut self, sink: &mut dyn RowSink) -> Result<(Option<RunnerError>, f64)> {
+        let t = Instant::now();
+        let failure = run_closed_loop_into(
+            &mut self.controller,
+            &mut self.hand,
+            &RunOptions {
+                t0: 0.0,
+                t_end: self.t_end,
+            },
+            sink,
+        )?;
+        Ok((failure, t.elapsed().as_secs_f64()))
+    }
+}
+
 /// As [`run_pair`], but a failure after the start keeps the rows recorded up to
 /// it (in [`RunOutput::failure`]).
 pub fn run_pair_partial(spec: &RunSpec) -> Result<RunOutput> {
@@ -138,14 +193,23 @@ pub fn run_pair_partial(spec: &RunSpec) -> Result<RunOutput> {
 /// Per-contact friction figures of one run.
 #[derive(Debug, Clone, PartialEq)]
 pub struct ContactSummary {
-    /// max β_i over the run (finite samples).
+    /// max β_i over the run, +∞ included (a bonded contact in tension); NaN
+    /// samples are left out and counted in `nan_ticks`. NaN if no sample.
     pub max_beta: f64,
-    /// Time with β_i > μ [s] (ticks above μ × T_s).
+    /// Time with β_i > μ [s] (ticks above μ × T_s); β = +∞ (tension) counts.
     pub time_above_mu: f64,
-    /// First time β_i > μ, if ever.
+    /// First time β_i > μ (tension included), if ever.
     pub first_above_mu: Option<f64>,
+    /// Ticks with β_i = +∞: f_n ≤ 0 < ‖f_t‖, the contact pulls (tension).
+    pub tension_ticks: usize,
+    /// First time of tension, if ever.
+    pub first_tension: Option<f64>,
+    /// Ticks with β_i NaN (not counted anywhere else).
+    pub nan_ticks: usize,
     /// Ticks where `contact_valid` was false.
     pub invalid_ticks: usize,
+    /// `contact_valid` false at the last tick: the contact was lost.
+    pub lost_at_end: bool,
 }
 
 /// What the table shows for one run.
@@ -161,77 +225,233 @@ pub struct Summary {
     pub final_object_displacement: f64,
     /// Ticks with a nonzero `solver_status`.
     pub solver_nonzero_ticks: usize,
+    /// The time from which a contact stayed lost to the end, if one did: the
+    /// object was dropped (the task error is then the controller's last valid
+    /// one, not the object's, so the table says "dropped" instead of a number).
+    pub dropped_at: Option<f64>,
+}
+
+impl Summary {
+    /// Whether a contact was lost for good.
+    pub fn dropped(&self) -> bool {
+        self.dropped_at.is_some()
+    }
 }
 
 fn norm(xs: impl Iterator<Item = f64>) -> f64 {
     xs.map(|x| x * x).sum::<f64>().sqrt()
 }
 
-impl Summary {
-    /// Compute from a recording with the runner's column names.
-    pub fn from_recording(rec: &Recording, mu: f64) -> Result<Self> {
-        let missing = |c: &str| RunnerError::Config(format!("recording has no column {c}"));
-        let time = rec.column("time").ok_or_else(|| missing("time"))?;
-        let n = time.len();
-        if n == 0 {
+/// Builds a [`Summary`] row by row (a [`RowSink`]): constant memory, so a run of
+/// any length can be summarised while it streams to disk.
+#[derive(Debug, Clone)]
+pub struct SummaryBuilder {
+    mu: f64,
+    time: Option<usize>,
+    beta: Vec<usize>,
+    valid: Vec<usize>,
+    err: Vec<usize>,
+    pos: Vec<usize>,
+    status: Option<usize>,
+    n: usize,
+    t_first: f64,
+    t_last: f64,
+    contacts: Vec<ContactSummary>,
+    above_ticks: Vec<usize>,
+    lost_since: Vec<Option<f64>>,
+    last_err: Vec<f64>,
+    pos_first: Vec<f64>,
+    pos_last: Vec<f64>,
+    solver_nonzero_ticks: usize,
+}
+
+impl SummaryBuilder {
+    pub fn new(mu: f64) -> Self {
+        Self {
+            mu,
+            time: None,
+            beta: Vec::new(),
+            valid: Vec::new(),
+            err: Vec::new(),
+            pos: Vec::new(),
+            status: None,
+            n: 0,
+            t_first: f64::NAN,
+            t_last: f64::NAN,
+            contacts: Vec::new(),
+            above_ticks: Vec::new(),
+            lost_since: Vec::new(),
+            last_err: Vec::new(),
+            pos_first: Vec::new(),
+            pos_last: Vec::new(),
+            solver_nonzero_ticks: 0,
+        }
+    }
+
+    /// Rows seen so far.
+    pub fn rows(&self) -> usize {
+        self.n
+    }
+
+    /// The summary of the rows seen so far.
+    pub fn summary(&self) -> Result<Summary> {
+        if self.time.is_none() {
+            return Err(RunnerError::Config("recording has no column time".into()));
+        }
+        if self.n == 0 {
             return Err(RunnerError::Config("empty recording".into()));
         }
-        let ts = if n > 1 {
-            (time[n - 1] - time[0]) / (n - 1) as f64
+        let ts = if self.n > 1 {
+            (self.t_last - self.t_first) / (self.n - 1) as f64
         } else {
             0.0
         };
-        let beta = rec.array("plant.required_friction");
-        let valid = rec.array("plant.contact_valid");
-        let contacts = beta
-            .iter()
-            .enumerate()
-            .map(|(i, b)| {
-                let above: Vec<usize> = (0..n).filter(|&k| b[k].is_finite() && b[k] > mu).collect();
-                ContactSummary {
-                    max_beta: b
-                        .iter()
-                        .copied()
-                        .filter(|x| x.is_finite())
-                        .fold(f64::NAN, f64::max),
-                    time_above_mu: above.len() as f64 * ts,
-                    first_above_mu: above.first().map(|&k| time[k]),
-                    invalid_ticks: valid
-                        .get(i)
-                        .map_or(0, |v| v.iter().filter(|x| **x == 0.0).count()),
-                }
-            })
-            .collect();
-        let err = rec.array("controller.task_error");
-        let last = |c: &Vec<f64>| c.last().copied().unwrap_or(f64::NAN);
-        let (fp, fo) = if err.len() >= 6 {
+        let mut contacts = self.contacts.clone();
+        for (c, &k) in contacts.iter_mut().zip(&self.above_ticks) {
+            c.time_above_mu = k as f64 * ts;
+        }
+        let (fp, fo) = if self.last_err.len() >= 6 {
             (
-                norm(err[0..3].iter().map(last)),
-                norm(err[3..6].iter().map(last)),
+                norm(self.last_err[0..3].iter().copied()),
+                norm(self.last_err[3..6].iter().copied()),
             )
         } else {
             (f64::NAN, f64::NAN)
         };
-        let pos = rec.array("plant.object_position");
-        let disp = if pos.len() == 3 {
-            norm(
-                pos.iter()
-                    .map(|c| last(c) - c.first().copied().unwrap_or(f64::NAN)),
-            )
+        let disp = if self.pos.len() == 3 {
+            norm(self.pos_last.iter().zip(&self.pos_first).map(|(a, b)| a - b))
         } else {
             f64::NAN
         };
-        let solver_nonzero_ticks = rec
-            .column("controller.solver_status")
-            .map_or(0, |c| c.iter().filter(|x| **x != 0.0).count());
-        Ok(Self {
-            mu,
+        let dropped_at = self
+            .lost_since
+            .iter()
+            .flatten()
+            .copied()
+            .fold(None, |a: Option<f64>, t| Some(a.map_or(t, |a| a.min(t))));
+        Ok(Summary {
+            mu: self.mu,
             contacts,
             final_position_error: fp,
             final_orientation_error: fo,
             final_object_displacement: disp,
-            solver_nonzero_ticks,
+            solver_nonzero_ticks: self.solver_nonzero_ticks,
+            dropped_at,
         })
+    }
+}
+
+fn array_columns(columns: &[String], prefix: &str) -> Vec<usize> {
+    let mut out = Vec::new();
+    for i in 0.. {
+        match columns.iter().position(|c| *c == format!("{prefix}[{i}]")) {
+            Some(j) => out.push(j),
+            None => break,
+        }
+    }
+    out
+}
+
+impl RowSink for SummaryBuilder {
+    fn begin(&mut self, columns: &[String]) -> Result<()> {
+        self.time = columns.iter().position(|c| c == "time");
+        self.beta = array_columns(columns, "plant.required_friction");
+        self.valid = array_columns(columns, "plant.contact_valid");
+        self.err = array_columns(columns, "controller.task_error");
+        self.pos = array_columns(columns, "plant.object_position");
+        self.status = columns.iter().position(|c| c == "controller.solver_status");
+        let nc = self.beta.len();
+        self.contacts = vec![
+            ContactSummary {
+                max_beta: f64::NAN,
+                time_above_mu: 0.0,
+                first_above_mu: None,
+                tension_ticks: 0,
+                first_tension: None,
+                nan_ticks: 0,
+                invalid_ticks: 0,
+                lost_at_end: false,
+            };
+            nc
+        ];
+        self.above_ticks = vec![0; nc];
+        self.lost_since = vec![None; nc];
+        self.last_err = vec![f64::NAN; self.err.len()];
+        self.pos_first = vec![f64::NAN; self.pos.len()];
+        self.pos_last = vec![f64::NAN; self.pos.len()];
+        Ok(())
+    }
+
+    fn push(&mut self, row: &[f64]) -> Result<()> {
+        let Some(ti) = self.time else {
+            return Err(RunnerError::Config("recording has no column time".into()));
+        };
+        let t = row[ti];
+        if self.n == 0 {
+            self.t_first = t;
+            for (f, &j) in self.pos_first.iter_mut().zip(&self.pos) {
+                *f = row[j];
+            }
+        }
+        self.t_last = t;
+        self.n += 1;
+        let mu = self.mu;
+        for (i, &j) in self.beta.iter().enumerate() {
+            let b = row[j];
+            let c = &mut self.contacts[i];
+            if b.is_nan() {
+                c.nan_ticks += 1;
+            } else {
+                c.max_beta = if c.max_beta.is_nan() {
+                    b
+                } else {
+                    c.max_beta.max(b)
+                };
+                if b > mu {
+                    self.above_ticks[i] += 1;
+                    c.first_above_mu.get_or_insert(t);
+                }
+                if b == f64::INFINITY {
+                    c.tension_ticks += 1;
+                    c.first_tension.get_or_insert(t);
+                }
+            }
+            if let Some(&v) = self.valid.get(i).map(|&vj| &row[vj]) {
+                let lost = v == 0.0;
+                if lost {
+                    c.invalid_ticks += 1;
+                    self.lost_since[i].get_or_insert(t);
+                } else {
+                    self.lost_since[i] = None;
+                }
+                c.lost_at_end = lost;
+            }
+        }
+        for (e, &j) in self.last_err.iter_mut().zip(&self.err) {
+            *e = row[j];
+        }
+        for (p, &j) in self.pos_last.iter_mut().zip(&self.pos) {
+            *p = row[j];
+        }
+        if let Some(j) = self.status
+            && row[j] != 0.0
+        {
+            self.solver_nonzero_ticks += 1;
+        }
+        Ok(())
+    }
+}
+
+impl Summary {
+    /// Compute from a recording with the runner's column names (the same
+    /// figures as a [`SummaryBuilder`] fed while the run streams).
+    pub fn from_recording(rec: &Recording, mu: f64) -> Result<Self> {
+        let mut b = SummaryBuilder::new(mu);
+        b.begin(rec.columns())?;
+        for i in 0..rec.n_rows() {
+            b.push(rec.row(i))?;
+        }
+        b.summary()
     }
 }
 
@@ -447,14 +667,30 @@ pub fn format_table(runs: &[PaperRun], mu: f64, mu_source: &str, failures: &[Str
                     .first_above_mu
                     .map_or("-".to_owned(), |t| format!("{t:.3}"));
                 let (ep, eo, dp, wall) = if i == 0 {
+                    let err = |x: f64| {
+                        if r.summary.dropped() {
+                            "dropped".to_owned()
+                        } else {
+                            format!("{x:.3e}")
+                        }
+                    };
                     (
-                        format!("{:.3e}", r.summary.final_position_error),
-                        format!("{:.3e}", r.summary.final_orientation_error),
+                        err(r.summary.final_position_error),
+                        err(r.summary.final_orientation_error),
                         format!("{:.3e}", r.summary.final_object_displacement),
                         format!("{:.2}", r.wall_seconds),
                     )
                 } else {
                     Default::default()
+                };
+                let verdict = if c.lost_at_end {
+                    "lost"
+                } else if c.tension_ticks > 0 {
+                    "tension"
+                } else if c.max_beta <= mu {
+                    "yes"
+                } else {
+                    "NO"
                 };
                 let _ = writeln!(
                     s,
@@ -466,13 +702,40 @@ pub fn format_table(runs: &[PaperRun], mu: f64, mu_source: &str, failures: &[Str
                     },
                     i + 1,
                     c.max_beta,
-                    if c.max_beta <= mu { "yes" } else { "NO" },
+                    verdict,
                     c.time_above_mu,
                     first,
                     ep,
                     eo,
                     dp,
                     wall
+                );
+            }
+            for (i, c) in r.summary.contacts.iter().enumerate() {
+                if let Some(t) = c.first_tension {
+                    let _ = writeln!(
+                        s,
+                        "{:<22}     contact {}: tension (beta = inf, counted above mu) at {} tick(s) from t = {t:.3} s",
+                        "",
+                        i + 1,
+                        c.tension_ticks
+                    );
+                }
+                if c.nan_ticks > 0 {
+                    let _ = writeln!(
+                        s,
+                        "{:<22}     contact {}: beta NaN at {} tick(s)",
+                        "",
+                        i + 1,
+                        c.nan_ticks
+                    );
+                }
+            }
+            if let Some(t) = r.summary.dropped_at {
+                let _ = writeln!(
+                    s,
+                    "{:<22}     DROPPED: a contact lost from t = {t:.3} s to the end (errors not reported)",
+                    ""
                 );
             }
             if let Some(f) = &r.failure {
@@ -495,13 +758,13 @@ pub fn format_table(runs: &[PaperRun], mu: f64, mu_source: &str, failures: &[Str
 
 fn write_summary_csv(runs: &[PaperRun], path: &Path) -> Result<()> {
     let mut s = String::from(
-        "law,law_name,epsilon_override,friction_enforced,contact,mu,max_beta,time_above_mu,first_above_mu,invalid_ticks,final_position_error,final_orientation_error,final_object_displacement,wall_seconds\n",
+        "law,law_name,epsilon_override,friction_enforced,contact,mu,max_beta,time_above_mu,first_above_mu,tension_ticks,first_tension,invalid_ticks,lost_at_end,dropped_at,final_position_error,final_orientation_error,final_object_displacement,wall_seconds\n",
     );
     for r in runs {
         for (i, c) in r.summary.contacts.iter().enumerate() {
             let _ = writeln!(
                 s,
-                "{},{},{},{},{},{},{},{},{},{},{},{},{},{}",
+                "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}",
                 r.law,
                 law_name(r.law),
                 r.epsilon.map_or(String::new(), |e| e.to_string()),
@@ -511,7 +774,11 @@ fn write_summary_csv(runs: &[PaperRun], path: &Path) -> Result<()> {
                 c.max_beta,
                 c.time_above_mu,
                 c.first_above_mu.map_or(String::new(), |t| t.to_string()),
+                c.tension_ticks,
+                c.first_tension.map_or(String::new(), |t| t.to_string()),
                 c.invalid_ticks,
+                c.lost_at_end,
+                r.summary.dropped_at.map_or(String::new(), |t| t.to_string()),
                 r.summary.final_position_error,
                 r.summary.final_orientation_error,
                 r.summary.final_object_displacement,
@@ -598,18 +865,24 @@ pub fn write_figures(runs: &[PaperRun], fe: bool, mu: f64, out: &Path) -> Result
             t1,
             "black",
         ));
-        // Keep the μ line in view and the axis readable when β spikes.
+        // Each panel scaled to its own data (finite peaks all in view; the μ line
+        // too); β = +∞ (tension) cannot be drawn, so the title says when it occurs.
         let ymax = beta
             .iter()
             .flat_map(|b| b.iter().copied())
             .filter(|x| x.is_finite())
-            .fold(mu, f64::max)
-            .min(4.0 * mu);
+            .fold(mu, f64::max);
+        let tension: usize = r.summary.contacts.iter().map(|c| c.tension_ticks).sum();
         f.panels.push(Panel {
             title: format!(
-                "({}) law {}",
+                "({}) law {}{}",
                 (b'a' + f.panels.len() as u8) as char,
-                run_label(r.law, r.epsilon)
+                run_label(r.law, r.epsilon),
+                if tension > 0 {
+                    format!(" [tension, beta = inf, at {tension} tick(s): not drawn]")
+                } else {
+                    String::new()
+                }
             ),
             x_label: "time [s]".into(),
             y_label: "\u{3b2} = |f_t| / f_n".into(),

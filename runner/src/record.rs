@@ -6,9 +6,157 @@
 //! CSV read back gives the identical f64.
 
 use std::io::Write;
-use std::path::Path;
+use std::path::{Path, PathBuf};
 
 use crate::error::{Result, RunnerError};
+
+/// Where the master puts its rows, one per tick: in memory ([`Recording`]),
+/// streamed to a CSV file ([`CsvSink`]), folded into a summary, or several of
+/// these at once ([`Tee`]). A streaming sink keeps memory constant whatever the
+/// run length.
+pub trait RowSink {
+    /// The column names, once, before the first row.
+    fn begin(&mut self, columns: &[String]) -> Result<()>;
+    /// One row, `row.len()` = the number of columns.
+    fn push(&mut self, row: &[f64]) -> Result<()>;
+    /// After the last row (also after a failed run: what came out is kept).
+    fn finish(&mut self) -> Result<()> {
+        Ok(())
+    }
+}
+
+/// Rows preallocated by an in-memory recording at most (it grows past this as
+/// rows come; a long run should stream instead).
+pub const MAX_PREALLOCATED_ROWS: usize = 100_000;
+
+impl RowSink for Recording {
+    fn begin(&mut self, columns: &[String]) -> Result<()> {
+        if self.columns.is_empty() {
+            self.columns = columns.to_vec();
+        } else if self.columns != columns {
+            return Err(RunnerError::Config(
+                "recording: columns differ from the run's".into(),
+            ));
+        }
+        Ok(())
+    }
+    fn push(&mut self, row: &[f64]) -> Result<()> {
+        self.push_row(row)
+    }
+}
+
+/// Two sinks fed the same rows.
+pub struct Tee<'a>(pub &'a mut dyn RowSink, pub &'a mut dyn RowSink);
+
+impl RowSink for Tee<'_> {
+    fn begin(&mut self, columns: &[String]) -> Result<()> {
+        self.0.begin(columns)?;
+        self.1.begin(columns)
+    }
+    fn push(&mut self, row: &[f64]) -> Result<()> {
+        self.0.push(row)?;
+        self.1.push(row)
+    }
+    fn finish(&mut self) -> Result<()> {
+        let a = self.0.finish();
+        let b = self.1.finish();
+        a.and(b)
+    }
+}
+
+/// Streams rows to a CSV file (the format of [`Recording::write_csv`]) as they
+/// come: memory does not grow with the run. [`CsvSink::create`] opens (and so
+/// checks) the path before the run starts.
+pub struct CsvSink {
+    path: PathBuf,
+    w: std::io::BufWriter<std::fs::File>,
+    n_columns: usize,
+}
+
+impl CsvSink {
+    /// Creates the parent directory and the file (an error names the path).
+    pub fn create(path: &Path) -> Result<Self> {
+        let f = create_output_file(path)?;
+        Ok(Self {
+            path: path.to_path_buf(),
+            w: std::io::BufWriter::new(f),
+            n_columns: 0,
+        })
+    }
+
+    pub fn path(&self) -> &Path {
+        &self.path
+    }
+
+    fn io(&self, e: std::io::Error) -> RunnerError {
+        RunnerError::Config(format!("writing {}: {e}", self.path.display()))
+    }
+}
+
+impl RowSink for CsvSink {
+    fn begin(&mut self, columns: &[String]) -> Result<()> {
+        self.n_columns = columns.len();
+        writeln!(self.w, "{}", columns.join(",")).map_err(|e| self.io(e))
+    }
+    fn push(&mut self, row: &[f64]) -> Result<()> {
+        if row.len() != self.n_columns {
+            return Err(RunnerError::Protocol {
+                fmu: "recorder".into(),
+                what: format!("row has {} values for {} columns", row.len(), self.n_columns),
+            });
+        }
+        write_row(&mut self.w, row).map_err(|e| self.io(e))
+    }
+    fn finish(&mut self) -> Result<()> {
+        self.w.flush().map_err(|e| self.io(e))
+    }
+}
+
+/// Checks that `path` can be written as an output file, before anything runs:
+/// creates its parent directory and the file itself (empty); refuses a path that
+/// is a directory. The error names the path.
+pub fn create_output_file(path: &Path) -> Result<std::fs::File> {
+    let bad = |what: String| RunnerError::Config(format!("output {}: {what}", path.display()));
+    if path.as_os_str().is_empty() {
+        return Err(bad("empty path".into()));
+    }
+    if path.is_dir() {
+        return Err(bad("is a directory, not a file".into()));
+    }
+    if let Some(dir) = path.parent()
+        && !dir.as_os_str().is_empty()
+    {
+        std::fs::create_dir_all(dir)
+            .map_err(|e| bad(format!("cannot create its directory: {e}")))?;
+    }
+    std::fs::File::create(path).map_err(|e| bad(format!("cannot create: {e}")))
+}
+
+/// Checks that `dir` can hold output files before anything runs: creates it and
+/// writes and removes a probe file. The error names the directory.
+pub fn check_output_dir(dir: &Path) -> Result<()> {
+    let bad = |what: String| RunnerError::Config(format!("output directory {}: {what}", dir.display()));
+    if dir.exists() && !dir.is_dir() {
+        return Err(bad("exists and is not a directory".into()));
+    }
+    std::fs::create_dir_all(dir).map_err(|e| bad(format!("cannot create: {e}")))?;
+    let probe = dir.join(format!(".grasp-runner-probe-{}", std::process::id()));
+    std::fs::File::create(&probe).map_err(|e| bad(format!("not writable: {e}")))?;
+    let _ = std::fs::remove_file(&probe);
+    Ok(())
+}
+
+fn write_row(w: &mut impl Write, row: &[f64]) -> std::io::Result<()> {
+    let mut first = true;
+    for x in row {
+        if !first {
+            w.write_all(b",")?;
+        }
+        first = false;
+        write_f64(w, *x)?;
+    }
+    w.write_all(b"\n")
+}
 
 /// Tick-by-tick record of a run.
 #[derive(Debug, Clone, Default, PartialEq)]
@@ -22,7 +170,7 @@ impl Recording {
         let n = columns.len();
         Self {
             columns,
-            data: Vec::with_capacity(n * rows_hint),
+            data: Vec::with_capacity(n * rows_hint.min(MAX_PREALLOCATED_ROWS)),
         }
     }
 
@@ -79,26 +227,13 @@ impl Recording {
     }
 
     pub fn write_csv(&self, path: &Path) -> Result<()> {
-        if let Some(dir) = path.parent() {
-            std::fs::create_dir_all(dir)?;
-        }
-        let f = std::fs::File::create(path)?;
-        let mut w = std::io::BufWriter::new(f);
-        writeln!(w, "{}", self.columns.join(","))?;
+        let mut sink = CsvSink::create(path)?;
+        sink.begin(&self.columns)?;
         let n = self.columns.len().max(1);
         for row in self.data.chunks(n) {
-            let mut first = true;
-            for x in row {
-                if !first {
-                    w.write_all(b",")?;
-                }
-                first = false;
-                write_f64(&mut w, *x)?;
-            }
-            w.write_all(b"\n")?;
+            sink.push(row)?;
         }
-        w.flush()?;
-        Ok(())
+        sink.finish()
     }
 
     /// Read a CSV written by [`Recording::write_csv`] (or the Python master).

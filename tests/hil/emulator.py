@@ -129,6 +129,7 @@ class HandEmulator:
         self.model_started = False
         self.freeze_model = freeze_model
         self.lockstep_timeouts = 0
+        self.malformed = 0  # datagrams that were not frames: counted, ignored
         self.exit_after_safe_stop = exit_after_safe_stop
         self.rng = random.Random(seed)
         self.lock = threading.Lock()
@@ -387,16 +388,29 @@ class HandEmulator:
             if blocked_until is not None:
                 waits.append(blocked_until)
             timeout = 0.05 if not waits else max(0.0, min(min(waits) - time.monotonic(), 0.05))
-            msg = self.bus.recv(timeout)
+            msg = self._recv(timeout)
             while msg is not None:
                 self.handle(msg)
-                msg = self.bus.recv(0.0)
+                msg = self._recv(0.0)
         del last_position_step
+
+    def _recv(self, timeout: float):
+        """One frame from the bus, or None. A datagram that is not a python-can
+        frame (garbage, a truncated msgpack map, unknown keys) is counted in
+        ``malformed`` and ignored: one bad datagram must not end the emulator."""
+        try:
+            return self.bus.recv(timeout)
+        except can.CanOperationError as e:
+            if isinstance(e.__cause__, OSError):
+                raise
+            self.malformed += 1
+            return None
 
     def summary(self) -> dict:
         model = self.model.summary() if hasattr(self.model, "summary") else None
         return dict(
             model=model,
+            malformed=self.malformed,
             lockstep_timeouts=self.lockstep_timeouts,
             counts=self.counts,
             cycles=self.cycle,

@@ -173,3 +173,44 @@ def test_wrong_hand_is_rejected_before_servo_on(tmp_path):
     out = json.loads(p.stdout.splitlines()[-1])
     assert out["stop_reason"] == "handshake" and "INFORMATION" in out["error"]
     assert out["safe_stop_sent"] == 6
+
+
+def test_emulator_counts_and_ignores_malformed_datagrams(tmp_path):
+    """One bad datagram used to end the emulator: now it is counted and ignored."""
+    import socket
+    import struct
+
+    import can
+    import loopbus
+    from can.interfaces.udp_multicast.utils import pack_message
+
+    port = unique_port()
+    emu = subprocess.Popen(
+        [sys.executable, str(EMULATOR), "--port", str(port), "--max-seconds", "30"],
+        stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+    )
+    try:
+        assert json.loads(emu.stdout.readline() or "{}").get("ready"), emu.stderr.read()
+        tx = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+        tx.setsockopt(socket.IPPROTO_IP, socket.IP_MULTICAST_IF, socket.inet_aton(loopbus.LOOPBACK))
+        tx.setsockopt(socket.IPPROTO_IP, socket.IP_MULTICAST_TTL, struct.pack("@I", 1))
+        tx.bind((loopbus.LOOPBACK, 0))
+        good = pack_message(can.Message(arbitration_id=0x200, is_remote_frame=True,
+                                        is_extended_id=False, dlc=0))
+        bad = [b"\xff\x00garbage", good[: len(good) // 2], b"", b"\x81\xa3foo\x01"]
+        for d in bad:
+            tx.sendto(d, (loopbus.DEFAULT_GROUP, port))
+        time.sleep(0.3)
+        assert emu.poll() is None, emu.stderr.read()
+        # still serving: an INFORMATION request after the garbage gets no crash
+        tx.sendto(good, (loopbus.DEFAULT_GROUP, port))
+        time.sleep(0.3)
+        assert emu.poll() is None, emu.stderr.read()
+        emu.send_signal(signal.SIGTERM)
+        out, err = emu.communicate(timeout=20)
+    finally:
+        if emu.poll() is None:
+            emu.kill()
+    assert emu.returncode == 0, err
+    summary = [json.loads(x) for x in out.splitlines() if x.strip()][-1]["summary"]
+    assert summary["malformed"] == len(bad), summary

@@ -199,6 +199,8 @@ fn fmu_parameter_of(field: &str) -> &str {
         "ts" => "sample_period",
         "integral_stop" => "error_bound_position/error_bound_orientation",
         "torque_limits" => "tau_min/tau_max",
+        "torque_limits.min" => "tau_min",
+        "torque_limits.max" => "tau_max",
         "fingertip_radius" => "length_scale",
         other => other,
     }

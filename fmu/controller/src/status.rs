@@ -99,7 +99,7 @@ pub const CODES: &[(i32, &str)] = &[
     ),
     (
         REFERENCE_NON_FINITE,
-        "input rejected: reference is not finite",
+        "input rejected: reference is not finite or out of range (|p_i| <= 100 m, |gamma_i| <= 2 pi rad)",
     ),
     (
         OTHER_INPUT,

@@ -1,0 +1,141 @@
+//! The `grasp-runner` command line (hardening items 4, 9, 10): help on every
+//! subcommand, bad values refused before anything runs, output paths checked
+//! before a run or SERVO_ON, `--bus udp:0` a configuration error, and a long run
+//! with `--out none` that streams in constant memory.
+#![allow(clippy::unwrap_used)]
+
+mod common;
+
+use std::process::{Command, Stdio};
+use std::time::{Duration, Instant};
+
+fn runner() -> Command {
+    Command::new(env!("CARGO_BIN_EXE_grasp-runner"))
+}
+
+fn run(args: &[&str]) -> (i32, String, String) {
+    let o = runner().args(args).output().unwrap();
+    (
+        o.status.code().unwrap_or(-1),
+        String::from_utf8_lossy(&o.stdout).into_owned(),
+        String::from_utf8_lossy(&o.stderr).into_owned(),
+    )
+}
+
+#[test]
+fn every_subcommand_prints_help() {
+    for sub in ["paper", "run", "hil"] {
+        let (code, out, err) = run(&[sub, "--help"]);
+        assert_eq!(code, 0, "{sub}: {err}");
+        assert!(out.contains("Usage: grasp-runner"), "{sub}: {out}");
+    }
+    let (_, out, _) = run(&["run", "--help"]);
+    assert!(out.contains("CONFIG FILE"), "{out}");
+    let (code, out, _) = run(&["--help"]);
+    assert_eq!(code, 0);
+    for sub in ["paper", "run", "hil"] {
+        assert!(out.contains(sub));
+    }
+}
+
+#[test]
+fn bad_values_are_configuration_errors() {
+    for args in [
+        &["paper", "--mu", "nan"][..],
+        &["run", "--mu", "nan", "--out", "none"],
+        &["run", "--t-end", "-1", "--out", "none"],
+        &["run", "--law", "7", "--out", "none"],
+        &["hil", "--bus", "udp:0"],
+        &["hil", "--periods-timeout", "0"],
+        &["run", "--config", "/dev/zero"],
+        &["run", "--config", "/nonexistent/x.toml"],
+    ] {
+        let t = Instant::now();
+        let (code, _, err) = run(args);
+        assert_ne!(code, 0, "{args:?} must fail");
+        assert!(!err.is_empty(), "{args:?}: no message");
+        assert!(t.elapsed() < Duration::from_secs(30), "{args:?} took long");
+    }
+    let (code, _, err) = run(&["hil", "--bus", "udp:0"]);
+    assert_eq!(code, 1, "{err}");
+    assert!(err.contains("port"), "{err}");
+    let (_, _, err) = run(&["run", "--config", "/dev/zero"]);
+    assert!(err.contains("not a regular file"), "{err}");
+}
+
+#[test]
+fn a_directory_as_out_is_refused_before_the_run() {
+    let d = std::env::temp_dir().join(format!("grasp-runner-cli-{}", std::process::id()));
+    std::fs::create_dir_all(&d).unwrap();
+    let ds = d.display().to_string();
+    // run: refused before the FMUs are even loaded (no FMU directory needed)
+    let (code, _, err) = run(&["run", "--fmu-dir", "/nonexistent", "--out", &ds]);
+    assert_ne!(code, 0);
+    assert!(err.contains("is a directory"), "{err}");
+    // hil: refused before the bus is opened (so nothing, SERVO_ON included, is sent)
+    let (code, out, err) = run(&["hil", "--controller", "builtin:hold", "--out", &ds]);
+    assert_eq!(code, 1, "{err}");
+    assert!(err.contains("is a directory"), "{err}");
+    assert!(out.is_empty(), "nothing may run: {out}");
+    // builtin:hold refuses a NaN gain
+    let (code, _, err) = run(&["hil", "--controller", "builtin:hold", "--set", "kp=nan"]);
+    assert_eq!(code, 1, "{err}");
+    assert!(err.contains("kp"), "{err}");
+}
+
+fn rss_kib(pid: u32) -> Option<u64> {
+    let s = std::fs::read_to_string(format!("/proc/{pid}/status")).ok()?;
+    s.lines()
+        .find(|l| l.starts_with("VmRSS:"))?
+        .split_whitespace()
+        .nth(1)?
+        .parse()
+        .ok()
+}
+
+#[test]
+fn a_very_long_run_streams_in_constant_memory() {
+    let (Some(c), Some(p)) = (
+        common::fmu("BlindGraspController"),
+        common::fmu("HandObjectPlant"),
+    ) else {
+        return;
+    };
+    let mut child = runner()
+        .args([
+            "run",
+            "--controller",
+            c.to_str().unwrap(),
+            "--plant",
+            p.to_str().unwrap(),
+            "--law",
+            "0",
+            "--friction-enforced",
+            "true",
+            "--t-end",
+            "1e5",
+            "--out",
+            "none",
+        ])
+        .stdout(Stdio::null())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    // The old runner preallocated rows × columns (26 GB for 1e5 s) and aborted at
+    // once; now memory stays flat while ticks go by.
+    std::thread::sleep(Duration::from_secs(3));
+    let a = rss_kib(child.id());
+    std::thread::sleep(Duration::from_secs(4));
+    let b = rss_kib(child.id());
+    let still_running = child.try_wait().unwrap().is_none();
+    let _ = child.kill();
+    let out = child.wait_with_output().unwrap();
+    assert!(
+        still_running,
+        "the run ended early: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let (a, b) = (a.unwrap(), b.unwrap());
+    assert!(b < 400 * 1024, "RSS {b} KiB");
+    assert!(b <= a + 16 * 1024, "RSS grew from {a} to {b} KiB");
+}
