@@ -4,6 +4,7 @@ reports FMU failures as a typed FmuError holding the FMU's logged reason
 
 from __future__ import annotations
 
+import sys
 from pathlib import Path
 
 import pytest
@@ -11,10 +12,11 @@ from fmpy.fmi1 import FMICallException
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from blindgrasp_cosim import CoSimulation, FmuError
-from blindgrasp_cosim.fmu import check_value
-
 REPO = Path(__file__).resolve().parent.parent
+sys.path.insert(0, str(REPO / "python"))
+
+from blindgrasp_cosim import CoSimulation, FmuError  # noqa: E402
+from blindgrasp_cosim.fmu import check_value  # noqa: E402
 
 
 @pytest.fixture(scope="module")

@@ -506,24 +506,27 @@ fn value_ref() -> impl Strategy<Value = u32> {
 }
 
 fn call() -> impl Strategy<Value = Call> {
+    // more than 10 weighted arms: proptest needs them boxed (one type)
     prop_oneof![
-        2 => (hostile_f64(), hostile_f64()).prop_map(|(a, b)| Call::EnterInit(a, b)),
-        2 => Just(Call::ExitInit),
-        2 => Just(Call::EnterEvent),
-        2 => Just(Call::EnterStep),
-        2 => Just(Call::Update),
-        2 => (hostile_f64(), hostile_f64()).prop_map(|(t, h)| Call::DoStep(t, h)),
+        2 => (hostile_f64(), hostile_f64()).prop_map(|(a, b)| Call::EnterInit(a, b)).boxed(),
+        2 => Just(Call::ExitInit).boxed(),
+        2 => Just(Call::EnterEvent).boxed(),
+        2 => Just(Call::EnterStep).boxed(),
+        2 => Just(Call::Update).boxed(),
+        2 => (hostile_f64(), hostile_f64()).prop_map(|(t, h)| Call::DoStep(t, h)).boxed(),
         4 => (value_ref(), prop::collection::vec(hostile_f64(), 0..40))
-            .prop_map(|(v, x)| Call::SetF64(v, x)),
-        2 => (value_ref(), 0usize..40).prop_map(|(v, n)| Call::GetF64(v, n)),
+            .prop_map(|(v, x)| Call::SetF64(v, x))
+            .boxed(),
+        2 => (value_ref(), 0usize..40).prop_map(|(v, n)| Call::GetF64(v, n)).boxed(),
         1 => (value_ref(), prop::collection::vec(any::<bool>(), 0..8))
-            .prop_map(|(v, x)| Call::SetBool(v, x)),
-        1 => (value_ref(), any::<i64>()).prop_map(|(v, x)| Call::SetI64(v, x)),
-        2 => (value_ref(), any::<bool>()).prop_map(|(v, x)| Call::SetClock(v, x)),
-        1 => (value_ref(), ".{0,24}").prop_map(|(v, s)| Call::SetString(v, s)),
-        1 => Just(Call::StateRoundTrip),
-        1 => Just(Call::Reset),
-        1 => Just(Call::Terminate),
+            .prop_map(|(v, x)| Call::SetBool(v, x))
+            .boxed(),
+        1 => (value_ref(), any::<i64>()).prop_map(|(v, x)| Call::SetI64(v, x)).boxed(),
+        2 => (value_ref(), any::<bool>()).prop_map(|(v, x)| Call::SetClock(v, x)).boxed(),
+        1 => (value_ref(), ".{0,24}").prop_map(|(v, s)| Call::SetString(v, s)).boxed(),
+        1 => Just(Call::StateRoundTrip).boxed(),
+        1 => Just(Call::Reset).boxed(),
+        1 => Just(Call::Terminate).boxed(),
     ]
 }
 

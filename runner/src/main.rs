@@ -13,7 +13,7 @@ use clap::{Args, Parser, Subcommand};
 
 use grasp_runner::config;
 use grasp_runner::paper::{self, LoadedPair, PaperOptions, RunSpec, SummaryBuilder};
-use grasp_runner::record::{CsvSink, RowSink, Tee, check_output_dir};
+use grasp_runner::record::{CsvSink, Tee, check_output_dir};
 use grasp_runner::{Result, RunnerError};
 
 #[derive(Debug, Parser)]
@@ -389,6 +389,7 @@ fn cmd_run(a: RunArgs) -> Result<()> {
 }
 
 #[cfg(test)]
+#[allow(clippy::unwrap_used)]
 mod tests {
     use super::*;
     use clap::CommandFactory;
