@@ -434,8 +434,8 @@ impl Watchdog {
         self.fed += 1;
         if !self.period.is_zero() {
             let elapsed = now.saturating_sub(first);
-            let allowed =
-                1.25 * elapsed.as_secs_f64() / self.period.as_secs_f64() + Self::MAX_BURST_CYCLES as f64;
+            let allowed = 1.25 * elapsed.as_secs_f64() / self.period.as_secs_f64()
+                + Self::MAX_BURST_CYCLES as f64;
             if self.fed as f64 > allowed + 1.0 {
                 self.tripped = Some(StopReason::FeedbackTooFast {
                     cycles: self.fed,

@@ -135,7 +135,10 @@ impl Controller {
         }
         // A finite contact point far off any fingertip (1e300) is off the
         // hemisphere; caught here, before the transforms overflow.
-        if s.p_fc_F.iter().any(|p| p.iter().any(|v| v.abs() > P_FC_MAX_M)) {
+        if s.p_fc_F
+            .iter()
+            .any(|p| p.iter().any(|v| v.abs() > P_FC_MAX_M))
+        {
             return Err(InputError::ContactOffFingertip);
         }
         let ng = s.n_g_P;

@@ -49,7 +49,9 @@ fn a_box_that_excludes_zero_is_refused_naming_the_bound() {
         let e = p.validate().expect_err("validate must refuse");
         assert_eq!(field_of(&e), field, "[{lo}, {hi}]");
         assert!(e.to_string().contains("excludes zero"), "{e}");
-        let e = Controller::new(h.clone(), p).err().expect("construction must refuse");
+        let e = Controller::new(h.clone(), p)
+            .err()
+            .expect("construction must refuse");
         assert_eq!(field_of(&e), field);
     }
     // one bad joint among good ones is named by its index
@@ -94,8 +96,12 @@ fn provoke(code: &str, good: &HandSensors, h: &HandModel) -> HandSensors {
 fn expected_error(code: &str) -> fn(&TickStatus) -> bool {
     match code {
         "20 q not finite" => |s| *s == TickStatus::InvalidInput(InputError::NonFinite("q")),
-        "21 joint out of range" => |s| matches!(s, TickStatus::InvalidInput(InputError::JointOutOfRange(_))),
-        "22 contact invalid" => |s| matches!(s, TickStatus::InvalidInput(InputError::ContactInvalid(0))),
+        "21 joint out of range" => {
+            |s| matches!(s, TickStatus::InvalidInput(InputError::JointOutOfRange(_)))
+        }
+        "22 contact invalid" => {
+            |s| matches!(s, TickStatus::InvalidInput(InputError::ContactInvalid(0)))
+        }
         "23 p_fc not finite" => |s| *s == TickStatus::InvalidInput(InputError::NonFinite("p_fc_F")),
         "24 p_fc off the fingertip (1e300)" | "24 p_fc off the fingertip" => {
             |s| *s == TickStatus::InvalidInput(InputError::ContactOffFingertip)
@@ -139,7 +145,11 @@ fn every_rejected_input_gives_zero_first_then_a_torque_in_the_box() {
                 let bad = provoke(code, &good, &h);
                 // before any law tick: exactly zero
                 let out = c.tick(&bad).clone();
-                assert!(expected_error(code)(&out.status), "{code}: {:?}", out.status);
+                assert!(
+                    expected_error(code)(&out.status),
+                    "{code}: {:?}",
+                    out.status
+                );
                 assert!(out.u.iter().all(|v| *v == 0.0), "{code}: {:?}", out.u);
                 // after law ticks: in the box, finite
                 for _ in 0..3 {
@@ -195,7 +205,9 @@ fn solver_failure_and_reference_rejection_stay_in_the_box() {
         [0.0, 0.0, 0.0, 0.0, 0.0, 7.0],
         [0.0, 101.0, 0.0, 0.0, 0.0, 0.0],
     ] {
-        let e = c.set_reference(nalgebra::Vector6::from_row_slice(&r)).unwrap_err();
+        let e = c
+            .set_reference(nalgebra::Vector6::from_row_slice(&r))
+            .unwrap_err();
         assert_eq!(field_of(&e), "reference");
     }
     let again = c.tick(&good).clone();

@@ -232,7 +232,10 @@ fn mutate(text: &str, ms: &[Mutation]) -> String {
                 let j = i % n;
                 let l = &lines[j];
                 let cut = (i / n) % (l.len() + 1);
-                let cut = (0..=cut).rev().find(|&c| l.is_char_boundary(c)).unwrap_or(0);
+                let cut = (0..=cut)
+                    .rev()
+                    .find(|&c| l.is_char_boundary(c))
+                    .unwrap_or(0);
                 lines[j] = l[..cut].to_owned();
             }
         }
@@ -444,9 +447,7 @@ fn fmu_state(runner: &mut TestRunner) -> Result<(), String> {
                 out.push(r.enter_step());
                 let mut s2: fmi3FMUState = s;
                 // SAFETY: live instance, a state of it, freed once.
-                out.push(unsafe {
-                    BlindGraspController::fmi3FreeFMUState(r.inst, &mut s2)
-                });
+                out.push(unsafe { BlindGraspController::fmi3FreeFMUState(r.inst, &mut s2) });
             }
             out
         })?;
@@ -531,9 +532,11 @@ fn call() -> impl Strategy<Value = Call> {
 }
 
 fn fmi_calls(runner: &mut TestRunner) -> Result<(), String> {
-    let strat = (any::<bool>(), prop::collection::vec(call(), 1..40));
-    outcome(runner.run(&strat, |(event_mode, calls)| {
-        let r = raw::Raw::new(event_mode);
+    // (eventModeUsed = false is refused at instantiation, as the FMU has clocks:
+    // every sequence starts from a valid instance)
+    let strat = prop::collection::vec(call(), 1..40);
+    outcome(runner.run(&strat, |calls| {
+        let r = raw::Raw::new(true);
         let statuses = guarded(|| {
             let mut out = Vec::with_capacity(calls.len());
             for c in &calls {

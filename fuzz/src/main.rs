@@ -47,14 +47,20 @@ fn main() -> ExitCode {
         return ExitCode::from(2);
     }
     if targets.is_empty() {
-        targets = grasp_fuzz::TARGETS.iter().map(|s| (*s).to_owned()).collect();
+        targets = grasp_fuzz::TARGETS
+            .iter()
+            .map(|s| (*s).to_owned())
+            .collect();
     }
     let mut total = 0u64;
     let mut failed = false;
     let t = std::time::Instant::now();
     for name in &targets {
         if !grasp_fuzz::TARGETS.contains(&name.as_str()) {
-            eprintln!("grasp-fuzz: unknown target {name} ({:?})", grasp_fuzz::TARGETS);
+            eprintln!(
+                "grasp-fuzz: unknown target {name} ({:?})",
+                grasp_fuzz::TARGETS
+            );
             return ExitCode::from(2);
         }
         let n = cases.unwrap_or_else(|| {
@@ -63,17 +69,31 @@ fn main() -> ExitCode {
         let r = grasp_fuzz::run_target(name, n, seed);
         total += u64::from(r.cases);
         match &r.failure {
-            None => println!("{:<10} {:>9} cases {:>8.1} s  ok", r.target, r.cases, r.seconds),
+            None => println!(
+                "{:<10} {:>9} cases {:>8.1} s  ok",
+                r.target, r.cases, r.seconds
+            ),
             Some(f) => {
                 failed = true;
-                println!("{:<10} {:>9} cases {:>8.1} s  FAILED: {f}", r.target, r.cases, r.seconds);
+                println!(
+                    "{:<10} {:>9} cases {:>8.1} s  FAILED: {f}",
+                    r.target, r.cases, r.seconds
+                );
             }
         }
     }
     println!(
         "total      {total:>9} cases {:>8.1} s  {}",
         t.elapsed().as_secs_f64(),
-        if failed { "FAILED" } else { "0 failures, 0 hangs" }
+        if failed {
+            "FAILED"
+        } else {
+            "0 failures, 0 hangs"
+        }
     );
-    if failed { ExitCode::FAILURE } else { ExitCode::SUCCESS }
+    if failed {
+        ExitCode::FAILURE
+    } else {
+        ExitCode::SUCCESS
+    }
 }

@@ -26,6 +26,28 @@ use crate::hil::{
 use crate::hil_map::{JointMap, ScenarioCheck};
 use crate::paper;
 
+/// Checks `--bus` without opening it (before anything else runs).
+pub fn check_bus_spec(spec: &str) -> Result<()> {
+    let err = |e: &str| RunnerError::Config(format!("--bus {spec}: {e}"));
+    if spec == "udp" {
+        return Ok(());
+    }
+    if let Some(port) = spec.strip_prefix("udp:") {
+        return match port.parse::<u16>() {
+            Ok(p) if p != 0 => Ok(()),
+            _ => Err(err("the port must be 1..=65535")),
+        };
+    }
+    if let Some(iface) = spec.strip_prefix("socketcan:") {
+        return if iface.is_empty() {
+            Err(err("socketcan needs an interface, e.g. socketcan:can0"))
+        } else {
+            Ok(())
+        };
+    }
+    Err(err("expected udp, udp:PORT or socketcan:IFACE"))
+}
+
 /// Open `--bus`.
 pub fn open_bus(spec: &str) -> Result<Box<dyn Transport>> {
     let err = |e: String| RunnerError::Config(format!("--bus {spec}: {e}"));
@@ -54,7 +76,7 @@ pub fn open_bus(spec: &str) -> Result<Box<dyn Transport>> {
     Err(err("expected udp, udp:PORT or socketcan:IFACE".into()))
 }
 
-const HIL_LONG_ABOUT: &str = "\
+pub const HIL_LONG_ABOUT: &str = "\
 Hardware in the loop: the controller FMU drives an Allegro Hand v4 over CAN
 (docs/hil.md). Everything (joint map, scenario, FMU parameters, the --out path)
 is checked before the first frame; then flush, SERVO_OFF, INFORMATION (checked),
@@ -235,6 +257,8 @@ pub fn cmd_hil(cli: HilArgs) -> Result<u8> {
         signal_hook::flag::register_conditional_shutdown(sig, 130, Arc::clone(&stop))?;
         signal_hook::flag::register(sig, Arc::clone(&stop))?;
     }
+    // 0. the bus spec (a configuration error, not a failed session)
+    check_bus_spec(&cli.bus)?;
     // 1. the files, before anything else (the output too: a bad --out costs no run)
     let joint_map = cli
         .joint_map

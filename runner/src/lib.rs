@@ -54,7 +54,9 @@ pub fn project_path(rel: &str) -> std::path::PathBuf {
     if here.exists() {
         return here;
     }
-    let tree = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("..").join(rel);
+    let tree = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("..")
+        .join(rel);
     if tree.exists() { tree } else { here }
 }
 

@@ -40,9 +40,11 @@ enum Command {
     /// table, CSVs, summary and Fig. 6 / Fig. 7 style SVGs.
     Paper(PaperArgs),
     /// One co-simulation run; streams the recording to a CSV and prints its summary.
+    #[command(long_about = RUN_LONG_ABOUT)]
     Run(RunArgs),
     /// Hardware in the loop: the controller FMU drives an Allegro Hand v4 over CAN
     /// (docs/hil.md).
+    #[command(long_about = grasp_runner::hil_cli::HIL_LONG_ABOUT)]
     Hil(grasp_runner::hil_cli::HilArgs),
 }
 
@@ -351,9 +353,9 @@ fn cmd_run(a: RunArgs) -> Result<()> {
         None => pair.run_into(&mut summary)?,
     };
     let rows = summary.rows();
-    let written = csv
-        .as_ref()
-        .map_or("(not written)".to_owned(), |c| c.path().display().to_string());
+    let written = csv.as_ref().map_or("(not written)".to_owned(), |c| {
+        c.path().display().to_string()
+    });
     if let Some(e) = failure {
         println!("{rows} ticks in {wall:.3} s wall -> {written} (run stopped early)");
         return Err(e);
@@ -371,7 +373,11 @@ fn cmd_run(a: RunArgs) -> Result<()> {
             i + 1,
             c.max_beta,
             c.time_above_mu,
-            if c.lost_at_end { ", lost at the end" } else { "" }
+            if c.lost_at_end {
+                ", lost at the end"
+            } else {
+                ""
+            }
         );
     }
     if let Some(t) = s.dropped_at {

@@ -319,7 +319,12 @@ impl SummaryBuilder {
             (f64::NAN, f64::NAN)
         };
         let disp = if self.pos.len() == 3 {
-            norm(self.pos_last.iter().zip(&self.pos_first).map(|(a, b)| a - b))
+            norm(
+                self.pos_last
+                    .iter()
+                    .zip(&self.pos_first)
+                    .map(|(a, b)| a - b),
+            )
         } else {
             f64::NAN
         };
@@ -778,7 +783,9 @@ fn write_summary_csv(runs: &[PaperRun], path: &Path) -> Result<()> {
                 c.first_tension.map_or(String::new(), |t| t.to_string()),
                 c.invalid_ticks,
                 c.lost_at_end,
-                r.summary.dropped_at.map_or(String::new(), |t| t.to_string()),
+                r.summary
+                    .dropped_at
+                    .map_or(String::new(), |t| t.to_string()),
                 r.summary.final_position_error,
                 r.summary.final_orientation_error,
                 r.summary.final_object_displacement,

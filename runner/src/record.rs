@@ -102,7 +102,11 @@ impl RowSink for CsvSink {
         if row.len() != self.n_columns {
             return Err(RunnerError::Protocol {
                 fmu: "recorder".into(),
-                what: format!("row has {} values for {} columns", row.len(), self.n_columns),
+                what: format!(
+                    "row has {} values for {} columns",
+                    row.len(),
+                    self.n_columns
+                ),
             });
         }
         write_row(&mut self.w, row).map_err(|e| self.io(e))
@@ -135,7 +139,8 @@ pub fn create_output_file(path: &Path) -> Result<std::fs::File> {
 /// Checks that `dir` can hold output files before anything runs: creates it and
 /// writes and removes a probe file. The error names the directory.
 pub fn check_output_dir(dir: &Path) -> Result<()> {
-    let bad = |what: String| RunnerError::Config(format!("output directory {}: {what}", dir.display()));
+    let bad =
+        |what: String| RunnerError::Config(format!("output directory {}: {what}", dir.display()));
     if dir.exists() && !dir.is_dir() {
         return Err(bad("exists and is not a directory".into()));
     }

@@ -62,7 +62,8 @@ fn a_torque_box_without_zero_is_refused_naming_the_parameter() {
     assert!(e.contains("tau_max"), "{e}");
     assert!(e.contains("excludes zero"), "{e}");
     let Some(mut s) = spec() else { return };
-    s.controller_overrides.push(("tau_min".into(), "0.5".into()));
+    s.controller_overrides
+        .push(("tau_min".into(), "0.5".into()));
     s.controller_overrides.push(("tau_max".into(), "1".into()));
     let e = err_text(&s);
     assert!(e.contains("tau_min") && e.contains("excludes zero"), "{e}");
@@ -75,7 +76,8 @@ fn only_parameters_can_be_set() {
     let e = err_text(&s);
     assert!(e.contains("`q` is not a parameter"), "{e}");
     let Some(mut s) = spec() else { return };
-    s.plant_overrides.push(("required_friction".into(), "0".into()));
+    s.plant_overrides
+        .push(("required_friction".into(), "0".into()));
     let e = err_text(&s);
     assert!(e.contains("not a parameter (an output)"), "{e}");
 }

@@ -372,6 +372,7 @@ fn cmd_host(a: &Args) -> Result<ExitCode, String> {
     let c = session.counters();
     let kind = match reason {
         StopReason::FeedbackTimeout { .. } => "feedback_timeout",
+        StopReason::FeedbackTooFast { .. } => "feedback_too_fast",
         StopReason::BusError(_) => "bus_error",
         StopReason::StatusFault(_) => "status_fault",
         StopReason::ConfigSeen => "config_seen",
