@@ -27,8 +27,13 @@ fn arrays_with_the_wrong_length_or_type_are_refused() {
         "direction = [0.0, -1.0]",
         "direction = [0.0, \"x\", -1.0]",
     ] {
-        let e = ScenarioFile::parse(&with(&dir, bad), "t").unwrap_err().to_string();
-        assert!(e.contains("direction") || e.contains("expected exactly 3"), "{bad}: {e}");
+        let e = ScenarioFile::parse(&with(&dir, bad), "t")
+            .unwrap_err()
+            .to_string();
+        assert!(
+            e.contains("direction") || e.contains("expected exactly 3"),
+            "{bad}: {e}"
+        );
     }
     let e = ScenarioFile::parse(&with(&dir, "direction = [0.0, 0.0, -1.0, 0.0]"), "t")
         .unwrap_err()
@@ -37,7 +42,11 @@ fn arrays_with_the_wrong_length_or_type_are_refused() {
     // the sensors' bias, with a string after three numbers
     let text = format!("{PAPER_SIM}\n");
     let text = if text.contains("[sensors]") {
-        text.replacen("[sensors]", "[sensors]\ntactile_bias_m = [0.0, 0.0, 0.0, \"x\"]", 1)
+        text.replacen(
+            "[sensors]",
+            "[sensors]\ntactile_bias_m = [0.0, 0.0, 0.0, \"x\"]",
+            1,
+        )
     } else {
         format!("{text}\n[sensors]\ntactile_bias_m = [0.0, 0.0, 0.0, \"x\"]\n")
     };
