@@ -46,6 +46,21 @@ enum Command {
     /// (docs/hil.md).
     #[command(long_about = grasp_runner::hil_cli::HIL_LONG_ABOUT)]
     Hil(grasp_runner::hil_cli::HilArgs),
+    /// A replay page (self-contained HTML) of a recorded run.
+    #[command(long_about = grasp_runner::replay::USAGE)]
+    Replay(ReplayArgs),
+}
+
+/// `replay`'s own options, passed through to its parser (see --help).
+#[derive(Debug, Args)]
+struct ReplayArgs {
+    /// The recording CSV and the replay options
+    #[arg(
+        trailing_var_arg = true,
+        allow_hyphen_values = true,
+        value_name = "ARGS"
+    )]
+    args: Vec<String>,
 }
 
 /// `NAME=VALUE`.
@@ -217,6 +232,7 @@ fn real_main(cli: Cli) -> Result<ExitCode> {
         Command::Paper(a) => cmd_paper(a).map(|()| ExitCode::SUCCESS),
         Command::Run(a) => cmd_run(a).map(|()| ExitCode::SUCCESS),
         Command::Hil(a) => grasp_runner::hil_cli::cmd_hil(a).map(ExitCode::from),
+        Command::Replay(a) => grasp_runner::replay::cmd_replay(&a.args).map(|()| ExitCode::SUCCESS),
     }
 }
 
