@@ -577,7 +577,11 @@ pub fn status_histogram(rec: &Recording) -> Vec<(i64, usize)> {
 /// A run in which the controller did not produce the law's output (status 0–2) at
 /// most ticks is not a good run: an error carrying the status histogram.
 pub fn check_rejections(rec: &Recording) -> Result<()> {
-    let h = status_histogram(rec);
+    check_histogram(&status_histogram(rec))
+}
+
+/// [`check_rejections`] on a histogram already counted (status code, ticks).
+pub fn check_histogram(h: &[(i64, usize)]) -> Result<()> {
     let total: usize = h.iter().map(|(_, n)| n).sum();
     let bad: usize = h
         .iter()
