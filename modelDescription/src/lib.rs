@@ -10,9 +10,14 @@
 //! know is an error, and so is a malformed value (a number that does not parse, an
 //! enumeration literal outside the schema's list).
 //!
+//! The FMI 2.0 schema (scalar variables, index-based ModelStructure) is in
+//! [`fmi2`], with its own strict [`fmi2::parse`] and [`fmi2::render`].
+//!
 //! Only the parts of the schema this project uses are modelled; `Annotations`,
 //! `Alias`, `Terminals` and the like are not, and reading them is an error (strict by
 //! design: nothing is silently dropped).
+
+pub mod fmi2;
 
 use std::fmt;
 use std::str::FromStr;

@@ -17,6 +17,8 @@ pub struct Fmu {
     pub model_identifier: &'static str,
     pub model_description: fn() -> Result<String, String>,
     pub documentation: Option<fn() -> Result<String, String>>,
+    /// FMI 2.0 build: packaged as `fmi2/<id>.fmu` with `binaries/linux64/`.
+    pub fmi2: bool,
 }
 
 /// Accepts both `String` and `Result<String, E>` from the FMU crates.
@@ -67,6 +69,7 @@ macro_rules! fmu {
                 })
             },
             documentation: None,
+            fmi2: false,
         }
     };
     ($package:literal, $krate:path, documentation) => {
@@ -90,6 +93,18 @@ pub const FMUS: &[Fmu] = &[
         documentation
     ),
     fmu!("hand-object-plant-fmu", HandObjectPlant, documentation),
+    Fmu {
+        fmi2: true,
+        ..fmu!(
+            "blind-grasp-controller-fmi2",
+            BlindGraspController_fmi2,
+            documentation
+        )
+    },
+    Fmu {
+        fmi2: true,
+        ..fmu!("hand-object-plant-fmi2", HandObjectPlant_fmi2, documentation)
+    },
 ];
 
 #[cfg(test)]
@@ -98,7 +113,7 @@ mod tests {
 
     #[test]
     fn list_is_consistent() {
-        let mut ids: Vec<&str> = FMUS.iter().map(|f| f.model_identifier).collect();
+        let mut ids: Vec<(bool, &str)> = FMUS.iter().map(|f| (f.fmi2, f.model_identifier)).collect();
         let mut packages: Vec<&str> = FMUS.iter().map(|f| f.package).collect();
         ids.sort_unstable();
         ids.dedup();

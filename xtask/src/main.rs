@@ -1,12 +1,15 @@
 //! `cargo xtask <task>`: build tasks of the workspace.
 //!
 //! - `cargo xtask fmu [--check-reproducible]`: release-builds every FMU crate
-//!   listed in `fmus.rs` and writes `<target dir>/fmu/<modelIdentifier>.fmu`.
+//!   listed in `fmus.rs` and writes `<target dir>/fmu/<modelIdentifier>.fmu`
+//!   (FMI 3.0), `<target dir>/fmu/fmi2/<modelIdentifier>.fmu` (FMI 2.0) and the
+//!   SSP 1.0 package `<target dir>/fmu/BlindGraspPaper.ssp` (`ssp.rs`).
 
 mod docs;
 mod fmus;
 mod fmuzip;
 mod package;
+mod ssp;
 
 use std::process::ExitCode;
 
@@ -18,7 +21,9 @@ usage: cargo xtask <task>
 
 tasks:
   fmu [--check-reproducible]   release-build the FMU crates and write
-                               <target dir>/fmu/<modelIdentifier>.fmu
+                               <target dir>/fmu/<modelIdentifier>.fmu,
+                               <target dir>/fmu/fmi2/<modelIdentifier>.fmu
+                               and <target dir>/fmu/BlindGraspPaper.ssp
                                --check-reproducible: then zip again, clean-
                                rebuild the FMU crates, package again and fail
                                unless every .so and .fmu is byte-identical

@@ -16,6 +16,11 @@ use crate::fmuzip::{Entries, write_zip};
 
 /// FMI 3.0 platform tuple of the binaries this task packages.
 pub const PLATFORM: &str = "x86_64-linux";
+/// FMI 2.0 platform folder of the same binaries.
+pub const PLATFORM_FMI2: &str = "linux64";
+
+/// `documentation/licenses/LICENSE.txt` of every FMU (the workspace licence).
+pub const LICENSE_TXT: &str = include_str!("../../LICENSE.txt");
 
 #[derive(Debug, Default, Clone, Copy)]
 pub struct Options {
@@ -148,8 +153,10 @@ pub fn entries(fmu: &Fmu, so: &[u8]) -> Result<Entries> {
     };
     let mut e = Entries::new();
     e.add("modelDescription.xml", xml)?;
-    e.add(format!("binaries/{PLATFORM}/{id}.so"), so)?;
+    let platform = if fmu.fmi2 { PLATFORM_FMI2 } else { PLATFORM };
+    e.add(format!("binaries/{platform}/{id}.so"), so)?;
     e.add("documentation/index.html", html)?;
+    e.add("documentation/licenses/LICENSE.txt", LICENSE_TXT)?;
     Ok(e)
 }
 
@@ -168,7 +175,8 @@ pub fn run(fmus: &[Fmu], opts: Options) -> Result<Vec<PathBuf>> {
     let sos = build(&root, &packages)?;
 
     let out_dir = meta.target_directory.join("fmu");
-    fs::create_dir_all(&out_dir).map_err(|e| format!("{}: {e}", out_dir.display()))?;
+    let out_dir2 = out_dir.join("fmi2");
+    fs::create_dir_all(&out_dir2).map_err(|e| format!("{}: {e}", out_dir2.display()))?;
     let mut written = Vec::new();
     for (fmu, manifest) in fmus.iter().zip(&manifests) {
         let so_path = sos.get(manifest).ok_or_else(|| {
@@ -179,7 +187,8 @@ pub fn run(fmus: &[Fmu], opts: Options) -> Result<Vec<PathBuf>> {
         })?;
         let so = fs::read(so_path).map_err(|e| format!("{}: {e}", so_path.display()))?;
         let bytes = write_zip(&entries(fmu, &so)?)?;
-        let path = out_dir.join(format!("{}.fmu", fmu.model_identifier));
+        let dir = if fmu.fmi2 { &out_dir2 } else { &out_dir };
+        let path = dir.join(format!("{}.fmu", fmu.model_identifier));
         write_atomically(&path, &bytes)?;
         if opts.check_reproducible {
             // Same inputs rendered and zipped again, and the file read back.
@@ -193,6 +202,9 @@ pub fn run(fmus: &[Fmu], opts: Options) -> Result<Vec<PathBuf>> {
     }
     let paths: Vec<PathBuf> = written.iter().map(|w| w.2.clone()).collect();
     remove_stale(&out_dir, &paths)?;
+    remove_stale(&out_dir2, &paths)?;
+    let ssp = crate::ssp::write(&out_dir, &out_dir2)?;
+    println!("{}", ssp.display());
 
     if opts.check_reproducible {
         eprintln!("xtask: --check-reproducible: clean rebuild of the FMU crates");

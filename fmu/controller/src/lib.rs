@@ -932,6 +932,7 @@ impl FmuModel for BlindGraspController {
                 .description("Task set-point r = (p_a [m], gamma_a [rad]) in P; used when hold_initial_pose is false"),
             Variable::float64("tau", TAU)
                 .output()
+                .depends_on(&[Q, N_G, P_FC, CONTACT_VALID, REFERENCE])
                 .discrete()
                 .clocked_by(&[JOINTS_CLOCK])
                 .dims(&[M])
@@ -939,36 +940,43 @@ impl FmuModel for BlindGraspController {
                 .description("Joint torques of this control tick"),
             Variable::float64("tau_hold", TAU_HOLD)
                 .output()
+                .depends_on(&[Q, N_G, P_FC, CONTACT_VALID, REFERENCE])
                 .discrete()
                 .dims(&[M])
                 .unit("N.m")
                 .description("Zero-order hold of tau (the last tick's), readable in Step Mode"),
             Variable::float64("task_state", TASK_STATE)
                 .output()
+                .depends_on(&[Q, N_G, P_FC, CONTACT_VALID, REFERENCE])
                 .discrete()
                 .dims(&[6])
                 .description("Task state x = (p_a [m], gamma_a [rad]) of the last tick"),
             Variable::float64("task_error", TASK_ERROR)
                 .output()
+                .depends_on(&[Q, N_G, P_FC, CONTACT_VALID, REFERENCE])
                 .discrete()
                 .dims(&[6])
                 .description("Task error e = x - r of the last tick [m, rad]"),
             Variable::float64("planned_contact_forces", PLANNED_CONTACT_FORCES)
                 .output()
+                .depends_on(&[Q, N_G, P_FC, CONTACT_VALID, REFERENCE])
                 .discrete()
                 .dims(&[3 * N])
                 .unit("N")
                 .description("Planned contact forces z in the contact frames (f_x, f_y, f_n per contact) of the last tick; 0 on a safe output"),
             Variable::int32("solver_status", SOLVER_STATUS)
                 .output()
+                .depends_on(&[Q, N_G, P_FC, CONTACT_VALID, REFERENCE])
                 .discrete()
                 .description("Status of the last tick: -1 no tick, 0 solved, 1-2 relaxed fallback, 10-13 QP unsolvable, 20-29 input rejected, 30 non-finite law output (see the documentation)"),
             Variable::uint64("tick_count", TICK_COUNT)
                 .output()
+                .depends_on(&[Q, N_G, P_FC, CONTACT_VALID, REFERENCE])
                 .discrete()
                 .description("Number of control ticks (including the current one while joints_clock is active)"),
             Variable::float64("contact_sample_age", CONTACT_SAMPLE_AGE)
                 .output()
+                .depends_on(&[Q, N_G, P_FC, CONTACT_VALID, REFERENCE])
                 .discrete()
                 .unit("s")
                 .description("Time from the latched tactile sample to the last control tick; -1 = no sample yet"),
@@ -1267,3 +1275,4 @@ fn documentation() -> String {
 }
 
 fmi_layer::export_fmu!(BlindGraspController, "BlindGraspController");
+fmi_layer::impl_fmi2!(BlindGraspController);

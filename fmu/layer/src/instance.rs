@@ -188,7 +188,7 @@ impl<M: Exported> Instance<M> {
         }
     }
 
-    fn evaluate_if_dirty(&mut self, func: &str) -> Res {
+    pub(crate) fn evaluate_if_dirty(&mut self, func: &str) -> Res {
         if self.dirty
             && matches!(
                 self.mode,

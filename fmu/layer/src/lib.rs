@@ -29,6 +29,7 @@
 pub mod abi;
 pub mod codec;
 pub mod ffi;
+pub mod fmi2;
 pub mod instance;
 pub mod logger;
 pub mod snapshot;

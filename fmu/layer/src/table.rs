@@ -193,6 +193,10 @@ pub struct Variable {
     /// rejecting the `fmi3SetFloat64` call. For inputs whose non-finite values the
     /// model handles itself (a sensor fault gives a status and a safe output).
     pub accepts_non_finite: bool,
+    /// Outputs: the value references of the inputs this output depends on
+    /// directly (ModelStructure `dependencies`, spec 2.4.8); `Some(vec![])` = no
+    /// direct feedthrough; `None` = depends on every input (no attribute).
+    pub dependencies: Option<Vec<u32>>,
 }
 
 impl Variable {
@@ -223,6 +227,7 @@ impl Variable {
             start: None,
             previous: None,
             accepts_non_finite: false,
+            dependencies: None,
         }
     }
     /// A Float64 variable.
@@ -346,6 +351,12 @@ impl Variable {
     /// [`Variable::accepts_non_finite`]); by default they are rejected.
     pub fn accept_non_finite(mut self) -> Self {
         self.accepts_non_finite = true;
+        self
+    }
+    /// The inputs an output depends on directly (`dependencies` in
+    /// ModelStructure, spec 2.4.8); `&[]` declares no direct feedthrough.
+    pub fn depends_on(mut self, inputs: &[u32]) -> Self {
+        self.dependencies = Some(inputs.to_vec());
         self
     }
     /// `previous` value reference (a clocked state, spec 2.4.8 ClockedState).
@@ -664,7 +675,10 @@ impl ModelInfo {
         for v in &self.variables {
             let vr = v.value_reference;
             if v.causality == Causality::Output {
-                ms.outputs.push(md::Unknown::new(vr));
+                ms.outputs.push(md::Unknown {
+                    dependencies: v.dependencies.clone().map(md::List),
+                    ..md::Unknown::new(vr)
+                });
             }
             if v.previous.is_some() {
                 ms.clocked_states.push(md::Unknown::new(vr));
@@ -686,7 +700,7 @@ impl ModelInfo {
 }
 
 /// FNV-1a over the bytes with two offsets, printed as a GUID-like token.
-fn token_of(xml: &str) -> String {
+pub(crate) fn token_of(xml: &str) -> String {
     fn fnv(bytes: &[u8], offset: u64) -> u64 {
         let mut h = offset;
         for &b in bytes {
@@ -777,6 +791,21 @@ fn validate(d: &FmuDescription, vars: &[Variable]) -> Result<(), TableError> {
             });
         }
         legal_combination(v)?;
+        if let Some(deps) = &v.dependencies {
+            if v.causality != Causality::Output {
+                return Err(invalid(v, "only outputs declare dependencies"));
+            }
+            if let Some(d) = deps.iter().find(|d| {
+                !by_vr
+                    .get(d)
+                    .is_some_and(|x| x.causality == Causality::Input && x.clock_spec().is_none())
+            }) {
+                return Err(invalid(
+                    v,
+                    format!("dependencies refer to {d}, which is not an input variable"),
+                ));
+            }
+        }
         if let Some(u) = &v.unit {
             if !units.contains(u.as_str()) {
                 return Err(invalid(v, format!("unit {u:?} is not in UnitDefinitions")));

@@ -502,51 +502,61 @@ impl FmuModel for HandObjectPlant {
                 .description("Joint torques u of (2), held over the communication step"),
             Variable::float64("q", Q)
                 .output()
+                .depends_on(&[])
                 .dims(&[M])
                 .unit("rad")
                 .description("Joint angles"),
             Variable::float64("qd", QD)
                 .output()
+                .depends_on(&[])
                 .dims(&[M])
                 .unit("rad/s")
                 .description("Joint velocities"),
             Variable::float64("p_fc", P_FC)
                 .output()
+                .depends_on(&[])
                 .dims(&[3 * N])
                 .unit("m")
                 .description("Contact points in the fingertip base frames F_i (x, y, z per contact; tactile sensor)"),
             Variable::boolean("contact_valid", CONTACT_VALID)
                 .output()
+                .depends_on(&[])
                 .discrete()
                 .dims(&[N])
                 .description("Contact i touches and lies on the fingertip hemisphere (tactile sensor)"),
             Variable::float64("n_g", N_G)
                 .output()
+                .depends_on(&[])
                 .dims(&[3])
                 .unit("1")
                 .description("Unit gravity direction in the palm frame P"),
             Variable::float64("object_position", OBJECT_POSITION)
                 .output()
+                .depends_on(&[])
                 .dims(&[3])
                 .unit("m")
                 .description("Object centre of mass in P"),
             Variable::float64("object_orientation", OBJECT_ORIENTATION)
                 .output()
+                .depends_on(&[])
                 .dims(&[4])
                 .unit("1")
                 .description("Object orientation R_PO as a unit quaternion (w, x, y, z)"),
             Variable::float64("contact_force", CONTACT_FORCE)
                 .output()
+                .depends_on(&[])
                 .dims(&[3 * N])
                 .unit("N")
                 .description("Force of finger i on the object in its contact frame (f_x, f_y, f_n per contact)"),
             Variable::float64("required_friction", REQUIRED_FRICTION)
                 .output()
+                .depends_on(&[])
                 .dims(&[N])
                 .unit("1")
                 .description("Required friction beta = |f_t| / f_n per contact (0 without contact; +inf if f_n = 0 < |f_t|)"),
             Variable::boolean("slipping", SLIPPING)
                 .output()
+                .depends_on(&[])
                 .discrete()
                 .dims(&[N])
                 .description("Contact i slipped in the last substep (Coulomb cap active)"),
@@ -670,3 +680,4 @@ fn documentation() -> String {
 }
 
 fmi_layer::export_fmu!(HandObjectPlant, "HandObjectPlant");
+fmi_layer::impl_fmi2!(HandObjectPlant);

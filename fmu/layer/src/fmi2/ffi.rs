@@ -1,0 +1,1628 @@
+//! The generic bodies of the exported `fmi2*` functions and the FMI 2.0
+//! instance (see the [module docs](super)).
+//!
+//! # Safety
+//! All functions are `unsafe`: the caller (the importer) passes C pointers that
+//! must be valid for the lengths it states, as the FMI standard requires. NULL
+//! arrays with a non-zero length, NULL instances and instances of another FMU
+//! are detected and answered with `fmi2Error`.
+
+use std::any::Any;
+use std::ffi::{CStr, CString, c_char, c_void};
+use std::panic::{AssertUnwindSafe, catch_unwind};
+use std::path::PathBuf;
+
+use super::Exported2;
+use super::abi::*;
+use super::table::{Info2, Kind, Scalar2};
+use crate::abi::{fmi3Error, fmi3Fatal, fmi3InstanceEnvironment, fmi3OK, fmi3Status, fmi3String};
+use crate::codec::{Reader, Writer};
+use crate::instance::{Instance, Mode, Scalar, time_tolerance};
+use crate::logger::Logger;
+use crate::snapshot::Snapshot;
+use crate::table::VarType;
+use crate::values::{Slot, Values};
+use crate::InstantiateContext;
+use model_description::{Causality, Initial, Variability};
+
+const MAGIC2: u64 = 0x464d_4932_4c41_5952; // "FMI2LAYR"
+const STATE_MAGIC: &[u8; 8] = b"FMI2STv1";
+
+/// The states of an FMI 2.0 Co-Simulation slave (spec 4.2.4).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum State {
+    Instantiated,
+    InitializationMode,
+    /// slaveInitialized / stepComplete.
+    StepComplete,
+    Terminated,
+    Error,
+    Fatal,
+}
+
+impl State {
+    fn to_u8(self) -> u8 {
+        self as u8
+    }
+    fn from_u8(x: u8) -> Option<State> {
+        use State::*;
+        [
+            Instantiated,
+            InitializationMode,
+            StepComplete,
+            Terminated,
+            Error,
+            Fatal,
+        ]
+        .get(x as usize)
+        .copied()
+    }
+}
+
+/// The importer's logger and the data it needs; the inner FMI 3 logger calls
+/// [`trampoline`] with a pointer to this as its environment.
+#[derive(Debug)]
+struct LogEnv {
+    logger: fmi2CallbackLogger,
+    env: fmi2ComponentEnvironment,
+    name: CString,
+}
+
+unsafe extern "C" fn trampoline(
+    env: fmi3InstanceEnvironment,
+    status: fmi3Status,
+    category: fmi3String,
+    message: fmi3String,
+) {
+    if env.is_null() {
+        return;
+    }
+    // SAFETY: env is the LogEnv box owned by the live FMI 2 instance (or the
+    // stack value of fmi2Instantiate) that created this logger.
+    let e = unsafe { &*env.cast::<LogEnv>() };
+    if let Some(cb) = e.logger {
+        #[allow(clippy::cast_possible_wrap)]
+        let st = status as fmi2Status;
+        // SAFETY: the importer's C-variadic logger; the message goes through "%s",
+        // so a '%' in it is never read as a format directive.
+        unsafe {
+            cb(
+                e.env,
+                e.name.as_ptr(),
+                st,
+                category,
+                c"%s".as_ptr(),
+                message,
+            );
+        }
+    }
+}
+
+/// A periodic input clock, sampled inside `fmi2DoStep`.
+#[derive(Debug, Clone)]
+struct Periodic {
+    vr: u32,
+    t0: f64,
+    period: f64,
+    /// Index of the next tick.
+    next: u64,
+}
+
+impl Periodic {
+    #[allow(clippy::cast_precision_loss)]
+    fn tick(&self) -> f64 {
+        self.t0 + self.next as f64 * self.period
+    }
+}
+
+/// One FMI 2.0 instance. `#[repr(C)]` so the magic is the first field.
+#[repr(C)]
+pub struct Instance2<M: Exported2> {
+    magic: u64,
+    info2: &'static Info2,
+    state: State,
+    inner: Instance<M>,
+    log_env: Box<LogEnv>,
+    tolerance: Option<f64>,
+    start_time: f64,
+    stop_time: Option<f64>,
+    experiment_set: bool,
+    periodic: Vec<Periodic>,
+    triggered: Vec<u32>,
+    terminated_by_model: bool,
+    states: Vec<*mut Saved>,
+}
+
+impl<M: Exported2> std::fmt::Debug for Instance2<M> {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("Instance2")
+            .field("state", &self.state)
+            .field("inner", &self.inner)
+            .finish_non_exhaustive()
+    }
+}
+
+/// A saved FMU state: the FMI 3 snapshot plus the FMI 2 front end's own state.
+#[derive(Debug, Clone)]
+pub struct Saved {
+    state: State,
+    next_ticks: Vec<u64>,
+    start_time: f64,
+    inner: Snapshot,
+}
+
+type Res<T = ()> = Result<T, fmi2Status>;
+
+fn panic_message(p: &(dyn Any + Send)) -> String {
+    if let Some(s) = p.downcast_ref::<&str>() {
+        (*s).to_string()
+    } else if let Some(s) = p.downcast_ref::<String>() {
+        s.clone()
+    } else {
+        "unknown panic payload".into()
+    }
+}
+
+impl<M: Exported2> Instance2<M> {
+    fn logger(&self) -> &Logger {
+        &self.inner.logger
+    }
+
+    /// Logs an error of `func` and returns `fmi2Error`.
+    fn fail(&self, func: &str, msg: impl std::fmt::Display) -> fmi2Status {
+        self.logger().error(&format!("{func}: {msg}"));
+        fmi2Error
+    }
+
+    fn require(&self, func: &str, allowed: &[State]) -> Res {
+        if allowed.contains(&self.state) {
+            return Ok(());
+        }
+        if self.state == State::Fatal {
+            self.logger().log(
+                fmi3Fatal,
+                "logStatusFatal",
+                &format!("{func}: the instance is in the fatal state; only fmi2FreeInstance is allowed"),
+            );
+            return Err(fmi2Fatal);
+        }
+        Err(self.fail(
+            func,
+            format!("not allowed in state {:?} (allowed in {allowed:?})", self.state),
+        ))
+    }
+
+    /// Maps an error of the inner FMI 3 instance (already logged) onto the FMI 2
+    /// state.
+    fn inner_failed(&mut self, s: fmi3Status) -> fmi2Status {
+        match self.inner.mode {
+            Mode::Fatal => self.state = State::Fatal,
+            Mode::Error => self.state = State::Error,
+            _ => {}
+        }
+        #[allow(clippy::cast_possible_wrap)]
+        let s2 = s as fmi2Status;
+        s2.max(fmi2Error)
+    }
+
+    fn lookup(&self, func: &str, vr: u32, kind: Kind) -> Res<&'static Scalar2> {
+        let info2: &'static Info2 = self.info2;
+        let Some(s) = info2.scalar(vr) else {
+            return Err(self.fail(func, format!("unknown value reference {vr}")));
+        };
+        let ok = s.kind == kind || (kind == Kind::Integer && s.kind == Kind::Enumeration);
+        if !ok {
+            return Err(self.fail(
+                func,
+                format!("value reference {vr} ({:?}) is {}, not {}", s.name, s.kind.name(), kind.name()),
+            ));
+        }
+        Ok(s)
+    }
+
+    const GET_STATES: &'static [State] = &[
+        State::InitializationMode,
+        State::StepComplete,
+        State::Terminated,
+        State::Error,
+    ];
+    const SET_STATES: &'static [State] = &[
+        State::Instantiated,
+        State::InitializationMode,
+        State::StepComplete,
+    ];
+
+    /// The FMI 2.0 rules for setting a variable (spec 2.2.7, table of allowed
+    /// calls in 4.2.4).
+    fn check_settable(&self, func: &str, s: &Scalar2) -> Res {
+        let v = &self.info2.info.variables[s.var];
+        let deny = |why: &str| Err(self.fail(func, format!("cannot set {:?}: {why}", s.name)));
+        if v.variability == Variability::Constant {
+            return deny("it is constant");
+        }
+        let exact_or_approx = matches!(v.effective_initial(), Some(Initial::Exact | Initial::Approx));
+        match self.state {
+            State::Instantiated if exact_or_approx => Ok(()),
+            State::InitializationMode if exact_or_approx || v.causality == Causality::Input => Ok(()),
+            State::StepComplete => match (v.causality, v.variability) {
+                (Causality::Input, _) => Ok(()),
+                (Causality::Parameter, Variability::Tunable) => Ok(()),
+                (Causality::Parameter, _) => {
+                    deny("fixed parameters can only be set before fmi2ExitInitializationMode")
+                }
+                _ => deny("only inputs and tunable parameters can be set after initialization"),
+            },
+            _ => deny(&format!(
+                "causality {:?}, initial {:?}: not settable in state {:?}",
+                v.causality,
+                v.effective_initial(),
+                self.state
+            )),
+        }
+    }
+
+    fn evaluate(&mut self, func: &str) -> Res {
+        if matches!(self.state, State::InitializationMode | State::StepComplete) {
+            self.inner
+                .evaluate_if_dirty(func)
+                .map_err(|s| self.inner_failed(s))?;
+        }
+        Ok(())
+    }
+
+    fn get_real(&mut self, vrs: &[u32], out: &mut [f64]) -> Res {
+        const F: &str = "fmi2GetReal";
+        self.require(F, Self::GET_STATES)?;
+        let mut sc = Vec::with_capacity(vrs.len());
+        for &vr in vrs {
+            sc.push(self.lookup(F, vr, Kind::Real)?);
+        }
+        self.evaluate(F)?;
+        for (k, s) in sc.iter().enumerate() {
+            match &self.inner.values.slots[s.var] {
+                Slot::Float64(x) => out[k] = x[s.element],
+                _ => return Err(self.fail(F, format!("{:?}: storage is not Float64", s.name))),
+            }
+        }
+        Ok(())
+    }
+
+    fn get_integer(&mut self, vrs: &[u32], out: &mut [i32]) -> Res {
+        const F: &str = "fmi2GetInteger";
+        self.require(F, Self::GET_STATES)?;
+        let mut sc = Vec::with_capacity(vrs.len());
+        for &vr in vrs {
+            sc.push(self.lookup(F, vr, Kind::Integer)?);
+        }
+        self.evaluate(F)?;
+        for (k, s) in sc.iter().enumerate() {
+            out[k] = match &self.inner.values.slots[s.var] {
+                Slot::Int32(x) => x[s.element],
+                Slot::Int64(x) => {
+                    let y = x[s.element];
+                    i32::try_from(y).unwrap_or(if y < 0 { i32::MIN } else { i32::MAX })
+                }
+                Slot::UInt64(x) => i32::try_from(x[s.element]).unwrap_or(i32::MAX),
+                _ => return Err(self.fail(F, format!("{:?}: storage is not an integer", s.name))),
+            };
+        }
+        Ok(())
+    }
+
+    fn get_boolean(&mut self, vrs: &[u32], out: &mut [fmi2Boolean]) -> Res {
+        const F: &str = "fmi2GetBoolean";
+        self.require(F, Self::GET_STATES)?;
+        let mut sc = Vec::with_capacity(vrs.len());
+        for &vr in vrs {
+            sc.push(self.lookup(F, vr, Kind::Boolean)?);
+        }
+        self.evaluate(F)?;
+        for (k, s) in sc.iter().enumerate() {
+            match &self.inner.values.slots[s.var] {
+                Slot::Boolean(x) => out[k] = if x[s.element] { fmi2True } else { fmi2False },
+                _ => return Err(self.fail(F, format!("{:?}: storage is not Boolean", s.name))),
+            }
+        }
+        Ok(())
+    }
+
+    fn get_string(&mut self, vrs: &[u32], out: &mut [fmi2String]) -> Res {
+        const F: &str = "fmi2GetString";
+        self.require(F, Self::GET_STATES)?;
+        let mut sc = Vec::with_capacity(vrs.len());
+        for &vr in vrs {
+            sc.push(self.lookup(F, vr, Kind::String)?);
+        }
+        self.evaluate(F)?;
+        for (k, s) in sc.iter().enumerate() {
+            match &self.inner.values.slots[s.var] {
+                Slot::String(x) => out[k] = x[s.element].as_ptr(),
+                _ => return Err(self.fail(F, format!("{:?}: storage is not String", s.name))),
+            }
+        }
+        Ok(())
+    }
+
+    /// Resolves and checks the scalars of a set call.
+    fn resolve_set(&self, func: &str, vrs: &[u32], kind: Kind) -> Res<Vec<&'static Scalar2>> {
+        self.require(func, Self::SET_STATES)?;
+        let mut sc = Vec::with_capacity(vrs.len());
+        for &vr in vrs {
+            let s = self.lookup(func, vr, kind)?;
+            self.check_settable(func, s)?;
+            sc.push(s);
+        }
+        Ok(sc)
+    }
+
+    fn set_real(&mut self, vrs: &[u32], vals: &[f64]) -> Res {
+        const F: &str = "fmi2SetReal";
+        let sc = self.resolve_set(F, vrs, Kind::Real)?;
+        for (s, x) in sc.iter().zip(vals) {
+            let v = &self.info2.info.variables[s.var];
+            if let Err(why) = x.check(v, self.info2.info) {
+                return Err(self.fail(F, format!("{:?}: {why}", s.name)));
+            }
+        }
+        for (s, x) in sc.iter().zip(vals) {
+            if let Slot::Float64(d) = &mut self.inner.values.slots[s.var] {
+                d[s.element] = *x;
+            }
+        }
+        self.inner.dirty = true;
+        Ok(())
+    }
+
+    fn set_integer(&mut self, vrs: &[u32], vals: &[i32]) -> Res {
+        const F: &str = "fmi2SetInteger";
+        let sc = self.resolve_set(F, vrs, Kind::Integer)?;
+        let info = self.info2.info;
+        for (s, x) in sc.iter().zip(vals) {
+            let v = &info.variables[s.var];
+            let r = match &self.inner.values.slots[s.var] {
+                Slot::Int32(_) => x.check(v, info),
+                Slot::Int64(_) => i64::from(*x).check(v, info),
+                Slot::UInt64(_) => match u64::try_from(*x) {
+                    Ok(u) => u.check(v, info),
+                    Err(_) => Err(format!("{x} is negative for an unsigned variable")),
+                },
+                _ => Err("storage is not an integer".into()),
+            };
+            if let Err(why) = r {
+                return Err(self.fail(F, format!("{:?}: {why}", s.name)));
+            }
+        }
+        for (s, x) in sc.iter().zip(vals) {
+            match &mut self.inner.values.slots[s.var] {
+                Slot::Int32(d) => d[s.element] = *x,
+                Slot::Int64(d) => d[s.element] = i64::from(*x),
+                Slot::UInt64(d) => d[s.element] = u64::try_from(*x).unwrap_or(0),
+                _ => {}
+            }
+        }
+        self.inner.dirty = true;
+        Ok(())
+    }
+
+    fn set_boolean(&mut self, vrs: &[u32], vals: &[fmi2Boolean]) -> Res {
+        const F: &str = "fmi2SetBoolean";
+        let sc = self.resolve_set(F, vrs, Kind::Boolean)?;
+        for (s, x) in sc.iter().zip(vals) {
+            if *x != fmi2True && *x != fmi2False {
+                return Err(self.fail(F, format!("{:?}: {x} is not fmi2True or fmi2False", s.name)));
+            }
+        }
+        for (s, x) in sc.iter().zip(vals) {
+            if let Slot::Boolean(d) = &mut self.inner.values.slots[s.var] {
+                d[s.element] = *x == fmi2True;
+            }
+        }
+        self.inner.dirty = true;
+        Ok(())
+    }
+
+    fn set_string(&mut self, vrs: &[u32], vals: Vec<CString>) -> Res {
+        const F: &str = "fmi2SetString";
+        let sc = self.resolve_set(F, vrs, Kind::String)?;
+        for (s, x) in sc.iter().zip(vals) {
+            if let Slot::String(d) = &mut self.inner.values.slots[s.var] {
+                d[s.element] = x;
+            }
+        }
+        self.inner.dirty = true;
+        Ok(())
+    }
+
+    fn setup_experiment(&mut self, tol: Option<f64>, t0: f64, t1: Option<f64>) -> Res {
+        const F: &str = "fmi2SetupExperiment";
+        self.require(F, &[State::Instantiated])?;
+        if !t0.is_finite() {
+            return Err(self.fail(F, format!("startTime {t0} is not finite")));
+        }
+        if let Some(t) = tol
+            && !(t.is_finite() && t > 0.0)
+        {
+            return Err(self.fail(F, format!("tolerance {t} is not > 0")));
+        }
+        if let Some(t) = t1
+            && !(t.is_finite() && t >= t0)
+        {
+            return Err(self.fail(F, format!("stopTime {t} is before startTime {t0}")));
+        }
+        self.tolerance = tol;
+        self.start_time = t0;
+        self.stop_time = t1;
+        self.experiment_set = true;
+        Ok(())
+    }
+
+    fn enter_initialization_mode(&mut self) -> Res {
+        const F: &str = "fmi2EnterInitializationMode";
+        self.require(F, &[State::Instantiated])?;
+        if !self.experiment_set {
+            self.logger()
+                .event("fmi2EnterInitializationMode without fmi2SetupExperiment: start time 0");
+        }
+        self.inner
+            .enter_initialization_mode(self.tolerance, self.start_time, self.stop_time)
+            .map_err(|s| self.inner_failed(s))?;
+        self.state = State::InitializationMode;
+        Ok(())
+    }
+
+    fn exit_initialization_mode(&mut self) -> Res {
+        const F: &str = "fmi2ExitInitializationMode";
+        self.require(F, &[State::InitializationMode])?;
+        self.inner
+            .exit_initialization_mode()
+            .map_err(|s| self.inner_failed(s))?;
+        if self.inner.mode == Mode::EventMode {
+            self.inner
+                .enter_step_mode()
+                .map_err(|s| self.inner_failed(s))?;
+        }
+        // the sampling plan of the periodic input clocks
+        let info = self.info2.info;
+        let mut periodic = Vec::new();
+        let mut triggered = Vec::new();
+        for &i in &info.clock_indices {
+            let v = &info.variables[i];
+            let VarType::Clock(spec) = &v.ty else { continue };
+            if v.causality != Causality::Input {
+                continue;
+            }
+            if !spec.is_periodic() {
+                triggered.push(v.value_reference);
+                continue;
+            }
+            let period = match (spec.interval_decimal, spec.interval_parameter) {
+                (Some(x), _) => x,
+                (None, Some(p)) => self.inner.values.f64(p).unwrap_or(f64::NAN),
+                (None, None) => f64::NAN,
+            };
+            if !(period.is_finite() && period > 0.0) {
+                self.state = State::Error;
+                return Err(self.fail(F, format!("clock {:?}: interval {period} is not > 0", v.name)));
+            }
+            periodic.push(Periodic {
+                vr: v.value_reference,
+                t0: self.start_time + spec.shift_decimal,
+                period,
+                next: 0,
+            });
+        }
+        self.periodic = periodic;
+        self.triggered = triggered;
+        self.state = State::StepComplete;
+        self.logger().event(&format!(
+            "fmi2ExitInitializationMode: {} periodic clock(s) sampled inside fmi2DoStep",
+            self.periodic.len()
+        ));
+        Ok(())
+    }
+
+    /// One control tick at the inner instance's current time: Event Mode, the
+    /// due clocks (and the triggered input clocks), update, Step Mode.
+    fn tick(&mut self, due: &[u32]) -> Res {
+        const F: &str = "fmi2DoStep";
+        let mut vrs: Vec<u32> = due.to_vec();
+        vrs.extend_from_slice(&self.triggered);
+        let on = vec![true; vrs.len()];
+        let r = (|| {
+            self.inner.enter_event_mode()?;
+            self.inner.set_clock(F, &vrs, &on)?;
+            self.inner.update_discrete_states()?;
+            self.inner.enter_step_mode()
+        })();
+        r.map_err(|s| self.inner_failed(s))
+    }
+
+    fn inner_step_to(&mut self, t: f64) -> Res<bool> {
+        let now = self.inner.time;
+        if t - now <= time_tolerance(t) {
+            return Ok(false);
+        }
+        let (r, _) = self
+            .inner
+            .do_step(now, t - now)
+            .map_err(|s| self.inner_failed(s))?;
+        Ok(r.terminate_simulation)
+    }
+
+    fn do_step(&mut self, t: f64, h: f64) -> Res<fmi2Status> {
+        const F: &str = "fmi2DoStep";
+        self.require(F, &[State::StepComplete])?;
+        if !(t.is_finite() && h.is_finite() && h > 0.0) {
+            return Err(self.fail(
+                F,
+                format!("currentCommunicationPoint {t} and communicationStepSize {h} must be finite, step > 0"),
+            ));
+        }
+        if (t - self.inner.time).abs() > time_tolerance(self.inner.time) {
+            return Err(self.fail(
+                F,
+                format!(
+                    "currentCommunicationPoint {t} differs from the slave's time {}",
+                    self.inner.time
+                ),
+            ));
+        }
+        let t_end = t + h;
+        let mut terminate = false;
+        loop {
+            let next = self
+                .periodic
+                .iter()
+                .map(Periodic::tick)
+                .fold(f64::INFINITY, f64::min);
+            if !(next < t_end - time_tolerance(t_end)) {
+                break;
+            }
+            terminate |= self.inner_step_to(next)?;
+            let due: Vec<u32> = self
+                .periodic
+                .iter()
+                .filter(|p| (p.tick() - next).abs() <= time_tolerance(next))
+                .map(|p| p.vr)
+                .collect();
+            self.tick(&due)?;
+            for p in &mut self.periodic {
+                if (p.tick() - next).abs() <= time_tolerance(next) {
+                    p.next += 1;
+                }
+            }
+        }
+        terminate |= self.inner_step_to(t_end)?;
+        // the communication point exactly as the master counts it
+        self.inner.time = t_end;
+        self.inner.values.set_time(t_end);
+        if terminate {
+            self.terminated_by_model = true;
+            self.logger()
+                .warning("fmi2DoStep: the model requests the end of the simulation");
+            return Ok(fmi2Discard);
+        }
+        Ok(fmi2OK)
+    }
+
+    fn terminate(&mut self) -> Res {
+        const F: &str = "fmi2Terminate";
+        self.require(F, &[State::StepComplete, State::Error])?;
+        self.inner.terminate().map_err(|s| self.inner_failed(s))?;
+        self.state = State::Terminated;
+        Ok(())
+    }
+
+    fn reset(&mut self) -> Res {
+        const F: &str = "fmi2Reset";
+        self.require(
+            F,
+            &[
+                State::Instantiated,
+                State::InitializationMode,
+                State::StepComplete,
+                State::Terminated,
+                State::Error,
+            ],
+        )?;
+        self.inner.reset().map_err(|s| self.inner_failed(s))?;
+        self.state = State::Instantiated;
+        self.tolerance = None;
+        self.start_time = 0.0;
+        self.stop_time = None;
+        self.experiment_set = false;
+        self.periodic.clear();
+        self.triggered.clear();
+        self.terminated_by_model = false;
+        Ok(())
+    }
+
+    fn snapshot(&self) -> Saved {
+        let i = &self.inner;
+        let mut model = Vec::new();
+        if let Some(m) = &i.model {
+            crate::FmuModel::serialize_state(m, &mut model);
+        }
+        Saved {
+            state: self.state,
+            next_ticks: self.periodic.iter().map(|p| p.next).collect(),
+            start_time: self.start_time,
+            inner: Snapshot {
+                mode: i.mode,
+                time: i.time,
+                start_time: i.start_time,
+                stop_time: i.stop_time,
+                dirty: i.dirty,
+                slots: i.values.slots.clone(),
+                clocks: i.clocks.clone(),
+                model,
+            },
+        }
+    }
+
+    fn restore(&mut self, func: &str, s: &Saved) -> Res {
+        if s.next_ticks.len() != self.periodic.len() && s.state == State::StepComplete {
+            return Err(self.fail(
+                func,
+                "the state was saved before initialization ended; this instance has another sampling plan",
+            ));
+        }
+        let Some(m) = self.inner.model.as_mut() else {
+            self.state = State::Fatal;
+            return Err(self.fail(func, "no model (fatal state)"));
+        };
+        if let Err(e) = crate::FmuModel::deserialize_state(m, &s.inner.model) {
+            self.state = State::Error;
+            self.inner.mode = Mode::Error;
+            return Err(self.fail(func, format!("the model rejected the state: {e}")));
+        }
+        let i = &mut self.inner;
+        i.mode = s.inner.mode;
+        i.time = s.inner.time;
+        i.start_time = s.inner.start_time;
+        i.stop_time = s.inner.stop_time;
+        i.dirty = s.inner.dirty;
+        i.values.slots.clone_from(&s.inner.slots);
+        i.clocks.clone_from(&s.inner.clocks);
+        self.state = s.state;
+        self.start_time = s.start_time;
+        for (p, n) in self.periodic.iter_mut().zip(&s.next_ticks) {
+            p.next = *n;
+        }
+        Ok(())
+    }
+
+    fn registered(&self, p: fmi2FMUstate) -> Option<*mut Saved> {
+        let p = p.cast::<Saved>();
+        self.states.iter().copied().find(|s| std::ptr::eq(*s, p))
+    }
+
+    fn serialize(&self, s: &Saved) -> Vec<u8> {
+        let mut buf = Vec::with_capacity(512);
+        let mut w = Writer(&mut buf);
+        w.0.extend_from_slice(STATE_MAGIC);
+        w.u8(s.state.to_u8());
+        w.f64(s.start_time);
+        w.u64(s.next_ticks.len() as u64);
+        for n in &s.next_ticks {
+            w.u64(*n);
+        }
+        let inner = s.inner.serialize(self.info2.info);
+        w.bytes(&inner);
+        buf
+    }
+
+    fn deserialize(&self, bytes: &[u8]) -> Result<Saved, String> {
+        let mut r = Reader(bytes);
+        if r.take(8)? != STATE_MAGIC {
+            return Err("not a serialized FMI 2 FMU state of this layer".into());
+        }
+        let state = State::from_u8(r.u8()?).ok_or("bad state")?;
+        let start_time = r.f64()?;
+        let n = r.count()?;
+        let mut next_ticks = Vec::with_capacity(n.min(16));
+        for _ in 0..n {
+            next_ticks.push(r.u64()?);
+        }
+        let inner = Snapshot::deserialize(self.info2.info, r.bytes()?)?;
+        r.finish()?;
+        Ok(Saved {
+            state,
+            next_ticks,
+            start_time,
+            inner,
+        })
+    }
+}
+
+// ---------------------------------------------------------------------------
+// C-boundary helpers
+// ---------------------------------------------------------------------------
+
+/// The instance behind a handle, if it is one of this FMU type.
+///
+/// # Safety
+/// `p` must be null or a pointer returned by `fmi2Instantiate` of this FMU and
+/// not yet freed.
+unsafe fn check_instance<M: Exported2>(p: fmi2Component) -> Option<*mut Instance2<M>> {
+    if p.is_null() || !(p as usize).is_multiple_of(std::mem::align_of::<Instance2<M>>()) {
+        return None;
+    }
+    let info2 = M::info2().ok()?;
+    let i = p.cast::<Instance2<M>>();
+    // SAFETY: per the contract p points to a live Instance2<M>; magic and table
+    // pointer guard against handles of other FMUs.
+    unsafe {
+        if (*i).magic != MAGIC2 || !std::ptr::eq((*i).info2, info2) {
+            return None;
+        }
+    }
+    Some(i)
+}
+
+/// Runs `f` on the instance, catching panics.
+unsafe fn with_instance<M: Exported2>(
+    c: fmi2Component,
+    func: &'static str,
+    f: impl FnOnce(&mut Instance2<M>) -> fmi2Status,
+) -> fmi2Status {
+    // SAFETY: forwarded contract.
+    let Some(p) = (unsafe { check_instance::<M>(c) }) else {
+        return fmi2Error;
+    };
+    let r = catch_unwind(AssertUnwindSafe(|| {
+        // SAFETY: checked above; no concurrent calls on one instance (spec 2.1.5).
+        let inst = unsafe { &mut *p };
+        f(inst)
+    }));
+    match r {
+        Ok(s) => s,
+        Err(payload) => {
+            let msg = panic_message(payload.as_ref());
+            let _ = catch_unwind(AssertUnwindSafe(|| {
+                // SAFETY: as above; the panicking closure no longer borrows it.
+                let inst = unsafe { &mut *p };
+                inst.state = State::Error;
+                inst.inner.mode = Mode::Error;
+                inst.logger()
+                    .error(&format!("{func}: panic inside the FMU: {msg}"));
+            }));
+            fmi2Error
+        }
+    }
+}
+
+fn status(r: Res) -> fmi2Status {
+    match r {
+        Ok(()) => fmi2OK,
+        Err(s) => s,
+    }
+}
+
+/// # Safety
+/// `p` must be valid for `n` reads when non-null.
+unsafe fn input<'a, T>(p: *const T, n: usize, what: &str) -> Result<&'a [T], String> {
+    if n == 0 {
+        return Ok(&[]);
+    }
+    if p.is_null() {
+        return Err(format!("{what} is NULL but its length is {n}"));
+    }
+    if !(p as usize).is_multiple_of(std::mem::align_of::<T>()) {
+        return Err(format!("{what} is misaligned"));
+    }
+    if n > isize::MAX as usize / std::mem::size_of::<T>().max(1) {
+        return Err(format!("{what}: length {n} is too large"));
+    }
+    // SAFETY: non-null, aligned, valid for n elements per the contract.
+    Ok(unsafe { std::slice::from_raw_parts(p, n) })
+}
+
+/// # Safety
+/// `p` must be valid for `n` writes when non-null.
+unsafe fn output<'a, T>(p: *mut T, n: usize, what: &str) -> Result<&'a mut [T], String> {
+    if n == 0 {
+        return Ok(&mut []);
+    }
+    if p.is_null() {
+        return Err(format!("{what} is NULL but its length is {n}"));
+    }
+    if !(p as usize).is_multiple_of(std::mem::align_of::<T>()) {
+        return Err(format!("{what} is misaligned"));
+    }
+    if n > isize::MAX as usize / std::mem::size_of::<T>().max(1) {
+        return Err(format!("{what}: length {n} is too large"));
+    }
+    // SAFETY: non-null, aligned, valid for n elements per the contract.
+    Ok(unsafe { std::slice::from_raw_parts_mut(p, n) })
+}
+
+/// # Safety
+/// `p` null or NUL-terminated.
+unsafe fn c_str<'a>(p: *const c_char) -> Result<&'a str, String> {
+    if p.is_null() {
+        return Err("NULL".into());
+    }
+    // SAFETY: non-null and NUL-terminated per the contract.
+    unsafe { CStr::from_ptr(p) }
+        .to_str()
+        .map_err(|e| format!("not UTF-8: {e}"))
+}
+
+/// `file:` URI of `fmuResourceLocation` to a path (spec 2.1.5): `file:///p`,
+/// `file:/p`, `file://localhost/p`, percent-decoded.
+fn resource_path(uri: &str) -> Result<PathBuf, String> {
+    let rest = uri
+        .strip_prefix("file://localhost/")
+        .map(|r| format!("/{r}"))
+        .or_else(|| uri.strip_prefix("file:///").map(|r| format!("/{r}")))
+        .or_else(|| uri.strip_prefix("file:/").map(|r| format!("/{r}")))
+        .ok_or_else(|| format!("{uri:?} is not a file: URI"))?;
+    let bytes = rest.as_bytes();
+    let mut out = Vec::with_capacity(bytes.len());
+    let mut i = 0;
+    while i < bytes.len() {
+        if bytes[i] == b'%' && i + 2 < bytes.len() {
+            let h = std::str::from_utf8(&bytes[i + 1..i + 3]).map_err(|e| e.to_string())?;
+            out.push(u8::from_str_radix(h, 16).map_err(|_| format!("bad escape %{h} in {uri:?}"))?);
+            i += 3;
+        } else {
+            out.push(bytes[i]);
+            i += 1;
+        }
+    }
+    String::from_utf8(out)
+        .map(PathBuf::from)
+        .map_err(|e| format!("{uri:?}: {e}"))
+}
+
+// ---------------------------------------------------------------------------
+// The functions of fmi2Functions.h
+// ---------------------------------------------------------------------------
+
+/// `fmi2GetTypesPlatform`.
+pub fn get_types_platform() -> *const c_char {
+    fmi2TypesPlatform.as_ptr()
+}
+
+/// `fmi2GetVersion`.
+pub fn get_version() -> *const c_char {
+    fmi2Version.as_ptr()
+}
+
+/// Logs through the importer's callback without an instance.
+fn log_without_instance(functions: *const fmi2CallbackFunctions, name: &str, msg: &str) {
+    let _ = catch_unwind(AssertUnwindSafe(|| {
+        if functions.is_null() {
+            return;
+        }
+        // SAFETY: non-null; the importer passes a valid struct (spec 2.1.5).
+        let f = unsafe { *functions };
+        let env = LogEnv {
+            logger: f.logger,
+            env: f.componentEnvironment,
+            name: CString::new(name.replace('\0', "")).unwrap_or_default(),
+        };
+        static NONE: [String; 0] = [];
+        let env_ptr: *const LogEnv = &env;
+        Logger::new(Some(trampoline), env_ptr.cast_mut().cast::<c_void>(), &NONE, true)
+            .error(msg);
+    }));
+}
+
+/// `fmi2Instantiate` (spec 2.1.5): NULL, always with a log message saying why,
+/// for Model Exchange, a wrong GUID, NULL callbacks, a bad resource location or a
+/// failing model.
+///
+/// # Safety
+/// Strings null or NUL-terminated; `functions` null or valid.
+pub unsafe fn instantiate<M: Exported2>(
+    instance_name: fmi2String,
+    fmu_type: fmi2Type,
+    guid: fmi2String,
+    resource_location: fmi2String,
+    functions: *const fmi2CallbackFunctions,
+    _visible: fmi2Boolean,
+    logging_on: fmi2Boolean,
+) -> fmi2Component {
+    const F: &str = "fmi2Instantiate";
+    // SAFETY: per the contract.
+    let name = unsafe { c_str(instance_name) }.unwrap_or("").to_string();
+    let r = catch_unwind(AssertUnwindSafe(|| -> Result<fmi2Component, String> {
+        let info2 = M::info2().map_err(|e| format!("the FMU's variable table is invalid: {e}"))?;
+        let info = info2.info;
+        if functions.is_null() {
+            return Err("functions (fmi2CallbackFunctions) is NULL".into());
+        }
+        if name.is_empty() {
+            return Err("instanceName is NULL or empty".into());
+        }
+        if fmu_type != fmi2CoSimulation {
+            return Err(format!(
+                "fmuType {fmu_type}: this FMU implements only Co-Simulation (fmi2CoSimulation = 1)"
+            ));
+        }
+        // SAFETY: per the contract.
+        match unsafe { c_str(guid) } {
+            Ok(g) if g == info2.guid => {}
+            Ok(g) => {
+                return Err(format!(
+                    "fmuGUID {g:?} does not match this binary's {:?} (modelDescription.xml of another build?)",
+                    info2.guid
+                ));
+            }
+            Err(e) => return Err(format!("fmuGUID: {e}")),
+        }
+        let resources = if resource_location.is_null() {
+            None
+        } else {
+            // SAFETY: per the contract.
+            match unsafe { c_str(resource_location) } {
+                Ok("") => None,
+                Ok(s) => Some(resource_path(s)?),
+                Err(e) => return Err(format!("fmuResourceLocation: {e}")),
+            }
+        };
+        if info.description.needs_resources {
+            match &resources {
+                None => return Err("fmuResourceLocation is NULL but the FMU needs its resources".into()),
+                Some(p) if !p.is_dir() => {
+                    return Err(format!("fmuResourceLocation {p:?} is not an existing directory"));
+                }
+                Some(_) => {}
+            }
+        }
+        // SAFETY: checked non-null above.
+        let f = unsafe { *functions };
+        let log_env = Box::new(LogEnv {
+            logger: f.logger,
+            env: f.componentEnvironment,
+            name: CString::new(name.replace('\0', "")).unwrap_or_default(),
+        });
+        let env_ptr: *const LogEnv = &*log_env;
+        let logger = Logger::new(
+            Some(trampoline),
+            env_ptr.cast_mut().cast::<c_void>(),
+            &info.log_categories,
+            logging_on != fmi2False,
+        );
+        let values = Values::new(info);
+        let cx = InstantiateContext {
+            instance_name: &name,
+            resource_path: resources.as_deref(),
+            values: &values,
+        };
+        let model = M::instantiate(&cx).map_err(|e| format!("the model could not be created: {e}"))?;
+        let inner = Instance::new(
+            info,
+            logger,
+            CString::new(name.replace('\0', "")).unwrap_or_default(),
+            info.needs_event_mode,
+            resources,
+            model,
+            values,
+        );
+        let inst = Box::new(Instance2::<M> {
+            magic: MAGIC2,
+            info2,
+            state: State::Instantiated,
+            inner,
+            log_env,
+            tolerance: None,
+            start_time: 0.0,
+            stop_time: None,
+            experiment_set: false,
+            periodic: Vec::new(),
+            triggered: Vec::new(),
+            terminated_by_model: false,
+            states: Vec::new(),
+        });
+        inst.logger().event(&format!("fmi2Instantiate: {name:?}"));
+        Ok(Box::into_raw(inst).cast())
+    }));
+    match r {
+        Ok(Ok(p)) => p,
+        Ok(Err(msg)) => {
+            log_without_instance(functions, &name, &format!("{F}: {msg}; returning NULL"));
+            std::ptr::null_mut()
+        }
+        Err(payload) => {
+            let msg = panic_message(payload.as_ref());
+            log_without_instance(
+                functions,
+                &name,
+                &format!("{F}: panic inside the FMU: {msg}; returning NULL"),
+            );
+            std::ptr::null_mut()
+        }
+    }
+}
+
+/// `fmi2FreeInstance`: frees the instance and all FMU states it handed out.
+///
+/// # Safety
+/// See the module.
+pub unsafe fn free_instance<M: Exported2>(c: fmi2Component) {
+    // SAFETY: forwarded.
+    let Some(p) = (unsafe { check_instance::<M>(c) }) else {
+        return;
+    };
+    let _ = catch_unwind(AssertUnwindSafe(|| {
+        // SAFETY: p came from Box::into_raw in instantiate and is live.
+        let mut b = unsafe { Box::from_raw(p) };
+        b.magic = 0;
+        b.logger().event("fmi2FreeInstance");
+        for s in b.states.drain(..) {
+            // SAFETY: every registered state came from Box::into_raw.
+            drop(unsafe { Box::from_raw(s) });
+        }
+        drop(b);
+    }));
+}
+
+/// `fmi2SetDebugLogging`.
+///
+/// # Safety
+/// See the module.
+pub unsafe fn set_debug_logging<M: Exported2>(
+    c: fmi2Component,
+    on: fmi2Boolean,
+    n: usize,
+    categories: *const fmi2String,
+) -> fmi2Status {
+    const F: &str = "fmi2SetDebugLogging";
+    // SAFETY: forwarded.
+    unsafe {
+        with_instance::<M>(c, F, |i| {
+            if i.state == State::Fatal {
+                return fmi2Error;
+            }
+            let names = match input(categories, n, "categories") {
+                Ok(c) => c,
+                Err(e) => return i.fail(F, e),
+            };
+            let mut owned = Vec::with_capacity(n);
+            for &c in names {
+                match c_str(c) {
+                    Ok(s) => owned.push(s.to_string()),
+                    Err(e) => return i.fail(F, format!("category: {e}")),
+                }
+            }
+            match i.inner.logger.set_debug_logging(on != fmi2False, &owned) {
+                Ok(()) => fmi2OK,
+                Err(e) => i.fail(F, e),
+            }
+        })
+    }
+}
+
+/// `fmi2SetupExperiment`.
+///
+/// # Safety
+/// See the module.
+pub unsafe fn setup_experiment<M: Exported2>(
+    c: fmi2Component,
+    tolerance_defined: fmi2Boolean,
+    tolerance: f64,
+    start_time: f64,
+    stop_time_defined: fmi2Boolean,
+    stop_time: f64,
+) -> fmi2Status {
+    // SAFETY: forwarded.
+    unsafe {
+        with_instance::<M>(c, "fmi2SetupExperiment", |i| {
+            status(i.setup_experiment(
+                (tolerance_defined != fmi2False).then_some(tolerance),
+                start_time,
+                (stop_time_defined != fmi2False).then_some(stop_time),
+            ))
+        })
+    }
+}
+
+macro_rules! simple {
+    ($(#[$m:meta])* $fn:ident, $name:literal, $method:ident) => {
+        $(#[$m])*
+        ///
+        /// # Safety
+        /// See the module.
+        pub unsafe fn $fn<M: Exported2>(c: fmi2Component) -> fmi2Status {
+            // SAFETY: forwarded.
+            unsafe { with_instance::<M>(c, $name, |i| status(i.$method())) }
+        }
+    };
+}
+
+simple!(
+    /// `fmi2EnterInitializationMode`.
+    enter_initialization_mode,
+    "fmi2EnterInitializationMode",
+    enter_initialization_mode
+);
+simple!(
+    /// `fmi2ExitInitializationMode`: the FMU is then slaveInitialized (Step Mode).
+    exit_initialization_mode,
+    "fmi2ExitInitializationMode",
+    exit_initialization_mode
+);
+simple!(
+    /// `fmi2Terminate`.
+    terminate,
+    "fmi2Terminate",
+    terminate
+);
+simple!(
+    /// `fmi2Reset`: back to instantiated with the start values.
+    reset,
+    "fmi2Reset",
+    reset
+);
+
+macro_rules! getter {
+    ($(#[$m:meta])* $fn:ident, $name:literal, $t:ty, $method:ident) => {
+        $(#[$m])*
+        ///
+        /// # Safety
+        /// See the module.
+        pub unsafe fn $fn<M: Exported2>(
+            c: fmi2Component,
+            vr: *const fmi2ValueReference,
+            nvr: usize,
+            value: *mut $t,
+        ) -> fmi2Status {
+            // SAFETY: forwarded.
+            unsafe {
+                with_instance::<M>(c, $name, |i| {
+                    let vrs = match input(vr, nvr, "vr") {
+                        Ok(v) => v,
+                        Err(e) => return i.fail($name, e),
+                    };
+                    let out = match output(value, nvr, "value") {
+                        Ok(v) => v,
+                        Err(e) => return i.fail($name, e),
+                    };
+                    status(i.$method(vrs, out))
+                })
+            }
+        }
+    };
+}
+
+getter!(
+    /// `fmi2GetReal`.
+    get_real,
+    "fmi2GetReal",
+    fmi2Real,
+    get_real
+);
+getter!(
+    /// `fmi2GetInteger` (Integer and Enumeration scalars).
+    get_integer,
+    "fmi2GetInteger",
+    fmi2Integer,
+    get_integer
+);
+getter!(
+    /// `fmi2GetBoolean`.
+    get_boolean,
+    "fmi2GetBoolean",
+    fmi2Boolean,
+    get_boolean
+);
+getter!(
+    /// `fmi2GetString`: the pointers stay valid until the value changes or the
+    /// instance is freed.
+    get_string,
+    "fmi2GetString",
+    fmi2String,
+    get_string
+);
+
+macro_rules! setter {
+    ($(#[$m:meta])* $fn:ident, $name:literal, $t:ty, $method:ident) => {
+        $(#[$m])*
+        ///
+        /// # Safety
+        /// See the module.
+        pub unsafe fn $fn<M: Exported2>(
+            c: fmi2Component,
+            vr: *const fmi2ValueReference,
+            nvr: usize,
+            value: *const $t,
+        ) -> fmi2Status {
+            // SAFETY: forwarded.
+            unsafe {
+                with_instance::<M>(c, $name, |i| {
+                    let vrs = match input(vr, nvr, "vr") {
+                        Ok(v) => v,
+                        Err(e) => return i.fail($name, e),
+                    };
+                    let vals = match input(value, nvr, "value") {
+                        Ok(v) => v,
+                        Err(e) => return i.fail($name, e),
+                    };
+                    status(i.$method(vrs, vals))
+                })
+            }
+        }
+    };
+}
+
+setter!(
+    /// `fmi2SetReal`: all values are checked (finite unless the variable accepts
+    /// non-finite sensor values, min/max) before any is written.
+    set_real,
+    "fmi2SetReal",
+    fmi2Real,
+    set_real
+);
+setter!(
+    /// `fmi2SetInteger` (Integer and Enumeration scalars; enumeration values must
+    /// be items).
+    set_integer,
+    "fmi2SetInteger",
+    fmi2Integer,
+    set_integer
+);
+setter!(
+    /// `fmi2SetBoolean`: only `fmi2True` (1) and `fmi2False` (0).
+    set_boolean,
+    "fmi2SetBoolean",
+    fmi2Boolean,
+    set_boolean
+);
+
+/// `fmi2SetString`: every pointer must be non-NULL UTF-8.
+///
+/// # Safety
+/// See the module.
+pub unsafe fn set_string<M: Exported2>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *const fmi2String,
+) -> fmi2Status {
+    const F: &str = "fmi2SetString";
+    // SAFETY: forwarded.
+    unsafe {
+        with_instance::<M>(c, F, |i| {
+            let vrs = match input(vr, nvr, "vr") {
+                Ok(v) => v,
+                Err(e) => return i.fail(F, e),
+            };
+            let ptrs = match input(value, nvr, "value") {
+                Ok(v) => v,
+                Err(e) => return i.fail(F, e),
+            };
+            let mut owned = Vec::with_capacity(nvr);
+            for (k, &p) in ptrs.iter().enumerate() {
+                match c_str(p) {
+                    Ok(s) => owned.push(CString::new(s).unwrap_or_default()),
+                    Err(e) => return i.fail(F, format!("value[{k}]: {e}")),
+                }
+            }
+            status(i.set_string(vrs, owned))
+        })
+    }
+}
+
+const STATE_STATES: &[State] = &[
+    State::Instantiated,
+    State::InitializationMode,
+    State::StepComplete,
+    State::Terminated,
+    State::Error,
+];
+
+/// `fmi2GetFMUstate`: a new state, or overwrites `*FMUstate` if it is one of this
+/// instance's.
+///
+/// # Safety
+/// See the module.
+pub unsafe fn get_fmu_state<M: Exported2>(c: fmi2Component, s: *mut fmi2FMUstate) -> fmi2Status {
+    const F: &str = "fmi2GetFMUstate";
+    // SAFETY: forwarded.
+    unsafe {
+        with_instance::<M>(c, F, |i| {
+            if let Err(e) = i.require(F, STATE_STATES) {
+                return e;
+            }
+            if s.is_null() {
+                return i.fail(F, "FMUstate is NULL");
+            }
+            let snap = i.snapshot();
+            let cur = *s;
+            if !cur.is_null() {
+                return match i.registered(cur) {
+                    Some(p) => {
+                        *p = snap;
+                        fmi2OK
+                    }
+                    None => i.fail(F, "*FMUstate is not NULL and not a state of this instance"),
+                };
+            }
+            let p = Box::into_raw(Box::new(snap));
+            i.states.push(p);
+            *s = p.cast();
+            fmi2OK
+        })
+    }
+}
+
+/// `fmi2SetFMUstate`.
+///
+/// # Safety
+/// See the module.
+pub unsafe fn set_fmu_state<M: Exported2>(c: fmi2Component, s: fmi2FMUstate) -> fmi2Status {
+    const F: &str = "fmi2SetFMUstate";
+    // SAFETY: forwarded.
+    unsafe {
+        with_instance::<M>(c, F, |i| {
+            if let Err(e) = i.require(F, STATE_STATES) {
+                return e;
+            }
+            let Some(p) = i.registered(s) else {
+                return i.fail(F, "FMUstate is NULL or not a state of this instance");
+            };
+            let saved = (*p).clone();
+            status(i.restore(F, &saved))
+        })
+    }
+}
+
+/// `fmi2FreeFMUstate`: frees `*FMUstate` and sets it to NULL; NULL is ignored.
+///
+/// # Safety
+/// See the module.
+pub unsafe fn free_fmu_state<M: Exported2>(c: fmi2Component, s: *mut fmi2FMUstate) -> fmi2Status {
+    const F: &str = "fmi2FreeFMUstate";
+    // SAFETY: forwarded.
+    unsafe {
+        with_instance::<M>(c, F, |i| {
+            if s.is_null() {
+                return i.fail(F, "FMUstate is NULL");
+            }
+            let cur = *s;
+            if cur.is_null() {
+                return fmi2OK;
+            }
+            let Some(p) = i.registered(cur) else {
+                return i.fail(F, "*FMUstate is not a state of this instance");
+            };
+            i.states.retain(|x| !std::ptr::eq(*x, p));
+            drop(Box::from_raw(p));
+            *s = std::ptr::null_mut();
+            fmi2OK
+        })
+    }
+}
+
+/// `fmi2SerializedFMUstateSize`.
+///
+/// # Safety
+/// See the module.
+pub unsafe fn serialized_fmu_state_size<M: Exported2>(
+    c: fmi2Component,
+    s: fmi2FMUstate,
+    size: *mut usize,
+) -> fmi2Status {
+    const F: &str = "fmi2SerializedFMUstateSize";
+    // SAFETY: forwarded.
+    unsafe {
+        with_instance::<M>(c, F, |i| {
+            let Some(p) = i.registered(s) else {
+                return i.fail(F, "FMUstate is not a state of this instance");
+            };
+            if size.is_null() {
+                return i.fail(F, "size is NULL");
+            }
+            *size = i.serialize(&*p).len();
+            fmi2OK
+        })
+    }
+}
+
+/// `fmi2SerializeFMUstate`: `size` must be the size reported.
+///
+/// # Safety
+/// See the module.
+pub unsafe fn serialize_fmu_state<M: Exported2>(
+    c: fmi2Component,
+    s: fmi2FMUstate,
+    bytes: *mut fmi2Byte,
+    size: usize,
+) -> fmi2Status {
+    const F: &str = "fmi2SerializeFMUstate";
+    // SAFETY: forwarded.
+    unsafe {
+        with_instance::<M>(c, F, |i| {
+            let Some(p) = i.registered(s) else {
+                return i.fail(F, "FMUstate is not a state of this instance");
+            };
+            let data = i.serialize(&*p);
+            if data.len() != size {
+                return i.fail(
+                    F,
+                    format!("size {size} differs from fmi2SerializedFMUstateSize {}", data.len()),
+                );
+            }
+            let out = match output(bytes.cast::<u8>(), size, "serializedState") {
+                Ok(o) => o,
+                Err(e) => return i.fail(F, e),
+            };
+            out.copy_from_slice(&data);
+            fmi2OK
+        })
+    }
+}
+
+/// `fmi2DeSerializeFMUstate`: a new state from bytes of this FMU.
+///
+/// # Safety
+/// See the module.
+pub unsafe fn deserialize_fmu_state<M: Exported2>(
+    c: fmi2Component,
+    bytes: *const fmi2Byte,
+    size: usize,
+    s: *mut fmi2FMUstate,
+) -> fmi2Status {
+    const F: &str = "fmi2DeSerializeFMUstate";
+    // SAFETY: forwarded.
+    unsafe {
+        with_instance::<M>(c, F, |i| {
+            if s.is_null() {
+                return i.fail(F, "FMUstate is NULL");
+            }
+            let data = match input(bytes.cast::<u8>(), size, "serializedState") {
+                Ok(d) => d,
+                Err(e) => return i.fail(F, e),
+            };
+            let saved = match i.deserialize(data) {
+                Ok(x) => x,
+                Err(e) => return i.fail(F, format!("invalid serialized state: {e}")),
+            };
+            let p = Box::into_raw(Box::new(saved));
+            i.states.push(p);
+            *s = p.cast();
+            fmi2OK
+        })
+    }
+}
+
+/// `fmi2DoStep`: runs the ticks inside the step (see the module docs). Never
+/// returns `fmi2Pending` (no asynchronous steps).
+///
+/// # Safety
+/// See the module.
+pub unsafe fn do_step<M: Exported2>(
+    c: fmi2Component,
+    t: f64,
+    h: f64,
+    _no_set_prior: fmi2Boolean,
+) -> fmi2Status {
+    // SAFETY: forwarded.
+    unsafe {
+        with_instance::<M>(c, "fmi2DoStep", |i| match i.do_step(t, h) {
+            Ok(s) => s,
+            Err(s) => s,
+        })
+    }
+}
+
+/// `fmi2CancelStep`: there is never a step in progress.
+///
+/// # Safety
+/// See the module.
+pub unsafe fn cancel_step<M: Exported2>(c: fmi2Component) -> fmi2Status {
+    const F: &str = "fmi2CancelStep";
+    // SAFETY: forwarded.
+    unsafe {
+        with_instance::<M>(c, F, |i| {
+            i.fail(F, "fmi2DoStep never returns fmi2Pending: no step to cancel")
+        })
+    }
+}
+
+/// `fmi2GetStatus`: `fmi2DoStepStatus` is answered with the last step's status
+/// (`fmi2OK`, steps are synchronous); `fmi2PendingStatus` gives `fmi2Discard`.
+///
+/// # Safety
+/// See the module.
+pub unsafe fn get_status<M: Exported2>(
+    c: fmi2Component,
+    kind: fmi2StatusKind,
+    value: *mut fmi2Status,
+) -> fmi2Status {
+    const F: &str = "fmi2GetStatus";
+    // SAFETY: forwarded.
+    unsafe {
+        with_instance::<M>(c, F, |i| {
+            if value.is_null() {
+                return i.fail(F, "value is NULL");
+            }
+            if kind == fmi2DoStepStatus {
+                *value = fmi2OK;
+                return fmi2OK;
+            }
+            i.logger().log(
+                crate::abi::fmi3Discard,
+                "logStatusDiscard",
+                &format!("{F}: status kind {kind} is not available (no asynchronous steps)"),
+            );
+            fmi2Discard
+        })
+    }
+}
+
+/// `fmi2GetRealStatus`: `fmi2LastSuccessfulTime`.
+///
+/// # Safety
+/// See the module.
+pub unsafe fn get_real_status<M: Exported2>(
+    c: fmi2Component,
+    kind: fmi2StatusKind,
+    value: *mut fmi2Real,
+) -> fmi2Status {
+    const F: &str = "fmi2GetRealStatus";
+    // SAFETY: forwarded.
+    unsafe {
+        with_instance::<M>(c, F, |i| {
+            if value.is_null() {
+                return i.fail(F, "value is NULL");
+            }
+            if kind == fmi2LastSuccessfulTime {
+                *value = i.inner.time;
+                return fmi2OK;
+            }
+            i.logger().log(
+                crate::abi::fmi3Discard,
+                "logStatusDiscard",
+                &format!("{F}: status kind {kind} is not a Real status"),
+            );
+            fmi2Discard
+        })
+    }
+}
+
+/// `fmi2GetBooleanStatus`: `fmi2Terminated` (the model asked to stop).
+///
+/// # Safety
+/// See the module.
+pub unsafe fn get_boolean_status<M: Exported2>(
+    c: fmi2Component,
+    kind: fmi2StatusKind,
+    value: *mut fmi2Boolean,
+) -> fmi2Status {
+    const F: &str = "fmi2GetBooleanStatus";
+    // SAFETY: forwarded.
+    unsafe {
+        with_instance::<M>(c, F, |i| {
+            if value.is_null() {
+                return i.fail(F, "value is NULL");
+            }
+            if kind == fmi2Terminated {
+                *value = if i.terminated_by_model { fmi2True } else { fmi2False };
+                return fmi2OK;
+            }
+            i.logger().log(
+                crate::abi::fmi3Discard,
+                "logStatusDiscard",
+                &format!("{F}: status kind {kind} is not a Boolean status"),
+            );
+            fmi2Discard
+        })
+    }
+}
+
+/// A function this FMU does not provide: `fmi2Error` with a log message saying
+/// why (Model Exchange, derivatives, asynchronous status).
+///
+/// # Safety
+/// See the module.
+pub unsafe fn unsupported<M: Exported2>(c: fmi2Component, func: &'static str, why: &str) -> fmi2Status {
+    // SAFETY: forwarded.
+    unsafe { with_instance::<M>(c, func, |i| i.fail(func, why)) }
+}
+
+/// The FMU state kinds as C values, for tests: `fmi3OK` and `fmi2OK` agree.
+pub const _STATUS_CODES_AGREE: () = assert!(fmi3OK as i32 == fmi2OK && fmi3Error as i32 == fmi2Error);

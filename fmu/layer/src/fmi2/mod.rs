@@ -1,0 +1,498 @@
+//! The FMI 2.0 Co-Simulation front end of the layer: every function of
+//! `fmi2Functions.h`, over the same [`FmuModel`](crate::FmuModel), variable
+//! table and value storage as the FMI 3.0 export.
+//!
+//! # How it maps onto the FMI 3.0 instance
+//!
+//! An FMI 2.0 instance wraps one FMI 3.0 [`Instance`]: `fmi2SetupExperiment` +
+//! `fmi2EnterInitializationMode` are `fmi3EnterInitializationMode`,
+//! `fmi2ExitInitializationMode` ends in Step Mode, `fmi2DoStep` is one or more
+//! `fmi3DoStep`s. Get/set address the same value slots through the scalar view of
+//! [`table::Info2`] (structured names, `1000 · vr + element` value references).
+//!
+//! # Clocks: the FMU samples internally
+//!
+//! FMI 2.0 has no clocks. An FMU whose table has periodic input clocks runs their
+//! ticks inside `fmi2DoStep(t, h)`: every tick `t_k = t_0 + shift + k · T` with
+//! `t ≤ t_k < t + h` is one Event Mode (all periodic input clocks due at `t_k`,
+//! and every triggered input clock, are activated; `fmi3UpdateDiscreteStates`
+//! commits the tick), between the ticks the model steps to the next tick, and
+//! after the last tick to `t + h`. The inputs a tick reads are the values set
+//! before `fmi2DoStep`; clocked outputs hold the value of the last tick. So:
+//! - step size `h = T`: one tick per step, at its start (`t_k = t`);
+//! - `h = n · T`: `n` ticks with the same inputs (the master cannot update them
+//!   between the ticks), outputs of the last one;
+//! - `h = T / n`: a tick every `n`-th step, outputs held in between;
+//! - any other `h`: the ticks inside each step, at their exact times.
+//!
+//! # Everything else
+//!
+//! The state machine of FMI 2.0 Co-Simulation (spec 4.2.4: instantiated,
+//! initializationMode, slaveInitialized, terminated, error, fatal); get/set checks
+//! (NULL arrays, unknown value references, type, causality/variability per state,
+//! NaN and ranges through the same checks as FMI 3, Booleans other than
+//! `fmi2True`/`fmi2False`); FMU state (get/set/free/serialize) over the FMI 3
+//! snapshot with the FMI 2 front end's own header; logging through the variadic
+//! `fmi2CallbackLogger` (the message passed as a `%s` argument, never as the
+//! format); panics caught at every entry point (`fmi2Error`, instance in the error
+//! state). Model Exchange functions exist and return `fmi2Error`.
+
+pub mod abi;
+pub mod ffi;
+pub mod table;
+
+pub use table::{Info2, Kind, Scalar2};
+
+/// Implemented by [`crate::export_fmi2!`]: the FMI 2.0 view of the model's
+/// table, built once per process.
+pub trait Exported2: crate::Exported {
+    /// The FMI 2.0 scalar table, or why it cannot be built.
+    fn info2() -> Result<&'static Info2, &'static String>;
+}
+
+/// Builds the FMI 2.0 view (used by [`crate::export_fmi2!`]).
+pub fn build_info2<M: crate::Exported>() -> Result<Info2, String> {
+    let info = M::info().map_err(|e| format!("invalid variable table: {e}"))?;
+    Info2::build(info)
+}
+
+/// Declares the FMI 2.0 view of a model type: `impl Exported2` (the scalar
+/// table, built once) and `pub fn model_description_xml_fmi2() -> String`.
+/// Invoke in the crate that defines the model (beside [`crate::export_fmu!`]).
+#[macro_export]
+macro_rules! impl_fmi2 {
+    ($model:ty) => {
+        impl $crate::fmi2::Exported2 for $model {
+            fn info2() -> ::std::result::Result<
+                &'static $crate::fmi2::Info2,
+                &'static ::std::string::String,
+            > {
+                static INFO2: ::std::sync::LazyLock<
+                    ::std::result::Result<$crate::fmi2::Info2, ::std::string::String>,
+                > = ::std::sync::LazyLock::new(|| $crate::fmi2::build_info2::<$model>());
+                INFO2.as_ref()
+            }
+        }
+
+        /// The FMI 2.0 `modelDescription.xml` of the FMI 2.0 build.
+        ///
+        /// # Panics
+        /// If the variable table has no FMI 2.0 view (a build-time error).
+        pub fn model_description_xml_fmi2() -> ::std::string::String {
+            match <$model as $crate::fmi2::Exported2>::info2() {
+                Ok(i) => i.xml.clone(),
+                Err(e) => panic!("no FMI 2.0 view of the variable table: {e}"),
+            }
+        }
+    };
+}
+
+/// Emits every function of `fmi2Functions.h` for a model type that has
+/// [`Exported2`] (see [`crate::impl_fmi2!`]); invoke once in the FMI 2.0 cdylib.
+#[macro_export]
+macro_rules! export_fmi2_functions {
+    ($m:ty) => {
+        #[allow(non_snake_case, clippy::missing_safety_doc)]
+        mod __fmi2_exports {
+            use super::*;
+            use $crate::fmi2::abi::*;
+            use $crate::fmi2::ffi;
+            type M = $m;
+
+            #[unsafe(no_mangle)]
+            pub extern "C" fn fmi2GetTypesPlatform() -> *const ::std::ffi::c_char {
+                ffi::get_types_platform()
+            }
+            #[unsafe(no_mangle)]
+            pub extern "C" fn fmi2GetVersion() -> *const ::std::ffi::c_char {
+                ffi::get_version()
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2SetDebugLogging(
+                c: fmi2Component,
+                loggingOn: fmi2Boolean,
+                nCategories: usize,
+                categories: *const fmi2String,
+            ) -> fmi2Status {
+                unsafe { ffi::set_debug_logging::<M>(c, loggingOn, nCategories, categories) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2Instantiate(
+                instanceName: fmi2String,
+                fmuType: fmi2Type,
+                fmuGUID: fmi2String,
+                fmuResourceLocation: fmi2String,
+                functions: *const fmi2CallbackFunctions,
+                visible: fmi2Boolean,
+                loggingOn: fmi2Boolean,
+            ) -> fmi2Component {
+                unsafe {
+                    ffi::instantiate::<M>(
+                        instanceName,
+                        fmuType,
+                        fmuGUID,
+                        fmuResourceLocation,
+                        functions,
+                        visible,
+                        loggingOn,
+                    )
+                }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
+                unsafe { ffi::free_instance::<M>(c) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2SetupExperiment(
+                c: fmi2Component,
+                toleranceDefined: fmi2Boolean,
+                tolerance: fmi2Real,
+                startTime: fmi2Real,
+                stopTimeDefined: fmi2Boolean,
+                stopTime: fmi2Real,
+            ) -> fmi2Status {
+                unsafe {
+                    ffi::setup_experiment::<M>(
+                        c,
+                        toleranceDefined,
+                        tolerance,
+                        startTime,
+                        stopTimeDefined,
+                        stopTime,
+                    )
+                }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> fmi2Status {
+                unsafe { ffi::enter_initialization_mode::<M>(c) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2ExitInitializationMode(c: fmi2Component) -> fmi2Status {
+                unsafe { ffi::exit_initialization_mode::<M>(c) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2Terminate(c: fmi2Component) -> fmi2Status {
+                unsafe { ffi::terminate::<M>(c) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2Reset(c: fmi2Component) -> fmi2Status {
+                unsafe { ffi::reset::<M>(c) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2GetReal(
+                c: fmi2Component,
+                vr: *const fmi2ValueReference,
+                nvr: usize,
+                value: *mut fmi2Real,
+            ) -> fmi2Status {
+                unsafe { ffi::get_real::<M>(c, vr, nvr, value) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2GetInteger(
+                c: fmi2Component,
+                vr: *const fmi2ValueReference,
+                nvr: usize,
+                value: *mut fmi2Integer,
+            ) -> fmi2Status {
+                unsafe { ffi::get_integer::<M>(c, vr, nvr, value) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2GetBoolean(
+                c: fmi2Component,
+                vr: *const fmi2ValueReference,
+                nvr: usize,
+                value: *mut fmi2Boolean,
+            ) -> fmi2Status {
+                unsafe { ffi::get_boolean::<M>(c, vr, nvr, value) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2GetString(
+                c: fmi2Component,
+                vr: *const fmi2ValueReference,
+                nvr: usize,
+                value: *mut fmi2String,
+            ) -> fmi2Status {
+                unsafe { ffi::get_string::<M>(c, vr, nvr, value) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2SetReal(
+                c: fmi2Component,
+                vr: *const fmi2ValueReference,
+                nvr: usize,
+                value: *const fmi2Real,
+            ) -> fmi2Status {
+                unsafe { ffi::set_real::<M>(c, vr, nvr, value) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2SetInteger(
+                c: fmi2Component,
+                vr: *const fmi2ValueReference,
+                nvr: usize,
+                value: *const fmi2Integer,
+            ) -> fmi2Status {
+                unsafe { ffi::set_integer::<M>(c, vr, nvr, value) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2SetBoolean(
+                c: fmi2Component,
+                vr: *const fmi2ValueReference,
+                nvr: usize,
+                value: *const fmi2Boolean,
+            ) -> fmi2Status {
+                unsafe { ffi::set_boolean::<M>(c, vr, nvr, value) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2SetString(
+                c: fmi2Component,
+                vr: *const fmi2ValueReference,
+                nvr: usize,
+                value: *const fmi2String,
+            ) -> fmi2Status {
+                unsafe { ffi::set_string::<M>(c, vr, nvr, value) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2GetFMUstate(
+                c: fmi2Component,
+                FMUstate: *mut fmi2FMUstate,
+            ) -> fmi2Status {
+                unsafe { ffi::get_fmu_state::<M>(c, FMUstate) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2SetFMUstate(
+                c: fmi2Component,
+                FMUstate: fmi2FMUstate,
+            ) -> fmi2Status {
+                unsafe { ffi::set_fmu_state::<M>(c, FMUstate) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2FreeFMUstate(
+                c: fmi2Component,
+                FMUstate: *mut fmi2FMUstate,
+            ) -> fmi2Status {
+                unsafe { ffi::free_fmu_state::<M>(c, FMUstate) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
+                c: fmi2Component,
+                FMUstate: fmi2FMUstate,
+                size: *mut usize,
+            ) -> fmi2Status {
+                unsafe { ffi::serialized_fmu_state_size::<M>(c, FMUstate, size) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2SerializeFMUstate(
+                c: fmi2Component,
+                FMUstate: fmi2FMUstate,
+                serializedState: *mut fmi2Byte,
+                size: usize,
+            ) -> fmi2Status {
+                unsafe { ffi::serialize_fmu_state::<M>(c, FMUstate, serializedState, size) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
+                c: fmi2Component,
+                serializedState: *const fmi2Byte,
+                size: usize,
+                FMUstate: *mut fmi2FMUstate,
+            ) -> fmi2Status {
+                unsafe { ffi::deserialize_fmu_state::<M>(c, serializedState, size, FMUstate) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
+                c: fmi2Component,
+                vUnknown_ref: *const fmi2ValueReference,
+                nUnknown: usize,
+                vKnown_ref: *const fmi2ValueReference,
+                nKnown: usize,
+                dvKnown: *const fmi2Real,
+                dvUnknown: *mut fmi2Real,
+            ) -> fmi2Status {
+                let _ = (vUnknown_ref, nUnknown, vKnown_ref, nKnown, dvKnown, dvUnknown);
+                unsafe {
+                    ffi::unsupported::<M>(
+                        c,
+                        "fmi2GetDirectionalDerivative",
+                        "providesDirectionalDerivative is false",
+                    )
+                }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2EnterEventMode(c: fmi2Component) -> fmi2Status {
+                unsafe { ffi::unsupported::<M>(c, "fmi2EnterEventMode", "Model Exchange is not supported") }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2NewDiscreteStates(
+                c: fmi2Component,
+                fmi2eventInfo: *mut fmi2EventInfo,
+            ) -> fmi2Status {
+                let _ = fmi2eventInfo;
+                unsafe { ffi::unsupported::<M>(c, "fmi2NewDiscreteStates", "Model Exchange is not supported") }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2EnterContinuousTimeMode(c: fmi2Component) -> fmi2Status {
+                unsafe {
+                    ffi::unsupported::<M>(c, "fmi2EnterContinuousTimeMode", "Model Exchange is not supported")
+                }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2CompletedIntegratorStep(
+                c: fmi2Component,
+                noSetFMUStatePriorToCurrentPoint: fmi2Boolean,
+                enterEventMode: *mut fmi2Boolean,
+                terminateSimulation: *mut fmi2Boolean,
+            ) -> fmi2Status {
+                let _ = (noSetFMUStatePriorToCurrentPoint, enterEventMode, terminateSimulation);
+                unsafe {
+                    ffi::unsupported::<M>(c, "fmi2CompletedIntegratorStep", "Model Exchange is not supported")
+                }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2SetTime(c: fmi2Component, time: fmi2Real) -> fmi2Status {
+                let _ = time;
+                unsafe { ffi::unsupported::<M>(c, "fmi2SetTime", "Model Exchange is not supported") }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2SetContinuousStates(
+                c: fmi2Component,
+                x: *const fmi2Real,
+                nx: usize,
+            ) -> fmi2Status {
+                let _ = (x, nx);
+                unsafe { ffi::unsupported::<M>(c, "fmi2SetContinuousStates", "Model Exchange is not supported") }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2GetDerivatives(
+                c: fmi2Component,
+                derivatives: *mut fmi2Real,
+                nx: usize,
+            ) -> fmi2Status {
+                let _ = (derivatives, nx);
+                unsafe { ffi::unsupported::<M>(c, "fmi2GetDerivatives", "Model Exchange is not supported") }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2GetEventIndicators(
+                c: fmi2Component,
+                eventIndicators: *mut fmi2Real,
+                ni: usize,
+            ) -> fmi2Status {
+                let _ = (eventIndicators, ni);
+                unsafe { ffi::unsupported::<M>(c, "fmi2GetEventIndicators", "Model Exchange is not supported") }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2GetContinuousStates(
+                c: fmi2Component,
+                x: *mut fmi2Real,
+                nx: usize,
+            ) -> fmi2Status {
+                let _ = (x, nx);
+                unsafe { ffi::unsupported::<M>(c, "fmi2GetContinuousStates", "Model Exchange is not supported") }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2GetNominalsOfContinuousStates(
+                c: fmi2Component,
+                x_nominal: *mut fmi2Real,
+                nx: usize,
+            ) -> fmi2Status {
+                let _ = (x_nominal, nx);
+                unsafe {
+                    ffi::unsupported::<M>(
+                        c,
+                        "fmi2GetNominalsOfContinuousStates",
+                        "Model Exchange is not supported",
+                    )
+                }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
+                c: fmi2Component,
+                vr: *const fmi2ValueReference,
+                nvr: usize,
+                order: *const fmi2Integer,
+                value: *const fmi2Real,
+            ) -> fmi2Status {
+                let _ = (vr, nvr, order, value);
+                unsafe {
+                    ffi::unsupported::<M>(c, "fmi2SetRealInputDerivatives", "canInterpolateInputs is false")
+                }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
+                c: fmi2Component,
+                vr: *const fmi2ValueReference,
+                nvr: usize,
+                order: *const fmi2Integer,
+                value: *mut fmi2Real,
+            ) -> fmi2Status {
+                let _ = (vr, nvr, order, value);
+                unsafe {
+                    ffi::unsupported::<M>(c, "fmi2GetRealOutputDerivatives", "maxOutputDerivativeOrder is 0")
+                }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2DoStep(
+                c: fmi2Component,
+                currentCommunicationPoint: fmi2Real,
+                communicationStepSize: fmi2Real,
+                noSetFMUStatePriorToCurrentPoint: fmi2Boolean,
+            ) -> fmi2Status {
+                unsafe {
+                    ffi::do_step::<M>(
+                        c,
+                        currentCommunicationPoint,
+                        communicationStepSize,
+                        noSetFMUStatePriorToCurrentPoint,
+                    )
+                }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2CancelStep(c: fmi2Component) -> fmi2Status {
+                unsafe { ffi::cancel_step::<M>(c) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2GetStatus(
+                c: fmi2Component,
+                s: fmi2StatusKind,
+                value: *mut fmi2Status,
+            ) -> fmi2Status {
+                unsafe { ffi::get_status::<M>(c, s, value) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2GetRealStatus(
+                c: fmi2Component,
+                s: fmi2StatusKind,
+                value: *mut fmi2Real,
+            ) -> fmi2Status {
+                unsafe { ffi::get_real_status::<M>(c, s, value) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2GetIntegerStatus(
+                c: fmi2Component,
+                s: fmi2StatusKind,
+                value: *mut fmi2Integer,
+            ) -> fmi2Status {
+                let _ = (s, value);
+                unsafe { ffi::unsupported::<M>(c, "fmi2GetIntegerStatus", "no Integer status is defined") }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2GetBooleanStatus(
+                c: fmi2Component,
+                s: fmi2StatusKind,
+                value: *mut fmi2Boolean,
+            ) -> fmi2Status {
+                unsafe { ffi::get_boolean_status::<M>(c, s, value) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2GetStringStatus(
+                c: fmi2Component,
+                s: fmi2StatusKind,
+                value: *mut fmi2String,
+            ) -> fmi2Status {
+                let _ = (s, value);
+                unsafe {
+                    ffi::unsupported::<M>(c, "fmi2GetStringStatus", "fmi2PendingStatus: steps are never pending")
+                }
+            }
+        }
+        pub use __fmi2_exports::*;
+    };
+}

@@ -1,0 +1,101 @@
+"""Ecos (``ecospy``, pinned in requirements.txt; needs Debian's libtbb12) runs
+``BlindGraspPaper.ssp``: the FMI 2.0 controller and plant, SSP 1.0 connections
+and the ``margin`` parameter set, 15 s at the sample period.
+
+Ecos couples Jacobi-style (every component steps from the outputs of the last
+communication point), so the plant integrates each period with the torque of
+the previous tick: one period more delay than the project's own masters (see
+tests/fmi2_pair.py). The paper's claim checked here is the margin study's: with
+epsilon = 1.5 the box is held. The sets use the paper's method (bonded
+contacts, ``friction_enforced = false``): a bonded contact neither slips nor
+opens, so "held" means what the paper asks of the law, the required friction
+beta stays below mu = 0.9 at every contact for the whole run."""
+
+from __future__ import annotations
+
+import time
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+ecospy = pytest.importorskip("ecospy", reason="ecospy is pinned in requirements.txt")  # noqa: F841
+
+from ecospy import EcosSimulation, SimulationListener  # noqa: E402
+
+T_S = 0.003
+T_END = 15.0
+N = 3  # contacts
+MU = 0.9  # paper-sim's friction coefficient
+
+
+class Recorder(SimulationListener):
+    def __init__(self, sim):
+        super().__init__()
+        self.sim = sim
+        self.rows = []
+
+    def post(self, info):
+        s = self.sim
+        self.rows.append(
+            [info.time, s.get_integer("controller::tick_count"), s.get_integer("controller::solver_status")]
+            + [float(s.get_bool(f"plant::contact_valid[{i}]")) for i in range(1, N + 1)]
+            + [float(s.get_bool(f"plant::slipping[{i}]")) for i in range(1, N + 1)]
+            + [s.get_real(f"plant::object_position[{i}]") for i in range(1, 4)]
+            + [s.get_real(f"plant::required_friction[{i}]") for i in range(1, N + 1)]
+        )
+
+
+@pytest.fixture(scope="module")
+def ecos_run(fmu_dir: Path):
+    ssp = fmu_dir / "BlindGraspPaper.ssp"
+    if not ssp.is_file():
+        pytest.fail(f"{ssp} is missing: run `cargo xtask fmu`")
+    sim = EcosSimulation(ssp_path=str(ssp), step_size=T_S)
+    rec = Recorder(sim)
+    sim.add_listener("recorder", rec)
+    assert sim.init(parameter_set="margin"), "Ecos could not initialise with the margin set"
+    applied = {
+        "epsilon": sim.get_real("controller::epsilon"),
+        "joint_limit_tolerance": sim.get_real("controller::joint_limit_tolerance"),
+        "friction_enforced": sim.get_bool("plant::friction_enforced"),
+        "start": np.array([sim.get_real(f"plant::object_position[{i}]") for i in range(1, 4)]),
+    }
+    t0 = time.perf_counter()
+    sim.step_until(T_END)
+    wall = time.perf_counter() - t0
+    sim.terminate()
+    print(f"Ecos, BlindGraspPaper.ssp, margin set, {T_END} s at {T_S} s: wall {wall:.2f} s")
+    return np.array(rec.rows), applied, wall
+
+
+def test_margin_parameter_set_is_applied(ecos_run):
+    _, applied, _ = ecos_run
+    assert applied["epsilon"] == 1.5
+    assert applied["joint_limit_tolerance"] == -1.0
+    assert applied["friction_enforced"] is False
+
+
+def test_controller_ticks_every_period(ecos_run):
+    rows, _, _ = ecos_run
+    n = int(round(T_END / T_S))
+    assert len(rows) == n
+    ticks = rows[:, 1]
+    # after the step from t_k the tick at t_k has run: k + 1 ticks
+    assert np.array_equal(ticks, np.arange(1, n + 1)), ticks[:10]
+    assert np.allclose(rows[:, 0], T_S * np.arange(1, n + 1), atol=1e-9)
+
+
+def test_plant_holds_the_box(ecos_run):
+    rows, applied, _ = ecos_run
+    last = rows[:, 0] >= T_END - 5.0
+    valid = rows[last, 3:3 + N]
+    slipping = rows[last, 3 + N:3 + 2 * N]
+    assert np.all(valid == 1.0), "a contact opened in the last 5 s"
+    assert np.all(slipping == 0.0), "a contact slipped in the last 5 s"
+    disp = np.linalg.norm(rows[-1, 3 + 2 * N:6 + 2 * N] - applied["start"])
+    beta = rows[:, 6 + 2 * N:6 + 3 * N]
+    print(f"Ecos margin: object displacement at 15 s {disp * 1e3:.2f} mm, max beta {np.max(beta, axis=0)}")
+    assert np.all(np.isfinite(rows[:, 3 + 2 * N:6 + 2 * N]))
+    assert np.all(np.isfinite(beta))
+    assert np.max(beta) < MU, f"beta reaches {np.max(beta, axis=0)} (mu = {MU})"
