@@ -928,6 +928,7 @@ impl FmuModel for BlindGraspController {
                 .continuous()
                 .accept_non_finite()
                 .dims(&[6])
+                .element_units(&["m", "m", "m", "rad", "rad", "rad"])
                 .start_f64(&d0.reference)
                 .description("Task set-point r = (p_a [m], gamma_a [rad]) in P; used when hold_initial_pose is false"),
             Variable::float64("tau", TAU)
@@ -950,12 +951,14 @@ impl FmuModel for BlindGraspController {
                 .depends_on(&[Q, N_G, P_FC, CONTACT_VALID, REFERENCE])
                 .discrete()
                 .dims(&[6])
+                .element_units(&["m", "m", "m", "rad", "rad", "rad"])
                 .description("Task state x = (p_a [m], gamma_a [rad]) of the last tick"),
             Variable::float64("task_error", TASK_ERROR)
                 .output()
                 .depends_on(&[Q, N_G, P_FC, CONTACT_VALID, REFERENCE])
                 .discrete()
                 .dims(&[6])
+                .element_units(&["m", "m", "m", "rad", "rad", "rad"])
                 .description("Task error e = x - r of the last tick [m, rad]"),
             Variable::float64("planned_contact_forces", PLANNED_CONTACT_FORCES)
                 .output()

@@ -28,6 +28,7 @@
 
 pub mod abi;
 pub mod codec;
+pub mod docs;
 pub mod ffi;
 pub mod fmi2;
 pub mod instance;
@@ -184,41 +185,7 @@ pub trait Exported: FmuModel {
 
 /// Renders the documentation page from the table when the model has none.
 pub fn default_documentation_html(info: &ModelInfo) -> String {
-    fn esc(s: &str) -> String {
-        s.replace('&', "&amp;")
-            .replace('<', "&lt;")
-            .replace('>', "&gt;")
-            .replace('"', "&quot;")
-    }
-    let d = &info.description;
-    let mut h = String::new();
-    h.push_str("<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>");
-    h.push_str(&esc(&d.model_name));
-    h.push_str("</title></head><body>\n<h1>");
-    h.push_str(&esc(&d.model_name));
-    h.push_str("</h1>\n");
-    if let Some(desc) = &d.description {
-        h.push_str("<p>");
-        h.push_str(&esc(desc));
-        h.push_str("</p>\n");
-    }
-    h.push_str("<table border=\"1\"><tr><th>name</th><th>VR</th><th>type</th><th>causality</th><th>variability</th><th>clocks</th><th>dims</th><th>unit</th><th>description</th></tr>\n");
-    for v in &info.variables {
-        h.push_str(&format!(
-            "<tr><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{:?}</td><td>{:?}</td><td>{:?}</td><td>{}</td><td>{}</td></tr>\n",
-            esc(&v.name),
-            v.value_reference,
-            v.ty.name(),
-            v.causality,
-            v.variability,
-            v.clocks,
-            v.dimensions,
-            esc(v.unit.as_deref().unwrap_or("")),
-            esc(v.description.as_deref().unwrap_or("")),
-        ));
-    }
-    h.push_str("</table>\n</body></html>\n");
-    h
+    docs::html(info)
 }
 
 /// Exports a model type as an FMI 3.0 Co-Simulation FMU.

@@ -197,6 +197,10 @@ pub struct Variable {
     /// directly (ModelStructure `dependencies`, spec 2.4.8); `Some(vec![])` = no
     /// direct feedthrough; `None` = depends on every input (no attribute).
     pub dependencies: Option<Vec<u32>>,
+    /// Float64 arrays whose elements have different units (a task-space vector
+    /// of metres and radians): one unit per element. FMI 3.0 has one unit per
+    /// variable and renders none for these; the FMI 2.0 scalars carry them.
+    pub element_units: Option<Vec<String>>,
 }
 
 impl Variable {
@@ -228,6 +232,7 @@ impl Variable {
             previous: None,
             accepts_non_finite: false,
             dependencies: None,
+            element_units: None,
         }
     }
     /// A Float64 variable.
@@ -357,6 +362,11 @@ impl Variable {
     /// ModelStructure, spec 2.4.8); `&[]` declares no direct feedthrough.
     pub fn depends_on(mut self, inputs: &[u32]) -> Self {
         self.dependencies = Some(inputs.to_vec());
+        self
+    }
+    /// One unit per element (see [`Variable::element_units`]).
+    pub fn element_units(mut self, units: &[&str]) -> Self {
+        self.element_units = Some(units.iter().map(|u| u.to_string()).collect());
         self
     }
     /// `previous` value reference (a clocked state, spec 2.4.8 ClockedState).
@@ -791,6 +801,17 @@ fn validate(d: &FmuDescription, vars: &[Variable]) -> Result<(), TableError> {
             });
         }
         legal_combination(v)?;
+        if let Some(eu) = &v.element_units {
+            if eu.len() != v.element_count() || !matches!(v.ty, VarType::Float64) || v.unit.is_some() {
+                return Err(invalid(
+                    v,
+                    "element_units needs a Float64 array without unit, one unit per element",
+                ));
+            }
+            if let Some(u) = eu.iter().find(|u| !units.contains(u.as_str())) {
+                return Err(invalid(v, format!("unit {u:?} is not in UnitDefinitions")));
+            }
+        }
         if let Some(deps) = &v.dependencies {
             if v.causality != Causality::Output {
                 return Err(invalid(v, "only outputs declare dependencies"));

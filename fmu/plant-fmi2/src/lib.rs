@@ -2,6 +2,8 @@
 //! `fmi2Functions.h`, from the same model type and variable table as the FMI 3.0
 //! build (`fmi_layer::fmi2` documents the mapping).
 
+#![allow(non_snake_case)]
+
 /// The model identifier (the packaged binary is `binaries/linux64/HandObjectPlant.so`).
 pub const MODEL_IDENTIFIER: &str = "HandObjectPlant";
 

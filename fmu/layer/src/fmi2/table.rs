@@ -192,7 +192,11 @@ impl Info2 {
         let kind = match (&slot, s.kind) {
             (Slot::Float64(x), Kind::Real) => md2::ScalarKind::Real(md2::Real {
                 declared_type: None,
-                unit: v.unit.clone(),
+                unit: v
+                    .element_units
+                    .as_ref()
+                    .and_then(|u| u.get(k).cloned())
+                    .or_else(|| v.unit.clone()),
                 min: v.min.map(md::Double),
                 max: v.max.map(md::Double),
                 start: with_start.then(|| md::Double(x[k])),
