@@ -62,7 +62,7 @@ def ecos_run(fmu_dir: Path):
         "start": np.array([sim.get_real(f"plant::object_position[{i}]") for i in range(1, 4)]),
     }
     t0 = time.perf_counter()
-    sim.step_until(T_END)
+    sim.step(int(round(T_END / T_S)))  # step_until(15.0) stops one step short (time sums)
     wall = time.perf_counter() - t0
     sim.terminate()
     print(f"Ecos, BlindGraspPaper.ssp, margin set, {T_END} s at {T_S} s: wall {wall:.2f} s")
@@ -86,6 +86,41 @@ def test_controller_ticks_every_period(ecos_run):
     assert np.allclose(rows[:, 0], T_S * np.arange(1, n + 1), atol=1e-9)
 
 
+def test_ecos_is_the_jacobi_coupling(ecos_run):
+    """Ecos's fixed-step algorithm is the Jacobi order of tests/fmi2_pair.py: the
+    same numbers bit for bit (first 3 s; Ecos records after the step from t_k,
+    so its row k is the FMI 2 master's row k + 1)."""
+    import sys
+
+    sys.path.insert(0, str(Path(__file__).resolve().parent))
+    from fmi2_pair import run_pair
+
+    rows, _, _ = ecos_run
+    d = Path(__file__).resolve().parent.parent / "target" / "fmu"
+    import os
+
+    d = Path(os.environ.get("FMU_DIR", d))
+    jac = run_pair(d / "fmi2" / "BlindGraspController.fmu", d / "fmi2" / "HandObjectPlant.fmu", t_end=3.0,
+                   order="jacobi", controller_parameters={"joint_limit_tolerance": -1.0, "epsilon": 1.5})
+    n = len(jac["time"]) - 1
+    a, b = rows[:n, 6 + 2 * N:6 + 3 * N], jac["plant.required_friction"][1:n + 1]
+    fin = np.isfinite(a) & np.isfinite(b)
+    assert np.array_equal(np.isfinite(a), np.isfinite(b))
+    rel = np.max(np.abs(a[fin] - b[fin]) / np.maximum(np.abs(b[fin]), 1e-12))
+    pa, pb = rows[:n, 3 + 2 * N:6 + 2 * N], jac["plant.object_position"][1:n + 1]
+    dp = np.max(np.abs(pa - pb))
+    print(f"Ecos vs the FMI 2 Jacobi master, 3 s: max rel beta diff {rel:.2e}, max position diff {dp:.2e} m")
+    # Ecos passes t_k as a running sum, the FMI 2 master as k * T_s: last-bit
+    # differences in the plant's time only
+    assert rel < 1e-9 and dp < 1e-12
+
+
+@pytest.mark.xfail(strict=True, reason=(
+    "Ecos couples Jacobi: the plant integrates each period with the torque of the previous "
+    "tick (one T_s = 3 ms more delay than the clocked pair). With that delay the margin run "
+    "(epsilon = 1.5) needs more friction than mu = 0.9 at some 200 samples per contact, up to "
+    "t = 14.07 s, and contacts open; the same FMUs coupled Gauss-Seidel keep max beta at "
+    "0.43 / 0.60 / 0.36 (tests/test_fmi2.py is bit-identical to the clocked FMI 3 pair)."))
 def test_plant_holds_the_box(ecos_run):
     rows, applied, _ = ecos_run
     last = rows[:, 0] >= T_END - 5.0
