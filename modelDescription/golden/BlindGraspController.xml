@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="BlindGraspController" instantiationToken="{602ca7d7-eb49-7939-2df4-7fc639c17c7c}" description="Tactile blind-grasping controller (Shaw-Cortez et al., RA-L 2018): task frame (6, 7), PID (12), laws A (11, 13) and B/C (19, 20)" version="0.1.0" generationTool="fmi-layer 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="BlindGraspController" instantiationToken="{efc0544b-7630-e891-e27f-8791d2b738f4}" description="Tactile blind-grasping controller (Shaw-Cortez et al., RA-L 2018): task frame (6, 7), PID (12), laws A (11, 13) and B/C (19, 20)" version="0.1.0" generationTool="fmi-layer 0.1.0" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="BlindGraspController" canGetAndSetFMUState="true" canSerializeFMUState="true" canHandleVariableCommunicationStepSize="true" hasEventMode="true"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -123,14 +123,14 @@
     <Float64 name="joint_limit_tolerance" valueReference="4020" description="q outside the Allegro joint limits by more than this is rejected (status 21); &lt; 0: no joint-range check (the paper's simulation has no joint limits)" causality="parameter" variability="fixed" declaredType="Float64.rad" start="0.05"/>
   </ModelVariables>
   <ModelStructure>
-    <Output valueReference="3001"/>
-    <Output valueReference="3002"/>
-    <Output valueReference="3003"/>
-    <Output valueReference="3004"/>
-    <Output valueReference="3005"/>
-    <Output valueReference="3006"/>
-    <Output valueReference="3007"/>
-    <Output valueReference="3008"/>
+    <Output valueReference="3001" dependencies="2001 2002 2003 2004 2005"/>
+    <Output valueReference="3002" dependencies="2001 2002 2003 2004 2005"/>
+    <Output valueReference="3003" dependencies="2001 2002 2003 2004 2005"/>
+    <Output valueReference="3004" dependencies="2001 2002 2003 2004 2005"/>
+    <Output valueReference="3005" dependencies="2001 2002 2003 2004 2005"/>
+    <Output valueReference="3006" dependencies="2001 2002 2003 2004 2005"/>
+    <Output valueReference="3007" dependencies="2001 2002 2003 2004 2005"/>
+    <Output valueReference="3008" dependencies="2001 2002 2003 2004 2005"/>
     <InitialUnknown valueReference="3002"/>
     <InitialUnknown valueReference="3003"/>
     <InitialUnknown valueReference="3004"/>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="HandObjectPlant" instantiationToken="{7104d82b-97b8-e725-b5cf-4f97622b85d4}" description="Hand-object plant of the tactile blind-grasping paper: Allegro hand (2), object (3), compliant contacts with a Coulomb cap, sensors" version="0.1.0" generationTool="fmi-layer 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="HandObjectPlant" instantiationToken="{a549800c-de8a-8d59-e171-e51aba866478}" description="Hand-object plant of the tactile blind-grasping paper: Allegro hand (2), object (3), compliant contacts with a Coulomb cap, sensors" version="0.1.0" generationTool="fmi-layer 0.1.0" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="HandObjectPlant" canGetAndSetFMUState="true" canSerializeFMUState="true" canHandleVariableCommunicationStepSize="true"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -93,16 +93,16 @@
     <Boolean name="disturbance_override" valueReference="4007" description="true: `disturbance` replaces the scenario's step wrench at t = 0; false: the scenario's wrench schedule" causality="parameter" variability="fixed" start="false"/>
   </ModelVariables>
   <ModelStructure>
-    <Output valueReference="3001"/>
-    <Output valueReference="3002"/>
-    <Output valueReference="3003"/>
-    <Output valueReference="3004"/>
-    <Output valueReference="3005"/>
-    <Output valueReference="3006"/>
-    <Output valueReference="3007"/>
-    <Output valueReference="3008"/>
-    <Output valueReference="3009"/>
-    <Output valueReference="3010"/>
+    <Output valueReference="3001" dependencies=""/>
+    <Output valueReference="3002" dependencies=""/>
+    <Output valueReference="3003" dependencies=""/>
+    <Output valueReference="3004" dependencies=""/>
+    <Output valueReference="3005" dependencies=""/>
+    <Output valueReference="3006" dependencies=""/>
+    <Output valueReference="3007" dependencies=""/>
+    <Output valueReference="3008" dependencies=""/>
+    <Output valueReference="3009" dependencies=""/>
+    <Output valueReference="3010" dependencies=""/>
     <InitialUnknown valueReference="3001"/>
     <InitialUnknown valueReference="3002"/>
     <InitialUnknown valueReference="3003"/>
