@@ -278,10 +278,10 @@ pub enum Causality {
     Independent,
 }
 
-/// `variability` (spec 2.2.7); the literals are those of FMI 3.
-pub use crate::Variability;
 /// `initial` (spec 2.2.7); the literals are those of FMI 3.
 pub use crate::Initial;
+/// `variability` (spec 2.2.7); the literals are those of FMI 3.
+pub use crate::Variability;
 
 /// `<ModelVariables>` (spec 2.2.7).
 #[derive(Clone, Debug, PartialEq, Default, Serialize, Deserialize)]
@@ -565,7 +565,10 @@ pub fn check(md: &ModelDescription) -> Result<()> {
         let needs_start = matches!(v.causality(), Causality::Input | Causality::Parameter)
             || matches!(v.initial, Some(Initial::Exact | Initial::Approx));
         if needs_start && !has_start {
-            return Err(Error::Invalid(format!("variable {:?} needs a start", v.name)));
+            return Err(Error::Invalid(format!(
+                "variable {:?} needs a start",
+                v.name
+            )));
         }
         if v.initial == Some(Initial::Calculated) && has_start {
             return Err(Error::Invalid(format!(

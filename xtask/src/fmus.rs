@@ -103,7 +103,11 @@ pub const FMUS: &[Fmu] = &[
     },
     Fmu {
         fmi2: true,
-        ..fmu!("hand-object-plant-fmi2", HandObjectPlant_fmi2, documentation)
+        ..fmu!(
+            "hand-object-plant-fmi2",
+            HandObjectPlant_fmi2,
+            documentation
+        )
     },
 ];
 
@@ -113,7 +117,8 @@ mod tests {
 
     #[test]
     fn list_is_consistent() {
-        let mut ids: Vec<(bool, &str)> = FMUS.iter().map(|f| (f.fmi2, f.model_identifier)).collect();
+        let mut ids: Vec<(bool, &str)> =
+            FMUS.iter().map(|f| (f.fmi2, f.model_identifier)).collect();
         let mut packages: Vec<&str> = FMUS.iter().map(|f| f.package).collect();
         ids.sort_unstable();
         ids.dedup();

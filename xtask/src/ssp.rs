@@ -139,7 +139,9 @@ fn connectors(c: &Component<'_>) -> String {
             md2::Causality::Parameter if c.bound.contains(&v.name) => "parameter",
             _ => continue,
         };
-        let Some(t) = type_name(&v.kind) else { continue };
+        let Some(t) = type_name(&v.kind) else {
+            continue;
+        };
         s.push_str(&format!(
             "          <ssd:Connector name=\"{}\" kind=\"{kind}\"><ssc:{t}/></ssd:Connector>\n",
             esc(&v.name)
@@ -149,7 +151,11 @@ fn connectors(c: &Component<'_>) -> String {
 }
 
 /// Connections: every input of `to` fed by the output of `from` with its name.
-fn connections(from: &Component<'_>, to: &Component<'_>, out: &mut Vec<(String, String, String, String)>) {
+fn connections(
+    from: &Component<'_>,
+    to: &Component<'_>,
+    out: &mut Vec<(String, String, String, String)>,
+) {
     for v in &to.md.model_variables.variables {
         if v.causality() != md2::Causality::Input {
             continue;
@@ -170,7 +176,11 @@ fn connections(from: &Component<'_>, to: &Component<'_>, out: &mut Vec<(String, 
     }
 }
 
-fn ssd(components: &[Component<'_>], conns: &[(String, String, String, String)], sets: &[&str]) -> String {
+fn ssd(
+    components: &[Component<'_>],
+    conns: &[(String, String, String, String)],
+    sets: &[&str],
+) -> String {
     let mut s = String::from("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
     s.push_str("<ssd:SystemStructureDescription xmlns:ssc=\"http://ssp-standard.org/SSP1/SystemStructureCommon\" xmlns:ssd=\"http://ssp-standard.org/SSP1/SystemStructureDescription\" xmlns:ssv=\"http://ssp-standard.org/SSP1/SystemStructureParameterValues\" version=\"1.0\" name=\"BlindGraspPaper\" generationTool=\"xtask (blind-grasp workspace)\">\n");
     s.push_str("  <ssd:System name=\"BlindGraspPaper\" description=\"Tactile blind-grasping controller (FMI 2.0, sampled internally at T_s) and the hand-object plant, the paper's scenario\">\n    <ssd:Elements>\n");
@@ -230,7 +240,10 @@ pub fn entries(controller_fmu: &[u8], plant_fmu: &[u8]) -> Result<Entries> {
     };
     for (n, _) in &pset {
         if !pmd.model_variables.variables.iter().any(|v| &v.name == n) {
-            return Err(format!("plant parameter {n:?} is not in HandObjectPlant's model description").into());
+            return Err(format!(
+                "plant parameter {n:?} is not in HandObjectPlant's model description"
+            )
+            .into());
         }
     }
     let mut conns = Vec::new();
@@ -241,11 +254,17 @@ pub fn entries(controller_fmu: &[u8], plant_fmu: &[u8]) -> Result<Entries> {
     }
     let names: Vec<&str> = sets.iter().map(|(n, _)| *n).collect();
     let mut e = Entries::new();
-    e.add("SystemStructure.ssd", ssd(&[controller, plant], &conns, &names))?;
+    e.add(
+        "SystemStructure.ssd",
+        ssd(&[controller, plant], &conns, &names),
+    )?;
     e.add("resources/BlindGraspController.fmu", controller_fmu)?;
     e.add("resources/HandObjectPlant.fmu", plant_fmu)?;
     for (set, eps) in sets {
-        e.add(format!("resources/controller_{set}.ssv"), ssv(set, &controller_set(&cmd, eps)))?;
+        e.add(
+            format!("resources/controller_{set}.ssv"),
+            ssv(set, &controller_set(&cmd, eps)),
+        )?;
         e.add(format!("resources/plant_{set}.ssv"), ssv(set, &pset))?;
     }
     Ok(e)
@@ -257,7 +276,10 @@ pub fn write(out_dir: &Path, fmi2_dir: &Path) -> Result<PathBuf> {
         let p = fmi2_dir.join(n);
         fs::read(&p).map_err(|e| format!("{}: {e}", p.display()).into())
     };
-    let bytes = write_zip(&entries(&read("BlindGraspController.fmu")?, &read("HandObjectPlant.fmu")?)?)?;
+    let bytes = write_zip(&entries(
+        &read("BlindGraspController.fmu")?,
+        &read("HandObjectPlant.fmu")?,
+    )?)?;
     let path = out_dir.join(SSP_NAME);
     let tmp = path.with_extension("ssp.tmp");
     fs::write(&tmp, &bytes).map_err(|e| format!("{}: {e}", tmp.display()))?;

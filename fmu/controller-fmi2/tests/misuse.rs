@@ -31,11 +31,17 @@ unsafe extern "C" fn logger(
     arg: *const c_char,
 ) {
     // SAFETY: the layer passes NUL-terminated strings.
-    let fmt = unsafe { CStr::from_ptr(format) }.to_string_lossy().into_owned();
+    let fmt = unsafe { CStr::from_ptr(format) }
+        .to_string_lossy()
+        .into_owned();
     assert_eq!(fmt, "%s", "the message must never be the format");
     // SAFETY: as above.
-    let msg = unsafe { CStr::from_ptr(arg) }.to_string_lossy().into_owned();
-    LOG.lock().unwrap_or_else(|e| e.into_inner()).push((status, msg));
+    let msg = unsafe { CStr::from_ptr(arg) }
+        .to_string_lossy()
+        .into_owned();
+    LOG.lock()
+        .unwrap_or_else(|e| e.into_inner())
+        .push((status, msg));
 }
 
 fn callbacks() -> fmi2CallbackFunctions {
@@ -50,7 +56,19 @@ fn callbacks() -> fmi2CallbackFunctions {
     let f: Fixed = logger;
     fmi2CallbackFunctions {
         // SAFETY: see `logger` (same calling convention for these arguments).
-        logger: Some(unsafe { std::mem::transmute::<Fixed, unsafe extern "C" fn(fmi2ComponentEnvironment, fmi2String, fmi2Status, fmi2String, fmi2String, ...)>(f) }),
+        logger: Some(unsafe {
+            std::mem::transmute::<
+                Fixed,
+                unsafe extern "C" fn(
+                    fmi2ComponentEnvironment,
+                    fmi2String,
+                    fmi2Status,
+                    fmi2String,
+                    fmi2String,
+                    ...
+                ),
+            >(f)
+        }),
         allocateMemory: None,
         freeMemory: None,
         stepFinished: None,
@@ -95,7 +113,17 @@ fn vr_of(name: &str) -> u32 {
 fn instantiate(cb: &fmi2CallbackFunctions) -> fmi2Component {
     let g = guid();
     // SAFETY: valid arguments.
-    let c = unsafe { fmi2Instantiate(c"ctl".as_ptr(), fmi2CoSimulation, g.as_ptr(), null(), cb, 0, 0) };
+    let c = unsafe {
+        fmi2Instantiate(
+            c"ctl".as_ptr(),
+            fmi2CoSimulation,
+            g.as_ptr(),
+            null(),
+            cb,
+            0,
+            0,
+        )
+    };
     assert!(!c.is_null(), "{:?}", take_log());
     c
 }
@@ -120,23 +148,67 @@ fn instantiate_refusals_return_null_with_a_log_line() {
     let g = guid();
     // SAFETY: the FMU must cope with each of these.
     unsafe {
-        let c = fmi2Instantiate(c"x".as_ptr(), fmi2CoSimulation, c"{bad}".as_ptr(), null(), &cb, 0, 0);
+        let c = fmi2Instantiate(
+            c"x".as_ptr(),
+            fmi2CoSimulation,
+            c"{bad}".as_ptr(),
+            null(),
+            &cb,
+            0,
+            0,
+        );
         assert!(c.is_null());
-        assert!(take_log().iter().any(|(s, m)| *s == fmi2Error && m.contains("fmuGUID")));
-        let c = fmi2Instantiate(c"x".as_ptr(), fmi2ModelExchange, g.as_ptr(), null(), &cb, 0, 0);
+        assert!(
+            take_log()
+                .iter()
+                .any(|(s, m)| *s == fmi2Error && m.contains("fmuGUID"))
+        );
+        let c = fmi2Instantiate(
+            c"x".as_ptr(),
+            fmi2ModelExchange,
+            g.as_ptr(),
+            null(),
+            &cb,
+            0,
+            0,
+        );
         assert!(c.is_null());
-        assert!(take_log().iter().any(|(_, m)| m.contains("only Co-Simulation")));
+        assert!(
+            take_log()
+                .iter()
+                .any(|(_, m)| m.contains("only Co-Simulation"))
+        );
         let c = fmi2Instantiate(null(), fmi2CoSimulation, g.as_ptr(), null(), &cb, 0, 0);
         assert!(c.is_null());
         assert!(take_log().iter().any(|(_, m)| m.contains("instanceName")));
         let c = fmi2Instantiate(c"x".as_ptr(), fmi2CoSimulation, null(), null(), &cb, 0, 0);
         assert!(c.is_null());
         assert!(take_log().iter().any(|(_, m)| m.contains("fmuGUID")));
-        let c = fmi2Instantiate(c"x".as_ptr(), fmi2CoSimulation, g.as_ptr(), c"http://x/".as_ptr(), &cb, 0, 0);
+        let c = fmi2Instantiate(
+            c"x".as_ptr(),
+            fmi2CoSimulation,
+            g.as_ptr(),
+            c"http://x/".as_ptr(),
+            &cb,
+            0,
+            0,
+        );
         assert!(c.is_null());
-        assert!(take_log().iter().any(|(_, m)| m.contains("not a file: URI")));
+        assert!(
+            take_log()
+                .iter()
+                .any(|(_, m)| m.contains("not a file: URI"))
+        );
         // no callbacks at all: NULL, nothing to log to, no crash
-        let c = fmi2Instantiate(c"x".as_ptr(), fmi2CoSimulation, g.as_ptr(), null(), null(), 0, 0);
+        let c = fmi2Instantiate(
+            c"x".as_ptr(),
+            fmi2CoSimulation,
+            g.as_ptr(),
+            null(),
+            null(),
+            0,
+            0,
+        );
         assert!(c.is_null());
         // NULL and foreign instances
         assert_eq!(fmi2DoStep(null_mut(), 0.0, 0.003, 0), fmi2Error);
@@ -171,21 +243,36 @@ fn misuse_matrix_errors_with_a_log_line_and_stays_usable() {
         assert_error(fmi2SetReal(c, &eps, 1, [f64::NAN].as_ptr()), "non-finite");
         // enumeration item that does not exist, Boolean not 0/1
         assert_error(fmi2SetInteger(c, &law, 1, [7].as_ptr()), "not an item");
-        assert_error(fmi2SetBoolean(c, &valid1, 1, [2].as_ptr()), "not fmi2True or fmi2False");
+        assert_error(
+            fmi2SetBoolean(c, &valid1, 1, [2].as_ptr()),
+            "not fmi2True or fmi2False",
+        );
         // unknown value reference, wrong type
-        assert_error(fmi2SetReal(c, &12345, 1, [1.0].as_ptr()), "unknown value reference 12345");
-        assert_error(fmi2SetInteger(c, &q1, 1, [1].as_ptr()), "is Real, not Integer");
+        assert_error(
+            fmi2SetReal(c, &12345, 1, [1.0].as_ptr()),
+            "unknown value reference 12345",
+        );
+        assert_error(
+            fmi2SetInteger(c, &q1, 1, [1].as_ptr()),
+            "is Real, not Integer",
+        );
         // NULL arrays with a length
         assert_error(fmi2SetReal(c, null(), 1, [1.0].as_ptr()), "vr is NULL");
         assert_error(fmi2SetReal(c, &eps, 1, null()), "value is NULL");
         // Model Exchange and unsupported functions
         assert_error(fmi2EnterEventMode(c), "Model Exchange");
-        assert_error(fmi2GetDirectionalDerivative(c, null(), 0, null(), 0, null(), null_mut()), "providesDirectionalDerivative");
+        assert_error(
+            fmi2GetDirectionalDerivative(c, null(), 0, null(), 0, null(), null_mut()),
+            "providesDirectionalDerivative",
+        );
         assert_error(fmi2CancelStep(c), "fmi2CancelStep");
 
         assert_eq!(fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0), fmi2OK);
         assert_eq!(fmi2EnterInitializationMode(c), fmi2OK);
-        assert_error(fmi2EnterInitializationMode(c), "fmi2EnterInitializationMode");
+        assert_error(
+            fmi2EnterInitializationMode(c),
+            "fmi2EnterInitializationMode",
+        );
         assert_eq!(fmi2ExitInitializationMode(c), fmi2OK);
         take_log();
         // after initialization: fixed parameters are refused, inputs accepted
@@ -204,7 +291,10 @@ fn misuse_matrix_errors_with_a_log_line_and_stays_usable() {
         assert_eq!(fmi2GetReal(c, taus.as_ptr(), 9, tau.as_mut_ptr()), fmi2OK);
         assert!(tau.iter().all(|t| t.is_finite()), "{tau:?}");
         // wrong communication point, bad step sizes
-        assert_error(fmi2DoStep(c, 1.0, 0.003, 0), "differs from the slave's time");
+        assert_error(
+            fmi2DoStep(c, 1.0, 0.003, 0),
+            "differs from the slave's time",
+        );
         assert_error(fmi2DoStep(c, 0.003, -1.0, 0), "step > 0");
         assert_error(fmi2DoStep(c, 0.003, f64::NAN, 0), "step > 0");
         // FMU state: wrong sizes, foreign pointers, garbage bytes
@@ -213,13 +303,25 @@ fn misuse_matrix_errors_with_a_log_line_and_stays_usable() {
         let mut size = 0usize;
         assert_eq!(fmi2SerializedFMUstateSize(c, fs, &mut size), fmi2OK);
         let mut buf = vec![0 as c_char; size + 1];
-        assert_error(fmi2SerializeFMUstate(c, fs, buf.as_mut_ptr(), size + 1), "differs from fmi2SerializedFMUstateSize");
+        assert_error(
+            fmi2SerializeFMUstate(c, fs, buf.as_mut_ptr(), size + 1),
+            "differs from fmi2SerializedFMUstateSize",
+        );
         let mut other = 0u64;
-        assert_error(fmi2SetFMUstate(c, (&raw mut other).cast()), "not a state of this instance");
+        assert_error(
+            fmi2SetFMUstate(c, (&raw mut other).cast()),
+            "not a state of this instance",
+        );
         let junk = [7 as c_char; 64];
         let mut fs2: fmi2FMUstate = null_mut();
-        assert_error(fmi2DeSerializeFMUstate(c, junk.as_ptr(), 64, &mut fs2), "invalid serialized state");
-        assert_error(fmi2SerializedFMUstateSize(c, fs, null_mut()), "size is NULL");
+        assert_error(
+            fmi2DeSerializeFMUstate(c, junk.as_ptr(), 64, &mut fs2),
+            "invalid serialized state",
+        );
+        assert_error(
+            fmi2SerializedFMUstateSize(c, fs, null_mut()),
+            "size is NULL",
+        );
         assert_eq!(fmi2FreeFMUstate(c, &mut fs), fmi2OK);
         assert!(fs.is_null());
         // still usable: steps on, one tick per period
@@ -240,12 +342,22 @@ fn ticks_inside_do_step_for_any_step_size() {
     let ticks = vr_of("tick_count");
     // (step size, steps, expected ticks): T_s, 4 T_s, T_s / 3, 0.005 s (not a
     // multiple): ticks at k * 0.003 with t <= t_k < t + h
-    for (h, steps, expected) in [(0.003, 10, 10), (0.012, 5, 20), (0.001, 30, 10), (0.005, 6, 10)] {
+    for (h, steps, expected) in [
+        (0.003, 10, 10),
+        (0.012, 5, 20),
+        (0.001, 30, 10),
+        (0.005, 6, 10),
+    ] {
         let c = initialized(&cb);
         // SAFETY: live instance.
         unsafe {
             for k in 0..steps {
-                assert_eq!(fmi2DoStep(c, k as f64 * h, h, 0), fmi2OK, "{:?}", take_log());
+                assert_eq!(
+                    fmi2DoStep(c, k as f64 * h, h, 0),
+                    fmi2OK,
+                    "{:?}",
+                    take_log()
+                );
             }
             let mut n = [0i32];
             assert_eq!(fmi2GetInteger(c, &ticks, 1, n.as_mut_ptr()), fmi2OK);
@@ -257,7 +369,11 @@ fn ticks_inside_do_step_for_any_step_size() {
 
 fn rss_bytes() -> u64 {
     let s = std::fs::read_to_string("/proc/self/statm").expect("statm");
-    let pages: u64 = s.split_whitespace().nth(1).and_then(|x| x.parse().ok()).expect("rss");
+    let pages: u64 = s
+        .split_whitespace()
+        .nth(1)
+        .and_then(|x| x.parse().ok())
+        .expect("rss");
     pages * 4096
 }
 
@@ -286,6 +402,11 @@ fn thousand_instantiate_free_cycles_keep_memory_flat() {
     }
     let after = rss_bytes();
     let growth = after.saturating_sub(before);
-    println!("FMI 2 controller: 1000 instantiate/initialise/step/state/free cycles: RSS {before} -> {after} bytes (+{growth})");
-    assert!(growth < 4 << 20, "RSS grew by {growth} bytes over 1000 cycles");
+    println!(
+        "FMI 2 controller: 1000 instantiate/initialise/step/state/free cycles: RSS {before} -> {after} bytes (+{growth})"
+    );
+    assert!(
+        growth < 4 << 20,
+        "RSS grew by {growth} bytes over 1000 cycles"
+    );
 }

@@ -79,18 +79,26 @@ pub fn html(info: &ModelInfo) -> String {
         h.push_str(&format!("<p>{}</p>\n", esc(desc)));
     }
     if let Some(v) = &d.version {
-        h.push_str(&format!("<p>Version {}. Licence: see <code>documentation/licenses/</code>.</p>\n", esc(v)));
+        h.push_str(&format!(
+            "<p>Version {}. Licence: see <code>documentation/licenses/</code>.</p>\n",
+            esc(v)
+        ));
     }
     h.push_str("<h2>Variables</h2>\n<p>FMI 2.0 build: each array element is a scalar <code>name[i]</code> (1-based) with value reference 1000 &times; VR + i &minus; 1.</p>\n");
     h.push_str("<table border=\"1\"><tr><th>name</th><th>VR</th><th>type</th><th>causality</th><th>variability</th><th>clocks</th><th>size</th><th>unit</th><th>start</th><th>description</th></tr>\n");
     for v in &info.variables {
         let clocks = join(&v.clocks, |c| {
-            info.variable(*c).map_or(c.to_string(), |cv| cv.name.clone())
+            info.variable(*c)
+                .map_or(c.to_string(), |cv| cv.name.clone())
         });
         let size = if v.dimensions.is_empty() {
             "1".to_string()
         } else {
-            v.dimensions.iter().map(ToString::to_string).collect::<Vec<_>>().join(" &times; ")
+            v.dimensions
+                .iter()
+                .map(ToString::to_string)
+                .collect::<Vec<_>>()
+                .join(" &times; ")
         };
         let unit = match (&v.unit, &v.element_units) {
             (Some(u), _) => esc(u),
@@ -101,7 +109,11 @@ pub fn html(info: &ModelInfo) -> String {
             VarType::Enumeration(t) => format!("Enumeration {}", esc(t)),
             other => other.name().to_string(),
         };
-        let start = v.start.as_ref().map(|s| esc(&start_text(info, &v.ty, s))).unwrap_or_default();
+        let start = v
+            .start
+            .as_ref()
+            .map(|s| esc(&start_text(info, &v.ty, s)))
+            .unwrap_or_default();
         h.push_str(&format!(
             "<tr><td><code>{}</code></td><td>{}</td><td>{ty}</td><td>{}</td><td>{}</td><td>{}</td><td>{size}</td><td>{unit}</td><td>{start}</td><td>{}</td></tr>\n",
             esc(&v.name),
@@ -115,11 +127,16 @@ pub fn html(info: &ModelInfo) -> String {
     h.push_str("</table>\n");
     for t in &d.type_definitions {
         if let md::TypeDefinition::EnumerationType(e) = t {
-            h.push_str(&format!("<h3>Enumeration <code>{}</code></h3>\n", esc(&e.name)));
+            h.push_str(&format!(
+                "<h3>Enumeration <code>{}</code></h3>\n",
+                esc(&e.name)
+            ));
             if let Some(desc) = &e.description {
                 h.push_str(&format!("<p>{}</p>\n", esc(desc)));
             }
-            h.push_str("<table border=\"1\"><tr><th>value</th><th>item</th><th>description</th></tr>\n");
+            h.push_str(
+                "<table border=\"1\"><tr><th>value</th><th>item</th><th>description</th></tr>\n",
+            );
             for i in &e.items {
                 h.push_str(&format!(
                     "<tr><td>{}</td><td><code>{}</code></td><td>{}</td></tr>\n",

@@ -802,7 +802,10 @@ fn validate(d: &FmuDescription, vars: &[Variable]) -> Result<(), TableError> {
         }
         legal_combination(v)?;
         if let Some(eu) = &v.element_units {
-            if eu.len() != v.element_count() || !matches!(v.ty, VarType::Float64) || v.unit.is_some() {
+            if eu.len() != v.element_count()
+                || !matches!(v.ty, VarType::Float64)
+                || v.unit.is_some()
+            {
                 return Err(invalid(
                     v,
                     "element_units needs a Float64 array without unit, one unit per element",

@@ -16,7 +16,11 @@ fn packaged(id: &str) -> PathBuf {
         .map(PathBuf::from)
         .unwrap_or_else(|| PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../target"));
     let p = target.join("fmu/fmi2").join(format!("{id}.fmu"));
-    assert!(p.is_file(), "{} is missing: run `cargo xtask fmu` first", p.display());
+    assert!(
+        p.is_file(),
+        "{} is missing: run `cargo xtask fmu` first",
+        p.display()
+    );
     p
 }
 
@@ -24,7 +28,11 @@ fn vrs(import: &Fmi2Import, base: &str, n: usize) -> Vec<u32> {
     let md = import.model_description();
     (1..=n)
         .map(|i| {
-            let name = if n == 1 { base.to_string() } else { format!("{base}[{i}]") };
+            let name = if n == 1 {
+                base.to_string()
+            } else {
+                format!("{base}[{i}]")
+            };
             md.model_variables
                 .variables
                 .iter()
@@ -37,12 +45,17 @@ fn vrs(import: &Fmi2Import, base: &str, n: usize) -> Vec<u32> {
 
 #[test]
 fn fmi_crate_loads_both_fmi2_builds_and_closes_the_loop() {
-    let ci: Fmi2Import = fmi::import::from_path(packaged("BlindGraspController")).expect("controller import");
+    let ci: Fmi2Import =
+        fmi::import::from_path(packaged("BlindGraspController")).expect("controller import");
     let pi: Fmi2Import = fmi::import::from_path(packaged("HandObjectPlant")).expect("plant import");
     assert_eq!(ci.model_description().fmi_version, "2.0");
     assert_eq!(pi.model_description().model_name, "HandObjectPlant");
-    let mut c = ci.instantiate_cs("controller", false, true).expect("controller instance");
-    let mut p = pi.instantiate_cs("plant", false, true).expect("plant instance");
+    let mut c = ci
+        .instantiate_cs("controller", false, true)
+        .expect("controller instance");
+    let mut p = pi
+        .instantiate_cs("plant", false, true)
+        .expect("plant instance");
 
     let jlt = vrs(&ci, "joint_limit_tolerance", 1);
     c.set_real(&jlt, &[-1.0]).expect("joint_limit_tolerance");
@@ -51,8 +64,18 @@ fn fmi_crate_loads_both_fmi2_builds_and_closes_the_loop() {
         i.enter_initialization_mode().expect("init");
         i.exit_initialization_mode().expect("exit init");
     }
-    let (pq, pn, pp, pv) = (vrs(&pi, "q", 9), vrs(&pi, "n_g", 3), vrs(&pi, "p_fc", 9), vrs(&pi, "contact_valid", 3));
-    let (cq, cn, cp, cv) = (vrs(&ci, "q", 9), vrs(&ci, "n_g", 3), vrs(&ci, "p_fc", 9), vrs(&ci, "contact_valid", 3));
+    let (pq, pn, pp, pv) = (
+        vrs(&pi, "q", 9),
+        vrs(&pi, "n_g", 3),
+        vrs(&pi, "p_fc", 9),
+        vrs(&pi, "contact_valid", 3),
+    );
+    let (cq, cn, cp, cv) = (
+        vrs(&ci, "q", 9),
+        vrs(&ci, "n_g", 3),
+        vrs(&ci, "p_fc", 9),
+        vrs(&ci, "contact_valid", 3),
+    );
     let (ctau, ptau) = (vrs(&ci, "tau", 9), vrs(&pi, "tau", 9));
     let ticks = vrs(&ci, "tick_count", 1);
     let status = vrs(&ci, "solver_status", 1);

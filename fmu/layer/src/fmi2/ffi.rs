@@ -15,6 +15,7 @@ use std::path::PathBuf;
 use super::Exported2;
 use super::abi::*;
 use super::table::{Info2, Kind, Scalar2};
+use crate::InstantiateContext;
 use crate::abi::{fmi3Error, fmi3Fatal, fmi3InstanceEnvironment, fmi3OK, fmi3Status, fmi3String};
 use crate::codec::{Reader, Writer};
 use crate::instance::{Instance, Mode, Scalar, time_tolerance};
@@ -22,7 +23,6 @@ use crate::logger::Logger;
 use crate::snapshot::Snapshot;
 use crate::table::VarType;
 use crate::values::{Slot, Values};
-use crate::InstantiateContext;
 use model_description::{Causality, Initial, Variability};
 
 const MAGIC2: u64 = 0x464d_4932_4c41_5952; // "FMI2LAYR"
@@ -182,13 +182,18 @@ impl<M: Exported2> Instance2<M> {
             self.logger().log(
                 fmi3Fatal,
                 "logStatusFatal",
-                &format!("{func}: the instance is in the fatal state; only fmi2FreeInstance is allowed"),
+                &format!(
+                    "{func}: the instance is in the fatal state; only fmi2FreeInstance is allowed"
+                ),
             );
             return Err(fmi2Fatal);
         }
         Err(self.fail(
             func,
-            format!("not allowed in state {:?} (allowed in {allowed:?})", self.state),
+            format!(
+                "not allowed in state {:?} (allowed in {allowed:?})",
+                self.state
+            ),
         ))
     }
 
@@ -214,7 +219,12 @@ impl<M: Exported2> Instance2<M> {
         if !ok {
             return Err(self.fail(
                 func,
-                format!("value reference {vr} ({:?}) is {}, not {}", s.name, s.kind.name(), kind.name()),
+                format!(
+                    "value reference {vr} ({:?}) is {}, not {}",
+                    s.name,
+                    s.kind.name(),
+                    kind.name()
+                ),
             ));
         }
         Ok(s)
@@ -240,10 +250,15 @@ impl<M: Exported2> Instance2<M> {
         if v.variability == Variability::Constant {
             return deny("it is constant");
         }
-        let exact_or_approx = matches!(v.effective_initial(), Some(Initial::Exact | Initial::Approx));
+        let exact_or_approx = matches!(
+            v.effective_initial(),
+            Some(Initial::Exact | Initial::Approx)
+        );
         match self.state {
             State::Instantiated if exact_or_approx => Ok(()),
-            State::InitializationMode if exact_or_approx || v.causality == Causality::Input => Ok(()),
+            State::InitializationMode if exact_or_approx || v.causality == Causality::Input => {
+                Ok(())
+            }
             State::StepComplete => match (v.causality, v.variability) {
                 (Causality::Input, _) => Ok(()),
                 (Causality::Parameter, Variability::Tunable) => Ok(()),
@@ -487,7 +502,9 @@ impl<M: Exported2> Instance2<M> {
         let mut triggered = Vec::new();
         for &i in &info.clock_indices {
             let v = &info.variables[i];
-            let VarType::Clock(spec) = &v.ty else { continue };
+            let VarType::Clock(spec) = &v.ty else {
+                continue;
+            };
             if v.causality != Causality::Input {
                 continue;
             }
@@ -502,7 +519,10 @@ impl<M: Exported2> Instance2<M> {
             };
             if !(period.is_finite() && period > 0.0) {
                 self.state = State::Error;
-                return Err(self.fail(F, format!("clock {:?}: interval {period} is not > 0", v.name)));
+                return Err(self.fail(
+                    F,
+                    format!("clock {:?}: interval {period} is not > 0", v.name),
+                ));
             }
             periodic.push(Periodic {
                 vr: v.value_reference,
@@ -905,8 +925,13 @@ fn log_without_instance(functions: *const fmi2CallbackFunctions, name: &str, msg
         };
         static NONE: [String; 0] = [];
         let env_ptr: *const LogEnv = &env;
-        Logger::new(Some(trampoline), env_ptr.cast_mut().cast::<c_void>(), &NONE, true)
-            .error(msg);
+        Logger::new(
+            Some(trampoline),
+            env_ptr.cast_mut().cast::<c_void>(),
+            &NONE,
+            true,
+        )
+        .error(msg);
     }));
 }
 
@@ -965,9 +990,15 @@ pub unsafe fn instantiate<M: Exported2>(
         };
         if info.description.needs_resources {
             match &resources {
-                None => return Err("fmuResourceLocation is NULL but the FMU needs its resources".into()),
+                None => {
+                    return Err(
+                        "fmuResourceLocation is NULL but the FMU needs its resources".into(),
+                    );
+                }
                 Some(p) if !p.is_dir() => {
-                    return Err(format!("fmuResourceLocation {p:?} is not an existing directory"));
+                    return Err(format!(
+                        "fmuResourceLocation {p:?} is not an existing directory"
+                    ));
                 }
                 Some(_) => {}
             }
@@ -992,7 +1023,8 @@ pub unsafe fn instantiate<M: Exported2>(
             resource_path: resources.as_deref(),
             values: &values,
         };
-        let model = M::instantiate(&cx).map_err(|e| format!("the model could not be created: {e}"))?;
+        let model =
+            M::instantiate(&cx).map_err(|e| format!("the model could not be created: {e}"))?;
         let inner = Instance::new(
             info,
             logger,
@@ -1443,7 +1475,10 @@ pub unsafe fn serialize_fmu_state<M: Exported2>(
             if data.len() != size {
                 return i.fail(
                     F,
-                    format!("size {size} differs from fmi2SerializedFMUstateSize {}", data.len()),
+                    format!(
+                        "size {size} differs from fmi2SerializedFMUstateSize {}",
+                        data.len()
+                    ),
                 );
             }
             let out = match output(bytes.cast::<u8>(), size, "serializedState") {
@@ -1601,7 +1636,11 @@ pub unsafe fn get_boolean_status<M: Exported2>(
                 return i.fail(F, "value is NULL");
             }
             if kind == fmi2Terminated {
-                *value = if i.terminated_by_model { fmi2True } else { fmi2False };
+                *value = if i.terminated_by_model {
+                    fmi2True
+                } else {
+                    fmi2False
+                };
                 return fmi2OK;
             }
             i.logger().log(
@@ -1619,10 +1658,15 @@ pub unsafe fn get_boolean_status<M: Exported2>(
 ///
 /// # Safety
 /// See the module.
-pub unsafe fn unsupported<M: Exported2>(c: fmi2Component, func: &'static str, why: &str) -> fmi2Status {
+pub unsafe fn unsupported<M: Exported2>(
+    c: fmi2Component,
+    func: &'static str,
+    why: &str,
+) -> fmi2Status {
     // SAFETY: forwarded.
     unsafe { with_instance::<M>(c, func, |i| i.fail(func, why)) }
 }
 
 /// The FMU state kinds as C values, for tests: `fmi3OK` and `fmi2OK` agree.
-pub const _STATUS_CODES_AGREE: () = assert!(fmi3OK as i32 == fmi2OK && fmi3Error as i32 == fmi2Error);
+pub const _STATUS_CODES_AGREE: () =
+    assert!(fmi3OK as i32 == fmi2OK && fmi3Error as i32 == fmi2Error);

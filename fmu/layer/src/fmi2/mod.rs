@@ -63,10 +63,9 @@ pub fn build_info2<M: crate::Exported>() -> Result<Info2, String> {
 macro_rules! impl_fmi2 {
     ($model:ty) => {
         impl $crate::fmi2::Exported2 for $model {
-            fn info2() -> ::std::result::Result<
-                &'static $crate::fmi2::Info2,
-                &'static ::std::string::String,
-            > {
+            fn info2()
+            -> ::std::result::Result<&'static $crate::fmi2::Info2, &'static ::std::string::String>
+            {
                 static INFO2: ::std::sync::LazyLock<
                     ::std::result::Result<$crate::fmi2::Info2, ::std::string::String>,
                 > = ::std::sync::LazyLock::new(|| $crate::fmi2::build_info2::<$model>());
@@ -307,7 +306,14 @@ macro_rules! export_fmi2_functions {
                 dvKnown: *const fmi2Real,
                 dvUnknown: *mut fmi2Real,
             ) -> fmi2Status {
-                let _ = (vUnknown_ref, nUnknown, vKnown_ref, nKnown, dvKnown, dvUnknown);
+                let _ = (
+                    vUnknown_ref,
+                    nUnknown,
+                    vKnown_ref,
+                    nKnown,
+                    dvKnown,
+                    dvUnknown,
+                );
                 unsafe {
                     ffi::unsupported::<M>(
                         c,
@@ -318,7 +324,13 @@ macro_rules! export_fmi2_functions {
             }
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi2EnterEventMode(c: fmi2Component) -> fmi2Status {
-                unsafe { ffi::unsupported::<M>(c, "fmi2EnterEventMode", "Model Exchange is not supported") }
+                unsafe {
+                    ffi::unsupported::<M>(
+                        c,
+                        "fmi2EnterEventMode",
+                        "Model Exchange is not supported",
+                    )
+                }
             }
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi2NewDiscreteStates(
@@ -326,12 +338,22 @@ macro_rules! export_fmi2_functions {
                 fmi2eventInfo: *mut fmi2EventInfo,
             ) -> fmi2Status {
                 let _ = fmi2eventInfo;
-                unsafe { ffi::unsupported::<M>(c, "fmi2NewDiscreteStates", "Model Exchange is not supported") }
+                unsafe {
+                    ffi::unsupported::<M>(
+                        c,
+                        "fmi2NewDiscreteStates",
+                        "Model Exchange is not supported",
+                    )
+                }
             }
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi2EnterContinuousTimeMode(c: fmi2Component) -> fmi2Status {
                 unsafe {
-                    ffi::unsupported::<M>(c, "fmi2EnterContinuousTimeMode", "Model Exchange is not supported")
+                    ffi::unsupported::<M>(
+                        c,
+                        "fmi2EnterContinuousTimeMode",
+                        "Model Exchange is not supported",
+                    )
                 }
             }
             #[unsafe(no_mangle)]
@@ -341,15 +363,25 @@ macro_rules! export_fmi2_functions {
                 enterEventMode: *mut fmi2Boolean,
                 terminateSimulation: *mut fmi2Boolean,
             ) -> fmi2Status {
-                let _ = (noSetFMUStatePriorToCurrentPoint, enterEventMode, terminateSimulation);
+                let _ = (
+                    noSetFMUStatePriorToCurrentPoint,
+                    enterEventMode,
+                    terminateSimulation,
+                );
                 unsafe {
-                    ffi::unsupported::<M>(c, "fmi2CompletedIntegratorStep", "Model Exchange is not supported")
+                    ffi::unsupported::<M>(
+                        c,
+                        "fmi2CompletedIntegratorStep",
+                        "Model Exchange is not supported",
+                    )
                 }
             }
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi2SetTime(c: fmi2Component, time: fmi2Real) -> fmi2Status {
                 let _ = time;
-                unsafe { ffi::unsupported::<M>(c, "fmi2SetTime", "Model Exchange is not supported") }
+                unsafe {
+                    ffi::unsupported::<M>(c, "fmi2SetTime", "Model Exchange is not supported")
+                }
             }
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi2SetContinuousStates(
@@ -358,7 +390,13 @@ macro_rules! export_fmi2_functions {
                 nx: usize,
             ) -> fmi2Status {
                 let _ = (x, nx);
-                unsafe { ffi::unsupported::<M>(c, "fmi2SetContinuousStates", "Model Exchange is not supported") }
+                unsafe {
+                    ffi::unsupported::<M>(
+                        c,
+                        "fmi2SetContinuousStates",
+                        "Model Exchange is not supported",
+                    )
+                }
             }
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi2GetDerivatives(
@@ -367,7 +405,13 @@ macro_rules! export_fmi2_functions {
                 nx: usize,
             ) -> fmi2Status {
                 let _ = (derivatives, nx);
-                unsafe { ffi::unsupported::<M>(c, "fmi2GetDerivatives", "Model Exchange is not supported") }
+                unsafe {
+                    ffi::unsupported::<M>(
+                        c,
+                        "fmi2GetDerivatives",
+                        "Model Exchange is not supported",
+                    )
+                }
             }
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi2GetEventIndicators(
@@ -376,7 +420,13 @@ macro_rules! export_fmi2_functions {
                 ni: usize,
             ) -> fmi2Status {
                 let _ = (eventIndicators, ni);
-                unsafe { ffi::unsupported::<M>(c, "fmi2GetEventIndicators", "Model Exchange is not supported") }
+                unsafe {
+                    ffi::unsupported::<M>(
+                        c,
+                        "fmi2GetEventIndicators",
+                        "Model Exchange is not supported",
+                    )
+                }
             }
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi2GetContinuousStates(
@@ -385,7 +435,13 @@ macro_rules! export_fmi2_functions {
                 nx: usize,
             ) -> fmi2Status {
                 let _ = (x, nx);
-                unsafe { ffi::unsupported::<M>(c, "fmi2GetContinuousStates", "Model Exchange is not supported") }
+                unsafe {
+                    ffi::unsupported::<M>(
+                        c,
+                        "fmi2GetContinuousStates",
+                        "Model Exchange is not supported",
+                    )
+                }
             }
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi2GetNominalsOfContinuousStates(
@@ -412,7 +468,11 @@ macro_rules! export_fmi2_functions {
             ) -> fmi2Status {
                 let _ = (vr, nvr, order, value);
                 unsafe {
-                    ffi::unsupported::<M>(c, "fmi2SetRealInputDerivatives", "canInterpolateInputs is false")
+                    ffi::unsupported::<M>(
+                        c,
+                        "fmi2SetRealInputDerivatives",
+                        "canInterpolateInputs is false",
+                    )
                 }
             }
             #[unsafe(no_mangle)]
@@ -425,7 +485,11 @@ macro_rules! export_fmi2_functions {
             ) -> fmi2Status {
                 let _ = (vr, nvr, order, value);
                 unsafe {
-                    ffi::unsupported::<M>(c, "fmi2GetRealOutputDerivatives", "maxOutputDerivativeOrder is 0")
+                    ffi::unsupported::<M>(
+                        c,
+                        "fmi2GetRealOutputDerivatives",
+                        "maxOutputDerivativeOrder is 0",
+                    )
                 }
             }
             #[unsafe(no_mangle)]
@@ -471,7 +535,9 @@ macro_rules! export_fmi2_functions {
                 value: *mut fmi2Integer,
             ) -> fmi2Status {
                 let _ = (s, value);
-                unsafe { ffi::unsupported::<M>(c, "fmi2GetIntegerStatus", "no Integer status is defined") }
+                unsafe {
+                    ffi::unsupported::<M>(c, "fmi2GetIntegerStatus", "no Integer status is defined")
+                }
             }
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi2GetBooleanStatus(
@@ -489,7 +555,11 @@ macro_rules! export_fmi2_functions {
             ) -> fmi2Status {
                 let _ = (s, value);
                 unsafe {
-                    ffi::unsupported::<M>(c, "fmi2GetStringStatus", "fmi2PendingStatus: steps are never pending")
+                    ffi::unsupported::<M>(
+                        c,
+                        "fmi2GetStringStatus",
+                        "fmi2PendingStatus: steps are never pending",
+                    )
                 }
             }
         }

@@ -148,7 +148,10 @@ impl Info2 {
             .collect();
         by_vr.sort_unstable();
         if by_vr.windows(2).any(|w| w[0].0 == w[1].0) {
-            return Err("two scalars share an FMI 2 value reference (an array of more than 1000 elements?)".into());
+            return Err(
+                "two scalars share an FMI 2 value reference (an array of more than 1000 elements?)"
+                    .into(),
+            );
         }
         let mut out = Info2 {
             info,
@@ -367,7 +370,10 @@ impl Info2 {
             version: d.version.clone(),
             copyright: None,
             license: None,
-            generation_tool: Some(format!("fmi-layer {} (FMI 2.0 front end)", env!("CARGO_PKG_VERSION"))),
+            generation_tool: Some(format!(
+                "fmi-layer {} (FMI 2.0 front end)",
+                env!("CARGO_PKG_VERSION")
+            )),
             generation_date_and_time: None,
             variable_naming_convention: Some(md::VariableNamingConvention::Structured),
             number_of_event_indicators: Some(0),
