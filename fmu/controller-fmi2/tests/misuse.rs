@@ -302,7 +302,7 @@ fn misuse_matrix_errors_with_a_log_line_and_stays_usable() {
         assert_eq!(fmi2GetFMUstate(c, &mut fs), fmi2OK);
         let mut size = 0usize;
         assert_eq!(fmi2SerializedFMUstateSize(c, fs, &mut size), fmi2OK);
-        let mut buf = vec![0 as c_char; size + 1];
+        let mut buf: Vec<c_char> = vec![0; size + 1];
         assert_error(
             fmi2SerializeFMUstate(c, fs, buf.as_mut_ptr(), size + 1),
             "differs from fmi2SerializedFMUstateSize",
@@ -312,7 +312,7 @@ fn misuse_matrix_errors_with_a_log_line_and_stays_usable() {
             fmi2SetFMUstate(c, (&raw mut other).cast()),
             "not a state of this instance",
         );
-        let junk = [7 as c_char; 64];
+        let junk: [c_char; 64] = [7; 64];
         let mut fs2: fmi2FMUstate = null_mut();
         assert_error(
             fmi2DeSerializeFMUstate(c, junk.as_ptr(), 64, &mut fs2),

@@ -59,11 +59,12 @@ fn fmi_crate_loads_both_fmi2_builds_and_closes_the_loop() {
 
     let jlt = vrs(&ci, "joint_limit_tolerance", 1);
     c.set_real(&jlt, &[-1.0]).expect("joint_limit_tolerance");
-    for i in [&mut c as &mut dyn Common, &mut p] {
-        i.setup_experiment(None, 0.0, None).expect("setup");
-        i.enter_initialization_mode().expect("init");
-        i.exit_initialization_mode().expect("exit init");
-    }
+    c.setup_experiment(None, 0.0, None).expect("setup");
+    c.enter_initialization_mode().expect("init");
+    c.exit_initialization_mode().expect("exit init");
+    p.setup_experiment(None, 0.0, None).expect("setup");
+    p.enter_initialization_mode().expect("init");
+    p.exit_initialization_mode().expect("exit init");
     let (pq, pn, pp, pv) = (
         vrs(&pi, "q", 9),
         vrs(&pi, "n_g", 3),

@@ -544,16 +544,10 @@ impl<M: Exported2> Instance2<M> {
     /// One control tick at the inner instance's current time: Event Mode, the
     /// due clocks (and the triggered input clocks), update, Step Mode.
     fn tick(&mut self, due: &[u32]) -> Res {
-        const F: &str = "fmi2DoStep";
         let mut vrs: Vec<u32> = due.to_vec();
         vrs.extend_from_slice(&self.triggered);
         let on = vec![true; vrs.len()];
-        let r = (|| {
-            self.inner.enter_event_mode()?;
-            self.inner.set_clock(F, &vrs, &on)?;
-            self.inner.update_discrete_states()?;
-            self.inner.enter_step_mode()
-        })();
+        let r = tick_inner(&mut self.inner, &vrs, &on);
         r.map_err(|s| self.inner_failed(s))
     }
 
@@ -595,7 +589,7 @@ impl<M: Exported2> Instance2<M> {
                 .iter()
                 .map(Periodic::tick)
                 .fold(f64::INFINITY, f64::min);
-            if !(next < t_end - time_tolerance(t_end)) {
+            if next >= t_end - time_tolerance(t_end) {
                 break;
             }
             terminate |= self.inner_step_to(next)?;
@@ -753,6 +747,19 @@ impl<M: Exported2> Instance2<M> {
             inner,
         })
     }
+}
+
+/// One Event Mode of the wrapped FMI 3 instance: activate `vrs`, commit, back
+/// to Step Mode.
+fn tick_inner<M: Exported2>(
+    inner: &mut Instance<M>,
+    vrs: &[u32],
+    on: &[bool],
+) -> Result<(), fmi3Status> {
+    inner.enter_event_mode()?;
+    inner.set_clock("fmi2DoStep", vrs, on)?;
+    inner.update_discrete_states()?;
+    inner.enter_step_mode()
 }
 
 // ---------------------------------------------------------------------------
