@@ -109,7 +109,10 @@ fn fmi_crate_loads_both_fmi2_builds_and_closes_the_loop() {
     let st = c.get_fmu_state().expect("state");
     let bytes = c.serialize_fmu_state(&st).expect("serialize");
     let st2 = c.deserialize_fmu_state(&bytes).expect("deserialize");
-    c.set_fmu_state(&st2);
+    assert!(
+        !fmi::traits::FmiStatus::is_error(&c.set_fmu_state(&st2)),
+        "set_fmu_state"
+    );
     c.get_integer(&ticks, &mut nt).expect("tick_count");
     assert_eq!(nt[0], 100);
     c.terminate().expect("terminate");
