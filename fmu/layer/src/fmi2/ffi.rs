@@ -130,7 +130,7 @@ pub struct Instance2<M: Exported2> {
     periodic: Vec<Periodic>,
     triggered: Vec<u32>,
     terminated_by_model: bool,
-    states: Vec<*mut Saved>,
+    states: Vec<*mut Saved<M::State>>,
 }
 
 impl<M: Exported2> std::fmt::Debug for Instance2<M> {
@@ -144,11 +144,11 @@ impl<M: Exported2> std::fmt::Debug for Instance2<M> {
 
 /// A saved FMU state: the FMI 3 snapshot plus the FMI 2 front end's own state.
 #[derive(Debug, Clone)]
-pub struct Saved {
+pub struct Saved<S> {
     state: State,
     next_ticks: Vec<u64>,
     start_time: f64,
-    inner: Snapshot,
+    inner: Snapshot<S>,
 }
 
 type Res<T = ()> = Result<T, fmi2Status>;
@@ -651,53 +651,28 @@ impl<M: Exported2> Instance2<M> {
         Ok(())
     }
 
-    fn snapshot(&self) -> Saved {
-        let i = &self.inner;
-        let mut model = Vec::new();
-        if let Some(m) = &i.model {
-            crate::FmuModel::serialize_state(m, &mut model);
-        }
-        Saved {
+    /// The instance as a saved state (`None` without a model: fatal state); the
+    /// FMI 3 part is the layer's generic snapshot of the wrapped instance.
+    fn snapshot(&self) -> Option<Saved<M::State>> {
+        Some(Saved {
             state: self.state,
             next_ticks: self.periodic.iter().map(|p| p.next).collect(),
             start_time: self.start_time,
-            inner: Snapshot {
-                mode: i.mode,
-                time: i.time,
-                start_time: i.start_time,
-                stop_time: i.stop_time,
-                dirty: i.dirty,
-                slots: i.values.slots.clone(),
-                clocks: i.clocks.clone(),
-                model,
-            },
-        }
+            inner: self.inner.snapshot()?,
+        })
     }
 
-    fn restore(&mut self, func: &str, s: &Saved) -> Res {
+    fn restore(&mut self, func: &str, s: &Saved<M::State>) -> Res {
         if s.next_ticks.len() != self.periodic.len() && s.state == State::StepComplete {
             return Err(self.fail(
                 func,
                 "the state was saved before initialization ended; this instance has another sampling plan",
             ));
         }
-        let Some(m) = self.inner.model.as_mut() else {
-            self.state = State::Fatal;
-            return Err(self.fail(func, "no model (fatal state)"));
-        };
-        if let Err(e) = crate::FmuModel::deserialize_state(m, &s.inner.model) {
+        if self.inner.restore(func, &s.inner) != fmi3OK {
             self.state = State::Error;
-            self.inner.mode = Mode::Error;
-            return Err(self.fail(func, format!("the model rejected the state: {e}")));
+            return Err(self.fail(func, "the wrapped instance rejected the state"));
         }
-        let i = &mut self.inner;
-        i.mode = s.inner.mode;
-        i.time = s.inner.time;
-        i.start_time = s.inner.start_time;
-        i.stop_time = s.inner.stop_time;
-        i.dirty = s.inner.dirty;
-        i.values.slots.clone_from(&s.inner.slots);
-        i.clocks.clone_from(&s.inner.clocks);
         self.state = s.state;
         self.start_time = s.start_time;
         for (p, n) in self.periodic.iter_mut().zip(&s.next_ticks) {
@@ -706,13 +681,16 @@ impl<M: Exported2> Instance2<M> {
         Ok(())
     }
 
-    fn registered(&self, p: fmi2FMUstate) -> Option<*mut Saved> {
-        let p = p.cast::<Saved>();
+    fn registered(&self, p: fmi2FMUstate) -> Option<*mut Saved<M::State>> {
+        let p = p.cast::<Saved<M::State>>();
         self.states.iter().copied().find(|s| std::ptr::eq(*s, p))
     }
 
-    fn serialize(&self, s: &Saved) -> Vec<u8> {
-        let mut buf = Vec::with_capacity(512);
+    /// Serialised form: magic, the FMI 2 front end's fields, the wrapped
+    /// instance's versioned and checksummed state (`snapshot::encode`), then an
+    /// FNV-1a 64 checksum over every byte before it.
+    fn serialize(&self, s: &Saved<M::State>) -> Result<Vec<u8>, String> {
+        let mut buf = Vec::with_capacity(4096);
         let mut w = Writer(&mut buf);
         w.0.extend_from_slice(STATE_MAGIC);
         w.u8(s.state.to_u8());
@@ -721,16 +699,28 @@ impl<M: Exported2> Instance2<M> {
         for n in &s.next_ticks {
             w.u64(*n);
         }
-        let inner = s.inner.serialize(self.info2.info);
+        let inner = crate::snapshot::encode(self.info2.info, &s.inner)?;
         w.bytes(&inner);
-        buf
+        let sum = crate::hash::fnv1a64(&buf, crate::hash::FNV_OFFSET);
+        buf.extend_from_slice(&sum.to_le_bytes());
+        Ok(buf)
     }
 
-    fn deserialize(&self, bytes: &[u8]) -> Result<Saved, String> {
-        let mut r = Reader(bytes);
-        if r.take(8)? != STATE_MAGIC {
+    fn deserialize(&self, bytes: &[u8]) -> Result<Saved<M::State>, String> {
+        if bytes.len() < STATE_MAGIC.len() + 8 {
+            return Err(format!("{} bytes: too short for an FMI 2 FMU state", bytes.len()));
+        }
+        let (body, sum) = bytes.split_at(bytes.len() - 8);
+        if body[..STATE_MAGIC.len()] != STATE_MAGIC[..] {
             return Err("not a serialized FMI 2 FMU state of this layer".into());
         }
+        let mut want = [0u8; 8];
+        want.copy_from_slice(sum);
+        if crate::hash::fnv1a64(body, crate::hash::FNV_OFFSET) != u64::from_le_bytes(want) {
+            return Err("serialized FMI 2 FMU state corrupted: checksum mismatch".into());
+        }
+        let mut r = Reader(body);
+        r.take(8)?;
         let state = State::from_u8(r.u8()?).ok_or("bad state")?;
         let start_time = r.f64()?;
         let n = r.count()?;
@@ -738,7 +728,7 @@ impl<M: Exported2> Instance2<M> {
         for _ in 0..n {
             next_ticks.push(r.u64()?);
         }
-        let inner = Snapshot::deserialize(self.info2.info, r.bytes()?)?;
+        let inner = crate::snapshot::decode(self.info2.info, r.bytes()?)?;
         r.finish()?;
         Ok(Saved {
             state,
@@ -1369,7 +1359,9 @@ pub unsafe fn get_fmu_state<M: Exported2>(c: fmi2Component, s: *mut fmi2FMUstate
             if s.is_null() {
                 return i.fail(F, "FMUstate is NULL");
             }
-            let snap = i.snapshot();
+            let Some(snap) = i.snapshot() else {
+                return i.fail(F, "no model (fatal state)");
+            };
             let cur = *s;
             if !cur.is_null() {
                 return match i.registered(cur) {
@@ -1455,8 +1447,13 @@ pub unsafe fn serialized_fmu_state_size<M: Exported2>(
             if size.is_null() {
                 return i.fail(F, "size is NULL");
             }
-            *size = i.serialize(&*p).len();
-            fmi2OK
+            match i.serialize(&*p) {
+                Ok(d) => {
+                    *size = d.len();
+                    fmi2OK
+                }
+                Err(e) => i.fail(F, e),
+            }
         })
     }
 }
@@ -1478,7 +1475,10 @@ pub unsafe fn serialize_fmu_state<M: Exported2>(
             let Some(p) = i.registered(s) else {
                 return i.fail(F, "FMUstate is not a state of this instance");
             };
-            let data = i.serialize(&*p);
+            let data = match i.serialize(&*p) {
+                Ok(d) => d,
+                Err(e) => return i.fail(F, e),
+            };
             if data.len() != size {
                 return i.fail(
                     F,
