@@ -1,5 +1,22 @@
-//! Grasp-force optimisation (20) under (14), (17), (18), solved with clarabel, plus
-//! the soft-wrench fallback.
+//! Grasp-force optimisation (20) under (14), (17), (18): an in-house active-set solver
+//! with a per-tick KKT certificate (pyramid), clarabel as its fallback and for the
+//! exact cone, plus the soft-wrench fallback.
+//!
+//! # Solvers
+//!
+//! For the pyramid (17) with [`QpMethod::ActiveSet`] (the default) the hard QP is
+//! solved by the dense Goldfarb–Idnani dual active-set method of
+//! [`crate::active_set`], warm-started from the previous tick's active set
+//! ([`QpWarmStart`], see [`GraspForceQp::warm_start`]) and allocation-free. Its answer
+//! is used only when its KKT certificate passes ([`crate::active_set::KktCertificate`]:
+//! primal feasibility of (14), (17), (18), dual feasibility, stationarity and
+//! complementarity, each within `QpSettings::certificate_tol` relative to the stated
+//! scales) and the physical check of (14), (17), (18) below holds. Otherwise (not
+//! certified, infeasible, H not positive definite, step cap) clarabel solves the same
+//! hard QP exactly as before, and the soft fallback follows if that fails too. The
+//! exact-cone variant (`FrictionModel::SecondOrderCone`) always uses clarabel;
+//! [`QpMethod::Clarabel`] forces clarabel for the pyramid as well (the reference).
+//! Why the active-set solver is in-house: see [`crate::active_set`].
 //!
 //! # Formulation (the "hard" QP, eq. 20)
 //!
@@ -46,8 +63,23 @@ use clarabel::solver::{
 };
 use nalgebra::{DMatrix, DVector, Matrix3, Vector3, Vector6};
 
+pub use crate::active_set::QpWarmStart;
+use crate::active_set::{
+    ActiveSetFault, ActiveSetQp, AsReport, AsStatus, AsTolerances, WARM_START_MAX_ROWS,
+};
 use crate::error::ParamError;
 use crate::friction::{FrictionModel, linearised_friction, pyramid_block, soc_margin};
+
+/// Which solver answers the hard pyramid QP first.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum QpMethod {
+    /// The certified active-set solver, clarabel only when its certificate fails.
+    #[default]
+    ActiveSet,
+    /// clarabel every tick (the reference; the behaviour before the active-set solver).
+    Clarabel,
+}
 
 /// Cost matrix choice of (20).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize, serde::Deserialize)]
@@ -76,6 +108,11 @@ pub struct QpSettings {
     pub margin_penalty: f64,
     /// Post-solve check tolerance on (14), (17), (18), relative to 1 + |rhs| (default 1e-6).
     pub verify_tol: f64,
+    /// Solver of the hard pyramid QP (default: active set, clarabel as fallback).
+    pub method: QpMethod,
+    /// Tolerance τ of the active-set KKT certificate (default 1e-9; the rows are scaled
+    /// to unit norm, see [`crate::active_set::KktCertificate::passes`]).
+    pub certificate_tol: f64,
 }
 
 impl Default for QpSettings {
@@ -87,6 +124,8 @@ impl Default for QpSettings {
             wrench_penalty: 1e3,
             margin_penalty: 1e5,
             verify_tol: 1e-6,
+            method: QpMethod::ActiveSet,
+            certificate_tol: 1e-9,
         }
     }
 }
@@ -147,15 +186,19 @@ pub enum QpFailure {
 pub struct QpReport {
     /// Outcome.
     pub status: QpStatus,
-    /// clarabel status of the hard QP.
-    pub hard_status: SolverStatus,
+    /// clarabel status of the hard QP (`None`: clarabel did not run, the certified
+    /// active-set answer was used).
+    pub hard_status: Option<SolverStatus>,
+    /// The active-set solve of this tick (`None`: not used, i.e. exact cone or
+    /// [`QpMethod::Clarabel`]).
+    pub active_set: Option<AsReport>,
     /// clarabel status of the soft QP, if it ran.
     pub soft_status: Option<SolverStatus>,
-    /// Iterations of the hard QP.
+    /// Iterations of the hard QP (clarabel's, or the active-set add/drop steps).
     pub iterations: u32,
     /// Iterations of the soft QP (0 if it did not run).
     pub soft_iterations: u32,
-    /// clarabel's solve time, both solves [s].
+    /// clarabel's solve time, both solves [s] (0 when clarabel did not run).
     pub solve_time_s: f64,
     /// ‖W z − u_m‖∞ of the returned z (physical units: N and N m in Pᵀ coordinates).
     pub wrench_residual: f64,
@@ -207,6 +250,9 @@ fn csc_from_mask(mask: &DMatrix<bool>, upper_only: bool) -> (CscMatrix<f64>, Vec
 }
 
 /// The grasp-force QP (20) with its fallback, built once and updated in place.
+///
+/// Per-tick state: the active-set warm start ([`Self::warm_start`],
+/// [`Self::set_warm_start`]); everything else is workspace overwritten every solve.
 pub struct GraspForceQp {
     n: usize,
     m: usize,
@@ -244,6 +290,9 @@ pub struct GraspForceQp {
     kkt_rhs: DVector<f64>,
     active: Vec<usize>,
     polished: bool,
+    // active-set solver (pyramid only) and its warm start
+    aset: Option<ActiveSetQp>,
+    warm: QpWarmStart,
 }
 
 impl std::fmt::Debug for GraspForceQp {
@@ -514,6 +563,20 @@ impl GraspForceQp {
             kkt_rhs: DVector::zeros(nz + rows_h),
             active: Vec::with_capacity(rows_h),
             polished: false,
+            aset: (friction == FrictionModel::Pyramid && rows_h <= WARM_START_MAX_ROWS).then(
+                || {
+                    ActiveSetQp::new(
+                        nz,
+                        6,
+                        rows_h,
+                        AsTolerances {
+                            certificate: settings.certificate_tol,
+                            ..AsTolerances::default()
+                        },
+                    )
+                },
+            ),
+            warm: QpWarmStart::cold(),
         })
     }
 
@@ -574,6 +637,41 @@ impl GraspForceQp {
         self.hard.solve();
     }
 
+    /// The warm start of the next solve: the active set of the last active-set answer
+    /// (empty after a failure or when the active-set solver is not used).
+    ///
+    /// It is per-tick state (it changes the next tick's floating-point result, not its
+    /// optimum): a controller that saves and restores its state must include it.
+    pub fn warm_start(&self) -> &QpWarmStart {
+        &self.warm
+    }
+
+    /// Replaces the warm start (e.g. from a restored controller state). Any value is
+    /// safe: a guess is used only when it certifies, and one of another layout is
+    /// ignored.
+    pub fn set_warm_start(&mut self, w: QpWarmStart) {
+        self.warm = w;
+    }
+
+    /// Whether the hard pyramid QP goes to the active-set solver first.
+    pub fn uses_active_set(&self) -> bool {
+        self.aset.is_some() && self.settings.method == QpMethod::ActiveSet
+    }
+
+    /// Test hook: corrupt every following active-set answer (see [`ActiveSetFault`]).
+    #[doc(hidden)]
+    pub fn inject_active_set_fault(&mut self, fault: Option<ActiveSetFault>) {
+        if let Some(a) = self.aset.as_mut() {
+            a.inject_fault(fault);
+        }
+    }
+
+    /// Multipliers of the last active-set solve, in [`Self::hard_rows`] order, for the
+    /// rows scaled to unit norm and written as n_iᵀ z ≥ b_i (equalities: any sign).
+    pub fn active_set_multipliers(&self) -> Option<&[f64]> {
+        self.aset.as_ref().map(|a| a.multipliers())
+    }
+
     /// Solves (20) for this tick. `W` = Pᵀ Ĝ R_pc (6 × 3n), `R_pc` the n contact
     /// frames, `J_h` (3n × m), `g_hat` (m), `u_m` from (12). The result is in
     /// [`Self::z`]. Allocates nothing.
@@ -588,7 +686,8 @@ impl GraspForceQp {
         let nz = 3 * self.n;
         let mut report = QpReport {
             status: QpStatus::Failed(QpFailure::Dimensions),
-            hard_status: SolverStatus::Unsolved,
+            hard_status: None,
+            active_set: None,
             soft_status: None,
             iterations: 0,
             soft_iterations: 0,
@@ -628,15 +727,27 @@ impl GraspForceQp {
         self.Q *= scale;
 
         self.assemble_hard(W, g_hat, u_m);
+        self.polished = false;
+        if self.uses_active_set() && self.solve_active_set(&mut report) {
+            if self.verify(W, g_hat, u_m, self.epsilon) {
+                report.status = QpStatus::Solved;
+                report.wrench_residual = self.wrench_residual(W, u_m);
+                report.margin_used = self.epsilon;
+                return report;
+            }
+            // certified in scaled units but not in physical ones: clarabel decides
+            self.warm = QpWarmStart::cold();
+        }
+        gather(&self.A_h, &self.hard_s.a_entries, &mut self.a_nz_h);
+        gather(&self.Q, &self.hard_s.p_entries, &mut self.p_nz_h);
         let ok = self.push_hard();
         if ok {
             self.hard.solve();
         }
         let sol = &self.hard.solution;
-        report.hard_status = sol.status;
+        report.hard_status = Some(sol.status);
         report.iterations = sol.iterations;
         report.solve_time_s = sol.solve_time;
-        self.polished = false;
         if ok
             && matches!(
                 sol.status,
@@ -742,8 +853,37 @@ impl GraspForceQp {
             self.epsilon,
             None,
         );
-        gather(&self.A_h, &self.hard_s.a_entries, &mut self.a_nz_h);
-        gather(&self.Q, &self.hard_s.p_entries, &mut self.p_nz_h);
+    }
+
+    /// Loads the hard pyramid QP into the active-set solver (H = Q̂, rows n_iᵀz ≥ b_i
+    /// = the unit-norm rows of clarabel's A z ≤ b with the sign flipped; the six
+    /// wrench rows (14) as equalities), solves it from the warm start and, when the
+    /// certificate passes, writes z. Returns whether z is a certified optimum.
+    fn solve_active_set(&mut self, report: &mut QpReport) -> bool {
+        let nz = 3 * self.n;
+        let rows = self.hard_s.rows;
+        let Some(a) = self.aset.as_mut() else {
+            return false;
+        };
+        a.h_mut().copy_from_slice(self.Q.as_slice());
+        for r in 0..rows {
+            let sign = if r < 6 { 1.0 } else { -1.0 };
+            let row = a.row_mut(r);
+            for (c, v) in row.iter_mut().enumerate() {
+                *v = sign * self.A_h[(r, c)];
+            }
+            a.b_mut()[r] = sign * self.b_h[r];
+        }
+        let rep = a.solve(&mut self.warm);
+        report.active_set = Some(rep);
+        report.iterations = rep.steps;
+        if rep.status != AsStatus::Optimal || !rep.certified {
+            return false;
+        }
+        for (zi, xi) in self.z.iter_mut().zip(a.x()).take(nz) {
+            *zi = *xi;
+        }
+        true
     }
 
     fn assemble_soft(&mut self, g: &DVector<f64>) {

@@ -7,7 +7,8 @@ use std::alloc::{GlobalAlloc, Layout, System};
 use std::sync::atomic::{AtomicUsize, Ordering};
 
 use blind_grasp::{
-    ControlCore, ControllerParams, FrictionModel, GraspSample, LawKind, TorqueLimits,
+    ControlCore, ControllerParams, FrictionModel, GraspSample, LawKind, QpMethod, QpSettings,
+    TorqueLimits,
 };
 use common::{Rng, block_mask, random_grasp};
 
@@ -72,13 +73,37 @@ fn ticks_allocate_nothing_of_their_own() {
             }),
             0
         );
-        // laws B/C: every allocation comes from inside clarabel's solve (its timers);
-        // compare one tick with a bare clarabel re-solve of the same data
-        for friction in [FrictionModel::Pyramid, FrictionModel::SecondOrderCone] {
+        // laws B/C, pyramid, active-set solver (the default): exactly zero
+        let p = ControllerParams {
+            law: LawKind::Proposed,
+            torque_limits: TorqueLimits::Symmetric(5.0),
+            ..ControllerParams::default()
+        };
+        let mut c = ControlCore::new(&p, n, 3 * n, Some(block_mask(n)), 0.012).unwrap();
+        c.step(&s);
+        let k = count(|| {
+            for _ in 0..100 {
+                c.step(&s);
+            }
+        });
+        let rep = c.output().diagnostics.qp.unwrap();
+        assert!(rep.hard_status.is_none(), "clarabel ran: {rep:?}");
+        assert_eq!(k, 0, "active-set ticks allocated {k} times in 100 ticks");
+        // laws B/C on clarabel (exact cone, or the pyramid forced to clarabel): every
+        // allocation comes from inside clarabel's solve (its timers); compare one tick
+        // with a bare clarabel re-solve of the same data
+        for (friction, method) in [
+            (FrictionModel::Pyramid, QpMethod::Clarabel),
+            (FrictionModel::SecondOrderCone, QpMethod::ActiveSet),
+        ] {
             let p = ControllerParams {
                 law: LawKind::Proposed,
                 friction_model: friction,
                 torque_limits: TorqueLimits::Symmetric(5.0),
+                qp: QpSettings {
+                    method,
+                    ..QpSettings::default()
+                },
                 ..ControllerParams::default()
             };
             let mut c = ControlCore::new(&p, n, 3 * n, Some(block_mask(n)), 0.012).unwrap();

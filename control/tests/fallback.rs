@@ -4,9 +4,10 @@
 
 mod common;
 
+use blind_grasp::active_set::AsStatus;
 use blind_grasp::friction::{linearised_friction, pyramid_block, soc_margin, soc_slack};
 use blind_grasp::geometry::{TangentRule, contact_frame, manipulation_matrix, task_frame};
-use blind_grasp::qp::{CostKind, GfoSpec, GraspForceQp, QpFailure, QpSettings, QpStatus};
+use blind_grasp::qp::{CostKind, GfoSpec, GraspForceQp, QpFailure, QpReport, QpSettings, QpStatus};
 use blind_grasp::{
     ControlCore, ControllerParams, FrictionModel, GraspSample, InputError, LawKind, SafeOutput,
     TickStatus, TorqueLimits,
@@ -77,6 +78,24 @@ fn check_fallback(
     }
 }
 
+/// The active-set solver (pyramid) detects the infeasibility itself and hands over to
+/// clarabel, whose hard solve runs and fails before the soft fallback answers; the exact
+/// cone goes to clarabel directly.
+fn assert_active_set_infeasible(rep: &QpReport, friction: FrictionModel) {
+    match friction {
+        FrictionModel::Pyramid => {
+            let asr = rep.active_set.expect("the active-set solver ran");
+            assert_eq!(asr.status, AsStatus::Infeasible, "{rep:?}");
+        }
+        FrictionModel::SecondOrderCone => assert!(rep.active_set.is_none()),
+    }
+    assert!(
+        rep.hard_status.is_some(),
+        "clarabel's hard solve ran: {rep:?}"
+    );
+    assert!(rep.soft_status.is_some(), "the soft fallback ran: {rep:?}");
+}
+
 /// Torque box far too small for the manipulation wrench: (14) cannot hold.
 #[test]
 fn tight_torque_box_gives_wrench_relaxed_every_time() {
@@ -91,7 +110,11 @@ fn tight_torque_box_gives_wrench_relaxed_every_time() {
                 g.g_hat.fill(0.0);
                 let u_m = random_um(&mut rng, 20.0); // tens of newtons: impossible with 0.05 N m
                 let rep = q.solve(&W, &R, &g.J_h, &g.g_hat, &u_m);
-                assert_ne!(rep.hard_status, clarabel::solver::SolverStatus::Solved);
+                assert_ne!(
+                    rep.hard_status,
+                    Some(clarabel::solver::SolverStatus::Solved)
+                );
+                assert_active_set_infeasible(&rep, friction);
                 match rep.status {
                     QpStatus::WrenchRelaxed => counts[0] += 1,
                     QpStatus::MarginRelaxed => counts[1] += 1,
@@ -123,6 +146,7 @@ fn huge_margin_gives_margin_relaxed_every_time() {
             let u_m = random_um(&mut rng, 0.5);
             let rep = q.solve(&W, &R, &g.J_h, &g.g_hat, &u_m);
             assert_eq!(rep.status, QpStatus::MarginRelaxed, "{rep:?}");
+            assert_active_set_infeasible(&rep, friction);
             assert!(rep.margin_used < 200.0 && rep.margin_used >= 0.0);
             check_fallback(&q, &g, &R, lim, friction, rep.margin_used);
         }
@@ -150,6 +174,7 @@ fn gravity_outside_box_fails_with_status() {
             QpStatus::Failed(QpFailure::TorqueBoxInfeasible),
             "{rep:?}"
         );
+        assert_active_set_infeasible(&rep, FrictionModel::Pyramid);
         assert_eq!(q.z().amax(), 0.0);
     }
 }

@@ -5,11 +5,12 @@ mod common;
 
 use std::cell::RefCell;
 
+use blind_grasp::active_set::{AsPath, AsStatus};
 use blind_grasp::friction::{linearised_friction, soc_margin, soc_slack};
 use blind_grasp::geometry::{
     TangentRule, contact_frame, grasp_map_hat, manipulation_matrix, p_matrix, task_frame,
 };
-use blind_grasp::qp::{CostKind, GfoSpec, GraspForceQp, QpSettings, QpStatus, RowKind};
+use blind_grasp::qp::{CostKind, GfoSpec, GraspForceQp, QpMethod, QpSettings, QpStatus, RowKind};
 use blind_grasp::{
     ControlCore, ControllerParams, FrictionModel, GraspSample, LawKind, TickStatus, TorqueLimits,
 };
@@ -148,14 +149,14 @@ fn check_constraints(
     Ok(())
 }
 
-/// Independent optimality check: a KKT solve (nalgebra SVD) on the active set reported
-/// by clarabel's slacks/duals; returns the KKT z and checks the multiplier signs.
+/// Independent optimality check: a KKT solve (nalgebra SVD) on a given active set
+/// (indices into `hard_rows`); returns the KKT z and checks the multiplier signs.
 fn kkt_check(
     c: &Case,
     qp: &GraspForceQp,
+    active: &[usize],
     eps: f64,
     cost: CostKind,
-    drop_ambiguous: bool,
 ) -> Result<DVector<f64>, TestCaseError> {
     let n = c.g.n;
     let nz = 3 * n;
@@ -164,18 +165,14 @@ fn kkt_check(
         CostKind::MinTorque => T.transpose() * &T,
         CostKind::MinForce => DMatrix::identity(nz, nz),
     };
-    let (s, d) = qp.hard_slacks_duals();
     let mu_p = linearised_friction(0.9);
     // rows a_iᵀ z = c_i; the first 6 are (14), the rest active inequalities a_iᵀ z ≥ c_i
     let mut rows: Vec<(Vec<f64>, f64)> = Vec::new();
     for k in 0..6 {
         rows.push(((0..nz).map(|col| c.W[(k, col)]).collect(), c.u_m[k]));
     }
-    for (idx, kind) in qp.hard_rows().iter().enumerate() {
-        if d[idx] <= s[idx] || (drop_ambiguous && s[idx].max(d[idx]) < 1e-4) {
-            continue;
-        }
-        match *kind {
+    for &idx in active {
+        match qp.hard_rows()[idx] {
             RowKind::Wrench(_) => {}
             RowKind::Pyramid { contact, row } => {
                 let l = lam_row(mu_p, row);
@@ -218,21 +215,62 @@ fn kkt_check(
     for r in (6..k).filter(|_| full_rank) {
         prop_assert!(
             nu[r] >= -1e-6 * scale,
-            "KKT multiplier of active row {r} negative: {} (nu {nu:?}) s/d {:?} polished {}",
+            "KKT multiplier of active row {r} negative: {} (nu {nu:?})",
             nu[r],
-            s.iter()
-                .zip(d)
-                .map(|(a, b)| (format!("{a:.1e}"), format!("{b:.1e}")))
-                .collect::<Vec<_>>(),
-            qp.last_polished()
         );
     }
     Ok(z)
 }
 
+/// The active set read from clarabel's slacks and duals (dual > slack), optionally
+/// without the ambiguous rows (slack and dual both < 1e-4).
+fn clarabel_active(qp: &GraspForceQp, drop_ambiguous: bool) -> Vec<usize> {
+    let (s, d) = qp.hard_slacks_duals();
+    (6..qp.hard_rows().len())
+        .filter(|&i| d[i] > s[i] && !(drop_ambiguous && s[i].max(d[i]) < 1e-4))
+        .collect()
+}
+
+/// The active set of the last active-set solve (rows with a nonzero multiplier).
+fn active_set_rows(qp: &GraspForceQp) -> Vec<usize> {
+    let lam = qp.active_set_multipliers().unwrap();
+    (6..lam.len()).filter(|&i| lam[i] != 0.0).collect()
+}
+
 /// Largest planned contact force of a "realistic" grasp; draws whose unconstrained
 /// optimum needs more are near-degenerate geometry and skipped (counted).
 const MAX_REALISTIC_FORCE: f64 = 30.0;
+
+/// Agreement required between the active-set answer and clarabel's [N].
+const AGREE_N: f64 = 1e-7;
+
+#[derive(Debug, Default)]
+struct Stats {
+    solved: u32,
+    skipped: u32,
+    active_torque: u32,
+    /// answered by the active-set solver (certified), cold / warm path
+    as_cold: u32,
+    as_warm: u32,
+    /// the certificate or the physical check failed and clarabel answered
+    as_fallback: u32,
+    /// largest |z_as − z_clarabel| among the agreeing instances [N]
+    worst_vs_clarabel: f64,
+    /// instances where clarabel's unpolished point is off by more than 1e-7 N
+    clarabel_inexact: u32,
+    worst_clarabel_inexact: f64,
+    /// second-pass instances both solvers found infeasible
+    infeasible_agreed: u32,
+    worst_kkt: f64,
+    degenerate_1e4: u32,
+}
+
+fn ref_settings() -> QpSettings {
+    QpSettings {
+        method: QpMethod::Clarabel,
+        ..QpSettings::default()
+    }
+}
 
 fn run_props(
     n: usize,
@@ -249,9 +287,19 @@ fn run_props(
         CostKind::MinTorque
     };
     let other = RefCell::new(GraspForceQp::new(spec(n, friction, other_cost, eps, false)).unwrap());
+    // the solver under test (active set for the pyramid) and clarabel on the same problem
     let qp = RefCell::new(GraspForceQp::new(spec(n, friction, cost, eps, limited)).unwrap());
-    // solved, infeasible (fallback), degenerate (skipped), with active torque rows, worst KKT diff
-    let stats = RefCell::new((0u32, 0u32, 0u32, 0u32, 0f64, 0u32));
+    let reference = RefCell::new(
+        GraspForceQp::new(GfoSpec {
+            settings: ref_settings(),
+            ..spec(n, friction, cost, eps, limited)
+        })
+        .unwrap(),
+    );
+    let pyramid = friction == FrictionModel::Pyramid;
+    assert_eq!(qp.borrow().uses_active_set(), pyramid);
+    assert!(!reference.borrow().uses_active_set());
+    let stats = RefCell::new(Stats::default());
     let mut runner = TestRunner::new_with_rng(
         Config {
             cases: CASES,
@@ -270,7 +318,7 @@ fn run_props(
             let mut free = free.borrow_mut();
             let rep = free.solve(&c.W, &c.R, &c.g.J_h, &c.g.g_hat, &c.u_m);
             if rep.status != QpStatus::Solved || free.z().amax() > MAX_REALISTIC_FORCE {
-                st.2 += 1;
+                st.skipped += 1;
                 return Ok(());
             }
             let T = T_of(&c);
@@ -294,69 +342,149 @@ fn run_props(
                 }
             }
             let mut qp = qp.borrow_mut();
+            let mut reference = reference.borrow_mut();
             if limited {
                 qp.set_torque_limits(&c.lo, &c.hi).unwrap();
+                reference.set_torque_limits(&c.lo, &c.hi).unwrap();
             } else {
                 c.lo.fill(f64::NEG_INFINITY);
                 c.hi.fill(f64::INFINITY);
             }
-            let rep = qp.solve(&c.W, &c.R, &c.g.J_h, &c.g.g_hat, &c.u_m);
-            if rep.status != QpStatus::Solved {
-                // every instance here is feasible by construction
-                prop_assert!(
-                    false,
-                    "feasible problem not solved: {:?} / {:?}",
-                    rep.status,
-                    rep.hard_status
-                );
-            }
-            st.0 += 1;
-            let z = qp.z().clone();
-            check_constraints(&c, &z, friction, eps, limited)?;
-            if friction == FrictionModel::Pyramid {
-                let (s, d) = qp.hard_slacks_duals();
-                if qp
-                    .hard_rows()
-                    .iter()
-                    .enumerate()
-                    .any(|(i, k)| matches!(k, RowKind::Torque { .. }) && d[i] > s[i])
-                {
-                    st.3 += 1;
+            // two solves: this draw (the warm start is the previous, unrelated draw's),
+            // then the same grasp with u_m changed by 1e-5 relative (a next tick: the
+            // warm path). The second may leave the tight torque box: then both solvers
+            // must agree that it is infeasible.
+            for pass in 0..2 {
+                if pass == 1 {
+                    c.u_m *= 1.0 + 1e-5;
                 }
-                // the active set read from clarabel; if that KKT point is not a certified
-                // optimum (multiplier sign / primal feasibility), retry without the
-                // ambiguous rows (slack and dual both < 1e-4)
-                let zk = match kkt_check(&c, &qp, eps, cost, false)
-                    .and_then(|zk| check_constraints(&c, &zk, friction, eps, limited).map(|_| zk))
+                let rep = qp.solve(&c.W, &c.R, &c.g.J_h, &c.g.g_hat, &c.u_m);
+                let rep_ref = reference.solve(&c.W, &c.R, &c.g.J_h, &c.g.g_hat, &c.u_m);
+                if pass == 1 && rep_ref.status != QpStatus::Solved {
+                    prop_assert_eq!(rep.status, rep_ref.status);
+                    if pyramid {
+                        prop_assert_eq!(rep.active_set.unwrap().status, AsStatus::Infeasible);
+                    }
+                    st.infeasible_agreed += 1;
+                    continue;
+                }
+                // every first-pass instance is feasible by construction
+                prop_assert!(
+                    rep.status == QpStatus::Solved && rep_ref.status == QpStatus::Solved,
+                    "feasible problem not solved: {:?} / {:?}; clarabel {:?}",
+                    rep.status,
+                    rep.hard_status,
+                    rep_ref.status
+                );
+                st.solved += 1;
+                let z = qp.z().clone();
+                check_constraints(&c, &z, friction, eps, limited)?;
+                if !pyramid {
+                    continue;
+                }
+                let asr = rep.active_set.unwrap();
+                if rep.hard_status.is_none() {
+                    prop_assert!(asr.certified);
+                    match asr.path {
+                        AsPath::Cold => st.as_cold += 1,
+                        AsPath::Warm => st.as_warm += 1,
+                    }
+                } else {
+                    st.as_fallback += 1;
+                    eprintln!("clarabel answered: {asr:?}");
+                }
+                if rep.active_set.is_some_and(|_| {
+                    active_set_rows(&qp)
+                        .iter()
+                        .any(|&i| matches!(qp.hard_rows()[i], RowKind::Torque { .. }))
+                }) {
+                    st.active_torque += 1;
+                }
+                // (1) the active-set answer equals clarabel's. Where it does not, clarabel's
+                // polish failed (a degenerate instance), the active-set point is certified
+                // (and checked by (2) below) and its cost is not above clarabel's: the
+                // difference is clarabel's interior-point error; counted and bounded.
+                let diff_ref = (&z - reference.z()).amax();
+                if diff_ref > AGREE_N {
+                    let cost_of = |v: &DVector<f64>| match cost {
+                        CostKind::MinTorque => (&T * v).norm_squared(),
+                        CostKind::MinForce => v.norm_squared(),
+                    };
+                    let (ca, cc) = (cost_of(&z), cost_of(reference.z()));
+                    eprintln!(
+                        "differ by {diff_ref:.3e} N: cost active set {ca:.15e}, clarabel \
+                         {cc:.15e}, clarabel polished {}, clarabel iterations {}",
+                        reference.last_polished(),
+                        rep_ref.iterations
+                    );
+                    prop_assert!(
+                        rep.hard_status.is_none()
+                            && !reference.last_polished()
+                            && ca <= cc * (1.0 + 1e-12),
+                        "active set and clarabel differ by {diff_ref:.3e} N (pass {pass}, \
+                         {asr:?}, clarabel polished {})",
+                        reference.last_polished()
+                    );
+                    st.clarabel_inexact += 1;
+                    st.worst_clarabel_inexact = st.worst_clarabel_inexact.max(diff_ref);
+                } else {
+                    st.worst_vs_clarabel = st.worst_vs_clarabel.max(diff_ref);
+                }
+                // (2) an independent KKT solve on the active set the solver reports
+                if rep.hard_status.is_none() {
+                    let zk = kkt_check(&c, &qp, &active_set_rows(&qp), eps, cost)?;
+                    check_constraints(&c, &zk, friction, eps, limited)?;
+                    let diff = (&zk - &z).amax();
+                    st.worst_kkt = st.worst_kkt.max(diff);
+                    // (the SVD solve with its 1e-13 cut-off is the less accurate of the
+                    // two on nearly dependent active rows, hence 1e-6 N here)
+                    prop_assert!(
+                        diff <= 1e-6,
+                        "KKT solve disagrees by {diff} N; certificate {:?}",
+                        asr.certificate
+                    );
+                }
+                // (3) clarabel's own active set, as before: the KKT point on it is the
+                // optimum (retry without ambiguous rows when it does not certify)
+                let zk = match kkt_check(
+                    &c,
+                    &reference,
+                    &clarabel_active(&reference, false),
+                    eps,
+                    cost,
+                )
+                .and_then(|zk| check_constraints(&c, &zk, friction, eps, limited).map(|_| zk))
                 {
                     Ok(zk) => zk,
                     Err(_) => {
-                        let zk = kkt_check(&c, &qp, eps, cost, true)?;
+                        let zk = kkt_check(
+                            &c,
+                            &reference,
+                            &clarabel_active(&reference, true),
+                            eps,
+                            cost,
+                        )?;
                         check_constraints(&c, &zk, friction, eps, limited)?;
                         zk
                     }
                 };
-                let diff = (&zk - &z).amax();
-                st.4 = st.4.max(diff);
+                let diff = (&zk - reference.z()).amax();
+                let (s, d) = reference.hard_slacks_duals();
                 let amb = s
                     .iter()
                     .zip(d)
                     .skip(6)
                     .map(|(a, b)| a.max(*b))
                     .fold(f64::INFINITY, f64::min);
-                // degenerate (not strictly complementary) instances, where a row has both
-                // slack and dual ≈ 0, are where the IPM converges slowly and the active set
-                // is ambiguous; they are counted and checked at 1e-4 N
                 let tol = if amb < 1e-4 && diff > 1e-6 {
-                    st.5 += 1;
+                    st.degenerate_1e4 += 1;
                     1e-4
                 } else {
                     1e-6
                 };
                 prop_assert!(
                     diff <= tol,
-                    "KKT solve disagrees by {diff} N; min max(s,d) = {amb:.3e}; iterations {}",
-                    rep.iterations
+                    "KKT solve on clarabel's set disagrees by {diff} N; min max(s,d) = {amb:.3e}"
                 );
             }
             Ok(())
@@ -364,17 +492,31 @@ fn run_props(
         .unwrap();
     let st = stats.into_inner();
     eprintln!(
-        "n={n} {friction:?} {cost:?} limited={limited} eps={eps}: solved {} fallback {} degenerate-skipped {} \
-         with active torque rows {} worst KKT diff {:.2e} N, degenerate at 1e-4: {}",
-        st.0, st.1, st.2, st.3, st.4, st.5
+        "n={n} {friction:?} {cost:?} limited={limited} eps={eps}: {st:?} (worst |z_as − z_clarabel| \
+         {:.2e} N)",
+        st.worst_vs_clarabel
     );
-    assert!(st.1 == 0);
-    assert!(st.5 <= CASES / 100, "too many degenerate instances: {st:?}");
-    assert!(st.2 <= CASES / 10, "too many degenerate draws: {st:?}");
-    if limited && friction == FrictionModel::Pyramid {
-        {
+    assert!(
+        st.skipped <= CASES / 10,
+        "too many degenerate draws: {st:?}"
+    );
+    assert!(
+        st.degenerate_1e4 <= CASES / 100,
+        "too many degenerate instances: {st:?}"
+    );
+    if pyramid {
+        assert!(st.clarabel_inexact <= CASES / 100, "{st:?}");
+        // the certified active-set answer is the rule, clarabel the exception
+        assert!(st.as_fallback <= st.solved / 100, "{st:?}");
+        // the second pass of each draw is a next tick: the warm start holds there
+        assert!(
+            st.as_warm >= st.solved * 2 / 5 - st.infeasible_agreed,
+            "{st:?}"
+        );
+        assert!(st.as_cold >= st.solved / 4, "{st:?}");
+        if limited {
             assert!(
-                st.3 >= CASES / 20,
+                st.active_torque >= CASES / 20,
                 "too few cases with an active torque row: {st:?}"
             );
         }
@@ -393,6 +535,9 @@ fn pyramid_min_torque_unlimited_n3() {
     );
 }
 
+// The property suite of the active-set solver against clarabel: n = 3 and 4, both
+// costs, ε = 0 and 0.3, with torque boxes that make (18) active in many draws.
+
 #[test]
 fn pyramid_min_torque_limited_n3() {
     run_props(3, FrictionModel::Pyramid, CostKind::MinTorque, true, 0.3, 2);
@@ -409,8 +554,35 @@ fn pyramid_min_torque_limited_n4() {
 }
 
 #[test]
+fn pyramid_min_force_limited_n4() {
+    run_props(4, FrictionModel::Pyramid, CostKind::MinForce, true, 0.3, 8);
+}
+
+#[test]
 fn pyramid_no_margin_n3() {
     run_props(3, FrictionModel::Pyramid, CostKind::MinTorque, true, 0.0, 5);
+}
+
+#[test]
+fn pyramid_no_margin_min_force_n3() {
+    run_props(3, FrictionModel::Pyramid, CostKind::MinForce, true, 0.0, 9);
+}
+
+#[test]
+fn pyramid_no_margin_n4() {
+    run_props(
+        4,
+        FrictionModel::Pyramid,
+        CostKind::MinTorque,
+        true,
+        0.0,
+        10,
+    );
+}
+
+#[test]
+fn pyramid_no_margin_min_force_n4() {
+    run_props(4, FrictionModel::Pyramid, CostKind::MinForce, true, 0.0, 11);
 }
 
 #[test]
