@@ -1,10 +1,13 @@
-//! One full control tick (kinematics, task frame, PID, QP) on the Allegro pinch grasp.
+//! One full control tick (kinematics, task frame, PID, QP) on the Allegro pinch grasp;
+//! `tick/proposed-pyramid-clarabel` is the same law with the QP forced to clarabel.
 //! `cargo bench -p blind-grasp --bench tick`; percentiles: `cargo run --release -p
 //! blind-grasp --example tick_percentiles`.
 #![allow(non_snake_case)]
 
 use blind_grasp::demo::pinch_sensors;
-use blind_grasp::{Controller, ControllerParams, FrictionModel, LawKind, TorqueLimits};
+use blind_grasp::{
+    Controller, ControllerParams, FrictionModel, LawKind, QpMethod, QpSettings, TorqueLimits,
+};
 use criterion::{Criterion, criterion_group, criterion_main};
 /// The paper's simulation: the 10× Allegro with Table I gains.
 const SCALE: f64 = 10.0;
@@ -32,27 +35,41 @@ fn trajectory(h: &HandModel, len: usize) -> Vec<HandSensors> {
 fn bench(c: &mut Criterion) {
     let h = HandModel::allegro(&HandConfig::paper_default(SCALE)).unwrap();
     let traj = trajectory(&h, 256);
-    for (name, law, friction) in [
+    use QpMethod::{ActiveSet, Clarabel};
+    for (name, law, friction, method) in [
         (
             "tick/proposed-pyramid",
             LawKind::Proposed,
             FrictionModel::Pyramid,
+            ActiveSet,
+        ),
+        (
+            "tick/proposed-pyramid-clarabel",
+            LawKind::Proposed,
+            FrictionModel::Pyramid,
+            Clarabel,
         ),
         (
             "tick/proposed-soc",
             LawKind::Proposed,
             FrictionModel::SecondOrderCone,
+            ActiveSet,
         ),
         (
             "tick/conventional-centroid",
             LawKind::ConventionalCentroid,
             FrictionModel::Pyramid,
+            ActiveSet,
         ),
     ] {
         let p = ControllerParams {
             law,
             friction_model: friction,
             torque_limits: TorqueLimits::Symmetric(TAU_MAX),
+            qp: QpSettings {
+                method,
+                ..QpSettings::default()
+            },
             ..ControllerParams::default()
         };
         let mut ctl = Controller::new(h.clone(), p).unwrap();

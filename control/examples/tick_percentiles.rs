@@ -1,11 +1,18 @@
-//! Times 10 000 full control ticks on the Allegro pinch grasp and prints percentiles.
+//! Times 10 000 full control ticks on the Allegro pinch grasp and prints percentiles,
+//! one line per law in a fixed format (`proposed/pyramid  median … µs  p90 …  p99 …`)
+//! so that figures can be compared across versions. `proposed/pyramid-clarabel` is the
+//! same law with the QP forced to clarabel (the reference, and the pre-active-set tick).
 //! `cargo run --release -p blind-grasp --example tick_percentiles`
 #![allow(non_snake_case)]
 
 use std::time::Instant;
 
+use blind_grasp::active_set::AsPath;
 use blind_grasp::demo::pinch_sensors;
-use blind_grasp::{Controller, ControllerParams, FrictionModel, LawKind, TickStatus, TorqueLimits};
+use blind_grasp::{
+    Controller, ControllerParams, FrictionModel, LawKind, QpMethod, QpSettings, TickStatus,
+    TorqueLimits,
+};
 /// The paper's simulation: the 10× Allegro with Table I gains.
 const SCALE: f64 = 10.0;
 /// A torque box so that (18) has its rows (Table I gives none).
@@ -28,32 +35,47 @@ fn main() {
             pinch_sensors(&h, &q).unwrap()
         })
         .collect();
-    for (name, law, friction) in [
+    use QpMethod::{ActiveSet, Clarabel};
+    for (name, law, friction, method) in [
         (
             "proposed/pyramid",
             LawKind::Proposed,
             FrictionModel::Pyramid,
+            ActiveSet,
+        ),
+        (
+            "proposed/pyramid-clarabel",
+            LawKind::Proposed,
+            FrictionModel::Pyramid,
+            Clarabel,
         ),
         (
             "proposed/soc",
             LawKind::Proposed,
             FrictionModel::SecondOrderCone,
+            ActiveSet,
         ),
         (
             "conventional-gfo/pyramid",
             LawKind::ConventionalGfo,
             FrictionModel::Pyramid,
+            ActiveSet,
         ),
         (
             "conventional-centroid",
             LawKind::ConventionalCentroid,
             FrictionModel::Pyramid,
+            ActiveSet,
         ),
     ] {
         let p = ControllerParams {
             law,
             friction_model: friction,
             torque_limits: TorqueLimits::Symmetric(TAU_MAX),
+            qp: QpSettings {
+                method,
+                ..QpSettings::default()
+            },
             ..ControllerParams::default()
         };
         let mut ctl = Controller::new(h.clone(), p).unwrap();
@@ -67,12 +89,21 @@ fn main() {
         let n = 10_000;
         let mut t = Vec::with_capacity(n);
         let (mut solved, mut relaxed, mut other, mut iters) = (0, 0, 0, 0u64);
+        // which solver answered: active set warm / cold, clarabel
+        let (mut warm, mut cold, mut clarabel) = (0, 0, 0);
         for k in 0..n {
             let s = &traj[k % traj.len()];
             let t0 = Instant::now();
             let out = ctl.tick(s);
             t.push(t0.elapsed().as_secs_f64() * 1e6);
             iters += out.diagnostics.qp_iterations as u64;
+            if let Some(q) = out.diagnostics.qp {
+                match (q.hard_status, q.active_set.map(|a| a.path)) {
+                    (None, Some(AsPath::Warm)) => warm += 1,
+                    (None, _) => cold += 1,
+                    (Some(_), _) => clarabel += 1,
+                }
+            }
             match out.status {
                 TickStatus::Solved => solved += 1,
                 TickStatus::WrenchRelaxed | TickStatus::MarginRelaxed => relaxed += 1,
@@ -82,7 +113,7 @@ fn main() {
         t.sort_by(f64::total_cmp);
         let pct = |p: f64| t[((n as f64 - 1.0) * p).round() as usize];
         println!(
-            "{name:26} median {:7.1} µs  p90 {:7.1}  p99 {:7.1}  max {:7.1}  | solved {solved} relaxed {relaxed} other {other}, mean QP iterations {:.1}",
+            "{name:26} median {:7.1} µs  p90 {:7.1}  p99 {:7.1}  max {:7.1}  | solved {solved} relaxed {relaxed} other {other}, mean QP iterations {:.1}, answered by active set warm {warm} cold {cold}, clarabel {clarabel}",
             pct(0.5),
             pct(0.9),
             pct(0.99),
