@@ -814,7 +814,8 @@ impl ActiveSetQp {
         for i in 0..self.n_eq {
             let (d2, dn2) = self.gi_directions(i);
             let s = self.dot_row(i, &self.x) - self.b[i];
-            if !(d2 > dep2 * dn2) || self.q >= n {
+            let independent = d2 > dep2 * dn2; // false for NaN
+            if !independent || self.q >= n {
                 return (AsStatus::DependentEqualities, steps);
             }
             let zn = self.dot_row(i, &self.zdir);
