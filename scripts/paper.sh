@@ -13,6 +13,10 @@ cd "$ROOT"
 FMU_DIR="${CARGO_TARGET_DIR:-$ROOT/target}/fmu"
 export FMU_DIR
 
+# System libraries the build needs (libclang for bindgen), installed on a
+# fresh machine when possible; a clear message otherwise.
+bash scripts/setup-deps.sh
+
 echo "==> cargo xtask fmu"
 cargo xtask fmu
 
@@ -35,3 +39,28 @@ echo "==> grasp-runner paper --fmu-dir $FMU_DIR --out $OUT_DIR"
 cargo run --release --quiet -p grasp-runner -- paper --fmu-dir "$FMU_DIR" --out "$OUT_DIR" "$@"
 echo
 echo "results in $OUT_DIR"
+
+# The experiments of Section IV-B on the real-size hand (scale 1, Table II,
+# friction enforced): centroid and proposed on the thermos lid and the glasses
+# case, rotation and translation tasks, a range of true mu. Table, CSVs and the
+# Fig. 9 style SVGs in $EXP_DIR (default OUT_DIR/../experiments, i.e. out/experiments).
+EXP_DIR="${EXP_DIR:-$(dirname "$OUT_DIR")/experiments}"
+echo
+echo "==> grasp-runner experiments --fmu-dir $FMU_DIR --out $EXP_DIR"
+cargo run --release --quiet -p grasp-runner -- experiments --fmu-dir "$FMU_DIR" --out "$EXP_DIR"
+echo
+echo "experiments in $EXP_DIR"
+
+# ---------------------------------------------------------------------------------
+# Studies (docs/studies.md): the small version of each campaign, on a Dask
+# LocalCluster of 2 workers (the full campaigns: scripts/campaign.sh STUDY).
+# Tables, Parquet results and figures in $OUT_DIR/studies/<study>/ (cleared first:
+# the main job recomputes; a campaign's own restart is for scripts/campaign.sh).
+# ---------------------------------------------------------------------------------
+for study in readings ts-sweep tactile torque; do
+    rm -rf "$OUT_DIR/studies/$study"
+    echo
+    echo "==> scripts/campaign.sh $study --small --workers 2 --out $OUT_DIR/studies/$study"
+    bash "$ROOT/scripts/campaign.sh" "$study" --small --workers 2 --no-progress \
+        --fmu-dir "$FMU_DIR" --out "$OUT_DIR/studies/$study"
+done

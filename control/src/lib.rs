@@ -31,7 +31,10 @@ pub mod qp;
 pub use controller::Controller;
 pub use error::{InputError, ParamError};
 pub use friction::FrictionModel;
-pub use law::{ControlCore, Diagnostics, GraspSample, TickOutput, TickStatus};
+pub use law::{
+    ControlCore, ControlLaw, ControllerState, Diagnostics, GraspSample, QpWarmStart, TickOutput,
+    TickStatus,
+};
 pub use params::{ControllerParams, LawKind, SafeOutput, TorqueLimits};
-pub use pid::IntegralStop;
-pub use qp::{CostKind, QpFailure, QpMethod, QpReport, QpSettings, QpStatus, QpWarmStart};
+pub use pid::{IntegralStop, PidState};
+pub use qp::{CostKind, QpFailure, QpMethod, QpReport, QpSettings, QpStatus};

@@ -231,7 +231,8 @@ fn warm_start_along_a_trajectory() {
                 J_h: &g.J_h,
                 g_hat: &g.g_hat,
             };
-            cold.qp_mut().unwrap().set_warm_start(QpWarmStart::cold());
+            // the warm start lives in the controller state: clear it there
+            cold.parts_mut().1.qp_warm = QpWarmStart::cold();
             let ow = warm.step(&s).clone();
             let oc = cold.step(&s).clone();
             let ol = clar.step(&s).clone();

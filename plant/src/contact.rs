@@ -1,7 +1,7 @@
 //! Fingertip-object contact: Hunt–Crossley normal force, stick-anchor tangential
 //! spring, Coulomb cap (the friction cone (1) of the paper), and the per-contact report.
 //!
-//! Model (per contact i, `../shared/docs/plant.md`): fingertip sphere centre c, radius
+//! Model (per contact i; the choices are in `plant/README.md`): fingertip sphere centre c, radius
 //! r, object outward normal n at the closest feature, gap g, penetration δ = max(0, −g),
 //! contact point p = c − (r − δ/2) n. Relative velocity v_rel = v_finger(p) −
 //! (v_o + ω_o × (p − p_o)), δ̇ = −n·v_rel, v_t = (I − nnᵀ) v_rel.
@@ -87,7 +87,7 @@ impl ContactParams {
 }
 
 /// Stick/slip mode of one contact, frozen over an integration substep.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize, serde::Deserialize)]
 pub enum Mode {
     /// No contact (gap ≥ 0): no force, anchor reset.
     #[default]
@@ -99,7 +99,7 @@ pub enum Mode {
 }
 
 /// What the plant reports about one contact at the end of a step.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct ContactReport {
     /// Penetration > 0 (the fingertip touches the object).
     pub active: bool,

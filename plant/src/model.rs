@@ -32,6 +32,15 @@ pub enum WrenchEvent {
     },
 }
 
+/// Most integrator substeps (RK4 substeps, or accepted plus rejected DP45 steps) one
+/// [`PlantModel::step`] may take: a longer step is refused before any work (bounded
+/// work per call, about a second of wall time at most).
+pub const MAX_SUBSTEPS_PER_STEP: usize = 200_000;
+/// Smallest RK4 maximum substep / DP45 minimum step [s].
+pub const MIN_SUBSTEP_S: f64 = 1e-9;
+/// Tightest DP45 tolerances accepted (relative, absolute).
+pub const DP45_MIN_TOL: (f64, f64) = (1e-12, 1e-14);
+
 /// Integrator of [`PlantModel::step`].
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Integrator {
@@ -113,7 +122,7 @@ impl PlantInput {
 }
 
 /// Per-contact persistent state.
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
+#[derive(Debug, Clone, Copy, PartialEq, Default, serde::Serialize, serde::Deserialize)]
 pub struct ContactState {
     /// Tangential anchor (elastic tangential displacement finger vs object) in O [m].
     pub anchor_O_m: Vector3<f64>,
@@ -127,8 +136,13 @@ pub struct StepInfo {
     pub rejected: usize,
 }
 
-/// The mutable plant state (with private preallocated scratch).
-#[derive(Debug, Clone)]
+/// The mutable plant state: plain data (serde), everything the next step depends
+/// on. The preallocated scratch ([`PlantWorkspace`]) rides along for the
+/// allocation-free step but is not part of the state: not serialised, not compared,
+/// never read before it is written; a de-serialised state gets a fresh workspace at
+/// its first use.
+#[derive(Debug, Clone, serde::Serialize, serde::Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct PlantState {
     pub t_s: f64,
     /// Actuated joint angles [rad].
@@ -143,7 +157,8 @@ pub struct PlantState {
     pub rng: u64,
     /// Last accepted DP45 step size (reference integrator).
     pub dp45_h_s: f64,
-    sc: Scratch,
+    #[serde(skip)]
+    sc: PlantWorkspace,
 }
 
 impl PartialEq for PlantState {
@@ -155,11 +170,13 @@ impl PartialEq for PlantState {
             && self.contacts == o.contacts
             && self.reports == o.reports
             && self.rng == o.rng
+            && self.dp45_h_s.to_bits() == o.dp45_h_s.to_bits()
     }
 }
 
-#[derive(Debug, Clone)]
-struct Scratch {
+/// Per-step scratch of the plant (buffers only; no value survives a step).
+#[derive(Debug, Clone, Default)]
+pub struct PlantWorkspace {
     hs: HandScratch,
     x: Vec<f64>,
     tmp: Vec<f64>,
@@ -211,30 +228,33 @@ impl PlantModel {
             }
         }
         match cfg.integrator {
-            Integrator::Rk4Substeps(0) => {
-                return Err(PlantError::Config(
-                    "integrator.substeps: must be >= 1".into(),
-                ));
+            Integrator::Rk4Substeps(n) if !(1..=MAX_SUBSTEPS_PER_STEP).contains(&n) => {
+                return Err(PlantError::Config(format!(
+                    "integrator.substeps: must lie in 1..={MAX_SUBSTEPS_PER_STEP}"
+                )));
             }
-            Integrator::Rk4MaxSubstep(h) if !(h.is_finite() && h > 0.0) => {
-                return Err(PlantError::Config(
-                    "integrator.max_substep_s: must be finite and > 0".into(),
-                ));
+            Integrator::Rk4MaxSubstep(h) if !(h.is_finite() && h >= MIN_SUBSTEP_S) => {
+                return Err(PlantError::Config(format!(
+                    "integrator.max_substep_s: must be finite and >= {MIN_SUBSTEP_S} s"
+                )));
             }
             Integrator::Dp45 {
                 rtol,
                 atol,
                 h_max_s,
                 h_min_s,
-            } if !(rtol > 0.0
-                && atol > 0.0
-                && h_max_s > 0.0
-                && h_min_s > 0.0
+            } if !(rtol.is_finite()
+                && atol.is_finite()
+                && h_max_s.is_finite()
+                && rtol >= DP45_MIN_TOL.0
+                && atol >= DP45_MIN_TOL.1
+                && h_min_s >= MIN_SUBSTEP_S
                 && h_min_s < h_max_s) =>
             {
-                return Err(PlantError::Config(
-                    "integrator: dp45 needs rtol, atol, h_max_s > h_min_s > 0".into(),
-                ));
+                return Err(PlantError::Config(format!(
+                    "integrator: dp45 needs rtol >= {}, atol >= {}, h_max_s > h_min_s >= {MIN_SUBSTEP_S} s (all finite)",
+                    DP45_MIN_TOL.0, DP45_MIN_TOL.1
+                )));
             }
             _ => {}
         }
@@ -298,17 +318,7 @@ impl PlantModel {
         object: ObjectState,
     ) -> Result<PlantState, PlantError> {
         let m = self.m;
-        let nx = self.nx();
-        let sc = Scratch {
-            hs: HandScratch::new(&self.hand),
-            x: vec![0.0; nx],
-            tmp: vec![0.0; nx],
-            k: std::array::from_fn(|_| vec![0.0; nx]),
-            y: vec![0.0; nx],
-            tau: vec![0.0; m],
-            modes: vec![Mode::Open; self.n],
-            reports: vec![ContactReport::default(); self.n],
-        };
+        let sc = self.workspace();
         let mut st = PlantState {
             t_s: 0.0,
             q: vec![0.0; m],
@@ -327,6 +337,59 @@ impl PlantModel {
         Self::check_object(&object)?;
         self.refresh(&mut st)?;
         Ok(st)
+    }
+
+    /// A workspace of the right sizes for this model.
+    pub fn workspace(&self) -> PlantWorkspace {
+        let nx = self.nx();
+        PlantWorkspace {
+            hs: HandScratch::new(&self.hand),
+            x: vec![0.0; nx],
+            tmp: vec![0.0; nx],
+            k: std::array::from_fn(|_| vec![0.0; nx]),
+            y: vec![0.0; nx],
+            tau: vec![0.0; self.m],
+            modes: vec![Mode::Open; self.n],
+            reports: vec![ContactReport::default(); self.n],
+        }
+    }
+
+    /// Gives a state (e.g. a de-serialised one) a workspace of this model's sizes
+    /// if it has none; allocation only then.
+    fn ensure_workspace(&self, st: &mut PlantState) {
+        let ws = &st.sc;
+        if ws.x.len() != self.nx()
+            || ws.tau.len() != self.m
+            || ws.modes.len() != self.n
+            || ws.reports.len() != self.n
+            || ws.hs.c.len() != self.m
+        {
+            st.sc = self.workspace();
+        }
+    }
+
+    /// Checks that a state (e.g. a de-serialised one) fits this model: sizes of the
+    /// joint, contact and report vectors, finite joint and object states.
+    pub fn check_state(&self, st: &PlantState) -> Result<(), PlantError> {
+        for (what, got) in [
+            ("state.contacts", st.contacts.len()),
+            ("state.reports", st.reports.len()),
+        ] {
+            if got != self.n {
+                return Err(PlantError::Length {
+                    what,
+                    expected: self.n,
+                    got,
+                });
+            }
+        }
+        self.check_vec("state.q", &st.q)?;
+        self.check_vec("state.qd", &st.qd)?;
+        Self::check_object(&st.object)?;
+        if !st.t_s.is_finite() {
+            return Err(PlantError::NonFinite("state.t_s".into()));
+        }
+        Ok(())
     }
 
     fn check_vec(&self, what: &'static str, v: &[f64]) -> Result<(), PlantError> {
@@ -600,6 +663,26 @@ impl PlantModel {
             )?;
             for i in 0..self.n {
                 let bd = hs.bonds[i];
+                if bd.released {
+                    // A degenerate bond (`bond::solve`): released, no force; the
+                    // contact is open from here (it bonds again when it touches anew).
+                    let ai = b + 13 + 3 * i;
+                    dx[ai..ai + 3].fill(0.0);
+                    if decide {
+                        x[ai..ai + 3].fill(0.0);
+                        modes[i] = Mode::Open;
+                    }
+                    if let Some(r) = reports.as_deref_mut() {
+                        let (_, c) = hand::finger_frame(&self.hand, &x[..m], hs, i);
+                        let pr = proximity(&obj.shape, &p_o, &R, &c, self.r_tip);
+                        r[i] = ContactReport {
+                            gap_m: pr.gap,
+                            on_face: pr.on_face,
+                            ..ContactReport::default()
+                        };
+                    }
+                    continue;
+                }
                 if !bd.on {
                     continue;
                 }
@@ -721,6 +804,8 @@ impl PlantModel {
     /// Recomputes the contact reports (and modes) of `state` at its current time
     /// without advancing it (e.g. after editing the state).
     pub fn refresh(&self, st: &mut PlantState) -> Result<(), PlantError> {
+        self.check_state(st)?;
+        self.ensure_workspace(st);
         let mut x = std::mem::take(&mut st.sc.x);
         self.pack(st, &mut x);
         let mut uz = std::mem::take(&mut st.sc.y); // scratch for u = 0
@@ -769,19 +854,18 @@ impl PlantModel {
             )));
         }
         self.check_vec("u_Nm", &input.u_Nm)?;
+        if let Integrator::Rk4MaxSubstep(h) = self.cfg.integrator
+            && dt_s / h > MAX_SUBSTEPS_PER_STEP as f64
+        {
+            return Err(PlantError::Config(format!(
+                "step of {dt_s} s needs more than {MAX_SUBSTEPS_PER_STEP} substeps of at most {h} s: use shorter communication steps"
+            )));
+        }
         if input.w_extra_P.iter().any(|v| !v.is_finite()) {
             return Err(PlantError::NonFinite("w_extra_P".into()));
         }
-        if state.contacts.len() != self.n || state.sc.x.len() != self.nx() {
-            return Err(PlantError::Length {
-                what: "state (built for another model)",
-                expected: self.nx(),
-                got: state.sc.x.len(),
-            });
-        }
-        self.check_vec("state.q", &state.q)?;
-        self.check_vec("state.qd", &state.qd)?;
-        Self::check_object(&state.object)?;
+        self.check_state(state)?;
+        self.ensure_workspace(state);
 
         let mut x = std::mem::take(&mut state.sc.x);
         let res = self.integrate(state, &mut x, input, dt_s);
@@ -906,6 +990,11 @@ impl PlantModel {
                 let mut t = t0;
                 let mut h = st.dp45_h_s.clamp(h_min_s, h_max_s);
                 while t_end - t > 1e-15 * t_end.abs().max(1.0) {
+                    if info.substeps + info.rejected >= MAX_SUBSTEPS_PER_STEP {
+                        return Err(PlantError::Diverged(
+                            "dp45: more substeps in one step than MAX_SUBSTEPS_PER_STEP",
+                        ));
+                    }
                     let last = h >= t_end - t;
                     let hh = if last { t_end - t } else { h };
                     self.eval(
@@ -1051,7 +1140,10 @@ impl PlantModel {
             &self.hand,
             q,
             &self.cfg.gravity_P_m_per_s2,
-            &mut st.sc.hs,
+            {
+                self.ensure_workspace(st);
+                &mut st.sc.hs
+            },
             out,
         )
     }
@@ -1066,6 +1158,7 @@ impl PlantModel {
         F_P: &[Vector3<f64>],
         out: &mut [f64],
     ) -> Result<(), PlantError> {
+        self.ensure_workspace(st);
         hand::kinematics(&self.hand, &st.q, &mut st.sc.hs)?;
         for i in 0..self.n {
             let J = hand::point_jacobian(&self.hand, &st.sc.hs, i, &p_P[i]);

@@ -31,6 +31,50 @@ pub const EMBEDDED: [(&str, &str); 3] = [
     ),
 ];
 
+/// Largest scenario file read from a path [bytes] (the shipped ones are ~3 kB).
+pub const MAX_SCENARIO_FILE_BYTES: u64 = 1 << 20;
+
+/// Reads a scenario file's text: the path must name a regular file (not a FIFO, a
+/// device such as `/dev/zero`, or a directory) of at most
+/// [`MAX_SCENARIO_FILE_BYTES`], in UTF-8. Bounded work whatever the path.
+pub fn read_scenario_text(path: &Path) -> Result<String, PlantError> {
+    use std::io::Read;
+    let label = path.display().to_string();
+    let err = |msg: String| PlantError::Scenario {
+        file: label.clone(),
+        msg,
+    };
+    let meta = std::fs::metadata(path).map_err(|e| err(e.to_string()))?;
+    if !meta.is_file() {
+        return Err(err("not a regular file".into()));
+    }
+    if meta.len() > MAX_SCENARIO_FILE_BYTES {
+        return Err(err(format!(
+            "{} bytes: larger than the {MAX_SCENARIO_FILE_BYTES}-byte limit of a scenario file",
+            meta.len()
+        )));
+    }
+    let f = std::fs::File::open(path).map_err(|e| err(e.to_string()))?;
+    // `metadata` and `open` may see different files: read no more than the cap anyway.
+    let mut bytes = Vec::new();
+    f.take(MAX_SCENARIO_FILE_BYTES + 1)
+        .read_to_end(&mut bytes)
+        .map_err(|e| err(e.to_string()))?;
+    if bytes.len() as u64 > MAX_SCENARIO_FILE_BYTES {
+        return Err(err(format!(
+            "larger than the {MAX_SCENARIO_FILE_BYTES}-byte limit of a scenario file"
+        )));
+    }
+    String::from_utf8(bytes).map_err(|_| err("not UTF-8 text".into()))
+}
+
+/// Accepted range of `sample_period_s` [s].
+pub const SAMPLE_PERIOD_RANGE_S: (f64, f64) = (1e-5, 1.0);
+/// Largest `duration_s` [s] (about 11.6 days of simulated time).
+pub const MAX_DURATION_S: f64 = 1e6;
+/// Largest RK4 `substeps` / `bonded_substeps` per sample period.
+pub const MAX_SUBSTEPS_PER_PERIOD: usize = 10_000;
+
 /// A scenario file as written.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -59,13 +103,41 @@ pub struct ScenarioFile {
     pub hold: HoldSection,
 }
 
+/// Fixed-size arrays read exactly: serde's `[f64; N]` takes the first N elements
+/// of a longer TOML array and drops the rest (a 4-entry `rpy_rad`, a string after
+/// the third `tactile_bias_m` entry); these refuse any length but N, and any
+/// element that is not a number.
+mod exact {
+    use serde::de::{Deserialize, Deserializer, Error};
+
+    fn array<'de, D: Deserializer<'de>, const N: usize>(v: Vec<f64>) -> Result<[f64; N], D::Error> {
+        let n = v.len();
+        v.try_into()
+            .map_err(|_| D::Error::custom(format!("expected exactly {N} numbers, got {n}")))
+    }
+
+    pub fn de<'de, D: Deserializer<'de>, const N: usize>(d: D) -> Result<[f64; N], D::Error> {
+        let v = Vec::<f64>::deserialize(d)?;
+        array::<D, N>(v)
+    }
+
+    pub fn opt<'de, D: Deserializer<'de>, const N: usize>(
+        d: D,
+    ) -> Result<Option<[f64; N]>, D::Error> {
+        match Option::<Vec<f64>>::deserialize(d)? {
+            None => Ok(None),
+            Some(v) => array::<D, N>(v).map(Some),
+        }
+    }
+}
+
 /// p_palm = R_xyz(rpy_rad) p_paper + origin_in_palm_m.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
 #[serde(deny_unknown_fields)]
 pub struct PaperFrameSection {
-    #[serde(default)]
+    #[serde(default, deserialize_with = "exact::de")]
     pub rpy_rad: [f64; 3],
-    #[serde(default)]
+    #[serde(default, deserialize_with = "exact::de")]
     pub origin_in_palm_m: [f64; 3],
 }
 
@@ -104,15 +176,16 @@ fn one() -> f64 {
 #[serde(tag = "shape", rename_all = "snake_case", deny_unknown_fields)]
 pub enum ObjectSection {
     Box {
+        #[serde(deserialize_with = "exact::de")]
         size_m: [f64; 3],
         mass_kg: f64,
-        #[serde(default)]
+        #[serde(default, deserialize_with = "exact::opt")]
         inertia_kgm2: Option<[f64; 3]>,
     },
     Sphere {
         radius_m: f64,
         mass_kg: f64,
-        #[serde(default)]
+        #[serde(default, deserialize_with = "exact::opt")]
         inertia_kgm2: Option<[f64; 3]>,
     },
 }
@@ -135,6 +208,7 @@ pub struct ContactSection {
 pub struct GravitySection {
     pub acceleration_m_per_s2: f64,
     /// Direction n_g in the paper's frame (normalised on load).
+    #[serde(deserialize_with = "exact::de")]
     pub direction: [f64; 3],
 }
 
@@ -143,10 +217,15 @@ pub struct GravitySection {
 pub enum WrenchSection {
     /// (f_x, f_y, f_z, τ_x, τ_y, τ_z) [N, N m] in the paper's frame, at the centre of
     /// mass, from t_s on.
-    Step { t_s: f64, w_N_Nm: [f64; 6] },
+    Step {
+        t_s: f64,
+        #[serde(deserialize_with = "exact::de")]
+        w_N_Nm: [f64; 6],
+    },
     Ramp {
         t0_s: f64,
         t1_s: f64,
+        #[serde(deserialize_with = "exact::de")]
         w_N_Nm: [f64; 6],
     },
 }
@@ -178,7 +257,7 @@ pub enum IntegratorSection {
 pub struct SensorSection {
     #[serde(default)]
     pub tactile_noise_std_m: f64,
-    #[serde(default)]
+    #[serde(default, deserialize_with = "exact::de")]
     pub tactile_bias_m: [f64; 3],
     #[serde(default = "seed1")]
     pub seed: u64,
@@ -202,11 +281,13 @@ impl Default for SensorSection {
 #[serde(deny_unknown_fields)]
 pub struct GraspSection {
     /// Target p_a in the paper's frame [m].
+    #[serde(deserialize_with = "exact::de")]
     pub task_centroid_m: [f64; 3],
     /// Target γ_a [rad].
+    #[serde(deserialize_with = "exact::de")]
     pub task_orientation_rad: [f64; 3],
     /// Paper's p_o (paper frame), matched where the contact geometry leaves it free.
-    #[serde(default)]
+    #[serde(default, deserialize_with = "exact::opt")]
     pub object_position_m: Option<[f64; 3]>,
     pub finger_spacing_m: f64,
     #[serde(default)]
@@ -261,11 +342,49 @@ impl ScenarioFile {
     /// Validates values and builds the plant configuration (errors name the field).
     pub fn plant_config(&self, label: &str) -> Result<PlantConfig, PlantError> {
         let pos = |v: f64| v.is_finite() && v > 0.0;
-        if !pos(self.duration_s) {
-            return Err(self.err(label, "duration_s", "must be finite and > 0"));
+        if !(pos(self.duration_s) && self.duration_s <= MAX_DURATION_S) {
+            return Err(self.err(
+                label,
+                "duration_s",
+                &format!("must be finite, > 0 and <= {MAX_DURATION_S}"),
+            ));
         }
-        if !pos(self.sample_period_s) {
-            return Err(self.err(label, "sample_period_s", "must be finite and > 0"));
+        let (ts_lo, ts_hi) = SAMPLE_PERIOD_RANGE_S;
+        if !(self.sample_period_s >= ts_lo && self.sample_period_s <= ts_hi) {
+            return Err(self.err(
+                label,
+                "sample_period_s",
+                &format!("must lie in [{ts_lo}, {ts_hi}] s"),
+            ));
+        }
+        if let IntegratorSection::Rk4 {
+            substeps,
+            max_substep_s,
+            bonded_substeps,
+        } = &self.integrator
+        {
+            for (name, v) in [("substeps", substeps), ("bonded_substeps", bonded_substeps)] {
+                if let Some(n) = *v
+                    && !(1..=MAX_SUBSTEPS_PER_PERIOD).contains(&n)
+                {
+                    return Err(self.err(
+                        label,
+                        &format!("integrator.{name}"),
+                        &format!("must lie in 1..={MAX_SUBSTEPS_PER_PERIOD}"),
+                    ));
+                }
+            }
+            if let Some(h) = *max_substep_s
+                && !(h.is_finite()
+                    && h > 0.0
+                    && self.sample_period_s / h <= MAX_SUBSTEPS_PER_PERIOD as f64)
+            {
+                return Err(self.err(
+                    label,
+                    "integrator.max_substep_s",
+                    &format!("must be > 0 and >= sample_period_s / {MAX_SUBSTEPS_PER_PERIOD}"),
+                ));
+            }
         }
         let (shape, mass, inertia) = match &self.object {
             ObjectSection::Box {
@@ -320,13 +439,17 @@ impl ScenarioFile {
                 "must be finite and >= 0",
             ));
         }
-        if !(dir.iter().all(|v| v.is_finite()) && dir.norm() > 0.0) {
+        // Scaled by its largest entry before the norm: [1e300, 1e300, 1e300] has
+        // an infinite norm and would normalise to zero.
+        let amax = dir.amax();
+        if !(dir.iter().all(|v| v.is_finite()) && amax > 0.0) {
             return Err(self.err(
                 label,
                 "gravity.direction",
                 "must be a finite non-zero vector",
             ));
         }
+        let dir = dir / amax;
         let Rp = self.paper_frame.frame().R_palm_paper;
         let rot6 = |w: &[f64; 6]| {
             let f = Rp * Vector3::new(w[0], w[1], w[2]);
@@ -382,6 +505,17 @@ impl ScenarioFile {
                 h_min_s,
             },
         };
+        if matches!(integrator, Integrator::Rk4Substeps(0)) {
+            return Err(self.err(
+                label,
+                if self.contact.friction_enforced {
+                    "integrator.substeps"
+                } else {
+                    "integrator.bonded_substeps (or substeps)"
+                },
+                "must be >= 1",
+            ));
+        }
         let s = &self.sensors;
         let cfg = PlantConfig {
             object,
@@ -442,14 +576,11 @@ impl Scenario {
         Self::from_toml(text, &format!("{name}.toml"))
     }
 
-    /// Loads and builds a scenario file.
+    /// Loads and builds a scenario file ([`read_scenario_text`]).
     pub fn from_path(path: impl AsRef<Path>) -> Result<Self, PlantError> {
         let p = path.as_ref();
         let label = p.display().to_string();
-        let text = std::fs::read_to_string(p).map_err(|e| PlantError::Scenario {
-            file: label.clone(),
-            msg: e.to_string(),
-        })?;
+        let text = read_scenario_text(p)?;
         Self::from_toml(&text, &label)
     }
 

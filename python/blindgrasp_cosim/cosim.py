@@ -19,30 +19,138 @@ Coupling (the same as the Rust runner, ``grasp-runner``):
 
 from __future__ import annotations
 
+import contextlib
 import math
+import numbers
+import os
+import re
+from pathlib import Path
 from typing import Mapping
 
 import numpy as np
+from fmpy.fmi1 import FMICallException
 
-from .fmu import Fmu3
+from .fmu import Fmu3, FmuError
 from .results import Results
 
 LAWS = {"conventional-centroid": 0, "conventional-gfo": 1, "proposed": 2,
         "centroid": 0, "gfo": 1}
 LAW_NAMES = ["conventional-centroid", "conventional-gfo", "proposed"]
 TICK_TOLERANCE = 1e-9
+#: rows preallocated for the recording (it grows by doubling past this)
+_INITIAL_ROWS = 100_000
 
 
 def law_value(law) -> int:
     """``law`` parameter value from 0/1/2 or a name."""
+    if isinstance(law, (bool, np.bool_)):
+        raise TypeError(f"law: expected 0/1/2 or a name, got {law!r}")
     if isinstance(law, (int, np.integer)):
+        if int(law) not in (0, 1, 2):
+            raise ValueError(f"law: {law} is not 0, 1 or 2 ({LAW_NAMES})")
         return int(law)
-    s = str(law).strip().lower()
-    if s.isdigit():
+    if not isinstance(law, str):
+        raise TypeError(f"law: expected 0/1/2 or a name, got {law!r}")
+    s = law.strip().lower()
+    if s in ("0", "1", "2"):
         return int(s)
     if s not in LAWS:
-        raise ValueError(f"unknown law {law!r}: use 0/1/2 or {LAW_NAMES}")
+        raise ValueError(f"law: unknown law {law!r}: use 0/1/2 or {LAW_NAMES}")
     return LAWS[s]
+
+
+class ScaleMismatchError(ValueError):
+    """The controller's hand model (``length_scale``, ``mass_scale``) is not the
+    plant's (its scenario's ``hand.length_scale``, ``hand.mass_scale``). Raised
+    before the first tick; the message names both sets of values."""
+
+
+#: The plant FMU's default scenario (INTERFACE.md).
+DEFAULT_SCENARIO = "paper-sim"
+_SCENARIO_DIR = Path(__file__).resolve().parents[2] / "examples" / "scenarios"
+
+
+def scenario_scales(scenario: str | None):
+    """(length_scale, mass_scale) of a scenario's ``[hand]`` section: a file path or a
+    built-in name (read from the project's ``examples/scenarios``). None when the file
+    cannot be found (the plant FMU then reports its own error, or the check is left
+    out for a built-in name outside the project tree)."""
+    name = DEFAULT_SCENARIO if scenario is None else str(scenario)
+    path = Path(name)
+    if not path.is_file():
+        path = _SCENARIO_DIR / f"{name}.toml"
+        if not path.is_file():
+            return None
+    if os.path.getsize(path) > (1 << 20):
+        return None
+    text = path.read_text(encoding="utf-8", errors="replace")
+    try:
+        import tomllib
+        hand = tomllib.loads(text).get("hand", {})
+        ls, ms = hand.get("length_scale"), hand.get("mass_scale", 1.0)
+    except ImportError:  # Python < 3.11: the two plain numbers of [hand]
+        sec = re.search(r"^\[hand\]\s*$(.*?)(?=^\[|\Z)", text, re.M | re.S)
+        body = sec.group(1) if sec else ""
+        num = r"\s*=\s*([-+0-9.eE]+)"
+        m1 = re.search(r"^length_scale" + num, body, re.M)
+        m2 = re.search(r"^mass_scale" + num, body, re.M)
+        ls = float(m1.group(1)) if m1 else None
+        ms = float(m2.group(1)) if m2 else 1.0
+    except Exception:
+        return None
+    if not isinstance(ls, (int, float)) or not isinstance(ms, (int, float)):
+        return None
+    return float(ls), float(ms)
+
+
+def check_scales(controller_scales, plant_scales, scenario) -> None:
+    """Raise :class:`ScaleMismatchError` naming both values if they differ."""
+    if plant_scales is None:
+        return
+    (cl, cm), (pl, pm) = controller_scales, plant_scales
+    if not (math.isclose(cl, pl, rel_tol=1e-9) and math.isclose(cm, pm, rel_tol=1e-9)):
+        raise ScaleMismatchError(
+            f"scale mismatch: the controller's hand model has length_scale = {cl:g}, "
+            f"mass_scale = {cm:g}, but the plant's scenario {scenario or DEFAULT_SCENARIO!r} "
+            f"has hand.length_scale = {pl:g}, hand.mass_scale = {pm:g}; set the controller's "
+            f"length_scale and mass_scale to the scenario's")
+
+
+def _check_time(name: str, x) -> float:
+    if isinstance(x, (bool, np.bool_)) or not isinstance(x, numbers.Real):
+        raise TypeError(f"{name}: expected a number of seconds, got {x!r}")
+    x = float(x)
+    if not math.isfinite(x):
+        raise ValueError(f"{name}: must be finite, got {x}")
+    return x
+
+
+def _check_mapping(name: str, m) -> Mapping:
+    if m is None:
+        return {}
+    if not isinstance(m, Mapping):
+        raise TypeError(f"{name}: expected a dict of name -> value, got {type(m).__name__}")
+    for k in m:
+        if not isinstance(k, str):
+            raise TypeError(f"{name}: parameter names are strings, got {k!r}")
+    return m
+
+
+#: Variables each role needs: a controller FMU and a plant FMU given the wrong
+#: way round (or another FMU) are refused before anything runs.
+_CONTROLLER_NEEDS = ("joints_clock", "contacts_clock", "law", "sample_period", "q", "tau",
+                     "p_fc", "n_g", "contact_valid")
+_PLANT_NEEDS = ("scenario", "friction_enforced", "tau", "q", "p_fc", "n_g", "contact_valid")
+
+
+def _check_role(fmu: Fmu3, arg: str, needs, other: str) -> None:
+    missing = [n for n in needs if n not in fmu.vars]
+    if missing:
+        hint = (f" (it looks like the {other}: were the two FMUs swapped?)"
+                if all(n in fmu.vars for n in (_PLANT_NEEDS if other == "plant" else _CONTROLLER_NEEDS))
+                else "")
+        raise ValueError(f"{arg}: {fmu.path} ({fmu.model_identifier}) has no "
+                         f"{', '.join(missing)}{hint}")
 
 
 def n_steps(t0: float, period: float, t_end: float) -> int:
@@ -86,6 +194,15 @@ class CoSimulation:
     t0, t_end : float
     logging_on : bool
         ``loggingOn`` of both instances; messages in ``.controller.log``/``.plant.log``.
+    tactile_hook : callable or None
+        Optional measurement model between the plant's tactile outputs and the
+        controller's inputs: ``tactile_hook(k, t, p_fc, valid)`` is called at every
+        tick with copies of the plant's ``p_fc`` as an (n, 3) array [m, fingertip
+        frames] and ``contact_valid`` as an (n,) bool array, and may change both in
+        place; the controller receives the changed values, the recording keeps the
+        plant's. None (default): the controller gets the plant's outputs unchanged.
+    reuse_extracted : bool
+        Extract each FMU file once per process and keep it (``Fmu3``); for campaigns.
     """
 
     def __init__(self, controller_fmu, plant_fmu, scenario: str | None = "paper-sim",
@@ -93,12 +210,61 @@ class CoSimulation:
                  controller_parameters: Mapping | None = None,
                  plant_parameters: Mapping | None = None,
                  parameters: Mapping | None = None,
-                 t0: float = 0.0, t_end: float = 15.0, logging_on: bool = False):
+                 t0: float = 0.0, t_end: float = 15.0, logging_on: bool = False,
+                 tactile_hook=None, reuse_extracted: bool = False):
+        self._closed = True  # until fully set up: close() frees what exists
+        self.controller = self.plant = None
+        if tactile_hook is not None and not callable(tactile_hook):
+            raise TypeError(f"tactile_hook: expected a callable or None, got {tactile_hook!r}")
+        self.tactile_hook = tactile_hook
+        self._reuse_extracted = bool(reuse_extracted)
+        # -- argument checks, before any FMU is loaded ---------------------------------
+        self.t0, self.t_end = _check_time("t0", t0), _check_time("t_end", t_end)
+        if self.t_end < self.t0:
+            raise ValueError(f"t_end: must be >= t0, got t0 = {self.t0}, t_end = {self.t_end}")
+        if scenario is not None and not isinstance(scenario, str):
+            raise TypeError(f"scenario: expected a name or a path as str, got {scenario!r}")
+        if friction_enforced is not None and not isinstance(friction_enforced, (bool, np.bool_)):
+            raise TypeError(f"friction_enforced: expected True, False or None, got {friction_enforced!r}")
+        if not isinstance(logging_on, (bool, np.bool_)):
+            raise TypeError(f"logging_on: expected True or False, got {logging_on!r}")
+        law = None if law is None else law_value(law)
+        controller_parameters = _check_mapping("controller_parameters", controller_parameters)
+        plant_parameters = _check_mapping("plant_parameters", plant_parameters)
+        parameters = _check_mapping("parameters", parameters)
+        try:
+            self._setup(controller_fmu, plant_fmu, scenario, law, friction_enforced,
+                        controller_parameters, plant_parameters, parameters, bool(logging_on))
+        except BaseException:
+            self._free_all()
+            raise
+        self._closed = False
+
+    @contextlib.contextmanager
+    def _fmi(self, *fmus):
+        """FMI calls on ``fmus``: an ``FMICallException`` becomes :class:`FmuError`
+        with the reason the failing FMU logged."""
+        marks = [len(f.log) for f in fmus]
+        try:
+            yield
+        except FmuError:
+            raise
+        except FMICallException as e:
+            # the FMU that logged an error is the one that failed
+            for f, mk in zip(fmus, marks):
+                if any(m[0] >= 2 for m in f.log[mk:]):
+                    raise f.error_from(e, mk) from e
+            raise fmus[0].error_from(e, marks[0]) from e
+
+    def _setup(self, controller_fmu, plant_fmu, scenario, law, friction_enforced,
+               controller_parameters, plant_parameters, parameters, logging_on):
         self.controller = Fmu3(controller_fmu, "controller", event_mode_used=True,
-                               logging_on=logging_on)
-        self.plant = Fmu3(plant_fmu, "plant", logging_on=logging_on)
+                               logging_on=logging_on, reuse_extracted=self._reuse_extracted)
+        _check_role(self.controller, "controller_fmu", _CONTROLLER_NEEDS, "plant")
+        self.plant = Fmu3(plant_fmu, "plant", logging_on=logging_on,
+                          reuse_extracted=self._reuse_extracted)
+        _check_role(self.plant, "plant_fmu", _PLANT_NEEDS, "controller")
         c, p = self.controller, self.plant
-        self.t0, self.t_end = float(t0), float(t_end)
 
         # -- resolve names once --------------------------------------------------
         self.m = c.size("q")
@@ -157,10 +323,11 @@ class CoSimulation:
         self._sens = np.concatenate([np.arange(self._p_f64.n_values)[self._p_f64.slices[s]]
                                      for s in ("q", "n_g", "p_fc")])
         self._valid = self._p_bool.slices["contact_valid"]
+        self._p_fc_in_sens = slice(self.m + 3, self.m + 3 + 3 * self.n)
 
         # -- parameters (Instantiated state) -----------------------------------------
         if law is not None:
-            c.set("law", law_value(law))
+            c.set("law", law)
         if scenario is not None:
             p.set("scenario", scenario)
         if friction_enforced is not None:
@@ -181,26 +348,36 @@ class CoSimulation:
                 raise KeyError(f"parameter {k!r} is in neither FMU")
 
         # -- initialise ------------------------------------------------------------
-        c.slave.enterInitializationMode(startTime=self.t0, stopTime=self.t_end)
-        ts_param = float(c.get("sample_period"))
-        ts_iv = c.interval_decimal("joints_clock")
-        if ts_iv is not None and not math.isclose(ts_iv, ts_param, rel_tol=1e-12, abs_tol=0.0):
-            raise RuntimeError(f"getIntervalDecimal(joints_clock) = {ts_iv} but sample_period = {ts_param}")
-        self.sample_period = ts_iv if ts_iv is not None else ts_param
-        self.interval_from_fmu = ts_iv is not None
-        c.slave.exitInitializationMode()  # eventModeUsed: now in Event Mode at t0
-        p.slave.enterInitializationMode(startTime=self.t0, stopTime=self.t_end)
-        p.slave.exitInitializationMode()
-        if p.event_mode_used:
-            p.update_discrete_states_until_settled()
-            p.slave.fmi3EnterStepMode(p.slave.component)
+        with self._fmi(c):
+            c.slave.enterInitializationMode(startTime=self.t0, stopTime=self.t_end)
+            if "length_scale" in c.vars and "mass_scale" in c.vars:
+                ctl_scales = (float(c.get("length_scale")), float(c.get("mass_scale")))
+                check_scales(ctl_scales, scenario_scales(scenario), scenario)
+            ts_param = float(c.get("sample_period"))
+            ts_iv = c.interval_decimal("joints_clock")
+            if ts_iv is not None and not math.isclose(ts_iv, ts_param, rel_tol=1e-12, abs_tol=0.0):
+                raise RuntimeError(f"getIntervalDecimal(joints_clock) = {ts_iv} but sample_period = {ts_param}")
+            self.sample_period = ts_iv if ts_iv is not None else ts_param
+            self.interval_from_fmu = ts_iv is not None
+            c.slave.exitInitializationMode()  # eventModeUsed: now in Event Mode at t0
+        with self._fmi(p):
+            p.slave.enterInitializationMode(startTime=self.t0, stopTime=self.t_end)
+            p.slave.exitInitializationMode()
+            if p.event_mode_used:
+                p.update_discrete_states_until_settled()
+                p.slave.fmi3EnterStepMode(p.slave.component)
 
         self.n_steps = n_steps(self.t0, self.sample_period, self.t_end)
-        self.data = np.full((self.n_steps + 1, len(columns)), np.nan)
+        # rows are allocated as the run goes (doubling), not for t_end up front:
+        # a long t_end costs memory only for the ticks actually run
+        self.data = np.full((min(self.n_steps + 1, _INITIAL_ROWS), len(columns)), np.nan)
         self.k = 0  # next tick to compute
         self._in_event_mode = True
         self._tau = np.zeros(self.m)
-        self._closed = False
+
+    def _check_open(self) -> None:
+        if self._closed:
+            raise RuntimeError("CoSimulation is closed: its FMU instances were freed")
 
     # -- the loop ------------------------------------------------------------------
 
@@ -214,6 +391,11 @@ class CoSimulation:
         sens = f64[self._sens]
         pbool = self._p_bool.read()
         valid = pbool[self._valid]
+        if self.tactile_hook is not None:
+            valid = np.array(valid, dtype=bool)
+            p_fc = sens[self._p_fc_in_sens].reshape(self.n, 3)  # sens is a copy
+            self.tactile_hook(k, self.time(k), p_fc, valid)
+            sens[self._p_fc_in_sens] = p_fc.ravel()
         cin, cbool, ctau = self._c_in_f64, self._c_in_bool, self._c_tau
 
         def io():
@@ -225,6 +407,10 @@ class CoSimulation:
         self._in_event_mode = False
         if flags[1]:
             raise RuntimeError(f"controller asked to terminate at t = {self.time(k)}")
+        if k >= self.data.shape[0]:
+            grown = np.full((min(self.n_steps + 1, 2 * self.data.shape[0]), self.data.shape[1]), np.nan)
+            grown[: self.data.shape[0]] = self.data
+            self.data = grown
         row = self.data[k]
         row[0] = self.time(k)
         row[1] = k
@@ -251,12 +437,16 @@ class CoSimulation:
     def advance_to_tick(self, k_stop: int) -> None:
         """Compute ticks up to (excluding) ``k_stop``, stepping after each, so that
         both FMUs end in Step Mode at ``t_{k_stop}`` (``k_stop <= n_steps``)."""
+        self._check_open()
+        if isinstance(k_stop, (bool, np.bool_)) or not isinstance(k_stop, (int, np.integer)):
+            raise TypeError(f"k_stop: expected a tick number, got {k_stop!r}")
         if not (self.k <= k_stop <= self.n_steps):
-            raise ValueError(f"cannot advance from tick {self.k} to {k_stop} (n_steps {self.n_steps})")
-        while self.k < k_stop:
-            self._tick()
-            self._step()
-            self.k += 1
+            raise ValueError(f"k_stop: cannot advance from tick {self.k} to {k_stop} (n_steps {self.n_steps})")
+        with self._fmi(self.controller, self.plant):
+            while self.k < k_stop:
+                self._tick()
+                self._step()
+                self.k += 1
 
     def tick_of(self, t: float) -> int:
         """The tick at (or just before) time t."""
@@ -266,7 +456,8 @@ class CoSimulation:
         """Run to ``t_end`` (including the last tick) and return the results."""
         self.advance_to_tick(self.n_steps)
         if self.k == self.n_steps:
-            self._tick()
+            with self._fmi(self.controller, self.plant):
+                self._tick()
             self.k += 1
         return self.results()
 
@@ -277,6 +468,7 @@ class CoSimulation:
 
     def save_state(self) -> CoSimState:
         """Save both FMU states between ticks (both in Step Mode at ``t_k``)."""
+        self._check_open()
         for f in (self.controller, self.plant):
             if not f.can_get_and_set_fmu_state:
                 raise RuntimeError(f"{f.model_identifier} does not declare canGetAndSetFMUState")
@@ -287,6 +479,9 @@ class CoSimulation:
 
     def restore_state(self, s: CoSimState) -> None:
         """Restore a saved state; the recording is cut back to its tick."""
+        self._check_open()
+        if not isinstance(s, CoSimState):
+            raise TypeError(f"s: expected a CoSimState from save_state(), got {type(s).__name__}")
         self.controller.slave.setFMUState(s.controller_state)
         self.plant.slave.setFMUState(s.plant_state)
         self.data[s.k:] = np.nan
@@ -295,6 +490,9 @@ class CoSimulation:
         self._in_event_mode = False
 
     def free_state(self, s: CoSimState) -> None:
+        self._check_open()
+        if not isinstance(s, CoSimState):
+            raise TypeError(f"s: expected a CoSimState from save_state(), got {type(s).__name__}")
         self.controller.slave.freeFMUState(s.controller_state)
         self.plant.slave.freeFMUState(s.plant_state)
 
@@ -304,7 +502,12 @@ class CoSimulation:
         if self._closed:
             return
         self._closed = True
+        self._free_all()
+
+    def _free_all(self) -> None:
         for f in (self.controller, self.plant):
+            if f is None or f.freed:
+                continue
             try:
                 f.terminate()
             except Exception:
@@ -329,7 +532,7 @@ def run(controller_fmu, plant_fmu, scenario: str | None = "paper-sim", law="prop
         friction_enforced: bool | None = False, t_end: float = 15.0,
         parameters: Mapping | None = None, controller_parameters: Mapping | None = None,
         plant_parameters: Mapping | None = None, t0: float = 0.0,
-        logging_on: bool = False) -> Results:
+        logging_on: bool = False, tactile_hook=None, reuse_extracted: bool = False) -> Results:
     """Co-simulate the pair from ``t0`` to ``t_end`` and return every output.
 
     Example::
@@ -347,7 +550,8 @@ def run(controller_fmu, plant_fmu, scenario: str | None = "paper-sim", law="prop
                       friction_enforced=friction_enforced, parameters=parameters,
                       controller_parameters=controller_parameters,
                       plant_parameters=plant_parameters, t0=t0, t_end=t_end,
-                      logging_on=logging_on) as cs:
+                      logging_on=logging_on, tactile_hook=tactile_hook,
+                      reuse_extracted=reuse_extracted) as cs:
         return cs.run()
 
 

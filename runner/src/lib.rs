@@ -11,6 +11,7 @@
 //!   recording every output each tick ([`record::Recording`], CSV).
 //! - [`hil`]: the HIL runner, the controller driving an Allegro hand over CAN
 //!   (`allegro_can` transports), its mapping file ([`hil_map`]) and CLI ([`hil_cli`]).
+//! - [`replay`]: the 3D replay page (self-contained HTML, three.js) of a recording.
 //! - [`paper`]: one run of the FMU pair and the paper job (table, CSVs, figures
 //!   via the dependency-free [`svg`] module).
 //!
@@ -18,14 +19,15 @@
 //! [`controller::SampledController`] over the control-law crate and [`hand::Hand`]
 //! over the plant crate, then call [`master::run_closed_loop`] with the same
 //! [`master::RunOptions`]: the loop, recorder and tick grid are shared, so the
-//! timing difference to [`paper::run_pair`] is the FMI overhead. This crate does not
-//! depend on the math crates, so that glue lives with its user (a benchmark or an
-//! example).
+//! timing difference to [`paper::run_pair`] is the FMI overhead. The master loop
+//! does not use the math crates (only [`replay`]'s geometry does), so that glue
+//! lives with its user (a benchmark or an example).
 #![deny(clippy::unwrap_used)]
 
 pub mod config;
 pub mod controller;
 pub mod error;
+pub mod experiments;
 pub mod fmu3;
 pub mod hand;
 pub mod hil;
@@ -34,8 +36,32 @@ pub mod hil_map;
 pub mod master;
 pub mod paper;
 pub mod record;
+pub mod replay;
 pub mod schedule;
 pub mod svg;
+
+/// The default FMU directory: `$FMU_DIR` if set; else `target/fmu` in the
+/// current directory if it exists; else `target/fmu` of the source tree this
+/// binary was built from (so the commands work from any directory).
+pub fn default_fmu_dir() -> std::path::PathBuf {
+    if let Some(d) = std::env::var_os("FMU_DIR").filter(|d| !d.is_empty()) {
+        return d.into();
+    }
+    project_path("target/fmu")
+}
+
+/// `rel` in the current directory if it exists there, else in the source tree
+/// this binary was built from (the defaults of paths that ship with the project).
+pub fn project_path(rel: &str) -> std::path::PathBuf {
+    let here = std::path::PathBuf::from(rel);
+    if here.exists() {
+        return here;
+    }
+    let tree = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("..")
+        .join(rel);
+    if tree.exists() { tree } else { here }
+}
 
 pub use controller::{ControllerConfig, ControllerFmu, SampledController};
 pub use error::{Result, RunnerError};

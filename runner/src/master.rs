@@ -20,7 +20,7 @@
 use crate::controller::SampledController;
 use crate::error::{Result, RunnerError};
 use crate::hand::{Hand, SensorSample};
-use crate::record::Recording;
+use crate::record::{Recording, RowSink};
 use crate::schedule::TickGrid;
 
 /// Time span of a run.
@@ -37,6 +37,26 @@ impl Default for RunOptions {
             t_end: 15.0,
         }
     }
+}
+
+/// The controller's hand model must be the hand's: `length_scale` and `mass_scale`
+/// equal (relative 1e-9) where both are known. An error naming both values otherwise
+/// (before the first tick: a scale-10 controller on a scale-1 plant rejects every tick).
+pub fn check_scales(controller: &dyn SampledController, hand: &dyn Hand) -> Result<()> {
+    let (Some((cl, cm)), Some((src, hl, hm))) =
+        (controller.hand_model_scales(), hand.hand_model_scales())
+    else {
+        return Ok(());
+    };
+    let differs = |a: f64, b: f64| !((a - b).abs() <= 1e-9 * a.abs().max(b.abs()));
+    if differs(cl, hl) || differs(cm, hm) {
+        return Err(RunnerError::Config(format!(
+            "scale mismatch: the controller's hand model has length_scale = {cl}, mass_scale = {cm}, \
+             but the plant's {src} has hand.length_scale = {hl}, hand.mass_scale = {hm}; \
+             set the controller's (e.g. --set length_scale={hl} --set mass_scale={hm})"
+        )));
+    }
+    Ok(())
 }
 
 /// Run the closed loop over [t0, t_end] and return the recording
@@ -62,6 +82,20 @@ pub fn run_closed_loop_partial(
     hand: &mut dyn Hand,
     opts: &RunOptions,
 ) -> Result<(Recording, Option<RunnerError>)> {
+    let mut rec = Recording::default();
+    let failure = run_closed_loop_into(controller, hand, opts, &mut rec)?;
+    Ok((rec, failure))
+}
+
+/// The loop itself, each row handed to `sink` as it is recorded (a streaming
+/// sink keeps memory flat: a 10⁵ s run needs no more than a 1 s one). Returns the
+/// failure after the start, if any; set-up failures are errors.
+pub fn run_closed_loop_into(
+    controller: &mut dyn SampledController,
+    hand: &mut dyn Hand,
+    opts: &RunOptions,
+    sink: &mut dyn RowSink,
+) -> Result<Option<RunnerError>> {
     let (dc, dh) = (controller.dims(), hand.dims());
     if dc != dh {
         return Err(RunnerError::Config(format!(
@@ -70,16 +104,21 @@ pub fn run_closed_loop_partial(
     }
     let ts = controller.start(opts.t0, opts.t_end)?;
     hand.start(opts.t0, opts.t_end)?;
+    if let Err(e) = check_scales(controller, hand) {
+        let _ = controller.stop();
+        let _ = hand.stop();
+        return Err(e);
+    }
     let grid = TickGrid::new(opts.t0, ts, opts.t_end)?;
 
     let mut columns = vec!["time".to_owned(), "tick".to_owned()];
     columns.extend(controller.record_names());
     columns.extend(hand.diagnostic_names());
-    let mut rec = Recording::new(columns, grid.n_steps() as usize + 1);
+    sink.begin(&columns)?;
 
     let mut sensors = SensorSample::zeros(dh);
     let mut tau = vec![0.0; dh.n_joints];
-    let mut row: Vec<f64> = Vec::with_capacity(rec.columns().len());
+    let mut row: Vec<f64> = Vec::with_capacity(columns.len());
     let result = (|| -> Result<()> {
         for k in 0..=grid.n_steps() {
             let t = grid.time(k);
@@ -90,7 +129,7 @@ pub fn run_closed_loop_partial(
             row.push(k as f64);
             controller.record(&mut row)?;
             hand.read_diagnostics(&mut row)?;
-            rec.push_row(&row)?;
+            sink.push(&row)?;
             if k == grid.n_steps() {
                 break;
             }
@@ -105,5 +144,6 @@ pub fn run_closed_loop_partial(
     // Terminate both even after an error; report the first error.
     let stop_c = controller.stop();
     let stop_h = hand.stop();
-    Ok((rec, result.and(stop_c).and(stop_h).err()))
+    let finished = sink.finish();
+    Ok(result.and(stop_c).and(stop_h).and(finished).err())
 }
