@@ -102,12 +102,10 @@ pub struct TickOutput {
     pub diagnostics: Diagnostics,
 }
 
-/// Warm start of the grasp-force QP (20) carried from tick to tick (e.g. the
-/// active set of an active-set solver). Part of [`ControllerState`]; empty while the
-/// QP (clarabel, interior point) starts every tick cold.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize, serde::Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct QpWarmStart {}
+/// Warm start of the grasp-force QP (20) carried from tick to tick: the active set of
+/// the last active-set answer (see [`crate::active_set::QpWarmStart`]). Part of
+/// [`ControllerState`]; empty while no active-set answer exists (exact cone, clarabel).
+pub use crate::active_set::QpWarmStart;
 
 /// Everything the next tick of the law depends on, as plain data: the PID state of
 /// (12), the reference r, the last law torque and the last ĝ (safe output), the
@@ -645,7 +643,10 @@ impl ControlLaw {
                     return self.reject(st, InputError::HandModel);
                 };
                 manipulation_matrix(s.p_c, &tf.p_a, &tf.gamma, &self.R_pc, &mut self.W);
+                // the active set of the previous tick is state: in, solve, out
+                qp.set_warm_start(st.qp_warm);
                 let rep = qp.solve(&self.W, &self.R_pc, s.J_h, s.g_hat, &u_m);
+                st.qp_warm = *qp.warm_start();
                 diag.qp = Some(rep);
                 diag.qp_iterations = rep.iterations + rep.soft_iterations;
                 diag.qp_solve_time_s = rep.solve_time_s;
