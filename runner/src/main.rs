@@ -405,10 +405,10 @@ fn cmd_run(a: RunArgs) -> Result<()> {
     let pair = LoadedPair::load(&spec)?;
     let mu_v = match mu_opt.or(pair.plant_mu()) {
         Some(m) => m,
-        None => grasp_runner::experiments::scenario_mu(
-            spec.scenario.as_deref().unwrap_or("paper-sim"),
-        )
-        .unwrap_or(paper::PAPER_MU),
+        None => {
+            grasp_runner::experiments::scenario_mu(spec.scenario.as_deref().unwrap_or("paper-sim"))
+                .unwrap_or(paper::PAPER_MU)
+        }
     };
     let mut summary = SummaryBuilder::new(mu_v);
     let (failure, wall) = match csv.as_mut() {

@@ -238,7 +238,10 @@ fn misuse_matrix_errors_with_a_log_line_and_stays_usable() {
         assert_error(fmi2DoStep(c, 0.0, 0.003, 0), "fmi2DoStep");
         assert_error(fmi2GetReal(c, &tau1, 1, x.as_mut_ptr()), "fmi2GetReal");
         assert_error(fmi2ExitInitializationMode(c), "fmi2ExitInitializationMode");
-        assert_error(fmi2SetReal(c, &tau1, 1, [1.0].as_ptr()), "cannot set \"tau[1]\"");
+        assert_error(
+            fmi2SetReal(c, &tau1, 1, [1.0].as_ptr()),
+            "cannot set \"tau[1]\"",
+        );
         // NaN / out-of-range parameters, checked before anything is written
         assert_error(fmi2SetReal(c, &eps, 1, [f64::NAN].as_ptr()), "non-finite");
         // enumeration item that does not exist, Boolean not 0/1

@@ -708,7 +708,10 @@ impl<M: Exported2> Instance2<M> {
 
     fn deserialize(&self, bytes: &[u8]) -> Result<Saved<M::State>, String> {
         if bytes.len() < STATE_MAGIC.len() + 8 {
-            return Err(format!("{} bytes: too short for an FMI 2 FMU state", bytes.len()));
+            return Err(format!(
+                "{} bytes: too short for an FMI 2 FMU state",
+                bytes.len()
+            ));
         }
         let (body, sum) = bytes.split_at(bytes.len() - 8);
         if body[..STATE_MAGIC.len()] != STATE_MAGIC[..] {
