@@ -49,9 +49,7 @@ fn a_box_that_excludes_zero_is_refused_naming_the_bound() {
         let e = p.validate().expect_err("validate must refuse");
         assert_eq!(field_of(&e), field, "[{lo}, {hi}]");
         assert!(e.to_string().contains("excludes zero"), "{e}");
-        let e = Controller::new(h.clone(), p)
-            .err()
-            .expect("construction must refuse");
+        let e = Controller::new(h.clone(), p).expect_err("construction must refuse");
         assert_eq!(field_of(&e), field);
     }
     // one bad joint among good ones is named by its index

@@ -30,6 +30,9 @@ use std::time::{Duration, Instant};
 use proptest::prelude::*;
 use proptest::test_runner::{Config, TestCaseError, TestError, TestRunner};
 
+// The driver's helpers take the raw FMI pointers they forward (the same driver
+// the FMU crates' tests use); in a library crate clippy asks for `unsafe fn`.
+#[allow(clippy::not_unsafe_ptr_arg_deref)]
 pub mod raw {
     fmu_testkit::raw_driver!(BlindGraspController);
 }

@@ -188,7 +188,7 @@ fn cholesky_solve(a: &mut [f64], b: &mut [f64], n: usize) -> Result<Option<usize
         if !d.is_finite() {
             return Err(PlantError::Diverged("bonded contacts: non-finite system"));
         }
-        if !(d > PIVOT_RTOL * diag.abs()) || d <= 0.0 {
+        if d.is_nan() || d <= PIVOT_RTOL * diag.abs() || d <= 0.0 {
             return Ok(Some(j));
         }
         let d = d.sqrt();

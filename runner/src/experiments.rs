@@ -215,7 +215,7 @@ impl ExperimentSummary {
         if !lost.is_empty() {
             why.push(format!("contact(s) {lost:?} lost at the end"));
         }
-        if !(displacement_m < DROP_DISPLACEMENT_M) {
+        if displacement_m.is_nan() || displacement_m >= DROP_DISPLACEMENT_M {
             why.push(format!(
                 "object moved {displacement_m:.3} m (>= {DROP_DISPLACEMENT_M} m)"
             ));

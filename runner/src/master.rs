@@ -48,7 +48,8 @@ pub fn check_scales(controller: &dyn SampledController, hand: &dyn Hand) -> Resu
     else {
         return Ok(());
     };
-    let differs = |a: f64, b: f64| !((a - b).abs() <= 1e-9 * a.abs().max(b.abs()));
+    let differs =
+        |a: f64, b: f64| (a - b).abs().is_nan() || (a - b).abs() > 1e-9 * a.abs().max(b.abs());
     if differs(cl, hl) || differs(cm, hm) {
         return Err(RunnerError::Config(format!(
             "scale mismatch: the controller's hand model has length_scale = {cl}, mass_scale = {cm}, \
