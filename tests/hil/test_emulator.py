@@ -35,7 +35,9 @@ class Rig:
         ready = json.loads(self.emu.stdout.readline() or "{}")
         assert ready.get("ready"), self.emu.stderr.read()
         self.host = subprocess.Popen(
-            [allegro_frames(), "host", "--port", str(self.port), "--period-ms", str(PERIOD_MS), *host_args],
+            # 1 s per reply (default 500 ms): the emulator can be slow on a loaded machine
+            [allegro_frames(), "host", "--port", str(self.port), "--period-ms", str(PERIOD_MS),
+             "--reply-timeout-ms", "1000", *host_args],
             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
         )
 

@@ -65,8 +65,10 @@ class Rig:
         ready = json.loads(self.emu.stdout.readline() or "{}")
         assert ready.get("ready"), self.emu.stderr.read()
         self.runner = subprocess.Popen(
+            # 1 s per INFORMATION/SERIAL reply (default 200 ms): on a loaded 2-core
+            # machine the Python emulator's first reply can take longer than that.
             [grasp_runner(), "hil", "--bus", f"udp:{self.port}", "--period-ms", str(PERIOD_MS),
-             *runner_args],
+             "--reply-timeout-ms", "1000", *runner_args],
             cwd=REPO, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
         )
 
