@@ -30,12 +30,20 @@ have_libclang() {
 
 packages=()
 have_libclang || packages+=(libclang-dev)
+# `setup-deps.sh --tests` (scripts/test.sh): also what the Python tests run,
+# Debian's chromium (the replay page test) and libtbb12 (Ecos, tests/test_ecos.py).
+if [[ "${1:-}" == "--tests" ]]; then
+    for p in chromium libtbb12; do
+        dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed' \
+            || packages+=("$p")
+    done
+fi
 if ! "${PYTHON:-python3}" -c 'import venv, ensurepip' >/dev/null 2>&1; then
     packages+=(python3-venv)
 fi
 
 if ((${#packages[@]} == 0)); then
-    echo "setup-deps.sh: system libraries present (libclang, python venv)"
+    echo "setup-deps.sh: system packages present (libclang, python venv${1:+, test packages})"
     exit 0
 fi
 

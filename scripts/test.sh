@@ -27,7 +27,7 @@ export FMU_DIR="${FMU_DIR:-${CARGO_TARGET_DIR:-$ROOT/target}/fmu}"
 export REQUIRE_FMUS=1
 
 step "system libraries"
-bash scripts/setup-deps.sh
+bash scripts/setup-deps.sh --tests
 
 step "python environment"
 bash scripts/venv.sh
