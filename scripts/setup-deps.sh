@@ -17,15 +17,25 @@
 # system python3 splits them out; a pyenv-built Python has them).
 set -euo pipefail
 
+# libclang itself: libclang.so[.N] or libclang-N.so[.N] (what bindgen loads). Not
+# libclang-cpp.so.N, the C++ library that LLVM packages install without libclang.
+libclang_in() {
+    compgen -G "$1/libclang.so*" >/dev/null || compgen -G "$1/libclang-[0-9]*.so*" >/dev/null
+}
+
 have_libclang() {
-    if [[ -n "${LIBCLANG_PATH:-}" ]] && compgen -G "$LIBCLANG_PATH/libclang*.so*" >/dev/null; then
+    if [[ -n "${LIBCLANG_PATH:-}" ]] && libclang_in "$LIBCLANG_PATH"; then
         return 0
     fi
     if command -v ldconfig >/dev/null 2>&1 && ldconfig -p 2>/dev/null | grep -q 'libclang\(-[0-9.]*\)\?\.so'; then
         return 0
     fi
     # (SETUP_DEPS_LLVM_GLOB: where Debian puts libclang; tests point it elsewhere)
-    compgen -G "${SETUP_DEPS_LLVM_GLOB:-/usr/lib/llvm-*/lib}/libclang*.so*" >/dev/null
+    local d
+    for d in ${SETUP_DEPS_LLVM_GLOB:-/usr/lib/llvm-*/lib}; do
+        [[ -d "$d" ]] && libclang_in "$d" && return 0
+    done
+    return 1
 }
 
 packages=()

@@ -59,6 +59,29 @@ def test_setup_finds_libclang_through_libclang_path(tmp_path):
     assert "present" in r.stdout
 
 
+def test_libclang_cpp_alone_is_not_libclang(tmp_path):
+    """LLVM's packages can leave libclang-cpp.so.N without libclang.so (a fresh
+    machine here had exactly that): bindgen cannot load it, so it must not count."""
+    llvm = tmp_path / "llvm-14" / "lib"
+    llvm.mkdir(parents=True)
+    (llvm / "libclang-cpp.so.14").write_text("")
+    stubs = tmp_path / "bin"
+    stubs.mkdir()
+    _stub(stubs, "id", 'echo 1000')
+    _stub(stubs, "ldconfig", "echo '\tlibclang-cpp.so.14 (libc6,x86-64) => /x/libclang-cpp.so.14'")
+    if Path("/usr/bin/sudo").exists():
+        _stub(stubs, "sudo", "exit 1")
+    env = {"PATH": f"{stubs}:/usr/bin:/bin", "HOME": str(tmp_path), "PYTHON": sys.executable,
+           "SETUP_DEPS_LLVM_GLOB": str(tmp_path / "llvm-*" / "lib")}
+    r = subprocess.run(["bash", str(REPO / "scripts/setup-deps.sh")], env=env,
+                       capture_output=True, text=True, timeout=60)
+    assert r.returncode == 1 and "libclang-dev" in r.stderr, (r.stdout, r.stderr)
+    (llvm / "libclang-14.so.1").write_text("")
+    r = subprocess.run(["bash", str(REPO / "scripts/setup-deps.sh")], env=env,
+                       capture_output=True, text=True, timeout=60)
+    assert r.returncode == 0 and "present" in r.stdout, (r.stdout, r.stderr)
+
+
 def _project_text_files():
     out = subprocess.run(["git", "ls-files"], cwd=REPO, capture_output=True, text=True,
                          check=True).stdout.split()
