@@ -24,19 +24,18 @@ from __future__ import annotations
 
 import json
 import os
-import re
 import shutil
 import subprocess
-import tempfile
-from html import unescape
 from pathlib import Path
 
 import numpy as np
 import pytest
+from pagecheck import WINDOW
+from pagecheck import chromium as _chromium
+from pagecheck import console_errors as _console_errors
+from pagecheck import page_status as _status
 
 ROOT = Path(__file__).resolve().parent.parent
-CHROMIUM = os.environ.get("CHROMIUM", "/usr/bin/chromium")
-WINDOW = (1400, 860)
 PAPER_SET = ["--set", "joint_limit_tolerance=-1"]
 
 
@@ -50,34 +49,6 @@ def _runner() -> Path:
     if not tdir.is_absolute():
         tdir = ROOT / tdir
     return tdir / "debug" / "grasp-runner"
-
-
-def _chromium(tmp: Path, url: str, *extra: str, timeout=120) -> subprocess.CompletedProcess:
-    assert Path(CHROMIUM).is_file(), (
-        f"{CHROMIUM} not found: apt-get install chromium (.ci/run installs it)")
-    profile = Path(tempfile.mkdtemp(prefix="chromium-", dir=tmp))
-    args = [CHROMIUM, "--headless=new", "--no-sandbox", "--disable-gpu",
-            "--use-angle=swiftshader", "--enable-unsafe-swiftshader",
-            "--disable-background-networking", "--disable-component-update",
-            "--disable-sync", "--no-first-run", "--no-default-browser-check",
-            "--disable-extensions", "--mute-audio", "--hide-scrollbars",
-            f"--user-data-dir={profile}", f"--window-size={WINDOW[0]},{WINDOW[1]}",
-            "--virtual-time-budget=15000", "--enable-logging=stderr", "--v=0",
-            *extra, url]
-    return subprocess.run(args, capture_output=True, text=True, timeout=timeout)
-
-
-def _status(tmp: Path, page: Path, t: float | None = None) -> tuple[dict, str]:
-    url = page.resolve().as_uri() + (f"#t={t}" if t is not None else "")
-    p = _chromium(tmp, url, "--dump-dom")
-    m = re.search(r'<pre id="replay-status"[^>]*>(.*?)</pre>', p.stdout, re.S)
-    assert m, f"no status element in the DOM (chromium rc {p.returncode}):\n{p.stderr[-2000:]}"
-    return json.loads(unescape(m.group(1))), p.stderr
-
-
-def _console_errors(stderr: str) -> list[str]:
-    return [ln for ln in stderr.splitlines()
-            if "CONSOLE" in ln and ("Uncaught" in ln or "rror" in ln)]
 
 
 def _shot(tmp: Path, page: Path, t: float, name: str) -> np.ndarray:
@@ -310,6 +281,25 @@ def test_paper_job_writes_one_page_per_run(tmp_path, fmu_dir):
     assert st["ready"] and st["errors"] == [] and _console_errors(err) == []
     html = (out / "replay" / "law2-proposed-eps1.5-no-slip.html").read_text()
     assert "\\u03b5 = 1.5 N (margin study)" in html or "\u03b5 = 1.5 N (margin study)" in html
+
+
+def test_experiments_job_writes_one_page_per_run(tmp_path, fmu_dir):
+    """The experiments job (Section IV-B, scale 1) writes a page next to each CSV, and
+    the page draws the real-size hand with the run's object and Table II's settings."""
+    out = tmp_path / "experiments"
+    p = subprocess.run([str(_runner()), "experiments", "--fmu-dir", str(fmu_dir), "--out",
+                        str(out), "--t-end", "0.06"], cwd=ROOT, capture_output=True, text=True)
+    assert p.returncode == 0, p.stderr[-3000:]
+    csvs = sorted(c.stem for c in out.glob("*.csv"))
+    pages = sorted(c.stem for c in (out / "replay").glob("*.html"))
+    assert csvs and pages == csvs
+    page = out / "replay" / "box-proposed-rotate.html"
+    st, err = _status(tmp_path, page, 0.03)
+    assert st["ready"] and st["errors"] == [] and _console_errors(err) == []
+    assert st["boxes"]["hand"] is not None and st["boxes"]["object"] is not None, st
+    html = page.read_text()
+    for label in ("experiment-box", "Table II", "1.25 N"):
+        assert label in html, label
 
 
 def test_python_master_recording_replays(tmp_path, fmu_dir):

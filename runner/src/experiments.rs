@@ -399,8 +399,9 @@ pub fn experiments_job(opts: &ExperimentOptions) -> Result<(Vec<ExperimentRun>, 
         match run_experiment(opts, &o, law, task, mu) {
             Ok(r) => {
                 eprintln!("ran {label}: {:.2} s wall", r.wall_seconds);
-                r.recording
-                    .write_csv(&opts.out_dir.join(run_csv_name(&r)))?;
+                let csv = run_csv_name(&r);
+                r.recording.write_csv(&opts.out_dir.join(&csv))?;
+                crate::replay::write_experiment_page(&opts.out_dir, &csv, &r)?;
                 runs.push(r);
             }
             Err(e) => {

@@ -463,6 +463,40 @@ pub fn cmd_replay(args: &[String]) -> Result<()> {
     Ok(())
 }
 
+/// Controller settings of a run as the page needs them: ε, μ̂ and α from the
+/// `name=value` overrides (the last one wins), where set.
+fn apply_controller_settings(o: &mut ReplayOptions, overrides: &[(String, String)]) {
+    let setting = |k: &str| {
+        overrides
+            .iter()
+            .rev()
+            .find(|(n, _)| n == k)
+            .and_then(|(_, v)| v.parse::<f64>().ok())
+    };
+    o.epsilon = setting("epsilon");
+    if let Some(x) = setting("mu_hat") {
+        o.mu_hat = x;
+    }
+    if let Some(x) = setting("rolling_angle") {
+        o.rolling_angle = x;
+    }
+}
+
+/// Writes a job's page of one run to `<out_dir>/replay/<csv stem>.html`.
+fn write_job_page(
+    out_dir: &Path,
+    csv_name: &str,
+    mut o: ReplayOptions,
+    rec: &Recording,
+) -> Result<PathBuf> {
+    o.source = Some(csv_name.to_owned());
+    o.title = Some(format!("Replay: {csv_name}"));
+    let stem = csv_name.strip_suffix(".csv").unwrap_or(csv_name);
+    let path = out_dir.join("replay").join(format!("{stem}.html"));
+    write_page(rec, &o, &path)?;
+    Ok(path)
+}
+
 /// The paper job's page of one run: `<out_dir>/replay/<csv name>.html`, with the
 /// run's law, ε, μ and contact model on the page.
 pub fn write_paper_page(
@@ -476,23 +510,9 @@ pub fn write_paper_page(
         scenario: spec.scenario.clone().unwrap_or_else(|| "paper-sim".into()),
         law: spec.law,
         mu: Some(mu),
-        source: Some(csv_name.to_owned()),
         ..ReplayOptions::default()
     };
-    let setting = |k: &str| {
-        spec.controller_overrides
-            .iter()
-            .rev()
-            .find(|(n, _)| n == k)
-            .and_then(|(_, v)| v.parse::<f64>().ok())
-    };
-    o.epsilon = setting("epsilon");
-    if let Some(x) = setting("mu_hat") {
-        o.mu_hat = x;
-    }
-    if let Some(x) = setting("rolling_angle") {
-        o.rolling_angle = x;
-    }
+    apply_controller_settings(&mut o, &spec.controller_overrides);
     let law = spec.law.unwrap_or(2);
     o.subtitle = vec![
         format!("law {law} {}", law_name(law)),
@@ -506,11 +526,47 @@ pub fn write_paper_page(
             _ => "bonded contacts (the paper's method)".to_owned(),
         },
     ];
-    o.title = Some(format!("Replay: {csv_name}"));
-    let stem = csv_name.strip_suffix(".csv").unwrap_or(csv_name);
-    let path = out_dir.join("replay").join(format!("{stem}.html"));
-    write_page(rec, &o, &path)?;
-    Ok(path)
+    write_job_page(out_dir, csv_name, o, rec)
+}
+
+/// The experiments job's page of one run (Section IV-B at scale 1):
+/// `<out_dir>/replay/<csv name>.html`, with the object, law, task, Table II's
+/// ε and μ̂ and the true μ on the page.
+pub fn write_experiment_page(
+    out_dir: &Path,
+    csv_name: &str,
+    run: &crate::experiments::ExperimentRun,
+) -> Result<PathBuf> {
+    let mut o = ReplayOptions {
+        scenario: run.object.clone(),
+        law: Some(run.law),
+        mu: Some(run.mu),
+        ..ReplayOptions::default()
+    };
+    apply_controller_settings(&mut o, &crate::experiments::table_ii_overrides());
+    if run.law != 2 {
+        // (11)+(13) plan no forces; the gfo law is (20) with ε = 0.
+        o.epsilon = None;
+    }
+    o.subtitle = vec![
+        format!("law {} {}", run.law, law_name(run.law)),
+        format!(
+            "{} task, {} (Section IV-B, Table II gains, scale 1)",
+            run.task.name(),
+            run.object
+        ),
+        match (run.law, o.epsilon) {
+            (2, Some(e)) => format!("\u{3b5} = {e} N, \u{3bc}\u{302} = {} (Table II)", o.mu_hat),
+            (1, _) => format!("\u{3b5} = 0, \u{3bc}\u{302} = {} (Table II)", o.mu_hat),
+            _ => "no planned forces (centroid law)".to_owned(),
+        },
+        format!(
+            "true \u{3bc} = {}{}; friction enforced (compliant contacts, real slip)",
+            run.mu,
+            if run.mu_study { " (\u{3bc} range)" } else { "" }
+        ),
+    ];
+    write_job_page(out_dir, csv_name, o, &run.recording)
 }
 
 fn load_scenario(name: &str) -> Result<ScenarioFile> {

@@ -145,6 +145,23 @@ def test_e2e_proposed_law_holds_the_paper_object_for_5_s(e2e):
           f"latency {r['latency_us']}; missed cycles {r['missed_cycles']}")
 
 
+def test_hil_recording_replays_with_the_joint_map(e2e, tmp_path):
+    """`grasp-runner hil`'s recording of the run above becomes a replay page: the hand
+    from `hand.q` through the joint map, the controller's curves, no console error."""
+    sys.path.insert(0, str(REPO / "tests"))
+    from pagecheck import console_errors, page_status
+
+    page = tmp_path / "hil.html"
+    p = subprocess.run([grasp_runner(), "replay", str(e2e["csv"]), "-o", str(page),
+                        "--joint-map", str(PAPER_MAP), "--scenario", "paper-sim", "--law", "2",
+                        "--epsilon", "1.5"], capture_output=True, text=True, timeout=300)
+    assert p.returncode == 0, p.stderr
+    st, err = page_status(tmp_path, page, 2.0)
+    assert st["ready"] and st["errors"] == [] and console_errors(err) == [], st
+    assert st["boxes"]["hand"] is not None, st
+    assert "no object drawn" in page.read_text()
+
+
 def plant_emulator_args(plant):
     return ["--model", "plant-fmu", "--plant-fmu", str(plant), "--scenario", "paper-sim",
             "--joint-map", str(PAPER_MAP), "--lockstep"]
