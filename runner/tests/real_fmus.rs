@@ -118,3 +118,28 @@ fn mismatched_controller_and_plant_scales_are_refused_before_the_first_tick() {
     assert_eq!(out.recording.n_rows(), 11);
     grasp_runner::experiments::check_rejections(&out.recording).unwrap();
 }
+
+/// Regression (hardening issue, item 2): with the controller's defaults and the gfo
+/// law on bonded contacts, the plant used to die at t = 1.722 s ("bonded contacts:
+/// constraint system not positive definite", fmi3Error, a dead instance). A
+/// degenerate bond is now released (the contact reported lost): the run goes on.
+#[test]
+fn gfo_with_controller_defaults_on_bonded_contacts_runs_past_the_old_plant_death() {
+    let Some((c, p)) = pair() else { return };
+    let mut spec = RunSpec::new(std::path::Path::new("."));
+    spec.controller_fmu = c;
+    spec.plant_fmu = p;
+    spec.law = Some(1);
+    spec.scenario = Some("paper-sim".into());
+    spec.friction_enforced = Some(false);
+    spec.t_end = 2.0;
+    let out = run_pair(&spec).expect("no FMU error on a legal input sequence");
+    let t = out.recording.column("time").unwrap();
+    assert!(*t.last().unwrap() > 1.99, "stopped at t = {:?}", t.last());
+    for sig in ["plant.q", "plant.object_position", "controller.tau"] {
+        assert!(
+            out.recording.array(sig).iter().flatten().all(|x| x.is_finite()),
+            "{sig} not finite"
+        );
+    }
+}
