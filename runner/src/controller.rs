@@ -29,6 +29,11 @@ pub trait SampledController {
     fn hand_model_scales(&self) -> Option<(f64, f64)> {
         None
     }
+    /// With a relative reference ([`ControllerFmu::set_relative_reference`]): the
+    /// task state x(0) of the tick that latched it and the reference x(0) + Δr.
+    fn latched_reference(&self) -> Option<([f64; 6], [f64; 6])> {
+        None
+    }
     /// Append the recorded values (read after the tick, in Step Mode for an FMU).
     fn record(&mut self, out: &mut Vec<f64>) -> Result<()>;
     fn stop(&mut self) -> Result<()>;
@@ -63,6 +68,51 @@ pub struct ControllerFmu {
     in_event_mode: bool,
     /// `length_scale`, `mass_scale`, read in Initialization Mode.
     scales: Option<(f64, f64)>,
+    /// `reference` = x(0) + Δr, latched at the first tick that computes x.
+    relative: Option<RelativeReference>,
+}
+
+/// A reference relative to the first tick's task state (the HIL runner's
+/// `--reference-delta`): on a real hand the object's pose x(0) is known only once the
+/// controller has seen the grasp, so the experiments job's probe run (one co-simulation
+/// tick) has no counterpart there.
+#[derive(Debug, Clone)]
+struct RelativeReference {
+    delta: [f64; 6],
+    reference: Var,
+    task_state: Var,
+    solver_status: Var,
+    /// (x(0), x(0) + Δr) once latched.
+    latched: Option<([f64; 6], [f64; 6])>,
+}
+
+impl RelativeReference {
+    /// Inside the tick's Event Mode, inputs set and the clocks active: reads the
+    /// pending tick's task state and, if the law accepted the inputs (`solver_status`
+    /// not an input rejection 20..=30) and x is finite, sets `reference` = x + Δr. The
+    /// FMU recomputes the pending tick from its committed state when an input changes
+    /// within the Event Mode (INTERFACE.md, tick semantics), so the torque read after
+    /// this is the law's answer to the new reference: the first tick never acts on
+    /// the placeholder reference.
+    fn latch(&mut self, f: &mut Fmu3Cs) -> Result<()> {
+        if self.latched.is_some() {
+            return Ok(());
+        }
+        let mut status = [0i32];
+        f.get_i32(self.solver_status, &mut status)?;
+        let mut x = [0.0; 6];
+        f.get_f64(self.task_state, &mut x)?;
+        if (20..=30).contains(&status[0]) || !x.iter().all(|v| v.is_finite()) {
+            return Ok(());
+        }
+        let mut r = [0.0; 6];
+        for ((o, xi), d) in r.iter_mut().zip(x).zip(self.delta) {
+            *o = xi + d;
+        }
+        f.set_f64(self.reference, &r)?;
+        self.latched = Some((x, r));
+        Ok(())
+    }
 }
 
 impl std::fmt::Debug for ControllerFmu {
@@ -146,7 +196,45 @@ impl ControllerFmu {
             outputs,
             in_event_mode: false,
             scales: None,
+            relative: None,
         })
+    }
+
+    /// Track `reference` = x(0) + `delta` instead of a fixed reference: sets
+    /// `hold_initial_pose = false` (call before [`SampledController::start`], instead
+    /// of setting `reference` or `hold_initial_pose`), and at the first tick whose
+    /// inputs the law accepts sets `reference` to that tick's `task_state` + `delta`,
+    /// before the tick's torque is read. Until then (no valid contacts yet) the ticks
+    /// are the FMU's input rejections with the safe output, as with
+    /// `hold_initial_pose = true`.
+    pub fn set_relative_reference(&mut self, delta: [f64; 6]) -> Result<()> {
+        if let Some(i) = delta.iter().position(|d| !d.is_finite()) {
+            return Err(RunnerError::Config(format!(
+                "reference delta [{i}] = {} is not finite",
+                delta[i]
+            )));
+        }
+        let reference = self.fmu.var_typed("reference", VarType::Float64)?;
+        let task_state = self.fmu.var_typed("task_state", VarType::Float64)?;
+        let solver_status = self.fmu.var_typed("solver_status", VarType::Int32)?;
+        if reference.size != 6 || task_state.size != 6 {
+            return Err(RunnerError::Protocol {
+                fmu: self.fmu.label().to_owned(),
+                what: format!(
+                    "reference ({}) and task_state ({}) must have 6 elements",
+                    reference.size, task_state.size
+                ),
+            });
+        }
+        self.fmu.set_override("hold_initial_pose", "false", &[])?;
+        self.relative = Some(RelativeReference {
+            delta,
+            reference,
+            task_state,
+            solver_status,
+            latched: None,
+        });
+        Ok(())
     }
 
     pub fn fmu_mut(&mut self) -> &mut Fmu3Cs {
@@ -191,12 +279,16 @@ impl SampledController for ControllerFmu {
         };
         let (q, n_g, p_fc, valid, tau_v) =
             (self.q, self.n_g, self.p_fc, self.contact_valid, self.tau);
+        let relative = &mut self.relative;
         let flags = self.fmu.clock_tick(self.in_event_mode, clocks, |f| {
             f.set_f64(q, &s.q)?;
             f.set_f64(n_g, &s.n_g)?;
             if s.contacts_fresh {
                 f.set_f64(p_fc, &s.p_fc)?;
                 f.set_bool(valid, &s.contact_valid)?;
+            }
+            if let Some(r) = relative.as_mut() {
+                r.latch(f)?;
             }
             f.get_f64(tau_v, tau)
         })?;
@@ -233,6 +325,10 @@ impl SampledController for ControllerFmu {
 
     fn hand_model_scales(&self) -> Option<(f64, f64)> {
         self.scales
+    }
+
+    fn latched_reference(&self) -> Option<([f64; 6], [f64; 6])> {
+        self.relative.as_ref().and_then(|r| r.latched)
     }
 
     fn record(&mut self, out: &mut Vec<f64>) -> Result<()> {

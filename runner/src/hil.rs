@@ -353,6 +353,9 @@ impl SampledController for HilControllerFmu {
     fn record_names(&self) -> Vec<String> {
         self.inner.record_names()
     }
+    fn latched_reference(&self) -> Option<([f64; 6], [f64; 6])> {
+        self.inner.latched_reference()
+    }
     fn record(&mut self, out: &mut Vec<f64>) -> Result<()> {
         self.inner.record(out)
     }

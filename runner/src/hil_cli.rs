@@ -138,6 +138,11 @@ pub struct HilArgs {
     /// A controller parameter (repeatable)
     #[arg(long = "set", value_name = "NAME=VALUE", value_parser = assignment_arg)]
     pub sets: Vec<(String, String)>,
+    /// Track r = x(0) + Δr, x(0) the controller's task state at its first tick with
+    /// valid contacts (set before that tick's torque is read; the report gives x(0) and
+    /// r). Sets hold_initial_pose=false; not with --set reference / hold_initial_pose
+    #[arg(long, value_name = "DX,DY,DZ,DPHI,DTHETA,DPSI", value_parser = delta_arg, allow_hyphen_values = true)]
+    pub reference_delta: Option<[f64; 6]>,
     /// Expected hand side
     #[arg(long, value_name = "right|left", value_parser = hand_arg)]
     pub hand: Option<u8>,
@@ -187,6 +192,21 @@ fn law_arg(v: &str) -> std::result::Result<i64, String> {
 
 fn assignment_arg(v: &str) -> std::result::Result<(String, String), String> {
     config::parse_assignment(v).map_err(|e| e.to_string())
+}
+
+fn delta_arg(v: &str) -> std::result::Result<[f64; 6], String> {
+    let xs = v
+        .split(',')
+        .map(|s| {
+            s.trim()
+                .parse::<f64>()
+                .ok()
+                .filter(|x| x.is_finite())
+                .ok_or_else(|| format!("not a finite number: {s}"))
+        })
+        .collect::<std::result::Result<Vec<_>, _>>()?;
+    <[f64; 6]>::try_from(xs.as_slice())
+        .map_err(|_| format!("6 values (m, m, m, rad, rad, rad), got {}", xs.len()))
 }
 
 fn hand_arg(v: &str) -> std::result::Result<u8, String> {
@@ -305,6 +325,22 @@ pub fn cmd_hil(cli: HilArgs) -> Result<u8> {
             .map_err(|e| RunnerError::Config(format!("--tactile-id: {e}")))?,
     };
     // 2. the controller, parameters applied (unknown names and bad values fail here)
+    if cli.reference_delta.is_some() {
+        if controller_path == "builtin:hold" {
+            return Err(RunnerError::Config(
+                "--reference-delta needs the controller FMU, not builtin:hold".into(),
+            ));
+        }
+        if let Some((k, _)) = cli
+            .sets
+            .iter()
+            .find(|(k, _)| k == "reference" || k == "hold_initial_pose")
+        {
+            return Err(RunnerError::Config(format!(
+                "--reference-delta sets the reference itself: drop --set {k}"
+            )));
+        }
+    }
     let mut controller: Box<dyn SampledController> = if controller_path == "builtin:hold" {
         let (mut kp, mut kd) = (0.0, 0.0);
         for (k, v) in &cli.sets {
@@ -355,7 +391,10 @@ pub fn cmd_hil(cli: HilArgs) -> Result<u8> {
             law: cli.law,
             overrides,
         };
-        let inner = ControllerFmu::from_fmu(fmu, &cfg)?;
+        let mut inner = ControllerFmu::from_fmu(fmu, &cfg)?;
+        if let Some(delta) = cli.reference_delta {
+            inner.set_relative_reference(delta)?;
+        }
         Box::new(HilControllerFmu::new(
             inner,
             SolverStatusCheck {
@@ -382,7 +421,14 @@ pub fn cmd_hil(cli: HilArgs) -> Result<u8> {
     };
     let report = run_hil(bus, controller.as_mut(), &map, &opts, &stop)?;
     // the report first: a failed write of the recording must not lose it
-    println_json(&report_json(&report));
+    let mut line = report_json(&report);
+    if cli.reference_delta.is_some() {
+        line["reference"] = match controller.latched_reference() {
+            Some((x0, r)) => json!({"x0": x0, "r": r}),
+            None => Value::Null,
+        };
+    }
+    println_json(&line);
     if let (Some(path), Some(rec), Some(f)) = (&cli.out, &report.recording, out_file) {
         drop(f);
         rec.write_csv(path)?;
