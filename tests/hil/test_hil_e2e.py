@@ -19,6 +19,7 @@ before it sends the next one) and a loose watchdog; the fault tests use a
 from __future__ import annotations
 
 import json
+import math
 import os
 import signal
 import socket
@@ -145,13 +146,17 @@ def test_e2e_proposed_law_holds_the_paper_object_for_5_s(e2e):
           f"latency {r['latency_us']}; missed cycles {r['missed_cycles']}")
 
 
-def plant_emulator_args(plant):
-    return ["--model", "plant-fmu", "--plant-fmu", str(plant), "--scenario", "paper-sim",
-            "--joint-map", str(PAPER_MAP), "--lockstep"]
+def plant_emulator_args(plant, *, scenario="paper-sim", joint_map=PAPER_MAP):
+    """The emulator running the plant FMU in lockstep (the scenario's contact model:
+    every scenario used here enforces friction)."""
+    return ["--model", "plant-fmu", "--plant-fmu", str(plant), "--scenario", scenario,
+            "--joint-map", str(joint_map), "--lockstep"]
 
 
-def paper_runner_args(controller, *extra):
-    return ["--controller", str(controller), "--joint-map", str(PAPER_MAP), "--scenario", "paper-sim",
+def paper_runner_args(controller, *extra, scenario="paper-sim", joint_map=PAPER_MAP):
+    """The runner with the controller FMU, the proposed law and a loose watchdog
+    (the paper's 10x hand unless told otherwise)."""
+    return ["--controller", str(controller), "--joint-map", str(joint_map), "--scenario", scenario,
             "--law", "proposed", "--periods-timeout", "50", *extra]
 
 
@@ -229,6 +234,171 @@ def test_zero_torque_drops_the_object(tmp_path):
     r, emu, _ = rig.finish()
     assert r["stop_reason"] == "completed", r
     assert emu["model"]["max_displacement"] > 0.05, emu["model"]
+
+
+
+# -- the real hand at scale 1: Section IV-B's glasses case over the bus ----------------------
+
+#: Table II as the runner's --set options: the same settings as the experiments job
+#: (runner/src/experiments.rs, table_ii_overrides(); tests/test_scale1.py TABLE_II)
+#: except length_scale and mass_scale, which the runner takes from the joint map
+#: (examples/hil/allegro_joint_map.toml: scale 1, torque scale 1).
+TABLE_II_SETS = [
+    "--set", "Kp=200,200,200,1.15,1.15,1.15",
+    "--set", "Ki=30,30,30,0.4,0.4,0.4",
+    "--set", "Kd=0.005,0.005,0.005,0.05,0.05,0.05",
+    "--set", "Kf=80", "--set", "mu_hat=2.5", "--set", "rolling_angle=0", "--set", "epsilon=1.25",
+    "--set", "error_bound_position=0.005", "--set", "error_bound_orientation=0.07",
+]
+#: The rotation task of Fig. 9: r = x(0) + (0, 0, 0, 0, 0, r_psi), r_psi = 0.1 rad.
+DELTA_R = [0.0, 0.0, 0.0, 0.0, 0.0, 0.1]
+#: v_o of (12)'s integral stop [rad].
+V_O = 0.07
+#: The law's outputs, and status 22 (a contact not valid: the tick holds the last law
+#: torque). The compliant scale-1 contacts flicker once at start-up: the co-simulation
+#: of the same set-up (and the experiments job's box-proposed-rotate) has status 22 at
+#: tick 2 and nowhere else; the default 0,1,2 would stop the run there.
+SCALE1_SOLVER_OK = "0,1,2,22"
+#: Hand time of the scale-1 run [s]. The co-simulation has |e_psi| < v_o from 0.027 s
+#: on and the object's displacement at 3 s within 8 % of its 10 s value.
+SCALE1_SECONDS = 3.0
+SCALE1_CYCLES = math.ceil(SCALE1_SECONDS / (PERIOD_MS / 1e3) - 1e-9)
+
+
+def scale1_sim_args(controller, plant, x0, t_end, out):
+    """`grasp-runner run`: the same set-up as the experiments job's box-proposed-rotate
+    run (experiment-box, friction enforced, Table II at scale 1) with the HIL run's
+    reference r = x0 + DELTA_R (x0 the HIL run's x(0))."""
+    sets = [x for x in TABLE_II_SETS]
+    r = ",".join(f"{a + b:.17g}" for a, b in zip(x0, DELTA_R))
+    return [grasp_runner(), "run", "--controller", str(controller), "--plant", str(plant),
+            "--scenario", "experiment-box", "--friction-enforced", "true", "--law", "proposed",
+            "--t-end", f"{t_end:.6f}", "--out", str(out), *sets,
+            "--set", "length_scale=1", "--set", "mass_scale=1",
+            "--set", "hold_initial_pose=false", "--set", f"reference={r}"]
+
+
+@pytest.fixture(scope="module")
+def scale1(tmp_path_factory):
+    """The real hand's joint map (scale 1) against the emulator running the scale-1
+    plant FMU on the glasses case (experiment-box, friction enforced), the proposed
+    law with Table II, reference x(0) + (0, 0, 0, 0, 0, 0.1) from the runner's
+    --reference-delta; then the co-simulation of the same set-up for comparison."""
+    import numpy as np
+
+    c, p = fmus()
+    tmp = tmp_path_factory.mktemp("scale1")
+    csv = tmp / "hil.csv"
+    t0 = time.monotonic()
+    rig = Rig(tmp, emu_args=[*plant_emulator_args(p, scenario="experiment-box", joint_map=REAL_MAP),
+                             "--friction-enforced", "true"],
+              runner_args=paper_runner_args(c, *TABLE_II_SETS, "--reference-delta",
+                                            ",".join(map(str, DELTA_R)), "--duration", str(SCALE1_SECONDS),
+                                            "--solver-ok", SCALE1_SOLVER_OK, "--out", str(csv),
+                                            scenario="experiment-box", joint_map=REAL_MAP),
+              max_seconds=300)
+    report, emu, log = rig.finish(timeout=400)
+    wall = time.monotonic() - t0
+    out = dict(report=report, emu=emu, log=log, rc=rig.rc, stderr=rig.stderr, wall_s=wall, hil=None, sim=None)
+    if report.get("stop_reason") != "completed" or not csv.exists():
+        return out
+    out["hil"] = np.genfromtxt(csv, delimiter=",", names=True)
+    x0 = report["reference"]["x0"]
+    sim_csv = tmp / "sim.csv"
+    # the co-simulation's tick k is the HIL run's cycle k (same grid, t_k = k T_s)
+    sim = subprocess.run(scale1_sim_args(c, p, x0, (SCALE1_CYCLES - 1) * PERIOD_MS / 1e3, sim_csv),
+                         cwd=REPO, capture_output=True, text=True, timeout=300)
+    assert sim.returncode == 0, sim.stdout + sim.stderr
+    out["sim"] = np.genfromtxt(sim_csv, delimiter=",", names=True)
+    return out
+
+
+def _e_psi(rows):
+    return rows["controllertask_error5"]  # numpy strips the brackets and dots
+
+
+def test_scale1_run_completes_over_the_bus(scale1):
+    import numpy as np
+
+    r, emu = scale1["report"], scale1["emu"]
+    assert r.get("stop_reason") == "completed", (r, scale1["stderr"][-3000:])
+    assert scale1["rc"] == 0
+    assert r["cycles"] == SCALE1_CYCLES and r["hand_time_s"] >= SCALE1_SECONDS - 1e-9
+    assert r["frames"]["corrupt"] == 0 and r["safe_stop_complete"]
+    assert safe_stop_observed(scale1["log"]) and emu["safe_stop_observed"]
+    assert emu["lockstep_timeouts"] == 0, emu
+    m = emu["model"]
+    assert m["kind"] == "plant-fmu" and m["failed"] is None, m
+    assert m["steps"] >= SCALE1_CYCLES - 1, m
+    # every tick a law output but for the start-up flicker, on the co-simulation's ticks
+    status, sim_status = scale1["hil"]["controllersolver_status"], scale1["sim"]["controllersolver_status"]
+    rejected = np.nonzero(~np.isin(status, [0, 1, 2]))[0]
+    assert len(rejected) <= 3 and all(k < 10 for k in rejected), (rejected, status[rejected])
+    assert set(rejected) <= set(np.nonzero(~np.isin(sim_status, [0, 1, 2]))[0]) | {0, 1, 2, 3, 4}, rejected
+    print(f"\nHIL scale 1: {r['cycles']} cycles = {r['hand_time_s']:.3f} s hand time in "
+          f"{scale1['wall_s']:.1f} s wall; clamped cycles {r['clamped_cycles']}, max |duty| "
+          f"{r['max_abs_duty']}, missed {r['missed_cycles']}")
+
+
+def test_scale1_reference_is_x0_plus_delta_from_the_first_tick(scale1):
+    """--reference-delta: x(0) is the first tick's task state, and that tick already
+    tracks r = x(0) + delta (task_error = x - r = -delta at tick 0)."""
+    import numpy as np
+
+    r = scale1["report"]
+    assert scale1["hil"] is not None, r
+    x0, ref = np.array(r["reference"]["x0"]), np.array(r["reference"]["r"])
+    np.testing.assert_allclose(ref, x0 + DELTA_R, rtol=0, atol=1e-15)
+    rows = scale1["hil"]
+    first = np.array([rows[f"controllertask_state{i}"][0] for i in range(6)])
+    np.testing.assert_allclose(first, x0, rtol=0, atol=1e-12)
+    e0 = np.array([rows[f"controllertask_error{i}"][0] for i in range(6)])
+    np.testing.assert_allclose(e0, -np.array(DELTA_R), rtol=0, atol=1e-12)
+
+
+def test_scale1_proposed_law_holds_the_glasses_case(scale1):
+    m = scale1["emu"]["model"]
+    assert scale1["hil"] is not None, scale1["report"]
+    assert all(m["contact_valid"]), m
+    assert m["max_displacement"] < 0.01, m
+    print(f"\nHIL scale 1: object displacement {m['displacement']:.2e} m at the end, "
+          f"max {m['max_displacement']:.2e} m")
+
+
+def test_scale1_orientation_error_converges_into_v_o(scale1):
+    rows = scale1["hil"]
+    assert rows is not None, scale1["report"]
+    e_psi = _e_psi(rows)
+    assert abs(e_psi[-1]) < V_O, e_psi[-1]
+    print(f"\nHIL scale 1: final e_psi {e_psi[-1]:.4f} rad (v_o {V_O})")
+
+
+def test_scale1_hil_matches_the_cosimulation(scale1):
+    """The same closed loop over the bus and in the co-simulation (Rust master, same
+    FMUs, same reference): e_psi tick by tick and the object's final position."""
+    import numpy as np
+
+    hil, sim = scale1["hil"], scale1["sim"]
+    assert hil is not None and sim is not None, scale1["report"]
+    n = min(len(hil), len(sim))
+    assert n == SCALE1_CYCLES, (len(hil), len(sim))
+    d_psi = np.max(np.abs(_e_psi(hil)[:n] - _e_psi(sim)[:n]))
+    m = scale1["emu"]["model"]
+    x0_hil = np.array(scale1["report"]["reference"]["x0"])
+    x0_sim = np.array([sim[f"controllertask_state{i}"][0] for i in range(6)])
+    sim_pos = np.array([sim[f"plantobject_position{k}"][n - 1] for k in range(3)])
+    d_pos = float(np.linalg.norm(np.array(m["object_position"]) - sim_pos))
+    print(f"\nHIL vs co-simulation over {n} ticks: x(0) difference {np.abs(x0_hil - x0_sim).tolist()}, "
+          f"max |d e_psi| {d_psi:.2e} rad, "
+          f"final e_psi HIL {_e_psi(hil)[-1]:.4f} / sim {_e_psi(sim)[n - 1]:.4f} rad, "
+          f"final object position difference {d_pos:.2e} m")
+    # x(0) over the bus (angles in 0.005 deg counts, contacts in 10 um) and in the
+    # co-simulation (exact sensors)
+    assert np.max(np.abs(x0_hil - x0_sim)[:3]) < 5e-5 and np.max(np.abs(x0_hil - x0_sim)[3:]) < 5e-4, \
+        (x0_hil, x0_sim)
+    # measured: 1.3e-3 rad (the start-up transient), 1.4e-5 m
+    assert d_psi < 5e-3, d_psi
+    assert d_pos < 2e-4, d_pos
 
 
 # -- faults (no FMU needed) ---------------------------------------------------------------------
@@ -322,6 +492,10 @@ def _bad_files(tmp_path):
         (paper + [str(broken)], "scenario"),
         # the real-hand map (scale 1) with the 10x paper scenario
         (hold_args("--scenario", "paper-sim"), "length_scale"),
+        # --reference-delta: the FMU's law only, and it sets the reference itself
+        (hold_args("--reference-delta", "0,0,0,0,0,0.1"), "needs the controller FMU"),
+        (["--controller", str(tmp_path / "any.fmu"), "--joint-map", str(REAL_MAP), "--reference-delta",
+          "0,0,0,0,0,0.1", "--set", "hold_initial_pose=true"], "drop --set hold_initial_pose"),
     ]
 
 
