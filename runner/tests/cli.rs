@@ -61,6 +61,41 @@ fn bad_values_are_configuration_errors() {
     assert!(err.contains("port"), "{err}");
     let (_, _, err) = run(&["run", "--config", "/dev/zero"]);
     assert!(err.contains("not a regular file"), "{err}");
+    // hil --reference-delta: six finite numbers, the FMU's law, not with --set reference
+    for (args, needle) in [
+        (&["hil", "--reference-delta", "0,0,0,0,0.1"][..], "6 values"),
+        (
+            &["hil", "--reference-delta", "0,0,0,0,0,nan"],
+            "not a finite number",
+        ),
+        (
+            &[
+                "hil",
+                "--controller",
+                "builtin:hold",
+                "--reference-delta",
+                "0,0,0,0,0,0.1",
+            ],
+            "needs the controller FMU",
+        ),
+        (
+            &[
+                "hil",
+                "--controller",
+                "/nonexistent.fmu",
+                "--reference-delta",
+                "-0.01,0,0,0,0,0",
+                "--set",
+                "reference=0",
+            ],
+            "drop --set reference",
+        ),
+    ] {
+        let (code, out, err) = run(args);
+        assert_ne!(code, 0, "{args:?} must fail");
+        assert!(err.contains(needle), "{args:?}: {err}");
+        assert!(out.is_empty(), "nothing may run: {out}");
+    }
 }
 
 #[test]
