@@ -25,6 +25,9 @@ PERIOD_MS = 3
 
 class Rig:
     def __init__(self, tmp_path: Path, emu_args=(), host_args=()):
+        # built (cargo, possibly minutes on a fresh target) before the emulator starts:
+        # its --max-seconds clock must not run during a build
+        host_exe = allegro_frames()
         self.port = unique_port()
         self.log = tmp_path / f"emu-{self.port}.jsonl"
         self.emu = subprocess.Popen(
@@ -36,7 +39,7 @@ class Rig:
         assert ready.get("ready"), self.emu.stderr.read()
         self.host = subprocess.Popen(
             # 1 s per reply (default 500 ms): the emulator can be slow on a loaded machine
-            [allegro_frames(), "host", "--port", str(self.port), "--period-ms", str(PERIOD_MS),
+            [host_exe, "host", "--port", str(self.port), "--period-ms", str(PERIOD_MS),
              "--reply-timeout-ms", "1000", *host_args],
             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
         )

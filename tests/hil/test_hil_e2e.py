@@ -56,6 +56,9 @@ class Rig:
     """Emulator first (until it prints ready), then the runner."""
 
     def __init__(self, tmp_path: Path, emu_args=(), runner_args=(), max_seconds=120):
+        # built before the emulator starts: its --max-seconds clock must not run
+        # during a cargo build
+        runner_exe = grasp_runner()
         self.port = unique_port()
         self.log = tmp_path / f"emu-{self.port}.jsonl"
         self.emu = subprocess.Popen(
@@ -68,7 +71,7 @@ class Rig:
         self.runner = subprocess.Popen(
             # 1 s per INFORMATION/SERIAL reply (default 200 ms): on a loaded 2-core
             # machine the Python emulator's first reply can take longer than that.
-            [grasp_runner(), "hil", "--bus", f"udp:{self.port}", "--period-ms", str(PERIOD_MS),
+            [runner_exe, "hil", "--bus", f"udp:{self.port}", "--period-ms", str(PERIOD_MS),
              "--reply-timeout-ms", "1000", *runner_args],
             cwd=REPO, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
         )
