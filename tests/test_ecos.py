@@ -46,12 +46,11 @@ class Recorder(SimulationListener):
         )
 
 
-@pytest.fixture(scope="module")
-def ecos_run(fmu_dir: Path):
+def _ecos(fmu_dir: Path, step_size: float):
     ssp = fmu_dir / "BlindGraspPaper.ssp"
     if not ssp.is_file():
         pytest.fail(f"{ssp} is missing: run `cargo xtask fmu`")
-    sim = EcosSimulation(ssp_path=str(ssp), step_size=T_S)
+    sim = EcosSimulation(ssp_path=str(ssp), step_size=step_size)
     rec = Recorder(sim)
     sim.add_listener("recorder", rec)
     assert sim.init(parameter_set="margin"), "Ecos could not initialise with the margin set"
@@ -62,11 +61,16 @@ def ecos_run(fmu_dir: Path):
         "start": np.array([sim.get_real(f"plant::object_position[{i}]") for i in range(1, 4)]),
     }
     t0 = time.perf_counter()
-    sim.step(int(round(T_END / T_S)))  # step_until(15.0) stops one step short (time sums)
+    sim.step(int(round(T_END / step_size)))  # step_until(15.0) stops one step short (time sums)
     wall = time.perf_counter() - t0
     sim.terminate()
-    print(f"Ecos, BlindGraspPaper.ssp, margin set, {T_END} s at {T_S} s: wall {wall:.2f} s")
+    print(f"Ecos, BlindGraspPaper.ssp, margin set, {T_END} s at {step_size} s: wall {wall:.2f} s")
     return np.array(rec.rows), applied, wall
+
+
+@pytest.fixture(scope="module")
+def ecos_run(fmu_dir: Path):
+    return _ecos(fmu_dir, T_S)
 
 
 def test_margin_parameter_set_is_applied(ecos_run):
@@ -134,3 +138,25 @@ def test_plant_holds_the_box(ecos_run):
     assert np.all(np.isfinite(rows[:, 3 + 2 * N:6 + 2 * N]))
     assert np.all(np.isfinite(beta))
     assert np.max(beta) < MU, f"beta reaches {np.max(beta, axis=0)} (mu = {MU})"
+
+
+def test_at_half_the_sample_period_only_the_start_value_step_exceeds_mu(fmu_dir):
+    """Jacobi coupling at h = T_s/2 halves the extra delay. Then β stays below μ
+    (0.42 / 0.60 / 0.36 measured, the Gauss–Seidel figures) at every sample but the
+    first: in the first communication step the plant integrates with the controller's
+    start value tau = 0, since no tick has run yet, and the bonded contacts pull
+    (β = ∞). That first step is a property of Jacobi coupling's start, said here
+    rather than hidden; at h = T_s the delay itself breaks the claim (above)."""
+    rows, _, _ = _ecos(fmu_dir, T_S / 2)
+    n = int(round(T_END / (T_S / 2)))
+    assert len(rows) == n
+    # a tick every other step: after the step from t_j, ceil((j + 1) / 2) ticks
+    assert np.array_equal(rows[:, 1], (np.arange(n) + 2) // 2), rows[:6, 1]
+    beta = rows[:, 6 + 2 * N:6 + 3 * N]
+    first, rest = beta[0], beta[1:]
+    assert np.any(first > MU), f"the start-value step: beta {first}"
+    assert np.all(np.isfinite(rest)), "a contact in tension after the first step"
+    print(f"Ecos at T_s/2: max beta after the first step {np.max(rest, axis=0)}")
+    assert np.max(rest) < MU, f"beta reaches {np.max(rest, axis=0)} (mu = {MU})"
+    valid = rows[:, 3:3 + N]
+    assert np.all(valid == 1.0), "a contact opened"
