@@ -269,8 +269,8 @@ impl Figure {
                 se.color
             );
         }
-        // legend
-        for (i, se) in p.series.iter().enumerate() {
+        // legend (a series without a label, e.g. the second line of a ± bound, has none)
+        for (i, se) in p.series.iter().filter(|se| !se.label.is_empty()).enumerate() {
             let ly = y0 + 12.0 + i as f64 * 17.0;
             let lx = x1 + 12.0;
             let dash = match se.dash {
@@ -327,10 +327,14 @@ mod tests {
                     COLORS[0],
                 ),
                 Series::hline("μ", 0.9, 0.0, 2.0, "black"),
+                Series::hline("", -0.9, 0.0, 2.0, "black"),
             ],
             y_range: None,
         });
         let svg = f.to_svg();
+        // three lines drawn; the unlabelled one has no legend entry
+        assert_eq!(svg.matches("<path").count(), 3);
+        assert!(!svg.contains("></text>"), "an empty legend label");
         assert!(svg.starts_with("<svg"));
         assert!(svg.contains("stroke-dasharray"));
         assert!(svg.contains("&lt;test&gt;"));
