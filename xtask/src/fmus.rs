@@ -1,18 +1,26 @@
 //! THE list of FMUs in the workspace. Adding an FMU is one line here (plus
-//! its dependency line in `xtask/Cargo.toml`).
+//! its model crate's dependency line in `xtask/Cargo.toml`).
 //!
-//! Contract with each FMU crate, at its root:
+//! Each line names two crates: the cdylib package that `cargo build --release
+//! -p` builds into the FMU binary, and the model crate (an rlib without C
+//! symbols) that xtask links for the XML. xtask never links a cdylib crate, so
+//! no two sets of `fmi3*` symbols meet in one binary.
+//!
+//! Contract with each model crate, at its root (`fmi_layer::describe_fmu!`
+//! and `fmi_layer::impl_fmi2!` emit it):
 //! - `pub const MODEL_IDENTIFIER: &str`
 //! - `pub fn model_description_xml() -> String` (or `-> Result<String, E>`,
-//!   `E: Display`)
+//!   `E: Display`), and for an FMI 2.0 build `pub fn
+//!   model_description_xml_fmi2()` of the same form (the `fmi2` form of
+//!   [`fmu!`])
 //! - optionally `pub fn documentation_html() -> String` (or a `Result`): use
 //!   the `documentation` form of [`fmu!`]; without it an index.html is
 //!   generated from the modelDescription.
 
-/// One FMU crate.
+/// One FMU: its cdylib package and what its model crate renders.
 #[derive(Debug, Clone, Copy)]
 pub struct Fmu {
-    /// Cargo package name (`cargo build -p <package>`).
+    /// Cargo package name of the cdylib (`cargo build -p <package>`).
     pub package: &'static str,
     pub model_identifier: &'static str,
     pub model_description: fn() -> Result<String, String>,
@@ -21,7 +29,7 @@ pub struct Fmu {
     pub fmi2: bool,
 }
 
-/// Accepts both `String` and `Result<String, E>` from the FMU crates.
+/// Accepts both `String` and `Result<String, E>` from the model crates.
 pub trait IntoText {
     fn into_text(self) -> Result<String, String>;
 }
@@ -38,7 +46,7 @@ impl<E: std::fmt::Display> IntoText for Result<String, E> {
     }
 }
 
-/// Calls an FMU crate's function; a panic (the layer's
+/// Calls a model crate's function; a panic (the layer's
 /// `model_description_xml()` panics on an invalid variable table) becomes an
 /// error instead of aborting the task.
 pub fn guarded(f: impl FnOnce() -> Result<String, String>) -> Result<String, String> {
@@ -52,10 +60,24 @@ pub fn guarded(f: impl FnOnce() -> Result<String, String>) -> Result<String, Str
     })
 }
 
-/// `fmu!("package-name", crate_path)` or
-/// `fmu!("package-name", crate_path, documentation)`.
+/// `fmu!("cdylib-package", model_crate)`, `fmu!("cdylib-package", model_crate,
+/// documentation)`, or either with `fmi2` first (`fmu!(fmi2 "cdylib-package",
+/// model_crate, documentation)`): an FMI 2.0 build, whose XML is the model
+/// crate's `model_description_xml_fmi2()`.
 macro_rules! fmu {
     ($package:literal, $krate:path) => {
+        fmu!(@xml model_description_xml, false, $package, $krate)
+    };
+    ($package:literal, $krate:path, documentation) => {
+        fmu!(@docs fmu!($package, $krate), $krate)
+    };
+    (fmi2 $package:literal, $krate:path) => {
+        fmu!(@xml model_description_xml_fmi2, true, $package, $krate)
+    };
+    (fmi2 $package:literal, $krate:path, documentation) => {
+        fmu!(@docs fmu!(fmi2 $package, $krate), $krate)
+    };
+    (@xml $xml:ident, $fmi2:literal, $package:literal, $krate:path) => {
         Fmu {
             package: $package,
             model_identifier: {
@@ -65,14 +87,14 @@ macro_rules! fmu {
             model_description: || {
                 guarded(|| {
                     use $krate as k;
-                    IntoText::into_text(k::model_description_xml())
+                    IntoText::into_text(k::$xml())
                 })
             },
             documentation: None,
-            fmi2: false,
+            fmi2: $fmi2,
         }
     };
-    ($package:literal, $krate:path, documentation) => {
+    (@docs $base:expr, $krate:path) => {
         Fmu {
             documentation: Some(|| {
                 guarded(|| {
@@ -80,35 +102,29 @@ macro_rules! fmu {
                     IntoText::into_text(k::documentation_html())
                 })
             }),
-            ..fmu!($package, $krate)
+            ..$base
         }
     };
 }
 
 pub const FMUS: &[Fmu] = &[
-    fmu!("clocked-gain-fmu", ClockedGain, documentation),
+    fmu!("clocked-gain-fmu", clocked_gain_model, documentation),
     fmu!(
         "blind-grasp-controller-fmu",
-        BlindGraspController,
+        blind_grasp_controller_model,
         documentation
     ),
-    fmu!("hand-object-plant-fmu", HandObjectPlant, documentation),
-    Fmu {
-        fmi2: true,
-        ..fmu!(
-            "blind-grasp-controller-fmi2",
-            BlindGraspController_fmi2,
-            documentation
-        )
-    },
-    Fmu {
-        fmi2: true,
-        ..fmu!(
-            "hand-object-plant-fmi2",
-            HandObjectPlant_fmi2,
-            documentation
-        )
-    },
+    fmu!("hand-object-plant-fmu", hand_object_plant_model, documentation),
+    fmu!(
+        fmi2 "blind-grasp-controller-fmi2",
+        blind_grasp_controller_model,
+        documentation
+    ),
+    fmu!(
+        fmi2 "hand-object-plant-fmi2",
+        hand_object_plant_model,
+        documentation
+    ),
 ];
 
 #[cfg(test)]
@@ -138,6 +154,9 @@ mod tests {
         pub fn model_description_xml() -> Result<String, std::fmt::Error> {
             Ok("<fmiModelDescription/>".into())
         }
+        pub fn model_description_xml_fmi2() -> String {
+            "<fmiModelDescription fmiVersion=\"2.0\"/>".into()
+        }
         pub fn documentation_html() -> String {
             "<html>docs</html>".into()
         }
@@ -155,6 +174,13 @@ mod tests {
         );
         let docs = DOCS.documentation.expect("documentation fn");
         assert_eq!(docs(), Ok("<html>docs</html>".into()));
+        const FMI2: Fmu = fmu!(fmi2 "with-docs-fmi2", self::with_docs, documentation);
+        assert!(FMI2.fmi2 && !DOCS.fmi2);
+        assert_eq!(
+            (FMI2.model_description)(),
+            Ok("<fmiModelDescription fmiVersion=\"2.0\"/>".into())
+        );
+        assert!(FMI2.documentation.is_some());
     }
 
     #[test]

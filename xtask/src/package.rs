@@ -24,11 +24,111 @@ pub const LICENSE_TXT: &str = include_str!("../../LICENSE.txt");
 
 #[derive(Debug, Default, Clone, Copy)]
 pub struct Options {
-    /// After packaging: zip every FMU again from freshly rendered inputs,
-    /// then `cargo clean --release -p` the FMU crates, rebuild them, package
-    /// again, and fail unless every archive (and so every `.so`) is
-    /// byte-identical to the one written first.
+    /// After packaging: check that no `.so` contains a path of this machine
+    /// (see [`BuildPaths`]), zip every FMU again from freshly rendered inputs,
+    /// then `cargo clean --release -p` the FMU crates and every workspace
+    /// crate they depend on, rebuild them, package again, and fail unless
+    /// every archive (and so every `.so`) is byte-identical to the one written
+    /// first.
     pub check_reproducible: bool,
+}
+
+/// The directories of this machine that rustc would otherwise embed in the
+/// binaries (panic locations of the dependencies, `OUT_DIR` includes), and
+/// what the release build maps each to (`--remap-path-prefix`), so that
+/// checkouts at different paths, with different cargo homes, toolchain
+/// locations and target directories, build byte-identical FMUs.
+#[derive(Debug, Clone)]
+struct BuildPaths {
+    /// `(directory, placeholder)`, in the order given to rustc (the last
+    /// matching prefix wins, so the more specific ones come last).
+    remaps: Vec<(PathBuf, &'static str)>,
+}
+
+impl BuildPaths {
+    fn new(root: &Path, target_dir: &Path) -> BuildPaths {
+        let mut remaps = Vec::new();
+        let mut add = |dir: PathBuf, to: &'static str| {
+            // Both the path as cargo/rustc may spell it and its canonical form.
+            if let Ok(canon) = dir.canonicalize()
+                && canon != dir
+            {
+                remaps.push((canon, to));
+            }
+            remaps.push((dir, to));
+        };
+        // Cargo home: the registry sources and git checkouts of dependencies.
+        let cargo_home = std::env::var_os("CARGO_HOME")
+            .map(PathBuf::from)
+            .or_else(|| std::env::var_os("HOME").map(|h| PathBuf::from(h).join(".cargo")));
+        if let Some(h) = cargo_home {
+            add(h, "[cargo-home]");
+        }
+        // The toolchain (rustup's toolchain directory; the standard library's
+        // own paths are already `/rustc/<commit>` in the shipped rlibs).
+        if let Some(sysroot) = rustc_sysroot() {
+            add(sysroot, "[rust-sysroot]");
+        }
+        add(root.to_path_buf(), ".");
+        add(target_dir.to_path_buf(), "./target");
+        BuildPaths { remaps }
+    }
+
+    /// The `--remap-path-prefix` flags.
+    fn rustflags(&self) -> Vec<String> {
+        self.remaps
+            .iter()
+            .map(|(from, to)| format!("--remap-path-prefix={}={to}", from.display()))
+            .collect()
+    }
+
+    /// The first build-machine directory found in a binary, if any.
+    fn leaked_in(&self, bytes: &[u8]) -> Option<PathBuf> {
+        self.remaps
+            .iter()
+            .map(|(from, _)| from)
+            .find(|from| {
+                let needle = from.as_os_str().as_encoded_bytes();
+                !needle.is_empty() && bytes.windows(needle.len()).any(|w| w == needle)
+            })
+            .cloned()
+    }
+}
+
+fn rustc_sysroot() -> Option<PathBuf> {
+    let rustc = std::env::var_os("RUSTC").unwrap_or_else(|| "rustc".into());
+    let out = Command::new(rustc)
+        .args(["--print", "sysroot"])
+        .stderr(Stdio::null())
+        .output()
+        .ok()?;
+    let s = String::from_utf8(out.stdout).ok()?;
+    let s = s.trim();
+    (out.status.success() && !s.is_empty()).then(|| PathBuf::from(s))
+}
+
+/// The rustflags of the FMU build: the caller's (`CARGO_ENCODED_RUSTFLAGS`,
+/// else `RUSTFLAGS`) plus the path remapping, as `CARGO_ENCODED_RUSTFLAGS`
+/// (0x1f-separated, so paths with spaces survive).
+///
+/// Why only here, for the child `cargo build --release` of this task, and not
+/// in `.cargo/config.toml` or the environment of every build: the remapping
+/// needs this machine's absolute paths (a config file cannot compute them,
+/// and `-Z trim-paths` is not stable), and changed rustflags invalidate
+/// cargo's cache, so putting them into `RUSTFLAGS` of the debug builds and
+/// tests would rebuild everything each time they differ. Cargo leaves
+/// `--remap-path-prefix` out of its metadata hash, so the symbol names do not
+/// depend on the paths either. Only the release artifacts of this task carry
+/// the flags; a plain `cargo build --release` rebuilds them without.
+fn encoded_rustflags(paths: &BuildPaths) -> String {
+    let mut flags: Vec<String> = match std::env::var("CARGO_ENCODED_RUSTFLAGS") {
+        Ok(s) if !s.is_empty() => s.split('\x1f').map(str::to_string).collect(),
+        _ => std::env::var("RUSTFLAGS")
+            .map(|s| s.split_whitespace().map(str::to_string).collect())
+            .unwrap_or_default(),
+    };
+    flags.extend(paths.rustflags());
+    flags.join("\x1f")
 }
 
 fn workspace_root() -> PathBuf {
@@ -55,6 +155,28 @@ struct Metadata {
     target_directory: PathBuf,
     /// Package name to manifest path.
     manifests: BTreeMap<String, PathBuf>,
+    /// Package name to the names of its normal dependencies.
+    dependencies: BTreeMap<String, Vec<String>>,
+}
+
+impl Metadata {
+    /// The packages and every workspace package they depend on (normal
+    /// dependencies, transitively): what a clean rebuild of them recompiles.
+    fn with_workspace_dependencies(&self, packages: &[&str]) -> Vec<String> {
+        let mut out: Vec<String> = Vec::new();
+        let mut todo: Vec<String> = packages.iter().map(|p| p.to_string()).collect();
+        while let Some(p) = todo.pop() {
+            if out.contains(&p) || !self.manifests.contains_key(&p) {
+                continue;
+            }
+            if let Some(deps) = self.dependencies.get(&p) {
+                todo.extend(deps.iter().cloned());
+            }
+            out.push(p);
+        }
+        out.sort();
+        out
+    }
 }
 
 fn metadata(root: &Path) -> Result<Metadata> {
@@ -70,30 +192,48 @@ fn metadata(root: &Path) -> Result<Metadata> {
         .ok_or("cargo metadata: no target_directory")?
         .into();
     let mut manifests = BTreeMap::new();
+    let mut dependencies = BTreeMap::new();
     for p in v["packages"]
         .as_array()
         .ok_or("cargo metadata: no packages")?
     {
         if let (Some(name), Some(manifest)) = (p["name"].as_str(), p["manifest_path"].as_str()) {
             manifests.insert(name.to_string(), PathBuf::from(manifest));
+            let deps = p["dependencies"]
+                .as_array()
+                .into_iter()
+                .flatten()
+                .filter(|d| d["kind"].is_null())
+                .filter_map(|d| d["name"].as_str().map(str::to_string))
+                .collect();
+            dependencies.insert(name.to_string(), deps);
         }
     }
     Ok(Metadata {
         target_directory,
         manifests,
+        dependencies,
     })
 }
 
-/// `cargo build --release -p ...` for all FMU crates at once; returns the
+/// `cargo build --release -p ...` for all FMU crates at once, with the
+/// build-machine paths remapped (see [`encoded_rustflags`]); returns the
 /// `.so` built for each manifest path (from cargo's artifact messages, so
 /// the lib name, profile directory and target directory are cargo's own).
-fn build(root: &Path, packages: &[&str]) -> Result<BTreeMap<PathBuf, PathBuf>> {
+fn build(
+    root: &Path,
+    paths: &BuildPaths,
+    packages: &[&str],
+) -> Result<BTreeMap<PathBuf, PathBuf>> {
     let mut cmd = Command::new(cargo());
-    cmd.current_dir(root).args([
-        "build",
-        "--release",
-        "--message-format=json-render-diagnostics",
-    ]);
+    cmd.current_dir(root)
+        .env("CARGO_ENCODED_RUSTFLAGS", encoded_rustflags(paths))
+        .env_remove("RUSTFLAGS")
+        .args([
+            "build",
+            "--release",
+            "--message-format=json-render-diagnostics",
+        ]);
     for p in packages {
         cmd.args(["-p", p]);
     }
@@ -172,7 +312,8 @@ pub fn run(fmus: &[Fmu], opts: Options) -> Result<Vec<PathBuf>> {
         manifests.push(m.clone());
     }
     let packages: Vec<&str> = fmus.iter().map(|f| f.package).collect();
-    let sos = build(&root, &packages)?;
+    let remap = BuildPaths::new(&root, &meta.target_directory);
+    let sos = build(&root, &remap, &packages)?;
 
     let out_dir = meta.target_directory.join("fmu");
     let out_dir2 = out_dir.join("fmi2");
@@ -186,6 +327,17 @@ pub fn run(fmus: &[Fmu], opts: Options) -> Result<Vec<PathBuf>> {
             )
         })?;
         let so = fs::read(so_path).map_err(|e| format!("{}: {e}", so_path.display()))?;
+        if opts.check_reproducible
+            && let Some(dir) = remap.leaked_in(&so)
+        {
+            return Err(format!(
+                "{}: {} contains the build-machine path {}",
+                fmu.package,
+                so_path.display(),
+                dir.display()
+            )
+            .into());
+        }
         let bytes = write_zip(&entries(fmu, &so)?)?;
         let dir = if fmu.fmi2 { &out_dir2 } else { &out_dir };
         let path = dir.join(format!("{}.fmu", fmu.model_identifier));
@@ -207,14 +359,26 @@ pub fn run(fmus: &[Fmu], opts: Options) -> Result<Vec<PathBuf>> {
     println!("{}", ssp.display());
 
     if opts.check_reproducible {
-        eprintln!("xtask: --check-reproducible: clean rebuild of the FMU crates");
+        let rebuilt = meta.with_workspace_dependencies(&packages);
+        eprintln!(
+            "xtask: --check-reproducible: no build-machine path in any .so ({} remapped: {}); \
+             clean rebuild of {}",
+            remap.remaps.len(),
+            remap
+                .remaps
+                .iter()
+                .map(|(from, to)| format!("{} -> {to}", from.display()))
+                .collect::<Vec<_>>()
+                .join(", "),
+            rebuilt.join(" ")
+        );
         let mut clean = Command::new(cargo());
         clean.current_dir(&root).args(["clean", "--release"]);
-        for p in &packages {
+        for p in &rebuilt {
             clean.args(["-p", p]);
         }
         run_checked(&mut clean)?;
-        let sos = build(&root, &packages)?;
+        let sos = build(&root, &remap, &packages)?;
         for (fmu, manifest, path, so, bytes) in &written {
             let so_path = sos
                 .get(*manifest)
@@ -232,7 +396,8 @@ pub fn run(fmus: &[Fmu], opts: Options) -> Result<Vec<PathBuf>> {
                 return Err(format!("{}: repackaging differs", path.display()).into());
             }
             eprintln!(
-                "xtask: {} is reproducible ({} bytes; zipped twice, rebuilt and zipped again)",
+                "xtask: {} is reproducible ({} bytes; no build-machine path; zipped twice, \
+                 rebuilt and zipped again)",
                 path.display(),
                 bytes.len()
             );

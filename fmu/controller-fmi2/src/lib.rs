@@ -1,21 +1,10 @@
-//! `BlindGraspController` as an FMI 2.0 Co-Simulation FMU: every function of
-//! `fmi2Functions.h`, from the same model type and variable table as the FMI 3.0
-//! build (`fmi_layer::fmi2` documents the mapping).
+//! `BlindGraspController` as an FMI 2.0 Co-Simulation FMU (`libBlindGraspController_fmi2.so`, packaged
+//! as `binaries/linux64/BlindGraspController.so`): every function of `fmi2Functions.h` over the
+//! model library `blind-grasp-controller-model`, the same model type and variable table as the
+//! FMI 3.0 build (`fmi_layer::fmi2` documents the mapping). The model library
+//! renders its FMI 2.0 modelDescription (`model_description_xml_fmi2`).
+#![allow(non_snake_case)] // the lib name is the FMI model identifier + `_fmi2`
 
-#![allow(non_snake_case)]
+pub use blind_grasp_controller_model as model;
 
-/// The model identifier (the packaged binary is `binaries/linux64/BlindGraspController.so`).
-pub const MODEL_IDENTIFIER: &str = "BlindGraspController";
-
-/// The FMI 2.0 `modelDescription.xml` of this binary.
-pub fn model_description_xml() -> String {
-    BlindGraspController::model_description_xml_fmi2()
-}
-
-/// `documentation/index.html` (shared with the FMI 3.0 build).
-pub fn documentation_html() -> String {
-    BlindGraspController::documentation_html()
-}
-
-type Model = BlindGraspController::BlindGraspController;
-fmi_layer::export_fmi2_functions!(Model);
+fmi_layer::export_fmi2_functions!(blind_grasp_controller_model::BlindGraspController);

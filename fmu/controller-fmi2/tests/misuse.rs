@@ -91,7 +91,7 @@ fn assert_error(status: fmi2Status, what: &str) {
 }
 
 fn guid() -> CString {
-    let xml = model_description_xml();
+    let xml = model::model_description_xml_fmi2();
     let g = xml
         .split("guid=\"")
         .nth(1)
@@ -101,7 +101,7 @@ fn guid() -> CString {
 }
 
 fn vr_of(name: &str) -> u32 {
-    let xml = model_description_xml();
+    let xml = model::model_description_xml_fmi2();
     let key = format!("name=\"{name}\" valueReference=\"");
     xml.split(&key)
         .nth(1)

@@ -81,7 +81,7 @@ pub type fmi3UnlockPreemptionCallback = Option<unsafe extern "C" fn()>;
 pub const fmi3Version: &std::ffi::CStr = c"3.0";
 
 /// The names of all functions declared in `fmi3Functions.h` (FMI 3.0.2), in the
-/// header's order. [`crate::export_fmu!`] exports exactly these.
+/// header's order. [`crate::export_fmi3_functions!`] exports exactly these.
 pub const FUNCTION_NAMES: &[&str] = &[
     "fmi3GetVersion",
     "fmi3SetDebugLogging",

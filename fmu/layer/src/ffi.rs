@@ -1,6 +1,6 @@
 //! The generic bodies of the exported `fmi3*` functions.
 //!
-//! [`crate::export_fmu!`] emits one `extern "C"` symbol per function of
+//! [`crate::export_fmi3_functions!`] emits one `extern "C"` symbol per function of
 //! `fmi3Functions.h`, each calling the function of the same name here. Each one:
 //! - checks the instance pointer (null, or not an instance of this FMU: `fmi3Error`),
 //! - checks every array pointer against its length (null with `n > 0`,

@@ -15,13 +15,21 @@
 //!    variables through [`Context::values`]; the model's own internal state is a
 //!    plain-data [`FmuModel::State`] (serde) that the layer saves, restores and
 //!    serialises generically (`get_state`/`set_state`).
-//! 3. Invoke `fmi_layer::export_fmu!(MyModel);` once at the crate root. It emits
-//!    all `fmi3*` symbols (delegating to [`ffi`]) and the packaging contract:
+//! 3. Invoke `fmi_layer::describe_fmu!(MyModel, "MyId");` once at the root of
+//!    the *model crate* (an rlib: the model type, its variable table, no C
+//!    symbols). It implements [`Exported`] and the packaging contract:
 //!    `pub const MODEL_IDENTIFIER: &str`, `pub fn model_description_xml() ->
-//!    String` and `pub fn documentation_html() -> String`.
+//!    String`, `pub fn instantiation_token() -> String` and `pub fn
+//!    documentation_html() -> String` (add [`impl_fmi2!`] for the FMI 2.0 view).
+//! 4. The FMU binary is a separate *cdylib crate* of a few lines over the model
+//!    crate, with the FMI model identifier as its lib name: it invokes
+//!    `fmi_layer::export_fmi3_functions!(model_crate::MyModel);`, which emits all
+//!    `fmi3*` symbols (delegating to [`ffi`]). The FMI 2.0 binary is another such
+//!    crate with [`export_fmi2_functions!`].
 //!
-//! The crate is `crate-type = ["cdylib", "rlib"]`; the cdylib is the FMU binary,
-//! the rlib is what `xtask` (packaging) and tests link against.
+//! `xtask` (packaging) links only the model crates, so no binary ever links two
+//! sets of `fmi3*` symbols; tests that call the C functions in-process link the
+//! cdylib crate (also built as an rlib for them), one per test binary.
 //!
 //! No global mutable state: the validated table and rendered XML are immutable,
 //! built once per FMU type; every instance owns all its data.
@@ -187,7 +195,7 @@ pub trait FmuModel: Sized + 'static {
     }
 }
 
-/// Implemented by [`export_fmu!`]: gives the layer the validated table of the
+/// Implemented by [`describe_fmu!`]: gives the layer the validated table of the
 /// model type, built once per process (immutable).
 pub trait Exported: FmuModel {
     /// The validated table, or why it is invalid.
@@ -199,12 +207,11 @@ pub fn default_documentation_html(info: &ModelInfo) -> String {
     docs::html(info)
 }
 
-/// Exports a model type as an FMI 3.0 Co-Simulation FMU.
+/// Describes a model type as an FMI 3.0 Co-Simulation FMU: the model-crate half
+/// of an FMU (no C symbols, see [`export_fmi3_functions!`] for the binary).
 ///
-/// Invoke once, at the root of the FMU crate (a `cdylib`):
-/// `fmi_layer::export_fmu!(MyModel);`. It emits
-/// - every function of `fmi3Functions.h` as `#[unsafe(no_mangle)] extern "C"`
-///   with the exact C signature, each delegating to [`ffi`] (which catches panics),
+/// Invoke once, at the root of the model crate:
+/// `fmi_layer::describe_fmu!(MyModel, "MyId");`. It emits
 /// - `impl Exported for MyModel` (the table, validated once),
 /// - the packaging contract: `pub const MODEL_IDENTIFIER: &str`,
 ///   `pub fn model_description_xml() -> String` (panics if the table is invalid:
@@ -213,9 +220,10 @@ pub fn default_documentation_html(info: &ModelInfo) -> String {
 ///
 /// The first argument is the model type; the second the model identifier literal
 /// (it must equal `FmuDescription::model_identifier`, checked at instantiation and
-/// by [`ModelInfo::build`]-based tests).
+/// by [`ModelInfo::build`]-based tests; the cdylib crate's lib name is the same
+/// identifier, so that the binary is `lib<id>.so`).
 #[macro_export]
-macro_rules! export_fmu {
+macro_rules! describe_fmu {
     ($model:ty, $id:literal) => {
         impl $crate::Exported for $model {
             fn info()
@@ -228,7 +236,7 @@ macro_rules! export_fmu {
                         return Err($crate::TableError::Invalid {
                             name: d.model_identifier.clone(),
                             reason: ::std::format!(
-                                "modelIdentifier differs from export_fmu! literal {:?}",
+                                "modelIdentifier differs from describe_fmu! literal {:?}",
                                 $id
                             ),
                         });
@@ -271,15 +279,18 @@ macro_rules! export_fmu {
                 },
             }
         }
-
-        $crate::__export_fmi3_functions!($model);
     };
 }
 
-/// Emits the `fmi3*` symbols; used by [`export_fmu!`].
-#[doc(hidden)]
+/// Emits every function of `fmi3Functions.h` as `#[unsafe(no_mangle)] extern
+/// "C"` with the exact C signature, each delegating to [`ffi`] (which catches
+/// panics), for a model type that has [`Exported`] (see [`describe_fmu!`]).
+///
+/// Invoke once, in the FMU's cdylib crate (whose lib name is the model
+/// identifier): `fmi_layer::export_fmi3_functions!(model_crate::MyModel);`. Never
+/// in a crate that another FMU's binary links: the symbols would collide.
 #[macro_export]
-macro_rules! __export_fmi3_functions {
+macro_rules! export_fmi3_functions {
     ($m:ty) => {
         #[allow(non_snake_case, clippy::missing_safety_doc)]
         mod __fmi3_exports {
@@ -828,7 +839,7 @@ macro_rules! __export_fmi3_functions {
     };
 }
 
-/// Emits numeric get/set pairs; used by [`__export_fmi3_functions!`].
+/// Emits numeric get/set pairs; used by [`export_fmi3_functions!`].
 #[doc(hidden)]
 #[macro_export]
 macro_rules! __export_get_set {

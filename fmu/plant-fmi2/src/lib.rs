@@ -1,21 +1,10 @@
-//! `HandObjectPlant` as an FMI 2.0 Co-Simulation FMU: every function of
-//! `fmi2Functions.h`, from the same model type and variable table as the FMI 3.0
-//! build (`fmi_layer::fmi2` documents the mapping).
+//! `HandObjectPlant` as an FMI 2.0 Co-Simulation FMU (`libHandObjectPlant_fmi2.so`, packaged
+//! as `binaries/linux64/HandObjectPlant.so`): every function of `fmi2Functions.h` over the
+//! model library `hand-object-plant-model`, the same model type and variable table as the
+//! FMI 3.0 build (`fmi_layer::fmi2` documents the mapping). The model library
+//! renders its FMI 2.0 modelDescription (`model_description_xml_fmi2`).
+#![allow(non_snake_case)] // the lib name is the FMI model identifier + `_fmi2`
 
-#![allow(non_snake_case)]
+pub use hand_object_plant_model as model;
 
-/// The model identifier (the packaged binary is `binaries/linux64/HandObjectPlant.so`).
-pub const MODEL_IDENTIFIER: &str = "HandObjectPlant";
-
-/// The FMI 2.0 `modelDescription.xml` of this binary.
-pub fn model_description_xml() -> String {
-    HandObjectPlant::model_description_xml_fmi2()
-}
-
-/// `documentation/index.html` (shared with the FMI 3.0 build).
-pub fn documentation_html() -> String {
-    HandObjectPlant::documentation_html()
-}
-
-type Model = HandObjectPlant::HandObjectPlant;
-fmi_layer::export_fmi2_functions!(Model);
+fmi_layer::export_fmi2_functions!(hand_object_plant_model::HandObjectPlant);

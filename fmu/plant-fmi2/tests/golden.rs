@@ -6,7 +6,7 @@ use model_description::fmi2 as md2;
 
 #[test]
 fn fmi2_model_description_parses_strictly_and_matches_golden() {
-    let xml = HandObjectPlant_fmi2::model_description_xml();
+    let xml = HandObjectPlant_fmi2::model::model_description_xml_fmi2();
     let md = md2::parse(&xml).expect("strict FMI 2.0 parse");
     assert_eq!(
         md2::render(&md).expect("render"),

@@ -43,14 +43,14 @@ pub mod table;
 
 pub use table::{Info2, Kind, Scalar2};
 
-/// Implemented by [`crate::export_fmi2!`]: the FMI 2.0 view of the model's
+/// Implemented by [`crate::impl_fmi2!`]: the FMI 2.0 view of the model's
 /// table, built once per process.
 pub trait Exported2: crate::Exported {
     /// The FMI 2.0 scalar table, or why it cannot be built.
     fn info2() -> Result<&'static Info2, &'static String>;
 }
 
-/// Builds the FMI 2.0 view (used by [`crate::export_fmi2!`]).
+/// Builds the FMI 2.0 view (used by [`crate::impl_fmi2!`]).
 pub fn build_info2<M: crate::Exported>() -> Result<Info2, String> {
     let info = M::info().map_err(|e| format!("invalid variable table: {e}"))?;
     Info2::build(info)
@@ -58,7 +58,7 @@ pub fn build_info2<M: crate::Exported>() -> Result<Info2, String> {
 
 /// Declares the FMI 2.0 view of a model type: `impl Exported2` (the scalar
 /// table, built once) and `pub fn model_description_xml_fmi2() -> String`.
-/// Invoke in the crate that defines the model (beside [`crate::export_fmu!`]).
+/// Invoke in the model crate (beside [`crate::describe_fmu!`]).
 #[macro_export]
 macro_rules! impl_fmi2 {
     ($model:ty) => {
@@ -87,7 +87,7 @@ macro_rules! impl_fmi2 {
 }
 
 /// Emits every function of `fmi2Functions.h` for a model type that has
-/// [`Exported2`] (see [`crate::impl_fmi2!`]); invoke once in the FMI 2.0 cdylib.
+/// [`Exported2`] (see [`crate::impl_fmi2!`]); invoke once in the FMI 2.0 cdylib crate (a few lines over the model crate).
 #[macro_export]
 macro_rules! export_fmi2_functions {
     ($m:ty) => {

@@ -1,0 +1,522 @@
+#![deny(clippy::unwrap_used)]
+//! `HandObjectPlant`: the hand-object plant of the `hand-object-plant` crate as an
+//! FMI 3.0 Co-Simulation FMU without clocks (the public interface is
+//! `fmu/INTERFACE.md`).
+//!
+//! This crate is the FMU's model library (no C symbols): the model type, its
+//! variable table, the modelDescription (FMI 3.0 and 2.0) and the documentation
+//! page. The binaries are the thin cdylib crates `hand-object-plant-fmu`
+//! (`fmi3*`, `libHandObjectPlant.so`) and `hand-object-plant-fmi2`.
+//!
+//! - Joint torques `tau` in, held over each communication step; any step size
+//!   (`canHandleVariableCommunicationStepSize`): the scenario's RK4 integrator is
+//!   mapped to a maximum substep of T_s / substeps, so a step of any length uses
+//!   substeps no longer than the scenario's (a step of T_s uses exactly `substeps`).
+//! - The scenario (parameter `scenario`: a built-in name or a TOML file path) is
+//!   built at instantiation with the start values ("paper-sim") and rebuilt when a
+//!   parameter differs at the next evaluation in Initialization Mode or at
+//!   `fmi3ExitInitializationMode`. A bad scenario or override is an `fmi3Error`
+//!   whose log names the file and the field.
+//! - Outputs are sensed once per build (Initialization Mode) and once after each
+//!   `fmi3DoStep` (the sensor noise generator, when on, advances once per sample).
+//! - FMU state ([`PlantFmuState`]): the plain-data `PlantState` (bit-exact, no
+//!   scratch) and the parameters it was built from; the layer serialises it.
+
+use fmi_layer::model_description as md;
+use fmi_layer::table::Start;
+use fmi_layer::{
+    Context, FmuDescription, FmuModel, InstantiateContext, ModelError, StepResult, Values, Variable,
+};
+use hand_model::HandSensors;
+use hand_object_plant::scenario::{IntegratorSection, WrenchSection};
+use hand_object_plant::{PlantInput, PlantState, Scenario, ScenarioFile};
+use serde::{Deserialize, Serialize};
+
+/// Number of contacts (fingers) the FMU is built for.
+pub const N: usize = 3;
+/// Number of actuated joints the FMU is built for.
+pub const M: usize = 9;
+
+/// Value references (`fmu/INTERFACE.md`).
+pub mod vr {
+    pub const TAU: u32 = 2001;
+    pub const Q: u32 = 3001;
+    pub const QD: u32 = 3002;
+    pub const P_FC: u32 = 3003;
+    pub const CONTACT_VALID: u32 = 3004;
+    pub const N_G: u32 = 3005;
+    pub const OBJECT_POSITION: u32 = 3006;
+    pub const OBJECT_ORIENTATION: u32 = 3007;
+    pub const CONTACT_FORCE: u32 = 3008;
+    pub const REQUIRED_FRICTION: u32 = 3009;
+    pub const SLIPPING: u32 = 3010;
+    pub const SCENARIO: u32 = 4001;
+    pub const FRICTION_ENFORCED: u32 = 4002;
+    pub const MU: u32 = 4003;
+    pub const DISTURBANCE: u32 = 4004;
+    pub const CONTACT_STIFFNESS: u32 = 4005;
+    pub const SUBSTEPS: u32 = 4006;
+    pub const DISTURBANCE_OVERRIDE: u32 = 4007;
+}
+
+/// The scenario built when `scenario` keeps its start value.
+pub const DEFAULT_SCENARIO: &str = "paper-sim";
+
+/// The parameters a scenario is built from.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Key {
+    scenario: String,
+    friction_enforced: bool,
+    mu: f64,
+    disturbance_override: bool,
+    disturbance: [f64; 6],
+    contact_stiffness: f64,
+    substeps: i32,
+}
+
+impl Key {
+    fn from_values(v: &Values) -> Result<Key, ModelError> {
+        let mut disturbance = [0.0; 6];
+        disturbance.copy_from_slice(v.f64s(vr::DISTURBANCE)?);
+        Ok(Key {
+            scenario: v.string(vr::SCENARIO, 0)?.to_string(),
+            friction_enforced: v.bool(vr::FRICTION_ENFORCED)?,
+            mu: v.f64(vr::MU)?,
+            disturbance_override: v.bool(vr::DISTURBANCE_OVERRIDE)?,
+            disturbance,
+            contact_stiffness: v.f64(vr::CONTACT_STIFFNESS)?,
+            substeps: v.i32(vr::SUBSTEPS)?,
+        })
+    }
+
+    /// Names the active overrides (appended to scenario errors).
+    fn overrides(&self) -> String {
+        let mut o = vec![format!(
+            "friction_enforced = {} (contact.friction_enforced)",
+            self.friction_enforced
+        )];
+        if self.mu >= 0.0 {
+            o.push(format!("mu = {} (contact.mu)", self.mu));
+        }
+        if self.disturbance_override {
+            o.push(format!(
+                "disturbance = {:?} (the step wrench at t_s = 0)",
+                self.disturbance
+            ));
+        }
+        if self.contact_stiffness > 0.0 {
+            o.push(format!(
+                "contact_stiffness = {} (contact.k_n_N_per_m)",
+                self.contact_stiffness
+            ));
+        }
+        if self.substeps > 0 {
+            o.push(format!("substeps = {} (integrator)", self.substeps));
+        }
+        o.join(", ")
+    }
+}
+
+/// Reads, overrides and builds the scenario of `key`.
+fn build(key: &Key) -> Result<Scenario, ModelError> {
+    let (text, label) = match ScenarioFile::embedded(&key.scenario) {
+        Some(t) => (t.to_string(), format!("{}.toml", key.scenario)),
+        None => match hand_object_plant::scenario::read_scenario_text(std::path::Path::new(
+            &key.scenario,
+        )) {
+            Ok(t) => (t, key.scenario.clone()),
+            Err(e) => {
+                return Err(ModelError::new(format!(
+                    "parameter `scenario` = {:?}: neither a built-in scenario ({}) nor a readable file: {e}",
+                    key.scenario,
+                    Scenario::names().collect::<Vec<_>>().join(", ")
+                )));
+            }
+        },
+    };
+    let mut file = ScenarioFile::parse(&text, &label)
+        .map_err(|e| ModelError::new(format!("parameter `scenario`: {e}")))?;
+    apply_overrides(&mut file, key);
+    let sc = Scenario::build(file, &label).map_err(|e| {
+        ModelError::new(format!(
+            "parameter `scenario`: {e} (with the overrides {})",
+            key.overrides()
+        ))
+    })?;
+    let (n, m) = (sc.model.n_fingers(), sc.model.n_joints());
+    if n != N || m != M {
+        return Err(ModelError::new(format!(
+            "parameter `scenario`: {label}: hand.fingers gives n = {n} contacts and m = {m} joints; this FMU is built for n = {N}, m = {M}"
+        )));
+    }
+    Ok(sc)
+}
+
+/// Applies the FMU's parameter overrides to the scenario file (validated by the
+/// plant when it is built).
+fn apply_overrides(file: &mut ScenarioFile, key: &Key) {
+    file.contact.friction_enforced = key.friction_enforced;
+    if key.mu >= 0.0 {
+        file.contact.mu = key.mu;
+    }
+    if key.contact_stiffness > 0.0 {
+        file.contact.k_n_N_per_m = key.contact_stiffness;
+    }
+    if key.disturbance_override {
+        file.wrench
+            .retain(|w| !matches!(w, WrenchSection::Step { t_s, .. } if *t_s == 0.0));
+        file.wrench.push(WrenchSection::Step {
+            t_s: 0.0,
+            w_N_Nm: key.disturbance,
+        });
+    }
+    // Substeps are per sample period T_s: express them as a maximum substep so that
+    // any communication step size is integrated with substeps no longer than that.
+    let ts = file.sample_period_s;
+    let per_period = if key.substeps > 0 {
+        Some(key.substeps as usize)
+    } else {
+        match file.integrator {
+            IntegratorSection::Rk4 {
+                bonded_substeps: Some(n),
+                ..
+            } if !key.friction_enforced && n >= 1 => Some(n),
+            IntegratorSection::Rk4 {
+                substeps: Some(n),
+                max_substep_s: None,
+                ..
+            } if n >= 1 => Some(n),
+            _ => None,
+        }
+    };
+    if let Some(n) = per_period
+        && ts.is_finite()
+        && ts > 0.0
+    {
+        file.integrator = IntegratorSection::Rk4 {
+            substeps: None,
+            max_substep_s: Some(ts / n as f64),
+            bonded_substeps: None,
+        };
+    }
+}
+
+/// The plant model behind the FMU.
+pub struct HandObjectPlant {
+    key: Key,
+    scenario: Scenario,
+    state: PlantState,
+    sensors: HandSensors,
+    input: PlantInput,
+    started: bool,
+    /// The outputs show the current state (false right after instantiation).
+    outputs_written: bool,
+}
+
+impl std::fmt::Debug for HandObjectPlant {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("HandObjectPlant")
+            .field("scenario", &self.key.scenario)
+            .field("t_s", &self.state.t_s)
+            .finish_non_exhaustive()
+    }
+}
+
+fn units() -> Vec<md::Unit> {
+    fmi_layer::units::si(&["s", "rad", "rad/s", "m", "1", "N", "N.m", "N/m"])
+}
+
+/// DefaultExperiment of the default scenario: (0, duration, T_s).
+fn default_experiment() -> (f64, f64, f64) {
+    ScenarioFile::embedded(DEFAULT_SCENARIO)
+        .and_then(|t| ScenarioFile::parse(t, DEFAULT_SCENARIO).ok())
+        .map_or((0.0, 15.0, 0.003), |f| {
+            (0.0, f.duration_s, f.sample_period_s)
+        })
+}
+
+impl HandObjectPlant {
+    fn new(key: Key) -> Result<Self, ModelError> {
+        let scenario = build(&key)?;
+        let state = scenario.initial.clone();
+        let sensors = scenario.model.sensors_buffer();
+        Ok(HandObjectPlant {
+            key,
+            state,
+            sensors,
+            input: PlantInput::zeros(M),
+            scenario,
+            started: false,
+            outputs_written: false,
+        })
+    }
+
+    /// Rebuilds the scenario if the parameters changed; outputs are re-sensed then.
+    fn ensure_loaded(&mut self, cx: &mut Context<'_>) -> Result<(), ModelError> {
+        let key = Key::from_values(cx.values)?;
+        if key != self.key {
+            let scenario = build(&key)?;
+            cx.log_event(&format!(
+                "scenario {:?} built ({})",
+                key.scenario,
+                key.overrides()
+            ));
+            self.state = scenario.initial.clone();
+            self.sensors = scenario.model.sensors_buffer();
+            self.scenario = scenario;
+            self.key = key;
+            self.outputs_written = false;
+        }
+        if !self.outputs_written {
+            self.write_outputs(cx.values)?;
+            self.outputs_written = true;
+        }
+        Ok(())
+    }
+
+    /// Senses the current state (once per sample) and writes every output.
+    fn write_outputs(&mut self, v: &mut Values) -> Result<(), ModelError> {
+        self.scenario
+            .model
+            .sense(&mut self.state, &mut self.sensors);
+        let s = &self.sensors;
+        let st = &self.state;
+        v.set_f64s(vr::Q, s.q.as_slice())?;
+        v.set_f64s(vr::QD, s.qd.as_slice())?;
+        let mut p = [0.0; 3 * N];
+        let mut f = [0.0; 3 * N];
+        let mut beta = [0.0; N];
+        let mut slip = [false; N];
+        for i in 0..N {
+            p[3 * i..3 * i + 3].copy_from_slice(s.p_fc_F[i].as_slice());
+            let r = &st.reports[i];
+            f[3 * i..3 * i + 3].copy_from_slice(r.f_C_N.as_slice());
+            beta[i] = r.beta;
+            slip[i] = r.slipping;
+        }
+        v.set_f64s(vr::P_FC, &p)?;
+        v.set_bools(vr::CONTACT_VALID, &s.contact_valid)?;
+        v.set_f64s(vr::N_G, s.n_g_P.as_slice())?;
+        v.set_f64s(vr::OBJECT_POSITION, st.object.p_P_m.as_slice())?;
+        let q = st.object.q_PO.quaternion();
+        v.set_f64s(vr::OBJECT_ORIENTATION, &[q.w, q.i, q.j, q.k])?;
+        v.set_f64s(vr::CONTACT_FORCE, &f)?;
+        v.set_f64s(vr::REQUIRED_FRICTION, &beta)?;
+        v.set_bools(vr::SLIPPING, &slip)?;
+        Ok(())
+    }
+
+    /// The plant state (tests).
+    pub fn state(&self) -> &PlantState {
+        &self.state
+    }
+}
+
+/// The plant FMU's model state (the [`FmuModel::State`]): plain data.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct PlantFmuState {
+    /// The parameters the scenario was built from.
+    pub key: Key,
+    /// `fmi3ExitInitializationMode` was called.
+    pub started: bool,
+    /// The plant state (bit-exact).
+    pub plant: PlantState,
+}
+
+impl FmuModel for HandObjectPlant {
+    fn description() -> FmuDescription {
+        use vr::*;
+        let mut d = FmuDescription::new("HandObjectPlant", "HandObjectPlant");
+        d.description = Some(
+            "Hand-object plant of the tactile blind-grasping paper: Allegro hand (2), object (3), compliant contacts with a Coulomb cap, sensors"
+                .into(),
+        );
+        d.version = Some(env!("CARGO_PKG_VERSION").into());
+        d.default_experiment = Some(default_experiment());
+        d.units = units();
+        d.variables = vec![
+            Variable::float64("tau", TAU)
+                .input()
+                .continuous()
+                .dims(&[M])
+                .unit("N.m")
+                .start_f64(&[0.0; M])
+                .description("Joint torques u of (2), held over the communication step"),
+            Variable::float64("q", Q)
+                .output()
+                .depends_on(&[])
+                .dims(&[M])
+                .unit("rad")
+                .description("Joint angles"),
+            Variable::float64("qd", QD)
+                .output()
+                .depends_on(&[])
+                .dims(&[M])
+                .unit("rad/s")
+                .description("Joint velocities"),
+            Variable::float64("p_fc", P_FC)
+                .output()
+                .depends_on(&[])
+                .dims(&[3 * N])
+                .unit("m")
+                .description("Contact points in the fingertip base frames F_i (x, y, z per contact; tactile sensor)"),
+            Variable::boolean("contact_valid", CONTACT_VALID)
+                .output()
+                .depends_on(&[])
+                .discrete()
+                .dims(&[N])
+                .description("Contact i touches and lies on the fingertip hemisphere (tactile sensor)"),
+            Variable::float64("n_g", N_G)
+                .output()
+                .depends_on(&[])
+                .dims(&[3])
+                .unit("1")
+                .description("Unit gravity direction in the palm frame P"),
+            Variable::float64("object_position", OBJECT_POSITION)
+                .output()
+                .depends_on(&[])
+                .dims(&[3])
+                .unit("m")
+                .description("Object centre of mass in P"),
+            Variable::float64("object_orientation", OBJECT_ORIENTATION)
+                .output()
+                .depends_on(&[])
+                .dims(&[4])
+                .unit("1")
+                .description("Object orientation R_PO as a unit quaternion (w, x, y, z)"),
+            Variable::float64("contact_force", CONTACT_FORCE)
+                .output()
+                .depends_on(&[])
+                .dims(&[3 * N])
+                .unit("N")
+                .description("Force of finger i on the object in its contact frame (f_x, f_y, f_n per contact)"),
+            Variable::float64("required_friction", REQUIRED_FRICTION)
+                .output()
+                .depends_on(&[])
+                .dims(&[N])
+                .unit("1")
+                .description("Required friction beta = |f_t| / f_n per contact (0 without contact; +inf if f_n = 0 < |f_t|)"),
+            Variable::boolean("slipping", SLIPPING)
+                .output()
+                .depends_on(&[])
+                .discrete()
+                .dims(&[N])
+                .description("Contact i slipped in the last substep (Coulomb cap active)"),
+            Variable::string("scenario", SCENARIO)
+                .parameter()
+                .start(Start::String(vec![DEFAULT_SCENARIO.into()]))
+                .description("Built-in scenario name (paper-sim, experiment-sphere, experiment-box) or a scenario TOML file path"),
+            Variable::boolean("friction_enforced", FRICTION_ENFORCED)
+                .parameter()
+                .start(Start::Boolean(vec![false]))
+                .description("true: compliant unilateral contacts with the Coulomb cap (contacts slip and open); false: the paper's method, touching contacts stay bonded (rigid rolling, no slip or separation; beta from the constraint forces). Overrides contact.friction_enforced"),
+            Variable::float64("mu", MU)
+                .parameter()
+                .unit("1")
+                .start_f64(&[-1.0])
+                .description("Friction coefficient override (contact.mu); < 0 = the scenario's"),
+            Variable::float64("disturbance", DISTURBANCE)
+                .parameter()
+                .dims(&[6])
+                .start_f64(&[0.0; 6])
+                .description("Step wrench at t = 0 on the object (f_x, f_y, f_z [N], tau_x, tau_y, tau_z [N.m], scenario's paper frame); used when disturbance_override is true"),
+            Variable::float64("contact_stiffness", CONTACT_STIFFNESS)
+                .parameter()
+                .unit("N/m")
+                .start_f64(&[0.0])
+                .description("Normal contact stiffness override (contact.k_n_N_per_m); <= 0 = the scenario's"),
+            Variable::int32("substeps", SUBSTEPS)
+                .parameter()
+                .start(Start::Int32(vec![0]))
+                .description("RK4 substeps per sample period T_s (maximum substep T_s/substeps for any step size); <= 0 = the scenario's integrator"),
+            Variable::boolean("disturbance_override", DISTURBANCE_OVERRIDE)
+                .parameter()
+                .start(Start::Boolean(vec![false]))
+                .description("true: `disturbance` replaces the scenario's step wrench at t = 0; false: the scenario's wrench schedule"),
+        ];
+        d
+    }
+
+    fn instantiate(cx: &InstantiateContext<'_>) -> Result<Self, ModelError> {
+        let key = Key::from_values(cx.values)?;
+        HandObjectPlant::new(key)
+    }
+
+    fn evaluate(&mut self, cx: &mut Context<'_>) -> Result<(), ModelError> {
+        if !self.started {
+            self.ensure_loaded(cx)?;
+        }
+        Ok(())
+    }
+
+    fn exit_initialization_mode(&mut self, cx: &mut Context<'_>) -> Result<(), ModelError> {
+        self.ensure_loaded(cx)?;
+        self.state.t_s = cx.time;
+        self.started = true;
+        Ok(())
+    }
+
+    fn do_step(&mut self, cx: &mut Context<'_>, step_size: f64) -> Result<StepResult, ModelError> {
+        self.input.u_Nm.copy_from_slice(cx.values.f64s(vr::TAU)?);
+        self.scenario
+            .model
+            .step(&mut self.state, &self.input, step_size)
+            .map_err(|e| {
+                ModelError::new(format!(
+                    "plant step from t = {} by {step_size}: {e}",
+                    cx.time
+                ))
+            })?;
+        self.write_outputs(cx.values)?;
+        Ok(StepResult::default())
+    }
+
+    type State = PlantFmuState;
+
+    fn get_state(&self) -> PlantFmuState {
+        PlantFmuState {
+            key: self.key.clone(),
+            started: self.started,
+            plant: self.state.clone(),
+        }
+    }
+
+    fn set_state(&mut self, s: &PlantFmuState) -> Result<(), ModelError> {
+        if s.key != self.key {
+            let scenario = build(&s.key)?;
+            self.sensors = scenario.model.sensors_buffer();
+            self.scenario = scenario;
+            self.key = s.key.clone();
+        }
+        self.scenario
+            .model
+            .check_state(&s.plant)
+            .map_err(|e| ModelError::new(format!("FMU state: plant state: {e}")))?;
+        self.state.clone_from(&s.plant);
+        self.started = s.started;
+        // the layer restores the output values with the state
+        self.outputs_written = true;
+        Ok(())
+    }
+
+    fn documentation_html() -> Option<String> {
+        Some(documentation())
+    }
+}
+
+fn documentation() -> String {
+    let table = match <HandObjectPlant as fmi_layer::Exported>::info() {
+        Ok(i) => fmi_layer::default_documentation_html(i),
+        Err(e) => format!("<p>invalid variable table: {e}</p>"),
+    };
+    let notes = "<h2>Notes</h2>\n<ul>\n\
+<li>Co-Simulation without clocks; any communication step size. The scenario's RK4 substeps per sample period T_s become a maximum substep T_s/substeps.</li>\n\
+<li><code>scenario</code>: a built-in name (paper-sim, experiment-sphere, experiment-box) or a TOML file path. Built at instantiation with the start values and rebuilt in Initialization Mode / at fmi3ExitInitializationMode when a parameter changed; errors are fmi3Error with a log naming the file and field.</li>\n\
+<li>Overrides: <code>friction_enforced</code> (always applied; false = the paper's method, bonded contacts), <code>mu</code> (&lt; 0 = scenario's), <code>disturbance</code> with <code>disturbance_override</code>, <code>contact_stiffness</code> (normal k_n; &lt;= 0 = scenario's), <code>substeps</code> (&lt;= 0 = scenario's).</li>\n\
+<li>Frames: q, p_fc (fingertip base frames F_i) and n_g (palm frame P) are what the controller needs; the scenario's paper frame only positions the grasp, gravity and the wrench.</li>\n\
+<li>FMU state: the full plant state, bit-exact.</li>\n</ul>\n";
+    table.replacen("</body>", &format!("{notes}</body>"), 1)
+}
+
+fmi_layer::describe_fmu!(HandObjectPlant, "HandObjectPlant");
+fmi_layer::impl_fmi2!(HandObjectPlant);
