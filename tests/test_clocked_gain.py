@@ -25,7 +25,7 @@ REPO = pathlib.Path(__file__).resolve().parents[1]
 FMU_DIR = pathlib.Path(os.environ.get("FMU_DIR", REPO / "target" / "fmu"))
 FMU = FMU_DIR / "ClockedGain.fmu"
 
-# value references (fmu/clocked-gain/src/lib.rs, module `vr`)
+# value references (fmu/clocked-gain-model/src/lib.rs, module `vr`)
 SAMPLE_CLOCK, TRIGGER_CLOCK, THRESHOLD_CLOCK = 1001, 1002, 1003
 U, OFFSET_IN, ENABLE, FRAME_IN = 2001, 2002, 2003, 2004
 Y, Y_HELD, TICK_COUNT, Y_SUM, FRAME_OUT, TRIGGER_COUNT = 3001, 3002, 3003, 3004, 3005, 3006

@@ -37,6 +37,7 @@
 
 mod ik;
 mod params;
+pub mod rng;
 
 pub use ik::{IkOptions, IkSolution};
 
@@ -613,16 +614,11 @@ fn check_finite(what: &'static str, x: &[f64]) -> Result<(), HandError> {
     }
 }
 
-/// splitmix64 → uniform in [−1, 1].
+/// [`rng::symmetric`] as a generator.
 struct SplitMix(u64);
 impl SplitMix {
     fn next_sym(&mut self) -> f64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^= z >> 31;
-        (z >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
+        rng::symmetric(&mut self.0)
     }
 }
 

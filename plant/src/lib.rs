@@ -29,7 +29,9 @@ pub mod hand;
 pub mod hold;
 pub mod model;
 pub mod object;
-pub mod rng;
+/// The seeded generator of the sensor noise (SplitMix64, shared with
+/// `hand-model`).
+pub use hand_model::rng;
 pub mod scenario;
 
 pub use contact::{ContactParams, ContactReport, Mode};

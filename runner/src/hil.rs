@@ -261,7 +261,7 @@ impl<T: Transport> Drop for SafeStopGuard<T> {
 /// The controller FMU reports the control law's tick status
 /// (`blind_grasp::TickStatus`): solved, wrench relaxed and margin relaxed
 /// are law outputs; solver failed and invalid input replace `tau` by the safe
-/// output (codes in `fmu/controller/src/status.rs`: 10–13 QP failures, 20–29
+/// output (codes in `fmu/controller-model/src/status.rs`: 10–13 QP failures, 20–29
 /// rejected inputs such as 22 = contact not valid, 30 non-finite output).
 /// Default: 0, 1, 2 are fine, anything else trips the watchdog; `None`
 /// accepts every code (diagnostics only: `--solver-ok any`).

@@ -3,7 +3,12 @@
 //! - `cargo xtask fmu [--check-reproducible]`: release-builds every FMU crate
 //!   listed in `fmus.rs` and writes `<target dir>/fmu/<modelIdentifier>.fmu`
 //!   (FMI 3.0), `<target dir>/fmu/fmi2/<modelIdentifier>.fmu` (FMI 2.0) and the
-//!   SSP 1.0 package `<target dir>/fmu/BlindGraspPaper.ssp` (`ssp.rs`).
+//!   SSP 1.0 package `<target dir>/fmu/BlindGraspPaper.ssp` (`ssp.rs`). The
+//!   release build remaps the build machine's directories (cargo home,
+//!   toolchain, checkout, target directory; `package.rs`), so checkouts at
+//!   different paths build byte-identical FMUs. `--check-reproducible` then
+//!   checks that no `.so` contains such a path, zips again, clean-rebuilds the
+//!   FMU crates and the workspace crates they depend on, and compares.
 
 mod docs;
 mod fmus;
@@ -24,8 +29,12 @@ tasks:
                                <target dir>/fmu/<modelIdentifier>.fmu,
                                <target dir>/fmu/fmi2/<modelIdentifier>.fmu
                                and <target dir>/fmu/BlindGraspPaper.ssp
-                               --check-reproducible: then zip again, clean-
-                               rebuild the FMU crates, package again and fail
+                               (build-machine paths remapped, so another
+                               checkout path builds the same bytes)
+                               --check-reproducible: then fail if a .so
+                               contains a build-machine path, zip again,
+                               clean-rebuild the FMU crates and the workspace
+                               crates they depend on, package again and fail
                                unless every .so and .fmu is byte-identical
   help                         this text";
 

@@ -4,20 +4,16 @@
 
 use nalgebra::{DMatrix, DVector, Matrix3, Rotation3, Unit, Vector3, Vector6};
 
-/// SplitMix64: tiny deterministic RNG seeded by proptest.
+/// SplitMix64 (`hand_model::rng`): tiny deterministic RNG seeded by proptest.
 pub struct Rng(pub u64);
 
 impl Rng {
     pub fn next_u64(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
+        hand_model::rng::next_u64(&mut self.0)
     }
     /// Uniform in [0, 1).
     pub fn f(&mut self) -> f64 {
-        (self.next_u64() >> 11) as f64 / (1u64 << 53) as f64
+        hand_model::rng::uniform01(&mut self.0)
     }
     pub fn range(&mut self, a: f64, b: f64) -> f64 {
         a + (b - a) * self.f()

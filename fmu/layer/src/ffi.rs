@@ -18,7 +18,8 @@ use std::panic::{AssertUnwindSafe, catch_unwind};
 use std::path::PathBuf;
 
 use crate::abi::*;
-use crate::instance::{Instance, MAGIC, Mode, Scalar};
+use crate::error::Res;
+use crate::instance::{Func, Instance, MAGIC, Mode, Scalar};
 use crate::logger::Logger;
 use crate::snapshot::{self, Snapshot};
 use crate::values::Values;
@@ -89,11 +90,9 @@ unsafe fn with_instance<M: Exported>(
     }
 }
 
-fn status(r: Result<(), fmi3Status>) -> fmi3Status {
-    match r {
-        Ok(()) => fmi3OK,
-        Err(s) => s,
-    }
+/// The status of a result of `i`, its error logged ([`Instance::status`]).
+fn status<M: Exported>(r: Res, i: &Instance<M>) -> fmi3Status {
+    i.status(r)
 }
 
 /// An input array.
@@ -373,18 +372,18 @@ pub unsafe fn set_debug_logging<M: Exported>(
             }
             let names = match input(categories, n, "categories") {
                 Ok(c) => c,
-                Err(e) => return i.fail(F, e),
+                Err(e) => return i.refuse(F, e),
             };
             let mut owned = Vec::with_capacity(n);
             for &c in names {
                 match c_str(c) {
                     Ok(s) => owned.push(s.to_string()),
-                    Err(e) => return i.fail(F, format!("category: {e}")),
+                    Err(e) => return i.refuse(F, format!("category: {e}")),
                 }
             }
             match i.logger.set_debug_logging(on, &owned) {
                 Ok(()) => fmi3OK,
-                Err(e) => i.fail(F, e),
+                Err(e) => i.refuse(F, e),
             }
         })
     }
@@ -409,7 +408,7 @@ pub unsafe fn enter_initialization_mode<M: Exported>(
                 tolerance_defined.then_some(tolerance),
                 start_time,
                 stop_time_defined.then_some(stop_time),
-            ))
+            ), i)
         })
     }
 }
@@ -422,7 +421,7 @@ macro_rules! simple {
         /// See the module.
         pub unsafe fn $fn<M: Exported>(instance: fmi3Instance) -> fmi3Status {
             // SAFETY: forwarded.
-            unsafe { with_instance::<M>(instance, $name, |i| status(i.$method())) }
+            unsafe { with_instance::<M>(instance, $name, |i| status(i.$method(), i)) }
         }
     };
 }
@@ -455,7 +454,7 @@ pub unsafe fn unsupported<M: Exported>(
     // SAFETY: forwarded.
     unsafe {
         with_instance::<M>(instance, func, |i| {
-            i.fail(func, format!("not supported: {why}"))
+            i.refuse(func, format!("not supported: {why}"))
         })
     }
 }
@@ -477,13 +476,13 @@ pub unsafe fn get_numeric<M: Exported, T: Scalar>(
         with_instance::<M>(instance, func, |i| {
             let vrs = match input(vrs, n_vrs, "valueReferences") {
                 Ok(v) => v,
-                Err(e) => return i.fail(func, e),
+                Err(e) => return i.refuse(func, e),
             };
             let out = match output(values, n_values, "values") {
                 Ok(v) => v,
-                Err(e) => return i.fail(func, e),
+                Err(e) => return i.refuse(func, e),
             };
-            status(i.get_numeric(func, vrs, out))
+            status(i.get_numeric(func, vrs, out), i)
         })
     }
 }
@@ -505,7 +504,7 @@ pub unsafe fn set_numeric<M: Exported, T: Scalar>(
         with_instance::<M>(instance, func, |i| {
             let vrs = match input(vrs, n_vrs, "valueReferences") {
                 Ok(v) => v,
-                Err(e) => return i.fail(func, e),
+                Err(e) => return i.refuse(func, e),
             };
             let vals = if T::NAME == "Boolean" {
                 input_bools(values.cast::<bool>(), n_values, "values")
@@ -515,9 +514,9 @@ pub unsafe fn set_numeric<M: Exported, T: Scalar>(
             };
             let vals = match vals {
                 Ok(v) => v,
-                Err(e) => return i.fail(func, e),
+                Err(e) => return i.refuse(func, e),
             };
-            status(i.set_numeric(func, vrs, vals))
+            status(i.set_numeric(func, vrs, vals), i)
         })
     }
 }
@@ -539,13 +538,13 @@ pub unsafe fn get_string<M: Exported>(
         with_instance::<M>(instance, F, |i| {
             let vrs = match input(vrs, n_vrs, "valueReferences") {
                 Ok(v) => v,
-                Err(e) => return i.fail(F, e),
+                Err(e) => return i.refuse(F, e),
             };
             let out = match output(values, n_values, "values") {
                 Ok(v) => v,
-                Err(e) => return i.fail(F, e),
+                Err(e) => return i.refuse(F, e),
             };
-            status(i.get_string(F, vrs, out))
+            status(i.get_string(F, vrs, out), i)
         })
     }
 }
@@ -567,20 +566,20 @@ pub unsafe fn set_string<M: Exported>(
         with_instance::<M>(instance, F, |i| {
             let vrs = match input(vrs, n_vrs, "valueReferences") {
                 Ok(v) => v,
-                Err(e) => return i.fail(F, e),
+                Err(e) => return i.refuse(F, e),
             };
             let ptrs = match input(values, n_values, "values") {
                 Ok(v) => v,
-                Err(e) => return i.fail(F, e),
+                Err(e) => return i.refuse(F, e),
             };
             let mut owned = Vec::with_capacity(ptrs.len());
             for (k, &p) in ptrs.iter().enumerate() {
                 match c_str(p) {
                     Ok(s) => owned.push(CString::new(s).unwrap_or_default()),
-                    Err(e) => return i.fail(F, format!("values[{k}]: {e}")),
+                    Err(e) => return i.refuse(F, format!("values[{k}]: {e}")),
                 }
             }
-            status(i.set_string(F, vrs, owned))
+            status(i.set_string(F, vrs, owned), i)
         })
     }
 }
@@ -603,17 +602,17 @@ pub unsafe fn get_binary<M: Exported>(
         with_instance::<M>(instance, F, |i| {
             let vrs = match input(vrs, n_vrs, "valueReferences") {
                 Ok(v) => v,
-                Err(e) => return i.fail(F, e),
+                Err(e) => return i.refuse(F, e),
             };
             let sizes = match output(sizes, n_values, "valueSizes") {
                 Ok(v) => v,
-                Err(e) => return i.fail(F, e),
+                Err(e) => return i.refuse(F, e),
             };
             let out = match output(values, n_values, "values") {
                 Ok(v) => v,
-                Err(e) => return i.fail(F, e),
+                Err(e) => return i.refuse(F, e),
             };
-            status(i.get_binary(F, vrs, sizes, out))
+            status(i.get_binary(F, vrs, sizes, out), i)
         })
     }
 }
@@ -636,24 +635,24 @@ pub unsafe fn set_binary<M: Exported>(
         with_instance::<M>(instance, F, |i| {
             let vrs = match input(vrs, n_vrs, "valueReferences") {
                 Ok(v) => v,
-                Err(e) => return i.fail(F, e),
+                Err(e) => return i.refuse(F, e),
             };
             let sizes = match input(sizes, n_values, "valueSizes") {
                 Ok(v) => v,
-                Err(e) => return i.fail(F, e),
+                Err(e) => return i.refuse(F, e),
             };
             let ptrs = match input(values, n_values, "values") {
                 Ok(v) => v,
-                Err(e) => return i.fail(F, e),
+                Err(e) => return i.refuse(F, e),
             };
             let mut owned = Vec::with_capacity(n_values);
             for k in 0..n_values {
                 match input(ptrs[k], sizes[k], "values[k]") {
                     Ok(b) => owned.push(b.to_vec()),
-                    Err(e) => return i.fail(F, format!("element {k}: {e}")),
+                    Err(e) => return i.refuse(F, format!("element {k}: {e}")),
                 }
             }
-            status(i.set_binary(F, vrs, owned))
+            status(i.set_binary(F, vrs, owned), i)
         })
     }
 }
@@ -674,13 +673,13 @@ pub unsafe fn get_clock<M: Exported>(
         with_instance::<M>(instance, F, |i| {
             let vrs = match input(vrs, n_vrs, "valueReferences") {
                 Ok(v) => v,
-                Err(e) => return i.fail(F, e),
+                Err(e) => return i.refuse(F, e),
             };
             let out = match output(values, n_vrs, "values") {
                 Ok(v) => v,
-                Err(e) => return i.fail(F, e),
+                Err(e) => return i.refuse(F, e),
             };
-            status(i.get_clock(F, vrs, out))
+            status(i.get_clock(F, vrs, out), i)
         })
     }
 }
@@ -701,13 +700,13 @@ pub unsafe fn set_clock<M: Exported>(
         with_instance::<M>(instance, F, |i| {
             let vrs = match input(vrs, n_vrs, "valueReferences") {
                 Ok(v) => v,
-                Err(e) => return i.fail(F, e),
+                Err(e) => return i.refuse(F, e),
             };
             let vals = match input_bools(values, n_vrs, "values") {
                 Ok(v) => v,
-                Err(e) => return i.fail(F, e),
+                Err(e) => return i.refuse(F, e),
             };
-            status(i.set_clock(F, vrs, vals))
+            status(i.set_clock(F, vrs, vals), i)
         })
     }
 }
@@ -735,8 +734,8 @@ pub unsafe fn get_interval_decimal<M: Exported>(
                 ))
             })();
             match r {
-                Ok((v, a, q)) => status(i.get_interval_decimal(F, v, a, q)),
-                Err(e) => i.fail(F, e),
+                Ok((v, a, q)) => status(i.get_interval_decimal(F, v, a, q), i),
+                Err(e) => i.refuse(F, e),
             }
         })
     }
@@ -767,8 +766,8 @@ pub unsafe fn get_interval_fraction<M: Exported>(
                 ))
             })();
             match r {
-                Ok((v, c, res, q)) => status(i.get_interval_fraction(F, v, c, res, q)),
-                Err(e) => i.fail(F, e),
+                Ok((v, c, res, q)) => status(i.get_interval_fraction(F, v, c, res, q), i),
+                Err(e) => i.refuse(F, e),
             }
         })
     }
@@ -795,8 +794,8 @@ pub unsafe fn get_shift_decimal<M: Exported>(
                 ))
             })();
             match r {
-                Ok((v, s)) => status(i.get_shift_decimal(F, v, s)),
-                Err(e) => i.fail(F, e),
+                Ok((v, s)) => status(i.get_shift_decimal(F, v, s), i),
+                Err(e) => i.refuse(F, e),
             }
         })
     }
@@ -825,8 +824,8 @@ pub unsafe fn get_shift_fraction<M: Exported>(
                 ))
             })();
             match r {
-                Ok((v, c, res)) => status(i.get_shift_fraction(F, v, c, res)),
-                Err(e) => i.fail(F, e),
+                Ok((v, c, res)) => status(i.get_shift_fraction(F, v, c, res), i),
+                Err(e) => i.refuse(F, e),
             }
         })
     }
@@ -853,8 +852,8 @@ pub unsafe fn set_interval_decimal<M: Exported>(
                 ))
             })();
             match r {
-                Ok((v, x)) => status(i.set_intervals(F, v, x)),
-                Err(e) => i.fail(F, e),
+                Ok((v, x)) => status(i.set_intervals(F, v, x), i),
+                Err(e) => i.refuse(F, e),
             }
         })
     }
@@ -899,8 +898,8 @@ pub unsafe fn set_interval_fraction<M: Exported>(
                 Ok((v, x))
             })();
             match r {
-                Ok((v, x)) => status(i.set_intervals(F, v, &x)),
-                Err(e) => i.fail(F, e),
+                Ok((v, x)) => status(i.set_intervals(F, v, &x), i),
+                Err(e) => i.refuse(F, e),
             }
         })
     }
@@ -927,8 +926,8 @@ pub unsafe fn set_shift_decimal<M: Exported>(
                 ))
             })();
             match r {
-                Ok((v, x)) => status(i.set_shifts(F, v, x)),
-                Err(e) => i.fail(F, e),
+                Ok((v, x)) => status(i.set_shifts(F, v, x), i),
+                Err(e) => i.refuse(F, e),
             }
         })
     }
@@ -958,8 +957,8 @@ pub unsafe fn set_shift_fraction<M: Exported>(
                 Ok((v, x))
             })();
             match r {
-                Ok((v, x)) => status(i.set_shifts(F, v, &x)),
-                Err(e) => i.fail(F, e),
+                Ok((v, x)) => status(i.set_shifts(F, v, &x), i),
+                Err(e) => i.refuse(F, e),
             }
         })
     }
@@ -989,7 +988,7 @@ pub unsafe fn update_discrete_states<M: Exported>(
                 || next_defined.is_null()
                 || next_time.is_null()
             {
-                return i.fail(F, "an out-pointer argument is NULL");
+                return i.refuse(F, "an out-pointer argument is NULL");
             }
             match i.update_discrete_states() {
                 Ok(r) => {
@@ -1001,7 +1000,7 @@ pub unsafe fn update_discrete_states<M: Exported>(
                     put(next_time, r.next_event_time.unwrap_or(0.0));
                     fmi3OK
                 }
-                Err(s) => s,
+                Err(e) => e.report(&i.logger),
             }
         })
     }
@@ -1031,7 +1030,7 @@ pub unsafe fn do_step<M: Exported>(
                 || early_return.is_null()
                 || last_time.is_null()
             {
-                return i.fail(F, "an out-pointer argument is NULL");
+                return i.refuse(F, "an out-pointer argument is NULL");
             }
             match i.do_step(current, h) {
                 Ok((r, s)) => {
@@ -1041,20 +1040,11 @@ pub unsafe fn do_step<M: Exported>(
                     put(last_time, i.time);
                     s
                 }
-                Err(s) => s,
+                Err(e) => e.report(&i.logger),
             }
         })
     }
 }
-
-const STATE_MODES: &[Mode] = &[
-    Mode::Instantiated,
-    Mode::InitializationMode,
-    Mode::EventMode,
-    Mode::StepMode,
-    Mode::Terminated,
-    Mode::Error,
-];
 
 impl<M: Exported> Instance<M> {
     /// The instance as a snapshot (`None` without a model: fatal state). A plain
@@ -1075,13 +1065,13 @@ impl<M: Exported> Instance<M> {
 
     /// Restores a snapshot; a state the model refuses puts the instance into the
     /// error state.
-    pub fn restore(&mut self, func: &str, s: &Snapshot<M::State>) -> fmi3Status {
+    pub fn restore(&mut self, func: &str, s: &Snapshot<M::State>) -> Res {
         let Some(m) = self.model.as_mut() else {
-            return self.fail(func, "no model (fatal state)");
+            return Err(self.fail(func, "no model (fatal state)"));
         };
         if let Err(e) = m.set_state(&s.model) {
             self.mode = Mode::Error;
-            return self.fail(func, format!("the model rejected the state: {e}"));
+            return Err(self.fail(func, format!("the model rejected the state: {e}")));
         }
         self.mode = s.mode;
         self.time = s.time;
@@ -1090,7 +1080,7 @@ impl<M: Exported> Instance<M> {
         self.dirty = s.dirty;
         self.values.slots.clone_from(&s.slots);
         self.clocks.clone_from(&s.clocks);
-        fmi3OK
+        Ok(())
     }
 
     fn registered(&self, p: fmi3FMUState) -> Option<*mut Snapshot<M::State>> {
@@ -1112,14 +1102,14 @@ pub unsafe fn get_fmu_state<M: Exported>(
     // SAFETY: forwarded.
     unsafe {
         with_instance::<M>(instance, F, |i| {
-            if let Err(s) = i.require(F, STATE_MODES) {
-                return s;
+            if let Err(e) = i.require(F, Func::GetSetFmuState) {
+                return e.report(&i.logger);
             }
             if state.is_null() {
-                return i.fail(F, "FMUState is NULL");
+                return i.refuse(F, "FMUState is NULL");
             }
             let Some(snap) = i.snapshot() else {
-                return i.fail(F, "no model (fatal state)");
+                return i.refuse(F, "no model (fatal state)");
             };
             let cur = *state;
             if !cur.is_null() {
@@ -1129,7 +1119,7 @@ pub unsafe fn get_fmu_state<M: Exported>(
                         return fmi3OK;
                     }
                     None => {
-                        return i.fail(F, "*FMUState is not NULL and not a state of this instance");
+                        return i.refuse(F, "*FMUState is not NULL and not a state of this instance");
                     }
                 }
             }
@@ -1154,14 +1144,15 @@ pub unsafe fn set_fmu_state<M: Exported>(
     // SAFETY: forwarded.
     unsafe {
         with_instance::<M>(instance, F, |i| {
-            if let Err(s) = i.require(F, STATE_MODES) {
-                return s;
+            if let Err(e) = i.require(F, Func::GetSetFmuState) {
+                return e.report(&i.logger);
             }
             let Some(p) = i.registered(state) else {
-                return i.fail(F, "FMUState is NULL or not a state of this instance");
+                return i.refuse(F, "FMUState is NULL or not a state of this instance");
             };
             let snap = (*p).clone();
-            i.restore(F, &snap)
+            let r = i.restore(F, &snap);
+            status(r, i)
         })
     }
 }
@@ -1179,14 +1170,14 @@ pub unsafe fn free_fmu_state<M: Exported>(
     unsafe {
         with_instance::<M>(instance, F, |i| {
             if state.is_null() {
-                return i.fail(F, "FMUState is NULL");
+                return i.refuse(F, "FMUState is NULL");
             }
             let cur = *state;
             if cur.is_null() {
                 return fmi3OK;
             }
             let Some(p) = i.registered(cur) else {
-                return i.fail(F, "not a state of this instance");
+                return i.refuse(F, "not a state of this instance");
             };
             i.states.retain(|s| !std::ptr::eq(*s, p));
             drop(Box::from_raw(p));
@@ -1210,17 +1201,17 @@ pub unsafe fn serialized_fmu_state_size<M: Exported>(
     unsafe {
         with_instance::<M>(instance, F, |i| {
             let Some(p) = i.registered(state) else {
-                return i.fail(F, "FMUState is NULL or not a state of this instance");
+                return i.refuse(F, "FMUState is NULL or not a state of this instance");
             };
             if size.is_null() {
-                return i.fail(F, "size is NULL");
+                return i.refuse(F, "size is NULL");
             }
             match snapshot::encode(i.info, &*p) {
                 Ok(b) => {
                     *size = b.len();
                     fmi3OK
                 }
-                Err(e) => i.fail(F, e),
+                Err(e) => i.refuse(F, e),
             }
         })
     }
@@ -1241,14 +1232,14 @@ pub unsafe fn serialize_fmu_state<M: Exported>(
     unsafe {
         with_instance::<M>(instance, F, |i| {
             let Some(p) = i.registered(state) else {
-                return i.fail(F, "FMUState is NULL or not a state of this instance");
+                return i.refuse(F, "FMUState is NULL or not a state of this instance");
             };
             let bytes = match snapshot::encode(i.info, &*p) {
                 Ok(b) => b,
-                Err(e) => return i.fail(F, e),
+                Err(e) => return i.refuse(F, e),
             };
             if size != bytes.len() {
-                return i.fail(
+                return i.refuse(
                     F,
                     format!(
                         "size {size} differs from the serialized size {}",
@@ -1261,7 +1252,7 @@ pub unsafe fn serialize_fmu_state<M: Exported>(
                     out.copy_from_slice(&bytes);
                     fmi3OK
                 }
-                Err(e) => i.fail(F, e),
+                Err(e) => i.refuse(F, e),
             }
         })
     }
@@ -1283,15 +1274,15 @@ pub unsafe fn deserialize_fmu_state<M: Exported>(
     unsafe {
         with_instance::<M>(instance, F, |i| {
             if state.is_null() {
-                return i.fail(F, "FMUState is NULL");
+                return i.refuse(F, "FMUState is NULL");
             }
             let bytes = match input(buffer, size, "serializedState") {
                 Ok(b) => b,
-                Err(e) => return i.fail(F, e),
+                Err(e) => return i.refuse(F, e),
             };
             let snap = match snapshot::decode::<M::State>(i.info, bytes) {
                 Ok(s) => s,
-                Err(e) => return i.fail(F, format!("state refused: {e}")),
+                Err(e) => return i.refuse(F, format!("state refused: {e}")),
             };
             let cur = *state;
             if !cur.is_null() {
@@ -1301,7 +1292,7 @@ pub unsafe fn deserialize_fmu_state<M: Exported>(
                         return fmi3OK;
                     }
                     None => {
-                        return i.fail(F, "*FMUState is not NULL and not a state of this instance");
+                        return i.refuse(F, "*FMUState is not NULL and not a state of this instance");
                     }
                 }
             }

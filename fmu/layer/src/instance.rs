@@ -10,6 +10,7 @@
 use std::ffi::CString;
 
 use crate::abi::*;
+use crate::error::{LayerError, Res};
 use crate::logger::Logger;
 use crate::table::{ModelInfo, VarType, Variable};
 use crate::values::{Slot, Values};
@@ -50,6 +51,72 @@ impl Mode {
         ]
         .get(x as usize)
         .copied()
+    }
+}
+
+/// The functions whose mode the layer checks on entry, grouped as the rows of
+/// the spec's tables of allowed function calls (2.3 "Common states" and 4.2.6
+/// "State machine for Co-Simulation"); [`Func::allowed_modes`] is that table.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Func {
+    /// `fmi3Get{Float32..Binary}`.
+    GetVariables,
+    /// `fmi3Set{Float32..Binary}`.
+    SetVariables,
+    /// `fmi3GetClock`.
+    GetClock,
+    /// `fmi3SetClock`.
+    SetClock,
+    /// `fmi3GetInterval{Decimal,Fraction}`, `fmi3GetShift{Decimal,Fraction}`.
+    GetIntervalOrShift,
+    /// `fmi3SetInterval{Decimal,Fraction}`, `fmi3SetShift{Decimal,Fraction}`.
+    SetIntervalOrShift,
+    /// `fmi3EnterInitializationMode`.
+    EnterInitializationMode,
+    /// `fmi3ExitInitializationMode`.
+    ExitInitializationMode,
+    /// `fmi3EnterEventMode`.
+    EnterEventMode,
+    /// `fmi3UpdateDiscreteStates`.
+    UpdateDiscreteStates,
+    /// `fmi3EnterStepMode`.
+    EnterStepMode,
+    /// `fmi3DoStep`.
+    DoStep,
+    /// `fmi3Terminate`.
+    Terminate,
+    /// `fmi3Reset`.
+    Reset,
+    /// `fmi3GetFMUState`, `fmi3SetFMUState`.
+    GetSetFmuState,
+}
+
+impl Func {
+    /// The modes in which the function may be called: the spec's state-machine
+    /// tables, written once. Every other mode refuses the call with `fmi3Error`
+    /// (`fmi3Fatal` in [`Mode::Fatal`]) and changes nothing.
+    pub const fn allowed_modes(self) -> &'static [Mode] {
+        use Mode::*;
+        match self {
+            Func::GetVariables => &[InitializationMode, EventMode, StepMode, Terminated, Error],
+            Func::SetVariables => &[Instantiated, InitializationMode, EventMode, StepMode],
+            Func::GetClock | Func::SetClock | Func::UpdateDiscreteStates | Func::EnterStepMode => {
+                &[EventMode]
+            }
+            Func::GetIntervalOrShift => &[InitializationMode, EventMode],
+            Func::SetIntervalOrShift | Func::ExitInitializationMode => &[InitializationMode],
+            Func::EnterInitializationMode => &[Instantiated],
+            Func::EnterEventMode | Func::DoStep => &[StepMode],
+            Func::Terminate => &[EventMode, StepMode, Terminated, Error],
+            Func::Reset | Func::GetSetFmuState => &[
+                Instantiated,
+                InitializationMode,
+                EventMode,
+                StepMode,
+                Terminated,
+                Error,
+            ],
+        }
     }
 }
 
@@ -96,8 +163,6 @@ impl<M: Exported> std::fmt::Debug for Instance<M> {
     }
 }
 
-type Res<T = ()> = Result<T, fmi3Status>;
-
 /// Relative tolerance for comparing communication points and clock ticks.
 pub(crate) fn time_tolerance(t: f64) -> f64 {
     1e-9 * t.abs().max(1.0)
@@ -137,25 +202,36 @@ impl<M: Exported> Instance<M> {
         self.mode
     }
 
-    /// Logs an error of `func` and returns `fmi3Error`.
-    pub(crate) fn fail(&self, func: &str, msg: impl std::fmt::Display) -> fmi3Status {
-        self.logger.error(&format!("{func}: {msg}"));
-        fmi3Error
+    /// The `fmi3Error` of `func` (logged where it is reported, see
+    /// [`LayerError::report`]).
+    pub(crate) fn fail(&self, func: &str, msg: impl std::fmt::Display) -> LayerError {
+        LayerError::error(func, msg)
     }
 
-    /// Checks that `func` is allowed in the current mode.
-    pub(crate) fn require(&self, func: &str, allowed: &[Mode]) -> Res {
+    /// Refuses a call at the C boundary: logs the error of `func` and returns
+    /// `fmi3Error`.
+    pub(crate) fn refuse(&self, func: &str, msg: impl std::fmt::Display) -> fmi3Status {
+        self.fail(func, msg).report(&self.logger)
+    }
+
+    /// The status of a result, its error logged.
+    pub(crate) fn status(&self, r: Res) -> fmi3Status {
+        match r {
+            Ok(()) => fmi3OK,
+            Err(e) => e.report(&self.logger),
+        }
+    }
+
+    /// Checks on entry that `func` (of the group `f`) is allowed in the current
+    /// mode ([`Func::allowed_modes`]).
+    pub(crate) fn require(&self, func: &str, f: Func) -> Res {
+        let allowed = f.allowed_modes();
         if allowed.contains(&self.mode) {
             Ok(())
         } else if self.mode == Mode::Fatal {
-            self.logger.log(
-                fmi3Fatal,
-                "logStatusFatal",
-                &format!(
-                    "{func}: the instance is in the fatal state; only fmi3FreeInstance is allowed"
-                ),
-            );
-            Err(fmi3Fatal)
+            Err(LayerError::fatal(format!(
+                "{func}: the instance is in the fatal state; only fmi3FreeInstance is allowed"
+            )))
         } else {
             Err(self.fail(
                 func,
@@ -318,23 +394,9 @@ impl<M: Exported> Instance<M> {
         Ok((idx, total))
     }
 
-    const GET_MODES: &'static [Mode] = &[
-        Mode::InitializationMode,
-        Mode::EventMode,
-        Mode::StepMode,
-        Mode::Terminated,
-        Mode::Error,
-    ];
-    const SET_MODES: &'static [Mode] = &[
-        Mode::Instantiated,
-        Mode::InitializationMode,
-        Mode::EventMode,
-        Mode::StepMode,
-    ];
-
     /// `fmi3Get{Float64,...}` (spec 2.2.6.2).
     pub fn get_numeric<T: Scalar>(&mut self, func: &str, vrs: &[u32], out: &mut [T]) -> Res {
-        self.require(func, Self::GET_MODES)?;
+        self.require(func, Func::GetVariables)?;
         let (idx, total) = self.resolve(func, vrs, |s| T::slice(s).is_some(), T::NAME, false)?;
         if total != out.len() {
             return Err(self.fail(
@@ -359,7 +421,7 @@ impl<M: Exported> Instance<M> {
     /// `fmi3Set{Float64,...}` (spec 2.2.6.2): all values are checked (finite,
     /// within min/max, enumeration items) before any is written.
     pub fn set_numeric<T: Scalar>(&mut self, func: &str, vrs: &[u32], vals: &[T]) -> Res {
-        self.require(func, Self::SET_MODES)?;
+        self.require(func, Func::SetVariables)?;
         let (idx, total) = self.resolve(func, vrs, |s| T::slice(s).is_some(), T::NAME, true)?;
         if total != vals.len() {
             return Err(self.fail(
@@ -396,7 +458,7 @@ impl<M: Exported> Instance<M> {
     /// `fmi3GetString`: the pointers stay valid until the value changes or the
     /// instance is freed.
     pub fn get_string(&mut self, func: &str, vrs: &[u32], out: &mut [fmi3String]) -> Res {
-        self.require(func, Self::GET_MODES)?;
+        self.require(func, Func::GetVariables)?;
         let (idx, total) =
             self.resolve(func, vrs, |s| matches!(s, Slot::String(_)), "String", false)?;
         if total != out.len() {
@@ -423,7 +485,7 @@ impl<M: Exported> Instance<M> {
 
     /// `fmi3SetString` with the strings already copied.
     pub fn set_string(&mut self, func: &str, vrs: &[u32], vals: Vec<CString>) -> Res {
-        self.require(func, Self::SET_MODES)?;
+        self.require(func, Func::SetVariables)?;
         let (idx, total) =
             self.resolve(func, vrs, |s| matches!(s, Slot::String(_)), "String", true)?;
         if total != vals.len() {
@@ -457,7 +519,7 @@ impl<M: Exported> Instance<M> {
         sizes: &mut [usize],
         out: &mut [fmi3Binary],
     ) -> Res {
-        self.require(func, Self::GET_MODES)?;
+        self.require(func, Func::GetVariables)?;
         let (idx, total) =
             self.resolve(func, vrs, |s| matches!(s, Slot::Binary(_)), "Binary", false)?;
         if total != out.len() {
@@ -485,7 +547,7 @@ impl<M: Exported> Instance<M> {
 
     /// `fmi3SetBinary` with the bytes already copied.
     pub fn set_binary(&mut self, func: &str, vrs: &[u32], vals: Vec<Vec<u8>>) -> Res {
-        self.require(func, Self::SET_MODES)?;
+        self.require(func, Func::SetVariables)?;
         let (idx, total) =
             self.resolve(func, vrs, |s| matches!(s, Slot::Binary(_)), "Binary", true)?;
         if total != vals.len() {
@@ -544,7 +606,7 @@ impl<M: Exported> Instance<M> {
     /// `fmi3GetClock` (spec 2.2.8.5): Event Mode; output clocks report whether the
     /// FMU ticked them, input clocks their current state.
     pub fn get_clock(&mut self, func: &str, vrs: &[u32], out: &mut [fmi3Clock]) -> Res {
-        self.require(func, &[Mode::EventMode])?;
+        self.require(func, Func::GetClock)?;
         for &vr in vrs {
             self.clock_index(func, vr)?;
         }
@@ -559,7 +621,7 @@ impl<M: Exported> Instance<M> {
     /// `fmi3SetClock` (spec 2.2.8.5): Event Mode, input clocks only; a periodic
     /// clock ticks at most once per Event Mode.
     pub fn set_clock(&mut self, func: &str, vrs: &[u32], vals: &[fmi3Clock]) -> Res {
-        self.require(func, &[Mode::EventMode])?;
+        self.require(func, Func::SetClock)?;
         for (k, &vr) in vrs.iter().enumerate() {
             let (i, spec) = self.clock_index(func, vr)?;
             let v = &self.info.variables[i];
@@ -627,8 +689,6 @@ impl<M: Exported> Instance<M> {
         Ok(x)
     }
 
-    const INTERVAL_GET_MODES: &'static [Mode] = &[Mode::InitializationMode, Mode::EventMode];
-
     /// `fmi3GetIntervalDecimal` (spec 2.2.9.4).
     pub fn get_interval_decimal(
         &mut self,
@@ -637,7 +697,7 @@ impl<M: Exported> Instance<M> {
         out: &mut [f64],
         qualifiers: &mut [fmi3IntervalQualifier],
     ) -> Res {
-        self.require(func, Self::INTERVAL_GET_MODES)?;
+        self.require(func, Func::GetIntervalOrShift)?;
         let mut vals = Vec::with_capacity(vrs.len());
         for &vr in vrs {
             let (i, spec) = self.clock_index(func, vr)?;
@@ -665,7 +725,7 @@ impl<M: Exported> Instance<M> {
         resolutions: &mut [u64],
         qualifiers: &mut [fmi3IntervalQualifier],
     ) -> Res {
-        self.require(func, Self::INTERVAL_GET_MODES)?;
+        self.require(func, Func::GetIntervalOrShift)?;
         let mut vals = Vec::with_capacity(vrs.len());
         for &vr in vrs {
             let (i, spec) = self.clock_index(func, vr)?;
@@ -709,7 +769,7 @@ impl<M: Exported> Instance<M> {
 
     /// `fmi3GetShiftDecimal` (spec 2.2.9.4).
     pub fn get_shift_decimal(&mut self, func: &str, vrs: &[u32], out: &mut [f64]) -> Res {
-        self.require(func, Self::INTERVAL_GET_MODES)?;
+        self.require(func, Func::GetIntervalOrShift)?;
         let mut vals = Vec::with_capacity(vrs.len());
         for &vr in vrs {
             let (i, spec) = self.clock_index(func, vr)?;
@@ -727,7 +787,7 @@ impl<M: Exported> Instance<M> {
         counters: &mut [u64],
         resolutions: &mut [u64],
     ) -> Res {
-        self.require(func, Self::INTERVAL_GET_MODES)?;
+        self.require(func, Func::GetIntervalOrShift)?;
         let mut vals = Vec::with_capacity(vrs.len());
         for &vr in vrs {
             let (i, spec) = self.clock_index(func, vr)?;
@@ -752,7 +812,7 @@ impl<M: Exported> Instance<M> {
     /// `fmi3SetIntervalDecimal` / `Fraction` (spec 2.2.9.4): Initialization Mode,
     /// `fixed` input clocks only (a `constant` interval cannot change).
     pub fn set_intervals(&mut self, func: &str, vrs: &[u32], intervals: &[f64]) -> Res {
-        self.require(func, &[Mode::InitializationMode])?;
+        self.require(func, Func::SetIntervalOrShift)?;
         for (k, &vr) in vrs.iter().enumerate() {
             let (i, spec) = self.clock_index(func, vr)?;
             let name = &self.info.variables[i].name;
@@ -779,7 +839,7 @@ impl<M: Exported> Instance<M> {
 
     /// `fmi3SetShiftDecimal` / `Fraction` (spec 2.2.9.4).
     pub fn set_shifts(&mut self, func: &str, vrs: &[u32], shifts: &[f64]) -> Res {
-        self.require(func, &[Mode::InitializationMode])?;
+        self.require(func, Func::SetIntervalOrShift)?;
         for (k, &vr) in vrs.iter().enumerate() {
             let (i, spec) = self.clock_index(func, vr)?;
             let name = &self.info.variables[i].name;
@@ -812,7 +872,7 @@ impl<M: Exported> Instance<M> {
         stop_time: Option<f64>,
     ) -> Res {
         const F: &str = "fmi3EnterInitializationMode";
-        self.require(F, &[Mode::Instantiated])?;
+        self.require(F, Func::EnterInitializationMode)?;
         if !start_time.is_finite() {
             return Err(self.fail(F, format!("startTime {start_time} is not finite")));
         }
@@ -840,7 +900,7 @@ impl<M: Exported> Instance<M> {
     /// `eventModeUsed`, else to Step Mode (spec 4.2).
     pub fn exit_initialization_mode(&mut self) -> Res {
         const F: &str = "fmi3ExitInitializationMode";
-        self.require(F, &[Mode::InitializationMode])?;
+        self.require(F, Func::ExitInitializationMode)?;
         // periodic clocks need a valid interval now
         for &i in &self.info.clock_indices {
             if let VarType::Clock(spec) = &self.info.variables[i].ty
@@ -876,7 +936,7 @@ impl<M: Exported> Instance<M> {
     /// `eventModeUsed`.
     pub fn enter_event_mode(&mut self) -> Res {
         const F: &str = "fmi3EnterEventMode";
-        self.require(F, &[Mode::StepMode])?;
+        self.require(F, Func::EnterEventMode)?;
         if !self.event_mode_used {
             return Err(self.fail(F, "the instance was created with eventModeUsed = false"));
         }
@@ -892,7 +952,7 @@ impl<M: Exported> Instance<M> {
     /// deactivates all clocks.
     pub fn update_discrete_states(&mut self) -> Res<crate::DiscreteStatesUpdate> {
         const F: &str = "fmi3UpdateDiscreteStates";
-        self.require(F, &[Mode::EventMode])?;
+        self.require(F, Func::UpdateDiscreteStates)?;
         self.evaluate_if_dirty(F)?;
         let r = self.call_model(F, |m, cx| m.update_discrete_states(cx))?;
         for &i in &self.info.clock_indices {
@@ -907,7 +967,7 @@ impl<M: Exported> Instance<M> {
     /// `fmi3EnterStepMode` (spec 4.2.5).
     pub fn enter_step_mode(&mut self) -> Res {
         const F: &str = "fmi3EnterStepMode";
-        self.require(F, &[Mode::EventMode])?;
+        self.require(F, Func::EnterStepMode)?;
         for &i in &self.info.clock_indices {
             if let Slot::Clock { active, .. } = &mut self.values.slots[i] {
                 *active = false;
@@ -954,7 +1014,7 @@ impl<M: Exported> Instance<M> {
     /// `fmi3DoStep` (spec 4.2.4).
     pub fn do_step(&mut self, current: f64, h: f64) -> Res<(crate::StepResult, fmi3Status)> {
         const F: &str = "fmi3DoStep";
-        self.require(F, &[Mode::StepMode])?;
+        self.require(F, Func::DoStep)?;
         if !(current.is_finite() && h.is_finite() && h > 0.0) {
             return Err(self.fail(
                 F,
@@ -995,15 +1055,7 @@ impl<M: Exported> Instance<M> {
     /// `fmi3Terminate` (spec 2.3.6).
     pub fn terminate(&mut self) -> Res {
         const F: &str = "fmi3Terminate";
-        self.require(
-            F,
-            &[
-                Mode::EventMode,
-                Mode::StepMode,
-                Mode::Terminated,
-                Mode::Error,
-            ],
-        )?;
+        self.require(F, Func::Terminate)?;
         self.mode = Mode::Terminated;
         self.logger.event("terminated");
         Ok(())
@@ -1012,17 +1064,7 @@ impl<M: Exported> Instance<M> {
     /// `fmi3Reset` (spec 2.3.7): back to Instantiated with start values.
     pub fn reset(&mut self) -> Res {
         const F: &str = "fmi3Reset";
-        self.require(
-            F,
-            &[
-                Mode::Instantiated,
-                Mode::InitializationMode,
-                Mode::EventMode,
-                Mode::StepMode,
-                Mode::Terminated,
-                Mode::Error,
-            ],
-        )?;
+        self.require(F, Func::Reset)?;
         let values = Values::new(self.info);
         let name = self.instance_name.to_string_lossy().into_owned();
         let cx = crate::InstantiateContext {
@@ -1046,12 +1088,9 @@ impl<M: Exported> Instance<M> {
             Err(e) => {
                 self.model = None;
                 self.mode = Mode::Fatal;
-                self.logger.log(
-                    fmi3Fatal,
-                    "logStatusFatal",
-                    &format!("fmi3Reset: re-creating the model failed: {e}"),
-                );
-                Err(fmi3Fatal)
+                Err(LayerError::fatal(format!(
+                    "fmi3Reset: re-creating the model failed: {e}"
+                )))
             }
         }
     }

@@ -38,6 +38,7 @@
 pub mod abi;
 pub mod codec;
 pub mod docs;
+pub mod error;
 pub mod ffi;
 pub mod fmi2;
 pub mod hash;
@@ -49,6 +50,7 @@ pub mod units;
 pub mod values;
 
 pub use model_description;
+pub use error::{LayerError, Res};
 pub use table::{ClockSpec, FmuDescription, ModelInfo, Start, TableError, Variable};
 pub use values::Values;
 

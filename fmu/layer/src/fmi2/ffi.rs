@@ -16,7 +16,8 @@ use super::Exported2;
 use super::abi::*;
 use super::table::{Info2, Kind, Scalar2};
 use crate::InstantiateContext;
-use crate::abi::{fmi3Error, fmi3Fatal, fmi3InstanceEnvironment, fmi3OK, fmi3Status, fmi3String};
+use crate::error::LayerError;
+use crate::abi::{fmi3Error, fmi3InstanceEnvironment, fmi3OK, fmi3Status, fmi3String};
 use crate::codec::{Reader, Writer};
 use crate::instance::{Instance, Mode, Scalar, time_tolerance};
 use crate::logger::Logger;
@@ -38,6 +39,55 @@ pub enum State {
     Terminated,
     Error,
     Fatal,
+}
+
+/// The functions whose state the FMI 2.0 front end checks on entry, grouped as
+/// the rows of the spec's table of allowed function calls (4.2.4);
+/// [`Func2::allowed_states`] is that table.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Func2 {
+    /// `fmi2Get{Real,Integer,Boolean,String}`.
+    GetVariables,
+    /// `fmi2Set{Real,Integer,Boolean,String}`.
+    SetVariables,
+    /// `fmi2SetupExperiment`.
+    SetupExperiment,
+    /// `fmi2EnterInitializationMode`.
+    EnterInitializationMode,
+    /// `fmi2ExitInitializationMode`.
+    ExitInitializationMode,
+    /// `fmi2DoStep`.
+    DoStep,
+    /// `fmi2Terminate`.
+    Terminate,
+    /// `fmi2Reset`.
+    Reset,
+    /// `fmi2GetFMUstate`, `fmi2SetFMUstate`.
+    GetSetFmuState,
+}
+
+impl Func2 {
+    /// The states in which the function may be called: the spec's table,
+    /// written once. Every other state refuses the call with `fmi2Error`
+    /// (`fmi2Fatal` in [`State::Fatal`]).
+    pub const fn allowed_states(self) -> &'static [State] {
+        use State::*;
+        match self {
+            Func2::GetVariables => &[InitializationMode, StepComplete, Terminated, Error],
+            Func2::SetVariables => &[Instantiated, InitializationMode, StepComplete],
+            Func2::SetupExperiment | Func2::EnterInitializationMode => &[Instantiated],
+            Func2::ExitInitializationMode => &[InitializationMode],
+            Func2::DoStep => &[StepComplete],
+            Func2::Terminate => &[StepComplete, Error],
+            Func2::Reset | Func2::GetSetFmuState => &[
+                Instantiated,
+                InitializationMode,
+                StepComplete,
+                Terminated,
+                Error,
+            ],
+        }
+    }
 }
 
 impl State {
@@ -151,7 +201,9 @@ pub struct Saved<S> {
     inner: Snapshot<S>,
 }
 
-type Res<T = ()> = Result<T, fmi2Status>;
+/// The layer's one result type (the FMI 3 and FMI 2 statuses agree
+/// numerically; an error becomes an `fmi2Status` in [`status`]).
+type Res<T = ()> = crate::error::Res<T>;
 
 fn panic_message(p: &(dyn Any + Send)) -> String {
     if let Some(s) = p.downcast_ref::<&str>() {
@@ -168,25 +220,28 @@ impl<M: Exported2> Instance2<M> {
         &self.inner.logger
     }
 
-    /// Logs an error of `func` and returns `fmi2Error`.
-    fn fail(&self, func: &str, msg: impl std::fmt::Display) -> fmi2Status {
-        self.logger().error(&format!("{func}: {msg}"));
-        fmi2Error
+    /// The `fmi2Error` of `func` (logged where it is reported, [`status`]).
+    fn fail(&self, func: &str, msg: impl std::fmt::Display) -> LayerError {
+        LayerError::error(func, msg)
     }
 
-    fn require(&self, func: &str, allowed: &[State]) -> Res {
+    /// Refuses a call at the C boundary: logs the error of `func` and returns
+    /// `fmi2Error`.
+    fn refuse(&self, func: &str, msg: impl std::fmt::Display) -> fmi2Status {
+        report(self.fail(func, msg), self.logger())
+    }
+
+    /// Checks on entry that `func` (of the group `f`) is allowed in the current
+    /// state ([`Func2::allowed_states`]).
+    fn require(&self, func: &str, f: Func2) -> Res {
+        let allowed = f.allowed_states();
         if allowed.contains(&self.state) {
             return Ok(());
         }
         if self.state == State::Fatal {
-            self.logger().log(
-                fmi3Fatal,
-                "logStatusFatal",
-                &format!(
-                    "{func}: the instance is in the fatal state; only fmi2FreeInstance is allowed"
-                ),
-            );
-            return Err(fmi2Fatal);
+            return Err(LayerError::fatal(format!(
+                "{func}: the instance is in the fatal state; only fmi2FreeInstance is allowed"
+            )));
         }
         Err(self.fail(
             func,
@@ -197,17 +252,14 @@ impl<M: Exported2> Instance2<M> {
         ))
     }
 
-    /// Maps an error of the inner FMI 3 instance (already logged) onto the FMI 2
-    /// state.
-    fn inner_failed(&mut self, s: fmi3Status) -> fmi2Status {
+    /// Carries an error of the inner FMI 3 instance over to the FMI 2 state.
+    fn inner_failed(&mut self, e: LayerError) -> LayerError {
         match self.inner.mode {
             Mode::Fatal => self.state = State::Fatal,
             Mode::Error => self.state = State::Error,
             _ => {}
         }
-        #[allow(clippy::cast_possible_wrap)]
-        let s2 = s as fmi2Status;
-        s2.max(fmi2Error)
+        e
     }
 
     fn lookup(&self, func: &str, vr: u32, kind: Kind) -> Res<&'static Scalar2> {
@@ -229,18 +281,6 @@ impl<M: Exported2> Instance2<M> {
         }
         Ok(s)
     }
-
-    const GET_STATES: &'static [State] = &[
-        State::InitializationMode,
-        State::StepComplete,
-        State::Terminated,
-        State::Error,
-    ];
-    const SET_STATES: &'static [State] = &[
-        State::Instantiated,
-        State::InitializationMode,
-        State::StepComplete,
-    ];
 
     /// The FMI 2.0 rules for setting a variable (spec 2.2.7, table of allowed
     /// calls in 4.2.4).
@@ -287,7 +327,7 @@ impl<M: Exported2> Instance2<M> {
 
     fn get_real(&mut self, vrs: &[u32], out: &mut [f64]) -> Res {
         const F: &str = "fmi2GetReal";
-        self.require(F, Self::GET_STATES)?;
+        self.require(F, Func2::GetVariables)?;
         let mut sc = Vec::with_capacity(vrs.len());
         for &vr in vrs {
             sc.push(self.lookup(F, vr, Kind::Real)?);
@@ -304,7 +344,7 @@ impl<M: Exported2> Instance2<M> {
 
     fn get_integer(&mut self, vrs: &[u32], out: &mut [i32]) -> Res {
         const F: &str = "fmi2GetInteger";
-        self.require(F, Self::GET_STATES)?;
+        self.require(F, Func2::GetVariables)?;
         let mut sc = Vec::with_capacity(vrs.len());
         for &vr in vrs {
             sc.push(self.lookup(F, vr, Kind::Integer)?);
@@ -326,7 +366,7 @@ impl<M: Exported2> Instance2<M> {
 
     fn get_boolean(&mut self, vrs: &[u32], out: &mut [fmi2Boolean]) -> Res {
         const F: &str = "fmi2GetBoolean";
-        self.require(F, Self::GET_STATES)?;
+        self.require(F, Func2::GetVariables)?;
         let mut sc = Vec::with_capacity(vrs.len());
         for &vr in vrs {
             sc.push(self.lookup(F, vr, Kind::Boolean)?);
@@ -343,7 +383,7 @@ impl<M: Exported2> Instance2<M> {
 
     fn get_string(&mut self, vrs: &[u32], out: &mut [fmi2String]) -> Res {
         const F: &str = "fmi2GetString";
-        self.require(F, Self::GET_STATES)?;
+        self.require(F, Func2::GetVariables)?;
         let mut sc = Vec::with_capacity(vrs.len());
         for &vr in vrs {
             sc.push(self.lookup(F, vr, Kind::String)?);
@@ -360,7 +400,7 @@ impl<M: Exported2> Instance2<M> {
 
     /// Resolves and checks the scalars of a set call.
     fn resolve_set(&self, func: &str, vrs: &[u32], kind: Kind) -> Res<Vec<&'static Scalar2>> {
-        self.require(func, Self::SET_STATES)?;
+        self.require(func, Func2::SetVariables)?;
         let mut sc = Vec::with_capacity(vrs.len());
         for &vr in vrs {
             let s = self.lookup(func, vr, kind)?;
@@ -450,7 +490,7 @@ impl<M: Exported2> Instance2<M> {
 
     fn setup_experiment(&mut self, tol: Option<f64>, t0: f64, t1: Option<f64>) -> Res {
         const F: &str = "fmi2SetupExperiment";
-        self.require(F, &[State::Instantiated])?;
+        self.require(F, Func2::SetupExperiment)?;
         if !t0.is_finite() {
             return Err(self.fail(F, format!("startTime {t0} is not finite")));
         }
@@ -473,7 +513,7 @@ impl<M: Exported2> Instance2<M> {
 
     fn enter_initialization_mode(&mut self) -> Res {
         const F: &str = "fmi2EnterInitializationMode";
-        self.require(F, &[State::Instantiated])?;
+        self.require(F, Func2::EnterInitializationMode)?;
         if !self.experiment_set {
             self.logger()
                 .event("fmi2EnterInitializationMode without fmi2SetupExperiment: start time 0");
@@ -487,7 +527,7 @@ impl<M: Exported2> Instance2<M> {
 
     fn exit_initialization_mode(&mut self) -> Res {
         const F: &str = "fmi2ExitInitializationMode";
-        self.require(F, &[State::InitializationMode])?;
+        self.require(F, Func2::ExitInitializationMode)?;
         self.inner
             .exit_initialization_mode()
             .map_err(|s| self.inner_failed(s))?;
@@ -565,7 +605,7 @@ impl<M: Exported2> Instance2<M> {
 
     fn do_step(&mut self, t: f64, h: f64) -> Res<fmi2Status> {
         const F: &str = "fmi2DoStep";
-        self.require(F, &[State::StepComplete])?;
+        self.require(F, Func2::DoStep)?;
         if !(t.is_finite() && h.is_finite() && h > 0.0) {
             return Err(self.fail(
                 F,
@@ -621,7 +661,7 @@ impl<M: Exported2> Instance2<M> {
 
     fn terminate(&mut self) -> Res {
         const F: &str = "fmi2Terminate";
-        self.require(F, &[State::StepComplete, State::Error])?;
+        self.require(F, Func2::Terminate)?;
         self.inner.terminate().map_err(|s| self.inner_failed(s))?;
         self.state = State::Terminated;
         Ok(())
@@ -629,16 +669,7 @@ impl<M: Exported2> Instance2<M> {
 
     fn reset(&mut self) -> Res {
         const F: &str = "fmi2Reset";
-        self.require(
-            F,
-            &[
-                State::Instantiated,
-                State::InitializationMode,
-                State::StepComplete,
-                State::Terminated,
-                State::Error,
-            ],
-        )?;
+        self.require(F, Func2::Reset)?;
         self.inner.reset().map_err(|s| self.inner_failed(s))?;
         self.state = State::Instantiated;
         self.tolerance = None;
@@ -669,7 +700,8 @@ impl<M: Exported2> Instance2<M> {
                 "the state was saved before initialization ended; this instance has another sampling plan",
             ));
         }
-        if self.inner.restore(func, &s.inner) != fmi3OK {
+        if let Err(e) = self.inner.restore(func, &s.inner) {
+            e.report(self.logger());
             self.state = State::Error;
             return Err(self.fail(func, "the wrapped instance rejected the state"));
         }
@@ -748,7 +780,7 @@ fn tick_inner<M: Exported2>(
     inner: &mut Instance<M>,
     vrs: &[u32],
     on: &[bool],
-) -> Result<(), fmi3Status> {
+) -> Res {
     inner.enter_event_mode()?;
     inner.set_clock("fmi2DoStep", vrs, on)?;
     inner.update_discrete_states()?;
@@ -812,10 +844,18 @@ unsafe fn with_instance<M: Exported2>(
     }
 }
 
-fn status(r: Res) -> fmi2Status {
+/// A layer error as the FMI 2 status, logged ([`LayerError::report`]).
+fn report(e: LayerError, logger: &Logger) -> fmi2Status {
+    #[allow(clippy::cast_possible_wrap)]
+    let s = e.report(logger) as fmi2Status;
+    s
+}
+
+/// The status of a result of `i`, its error logged.
+fn status<M: Exported2>(r: Res, i: &Instance2<M>) -> fmi2Status {
     match r {
         Ok(()) => fmi2OK,
-        Err(s) => s,
+        Err(e) => report(e, i.logger()),
     }
 }
 
@@ -1111,18 +1151,18 @@ pub unsafe fn set_debug_logging<M: Exported2>(
             }
             let names = match input(categories, n, "categories") {
                 Ok(c) => c,
-                Err(e) => return i.fail(F, e),
+                Err(e) => return i.refuse(F, e),
             };
             let mut owned = Vec::with_capacity(n);
             for &c in names {
                 match c_str(c) {
                     Ok(s) => owned.push(s.to_string()),
-                    Err(e) => return i.fail(F, format!("category: {e}")),
+                    Err(e) => return i.refuse(F, format!("category: {e}")),
                 }
             }
             match i.inner.logger.set_debug_logging(on != fmi2False, &owned) {
                 Ok(()) => fmi2OK,
-                Err(e) => i.fail(F, e),
+                Err(e) => i.refuse(F, e),
             }
         })
     }
@@ -1147,7 +1187,7 @@ pub unsafe fn setup_experiment<M: Exported2>(
                 (tolerance_defined != fmi2False).then_some(tolerance),
                 start_time,
                 (stop_time_defined != fmi2False).then_some(stop_time),
-            ))
+            ), i)
         })
     }
 }
@@ -1160,7 +1200,7 @@ macro_rules! simple {
         /// See the module.
         pub unsafe fn $fn<M: Exported2>(c: fmi2Component) -> fmi2Status {
             // SAFETY: forwarded.
-            unsafe { with_instance::<M>(c, $name, |i| status(i.$method())) }
+            unsafe { with_instance::<M>(c, $name, |i| status(i.$method(), i)) }
         }
     };
 }
@@ -1207,13 +1247,13 @@ macro_rules! getter {
                 with_instance::<M>(c, $name, |i| {
                     let vrs = match input(vr, nvr, "vr") {
                         Ok(v) => v,
-                        Err(e) => return i.fail($name, e),
+                        Err(e) => return i.refuse($name, e),
                     };
                     let out = match output(value, nvr, "value") {
                         Ok(v) => v,
-                        Err(e) => return i.fail($name, e),
+                        Err(e) => return i.refuse($name, e),
                     };
-                    status(i.$method(vrs, out))
+                    status(i.$method(vrs, out), i)
                 })
             }
         }
@@ -1267,13 +1307,13 @@ macro_rules! setter {
                 with_instance::<M>(c, $name, |i| {
                     let vrs = match input(vr, nvr, "vr") {
                         Ok(v) => v,
-                        Err(e) => return i.fail($name, e),
+                        Err(e) => return i.refuse($name, e),
                     };
                     let vals = match input(value, nvr, "value") {
                         Ok(v) => v,
-                        Err(e) => return i.fail($name, e),
+                        Err(e) => return i.refuse($name, e),
                     };
-                    status(i.$method(vrs, vals))
+                    status(i.$method(vrs, vals), i)
                 })
             }
         }
@@ -1320,31 +1360,23 @@ pub unsafe fn set_string<M: Exported2>(
         with_instance::<M>(c, F, |i| {
             let vrs = match input(vr, nvr, "vr") {
                 Ok(v) => v,
-                Err(e) => return i.fail(F, e),
+                Err(e) => return i.refuse(F, e),
             };
             let ptrs = match input(value, nvr, "value") {
                 Ok(v) => v,
-                Err(e) => return i.fail(F, e),
+                Err(e) => return i.refuse(F, e),
             };
             let mut owned = Vec::with_capacity(nvr);
             for (k, &p) in ptrs.iter().enumerate() {
                 match c_str(p) {
                     Ok(s) => owned.push(CString::new(s).unwrap_or_default()),
-                    Err(e) => return i.fail(F, format!("value[{k}]: {e}")),
+                    Err(e) => return i.refuse(F, format!("value[{k}]: {e}")),
                 }
             }
-            status(i.set_string(vrs, owned))
+            status(i.set_string(vrs, owned), i)
         })
     }
 }
-
-const STATE_STATES: &[State] = &[
-    State::Instantiated,
-    State::InitializationMode,
-    State::StepComplete,
-    State::Terminated,
-    State::Error,
-];
 
 /// `fmi2GetFMUstate`: a new state, or overwrites `*FMUstate` if it is one of this
 /// instance's.
@@ -1356,14 +1388,14 @@ pub unsafe fn get_fmu_state<M: Exported2>(c: fmi2Component, s: *mut fmi2FMUstate
     // SAFETY: forwarded.
     unsafe {
         with_instance::<M>(c, F, |i| {
-            if let Err(e) = i.require(F, STATE_STATES) {
-                return e;
+            if let Err(e) = i.require(F, Func2::GetSetFmuState) {
+                return report(e, i.logger());
             }
             if s.is_null() {
-                return i.fail(F, "FMUstate is NULL");
+                return i.refuse(F, "FMUstate is NULL");
             }
             let Some(snap) = i.snapshot() else {
-                return i.fail(F, "no model (fatal state)");
+                return i.refuse(F, "no model (fatal state)");
             };
             let cur = *s;
             if !cur.is_null() {
@@ -1372,7 +1404,7 @@ pub unsafe fn get_fmu_state<M: Exported2>(c: fmi2Component, s: *mut fmi2FMUstate
                         *p = snap;
                         fmi2OK
                     }
-                    None => i.fail(F, "*FMUstate is not NULL and not a state of this instance"),
+                    None => i.refuse(F, "*FMUstate is not NULL and not a state of this instance"),
                 };
             }
             let p = Box::into_raw(Box::new(snap));
@@ -1392,14 +1424,14 @@ pub unsafe fn set_fmu_state<M: Exported2>(c: fmi2Component, s: fmi2FMUstate) -> 
     // SAFETY: forwarded.
     unsafe {
         with_instance::<M>(c, F, |i| {
-            if let Err(e) = i.require(F, STATE_STATES) {
-                return e;
+            if let Err(e) = i.require(F, Func2::GetSetFmuState) {
+                return report(e, i.logger());
             }
             let Some(p) = i.registered(s) else {
-                return i.fail(F, "FMUstate is NULL or not a state of this instance");
+                return i.refuse(F, "FMUstate is NULL or not a state of this instance");
             };
             let saved = (*p).clone();
-            status(i.restore(F, &saved))
+            status(i.restore(F, &saved), i)
         })
     }
 }
@@ -1414,14 +1446,14 @@ pub unsafe fn free_fmu_state<M: Exported2>(c: fmi2Component, s: *mut fmi2FMUstat
     unsafe {
         with_instance::<M>(c, F, |i| {
             if s.is_null() {
-                return i.fail(F, "FMUstate is NULL");
+                return i.refuse(F, "FMUstate is NULL");
             }
             let cur = *s;
             if cur.is_null() {
                 return fmi2OK;
             }
             let Some(p) = i.registered(cur) else {
-                return i.fail(F, "*FMUstate is not a state of this instance");
+                return i.refuse(F, "*FMUstate is not a state of this instance");
             };
             i.states.retain(|x| !std::ptr::eq(*x, p));
             drop(Box::from_raw(p));
@@ -1445,17 +1477,17 @@ pub unsafe fn serialized_fmu_state_size<M: Exported2>(
     unsafe {
         with_instance::<M>(c, F, |i| {
             let Some(p) = i.registered(s) else {
-                return i.fail(F, "FMUstate is not a state of this instance");
+                return i.refuse(F, "FMUstate is not a state of this instance");
             };
             if size.is_null() {
-                return i.fail(F, "size is NULL");
+                return i.refuse(F, "size is NULL");
             }
             match i.serialize(&*p) {
                 Ok(d) => {
                     *size = d.len();
                     fmi2OK
                 }
-                Err(e) => i.fail(F, e),
+                Err(e) => i.refuse(F, e),
             }
         })
     }
@@ -1476,14 +1508,14 @@ pub unsafe fn serialize_fmu_state<M: Exported2>(
     unsafe {
         with_instance::<M>(c, F, |i| {
             let Some(p) = i.registered(s) else {
-                return i.fail(F, "FMUstate is not a state of this instance");
+                return i.refuse(F, "FMUstate is not a state of this instance");
             };
             let data = match i.serialize(&*p) {
                 Ok(d) => d,
-                Err(e) => return i.fail(F, e),
+                Err(e) => return i.refuse(F, e),
             };
             if data.len() != size {
-                return i.fail(
+                return i.refuse(
                     F,
                     format!(
                         "size {size} differs from fmi2SerializedFMUstateSize {}",
@@ -1493,7 +1525,7 @@ pub unsafe fn serialize_fmu_state<M: Exported2>(
             }
             let out = match output(bytes.cast::<u8>(), size, "serializedState") {
                 Ok(o) => o,
-                Err(e) => return i.fail(F, e),
+                Err(e) => return i.refuse(F, e),
             };
             out.copy_from_slice(&data);
             fmi2OK
@@ -1516,15 +1548,15 @@ pub unsafe fn deserialize_fmu_state<M: Exported2>(
     unsafe {
         with_instance::<M>(c, F, |i| {
             if s.is_null() {
-                return i.fail(F, "FMUstate is NULL");
+                return i.refuse(F, "FMUstate is NULL");
             }
             let data = match input(bytes.cast::<u8>(), size, "serializedState") {
                 Ok(d) => d,
-                Err(e) => return i.fail(F, e),
+                Err(e) => return i.refuse(F, e),
             };
             let saved = match i.deserialize(data) {
                 Ok(x) => x,
-                Err(e) => return i.fail(F, format!("invalid serialized state: {e}")),
+                Err(e) => return i.refuse(F, format!("invalid serialized state: {e}")),
             };
             let p = Box::into_raw(Box::new(saved));
             i.states.push(p);
@@ -1549,7 +1581,7 @@ pub unsafe fn do_step<M: Exported2>(
     unsafe {
         with_instance::<M>(c, "fmi2DoStep", |i| match i.do_step(t, h) {
             Ok(s) => s,
-            Err(s) => s,
+            Err(e) => report(e, i.logger()),
         })
     }
 }
@@ -1563,7 +1595,7 @@ pub unsafe fn cancel_step<M: Exported2>(c: fmi2Component) -> fmi2Status {
     // SAFETY: forwarded.
     unsafe {
         with_instance::<M>(c, F, |i| {
-            i.fail(F, "fmi2DoStep never returns fmi2Pending: no step to cancel")
+            i.refuse(F, "fmi2DoStep never returns fmi2Pending: no step to cancel")
         })
     }
 }
@@ -1583,7 +1615,7 @@ pub unsafe fn get_status<M: Exported2>(
     unsafe {
         with_instance::<M>(c, F, |i| {
             if value.is_null() {
-                return i.fail(F, "value is NULL");
+                return i.refuse(F, "value is NULL");
             }
             if kind == fmi2DoStepStatus {
                 *value = fmi2OK;
@@ -1613,7 +1645,7 @@ pub unsafe fn get_real_status<M: Exported2>(
     unsafe {
         with_instance::<M>(c, F, |i| {
             if value.is_null() {
-                return i.fail(F, "value is NULL");
+                return i.refuse(F, "value is NULL");
             }
             if kind == fmi2LastSuccessfulTime {
                 *value = i.inner.time;
@@ -1643,7 +1675,7 @@ pub unsafe fn get_boolean_status<M: Exported2>(
     unsafe {
         with_instance::<M>(c, F, |i| {
             if value.is_null() {
-                return i.fail(F, "value is NULL");
+                return i.refuse(F, "value is NULL");
             }
             if kind == fmi2Terminated {
                 *value = if i.terminated_by_model {
@@ -1674,7 +1706,7 @@ pub unsafe fn unsupported<M: Exported2>(
     why: &str,
 ) -> fmi2Status {
     // SAFETY: forwarded.
-    unsafe { with_instance::<M>(c, func, |i| i.fail(func, why)) }
+    unsafe { with_instance::<M>(c, func, |i| i.refuse(func, why)) }
 }
 
 /// The FMU state kinds as C values, for tests: `fmi3OK` and `fmi2OK` agree.
