@@ -114,7 +114,11 @@ pub const FMUS: &[Fmu] = &[
         blind_grasp_controller_model,
         documentation
     ),
-    fmu!("hand-object-plant-fmu", hand_object_plant_model, documentation),
+    fmu!(
+        "hand-object-plant-fmu",
+        hand_object_plant_model,
+        documentation
+    ),
     fmu!(
         fmi2 "blind-grasp-controller-fmi2",
         blind_grasp_controller_model,
@@ -175,7 +179,7 @@ mod tests {
         let docs = DOCS.documentation.expect("documentation fn");
         assert_eq!(docs(), Ok("<html>docs</html>".into()));
         const FMI2: Fmu = fmu!(fmi2 "with-docs-fmi2", self::with_docs, documentation);
-        assert!(FMI2.fmi2 && !DOCS.fmi2);
+        const { assert!(FMI2.fmi2 && !DOCS.fmi2) };
         assert_eq!(
             (FMI2.model_description)(),
             Ok("<fmiModelDescription fmiVersion=\"2.0\"/>".into())

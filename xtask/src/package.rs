@@ -220,11 +220,7 @@ fn metadata(root: &Path) -> Result<Metadata> {
 /// build-machine paths remapped (see [`encoded_rustflags`]); returns the
 /// `.so` built for each manifest path (from cargo's artifact messages, so
 /// the lib name, profile directory and target directory are cargo's own).
-fn build(
-    root: &Path,
-    paths: &BuildPaths,
-    packages: &[&str],
-) -> Result<BTreeMap<PathBuf, PathBuf>> {
+fn build(root: &Path, paths: &BuildPaths, packages: &[&str]) -> Result<BTreeMap<PathBuf, PathBuf>> {
     let mut cmd = Command::new(cargo());
     cmd.current_dir(root)
         .env("CARGO_ENCODED_RUSTFLAGS", encoded_rustflags(paths))

@@ -404,11 +404,14 @@ pub unsafe fn enter_initialization_mode<M: Exported>(
     // SAFETY: forwarded.
     unsafe {
         with_instance::<M>(instance, "fmi3EnterInitializationMode", |i| {
-            status(i.enter_initialization_mode(
-                tolerance_defined.then_some(tolerance),
-                start_time,
-                stop_time_defined.then_some(stop_time),
-            ), i)
+            status(
+                i.enter_initialization_mode(
+                    tolerance_defined.then_some(tolerance),
+                    start_time,
+                    stop_time_defined.then_some(stop_time),
+                ),
+                i,
+            )
         })
     }
 }
@@ -1119,7 +1122,8 @@ pub unsafe fn get_fmu_state<M: Exported>(
                         return fmi3OK;
                     }
                     None => {
-                        return i.refuse(F, "*FMUState is not NULL and not a state of this instance");
+                        return i
+                            .refuse(F, "*FMUState is not NULL and not a state of this instance");
                     }
                 }
             }
@@ -1292,7 +1296,8 @@ pub unsafe fn deserialize_fmu_state<M: Exported>(
                         return fmi3OK;
                     }
                     None => {
-                        return i.refuse(F, "*FMUState is not NULL and not a state of this instance");
+                        return i
+                            .refuse(F, "*FMUState is not NULL and not a state of this instance");
                     }
                 }
             }

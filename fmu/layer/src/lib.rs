@@ -49,8 +49,8 @@ pub mod table;
 pub mod units;
 pub mod values;
 
-pub use model_description;
 pub use error::{LayerError, Res};
+pub use model_description;
 pub use table::{ClockSpec, FmuDescription, ModelInfo, Start, TableError, Variable};
 pub use values::Values;
 

@@ -16,9 +16,9 @@ use super::Exported2;
 use super::abi::*;
 use super::table::{Info2, Kind, Scalar2};
 use crate::InstantiateContext;
-use crate::error::LayerError;
 use crate::abi::{fmi3Error, fmi3InstanceEnvironment, fmi3OK, fmi3Status, fmi3String};
 use crate::codec::{Reader, Writer};
+use crate::error::LayerError;
 use crate::instance::{Instance, Mode, Scalar, time_tolerance};
 use crate::logger::Logger;
 use crate::snapshot::Snapshot;
@@ -776,11 +776,7 @@ impl<M: Exported2> Instance2<M> {
 
 /// One Event Mode of the wrapped FMI 3 instance: activate `vrs`, commit, back
 /// to Step Mode.
-fn tick_inner<M: Exported2>(
-    inner: &mut Instance<M>,
-    vrs: &[u32],
-    on: &[bool],
-) -> Res {
+fn tick_inner<M: Exported2>(inner: &mut Instance<M>, vrs: &[u32], on: &[bool]) -> Res {
     inner.enter_event_mode()?;
     inner.set_clock("fmi2DoStep", vrs, on)?;
     inner.update_discrete_states()?;
@@ -1183,11 +1179,14 @@ pub unsafe fn setup_experiment<M: Exported2>(
     // SAFETY: forwarded.
     unsafe {
         with_instance::<M>(c, "fmi2SetupExperiment", |i| {
-            status(i.setup_experiment(
-                (tolerance_defined != fmi2False).then_some(tolerance),
-                start_time,
-                (stop_time_defined != fmi2False).then_some(stop_time),
-            ), i)
+            status(
+                i.setup_experiment(
+                    (tolerance_defined != fmi2False).then_some(tolerance),
+                    start_time,
+                    (stop_time_defined != fmi2False).then_some(stop_time),
+                ),
+                i,
+            )
         })
     }
 }
