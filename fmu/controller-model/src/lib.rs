@@ -335,20 +335,10 @@ impl RawParams {
         p.joint_limit_tol = if jt < 0.0 { f64::INFINITY } else { jt };
         p.reference = (!self.hold_initial_pose).then_some(self.reference);
         p.validate().map_err(param_error)?;
-        let ls = self.length_scale;
-        if !(ls.is_finite() && ls > 0.0) {
-            return Err(ModelError::new(format!(
-                "invalid parameter `length_scale` = {ls}: must be finite and > 0"
-            )));
-        }
-        let ms = self.mass_scale;
-        if !(ms.is_finite() && ms > 0.0) {
-            return Err(ModelError::new(format!(
-                "invalid parameter `mass_scale` = {ms}: must be finite and > 0"
-            )));
-        }
-        let mut cfg = HandConfig::paper_default(ls);
-        cfg.mass_scale = ms;
+        // `HandConfig::validate` (inside `HandModel::allegro`) checks both scales
+        // (finite, > 0); its message names the parameter.
+        let mut cfg = HandConfig::paper_default(self.length_scale);
+        cfg.mass_scale = self.mass_scale;
         let hand = HandModel::allegro(&cfg).map_err(|e| {
             ModelError::new(format!(
                 "invalid parameter `length_scale`/`mass_scale`: {e}"
