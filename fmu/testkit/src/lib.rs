@@ -150,7 +150,7 @@ fn packaged_matches(fmu: &Path, xml: &str) -> bool {
     std::io::Read::read_to_string(&mut md, &mut s).is_ok() && s == xml
 }
 
-/// Expands to a thin driver over an FMU crate's exported `fmi3*` functions (the
+/// Expands to a thin driver over the `fmi3*` functions of an FMU's cdylib crate (its
 /// rlib, the same code as the cdylib): `Raw` (one instance, freed on drop) and its
 /// helpers. Invoke inside a test module: `pub mod raw { fmu_testkit::raw_driver!(MyFmu); }`.
 #[macro_export]
