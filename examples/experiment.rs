@@ -163,6 +163,7 @@ pub fn run(
     let model = &sc.model;
     let mut st = sc.initial.clone();
     let mut sensors = model.sensors_buffer();
+    let mut ws = model.workspace();
     // r = x(0) + Δr from the first tick on (as the experiments job sets the FMU's
     // `reference`): x(0) from a probe controller's first tick on the same sample; the
     // PID takes e_{-1} = e_0, so the step gives no derivative kick.
@@ -240,7 +241,7 @@ pub fn run(
         if k == n_steps {
             break;
         }
-        model.step(&mut st, &input, ts)?;
+        model.step(&mut st, &mut ws, &input, ts)?;
         for (i, c) in st.reports.iter().enumerate() {
             if !c.active && r.first_contact_lost_s.is_none() {
                 r.first_contact_lost_s = Some(t + ts);

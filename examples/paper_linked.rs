@@ -85,6 +85,7 @@ fn run(law: LawKind, friction_enforced: bool) -> Result<(f64, String), Box<dyn s
     let model = &sc.model;
     let mut st = sc.initial.clone();
     let mut sensors = model.sensors_buffer();
+    let mut ws = model.workspace();
     let mut input = PlantInput::zeros(model.n_joints());
     let p0 = st.object.p_P_m;
     let n_steps = (sc.file.duration_s / ts).round() as u64;
@@ -121,7 +122,7 @@ fn run(law: LawKind, friction_enforced: bool) -> Result<(f64, String), Box<dyn s
         }
         input.u_Nm.copy_from_slice(out.u.as_slice());
         e_final.copy_from_slice(out.e.as_slice());
-        model.step(&mut st, &input, ts)?;
+        model.step(&mut st, &mut ws, &input, ts)?;
         for (i, r) in st.reports.iter().enumerate() {
             beta_max[i] = beta_max[i].max(r.beta);
             if r.beta > mu {

@@ -28,6 +28,7 @@ fn main() {
     let dt = sc.file.sample_period_s;
     let mut h = sc.holding_controller().unwrap();
     let mut s = sc.initial.clone();
+    let mut ws = sc.model.workspace();
     let mut u = PlantInput::zeros(sc.model.n_joints());
     let mut hash: u64 = 0xcbf2_9ce4_8422_2325;
     let mut mix = |x: f64| {
@@ -37,8 +38,8 @@ fn main() {
     let mut log = String::new();
     let t0 = std::time::Instant::now();
     for _ in 0..sc.n_periods() {
-        h.torques(&sc.model, &mut s, &mut u.u_Nm).unwrap();
-        sc.model.step(&mut s, &u, dt).unwrap();
+        h.torques(&sc.model, &s, &mut ws, &mut u.u_Nm).unwrap();
+        sc.model.step(&mut s, &mut ws, &u, dt).unwrap();
         s.q.iter().chain(&s.qd).for_each(|&x| mix(x));
         s.object.p_P_m.iter().for_each(|&x| mix(x));
         s.object.q_PO.coords.iter().for_each(|&x| mix(x));

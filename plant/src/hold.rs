@@ -10,7 +10,7 @@
 
 use nalgebra::Vector3;
 
-use crate::{PlantError, PlantModel, PlantState};
+use crate::{PlantError, PlantModel, PlantState, PlantWorkspace};
 
 #[derive(Debug, Clone)]
 pub struct HoldingController {
@@ -41,7 +41,7 @@ impl HoldingController {
     /// equilibrium at t = 0.
     pub fn hold_state(
         model: &PlantModel,
-        state: &mut PlantState,
+        state: &PlantState,
         kp: f64,
         kd: f64,
         squeeze_scale: f64,
@@ -58,21 +58,21 @@ impl HoldingController {
             }
         }
         let mut tau = vec![0.0; m];
-        model.jacobian_transpose_times(state, &p, &f, &mut tau)?;
+        model.jacobian_transpose_times(state, &mut model.workspace(), &p, &f, &mut tau)?;
         Ok(Self::new(state.q.clone(), vec![kp; m], vec![kd; m], tau))
     }
 
-    /// The torque command for the current state, into `u` (length m). Allocation-free.
+    /// The torque command for the current state, into `u` (length m), on the buffers
+    /// of `ws` (the plant's workspace: its kinematics at the state's q are then the
+    /// first stage's of the next step). Allocation-free.
     pub fn torques(
         &mut self,
         model: &PlantModel,
-        state: &mut PlantState,
+        state: &PlantState,
+        ws: &mut PlantWorkspace,
         u: &mut [f64],
     ) -> Result<(), PlantError> {
-        let q = std::mem::take(&mut state.q);
-        let r = model.hand_gravity(state, &q, &mut self.g);
-        state.q = q;
-        r?;
+        model.hand_gravity(ws, &state.q, &mut self.g)?;
         for j in 0..u.len() {
             u[j] = self.kp[j] * (self.q_ref[j] - state.q[j]) - self.kd[j] * state.qd[j]
                 + self.g[j]

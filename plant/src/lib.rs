@@ -8,7 +8,9 @@
 //! cap, so that an object inside the friction cones (1) stays put and one outside them
 //! slips. See [`contact`] for the model and `plant/README.md` for the choices made.
 //!
-//! - [`PlantModel`] is constant (`&self`), [`PlantState`] mutable (`&mut`).
+//! - [`PlantModel`] is constant (`&self`), [`PlantState`] mutable (`&mut`) plain data
+//!   (serde), [`PlantWorkspace`] the step's buffers, kept by the caller beside the
+//!   state: `model.step(&mut state, &mut ws, &input, dt)`.
 //! - [`PlantModel::step`] advances by any dt with fixed-step RK4 substeps
 //!   (deterministic, allocation-free) or the adaptive Dormand–Prince 5(4) reference.
 //! - [`scenario::Scenario`] loads the TOML scenario files (`examples/scenarios/`),

@@ -102,7 +102,14 @@ pub struct PlantModel {
     m: usize,
     r_tip: f64,
     hemi_F: Vec<Option<Vector3<f64>>>,
+    /// Identity of the hand this model was built with (unique per [`PlantModel::new`],
+    /// shared by its clones): a workspace of another model is re-sized and its
+    /// kinematics cache dropped, never reused.
+    id: u64,
 }
+
+/// Source of [`PlantModel`] identities.
+static NEXT_MODEL_ID: std::sync::atomic::AtomicU64 = std::sync::atomic::AtomicU64::new(1);
 
 /// Per-step input: joint torques u of (2), held over the step, plus an extra wrench on
 /// the object (in P, at the centre of mass) on top of the schedule.
@@ -136,12 +143,10 @@ pub struct StepInfo {
     pub rejected: usize,
 }
 
-/// The mutable plant state: plain data (serde), everything the next step depends
-/// on. The preallocated scratch ([`PlantWorkspace`]) rides along for the
-/// allocation-free step but is not part of the state: not serialised, not compared,
-/// never read before it is written; a de-serialised state gets a fresh workspace at
-/// its first use.
-#[derive(Debug, Clone, serde::Serialize, serde::Deserialize)]
+/// The mutable plant state: plain data (serde), everything the next step depends on
+/// and nothing else. The per-step buffers are a separate [`PlantWorkspace`] that the
+/// caller keeps beside the state and lends to [`PlantModel::step`].
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct PlantState {
     pub t_s: f64,
@@ -157,26 +162,18 @@ pub struct PlantState {
     pub rng: u64,
     /// Last accepted DP45 step size (reference integrator).
     pub dp45_h_s: f64,
-    #[serde(skip)]
-    sc: PlantWorkspace,
 }
 
-impl PartialEq for PlantState {
-    fn eq(&self, o: &Self) -> bool {
-        self.t_s.to_bits() == o.t_s.to_bits()
-            && self.q == o.q
-            && self.qd == o.qd
-            && self.object == o.object
-            && self.contacts == o.contacts
-            && self.reports == o.reports
-            && self.rng == o.rng
-            && self.dp45_h_s.to_bits() == o.dp45_h_s.to_bits()
-    }
-}
-
-/// Per-step scratch of the plant (buffers only; no value survives a step).
+/// Per-step scratch of the plant: buffers only, sized for one model
+/// ([`PlantModel::workspace`]), kept by the caller beside its [`PlantState`]s and lent
+/// to [`PlantModel::step`], [`PlantModel::refresh`] and the hand queries. No value
+/// survives a call except a cache of the hand kinematics keyed by the bits of q (a
+/// pure function of q, so reusing it changes nothing): one workspace may serve any
+/// number of states of its model, in any order, with bit-identical results.
 #[derive(Debug, Clone, Default)]
 pub struct PlantWorkspace {
+    /// The model whose sizes and hand this workspace has (0: none yet).
+    model_id: u64,
     hs: HandScratch,
     x: Vec<f64>,
     tmp: Vec<f64>,
@@ -277,6 +274,7 @@ impl PlantModel {
             m,
             hemi_F,
             cfg,
+            id: NEXT_MODEL_ID.fetch_add(1, std::sync::atomic::Ordering::Relaxed),
         })
     }
 
@@ -318,7 +316,6 @@ impl PlantModel {
         object: ObjectState,
     ) -> Result<PlantState, PlantError> {
         let m = self.m;
-        let sc = self.workspace();
         let mut st = PlantState {
             t_s: 0.0,
             q: vec![0.0; m],
@@ -328,14 +325,13 @@ impl PlantModel {
             reports: vec![ContactReport::default(); self.n],
             rng: self.cfg.tactile.seed,
             dp45_h_s: 1e-4,
-            sc,
         };
         self.check_vec("q", q)?;
         self.check_vec("qd", qd)?;
         st.q.copy_from_slice(q);
         st.qd.copy_from_slice(qd);
         Self::check_object(&object)?;
-        self.refresh(&mut st)?;
+        self.refresh(&mut st, &mut self.workspace())?;
         Ok(st)
     }
 
@@ -343,6 +339,7 @@ impl PlantModel {
     pub fn workspace(&self) -> PlantWorkspace {
         let nx = self.nx();
         PlantWorkspace {
+            model_id: self.id,
             hs: HandScratch::new(&self.hand),
             x: vec![0.0; nx],
             tmp: vec![0.0; nx],
@@ -354,18 +351,17 @@ impl PlantModel {
         }
     }
 
-    /// Gives a state (e.g. a de-serialised one) a workspace of this model's sizes
-    /// if it has none; allocation only then.
-    fn ensure_workspace(&self, st: &mut PlantState) {
-        let ws = &st.sc;
-        if ws.x.len() != self.nx()
-            || ws.tau.len() != self.m
-            || ws.modes.len() != self.n
-            || ws.reports.len() != self.n
-            || ws.hs.c.len() != self.m
-        {
-            st.sc = self.workspace();
+    /// Re-sizes a workspace that does not fit this model (a default one, or one of
+    /// another model); allocation only then.
+    fn ensure_workspace(&self, ws: &mut PlantWorkspace) {
+        if !self.fits(ws) {
+            *ws = self.workspace();
         }
+    }
+
+    /// Whether `ws` was made by this model (or a clone of it): its sizes and hand.
+    fn fits(&self, ws: &PlantWorkspace) -> bool {
+        ws.model_id == self.id
     }
 
     /// Checks that a state (e.g. a de-serialised one) fits this model: sizes of the
@@ -803,17 +799,17 @@ impl PlantModel {
 
     /// Recomputes the contact reports (and modes) of `state` at its current time
     /// without advancing it (e.g. after editing the state).
-    pub fn refresh(&self, st: &mut PlantState) -> Result<(), PlantError> {
+    pub fn refresh(&self, st: &mut PlantState, ws: &mut PlantWorkspace) -> Result<(), PlantError> {
         self.check_state(st)?;
-        self.ensure_workspace(st);
-        let mut x = std::mem::take(&mut st.sc.x);
+        self.ensure_workspace(ws);
+        let sc = ws;
+        let mut x = std::mem::take(&mut sc.x);
         self.pack(st, &mut x);
-        let mut uz = std::mem::take(&mut st.sc.y); // scratch for u = 0
+        let mut uz = std::mem::take(&mut sc.y); // scratch for u = 0
         uz.fill(0.0);
         for i in 0..self.n {
-            st.sc.modes[i] = st.contacts[i].mode;
+            sc.modes[i] = st.contacts[i].mode;
         }
-        let sc = &mut st.sc;
         let r = self.eval(
             st.t_s,
             &mut x,
@@ -830,21 +826,24 @@ impl PlantModel {
         if r.is_ok() {
             self.unpack(&x, st);
             for i in 0..self.n {
-                st.contacts[i].mode = st.sc.modes[i];
+                st.contacts[i].mode = sc.modes[i];
             }
-            st.reports.copy_from_slice(&st.sc.reports);
+            st.reports.copy_from_slice(&sc.reports);
         }
-        st.sc.x = x;
+        sc.x = x;
         r
     }
 
-    /// Advances `state` by `dt_s` under `input` (torques held constant over the step).
+    /// Advances `state` by `dt_s` under `input` (torques held constant over the step),
+    /// with the buffers of `ws` (a [`PlantModel::workspace`] of this model; one of
+    /// other sizes is re-sized first, allocating only then).
     ///
     /// Validates the input and the state before touching anything and integrates on
-    /// private buffers: on any error the state is unchanged. Allocation-free.
+    /// the workspace: on any error the state is unchanged. Allocation-free.
     pub fn step(
         &self,
         state: &mut PlantState,
+        ws: &mut PlantWorkspace,
         input: &PlantInput,
         dt_s: f64,
     ) -> Result<StepInfo, PlantError> {
@@ -865,39 +864,42 @@ impl PlantModel {
             return Err(PlantError::NonFinite("w_extra_P".into()));
         }
         self.check_state(state)?;
-        self.ensure_workspace(state);
+        self.ensure_workspace(ws);
 
-        let mut x = std::mem::take(&mut state.sc.x);
-        let res = self.integrate(state, &mut x, input, dt_s);
+        let mut x = std::mem::take(&mut ws.x);
+        let mut dp45_h = state.dp45_h_s;
+        let res = self.integrate(state, ws, &mut x, &mut dp45_h, input, dt_s);
         if let Ok(info) = res {
             let st_ok = x.iter().all(|v| v.is_finite());
             if st_ok {
                 self.unpack(&x, state);
                 state.t_s += dt_s;
+                state.dp45_h_s = dp45_h;
                 for i in 0..self.n {
-                    state.contacts[i].mode = state.sc.modes[i];
+                    state.contacts[i].mode = ws.modes[i];
                 }
-                state.reports.copy_from_slice(&state.sc.reports);
-                state.sc.x = x;
+                state.reports.copy_from_slice(&ws.reports);
+                ws.x = x;
                 return Ok(info);
             }
-            state.sc.x = x;
+            ws.x = x;
             return Err(PlantError::Diverged("non-finite state after the step"));
         }
-        state.sc.x = x;
+        ws.x = x;
         res
     }
 
     fn integrate(
         &self,
-        st: &mut PlantState,
+        st: &PlantState,
+        sc: &mut PlantWorkspace,
         x: &mut [f64],
+        dp45_h: &mut f64,
         input: &PlantInput,
         dt: f64,
     ) -> Result<StepInfo, PlantError> {
         self.pack(st, x);
         let t0 = st.t_s;
-        let sc = &mut st.sc;
         for i in 0..self.n {
             sc.modes[i] = st.contacts[i].mode;
         }
@@ -988,7 +990,7 @@ impl PlantModel {
             } => {
                 let t_end = t0 + dt;
                 let mut t = t0;
-                let mut h = st.dp45_h_s.clamp(h_min_s, h_max_s);
+                let mut h = dp45_h.clamp(h_min_s, h_max_s);
                 while t_end - t > 1e-15 * t_end.abs().max(1.0) {
                     if info.substeps + info.rejected >= MAX_SUBSTEPS_PER_STEP {
                         return Err(PlantError::Diverged(
@@ -1068,7 +1070,7 @@ impl PlantModel {
                         }
                     }
                 }
-                st.dp45_h_s = h;
+                *dp45_h = h;
             }
         }
         // end of step: decide modes (return map) and report at t0 + dt
@@ -1128,24 +1130,16 @@ impl PlantModel {
         }
     }
 
-    /// Generalised gravity force g(q) of the hand (for gravity compensation) using the
-    /// state's scratch. Allocation-free.
+    /// Generalised gravity force g(q) of the hand (for gravity compensation) on the
+    /// buffers of `ws`. Allocation-free.
     pub fn hand_gravity(
         &self,
-        st: &mut PlantState,
+        ws: &mut PlantWorkspace,
         q: &[f64],
         out: &mut [f64],
     ) -> Result<(), PlantError> {
-        hand::gravity_torques(
-            &self.hand,
-            q,
-            &self.cfg.gravity_P_m_per_s2,
-            {
-                self.ensure_workspace(st);
-                &mut st.sc.hs
-            },
-            out,
-        )
+        self.ensure_workspace(ws);
+        hand::gravity_torques(&self.hand, q, &self.cfg.gravity_P_m_per_s2, &mut ws.hs, out)
     }
 
     /// `out = Σ_i J_v,iᵀ F_i`: joint torques that make finger i push with force `F_P[i]`
@@ -1153,15 +1147,16 @@ impl PlantModel {
     /// state's q). Used for squeeze feed-forward. Allocation-free.
     pub fn jacobian_transpose_times(
         &self,
-        st: &mut PlantState,
+        st: &PlantState,
+        ws: &mut PlantWorkspace,
         p_P: &[Vector3<f64>],
         F_P: &[Vector3<f64>],
         out: &mut [f64],
     ) -> Result<(), PlantError> {
-        self.ensure_workspace(st);
-        hand::kinematics(&self.hand, &st.q, &mut st.sc.hs)?;
+        self.ensure_workspace(ws);
+        hand::kinematics(&self.hand, &st.q, &mut ws.hs)?;
         for i in 0..self.n {
-            let J = hand::point_jacobian(&self.hand, &st.sc.hs, i, &p_P[i]);
+            let J = hand::point_jacobian(&self.hand, &ws.hs, i, &p_P[i]);
             let t = J.transpose() * F_P[i];
             out[3 * i..3 * i + 3].copy_from_slice(t.as_slice());
         }

@@ -645,10 +645,9 @@ impl Scenario {
 
     /// The holding controller of the file's `[hold]` gains, for the initial state.
     pub fn holding_controller(&self) -> Result<HoldingController, PlantError> {
-        let mut st = self.initial.clone();
         HoldingController::hold_state(
             &self.model,
-            &mut st,
+            &self.initial,
             self.file.hold.kp_Nm_per_rad,
             self.file.hold.kd_Nms_per_rad,
             self.file.hold.squeeze_scale,

@@ -29,14 +29,15 @@ fn momentum(st: &PlantState) -> Vector3<f64> {
 fn bonds_conserve_momentum_and_hold_the_contacts() {
     let model = bonded_model(Vector3::zeros(), 0.0);
     let mut st = pinch(&model, 0.4, 1.0);
+    let mut ws = model.workspace();
     let pen0: Vec<f64> = st.reports.iter().map(|r| r.penetration_m).collect();
     st.object.v_P_m_per_s = Vector3::new(0.1, 0.05, -0.02);
     st.object.w_P_rad_per_s = Vector3::new(0.0, 0.0, 0.2);
-    model.refresh(&mut st).unwrap();
+    model.refresh(&mut st, &mut ws).unwrap();
     let p0 = momentum(&st);
     let inp = PlantInput::zeros(9);
     for _ in 0..300 {
-        model.step(&mut st, &inp, 0.003).unwrap();
+        model.step(&mut st, &mut ws, &inp, 0.003).unwrap();
         assert!(
             (momentum(&st) - p0).norm() < 1e-10,
             "{:?}",
@@ -63,6 +64,7 @@ fn bonds_conserve_momentum_and_hold_the_contacts() {
 fn bond_forces_carry_the_weight_of_a_held_object() {
     let model = bonded_model(G, 0.001);
     let mut st = pinch(&model, 0.4, 1.0);
+    let mut ws = model.workspace();
     let w_o = paper_box().mass_kg * 9.81;
     let squeeze = 1.0;
     // finger 1, 2 on +y, finger 3 on −y: push −y / −y / +2y, and lift the box
@@ -80,7 +82,7 @@ fn bond_forces_carry_the_weight_of_a_held_object() {
     // rigid bonds: the static forces hold from the first step (squeezing with fixed
     // world-frame forces is unstable about the box's long axis, so only a short hold)
     for _ in 0..10 {
-        model.step(&mut st, &inp, 0.003).unwrap();
+        model.step(&mut st, &mut ws, &inp, 0.003).unwrap();
     }
     let total: Vector3<f64> = st.reports.iter().map(|r| r.f_P_N).sum();
     assert!(
@@ -110,6 +112,7 @@ fn bond_forces_carry_the_weight_of_a_held_object() {
 fn a_pulling_finger_stays_bonded_and_reports_infinite_required_friction() {
     let model = bonded_model(Vector3::zeros(), 0.001);
     let mut st = pinch(&model, 0.4, 1.0);
+    let mut ws = model.workspace();
     let mut u = vec![0.0; 9];
     u[1] = 0.5; // finger 1 pulls away from the +y face
     let inp = PlantInput {
@@ -117,7 +120,7 @@ fn a_pulling_finger_stays_bonded_and_reports_infinite_required_friction() {
         w_extra_P: Vector6::zeros(),
     };
     for _ in 0..100 {
-        model.step(&mut st, &inp, 0.003).unwrap();
+        model.step(&mut st, &mut ws, &inp, 0.003).unwrap();
     }
     let r = &st.reports[0];
     assert!(r.active && r.f_C_N.z < 0.0, "{:?}", r.f_C_N);
@@ -133,6 +136,7 @@ fn the_same_pull_opens_a_real_contact() {
     cfg.joint_damping_Nms_per_rad = 0.001;
     let model = PlantModel::new(cfg, point_hand(3)).unwrap();
     let mut st = pinch(&model, 0.4, 1.0);
+    let mut ws = model.workspace();
     let mut u = vec![0.0; 9];
     u[1] = 0.5;
     let inp = PlantInput {
@@ -140,7 +144,7 @@ fn the_same_pull_opens_a_real_contact() {
         w_extra_P: Vector6::zeros(),
     };
     for _ in 0..100 {
-        model.step(&mut st, &inp, 0.003).unwrap();
+        model.step(&mut st, &mut ws, &inp, 0.003).unwrap();
     }
     assert!(!st.reports[0].active);
 }
@@ -166,6 +170,7 @@ fn internal_forces_do_not_move_a_bonded_allegro_grasp() {
     cfg.joint_damping_Nms_per_rad = 0.0;
     let model = PlantModel::new(cfg, sc.model.hand().clone()).unwrap();
     let mut st = sc.initial.clone();
+    let mut ws = model.workspace();
     st.qd.iter_mut().for_each(|v| *v = 0.0);
     let p: Vec<Vector3<f64>> = st.reports.iter().map(|r| r.p_c_P_m).collect();
     let o0 = st.object;
@@ -177,7 +182,7 @@ fn internal_forces_do_not_move_a_bonded_allegro_grasp() {
         f[b] = d; // ... and b away from a: a squeeze, sum and moment zero
         let mut u = vec![0.0; 9];
         model
-            .jacobian_transpose_times(&mut st, &p, &f, &mut u)
+            .jacobian_transpose_times(&st, &mut ws, &p, &f, &mut u)
             .unwrap();
         let mut s = st.clone();
         let inp = PlantInput {
@@ -185,7 +190,7 @@ fn internal_forces_do_not_move_a_bonded_allegro_grasp() {
             w_extra_P: Vector6::zeros(),
         };
         for _ in 0..200 {
-            model.step(&mut s, &inp, 0.003).unwrap();
+            model.step(&mut s, &mut ws, &inp, 0.003).unwrap();
         }
         max_move = max_move.max((s.object.p_P_m - o0.p_P_m).norm());
         let qd = s.qd.iter().fold(0.0f64, |m, v| m.max(v.abs()));

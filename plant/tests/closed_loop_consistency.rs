@@ -37,6 +37,7 @@ fn fixed_object_equilibrium_reproduces_the_planned_contact_forces() {
     let mut st = model
         .initial_state(&sc.initial.q, &sc.initial.qd, sc.initial.object)
         .unwrap();
+    let mut ws = model.workspace();
     let hand = controller_hand(&sc);
     let mut ctrl = Controller::new(hand, ControllerParams::table_i(LawKind::Proposed)).unwrap();
     let mut sensors = model.sensors_buffer();
@@ -47,13 +48,13 @@ fn fixed_object_equilibrium_reproduces_the_planned_contact_forces() {
     let m = model.n_joints();
     let (mut g, mut jtf) = (vec![0.0; m], vec![0.0; m]);
     let q = st.q.clone();
-    model.hand_gravity(&mut st, &q, &mut g).unwrap();
+    model.hand_gravity(&mut ws, &q, &mut g).unwrap();
     let pc: Vec<_> = st.reports.iter().map(|r| r.p_c_P_m).collect();
     let fc: Vec<_> = (0..3)
         .map(|i| out.f_c.fixed_rows::<3>(3 * i).into_owned())
         .collect();
     model
-        .jacobian_transpose_times(&mut st, &pc, &fc, &mut jtf)
+        .jacobian_transpose_times(&st, &mut ws, &pc, &fc, &mut jtf)
         .unwrap();
     for j in 0..m {
         assert!((out.u[j] - jtf[j] - g[j]).abs() < 1e-9, "joint {j}");
@@ -68,7 +69,7 @@ fn fixed_object_equilibrium_reproduces_the_planned_contact_forces() {
     let mut input = PlantInput::zeros(m);
     input.u_Nm.copy_from_slice(out.u.as_slice());
     for _ in 0..2000 {
-        model.step(&mut st, &input, 0.003).unwrap();
+        model.step(&mut st, &mut ws, &input, 0.003).unwrap();
     }
     for (i, r) in st.reports.iter().enumerate() {
         let planned = out.f_c.fixed_rows::<3>(3 * i).into_owned();
@@ -89,6 +90,7 @@ fn reference_offset_pushes_the_object_toward_the_reference() {
     let w = -cfg.gravity_P_m_per_s2 * cfg.object.mass_kg;
     let model = PlantModel::new(cfg, sc.model.hand().clone()).unwrap();
     let mut st = sc.initial.clone();
+    let mut ws = model.workspace();
     let hand = controller_hand(&sc);
     let mut ctrl = Controller::new(hand, ControllerParams::table_i(LawKind::Proposed)).unwrap();
     let mut sensors = model.sensors_buffer();
@@ -110,7 +112,7 @@ fn reference_offset_pushes_the_object_toward_the_reference() {
     let x0 = st.object.p_P_m.x;
     // the compliant contacts take a few periods to pass the new force on
     for _ in 0..10 {
-        model.step(&mut st, &input, 0.003).unwrap();
+        model.step(&mut st, &mut ws, &input, 0.003).unwrap();
     }
     assert!(
         st.object.v_P_m_per_s.x > 0.0 && st.object.p_P_m.x > x0,
@@ -243,6 +245,7 @@ fn no_load_closed_loop_is_stable_on_the_paper_hand() {
     let w = -cfg.gravity_P_m_per_s2 * cfg.object.mass_kg;
     let model = PlantModel::new(cfg, sc.model.hand().clone()).unwrap();
     let mut st = sc.initial.clone();
+    let mut ws = model.workspace();
     let hand = controller_hand(&sc);
     let mut ctrl = Controller::new(hand, ControllerParams::table_i(LawKind::Proposed)).unwrap();
     let mut sensors = model.sensors_buffer();
@@ -253,7 +256,7 @@ fn no_load_closed_loop_is_stable_on_the_paper_hand() {
         let out = ctrl.tick(&sensors);
         assert!(out.status.is_law_output(), "{:?}", out.status);
         input.u_Nm.copy_from_slice(out.u.as_slice());
-        model.step(&mut st, &input, 0.003).unwrap();
+        model.step(&mut st, &mut ws, &input, 0.003).unwrap();
     }
     let e = ctrl.output().e;
     assert!(e.amax() < 1e-6, "{e:?}");

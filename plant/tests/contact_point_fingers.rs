@@ -22,6 +22,7 @@ fn object_without_contact_falls_as_the_analytic_solution() {
     o.v_P_m_per_s = v0;
     o.w_P_rad_per_s = w0;
     let mut st = model.initial_state(&far, &[0.0; 9], o).unwrap();
+    let mut ws = model.workspace();
     let inp = PlantInput {
         u_Nm: (0..9).map(|j| -M_TIP * G[j % 3]).collect(), // fingers float
         w_extra_P: Vector6::zeros(),
@@ -30,7 +31,7 @@ fn object_without_contact_falls_as_the_analytic_solution() {
     let mut max_err: f64 = 0.0;
     let mut max_rot: f64 = 0.0;
     for k in 1..=1000 {
-        model.step(&mut st, &inp, dt).unwrap();
+        model.step(&mut st, &mut ws, &inp, dt).unwrap();
         let t = k as f64 * dt;
         let p = p0 + v0 * t + G * (0.5 * t * t);
         max_err = max_err.max((st.object.p_P_m - p).norm());
@@ -56,6 +57,7 @@ fn point_finger_without_contact_follows_its_damped_dynamics() {
     let q0 = [5.0, 5.0, 5.0];
     let st0 = ObjectState::at_rest(Vector3::zeros(), UnitQuaternion::identity());
     let mut st = model.initial_state(&q0, &[0.0; 3], st0).unwrap();
+    let mut ws = model.workspace();
     let u = [0.2, -0.1, 0.0];
     let inp = PlantInput {
         u_Nm: u.to_vec(),
@@ -63,7 +65,7 @@ fn point_finger_without_contact_follows_its_damped_dynamics() {
     };
     let (m, b) = (M_TIP, 0.001);
     for _ in 0..1000 {
-        model.step(&mut st, &inp, 0.003).unwrap();
+        model.step(&mut st, &mut ws, &inp, 0.003).unwrap();
     }
     let t: f64 = 3.0;
     for k in 0..3 {
@@ -91,7 +93,7 @@ fn hold_drift(enforced: bool) -> (f64, f64, f64) {
     )
     .unwrap();
     let mut st = pinch(&model, 0.4, 3.0);
-    let mut hold = HoldingController::hold_state(&model, &mut st, 500.0, 5.0, 1.0).unwrap();
+    let mut hold = HoldingController::hold_state(&model, &st, 500.0, 5.0, 1.0).unwrap();
     let dt = 0.003;
     let mut p_ref = Vector3::zeros();
     let mut rel_ref = Vector3::zeros();
@@ -152,7 +154,8 @@ fn slip_starts_when_beta_reaches_mu() {
     let (capped, ideal) = (mk(true), mk(false));
     let mut a = pinch(&capped, 0.4, 3.0);
     let mut b = pinch(&ideal, 0.4, 3.0);
-    let mut ha = HoldingController::hold_state(&capped, &mut a, 500.0, 5.0, 1.0).unwrap();
+    let (mut wsa, mut wsb) = (capped.workspace(), ideal.workspace());
+    let mut ha = HoldingController::hold_state(&capped, &a, 500.0, 5.0, 1.0).unwrap();
     let mut hb = ha.clone();
     let mut inp = PlantInput::zeros(9);
     let dt = 0.003;
@@ -160,10 +163,10 @@ fn slip_starts_when_beta_reaches_mu() {
     let mut t_slip = None; // capped: first step reporting a slip
     let mut beta_before = 0.0;
     for k in 1..=1000 {
-        hb.torques(&ideal, &mut b, &mut inp.u_Nm).unwrap();
-        ideal.step(&mut b, &inp, dt).unwrap();
-        ha.torques(&capped, &mut a, &mut inp.u_Nm).unwrap();
-        capped.step(&mut a, &inp, dt).unwrap();
+        hb.torques(&ideal, &b, &mut wsb, &mut inp.u_Nm).unwrap();
+        ideal.step(&mut b, &mut wsb, &inp, dt).unwrap();
+        ha.torques(&capped, &a, &mut wsa, &mut inp.u_Nm).unwrap();
+        capped.step(&mut a, &mut wsa, &inp, dt).unwrap();
         let bmax = b.reports.iter().map(|r| r.beta).fold(0.0, f64::max);
         if t_cross.is_none() && bmax >= mu {
             t_cross = Some(k);
@@ -204,7 +207,7 @@ fn load_outside_the_cones_drops_the_object() {
     )
     .unwrap();
     let mut st = pinch(&model, 0.4, 2.0);
-    let mut hold = HoldingController::hold_state(&model, &mut st, 500.0, 5.0, 1.0).unwrap();
+    let mut hold = HoldingController::hold_state(&model, &st, 500.0, 5.0, 1.0).unwrap();
     let mut slipped = false;
     run_hold(&model, &mut st, &mut hold, 0.003, 300, |_, s| {
         slipped |= s.reports.iter().any(|r| r.slipping);
@@ -228,7 +231,7 @@ fn two_runs_give_identical_bits() {
         )
         .unwrap();
         let mut st = pinch(&model, 0.4, 3.0);
-        let mut hold = HoldingController::hold_state(&model, &mut st, 500.0, 5.0, 0.7).unwrap();
+        let mut hold = HoldingController::hold_state(&model, &st, 500.0, 5.0, 0.7).unwrap();
         run_hold(&model, &mut st, &mut hold, 0.003, 500, |_, _| {});
         st
     };
@@ -253,33 +256,34 @@ fn non_finite_inputs_are_rejected_and_leave_the_state_untouched() {
     )
     .unwrap();
     let mut st = pinch(&model, 0.4, 3.0);
+    let mut ws = model.workspace();
     let before = st.clone();
     let mut inp = PlantInput::zeros(9);
     inp.u_Nm[4] = f64::NAN;
-    let e = model.step(&mut st, &inp, 0.003).unwrap_err();
+    let e = model.step(&mut st, &mut ws, &inp, 0.003).unwrap_err();
     assert!(e.to_string().contains("u_Nm[4]"), "{e}");
     assert!(st == before);
     let inp = PlantInput::zeros(8);
-    let e = model.step(&mut st, &inp, 0.003).unwrap_err();
+    let e = model.step(&mut st, &mut ws, &inp, 0.003).unwrap_err();
     assert!(e.to_string().contains("u_Nm"), "{e}");
     let inp = PlantInput::zeros(9);
     for dt in [0.0, -1.0, f64::INFINITY, f64::NAN] {
-        assert!(model.step(&mut st, &inp, dt).is_err());
+        assert!(model.step(&mut st, &mut ws, &inp, dt).is_err());
     }
     let mut inp = PlantInput::zeros(9);
     inp.w_extra_P[5] = f64::INFINITY;
-    let e = model.step(&mut st, &inp, 0.003).unwrap_err();
+    let e = model.step(&mut st, &mut ws, &inp, 0.003).unwrap_err();
     assert!(e.to_string().contains("w_extra_P"), "{e}");
     // a huge torque that makes the integration blow up: error, state unchanged
     let mut inp = PlantInput::zeros(9);
     inp.u_Nm[0] = 1e308;
-    assert!(model.step(&mut st, &inp, 0.003).is_err());
+    assert!(model.step(&mut st, &mut ws, &inp, 0.003).is_err());
     assert!(st == before);
     // a corrupted state is refused too
     let mut bad = st.clone();
     bad.q[2] = f64::NAN;
     let e = model
-        .step(&mut bad, &PlantInput::zeros(9), 0.003)
+        .step(&mut bad, &mut ws, &PlantInput::zeros(9), 0.003)
         .unwrap_err();
     assert!(e.to_string().contains("state.q[2]"), "{e}");
 }
@@ -304,12 +308,13 @@ fn contact_breaks_and_makes_again_with_a_fresh_anchor() {
     let z0 = 0.1 + R_TIP - 1e-4;
     let o = ObjectState::at_rest(Vector3::zeros(), UnitQuaternion::identity());
     let mut st = model.initial_state(&[0.0, 0.0, z0], &[0.0; 3], o).unwrap();
+    let mut ws = model.workspace();
     assert!(st.reports[0].active);
     // slide sideways while pressing: anchor builds up
     let mut inp = PlantInput::zeros(3);
     inp.u_Nm = vec![2.0, 0.0, -3.0];
     for _ in 0..50 {
-        model.step(&mut st, &inp, 0.003).unwrap();
+        model.step(&mut st, &mut ws, &inp, 0.003).unwrap();
     }
     assert!(st.reports[0].active && st.reports[0].slipping);
     assert!(st.contacts[0].anchor_O_m.norm() > 0.0);
@@ -317,7 +322,7 @@ fn contact_breaks_and_makes_again_with_a_fresh_anchor() {
     inp.u_Nm = vec![0.0, 0.0, 5.0];
     let mut opened = false;
     for _ in 0..20 {
-        model.step(&mut st, &inp, 0.003).unwrap();
+        model.step(&mut st, &mut ws, &inp, 0.003).unwrap();
         if !st.reports[0].active {
             opened = true;
             assert_eq!(st.contacts[0].anchor_O_m, Vector3::zeros());
@@ -329,7 +334,7 @@ fn contact_breaks_and_makes_again_with_a_fresh_anchor() {
     inp.u_Nm = vec![0.0, 0.0, -5.0];
     let mut remade = false;
     for _ in 0..300 {
-        model.step(&mut st, &inp, 0.003).unwrap();
+        model.step(&mut st, &mut ws, &inp, 0.003).unwrap();
         remade |= st.reports[0].active;
     }
     assert!(remade && st.reports[0].active);

@@ -16,12 +16,13 @@ fn scenario(name: &str, edit: impl FnOnce(&mut ScenarioFile)) -> Scenario {
 fn hold(sc: &Scenario, steps: usize, mut f: impl FnMut(usize, &PlantState)) -> PlantState {
     let model = &sc.model;
     let mut st = sc.initial.clone();
+    let mut ws = model.workspace();
     let mut hold = sc.holding_controller().unwrap();
     let mut inp = PlantInput::zeros(model.n_joints());
     let dt = sc.file.sample_period_s;
     for k in 0..steps {
-        hold.torques(model, &mut st, &mut inp.u_Nm).unwrap();
-        model.step(&mut st, &inp, dt).unwrap();
+        hold.torques(model, &st, &mut ws, &mut inp.u_Nm).unwrap();
+        model.step(&mut st, &mut ws, &inp, dt).unwrap();
         f(k, &st);
     }
     st
@@ -209,9 +210,10 @@ fn unbounded_work_is_refused_and_scenario_paths_must_be_small_regular_files() {
     let sc = Scenario::by_name("experiment-box").unwrap();
     let model = sc.model.with_integrator(Integrator::Rk4MaxSubstep(1e-6));
     let mut st = sc.initial.clone();
+    let mut ws = model.workspace();
     let before = st.clone();
     let e = model
-        .step(&mut st, &PlantInput::zeros(model.n_joints()), 1.0)
+        .step(&mut st, &mut ws, &PlantInput::zeros(model.n_joints()), 1.0)
         .unwrap_err()
         .to_string();
     assert!(e.contains("substeps"), "{e}");

@@ -22,12 +22,13 @@ fn run(
     mut f: impl FnMut(usize, &PlantState),
 ) -> PlantState {
     let mut st = sc.initial.clone();
+    let mut ws = model.workspace();
     let mut hold = sc.holding_controller().unwrap();
     let mut inp = PlantInput::zeros(model.n_joints());
     let dt = sc.file.sample_period_s;
     for k in 0..steps {
-        hold.torques(model, &mut st, &mut inp.u_Nm).unwrap();
-        model.step(&mut st, &inp, dt).unwrap();
+        hold.torques(model, &st, &mut ws, &mut inp.u_Nm).unwrap();
+        model.step(&mut st, &mut ws, &inp, dt).unwrap();
         f(k, &st);
     }
     st
@@ -208,7 +209,8 @@ fn finger_without_contact_follows_its_joint_space_dynamics() {
     };
     let mut st = sc.initial.clone();
     st.object.p_P_m += Vector3::new(0.0, 0.0, 100.0); // far away: no contact
-    sc.model.refresh(&mut st).unwrap();
+    let mut pws = sc.model.workspace();
+    sc.model.refresh(&mut st, &mut pws).unwrap();
     assert!(st.reports.iter().all(|r| !r.active));
     let m = sc.model.n_joints();
     let u: Vec<f64> = (0..m).map(|j| 0.05 * ((j % 3) as f64 - 1.0)).collect();
@@ -229,7 +231,7 @@ fn finger_without_contact_follows_its_joint_space_dynamics() {
     };
     let h = 1e-4;
     for _ in 0..100 {
-        sc.model.step(&mut st, &inp, 0.003).unwrap();
+        sc.model.step(&mut st, &mut pws, &inp, 0.003).unwrap();
         for _ in 0..30 {
             let k1v = qd.clone();
             let k1a = f(&q, &qd, &mut ws);
@@ -278,18 +280,19 @@ fn rolling_fingertip_contact_points_match_the_geometry() {
     let mut st = model
         .initial_state(&sc.initial.q, &sc.initial.qd, sc.initial.object)
         .unwrap();
-    let mut hold = HoldingController::hold_state(&model, &mut st, 20.0, 0.5, 1.0).unwrap();
+    let mut hold = HoldingController::hold_state(&model, &st, 20.0, 0.5, 1.0).unwrap();
     let r = hand.fingertip_radius();
     let h = 0.165;
     let mut ws = hand.workspace();
+    let mut pws = model.workspace();
     let mut inp = PlantInput::zeros(9);
     let mut moved: f64 = 0.0;
     let p0 = st.reports[0].p_fc_F_m;
     for k in 0..400 {
         // sweep the index finger's flexion target: the tip rolls/slides on the face
         hold.q_ref[1] = sc.initial.q[1] + 0.4 * (k as f64 * 0.02).sin();
-        hold.torques(&model, &mut st, &mut inp.u_Nm).unwrap();
-        model.step(&mut st, &inp, 0.003).unwrap();
+        hold.torques(&model, &st, &mut pws, &mut inp.u_Nm).unwrap();
+        model.step(&mut st, &mut pws, &inp, 0.003).unwrap();
         hand.forward_kinematics(&st.q, &mut ws).unwrap();
         let c = &st.reports[0];
         if !c.active {

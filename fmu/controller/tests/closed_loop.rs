@@ -34,6 +34,7 @@ fn run(friction_enforced: bool, seconds: f64) -> Run {
         Controller::new(hand, ControllerParams::table_i(LawKind::Proposed)).expect("controller");
     let mut st = sc.initial.clone();
     let mut sensors = model.sensors_buffer();
+    let mut ws = model.workspace();
     let mut input = PlantInput::zeros(model.n_joints());
     let p0 = st.object.p_P_m;
     let mut r = Run {
@@ -55,7 +56,7 @@ fn run(friction_enforced: bool, seconds: f64) -> Run {
             "tick {k}: tau not finite"
         );
         input.u_Nm.copy_from_slice(out.u.as_slice());
-        if model.step(&mut st, &input, ts).is_err() {
+        if model.step(&mut st, &mut ws, &input, ts).is_err() {
             r.diverged_at = Some(k);
             break;
         }

@@ -25,7 +25,7 @@ use fmi_layer::{
 };
 use hand_model::HandSensors;
 use hand_object_plant::scenario::{IntegratorSection, WrenchSection};
-use hand_object_plant::{PlantInput, PlantState, Scenario, ScenarioFile};
+use hand_object_plant::{PlantInput, PlantState, PlantWorkspace, Scenario, ScenarioFile};
 use serde::{Deserialize, Serialize};
 
 /// Number of contacts (fingers) the FMU is built for.
@@ -202,6 +202,8 @@ pub struct HandObjectPlant {
     key: Key,
     scenario: Scenario,
     state: PlantState,
+    /// The step's buffers (not part of the FMU state).
+    ws: PlantWorkspace,
     sensors: HandSensors,
     input: PlantInput,
     started: bool,
@@ -235,10 +237,12 @@ impl HandObjectPlant {
     fn new(key: Key) -> Result<Self, ModelError> {
         let scenario = build(&key)?;
         let state = scenario.initial.clone();
+        let ws = scenario.model.workspace();
         let sensors = scenario.model.sensors_buffer();
         Ok(HandObjectPlant {
             key,
             state,
+            ws,
             sensors,
             input: PlantInput::zeros(M),
             scenario,
@@ -258,6 +262,7 @@ impl HandObjectPlant {
                 key.overrides()
             ));
             self.state = scenario.initial.clone();
+            self.ws = scenario.model.workspace();
             self.sensors = scenario.model.sensors_buffer();
             self.scenario = scenario;
             self.key = key;
@@ -456,7 +461,7 @@ impl FmuModel for HandObjectPlant {
         self.input.u_Nm.copy_from_slice(cx.values.f64s(vr::TAU)?);
         self.scenario
             .model
-            .step(&mut self.state, &self.input, step_size)
+            .step(&mut self.state, &mut self.ws, &self.input, step_size)
             .map_err(|e| {
                 ModelError::new(format!(
                     "plant step from t = {} by {step_size}: {e}",
@@ -480,6 +485,7 @@ impl FmuModel for HandObjectPlant {
     fn set_state(&mut self, s: &PlantFmuState) -> Result<(), ModelError> {
         if s.key != self.key {
             let scenario = build(&s.key)?;
+            self.ws = scenario.model.workspace();
             self.sensors = scenario.model.sensors_buffer();
             self.scenario = scenario;
             self.key = s.key.clone();

@@ -87,9 +87,10 @@ pub fn run_hold(
     mut f: impl FnMut(usize, &PlantState),
 ) {
     let mut inp = PlantInput::zeros(model.n_joints());
+    let mut ws = model.workspace();
     for k in 0..steps {
-        hold.torques(model, st, &mut inp.u_Nm).unwrap();
-        model.step(st, &inp, dt).unwrap();
+        hold.torques(model, st, &mut ws, &mut inp.u_Nm).unwrap();
+        model.step(st, &mut ws, &inp, dt).unwrap();
         f(k, st);
     }
 }
