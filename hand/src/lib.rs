@@ -438,14 +438,16 @@ impl Chain {
                 T * self.X_prev[k]
             };
             st.o[k] = Tj.translation.vector;
-            st.z[k] = Tj.rotation * self.axis[k].into_inner();
             T = Isometry3::from_parts(
                 Tj.translation,
                 Tj.rotation * UnitQuaternion::from_axis_angle(&self.axis[k], q[k]),
             );
-            st.com[k] = (T * Point3::from(self.body[k].com)).coords;
-            let R = T.rotation.to_rotation_matrix();
-            st.Iw[k] = R.matrix() * self.body[k].inertia * R.matrix().transpose();
+            // One rotation matrix per body serves the axis, the CoM and the inertia: the
+            // joint's rotation leaves its own axis fixed, so z_k = R_j a_k = R a_k.
+            let R = *T.rotation.to_rotation_matrix().matrix();
+            st.z[k] = R * self.axis[k].into_inner();
+            st.com[k] = R * self.body[k].com + T.translation.vector;
+            st.Iw[k] = congruence_sym(&R, &self.body[k].inertia);
         }
         fr.X_PF = T * self.X_BF;
         fr.p_t_P = (fr.X_PF * Point3::from(self.p_ft_F)).coords;
@@ -581,6 +583,22 @@ impl Chain {
             .map(|b| -self.body[b].mass * g_P.dot(&st.com[b]))
             .sum()
     }
+}
+
+/// R I Rᵀ for a symmetric I: the upper triangle from B = R I, mirrored (exactly
+/// symmetric, 45 products instead of the 54 of two dense 3 × 3 products).
+#[inline]
+fn congruence_sym(R: &Matrix3<f64>, I: &Matrix3<f64>) -> Matrix3<f64> {
+    let B = R * I;
+    let mut out = Matrix3::zeros();
+    for i in 0..3 {
+        for j in i..3 {
+            let v = B[(i, 0)] * R[(j, 0)] + B[(i, 1)] * R[(j, 1)] + B[(i, 2)] * R[(j, 2)];
+            out[(i, j)] = v;
+            out[(j, i)] = v;
+        }
+    }
+    out
 }
 
 /// The constant hand model (kinematic tree, inertias, limits). Built once, shared.
@@ -1076,6 +1094,20 @@ impl HandModel {
                 .copy_from(&c.chol.solve(&rhs));
         }
         Ok(())
+    }
+
+    /// The Cholesky factor of finger i's 3 × 3 block of M_h + a I that the last
+    /// [`HandModel::forward_dynamics_cached_with_armature`] kept in `ws` (with its
+    /// armature a), valid until the next forward kinematics; `None` if there is none
+    /// (no such call since the last forward kinematics, or no finger i). Lets a caller
+    /// that needs (M_h,i + a I)⁻¹ for other right-hand sides (e.g. contact
+    /// constraints) reuse the factor instead of forming and inverting the block again.
+    pub fn cached_finger_mass_cholesky<'w>(
+        &self,
+        ws: &'w HandWorkspace,
+        finger: usize,
+    ) -> Option<&'w nalgebra::Cholesky<f64, nalgebra::U3>> {
+        ws.dyn_cache.get(finger)?.as_ref().map(|c| &c.chol)
     }
 
     /// Inverse dynamics of (2): τ = M_h q̈ + C_h q̇ + g(q), at the q of the last

@@ -2,7 +2,8 @@
 //! benchmark of `benches/step.rs`) as a plain binary, for profilers
 //! (`valgrind --tool=callgrind`, `perf`). Prints the wall time, the final object
 //! position and a hash of the bits of every state along the run (a determinism and
-//! bit-identity fingerprint). With an argument `PATH`, writes the object position of
+//! bit-identity fingerprint); with `PAPER_HOLD_REPS=N`, runs N times and also prints
+//! the median, min and max wall time. With an argument `PATH`, writes the object position of
 //! every period to PATH (one line `t x y z`, full precision) for comparisons. With
 //! `PAPER_HOLD_BONDED=1`, the contacts are bonded (the paper's method,
 //! `friction_enforced = false`, 4 substeps) instead of compliant (24 substeps).
@@ -25,6 +26,47 @@ fn main() {
             },
         );
     let sc = Scenario::from_toml(&text, "paper-sim-5N").unwrap();
+    let reps: usize = std::env::var("PAPER_HOLD_REPS")
+        .ok()
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(1)
+        .max(1);
+    let mut walls = Vec::with_capacity(reps);
+    let mut last = None;
+    for _ in 0..reps {
+        let r = run(&sc, out.is_some());
+        walls.push(r.0);
+        last = Some(r);
+    }
+    let (wall, hash, s, log) = last.unwrap();
+    walls.sort_unstable();
+    let p = s.object.p_P_m;
+    let d = p - sc.initial.object.p_P_m;
+    println!(
+        "15 s simulated in {:.1} ms wall; final p_o = ({:e}, {:e}, {:e}); drift {:.3e} m; state hash {hash:016x}",
+        wall.as_secs_f64() * 1e3,
+        p.x,
+        p.y,
+        p.z,
+        d.norm()
+    );
+    if reps > 1 {
+        println!(
+            "{} over {reps} runs: median {:.1} ms, min {:.1} ms, max {:.1} ms",
+            if bonded { "bonded" } else { "compliant" },
+            walls[reps / 2].as_secs_f64() * 1e3,
+            walls[0].as_secs_f64() * 1e3,
+            walls[reps - 1].as_secs_f64() * 1e3
+        );
+    }
+    if let Some(path) = out {
+        std::fs::write(path, log).unwrap();
+    }
+}
+
+/// One 15 s run: wall time, the bit fingerprint, the final state and (with `log`) the
+/// object position of every period.
+fn run(sc: &Scenario, log_positions: bool) -> (std::time::Duration, u64, PlantState, String) {
     let dt = sc.file.sample_period_s;
     let mut h = sc.holding_controller().unwrap();
     let mut s = sc.initial.clone();
@@ -50,23 +92,10 @@ fn main() {
             r.f_C_N.iter().for_each(|&x| mix(x));
             r.p_fc_F_m.iter().for_each(|&x| mix(x));
         }
-        if out.is_some() {
+        if log_positions {
             let p = s.object.p_P_m;
             log.push_str(&format!("{:e} {:e} {:e} {:e}\n", s.t_s, p.x, p.y, p.z));
         }
     }
-    let wall = t0.elapsed();
-    let p = s.object.p_P_m;
-    let d = p - sc.initial.object.p_P_m;
-    println!(
-        "15 s simulated in {:.1} ms wall; final p_o = ({:e}, {:e}, {:e}); drift {:.3e} m; state hash {hash:016x}",
-        wall.as_secs_f64() * 1e3,
-        p.x,
-        p.y,
-        p.z,
-        d.norm()
-    );
-    if let Some(path) = out {
-        std::fs::write(path, log).unwrap();
-    }
+    (t0.elapsed(), hash, s, log)
 }

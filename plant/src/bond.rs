@@ -60,6 +60,8 @@ pub(crate) struct Bond {
     pub e: Vector3<f64>,
     /// Constraint force the finger applies on the object, in P [N] (the solution).
     pub f: Vector3<f64>,
+    /// Scratch of [`solve`]: I_P⁻¹ [r]×.
+    pub Ir: Matrix3<f64>,
     /// [`solve`] released this bond: the system was not positive definite with it
     /// (a finger at a kinematic singularity along a direction the object cannot take
     /// up either), so it carries no force and the contact is reported lost.
@@ -128,13 +130,20 @@ pub(crate) fn solve(
     ))
 }
 
-fn assemble(bonds: &[Bond], object: Option<&ObjectFree>, k: &mut [f64], rhs: &mut [f64]) {
+/// Writes the lower triangle (with the diagonal blocks) of the row-major system
+/// matrix `k` (3n × 3n) and its right-hand side: all [`cholesky_solve`] reads.
+fn assemble(bonds: &mut [Bond], object: Option<&ObjectFree>, k: &mut [f64], rhs: &mut [f64]) {
     let lam = BAUMGARTE_RATE_PER_S;
     let n = bonds.len();
     let dim = 3 * n;
     let k = &mut k[..dim * dim];
     let rhs = &mut rhs[..dim];
     k.fill(0.0);
+    if let Some(o) = object {
+        for b in bonds.iter_mut().filter(|b| b.on) {
+            b.Ir = o.I_P_inv * skew(&b.r);
+        }
+    }
     // Inactive bonds keep an identity block and a zero right-hand side (f = 0).
     for (i, bi) in bonds.iter().enumerate() {
         if !bi.on {
@@ -151,20 +160,23 @@ fn assemble(bonds: &[Bond], object: Option<&ObjectFree>, k: &mut [f64], rhs: &mu
         let target = -bi.v_rel * (2.0 * lam) - bi.e * (lam * lam);
         let r = bi.a_free - a_o - target;
         rhs[3 * i..3 * i + 3].copy_from_slice(r.as_slice());
-        for (j, bj) in bonds.iter().enumerate() {
+        let skew_i = skew(&bi.r);
+        for (j, bj) in bonds.iter().enumerate().take(i + 1) {
             if !bj.on {
                 continue;
             }
+            // W_ij = I₃/m_o − [r_i]× I_P⁻¹ [r_j]×, plus A_i on the diagonal
             let mut blk = match object {
-                Some(o) => Matrix3::identity() * o.inv_mass - skew(&bi.r) * o.I_P_inv * skew(&bj.r),
+                Some(o) => Matrix3::identity() * o.inv_mass - skew_i * bj.Ir,
                 None => Matrix3::zeros(),
             };
             if i == j {
                 blk += bi.A;
             }
             for a in 0..3 {
+                let row = &mut k[(3 * i + a) * dim + 3 * j..(3 * i + a) * dim + 3 * j + 3];
                 for b in 0..3 {
-                    k[(3 * i + a) * dim + 3 * j + b] = blk[(a, b)];
+                    row[b] = blk[(a, b)];
                 }
             }
         }
@@ -179,12 +191,14 @@ const PIVOT_RTOL: f64 = 1e-10;
 /// receives x). `Ok(Some(j))`: the pivot of row j is not positive (relative to its
 /// diagonal entry, [`PIVOT_RTOL`]); `a` and `b` are then garbage. No allocation.
 fn cholesky_solve(a: &mut [f64], b: &mut [f64], n: usize) -> Result<Option<usize>, PlantError> {
+    let a = &mut a[..n * n];
+    let b = &mut b[..n];
+    // only the lower triangle of `a` is read (and overwritten by the factor L)
     for j in 0..n {
-        let diag = a[j * n + j];
-        let mut d = diag;
-        for k in 0..j {
-            d -= a[j * n + k] * a[j * n + k];
-        }
+        let (row_j, below) = a[j * n..].split_at_mut(n);
+        let diag = row_j[j];
+        let lj = &row_j[..j];
+        let d = lj.iter().fold(diag, |d, v| d - v * v);
         if !d.is_finite() {
             return Err(PlantError::Diverged("bonded contacts: non-finite system"));
         }
@@ -192,21 +206,24 @@ fn cholesky_solve(a: &mut [f64], b: &mut [f64], n: usize) -> Result<Option<usize
             return Ok(Some(j));
         }
         let d = d.sqrt();
-        a[j * n + j] = d;
-        for i in j + 1..n {
-            let mut s = a[i * n + j];
-            for k in 0..j {
-                s -= a[i * n + k] * a[j * n + k];
-            }
-            a[i * n + j] = s / d;
+        row_j[j] = d;
+        let lj = &row_j[..j];
+        for row_i in below.chunks_exact_mut(n) {
+            let s = row_i[..j]
+                .iter()
+                .zip(lj)
+                .fold(row_i[j], |s, (x, y)| s - x * y);
+            row_i[j] = s / d;
         }
     }
+    // L y = b, then Lᵀ x = y
     for i in 0..n {
-        let mut s = b[i];
-        for k in 0..i {
-            s -= a[i * n + k] * b[k];
-        }
-        b[i] = s / a[i * n + i];
+        let row = &a[i * n..i * n + i + 1];
+        let s = row[..i]
+            .iter()
+            .zip(&b[..i])
+            .fold(b[i], |s, (l, y)| s - l * y);
+        b[i] = s / row[i];
     }
     for i in (0..n).rev() {
         let mut s = b[i];

@@ -122,18 +122,23 @@ impl HandScratch {
     }
 }
 
-/// Finger i's 3 × 3 block of M_h + a I (a the joint armature) after [`kinematics`].
-pub(crate) fn finger_mass_block(
+/// `(M_h,i + a I)⁻¹ B` for finger i's 3 × 3 block of (2) (a the joint armature), from
+/// the factor that the last [`joint_accelerations`] at this q kept (Allegro) or the
+/// point mass; `None` if there is no such factor.
+pub(crate) fn finger_mass_solve(
     hand: &HandKind,
     hs: &HandScratch,
     i: usize,
     armature: f64,
-) -> Matrix3<f64> {
-    let M = match hand {
-        HandKind::Allegro(h) => h.finger_mass_matrix(hs.ws.as_ref().expect("allegro workspace"), i),
-        HandKind::PointFingers(p) => Matrix3::identity() * p.mass_kg,
-    };
-    M + Matrix3::identity() * armature
+    B: &Matrix3<f64>,
+) -> Option<Matrix3<f64>> {
+    match hand {
+        HandKind::Allegro(h) => {
+            let chol = h.cached_finger_mass_cholesky(hs.ws.as_ref()?, i)?;
+            Some(chol.solve(B))
+        }
+        HandKind::PointFingers(p) => Some(B / (p.mass_kg + armature)),
+    }
 }
 
 /// Bias accelerations J̇_v q̇ of the bonded contacts' material points (the point of the

@@ -543,10 +543,38 @@ impl PlantModel {
                 if decide {
                     modes[i] = Mode::Stick;
                 }
-                let Minv = hand::finger_mass_block(&self.hand, hs, i, self.cfg.joint_armature_kgm2)
-                    .try_inverse()
-                    .ok_or(PlantError::Diverged("finger mass matrix singular"))?;
-                let MinvJt = Minv * Jv.transpose();
+                if !any_bond {
+                    // The contact-free accelerations of the hand (2), q̈_free, once per
+                    // evaluation at the first bond: with bonded contacts every touching
+                    // contact is a bond, so `tau` still holds u here. They also leave the
+                    // Cholesky factor of each finger's M_h,i + aI in the workspace, which
+                    // gives the bond rows (M_h,i + aI)⁻¹ J_v,iᵀ below without forming
+                    // or inverting the block again.
+                    hs.tau_free.copy_from_slice(tau);
+                    let mut tau_free = std::mem::take(&mut hs.tau_free);
+                    let mut qdd_free = std::mem::take(&mut hs.qdd_free);
+                    let res = hand::joint_accelerations(
+                        &self.hand,
+                        &x[m..2 * m],
+                        &g_P,
+                        self.cfg.joint_damping_Nms_per_rad,
+                        self.cfg.joint_armature_kgm2,
+                        hs,
+                        &mut tau_free,
+                        &mut qdd_free,
+                    );
+                    hs.tau_free = tau_free;
+                    hs.qdd_free = qdd_free;
+                    res?;
+                }
+                let MinvJt = hand::finger_mass_solve(
+                    &self.hand,
+                    hs,
+                    i,
+                    self.cfg.joint_armature_kgm2,
+                    &Jv.transpose(),
+                )
+                .ok_or(PlantError::Diverged("finger mass matrix singular"))?;
                 hs.bonds[i] = Bond {
                     on: true,
                     p,
@@ -610,22 +638,10 @@ impl PlantModel {
         }
 
         if any_bond {
-            // Contact-free accelerations of the hand (2) and the object (3), then the
-            // constraint forces of `crate::bond`.
-            hs.tau_free.copy_from_slice(tau);
-            let mut tau_free = std::mem::take(&mut hs.tau_free);
-            let mut qdd_free = std::mem::take(&mut hs.qdd_free);
-            let res = hand::joint_accelerations(
-                &self.hand,
-                &x[m..2 * m],
-                &g_P,
-                self.cfg.joint_damping_Nms_per_rad,
-                self.cfg.joint_armature_kgm2,
-                hs,
-                &mut tau_free,
-                &mut qdd_free,
-            );
+            // Contact-free accelerations of the hand (2) (computed at the first bond)
+            // and the object (3), then the constraint forces of `crate::bond`.
             hand::bond_bias_accelerations(&self.hand, &x[m..2 * m], hs);
+            let qdd_free = &hs.qdd_free;
             for (i, bd) in hs.bonds.iter_mut().enumerate() {
                 if bd.on {
                     let qdd_i =
@@ -633,16 +649,14 @@ impl PlantModel {
                     bd.a_free = bd.Jv * qdd_i + bd.bias;
                 }
             }
-            hs.tau_free = tau_free;
-            hs.qdd_free = qdd_free;
-            res?;
             let free = if obj.fixed {
                 None
             } else {
+                // I_P = R I_O Rᵀ with I_O diagonal and positive (validated): its inverse
+                // is R I_O⁻¹ Rᵀ, no general inversion
                 let I_P: Matrix3<f64> = R * obj.inertia_O() * R.transpose();
-                let I_P_inv = I_P
-                    .try_inverse()
-                    .ok_or(PlantError::Diverged("object inertia"))?;
+                let inv_O = Matrix3::from_diagonal(&obj.inertia_diag_kgm2.map(|v| 1.0 / v));
+                let I_P_inv = R * inv_O * R.transpose();
                 Some(ObjectFree {
                     inv_mass: 1.0 / obj.mass_kg,
                     a: F / obj.mass_kg,

@@ -1,0 +1,114 @@
+//! The plant FMU's state as plain data (the plant's `PlantState`, no scratch): constant
+//! size over a run, and every truncated, bit-flipped, other-version or extended
+//! serialised state refused with fmi3Error and a log line (none accepted).
+
+mod common;
+
+use HandObjectPlant::{M, vr};
+use common::raw::Raw;
+use fmi_layer::abi::{fmi3Error, fmi3OK};
+
+const T_S: f64 = 0.003;
+
+fn started() -> Raw {
+    let r = Raw::new(false);
+    assert_eq!(r.enter_init(0.0, 15.0), fmi3OK);
+    assert_eq!(r.exit_init(), fmi3OK, "{:?}", r.messages());
+    let tau: Vec<f64> = (0..M).map(|j| 0.01 * (j as f64 - 4.0)).collect();
+    assert_eq!(r.set_f64(vr::TAU, &tau), fmi3OK);
+    r
+}
+
+fn serialized(r: &Raw) -> Vec<u8> {
+    let st = r.get_state();
+    let b = r.serialize(st);
+    r.free_state(st);
+    b
+}
+
+#[test]
+fn serialized_state_size_is_constant_and_small() {
+    let r = started();
+    let mut sizes = Vec::new();
+    for k in 0..200 {
+        assert_eq!(r.do_step(k as f64 * T_S, T_S), fmi3OK, "{:?}", r.messages());
+        if k == 0 || k == 50 || k == 199 {
+            sizes.push(serialized(&r).len());
+        }
+    }
+    println!("serialized plant FMU state: {sizes:?} bytes");
+    // every field is a fixed-size float, bool or enum; MessagePack integers (the
+    // noise generator) vary by at most 8 bytes
+    let (lo, hi) = (sizes[0], sizes[sizes.len() - 1]);
+    assert!(hi.abs_diff(lo) <= 8, "sizes {sizes:?}");
+    assert!(hi <= 8192, "state of {hi} bytes");
+}
+
+/// Deserialising `b` must fail with fmi3Error and a logged error message.
+fn refused(r: &Raw, b: &[u8], what: &str) {
+    let before = r.messages().len();
+    let (code, st) = r.deserialize(b);
+    assert_eq!(code, fmi3Error, "{what}: accepted");
+    assert!(st.is_null(), "{what}: a state was handed out");
+    let msgs = r.messages();
+    assert!(
+        msgs[before..]
+            .iter()
+            .any(|(s, m)| *s == fmi3Error && m.contains("state")),
+        "{what}: no log line: {:?}",
+        &msgs[before..]
+    );
+}
+
+#[test]
+fn corrupted_truncated_other_version_and_extended_states_are_refused() {
+    let r = started();
+    for k in 0..20 {
+        assert_eq!(r.do_step(k as f64 * T_S, T_S), fmi3OK, "{:?}", r.messages());
+    }
+    let good = serialized(&r);
+    // the intact bytes are accepted (and give back the same bytes)
+    let (code, st) = r.deserialize(&good);
+    assert_eq!(code, fmi3OK, "{:?}", r.messages());
+    assert_eq!(r.serialize(st), good);
+    r.free_state(st);
+
+    let mut probe = Raw::new(false);
+    let mut checked = 0usize;
+    for len in 0..good.len() {
+        refused(&probe, &good[..len], &format!("truncated to {len}"));
+        checked += 1;
+        if checked.is_multiple_of(500) {
+            probe = Raw::new(false); // bound the message log
+        }
+    }
+    let mut longer = good.clone();
+    longer.push(0);
+    refused(&probe, &longer, "one byte appended");
+    // every single-bit flip (the whole state: ≥ 1000 flips)
+    let mut flips = 0usize;
+    for byte in 0..good.len() {
+        for bit in 0..8 {
+            let mut b = good.clone();
+            b[byte] ^= 1 << bit;
+            refused(&probe, &b, &format!("bit {bit} of byte {byte} flipped"));
+            flips += 1;
+            if flips.is_multiple_of(500) {
+                probe = Raw::new(false);
+            }
+        }
+    }
+    assert!(flips >= 1000, "{flips} flips");
+    // another format version with a valid checksum
+    let mut v = good.clone();
+    v[8] = v[8].wrapping_add(1);
+    let n = v.len() - 8;
+    let sum = fmi_layer::hash::fnv1a64(&v[..n], fmi_layer::hash::FNV_OFFSET);
+    v[n..].copy_from_slice(&sum.to_le_bytes());
+    refused(&probe, &v, "format version + 1");
+    let msgs = probe.messages();
+    assert!(
+        msgs.iter().any(|(_, m)| m.contains("format version")),
+        "{msgs:?}"
+    );
+}
