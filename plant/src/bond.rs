@@ -191,6 +191,20 @@ const PIVOT_RTOL: f64 = 1e-10;
 /// receives x). `Ok(Some(j))`: the pivot of row j is not positive (relative to its
 /// diagonal entry, [`PIVOT_RTOL`]); `a` and `b` are then garbage. No allocation.
 fn cholesky_solve(a: &mut [f64], b: &mut [f64], n: usize) -> Result<Option<usize>, PlantError> {
+    // the hands' sizes with a constant dimension (loops unrolled, bounds checks gone)
+    match n {
+        9 => cholesky_solve_impl(a, b, 9),
+        12 => cholesky_solve_impl(a, b, 12),
+        _ => cholesky_solve_impl(a, b, n),
+    }
+}
+
+#[inline(always)]
+fn cholesky_solve_impl(
+    a: &mut [f64],
+    b: &mut [f64],
+    n: usize,
+) -> Result<Option<usize>, PlantError> {
     let a = &mut a[..n * n];
     let b = &mut b[..n];
     // only the lower triangle of `a` is read (and overwritten by the factor L)
