@@ -102,7 +102,14 @@ pub struct PlantModel {
     m: usize,
     r_tip: f64,
     hemi_F: Vec<Option<Vector3<f64>>>,
+    /// Identity of the hand this model was built with (unique per [`PlantModel::new`],
+    /// shared by its clones): a workspace of another model is re-sized and its
+    /// kinematics cache dropped, never reused.
+    id: u64,
 }
+
+/// Source of [`PlantModel`] identities.
+static NEXT_MODEL_ID: std::sync::atomic::AtomicU64 = std::sync::atomic::AtomicU64::new(1);
 
 /// Per-step input: joint torques u of (2), held over the step, plus an extra wrench on
 /// the object (in P, at the centre of mass) on top of the schedule.
@@ -136,12 +143,10 @@ pub struct StepInfo {
     pub rejected: usize,
 }
 
-/// The mutable plant state: plain data (serde), everything the next step depends
-/// on. The preallocated scratch ([`PlantWorkspace`]) rides along for the
-/// allocation-free step but is not part of the state: not serialised, not compared,
-/// never read before it is written; a de-serialised state gets a fresh workspace at
-/// its first use.
-#[derive(Debug, Clone, serde::Serialize, serde::Deserialize)]
+/// The mutable plant state: plain data (serde), everything the next step depends on
+/// and nothing else. The per-step buffers are a separate [`PlantWorkspace`] that the
+/// caller keeps beside the state and lends to [`PlantModel::step`].
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct PlantState {
     pub t_s: f64,
@@ -157,26 +162,18 @@ pub struct PlantState {
     pub rng: u64,
     /// Last accepted DP45 step size (reference integrator).
     pub dp45_h_s: f64,
-    #[serde(skip)]
-    sc: PlantWorkspace,
 }
 
-impl PartialEq for PlantState {
-    fn eq(&self, o: &Self) -> bool {
-        self.t_s.to_bits() == o.t_s.to_bits()
-            && self.q == o.q
-            && self.qd == o.qd
-            && self.object == o.object
-            && self.contacts == o.contacts
-            && self.reports == o.reports
-            && self.rng == o.rng
-            && self.dp45_h_s.to_bits() == o.dp45_h_s.to_bits()
-    }
-}
-
-/// Per-step scratch of the plant (buffers only; no value survives a step).
+/// Per-step scratch of the plant: buffers only, sized for one model
+/// ([`PlantModel::workspace`]), kept by the caller beside its [`PlantState`]s and lent
+/// to [`PlantModel::step`], [`PlantModel::refresh`] and the hand queries. No value
+/// survives a call except a cache of the hand kinematics keyed by the bits of q (a
+/// pure function of q, so reusing it changes nothing): one workspace may serve any
+/// number of states of its model, in any order, with bit-identical results.
 #[derive(Debug, Clone, Default)]
 pub struct PlantWorkspace {
+    /// The model whose sizes and hand this workspace has (0: none yet).
+    model_id: u64,
     hs: HandScratch,
     x: Vec<f64>,
     tmp: Vec<f64>,
@@ -277,6 +274,7 @@ impl PlantModel {
             m,
             hemi_F,
             cfg,
+            id: NEXT_MODEL_ID.fetch_add(1, std::sync::atomic::Ordering::Relaxed),
         })
     }
 
@@ -318,7 +316,6 @@ impl PlantModel {
         object: ObjectState,
     ) -> Result<PlantState, PlantError> {
         let m = self.m;
-        let sc = self.workspace();
         let mut st = PlantState {
             t_s: 0.0,
             q: vec![0.0; m],
@@ -328,14 +325,13 @@ impl PlantModel {
             reports: vec![ContactReport::default(); self.n],
             rng: self.cfg.tactile.seed,
             dp45_h_s: 1e-4,
-            sc,
         };
         self.check_vec("q", q)?;
         self.check_vec("qd", qd)?;
         st.q.copy_from_slice(q);
         st.qd.copy_from_slice(qd);
         Self::check_object(&object)?;
-        self.refresh(&mut st)?;
+        self.refresh(&mut st, &mut self.workspace())?;
         Ok(st)
     }
 
@@ -343,6 +339,7 @@ impl PlantModel {
     pub fn workspace(&self) -> PlantWorkspace {
         let nx = self.nx();
         PlantWorkspace {
+            model_id: self.id,
             hs: HandScratch::new(&self.hand),
             x: vec![0.0; nx],
             tmp: vec![0.0; nx],
@@ -354,18 +351,17 @@ impl PlantModel {
         }
     }
 
-    /// Gives a state (e.g. a de-serialised one) a workspace of this model's sizes
-    /// if it has none; allocation only then.
-    fn ensure_workspace(&self, st: &mut PlantState) {
-        let ws = &st.sc;
-        if ws.x.len() != self.nx()
-            || ws.tau.len() != self.m
-            || ws.modes.len() != self.n
-            || ws.reports.len() != self.n
-            || ws.hs.c.len() != self.m
-        {
-            st.sc = self.workspace();
+    /// Re-sizes a workspace that does not fit this model (a default one, or one of
+    /// another model); allocation only then.
+    fn ensure_workspace(&self, ws: &mut PlantWorkspace) {
+        if !self.fits(ws) {
+            *ws = self.workspace();
         }
+    }
+
+    /// Whether `ws` was made by this model (or a clone of it): its sizes and hand.
+    fn fits(&self, ws: &PlantWorkspace) -> bool {
+        ws.model_id == self.id
     }
 
     /// Checks that a state (e.g. a de-serialised one) fits this model: sizes of the
@@ -547,10 +543,38 @@ impl PlantModel {
                 if decide {
                     modes[i] = Mode::Stick;
                 }
-                let Minv = hand::finger_mass_block(&self.hand, hs, i, self.cfg.joint_armature_kgm2)
-                    .try_inverse()
-                    .ok_or(PlantError::Diverged("finger mass matrix singular"))?;
-                let MinvJt = Minv * Jv.transpose();
+                if !any_bond {
+                    // The contact-free accelerations of the hand (2), q̈_free, once per
+                    // evaluation at the first bond: with bonded contacts every touching
+                    // contact is a bond, so `tau` still holds u here. They also leave the
+                    // Cholesky factor of each finger's M_h,i + aI in the workspace, which
+                    // gives the bond rows (M_h,i + aI)⁻¹ J_v,iᵀ below without forming
+                    // or inverting the block again.
+                    hs.tau_free.copy_from_slice(tau);
+                    let mut tau_free = std::mem::take(&mut hs.tau_free);
+                    let mut qdd_free = std::mem::take(&mut hs.qdd_free);
+                    let res = hand::joint_accelerations(
+                        &self.hand,
+                        &x[m..2 * m],
+                        &g_P,
+                        self.cfg.joint_damping_Nms_per_rad,
+                        self.cfg.joint_armature_kgm2,
+                        hs,
+                        &mut tau_free,
+                        &mut qdd_free,
+                    );
+                    hs.tau_free = tau_free;
+                    hs.qdd_free = qdd_free;
+                    res?;
+                }
+                let MinvJt = hand::finger_mass_solve(
+                    &self.hand,
+                    hs,
+                    i,
+                    self.cfg.joint_armature_kgm2,
+                    &Jv.transpose(),
+                )
+                .ok_or(PlantError::Diverged("finger mass matrix singular"))?;
                 hs.bonds[i] = Bond {
                     on: true,
                     p,
@@ -614,22 +638,10 @@ impl PlantModel {
         }
 
         if any_bond {
-            // Contact-free accelerations of the hand (2) and the object (3), then the
-            // constraint forces of `crate::bond`.
-            hs.tau_free.copy_from_slice(tau);
-            let mut tau_free = std::mem::take(&mut hs.tau_free);
-            let mut qdd_free = std::mem::take(&mut hs.qdd_free);
-            let res = hand::joint_accelerations(
-                &self.hand,
-                &x[m..2 * m],
-                &g_P,
-                self.cfg.joint_damping_Nms_per_rad,
-                self.cfg.joint_armature_kgm2,
-                hs,
-                &mut tau_free,
-                &mut qdd_free,
-            );
+            // Contact-free accelerations of the hand (2) (computed at the first bond)
+            // and the object (3), then the constraint forces of `crate::bond`.
             hand::bond_bias_accelerations(&self.hand, &x[m..2 * m], hs);
+            let qdd_free = &hs.qdd_free;
             for (i, bd) in hs.bonds.iter_mut().enumerate() {
                 if bd.on {
                     let qdd_i =
@@ -637,16 +649,14 @@ impl PlantModel {
                     bd.a_free = bd.Jv * qdd_i + bd.bias;
                 }
             }
-            hs.tau_free = tau_free;
-            hs.qdd_free = qdd_free;
-            res?;
             let free = if obj.fixed {
                 None
             } else {
+                // I_P = R I_O Rᵀ with I_O diagonal and positive (validated): its inverse
+                // is R I_O⁻¹ Rᵀ, no general inversion
                 let I_P: Matrix3<f64> = R * obj.inertia_O() * R.transpose();
-                let I_P_inv = I_P
-                    .try_inverse()
-                    .ok_or(PlantError::Diverged("object inertia"))?;
+                let inv_O = Matrix3::from_diagonal(&obj.inertia_diag_kgm2.map(|v| 1.0 / v));
+                let I_P_inv = R * inv_O * R.transpose();
                 Some(ObjectFree {
                     inv_mass: 1.0 / obj.mass_kg,
                     a: F / obj.mass_kg,
@@ -803,17 +813,17 @@ impl PlantModel {
 
     /// Recomputes the contact reports (and modes) of `state` at its current time
     /// without advancing it (e.g. after editing the state).
-    pub fn refresh(&self, st: &mut PlantState) -> Result<(), PlantError> {
+    pub fn refresh(&self, st: &mut PlantState, ws: &mut PlantWorkspace) -> Result<(), PlantError> {
         self.check_state(st)?;
-        self.ensure_workspace(st);
-        let mut x = std::mem::take(&mut st.sc.x);
+        self.ensure_workspace(ws);
+        let sc = ws;
+        let mut x = std::mem::take(&mut sc.x);
         self.pack(st, &mut x);
-        let mut uz = std::mem::take(&mut st.sc.y); // scratch for u = 0
+        let mut uz = std::mem::take(&mut sc.y); // scratch for u = 0
         uz.fill(0.0);
         for i in 0..self.n {
-            st.sc.modes[i] = st.contacts[i].mode;
+            sc.modes[i] = st.contacts[i].mode;
         }
-        let sc = &mut st.sc;
         let r = self.eval(
             st.t_s,
             &mut x,
@@ -830,21 +840,24 @@ impl PlantModel {
         if r.is_ok() {
             self.unpack(&x, st);
             for i in 0..self.n {
-                st.contacts[i].mode = st.sc.modes[i];
+                st.contacts[i].mode = sc.modes[i];
             }
-            st.reports.copy_from_slice(&st.sc.reports);
+            st.reports.copy_from_slice(&sc.reports);
         }
-        st.sc.x = x;
+        sc.x = x;
         r
     }
 
-    /// Advances `state` by `dt_s` under `input` (torques held constant over the step).
+    /// Advances `state` by `dt_s` under `input` (torques held constant over the step),
+    /// with the buffers of `ws` (a [`PlantModel::workspace`] of this model; one of
+    /// other sizes is re-sized first, allocating only then).
     ///
     /// Validates the input and the state before touching anything and integrates on
-    /// private buffers: on any error the state is unchanged. Allocation-free.
+    /// the workspace: on any error the state is unchanged. Allocation-free.
     pub fn step(
         &self,
         state: &mut PlantState,
+        ws: &mut PlantWorkspace,
         input: &PlantInput,
         dt_s: f64,
     ) -> Result<StepInfo, PlantError> {
@@ -865,39 +878,42 @@ impl PlantModel {
             return Err(PlantError::NonFinite("w_extra_P".into()));
         }
         self.check_state(state)?;
-        self.ensure_workspace(state);
+        self.ensure_workspace(ws);
 
-        let mut x = std::mem::take(&mut state.sc.x);
-        let res = self.integrate(state, &mut x, input, dt_s);
+        let mut x = std::mem::take(&mut ws.x);
+        let mut dp45_h = state.dp45_h_s;
+        let res = self.integrate(state, ws, &mut x, &mut dp45_h, input, dt_s);
         if let Ok(info) = res {
             let st_ok = x.iter().all(|v| v.is_finite());
             if st_ok {
                 self.unpack(&x, state);
                 state.t_s += dt_s;
+                state.dp45_h_s = dp45_h;
                 for i in 0..self.n {
-                    state.contacts[i].mode = state.sc.modes[i];
+                    state.contacts[i].mode = ws.modes[i];
                 }
-                state.reports.copy_from_slice(&state.sc.reports);
-                state.sc.x = x;
+                state.reports.copy_from_slice(&ws.reports);
+                ws.x = x;
                 return Ok(info);
             }
-            state.sc.x = x;
+            ws.x = x;
             return Err(PlantError::Diverged("non-finite state after the step"));
         }
-        state.sc.x = x;
+        ws.x = x;
         res
     }
 
     fn integrate(
         &self,
-        st: &mut PlantState,
+        st: &PlantState,
+        sc: &mut PlantWorkspace,
         x: &mut [f64],
+        dp45_h: &mut f64,
         input: &PlantInput,
         dt: f64,
     ) -> Result<StepInfo, PlantError> {
         self.pack(st, x);
         let t0 = st.t_s;
-        let sc = &mut st.sc;
         for i in 0..self.n {
             sc.modes[i] = st.contacts[i].mode;
         }
@@ -988,7 +1004,7 @@ impl PlantModel {
             } => {
                 let t_end = t0 + dt;
                 let mut t = t0;
-                let mut h = st.dp45_h_s.clamp(h_min_s, h_max_s);
+                let mut h = dp45_h.clamp(h_min_s, h_max_s);
                 while t_end - t > 1e-15 * t_end.abs().max(1.0) {
                     if info.substeps + info.rejected >= MAX_SUBSTEPS_PER_STEP {
                         return Err(PlantError::Diverged(
@@ -1068,7 +1084,7 @@ impl PlantModel {
                         }
                     }
                 }
-                st.dp45_h_s = h;
+                *dp45_h = h;
             }
         }
         // end of step: decide modes (return map) and report at t0 + dt
@@ -1128,24 +1144,16 @@ impl PlantModel {
         }
     }
 
-    /// Generalised gravity force g(q) of the hand (for gravity compensation) using the
-    /// state's scratch. Allocation-free.
+    /// Generalised gravity force g(q) of the hand (for gravity compensation) on the
+    /// buffers of `ws`. Allocation-free.
     pub fn hand_gravity(
         &self,
-        st: &mut PlantState,
+        ws: &mut PlantWorkspace,
         q: &[f64],
         out: &mut [f64],
     ) -> Result<(), PlantError> {
-        hand::gravity_torques(
-            &self.hand,
-            q,
-            &self.cfg.gravity_P_m_per_s2,
-            {
-                self.ensure_workspace(st);
-                &mut st.sc.hs
-            },
-            out,
-        )
+        self.ensure_workspace(ws);
+        hand::gravity_torques(&self.hand, q, &self.cfg.gravity_P_m_per_s2, &mut ws.hs, out)
     }
 
     /// `out = Σ_i J_v,iᵀ F_i`: joint torques that make finger i push with force `F_P[i]`
@@ -1153,15 +1161,16 @@ impl PlantModel {
     /// state's q). Used for squeeze feed-forward. Allocation-free.
     pub fn jacobian_transpose_times(
         &self,
-        st: &mut PlantState,
+        st: &PlantState,
+        ws: &mut PlantWorkspace,
         p_P: &[Vector3<f64>],
         F_P: &[Vector3<f64>],
         out: &mut [f64],
     ) -> Result<(), PlantError> {
-        self.ensure_workspace(st);
-        hand::kinematics(&self.hand, &st.q, &mut st.sc.hs)?;
+        self.ensure_workspace(ws);
+        hand::kinematics(&self.hand, &st.q, &mut ws.hs)?;
         for i in 0..self.n {
-            let J = hand::point_jacobian(&self.hand, &st.sc.hs, i, &p_P[i]);
+            let J = hand::point_jacobian(&self.hand, &ws.hs, i, &p_P[i]);
             let t = J.transpose() * F_P[i];
             out[3 * i..3 * i + 3].copy_from_slice(t.as_slice());
         }
