@@ -40,8 +40,8 @@ pub use contact::{ContactParams, ContactReport, Mode};
 pub use hand::{HandKind, PointFingers};
 pub use hold::HoldingController;
 pub use model::{
-    ContactState, Integrator, PlantConfig, PlantInput, PlantModel, PlantState, PlantWorkspace,
-    StepInfo, TactileNoise, WrenchEvent,
+    ContactState, DIVERGENCE_REFINEMENTS, Integrator, PlantConfig, PlantInput, PlantModel,
+    PlantState, PlantWorkspace, StepInfo, TactileNoise, WrenchEvent,
 };
 pub use object::{ObjectParams, ObjectState, Shape};
 pub use scenario::{Scenario, ScenarioFile};

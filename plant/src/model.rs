@@ -36,6 +36,15 @@ pub enum WrenchEvent {
 /// [`PlantModel::step`] may take: a longer step is refused before any work (bounded
 /// work per call, about a second of wall time at most).
 pub const MAX_SUBSTEPS_PER_STEP: usize = 200_000;
+
+/// Substep multipliers tried, in order, when a fixed-step RK4 step diverges (a
+/// non-finite state, a bond system that cannot be solved): the step is integrated
+/// again from the unchanged state with this many times the configured substeps. A
+/// legal input (finite torques) on a stiff moment of the motion, e.g. a hand driven
+/// hard against its bonded contacts, then still gets an answer; only when the finest
+/// fails too does the step return the error, with the state left unchanged. Bounded
+/// work: at most 1 + 4 + 16 = 21 times a normal step's, and only on a failing step.
+pub const DIVERGENCE_REFINEMENTS: [usize; 2] = [4, 16];
 /// Smallest RK4 maximum substep / DP45 minimum step [s].
 pub const MIN_SUBSTEP_S: f64 = 1e-9;
 /// Tightest DP45 tolerances accepted (relative, absolute).
@@ -141,6 +150,9 @@ pub struct ContactState {
 pub struct StepInfo {
     pub substeps: usize,
     pub rejected: usize,
+    /// 0: the step went as configured; otherwise the substep count was multiplied by
+    /// this factor after the configured one diverged ([`DIVERGENCE_REFINEMENTS`]).
+    pub refined: usize,
 }
 
 /// The mutable plant state: plain data (serde), everything the next step depends on
@@ -881,26 +893,51 @@ impl PlantModel {
         self.ensure_workspace(ws);
 
         let mut x = std::mem::take(&mut ws.x);
-        let mut dp45_h = state.dp45_h_s;
-        let res = self.integrate(state, ws, &mut x, &mut dp45_h, input, dt_s);
-        if let Ok(info) = res {
-            let st_ok = x.iter().all(|v| v.is_finite());
-            if st_ok {
-                self.unpack(&x, state);
-                state.t_s += dt_s;
-                state.dp45_h_s = dp45_h;
-                for i in 0..self.n {
-                    state.contacts[i].mode = ws.modes[i];
+        let mut res = Err(PlantError::Diverged("not integrated"));
+        let mut refined = 0;
+        for refine in std::iter::once(1).chain(DIVERGENCE_REFINEMENTS) {
+            let mut dp45_h = state.dp45_h_s;
+            res = self
+                .integrate(state, ws, &mut x, &mut dp45_h, input, dt_s, refine)
+                .and_then(|info| {
+                    if x.iter().all(|v| v.is_finite()) {
+                        Ok(info)
+                    } else {
+                        Err(PlantError::Diverged("non-finite state after the step"))
+                    }
+                });
+            match &res {
+                Ok(_) => {
+                    self.unpack(&x, state);
+                    state.t_s += dt_s;
+                    state.dp45_h_s = dp45_h;
+                    for i in 0..self.n {
+                        state.contacts[i].mode = ws.modes[i];
+                    }
+                    state.reports.copy_from_slice(&ws.reports);
+                    break;
                 }
-                state.reports.copy_from_slice(&ws.reports);
-                ws.x = x;
-                return Ok(info);
+                // numerical failures only: retry from the unchanged state with finer
+                // substeps (fixed-step RK4 only; DP45 adapts its own step)
+                Err(PlantError::Diverged(_) | PlantError::NonFinite(_))
+                    if matches!(
+                        self.cfg.integrator,
+                        Integrator::Rk4Substeps(_) | Integrator::Rk4MaxSubstep(_)
+                    ) =>
+                {
+                    refined = refine;
+                }
+                Err(_) => break,
             }
-            ws.x = x;
-            return Err(PlantError::Diverged("non-finite state after the step"));
         }
         ws.x = x;
-        res
+        match res {
+            Ok(mut info) => {
+                info.refined = refined;
+                Ok(info)
+            }
+            Err(e) => Err(e),
+        }
     }
 
     fn integrate(
@@ -911,6 +948,7 @@ impl PlantModel {
         dp45_h: &mut f64,
         input: &PlantInput,
         dt: f64,
+        refine: usize,
     ) -> Result<StepInfo, PlantError> {
         self.pack(st, x);
         let t0 = st.t_s;
@@ -931,6 +969,7 @@ impl PlantModel {
                     }
                     _ => unreachable!(),
                 };
+                let ns = ns.saturating_mul(refine).min(MAX_SUBSTEPS_PER_STEP.max(ns));
                 let h = dt / ns as f64;
                 for s in 0..ns {
                     let t = t0 + s as f64 * h;

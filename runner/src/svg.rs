@@ -270,7 +270,12 @@ impl Figure {
             );
         }
         // legend (a series without a label, e.g. the second line of a ± bound, has none)
-        for (i, se) in p.series.iter().filter(|se| !se.label.is_empty()).enumerate() {
+        for (i, se) in p
+            .series
+            .iter()
+            .filter(|se| !se.label.is_empty())
+            .enumerate()
+        {
             let ly = y0 + 12.0 + i as f64 * 17.0;
             let lx = x1 + 12.0;
             let dash = match se.dash {

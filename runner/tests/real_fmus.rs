@@ -120,11 +120,14 @@ fn mismatched_controller_and_plant_scales_are_refused_before_the_first_tick() {
 }
 
 /// Regression (hardening issue, item 2): with the controller's defaults and the gfo
-/// law on bonded contacts, the plant used to die at t = 1.722 s ("bonded contacts:
-/// constraint system not positive definite", fmi3Error, a dead instance). A
-/// degenerate bond is now released (the contact reported lost): the run goes on.
+/// law on bonded contacts, the loop goes unstable (the joint-range check rejects the
+/// inputs from t = 1.04 s, the safe output holds the last law torques of up to
+/// ~1700 N m on the 10x hand) and at t = 1.722 s the plant's step diverges ("qd is
+/// not finite"), also with 4x and 16x finer substeps. The plant FMU used to return
+/// fmi3Error there, a dead instance. Now the step is discarded: fmi3Discard, the
+/// state and outputs those of t = 1.722 s, the reason logged, the instance alive.
 #[test]
-fn gfo_with_controller_defaults_on_bonded_contacts_runs_past_the_old_plant_death() {
+fn gfo_with_controller_defaults_on_bonded_contacts_discards_the_step_instead_of_dying() {
     let Some((c, p)) = pair() else { return };
     let mut spec = RunSpec::new(std::path::Path::new("."));
     spec.controller_fmu = c;
@@ -133,12 +136,25 @@ fn gfo_with_controller_defaults_on_bonded_contacts_runs_past_the_old_plant_death
     spec.scenario = Some("paper-sim".into());
     spec.friction_enforced = Some(false);
     spec.t_end = 2.0;
-    let out = run_pair(&spec).expect("no FMU error on a legal input sequence");
-    let t = out.recording.column("time").unwrap();
-    assert!(*t.last().unwrap() > 1.99, "stopped at t = {:?}", t.last());
+    let out = grasp_runner::paper::run_pair_partial(&spec).unwrap();
+    let Some(RunnerError::Status { status, reason, .. }) = &out.failure else {
+        // the day the loop stays stable, this is the good outcome
+        let t = out.recording.column("time").unwrap();
+        assert!(*t.last().unwrap() > 1.99, "stopped at t = {:?}", t.last());
+        return;
+    };
+    assert_eq!(*status, Fmi3Error::Discard, "{reason}");
+    assert!(
+        reason.contains("discarded, the state is that of t ="),
+        "{reason}"
+    );
     for sig in ["plant.q", "plant.object_position", "controller.tau"] {
         assert!(
-            out.recording.array(sig).iter().flatten().all(|x| x.is_finite()),
+            out.recording
+                .array(sig)
+                .iter()
+                .flatten()
+                .all(|x| x.is_finite()),
             "{sig} not finite"
         );
     }

@@ -1040,6 +1040,16 @@ impl<M: Exported> Instance<M> {
         self.evaluate_if_dirty(F)?;
         self.time = current;
         let mut r = self.call_model(F, |m, cx| m.do_step(cx, h))?;
+        if r.discard {
+            // the model's state is that of `current`: so are the instance's time and
+            // outputs (lastSuccessfulTime = current)
+            self.values.set_time(current);
+            let r = crate::StepResult {
+                discard: true,
+                ..crate::StepResult::default()
+            };
+            return Ok((r, crate::abi::fmi3Discard));
+        }
         self.time = current + h;
         self.values.set_time(self.time);
         if self.values.any_clock_active() {

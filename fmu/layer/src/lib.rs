@@ -140,6 +140,12 @@ pub struct StepResult {
     /// The FMU wants Event Mode (set automatically when an output clock ticked).
     pub event_handling_needed: bool,
     pub terminate_simulation: bool,
+    /// The model could not complete the step and left its state as it was at the
+    /// step's start: the call returns `fmi3Discard` (`fmi2Discard`) with the last
+    /// successful time = the step's start, and the instance stays usable (the
+    /// importer may retry with a shorter step, read the outputs, or terminate).
+    /// The model logs why (a warning) before it returns this.
+    pub discard: bool,
 }
 
 /// A model behind the FMI layer. The layer calls it only in states where the

@@ -463,15 +463,24 @@ impl FmuModel for HandObjectPlant {
 
     fn do_step(&mut self, cx: &mut Context<'_>, step_size: f64) -> Result<StepResult, ModelError> {
         self.input.u_Nm.copy_from_slice(cx.values.f64s(vr::TAU)?);
-        self.scenario
-            .model
-            .step(&mut self.state, &mut self.ws, &self.input, step_size)
-            .map_err(|e| {
-                ModelError::new(format!(
-                    "plant step from t = {} by {step_size}: {e}",
-                    cx.time
-                ))
-            })?;
+        // A step the plant cannot integrate (even with the finer substeps it tries
+        // itself, hand_object_plant::DIVERGENCE_REFINEMENTS) leaves its state as it
+        // was: fmi3Discard, the instance alive, the reason logged. Never a dead
+        // instance on a legal input.
+        if let Err(e) =
+            self.scenario
+                .model
+                .step(&mut self.state, &mut self.ws, &self.input, step_size)
+        {
+            cx.warn(&format!(
+                "fmi3DoStep: plant step from t = {} by {step_size} discarded, the state is that of t = {}: {e}",
+                cx.time, cx.time
+            ));
+            return Ok(StepResult {
+                discard: true,
+                ..StepResult::default()
+            });
+        }
         self.write_outputs(cx.values)?;
         Ok(StepResult::default())
     }

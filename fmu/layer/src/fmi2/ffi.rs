@@ -591,16 +591,18 @@ impl<M: Exported2> Instance2<M> {
         r.map_err(|s| self.inner_failed(s))
     }
 
-    fn inner_step_to(&mut self, t: f64) -> Res<bool> {
+    /// Steps the inner instance to `t`; its `StepResult` (`discard`: the model
+    /// stayed at the inner time, which is then the last successful time).
+    fn inner_step_to(&mut self, t: f64) -> Res<crate::StepResult> {
         let now = self.inner.time;
         if t - now <= time_tolerance(t) {
-            return Ok(false);
+            return Ok(crate::StepResult::default());
         }
         let (r, _) = self
             .inner
             .do_step(now, t - now)
             .map_err(|s| self.inner_failed(s))?;
-        Ok(r.terminate_simulation)
+        Ok(r)
     }
 
     fn do_step(&mut self, t: f64, h: f64) -> Res<fmi2Status> {
@@ -632,7 +634,11 @@ impl<M: Exported2> Instance2<M> {
             if next >= t_end - time_tolerance(t_end) {
                 break;
             }
-            terminate |= self.inner_step_to(next)?;
+            let r = self.inner_step_to(next)?;
+            if r.discard {
+                return Ok(fmi2Discard);
+            }
+            terminate |= r.terminate_simulation;
             let due: Vec<u32> = self
                 .periodic
                 .iter()
@@ -646,7 +652,11 @@ impl<M: Exported2> Instance2<M> {
                 }
             }
         }
-        terminate |= self.inner_step_to(t_end)?;
+        let r = self.inner_step_to(t_end)?;
+        if r.discard {
+            return Ok(fmi2Discard);
+        }
+        terminate |= r.terminate_simulation;
         // the communication point exactly as the master counts it
         self.inner.time = t_end;
         self.inner.values.set_time(t_end);
