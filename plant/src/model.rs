@@ -940,6 +940,9 @@ impl PlantModel {
         }
     }
 
+    // the state, its scratch, the output buffer and the step's four parameters: a
+    // struct for them would be built and taken apart at the one call site
+    #[allow(clippy::too_many_arguments)]
     fn integrate(
         &self,
         st: &PlantState,
