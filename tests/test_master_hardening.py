@@ -4,6 +4,8 @@ reports FMU failures as a typed FmuError holding the FMU's logged reason
 
 from __future__ import annotations
 
+import os
+
 import sys
 from pathlib import Path
 
@@ -119,7 +121,11 @@ _PLANT_NAMES = st.sampled_from(["mu", "substeps", "contact_stiffness", "disturba
                                 "disturbance_override", "friction_enforced", "scenario"])
 
 
-@settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+#: 60 in the test command; a longer run: HYPOTHESIS_EXAMPLES=2000 .venv/bin/pytest -k hypothesis
+_EXAMPLES = int(os.environ.get("HYPOTHESIS_EXAMPLES", "60"))
+
+
+@settings(max_examples=_EXAMPLES, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 @given(law=st.one_of(st.none(), _ANY), fe=st.one_of(st.none(), _ANY),
        c=st.dictionaries(_NAMES, _ANY, max_size=2), p=st.dictionaries(_PLANT_NAMES, _ANY, max_size=2),
        t_end=st.one_of(st.floats(min_value=0.0, max_value=0.012), _ANY))
