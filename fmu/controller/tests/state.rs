@@ -96,39 +96,19 @@ fn corrupted_truncated_other_version_and_foreign_states_are_refused() {
     assert_eq!(r.serialize(st), good);
     r.free_state(st);
 
+    let damaged = fmu_testkit::damaged_states(&good);
+    let flips = damaged
+        .iter()
+        .filter(|(w, _)| w.contains("flipped"))
+        .count();
+    assert!(flips >= 1000, "{flips} flips");
     let mut probe = Raw::new(true);
-    let mut checked = 0usize;
-    for len in 0..good.len() {
-        refused(&probe, &good[..len], &format!("truncated to {len}"));
-        checked += 1;
-        if checked.is_multiple_of(500) {
+    for (k, (what, bytes)) in damaged.iter().enumerate() {
+        if k % 500 == 499 {
             probe = Raw::new(true); // bound the message log
         }
+        refused(&probe, bytes, what);
     }
-    let mut longer = good.clone();
-    longer.push(0);
-    refused(&probe, &longer, "one byte appended");
-    // every single-bit flip (the whole state: ≥ 1000 flips)
-    let mut flips = 0usize;
-    for byte in 0..good.len() {
-        for bit in 0..8 {
-            let mut b = good.clone();
-            b[byte] ^= 1 << bit;
-            refused(&probe, &b, &format!("bit {bit} of byte {byte} flipped"));
-            flips += 1;
-            if flips.is_multiple_of(500) {
-                probe = Raw::new(true);
-            }
-        }
-    }
-    assert!(flips >= 1000, "{flips} flips");
-    // another format version with a valid checksum
-    let mut v = good.clone();
-    v[8] = v[8].wrapping_add(1);
-    let n = v.len() - 8;
-    let sum = fmi_layer::hash::fnv1a64(&v[..n], fmi_layer::hash::FNV_OFFSET);
-    v[n..].copy_from_slice(&sum.to_le_bytes());
-    refused(&probe, &v, "format version + 1");
     let msgs = probe.messages();
     assert!(
         msgs.iter().any(|(_, m)| m.contains("format version")),

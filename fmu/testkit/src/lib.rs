@@ -365,3 +365,32 @@ macro_rules! raw_driver {
         }
     };
 }
+
+/// Every damaged form of a serialised FMU state that must be refused, each with
+/// what was done to it: every truncation, one byte appended, every single-bit
+/// flip, and the next format version with a valid checksum (the layer's header:
+/// the version at byte 8, the FNV-1a checksum in the last 8 bytes).
+pub fn damaged_states(good: &[u8]) -> Vec<(String, Vec<u8>)> {
+    let mut out: Vec<(String, Vec<u8>)> = (0..good.len())
+        .map(|len| (format!("truncated to {len}"), good[..len].to_vec()))
+        .collect();
+    let mut longer = good.to_vec();
+    longer.push(0);
+    out.push(("one byte appended".into(), longer));
+    for byte in 0..good.len() {
+        for bit in 0..8 {
+            let mut b = good.to_vec();
+            b[byte] ^= 1 << bit;
+            out.push((format!("bit {bit} of byte {byte} flipped"), b));
+        }
+    }
+    if good.len() > 16 {
+        let mut v = good.to_vec();
+        v[8] = v[8].wrapping_add(1);
+        let n = v.len() - 8;
+        let sum = fmi_layer::hash::fnv1a64(&v[..n], fmi_layer::hash::FNV_OFFSET);
+        v[n..].copy_from_slice(&sum.to_le_bytes());
+        out.push(("format version + 1".into(), v));
+    }
+    out
+}
