@@ -1063,6 +1063,7 @@ impl<M: Exported> Instance<M> {
             slots: self.values.slots.clone(),
             clocks: self.clocks.clone(),
             model,
+            encoded: Default::default(),
         })
     }
 
@@ -1210,7 +1211,7 @@ pub unsafe fn serialized_fmu_state_size<M: Exported>(
             if size.is_null() {
                 return i.refuse(F, "size is NULL");
             }
-            match snapshot::encode(i.info, &*p) {
+            match snapshot::encoded(i.info, &*p) {
                 Ok(b) => {
                     *size = b.len();
                     fmi3OK
@@ -1238,7 +1239,7 @@ pub unsafe fn serialize_fmu_state<M: Exported>(
             let Some(p) = i.registered(state) else {
                 return i.refuse(F, "FMUState is NULL or not a state of this instance");
             };
-            let bytes = match snapshot::encode(i.info, &*p) {
+            let bytes = match snapshot::encoded(i.info, &*p) {
                 Ok(b) => b,
                 Err(e) => return i.refuse(F, e),
             };
@@ -1253,7 +1254,7 @@ pub unsafe fn serialize_fmu_state<M: Exported>(
             }
             match output(buffer, size, "serializedState") {
                 Ok(out) => {
-                    out.copy_from_slice(&bytes);
+                    out.copy_from_slice(bytes);
                     fmi3OK
                 }
                 Err(e) => i.refuse(F, e),

@@ -49,6 +49,29 @@ pub struct Snapshot<S> {
     pub(crate) slots: Vec<Slot>,
     pub(crate) clocks: Vec<ClockRuntime>,
     pub(crate) model: S,
+    /// The serialised bytes, made at most once per snapshot: the importer asks
+    /// for the size, then for the bytes (see [`encoded`]).
+    pub(crate) encoded: EncodedCache,
+}
+
+/// The cached serialised form of a [`Snapshot`]: not part of its value (equality
+/// ignores it); a new snapshot starts without one.
+#[derive(Debug, Clone, Default)]
+pub struct EncodedCache(std::cell::OnceCell<Vec<u8>>);
+
+impl PartialEq for EncodedCache {
+    fn eq(&self, _: &Self) -> bool {
+        true
+    }
+}
+
+/// The serialised bytes of `s`, encoded on first use and then reused.
+pub fn encoded<'a, S: Serialize>(info: &ModelInfo, s: &'a Snapshot<S>) -> Result<&'a [u8], String> {
+    if let Some(b) = s.encoded.0.get() {
+        return Ok(b);
+    }
+    let b = encode(info, s)?;
+    Ok(s.encoded.0.get_or_init(|| b))
 }
 
 impl<S> Snapshot<S> {
@@ -287,5 +310,6 @@ pub fn decode<S: DeserializeOwned>(info: &ModelInfo, bytes: &[u8]) -> Result<Sna
         slots,
         clocks,
         model,
+        encoded: EncodedCache::default(),
     })
 }
