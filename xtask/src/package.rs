@@ -220,7 +220,12 @@ fn metadata(root: &Path) -> Result<Metadata> {
 /// build-machine paths remapped (see [`encoded_rustflags`]); returns the
 /// `.so` built for each manifest path (from cargo's artifact messages, so
 /// the lib name, profile directory and target directory are cargo's own).
-fn build(root: &Path, paths: &BuildPaths, packages: &[&str]) -> Result<BTreeMap<PathBuf, PathBuf>> {
+fn build(
+    root: &Path,
+    target_dir: &Path,
+    paths: &BuildPaths,
+    packages: &[&str],
+) -> Result<BTreeMap<PathBuf, PathBuf>> {
     let mut cmd = Command::new(cargo());
     cmd.current_dir(root)
         .env("CARGO_ENCODED_RUSTFLAGS", encoded_rustflags(paths))
@@ -229,7 +234,9 @@ fn build(root: &Path, paths: &BuildPaths, packages: &[&str]) -> Result<BTreeMap<
             "build",
             "--release",
             "--message-format=json-render-diagnostics",
-        ]);
+            "--target-dir",
+        ])
+        .arg(target_dir);
     for p in packages {
         cmd.args(["-p", p]);
     }
@@ -308,8 +315,12 @@ pub fn run(fmus: &[Fmu], opts: Options) -> Result<Vec<PathBuf>> {
         manifests.push(m.clone());
     }
     let packages: Vec<&str> = fmus.iter().map(|f| f.package).collect();
-    let remap = BuildPaths::new(&root, &meta.target_directory);
-    let sos = build(&root, &remap, &packages)?;
+    // The remapped release build has a target directory of its own: its
+    // RUSTFLAGS differ from a plain `cargo build --release`, and in one directory
+    // the two would rebuild (overwrite) each other's artifacts every time.
+    let build_dir = meta.target_directory.join("fmu-build");
+    let remap = BuildPaths::new(&root, &build_dir);
+    let sos = build(&root, &build_dir, &remap, &packages)?;
 
     let out_dir = meta.target_directory.join("fmu");
     let out_dir2 = out_dir.join("fmi2");
@@ -369,12 +380,15 @@ pub fn run(fmus: &[Fmu], opts: Options) -> Result<Vec<PathBuf>> {
             rebuilt.join(" ")
         );
         let mut clean = Command::new(cargo());
-        clean.current_dir(&root).args(["clean", "--release"]);
+        clean
+            .current_dir(&root)
+            .args(["clean", "--release", "--target-dir"])
+            .arg(&build_dir);
         for p in &rebuilt {
             clean.args(["-p", p]);
         }
         run_checked(&mut clean)?;
-        let sos = build(&root, &remap, &packages)?;
+        let sos = build(&root, &build_dir, &remap, &packages)?;
         for (fmu, manifest, path, so, bytes) in &written {
             let so_path = sos
                 .get(*manifest)
