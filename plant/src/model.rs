@@ -908,6 +908,9 @@ impl PlantModel {
                 });
             match &res {
                 Ok(_) => {
+                    if refine > 1 {
+                        refined = refine;
+                    }
                     self.unpack(&x, state);
                     state.t_s += dt_s;
                     state.dp45_h_s = dp45_h;
@@ -923,10 +926,7 @@ impl PlantModel {
                     if matches!(
                         self.cfg.integrator,
                         Integrator::Rk4Substeps(_) | Integrator::Rk4MaxSubstep(_)
-                    ) =>
-                {
-                    refined = refine;
-                }
+                    ) => {}
                 Err(_) => break,
             }
         }
