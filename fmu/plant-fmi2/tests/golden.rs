@@ -19,26 +19,5 @@ fn fmi2_model_description_parses_strictly_and_matches_golden() {
             .map(|c| c.model_identifier.as_str()),
         Some("HandObjectPlant")
     );
-    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("../../modelDescription/golden/fmi2/HandObjectPlant.xml");
-    if std::env::var_os("UPDATE_GOLDEN").is_some() {
-        std::fs::create_dir_all(path.parent().expect("dir")).expect("mkdir");
-        std::fs::write(&path, &xml).expect("write golden");
-    }
-    let golden = std::fs::read_to_string(&path)
-        .unwrap_or_else(|e| panic!("{}: {e} (run with UPDATE_GOLDEN=1 once)", path.display()));
-    if golden != xml {
-        let line = golden
-            .lines()
-            .zip(xml.lines())
-            .position(|(a, b)| a != b)
-            .unwrap_or(0);
-        panic!(
-            "FMI 2 modelDescription.xml drifted from {} at line {}:\n golden:   {:?}\n rendered: {:?}\n(run with UPDATE_GOLDEN=1 if intended)",
-            path.display(),
-            line + 1,
-            golden.lines().nth(line),
-            xml.lines().nth(line)
-        );
-    }
+    fmu_testkit::assert_xml_matches_golden(&xml, "fmi2/HandObjectPlant.xml");
 }

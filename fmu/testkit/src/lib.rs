@@ -111,12 +111,25 @@ pub fn fmu_file(b: &Built, dir: &Path) -> PathBuf {
 /// drifted. With `UPDATE_GOLDEN` set it first writes the rendered XML there (to
 /// accept an intended change).
 pub fn assert_matches_golden(b: &Built) {
-    let xml = (b.model_description_xml)();
+    assert_xml_matches_golden(
+        &(b.model_description_xml)(),
+        &format!("{}.xml", b.model_identifier),
+    );
+}
+
+/// Asserts that `xml` equals the committed golden copy
+/// `modelDescription/golden/<relative>` (for example `fmi2/HandObjectPlant.xml`),
+/// naming the first line that drifted; with `UPDATE_GOLDEN` set it first writes
+/// `xml` there.
+pub fn assert_xml_matches_golden(xml: &str, relative: &str) {
     let path = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
         .join("../../modelDescription/golden")
-        .join(format!("{}.xml", b.model_identifier));
+        .join(relative);
     if std::env::var_os("UPDATE_GOLDEN").is_some() {
-        std::fs::write(&path, &xml).expect("write golden");
+        if let Some(dir) = path.parent() {
+            std::fs::create_dir_all(dir).expect("mkdir golden");
+        }
+        std::fs::write(&path, xml).expect("write golden");
     }
     let golden = std::fs::read_to_string(&path)
         .unwrap_or_else(|e| panic!("{}: {e} (run with UPDATE_GOLDEN=1 once)", path.display()));
