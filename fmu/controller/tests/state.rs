@@ -6,7 +6,7 @@ mod common;
 
 use BlindGraspController::{M, vr};
 use common::raw::Raw;
-use fmi_layer::abi::{fmi3Error, fmi3OK};
+use fmi_layer::abi::fmi3OK;
 
 const T_S: f64 = 0.003;
 
@@ -40,13 +40,6 @@ fn tick(r: &Raw, s: &(Vec<f64>, Vec<f64>, Vec<f64>, Vec<bool>), k: usize) {
     assert_eq!(r.do_step(k as f64 * T_S, T_S), fmi3OK);
 }
 
-fn serialized(r: &Raw) -> Vec<u8> {
-    let st = r.get_state();
-    let b = r.serialize(st);
-    r.free_state(st);
-    b
-}
-
 #[test]
 fn serialized_state_size_is_bounded_and_small() {
     let s = common::initial_sensors();
@@ -55,7 +48,7 @@ fn serialized_state_size_is_bounded_and_small() {
     for k in 0..2000 {
         tick(&r, &s, k);
         if k == 1 || k == 100 || k == 1999 {
-            sizes.push(serialized(&r).len());
+            sizes.push(r.serialized_state().len());
         }
     }
     assert_eq!(r.u64(vr::TICK_COUNT), 2000);
@@ -66,22 +59,6 @@ fn serialized_state_size_is_bounded_and_small() {
     assert!(hi <= 8192, "state of {hi} bytes");
 }
 
-/// Deserialising `b` must fail with fmi3Error and a logged error message.
-fn refused(r: &Raw, b: &[u8], what: &str) {
-    let before = r.messages().len();
-    let (code, st) = r.deserialize(b);
-    assert_eq!(code, fmi3Error, "{what}: accepted");
-    assert!(st.is_null(), "{what}: a state was handed out");
-    let msgs = r.messages();
-    assert!(
-        msgs[before..]
-            .iter()
-            .any(|(s, m)| *s == fmi3Error && m.contains("state")),
-        "{what}: no log line: {:?}",
-        &msgs[before..]
-    );
-}
-
 #[test]
 fn corrupted_truncated_other_version_and_foreign_states_are_refused() {
     let s = common::initial_sensors();
@@ -89,29 +66,6 @@ fn corrupted_truncated_other_version_and_foreign_states_are_refused() {
     for k in 0..20 {
         tick(&r, &s, k);
     }
-    let good = serialized(&r);
-    // the intact bytes are accepted (and give back the same bytes)
-    let (code, st) = r.deserialize(&good);
-    assert_eq!(code, fmi3OK, "{:?}", r.messages());
-    assert_eq!(r.serialize(st), good);
-    r.free_state(st);
-
-    let damaged = fmu_testkit::damaged_states(&good);
-    let flips = damaged
-        .iter()
-        .filter(|(w, _)| w.contains("flipped"))
-        .count();
-    assert!(flips >= 1000, "{flips} flips");
-    let mut probe = Raw::new(true);
-    for (k, (what, bytes)) in damaged.iter().enumerate() {
-        if k % 500 == 499 {
-            probe = Raw::new(true); // bound the message log
-        }
-        refused(&probe, bytes, what);
-    }
-    let msgs = probe.messages();
-    assert!(
-        msgs.iter().any(|(_, m)| m.contains("format version")),
-        "{msgs:?}"
-    );
+    let good = r.serialized_state();
+    r.assert_only_intact_state_accepted(&good, true);
 }

@@ -6,7 +6,7 @@ mod common;
 
 use HandObjectPlant::{M, vr};
 use common::raw::Raw;
-use fmi_layer::abi::{fmi3Error, fmi3OK};
+use fmi_layer::abi::fmi3OK;
 
 const T_S: f64 = 0.003;
 
@@ -19,13 +19,6 @@ fn started() -> Raw {
     r
 }
 
-fn serialized(r: &Raw) -> Vec<u8> {
-    let st = r.get_state();
-    let b = r.serialize(st);
-    r.free_state(st);
-    b
-}
-
 #[test]
 fn serialized_state_size_is_constant_and_small() {
     let r = started();
@@ -33,7 +26,7 @@ fn serialized_state_size_is_constant_and_small() {
     for k in 0..200 {
         assert_eq!(r.do_step(k as f64 * T_S, T_S), fmi3OK, "{:?}", r.messages());
         if k == 0 || k == 50 || k == 199 {
-            sizes.push(serialized(&r).len());
+            sizes.push(r.serialized_state().len());
         }
     }
     println!("serialized plant FMU state: {sizes:?} bytes");
@@ -44,51 +37,12 @@ fn serialized_state_size_is_constant_and_small() {
     assert!(hi <= 8192, "state of {hi} bytes");
 }
 
-/// Deserialising `b` must fail with fmi3Error and a logged error message.
-fn refused(r: &Raw, b: &[u8], what: &str) {
-    let before = r.messages().len();
-    let (code, st) = r.deserialize(b);
-    assert_eq!(code, fmi3Error, "{what}: accepted");
-    assert!(st.is_null(), "{what}: a state was handed out");
-    let msgs = r.messages();
-    assert!(
-        msgs[before..]
-            .iter()
-            .any(|(s, m)| *s == fmi3Error && m.contains("state")),
-        "{what}: no log line: {:?}",
-        &msgs[before..]
-    );
-}
-
 #[test]
 fn corrupted_truncated_other_version_and_extended_states_are_refused() {
     let r = started();
     for k in 0..20 {
         assert_eq!(r.do_step(k as f64 * T_S, T_S), fmi3OK, "{:?}", r.messages());
     }
-    let good = serialized(&r);
-    // the intact bytes are accepted (and give back the same bytes)
-    let (code, st) = r.deserialize(&good);
-    assert_eq!(code, fmi3OK, "{:?}", r.messages());
-    assert_eq!(r.serialize(st), good);
-    r.free_state(st);
-
-    let damaged = fmu_testkit::damaged_states(&good);
-    let flips = damaged
-        .iter()
-        .filter(|(w, _)| w.contains("flipped"))
-        .count();
-    assert!(flips >= 1000, "{flips} flips");
-    let mut probe = Raw::new(false);
-    for (k, (what, bytes)) in damaged.iter().enumerate() {
-        if k % 500 == 499 {
-            probe = Raw::new(false); // bound the message log
-        }
-        refused(&probe, bytes, what);
-    }
-    let msgs = probe.messages();
-    assert!(
-        msgs.iter().any(|(_, m)| m.contains("format version")),
-        "{msgs:?}"
-    );
+    let good = r.serialized_state();
+    r.assert_only_intact_state_accepted(&good, false);
 }

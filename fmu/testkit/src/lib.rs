@@ -368,6 +368,57 @@ macro_rules! raw_driver {
                     unsafe { fmu::fmi3DeserializeFMUState(self.inst, b.as_ptr(), b.len(), &mut s) };
                 (st, s)
             }
+            /// The current FMU state, serialised (the state is freed).
+            pub fn serialized_state(&self) -> Vec<u8> {
+                let st = self.get_state();
+                let b = self.serialize(st);
+                self.free_state(st);
+                b
+            }
+            /// Deserialising `b` must fail with fmi3Error, hand out no state and log
+            /// an error about the state.
+            pub fn assert_state_refused(&self, b: &[u8], what: &str) {
+                let before = self.messages().len();
+                let (code, st) = self.deserialize(b);
+                assert_eq!(code, fmi3Error, "{what}: accepted");
+                assert!(st.is_null(), "{what}: a state was handed out");
+                let msgs = self.messages();
+                assert!(
+                    msgs[before..]
+                        .iter()
+                        .any(|(s, m)| *s == fmi3Error && m.contains("state")),
+                    "{what}: no log line: {:?}",
+                    &msgs[before..]
+                );
+            }
+            /// `good` (this instance's serialised state) is accepted and gives back
+            /// the same bytes; every [`$crate::damaged_states`] form of it (≥ 1000
+            /// bit flips) is refused, by fresh instances made with `event_mode`,
+            /// and the other version is named in the log.
+            pub fn assert_only_intact_state_accepted(&self, good: &[u8], event_mode: bool) {
+                let (code, st) = self.deserialize(good);
+                assert_eq!(code, fmi3OK, "{:?}", self.messages());
+                assert_eq!(self.serialize(st), good);
+                self.free_state(st);
+                let damaged = $crate::damaged_states(good);
+                let flips = damaged
+                    .iter()
+                    .filter(|(w, _)| w.contains("flipped"))
+                    .count();
+                assert!(flips >= 1000, "{flips} flips");
+                let mut probe = Raw::new(event_mode);
+                for (k, (what, bytes)) in damaged.iter().enumerate() {
+                    if k % 500 == 499 {
+                        probe = Raw::new(event_mode); // bound the message log
+                    }
+                    probe.assert_state_refused(bytes, what);
+                }
+                let msgs = probe.messages();
+                assert!(
+                    msgs.iter().any(|(_, m)| m.contains("format version")),
+                    "{msgs:?}"
+                );
+            }
         }
 
         impl Drop for Raw {
