@@ -62,6 +62,8 @@ def _executions(out, with_time=False):
     ({"name": "x", "replicates": 0}, "replicates"),
     ({"name": "", "base": {}}, "name"),
     ({"name": "x", "gird": {}}, "gird"),
+    ({"name": "x", "grid": {"tangent_rotation": [0.0, 2.0]}}, "grid.tangent_rotation[1]"),
+    ({"name": "x", "base": {"hand": "shadow"}}, "base.hand"),
 ])
 def test_bad_specs_are_refused_naming_the_field(raw, field):
     with pytest.raises(SpecError) as e:
@@ -107,6 +109,27 @@ def test_tactile_model_is_seeded_and_keeps_invalid_contacts():
     d = outs[0][:, [0, 2]] - p[[0, 2]]
     assert 0.001 < np.abs(d).mean() < 0.02  # the bias and the noise are there
     assert m.dropped > 0
+
+
+def test_readings_reach_the_fmus_as_parameters_and_scenarios(tmp_path):
+    from blindgrasp_campaign.run import fmu_settings, scenario_mu
+    from blindgrasp_cosim import TABLE_II_CONTROLLER_PARAMETERS
+
+    law, fe, t_end, scen, ctrl, plant = fmu_settings(
+        {"law": "proposed", "tangent_rotation": 0.5, "t_end": 2.0}, tmp_path)
+    assert (law, fe, t_end, scen) == ("proposed", False, 2.0, "paper-sim")
+    assert ctrl["tangent_rotation"] == 0.5 and ctrl["joint_limit_tolerance"] == -1.0
+    # the real hand: its scenario, Table II's settings, and the campaign's values on top
+    law, fe, t_end, scen, ctrl, plant = fmu_settings(
+        {"hand": "allegro", "epsilon": 3.0, "tau_limit": 0.7}, tmp_path)
+    assert scen == "experiment-box"
+    assert ctrl["length_scale"] == ctrl["mass_scale"] == 1.0
+    assert ctrl["Kp"] == TABLE_II_CONTROLLER_PARAMETERS["Kp"]
+    assert ctrl["epsilon"] == 3.0 and (ctrl["tau_min"], ctrl["tau_max"]) == (-0.7, 0.7)
+    assert scenario_mu({"hand": "allegro"}) == 1.0 and scenario_mu({}) == 0.9
+    # a reading on the real hand edits the real hand's scenario
+    _, _, _, scen, _, _ = fmu_settings({"hand": "allegro", "gravity_on": False}, tmp_path)
+    assert "experiment-box-nogravity" in pathlib.Path(scen).read_text()
 
 
 # -- campaigns through the FMUs ------------------------------------------------------------

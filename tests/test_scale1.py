@@ -15,16 +15,7 @@ sys.path.insert(0, str(ROOT / "python"))
 
 from blindgrasp_cosim import (CoSimulation, ScaleMismatchError, run,  # noqa: E402
                               scenario_scales)
-
-#: Table II (the names of the controller FMU), hand model at scale 1.
-TABLE_II = {
-    "Kp": [200, 200, 200, 1.15, 1.15, 1.15],
-    "Ki": [30, 30, 30, 0.4, 0.4, 0.4],
-    "Kd": [0.005, 0.005, 0.005, 0.05, 0.05, 0.05],
-    "Kf": 80.0, "mu_hat": 2.5, "rolling_angle": 0.0, "epsilon": 1.25,
-    "error_bound_position": 0.005, "error_bound_orientation": 0.07,
-    "length_scale": 1.0, "mass_scale": 1.0,
-}
+from blindgrasp_cosim import TABLE_II_CONTROLLER_PARAMETERS as TABLE_II  # noqa: E402
 
 
 def _find(model_identifier):

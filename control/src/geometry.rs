@@ -165,6 +165,11 @@ pub fn manipulation_matrix(
 /// right-handed rotation (t_x × t_y = n). The choice is continuous as long as the
 /// normal stays away from a (default a = palm z, the finger direction, which is
 /// roughly perpendicular to the contact normals of a pinch grasp).
+///
+/// The paper does not say how the tangent axes are chosen; with the linearised
+/// friction pyramid of (17) the choice matters (the pyramid's edges lie along
+/// t_x ± t_y). `rotation_rad` turns both tangent axes about n by a fixed angle θ:
+/// t_x' = cos θ t_x + sin θ t_y, t_y' = n × t_x'. θ = 0 is the rule above.
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct TangentRule {
@@ -174,6 +179,9 @@ pub struct TangentRule {
     pub secondary_P: [f64; 3],
     /// Switch threshold on |â·n|, in (0, 1).
     pub switch_cos: f64,
+    /// Rotation θ of the tangent axes about the normal [rad], |θ| ≤ π.
+    #[serde(default)]
+    pub rotation_rad: f64,
 }
 
 impl Default for TangentRule {
@@ -182,6 +190,7 @@ impl Default for TangentRule {
             primary_P: [0.0, 0.0, 1.0],
             secondary_P: [0.0, 1.0, 0.0],
             switch_cos: 0.9,
+            rotation_rad: 0.0,
         }
     }
 }
@@ -220,7 +229,11 @@ pub fn contact_frame(
     if tn <= 1e-9 {
         return Err(InputError::ContactOffFingertip);
     }
-    let tx = t / tn;
+    let mut tx = t / tn;
+    if rule.rotation_rad != 0.0 {
+        let (s, c) = rule.rotation_rad.sin_cos();
+        tx = tx * c + n.cross(&tx) * s;
+    }
     let ty = n.cross(&tx);
     Ok(Matrix3::from_columns(&[tx, ty, n]))
 }

@@ -310,6 +310,12 @@ impl ControllerParams {
                 "primary and secondary axes must be (nearly) perpendicular",
             ));
         }
+        if !(tr.rotation_rad.is_finite() && tr.rotation_rad.abs() <= std::f64::consts::PI) {
+            return Err(ParamError::invalid(
+                "tangent_rule.rotation_rad",
+                "must be finite with |rotation| <= pi",
+            ));
+        }
         if !(tr.switch_cos > 0.5 && tr.switch_cos < 0.99) {
             return Err(ParamError::invalid(
                 "tangent_rule.switch_cos",

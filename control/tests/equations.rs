@@ -305,6 +305,55 @@ fn contact_frame_hemisphere() {
 }
 
 #[test]
+fn contact_frame_rotated_tangent_axes() {
+    let r = 0.012;
+    let p_t = Vector3::new(0.1, 0.0, 0.2);
+    // normal +x: θ = 0 gives t_x = e_z, t_y = −e_y; θ = 90° turns t_x onto the old t_y
+    let quarter = TangentRule {
+        rotation_rad: std::f64::consts::FRAC_PI_2,
+        ..TangentRule::default()
+    };
+    let R = contact_frame(&p_t, &(p_t + Vector3::new(r, 0.0, 0.0)), r, 0.5, &quarter).unwrap();
+    assert_relative_eq!(R.column(0).into_owned(), -Vector3::y(), epsilon = 1e-15);
+    assert_relative_eq!(R.column(1).into_owned(), -Vector3::z(), epsilon = 1e-15);
+    assert_relative_eq!(R.column(2).into_owned(), Vector3::x(), epsilon = 1e-15);
+    // any θ: same normal, right-handed, t_x turned by exactly θ about n
+    let mut rng = Rng(21);
+    for _ in 0..300 {
+        let theta = rng.range(-3.1, 3.1);
+        let rule = TangentRule {
+            rotation_rad: theta,
+            ..TangentRule::default()
+        };
+        let d = rng.unit();
+        let pc = p_t + d * r;
+        let R0 = contact_frame(&p_t, &pc, r, 0.5, &TangentRule::default()).unwrap();
+        let R = contact_frame(&p_t, &pc, r, 0.5, &rule).unwrap();
+        assert_relative_eq!(R.transpose() * R, Matrix3::identity(), epsilon = 1e-12);
+        assert_relative_eq!(R.determinant(), 1.0, epsilon = 1e-12);
+        assert_relative_eq!(
+            R.column(2).into_owned(),
+            R0.column(2).into_owned(),
+            epsilon = 1e-15
+        );
+        let (c, s) = (theta.cos(), theta.sin());
+        assert_relative_eq!(R.column(0).dot(&R0.column(0)), c, epsilon = 1e-12);
+        assert_relative_eq!(R.column(0).dot(&R0.column(1)), s, epsilon = 1e-12);
+    }
+    // out of range: refused naming the field
+    for bad in [4.0, f64::NAN, f64::INFINITY] {
+        let mut p = ControllerParams::table_i(LawKind::Proposed);
+        p.tangent_rule.rotation_rad = bad;
+        match p.validate() {
+            Err(ParamError::Invalid { field, .. }) => {
+                assert_eq!(field, "tangent_rule.rotation_rad")
+            }
+            other => panic!("rotation {bad} accepted: {other:?}"),
+        }
+    }
+}
+
+#[test]
 fn pseudo_inverse_matches_svd() {
     let mut rng = Rng(13);
     for k in [9usize, 12] {

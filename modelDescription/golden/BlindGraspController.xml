@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="BlindGraspController" instantiationToken="{efc0544b-7630-e891-e27f-8791d2b738f4}" description="Tactile blind-grasping controller (Shaw-Cortez et al., RA-L 2018): task frame (6, 7), PID (12), laws A (11, 13) and B/C (19, 20)" version="0.1.0" generationTool="fmi-layer 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="BlindGraspController" instantiationToken="{f5e28252-bf2e-1dba-dc4d-4180144ba4a7}" description="Tactile blind-grasping controller (Shaw-Cortez et al., RA-L 2018): task frame (6, 7), PID (12), laws A (11, 13) and B/C (19, 20)" version="0.1.0" generationTool="fmi-layer 0.1.0" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="BlindGraspController" canGetAndSetFMUState="true" canSerializeFMUState="true" canHandleVariableCommunicationStepSize="true" hasEventMode="true"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -121,6 +121,7 @@
     <Float64 name="mass_scale" valueReference="4019" description="Link-mass scale of the controller's hand model (10 the paper's simulation, 1 the real hand); inertias scale by mass_scale * length_scale^2" causality="parameter" variability="fixed" declaredType="Float64.1" start="10"/>
     <Float64 name="gravity" valueReference="4018" description="Gravity magnitude used with n_g for the gravity compensation g_hat" causality="parameter" variability="fixed" declaredType="Float64.m/s2" start="9.81"/>
     <Float64 name="joint_limit_tolerance" valueReference="4020" description="q outside the Allegro joint limits by more than this is rejected (status 21); &lt; 0: no joint-range check (the paper's simulation has no joint limits)" causality="parameter" variability="fixed" declaredType="Float64.rad" start="0.05"/>
+    <Float64 name="tangent_rotation" valueReference="4021" description="Rotation of each contact frame's tangent axes about the contact normal, |value| &lt;= pi; 0 = primary tangent axis along the palm's z (the paper does not specify the tangent axes; the friction pyramid of (17) turns with them)" causality="parameter" variability="fixed" declaredType="Float64.rad" start="0"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="3001" dependencies="2001 2002 2003 2004 2005"/>

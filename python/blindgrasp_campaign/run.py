@@ -34,6 +34,8 @@ from .spec import PARAMS, RunSpec
 REPO = Path(__file__).resolve().parents[2]
 SCENARIO_DIR = REPO / "examples" / "scenarios"
 BASE_SCENARIO = "paper-sim"
+#: The scenario of each `hand` choice.
+HAND_SCENARIO = {"paper-10x": BASE_SCENARIO, "allegro": "experiment-box"}
 N_CONTACTS = 3
 # Fingertip-centre offsets in the fingertip frames F_i (index, middle, thumb) of the
 # real Allegro [m] and its fingertip radius (the plant's hand data); times the length scale.
@@ -84,14 +86,15 @@ def scenario_doc(name: str = BASE_SCENARIO) -> dict:
 def reading_scenario(params: dict, cache_dir: Path) -> str:
     """The plant's ``scenario`` for a run: the built-in name when no reading changes it,
     else a TOML file (content-addressed in ``cache_dir``) with the reading applied."""
+    base = hand_scenario(params)
     edits = {}
     if params.get("gravity_on", True) is False:
         edits["gravity"] = False
     if "hand_mass_scale" in params:
         edits["hand_mass_scale"] = float(params["hand_mass_scale"])
     if not edits:
-        return BASE_SCENARIO
-    doc = scenario_doc()
+        return base
+    doc = scenario_doc(base)
     if edits.get("gravity") is False:
         # No gravity term, but a defined n_g: the plant derives its n_g output from the
         # gravity vector, and the controller rejects n_g = 0 (status 27) at every tick.
@@ -112,17 +115,24 @@ def reading_scenario(params: dict, cache_dir: Path) -> str:
     return str(path)
 
 
+def hand_scenario(params: dict) -> str:
+    """The built-in scenario of the run's `hand`."""
+    return HAND_SCENARIO[params.get("hand", PARAMS["hand"].default)]
+
+
 def scenario_mu(params: dict) -> float:
     if "mu" in params:
         return float(params["mu"])
-    return float(scenario_doc()["contact"]["mu"])
+    return float(scenario_doc(hand_scenario(params))["contact"]["mu"])
 
 
 def fmu_settings(params: dict, cache_dir: Path):
     """(law, friction_enforced, t_end, scenario, controller parameters, plant parameters)."""
-    from blindgrasp_cosim import PAPER_CONTROLLER_PARAMETERS
+    from blindgrasp_cosim import PAPER_CONTROLLER_PARAMETERS, TABLE_II_CONTROLLER_PARAMETERS
 
     ctrl = dict(PAPER_CONTROLLER_PARAMETERS)
+    if params.get("hand", PARAMS["hand"].default) == "allegro":
+        ctrl.update(TABLE_II_CONTROLLER_PARAMETERS)
     plant = {}
     for k, v in params.items():
         p = PARAMS[k]

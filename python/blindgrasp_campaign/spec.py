@@ -95,6 +95,11 @@ _PARAMS = [
     # the run
     Param("law", "run", "choice", "controller law", choices=LAW_CHOICES, default="proposed"),
     Param("t_end", "run", "float", "end time [s]", 0.0, 120.0, lo_open=True, default=15.0),
+    Param("hand", "run", "choice",
+          "paper-10x: the paper's simulation (10x hand, paper-sim scenario, Table I); "
+          "allegro: the real hand at scale 1 holding the glasses case (experiment-box "
+          "scenario, Table II's settings)", choices=("paper-10x", "allegro"),
+          default="paper-10x"),
     Param("friction_enforced", "run", "bool",
           "plant contact model: false = bonded (the paper's method), true = real slip",
           default=False),
@@ -111,6 +116,10 @@ _PARAMS = [
     Param("friction_cone", "controller", "choice", "QP friction model",
           choices=("pyramid", "exact")),
     Param("cost", "controller", "choice", "QP cost", choices=("torque", "internal_force")),
+    Param("tangent_rotation", "controller", "float",
+          "rotation of the contact frames' tangent axes (and so of the friction pyramid) "
+          "about the normal [rad]; 0 = primary axis along the palm's z", 0.0, math.pi / 2,
+          default=0.0),
     Param("tau_limit", "controller", "float",
           "symmetric joint torque bound −tau_limit ≤ τ_j ≤ tau_limit in (18) [N m]", 0.0, 1e9, lo_open=True),
     # plant FMU parameters

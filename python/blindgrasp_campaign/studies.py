@@ -19,6 +19,9 @@ PAPER_EPS = 0.3
 # Fig. 7b: gfo exceeds μ "as the step acts, and between t = 0.29 s and t = 2.61 s"
 FIG7B_WINDOW = (0.29, 2.61)
 FIG7B_SLACK_S = 0.5  # an exceedance up to 0.5 s after 2.61 s still counts as "in the window"
+# The tangent-axis rotations of study (a) besides 0: 15°, 30°, 45° (the pyramid's
+# symmetry makes 45° the largest distinct one).
+ROTATIONS_RAD = [math.pi / 12, math.pi / 6, math.pi / 4]
 
 
 def smoke(small=False):
@@ -43,22 +46,30 @@ def throughput(small=False):
 
 def readings(small=False):
     """(a) the readings of the paper's unknowns, each with the three laws (the
-    proposed one over ε)."""
+    proposed one over ε): gravity on/off x the hand's mass scale x the friction model
+    (pyramid, exact cone), and the pyramid's tangent axes rotated about the normal
+    (15°, 30°, 45°; 0° is the first block) at mass scale 10."""
     if small:
         readings_grid = {"gravity_on": [True, False], "hand_mass_scale": [10.0]}
         eps = [0.3, 1.5]
         cones = ["pyramid"]
+        rotated = {"gravity_on": [False], "hand_mass_scale": [10.0],
+                   "friction_cone": ["pyramid"], "tangent_rotation": [math.pi / 4]}
     else:
         readings_grid = {"gravity_on": [True, False],
                          "hand_mass_scale": [1.5, 2.0, 3.0, 5.0, 10.0, 20.0, 50.0, 100.0]}
         eps = EPS_GRID
         cones = ["pyramid", "exact"]
+        rotated = {"gravity_on": [True, False], "hand_mass_scale": [10.0],
+                   "friction_cone": ["pyramid"], "tangent_rotation": ROTATIONS_RAD}
     g = dict(readings_grid, friction_cone=cones)
     return {"name": "readings" + ("-small" if small else ""),
             "description": "readings of the paper's unknowns x laws x epsilon, 15 s, bonded",
             "seed": 11, "base": {"t_end": 15.0},
             "grid": [dict(g, law=["centroid", "gfo"]),
-                     dict(g, law=["proposed"], epsilon=eps)]}
+                     dict(g, law=["proposed"], epsilon=eps),
+                     dict(rotated, law=["centroid", "gfo"]),
+                     dict(rotated, law=["proposed"], epsilon=eps)]}
 
 
 def ts_sweep(small=False):
@@ -93,10 +104,12 @@ def torque(small=False):
     drivers' 1 N m clamp, and 10x for the 10x hand's lengths), 15 s, bonded."""
     eps = [0.3, 1.5, 3.0] if small else [0.1, 0.3, 0.6, 1.0, 1.5, 2.0, 3.0, 5.0]
     lim = [0.7, 7.0] if small else [0.7, 1.0, 7.0]
+    real = [0.7] if small else [0.7, 1.0]
     return {"name": "torque" + ("-small" if small else ""),
             "description": "epsilon x torque limit: no slip and inside (18)",
             "seed": 19, "base": {"t_end": 5.0 if small else 15.0, "law": "proposed"},
-            "grid": [{"tau_limit": lim, "epsilon": eps}]}
+            "grid": [{"tau_limit": lim, "epsilon": eps},
+                     {"hand": ["allegro"], "tau_limit": real, "epsilon": eps}]}
 
 
 STUDIES = {"smoke": smoke, "throughput": throughput, "readings": readings,
@@ -143,10 +156,11 @@ def analyse_readings(df, out: Path) -> str:
     on (it and every larger grid value) 7c holds."""
     df = df.copy()
     df["law"] = _law(df)
-    keys = ["p_gravity_on", "p_hand_mass_scale", "p_friction_cone"]
+    df["rotation_deg"] = np.round(np.degrees(df["p_tangent_rotation"].astype(float)), 6)
+    keys = ["p_gravity_on", "p_hand_mass_scale", "p_friction_cone", "rotation_deg"]
     rows = []
     for key, g in df.groupby(keys, dropna=False):
-        rec = dict(zip(["gravity", "mass_scale", "cone"], key))
+        rec = dict(zip(["gravity", "mass_scale", "cone", "rotation_deg"], key))
         prop = g[g["law"] == "proposed"].sort_values("p_epsilon")
         cen, gfo = g[g["law"] == "centroid"], g[g["law"] == "gfo"]
         p03 = prop[np.isclose(prop["p_epsilon"].astype(float), PAPER_EPS)]
@@ -194,10 +208,13 @@ def analyse_readings(df, out: Path) -> str:
     fig, axs = plt.subplots(1, 2, figsize=(11, 4.2), sharey=True)
     for ax, grav in zip(axs, [True, False]):
         sub = df[(df["law"] == "proposed") & (df["p_gravity_on"] == grav) & df["ok"]]
-        for (ms, cone), g in sub.groupby(["p_hand_mass_scale", "p_friction_cone"], dropna=False):
+        for (ms, cone, rot), g in sub.groupby(["p_hand_mass_scale", "p_friction_cone",
+                                               "rotation_deg"], dropna=False):
             g = g.sort_values("p_epsilon")
-            ax.plot(g["p_epsilon"], g["time_above_mu_any"] + 1e-3, marker="o",
-                    ls="-" if cone == "pyramid" else "--", label=f"mass x{ms:g}, {cone}")
+            ls = "--" if cone != "pyramid" else (":" if rot else "-")
+            label = f"mass x{ms:g}, {cone}" + (f" {rot:g}°" if rot else "")
+            ax.plot(g["p_epsilon"], g["time_above_mu_any"] + 1e-3, marker="o", ls=ls,
+                    label=label)
         ax.set_xscale("log")
         ax.set_yscale("log")
         ax.set_xlabel("ε [N]")
@@ -211,7 +228,7 @@ def analyse_readings(df, out: Path) -> str:
     fig.savefig(out / "readings.png", dpi=110)
     fig.savefig(out / "readings.svg")
     plt.close(fig)
-    cols = ["gravity", "mass_scale", "cone", "fig6", "fig7a", "fig7b", "fig7b_window",
+    cols = ["gravity", "mass_scale", "cone", "rotation_deg", "fig6", "fig7a", "fig7b", "fig7b_window",
             "gfo_above_mu_s", "gfo_last_above_s", "fig7c", "prop03_above_mu_s",
             "smallest_eps_7c", "failed_runs"]
     return _md(t, cols, {"gfo_above_mu_s": ".3f", "gfo_last_above_s": ".3f",
@@ -355,26 +372,29 @@ def analyse_torque(df, out: Path) -> str:
     to be reduced, ≥ 10 = the box could not hold). The ε range: grid values where both
     hold."""
     import pandas as pd
-    df = df.sort_values(["p_tau_limit", "p_epsilon"]).copy()
+    df = df.sort_values(["p_hand", "p_tau_limit", "p_epsilon"]).copy()
     df["no_slip"] = df["ok"] & (df["time_above_mu_any"] == 0)
     df["inside_18"] = df["ok"] & (df["solver_nonzero_ticks"] == 0)
-    t = df[["p_tau_limit", "p_epsilon", "ok", "no_slip", "inside_18", "time_above_mu_any",
+    t = df[["p_hand", "p_tau_limit", "p_epsilon", "ok", "no_slip", "inside_18", "time_above_mu_any",
             "max_abs_tau_Nm", "solver_fallback_ticks", "solver_failed_ticks", "solver_status_hist",
             "final_position_error_m", "object_displacement_m"]].rename(
-        columns={"p_tau_limit": "tau_limit_Nm", "p_epsilon": "epsilon"})
+        columns={"p_hand": "hand", "p_tau_limit": "tau_limit_Nm", "p_epsilon": "epsilon"})
     t.to_csv(out / "torque_table.csv", index=False)
     summ = []
-    for lim, g in df.groupby("p_tau_limit"):
+    for (hand, lim), g in df.groupby(["p_hand", "p_tau_limit"]):
         both = g[g["no_slip"] & g["inside_18"]]["p_epsilon"]
-        summ.append({"tau_limit_Nm": lim, "ε with no slip and inside (18)":
+        summ.append({"hand": hand, "tau_limit_Nm": lim, "ε with no slip and inside (18)":
                      ", ".join(f"{e:g}" for e in both) or "none"})
     plt = _plt()
     fig, axs = plt.subplots(1, 2, figsize=(11, 4.2))
-    for lim, g in df.groupby("p_tau_limit"):
+    for (hand, lim), g in df.groupby(["p_hand", "p_tau_limit"]):
         okg = g[g["ok"]]
-        axs[0].plot(okg["p_epsilon"], okg["time_above_mu_any"] + 1e-3, marker="o", label=f"|τ| ≤ {lim:g} N m")
+        label = f"{hand}, |τ| ≤ {lim:g} N m"
+        ls = "-" if hand == "paper-10x" else "--"
+        axs[0].plot(okg["p_epsilon"], okg["time_above_mu_any"] + 1e-3, marker="o", ls=ls,
+                    label=label)
         axs[1].plot(okg["p_epsilon"], okg["solver_nonzero_ticks"] / okg["n_ticks"], marker="o",
-                    label=f"|τ| ≤ {lim:g} N m")
+                    ls=ls, label=label)
     axs[0].set_yscale("log")
     axs[0].set_ylabel("time with β > μ or tension [s] (+1 ms)")
     axs[1].set_ylabel("share of ticks with solver status ≠ 0")

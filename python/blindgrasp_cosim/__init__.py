@@ -27,13 +27,13 @@ Gauss–Seidel, controller first; the spec's Event-Mode call sequence at every t
 See ``python/README.md``.
 """
 
-from .cosim import (LAW_NAMES, PAPER_CONTROLLER_PARAMETERS, CoSimState, CoSimulation,
+from .cosim import (LAW_NAMES, PAPER_CONTROLLER_PARAMETERS, TABLE_II_CONTROLLER_PARAMETERS, CoSimState, CoSimulation,
                     ScaleMismatchError, law_value, n_steps, run, save_restore_rerun,
                     scenario_scales)
 from .fmu import Block, Fmu3, FmuError, call_status
 from .results import Results
 
-__all__ = ["run", "save_restore_rerun", "PAPER_CONTROLLER_PARAMETERS", "CoSimulation", "CoSimState", "Results", "Fmu3",
+__all__ = ["run", "save_restore_rerun", "PAPER_CONTROLLER_PARAMETERS", "TABLE_II_CONTROLLER_PARAMETERS", "CoSimulation", "CoSimState", "Results", "Fmu3",
            "Block", "FmuError", "call_status", "law_value", "n_steps", "LAW_NAMES", "ScaleMismatchError",
            "scenario_scales"]
 __version__ = "0.1.0"

@@ -527,6 +527,18 @@ class CoSimulation:
 #: joint stops; the middle finger passes its Allegro range while rolling on the box).
 PAPER_CONTROLLER_PARAMETERS = {"joint_limit_tolerance": -1.0}
 
+#: The paper's Table II (its experiments with the real hand), as controller FMU
+#: parameters, with the hand model at scale 1 (the real Allegro Hand); the same
+#: settings as ``grasp-runner experiments``.
+TABLE_II_CONTROLLER_PARAMETERS = {
+    "Kp": [200, 200, 200, 1.15, 1.15, 1.15],
+    "Ki": [30, 30, 30, 0.4, 0.4, 0.4],
+    "Kd": [0.005, 0.005, 0.005, 0.05, 0.05, 0.05],
+    "Kf": 80.0, "mu_hat": 2.5, "rolling_angle": 0.0, "epsilon": 1.25,
+    "error_bound_position": 0.005, "error_bound_orientation": 0.07,
+    "length_scale": 1.0, "mass_scale": 1.0,
+}
+
 
 def run(controller_fmu, plant_fmu, scenario: str | None = "paper-sim", law="proposed",
         friction_enforced: bool | None = False, t_end: float = 15.0,

@@ -77,6 +77,9 @@ pub struct ReplayOptions {
     pub mu_hat: f64,
     /// α [rad] of the controller (default 0).
     pub rolling_angle: f64,
+    /// The controller's `tangent_rotation` [rad] (default 0): the contact frames that
+    /// the planned forces and the pyramid are drawn in.
+    pub tangent_rotation: f64,
     /// True μ for the cones and the β colours (default: the scenario's).
     pub mu: Option<f64>,
     /// HIL joint-map file: maps `hand.q[0..16]` to the FMU's joints and gives the
@@ -99,6 +102,7 @@ impl Default for ReplayOptions {
             epsilon: None,
             mu_hat: 0.9,
             rolling_angle: 0.0,
+            tangent_rotation: 0.0,
             mu: None,
             joint_map: None,
             max_frames: 1500,
@@ -371,14 +375,14 @@ pub fn replay_file(csv: &Path, out: &Path, opts: &ReplayOptions) -> Result<()> {
 pub const USAGE: &str = "
   grasp-runner replay <recording.csv> [-o|--out PAGE.html] [--scenario NAME|FILE]
                       [--law N|NAME] [--epsilon E] [--mu MU] [--mu-hat MU] [--alpha RAD]
-                      [--joint-map FILE] [--max-frames N] [--title TEXT]
+                      [--tangent-rotation RAD] [--joint-map FILE] [--max-frames N] [--title TEXT]
       One self-contained HTML page (three.js, opens offline) replaying a recording
       of `run`, `paper`, the Python master or `hil`: the hand from the recorded q,
       the object, contact points, measured forces, friction cones, planned forces
       and the pyramid (17), beta and error curves. Defaults: --out <recording>.html,
       --scenario paper-sim (hand scale, object, mu), law and epsilon from a paper-job
       file name (law2-proposed-eps1.5-...), else epsilon 0.3 (Table I); mu-hat 0.9,
-      alpha 0; --max-frames 1500 (3D frames kept; the curves keep every tick).
+      alpha 0, tangent rotation 0 (as the controller's parameters); --max-frames 1500 (3D frames kept; the curves keep every tick).
       A `hil` recording needs --joint-map (hand.q -> the FMU's joints).
 ";
 
@@ -419,6 +423,7 @@ pub fn cmd_replay(args: &[String]) -> Result<()> {
             "--mu" => o.mu = Some(num(a, it.next())?),
             "--mu-hat" => o.mu_hat = num(a, it.next())?,
             "--alpha" => o.rolling_angle = num(a, it.next())?,
+            "--tangent-rotation" => o.tangent_rotation = num(a, it.next())?,
             "--joint-map" => {
                 o.joint_map = Some(
                     it.next()
@@ -751,7 +756,10 @@ fn page_data(rec: &Recording, opts: &ReplayOptions) -> Result<PageData> {
         ..Frames::default()
     };
     let mut ws = model.workspace();
-    let rule = TangentRule::default();
+    let rule = TangentRule {
+        rotation_rad: opts.tangent_rotation,
+        ..TangentRule::default()
+    };
     let radius = model.fingertip_radius();
     let mut fmags: Vec<f64> = Vec::new();
     let mut gap_of_tick = vec![0usize; n];

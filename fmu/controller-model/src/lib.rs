@@ -102,6 +102,7 @@ pub mod vr {
     pub const GRAVITY: u32 = 4018;
     pub const MASS_SCALE: u32 = 4019;
     pub const JOINT_LIMIT_TOLERANCE: u32 = 4020;
+    pub const TANGENT_ROTATION: u32 = 4021;
 }
 
 /// Items of the `Law` enumeration.
@@ -155,6 +156,8 @@ pub struct RawParams {
     pub gravity: f64,
     /// Joint-range check tolerance [rad]; < 0 turns the check off.
     pub joint_limit_tolerance: f64,
+    /// Rotation of the contact frames' tangent axes about the normal [rad].
+    pub tangent_rotation: f64,
     /// The `reference` input at `fmi3ExitInitializationMode`.
     pub reference: [f64; 6],
 }
@@ -183,6 +186,7 @@ impl Default for RawParams {
             mass_scale: 10.0,
             gravity: t.gravity,
             joint_limit_tolerance: t.joint_limit_tol,
+            tangent_rotation: t.tangent_rule.rotation_rad,
             reference: [0.0; 6],
         }
     }
@@ -207,6 +211,7 @@ fn fmu_parameter_of(field: &str) -> &str {
         "torque_limits.min" => "tau_min",
         "torque_limits.max" => "tau_max",
         "fingertip_radius" => "length_scale",
+        "tangent_rule.rotation_rad" => "tangent_rotation",
         other => other,
     }
 }
@@ -245,6 +250,7 @@ impl RawParams {
             mass_scale: v.f64(vr::MASS_SCALE)?,
             gravity: v.f64(vr::GRAVITY)?,
             joint_limit_tolerance: v.f64(vr::JOINT_LIMIT_TOLERANCE)?,
+            tangent_rotation: v.f64(vr::TANGENT_ROTATION)?,
             reference: arr(v.f64s(vr::REFERENCE)?)?,
         })
     }
@@ -334,6 +340,7 @@ impl RawParams {
         }
         p.joint_limit_tol = if jt < 0.0 { f64::INFINITY } else { jt };
         p.reference = (!self.hold_initial_pose).then_some(self.reference);
+        p.tangent_rule.rotation_rad = self.tangent_rotation;
         p.validate().map_err(param_error)?;
         // `HandConfig::validate` (inside `HandModel::allegro`) checks both scales
         // (finite, > 0); its message names the parameter.
@@ -1068,6 +1075,11 @@ impl FmuModel for BlindGraspController {
                 .unit("rad")
                 .start_f64(&[d0.joint_limit_tolerance])
                 .description("q outside the Allegro joint limits by more than this is rejected (status 21); < 0: no joint-range check (the paper's simulation has no joint limits)"),
+            Variable::float64("tangent_rotation", TANGENT_ROTATION)
+                .parameter()
+                .unit("rad")
+                .start_f64(&[d0.tangent_rotation])
+                .description("Rotation of each contact frame's tangent axes about the contact normal, |value| <= pi; 0 = primary tangent axis along the palm's z (the paper does not specify the tangent axes; the friction pyramid of (17) turns with them)"),
         ];
         d
     }

@@ -101,3 +101,54 @@ fn status_codes_are_unique_and_documented() {
         );
     }
 }
+
+#[test]
+fn tangent_rotation_turns_the_planned_forces_and_bad_values_name_the_parameter() {
+    // the task state at the initial grasp, then a reference 1 cm beside it, so that the
+    // law asks for tangential contact forces
+    let mut probe = Model::new();
+    probe.configure(&RawParams::default()).expect("configure");
+    let mut reference = probe.control_tick(0.0, &inputs()).expect("tick").task_state;
+    reference[1] += 0.01;
+    let tick = |rot: f64| {
+        let mut m = Model::new();
+        m.configure(&RawParams {
+            tangent_rotation: rot,
+            hold_initial_pose: false,
+            reference,
+            ..RawParams::default()
+        })
+        .expect("configure");
+        let mut i = inputs();
+        i.reference = reference;
+        *m.control_tick(0.0, &i).expect("tick")
+    };
+    let (o0, o45) = (tick(0.0), tick(std::f64::consts::FRAC_PI_4));
+    assert_eq!(o0.solver_status, status::SOLVED);
+    assert_eq!(o45.solver_status, status::SOLVED);
+    // z is given in the contact frames: turned frames split the tangential force
+    // differently
+    let diff = o0
+        .planned_contact_forces
+        .iter()
+        .zip(&o45.planned_contact_forces)
+        .map(|(a, b)| (a - b).abs())
+        .fold(0.0, f64::max);
+    assert!(
+        diff > 1e-6,
+        "rotation did not reach the law (max diff {diff})"
+    );
+    for rot in [4.0, f64::NAN] {
+        let mut m = Model::new();
+        let e = m
+            .configure(&RawParams {
+                tangent_rotation: rot,
+                ..RawParams::default()
+            })
+            .expect_err("out-of-range rotation accepted");
+        assert!(
+            e.to_string().contains("`tangent_rotation`"),
+            "message does not name the FMU parameter: {e}"
+        );
+    }
+}

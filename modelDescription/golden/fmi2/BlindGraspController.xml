@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="BlindGraspController" guid="{e6588ad0-578a-50be-d72a-e7643fba1609}" description="Tactile blind-grasping controller (Shaw-Cortez et al., RA-L 2018): task frame (6, 7), PID (12), laws A (11, 13) and B/C (19, 20)" version="0.1.0" generationTool="fmi-layer 0.1.0 (FMI 2.0 front end)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="BlindGraspController" guid="{134e9e85-b7ac-5d80-5503-f3d639c2ebf5}" description="Tactile blind-grasping controller (Shaw-Cortez et al., RA-L 2018): task frame (6, 7), PID (12), laws A (11, 13) and B/C (19, 20)" version="0.1.0" generationTool="fmi-layer 0.1.0 (FMI 2.0 front end)" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="BlindGraspController" canHandleVariableCommunicationStepSize="true" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -422,6 +422,9 @@
     </ScalarVariable>
     <ScalarVariable name="joint_limit_tolerance" valueReference="4020000" description="q outside the Allegro joint limits by more than this is rejected (status 21); &lt; 0: no joint-range check (the paper's simulation has no joint limits)" causality="parameter" variability="fixed">
       <Real unit="rad" start="0.05"/>
+    </ScalarVariable>
+    <ScalarVariable name="tangent_rotation" valueReference="4021000" description="Rotation of each contact frame's tangent axes about the contact normal, |value| &lt;= pi; 0 = primary tangent axis along the palm's z (the paper does not specify the tangent axes; the friction pyramid of (17) turns with them)" causality="parameter" variability="fixed">
+      <Real unit="rad" start="0"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
