@@ -17,13 +17,16 @@ from fmi2_pair import run_pair
 from blindgrasp_cosim import run, PAPER_CONTROLLER_PARAMETERS
 from ecospy import EcosSimulation
 
-def ecos():
-    sim = EcosSimulation(ssp_path=str(d / "BlindGraspPaper.ssp"), step_size=0.003)
-    sim.init(parameter_set="margin"); sim.step_until(t_end); sim.terminate()
+def ecos(h):
+    def f():
+        sim = EcosSimulation(ssp_path=str(d / "BlindGraspPaper.ssp"), step_size=h)
+        sim.init(parameter_set="margin"); sim.step(int(round(t_end / h))); sim.terminate()
+    return f
 
 margin = dict(PAPER_CONTROLLER_PARAMETERS, epsilon=1.5)
 cases = {
-    "Ecos, BlindGraspPaper.ssp (FMI 2.0, Jacobi), margin set": ecos,
+    "Ecos, BlindGraspPaper.ssp (FMI 2.0, Jacobi), margin set, h = T_s": ecos(0.003),
+    "Ecos, BlindGraspPaper.ssp (FMI 2.0, Jacobi), margin set, h = T_s/2": ecos(0.0015),
     "fmpy, FMI 2.0 pair, Gauss-Seidel (tests/fmi2_pair.py), margin": lambda: run_pair(
         d / "fmi2/BlindGraspController.fmu", d / "fmi2/HandObjectPlant.fmu", t_end=t_end,
         order="gauss-seidel", controller_parameters=margin),

@@ -11,7 +11,9 @@ communication points ``t_k = k * T_s``:
 * ``jacobi`` (what fixed-step system-level masters such as Ecos do): read all
   outputs at ``t_k``, set all inputs, step both. The plant then integrates
   ``[t_k, t_{k+1}]`` with the torque of the tick at ``t_{k-1}``: one sample
-  period more delay.
+  period more delay. In the first step it uses the controller's outputs after
+  initialization, which preview the tick at ``t_0`` from the inputs set in
+  Initialization Mode (this master, like Ecos, sets them there).
 
 Row ``k`` of the result holds the plant's outputs at ``t_k`` and the controller's
 outputs after its step from ``t_k`` (the tick at ``t_k``), for ``k = 0 … N-1``.
@@ -88,11 +90,15 @@ class Fmi2:
         else:
             raise TypeError(t)
 
-    def initialize(self, parameters, t0=0.0):
+    def enter_initialization(self, parameters, t0=0.0):
         for k, v in (parameters or {}).items():
             self.set(k, v)
         self.slave.setupExperiment(startTime=t0)
         self.slave.enterInitializationMode()
+
+    def initialize(self, parameters, t0=0.0):
+        """Parameters, then Initialization Mode entered and left (no inputs set)."""
+        self.enter_initialization(parameters, t0)
         self.slave.exitInitializationMode()
 
     def free(self):
@@ -112,8 +118,15 @@ def run_pair(controller_fmu, plant_fmu, t_end=1.0, order="gauss-seidel", sample_
     c = Fmi2(controller_fmu, "controller")
     p = Fmi2(plant_fmu, "plant")
     try:
-        p.initialize(plant_parameters)
-        c.initialize(controller_parameters)
+        # as Ecos does: both in Initialization Mode, the connections transferred
+        # (the plant's initial outputs to the controller), then both leave it; the
+        # controller's outputs then preview its tick at t = 0 (see INTERFACE.md)
+        p.enter_initialization(plant_parameters)
+        c.enter_initialization(controller_parameters)
+        for name in FEEDBACK:
+            c.set(name, p.get(name))
+        p.slave.exitInitializationMode()
+        c.slave.exitInitializationMode()
         rec = {"time": np.zeros(n)}
         for name in PLANT_OUTPUTS:
             rec[f"plant.{name}"] = np.zeros((n, len(p.elements(name))))

@@ -122,8 +122,8 @@ def test_ecos_is_the_jacobi_coupling(ecos_run):
 @pytest.mark.xfail(strict=True, reason=(
     "Ecos couples Jacobi: the plant integrates each period with the torque of the previous "
     "tick (one T_s = 3 ms more delay than the clocked pair). With that delay the margin run "
-    "(epsilon = 1.5) needs more friction than mu = 0.9 at some 200 samples per contact, up to "
-    "t = 14.07 s, and contacts open; the same FMUs coupled Gauss-Seidel keep max beta at "
+    "(epsilon = 1.5) needs more friction than mu = 0.9 at 196 / 222 / 196 of 5000 samples, up to "
+    "t = 14.31 s, and contacts open; the same FMUs coupled Gauss-Seidel keep max beta at "
     "0.43 / 0.60 / 0.36 (tests/test_fmi2.py is bit-identical to the clocked FMI 3 pair)."))
 def test_plant_holds_the_box(ecos_run):
     rows, applied, _ = ecos_run
@@ -140,23 +140,25 @@ def test_plant_holds_the_box(ecos_run):
     assert np.max(beta) < MU, f"beta reaches {np.max(beta, axis=0)} (mu = {MU})"
 
 
-def test_at_half_the_sample_period_only_the_start_value_step_exceeds_mu(fmu_dir):
+def test_at_half_the_sample_period_the_plant_holds_the_box(fmu_dir):
     """Jacobi coupling at h = T_s/2 halves the extra delay. Then β stays below μ
-    (0.42 / 0.60 / 0.36 measured, the Gauss–Seidel figures) at every sample but the
-    first: in the first communication step the plant integrates with the controller's
-    start value tau = 0, since no tick has run yet, and the bonded contacts pull
-    (β = ∞). That first step is a property of Jacobi coupling's start, said here
-    rather than hidden; at h = T_s the delay itself breaks the claim (above)."""
-    rows, _, _ = _ecos(fmu_dir, T_S / 2)
+    (0.42 / 0.60 / 0.36 measured, the Gauss–Seidel figures) at every sample, the
+    first one included: Ecos sets the controller's inputs from the plant's initial
+    outputs in Initialization Mode, and the FMI 2 controller's outputs after
+    fmi2ExitInitializationMode preview its tick at t = 0 from them, so the plant's
+    first step already has that tick's torque (before this preview, that step ran
+    with the start value tau = 0 and the bonded contacts pulled, β = ∞)."""
+    rows, applied, _ = _ecos(fmu_dir, T_S / 2)
     n = int(round(T_END / (T_S / 2)))
     assert len(rows) == n
     # a tick every other step: after the step from t_j, ceil((j + 1) / 2) ticks
     assert np.array_equal(rows[:, 1], (np.arange(n) + 2) // 2), rows[:6, 1]
+    assert np.all(rows[:, 2] == 0), np.unique(rows[:, 2])
     beta = rows[:, 6 + 2 * N:6 + 3 * N]
-    first, rest = beta[0], beta[1:]
-    assert np.any(first > MU), f"the start-value step: beta {first}"
-    assert np.all(np.isfinite(rest)), "a contact in tension after the first step"
-    print(f"Ecos at T_s/2: max beta after the first step {np.max(rest, axis=0)}")
-    assert np.max(rest) < MU, f"beta reaches {np.max(rest, axis=0)} (mu = {MU})"
+    assert np.all(np.isfinite(beta)), "a contact in tension"
+    disp = np.linalg.norm(rows[-1, 3 + 2 * N:6 + 2 * N] - applied["start"])
+    print(f"Ecos at T_s/2: max beta {np.max(beta, axis=0)}, object displacement {disp * 1e3:.2f} mm")
+    assert np.max(beta) < MU, f"beta reaches {np.max(beta, axis=0)} (mu = {MU})"
     valid = rows[:, 3:3 + N]
     assert np.all(valid == 1.0), "a contact opened"
+    assert np.all(rows[:, 3 + N:3 + 2 * N] == 0.0), "a contact slipped"

@@ -85,18 +85,22 @@ def test_simulate_fmu_controller_alone_ticks(fmi2_path):
                           output=["tick_count", "solver_status", "tau[1]", "task_error[1]"])
     ticks = r["tick_count"]
     assert len(ticks) == 101
-    # one control tick per 3 ms communication step, fed constant joint angles
-    assert np.array_equal(ticks, np.arange(101)), ticks[:10]
-    assert r["solver_status"][0] == -1
-    assert np.all(r["solver_status"][1:] == 0), np.unique(r["solver_status"])
+    # one control tick per 3 ms communication step, fed constant joint angles; the
+    # row at t = 0 (after initialization) previews the tick at t = 0 from the start
+    # values, which fmi2DoStep(0) runs again and commits
+    assert ticks[0] == 1
+    assert np.array_equal(ticks[1:], np.arange(1, 101)), ticks[:10]
+    assert np.all(r["solver_status"] == 0), np.unique(r["solver_status"])
     assert np.all(np.isfinite(r["tau[1]"]))
 
 
 def test_simulate_fmu_controller_step_multiple_of_period(fmi2_path):
-    # h = 4 T_s: four ticks per fmi2DoStep, the inputs held over them
+    # h = 4 T_s: four ticks per fmi2DoStep, the inputs held over them (row 0: the
+    # preview of the tick at t = 0)
     r = fmpy.simulate_fmu(str(fmi2_path("BlindGraspController")), stop_time=0.12, step_size=4 * T_S,
                           output_interval=4 * T_S, output=["tick_count"])
-    assert np.array_equal(r["tick_count"], 4 * np.arange(len(r))), r["tick_count"]
+    assert r["tick_count"][0] == 1
+    assert np.array_equal(r["tick_count"][1:], 4 * np.arange(1, len(r))), r["tick_count"]
 
 
 def test_simulate_fmu_plant_alone(fmi2_path):
@@ -142,6 +146,42 @@ def test_fmi2_pair_jacobi_is_one_period_later(pairs):
     print(f"FMI 2 Jacobi vs Gauss-Seidel over 1 s: max |q diff| = {d:.3e} rad")
     assert d > 0.0
     assert np.all(jac["plant.contact_valid"] == 1.0)
+
+
+def test_outputs_after_initialization_preview_the_first_tick(fmi2_path):
+    """The FMI 2 controller's outputs after fmi2ExitInitializationMode are those of
+    its tick at t = 0 from the inputs set in Initialization Mode (what a Jacobi
+    master such as Ecos gives the plant for its first step); fmi2DoStep(0) runs
+    that tick again from the inputs set before it and commits it. Inputs left at
+    their start values preview the start values' tick (no contacts: status 22)."""
+    init = _plant_initial_outputs(fmi2_path)
+    c = Fmi2(fmi2_path("BlindGraspController"), "c")
+    try:
+        c.enter_initialization(PAPER)
+        for name, vals in init.items():
+            c.set(name, vals)
+        c.slave.exitInitializationMode()
+        preview = {n: c.get(n) for n in ("tau", "solver_status", "tick_count", "task_state")}
+        assert preview["solver_status"][0] == 0 and preview["tick_count"][0] == 1
+        assert np.any(preview["tau"] != 0.0)
+        c.slave.doStep(currentCommunicationPoint=0.0, communicationStepSize=T_S)
+        after = {n: c.get(n) for n in preview}
+        for n in preview:  # the same tick, computed twice from the same inputs
+            assert np.array_equal(preview[n], after[n]), n
+    finally:
+        c.free()
+    c = Fmi2(fmi2_path("BlindGraspController"), "c2")
+    try:
+        c.initialize(PAPER)  # no inputs set: start values
+        assert c.get("solver_status")[0] == 22
+        assert np.all(c.get("tau") == 0.0)
+        for name, vals in init.items():
+            c.set(name, vals)
+        c.slave.doStep(currentCommunicationPoint=0.0, communicationStepSize=T_S)
+        # the preview was taken back: this is the first committed tick, on the set inputs
+        assert c.get("solver_status")[0] == 0 and c.get("tick_count")[0] == 1
+    finally:
+        c.free()
 
 
 def test_fmu_state_round_trip(fmi2_path):

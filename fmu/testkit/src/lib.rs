@@ -2,8 +2,11 @@
 //! the built cdylib next to the test executable, the packaged FMU or one assembled
 //! from the cdylib and the rendered modelDescription.xml, and [`raw_driver!`], a
 //! thin driver over the exported C ABI for what the `fmi` crate's importer lacks
-//! (FMU state, interval queries).
+//! (FMU state, interval queries), and [`fmi2_misuse_suite!`], the FMI 2.0 misuse
+//! matrix of both FMI 2.0 builds.
 #![allow(clippy::missing_safety_doc)]
+
+mod fmi2_misuse;
 
 use std::io::Write;
 use std::path::{Path, PathBuf};

@@ -573,12 +573,77 @@ impl<M: Exported2> Instance2<M> {
         }
         self.periodic = periodic;
         self.triggered = triggered;
+        let previewed = self.preview_first_tick(F)?;
         self.state = State::StepComplete;
         self.logger().event(&format!(
-            "fmi2ExitInitializationMode: {} periodic clock(s) sampled inside fmi2DoStep",
-            self.periodic.len()
+            "fmi2ExitInitializationMode: {} periodic clock(s) sampled inside fmi2DoStep{}",
+            self.periodic.len(),
+            if previewed {
+                "; the outputs preview the tick at the start time (from the inputs set during initialization)"
+            } else {
+                ""
+            }
         ));
         Ok(())
+    }
+
+    /// The outputs of the tick at the start time, computed from the inputs as set
+    /// during Initialization Mode and then taken back: the model's state and every
+    /// other value are restored, only the (non-clock) outputs keep the tick's
+    /// values until an input is set or the first `fmi2DoStep`. A master that reads
+    /// the outputs before its first `fmi2DoStep` (Jacobi coupling, where every
+    /// component steps from the outputs of the last communication point) so gets
+    /// that tick's outputs instead of the start values. `fmi2DoStep(t_0)` runs the tick again from the inputs set before it
+    /// and commits it, so a master that sets the inputs before each step (Gauss–
+    /// Seidel) sees no difference. Returns whether a tick was previewed; a tick
+    /// that fails leaves the start values and is logged as a warning.
+    fn preview_first_tick(&mut self, func: &str) -> Res<bool> {
+        let t0 = self.inner.time;
+        let due: Vec<u32> = self
+            .periodic
+            .iter()
+            .filter(|p| (p.tick() - t0).abs() <= time_tolerance(t0))
+            .map(|p| p.vr)
+            .collect();
+        if due.is_empty() {
+            return Ok(false);
+        }
+        // outputs up to date before the snapshot, so that the restored instance
+        // is clean and a get does not recompute (and overwrite) the preview
+        self.inner
+            .evaluate_if_dirty(func)
+            .map_err(|e| self.inner_failed(e))?;
+        let Some(saved) = self.inner.snapshot() else {
+            return Ok(false);
+        };
+        let ticked = self.tick(&due);
+        let info = self.info2.info;
+        let outputs: Vec<(usize, Slot)> = if ticked.is_ok() {
+            info.variables
+                .iter()
+                .enumerate()
+                .filter(|(_, v)| {
+                    v.causality == Causality::Output && !matches!(v.ty, VarType::Clock(_))
+                })
+                .map(|(i, _)| (i, self.inner.values.slots[i].clone()))
+                .collect()
+        } else {
+            Vec::new()
+        };
+        self.inner
+            .restore(func, &saved)
+            .map_err(|e| self.inner_failed(e))?;
+        if let Err(e) = ticked {
+            self.logger().warning(&format!(
+                "{func}: the tick at the start time failed on the inputs set during initialization ({}); the outputs keep their start values until fmi2DoStep",
+                e.message()
+            ));
+            return Ok(false);
+        }
+        for (i, slot) in outputs {
+            self.inner.values.slots[i] = slot;
+        }
+        Ok(true)
     }
 
     /// One control tick at the inner instance's current time: Event Mode, the

@@ -25,6 +25,12 @@
 //! - `h = T / n`: a tick every `n`-th step, outputs held in between;
 //! - any other `h`: the ticks inside each step, at their exact times.
 //!
+//! The outputs after `fmi2ExitInitializationMode` preview the tick at `t_0`,
+//! computed from the inputs set in Initialization Mode and then taken back (the
+//! state is restored; `fmi2DoStep(t_0)` runs the tick again and commits it), so
+//! that a Jacobi master's first plant step gets a real output instead of the
+//! start values.
+//!
 //! # Everything else
 //!
 //! The state machine of FMI 2.0 Co-Simulation (spec 4.2.4: instantiated,
