@@ -44,6 +44,21 @@ def test_a_bad_scenario_raises_fmu_error_with_the_plants_reason(pair, tmp_path):
     assert "mass_kg" in str(e.value)
 
 
+def test_a_plant_discard_is_the_plants_error_with_its_reason(pair):
+    """A plant step that cannot be integrated (here: K_p = 1e5 without a D-term on
+    bonded contacts) is reported as the plant's Discard with the plant's reason,
+    never as the controller's (which was the first FMU of the step and may have
+    logged warnings of its own)."""
+    from blindgrasp_cosim import PAPER_CONTROLLER_PARAMETERS, run
+
+    with pytest.raises(FmuError) as e:
+        run(*pair, law="centroid", t_end=1.0,
+            controller_parameters=dict(PAPER_CONTROLLER_PARAMETERS, Kp=[1e5] * 6, Kd=[0.0] * 6))
+    assert e.value.fmu == "HandObjectPlant", e.value
+    assert e.value.function == "fmi3DoStep" and e.value.status == 2
+    assert "discarded" in e.value.reason and "not finite" in e.value.reason, e.value.reason
+
+
 def test_a_torque_box_without_zero_is_refused_naming_tau_max(pair):
     with pytest.raises(FmuError) as e:
         short(pair, controller_parameters={"tau_max": -1.0})

@@ -429,7 +429,12 @@ class CoSimulation:
         h = self.time(k + 1) - t
         self._p_tau.write(self._tau)  # Gauss–Seidel: the plant gets tau_k first
         for fmu in (self.plant, self.controller):
-            _, terminate, early, last = fmu.do_step(t, h)
+            mark = len(fmu.log)
+            try:
+                _, terminate, early, last = fmu.do_step(t, h)
+            except FMICallException as e:
+                # this FMU's call failed: its own reason, never the other's log
+                raise fmu.error_from(e, mark) from e
             if terminate or early:
                 raise RuntimeError(f"{fmu.model_identifier}: doStep at t = {t} asked to terminate "
                                    f"({terminate}) or returned early ({early}) at {last}")
