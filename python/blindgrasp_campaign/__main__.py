@@ -72,9 +72,13 @@ def main(argv=None) -> int:
     print(f"campaign {campaign.name}: {n} runs, engine {a.engine}, {where}, out {out}", flush=True)
     s = run_campaign(campaign, out, fmus, workers=a.workers, scheduler=a.scheduler,
                      engine=a.engine, runner=runner, progress=not a.no_progress)
-    print(f"ran {s['ran']} run(s) ({s['skipped_stored']} already stored) in {s['wall_s']:.1f} s"
-          f" = {s['runs_per_s']:.2f} runs/s on {s['workers']} worker(s); "
-          f"failed: {s['failed_total']} of {s['runs']}")
+    if s["ran"]:
+        print(f"ran {s['ran']} run(s) ({s['skipped_stored']} already stored) in {s['wall_s']:.1f} s"
+              f" = {s['runs_per_s']:.2f} runs/s on {s['workers']} worker(s); "
+              f"failed: {s['failed_total']} of {s['runs']}")
+    else:
+        print(f"nothing to run: all {s['skipped_stored']} run(s) stored; "
+              f"failed: {s['failed_total']} of {s['runs']}")
     df = read_results(out)
     if not df["ok"].all():
         print("failed runs (run_id: error):")

@@ -81,19 +81,26 @@ def ts_sweep(small=False):
             "grid": {"sample_period": ts, "epsilon": [1.5] if small else [0.3, 1.5]}}
 
 
-def tactile(small=False):
+def tactile(small=False, epsilon=1.5, name="tactile"):
     """(c) contact-location noise / bias (0–5 mm) and dropouts, ≥ 200 seeds per level."""
     seeds = 10 if small else 200
     noise = [0.0, 0.001, 0.005] if small else [0.0, 0.0005, 0.001, 0.002, 0.005]
     bias = [0.005] if small else [0.001, 0.002, 0.005]
     drop = [0.3] if small else [0.1, 0.3, 0.6]
-    return {"name": "tactile" + ("-small" if small else ""),
+    return {"name": name + ("-small" if small else ""),
             "description": "tactile errors: slip probability and final error over seeds",
             "seed": 17, "replicates": seeds,
-            "base": {"t_end": 1.0 if small else 2.0, "law": "proposed", "epsilon": 1.5},
+            "base": {"t_end": 1.0 if small else 2.0, "law": "proposed", "epsilon": epsilon},
             "grid": [{"tactile_noise_m": noise},
                      {"tactile_bias_m": bias},
                      {"tactile_dropout": drop}]}
+
+
+def tactile_boundary(small=False):
+    """(c) again at ε = 1.25, the smallest ε of study (a)'s grid for which Fig. 7c
+    holds in the current reading (gravity on, mass scale 10, pyramid): a follow-up
+    added after study (a) ran, not a replacement of (c)'s fixed ε = 1.5."""
+    return tactile(small, epsilon=1.25, name="tactile-boundary")
 
 
 ALLEGRO_TAU_MAX_NM = 0.7  # the real hand's spec-sheet joint torque limit
@@ -113,7 +120,8 @@ def torque(small=False):
 
 
 STUDIES = {"smoke": smoke, "throughput": throughput, "readings": readings,
-           "ts-sweep": ts_sweep, "tactile": tactile, "torque": torque}
+           "ts-sweep": ts_sweep, "tactile": tactile, "tactile-boundary": tactile_boundary,
+           "torque": torque}
 
 
 # -- analyses --------------------------------------------------------------------------------
@@ -206,6 +214,12 @@ def analyse_readings(df, out: Path) -> str:
     # figure: time above μ of the proposed law against ε per reading
     plt = _plt()
     fig, axs = plt.subplots(1, 2, figsize=(11, 4.2), sharey=True)
+    # colour: the mass scale; line: solid pyramid, dashed exact cone; markers: the
+    # pyramid's rotation (o 0°, s 15°, ^ 30°, D 45°)
+    scales = sorted(df["p_hand_mass_scale"].dropna().unique())
+    cmap = plt.get_cmap("viridis")
+    colour = {m: cmap(i / max(len(scales) - 1, 1)) for i, m in enumerate(scales)}
+    markers = {0.0: "o", 15.0: "s", 30.0: "^", 45.0: "D"}
     for ax, grav in zip(axs, [True, False]):
         sub = df[(df["law"] == "proposed") & (df["p_gravity_on"] == grav) & df["ok"]]
         for (ms, cone, rot), g in sub.groupby(["p_hand_mass_scale", "p_friction_cone",
@@ -213,8 +227,9 @@ def analyse_readings(df, out: Path) -> str:
             g = g.sort_values("p_epsilon")
             ls = "--" if cone != "pyramid" else (":" if rot else "-")
             label = f"mass x{ms:g}, {cone}" + (f" {rot:g}°" if rot else "")
-            ax.plot(g["p_epsilon"], g["time_above_mu_any"] + 1e-3, marker="o", ls=ls,
-                    label=label)
+            ax.plot(g["p_epsilon"], g["time_above_mu_any"] + 1e-3, ls=ls,
+                    marker=markers.get(float(rot), "x"), ms=4,
+                    color=colour.get(ms, "k"), label=label)
         ax.set_xscale("log")
         ax.set_yscale("log")
         ax.set_xlabel("ε [N]")
@@ -345,7 +360,8 @@ def analyse_tactile(df, out: Path) -> str:
         ax2.set_ylabel("median final ‖e_p‖ [mm]", color="C1")
         ax.grid(True, alpha=0.3)
         ax.set_title(k)
-    fig.suptitle("Study (c): tactile errors, proposed law ε = 1.5 (bonded); seeds per level in the table")
+    eps = ", ".join(f"{e:g}" for e in sorted(df["p_epsilon"].dropna().unique()))
+    fig.suptitle(f"Study (c): tactile errors, proposed law ε = {eps} (bonded); seeds per level in the table")
     fig.tight_layout()
     fig.savefig(out / "tactile.png", dpi=110)
     fig.savefig(out / "tactile.svg")
@@ -423,7 +439,7 @@ def analyse_generic(df, out: Path) -> str:
 
 
 ANALYSES = {"readings": analyse_readings, "ts-sweep": analyse_ts, "tactile": analyse_tactile,
-            "torque": analyse_torque}
+            "tactile-boundary": analyse_tactile, "torque": analyse_torque}
 
 
 def analyse(study: str, df, out: Path) -> str:
