@@ -12,15 +12,7 @@ use std::ptr::{null, null_mut};
 /// Both tests take this lock so the RSS figures are not disturbed by the other.
 static SERIAL: std::sync::Mutex<()> = std::sync::Mutex::new(());
 
-fn rss_bytes() -> u64 {
-    let s = std::fs::read_to_string("/proc/self/statm").expect("statm");
-    let pages: u64 = s
-        .split_whitespace()
-        .nth(1)
-        .and_then(|x| x.parse().ok())
-        .expect("rss");
-    pages * 4096
-}
+use fmu_testkit::rss_bytes;
 
 /// One full life cycle: instantiate, initialise, tick the clocks, take and
 /// serialise an FMU state, step, free.

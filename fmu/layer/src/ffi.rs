@@ -27,7 +27,7 @@ use crate::{Exported, InstantiateContext};
 
 static NO_CATEGORIES: [String; 0] = [];
 
-fn panic_message(p: &(dyn Any + Send)) -> String {
+pub(crate) fn panic_message(p: &(dyn Any + Send)) -> String {
     if let Some(s) = p.downcast_ref::<&str>() {
         (*s).to_string()
     } else if let Some(s) = p.downcast_ref::<String>() {
@@ -99,7 +99,7 @@ fn status<M: Exported>(r: Res, i: &Instance<M>) -> fmi3Status {
 ///
 /// # Safety
 /// `p` must be valid for `n` reads when non-null.
-unsafe fn input<'a, T>(p: *const T, n: usize, what: &str) -> Result<&'a [T], String> {
+pub(crate) unsafe fn input<'a, T>(p: *const T, n: usize, what: &str) -> Result<&'a [T], String> {
     if n == 0 {
         return Ok(&[]);
     }
@@ -120,7 +120,7 @@ unsafe fn input<'a, T>(p: *const T, n: usize, what: &str) -> Result<&'a [T], Str
 ///
 /// # Safety
 /// `p` must be valid for `n` writes when non-null.
-unsafe fn output<'a, T>(p: *mut T, n: usize, what: &str) -> Result<&'a mut [T], String> {
+pub(crate) unsafe fn output<'a, T>(p: *mut T, n: usize, what: &str) -> Result<&'a mut [T], String> {
     if n == 0 {
         return Ok(&mut []);
     }
@@ -320,7 +320,7 @@ pub unsafe fn instantiate_co_simulation<M: Exported>(
 
 /// # Safety
 /// `p` null or NUL-terminated.
-unsafe fn c_str<'a>(p: fmi3String) -> Result<&'a str, String> {
+pub(crate) unsafe fn c_str<'a>(p: *const std::ffi::c_char) -> Result<&'a str, String> {
     if p.is_null() {
         return Err("NULL".into());
     }

@@ -12,7 +12,8 @@
 ///   functions, a fixed parameter after initialization, a wrong communication
 ///   point and bad step sizes, FMU-state misuse (wrong size, foreign pointer,
 ///   garbage bytes, NULL size); each returns `fmi2Error` with an error line naming
-///   the problem, and the instance steps on afterwards;
+///   the problem, and the instance steps on afterwards; then the `fmi2Get*Status`
+///   queries (the kind each answers, `fmi2Discard` for the others);
 /// - `thousand_instantiate_free_cycles_keep_memory_flat`.
 ///
 /// Arguments: the crate (`fmu:`), whose `model::model_description_xml_fmi2` gives
@@ -165,15 +166,7 @@ macro_rules! fmi2_misuse_suite {
             c
         }
 
-        pub fn rss_bytes() -> u64 {
-            let s = std::fs::read_to_string("/proc/self/statm").expect("statm");
-            let pages: u64 = s
-                .split_whitespace()
-                .nth(1)
-                .and_then(|x| x.parse().ok())
-                .expect("rss");
-            pages * 4096
-        }
+        pub use $crate::rss_bytes;
 
         #[test]
         fn instantiate_refusals_return_null_with_a_log_line() {
@@ -320,6 +313,33 @@ macro_rules! fmi2_misuse_suite {
                 assert!(fs.is_null());
                 // still usable: steps on
                 assert_eq!(fmi2DoStep(c, H, H, 0), fmi2OK, "{:?}", take_log());
+                // the status queries: the one kind each answers, Discard otherwise
+                let mut t = f64::NAN;
+                assert_eq!(fmi2GetRealStatus(c, fmi2LastSuccessfulTime, &mut t), fmi2OK);
+                assert_eq!(t, 2.0 * H);
+                let mut st: fmi2Status = -1;
+                assert_eq!(fmi2GetStatus(c, fmi2DoStepStatus, &mut st), fmi2OK);
+                assert_eq!(st, fmi2OK);
+                let mut b: fmi2Boolean = 7;
+                assert_eq!(fmi2GetBooleanStatus(c, fmi2Terminated, &mut b), fmi2OK);
+                assert_eq!(b, fmi2False);
+                take_log();
+                let discarded = |status: fmi2Status, what: &str| {
+                    let log = take_log();
+                    assert_eq!(status, fmi2Discard, "{what}: {log:?}");
+                    assert!(log.iter().any(|(_, m)| m.contains(what)), "{what}: {log:?}");
+                };
+                discarded(fmi2GetRealStatus(c, fmi2PendingStatus, &mut t), "not a Real status");
+                discarded(fmi2GetBooleanStatus(c, fmi2DoStepStatus, &mut b), "not a Boolean status");
+                discarded(fmi2GetStatus(c, fmi2PendingStatus, &mut st), "fmi2GetStatus");
+                assert_error(
+                    fmi2GetRealStatus(c, fmi2LastSuccessfulTime, null_mut()),
+                    "value is NULL",
+                );
+                assert_error(
+                    fmi2GetIntegerStatus(c, fmi2DoStepStatus, null_mut()),
+                    "fmi2GetIntegerStatus",
+                );
                 assert_eq!(fmi2GetReal(c, &output, 1, x.as_mut_ptr()), fmi2OK);
                 assert!(x[0].is_finite());
                 assert_eq!(fmi2Terminate(c), fmi2OK);

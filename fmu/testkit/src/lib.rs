@@ -14,6 +14,21 @@ use std::path::{Path, PathBuf};
 #[doc(hidden)]
 pub use fmi_layer;
 
+/// The resident set size of this process [bytes], from `/proc/self/statm` (pages ×
+/// 4096): the memory figure of the instantiate/free tests.
+///
+/// # Panics
+/// If `/proc/self/statm` cannot be read (not Linux).
+pub fn rss_bytes() -> u64 {
+    let s = std::fs::read_to_string("/proc/self/statm").expect("statm");
+    let pages: u64 = s
+        .split_whitespace()
+        .nth(1)
+        .and_then(|x| x.parse().ok())
+        .expect("rss");
+    pages * 4096
+}
+
 /// One FMU crate under test.
 #[derive(Debug, Clone, Copy)]
 pub struct Built {

@@ -7,8 +7,7 @@
 //! arrays with a non-zero length, NULL instances and instances of another FMU
 //! are detected and answered with `fmi2Error`.
 
-use std::any::Any;
-use std::ffi::{CStr, CString, c_char, c_void};
+use std::ffi::{CString, c_char, c_void};
 use std::panic::{AssertUnwindSafe, catch_unwind};
 use std::path::PathBuf;
 
@@ -19,6 +18,8 @@ use crate::InstantiateContext;
 use crate::abi::{fmi3Error, fmi3InstanceEnvironment, fmi3OK, fmi3Status, fmi3String};
 use crate::codec::{Reader, Writer};
 use crate::error::LayerError;
+// the C-boundary helpers of the FMI 3 front end: the same checks for FMI 2
+use crate::ffi::{c_str, input, output, panic_message};
 use crate::instance::{Instance, Mode, Scalar, time_tolerance};
 use crate::logger::Logger;
 use crate::snapshot::Snapshot;
@@ -204,16 +205,6 @@ pub struct Saved<S> {
 /// The layer's one result type (the FMI 3 and FMI 2 statuses agree
 /// numerically; an error becomes an `fmi2Status` in [`status`]).
 type Res<T = ()> = crate::error::Res<T>;
-
-fn panic_message(p: &(dyn Any + Send)) -> String {
-    if let Some(s) = p.downcast_ref::<&str>() {
-        (*s).to_string()
-    } else if let Some(s) = p.downcast_ref::<String>() {
-        s.clone()
-    } else {
-        "unknown panic payload".into()
-    }
-}
 
 impl<M: Exported2> Instance2<M> {
     fn logger(&self) -> &Logger {
@@ -930,56 +921,6 @@ fn status<M: Exported2>(r: Res, i: &Instance2<M>) -> fmi2Status {
     }
 }
 
-/// # Safety
-/// `p` must be valid for `n` reads when non-null.
-unsafe fn input<'a, T>(p: *const T, n: usize, what: &str) -> Result<&'a [T], String> {
-    if n == 0 {
-        return Ok(&[]);
-    }
-    if p.is_null() {
-        return Err(format!("{what} is NULL but its length is {n}"));
-    }
-    if !(p as usize).is_multiple_of(std::mem::align_of::<T>()) {
-        return Err(format!("{what} is misaligned"));
-    }
-    if n > isize::MAX as usize / std::mem::size_of::<T>().max(1) {
-        return Err(format!("{what}: length {n} is too large"));
-    }
-    // SAFETY: non-null, aligned, valid for n elements per the contract.
-    Ok(unsafe { std::slice::from_raw_parts(p, n) })
-}
-
-/// # Safety
-/// `p` must be valid for `n` writes when non-null.
-unsafe fn output<'a, T>(p: *mut T, n: usize, what: &str) -> Result<&'a mut [T], String> {
-    if n == 0 {
-        return Ok(&mut []);
-    }
-    if p.is_null() {
-        return Err(format!("{what} is NULL but its length is {n}"));
-    }
-    if !(p as usize).is_multiple_of(std::mem::align_of::<T>()) {
-        return Err(format!("{what} is misaligned"));
-    }
-    if n > isize::MAX as usize / std::mem::size_of::<T>().max(1) {
-        return Err(format!("{what}: length {n} is too large"));
-    }
-    // SAFETY: non-null, aligned, valid for n elements per the contract.
-    Ok(unsafe { std::slice::from_raw_parts_mut(p, n) })
-}
-
-/// # Safety
-/// `p` null or NUL-terminated.
-unsafe fn c_str<'a>(p: *const c_char) -> Result<&'a str, String> {
-    if p.is_null() {
-        return Err("NULL".into());
-    }
-    // SAFETY: non-null and NUL-terminated per the contract.
-    unsafe { CStr::from_ptr(p) }
-        .to_str()
-        .map_err(|e| format!("not UTF-8: {e}"))
-}
-
 /// `file:` URI of `fmuResourceLocation` to a path (spec 2.1.5): `file:///p`,
 /// `file:/p`, `file://localhost/p`, percent-decoded.
 fn resource_path(uri: &str) -> Result<PathBuf, String> {
@@ -1684,24 +1625,16 @@ pub unsafe fn get_status<M: Exported2>(
     kind: fmi2StatusKind,
     value: *mut fmi2Status,
 ) -> fmi2Status {
-    const F: &str = "fmi2GetStatus";
     // SAFETY: forwarded.
     unsafe {
-        with_instance::<M>(c, F, |i| {
-            if value.is_null() {
-                return i.refuse(F, "value is NULL");
-            }
-            if kind == fmi2DoStepStatus {
-                *value = fmi2OK;
-                return fmi2OK;
-            }
-            i.logger().log(
-                crate::abi::fmi3Discard,
-                "logStatusDiscard",
-                &format!("{F}: status kind {kind} is not available (no asynchronous steps)"),
-            );
-            fmi2Discard
-        })
+        status_query::<M, _>(
+            c,
+            "fmi2GetStatus",
+            kind,
+            (fmi2DoStepStatus, "available (no asynchronous steps)"),
+            value,
+            |_| fmi2OK,
+        )
     }
 }
 
@@ -1714,24 +1647,16 @@ pub unsafe fn get_real_status<M: Exported2>(
     kind: fmi2StatusKind,
     value: *mut fmi2Real,
 ) -> fmi2Status {
-    const F: &str = "fmi2GetRealStatus";
     // SAFETY: forwarded.
     unsafe {
-        with_instance::<M>(c, F, |i| {
-            if value.is_null() {
-                return i.refuse(F, "value is NULL");
-            }
-            if kind == fmi2LastSuccessfulTime {
-                *value = i.inner.time;
-                return fmi2OK;
-            }
-            i.logger().log(
-                crate::abi::fmi3Discard,
-                "logStatusDiscard",
-                &format!("{F}: status kind {kind} is not a Real status"),
-            );
-            fmi2Discard
-        })
+        status_query::<M, _>(
+            c,
+            "fmi2GetRealStatus",
+            kind,
+            (fmi2LastSuccessfulTime, "a Real status"),
+            value,
+            |i| i.inner.time,
+        )
     }
 }
 
@@ -1744,25 +1669,53 @@ pub unsafe fn get_boolean_status<M: Exported2>(
     kind: fmi2StatusKind,
     value: *mut fmi2Boolean,
 ) -> fmi2Status {
-    const F: &str = "fmi2GetBooleanStatus";
     // SAFETY: forwarded.
     unsafe {
-        with_instance::<M>(c, F, |i| {
-            if value.is_null() {
-                return i.refuse(F, "value is NULL");
-            }
-            if kind == fmi2Terminated {
-                *value = if i.terminated_by_model {
+        status_query::<M, _>(
+            c,
+            "fmi2GetBooleanStatus",
+            kind,
+            (fmi2Terminated, "a Boolean status"),
+            value,
+            |i| {
+                if i.terminated_by_model {
                     fmi2True
                 } else {
                     fmi2False
-                };
+                }
+            },
+        )
+    }
+}
+
+/// One `fmi2Get*Status` query: the value of the one kind this function answers
+/// (`supported.0`, read by `read`) into `*value`, or `fmi2Discard` with a log line
+/// saying that the kind is not `supported.1`.
+///
+/// # Safety
+/// `value` null or valid for one write; see the module.
+unsafe fn status_query<M: Exported2, T>(
+    c: fmi2Component,
+    func: &'static str,
+    kind: fmi2StatusKind,
+    supported: (fmi2StatusKind, &str),
+    value: *mut T,
+    read: impl FnOnce(&Instance2<M>) -> T,
+) -> fmi2Status {
+    // SAFETY: forwarded; `value` is checked for NULL before the write.
+    unsafe {
+        with_instance::<M>(c, func, |i| {
+            if value.is_null() {
+                return i.refuse(func, "value is NULL");
+            }
+            if kind == supported.0 {
+                *value = read(i);
                 return fmi2OK;
             }
             i.logger().log(
                 crate::abi::fmi3Discard,
                 "logStatusDiscard",
-                &format!("{F}: status kind {kind} is not a Boolean status"),
+                &format!("{func}: status kind {kind} is not {}", supported.1),
             );
             fmi2Discard
         })
