@@ -2,7 +2,8 @@
 //! one line per law in a fixed format (`proposed/pyramid  median … µs  p90 …  p99 …`)
 //! so that figures can be compared across versions. `proposed/pyramid-clarabel` is the
 //! same law with the QP forced to clarabel (the reference, and the pre-active-set tick).
-//! `cargo run --release -p blind-grasp --example tick_percentiles`
+//! `cargo run --release -p blind-grasp --example tick_percentiles` (`TICK_ONLY=<name>`
+//! times one line, `TICK_N=<ticks>` sets the count: for a profiler)
 #![allow(non_snake_case)]
 
 use std::time::Instant;
@@ -68,6 +69,10 @@ fn main() {
             ActiveSet,
         ),
     ] {
+        // TICK_ONLY=<name> times one line only (for a profiler)
+        if std::env::var("TICK_ONLY").is_ok_and(|only| only != name) {
+            continue;
+        }
         let p = ControllerParams {
             law,
             friction_model: friction,
@@ -86,7 +91,10 @@ fn main() {
             let o = ctl.tick(&traj[0]);
             println!("{:?}\n e {:?}\n u_m {:?}", o.diagnostics, o.e, o.u_m);
         }
-        let n = 10_000;
+        let n: usize = std::env::var("TICK_N")
+            .ok()
+            .and_then(|v| v.parse().ok())
+            .unwrap_or(10_000);
         let mut t = Vec::with_capacity(n);
         let (mut solved, mut relaxed, mut other, mut iters) = (0, 0, 0, 0u64);
         // which solver answered: active set warm / cold, clarabel
