@@ -3,7 +3,8 @@
 //! so that figures can be compared across versions. `proposed/pyramid-clarabel` is the
 //! same law with the QP forced to clarabel (the reference, and the pre-active-set tick).
 //! `cargo run --release -p blind-grasp --example tick_percentiles` (`TICK_ONLY=<name>`
-//! times one line, `TICK_N=<ticks>` sets the count: for a profiler)
+//! times one line, `TICK_N=<ticks>` sets the count: for a profiler; `TICK_SLEEP_US=<µs>`
+//! sleeps between the ticks, as a HIL loop does while it waits for the bus)
 #![allow(non_snake_case)]
 
 use std::time::Instant;
@@ -99,7 +100,16 @@ fn main() {
         let (mut solved, mut relaxed, mut other, mut iters) = (0, 0, 0, 0u64);
         // which solver answered: active set warm / cold, clarabel
         let (mut warm, mut cold, mut clarabel) = (0, 0, 0);
+        // TICK_SLEEP_US=<µs>: sleep between ticks, as a HIL loop waits for its frames
+        // (cold caches at every tick)
+        let sleep = std::env::var("TICK_SLEEP_US")
+            .ok()
+            .and_then(|v| v.parse::<u64>().ok())
+            .map(std::time::Duration::from_micros);
         for k in 0..n {
+            if let Some(d) = sleep {
+                std::thread::sleep(d);
+            }
             let s = &traj[k % traj.len()];
             let t0 = Instant::now();
             let out = ctl.tick(s);
