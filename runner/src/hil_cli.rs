@@ -161,6 +161,10 @@ pub struct HilArgs {
     /// Print latency percentiles to stderr
     #[arg(long)]
     pub report_latency: bool,
+    /// Spin on the bus instead of sleeping between frames (udp only): lower
+    /// latency (warm caches at every tick), one core at 100 %
+    #[arg(long)]
+    pub busy_poll: bool,
 }
 
 /// `--solver-ok`: the accepted codes, or None for any.
@@ -403,7 +407,11 @@ pub fn cmd_hil(cli: HilArgs) -> Result<u8> {
         )?)
     };
     // 3. the bus
-    let bus = open_bus(&cli.bus)?;
+    let mut bus = open_bus(&cli.bus)?;
+    if cli.busy_poll {
+        bus.set_busy_poll(true)
+            .map_err(|e| RunnerError::Config(format!("--busy-poll on --bus {}: {e}", cli.bus)))?;
+    }
     let opts = HilOptions {
         codec,
         period_ms: cli.period_ms,

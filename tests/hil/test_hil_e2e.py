@@ -244,6 +244,25 @@ def test_latency_benchmark_last_position_to_last_torque(tmp_path):
     assert lat["p50"] < 1000, lat
 
 
+def test_latency_benchmark_with_busy_polling(tmp_path):
+    """The same benchmark with ``--busy-poll``: the runner spins on the bus
+    between frames instead of sleeping, so the tick starts with warm caches. The
+    figures are printed; the run must complete with every cycle measured."""
+    c, p = fmus()
+    rig = Rig(tmp_path, emu_args=[*plant_emulator_args(p), "--freeze-model"],
+              runner_args=paper_runner_args(c, "--cycles", "2000", "--report-latency",
+                                            "--busy-poll"))
+    r, emu, log = rig.finish(timeout=600)
+    assert r["stop_reason"] == "completed", r
+    lat, tick = r["latency_us"], r["tick_us"]
+    assert lat["n"] == r["cycles"] == 2000
+    assert 0 < tick["p50"] <= lat["p50"] <= lat["p99"] <= lat["max"]
+    print(f"\nbusy-poll latency last POSITION rx -> last SET_TORQUE tx over {lat['n']} cycles: "
+          f"p50 {lat['p50']:.0f} us, p99 {lat['p99']:.0f} us, max {lat['max']:.0f} us "
+          f"(controller FMU tick p50 {tick['p50']:.0f} us, p99 {tick['p99']:.0f} us)")
+    assert lat["p50"] < 1000, lat
+
+
 def test_zero_torque_drops_the_object(tmp_path):
     """The displacement check of the e2e test can fail: with the FMU joints
     left limp (builtin:hold, kp = kd = 0) the same plant loses the object."""

@@ -88,6 +88,21 @@ pub trait Transport {
         self.recv_until(deadline)
     }
 
+    /// Busy polling: `recv_until` spins on a non-blocking socket until a frame
+    /// arrives or the deadline passes, instead of sleeping in the kernel. The
+    /// thread keeps its core (and its caches warm) between frames, which cuts the
+    /// latency of a loop that waits for every frame (HIL), at the cost of one core
+    /// at 100 %. Transports without it refuse (the default).
+    fn set_busy_poll(&mut self, on: bool) -> Result<(), TransportError> {
+        if on {
+            Err(TransportError::Unsupported(
+                "busy polling is not available on this transport".into(),
+            ))
+        } else {
+            Ok(())
+        }
+    }
+
     /// Drop every frame already received; returns how many.
     fn flush(&mut self) -> Result<usize, TransportError> {
         let mut n = 0;
@@ -105,6 +120,9 @@ impl<T: Transport + ?Sized> Transport for &mut T {
     fn send(&mut self, frame: &CanFrame) -> Result<(), TransportError> {
         (**self).send(frame)
     }
+    fn set_busy_poll(&mut self, on: bool) -> Result<(), TransportError> {
+        (**self).set_busy_poll(on)
+    }
     fn recv_until(&mut self, deadline: Duration) -> Result<Option<CanFrame>, TransportError> {
         (**self).recv_until(deadline)
     }
@@ -119,6 +137,9 @@ impl<T: Transport + ?Sized> Transport for &mut T {
 impl<T: Transport + ?Sized> Transport for Box<T> {
     fn send(&mut self, frame: &CanFrame) -> Result<(), TransportError> {
         (**self).send(frame)
+    }
+    fn set_busy_poll(&mut self, on: bool) -> Result<(), TransportError> {
+        (**self).set_busy_poll(on)
     }
     fn recv_until(&mut self, deadline: Duration) -> Result<Option<CanFrame>, TransportError> {
         (**self).recv_until(deadline)

@@ -219,6 +219,8 @@ pub struct UdpMulticastBus {
     stats: TransportStats,
     last_timeout: Option<Duration>,
     buf: Vec<u8>,
+    /// [`Transport::set_busy_poll`]: the receiving socket is non-blocking.
+    busy_poll: bool,
 }
 
 impl UdpMulticastBus {
@@ -264,6 +266,7 @@ impl UdpMulticastBus {
             stats: TransportStats::default(),
             last_timeout: None,
             buf: vec![0u8; 4096],
+            busy_poll: false,
         })
     }
 
@@ -294,12 +297,23 @@ impl Transport for UdpMulticastBus {
         Ok(())
     }
 
+    fn set_busy_poll(&mut self, on: bool) -> Result<(), TransportError> {
+        self.rx
+            .set_nonblocking(on)
+            .map_err(|e| TransportError::io("udp_multicast set non-blocking", e))?;
+        self.busy_poll = on;
+        self.last_timeout = None;
+        Ok(())
+    }
+
     fn recv_until(&mut self, deadline: Duration) -> Result<Option<CanFrame>, TransportError> {
         loop {
             let now = self.now();
             let poll = now >= deadline;
             let timeout = remaining(now, deadline);
-            if self.last_timeout != Some(timeout) {
+            if self.busy_poll {
+                std::hint::spin_loop();
+            } else if self.last_timeout != Some(timeout) {
                 self.rx
                     .set_read_timeout(Some(timeout))
                     .map_err(|e| TransportError::io("udp_multicast set timeout", e))?;
@@ -463,5 +477,35 @@ mod tests {
         // A deadline in the past polls without blocking.
         let now = b.now();
         assert_eq!(b.recv_until(now).unwrap(), None);
+    }
+
+    #[test]
+    fn busy_polling_receives_and_keeps_the_deadline() {
+        let cfg = UdpConfig::loopback(test_port(1));
+        let mut a = UdpMulticastBus::open(cfg).unwrap();
+        let mut b = UdpMulticastBus::open(cfg).unwrap();
+        b.set_busy_poll(true).unwrap();
+        let data = CanFrame::new(0x084, &[1, 2, 3, 4, 5, 6, 7, 8]).unwrap();
+        a.send(&data).unwrap();
+        let got = b.recv_timeout(Duration::from_secs(5)).unwrap().unwrap();
+        assert!(got.same_content(&data), "{got}");
+        // nothing more: returns at the deadline, not before, not much after
+        let t0 = b.now();
+        assert_eq!(b.recv_timeout(Duration::from_millis(20)).unwrap(), None);
+        let waited = b.now() - t0;
+        assert!(waited >= Duration::from_millis(20), "{waited:?}");
+        assert!(waited < Duration::from_secs(2), "{waited:?}");
+        // own frames are still dropped; back to blocking mode works too
+        b.send(&data).unwrap();
+        assert_eq!(b.recv_timeout(Duration::from_millis(20)).unwrap(), None);
+        b.set_busy_poll(false).unwrap();
+        a.send(&data).unwrap();
+        assert!(b.recv_timeout(Duration::from_secs(5)).unwrap().is_some());
+        // a transport without it refuses, naming it
+        let mut m = crate::transport::memory::VirtualBus::default().node();
+        assert!(matches!(
+            m.set_busy_poll(true),
+            Err(TransportError::Unsupported(_))
+        ));
     }
 }
