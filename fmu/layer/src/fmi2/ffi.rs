@@ -584,10 +584,12 @@ impl<M: Exported2> Instance2<M> {
     /// values until an input is set or the first `fmi2DoStep`. A master that reads
     /// the outputs before its first `fmi2DoStep` (Jacobi coupling, where every
     /// component steps from the outputs of the last communication point) so gets
-    /// that tick's outputs instead of the start values. `fmi2DoStep(t_0)` runs the tick again from the inputs set before it
-    /// and commits it, so a master that sets the inputs before each step (Gauss–
-    /// Seidel) sees no difference. Returns whether a tick was previewed; a tick
-    /// that fails leaves the start values and is logged as a warning.
+    /// that tick's outputs instead of the start values. `fmi2DoStep(t_0)` runs the
+    /// tick again from the inputs set before it and commits it, so a master that
+    /// sets the inputs before each step (Gauss–Seidel) sees no difference. Returns
+    /// whether a tick was previewed; a tick that fails leaves the start values and
+    /// is logged as a warning. The preview's own log lines (a warning for a status
+    /// other than 0, say) come again with the committed tick.
     fn preview_first_tick(&mut self, func: &str) -> Res<bool> {
         let t0 = self.inner.time;
         let due: Vec<u32> = self
