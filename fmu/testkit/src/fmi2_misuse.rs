@@ -373,9 +373,14 @@ macro_rules! fmi2_misuse_suite {
             }
             let after = rss_bytes();
             let growth = after.saturating_sub(before);
+            let xml = model::model_description_xml_fmi2();
+            let name = xml
+                .split("modelName=\"")
+                .nth(1)
+                .and_then(|r| r.split('"').next())
+                .unwrap_or("?");
             println!(
-                "{}: 1000 instantiate/initialise/step/state/free cycles: RSS {before} -> {after} bytes (+{growth})",
-                stringify!($fmu)
+                "{name} (FMI 2): 1000 instantiate/initialise/step/state/free cycles: RSS {before} -> {after} bytes (+{growth})"
             );
             assert!(growth < 4 << 20, "RSS grew by {growth} bytes over 1000 cycles");
         }
