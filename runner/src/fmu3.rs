@@ -108,7 +108,7 @@ pub mod fmu_log {
         })
     }
 
-    /// Forgets this thread's messages (before a call whose reason is wanted).
+    /// Forgets this thread's messages (after a call that succeeded).
     pub fn clear() {
         MESSAGES.with(|m| {
             if let Ok(mut m) = m.try_borrow_mut() {
@@ -508,8 +508,18 @@ impl Fmu3Cs {
         }
     }
 
+    /// The result of one FMI call. A call that succeeded forgets the messages
+    /// logged so far on this thread (warnings of calls that went on), so that a
+    /// failing call's reason is what was logged since the last successful call: its
+    /// own messages, not the run's.
     fn st(&self, call: &'static str, v: Option<Var>, r: Result<Fmi3Res, Fmi3Error>) -> Result<()> {
-        r.map(|_| ()).map_err(|e| self.status(call, v, e))
+        match r {
+            Ok(_) => {
+                fmu_log::clear();
+                Ok(())
+            }
+            Err(e) => Err(self.status(call, v, e)),
+        }
     }
 }
 

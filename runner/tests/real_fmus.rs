@@ -148,6 +148,9 @@ fn gfo_with_controller_defaults_on_bonded_contacts_discards_the_step_instead_of_
         reason.contains("discarded, the state is that of t ="),
         "{reason}"
     );
+    // the plant's own reason, not the controller's warnings logged earlier in the
+    // run (the joint-range rejections from t = 1.04 s)
+    assert!(!reason.contains("solver_status"), "{reason}");
     for sig in ["plant.q", "plant.object_position", "controller.tau"] {
         assert!(
             out.recording
