@@ -9,14 +9,9 @@ set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$ROOT"
 REPS="${REPS:-5}"
+VENV_DIR=.venv-mujoco REQUIREMENTS=requirements-mujoco.txt VENV_IMPORTS="mujoco, matplotlib" \
+    bash scripts/venv.sh
 VENV="$ROOT/.venv-mujoco"
-want="$(sha256sum requirements-mujoco.txt | cut -d' ' -f1)"
-if [ ! -x "$VENV/bin/python" ] || [ "$(cat "$VENV/.requirements.sha256" 2>/dev/null)" != "$want" ]; then
-    rm -rf "$VENV"
-    python3 -m venv "$VENV"
-    "$VENV/bin/pip" install -q -r requirements-mujoco.txt
-    echo "$want" > "$VENV/.requirements.sha256"
-fi
 cargo build --release --quiet -p hand-object-plant --example paper_hold
 median() { sed -n 's/.*over [0-9]* runs: median \([0-9.]*\) ms.*/\1/p'; }
 bonded=$(PAPER_HOLD_BONDED=1 PAPER_HOLD_REPS="$REPS" target/release/examples/paper_hold | tee /dev/stderr | median)
