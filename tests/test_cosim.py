@@ -288,7 +288,8 @@ def test_the_two_masters_agree(fmus, tmp_path):
     assert rs.data.shape == py.data.shape
     a, b = rs.data, py.data
     same = (np.isnan(a) & np.isnan(b)) | (a == b)  # β is +inf where a bond pulls
-    diff = np.where(same, 0.0, np.abs(a - b))
+    with np.errstate(invalid="ignore"):  # inf - inf where both are +inf: `same` covers it
+        diff = np.where(same, 0.0, np.abs(a - b))
     tol = 1e-9 * (1.0 + np.abs(b))
     bad = np.argwhere(~(diff <= tol))
     print(f"max |rust - fmpy| = {np.nanmax(diff):.3g}")
