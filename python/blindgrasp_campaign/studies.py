@@ -74,7 +74,8 @@ def readings(small=False):
 
 def ts_sweep(small=False):
     ts = [0.001, 0.003, 0.006, 0.01] if small else \
-        [0.0005, 0.001, 0.002, 0.003, 0.004, 0.005, 0.006, 0.007, 0.008, 0.009, 0.010]
+        [0.0005, 0.001, 0.002, 0.003, 0.004, 0.005, 0.00525, 0.0055, 0.00575, 0.006, 0.007,
+         0.008, 0.009, 0.010]
     return {"name": "ts-sweep" + ("-small" if small else ""),
             "description": "sampling time sweep of the proposed law, 15 s, bonded",
             "seed": 13, "base": {"t_end": 15.0, "law": "proposed"},
@@ -112,11 +113,13 @@ def torque(small=False):
     eps = [0.3, 1.5, 3.0] if small else [0.1, 0.3, 0.6, 1.0, 1.5, 2.0, 3.0, 5.0]
     lim = [0.7, 7.0] if small else [0.7, 1.0, 7.0]
     real = [0.7] if small else [0.7, 1.0]
+    # the real hand's range reaches past 5 N (0.43 N m at 5 N): its upper end
+    real_eps = eps if small else eps + [7.0, 10.0, 15.0, 20.0]
     return {"name": "torque" + ("-small" if small else ""),
             "description": "epsilon x torque limit: no slip and inside (18)",
             "seed": 19, "base": {"t_end": 5.0 if small else 15.0, "law": "proposed"},
             "grid": [{"tau_limit": lim, "epsilon": eps},
-                     {"hand": ["allegro"], "tau_limit": real, "epsilon": eps}]}
+                     {"hand": ["allegro"], "tau_limit": real, "epsilon": real_eps}]}
 
 
 STUDIES = {"smoke": smoke, "throughput": throughput, "readings": readings,
