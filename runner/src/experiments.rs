@@ -41,7 +41,8 @@ pub const R_X_M: f64 = 0.01;
 pub const DROP_DISPLACEMENT_M: f64 = 0.05;
 /// The objects of Section IV-B (scenario names).
 pub const OBJECTS: [&str; 2] = ["experiment-sphere", "experiment-box"];
-/// The true μ range run on the glasses case (the scenarios use μ = 1.0).
+/// The true μ range run on the glasses case (the scenarios use μ = 1.0, which the
+/// job's rotate task already runs: the μ study adds the others).
 pub const MU_RANGE: [f64; 3] = [0.6, 1.0, 1.5];
 
 /// Table II as controller parameter settings (names of the controller FMU), with the
@@ -367,11 +368,14 @@ pub fn run_csv_name(r: &ExperimentRun) -> String {
     )
 }
 
-/// Runs the job; returns the runs and the table text. Failed runs are listed in
-/// the table and make the result an error after every run has been tried.
-pub fn experiments_job(opts: &ExperimentOptions) -> Result<(Vec<ExperimentRun>, String)> {
-    std::fs::create_dir_all(&opts.out_dir)?;
-    let mut cases: Vec<(String, i64, Task, Option<f64>)> = Vec::new();
+/// One run of the job: (object scenario, law, task, μ override).
+pub type JobCase = (String, i64, Task, Option<f64>);
+
+/// The runs of the job: (object, law, task, μ override). Every object × law × task,
+/// then the μ study on the glasses case (rotate task), without the scenario's own μ
+/// when the rotate task already runs it.
+pub fn job_cases(opts: &ExperimentOptions) -> Result<Vec<JobCase>> {
+    let mut cases: Vec<JobCase> = Vec::new();
     for o in &opts.objects {
         for &law in &opts.laws {
             for &task in &opts.tasks {
@@ -380,12 +384,26 @@ pub fn experiments_job(opts: &ExperimentOptions) -> Result<(Vec<ExperimentRun>, 
         }
     }
     if opts.objects.iter().any(|o| o == "experiment-box") {
+        // the scenario's own μ is already run by the rotate task above: not twice
+        let own_mu = scenario_mu("experiment-box")?;
+        let base_rotates = opts.tasks.contains(&Task::Rotate);
         for &mu in &opts.mu_range {
+            if base_rotates && mu == own_mu {
+                continue;
+            }
             for &law in &opts.laws {
                 cases.push(("experiment-box".into(), law, Task::Rotate, Some(mu)));
             }
         }
     }
+    Ok(cases)
+}
+
+/// Runs the job; returns the runs and the table text. Failed runs are listed in
+/// the table and make the result an error after every run has been tried.
+pub fn experiments_job(opts: &ExperimentOptions) -> Result<(Vec<ExperimentRun>, String)> {
+    std::fs::create_dir_all(&opts.out_dir)?;
+    let cases = job_cases(opts)?;
     let mut runs = Vec::new();
     let mut failures = Vec::new();
     for (o, law, task, mu) in cases {
@@ -619,6 +637,25 @@ mod tests {
             r.push_row(&[k as f64 * 0.003, *s]).unwrap();
         }
         r
+    }
+
+    #[test]
+    fn the_mu_study_does_not_run_the_scenarios_own_mu_twice() {
+        let mut o = ExperimentOptions::new(PathBuf::from("."), PathBuf::from("."));
+        let cases = job_cases(&o).unwrap();
+        // 2 objects x 2 laws x 2 tasks, then mu 0.6 and 1.5 (not 1.0) x 2 laws
+        assert_eq!(cases.len(), 8 + 4);
+        let mus: Vec<f64> = cases.iter().filter_map(|c| c.3).collect();
+        assert_eq!(mus, vec![0.6, 0.6, 1.5, 1.5]);
+        let mut seen = std::collections::HashSet::new();
+        for (obj, law, task, mu) in &cases {
+            let key = format!("{obj} {law} {} {:?}", task.name(), mu.map(f64::to_bits));
+            assert!(seen.insert(key), "a case twice");
+        }
+        // without the rotate task the scenario's mu is part of the study
+        o.tasks = vec![Task::Translate];
+        let mus: Vec<f64> = job_cases(&o).unwrap().iter().filter_map(|c| c.3).collect();
+        assert_eq!(mus, vec![0.6, 0.6, 1.0, 1.0, 1.5, 1.5]);
     }
 
     #[test]
