@@ -715,7 +715,7 @@ impl Fmu3Cs {
         let c = CString::new(value)
             .map_err(|_| RunnerError::Config(format!("string with a NUL byte: {value:?}")))?;
         let r = self.inst.set_string(&[v.vr], &[c]);
-        r.map_err(|e| self.status("fmi3SetString", Some(v), e))
+        self.st("fmi3SetString", Some(v), r.map(|()| Fmi3Res::OK))
     }
 
     /// `fmi3GetString` of a scalar String variable.
@@ -723,7 +723,7 @@ impl Fmu3Cs {
         self.check(v, VarType::String, 1)?;
         let mut out = [CString::default()];
         let r = self.inst.get_string(&[v.vr], &mut out);
-        r.map_err(|e| self.status("fmi3GetString", Some(v), e))?;
+        self.st("fmi3GetString", Some(v), r.map(|()| Fmi3Res::OK))?;
         let [s] = out;
         Ok(s.to_string_lossy().into_owned())
     }
