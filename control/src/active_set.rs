@@ -376,6 +376,8 @@ impl ActiveSetQp {
             && self.rows <= WARM_START_MAX_ROWS
             && !warm.is_empty();
         let mut done = false;
+        // the warm path's certificate, reused below when no fault is injected
+        let mut warm_cert = None;
         if warm_ok {
             let mut k = 0;
             for i in 0..self.n_eq {
@@ -398,6 +400,7 @@ impl ActiveSetQp {
                 if c.passes(self.tol.certificate) {
                     rep.path = AsPath::Warm;
                     done = true;
+                    warm_cert = Some(c);
                 }
             }
             rep.warm_rejected = !done;
@@ -414,8 +417,13 @@ impl ActiveSetQp {
         }
         if let Some(f) = self.fault {
             self.apply_fault(f);
+            warm_cert = None;
         }
-        rep.certificate = self.certificate();
+        // (x, λ) are unchanged since the warm path's certificate: it is this answer's
+        rep.certificate = match warm_cert {
+            Some(c) => c,
+            None => self.certificate(),
+        };
         rep.certified = rep.certificate.passes(self.tol.certificate);
         *warm = QpWarmStart::cold();
         if self.rows <= WARM_START_MAX_ROWS {
@@ -465,6 +473,7 @@ impl ActiveSetQp {
     }
 
     /// Forward substitution L y = v in place.
+    #[inline(always)]
     fn l_solve(l: &[f64], n: usize, v: &mut [f64]) {
         for i in 0..n {
             let mut s = v[i];
@@ -476,6 +485,7 @@ impl ActiveSetQp {
     }
 
     /// Back substitution Lᵀ y = v in place.
+    #[inline(always)]
     fn lt_solve(l: &[f64], n: usize, v: &mut [f64]) {
         for i in (0..n).rev() {
             let mut s = v[i];
@@ -490,7 +500,16 @@ impl ActiveSetQp {
     /// by the Schur complement; writes x and λ (λ = 0 off the set). False if the rows
     /// are (numerically) dependent.
     fn solve_on_set(&mut self, k: usize) -> bool {
-        let n = self.nv;
+        // the laws' sizes with a constant dimension (inner loops unrolled)
+        match self.nv {
+            9 => self.solve_on_set_n(k, 9),
+            12 => self.solve_on_set_n(k, 12),
+            n => self.solve_on_set_n(k, n),
+        }
+    }
+
+    #[inline(always)]
+    fn solve_on_set_n(&mut self, k: usize, n: usize) -> bool {
         // V = L⁻¹ N, column t = L⁻¹ n_{set[t]}
         for t in 0..k {
             let i = self.set[t];
@@ -630,7 +649,15 @@ impl ActiveSetQp {
 
     /// KKT residuals of (x, λ) from H, the rows and b.
     pub fn certificate(&mut self) -> KktCertificate {
-        let n = self.nv;
+        match self.nv {
+            9 => self.certificate_n(9),
+            12 => self.certificate_n(12),
+            n => self.certificate_n(n),
+        }
+    }
+
+    #[inline(always)]
+    fn certificate_n(&mut self, n: usize) -> KktCertificate {
         let mut c = KktCertificate::default();
         // H x − Σ λ_i n_i
         for p in 0..n {

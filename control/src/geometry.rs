@@ -132,7 +132,7 @@ pub fn p_matrix(gamma: &Vector3<f64>) -> Matrix6<f64> {
 /// Never for correctly sized `G` (6 × 3·p_c.len()); callers inside this crate size it
 /// at construction. A wrongly sized `G` is a programming error and panics on indexing.
 pub fn grasp_map_hat(p_c: &[Vector3<f64>], p_a: &Vector3<f64>, G: &mut DMatrix<f64>) {
-    G.fill(0.0);
+    G.as_mut_slice().fill(0.0);
     for (i, pc) in p_c.iter().enumerate() {
         G.fixed_view_mut::<3, 3>(0, 3 * i)
             .copy_from(&Matrix3::identity());

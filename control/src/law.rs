@@ -517,8 +517,8 @@ impl ControlLaw {
                 0.0
             };
         }
-        self.out.z.fill(0.0);
-        self.out.f_c.fill(0.0);
+        self.out.z.as_mut_slice().fill(0.0);
+        self.out.f_c.as_mut_slice().fill(0.0);
     }
 
     fn validate(&mut self, s: &GraspSample<'_>) -> Result<(), InputError> {
@@ -546,13 +546,13 @@ impl ControlLaw {
         if !fin3(s.p_c) {
             return Err(InputError::NonFinite("contact point p_c"));
         }
-        if !s.J_h.iter().all(|x| x.is_finite()) {
+        if !s.J_h.as_slice().iter().all(|x| x.is_finite()) {
             return Err(InputError::NonFinite("J_h"));
         }
         if !s.g_hat.iter().all(|x| x.is_finite()) {
             return Err(InputError::NonFinite("g_hat"));
         }
-        for (v, &mk) in s.J_h.iter().zip(self.jh_mask.iter()) {
+        for (v, &mk) in s.J_h.as_slice().iter().zip(self.jh_mask.as_slice()) {
             if !mk && v.abs() > 1e-12 {
                 return Err(InputError::JacobianStructure);
             }

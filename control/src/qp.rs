@@ -283,6 +283,10 @@ pub struct GraspForceQp {
     p_nz_s: Vec<f64>,
     a_nz_s: Vec<f64>,
     tz: DVector<f64>,
+    /// the wrench residual of the last z that passed [`Self::verify`]
+    verified_wrench_residual: f64,
+    /// squared row norms of T (m)
+    t_row_norm: Vec<f64>,
     z: DVector<f64>,
     row_kinds: Vec<RowKind>,
     // active-set polishing buffers (pyramid only)
@@ -557,6 +561,8 @@ impl GraspForceQp {
             A_s: DMatrix::zeros(rows_s, cols_s),
             b_s: vec![0.0; rows_s],
             tz: DVector::zeros(m),
+            t_row_norm: vec![0.0; m],
+            verified_wrench_residual: f64::INFINITY,
             z: DVector::zeros(nz),
             row_kinds,
             kkt: DMatrix::zeros(nz + rows_h, nz + rows_h),
@@ -712,7 +718,20 @@ impl GraspForceQp {
         // Q̂
         match self.cost {
             CostKind::MinTorque => {
-                self.T.tr_mul_to(&self.T, &mut self.Q);
+                // Q = TᵀT: entry (a, b) is the dot product of columns a and b of T,
+                // contiguous in its column-major storage; the lower triangle mirrors
+                // the upper one (exactly symmetric)
+                let m = self.m;
+                let t = self.T.as_slice();
+                for a in 0..nz {
+                    let ca = &t[a * m..(a + 1) * m];
+                    for b in a..nz {
+                        let cb = &t[b * m..(b + 1) * m];
+                        let v = ca.iter().zip(cb).fold(0.0, |s, (x, y)| s + x * y);
+                        self.Q[(a, b)] = v;
+                        self.Q[(b, a)] = v;
+                    }
+                }
             }
             CostKind::MinForce => {
                 self.Q.fill_with_identity();
@@ -724,14 +743,17 @@ impl GraspForceQp {
         } else {
             1.0
         };
-        self.Q *= scale;
+        // on the storage slice: nalgebra's matrix iterator is several times slower
+        for v in self.Q.as_mut_slice() {
+            *v *= scale;
+        }
 
         self.assemble_hard(W, g_hat, u_m);
         self.polished = false;
         if self.uses_active_set() && self.solve_active_set(&mut report) {
             if self.verify(W, g_hat, u_m, self.epsilon) {
                 report.status = QpStatus::Solved;
-                report.wrench_residual = self.wrench_residual(W, u_m);
+                report.wrench_residual = self.verified_wrench_residual;
                 report.margin_used = self.epsilon;
                 return report;
             }
@@ -762,7 +784,7 @@ impl GraspForceQp {
             }
             if self.verify(W, g_hat, u_m, self.epsilon) {
                 report.status = QpStatus::Solved;
-                report.wrench_residual = self.wrench_residual(W, u_m);
+                report.wrench_residual = self.verified_wrench_residual;
                 report.margin_used = self.epsilon;
                 return report;
             }
@@ -821,16 +843,31 @@ impl GraspForceQp {
 
     fn assemble_hard(&mut self, W: &DMatrix<f64>, g: &DVector<f64>, u_m: &Vector6<f64>) {
         let nz = 3 * self.n;
-        self.A_h.fill(0.0);
+        self.A_h.as_mut_slice().fill(0.0);
+        // row norms of W (6 × nz) and T (m × nz) in one pass over each column-major
+        // storage, summed in column order as `row(r).norm()` sums them
+        let mut w_norm2 = [0.0; 6];
+        for col in W.as_slice().chunks_exact(6) {
+            for (acc, v) in w_norm2.iter_mut().zip(col) {
+                *acc += v * v;
+            }
+        }
+        let m = self.m;
+        self.t_row_norm.fill(0.0);
+        for col in self.T.as_slice().chunks_exact(m) {
+            for (acc, v) in self.t_row_norm.iter_mut().zip(col) {
+                *acc += v * v;
+            }
+        }
         for r in 0..6 {
-            let s = row_scale(W.row(r).norm());
+            let s = row_scale(w_norm2[r].sqrt());
             for c in 0..nz {
                 self.A_h[(r, c)] = W[(r, c)] * s;
             }
             self.b_h[r] = u_m[r] * s;
         }
         for (k, &(j, upper)) in self.torque_rows.iter().enumerate() {
-            let s = row_scale(self.T.row(j).norm());
+            let s = row_scale(self.t_row_norm[j].sqrt());
             let sign = if upper { 1.0 } else { -1.0 };
             for c in 0..nz {
                 self.A_h[(6 + k, c)] = sign * self.T[(j, c)] * s;
@@ -890,7 +927,7 @@ impl GraspForceQp {
         // reuses the hard rows (already scaled) from assemble_hard
         let nz = 3 * self.n;
         let k_tau = self.torque_rows.len();
-        self.A_s.fill(0.0);
+        self.A_s.as_mut_slice().fill(0.0);
         for r in 0..6 {
             for c in 0..nz {
                 let v = self.A_h[(r, c)];
@@ -964,14 +1001,18 @@ impl GraspForceQp {
     }
 
     /// Checks (14), (17) with margin `eps`, (18) on `self.z`.
+    /// On success, `self.verified_wrench_residual` is [`Self::wrench_residual`] of z.
     fn verify(&mut self, W: &DMatrix<f64>, g: &DVector<f64>, u_m: &Vector6<f64>, eps: f64) -> bool {
         let tol = self.settings.verify_tol;
+        let mut worst: f64 = 0.0;
         for r in 0..6 {
             let v = row_dot(W, r, &self.z) - u_m[r];
             if v.is_nan() || v.abs() > tol * (1.0 + u_m[r].abs()) {
                 return false;
             }
+            worst = worst.max(v.abs());
         }
+        self.verified_wrench_residual = worst;
         self.verify_constraints(g, eps)
     }
 

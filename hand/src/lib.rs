@@ -828,7 +828,7 @@ impl HandModel {
         check_len("J_h rows", J_h.nrows(), 3 * n)?;
         check_len("J_h columns", J_h.ncols(), 3 * n)?;
         self.check_ws(ws)?;
-        J_h.fill(0.0);
+        J_h.as_mut_slice().fill(0.0);
         for i in 0..n {
             let p = (ws.frames[i].X_PF * Point3::from(p_fc_F[i])).coords;
             let (Jv, _) = Chain::point_jac(&ws.states[i], &p);
@@ -910,7 +910,7 @@ impl HandModel {
         if M.shape() != (m, m) {
             *M = DMatrix::zeros(m, m);
         }
-        M.fill(0.0);
+        M.as_mut_slice().fill(0.0);
         for (i, ch) in self.chains.iter().enumerate() {
             M.fixed_view_mut::<3, 3>(3 * i, 3 * i)
                 .copy_from(&ch.mass(&ws.states[i]));
