@@ -274,18 +274,111 @@ impl Recording {
 
 /// Shortest round-trip text of an f64: plain decimal for moderate magnitudes,
 /// exponent form (`1e-300`) otherwise, so tiny values stay short.
+///
+/// The text is std's (`{x}` for 1e-5 ≤ |x| < 1e16, `{x:e}` otherwise); the digits come
+/// from `zmij` (already in the tree through serde_json), several times faster than
+/// `core::fmt`, which was a fifth of a 15 s run's time. zmij uses the same decimal range
+/// and writes `1.0` and `1e+16` where std writes `1` and `1e16`; both are normalised
+/// here. The text is std's but for the last digit where two shortest texts are equally
+/// near x (both read back as x); `float_text_is_std_text` compares the two on random
+/// bit patterns.
 fn write_f64(w: &mut impl Write, x: f64) -> std::io::Result<()> {
-    let a = x.abs();
-    if x == 0.0 || !x.is_finite() || (1e-5..1e16).contains(&a) {
-        write!(w, "{x}")
+    if x == 0.0 || !x.is_finite() {
+        return write!(w, "{x}");
+    }
+    let mut buf = zmij::Buffer::new();
+    let s = buf.format_finite(x);
+    let b = s.as_bytes();
+    // '+' only ever follows the 'e' of a positive exponent
+    if let Some(p) = b.iter().position(|&c| c == b'+') {
+        w.write_all(&b[..p])?;
+        w.write_all(&b[p + 1..])
     } else {
-        write!(w, "{x:e}")
+        w.write_all(s.strip_suffix(".0").unwrap_or(s).as_bytes())
     }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The text of the former `core::fmt` implementation.
+    fn std_text(x: f64) -> String {
+        let a = x.abs();
+        if x == 0.0 || !x.is_finite() || (1e-5..1e16).contains(&a) {
+            format!("{x}")
+        } else {
+            format!("{x:e}")
+        }
+    }
+
+    #[test]
+    fn float_text_is_std_text() {
+        let mut edges = vec![
+            0.0,
+            -0.0,
+            1.0,
+            -3.0,
+            0.1,
+            1e-5,
+            9.99e-6,
+            1.0000000000000002e-5,
+            1e-7,
+            1e15,
+            9.999e15,
+            9999999999999998.0,
+            1e16,
+            1.234e20,
+            1e22,
+            5e-324,
+            -2.5e-300,
+            f64::MAX,
+            f64::MIN_POSITIVE,
+            f64::EPSILON,
+            123456.789,
+            f64::NAN,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+        ];
+        // random bit patterns (all magnitudes) and random values of moderate size
+        let mut s: u64 = 0x9E37_79B9_7F4A_7C15;
+        for _ in 0..200_000 {
+            s ^= s << 13;
+            s ^= s >> 7;
+            s ^= s << 17;
+            edges.push(f64::from_bits(s));
+            edges.push((s >> 11) as f64 / (1u64 << 53) as f64 * 10f64.powi((s % 40) as i32 - 20));
+        }
+        let mut out = Vec::new();
+        let mut differ = 0;
+        let n = edges.len();
+        for x in edges {
+            out.clear();
+            write_f64(&mut out, x).expect("write");
+            let text = String::from_utf8_lossy(&out);
+            let std = std_text(x);
+            if text == std {
+                continue;
+            }
+            // the one allowed difference: the last digit where two shortest texts are
+            // equally near x (both read back as x; std and zmij break the tie apart)
+            differ += 1;
+            let back: f64 = text.parse().expect("parses");
+            assert_eq!(
+                back.to_bits(),
+                x.to_bits(),
+                "{text} does not read back as {std}"
+            );
+            assert_eq!(text.len(), std.len(), "{text} vs {std}");
+            assert_eq!(
+                text[..text.len() - 1],
+                std[..std.len() - 1],
+                "{text} vs {std}"
+            );
+        }
+        // about 0.2 % of random bit patterns are such ties
+        assert!(differ * 100 < n, "{differ} of {n} texts differ from std's");
+    }
 
     #[test]
     fn csv_round_trips_exactly() {
