@@ -6,7 +6,8 @@
 //! the median, min and max wall time. With an argument `PATH`, writes the object position of
 //! every period to PATH (one line `t x y z`, full precision) for comparisons. With
 //! `PAPER_HOLD_BONDED=1`, the contacts are bonded (the paper's method,
-//! `friction_enforced = false`, 4 substeps) instead of compliant (24 substeps).
+//! `friction_enforced = false`, 4 substeps) instead of compliant (24 substeps);
+//! `PAPER_HOLD_SUBSTEPS=N` sets the substeps per period of either.
 use hand_object_plant::*;
 
 fn main() {
@@ -25,6 +26,14 @@ fn main() {
                 "friction_enforced = true"
             },
         );
+    // PAPER_HOLD_SUBSTEPS=N: N RK4 substeps per period instead of the scenario's
+    // (for convergence checks against the fingerprint printed below)
+    let text = match std::env::var("PAPER_HOLD_SUBSTEPS") {
+        Ok(n) => text
+            .replace("bonded_substeps = 4", &format!("bonded_substeps = {n}"))
+            .replace("substeps = 24", &format!("substeps = {n}")),
+        Err(_) => text,
+    };
     let sc = Scenario::from_toml(&text, "paper-sim-5N").unwrap();
     let reps: usize = std::env::var("PAPER_HOLD_REPS")
         .ok()

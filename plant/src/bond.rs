@@ -189,7 +189,8 @@ const PIVOT_RTOL: f64 = 1e-10;
 
 /// In-place Cholesky solve of the dense SPD system `a x = b` (row-major n × n; `b`
 /// receives x). `Ok(Some(j))`: the pivot of row j is not positive (relative to its
-/// diagonal entry, [`PIVOT_RTOL`]); `a` and `b` are then garbage. No allocation.
+/// diagonal entry, [`PIVOT_RTOL`]); `a` and `b` are then garbage. No allocation. On
+/// success `a` holds L below the diagonal and 1/L_jj on it.
 fn cholesky_solve(a: &mut [f64], b: &mut [f64], n: usize) -> Result<Option<usize>, PlantError> {
     // the hands' sizes with a constant dimension (loops unrolled, bounds checks gone)
     match n {
@@ -219,15 +220,17 @@ fn cholesky_solve_impl(
         if d.is_nan() || d <= PIVOT_RTOL * diag.abs() || d <= 0.0 {
             return Ok(Some(j));
         }
-        let d = d.sqrt();
-        row_j[j] = d;
+        // the diagonal keeps 1/L_jj: the eliminations and both substitutions
+        // multiply (a division each would be the longest latency on this path)
+        let inv = 1.0 / d.sqrt();
+        row_j[j] = inv;
         let lj = &row_j[..j];
         for row_i in below.chunks_exact_mut(n) {
             let s = row_i[..j]
                 .iter()
                 .zip(lj)
                 .fold(row_i[j], |s, (x, y)| s - x * y);
-            row_i[j] = s / d;
+            row_i[j] = s * inv;
         }
     }
     // L y = b, then Lᵀ x = y
@@ -237,14 +240,17 @@ fn cholesky_solve_impl(
             .iter()
             .zip(&b[..i])
             .fold(b[i], |s, (l, y)| s - l * y);
-        b[i] = s / row[i];
+        b[i] = s * row[i];
     }
+    // Lᵀ x = y as column sweeps: once x_i is known, take it out of rows k < i along
+    // row i of L (contiguous)
     for i in (0..n).rev() {
-        let mut s = b[i];
-        for k in i + 1..n {
-            s -= a[k * n + i] * b[k];
+        let row = &a[i * n..i * n + i + 1];
+        let xi = b[i] * row[i];
+        b[i] = xi;
+        for (bk, l) in b[..i].iter_mut().zip(&row[..i]) {
+            *bk -= l * xi;
         }
-        b[i] = s / a[i * n + i];
     }
     if b.iter().all(|v| v.is_finite()) {
         Ok(None)

@@ -135,7 +135,7 @@ pub(crate) fn finger_mass_solve(
     match hand {
         HandKind::Allegro(h) => {
             let chol = h.cached_finger_mass_cholesky(hs.ws.as_ref()?, i)?;
-            Some(chol.solve(B))
+            Some(chol.solve_mat(B))
         }
         HandKind::PointFingers(p) => Some(B / (p.mass_kg + armature)),
     }
