@@ -764,12 +764,12 @@ impl PlantModel {
             o.fill(0.0);
         } else {
             let a = F / obj.mass_kg;
-            let I_P: Matrix3<f64> = R * obj.inertia_O() * R.transpose();
-            let h = I_P * w_o;
-            let wd = I_P
-                .cholesky()
-                .ok_or(PlantError::Diverged("object inertia"))?
-                .solve(&(T - w_o.cross(&h)));
+            // I_P = R I_O Rᵀ with I_O diagonal and positive (validated): ω̇ = R I_O⁻¹ Rᵀ
+            // (T − ω × I_P ω), two rotations instead of a general factorisation
+            let I_O = obj.inertia_diag_kgm2;
+            let w_O = R.transpose() * w_o;
+            let h = R * I_O.component_mul(&w_O);
+            let wd = R * (R.transpose() * (T - w_o.cross(&h))).component_div(&I_O);
             o[..3].copy_from_slice(v_o.as_slice());
             // q̇ = ½ (0, ω) ⊗ q  (ω in P, quaternion R_PO) on the raw stage quaternion
             let qr = Quaternion::new(x[b + 3], x[b + 4], x[b + 5], x[b + 6]);

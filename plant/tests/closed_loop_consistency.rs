@@ -265,3 +265,50 @@ fn no_load_closed_loop_is_stable_on_the_paper_hand() {
         assert!(c.anchor_O_m.norm() < 1e-6, "{:?}", c.anchor_O_m);
     }
 }
+
+/// The bonded paper-sim integrates one RK4 step per 3 ms period (`bonded_substeps = 1`):
+/// under the proposed law (Table I, the paper job's setting) and its disturbance step,
+/// the torques and task errors of 2 s stay within 1e-6 of their largest value of the
+/// same loop at 16 substeps, and the object pose within 1e-9 m. Fails if the shipped
+/// substep count is too coarse for the bonded model.
+#[test]
+fn bonded_paper_sim_one_substep_is_converged() {
+    let sc = Scenario::by_name("paper-sim")
+        .unwrap()
+        .with_friction_enforced(false)
+        .unwrap();
+    assert_eq!(sc.model.config().integrator, Integrator::Rk4Substeps(1));
+    let fine = sc.model.with_integrator(Integrator::Rk4Substeps(16));
+    let run = |model: &PlantModel| {
+        let mut params = ControllerParams::table_i(LawKind::Proposed);
+        params.joint_limit_tol = f64::INFINITY;
+        let mut ctrl = Controller::new(controller_hand(&sc), params).unwrap();
+        let mut st = sc.initial.clone();
+        let mut ws = model.workspace();
+        let mut sensors = model.sensors_buffer();
+        let mut input = PlantInput::zeros(model.n_joints());
+        let mut trace = Vec::new();
+        for _ in 0..667 {
+            model.sense(&mut st, &mut sensors);
+            let out = ctrl.tick(&sensors);
+            assert!(out.status.is_law_output(), "{:?}", out.status);
+            trace.push((out.u.clone(), out.e));
+            input.u_Nm.copy_from_slice(out.u.as_slice());
+            model.step(&mut st, &mut ws, &input, 0.003).unwrap();
+        }
+        (trace, st.object)
+    };
+    let (coarse, o1) = run(&sc.model);
+    let (reference, o16) = run(&fine);
+    let (mut du, mut de, mut u_max, mut e_max) = (0.0f64, 0.0f64, 0.0f64, 0.0f64);
+    for ((u1, e1), (u16, e16)) in coarse.iter().zip(&reference) {
+        du = du.max((u1 - u16).amax());
+        de = de.max((e1 - e16).amax());
+        u_max = u_max.max(u16.amax());
+        e_max = e_max.max(e16.amax());
+    }
+    assert!(du <= 1e-6 * u_max, "torques: {du} of {u_max}");
+    assert!(de <= 1e-6 * e_max, "task errors: {de} of {e_max}");
+    let dp = (o1.p_P_m - o16.p_P_m).norm();
+    assert!(dp < 1e-9, "object position differs by {dp} m");
+}
