@@ -266,18 +266,18 @@ fn no_load_closed_loop_is_stable_on_the_paper_hand() {
     }
 }
 
-/// The bonded paper-sim integrates one RK4 step per 3 ms period (`bonded_substeps = 1`):
-/// under the proposed law (Table I, the paper job's setting) and its disturbance step,
-/// the torques and task errors of 2 s stay within 1e-6 of their largest value of the
-/// same loop at 16 substeps, and the object pose within 1e-9 m. Fails if the shipped
+/// The bonded paper-sim's RK4 substeps (`bonded_substeps = 4`) are converged: under
+/// the proposed law (Table I, the paper job's setting) and its disturbance step, the
+/// torques and task errors of 2 s stay within 1e-8 of their largest value of the same
+/// loop at 16 substeps, and the object pose within 1e-10 m. Fails if the shipped
 /// substep count is too coarse for the bonded model.
 #[test]
-fn bonded_paper_sim_one_substep_is_converged() {
+fn bonded_paper_sim_substeps_are_converged() {
     let sc = Scenario::by_name("paper-sim")
         .unwrap()
         .with_friction_enforced(false)
         .unwrap();
-    assert_eq!(sc.model.config().integrator, Integrator::Rk4Substeps(1));
+    assert_eq!(sc.model.config().integrator, Integrator::Rk4Substeps(4));
     let fine = sc.model.with_integrator(Integrator::Rk4Substeps(16));
     let run = |model: &PlantModel| {
         let mut params = ControllerParams::table_i(LawKind::Proposed);
@@ -307,8 +307,8 @@ fn bonded_paper_sim_one_substep_is_converged() {
         u_max = u_max.max(u16.amax());
         e_max = e_max.max(e16.amax());
     }
-    assert!(du <= 1e-6 * u_max, "torques: {du} of {u_max}");
-    assert!(de <= 1e-6 * e_max, "task errors: {de} of {e_max}");
+    assert!(du <= 1e-8 * u_max, "torques: {du} of {u_max}");
+    assert!(de <= 1e-8 * e_max, "task errors: {de} of {e_max}");
     let dp = (o1.p_P_m - o16.p_P_m).norm();
-    assert!(dp < 1e-9, "object position differs by {dp} m");
+    assert!(dp < 1e-10, "object position differs by {dp} m");
 }
