@@ -549,7 +549,7 @@ impl ControlLaw {
         if !s.J_h.as_slice().iter().all(|x| x.is_finite()) {
             return Err(InputError::NonFinite("J_h"));
         }
-        if !s.g_hat.iter().all(|x| x.is_finite()) {
+        if !s.g_hat.as_slice().iter().all(|x| x.is_finite()) {
             return Err(InputError::NonFinite("g_hat"));
         }
         for (v, &mk) in s.J_h.as_slice().iter().zip(self.jh_mask.as_slice()) {

@@ -844,8 +844,8 @@ impl GraspForceQp {
     fn assemble_hard(&mut self, W: &DMatrix<f64>, g: &DVector<f64>, u_m: &Vector6<f64>) {
         let nz = 3 * self.n;
         self.A_h.as_mut_slice().fill(0.0);
-        // row norms of W (6 × nz) and T (m × nz) in one pass over each column-major
-        // storage, summed in column order as `row(r).norm()` sums them
+        // squared row norms of W (6 × nz) and T (m × nz), one pass over each
+        // column-major storage (a strided `row(r).norm()` per row cost several times more)
         let mut w_norm2 = [0.0; 6];
         for col in W.as_slice().chunks_exact(6) {
             for (acc, v) in w_norm2.iter_mut().zip(col) {

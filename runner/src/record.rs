@@ -275,13 +275,12 @@ impl Recording {
 /// Shortest round-trip text of an f64: plain decimal for moderate magnitudes,
 /// exponent form (`1e-300`) otherwise, so tiny values stay short.
 ///
-/// The text is std's (`{x}` for 1e-5 ≤ |x| < 1e16, `{x:e}` otherwise); the digits come
-/// from `zmij` (already in the tree through serde_json), several times faster than
-/// `core::fmt`, which was a fifth of a 15 s run's time. zmij uses the same decimal range
-/// and writes `1.0` and `1e+16` where std writes `1` and `1e16`; both are normalised
-/// here. The text is std's but for the last digit where two shortest texts are equally
-/// near x (both read back as x); `float_text_is_std_text` compares the two on random
-/// bit patterns.
+/// The digits come from `zmij` (already in the tree through serde_json), several times
+/// faster than `core::fmt`, whose float formatting was about a seventh of a 15 s run.
+/// The text is std's (`{x}` for 1e-5 ≤ |x| < 1e16, `{x:e}` otherwise; zmij's `1.0` and
+/// `1e+16` are written `1` and `1e16`) except for the last digit where two shortest
+/// texts are equally near x, both reading back as x; `float_text_is_std_text` compares
+/// the two on random bit patterns.
 fn write_f64(w: &mut impl Write, x: f64) -> std::io::Result<()> {
     if x == 0.0 || !x.is_finite() {
         return write!(w, "{x}");
