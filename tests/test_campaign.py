@@ -177,6 +177,31 @@ def test_a_failed_run_is_a_row_with_its_reason(fmus, tmp_path):
     assert df["error"].str.contains("no-such-runner").all(), list(df["error"])
 
 
+def test_the_rust_engine_gives_the_python_engines_metrics_and_extracts_the_fmus_once(
+        fmus, tmp_path, monkeypatch):
+    sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent / "hil"))
+    from rustbin import grasp_runner
+
+    monkeypatch.delenv("GRASP_RUNNER_FMU_CACHE", raising=False)
+    c = validate({"name": "t-rust", "seed": 3, "base": {"t_end": 0.06},
+                  "grid": {"epsilon": [0.3, 1.5], "law": ["gfo", "proposed"]}})
+    py = run_campaign(c, tmp_path / "py", fmus, workers=1, progress=False)
+    rs = run_campaign(c, tmp_path / "rs", fmus, workers=1, engine="rust", runner=grasp_runner(),
+                      progress=False)
+    assert py["failed_total"] == 0 and rs["failed_total"] == 0, (py, rs)
+    a = read_results(tmp_path / "py").sort_values("run_id").reset_index(drop=True)
+    b = read_results(tmp_path / "rs").sort_values("run_id").reset_index(drop=True)
+    assert list(a["run_id"]) == list(b["run_id"]) and len(a) == 4
+    for col in ["max_beta_c1", "max_beta_c2", "max_beta_c3", "time_above_mu_any",
+                "final_position_error_m", "final_orientation_error_rad", "max_abs_tau_Nm",
+                "solver_status_hist", "n_ticks"]:
+        assert list(a[col]) == list(b[col]), col
+    # four runs, two FMUs: each extracted once into the campaign's cache
+    cache = tmp_path / "rs" / "fmu-cache"
+    entries = sorted(p.name for p in cache.iterdir())
+    assert len(entries) == 2 and all(len(n) == 16 for n in entries), entries
+
+
 def test_a_killed_worker_loses_no_completed_run_and_runs_none_twice(fmus, tmp_path):
     c = validate({"name": "t-kill", "seed": 9, "replicates": 12,
                   "base": {"t_end": 0.15}, "grid": {"epsilon": [0.5, 1.5]}})

@@ -302,6 +302,16 @@ def rust_command(params, fmus, runner, cache_dir, out_csv):
     return cmd
 
 
+def rust_env(cache_dir):
+    """The runner's environment: the FMUs are extracted once, into ``fmu-cache`` beside
+    the campaign's ``scenarios`` cache (``GRASP_RUNNER_FMU_CACHE``, unless already set),
+    instead of in every run."""
+    env = dict(os.environ)
+    if not env.get("GRASP_RUNNER_FMU_CACHE"):
+        env["GRASP_RUNNER_FMU_CACHE"] = str(Path(cache_dir).parent / "fmu-cache")
+    return env
+
+
 def _simulate_rust(params, seed, fmus, cache_dir, runner):
     from blindgrasp_cosim import Results
 
@@ -310,7 +320,7 @@ def _simulate_rust(params, seed, fmus, cache_dir, runner):
     with tempfile.TemporaryDirectory(prefix="campaign-run-") as d:
         csv = Path(d) / "run.csv"
         cmd = rust_command(params, fmus, runner, cache_dir, csv)
-        p = subprocess.run(cmd, capture_output=True, text=True)
+        p = subprocess.run(cmd, capture_output=True, text=True, env=rust_env(cache_dir))
         if p.returncode != 0:
             raise RuntimeError(f"grasp-runner exit {p.returncode}: {p.stderr.strip()[-400:]}")
         return Results.from_csv(csv), {"tactile_dropped": 0}

@@ -1005,7 +1005,8 @@ impl Fmu3Cs {
     }
 }
 
-/// `fmi::import::from_path`, and if fmi-schema 0.8.0 rejects an attribute it does
+/// `fmi::import::from_path` (through [`crate::fmu_cache`] when it is on), and if
+/// fmi-schema 0.8.0 rejects an attribute it does
 /// not model (its `FmiFloat64` has no `unit`, `displayUnit`, `quantity`,
 /// `nominal`, `unbounded`, `relativeQuantity`, all valid FMI 3.0), the same FMU
 /// re-zipped in memory with those attributes removed from the XML, one rejected
@@ -1017,7 +1018,22 @@ fn import_tolerant(path: &Path) -> Result<(Fmi3Import, Vec<String>)> {
         path: path.to_path_buf(),
         source,
     };
-    match fmi::import::from_path::<Fmi3Import>(path) {
+    let first = match crate::fmu_cache::dir_from_env() {
+        Some(root) => match crate::fmu_cache::import(path, &root) {
+            Ok(i) => Ok(i),
+            Err(crate::fmu_cache::Error::Import(e)) => Err(e),
+            Err(crate::fmu_cache::Error::Cache(why)) => {
+                log::warn!(
+                    "FMU cache {} ({}): {why}; importing without it",
+                    root.display(),
+                    crate::fmu_cache::ENV
+                );
+                fmi::import::from_path::<Fmi3Import>(path)
+            }
+        },
+        None => fmi::import::from_path::<Fmi3Import>(path),
+    };
+    match first {
         Ok(i) => return Ok((i, Vec::new())),
         Err(e) if unknown_field(&format!("{e:?}")).is_some() => {}
         Err(e) => return Err(load_err(e)),

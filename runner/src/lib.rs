@@ -29,6 +29,7 @@ pub mod controller;
 pub mod error;
 pub mod experiments;
 pub mod fmu3;
+pub mod fmu_cache;
 pub mod hand;
 pub mod hil;
 pub mod hil_cli;
