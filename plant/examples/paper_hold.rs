@@ -6,7 +6,7 @@
 //! the median, min and max wall time. With an argument `PATH`, writes the object position of
 //! every period to PATH (one line `t x y z`, full precision) for comparisons. With
 //! `PAPER_HOLD_BONDED=1`, the contacts are bonded (the paper's method,
-//! `friction_enforced = false`, 4 substeps) instead of compliant (24 substeps);
+//! `friction_enforced = false`, one 3 ms substep) instead of compliant (24 substeps);
 //! `PAPER_HOLD_SUBSTEPS=N` sets the substeps per period of either.
 use hand_object_plant::*;
 
@@ -30,8 +30,32 @@ fn main() {
     // (for convergence checks against the fingerprint printed below)
     let text = match std::env::var("PAPER_HOLD_SUBSTEPS") {
         Ok(n) => text
-            .replace("bonded_substeps = 4", &format!("bonded_substeps = {n}"))
+            .replace(
+                "bonded_max_substep_s = 0.003",
+                &format!("bonded_substeps = {n}"),
+            )
             .replace("substeps = 24", &format!("substeps = {n}")),
+        Err(_) => text,
+    };
+    let text = match std::env::var("PAPER_HOLD_MASS_SCALE") {
+        Ok(v) => text.replace("mass_scale = 10.0", &format!("mass_scale = {v}")),
+        Err(_) => text,
+    };
+    let text = match std::env::var("PAPER_HOLD_DP45") {
+        Ok(v) => {
+            let i = text.find("[integrator]").unwrap();
+            let j = text[i + 1..]
+                .find("\n[")
+                .map(|j| i + 1 + j)
+                .unwrap_or(text.len());
+            let mut it = v.split(',');
+            let (r, a, hmax) = (it.next().unwrap(), it.next().unwrap(), it.next().unwrap());
+            format!(
+                "{}[integrator]\nkind = \"dp45\"\nrtol = {r}\natol = {a}\nh_max_s = {hmax}\nh_min_s = 1e-9\n{}",
+                &text[..i],
+                &text[j..]
+            )
+        }
         Err(_) => text,
     };
     let sc = Scenario::from_toml(&text, "paper-sim-5N").unwrap();

@@ -233,9 +233,10 @@ pub enum WrenchSection {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(tag = "kind", rename_all = "snake_case", deny_unknown_fields)]
 pub enum IntegratorSection {
-    /// Exactly one of `substeps` (per sample period) and `max_substep_s`;
-    /// `bonded_substeps` (per sample period) replaces them when the contacts are
-    /// bonded (`friction_enforced = false`: no contact stiffness, far fewer needed).
+    /// Exactly one of `substeps` (per sample period) and `max_substep_s`; at most
+    /// one of `bonded_substeps` (per sample period) and `bonded_max_substep_s`, which
+    /// replaces them when the contacts are bonded (`friction_enforced = false`: no
+    /// contact stiffness, far fewer needed).
     Rk4 {
         #[serde(default)]
         substeps: Option<usize>,
@@ -243,6 +244,8 @@ pub enum IntegratorSection {
         max_substep_s: Option<f64>,
         #[serde(default)]
         bonded_substeps: Option<usize>,
+        #[serde(default)]
+        bonded_max_substep_s: Option<f64>,
     },
     Dp45 {
         rtol: f64,
@@ -361,8 +364,16 @@ impl ScenarioFile {
             substeps,
             max_substep_s,
             bonded_substeps,
+            bonded_max_substep_s,
         } = &self.integrator
         {
+            if bonded_substeps.is_some() && bonded_max_substep_s.is_some() {
+                return Err(self.err(
+                    label,
+                    "integrator",
+                    "rk4 takes at most one of `bonded_substeps` and `bonded_max_substep_s`",
+                ));
+            }
             for (name, v) in [("substeps", substeps), ("bonded_substeps", bonded_substeps)] {
                 if let Some(n) = *v
                     && !(1..=MAX_SUBSTEPS_PER_PERIOD).contains(&n)
@@ -374,16 +385,21 @@ impl ScenarioFile {
                     ));
                 }
             }
-            if let Some(h) = *max_substep_s
-                && !(h.is_finite()
-                    && h > 0.0
-                    && self.sample_period_s / h <= MAX_SUBSTEPS_PER_PERIOD as f64)
-            {
-                return Err(self.err(
-                    label,
-                    "integrator.max_substep_s",
-                    &format!("must be > 0 and >= sample_period_s / {MAX_SUBSTEPS_PER_PERIOD}"),
-                ));
+            for (name, v) in [
+                ("max_substep_s", max_substep_s),
+                ("bonded_max_substep_s", bonded_max_substep_s),
+            ] {
+                if let Some(h) = *v
+                    && !(h.is_finite()
+                        && h > 0.0
+                        && self.sample_period_s / h <= MAX_SUBSTEPS_PER_PERIOD as f64)
+                {
+                    return Err(self.err(
+                        label,
+                        &format!("integrator.{name}"),
+                        &format!("must be > 0 and >= sample_period_s / {MAX_SUBSTEPS_PER_PERIOD}"),
+                    ));
+                }
             }
         }
         let (shape, mass, inertia) = match &self.object {
@@ -476,6 +492,10 @@ impl ScenarioFile {
                 bonded_substeps: Some(n),
                 ..
             } if !self.contact.friction_enforced => Integrator::Rk4Substeps(n),
+            IntegratorSection::Rk4 {
+                bonded_max_substep_s: Some(h),
+                ..
+            } if !self.contact.friction_enforced => Integrator::Rk4MaxSubstep(h),
             IntegratorSection::Rk4 {
                 substeps: Some(n),
                 max_substep_s: None,

@@ -163,7 +163,10 @@ fn internal_forces_do_not_move_a_bonded_allegro_grasp() {
         .unwrap();
     assert!(!sc.model.config().contact.friction_enforced);
     // rebuilt from the file: the bonded integrator of paper-sim
-    assert_eq!(sc.model.config().integrator, Integrator::Rk4Substeps(4));
+    assert_eq!(
+        sc.model.config().integrator,
+        Integrator::Rk4MaxSubstep(0.003)
+    );
     let mut cfg = sc.model.config().clone();
     cfg.wrench.clear();
     cfg.gravity_P_m_per_s2 = Vector3::zeros();

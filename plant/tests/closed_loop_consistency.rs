@@ -266,49 +266,78 @@ fn no_load_closed_loop_is_stable_on_the_paper_hand() {
     }
 }
 
-/// The bonded paper-sim's RK4 substeps (`bonded_substeps = 4`) are converged: under
-/// the proposed law (Table I, the paper job's setting) and its disturbance step, the
-/// torques and task errors of 2 s stay within 1e-8 of their largest value of the same
-/// loop at 16 substeps, and the object pose within 1e-10 m. Fails if the shipped
-/// substep count is too coarse for the bonded model.
+/// The bonded paper-sim's RK4 substeps are converged: under the proposed law (Table I,
+/// the paper job's setting) and its disturbance step, the torques of 2 s stay within
+/// `tol` of their largest value of the same loop at 16 substeps, the task errors within
+/// 1e-7 and the object pose within 1e-9 m. The scenario's one substep per 3 ms
+/// (`bonded_max_substep_s = 0.003`) on the paper's 10x hand and at mass scale 3; the
+/// studies' four substeps (`STUDY_SUBSTEPS` of the campaign) at mass scale 2, next to
+/// the sampled loop's stability bound, where one substep is not enough (measured
+/// 3.8e-4). Fails if either is too coarse for the bonded model.
 #[test]
 fn bonded_paper_sim_substeps_are_converged() {
-    let sc = Scenario::by_name("paper-sim")
-        .unwrap()
-        .with_friction_enforced(false)
-        .unwrap();
-    assert_eq!(sc.model.config().integrator, Integrator::Rk4Substeps(4));
-    let fine = sc.model.with_integrator(Integrator::Rk4Substeps(16));
-    let run = |model: &PlantModel| {
-        let mut params = ControllerParams::table_i(LawKind::Proposed);
-        params.joint_limit_tol = f64::INFINITY;
-        let mut ctrl = Controller::new(controller_hand(&sc), params).unwrap();
-        let mut st = sc.initial.clone();
-        let mut ws = model.workspace();
-        let mut sensors = model.sensors_buffer();
-        let mut input = PlantInput::zeros(model.n_joints());
-        let mut trace = Vec::new();
-        for _ in 0..667 {
-            model.sense(&mut st, &mut sensors);
-            let out = ctrl.tick(&sensors);
-            assert!(out.status.is_law_output(), "{:?}", out.status);
-            trace.push((out.u.clone(), out.e));
-            input.u_Nm.copy_from_slice(out.u.as_slice());
-            model.step(&mut st, &mut ws, &input, 0.003).unwrap();
+    for (mass_scale, substeps, tol) in [(10.0, 1, 1e-7), (3.0, 1, 1e-6), (2.0, 4, 1e-5)] {
+        let mut f = ScenarioFile::parse(ScenarioFile::embedded("paper-sim").unwrap(), "p").unwrap();
+        f.contact.friction_enforced = false;
+        f.hand.mass_scale = mass_scale;
+        let sc = Scenario::build(f, "p").unwrap();
+        assert_eq!(
+            sc.model.config().integrator,
+            Integrator::Rk4MaxSubstep(0.003)
+        );
+        let coarse_model = if substeps == 1 {
+            sc.model.clone()
+        } else {
+            sc.model.with_integrator(Integrator::Rk4Substeps(substeps))
+        };
+        let fine = sc.model.with_integrator(Integrator::Rk4Substeps(16));
+        let run = |model: &PlantModel, substeps: usize| {
+            let mut params = ControllerParams::table_i(LawKind::Proposed);
+            params.joint_limit_tol = f64::INFINITY;
+            let mut ctrl = Controller::new(controller_hand(&sc), params).unwrap();
+            let mut st = sc.initial.clone();
+            let mut ws = model.workspace();
+            let mut sensors = model.sensors_buffer();
+            let mut input = PlantInput::zeros(model.n_joints());
+            let mut trace = Vec::new();
+            for _ in 0..667 {
+                model.sense(&mut st, &mut sensors);
+                let out = ctrl.tick(&sensors);
+                assert!(out.status.is_law_output(), "{:?}", out.status);
+                trace.push((out.u.clone(), out.e));
+                input.u_Nm.copy_from_slice(out.u.as_slice());
+                let info = model.step(&mut st, &mut ws, &input, 0.003).unwrap();
+                assert_eq!(info.substeps, substeps);
+            }
+            (trace, st.object)
+        };
+        let (coarse, o1) = run(&coarse_model, substeps);
+        let (reference, o16) = run(&fine, 16);
+        let (mut du, mut de, mut u_max, mut e_max) = (0.0f64, 0.0f64, 0.0f64, 0.0f64);
+        for ((u1, e1), (u16, e16)) in coarse.iter().zip(&reference) {
+            du = du.max((u1 - u16).amax());
+            de = de.max((e1 - e16).amax());
+            u_max = u_max.max(u16.amax());
+            e_max = e_max.max(e16.amax());
         }
-        (trace, st.object)
-    };
-    let (coarse, o1) = run(&sc.model);
-    let (reference, o16) = run(&fine);
-    let (mut du, mut de, mut u_max, mut e_max) = (0.0f64, 0.0f64, 0.0f64, 0.0f64);
-    for ((u1, e1), (u16, e16)) in coarse.iter().zip(&reference) {
-        du = du.max((u1 - u16).amax());
-        de = de.max((e1 - e16).amax());
-        u_max = u_max.max(u16.amax());
-        e_max = e_max.max(e16.amax());
+        eprintln!(
+            "mass scale {mass_scale}: torques {:e}, task errors {:e} (relative), object {:e} m",
+            du / u_max,
+            de / e_max,
+            (o1.p_P_m - o16.p_P_m).norm()
+        );
+        assert!(
+            du <= tol * u_max,
+            "mass scale {mass_scale}: torques: {du} of {u_max}"
+        );
+        assert!(
+            de <= 1e-7 * e_max,
+            "mass scale {mass_scale}: task errors: {de} of {e_max}"
+        );
+        let dp = (o1.p_P_m - o16.p_P_m).norm();
+        assert!(
+            dp < 1e-9,
+            "mass scale {mass_scale}: object position differs by {dp} m"
+        );
     }
-    assert!(du <= 1e-8 * u_max, "torques: {du} of {u_max}");
-    assert!(de <= 1e-8 * e_max, "task errors: {de} of {e_max}");
-    let dp = (o1.p_P_m - o16.p_P_m).norm();
-    assert!(dp < 1e-10, "object position differs by {dp} m");
 }

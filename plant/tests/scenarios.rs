@@ -269,6 +269,7 @@ fn rolling_fingertip_contact_points_match_the_geometry() {
         substeps: Some(6),
         max_substep_s: None,
         bonded_substeps: None,
+        bonded_max_substep_s: None,
     };
     let sc = Scenario::build(f, "p").unwrap();
     let mut cfg = sc.model.config().clone();

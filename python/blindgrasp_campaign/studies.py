@@ -19,6 +19,13 @@ PAPER_EPS = 0.3
 # Fig. 7b: gfo exceeds μ "as the step acts, and between t = 0.29 s and t = 2.61 s"
 FIG7B_WINDOW = (0.29, 2.61)
 FIG7B_SLACK_S = 0.5  # an exceedance up to 0.5 s after 2.61 s still counts as "in the window"
+# RK4 substeps per plant sample period (3 ms) in the studies that run the bonded plant
+# near the limits of the sampled loop (light hands, long T_s, the torque box). The
+# paper-sim scenario's own one substep per 3 ms is converged for the paper's hand (2 s of
+# the proposed law: torques within 1.5e-8 of 16 substeps, relative) but a loop near its
+# stability bound amplifies the plant's integration error: at mass scale 2 one substep
+# is 3.8e-4 off, four are 1.0e-6 (plant/tests/closed_loop_consistency.rs).
+STUDY_SUBSTEPS = 4
 # The tangent-axis rotations of study (a) besides 0: 15°, 30°, 45° (the pyramid's
 # symmetry makes 45° the largest distinct one).
 ROTATIONS_RAD = [math.pi / 12, math.pi / 6, math.pi / 4]
@@ -65,7 +72,7 @@ def readings(small=False):
     g = dict(readings_grid, friction_cone=cones)
     return {"name": "readings" + ("-small" if small else ""),
             "description": "readings of the paper's unknowns x laws x epsilon, 15 s, bonded",
-            "seed": 11, "base": {"t_end": 15.0},
+            "seed": 11, "base": {"t_end": 15.0, "substeps": STUDY_SUBSTEPS},
             "grid": [dict(g, law=["centroid", "gfo"]),
                      dict(g, law=["proposed"], epsilon=eps),
                      dict(rotated, law=["centroid", "gfo"]),
@@ -78,7 +85,7 @@ def ts_sweep(small=False):
          0.008, 0.009, 0.010]
     return {"name": "ts-sweep" + ("-small" if small else ""),
             "description": "sampling time sweep of the proposed law, 15 s, bonded",
-            "seed": 13, "base": {"t_end": 15.0, "law": "proposed"},
+            "seed": 13, "base": {"t_end": 15.0, "law": "proposed", "substeps": STUDY_SUBSTEPS},
             "grid": {"sample_period": ts, "epsilon": [1.5] if small else [0.3, 1.5]}}
 
 
@@ -117,7 +124,8 @@ def torque(small=False):
     real_eps = eps if small else eps + [7.0, 10.0, 15.0, 20.0]
     return {"name": "torque" + ("-small" if small else ""),
             "description": "epsilon x torque limit: no slip and inside (18)",
-            "seed": 19, "base": {"t_end": 5.0 if small else 15.0, "law": "proposed"},
+            "seed": 19, "base": {"t_end": 5.0 if small else 15.0, "law": "proposed",
+                                 "substeps": STUDY_SUBSTEPS},
             "grid": [{"tau_limit": lim, "epsilon": eps},
                      {"hand": ["allegro"], "tau_limit": real, "epsilon": real_eps}]}
 

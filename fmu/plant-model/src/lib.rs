@@ -173,6 +173,22 @@ fn apply_overrides(file: &mut ScenarioFile, key: &Key) {
     // Substeps are per sample period T_s: express them as a maximum substep so that
     // any communication step size is integrated with substeps no longer than that.
     let ts = file.sample_period_s;
+    if key.substeps <= 0
+        && !key.friction_enforced
+        && let IntegratorSection::Rk4 {
+            bonded_max_substep_s: Some(h),
+            ..
+        } = file.integrator
+    {
+        // already a maximum substep: any step size keeps it
+        file.integrator = IntegratorSection::Rk4 {
+            substeps: None,
+            max_substep_s: Some(h),
+            bonded_substeps: None,
+            bonded_max_substep_s: None,
+        };
+        return;
+    }
     let per_period = if key.substeps > 0 {
         Some(key.substeps as usize)
     } else {
@@ -197,6 +213,7 @@ fn apply_overrides(file: &mut ScenarioFile, key: &Key) {
             substeps: None,
             max_substep_s: Some(ts / n as f64),
             bonded_substeps: None,
+            bonded_max_substep_s: None,
         };
     }
 }
@@ -535,3 +552,50 @@ fn documentation() -> String {
 
 fmi_layer::describe_fmu!(HandObjectPlant, "HandObjectPlant");
 fmi_layer::impl_fmi2!(HandObjectPlant);
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn key(friction_enforced: bool, substeps: i32) -> Key {
+        Key {
+            scenario: DEFAULT_SCENARIO.into(),
+            friction_enforced,
+            mu: -1.0,
+            disturbance_override: false,
+            disturbance: [0.0; 6],
+            contact_stiffness: -1.0,
+            substeps,
+        }
+    }
+
+    /// The integrator each override leaves: a maximum substep, so any step size keeps it.
+    fn max_substep(k: &Key) -> Option<f64> {
+        let mut file = ScenarioFile::parse(
+            ScenarioFile::embedded(DEFAULT_SCENARIO).expect("paper-sim"),
+            "paper-sim",
+        )
+        .expect("parses");
+        apply_overrides(&mut file, k);
+        match file.integrator {
+            IntegratorSection::Rk4 {
+                substeps: None,
+                max_substep_s,
+                bonded_substeps: None,
+                bonded_max_substep_s: None,
+            } => max_substep_s,
+            _ => None,
+        }
+    }
+
+    #[test]
+    fn substep_overrides_become_a_maximum_substep() {
+        // bonded: the scenario's bonded_max_substep_s as it is
+        assert_eq!(max_substep(&key(false, 0)), Some(0.003));
+        // compliant: 24 per 3 ms period
+        assert_eq!(max_substep(&key(true, 0)), Some(0.003 / 24.0));
+        // `substeps` wins for either contact model
+        assert_eq!(max_substep(&key(false, 4)), Some(0.003 / 4.0));
+        assert_eq!(max_substep(&key(true, 4)), Some(0.003 / 4.0));
+    }
+}

@@ -253,9 +253,25 @@ fn overrides_change_the_plant() {
     assert_eq!(r.enter_init(0.0, 1.0), fmi3OK);
     assert_eq!(r.exit_init(), fmi3OK);
     assert_ne!(bits(&a), bits(&run(&r, 0.0, 10)));
+    // the scenario's own value (bonded_max_substep_s = T_s: one substep per period)
     let r = Raw::new(false);
-    assert_eq!(r.set_i32(vr::SUBSTEPS, 4), fmi3OK); // the scenario's own value
+    assert_eq!(r.set_i32(vr::SUBSTEPS, 1), fmi3OK);
     assert_eq!(r.enter_init(0.0, 1.0), fmi3OK);
     assert_eq!(r.exit_init(), fmi3OK);
     assert_eq!(bits(&a), bits(&run(&r, 0.0, 10)));
+    // another value: the same motion to within the integration error, not the same bits
+    let r = Raw::new(false);
+    assert_eq!(r.set_i32(vr::SUBSTEPS, 4), fmi3OK);
+    assert_eq!(r.enter_init(0.0, 1.0), fmi3OK);
+    assert_eq!(r.exit_init(), fmi3OK);
+    let b = run(&r, 0.0, 10);
+    assert_ne!(bits(&a), bits(&b));
+    for (ra, rb) in a.iter().zip(&b) {
+        for (x, y) in ra.iter().zip(rb) {
+            assert!(
+                x == y || (x - y).abs() <= 1e-4 * (1.0 + x.abs()),
+                "{x} vs {y}"
+            );
+        }
+    }
 }
