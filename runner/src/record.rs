@@ -71,6 +71,8 @@ pub struct CsvSink {
     path: PathBuf,
     w: std::io::BufWriter<std::fs::File>,
     n_columns: usize,
+    /// One row's text, reused (a row is written with one call).
+    line: Vec<u8>,
 }
 
 impl CsvSink {
@@ -79,8 +81,9 @@ impl CsvSink {
         let f = create_output_file(path)?;
         Ok(Self {
             path: path.to_path_buf(),
-            w: std::io::BufWriter::new(f),
+            w: std::io::BufWriter::with_capacity(1 << 16, f),
             n_columns: 0,
+            line: Vec::new(),
         })
     }
 
@@ -109,7 +112,9 @@ impl RowSink for CsvSink {
                 ),
             });
         }
-        write_row(&mut self.w, row).map_err(|e| self.io(e))
+        self.line.clear();
+        push_row(&mut self.line, row);
+        self.w.write_all(&self.line).map_err(|e| self.io(e))
     }
     fn finish(&mut self) -> Result<()> {
         self.w.flush().map_err(|e| self.io(e))
@@ -151,16 +156,15 @@ pub fn check_output_dir(dir: &Path) -> Result<()> {
     Ok(())
 }
 
-fn write_row(w: &mut impl Write, row: &[f64]) -> std::io::Result<()> {
-    let mut first = true;
-    for x in row {
-        if !first {
-            w.write_all(b",")?;
+/// Appends one CSV line (the values comma-separated, then a newline) to `out`.
+fn push_row(out: &mut Vec<u8>, row: &[f64]) {
+    for (k, x) in row.iter().enumerate() {
+        if k > 0 {
+            out.push(b',');
         }
-        first = false;
-        write_f64(w, *x)?;
+        push_f64(out, *x);
     }
-    w.write_all(b"\n")
+    out.push(b'\n');
 }
 
 /// Tick-by-tick record of a run.
@@ -280,20 +284,47 @@ impl Recording {
 /// The text is std's (`{x}` for 1e-5 ≤ |x| < 1e16, `{x:e}` otherwise; zmij's `1.0` and
 /// `1e+16` are written `1` and `1e16`) except for the last digit where two shortest
 /// texts are equally near x, both reading back as x; `float_text_is_std_text` compares
-/// the two on random bit patterns.
-fn write_f64(w: &mut impl Write, x: f64) -> std::io::Result<()> {
-    if x == 0.0 || !x.is_finite() {
-        return write!(w, "{x}");
+/// the two on random bit patterns. Whole numbers below 2⁵³ (flags, counts, statuses)
+/// take a shorter path of their own, with the same text.
+fn push_f64(out: &mut Vec<u8>, x: f64) {
+    if !x.is_finite() {
+        out.extend_from_slice(if x.is_nan() {
+            b"NaN"
+        } else if x > 0.0 {
+            b"inf"
+        } else {
+            b"-inf"
+        });
+        return;
+    }
+    // whole numbers below 2^53 (flags, counts, statuses, 0): their decimal digits,
+    // as std writes them (`-0` keeps its sign)
+    if x.abs() < 9.007_199_254_740_992e15 && x.trunc() == x {
+        if x.is_sign_negative() {
+            out.push(b'-');
+        }
+        let mut n = x.abs() as u64;
+        let mut digits = [0u8; 16];
+        let mut i = digits.len();
+        loop {
+            i -= 1;
+            digits[i] = b'0' + (n % 10) as u8;
+            n /= 10;
+            if n == 0 {
+                break;
+            }
+        }
+        out.extend_from_slice(&digits[i..]);
+        return;
     }
     let mut buf = zmij::Buffer::new();
-    let s = buf.format_finite(x);
-    let b = s.as_bytes();
+    let b = buf.format_finite(x).as_bytes();
     // '+' only ever follows the 'e' of a positive exponent
     if let Some(p) = b.iter().position(|&c| c == b'+') {
-        w.write_all(&b[..p])?;
-        w.write_all(&b[p + 1..])
+        out.extend_from_slice(&b[..p]);
+        out.extend_from_slice(&b[p + 1..]);
     } else {
-        w.write_all(s.strip_suffix(".0").unwrap_or(s).as_bytes())
+        out.extend_from_slice(b.strip_suffix(b".0").unwrap_or(b));
     }
 }
 
@@ -335,6 +366,13 @@ mod tests {
             f64::MIN_POSITIVE,
             f64::EPSILON,
             123456.789,
+            42.0,
+            -7.0,
+            27.0,
+            9007199254740991.0,
+            -9007199254740991.0,
+            9007199254740992.0,
+            4503599627370495.5,
             f64::NAN,
             f64::INFINITY,
             f64::NEG_INFINITY,
@@ -347,13 +385,16 @@ mod tests {
             s ^= s << 17;
             edges.push(f64::from_bits(s));
             edges.push((s >> 11) as f64 / (1u64 << 53) as f64 * 10f64.powi((s % 40) as i32 - 20));
+            // whole numbers, small and up to 2^53
+            edges.push((s % 2001) as f64 - 1000.0);
+            edges.push(((s >> 11) as i64 - (1i64 << 52)) as f64);
         }
         let mut out = Vec::new();
         let mut differ = 0;
         let n = edges.len();
         for x in edges {
             out.clear();
-            write_f64(&mut out, x).expect("write");
+            push_f64(&mut out, x);
             let text = String::from_utf8_lossy(&out);
             let std = std_text(x);
             if text == std {
