@@ -731,11 +731,19 @@ impl Fmu3Cs {
     /// Read any numeric or Boolean variable and append its elements as f64 to `out`
     /// (Boolean → 0/1). Used by the recorders.
     pub fn get_as_f64(&mut self, v: Var, out: &mut Vec<f64>) -> Result<()> {
+        // small variables (flags, statuses: every tick) through a stack buffer
+        const SMALL: usize = 16;
         macro_rules! via {
             ($get:ident, $t:ty) => {{
-                let mut buf: Vec<$t> = vec![<$t>::default(); v.size];
-                self.$get(v, &mut buf)?;
-                out.extend(buf.iter().map(|x| *x as f64));
+                if v.size <= SMALL {
+                    let mut buf = [<$t>::default(); SMALL];
+                    self.$get(v, &mut buf[..v.size])?;
+                    out.extend(buf[..v.size].iter().map(|x| *x as f64));
+                } else {
+                    let mut buf: Vec<$t> = vec![<$t>::default(); v.size];
+                    self.$get(v, &mut buf)?;
+                    out.extend(buf.iter().map(|x| *x as f64));
+                }
             }};
         }
         match v.ty {
@@ -754,8 +762,15 @@ impl Fmu3Cs {
             VarType::Int64 | VarType::Enumeration => via!(get_i64, i64),
             VarType::UInt64 => via!(get_u64, u64),
             VarType::Boolean => {
-                let mut buf = vec![false; v.size];
-                self.get_bool(v, &mut buf)?;
+                let mut small = [false; SMALL];
+                let mut big = Vec::new();
+                let buf = if v.size <= SMALL {
+                    &mut small[..v.size]
+                } else {
+                    big.resize(v.size, false);
+                    &mut big[..]
+                };
+                self.get_bool(v, buf)?;
                 out.extend(buf.iter().map(|b| f64::from(u8::from(*b))));
             }
             VarType::String | VarType::Binary | VarType::Clock => {

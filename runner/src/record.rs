@@ -299,11 +299,12 @@ fn push_f64(out: &mut Vec<u8>, x: f64) {
     }
     // whole numbers below 2^53 (flags, counts, statuses, 0): their decimal digits,
     // as std writes them (`-0` keeps its sign)
-    if x.abs() < 9.007_199_254_740_992e15 && x.trunc() == x {
+    // (the cast truncates toward zero; `f64::trunc` would be a libm call here)
+    if x.abs() < 9.007_199_254_740_992e15 && (x as i64) as f64 == x {
         if x.is_sign_negative() {
             out.push(b'-');
         }
-        let mut n = x.abs() as u64;
+        let mut n = (x as i64).unsigned_abs();
         let mut digits = [0u8; 16];
         let mut i = digits.len();
         loop {

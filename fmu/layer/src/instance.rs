@@ -358,17 +358,16 @@ impl<M: Exported> Instance<M> {
         }
     }
 
-    /// Validates the references of a get or set and returns their indices and the
-    /// total number of elements (spec 2.2.6.2: `nValues` is the sum of the sizes).
-    fn resolve(
+    /// Validates the references of a get or set and returns the total number of
+    /// elements (spec 2.2.6.2: `nValues` is the sum of the sizes).
+    fn check_refs(
         &self,
         func: &str,
         vrs: &[u32],
         fits: impl Fn(&Slot) -> bool,
         type_name: &str,
         set: bool,
-    ) -> Res<(Vec<usize>, usize)> {
-        let mut idx = Vec::with_capacity(vrs.len());
+    ) -> Res<usize> {
         let mut total = 0usize;
         for &vr in vrs {
             let i = self.lookup(func, vr)?;
@@ -389,15 +388,37 @@ impl<M: Exported> Instance<M> {
                 self.check_gettable(func, v)?;
             }
             total += v.element_count();
-            idx.push(i);
         }
+        Ok(total)
+    }
+
+    /// [`Instance::check_refs`] plus the references' indices.
+    fn resolve(
+        &self,
+        func: &str,
+        vrs: &[u32],
+        fits: impl Fn(&Slot) -> bool,
+        type_name: &str,
+        set: bool,
+    ) -> Res<(Vec<usize>, usize)> {
+        let total = self.check_refs(func, vrs, fits, type_name, set)?;
+        let idx = vrs
+            .iter()
+            .filter_map(|&vr| self.info.index_of(vr))
+            .collect();
         Ok((idx, total))
+    }
+
+    /// Indices of references that [`Instance::check_refs`] accepted (no allocation:
+    /// the numeric gets and sets run every tick).
+    fn indices<'a>(&'a self, vrs: &'a [u32]) -> impl Iterator<Item = usize> + 'a {
+        vrs.iter().filter_map(|&vr| self.info.index_of(vr))
     }
 
     /// `fmi3Get{Float64,...}` (spec 2.2.6.2).
     pub fn get_numeric<T: Scalar>(&mut self, func: &str, vrs: &[u32], out: &mut [T]) -> Res {
         self.require(func, Func::GetVariables)?;
-        let (idx, total) = self.resolve(func, vrs, |s| T::slice(s).is_some(), T::NAME, false)?;
+        let total = self.check_refs(func, vrs, |s| T::slice(s).is_some(), T::NAME, false)?;
         if total != out.len() {
             return Err(self.fail(
                 func,
@@ -409,7 +430,7 @@ impl<M: Exported> Instance<M> {
         }
         self.evaluate_if_dirty(func)?;
         let mut k = 0;
-        for i in idx {
+        for i in self.indices(vrs) {
             if let Some(src) = T::slice(&self.values.slots[i]) {
                 out[k..k + src.len()].copy_from_slice(src);
                 k += src.len();
@@ -422,7 +443,7 @@ impl<M: Exported> Instance<M> {
     /// within min/max, enumeration items) before any is written.
     pub fn set_numeric<T: Scalar>(&mut self, func: &str, vrs: &[u32], vals: &[T]) -> Res {
         self.require(func, Func::SetVariables)?;
-        let (idx, total) = self.resolve(func, vrs, |s| T::slice(s).is_some(), T::NAME, true)?;
+        let total = self.check_refs(func, vrs, |s| T::slice(s).is_some(), T::NAME, true)?;
         if total != vals.len() {
             return Err(self.fail(
                 func,
@@ -433,7 +454,7 @@ impl<M: Exported> Instance<M> {
             ));
         }
         let mut k = 0;
-        for &i in &idx {
+        for i in self.indices(vrs) {
             let v = &self.info.variables[i];
             let n = v.element_count();
             for x in &vals[k..k + n] {
@@ -444,7 +465,10 @@ impl<M: Exported> Instance<M> {
             k += n;
         }
         let mut k = 0;
-        for i in idx {
+        for &vr in vrs {
+            let Some(i) = self.info.index_of(vr) else {
+                continue;
+            };
             if let Some(dst) = T::slice_mut(&mut self.values.slots[i]) {
                 let n = dst.len();
                 dst.copy_from_slice(&vals[k..k + n]);
@@ -651,10 +675,9 @@ impl<M: Exported> Instance<M> {
                 *ticked |= vals[k];
             }
             if vals[k] {
-                self.logger.event(&format!(
-                    "clock {:?} ticks at t = {}",
-                    self.info.variables[i].name, self.time
-                ));
+                let (name, time) = (&self.info.variables[i].name, self.time);
+                self.logger
+                    .event_with(|| format!("clock {name:?} ticks at t = {time}"));
             }
         }
         self.dirty = true;

@@ -50,9 +50,8 @@ impl Logger {
             if !self.debug_on {
                 return;
             }
-            match self.categories.iter().position(|c| c == category) {
-                Some(i) if self.enabled[i] => {}
-                _ => return,
+            if !self.enabled_category(category) {
+                return;
             }
         }
         let cat = cstring(category);
@@ -75,6 +74,18 @@ impl Logger {
     /// Logs a debug message of category `logEvents`.
     pub fn event(&self, message: &str) {
         self.log(fmi3OK, "logEvents", message);
+    }
+
+    /// [`Logger::event`] with the message built only if it is delivered (debug
+    /// logging on and `logEvents` enabled): per-tick events cost nothing otherwise.
+    pub fn event_with(&self, message: impl FnOnce() -> String) {
+        if self.callback.is_some() && self.debug_on && self.enabled_category("logEvents") {
+            self.log(fmi3OK, "logEvents", &message());
+        }
+    }
+
+    fn enabled_category(&self, category: &str) -> bool {
+        matches!(self.categories.iter().position(|c| c == category), Some(i) if self.enabled[i])
     }
 
     /// `fmi3SetDebugLogging` (spec 2.3.1): `n == 0` switches all categories;

@@ -497,6 +497,10 @@ pub const LAYER_LOG_CATEGORIES: &[(&str, &str)] = &[
     ("logStatusFatal", "Messages with status fmi3Fatal"),
 ];
 
+/// Value references below this are looked up in a dense table (4 bytes per
+/// reference up to the largest, at most 256 KiB per FMU type).
+pub const DENSE_VR_LIMIT: u32 = 1 << 16;
+
 /// A validated table with lookups, the rendered XML and the token.
 #[derive(Debug)]
 pub struct ModelInfo {
@@ -505,6 +509,10 @@ pub struct ModelInfo {
     pub variables: Vec<Variable>,
     /// `(vr, index into variables)`, sorted by vr.
     vr_index: Vec<(u32, usize)>,
+    /// `vr_dense[vr]` = index into variables + 1 (0: none), when every value
+    /// reference is below [`DENSE_VR_LIMIT`]: a lookup without a search, for the
+    /// gets and sets of every tick. Empty otherwise (the sorted search then).
+    vr_dense: Vec<u32>,
     pub instantiation_token: String,
     pub xml: String,
     /// All log category names (layer + model).
@@ -546,6 +554,16 @@ impl ModelInfo {
             .map(|(i, v)| (v.value_reference, i))
             .collect();
         vr_index.sort_unstable();
+        let vr_dense = match vr_index.last() {
+            Some(&(max, _)) if max < DENSE_VR_LIMIT && variables.len() < u32::MAX as usize => {
+                let mut d = vec![0u32; max as usize + 1];
+                for &(vr, i) in &vr_index {
+                    d[vr as usize] = i as u32 + 1;
+                }
+                d
+            }
+            _ => Vec::new(),
+        };
         let clock_indices: Vec<usize> = variables
             .iter()
             .enumerate()
@@ -567,6 +585,7 @@ impl ModelInfo {
             description,
             variables,
             vr_index,
+            vr_dense,
             instantiation_token: String::new(),
             xml: String::new(),
             log_categories,
@@ -581,7 +600,14 @@ impl ModelInfo {
     }
 
     /// Index of a variable by value reference.
+    #[inline]
     pub fn index_of(&self, vr: u32) -> Option<usize> {
+        if !self.vr_dense.is_empty() {
+            return match self.vr_dense.get(vr as usize) {
+                Some(&i) if i > 0 => Some(i as usize - 1),
+                _ => None,
+            };
+        }
         self.vr_index
             .binary_search_by_key(&vr, |&(v, _)| v)
             .ok()
@@ -1223,5 +1249,28 @@ fn render_variable(v: &Variable) -> md::ModelVariable {
             interval_counter: None,
             shift_counter: None,
         }),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn value_references_are_found_by_the_dense_table() {
+        let mut d = FmuDescription::new("Lookup", "Lookup");
+        d.variables = vec![
+            Variable::float64("u", 2001).input().start_f64(&[0.0]),
+            Variable::float64("y", 3999).output(),
+            Variable::float64("k", 4000).parameter().start_f64(&[1.0]),
+        ];
+        let info = ModelInfo::build(d).expect("valid table");
+        assert!(!info.vr_dense.is_empty());
+        for (i, v) in info.variables.iter().enumerate() {
+            assert_eq!(info.index_of(v.value_reference), Some(i), "{}", v.name);
+        }
+        for vr in [1, 2000, 2002, 3998, 4001, 5000, 65_535, 1 << 20, u32::MAX] {
+            assert_eq!(info.index_of(vr), None, "{vr}");
+        }
     }
 }
