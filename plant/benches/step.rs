@@ -1,6 +1,6 @@
 //! One 3 ms period with three contacts, and the 15 s paper scenario under the holding
 //! controller, with compliant contacts (friction enforced, 24 RK4 substeps per period)
-//! and bonded ones (the paper's method, 4 substeps). `cargo bench -p hand-object-plant
+//! and bonded ones (the paper's method, one 3 ms substep). `cargo bench -p hand-object-plant
 //! --bench step`; `plant/examples/paper_hold.rs` is the same 15 s run as a plain
 //! binary (medians of repeated runs, a bit-identity fingerprint, for profilers).
 use criterion::{Criterion, criterion_group, criterion_main};

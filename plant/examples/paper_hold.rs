@@ -7,7 +7,9 @@
 //! every period to PATH (one line `t x y z`, full precision) for comparisons. With
 //! `PAPER_HOLD_BONDED=1`, the contacts are bonded (the paper's method,
 //! `friction_enforced = false`, one 3 ms substep) instead of compliant (24 substeps);
-//! `PAPER_HOLD_SUBSTEPS=N` sets the substeps per period of either.
+//! `PAPER_HOLD_SUBSTEPS=N` sets the substeps per period of either,
+//! `PAPER_HOLD_MASS_SCALE=S` the hand's mass scale, and `PAPER_HOLD_DP45=RTOL,ATOL,HMAX`
+//! replaces the RK4 integrator by the adaptive DP45 (for convergence checks).
 use hand_object_plant::*;
 
 fn main() {

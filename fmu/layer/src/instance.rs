@@ -966,8 +966,9 @@ impl<M: Exported> Instance<M> {
         self.reset_ticks();
         self.mode = Mode::EventMode;
         self.dirty = true;
+        let t = self.time;
         self.logger
-            .event(&format!("entered Event Mode at t = {}", self.time));
+            .event_with(|| format!("entered Event Mode at t = {t}"));
         Ok(())
     }
 
