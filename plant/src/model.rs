@@ -587,17 +587,38 @@ impl PlantModel {
                     &Jv.transpose(),
                 )
                 .ok_or(PlantError::Diverged("finger mass matrix singular"))?;
-                hs.bonds[i] = Bond {
-                    on: true,
-                    p,
-                    r: p - p_o,
-                    Jv,
-                    A: Jv * MinvJt,
-                    MinvJt,
-                    v_rel,
-                    e: R * s_O,
-                    ..Bond::default()
-                };
+                // field by field in place (a whole `Bond` built and then moved into
+                // the array is a memcpy of about 400 bytes): the values of
+                // `Bond { on: true, p, .., ..Bond::default() }`, every field named (a new
+                // one does not compile until it is set here)
+                let Bond {
+                    on: b_on,
+                    p: b_p,
+                    r: b_r,
+                    Jv: b_jv,
+                    MinvJt: b_minv,
+                    A: b_a,
+                    bias: b_bias,
+                    a_free: b_free,
+                    v_rel: b_v,
+                    e: b_e,
+                    f: b_f,
+                    Ir: b_ir,
+                    released: b_rel,
+                } = &mut hs.bonds[i];
+                *b_on = true;
+                *b_p = p;
+                *b_r = p - p_o;
+                *b_jv = Jv;
+                *b_a = Jv * MinvJt;
+                *b_minv = MinvJt;
+                *b_bias = Vector3::zeros();
+                *b_free = Vector3::zeros();
+                *b_v = v_rel;
+                *b_e = R * s_O;
+                *b_f = Vector3::zeros();
+                *b_ir = Matrix3::zeros();
+                *b_rel = false;
                 // ė = v_rel (stored in O)
                 let sd = R.transpose() * v_rel;
                 dx[ai..ai + 3].copy_from_slice(sd.as_slice());
@@ -684,7 +705,7 @@ impl PlantModel {
                 &mut hs.bond_rhs,
             )?;
             for i in 0..self.n {
-                let bd = hs.bonds[i];
+                let bd = &hs.bonds[i];
                 if bd.released {
                     // A degenerate bond (`bond::solve`): released, no force; the
                     // contact is open from here (it bonds again when it touches anew).
