@@ -392,23 +392,6 @@ impl<M: Exported> Instance<M> {
         Ok(total)
     }
 
-    /// [`Instance::check_refs`] plus the references' indices.
-    fn resolve(
-        &self,
-        func: &str,
-        vrs: &[u32],
-        fits: impl Fn(&Slot) -> bool,
-        type_name: &str,
-        set: bool,
-    ) -> Res<(Vec<usize>, usize)> {
-        let total = self.check_refs(func, vrs, fits, type_name, set)?;
-        let idx = vrs
-            .iter()
-            .filter_map(|&vr| self.info.index_of(vr))
-            .collect();
-        Ok((idx, total))
-    }
-
     /// Indices of references that [`Instance::check_refs`] accepted (no allocation:
     /// the numeric gets and sets run every tick).
     fn indices<'a>(&'a self, vrs: &'a [u32]) -> impl Iterator<Item = usize> + 'a {
@@ -483,8 +466,8 @@ impl<M: Exported> Instance<M> {
     /// instance is freed.
     pub fn get_string(&mut self, func: &str, vrs: &[u32], out: &mut [fmi3String]) -> Res {
         self.require(func, Func::GetVariables)?;
-        let (idx, total) =
-            self.resolve(func, vrs, |s| matches!(s, Slot::String(_)), "String", false)?;
+        let total =
+            self.check_refs(func, vrs, |s| matches!(s, Slot::String(_)), "String", false)?;
         if total != out.len() {
             return Err(self.fail(
                 func,
@@ -496,7 +479,7 @@ impl<M: Exported> Instance<M> {
         }
         self.evaluate_if_dirty(func)?;
         let mut k = 0;
-        for i in idx {
+        for i in self.indices(vrs) {
             if let Slot::String(v) = &self.values.slots[i] {
                 for s in v {
                     out[k] = s.as_ptr();
@@ -510,8 +493,7 @@ impl<M: Exported> Instance<M> {
     /// `fmi3SetString` with the strings already copied.
     pub fn set_string(&mut self, func: &str, vrs: &[u32], vals: Vec<CString>) -> Res {
         self.require(func, Func::SetVariables)?;
-        let (idx, total) =
-            self.resolve(func, vrs, |s| matches!(s, Slot::String(_)), "String", true)?;
+        let total = self.check_refs(func, vrs, |s| matches!(s, Slot::String(_)), "String", true)?;
         if total != vals.len() {
             return Err(self.fail(
                 func,
@@ -522,7 +504,10 @@ impl<M: Exported> Instance<M> {
             ));
         }
         let mut it = vals.into_iter();
-        for i in idx {
+        for &vr in vrs {
+            let Some(i) = self.info.index_of(vr) else {
+                continue;
+            };
             if let Slot::String(v) = &mut self.values.slots[i] {
                 for dst in v.iter_mut() {
                     if let Some(s) = it.next() {
@@ -544,8 +529,8 @@ impl<M: Exported> Instance<M> {
         out: &mut [fmi3Binary],
     ) -> Res {
         self.require(func, Func::GetVariables)?;
-        let (idx, total) =
-            self.resolve(func, vrs, |s| matches!(s, Slot::Binary(_)), "Binary", false)?;
+        let total =
+            self.check_refs(func, vrs, |s| matches!(s, Slot::Binary(_)), "Binary", false)?;
         if total != out.len() {
             return Err(self.fail(
                 func,
@@ -557,7 +542,7 @@ impl<M: Exported> Instance<M> {
         }
         self.evaluate_if_dirty(func)?;
         let mut k = 0;
-        for i in idx {
+        for i in self.indices(vrs) {
             if let Slot::Binary(v) = &self.values.slots[i] {
                 for b in v {
                     sizes[k] = b.len();
@@ -572,8 +557,7 @@ impl<M: Exported> Instance<M> {
     /// `fmi3SetBinary` with the bytes already copied.
     pub fn set_binary(&mut self, func: &str, vrs: &[u32], vals: Vec<Vec<u8>>) -> Res {
         self.require(func, Func::SetVariables)?;
-        let (idx, total) =
-            self.resolve(func, vrs, |s| matches!(s, Slot::Binary(_)), "Binary", true)?;
+        let total = self.check_refs(func, vrs, |s| matches!(s, Slot::Binary(_)), "Binary", true)?;
         if total != vals.len() {
             return Err(self.fail(
                 func,
@@ -584,7 +568,7 @@ impl<M: Exported> Instance<M> {
             ));
         }
         let mut k = 0;
-        for &i in &idx {
+        for i in self.indices(vrs) {
             let v = &self.info.variables[i];
             if let VarType::Binary {
                 max_size: Some(m), ..
@@ -602,7 +586,10 @@ impl<M: Exported> Instance<M> {
             k += v.element_count();
         }
         let mut it = vals.into_iter();
-        for i in idx {
+        for &vr in vrs {
+            let Some(i) = self.info.index_of(vr) else {
+                continue;
+            };
             if let Slot::Binary(v) = &mut self.values.slots[i] {
                 for dst in v.iter_mut() {
                     if let Some(b) = it.next() {
