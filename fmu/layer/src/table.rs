@@ -497,22 +497,17 @@ pub const LAYER_LOG_CATEGORIES: &[(&str, &str)] = &[
     ("logStatusFatal", "Messages with status fmi3Fatal"),
 ];
 
-/// Value references below this are looked up in a dense table (4 bytes per
-/// reference up to the largest, at most 256 KiB per FMU type).
-pub const DENSE_VR_LIMIT: u32 = 1 << 16;
-
 /// A validated table with lookups, the rendered XML and the token.
 #[derive(Debug)]
 pub struct ModelInfo {
     pub description: FmuDescription,
     /// Variables, `time` first, in declaration order.
     pub variables: Vec<Variable>,
-    /// `(vr, index into variables)`, sorted by vr.
-    vr_index: Vec<(u32, usize)>,
-    /// `vr_dense[vr]` = index into variables + 1 (0: none), when every value
-    /// reference is below [`DENSE_VR_LIMIT`]: a lookup without a search, for the
-    /// gets and sets of every tick. Empty otherwise (the sorted search then).
-    vr_dense: Vec<u32>,
+    /// `vr_index[vr]` = index into variables + 1 (0: no such reference): a lookup
+    /// without a search for the gets and sets of every tick. Dense because
+    /// validation keeps every value reference in its group's range (below 6000,
+    /// [`group_of`]): at most 24 KB per FMU type.
+    vr_index: Vec<u32>,
     pub instantiation_token: String,
     pub xml: String,
     /// All log category names (layer + model).
@@ -548,22 +543,15 @@ impl ModelInfo {
         }
         variables.extend(description.variables.iter().cloned());
         validate(&description, &variables)?;
-        let mut vr_index: Vec<(u32, usize)> = variables
+        let max_vr = variables
             .iter()
-            .enumerate()
-            .map(|(i, v)| (v.value_reference, i))
-            .collect();
-        vr_index.sort_unstable();
-        let vr_dense = match vr_index.last() {
-            Some(&(max, _)) if max < DENSE_VR_LIMIT && variables.len() < u32::MAX as usize => {
-                let mut d = vec![0u32; max as usize + 1];
-                for &(vr, i) in &vr_index {
-                    d[vr as usize] = i as u32 + 1;
-                }
-                d
-            }
-            _ => Vec::new(),
-        };
+            .map(|v| v.value_reference)
+            .max()
+            .unwrap_or(0);
+        let mut vr_index = vec![0u32; max_vr as usize + 1];
+        for (i, v) in variables.iter().enumerate() {
+            vr_index[v.value_reference as usize] = i as u32 + 1;
+        }
         let clock_indices: Vec<usize> = variables
             .iter()
             .enumerate()
@@ -585,7 +573,6 @@ impl ModelInfo {
             description,
             variables,
             vr_index,
-            vr_dense,
             instantiation_token: String::new(),
             xml: String::new(),
             log_categories,
@@ -602,16 +589,10 @@ impl ModelInfo {
     /// Index of a variable by value reference.
     #[inline]
     pub fn index_of(&self, vr: u32) -> Option<usize> {
-        if !self.vr_dense.is_empty() {
-            return match self.vr_dense.get(vr as usize) {
-                Some(&i) if i > 0 => Some(i as usize - 1),
-                _ => None,
-            };
+        match self.vr_index.get(vr as usize) {
+            Some(&i) if i > 0 => Some(i as usize - 1),
+            _ => None,
         }
-        self.vr_index
-            .binary_search_by_key(&vr, |&(v, _)| v)
-            .ok()
-            .map(|i| self.vr_index[i].1)
     }
 
     /// The variable with a value reference.
@@ -1257,7 +1238,7 @@ mod tests {
     use super::*;
 
     #[test]
-    fn value_references_are_found_by_the_dense_table() {
+    fn value_references_are_found_by_the_index() {
         let mut d = FmuDescription::new("Lookup", "Lookup");
         d.variables = vec![
             Variable::float64("u", 2001).input().start_f64(&[0.0]),
@@ -1265,7 +1246,7 @@ mod tests {
             Variable::float64("k", 4000).parameter().start_f64(&[1.0]),
         ];
         let info = ModelInfo::build(d).expect("valid table");
-        assert!(!info.vr_dense.is_empty());
+        assert_eq!(info.vr_index.len(), 4001);
         for (i, v) in info.variables.iter().enumerate() {
             assert_eq!(info.index_of(v.value_reference), Some(i), "{}", v.name);
         }
