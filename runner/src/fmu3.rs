@@ -734,17 +734,21 @@ impl Fmu3Cs {
         // small variables (flags, statuses: every tick) through a stack buffer
         const SMALL: usize = 16;
         macro_rules! via {
-            ($get:ident, $t:ty) => {{
-                if v.size <= SMALL {
-                    let mut buf = [<$t>::default(); SMALL];
-                    self.$get(v, &mut buf[..v.size])?;
-                    out.extend(buf[..v.size].iter().map(|x| *x as f64));
+            ($get:ident, $t:ty, $to_f64:expr) => {{
+                let mut small = [<$t>::default(); SMALL];
+                let mut big = Vec::new();
+                let buf = if v.size <= SMALL {
+                    &mut small[..v.size]
                 } else {
-                    let mut buf: Vec<$t> = vec![<$t>::default(); v.size];
-                    self.$get(v, &mut buf)?;
-                    out.extend(buf.iter().map(|x| *x as f64));
-                }
+                    big.resize(v.size, <$t>::default());
+                    &mut big[..]
+                };
+                self.$get(v, buf)?;
+                out.extend(buf.iter().map($to_f64));
             }};
+            ($get:ident, $t:ty) => {
+                via!($get, $t, |x: &$t| *x as f64)
+            };
         }
         match v.ty {
             VarType::Float64 => {
@@ -761,18 +765,7 @@ impl Fmu3Cs {
             VarType::UInt32 => via!(get_u32, u32),
             VarType::Int64 | VarType::Enumeration => via!(get_i64, i64),
             VarType::UInt64 => via!(get_u64, u64),
-            VarType::Boolean => {
-                let mut small = [false; SMALL];
-                let mut big = Vec::new();
-                let buf = if v.size <= SMALL {
-                    &mut small[..v.size]
-                } else {
-                    big.resize(v.size, false);
-                    &mut big[..]
-                };
-                self.get_bool(v, buf)?;
-                out.extend(buf.iter().map(|b| f64::from(u8::from(*b))));
-            }
+            VarType::Boolean => via!(get_bool, bool, |b: &bool| f64::from(u8::from(*b))),
             VarType::String | VarType::Binary | VarType::Clock => {
                 return Err(RunnerError::TypeMismatch {
                     fmu: self.label.clone(),
