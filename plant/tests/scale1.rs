@@ -166,6 +166,21 @@ fn unbounded_work_is_refused_and_scenario_paths_must_be_small_regular_files() {
             "max_substep_s = 1e-300",
             "integrator.max_substep_s",
         ),
+        (
+            "bonded_substeps = 4",
+            "bonded_max_substep_s = 1e-300",
+            "integrator.bonded_max_substep_s",
+        ),
+        (
+            "bonded_substeps = 4",
+            "bonded_max_substep_s = -0.003",
+            "integrator.bonded_max_substep_s",
+        ),
+        (
+            "bonded_substeps = 4",
+            "bonded_substeps = 4\nbonded_max_substep_s = 0.003",
+            "at most one of `bonded_substeps` and `bonded_max_substep_s`",
+        ),
     ] {
         let text = base.replace(from, to);
         assert_ne!(text, base, "{from}");
