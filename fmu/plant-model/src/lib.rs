@@ -172,46 +172,37 @@ fn apply_overrides(file: &mut ScenarioFile, key: &Key) {
     }
     // Substeps are per sample period T_s: express them as a maximum substep so that
     // any communication step size is integrated with substeps no longer than that.
+    // A file that gives both bonded keys is left as it is: the plant refuses it,
+    // naming the field.
     let ts = file.sample_period_s;
-    if key.substeps <= 0
-        && !key.friction_enforced
-        && let IntegratorSection::Rk4 {
+    let per_period = |n: usize| (n >= 1 && ts.is_finite() && ts > 0.0).then(|| ts / n as f64);
+    let max_substep = match file.integrator {
+        IntegratorSection::Rk4 {
+            bonded_substeps: Some(_),
+            bonded_max_substep_s: Some(_),
+            ..
+        } => None,
+        _ if key.substeps > 0 => per_period(key.substeps as usize),
+        // already a maximum substep: any step size keeps it
+        IntegratorSection::Rk4 {
             bonded_max_substep_s: Some(h),
             ..
-        } = file.integrator
-    {
-        // already a maximum substep: any step size keeps it
+        } if !key.friction_enforced => Some(h),
+        IntegratorSection::Rk4 {
+            bonded_substeps: Some(n),
+            ..
+        } if !key.friction_enforced => per_period(n),
+        IntegratorSection::Rk4 {
+            substeps: Some(n),
+            max_substep_s: None,
+            ..
+        } => per_period(n),
+        _ => None,
+    };
+    if let Some(h) = max_substep {
         file.integrator = IntegratorSection::Rk4 {
             substeps: None,
             max_substep_s: Some(h),
-            bonded_substeps: None,
-            bonded_max_substep_s: None,
-        };
-        return;
-    }
-    let per_period = if key.substeps > 0 {
-        Some(key.substeps as usize)
-    } else {
-        match file.integrator {
-            IntegratorSection::Rk4 {
-                bonded_substeps: Some(n),
-                ..
-            } if !key.friction_enforced && n >= 1 => Some(n),
-            IntegratorSection::Rk4 {
-                substeps: Some(n),
-                max_substep_s: None,
-                ..
-            } if n >= 1 => Some(n),
-            _ => None,
-        }
-    };
-    if let Some(n) = per_period
-        && ts.is_finite()
-        && ts > 0.0
-    {
-        file.integrator = IntegratorSection::Rk4 {
-            substeps: None,
-            max_substep_s: Some(ts / n as f64),
             bonded_substeps: None,
             bonded_max_substep_s: None,
         };
@@ -597,5 +588,25 @@ mod tests {
         // `substeps` wins for either contact model
         assert_eq!(max_substep(&key(false, 4)), Some(0.003 / 4.0));
         assert_eq!(max_substep(&key(true, 4)), Some(0.003 / 4.0));
+    }
+
+    /// Both bonded keys at once: left for the plant to refuse (not resolved here).
+    #[test]
+    fn conflicting_bonded_keys_reach_the_plant() {
+        let text = ScenarioFile::embedded(DEFAULT_SCENARIO)
+            .expect("paper-sim")
+            .replace(
+                "bonded_max_substep_s = 0.003",
+                "bonded_max_substep_s = 0.003\nbonded_substeps = 2",
+            );
+        for k in [key(false, 0), key(true, 0), key(false, 4)] {
+            let mut file = ScenarioFile::parse(&text, "both").expect("parses");
+            apply_overrides(&mut file, &k);
+            let Err(e) = Scenario::build(file, "both") else {
+                panic!("{k:?}: a scenario with both bonded keys was built");
+            };
+            let e = e.to_string();
+            assert!(e.contains("bonded_max_substep_s"), "{e}");
+        }
     }
 }
