@@ -393,9 +393,11 @@ impl<M: Exported> Instance<M> {
     }
 
     /// Indices of references that [`Instance::check_refs`] accepted (no allocation:
-    /// the numeric gets and sets run every tick).
-    fn indices<'a>(&'a self, vrs: &'a [u32]) -> impl Iterator<Item = usize> + 'a {
-        vrs.iter().filter_map(|&vr| self.info.index_of(vr))
+    /// the numeric gets and sets run every tick). Borrows only the static table, so
+    /// the loop over them may write the instance's values.
+    fn indices<'a>(&self, vrs: &'a [u32]) -> impl Iterator<Item = usize> + 'a {
+        let info = self.info;
+        vrs.iter().filter_map(move |&vr| info.index_of(vr))
     }
 
     /// `fmi3Get{Float64,...}` (spec 2.2.6.2).
@@ -448,10 +450,7 @@ impl<M: Exported> Instance<M> {
             k += n;
         }
         let mut k = 0;
-        for &vr in vrs {
-            let Some(i) = self.info.index_of(vr) else {
-                continue;
-            };
+        for i in self.indices(vrs) {
             if let Some(dst) = T::slice_mut(&mut self.values.slots[i]) {
                 let n = dst.len();
                 dst.copy_from_slice(&vals[k..k + n]);
@@ -504,10 +503,7 @@ impl<M: Exported> Instance<M> {
             ));
         }
         let mut it = vals.into_iter();
-        for &vr in vrs {
-            let Some(i) = self.info.index_of(vr) else {
-                continue;
-            };
+        for i in self.indices(vrs) {
             if let Slot::String(v) = &mut self.values.slots[i] {
                 for dst in v.iter_mut() {
                     if let Some(s) = it.next() {
@@ -586,10 +582,7 @@ impl<M: Exported> Instance<M> {
             k += v.element_count();
         }
         let mut it = vals.into_iter();
-        for &vr in vrs {
-            let Some(i) = self.info.index_of(vr) else {
-                continue;
-            };
+        for i in self.indices(vrs) {
             if let Slot::Binary(v) = &mut self.values.slots[i] {
                 for dst in v.iter_mut() {
                     if let Some(b) = it.next() {
