@@ -60,7 +60,13 @@ fn main() {
         }
         Err(_) => text,
     };
-    let sc = Scenario::from_toml(&text, "paper-sim-5N").unwrap();
+    let mut sc = Scenario::from_toml(&text, "paper-sim-5N").unwrap();
+    // PAPER_HOLD_ROS2=H: the linearly implicit ROS2 with substeps of at most H seconds
+    if let Ok(h) = std::env::var("PAPER_HOLD_ROS2") {
+        sc.model = sc
+            .model
+            .with_integrator(Integrator::Ros2MaxSubstep(h.parse().unwrap()));
+    }
     let reps: usize = std::env::var("PAPER_HOLD_REPS")
         .ok()
         .and_then(|v| v.parse().ok())

@@ -80,6 +80,26 @@ impl ContactParams {
         (el * (1.0 + 1.5 * self.c_r * delta_dot)).max(0.0)
     }
 
+    /// Derivatives (∂f_n/∂δ [N/m], ∂f_n/∂δ̇ [N s/m]) of [`Self::normal_force`] at (δ,
+    /// δ̇); zero where the force is zero (no contact, or the damping term pulling).
+    #[inline]
+    pub fn normal_force_derivatives(&self, delta: f64, delta_dot: f64) -> (f64, f64) {
+        if delta <= 0.0 {
+            return (0.0, 0.0);
+        }
+        let (el, del) = if self.exponent == 1.0 {
+            (self.k_n * delta, self.k_n)
+        } else {
+            let p = delta.powf(self.exponent - 1.0);
+            (self.k_n * p * delta, self.exponent * self.k_n * p)
+        };
+        let damp = 1.0 + 1.5 * self.c_r * delta_dot;
+        if el * damp <= 0.0 {
+            return (0.0, 0.0);
+        }
+        (del * damp, 1.5 * self.c_r * el)
+    }
+
     /// Penetration that gives the static normal force `f_n` [N].
     pub fn penetration_for(&self, f_n: f64) -> f64 {
         (f_n / self.k_n).powf(1.0 / self.exponent)

@@ -31,6 +31,7 @@ pub mod hand;
 pub mod hold;
 pub mod model;
 pub mod object;
+pub mod rosenbrock;
 /// The seeded generator of the sensor noise (SplitMix64, shared with
 /// `hand-model`).
 pub use hand_model::rng;

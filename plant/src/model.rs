@@ -45,6 +45,10 @@ pub const MAX_SUBSTEPS_PER_STEP: usize = 200_000;
 /// fails too does the step return the error, with the state left unchanged. Bounded
 /// work: at most 1 + 4 + 16 = 21 times a normal step's, and only on a failing step.
 pub const DIVERGENCE_REFINEMENTS: [usize; 2] = [4, 16];
+/// Largest turn [rad] of a joint or of the object in one ROS2 substep at the rates of
+/// the step's start (see [`Integrator::Ros2MaxSubstep`]): 0.05 keeps Heun's growth of an
+/// undamped oscillation below 1 + 10⁻⁶ per substep.
+pub const ROS2_MAX_TURN_RAD: f64 = 0.05;
 /// Smallest RK4 maximum substep / DP45 minimum step [s].
 pub const MIN_SUBSTEP_S: f64 = 1e-9;
 /// Tightest DP45 tolerances accepted (relative, absolute).
@@ -57,6 +61,10 @@ pub enum Integrator {
     Rk4Substeps(usize),
     /// Classical RK4, the fewest equal substeps no longer than `max_substep_s`.
     Rk4MaxSubstep(f64),
+    /// The linearly implicit Rosenbrock-W method ROS2 ([`crate::rosenbrock`]) for
+    /// compliant contacts, the fewest equal substeps no longer than `max_substep_s`:
+    /// second order, with the contact springs and dampers treated implicitly.
+    Ros2MaxSubstep(f64),
     /// Adaptive Dormand–Prince 5(4) with mixed error tolerance atol + rtol |x|.
     Dp45 {
         rtol: f64,
@@ -194,6 +202,7 @@ pub struct PlantWorkspace {
     tau: Vec<f64>,
     modes: Vec<Mode>,
     reports: Vec<ContactReport>,
+    ros2: crate::rosenbrock::Ros2Scratch,
 }
 
 fn finite3(v: &Vector3<f64>) -> bool {
@@ -242,7 +251,9 @@ impl PlantModel {
                     "integrator.substeps: must lie in 1..={MAX_SUBSTEPS_PER_STEP}"
                 )));
             }
-            Integrator::Rk4MaxSubstep(h) if !(h.is_finite() && h >= MIN_SUBSTEP_S) => {
+            Integrator::Rk4MaxSubstep(h) | Integrator::Ros2MaxSubstep(h)
+                if !(h.is_finite() && h >= MIN_SUBSTEP_S) =>
+            {
                 return Err(PlantError::Config(format!(
                     "integrator.max_substep_s: must be finite and >= {MIN_SUBSTEP_S} s"
                 )));
@@ -360,6 +371,7 @@ impl PlantModel {
             tau: vec![0.0; self.m],
             modes: vec![Mode::Open; self.n],
             reports: vec![ContactReport::default(); self.n],
+            ros2: crate::rosenbrock::Ros2Scratch::new(self.n),
         }
     }
 
@@ -520,6 +532,13 @@ impl PlantModel {
         tau.copy_from_slice(u);
 
         let bonded = !cp.friction_enforced;
+        // the ROS2 integrator's linearisation, at the substep start (`crate::rosenbrock`)
+        let horizon = if decide && matches!(self.cfg.integrator, Integrator::Ros2MaxSubstep(_)) {
+            hs.lin_horizon_s
+        } else {
+            0.0
+        };
+        let linearize = horizon > 0.0;
         let mut any_bond = false;
         for i in 0..self.n {
             let ai = b + 13 + 3 * i;
@@ -528,8 +547,35 @@ impl PlantModel {
             // A bonded contact, once made, stays: its "penetration" may go negative.
             let bond = bonded && (modes[i] != Mode::Open || pr.gap < 0.0);
             hs.bonds[i].on = false;
+            if linearize {
+                hs.lin[i].on = false;
+            }
             let delta = if bond { -pr.gap } else { (-pr.gap).max(0.0) };
             if !bond && delta <= 0.0 {
+                if linearize {
+                    // a contact that closes within the substep (gap + h ġ < 0) is
+                    // linearised at its predicted penetration: its spring then acts
+                    // implicitly from the stage in which it touches
+                    let n = pr.n_P;
+                    let p = c - n * self.r_tip;
+                    let Jv = hand::point_jacobian(&self.hand, hs, i, &p);
+                    let qd_i = Vector3::new(x[m + 3 * i], x[m + 3 * i + 1], x[m + 3 * i + 2]);
+                    let v_rel = Jv * qd_i - (v_o + w_o.cross(&(p - p_o)));
+                    let vn = n.dot(&v_rel);
+                    let d_pred = -(pr.gap + horizon * vn);
+                    if d_pred > 0.0 {
+                        let (k_n, c_n) = cp.normal_force_derivatives(d_pred, -vn);
+                        hs.lin[i] = crate::rosenbrock::ContactLin {
+                            on: true,
+                            stick: true,
+                            n,
+                            r: p - p_o,
+                            Jv,
+                            k_n,
+                            c_n,
+                        };
+                    }
+                }
                 dx[ai..ai + 3].fill(0.0);
                 if decide {
                     x[ai..ai + 3].fill(0.0);
@@ -653,6 +699,18 @@ impl PlantModel {
                 if ft_norm > 0.0 {
                     f_t *= cap / ft_norm;
                 }
+            }
+            if linearize {
+                let (k_n, c_n) = cp.normal_force_derivatives(delta, -vn);
+                hs.lin[i] = crate::rosenbrock::ContactLin {
+                    on: true,
+                    stick: modes[i] == Mode::Stick,
+                    n,
+                    r: p - p_o,
+                    Jv,
+                    k_n,
+                    c_n,
+                };
             }
             let Fi = f_t - n * f_n;
             F += Fi;
@@ -900,7 +958,7 @@ impl PlantModel {
             )));
         }
         self.check_vec("u_Nm", &input.u_Nm)?;
-        if let Integrator::Rk4MaxSubstep(h) = self.cfg.integrator
+        if let Integrator::Rk4MaxSubstep(h) | Integrator::Ros2MaxSubstep(h) = self.cfg.integrator
             && dt_s / h > MAX_SUBSTEPS_PER_STEP as f64
         {
             return Err(PlantError::Config(format!(
@@ -946,7 +1004,9 @@ impl PlantModel {
                 Err(PlantError::Diverged(_) | PlantError::NonFinite(_))
                     if matches!(
                         self.cfg.integrator,
-                        Integrator::Rk4Substeps(_) | Integrator::Rk4MaxSubstep(_)
+                        Integrator::Rk4Substeps(_)
+                            | Integrator::Rk4MaxSubstep(_)
+                            | Integrator::Ros2MaxSubstep(_)
                     ) => {}
                 Err(_) => break,
             }
@@ -1054,6 +1114,84 @@ impl PlantModel {
                         x.iter_mut().zip(&*k1).zip(&*k2).zip(&*k3).zip(&*k4)
                     {
                         *xj += h6 * (a + 2.0 * b2 + 2.0 * c + d);
+                    }
+                    normalize_quat(&mut x[b + 3..b + 7]);
+                }
+                info.substeps = ns;
+            }
+            Integrator::Ros2MaxSubstep(hmax) => {
+                // The explicit part of ROS2 (Heun's method where A is zero) amplifies
+                // undamped oscillations, |1 + iy − y²/2| > 1: the gyroscopic terms of a
+                // fast finger or a tumbling object (rates of order |q̇|, |ω_o|) get
+                // substeps that turn them by at most ROS2_MAX_TURN_RAD.
+                let rate = x[self.m..b]
+                    .iter()
+                    .chain(&x[b + 10..b + 13])
+                    .fold(0.0f64, |a, v| a.max(v.abs()));
+                let ns_rate = (dt * rate / ROS2_MAX_TURN_RAD).ceil();
+                let ns_rate = if ns_rate.is_finite() {
+                    ns_rate.min(MAX_SUBSTEPS_PER_STEP as f64)
+                } else {
+                    1.0
+                };
+                let ns = (((dt / hmax) * (1.0 - 1e-12)).ceil().max(ns_rate).max(1.0)) as usize;
+                let ns = ns.saturating_mul(refine).min(MAX_SUBSTEPS_PER_STEP.max(ns));
+                let h = dt / ns as f64;
+                let gh = crate::rosenbrock::GAMMA * h;
+                let obj = &self.cfg.object;
+                let arm = self.cfg.joint_armature_kgm2;
+                sc.hs.lin_horizon_s = h;
+                for s in 0..ns {
+                    let t = t0 + s as f64 * h;
+                    let [k1, k2, f, ..] = &mut sc.k;
+                    // stage 1: modes decided (and anchors return-mapped) at x, the
+                    // contacts linearised there, I − γhA factored
+                    self.eval(
+                        t,
+                        x,
+                        w,
+                        u,
+                        &mut sc.hs,
+                        &mut sc.tau,
+                        &mut sc.modes,
+                        f,
+                        true,
+                        None,
+                    )?;
+                    let setup = crate::rosenbrock::Setup {
+                        hand: &self.hand,
+                        hs: &sc.hs,
+                        armature: arm,
+                        m_o: obj.mass_kg,
+                        inertia_O: obj.inertia_diag_kgm2,
+                        fixed: obj.fixed,
+                        k_t: self.cfg.contact.k_t,
+                        d_t: self.cfg.contact.d_t,
+                        b,
+                    };
+                    sc.ros2.factor(&setup, x, gh)?;
+                    sc.ros2.solve(&sc.hs.lin, self.m, f, k1);
+                    // stage 2
+                    axpy_to(&mut sc.tmp, x, h, k1);
+                    self.eval(
+                        t + h,
+                        &mut sc.tmp,
+                        w,
+                        u,
+                        &mut sc.hs,
+                        &mut sc.tau,
+                        &mut sc.modes,
+                        f,
+                        false,
+                        None,
+                    )?;
+                    for (fj, k1j) in f.iter_mut().zip(&*k1) {
+                        *fj -= 2.0 * k1j;
+                    }
+                    sc.ros2.solve(&sc.hs.lin, self.m, f, k2);
+                    let (h1, h2) = (1.5 * h, 0.5 * h);
+                    for ((xj, a), c) in x.iter_mut().zip(&*k1).zip(&*k2) {
+                        *xj += h1 * a + h2 * c;
                     }
                     normalize_quat(&mut x[b + 3..b + 7]);
                 }

@@ -237,6 +237,11 @@ pub enum IntegratorSection {
     /// one of `bonded_substeps` (per sample period) and `bonded_max_substep_s`, which
     /// replaces them when the contacts are bonded (`friction_enforced = false`: no
     /// contact stiffness, far fewer needed).
+    ///
+    /// `compliant = "ros2"` integrates the compliant contacts (`friction_enforced =
+    /// true`) with the linearly implicit ROS2 method instead (`crate::rosenbrock`),
+    /// with `max_substep_s`, or T_s / `substeps`, as its maximum substep; bonded
+    /// contacts stay on RK4.
     Rk4 {
         #[serde(default)]
         substeps: Option<usize>,
@@ -246,6 +251,8 @@ pub enum IntegratorSection {
         bonded_substeps: Option<usize>,
         #[serde(default)]
         bonded_max_substep_s: Option<f64>,
+        #[serde(default, skip_serializing_if = "CompliantIntegrator::is_rk4")]
+        compliant: CompliantIntegrator,
     },
     Dp45 {
         rtol: f64,
@@ -253,6 +260,24 @@ pub enum IntegratorSection {
         h_max_s: f64,
         h_min_s: f64,
     },
+}
+
+/// The integrator of compliant (friction-enforced) contacts under `kind = "rk4"`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum CompliantIntegrator {
+    /// Explicit RK4, as bonded contacts.
+    #[default]
+    Rk4,
+    /// The linearly implicit Rosenbrock-W method ROS2: the contact springs and
+    /// dampers implicit, substeps sized for the motion rather than the contact modes.
+    Ros2,
+}
+
+impl CompliantIntegrator {
+    fn is_rk4(&self) -> bool {
+        *self == Self::Rk4
+    }
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -365,6 +390,7 @@ impl ScenarioFile {
             max_substep_s,
             bonded_substeps,
             bonded_max_substep_s,
+            ..
         } = &self.integrator
         {
             if bonded_substeps.is_some() && bonded_max_substep_s.is_some() {
@@ -496,6 +522,20 @@ impl ScenarioFile {
                 bonded_max_substep_s: Some(h),
                 ..
             } if !self.contact.friction_enforced => Integrator::Rk4MaxSubstep(h),
+            IntegratorSection::Rk4 {
+                substeps: Some(n),
+                max_substep_s: None,
+                compliant: CompliantIntegrator::Ros2,
+                ..
+            } if n >= 1 && self.contact.friction_enforced => {
+                Integrator::Ros2MaxSubstep(self.sample_period_s / n as f64)
+            }
+            IntegratorSection::Rk4 {
+                substeps: None,
+                max_substep_s: Some(h),
+                compliant: CompliantIntegrator::Ros2,
+                ..
+            } if self.contact.friction_enforced => Integrator::Ros2MaxSubstep(h),
             IntegratorSection::Rk4 {
                 substeps: Some(n),
                 max_substep_s: None,

@@ -270,6 +270,7 @@ fn rolling_fingertip_contact_points_match_the_geometry() {
         max_substep_s: None,
         bonded_substeps: None,
         bonded_max_substep_s: None,
+        compliant: Default::default(),
     };
     let sc = Scenario::build(f, "p").unwrap();
     let mut cfg = sc.model.config().clone();

@@ -28,7 +28,7 @@ use fmi_layer::{
     Context, FmuDescription, FmuModel, InstantiateContext, ModelError, StepResult, Values, Variable,
 };
 use hand_model::HandSensors;
-use hand_object_plant::scenario::{IntegratorSection, WrenchSection};
+use hand_object_plant::scenario::{CompliantIntegrator, IntegratorSection, WrenchSection};
 use hand_object_plant::{PlantInput, PlantState, PlantWorkspace, Scenario, ScenarioFile};
 use serde::{Deserialize, Serialize};
 
@@ -200,11 +200,18 @@ fn apply_overrides(file: &mut ScenarioFile, key: &Key) {
         _ => None,
     };
     if let Some(h) = max_substep {
+        // the contact model is decided by now: the compliant integrator only matters
+        // with friction enforced
+        let compliant = match file.integrator {
+            IntegratorSection::Rk4 { compliant, .. } if key.friction_enforced => compliant,
+            _ => CompliantIntegrator::Rk4,
+        };
         file.integrator = IntegratorSection::Rk4 {
             substeps: None,
             max_substep_s: Some(h),
             bonded_substeps: None,
             bonded_max_substep_s: None,
+            compliant,
         };
     }
 }
@@ -574,6 +581,7 @@ mod tests {
                 max_substep_s,
                 bonded_substeps: None,
                 bonded_max_substep_s: None,
+                ..
             } => max_substep_s,
             _ => None,
         }
