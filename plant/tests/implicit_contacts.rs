@@ -146,3 +146,62 @@ fn ros2_follows_fast_free_fingers() {
         );
     }
 }
+
+/// `compliant = "ros2"` in `[integrator]`: ROS2 for friction-enforced contacts, with
+/// `max_substep_s` or T_s / `substeps` as its maximum substep; bonded contacts keep
+/// RK4 (`bonded_max_substep_s`), and without the key the compliant contacts do too.
+#[test]
+fn scenario_key_selects_ros2_for_compliant_contacts_only() {
+    let base = ScenarioFile::embedded("paper-sim").unwrap();
+    let build = |text: &str, enforced: bool| {
+        let mut f = ScenarioFile::parse(text, "p").unwrap();
+        f.contact.friction_enforced = enforced;
+        Scenario::build(f, "p").map(|sc| sc.model.config().integrator)
+    };
+    let max = base.replace(
+        "substeps = 24",
+        "compliant = \"ros2\"\nmax_substep_s = 0.001",
+    );
+    assert_eq!(
+        build(&max, true).unwrap(),
+        Integrator::Ros2MaxSubstep(0.001)
+    );
+    assert_eq!(
+        build(&max, false).unwrap(),
+        Integrator::Rk4MaxSubstep(0.003)
+    );
+    let per_period = base.replace("substeps = 24", "compliant = \"ros2\"\nsubsteps = 3");
+    assert_eq!(
+        build(&per_period, true).unwrap(),
+        Integrator::Ros2MaxSubstep(0.001)
+    );
+    assert_eq!(build(base, true).unwrap(), Integrator::Rk4Substeps(24));
+    let explicit = base.replace("substeps = 24", "compliant = \"rk4\"\nsubsteps = 24");
+    assert_eq!(build(&explicit, true).unwrap(), Integrator::Rk4Substeps(24));
+    // refused: an unknown method (naming the key), zero substeps, a tiny substep
+    let e = ScenarioFile::parse(
+        &base.replace("substeps = 24", "compliant = \"euler\"\nsubsteps = 24"),
+        "p",
+    )
+    .map(|_| ())
+    .unwrap_err()
+    .to_string();
+    assert!(e.contains("compliant") || e.contains("euler"), "{e}");
+    let zero = base.replace("substeps = 24", "compliant = \"ros2\"\nsubsteps = 0");
+    assert!(
+        build(&zero, true)
+            .unwrap_err()
+            .to_string()
+            .contains("substeps")
+    );
+    let tiny = base.replace(
+        "substeps = 24",
+        "compliant = \"ros2\"\nmax_substep_s = 1e-300",
+    );
+    assert!(
+        build(&tiny, true)
+            .unwrap_err()
+            .to_string()
+            .contains("max_substep_s")
+    );
+}

@@ -598,6 +598,38 @@ mod tests {
         assert_eq!(max_substep(&key(true, 4)), Some(0.003 / 4.0));
     }
 
+    /// A scenario whose compliant contacts use ROS2 keeps it under the `substeps`
+    /// override with friction enforced, and bonded contacts stay on RK4.
+    #[test]
+    fn substep_override_keeps_the_compliant_integrator() {
+        let text = ScenarioFile::embedded(DEFAULT_SCENARIO)
+            .expect("paper-sim")
+            .replace(
+                "substeps = 24",
+                "compliant = \"ros2\"\nmax_substep_s = 0.001",
+            );
+        let integrator = |k: &Key| {
+            let mut file = ScenarioFile::parse(&text, "ros2").expect("parses");
+            apply_overrides(&mut file, k);
+            Scenario::build(file, "ros2")
+                .expect("builds")
+                .model
+                .config()
+                .integrator
+        };
+        use hand_object_plant::Integrator;
+        assert_eq!(integrator(&key(true, 0)), Integrator::Ros2MaxSubstep(0.001));
+        assert_eq!(
+            integrator(&key(true, 4)),
+            Integrator::Ros2MaxSubstep(0.003 / 4.0)
+        );
+        assert_eq!(integrator(&key(false, 0)), Integrator::Rk4MaxSubstep(0.003));
+        assert_eq!(
+            integrator(&key(false, 4)),
+            Integrator::Rk4MaxSubstep(0.003 / 4.0)
+        );
+    }
+
     /// Both bonded keys at once: left for the plant to refuse (not resolved here).
     #[test]
     fn conflicting_bonded_keys_reach_the_plant() {
