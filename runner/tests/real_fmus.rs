@@ -162,3 +162,61 @@ fn gfo_with_controller_defaults_on_bonded_contacts_discards_the_step_instead_of_
         );
     }
 }
+
+/// A scenario file whose compliant contacts use the linearly implicit ROS2
+/// (`[integrator] compliant = "ros2"`, 1 ms substeps), given to the plant FMU by path:
+/// the proposed law with ε = 1.5 and friction enforced (the paper job's run that
+/// holds the box) follows the RK4 scenario's run, and keeps every contact.
+#[test]
+fn ros2_scenario_file_runs_through_the_plant_fmu() {
+    let Some((c, p)) = pair() else { return };
+    let dir = std::env::temp_dir().join(format!("ros2-scenario-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
+    let text = std::fs::read_to_string(root.join("examples/scenarios/paper-sim.toml")).unwrap();
+    assert!(text.contains("\nsubsteps = 24\n"));
+    let file = dir.join("paper-sim-ros2.toml");
+    std::fs::write(
+        &file,
+        text.replace(
+            "\nsubsteps = 24\n",
+            "\ncompliant = \"ros2\"\nmax_substep_s = 0.001\n",
+        ),
+    )
+    .unwrap();
+    let run = |scenario: &str| {
+        let mut spec = RunSpec::new(std::path::Path::new("."));
+        spec.controller_fmu = c.clone();
+        spec.plant_fmu = p.clone();
+        spec.law = Some(2);
+        spec.scenario = Some(scenario.into());
+        spec.friction_enforced = Some(true);
+        spec.t_end = 1.0;
+        for (k, v) in [("epsilon", "1.5"), ("joint_limit_tolerance", "-1")] {
+            spec.controller_overrides.push((k.into(), v.into()));
+        }
+        let out = run_pair(&spec).unwrap();
+        let s = Summary::from_recording(&out.recording, 0.9).unwrap();
+        let pos = out.recording.array("plant.object_position");
+        let last: Vec<f64> = pos.iter().map(|c| *c.last().unwrap()).collect();
+        (s, last)
+    };
+    let (rk4, p_rk4) = run("paper-sim");
+    let (ros2, p_ros2) = run(file.to_str().unwrap());
+    std::fs::remove_dir_all(&dir).ok();
+    assert!(
+        !ros2.dropped(),
+        "ROS2 dropped the box at {:?}",
+        ros2.dropped_at
+    );
+    let dp = p_rk4
+        .iter()
+        .zip(&p_ros2)
+        .map(|(a, b)| (a - b).powi(2))
+        .sum::<f64>()
+        .sqrt();
+    let de = (rk4.final_position_error - ros2.final_position_error).abs();
+    eprintln!("after 1 s: object {dp:e} m apart, position errors {de:e} m apart");
+    assert!(dp <= 2e-5, "object positions {dp:e} m apart");
+    assert!(de <= 2e-5, "position errors {de:e} m apart");
+}
