@@ -10,7 +10,8 @@ solve, so the fingertips start on the box faces.
 
 Prints one line per engine and writes a bar chart (``--figure``). The project's
 plant is timed by its own example (``plant/examples/paper_hold.rs``), passed in
-as measured medians: ``--plant-bonded-ms``, ``--plant-compliant-ms``.
+as measured medians: ``--plant-bonded-ms``, ``--plant-compliant-ms`` (RK4) and
+``--plant-compliant-ros2-ms`` (the linearly implicit ROS2, 1 ms substeps).
 
 Run by ``scripts/bench-mujoco.sh`` (its own venv from requirements-mujoco.txt).
 """
@@ -127,6 +128,7 @@ def main():
     ap.add_argument("--reps", type=int, default=5)
     ap.add_argument("--plant-bonded-ms", type=float, default=None)
     ap.add_argument("--plant-compliant-ms", type=float, default=None)
+    ap.add_argument("--plant-compliant-ros2-ms", type=float, default=None)
     ap.add_argument("--figure", default=None)
     a = ap.parse_args()
     runs = [run_once() for _ in range(a.reps)]
@@ -140,7 +142,9 @@ def main():
     if a.plant_bonded_ms is not None:
         rows.append(("this plant, bonded (paper's method)", a.plant_bonded_ms))
     if a.plant_compliant_ms is not None:
-        rows.append(("this plant, compliant (slip)", a.plant_compliant_ms))
+        rows.append(("this plant, compliant (slip), RK4", a.plant_compliant_ms))
+    if a.plant_compliant_ros2_ms is not None:
+        rows.append(("this plant, compliant (slip), ROS2", a.plant_compliant_ros2_ms))
     for name, ms in rows[1:]:
         print(f"{name}: {ms:.1f} ms = {ms / med:.2f} x MuJoCo")
     if a.figure:
@@ -148,7 +152,7 @@ def main():
         matplotlib.use("Agg")
         import matplotlib.pyplot as plt
         fig, ax = plt.subplots(figsize=(7, 3))
-        ax.barh([r[0] for r in rows], [r[1] for r in rows], color=["C2", "C0", "C1"][:len(rows)])
+        ax.barh([r[0] for r in rows], [r[1] for r in rows], color=["C2", "C0", "C1", "C3"][:len(rows)])
         for i, (_, ms) in enumerate(rows):
             ax.text(ms, i, f" {ms:.0f} ms", va="center")
         ax.set_xlabel("wall time for 15 s simulated [ms], median, one run")

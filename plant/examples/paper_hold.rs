@@ -9,7 +9,9 @@
 //! `friction_enforced = false`, one 3 ms substep) instead of compliant (24 substeps);
 //! `PAPER_HOLD_SUBSTEPS=N` sets the substeps per period of either,
 //! `PAPER_HOLD_MASS_SCALE=S` the hand's mass scale, and `PAPER_HOLD_DP45=RTOL,ATOL,HMAX`
-//! replaces the RK4 integrator by the adaptive DP45 (for convergence checks).
+//! replaces the RK4 integrator by the adaptive DP45 (for convergence checks);
+//! `PAPER_HOLD_ROS2=H` integrates the compliant contacts with the linearly implicit
+//! ROS2 at substeps of at most H seconds instead.
 use hand_object_plant::*;
 
 fn main() {
