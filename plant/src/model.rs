@@ -194,15 +194,22 @@ pub struct PlantState {
 pub struct PlantWorkspace {
     /// The model whose sizes and hand this workspace has (0: none yet).
     model_id: u64,
-    hs: HandScratch,
+    es: EvalScratch,
     x: Vec<f64>,
     tmp: Vec<f64>,
     k: [Vec<f64>; 7],
     y: Vec<f64>,
-    tau: Vec<f64>,
-    modes: Vec<Mode>,
     reports: Vec<ContactReport>,
     ros2: crate::rosenbrock::Ros2Scratch,
+}
+
+/// What one right-hand side evaluation writes besides the derivative: the hand's
+/// scratch, the joint torques u − τ_c and the contact modes it decides.
+#[derive(Debug, Clone, Default)]
+struct EvalScratch {
+    hs: HandScratch,
+    tau: Vec<f64>,
+    modes: Vec<Mode>,
 }
 
 fn finite3(v: &Vector3<f64>) -> bool {
@@ -363,13 +370,15 @@ impl PlantModel {
         let nx = self.nx();
         PlantWorkspace {
             model_id: self.id,
-            hs: HandScratch::new(&self.hand),
+            es: EvalScratch {
+                hs: HandScratch::new(&self.hand),
+                tau: vec![0.0; self.m],
+                modes: vec![Mode::Open; self.n],
+            },
             x: vec![0.0; nx],
             tmp: vec![0.0; nx],
             k: std::array::from_fn(|_| vec![0.0; nx]),
             y: vec![0.0; nx],
-            tau: vec![0.0; self.m],
-            modes: vec![Mode::Open; self.n],
             reports: vec![ContactReport::default(); self.n],
             ros2: crate::rosenbrock::Ros2Scratch::new(self.n),
         }
@@ -506,13 +515,12 @@ impl PlantModel {
         x: &mut [f64],
         w_extra: &Vector6<f64>,
         u: &[f64],
-        hs: &mut HandScratch,
-        tau: &mut [f64],
-        modes: &mut [Mode],
+        es: &mut EvalScratch,
         dx: &mut [f64],
         decide: bool,
         mut reports: Option<&mut [ContactReport]>,
     ) -> Result<(), PlantError> {
+        let EvalScratch { hs, tau, modes } = es;
         let m = self.m;
         let b = 2 * m;
         let cp = &self.cfg.contact;
@@ -913,16 +921,14 @@ impl PlantModel {
         let mut uz = std::mem::take(&mut sc.y); // scratch for u = 0
         uz.fill(0.0);
         for i in 0..self.n {
-            sc.modes[i] = st.contacts[i].mode;
+            sc.es.modes[i] = st.contacts[i].mode;
         }
         let r = self.eval(
             st.t_s,
             &mut x,
             &Vector6::zeros(),
             &uz[..self.m],
-            &mut sc.hs,
-            &mut sc.tau,
-            &mut sc.modes,
+            &mut sc.es,
             &mut sc.k[0],
             true,
             Some(&mut sc.reports),
@@ -931,7 +937,7 @@ impl PlantModel {
         if r.is_ok() {
             self.unpack(&x, st);
             for i in 0..self.n {
-                st.contacts[i].mode = sc.modes[i];
+                st.contacts[i].mode = sc.es.modes[i];
             }
             st.reports.copy_from_slice(&sc.reports);
         }
@@ -994,7 +1000,7 @@ impl PlantModel {
                     state.t_s += dt_s;
                     state.dp45_h_s = dp45_h;
                     for i in 0..self.n {
-                        state.contacts[i].mode = ws.modes[i];
+                        state.contacts[i].mode = ws.es.modes[i];
                     }
                     state.reports.copy_from_slice(&ws.reports);
                     break;
@@ -1037,7 +1043,7 @@ impl PlantModel {
         self.pack(st, x);
         let t0 = st.t_s;
         for i in 0..self.n {
-            sc.modes[i] = st.contacts[i].mode;
+            sc.es.modes[i] = st.contacts[i].mode;
         }
         let u = &input.u_Nm[..];
         let w = &input.w_extra_P;
@@ -1058,57 +1064,13 @@ impl PlantModel {
                 for s in 0..ns {
                     let t = t0 + s as f64 * h;
                     let [k1, k2, k3, k4, ..] = &mut sc.k;
-                    self.eval(
-                        t,
-                        x,
-                        w,
-                        u,
-                        &mut sc.hs,
-                        &mut sc.tau,
-                        &mut sc.modes,
-                        k1,
-                        true,
-                        None,
-                    )?;
+                    self.eval(t, x, w, u, &mut sc.es, k1, true, None)?;
                     axpy_to(&mut sc.tmp, x, 0.5 * h, k1);
-                    self.eval(
-                        t + 0.5 * h,
-                        &mut sc.tmp,
-                        w,
-                        u,
-                        &mut sc.hs,
-                        &mut sc.tau,
-                        &mut sc.modes,
-                        k2,
-                        false,
-                        None,
-                    )?;
+                    self.eval(t + 0.5 * h, &mut sc.tmp, w, u, &mut sc.es, k2, false, None)?;
                     axpy_to(&mut sc.tmp, x, 0.5 * h, k2);
-                    self.eval(
-                        t + 0.5 * h,
-                        &mut sc.tmp,
-                        w,
-                        u,
-                        &mut sc.hs,
-                        &mut sc.tau,
-                        &mut sc.modes,
-                        k3,
-                        false,
-                        None,
-                    )?;
+                    self.eval(t + 0.5 * h, &mut sc.tmp, w, u, &mut sc.es, k3, false, None)?;
                     axpy_to(&mut sc.tmp, x, h, k3);
-                    self.eval(
-                        t + h,
-                        &mut sc.tmp,
-                        w,
-                        u,
-                        &mut sc.hs,
-                        &mut sc.tau,
-                        &mut sc.modes,
-                        k4,
-                        false,
-                        None,
-                    )?;
+                    self.eval(t + h, &mut sc.tmp, w, u, &mut sc.es, k4, false, None)?;
                     let h6 = h / 6.0;
                     for ((((xj, a), b2), c), d) in
                         x.iter_mut().zip(&*k1).zip(&*k2).zip(&*k3).zip(&*k4)
@@ -1140,27 +1102,16 @@ impl PlantModel {
                 let gh = crate::rosenbrock::GAMMA * h;
                 let obj = &self.cfg.object;
                 let arm = self.cfg.joint_armature_kgm2;
-                sc.hs.lin_horizon_s = h;
+                sc.es.hs.lin_horizon_s = h;
                 for s in 0..ns {
                     let t = t0 + s as f64 * h;
                     let [k1, k2, f, ..] = &mut sc.k;
                     // stage 1: modes decided (and anchors return-mapped) at x, the
                     // contacts linearised there, I − γhA factored
-                    self.eval(
-                        t,
-                        x,
-                        w,
-                        u,
-                        &mut sc.hs,
-                        &mut sc.tau,
-                        &mut sc.modes,
-                        f,
-                        true,
-                        None,
-                    )?;
+                    self.eval(t, x, w, u, &mut sc.es, f, true, None)?;
                     let setup = crate::rosenbrock::Setup {
                         hand: &self.hand,
-                        hs: &sc.hs,
+                        hs: &sc.es.hs,
                         armature: arm,
                         m_o: obj.mass_kg,
                         inertia_O: obj.inertia_diag_kgm2,
@@ -1170,25 +1121,14 @@ impl PlantModel {
                         b,
                     };
                     sc.ros2.factor(&setup, x, gh)?;
-                    sc.ros2.solve(&sc.hs.lin, self.m, f, k1);
+                    sc.ros2.solve(&sc.es.hs.lin, self.m, f, k1);
                     // stage 2
                     axpy_to(&mut sc.tmp, x, h, k1);
-                    self.eval(
-                        t + h,
-                        &mut sc.tmp,
-                        w,
-                        u,
-                        &mut sc.hs,
-                        &mut sc.tau,
-                        &mut sc.modes,
-                        f,
-                        false,
-                        None,
-                    )?;
+                    self.eval(t + h, &mut sc.tmp, w, u, &mut sc.es, f, false, None)?;
                     for (fj, k1j) in f.iter_mut().zip(&*k1) {
                         *fj -= 2.0 * k1j;
                     }
-                    sc.ros2.solve(&sc.hs.lin, self.m, f, k2);
+                    sc.ros2.solve(&sc.es.hs.lin, self.m, f, k2);
                     let (h1, h2) = (1.5 * h, 0.5 * h);
                     for ((xj, a), c) in x.iter_mut().zip(&*k1).zip(&*k2) {
                         *xj += h1 * a + h2 * c;
@@ -1214,18 +1154,7 @@ impl PlantModel {
                     }
                     let last = h >= t_end - t;
                     let hh = if last { t_end - t } else { h };
-                    self.eval(
-                        t,
-                        x,
-                        w,
-                        u,
-                        &mut sc.hs,
-                        &mut sc.tau,
-                        &mut sc.modes,
-                        &mut sc.k[0],
-                        true,
-                        None,
-                    )?;
+                    self.eval(t, x, w, u, &mut sc.es, &mut sc.k[0], true, None)?;
                     for s in 1..7 {
                         for j in 0..nx {
                             let mut acc = x[j];
@@ -1243,9 +1172,7 @@ impl PlantModel {
                             &mut sc.tmp,
                             w,
                             u,
-                            &mut sc.hs,
-                            &mut sc.tau,
-                            &mut sc.modes,
+                            &mut sc.es,
                             &mut kr[0],
                             false,
                             None,
@@ -1294,9 +1221,7 @@ impl PlantModel {
             x,
             w,
             u,
-            &mut sc.hs,
-            &mut sc.tau,
-            &mut sc.modes,
+            &mut sc.es,
             &mut sc.k[0],
             true,
             Some(&mut sc.reports),
@@ -1354,7 +1279,13 @@ impl PlantModel {
         out: &mut [f64],
     ) -> Result<(), PlantError> {
         self.ensure_workspace(ws);
-        hand::gravity_torques(&self.hand, q, &self.cfg.gravity_P_m_per_s2, &mut ws.hs, out)
+        hand::gravity_torques(
+            &self.hand,
+            q,
+            &self.cfg.gravity_P_m_per_s2,
+            &mut ws.es.hs,
+            out,
+        )
     }
 
     /// `out = Σ_i J_v,iᵀ F_i`: joint torques that make finger i push with force `F_P[i]`
@@ -1369,9 +1300,9 @@ impl PlantModel {
         out: &mut [f64],
     ) -> Result<(), PlantError> {
         self.ensure_workspace(ws);
-        hand::kinematics(&self.hand, &st.q, &mut ws.hs)?;
+        hand::kinematics(&self.hand, &st.q, &mut ws.es.hs)?;
         for i in 0..self.n {
-            let J = hand::point_jacobian(&self.hand, &ws.hs, i, &p_P[i]);
+            let J = hand::point_jacobian(&self.hand, &ws.es.hs, i, &p_P[i]);
             let t = J.transpose() * F_P[i];
             out[3 * i..3 * i + 3].copy_from_slice(t.as_slice());
         }
