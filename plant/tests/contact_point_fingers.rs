@@ -79,7 +79,7 @@ fn point_finger_without_contact_follows_its_damped_dynamics() {
     }
 }
 
-fn hold_drift(enforced: bool) -> (f64, f64, f64) {
+fn hold_drift(enforced: bool, integrator: Integrator) -> (f64, f64, f64) {
     // 0.05 kg box, gravity and the paper's 1 N step: 1.49 N shared by three contacts,
     // f_n = 3 N (thumb 6 N) → β ≈ 0.04–0.1, well inside μ = 0.9.
     let model = PlantModel::new(
@@ -91,7 +91,8 @@ fn hold_drift(enforced: bool) -> (f64, f64, f64) {
         ),
         point_hand(3),
     )
-    .unwrap();
+    .unwrap()
+    .with_integrator(integrator);
     let mut st = pinch(&model, 0.4, 3.0);
     let mut hold = HoldingController::hold_state(&model, &st, 500.0, 5.0, 1.0).unwrap();
     let dt = 0.003;
@@ -122,17 +123,33 @@ fn hold_drift(enforced: bool) -> (f64, f64, f64) {
 
 #[test]
 fn static_pinch_inside_the_cones_holds_without_creep() {
-    let (drift, rel, beta) = hold_drift(true);
-    println!(
-        "drift after 1 s settling: object {drift:.3e} m, object vs fingertips {rel:.3e} m, beta max {beta:.3}"
-    );
-    assert!(drift < 1e-4 && rel < 1e-4);
-    assert!(beta < 0.5);
+    for integrator in COMPLIANT_INTEGRATORS {
+        let (drift, rel, beta) = hold_drift(true, integrator);
+        println!(
+            "{integrator:?}: drift after 1 s settling: object {drift:.3e} m, object vs fingertips {rel:.3e} m, beta max {beta:.3}"
+        );
+        assert!(drift < 1e-4 && rel < 1e-4);
+        assert!(beta < 0.5);
+    }
 }
 
-/// Ramped tangential load until the contacts slip: slip starts when β reaches μ.
+/// The compliant contacts' integrators: the RK4 of `common::config` and the linearly
+/// implicit ROS2 with 1 ms substeps.
+const COMPLIANT_INTEGRATORS: [Integrator; 2] = [
+    Integrator::Rk4Substeps(12),
+    Integrator::Ros2MaxSubstep(1e-3),
+];
+
+/// Ramped tangential load until the contacts slip: slip starts when β reaches μ, with
+/// either integrator of the compliant contacts.
 #[test]
 fn slip_starts_when_beta_reaches_mu() {
+    for integrator in COMPLIANT_INTEGRATORS {
+        slip_onset(integrator);
+    }
+}
+
+fn slip_onset(integrator: Integrator) {
     let mu = 0.5;
     let ramp = vec![WrenchEvent::Ramp {
         t0_s: 0.0,
@@ -151,7 +168,7 @@ fn slip_starts_when_beta_reaches_mu() {
         )
         .unwrap()
     };
-    let (capped, ideal) = (mk(true), mk(false));
+    let (capped, ideal) = (mk(true).with_integrator(integrator), mk(false));
     let mut a = pinch(&capped, 0.4, 3.0);
     let mut b = pinch(&ideal, 0.4, 3.0);
     let (mut wsa, mut wsb) = (capped.workspace(), ideal.workspace());
@@ -181,7 +198,7 @@ fn slip_starts_when_beta_reaches_mu() {
     }
     let (tc, ts) = (t_cross.unwrap(), t_slip.unwrap());
     println!(
-        "beta crosses mu at step {tc}, slip at step {ts}, beta one step before slip {beta_before:.5}"
+        "{integrator:?}: beta crosses mu at step {tc}, slip at step {ts}, beta one step before slip {beta_before:.5}"
     );
     assert!((tc as i64 - ts as i64).abs() <= 1, "onset {tc} vs {ts}");
     assert!(beta_before <= mu && beta_before > mu - 0.01);
@@ -196,6 +213,12 @@ fn slip_starts_when_beta_reaches_mu() {
 
 #[test]
 fn load_outside_the_cones_drops_the_object() {
+    for integrator in COMPLIANT_INTEGRATORS {
+        drops(integrator);
+    }
+}
+
+fn drops(integrator: Integrator) {
     let model = PlantModel::new(
         config(
             paper_box(),
@@ -205,7 +228,8 @@ fn load_outside_the_cones_drops_the_object() {
         ),
         point_hand(3),
     )
-    .unwrap();
+    .unwrap()
+    .with_integrator(integrator);
     let mut st = pinch(&model, 0.4, 2.0);
     let mut hold = HoldingController::hold_state(&model, &st, 500.0, 5.0, 1.0).unwrap();
     let mut slipped = false;
@@ -214,7 +238,11 @@ fn load_outside_the_cones_drops_the_object() {
     });
     assert!(slipped);
     // 5.5 N down vs at most 0.3·(2+2+4) = 2.4 N of friction
-    assert!(st.object.p_P_m.z < -0.3, "z = {}", st.object.p_P_m.z);
+    assert!(
+        st.object.p_P_m.z < -0.3,
+        "{integrator:?}: z = {}",
+        st.object.p_P_m.z
+    );
 }
 
 #[test]

@@ -34,12 +34,46 @@ fn set_substeps(f: &mut ScenarioFile, n: usize) {
     }
 }
 
+/// The compliant contacts on the linearly implicit ROS2 with 1 ms substeps
+/// (`compliant = "ros2"`) instead of the file's RK4.
+fn set_ros2(f: &mut ScenarioFile) {
+    if let IntegratorSection::Rk4 {
+        substeps,
+        max_substep_s,
+        compliant,
+        ..
+    } = &mut f.integrator
+    {
+        *substeps = None;
+        *max_substep_s = Some(1e-3);
+        *compliant = scenario::CompliantIntegrator::Ros2;
+    }
+}
+
 /// Both objects, friction enforced: after 1 s of settling the held object creeps less
-/// than 0.1 mm over the following 9 s, and no contact slips.
+/// than 0.1 mm over the following 9 s, and no contact slips; with RK4 and with ROS2.
 #[test]
 fn scale1_held_grasps_do_not_creep_in_10_s() {
-    for name in ["experiment-sphere", "experiment-box"] {
-        let sc = scenario(name, |_| {});
+    for (name, ros2) in [
+        ("experiment-sphere", false),
+        ("experiment-box", false),
+        ("experiment-sphere", true),
+        ("experiment-box", true),
+    ] {
+        let sc = scenario(name, |f| {
+            if ros2 {
+                set_ros2(f)
+            }
+        });
+        assert_eq!(
+            matches!(sc.model.config().integrator, Integrator::Ros2MaxSubstep(_)),
+            ros2
+        );
+        let name = if ros2 {
+            format!("{name} (ROS2)")
+        } else {
+            name.to_owned()
+        };
         assert_eq!(sc.file.hand.length_scale, 1.0);
         assert!(sc.file.contact.friction_enforced);
         let settle = 333;
@@ -95,9 +129,15 @@ fn scale1_halving_the_substep_changes_the_pose_at_10_s_by_less_than_0_1_mm() {
 }
 
 /// A ramped pull on the held glasses case: with friction enforced the first slip
-/// is at the step (±1) where the bonded model's β first reaches μ.
+/// is at the step (±1) where the bonded model's β first reaches μ; with the compliant
+/// contacts on RK4 and on ROS2.
 #[test]
 fn scale1_slip_starts_at_the_step_where_beta_reaches_mu() {
+    slip_onset(false);
+    slip_onset(true);
+}
+
+fn slip_onset(ros2: bool) {
     let ramp = |f: &mut ScenarioFile| {
         f.wrench = vec![hand_object_plant::scenario::WrenchSection::Ramp {
             t0_s: 0.0,
@@ -105,7 +145,12 @@ fn scale1_slip_starts_at_the_step_where_beta_reaches_mu() {
             w_N_Nm: [0.0, 0.0, -6.0, 0.0, 0.0, 0.0],
         }];
     };
-    let capped = scenario("experiment-box", ramp);
+    let capped = scenario("experiment-box", |f| {
+        ramp(f);
+        if ros2 {
+            set_ros2(f);
+        }
+    });
     let bonded = scenario("experiment-box", |f| {
         ramp(f);
         f.contact.friction_enforced = false;
@@ -131,7 +176,7 @@ fn scale1_slip_starts_at_the_step_where_beta_reaches_mu() {
     });
     let (tc, ts) = (t_cross.unwrap(), t_slip.unwrap());
     println!(
-        "beta reaches mu at step {tc} (bonded), first slip at step {ts}, beta before {beta_before:.4}"
+        "ros2 = {ros2}: beta reaches mu at step {tc} (bonded), first slip at step {ts}, beta before {beta_before:.4}"
     );
     assert!((tc as i64 - ts as i64).abs() <= 1, "onset {tc} vs {ts}");
     assert!(beta_before <= mu && beta_before > mu - 0.05);
