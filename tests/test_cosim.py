@@ -256,6 +256,23 @@ def test_friction_enforced_proposed_with_a_larger_margin_holds_and_centroid_slip
     _friction_enforced_case(fmus, 1.5)
 
 
+def test_implicit_contacts_parameter_follows_rk4_through_fmpy(fmus):
+    """The plant's `implicit_contacts` (friction-enforced contacts on the linearly
+    implicit ROS2, 1 ms substeps) set through fmpy: the proposed law with the larger
+    margin follows the RK4 run (object within 2e-5 m over 0.5 s; measured 9e-6 m at
+    1 s by the Rust runner's test) and keeps every contact."""
+    params = dict(PAPER_CONTROLLER_PARAMETERS, epsilon=1.5)
+    kw = dict(scenario=SCENARIO, law="proposed", friction_enforced=True, t_end=0.5,
+              controller_parameters=params)
+    r_rk4 = run(*fmus, **kw)
+    r_ros2 = run(*fmus, plant_parameters={"implicit_contacts": True}, **kw)
+    d = np.linalg.norm(r_rk4["plant.object_position"] - r_ros2["plant.object_position"], axis=1)
+    print(f"implicit contacts: object within {d.max():.3g} m of RK4 over 0.5 s")
+    assert d.max() > 0.0, "the parameter changed nothing"
+    assert d.max() <= 2e-5, f"object {d.max()} m from the RK4 run"
+    assert bool(r_ros2["plant.contact_valid"][-1].all())
+
+
 def _runner_binary():
     if os.environ.get("GRASP_RUNNER"):
         return pathlib.Path(os.environ["GRASP_RUNNER"])

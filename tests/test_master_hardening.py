@@ -133,7 +133,8 @@ _NAMES = st.sampled_from(["Kp", "Kf", "epsilon", "mu_hat", "tau_min", "tau_max",
                           "sample_period", "joint_limit_tolerance", "hold_initial_pose",
                           "reference", "gravity", "q"])
 _PLANT_NAMES = st.sampled_from(["mu", "substeps", "contact_stiffness", "disturbance",
-                                "disturbance_override", "friction_enforced", "scenario"])
+                                "disturbance_override", "friction_enforced", "scenario",
+                                "implicit_contacts"])
 
 
 #: 60 in the test command; a longer run: HYPOTHESIS_EXAMPLES=2000 .venv/bin/pytest -k hypothesis

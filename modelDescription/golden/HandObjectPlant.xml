@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="HandObjectPlant" instantiationToken="{a549800c-de8a-8d59-e171-e51aba866478}" description="Hand-object plant of the tactile blind-grasping paper: Allegro hand (2), object (3), compliant contacts with a Coulomb cap, sensors" version="0.1.0" generationTool="fmi-layer 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="HandObjectPlant" instantiationToken="{948f8a7f-1440-afcc-44cd-543764ea45fb}" description="Hand-object plant of the tactile blind-grasping paper: Allegro hand (2), object (3), compliant contacts with a Coulomb cap, sensors" version="0.1.0" generationTool="fmi-layer 0.1.0" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="HandObjectPlant" canGetAndSetFMUState="true" canSerializeFMUState="true" canHandleVariableCommunicationStepSize="true"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -91,6 +91,7 @@
     <Float64 name="contact_stiffness" valueReference="4005" description="Normal contact stiffness override (contact.k_n_N_per_m); &lt;= 0 = the scenario's" causality="parameter" variability="fixed" declaredType="Float64.N/m" start="0"/>
     <Int32 name="substeps" valueReference="4006" description="RK4 substeps per sample period T_s (maximum substep T_s/substeps for any step size); &lt;= 0 = the scenario's integrator" causality="parameter" variability="fixed" start="0"/>
     <Boolean name="disturbance_override" valueReference="4007" description="true: `disturbance` replaces the scenario's step wrench at t = 0; false: the scenario's wrench schedule" causality="parameter" variability="fixed" start="false"/>
+    <Boolean name="implicit_contacts" valueReference="4008" description="true: friction-enforced contacts are integrated by the linearly implicit ROS2 (contact modes damped, about 9x faster than RK4), substeps of at most T_s/substeps if substeps &gt; 0, else 1 ms; false: the scenario's integrator" causality="parameter" variability="fixed" start="false"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="3001" dependencies=""/>

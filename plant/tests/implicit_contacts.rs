@@ -54,9 +54,11 @@ fn ros2_follows_the_rk4_reference_on_the_paper_hold() {
 /// One fingertip driven at 0.05 m/s into a fixed box face through stiff contacts
 /// (k_n = 10⁶ N/m, the point tip of 0.05 kg: ω h ≈ 4.5 at h = 1 ms), no gravity.
 /// The contact closes inside a substep; without its predicted linearisation the
-/// explicit part of the substep would throw the tip back at about ten times its
-/// speed. Hunt–Crossley damping only takes energy: the tip must leave no faster than it
-/// came, and the contact force stays bounded by what the impact can give.
+/// explicit part of the substep threw the tip back at 0.46 m/s, nine times its speed.
+/// The tip must leave no faster than it came, and the contact force stays bounded by
+/// what the impact can give. With 1 ms substeps the impact is inelastic (rebound
+/// 0.0002 m/s): ROS2 damps the contact mode that would give the model's near-elastic
+/// rebound (0.049 m/s with RK4 at 10 µs; 0.029 m/s with ROS2 at 0.1 ms).
 #[test]
 fn ros2_contact_onset_inside_a_substep_gains_no_energy() {
     let mut cp = contact(0.9, true);
@@ -91,6 +93,11 @@ fn ros2_contact_onset_inside_a_substep_gains_no_energy() {
         );
     }
     assert!(touched, "the tip never reached the face");
+    assert!(
+        st.qd[1].abs() <= 0.01 * v0,
+        "rebound {} m/s: not the inelastic impact of 1 ms substeps",
+        st.qd[1]
+    );
     // the impact's peak force, M v ω at most (elastic), 0.05 · 0.05 · 4472 = 11 N
     assert!(f_max <= 11.2, "peak force {f_max} N");
 }

@@ -127,6 +127,9 @@ _PARAMS = [
     Param("substeps", "plant", "int", "RK4 substeps per T_s of the scenario", 1, 10000),
     Param("contact_stiffness", "plant", "float", "normal stiffness k_n [N/m]", 0.0, 1e12,
           lo_open=True),
+    Param("implicit_contacts", "plant", "bool",
+          "true: friction-enforced contacts on the linearly implicit ROS2 (about 9x faster, "
+          "contact modes damped, impacts inelastic); false: the scenario's RK4"),
     # readings of the paper's unknowns (edit the scenario file and the controller's model)
     Param("gravity_on", "reading", "bool",
           "true: gravity acts on box and hand and the controller compensates it; "

@@ -57,6 +57,7 @@ pub mod vr {
     pub const CONTACT_STIFFNESS: u32 = 4005;
     pub const SUBSTEPS: u32 = 4006;
     pub const DISTURBANCE_OVERRIDE: u32 = 4007;
+    pub const IMPLICIT_CONTACTS: u32 = 4008;
 }
 
 /// The scenario built when `scenario` keeps its start value.
@@ -72,6 +73,7 @@ pub struct Key {
     disturbance: [f64; 6],
     contact_stiffness: f64,
     substeps: i32,
+    implicit_contacts: bool,
 }
 
 impl Key {
@@ -86,6 +88,7 @@ impl Key {
             disturbance,
             contact_stiffness: v.f64(vr::CONTACT_STIFFNESS)?,
             substeps: v.i32(vr::SUBSTEPS)?,
+            implicit_contacts: v.bool(vr::IMPLICIT_CONTACTS)?,
         })
     }
 
@@ -112,6 +115,9 @@ impl Key {
         }
         if self.substeps > 0 {
             o.push(format!("substeps = {} (integrator)", self.substeps));
+        }
+        if self.implicit_contacts {
+            o.push("implicit_contacts = true (integrator.compliant = \"ros2\")".into());
         }
         o.join(", ")
     }
@@ -173,7 +179,19 @@ fn apply_overrides(file: &mut ScenarioFile, key: &Key) {
     // Substeps are per sample period T_s: express them as a maximum substep so that
     // any communication step size is integrated with substeps no longer than that.
     // A file that gives both bonded keys is left as it is: the plant refuses it,
-    // naming the field.
+    // naming the field. `implicit_contacts` puts the compliant contacts on ROS2
+    // (bonded ones keep RK4): with T_s / `substeps` if that is set, else
+    // IMPLICIT_CONTACTS_MAX_SUBSTEP_S (not the scenario's RK4 substep, which is sized
+    // for RK4); a scenario already on ROS2 keeps its own substep.
+    let fe = key.friction_enforced;
+    let file_ros2 = matches!(
+        file.integrator,
+        IntegratorSection::Rk4 {
+            compliant: CompliantIntegrator::Ros2,
+            ..
+        }
+    );
+    let switch = fe && key.implicit_contacts && !file_ros2;
     let ts = file.sample_period_s;
     let per_period = |n: usize| (n >= 1 && ts.is_finite() && ts > 0.0).then(|| ts / n as f64);
     let max_substep = match file.integrator {
@@ -183,15 +201,16 @@ fn apply_overrides(file: &mut ScenarioFile, key: &Key) {
             ..
         } => None,
         _ if key.substeps > 0 => per_period(key.substeps as usize),
+        _ if switch => Some(IMPLICIT_CONTACTS_MAX_SUBSTEP_S),
         // already a maximum substep: any step size keeps it
         IntegratorSection::Rk4 {
             bonded_max_substep_s: Some(h),
             ..
-        } if !key.friction_enforced => Some(h),
+        } if !fe => Some(h),
         IntegratorSection::Rk4 {
             bonded_substeps: Some(n),
             ..
-        } if !key.friction_enforced => per_period(n),
+        } if !fe => per_period(n),
         IntegratorSection::Rk4 {
             substeps: Some(n),
             max_substep_s: None,
@@ -202,19 +221,23 @@ fn apply_overrides(file: &mut ScenarioFile, key: &Key) {
     if let Some(h) = max_substep {
         // the contact model is decided by now: the compliant integrator only matters
         // with friction enforced
-        let compliant = match file.integrator {
-            IntegratorSection::Rk4 { compliant, .. } if key.friction_enforced => compliant,
-            _ => CompliantIntegrator::Rk4,
-        };
         file.integrator = IntegratorSection::Rk4 {
             substeps: None,
             max_substep_s: Some(h),
             bonded_substeps: None,
             bonded_max_substep_s: None,
-            compliant,
+            compliant: if fe && (file_ros2 || key.implicit_contacts) {
+                CompliantIntegrator::Ros2
+            } else {
+                CompliantIntegrator::Rk4
+            },
         };
     }
 }
+
+/// ROS2's maximum substep when `implicit_contacts` switches a scenario's compliant
+/// contacts from RK4 (the substep validated on the paper scenario and at scale 1).
+pub const IMPLICIT_CONTACTS_MAX_SUBSTEP_S: f64 = 1e-3;
 
 /// The plant model behind the FMU.
 pub struct HandObjectPlant {
@@ -453,6 +476,10 @@ impl FmuModel for HandObjectPlant {
                 .parameter()
                 .start(Start::Boolean(vec![false]))
                 .description("true: `disturbance` replaces the scenario's step wrench at t = 0; false: the scenario's wrench schedule"),
+            Variable::boolean("implicit_contacts", IMPLICIT_CONTACTS)
+                .parameter()
+                .start(Start::Boolean(vec![false]))
+                .description("true: friction-enforced contacts are integrated by the linearly implicit ROS2 (contact modes damped, about 9x faster than RK4), substeps of at most T_s/substeps if substeps > 0, else 1 ms; false: the scenario's integrator"),
         ];
         d
     }
@@ -542,7 +569,7 @@ fn documentation() -> String {
     let notes = "<h2>Notes</h2>\n<ul>\n\
 <li>Co-Simulation without clocks; any communication step size. The scenario's RK4 substeps per sample period T_s become a maximum substep T_s/substeps.</li>\n\
 <li><code>scenario</code>: a built-in name (paper-sim, experiment-sphere, experiment-box) or a TOML file path. Built at instantiation with the start values and rebuilt in Initialization Mode / at fmi3ExitInitializationMode when a parameter changed; errors are fmi3Error with a log naming the file and field.</li>\n\
-<li>Overrides: <code>friction_enforced</code> (always applied; false = the paper's method, bonded contacts), <code>mu</code> (&lt; 0 = scenario's), <code>disturbance</code> with <code>disturbance_override</code>, <code>contact_stiffness</code> (normal k_n; &lt;= 0 = scenario's), <code>substeps</code> (&lt;= 0 = scenario's).</li>\n\
+<li>Overrides: <code>friction_enforced</code> (always applied; false = the paper's method, bonded contacts), <code>mu</code> (&lt; 0 = scenario's), <code>disturbance</code> with <code>disturbance_override</code>, <code>contact_stiffness</code> (normal k_n; &lt;= 0 = scenario's), <code>substeps</code> (&lt;= 0 = scenario's), <code>implicit_contacts</code> (true: friction-enforced contacts on the linearly implicit ROS2, 1 ms or T_s/substeps substeps; the contact modes are damped).</li>\n\
 <li>Frames: q, p_fc (fingertip base frames F_i) and n_g (palm frame P) are what the controller needs; the scenario's paper frame only positions the grasp, gravity and the wrench.</li>\n\
 <li>FMU state: the full plant state, bit-exact.</li>\n</ul>\n";
     table.replacen("</body>", &format!("{notes}</body>"), 1)
@@ -564,7 +591,21 @@ mod tests {
             disturbance: [0.0; 6],
             contact_stiffness: -1.0,
             substeps,
+            implicit_contacts: false,
         }
+    }
+
+    /// The plant's integrator for the default scenario's text with `edit` applied,
+    /// under `k`.
+    fn integrator_of(edit: impl Fn(&str) -> String, k: &Key) -> hand_object_plant::Integrator {
+        let text = edit(ScenarioFile::embedded(DEFAULT_SCENARIO).expect("paper-sim"));
+        let mut file = ScenarioFile::parse(&text, "edited").expect("parses");
+        apply_overrides(&mut file, k);
+        Scenario::build(file, "edited")
+            .expect("builds")
+            .model
+            .config()
+            .integrator
     }
 
     /// The integrator each override leaves: a maximum substep, so any step size keeps it.
@@ -602,31 +643,66 @@ mod tests {
     /// override with friction enforced, and bonded contacts stay on RK4.
     #[test]
     fn substep_override_keeps_the_compliant_integrator() {
-        let text = ScenarioFile::embedded(DEFAULT_SCENARIO)
-            .expect("paper-sim")
-            .replace(
-                "substeps = 24",
-                "compliant = \"ros2\"\nmax_substep_s = 0.001",
-            );
-        let integrator = |k: &Key| {
-            let mut file = ScenarioFile::parse(&text, "ros2").expect("parses");
-            apply_overrides(&mut file, k);
-            Scenario::build(file, "ros2")
-                .expect("builds")
-                .model
-                .config()
-                .integrator
-        };
         use hand_object_plant::Integrator;
-        assert_eq!(integrator(&key(true, 0)), Integrator::Ros2MaxSubstep(0.001));
+        let ros2 = |t: &str| {
+            t.replace(
+                "substeps = 24",
+                "compliant = \"ros2\"\nmax_substep_s = 0.0005",
+            )
+        };
         assert_eq!(
-            integrator(&key(true, 4)),
+            integrator_of(ros2, &key(true, 0)),
+            Integrator::Ros2MaxSubstep(0.0005)
+        );
+        assert_eq!(
+            integrator_of(ros2, &key(true, 4)),
             Integrator::Ros2MaxSubstep(0.003 / 4.0)
         );
-        assert_eq!(integrator(&key(false, 0)), Integrator::Rk4MaxSubstep(0.003));
         assert_eq!(
-            integrator(&key(false, 4)),
+            integrator_of(ros2, &key(false, 0)),
+            Integrator::Rk4MaxSubstep(0.003)
+        );
+        assert_eq!(
+            integrator_of(ros2, &key(false, 4)),
             Integrator::Rk4MaxSubstep(0.003 / 4.0)
+        );
+        // `implicit_contacts` on a scenario already on ROS2: its own substep
+        let mut k = key(true, 0);
+        k.implicit_contacts = true;
+        assert_eq!(integrator_of(ros2, &k), Integrator::Ros2MaxSubstep(0.0005));
+    }
+
+    /// `implicit_contacts` puts the compliant contacts of an RK4 scenario on ROS2 with
+    /// 1 ms substeps (not the 0.125 ms sized for RK4), or T_s / `substeps`; bonded
+    /// contacts keep RK4.
+    #[test]
+    fn implicit_contacts_switches_compliant_contacts_to_ros2() {
+        use hand_object_plant::Integrator;
+        let same = |t: &str| t.to_owned();
+        let on = |fe: bool, substeps: i32| {
+            let mut k = key(fe, substeps);
+            k.implicit_contacts = true;
+            k
+        };
+        assert_eq!(
+            integrator_of(same, &key(true, 0)),
+            Integrator::Rk4MaxSubstep(0.003 / 24.0)
+        );
+        assert_eq!(
+            integrator_of(same, &on(true, 0)),
+            Integrator::Ros2MaxSubstep(1e-3)
+        );
+        assert_eq!(
+            integrator_of(same, &on(true, 6)),
+            Integrator::Ros2MaxSubstep(0.003 / 6.0)
+        );
+        assert_eq!(
+            integrator_of(same, &on(false, 0)),
+            Integrator::Rk4MaxSubstep(0.003)
+        );
+        assert_eq!(
+            integrator_of(same, &on(false, 6)),
+            Integrator::Rk4MaxSubstep(0.003 / 6.0)
         );
     }
 

@@ -64,6 +64,7 @@ fn documentation_names_the_overrides() {
         "friction_enforced",
         "disturbance_override",
         "substeps",
+        "implicit_contacts",
     ] {
         assert!(h.contains(s), "{s}");
     }

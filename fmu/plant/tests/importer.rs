@@ -275,3 +275,38 @@ fn overrides_change_the_plant() {
         }
     }
 }
+
+/// `implicit_contacts` with friction enforced: the compliant contacts on ROS2 with
+/// 1 ms substeps, bit for bit the plant library's `Integrator::Ros2MaxSubstep(1e-3)`
+/// on the same scenario and torques (and not RK4's bits). Without friction enforced
+/// it changes nothing (bonded contacts stay on RK4).
+#[test]
+fn implicit_contacts_integrate_the_compliant_contacts_with_ros2() {
+    use hand_object_plant::{Integrator, PlantInput, Scenario};
+    let mk = |enforced: bool, implicit: bool| {
+        let r = Raw::new(false);
+        assert_eq!(r.set_bool(vr::FRICTION_ENFORCED, &[enforced]), fmi3OK);
+        assert_eq!(r.set_bool(vr::IMPLICIT_CONTACTS, &[implicit]), fmi3OK);
+        assert_eq!(r.enter_init(0.0, 1.0), fmi3OK);
+        assert_eq!(r.exit_init(), fmi3OK, "{:?}", r.messages());
+        run(&r, 0.0, 10)
+    };
+    let (rk4, ros2) = (mk(true, false), mk(true, true));
+    assert_ne!(bits(&rk4), bits(&ros2));
+    let sc = Scenario::by_name("paper-sim").unwrap();
+    assert!(sc.model.config().contact.friction_enforced);
+    let model = sc.model.with_integrator(Integrator::Ros2MaxSubstep(1e-3));
+    let mut st = sc.initial.clone();
+    let mut ws = model.workspace();
+    let mut input = PlantInput::zeros(M);
+    for (j, u) in input.u_Nm.iter_mut().enumerate() {
+        *u = 0.01 * (j as f64 - 4.0);
+    }
+    for row in &ros2 {
+        model.step(&mut st, &mut ws, &input, T_S).unwrap();
+        let q: Vec<u64> = st.q.iter().map(|x| x.to_bits()).collect();
+        let fmu: Vec<u64> = row[..M].iter().map(|x| x.to_bits()).collect();
+        assert_eq!(q, fmu, "joints at t = {}", st.t_s);
+    }
+    assert_eq!(bits(&mk(false, false)), bits(&mk(false, true)));
+}
