@@ -12,7 +12,9 @@
 //!   (serde), [`PlantWorkspace`] the step's buffers, kept by the caller beside the
 //!   state: `model.step(&mut state, &mut ws, &input, dt)`.
 //! - [`PlantModel::step`] advances by any dt with fixed-step RK4 substeps
-//!   (deterministic, allocation-free) or the adaptive Dormand–Prince 5(4) reference.
+//!   (deterministic, allocation-free), the linearly implicit ROS2 for stiff compliant
+//!   contacts ([`rosenbrock`], opt-in, as deterministic) or the adaptive
+//!   Dormand–Prince 5(4) reference.
 //! - [`scenario::Scenario`] loads the TOML scenario files (`examples/scenarios/`),
 //!   embedded by name or read from a path, and builds the model and an initial grasp
 //!   from an inverse-kinematics solve.

@@ -1,7 +1,8 @@
 //! The constant plant model, its mutable state, and the step: equations (2) and (3) of
 //! the paper with the contact model of [`crate::contact`], integrated by fixed-step RK4
-//! (the deterministic co-simulation integrator) or adaptive Dormand–Prince 5(4) (the
-//! reference, what Matlab's ode45 is).
+//! (the deterministic co-simulation integrator), the linearly implicit ROS2 for stiff
+//! compliant contacts ([`crate::rosenbrock`], opt-in) or adaptive Dormand–Prince 5(4)
+//! (the reference, what Matlab's ode45 is).
 //!
 //! State layout of the flat ODE vector x (length 2m + 13 + 3n):
 //! `q (m) | q̇ (m) | p_o (3) | quaternion w,x,y,z (4) | v_o (3) | ω_o in P (3) | anchors in O (3n)`.
@@ -32,12 +33,12 @@ pub enum WrenchEvent {
     },
 }
 
-/// Most integrator substeps (RK4 substeps, or accepted plus rejected DP45 steps) one
+/// Most integrator substeps (RK4 or ROS2 substeps, or accepted plus rejected DP45 steps) one
 /// [`PlantModel::step`] may take: a longer step is refused before any work (bounded
 /// work per call, about a second of wall time at most).
 pub const MAX_SUBSTEPS_PER_STEP: usize = 200_000;
 
-/// Substep multipliers tried, in order, when a fixed-step RK4 step diverges (a
+/// Substep multipliers tried, in order, when a fixed-step RK4 or ROS2 step diverges (a
 /// non-finite state, a bond system that cannot be solved): the step is integrated
 /// again from the unchanged state with this many times the configured substeps. A
 /// legal input (finite torques) on a stiff moment of the motion, e.g. a hand driven
@@ -45,7 +46,7 @@ pub const MAX_SUBSTEPS_PER_STEP: usize = 200_000;
 /// fails too does the step return the error, with the state left unchanged. Bounded
 /// work: at most 1 + 4 + 16 = 21 times a normal step's, and only on a failing step.
 pub const DIVERGENCE_REFINEMENTS: [usize; 2] = [4, 16];
-/// Largest turn [rad] of a joint or of the object in one ROS2 substep at the rates of
+/// Largest turn of a joint or of the object in one ROS2 substep at the rates of
 /// the step's start (see [`Integrator::Ros2MaxSubstep`]): 0.05 keeps Heun's growth of an
 /// undamped oscillation below 1 + 10⁻⁶ per substep.
 pub const ROS2_MAX_TURN_RAD: f64 = 0.05;
@@ -1006,7 +1007,7 @@ impl PlantModel {
                     break;
                 }
                 // numerical failures only: retry from the unchanged state with finer
-                // substeps (fixed-step RK4 only; DP45 adapts its own step)
+                // substeps (fixed-step RK4 and ROS2 only; DP45 adapts its own step)
                 Err(PlantError::Diverged(_) | PlantError::NonFinite(_))
                     if matches!(
                         self.cfg.integrator,

@@ -18,7 +18,7 @@
 //! ## The stiff part A, and the solve in contact space
 //!
 //! Per touching contact i, with relative velocity v_rel,i = 𝒥_i v of the generalised
-//! velocity v = (q̇, v_o, ω_o), 𝒥_i = [J_v,i, −I, [r_i]×] (r_i = p_i − p_o), the force
+//! velocity v = (q̇, v_o, ω_o), 𝒥_i = \[J_v,i, −I, \[r_i\]×\] (r_i = p_i − p_o), the force
 //! the finger applies on the object is F_i = −n f_n(δ, δ̇) + k_t P_t s_i + d_t P_t v_rel,i
 //! (sticking; slipping: the normal part only), and the generalised force on hand and
 //! object is −𝒥_iᵀ F_i. A keeps, of the Jacobian:
@@ -38,8 +38,8 @@
 //! ```
 //!
 //! solved in contact space: (I + B W) λ = B 𝒥 w with the Delassus matrix W = 𝒥 M⁻¹ 𝒥ᵀ
-//! (3 per touching contact: W_ij = δ_ij J_v,i M_h,i⁻¹ J_v,iᵀ + I₃/m_o − [r_i]× I_P⁻¹
-//! [r_j]×, the matrix of [`crate::bond`]), then z_v = w − M⁻¹ 𝒥ᵀ λ, z_y = r_y + γh E z_v
+//! (3 per touching contact: W_ij = δ_ij J_v,i M_h,i⁻¹ J_v,iᵀ + I₃/m_o − \[r_i\]× I_P⁻¹
+//! \[r_j\]×, the matrix of [`crate::bond`]), then z_v = w − M⁻¹ 𝒥ᵀ λ, z_y = r_y + γh E z_v
 //! and z_s = r_s + γh Rᵀ P_t 𝒥 z_v. B and W are symmetric positive semi-definite, so
 //! I + B W has eigenvalues ≥ 1 and is never singular; it is factored once per substep
 //! (LU with partial pivoting, at most 12 × 12) and used by both stages.
