@@ -597,7 +597,7 @@ mod tests {
 
     /// The plant's integrator for the default scenario's text with `edit` applied,
     /// under `k`.
-    fn integrator_of(edit: impl Fn(&str) -> String, k: &Key) -> hand_object_plant::Integrator {
+    fn integrator_of(edit: &dyn Fn(&str) -> String, k: &Key) -> hand_object_plant::Integrator {
         let text = edit(ScenarioFile::embedded(DEFAULT_SCENARIO).expect("paper-sim"));
         let mut file = ScenarioFile::parse(&text, "edited").expect("parses");
         apply_overrides(&mut file, k);
@@ -639,71 +639,40 @@ mod tests {
         assert_eq!(max_substep(&key(true, 4)), Some(0.003 / 4.0));
     }
 
-    /// A scenario whose compliant contacts use ROS2 keeps it under the `substeps`
-    /// override with friction enforced, and bonded contacts stay on RK4.
+    /// The compliant integrator each override leaves. A scenario on ROS2 keeps it (and
+    /// its substep) under `substeps` and `implicit_contacts`; `implicit_contacts` puts
+    /// an RK4 scenario's compliant contacts on ROS2 with 1 ms substeps (not the
+    /// 0.125 ms sized for RK4), or T_s / `substeps`; bonded contacts stay on RK4.
     #[test]
-    fn substep_override_keeps_the_compliant_integrator() {
-        use hand_object_plant::Integrator;
+    fn overrides_choose_the_compliant_integrator() {
+        use hand_object_plant::Integrator::{Rk4MaxSubstep, Ros2MaxSubstep};
         let ros2 = |t: &str| {
             t.replace(
                 "substeps = 24",
                 "compliant = \"ros2\"\nmax_substep_s = 0.0005",
             )
         };
-        assert_eq!(
-            integrator_of(ros2, &key(true, 0)),
-            Integrator::Ros2MaxSubstep(0.0005)
-        );
-        assert_eq!(
-            integrator_of(ros2, &key(true, 4)),
-            Integrator::Ros2MaxSubstep(0.003 / 4.0)
-        );
-        assert_eq!(
-            integrator_of(ros2, &key(false, 0)),
-            Integrator::Rk4MaxSubstep(0.003)
-        );
-        assert_eq!(
-            integrator_of(ros2, &key(false, 4)),
-            Integrator::Rk4MaxSubstep(0.003 / 4.0)
-        );
-        // `implicit_contacts` on a scenario already on ROS2: its own substep
-        let mut k = key(true, 0);
-        k.implicit_contacts = true;
-        assert_eq!(integrator_of(ros2, &k), Integrator::Ros2MaxSubstep(0.0005));
-    }
-
-    /// `implicit_contacts` puts the compliant contacts of an RK4 scenario on ROS2 with
-    /// 1 ms substeps (not the 0.125 ms sized for RK4), or T_s / `substeps`; bonded
-    /// contacts keep RK4.
-    #[test]
-    fn implicit_contacts_switches_compliant_contacts_to_ros2() {
-        use hand_object_plant::Integrator;
         let same = |t: &str| t.to_owned();
-        let on = |fe: bool, substeps: i32| {
+        let edits: [&dyn Fn(&str) -> String; 2] = [&same, &ros2];
+        // (scenario on ROS2, friction enforced, substeps, implicit_contacts, integrator)
+        let cases = [
+            (true, true, 0, false, Ros2MaxSubstep(0.0005)),
+            (true, true, 4, false, Ros2MaxSubstep(0.003 / 4.0)),
+            (true, true, 0, true, Ros2MaxSubstep(0.0005)),
+            (true, false, 0, false, Rk4MaxSubstep(0.003)),
+            (true, false, 4, true, Rk4MaxSubstep(0.003 / 4.0)),
+            (false, true, 0, false, Rk4MaxSubstep(0.003 / 24.0)),
+            (false, true, 0, true, Ros2MaxSubstep(1e-3)),
+            (false, true, 6, true, Ros2MaxSubstep(0.003 / 6.0)),
+            (false, false, 0, true, Rk4MaxSubstep(0.003)),
+            (false, false, 6, true, Rk4MaxSubstep(0.003 / 6.0)),
+        ];
+        for (on_ros2, fe, substeps, implicit, want) in cases {
             let mut k = key(fe, substeps);
-            k.implicit_contacts = true;
-            k
-        };
-        assert_eq!(
-            integrator_of(same, &key(true, 0)),
-            Integrator::Rk4MaxSubstep(0.003 / 24.0)
-        );
-        assert_eq!(
-            integrator_of(same, &on(true, 0)),
-            Integrator::Ros2MaxSubstep(1e-3)
-        );
-        assert_eq!(
-            integrator_of(same, &on(true, 6)),
-            Integrator::Ros2MaxSubstep(0.003 / 6.0)
-        );
-        assert_eq!(
-            integrator_of(same, &on(false, 0)),
-            Integrator::Rk4MaxSubstep(0.003)
-        );
-        assert_eq!(
-            integrator_of(same, &on(false, 6)),
-            Integrator::Rk4MaxSubstep(0.003 / 6.0)
-        );
+            k.implicit_contacts = implicit;
+            let got = integrator_of(edits[usize::from(on_ros2)], &k);
+            assert_eq!(got, want, "ros2 scenario {on_ros2}, {k:?}");
+        }
     }
 
     /// Both bonded keys at once: left for the plant to refuse (not resolved here).
