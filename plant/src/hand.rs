@@ -84,11 +84,8 @@ pub(crate) struct HandScratch {
     pub bonds: Vec<crate::bond::Bond>,
     pub bond_k: Vec<f64>,
     pub bond_rhs: Vec<f64>,
-    /// Compliant contacts' linearisation for the ROS2 integrator (`crate::rosenbrock`).
+    /// Compliant contacts' geometry at a ROS2 substep's start (`crate::rosenbrock`).
     pub lin: Vec<crate::rosenbrock::ContactLin>,
-    /// Substep of the ROS2 integrator whose start the next deciding evaluation is
-    /// (it then writes `lin`, predicting contacts that close within it); 0: off.
-    pub lin_horizon_s: f64,
 }
 
 /// Empty buffers (a workspace not yet sized for a model).
@@ -104,7 +101,6 @@ impl Default for HandScratch {
             bond_k: Vec::new(),
             bond_rhs: Vec::new(),
             lin: Vec::new(),
-            lin_horizon_s: 0.0,
         }
     }
 }
@@ -126,7 +122,6 @@ impl HandScratch {
             bond_k: vec![0.0; 9 * n * n],
             bond_rhs: vec![0.0; 3 * n],
             lin: vec![crate::rosenbrock::ContactLin::default(); n],
-            lin_horizon_s: 0.0,
         }
     }
 }

@@ -541,13 +541,9 @@ impl PlantModel {
         tau.copy_from_slice(u);
 
         let bonded = !cp.friction_enforced;
-        // the ROS2 integrator's linearisation, at the substep start (`crate::rosenbrock`)
-        let horizon = if decide && matches!(self.cfg.integrator, Integrator::Ros2MaxSubstep(_)) {
-            hs.lin_horizon_s
-        } else {
-            0.0
-        };
-        let linearize = horizon > 0.0;
+        // the contact geometry the ROS2 integrator linearises, at the substep start
+        // (`crate::rosenbrock`)
+        let linearize = decide && matches!(self.cfg.integrator, Integrator::Ros2MaxSubstep(_));
         let mut any_bond = false;
         for i in 0..self.n {
             let ai = b + 13 + 3 * i;
@@ -562,28 +558,23 @@ impl PlantModel {
             let delta = if bond { -pr.gap } else { (-pr.gap).max(0.0) };
             if !bond && delta <= 0.0 {
                 if linearize {
-                    // a contact that closes within the substep (gap + h ġ < 0) is
-                    // linearised at its predicted penetration: its spring then acts
-                    // implicitly from the stage in which it touches
+                    // an open contact's geometry too: it is linearised if it closes
+                    // within the substep
                     let n = pr.n_P;
                     let p = c - n * self.r_tip;
                     let Jv = hand::point_jacobian(&self.hand, hs, i, &p);
                     let qd_i = Vector3::new(x[m + 3 * i], x[m + 3 * i + 1], x[m + 3 * i + 2]);
                     let v_rel = Jv * qd_i - (v_o + w_o.cross(&(p - p_o)));
-                    let vn = n.dot(&v_rel);
-                    let d_pred = -(pr.gap + horizon * vn);
-                    if d_pred > 0.0 {
-                        let (k_n, c_n) = cp.normal_force_derivatives(d_pred, -vn);
-                        hs.lin[i] = crate::rosenbrock::ContactLin {
-                            on: true,
-                            stick: true,
-                            n,
-                            r: p - p_o,
-                            Jv,
-                            k_n,
-                            c_n,
-                        };
-                    }
+                    hs.lin[i] = crate::rosenbrock::ContactLin {
+                        on: true,
+                        touching: false,
+                        stick: true,
+                        delta: -pr.gap,
+                        v_n: n.dot(&v_rel),
+                        n,
+                        r: p - p_o,
+                        Jv,
+                    };
                 }
                 dx[ai..ai + 3].fill(0.0);
                 if decide {
@@ -710,15 +701,15 @@ impl PlantModel {
                 }
             }
             if linearize {
-                let (k_n, c_n) = cp.normal_force_derivatives(delta, -vn);
                 hs.lin[i] = crate::rosenbrock::ContactLin {
                     on: true,
+                    touching: true,
                     stick: modes[i] == Mode::Stick,
+                    delta,
+                    v_n: vn,
                     n,
                     r: p - p_o,
                     Jv,
-                    k_n,
-                    c_n,
                 };
             }
             let Fi = f_t - n * f_n;
@@ -1100,10 +1091,6 @@ impl PlantModel {
                 let ns = (((dt / hmax) * (1.0 - 1e-12)).ceil().max(ns_rate).max(1.0)) as usize;
                 let ns = ns.saturating_mul(refine).min(MAX_SUBSTEPS_PER_STEP.max(ns));
                 let h = dt / ns as f64;
-                let gh = crate::rosenbrock::GAMMA * h;
-                let obj = &self.cfg.object;
-                let arm = self.cfg.joint_armature_kgm2;
-                sc.es.hs.lin_horizon_s = h;
                 for s in 0..ns {
                     let t = t0 + s as f64 * h;
                     let [k1, k2, f, ..] = &mut sc.k;
@@ -1113,15 +1100,12 @@ impl PlantModel {
                     let setup = crate::rosenbrock::Setup {
                         hand: &self.hand,
                         hs: &sc.es.hs,
-                        armature: arm,
-                        m_o: obj.mass_kg,
-                        inertia_O: obj.inertia_diag_kgm2,
-                        fixed: obj.fixed,
-                        k_t: self.cfg.contact.k_t,
-                        d_t: self.cfg.contact.d_t,
+                        armature: self.cfg.joint_armature_kgm2,
+                        object: &self.cfg.object,
+                        contact: &self.cfg.contact,
                         b,
                     };
-                    sc.ros2.factor(&setup, x, gh)?;
+                    sc.ros2.factor(&setup, x, h)?;
                     sc.ros2.solve(&sc.es.hs.lin, self.m, f, k1);
                     // stage 2
                     axpy_to(&mut sc.tmp, x, h, k1);

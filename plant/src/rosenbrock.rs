@@ -47,35 +47,45 @@
 use nalgebra::{Matrix3, Quaternion, UnitQuaternion, Vector3};
 
 use crate::PlantError;
+use crate::contact::ContactParams;
 use crate::hand::{self, HandKind, HandScratch};
+use crate::object::ObjectParams;
 
 /// γ of ROS2: 1 + 1/√2 (L-stability).
 pub const GAMMA: f64 = 1.0 + std::f64::consts::FRAC_1_SQRT_2;
 
-/// One compliant contact's linearisation at a substep's start, written by the plant's
-/// right-hand side when it decides the contact modes.
+/// One compliant contact's geometry at a substep's start, written by the plant's
+/// right-hand side when it decides the contact modes; [`Ros2Scratch::factor`]
+/// linearises the contact from it.
 #[derive(Debug, Clone, Copy, Default)]
 pub(crate) struct ContactLin {
-    /// The contact touches (and is compliant, not bonded).
+    /// A compliant contact (not bonded) whose geometry is below.
     pub on: bool,
+    /// Touching at the substep start (else open, linearised only if it closes within
+    /// the substep: δ − h v_n > 0).
+    pub touching: bool,
     /// Sticking: the tangential spring and damper act (slipping: only the normal one).
     pub stick: bool,
+    /// Penetration δ [m] (open: minus the gap) and the normal relative speed
+    /// v_n = n · v_rel = −δ̇ [m/s].
+    pub delta: f64,
+    pub v_n: f64,
     /// Object outward normal at the contact, in P.
     pub n: Vector3<f64>,
     /// p_i − p_o [m].
     pub r: Vector3<f64>,
     /// Translational Jacobian of the distal link at the contact point (finger i).
     pub Jv: Matrix3<f64>,
-    /// ∂f_n/∂δ [N/m] and ∂f_n/∂δ̇ [N s/m] of the Hunt–Crossley force.
-    pub k_n: f64,
-    pub c_n: f64,
 }
 
 /// Buffers of the ROS2 solve (sized for n contacts), kept in the plant workspace.
 #[derive(Debug, Clone, Default)]
 pub(crate) struct Ros2Scratch {
-    /// Touching contacts of this substep (indices into the contact list).
+    /// Contacts linearised in this substep (indices into the contact list), and per
+    /// contact its stick flag and ∂f_n/∂δ [N/m] there.
     active: Vec<usize>,
+    stick: Vec<bool>,
+    k_n: Vec<f64>,
     /// (M_h,i + aI)⁻¹ J_v,iᵀ per contact.
     minv_jt: Vec<Matrix3<f64>>,
     /// B_i per contact.
@@ -92,10 +102,9 @@ pub(crate) struct Ros2Scratch {
     R: Matrix3<f64>,
     q_unit: Quaternion<f64>,
     q_raw: Quaternion<f64>,
-    /// γh of the factorisation, k_t and d_t of the contacts.
+    /// γh of the factorisation and k_t of the contacts.
     gh: f64,
     k_t: f64,
-    d_t: f64,
 }
 
 fn skew(v: &Vector3<f64>) -> Matrix3<f64> {
@@ -109,12 +118,8 @@ pub(crate) struct Setup<'a> {
     pub hand: &'a HandKind,
     pub hs: &'a HandScratch,
     pub armature: f64,
-    pub m_o: f64,
-    /// Diagonal object inertia in O [kg m²]; `fixed`: the object does not move.
-    pub inertia_O: Vector3<f64>,
-    pub fixed: bool,
-    pub k_t: f64,
-    pub d_t: f64,
+    pub object: &'a ObjectParams,
+    pub contact: &'a ContactParams,
     /// Offset of the object block in the state vector (2m).
     pub b: usize,
 }
@@ -123,6 +128,8 @@ impl Ros2Scratch {
     pub fn new(n: usize) -> Self {
         Self {
             active: Vec::with_capacity(n),
+            stick: vec![false; n],
+            k_n: vec![0.0; n],
             minv_jt: vec![Matrix3::zeros(); n],
             b: vec![Matrix3::zeros(); n],
             lu: vec![0.0; 9 * n * n],
@@ -132,42 +139,56 @@ impl Ros2Scratch {
         }
     }
 
-    /// Factors I + B W at the substep start `x` (after the right-hand side there wrote
-    /// `setup.lin`), for the stage factor γh = `gh`.
-    pub fn factor(&mut self, setup: &Setup<'_>, x: &[f64], gh: f64) -> Result<(), PlantError> {
+    /// Linearises the contacts and factors I + B W at the start `x` of a substep of
+    /// `h` seconds (after the right-hand side there wrote `setup.hs.lin`).
+    pub fn factor(&mut self, setup: &Setup<'_>, x: &[f64], h: f64) -> Result<(), PlantError> {
         let b0 = setup.b;
+        let gh = GAMMA * h;
+        let cp = setup.contact;
         self.gh = gh;
-        self.k_t = setup.k_t;
-        self.d_t = setup.d_t;
+        self.k_t = cp.k_t;
         self.q_raw = Quaternion::new(x[b0 + 3], x[b0 + 4], x[b0 + 5], x[b0 + 6]);
         let uq = UnitQuaternion::new_normalize(self.q_raw);
         self.q_unit = *uq.quaternion();
         self.R = *uq.to_rotation_matrix().matrix();
-        if setup.fixed {
+        let obj = setup.object;
+        if obj.fixed {
             self.inv_mass = 0.0;
             self.I_P_inv = Matrix3::zeros();
         } else {
-            self.inv_mass = 1.0 / setup.m_o;
-            let inv_O = Matrix3::from_diagonal(&setup.inertia_O.map(|v| 1.0 / v));
+            self.inv_mass = 1.0 / obj.mass_kg;
+            let inv_O = Matrix3::from_diagonal(&obj.inertia_diag_kgm2.map(|v| 1.0 / v));
             self.I_P_inv = self.R * inv_O * self.R.transpose();
         }
         self.active.clear();
         let lin = &setup.hs.lin;
         for (i, l) in lin.iter().enumerate() {
-            if !l.on {
+            // a touching contact at its penetration; an open one that closes within the
+            // substep at its predicted penetration, so that its spring acts implicitly
+            // from the stage in which it touches
+            let delta = if l.touching {
+                l.delta
+            } else {
+                l.delta - h * l.v_n
+            };
+            if !l.on || delta <= 0.0 {
                 continue;
             }
+            let stick = l.stick || !l.touching;
+            let (k_n, c_n) = cp.normal_force_derivatives(delta, -l.v_n);
             self.active.push(i);
+            self.stick[i] = stick;
+            self.k_n[i] = k_n;
             self.minv_jt[i] =
                 hand::finger_mass_solve(setup.hand, setup.hs, i, setup.armature, &l.Jv.transpose())
                     .ok_or(PlantError::Diverged("ros2: finger mass matrix singular"))?;
             let nn = l.n * l.n.transpose();
-            let mut d = nn * l.c_n;
-            let mut k = nn * l.k_n;
-            if l.stick {
+            let mut d = nn * c_n;
+            let mut k = nn * k_n;
+            if stick {
                 let pt = Matrix3::identity() - nn;
-                d += pt * setup.d_t;
-                k += pt * setup.k_t;
+                d += pt * cp.d_t;
+                k += pt * cp.k_t;
             }
             self.b[i] = d * gh + k * (gh * gh);
         }
@@ -227,8 +248,8 @@ impl Ros2Scratch {
         for &i in &self.active {
             let l = &lin[i];
             let d = self.rel(l, &v3(r, 3 * i), &r_p, &r_th);
-            let mut g = l.n * (l.k_n * l.n.dot(&d));
-            if l.stick {
+            let mut g = l.n * (self.k_n[i] * l.n.dot(&d));
+            if self.stick[i] {
                 let s_P = self.R * v3(r, b0 + 13 + 3 * i);
                 g += (s_P - l.n * l.n.dot(&s_P)) * self.k_t;
             }
