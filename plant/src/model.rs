@@ -743,11 +743,8 @@ impl PlantModel {
             let free = if obj.fixed {
                 None
             } else {
-                // I_P = R I_O Rᵀ with I_O diagonal and positive (validated): its inverse
-                // is R I_O⁻¹ Rᵀ, no general inversion
                 let I_P: Matrix3<f64> = R * obj.inertia_O() * R.transpose();
-                let inv_O = Matrix3::from_diagonal(&obj.inertia_diag_kgm2.map(|v| 1.0 / v));
-                let I_P_inv = R * inv_O * R.transpose();
+                let I_P_inv = obj.inertia_inv_P(&R);
                 Some(ObjectFree {
                     inv_mass: 1.0 / obj.mass_kg,
                     a: F / obj.mass_kg,

@@ -90,6 +90,14 @@ impl ObjectParams {
     pub fn inertia_O(&self) -> Matrix3<f64> {
         Matrix3::from_diagonal(&self.inertia_diag_kgm2)
     }
+
+    /// Inverse inertia tensor in P for the orientation `R` = R_PO: I_P = R I_O Rᵀ with
+    /// I_O diagonal and positive (validated), so its inverse is R I_O⁻¹ Rᵀ, no general
+    /// inversion.
+    pub fn inertia_inv_P(&self, R: &Matrix3<f64>) -> Matrix3<f64> {
+        let inv_O = Matrix3::from_diagonal(&self.inertia_diag_kgm2.map(|v| 1.0 / v));
+        R * inv_O * R.transpose()
+    }
 }
 
 /// The object's state: pose and twist of O in P.

@@ -47,6 +47,7 @@
 use nalgebra::{Matrix3, Quaternion, UnitQuaternion, Vector3};
 
 use crate::PlantError;
+use crate::bond::skew;
 use crate::contact::ContactParams;
 use crate::hand::{self, HandKind, HandScratch};
 use crate::object::ObjectParams;
@@ -107,10 +108,6 @@ pub(crate) struct Ros2Scratch {
     k_t: f64,
 }
 
-fn skew(v: &Vector3<f64>) -> Matrix3<f64> {
-    Matrix3::new(0.0, -v.z, v.y, v.z, 0.0, -v.x, -v.y, v.x, 0.0)
-}
-
 /// Everything [`Ros2Scratch::factor`] needs of the model, borrowed.
 pub(crate) struct Setup<'a> {
     /// The hand and its scratch after the substep start's right-hand side (its `lin`,
@@ -157,8 +154,7 @@ impl Ros2Scratch {
             self.I_P_inv = Matrix3::zeros();
         } else {
             self.inv_mass = 1.0 / obj.mass_kg;
-            let inv_O = Matrix3::from_diagonal(&obj.inertia_diag_kgm2.map(|v| 1.0 / v));
-            self.I_P_inv = self.R * inv_O * self.R.transpose();
+            self.I_P_inv = obj.inertia_inv_P(&self.R);
         }
         self.active.clear();
         let lin = &setup.hs.lin;
