@@ -1,17 +1,32 @@
-"""Command line: ``python -m blindgrasp_campaign STUDY|--spec FILE [options]``."""
+"""Command line: ``python -m blindgrasp_campaign STUDY|--spec FILE [options]``.
+
+Every option takes effect or is refused with a message saying why (an option that
+another one makes pointless, such as ``--workers`` with ``--scheduler``, is refused,
+not ignored). Exit status: 0 done (failed runs are rows, listed); 2 refused before
+any run (an argument, the spec, the output directory, the FMUs, the runner); 3 the
+Dask scheduler did not answer within ``--connect-timeout``; 1 the campaign could not
+finish (run the same command again to continue); 130 interrupted.
+"""
 
 from __future__ import annotations
 
 import argparse
 import json
+import math
 import os
 import sys
 from pathlib import Path
 
 from . import studies
-from .engine import read_results, run_campaign
+from .engine import (DEFAULT_CONNECT_TIMEOUT_S, MAX_CONNECT_TIMEOUT_S, MAX_WORKERS_PER_CORE,
+                     CampaignError, OutDirError, SchedulerUnreachable, check_workers,
+                     read_results, run_campaign)
 from .run import REPO
 from .spec import SpecError, describe_parameters, load, validate
+
+#: options that act on a run only (refused with --print-spec and --list-parameters)
+RUN_OPTIONS = ("workers", "scheduler", "connect_timeout", "out", "engine", "runner", "fmu_dir",
+               "no_progress", "retry_failed")
 
 
 def _fmu_dir() -> Path:
@@ -22,28 +37,118 @@ def _fmu_dir() -> Path:
     return REPO / "target" / "fmu"
 
 
-def main(argv=None) -> int:
-    ap = argparse.ArgumentParser(prog="campaign", description=__doc__)
+def _workers(text: str):
+    """``--workers``: ``auto`` (one per core, the default) or an integer in
+    1..MAX_WORKERS_PER_CORE x cores."""
+    if text.strip().lower() == "auto":
+        return None
+    try:
+        n = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"{text!r} is not a positive integer or 'auto'") from None
+    try:
+        return check_workers(n)
+    except ValueError as e:
+        raise argparse.ArgumentTypeError(f"{e} ('auto' = one per core)") from None
+
+
+def _timeout(text: str) -> float:
+    try:
+        t = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"{text!r} is not a number of seconds") from None
+    if not (math.isfinite(t) and 0 < t <= MAX_CONNECT_TIMEOUT_S):
+        raise argparse.ArgumentTypeError(f"must be > 0 and <= {MAX_CONNECT_TIMEOUT_S:g} s, got {text}")
+    return t
+
+
+def build_parser() -> argparse.ArgumentParser:
+    ap = argparse.ArgumentParser(prog="campaign", description=__doc__,
+                                 formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("study", nargs="?", help=f"one of {sorted(studies.STUDIES)}")
-    ap.add_argument("--spec", help="a campaign spec file (.toml or .json) instead of a study")
-    ap.add_argument("--small", action="store_true", help="the study's small version (main job)")
-    ap.add_argument("--workers", type=int, default=None, help="LocalCluster workers (default: cores)")
+    ap.add_argument("--spec", help="a campaign spec file (.toml, or .json) instead of a study")
+    ap.add_argument("--small", action="store_true",
+                    help="the study's small version (main job); not with --spec")
+    ap.add_argument("--workers", type=_workers, default=None, metavar="N|auto",
+                    help=f"LocalCluster worker processes, 1 to {MAX_WORKERS_PER_CORE} per core "
+                         "(default auto: one per core); not with --scheduler")
     ap.add_argument("--scheduler", default=None, help="Dask scheduler address (a cluster)")
+    ap.add_argument("--connect-timeout", type=_timeout, default=None, metavar="SECONDS",
+                    help="how long to wait for --scheduler to answer (default "
+                         f"{DEFAULT_CONNECT_TIMEOUT_S:g} s); only with --scheduler")
     ap.add_argument("--out", default=None, help="output directory (default out/campaign/NAME)")
-    ap.add_argument("--engine", choices=["python", "rust"], default="python")
-    ap.add_argument("--runner", default=None, help="grasp-runner binary (engine rust)")
-    ap.add_argument("--fmu-dir", default=None)
-    ap.add_argument("--no-progress", action="store_true")
-    ap.add_argument("--traces", action="store_true", help="also write per-run traces")
-    ap.add_argument("--list-parameters", action="store_true")
-    ap.add_argument("--print-spec", action="store_true", help="print the spec and exit")
+    ap.add_argument("--engine", choices=["python", "rust"], default=None,
+                    help="python (fmpy master, default) or rust (grasp-runner per run)")
+    ap.add_argument("--runner", default=None,
+                    help="grasp-runner binary (default target/release/grasp-runner); "
+                         "only with --engine rust")
+    ap.add_argument("--fmu-dir", default=None,
+                    help="directory of the two FMUs (default $FMU_DIR, else target/fmu)")
+    ap.add_argument("--no-progress", action="store_true", help="no progress bar on stderr")
+    ap.add_argument("--traces", action="store_true",
+                    help="also write per-run traces (a study's or a spec's runs)")
+    ap.add_argument("--retry-failed", action="store_true",
+                    help="rerun the stored failed runs (their rows move to rows/failed/); "
+                         "without it a restart keeps them")
+    ap.add_argument("--list-parameters", action="store_true",
+                    help="print the parameter table and exit (no other option)")
+    ap.add_argument("--print-spec", action="store_true",
+                    help="print the spec and exit (with STUDY [--small] or --spec, --traces)")
+    return ap
+
+
+def _given(a, dest: str) -> bool:
+    v = getattr(a, dest)
+    return v not in (None, False)
+
+
+def _opt(dest: str) -> str:
+    return "--" + dest.replace("_", "-")
+
+
+def _check_combinations(ap: argparse.ArgumentParser, a) -> None:
+    """Refuse (argparse error, exit 2) every option that would have no effect."""
+    if a.list_parameters:
+        others = [d for d in ("study", "spec", "small", "traces", "print_spec", *RUN_OPTIONS)
+                  if _given(a, d)]
+        if others:
+            names = ", ".join("STUDY" if d == "study" else _opt(d) for d in others)
+            ap.error(f"--list-parameters prints the table and takes no other option: {names}")
+        return
+    if a.spec and a.study:
+        ap.error(f"give a STUDY or --spec, not both ({a.study!r} and --spec {a.spec})")
+    if not a.spec and not a.study:
+        ap.error(f"give a STUDY (one of {sorted(studies.STUDIES)}) or --spec FILE")
+    if a.spec and a.small:
+        ap.error("--small chooses a built-in study's small version: a --spec has none")
+    if a.print_spec:
+        others = [_opt(d) for d in RUN_OPTIONS if _given(a, d)]
+        if others:
+            ap.error(f"--print-spec prints the spec and runs nothing: {', '.join(others)} "
+                     "would have no effect")
+        return
+    if a.scheduler is not None and not a.scheduler.strip():
+        ap.error("--scheduler: empty address")
+    if a.scheduler and a.workers is not None:
+        ap.error("--workers sizes the LocalCluster; with --scheduler the cluster's workers "
+                 "are started with it (dask worker ADDRESS)")
+    if a.connect_timeout is not None and not a.scheduler:
+        ap.error("--connect-timeout is the wait for --scheduler; without one a LocalCluster "
+                 "is started")
+    if a.runner is not None and a.engine != "rust":
+        ap.error("--runner is the rust engine's binary: give --engine rust as well")
+
+
+def main(argv=None) -> int:
+    ap = build_parser()
     a = ap.parse_args(argv)
+    _check_combinations(ap, a)
     if a.list_parameters:
         print(describe_parameters())
         return 0
     try:
         if a.spec:
-            campaign = load(a.spec)
+            campaign = load(a.spec, {"traces": True} if a.traces else None)
             study = campaign.name
         else:
             if a.study not in studies.STUDIES:
@@ -59,6 +164,7 @@ def main(argv=None) -> int:
     if a.print_spec:
         print(json.dumps(campaign.raw, indent=1))
         return 0
+    engine = a.engine or "python"
     fmu_dir = Path(a.fmu_dir) if a.fmu_dir else _fmu_dir()
     fmus = (fmu_dir / "BlindGraspController.fmu", fmu_dir / "HandObjectPlant.fmu")
     for f in fmus:
@@ -66,15 +172,36 @@ def main(argv=None) -> int:
             print(f"error: {f} not found (cargo xtask fmu)", file=sys.stderr)
             return 2
     runner = a.runner or str(REPO / "target" / "release" / "grasp-runner")
+    if engine == "rust" and not (os.path.isfile(runner) and os.access(runner, os.X_OK)):
+        print(f"error: --runner {runner}: not an executable file"
+              + ("" if a.runner else " (cargo build --release -p grasp-runner)"), file=sys.stderr)
+        return 2
     out = Path(a.out) if a.out else REPO / "out" / "campaign" / campaign.name
     n = len(campaign.expand())
     where = a.scheduler or f"LocalCluster, {a.workers or os.cpu_count()} worker(s)"
-    print(f"campaign {campaign.name}: {n} runs, engine {a.engine}, {where}, out {out}", flush=True)
-    s = run_campaign(campaign, out, fmus, workers=a.workers, scheduler=a.scheduler,
-                     engine=a.engine, runner=runner, progress=not a.no_progress)
+    print(f"campaign {campaign.name}: {n} runs, engine {engine}, {where}, out {out}", flush=True)
+    try:
+        s = run_campaign(campaign, out, fmus, workers=a.workers, scheduler=a.scheduler,
+                         engine=engine, runner=runner, progress=not a.no_progress,
+                         retry_failed=a.retry_failed,
+                         connect_timeout=a.connect_timeout or DEFAULT_CONNECT_TIMEOUT_S)
+    except OutDirError as e:
+        print(f"error: {e}", file=sys.stderr)
+        return 2
+    except SchedulerUnreachable as e:
+        print(f"error: {e}", file=sys.stderr)
+        return 3
+    except CampaignError as e:
+        print(f"error: {e}", file=sys.stderr)
+        return 1
+    except KeyboardInterrupt:
+        print(f"interrupted: the completed runs are stored in {out / 'rows'}; the same "
+              "command continues", file=sys.stderr)
+        return 130
+    retried = f", {s['retried_failed']} failed run(s) retried" if s["retried_failed"] else ""
     if s["ran"]:
-        print(f"ran {s['ran']} run(s) ({s['skipped_stored']} already stored) in {s['wall_s']:.1f} s"
-              f" = {s['runs_per_s']:.2f} runs/s on {s['workers']} worker(s); "
+        print(f"ran {s['ran']} run(s) ({s['skipped_stored']} already stored{retried}) in "
+              f"{s['wall_s']:.1f} s = {s['runs_per_s']:.2f} runs/s on {s['workers']} worker(s); "
               f"failed: {s['failed_total']} of {s['runs']}")
     else:
         print(f"nothing to run: all {s['skipped_stored']} run(s) stored; "
@@ -84,6 +211,8 @@ def main(argv=None) -> int:
         print("failed runs (run_id: error):")
         for _, r in df[~df["ok"]].head(20).iterrows():
             print(f"  {r['run_id']}: {r['error']}")
+        if not a.retry_failed:
+            print("(stored failed runs are kept on a restart; --retry-failed reruns them)")
     table = studies.analyse(study, df, out)
     print(table)
     print(f"results: {out / 'results.parquet'}; table: {out / 'table.md'}")

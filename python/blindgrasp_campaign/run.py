@@ -20,6 +20,7 @@ import hashlib
 import json
 import math
 import os
+import stat
 import subprocess
 import tempfile
 import time
@@ -366,17 +367,124 @@ def trace_table(r):
     return cols
 
 
+# -- stored rows --------------------------------------------------------------------------
+
+#: the metrics of an ok row (:func:`metrics` plus the engine's extras)
+METRIC_KEYS = (
+    "n_ticks", "sample_period_s", "mu",
+    *[f"{m}_c{i}" for i in range(1, N_CONTACTS + 1)
+      for m in ("max_beta", "time_above_mu", "first_above_mu", "last_above_mu",
+                "tension_time", "invalid_ticks")],
+    "time_above_mu_any", "first_above_mu_any", "last_above_mu_any", "slipping_time",
+    "final_position_error_m", "final_orientation_error_rad", "peak_position_error_m",
+    "peak_orientation_error_rad", "converged", "object_displacement_m",
+    "contacts_valid_at_end", "max_abs_tau_Nm", "solver_status_hist", "solver_nonzero_ticks",
+    "solver_fallback_ticks", "solver_failed_ticks", "slipped", "finite", "tactile_dropped")
+#: the largest row file read (a row is a few kB)
+MAX_ROW_BYTES = 1 << 20
+
+
+def row_problem(row, run: RunSpec) -> str | None:
+    """Why ``row`` is not a complete row of ``run`` (None if it is): the keys of every row
+    with their types, the run's id, seed and parameters, and the metrics of an ok row."""
+    if not isinstance(row, dict):
+        return f"not a JSON object but {type(row).__name__}"
+    if row.get("run_id") != run.run_id:
+        return f"run_id is {row.get('run_id')!r}, not {run.run_id!r}"
+    if not isinstance(row.get("ok"), bool):
+        return f"ok is {row.get('ok')!r}, not true or false"
+    for k, types in (("run_index", int), ("seed", int), ("worker_pid", int),
+                     ("params", str), ("error", str), ("engine", str),
+                     ("wall_s", (int, float))):
+        if k not in row:
+            return f"no {k!r}"
+        if isinstance(row[k], bool) or not isinstance(row[k], types):
+            return f"{k} is {row[k]!r}"
+    if row["seed"] != run.seed:
+        return f"seed is {row['seed']}, not the run's {run.seed}"
+    try:
+        params = json.loads(row["params"])
+    except ValueError:
+        return "params is not JSON"
+    if params != json.loads(json.dumps(run.params, sort_keys=True)):
+        return f"params {row['params']} are not the run's"
+    missing = [f"p_{k}" for k in PARAMS if f"p_{k}" not in row]
+    if row["ok"]:
+        missing += [k for k in METRIC_KEYS if k not in row]
+    if missing:
+        return f"missing {', '.join(missing[:5])}{' ...' if len(missing) > 5 else ''}"
+    return None
+
+
+def read_row(path: Path, run: RunSpec) -> tuple[dict | None, str | None]:
+    """(row, None) for a complete stored row of ``run``, (None, reason) for a file that is
+    not one (empty, truncated, not JSON, another run's, too large, not a file), and
+    (None, None) for no file."""
+    try:
+        st = os.stat(path)
+    except FileNotFoundError:
+        return None, None
+    except OSError as e:
+        return None, f"cannot read: {e.strerror or e}"
+    if not stat.S_ISREG(st.st_mode):
+        return None, "not a regular file"
+    if st.st_size > MAX_ROW_BYTES:
+        return None, f"{st.st_size} bytes, larger than a row ({MAX_ROW_BYTES} at most)"
+    try:
+        with open(path, "rb") as f:
+            data = f.read(MAX_ROW_BYTES + 1)
+    except FileNotFoundError:
+        return None, None
+    except OSError as e:
+        return None, f"cannot read: {e.strerror or e}"
+    if not data.strip():
+        return None, "empty"
+    try:
+        row = json.loads(data.decode("utf-8"))
+    except (UnicodeDecodeError, ValueError) as e:
+        return None, f"not valid JSON (truncated?): {e}"
+    why = row_problem(row, run)
+    return (None, why) if why else (row, None)
+
+
+def set_aside(path: Path, reason: str, warn=None) -> Path | None:
+    """Rename a bad row ``<id>.json`` to ``<id>.json.bad`` (``.bad.1``, ... if taken) so
+    that the run is redone, and warn naming the file and the reason. Returns the new path
+    (None if another process moved it first)."""
+    for n in range(1000):
+        dest = path.with_name(path.name + (".bad" if n == 0 else f".bad.{n}"))
+        if dest.exists():
+            continue
+        try:
+            os.replace(path, dest)
+        except FileNotFoundError:
+            return None
+        msg = f"warning: {path}: {reason}: not a complete row; set aside as {dest.name}, the run is redone"
+        (warn or _warn)(msg)
+        return dest
+    return None
+
+
+def _warn(msg: str) -> None:
+    import sys
+
+    print(msg, file=sys.stderr, flush=True)
+
+
 def execute(run: RunSpec, fmus, out_dir: str, engine: str = "python", runner=None,
             traces: bool = False) -> dict:
     """Run one co-simulation unless its row is already stored, store the row atomically
-    in ``out_dir/rows/<run_id>.json`` and return it. Failures are rows with ok = False."""
+    in ``out_dir/rows/<run_id>.json`` and return it. Failures are rows with ok = False.
+    A stored file that is not a complete row of this run is set aside and the run redone."""
     out = Path(out_dir)
     rows = out / "rows"
     done = rows / f"{run.run_id}.json"
-    if done.exists():  # completed before (a restart, or a result lost with a worker)
-        row = json.loads(done.read_text())
+    row, bad = read_row(done, run)
+    if row is not None:  # completed before (a restart, or a result lost with a worker)
         row["_from_store"] = True
         return row
+    if bad:
+        set_aside(done, bad)
     _log(out, "start", run.run_id)
     t = time.perf_counter()
     try:

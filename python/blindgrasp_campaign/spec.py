@@ -3,7 +3,7 @@ parameters, plant parameters, scenario readings and the tactile measurement mode
 
 A spec is a mapping (Python dict, or a TOML/JSON file with the same keys)::
 
-    name = "eps-sweep"              # required, [A-Za-z0-9_.-]+
+    name = "eps-sweep"              # required, one safe path component (NAME_PATTERN)
     description = "..."             # optional
     seed = 1                        # campaign seed (random sample, per-run seeds)
     replicates = 1                  # runs per parameter point, each with its own seed
@@ -29,7 +29,9 @@ import hashlib
 import itertools
 import json
 import math
+import os
 import re
+import stat
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Callable, Mapping
@@ -38,11 +40,15 @@ import numpy as np
 
 
 class SpecError(ValueError):
-    """A campaign spec that cannot run; ``field`` names the offending field."""
+    """A campaign spec that cannot run; ``field`` names the offending field and
+    ``path`` the spec file (when it came from one)."""
 
-    def __init__(self, field_name: str, message: str):
-        super().__init__(f"campaign spec: `{field_name}`: {message}")
+    def __init__(self, field_name: str, message: str, path: str | Path | None = None):
+        where = f"campaign spec {path}" if path is not None else "campaign spec"
+        super().__init__(f"{where}: `{field_name}`: {message}")
         self.field = field_name
+        self.message = message
+        self.path = None if path is None else str(path)
 
 
 # -- the parameters a campaign can set -------------------------------------------------
@@ -73,14 +79,14 @@ class Param:
             return key
         if isinstance(v, bool) or not isinstance(v, (int, float, np.integer, np.floating)):
             raise SpecError(where, f"{self.name} must be a number, got {v!r}")
+        if not math.isfinite(float(v)):
+            raise SpecError(where, f"{self.name} must be finite, got {v!r}")
         if self.kind == "int":
             if float(v) != int(v):
                 raise SpecError(where, f"{self.name} must be an integer, got {v!r}")
             v = int(v)
         else:
             v = float(v)
-            if not math.isfinite(v):
-                raise SpecError(where, f"{self.name} must be finite, got {v!r}")
         if self.lo is not None and (v < self.lo or (self.lo_open and v == self.lo)):
             op = ">" if self.lo_open else ">="
             raise SpecError(where, f"{self.name} must be {op} {self.lo}, got {v!r}")
@@ -153,6 +159,11 @@ TOP_KEYS = {"name", "description", "seed", "replicates", "samples", "traces", "b
             "random"}
 DISTRIBUTIONS = ("uniform", "loguniform", "choice", "integers")
 MAX_RUNS = 1_000_000
+#: a campaign name is a directory name and part of Dask keys: one safe path component
+#: (not ".", "..", hidden or option-like)
+NAME_PATTERN = r"[A-Za-z0-9_][A-Za-z0-9_.-]{0,99}"
+#: the largest spec file read
+MAX_SPEC_BYTES = 1 << 20
 
 
 @dataclass(frozen=True)
@@ -183,7 +194,11 @@ class Campaign:
         return hashlib.sha256(canonical(self.raw).encode()).hexdigest()[:16]
 
     def expand(self) -> list[RunSpec]:
-        """Every run of the campaign, in a fixed order, with stable ids."""
+        """Every run of the campaign, in a fixed order, with stable ids (computed once,
+        by :func:`validate`, which so refuses a spec whose runs collide)."""
+        cached = getattr(self, "_runs", None)
+        if cached is not None:
+            return list(cached)
         points = []
         for g in getattr(self, "grids", [self.grid]):
             names = list(g)
@@ -204,11 +219,18 @@ class Campaign:
                     rid = hashlib.sha1(canonical({"p": params, "rep": rep, "s": self.seed})
                                        .encode()).hexdigest()[:16]
                     seed = int(rid[:8], 16)
+                    if rid in seen and dp:
+                        raise SpecError(
+                            "random", f"runs {seen[rid]} and {idx} drew the same values "
+                            f"({params}): the [random] distributions have fewer distinct "
+                            f"values than samples = {self.samples} can draw without repeats; "
+                            "use fewer samples, a grid, or wider distributions")
                     if rid in seen:
                         raise SpecError("grid", f"runs {seen[rid]} and {idx} are identical "
                                                 f"({params}): a grid lists a value twice")
                     seen[rid] = idx
                     runs.append(RunSpec(rid, idx, params, seed))
+        self._runs = tuple(runs)
         return runs
 
 
@@ -249,8 +271,10 @@ def validate(raw: Mapping) -> Campaign:
         if k not in TOP_KEYS:
             raise SpecError(k, f"unknown key; allowed: {sorted(TOP_KEYS)}")
     name = raw.get("name")
-    if not isinstance(name, str) or not re.fullmatch(r"[A-Za-z0-9_.-]+", name):
-        raise SpecError("name", f"must be a non-empty [A-Za-z0-9_.-]+ string, got {name!r}")
+    if not isinstance(name, str) or not re.fullmatch(NAME_PATTERN, name):
+        raise SpecError("name", "must be a safe single path component: 1 to 100 characters "
+                                "of [A-Za-z0-9_.-], the first a letter, digit or _, "
+                                f"got {name!r}")
     desc = raw.get("description", "")
     if not isinstance(desc, str):
         raise SpecError("description", "must be a string")
@@ -352,22 +376,67 @@ def validate(raw: Mapping) -> Campaign:
     plain = json.loads(canonical(dict(raw)))
     c = Campaign(name, desc, seed, replicates, samples, traces, base, grid, random, plain)
     c.grids = grids
+    c.expand()  # refuses colliding runs now, not at the first run
     return c
 
 
-def load(path: str | Path) -> Campaign:
-    """A spec from a .toml or .json file."""
+def read_spec_text(path: str | Path) -> str:
+    """The text of a spec file, checked before it is read: a regular file (not a FIFO,
+    a device or a directory, which could hang or never end), at most
+    :data:`MAX_SPEC_BYTES`, UTF-8. :class:`SpecError` naming the file otherwise."""
     p = Path(path)
-    text = p.read_text()
+    try:
+        st = os.stat(p)
+    except OSError as e:
+        raise SpecError("<file>", f"cannot read: {e.strerror or e}", path=p) from None
+    if not stat.S_ISREG(st.st_mode):
+        kind = ("a directory" if stat.S_ISDIR(st.st_mode) else "a FIFO"
+                if stat.S_ISFIFO(st.st_mode) else "a device or socket")
+        raise SpecError("<file>", f"is {kind}, not a regular file", path=p)
+    if st.st_size > MAX_SPEC_BYTES:
+        raise SpecError("<file>", f"{st.st_size} bytes: larger than the limit of "
+                                  f"{MAX_SPEC_BYTES} bytes for a spec", path=p)
+    try:
+        # O_NONBLOCK: a path swapped for a FIFO after the stat does not block the open
+        fd = os.open(p, os.O_RDONLY | os.O_NONBLOCK)
+    except OSError as e:
+        raise SpecError("<file>", f"cannot read: {e.strerror or e}", path=p) from None
+    with os.fdopen(fd, "rb") as f:
+        if not stat.S_ISREG(os.fstat(f.fileno()).st_mode):
+            raise SpecError("<file>", "is not a regular file", path=p)
+        data = f.read(MAX_SPEC_BYTES + 1)
+    if len(data) > MAX_SPEC_BYTES:
+        raise SpecError("<file>", f"larger than the limit of {MAX_SPEC_BYTES} bytes", path=p)
+    try:
+        return data.decode("utf-8")
+    except UnicodeDecodeError as e:
+        raise SpecError("<file>", f"not UTF-8 text (a binary file?): byte {e.start} "
+                                  f"is {data[e.start]:#04x}", path=p) from None
+
+
+def load(path: str | Path, overrides: Mapping | None = None) -> Campaign:
+    """A spec from a .json file, or a TOML file (any other suffix), with ``overrides``
+    (top-level keys, e.g. ``{"traces": True}``) applied on top. Every refusal is a
+    :class:`SpecError` naming the file and the field."""
+    p = Path(path)
+    text = read_spec_text(p)
     if p.suffix == ".json":
-        raw = json.loads(text)
+        try:
+            raw = json.loads(text)
+        except json.JSONDecodeError as e:
+            raise SpecError("<file>", f"invalid JSON: {e}", path=p) from None
     else:
         import tomllib
         try:
             raw = tomllib.loads(text)
         except tomllib.TOMLDecodeError as e:
-            raise SpecError("<file>", f"{p}: {e}") from None
-    return validate(raw)
+            raise SpecError("<file>", f"invalid TOML: {e}", path=p) from None
+    if overrides and isinstance(raw, Mapping):
+        raw = {**raw, **overrides}
+    try:
+        return validate(raw)
+    except SpecError as e:
+        raise SpecError(e.field, e.message, path=p) from None
 
 
 def describe_parameters() -> str:
