@@ -516,3 +516,24 @@ def test_the_shell_wrapper_passes_every_option_through(tmp_path):
                         str(tiny_spec(tmp_path)), "--small"], capture_output=True, text=True,
                        timeout=HANG_S)
     assert p.returncode == 2 and "--small" in p.stderr, p.stderr
+
+
+# -- a real scheduler ----------------------------------------------------------------------
+
+def test_a_real_scheduler_runs_the_campaign_and_one_without_workers_is_refused(
+        fmus, tmp_path, capsys):
+    from distributed import LocalCluster
+
+    spec = str(tiny_spec(tmp_path))
+    with LocalCluster(n_workers=0, processes=False, protocol="tcp",
+                      dashboard_address=None) as empty:
+        rc, _, err = cli(["--spec", spec, "--scheduler", empty.scheduler_address,
+                          "--connect-timeout", "2", "--no-progress", "--out", str(tmp_path / "e")])
+        _assert_one_line_error(rc, err, empty.scheduler_address)
+        assert "no worker within 2 s" in err, err
+    with LocalCluster(n_workers=1, threads_per_worker=1, processes=True,
+                      dashboard_address=None) as cluster:
+        out = tmp_path / "s"
+        assert campaign_main(["--spec", spec, "--scheduler", cluster.scheduler_address,
+                              "--no-progress", "--out", str(out)]) == 0
+    assert read_results(out)["ok"].all() and len(read_results(out)) == 2

@@ -16,7 +16,16 @@ running again. So
   still in the dead worker's memory is read back from its row, not run twice;
 * a run that fails is a row with ``ok = False`` and the error, and a run whose
   worker died more often than the scheduler allows (a crash in the run itself) is
-  a row with ``ok = False`` and ``error = "KilledWorker: ..."``.
+  a row with ``ok = False`` and ``error = "KilledWorker: ..."``; a restart keeps
+  these unless ``retry_failed`` (their rows then move to ``rows/failed/``);
+* a stored file that is not a complete row of its run (empty, truncated, not a row,
+  another run's: :func:`blindgrasp_campaign.run.row_problem`) is named in a warning,
+  renamed to ``<run_id>.json.bad`` and the run redone.
+
+``workers`` is 1 to :data:`MAX_WORKERS_PER_CORE` per core (None: one per core);
+a ``scheduler`` must answer and have a worker within ``connect_timeout`` s
+(:class:`SchedulerUnreachable` otherwise); an output directory that cannot hold the
+campaign is an :class:`OutDirError`, raised before anything runs.
 
 On a cluster, ``out_dir`` and the FMU files must be on a filesystem that every
 worker sees at the same path (the usual shared home or project directory), and the
@@ -180,17 +189,23 @@ MAX_RECONNECTS = 3
 def _probe_scheduler(address: str, timeout: float) -> None:
     """Connect to ``address`` and complete the Dask handshake within ``timeout`` s
     (distributed's own connect waits for ever for the handshake of a listener that
-    accepts and never answers); :class:`SchedulerUnreachable` otherwise."""
+    accepts and never answers); :class:`SchedulerUnreachable` otherwise. Runs in a
+    thread of its own, so that it works from inside an event loop (a notebook) too."""
     import asyncio
+    from concurrent.futures import ThreadPoolExecutor
 
     from distributed.comm import connect
+    from distributed.security import Security
+
+    args = Security().get_connection_args("client")  # tls:// as the Client would
 
     async def probe():
-        comm = await asyncio.wait_for(connect(address, timeout=timeout), timeout)
+        comm = await asyncio.wait_for(connect(address, timeout=timeout, **args), timeout)
         await comm.close()
 
     try:
-        asyncio.run(probe())
+        with ThreadPoolExecutor(1) as ex:
+            ex.submit(asyncio.run, probe()).result()
     except (asyncio.TimeoutError, TimeoutError):
         raise SchedulerUnreachable(
             f"Dask scheduler {address}: no answer within {timeout:g} s (connection or "
@@ -202,17 +217,27 @@ def _probe_scheduler(address: str, timeout: float) -> None:
 
 
 def connect_scheduler(address: str, timeout: float = DEFAULT_CONNECT_TIMEOUT_S):
-    """A Client of the scheduler at ``address``, or :class:`SchedulerUnreachable` within
-    about ``timeout`` s (each of the probe and the client's registration)."""
+    """A Client of the scheduler at ``address`` that has at least one worker, or
+    :class:`SchedulerUnreachable` within about ``timeout`` s for each of the probe, the
+    client's registration and the wait for a worker (a scheduler without workers would
+    otherwise hold the campaign for ever)."""
     from distributed import Client
 
     timeout = check_connect_timeout(timeout)
     _probe_scheduler(address, timeout)
     try:
-        return Client(address, timeout=timeout)
+        client = Client(address, timeout=timeout)
     except Exception as e:
         msg = " ".join(str(e).split()) or type(e).__name__
         raise SchedulerUnreachable(f"Dask scheduler {address}: {msg[:300]}") from None
+    try:
+        client.wait_for_workers(1, timeout=timeout)
+    except Exception:
+        client.close()
+        raise SchedulerUnreachable(
+            f"Dask scheduler {address}: no worker within {timeout:g} s: start workers "
+            f"with `dask worker {address}` (from the project's venv)") from None
+    return client
 
 
 def make_client(workers: int | None = None, scheduler: str | None = None,
