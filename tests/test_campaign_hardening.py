@@ -334,6 +334,26 @@ def test_out_holding_a_damaged_or_other_campaign_is_refused(tmp_path, capsys, no
             str(out / "campaign.json"), "unreadable")
     (out / "campaign.json").write_text('{"name": "other", "spec_hash": "0"}')
     refused(["--spec", spec, "--no-progress", "--out", str(out)], capsys, str(out), "another spec")
+    (out / "campaign.json").unlink()
+    (out / "rows").write_text("")  # where the rows go
+    refused(["--spec", spec, "--no-progress", "--out", str(out)], capsys, str(out / "rows"),
+            "not a directory")
+    (out / "rows").unlink()
+    (out / "results.parquet").mkdir()
+    refused(["--spec", spec, "--no-progress", "--out", str(out)], capsys,
+            str(out / "results.parquet"), "a directory")
+
+
+def test_a_spec_named_like_a_study_whose_analysis_fails_keeps_its_results(fmus, tmp_path,
+                                                                          capsys):
+    spec = tmp_path / "ts.toml"
+    spec.write_text(TINY.format(name="ts-sweep"))  # the T_s study's analysis: no T_s grid
+    out = tmp_path / "o"
+    assert campaign_main(["--spec", str(spec), "--workers", "1", "--no-progress", "--out",
+                          str(out)]) == 0
+    err = capsys.readouterr().err
+    assert "warning: the 'ts-sweep' analysis failed" in err and "Traceback" not in err, err
+    assert len(read_results(out)) == 2 and (out / "table.md").is_file()
 
 
 # -- every option of the CLI: takes effect or is refused -----------------------------------

@@ -213,7 +213,13 @@ def main(argv=None) -> int:
             print(f"  {r['run_id']}: {r['error']}")
         if not a.retry_failed:
             print("(stored failed runs are kept on a restart; --retry-failed reruns them)")
-    table = studies.analyse(study, df, out)
+    try:
+        table = studies.analyse(study, df, out)
+    except Exception as e:  # the rows and results.parquet are stored: never lose them here
+        msg = " ".join(str(e).split())[:300]
+        print(f"warning: the {study!r} analysis failed on these results ({type(e).__name__}: "
+              f"{msg}); the generic table instead", file=sys.stderr)
+        table = studies.analyse("generic", df, out)
     print(table)
     print(f"results: {out / 'results.parquet'}; table: {out / 'table.md'}")
     return 0

@@ -102,6 +102,14 @@ def prepare_out(campaign: Campaign, out: Path) -> None:
         out.mkdir(parents=True, exist_ok=True)
     except OSError as e:
         raise OutDirError(f"output directory {out}: cannot create it: {e.strerror or e}") from None
+    for sub, want_dir in (("rows", True), ("traces", True), ("scenarios", True),
+                          (SPEC_FILE, False), ("results.parquet", False), ("table.md", False),
+                          ("executions.log", False), ("last_summary.json", False)):
+        q = out / sub
+        if q.exists() and q.is_dir() != want_dir:
+            raise OutDirError(f"{q}: {'not a directory' if want_dir else 'a directory'}, where "
+                              f"the campaign writes {'its ' + sub if want_dir else 'a file'}: "
+                              "not a campaign directory; use another --out or remove it")
     try:  # writable? (permissions, a read-only filesystem; root ignores the mode bits)
         fd, probe = tempfile.mkstemp(prefix=".write-probe-", dir=out)
         os.close(fd)
