@@ -10,7 +10,7 @@
 # figure. Restartable: a second call with the same DIR skips the completed runs
 # (--retry-failed reruns the failed ones). An option that would have no effect is
 # refused. Exit status: 0 done, 2 refused (option, spec, --out), 3 scheduler
-# unreachable, 1 not finished (run it again), 130 interrupted.
+# unreachable, 1 not finished (run it again), 130 Ctrl-C, 143 SIGTERM (completed runs kept).
 # Needs the FMUs (cargo xtask fmu, or scripts/paper.sh) in $FMU_DIR or target/fmu.
 set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"

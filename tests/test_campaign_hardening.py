@@ -557,3 +557,48 @@ def test_a_real_scheduler_runs_the_campaign_and_one_without_workers_is_refused(
         assert campaign_main(["--spec", spec, "--scheduler", cluster.scheduler_address,
                               "--no-progress", "--out", str(out)]) == 0
     assert read_results(out)["ok"].all() and len(read_results(out)) == 2
+
+
+# -- SIGTERM -------------------------------------------------------------------------------
+
+def test_sigterm_mid_campaign_says_so_and_closes_the_cluster(fmus, tmp_path):
+    import signal
+
+    spec = tmp_path / "long.toml"
+    spec.write_text('name = "long"\n[base]\nt_end = 120.0\n[grid]\nepsilon = [0.3, 0.6, 0.9, 1.2]\n')
+    env = dict(os.environ, PYTHONPATH=str(ROOT / "python"))
+    p = subprocess.Popen([sys.executable, "-m", "blindgrasp_campaign", "--spec", str(spec),
+                          "--workers", "1", "--no-progress", "--out", str(tmp_path / "o")],
+                         stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=env,
+                         cwd=ROOT)
+    try:
+        log = tmp_path / "o" / "executions.log"
+        for _ in range(600):  # until the first run has started (a worker is up)
+            if log.exists() and log.read_text():
+                break
+            if p.poll() is not None:
+                break
+            subprocess.run(["sleep", "0.1"])
+        assert p.poll() is None, "the campaign ended before the test could stop it"
+        kids = subprocess.run(["pgrep", "-P", str(p.pid)], capture_output=True,
+                              text=True).stdout.split()
+        assert kids, "no worker process"
+        p.send_signal(signal.SIGTERM)
+        _, err = p.communicate(timeout=HANG_S)
+    finally:
+        if p.poll() is None:
+            p.kill()
+    assert p.returncode == 143, (p.returncode, err)
+    assert "SIGTERM: campaign long stopped" in err and "Traceback" not in err, err
+
+    def alive(pid):
+        try:
+            return pathlib.Path(f"/proc/{pid}/stat").read_text().split()[2] != "Z"
+        except OSError:
+            return False
+
+    for _ in range(300):  # the cluster's processes end (bounded wait, then a failure)
+        if not any(alive(k) for k in kids):
+            break
+        subprocess.run(["sleep", "0.1"])
+    assert not any(alive(k) for k in kids), f"worker processes {kids} outlived the campaign"

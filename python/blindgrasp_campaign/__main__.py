@@ -5,7 +5,8 @@ another one makes pointless, such as ``--workers`` with ``--scheduler``, is refu
 not ignored). Exit status: 0 done (failed runs are rows, listed); 2 refused before
 any run (an argument, the spec, the output directory, the FMUs, the runner); 3 the
 Dask scheduler did not answer within ``--connect-timeout``; 1 the campaign could not
-finish (run the same command again to continue); 130 interrupted.
+finish (run the same command again to continue); 130 interrupted (Ctrl-C), 143
+terminated (SIGTERM), the LocalCluster closed and the completed runs kept.
 """
 
 from __future__ import annotations
@@ -14,7 +15,9 @@ import argparse
 import json
 import math
 import os
+import signal
 import sys
+import threading
 from pathlib import Path
 
 from . import studies
@@ -139,7 +142,26 @@ def _check_combinations(ap: argparse.ArgumentParser, a) -> None:
         ap.error("--runner is the rust engine's binary: give --engine rust as well")
 
 
+class _Terminated(KeyboardInterrupt):
+    """SIGTERM, raised like Ctrl-C so that the LocalCluster is closed on the way out."""
+
+
+def _on_sigterm(signum, frame):
+    raise _Terminated()
+
+
 def main(argv=None) -> int:
+    """The CLI; SIGTERM ends it like Ctrl-C (cluster closed, exit 143) while it runs."""
+    if threading.current_thread() is not threading.main_thread():
+        return _main(argv)
+    previous = signal.signal(signal.SIGTERM, _on_sigterm)
+    try:
+        return _main(argv)
+    finally:
+        signal.signal(signal.SIGTERM, previous)
+
+
+def _main(argv) -> int:
     ap = build_parser()
     a = ap.parse_args(argv)
     _check_combinations(ap, a)
@@ -194,10 +216,11 @@ def main(argv=None) -> int:
     except CampaignError as e:
         print(f"error: {e}", file=sys.stderr)
         return 1
-    except KeyboardInterrupt:
-        print(f"interrupted: the completed runs are stored in {out / 'rows'}; the same "
-              "command continues", file=sys.stderr)
-        return 130
+    except KeyboardInterrupt as e:
+        what = "SIGTERM" if isinstance(e, _Terminated) else "interrupted"
+        print(f"{what}: campaign {campaign.name} stopped; its completed runs are stored in "
+              f"{out / 'rows'} and the same command continues", file=sys.stderr)
+        return 143 if isinstance(e, _Terminated) else 130
     retried = f", {s['retried_failed']} failed run(s) retried" if s["retried_failed"] else ""
     if s["ran"]:
         print(f"ran {s['ran']} run(s) ({s['skipped_stored']} already stored{retried}) in "
