@@ -342,6 +342,12 @@ def test_out_holding_a_damaged_or_other_campaign_is_refused(tmp_path, capsys, no
     (out / "results.parquet").mkdir()
     refused(["--spec", spec, "--no-progress", "--out", str(out)], capsys,
             str(out / "results.parquet"), "a directory")
+    (out / "results.parquet").rmdir()
+    for name in ("campaign.json", "executions.log"):  # reading or appending would block
+        os.mkfifo(out / name)
+        refused(["--spec", spec, "--no-progress", "--out", str(out)], capsys, str(out / name),
+                "not a regular file")
+        (out / name).unlink()
 
 
 def test_a_spec_named_like_a_study_whose_analysis_fails_keeps_its_results(fmus, tmp_path,

@@ -106,6 +106,9 @@ def prepare_out(campaign: Campaign, out: Path) -> None:
                           (SPEC_FILE, False), ("results.parquet", False), ("table.md", False),
                           ("executions.log", False), ("last_summary.json", False)):
         q = out / sub
+        if q.exists() and not want_dir and not q.is_dir() and not q.is_file():
+            raise OutDirError(f"{q}: not a regular file (a FIFO or a device), where the "
+                              "campaign writes a file: use another --out or remove it")
         if q.exists() and q.is_dir() != want_dir:
             raise OutDirError(f"{q}: {'not a directory' if want_dir else 'a directory'}, where "
                               f"the campaign writes {'its ' + sub if want_dir else 'a file'}: "
