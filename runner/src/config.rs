@@ -1,4 +1,6 @@
-//! A config file for `grasp-runner run`: a TOML subset, no dependency.
+//! A config file for `grasp-runner run`: TOML (the `toml` crate) into a typed
+//! table that refuses unknown keys, duplicate keys and sections, unterminated
+//! strings and nesting other than the two parameter sections.
 //!
 //! ```toml
 //! law = 2                      # or "proposed"
@@ -16,6 +18,15 @@
 //! [plant]                      # plant FMU parameters by name
 //! mu = 0.9
 //! ```
+//!
+//! `-` may be written for `_` in the top-level keys (`t-end`); giving a key both
+//! ways is a duplicate. `controller = "PATH"` (the FMU) and a `[controller]`
+//! section cannot both be given (TOML: one key); use `controller_fmu` with the
+//! section.
+
+use std::collections::BTreeMap;
+
+use serde::Deserialize;
 
 use crate::error::{Result, RunnerError};
 
@@ -24,51 +35,144 @@ use crate::error::{Result, RunnerError};
 pub struct Entry {
     pub section: String,
     pub key: String,
-    /// The value text, quotes removed from strings, brackets kept for arrays.
+    /// The value as text: strings verbatim, numbers and booleans as written by
+    /// TOML, arrays as `[a, b, c]`.
     pub value: String,
 }
 
-/// Parse the TOML subset above (comments with `#`, `[section]`, `key = value`).
-pub fn parse(text: &str) -> Result<Vec<Entry>> {
-    let mut section = String::new();
-    let mut out = Vec::new();
-    for (i, raw) in text.lines().enumerate() {
-        let line = strip_comment(raw).trim();
-        if line.is_empty() {
-            continue;
-        }
-        if let Some(name) = line.strip_prefix('[').and_then(|l| l.strip_suffix(']')) {
-            section = name.trim().to_owned();
-            continue;
-        }
-        let (k, v) = line.split_once('=').ok_or_else(|| {
-            RunnerError::Config(format!("line {}: expected `key = value`: {raw}", i + 1))
-        })?;
-        let v = v.trim();
-        let value = v
-            .strip_prefix('"')
-            .and_then(|s| s.strip_suffix('"'))
-            .unwrap_or(v)
-            .to_owned();
-        out.push(Entry {
-            section: section.clone(),
-            key: k.trim().trim_matches('"').to_owned(),
-            value,
-        });
-    }
-    Ok(out)
+/// The file as written (every key optional; anything else refused).
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct File {
+    #[serde(alias = "fmu-dir")]
+    fmu_dir: Option<String>,
+    /// The controller FMU's path, or its parameter section.
+    controller: Option<toml::Value>,
+    #[serde(alias = "controller-fmu")]
+    controller_fmu: Option<String>,
+    /// The plant FMU's path, or its parameter section.
+    plant: Option<toml::Value>,
+    #[serde(alias = "plant-fmu")]
+    plant_fmu: Option<String>,
+    law: Option<toml::Value>,
+    scenario: Option<String>,
+    #[serde(alias = "friction-enforced")]
+    friction_enforced: Option<bool>,
+    #[serde(alias = "t-end")]
+    t_end: Option<toml::Value>,
+    out: Option<String>,
+    mu: Option<toml::Value>,
 }
 
-fn strip_comment(line: &str) -> &str {
-    let mut in_str = false;
-    for (i, c) in line.char_indices() {
-        match c {
-            '"' => in_str = !in_str,
-            '#' if !in_str => return &line[..i],
-            _ => {}
+/// A scalar as the option/parameter text; arrays of scalars as `[a, b, c]`.
+fn value_text(what: &str, v: &toml::Value) -> Result<String> {
+    use toml::Value as V;
+    let bad = |why: &str| RunnerError::Config(format!("`{what}`: {why}"));
+    Ok(match v {
+        V::String(s) => s.clone(),
+        V::Integer(i) => i.to_string(),
+        V::Float(x) => x.to_string(),
+        V::Boolean(b) => b.to_string(),
+        V::Array(a) => {
+            let items = a
+                .iter()
+                .map(|x| match x {
+                    V::Array(_) | V::Table(_) => Err(bad("an array of numbers, not nested")),
+                    x => value_text(what, x),
+                })
+                .collect::<Result<Vec<_>>>()?;
+            format!("[{}]", items.join(", "))
+        }
+        V::Datetime(_) => return Err(bad("a date is not a value here")),
+        V::Table(_) => return Err(bad("a table is not a value here (odd nesting)")),
+    })
+}
+
+fn number_text(what: &str, v: &toml::Value) -> Result<String> {
+    match v {
+        toml::Value::Integer(_) | toml::Value::Float(_) => value_text(what, v),
+        _ => Err(RunnerError::Config(format!("`{what}`: a number, got {v}"))),
+    }
+}
+
+/// The FMU path (a string) or the parameter section (a table of scalars/arrays).
+fn fmu_or_section(
+    name: &str,
+    v: Option<toml::Value>,
+    top: &mut Vec<Entry>,
+    params: &mut Vec<Entry>,
+) -> Result<()> {
+    match v {
+        None => {}
+        Some(toml::Value::String(s)) => top.push(Entry {
+            section: String::new(),
+            key: name.to_owned(),
+            value: s,
+        }),
+        Some(toml::Value::Table(t)) => {
+            let t: BTreeMap<String, toml::Value> = t.into_iter().collect();
+            for (k, v) in t {
+                let value = value_text(&format!("[{name}] {k}"), &v)?;
+                params.push(Entry {
+                    section: name.to_owned(),
+                    key: k,
+                    value,
+                });
+            }
+        }
+        Some(v) => {
+            return Err(RunnerError::Config(format!(
+                "`{name}`: the FMU path (a string) or a [{name}] section, got {v}"
+            )));
         }
     }
-    line
+    Ok(())
+}
+
+/// Parse a config file's text (format: the module doc). Top-level keys come back
+/// with `_` spelling, then the `[controller]` and `[plant]` parameters.
+pub fn parse(text: &str) -> Result<Vec<Entry>> {
+    let f: File = toml::from_str(text)
+        .map_err(|e| RunnerError::Config(e.to_string().trim_end().replace('\n', "\n    ")))?;
+    let mut top = Vec::new();
+    let mut params = Vec::new();
+    let mut push = |key: &str, value: Option<String>| {
+        if let Some(value) = value {
+            top.push(Entry {
+                section: String::new(),
+                key: key.to_owned(),
+                value,
+            });
+        }
+    };
+    push("fmu_dir", f.fmu_dir);
+    push("controller_fmu", f.controller_fmu);
+    push("plant_fmu", f.plant_fmu);
+    push(
+        "law",
+        f.law.as_ref().map(|v| value_text("law", v)).transpose()?,
+    );
+    push("scenario", f.scenario);
+    push(
+        "friction_enforced",
+        f.friction_enforced.map(|b| b.to_string()),
+    );
+    push(
+        "t_end",
+        f.t_end
+            .as_ref()
+            .map(|v| number_text("t_end", v))
+            .transpose()?,
+    );
+    push("out", f.out);
+    push(
+        "mu",
+        f.mu.as_ref().map(|v| number_text("mu", v)).transpose()?,
+    );
+    fmu_or_section("controller", f.controller, &mut top, &mut params)?;
+    fmu_or_section("plant", f.plant, &mut top, &mut params)?;
+    top.extend(params);
+    Ok(top)
 }
 
 /// Largest config file read [bytes].
@@ -119,6 +223,7 @@ mod tests {
             ),
             ("", "law", "proposed")
         );
+        assert_eq!((e[1].key.as_str(), e[1].value.as_str()), ("t_end", "1.5"));
         assert_eq!(e[2].section, "controller");
         assert_eq!(e[2].value, "[1, 2, 3]");
         assert_eq!(e[3].value, "a#b");
@@ -127,5 +232,35 @@ mod tests {
             parse_assignment("mu=0.5").expect("kv"),
             ("mu".into(), "0.5".into())
         );
+        let e = parse("t-end = 2\ncontroller = \"c.fmu\"\n").expect("dash, path");
+        assert_eq!((e[0].key.as_str(), e[0].value.as_str()), ("t_end", "2"));
+        assert_eq!(
+            (e[1].key.as_str(), e[1].value.as_str()),
+            ("controller", "c.fmu")
+        );
+    }
+
+    /// The hand-written subset took all of these (the last duplicate winning).
+    #[test]
+    fn refuses_what_the_subset_parser_took() {
+        for (text, why) in [
+            ("scenario = \"paper-sim\n", "unterminated string"),
+            ("t_end = 1\nt_end = 2\n", "duplicate key"),
+            ("t_end = 1\nt-end = 2\n", "duplicate key, two spellings"),
+            (
+                "[controller]\nKf = 1\n[controller]\nKf = 2\n",
+                "duplicate section",
+            ),
+            ("[controller.deep]\nKf = 1\n", "odd nesting"),
+            ("[controller]\nKp = [[1, 2], [3]]\n", "nested array"),
+            ("[plant]\n[plant.x]\ny = 1\n", "odd nesting"),
+            ("[other]\nk = 1\n", "unknown section"),
+            ("tend = 1\n", "unknown key"),
+            ("t_end = \"soon\"\n", "not a number"),
+            ("friction_enforced = \"maybe\"\n", "not a boolean"),
+            ("key = value = 2\n", "not TOML"),
+        ] {
+            assert!(parse(text).is_err(), "{why}: {text:?} was accepted");
+        }
     }
 }

@@ -52,6 +52,9 @@ pub enum RunnerError {
     /// Bad command line, config file or parameter value.
     #[error("configuration: {0}")]
     Config(String),
+    /// SIGINT or SIGTERM during a run: what was written and where.
+    #[error("{what}")]
+    Interrupted { signal: i32, what: String },
     #[error(transparent)]
     Io(#[from] std::io::Error),
 }

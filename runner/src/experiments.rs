@@ -253,16 +253,13 @@ pub struct ExperimentRun {
 
 /// The scenario's contact μ (the runner reads the file; the FMU validates it).
 pub fn scenario_mu(name: &str) -> Result<f64> {
-    let path = crate::hil_map::ScenarioCheck::resolve(name);
-    let text = std::fs::read_to_string(&path).map_err(|e| {
-        RunnerError::Config(format!("scenario {}: cannot read: {e}", path.display()))
-    })?;
-    let v: toml::Value = toml::from_str(&text)
-        .map_err(|e| RunnerError::Config(format!("scenario {}: {e}", path.display())))?;
+    let (text, label) = crate::input::scenario_text(name)?;
+    let v: toml::Value =
+        toml::from_str(&text).map_err(|e| RunnerError::Config(format!("scenario {label}: {e}")))?;
     v.get("contact")
         .and_then(|c| c.get("mu"))
         .and_then(|m| m.as_float().or_else(|| m.as_integer().map(|i| i as f64)))
-        .ok_or_else(|| RunnerError::Config(format!("scenario {}: no contact.mu", path.display())))
+        .ok_or_else(|| RunnerError::Config(format!("scenario {label}: no contact.mu")))
 }
 
 /// x(0): the controller's task state at its first tick for this set-up.

@@ -10,8 +10,11 @@
 //!
 //! The key is the archive's length and, for each entry of its central directory, the
 //! name, CRC-32 and uncompressed size: a rebuilt FMU with any changed byte in any file
-//! gets a new key. An entry is used only once it is complete (its manifest lists every
-//! file with its size, checked at each use); it is published by an atomic rename, so
+//! gets a new key. An entry is used only once it is complete and intact: its manifest
+//! lists every file with its size and a 64-bit FNV-1a hash of its content, both
+//! checked at each use, so a file changed in the cache (a tampered `.so` of the same
+//! size) makes the entry damaged, and a damaged entry is extracted again, never used.
+//! It is published by an atomic rename, so
 //! concurrent runners never see a half-written entry. At most [`MAX_ENTRIES`] entries
 //! are kept (the least recently used are removed). Any failure of the cache falls back
 //! to the plain import, with a warning in the log.
@@ -92,7 +95,8 @@ pub fn import(path: &Path, root: &Path) -> Result<Fmi3Import, Error> {
     Fmi3Import::new(tmp, &xml).map_err(Error::Import)
 }
 
-/// Whether `entry` holds every file of its manifest with its size.
+/// Whether `entry` holds every file of its manifest with its size and content hash
+/// (a manifest of an older format, without hashes, is not complete).
 fn complete(entry: &Path) -> bool {
     let Ok(text) = fs::read_to_string(entry.join(MANIFEST)) else {
         return false;
@@ -100,18 +104,40 @@ fn complete(entry: &Path) -> bool {
     let fmu = entry.join("fmu");
     let mut n = 0;
     for line in text.lines() {
-        let Some((size, rel)) = line.split_once(' ') else {
+        let mut parts = line.splitn(3, ' ');
+        let (Some(size), Some(hash), Some(rel)) = (parts.next(), parts.next(), parts.next()) else {
             return false;
         };
-        let ok = size.parse::<u64>().is_ok_and(|s| {
-            fs::symlink_metadata(fmu.join(rel)).is_ok_and(|m| m.is_file() && m.len() == s)
-        });
+        let (Ok(size), Ok(hash)) = (size.parse::<u64>(), u64::from_str_radix(hash, 16)) else {
+            return false;
+        };
+        let path = fmu.join(rel);
+        let ok = fs::symlink_metadata(&path).is_ok_and(|m| m.is_file() && m.len() == size)
+            && content_hash(&path).is_ok_and(|h| h == hash);
         if !ok {
             return false;
         }
         n += 1;
     }
     n > 0
+}
+
+/// 64-bit FNV-1a of a file's bytes (the manifest's content check).
+pub fn content_hash(path: &Path) -> io::Result<u64> {
+    use std::io::Read;
+    let mut f = fs::File::open(path)?;
+    let mut h: u64 = 0xcbf2_9ce4_8422_2325;
+    let mut buf = vec![0u8; 1 << 16];
+    loop {
+        let n = f.read(&mut buf)?;
+        if n == 0 {
+            return Ok(h);
+        }
+        for &b in &buf[..n] {
+            h ^= u64::from(b);
+            h = h.wrapping_mul(0x0000_0100_0000_01b3);
+        }
+    }
 }
 
 /// Extracts `path` into a staging directory in `root`, writes its manifest, and
@@ -145,7 +171,8 @@ fn populate(path: &Path, root: &Path, entry: &Path) -> io::Result<()> {
     }
 }
 
-/// One manifest line (`<size> <relative path>`) per regular file under `dir`.
+/// One manifest line (`<size> <FNV-1a hex> <relative path>`) per regular file under
+/// `dir`.
 fn list_files(base: &Path, dir: &Path, out: &mut String) -> io::Result<()> {
     for e in fs::read_dir(dir)? {
         let e = e?;
@@ -161,7 +188,8 @@ fn list_files(base: &Path, dir: &Path, out: &mut String) -> io::Result<()> {
             if rel.contains('\n') {
                 return Err(io::Error::other("a file name with a line break"));
             }
-            out.push_str(&format!("{} {rel}\n", e.metadata()?.len()));
+            let hash = content_hash(&p)?;
+            out.push_str(&format!("{} {hash:016x} {rel}\n", e.metadata()?.len()));
         }
     }
     Ok(())

@@ -191,8 +191,11 @@ impl PlantFmuHand {
             scales: {
                 // the FMU's default scenario is paper-sim (INTERFACE.md)
                 let name = cfg.scenario.as_deref().unwrap_or("paper-sim");
-                crate::hil_map::ScenarioCheck::load(name)
+                // the plant's checked reader (a FIFO or a device is refused, not
+                // opened); a file it refuses is left to the FMU to refuse by name
+                crate::input::scenario_text(name)
                     .ok()
+                    .and_then(|(text, _)| crate::hil_map::ScenarioCheck::from_toml(&text).ok())
                     .map(|c| (format!("scenario {name}"), c.length_scale, c.mass_scale))
             },
         })

@@ -34,6 +34,7 @@ pub mod hand;
 pub mod hil;
 pub mod hil_cli;
 pub mod hil_map;
+pub mod input;
 pub mod master;
 pub mod paper;
 pub mod record;

@@ -13,7 +13,7 @@ use clap::{Args, Parser, Subcommand};
 
 use grasp_runner::config;
 use grasp_runner::paper::{self, LoadedPair, PaperOptions, RunSpec, SummaryBuilder};
-use grasp_runner::record::{CsvSink, Tee, check_output_dir};
+use grasp_runner::record::{RunCsv, Tee, check_output_dir};
 use grasp_runner::{Result, RunnerError};
 
 #[derive(Debug, Parser)]
@@ -173,11 +173,12 @@ the summary. The output path is checked (and the file created) before the run.
 (arrays: comma-separated, one value is broadcast). Unknown names and bad values
 are refused with the FMU's own reason.
 
-CONFIG FILE (--config FILE): a TOML subset. Top-level keys are the options of this
+CONFIG FILE (--config FILE): TOML; unknown keys, duplicate keys or sections and
+other nesting are refused. Top-level keys are the options of this
 command without the dashes (`-` may be written `_`): fmu_dir, controller (or
 controller_fmu), plant (or plant_fmu), law, scenario, friction_enforced, t_end,
-out, mu. A [controller] and a [plant] section set FMU parameters by name. Strings
-in double quotes, arrays in brackets, comments with #. Command-line values
+out, mu. A [controller] and a [plant] section set FMU parameters by name (with a
+section, give the FMU's path as controller_fmu / plant_fmu). Command-line values
 override the file. Example:
 
     law = \"proposed\"            # or 2
@@ -237,11 +238,26 @@ struct RunArgs {
 
 fn main() -> ExitCode {
     let cli = Cli::parse();
+    if !matches!(cli.command, Command::Hil(_)) {
+        // `grasp-runner run ... | head -1`: a closed stdout ends the process quietly
+        // by SIGPIPE (status 141 in a shell), as a filter's should, instead of a panic
+        // in `println!` (the HIL runner keeps Rust's default: it must stop the hand)
+        let _ = signal_hook::flag::register_conditional_default(
+            signal_hook::consts::SIGPIPE,
+            std::sync::Arc::new(std::sync::atomic::AtomicBool::new(true)),
+        );
+    }
     match real_main(cli) {
         Ok(code) => code,
         Err(e) => {
             eprintln!("grasp-runner: error: {e}");
-            ExitCode::FAILURE
+            match e {
+                // 128 + the signal number, as a shell reports a process it ended
+                RunnerError::Interrupted { signal, .. } => {
+                    ExitCode::from(128u8.saturating_add(signal.clamp(0, 127) as u8))
+                }
+                _ => ExitCode::FAILURE,
+            }
         }
     }
 }
@@ -400,8 +416,15 @@ fn cmd_run(a: RunArgs) -> Result<()> {
     let mut csv = if out == "none" {
         None
     } else {
-        Some(CsvSink::create(std::path::Path::new(&out))?)
+        Some(RunCsv::create(std::path::Path::new(&out))?)
     };
+    // `run` imports FMI 3.0: an FMI 2.0 build is named as such, not a schema error
+    grasp_runner::input::require_fmi3(&spec.controller_fmu, "--controller")?;
+    grasp_runner::input::require_fmi3(&spec.plant_fmu, "--plant")?;
+    // a scenario path goes through the plant's checked reader before the FMUs load
+    if let Some(s) = &spec.scenario {
+        grasp_runner::input::scenario_text(s)?;
+    }
     let pair = LoadedPair::load(&spec)?;
     let mu_v = match mu_opt.or(pair.plant_mu()) {
         Some(m) => m,
@@ -423,6 +446,11 @@ fn cmd_run(a: RunArgs) -> Result<()> {
         println!("{rows} ticks in {wall:.3} s wall -> {written} (run stopped early)");
         return Err(e);
     }
+    // complete: `<out>.partial` becomes `<out>`
+    let written = match csv {
+        Some(c) => c.commit()?.display().to_string(),
+        None => written,
+    };
     let s = summary.summary()?;
     println!("{rows} ticks in {wall:.3} s wall -> {written}");
     for (i, c) in s.contacts.iter().enumerate() {

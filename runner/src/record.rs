@@ -292,6 +292,143 @@ pub fn check_output_dir(dir: &Path) -> Result<()> {
     Ok(())
 }
 
+/// The recording file of `grasp-runner run`, which says whether it is complete.
+///
+/// A regular file is written as `<path>.partial` and renamed to `<path>` only when
+/// the run has ended normally and every row is on disk ([`RunCsv::commit`]); a run
+/// that fails or is interrupted leaves `<path>.partial` (and an older `<path>`
+/// untouched). A path that is not a regular file (`/dev/stdout`, `/dev/null`) is
+/// written in place.
+///
+/// While it exists, SIGINT and SIGTERM do not kill the process: the row of the
+/// current tick is finished and written, the next push returns an error
+/// ([`RunnerError::Interrupted`]), the master loop stops the FMUs and flushes the
+/// file. A second signal ends the process at once (exit status 130).
+pub struct RunCsv {
+    sink: CsvSink,
+    target: PathBuf,
+    in_place: bool,
+    signal: std::sync::Arc<std::sync::atomic::AtomicUsize>,
+    handlers: Vec<signal_hook::SigId>,
+    last_time: f64,
+}
+
+impl RunCsv {
+    pub fn create(path: &Path) -> Result<Self> {
+        use signal_hook::consts::{SIGINT, SIGTERM};
+        use std::sync::Arc;
+        use std::sync::atomic::{AtomicBool, AtomicUsize};
+        let in_place = std::fs::metadata(path).is_ok_and(|m| !m.is_file() && !m.is_dir());
+        let sink = if in_place {
+            CsvSink::create(path)?
+        } else {
+            if path.is_dir() {
+                return Err(RunnerError::Config(format!(
+                    "output {}: is a directory, not a file",
+                    path.display()
+                )));
+            }
+            let mut partial = path.as_os_str().to_owned();
+            partial.push(".partial");
+            CsvSink::create(Path::new(&partial))?
+        };
+        let signal = Arc::new(AtomicUsize::new(0));
+        let twice = Arc::new(AtomicBool::new(false));
+        let mut handlers = Vec::new();
+        let failed =
+            |e: std::io::Error| RunnerError::Config(format!("cannot handle SIGINT/SIGTERM: {e}"));
+        for sig in [SIGINT, SIGTERM] {
+            // the second signal ends the process (the first only sets the flags)
+            handlers.push(
+                signal_hook::flag::register_conditional_shutdown(sig, 130, Arc::clone(&twice))
+                    .map_err(failed)?,
+            );
+            handlers.push(signal_hook::flag::register(sig, Arc::clone(&twice)).map_err(failed)?);
+            handlers.push(
+                signal_hook::flag::register_usize(sig, Arc::clone(&signal), sig as usize)
+                    .map_err(failed)?,
+            );
+        }
+        Ok(Self {
+            sink,
+            target: path.to_path_buf(),
+            in_place,
+            signal,
+            handlers,
+            last_time: f64::NAN,
+        })
+    }
+
+    /// Where the rows are being written (`<path>.partial` until [`Self::commit`]).
+    pub fn path(&self) -> &Path {
+        self.sink.path()
+    }
+
+    /// After a run that ended normally (its rows flushed by `finish`): renames the
+    /// partial file to the path asked for and returns that path.
+    pub fn commit(mut self) -> Result<PathBuf> {
+        self.sink.finish()?;
+        if !self.in_place {
+            std::fs::rename(self.sink.path(), &self.target).map_err(|e| {
+                RunnerError::Config(format!(
+                    "renaming {} to {}: {e}",
+                    self.sink.path().display(),
+                    self.target.display()
+                ))
+            })?;
+        }
+        Ok(self.target.clone())
+    }
+}
+
+impl Drop for RunCsv {
+    fn drop(&mut self) {
+        for h in self.handlers.drain(..) {
+            signal_hook::low_level::unregister(h);
+        }
+    }
+}
+
+impl RowSink for RunCsv {
+    fn begin(&mut self, columns: &[String]) -> Result<()> {
+        self.sink.begin(columns)
+    }
+    fn push(&mut self, row: &[f64]) -> Result<()> {
+        self.sink.push(row)?;
+        self.last_time = row.first().copied().unwrap_or(f64::NAN);
+        let sig = self.signal.load(std::sync::atomic::Ordering::Relaxed);
+        if sig != 0 {
+            return Err(RunnerError::Interrupted {
+                signal: sig as i32,
+                what: format!(
+                    "interrupted by {} after the row of t = {} s; the rows up to it are in {} \
+                     (incomplete{})",
+                    signal_name(sig as i32),
+                    self.last_time,
+                    self.sink.path().display(),
+                    if self.in_place {
+                        String::new()
+                    } else {
+                        format!("; a complete run is renamed to {}", self.target.display())
+                    }
+                ),
+            });
+        }
+        Ok(())
+    }
+    fn finish(&mut self) -> Result<()> {
+        self.sink.finish()
+    }
+}
+
+fn signal_name(sig: i32) -> &'static str {
+    match sig {
+        signal_hook::consts::SIGINT => "SIGINT",
+        signal_hook::consts::SIGTERM => "SIGTERM",
+        _ => "a signal",
+    }
+}
+
 /// Appends one CSV line (the values comma-separated, then a newline) to `out`.
 fn push_row(out: &mut Vec<u8>, row: &[f64]) {
     for (k, x) in row.iter().enumerate() {
@@ -383,14 +520,42 @@ impl Recording {
 
     /// Read a CSV written by [`Recording::write_csv`] (or the Python master).
     pub fn read_csv(path: &Path) -> Result<Self> {
-        let text = std::fs::read_to_string(path)?;
+        use crate::input::quote_for_message as q;
+        let bytes =
+            crate::input::read_bytes_checked(path, "recording", crate::input::MAX_RECORDING_BYTES)?;
+        let at = |line: usize, why: String| {
+            RunnerError::Config(format!("recording {}:{line}: {why}", path.display()))
+        };
+        // a UTF-8 byte-order mark (spreadsheet exports) is not part of the header
+        let bytes = bytes.strip_prefix(b"\xef\xbb\xbf").unwrap_or(&bytes);
+        let text = std::str::from_utf8(bytes).map_err(|e| {
+            let off = e.valid_up_to();
+            let line = 1 + bytes[..off].iter().filter(|&&b| b == b'\n').count();
+            at(
+                line,
+                format!("not UTF-8 text (invalid byte at offset {off})"),
+            )
+        })?;
         let mut lines = text.lines();
-        let header = lines
-            .next()
-            .ok_or_else(|| RunnerError::Config(format!("{}: empty CSV", path.display())))?;
+        let header = lines.next().ok_or_else(|| {
+            RunnerError::Config(format!("recording {}: empty CSV", path.display()))
+        })?;
         let columns: Vec<String> = header.split(',').map(|s| s.trim().to_owned()).collect();
+        let mut seen = std::collections::HashSet::with_capacity(columns.len());
+        for (j, c) in columns.iter().enumerate() {
+            if c.is_empty() {
+                return Err(at(1, format!("column {} has no name", j + 1)));
+            }
+            if !seen.insert(c.as_str()) {
+                return Err(at(
+                    1,
+                    format!("column `{}` appears twice (column {})", q(c, 60), j + 1),
+                ));
+            }
+        }
         let mut rec = Self::new(columns, 0);
-        let mut row = Vec::with_capacity(rec.columns.len());
+        let n = rec.columns.len();
+        let mut row = Vec::with_capacity(n);
         for (i, line) in lines.enumerate() {
             if line.trim().is_empty() {
                 continue;
@@ -398,13 +563,18 @@ impl Recording {
             row.clear();
             for cell in line.split(',') {
                 let x: f64 = cell.trim().parse().map_err(|_| {
-                    RunnerError::Config(format!(
-                        "{}:{}: not a number: {cell}",
-                        path.display(),
-                        i + 2
-                    ))
+                    at(
+                        i + 2,
+                        format!("column {}: not a number: `{}`", row.len() + 1, q(cell, 40)),
+                    )
                 })?;
                 row.push(x);
+            }
+            if row.len() != n {
+                return Err(at(
+                    i + 2,
+                    format!("{} values for the header's {n} columns", row.len()),
+                ));
             }
             rec.push_row(&row)?;
         }

@@ -114,10 +114,11 @@ impl Default for ReplayOptions {
 
 impl ReplayOptions {
     /// Fill `law` and `epsilon` from a paper-job file name (`law2-proposed-eps1.5-no-slip.csv`)
-    /// where they are not set.
-    pub fn infer_from_file_name(&mut self, path: &Path) {
+    /// where they are not set. An ε in the name is held to the same range as
+    /// `--epsilon` (finite, ≥ 0): `eps1e999` is an error naming the file.
+    pub fn infer_from_file_name(&mut self, path: &Path) -> Result<()> {
         let Some(name) = path.file_name().and_then(|n| n.to_str()) else {
-            return;
+            return Ok(());
         };
         if self.law.is_none()
             && let Some(rest) = name.strip_prefix("law")
@@ -135,12 +136,82 @@ impl ReplayOptions {
                 .find(|c: char| !(c.is_ascii_digit() || c == '.' || c == 'e'))
                 .unwrap_or(tail.len());
             if let Ok(e) = tail[..end].trim_end_matches('.').parse::<f64>() {
+                check_epsilon(e).map_err(|why| {
+                    bad(format!(
+                        "{}: the file name's epsilon {}: {why} (give --epsilon)",
+                        path.display(),
+                        &tail[..end]
+                    ))
+                })?;
                 self.epsilon = Some(e);
             }
         }
         if self.source.is_none() {
             self.source = Some(name.to_owned());
         }
+        Ok(())
+    }
+
+    /// The options in the controller FMU's ranges (`law` one of its enumeration
+    /// items, `mu_hat` > 0, 0 ≤ `rolling_angle` < atan `mu_hat` (a non-empty
+    /// effective cone), `epsilon` ≥ 0, |`tangent_rotation`| ≤ π, all finite) and a
+    /// true μ > 0: the page draws what the controller would run, or nothing.
+    pub fn validate(&self) -> Result<()> {
+        if let Some(l) = self.law
+            && !(0..LAW_NAMES.len() as i64).contains(&l)
+        {
+            return Err(bad(format!(
+                "--law: 0, 1 or 2 (or {}), got {l}",
+                LAW_NAMES.join(", ")
+            )));
+        }
+        if let Some(e) = self.epsilon {
+            check_epsilon(e).map_err(|why| bad(format!("--epsilon {e}: {why}")))?;
+        }
+        if !(self.mu_hat.is_finite() && self.mu_hat > 0.0) {
+            return Err(bad(format!(
+                "--mu-hat {}: must be finite and > 0 (the controller's mu_hat)",
+                self.mu_hat
+            )));
+        }
+        let a = self.rolling_angle;
+        if !(a.is_finite() && a >= 0.0) {
+            return Err(bad(format!(
+                "--alpha {a}: must be finite and >= 0 (the controller's rolling_angle)"
+            )));
+        }
+        if effective_friction(self.mu_hat, a).is_none() {
+            return Err(bad(format!(
+                "--alpha {a}: must be below atan(mu_hat) = {:.6} rad (mu_hat {}), else the \
+                 effective friction cone is empty",
+                self.mu_hat.atan(),
+                self.mu_hat
+            )));
+        }
+        let r = self.tangent_rotation;
+        if !(r.is_finite() && r.abs() <= std::f64::consts::PI) {
+            return Err(bad(format!(
+                "--tangent-rotation {r}: must be finite with |value| <= pi"
+            )));
+        }
+        if let Some(m) = self.mu
+            && !(m.is_finite() && m > 0.0)
+        {
+            return Err(bad(format!("--mu {m}: must be finite and > 0")));
+        }
+        if self.max_frames == 0 {
+            return Err(bad("--max-frames: a whole number >= 1, got 0"));
+        }
+        Ok(())
+    }
+}
+
+/// ε of (17): finite and ≥ 0 (the controller's `epsilon`).
+fn check_epsilon(e: f64) -> std::result::Result<(), &'static str> {
+    if e.is_finite() && e >= 0.0 {
+        Ok(())
+    } else {
+        Err("must be finite and >= 0 (the controller's epsilon)")
     }
 }
 
@@ -353,22 +424,54 @@ fn html_escape(s: &str) -> String {
         .replace('"', "&quot;")
 }
 
-/// Write the page for `rec` to `out` (directories created).
+/// Write the page for `rec` to `out` (directories created); errors name `out`.
+/// The page is written to `<out>.partial` and renamed when complete, so a failed
+/// write (a full disk) leaves no truncated page under the name.
 pub fn write_page(rec: &Recording, opts: &ReplayOptions, out: &Path) -> Result<()> {
-    let html = page_html(rec, opts)?;
-    if let Some(d) = out.parent() {
-        std::fs::create_dir_all(d)?;
+    opts.validate()?;
+    write_html(&page_html(rec, opts)?, out)
+}
+
+fn write_html(html: &str, out: &Path) -> Result<()> {
+    let err = |why: String| bad(format!("page {}: {why}", out.display()));
+    if out.is_dir() {
+        return Err(err(
+            "is a directory (give a file name, e.g. DIR/page.html)".into()
+        ));
     }
-    std::fs::write(out, html)?;
-    Ok(())
+    if let Some(d) = out.parent().filter(|d| !d.as_os_str().is_empty()) {
+        std::fs::create_dir_all(d).map_err(|e| err(format!("cannot create its directory: {e}")))?;
+    }
+    let is_regular_or_new = std::fs::metadata(out).map_or(true, |m| m.is_file());
+    if !is_regular_or_new {
+        // a device (`/dev/full`, `/dev/null`): written in place, errors named
+        return std::fs::write(out, html).map_err(|e| err(e.to_string()));
+    }
+    let mut tmp = out.as_os_str().to_owned();
+    tmp.push(".partial");
+    let tmp = PathBuf::from(tmp);
+    if let Err(e) = std::fs::write(&tmp, html) {
+        let _ = std::fs::remove_file(&tmp);
+        return Err(err(e.to_string()));
+    }
+    std::fs::rename(&tmp, out).map_err(|e| err(e.to_string()))
 }
 
 /// `grasp-runner replay <recording.csv> -o <page.html>`: read, build, write.
+/// Errors about the recording's content name it.
 pub fn replay_file(csv: &Path, out: &Path, opts: &ReplayOptions) -> Result<()> {
-    let rec = Recording::read_csv(csv)?;
     let mut o = opts.clone();
-    o.infer_from_file_name(csv);
-    write_page(&rec, &o, out)
+    o.infer_from_file_name(csv)?;
+    o.validate()?;
+    let rec = Recording::read_csv(csv)?;
+    let html = page_html(&rec, &o).map_err(|e| match e {
+        RunnerError::Config(m) => RunnerError::Config(format!(
+            "{m} (recording {})",
+            crate::input::quote_for_message(&csv.display().to_string(), 200)
+        )),
+        e => e,
+    })?;
+    write_html(&html, out)
 }
 
 /// Usage text of `grasp-runner replay`.
@@ -575,15 +678,7 @@ pub fn write_experiment_page(
 }
 
 fn load_scenario(name: &str) -> Result<ScenarioFile> {
-    let (text, label) = match ScenarioFile::embedded(name) {
-        Some(t) => (t.to_owned(), format!("{name}.toml")),
-        None => (
-            std::fs::read_to_string(name)
-                .map_err(|e| bad(format!("scenario {name}: not a built-in name and {e}")))?,
-            name.to_owned(),
-        ),
-    };
-    ScenarioFile::parse(&text, &label).map_err(|e| bad(e.to_string()))
+    crate::input::load_scenario(name).map_err(|e| bad(format!("--scenario: {e}")))
 }
 
 fn page_data(rec: &Recording, opts: &ReplayOptions) -> Result<PageData> {
@@ -612,7 +707,17 @@ fn page_data(rec: &Recording, opts: &ReplayOptions) -> Result<PageData> {
     // Hand: scenario (or joint map) → model; joint angles.
     let scen = load_scenario(&opts.scenario)?;
     let map = match &opts.joint_map {
-        Some(p) => Some(JointMap::load(p)?),
+        Some(p) => {
+            let text = crate::input::read_text_checked(
+                p,
+                "--joint-map",
+                crate::input::MAX_SMALL_INPUT_BYTES,
+            )?;
+            Some(JointMap::from_toml(&text).map_err(|e| match e {
+                RunnerError::Config(m) => bad(format!("--joint-map {}: {m}", p.display())),
+                e => e,
+            })?)
+        }
         None => None,
     };
     let mut hc: HandConfig = scen.hand_config();
@@ -1182,13 +1287,16 @@ mod tests {
     #[test]
     fn file_names_of_the_paper_job_give_law_and_epsilon() {
         let mut o = ReplayOptions::default();
-        o.infer_from_file_name(Path::new("out/law2-proposed-eps1.5-no-slip.csv"));
+        o.infer_from_file_name(Path::new("out/law2-proposed-eps1.5-no-slip.csv"))
+            .expect("a valid name");
         assert_eq!((o.law, o.epsilon), (Some(2), Some(1.5)));
         let mut o = ReplayOptions::default();
-        o.infer_from_file_name(Path::new("law1-conventional-gfo-friction-enforced.csv"));
+        o.infer_from_file_name(Path::new("law1-conventional-gfo-friction-enforced.csv"))
+            .expect("a valid name");
         assert_eq!((o.law, o.epsilon), (Some(1), None));
         let mut o = ReplayOptions::default();
-        o.infer_from_file_name(Path::new("run.csv"));
+        o.infer_from_file_name(Path::new("run.csv"))
+            .expect("a valid name");
         assert_eq!((o.law, o.epsilon), (None, None));
     }
 

@@ -112,6 +112,41 @@ fn imports_through_the_cache_repair_a_damaged_entry_and_prune_old_ones() {
     let _ = std::fs::remove_dir_all(&root);
 }
 
+/// Issue 24: the manifest compared sizes only, so a tampered binary of the same
+/// size was used. The content hash makes it a damaged entry, extracted again.
+#[test]
+fn a_tampered_binary_of_the_same_size_is_never_used() {
+    let Some(fmu) = common::fmu("HandObjectPlant") else {
+        return;
+    };
+    let root = scratch("tamper");
+    let key = fmu_cache::key(&fmu).unwrap();
+    let so = root
+        .join(&key)
+        .join("fmu/binaries/x86_64-linux/HandObjectPlant.so");
+    drop(fmu_cache::import(&fmu, &root).unwrap());
+    let original = std::fs::read(&so).unwrap();
+    let mut tampered = original.clone();
+    let mid = tampered.len() / 2;
+    tampered[mid] ^= 0xff;
+    std::fs::write(&so, &tampered).unwrap();
+    assert_eq!(std::fs::metadata(&so).unwrap().len(), original.len() as u64);
+    let again = fmu_cache::import(&fmu, &root).unwrap();
+    let used = std::fs::read(
+        again
+            .archive_path()
+            .join("binaries/x86_64-linux/HandObjectPlant.so"),
+    )
+    .unwrap();
+    assert!(used == original, "the tampered binary was used");
+    assert!(
+        std::fs::read(&so).unwrap() == original,
+        "the entry was not repaired"
+    );
+    drop(again);
+    let _ = std::fs::remove_dir_all(&root);
+}
+
 #[test]
 fn a_run_through_the_cache_writes_the_same_csv() {
     let (Some(c), Some(p)) = (
