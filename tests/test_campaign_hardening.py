@@ -104,6 +104,9 @@ def test_traces_with_a_spec_writes_the_traces(fmus, tmp_path, capsys):
 
     t = pq.read_table(out / "traces" / f"{ids[0]}.parquet")
     assert t.num_rows == 11 and "beta_0" in t.column_names
+    # the same directory without --traces is another campaign: refused, naming the key
+    refused(["--spec", str(spec), "--workers", "1", "--no-progress", "--out", str(out)], capsys,
+            "another spec", "differs in traces")
 
 
 # -- --workers -----------------------------------------------------------------------------

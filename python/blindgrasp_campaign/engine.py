@@ -130,10 +130,14 @@ def prepare_out(campaign: Campaign, out: Path) -> None:
             raise OutDirError(f"{f}: unreadable ({e}): not a campaign directory; use another "
                               "--out or remove it") from None
         if have.get("spec_hash") != campaign.spec_hash:
+            old = have.get("spec") if isinstance(have.get("spec"), dict) else {}
+            diff = sorted(k for k in set(old) | set(campaign.raw)
+                          if old.get(k) != campaign.raw.get(k))
             raise OutDirError(
                 f"{out} holds campaign {have.get('name')!r} with another spec "
-                f"(hash {have.get('spec_hash')} != {campaign.spec_hash}): use another --out "
-                "or remove it")
+                f"(hash {have.get('spec_hash')} != {campaign.spec_hash}"
+                + (f"; it differs in {', '.join(diff)}" if diff and old else "")
+                + "): use another --out or remove it")
     else:
         tmp = out / f".{SPEC_FILE}.{os.getpid()}.tmp"
         tmp.write_text(json.dumps(want, indent=1, sort_keys=True))
