@@ -4,9 +4,9 @@ Every option takes effect or is refused with a message saying why (an option tha
 another one makes pointless, such as ``--workers`` with ``--scheduler``, is refused,
 not ignored). Exit status: 0 done (failed runs are rows, listed); 2 refused before
 any run (an argument, the spec, the output directory, the FMUs, the runner); 3 the
-Dask scheduler did not answer within ``--connect-timeout``; 1 the campaign could not
-finish (run the same command again to continue); 130 interrupted (Ctrl-C), 143
-terminated (SIGTERM), the LocalCluster closed and the completed runs kept.
+Dask scheduler did not answer (or had no worker) within ``--connect-timeout``; 1 the
+campaign could not finish (run the same command again to continue); 130 interrupted
+(Ctrl-C), 143 terminated (SIGTERM), the LocalCluster closed and the completed runs kept.
 """
 
 from __future__ import annotations
