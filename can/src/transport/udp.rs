@@ -208,6 +208,31 @@ pub fn decode_datagram(bytes: &[u8]) -> Datagram {
     }
 }
 
+/// Sleeps until `sock` is readable or `timeout` has passed (`ppoll`, nanosecond
+/// timeout on the high-resolution timers). A signal ends the wait early (the
+/// caller loops and checks its deadline).
+fn wait_readable(sock: &UdpSocket, timeout: Duration) -> Result<(), TransportError> {
+    use std::os::fd::AsRawFd;
+    let mut pfd = libc::pollfd {
+        fd: sock.as_raw_fd(),
+        events: libc::POLLIN,
+        revents: 0,
+    };
+    let ts = libc::timespec {
+        tv_sec: libc::time_t::try_from(timeout.as_secs()).unwrap_or(libc::time_t::MAX),
+        tv_nsec: libc::c_long::from(timeout.subsec_nanos() as i32),
+    };
+    // SAFETY: one valid pollfd, a valid timespec, no signal mask change.
+    let rc = unsafe { libc::ppoll(&mut pfd, 1, &ts, std::ptr::null()) };
+    if rc < 0 {
+        let e = std::io::Error::last_os_error();
+        if e.kind() != std::io::ErrorKind::Interrupted {
+            return Err(TransportError::io("udp_multicast ppoll", e));
+        }
+    }
+    Ok(())
+}
+
 /// A node on a python-can `udp_multicast` bus.
 #[derive(Debug)]
 pub struct UdpMulticastBus {
@@ -217,9 +242,9 @@ pub struct UdpMulticastBus {
     dest: SocketAddr,
     epoch: Instant,
     stats: TransportStats,
-    last_timeout: Option<Duration>,
     buf: Vec<u8>,
-    /// [`Transport::set_busy_poll`]: the receiving socket is non-blocking.
+    /// [`Transport::set_busy_poll`]: spin on the (always non-blocking) receiving
+    /// socket instead of sleeping in `ppoll`.
     busy_poll: bool,
 }
 
@@ -243,6 +268,11 @@ impl UdpMulticastBus {
             .map_err(|e| TransportError::io(ctx("bind"), e))?;
         rx.join_multicast_v4(&cfg.group, &cfg.interface)
             .map_err(|e| TransportError::io(ctx("join group"), e))?;
+        // Always non-blocking: a blocking wait is `ppoll` with a nanosecond timeout
+        // (SO_RCVTIMEO counts in scheduler ticks, so a receive deadline, i.e. the
+        // HIL watchdog's, could pass by up to a tick: 4 ms at HZ = 250).
+        rx.set_nonblocking(true)
+            .map_err(|e| TransportError::io(ctx("non-blocking"), e))?;
         let tx = Socket::new(Domain::IPV4, Type::DGRAM, Some(Protocol::UDP))
             .map_err(|e| TransportError::io(ctx("socket"), e))?;
         tx.set_multicast_if_v4(&cfg.interface)
@@ -264,7 +294,6 @@ impl UdpMulticastBus {
             dest: SocketAddrV4::new(cfg.group, cfg.port).into(),
             epoch: Instant::now(),
             stats: TransportStats::default(),
-            last_timeout: None,
             buf: vec![0u8; 4096],
             busy_poll: false,
         })
@@ -298,27 +327,12 @@ impl Transport for UdpMulticastBus {
     }
 
     fn set_busy_poll(&mut self, on: bool) -> Result<(), TransportError> {
-        self.rx
-            .set_nonblocking(on)
-            .map_err(|e| TransportError::io("udp_multicast set non-blocking", e))?;
         self.busy_poll = on;
-        self.last_timeout = None;
         Ok(())
     }
 
     fn recv_until(&mut self, deadline: Duration) -> Result<Option<CanFrame>, TransportError> {
         loop {
-            let now = self.now();
-            let poll = now >= deadline;
-            let timeout = remaining(now, deadline);
-            if self.busy_poll {
-                std::hint::spin_loop();
-            } else if self.last_timeout != Some(timeout) {
-                self.rx
-                    .set_read_timeout(Some(timeout))
-                    .map_err(|e| TransportError::io("udp_multicast set timeout", e))?;
-                self.last_timeout = Some(timeout);
-            }
             match self.rx.recv_from(&mut self.buf) {
                 Ok((n, from)) => {
                     let at = self.now();
@@ -341,8 +355,14 @@ impl Transport for UdpMulticastBus {
                         std::io::ErrorKind::WouldBlock | std::io::ErrorKind::TimedOut
                     ) =>
                 {
-                    if poll || self.now() >= deadline {
+                    let now = self.now();
+                    if now >= deadline {
                         return Ok(None);
+                    }
+                    if self.busy_poll {
+                        std::hint::spin_loop();
+                    } else {
+                        wait_readable(&self.rx, remaining(now, deadline))?;
                     }
                 }
                 Err(e) if e.kind() == std::io::ErrorKind::Interrupted => {}
