@@ -49,6 +49,22 @@ pub const HAND_JOINTS: usize = 16;
 pub const TACTILE_FINGERS: usize = 4;
 /// Encoder range of the v4 hand [deg].
 pub const ANGLE_LIMIT_DEG: f64 = 166.6;
+/// Largest joint-map file read [bytes] (the shipped ones are about 3 KB).
+pub const MAX_JOINT_MAP_BYTES: u64 = 1 << 20;
+/// Accepted `torque.duty_per_nm`: the v4 driver uses 1200 (800 for 8 V supplies);
+/// a table more than 2x off either is a wrong file, not a different hand.
+pub const DUTY_PER_NM_RANGE: (f64, f64) = (100.0, 2400.0);
+/// Accepted `scale.length` and `scale.mass` (FMU model / real hand).
+pub const LENGTH_MASS_SCALE_RANGE: (f64, f64) = (1e-2, 1e2);
+/// Accepted `scale.torque` (about mass x length: 1e-4 ..= 1e4).
+pub const TORQUE_SCALE_RANGE: (f64, f64) = (1e-4, 1e4);
+/// Largest locked-joint (and `builtin:hold`, in bus units) stiffness [N m/rad]:
+/// 20 N m/rad reaches the 0.7 N m cap at 2 degrees.
+pub const MAX_KP_NM_PER_RAD: f64 = 20.0;
+/// Largest locked-joint (and `builtin:hold`, in bus units) damping [N m s/rad].
+pub const MAX_KD_NMS_PER_RAD: f64 = 1.0;
+/// Largest `session.max_step_rad` [rad] (half a turn; 0 turns the gate off).
+pub const MAX_STEP_RAD_LIMIT: f64 = std::f64::consts::PI;
 
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -204,20 +220,63 @@ fn bad(what: impl Into<String>) -> RunnerError {
     RunnerError::Config(format!("joint map: {}", what.into()))
 }
 
-fn finite_pos(name: &str, x: f64) -> Result<f64> {
-    if x.is_finite() && x > 0.0 {
-        Ok(x)
-    } else {
-        Err(bad(format!("{name} must be finite and > 0, got {x}")))
-    }
-}
-
 fn finite_nonneg(name: &str, x: f64) -> Result<f64> {
     if x.is_finite() && x >= 0.0 {
         Ok(x)
     } else {
         Err(bad(format!("{name} must be finite and >= 0, got {x}")))
     }
+}
+
+fn in_range(name: &str, x: f64, (lo, hi): (f64, f64)) -> Result<f64> {
+    if x.is_finite() && (lo..=hi).contains(&x) {
+        Ok(x)
+    } else {
+        Err(bad(format!(
+            "{name} must be in [{lo:e}, {hi:e}], got {x:e}"
+        )))
+    }
+}
+
+fn gain(name: &str, x: f64, max: f64) -> Result<f64> {
+    let x = finite_nonneg(name, x)?;
+    if x > max {
+        return Err(bad(format!("{name} must be <= {max}, got {x:e}")));
+    }
+    Ok(x)
+}
+
+/// Reads a small input file of the HIL runner: the path must name a regular file
+/// (a FIFO, a device such as `/dev/zero` or a directory is refused before it is
+/// opened, so nothing blocks) of at most `limit` bytes, in UTF-8. `what` names
+/// the input in the errors.
+pub fn read_checked_text(path: &Path, what: &str, limit: u64) -> Result<String> {
+    use std::io::Read;
+    let err = |m: String| RunnerError::Config(format!("{what} {}: {m}", path.display()));
+    let meta = std::fs::metadata(path).map_err(|e| err(format!("cannot read: {e}")))?;
+    if !meta.is_file() {
+        return Err(err(
+            "cannot read: not a regular file (a FIFO, device or directory is refused)".into(),
+        ));
+    }
+    if meta.len() > limit {
+        return Err(err(format!(
+            "cannot read: {} bytes, larger than the {limit}-byte limit",
+            meta.len()
+        )));
+    }
+    let f = std::fs::File::open(path).map_err(|e| err(format!("cannot read: {e}")))?;
+    // `metadata` and `open` may see different files: read no more than the cap anyway.
+    let mut bytes = Vec::new();
+    f.take(limit + 1)
+        .read_to_end(&mut bytes)
+        .map_err(|e| err(format!("cannot read: {e}")))?;
+    if bytes.len() as u64 > limit {
+        return Err(err(format!(
+            "cannot read: larger than the {limit}-byte limit"
+        )));
+    }
+    String::from_utf8(bytes).map_err(|_| err("cannot read: not UTF-8 text".into()))
 }
 
 fn unit(name: &str, v: [f64; 3]) -> std::result::Result<[f64; 3], String> {
@@ -234,8 +293,7 @@ fn unit(name: &str, v: [f64; 3]) -> std::result::Result<[f64; 3], String> {
 impl JointMap {
     /// Read and validate a mapping file.
     pub fn load(path: &Path) -> Result<Self> {
-        let text = std::fs::read_to_string(path)
-            .map_err(|e| bad(format!("cannot read {}: {e}", path.display())))?;
+        let text = read_checked_text(path, "joint map", MAX_JOINT_MAP_BYTES)?;
         Self::from_toml(&text).map_err(|e| match e {
             RunnerError::Config(m) => RunnerError::Config(format!("{}: {m}", path.display())),
             e => e,
@@ -259,8 +317,16 @@ impl JointMap {
             *slot = Some("fmu_joints");
         }
         let mut locked = Vec::with_capacity(f.locked.joints.len());
-        let kp0 = finite_nonneg("locked.kp_nm_per_rad", f.locked.kp_nm_per_rad)?;
-        let kd0 = finite_nonneg("locked.kd_nms_per_rad", f.locked.kd_nms_per_rad)?;
+        let kp0 = gain(
+            "locked.kp_nm_per_rad",
+            f.locked.kp_nm_per_rad,
+            MAX_KP_NM_PER_RAD,
+        )?;
+        let kd0 = gain(
+            "locked.kd_nms_per_rad",
+            f.locked.kd_nms_per_rad,
+            MAX_KD_NMS_PER_RAD,
+        )?;
         for e in &f.locked.joints {
             let slot = owner.get_mut(e.joint).ok_or_else(|| {
                 bad(format!(
@@ -284,8 +350,16 @@ impl JointMap {
             locked.push(LockedJoint {
                 joint: e.joint,
                 angle_rad: e.angle_deg.to_radians(),
-                kp: finite_nonneg("locked kp_nm_per_rad", e.kp_nm_per_rad.unwrap_or(kp0))?,
-                kd: finite_nonneg("locked kd_nms_per_rad", e.kd_nms_per_rad.unwrap_or(kd0))?,
+                kp: gain(
+                    "locked kp_nm_per_rad",
+                    e.kp_nm_per_rad.unwrap_or(kp0),
+                    MAX_KP_NM_PER_RAD,
+                )?,
+                kd: gain(
+                    "locked kd_nms_per_rad",
+                    e.kd_nms_per_rad.unwrap_or(kd0),
+                    MAX_KD_NMS_PER_RAD,
+                )?,
             });
         }
         let missing: Vec<usize> = (0..HAND_JOINTS).filter(|&j| owner[j].is_none()).collect();
@@ -310,9 +384,14 @@ impl JointMap {
             }
             *s = true;
         }
-        let length_scale = finite_pos("scale.length", f.scale.length)?;
-        let mass_scale = finite_pos("scale.mass", f.scale.mass)?;
-        let torque_scale = finite_pos("scale.torque", f.scale.torque)?;
+        let length_scale = in_range("scale.length", f.scale.length, LENGTH_MASS_SCALE_RANGE)?;
+        let mass_scale = in_range("scale.mass", f.scale.mass, LENGTH_MASS_SCALE_RANGE)?;
+        let torque_scale = in_range("scale.torque", f.scale.torque, TORQUE_SCALE_RANGE)?;
+        in_range(
+            "torque.duty_per_nm",
+            f.torque.duty_per_nm,
+            DUTY_PER_NM_RANGE,
+        )?;
         let max_nm = match &f.torque.max_nm {
             None => [MAX_TORQUE_NM; HAND_JOINTS],
             Some(v) => <[f64; HAND_JOINTS]>::try_from(v.as_slice())
@@ -348,8 +427,10 @@ impl JointMap {
             Some(g) => Some(unit("gravity.n_g_palm", g.n_g_palm).map_err(bad)?),
         };
         let ms = f.session.max_step_rad;
-        if !(ms.is_finite() && ms >= 0.0) {
-            return Err(bad(format!("session.max_step_rad must be >= 0, got {ms}")));
+        if !(ms.is_finite() && (0.0..=MAX_STEP_RAD_LIMIT).contains(&ms)) {
+            return Err(bad(format!(
+                "session.max_step_rad must be in [0, {MAX_STEP_RAD_LIMIT}], got {ms}"
+            )));
         }
         Ok(Self {
             fmu_joints: f.fmu_joints,
@@ -482,8 +563,13 @@ impl ScenarioCheck {
 
     pub fn load(name_or_path: &str) -> Result<Self> {
         let path = Self::resolve(name_or_path);
-        let text = std::fs::read_to_string(&path).map_err(|e| {
-            RunnerError::Config(format!("scenario {}: cannot read: {e}", path.display()))
+        // the plant's checked reader: regular file, size limit, UTF-8 (a FIFO or a
+        // device is refused before it is opened)
+        let text = hand_object_plant::scenario::read_scenario_text(&path).map_err(|e| match e {
+            hand_object_plant::PlantError::Scenario { file, msg } => {
+                RunnerError::Config(format!("scenario {file}: cannot read: {msg}"))
+            }
+            e => RunnerError::Config(format!("scenario {}: cannot read: {e}", path.display())),
         })?;
         Self::from_toml(&text)
             .map_err(|m| RunnerError::Config(format!("scenario {}: {m}", path.display())))
@@ -637,6 +723,102 @@ mod tests {
         let e = JointMap::from_toml(&replace(PAPER, "{ joint = 3, angle_deg = 45.0 },", ""))
             .expect_err("missing joint");
         assert!(e.to_string().contains("[3]"), "{e}");
+    }
+
+    /// Issue 24: `duty_per_nm = 1e300`, `scale.torque = 1e-300` and `kp = 1e308` were
+    /// accepted (the only checks were finite and > 0 / >= 0).
+    #[test]
+    fn rejects_values_outside_the_physical_bounds() {
+        let cases = [
+            (
+                "duty_per_nm = 1200.0",
+                "duty_per_nm = 1e300",
+                "torque.duty_per_nm",
+            ),
+            (
+                "duty_per_nm = 1200.0",
+                "duty_per_nm = 10.0",
+                "torque.duty_per_nm",
+            ),
+            ("torque = 100.0", "torque = 1e-300", "scale.torque"),
+            ("torque = 100.0", "torque = 1e9", "scale.torque"),
+            ("length = 10.0", "length = 1e6", "scale.length"),
+            ("mass = 10.0", "mass = 1e-9", "scale.mass"),
+            (
+                "kp_nm_per_rad = 0.6",
+                "kp_nm_per_rad = 1e308",
+                "kp_nm_per_rad",
+            ),
+            (
+                "kd_nms_per_rad = ",
+                "kd_nms_per_rad = 1e3 #",
+                "kd_nms_per_rad",
+            ),
+            (
+                "{ joint = 3, angle_deg = 45.0 }",
+                "{ joint = 3, angle_deg = 45.0, kp_nm_per_rad = 1e308 }",
+                "kp_nm_per_rad",
+            ),
+            (
+                "[session]",
+                "[session]\nmax_step_rad = 1e300",
+                "max_step_rad",
+            ),
+        ];
+        for (from, to, needle) in cases {
+            let text = replace(PAPER, from, to);
+            let e = JointMap::from_toml(&text).expect_err(to);
+            assert!(e.to_string().contains(needle), "{to}: {e}");
+        }
+        // the bounds themselves are accepted
+        for (from, to) in [
+            ("duty_per_nm = 1200.0", "duty_per_nm = 800.0"),
+            ("duty_per_nm = 1200.0", "duty_per_nm = 2400.0"),
+            ("torque = 100.0", "torque = 1e4"),
+            ("kp_nm_per_rad = 0.6", "kp_nm_per_rad = 20.0"),
+        ] {
+            JointMap::from_toml(&replace(PAPER, from, to)).expect(to);
+        }
+    }
+
+    /// Issue 24: `--joint-map` / `--scenario` naming a FIFO blocked for ever in
+    /// `open` (and swallowed the first SIGTERM); now refused before opening.
+    #[test]
+    fn fifo_device_and_directory_inputs_are_refused_without_blocking() {
+        let dir = tempfile::tempdir().expect("tmp");
+        let fifo = dir.path().join("map.fifo");
+        let c = std::ffi::CString::new(fifo.as_os_str().as_encoded_bytes()).expect("path");
+        // SAFETY: a valid NUL-terminated path.
+        assert_eq!(unsafe { libc::mkfifo(c.as_ptr(), 0o600) }, 0);
+        let (tx, rx) = std::sync::mpsc::channel();
+        let f = fifo.clone();
+        let d = dir.path().to_path_buf();
+        std::thread::spawn(move || {
+            let r = vec![
+                JointMap::load(&f).map(|_| ()),
+                JointMap::load(Path::new("/dev/zero")).map(|_| ()),
+                JointMap::load(&d).map(|_| ()),
+                ScenarioCheck::load(&f.display().to_string()).map(|_| ()),
+                ScenarioCheck::load("/dev/zero").map(|_| ()),
+            ];
+            let _ = tx.send(r);
+        });
+        // the timeout only turns a hang into a failure
+        let results = rx
+            .recv_timeout(std::time::Duration::from_secs(20))
+            .expect("reading a FIFO / device / directory hung");
+        for r in results {
+            let e = r.expect_err("a non-regular file was accepted").to_string();
+            assert!(e.contains("not a regular file"), "{e}");
+        }
+        let big = dir.path().join("big.toml");
+        std::fs::write(&big, vec![b'#'; (MAX_JOINT_MAP_BYTES + 1) as usize]).expect("write");
+        let e = JointMap::load(&big).expect_err("huge file").to_string();
+        assert!(e.contains("limit") && e.contains("big.toml"), "{e}");
+        let bin = dir.path().join("bin.toml");
+        std::fs::write(&bin, [0xff, 0xfe, 0x00]).expect("write");
+        let e = JointMap::load(&bin).expect_err("binary").to_string();
+        assert!(e.contains("UTF-8") && e.contains("bin.toml"), "{e}");
     }
 
     #[test]
