@@ -190,6 +190,95 @@ impl LatencyStats {
     }
 }
 
+/// Latency samples in constant memory, so an hour-long run does not grow by
+/// 16 bytes per cycle: 0.1 µs bins below 1 ms, 10 µs bins from 1 ms to 1 s, and
+/// one bin above (reported as the exact maximum). Percentiles are the middle of
+/// the bin holding the sample of rank round((n − 1) p), clipped to the exact
+/// minimum and maximum: within 0.05 µs of [`LatencyStats::from_samples`] below
+/// 1 ms, within 5 µs up to 1 s.
+#[derive(Debug, Clone)]
+pub struct LatencyHistogram {
+    bins: Vec<u32>,
+    n: usize,
+    sum: f64,
+    min: f64,
+    max: f64,
+}
+
+const FINE_BINS: usize = 10_000; // 0.1 µs up to 1 ms
+const COARSE_BINS: usize = 99_900; // 10 µs from 1 ms to 1 s
+
+impl Default for LatencyHistogram {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
+impl LatencyHistogram {
+    pub fn new() -> Self {
+        Self {
+            bins: vec![0; FINE_BINS + COARSE_BINS + 1],
+            n: 0,
+            sum: 0.0,
+            min: f64::INFINITY,
+            max: 0.0,
+        }
+    }
+
+    fn bin(us: f64) -> usize {
+        if us < 1000.0 {
+            ((us * 10.0) as usize).min(FINE_BINS - 1)
+        } else {
+            (FINE_BINS + ((us - 1000.0) / 10.0) as usize).min(FINE_BINS + COARSE_BINS)
+        }
+    }
+
+    fn mid(&self, b: usize) -> f64 {
+        if b < FINE_BINS {
+            (b as f64 + 0.5) / 10.0
+        } else if b < FINE_BINS + COARSE_BINS {
+            1000.0 + ((b - FINE_BINS) as f64 + 0.5) * 10.0
+        } else {
+            self.max
+        }
+    }
+
+    /// One sample [µs] (negative and NaN count as 0).
+    pub fn push(&mut self, us: f64) {
+        let us = if us.is_nan() { 0.0 } else { us.max(0.0) };
+        let b = Self::bin(us);
+        self.bins[b] = self.bins[b].saturating_add(1);
+        self.n += 1;
+        self.sum += us;
+        self.min = self.min.min(us);
+        self.max = self.max.max(us);
+    }
+
+    pub fn stats(&self) -> LatencyStats {
+        if self.n == 0 {
+            return LatencyStats::default();
+        }
+        let pct = |p: f64| {
+            let rank = ((self.n - 1) as f64 * p).round() as u64;
+            let mut seen = 0u64;
+            for (b, &c) in self.bins.iter().enumerate() {
+                seen += u64::from(c);
+                if seen > rank {
+                    return self.mid(b).clamp(self.min, self.max);
+                }
+            }
+            self.max
+        };
+        LatencyStats {
+            n: self.n,
+            p50_us: pct(0.5),
+            p99_us: pct(0.99),
+            max_us: self.max,
+            mean_us: self.sum / self.n as f64,
+        }
+    }
+}
+
 /// What a HIL run did.
 #[derive(Debug, Clone)]
 pub struct HilReport {
@@ -471,8 +560,8 @@ struct LoopState {
     cycles: u64,
     clamped_cycles: u64,
     max_abs_duty: i16,
-    latencies: Vec<f64>,
-    tick_latencies: Vec<f64>,
+    latencies: LatencyHistogram,
+    tick_latencies: LatencyHistogram,
     detail: Option<String>,
     recording: Option<Recording>,
 }
@@ -543,11 +632,12 @@ pub fn run_hil<T: Transport>(
         report
     };
     // flush, SERVO_OFF, RTR INFORMATION (checked), RTR SERIAL
-    let info = if stop.load(Ordering::SeqCst) {
-        Err("stop requested during startup".to_owned())
-    } else {
-        startup::identify(guard.bus(), &hs).map_err(|e| e.to_string())
-    };
+    if stop.load(Ordering::SeqCst) {
+        report.stop = HilStop::Signal;
+        let _ = controller.stop();
+        return Ok(finish(guard, report));
+    }
+    let info = startup::identify(guard.bus(), &hs).map_err(|e| e.to_string());
     let info = match info {
         Ok(i) => i,
         Err(e) => {
@@ -596,8 +686,8 @@ pub fn run_hil<T: Transport>(
         cycles: 0,
         clamped_cycles: 0,
         max_abs_duty: 0,
-        latencies: Vec::with_capacity(cap),
-        tick_latencies: Vec::with_capacity(cap),
+        latencies: LatencyHistogram::new(),
+        tick_latencies: LatencyHistogram::new(),
         detail: None,
         recording,
     };
@@ -622,8 +712,8 @@ pub fn run_hil<T: Transport>(
     report.missed_cycles = st.watchdog.missed_cycles();
     report.clamped_cycles = st.clamped_cycles;
     report.max_abs_duty = st.max_abs_duty;
-    report.latency = LatencyStats::from_samples(&mut st.latencies);
-    report.tick_latency = LatencyStats::from_samples(&mut st.tick_latencies);
+    report.latency = st.latencies.stats();
+    report.tick_latency = st.tick_latencies.stats();
     report.session = st.session.counters();
     if let HilStop::Hand(StopReason::FeedbackTimeout {
         last_complete,

@@ -485,6 +485,21 @@ fn stop_flag_is_a_clean_stop_with_safe_stop() {
     rig.assert_safe_stop_last();
 }
 
+/// Issue 24: a SIGINT/SIGTERM that arrived before the handshake was reported as
+/// "handshake failed" (exit status 2, the usage-error status); it is a signal stop.
+#[test]
+fn stop_flag_before_the_handshake_is_a_signal_stop() {
+    let mut rig = Rig::new();
+    rig.stop.store(true, Ordering::SeqCst);
+    let mut c = Mock::new(0.01);
+    let r = rig.run(&mut c).unwrap();
+    assert_eq!(r.stop, HilStop::Signal, "{:?}", r.detail);
+    assert_eq!(r.cycles, 0);
+    assert!(!rig.host_messages().contains(&Message::ServoOn));
+    assert!(r.safe_stop_complete);
+    assert!(c.stopped);
+}
+
 #[test]
 fn configuration_errors_send_nothing() {
     // the controller has 12 joints, the file maps 9
@@ -588,6 +603,33 @@ fn latency_stats() {
         (100, 51.0, 99.0, 100.0)
     );
     assert_eq!(LatencyStats::from_samples(&mut []).n, 0);
+}
+
+/// The loop's latencies in constant memory agree with the sorted samples.
+#[test]
+fn latency_histogram_matches_the_sorted_samples() {
+    let mut h = LatencyHistogram::new();
+    assert_eq!(h.stats().n, 0);
+    // a spread like a run's: tens of µs, a tail, two outliers above 1 ms and 1 s
+    let mut v: Vec<f64> = (0..20_000)
+        .map(|i| 20.0 + f64::from((i * 7919) % 1000) * 0.137)
+        .collect();
+    v.extend([1500.25, 2_000_000.0, 0.0]);
+    for &x in &v {
+        h.push(x);
+    }
+    let hs = h.stats();
+    let s = LatencyStats::from_samples(&mut v);
+    assert_eq!(hs.n, s.n);
+    assert!((hs.p50_us - s.p50_us).abs() <= 0.05, "{hs:?} {s:?}");
+    assert!((hs.p99_us - s.p99_us).abs() <= 0.05, "{hs:?} {s:?}");
+    assert_eq!(hs.max_us, s.max_us);
+    assert!((hs.mean_us - s.mean_us).abs() < 1e-6 * s.mean_us);
+    // one sample: every percentile is that sample
+    let mut one = LatencyHistogram::new();
+    one.push(37.42);
+    let o = one.stats();
+    assert_eq!((o.p50_us, o.p99_us, o.max_us), (37.42, 37.42, 37.42));
 }
 
 #[test]
