@@ -4,7 +4,7 @@
 use std::io::Write;
 use std::path::PathBuf;
 use std::sync::Arc;
-use std::sync::atomic::AtomicBool;
+use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 use std::time::Duration;
 
 use allegro_can::protocol::{Codec, DeviceId};
@@ -23,7 +23,7 @@ use crate::hil::{
     HilControllerFmu, HilOptions, HilReport, HilStop, HoldController, LatencyStats,
     SolverStatusCheck, run_hil,
 };
-use crate::hil_map::{JointMap, ScenarioCheck};
+use crate::hil_map::{JointMap, MAX_KD_NMS_PER_RAD, MAX_KP_NM_PER_RAD, ScenarioCheck};
 use crate::paper;
 
 /// Checks `--bus` without opening it (before anything else runs).
@@ -89,11 +89,37 @@ controller failure (fmi3 error, non-finite tau, solver_status not in --solver-ok
 write failure, panic. Prints one JSON report line (stop reason, cycles, missed
 cycles, latency last position frame -> last torque frame p50/p99/max).
 
-Exit status: 0 clean stop, 2 handshake refused, 3 fault stop, 4 safe stop
-incomplete, 1 configuration error (nothing was sent).
+Exit status: 0 completed, 1 configuration error (nothing was sent), 2 usage
+error (bad or missing argument, nothing was sent), 3 fault stop, 4 safe stop
+incomplete, 5 handshake refused, 6 the run ended but the --out recording could
+not be written, 130 / 143 stopped by SIGINT / SIGTERM (safe stop sent).
+
+--realtime: SCHED_FIFO at --rt-priority (80) and mlockall; --cpu N pins the loop
+to CPU N. Each is refused (exit 1, nothing sent) when the process lacks the right.
 
 builtin:hold (as --controller) holds the first pose: --set kp=.. --set kd=..
-(finite, >= 0, FMU units; 0 by default).";
+(finite, >= 0, FMU units; 0 by default; at most 20 N m/rad and 1 N m s/rad on
+the bus, i.e. times scale.torque).";
+
+/// Exit statuses of `grasp-runner hil` (docs/hil.md).
+pub mod exit {
+    /// `--cycles` / `--duration` reached.
+    pub const COMPLETED: u8 = 0;
+    /// A configuration error before the first frame (nothing was sent).
+    pub const CONFIG: u8 = 1;
+    /// A usage error found by the argument parser (clap's own status).
+    pub const USAGE: u8 = 2;
+    /// A fault stop (watchdog, bus, STATUS, controller, write failure, panic).
+    pub const FAULT: u8 = 3;
+    /// The safe stop could not be sent completely.
+    pub const SAFE_STOP_INCOMPLETE: u8 = 4;
+    /// The hand did not answer the handshake, or its answer was refused.
+    pub const HANDSHAKE: u8 = 5;
+    /// The run ended (safe stop sent) but the `--out` recording was not written.
+    pub const RECORDING: u8 = 6;
+    /// Stopped by a signal: 128 + the signal number (130 SIGINT, 143 SIGTERM).
+    pub const SIGNAL_BASE: u8 = 128;
+}
 
 /// `grasp-runner hil` options.
 #[derive(Debug, clap::Args)]
@@ -165,6 +191,132 @@ pub struct HilArgs {
     /// latency (warm caches at every tick), one core at 100 %
     #[arg(long)]
     pub busy_poll: bool,
+    /// Real-time scheduling for the loop: SCHED_FIFO at --rt-priority and
+    /// mlockall(MCL_CURRENT | MCL_FUTURE); refused (nothing sent) without the right
+    /// (CAP_SYS_NICE or an rtprio limit, CAP_IPC_LOCK or a memlock limit)
+    #[arg(long)]
+    pub realtime: bool,
+    /// SCHED_FIFO priority with --realtime
+    #[arg(long, value_name = "1..99", default_value_t = 80, requires = "realtime",
+          value_parser = clap::value_parser!(u8).range(1..=99))]
+    pub rt_priority: u8,
+    /// Pin the loop to this CPU (sched_setaffinity); refused if the CPU is not
+    /// available to the process
+    #[arg(long, value_name = "N")]
+    pub cpu: Option<usize>,
+}
+
+/// What `--realtime` / `--cpu` set (for the report).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct RealtimeApplied {
+    pub fifo_priority: Option<u8>,
+    pub mlockall: bool,
+    pub cpu: Option<usize>,
+}
+
+fn errno_text(e: &std::io::Error) -> String {
+    match e.raw_os_error() {
+        Some(libc::EPERM) => format!("{e} (EPERM)"),
+        Some(libc::EINVAL) => format!("{e} (EINVAL)"),
+        Some(libc::ENOMEM) => format!("{e} (ENOMEM)"),
+        _ => e.to_string(),
+    }
+}
+
+/// CPUs this process may run on (sched_getaffinity).
+fn allowed_cpus() -> Vec<usize> {
+    // SAFETY: a zeroed cpu_set_t is a valid empty set; the size is its own.
+    unsafe {
+        let mut set: libc::cpu_set_t = std::mem::zeroed();
+        if libc::sched_getaffinity(0, std::mem::size_of::<libc::cpu_set_t>(), &mut set) != 0 {
+            return Vec::new();
+        }
+        (0..libc::CPU_SETSIZE as usize)
+            .filter(|&c| libc::CPU_ISSET(c, &set))
+            .collect()
+    }
+}
+
+/// Apply `--cpu` and `--realtime` to the calling thread (the loop's). Each part
+/// the user asked for and the process may not have is an error naming the right
+/// it needs: the user asked for it explicitly, so running without it would give
+/// figures that are not what was asked for.
+pub fn apply_realtime(realtime: bool, priority: u8, cpu: Option<usize>) -> Result<RealtimeApplied> {
+    let mut done = RealtimeApplied::default();
+    if let Some(c) = cpu {
+        let allowed = allowed_cpus();
+        if c >= libc::CPU_SETSIZE as usize || !allowed.contains(&c) {
+            return Err(RunnerError::Config(format!(
+                "--cpu {c}: not a CPU this process may run on (allowed: {allowed:?})"
+            )));
+        }
+        // SAFETY: a zeroed cpu_set_t is a valid empty set; c < CPU_SETSIZE.
+        let rc = unsafe {
+            let mut set: libc::cpu_set_t = std::mem::zeroed();
+            libc::CPU_SET(c, &mut set);
+            libc::sched_setaffinity(0, std::mem::size_of::<libc::cpu_set_t>(), &set)
+        };
+        if rc != 0 {
+            let e = std::io::Error::last_os_error();
+            return Err(RunnerError::Config(format!(
+                "--cpu {c}: sched_setaffinity refused: {}",
+                errno_text(&e)
+            )));
+        }
+        done.cpu = Some(c);
+    }
+    if realtime {
+        // SAFETY: mlockall takes flags only.
+        if unsafe { libc::mlockall(libc::MCL_CURRENT | libc::MCL_FUTURE) } != 0 {
+            let e = std::io::Error::last_os_error();
+            return Err(RunnerError::Config(format!(
+                "--realtime: mlockall(MCL_CURRENT | MCL_FUTURE) refused: {}: needs \
+                 CAP_IPC_LOCK or a memlock limit above the process size (ulimit -l, \
+                 memlock in /etc/security/limits.conf)",
+                errno_text(&e)
+            )));
+        }
+        done.mlockall = true;
+        let param = libc::sched_param {
+            sched_priority: i32::from(priority),
+        };
+        // SAFETY: a valid sched_param; pid 0 = the calling thread.
+        if unsafe { libc::sched_setscheduler(0, libc::SCHED_FIFO, &param) } != 0 {
+            let e = std::io::Error::last_os_error();
+            // SAFETY: undo the lock taken above (flags only).
+            unsafe { libc::munlockall() };
+            return Err(RunnerError::Config(format!(
+                "--realtime: SCHED_FIFO priority {priority} refused: {}: needs \
+                 CAP_SYS_NICE or an rtprio limit >= {priority} (ulimit -r, rtprio in \
+                 /etc/security/limits.conf); lower it with --rt-priority",
+                errno_text(&e)
+            )));
+        }
+        done.fifo_priority = Some(priority);
+    }
+    Ok(done)
+}
+
+/// Opens `--out` for the recording, before anything is sent: an existing path that
+/// is not a regular file (a FIFO would block in `open`, a device such as
+/// `/dev/full` fails only when written) is refused, and one byte is written and
+/// truncated away so a full or read-only file system fails here, naming the file.
+pub fn open_hil_output(path: &std::path::Path) -> Result<std::fs::File> {
+    let bad = |what: String| RunnerError::Config(format!("--out {}: {what}", path.display()));
+    if let Ok(meta) = std::fs::metadata(path)
+        && !meta.is_file()
+        && !meta.is_dir()
+    {
+        return Err(bad(
+            "not a regular file (a FIFO or a device is refused)".into()
+        ));
+    }
+    let mut f = crate::record::create_output_file(path)?;
+    f.write_all(b"#")
+        .and_then(|_| f.flush())
+        .and_then(|_| f.set_len(0))
+        .map_err(|e| bad(format!("cannot write: {e}")))?;
+    Ok(f)
 }
 
 /// `--solver-ok`: the accepted codes, or None for any.
@@ -277,10 +429,20 @@ pub fn cmd_hil(cli: HilArgs) -> Result<u8> {
     // Signals first: from here on Ctrl-C / SIGTERM raise the flag (a second
     // one terminates the process at once).
     let stop = Arc::new(AtomicBool::new(false));
+    let which = Arc::new(AtomicUsize::new(0));
     for sig in [signal_hook::consts::SIGTERM, signal_hook::consts::SIGINT] {
         signal_hook::flag::register_conditional_shutdown(sig, 130, Arc::clone(&stop))?;
+        signal_hook::flag::register_usize(sig, Arc::clone(&which), sig as usize)?;
         signal_hook::flag::register(sig, Arc::clone(&stop))?;
     }
+    let signal_status = || {
+        let n = which.load(Ordering::SeqCst);
+        exit::SIGNAL_BASE.saturating_add(u8::try_from(n).unwrap_or(0))
+    };
+    let signal_name = || match which.load(Ordering::SeqCst) as i32 {
+        signal_hook::consts::SIGINT => "SIGINT",
+        _ => "SIGTERM",
+    };
     // 0. the bus spec (a configuration error, not a failed session)
     check_bus_spec(&cli.bus)?;
     // 1. the files, before anything else (the output too: a bad --out costs no run)
@@ -295,7 +457,7 @@ pub fn cmd_hil(cli: HilArgs) -> Result<u8> {
             .to_string()
     });
     let out_file = match &cli.out {
-        Some(p) => Some(crate::record::create_output_file(p)?),
+        Some(p) => Some(open_hil_output(p)?),
         None => None,
     };
     let map = JointMap::load(&joint_map)?;
@@ -351,6 +513,19 @@ pub fn cmd_hil(cli: HilArgs) -> Result<u8> {
             let x: f64 = v
                 .parse()
                 .map_err(|_| RunnerError::Config(format!("--set {k}: not a number: {v}")))?;
+            let ts = map.torque_scale;
+            let (max, unit) = match k.as_str() {
+                "kp" => (MAX_KP_NM_PER_RAD * ts, "N m/rad"),
+                "kd" => (MAX_KD_NMS_PER_RAD * ts, "N m s/rad"),
+                _ => (f64::INFINITY, ""),
+            };
+            if x.abs() > max {
+                return Err(RunnerError::Config(format!(
+                    "builtin:hold --set {k}: at most {max} {unit} in FMU units \
+                     ({} on the bus x scale.torque {ts}), got {x:e}",
+                    max / ts
+                )));
+            }
             match k.as_str() {
                 "kp" => kp = x,
                 "kd" => kd = x,
@@ -406,7 +581,15 @@ pub fn cmd_hil(cli: HilArgs) -> Result<u8> {
             },
         )?)
     };
-    // 3. the bus
+    // 3. real-time scheduling of this thread (the loop's), then the bus
+    let rt = apply_realtime(cli.realtime, cli.rt_priority, cli.cpu)?;
+    if stop.load(Ordering::SeqCst) {
+        eprintln!(
+            "grasp-runner hil: stopped by {} before the first frame (nothing sent)",
+            signal_name()
+        );
+        return Ok(signal_status());
+    }
     let mut bus = open_bus(&cli.bus)?;
     if cli.busy_poll {
         bus.set_busy_poll(true)
@@ -430,6 +613,10 @@ pub fn cmd_hil(cli: HilArgs) -> Result<u8> {
     let report = run_hil(bus, controller.as_mut(), &map, &opts, &stop)?;
     // the report first: a failed write of the recording must not lose it
     let mut line = report_json(&report);
+    if cli.realtime || cli.cpu.is_some() {
+        line["realtime"] = json!({"sched_fifo_priority": rt.fifo_priority,
+                                  "mlockall": rt.mlockall, "cpu": rt.cpu});
+    }
     if cli.reference_delta.is_some() {
         line["reference"] = match controller.latched_reference() {
             Some((x0, r)) => json!({"x0": x0, "r": r}),
@@ -437,9 +624,16 @@ pub fn cmd_hil(cli: HilArgs) -> Result<u8> {
         };
     }
     println_json(&line);
+    let mut recording_failed = false;
     if let (Some(path), Some(rec), Some(f)) = (&cli.out, &report.recording, out_file) {
         drop(f);
-        rec.write_csv(path)?;
+        if let Err(e) = rec.write_csv(path) {
+            eprintln!(
+                "grasp-runner hil: the recording {} was not written: {e} (the safe stop was sent)",
+                path.display()
+            );
+            recording_failed = true;
+        }
     }
     if cli.report_latency {
         let l = &report.latency;
@@ -454,13 +648,27 @@ pub fn cmd_hil(cli: HilArgs) -> Result<u8> {
             report.tick_latency.p99_us
         );
     }
+    if report.stop == HilStop::Signal {
+        eprintln!(
+            "grasp-runner hil: stopped by {} after {} cycles; safe stop {}",
+            signal_name(),
+            report.cycles,
+            if report.safe_stop_complete {
+                "sent"
+            } else {
+                "INCOMPLETE"
+            }
+        );
+    }
     Ok(if !report.safe_stop_complete {
-        4
+        exit::SAFE_STOP_INCOMPLETE
     } else {
         match report.stop {
-            HilStop::Completed | HilStop::Signal => 0,
-            HilStop::Handshake(_) => 2,
-            _ => 3,
+            HilStop::Completed if recording_failed => exit::RECORDING,
+            HilStop::Completed => exit::COMPLETED,
+            HilStop::Signal => signal_status(),
+            HilStop::Handshake(_) => exit::HANDSHAKE,
+            _ => exit::FAULT,
         }
     })
 }

@@ -495,7 +495,10 @@ def test_bus_faults_stop_with_safe_stop(tmp_path, emu_args, kind):
     assert safe_stop_observed(log) and emu["safe_stop_observed"]
 
 
-def test_sigterm_sends_the_safe_stop(tmp_path):
+@pytest.mark.parametrize("sig, status, name", [(signal.SIGTERM, 143, "SIGTERM"), (signal.SIGINT, 130, "SIGINT")])
+def test_sigterm_sends_the_safe_stop(tmp_path, sig, status, name):
+    """The first SIGTERM / SIGINT: the safe stop, a message and the status 128 + signal
+    (issue 24: the run ended with status 0, like a completed one, and said nothing)."""
     rig = Rig(tmp_path, emu_args=["--tactile"], runner_args=hold_args("--periods-timeout", "40"))
     deadline = time.monotonic() + 60
     while time.monotonic() < deadline:
@@ -503,10 +506,11 @@ def test_sigterm_sends_the_safe_stop(tmp_path):
             break
         time.sleep(0.05)
     time.sleep(0.5)
-    rig.runner.send_signal(signal.SIGTERM)
+    rig.runner.send_signal(sig)
     r, emu, log = rig.finish()
     assert r["stop_reason"] == "signal", r
-    assert rig.rc == 0
+    assert rig.rc == status, rig.stderr
+    assert f"stopped by {name}" in rig.stderr and "safe stop sent" in rig.stderr, rig.stderr
     assert r["cycles"] > 20
     assert safe_stop_observed(log) and emu["safe_stop_observed"] and not emu["servo_on"]
 
@@ -568,7 +572,8 @@ def test_silent_hand_is_refused(tmp_path):
     port = unique_port()
     p = subprocess.run([grasp_runner(), "hil", "--bus", f"udp:{port}", "--reply-timeout-ms", "100",
                         *hold_args()], cwd=REPO, capture_output=True, text=True, timeout=60)
-    assert p.returncode == 2, p.stdout + p.stderr
+    # 5: handshake refused (2 is the usage-error status only)
+    assert p.returncode == 5, p.stdout + p.stderr
     r = json.loads(p.stdout.splitlines()[-1])
     assert r["stop_reason"] == "handshake" and "INFORMATION" in r["detail"], r
     assert r["safe_stop_sent"] == 6
