@@ -49,6 +49,7 @@ JSON line is printed on stdout at exit.
 from __future__ import annotations
 
 import argparse
+import collections
 import json
 import math
 import os
@@ -112,6 +113,7 @@ class HandEmulator:
         lockstep: bool = False,
         lockstep_timeout_s: float = 1.0,
         freeze_model: bool = False,
+        keep_log: int | None = None,
     ):
         self.bus = bus
         self.model = model or JointSpaceModel()
@@ -142,7 +144,10 @@ class HandEmulator:
         self.stop = threading.Event()
         self.counts = dict(rx=0, tx=0, config_seen=0, corrupt_sent=0, delayed=0, unknown=0)
         self.log_file = open(log_path, "w") if log_path else None
-        self.log: list[dict] = []
+        # every frame, or the last keep_log of them (long runs: memory stays flat;
+        # the safe-stop check needs only the tail)
+        self.log = [] if keep_log is None else collections.deque(maxlen=keep_log)
+        self.max_abs_duty = 0
         self.t0 = time.monotonic()
         self.last_position_tx: float | None = None
         self.pending: list[tuple[float, can.Message]] = []  # delayed frames
@@ -183,6 +188,8 @@ class HandEmulator:
                 except Exception:  # noqa: BLE001 - logged as undecodable
                     rec["signals"] = None
         self.log.append(rec)
+        if direction == "rx" and rec["signals"] and (rec["name"] or "").startswith("SET_TORQUE"):
+            self.max_abs_duty = max(self.max_abs_duty, *(abs(d) for d in rec["signals"].values()))
         if self.log_file:
             self.log_file.write(json.dumps(rec) + "\n")
             self.log_file.flush()
@@ -419,8 +426,7 @@ class HandEmulator:
             last_position_tx=self.last_position_tx,
             safe_stop_at=self.safe_stop_at,
             safe_stop_observed=safe_stop_observed(self.log, self.device),
-            max_abs_duty=max((abs(d) for r in self.log if r["dir"] == "rx" and (r["name"] or "").startswith("SET_TORQUE")
-                              and r["signals"] for d in r["signals"].values()), default=0),
+            max_abs_duty=self.max_abs_duty,
         )
 
 
@@ -433,7 +439,7 @@ def safe_stop_observed(log: list[dict], device: int = 0) -> bool:
     """True when the received frames end with the safe stop: zero torque on
     all 4 fingers, then SET_PERIOD all zero, then SERVO_OFF, with no non-zero
     torque or SERVO_ON after the zero-torque frames began."""
-    rx = [r for r in log if r["dir"] == "rx" and r["name"]]
+    rx = [r for r in list(log) if r["dir"] == "rx" and r["name"]]
     # the last point from which all torques were zero
     start = None
     for i, r in enumerate(rx):
@@ -502,6 +508,8 @@ def main(argv=None) -> int:
     ap.add_argument("--lockstep", action="store_true",
                     help="wait for the 4 torque frames of a set before the next one")
     ap.add_argument("--lockstep-timeout-ms", type=float, default=1000.0)
+    ap.add_argument("--keep-log", type=int, metavar="N",
+                    help="keep only the last N frames in memory (long runs); default all")
     ap.add_argument("--freeze-model", action="store_true",
                     help="never step the model: the hand reports its initial state (e.g. the grasp) "
                          "every cycle (latency benchmark: every controller tick then solves its QP)")
@@ -532,7 +540,7 @@ def main(argv=None) -> int:
         duty_per_nm=a.duty_per_nm, tactile=a.tactile, log_path=a.log,
         exit_after_safe_stop=a.exit_after_safe_stop, tactile_first=a.tactile_first,
         lockstep=a.lockstep, lockstep_timeout_s=a.lockstep_timeout_ms / 1000.0,
-        freeze_model=a.freeze_model,
+        freeze_model=a.freeze_model, keep_log=a.keep_log,
     )
     s = emu.faults.schedule
     if a.stop_feedback_at_cycle is not None:
