@@ -240,6 +240,20 @@ impl ControllerFmu {
     pub fn fmu_mut(&mut self) -> &mut Fmu3Cs {
         &mut self.fmu
     }
+
+    /// The FMU's serialised state between two ticks (after a step, in Step Mode):
+    /// what [`Self::restore_state`] continues from (`crate::resume`).
+    pub fn save_state(&mut self) -> Result<Vec<u8>> {
+        self.fmu.serialize_state()
+    }
+
+    /// Restore a state saved by [`Self::save_state`] into this started instance:
+    /// the FMU is then in Step Mode, the next tick enters Event Mode.
+    pub fn restore_state(&mut self, bytes: &[u8]) -> Result<()> {
+        self.fmu.restore_state(bytes)?;
+        self.in_event_mode = false;
+        Ok(())
+    }
 }
 
 impl SampledController for ControllerFmu {

@@ -11,8 +11,10 @@
 //! elements. They are recovered by a small scan of the same `modelDescription.xml`
 //! ([`scan_enumerations`]) and accessed as Int64, as the standard says.
 //!
-//! The `fmi` crate 0.8.0 has no FMU-state and no interval API, so this wrapper has
-//! neither; a periodic clock's interval is read from the parameter that defines it.
+//! The `fmi` crate 0.8.0 has no FMU-state and no interval API: the instance is a
+//! [`crate::fmi3_raw::RawCs`] over the crate's bindings, which adds the FMU-state
+//! calls ([`Fmu3Cs::serialize_state`], [`Fmu3Cs::restore_state`]); a periodic
+//! clock's interval is read from the parameter that defines it.
 
 use std::collections::HashMap;
 use std::ffi::CString;
@@ -20,14 +22,14 @@ use std::path::{Path, PathBuf};
 
 use fmi::EventFlags;
 use fmi::fmi3::import::Fmi3Import;
-use fmi::fmi3::instance::InstanceCS;
 use fmi::fmi3::schema::{
     AbstractVariableTrait, ArrayableVariableTrait, Causality, Dimension, Variability, Variable,
 };
-use fmi::fmi3::{CoSimulation, Common, Fmi3Error, Fmi3Model, Fmi3Res, GetSet};
+use fmi::fmi3::{CoSimulation, Common, Fmi3Error, Fmi3Res, GetSet};
 use fmi::traits::FmiImport;
 
 use crate::error::{Result, RunnerError};
+use crate::fmi3_raw::RawCs;
 
 /// The FMUs' log messages, kept so that an error carries the FMU's reason.
 ///
@@ -231,7 +233,7 @@ pub struct LoadOptions {
 pub struct Fmu3Cs {
     // Field order matters: the instance is freed (fmi3FreeInstance) before the
     // import's temporary directory (with the shared library) is removed.
-    inst: InstanceCS,
+    inst: RawCs,
     vars: Vec<VarInfo>,
     by_name: HashMap<String, usize>,
     label: String,
@@ -308,15 +310,7 @@ impl Fmu3Cs {
         let event_mode_used = opts.event_mode_used.unwrap_or(has_event_mode);
         let xml_path: PathBuf = import.archive_path().join("modelDescription.xml");
 
-        let mut inst = import
-            .instantiate_cs(
-                instance_name,
-                false,
-                opts.logging_on,
-                event_mode_used,
-                false,
-                &[],
-            )
+        let mut inst = RawCs::instantiate(&import, instance_name, opts.logging_on, event_mode_used)
             .map_err(load_err)?;
 
         let label = instance_name.to_owned();
@@ -469,7 +463,7 @@ impl Fmu3Cs {
     }
 
     /// The raw `fmi` crate instance, for calls this wrapper does not cover.
-    pub fn instance_mut(&mut self) -> &mut InstanceCS {
+    pub fn instance_mut(&mut self) -> &mut RawCs {
         &mut self.inst
     }
 
@@ -1010,6 +1004,55 @@ impl Fmu3Cs {
     pub fn reset(&mut self) -> Result<()> {
         let r = Common::reset(&mut self.inst);
         self.st("fmi3Reset", None, r)
+    }
+
+    /// The instance's FMU state, serialised (`fmi3GetFMUState`,
+    /// `fmi3SerializeFMUState`); an FMU without `canGetAndSetFMUState` and
+    /// `canSerializeFMUState` is refused by name.
+    pub fn serialize_state(&mut self) -> Result<Vec<u8>> {
+        self.require_state_support()?;
+        let r = self.inst.serialize_state();
+        match r {
+            Ok(b) => {
+                fmu_log::clear();
+                Ok(b)
+            }
+            Err((call, e)) => Err(self.status(call, None, e)),
+        }
+    }
+
+    /// Restore a serialised FMU state (`fmi3DeserializeFMUState`,
+    /// `fmi3SetFMUState`). Bytes the FMU refuses (damaged, another FMU, another
+    /// version) are an error carrying the FMU's reason.
+    pub fn restore_state(&mut self, bytes: &[u8]) -> Result<()> {
+        self.require_state_support()?;
+        let r = self.inst.restore_state(bytes);
+        match r {
+            Ok(()) => {
+                fmu_log::clear();
+                Ok(())
+            }
+            Err((call, e)) => Err(self.status(call, None, e)),
+        }
+    }
+
+    fn require_state_support(&self) -> Result<()> {
+        let cs = self.import.model_description().co_simulation.as_ref();
+        let ok = cs.is_some_and(|c| {
+            c.can_get_and_set_fmu_state.unwrap_or(false)
+                && c.can_serialize_fmu_state.unwrap_or(false)
+        });
+        if ok {
+            Ok(())
+        } else {
+            Err(RunnerError::Protocol {
+                fmu: self.label.clone(),
+                what: format!(
+                    "{} does not declare canGetAndSetFMUState and canSerializeFMUState",
+                    self.model_identifier
+                ),
+            })
+        }
     }
 }
 

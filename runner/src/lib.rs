@@ -28,6 +28,7 @@ pub mod config;
 pub mod controller;
 pub mod error;
 pub mod experiments;
+pub mod fmi3_raw;
 pub mod fmu3;
 pub mod fmu_cache;
 pub mod hand;
@@ -39,6 +40,7 @@ pub mod master;
 pub mod paper;
 pub mod record;
 pub mod replay;
+pub mod resume;
 pub mod schedule;
 pub mod svg;
 

@@ -234,6 +234,18 @@ struct RunArgs {
     /// A plant FMU parameter (repeatable)
     #[arg(long = "plant-set", value_name = "NAME=VALUE", value_parser = assignment)]
     plant_sets: Vec<(String, String)>,
+    /// Save both FMUs' states to DIR at the tick --at and end the run there
+    /// (docs/runner.md, "Resume in another process")
+    #[arg(long, value_name = "DIR", requires = "at")]
+    save_state: Option<PathBuf>,
+    /// The time of the tick at which --save-state saves (on the tick grid, after
+    /// t0, at most t_end)
+    #[arg(long, value_name = "T", requires = "save_state", value_parser = finite)]
+    at: Option<f64>,
+    /// Continue a run from the states saved in DIR (give the same options as the
+    /// run that saved them); the recording starts at the saved tick
+    #[arg(long, value_name = "DIR")]
+    resume: Option<PathBuf>,
 }
 
 fn main() -> ExitCode {
@@ -412,6 +424,12 @@ fn cmd_run(a: RunArgs) -> Result<()> {
             (s, k) => return Err(cfg_err(format!("unknown setting [{s}] {k}"))),
         }
     }
+    // saved states and the save directory are checked before anything runs
+    let mut checkpoint = grasp_runner::resume::RunCheckpoint::new(
+        &spec,
+        a.resume.as_deref(),
+        a.save_state.as_deref().zip(a.at),
+    )?;
     // the output file is created before anything runs (a bad path costs no run)
     let mut csv = if out == "none" {
         None
@@ -435,9 +453,28 @@ fn cmd_run(a: RunArgs) -> Result<()> {
     };
     let mut summary = SummaryBuilder::new(mu_v);
     let (failure, wall) = match csv.as_mut() {
-        Some(c) => pair.run_into(&mut Tee(c, &mut summary))?,
-        None => pair.run_into(&mut summary)?,
+        Some(c) => pair.run_segment_into(&mut Tee(c, &mut summary), &mut checkpoint)?,
+        None => pair.run_segment_into(&mut summary, &mut checkpoint)?,
     };
+    if let Some(m) = checkpoint.resumed_from() {
+        println!(
+            "resumed at tick {} (t = {} s) from {}",
+            m.tick,
+            m.time,
+            a.resume
+                .as_ref()
+                .map_or(String::new(), |d| d.display().to_string())
+        );
+    }
+    if let (Some(m), Some(d)) = (&checkpoint.saved, &a.save_state) {
+        println!(
+            "saved the FMU states at tick {} (t = {} s) to {}; continue with --resume {}",
+            m.tick,
+            m.time,
+            d.display(),
+            d.display()
+        );
+    }
     let rows = summary.rows();
     let written = csv.as_ref().map_or("(not written)".to_owned(), |c| {
         c.path().display().to_string()

@@ -42,7 +42,11 @@ impl Default for RunOptions {
 /// The controller's hand model must be the hand's: `length_scale` and `mass_scale`
 /// equal (relative 1e-9) where both are known. An error naming both values otherwise
 /// (before the first tick: a scale-10 controller on a scale-1 plant rejects every tick).
-pub fn check_scales(controller: &dyn SampledController, hand: &dyn Hand) -> Result<()> {
+pub fn check_scales<C, H>(controller: &C, hand: &H) -> Result<()>
+where
+    C: SampledController + ?Sized,
+    H: Hand + ?Sized,
+{
     let (Some((cl, cm)), Some((src, hl, hm))) =
         (controller.hand_model_scales(), hand.hand_model_scales())
     else {
@@ -97,6 +101,56 @@ pub fn run_closed_loop_into(
     opts: &RunOptions,
     sink: &mut dyn RowSink,
 ) -> Result<Option<RunnerError>> {
+    run_segment_into(controller, hand, opts, sink, &mut NoCheckpoint)
+}
+
+/// Where a run starts and stops on its tick grid, and how the FMU states are
+/// restored and saved there (`crate::resume`: a run split across processes).
+pub trait Checkpoint<C: ?Sized, H: ?Sized> {
+    /// The first tick recorded (0: a run from t0; k > 0: the states are restored
+    /// by [`Self::restore`] before tick k).
+    fn first_tick(&self) -> u64 {
+        0
+    }
+    /// The tick at which [`Self::save`] is called instead of recording it, and the
+    /// run ends (its rows are 0..k, tick k excluded).
+    fn save_tick(&self) -> Option<u64> {
+        None
+    }
+    /// Called once both are started, with the grid, before the header.
+    fn check_grid(&mut self, _grid: &TickGrid) -> Result<()> {
+        Ok(())
+    }
+    /// Restore both states (both are started; the run continues at `first_tick`).
+    fn restore(&mut self, _controller: &mut C, _hand: &mut H) -> Result<()> {
+        Ok(())
+    }
+    /// Save both states at the start of tick `k` (both in Step Mode at t_k).
+    fn save(&mut self, _controller: &mut C, _hand: &mut H, _k: u64, _rows: u64) -> Result<()> {
+        Ok(())
+    }
+}
+
+/// A run from t0 to t_end, nothing saved.
+pub struct NoCheckpoint;
+
+impl<C: ?Sized, H: ?Sized> Checkpoint<C, H> for NoCheckpoint {}
+
+/// [`run_closed_loop_into`] over one segment of the tick grid: from
+/// `cp.first_tick()` (states restored by `cp`) to `cp.save_tick()` (states saved,
+/// that tick not recorded) or to t_end. The rows of the segments of a split run
+/// are the rows of the whole run: tick k's row depends only on the states at t_k.
+pub fn run_segment_into<C, H>(
+    controller: &mut C,
+    hand: &mut H,
+    opts: &RunOptions,
+    sink: &mut dyn RowSink,
+    cp: &mut dyn Checkpoint<C, H>,
+) -> Result<Option<RunnerError>>
+where
+    C: SampledController + ?Sized,
+    H: Hand + ?Sized,
+{
     let (dc, dh) = (controller.dims(), hand.dims());
     if dc != dh {
         return Err(RunnerError::Config(format!(
@@ -105,12 +159,23 @@ pub fn run_closed_loop_into(
     }
     let ts = controller.start(opts.t0, opts.t_end)?;
     hand.start(opts.t0, opts.t_end)?;
-    if let Err(e) = check_scales(controller, hand) {
-        let _ = controller.stop();
-        let _ = hand.stop();
-        return Err(e);
-    }
-    let grid = TickGrid::new(opts.t0, ts, opts.t_end)?;
+    let set_up = (|| {
+        check_scales(controller, hand)?;
+        let grid = TickGrid::new(opts.t0, ts, opts.t_end)?;
+        cp.check_grid(&grid)?;
+        if cp.first_tick() > 0 {
+            cp.restore(controller, hand)?;
+        }
+        Ok(grid)
+    })();
+    let grid = match set_up {
+        Ok(g) => g,
+        Err(e) => {
+            let _ = controller.stop();
+            let _ = hand.stop();
+            return Err(e);
+        }
+    };
 
     let mut columns = vec!["time".to_owned(), "tick".to_owned()];
     columns.extend(controller.record_names());
@@ -120,8 +185,13 @@ pub fn run_closed_loop_into(
     let mut sensors = SensorSample::zeros(dh);
     let mut tau = vec![0.0; dh.n_joints];
     let mut row: Vec<f64> = Vec::with_capacity(columns.len());
+    let (first, save_at) = (cp.first_tick(), cp.save_tick());
+    let mut rows = 0u64;
     let result = (|| -> Result<()> {
-        for k in 0..=grid.n_steps() {
+        for k in first..=grid.n_steps() {
+            if save_at == Some(k) {
+                return cp.save(controller, hand, k, first + rows);
+            }
             let t = grid.time(k);
             hand.read_sensors(&mut sensors)?;
             controller.tick(k, t, &sensors, &mut tau)?;
@@ -131,6 +201,7 @@ pub fn run_closed_loop_into(
             controller.record(&mut row)?;
             hand.read_diagnostics(&mut row)?;
             sink.push(&row)?;
+            rows += 1;
             if k == grid.n_steps() {
                 break;
             }

@@ -153,6 +153,27 @@ impl LoadedPair {
         )?;
         Ok((failure, t.elapsed().as_secs_f64()))
     }
+
+    /// As [`Self::run_into`], over the segment of the run that `cp` says (a run
+    /// resumed from saved FMU states and/or saving them, [`crate::resume`]).
+    pub fn run_segment_into(
+        mut self,
+        sink: &mut dyn RowSink,
+        cp: &mut dyn crate::master::Checkpoint<ControllerFmu, PlantFmuHand>,
+    ) -> Result<(Option<RunnerError>, f64)> {
+        let t = Instant::now();
+        let failure = crate::master::run_segment_into(
+            &mut self.controller,
+            &mut self.hand,
+            &RunOptions {
+                t0: 0.0,
+                t_end: self.t_end,
+            },
+            sink,
+            cp,
+        )?;
+        Ok((failure, t.elapsed().as_secs_f64()))
+    }
 }
 
 /// As [`run_pair`], but a failure after the start keeps the rows recorded up to
