@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="BlindGraspController" instantiationToken="{f5e28252-bf2e-1dba-dc4d-4180144ba4a7}" description="Tactile blind-grasping controller (Shaw-Cortez et al., RA-L 2018): task frame (6, 7), PID (12), laws A (11, 13) and B/C (19, 20)" version="0.1.0" generationTool="fmi-layer 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="BlindGraspController" instantiationToken="{1617266b-2c0f-cd86-6437-d97759cfdeb3}" description="Tactile blind-grasping controller (Shaw-Cortez et al., RA-L 2018): task frame (6, 7), PID (12), laws A (11, 13) and B/C (19, 20)" version="0.1.0" generationTool="fmi-layer 0.1.0" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="BlindGraspController" canGetAndSetFMUState="true" canSerializeFMUState="true" canHandleVariableCommunicationStepSize="true" hasEventMode="true"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -92,7 +92,7 @@
     <UInt64 name="tick_count" valueReference="3007" description="Number of control ticks (including the current one while joints_clock is active)" causality="output" variability="discrete"/>
     <Float64 name="contact_sample_age" valueReference="3008" description="Time from the latched tactile sample to the last control tick; -1 = no sample yet" causality="output" variability="discrete" declaredType="Float64.s"/>
     <Enumeration name="law" valueReference="4001" description="Control law" causality="parameter" variability="fixed" declaredType="Law" start="2"/>
-    <Float64 name="sample_period" valueReference="4002" description="T_s: interval of joints_clock" causality="parameter" variability="fixed" declaredType="Float64.s" start="0.003"/>
+    <Float64 name="sample_period" valueReference="4002" description="T_s: interval of joints_clock (&gt;= 1e-5 s)" causality="parameter" variability="fixed" declaredType="Float64.s" min="1E-5" start="0.003"/>
     <Float64 name="Kp" valueReference="4003" description="Diagonal of K_p (12)" causality="parameter" variability="fixed" start="10.02 10.02 10.02 10.02 10.02 10.02">
       <Dimension start="6"/>
     </Float64>

@@ -87,3 +87,279 @@ fn ticks_inside_do_step_for_any_step_size() {
         }
     }
 }
+
+// ---------------------------------------------------------------------------
+// Hardening (issue 24): bounded steps, the sample_period bound, large start
+// times, FMU states restored elsewhere or forged.
+// ---------------------------------------------------------------------------
+
+/// An instance handle moved to the thread of [`within`].
+struct Handle(fmi2Component);
+// SAFETY: the instance is used by one thread at a time (the caller waits).
+unsafe impl Send for Handle {}
+
+/// Runs `f` on another thread; a call that does not return within `secs`
+/// fails the test instead of hanging it.
+fn within<T: Send + 'static>(secs: u64, what: &str, f: impl FnOnce() -> T + Send + 'static) -> T {
+    let (tx, rx) = std::sync::mpsc::channel();
+    std::thread::spawn(move || {
+        let _ = tx.send(f());
+    });
+    rx.recv_timeout(std::time::Duration::from_secs(secs))
+        .unwrap_or_else(|_| panic!("{what}: no return within {secs} s"))
+}
+
+fn do_step_within(c: fmi2Component, t: f64, h: f64) -> fmi2Status {
+    let hd = Handle(c);
+    within(60, &format!("fmi2DoStep({t}, {h})"), move || {
+        let hd = hd;
+        // SAFETY: live instance, used by this thread only while the caller waits.
+        unsafe { fmi2DoStep(hd.0, t, h, 0) }
+    })
+}
+
+fn tick_count(c: fmi2Component) -> i32 {
+    let vr = vr_of("tick_count");
+    let mut n = [0i32];
+    // SAFETY: live instance.
+    assert_eq!(unsafe { fmi2GetInteger(c, &vr, 1, n.as_mut_ptr()) }, fmi2OK);
+    n[0]
+}
+
+/// An instance initialised at `t0`.
+fn initialized_at(cb: &fmi2CallbackFunctions, t0: f64) -> fmi2Component {
+    let c = instantiate(cb);
+    // SAFETY: live instance.
+    unsafe {
+        assert_eq!(fmi2SetupExperiment(c, 0, 0.0, t0, 0, 0.0), fmi2OK);
+        assert_eq!(fmi2EnterInitializationMode(c), fmi2OK);
+        assert_eq!(fmi2ExitInitializationMode(c), fmi2OK, "{:?}", take_log());
+    }
+    take_log();
+    c
+}
+
+#[test]
+fn a_step_of_too_many_ticks_is_refused_at_once() {
+    let _g = SERIAL.lock().unwrap_or_else(|e| e.into_inner());
+    let cb = callbacks();
+    let c = initialized(&cb);
+    for h in [1e5, 1e300] {
+        assert_error(do_step_within(c, 0.0, h), "ticks");
+    }
+    // nothing changed: the instance steps on from t = 0
+    assert_eq!(do_step_within(c, 0.0, H), fmi2OK, "{:?}", take_log());
+    assert_eq!(tick_count(c), 1);
+    // SAFETY: live instance.
+    unsafe { fmi2FreeInstance(c) };
+}
+
+#[test]
+fn sample_period_below_its_minimum_is_refused_and_the_minimum_steps() {
+    let _g = SERIAL.lock().unwrap_or_else(|e| e.into_inner());
+    let cb = callbacks();
+    let c = instantiate(&cb);
+    let ts = vr_of("sample_period");
+    // SAFETY: live instance.
+    unsafe {
+        assert_error(fmi2SetReal(c, &ts, 1, [1e-12].as_ptr()), "sample_period");
+        assert_eq!(fmi2SetReal(c, &ts, 1, [1e-5].as_ptr()), fmi2OK);
+        assert_eq!(fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0), fmi2OK);
+        assert_eq!(fmi2EnterInitializationMode(c), fmi2OK);
+        assert_eq!(fmi2ExitInitializationMode(c), fmi2OK, "{:?}", take_log());
+    }
+    assert_eq!(do_step_within(c, 0.0, 1e-3), fmi2OK, "{:?}", take_log());
+    assert_eq!(tick_count(c), 100);
+    // SAFETY: live instance.
+    unsafe { fmi2FreeInstance(c) };
+}
+
+#[test]
+fn large_start_times_tick_every_period() {
+    let _g = SERIAL.lock().unwrap_or_else(|e| e.into_inner());
+    let cb = callbacks();
+    for t0 in [1.7e9, 1e12] {
+        let c = initialized_at(&cb, t0);
+        for k in 0..1000 {
+            let t = t0 + k as f64 * H;
+            let h = (t0 + (k + 1) as f64 * H) - t;
+            // SAFETY: live instance.
+            let s = unsafe { fmi2DoStep(c, t, h, 0) };
+            assert_eq!(s, fmi2OK, "t0 = {t0}, k = {k}: {:?}", take_log());
+        }
+        assert_eq!(tick_count(c), 1000, "t0 = {t0}");
+        // SAFETY: live instance.
+        unsafe { fmi2FreeInstance(c) };
+    }
+}
+
+#[test]
+fn a_start_time_that_cannot_resolve_the_sample_period_is_refused() {
+    let _g = SERIAL.lock().unwrap_or_else(|e| e.into_inner());
+    let cb = callbacks();
+    let c = instantiate(&cb);
+    // SAFETY: live instance.
+    unsafe {
+        assert_eq!(fmi2SetupExperiment(c, 0, 0.0, 1e15, 0, 0.0), fmi2OK);
+        assert_eq!(fmi2EnterInitializationMode(c), fmi2OK);
+        assert_error(fmi2ExitInitializationMode(c), "startTime");
+        fmi2FreeInstance(c);
+    }
+}
+
+/// The serialised state of `c`.
+fn serialized(c: fmi2Component) -> Vec<u8> {
+    // SAFETY: live instance; the buffers are sized by the FMU.
+    unsafe {
+        let mut fs: fmi2FMUstate = null_mut();
+        assert_eq!(fmi2GetFMUstate(c, &mut fs), fmi2OK);
+        let mut size = 0usize;
+        assert_eq!(fmi2SerializedFMUstateSize(c, fs, &mut size), fmi2OK);
+        let mut buf = vec![0u8; size];
+        assert_eq!(
+            fmi2SerializeFMUstate(c, fs, buf.as_mut_ptr().cast(), size),
+            fmi2OK
+        );
+        assert_eq!(fmi2FreeFMUstate(c, &mut fs), fmi2OK);
+        buf
+    }
+}
+
+/// De-serialises `b` into `c` and sets it: the status of the first call that
+/// refuses it, else that of `fmi2SetFMUstate`.
+fn restore(c: fmi2Component, b: &[u8]) -> fmi2Status {
+    // SAFETY: live instance; `b` is valid for its length.
+    unsafe {
+        let mut fs: fmi2FMUstate = null_mut();
+        let s = fmi2DeSerializeFMUstate(c, b.as_ptr().cast(), b.len(), &mut fs);
+        if s != fmi2OK {
+            return s;
+        }
+        let s = fmi2SetFMUstate(c, fs);
+        assert_eq!(fmi2FreeFMUstate(c, &mut fs), fmi2OK);
+        s
+    }
+}
+
+/// Recomputes the trailing FNV-1a 64 checksum of a serialised state (FMI 2 and
+/// the wrapped FMI 3 part use the same form).
+fn reseal(b: &mut [u8]) {
+    let n = b.len() - 8;
+    let sum = fmi_layer::hash::fnv1a64(&b[..n], fmi_layer::hash::FNV_OFFSET);
+    b[n..].copy_from_slice(&sum.to_le_bytes());
+}
+
+/// Offsets in a serialised FMI 2 state: the state byte (8), the start time (9),
+/// the next-tick indices (25..), and the wrapped FMI 3 state (its start, length).
+fn inner_of(b: &[u8]) -> (usize, usize) {
+    let n = u64::from_le_bytes(b[17..25].try_into().expect("8 bytes")) as usize;
+    let at = 25 + 8 * n;
+    let len = u64::from_le_bytes(b[at..at + 8].try_into().expect("8 bytes")) as usize;
+    (at + 8, len)
+}
+
+#[test]
+fn a_state_restored_into_an_instance_with_another_start_time_ticks_on() {
+    let _g = SERIAL.lock().unwrap_or_else(|e| e.into_inner());
+    let cb = callbacks();
+    let a = initialized(&cb);
+    for k in 0..10 {
+        assert_eq!(do_step_within(a, k as f64 * H, H), fmi2OK);
+    }
+    let saved = serialized(a);
+    let b = initialized_at(&cb, 100.0);
+    assert_eq!(restore(b, &saved), fmi2OK, "{:?}", take_log());
+    for k in 10..20 {
+        assert_eq!(
+            do_step_within(b, k as f64 * H, H),
+            fmi2OK,
+            "{:?}",
+            take_log()
+        );
+        assert_eq!(do_step_within(a, k as f64 * H, H), fmi2OK);
+    }
+    assert_eq!(tick_count(b), 20, "the restored instance ticks on");
+    let taus: Vec<u32> = (1..=9).map(|k| vr_of(&format!("tau_hold[{k}]"))).collect();
+    let (mut ta, mut tb) = ([0.0; 9], [1.0; 9]);
+    // SAFETY: live instances.
+    unsafe {
+        assert_eq!(fmi2GetReal(a, taus.as_ptr(), 9, ta.as_mut_ptr()), fmi2OK);
+        assert_eq!(fmi2GetReal(b, taus.as_ptr(), 9, tb.as_mut_ptr()), fmi2OK);
+    }
+    assert_eq!(
+        ta.map(f64::to_bits),
+        tb.map(f64::to_bits),
+        "both go on identically"
+    );
+    // SAFETY: live instances.
+    unsafe {
+        fmi2FreeInstance(a);
+        fmi2FreeInstance(b);
+    }
+}
+
+#[test]
+fn forged_states_with_a_recomputed_checksum_are_refused_naming_the_field() {
+    let _g = SERIAL.lock().unwrap_or_else(|e| e.into_inner());
+    let cb = callbacks();
+    let c = initialized(&cb);
+    for k in 0..100 {
+        assert_eq!(do_step_within(c, k as f64 * H, H), fmi2OK);
+    }
+    let good = serialized(c);
+    assert_eq!(restore(c, &good), fmi2OK, "{:?}", take_log());
+    let forge = |edit: &dyn Fn(&mut Vec<u8>)| {
+        let mut b = good.clone();
+        edit(&mut b);
+        reseal(&mut b);
+        b
+    };
+    let next_tick = |n: u64| move |b: &mut Vec<u8>| b[25..33].copy_from_slice(&n.to_le_bytes());
+    let inner_mode = |m: u8| {
+        move |b: &mut Vec<u8>| {
+            let (at, len) = inner_of(b);
+            let inner = &mut b[at..at + len];
+            let id_len = usize::from(u16::from_le_bytes([inner[12], inner[13]]));
+            inner[14 + id_len + 16] = m;
+            reseal(inner);
+        }
+    };
+    let cases: Vec<(&str, Vec<u8>, &str)> = vec![
+        (
+            "next tick u64::MAX",
+            forge(&next_tick(u64::MAX)),
+            "next tick",
+        ),
+        ("next tick 0", forge(&next_tick(0)), "next tick"),
+        ("next tick 101", forge(&next_tick(101)), "next tick"),
+        ("fatal state byte", forge(&|b| b[8] = 5), "state"),
+        ("fatal inner mode", forge(&inner_mode(6)), "mode"),
+        (
+            "start time 1",
+            forge(&|b| b[9..17].copy_from_slice(&1.0f64.to_le_bytes())),
+            "start time",
+        ),
+    ];
+    for (what, bytes, field) in cases {
+        let log = take_log();
+        drop(log);
+        let s = restore(c, &bytes);
+        let log = take_log();
+        assert_eq!(s, fmi2Error, "{what}: accepted ({log:?})");
+        assert!(
+            log.iter()
+                .any(|(s, m)| *s == fmi2Error && m.contains(field)),
+            "{what}: no error line naming {field:?}: {log:?}"
+        );
+    }
+    // the instance is still usable and where it was
+    let c2 = initialized(&cb);
+    assert_eq!(restore(c2, &good), fmi2OK, "{:?}", take_log());
+    assert_eq!(do_step_within(c2, 100.0 * H, H), fmi2OK, "{:?}", take_log());
+    assert_eq!(tick_count(c2), 101);
+    // SAFETY: live instances.
+    unsafe {
+        fmi2FreeInstance(c);
+        fmi2FreeInstance(c2);
+    }
+}

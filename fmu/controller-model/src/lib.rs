@@ -64,6 +64,11 @@ pub const N: usize = 3;
 pub const M: usize = 9;
 /// Torque bounds with |value| ≥ this are "no limit" (±∞ for the law).
 pub const NO_LIMIT: f64 = 1e10;
+/// The smallest `sample_period` [s] (the XML `min`): 100 kHz, 300 times the
+/// Allegro hand's 333 Hz CAN cycle.
+/// A smaller period makes every step of an importer run billions of ticks
+/// (1e-12 s: 3·10¹⁰ ticks for the 0.03 s of ten default steps).
+pub const MIN_SAMPLE_PERIOD: f64 = 1e-5;
 
 /// Value references (`fmu/INTERFACE.md`).
 pub mod vr {
@@ -268,8 +273,14 @@ impl RawParams {
                 )));
             }
         };
+        let ts = self.sample_period;
+        if !(ts.is_finite() && ts >= MIN_SAMPLE_PERIOD) {
+            return Err(ModelError::new(format!(
+                "invalid parameter `sample_period` = {ts}: must be finite and >= {MIN_SAMPLE_PERIOD} s"
+            )));
+        }
         let mut p = ControllerParams::table_i(law);
-        p.ts = self.sample_period;
+        p.ts = ts;
         p.kp = self.kp;
         p.ki = self.ki;
         p.kd = self.kd;
@@ -588,23 +599,43 @@ impl BlindGraspController {
         &self.st
     }
 
-    /// Restores a model state: rebuilds the controller if the state's parameters
-    /// differ from the current ones, checks the law states against the law.
+    /// Restores a model state: checks everything it says first (the parameters
+    /// as `fmi3ExitInitializationMode` would, the law states against the law,
+    /// outputs finite with a known status, counters in order, finite times),
+    /// then rebuilds the controller if the state's parameters differ from the
+    /// current ones. A refused state changes nothing; the error names the field.
     pub fn restore(&mut self, s: &ControllerFmuState) -> Result<(), ModelError> {
+        Self::check_state(s)?;
         match &s.raw {
             Some(raw) => {
                 if self.ctl.is_none() || self.st.raw.as_ref() != Some(raw) {
-                    self.configure(raw)?;
+                    let (params, hand) = raw.to_setup()?;
+                    let ctl = Controller::new(hand, params).map_err(param_error)?;
+                    self.ctl = Some(ctl);
                 }
-                let bad = |e: ParamError| ModelError::new(format!("FMU state: {e}"));
+            }
+            None => self.ctl = None,
+        }
+        self.st.clone_from(s);
+        Ok(())
+    }
+
+    /// The content checks of [`Self::restore`] (no side effect).
+    fn check_state(s: &ControllerFmuState) -> Result<(), ModelError> {
+        let bad =
+            |field: &str, why: String| Err(ModelError::new(format!("FMU state: `{field}` {why}")));
+        match &s.raw {
+            Some(raw) => {
+                raw.to_setup()?;
+                let law_bad = |e: ParamError| ModelError::new(format!("FMU state: {e}"));
                 let Some(law) = &s.law else {
                     return Err(ModelError::new(
                         "FMU state: parameters without a controller state",
                     ));
                 };
-                law.validate(M).map_err(bad)?;
+                law.validate(M).map_err(law_bad)?;
                 if let Some(p) = &s.pending {
-                    p.law.validate(M).map_err(bad)?;
+                    p.law.validate(M).map_err(law_bad)?;
                 }
             }
             None => {
@@ -613,10 +644,64 @@ impl BlindGraspController {
                         "FMU state: a controller state without parameters",
                     ));
                 }
-                self.ctl = None;
             }
         }
-        self.st.clone_from(s);
+        let check_out = |field: &str, o: &Outputs| -> Result<(), ModelError> {
+            let finite = o
+                .tau
+                .iter()
+                .chain(&o.task_state)
+                .chain(&o.task_error)
+                .chain(&o.planned_contact_forces)
+                .all(|x| x.is_finite());
+            if !finite {
+                return bad(field, "holds a non-finite output".into());
+            }
+            if !status::CODES.iter().any(|(c, _)| *c == o.solver_status) {
+                return bad(
+                    field,
+                    format!("has an unknown solver_status {}", o.solver_status),
+                );
+            }
+            let age = o.contact_sample_age;
+            if !(age.is_finite() && age >= -1.0) {
+                return bad(
+                    field,
+                    format!("has a contact_sample_age {age} (finite, >= -1)"),
+                );
+            }
+            Ok(())
+        };
+        check_out("held", &s.held)?;
+        if let Some(p) = &s.pending {
+            check_out("pending.out", &p.out)?;
+            if !p.time.is_finite() {
+                return bad("pending.time", format!("= {} is not finite", p.time));
+            }
+        }
+        if !status::CODES.iter().any(|(c, _)| *c == s.episode) {
+            return bad(
+                "episode",
+                format!("= {} is not a solver_status code", s.episode),
+            );
+        }
+        if s.episode_start > s.tick_count {
+            return bad(
+                "episode_start",
+                format!("= {} is after tick_count {}", s.episode_start, s.tick_count),
+            );
+        }
+        if let Some(t) = s.latch_time
+            && !t.is_finite()
+        {
+            return bad("latch_time", format!("= {t} is not finite"));
+        }
+        if s.raw.is_none() && s.tick_count != 0 {
+            return bad(
+                "tick_count",
+                format!("= {} before the controller was configured", s.tick_count),
+            );
+        }
         Ok(())
     }
 
@@ -985,8 +1070,9 @@ impl FmuModel for BlindGraspController {
             Variable::float64("sample_period", SAMPLE_PERIOD)
                 .parameter()
                 .unit("s")
+                .min(MIN_SAMPLE_PERIOD)
                 .start_f64(&[d0.sample_period])
-                .description("T_s: interval of joints_clock"),
+                .description("T_s: interval of joints_clock (>= 1e-5 s)"),
             Variable::float64("Kp", KP)
                 .parameter()
                 .dims(&[6])

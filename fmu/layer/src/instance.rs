@@ -151,6 +151,10 @@ pub struct Instance<M: Exported> {
     pub(crate) resource_path: Option<std::path::PathBuf>,
     /// FMU states handed out and not yet freed.
     pub(crate) states: Vec<*mut crate::snapshot::Snapshot<M::State>>,
+    /// The communication point and size of the last discarded step: the same
+    /// step (or a longer one) discarded again at that point ends the run
+    /// (`terminateSimulation`); a shorter retry does not.
+    pub(crate) last_discard: Option<(f64, f64)>,
 }
 
 impl<M: Exported> std::fmt::Debug for Instance<M> {
@@ -163,9 +167,26 @@ impl<M: Exported> std::fmt::Debug for Instance<M> {
     }
 }
 
-/// Relative tolerance for comparing communication points and clock ticks.
-pub(crate) fn time_tolerance(t: f64) -> f64 {
-    1e-9 * t.abs().max(1.0)
+/// Tolerance for comparing a time `t` of a run that started at `t0` with a
+/// communication point or a clock tick: relative to the elapsed time `t - t0`
+/// (1e-9, at least 1 ns), plus the rounding of `t` itself (one `f64::EPSILON`
+/// of its magnitude, which covers an importer's `t0 + k h` and the FMU's own
+/// `t0 + k T`). At a Unix-epoch start time (1.7e9 s) this is 0.4 us, not the
+/// 1.7 s of a tolerance relative to `t`.
+pub(crate) fn time_tolerance(t0: f64, t: f64) -> f64 {
+    1e-9 * (t - t0).abs().max(1.0) + f64::EPSILON * t.abs().max(t0.abs())
+}
+
+/// The largest fraction of a step size or clock interval that the rounding of
+/// the times may take: a step `h` (an interval `T`) at time `t` is refused when
+/// `f64::EPSILON * |t| > h * MAX_ROUNDING_FRACTION`, because the times of
+/// consecutive steps (ticks) could then no longer be told apart reliably.
+pub const MAX_ROUNDING_FRACTION: f64 = 0.25;
+
+/// Whether a step (or clock interval) `h` is resolved at time `t` (see
+/// [`MAX_ROUNDING_FRACTION`]).
+pub(crate) fn resolvable(t: f64, h: f64) -> bool {
+    f64::EPSILON * t.abs() <= h * MAX_ROUNDING_FRACTION
 }
 
 impl<M: Exported> Instance<M> {
@@ -194,6 +215,7 @@ impl<M: Exported> Instance<M> {
             model: Some(model),
             resource_path,
             states: Vec::new(),
+            last_discard: None,
         }
     }
 
@@ -909,7 +931,24 @@ impl<M: Exported> Instance<M> {
             if let VarType::Clock(spec) = &self.info.variables[i].ty
                 && spec.is_periodic()
             {
-                self.interval_of(F, i, spec)?;
+                let interval = self.interval_of(F, i, spec)?;
+                let t = self
+                    .start_time
+                    .abs()
+                    .max(self.stop_time.map_or(0.0, f64::abs));
+                if !resolvable(t, interval) {
+                    return Err(self.fail(
+                        F,
+                        format!(
+                            "startTime {} (stopTime {:?}): times of this magnitude are resolved to {:e} s, too coarse for the interval {interval} s of clock {:?} (|t| * {:e} must not exceed {MAX_ROUNDING_FRACTION} of the interval): start nearer to 0",
+                            self.start_time,
+                            self.stop_time,
+                            f64::EPSILON * t,
+                            self.info.variables[i].name,
+                            f64::EPSILON
+                        ),
+                    ));
+                }
             }
         }
         self.dirty = true;
@@ -1008,7 +1047,10 @@ impl<M: Exported> Instance<M> {
             let t0 = self.start_time + self.clocks[i].shift.unwrap_or(spec.shift_decimal);
             let k = ((t - t0) / period + 1e-6).floor() + 1.0;
             let tick = t0 + k * period;
-            if tick < t_end - time_tolerance(t_end) && tick > t + time_tolerance(t) {
+            let t_start = self.start_time;
+            if tick < t_end - time_tolerance(t_start, t_end)
+                && tick > t + time_tolerance(t_start, t)
+            {
                 return Some((v.name.clone(), tick));
             }
         }
@@ -1025,12 +1067,21 @@ impl<M: Exported> Instance<M> {
                 format!("currentCommunicationPoint {current} and communicationStepSize {h} must be finite, step > 0"),
             ));
         }
-        if (current - self.time).abs() > time_tolerance(self.time) {
+        if (current - self.time).abs() > time_tolerance(self.start_time, self.time) {
             return Err(self.fail(
                 F,
                 format!(
                     "currentCommunicationPoint {current} differs from the instance time {}",
                     self.time
+                ),
+            ));
+        }
+        let resolution = time_tolerance(self.start_time, current + h);
+        if h <= resolution {
+            return Err(self.fail(
+                F,
+                format!(
+                    "communicationStepSize {h} cannot be represented at t = {current}: it is below the time resolution {resolution:e} s there"
                 ),
             ));
         }
@@ -1048,12 +1099,26 @@ impl<M: Exported> Instance<M> {
             // the model's state is that of `current`: so are the instance's time and
             // outputs (lastSuccessfulTime = current)
             self.values.set_time(current);
+            // the model already retried with finer substeps; the same step
+            // discarded again will not succeed by retrying either: the run ends
+            // there (an importer that retries for ever is stopped)
+            let again = self
+                .last_discard
+                .is_some_and(|(t, h0)| t.to_bits() == current.to_bits() && h >= h0);
+            if again {
+                self.logger.warning(&format!(
+                    "fmi3DoStep: the step from t = {current} was discarded again; the simulation cannot go on from here: terminateSimulation (lastSuccessfulTime = {current})"
+                ));
+            }
+            self.last_discard = Some((current, h));
             let r = crate::StepResult {
                 discard: true,
+                terminate_simulation: again,
                 ..crate::StepResult::default()
             };
             return Ok((r, crate::abi::fmi3Discard));
         }
+        self.last_discard = None;
         self.time = current + h;
         self.values.set_time(self.time);
         if self.values.any_clock_active() {
@@ -1094,6 +1159,7 @@ impl<M: Exported> Instance<M> {
                 self.time = 0.0;
                 self.start_time = 0.0;
                 self.stop_time = None;
+                self.last_discard = None;
                 self.dirty = true;
                 self.mode = Mode::Instantiated;
                 self.logger.event("reset");

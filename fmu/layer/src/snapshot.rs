@@ -299,6 +299,7 @@ pub fn decode<S: DeserializeOwned>(info: &ModelInfo, bytes: &[u8]) -> Result<Sna
     }
     let model_bytes = r.bytes()?;
     r.finish()?;
+    check_content(info, mode, (time, start_time, stop_time), &slots, &clocks)?;
     let model = rmp_serde::from_slice(model_bytes)
         .map_err(|e| format!("the model state does not decode: {e}"))?;
     Ok(Snapshot {
@@ -312,4 +313,80 @@ pub fn decode<S: DeserializeOwned>(info: &ModelInfo, bytes: &[u8]) -> Result<Sna
         model,
         encoded: EncodedCache::default(),
     })
+}
+
+/// Checks what a decoded state says, not only that it is intact (the checksum
+/// detects damage; a forged state with a recomputed checksum passes it): a mode
+/// an instance can be restored into (`fmi3SetFMUState` is never allowed to lead
+/// into the fatal state), finite times in order, clock flags active only in
+/// Event Mode, intervals > 0 and shifts >= 0, and every parameter and input
+/// value as `fmi3Set*` would check it (finite unless the variable accepts
+/// non-finite values, within min/max, an enumeration item). Outputs and locals
+/// are the model's to check ([`crate::FmuModel::set_state`]). The error names
+/// the field.
+fn check_content(
+    info: &ModelInfo,
+    mode: Mode,
+    (time, start_time, stop_time): (f64, f64, Option<f64>),
+    slots: &[Slot],
+    clocks: &[ClockRuntime],
+) -> Result<(), String> {
+    use crate::instance::{Func, Scalar};
+    use model_description::Causality;
+    let allowed = Func::GetSetFmuState.allowed_modes();
+    if !allowed.contains(&mode) {
+        return Err(format!(
+            "mode {mode:?} cannot be restored (allowed: {allowed:?})"
+        ));
+    }
+    if !start_time.is_finite() {
+        return Err(format!("start time {start_time} is not finite"));
+    }
+    if !(time.is_finite() && time >= start_time) {
+        return Err(format!(
+            "time {time} is not finite and >= the start time {start_time}"
+        ));
+    }
+    if let Some(t1) = stop_time
+        && !(t1.is_finite() && t1 >= start_time)
+    {
+        return Err(format!(
+            "stop time {t1} is not finite and >= the start time {start_time}"
+        ));
+    }
+    for ((v, slot), c) in info.variables.iter().zip(slots).zip(clocks) {
+        let name = &v.name;
+        if let Slot::Clock { active: true, .. } = slot
+            && mode != Mode::EventMode
+        {
+            return Err(format!(
+                "clock {name:?} is active outside Event Mode ({mode:?})"
+            ));
+        }
+        if let Some(x) = c.interval
+            && !(x.is_finite() && x > 0.0)
+        {
+            return Err(format!("clock {name:?}: interval {x} is not > 0"));
+        }
+        if let Some(x) = c.shift
+            && !(x.is_finite() && x >= 0.0)
+        {
+            return Err(format!("clock {name:?}: shift {x} is not >= 0"));
+        }
+        if !matches!(
+            v.causality,
+            Causality::Parameter | Causality::StructuralParameter | Causality::Input
+        ) {
+            continue;
+        }
+        let bad = |why: String| format!("variable {name:?}: {why}");
+        match slot {
+            Slot::Float64(xs) => xs.iter().try_for_each(|x| x.check(v, info)).map_err(bad)?,
+            Slot::Int32(xs) => xs.iter().try_for_each(|x| x.check(v, info)).map_err(bad)?,
+            Slot::Int64(xs) => xs.iter().try_for_each(|x| x.check(v, info)).map_err(bad)?,
+            Slot::UInt64(xs) => xs.iter().try_for_each(|x| x.check(v, info)).map_err(bad)?,
+            _ => {}
+        }
+    }
+    Ok(())
 }

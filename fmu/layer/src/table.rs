@@ -342,6 +342,11 @@ impl Variable {
         self.max = Some(max);
         self
     }
+    /// `min` alone of a numeric variable (no `max`); checked by `fmi3Set*`.
+    pub fn min(mut self, min: f64) -> Self {
+        self.min = Some(min);
+        self
+    }
     /// `clocks="..."`: the variable is clocked (spec 2.2.8).
     pub fn clocked_by(mut self, clocks: &[u32]) -> Self {
         self.clocks = clocks.to_vec();

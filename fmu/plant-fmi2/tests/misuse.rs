@@ -81,3 +81,105 @@ fn plant_non_finite_torque_is_refused_and_the_plant_steps_on() {
         fmi2FreeInstance(c);
     }
 }
+
+/// `q` after 100 steps of `H` from `t0` (the importer's times `t0 + k H`).
+fn q_after_100_steps(cb: &fmi2CallbackFunctions, t0: f64) -> Vec<f64> {
+    let c = instantiate(cb);
+    let qs: Vec<u32> = (1..=9).map(|k| vr_of(&format!("q[{k}]"))).collect();
+    let mut q = vec![0.0; 9];
+    // SAFETY: live instance; the pointers are valid.
+    unsafe {
+        assert_eq!(fmi2SetupExperiment(c, 0, 0.0, t0, 0, 0.0), fmi2OK);
+        assert_eq!(fmi2EnterInitializationMode(c), fmi2OK);
+        assert_eq!(fmi2ExitInitializationMode(c), fmi2OK, "{:?}", take_log());
+        for k in 0..100 {
+            let (t, t1) = (t0 + k as f64 * H, t0 + (k + 1) as f64 * H);
+            assert_eq!(
+                fmi2DoStep(c, t, t1 - t, 0),
+                fmi2OK,
+                "t0 = {t0}: {:?}",
+                take_log()
+            );
+        }
+        assert_eq!(fmi2GetReal(c, qs.as_ptr(), 9, q.as_mut_ptr()), fmi2OK);
+        fmi2FreeInstance(c);
+    }
+    q
+}
+
+#[test]
+fn plant_integrates_at_large_start_times() {
+    let _g = SERIAL.lock().unwrap_or_else(|e| e.into_inner());
+    let cb = callbacks();
+    let q0 = q_after_100_steps(&cb, 0.0);
+    let c = initialized(&cb);
+    let qs: Vec<u32> = (1..=9).map(|k| vr_of(&format!("q[{k}]"))).collect();
+    let mut q_start = vec![0.0; 9];
+    // SAFETY: live instance.
+    unsafe {
+        assert_eq!(fmi2GetReal(c, qs.as_ptr(), 9, q_start.as_mut_ptr()), fmi2OK);
+        fmi2FreeInstance(c);
+    }
+    assert_ne!(q0, q_start, "the plant moves in 0.3 s");
+    for t0 in [1.7e9, 1e12] {
+        let q = q_after_100_steps(&cb, t0);
+        let err = q
+            .iter()
+            .zip(&q0)
+            .map(|(a, b)| (a - b).abs())
+            .fold(0.0, f64::max);
+        // at 1e12 s the times are resolved to 1.2e-4 s: the steps are 2.93 or
+        // 3.05 ms, not 3 ms, and the motion differs by that much
+        let tol = if t0 > 1e10 { 1e-3 } else { 1e-6 };
+        println!("t0 = {t0}: max |q - q(t0 = 0)| = {err:.2e} rad after 0.3 s");
+        assert!(
+            err < tol,
+            "t0 = {t0}: q {q:?} against {q0:?} (start {q_start:?})"
+        );
+    }
+}
+
+#[test]
+fn plant_step_discarded_again_reports_terminated() {
+    let _g = SERIAL.lock().unwrap_or_else(|e| e.into_inner());
+    let cb = callbacks();
+    let c = instantiate(&cb);
+    let fe = vr_of("friction_enforced");
+    let tau: Vec<u32> = (1..=9).map(|k| vr_of(&format!("tau[{k}]"))).collect();
+    // SAFETY: live instance; the pointers are valid.
+    unsafe {
+        assert_eq!(fmi2SetBoolean(c, &fe, 1, [fmi2False].as_ptr()), fmi2OK);
+        assert_eq!(fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0), fmi2OK);
+        assert_eq!(fmi2EnterInitializationMode(c), fmi2OK);
+        assert_eq!(fmi2ExitInitializationMode(c), fmi2OK, "{:?}", take_log());
+        assert_eq!(fmi2SetReal(c, tau.as_ptr(), 9, [1e12; 9].as_ptr()), fmi2OK);
+        let terminated = || {
+            let mut b = fmi2False;
+            assert_eq!(fmi2GetBooleanStatus(c, fmi2Terminated, &mut b), fmi2OK);
+            b == fmi2True
+        };
+        let mut t = 0.0;
+        let mut discarded = false;
+        for _ in 0..400 {
+            let s = fmi2DoStep(c, t, H, 0);
+            if s == fmi2Discard {
+                discarded = true;
+                break;
+            }
+            assert_eq!(s, fmi2OK, "{:?}", take_log());
+            t += H;
+        }
+        assert!(discarded, "1e12 N m on bonded contacts never diverged");
+        assert!(!terminated(), "terminated at the first discard");
+        // what fmpy does: the same step again; now the run ends
+        assert_eq!(fmi2DoStep(c, t, H, 0), fmi2Discard);
+        assert!(terminated(), "discarded again and not terminated");
+        let mut last = -1.0;
+        assert_eq!(
+            fmi2GetRealStatus(c, fmi2LastSuccessfulTime, &mut last),
+            fmi2OK
+        );
+        assert_eq!(last, t);
+        fmi2FreeInstance(c);
+    }
+}

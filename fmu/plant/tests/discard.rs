@@ -52,3 +52,97 @@ fn a_diverging_step_is_discarded_with_the_state_intact_and_the_instance_alive() 
         r.messages()
     );
 }
+
+/// `fmi3DoStep` with its `terminateSimulation` output.
+fn step_terminate(r: &Raw, t: f64, h: f64) -> (fmi_layer::abi::fmi3Status, bool) {
+    let (mut ev, mut term, mut early, mut last) = (false, false, false, 0.0);
+    // SAFETY: live instance, valid out-pointers.
+    let s = unsafe {
+        HandObjectPlant::fmi3DoStep(
+            r.inst, t, h, true, &mut ev, &mut term, &mut early, &mut last,
+        )
+    };
+    (s, term)
+}
+
+#[test]
+fn the_same_step_discarded_again_ends_the_run_with_terminate_simulation() {
+    let r = Raw::new(false);
+    assert_eq!(r.enter_init(0.0, 15.0), fmi3OK);
+    assert_eq!(r.set_bool(vr::FRICTION_ENFORCED, &[false]), fmi3OK);
+    assert_eq!(r.exit_init(), fmi3OK, "{:?}", r.messages());
+    assert_eq!(r.set_f64(vr::TAU, &[1e12; M]), fmi3OK);
+    let mut t = 0.0;
+    for _ in 0..400 {
+        let (s, term) = step_terminate(&r, t, T_S);
+        if s == fmi3Discard {
+            // the first discard leaves the decision to the importer
+            assert!(!term, "terminateSimulation at the first discard");
+            break;
+        }
+        assert_eq!(s, fmi3OK, "{:?}", r.messages());
+        t += T_S;
+    }
+    // a shorter retry is a retry, not the end
+    let (s, term) = step_terminate(&r, t, T_S / 2.0);
+    assert_eq!(s, fmi3Discard);
+    assert!(!term, "a shorter retry ended the run");
+    // the same step again cannot succeed either: the run ends there
+    let (s, term) = step_terminate(&r, t, T_S);
+    assert_eq!(s, fmi3Discard);
+    assert!(term, "discarded again without terminateSimulation");
+    assert!(
+        r.messages()
+            .iter()
+            .any(|(_, m)| m.contains("discarded again")),
+        "{:?}",
+        r.messages()
+    );
+}
+
+#[test]
+fn the_plant_integrates_at_large_start_times() {
+    let run = |t0: f64| {
+        let r = Raw::new(false);
+        assert_eq!(r.enter_init(t0, t0 + 15.0), fmi3OK);
+        assert_eq!(r.exit_init(), fmi3OK, "{:?}", r.messages());
+        for k in 0..100 {
+            let (t, t1) = (t0 + k as f64 * T_S, t0 + (k + 1) as f64 * T_S);
+            assert_eq!(
+                r.do_step(t, t1 - t),
+                fmi3OK,
+                "t0 = {t0}: {:?}",
+                r.messages()
+            );
+        }
+        r.f64s(vr::Q, M)
+    };
+    let q0 = run(0.0);
+    for t0 in [1.7e9, 1e12] {
+        let q = run(t0);
+        // the same motion: the plant's dynamics do not depend on the clock, only
+        // the step sizes (rounded at this magnitude) differ
+        let err = q
+            .iter()
+            .zip(&q0)
+            .map(|(a, b)| (a - b).abs())
+            .fold(0.0, f64::max);
+        assert!(err < 1e-6, "t0 = {t0}: q {q:?} against {q0:?}");
+    }
+}
+
+#[test]
+fn a_step_below_the_time_resolution_is_refused() {
+    let r = Raw::new(false);
+    assert_eq!(r.enter_init(1e12, 1e12 + 15.0), fmi3OK);
+    assert_eq!(r.exit_init(), fmi3OK, "{:?}", r.messages());
+    assert_eq!(r.do_step(1e12, 1e-6), fmi3Error);
+    assert!(
+        r.messages()
+            .iter()
+            .any(|(s, m)| *s == fmi3Error && m.contains("cannot be represented")),
+        "{:?}",
+        r.messages()
+    );
+    assert_eq!(r.do_step(1e12, T_S), fmi3OK, "{:?}", r.messages());
+}

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="BlindGraspController" guid="{134e9e85-b7ac-5d80-5503-f3d639c2ebf5}" description="Tactile blind-grasping controller (Shaw-Cortez et al., RA-L 2018): task frame (6, 7), PID (12), laws A (11, 13) and B/C (19, 20)" version="0.1.0" generationTool="fmi-layer 0.1.0 (FMI 2.0 front end)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="BlindGraspController" guid="{c0de7b13-ad48-7c8e-7858-4db0bea1133f}" description="Tactile blind-grasping controller (Shaw-Cortez et al., RA-L 2018): task frame (6, 7), PID (12), laws A (11, 13) and B/C (19, 20)" version="0.1.0" generationTool="fmi-layer 0.1.0 (FMI 2.0 front end)" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="BlindGraspController" canHandleVariableCommunicationStepSize="true" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -273,8 +273,8 @@
     <ScalarVariable name="law" valueReference="4001000" description="Control law" causality="parameter" variability="fixed">
       <Enumeration declaredType="Law" start="2"/>
     </ScalarVariable>
-    <ScalarVariable name="sample_period" valueReference="4002000" description="T_s: interval of joints_clock" causality="parameter" variability="fixed">
-      <Real unit="s" start="0.003"/>
+    <ScalarVariable name="sample_period" valueReference="4002000" description="T_s: interval of joints_clock (&gt;= 1e-5 s)" causality="parameter" variability="fixed">
+      <Real unit="s" min="1E-5" start="0.003"/>
     </ScalarVariable>
     <ScalarVariable name="Kp[1]" valueReference="4003000" description="Diagonal of K_p (12)" causality="parameter" variability="fixed">
       <Real start="10.02"/>

@@ -30,6 +30,13 @@ use model_description::{Causality, Initial, Variability};
 const MAGIC2: u64 = 0x464d_4932_4c41_5952; // "FMI2LAYR"
 const STATE_MAGIC: &[u8; 8] = b"FMI2STv1";
 
+/// The most clock ticks one `fmi2DoStep` runs: a longer step (say 1e5 s, or
+/// 1e300 s, at a sample period of 3 ms) is refused at once with `fmi2Error`
+/// and a log line, the instance unchanged, instead of running for hours. With
+/// the smallest `sample_period` of the controller (1e-5 s) that is a step of
+/// 1 s; at the default 3 ms, 300 s.
+pub const MAX_TICKS_PER_STEP: u64 = 100_000;
+
 /// The states of an FMI 2.0 Co-Simulation slave (spec 4.2.4).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum State {
@@ -153,6 +160,8 @@ unsafe extern "C" fn trampoline(
 #[derive(Debug, Clone)]
 struct Periodic {
     vr: u32,
+    /// The shift of the clock (its first tick is at the start time + shift).
+    shift: f64,
     t0: f64,
     period: f64,
     /// Index of the next tick.
@@ -164,6 +173,53 @@ impl Periodic {
     fn tick(&self) -> f64 {
         self.t0 + self.next as f64 * self.period
     }
+
+    /// The time of tick `k`.
+    #[allow(clippy::cast_precision_loss)]
+    fn tick_at(&self, k: u64) -> f64 {
+        self.t0 + k as f64 * self.period
+    }
+}
+
+/// The sampling plan of the periodic input clocks (and the triggered input
+/// clocks) for a run started at `start_time`, from the parameter values
+/// `value` (the instance's, or a saved state's).
+fn sampling_plan(
+    info: &crate::table::ModelInfo,
+    start_time: f64,
+    value: impl Fn(u32) -> Option<f64>,
+) -> Result<(Vec<Periodic>, Vec<u32>), String> {
+    let mut periodic = Vec::new();
+    let mut triggered = Vec::new();
+    for &i in &info.clock_indices {
+        let v = &info.variables[i];
+        let VarType::Clock(spec) = &v.ty else {
+            continue;
+        };
+        if v.causality != Causality::Input {
+            continue;
+        }
+        if !spec.is_periodic() {
+            triggered.push(v.value_reference);
+            continue;
+        }
+        let period = match (spec.interval_decimal, spec.interval_parameter) {
+            (Some(x), _) => x,
+            (None, Some(p)) => value(p).unwrap_or(f64::NAN),
+            (None, None) => f64::NAN,
+        };
+        if !(period.is_finite() && period > 0.0) {
+            return Err(format!("clock {:?}: interval {period} is not > 0", v.name));
+        }
+        periodic.push(Periodic {
+            vr: v.value_reference,
+            shift: spec.shift_decimal,
+            t0: start_time + spec.shift_decimal,
+            period,
+            next: 0,
+        });
+    }
+    Ok((periodic, triggered))
 }
 
 /// One FMI 2.0 instance. `#[repr(C)]` so the magic is the first field.
@@ -528,40 +584,15 @@ impl<M: Exported2> Instance2<M> {
                 .map_err(|s| self.inner_failed(s))?;
         }
         // the sampling plan of the periodic input clocks
-        let info = self.info2.info;
-        let mut periodic = Vec::new();
-        let mut triggered = Vec::new();
-        for &i in &info.clock_indices {
-            let v = &info.variables[i];
-            let VarType::Clock(spec) = &v.ty else {
-                continue;
-            };
-            if v.causality != Causality::Input {
-                continue;
-            }
-            if !spec.is_periodic() {
-                triggered.push(v.value_reference);
-                continue;
-            }
-            let period = match (spec.interval_decimal, spec.interval_parameter) {
-                (Some(x), _) => x,
-                (None, Some(p)) => self.inner.values.f64(p).unwrap_or(f64::NAN),
-                (None, None) => f64::NAN,
-            };
-            if !(period.is_finite() && period > 0.0) {
+        let values = &self.inner.values;
+        let plan = sampling_plan(self.info2.info, self.start_time, |p| values.f64(p).ok());
+        let (periodic, triggered) = match plan {
+            Ok(x) => x,
+            Err(e) => {
                 self.state = State::Error;
-                return Err(self.fail(
-                    F,
-                    format!("clock {:?}: interval {period} is not > 0", v.name),
-                ));
+                return Err(self.fail(F, e));
             }
-            periodic.push(Periodic {
-                vr: v.value_reference,
-                t0: self.start_time + spec.shift_decimal,
-                period,
-                next: 0,
-            });
-        }
+        };
         self.periodic = periodic;
         self.triggered = triggered;
         let previewed = self.preview_first_tick(F)?;
@@ -595,7 +626,7 @@ impl<M: Exported2> Instance2<M> {
         let due: Vec<u32> = self
             .periodic
             .iter()
-            .filter(|p| (p.tick() - t0).abs() <= time_tolerance(t0))
+            .filter(|p| (p.tick() - t0).abs() <= time_tolerance(t0, t0))
             .map(|p| p.vr)
             .collect();
         if due.is_empty() {
@@ -653,7 +684,7 @@ impl<M: Exported2> Instance2<M> {
     /// stayed at the inner time, which is then the last successful time).
     fn inner_step_to(&mut self, t: f64) -> Res<crate::StepResult> {
         let now = self.inner.time;
-        if t - now <= time_tolerance(t) {
+        if t - now <= time_tolerance(self.inner.start_time, t) {
             return Ok(crate::StepResult::default());
         }
         let (r, _) = self
@@ -672,7 +703,8 @@ impl<M: Exported2> Instance2<M> {
                 format!("currentCommunicationPoint {t} and communicationStepSize {h} must be finite, step > 0"),
             ));
         }
-        if (t - self.inner.time).abs() > time_tolerance(self.inner.time) {
+        let t_start = self.inner.start_time;
+        if (t - self.inner.time).abs() > time_tolerance(t_start, self.inner.time) {
             return Err(self.fail(
                 F,
                 format!(
@@ -682,6 +714,20 @@ impl<M: Exported2> Instance2<M> {
             ));
         }
         let t_end = t + h;
+        // the ticks this step would run, bounded before any of them runs
+        for p in &self.periodic {
+            let ticks = ((t_end - p.tick()) / p.period).ceil();
+            #[allow(clippy::cast_precision_loss)]
+            if ticks > MAX_TICKS_PER_STEP as f64 {
+                return Err(self.fail(
+                    F,
+                    format!(
+                        "a step of {h} s from t = {t} holds about {ticks:e} ticks of the clock with interval {} s, more than the {MAX_TICKS_PER_STEP} ticks one fmi2DoStep runs: use shorter communication steps",
+                        p.period
+                    ),
+                ));
+            }
+        }
         let mut terminate = false;
         loop {
             let next = self
@@ -689,30 +735,31 @@ impl<M: Exported2> Instance2<M> {
                 .iter()
                 .map(Periodic::tick)
                 .fold(f64::INFINITY, f64::min);
-            if next >= t_end - time_tolerance(t_end) {
+            if next >= t_end - time_tolerance(t_start, t_end) {
                 break;
             }
             let r = self.inner_step_to(next)?;
             if r.discard {
-                return Ok(fmi2Discard);
+                return Ok(self.discarded(r.terminate_simulation));
             }
             terminate |= r.terminate_simulation;
+            let tol = time_tolerance(t_start, next);
             let due: Vec<u32> = self
                 .periodic
                 .iter()
-                .filter(|p| (p.tick() - next).abs() <= time_tolerance(next))
+                .filter(|p| (p.tick() - next).abs() <= tol)
                 .map(|p| p.vr)
                 .collect();
             self.tick(&due)?;
             for p in &mut self.periodic {
-                if (p.tick() - next).abs() <= time_tolerance(next) {
+                if (p.tick() - next).abs() <= tol {
                     p.next += 1;
                 }
             }
         }
         let r = self.inner_step_to(t_end)?;
         if r.discard {
-            return Ok(fmi2Discard);
+            return Ok(self.discarded(r.terminate_simulation));
         }
         terminate |= r.terminate_simulation;
         // the communication point exactly as the master counts it
@@ -725,6 +772,17 @@ impl<M: Exported2> Instance2<M> {
             return Ok(fmi2Discard);
         }
         Ok(fmi2OK)
+    }
+
+    /// The status of a discarded step: `fmi2Discard`; when the wrapped instance
+    /// ends the run (the same step discarded again), `fmi2GetBooleanStatus(
+    /// fmi2Terminated)` answers true from now on, so that an importer that
+    /// retries a discarded step (fmpy) stops instead of retrying for ever.
+    fn discarded(&mut self, terminate: bool) -> fmi2Status {
+        if terminate {
+            self.terminated_by_model = true;
+        }
+        fmi2Discard
     }
 
     fn terminate(&mut self) -> Res {
@@ -762,12 +820,11 @@ impl<M: Exported2> Instance2<M> {
     }
 
     fn restore(&mut self, func: &str, s: &Saved<M::State>) -> Res {
-        if s.next_ticks.len() != self.periodic.len() && s.state == State::StepComplete {
-            return Err(self.fail(
-                func,
-                "the state was saved before initialization ended; this instance has another sampling plan",
-            ));
-        }
+        // the sampling plan of the state (its start time, its parameters), its
+        // tick indices checked against its time, before anything changes
+        let plan = self
+            .plan_of(s)
+            .map_err(|e| self.fail(func, format!("FMU state: {e}")))?;
         if let Err(e) = self.inner.restore(func, &s.inner) {
             e.report(self.logger());
             self.state = State::Error;
@@ -775,10 +832,72 @@ impl<M: Exported2> Instance2<M> {
         }
         self.state = s.state;
         self.start_time = s.start_time;
-        for (p, n) in self.periodic.iter_mut().zip(&s.next_ticks) {
-            p.next = *n;
-        }
+        (self.periodic, self.triggered) = plan;
         Ok(())
+    }
+
+    /// Checks a saved state's own fields and returns its sampling plan (empty
+    /// before initialization ended), the next tick of each periodic clock taken
+    /// from the state. Refuses, naming the field: a state the FMU cannot be
+    /// restored into (fatal), a start time other than the wrapped instance's, a
+    /// next-tick index inconsistent with the state's time (a tick skipped, or one
+    /// that would run again).
+    fn plan_of(&self, s: &Saved<M::State>) -> Result<(Vec<Periodic>, Vec<u32>), String> {
+        if !Func2::GetSetFmuState.allowed_states().contains(&s.state) {
+            return Err(format!(
+                "state {:?} cannot be restored (allowed: {:?})",
+                s.state,
+                Func2::GetSetFmuState.allowed_states()
+            ));
+        }
+        let inner_start = s.inner.start_time;
+        if s.start_time.to_bits() != inner_start.to_bits() {
+            return Err(format!(
+                "start time {} differs from the wrapped instance's start time {inner_start}",
+                s.start_time
+            ));
+        }
+        let before_init = matches!(s.state, State::Instantiated | State::InitializationMode)
+            || (s.state == State::Error && s.next_ticks.is_empty());
+        if before_init {
+            if !s.next_ticks.is_empty() {
+                return Err(format!(
+                    "next tick indices {:?} in a state of before the end of initialization",
+                    s.next_ticks
+                ));
+            }
+            return Ok((Vec::new(), Vec::new()));
+        }
+        let info = self.info2.info;
+        let slots = &s.inner.slots;
+        let (mut periodic, triggered) = sampling_plan(info, s.start_time, |p| {
+            match info.index_of(p).and_then(|i| slots.get(i)) {
+                Some(Slot::Float64(v)) => v.first().copied(),
+                _ => None,
+            }
+        })?;
+        if periodic.len() != s.next_ticks.len() {
+            return Err(format!(
+                "{} next tick indices for {} periodic clocks",
+                s.next_ticks.len(),
+                periodic.len()
+            ));
+        }
+        let time = s.inner.time;
+        let tol = time_tolerance(s.start_time, time);
+        for (p, &n) in periodic.iter_mut().zip(&s.next_ticks) {
+            // every tick before `n` ran (it lies before the time), tick `n` did not
+            let ran = n == 0 || p.tick_at(n - 1) < time - tol;
+            let due = p.tick_at(n) >= time - tol;
+            if !(ran && due) {
+                return Err(format!(
+                    "next tick index {n} of the clock with interval {} s (start time {}, shift {}) is inconsistent with the state's time {time}",
+                    p.period, s.start_time, p.shift
+                ));
+            }
+            p.next = n;
+        }
+        Ok((periodic, triggered))
     }
 
     fn registered(&self, p: fmi2FMUstate) -> Option<*mut Saved<M::State>> {
@@ -833,12 +952,14 @@ impl<M: Exported2> Instance2<M> {
         }
         let inner = crate::snapshot::decode(self.info2.info, r.bytes()?)?;
         r.finish()?;
-        Ok(Saved {
+        let saved = Saved {
             state,
             next_ticks,
             start_time,
             inner,
-        })
+        };
+        self.plan_of(&saved)?;
+        Ok(saved)
     }
 }
 
