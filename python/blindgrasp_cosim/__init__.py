@@ -32,8 +32,9 @@ from .cosim import (LAW_NAMES, PAPER_CONTROLLER_PARAMETERS, TABLE_II_CONTROLLER_
                     scenario_scales)
 from .fmu import Block, Fmu3, FmuError, call_status
 from .results import Results
+from .resume import ResumeError
 
 __all__ = ["run", "save_restore_rerun", "PAPER_CONTROLLER_PARAMETERS", "TABLE_II_CONTROLLER_PARAMETERS", "CoSimulation", "CoSimState", "Results", "Fmu3",
            "Block", "FmuError", "call_status", "law_value", "n_steps", "LAW_NAMES", "ScaleMismatchError",
-           "scenario_scales"]
+           "scenario_scales", "ResumeError"]
 __version__ = "0.1.0"

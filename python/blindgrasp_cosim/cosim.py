@@ -30,6 +30,7 @@ from typing import Mapping
 import numpy as np
 from fmpy.fmi1 import FMICallException
 
+from . import resume as _resume
 from .fmu import Fmu3, FmuError
 from .results import Results
 
@@ -232,6 +233,10 @@ class CoSimulation:
         controller_parameters = _check_mapping("controller_parameters", controller_parameters)
         plant_parameters = _check_mapping("plant_parameters", plant_parameters)
         parameters = _check_mapping("parameters", parameters)
+        # what the rows depend on, for save_state_to / resume_from
+        self._options = _resume.run_identity(scenario, law, friction_enforced, controller_parameters,
+                                             plant_parameters, parameters, self.t0, self.t_end,
+                                             tactile_hook)
         try:
             self._setup(controller_fmu, plant_fmu, scenario, law, friction_enforced,
                         controller_parameters, plant_parameters, parameters, bool(logging_on))
@@ -372,6 +377,7 @@ class CoSimulation:
         # a long t_end costs memory only for the ticks actually run
         self.data = np.full((min(self.n_steps + 1, _INITIAL_ROWS), len(columns)), np.nan)
         self.k = 0  # next tick to compute
+        self._first = 0  # first recorded tick (> 0 after resume_from)
         self._in_event_mode = True
         self._tau = np.zeros(self.m)
 
@@ -408,7 +414,8 @@ class CoSimulation:
         if flags[1]:
             raise RuntimeError(f"controller asked to terminate at t = {self.time(k)}")
         if k >= self.data.shape[0]:
-            grown = np.full((min(self.n_steps + 1, 2 * self.data.shape[0]), self.data.shape[1]), np.nan)
+            rows = min(self.n_steps + 1, max(2 * self.data.shape[0], k + 1))
+            grown = np.full((rows, self.data.shape[1]), np.nan)
             grown[: self.data.shape[0]] = self.data
             self.data = grown
         row = self.data[k]
@@ -467,7 +474,82 @@ class CoSimulation:
         return self.results()
 
     def results(self) -> Results:
-        return Results(self.columns, self.data[: self.k].copy())
+        """The rows recorded so far (after :meth:`resume_from`: from the saved tick on)."""
+        return Results(self.columns, self.data[self._first: self.k].copy())
+
+    def tick_at(self, t: float) -> int:
+        """The tick k with ``t_k = t`` (within 1e-9 ticks); a time off the tick grid,
+        at t0 or beyond the last tick is refused naming it."""
+        x = (float(t) - self.t0) / self.sample_period
+        if math.isfinite(x) and x > self.n_steps + 0.5:
+            raise ValueError(f"at = {t}: beyond t_end (the last tick is t = {self.time(self.n_steps)})")
+        k = round(x) if math.isfinite(x) else 0
+        if not math.isfinite(x) or abs(x - k) > TICK_TOLERANCE * max(1, abs(k)):
+            raise ValueError(f"at = {t}: not on the tick grid t_k = {self.t0} + k*{self.sample_period} s")
+        if k <= 0:
+            raise ValueError(f"at = {t}: the first tick (t0 = {self.t0}): nothing to save before it")
+        return int(k)
+
+    # -- FMU state in files (another process resumes) ----------------------------------
+
+    def save_state_to(self, directory) -> dict:
+        """Save both FMU states between ticks (after :meth:`advance_to_tick`, both in
+        Step Mode at ``t_k``, 0 < k <= n_steps) to ``directory`` with a manifest
+        (:mod:`blindgrasp_cosim.resume`); returns the manifest. A new process
+        continues with :meth:`resume_from`."""
+        self._check_open()
+        if self._in_event_mode or not (0 < self.k <= self.n_steps):
+            raise RuntimeError(f"save_state_to: only between ticks, after the first and before the "
+                               f"last (tick {self.k} of 0..{self.n_steps})")
+        d = _resume.prepare_directory(directory)
+        blobs = []
+        for f in (self.controller, self.plant):
+            if not f.can_get_and_set_fmu_state:
+                raise RuntimeError(f"{f.model_identifier} does not declare canGetAndSetFMUState")
+            with self._fmi(f):
+                st = f.slave.getFMUState()
+                try:
+                    blobs.append(bytes(f.slave.serializeFMUState(st)))
+                finally:
+                    f.slave.freeFMUState(st)
+        manifest = {
+            "format": _resume.FORMAT, "version": _resume.VERSION,
+            "tick": self.k, "time": self.time(self.k), "sample_period": self.sample_period,
+            "rows_recorded": self.k, "options": self._options,
+            "controller": _resume.fmu_identity(self.controller, _resume.CONTROLLER_STATE, blobs[0]),
+            "plant": _resume.fmu_identity(self.plant, _resume.PLANT_STATE, blobs[1]),
+        }
+        _resume.write_states(d, manifest, blobs[0], blobs[1])
+        return manifest
+
+    def resume_from(self, directory) -> int:
+        """Restore the states saved by :meth:`save_state_to` (possibly in another
+        process) into this new, initialised pair, built with the same options;
+        returns the tick it continues from. The recording then starts at that
+        tick. Other options, other FMUs or damaged files raise
+        :class:`~blindgrasp_cosim.resume.ResumeError` naming which; bytes the FMU
+        refuses raise its :class:`FmuError`."""
+        self._check_open()
+        if self.k != 0 or not self._in_event_mode:
+            raise RuntimeError("resume_from: only on a new CoSimulation, before any tick")
+        m, cs, ps = _resume.read_states(directory)
+        _resume.check_identity(directory, m, self._options, self.controller, self.plant)
+        k = m["tick"]
+        if m["sample_period"] != self.sample_period or k > self.n_steps or m["time"] != self.time(k):
+            raise _resume.ResumeError(
+                f"resume_from {directory}: tick {k} at t = {m['time']} (sample period "
+                f"{m['sample_period']}) is not a tick of this run (0..{self.n_steps}, sample period "
+                f"{self.sample_period})")
+        for f, data in ((self.controller, cs), (self.plant, ps)):
+            with self._fmi(f):
+                st = f.slave.deserializeFMUState(data)
+                try:
+                    f.slave.setFMUState(st)
+                finally:
+                    f.slave.freeFMUState(st)
+        self.k = self._first = k
+        self._in_event_mode = False
+        return k
 
     # -- FMU state ---------------------------------------------------------------------
 
@@ -549,8 +631,15 @@ def run(controller_fmu, plant_fmu, scenario: str | None = "paper-sim", law="prop
         friction_enforced: bool | None = False, t_end: float = 15.0,
         parameters: Mapping | None = None, controller_parameters: Mapping | None = None,
         plant_parameters: Mapping | None = None, t0: float = 0.0,
-        logging_on: bool = False, tactile_hook=None, reuse_extracted: bool = False) -> Results:
+        logging_on: bool = False, tactile_hook=None, reuse_extracted: bool = False,
+        save_state_to=None, save_at: float | None = None, resume_from=None) -> Results:
     """Co-simulate the pair from ``t0`` to ``t_end`` and return every output.
+
+    ``save_state_to=DIR, save_at=T``: run up to the tick at T (excluded), save both
+    FMU states to DIR and return the rows before T. ``resume_from=DIR`` (with the
+    same options as the run that saved): continue from the saved tick to
+    ``t_end`` (or to ``save_at``), returning the rows from that tick on; the rows
+    are bit for bit those of the uninterrupted run.
 
     Example::
 
@@ -569,7 +658,19 @@ def run(controller_fmu, plant_fmu, scenario: str | None = "paper-sim", law="prop
                       plant_parameters=plant_parameters, t0=t0, t_end=t_end,
                       logging_on=logging_on, tactile_hook=tactile_hook,
                       reuse_extracted=reuse_extracted) as cs:
-        return cs.run()
+        if (save_state_to is None) != (save_at is None):
+            raise ValueError("save_state_to and save_at go together")
+        if resume_from is not None:
+            cs.resume_from(resume_from)
+        if save_state_to is None:
+            return cs.run()
+        k = cs.tick_at(save_at)
+        if k <= cs.k:
+            raise ValueError(f"save_at = {save_at}: not after the resumed tick {cs.k}")
+        _resume.prepare_directory(save_state_to)
+        cs.advance_to_tick(k)
+        cs.save_state_to(save_state_to)
+        return cs.results()
 
 
 def save_restore_rerun(controller_fmu, plant_fmu, t_save: float = 5.0, **kwargs):
