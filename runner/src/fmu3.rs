@@ -406,7 +406,7 @@ impl Fmu3Cs {
         self.event_mode_used
     }
 
-    /// `canGetAndSetFMUState` (the `fmi` crate cannot use it; the Python master does).
+    /// `canGetAndSetFMUState` ([`Self::serialize_state`], [`Self::restore_state`]).
     pub fn can_get_and_set_fmu_state(&self) -> bool {
         self.can_get_and_set_fmu_state
     }
