@@ -163,6 +163,29 @@ fn saved(d: &Path) -> PathBuf {
     d.join("st/manifest.json")
 }
 
+/// `--resume st` killed after `seconds` (a hang becomes a failure).
+fn resume_within(d: &Path, seconds: u64) -> Output {
+    let mut c = Command::new(env!("CARGO_BIN_EXE_grasp-runner"));
+    c.current_dir(d)
+        .env_remove("GRASP_RUNNER_FMU_CACHE")
+        .args(["run", "--set", "joint_limit_tolerance=-1", "--fmu-dir", "."])
+        .args([
+            "--t-end", "1.5", "--law", "2", "--out", "none", "--resume", "st",
+        ])
+        .stdout(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::piped());
+    let mut child = c.spawn().unwrap();
+    let start = std::time::Instant::now();
+    while child.try_wait().unwrap().is_none() {
+        if start.elapsed().as_secs() > seconds {
+            let _ = child.kill();
+            panic!("--resume hung on a FIFO");
+        }
+        std::thread::sleep(std::time::Duration::from_millis(20));
+    }
+    child.wait_with_output().unwrap()
+}
+
 fn edit_manifest(path: &Path, f: impl FnOnce(&mut serde_json::Value)) {
     let mut m: serde_json::Value = serde_json::from_slice(&std::fs::read(path).unwrap()).unwrap();
     f(&mut m);
@@ -299,6 +322,16 @@ fn damaged_foreign_and_other_version_states_are_refused() {
     refused(&resume(), &["manifest.json is not JSON"]);
     std::fs::remove_file(&m).unwrap();
     refused(&resume(), &["--resume st", "manifest"]);
+    // a FIFO as the manifest or a state file is refused, not opened (no hang)
+    std::fs::write(&m, &pristine).unwrap();
+    for fifo in [&m, &state] {
+        std::fs::remove_file(fifo).unwrap();
+        assert!(Command::new("mkfifo").arg(fifo).status().unwrap().success());
+        refused(&resume_within(&d, 60), &["not a regular file"]);
+        std::fs::remove_file(fifo).unwrap();
+        std::fs::write(&m, &pristine).unwrap();
+        std::fs::write(&state, &good).unwrap();
+    }
     refused(
         &run(&d, &["--out", "none", "--resume", "missing"]),
         &["--resume missing", "not a directory"],
