@@ -558,4 +558,54 @@ mod tests {
             assert!(Cli::try_parse_from(args).is_err(), "{args:?}");
         }
     }
+
+    mod option_cases {
+        include!("../tests/common/option_cases.rs");
+    }
+
+    /// Issue 24, item 3: every option of every subcommand (clap's own list, and
+    /// `replay`'s) has a case in the option walk's table (run by
+    /// `tests/option_walk.rs`), and every case names an option that exists.
+    #[test]
+    fn every_option_of_every_subcommand_has_a_case_in_the_walk() {
+        let mut options = Vec::new();
+        for sub in Cli::command().get_subcommands() {
+            let name = sub.get_name().to_owned();
+            for a in sub.get_arguments() {
+                if matches!(a.get_id().as_str(), "help" | "version") || a.is_positional() {
+                    continue;
+                }
+                let long = a.get_long().expect("every option has a long name");
+                options.push((name.clone(), format!("--{long}")));
+            }
+        }
+        for o in grasp_runner::replay::OPTIONS {
+            options.push(("replay".to_owned(), (*o).to_owned()));
+        }
+        let cases: Vec<(String, String)> = option_cases::CASES
+            .iter()
+            .map(|(s, o, _, _)| ((*s).to_owned(), (*o).to_owned()))
+            .collect();
+        let missing: Vec<_> = options.iter().filter(|o| !cases.contains(o)).collect();
+        assert!(
+            missing.is_empty(),
+            "options without a case in runner/tests/common/option_cases.rs: {missing:?}"
+        );
+        let stale: Vec<_> = cases.iter().filter(|c| !options.contains(c)).collect();
+        assert!(
+            stale.is_empty(),
+            "cases of options that do not exist: {stale:?}"
+        );
+        for (sub, opt, argv, _) in option_cases::CASES {
+            assert_eq!(
+                argv.first(),
+                Some(sub),
+                "{sub} {opt}: argv of another subcommand"
+            );
+            assert!(
+                argv.contains(opt),
+                "{sub} {opt}: the case does not use the option"
+            );
+        }
+    }
 }

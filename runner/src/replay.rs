@@ -489,6 +489,23 @@ pub const USAGE: &str = "
       A `hil` recording needs --joint-map (hand.q -> the FMU's joints).
 ";
 
+/// Every option of `grasp-runner replay` (its own parser, below; the option walk
+/// test checks that each is handled and has a case).
+pub const OPTIONS: &[&str] = &[
+    "-o",
+    "--out",
+    "--scenario",
+    "--law",
+    "--epsilon",
+    "--mu",
+    "--mu-hat",
+    "--alpha",
+    "--tangent-rotation",
+    "--joint-map",
+    "--max-frames",
+    "--title",
+];
+
 /// `grasp-runner replay ...` (arguments after the subcommand).
 pub fn cmd_replay(args: &[String]) -> Result<()> {
     let mut o = ReplayOptions::default();
@@ -549,7 +566,10 @@ pub fn cmd_replay(args: &[String]) -> Result<()> {
                 )
             }
             f if f.starts_with('-') => {
-                return Err(bad(format!("unknown option {f}\n{USAGE}")));
+                return Err(bad(format!(
+                    "unknown option {}\n{USAGE}",
+                    crate::input::quote_for_message(f, 60)
+                )));
             }
             f => {
                 if csv.is_some() {
@@ -1282,6 +1302,18 @@ mod tests {
             "{:?}",
             d.notes
         );
+    }
+
+    #[test]
+    fn every_listed_option_is_handled_and_no_other() {
+        for o in OPTIONS {
+            let e = cmd_replay(&[(*o).to_owned()]).expect_err(o).to_string();
+            assert!(e.contains("needs a value"), "{o}: {e}");
+        }
+        let e = cmd_replay(&["--nope".to_owned()])
+            .expect_err("unknown")
+            .to_string();
+        assert!(e.contains("unknown option"), "{e}");
     }
 
     #[test]
