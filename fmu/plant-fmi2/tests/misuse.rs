@@ -183,3 +183,20 @@ fn plant_step_discarded_again_reports_terminated() {
         fmi2FreeInstance(c);
     }
 }
+
+#[test]
+fn plant_step_below_the_time_resolution_is_refused_not_skipped() {
+    let _g = SERIAL.lock().unwrap_or_else(|e| e.into_inner());
+    let cb = callbacks();
+    let c = instantiate(&cb);
+    // SAFETY: live instance.
+    unsafe {
+        // at 1e15 s the times are resolved to 0.125 s: a 3 ms step is no step
+        assert_eq!(fmi2SetupExperiment(c, 0, 0.0, 1e15, 0, 0.0), fmi2OK);
+        assert_eq!(fmi2EnterInitializationMode(c), fmi2OK);
+        assert_eq!(fmi2ExitInitializationMode(c), fmi2OK, "{:?}", take_log());
+        take_log();
+        assert_error(fmi2DoStep(c, 1e15, H, 0), "cannot be represented");
+        fmi2FreeInstance(c);
+    }
+}

@@ -714,6 +714,16 @@ impl<M: Exported2> Instance2<M> {
             ));
         }
         let t_end = t + h;
+        let resolution = time_tolerance(t_start, t_end);
+        if h <= resolution {
+            // the wrapped instance would take the step for no step at all
+            return Err(self.fail(
+                F,
+                format!(
+                    "communicationStepSize {h} cannot be represented at t = {t}: it is below the time resolution {resolution:e} s there"
+                ),
+            ));
+        }
         // the ticks this step would run, bounded before any of them runs
         for p in &self.periodic {
             let ticks = ((t_end - p.tick()) / p.period).ceil();
