@@ -13,6 +13,9 @@ beta stays below mu = 0.9 at every contact for the whole run."""
 
 from __future__ import annotations
 
+import contextlib
+import os
+import tempfile
 import time
 from pathlib import Path
 
@@ -21,7 +24,11 @@ import pytest
 
 ecospy = pytest.importorskip("ecospy", reason="ecospy is pinned in requirements.txt")  # noqa: F841
 
-from ecospy import EcosSimulation, SimulationListener  # noqa: E402
+from ecospy import EcosLib, EcosSimulation, SimulationListener  # noqa: E402
+
+# Ecos passes the FMUs' log lines (their refusals included) to its own log at
+# debug level only: without this a refused parameter is invisible.
+EcosLib.set_log_level("debug")
 
 T_S = 0.003
 T_END = 15.0
@@ -46,6 +53,65 @@ class Recorder(SimulationListener):
         )
 
 
+class EcosRunFailed(AssertionError):
+    """An Ecos run in which an FMU refused something: Ecos itself carries on (its
+    init returns true, its steps go on with a component in the error state), so
+    the check is ours: the controller ticked every period and the plant moved."""
+
+
+@contextlib.contextmanager
+def _fd1_captured():
+    """Ecos's log (C++, on file descriptor 1) into a list of lines."""
+    lines: list[str] = []
+    with tempfile.TemporaryFile(mode="w+b") as f:
+        saved = os.dup(1)
+        os.dup2(f.fileno(), 1)
+        try:
+            yield lines
+        finally:
+            os.dup2(saved, 1)
+            os.close(saved)
+            f.seek(0)
+            lines.extend(f.read().decode("utf-8", "replace").splitlines())
+
+
+def _fmu_errors(lines: list[str]) -> list[str]:
+    return [ln for ln in lines if "fmi2Error" in ln or "fmi2Fatal" in ln]
+
+
+def run_checked(sim, steps: int, step_size: float, parameter_set: str | None = None):
+    """init (with `parameter_set`) and `steps` steps of `sim`, then the checks Ecos
+    does not make: the controller ticked once per sample period, the plant's
+    joints moved, no FMU logged an error. Raises EcosRunFailed naming the FMUs'
+    error lines (the first ones: the cause). Returns the wall time of the steps
+    and the object's position after init."""
+    with _fd1_captured() as log:
+        ok = sim.init(parameter_set=parameter_set)
+        start = np.array([sim.get_real(f"plant::object_position[{i}]") for i in range(1, 4)])
+        q0 = [sim.get_real(f"plant::q[{j}]") for j in range(1, 10)]
+        t0 = time.perf_counter()
+        sim.step(steps)
+        wall = time.perf_counter() - t0
+        ticks = sim.get_integer("controller::tick_count")
+        q1 = [sim.get_real(f"plant::q[{j}]") for j in range(1, 10)]
+    for ln in log:
+        print(ln)
+    errors = _fmu_errors(log)
+    expected = int(np.ceil(steps * step_size / T_S - 1e-9))
+    why = []
+    if not ok:
+        why.append("Ecos could not initialise")
+    if ticks != expected:
+        why.append(f"the controller ticked {ticks} times in {steps} steps of {step_size} s, not {expected}")
+    if q1 == q0:
+        why.append("the plant's joints did not move")
+    if errors:
+        why.append(f"{len(errors)} FMU error line(s)")
+    if why:
+        raise EcosRunFailed("; ".join(why) + "".join(f"\n  {e}" for e in errors[:5]))
+    return wall, start
+
+
 def _ecos(fmu_dir: Path, step_size: float):
     ssp = fmu_dir / "BlindGraspPaper.ssp"
     if not ssp.is_file():
@@ -53,16 +119,14 @@ def _ecos(fmu_dir: Path, step_size: float):
     sim = EcosSimulation(ssp_path=str(ssp), step_size=step_size)
     rec = Recorder(sim)
     sim.add_listener("recorder", rec)
-    assert sim.init(parameter_set="margin"), "Ecos could not initialise with the margin set"
+    # step_until(15.0) stops one step short (time sums): a step count
+    wall, start = run_checked(sim, int(round(T_END / step_size)), step_size, parameter_set="margin")
     applied = {
         "epsilon": sim.get_real("controller::epsilon"),
         "joint_limit_tolerance": sim.get_real("controller::joint_limit_tolerance"),
         "friction_enforced": sim.get_bool("plant::friction_enforced"),
-        "start": np.array([sim.get_real(f"plant::object_position[{i}]") for i in range(1, 4)]),
+        "start": start,
     }
-    t0 = time.perf_counter()
-    sim.step(int(round(T_END / step_size)))  # step_until(15.0) stops one step short (time sums)
-    wall = time.perf_counter() - t0
     sim.terminate()
     print(f"Ecos, BlindGraspPaper.ssp, margin set, {T_END} s at {step_size} s: wall {wall:.2f} s")
     return np.array(rec.rows), applied, wall
@@ -162,3 +226,38 @@ def test_at_half_the_sample_period_the_plant_holds_the_box(fmu_dir):
     valid = rows[:, 3:3 + N]
     assert np.all(valid == 1.0), "a contact opened"
     assert np.all(rows[:, 3 + N:3 + 2 * N] == 0.0), "a contact slipped"
+
+
+def _refused(fmu_dir: Path, setup) -> str:
+    """The EcosRunFailed message of a short run after `setup(sim)`."""
+    sim = EcosSimulation(ssp_path=str(fmu_dir / "BlindGraspPaper.ssp"), step_size=T_S)
+    setup(sim)
+    with pytest.raises(EcosRunFailed) as e:
+        run_checked(sim, 10, T_S)
+    sim.terminate()
+    return str(e.value)
+
+
+def test_a_refused_controller_parameter_fails_the_run_visibly(fmu_dir):
+    """epsilon = -1: the controller refuses it at fmi2ExitInitializationMode; Ecos
+    initialises anyway and steps a controller in the error state (no ticks). The
+    checked run fails, naming the parameter from the FMU's log."""
+    msg = _refused(fmu_dir, lambda s: s.set_real("controller::epsilon", -1.0))
+    assert "ticked 0 times" in msg, msg
+    assert "epsilon" in msg, msg
+
+
+def test_a_plant_scenario_that_is_not_a_scenario_fails_the_run_visibly(fmu_dir, tmp_path):
+    bad = tmp_path / "not-a-scenario.toml"
+    bad.write_text("this is = not [ a scenario\n")
+    msg = _refused(fmu_dir, lambda s: s.set_string("plant::scenario", str(bad)))
+    assert "did not move" in msg, msg
+    assert "not-a-scenario.toml" in msg, msg
+
+
+def test_unknown_names_are_refused_by_ecos(fmu_dir):
+    sim = EcosSimulation(ssp_path=str(fmu_dir / "BlindGraspPaper.ssp"), step_size=T_S)
+    with pytest.raises(Exception, match="no_such"):
+        sim.set_real("controller::no_such", 1.0)
+    with pytest.raises(Exception, match="no_such"):
+        sim.set_real("no_such::epsilon", 1.0)

@@ -159,3 +159,34 @@ def test_hypothesis_any_arguments_give_a_result_or_a_clear_error(pair, law, fe, 
         assert e.reason or e.function
     finally:
         cs.close()
+
+
+_SIMULATE_DIVERGING_PLANT = r"""
+import sys
+from fmpy import simulate_fmu
+tau = {f"tau[{j}]": 1e12 for j in range(1, 10)}
+r = simulate_fmu(sys.argv[1], stop_time=2.0, output_interval=0.003,
+                 start_values=dict(tau, friction_enforced=False), output=["q[1]"])
+print("END", r["time"][-1])
+"""
+
+
+def test_fmpy_simulate_fmu_ends_a_run_whose_plant_step_is_discarded_again(fmu_dir):
+    """fmpy's simulate_fmu retries a discarded FMI 2.0 step with the same step for
+    ever unless fmi2GetBooleanStatus(fmi2Terminated) says true (939 515 warnings in
+    60 s before): the plant now ends the run when the same step is discarded again.
+    A subprocess with a timeout turns a hang into a failure."""
+    import subprocess
+
+    plant = fmu_dir / "fmi2" / "HandObjectPlant.fmu"
+    try:
+        p = subprocess.run([sys.executable, "-c", _SIMULATE_DIVERGING_PLANT, str(plant)],
+                           capture_output=True, text=True, timeout=60)
+    except subprocess.TimeoutExpired:
+        pytest.fail("simulate_fmu on a diverging plant did not return within 60 s")
+    assert p.returncode == 0, p.stderr[-2000:]
+    end = [ln for ln in p.stdout.splitlines() if ln.startswith("END")]
+    assert end, p.stdout[-2000:]
+    t_end = float(end[0].split()[1])
+    # the run ended early, at the discarded step's start (before 2 s)
+    assert 0.0 < t_end < 2.0, t_end
