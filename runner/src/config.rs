@@ -178,22 +178,11 @@ pub fn parse(text: &str) -> Result<Vec<Entry>> {
 /// Largest config file read [bytes].
 pub const MAX_CONFIG_BYTES: u64 = 1 << 20;
 
-/// Reads a config file: a regular file (not a FIFO, device or directory) of at
-/// most [`MAX_CONFIG_BYTES`]; errors name the path.
+/// Reads a config file through the checked reader ([`crate::input`]): a regular
+/// file (not a FIFO, device or directory) of at most [`MAX_CONFIG_BYTES`], UTF-8;
+/// errors name the path.
 pub fn read_config_file(path: &std::path::Path) -> Result<String> {
-    let bad = |what: String| RunnerError::Config(format!("--config {}: {what}", path.display()));
-    let meta = std::fs::metadata(path).map_err(|e| bad(e.to_string()))?;
-    if !meta.is_file() {
-        return Err(bad("not a regular file".into()));
-    }
-    if meta.len() > MAX_CONFIG_BYTES {
-        return Err(bad(format!(
-            "{} bytes, more than the {MAX_CONFIG_BYTES} a config file may have",
-            meta.len()
-        )));
-    }
-    let bytes = std::fs::read(path).map_err(|e| bad(e.to_string()))?;
-    String::from_utf8(bytes).map_err(|_| bad("not UTF-8 text".into()))
+    crate::input::read_text_checked(path, "--config", MAX_CONFIG_BYTES)
 }
 
 /// `name=value` from the command line.
