@@ -209,6 +209,8 @@ pub unsafe fn instantiate_co_simulation<M: Exported>(
 ) -> fmi3Instance {
     const F: &str = "fmi3InstantiateCoSimulation";
     let r = catch_unwind(AssertUnwindSafe(|| -> Result<fmi3Instance, String> {
+        // counted from here: the library's tables stay while it lives
+        let live = crate::unload::LiveGuard::new();
         let info = M::info().map_err(|e| format!("the FMU's variable table is invalid: {e}"))?;
         let logger = Logger::new(log, env, &info.log_categories, logging_on);
         let bad = |msg: String| -> Result<fmi3Instance, String> {
@@ -298,6 +300,7 @@ pub unsafe fn instantiate_co_simulation<M: Exported>(
         inst.logger.event(&format!(
             "instantiated {name:?} (eventModeUsed = {event_mode_used})"
         ));
+        live.keep();
         Ok(Box::into_raw(inst).cast())
     }));
     match r {
@@ -351,6 +354,7 @@ pub unsafe fn free_instance<M: Exported>(instance: fmi3Instance) {
         }
         drop(b);
     }));
+    crate::unload::release_instance();
 }
 
 /// `fmi3SetDebugLogging` (spec 2.3.1).

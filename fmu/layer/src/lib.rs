@@ -47,6 +47,7 @@ pub mod logger;
 pub mod snapshot;
 pub mod table;
 pub mod units;
+pub mod unload;
 pub mod values;
 
 pub use error::{LayerError, Res};
@@ -206,8 +207,15 @@ pub trait FmuModel: Sized + 'static {
 /// Implemented by [`describe_fmu!`]: gives the layer the validated table of the
 /// model type, built once per process (immutable).
 pub trait Exported: FmuModel {
-    /// The validated table, or why it is invalid.
+    /// The validated table, or why it is invalid (built on first use).
     fn info() -> Result<&'static ModelInfo, &'static TableError>;
+
+    /// Frees the table built by [`Exported::info`] (the library's unload,
+    /// [`unload`]); the next `info()` builds it again.
+    ///
+    /// # Safety
+    /// No reference returned by `info()` may be used after this call.
+    unsafe fn free_info();
 }
 
 /// Renders the documentation page from the table when the model has none.
@@ -233,27 +241,38 @@ pub fn default_documentation_html(info: &ModelInfo) -> String {
 #[macro_export]
 macro_rules! describe_fmu {
     ($model:ty, $id:literal) => {
-        impl $crate::Exported for $model {
-            fn info()
-            -> ::std::result::Result<&'static $crate::ModelInfo, &'static $crate::TableError> {
-                static INFO: ::std::sync::LazyLock<
-                    ::std::result::Result<$crate::ModelInfo, $crate::TableError>,
-                > = ::std::sync::LazyLock::new(|| {
-                    let d = <$model as $crate::FmuModel>::description();
-                    if d.model_identifier != $id {
-                        return Err($crate::TableError::Invalid {
-                            name: d.model_identifier.clone(),
-                            reason: ::std::format!(
-                                "modelIdentifier differs from describe_fmu! literal {:?}",
-                                $id
-                            ),
-                        });
-                    }
-                    $crate::ModelInfo::build(d)
-                });
-                INFO.as_ref()
+        const _: () = {
+            /// Built on first use, freed when the library is unloaded ([`$crate::unload`]).
+            static INFO: $crate::unload::LoadCell<
+                ::std::result::Result<$crate::ModelInfo, $crate::TableError>,
+            > = $crate::unload::LoadCell::new();
+
+            impl $crate::Exported for $model {
+                fn info()
+                -> ::std::result::Result<&'static $crate::ModelInfo, &'static $crate::TableError>
+                {
+                    INFO.get_or_init(|| {
+                        let d = <$model as $crate::FmuModel>::description();
+                        if d.model_identifier != $id {
+                            return Err($crate::TableError::Invalid {
+                                name: d.model_identifier.clone(),
+                                reason: ::std::format!(
+                                    "modelIdentifier differs from describe_fmu! literal {:?}",
+                                    $id
+                                ),
+                            });
+                        }
+                        $crate::ModelInfo::build(d)
+                    })
+                    .as_ref()
+                }
+
+                unsafe fn free_info() {
+                    // SAFETY: forwarded contract (no reference to the table is used after).
+                    unsafe { INFO.free() }
+                }
             }
-        }
+        };
 
         /// The model identifier (also the binary's file stem).
         pub const MODEL_IDENTIFIER: &str = $id;
@@ -306,6 +325,20 @@ macro_rules! export_fmi3_functions {
             use $crate::abi::*;
             use $crate::ffi;
             type M = $m;
+
+            /// The library's destructor: frees the tables of this load
+            /// ([`$crate::unload`]) when no instance is alive.
+            extern "C" fn unload_tables() {
+                // SAFETY: at_unload runs it only with no instance alive, and
+                // the library's code does not run after its unload.
+                $crate::unload::at_unload(|| unsafe { <M as $crate::Exported>::free_info() });
+            }
+            $crate::__register_unload!(unload_tables);
+
+            /// Every block on a list, returned to the system at the library's
+            /// unload ([`$crate::unload::LoadAllocator`]).
+            #[global_allocator]
+            static GLOBAL: $crate::unload::LoadAllocator = $crate::unload::LoadAllocator;
 
             #[unsafe(no_mangle)]
             pub extern "C" fn fmi3GetVersion() -> *const ::std::ffi::c_char {

@@ -7,6 +7,7 @@
 #![allow(clippy::missing_safety_doc)]
 
 mod fmi2_misuse;
+pub mod load_cycles;
 
 use std::io::Write;
 use std::path::{Path, PathBuf};
@@ -27,6 +28,46 @@ pub fn rss_bytes() -> u64 {
         .and_then(|x| x.parse().ok())
         .expect("rss");
     pages * 4096
+}
+
+/// Load–use–unload cycles of `so` through the dynamic loader (see
+/// [`load_cycles`]): 100 warm-up cycles, then `cycles` measured; prints the figure
+/// and asserts that the resident set grew by less than 2 MB.
+///
+/// # Panics
+/// If a cycle fails or the memory grew by 2 MB or more.
+pub fn assert_no_leak_per_load(so: &Path, api: load_cycles::Api, token: &str, cycles: usize) {
+    let t = std::time::Instant::now();
+    let g = load_cycles::load_unload_growth(so, api, token, 100, cycles)
+        .unwrap_or_else(|e| panic!("{}: {e}", so.display()));
+    println!(
+        "{}: {} load/instantiate/free/unload cycles ({api:?}): RSS {} -> {} KiB, growth {} KiB ({:.1} s)",
+        so.display(),
+        g.cycles,
+        g.rss_before / 1024,
+        g.rss_after / 1024,
+        g.bytes() / 1024,
+        t.elapsed().as_secs_f64()
+    );
+    assert!(
+        g.bytes() < 2 << 20,
+        "{}: RSS grew by {} KiB over {} load/unload cycles (limit 2048 KiB)",
+        so.display(),
+        g.bytes() / 1024,
+        g.cycles
+    );
+}
+
+/// The `guid` attribute of an FMI 2.0 modelDescription.xml.
+///
+/// # Panics
+/// If the XML has none.
+pub fn fmi2_guid(xml: &str) -> String {
+    xml.split("guid=\"")
+        .nth(1)
+        .and_then(|r| r.split('"').next())
+        .expect("guid in the XML")
+        .to_string()
 }
 
 /// One FMU crate under test.

@@ -1139,6 +1139,8 @@ pub unsafe fn instantiate<M: Exported2>(
     // SAFETY: per the contract.
     let name = unsafe { c_str(instance_name) }.unwrap_or("").to_string();
     let r = catch_unwind(AssertUnwindSafe(|| -> Result<fmi2Component, String> {
+        // counted from here: the library's tables stay while it lives
+        let live = crate::unload::LiveGuard::new();
         let info2 = M::info2().map_err(|e| format!("the FMU's variable table is invalid: {e}"))?;
         let info = info2.info;
         if functions.is_null() {
@@ -1235,6 +1237,7 @@ pub unsafe fn instantiate<M: Exported2>(
             states: Vec::new(),
         });
         inst.logger().event(&format!("fmi2Instantiate: {name:?}"));
+        live.keep();
         Ok(Box::into_raw(inst).cast())
     }));
     match r {
@@ -1275,6 +1278,7 @@ pub unsafe fn free_instance<M: Exported2>(c: fmi2Component) {
         }
         drop(b);
     }));
+    crate::unload::release_instance();
 }
 
 /// `fmi2SetDebugLogging`.

@@ -50,10 +50,17 @@ pub mod table;
 pub use table::{Info2, Kind, Scalar2};
 
 /// Implemented by [`crate::impl_fmi2!`]: the FMI 2.0 view of the model's
-/// table, built once per process.
+/// table, built on first use in each load of the library.
 pub trait Exported2: crate::Exported {
     /// The FMI 2.0 scalar table, or why it cannot be built.
     fn info2() -> Result<&'static Info2, &'static String>;
+
+    /// Frees the scalar view and the FMI 3 table under it (the library's
+    /// unload, [`crate::unload`]).
+    ///
+    /// # Safety
+    /// No reference returned by `info2()` or `info()` may be used after.
+    unsafe fn free_info2();
 }
 
 /// Builds the FMI 2.0 view (used by [`crate::impl_fmi2!`]).
@@ -68,16 +75,32 @@ pub fn build_info2<M: crate::Exported>() -> Result<Info2, String> {
 #[macro_export]
 macro_rules! impl_fmi2 {
     ($model:ty) => {
-        impl $crate::fmi2::Exported2 for $model {
-            fn info2()
-            -> ::std::result::Result<&'static $crate::fmi2::Info2, &'static ::std::string::String>
-            {
-                static INFO2: ::std::sync::LazyLock<
-                    ::std::result::Result<$crate::fmi2::Info2, ::std::string::String>,
-                > = ::std::sync::LazyLock::new(|| $crate::fmi2::build_info2::<$model>());
-                INFO2.as_ref()
+        const _: () = {
+            /// Built on first use, freed when the library is unloaded ([`$crate::unload`]).
+            static INFO2: $crate::unload::LoadCell<
+                ::std::result::Result<$crate::fmi2::Info2, ::std::string::String>,
+            > = $crate::unload::LoadCell::new();
+
+            impl $crate::fmi2::Exported2 for $model {
+                fn info2() -> ::std::result::Result<
+                    &'static $crate::fmi2::Info2,
+                    &'static ::std::string::String,
+                > {
+                    INFO2
+                        .get_or_init(|| $crate::fmi2::build_info2::<$model>())
+                        .as_ref()
+                }
+
+                unsafe fn free_info2() {
+                    // SAFETY: forwarded contract. The scalar view refers to the
+                    // FMI 3 table: it goes first.
+                    unsafe {
+                        INFO2.free();
+                        <$model as $crate::Exported>::free_info();
+                    }
+                }
             }
-        }
+        };
 
         /// The FMI 2.0 `modelDescription.xml` of the FMI 2.0 build.
         ///
@@ -103,6 +126,22 @@ macro_rules! export_fmi2_functions {
             use $crate::fmi2::abi::*;
             use $crate::fmi2::ffi;
             type M = $m;
+
+            /// The library's destructor: frees the tables of this load
+            /// ([`$crate::unload`]) when no instance is alive.
+            extern "C" fn unload_tables() {
+                // SAFETY: at_unload runs it only with no instance alive, and
+                // the library's code does not run after its unload.
+                $crate::unload::at_unload(|| unsafe {
+                    <M as $crate::fmi2::Exported2>::free_info2()
+                });
+            }
+            $crate::__register_unload!(unload_tables);
+
+            /// Every block on a list, returned to the system at the library's
+            /// unload ([`$crate::unload::LoadAllocator`]).
+            #[global_allocator]
+            static GLOBAL: $crate::unload::LoadAllocator = $crate::unload::LoadAllocator;
 
             #[unsafe(no_mangle)]
             pub extern "C" fn fmi2GetTypesPlatform() -> *const ::std::ffi::c_char {
