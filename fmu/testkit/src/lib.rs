@@ -31,14 +31,19 @@ pub fn rss_bytes() -> u64 {
 }
 
 /// Load–use–unload cycles of `so` through the dynamic loader (see
-/// [`load_cycles`]): 100 warm-up cycles, then `cycles` measured; prints the figure
+/// [`load_cycles`]): 100 warm-up cycles (`LOAD_WARMUP` overrides), then `cycles`
+/// measured; prints the figure
 /// and asserts that the resident set grew by less than 2 MB.
 ///
 /// # Panics
 /// If a cycle fails or the memory grew by 2 MB or more.
 pub fn assert_no_leak_per_load(so: &Path, api: load_cycles::Api, token: &str, cycles: usize) {
     let t = std::time::Instant::now();
-    let g = load_cycles::load_unload_growth(so, api, token, 100, cycles)
+    let warmup = std::env::var("LOAD_WARMUP")
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(100);
+    let g = load_cycles::load_unload_growth(so, api, token, warmup, cycles)
         .unwrap_or_else(|e| panic!("{}: {e}", so.display()));
     println!(
         "{}: {} load/instantiate/free/unload cycles ({api:?}): RSS {} -> {} KiB, growth {} KiB ({:.1} s)",
