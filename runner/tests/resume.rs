@@ -338,3 +338,55 @@ fn damaged_foreign_and_other_version_states_are_refused() {
     );
     let _ = std::fs::remove_dir_all(&d);
 }
+
+/// Ticks that reject their inputs (a joint beyond its limits: status 21, here
+/// from t = 1.5 s on with the default `joint_limit_tolerance`) compute no task
+/// frame: `task_state`/`task_error` keep the committed outputs, which the FMU
+/// state carries, so a run resumed among them records the same bytes (they showed
+/// the law's scratch, 0 after a restore, before).
+#[test]
+fn a_run_resumed_among_rejected_ticks_records_the_same_bytes() {
+    let Some(d) = scratch("rejected") else { return };
+    let go = |extra: &[&str]| {
+        Command::new(env!("CARGO_BIN_EXE_grasp-runner"))
+            .current_dir(&d)
+            .env_remove("GRASP_RUNNER_FMU_CACHE")
+            .args(["run", "--fmu-dir", ".", "--t-end", "1.8", "--law", "2"])
+            .args(extra)
+            .output()
+            .unwrap()
+    };
+    ok(&go(&["--out", "full.csv"]));
+    ok(&go(&[
+        "--out",
+        "a.csv",
+        "--save-state",
+        "st",
+        "--at",
+        "1.56",
+    ]));
+    // (the resumed segment alone is mostly rejected ticks, which the runner reports
+    // as an error after writing its recording)
+    let _ = go(&["--out", "b.csv", "--resume", "st"]);
+    let (h, full) = lines(&d.join("full.csv"));
+    let col = h
+        .split(',')
+        .position(|c| c == "controller.solver_status")
+        .unwrap();
+    let rejected_after_save = full[520..]
+        .iter()
+        .filter(|r| r.split(',').nth(col) == Some("21"))
+        .count();
+    assert!(
+        rejected_after_save > 0,
+        "the scenario no longer rejects ticks after t = 1.56 s: the test needs another case"
+    );
+    let (_, a) = lines(&d.join("a.csv"));
+    let (_, b) = lines(&d.join("b.csv"));
+    assert!(a == full[..520], "rows before the save differ");
+    for (k, (x, y)) in b.iter().zip(&full[520..]).enumerate() {
+        assert_eq!(x, y, "row of tick {} differs after the resume", 520 + k);
+    }
+    assert_eq!(b.len(), full.len() - 520);
+    let _ = std::fs::remove_dir_all(&d);
+}

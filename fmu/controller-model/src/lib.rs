@@ -400,26 +400,39 @@ impl Default for Outputs {
 
 impl Outputs {
     /// From a tick's output; any non-finite value makes tau and the diagnostics zero
-    /// with status [`status::NON_FINITE_OUTPUT`].
-    fn of(out: &TickOutput, age: f64) -> Outputs {
+    /// with status [`status::NON_FINITE_OUTPUT`]. A tick that rejected its inputs
+    /// computes no task frame: `task_state` and `task_error` keep the committed
+    /// outputs `held` (part of the FMU state), not the law's scratch of whatever tick
+    /// it last computed (which an FMU-state restore does not carry).
+    fn of(out: &TickOutput, age: f64, held: &Outputs) -> Outputs {
         let mut o = Outputs {
             solver_status: status::code_of(&out.status),
             contact_sample_age: age,
             ..Outputs::default()
+        };
+        let rejected = matches!(out.status, blind_grasp::TickStatus::InvalidInput(_));
+        let (x, e) = if rejected {
+            (held.task_state, held.task_error)
+        } else {
+            let mut x = [0.0; 6];
+            let mut e = [0.0; 6];
+            x.copy_from_slice(out.x.as_slice());
+            e.copy_from_slice(out.e.as_slice());
+            (x, e)
         };
         let finite = out.u.len() == M
             && out.z.len() == 3 * N
             && out
                 .u
                 .iter()
-                .chain(out.x.iter())
-                .chain(out.e.iter())
+                .chain(x.iter())
+                .chain(e.iter())
                 .chain(out.z.iter())
                 .all(|v| v.is_finite());
         if finite {
             o.tau.copy_from_slice(out.u.as_slice());
-            o.task_state.copy_from_slice(out.x.as_slice());
-            o.task_error.copy_from_slice(out.e.as_slice());
+            o.task_state = x;
+            o.task_error = e;
             o.planned_contact_forces.copy_from_slice(out.z.as_slice());
         } else {
             o.solver_status = status::NON_FINITE_OUTPUT;
@@ -783,7 +796,7 @@ impl BlindGraspController {
         p.time = time;
         p.record = rec;
         let out = apply(ctl, &mut p.law, &mut self.sensors, hold, &rec);
-        p.out = Outputs::of(out, age);
+        p.out = Outputs::of(out, age, &self.st.held);
         self.st.pending = Some(p);
         Ok(())
     }
