@@ -7,6 +7,8 @@
 //! On any error after SERVO_OFF the caller should still run
 //! [`crate::session::safe_stop`].
 
+use std::sync::Arc;
+use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::Duration;
 
 use crate::protocol::{Codec, Information, Message, Periods, Status};
@@ -51,6 +53,34 @@ pub struct HandshakeConfig {
     pub check: InfoCheck,
     /// Report periods to set (position every 3 ms by default).
     pub periods: Periods,
+    /// Raised (SIGINT / SIGTERM): the waits for a reply end within
+    /// [`STOP_POLL`] with [`StartupError::Stopped`], whatever `reply_timeout`.
+    pub stop: StopFlag,
+}
+
+/// Longest single wait of the handshake while a [`StopFlag`] is set up.
+pub const STOP_POLL: Duration = Duration::from_millis(20);
+
+/// A shared stop flag for [`HandshakeConfig`] (none by default). Two flags are
+/// equal when both are absent or both are the same flag.
+#[derive(Clone, Debug, Default)]
+pub struct StopFlag(pub Option<Arc<AtomicBool>>);
+
+impl StopFlag {
+    /// Is the flag raised?
+    pub fn raised(&self) -> bool {
+        self.0.as_ref().is_some_and(|f| f.load(Ordering::SeqCst))
+    }
+}
+
+impl PartialEq for StopFlag {
+    fn eq(&self, other: &Self) -> bool {
+        match (&self.0, &other.0) {
+            (None, None) => true,
+            (Some(a), Some(b)) => Arc::ptr_eq(a, b),
+            _ => false,
+        }
+    }
 }
 
 impl Default for HandshakeConfig {
@@ -62,6 +92,7 @@ impl Default for HandshakeConfig {
             require_serial: true,
             check: InfoCheck::default(),
             periods: Periods::position_only(3),
+            stop: StopFlag::default(),
         }
     }
 }
@@ -100,6 +131,9 @@ pub enum StartupError {
     /// INFORMATION did not pass the check.
     #[error("hand rejected: {0}")]
     Rejected(String),
+    /// The stop flag was raised while waiting for a reply.
+    #[error("stop requested while waiting for the {0} reply")]
+    Stopped(&'static str),
 }
 
 fn wait_reply<T: Transport + ?Sized>(
@@ -112,11 +146,28 @@ fn wait_reply<T: Transport + ?Sized>(
     for _ in 0..cfg.attempts.max(1) {
         t.send(&cfg.codec.encode(&request))?;
         let deadline = t.now() + cfg.reply_timeout;
-        while let Some(f) = t.recv_until(deadline)? {
-            if let Ok(m) = cfg.codec.decode(&f)
-                && accept(&m)
-            {
-                return Ok(m);
+        loop {
+            if cfg.stop.raised() {
+                return Err(StartupError::Stopped(name));
+            }
+            let now = t.now();
+            if now >= deadline {
+                break;
+            }
+            let until = match cfg.stop.0 {
+                Some(_) => deadline.min(now + STOP_POLL),
+                None => deadline,
+            };
+            match t.recv_until(until)? {
+                Some(f) => {
+                    if let Ok(m) = cfg.codec.decode(&f)
+                        && accept(&m)
+                    {
+                        return Ok(m);
+                    }
+                }
+                None if until >= deadline => break,
+                None => {}
             }
         }
     }

@@ -291,3 +291,46 @@ fn write_failure_stops_with_safe_stop() {
     assert!(safe_stop(&mut node, &codec).complete());
     assert!(is_safe_stop_sequence(&codec, &hand_frames(&bus, h)));
 }
+
+/// Issue 24: a stop flag (SIGINT / SIGTERM) raised while the handshake waits for
+/// a hand that never answers ended nothing until every reply timeout had run
+/// out (3 attempts x --reply-timeout-ms). Now each wait checks the flag every
+/// `STOP_POLL` of bus time.
+#[test]
+fn a_raised_stop_flag_ends_the_handshake_wait() {
+    use std::sync::Arc;
+    use std::sync::atomic::AtomicBool;
+    let mut hand = SimHand::new(Codec::default());
+    hand.faults.mute_information = true;
+    let (_bus, mut node, _h) = setup(hand);
+    let flag = Arc::new(AtomicBool::new(true));
+    let hs = HandshakeConfig {
+        reply_timeout: Duration::from_secs(3600),
+        stop: startup::StopFlag(Some(Arc::clone(&flag))),
+        ..HandshakeConfig::default()
+    };
+    let t0 = node.now();
+    let err = startup::identify(&mut node, &hs).unwrap_err();
+    assert!(matches!(err, StartupError::Stopped("INFORMATION")), "{err}");
+    assert!(
+        node.now() - t0 < Duration::from_secs(1),
+        "waited {:?}",
+        node.now() - t0
+    );
+    // without the flag the same silent hand costs the full timeouts (bus time)
+    let mut hand = SimHand::new(Codec::default());
+    hand.faults.mute_information = true;
+    let (_bus, mut node, _h) = setup(hand);
+    let hs = HandshakeConfig {
+        reply_timeout: Duration::from_secs(10),
+        stop: startup::StopFlag(Some(Arc::new(AtomicBool::new(false)))),
+        ..HandshakeConfig::default()
+    };
+    let t0 = node.now();
+    let err = startup::identify(&mut node, &hs).unwrap_err();
+    assert!(
+        matches!(err, StartupError::NoReply("INFORMATION", 3)),
+        "{err}"
+    );
+    assert!(node.now() - t0 >= Duration::from_secs(30));
+}

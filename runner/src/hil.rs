@@ -603,6 +603,8 @@ pub fn run_hil<T: Transport>(
         reply_timeout: opts.reply_timeout,
         check: opts.info_check.clone(),
         periods: Periods::position_only(opts.period_ms),
+        // a signal ends the waits for INFORMATION / SERIAL at once
+        stop: startup::StopFlag(Some(Arc::clone(stop))),
         ..HandshakeConfig::default()
     };
     let mut report = HilReport {
@@ -637,11 +639,15 @@ pub fn run_hil<T: Transport>(
         let _ = controller.stop();
         return Ok(finish(guard, report));
     }
-    let info = startup::identify(guard.bus(), &hs).map_err(|e| e.to_string());
-    let info = match info {
+    let info = match startup::identify(guard.bus(), &hs) {
         Ok(i) => i,
+        Err(startup::StartupError::Stopped(_)) => {
+            report.stop = HilStop::Signal;
+            let _ = controller.stop();
+            return Ok(finish(guard, report));
+        }
         Err(e) => {
-            report.stop = HilStop::Handshake(e);
+            report.stop = HilStop::Handshake(e.to_string());
             let _ = controller.stop();
             return Ok(finish(guard, report));
         }

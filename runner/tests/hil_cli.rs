@@ -307,3 +307,51 @@ fn realtime_without_the_right_is_refused_with_what_it_needs() {
         assert!(o.stdout.is_empty(), "a run started: {}", o.stdout);
     }
 }
+
+/// A SIGTERM while the handshake waits for a hand that never answers: the wait
+/// went on for every reply timeout (3 x `--reply-timeout-ms`, here an hour);
+/// now the run stops at once with the signal's status and says so.
+#[test]
+fn sigterm_during_the_handshake_stops_at_once() {
+    let bus = silent_port(6);
+    let mut child = Command::new(env!("CARGO_BIN_EXE_grasp-runner"))
+        .args([
+            "hil",
+            "--bus",
+            &bus,
+            "--controller",
+            "builtin:hold",
+            "--joint-map",
+            &real_map(),
+            "--reply-timeout-ms",
+            "3600000",
+        ])
+        .current_dir(repo())
+        .stdin(Stdio::null())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    // give it time to reach the handshake (a delay, not an assertion)
+    std::thread::sleep(Duration::from_millis(500));
+    // SAFETY: signalling our own child.
+    assert_eq!(unsafe { libc::kill(child.id() as i32, libc::SIGTERM) }, 0);
+    let t = Instant::now();
+    while child.try_wait().unwrap().is_none() {
+        if t.elapsed() > HANG {
+            let _ = child.kill();
+            panic!("SIGTERM during the handshake did not end the run within {HANG:?}");
+        }
+        std::thread::sleep(Duration::from_millis(20));
+    }
+    let o = child.wait_with_output().unwrap();
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(143), "{err}");
+    assert!(err.contains("stopped by SIGTERM"), "{err}");
+    // (on a slow machine the signal may come before the bus is opened)
+    let out = String::from_utf8_lossy(&o.stdout);
+    assert!(
+        out.contains("\"stop_reason\":\"signal\"") || err.contains("before the first frame"),
+        "{out}"
+    );
+}
