@@ -368,7 +368,10 @@ fn cmd_run(a: RunArgs) -> Result<()> {
         let text = grasp_runner::config::read_config_file(p)?;
         entries.extend(
             config::parse(&text)
-                .map_err(|e| cfg_err(format!("{}: {e}", p.display())))?
+                .map_err(|e| match e {
+                    RunnerError::Config(m) => cfg_err(format!("{}: {m}", p.display())),
+                    e => e,
+                })?
                 .into_iter()
                 .map(|e| (e.section, e.key.replace('-', "_"), e.value)),
         );
