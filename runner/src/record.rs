@@ -565,7 +565,7 @@ impl Recording {
                 let x: f64 = cell.trim().parse().map_err(|_| {
                     at(
                         i + 2,
-                        format!("column {}: not a number: `{}`", row.len() + 1, q(cell, 40)),
+                        format!("not a number: {} (column {})", q(cell, 40), row.len() + 1),
                     )
                 })?;
                 row.push(x);
