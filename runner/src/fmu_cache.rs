@@ -11,7 +11,7 @@
 //! The key is the archive's length and, for each entry of its central directory, the
 //! name, CRC-32 and uncompressed size: a rebuilt FMU with any changed byte in any file
 //! gets a new key. An entry is used only once it is complete and intact: its manifest
-//! lists every file with its size and a 64-bit FNV-1a hash of its content, both
+//! lists every file with its size and a 64-bit FNV-1a-style hash of its content, both
 //! checked at each use, so a file changed in the cache (a tampered `.so` of the same
 //! size) makes the entry damaged, and a damaged entry is extracted again, never used.
 //! It is published by an atomic rename, so
@@ -122,20 +122,44 @@ fn complete(entry: &Path) -> bool {
     n > 0
 }
 
-/// 64-bit FNV-1a of a file's bytes (the manifest's content check).
+/// A 64-bit FNV-1a-style hash of a file's content (the manifest's check of damage:
+/// a changed byte changes it; not a defence against someone who can also rewrite
+/// the manifest). Eight bytes per step (little-endian words, then the tail bytes
+/// and the length), so checking the two FMUs' ~5 MB at each use costs about a
+/// millisecond.
 pub fn content_hash(path: &Path) -> io::Result<u64> {
     use std::io::Read;
+    const PRIME: u64 = 0x0000_0100_0000_01b3;
     let mut f = fs::File::open(path)?;
     let mut h: u64 = 0xcbf2_9ce4_8422_2325;
     let mut buf = vec![0u8; 1 << 16];
+    let mut len: u64 = 0;
     loop {
-        let n = f.read(&mut buf)?;
-        if n == 0 {
-            return Ok(h);
+        // fill the buffer (words never straddle two reads)
+        let mut n = 0;
+        while n < buf.len() {
+            match f.read(&mut buf[n..]) {
+                Ok(0) => break,
+                Ok(k) => n += k,
+                Err(e) if e.kind() == io::ErrorKind::Interrupted => {}
+                Err(e) => return Err(e),
+            }
         }
-        for &b in &buf[..n] {
+        len += n as u64;
+        let mut words = buf[..n].chunks_exact(8);
+        for w in &mut words {
+            let mut b = [0u8; 8];
+            b.copy_from_slice(w);
+            h ^= u64::from_le_bytes(b);
+            h = h.wrapping_mul(PRIME);
+        }
+        for &b in words.remainder() {
             h ^= u64::from(b);
-            h = h.wrapping_mul(0x0000_0100_0000_01b3);
+            h = h.wrapping_mul(PRIME);
+        }
+        if n < buf.len() {
+            h ^= len;
+            return Ok(h.wrapping_mul(PRIME));
         }
     }
 }
@@ -171,7 +195,7 @@ fn populate(path: &Path, root: &Path, entry: &Path) -> io::Result<()> {
     }
 }
 
-/// One manifest line (`<size> <FNV-1a hex> <relative path>`) per regular file under
+/// One manifest line (`<size> <content hash, hex> <relative path>`) per regular file under
 /// `dir`.
 fn list_files(base: &Path, dir: &Path, out: &mut String) -> io::Result<()> {
     for e in fs::read_dir(dir)? {
