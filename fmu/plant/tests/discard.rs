@@ -120,14 +120,16 @@ fn the_plant_integrates_at_large_start_times() {
     let q0 = run(0.0);
     for t0 in [1.7e9, 1e12] {
         let q = run(t0);
-        // the same motion: the plant's dynamics do not depend on the clock, only
-        // the step sizes (rounded at this magnitude) differ
+        // the same motion: the plant's dynamics do not depend on the clock; at
+        // 1e12 s the times are resolved to 1.2e-4 s, so the steps are 2.93 or
+        // 3.05 ms instead of 3 ms and the motion differs by that much
         let err = q
             .iter()
             .zip(&q0)
             .map(|(a, b)| (a - b).abs())
             .fold(0.0, f64::max);
-        assert!(err < 1e-6, "t0 = {t0}: q {q:?} against {q0:?}");
+        let tol = if t0 > 1e10 { 1e-3 } else { 1e-6 };
+        assert!(err < tol, "t0 = {t0}: q {q:?} against {q0:?}");
     }
 }
 
