@@ -1088,6 +1088,8 @@ impl<M: Exported> Instance<M> {
         self.dirty = s.dirty;
         self.values.slots.clone_from(&s.slots);
         self.clocks.clone_from(&s.clocks);
+        // a restored state starts a new attempt: a discard before it does not count
+        self.last_discard = None;
         Ok(())
     }
 

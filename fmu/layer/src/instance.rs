@@ -1092,6 +1092,8 @@ impl<M: Exported> Instance<M> {
             ));
             status = fmi3Warning;
         }
+        // a variable set since the last discard makes a retry a new step
+        let inputs_changed = self.dirty;
         self.evaluate_if_dirty(F)?;
         self.time = current;
         let mut r = self.call_model(F, |m, cx| m.do_step(cx, h))?;
@@ -1100,11 +1102,13 @@ impl<M: Exported> Instance<M> {
             // outputs (lastSuccessfulTime = current)
             self.values.set_time(current);
             // the model already retried with finer substeps; the same step
-            // discarded again will not succeed by retrying either: the run ends
-            // there (an importer that retries for ever is stopped)
-            let again = self
-                .last_discard
-                .is_some_and(|(t, h0)| t.to_bits() == current.to_bits() && h >= h0);
+            // (same point, same inputs, not shorter) discarded again will not
+            // succeed by retrying either: the run ends there (an importer that
+            // retries for ever is stopped)
+            let again = !inputs_changed
+                && self
+                    .last_discard
+                    .is_some_and(|(t, h0)| t.to_bits() == current.to_bits() && h >= h0);
             if again {
                 self.logger.warning(&format!(
                     "fmi3DoStep: the step from t = {current} was discarded again; the simulation cannot go on from here: terminateSimulation (lastSuccessfulTime = {current})"

@@ -87,6 +87,18 @@ fn the_same_step_discarded_again_ends_the_run_with_terminate_simulation() {
     let (s, term) = step_terminate(&r, t, T_S / 2.0);
     assert_eq!(s, fmi3Discard);
     assert!(!term, "a shorter retry ended the run");
+    // inputs set again make the retry a new attempt
+    let at_discard = r.get_state();
+    assert_eq!(r.set_f64(vr::TAU, &[1e12; M]), fmi3OK);
+    let (s, term) = step_terminate(&r, t, T_S);
+    assert_eq!(s, fmi3Discard);
+    assert!(!term, "a retry with its inputs set again ended the run");
+    // so does a restored state
+    assert_eq!(r.set_state(at_discard), fmi3OK, "{:?}", r.messages());
+    let (s, term) = step_terminate(&r, t, T_S);
+    assert_eq!(s, fmi3Discard);
+    assert!(!term, "a retry from a restored state ended the run");
+    r.free_state(at_discard);
     // the same step again cannot succeed either: the run ends there
     let (s, term) = step_terminate(&r, t, T_S);
     assert_eq!(s, fmi3Discard);

@@ -843,6 +843,8 @@ impl<M: Exported2> Instance2<M> {
         self.state = s.state;
         self.start_time = s.start_time;
         (self.periodic, self.triggered) = plan;
+        // a restored state starts a new attempt (as in the wrapped instance)
+        self.terminated_by_model = false;
         Ok(())
     }
 
