@@ -386,6 +386,11 @@ impl Drop for RunCsv {
         for h in self.handlers.drain(..) {
             signal_hook::low_level::unregister(h);
         }
+        // a run that failed before its first row (an FMU that did not load, a
+        // refused parameter) leaves no empty `<out>.partial` behind
+        if !self.in_place && self.last_time.is_nan() {
+            let _ = std::fs::remove_file(self.sink.path());
+        }
     }
 }
 

@@ -428,3 +428,35 @@ fn an_fmi2_fmu_given_to_run_is_named_as_such() {
         assert!(!o.stderr.contains("SimpleType"), "{}", o.stderr);
     }
 }
+
+/// A run that fails before its first row (here a parameter the controller
+/// refuses at initialisation) leaves neither the output nor an empty
+/// `<out>.partial` behind.
+#[test]
+fn a_run_failing_before_its_first_row_leaves_no_partial_file() {
+    let Some((c, p)) = fmus() else {
+        return;
+    };
+    let d = tempfile::tempdir().unwrap();
+    let o = run_in(
+        d.path(),
+        &[
+            "run",
+            "--controller",
+            c.to_str().unwrap(),
+            "--plant",
+            p.to_str().unwrap(),
+            "--set",
+            "epsilon=-1",
+            "--out",
+            "x.csv",
+        ],
+    );
+    assert_ne!(o.code, Some(0), "{}", o.stderr);
+    assert!(o.stderr.contains("epsilon"), "{}", o.stderr);
+    assert!(!d.path().join("x.csv").exists());
+    assert!(
+        !d.path().join("x.csv.partial").exists(),
+        "an empty x.csv.partial was left behind"
+    );
+}
