@@ -246,39 +246,6 @@ fn gain(name: &str, x: f64, max: f64) -> Result<f64> {
     Ok(x)
 }
 
-/// Reads a small input file of the HIL runner: the path must name a regular file
-/// (a FIFO, a device such as `/dev/zero` or a directory is refused before it is
-/// opened, so nothing blocks) of at most `limit` bytes, in UTF-8. `what` names
-/// the input in the errors.
-pub fn read_checked_text(path: &Path, what: &str, limit: u64) -> Result<String> {
-    use std::io::Read;
-    let err = |m: String| RunnerError::Config(format!("{what} {}: {m}", path.display()));
-    let meta = std::fs::metadata(path).map_err(|e| err(format!("cannot read: {e}")))?;
-    if !meta.is_file() {
-        return Err(err(
-            "cannot read: not a regular file (a FIFO, device or directory is refused)".into(),
-        ));
-    }
-    if meta.len() > limit {
-        return Err(err(format!(
-            "cannot read: {} bytes, larger than the {limit}-byte limit",
-            meta.len()
-        )));
-    }
-    let f = std::fs::File::open(path).map_err(|e| err(format!("cannot read: {e}")))?;
-    // `metadata` and `open` may see different files: read no more than the cap anyway.
-    let mut bytes = Vec::new();
-    f.take(limit + 1)
-        .read_to_end(&mut bytes)
-        .map_err(|e| err(format!("cannot read: {e}")))?;
-    if bytes.len() as u64 > limit {
-        return Err(err(format!(
-            "cannot read: larger than the {limit}-byte limit"
-        )));
-    }
-    String::from_utf8(bytes).map_err(|_| err("cannot read: not UTF-8 text".into()))
-}
-
 fn unit(name: &str, v: [f64; 3]) -> std::result::Result<[f64; 3], String> {
     let n = (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
     if v.iter().all(|x| x.is_finite()) && n > 1e-9 {
@@ -293,7 +260,7 @@ fn unit(name: &str, v: [f64; 3]) -> std::result::Result<[f64; 3], String> {
 impl JointMap {
     /// Read and validate a mapping file.
     pub fn load(path: &Path) -> Result<Self> {
-        let text = read_checked_text(path, "joint map", MAX_JOINT_MAP_BYTES)?;
+        let text = crate::input::read_text_checked(path, "joint map", MAX_JOINT_MAP_BYTES)?;
         Self::from_toml(&text).map_err(|e| match e {
             RunnerError::Config(m) => RunnerError::Config(format!("{}: {m}", path.display())),
             e => e,

@@ -1,30 +1,14 @@
-//! No leak per load: the library loaded with `dlopen`, one instance
-//! instantiated, initialised, terminated and freed, the library unloaded with
-//! `dlclose` 10 000 times (`LOAD_CYCLES` overrides): the
-//! resident set grows by less than 2 MB (it grew by about 70 KB a cycle when the
-//! tables built at first use were `static`s that an unload never freed). Run
-//! with `--nocapture` for the figure.
+//! No leak per load (`fmu_testkit::load_unload_test!`): 10 000 dlopen /
+//! instantiate / initialise / terminate / free / dlclose cycles of the built
+//! library keep the resident set within 2 MB (it grew by 45-70 KB a cycle when the
+//! tables built at first use were `static`s that an unload never freed).
 
 extern crate HandObjectPlant_fmi2 as fmu;
 
-fn cycles() -> usize {
-    std::env::var("LOAD_CYCLES")
-        .ok()
-        .and_then(|s| s.parse().ok())
-        .unwrap_or(10_000)
-}
-
-#[test]
-fn load_unload_cycles_keep_memory_flat() {
-    let so = fmu_testkit::cdylib_path(&fmu_testkit::Built {
-        model_identifier: "HandObjectPlant_fmi2",
-        package: "hand-object-plant-fmi2",
-        model_description_xml: hand_object_plant_model::model_description_xml_fmi2,
-    });
-    fmu_testkit::assert_no_leak_per_load(
-        &so,
-        fmu_testkit::load_cycles::Api::Fmi2,
-        &fmu_testkit::fmi2_guid(&hand_object_plant_model::model_description_xml_fmi2()),
-        cycles(),
-    );
+fmu_testkit::load_unload_test! {
+    id: "HandObjectPlant_fmi2",
+    package: "hand-object-plant-fmi2",
+    api: Fmi2,
+    token: fmu_testkit::fmi2_guid(&hand_object_plant_model::model_description_xml_fmi2()),
+    xml: hand_object_plant_model::model_description_xml_fmi2,
 }

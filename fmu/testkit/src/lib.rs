@@ -63,6 +63,34 @@ pub fn assert_no_leak_per_load(so: &Path, api: load_cycles::Api, token: &str, cy
     );
 }
 
+/// Expands to the test `load_unload_cycles_keep_memory_flat` of an FMU crate: its
+/// built library loaded with `dlopen`, one instance instantiated, initialised,
+/// terminated and freed, the library unloaded with `dlclose`, 10 000 times
+/// (`LOAD_CYCLES` overrides): the resident set grows by less than 2 MB (see
+/// [`assert_no_leak_per_load`]). Run with `--nocapture` for the figure.
+///
+/// `load_unload_test!(id: "ModelIdentifier", package: "cargo-package", api: Fmi3,
+/// token: expr, xml: path)`: `token` the instantiation token (FMI 3.0) or GUID
+/// (FMI 2.0), `xml` the crate's `fn() -> String` rendering its modelDescription.
+#[macro_export]
+macro_rules! load_unload_test {
+    (id: $id:literal, package: $pkg:literal, api: $api:ident, token: $token:expr, xml: $xml:path $(,)?) => {
+        #[test]
+        fn load_unload_cycles_keep_memory_flat() {
+            let so = $crate::cdylib_path(&$crate::Built {
+                model_identifier: $id,
+                package: $pkg,
+                model_description_xml: $xml,
+            });
+            let cycles = ::std::env::var("LOAD_CYCLES")
+                .ok()
+                .and_then(|s| s.parse().ok())
+                .unwrap_or(10_000);
+            $crate::assert_no_leak_per_load(&so, $crate::load_cycles::Api::$api, &$token, cycles);
+        }
+    };
+}
+
 /// The `guid` attribute of an FMI 2.0 modelDescription.xml.
 ///
 /// # Panics
