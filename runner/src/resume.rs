@@ -21,7 +21,6 @@
 //! those checks and that the FMU still refuses are refused with the FMU's reason.
 //! The hashes detect accidents (a rebuilt FMU, an edited file), not forgery.
 
-use std::io::Read;
 use std::path::{Path, PathBuf};
 
 use serde::{Deserialize, Serialize};
@@ -65,28 +64,6 @@ fn cfg(what: String) -> RunnerError {
     RunnerError::Config(what)
 }
 
-/// At most `limit` bytes of the regular file `path` (a FIFO, a device or a
-/// directory is refused before it is opened); `kind` names it in errors.
-fn read_regular(path: &Path, kind: &str, limit: u64) -> Result<Vec<u8>> {
-    let err = |why: String| cfg(format!("{kind} {}: {why}", path.display()));
-    let meta = std::fs::metadata(path).map_err(|e| err(e.to_string()))?;
-    if !meta.is_file() {
-        return Err(err("not a regular file".into()));
-    }
-    if meta.len() > limit {
-        return Err(err(format!("{} bytes, more than {limit}", meta.len())));
-    }
-    let f = std::fs::File::open(path).map_err(|e| err(e.to_string()))?;
-    let mut bytes = Vec::with_capacity(meta.len() as usize);
-    f.take(limit + 1)
-        .read_to_end(&mut bytes)
-        .map_err(|e| err(e.to_string()))?;
-    if bytes.len() as u64 > limit {
-        return Err(err(format!("more than {limit} bytes")));
-    }
-    Ok(bytes)
-}
-
 /// One FMU of a saved run.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -126,11 +103,9 @@ impl RunIdentity {
     /// The identity of `spec` (t0 = 0, as every `run` starts).
     pub fn of(spec: &RunSpec) -> Result<Self> {
         let scenario_hash = match &spec.scenario {
-            Some(s) if Path::new(s).is_file() => Some(fnv1a64_hex(&read_regular(
-                Path::new(s),
-                "scenario",
-                MAX_HASHED_BYTES,
-            )?)),
+            Some(s) if Path::new(s).is_file() => Some(fnv1a64_hex(
+                &crate::input::read_bytes_checked(Path::new(s), "scenario", MAX_HASHED_BYTES)?,
+            )),
             _ => None,
         };
         Ok(Self {
@@ -205,7 +180,7 @@ pub struct Manifest {
 
 /// Size and hash of an FMU file.
 fn fmu_file_identity(path: &Path) -> Result<(u64, String)> {
-    let bytes = read_regular(path, "FMU", MAX_HASHED_BYTES)?;
+    let bytes = crate::input::read_bytes_checked(path, "FMU", MAX_HASHED_BYTES)?;
     Ok((bytes.len() as u64, fnv1a64_hex(&bytes)))
 }
 
@@ -245,8 +220,9 @@ impl SavedStates {
         if !dir.is_dir() {
             return Err(at("not a directory of saved states".into()));
         }
-        let text = read_regular(&dir.join(MANIFEST), "manifest", MAX_MANIFEST_BYTES)
-            .map_err(|e| at(e.to_string()))?;
+        let text =
+            crate::input::read_bytes_checked(&dir.join(MANIFEST), "manifest", MAX_MANIFEST_BYTES)
+                .map_err(|e| at(e.to_string()))?;
         let value: serde_json::Value = serde_json::from_slice(&text)
             .map_err(|e| at(format!("{MANIFEST} is not JSON: {e}")))?;
         let format = value.get("format").and_then(|v| v.as_str());
@@ -272,8 +248,9 @@ impl SavedStates {
                 )));
             }
             let p = dir.join(&id.state_file);
-            let b = read_regular(&p, &format!("{which} state"), MAX_STATE_BYTES)
-                .map_err(|e| at(e.to_string()))?;
+            let b =
+                crate::input::read_bytes_checked(&p, &format!("{which} state"), MAX_STATE_BYTES)
+                    .map_err(|e| at(e.to_string()))?;
             if b.len() as u64 != id.state_size || fnv1a64_hex(&b) != id.state_hash {
                 return Err(at(format!(
                     "{which} state {}: {} bytes with hash {}, the manifest says {} bytes with \
