@@ -29,7 +29,8 @@ pub const MAX_SMALL_INPUT_BYTES: u64 = 1 << 20;
 /// or grown after the check cannot make the read unbounded.
 pub fn read_bytes_checked(path: &Path, kind: &str, limit: u64) -> Result<Vec<u8>> {
     let err = |why: String| RunnerError::Config(format!("{kind} {}: {why}", path.display()));
-    let meta = std::fs::metadata(path).map_err(|e| err(e.to_string()))?;
+    let io = |e: std::io::Error| err(format!("cannot read: {e}"));
+    let meta = std::fs::metadata(path).map_err(io)?;
     if !meta.is_file() {
         return Err(err(format!("not a regular file ({})", file_kind(&meta))));
     }
@@ -39,16 +40,14 @@ pub fn read_bytes_checked(path: &Path, kind: &str, limit: u64) -> Result<Vec<u8>
             meta.len()
         )));
     }
-    let f = std::fs::File::open(path).map_err(|e| err(e.to_string()))?;
+    let f = std::fs::File::open(path).map_err(io)?;
     match f.metadata() {
         Ok(m) if m.is_file() => {}
         Ok(m) => return Err(err(format!("not a regular file ({})", file_kind(&m)))),
-        Err(e) => return Err(err(e.to_string())),
+        Err(e) => return Err(io(e)),
     }
     let mut bytes = Vec::with_capacity(meta.len() as usize);
-    f.take(limit + 1)
-        .read_to_end(&mut bytes)
-        .map_err(|e| err(e.to_string()))?;
+    f.take(limit + 1).read_to_end(&mut bytes).map_err(io)?;
     if bytes.len() as u64 > limit {
         return Err(err(format!(
             "larger than the {limit}-byte limit of a {kind} file"
