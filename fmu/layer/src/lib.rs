@@ -242,7 +242,7 @@ pub fn default_documentation_html(info: &ModelInfo) -> String {
 macro_rules! describe_fmu {
     ($model:ty, $id:literal) => {
         const _: () = {
-            /// Built on first use, freed when the library is unloaded ([`$crate::unload`]).
+            /// Built on first use, freed when the library is unloaded (`fmi_layer::unload`).
             static INFO: $crate::unload::LoadCell<
                 ::std::result::Result<$crate::ModelInfo, $crate::TableError>,
             > = $crate::unload::LoadCell::new();
@@ -327,7 +327,7 @@ macro_rules! export_fmi3_functions {
             type M = $m;
 
             /// The library's destructor: frees the tables of this load
-            /// ([`$crate::unload`]) when no instance is alive.
+            /// (`fmi_layer::unload`) when no instance is alive.
             extern "C" fn unload_tables() {
                 // SAFETY: at_unload runs it only with no instance alive, and
                 // the library's code does not run after its unload.
@@ -336,7 +336,7 @@ macro_rules! export_fmi3_functions {
             $crate::__register_unload!(unload_tables);
 
             /// Every block on a list, returned to the system at the library's
-            /// unload ([`$crate::unload::LoadAllocator`]).
+            /// unload (`fmi_layer::unload::LoadAllocator`).
             #[global_allocator]
             static GLOBAL: $crate::unload::LoadAllocator = $crate::unload::LoadAllocator;
 

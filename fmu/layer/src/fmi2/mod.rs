@@ -76,7 +76,7 @@ pub fn build_info2<M: crate::Exported>() -> Result<Info2, String> {
 macro_rules! impl_fmi2 {
     ($model:ty) => {
         const _: () = {
-            /// Built on first use, freed when the library is unloaded ([`$crate::unload`]).
+            /// Built on first use, freed when the library is unloaded (`fmi_layer::unload`).
             static INFO2: $crate::unload::LoadCell<
                 ::std::result::Result<$crate::fmi2::Info2, ::std::string::String>,
             > = $crate::unload::LoadCell::new();
@@ -128,7 +128,7 @@ macro_rules! export_fmi2_functions {
             type M = $m;
 
             /// The library's destructor: frees the tables of this load
-            /// ([`$crate::unload`]) when no instance is alive.
+            /// (`fmi_layer::unload`) when no instance is alive.
             extern "C" fn unload_tables() {
                 // SAFETY: at_unload runs it only with no instance alive, and
                 // the library's code does not run after its unload.
@@ -139,7 +139,7 @@ macro_rules! export_fmi2_functions {
             $crate::__register_unload!(unload_tables);
 
             /// Every block on a list, returned to the system at the library's
-            /// unload ([`$crate::unload::LoadAllocator`]).
+            /// unload (`fmi_layer::unload::LoadAllocator`).
             #[global_allocator]
             static GLOBAL: $crate::unload::LoadAllocator = $crate::unload::LoadAllocator;
 
