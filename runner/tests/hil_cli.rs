@@ -5,6 +5,8 @@
 //! a timeout that only turns a hang into a failure.
 #![allow(clippy::unwrap_used, clippy::expect_used)]
 
+mod common;
+
 use std::os::unix::process::CommandExt;
 use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};
@@ -35,41 +37,13 @@ fn silent_port(k: u32) -> String {
     format!("udp:{}", 40000 + (std::process::id() % 3000) * 8 + k)
 }
 
-struct Out {
-    code: Option<i32>,
-    stdout: String,
-    stderr: String,
-}
+use common::Out;
 
-/// Runs the runner; kills it and fails if it does not end within [`HANG`].
+/// Runs the runner; kills it and fails if it does not end within [`HANG`]
+/// (its output to files in a directory of its own, [`common::run_bounded`]).
 fn run_cmd(mut cmd: Command) -> Out {
-    let mut child = cmd
-        .stdin(Stdio::null())
-        .stdout(Stdio::piped())
-        .stderr(Stdio::piped())
-        .spawn()
-        .unwrap();
-    let t = Instant::now();
-    loop {
-        if child.try_wait().unwrap().is_some() {
-            break;
-        }
-        if t.elapsed() > HANG {
-            let _ = child.kill();
-            let o = child.wait_with_output().unwrap();
-            panic!(
-                "grasp-runner hung for {HANG:?} (killed); stderr: {}",
-                String::from_utf8_lossy(&o.stderr)
-            );
-        }
-        std::thread::sleep(Duration::from_millis(20));
-    }
-    let o = child.wait_with_output().unwrap();
-    Out {
-        code: o.status.code(),
-        stdout: String::from_utf8_lossy(&o.stdout).into_owned(),
-        stderr: String::from_utf8_lossy(&o.stderr).into_owned(),
-    }
+    let d = tempfile::tempdir().unwrap();
+    common::run_bounded(&mut cmd, d.path(), "grasp-runner", HANG)
 }
 
 fn hil(args: &[&str]) -> Out {

@@ -21,51 +21,21 @@ fn runner() -> Command {
     Command::new(env!("CARGO_BIN_EXE_grasp-runner"))
 }
 
-struct Out {
-    code: Option<i32>,
-    signal: Option<i32>,
-    stdout: String,
-    stderr: String,
-}
+use common::Out;
 
-/// Waits for `child` at most [`HANG`]; a child still running then is killed and the
-/// test fails (`what` names it).
-fn wait(mut child: Child, what: &str, dir: &Path) -> Out {
-    use std::os::unix::process::ExitStatusExt;
-    let t = Instant::now();
-    let status = loop {
-        if let Some(s) = child.try_wait().unwrap() {
-            break s;
-        }
-        if t.elapsed() > HANG {
-            let _ = child.kill();
-            let _ = child.wait();
-            panic!("{what}: still running after {HANG:?} (a hang)");
-        }
-        std::thread::sleep(Duration::from_millis(20));
-    };
-    let read = |n: &str| {
-        String::from_utf8_lossy(&std::fs::read(dir.join(n)).unwrap_or_default()).into_owned()
-    };
-    Out {
-        code: status.code(),
-        signal: status.signal(),
-        stdout: read(".stdout"),
-        stderr: read(".stderr"),
-    }
+/// [`common::wait_bounded`] with this file's [`HANG`].
+fn wait(child: Child, what: &str, dir: &Path) -> Out {
+    common::wait_bounded(child, what, dir, HANG)
 }
 
 /// Runs `grasp-runner args` in `dir` under the timeout, output to files there.
 fn run_in(dir: &Path, args: &[&str]) -> Out {
-    let child = runner()
-        .args(args)
-        .current_dir(dir)
-        .stdin(Stdio::null())
-        .stdout(std::fs::File::create(dir.join(".stdout")).unwrap())
-        .stderr(std::fs::File::create(dir.join(".stderr")).unwrap())
-        .spawn()
-        .unwrap();
-    wait(child, &format!("grasp-runner {args:?}"), dir)
+    common::run_bounded(
+        runner().args(args).current_dir(dir),
+        dir,
+        &format!("grasp-runner {args:?}"),
+        HANG,
+    )
 }
 
 fn mkfifo(p: &Path) {

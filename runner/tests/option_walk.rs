@@ -11,36 +11,18 @@ mod common;
 mod option_cases;
 
 use std::path::Path;
-use std::process::{Command, Stdio};
-use std::time::{Duration, Instant};
+use std::process::Command;
+use std::time::Duration;
 
 use option_cases::{CASES, Expect};
 
 const HANG: Duration = Duration::from_secs(120);
 
 fn run(d: &Path, argv: &[String]) -> (Option<i32>, String, String) {
-    let mut child = Command::new(env!("CARGO_BIN_EXE_grasp-runner"))
-        .args(argv)
-        .current_dir(d)
-        .stdin(Stdio::null())
-        .stdout(std::fs::File::create(d.join(".stdout")).unwrap())
-        .stderr(std::fs::File::create(d.join(".stderr")).unwrap())
-        .spawn()
-        .unwrap();
-    let t = Instant::now();
-    let status = loop {
-        if let Some(s) = child.try_wait().unwrap() {
-            break s;
-        }
-        if t.elapsed() > HANG {
-            let _ = child.kill();
-            let _ = child.wait();
-            panic!("{argv:?}: still running after {HANG:?} (a hang)");
-        }
-        std::thread::sleep(Duration::from_millis(20));
-    };
-    let read = |n: &str| String::from_utf8_lossy(&std::fs::read(d.join(n)).unwrap()).into_owned();
-    (status.code(), read(".stdout"), read(".stderr"))
+    let mut c = Command::new(env!("CARGO_BIN_EXE_grasp-runner"));
+    c.args(argv).current_dir(d);
+    let o = common::run_bounded(&mut c, d, &format!("{argv:?}"), HANG);
+    (o.code, o.stdout, o.stderr)
 }
 
 #[test]

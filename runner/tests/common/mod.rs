@@ -36,3 +36,64 @@ pub fn fmu(id: &str) -> Option<PathBuf> {
     }
     found
 }
+
+/// What a child process of a test left: its exit code or signal and its output.
+pub struct Out {
+    pub code: Option<i32>,
+    pub signal: Option<i32>,
+    pub stdout: String,
+    pub stderr: String,
+}
+
+/// Waits for `child`, whose stdout and stderr go to `dir/.stdout` and
+/// `dir/.stderr`, at most `hang`; a child still running then is killed and the
+/// test fails naming `what` (a timeout that turns a hang into a failure, not a
+/// timed assertion: `hang` is far longer than the command takes).
+pub fn wait_bounded(
+    mut child: std::process::Child,
+    what: &str,
+    dir: &std::path::Path,
+    hang: std::time::Duration,
+) -> Out {
+    use std::os::unix::process::ExitStatusExt;
+    let t = std::time::Instant::now();
+    let status = loop {
+        if let Some(s) = child.try_wait().expect("try_wait") {
+            break s;
+        }
+        if t.elapsed() > hang {
+            let _ = child.kill();
+            let _ = child.wait();
+            panic!("{what}: still running after {hang:?} (a hang)");
+        }
+        std::thread::sleep(std::time::Duration::from_millis(20));
+    };
+    let read = |n: &str| {
+        String::from_utf8_lossy(&std::fs::read(dir.join(n)).unwrap_or_default()).into_owned()
+    };
+    Out {
+        code: status.code(),
+        signal: status.signal(),
+        stdout: read(".stdout"),
+        stderr: read(".stderr"),
+    }
+}
+
+/// Runs `cmd` with stdin closed and its output to files in `dir` (files, not
+/// pipes: a child that writes much cannot block on a full pipe), bounded by
+/// [`wait_bounded`].
+pub fn run_bounded(
+    cmd: &mut std::process::Command,
+    dir: &std::path::Path,
+    what: &str,
+    hang: std::time::Duration,
+) -> Out {
+    let file = |n: &str| std::fs::File::create(dir.join(n)).expect("output file");
+    let child = cmd
+        .stdin(std::process::Stdio::null())
+        .stdout(file(".stdout"))
+        .stderr(file(".stderr"))
+        .spawn()
+        .expect("spawn");
+    wait_bounded(child, what, dir, hang)
+}
