@@ -67,3 +67,17 @@ def pytest_generate_tests(metafunc: pytest.Metafunc) -> None:
     if "packaged_fmu" in metafunc.fixturenames:
         fmus = packaged_fmus()
         metafunc.parametrize("packaged_fmu", fmus, ids=[p.stem for p in fmus])
+
+
+@pytest.fixture(scope="module")
+def fmus():
+    """``(controller, plant)`` paths of the packaged FMI 3.0 pair (strings); skips
+    when they are missing, fails instead under ``REQUIRE_FMUS=1``."""
+    d = locate_fmu_dir()
+    ctrl, plant = d / "BlindGraspController.fmu", d / "HandObjectPlant.fmu"
+    if not (ctrl.is_file() and plant.is_file()):
+        msg = f"FMUs not found in {d}: build them with `cargo xtask fmu`"
+        if os.environ.get("REQUIRE_FMUS") == "1":
+            pytest.fail(msg)
+        pytest.skip(msg)
+    return str(ctrl), str(plant)

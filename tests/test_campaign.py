@@ -20,19 +20,6 @@ sys.path.insert(0, str(ROOT / "python"))
 from blindgrasp_campaign import SpecError, read_results, run_campaign, validate  # noqa: E402
 from blindgrasp_campaign.__main__ import main as campaign_main  # noqa: E402
 from blindgrasp_campaign.run import TactileModel  # noqa: E402
-from conftest import locate_fmu_dir  # noqa: E402
-
-
-@pytest.fixture(scope="module")
-def fmus():
-    d = locate_fmu_dir()
-    ctrl, plant = d / "BlindGraspController.fmu", d / "HandObjectPlant.fmu"
-    if not (ctrl.is_file() and plant.is_file()):
-        msg = f"FMUs not found in {d}: build them with `cargo xtask fmu`"
-        if os.environ.get("REQUIRE_FMUS") == "1":
-            pytest.fail(msg)
-        pytest.skip(msg)
-    return str(ctrl), str(plant)
 
 
 def _executions(out, with_time=False):
