@@ -120,3 +120,24 @@ def test_one_supported_python_range():
         for m in re.finditer(r"Python (3\.\d+)(?: or newer)?", text):
             assert m.group(1) == "3.11", f"{rel}: {m.group(0)}"
     assert sys.version_info >= (3, 11)
+
+
+def test_readme_python_example_runs_as_written(tmp_path, fmu_dir):
+    """The README's Python example, verbatim, in a directory whose `target/fmu` is the
+    packaged FMUs: it runs, prints β per contact and the final error, and writes its CSV."""
+    text = (REPO / "README.md").read_text()
+    blocks = re.findall(r"```python\n(.*?)```", text, re.S)
+    assert len(blocks) == 1, "the README has one Python example"
+    (tmp_path / "target").mkdir()
+    (tmp_path / "target" / "fmu").symlink_to(fmu_dir)
+    (tmp_path / "out").mkdir()
+    script = tmp_path / "example.py"
+    script.write_text(blocks[0])
+    env = dict(os.environ, PYTHONPATH=str(REPO / "python"))
+    p = subprocess.run([sys.executable, str(script)], cwd=tmp_path, env=env,
+                       capture_output=True, text=True, timeout=300)
+    assert p.returncode == 0, p.stderr
+    beta, err = p.stdout.rsplit("]", 1)
+    assert len(beta.strip("[ \n").split()) == 3, p.stdout
+    assert 0.0 < float(err) < 0.01, p.stdout      # Fig. 6: the error has converged
+    assert (tmp_path / "out" / "proposed.csv").stat().st_size > 0
