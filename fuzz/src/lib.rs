@@ -278,7 +278,7 @@ fn joint_map(runner: &mut TestRunner) -> Result<(), String> {
     outcome(runner.run(&mutations(), |ms| {
         let text = mutate(JOINT_MAP, &ms);
         guarded(|| {
-            let _ = grasp_runner::hil_map::JointMap::from_toml(&text);
+            let _ = grasp_hil::map::JointMap::from_toml(&text);
         })
     }))
 }

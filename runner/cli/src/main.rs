@@ -1,0 +1,615 @@
+//! `grasp-runner`: co-simulate the BlindGraspController and HandObjectPlant FMUs
+//! through the `fmi` crate.
+//!
+//! The command line is clap's (derive): one [`Command`] variant per subcommand,
+//! each with its own `Args` struct and `--help`; a new subcommand is one more
+//! variant and one more `match` arm in [`real_main`].
+#![deny(clippy::unwrap_used)]
+
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+use clap::{Args, Parser, Subcommand};
+
+use grasp_jobs::pair::{LoadedPair, RunSpec};
+use grasp_jobs::paper::{self, PaperOptions, SummaryBuilder};
+use grasp_law::LawKind;
+use grasp_master::record::{RunCsv, Tee, check_output_dir};
+use grasp_master::{Result, RunnerError};
+
+mod config;
+
+#[derive(Debug, Parser)]
+#[command(
+    name = "grasp-runner",
+    version,
+    about = "Co-simulation master for the BlindGraspController + HandObjectPlant FMUs",
+    long_about = "Co-simulation master for the BlindGraspController + HandObjectPlant FMUs \
+                  (FMI 3.0 Co-Simulation through the `fmi` crate; Gauss-Seidel, integer \
+                  ticks t_k = k*T_s), and the hardware-in-the-loop runner.\n\n\
+                  Default paths: --fmu-dir is $FMU_DIR if set, else target/fmu in the \
+                  current directory if it exists, else target/fmu of the source tree this \
+                  binary was built from; outputs are relative to the current directory.",
+    propagate_version = true
+)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Debug, Subcommand)]
+enum Command {
+    /// The paper job: Table I scenario for the three laws, both contact models;
+    /// table, CSVs, summary and Fig. 6 / Fig. 7 style SVGs.
+    Paper(PaperArgs),
+    /// One co-simulation run; streams the recording to a CSV and prints its summary.
+    #[command(long_about = RUN_LONG_ABOUT)]
+    Run(RunArgs),
+    /// Hardware in the loop: the controller FMU drives an Allegro Hand v4 over CAN
+    /// (docs/hil.md).
+    #[command(long_about = grasp_hil::cli::HIL_LONG_ABOUT)]
+    Hil(grasp_hil::cli::HilArgs),
+    /// Section IV-B on the real-size hand (scale 1, Table II, friction enforced):
+    /// centroid and proposed on the thermos lid and the glasses case, rotation
+    /// (r_psi = 0.1 rad) and translation (r_x = 0.01 m), a range of true mu on the
+    /// glasses case; table, CSVs, summary.txt and fig9_errors_*.svg.
+    Experiments(ExperimentsArgs),
+    /// A replay page (self-contained HTML) of a recorded run.
+    #[command(long_about = grasp_replay::USAGE)]
+    Replay(ReplayArgs),
+}
+
+/// `experiments`' options.
+#[derive(Debug, Args)]
+struct ExperimentsArgs {
+    /// Directory holding both FMUs [default: see `grasp-runner --help`]
+    #[arg(long, value_name = "DIR")]
+    fmu_dir: Option<PathBuf>,
+    /// Output directory
+    #[arg(long, value_name = "DIR", default_value = "out/experiments")]
+    out: PathBuf,
+    /// Duration of each run [s]
+    #[arg(long, value_name = "S", default_value_t = 10.0)]
+    t_end: f64,
+}
+
+/// `replay`'s own options, passed through to its parser (see --help).
+#[derive(Debug, Args)]
+struct ReplayArgs {
+    /// The recording CSV and the replay options
+    #[arg(
+        trailing_var_arg = true,
+        allow_hyphen_values = true,
+        value_name = "ARGS"
+    )]
+    args: Vec<String>,
+}
+
+/// `NAME=VALUE`.
+fn assignment(s: &str) -> std::result::Result<(String, String), String> {
+    grasp_master::input::parse_assignment(s).map_err(|e| e.to_string())
+}
+
+/// A finite number.
+fn finite(s: &str) -> std::result::Result<f64, String> {
+    let x: f64 = s.trim().parse().map_err(|_| format!("not a number: {s}"))?;
+    if x.is_finite() {
+        Ok(x)
+    } else {
+        Err(format!("must be finite, got {s}"))
+    }
+}
+
+/// A finite, positive number of seconds.
+fn seconds(s: &str) -> std::result::Result<f64, String> {
+    let x = finite(s)?;
+    if x > 0.0 {
+        Ok(x)
+    } else {
+        Err(format!("must be > 0 s, got {s}"))
+    }
+}
+
+/// μ: finite and > 0.
+fn mu(s: &str) -> std::result::Result<f64, String> {
+    let x = finite(s)?;
+    if x > 0.0 {
+        Ok(x)
+    } else {
+        Err(format!("mu must be > 0, got {s}"))
+    }
+}
+
+fn law(s: &str) -> std::result::Result<LawKind, String> {
+    grasp_law::parse(s).map_err(|e| match e {
+        RunnerError::Config(m) if m.starts_with("law must be") => m,
+        e => e.to_string(),
+    })
+}
+
+#[derive(Debug, Args)]
+struct PaperArgs {
+    /// Directory holding BlindGraspController.fmu and HandObjectPlant.fmu [default:
+    /// see `grasp-runner --help`]
+    #[arg(long, value_name = "DIR")]
+    fmu_dir: Option<PathBuf>,
+    /// Output directory (CSVs, summary.txt/csv, SVGs); checked before any run
+    #[arg(long, value_name = "DIR", default_value = "out/paper")]
+    out: PathBuf,
+    /// End time [s]
+    #[arg(long, value_name = "S", default_value = "15", value_parser = seconds)]
+    t_end: f64,
+    /// μ of the table and plots [default: the plant's `mu` parameter if >= 0, else
+    /// 0.9 (Table I)]
+    #[arg(long, value_name = "MU", value_parser = mu)]
+    mu: Option<f64>,
+    /// The plant's scenario (built-in name or file path)
+    #[arg(long, value_name = "NAME", default_value = "paper-sim")]
+    scenario: String,
+    /// Laws to run (0 centroid, 1 gfo, 2 proposed, or names)
+    #[arg(long, value_name = "L,..", value_delimiter = ',', default_value = "0,1,2", value_parser = law)]
+    laws: Vec<LawKind>,
+    /// Contact models: off (bonded, the paper's method), on (real slip) or both
+    #[arg(long, value_name = "off|on|both", default_value = "both")]
+    friction: String,
+    /// With law 2, extra runs with these friction margins ε, or `none` (Theorem 2's
+    /// margin this plant needs: 1.5)
+    #[arg(long, value_name = "E,..|none", default_value = "1.5")]
+    margin_study: String,
+    /// A controller FMU parameter (repeatable); the job already sets
+    /// joint_limit_tolerance=-1 (the paper's model has no joint limits)
+    #[arg(long = "set", value_name = "NAME=VALUE", value_parser = assignment)]
+    sets: Vec<(String, String)>,
+    /// A plant FMU parameter (repeatable)
+    #[arg(long = "plant-set", value_name = "NAME=VALUE", value_parser = assignment)]
+    plant_sets: Vec<(String, String)>,
+}
+
+const RUN_LONG_ABOUT: &str = "\
+One co-simulation run of the two FMUs. The recording is streamed to --out as CSV
+while the run goes (memory does not grow with --t-end); `--out none` keeps only
+the summary. The output path is checked (and the file created) before the run.
+
+--set sets a controller FMU parameter, --plant-set a plant FMU parameter, by name
+(arrays: comma-separated, one value is broadcast). Unknown names and bad values
+are refused with the FMU's own reason.
+
+CONFIG FILE (--config FILE): TOML; unknown keys, duplicate keys or sections and
+other nesting are refused. Top-level keys are the options of this
+command without the dashes (`-` may be written `_`): fmu_dir, controller (or
+controller_fmu), plant (or plant_fmu), law, scenario, friction_enforced, t_end,
+out, mu. A [controller] and a [plant] section set FMU parameters by name (with a
+section, give the FMU's path as controller_fmu / plant_fmu). Command-line values
+override the file. Example:
+
+    law = \"proposed\"            # or 2
+    scenario = \"paper-sim\"
+    friction_enforced = false
+    t_end = 15.0
+    out = \"out/run.csv\"
+
+    [controller]
+    Kf = 10.0
+    Kp = [10.02, 10.02, 10.02, 10.02, 10.02, 10.02]
+
+    [plant]
+    mu = 0.9
+";
+
+#[derive(Debug, Args)]
+#[command(long_about = RUN_LONG_ABOUT)]
+struct RunArgs {
+    /// Config file (format: see --help)
+    #[arg(long, value_name = "FILE")]
+    config: Option<PathBuf>,
+    /// Directory holding both FMUs [default: see `grasp-runner --help`]
+    #[arg(long, value_name = "DIR")]
+    fmu_dir: Option<PathBuf>,
+    /// The controller FMU (instead of --fmu-dir)
+    #[arg(long, value_name = "FMU")]
+    controller: Option<PathBuf>,
+    /// The plant FMU (instead of --fmu-dir)
+    #[arg(long, value_name = "FMU")]
+    plant: Option<PathBuf>,
+    /// Law: 0/conventional-centroid, 1/conventional-gfo, 2/proposed [default: the FMU's]
+    #[arg(long, value_name = "N|NAME")]
+    law: Option<String>,
+    /// The plant's scenario (built-in name or file path) [default: the FMU's]
+    #[arg(long, value_name = "NAME")]
+    scenario: Option<String>,
+    /// The plant's contact model: false = bonded (the paper's method), true = real slip
+    #[arg(long, value_name = "true|false")]
+    friction_enforced: Option<String>,
+    /// End time [s] [default: 15]
+    #[arg(long, value_name = "S")]
+    t_end: Option<String>,
+    /// Recording CSV, or `none` [default: out/run.csv]
+    #[arg(long, value_name = "FILE.csv|none")]
+    out: Option<String>,
+    /// μ of the summary [default: the plant's `mu` parameter if >= 0, else 0.9]
+    #[arg(long, value_name = "MU")]
+    mu: Option<String>,
+    /// A controller FMU parameter (repeatable)
+    #[arg(long = "set", value_name = "NAME=VALUE", value_parser = assignment)]
+    sets: Vec<(String, String)>,
+    /// A plant FMU parameter (repeatable)
+    #[arg(long = "plant-set", value_name = "NAME=VALUE", value_parser = assignment)]
+    plant_sets: Vec<(String, String)>,
+    /// Save both FMUs' states to DIR at the tick --at and end the run there
+    /// (docs/runner.md, "Resume in another process")
+    #[arg(long, value_name = "DIR", requires = "at")]
+    save_state: Option<PathBuf>,
+    /// The time of the tick at which --save-state saves (on the tick grid, after
+    /// t0, at most t_end)
+    #[arg(long, value_name = "T", requires = "save_state", value_parser = finite)]
+    at: Option<f64>,
+    /// Continue a run from the states saved in DIR (give the same options as the
+    /// run that saved them); the recording starts at the saved tick
+    #[arg(long, value_name = "DIR")]
+    resume: Option<PathBuf>,
+}
+
+fn main() -> ExitCode {
+    let cli = Cli::parse();
+    if !matches!(cli.command, Command::Hil(_)) {
+        // `grasp-runner run ... | head -1`: a closed stdout ends the process quietly
+        // by SIGPIPE (status 141 in a shell), as a filter's should, instead of a panic
+        // in `println!` (the HIL runner keeps Rust's default: it must stop the hand)
+        let _ = signal_hook::flag::register_conditional_default(
+            signal_hook::consts::SIGPIPE,
+            std::sync::Arc::new(std::sync::atomic::AtomicBool::new(true)),
+        );
+    }
+    match real_main(cli) {
+        Ok(code) => code,
+        Err(e) => {
+            eprintln!("grasp-runner: error: {e}");
+            match e {
+                // 128 + the signal number, as a shell reports a process it ended
+                RunnerError::Interrupted { signal, .. } => {
+                    ExitCode::from(128u8.saturating_add(signal.clamp(0, 127) as u8))
+                }
+                _ => ExitCode::FAILURE,
+            }
+        }
+    }
+}
+
+fn real_main(cli: Cli) -> Result<ExitCode> {
+    match cli.command {
+        Command::Paper(a) => cmd_paper(a).map(|()| ExitCode::SUCCESS),
+        Command::Run(a) => cmd_run(a).map(|()| ExitCode::SUCCESS),
+        Command::Hil(a) => grasp_hil::cli::cmd_hil(a).map(ExitCode::from),
+        Command::Experiments(a) => cmd_experiments(a).map(|()| ExitCode::SUCCESS),
+        Command::Replay(a) => grasp_replay::cmd_replay(&a.args).map(|()| ExitCode::SUCCESS),
+    }
+}
+
+fn cfg_err(what: impl Into<String>) -> RunnerError {
+    RunnerError::Config(what.into())
+}
+
+fn cmd_paper(a: PaperArgs) -> Result<()> {
+    let fmu_dir = a.fmu_dir.unwrap_or_else(grasp_master::default_fmu_dir);
+    let mut o = PaperOptions::new(fmu_dir, a.out);
+    o.t_end = a.t_end;
+    o.mu = a.mu;
+    o.scenario = Some(a.scenario);
+    o.laws = a.laws;
+    o.friction = match a.friction.as_str() {
+        "off" | "false" => vec![false],
+        "on" | "true" => vec![true],
+        "both" => vec![false, true],
+        v => return Err(cfg_err(format!("--friction off|on|both, got {v}"))),
+    };
+    o.margin_study = if a.margin_study == "none" {
+        Vec::new()
+    } else {
+        a.margin_study
+            .split(',')
+            .map(|x| {
+                x.trim()
+                    .parse::<f64>()
+                    .ok()
+                    .filter(|e| e.is_finite() && *e >= 0.0)
+                    .ok_or_else(|| {
+                        cfg_err(format!(
+                            "--margin-study: epsilon values >= 0 or `none`, got {x:?}"
+                        ))
+                    })
+            })
+            .collect::<Result<_>>()?
+    };
+    o.controller_overrides.extend(a.sets);
+    o.plant_overrides.extend(a.plant_sets);
+    // every output path is checked before the first run
+    check_output_dir(&o.out_dir)?;
+    let (_, table) = paper::paper_job(&o)?;
+    print!("{table}");
+    println!(
+        "\nwrote CSVs, summary.txt/csv and SVG figures to {}",
+        o.out_dir.display()
+    );
+    Ok(())
+}
+
+fn cmd_experiments(a: ExperimentsArgs) -> Result<()> {
+    use grasp_jobs::experiments::{ExperimentOptions, experiments_job};
+    if !(a.t_end.is_finite() && a.t_end > 0.0) {
+        return Err(cfg_err(format!(
+            "--t-end: a duration > 0 s, got {}",
+            a.t_end
+        )));
+    }
+    let fmu_dir = a.fmu_dir.unwrap_or_else(grasp_master::default_fmu_dir);
+    let mut o = ExperimentOptions::new(fmu_dir, a.out);
+    o.t_end = a.t_end;
+    check_output_dir(&o.out_dir)?;
+    let (_, table) = experiments_job(&o)?;
+    print!("{table}");
+    println!(
+        "\nwrote CSVs, summary.txt and SVG figures to {}",
+        o.out_dir.display()
+    );
+    Ok(())
+}
+
+fn boolean(flag: &str, s: &str) -> Result<bool> {
+    grasp_fmi::fmu3::parse_bool_text(s)
+        .ok_or_else(|| cfg_err(format!("{flag}: not a boolean: {s}")))
+}
+
+fn cmd_run(a: RunArgs) -> Result<()> {
+    let mut spec = RunSpec::new(&grasp_master::default_fmu_dir());
+    let mut out = String::from("out/run.csv");
+    let mut mu_opt: Option<f64> = None;
+    // (section, key, value): the config file first, then the command line
+    let mut entries: Vec<(String, String, String)> = Vec::new();
+    if let Some(p) = &a.config {
+        let text = config::read_config_file(p)?;
+        entries.extend(
+            config::parse(&text)
+                .map_err(|e| match e {
+                    RunnerError::Config(m) => cfg_err(format!("{}: {m}", p.display())),
+                    e => e,
+                })?
+                .into_iter()
+                .map(|e| (e.section, e.key.replace('-', "_"), e.value)),
+        );
+    }
+    let top = |k: &str, v: &Option<String>| v.clone().map(|v| (String::new(), k.to_owned(), v));
+    let path = |p: &Option<PathBuf>| p.as_ref().map(|p| p.display().to_string());
+    entries.extend(
+        [
+            top("fmu_dir", &path(&a.fmu_dir)),
+            top("controller", &path(&a.controller)),
+            top("plant", &path(&a.plant)),
+            top("law", &a.law),
+            top("scenario", &a.scenario),
+            top("friction_enforced", &a.friction_enforced),
+            top("t_end", &a.t_end),
+            top("out", &a.out),
+            top("mu", &a.mu),
+        ]
+        .into_iter()
+        .flatten(),
+    );
+    entries.extend(
+        a.sets
+            .into_iter()
+            .map(|(k, v)| ("controller".to_owned(), k, v)),
+    );
+    entries.extend(
+        a.plant_sets
+            .into_iter()
+            .map(|(k, v)| ("plant".to_owned(), k, v)),
+    );
+    for (section, key, value) in entries {
+        match (section.as_str(), key.as_str()) {
+            ("", "fmu_dir") => {
+                let d = PathBuf::from(&value);
+                spec.controller_fmu = d.join(grasp_fmi::CONTROLLER_FMU);
+                spec.plant_fmu = d.join(grasp_fmi::PLANT_FMU);
+            }
+            ("", "controller" | "controller_fmu") => spec.controller_fmu = value.into(),
+            ("", "plant" | "plant_fmu") => spec.plant_fmu = value.into(),
+            ("", "law") => spec.law = Some(law(&value).map_err(|e| cfg_err(format!("law: {e}")))?),
+            ("", "scenario") => spec.scenario = Some(value),
+            ("", "friction_enforced") => {
+                spec.friction_enforced = Some(boolean("friction_enforced", &value)?)
+            }
+            ("", "t_end") => {
+                spec.t_end = seconds(&value).map_err(|e| cfg_err(format!("t_end: {e}")))?
+            }
+            ("", "out") => out = value,
+            ("", "mu") => mu_opt = Some(mu(&value).map_err(|e| cfg_err(format!("mu: {e}")))?),
+            ("controller", _) => spec.controller_overrides.push((key, value)),
+            ("plant", _) => spec.plant_overrides.push((key, value)),
+            (s, k) => return Err(cfg_err(format!("unknown setting [{s}] {k}"))),
+        }
+    }
+    // saved states and the save directory are checked before anything runs
+    let mut checkpoint = grasp_jobs::resume::RunCheckpoint::new(
+        &spec,
+        a.resume.as_deref(),
+        a.save_state.as_deref().zip(a.at),
+    )?;
+    // the output file is created before anything runs (a bad path costs no run)
+    let mut csv = if out == "none" {
+        None
+    } else {
+        Some(RunCsv::create(std::path::Path::new(&out))?)
+    };
+    // `run` imports FMI 3.0: an FMI 2.0 build is named as such, not a schema error
+    grasp_fmi::archive::require_fmi3(&spec.controller_fmu, "--controller")?;
+    grasp_fmi::archive::require_fmi3(&spec.plant_fmu, "--plant")?;
+    // a scenario path goes through the plant's checked reader before the FMUs load
+    if let Some(s) = &spec.scenario {
+        grasp_replay::scenario::scenario_text(s)?;
+    }
+    let pair = LoadedPair::load(&spec)?;
+    let mu_v = match mu_opt.or(pair.plant_mu()) {
+        Some(m) => m,
+        None => {
+            grasp_jobs::experiments::scenario_mu(spec.scenario.as_deref().unwrap_or("paper-sim"))
+                .unwrap_or(paper::PAPER_MU)
+        }
+    };
+    let mut summary = SummaryBuilder::new(mu_v);
+    let (failure, wall) = match csv.as_mut() {
+        Some(c) => pair.run_segment_into(&mut Tee(c, &mut summary), &mut checkpoint)?,
+        None => pair.run_segment_into(&mut summary, &mut checkpoint)?,
+    };
+    if let Some(m) = checkpoint.resumed_from() {
+        println!(
+            "resumed at tick {} (t = {} s) from {}",
+            m.tick,
+            m.time,
+            a.resume
+                .as_ref()
+                .map_or(String::new(), |d| d.display().to_string())
+        );
+    }
+    if let (Some(m), Some(d)) = (&checkpoint.saved, &a.save_state) {
+        println!(
+            "saved the FMU states at tick {} (t = {} s) to {}; continue with --resume {}",
+            m.tick,
+            m.time,
+            d.display(),
+            d.display()
+        );
+    }
+    let rows = summary.rows();
+    let written = csv.as_ref().map_or("(not written)".to_owned(), |c| {
+        c.path().display().to_string()
+    });
+    if let Some(e) = failure {
+        println!("{rows} ticks in {wall:.3} s wall -> {written} (run stopped early)");
+        return Err(e);
+    }
+    // complete: `<out>.partial` becomes `<out>`
+    let written = match csv {
+        Some(c) => c.commit()?.display().to_string(),
+        None => written,
+    };
+    let s = summary.summary()?;
+    println!("{rows} ticks in {wall:.3} s wall -> {written}");
+    for (i, c) in s.contacts.iter().enumerate() {
+        let tension = if c.tension_ticks > 0 {
+            format!(" (tension, beta = inf, at {} tick(s))", c.tension_ticks)
+        } else {
+            String::new()
+        };
+        println!(
+            "contact {}: max beta {:.4} (mu {mu_v}), {:.3} s above mu{tension}{}",
+            i + 1,
+            c.max_beta,
+            c.time_above_mu,
+            if c.lost_at_end {
+                ", lost at the end"
+            } else {
+                ""
+            }
+        );
+    }
+    if let Some(t) = s.dropped_at {
+        println!(
+            "object dropped: a contact lost from t = {t:.3} s to the end; object displacement {:.3e} m",
+            s.final_object_displacement
+        );
+    } else {
+        println!(
+            "final |e_p| {:.3e} m, |e_o| {:.3e} rad, object displacement {:.3e} m",
+            s.final_position_error, s.final_orientation_error, s.final_object_displacement
+        );
+    }
+    grasp_jobs::experiments::check_histogram(&summary.status_histogram())
+}
+
+#[cfg(test)]
+#[allow(clippy::unwrap_used)]
+mod tests {
+    use super::*;
+    use clap::CommandFactory;
+
+    #[test]
+    fn the_command_line_is_consistent() {
+        Cli::command().debug_assert();
+    }
+
+    #[test]
+    fn every_subcommand_has_help() {
+        for sub in ["paper", "run", "hil"] {
+            let e = Cli::try_parse_from(["grasp-runner", sub, "--help"]).unwrap_err();
+            assert_eq!(e.kind(), clap::error::ErrorKind::DisplayHelp, "{sub}");
+        }
+        let help = Cli::command()
+            .find_subcommand_mut("run")
+            .unwrap()
+            .render_long_help()
+            .to_string();
+        assert!(help.contains("CONFIG FILE"), "{help}");
+    }
+
+    #[test]
+    fn bad_numbers_are_refused_at_parse_time() {
+        for args in [
+            ["grasp-runner", "paper", "--mu", "nan"],
+            ["grasp-runner", "paper", "--mu", "-1"],
+            ["grasp-runner", "paper", "--t-end", "inf"],
+            ["grasp-runner", "paper", "--laws", "7"],
+        ] {
+            assert!(Cli::try_parse_from(args).is_err(), "{args:?}");
+        }
+    }
+
+    mod option_cases {
+        include!("../tests/common/option_cases.rs");
+    }
+
+    /// Issue 24, item 3: every option of every subcommand (clap's own list, and
+    /// `replay`'s) has a case in the option walk's table (run by
+    /// `tests/option_walk.rs`), and every case names an option that exists.
+    #[test]
+    fn every_option_of_every_subcommand_has_a_case_in_the_walk() {
+        let mut options = Vec::new();
+        for sub in Cli::command().get_subcommands() {
+            let name = sub.get_name().to_owned();
+            for a in sub.get_arguments() {
+                if matches!(a.get_id().as_str(), "help" | "version") || a.is_positional() {
+                    continue;
+                }
+                let long = a.get_long().expect("every option has a long name");
+                options.push((name.clone(), format!("--{long}")));
+            }
+        }
+        for o in grasp_replay::OPTIONS {
+            options.push(("replay".to_owned(), (*o).to_owned()));
+        }
+        let cases: Vec<(String, String)> = option_cases::CASES
+            .iter()
+            .map(|(s, o, _, _)| ((*s).to_owned(), (*o).to_owned()))
+            .collect();
+        let missing: Vec<_> = options.iter().filter(|o| !cases.contains(o)).collect();
+        assert!(
+            missing.is_empty(),
+            "options without a case in runner/tests/common/option_cases.rs: {missing:?}"
+        );
+        let stale: Vec<_> = cases.iter().filter(|c| !options.contains(c)).collect();
+        assert!(
+            stale.is_empty(),
+            "cases of options that do not exist: {stale:?}"
+        );
+        for (sub, opt, argv, _) in option_cases::CASES {
+            assert_eq!(
+                argv.first(),
+                Some(sub),
+                "{sub} {opt}: argv of another subcommand"
+            );
+            assert!(
+                argv.contains(opt),
+                "{sub} {opt}: the case does not use the option"
+            );
+        }
+    }
+}

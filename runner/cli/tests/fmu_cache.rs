@@ -1,0 +1,199 @@
+//! The opt-in cache of extracted FMUs (`GRASP_RUNNER_FMU_CACHE`): keys, complete
+//! entries only, repair of a damaged entry, pruning, and a run through the cache that
+//! writes the same CSV as one without it. The tests that need the packaged FMUs skip
+//! while they are missing (REQUIRE_FMUS=1: fail instead).
+#![allow(clippy::unwrap_used)]
+
+mod common;
+
+use std::io::Write;
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+use fmi::fmi3::Fmi3Model;
+use fmi::traits::FmiImport;
+use grasp_fmi::fmu_cache;
+
+fn scratch(name: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("grasp-fmu-cache-{name}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+fn write_zip(path: &Path, files: &[(&str, &[u8])]) {
+    let mut z = zip::ZipWriter::new(std::fs::File::create(path).unwrap());
+    for (name, data) in files {
+        z.start_file(*name, zip::write::SimpleFileOptions::default())
+            .unwrap();
+        z.write_all(data).unwrap();
+    }
+    z.finish().unwrap();
+}
+
+#[test]
+fn the_key_follows_every_file_of_the_archive() {
+    let d = scratch("key");
+    let (a, b, c) = (d.join("a.fmu"), d.join("b.fmu"), d.join("c.fmu"));
+    write_zip(
+        &a,
+        &[("modelDescription.xml", b"<x/>"), ("binaries/m.so", b"abc")],
+    );
+    write_zip(
+        &b,
+        &[("modelDescription.xml", b"<x/>"), ("binaries/m.so", b"abc")],
+    );
+    // one byte of the binary changed, same length
+    write_zip(
+        &c,
+        &[("modelDescription.xml", b"<x/>"), ("binaries/m.so", b"abd")],
+    );
+    let ka = fmu_cache::key(&a).unwrap();
+    assert_eq!(ka.len(), 16);
+    assert_eq!(ka, fmu_cache::key(&b).unwrap());
+    assert_ne!(ka, fmu_cache::key(&c).unwrap());
+    assert!(fmu_cache::key(&d.join("missing.fmu")).is_err());
+    std::fs::write(d.join("junk.fmu"), b"not a zip").unwrap();
+    assert!(fmu_cache::key(&d.join("junk.fmu")).is_err());
+    let _ = std::fs::remove_dir_all(&d);
+}
+
+#[test]
+fn imports_through_the_cache_repair_a_damaged_entry_and_prune_old_ones() {
+    let Some(fmu) = common::fmu("HandObjectPlant") else {
+        return;
+    };
+    let root = scratch("import");
+    // stale entries from other builds, oldest first
+    for i in 0..fmu_cache::MAX_ENTRIES + 3 {
+        let e = root.join(format!("{i:016x}"));
+        std::fs::create_dir_all(e.join("fmu")).unwrap();
+        std::fs::write(e.join("manifest"), "1 x\n").unwrap();
+    }
+    let key = fmu_cache::key(&fmu).unwrap();
+    let so = root
+        .join(&key)
+        .join("fmu/binaries/x86_64-linux/HandObjectPlant.so");
+    let first = fmu_cache::import(&fmu, &root).unwrap();
+    assert!(so.is_file());
+    assert!(
+        first
+            .archive_path()
+            .join("binaries/x86_64-linux/HandObjectPlant.so")
+            .is_file()
+    );
+    let entries = std::fs::read_dir(&root)
+        .unwrap()
+        .filter(|e| {
+            let n = e.as_ref().unwrap().file_name();
+            n.len() == 16 && !n.to_string_lossy().starts_with('.')
+        })
+        .count();
+    assert!(entries <= fmu_cache::MAX_ENTRIES, "{entries} entries kept");
+    assert!(root.join(&key).is_dir(), "the entry in use was pruned");
+    // an instance of the cached import works
+    let inst = first.instantiate_cs("plant", false, false, false, false, &[]);
+    assert!(inst.is_ok());
+    drop(inst);
+    let tmp = first.archive_path().to_path_buf();
+    drop(first);
+    assert!(!tmp.exists(), "the import directory outlived its import");
+    assert!(so.is_file(), "dropping an import removed the cached file");
+    // a damaged entry (a truncated binary) is not used but extracted again
+    std::fs::write(&so, b"truncated").unwrap();
+    let second = fmu_cache::import(&fmu, &root).unwrap();
+    assert!(std::fs::metadata(&so).unwrap().len() > 1_000_000);
+    assert!(
+        second
+            .instantiate_cs("plant", false, false, false, false, &[])
+            .is_ok()
+    );
+    drop(second);
+    let _ = std::fs::remove_dir_all(&root);
+}
+
+/// Issue 24: the manifest compared sizes only, so a tampered binary of the same
+/// size was used. The content hash makes it a damaged entry, extracted again.
+#[test]
+fn a_tampered_binary_of_the_same_size_is_never_used() {
+    let Some(fmu) = common::fmu("HandObjectPlant") else {
+        return;
+    };
+    let root = scratch("tamper");
+    let key = fmu_cache::key(&fmu).unwrap();
+    let so = root
+        .join(&key)
+        .join("fmu/binaries/x86_64-linux/HandObjectPlant.so");
+    drop(fmu_cache::import(&fmu, &root).unwrap());
+    let original = std::fs::read(&so).unwrap();
+    let mut tampered = original.clone();
+    let mid = tampered.len() / 2;
+    tampered[mid] ^= 0xff;
+    std::fs::write(&so, &tampered).unwrap();
+    assert_eq!(std::fs::metadata(&so).unwrap().len(), original.len() as u64);
+    let again = fmu_cache::import(&fmu, &root).unwrap();
+    let used = std::fs::read(
+        again
+            .archive_path()
+            .join("binaries/x86_64-linux/HandObjectPlant.so"),
+    )
+    .unwrap();
+    assert!(used == original, "the tampered binary was used");
+    assert!(
+        std::fs::read(&so).unwrap() == original,
+        "the entry was not repaired"
+    );
+    drop(again);
+    let _ = std::fs::remove_dir_all(&root);
+}
+
+#[test]
+fn a_run_through_the_cache_writes_the_same_csv() {
+    let (Some(c), Some(p)) = (
+        common::fmu("BlindGraspController"),
+        common::fmu("HandObjectPlant"),
+    ) else {
+        return;
+    };
+    let d = scratch("run");
+    let run = |cache: Option<&Path>, out: &Path| {
+        let mut cmd = Command::new(env!("CARGO_BIN_EXE_grasp-runner"));
+        cmd.args([
+            "run",
+            "--law",
+            "2",
+            "--t-end",
+            "0.3",
+            "--friction-enforced",
+            "false",
+        ])
+        .arg("--controller")
+        .arg(&c)
+        .arg("--plant")
+        .arg(&p)
+        .arg("--out")
+        .arg(out)
+        .env_remove(fmu_cache::ENV);
+        if let Some(dir) = cache {
+            cmd.env(fmu_cache::ENV, dir);
+        }
+        let o = cmd.output().unwrap();
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        std::fs::read(out).unwrap()
+    };
+    let plain = run(None, &d.join("plain.csv"));
+    let cache = d.join("cache");
+    let first = run(Some(&cache), &d.join("first.csv"));
+    let second = run(Some(&cache), &d.join("second.csv"));
+    assert!(!plain.is_empty());
+    assert_eq!(plain, first);
+    assert_eq!(plain, second);
+    // both FMUs are in the cache, and no import directory is left behind
+    let names: Vec<String> = std::fs::read_dir(&cache)
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .collect();
+    assert_eq!(names.len(), 2, "{names:?}");
+    assert!(names.iter().all(|n| n.len() == 16), "{names:?}");
+    let _ = std::fs::remove_dir_all(&d);
+}

@@ -1,0 +1,246 @@
+//! [`PlantFmuHand`]: the simulated hand over the `HandObjectPlant` FMU, behind the
+//! master's [`Hand`] trait.
+
+use std::path::Path;
+
+use grasp_master::{Hand, HandDims, Result, RunnerError, SensorSample};
+
+use crate::fmu3::{Fmu3Cs, LoadOptions, OutputReader, Var, VarCausality, VarType};
+
+/// The plant FMU's calculated parameters of the hand's scales (value references
+/// 4101, 4102; `fmu/INTERFACE.md`).
+pub const PUBLISHED_SCALES: [&str; 2] = ["length_scale", "mass_scale"];
+
+/// Settings of the plant FMU, applied before initialisation.
+#[derive(Debug, Clone, Default)]
+pub struct PlantConfig {
+    /// `scenario` (a built-in name or a file path); `None` = the FMU's default.
+    pub scenario: Option<String>,
+    /// `friction_enforced` (false = the paper's method, bonded contacts); `None` = default.
+    pub friction_enforced: Option<bool>,
+    /// Further parameter overrides by name, as text (see [`Fmu3Cs::set_from_str`]).
+    pub overrides: Vec<(String, String)>,
+}
+
+/// Column names for one variable (`prefix.name` or `prefix.name[i]`).
+pub(crate) fn column_names(fmu: &Fmu3Cs, v: Var, prefix: &str, out: &mut Vec<String>) {
+    let info = fmu.info(v);
+    if info.is_array {
+        out.extend((0..info.size).map(|i| format!("{prefix}.{}[{i}]", info.name)));
+    } else {
+        out.push(format!("{prefix}.{}", info.name));
+    }
+}
+
+/// The `HandObjectPlant` FMU as a [`Hand`] (Co-Simulation, no clocks, any step).
+pub struct PlantFmuHand {
+    fmu: Fmu3Cs,
+    dims: HandDims,
+    tau: Var,
+    q: Var,
+    n_g: Var,
+    p_fc: Var,
+    contact_valid: Var,
+    /// Every numeric output, by value reference (recorded each tick).
+    outputs: Vec<Var>,
+    reader: OutputReader,
+    /// The `mu` parameter, read after initialisation.
+    mu: Option<f64>,
+    /// The hand's `length_scale` and `mass_scale` as the plant FMU publishes them
+    /// (calculated parameters, read after initialisation).
+    scales: Option<(f64, f64)>,
+    /// The `scenario` parameter (for the messages).
+    scenario: String,
+}
+
+impl std::fmt::Debug for PlantFmuHand {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("PlantFmuHand")
+            .field("dims", &self.dims)
+            .finish()
+    }
+}
+
+impl PlantFmuHand {
+    /// Load the plant FMU and apply `cfg` (still in the Instantiated state).
+    pub fn load(path: &Path, cfg: &PlantConfig) -> Result<Self> {
+        let fmu = Fmu3Cs::load(path, "plant", &LoadOptions::default())?;
+        Self::from_fmu(fmu, cfg)
+    }
+
+    pub fn from_fmu(mut fmu: Fmu3Cs, cfg: &PlantConfig) -> Result<Self> {
+        let tau = fmu.var_typed("tau", VarType::Float64)?;
+        let q = fmu.var_typed("q", VarType::Float64)?;
+        let n_g = fmu.var_typed("n_g", VarType::Float64)?;
+        let p_fc = fmu.var_typed("p_fc", VarType::Float64)?;
+        let contact_valid = fmu.var_typed("contact_valid", VarType::Boolean)?;
+        let dims = HandDims {
+            n_joints: q.size,
+            n_contacts: contact_valid.size,
+        };
+        if tau.size != dims.n_joints || p_fc.size != 3 * dims.n_contacts || n_g.size != 3 {
+            return Err(RunnerError::Protocol {
+                fmu: fmu.label().to_owned(),
+                what: format!(
+                    "inconsistent sizes: tau {}, q {}, p_fc {}, contact_valid {}, n_g {}",
+                    tau.size, q.size, p_fc.size, contact_valid.size, n_g.size
+                ),
+            });
+        }
+        let outputs = fmu
+            .variables()
+            .iter()
+            .filter(|v| v.causality == VarCausality::Output && v.ty.is_numeric())
+            .map(|v| v.name.clone())
+            .collect::<Vec<_>>()
+            .iter()
+            .map(|n| fmu.var(n))
+            .collect::<Result<Vec<_>>>()?;
+        // Recorded in value-reference order (the same columns as the Python master).
+        let mut outputs = outputs;
+        outputs.sort_by_key(|v| v.vr);
+        if let Some(s) = &cfg.scenario {
+            let v = fmu.var_typed("scenario", VarType::String)?;
+            fmu.set_string(v, s)?;
+        }
+        if let Some(fe) = cfg.friction_enforced {
+            let v = fmu.var_typed("friction_enforced", VarType::Boolean)?;
+            fmu.set_bool(v, &[fe])?;
+        }
+        for (k, val) in &cfg.overrides {
+            fmu.set_override(k, val, &["tau"])?;
+        }
+        Ok(Self {
+            fmu,
+            dims,
+            tau,
+            q,
+            n_g,
+            p_fc,
+            contact_valid,
+            reader: OutputReader::new(&outputs),
+            outputs,
+            mu: None,
+            scales: None,
+            // the FMU's default scenario is paper-sim (INTERFACE.md)
+            scenario: cfg
+                .scenario
+                .clone()
+                .unwrap_or_else(|| "paper-sim".to_owned()),
+        })
+    }
+
+    /// The plant's friction coefficient μ from its `mu` parameter, if that holds
+    /// a value (≥ 0; a negative value means "the scenario's", unknown here).
+    /// Read once after initialisation ([`Hand::start`]); `None` before.
+    pub fn mu_parameter(&self) -> Option<f64> {
+        self.mu
+    }
+
+    fn read_mu(&mut self) -> Result<Option<f64>> {
+        if !self.fmu.has("mu") {
+            return Ok(None);
+        }
+        let v = self.fmu.var_typed("mu", VarType::Float64)?;
+        let mut mu = [0.0];
+        self.fmu.get_f64(v, &mut mu)?;
+        Ok((mu[0].is_finite() && mu[0] >= 0.0).then_some(mu[0]))
+    }
+
+    /// The calculated parameters `length_scale` (4101) and `mass_scale` (4102) of
+    /// the scenario the plant built (after initialisation). A plant FMU that does not
+    /// publish them is an error: the scale check of controller vs plant cannot run.
+    fn read_scales(&mut self) -> Result<(f64, f64)> {
+        let mut out = [0.0; 2];
+        for (o, name) in out.iter_mut().zip(PUBLISHED_SCALES) {
+            if !self.fmu.has(name) {
+                return Err(RunnerError::Protocol {
+                    fmu: self.fmu.label().to_owned(),
+                    what: format!(
+                        "the plant FMU publishes no `{name}` (a calculated parameter): the \
+                         scale check of controller vs plant cannot run; build the FMUs of \
+                         this source tree (`cargo xtask fmu`)"
+                    ),
+                });
+            }
+            let v = self.fmu.var_typed(name, VarType::Float64)?;
+            let mut x = [0.0];
+            self.fmu.get_f64(v, &mut x)?;
+            *o = x[0];
+        }
+        Ok((out[0], out[1]))
+    }
+
+    pub fn fmu_mut(&mut self) -> &mut Fmu3Cs {
+        &mut self.fmu
+    }
+}
+
+impl Hand for PlantFmuHand {
+    fn dims(&self) -> HandDims {
+        self.dims
+    }
+
+    fn hand_model_scales(&self) -> Option<(String, f64, f64)> {
+        self.scales
+            .map(|(l, m)| (format!("scenario {}", self.scenario), l, m))
+    }
+
+    fn start(&mut self, t0: f64, t_end: f64) -> Result<()> {
+        self.fmu.enter_initialization_mode(t0, Some(t_end))?;
+        self.mu = self.read_mu()?;
+        self.fmu.exit_initialization_mode()?;
+        self.scales = Some(self.read_scales()?);
+        if self.fmu.event_mode_used() {
+            // A plant with event mode: settle the initial event, then step.
+            self.fmu.update_discrete_states_until_settled(100)?;
+            self.fmu.enter_step_mode()?;
+        }
+        Ok(())
+    }
+
+    fn read_sensors(&mut self, out: &mut SensorSample) -> Result<()> {
+        self.fmu.get_f64(self.q, &mut out.q)?;
+        self.fmu.get_f64(self.n_g, &mut out.n_g)?;
+        self.fmu.get_f64(self.p_fc, &mut out.p_fc)?;
+        self.fmu
+            .get_bool(self.contact_valid, &mut out.contact_valid)?;
+        // The simulated tactile sensors deliver a sample every control period.
+        out.contacts_fresh = true;
+        Ok(())
+    }
+
+    fn apply_torque(&mut self, tau: &[f64]) -> Result<()> {
+        self.fmu.set_f64(self.tau, tau)
+    }
+
+    fn advance(&mut self, t: f64, h: f64) -> Result<()> {
+        let s = self.fmu.do_step(t, h)?;
+        if s.terminate_simulation || s.early_return {
+            return Err(RunnerError::Protocol {
+                fmu: self.fmu.label().to_owned(),
+                what: format!(
+                    "doStep at t = {t} asked to terminate ({}) or returned early ({}) at {}",
+                    s.terminate_simulation, s.early_return, s.last_successful_time
+                ),
+            });
+        }
+        Ok(())
+    }
+
+    fn diagnostic_names(&self) -> Vec<String> {
+        let mut names = Vec::new();
+        for v in &self.outputs {
+            column_names(&self.fmu, *v, "plant", &mut names);
+        }
+        names
+    }
+
+    fn read_diagnostics(&mut self, out: &mut Vec<f64>) -> Result<()> {
+        self.reader.read(&mut self.fmu, out)
+    }
+
+    fn stop(&mut self) -> Result<()> {
+        self.fmu.terminate()
+    }
+}

@@ -1,0 +1,837 @@
+//! The HIL joint-mapping file (TOML) and the scenario cross-check.
+//!
+//! The controller FMU knows m actuated joints and n contacts (m = 9, n = 3 for
+//! the paper's index, middle, thumb); the Allegro bus carries 16 joints (bus
+//! order: index 0–3, middle 4–7, ring 8–11, thumb 12–15) and 4 tactile
+//! fingers. The mapping file says which hand joint each FMU joint is, which
+//! finger's tactile frames each FMU contact is, at which angle every other
+//! joint is held (a joint PD, gains in the file) and how torques become duty.
+//! Everything is checked when the file is loaded, before the bus is touched.
+//!
+//! ```toml
+//! fmu_joints   = [0, 1, 2, 4, 5, 6, 12, 13, 14]   # FMU joint k -> hand joint
+//! fmu_contacts = [0, 1, 3]                         # FMU contact i -> tactile finger
+//!
+//! [scale]            # FMU model / real hand (the bus always carries real-hand values)
+//! length = 1.0       # p_fc(FMU) = length * p_fc(tactile frame)
+//! mass = 1.0         # the controller's hand-model link-mass scale (`mass_scale`)
+//! torque = 1.0       # tau(bus, N m) = tau(FMU) / torque
+//!
+//! [torque]           # allegro-can TorqueMap, bus N m
+//! duty_per_nm = 1200.0
+//! max_nm = [0.7, ...]          # 16 values, <= 0.7 (optional, default 0.7)
+//! duty_limit = [375, ...]      # 16 values, <= 1200 (optional, default the driver's table)
+//!
+//! [locked]           # the joints the FMU does not drive, held by a joint PD (bus N m)
+//! kp_nm_per_rad = 0.6
+//! kd_nms_per_rad = 0.02
+//! joints = [{ joint = 3, angle_deg = 45.0 }, ...]   # per-joint kp/kd optional
+//!
+//! [gravity]          # optional: fixed mount, unit gravity direction in the palm frame
+//! n_g_palm = [0.0, 0.0, -1.0]
+//!
+//! [session]          # optional
+//! max_step_rad = 0.2       # plausibility gate per position frame (0 = off)
+//! require_tactile = true   # no torque before the first complete tactile sample
+//! ```
+
+use std::path::{Path, PathBuf};
+
+use allegro_can::scaling::{DRIVER_DUTY_LIMITS, DUTY_PER_NM_V4, MAX_TORQUE_NM, TorqueMap};
+use serde::Deserialize;
+
+use grasp_master::{HandDims, Result, RunnerError};
+
+/// Number of joints on the bus.
+pub const HAND_JOINTS: usize = 16;
+/// Number of tactile fingers on the bus.
+pub const TACTILE_FINGERS: usize = 4;
+/// Encoder range of the v4 hand [deg].
+pub const ANGLE_LIMIT_DEG: f64 = 166.6;
+/// Largest joint-map file read [bytes] (the shipped ones are about 3 KB).
+pub const MAX_JOINT_MAP_BYTES: u64 = 1 << 20;
+/// Accepted `torque.duty_per_nm`: the v4 driver uses 1200 (800 for 8 V supplies);
+/// a table more than 2x off either is a wrong file, not a different hand.
+pub const DUTY_PER_NM_RANGE: (f64, f64) = (100.0, 2400.0);
+/// Accepted `scale.length` and `scale.mass` (FMU model / real hand).
+pub const LENGTH_MASS_SCALE_RANGE: (f64, f64) = (1e-2, 1e2);
+/// Accepted `scale.torque` (about mass x length: 1e-4 ..= 1e4).
+pub const TORQUE_SCALE_RANGE: (f64, f64) = (1e-4, 1e4);
+/// Largest locked-joint (and `builtin:hold`, in bus units) stiffness [N m/rad]:
+/// 20 N m/rad reaches the 0.7 N m cap at 2 degrees.
+pub const MAX_KP_NM_PER_RAD: f64 = 20.0;
+/// Largest locked-joint (and `builtin:hold`, in bus units) damping [N m s/rad].
+pub const MAX_KD_NMS_PER_RAD: f64 = 1.0;
+/// Largest `session.max_step_rad` [rad] (half a turn; 0 turns the gate off).
+pub const MAX_STEP_RAD_LIMIT: f64 = std::f64::consts::PI;
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct File {
+    #[serde(default)]
+    #[allow(dead_code)]
+    description: String,
+    fmu_joints: Vec<usize>,
+    fmu_contacts: Vec<usize>,
+    #[serde(default)]
+    scale: ScaleSection,
+    #[serde(default)]
+    torque: TorqueSection,
+    locked: LockedSection,
+    gravity: Option<GravitySection>,
+    #[serde(default)]
+    session: SessionSection,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct ScaleSection {
+    #[serde(default = "one")]
+    length: f64,
+    #[serde(default = "one")]
+    mass: f64,
+    #[serde(default = "one")]
+    torque: f64,
+}
+
+impl Default for ScaleSection {
+    fn default() -> Self {
+        Self {
+            length: 1.0,
+            mass: 1.0,
+            torque: 1.0,
+        }
+    }
+}
+
+fn one() -> f64 {
+    1.0
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct TorqueSection {
+    #[serde(default = "duty_per_nm")]
+    duty_per_nm: f64,
+    max_nm: Option<Vec<f64>>,
+    duty_limit: Option<Vec<i64>>,
+}
+
+fn duty_per_nm() -> f64 {
+    DUTY_PER_NM_V4
+}
+
+impl Default for TorqueSection {
+    fn default() -> Self {
+        Self {
+            duty_per_nm: DUTY_PER_NM_V4,
+            max_nm: None,
+            duty_limit: None,
+        }
+    }
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct LockedSection {
+    kp_nm_per_rad: f64,
+    kd_nms_per_rad: f64,
+    joints: Vec<LockedEntry>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct LockedEntry {
+    joint: usize,
+    angle_deg: f64,
+    kp_nm_per_rad: Option<f64>,
+    kd_nms_per_rad: Option<f64>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct GravitySection {
+    n_g_palm: [f64; 3],
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct SessionSection {
+    #[serde(default = "max_step")]
+    max_step_rad: f64,
+    #[serde(default = "yes")]
+    require_tactile: bool,
+}
+
+fn max_step() -> f64 {
+    0.2
+}
+
+fn yes() -> bool {
+    true
+}
+
+impl Default for SessionSection {
+    fn default() -> Self {
+        Self {
+            max_step_rad: max_step(),
+            require_tactile: true,
+        }
+    }
+}
+
+/// A joint the FMU does not drive, held at `angle_rad` by a PD.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct LockedJoint {
+    /// Hand joint 0..16 (bus order).
+    pub joint: usize,
+    pub angle_rad: f64,
+    /// Bus N m per rad.
+    pub kp: f64,
+    /// Bus N m s per rad.
+    pub kd: f64,
+}
+
+/// A validated joint-mapping file.
+#[derive(Debug, Clone, PartialEq)]
+pub struct JointMap {
+    /// FMU joint k is hand joint `fmu_joints[k]`.
+    pub fmu_joints: Vec<usize>,
+    /// FMU contact i is tactile finger `fmu_contacts[i]` (0 index .. 3 thumb).
+    pub fmu_contacts: Vec<usize>,
+    /// FMU lengths / real-hand lengths (p_fc on the bus is real-hand sized).
+    pub length_scale: f64,
+    /// Link-mass scale of the hand behind the bus (the controller's `mass_scale`).
+    pub mass_scale: f64,
+    /// FMU torques / bus torques.
+    pub torque_scale: f64,
+    /// Clamps in N m and duty (bus units).
+    pub torque: TorqueMap,
+    pub locked: Vec<LockedJoint>,
+    /// Unit gravity direction in the palm frame, if the file gives it.
+    pub n_g: Option<[f64; 3]>,
+    /// Plausibility gate of the cycle assembler (None = off).
+    pub max_step_rad: Option<f64>,
+    pub require_tactile: bool,
+}
+
+fn bad(what: impl Into<String>) -> RunnerError {
+    RunnerError::Config(format!("joint map: {}", what.into()))
+}
+
+fn finite_nonneg(name: &str, x: f64) -> Result<f64> {
+    if x.is_finite() && x >= 0.0 {
+        Ok(x)
+    } else {
+        Err(bad(format!("{name} must be finite and >= 0, got {x}")))
+    }
+}
+
+fn in_range(name: &str, x: f64, (lo, hi): (f64, f64)) -> Result<f64> {
+    if x.is_finite() && (lo..=hi).contains(&x) {
+        Ok(x)
+    } else {
+        Err(bad(format!(
+            "{name} must be in [{lo:e}, {hi:e}], got {x:e}"
+        )))
+    }
+}
+
+fn gain(name: &str, x: f64, max: f64) -> Result<f64> {
+    let x = finite_nonneg(name, x)?;
+    if x > max {
+        return Err(bad(format!("{name} must be <= {max}, got {x:e}")));
+    }
+    Ok(x)
+}
+
+fn unit(name: &str, v: [f64; 3]) -> std::result::Result<[f64; 3], String> {
+    let n = (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
+    if v.iter().all(|x| x.is_finite()) && n > 1e-9 {
+        Ok(v.map(|x| x / n))
+    } else {
+        Err(format!(
+            "{name} must be a finite non-zero vector, got {v:?}"
+        ))
+    }
+}
+
+impl JointMap {
+    /// Read and validate a mapping file.
+    pub fn load(path: &Path) -> Result<Self> {
+        let text = grasp_master::input::read_text_checked(path, "joint map", MAX_JOINT_MAP_BYTES)?;
+        Self::from_toml(&text).map_err(|e| match e {
+            RunnerError::Config(m) => RunnerError::Config(format!("{}: {m}", path.display())),
+            e => e,
+        })
+    }
+
+    /// Parse and validate the TOML text.
+    pub fn from_toml(text: &str) -> Result<Self> {
+        let f: File = toml::from_str(text).map_err(|e| bad(e.to_string()))?;
+        let mut owner: [Option<&'static str>; HAND_JOINTS] = [None; HAND_JOINTS];
+        if f.fmu_joints.is_empty() {
+            return Err(bad("fmu_joints is empty"));
+        }
+        for &j in &f.fmu_joints {
+            let slot = owner
+                .get_mut(j)
+                .ok_or_else(|| bad(format!("fmu_joints: hand joint {j} out of range 0..16")))?;
+            if slot.is_some() {
+                return Err(bad(format!("fmu_joints: hand joint {j} listed twice")));
+            }
+            *slot = Some("fmu_joints");
+        }
+        let mut locked = Vec::with_capacity(f.locked.joints.len());
+        let kp0 = gain(
+            "locked.kp_nm_per_rad",
+            f.locked.kp_nm_per_rad,
+            MAX_KP_NM_PER_RAD,
+        )?;
+        let kd0 = gain(
+            "locked.kd_nms_per_rad",
+            f.locked.kd_nms_per_rad,
+            MAX_KD_NMS_PER_RAD,
+        )?;
+        for e in &f.locked.joints {
+            let slot = owner.get_mut(e.joint).ok_or_else(|| {
+                bad(format!(
+                    "locked.joints: hand joint {} out of range 0..16",
+                    e.joint
+                ))
+            })?;
+            if let Some(by) = slot {
+                return Err(bad(format!(
+                    "locked.joints: hand joint {} is already in {by}",
+                    e.joint
+                )));
+            }
+            *slot = Some("locked.joints");
+            if !(e.angle_deg.is_finite() && e.angle_deg.abs() <= ANGLE_LIMIT_DEG) {
+                return Err(bad(format!(
+                    "locked.joints: joint {} angle_deg {} outside ±{ANGLE_LIMIT_DEG}",
+                    e.joint, e.angle_deg
+                )));
+            }
+            locked.push(LockedJoint {
+                joint: e.joint,
+                angle_rad: e.angle_deg.to_radians(),
+                kp: gain(
+                    "locked kp_nm_per_rad",
+                    e.kp_nm_per_rad.unwrap_or(kp0),
+                    MAX_KP_NM_PER_RAD,
+                )?,
+                kd: gain(
+                    "locked kd_nms_per_rad",
+                    e.kd_nms_per_rad.unwrap_or(kd0),
+                    MAX_KD_NMS_PER_RAD,
+                )?,
+            });
+        }
+        let missing: Vec<usize> = (0..HAND_JOINTS).filter(|&j| owner[j].is_none()).collect();
+        if !missing.is_empty() {
+            return Err(bad(format!(
+                "hand joints {missing:?} are neither in fmu_joints nor locked \
+                 (every joint must be driven or held)"
+            )));
+        }
+        if f.fmu_contacts.is_empty() {
+            return Err(bad("fmu_contacts is empty"));
+        }
+        let mut seen = [false; TACTILE_FINGERS];
+        for &c in &f.fmu_contacts {
+            let s = seen.get_mut(c).ok_or_else(|| {
+                bad(format!(
+                    "fmu_contacts: finger {c} out of range 0..4 (0 index .. 3 thumb)"
+                ))
+            })?;
+            if *s {
+                return Err(bad(format!("fmu_contacts: finger {c} listed twice")));
+            }
+            *s = true;
+        }
+        let length_scale = in_range("scale.length", f.scale.length, LENGTH_MASS_SCALE_RANGE)?;
+        let mass_scale = in_range("scale.mass", f.scale.mass, LENGTH_MASS_SCALE_RANGE)?;
+        let torque_scale = in_range("scale.torque", f.scale.torque, TORQUE_SCALE_RANGE)?;
+        in_range(
+            "torque.duty_per_nm",
+            f.torque.duty_per_nm,
+            DUTY_PER_NM_RANGE,
+        )?;
+        let max_nm = match &f.torque.max_nm {
+            None => [MAX_TORQUE_NM; HAND_JOINTS],
+            Some(v) => <[f64; HAND_JOINTS]>::try_from(v.as_slice())
+                .map_err(|_| bad(format!("torque.max_nm needs 16 values, has {}", v.len())))?,
+        };
+        let duty_limit = match &f.torque.duty_limit {
+            None => DRIVER_DUTY_LIMITS,
+            Some(v) => {
+                let a = <[i64; HAND_JOINTS]>::try_from(v.as_slice()).map_err(|_| {
+                    bad(format!(
+                        "torque.duty_limit needs 16 values, has {}",
+                        v.len()
+                    ))
+                })?;
+                let mut out = [0i16; HAND_JOINTS];
+                for (o, x) in out.iter_mut().zip(a) {
+                    *o = i16::try_from(x)
+                        .map_err(|_| bad(format!("torque.duty_limit {x} out of range")))?;
+                }
+                out
+            }
+        };
+        let torque = TorqueMap {
+            duty_per_nm: f.torque.duty_per_nm,
+            max_torque_nm: max_nm,
+            duty_limit,
+        };
+        torque
+            .validate()
+            .map_err(|e| bad(format!("[torque]: {e}")))?;
+        let n_g = match f.gravity {
+            None => None,
+            Some(g) => Some(unit("gravity.n_g_palm", g.n_g_palm).map_err(bad)?),
+        };
+        let ms = f.session.max_step_rad;
+        if !(ms.is_finite() && (0.0..=MAX_STEP_RAD_LIMIT).contains(&ms)) {
+            return Err(bad(format!(
+                "session.max_step_rad must be in [0, {MAX_STEP_RAD_LIMIT}], got {ms}"
+            )));
+        }
+        Ok(Self {
+            fmu_joints: f.fmu_joints,
+            fmu_contacts: f.fmu_contacts,
+            length_scale,
+            mass_scale,
+            torque_scale,
+            torque,
+            locked,
+            n_g,
+            max_step_rad: (ms > 0.0).then_some(ms),
+            require_tactile: f.session.require_tactile,
+        })
+    }
+
+    /// The controller's sizes must match the file.
+    pub fn check_dims(&self, d: HandDims) -> Result<()> {
+        if d.n_joints != self.fmu_joints.len() || d.n_contacts != self.fmu_contacts.len() {
+            return Err(bad(format!(
+                "the controller has m = {} joints and n = {} contacts; the file maps {} and {}",
+                d.n_joints,
+                d.n_contacts,
+                self.fmu_joints.len(),
+                self.fmu_contacts.len()
+            )));
+        }
+        Ok(())
+    }
+
+    /// The FMU's q from the 16 hand angles.
+    pub fn fmu_q(&self, q16: &[f64; HAND_JOINTS], out: &mut [f64]) {
+        for (o, &j) in out.iter_mut().zip(&self.fmu_joints) {
+            *o = q16[j];
+        }
+    }
+
+    /// 16 bus torques [N m]: FMU joints `tau / torque_scale`, locked joints
+    /// `kp (angle − q) − kd q̇`. Not clamped (the [`TorqueMap`] does that).
+    pub fn hand_torques(
+        &self,
+        tau_fmu: &[f64],
+        q16: &[f64; HAND_JOINTS],
+        qd16: &[f64; HAND_JOINTS],
+        out: &mut [f64; HAND_JOINTS],
+    ) {
+        *out = [0.0; HAND_JOINTS];
+        for (&t, &j) in tau_fmu.iter().zip(&self.fmu_joints) {
+            out[j] = t / self.torque_scale;
+        }
+        for l in &self.locked {
+            out[l.joint] = l.kp * (l.angle_rad - q16[l.joint]) - l.kd * qd16[l.joint];
+        }
+    }
+}
+
+/// What the runner takes from a scenario file (the plant validates the rest).
+#[derive(Debug, Clone, PartialEq)]
+pub struct ScenarioCheck {
+    pub name: String,
+    pub sample_period_s: f64,
+    pub length_scale: f64,
+    /// `hand.mass_scale` (1 when the file leaves it out).
+    pub mass_scale: f64,
+    pub gravity_m_per_s2: f64,
+    /// Unit gravity direction in the palm frame: R_xyz(paper_frame.rpy) · direction.
+    pub n_g_palm: [f64; 3],
+}
+
+fn get<'a>(v: &'a toml::Value, path: &str) -> std::result::Result<&'a toml::Value, String> {
+    let mut cur = v;
+    for k in path.split('.') {
+        cur = cur.get(k).ok_or_else(|| format!("missing `{path}`"))?;
+    }
+    Ok(cur)
+}
+
+fn get_f64(v: &toml::Value, path: &str) -> std::result::Result<f64, String> {
+    let x = get(v, path)?;
+    x.as_float()
+        .or_else(|| x.as_integer().map(|i| i as f64))
+        .filter(|x| x.is_finite())
+        .ok_or_else(|| format!("`{path}` must be a finite number"))
+}
+
+fn get_vec3(v: &toml::Value, path: &str) -> std::result::Result<[f64; 3], String> {
+    let a = get(v, path)?
+        .as_array()
+        .filter(|a| a.len() == 3)
+        .ok_or_else(|| format!("`{path}` must be an array of 3 numbers"))?;
+    let mut out = [0.0; 3];
+    for (o, x) in out.iter_mut().zip(a) {
+        *o = x
+            .as_float()
+            .or_else(|| x.as_integer().map(|i| i as f64))
+            .filter(|x| x.is_finite())
+            .ok_or_else(|| format!("`{path}` must be an array of 3 finite numbers"))?;
+    }
+    Ok(out)
+}
+
+/// R_x(a) R_y(b) R_z(c) v (the plant's `rot_xyz`).
+fn rot_xyz(rpy: [f64; 3], v: [f64; 3]) -> [f64; 3] {
+    let (sx, cx) = rpy[0].sin_cos();
+    let (sy, cy) = rpy[1].sin_cos();
+    let (sz, cz) = rpy[2].sin_cos();
+    // R_z v
+    let a = [cz * v[0] - sz * v[1], sz * v[0] + cz * v[1], v[2]];
+    // R_y a
+    let b = [cy * a[0] + sy * a[2], a[1], -sy * a[0] + cy * a[2]];
+    // R_x b
+    [b[0], cx * b[1] - sx * b[2], sx * b[1] + cx * b[2]]
+}
+
+impl ScenarioCheck {
+    /// A scenario by path, or by name from `examples/scenarios/<name>.toml`
+    /// (relative to the working directory, then to the workspace).
+    pub fn resolve(name_or_path: &str) -> PathBuf {
+        let p = PathBuf::from(name_or_path);
+        if p.extension().is_some() || p.components().count() > 1 {
+            return p;
+        }
+        let rel = PathBuf::from("examples/scenarios").join(format!("{name_or_path}.toml"));
+        if rel.is_file() {
+            return rel;
+        }
+        PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+            .join("../..")
+            .join(rel)
+    }
+
+    pub fn load(name_or_path: &str) -> Result<Self> {
+        let path = Self::resolve(name_or_path);
+        // the plant's checked reader: regular file, size limit, UTF-8 (a FIFO or a
+        // device is refused before it is opened)
+        let text = hand_object_plant::scenario::read_scenario_text(&path).map_err(|e| match e {
+            hand_object_plant::PlantError::Scenario { file, msg } => {
+                RunnerError::Config(format!("scenario {file}: cannot read: {msg}"))
+            }
+            e => RunnerError::Config(format!("scenario {}: cannot read: {e}", path.display())),
+        })?;
+        Self::from_toml(&text)
+            .map_err(|m| RunnerError::Config(format!("scenario {}: {m}", path.display())))
+    }
+
+    pub fn from_toml(text: &str) -> std::result::Result<Self, String> {
+        let v: toml::Value = toml::from_str(text).map_err(|e| e.to_string())?;
+        let name = get(&v, "name")?
+            .as_str()
+            .ok_or("`name` must be a string")?
+            .to_owned();
+        let ts = get_f64(&v, "sample_period_s")?;
+        if ts <= 0.0 {
+            return Err("`sample_period_s` must be > 0".into());
+        }
+        let ls = get_f64(&v, "hand.length_scale")?;
+        if ls <= 0.0 {
+            return Err("`hand.length_scale` must be > 0".into());
+        }
+        let ms = match v.get("hand").and_then(|h| h.get("mass_scale")) {
+            None => 1.0,
+            Some(_) => get_f64(&v, "hand.mass_scale")?,
+        };
+        if ms <= 0.0 {
+            return Err("`hand.mass_scale` must be > 0".into());
+        }
+        let g = get_f64(&v, "gravity.acceleration_m_per_s2")?;
+        if g < 0.0 {
+            return Err("`gravity.acceleration_m_per_s2` must be >= 0".into());
+        }
+        let dir = unit("gravity.direction", get_vec3(&v, "gravity.direction")?)?;
+        let rpy = match v.get("paper_frame").and_then(|p| p.get("rpy_rad")) {
+            None => [0.0; 3],
+            Some(_) => get_vec3(&v, "paper_frame.rpy_rad")?,
+        };
+        Ok(Self {
+            name,
+            sample_period_s: ts,
+            length_scale: ls,
+            mass_scale: ms,
+            gravity_m_per_s2: g,
+            n_g_palm: rot_xyz(rpy, dir),
+        })
+    }
+
+    /// The scenario must agree with the hand period and the mapping file.
+    pub fn check(&self, period_s: f64, map: &JointMap) -> Result<()> {
+        if (self.sample_period_s - period_s).abs() > 1e-9 {
+            return Err(RunnerError::Config(format!(
+                "scenario {}: sample_period_s {} s differs from the hand period {period_s} s",
+                self.name, self.sample_period_s
+            )));
+        }
+        if (self.length_scale - map.length_scale).abs() > 1e-9 * self.length_scale {
+            return Err(RunnerError::Config(format!(
+                "scenario {}: hand.length_scale {} differs from the joint map's scale.length {}",
+                self.name, self.length_scale, map.length_scale
+            )));
+        }
+        if (self.mass_scale - map.mass_scale).abs() > 1e-9 * self.mass_scale {
+            return Err(RunnerError::Config(format!(
+                "scenario {}: hand.mass_scale {} differs from the joint map's scale.mass {}",
+                self.name, self.mass_scale, map.mass_scale
+            )));
+        }
+        Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    pub(crate) const PAPER: &str = include_str!("../../../examples/hil/paper_sim_joint_map.toml");
+    const REAL: &str = include_str!("../../../examples/hil/allegro_joint_map.toml");
+
+    #[test]
+    fn shipped_files_parse() {
+        for text in [PAPER, REAL] {
+            let m = JointMap::from_toml(text).expect("valid");
+            assert_eq!(m.fmu_joints, vec![0, 1, 2, 4, 5, 6, 12, 13, 14]);
+            assert_eq!(m.fmu_contacts, vec![0, 1, 3]);
+            assert_eq!(m.locked.len(), 7);
+            m.check_dims(HandDims {
+                n_joints: 9,
+                n_contacts: 3,
+            })
+            .expect("dims");
+            assert!(
+                m.check_dims(HandDims {
+                    n_joints: 12,
+                    n_contacts: 4
+                })
+                .is_err()
+            );
+        }
+        let p = JointMap::from_toml(PAPER).expect("valid");
+        assert_eq!(
+            (p.length_scale, p.mass_scale, p.torque_scale),
+            (10.0, 10.0, 100.0)
+        );
+        let r = JointMap::from_toml(REAL).expect("valid");
+        assert_eq!(
+            (r.length_scale, r.mass_scale, r.torque_scale),
+            (1.0, 1.0, 1.0)
+        );
+        assert_eq!(r.torque.duty_limit, DRIVER_DUTY_LIMITS);
+    }
+
+    fn replace(text: &str, from: &str, to: &str) -> String {
+        assert!(text.contains(from), "{from}");
+        text.replacen(from, to, 1)
+    }
+
+    #[test]
+    fn rejects_bad_files() {
+        let cases = [
+            replace(PAPER, "fmu_joints = [0, 1, 2,", "fmu_joints = [0, 0, 2,"),
+            replace(PAPER, "fmu_joints = [0, 1, 2,", "fmu_joints = [16, 1, 2,"),
+            replace(
+                PAPER,
+                "{ joint = 3, angle_deg = 45.0 }",
+                "{ joint = 2, angle_deg = 45.0 }",
+            ),
+            replace(PAPER, "{ joint = 3, angle_deg = 45.0 },", ""),
+            replace(
+                PAPER,
+                "{ joint = 3, angle_deg = 45.0 }",
+                "{ joint = 3, angle_deg = 200.0 }",
+            ),
+            replace(
+                PAPER,
+                "fmu_contacts = [0, 1, 3]",
+                "fmu_contacts = [0, 1, 4]",
+            ),
+            replace(
+                PAPER,
+                "fmu_contacts = [0, 1, 3]",
+                "fmu_contacts = [0, 1, 1]",
+            ),
+            replace(PAPER, "length = 10.0", "length = -1.0"),
+            replace(PAPER, "kp_nm_per_rad = ", "kp_nm_per_rad = -"),
+            replace(PAPER, "duty_per_nm = 1200.0", "duty_per_nm = 0.0"),
+            replace(PAPER, "[locked]", "bogus = 1\n[locked]"),
+            "fmu_joints = [".to_owned(),
+        ];
+        for (i, c) in cases.iter().enumerate() {
+            let e = JointMap::from_toml(c).expect_err(&format!("case {i} accepted"));
+            assert!(e.to_string().starts_with("configuration: joint map"), "{e}");
+        }
+        let e = JointMap::from_toml(&replace(PAPER, "{ joint = 3, angle_deg = 45.0 },", ""))
+            .expect_err("missing joint");
+        assert!(e.to_string().contains("[3]"), "{e}");
+    }
+
+    /// Issue 24: `duty_per_nm = 1e300`, `scale.torque = 1e-300` and `kp = 1e308` were
+    /// accepted (the only checks were finite and > 0 / >= 0).
+    #[test]
+    fn rejects_values_outside_the_physical_bounds() {
+        let cases = [
+            (
+                "duty_per_nm = 1200.0",
+                "duty_per_nm = 1e300",
+                "torque.duty_per_nm",
+            ),
+            (
+                "duty_per_nm = 1200.0",
+                "duty_per_nm = 10.0",
+                "torque.duty_per_nm",
+            ),
+            ("torque = 100.0", "torque = 1e-300", "scale.torque"),
+            ("torque = 100.0", "torque = 1e9", "scale.torque"),
+            ("length = 10.0", "length = 1e6", "scale.length"),
+            ("mass = 10.0", "mass = 1e-9", "scale.mass"),
+            (
+                "kp_nm_per_rad = 0.6",
+                "kp_nm_per_rad = 1e308",
+                "kp_nm_per_rad",
+            ),
+            (
+                "kd_nms_per_rad = ",
+                "kd_nms_per_rad = 1e3 #",
+                "kd_nms_per_rad",
+            ),
+            (
+                "{ joint = 3, angle_deg = 45.0 }",
+                "{ joint = 3, angle_deg = 45.0, kp_nm_per_rad = 1e308 }",
+                "kp_nm_per_rad",
+            ),
+            (
+                "[session]",
+                "[session]\nmax_step_rad = 1e300",
+                "max_step_rad",
+            ),
+        ];
+        for (from, to, needle) in cases {
+            let text = replace(PAPER, from, to);
+            let e = JointMap::from_toml(&text).expect_err(to);
+            assert!(e.to_string().contains(needle), "{to}: {e}");
+        }
+        // the bounds themselves are accepted
+        for (from, to) in [
+            ("duty_per_nm = 1200.0", "duty_per_nm = 800.0"),
+            ("duty_per_nm = 1200.0", "duty_per_nm = 2400.0"),
+            ("torque = 100.0", "torque = 1e4"),
+            ("kp_nm_per_rad = 0.6", "kp_nm_per_rad = 20.0"),
+        ] {
+            JointMap::from_toml(&replace(PAPER, from, to)).expect(to);
+        }
+    }
+
+    /// Issue 24: `--joint-map` / `--scenario` naming a FIFO blocked for ever in
+    /// `open` (and swallowed the first SIGTERM); now refused before opening.
+    #[test]
+    fn fifo_device_and_directory_inputs_are_refused_without_blocking() {
+        let dir = tempfile::tempdir().expect("tmp");
+        let fifo = dir.path().join("map.fifo");
+        let c = std::ffi::CString::new(fifo.as_os_str().as_encoded_bytes()).expect("path");
+        // SAFETY: a valid NUL-terminated path.
+        assert_eq!(unsafe { libc::mkfifo(c.as_ptr(), 0o600) }, 0);
+        let (tx, rx) = std::sync::mpsc::channel();
+        let f = fifo.clone();
+        let d = dir.path().to_path_buf();
+        std::thread::spawn(move || {
+            let r = vec![
+                JointMap::load(&f).map(|_| ()),
+                JointMap::load(Path::new("/dev/zero")).map(|_| ()),
+                JointMap::load(&d).map(|_| ()),
+                ScenarioCheck::load(&f.display().to_string()).map(|_| ()),
+                ScenarioCheck::load("/dev/zero").map(|_| ()),
+            ];
+            let _ = tx.send(r);
+        });
+        // the timeout only turns a hang into a failure
+        let results = rx
+            .recv_timeout(std::time::Duration::from_secs(20))
+            .expect("reading a FIFO / device / directory hung");
+        for r in results {
+            let e = r.expect_err("a non-regular file was accepted").to_string();
+            assert!(e.contains("not a regular file"), "{e}");
+        }
+        let big = dir.path().join("big.toml");
+        std::fs::write(&big, vec![b'#'; (MAX_JOINT_MAP_BYTES + 1) as usize]).expect("write");
+        let e = JointMap::load(&big).expect_err("huge file").to_string();
+        assert!(e.contains("limit") && e.contains("big.toml"), "{e}");
+        let bin = dir.path().join("bin.toml");
+        std::fs::write(&bin, [0xff, 0xfe, 0x00]).expect("write");
+        let e = JointMap::load(&bin).expect_err("binary").to_string();
+        assert!(e.contains("UTF-8") && e.contains("bin.toml"), "{e}");
+    }
+
+    #[test]
+    fn maps_joints_and_torques() {
+        let m = JointMap::from_toml(PAPER).expect("valid");
+        let mut q16 = [0.0; 16];
+        for (j, q) in q16.iter_mut().enumerate() {
+            *q = j as f64 * 0.01;
+        }
+        let mut q9 = [0.0; 9];
+        m.fmu_q(&q16, &mut q9);
+        assert_eq!(q9[6], 0.12);
+        assert_eq!(q9[3], 0.04);
+        let tau9: Vec<f64> = (0..9).map(|k| k as f64).collect();
+        let mut out = [0.0; 16];
+        let qd = [0.0; 16];
+        m.hand_torques(&tau9, &q16, &qd, &mut out);
+        assert_eq!(out[12], 6.0 / 100.0);
+        assert_eq!(out[5], 4.0 / 100.0);
+        let l3 = m.locked.iter().find(|l| l.joint == 3).expect("j3");
+        assert!((out[3] - l3.kp * (45f64.to_radians() - 0.03)).abs() < 1e-12);
+    }
+
+    #[test]
+    fn scenario_gravity_in_palm() {
+        let s = ScenarioCheck::load("paper-sim").expect("scenario");
+        assert_eq!(s.sample_period_s, 0.003);
+        assert_eq!((s.length_scale, s.mass_scale), (10.0, 10.0));
+        let n = s.n_g_palm;
+        assert!(((n[0] * n[0] + n[1] * n[1] + n[2] * n[2]).sqrt() - 1.0).abs() < 1e-12);
+        // R_x(a) R_y(b) R_z(c) (0,0,-1) = -(third column)
+        let (a, b) = (1.65f64, -0.7718f64);
+        let col = [b.sin(), -a.sin() * b.cos(), a.cos() * b.cos()];
+        for k in 0..3 {
+            assert!((n[k] + col[k]).abs() < 1e-12, "{n:?}");
+        }
+        let m = JointMap::from_toml(PAPER).expect("valid");
+        s.check(0.003, &m).expect("consistent");
+        assert!(s.check(0.004, &m).is_err());
+        let real = JointMap::from_toml(REAL).expect("valid");
+        assert!(s.check(0.003, &real).is_err());
+        // the same lengths with the masses of another hand
+        let light =
+            JointMap::from_toml(&replace(PAPER, "mass = 10.0", "mass = 1.0")).expect("valid");
+        let e = s.check(0.003, &light).expect_err("mass scale differs");
+        assert!(e.to_string().contains("mass_scale"), "{e}");
+        assert!(ScenarioCheck::from_toml("name = \"x\"\nsample_period_s = 0.003\n").is_err());
+        assert!(ScenarioCheck::from_toml("not toml [").is_err());
+    }
+}

@@ -1,0 +1,17 @@
+//! `grasp-jobs`: the runner's jobs over the FMU pair.
+//!
+//! - [`pair`]: one co-simulation of the controller FMU with the plant FMU
+//!   ([`pair::RunSpec`], [`pair::run_pair`]);
+//! - [`resume`]: a run split across processes (both FMU states saved and resumed);
+//! - [`paper`]: the paper job (Table I scenario, three laws, both contact models:
+//!   table, CSVs, summary, Fig. 6 / Fig. 7 style figures);
+//! - [`experiments`]: Section IV-B at scale 1 (Table II, Fig. 9 style figures);
+//! - [`pages`]: each run's replay page; [`svg`]: the dependency-free figures.
+#![deny(clippy::unwrap_used)]
+
+pub mod experiments;
+pub mod pages;
+pub mod pair;
+pub mod paper;
+pub mod resume;
+pub mod svg;

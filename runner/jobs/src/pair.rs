@@ -1,0 +1,176 @@
+//! The pair of FMUs as one run: [`RunSpec`] (both FMUs, the law, the scenario,
+//! the overrides), [`LoadedPair`] and [`run_pair`] over the master loop.
+
+use std::path::{Path, PathBuf};
+use std::time::Instant;
+
+use grasp_fmi::{
+    CONTROLLER_FMU, ControllerConfig, ControllerFmu, PLANT_FMU, PlantConfig, PlantFmuHand,
+};
+use grasp_law::LawKind;
+use grasp_master::closed_loop::{
+    Checkpoint, RunOptions, run_closed_loop_into, run_closed_loop_partial, run_segment_into,
+};
+use grasp_master::record::{Recording, RowSink};
+use grasp_master::{Result, RunnerError};
+
+/// One co-simulation of the controller FMU with the plant FMU.
+#[derive(Debug, Clone)]
+pub struct RunSpec {
+    pub controller_fmu: PathBuf,
+    pub plant_fmu: PathBuf,
+    pub law: Option<LawKind>,
+    pub scenario: Option<String>,
+    pub friction_enforced: Option<bool>,
+    pub t_end: f64,
+    pub controller_overrides: Vec<(String, String)>,
+    pub plant_overrides: Vec<(String, String)>,
+}
+
+impl RunSpec {
+    pub fn new(fmu_dir: &Path) -> Self {
+        Self {
+            controller_fmu: fmu_dir.join(CONTROLLER_FMU),
+            plant_fmu: fmu_dir.join(PLANT_FMU),
+            law: None,
+            scenario: None,
+            friction_enforced: None,
+            t_end: 15.0,
+            controller_overrides: Vec::new(),
+            plant_overrides: Vec::new(),
+        }
+    }
+}
+
+/// The result of [`run_pair`].
+#[derive(Debug)]
+pub struct RunOutput {
+    /// Every tick recorded (up to the failure, if there was one).
+    pub recording: Recording,
+    /// Why the run stopped before `t_end`, if it did.
+    pub failure: Option<RunnerError>,
+    /// The plant's μ parameter, if it holds one (≥ 0).
+    pub plant_mu: Option<f64>,
+    pub wall_seconds: f64,
+}
+
+/// Load both FMUs, apply the spec and run the closed loop from 0 to `t_end`; a
+/// run that fails on the way is an error.
+pub fn run_pair(spec: &RunSpec) -> Result<RunOutput> {
+    let mut out = run_pair_partial(spec)?;
+    match out.failure.take() {
+        Some(e) => Err(e),
+        None => Ok(out),
+    }
+}
+
+/// Both FMUs of a [`RunSpec`], loaded and configured, not yet started.
+pub struct LoadedPair {
+    controller: ControllerFmu,
+    hand: PlantFmuHand,
+    t_end: f64,
+}
+
+impl LoadedPair {
+    /// Load both FMUs and apply the spec (bad parameters fail here or at the start).
+    pub fn load(spec: &RunSpec) -> Result<Self> {
+        let controller = ControllerFmu::load(
+            &spec.controller_fmu,
+            &ControllerConfig {
+                law: spec.law.map(grasp_law::fmu_value),
+                overrides: spec.controller_overrides.clone(),
+            },
+        )?;
+        let hand = PlantFmuHand::load(
+            &spec.plant_fmu,
+            &PlantConfig {
+                scenario: spec.scenario.clone(),
+                friction_enforced: spec.friction_enforced,
+                overrides: spec.plant_overrides.clone(),
+            },
+        )?;
+        Ok(Self {
+            controller,
+            hand,
+            t_end: spec.t_end,
+        })
+    }
+
+    /// The plant's μ parameter, if it holds one (≥ 0).
+    pub fn plant_mu(&self) -> Option<f64> {
+        self.hand.mu_parameter()
+    }
+
+    /// Run from 0 to `t_end`, each row into `sink` as it comes (memory does not
+    /// grow with the run when the sink streams). Returns the failure after the
+    /// start, if any, and the wall time.
+    pub fn run_into(mut self, sink: &mut dyn RowSink) -> Result<(Option<RunnerError>, f64)> {
+        let t = Instant::now();
+        let failure = run_closed_loop_into(
+            &mut self.controller,
+            &mut self.hand,
+            &RunOptions {
+                t0: 0.0,
+                t_end: self.t_end,
+            },
+            sink,
+        )?;
+        Ok((failure, t.elapsed().as_secs_f64()))
+    }
+
+    /// As [`Self::run_into`], over the segment of the run that `cp` says (a run
+    /// resumed from saved FMU states and/or saving them, [`crate::resume`]).
+    pub fn run_segment_into(
+        mut self,
+        sink: &mut dyn RowSink,
+        cp: &mut dyn Checkpoint<ControllerFmu, PlantFmuHand>,
+    ) -> Result<(Option<RunnerError>, f64)> {
+        let t = Instant::now();
+        let failure = run_segment_into(
+            &mut self.controller,
+            &mut self.hand,
+            &RunOptions {
+                t0: 0.0,
+                t_end: self.t_end,
+            },
+            sink,
+            cp,
+        )?;
+        Ok((failure, t.elapsed().as_secs_f64()))
+    }
+}
+
+/// As [`run_pair`], but a failure after the start keeps the rows recorded up to
+/// it (in [`RunOutput::failure`]).
+pub fn run_pair_partial(spec: &RunSpec) -> Result<RunOutput> {
+    let mut controller = ControllerFmu::load(
+        &spec.controller_fmu,
+        &ControllerConfig {
+            law: spec.law.map(grasp_law::fmu_value),
+            overrides: spec.controller_overrides.clone(),
+        },
+    )?;
+    let mut hand = PlantFmuHand::load(
+        &spec.plant_fmu,
+        &PlantConfig {
+            scenario: spec.scenario.clone(),
+            friction_enforced: spec.friction_enforced,
+            overrides: spec.plant_overrides.clone(),
+        },
+    )?;
+    let t = Instant::now();
+    let (recording, failure) = run_closed_loop_partial(
+        &mut controller,
+        &mut hand,
+        &RunOptions {
+            t0: 0.0,
+            t_end: spec.t_end,
+        },
+    )?;
+    Ok(RunOutput {
+        recording,
+        failure,
+        plant_mu: hand.mu_parameter(),
+        wall_seconds: t.elapsed().as_secs_f64(),
+    })
+}

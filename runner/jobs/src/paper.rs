@@ -1,0 +1,760 @@
+//! The per-run summary ([`Summary`]) and the paper job ([`paper_job`]): the paper scenario for the
+//! three laws, with `friction_enforced` false and true, a table, CSVs and the
+//! Fig. 6 / Fig. 7 style SVGs.
+
+use std::fmt::Write as _;
+use std::path::{Path, PathBuf};
+
+use grasp_law::{LawKind, fmu_value};
+use grasp_master::record::{Recording, RowSink};
+use grasp_master::{Result, RunnerError};
+
+use crate::pair::{RunSpec, run_pair_partial};
+use crate::svg::{COLORS, Figure, Panel, Series};
+
+/// The paper's μ (Table I), used for the β plots when neither `--mu` nor the
+/// plant's `mu` parameter says otherwise.
+pub const PAPER_MU: f64 = 0.9;
+
+/// Per-contact friction figures of one run.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ContactSummary {
+    /// max β_i over the run, +∞ included (a bonded contact in tension); NaN
+    /// samples are left out and counted in `nan_ticks`. NaN if no sample.
+    pub max_beta: f64,
+    /// Time with β_i > μ [s] (ticks above μ × T_s); β = +∞ (tension) counts.
+    pub time_above_mu: f64,
+    /// First time β_i > μ (tension included), if ever.
+    pub first_above_mu: Option<f64>,
+    /// Ticks with β_i = +∞: f_n ≤ 0 < ‖f_t‖, the contact pulls (tension).
+    pub tension_ticks: usize,
+    /// First time of tension, if ever.
+    pub first_tension: Option<f64>,
+    /// Ticks with β_i NaN (not counted anywhere else).
+    pub nan_ticks: usize,
+    /// Ticks where `contact_valid` was false.
+    pub invalid_ticks: usize,
+    /// `contact_valid` false at the last tick: the contact was lost.
+    pub lost_at_end: bool,
+}
+
+/// What the table shows for one run.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Summary {
+    pub mu: f64,
+    pub contacts: Vec<ContactSummary>,
+    /// ‖task_error[0..3]‖ at the last tick [m].
+    pub final_position_error: f64,
+    /// ‖task_error[3..6]‖ at the last tick [rad].
+    pub final_orientation_error: f64,
+    /// ‖object_position(t_end) − object_position(0)‖ [m].
+    pub final_object_displacement: f64,
+    /// Ticks with a nonzero `solver_status`.
+    pub solver_nonzero_ticks: usize,
+    /// The time from which a contact stayed lost to the end, if one did: the
+    /// object was dropped (the task error is then the controller's last valid
+    /// one, not the object's, so the table says "dropped" instead of a number).
+    pub dropped_at: Option<f64>,
+}
+
+impl Summary {
+    /// Whether a contact was lost for good.
+    pub fn dropped(&self) -> bool {
+        self.dropped_at.is_some()
+    }
+}
+
+fn norm(xs: impl Iterator<Item = f64>) -> f64 {
+    xs.map(|x| x * x).sum::<f64>().sqrt()
+}
+
+/// Builds a [`Summary`] row by row (a [`RowSink`]): constant memory, so a run of
+/// any length can be summarised while it streams to disk.
+#[derive(Debug, Clone)]
+pub struct SummaryBuilder {
+    mu: f64,
+    time: Option<usize>,
+    beta: Vec<usize>,
+    valid: Vec<usize>,
+    err: Vec<usize>,
+    pos: Vec<usize>,
+    status: Option<usize>,
+    n: usize,
+    t_first: f64,
+    t_last: f64,
+    contacts: Vec<ContactSummary>,
+    above_ticks: Vec<usize>,
+    lost_since: Vec<Option<f64>>,
+    last_err: Vec<f64>,
+    pos_first: Vec<f64>,
+    pos_last: Vec<f64>,
+    solver_nonzero_ticks: usize,
+    status_hist: std::collections::BTreeMap<i64, usize>,
+}
+
+impl SummaryBuilder {
+    pub fn new(mu: f64) -> Self {
+        Self {
+            mu,
+            time: None,
+            beta: Vec::new(),
+            valid: Vec::new(),
+            err: Vec::new(),
+            pos: Vec::new(),
+            status: None,
+            n: 0,
+            t_first: f64::NAN,
+            t_last: f64::NAN,
+            contacts: Vec::new(),
+            above_ticks: Vec::new(),
+            lost_since: Vec::new(),
+            last_err: Vec::new(),
+            pos_first: Vec::new(),
+            pos_last: Vec::new(),
+            solver_nonzero_ticks: 0,
+            status_hist: std::collections::BTreeMap::new(),
+        }
+    }
+
+    /// The controller's `solver_status` histogram of the rows seen so far
+    /// (status code, ticks), in code order.
+    pub fn status_histogram(&self) -> Vec<(i64, usize)> {
+        self.status_hist.iter().map(|(&c, &n)| (c, n)).collect()
+    }
+
+    /// Rows seen so far.
+    pub fn rows(&self) -> usize {
+        self.n
+    }
+
+    /// The summary of the rows seen so far.
+    pub fn summary(&self) -> Result<Summary> {
+        if self.time.is_none() {
+            return Err(RunnerError::Config("recording has no column time".into()));
+        }
+        if self.n == 0 {
+            return Err(RunnerError::Config("empty recording".into()));
+        }
+        let ts = if self.n > 1 {
+            (self.t_last - self.t_first) / (self.n - 1) as f64
+        } else {
+            0.0
+        };
+        let mut contacts = self.contacts.clone();
+        for (c, &k) in contacts.iter_mut().zip(&self.above_ticks) {
+            c.time_above_mu = k as f64 * ts;
+        }
+        let (fp, fo) = if self.last_err.len() >= 6 {
+            (
+                norm(self.last_err[0..3].iter().copied()),
+                norm(self.last_err[3..6].iter().copied()),
+            )
+        } else {
+            (f64::NAN, f64::NAN)
+        };
+        let disp = if self.pos.len() == 3 {
+            norm(
+                self.pos_last
+                    .iter()
+                    .zip(&self.pos_first)
+                    .map(|(a, b)| a - b),
+            )
+        } else {
+            f64::NAN
+        };
+        let dropped_at = self
+            .lost_since
+            .iter()
+            .flatten()
+            .copied()
+            .fold(None, |a: Option<f64>, t| Some(a.map_or(t, |a| a.min(t))));
+        Ok(Summary {
+            mu: self.mu,
+            contacts,
+            final_position_error: fp,
+            final_orientation_error: fo,
+            final_object_displacement: disp,
+            solver_nonzero_ticks: self.solver_nonzero_ticks,
+            dropped_at,
+        })
+    }
+}
+
+fn array_columns(columns: &[String], prefix: &str) -> Vec<usize> {
+    let mut out = Vec::new();
+    for i in 0.. {
+        match columns.iter().position(|c| *c == format!("{prefix}[{i}]")) {
+            Some(j) => out.push(j),
+            None => break,
+        }
+    }
+    out
+}
+
+impl RowSink for SummaryBuilder {
+    fn begin(&mut self, columns: &[String]) -> Result<()> {
+        self.time = columns.iter().position(|c| c == "time");
+        self.beta = array_columns(columns, "plant.required_friction");
+        self.valid = array_columns(columns, "plant.contact_valid");
+        self.err = array_columns(columns, "controller.task_error");
+        self.pos = array_columns(columns, "plant.object_position");
+        self.status = columns.iter().position(|c| c == "controller.solver_status");
+        let nc = self.beta.len();
+        self.contacts = vec![
+            ContactSummary {
+                max_beta: f64::NAN,
+                time_above_mu: 0.0,
+                first_above_mu: None,
+                tension_ticks: 0,
+                first_tension: None,
+                nan_ticks: 0,
+                invalid_ticks: 0,
+                lost_at_end: false,
+            };
+            nc
+        ];
+        self.above_ticks = vec![0; nc];
+        self.lost_since = vec![None; nc];
+        self.last_err = vec![f64::NAN; self.err.len()];
+        self.pos_first = vec![f64::NAN; self.pos.len()];
+        self.pos_last = vec![f64::NAN; self.pos.len()];
+        Ok(())
+    }
+
+    fn push(&mut self, row: &[f64]) -> Result<()> {
+        let Some(ti) = self.time else {
+            return Err(RunnerError::Config("recording has no column time".into()));
+        };
+        let t = row[ti];
+        if self.n == 0 {
+            self.t_first = t;
+            for (f, &j) in self.pos_first.iter_mut().zip(&self.pos) {
+                *f = row[j];
+            }
+        }
+        self.t_last = t;
+        self.n += 1;
+        if let Some(si) = self.status {
+            let code = row[si];
+            if code.is_finite() {
+                *self.status_hist.entry(code as i64).or_default() += 1;
+            }
+        }
+        let mu = self.mu;
+        for (i, &j) in self.beta.iter().enumerate() {
+            let b = row[j];
+            let c = &mut self.contacts[i];
+            if b.is_nan() {
+                c.nan_ticks += 1;
+            } else {
+                c.max_beta = if c.max_beta.is_nan() {
+                    b
+                } else {
+                    c.max_beta.max(b)
+                };
+                if b > mu {
+                    self.above_ticks[i] += 1;
+                    c.first_above_mu.get_or_insert(t);
+                }
+                if b == f64::INFINITY {
+                    c.tension_ticks += 1;
+                    c.first_tension.get_or_insert(t);
+                }
+            }
+            if let Some(&v) = self.valid.get(i).map(|&vj| &row[vj]) {
+                let lost = v == 0.0;
+                if lost {
+                    c.invalid_ticks += 1;
+                    self.lost_since[i].get_or_insert(t);
+                } else {
+                    self.lost_since[i] = None;
+                }
+                c.lost_at_end = lost;
+            }
+        }
+        for (e, &j) in self.last_err.iter_mut().zip(&self.err) {
+            *e = row[j];
+        }
+        for (p, &j) in self.pos_last.iter_mut().zip(&self.pos) {
+            *p = row[j];
+        }
+        if let Some(j) = self.status
+            && row[j] != 0.0
+        {
+            self.solver_nonzero_ticks += 1;
+        }
+        Ok(())
+    }
+}
+
+impl Summary {
+    /// Compute from a recording with the runner's column names (the same
+    /// figures as a [`SummaryBuilder`] fed while the run streams).
+    pub fn from_recording(rec: &Recording, mu: f64) -> Result<Self> {
+        let mut b = SummaryBuilder::new(mu);
+        b.begin(rec.columns())?;
+        for i in 0..rec.n_rows() {
+            b.push(rec.row(i))?;
+        }
+        b.summary()
+    }
+}
+
+/// Options of the paper job.
+#[derive(Debug, Clone)]
+pub struct PaperOptions {
+    pub fmu_dir: PathBuf,
+    pub out_dir: PathBuf,
+    pub t_end: f64,
+    pub scenario: Option<String>,
+    /// μ for the β plots and the table; `None` = the plant's `mu`, else 0.9.
+    pub mu: Option<f64>,
+    pub laws: Vec<LawKind>,
+    /// Which `friction_enforced` settings to run.
+    pub friction: Vec<bool>,
+    pub controller_overrides: Vec<(String, String)>,
+    pub plant_overrides: Vec<(String, String)>,
+    /// Extra runs of the proposed law (when law 2 is run) with these friction margins
+    /// ε (Theorem 2: the margin that covers what happens between samples).
+    pub margin_study: Vec<f64>,
+}
+
+impl PaperOptions {
+    pub fn new(fmu_dir: PathBuf, out_dir: PathBuf) -> Self {
+        Self {
+            fmu_dir,
+            out_dir,
+            t_end: 15.0,
+            scenario: Some("paper-sim".into()),
+            mu: None,
+            laws: grasp_law::LAWS.to_vec(),
+            friction: vec![false, true],
+            controller_overrides: paper_controller_overrides(),
+            plant_overrides: Vec::new(),
+            margin_study: vec![1.5],
+        }
+    }
+}
+
+/// Controller settings of the paper job on top of the FMU's defaults (Table I, hand
+/// at length and mass scale 10): the joint-range check is off, as the paper's model
+/// has no joint limits (the plant has no joint stops; during the transient the middle
+/// finger passes its Allegro range by up to 0.8 rad while rolling on the box).
+pub fn paper_controller_overrides() -> Vec<(String, String)> {
+    vec![("joint_limit_tolerance".to_owned(), "-1".to_owned())]
+}
+
+fn friction_tag(fe: bool) -> &'static str {
+    if fe { "friction-enforced" } else { "no-slip" }
+}
+
+/// CSV file name of one paper-job run (`epsilon`: a margin-study run of law 2).
+pub fn run_csv_name(law: LawKind, epsilon: Option<f64>, friction_enforced: bool) -> String {
+    format!(
+        "law{}-{}{}-{}.csv",
+        fmu_value(law),
+        grasp_law::name(law),
+        epsilon.map_or(String::new(), |e| format!("-eps{e}")),
+        friction_tag(friction_enforced)
+    )
+}
+
+/// "2 proposed" or, for a margin-study run, "2 proposed eps=1.5".
+pub fn run_label(law: LawKind, epsilon: Option<f64>) -> String {
+    let (v, name) = (fmu_value(law), grasp_law::name(law));
+    match epsilon {
+        None => format!("{v} {name}"),
+        Some(e) => format!("{v} {name} eps={e}"),
+    }
+}
+
+/// One finished run of the paper job.
+#[derive(Debug)]
+pub struct PaperRun {
+    pub law: LawKind,
+    /// The ε of a margin-study run (`None`: the FMU's ε, Table I's 0.3 for law 2).
+    pub epsilon: Option<f64>,
+    pub friction_enforced: bool,
+    /// Why the run stopped early (its recording ends there), if it did.
+    pub failure: Option<String>,
+    pub recording: Recording,
+    pub summary: Summary,
+    pub wall_seconds: f64,
+}
+
+/// Run the paper job: every (friction setting, law), CSVs, table, figures.
+/// Returns the finished runs and the text of the table; a failing run is
+/// reported in the table and as the error after all others have run.
+pub fn paper_job(opts: &PaperOptions) -> Result<(Vec<PaperRun>, String)> {
+    std::fs::create_dir_all(&opts.out_dir)?;
+    let mut runs = Vec::new();
+    let mut failures = Vec::new();
+    let mut mu_used = opts.mu;
+    let mut mu_source = if opts.mu.is_some() { "--mu" } else { "" };
+    let mut cases: Vec<(LawKind, Option<f64>)> = opts.laws.iter().map(|&l| (l, None)).collect();
+    if opts.laws.contains(&LawKind::Proposed) {
+        cases.extend(
+            opts.margin_study
+                .iter()
+                .map(|&e| (LawKind::Proposed, Some(e))),
+        );
+    }
+    for &fe in &opts.friction {
+        for &(law, eps) in &cases {
+            let mut spec = RunSpec::new(&opts.fmu_dir);
+            spec.law = Some(law);
+            spec.scenario = opts.scenario.clone();
+            spec.friction_enforced = Some(fe);
+            spec.t_end = opts.t_end;
+            spec.controller_overrides = opts.controller_overrides.clone();
+            if let Some(e) = eps {
+                spec.controller_overrides
+                    .push(("epsilon".to_owned(), e.to_string()));
+            }
+            spec.plant_overrides = opts.plant_overrides.clone();
+            let name = run_label(law, eps);
+            match run_pair_partial(&spec) {
+                Ok(out) if out.recording.n_rows() > 0 => {
+                    if mu_used.is_none() {
+                        mu_used = out.plant_mu;
+                        mu_source = "the plant's `mu` parameter";
+                    }
+                    let mu = mu_used.unwrap_or(PAPER_MU);
+                    out.recording
+                        .write_csv(&opts.out_dir.join(run_csv_name(law, eps, fe)))?;
+                    crate::pages::write_paper_page(
+                        &opts.out_dir,
+                        &run_csv_name(law, eps, fe),
+                        &spec,
+                        mu,
+                        &out.recording,
+                    )?;
+                    let summary = Summary::from_recording(&out.recording, mu)?;
+                    eprintln!(
+                        "ran law {name}, friction_enforced = {fe}: {:.2} s wall",
+                        out.wall_seconds
+                    );
+                    let failure = out.failure.as_ref().map(|e| {
+                        let t_last = out.recording.column("time").and_then(|c| c.last().copied());
+                        let msg =
+                            format!("stopped after t = {:.3} s: {e}", t_last.unwrap_or(f64::NAN));
+                        eprintln!("law {name}, friction_enforced = {fe}: FAILED: {msg}");
+                        failures.push(format!("law {name}, friction_enforced = {fe}: {msg}"));
+                        msg
+                    });
+                    runs.push(PaperRun {
+                        law,
+                        epsilon: eps,
+                        friction_enforced: fe,
+                        failure,
+                        recording: out.recording,
+                        summary,
+                        wall_seconds: out.wall_seconds,
+                    });
+                }
+                Ok(out) => {
+                    let e = out
+                        .failure
+                        .map_or("no tick recorded".to_owned(), |e| e.to_string());
+                    eprintln!("law {name}, friction_enforced = {fe}: FAILED: {e}");
+                    failures.push(format!("law {name}, friction_enforced = {fe}: {e}"));
+                }
+                Err(e) => {
+                    eprintln!("law {name}, friction_enforced = {fe}: FAILED: {e}");
+                    failures.push(format!("law {name}, friction_enforced = {fe}: {e}"));
+                }
+            }
+        }
+    }
+    let mu = mu_used.unwrap_or(PAPER_MU);
+    if mu_source.is_empty() {
+        mu_source = "the paper's Table I (the plant's `mu` parameter defers to its scenario)";
+    }
+    let table = format_table(&runs, mu, mu_source, &failures);
+    std::fs::write(opts.out_dir.join("summary.txt"), &table)?;
+    write_summary_csv(&runs, &opts.out_dir.join("summary.csv"))?;
+    for &fe in &opts.friction {
+        write_figures(&runs, fe, mu, &opts.out_dir)?;
+    }
+    if failures.is_empty() {
+        Ok((runs, table))
+    } else {
+        print!("{table}");
+        Err(RunnerError::Protocol {
+            fmu: "paper job".into(),
+            what: format!("{} run(s) failed: {}", failures.len(), failures.join("; ")),
+        })
+    }
+}
+
+/// The table: per law and contact, max β against μ, time above μ, final errors.
+pub fn format_table(runs: &[PaperRun], mu: f64, mu_source: &str, failures: &[String]) -> String {
+    let mut s = String::new();
+    let _ = writeln!(s, "mu = {mu} (from {mu_source})");
+    for fe in [false, true] {
+        let these: Vec<&PaperRun> = runs.iter().filter(|r| r.friction_enforced == fe).collect();
+        if these.is_empty() {
+            continue;
+        }
+        let _ = writeln!(
+            s,
+            "\nfriction_enforced = {fe} ({})",
+            if fe {
+                "Coulomb cap: slip is real"
+            } else {
+                "the paper's method: bonded contacts, no slip"
+            }
+        );
+        let _ = writeln!(
+            s,
+            "{:<22} {:>3} {:>9} {:>6} {:>10} {:>9} {:>12} {:>12} {:>12} {:>8}",
+            "law",
+            "c",
+            "max beta",
+            "<=mu",
+            "t>mu [s]",
+            "first>mu",
+            "|e_p| [m]",
+            "|e_o| [rad]",
+            "|dp_o| [m]",
+            "wall [s]"
+        );
+        for r in these {
+            for (i, c) in r.summary.contacts.iter().enumerate() {
+                let first = c
+                    .first_above_mu
+                    .map_or("-".to_owned(), |t| format!("{t:.3}"));
+                let (ep, eo, dp, wall) = if i == 0 {
+                    let err = |x: f64| {
+                        if r.summary.dropped() {
+                            "dropped".to_owned()
+                        } else {
+                            format!("{x:.3e}")
+                        }
+                    };
+                    (
+                        err(r.summary.final_position_error),
+                        err(r.summary.final_orientation_error),
+                        format!("{:.3e}", r.summary.final_object_displacement),
+                        format!("{:.2}", r.wall_seconds),
+                    )
+                } else {
+                    Default::default()
+                };
+                let verdict = if c.lost_at_end {
+                    "lost"
+                } else if c.tension_ticks > 0 {
+                    "tension"
+                } else if c.max_beta <= mu {
+                    "yes"
+                } else {
+                    "NO"
+                };
+                let _ = writeln!(
+                    s,
+                    "{:<22} {:>3} {:>9.4} {:>6} {:>10.3} {:>9} {:>12} {:>12} {:>12} {:>8}",
+                    if i == 0 {
+                        run_label(r.law, r.epsilon)
+                    } else {
+                        String::new()
+                    },
+                    i + 1,
+                    c.max_beta,
+                    verdict,
+                    c.time_above_mu,
+                    first,
+                    ep,
+                    eo,
+                    dp,
+                    wall
+                );
+            }
+            for (i, c) in r.summary.contacts.iter().enumerate() {
+                if let Some(t) = c.first_tension {
+                    let _ = writeln!(
+                        s,
+                        "{:<22}     contact {}: tension (beta = inf, counted above mu) at {} tick(s) from t = {t:.3} s",
+                        "",
+                        i + 1,
+                        c.tension_ticks
+                    );
+                }
+                if c.nan_ticks > 0 {
+                    let _ = writeln!(
+                        s,
+                        "{:<22}     contact {}: beta NaN at {} tick(s)",
+                        "",
+                        i + 1,
+                        c.nan_ticks
+                    );
+                }
+            }
+            if let Some(t) = r.summary.dropped_at {
+                let _ = writeln!(
+                    s,
+                    "{:<22}     DROPPED: a contact lost from t = {t:.3} s to the end (errors not reported)",
+                    ""
+                );
+            }
+            if let Some(f) = &r.failure {
+                let _ = writeln!(s, "{:<22}     run {f} (figures are at that time)", "");
+            }
+            if r.summary.solver_nonzero_ticks > 0 {
+                let _ = writeln!(
+                    s,
+                    "{:<22}     solver_status != 0 at {} tick(s)",
+                    "", r.summary.solver_nonzero_ticks
+                );
+            }
+        }
+    }
+    for f in failures {
+        let _ = writeln!(s, "FAILED: {f}");
+    }
+    s
+}
+
+fn write_summary_csv(runs: &[PaperRun], path: &Path) -> Result<()> {
+    let mut s = String::from(
+        "law,law_name,epsilon_override,friction_enforced,contact,mu,max_beta,time_above_mu,first_above_mu,tension_ticks,first_tension,invalid_ticks,lost_at_end,dropped_at,final_position_error,final_orientation_error,final_object_displacement,wall_seconds\n",
+    );
+    for r in runs {
+        for (i, c) in r.summary.contacts.iter().enumerate() {
+            let _ = writeln!(
+                s,
+                "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}",
+                fmu_value(r.law),
+                grasp_law::name(r.law),
+                r.epsilon.map_or(String::new(), |e| e.to_string()),
+                r.friction_enforced,
+                i + 1,
+                r.summary.mu,
+                c.max_beta,
+                c.time_above_mu,
+                c.first_above_mu.map_or(String::new(), |t| t.to_string()),
+                c.tension_ticks,
+                c.first_tension.map_or(String::new(), |t| t.to_string()),
+                c.invalid_ticks,
+                c.lost_at_end,
+                r.summary
+                    .dropped_at
+                    .map_or(String::new(), |t| t.to_string()),
+                r.summary.final_position_error,
+                r.summary.final_orientation_error,
+                r.summary.final_object_displacement,
+                r.wall_seconds
+            );
+        }
+    }
+    std::fs::write(path, s)?;
+    Ok(())
+}
+
+/// Fig. 6 (errors of the proposed law, all six components) and Fig. 7 (β per
+/// contact with the dashed μ line, one panel per law) for one friction setting.
+pub fn write_figures(runs: &[PaperRun], fe: bool, mu: f64, out: &Path) -> Result<()> {
+    let suffix = if fe { "_friction_enforced" } else { "" };
+    let these: Vec<&PaperRun> = runs.iter().filter(|r| r.friction_enforced == fe).collect();
+    if let Some(r) = these
+        .iter()
+        .find(|r| r.law == LawKind::Proposed && r.epsilon.is_none())
+    {
+        let t = r.recording.column("time").unwrap_or_default();
+        let e = r.recording.array("controller.task_error");
+        if e.len() >= 6 {
+            let mut f = Figure::new(format!(
+                "Fig. 6 style: task-frame errors, proposed law ({})",
+                friction_tag(fe)
+            ));
+            let pos = ["x", "y", "z"];
+            let ori = ["\u{3c6} (roll)", "\u{3b8} (pitch)", "\u{3c8} (yaw)"];
+            f.panels.push(Panel {
+                title: "position error".into(),
+                x_label: "time [s]".into(),
+                y_label: "e_p [m]".into(),
+                series: (0..3)
+                    .map(|i| {
+                        Series::new(format!("e_{}", pos[i]), t.clone(), e[i].clone(), COLORS[i])
+                    })
+                    .collect(),
+                y_range: None,
+            });
+            f.panels.push(Panel {
+                title: "orientation error".into(),
+                x_label: "time [s]".into(),
+                y_label: "e_o [rad]".into(),
+                series: (0..3)
+                    .map(|i| {
+                        Series::new(
+                            format!("e_{}", ori[i]),
+                            t.clone(),
+                            e[3 + i].clone(),
+                            COLORS[i],
+                        )
+                    })
+                    .collect(),
+                y_range: None,
+            });
+            f.write(&out.join(format!("fig6_errors{suffix}.svg")))?;
+        }
+    }
+    let mut f = Figure::new(format!(
+        "Fig. 7 style: required friction \u{3b2} per contact ({})",
+        friction_tag(fe)
+    ));
+    for r in &these {
+        let t = r.recording.column("time").unwrap_or_default();
+        let beta = r.recording.array("plant.required_friction");
+        let (t0, t1) = (
+            t.first().copied().unwrap_or(0.0),
+            t.last().copied().unwrap_or(1.0),
+        );
+        let mut series: Vec<Series> = beta
+            .iter()
+            .enumerate()
+            .map(|(i, b)| {
+                Series::new(
+                    format!("contact {}", i + 1),
+                    t.clone(),
+                    b.clone(),
+                    COLORS[i % COLORS.len()],
+                )
+            })
+            .collect();
+        series.push(Series::hline(
+            format!("\u{3bc} = {mu}"),
+            mu,
+            t0,
+            t1,
+            "black",
+        ));
+        // Each panel scaled to its own data (finite peaks all in view; the μ line
+        // too); β = +∞ (tension) cannot be drawn, so the title says when it occurs.
+        let ymax = beta
+            .iter()
+            .flat_map(|b| b.iter().copied())
+            .filter(|x| x.is_finite())
+            .fold(mu, f64::max);
+        let tension: usize = r.summary.contacts.iter().map(|c| c.tension_ticks).sum();
+        f.panels.push(Panel {
+            title: format!(
+                "({}) law {}{}",
+                (b'a' + f.panels.len() as u8) as char,
+                run_label(r.law, r.epsilon),
+                if tension > 0 {
+                    format!(" [tension, beta = inf, at {tension} tick(s): not drawn]")
+                } else {
+                    String::new()
+                }
+            ),
+            x_label: "time [s]".into(),
+            y_label: "\u{3b2} = |f_t| / f_n".into(),
+            series,
+            y_range: Some((0.0, 1.05 * ymax)),
+        });
+    }
+    if !f.panels.is_empty() {
+        f.write(&out.join(format!("fig7_beta{suffix}.svg")))?;
+    }
+    Ok(())
+}

@@ -1,0 +1,222 @@
+//! The runner on the real pair (BlindGraspController + HandObjectPlant), a short
+//! run; skips while the FMUs are not packaged (REQUIRE_FMUS=1: fail instead).
+#![allow(clippy::unwrap_used)]
+
+#[path = "../../cli/tests/common/mod.rs"]
+mod common;
+
+use grasp_fmi::{ControllerConfig, ControllerFmu, PlantConfig, PlantFmuHand};
+use grasp_jobs::pair::{RunSpec, run_pair};
+use grasp_jobs::paper::Summary;
+use grasp_law::LawKind;
+use grasp_master::{FmiStatus, Hand, RunnerError, SampledController, SensorSample};
+
+fn pair() -> Option<(std::path::PathBuf, std::path::PathBuf)> {
+    Some((
+        common::fmu("BlindGraspController")?,
+        common::fmu("HandObjectPlant")?,
+    ))
+}
+
+#[test]
+fn short_paper_run_records_every_output() {
+    let Some((c, p)) = pair() else { return };
+    let mut spec = RunSpec::new(std::path::Path::new("."));
+    spec.controller_fmu = c;
+    spec.plant_fmu = p;
+    // The conventional-centroid law with friction enforced: the case that runs to the
+    // end (the paper's proposed loop diverges on this plant at ~0.3 s, see
+    // tests/test_cosim.py).
+    spec.law = Some(LawKind::ConventionalCentroid);
+    spec.scenario = Some("paper-sim".into());
+    spec.friction_enforced = Some(true);
+    spec.t_end = 0.3;
+    let out = run_pair(&spec).unwrap();
+    let rec = &out.recording;
+    assert_eq!(rec.n_rows(), 101);
+    for sig in [
+        "controller.tau",
+        "controller.tau_hold",
+        "controller.task_error",
+        "plant.q",
+        "plant.required_friction",
+        "plant.object_position",
+    ] {
+        let cols = rec.array(sig);
+        assert!(!cols.is_empty(), "{sig} not recorded");
+        assert!(
+            cols.iter().flatten().all(|x| x.is_finite()),
+            "{sig} not finite"
+        );
+    }
+    let s = Summary::from_recording(rec, 0.9).unwrap();
+    assert_eq!(s.contacts.len(), 3);
+}
+
+#[test]
+fn clocked_controller_variables_in_step_mode_are_error_statuses() {
+    let Some((c, p)) = pair() else { return };
+    let mut ctrl = ControllerFmu::load(&c, &ControllerConfig::default()).unwrap();
+    let mut hand = PlantFmuHand::load(&p, &PlantConfig::default()).unwrap();
+    ctrl.start(0.0, 1.0).unwrap();
+    hand.start(0.0, 1.0).unwrap();
+    let mut s = SensorSample::zeros(hand.dims());
+    let mut tau = vec![0.0; hand.dims().n_joints];
+    hand.read_sensors(&mut s).unwrap();
+    ctrl.tick(0, 0.0, &s, &mut tau).unwrap();
+    let f = ctrl.fmu_mut();
+    let (tau_v, q_v) = (f.var("tau").unwrap(), f.var("q").unwrap());
+    let mut buf = vec![0.0; tau_v.size];
+    let is_err = |r| {
+        matches!(
+            r,
+            Err(RunnerError::Status {
+                status: FmiStatus::Error,
+                ..
+            })
+        )
+    };
+    assert!(is_err(f.get_f64(tau_v, &mut buf)), "get tau in Step Mode");
+    assert!(is_err(f.set_f64(q_v, &s.q)), "set q in Step Mode");
+    let hold = f.var("tau_hold").unwrap();
+    f.get_f64(hold, &mut buf).unwrap();
+    assert_eq!(buf, tau, "tau_hold holds the last tau");
+    // the loop goes on
+    ctrl.advance(0.0, 0.003).unwrap();
+    hand.apply_torque(&tau).unwrap();
+    hand.advance(0.0, 0.003).unwrap();
+    hand.read_sensors(&mut s).unwrap();
+    ctrl.tick(1, 0.003, &s, &mut tau).unwrap();
+    assert!(tau.iter().all(|x| x.is_finite()));
+}
+
+/// A scale-10 controller (the FMU's defaults) against the scale-1 plant scenario is
+/// refused before the first tick, naming both values; with the scales set it runs.
+#[test]
+fn mismatched_controller_and_plant_scales_are_refused_before_the_first_tick() {
+    let Some((c, p)) = pair() else { return };
+    let mut spec = RunSpec::new(std::path::Path::new("."));
+    spec.controller_fmu = c;
+    spec.plant_fmu = p;
+    spec.law = Some(LawKind::Proposed);
+    spec.scenario = Some("experiment-box".into());
+    spec.friction_enforced = Some(true);
+    spec.t_end = 0.03;
+    let e = run_pair(&spec).unwrap_err().to_string();
+    assert!(e.contains("scale mismatch"), "{e}");
+    assert!(
+        e.contains("length_scale = 10") && e.contains("hand.length_scale = 1"),
+        "{e}"
+    );
+    assert!(
+        e.contains("mass_scale = 10") && e.contains("hand.mass_scale = 1"),
+        "{e}"
+    );
+    assert!(e.contains("experiment-box"), "{e}");
+    spec.controller_overrides = grasp_jobs::experiments::table_ii_overrides();
+    let out = run_pair(&spec).unwrap();
+    assert_eq!(out.recording.n_rows(), 11);
+    grasp_jobs::experiments::check_rejections(&out.recording).unwrap();
+}
+
+/// Regression (hardening issue, item 2): with the controller's defaults and the gfo
+/// law on bonded contacts, the loop goes unstable (the joint-range check rejects the
+/// inputs from t = 1.04 s, the safe output holds the last law torques of up to
+/// ~1700 N m on the 10x hand) and at t = 1.722 s the plant's step diverges ("qd is
+/// not finite"), also with 4x and 16x finer substeps. The plant FMU used to return
+/// fmi3Error there, a dead instance. Now the step is discarded: fmi3Discard, the
+/// state and outputs those of t = 1.722 s, the reason logged, the instance alive.
+#[test]
+fn gfo_with_controller_defaults_on_bonded_contacts_discards_the_step_instead_of_dying() {
+    let Some((c, p)) = pair() else { return };
+    let mut spec = RunSpec::new(std::path::Path::new("."));
+    spec.controller_fmu = c;
+    spec.plant_fmu = p;
+    spec.law = Some(LawKind::ConventionalGfo);
+    spec.scenario = Some("paper-sim".into());
+    spec.friction_enforced = Some(false);
+    spec.t_end = 2.0;
+    let out = grasp_jobs::pair::run_pair_partial(&spec).unwrap();
+    let Some(RunnerError::Status { status, reason, .. }) = &out.failure else {
+        // the day the loop stays stable, this is the good outcome
+        let t = out.recording.column("time").unwrap();
+        assert!(*t.last().unwrap() > 1.99, "stopped at t = {:?}", t.last());
+        return;
+    };
+    assert_eq!(*status, FmiStatus::Discard, "{reason}");
+    assert!(
+        reason.contains("discarded, the state is that of t ="),
+        "{reason}"
+    );
+    // the plant's own reason, not the controller's warnings logged earlier in the
+    // run (the joint-range rejections from t = 1.04 s)
+    assert!(!reason.contains("solver_status"), "{reason}");
+    for sig in ["plant.q", "plant.object_position", "controller.tau"] {
+        assert!(
+            out.recording
+                .array(sig)
+                .iter()
+                .flatten()
+                .all(|x| x.is_finite()),
+            "{sig} not finite"
+        );
+    }
+}
+
+/// A scenario file whose compliant contacts use the linearly implicit ROS2
+/// (`[integrator] compliant = "ros2"`, 1 ms substeps), given to the plant FMU by path:
+/// the proposed law with ε = 1.5 and friction enforced (the paper job's run that
+/// holds the box) follows the RK4 scenario's run, and keeps every contact.
+#[test]
+fn ros2_scenario_file_runs_through_the_plant_fmu() {
+    let Some((c, p)) = pair() else { return };
+    let dir = std::env::temp_dir().join(format!("ros2-scenario-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../..");
+    let text = std::fs::read_to_string(root.join("examples/scenarios/paper-sim.toml")).unwrap();
+    assert!(text.contains("\nsubsteps = 24\n"));
+    let file = dir.join("paper-sim-ros2.toml");
+    std::fs::write(
+        &file,
+        text.replace(
+            "\nsubsteps = 24\n",
+            "\ncompliant = \"ros2\"\nmax_substep_s = 0.001\n",
+        ),
+    )
+    .unwrap();
+    let run = |scenario: &str| {
+        let mut spec = RunSpec::new(std::path::Path::new("."));
+        spec.controller_fmu = c.clone();
+        spec.plant_fmu = p.clone();
+        spec.law = Some(LawKind::Proposed);
+        spec.scenario = Some(scenario.into());
+        spec.friction_enforced = Some(true);
+        spec.t_end = 1.0;
+        for (k, v) in [("epsilon", "1.5"), ("joint_limit_tolerance", "-1")] {
+            spec.controller_overrides.push((k.into(), v.into()));
+        }
+        let out = run_pair(&spec).unwrap();
+        let s = Summary::from_recording(&out.recording, 0.9).unwrap();
+        let pos = out.recording.array("plant.object_position");
+        let last: Vec<f64> = pos.iter().map(|c| *c.last().unwrap()).collect();
+        (s, last)
+    };
+    let (rk4, p_rk4) = run("paper-sim");
+    let (ros2, p_ros2) = run(file.to_str().unwrap());
+    std::fs::remove_dir_all(&dir).ok();
+    assert!(
+        !ros2.dropped(),
+        "ROS2 dropped the box at {:?}",
+        ros2.dropped_at
+    );
+    let dp = p_rk4
+        .iter()
+        .zip(&p_ros2)
+        .map(|(a, b)| (a - b).powi(2))
+        .sum::<f64>()
+        .sqrt();
+    let de = (rk4.final_position_error - ros2.final_position_error).abs();
+    eprintln!("after 1 s: object {dp:e} m apart, position errors {de:e} m apart");
+    assert!(dp <= 2e-5, "object positions {dp:e} m apart");
+    assert!(de <= 2e-5, "position errors {de:e} m apart");
+}

@@ -1,0 +1,1292 @@
+//! The replay page of a run: one self-contained HTML file (three.js viewer, bundled
+//! in `viewer/dist/replay.js` and embedded here) made from a [`Recording`].
+//!
+//! Everything the page draws is computed here, so the page needs no kinematics:
+//!
+//! - the hand: forward kinematics of the recorded joint angles `plant.q` (or, for a
+//!   HIL recording, `hand.q` through the joint map) with the hand model of the
+//!   scenario (`hand_model::HandModel`, the same chains the plant and the
+//!   controller use); per finger the three actuated joint origins, the fingertip
+//!   base frame F_i and the fingertip centre p_t,i (6), all in the palm frame P [m];
+//! - the object: `plant.object_position` [m] and `plant.object_orientation`
+//!   (unit quaternion w, x, y, z) in P, the shape and size from the scenario file;
+//! - the contacts: p_c,i = X_PF,i `plant.p_fc` [m] in P; the normal n_c,i from
+//!   p_t,i through p_c,i (into the object); the measured force
+//!   `plant.contact_force` [N], given in the plant's contact frame (t₁ = the object
+//!   axis least aligned with n_c, projected; t₂ = n_c × t₁), rotated into P; its
+//!   normal part f_n < 0 marks a contact in tension; β = `plant.required_friction`;
+//! - the planned forces `controller.planned_contact_forces` [N], given in the
+//!   controller's contact frames C_i (`blind_grasp::geometry::contact_frame` with
+//!   the default tangent rule), rotated into P, and the pyramid (17)
+//!   Λ(μ̃′) z ≥ ε with μ̃′ = (√2/2) tan(atan μ̂ − α) (15)–(16) when the law is the
+//!   gfo (ε = 0) or proposed one;
+//! - the curves: β per contact and `controller.task_error` (e_p [m], e_o [rad]).
+//!
+//! Frames are decimated to at most [`ReplayOptions::max_frames`] plus the first tick
+//! of every tension episode (the curves keep
+//! every tick up to [`MAX_CURVE_POINTS`]), numbers are rounded to five significant
+//! digits, so a 15 s paper run's page stays near 2 MB.
+//!
+//! Bad input: a recording without `time` or joint angles, with a non-increasing or
+//! non-finite time, or with array columns of the wrong size is an error that names
+//! the column. Non-finite values elsewhere become gaps: the element is hidden in
+//! that frame, the frame is marked red on the time bar and the reason shown.
+
+use std::fmt::Write as _;
+use std::path::{Path, PathBuf};
+
+use blind_grasp::friction::{effective_friction, linearised_friction};
+use blind_grasp::geometry::{TangentRule, contact_frame};
+use hand_model::{HandConfig, HandModel};
+use hand_object_plant::ScenarioFile;
+use hand_object_plant::scenario::ObjectSection;
+use nalgebra::{Matrix3, Quaternion, UnitQuaternion, Vector3};
+use serde::Serialize;
+
+use grasp_hil::map::{HAND_JOINTS, JointMap};
+use grasp_law::{LAW_NAMES, LAWS, LawKind, fmu_value};
+use grasp_master::record::Recording;
+use grasp_master::{Result, RunnerError};
+
+pub mod scenario;
+
+/// The bundled viewer (three.js + `viewer/src/main.js`), built by `npm run build` in
+/// `viewer/` and committed; `tests/test_replay.py` checks it matches a fresh build.
+pub const VIEWER_JS: &str = include_str!("../../../viewer/dist/replay.js");
+
+/// Curves keep every tick up to this many; longer runs keep each bucket's extreme.
+pub const MAX_CURVE_POINTS: usize = 6000;
+
+/// At most this many frames added for tension onsets.
+const MAX_EVENT_FRAMES: usize = 300;
+
+/// Points drawn per finger: three joint origins, the F_i origin, the tip centre.
+const POINTS_PER_FINGER: usize = 5;
+
+/// What the recording does not say about the run (the page's labels and the
+/// pyramid of (17)).
+#[derive(Debug, Clone)]
+pub struct ReplayOptions {
+    /// Page title (default: the recording's file name).
+    pub title: Option<String>,
+    /// Scenario name or TOML path: hand scale, object shape and size, μ (default `paper-sim`).
+    pub scenario: String,
+    /// The law (0, 1, 2); `None`: from a file name `lawN-...` (the paper job's), else unknown.
+    pub law: Option<LawKind>,
+    /// ε [N] of (17) (default: from a file name `-epsE-`, else Table I's 0.3; law 1 uses 0).
+    pub epsilon: Option<f64>,
+    /// μ̂ of the controller (default Table I's 0.9).
+    pub mu_hat: f64,
+    /// α [rad] of the controller (default 0).
+    pub rolling_angle: f64,
+    /// The controller's `tangent_rotation` [rad] (default 0): the contact frames that
+    /// the planned forces and the pyramid are drawn in.
+    pub tangent_rotation: f64,
+    /// True μ for the cones and the β colours (default: the scenario's).
+    pub mu: Option<f64>,
+    /// HIL joint-map file: maps `hand.q[0..16]` to the FMU's joints and gives the
+    /// length scale and gravity (needed for `grasp-runner hil` recordings).
+    pub joint_map: Option<PathBuf>,
+    /// Upper bound on the 3D frames kept (decimation stride = ceil(ticks / this)).
+    pub max_frames: usize,
+    /// Lines shown under the title (law, ε, contact model, ...).
+    pub subtitle: Vec<String>,
+    /// File name shown as the source.
+    pub source: Option<String>,
+}
+
+impl Default for ReplayOptions {
+    fn default() -> Self {
+        Self {
+            title: None,
+            scenario: "paper-sim".into(),
+            law: None,
+            epsilon: None,
+            mu_hat: 0.9,
+            rolling_angle: 0.0,
+            tangent_rotation: 0.0,
+            mu: None,
+            joint_map: None,
+            max_frames: 1500,
+            subtitle: Vec::new(),
+            source: None,
+        }
+    }
+}
+
+impl ReplayOptions {
+    /// Fill `law` and `epsilon` from a paper-job file name (`law2-proposed-eps1.5-no-slip.csv`)
+    /// where they are not set. An ε in the name is held to the same range as
+    /// `--epsilon` (finite, ≥ 0): `eps1e999` is an error naming the file.
+    pub fn infer_from_file_name(&mut self, path: &Path) -> Result<()> {
+        let Some(name) = path.file_name().and_then(|n| n.to_str()) else {
+            return Ok(());
+        };
+        if self.law.is_none()
+            && let Some(rest) = name.strip_prefix("law")
+            && let Some(d) = rest.chars().next().and_then(|c| c.to_digit(10))
+            && (d as usize) < LAW_NAMES.len()
+            && rest[1..].starts_with(&format!("-{}", LAW_NAMES[d as usize]))
+        {
+            self.law = Some(LAWS[d as usize]);
+        }
+        if self.epsilon.is_none()
+            && let Some(i) = name.find("-eps")
+        {
+            let tail = &name[i + 4..];
+            let end = tail
+                .find(|c: char| !(c.is_ascii_digit() || c == '.' || c == 'e'))
+                .unwrap_or(tail.len());
+            if let Ok(e) = tail[..end].trim_end_matches('.').parse::<f64>() {
+                check_epsilon(e).map_err(|why| {
+                    bad(format!(
+                        "{}: the file name's epsilon {}: {why} (give --epsilon)",
+                        path.display(),
+                        &tail[..end]
+                    ))
+                })?;
+                self.epsilon = Some(e);
+            }
+        }
+        if self.source.is_none() {
+            self.source = Some(name.to_owned());
+        }
+        Ok(())
+    }
+
+    /// The options in the controller FMU's ranges (`law` one of its enumeration
+    /// items, `mu_hat` > 0, 0 ≤ `rolling_angle` < atan `mu_hat` (a non-empty
+    /// effective cone), `epsilon` ≥ 0, |`tangent_rotation`| ≤ π, all finite) and a
+    /// true μ > 0: the page draws what the controller would run, or nothing.
+    pub fn validate(&self) -> Result<()> {
+        if let Some(e) = self.epsilon {
+            check_epsilon(e).map_err(|why| bad(format!("--epsilon {e}: {why}")))?;
+        }
+        if !(self.mu_hat.is_finite() && self.mu_hat > 0.0) {
+            return Err(bad(format!(
+                "--mu-hat {}: must be finite and > 0 (the controller's mu_hat)",
+                self.mu_hat
+            )));
+        }
+        let a = self.rolling_angle;
+        if !(a.is_finite() && a >= 0.0) {
+            return Err(bad(format!(
+                "--alpha {a}: must be finite and >= 0 (the controller's rolling_angle)"
+            )));
+        }
+        if effective_friction(self.mu_hat, a).is_none() {
+            return Err(bad(format!(
+                "--alpha {a}: must be below atan(mu_hat) = {:.6} rad (mu_hat {}), else the \
+                 effective friction cone is empty",
+                self.mu_hat.atan(),
+                self.mu_hat
+            )));
+        }
+        let r = self.tangent_rotation;
+        if !(r.is_finite() && r.abs() <= std::f64::consts::PI) {
+            return Err(bad(format!(
+                "--tangent-rotation {r}: must be finite with |value| <= pi"
+            )));
+        }
+        if let Some(m) = self.mu
+            && !(m.is_finite() && m > 0.0)
+        {
+            return Err(bad(format!("--mu {m}: must be finite and > 0")));
+        }
+        if self.max_frames == 0 {
+            return Err(bad("--max-frames: a whole number >= 1, got 0"));
+        }
+        Ok(())
+    }
+}
+
+/// ε of (17): finite and ≥ 0 (the controller's `epsilon`).
+fn check_epsilon(e: f64) -> std::result::Result<(), &'static str> {
+    if e.is_finite() && e >= 0.0 {
+        Ok(())
+    } else {
+        Err("must be finite and >= 0 (the controller's epsilon)")
+    }
+}
+
+fn bad(what: impl Into<String>) -> RunnerError {
+    RunnerError::Config(format!("replay: {}", what.into()))
+}
+
+/// Five significant digits; `None` for a non-finite value (a JSON null, a gap).
+fn r5(x: f64) -> Option<f64> {
+    if !x.is_finite() {
+        return None;
+    }
+    if x == 0.0 {
+        return Some(0.0);
+    }
+    format!("{x:.4e}").parse().ok()
+}
+
+/// β in JSON: a number, `"inf"` for +∞ (f_n ≤ 0 < ‖f_t‖), null for NaN.
+#[derive(Debug, Clone, Copy, Serialize)]
+#[serde(untagged)]
+enum Beta {
+    Num(f64),
+    Inf(&'static str),
+    Gap(Option<f64>),
+}
+
+fn beta_json(x: f64) -> Beta {
+    if x == f64::INFINITY {
+        Beta::Inf("inf")
+    } else if x == f64::NEG_INFINITY {
+        Beta::Inf("-inf")
+    } else {
+        match r5(x) {
+            Some(v) => Beta::Num(v),
+            None => Beta::Gap(None),
+        }
+    }
+}
+
+#[derive(Debug, Serialize)]
+#[serde(tag = "shape", rename_all = "snake_case")]
+enum ObjectJson {
+    Box { size: [f64; 3] },
+    Sphere { radius: f64 },
+}
+
+#[derive(Debug, Serialize)]
+struct PyramidJson {
+    mu_prime: f64,
+    epsilon: f64,
+}
+
+#[derive(Debug, Serialize)]
+struct Meta {
+    title: String,
+    subtitle: Vec<String>,
+    n_fingers: usize,
+    n_contacts: usize,
+    points_per_finger: usize,
+    fingertip_radius: f64,
+    length_ref: f64,
+    up: [f64; 3],
+    view_dir: [f64; 3],
+    object: Option<ObjectJson>,
+    mu: f64,
+    #[serde(rename = "force_scale_m_per_N")]
+    force_scale_m_per_n: f64,
+    #[serde(rename = "cone_height_N")]
+    cone_height_n: f64,
+    pyramid: Option<PyramidJson>,
+    has_planned: bool,
+    n_ticks: usize,
+    stride: usize,
+}
+
+#[derive(Debug, Default, Serialize)]
+struct Frames {
+    t: Vec<f64>,
+    links: Vec<Option<f64>>,
+    obj_pos: Option<Vec<Option<f64>>>,
+    obj_quat: Option<Vec<Option<f64>>>,
+    pc: Option<Vec<Option<f64>>>,
+    normal: Option<Vec<Option<f64>>>,
+    valid: Option<Vec<Option<f64>>>,
+    force: Option<Vec<Option<f64>>>,
+    #[serde(rename = "fn")]
+    f_n: Option<Vec<Option<f64>>>,
+    beta: Option<Vec<Beta>>,
+    planned: Option<Vec<Option<f64>>>,
+    tx: Option<Vec<Option<f64>>>,
+    /// 0 = no gap, k = `gap_reasons[k - 1]`.
+    gap: Vec<usize>,
+}
+
+#[derive(Debug, Default, Serialize)]
+struct Curves {
+    t: Vec<f64>,
+    beta: Vec<Vec<Beta>>,
+    err: Vec<Vec<Option<f64>>>,
+}
+
+#[derive(Debug, Serialize)]
+struct PageData {
+    version: u32,
+    meta: Meta,
+    frames: Frames,
+    curves: Curves,
+    notes: Vec<String>,
+    gap_reasons: Vec<String>,
+}
+
+/// A named array signal of the recording, checked for its size: `Ok(None)` if
+/// absent, an error if present with another size.
+fn array(rec: &Recording, prefix: &str, size: usize) -> Result<Option<Vec<Vec<f64>>>> {
+    let a = rec.array(prefix);
+    if a.is_empty() {
+        return Ok(None);
+    }
+    if a.len() != size {
+        return Err(bad(format!(
+            "column {prefix}[..] has {} entries, {size} expected",
+            a.len()
+        )));
+    }
+    Ok(Some(a))
+}
+
+struct Gaps {
+    reasons: Vec<String>,
+}
+
+impl Gaps {
+    fn id(&mut self, reason: &str) -> usize {
+        match self.reasons.iter().position(|r| r == reason) {
+            Some(i) => i + 1,
+            None => {
+                self.reasons.push(reason.to_owned());
+                self.reasons.len()
+            }
+        }
+    }
+}
+
+/// The plant's contact frame C_i → P (columns t₁, t₂, n_c): t₁ is the object axis
+/// least aligned with n_c, projected on the tangent plane (as the plant reports
+/// `contact_force`).
+fn plant_contact_frame(n_c: &Vector3<f64>, r_po: &Matrix3<f64>) -> Option<Matrix3<f64>> {
+    let mut best = 0;
+    let mut al = f64::INFINITY;
+    for j in 0..3 {
+        let a = r_po.column(j).dot(n_c).abs();
+        if a < al - 1e-12 {
+            al = a;
+            best = j;
+        }
+    }
+    let e = r_po.column(best).into_owned();
+    let t = e - n_c * n_c.dot(&e);
+    let tn = t.norm();
+    if tn.is_nan() || tn <= 1e-12 {
+        return None;
+    }
+    let t1 = t / tn;
+    let t2 = n_c.cross(&t1);
+    Some(Matrix3::from_columns(&[t1, t2, *n_c]))
+}
+
+fn push3(out: &mut Vec<Option<f64>>, v: Option<Vector3<f64>>) {
+    match v {
+        Some(v) if v.iter().all(|x| x.is_finite()) => out.extend(v.iter().map(|x| r5(*x))),
+        _ => out.extend([None, None, None]),
+    }
+}
+
+fn finite_row(cols: &[Vec<f64>], k: usize) -> Option<Vec<f64>> {
+    let v: Vec<f64> = cols.iter().map(|c| c[k]).collect();
+    v.iter().all(|x| x.is_finite()).then_some(v)
+}
+
+/// Build the page's HTML for `rec`.
+pub fn page_html(rec: &Recording, opts: &ReplayOptions) -> Result<String> {
+    let data = page_data(rec, opts)?;
+    let mut json = serde_json::to_string(&data).map_err(|e| bad(format!("JSON: {e}")))?;
+    // Inside <script>: no "</script>" and no "<!--" can appear.
+    json = json.replace('<', "\\u003c");
+    let title = html_escape(&data.meta.title);
+    let mut s = String::with_capacity(json.len() + VIEWER_JS.len() + 2048);
+    let _ = write!(
+        s,
+        "<!doctype html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\
+         <meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\
+         <meta name=\"generator\" content=\"grasp-runner replay\">\
+         <title>{title}</title></head><body>\n\
+         <div id=\"replay-loading\" style=\"padding:20px;font:15px system-ui,sans-serif\">\
+         Replay of {title}: loading. If this text stays, JavaScript is off or failed in this \
+         browser; the page needs a current browser with JavaScript (it is offline, no network).</div>\n\
+         <noscript>This replay needs JavaScript.</noscript>\n\
+         <script id=\"replay-data\" type=\"application/json\">{json}</script>\n<script>"
+    );
+    s.push_str(&VIEWER_JS.replace("</script", "<\\/script"));
+    s.push_str("</script>\n</body></html>\n");
+    Ok(s)
+}
+
+fn html_escape(s: &str) -> String {
+    s.replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
+        .replace('"', "&quot;")
+}
+
+/// Write the page for `rec` to `out` (directories created); errors name `out`.
+/// The page is written to `<out>.partial` and renamed when complete, so a failed
+/// write (a full disk) leaves no truncated page under the name.
+pub fn write_page(rec: &Recording, opts: &ReplayOptions, out: &Path) -> Result<()> {
+    opts.validate()?;
+    write_html(&page_html(rec, opts)?, out)
+}
+
+fn write_html(html: &str, out: &Path) -> Result<()> {
+    let err = |why: String| bad(format!("page {}: {why}", out.display()));
+    if out.is_dir() {
+        return Err(err(
+            "is a directory (give a file name, e.g. DIR/page.html)".into()
+        ));
+    }
+    if let Some(d) = out.parent().filter(|d| !d.as_os_str().is_empty()) {
+        std::fs::create_dir_all(d).map_err(|e| err(format!("cannot create its directory: {e}")))?;
+    }
+    let is_regular_or_new = std::fs::metadata(out).map_or(true, |m| m.is_file());
+    if !is_regular_or_new {
+        // a device (`/dev/full`, `/dev/null`): written in place, errors named
+        return std::fs::write(out, html).map_err(|e| err(e.to_string()));
+    }
+    let mut tmp = out.as_os_str().to_owned();
+    tmp.push(".partial");
+    let tmp = PathBuf::from(tmp);
+    if let Err(e) = std::fs::write(&tmp, html) {
+        let _ = std::fs::remove_file(&tmp);
+        return Err(err(e.to_string()));
+    }
+    std::fs::rename(&tmp, out).map_err(|e| err(e.to_string()))
+}
+
+/// `grasp-runner replay <recording.csv> -o <page.html>`: read, build, write.
+/// Errors about the recording's content name it.
+pub fn replay_file(csv: &Path, out: &Path, opts: &ReplayOptions) -> Result<()> {
+    let mut o = opts.clone();
+    o.infer_from_file_name(csv)?;
+    o.validate()?;
+    let rec = Recording::read_csv(csv)?;
+    let html = page_html(&rec, &o).map_err(|e| match e {
+        RunnerError::Config(m) => RunnerError::Config(format!(
+            "{m} (recording {})",
+            grasp_master::input::quote_for_message(&csv.display().to_string(), 200)
+        )),
+        e => e,
+    })?;
+    write_html(&html, out)
+}
+
+/// Usage text of `grasp-runner replay`.
+pub const USAGE: &str = "
+  grasp-runner replay <recording.csv> [-o|--out PAGE.html] [--scenario NAME|FILE]
+                      [--law N|NAME] [--epsilon E] [--mu MU] [--mu-hat MU] [--alpha RAD]
+                      [--tangent-rotation RAD] [--joint-map FILE] [--max-frames N] [--title TEXT]
+      One self-contained HTML page (three.js, opens offline) replaying a recording
+      of `run`, `paper`, the Python master or `hil`: the hand from the recorded q,
+      the object, contact points, measured forces, friction cones, planned forces
+      and the pyramid (17), beta and error curves. Defaults: --out <recording>.html,
+      --scenario paper-sim (hand scale, object, mu), law and epsilon from a paper-job
+      file name (law2-proposed-eps1.5-...), else epsilon 0.3 (Table I); mu-hat 0.9,
+      alpha 0, tangent rotation 0 (as the controller's parameters); --max-frames 1500 (3D frames kept; the curves keep every tick).
+      A `hil` recording needs --joint-map (hand.q -> the FMU's joints).
+";
+
+/// Every option of `grasp-runner replay` (its own parser, below; the option walk
+/// test checks that each is handled and has a case).
+pub const OPTIONS: &[&str] = &[
+    "-o",
+    "--out",
+    "--scenario",
+    "--law",
+    "--epsilon",
+    "--mu",
+    "--mu-hat",
+    "--alpha",
+    "--tangent-rotation",
+    "--joint-map",
+    "--max-frames",
+    "--title",
+];
+
+/// `grasp-runner replay ...` (arguments after the subcommand).
+pub fn cmd_replay(args: &[String]) -> Result<()> {
+    let mut o = ReplayOptions::default();
+    let mut csv: Option<PathBuf> = None;
+    let mut out: Option<PathBuf> = None;
+    let mut it = args.iter();
+    let num = |flag: &str, v: Option<&String>| -> Result<f64> {
+        let v = v.ok_or_else(|| bad(format!("{flag} needs a value")))?;
+        v.parse::<f64>()
+            .ok()
+            .filter(|x| x.is_finite())
+            .ok_or_else(|| bad(format!("{flag}: not a finite number: {v}")))
+    };
+    while let Some(a) = it.next() {
+        match a.as_str() {
+            "-o" | "--out" => {
+                out = Some(
+                    it.next()
+                        .ok_or_else(|| bad(format!("{a} needs a value")))?
+                        .into(),
+                )
+            }
+            "--scenario" => {
+                o.scenario = it
+                    .next()
+                    .ok_or_else(|| bad("--scenario needs a value"))?
+                    .clone()
+            }
+            "--law" => {
+                let v = it.next().ok_or_else(|| bad("--law needs a value"))?;
+                o.law = Some(grasp_law::parse(v).map_err(|e| match e {
+                    RunnerError::Config(m) => bad(format!("--law: {m}")),
+                    e => e,
+                })?)
+            }
+            "--epsilon" => o.epsilon = Some(num(a, it.next())?),
+            "--mu" => o.mu = Some(num(a, it.next())?),
+            "--mu-hat" => o.mu_hat = num(a, it.next())?,
+            "--alpha" => o.rolling_angle = num(a, it.next())?,
+            "--tangent-rotation" => o.tangent_rotation = num(a, it.next())?,
+            "--joint-map" => {
+                o.joint_map = Some(
+                    it.next()
+                        .ok_or_else(|| bad("--joint-map needs a value"))?
+                        .into(),
+                )
+            }
+            "--max-frames" => {
+                let v = num(a, it.next())?;
+                if !(v >= 1.0 && v.fract() == 0.0) {
+                    return Err(bad(format!("--max-frames: a whole number >= 1, got {v}")));
+                }
+                o.max_frames = v as usize;
+            }
+            "--title" => {
+                o.title = Some(
+                    it.next()
+                        .ok_or_else(|| bad("--title needs a value"))?
+                        .clone(),
+                )
+            }
+            f if f.starts_with('-') => {
+                return Err(bad(format!(
+                    "unknown option {}\n{USAGE}",
+                    grasp_master::input::quote_for_message(f, 60)
+                )));
+            }
+            f => {
+                if csv.is_some() {
+                    return Err(bad(format!("one recording at a time, got a second: {f}")));
+                }
+                csv = Some(f.into());
+            }
+        }
+    }
+    let csv = csv.ok_or_else(|| bad(format!("which recording?\n{USAGE}")))?;
+    let out = out.unwrap_or_else(|| csv.with_extension("html"));
+    replay_file(&csv, &out, &o)?;
+    let size = std::fs::metadata(&out).map(|m| m.len()).unwrap_or(0);
+    println!(
+        "wrote {} ({:.2} MB)",
+        out.display(),
+        size as f64 / 1_048_576.0
+    );
+    Ok(())
+}
+
+/// Controller settings of a run as the page needs them: ε, μ̂ and α from the
+/// `name=value` overrides (the last one wins), where set.
+pub fn apply_controller_settings(o: &mut ReplayOptions, overrides: &[(String, String)]) {
+    let setting = |k: &str| {
+        overrides
+            .iter()
+            .rev()
+            .find(|(n, _)| n == k)
+            .and_then(|(_, v)| v.parse::<f64>().ok())
+    };
+    o.epsilon = setting("epsilon");
+    if let Some(x) = setting("mu_hat") {
+        o.mu_hat = x;
+    }
+    if let Some(x) = setting("rolling_angle") {
+        o.rolling_angle = x;
+    }
+}
+
+/// Writes a job's page of one run to `<out_dir>/replay/<csv stem>.html`.
+pub fn write_job_page(
+    out_dir: &Path,
+    csv_name: &str,
+    mut o: ReplayOptions,
+    rec: &Recording,
+) -> Result<PathBuf> {
+    o.source = Some(csv_name.to_owned());
+    o.title = Some(format!("Replay: {csv_name}"));
+    let stem = csv_name.strip_suffix(".csv").unwrap_or(csv_name);
+    let path = out_dir.join("replay").join(format!("{stem}.html"));
+    write_page(rec, &o, &path)?;
+    Ok(path)
+}
+
+fn load_scenario(name: &str) -> Result<ScenarioFile> {
+    scenario::load_scenario(name).map_err(|e| bad(format!("--scenario: {e}")))
+}
+
+fn page_data(rec: &Recording, opts: &ReplayOptions) -> Result<PageData> {
+    let mut notes = Vec::new();
+    let time = rec
+        .column("time")
+        .ok_or_else(|| bad("the recording has no `time` column"))?;
+    let n = time.len();
+    if n == 0 {
+        return Err(bad("the recording has no rows"));
+    }
+    for k in 0..n {
+        if !time[k].is_finite() {
+            return Err(bad(format!("time is not finite in row {}", k + 1)));
+        }
+        if k > 0 && time[k] <= time[k - 1] {
+            return Err(bad(format!(
+                "time does not increase at row {} ({} after {})",
+                k + 1,
+                time[k],
+                time[k - 1]
+            )));
+        }
+    }
+
+    // Hand: scenario (or joint map) → model; joint angles.
+    let scen = load_scenario(&opts.scenario)?;
+    let map = match &opts.joint_map {
+        Some(p) => {
+            let text = grasp_master::input::read_text_checked(
+                p,
+                "--joint-map",
+                grasp_master::input::MAX_SMALL_INPUT_BYTES,
+            )?;
+            Some(JointMap::from_toml(&text).map_err(|e| match e {
+                RunnerError::Config(m) => bad(format!("--joint-map {}: {m}", p.display())),
+                e => e,
+            })?)
+        }
+        None => None,
+    };
+    let mut hc: HandConfig = scen.hand_config();
+    if let Some(m) = &map {
+        hc.length_scale = m.length_scale;
+    }
+    let model = HandModel::allegro(&hc).map_err(|e| bad(format!("hand model: {e}")))?;
+    let nf = model.n_fingers();
+    let m = model.n_joints();
+    let q: Vec<Vec<f64>> = match array(rec, "plant.q", m)? {
+        Some(q) => q,
+        None => match (&map, array(rec, "hand.q", HAND_JOINTS)?) {
+            (Some(jm), Some(q16)) => {
+                if jm.fmu_joints.len() != m {
+                    return Err(bad(format!(
+                        "the joint map drives {} joints, the hand model has {m}",
+                        jm.fmu_joints.len()
+                    )));
+                }
+                jm.fmu_joints.iter().map(|&j| q16[j].clone()).collect()
+            }
+            (None, Some(_)) => {
+                return Err(bad(
+                    "the recording has hand.q[0..16] (a HIL recording) but no joint map: pass --joint-map FILE",
+                ));
+            }
+            _ => {
+                return Err(bad(format!(
+                    "the recording has no joint angles (columns plant.q[0..{m}] or hand.q[0..{HAND_JOINTS}])"
+                )));
+            }
+        },
+    };
+    let nc = nf;
+    let mu = opts.mu.unwrap_or(scen.contact.mu);
+    if !(mu.is_finite() && mu > 0.0) {
+        return Err(bad(format!("mu must be finite and > 0, got {mu}")));
+    }
+
+    let n_g = array(rec, "plant.n_g", 3)?;
+    let obj_pos = array(rec, "plant.object_position", 3)?;
+    let obj_quat = array(rec, "plant.object_orientation", 4)?;
+    let p_fc = array(rec, "plant.p_fc", 3 * nc)?;
+    let valid = array(rec, "plant.contact_valid", nc)?;
+    let force = array(rec, "plant.contact_force", 3 * nc)?;
+    let beta = array(rec, "plant.required_friction", nc)?;
+    let planned = array(rec, "controller.planned_contact_forces", 3 * nc)?;
+    let err = array(rec, "controller.task_error", 6)?;
+    let has_object = obj_pos.is_some() && obj_quat.is_some();
+    for (have, what) in [
+        (
+            has_object,
+            "object pose (plant.object_position, plant.object_orientation): no object drawn",
+        ),
+        (
+            p_fc.is_some(),
+            "contact points (plant.p_fc): no contacts drawn",
+        ),
+        (
+            force.is_some(),
+            "contact forces (plant.contact_force): no force arrows",
+        ),
+        (
+            beta.is_some(),
+            "required friction (plant.required_friction): no β curves or colours",
+        ),
+        (
+            err.is_some(),
+            "task error (controller.task_error): no error curves",
+        ),
+    ] {
+        if !have {
+            notes.push(format!("not in this recording: {what}"));
+        }
+    }
+
+    // Up: −n_g (first finite sample), else the joint map's, else the scenario's paper +z.
+    let up = n_g
+        .as_ref()
+        .and_then(|g| (0..n).find_map(|k| finite_row(g, k)))
+        .map(|g| -Vector3::new(g[0], g[1], g[2]))
+        .or_else(|| map.as_ref().and_then(|m| m.n_g).map(|g| -Vector3::from(g)))
+        .filter(|v| v.norm() > 1e-9)
+        .map(|v| v.normalize())
+        .unwrap_or_else(|| {
+            notes.push("no gravity direction recorded: P's +z drawn up".into());
+            Vector3::z()
+        });
+
+    // Law and pyramid (17).
+    let law = opts.law;
+    let pyramid = match law {
+        Some(LawKind::ConventionalGfo | LawKind::Proposed) => {
+            let eps = if law == Some(LawKind::ConventionalGfo) {
+                0.0
+            } else {
+                opts.epsilon.unwrap_or(0.3)
+            };
+            effective_friction(opts.mu_hat, opts.rolling_angle)
+                .map(linearised_friction)
+                .map(|mp| PyramidJson {
+                    mu_prime: mp,
+                    epsilon: eps,
+                })
+        }
+        _ => None,
+    };
+    if planned.is_some() && law.is_none() {
+        notes
+            .push("law unknown (pass --law): planned forces drawn, the pyramid (17) is not".into());
+    }
+
+    let stride = n.div_ceil(opts.max_frames.max(1)).max(1);
+    let mut ticks: Vec<usize> = (0..n).step_by(stride).collect();
+    // Keep the first tick of every tension episode (f_n < 0) as a frame, so a
+    // decimated page still shows it.
+    if let Some(f) = &force {
+        let tense = |k: usize| (0..nc).any(|i| f[3 * i + 2][k] < 0.0);
+        ticks.extend(
+            (0..n)
+                .filter(|&k| tense(k) && (k == 0 || !tense(k - 1)))
+                .take(MAX_EVENT_FRAMES),
+        );
+        ticks.sort_unstable();
+        ticks.dedup();
+    }
+    let mut gaps = Gaps {
+        reasons: Vec::new(),
+    };
+    let mut fr = Frames {
+        obj_pos: has_object.then(Vec::new),
+        obj_quat: has_object.then(Vec::new),
+        pc: p_fc.as_ref().map(|_| Vec::new()),
+        normal: p_fc.as_ref().map(|_| Vec::new()),
+        valid: valid.as_ref().map(|_| Vec::new()),
+        force: (force.is_some() && p_fc.is_some() && has_object).then(Vec::new),
+        f_n: force.as_ref().map(|_| Vec::new()),
+        beta: beta.as_ref().map(|_| Vec::new()),
+        planned: (planned.is_some() && p_fc.is_some()).then(Vec::new),
+        tx: (planned.is_some() && p_fc.is_some()).then(Vec::new),
+        ..Frames::default()
+    };
+    let mut ws = model.workspace();
+    let rule = TangentRule {
+        rotation_rad: opts.tangent_rotation,
+        ..TangentRule::default()
+    };
+    let radius = model.fingertip_radius();
+    let mut fmags: Vec<f64> = Vec::new();
+    let mut gap_of_tick = vec![0usize; n];
+    // Gaps over every tick (so a decimated frame still marks a gap in its window).
+    let gap_checks: [(&Option<Vec<Vec<f64>>>, &str); 6] = [
+        (&obj_pos, "object position not finite (object hidden)"),
+        (&obj_quat, "object orientation not finite (object hidden)"),
+        (&p_fc, "contact point not finite (contact hidden)"),
+        (&force, "contact force not finite (arrow hidden)"),
+        (&planned, "planned force not finite (arrow hidden)"),
+        (&err, "task error not finite (curve broken)"),
+    ];
+    for k in 0..n {
+        if q.iter().any(|c| !c[k].is_finite()) {
+            gap_of_tick[k] = gaps.id("joint angles not finite (hand hidden)");
+            continue;
+        }
+        for (cols, why) in gap_checks {
+            if let Some(c) = cols
+                && c.iter().any(|c| c[k].is_nan() || c[k].is_infinite())
+            {
+                gap_of_tick[k] = gaps.id(why);
+                break;
+            }
+        }
+        if gap_of_tick[k] == 0
+            && let Some(b) = &beta
+            && b.iter().any(|c| c[k].is_nan())
+        {
+            gap_of_tick[k] = gaps.id("required friction is NaN");
+        }
+    }
+    for (fi, &k) in ticks.iter().enumerate() {
+        fr.t.push(r5(time[k]).unwrap_or(time[k]));
+        let end = ticks.get(fi + 1).copied().unwrap_or(n);
+        fr.gap.push(
+            (k..end)
+                .map(|j| gap_of_tick[j])
+                .find(|g| *g != 0)
+                .unwrap_or(0),
+        );
+        let qk: Vec<f64> = q.iter().map(|c| c[k]).collect();
+        let fk_ok = model.forward_kinematics(&qk, &mut ws).is_ok();
+        for f in 0..nf {
+            match (fk_ok, ws.joint_origins_P(f)) {
+                (true, Some(o)) => {
+                    let fr_f = &ws.frames[f];
+                    for p in o {
+                        push3(&mut fr.links, Some(p));
+                    }
+                    push3(&mut fr.links, Some(fr_f.X_PF.translation.vector));
+                    push3(&mut fr.links, Some(fr_f.p_t_P));
+                }
+                _ => {
+                    for _ in 0..POINTS_PER_FINGER {
+                        push3(&mut fr.links, None);
+                    }
+                }
+            }
+        }
+        let mut r_po: Option<Matrix3<f64>> = None;
+        if let (Some(op), Some(oq), Some(vp), Some(vq)) = (
+            &obj_pos,
+            &obj_quat,
+            fr.obj_pos.as_mut(),
+            fr.obj_quat.as_mut(),
+        ) {
+            for c in op {
+                vp.push(r5(c[k]));
+            }
+            let qv: Vec<f64> = oq.iter().map(|c| c[k]).collect();
+            let qn = qv.iter().map(|x| x * x).sum::<f64>().sqrt();
+            if qv.iter().all(|x| x.is_finite()) && qn > 1e-9 {
+                let uq =
+                    UnitQuaternion::from_quaternion(Quaternion::new(qv[0], qv[1], qv[2], qv[3]));
+                r_po = Some(*uq.to_rotation_matrix().matrix());
+                vq.extend(qv.iter().map(|x| r5(*x)));
+            } else {
+                vq.extend([None; 4]);
+            }
+        }
+        for i in 0..nc {
+            // Contact point and normal in P.
+            let pc_n = if fk_ok {
+                p_fc.as_ref().and_then(|pf| {
+                    let p = Vector3::new(pf[3 * i][k], pf[3 * i + 1][k], pf[3 * i + 2][k]);
+                    if !p.iter().all(|x| x.is_finite()) {
+                        return None;
+                    }
+                    let fr_f = &ws.frames[i];
+                    let pc = fr_f.X_PF.transform_point(&p.into()).coords;
+                    let d = pc - fr_f.p_t_P;
+                    (d.norm() > 1e-12).then(|| (pc, d.normalize(), fr_f.p_t_P))
+                })
+            } else {
+                None
+            };
+            if let Some(v) = fr.pc.as_mut() {
+                push3(v, pc_n.map(|x| x.0));
+            }
+            if let Some(v) = fr.normal.as_mut() {
+                push3(v, pc_n.map(|x| x.1));
+            }
+            if let (Some(v), Some(c)) = (fr.valid.as_mut(), &valid) {
+                v.push(r5(c[i][k]));
+            }
+            let f_c = force
+                .as_ref()
+                .map(|f| Vector3::new(f[3 * i][k], f[3 * i + 1][k], f[3 * i + 2][k]));
+            if let (Some(v), Some(fc)) = (fr.f_n.as_mut(), f_c) {
+                v.push(r5(fc.z));
+            }
+            if let Some(v) = fr.force.as_mut() {
+                let fp = match (pc_n, f_c, r_po) {
+                    (Some((_, nrm, _)), Some(fc), Some(r)) => {
+                        plant_contact_frame(&nrm, &r).map(|rpc| rpc * fc)
+                    }
+                    _ => None,
+                };
+                if let Some(x) = fp.filter(|x| x.iter().all(|y| y.is_finite())) {
+                    fmags.push(x.norm());
+                }
+                push3(v, fp);
+            }
+            if let (Some(v), Some(b)) = (fr.beta.as_mut(), &beta) {
+                v.push(beta_json(b[i][k]));
+            }
+            if let (Some(vp), Some(vt), Some(pl)) = (fr.planned.as_mut(), fr.tx.as_mut(), &planned)
+            {
+                let rc = pc_n.and_then(|(pc, _, pt)| {
+                    contact_frame(&pt, &pc, radius, f64::INFINITY, &rule).ok()
+                });
+                let z = Vector3::new(pl[3 * i][k], pl[3 * i + 1][k], pl[3 * i + 2][k]);
+                push3(vp, rc.map(|r| r * z));
+                push3(vt, rc.map(|r| r.column(0).into_owned()));
+            }
+        }
+    }
+    for (i, r) in gaps.reasons.iter().enumerate() {
+        let first = gap_of_tick.iter().position(|g| *g == i + 1);
+        let count = gap_of_tick.iter().filter(|g| **g == i + 1).count();
+        if let Some(k) = first {
+            notes.push(format!(
+                "gap: {r}, {count} tick(s) from t = {:.4} s (marked red on the time bar)",
+                time[k]
+            ));
+        }
+    }
+
+    // Force drawing scale: the 95th percentile of |f| drawn 3.5 fingertip radii long.
+    fmags.sort_by(f64::total_cmp);
+    let f95 = fmags
+        .get(fmags.len().saturating_mul(95) / 100)
+        .copied()
+        .filter(|x| *x > 1e-9)
+        .unwrap_or(1.0);
+    let force_scale = 3.5 * radius / f95;
+
+    // Object: from the scenario.
+    let object = has_object.then_some(match &scen.object {
+        ObjectSection::Box { size_m, .. } => ObjectJson::Box { size: *size_m },
+        ObjectSection::Sphere { radius_m, .. } => ObjectJson::Sphere { radius: *radius_m },
+    });
+    // View across the object's long axis (box x) at the first frame.
+    let view_dir = match (&obj_quat, &object) {
+        (Some(oq), Some(ObjectJson::Box { size })) => {
+            let qv: Vec<f64> = oq.iter().map(|c| c[0]).collect();
+            let uq = UnitQuaternion::from_quaternion(Quaternion::new(qv[0], qv[1], qv[2], qv[3]));
+            let r = uq.to_rotation_matrix();
+            let long = (0..3)
+                .max_by(|a, b| size[*a].total_cmp(&size[*b]))
+                .unwrap_or(0);
+            let ax = r.matrix().column(long).into_owned();
+            let v = up.cross(&ax);
+            if v.iter().all(|x| x.is_finite()) && v.norm() > 1e-6 {
+                v.normalize()
+            } else {
+                Vector3::x()
+            }
+        }
+        _ => Vector3::x(),
+    };
+
+    // Curves.
+    let mut curves = Curves::default();
+    let cstride = n.div_ceil(MAX_CURVE_POINTS).max(1);
+    if cstride > 1 {
+        notes.push(format!(
+            "curves: {n} ticks shown as {} points (β: each point the largest of its {cstride} ticks)",
+            n.div_ceil(cstride)
+        ));
+    }
+    let buckets: Vec<(usize, usize)> = (0..n)
+        .step_by(cstride)
+        .map(|a| (a, (a + cstride).min(n)))
+        .collect();
+    curves.t = buckets
+        .iter()
+        .map(|(a, _)| r5(time[*a]).unwrap_or(time[*a]))
+        .collect();
+    if let Some(b) = &beta {
+        curves.beta = b
+            .iter()
+            .map(|c| {
+                buckets
+                    .iter()
+                    .map(|&(a, e)| {
+                        let w = &c[a..e];
+                        if w.iter().any(|x| x.is_nan()) {
+                            Beta::Gap(None)
+                        } else {
+                            beta_json(w.iter().copied().fold(f64::NEG_INFINITY, f64::max))
+                        }
+                    })
+                    .collect()
+            })
+            .collect();
+    }
+    if let Some(e) = &err {
+        curves.err = e
+            .iter()
+            .map(|c| buckets.iter().map(|&(a, _)| r5(c[a])).collect())
+            .collect();
+    }
+
+    let mut subtitle = opts.subtitle.clone();
+    if subtitle.is_empty() {
+        if let Some(l) = law {
+            subtitle.push(format!("law {} {}", fmu_value(l), grasp_law::name(l)));
+        }
+        if let Some(p) = &pyramid {
+            subtitle.push(format!("\u{3b5} = {} N", p.epsilon));
+        }
+    }
+    subtitle.push(format!("\u{3bc} = {mu}"));
+    subtitle.push(format!("scenario {}", scen.name));
+    subtitle.push(format!(
+        "{} ticks, {:.3}\u{2013}{:.3} s, 3D every {stride} tick(s)",
+        n,
+        time[0],
+        time[n - 1]
+    ));
+    let title = opts.title.clone().unwrap_or_else(|| {
+        format!(
+            "Replay: {}",
+            opts.source.clone().unwrap_or_else(|| "recording".into())
+        )
+    });
+    Ok(PageData {
+        version: 1,
+        meta: Meta {
+            title,
+            subtitle,
+            n_fingers: nf,
+            n_contacts: if p_fc.is_some() { nc } else { 0 },
+            points_per_finger: POINTS_PER_FINGER,
+            fingertip_radius: radius,
+            length_ref: hc.length_scale,
+            up: [up.x, up.y, up.z],
+            view_dir: [view_dir.x, view_dir.y, view_dir.z],
+            object,
+            mu,
+            force_scale_m_per_n: force_scale,
+            cone_height_n: f95,
+            has_planned: planned.is_some(),
+            pyramid,
+            n_ticks: n,
+            stride,
+        },
+        frames: fr,
+        curves,
+        notes,
+        gap_reasons: gaps.reasons,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use hand_object_plant::Scenario;
+
+    /// The plant's own contact reports at the initial state of paper-sim: the
+    /// contact points rebuilt from q and p_fc, the normals and the forces rotated
+    /// into P match what the plant computed (so the page draws the plant's forces).
+    #[test]
+    fn contact_geometry_matches_the_plant() {
+        let s = Scenario::by_name("paper-sim").expect("scenario");
+        let model = HandModel::allegro(&s.file.hand_config()).expect("model");
+        let mut ws = model.workspace();
+        model.forward_kinematics(&s.initial.q, &mut ws).expect("fk");
+        let r_po = *s.initial.object.q_PO.to_rotation_matrix().matrix();
+        let mut checked = 0;
+        for (i, rep) in s.initial.reports.iter().enumerate() {
+            if !rep.active {
+                continue;
+            }
+            let f = &ws.frames[i];
+            let pc = f.X_PF.transform_point(&rep.p_fc_F_m.into()).coords;
+            assert!((pc - rep.p_c_P_m).norm() < 1e-9, "contact {i} point");
+            let n = (pc - f.p_t_P).normalize();
+            let r = plant_contact_frame(&n, &r_po).expect("frame");
+            assert!(
+                (r - rep.R_PC).norm() < 1e-6,
+                "contact {i} frame {r} vs {}",
+                rep.R_PC
+            );
+            assert!((r * rep.f_C_N - rep.f_P_N).norm() < 1e-9 * (1.0 + rep.f_P_N.norm()));
+            checked += 1;
+        }
+        assert_eq!(checked, 3);
+    }
+
+    fn tiny(cols: &[&str], rows: &[Vec<f64>]) -> Recording {
+        let mut r = Recording::new(cols.iter().map(|s| (*s).to_owned()).collect(), rows.len());
+        for row in rows {
+            r.push_row(row).expect("row");
+        }
+        r
+    }
+
+    #[test]
+    fn missing_time_or_joints_is_a_clear_error() {
+        let o = ReplayOptions::default();
+        let e = page_html(&tiny(&["x"], &[vec![1.0]]), &o).expect_err("no time");
+        assert!(e.to_string().contains("no `time` column"), "{e}");
+        let e = page_html(&tiny(&["time"], &[vec![0.0]]), &o).expect_err("no q");
+        assert!(e.to_string().contains("no joint angles"), "{e}");
+        let mut cols = vec!["time".to_owned()];
+        cols.extend((0..5).map(|i| format!("plant.q[{i}]")));
+        let c: Vec<&str> = cols.iter().map(String::as_str).collect();
+        let e = page_html(&tiny(&c, &[vec![0.0; 6]]), &o).expect_err("wrong size");
+        assert!(
+            e.to_string()
+                .contains("plant.q[..] has 5 entries, 9 expected"),
+            "{e}"
+        );
+    }
+
+    fn q_cols() -> Vec<String> {
+        let mut cols = vec!["time".to_owned()];
+        cols.extend((0..9).map(|i| format!("plant.q[{i}]")));
+        cols
+    }
+
+    #[test]
+    fn non_finite_time_is_an_error_and_non_finite_q_a_marked_gap() {
+        let o = ReplayOptions::default();
+        let cols = q_cols();
+        let c: Vec<&str> = cols.iter().map(String::as_str).collect();
+        let q0 = HandModel::allegro(&HandConfig::paper_default(10.0))
+            .expect("m")
+            .nominal_q();
+        let row = |t: f64, bad: bool| {
+            let mut r = vec![t];
+            r.extend(q0.iter().map(|x| if bad { f64::NAN } else { *x }));
+            r
+        };
+        let e = page_html(&tiny(&c, &[row(0.0, false), row(f64::NAN, false)]), &o)
+            .expect_err("nan time");
+        assert!(e.to_string().contains("time is not finite in row 2"), "{e}");
+        let e = page_html(&tiny(&c, &[row(0.1, false), row(0.1, false)]), &o)
+            .expect_err("repeated time");
+        assert!(e.to_string().contains("does not increase"), "{e}");
+        let d = page_data(
+            &tiny(&c, &[row(0.0, false), row(0.003, true), row(0.006, false)]),
+            &o,
+        )
+        .expect("page");
+        assert_eq!(d.frames.gap, vec![0, 1, 0]);
+        assert!(d.gap_reasons[0].contains("joint angles not finite"));
+        assert!(
+            d.notes.iter().any(|n| n.contains("gap: joint angles")),
+            "{:?}",
+            d.notes
+        );
+        assert!(d.notes.iter().any(|n| n.contains("no object drawn")));
+        // frame 1: all link points null, frames 0 and 2 finite
+        let per = 3 * POINTS_PER_FINGER * 3;
+        assert!(d.frames.links[per..2 * per].iter().all(Option::is_none));
+        assert!(d.frames.links[..per].iter().all(Option::is_some));
+    }
+
+    /// A `grasp-runner hil` recording: `hand.q[0..16]` through the joint map; no
+    /// object or contacts, said in the notes.
+    #[test]
+    fn hil_recordings_need_the_joint_map_and_draw_the_hand() {
+        let mut cols = vec!["time".to_owned()];
+        cols.extend((0..HAND_JOINTS).map(|j| format!("hand.q[{j}]")));
+        cols.extend((0..6).map(|j| format!("controller.task_error[{j}]")));
+        let c: Vec<&str> = cols.iter().map(String::as_str).collect();
+        let rows: Vec<Vec<f64>> = (0..3)
+            .map(|k| {
+                let mut r = vec![0.003 * k as f64];
+                r.extend((0..HAND_JOINTS).map(|j| 0.1 + 0.01 * j as f64));
+                r.extend([0.001; 6]);
+                r
+            })
+            .collect();
+        let rec = tiny(&c, &rows);
+        let e = page_data(&rec, &ReplayOptions::default()).expect_err("no map");
+        assert!(e.to_string().contains("pass --joint-map"), "{e}");
+        let map =
+            Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples/hil/allegro_joint_map.toml");
+        let o = ReplayOptions {
+            joint_map: Some(map),
+            ..ReplayOptions::default()
+        };
+        let d = page_data(&rec, &o).expect("page");
+        assert_eq!(d.meta.n_contacts, 0);
+        assert!(d.meta.object.is_none());
+        assert!(d.frames.links.iter().all(Option::is_some));
+        assert_eq!(d.curves.err.len(), 6);
+        assert!(
+            d.notes.iter().any(|n| n.contains("no object drawn")),
+            "{:?}",
+            d.notes
+        );
+    }
+
+    #[test]
+    fn every_listed_option_is_handled_and_no_other() {
+        for o in OPTIONS {
+            let e = cmd_replay(&[(*o).to_owned()]).expect_err(o).to_string();
+            assert!(e.contains("needs a value"), "{o}: {e}");
+        }
+        let e = cmd_replay(&["--nope".to_owned()])
+            .expect_err("unknown")
+            .to_string();
+        assert!(e.contains("unknown option"), "{e}");
+    }
+
+    #[test]
+    fn file_names_of_the_paper_job_give_law_and_epsilon() {
+        let mut o = ReplayOptions::default();
+        o.infer_from_file_name(Path::new("out/law2-proposed-eps1.5-no-slip.csv"))
+            .expect("a valid name");
+        assert_eq!((o.law, o.epsilon), (Some(LawKind::Proposed), Some(1.5)));
+        let mut o = ReplayOptions::default();
+        o.infer_from_file_name(Path::new("law1-conventional-gfo-friction-enforced.csv"))
+            .expect("a valid name");
+        assert_eq!((o.law, o.epsilon), (Some(LawKind::ConventionalGfo), None));
+        let mut o = ReplayOptions::default();
+        o.infer_from_file_name(Path::new("run.csv"))
+            .expect("a valid name");
+        assert_eq!((o.law, o.epsilon), (None, None));
+    }
+
+    #[test]
+    fn beta_infinity_is_kept_as_inf_and_html_cannot_close_the_script() {
+        assert_eq!(
+            serde_json::to_string(&beta_json(f64::INFINITY)).expect("j"),
+            "\"inf\""
+        );
+        assert_eq!(
+            serde_json::to_string(&beta_json(f64::NAN)).expect("j"),
+            "null"
+        );
+        assert_eq!(
+            serde_json::to_string(&beta_json(0.123456)).expect("j"),
+            "0.12346"
+        );
+        let cols = q_cols();
+        let c: Vec<&str> = cols.iter().map(String::as_str).collect();
+        let q0 = HandModel::allegro(&HandConfig::paper_default(10.0))
+            .expect("m")
+            .nominal_q();
+        let mut r = vec![0.0];
+        r.extend(q0);
+        let o = ReplayOptions {
+            title: Some("</script><b>x".into()),
+            ..ReplayOptions::default()
+        };
+        let html = page_html(&tiny(&c, &[r]), &o).expect("page");
+        assert_eq!(
+            html.matches("</script>").count(),
+            2,
+            "only the two closing tags"
+        );
+        assert!(html.contains("&lt;/script&gt;&lt;b&gt;x"));
+    }
+}
