@@ -244,4 +244,21 @@ mod tests {
             assert!(parse(text).is_err(), "{why}: {text:?} was accepted");
         }
     }
+
+    /// The refusals name the key (the caller adds the file's name).
+    #[test]
+    fn refusals_name_the_key_and_the_line() {
+        for (text, names) in [
+            ("scenario = \"paper-sim\n", ["line 1", "string"]),
+            ("t_end = 1\nt_end = 2\n", ["t_end", "line 2"]),
+            ("tend = 1\n", ["tend", "t_end"]),
+            ("t_end = \"soon\"\n", ["t_end", "a number"]),
+            ("friction_enforced = 3\n", ["friction_enforced", "line 1"]),
+        ] {
+            let e = parse(text).expect_err(text).to_string();
+            for n in names {
+                assert!(e.contains(n), "{text:?}: `{e}` does not name {n}");
+            }
+        }
+    }
 }

@@ -1345,17 +1345,27 @@ fn attr(tag: &str, key: &str) -> Option<String> {
     None
 }
 
+/// An attribute value's text: quick-xml's unescape (the five predefined entities and
+/// character references); a value with a malformed reference is kept as written.
 fn xml_unescape(s: &str) -> String {
-    s.replace("&lt;", "<")
-        .replace("&gt;", ">")
-        .replace("&quot;", "\"")
-        .replace("&apos;", "'")
-        .replace("&amp;", "&")
+    quick_xml::escape::unescape(s).map_or_else(|_| s.to_owned(), |c| c.into_owned())
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn attribute_values_are_unescaped_once() {
+        let tag = r##"<Float64 name="a&lt;/script&gt;&lt;!--&quot;q&quot; &apos;s&apos; &amp;amp; &#x41;&#1;" valueReference="7""##;
+        assert_eq!(
+            attr(tag, "name").as_deref(),
+            Some("a</script><!--\"q\" 's' &amp; A\u{1}")
+        );
+        assert_eq!(attr(tag, "valueReference").as_deref(), Some("7"));
+        // a malformed reference is kept as written
+        assert_eq!(xml_unescape("a &bogus; b"), "a &bogus; b");
+    }
 
     #[test]
     fn strips_one_attribute_from_one_tag_only() {

@@ -23,9 +23,10 @@
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
-use grasp_law::LawKind;
+use grasp_law::{LawKind, fmu_value};
 use grasp_master::record::Recording;
 use grasp_master::{Result, RunnerError};
+use grasp_replay::{ReplayOptions, apply_controller_settings, write_job_page};
 
 use crate::pair::{RunSpec, run_pair_partial};
 use crate::svg::{COLORS, Figure, Panel, Series};
@@ -418,7 +419,7 @@ pub fn experiments_job(opts: &ExperimentOptions) -> Result<(Vec<ExperimentRun>, 
                 eprintln!("ran {label}: {:.2} s wall", r.wall_seconds);
                 let csv = run_csv_name(&r);
                 r.recording.write_csv(&opts.out_dir.join(&csv))?;
-                crate::pages::write_experiment_page(&opts.out_dir, &csv, &r)?;
+                write_experiment_page(&opts.out_dir, &csv, &r)?;
                 runs.push(r);
             }
             Err(e) => {
@@ -620,6 +621,50 @@ pub fn check_histogram(h: &[(i64, usize)]) -> Result<()> {
         });
     }
     Ok(())
+}
+
+/// The experiments job's page of one run (Section IV-B at scale 1):
+/// `<out_dir>/replay/<csv name>.html`, with the object, law, task, Table II's
+/// ε and μ̂ and the true μ on the page.
+pub fn write_experiment_page(
+    out_dir: &Path,
+    csv_name: &str,
+    run: &ExperimentRun,
+) -> Result<PathBuf> {
+    let mut o = ReplayOptions {
+        scenario: run.object.clone(),
+        law: Some(run.law),
+        mu: Some(run.mu),
+        ..ReplayOptions::default()
+    };
+    apply_controller_settings(&mut o, &table_ii_overrides());
+    if run.law != LawKind::Proposed {
+        // (11)+(13) plan no forces; the gfo law is (20) with ε = 0.
+        o.epsilon = None;
+    }
+    o.subtitle = vec![
+        format!("law {} {}", fmu_value(run.law), grasp_law::name(run.law)),
+        format!(
+            "{} task, {} (Section IV-B, Table II gains, scale 1)",
+            run.task.name(),
+            run.object
+        ),
+        match (run.law, o.epsilon) {
+            (LawKind::Proposed, Some(e)) => {
+                format!("\u{3b5} = {e} N, \u{3bc}\u{302} = {} (Table II)", o.mu_hat)
+            }
+            (LawKind::ConventionalGfo, _) => {
+                format!("\u{3b5} = 0, \u{3bc}\u{302} = {} (Table II)", o.mu_hat)
+            }
+            _ => "no planned forces (centroid law)".to_owned(),
+        },
+        format!(
+            "true \u{3bc} = {}{}; friction enforced (compliant contacts, real slip)",
+            run.mu,
+            if run.mu_study { " (\u{3bc} range)" } else { "" }
+        ),
+    ];
+    write_job_page(out_dir, csv_name, o, &run.recording)
 }
 
 #[cfg(test)]

@@ -6,11 +6,11 @@
 //! - [`paper`]: the paper job (Table I scenario, three laws, both contact models:
 //!   table, CSVs, summary, Fig. 6 / Fig. 7 style figures);
 //! - [`experiments`]: Section IV-B at scale 1 (Table II, Fig. 9 style figures);
-//! - [`pages`]: each run's replay page; [`svg`]: the dependency-free figures.
+//! - [`svg`]: the dependency-free figures; each job writes its runs' replay pages
+//!   (`grasp_replay::write_job_page`).
 #![deny(clippy::unwrap_used)]
 
 pub mod experiments;
-pub mod pages;
 pub mod pair;
 pub mod paper;
 pub mod resume;

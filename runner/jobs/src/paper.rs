@@ -8,6 +8,7 @@ use std::path::{Path, PathBuf};
 use grasp_law::{LawKind, fmu_value};
 use grasp_master::record::{Recording, RowSink};
 use grasp_master::{Result, RunnerError};
+use grasp_replay::{ReplayOptions, apply_controller_settings, write_job_page};
 
 use crate::pair::{RunSpec, run_pair_partial};
 use crate::svg::{COLORS, Figure, Panel, Series};
@@ -15,6 +16,38 @@ use crate::svg::{COLORS, Figure, Panel, Series};
 /// The paper's μ (Table I), used for the β plots when neither `--mu` nor the
 /// plant's `mu` parameter says otherwise.
 pub const PAPER_MU: f64 = 0.9;
+
+/// The paper job's page of one run: `<out_dir>/replay/<csv name>.html`, with the
+/// run's law, ε, μ and contact model on the page.
+pub fn write_paper_page(
+    out_dir: &Path,
+    csv_name: &str,
+    spec: &RunSpec,
+    mu: f64,
+    rec: &Recording,
+) -> Result<PathBuf> {
+    let mut o = ReplayOptions {
+        scenario: spec.scenario.clone().unwrap_or_else(|| "paper-sim".into()),
+        law: spec.law,
+        mu: Some(mu),
+        ..ReplayOptions::default()
+    };
+    apply_controller_settings(&mut o, &spec.controller_overrides);
+    let law = spec.law.unwrap_or(LawKind::Proposed);
+    o.subtitle = vec![
+        format!("law {} {}", fmu_value(law), grasp_law::name(law)),
+        match (law, o.epsilon) {
+            (LawKind::Proposed, Some(e)) => format!("\u{3b5} = {e} N (margin study)"),
+            (LawKind::Proposed, None) => "\u{3b5} = 0.3 N (Table I)".to_owned(),
+            _ => "\u{3b5} = 0".to_owned(),
+        },
+        match spec.friction_enforced {
+            Some(true) => "friction enforced (compliant contacts, real slip)".to_owned(),
+            _ => "bonded contacts (the paper's method)".to_owned(),
+        },
+    ];
+    write_job_page(out_dir, csv_name, o, rec)
+}
 
 /// Per-contact friction figures of one run.
 #[derive(Debug, Clone, PartialEq)]
@@ -422,7 +455,7 @@ pub fn paper_job(opts: &PaperOptions) -> Result<(Vec<PaperRun>, String)> {
                     let mu = mu_used.unwrap_or(PAPER_MU);
                     out.recording
                         .write_csv(&opts.out_dir.join(run_csv_name(law, eps, fe)))?;
-                    crate::pages::write_paper_page(
+                    write_paper_page(
                         &opts.out_dir,
                         &run_csv_name(law, eps, fe),
                         &spec,

@@ -96,10 +96,22 @@ fn fmt_tick(v: f64, step: f64) -> String {
     if s.len() > 8 { format!("{v:.2e}") } else { s }
 }
 
+/// Text content of the SVG (titles, labels, legends): quick-xml's escaper (`&`, `<`,
+/// `>`, `"`, `'`), after the characters XML 1.0 cannot carry at all (the C0 controls
+/// but tab, newline and carriage return) are replaced by U+FFFD, so a scenario name
+/// or a label from a file cannot break the figure.
 fn esc(s: &str) -> String {
-    s.replace('&', "&amp;")
-        .replace('<', "&lt;")
-        .replace('>', "&gt;")
+    let legal: String = s
+        .chars()
+        .map(|c| {
+            if c.is_control() && c < '\u{20}' && !matches!(c, '\t' | '\n' | '\r') {
+                '\u{fffd}'
+            } else {
+                c
+            }
+        })
+        .collect();
+    quick_xml::escape::escape(&legal).into_owned()
 }
 
 impl Figure {
@@ -345,5 +357,31 @@ mod tests {
         assert!(svg.contains("&lt;test&gt;"));
         assert!(svg.contains(">c1</text>"));
         assert!(svg.trim_end().ends_with("</svg>"));
+    }
+
+    #[test]
+    fn hostile_labels_stay_text() {
+        let e = esc("</script><!-- \"a\" 'b' &amp; \u{1}\u{1b}\t");
+        assert_eq!(
+            e,
+            "&lt;/script&gt;&lt;!-- &quot;a&quot; &apos;b&apos; &amp;amp; \u{fffd}\u{fffd}\t"
+        );
+        let mut f = Figure::new("x\u{0}y </text><!--");
+        f.panels.push(Panel {
+            title: "p".into(),
+            x_label: "t".into(),
+            y_label: "y".into(),
+            series: vec![Series::new(
+                "'\"",
+                vec![0.0, 1.0],
+                vec![0.0, 1.0],
+                COLORS[0],
+            )],
+            y_range: None,
+        });
+        let svg = f.to_svg();
+        assert!(svg.contains("x\u{fffd}y &lt;/text&gt;&lt;!--"), "{svg}");
+        assert!(svg.contains(">&apos;&quot;</text>"), "{svg}");
+        assert!(!svg.contains('\u{0}') && !svg.contains("<!--"));
     }
 }

@@ -411,11 +411,11 @@ pub fn page_html(rec: &Recording, opts: &ReplayOptions) -> Result<String> {
     Ok(s)
 }
 
+/// Text for the page's markup (`<title>` and the loading note): quick-xml's escaper
+/// (`&`, `<`, `>`, `"`, `'`), so no recording name or `--title` can open a tag, a
+/// comment or close the script.
 fn html_escape(s: &str) -> String {
-    s.replace('&', "&amp;")
-        .replace('<', "&lt;")
-        .replace('>', "&gt;")
-        .replace('"', "&quot;")
+    quick_xml::escape::escape(s).into_owned()
 }
 
 /// Write the page for `rec` to `out` (directories created); errors name `out`.
@@ -1288,5 +1288,20 @@ mod tests {
             "only the two closing tags"
         );
         assert!(html.contains("&lt;/script&gt;&lt;b&gt;x"));
+    }
+
+    #[test]
+    fn hostile_titles_stay_text() {
+        let e = html_escape("</script><!-- \"a\" 'b' &amp; \u{1}\u{7f}");
+        assert_eq!(
+            e,
+            "&lt;/script&gt;&lt;!-- &quot;a&quot; &apos;b&apos; &amp;amp; \u{1}\u{7f}"
+        );
+        assert!(!e.contains('<') && !e.contains('>') && !e.contains('"'));
+        // plain text is unchanged (the page bytes of the jobs' titles)
+        assert_eq!(
+            html_escape("Replay: law2-proposed-no-slip.csv"),
+            "Replay: law2-proposed-no-slip.csv"
+        );
     }
 }
