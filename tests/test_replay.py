@@ -1,4 +1,4 @@
-"""The replay page (`grasp-runner replay`, runner/src/replay.rs + viewer/) in a real
+"""The replay page (`grasp-runner replay`, runner/replay/src/lib.rs + viewer/) in a real
 browser: Debian's headless Chromium opens the generated page from a file (no
 server, no network), the test reads the page's status (`--dump-dom`) and takes
 screenshots (`--screenshot`).

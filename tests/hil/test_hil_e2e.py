@@ -279,7 +279,7 @@ def test_zero_torque_drops_the_object(tmp_path):
 # -- the real hand at scale 1: Section IV-B's glasses case over the bus ----------------------
 
 #: Table II as the runner's --set options: the same settings as the experiments job
-#: (runner/src/experiments.rs, table_ii_overrides(); tests/test_scale1.py TABLE_II)
+#: (runner/jobs/src/experiments.rs, table_ii_overrides(); tests/test_scale1.py TABLE_II)
 #: except length_scale and mass_scale, which the runner takes from the joint map
 #: (examples/hil/allegro_joint_map.toml: scale 1, torque scale 1).
 TABLE_II_SETS = [

@@ -593,7 +593,7 @@ mod tests {
         let missing: Vec<_> = options.iter().filter(|o| !cases.contains(o)).collect();
         assert!(
             missing.is_empty(),
-            "options without a case in runner/tests/common/option_cases.rs: {missing:?}"
+            "options without a case in runner/cli/tests/common/option_cases.rs: {missing:?}"
         );
         let stale: Vec<_> = cases.iter().filter(|c| !options.contains(c)).collect();
         assert!(
