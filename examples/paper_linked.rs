@@ -106,7 +106,7 @@ impl SampledController for LinkedController {
             let u: Vec<String> = out.u.iter().map(|v| format!("{v:.3}")).collect();
             eprintln!("k={k} {:?}\n  u_m={um:?}\n  z={z:?}\n  u={u:?}", out.status);
         }
-        if self.trace && (k < 5 || k % 100 == 0) {
+        if self.trace && (k < 5 || k.is_multiple_of(100)) {
             eprintln!(
                 "k={k} status={:?} |u|={:.3e} e={:?}",
                 out.status,

@@ -24,11 +24,15 @@ struct MockHand {
     tau: [f64; 2],
     fail_at_step: Option<usize>,
     steps: usize,
+    scales: Option<(String, f64, f64)>,
 }
 
 impl Hand for MockHand {
     fn dims(&self) -> HandDims {
         DIMS
+    }
+    fn hand_model_scales(&self) -> Option<(String, f64, f64)> {
+        self.scales.clone()
     }
     fn start(&mut self, t0: f64, _t_end: f64) -> Result<()> {
         self.log.borrow_mut().push(format!("hand.start {t0}"));
@@ -74,6 +78,7 @@ struct MockController {
     log: Log,
     period: f64,
     ticks: Vec<(u64, f64)>,
+    scales: Option<(f64, f64)>,
 }
 
 impl SampledController for MockController {
@@ -99,6 +104,9 @@ impl SampledController for MockController {
     fn record_names(&self) -> Vec<String> {
         vec!["controller.k".into()]
     }
+    fn hand_model_scales(&self) -> Option<(f64, f64)> {
+        self.scales
+    }
     fn record(&mut self, out: &mut Vec<f64>) -> Result<()> {
         out.push(self.ticks.len() as f64);
         Ok(())
@@ -116,6 +124,7 @@ fn mocks(period: f64, fail_at_step: Option<usize>) -> (MockController, MockHand,
             log: log.clone(),
             period,
             ticks: Vec::new(),
+            scales: None,
         },
         MockHand {
             log: log.clone(),
@@ -123,6 +132,7 @@ fn mocks(period: f64, fail_at_step: Option<usize>) -> (MockController, MockHand,
             tau: [0.0; 2],
             fail_at_step,
             steps: 0,
+            scales: None,
         },
         log,
     )
@@ -206,4 +216,48 @@ fn paper_grid_gives_5001_rows() {
     assert_eq!(rec.n_rows(), 5001);
     let t = rec.column("time").unwrap();
     assert!((t[5000] - 15.0).abs() < 1e-12);
+}
+
+/// The scale check runs before the first tick: equal scales pass, different ones
+/// and a side that does not know its scales (the check cannot run) are errors that
+/// say so, with no row recorded and both sides stopped; neither side knowing
+/// scales (no hand model) has nothing to compare.
+#[test]
+fn the_scale_check_is_never_skipped() {
+    let hand_scales = Some(("scenario s".to_owned(), 10.0, 10.0));
+    let opts = RunOptions {
+        t0: 0.0,
+        t_end: 0.03,
+    };
+    for (c_scales, h_scales, expect) in [
+        (None, None, None),
+        (Some((10.0, 10.0)), hand_scales.clone(), None),
+        (
+            Some((1.0, 10.0)),
+            hand_scales.clone(),
+            Some("scale mismatch"),
+        ),
+        (
+            Some((10.0, 1.0)),
+            hand_scales.clone(),
+            Some("scale mismatch"),
+        ),
+        (Some((10.0, 10.0)), None, Some("cannot run")),
+        (None, hand_scales.clone(), Some("cannot run")),
+    ] {
+        let (mut c, mut h, log) = mocks(0.003, None);
+        c.scales = c_scales;
+        h.scales = h_scales.clone();
+        let r = run_closed_loop(&mut c, &mut h, &opts);
+        match expect {
+            None => assert_eq!(r.expect("no mismatch").n_rows(), 11),
+            Some(what) => {
+                let e = r.expect_err("refused").to_string();
+                assert!(e.contains(what), "{c_scales:?} {h_scales:?}: {e}");
+                assert!(c.ticks.is_empty(), "a tick ran");
+                let log = log.borrow();
+                assert!(log.contains(&"ctrl.stop".to_owned()), "{log:?}");
+            }
+        }
+    }
 }
