@@ -2,7 +2,7 @@
 #![deny(clippy::unwrap_used)]
 
 use std::io::Write;
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 use std::time::Duration;
@@ -17,7 +17,8 @@ use serde_json::{Value, json};
 use grasp_fmi::{ControllerConfig, ControllerFmu, Fmu3Cs, LoadOptions};
 use grasp_master::{HandDims, Result, RunnerError, SampledController};
 
-use crate::map::{JointMap, MAX_KD_NMS_PER_RAD, MAX_KP_NM_PER_RAD, ScenarioCheck};
+use crate::map::{JointMap, MAX_KD_NMS_PER_RAD, MAX_KP_NM_PER_RAD};
+use crate::scenario::ScenarioCheck;
 use crate::{
     HilControllerFmu, HilOptions, HilReport, HilStop, HoldController, LatencyStats,
     SolverStatusCheck, run_hil,
@@ -461,7 +462,14 @@ pub fn cmd_hil(cli: HilArgs) -> Result<u8> {
     let period_s = f64::from(cli.period_ms) / 1e3;
     let scenario = match &cli.scenario {
         Some(s) => {
-            let sc = ScenarioCheck::load(s)?;
+            // the plant FMU beside the controller FMU (else in the default FMU
+            // directory) reads the scenario for the check
+            let plant_fmu = if controller_path == "builtin:hold" {
+                grasp_master::default_fmu_dir().join(grasp_fmi::PLANT_FMU)
+            } else {
+                Path::new(&controller_path).with_file_name(grasp_fmi::PLANT_FMU)
+            };
+            let sc = ScenarioCheck::load(s, &plant_fmu)?;
             sc.check(period_s, &map)?;
             Some(sc)
         }

@@ -57,6 +57,7 @@ use crate::map::{HAND_JOINTS, JointMap};
 
 pub mod cli;
 pub mod map;
+pub mod scenario;
 
 /// Settings of one HIL run.
 #[derive(Debug, Clone)]

@@ -35,7 +35,7 @@
 //! require_tactile = true   # no torque before the first complete tactile sample
 //! ```
 
-use std::path::{Path, PathBuf};
+use std::path::Path;
 
 use allegro_can::scaling::{DRIVER_DUTY_LIMITS, DUTY_PER_NM_V4, MAX_TORQUE_NM, TorqueMap};
 use serde::Deserialize;
@@ -452,159 +452,6 @@ impl JointMap {
     }
 }
 
-/// What the runner takes from a scenario file (the plant validates the rest).
-#[derive(Debug, Clone, PartialEq)]
-pub struct ScenarioCheck {
-    pub name: String,
-    pub sample_period_s: f64,
-    pub length_scale: f64,
-    /// `hand.mass_scale` (1 when the file leaves it out).
-    pub mass_scale: f64,
-    pub gravity_m_per_s2: f64,
-    /// Unit gravity direction in the palm frame: R_xyz(paper_frame.rpy) · direction.
-    pub n_g_palm: [f64; 3],
-}
-
-fn get<'a>(v: &'a toml::Value, path: &str) -> std::result::Result<&'a toml::Value, String> {
-    let mut cur = v;
-    for k in path.split('.') {
-        cur = cur.get(k).ok_or_else(|| format!("missing `{path}`"))?;
-    }
-    Ok(cur)
-}
-
-fn get_f64(v: &toml::Value, path: &str) -> std::result::Result<f64, String> {
-    let x = get(v, path)?;
-    x.as_float()
-        .or_else(|| x.as_integer().map(|i| i as f64))
-        .filter(|x| x.is_finite())
-        .ok_or_else(|| format!("`{path}` must be a finite number"))
-}
-
-fn get_vec3(v: &toml::Value, path: &str) -> std::result::Result<[f64; 3], String> {
-    let a = get(v, path)?
-        .as_array()
-        .filter(|a| a.len() == 3)
-        .ok_or_else(|| format!("`{path}` must be an array of 3 numbers"))?;
-    let mut out = [0.0; 3];
-    for (o, x) in out.iter_mut().zip(a) {
-        *o = x
-            .as_float()
-            .or_else(|| x.as_integer().map(|i| i as f64))
-            .filter(|x| x.is_finite())
-            .ok_or_else(|| format!("`{path}` must be an array of 3 finite numbers"))?;
-    }
-    Ok(out)
-}
-
-/// R_x(a) R_y(b) R_z(c) v (the plant's `rot_xyz`).
-fn rot_xyz(rpy: [f64; 3], v: [f64; 3]) -> [f64; 3] {
-    let (sx, cx) = rpy[0].sin_cos();
-    let (sy, cy) = rpy[1].sin_cos();
-    let (sz, cz) = rpy[2].sin_cos();
-    // R_z v
-    let a = [cz * v[0] - sz * v[1], sz * v[0] + cz * v[1], v[2]];
-    // R_y a
-    let b = [cy * a[0] + sy * a[2], a[1], -sy * a[0] + cy * a[2]];
-    // R_x b
-    [b[0], cx * b[1] - sx * b[2], sx * b[1] + cx * b[2]]
-}
-
-impl ScenarioCheck {
-    /// A scenario by path, or by name from `examples/scenarios/<name>.toml`
-    /// (relative to the working directory, then to the workspace).
-    pub fn resolve(name_or_path: &str) -> PathBuf {
-        let p = PathBuf::from(name_or_path);
-        if p.extension().is_some() || p.components().count() > 1 {
-            return p;
-        }
-        let rel = PathBuf::from("examples/scenarios").join(format!("{name_or_path}.toml"));
-        if rel.is_file() {
-            return rel;
-        }
-        PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-            .join("../..")
-            .join(rel)
-    }
-
-    pub fn load(name_or_path: &str) -> Result<Self> {
-        let path = Self::resolve(name_or_path);
-        // the plant's checked reader: regular file, size limit, UTF-8 (a FIFO or a
-        // device is refused before it is opened)
-        let text = hand_object_plant::scenario::read_scenario_text(&path).map_err(|e| match e {
-            hand_object_plant::PlantError::Scenario { file, msg } => {
-                RunnerError::Config(format!("scenario {file}: cannot read: {msg}"))
-            }
-            e => RunnerError::Config(format!("scenario {}: cannot read: {e}", path.display())),
-        })?;
-        Self::from_toml(&text)
-            .map_err(|m| RunnerError::Config(format!("scenario {}: {m}", path.display())))
-    }
-
-    pub fn from_toml(text: &str) -> std::result::Result<Self, String> {
-        let v: toml::Value = toml::from_str(text).map_err(|e| e.to_string())?;
-        let name = get(&v, "name")?
-            .as_str()
-            .ok_or("`name` must be a string")?
-            .to_owned();
-        let ts = get_f64(&v, "sample_period_s")?;
-        if ts <= 0.0 {
-            return Err("`sample_period_s` must be > 0".into());
-        }
-        let ls = get_f64(&v, "hand.length_scale")?;
-        if ls <= 0.0 {
-            return Err("`hand.length_scale` must be > 0".into());
-        }
-        let ms = match v.get("hand").and_then(|h| h.get("mass_scale")) {
-            None => 1.0,
-            Some(_) => get_f64(&v, "hand.mass_scale")?,
-        };
-        if ms <= 0.0 {
-            return Err("`hand.mass_scale` must be > 0".into());
-        }
-        let g = get_f64(&v, "gravity.acceleration_m_per_s2")?;
-        if g < 0.0 {
-            return Err("`gravity.acceleration_m_per_s2` must be >= 0".into());
-        }
-        let dir = unit("gravity.direction", get_vec3(&v, "gravity.direction")?)?;
-        let rpy = match v.get("paper_frame").and_then(|p| p.get("rpy_rad")) {
-            None => [0.0; 3],
-            Some(_) => get_vec3(&v, "paper_frame.rpy_rad")?,
-        };
-        Ok(Self {
-            name,
-            sample_period_s: ts,
-            length_scale: ls,
-            mass_scale: ms,
-            gravity_m_per_s2: g,
-            n_g_palm: rot_xyz(rpy, dir),
-        })
-    }
-
-    /// The scenario must agree with the hand period and the mapping file.
-    pub fn check(&self, period_s: f64, map: &JointMap) -> Result<()> {
-        if (self.sample_period_s - period_s).abs() > 1e-9 {
-            return Err(RunnerError::Config(format!(
-                "scenario {}: sample_period_s {} s differs from the hand period {period_s} s",
-                self.name, self.sample_period_s
-            )));
-        }
-        if (self.length_scale - map.length_scale).abs() > 1e-9 * self.length_scale {
-            return Err(RunnerError::Config(format!(
-                "scenario {}: hand.length_scale {} differs from the joint map's scale.length {}",
-                self.name, self.length_scale, map.length_scale
-            )));
-        }
-        if (self.mass_scale - map.mass_scale).abs() > 1e-9 * self.mass_scale {
-            return Err(RunnerError::Config(format!(
-                "scenario {}: hand.mass_scale {} differs from the joint map's scale.mass {}",
-                self.name, self.mass_scale, map.mass_scale
-            )));
-        }
-        Ok(())
-    }
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -764,8 +611,13 @@ mod tests {
                 JointMap::load(&f).map(|_| ()),
                 JointMap::load(Path::new("/dev/zero")).map(|_| ()),
                 JointMap::load(&d).map(|_| ()),
-                ScenarioCheck::load(&f.display().to_string()).map(|_| ()),
-                ScenarioCheck::load("/dev/zero").map(|_| ()),
+                crate::scenario::ScenarioCheck::load(
+                    &f.display().to_string(),
+                    Path::new("none.fmu"),
+                )
+                .map(|_| ()),
+                crate::scenario::ScenarioCheck::load("/dev/zero", Path::new("none.fmu"))
+                    .map(|_| ()),
             ];
             let _ = tx.send(r);
         });
@@ -806,32 +658,5 @@ mod tests {
         assert_eq!(out[5], 4.0 / 100.0);
         let l3 = m.locked.iter().find(|l| l.joint == 3).expect("j3");
         assert!((out[3] - l3.kp * (45f64.to_radians() - 0.03)).abs() < 1e-12);
-    }
-
-    #[test]
-    fn scenario_gravity_in_palm() {
-        let s = ScenarioCheck::load("paper-sim").expect("scenario");
-        assert_eq!(s.sample_period_s, 0.003);
-        assert_eq!((s.length_scale, s.mass_scale), (10.0, 10.0));
-        let n = s.n_g_palm;
-        assert!(((n[0] * n[0] + n[1] * n[1] + n[2] * n[2]).sqrt() - 1.0).abs() < 1e-12);
-        // R_x(a) R_y(b) R_z(c) (0,0,-1) = -(third column)
-        let (a, b) = (1.65f64, -0.7718f64);
-        let col = [b.sin(), -a.sin() * b.cos(), a.cos() * b.cos()];
-        for k in 0..3 {
-            assert!((n[k] + col[k]).abs() < 1e-12, "{n:?}");
-        }
-        let m = JointMap::from_toml(PAPER).expect("valid");
-        s.check(0.003, &m).expect("consistent");
-        assert!(s.check(0.004, &m).is_err());
-        let real = JointMap::from_toml(REAL).expect("valid");
-        assert!(s.check(0.003, &real).is_err());
-        // the same lengths with the masses of another hand
-        let light =
-            JointMap::from_toml(&replace(PAPER, "mass = 10.0", "mass = 1.0")).expect("valid");
-        let e = s.check(0.003, &light).expect_err("mass scale differs");
-        assert!(e.to_string().contains("mass_scale"), "{e}");
-        assert!(ScenarioCheck::from_toml("name = \"x\"\nsample_period_s = 0.003\n").is_err());
-        assert!(ScenarioCheck::from_toml("not toml [").is_err());
     }
 }
