@@ -254,15 +254,10 @@ pub struct ExperimentRun {
     pub wall_seconds: f64,
 }
 
-/// The scenario's contact μ (the runner reads the file; the FMU validates it).
+/// The scenario's contact μ, read by the plant's own parser
+/// (`grasp_replay::scenario::load_scenario`, the one the plant FMU uses).
 pub fn scenario_mu(name: &str) -> Result<f64> {
-    let (text, label) = grasp_replay::scenario::scenario_text(name)?;
-    let v: toml::Value =
-        toml::from_str(&text).map_err(|e| RunnerError::Config(format!("scenario {label}: {e}")))?;
-    v.get("contact")
-        .and_then(|c| c.get("mu"))
-        .and_then(|m| m.as_float().or_else(|| m.as_integer().map(|i| i as f64)))
-        .ok_or_else(|| RunnerError::Config(format!("scenario {label}: no contact.mu")))
+    Ok(grasp_replay::scenario::load_scenario(name)?.contact.mu)
 }
 
 /// x(0): the controller's task state at its first tick for this set-up.
