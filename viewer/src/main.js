@@ -3,7 +3,7 @@
 // the pyramid (17) of the proposed law), a time slider with play/pause and speed,
 // and the β and error curves with a cursor synced to the 3D view.
 //
-// The Rust runner (`grasp-runner replay`, runner/src/replay.rs) computes every
+// The Rust runner (`grasp-runner replay`, runner/replay/src/page_data.rs) computes every
 // position in the palm frame P and embeds it as JSON in
 // <script id="replay-data" type="application/json">; this file only draws it (no
 // kinematics here). Missing values are JSON null: the element is hidden in that
