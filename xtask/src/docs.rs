@@ -176,7 +176,7 @@ fn attributes(e: &BytesStart<'_>) -> Result<Attrs> {
 }
 
 /// HTML-escapes text and attribute values (the layer's one implementation).
-pub use fmi_layer::hash::html_escape as esc;
+pub use fmi_layer::docs::escape as esc;
 
 #[cfg(test)]
 mod tests {

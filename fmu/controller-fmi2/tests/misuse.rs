@@ -245,7 +245,7 @@ fn restore(c: fmi2Component, b: &[u8]) -> fmi2Status {
 /// the wrapped FMI 3 part use the same form).
 fn reseal(b: &mut [u8]) {
     let n = b.len() - 8;
-    let sum = fmi_layer::hash::fnv1a64(&b[..n], fmi_layer::hash::FNV_OFFSET);
+    let sum = fmi_layer::fnv::fnv1a64(&b[..n], fmi_layer::fnv::FNV_OFFSET);
     b[n..].copy_from_slice(&sum.to_le_bytes());
 }
 

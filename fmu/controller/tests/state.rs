@@ -73,7 +73,7 @@ fn corrupted_truncated_other_version_and_foreign_states_are_refused() {
 /// Recomputes the trailing FNV-1a 64 checksum of a serialised state.
 fn reseal(b: &mut [u8]) {
     let n = b.len() - 8;
-    let sum = fmi_layer::hash::fnv1a64(&b[..n], fmi_layer::hash::FNV_OFFSET);
+    let sum = fmi_layer::fnv::fnv1a64(&b[..n], fmi_layer::fnv::FNV_OFFSET);
     b[n..].copy_from_slice(&sum.to_le_bytes());
 }
 

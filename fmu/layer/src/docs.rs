@@ -3,10 +3,18 @@
 //! values and description, then every enumeration type with its items, and the
 //! FMI 2.0 names and value references of the scalar view.
 
-use crate::table::{ModelInfo, Start, VarType};
+use crate::core::table::{ModelInfo, Start, VarType};
 use model_description as md;
 
-use crate::hash::html_escape as esc;
+/// Escapes text and attribute values for the page (`& < > " '`), with
+/// quick-xml's escaper: an `&amp;` already in the text is escaped again (the
+/// page shows the text as written), control characters pass unchanged (the
+/// table's names and descriptions are validated where they are declared).
+pub fn escape(s: &str) -> String {
+    quick_xml::escape::escape(s).into_owned()
+}
+
+use escape as esc;
 
 fn causality(c: md::Causality) -> &'static str {
     match c {
@@ -145,4 +153,36 @@ pub fn html(info: &ModelInfo) -> String {
     }
     h.push_str("</body></html>\n");
     h
+}
+
+#[cfg(test)]
+mod tests {
+    use super::escape;
+
+    #[test]
+    fn hostile_strings_are_escaped() {
+        assert_eq!(
+            escape("<script>alert('x')</script>"),
+            "&lt;script&gt;alert(&apos;x&apos;)&lt;/script&gt;"
+        );
+        assert_eq!(escape("\" onmouseover=\"x"), "&quot; onmouseover=&quot;x");
+        // an entity in the text is shown as written, not interpreted
+        assert_eq!(escape("a &amp; b & c"), "a &amp;amp; b &amp; c");
+        // control characters pass unchanged and never form markup
+        let ctl = "a\u{1}b\u{7f}\tc\n";
+        assert_eq!(escape(ctl), ctl);
+        for hostile in ["<img src=x onerror=y>", "'\"<>&", "\u{0}<\u{1b}>"] {
+            let e = escape(hostile);
+            assert!(!e.contains(['<', '>', '"', '\'']), "{hostile:?} -> {e:?}");
+            assert_eq!(
+                e.matches('&').count(),
+                e.matches("&lt;").count()
+                    + e.matches("&gt;").count()
+                    + e.matches("&amp;").count()
+                    + e.matches("&quot;").count()
+                    + e.matches("&apos;").count(),
+                "every & starts an entity: {e:?}"
+            );
+        }
+    }
 }

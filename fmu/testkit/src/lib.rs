@@ -544,7 +544,7 @@ pub fn damaged_states(good: &[u8]) -> Vec<(String, Vec<u8>)> {
         let mut v = good.to_vec();
         v[8] = v[8].wrapping_add(1);
         let n = v.len() - 8;
-        let sum = fmi_layer::hash::fnv1a64(&v[..n], fmi_layer::hash::FNV_OFFSET);
+        let sum = fmi_layer::fnv::fnv1a64(&v[..n], fmi_layer::fnv::FNV_OFFSET);
         v[n..].copy_from_slice(&sum.to_le_bytes());
         out.push(("format version + 1".into(), v));
     }

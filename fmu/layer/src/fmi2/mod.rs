@@ -45,6 +45,8 @@
 
 pub mod abi;
 pub mod ffi;
+pub mod instance;
+mod sampler;
 pub mod table;
 
 pub use table::{Info2, Kind, Scalar2};

@@ -16,33 +16,14 @@ pub fn fnv1a64(bytes: &[u8], offset: u64) -> u64 {
     h
 }
 
-/// HTML-escapes text and attribute values (`& < > " '`).
-pub fn html_escape(s: &str) -> String {
-    let mut o = String::with_capacity(s.len());
-    for c in s.chars() {
-        match c {
-            '&' => o.push_str("&amp;"),
-            '<' => o.push_str("&lt;"),
-            '>' => o.push_str("&gt;"),
-            '"' => o.push_str("&quot;"),
-            '\'' => o.push_str("&#39;"),
-            c => o.push(c),
-        }
-    }
-    o
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
 
     #[test]
-    fn fnv_known_value_and_escape() {
+    fn fnv_known_value() {
         // FNV-1a 64 of "a" (published test vector)
         assert_eq!(fnv1a64(b"a", FNV_OFFSET), 0xaf63_dc4c_8601_ec8c);
-        assert_eq!(
-            html_escape("a<b & \"c\" 'd'>"),
-            "a&lt;b &amp; &quot;c&quot; &#39;d&#39;&gt;"
-        );
+        assert_ne!(fnv1a64(b"b", FNV_OFFSET), fnv1a64(b"a", FNV_OFFSET));
     }
 }

@@ -723,7 +723,7 @@ impl ModelInfo {
 
 /// FNV-1a over the bytes with two offsets, printed as a GUID-like token.
 pub(crate) fn token_of(xml: &str) -> String {
-    use crate::hash::{FNV_OFFSET, fnv1a64 as fnv};
+    use crate::fnv::{FNV_OFFSET, fnv1a64 as fnv};
     let a = fnv(xml.as_bytes(), FNV_OFFSET);
     let b = fnv(xml.as_bytes(), 0x6c62_272e_07bb_0142);
     format!(

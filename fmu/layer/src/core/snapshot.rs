@@ -1,7 +1,8 @@
 //! FMU state: get, set, free, serialise, de-serialise (spec 2.2.7.1-2), generic
 //! over the model's plain-data state ([`crate::FmuModel::State`]).
 //!
-//! A [`Snapshot`] holds everything an instance is: mode, time, all variable values
+//! A [`Snapshot`] holds everything an instance is: the front end's state code
+//! (its mode), time, all variable values
 //! (clock flags included), clock intervals/shifts, the re-evaluation flag and a
 //! copy of the model's state. A round trip restores the instance exactly.
 //!
@@ -14,11 +15,11 @@
 //! | 2 + k | model identifier: u16 LE length, UTF-8 |
 //! | 8 | FNV-1a 64 of the instantiationToken |
 //! | 8 | payload length p, u64 LE |
-//! | p | payload: the layer's part (mode, times, variables, clocks) in the little-endian codec of [`crate::codec`], then the model state as MessagePack (length-prefixed) |
+//! | p | payload: the layer's part (the front end's state code, u8; times, variables, clocks) in the little-endian codec of [`crate::core::codec`], then the model state as MessagePack (length-prefixed) |
 //! | 8 | checksum: FNV-1a 64 over every byte before it |
 //!
 //! [`encode`] and [`decode`] are plain functions of the [`ModelInfo`] and bytes
-//! (no FMI 3.0 symbol involved), so any front end can reuse them. A truncated,
+//! (no FMI symbol involved): both front ends use them. A truncated,
 //! corrupted, foreign or other-version state is refused with a message naming
 //! the first check that failed.
 
@@ -27,21 +28,29 @@ use std::ffi::CString;
 use serde::Serialize;
 use serde::de::DeserializeOwned;
 
-use crate::codec::{Reader, Writer};
-use crate::hash::{FNV_OFFSET, fnv1a64};
-use crate::instance::{ClockRuntime, Mode};
-use crate::table::ModelInfo;
-use crate::values::Slot;
+use crate::core::clock::ClockRuntime;
+use crate::core::codec::{Reader, Writer};
+use crate::core::scalar::Scalar;
+use crate::core::table::ModelInfo;
+use crate::core::values::Slot;
+use crate::fnv::{FNV_OFFSET, fnv1a64};
 
 /// The first 8 bytes of every serialised FMU state.
 pub const MAGIC: &[u8; 8] = b"FMUSTATE";
-/// The serialised form's version; another version is refused.
-pub const FORMAT_VERSION: u32 = 2;
+/// The serialised form's version; another version is refused, naming both.
+///
+/// - 2: the first byte of the payload was the FMI 3.0 mode; the FMI 2.0 front
+///   end wrapped such a state of an inner FMI 3.0 instance.
+/// - 3: that byte is the front end's own state code (the FMI 3.0 mode, or the
+///   FMI 2.0 state), the FMI 2.0 state has no inner FMI 3.0 instance.
+pub const FORMAT_VERSION: u32 = 3;
 
 /// One saved FMU state; `S` is the model's state type.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Snapshot<S> {
-    pub(crate) mode: Mode,
+    /// The front end's state code (the FMI 3.0 mode, the FMI 2.0 state), opaque
+    /// to the core; the front end checks it on restore.
+    pub(crate) phase: u8,
     pub(crate) time: f64,
     pub(crate) start_time: f64,
     pub(crate) stop_time: Option<f64>,
@@ -65,19 +74,65 @@ impl PartialEq for EncodedCache {
     }
 }
 
+impl EncodedCache {
+    /// The bytes, made by `f` on first use and then reused.
+    pub(crate) fn get_or_try_init(
+        &self,
+        f: impl FnOnce() -> Result<Vec<u8>, String>,
+    ) -> Result<&[u8], String> {
+        if let Some(b) = self.0.get() {
+            return Ok(b);
+        }
+        let b = f()?;
+        Ok(self.0.get_or_init(|| b))
+    }
+}
+
 /// The serialised bytes of `s`, encoded on first use and then reused.
 pub fn encoded<'a, S: Serialize>(info: &ModelInfo, s: &'a Snapshot<S>) -> Result<&'a [u8], String> {
-    if let Some(b) = s.encoded.0.get() {
-        return Ok(b);
-    }
-    let b = encode(info, s)?;
-    Ok(s.encoded.0.get_or_init(|| b))
+    s.encoded.get_or_try_init(|| encode(info, s))
 }
 
 impl<S> Snapshot<S> {
     /// The model's part.
     pub fn model(&self) -> &S {
         &self.model
+    }
+
+    /// The front end's state code.
+    pub fn phase(&self) -> u8 {
+        self.phase
+    }
+
+    /// The time of the state.
+    pub fn time(&self) -> f64 {
+        self.time
+    }
+
+    /// The start time of the state's run.
+    pub fn start_time(&self) -> f64 {
+        self.start_time
+    }
+
+    /// The first clock the state has active, if any.
+    pub(crate) fn active_clock<'a>(
+        &self,
+        info: &'a ModelInfo,
+    ) -> Option<&'a crate::core::table::Variable> {
+        info.variables
+            .iter()
+            .zip(&self.slots)
+            .find(|(_, s)| matches!(s, Slot::Clock { active: true, .. }))
+            .map(|(v, _)| v)
+    }
+
+    /// The first value of a Float64 variable in the state (a parameter the
+    /// front end needs before the state is restored).
+    pub(crate) fn f64_of(&self, info: &ModelInfo, vr: u32) -> Option<f64> {
+        match info.index_of(vr).and_then(|i| self.slots.get(i)) {
+            Some(Slot::Float64(v)) => v.first().copied(),
+            _ => None,
+        }
     }
 }
 
@@ -202,7 +257,7 @@ pub fn encode<S: Serialize>(info: &ModelInfo, s: &Snapshot<S>) -> Result<Vec<u8>
         .map_err(|e| format!("the model state cannot be serialised: {e}"))?;
     let mut payload = Vec::with_capacity(256 + model.len());
     let mut w = Writer(&mut payload);
-    w.u8(s.mode.to_u8());
+    w.u8(s.phase);
     w.f64(s.time);
     w.f64(s.start_time);
     w.opt_f64(s.stop_time);
@@ -279,7 +334,7 @@ pub fn decode<S: DeserializeOwned>(info: &ModelInfo, bytes: &[u8]) -> Result<Sna
         return Err("serialized FMU state corrupted: checksum mismatch".into());
     }
     let mut r = Reader(&bytes[start..body_len]);
-    let mode = Mode::from_u8(r.u8()?).ok_or("bad mode")?;
+    let phase = r.u8()?;
     let time = r.f64()?;
     let start_time = r.f64()?;
     let stop_time = r.opt_f64()?;
@@ -299,11 +354,11 @@ pub fn decode<S: DeserializeOwned>(info: &ModelInfo, bytes: &[u8]) -> Result<Sna
     }
     let model_bytes = r.bytes()?;
     r.finish()?;
-    check_content(info, mode, (time, start_time, stop_time), &slots, &clocks)?;
+    check_content(info, (time, start_time, stop_time), &slots, &clocks)?;
     let model = rmp_serde::from_slice(model_bytes)
         .map_err(|e| format!("the model state does not decode: {e}"))?;
     Ok(Snapshot {
-        mode,
+        phase,
         time,
         start_time,
         stop_time,
@@ -316,29 +371,20 @@ pub fn decode<S: DeserializeOwned>(info: &ModelInfo, bytes: &[u8]) -> Result<Sna
 }
 
 /// Checks what a decoded state says, not only that it is intact (the checksum
-/// detects damage; a forged state with a recomputed checksum passes it): a mode
-/// an instance can be restored into (`fmi3SetFMUState` is never allowed to lead
-/// into the fatal state), finite times in order, clock flags active only in
-/// Event Mode, intervals > 0 and shifts >= 0, and every parameter and input
-/// value as `fmi3Set*` would check it (finite unless the variable accepts
-/// non-finite values, within min/max, an enumeration item). Outputs and locals
-/// are the model's to check ([`crate::FmuModel::set_state`]). The error names
-/// the field.
+/// detects damage; a forged state with a recomputed checksum passes it):
+/// finite times in order, intervals > 0 and shifts >= 0, and every parameter
+/// and input value as a set call would check it (finite unless the variable
+/// accepts non-finite values, within min/max, an enumeration item). The front
+/// end checks its state code and which clocks may be active in it; outputs
+/// and locals are the model's to check ([`crate::FmuModel::set_state`]). The
+/// error names the field.
 fn check_content(
     info: &ModelInfo,
-    mode: Mode,
     (time, start_time, stop_time): (f64, f64, Option<f64>),
     slots: &[Slot],
     clocks: &[ClockRuntime],
 ) -> Result<(), String> {
-    use crate::instance::{Func, Scalar};
     use model_description::Causality;
-    let allowed = Func::GetSetFmuState.allowed_modes();
-    if !allowed.contains(&mode) {
-        return Err(format!(
-            "mode {mode:?} cannot be restored (allowed: {allowed:?})"
-        ));
-    }
     if !start_time.is_finite() {
         return Err(format!("start time {start_time} is not finite"));
     }
@@ -356,13 +402,6 @@ fn check_content(
     }
     for ((v, slot), c) in info.variables.iter().zip(slots).zip(clocks) {
         let name = &v.name;
-        if let Slot::Clock { active: true, .. } = slot
-            && mode != Mode::EventMode
-        {
-            return Err(format!(
-                "clock {name:?} is active outside Event Mode ({mode:?})"
-            ));
-        }
         if let Some(x) = c.interval
             && !(x.is_finite() && x > 0.0)
         {

@@ -12,129 +12,85 @@
 //! All functions are `unsafe`: the caller (the importer) passes C pointers that
 //! must be valid for the lengths it states, as the FMI standard requires.
 
-use std::any::Any;
-use std::ffi::{CStr, CString, c_char};
+use std::ffi::{CString, c_char};
 use std::panic::{AssertUnwindSafe, catch_unwind};
 use std::path::PathBuf;
 
 use crate::abi::*;
+use crate::boundary::{self, Handle, Registry, Stateful, c_str, input, output, panic_message, put};
+use crate::core::Core;
+use crate::core::scalar::Scalar;
+use crate::core::snapshot::{self, Snapshot};
+use crate::core::values::Values;
 use crate::error::Res;
-use crate::instance::{Func, Instance, MAGIC, Mode, Scalar};
+use crate::fmi3::instance::{Func, Instance, MAGIC, Mode};
 use crate::logger::Logger;
-use crate::snapshot::{self, Snapshot};
-use crate::values::Values;
-use crate::{Exported, InstantiateContext};
+use crate::model::{Exported, InstantiateContext};
 
 static NO_CATEGORIES: [String; 0] = [];
 
-pub(crate) fn panic_message(p: &(dyn Any + Send)) -> String {
-    if let Some(s) = p.downcast_ref::<&str>() {
-        (*s).to_string()
-    } else if let Some(s) = p.downcast_ref::<String>() {
-        s.clone()
-    } else {
-        "unknown panic payload".into()
+impl<M: Exported> Handle for Instance<M> {
+    const MAGIC: u64 = MAGIC;
+    fn own_table() -> Option<*const ()> {
+        M::info().ok().map(|i| std::ptr::from_ref(i).cast())
+    }
+    fn table(&self) -> *const () {
+        std::ptr::from_ref(self.core.info).cast()
+    }
+    fn logger(&self) -> &Logger {
+        &self.core.logger
+    }
+    fn panicked(&mut self) {
+        self.mode = Mode::Error;
+    }
+    fn invalidate(&mut self) {
+        self.magic = 0;
     }
 }
 
-/// The instance behind a handle, if it is one of this FMU type.
-///
-/// # Safety
-/// `p` must be null or a pointer that was returned by
-/// `fmi3InstantiateCoSimulation` of this FMU and not yet freed.
-unsafe fn check_instance<M: Exported>(p: fmi3Instance) -> Option<*mut Instance<M>> {
-    if p.is_null() || !(p as usize).is_multiple_of(std::mem::align_of::<Instance<M>>()) {
-        return None;
+impl<M: Exported> Stateful for Instance<M> {
+    type Saved = Snapshot<M::State>;
+    const STATE: &'static str = "FMUState";
+    const DESERIALIZE_OVERWRITES: bool = true;
+    fn registry(&mut self) -> &mut Registry<Self::Saved> {
+        &mut self.states
     }
-    let info = M::info().ok()?;
-    let i = p.cast::<Instance<M>>();
-    // SAFETY: per the contract, p points to a live Instance<M>; the magic and the
-    // info pointer guard against handles of other FMUs.
-    unsafe {
-        if (*i).magic != MAGIC || !std::ptr::eq((*i).info, info) {
-            return None;
-        }
+    fn registry_ref(&self) -> &Registry<Self::Saved> {
+        &self.states
     }
-    Some(i)
+    fn save(&self, func: &str) -> Res<Self::Saved> {
+        self.require(func, Func::GetSetFmuState)?;
+        self.snapshot()
+            .ok_or_else(|| self.fail(func, "no model (fatal state)"))
+    }
+    fn load(&mut self, func: &str, s: &Self::Saved) -> Res {
+        self.require(func, Func::GetSetFmuState)?;
+        self.restore(func, s)
+    }
+    fn encoded<'a>(&self, s: &'a Self::Saved) -> Result<&'a [u8], String> {
+        snapshot::encoded(self.core.info, s)
+    }
+    fn decode(&self, bytes: &[u8]) -> Result<Self::Saved, String> {
+        let s = snapshot::decode::<M::State>(self.core.info, bytes)?;
+        Instance::<M>::check_phase(self.core.info, &s)?;
+        Ok(s)
+    }
 }
 
-/// Runs `f` on the instance, catching panics.
+/// Runs `f` on the instance behind a handle ([`boundary::with_instance`]):
+/// `fmi3Error` for a handle that is not one, or a panic.
 unsafe fn with_instance<M: Exported>(
     instance: fmi3Instance,
     func: &'static str,
     f: impl FnOnce(&mut Instance<M>) -> fmi3Status,
 ) -> fmi3Status {
     // SAFETY: forwarded contract.
-    let Some(p) = (unsafe { check_instance::<M>(instance) }) else {
-        return fmi3Error;
-    };
-    let r = catch_unwind(AssertUnwindSafe(|| {
-        // SAFETY: checked above; the importer makes no concurrent calls on one
-        // instance (spec 2.1.7).
-        let inst = unsafe { &mut *p };
-        f(inst)
-    }));
-    match r {
-        Ok(s) => s,
-        Err(payload) => {
-            let msg = panic_message(payload.as_ref());
-            let _ = catch_unwind(AssertUnwindSafe(|| {
-                // SAFETY: as above; the closure that panicked no longer borrows it.
-                let inst = unsafe { &mut *p };
-                inst.mode = Mode::Error;
-                inst.logger
-                    .error(&format!("{func}: panic inside the FMU: {msg}"));
-            }));
-            fmi3Error
-        }
-    }
+    unsafe { boundary::with_instance(instance, func, fmi3Error, f) }
 }
 
-/// The status of a result of `i`, its error logged ([`Instance::status`]).
+/// The status of a result of `i`, its error logged.
 fn status<M: Exported>(r: Res, i: &Instance<M>) -> fmi3Status {
-    i.status(r)
-}
-
-/// An input array.
-///
-/// # Safety
-/// `p` must be valid for `n` reads when non-null.
-pub(crate) unsafe fn input<'a, T>(p: *const T, n: usize, what: &str) -> Result<&'a [T], String> {
-    if n == 0 {
-        return Ok(&[]);
-    }
-    if p.is_null() {
-        return Err(format!("{what} is NULL but its length is {n}"));
-    }
-    if !(p as usize).is_multiple_of(std::mem::align_of::<T>()) {
-        return Err(format!("{what} is misaligned"));
-    }
-    if n > isize::MAX as usize / std::mem::size_of::<T>().max(1) {
-        return Err(format!("{what}: length {n} is too large"));
-    }
-    // SAFETY: non-null, aligned, and valid for n elements per the contract.
-    Ok(unsafe { std::slice::from_raw_parts(p, n) })
-}
-
-/// An output array.
-///
-/// # Safety
-/// `p` must be valid for `n` writes when non-null.
-pub(crate) unsafe fn output<'a, T>(p: *mut T, n: usize, what: &str) -> Result<&'a mut [T], String> {
-    if n == 0 {
-        return Ok(&mut []);
-    }
-    if p.is_null() {
-        return Err(format!("{what} is NULL but its length is {n}"));
-    }
-    if !(p as usize).is_multiple_of(std::mem::align_of::<T>()) {
-        return Err(format!("{what} is misaligned"));
-    }
-    if n > isize::MAX as usize / std::mem::size_of::<T>().max(1) {
-        return Err(format!("{what}: length {n} is too large"));
-    }
-    // SAFETY: non-null, aligned, and valid for n elements per the contract.
-    Ok(unsafe { std::slice::from_raw_parts_mut(p, n) })
+    i.core.status(r)
 }
 
 /// A C `bool` array read as bytes first: anything but 0 or 1 is an error (a
@@ -150,17 +106,6 @@ unsafe fn input_bools<'a>(p: *const bool, n: usize, what: &str) -> Result<&'a [b
     }
     // SAFETY: every byte is 0 or 1, valid bools.
     Ok(unsafe { std::slice::from_raw_parts(p, n) })
-}
-
-/// Writes through a non-null out-pointer.
-///
-/// # Safety
-/// `p` must be null or valid for one write.
-unsafe fn put<T>(p: *mut T, v: T) {
-    if !p.is_null() {
-        // SAFETY: non-null and valid per the contract.
-        unsafe { p.write(v) };
-    }
 }
 
 /// `fmi3GetVersion` (spec 2.3.1).
@@ -288,16 +233,9 @@ pub unsafe fn instantiate_co_simulation<M: Exported>(
             Err(e) => return bad(format!("the model could not be created: {e}")),
         };
         let cname = CString::new(name.clone()).unwrap_or_default();
-        let inst = Box::new(Instance::new(
-            info,
-            logger,
-            cname,
-            event_mode_used,
-            resources,
-            model,
-            values,
-        ));
-        inst.logger.event(&format!(
+        let core = Core::new(info, logger, cname, resources, model, values);
+        let inst = Box::new(Instance::new(core, event_mode_used));
+        inst.core.logger.event(&format!(
             "instantiated {name:?} (eventModeUsed = {event_mode_used})"
         ));
         live.keep();
@@ -321,18 +259,6 @@ pub unsafe fn instantiate_co_simulation<M: Exported>(
     }
 }
 
-/// # Safety
-/// `p` null or NUL-terminated.
-pub(crate) unsafe fn c_str<'a>(p: *const std::ffi::c_char) -> Result<&'a str, String> {
-    if p.is_null() {
-        return Err("NULL".into());
-    }
-    // SAFETY: non-null and NUL-terminated per the contract.
-    unsafe { CStr::from_ptr(p) }
-        .to_str()
-        .map_err(|e| format!("not UTF-8: {e}"))
-}
-
 /// `fmi3FreeInstance` (spec 2.3.1): frees the instance and every FMU state it
 /// handed out. NULL is ignored.
 ///
@@ -340,21 +266,7 @@ pub(crate) unsafe fn c_str<'a>(p: *const std::ffi::c_char) -> Result<&'a str, St
 /// See the module.
 pub unsafe fn free_instance<M: Exported>(instance: fmi3Instance) {
     // SAFETY: forwarded.
-    let Some(p) = (unsafe { check_instance::<M>(instance) }) else {
-        return;
-    };
-    let _ = catch_unwind(AssertUnwindSafe(|| {
-        // SAFETY: p came from Box::into_raw in instantiate and is live.
-        let mut b = unsafe { Box::from_raw(p) };
-        b.magic = 0;
-        b.logger.event("freeing instance");
-        for s in b.states.drain(..) {
-            // SAFETY: every registered state came from Box::into_raw.
-            drop(unsafe { Box::from_raw(s) });
-        }
-        drop(b);
-    }));
-    crate::unload::release_instance();
+    unsafe { boundary::free_instance::<Instance<M>>(instance, "freeing instance") }
 }
 
 /// `fmi3SetDebugLogging` (spec 2.3.1).
@@ -374,18 +286,11 @@ pub unsafe fn set_debug_logging<M: Exported>(
             if i.mode == Mode::Fatal {
                 return fmi3Error;
             }
-            let names = match input(categories, n, "categories") {
+            let owned = match boundary::c_strs(categories, n, "categories") {
                 Ok(c) => c,
                 Err(e) => return i.refuse(F, e),
             };
-            let mut owned = Vec::with_capacity(n);
-            for &c in names {
-                match c_str(c) {
-                    Ok(s) => owned.push(s.to_string()),
-                    Err(e) => return i.refuse(F, format!("category: {e}")),
-                }
-            }
-            match i.logger.set_debug_logging(on, &owned) {
+            match i.core.logger.set_debug_logging(on, &owned) {
                 Ok(()) => fmi3OK,
                 Err(e) => i.refuse(F, e),
             }
@@ -1007,7 +912,7 @@ pub unsafe fn update_discrete_states<M: Exported>(
                     put(next_time, r.next_event_time.unwrap_or(0.0));
                     fmi3OK
                 }
-                Err(e) => e.report(&i.logger),
+                Err(e) => e.report(&i.core.logger),
             }
         })
     }
@@ -1044,58 +949,12 @@ pub unsafe fn do_step<M: Exported>(
                     put(event_needed, r.event_handling_needed);
                     put(terminate, r.terminate_simulation);
                     put(early_return, false);
-                    put(last_time, i.time);
+                    put(last_time, i.core.time);
                     s
                 }
-                Err(e) => e.report(&i.logger),
+                Err(e) => e.report(&i.core.logger),
             }
         })
-    }
-}
-
-impl<M: Exported> Instance<M> {
-    /// The instance as a snapshot (`None` without a model: fatal state). A plain
-    /// function of the instance, independent of the FMI 3.0 symbols.
-    pub fn snapshot(&self) -> Option<Snapshot<M::State>> {
-        let model = self.model.as_ref()?.get_state();
-        Some(Snapshot {
-            mode: self.mode,
-            time: self.time,
-            start_time: self.start_time,
-            stop_time: self.stop_time,
-            dirty: self.dirty,
-            slots: self.values.slots.clone(),
-            clocks: self.clocks.clone(),
-            model,
-            encoded: Default::default(),
-        })
-    }
-
-    /// Restores a snapshot; a state the model refuses puts the instance into the
-    /// error state.
-    pub fn restore(&mut self, func: &str, s: &Snapshot<M::State>) -> Res {
-        let Some(m) = self.model.as_mut() else {
-            return Err(self.fail(func, "no model (fatal state)"));
-        };
-        if let Err(e) = m.set_state(&s.model) {
-            self.mode = Mode::Error;
-            return Err(self.fail(func, format!("the model rejected the state: {e}")));
-        }
-        self.mode = s.mode;
-        self.time = s.time;
-        self.start_time = s.start_time;
-        self.stop_time = s.stop_time;
-        self.dirty = s.dirty;
-        self.values.slots.clone_from(&s.slots);
-        self.clocks.clone_from(&s.clocks);
-        // a restored state starts a new attempt: a discard before it does not count
-        self.last_discard = None;
-        Ok(())
-    }
-
-    fn registered(&self, p: fmi3FMUState) -> Option<*mut Snapshot<M::State>> {
-        let p = p.cast::<Snapshot<M::State>>();
-        self.states.iter().copied().find(|s| std::ptr::eq(*s, p))
     }
 }
 
@@ -1110,36 +969,7 @@ pub unsafe fn get_fmu_state<M: Exported>(
 ) -> fmi3Status {
     const F: &str = "fmi3GetFMUState";
     // SAFETY: forwarded.
-    unsafe {
-        with_instance::<M>(instance, F, |i| {
-            if let Err(e) = i.require(F, Func::GetSetFmuState) {
-                return e.report(&i.logger);
-            }
-            if state.is_null() {
-                return i.refuse(F, "FMUState is NULL");
-            }
-            let Some(snap) = i.snapshot() else {
-                return i.refuse(F, "no model (fatal state)");
-            };
-            let cur = *state;
-            if !cur.is_null() {
-                match i.registered(cur) {
-                    Some(p) => {
-                        *p = snap;
-                        return fmi3OK;
-                    }
-                    None => {
-                        return i
-                            .refuse(F, "*FMUState is not NULL and not a state of this instance");
-                    }
-                }
-            }
-            let p = Box::into_raw(Box::new(snap));
-            i.states.push(p);
-            *state = p.cast();
-            fmi3OK
-        })
-    }
+    unsafe { with_instance::<M>(instance, F, |i| boundary::get_state(i, F, state)) }
 }
 
 /// `fmi3SetFMUState` (spec 2.2.7.1): restores mode, time, all variables, clocks
@@ -1153,19 +983,7 @@ pub unsafe fn set_fmu_state<M: Exported>(
 ) -> fmi3Status {
     const F: &str = "fmi3SetFMUState";
     // SAFETY: forwarded.
-    unsafe {
-        with_instance::<M>(instance, F, |i| {
-            if let Err(e) = i.require(F, Func::GetSetFmuState) {
-                return e.report(&i.logger);
-            }
-            let Some(p) = i.registered(state) else {
-                return i.refuse(F, "FMUState is NULL or not a state of this instance");
-            };
-            let snap = (*p).clone();
-            let r = i.restore(F, &snap);
-            status(r, i)
-        })
-    }
+    unsafe { with_instance::<M>(instance, F, |i| boundary::set_state(i, F, state)) }
 }
 
 /// `fmi3FreeFMUState` (spec 2.2.7.1): `*FMUState == NULL` is ignored.
@@ -1178,24 +996,7 @@ pub unsafe fn free_fmu_state<M: Exported>(
 ) -> fmi3Status {
     const F: &str = "fmi3FreeFMUState";
     // SAFETY: forwarded.
-    unsafe {
-        with_instance::<M>(instance, F, |i| {
-            if state.is_null() {
-                return i.refuse(F, "FMUState is NULL");
-            }
-            let cur = *state;
-            if cur.is_null() {
-                return fmi3OK;
-            }
-            let Some(p) = i.registered(cur) else {
-                return i.refuse(F, "not a state of this instance");
-            };
-            i.states.retain(|s| !std::ptr::eq(*s, p));
-            drop(Box::from_raw(p));
-            *state = std::ptr::null_mut();
-            fmi3OK
-        })
-    }
+    unsafe { with_instance::<M>(instance, F, |i| boundary::free_state(i, F, state)) }
 }
 
 /// `fmi3SerializedFMUStateSize` (spec 2.2.7.2).
@@ -1211,19 +1012,7 @@ pub unsafe fn serialized_fmu_state_size<M: Exported>(
     // SAFETY: forwarded.
     unsafe {
         with_instance::<M>(instance, F, |i| {
-            let Some(p) = i.registered(state) else {
-                return i.refuse(F, "FMUState is NULL or not a state of this instance");
-            };
-            if size.is_null() {
-                return i.refuse(F, "size is NULL");
-            }
-            match snapshot::encoded(i.info, &*p) {
-                Ok(b) => {
-                    *size = b.len();
-                    fmi3OK
-                }
-                Err(e) => i.refuse(F, e),
-            }
+            boundary::serialized_size(i, F, state, size)
         })
     }
 }
@@ -1242,29 +1031,7 @@ pub unsafe fn serialize_fmu_state<M: Exported>(
     // SAFETY: forwarded.
     unsafe {
         with_instance::<M>(instance, F, |i| {
-            let Some(p) = i.registered(state) else {
-                return i.refuse(F, "FMUState is NULL or not a state of this instance");
-            };
-            let bytes = match snapshot::encoded(i.info, &*p) {
-                Ok(b) => b,
-                Err(e) => return i.refuse(F, e),
-            };
-            if size != bytes.len() {
-                return i.refuse(
-                    F,
-                    format!(
-                        "size {size} differs from the serialized size {}",
-                        bytes.len()
-                    ),
-                );
-            }
-            match output(buffer, size, "serializedState") {
-                Ok(out) => {
-                    out.copy_from_slice(bytes);
-                    fmi3OK
-                }
-                Err(e) => i.refuse(F, e),
-            }
+            boundary::serialize(i, F, state, buffer, size)
         })
     }
 }
@@ -1284,34 +1051,7 @@ pub unsafe fn deserialize_fmu_state<M: Exported>(
     // SAFETY: forwarded.
     unsafe {
         with_instance::<M>(instance, F, |i| {
-            if state.is_null() {
-                return i.refuse(F, "FMUState is NULL");
-            }
-            let bytes = match input(buffer, size, "serializedState") {
-                Ok(b) => b,
-                Err(e) => return i.refuse(F, e),
-            };
-            let snap = match snapshot::decode::<M::State>(i.info, bytes) {
-                Ok(s) => s,
-                Err(e) => return i.refuse(F, format!("state refused: {e}")),
-            };
-            let cur = *state;
-            if !cur.is_null() {
-                match i.registered(cur) {
-                    Some(p) => {
-                        *p = snap;
-                        return fmi3OK;
-                    }
-                    None => {
-                        return i
-                            .refuse(F, "*FMUState is not NULL and not a state of this instance");
-                    }
-                }
-            }
-            let p = Box::into_raw(Box::new(snap));
-            i.states.push(p);
-            *state = p.cast();
-            fmi3OK
+            boundary::deserialize(i, F, buffer, size, state)
         })
     }
 }

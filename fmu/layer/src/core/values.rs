@@ -7,8 +7,8 @@
 
 use std::ffi::CString;
 
-use crate::ModelError;
-use crate::table::{ModelInfo, Start, VarType};
+use crate::core::table::{ModelInfo, Start, VarType};
+use crate::error::ModelError;
 
 /// The value storage of one variable.
 #[derive(Clone, Debug, PartialEq)]
@@ -28,7 +28,7 @@ pub enum Slot {
 }
 
 impl Slot {
-    pub(crate) fn initial(v: &crate::table::Variable) -> Slot {
+    pub(crate) fn initial(v: &crate::core::table::Variable) -> Slot {
         let n = v.element_count();
         match (&v.ty, &v.start) {
             (VarType::Clock(_), _) => Slot::Clock {
