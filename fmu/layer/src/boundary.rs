@@ -273,6 +273,10 @@ pub(crate) trait Stateful: Handle {
     /// Whether de-serialising into a `*FMUState` that is a state of this
     /// instance overwrites it (FMI 3.0) or always makes a new one (FMI 2.0).
     const DESERIALIZE_OVERWRITES: bool;
+    /// What the size a serialisation needs is called in a refusal.
+    const SIZE_NAME: &'static str;
+    /// How a refusal of serialised bytes begins.
+    const REFUSED: &'static str;
     /// The instance's states.
     fn registry(&mut self) -> &mut Registry<Self::Saved>;
     /// The instance's states.
@@ -456,10 +460,7 @@ pub(crate) unsafe fn serialize<I: Stateful>(
     if size != bytes.len() {
         return i.refuse(
             func,
-            format!(
-                "size {size} differs from the serialized size {}",
-                bytes.len()
-            ),
+            format!("size {size} differs from {} {}", I::SIZE_NAME, bytes.len()),
         );
     }
     // SAFETY: forwarded.
@@ -495,7 +496,7 @@ pub(crate) unsafe fn deserialize<I: Stateful>(
     };
     let s = match i.decode(bytes) {
         Ok(s) => s,
-        Err(e) => return i.refuse(func, format!("state refused: {e}")),
+        Err(e) => return i.refuse(func, format!("{}: {e}", I::REFUSED)),
     };
     if !I::DESERIALIZE_OVERWRITES {
         // SAFETY: non-null, valid per the contract.

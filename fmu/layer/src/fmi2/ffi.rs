@@ -48,6 +48,8 @@ impl<M: Exported2> Handle for Instance2<M> {
 impl<M: Exported2> Stateful for Instance2<M> {
     type Saved = Saved<M::State>;
     const STATE: &'static str = "FMUstate";
+    const SIZE_NAME: &'static str = "fmi2SerializedFMUstateSize";
+    const REFUSED: &'static str = "invalid serialized state";
     const DESERIALIZE_OVERWRITES: bool = false;
     fn registry(&mut self) -> &mut Registry<Self::Saved> {
         &mut self.states

@@ -51,6 +51,8 @@ impl<M: Exported> Handle for Instance<M> {
 impl<M: Exported> Stateful for Instance<M> {
     type Saved = Snapshot<M::State>;
     const STATE: &'static str = "FMUState";
+    const SIZE_NAME: &'static str = "the serialized size";
+    const REFUSED: &'static str = "state refused";
     const DESERIALIZE_OVERWRITES: bool = true;
     fn registry(&mut self) -> &mut Registry<Self::Saved> {
         &mut self.states
