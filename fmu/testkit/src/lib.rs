@@ -6,6 +6,7 @@
 //! matrix of both FMI 2.0 builds.
 #![allow(clippy::missing_safety_doc)]
 
+pub mod alloc_count;
 mod fmi2_misuse;
 pub mod load_cycles;
 
