@@ -72,6 +72,37 @@ impl<M: Exported> Core<M> {
         }
     }
 
+    /// A core with a new model (spec 4.2.1 of FMI 3.0, 2.1.5 of FMI 2.0): the
+    /// resources checked if the FMU needs them (`what` names the argument), the
+    /// start values, the model's `instantiate`. The error says why.
+    pub(crate) fn instantiate(
+        info: &'static ModelInfo,
+        logger: Logger,
+        name: &str,
+        resources: Option<PathBuf>,
+        what: &str,
+    ) -> Result<Self, String> {
+        if info.description.needs_resources {
+            match &resources {
+                None => return Err(format!("{what} is NULL but the FMU needs its resources")),
+                Some(p) if !p.is_dir() => {
+                    return Err(format!("{what} {p:?} is not an existing directory"));
+                }
+                Some(_) => {}
+            }
+        }
+        let values = Values::new(info);
+        let cx = InstantiateContext {
+            instance_name: name,
+            resource_path: resources.as_deref(),
+            values: &values,
+        };
+        let model =
+            M::instantiate(&cx).map_err(|e| format!("the model could not be created: {e}"))?;
+        let cname = CString::new(name.replace('\0', "")).unwrap_or_default();
+        Ok(Core::new(info, logger, cname, resources, model, values))
+    }
+
     /// The instance's current time.
     pub fn time(&self) -> f64 {
         self.time

@@ -429,3 +429,60 @@ fn check_content(
     }
     Ok(())
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::core::table::{FmuDescription, Variable};
+
+    fn info() -> &'static ModelInfo {
+        let mut d = FmuDescription::new("T", "T");
+        d.variables = vec![Variable::float64("x", 4001).parameter().start_f64(&[1.0])];
+        Box::leak(Box::new(ModelInfo::build(d).expect("valid table")))
+    }
+
+    fn snapshot(info: &'static ModelInfo) -> Snapshot<u32> {
+        let values = crate::core::values::Values::new(info);
+        Snapshot {
+            phase: 3,
+            time: 0.5,
+            start_time: 0.0,
+            stop_time: None,
+            dirty: false,
+            slots: values.slots.clone(),
+            clocks: vec![ClockRuntime::default(); info.variables.len()],
+            model: 7,
+            encoded: EncodedCache::default(),
+        }
+    }
+
+    /// The bytes with another format version, the checksum recomputed.
+    fn with_version(b: &[u8], v: u32) -> Vec<u8> {
+        let mut b = b.to_vec();
+        b[8..12].copy_from_slice(&v.to_le_bytes());
+        let n = b.len() - 8;
+        let sum = fnv1a64(&b[..n], FNV_OFFSET);
+        b[n..].copy_from_slice(&sum.to_le_bytes());
+        b
+    }
+
+    #[test]
+    fn round_trip_and_old_versions_refused_by_name() {
+        let info = info();
+        let s = snapshot(info);
+        let b = encode(info, &s).expect("encodes");
+        assert_eq!(&b[8..12], &FORMAT_VERSION.to_le_bytes());
+        let back: Snapshot<u32> = decode(info, &b).expect("decodes");
+        assert_eq!(back, s);
+        assert_eq!(back.phase(), 3);
+        for old in [1, 2] {
+            let e = decode::<u32>(info, &with_version(&b, old)).expect_err("old version refused");
+            assert!(
+                e.contains(&format!("format version {old}"))
+                    && e.contains(&format!("reads version {FORMAT_VERSION}")),
+                "{e}"
+            );
+        }
+        assert_eq!(FORMAT_VERSION, 3, "the version of this layout");
+    }
+}

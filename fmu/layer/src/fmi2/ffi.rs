@@ -19,10 +19,9 @@ use super::table::Kind;
 use crate::abi::{fmi3Error, fmi3InstanceEnvironment, fmi3OK, fmi3Status, fmi3String};
 use crate::boundary::{self, Handle, Registry, Stateful, c_str, input, output, panic_message};
 use crate::core::Core;
-use crate::core::values::{Slot, Values};
+use crate::core::values::Slot;
 use crate::error::{LayerError, Res};
 use crate::logger::Logger;
-use crate::model::InstantiateContext;
 
 pub use super::sampler::MAX_TICKS_PER_STEP;
 
@@ -242,34 +241,10 @@ pub unsafe fn instantiate<M: Exported2>(
                 Some(Ok(s)) => Some(resource_path(s)?),
                 Some(Err(e)) => return Err(format!("fmuResourceLocation: {e}")),
             };
-        if info.description.needs_resources {
-            match &resources {
-                None => {
-                    return Err(
-                        "fmuResourceLocation is NULL but the FMU needs its resources".into(),
-                    );
-                }
-                Some(p) if !p.is_dir() => {
-                    return Err(format!(
-                        "fmuResourceLocation {p:?} is not an existing directory"
-                    ));
-                }
-                Some(_) => {}
-            }
-        }
         // SAFETY: checked non-null above.
         let env = Box::new(unsafe { log_env(functions, &name) });
         let logger = logger_of(&env, &info.log_categories, logging_on != fmi2False);
-        let values = Values::new(info);
-        let cx = InstantiateContext {
-            instance_name: &name,
-            resource_path: resources.as_deref(),
-            values: &values,
-        };
-        let model =
-            M::instantiate(&cx).map_err(|e| format!("the model could not be created: {e}"))?;
-        let cname = CString::new(name.replace('\0', "")).unwrap_or_default();
-        let core = Core::new(info, logger, cname, resources, model, values);
+        let core = Core::<M>::instantiate(info, logger, &name, resources, "fmuResourceLocation")?;
         let inst = Box::new(Instance2::new(info2, core, env));
         inst.core
             .logger

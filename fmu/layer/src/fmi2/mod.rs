@@ -1,22 +1,28 @@
 //! The FMI 2.0 Co-Simulation front end of the layer: every function of
 //! `fmi2Functions.h`, over the same [`FmuModel`](crate::FmuModel), variable
-//! table and value storage as the FMI 3.0 export.
+//! table and version-neutral [`Core`](crate::core::Core) as the FMI 3.0 front
+//! end, its sibling.
 //!
-//! # How it maps onto the FMI 3.0 instance
+//! # How it maps onto the core
 //!
-//! An FMI 2.0 instance wraps one FMI 3.0 [`Instance`]: `fmi2SetupExperiment` +
-//! `fmi2EnterInitializationMode` are `fmi3EnterInitializationMode`,
-//! `fmi2ExitInitializationMode` ends in Step Mode, `fmi2DoStep` is one or more
-//! `fmi3DoStep`s. Get/set address the same value slots through the scalar view of
-//! [`table::Info2`] (structured names, `1000 · vr + element` value references).
+//! An FMI 2.0 instance ([`instance::Instance2`]) holds one core and the FMI 2.0
+//! state machine (spec 4.2.4, one table of allowed states per function,
+//! [`instance::Func2::allowed_states`]): `fmi2SetupExperiment` +
+//! `fmi2EnterInitializationMode` start the core's experiment,
+//! `fmi2ExitInitializationMode` ends its initialization, `fmi2DoStep` is one or
+//! more steps and clock ticks of the core (`Core::step`, `Core::tick`). Get/set
+//! address the core's value slots through the scalar view of [`table::Info2`]
+//! (structured names, `1000 · vr + element` value references). The C boundary
+//! (handle check, panic containment, argument checks, the FMU-state
+//! functions) is the one of [`crate::boundary`].
 //!
 //! # Clocks: the FMU samples internally
 //!
 //! FMI 2.0 has no clocks. An FMU whose table has periodic input clocks runs their
 //! ticks inside `fmi2DoStep(t, h)`: every tick `t_k = t_0 + shift + k · T` with
-//! `t ≤ t_k < t + h` is one Event Mode (all periodic input clocks due at `t_k`,
-//! and every triggered input clock, are activated; `fmi3UpdateDiscreteStates`
-//! commits the tick), between the ticks the model steps to the next tick, and
+//! `t ≤ t_k < t + h` is one tick of the core (all periodic input clocks due at
+//! `t_k`, and every triggered input clock, are activated, the model's
+//! `update_discrete_states` commits the tick), between the ticks the model steps to the next tick, and
 //! after the last tick to `t + h`. The inputs a tick reads are the values set
 //! before `fmi2DoStep`; clocked outputs hold the value of the last tick. So:
 //! - step size `h = T`: one tick per step, at its start (`t_k = t`);
@@ -37,7 +43,7 @@
 //! initializationMode, slaveInitialized, terminated, error, fatal); get/set checks
 //! (NULL arrays, unknown value references, type, causality/variability per state,
 //! NaN and ranges through the same checks as FMI 3, Booleans other than
-//! `fmi2True`/`fmi2False`); FMU state (get/set/free/serialize) over the FMI 3
+//! `fmi2True`/`fmi2False`); FMU state (get/set/free/serialize) over the core's
 //! snapshot with the FMI 2 front end's own header; logging through the variadic
 //! `fmi2CallbackLogger` (the message passed as a `%s` argument, never as the
 //! format); panics caught at every entry point (`fmi2Error`, instance in the error
@@ -153,463 +159,80 @@ macro_rules! export_fmi2_functions {
             pub extern "C" fn fmi2GetVersion() -> *const ::std::ffi::c_char {
                 ffi::get_version()
             }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2SetDebugLogging(
-                c: fmi2Component,
-                loggingOn: fmi2Boolean,
-                nCategories: usize,
-                categories: *const fmi2String,
-            ) -> fmi2Status {
-                unsafe { ffi::set_debug_logging::<M>(c, loggingOn, nCategories, categories) }
+            $crate::__fmi2_symbols! {
+                fmi2SetDebugLogging(c: fmi2Component, loggingOn: fmi2Boolean, nCategories: usize, categories: *const fmi2String) -> fmi2Status = set_debug_logging;
+                fmi2Instantiate(instanceName: fmi2String, fmuType: fmi2Type, fmuGUID: fmi2String, fmuResourceLocation: fmi2String, functions: *const fmi2CallbackFunctions, visible: fmi2Boolean, loggingOn: fmi2Boolean) -> fmi2Component = instantiate;
+                fmi2FreeInstance(c: fmi2Component) = free_instance;
+                fmi2SetupExperiment(c: fmi2Component, toleranceDefined: fmi2Boolean, tolerance: fmi2Real, startTime: fmi2Real, stopTimeDefined: fmi2Boolean, stopTime: fmi2Real) -> fmi2Status = setup_experiment;
+                fmi2EnterInitializationMode(c: fmi2Component) -> fmi2Status = enter_initialization_mode;
+                fmi2ExitInitializationMode(c: fmi2Component) -> fmi2Status = exit_initialization_mode;
+                fmi2Terminate(c: fmi2Component) -> fmi2Status = terminate;
+                fmi2Reset(c: fmi2Component) -> fmi2Status = reset;
+                fmi2GetReal(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *mut fmi2Real) -> fmi2Status = get_real;
+                fmi2GetInteger(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *mut fmi2Integer) -> fmi2Status = get_integer;
+                fmi2GetBoolean(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *mut fmi2Boolean) -> fmi2Status = get_boolean;
+                fmi2GetString(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *mut fmi2String) -> fmi2Status = get_string;
+                fmi2SetReal(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *const fmi2Real) -> fmi2Status = set_real;
+                fmi2SetInteger(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *const fmi2Integer) -> fmi2Status = set_integer;
+                fmi2SetBoolean(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *const fmi2Boolean) -> fmi2Status = set_boolean;
+                fmi2SetString(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *const fmi2String) -> fmi2Status = set_string;
+                fmi2GetFMUstate(c: fmi2Component, FMUstate: *mut fmi2FMUstate) -> fmi2Status = get_fmu_state;
+                fmi2SetFMUstate(c: fmi2Component, FMUstate: fmi2FMUstate) -> fmi2Status = set_fmu_state;
+                fmi2FreeFMUstate(c: fmi2Component, FMUstate: *mut fmi2FMUstate) -> fmi2Status = free_fmu_state;
+                fmi2SerializedFMUstateSize(c: fmi2Component, FMUstate: fmi2FMUstate, size: *mut usize) -> fmi2Status = serialized_fmu_state_size;
+                fmi2SerializeFMUstate(c: fmi2Component, FMUstate: fmi2FMUstate, serializedState: *mut fmi2Byte, size: usize) -> fmi2Status = serialize_fmu_state;
+                fmi2DeSerializeFMUstate(c: fmi2Component, serializedState: *const fmi2Byte, size: usize, FMUstate: *mut fmi2FMUstate) -> fmi2Status = deserialize_fmu_state;
+                fmi2DoStep(c: fmi2Component, currentCommunicationPoint: fmi2Real, communicationStepSize: fmi2Real, noSetFMUStatePriorToCurrentPoint: fmi2Boolean) -> fmi2Status = do_step;
+                fmi2CancelStep(c: fmi2Component) -> fmi2Status = cancel_step;
+                fmi2GetStatus(c: fmi2Component, s: fmi2StatusKind, value: *mut fmi2Status) -> fmi2Status = get_status;
+                fmi2GetRealStatus(c: fmi2Component, s: fmi2StatusKind, value: *mut fmi2Real) -> fmi2Status = get_real_status;
+                fmi2GetBooleanStatus(c: fmi2Component, s: fmi2StatusKind, value: *mut fmi2Boolean) -> fmi2Status = get_boolean_status;
             }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2Instantiate(
-                instanceName: fmi2String,
-                fmuType: fmi2Type,
-                fmuGUID: fmi2String,
-                fmuResourceLocation: fmi2String,
-                functions: *const fmi2CallbackFunctions,
-                visible: fmi2Boolean,
-                loggingOn: fmi2Boolean,
-            ) -> fmi2Component {
-                unsafe {
-                    ffi::instantiate::<M>(
-                        instanceName,
-                        fmuType,
-                        fmuGUID,
-                        fmuResourceLocation,
-                        functions,
-                        visible,
-                        loggingOn,
-                    )
-                }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
-                unsafe { ffi::free_instance::<M>(c) }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2SetupExperiment(
-                c: fmi2Component,
-                toleranceDefined: fmi2Boolean,
-                tolerance: fmi2Real,
-                startTime: fmi2Real,
-                stopTimeDefined: fmi2Boolean,
-                stopTime: fmi2Real,
-            ) -> fmi2Status {
-                unsafe {
-                    ffi::setup_experiment::<M>(
-                        c,
-                        toleranceDefined,
-                        tolerance,
-                        startTime,
-                        stopTimeDefined,
-                        stopTime,
-                    )
-                }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> fmi2Status {
-                unsafe { ffi::enter_initialization_mode::<M>(c) }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2ExitInitializationMode(c: fmi2Component) -> fmi2Status {
-                unsafe { ffi::exit_initialization_mode::<M>(c) }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2Terminate(c: fmi2Component) -> fmi2Status {
-                unsafe { ffi::terminate::<M>(c) }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2Reset(c: fmi2Component) -> fmi2Status {
-                unsafe { ffi::reset::<M>(c) }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2GetReal(
-                c: fmi2Component,
-                vr: *const fmi2ValueReference,
-                nvr: usize,
-                value: *mut fmi2Real,
-            ) -> fmi2Status {
-                unsafe { ffi::get_real::<M>(c, vr, nvr, value) }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2GetInteger(
-                c: fmi2Component,
-                vr: *const fmi2ValueReference,
-                nvr: usize,
-                value: *mut fmi2Integer,
-            ) -> fmi2Status {
-                unsafe { ffi::get_integer::<M>(c, vr, nvr, value) }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2GetBoolean(
-                c: fmi2Component,
-                vr: *const fmi2ValueReference,
-                nvr: usize,
-                value: *mut fmi2Boolean,
-            ) -> fmi2Status {
-                unsafe { ffi::get_boolean::<M>(c, vr, nvr, value) }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2GetString(
-                c: fmi2Component,
-                vr: *const fmi2ValueReference,
-                nvr: usize,
-                value: *mut fmi2String,
-            ) -> fmi2Status {
-                unsafe { ffi::get_string::<M>(c, vr, nvr, value) }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2SetReal(
-                c: fmi2Component,
-                vr: *const fmi2ValueReference,
-                nvr: usize,
-                value: *const fmi2Real,
-            ) -> fmi2Status {
-                unsafe { ffi::set_real::<M>(c, vr, nvr, value) }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2SetInteger(
-                c: fmi2Component,
-                vr: *const fmi2ValueReference,
-                nvr: usize,
-                value: *const fmi2Integer,
-            ) -> fmi2Status {
-                unsafe { ffi::set_integer::<M>(c, vr, nvr, value) }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2SetBoolean(
-                c: fmi2Component,
-                vr: *const fmi2ValueReference,
-                nvr: usize,
-                value: *const fmi2Boolean,
-            ) -> fmi2Status {
-                unsafe { ffi::set_boolean::<M>(c, vr, nvr, value) }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2SetString(
-                c: fmi2Component,
-                vr: *const fmi2ValueReference,
-                nvr: usize,
-                value: *const fmi2String,
-            ) -> fmi2Status {
-                unsafe { ffi::set_string::<M>(c, vr, nvr, value) }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2GetFMUstate(
-                c: fmi2Component,
-                FMUstate: *mut fmi2FMUstate,
-            ) -> fmi2Status {
-                unsafe { ffi::get_fmu_state::<M>(c, FMUstate) }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2SetFMUstate(
-                c: fmi2Component,
-                FMUstate: fmi2FMUstate,
-            ) -> fmi2Status {
-                unsafe { ffi::set_fmu_state::<M>(c, FMUstate) }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2FreeFMUstate(
-                c: fmi2Component,
-                FMUstate: *mut fmi2FMUstate,
-            ) -> fmi2Status {
-                unsafe { ffi::free_fmu_state::<M>(c, FMUstate) }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
-                c: fmi2Component,
-                FMUstate: fmi2FMUstate,
-                size: *mut usize,
-            ) -> fmi2Status {
-                unsafe { ffi::serialized_fmu_state_size::<M>(c, FMUstate, size) }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2SerializeFMUstate(
-                c: fmi2Component,
-                FMUstate: fmi2FMUstate,
-                serializedState: *mut fmi2Byte,
-                size: usize,
-            ) -> fmi2Status {
-                unsafe { ffi::serialize_fmu_state::<M>(c, FMUstate, serializedState, size) }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
-                c: fmi2Component,
-                serializedState: *const fmi2Byte,
-                size: usize,
-                FMUstate: *mut fmi2FMUstate,
-            ) -> fmi2Status {
-                unsafe { ffi::deserialize_fmu_state::<M>(c, serializedState, size, FMUstate) }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
-                c: fmi2Component,
-                vUnknown_ref: *const fmi2ValueReference,
-                nUnknown: usize,
-                vKnown_ref: *const fmi2ValueReference,
-                nKnown: usize,
-                dvKnown: *const fmi2Real,
-                dvUnknown: *mut fmi2Real,
-            ) -> fmi2Status {
-                let _ = (
-                    vUnknown_ref,
-                    nUnknown,
-                    vKnown_ref,
-                    nKnown,
-                    dvKnown,
-                    dvUnknown,
-                );
-                unsafe {
-                    ffi::unsupported::<M>(
-                        c,
-                        "fmi2GetDirectionalDerivative",
-                        "providesDirectionalDerivative is false",
-                    )
-                }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2EnterEventMode(c: fmi2Component) -> fmi2Status {
-                unsafe {
-                    ffi::unsupported::<M>(
-                        c,
-                        "fmi2EnterEventMode",
-                        "Model Exchange is not supported",
-                    )
-                }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2NewDiscreteStates(
-                c: fmi2Component,
-                fmi2eventInfo: *mut fmi2EventInfo,
-            ) -> fmi2Status {
-                let _ = fmi2eventInfo;
-                unsafe {
-                    ffi::unsupported::<M>(
-                        c,
-                        "fmi2NewDiscreteStates",
-                        "Model Exchange is not supported",
-                    )
-                }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2EnterContinuousTimeMode(c: fmi2Component) -> fmi2Status {
-                unsafe {
-                    ffi::unsupported::<M>(
-                        c,
-                        "fmi2EnterContinuousTimeMode",
-                        "Model Exchange is not supported",
-                    )
-                }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2CompletedIntegratorStep(
-                c: fmi2Component,
-                noSetFMUStatePriorToCurrentPoint: fmi2Boolean,
-                enterEventMode: *mut fmi2Boolean,
-                terminateSimulation: *mut fmi2Boolean,
-            ) -> fmi2Status {
-                let _ = (
-                    noSetFMUStatePriorToCurrentPoint,
-                    enterEventMode,
-                    terminateSimulation,
-                );
-                unsafe {
-                    ffi::unsupported::<M>(
-                        c,
-                        "fmi2CompletedIntegratorStep",
-                        "Model Exchange is not supported",
-                    )
-                }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2SetTime(c: fmi2Component, time: fmi2Real) -> fmi2Status {
-                let _ = time;
-                unsafe {
-                    ffi::unsupported::<M>(c, "fmi2SetTime", "Model Exchange is not supported")
-                }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2SetContinuousStates(
-                c: fmi2Component,
-                x: *const fmi2Real,
-                nx: usize,
-            ) -> fmi2Status {
-                let _ = (x, nx);
-                unsafe {
-                    ffi::unsupported::<M>(
-                        c,
-                        "fmi2SetContinuousStates",
-                        "Model Exchange is not supported",
-                    )
-                }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2GetDerivatives(
-                c: fmi2Component,
-                derivatives: *mut fmi2Real,
-                nx: usize,
-            ) -> fmi2Status {
-                let _ = (derivatives, nx);
-                unsafe {
-                    ffi::unsupported::<M>(
-                        c,
-                        "fmi2GetDerivatives",
-                        "Model Exchange is not supported",
-                    )
-                }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2GetEventIndicators(
-                c: fmi2Component,
-                eventIndicators: *mut fmi2Real,
-                ni: usize,
-            ) -> fmi2Status {
-                let _ = (eventIndicators, ni);
-                unsafe {
-                    ffi::unsupported::<M>(
-                        c,
-                        "fmi2GetEventIndicators",
-                        "Model Exchange is not supported",
-                    )
-                }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2GetContinuousStates(
-                c: fmi2Component,
-                x: *mut fmi2Real,
-                nx: usize,
-            ) -> fmi2Status {
-                let _ = (x, nx);
-                unsafe {
-                    ffi::unsupported::<M>(
-                        c,
-                        "fmi2GetContinuousStates",
-                        "Model Exchange is not supported",
-                    )
-                }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2GetNominalsOfContinuousStates(
-                c: fmi2Component,
-                x_nominal: *mut fmi2Real,
-                nx: usize,
-            ) -> fmi2Status {
-                let _ = (x_nominal, nx);
-                unsafe {
-                    ffi::unsupported::<M>(
-                        c,
-                        "fmi2GetNominalsOfContinuousStates",
-                        "Model Exchange is not supported",
-                    )
-                }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
-                c: fmi2Component,
-                vr: *const fmi2ValueReference,
-                nvr: usize,
-                order: *const fmi2Integer,
-                value: *const fmi2Real,
-            ) -> fmi2Status {
-                let _ = (vr, nvr, order, value);
-                unsafe {
-                    ffi::unsupported::<M>(
-                        c,
-                        "fmi2SetRealInputDerivatives",
-                        "canInterpolateInputs is false",
-                    )
-                }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
-                c: fmi2Component,
-                vr: *const fmi2ValueReference,
-                nvr: usize,
-                order: *const fmi2Integer,
-                value: *mut fmi2Real,
-            ) -> fmi2Status {
-                let _ = (vr, nvr, order, value);
-                unsafe {
-                    ffi::unsupported::<M>(
-                        c,
-                        "fmi2GetRealOutputDerivatives",
-                        "maxOutputDerivativeOrder is 0",
-                    )
-                }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2DoStep(
-                c: fmi2Component,
-                currentCommunicationPoint: fmi2Real,
-                communicationStepSize: fmi2Real,
-                noSetFMUStatePriorToCurrentPoint: fmi2Boolean,
-            ) -> fmi2Status {
-                unsafe {
-                    ffi::do_step::<M>(
-                        c,
-                        currentCommunicationPoint,
-                        communicationStepSize,
-                        noSetFMUStatePriorToCurrentPoint,
-                    )
-                }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2CancelStep(c: fmi2Component) -> fmi2Status {
-                unsafe { ffi::cancel_step::<M>(c) }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2GetStatus(
-                c: fmi2Component,
-                s: fmi2StatusKind,
-                value: *mut fmi2Status,
-            ) -> fmi2Status {
-                unsafe { ffi::get_status::<M>(c, s, value) }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2GetRealStatus(
-                c: fmi2Component,
-                s: fmi2StatusKind,
-                value: *mut fmi2Real,
-            ) -> fmi2Status {
-                unsafe { ffi::get_real_status::<M>(c, s, value) }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2GetIntegerStatus(
-                c: fmi2Component,
-                s: fmi2StatusKind,
-                value: *mut fmi2Integer,
-            ) -> fmi2Status {
-                let _ = (s, value);
-                unsafe {
-                    ffi::unsupported::<M>(c, "fmi2GetIntegerStatus", "no Integer status is defined")
-                }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2GetBooleanStatus(
-                c: fmi2Component,
-                s: fmi2StatusKind,
-                value: *mut fmi2Boolean,
-            ) -> fmi2Status {
-                unsafe { ffi::get_boolean_status::<M>(c, s, value) }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2GetStringStatus(
-                c: fmi2Component,
-                s: fmi2StatusKind,
-                value: *mut fmi2String,
-            ) -> fmi2Status {
-                let _ = (s, value);
-                unsafe {
-                    ffi::unsupported::<M>(
-                        c,
-                        "fmi2GetStringStatus",
-                        "fmi2PendingStatus: steps are never pending",
-                    )
-                }
+            $crate::__fmi2_unsupported! {
+                fmi2GetDirectionalDerivative(c: fmi2Component, vUnknown_ref: *const fmi2ValueReference, nUnknown: usize, vKnown_ref: *const fmi2ValueReference, nKnown: usize, dvKnown: *const fmi2Real, dvUnknown: *mut fmi2Real) => "providesDirectionalDerivative is false";
+                fmi2EnterEventMode(c: fmi2Component) => "Model Exchange is not supported";
+                fmi2NewDiscreteStates(c: fmi2Component, fmi2eventInfo: *mut fmi2EventInfo) => "Model Exchange is not supported";
+                fmi2EnterContinuousTimeMode(c: fmi2Component) => "Model Exchange is not supported";
+                fmi2CompletedIntegratorStep(c: fmi2Component, noSetFMUStatePriorToCurrentPoint: fmi2Boolean, enterEventMode: *mut fmi2Boolean, terminateSimulation: *mut fmi2Boolean) => "Model Exchange is not supported";
+                fmi2SetTime(c: fmi2Component, time: fmi2Real) => "Model Exchange is not supported";
+                fmi2SetContinuousStates(c: fmi2Component, x: *const fmi2Real, nx: usize) => "Model Exchange is not supported";
+                fmi2GetDerivatives(c: fmi2Component, derivatives: *mut fmi2Real, nx: usize) => "Model Exchange is not supported";
+                fmi2GetEventIndicators(c: fmi2Component, eventIndicators: *mut fmi2Real, ni: usize) => "Model Exchange is not supported";
+                fmi2GetContinuousStates(c: fmi2Component, x: *mut fmi2Real, nx: usize) => "Model Exchange is not supported";
+                fmi2GetNominalsOfContinuousStates(c: fmi2Component, x_nominal: *mut fmi2Real, nx: usize) => "Model Exchange is not supported";
+                fmi2SetRealInputDerivatives(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, order: *const fmi2Integer, value: *const fmi2Real) => "canInterpolateInputs is false";
+                fmi2GetRealOutputDerivatives(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, order: *const fmi2Integer, value: *mut fmi2Real) => "maxOutputDerivativeOrder is 0";
+                fmi2GetIntegerStatus(c: fmi2Component, s: fmi2StatusKind, value: *mut fmi2Integer) => "no Integer status is defined";
+                fmi2GetStringStatus(c: fmi2Component, s: fmi2StatusKind, value: *mut fmi2String) => "fmi2PendingStatus: steps are never pending";
             }
         }
         pub use __fmi2_exports::*;
     };
+}
+
+/// Emits `fmi2*` symbols that call the function of the same name in
+/// `fmi_layer::fmi2::ffi`; used by [`export_fmi2_functions!`].
+#[doc(hidden)]
+#[macro_export]
+macro_rules! __fmi2_symbols {
+    ($($name:ident($($a:ident: $t:ty),*) $(-> $r:ty)? = $body:ident;)*) => {$(
+        #[unsafe(no_mangle)]
+        pub unsafe extern "C" fn $name($($a: $t),*) $(-> $r)? {
+            unsafe { ffi::$body::<M>($($a),*) }
+        }
+    )*};
+}
+
+/// Emits `fmi2*` symbols of functions this FMU does not provide: `fmi2Error`
+/// with a log line saying why; used by [`export_fmi2_functions!`].
+#[doc(hidden)]
+#[macro_export]
+macro_rules! __fmi2_unsupported {
+    ($($name:ident(c: fmi2Component $(, $a:ident: $t:ty)*) => $why:literal;)*) => {$(
+        #[unsafe(no_mangle)]
+        pub unsafe extern "C" fn $name(c: fmi2Component $(, $a: $t)*) -> fmi2Status {
+            let _ = ($($a,)*);
+            unsafe { ffi::unsupported::<M>(c, stringify!($name), $why) }
+        }
+    )*};
 }

@@ -21,11 +21,10 @@ use crate::boundary::{self, Handle, Registry, Stateful, c_str, input, output, pa
 use crate::core::Core;
 use crate::core::scalar::Scalar;
 use crate::core::snapshot::{self, Snapshot};
-use crate::core::values::Values;
 use crate::error::Res;
 use crate::fmi3::instance::{Func, Instance, MAGIC, Mode};
 use crate::logger::Logger;
-use crate::model::{Exported, InstantiateContext};
+use crate::model::Exported;
 
 static NO_CATEGORIES: [String; 0] = [];
 
@@ -193,15 +192,6 @@ pub unsafe fn instantiate_co_simulation<M: Exported>(
                 Err(e) => return bad(format!("resourcePath: {e}")),
             }
         };
-        if info.description.needs_resources {
-            match &resources {
-                None => return bad("resourcePath is NULL but the FMU needs its resources".into()),
-                Some(p) if !p.is_dir() => {
-                    return bad(format!("resourcePath {p:?} is not an existing directory"));
-                }
-                Some(_) => {}
-            }
-        }
         if info.needs_event_mode && !event_mode_used {
             return bad(
                 "the FMU has clocks and needs Event Mode: instantiate with eventModeUsed = fmi3True"
@@ -224,18 +214,10 @@ pub unsafe fn instantiate_co_simulation<M: Exported>(
                 "requiredIntermediateVariables {vrs:?}: this FMU provides no intermediate update variables"
             ));
         }
-        let values = Values::new(info);
-        let cx = InstantiateContext {
-            instance_name: &name,
-            resource_path: resources.as_deref(),
-            values: &values,
+        let core = match Core::<M>::instantiate(info, logger, &name, resources, "resourcePath") {
+            Ok(c) => c,
+            Err(e) => return Err(e),
         };
-        let model = match M::instantiate(&cx) {
-            Ok(m) => m,
-            Err(e) => return bad(format!("the model could not be created: {e}")),
-        };
-        let cname = CString::new(name.clone()).unwrap_or_default();
-        let core = Core::new(info, logger, cname, resources, model, values);
         let inst = Box::new(Instance::new(core, event_mode_used));
         inst.core.logger.event(&format!(
             "instantiated {name:?} (eventModeUsed = {event_mode_used})"
