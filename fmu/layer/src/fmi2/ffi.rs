@@ -350,6 +350,9 @@ simple! {
     reset, "fmi2Reset";
 }
 
+/// The check of a C array argument (`input` or `output`).
+type Cast<P, T> = unsafe fn(P, usize, &str) -> Result<T, String>;
+
 /// One get or set: the arrays checked, then `f` on the instance and them.
 ///
 /// # Safety
@@ -359,7 +362,7 @@ unsafe fn values<M: Exported2, P, T>(
     func: &'static str,
     vr: *const fmi2ValueReference,
     nvr: usize,
-    (value, cast): (P, unsafe fn(P, usize, &str) -> Result<T, String>),
+    (value, cast): (P, Cast<P, T>),
     f: impl FnOnce(&mut Instance2<M>, &[u32], T) -> Res,
 ) -> fmi2Status {
     // SAFETY: forwarded.

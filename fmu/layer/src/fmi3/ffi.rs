@@ -214,10 +214,7 @@ pub unsafe fn instantiate_co_simulation<M: Exported>(
                 "requiredIntermediateVariables {vrs:?}: this FMU provides no intermediate update variables"
             ));
         }
-        let core = match Core::<M>::instantiate(info, logger, &name, resources, "resourcePath") {
-            Ok(c) => c,
-            Err(e) => return Err(e),
-        };
+        let core = Core::<M>::instantiate(info, logger, &name, resources, "resourcePath")?;
         let inst = Box::new(Instance::new(core, event_mode_used));
         inst.core.logger.event(&format!(
             "instantiated {name:?} (eventModeUsed = {event_mode_used})"
