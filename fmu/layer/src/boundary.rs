@@ -46,6 +46,8 @@ pub(crate) trait Handle: Sized {
     fn table(&self) -> *const ();
     /// The instance's logger.
     fn logger(&self) -> &Logger;
+    /// The instance's logger, to switch categories.
+    fn logger_mut(&mut self) -> &mut Logger;
     /// A panic inside a call: the instance goes to its error state.
     fn panicked(&mut self);
     /// Clears the magic number (the instance is being freed: a stale handle
@@ -204,6 +206,29 @@ pub(crate) unsafe fn c_strs(
         );
     }
     Ok(owned)
+}
+
+/// `fmi3SetDebugLogging` / `fmi2SetDebugLogging`: the categories copied and
+/// checked, then switched; `fmi3Error` without a log line in the fatal state.
+///
+/// # Safety
+/// As [`c_strs`].
+pub(crate) unsafe fn set_debug_logging<H: Handle>(
+    i: &mut H,
+    func: &str,
+    fatal: bool,
+    on: bool,
+    (n, categories): (usize, *const *const c_char),
+) -> fmi3Status {
+    if fatal {
+        return crate::abi::fmi3Error;
+    }
+    // SAFETY: forwarded.
+    let names = unsafe { c_strs(categories, n, "categories") };
+    match names.and_then(|names| i.logger_mut().set_debug_logging(on, &names)) {
+        Ok(()) => fmi3OK,
+        Err(e) => crate::error::LayerError::error(func, e).report(i.logger()),
+    }
 }
 
 /// Writes through an out-pointer, ignoring NULL.

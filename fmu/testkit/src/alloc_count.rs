@@ -56,6 +56,18 @@ pub fn allocations() -> u64 {
     COUNT.with(Cell::get)
 }
 
+/// Asserts that every FMU of `counts` made no allocation over its ticks.
+///
+/// # Panics
+/// If one did, naming each count.
+pub fn assert_none(version: &str, ticks: usize, counts: &[(&str, u64)]) {
+    println!("{version}: allocations over {ticks} ticks: {counts:?}");
+    assert!(
+        counts.iter().all(|(_, n)| *n == 0),
+        "{version}: allocations over {ticks} ticks: {counts:?}"
+    );
+}
+
 /// The period of the first periodic input clock (its `intervalDecimal`, else
 /// its interval parameter's start value), or `fallback` without one.
 fn period(info: &ModelInfo, fallback: f64) -> f64 {
@@ -155,61 +167,45 @@ pub fn fmi3_tick_allocations<M: Exported>(warmup: usize, ticks: usize) -> u64 {
             fmi3OK
         );
         assert_eq!(f3::exit_initialization_mode::<M>(i), fmi3OK);
-        let mut time = 0.0;
+        let (set, get) = (f3::set_numeric::<M, f64>, f3::get_numeric::<M, f64>);
         let mut count = 0;
         for k in 0..warmup + ticks {
             if k == warmup {
                 count = allocations();
             }
+            #[allow(clippy::cast_precision_loss)]
+            let time = k as f64 * h;
+            let mut calls = [fmi3OK; 7];
             if events {
                 if k > 0 {
-                    assert_eq!(f3::enter_event_mode::<M>(i), fmi3OK);
+                    calls[0] = f3::enter_event_mode::<M>(i);
                 }
-                assert_eq!(
-                    f3::set_clock::<M>(i, clocks.as_ptr(), clocks.len(), on.as_ptr()),
-                    fmi3OK
-                );
+                calls[1] = f3::set_clock::<M>(i, clocks.as_ptr(), clocks.len(), on.as_ptr());
             }
-            let set = f3::set_numeric::<M, f64>;
-            assert_eq!(
-                set(
-                    i,
-                    "fmi3SetFloat64",
-                    inputs.as_ptr(),
-                    inputs.len(),
-                    u.as_ptr(),
-                    n_in
-                ),
-                fmi3OK
+            calls[2] = set(
+                i,
+                "fmi3SetFloat64",
+                inputs.as_ptr(),
+                inputs.len(),
+                u.as_ptr(),
+                n_in,
             );
-            assert_eq!(
-                f(
-                    i,
-                    "fmi3GetFloat64",
-                    outputs.as_ptr(),
-                    outputs.len(),
-                    y.as_mut_ptr(),
-                    n_out
-                ),
-                fmi3OK
+            calls[3] = get(
+                i,
+                "fmi3GetFloat64",
+                outputs.as_ptr(),
+                outputs.len(),
+                y.as_mut_ptr(),
+                n_out,
             );
             if events {
                 let [b0, b1, b2, b3, b4] = &mut b;
-                assert_eq!(
-                    f3::update_discrete_states::<M>(i, b0, b1, b2, b3, b4, &mut t),
-                    fmi3OK
-                );
-                assert_eq!(f3::enter_step_mode::<M>(i), fmi3OK);
+                calls[4] = f3::update_discrete_states::<M>(i, b0, b1, b2, b3, b4, &mut t);
+                calls[5] = f3::enter_step_mode::<M>(i);
             }
             let [b0, b1, b2, ..] = &mut b;
-            assert_eq!(
-                f3::do_step::<M>(i, time, h, true, b0, b1, b2, &mut t),
-                fmi3OK
-            );
-            #[allow(clippy::cast_precision_loss)]
-            {
-                time = (k + 1) as f64 * h;
-            }
+            calls[6] = f3::do_step::<M>(i, time, h, true, b0, b1, b2, &mut t);
+            assert_eq!(calls, [fmi3OK; 7], "tick {k} at t = {time}");
         }
         let n = allocations() - count;
         f3::free_instance::<M>(i);
@@ -284,48 +280,27 @@ pub fn fmi2_tick_allocations<M: Exported2>(warmup: usize, ticks: usize) -> u64 {
         assert!(!c.is_null(), "instantiate");
         assert_eq!(f2::setup_experiment::<M>(c, 0, 0.0, 0.0, 0, 0.0), fmi2OK);
         assert_eq!(f2::enter_initialization_mode::<M>(c), fmi2OK);
-        assert_eq!(
+        let get = [
             f2::get_real::<M>(c, r_in.as_ptr(), r_in.len(), u.as_mut_ptr()),
-            fmi2OK
-        );
-        assert_eq!(
             f2::get_integer::<M>(c, i_in.as_ptr(), i_in.len(), iu.as_mut_ptr()),
-            fmi2OK
-        );
-        assert_eq!(
             f2::get_boolean::<M>(c, b_in.as_ptr(), b_in.len(), bu.as_mut_ptr()),
-            fmi2OK
-        );
+        ];
+        assert_eq!(get, [fmi2OK; 3], "the inputs' start values");
         assert_eq!(f2::exit_initialization_mode::<M>(c), fmi2OK);
         let mut count = 0;
         for k in 0..warmup + ticks {
             if k == warmup {
                 count = allocations();
             }
-            assert_eq!(
+            let calls = [
                 f2::set_real::<M>(c, r_in.as_ptr(), r_in.len(), u.as_ptr()),
-                fmi2OK
-            );
-            assert_eq!(
                 f2::set_integer::<M>(c, i_in.as_ptr(), i_in.len(), iu.as_ptr()),
-                fmi2OK
-            );
-            assert_eq!(
                 f2::set_boolean::<M>(c, b_in.as_ptr(), b_in.len(), bu.as_ptr()),
-                fmi2OK
-            );
-            assert_eq!(
                 f2::get_real::<M>(c, r_out.as_ptr(), r_out.len(), y.as_mut_ptr()),
-                fmi2OK
-            );
-            assert_eq!(
                 f2::get_integer::<M>(c, i_out.as_ptr(), i_out.len(), iy.as_mut_ptr()),
-                fmi2OK
-            );
-            assert_eq!(
                 f2::get_boolean::<M>(c, b_out.as_ptr(), b_out.len(), by.as_mut_ptr()),
-                fmi2OK
-            );
+            ];
+            assert_eq!(calls, [fmi2OK; 6], "set/get at tick {k}");
             #[allow(clippy::cast_precision_loss)]
             let t = k as f64 * h;
             assert_eq!(f2::do_step::<M>(c, t, h, 1), fmi2OK, "fmi2DoStep at {t}");

@@ -15,7 +15,7 @@ use std::path::PathBuf;
 use super::Exported2;
 use super::abi::*;
 use super::instance::{Instance2, LogEnv, MAGIC2, Saved, State};
-use super::table::Kind;
+use super::table::{Kind, Scalar2};
 use crate::abi::{fmi3Error, fmi3InstanceEnvironment, fmi3OK, fmi3Status, fmi3String};
 use crate::boundary::{self, Handle, Registry, Stateful, c_str, input, output, panic_message};
 use crate::core::Core;
@@ -35,6 +35,9 @@ impl<M: Exported2> Handle for Instance2<M> {
     }
     fn logger(&self) -> &Logger {
         &self.core.logger
+    }
+    fn logger_mut(&mut self) -> &mut Logger {
+        &mut self.core.logger
     }
     fn panicked(&mut self) {
         self.state = State::Error;
@@ -294,12 +297,14 @@ pub unsafe fn set_debug_logging<M: Exported2>(
     // SAFETY: forwarded.
     unsafe {
         with::<M>(c, F, |i| {
-            if i.state == State::Fatal {
-                return fmi2Error;
-            }
-            let r = boundary::c_strs(categories, n, "categories")
-                .and_then(|names| i.core.logger.set_debug_logging(on != fmi2False, &names));
-            r.map_or_else(|e| refuse(i, F, e), |()| fmi2OK)
+            let fatal = i.state == State::Fatal;
+            s2(boundary::set_debug_logging(
+                i,
+                F,
+                fatal,
+                on != fmi2False,
+                (n, categories),
+            ))
         })
     }
 }
@@ -376,192 +381,86 @@ unsafe fn values<M: Exported2, P, T>(
     }
 }
 
-/// `fmi2GetReal`.
-///
-/// # Safety
-/// See the module.
-pub unsafe fn get_real<M: Exported2>(
-    c: fmi2Component,
-    vr: *const u32,
-    n: usize,
-    v: *mut f64,
-) -> fmi2Status {
-    const F: &str = "fmi2GetReal";
-    let read = |s: &Slot, k: usize| {
-        if let Slot::Float64(x) = s {
-            Some(x[k])
-        } else {
-            None
+macro_rules! get {
+    ($($(#[$m:meta])* $fn:ident($t:ty) = $name:literal, $kind:ident, |$s:ident, $k:ident| $read:expr;)*) => {$(
+        $(#[$m])*
+        ///
+        /// # Safety
+        /// See the module.
+        pub unsafe fn $fn<M: Exported2>(c: fmi2Component, vr: *const u32, n: usize, v: *mut $t) -> fmi2Status {
+            let read = |$s: &Slot, $k: usize| $read;
+            let f = |i: &mut Instance2<M>, vrs: &[u32], out| i.get($name, vrs, out, Kind::$kind, read);
+            // SAFETY: forwarded.
+            unsafe { values::<M, _, _>(c, $name, vr, n, (v, output), f) }
         }
-    };
-    // SAFETY: forwarded.
-    unsafe {
-        values::<M, _, _>(c, F, vr, n, (v, output), |i, vrs, out| {
-            i.get(F, vrs, out, Kind::Real, read)
-        })
-    }
+    )*};
 }
 
-/// `fmi2GetInteger` (Integer and Enumeration scalars).
-///
-/// # Safety
-/// See the module.
-pub unsafe fn get_integer<M: Exported2>(
-    c: fmi2Component,
-    vr: *const u32,
-    n: usize,
-    v: *mut i32,
-) -> fmi2Status {
-    const F: &str = "fmi2GetInteger";
-    let read = |s: &Slot, k: usize| match s {
+get! {
+    /// `fmi2GetReal`.
+    get_real(fmi2Real) = "fmi2GetReal", Real, |s, k| match s {
+        Slot::Float64(x) => Some(x[k]),
+        _ => None,
+    };
+    /// `fmi2GetInteger` (Integer and Enumeration scalars).
+    get_integer(fmi2Integer) = "fmi2GetInteger", Integer, |s, k| match s {
         Slot::Int32(x) => Some(x[k]),
-        Slot::Int64(x) => {
-            Some(i32::try_from(x[k]).unwrap_or(if x[k] < 0 { i32::MIN } else { i32::MAX }))
-        }
+        Slot::Int64(x) => Some(i32::try_from(x[k]).unwrap_or(if x[k] < 0 { i32::MIN } else { i32::MAX })),
         Slot::UInt64(x) => Some(i32::try_from(x[k]).unwrap_or(i32::MAX)),
         _ => None,
     };
-    // SAFETY: forwarded.
-    unsafe {
-        values::<M, _, _>(c, F, vr, n, (v, output), |i, vrs, out| {
-            i.get(F, vrs, out, Kind::Integer, read)
-        })
-    }
+    /// `fmi2GetBoolean`.
+    get_boolean(fmi2Boolean) = "fmi2GetBoolean", Boolean, |s, k| match s {
+        Slot::Boolean(x) => Some(fmi2Boolean::from(x[k])),
+        _ => None,
+    };
+    /// `fmi2GetString`: the pointers stay valid until the value changes or the
+    /// instance is freed.
+    get_string(fmi2String) = "fmi2GetString", String, |s, k| match s {
+        Slot::String(x) => Some(x[k].as_ptr()),
+        _ => None,
+    };
 }
 
-/// `fmi2GetBoolean`.
-///
-/// # Safety
-/// See the module.
-pub unsafe fn get_boolean<M: Exported2>(
-    c: fmi2Component,
-    vr: *const u32,
-    n: usize,
-    v: *mut i32,
-) -> fmi2Status {
-    const F: &str = "fmi2GetBoolean";
-    let read = |s: &Slot, k: usize| {
-        if let Slot::Boolean(x) = s {
-            Some(fmi2Boolean::from(x[k]))
-        } else {
-            None
+macro_rules! set {
+    ($($(#[$m:meta])* $fn:ident($t:ty) = $name:literal, $kind:ident,
+        check |$i:ident, $sc:ident, $x:ident| $check:expr, write |$d:ident, $k:ident, $y:ident| $write:expr;)*) => {$(
+        $(#[$m])*
+        ///
+        /// # Safety
+        /// See the module.
+        pub unsafe fn $fn<M: Exported2>(c: fmi2Component, vr: *const u32, n: usize, v: *const $t) -> fmi2Status {
+            let check = |$i: &Instance2<M>, $sc: &Scalar2, $x: $t| $check;
+            let write = |$d: &mut Slot, $k: usize, $y: $t| $write;
+            let f = |i: &mut Instance2<M>, vrs: &[u32], x| i.set($name, vrs, x, Kind::$kind, check, write);
+            // SAFETY: forwarded.
+            unsafe { values::<M, _, _>(c, $name, vr, n, (v, input), f) }
         }
-    };
-    // SAFETY: forwarded.
-    unsafe {
-        values::<M, _, _>(c, F, vr, n, (v, output), |i, vrs, out| {
-            i.get(F, vrs, out, Kind::Boolean, read)
-        })
-    }
+    )*};
 }
 
-/// `fmi2GetString`: the pointers stay valid until the value changes or the
-/// instance is freed.
-///
-/// # Safety
-/// See the module.
-pub unsafe fn get_string<M: Exported2>(
-    c: fmi2Component,
-    vr: *const u32,
-    n: usize,
-    v: *mut fmi2String,
-) -> fmi2Status {
-    const F: &str = "fmi2GetString";
-    let read = |s: &Slot, k: usize| {
-        if let Slot::String(x) = s {
-            Some(x[k].as_ptr())
-        } else {
-            None
-        }
-    };
-    // SAFETY: forwarded.
-    unsafe {
-        values::<M, _, _>(c, F, vr, n, (v, output), |i, vrs, out| {
-            i.get(F, vrs, out, Kind::String, read)
-        })
-    }
-}
-
-/// `fmi2SetReal`: all values are checked (finite unless the variable accepts
-/// non-finite sensor values, min/max) before any is written.
-///
-/// # Safety
-/// See the module.
-pub unsafe fn set_real<M: Exported2>(
-    c: fmi2Component,
-    vr: *const u32,
-    n: usize,
-    v: *const f64,
-) -> fmi2Status {
-    const F: &str = "fmi2SetReal";
-    let check = |i: &Instance2<M>, s: &_, x| i.check_number(s, x, None);
-    let write = |d: &mut Slot, k, x| {
-        if let Slot::Float64(d) = d {
-            d[k] = x
-        }
-    };
-    // SAFETY: forwarded.
-    unsafe {
-        values::<M, _, _>(c, F, vr, n, (v, input), |i, vrs, x| {
-            i.set(F, vrs, x, Kind::Real, check, write)
-        })
-    }
-}
-
-/// `fmi2SetInteger` (Integer and Enumeration scalars; enumeration values must
-/// be items).
-///
-/// # Safety
-/// See the module.
-pub unsafe fn set_integer<M: Exported2>(
-    c: fmi2Component,
-    vr: *const u32,
-    n: usize,
-    v: *const i32,
-) -> fmi2Status {
-    const F: &str = "fmi2SetInteger";
-    let check = |i: &Instance2<M>, s: &_, x| i.check_number(s, f64::from(x), Some(x));
-    let write = |d: &mut Slot, k: usize, x: i32| match d {
-        Slot::Int32(d) => d[k] = x,
-        Slot::Int64(d) => d[k] = i64::from(x),
-        Slot::UInt64(d) => d[k] = u64::try_from(x).unwrap_or(0),
-        _ => {}
-    };
-    // SAFETY: forwarded.
-    unsafe {
-        values::<M, _, _>(c, F, vr, n, (v, input), |i, vrs, x| {
-            i.set(F, vrs, x, Kind::Integer, check, write)
-        })
-    }
-}
-
-/// `fmi2SetBoolean`: only `fmi2True` (1) and `fmi2False` (0).
-///
-/// # Safety
-/// See the module.
-pub unsafe fn set_boolean<M: Exported2>(
-    c: fmi2Component,
-    vr: *const u32,
-    n: usize,
-    v: *const i32,
-) -> fmi2Status {
-    const F: &str = "fmi2SetBoolean";
-    let check = |_: &Instance2<M>, _: &_, x| {
-        let ok = x == fmi2True || x == fmi2False;
-        ok.then_some(())
-            .ok_or_else(|| format!("{x} is not fmi2True or fmi2False"))
-    };
-    let write = |d: &mut Slot, k, x| {
-        if let Slot::Boolean(d) = d {
-            d[k] = x == fmi2True
-        }
-    };
-    // SAFETY: forwarded.
-    unsafe {
-        values::<M, _, _>(c, F, vr, n, (v, input), |i, vrs, x| {
-            i.set(F, vrs, x, Kind::Boolean, check, write)
-        })
-    }
+set! {
+    /// `fmi2SetReal`: all values are checked (finite unless the variable accepts
+    /// non-finite sensor values, min/max) before any is written.
+    set_real(fmi2Real) = "fmi2SetReal", Real,
+        check |i, s, x| i.check_number(s, x, None),
+        write |d, k, x| if let Slot::Float64(d) = d { d[k] = x };
+    /// `fmi2SetInteger` (Integer and Enumeration scalars; enumeration values
+    /// must be items).
+    set_integer(fmi2Integer) = "fmi2SetInteger", Integer,
+        check |i, s, x| i.check_number(s, f64::from(x), Some(x)),
+        write |d, k, x| match d {
+            Slot::Int32(d) => d[k] = x,
+            Slot::Int64(d) => d[k] = i64::from(x),
+            Slot::UInt64(d) => d[k] = u64::try_from(x).unwrap_or(0),
+            _ => {}
+        };
+    /// `fmi2SetBoolean`: only `fmi2True` (1) and `fmi2False` (0).
+    set_boolean(fmi2Boolean) = "fmi2SetBoolean", Boolean,
+        check |_i, _s, x| (x == fmi2True || x == fmi2False)
+            .then_some(())
+            .ok_or_else(|| format!("{x} is not fmi2True or fmi2False")),
+        write |d, k, x| if let Slot::Boolean(d) = d { d[k] = x == fmi2True };
 }
 
 /// `fmi2SetString`: every pointer must be non-NULL UTF-8.

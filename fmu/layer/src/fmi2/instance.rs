@@ -39,16 +39,15 @@ pub enum State {
 impl State {
     fn from_u8(x: u8) -> Option<State> {
         use State::*;
-        [
-            Instantiated,
-            InitializationMode,
-            StepComplete,
-            Terminated,
-            Error,
-            Fatal,
-        ]
-        .get(x as usize)
-        .copied()
+        Some(match x {
+            0 => Instantiated,
+            1 => InitializationMode,
+            2 => StepComplete,
+            3 => Terminated,
+            4 => Error,
+            5 => Fatal,
+            _ => return None,
+        })
     }
 }
 
@@ -256,6 +255,16 @@ impl<M: Exported2> Instance2<M> {
         }
     }
 
+    /// A set of `vrs` (of `kind`) is allowed now: the state, then each
+    /// reference resolved and settable.
+    fn require_settable(&self, func: &str, vrs: &[u32], kind: Kind) -> Res {
+        self.require(func, Func2::SetVariables)?;
+        for &vr in vrs {
+            self.check_settable(func, self.lookup(func, vr, kind)?)?;
+        }
+        Ok(())
+    }
+
     /// `fmi2Get*` of `kind`: every reference checked, the outputs evaluated,
     /// then each element read by `read`. No allocation.
     pub(crate) fn get<T>(
@@ -297,11 +306,7 @@ impl<M: Exported2> Instance2<M> {
         check: impl Fn(&Self, &Scalar2, T) -> Result<(), String>,
         write: impl Fn(&mut Slot, usize, T),
     ) -> Res {
-        self.require(func, Func2::SetVariables)?;
-        for &vr in vrs {
-            let s = self.lookup(func, vr, kind)?;
-            self.check_settable(func, s)?;
-        }
+        self.require_settable(func, vrs, kind)?;
         for (&vr, &x) in vrs.iter().zip(vals) {
             let s = self.lookup(func, vr, kind)?;
             check(self, s, x).map_err(|why| self.fail(func, format!("{:?}: {why}", s.name)))?;
@@ -333,11 +338,7 @@ impl<M: Exported2> Instance2<M> {
 
     /// `fmi2SetString`, the strings already copied.
     pub(crate) fn set_string(&mut self, func: &str, vrs: &[u32], vals: Vec<CString>) -> Res {
-        self.require(func, Func2::SetVariables)?;
-        for &vr in vrs {
-            let s = self.lookup(func, vr, Kind::String)?;
-            self.check_settable(func, s)?;
-        }
+        self.require_settable(func, vrs, Kind::String)?;
         for (&vr, x) in vrs.iter().zip(vals) {
             let s = self.lookup(func, vr, Kind::String)?;
             if let Slot::String(d) = &mut self.core.values.slots[s.var] {

@@ -39,6 +39,9 @@ impl<M: Exported> Handle for Instance<M> {
     fn logger(&self) -> &Logger {
         &self.core.logger
     }
+    fn logger_mut(&mut self) -> &mut Logger {
+        &mut self.core.logger
+    }
     fn panicked(&mut self) {
         self.mode = Mode::Error;
     }
@@ -264,17 +267,8 @@ pub unsafe fn set_debug_logging<M: Exported>(
     // SAFETY: forwarded.
     unsafe {
         with_instance::<M>(instance, F, |i| {
-            if i.mode == Mode::Fatal {
-                return fmi3Error;
-            }
-            let owned = match boundary::c_strs(categories, n, "categories") {
-                Ok(c) => c,
-                Err(e) => return i.refuse(F, e),
-            };
-            match i.core.logger.set_debug_logging(on, &owned) {
-                Ok(()) => fmi3OK,
-                Err(e) => i.refuse(F, e),
-            }
+            let fatal = i.mode == Mode::Fatal;
+            boundary::set_debug_logging(i, F, fatal, on, (n, categories))
         })
     }
 }
