@@ -4,10 +4,10 @@
 //! (`fmi3GetFMUState` ... `fmi3DeserializeFMUState`, `fmi2GetFMUstate` ...
 //! `fmi2DeSerializeFMUstate`).
 //!
-//! A front end's instance implements [`Handle`] (its magic number, its table,
-//! its logger, what a panic does to it) and [`Stateful`] (what a saved state
+//! A front end's instance implements `Handle` (its magic number, its table,
+//! its logger, what a panic does to it) and `Stateful` (what a saved state
 //! is, how it is taken, restored, encoded and decoded); its entry points are
-//! then [`with_instance`] around a few lines.
+//! then `with_instance` around a few lines.
 //!
 //! # Safety
 //! The functions taking raw pointers are `unsafe`: the caller (the importer)

@@ -1,8 +1,23 @@
-//! Generic in-house FMI 3.0 Co-Simulation export layer: the C ABI of every
-//! function in `fmi3Functions.h`, the instance state machine (spec 2.3 and 4.2),
-//! clocks (spec 2.2.8), get/set of all variable types (spec 2.2.6), FMU state
-//! (spec 2.2.7.1-2), logging (spec 2.3.1) and panic containment. It knows no
-//! physics.
+//! Generic in-house FMI 3.0 and FMI 2.0 Co-Simulation export layer: the C ABI
+//! of every function in `fmi3Functions.h` and `fmi2Functions.h`, the state
+//! machines (FMI 3.0 spec 2.3 and 4.2, FMI 2.0 spec 4.2.4), clocks (spec
+//! 2.2.8), get/set of all variable types (spec 2.2.6), FMU state (spec
+//! 2.2.7.1-2), logging (spec 2.3.1) and panic containment. It knows no physics.
+//!
+//! # Layout: one core, one boundary, two front ends
+//!
+//! - [`core`]: the version-neutral [`core::Core`] (time, variable values,
+//!   clocks, the model and its state; `tick`, `step`, snapshot and restore)
+//!   with the variable table, value storage, FMU-state snapshot and codec. It
+//!   knows no mode and no FMI version.
+//! - `boundary`: the C boundary written once: handle check, panic
+//!   containment, array and C-string checks, the FMU-state registry and the
+//!   six FMU-state functions.
+//! - [`fmi3`] and [`fmi2`]: the two front ends, siblings over the core, each
+//!   with its own table of allowed modes (states) per function and entry
+//!   points of a few lines; [`fmi2`] also samples the clocks inside
+//!   `fmi2DoStep`.
+//! - [`model`]: what a model implements ([`FmuModel`]) and sees ([`Context`]).
 //!
 //! # How an FMU crate uses it
 //!
@@ -36,7 +51,7 @@
 #![deny(clippy::unwrap_used)]
 
 pub mod abi;
-pub mod boundary;
+mod boundary;
 pub mod core;
 pub mod docs;
 pub mod error;
@@ -50,7 +65,8 @@ pub mod unload;
 
 pub use crate::core::table::{ClockSpec, FmuDescription, ModelInfo, Start, TableError, Variable};
 pub use crate::core::values::Values;
-/// The variable table (`fmi_layer::table::Start`, ... in the model crates).
+/// The variable table and the value storage (`fmi_layer::table::Start`, ...
+/// in the model crates).
 pub use crate::core::{table, values};
 pub use error::{LayerError, ModelError, Res};
 pub use model::{

@@ -1,5 +1,5 @@
 //! The bodies of the exported `fmi2*` functions: each a few lines over
-//! [`Instance2`] and the shared C boundary ([`crate::boundary`]: handle check,
+//! [`Instance2`] and the shared C boundary (`crate::boundary`: handle check,
 //! panic containment, array checks, the FMU-state functions).
 //!
 //! # Safety
@@ -12,10 +12,9 @@ use std::ffi::{CString, c_char, c_void};
 use std::panic::{AssertUnwindSafe, catch_unwind};
 use std::path::PathBuf;
 
-use super::Exported2;
 use super::abi::*;
 use super::instance::{Instance2, LogEnv, MAGIC2, Saved, State};
-use super::table::{Kind, Scalar2};
+use super::table::{Exported2, Kind, Scalar2};
 use crate::abi::{fmi3Error, fmi3InstanceEnvironment, fmi3OK, fmi3Status, fmi3String};
 use crate::boundary::{self, Handle, Registry, Stateful, c_str, input, output, panic_message};
 use crate::core::Core;

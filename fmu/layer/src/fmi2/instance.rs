@@ -6,10 +6,9 @@ use std::ffi::CString;
 
 use model_description::{Causality, Initial, Variability};
 
-use super::Exported2;
 use super::abi::*;
 use super::sampler::Sampler;
-use super::table::{Info2, Kind, Scalar2};
+use super::table::{Exported2, Info2, Kind, Scalar2};
 use crate::boundary::Registry;
 use crate::core::Core;
 use crate::core::clock::time_tolerance;

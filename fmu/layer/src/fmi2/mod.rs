@@ -14,7 +14,7 @@
 //! address the core's value slots through the scalar view of [`table::Info2`]
 //! (structured names, `1000 · vr + element` value references). The C boundary
 //! (handle check, panic containment, argument checks, the FMU-state
-//! functions) is the one of [`crate::boundary`].
+//! functions) is the one of `crate::boundary`.
 //!
 //! # Clocks: the FMU samples internally
 //!
@@ -55,27 +55,7 @@ pub mod instance;
 mod sampler;
 pub mod table;
 
-pub use table::{Info2, Kind, Scalar2};
-
-/// Implemented by [`crate::impl_fmi2!`]: the FMI 2.0 view of the model's
-/// table, built on first use in each load of the library.
-pub trait Exported2: crate::Exported {
-    /// The FMI 2.0 scalar table, or why it cannot be built.
-    fn info2() -> Result<&'static Info2, &'static String>;
-
-    /// Frees the scalar view and the FMI 3 table under it (the library's
-    /// unload, [`crate::unload`]).
-    ///
-    /// # Safety
-    /// No reference returned by `info2()` or `info()` may be used after.
-    unsafe fn free_info2();
-}
-
-/// Builds the FMI 2.0 view (used by [`crate::impl_fmi2!`]).
-pub fn build_info2<M: crate::Exported>() -> Result<Info2, String> {
-    let info = M::info().map_err(|e| format!("invalid variable table: {e}"))?;
-    Info2::build(info)
-}
+pub use table::{Exported2, Info2, Kind, Scalar2, build_info2};
 
 /// Declares the FMI 2.0 view of a model type: `impl Exported2` (the scalar
 /// table, built once) and `pub fn model_description_xml_fmi2() -> String`.

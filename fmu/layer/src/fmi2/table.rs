@@ -404,3 +404,23 @@ impl Info2 {
         }
     }
 }
+
+/// Implemented by [`crate::impl_fmi2!`]: the FMI 2.0 view of the model's
+/// table, built on first use in each load of the library.
+pub trait Exported2: crate::model::Exported {
+    /// The FMI 2.0 scalar table, or why it cannot be built.
+    fn info2() -> Result<&'static Info2, &'static String>;
+
+    /// Frees the scalar view and the FMI 3 table under it (the library's
+    /// unload, [`crate::unload`]).
+    ///
+    /// # Safety
+    /// No reference returned by `info2()` or `info()` may be used after.
+    unsafe fn free_info2();
+}
+
+/// Builds the FMI 2.0 view (used by [`crate::impl_fmi2!`]).
+pub fn build_info2<M: crate::model::Exported>() -> Result<Info2, String> {
+    let info = M::info().map_err(|e| format!("invalid variable table: {e}"))?;
+    Info2::build(info)
+}

@@ -6,7 +6,7 @@
 //! the one table of allowed modes per function ([`Func::allowed_modes`]), then
 //! runs on the core; a call in the wrong mode, or with bad arguments, returns
 //! `fmi3Error` with a log message and changes nothing. Errors of model code
-//! (and panics, see [`crate::boundary`]) put the instance into
+//! (and panics, see `crate::boundary`) put the instance into
 //! [`Mode::Error`], from which only `fmi3Reset`, `fmi3SetFMUState`, getters,
 //! `fmi3Terminate` and `fmi3FreeInstance` lead on.
 
