@@ -574,7 +574,7 @@ impl<M: Exported2> Instance2<M> {
     /// Checks a saved state's own fields and returns its sampling plan (empty
     /// before initialization ended). Refuses, naming the field: a state the FMU
     /// cannot be restored into (fatal), a state code of the core's part other
-    /// than the state, an active clock, a start time other than the core's, a
+    /// than the state, a start time other than the core's, a
     /// next-tick index inconsistent with the state's time (a tick skipped, or
     /// one that would run again).
     fn plan_of(&self, s: &Saved<M::State>) -> Result<Sampler, String> {
@@ -596,12 +596,6 @@ impl<M: Exported2> Instance2<M> {
             Some(_) => {}
         }
         let info = self.info2.info;
-        if let Some(v) = s.core.active_clock(info) {
-            return Err(format!(
-                "clock {:?} is active (FMI 2.0 has no Event Mode)",
-                v.name
-            ));
-        }
         let core_start = s.core.start_time();
         if s.start_time.to_bits() != core_start.to_bits() {
             return Err(format!(
@@ -683,6 +677,12 @@ impl<M: Exported2> Instance2<M> {
             core,
             encoded: EncodedCache::default(),
         };
+        if let Some(v) = saved.core.active_clock(self.info2.info) {
+            return Err(format!(
+                "clock {:?} is active (FMI 2.0 has no Event Mode)",
+                v.name
+            ));
+        }
         self.plan_of(&saved)?;
         Ok(saved)
     }

@@ -853,11 +853,12 @@ impl<M: Exported> Instance<M> {
         Ok(mode)
     }
 
-    /// Restores a snapshot; a state the model refuses puts the instance into the
-    /// error state.
+    /// Restores a snapshot (one of this instance's, or a decoded one, checked
+    /// by [`Instance::check_phase`]); a state the model refuses puts the
+    /// instance into the error state.
     pub fn restore(&mut self, func: &str, s: &Snapshot<M::State>) -> Res {
-        let mode = Self::check_phase(self.core.info, s)
-            .map_err(|e| self.fail(func, format!("FMU state: {e}")))?;
+        let mode = Mode::from_u8(s.phase)
+            .ok_or_else(|| self.fail(func, format!("FMU state: bad mode {}", s.phase)))?;
         let r = self.core.restore(func, s);
         self.absorb(r)?;
         self.mode = mode;
