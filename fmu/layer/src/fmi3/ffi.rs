@@ -598,257 +598,78 @@ pub unsafe fn set_clock<M: Exported>(
     }
 }
 
-/// `fmi3GetIntervalDecimal`.
-///
-/// # Safety
-/// See the module.
-pub unsafe fn get_interval_decimal<M: Exported>(
-    instance: fmi3Instance,
-    vrs: *const fmi3ValueReference,
-    n: usize,
-    intervals: *mut f64,
-    qualifiers: *mut fmi3IntervalQualifier,
-) -> fmi3Status {
-    const F: &str = "fmi3GetIntervalDecimal";
-    // SAFETY: forwarded.
-    unsafe {
-        with_instance::<M>(instance, F, |i| {
-            let r = (|| -> Result<_, String> {
-                Ok((
-                    input(vrs, n, "valueReferences")?,
-                    output(intervals, n, "intervals")?,
-                    output(qualifiers, n, "qualifiers")?,
-                ))
-            })();
-            match r {
-                Ok((v, a, q)) => status(i.get_interval_decimal(F, v, a, q), i),
-                Err(e) => i.refuse(F, e),
+/// The entry points of the clock intervals and shifts (spec 2.2.9.4): the
+/// value references and each array checked against `n`, then the instance's
+/// method.
+macro_rules! clock_settings {
+    ($($(#[$m:meta])* $fn:ident($($a:ident: $t:ty => $check:ident),*) = $name:literal,
+        |$i:ident, $v:ident| $call:expr;)*) => {$(
+        $(#[$m])*
+        ///
+        /// # Safety
+        /// See the module.
+        pub unsafe fn $fn<M: Exported>(instance: fmi3Instance, vrs: *const fmi3ValueReference, n: usize $(, $a: $t)*) -> fmi3Status {
+            const F: &str = $name;
+            // SAFETY: forwarded.
+            unsafe {
+                with_instance::<M>(instance, F, |$i| {
+                    let r = (|| -> Result<_, String> {
+                        Ok((input(vrs, n, "valueReferences")?, $($check($a, n, stringify!($a))?),*))
+                    })();
+                    match r {
+                        Ok(($v, $($a),*)) => status($call, $i),
+                        Err(e) => $i.refuse(F, e),
+                    }
+                })
             }
-        })
-    }
+        }
+    )*};
 }
 
-/// `fmi3GetIntervalFraction`.
-///
-/// # Safety
-/// See the module.
-pub unsafe fn get_interval_fraction<M: Exported>(
-    instance: fmi3Instance,
-    vrs: *const fmi3ValueReference,
-    n: usize,
-    counters: *mut u64,
-    resolutions: *mut u64,
-    qualifiers: *mut fmi3IntervalQualifier,
-) -> fmi3Status {
-    const F: &str = "fmi3GetIntervalFraction";
-    // SAFETY: forwarded.
-    unsafe {
-        with_instance::<M>(instance, F, |i| {
-            let r = (|| -> Result<_, String> {
-                Ok((
-                    input(vrs, n, "valueReferences")?,
-                    output(counters, n, "counters")?,
-                    output(resolutions, n, "resolutions")?,
-                    output(qualifiers, n, "qualifiers")?,
-                ))
-            })();
-            match r {
-                Ok((v, c, res, q)) => status(i.get_interval_fraction(F, v, c, res, q), i),
-                Err(e) => i.refuse(F, e),
-            }
-        })
-    }
+clock_settings! {
+    /// `fmi3GetIntervalDecimal`.
+    get_interval_decimal(intervals: *mut f64 => output, qualifiers: *mut fmi3IntervalQualifier => output)
+        = "fmi3GetIntervalDecimal", |i, v| i.get_interval_decimal(F, v, intervals, qualifiers);
+    /// `fmi3GetIntervalFraction`.
+    get_interval_fraction(
+        counters: *mut u64 => output,
+        resolutions: *mut u64 => output,
+        qualifiers: *mut fmi3IntervalQualifier => output
+    ) = "fmi3GetIntervalFraction", |i, v| i.get_interval_fraction(F, v, counters, resolutions, qualifiers);
+    /// `fmi3GetShiftDecimal`.
+    get_shift_decimal(shifts: *mut f64 => output)
+        = "fmi3GetShiftDecimal", |i, v| i.get_shift_decimal(F, v, shifts);
+    /// `fmi3GetShiftFraction`.
+    get_shift_fraction(counters: *mut u64 => output, resolutions: *mut u64 => output)
+        = "fmi3GetShiftFraction", |i, v| i.get_shift_fraction(F, v, counters, resolutions);
+    /// `fmi3SetIntervalDecimal`.
+    set_interval_decimal(intervals: *const f64 => input)
+        = "fmi3SetIntervalDecimal", |i, v| i.set_intervals(F, v, intervals);
+    /// `fmi3SetIntervalFraction`.
+    set_interval_fraction(counters: *const u64 => input, resolutions: *const u64 => input)
+        = "fmi3SetIntervalFraction", |i, v| fractions(F, counters, resolutions).and_then(|x| i.set_intervals(F, v, &x));
+    /// `fmi3SetShiftDecimal`.
+    set_shift_decimal(shifts: *const f64 => input)
+        = "fmi3SetShiftDecimal", |i, v| i.set_shifts(F, v, shifts);
+    /// `fmi3SetShiftFraction`.
+    set_shift_fraction(counters: *const u64 => input, resolutions: *const u64 => input)
+        = "fmi3SetShiftFraction", |i, v| fractions(F, counters, resolutions).and_then(|x| i.set_shifts(F, v, &x));
 }
 
-/// `fmi3GetShiftDecimal`.
-///
-/// # Safety
-/// See the module.
-pub unsafe fn get_shift_decimal<M: Exported>(
-    instance: fmi3Instance,
-    vrs: *const fmi3ValueReference,
-    n: usize,
-    shifts: *mut f64,
-) -> fmi3Status {
-    const F: &str = "fmi3GetShiftDecimal";
-    // SAFETY: forwarded.
-    unsafe {
-        with_instance::<M>(instance, F, |i| {
-            let r = (|| -> Result<_, String> {
-                Ok((
-                    input(vrs, n, "valueReferences")?,
-                    output(shifts, n, "shifts")?,
-                ))
-            })();
-            match r {
-                Ok((v, s)) => status(i.get_shift_decimal(F, v, s), i),
-                Err(e) => i.refuse(F, e),
-            }
-        })
-    }
-}
-
-/// `fmi3GetShiftFraction`.
-///
-/// # Safety
-/// See the module.
-pub unsafe fn get_shift_fraction<M: Exported>(
-    instance: fmi3Instance,
-    vrs: *const fmi3ValueReference,
-    n: usize,
-    counters: *mut u64,
-    resolutions: *mut u64,
-) -> fmi3Status {
-    const F: &str = "fmi3GetShiftFraction";
-    // SAFETY: forwarded.
-    unsafe {
-        with_instance::<M>(instance, F, |i| {
-            let r = (|| -> Result<_, String> {
-                Ok((
-                    input(vrs, n, "valueReferences")?,
-                    output(counters, n, "counters")?,
-                    output(resolutions, n, "resolutions")?,
-                ))
-            })();
-            match r {
-                Ok((v, c, res)) => status(i.get_shift_fraction(F, v, c, res), i),
-                Err(e) => i.refuse(F, e),
-            }
-        })
-    }
-}
-
-/// `fmi3SetIntervalDecimal`.
-///
-/// # Safety
-/// See the module.
-pub unsafe fn set_interval_decimal<M: Exported>(
-    instance: fmi3Instance,
-    vrs: *const fmi3ValueReference,
-    n: usize,
-    intervals: *const f64,
-) -> fmi3Status {
-    const F: &str = "fmi3SetIntervalDecimal";
-    // SAFETY: forwarded.
-    unsafe {
-        with_instance::<M>(instance, F, |i| {
-            let r = (|| -> Result<_, String> {
-                Ok((
-                    input(vrs, n, "valueReferences")?,
-                    input(intervals, n, "intervals")?,
-                ))
-            })();
-            match r {
-                Ok((v, x)) => status(i.set_intervals(F, v, x), i),
-                Err(e) => i.refuse(F, e),
-            }
-        })
-    }
-}
-
-fn fractions(counters: &[u64], resolutions: &[u64]) -> Result<Vec<f64>, String> {
+/// Counters over resolutions as seconds (a resolution 0 is refused).
+fn fractions(func: &str, counters: &[u64], resolutions: &[u64]) -> Res<Vec<f64>> {
     counters
         .iter()
         .zip(resolutions)
         .map(|(&c, &r)| {
             if r == 0 {
-                Err("resolution 0".to_string())
+                Err(crate::error::LayerError::error(func, "resolution 0"))
             } else {
                 #[allow(clippy::cast_precision_loss)]
                 Ok(c as f64 / r as f64)
             }
         })
         .collect()
-}
-
-/// `fmi3SetIntervalFraction`.
-///
-/// # Safety
-/// See the module.
-pub unsafe fn set_interval_fraction<M: Exported>(
-    instance: fmi3Instance,
-    vrs: *const fmi3ValueReference,
-    n: usize,
-    counters: *const u64,
-    resolutions: *const u64,
-) -> fmi3Status {
-    const F: &str = "fmi3SetIntervalFraction";
-    // SAFETY: forwarded.
-    unsafe {
-        with_instance::<M>(instance, F, |i| {
-            let r = (|| -> Result<_, String> {
-                let v = input(vrs, n, "valueReferences")?;
-                let x = fractions(
-                    input(counters, n, "counters")?,
-                    input(resolutions, n, "resolutions")?,
-                )?;
-                Ok((v, x))
-            })();
-            match r {
-                Ok((v, x)) => status(i.set_intervals(F, v, &x), i),
-                Err(e) => i.refuse(F, e),
-            }
-        })
-    }
-}
-
-/// `fmi3SetShiftDecimal`.
-///
-/// # Safety
-/// See the module.
-pub unsafe fn set_shift_decimal<M: Exported>(
-    instance: fmi3Instance,
-    vrs: *const fmi3ValueReference,
-    n: usize,
-    shifts: *const f64,
-) -> fmi3Status {
-    const F: &str = "fmi3SetShiftDecimal";
-    // SAFETY: forwarded.
-    unsafe {
-        with_instance::<M>(instance, F, |i| {
-            let r = (|| -> Result<_, String> {
-                Ok((
-                    input(vrs, n, "valueReferences")?,
-                    input(shifts, n, "shifts")?,
-                ))
-            })();
-            match r {
-                Ok((v, x)) => status(i.set_shifts(F, v, x), i),
-                Err(e) => i.refuse(F, e),
-            }
-        })
-    }
-}
-
-/// `fmi3SetShiftFraction`.
-///
-/// # Safety
-/// See the module.
-pub unsafe fn set_shift_fraction<M: Exported>(
-    instance: fmi3Instance,
-    vrs: *const fmi3ValueReference,
-    n: usize,
-    counters: *const u64,
-    resolutions: *const u64,
-) -> fmi3Status {
-    const F: &str = "fmi3SetShiftFraction";
-    // SAFETY: forwarded.
-    unsafe {
-        with_instance::<M>(instance, F, |i| {
-            let r = (|| -> Result<_, String> {
-                let v = input(vrs, n, "valueReferences")?;
-                let x = fractions(
-                    input(counters, n, "counters")?,
-                    input(resolutions, n, "resolutions")?,
-                )?;
-                Ok((v, x))
-            })();
-            match r {
-                Ok((v, x)) => status(i.set_shifts(F, v, &x), i),
-                Err(e) => i.refuse(F, e),
-            }
-        })
-    }
 }
 
 /// `fmi3UpdateDiscreteStates` (spec 2.3.5): all out-pointers are required.
