@@ -408,34 +408,6 @@ pub unsafe fn set_numeric<M: Exported, T: Scalar>(
     }
 }
 
-/// `fmi3GetString`.
-///
-/// # Safety
-/// See the module.
-pub unsafe fn get_string<M: Exported>(
-    instance: fmi3Instance,
-    vrs: *const fmi3ValueReference,
-    n_vrs: usize,
-    values: *mut fmi3String,
-    n_values: usize,
-) -> fmi3Status {
-    const F: &str = "fmi3GetString";
-    // SAFETY: forwarded.
-    unsafe {
-        with_instance::<M>(instance, F, |i| {
-            let vrs = match input(vrs, n_vrs, "valueReferences") {
-                Ok(v) => v,
-                Err(e) => return i.refuse(F, e),
-            };
-            let out = match output(values, n_values, "values") {
-                Ok(v) => v,
-                Err(e) => return i.refuse(F, e),
-            };
-            status(i.get_string(F, vrs, out), i)
-        })
-    }
-}
-
 /// `fmi3SetString`: every string must be non-NULL UTF-8.
 ///
 /// # Safety
@@ -467,39 +439,6 @@ pub unsafe fn set_string<M: Exported>(
                 }
             }
             status(i.set_string(F, vrs, owned), i)
-        })
-    }
-}
-
-/// `fmi3GetBinary`.
-///
-/// # Safety
-/// See the module.
-pub unsafe fn get_binary<M: Exported>(
-    instance: fmi3Instance,
-    vrs: *const fmi3ValueReference,
-    n_vrs: usize,
-    sizes: *mut usize,
-    values: *mut fmi3Binary,
-    n_values: usize,
-) -> fmi3Status {
-    const F: &str = "fmi3GetBinary";
-    // SAFETY: forwarded.
-    unsafe {
-        with_instance::<M>(instance, F, |i| {
-            let vrs = match input(vrs, n_vrs, "valueReferences") {
-                Ok(v) => v,
-                Err(e) => return i.refuse(F, e),
-            };
-            let sizes = match output(sizes, n_values, "valueSizes") {
-                Ok(v) => v,
-                Err(e) => return i.refuse(F, e),
-            };
-            let out = match output(values, n_values, "values") {
-                Ok(v) => v,
-                Err(e) => return i.refuse(F, e),
-            };
-            status(i.get_binary(F, vrs, sizes, out), i)
         })
     }
 }
@@ -544,80 +483,23 @@ pub unsafe fn set_binary<M: Exported>(
     }
 }
 
-/// `fmi3GetClock`.
-///
-/// # Safety
-/// See the module.
-pub unsafe fn get_clock<M: Exported>(
-    instance: fmi3Instance,
-    vrs: *const fmi3ValueReference,
-    n_vrs: usize,
-    values: *mut fmi3Clock,
-) -> fmi3Status {
-    const F: &str = "fmi3GetClock";
-    // SAFETY: forwarded.
-    unsafe {
-        with_instance::<M>(instance, F, |i| {
-            let vrs = match input(vrs, n_vrs, "valueReferences") {
-                Ok(v) => v,
-                Err(e) => return i.refuse(F, e),
-            };
-            let out = match output(values, n_vrs, "values") {
-                Ok(v) => v,
-                Err(e) => return i.refuse(F, e),
-            };
-            status(i.get_clock(F, vrs, out), i)
-        })
-    }
-}
-
-/// `fmi3SetClock`.
-///
-/// # Safety
-/// See the module.
-pub unsafe fn set_clock<M: Exported>(
-    instance: fmi3Instance,
-    vrs: *const fmi3ValueReference,
-    n_vrs: usize,
-    values: *const fmi3Clock,
-) -> fmi3Status {
-    const F: &str = "fmi3SetClock";
-    // SAFETY: forwarded.
-    unsafe {
-        with_instance::<M>(instance, F, |i| {
-            let vrs = match input(vrs, n_vrs, "valueReferences") {
-                Ok(v) => v,
-                Err(e) => return i.refuse(F, e),
-            };
-            let vals = match input_bools(values, n_vrs, "values") {
-                Ok(v) => v,
-                Err(e) => return i.refuse(F, e),
-            };
-            status(i.set_clock(F, vrs, vals), i)
-        })
-    }
-}
-
-/// The entry points of the clock intervals and shifts (spec 2.2.9.4): the
-/// value references and each array checked against `n`, then the instance's
-/// method.
-macro_rules! clock_settings {
-    ($($(#[$m:meta])* $fn:ident($($a:ident: $t:ty => $check:ident),*) = $name:literal,
-        |$i:ident, $v:ident| $call:expr;)*) => {$(
+/// Entry points of a few lines: every array argument checked against its
+/// length (`input`, `output`, `input_bools`), then the instance's method.
+macro_rules! entry {
+    ($($(#[$m:meta])* $fn:ident($($p:ident: $pt:ty),*) = $name:literal,
+        [$($a:ident = $check:ident($ptr:ident, $len:ident, $what:literal)),*] |$i:ident| $call:expr;)*) => {$(
         $(#[$m])*
         ///
         /// # Safety
         /// See the module.
-        pub unsafe fn $fn<M: Exported>(instance: fmi3Instance, vrs: *const fmi3ValueReference, n: usize $(, $a: $t)*) -> fmi3Status {
+        pub unsafe fn $fn<M: Exported>(instance: fmi3Instance, $($p: $pt),*) -> fmi3Status {
             const F: &str = $name;
             // SAFETY: forwarded.
             unsafe {
                 with_instance::<M>(instance, F, |$i| {
-                    let r = (|| -> Result<_, String> {
-                        Ok((input(vrs, n, "valueReferences")?, $($check($a, n, stringify!($a))?),*))
-                    })();
+                    let r = (|| -> Result<_, String> { Ok(($($check($ptr, $len, $what)?,)*)) })();
                     match r {
-                        Ok(($v, $($a),*)) => status($call, $i),
+                        Ok(($($a,)*)) => status($call, $i),
                         Err(e) => $i.refuse(F, e),
                     }
                 })
@@ -626,34 +508,80 @@ macro_rules! clock_settings {
     )*};
 }
 
-clock_settings! {
+entry! {
+    /// `fmi3GetString`: the pointers stay valid until the value changes or the
+    /// instance is freed.
+    get_string(vrs: *const fmi3ValueReference, n_vrs: usize, values: *mut fmi3String, n_values: usize)
+        = "fmi3GetString", [v = input(vrs, n_vrs, "valueReferences"), out = output(values, n_values, "values")]
+        |i| i.get_string(F, v, out);
+    /// `fmi3GetBinary`.
+    get_binary(
+        vrs: *const fmi3ValueReference,
+        n_vrs: usize,
+        sizes: *mut usize,
+        values: *mut fmi3Binary,
+        n_values: usize
+    ) = "fmi3GetBinary", [
+        v = input(vrs, n_vrs, "valueReferences"),
+        sz = output(sizes, n_values, "valueSizes"),
+        out = output(values, n_values, "values")
+    ] |i| i.get_binary(F, v, sz, out);
+    /// `fmi3GetClock`.
+    get_clock(vrs: *const fmi3ValueReference, n: usize, values: *mut fmi3Clock) = "fmi3GetClock",
+        [v = input(vrs, n, "valueReferences"), out = output(values, n, "values")] |i| i.get_clock(F, v, out);
+    /// `fmi3SetClock`.
+    set_clock(vrs: *const fmi3ValueReference, n: usize, values: *const fmi3Clock) = "fmi3SetClock",
+        [v = input(vrs, n, "valueReferences"), x = input_bools(values, n, "values")] |i| i.set_clock(F, v, x);
     /// `fmi3GetIntervalDecimal`.
-    get_interval_decimal(intervals: *mut f64 => output, qualifiers: *mut fmi3IntervalQualifier => output)
-        = "fmi3GetIntervalDecimal", |i, v| i.get_interval_decimal(F, v, intervals, qualifiers);
+    get_interval_decimal(vrs: *const fmi3ValueReference, n: usize, intervals: *mut f64, qualifiers: *mut fmi3IntervalQualifier)
+        = "fmi3GetIntervalDecimal", [
+            v = input(vrs, n, "valueReferences"),
+            x = output(intervals, n, "intervals"),
+            q = output(qualifiers, n, "qualifiers")
+        ] |i| i.get_interval_decimal(F, v, x, q);
     /// `fmi3GetIntervalFraction`.
     get_interval_fraction(
-        counters: *mut u64 => output,
-        resolutions: *mut u64 => output,
-        qualifiers: *mut fmi3IntervalQualifier => output
-    ) = "fmi3GetIntervalFraction", |i, v| i.get_interval_fraction(F, v, counters, resolutions, qualifiers);
+        vrs: *const fmi3ValueReference,
+        n: usize,
+        counters: *mut u64,
+        resolutions: *mut u64,
+        qualifiers: *mut fmi3IntervalQualifier
+    ) = "fmi3GetIntervalFraction", [
+        v = input(vrs, n, "valueReferences"),
+        c = output(counters, n, "counters"),
+        r = output(resolutions, n, "resolutions"),
+        q = output(qualifiers, n, "qualifiers")
+    ] |i| i.get_interval_fraction(F, v, c, r, q);
     /// `fmi3GetShiftDecimal`.
-    get_shift_decimal(shifts: *mut f64 => output)
-        = "fmi3GetShiftDecimal", |i, v| i.get_shift_decimal(F, v, shifts);
+    get_shift_decimal(vrs: *const fmi3ValueReference, n: usize, shifts: *mut f64) = "fmi3GetShiftDecimal",
+        [v = input(vrs, n, "valueReferences"), x = output(shifts, n, "shifts")] |i| i.get_shift_decimal(F, v, x);
     /// `fmi3GetShiftFraction`.
-    get_shift_fraction(counters: *mut u64 => output, resolutions: *mut u64 => output)
-        = "fmi3GetShiftFraction", |i, v| i.get_shift_fraction(F, v, counters, resolutions);
+    get_shift_fraction(vrs: *const fmi3ValueReference, n: usize, counters: *mut u64, resolutions: *mut u64)
+        = "fmi3GetShiftFraction", [
+            v = input(vrs, n, "valueReferences"),
+            c = output(counters, n, "counters"),
+            r = output(resolutions, n, "resolutions")
+        ] |i| i.get_shift_fraction(F, v, c, r);
     /// `fmi3SetIntervalDecimal`.
-    set_interval_decimal(intervals: *const f64 => input)
-        = "fmi3SetIntervalDecimal", |i, v| i.set_intervals(F, v, intervals);
+    set_interval_decimal(vrs: *const fmi3ValueReference, n: usize, intervals: *const f64) = "fmi3SetIntervalDecimal",
+        [v = input(vrs, n, "valueReferences"), x = input(intervals, n, "intervals")] |i| i.set_intervals(F, v, x);
     /// `fmi3SetIntervalFraction`.
-    set_interval_fraction(counters: *const u64 => input, resolutions: *const u64 => input)
-        = "fmi3SetIntervalFraction", |i, v| fractions(F, counters, resolutions).and_then(|x| i.set_intervals(F, v, &x));
+    set_interval_fraction(vrs: *const fmi3ValueReference, n: usize, counters: *const u64, resolutions: *const u64)
+        = "fmi3SetIntervalFraction", [
+            v = input(vrs, n, "valueReferences"),
+            c = input(counters, n, "counters"),
+            r = input(resolutions, n, "resolutions")
+        ] |i| fractions(F, c, r).and_then(|x| i.set_intervals(F, v, &x));
     /// `fmi3SetShiftDecimal`.
-    set_shift_decimal(shifts: *const f64 => input)
-        = "fmi3SetShiftDecimal", |i, v| i.set_shifts(F, v, shifts);
+    set_shift_decimal(vrs: *const fmi3ValueReference, n: usize, shifts: *const f64) = "fmi3SetShiftDecimal",
+        [v = input(vrs, n, "valueReferences"), x = input(shifts, n, "shifts")] |i| i.set_shifts(F, v, x);
     /// `fmi3SetShiftFraction`.
-    set_shift_fraction(counters: *const u64 => input, resolutions: *const u64 => input)
-        = "fmi3SetShiftFraction", |i, v| fractions(F, counters, resolutions).and_then(|x| i.set_shifts(F, v, &x));
+    set_shift_fraction(vrs: *const fmi3ValueReference, n: usize, counters: *const u64, resolutions: *const u64)
+        = "fmi3SetShiftFraction", [
+            v = input(vrs, n, "valueReferences"),
+            c = input(counters, n, "counters"),
+            r = input(resolutions, n, "resolutions")
+        ] |i| fractions(F, c, r).and_then(|x| i.set_shifts(F, v, &x));
 }
 
 /// Counters over resolutions as seconds (a resolution 0 is refused).
