@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="HandObjectPlant" instantiationToken="{948f8a7f-1440-afcc-44cd-543764ea45fb}" description="Hand-object plant of the tactile blind-grasping paper: Allegro hand (2), object (3), compliant contacts with a Coulomb cap, sensors" version="0.1.0" generationTool="fmi-layer 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="HandObjectPlant" instantiationToken="{bb264e06-fc1a-a343-3172-218038dff5d8}" description="Hand-object plant of the tactile blind-grasping paper: Allegro hand (2), object (3), compliant contacts with a Coulomb cap, sensors" version="0.1.0" generationTool="fmi-layer 0.1.0" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="HandObjectPlant" canGetAndSetFMUState="true" canSerializeFMUState="true" canHandleVariableCommunicationStepSize="true"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -92,6 +92,9 @@
     <Int32 name="substeps" valueReference="4006" description="RK4 substeps per sample period T_s (maximum substep T_s/substeps for any step size); &lt;= 0 = the scenario's integrator" causality="parameter" variability="fixed" start="0"/>
     <Boolean name="disturbance_override" valueReference="4007" description="true: `disturbance` replaces the scenario's step wrench at t = 0; false: the scenario's wrench schedule" causality="parameter" variability="fixed" start="false"/>
     <Boolean name="implicit_contacts" valueReference="4008" description="true: friction-enforced contacts are integrated by the linearly implicit ROS2 (contact modes damped, about 9x faster than RK4), substeps of at most T_s/substeps if substeps &gt; 0, else 1 ms; false: the scenario's integrator" causality="parameter" variability="fixed" start="false"/>
+    <Float64 name="length_scale" valueReference="4101" description="Length scale of the hand the plant built (the scenario's hand.length_scale: 10 for paper-sim, 1 for the real Allegro hand); the controller's length_scale must equal it" causality="calculatedParameter" variability="fixed" declaredType="Float64.1"/>
+    <Float64 name="mass_scale" valueReference="4102" description="Mass scale of the hand's links the plant built (the scenario's hand.mass_scale); the controller's mass_scale must equal it" causality="calculatedParameter" variability="fixed" declaredType="Float64.1"/>
+    <Float64 name="contact_mu" valueReference="4103" description="Friction coefficient of the plant's contacts: the mu override if &gt;= 0, else the scenario's contact.mu" causality="calculatedParameter" variability="fixed" declaredType="Float64.1"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="3001" dependencies=""/>
@@ -114,5 +117,8 @@
     <InitialUnknown valueReference="3008"/>
     <InitialUnknown valueReference="3009"/>
     <InitialUnknown valueReference="3010"/>
+    <InitialUnknown valueReference="4101"/>
+    <InitialUnknown valueReference="4102"/>
+    <InitialUnknown valueReference="4103"/>
   </ModelStructure>
 </fmiModelDescription>

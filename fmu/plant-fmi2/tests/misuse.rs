@@ -200,3 +200,88 @@ fn plant_step_below_the_time_resolution_is_refused_not_skipped() {
         fmi2FreeInstance(c);
     }
 }
+
+/// The calculated parameters `length_scale`, `mass_scale`, `contact_mu` (FMI 2.0
+/// value references 4101000-4103000) after the parameters are set: in
+/// Initialization Mode and after it, for a built-in scenario, a scenario file with
+/// other scales and the default; a scenario that cannot be built makes the read an
+/// error naming it.
+#[test]
+fn plant_publishes_the_scales_of_the_scenario_it_built() {
+    let _g = SERIAL.lock().unwrap_or_else(|e| e.into_inner());
+    let cb = callbacks();
+    let vrs = [
+        vr_of("length_scale"),
+        vr_of("mass_scale"),
+        vr_of("contact_mu"),
+    ];
+    assert_eq!(vrs, [4_101_000, 4_102_000, 4_103_000]);
+    let scenario = vr_of("scenario");
+    let mu = vr_of("mu");
+    let dir = std::env::temp_dir().join(format!("plant-fmi2-scales-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("temp dir");
+    let file = dir.join("other-scales.toml");
+    let text = include_str!("../../../examples/scenarios/paper-sim.toml")
+        .replace("length_scale = 10.0", "length_scale = 9.5")
+        .replace("mass_scale = 10.0", "mass_scale = 3.0");
+    std::fs::write(&file, text).expect("write");
+    let file = CString::new(file.to_str().expect("utf-8")).expect("path");
+    let read = |c: fmi2Component| {
+        let mut x = [0.0; 3];
+        // SAFETY: live instance; three references, three values.
+        let st = unsafe { fmi2GetReal(c, vrs.as_ptr(), 3, x.as_mut_ptr()) };
+        (st, x)
+    };
+    // (scenario, mu override, expected)
+    let cases: [(Option<&CStr>, f64, [f64; 3]); 4] = [
+        (None, -1.0, [10.0, 10.0, 0.9]),
+        (Some(c"experiment-sphere"), -1.0, [1.0, 1.0, 1.0]),
+        (Some(&file), -1.0, [9.5, 3.0, 0.9]),
+        (Some(c"experiment-box"), 0.4, [1.0, 1.0, 0.4]),
+    ];
+    for (name, m, want) in cases {
+        let c = instantiate(&cb);
+        // SAFETY: live instance; the pointers are valid.
+        unsafe {
+            if let Some(n) = name {
+                assert_eq!(
+                    fmi2SetString(c, &scenario, 1, [n.as_ptr()].as_ptr()),
+                    fmi2OK
+                );
+            }
+            assert_eq!(fmi2SetReal(c, &mu, 1, [m].as_ptr()), fmi2OK);
+            assert_eq!(fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0), fmi2OK);
+            assert_eq!(fmi2EnterInitializationMode(c), fmi2OK);
+            assert_eq!(read(c), (fmi2OK, want), "{name:?}: Initialization Mode");
+            assert_eq!(fmi2ExitInitializationMode(c), fmi2OK, "{:?}", take_log());
+            assert_eq!(read(c), (fmi2OK, want), "{name:?}: after initialization");
+            assert_eq!(fmi2DoStep(c, 0.0, H, 0), fmi2OK, "{:?}", take_log());
+            assert_eq!(read(c), (fmi2OK, want), "{name:?}: after a step");
+            fmi2FreeInstance(c);
+        }
+    }
+    // an unknown scenario set in Initialization Mode after a read of the default:
+    // the next read builds it and fails
+    let c = instantiate(&cb);
+    take_log();
+    // SAFETY: live instance; the pointers are valid.
+    unsafe {
+        assert_eq!(fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0), fmi2OK);
+        assert_eq!(fmi2EnterInitializationMode(c), fmi2OK);
+        assert_eq!(read(c), (fmi2OK, [10.0, 10.0, 0.9]));
+        assert_eq!(
+            fmi2SetString(c, &scenario, 1, [c"no-such-scenario".as_ptr()].as_ptr()),
+            fmi2OK
+        );
+        assert_error(read(c).0, "no-such-scenario");
+        // and never paper-sim's numbers after it (the error state, where a read
+        // is diagnostic only)
+        let (st, x) = read(c);
+        assert!(
+            st == fmi2Error || x.iter().all(|v| v.is_nan()),
+            "read {x:?} with status {st}"
+        );
+        fmi2FreeInstance(c);
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+}

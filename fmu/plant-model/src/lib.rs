@@ -17,6 +17,11 @@
 //!   parameter differs at the next evaluation in Initialization Mode or at
 //!   `fmi3ExitInitializationMode`. A bad scenario or override is an `fmi3Error`
 //!   whose log names the file and the field.
+//! - The calculated parameters `length_scale`, `mass_scale` (the built hand's scales)
+//!   and `contact_mu` (the contacts' friction coefficient) are written at each build:
+//!   readable in Initialization Mode after the parameters are set, and after it. A
+//!   scenario that cannot be built makes the read an error naming the reason (and
+//!   leaves them NaN, not the previous build's values).
 //! - Outputs are sensed once per build (Initialization Mode) and once after each
 //!   `fmi3DoStep` (the sensor noise generator, when on, advances once per sample).
 //! - FMU state ([`PlantFmuState`]): the plain-data `PlantState` (bit-exact, no
@@ -29,7 +34,7 @@ use fmi_layer::{
 };
 use hand_model::HandSensors;
 use hand_object_plant::scenario::{CompliantIntegrator, IntegratorSection, WrenchSection};
-use hand_object_plant::{PlantInput, PlantState, PlantWorkspace, Scenario, ScenarioFile};
+use hand_object_plant::{HandKind, PlantInput, PlantState, PlantWorkspace, Scenario, ScenarioFile};
 use serde::{Deserialize, Serialize};
 
 /// Number of contacts (fingers) the FMU is built for.
@@ -58,6 +63,10 @@ pub mod vr {
     pub const SUBSTEPS: u32 = 4006;
     pub const DISTURBANCE_OVERRIDE: u32 = 4007;
     pub const IMPLICIT_CONTACTS: u32 = 4008;
+    /// Calculated parameters: what the plant built from its scenario and overrides.
+    pub const LENGTH_SCALE: u32 = 4101;
+    pub const MASS_SCALE: u32 = 4102;
+    pub const CONTACT_MU: u32 = 4103;
 }
 
 /// The scenario built when `scenario` keeps its start value.
@@ -297,7 +306,17 @@ impl HandObjectPlant {
     fn ensure_loaded(&mut self, cx: &mut Context<'_>) -> Result<(), ModelError> {
         let key = Key::from_values(cx.values)?;
         if key != self.key {
-            let scenario = build(&key)?;
+            let scenario = match build(&key) {
+                Ok(s) => s,
+                Err(e) => {
+                    // the calculated parameters describe no scenario now: never the
+                    // previous build's values (the instance goes to the error state)
+                    for r in [vr::LENGTH_SCALE, vr::MASS_SCALE, vr::CONTACT_MU] {
+                        cx.values.set_f64s(r, &[f64::NAN])?;
+                    }
+                    return Err(e);
+                }
+            };
             cx.log_event(&format!(
                 "scenario {:?} built ({})",
                 key.scenario,
@@ -311,9 +330,28 @@ impl HandObjectPlant {
             self.outputs_written = false;
         }
         if !self.outputs_written {
+            self.write_calculated_parameters(cx.values)?;
             self.write_outputs(cx.values)?;
             self.outputs_written = true;
         }
+        Ok(())
+    }
+
+    /// Publishes what the plant built (once per build): the hand's length and mass
+    /// scales and the friction coefficient of its contacts (`mu` if that override
+    /// is >= 0, else the scenario's `contact.mu`).
+    fn write_calculated_parameters(&self, v: &mut Values) -> Result<(), ModelError> {
+        let hand = match self.scenario.model.hand() {
+            HandKind::Allegro(h) => h.config(),
+            HandKind::PointFingers(_) => {
+                return Err(ModelError::new(
+                    "the plant's hand is not the Allegro model: it has no length or mass scale",
+                ));
+            }
+        };
+        v.set_f64s(vr::LENGTH_SCALE, &[hand.length_scale])?;
+        v.set_f64s(vr::MASS_SCALE, &[hand.mass_scale])?;
+        v.set_f64s(vr::CONTACT_MU, &[self.scenario.model.config().contact.mu])?;
         Ok(())
     }
 
@@ -480,6 +518,18 @@ impl FmuModel for HandObjectPlant {
                 .parameter()
                 .start(Start::Boolean(vec![false]))
                 .description("true: friction-enforced contacts are integrated by the linearly implicit ROS2 (contact modes damped, about 9x faster than RK4), substeps of at most T_s/substeps if substeps > 0, else 1 ms; false: the scenario's integrator"),
+            Variable::float64("length_scale", LENGTH_SCALE)
+                .calculated_parameter()
+                .unit("1")
+                .description("Length scale of the hand the plant built (the scenario's hand.length_scale: 10 for paper-sim, 1 for the real Allegro hand); the controller's length_scale must equal it"),
+            Variable::float64("mass_scale", MASS_SCALE)
+                .calculated_parameter()
+                .unit("1")
+                .description("Mass scale of the hand's links the plant built (the scenario's hand.mass_scale); the controller's mass_scale must equal it"),
+            Variable::float64("contact_mu", CONTACT_MU)
+                .calculated_parameter()
+                .unit("1")
+                .description("Friction coefficient of the plant's contacts: the mu override if >= 0, else the scenario's contact.mu"),
         ];
         d
     }
@@ -570,6 +620,7 @@ fn documentation() -> String {
 <li>Co-Simulation without clocks; any communication step size. The scenario's RK4 substeps per sample period T_s become a maximum substep T_s/substeps.</li>\n\
 <li><code>scenario</code>: a built-in name (paper-sim, experiment-sphere, experiment-box) or a TOML file path. Built at instantiation with the start values and rebuilt in Initialization Mode / at fmi3ExitInitializationMode when a parameter changed; errors are fmi3Error with a log naming the file and field.</li>\n\
 <li>Overrides: <code>friction_enforced</code> (always applied; false = the paper's method, bonded contacts), <code>mu</code> (&lt; 0 = scenario's), <code>disturbance</code> with <code>disturbance_override</code>, <code>contact_stiffness</code> (normal k_n; &lt;= 0 = scenario's), <code>substeps</code> (&lt;= 0 = scenario's), <code>implicit_contacts</code> (true: friction-enforced contacts on the linearly implicit ROS2, 1 ms or T_s/substeps substeps; the contact modes are damped).</li>\n\
+<li>Calculated parameters: <code>length_scale</code> and <code>mass_scale</code> of the hand the plant built and <code>contact_mu</code>, the friction coefficient its contacts use; readable in Initialization Mode (after the parameters are set) and after it, so that a master checks the controller's scales against the plant's without reading the scenario file. A scenario that cannot be built makes the read an fmi3Error naming the reason.</li>\n\
 <li>Frames: q, p_fc (fingertip base frames F_i) and n_g (palm frame P) are what the controller needs; the scenario's paper frame only positions the grasp, gravity and the wrench.</li>\n\
 <li>FMU state: the full plant state, bit-exact.</li>\n</ul>\n";
     table.replacen("</body>", &format!("{notes}</body>"), 1)

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="HandObjectPlant" guid="{2ab85e96-3e67-5cea-bef7-2df0cc13e817}" description="Hand-object plant of the tactile blind-grasping paper: Allegro hand (2), object (3), compliant contacts with a Coulomb cap, sensors" version="0.1.0" generationTool="fmi-layer 0.1.0 (FMI 2.0 front end)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="HandObjectPlant" guid="{726f2462-9c6b-911e-efd7-16d91c7b5c29}" description="Hand-object plant of the tactile blind-grasping paper: Allegro hand (2), object (3), compliant contacts with a Coulomb cap, sensors" version="0.1.0" generationTool="fmi-layer 0.1.0 (FMI 2.0 front end)" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="HandObjectPlant" canHandleVariableCommunicationStepSize="true" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -267,6 +267,15 @@
     <ScalarVariable name="implicit_contacts" valueReference="4008000" description="true: friction-enforced contacts are integrated by the linearly implicit ROS2 (contact modes damped, about 9x faster than RK4), substeps of at most T_s/substeps if substeps &gt; 0, else 1 ms; false: the scenario's integrator" causality="parameter" variability="fixed">
       <Boolean start="false"/>
     </ScalarVariable>
+    <ScalarVariable name="length_scale" valueReference="4101000" description="Length scale of the hand the plant built (the scenario's hand.length_scale: 10 for paper-sim, 1 for the real Allegro hand); the controller's length_scale must equal it" causality="calculatedParameter" variability="fixed">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="mass_scale" valueReference="4102000" description="Mass scale of the hand's links the plant built (the scenario's hand.mass_scale); the controller's mass_scale must equal it" causality="calculatedParameter" variability="fixed">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="contact_mu" valueReference="4103000" description="Friction coefficient of the plant's contacts: the mu override if &gt;= 0, else the scenario's contact.mu" causality="calculatedParameter" variability="fixed">
+      <Real unit="1"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -382,6 +391,9 @@
       <Unknown index="62"/>
       <Unknown index="63"/>
       <Unknown index="64"/>
+      <Unknown index="78"/>
+      <Unknown index="79"/>
+      <Unknown index="80"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>
