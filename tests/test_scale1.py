@@ -1,11 +1,14 @@
 """The real-size hand (scale 1) through the Python master: a controller whose
-``length_scale``/``mass_scale`` do not match the plant's scenario is refused before
-the first tick with both values named, and the glasses case is rotated with Table
+``length_scale``/``mass_scale`` do not match the scales the plant FMU publishes for
+its scenario is refused before the first tick with both values named (a plant that
+publishes none is an error, not a skipped check), and the glasses case is rotated with Table
 II's gains (the same set-up as ``grasp-runner experiments``)."""
 
 import os
 import pathlib
+import re
 import sys
+import zipfile
 
 import numpy as np
 import pytest
@@ -13,8 +16,7 @@ import pytest
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "python"))
 
-from blindgrasp_cosim import (CoSimulation, ScaleMismatchError, run,  # noqa: E402
-                              scenario_scales)
+from blindgrasp_cosim import CoSimulation, ScaleMismatchError, run  # noqa: E402
 from blindgrasp_cosim import TABLE_II_CONTROLLER_PARAMETERS as TABLE_II  # noqa: E402
 
 
@@ -39,11 +41,54 @@ def fmus():
     return c, p
 
 
-def test_scenario_scales_are_read_from_the_files():
-    assert scenario_scales("paper-sim") == (10.0, 10.0)
-    assert scenario_scales("experiment-box") == (1.0, 1.0)
-    assert scenario_scales(str(ROOT / "examples" / "scenarios" / "experiment-sphere.toml")) == (1.0, 1.0)
-    assert scenario_scales(None) == (10.0, 10.0)  # the plant's default, paper-sim
+def test_the_check_reads_the_scales_the_plant_publishes(fmus, tmp_path):
+    c, p = fmus
+    # the built-ins: the plant's calculated parameters, read after initialisation
+    with CoSimulation(c, p, scenario="paper-sim", t_end=0.003) as cs:
+        assert cs.plant_scales == (10.0, 10.0) and cs.contact_mu == 0.9
+    with CoSimulation(c, p, scenario=None, t_end=0.003) as cs:  # the plant's default
+        assert cs.plant_scales == (10.0, 10.0)
+    with CoSimulation(c, p, scenario="experiment-box", t_end=0.003,
+                      controller_parameters={"length_scale": 1.0, "mass_scale": 1.0},
+                      plant_parameters={"mu": 0.6}) as cs:
+        assert cs.plant_scales == (1.0, 1.0) and cs.contact_mu == 0.6
+    # a scenario file outside the project (once skipped when the master could not read
+    # it): the plant's own values, mismatch refused, match accepted
+    text = (ROOT / "examples" / "scenarios" / "paper-sim.toml").read_text()
+    assert "mass_scale = 10.0" in text
+    f = tmp_path / "mass3.toml"
+    f.write_text(text.replace("mass_scale = 10.0", "mass_scale = 3.0", 1))
+    with pytest.raises(ScaleMismatchError, match=r"mass_scale = 10.*hand.mass_scale = 3"):
+        CoSimulation(c, p, scenario=str(f), t_end=0.003)
+    with CoSimulation(c, p, scenario=str(f), t_end=0.003,
+                      controller_parameters={"mass_scale": 3.0}) as cs:
+        assert cs.plant_scales == (10.0, 3.0)
+
+
+def _without_published_scales(plant_fmu, out):
+    """The plant FMU as built before it published its scales: the same binary, its
+    modelDescription.xml without length_scale, mass_scale, contact_mu."""
+    with zipfile.ZipFile(plant_fmu) as z:
+        xml = z.read("modelDescription.xml").decode()
+        stripped = re.sub(r'\n\s*<Float64 name="(length_scale|mass_scale|contact_mu)"[^\n]*', "", xml)
+        stripped = re.sub(r'\n\s*<InitialUnknown valueReference="410[123]"/>', "", stripped)
+        assert stripped.count("\n") == xml.count("\n") - 6, "the six lines of the three variables"
+        with zipfile.ZipFile(out, "w") as w:
+            for info in z.infolist():
+                data = stripped.encode() if info.filename == "modelDescription.xml" else z.read(info)
+                w.writestr(info, data)
+    return str(out)
+
+
+def test_a_plant_without_published_scales_is_an_error_not_a_skipped_check(fmus, tmp_path):
+    c, p = fmus
+    old = _without_published_scales(p, tmp_path / "HandObjectPlant.fmu")
+    with pytest.raises(ValueError) as e:
+        CoSimulation(c, old, scenario="paper-sim", t_end=0.003)
+    msg = str(e.value)
+    assert not isinstance(e.value, ScaleMismatchError)
+    assert "plant_fmu" in msg and "length_scale, mass_scale" in msg, msg
+    assert "scale check" in msg and "cannot run" in msg, msg
 
 
 def test_mismatched_scales_are_refused_naming_both_values(fmus):

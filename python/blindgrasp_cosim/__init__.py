@@ -28,13 +28,13 @@ See ``python/README.md``.
 """
 
 from .cosim import (LAW_NAMES, PAPER_CONTROLLER_PARAMETERS, TABLE_II_CONTROLLER_PARAMETERS, CoSimState, CoSimulation,
-                    ScaleMismatchError, law_value, n_steps, run, save_restore_rerun,
-                    scenario_scales)
+                    ScaleMismatchError, law_value, n_steps, published_scales, run,
+                    save_restore_rerun)
 from .fmu import Block, Fmu3, FmuError, call_status
 from .results import Results
 from .resume import ResumeError
 
 __all__ = ["run", "save_restore_rerun", "PAPER_CONTROLLER_PARAMETERS", "TABLE_II_CONTROLLER_PARAMETERS", "CoSimulation", "CoSimState", "Results", "Fmu3",
            "Block", "FmuError", "call_status", "law_value", "n_steps", "LAW_NAMES", "ScaleMismatchError",
-           "scenario_scales", "ResumeError"]
+           "published_scales", "ResumeError"]
 __version__ = "0.1.0"

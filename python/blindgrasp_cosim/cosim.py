@@ -22,9 +22,6 @@ from __future__ import annotations
 import contextlib
 import math
 import numbers
-import os
-import re
-from pathlib import Path
 from typing import Mapping
 
 import numpy as np
@@ -62,52 +59,35 @@ def law_value(law) -> int:
 
 class ScaleMismatchError(ValueError):
     """The controller's hand model (``length_scale``, ``mass_scale``) is not the
-    plant's (its scenario's ``hand.length_scale``, ``hand.mass_scale``). Raised
-    before the first tick; the message names both sets of values."""
+    plant's (the ``length_scale``, ``mass_scale`` the plant FMU publishes for the
+    scenario it built). Raised before the first tick; the message names both sets
+    of values."""
 
 
 #: The plant FMU's default scenario (INTERFACE.md).
 DEFAULT_SCENARIO = "paper-sim"
-_SCENARIO_DIR = Path(__file__).resolve().parents[2] / "examples" / "scenarios"
+
+#: What the scale check reads from both FMUs: the controller's parameters and the
+#: plant's calculated parameters of these names (fmu/INTERFACE.md).
+SCALE_NAMES = ("length_scale", "mass_scale")
 
 
-def scenario_scales(scenario: str | None):
-    """(length_scale, mass_scale) of a scenario's ``[hand]`` section: a file path or a
-    built-in name (read from the project's ``examples/scenarios``). None when the file
-    cannot be found (the plant FMU then reports its own error, or the check is left
-    out for a built-in name outside the project tree)."""
-    name = DEFAULT_SCENARIO if scenario is None else str(scenario)
-    path = Path(name)
-    if not path.is_file():
-        path = _SCENARIO_DIR / f"{name}.toml"
-        if not path.is_file():
-            return None
-    if os.path.getsize(path) > (1 << 20):
-        return None
-    text = path.read_text(encoding="utf-8", errors="replace")
-    try:
-        import tomllib
-        hand = tomllib.loads(text).get("hand", {})
-        ls, ms = hand.get("length_scale"), hand.get("mass_scale", 1.0)
-    except ImportError:  # Python < 3.11: the two plain numbers of [hand]
-        sec = re.search(r"^\[hand\]\s*$(.*?)(?=^\[|\Z)", text, re.M | re.S)
-        body = sec.group(1) if sec else ""
-        num = r"\s*=\s*([-+0-9.eE]+)"
-        m1 = re.search(r"^length_scale" + num, body, re.M)
-        m2 = re.search(r"^mass_scale" + num, body, re.M)
-        ls = float(m1.group(1)) if m1 else None
-        ms = float(m2.group(1)) if m2 else 1.0
-    except Exception:
-        return None
-    if not isinstance(ls, (int, float)) or not isinstance(ms, (int, float)):
-        return None
-    return float(ls), float(ms)
+def published_scales(fmu: Fmu3, arg: str):
+    """(length_scale, mass_scale) an FMU publishes (the controller's parameters, the
+    plant's calculated parameters). An FMU without them cannot be checked: that is a
+    ``ValueError`` saying so, never a skipped check."""
+    missing = [n for n in SCALE_NAMES if n not in fmu.vars]
+    if missing:
+        raise ValueError(
+            f"{arg}: {fmu.path} ({fmu.model_identifier}) has no {', '.join(missing)}: the "
+            f"scale check of controller and plant cannot run (an older build? the plant "
+            f"publishes them since its calculated parameters 4101/4102; rebuild with "
+            f"`cargo xtask fmu`)")
+    return float(fmu.get("length_scale")), float(fmu.get("mass_scale"))
 
 
 def check_scales(controller_scales, plant_scales, scenario) -> None:
     """Raise :class:`ScaleMismatchError` naming both values if they differ."""
-    if plant_scales is None:
-        return
     (cl, cm), (pl, pm) = controller_scales, plant_scales
     if not (math.isclose(cl, pl, rel_tol=1e-9) and math.isclose(cm, pm, rel_tol=1e-9)):
         raise ScaleMismatchError(
@@ -204,6 +184,13 @@ class CoSimulation:
         plant's. None (default): the controller gets the plant's outputs unchanged.
     reuse_extracted : bool
         Extract each FMU file once per process and keep it (``Fmu3``); for campaigns.
+
+    Attributes set at initialisation (besides ``sample_period``, ``n_steps``):
+    ``plant_scales``, the ``(length_scale, mass_scale)`` the plant FMU publishes for
+    the hand it built, checked against the controller's before the first tick
+    (:class:`ScaleMismatchError`; an FMU that publishes none is a ``ValueError``);
+    ``contact_mu``, the friction coefficient of the plant's contacts (its
+    ``contact_mu``: the ``mu`` override if >= 0, else the scenario's).
     """
 
     def __init__(self, controller_fmu, plant_fmu, scenario: str | None = "paper-sim",
@@ -355,9 +342,7 @@ class CoSimulation:
         # -- initialise ------------------------------------------------------------
         with self._fmi(c):
             c.slave.enterInitializationMode(startTime=self.t0, stopTime=self.t_end)
-            if "length_scale" in c.vars and "mass_scale" in c.vars:
-                ctl_scales = (float(c.get("length_scale")), float(c.get("mass_scale")))
-                check_scales(ctl_scales, scenario_scales(scenario), scenario)
+            ctl_scales = published_scales(c, "controller_fmu")
             ts_param = float(c.get("sample_period"))
             ts_iv = c.interval_decimal("joints_clock")
             if ts_iv is not None and not math.isclose(ts_iv, ts_param, rel_tol=1e-12, abs_tol=0.0):
@@ -371,6 +356,11 @@ class CoSimulation:
             if p.event_mode_used:
                 p.update_discrete_states_until_settled()
                 p.slave.fmi3EnterStepMode(p.slave.component)
+            # what the plant built from its scenario and overrides (its calculated
+            # parameters), read after initialisation
+            self.plant_scales = published_scales(p, "plant_fmu")
+            self.contact_mu = float(p.get("contact_mu")) if "contact_mu" in p.vars else None
+        check_scales(ctl_scales, self.plant_scales, scenario)
 
         self.n_steps = n_steps(self.t0, self.sample_period, self.t_end)
         # rows are allocated as the run goes (doubling), not for t_end up front:
