@@ -32,6 +32,8 @@ use std::path::{Path, PathBuf};
 
 use model_description::fmi2 as md2;
 use model_description::format_f64;
+use quick_xml::Writer;
+use quick_xml::events::{BytesDecl, BytesEnd, BytesStart, BytesText, Event};
 
 use crate::Result;
 use crate::fmuzip::{Entries, write_zip};
@@ -42,13 +44,6 @@ pub const MARGIN_EPSILON: f64 = 1.5;
 
 /// File name of the package in `<target dir>/fmu/`.
 pub const SSP_NAME: &str = "BlindGraspPaper.ssp";
-
-fn esc(s: &str) -> String {
-    s.replace('&', "&amp;")
-        .replace('<', "&lt;")
-        .replace('>', "&gt;")
-        .replace('"', "&quot;")
-}
 
 /// One value of a parameter set.
 #[derive(Debug, Clone, PartialEq)]
@@ -101,25 +96,121 @@ fn plant_set() -> Vec<(String, Value)> {
     ]
 }
 
-fn ssv(set: &str, params: &[(String, Value)]) -> String {
-    let mut s = String::from("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
-    s.push_str(&format!(
-        "<ssv:ParameterSet xmlns:ssc=\"http://ssp-standard.org/SSP1/SystemStructureCommon\" xmlns:ssv=\"http://ssp-standard.org/SSP1/SystemStructureParameterValues\" version=\"1.0\" name=\"{}\">\n  <ssv:Parameters>\n",
-        esc(set)
-    ));
-    for (name, v) in params {
-        let inner = match v {
-            Value::Real(x) => format!("<ssv:Real value=\"{}\"/>", format_f64(*x)),
-            Value::Boolean(b) => format!("<ssv:Boolean value=\"{b}\"/>"),
-            Value::String(t) => format!("<ssv:String value=\"{}\"/>", esc(t)),
+const SSC_NS: &str = "http://ssp-standard.org/SSP1/SystemStructureCommon";
+const SSD_NS: &str = "http://ssp-standard.org/SSP1/SystemStructureDescription";
+const SSV_NS: &str = "http://ssp-standard.org/SSP1/SystemStructureParameterValues";
+
+/// An XML document written with quick-xml's [`Writer`]: every attribute value is
+/// escaped by the library (`<`, `>`, `&`, `'`, `"`), and the layout is the
+/// package's: the declaration, then one element a line, indented by two spaces
+/// a level (the whitespace is written as text events).
+struct Doc {
+    w: Writer<Vec<u8>>,
+}
+
+/// Attributes as (name, unescaped value).
+type Attrs<'a> = [(&'a str, &'a str)];
+
+impl Doc {
+    fn new() -> Result<Doc> {
+        let mut d = Doc {
+            w: Writer::new(Vec::new()),
         };
-        s.push_str(&format!(
-            "    <ssv:Parameter name=\"{}\">{inner}</ssv:Parameter>\n",
-            esc(name)
-        ));
+        d.w.write_event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None)))?;
+        d.newline()?;
+        Ok(d)
     }
-    s.push_str("  </ssv:Parameters>\n</ssv:ParameterSet>\n");
-    s
+
+    fn indent(&mut self, depth: usize) -> Result<()> {
+        self.w
+            .write_event(Event::Text(BytesText::new(&"  ".repeat(depth))))?;
+        Ok(())
+    }
+
+    fn newline(&mut self) -> Result<()> {
+        self.w.write_event(Event::Text(BytesText::new("\n")))?;
+        Ok(())
+    }
+
+    /// `<name attrs>` on a line of its own.
+    fn open(&mut self, depth: usize, name: &str, attrs: &Attrs<'_>) -> Result<()> {
+        self.indent(depth)?;
+        self.w.write_event(Event::Start(
+            BytesStart::new(name).with_attributes(attrs.iter().copied()),
+        ))?;
+        self.newline()
+    }
+
+    /// `</name>` on a line of its own.
+    fn close(&mut self, depth: usize, name: &str) -> Result<()> {
+        self.indent(depth)?;
+        self.w.write_event(Event::End(BytesEnd::new(name)))?;
+        self.newline()
+    }
+
+    /// `<name attrs/>` on a line of its own.
+    fn empty(&mut self, depth: usize, name: &str, attrs: &Attrs<'_>) -> Result<()> {
+        self.indent(depth)?;
+        self.w
+            .create_element(name)
+            .with_attributes(attrs.iter().copied())
+            .write_empty()?;
+        self.newline()
+    }
+
+    /// `<outer attrs><inner inner_attrs/></outer>` on one line.
+    fn wrapped(
+        &mut self,
+        depth: usize,
+        (outer, attrs): (&str, &Attrs<'_>),
+        (inner, inner_attrs): (&str, &Attrs<'_>),
+    ) -> Result<()> {
+        self.indent(depth)?;
+        self.w
+            .create_element(outer)
+            .with_attributes(attrs.iter().copied())
+            .write_inner_content(|w| {
+                w.create_element(inner)
+                    .with_attributes(inner_attrs.iter().copied())
+                    .write_empty()
+                    .map(|_| ())
+            })?;
+        self.newline()
+    }
+
+    fn finish(self) -> Result<String> {
+        Ok(String::from_utf8(self.w.into_inner())?)
+    }
+}
+
+fn ssv(set: &str, params: &[(String, Value)]) -> Result<String> {
+    let mut d = Doc::new()?;
+    d.open(
+        0,
+        "ssv:ParameterSet",
+        &[
+            ("xmlns:ssc", SSC_NS),
+            ("xmlns:ssv", SSV_NS),
+            ("version", "1.0"),
+            ("name", set),
+        ],
+    )?;
+    d.open(1, "ssv:Parameters", &[])?;
+    for (name, v) in params {
+        let (tag, value) = match v {
+            Value::Real(x) => ("ssv:Real", format_f64(*x)),
+            Value::Boolean(b) => ("ssv:Boolean", b.to_string()),
+            Value::String(t) => ("ssv:String", t.clone()),
+        };
+        d.wrapped(
+            2,
+            ("ssv:Parameter", &[("name", name)]),
+            (tag, &[("value", &value)]),
+        )?;
+    }
+    d.close(1, "ssv:Parameters")?;
+    d.close(0, "ssv:ParameterSet")?;
+    d.finish()
 }
 
 struct Component<'a> {
@@ -130,8 +221,7 @@ struct Component<'a> {
     bound: Vec<String>,
 }
 
-fn connectors(c: &Component<'_>) -> String {
-    let mut s = String::new();
+fn connectors(d: &mut Doc, depth: usize, c: &Component<'_>) -> Result<()> {
     for v in &c.md.model_variables.variables {
         let kind = match v.causality() {
             md2::Causality::Input => "input",
@@ -142,12 +232,13 @@ fn connectors(c: &Component<'_>) -> String {
         let Some(t) = type_name(&v.kind) else {
             continue;
         };
-        s.push_str(&format!(
-            "          <ssd:Connector name=\"{}\" kind=\"{kind}\"><ssc:{t}/></ssd:Connector>\n",
-            esc(&v.name)
-        ));
+        d.wrapped(
+            depth,
+            ("ssd:Connector", &[("name", &v.name), ("kind", kind)]),
+            (&format!("ssc:{t}"), &[]),
+        )?;
     }
-    s
+    Ok(())
 }
 
 /// Connections: every input of `to` fed by the output of `from` with its name.
@@ -180,35 +271,82 @@ fn ssd(
     components: &[Component<'_>],
     conns: &[(String, String, String, String)],
     sets: &[&str],
-) -> String {
-    let mut s = String::from("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
-    s.push_str("<ssd:SystemStructureDescription xmlns:ssc=\"http://ssp-standard.org/SSP1/SystemStructureCommon\" xmlns:ssd=\"http://ssp-standard.org/SSP1/SystemStructureDescription\" xmlns:ssv=\"http://ssp-standard.org/SSP1/SystemStructureParameterValues\" version=\"1.0\" name=\"BlindGraspPaper\" generationTool=\"xtask (blind-grasp workspace)\">\n");
-    s.push_str("  <ssd:System name=\"BlindGraspPaper\" description=\"Tactile blind-grasping controller (FMI 2.0, sampled internally at T_s) and the hand-object plant, the paper's scenario\">\n    <ssd:Elements>\n");
+) -> Result<String> {
+    let mut d = Doc::new()?;
+    d.open(
+        0,
+        "ssd:SystemStructureDescription",
+        &[
+            ("xmlns:ssc", SSC_NS),
+            ("xmlns:ssd", SSD_NS),
+            ("xmlns:ssv", SSV_NS),
+            ("version", "1.0"),
+            ("name", "BlindGraspPaper"),
+            ("generationTool", "xtask (blind-grasp workspace)"),
+        ],
+    )?;
+    d.open(
+        1,
+        "ssd:System",
+        &[
+            ("name", "BlindGraspPaper"),
+            (
+                "description",
+                "Tactile blind-grasping controller (FMI 2.0, sampled internally at T_s) and the hand-object plant, the paper's scenario",
+            ),
+        ],
+    )?;
+    d.open(2, "ssd:Elements", &[])?;
     for c in components {
-        s.push_str(&format!(
-            "      <ssd:Component name=\"{}\" type=\"application/x-fmu-sharedlibrary\" source=\"resources/{}\">\n        <ssd:Connectors>\n",
-            c.name, c.file
-        ));
-        s.push_str(&connectors(c));
-        s.push_str("        </ssd:Connectors>\n        <ssd:ParameterBindings>\n");
+        d.open(
+            3,
+            "ssd:Component",
+            &[
+                ("name", c.name),
+                ("type", "application/x-fmu-sharedlibrary"),
+                ("source", &format!("resources/{}", c.file)),
+            ],
+        )?;
+        d.open(4, "ssd:Connectors", &[])?;
+        connectors(&mut d, 5, c)?;
+        d.close(4, "ssd:Connectors")?;
+        d.open(4, "ssd:ParameterBindings", &[])?;
         for set in sets {
-            s.push_str(&format!(
-                "          <ssd:ParameterBinding type=\"application/x-ssp-parameter-set\" source=\"resources/{}_{set}.ssv\"/>\n",
-                c.name
-            ));
+            d.empty(
+                5,
+                "ssd:ParameterBinding",
+                &[
+                    ("type", "application/x-ssp-parameter-set"),
+                    ("source", &format!("resources/{}_{set}.ssv", c.name)),
+                ],
+            )?;
         }
-        s.push_str("        </ssd:ParameterBindings>\n      </ssd:Component>\n");
+        d.close(4, "ssd:ParameterBindings")?;
+        d.close(3, "ssd:Component")?;
     }
-    s.push_str("    </ssd:Elements>\n    <ssd:Connections>\n");
+    d.close(2, "ssd:Elements")?;
+    d.open(2, "ssd:Connections", &[])?;
     for (a, ac, b, bc) in conns {
-        s.push_str(&format!(
-            "      <ssd:Connection startElement=\"{a}\" startConnector=\"{}\" endElement=\"{b}\" endConnector=\"{}\"/>\n",
-            esc(ac),
-            esc(bc)
-        ));
+        d.empty(
+            3,
+            "ssd:Connection",
+            &[
+                ("startElement", a),
+                ("startConnector", ac),
+                ("endElement", b),
+                ("endConnector", bc),
+            ],
+        )?;
     }
-    s.push_str("    </ssd:Connections>\n  </ssd:System>\n  <ssd:DefaultExperiment startTime=\"0\" stopTime=\"15\"/>\n</ssd:SystemStructureDescription>\n");
-    s
+    d.close(2, "ssd:Connections")?;
+    d.close(1, "ssd:System")?;
+    d.empty(
+        1,
+        "ssd:DefaultExperiment",
+        &[("startTime", "0"), ("stopTime", "15")],
+    )?;
+    d.close(0, "ssd:SystemStructureDescription")?;
+    d.finish()
 }
 
 fn model_description_of(fmu: &[u8]) -> Result<md2::ModelDescription> {
@@ -256,16 +394,16 @@ pub fn entries(controller_fmu: &[u8], plant_fmu: &[u8]) -> Result<Entries> {
     let mut e = Entries::new();
     e.add(
         "SystemStructure.ssd",
-        ssd(&[controller, plant], &conns, &names),
+        ssd(&[controller, plant], &conns, &names)?,
     )?;
     e.add("resources/BlindGraspController.fmu", controller_fmu)?;
     e.add("resources/HandObjectPlant.fmu", plant_fmu)?;
     for (set, eps) in sets {
         e.add(
             format!("resources/controller_{set}.ssv"),
-            ssv(set, &controller_set(&cmd, eps)),
+            ssv(set, &controller_set(&cmd, eps))?,
         )?;
-        e.add(format!("resources/plant_{set}.ssv"), ssv(set, &pset))?;
+        e.add(format!("resources/plant_{set}.ssv"), ssv(set, &pset)?)?;
     }
     Ok(e)
 }
@@ -285,4 +423,131 @@ pub fn write(out_dir: &Path, fmi2_dir: &Path) -> Result<PathBuf> {
     fs::write(&tmp, &bytes).map_err(|e| format!("{}: {e}", tmp.display()))?;
     fs::rename(&tmp, &path).map_err(|e| format!("{}: {e}", path.display()))?;
     Ok(path)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use quick_xml::Reader;
+
+    /// Every markup character of XML and the end of a CDATA section.
+    const HOSTILE: &str = "a<b&c\"d'e]]>f>g";
+
+    /// (element, attribute, value) of every attribute in document order, the value
+    /// unescaped by quick-xml's reader; fails on anything not well-formed.
+    fn attributes(xml: &str) -> Vec<(String, String, String)> {
+        let mut reader = Reader::from_str(xml);
+        reader.config_mut().check_end_names = true;
+        let mut out = Vec::new();
+        loop {
+            let e = match reader.read_event().expect("well-formed XML") {
+                Event::Start(e) | Event::Empty(e) => e,
+                Event::Eof => break,
+                _ => continue,
+            };
+            let element = String::from_utf8(e.name().as_ref().to_vec()).expect("utf-8");
+            for a in e.attributes() {
+                let a = a.expect("attribute");
+                out.push((
+                    element.clone(),
+                    String::from_utf8(a.key.as_ref().to_vec()).expect("utf-8"),
+                    a.unescape_value().expect("unescapes").into_owned(),
+                ));
+            }
+        }
+        out
+    }
+
+    fn has(attrs: &[(String, String, String)], element: &str, key: &str, value: &str) -> bool {
+        attrs
+            .iter()
+            .any(|(e, k, v)| e == element && k == key && v == value)
+    }
+
+    #[test]
+    fn hostile_names_and_values_are_escaped_and_read_back_exactly() {
+        let mut md = md2::parse(&hand_object_plant_model::model_description_xml_fmi2())
+            .expect("the plant's FMI 2.0 XML parses");
+        let out = md
+            .model_variables
+            .variables
+            .iter_mut()
+            .find(|v| v.causality() == md2::Causality::Output)
+            .expect("an output");
+        out.name = format!("{HOSTILE}.out");
+        let component = Component {
+            name: HOSTILE,
+            file: "x&y'.fmu",
+            md: &md,
+            bound: Vec::new(),
+        };
+        let conns = vec![(
+            HOSTILE.to_string(),
+            format!("{HOSTILE}.out"),
+            "plant".to_string(),
+            HOSTILE.to_string(),
+        )];
+        let xml = ssd(&[component], &conns, &[HOSTILE]).expect("writes");
+        assert!(!xml.contains(HOSTILE), "unescaped in the SSD");
+        let a = attributes(&xml);
+        for (element, key, value) in [
+            ("ssd:Component", "name", HOSTILE.to_string()),
+            ("ssd:Component", "source", "resources/x&y'.fmu".to_string()),
+            ("ssd:Connector", "name", format!("{HOSTILE}.out")),
+            (
+                "ssd:ParameterBinding",
+                "source",
+                format!("resources/{HOSTILE}_{HOSTILE}.ssv"),
+            ),
+            ("ssd:Connection", "startElement", HOSTILE.to_string()),
+            ("ssd:Connection", "startConnector", format!("{HOSTILE}.out")),
+            ("ssd:Connection", "endConnector", HOSTILE.to_string()),
+        ] {
+            assert!(
+                has(&a, element, key, &value),
+                "{element} {key}={value:?} in {a:?}"
+            );
+        }
+
+        let params = [
+            (HOSTILE.to_string(), Value::String(HOSTILE.to_string())),
+            ("x".to_string(), Value::Real(0.1)),
+            ("b".to_string(), Value::Boolean(true)),
+        ];
+        let xml = ssv(HOSTILE, &params).expect("writes");
+        assert!(!xml.contains(HOSTILE), "unescaped in the SSV");
+        let a = attributes(&xml);
+        assert!(has(&a, "ssv:ParameterSet", "name", HOSTILE), "{a:?}");
+        assert!(has(&a, "ssv:Parameter", "name", HOSTILE), "{a:?}");
+        assert!(has(&a, "ssv:String", "value", HOSTILE), "{a:?}");
+        assert!(has(&a, "ssv:Real", "value", "0.1"), "{a:?}");
+        assert!(has(&a, "ssv:Boolean", "value", "true"), "{a:?}");
+    }
+
+    /// The layout of a parameter set: the declaration, one element a line, two
+    /// spaces a level, a parameter and its value on one line.
+    #[test]
+    fn parameter_set_layout() {
+        let xml = ssv(
+            "paper",
+            &[
+                ("epsilon".to_string(), Value::Real(1.5)),
+                (
+                    "scenario".to_string(),
+                    Value::String("paper-sim".to_string()),
+                ),
+            ],
+        )
+        .expect("writes");
+        assert_eq!(
+            xml,
+            "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n\
+             <ssv:ParameterSet xmlns:ssc=\"http://ssp-standard.org/SSP1/SystemStructureCommon\" xmlns:ssv=\"http://ssp-standard.org/SSP1/SystemStructureParameterValues\" version=\"1.0\" name=\"paper\">\n\
+             \x20 <ssv:Parameters>\n\
+             \x20   <ssv:Parameter name=\"epsilon\"><ssv:Real value=\"1.5\"/></ssv:Parameter>\n\
+             \x20   <ssv:Parameter name=\"scenario\"><ssv:String value=\"paper-sim\"/></ssv:Parameter>\n\
+             \x20 </ssv:Parameters>\n\
+             </ssv:ParameterSet>\n"
+        );
+    }
 }
