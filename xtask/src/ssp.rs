@@ -26,6 +26,11 @@
 //! Ecos selects one set by name (`EcosSimulation.init(parameter_set="margin")`).
 //! A tool that applies every binding of a component in document order ends
 //! with `paper` (it is listed last).
+//!
+//! The XML is written with quick-xml's [`Writer`] (events and its
+//! `create_element` builder), which escapes every attribute value (`<`, `>`, `&`,
+//! `'`, `"`): the names come from the model descriptions, the values from the
+//! sets, and neither is pasted into markup by hand.
 
 use std::fs;
 use std::path::{Path, PathBuf};
