@@ -17,8 +17,9 @@
 //!   parameter differs at the next evaluation in Initialization Mode or at
 //!   `fmi3ExitInitializationMode`. A bad scenario or override is an `fmi3Error`
 //!   whose log names the file and the field.
-//! - The calculated parameters `length_scale`, `mass_scale` (the built hand's scales)
-//!   and `contact_mu` (the contacts' friction coefficient) are written at each build:
+//! - The calculated parameters `length_scale`, `mass_scale` (the built hand's scales),
+//!   `contact_mu` (the contacts' friction coefficient), `sample_period` and `gravity`
+//!   (the scenario's T_s and |g|) are written at each build:
 //!   readable in Initialization Mode after the parameters are set, and after it. A
 //!   scenario that cannot be built makes the read an error naming the reason (and
 //!   leaves them NaN, not the previous build's values).
@@ -67,6 +68,8 @@ pub mod vr {
     pub const LENGTH_SCALE: u32 = 4101;
     pub const MASS_SCALE: u32 = 4102;
     pub const CONTACT_MU: u32 = 4103;
+    pub const SAMPLE_PERIOD: u32 = 4104;
+    pub const GRAVITY: u32 = 4105;
 }
 
 /// The scenario built when `scenario` keeps its start value.
@@ -311,7 +314,13 @@ impl HandObjectPlant {
                 Err(e) => {
                     // the calculated parameters describe no scenario now: never the
                     // previous build's values (the instance goes to the error state)
-                    for r in [vr::LENGTH_SCALE, vr::MASS_SCALE, vr::CONTACT_MU] {
+                    for r in [
+                        vr::LENGTH_SCALE,
+                        vr::MASS_SCALE,
+                        vr::CONTACT_MU,
+                        vr::SAMPLE_PERIOD,
+                        vr::GRAVITY,
+                    ] {
                         cx.values.set_f64s(r, &[f64::NAN])?;
                     }
                     return Err(e);
@@ -352,6 +361,11 @@ impl HandObjectPlant {
         v.set_f64s(vr::LENGTH_SCALE, &[hand.length_scale])?;
         v.set_f64s(vr::MASS_SCALE, &[hand.mass_scale])?;
         v.set_f64s(vr::CONTACT_MU, &[self.scenario.model.config().contact.mu])?;
+        v.set_f64s(vr::SAMPLE_PERIOD, &[self.scenario.file.sample_period_s])?;
+        v.set_f64s(
+            vr::GRAVITY,
+            &[self.scenario.file.gravity.acceleration_m_per_s2],
+        )?;
         Ok(())
     }
 
@@ -530,6 +544,14 @@ impl FmuModel for HandObjectPlant {
                 .calculated_parameter()
                 .unit("1")
                 .description("Friction coefficient of the plant's contacts: the mu override if >= 0, else the scenario's contact.mu"),
+            Variable::float64("sample_period", SAMPLE_PERIOD)
+                .calculated_parameter()
+                .unit("s")
+                .description("The scenario's sample period T_s (sample_period_s): the controller's sample_period for this scenario, and the period the plant's substeps divide"),
+            Variable::float64("gravity", GRAVITY)
+                .calculated_parameter()
+                .unit("m/s2")
+                .description("The scenario's gravitational acceleration |g| (gravity.acceleration_m_per_s2; 0 = no gravity): the controller's gravity for this scenario"),
         ];
         d
     }
@@ -620,7 +642,7 @@ fn documentation() -> String {
 <li>Co-Simulation without clocks; any communication step size. The scenario's RK4 substeps per sample period T_s become a maximum substep T_s/substeps.</li>\n\
 <li><code>scenario</code>: a built-in name (paper-sim, experiment-sphere, experiment-box) or a TOML file path. Built at instantiation with the start values and rebuilt in Initialization Mode / at fmi3ExitInitializationMode when a parameter changed; errors are fmi3Error with a log naming the file and field.</li>\n\
 <li>Overrides: <code>friction_enforced</code> (always applied; false = the paper's method, bonded contacts), <code>mu</code> (&lt; 0 = scenario's), <code>disturbance</code> with <code>disturbance_override</code>, <code>contact_stiffness</code> (normal k_n; &lt;= 0 = scenario's), <code>substeps</code> (&lt;= 0 = scenario's), <code>implicit_contacts</code> (true: friction-enforced contacts on the linearly implicit ROS2, 1 ms or T_s/substeps substeps; the contact modes are damped).</li>\n\
-<li>Calculated parameters: <code>length_scale</code> and <code>mass_scale</code> of the hand the plant built and <code>contact_mu</code>, the friction coefficient its contacts use; readable in Initialization Mode (after the parameters are set) and after it, so that a master checks the controller's scales against the plant's without reading the scenario file. A scenario that cannot be built makes the read an fmi3Error naming the reason.</li>\n\
+<li>Calculated parameters: <code>length_scale</code> and <code>mass_scale</code> of the hand the plant built, <code>contact_mu</code>, the friction coefficient its contacts use, and the scenario's <code>sample_period</code> and <code>gravity</code>; readable in Initialization Mode (after the parameters are set) and after it, so that a master checks the controller's scales against the plant's without reading the scenario file. A scenario that cannot be built makes the read an fmi3Error naming the reason.</li>\n\
 <li>Frames: q, p_fc (fingertip base frames F_i) and n_g (palm frame P) are what the controller needs; the scenario's paper frame only positions the grasp, gravity and the wrench.</li>\n\
 <li>FMU state: the full plant state, bit-exact.</li>\n</ul>\n";
     table.replacen("</body>", &format!("{notes}</body>"), 1)

@@ -39,7 +39,7 @@ fn rendered_xml_parses_strictly_and_round_trips() {
         .map(|u| u.value_reference)
         .collect();
     // the outputs and the calculated parameters (length_scale, mass_scale, contact_mu)
-    let want: Vec<u32> = (3001..=3010).chain(4101..=4103).collect();
+    let want: Vec<u32> = (3001..=3010).chain(4101..=4105).collect();
     assert_eq!(iu, want);
     let de = md.default_experiment.as_ref().expect("DefaultExperiment");
     assert_eq!(de.stop_time.map(|d| d.0), Some(15.0));

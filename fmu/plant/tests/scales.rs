@@ -1,5 +1,5 @@
-//! The plant's calculated parameters `length_scale`, `mass_scale` and `contact_mu`
-//! (VR 4101-4103, fmu/INTERFACE.md): the values of the scenario the plant built,
+//! The plant's calculated parameters `length_scale`, `mass_scale`, `contact_mu`,
+//! `sample_period` and `gravity` (VR 4101-4105, fmu/INTERFACE.md): the values of the scenario the plant built,
 //! readable in Initialization Mode after the parameters are set and after it, for
 //! the built-in scenarios and a scenario file with other scales; a scenario that
 //! cannot be built makes the read an error naming the reason.
@@ -71,6 +71,38 @@ fn built_in_scenarios_publish_their_scales_and_friction() {
     // the real-size hand is among the built-ins: the values are per scenario
     assert!(seen.contains(&(10.0, 10.0, 0.9)), "{seen:?}");
     assert!(seen.iter().any(|s| s.0 == 1.0 && s.1 == 1.0), "{seen:?}");
+}
+
+#[test]
+fn built_in_scenarios_publish_their_sample_period_and_gravity() {
+    for name in Scenario::names() {
+        let f = ScenarioFile::parse(ScenarioFile::embedded(name).expect("embedded"), name)
+            .expect("parses");
+        let want = [f.sample_period_s, f.gravity.acceleration_m_per_s2];
+        let r = Raw::new(false);
+        assert_eq!(r.set_string(vr::SCENARIO, name), fmi3OK);
+        assert_eq!(r.enter_init(0.0, 1.0), fmi3OK);
+        assert_eq!(r.exit_init(), fmi3OK, "{name}: {:?}", r.messages());
+        for (v, w) in [vr::SAMPLE_PERIOD, vr::GRAVITY].into_iter().zip(want) {
+            let (st, x) = r.get_f64(v, 1);
+            assert_eq!(st, fmi3OK, "{name}: value reference {v}");
+            assert_eq!(x[0], w, "{name}: value reference {v}");
+        }
+    }
+    // a scenario without gravity publishes 0, not the default's 9.81
+    let dir = common::temp_dir("no-gravity");
+    let path = dir.join("no-gravity.toml");
+    let text = ScenarioFile::embedded("paper-sim").expect("embedded");
+    let f = ScenarioFile::parse(text, "paper-sim").expect("parses");
+    let g = format!("acceleration_m_per_s2 = {:?}", f.gravity.acceleration_m_per_s2);
+    assert!(text.contains(&g), "paper-sim states |g| as {g}");
+    std::fs::write(&path, text.replace(&g, "acceleration_m_per_s2 = 0.0")).expect("write");
+    let r = Raw::new(false);
+    assert_eq!(r.set_string(vr::SCENARIO, path.to_str().expect("utf-8")), fmi3OK);
+    assert_eq!(r.enter_init(0.0, 1.0), fmi3OK);
+    let (st, x) = r.get_f64(vr::GRAVITY, 1);
+    assert_eq!((st, x[0]), (fmi3OK, 0.0), "{:?}", r.messages());
+    let _ = std::fs::remove_dir_all(&dir);
 }
 
 #[test]
@@ -152,7 +184,13 @@ fn a_scenario_that_cannot_be_built_makes_the_read_an_error() {
         // first the default scenario, built and read
         assert_eq!(published(&r), (10.0, 10.0, 0.9));
         assert_eq!(r.set_string(vr::SCENARIO, scenario), fmi3OK);
-        for v in [vr::LENGTH_SCALE, vr::MASS_SCALE, vr::CONTACT_MU] {
+        for v in [
+            vr::LENGTH_SCALE,
+            vr::MASS_SCALE,
+            vr::CONTACT_MU,
+            vr::SAMPLE_PERIOD,
+            vr::GRAVITY,
+        ] {
             let (st, x) = r.get_f64(v, 1);
             let log = errors(&r);
             if v == vr::LENGTH_SCALE {

@@ -139,8 +139,8 @@ struct PaperArgs {
     /// End time [s]
     #[arg(long, value_name = "S", default_value = "15", value_parser = seconds)]
     t_end: f64,
-    /// μ of the table and plots [default: the plant's `mu` parameter if >= 0, else
-    /// 0.9 (Table I)]
+    /// μ of the table and plots [default: the plant's published contact_mu: its `mu`
+    /// parameter if >= 0, else its scenario's]
     #[arg(long, value_name = "MU", value_parser = mu)]
     mu: Option<f64>,
     /// The plant's scenario (built-in name or file path)

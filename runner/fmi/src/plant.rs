@@ -44,7 +44,7 @@ pub struct PlantFmuHand {
     /// Every numeric output, by value reference (recorded each tick).
     outputs: Vec<Var>,
     reader: OutputReader,
-    /// The `mu` parameter, read after initialisation.
+    /// The published `contact_mu`, read after initialisation.
     mu: Option<f64>,
     /// The hand's `length_scale` and `mass_scale` as the plant FMU publishes them
     /// (calculated parameters, read after initialisation).
@@ -130,45 +130,32 @@ impl PlantFmuHand {
         })
     }
 
-    /// The plant's friction coefficient μ from its `mu` parameter, if that holds
-    /// a value (≥ 0; a negative value means "the scenario's", unknown here).
+    /// The friction coefficient μ of the plant's contacts as the plant FMU publishes
+    /// it (`contact_mu`, 4103: the `mu` override if one is set, else the scenario's).
     /// Read once after initialisation ([`Hand::start`]); `None` before.
-    pub fn mu_parameter(&self) -> Option<f64> {
+    pub fn contact_mu(&self) -> Option<f64> {
         self.mu
     }
 
-    fn read_mu(&mut self) -> Result<Option<f64>> {
-        if !self.fmu.has("mu") {
-            return Ok(None);
+    /// A calculated parameter the plant FMU publishes (`length_scale`, `mass_scale`,
+    /// `contact_mu`, `sample_period`, `gravity`; `fmu/INTERFACE.md`), read after
+    /// initialisation. A plant FMU that does not publish it is an error: what needs
+    /// the value (a check of the controller against the plant) cannot run.
+    pub fn published(&mut self, name: &str) -> Result<f64> {
+        if !self.fmu.has(name) {
+            return Err(RunnerError::Protocol {
+                fmu: self.fmu.label().to_owned(),
+                what: format!(
+                    "the plant FMU publishes no `{name}` (a calculated parameter): the \
+                     check of controller vs plant that needs it cannot run; build the FMUs \
+                     of this source tree (`cargo xtask fmu`)"
+                ),
+            });
         }
-        let v = self.fmu.var_typed("mu", VarType::Float64)?;
-        let mut mu = [0.0];
-        self.fmu.get_f64(v, &mut mu)?;
-        Ok((mu[0].is_finite() && mu[0] >= 0.0).then_some(mu[0]))
-    }
-
-    /// The calculated parameters `length_scale` (4101) and `mass_scale` (4102) of
-    /// the scenario the plant built (after initialisation). A plant FMU that does not
-    /// publish them is an error: the scale check of controller vs plant cannot run.
-    fn read_scales(&mut self) -> Result<(f64, f64)> {
-        let mut out = [0.0; 2];
-        for (o, name) in out.iter_mut().zip(PUBLISHED_SCALES) {
-            if !self.fmu.has(name) {
-                return Err(RunnerError::Protocol {
-                    fmu: self.fmu.label().to_owned(),
-                    what: format!(
-                        "the plant FMU publishes no `{name}` (a calculated parameter): the \
-                         scale check of controller vs plant cannot run; build the FMUs of \
-                         this source tree (`cargo xtask fmu`)"
-                    ),
-                });
-            }
-            let v = self.fmu.var_typed(name, VarType::Float64)?;
-            let mut x = [0.0];
-            self.fmu.get_f64(v, &mut x)?;
-            *o = x[0];
-        }
-        Ok((out[0], out[1]))
+        let v = self.fmu.var_typed(name, VarType::Float64)?;
+        let mut x = [0.0];
+        self.fmu.get_f64(v, &mut x)?;
+        Ok(x[0])
     }
 
     pub fn fmu_mut(&mut self) -> &mut Fmu3Cs {
@@ -188,9 +175,10 @@ impl Hand for PlantFmuHand {
 
     fn start(&mut self, t0: f64, t_end: f64) -> Result<()> {
         self.fmu.enter_initialization_mode(t0, Some(t_end))?;
-        self.mu = self.read_mu()?;
         self.fmu.exit_initialization_mode()?;
-        self.scales = Some(self.read_scales()?);
+        let [length, mass] = PUBLISHED_SCALES;
+        self.scales = Some((self.published(length)?, self.published(mass)?));
+        self.mu = Some(self.published("contact_mu")?);
         if self.fmu.event_mode_used() {
             // A plant with event mode: settle the initial event, then step.
             self.fmu.update_discrete_states_until_settled(100)?;

@@ -1,11 +1,12 @@
 //! `hil --scenario`: what the HIL runner takes from the plant's scenario, read by the
 //! plant itself. The plant FMU is instantiated with the scenario and initialised; its
-//! calculated parameters `length_scale` and `mass_scale` and its output `n_g` (the
-//! unit gravity direction in the palm frame, R_xyz(paper_frame.rpy) · direction,
-//! computed by the plant) are read, then the instance is terminated. The two values
-//! the plant FMU does not publish (the sample period T_s and the gravity magnitude)
-//! come from the plant's own scenario parser (`hand_object_plant::ScenarioFile`), so
-//! the runner has no scenario reader of its own.
+//! calculated parameters `length_scale`, `mass_scale`, `sample_period` (T_s) and
+//! `gravity` (|g|) and its output `n_g` (the unit gravity direction in the palm frame,
+//! R_xyz(paper_frame.rpy) · direction, computed by the plant) are read, then the
+//! instance is terminated. Before that the file goes through the plant's checked
+//! reader and parser (`hand_object_plant::ScenarioFile`: a FIFO or a device is refused
+//! before it is opened, and the scenario's name is taken for the messages), so the
+//! runner has no scenario reader of its own.
 
 use std::path::{Path, PathBuf};
 
@@ -87,8 +88,16 @@ impl ScenarioCheck {
         plant.start(0.0, file.sample_period_s).map_err(in_plant)?;
         let mut s = SensorSample::zeros(plant.dims());
         let read = plant.read_sensors(&mut s);
+        let published = read.and_then(|()| {
+            Ok((
+                plant.published("sample_period")?,
+                plant.published("gravity")?,
+            ))
+        });
         let stopped = plant.stop();
-        read.and(stopped).map_err(in_plant)?;
+        let (sample_period_s, gravity_m_per_s2) = published
+            .and_then(|p| stopped.map(|()| p))
+            .map_err(in_plant)?;
         let (_, length_scale, mass_scale) = plant.hand_model_scales().ok_or_else(|| {
             in_plant(RunnerError::Config(
                 "the plant did not say its length_scale and mass_scale".into(),
@@ -96,10 +105,10 @@ impl ScenarioCheck {
         })?;
         Ok(Self {
             name: file.name.clone(),
-            sample_period_s: file.sample_period_s,
+            sample_period_s,
             length_scale,
             mass_scale,
-            gravity_m_per_s2: file.gravity.acceleration_m_per_s2,
+            gravity_m_per_s2,
             n_g_palm: s.n_g,
         })
     }

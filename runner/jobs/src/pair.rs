@@ -49,7 +49,8 @@ pub struct RunOutput {
     pub recording: Recording,
     /// Why the run stopped before `t_end`, if it did.
     pub failure: Option<RunnerError>,
-    /// The plant's μ parameter, if it holds one (≥ 0).
+    /// The plant's contact μ as its FMU publishes it (`contact_mu`; `None` if the
+    /// run stopped before the plant was initialised).
     pub plant_mu: Option<f64>,
     pub wall_seconds: f64,
 }
@@ -96,9 +97,10 @@ impl LoadedPair {
         })
     }
 
-    /// The plant's μ parameter, if it holds one (≥ 0).
+    /// The plant's contact μ as its FMU publishes it (`contact_mu`; `None` if the
+    /// run stopped before the plant was initialised).
     pub fn plant_mu(&self) -> Option<f64> {
-        self.hand.mu_parameter()
+        self.hand.contact_mu()
     }
 
     /// Run from 0 to `t_end`, each row into `sink` as it comes (memory does not
@@ -170,7 +172,7 @@ pub fn run_pair_partial(spec: &RunSpec) -> Result<RunOutput> {
     Ok(RunOutput {
         recording,
         failure,
-        plant_mu: hand.mu_parameter(),
+        plant_mu: hand.contact_mu(),
         wall_seconds: t.elapsed().as_secs_f64(),
     })
 }

@@ -13,8 +13,8 @@ use grasp_replay::{ReplayOptions, apply_controller_settings, write_job_page};
 use crate::pair::{RunSpec, run_pair_partial};
 use crate::svg::{COLORS, Figure, Panel, Series};
 
-/// The paper's μ (Table I), used for the β plots when neither `--mu` nor the
-/// plant's `mu` parameter says otherwise.
+/// The paper's μ (Table I), used for the β plots when neither `--mu` nor a plant
+/// that ran (its published `contact_mu`) says otherwise.
 pub const PAPER_MU: f64 = 0.9;
 
 /// The paper job's page of one run: `<out_dir>/replay/<csv name>.html`, with the
@@ -450,7 +450,7 @@ pub fn paper_job(opts: &PaperOptions) -> Result<(Vec<PaperRun>, String)> {
                 Ok(out) if out.recording.n_rows() > 0 => {
                     if mu_used.is_none() {
                         mu_used = out.plant_mu;
-                        mu_source = "the plant's `mu` parameter";
+                        mu_source = "the plant's contact_mu";
                     }
                     let mu = mu_used.unwrap_or(PAPER_MU);
                     out.recording
@@ -501,7 +501,7 @@ pub fn paper_job(opts: &PaperOptions) -> Result<(Vec<PaperRun>, String)> {
     }
     let mu = mu_used.unwrap_or(PAPER_MU);
     if mu_source.is_empty() {
-        mu_source = "the paper's Table I (the plant's `mu` parameter defers to its scenario)";
+        mu_source = "the paper's Table I (no plant run said its contact_mu)";
     }
     let table = format_table(&runs, mu, mu_source, &failures);
     std::fs::write(opts.out_dir.join("summary.txt"), &table)?;
