@@ -85,7 +85,7 @@ pub(crate) struct HandScratch {
     pub bond_k: Vec<f64>,
     pub bond_rhs: Vec<f64>,
     /// Compliant contacts' geometry at a ROS2 substep's start (`crate::rosenbrock`).
-    pub lin: Vec<crate::rosenbrock::ContactLin>,
+    pub lin: Vec<crate::contact_lin::ContactLin>,
 }
 
 /// Empty buffers (a workspace not yet sized for a model).
@@ -121,7 +121,7 @@ impl HandScratch {
             bonds: vec![crate::bond::Bond::default(); n],
             bond_k: vec![0.0; 9 * n * n],
             bond_rhs: vec![0.0; 3 * n],
-            lin: vec![crate::rosenbrock::ContactLin::default(); n],
+            lin: vec![crate::contact_lin::ContactLin::default(); n],
         }
     }
 }

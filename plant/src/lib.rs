@@ -28,6 +28,7 @@
 
 pub mod bond;
 pub mod contact;
+mod contact_lin;
 pub mod grasp;
 pub mod hand;
 pub mod hold;

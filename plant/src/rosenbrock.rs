@@ -49,35 +49,12 @@ use nalgebra::{Matrix3, Quaternion, UnitQuaternion, Vector3};
 use crate::PlantError;
 use crate::bond::skew;
 use crate::contact::ContactParams;
+use crate::contact_lin::ContactLin;
 use crate::hand::{self, HandKind, HandScratch};
 use crate::object::ObjectParams;
 
 /// γ of ROS2: 1 + 1/√2 (L-stability).
 pub const GAMMA: f64 = 1.0 + std::f64::consts::FRAC_1_SQRT_2;
-
-/// One compliant contact's geometry at a substep's start, written by the plant's
-/// right-hand side when it decides the contact modes; [`Ros2Scratch::factor`]
-/// linearises the contact from it.
-#[derive(Debug, Clone, Copy, Default)]
-pub(crate) struct ContactLin {
-    /// A compliant contact (not bonded) whose geometry is below.
-    pub on: bool,
-    /// Touching at the substep start (else open, linearised only if it closes within
-    /// the substep: δ − h v_n > 0).
-    pub touching: bool,
-    /// Sticking: the tangential spring and damper act (slipping: only the normal one).
-    pub stick: bool,
-    /// Penetration δ [m] (open: minus the gap) and the normal relative speed
-    /// v_n = n · v_rel = −δ̇ [m/s].
-    pub delta: f64,
-    pub v_n: f64,
-    /// Object outward normal at the contact, in P.
-    pub n: Vector3<f64>,
-    /// p_i − p_o [m].
-    pub r: Vector3<f64>,
-    /// Translational Jacobian of the distal link at the contact point (finger i).
-    pub Jv: Matrix3<f64>,
-}
 
 /// Buffers of the ROS2 solve (sized for n contacts), kept in the plant workspace.
 #[derive(Debug, Clone, Default)]
