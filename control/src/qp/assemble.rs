@@ -1,0 +1,245 @@
+//! The per-tick data of the grasp-force QP (20): T = Ĵ_hᵀ R_pc and the cost Q̂, the
+//! hard problem's rows (14), (17), (18) scaled to unit 2-norm, the soft fallback's rows
+//! built from them, and both pushed into their clarabel solvers in place.
+
+use nalgebra::{DMatrix, DVector, Matrix3, Vector6};
+
+use super::{CostKind, GraspForceQp};
+use crate::friction::{FrictionModel, pyramid_block, soc_margin};
+
+impl GraspForceQp {
+    /// T = Ĵ_hᵀ R_pc (block i of columns: J[rows of i, :]ᵀ R_i) of (18), and the cost
+    /// Q̂ = Q / tr Q of (20) (Q = TᵀT for the minimum torque cost, I for the minimum
+    /// force cost).
+    pub(super) fn form_torque_map_and_cost(&mut self, R_pc: &[Matrix3<f64>], J_h: &DMatrix<f64>) {
+        let nz = 3 * self.n;
+        // T = Jᵀ R_pc (block i of columns: J[rows of i, :]ᵀ R_i)
+        for (i, R) in R_pc.iter().enumerate() {
+            let Ji = J_h.fixed_rows::<3>(3 * i);
+            let mut Tb = self.T.fixed_columns_mut::<3>(3 * i);
+            Ji.tr_mul_to(R, &mut Tb);
+        }
+        // Q̂
+        match self.cost {
+            CostKind::MinTorque => {
+                // Q = TᵀT: entry (a, b) is the dot product of columns a and b of T,
+                // contiguous in its column-major storage; the lower triangle mirrors
+                // the upper one (exactly symmetric)
+                let m = self.m;
+                let t = self.T.as_slice();
+                for a in 0..nz {
+                    let ca = &t[a * m..(a + 1) * m];
+                    for b in a..nz {
+                        let cb = &t[b * m..(b + 1) * m];
+                        let v = ca.iter().zip(cb).fold(0.0, |s, (x, y)| s + x * y);
+                        self.Q[(a, b)] = v;
+                        self.Q[(b, a)] = v;
+                    }
+                }
+            }
+            CostKind::MinForce => {
+                self.Q.fill_with_identity();
+            }
+        }
+        let tr = self.Q.trace();
+        let scale = if tr > 0.0 && tr.is_finite() {
+            1.0 / tr
+        } else {
+            1.0
+        };
+        // on the storage slice: nalgebra's matrix iterator is several times slower
+        for v in self.Q.as_mut_slice() {
+            *v *= scale;
+        }
+    }
+
+    /// The hard QP's rows: the wrench rows (14) W z = u_m, the torque rows (18) and
+    /// the friction rows (17), each scaled to unit 2-norm.
+    pub(super) fn assemble_hard(&mut self, W: &DMatrix<f64>, g: &DVector<f64>, u_m: &Vector6<f64>) {
+        let nz = 3 * self.n;
+        self.A_h.as_mut_slice().fill(0.0);
+        // squared row norms of W (6 × nz) and T (m × nz), one pass over each
+        // column-major storage (a strided `row(r).norm()` per row cost several times more)
+        let mut w_norm2 = [0.0; 6];
+        for col in W.as_slice().chunks_exact(6) {
+            for (acc, v) in w_norm2.iter_mut().zip(col) {
+                *acc += v * v;
+            }
+        }
+        let m = self.m;
+        self.t_row_norm.fill(0.0);
+        for col in self.T.as_slice().chunks_exact(m) {
+            for (acc, v) in self.t_row_norm.iter_mut().zip(col) {
+                *acc += v * v;
+            }
+        }
+        for r in 0..6 {
+            let s = row_scale(w_norm2[r].sqrt());
+            for c in 0..nz {
+                self.A_h[(r, c)] = W[(r, c)] * s;
+            }
+            self.b_h[r] = u_m[r] * s;
+        }
+        for (k, &(j, upper)) in self.torque_rows.iter().enumerate() {
+            let s = row_scale(self.t_row_norm[j].sqrt());
+            let sign = if upper { 1.0 } else { -1.0 };
+            for c in 0..nz {
+                self.A_h[(6 + k, c)] = sign * self.T[(j, c)] * s;
+            }
+            self.b_h[6 + k] = if upper {
+                (self.tau_max[j] - g[j]) * s
+            } else {
+                (g[j] - self.tau_min[j]) * s
+            };
+        }
+        let f0 = 6 + self.torque_rows.len();
+        fill_friction_rows(
+            &mut self.A_h,
+            &mut self.b_h,
+            f0,
+            self.n,
+            self.friction,
+            self.mu_prime,
+            self.mu_tilde,
+            self.epsilon,
+            None,
+        );
+    }
+
+    /// The soft fallback's rows from the hard ones (already scaled): ±(14) with the
+    /// residual bound t, 0 ≤ σ ≤ ε, the torque rows (18), the friction rows with ε − σ.
+    pub(super) fn assemble_soft(&mut self, g: &DVector<f64>) {
+        // reuses the hard rows (already scaled) from assemble_hard
+        let nz = 3 * self.n;
+        let k_tau = self.torque_rows.len();
+        self.A_s.as_mut_slice().fill(0.0);
+        for r in 0..6 {
+            for c in 0..nz {
+                let v = self.A_h[(r, c)];
+                self.A_s[(r, c)] = v;
+                self.A_s[(6 + r, c)] = -v;
+            }
+            self.A_s[(r, nz + r)] = -1.0;
+            self.A_s[(6 + r, nz + r)] = -1.0;
+            self.b_s[r] = self.b_h[r];
+            self.b_s[6 + r] = -self.b_h[r];
+        }
+        let mut row = 12;
+        if self.has_sigma {
+            self.A_s[(12, nz + 6)] = 1.0;
+            self.b_s[12] = self.epsilon;
+            self.A_s[(13, nz + 6)] = -1.0;
+            self.b_s[13] = 0.0;
+            row = 14;
+        }
+        let _ = g;
+        for k in 0..k_tau {
+            for c in 0..nz {
+                self.A_s[(row + k, c)] = self.A_h[(6 + k, c)];
+            }
+            self.b_s[row + k] = self.b_h[6 + k];
+        }
+        let f0 = row + k_tau;
+        fill_friction_rows(
+            &mut self.A_s,
+            &mut self.b_s,
+            f0,
+            self.n,
+            self.friction,
+            self.mu_prime,
+            self.mu_tilde,
+            self.epsilon,
+            self.has_sigma.then_some(nz + 6),
+        );
+        gather(&self.A_s, &self.soft_s.a_entries, &mut self.a_nz_s);
+        // P of the soft problem: the z block is Q̂, same order restricted to z columns
+        for (k, &(r, c)) in self.soft_s.p_entries.iter().enumerate() {
+            self.p_nz_s[k] = self.Q[(r, c)];
+        }
+    }
+
+    pub(super) fn push_hard(&mut self) -> bool {
+        if !all_finite(&self.a_nz_h) || !all_finite(&self.b_h) || !all_finite(&self.p_nz_h) {
+            return false;
+        }
+        self.hard.update_P(&self.p_nz_h).is_ok()
+            && self.hard.update_A(&self.a_nz_h).is_ok()
+            && self.hard.update_b(&self.b_h).is_ok()
+    }
+
+    pub(super) fn push_soft(&mut self) -> bool {
+        if !all_finite(&self.a_nz_s) || !all_finite(&self.b_s) || !all_finite(&self.p_nz_s) {
+            return false;
+        }
+        self.soft.update_P(&self.p_nz_s).is_ok()
+            && self.soft.update_A(&self.a_nz_s).is_ok()
+            && self.soft.update_b(&self.b_s).is_ok()
+    }
+}
+
+#[allow(clippy::too_many_arguments)]
+fn fill_friction_rows(
+    A: &mut DMatrix<f64>,
+    b: &mut [f64],
+    f0: usize,
+    n: usize,
+    friction: FrictionModel,
+    mu_prime: f64,
+    mu_tilde: f64,
+    eps: f64,
+    sigma_col: Option<usize>,
+) {
+    match friction {
+        FrictionModel::Pyramid => {
+            // Λ z + σ ≥ ε  ⇔  −Λ z − σ + s = −ε, s ≥ 0, scaled by 1/‖Λ row‖
+            let L = pyramid_block(mu_prime);
+            let s = 1.0 / (1.0 + mu_prime * mu_prime).sqrt();
+            for i in 0..n {
+                let r0 = f0 + 4 * i;
+                for r in 0..4 {
+                    for c in 0..3 {
+                        A[(r0 + r, 3 * i + c)] = -L[(r, c)] * s;
+                    }
+                    if let Some(sc) = sigma_col {
+                        A[(r0 + r, sc)] = -s;
+                    }
+                    b[r0 + r] = -eps * s;
+                }
+            }
+        }
+        FrictionModel::SecondOrderCone => {
+            // s0 = μ̃ f_n − √2(ε − σ), s1 = f_x, s2 = f_y, (s0, s1, s2) ∈ SOC(3)
+            let e = soc_margin(eps);
+            for i in 0..n {
+                let r0 = f0 + 3 * i;
+                A[(r0, 3 * i + 2)] = -mu_tilde;
+                b[r0] = -e;
+                if let Some(sc) = sigma_col {
+                    A[(r0, sc)] = -std::f64::consts::SQRT_2;
+                }
+                A[(r0 + 1, 3 * i)] = -1.0;
+                b[r0 + 1] = 0.0;
+                A[(r0 + 2, 3 * i + 1)] = -1.0;
+                b[r0 + 2] = 0.0;
+            }
+        }
+    }
+}
+
+pub(super) fn gather(M: &DMatrix<f64>, entries: &[(usize, usize)], out: &mut [f64]) {
+    for (o, &(r, c)) in out.iter_mut().zip(entries) {
+        *o = M[(r, c)];
+    }
+}
+
+fn row_scale(norm: f64) -> f64 {
+    if norm > 1e-12 && norm.is_finite() {
+        1.0 / norm
+    } else {
+        1.0
+    }
+}
+
+fn all_finite(v: &[f64]) -> bool {
+    v.iter().all(|x| x.is_finite())
+}
