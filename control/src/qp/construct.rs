@@ -116,22 +116,32 @@ impl GraspForceQp {
             kkt_rhs: DVector::zeros(nz + rows_h),
             active: Vec::with_capacity(rows_h),
             polished: false,
-            aset: (friction == FrictionModel::Pyramid && rows_h <= WARM_START_MAX_ROWS).then(
-                || {
-                    ActiveSetQp::new(
-                        nz,
-                        6,
-                        rows_h,
-                        AsTolerances {
-                            certificate: settings.certificate_tol,
-                            ..AsTolerances::default()
-                        },
-                    )
-                },
-            ),
+            aset: active_set_solver(friction, nz, rows_h, &settings),
             warm: QpWarmStart::cold(),
         })
     }
+}
+
+/// The in-house active-set solver of the hard pyramid QP (H = Q̂, the six wrench rows
+/// (14) as equalities), if the problem is a pyramid one small enough for its warm
+/// start; `None` for the exact cone.
+fn active_set_solver(
+    friction: FrictionModel,
+    nz: usize,
+    rows_h: usize,
+    settings: &QpSettings,
+) -> Option<ActiveSetQp> {
+    (friction == FrictionModel::Pyramid && rows_h <= WARM_START_MAX_ROWS).then(|| {
+        ActiveSetQp::new(
+            nz,
+            6,
+            rows_h,
+            AsTolerances {
+                certificate: settings.certificate_tol,
+                ..AsTolerances::default()
+            },
+        )
+    })
 }
 
 /// Checks the spec's sizes (n ≥ 3 contacts, m ≥ 1 joints), μ̃ > 0 and ε ≥ 0 of (17),

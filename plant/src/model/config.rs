@@ -1,0 +1,224 @@
+//! The plant's constant configuration ([`PlantConfig`]): object, contact, gravity,
+//! joint damping and armature, the external wrench schedule w_e (3) ([`WrenchEvent`],
+//! [`PlantModel::wrench_at`]), the integrator and its limits ([`Integrator`],
+//! [`MAX_SUBSTEPS_PER_STEP`], [`DIVERGENCE_REFINEMENTS`]) and the tactile noise, with
+//! their validation.
+
+use nalgebra::{Vector3, Vector6};
+
+use super::PlantModel;
+use crate::PlantError;
+use crate::contact::ContactParams;
+use crate::object::ObjectParams;
+
+/// One event of the external wrench schedule on the object w_e (3), in P, applied at
+/// the centre of mass: force [N] then torque [N m]. Events add up.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum WrenchEvent {
+    /// w for t ≥ t_s (the paper: w_e = (0, 0, −1, 0, 0, 0) N, a step at t = 0).
+    Step { t_s: f64, w: Vector6<f64> },
+    /// Linear ramp from 0 at t0_s to w at t1_s, held afterwards.
+    Ramp {
+        t0_s: f64,
+        t1_s: f64,
+        w: Vector6<f64>,
+    },
+}
+
+/// Most integrator substeps (RK4 or ROS2 substeps, or accepted plus rejected DP45 steps) one
+/// [`PlantModel::step`] may take: a longer step is refused before any work (bounded
+/// work per call, about a second of wall time at most).
+pub const MAX_SUBSTEPS_PER_STEP: usize = 200_000;
+
+/// Substep multipliers tried, in order, when a fixed-step RK4 or ROS2 step diverges (a
+/// non-finite state, a bond system that cannot be solved): the step is integrated
+/// again from the unchanged state with this many times the configured substeps. A
+/// legal input (finite torques) on a stiff moment of the motion, e.g. a hand driven
+/// hard against its bonded contacts, then still gets an answer; only when the finest
+/// fails too does the step return the error, with the state left unchanged. Bounded
+/// work: at most 1 + 4 + 16 = 21 times a normal step's, and only on a failing step.
+pub const DIVERGENCE_REFINEMENTS: [usize; 2] = [4, 16];
+/// Largest turn of a joint or of the object in one ROS2 substep at the rates of
+/// the step's start (see [`Integrator::Ros2MaxSubstep`]): 0.05 keeps Heun's growth of an
+/// undamped oscillation below 1 + 10⁻⁶ per substep.
+pub const ROS2_MAX_TURN_RAD: f64 = 0.05;
+/// Smallest RK4 maximum substep / DP45 minimum step [s].
+pub const MIN_SUBSTEP_S: f64 = 1e-9;
+/// Tightest DP45 tolerances accepted (relative, absolute).
+pub const DP45_MIN_TOL: (f64, f64) = (1e-12, 1e-14);
+
+/// Integrator of [`PlantModel::step`].
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Integrator {
+    /// Classical RK4, `substeps` equal substeps per step.
+    Rk4Substeps(usize),
+    /// Classical RK4, the fewest equal substeps no longer than `max_substep_s`.
+    Rk4MaxSubstep(f64),
+    /// The linearly implicit Rosenbrock-W method ROS2 ([`crate::rosenbrock`]) for
+    /// compliant contacts, the fewest equal substeps no longer than `max_substep_s`:
+    /// second order, with the contact springs and dampers treated implicitly.
+    Ros2MaxSubstep(f64),
+    /// Adaptive Dormand–Prince 5(4) with mixed error tolerance atol + rtol |x|.
+    Dp45 {
+        rtol: f64,
+        atol: f64,
+        h_max_s: f64,
+        h_min_s: f64,
+    },
+}
+
+/// Optional tactile-location noise: p̃_fc = p_fc + bias + N(0, σ²) per component,
+/// from a seeded generator in the state (reproducible). Off when σ = 0 and bias = 0.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct TactileNoise {
+    pub std_m: f64,
+    pub bias_F_m: Vector3<f64>,
+    pub seed: u64,
+}
+
+impl Default for TactileNoise {
+    fn default() -> Self {
+        Self {
+            std_m: 0.0,
+            bias_F_m: Vector3::zeros(),
+            seed: 1,
+        }
+    }
+}
+
+/// Everything constant about a plant except the hand.
+#[derive(Debug, Clone, PartialEq)]
+pub struct PlantConfig {
+    pub object: ObjectParams,
+    pub contact: ContactParams,
+    /// Gravity acceleration vector in P [m/s²] (9.81 n_g).
+    pub gravity_P_m_per_s2: Vector3<f64>,
+    /// Viscous joint friction b: τ_e = −b q̇ [N m s/rad] (paper: 0.001).
+    pub joint_damping_Nms_per_rad: f64,
+    /// Joint armature a [kg m²]: reflected drive (rotor) inertia added to every diagonal
+    /// entry of M_h, (M_h + a I) q̈ = … (0 = links only).
+    pub joint_armature_kgm2: f64,
+    pub wrench: Vec<WrenchEvent>,
+    pub integrator: Integrator,
+    pub tactile: TactileNoise,
+}
+
+impl PlantConfig {
+    /// Checks everything but the hand ([`PlantModel::new`] checks that first): the
+    /// contact parameters, gravity, joint damping and armature, the wrench schedule
+    /// (3), the integrator and the tactile noise; errors name the field.
+    pub(super) fn validate(&self) -> Result<(), PlantError> {
+        self.contact.validate()?;
+        if !finite3(&self.gravity_P_m_per_s2) {
+            return Err(PlantError::Config("gravity: not finite".into()));
+        }
+        let b = self.joint_damping_Nms_per_rad;
+        if !(b.is_finite() && b >= 0.0) {
+            return Err(PlantError::Config(
+                "hand.joint_damping_Nms_per_rad: must be finite and >= 0".into(),
+            ));
+        }
+        let a = self.joint_armature_kgm2;
+        if !(a.is_finite() && a >= 0.0) {
+            return Err(PlantError::Config(
+                "hand.joint_armature_kgm2: must be finite and >= 0".into(),
+            ));
+        }
+        validate_wrench(&self.wrench)?;
+        self.integrator.validate()?;
+        let t = self.tactile;
+        if !(t.std_m.is_finite() && t.std_m >= 0.0 && finite3(&t.bias_F_m)) {
+            return Err(PlantError::Config(
+                "sensors: tactile_noise_std_m must be >= 0 and the bias finite".into(),
+            ));
+        }
+        Ok(())
+    }
+}
+
+impl Integrator {
+    /// Substep counts, sizes and DP45 tolerances within their bounds
+    /// ([`MAX_SUBSTEPS_PER_STEP`], [`MIN_SUBSTEP_S`], [`DP45_MIN_TOL`]).
+    fn validate(&self) -> Result<(), PlantError> {
+        match *self {
+            Integrator::Rk4Substeps(n) if !(1..=MAX_SUBSTEPS_PER_STEP).contains(&n) => {
+                return Err(PlantError::Config(format!(
+                    "integrator.substeps: must lie in 1..={MAX_SUBSTEPS_PER_STEP}"
+                )));
+            }
+            Integrator::Rk4MaxSubstep(h) | Integrator::Ros2MaxSubstep(h)
+                if !(h.is_finite() && h >= MIN_SUBSTEP_S) =>
+            {
+                return Err(PlantError::Config(format!(
+                    "integrator.max_substep_s: must be finite and >= {MIN_SUBSTEP_S} s"
+                )));
+            }
+            Integrator::Dp45 {
+                rtol,
+                atol,
+                h_max_s,
+                h_min_s,
+            } if !(rtol.is_finite()
+                && atol.is_finite()
+                && h_max_s.is_finite()
+                && rtol >= DP45_MIN_TOL.0
+                && atol >= DP45_MIN_TOL.1
+                && h_min_s >= MIN_SUBSTEP_S
+                && h_min_s < h_max_s) =>
+            {
+                return Err(PlantError::Config(format!(
+                    "integrator: dp45 needs rtol >= {}, atol >= {}, h_max_s > h_min_s >= {MIN_SUBSTEP_S} s (all finite)",
+                    DP45_MIN_TOL.0, DP45_MIN_TOL.1
+                )));
+            }
+            _ => {}
+        }
+        Ok(())
+    }
+}
+
+/// Finite times and wrenches of the schedule w_e (3), ramps with t1_s > t0_s.
+fn validate_wrench(wrench: &[WrenchEvent]) -> Result<(), PlantError> {
+    for (k, e) in wrench.iter().enumerate() {
+        let ok = match e {
+            WrenchEvent::Step { t_s, w } => t_s.is_finite() && w.iter().all(|v| v.is_finite()),
+            WrenchEvent::Ramp { t0_s, t1_s, w } => {
+                t0_s.is_finite()
+                    && t1_s.is_finite()
+                    && t1_s > t0_s
+                    && w.iter().all(|v| v.is_finite())
+            }
+        };
+        if !ok {
+            return Err(PlantError::Config(format!(
+                "wrench[{k}]: times and wrench must be finite, ramps need t1_s > t0_s"
+            )));
+        }
+    }
+    Ok(())
+}
+
+pub(super) fn finite3(v: &Vector3<f64>) -> bool {
+    v.iter().all(|x| x.is_finite())
+}
+
+impl PlantModel {
+    /// The external wrench schedule w_e(t) (3) in P.
+    pub fn wrench_at(&self, t: f64) -> Vector6<f64> {
+        let mut w = Vector6::zeros();
+        for e in &self.cfg.wrench {
+            match *e {
+                WrenchEvent::Step { t_s, w: we } => {
+                    if t >= t_s {
+                        w += we;
+                    }
+                }
+                WrenchEvent::Ramp { t0_s, t1_s, w: we } => {
+                    let s = ((t - t0_s) / (t1_s - t0_s)).clamp(0.0, 1.0);
+                    w += we * s;
+                }
+            }
+        }
+        w
+    }
+}
