@@ -22,6 +22,23 @@ struct Span<'a> {
     refine: usize,
 }
 
+impl Span<'_> {
+    /// `ns` configured substeps times the refinement, capped by
+    /// [`MAX_SUBSTEPS_PER_STEP`] (never below `ns`).
+    fn refined(&self, ns: usize) -> usize {
+        ns.saturating_mul(self.refine)
+            .min(MAX_SUBSTEPS_PER_STEP.max(ns))
+    }
+}
+
+/// What a fixed-step integration of `substeps` substeps reports.
+fn fixed_steps(substeps: usize) -> StepInfo {
+    StepInfo {
+        substeps,
+        ..StepInfo::default()
+    }
+}
+
 /// Tolerances and step bounds of [`Integrator::Dp45`].
 #[derive(Clone, Copy)]
 struct Dp45Params {
@@ -61,12 +78,12 @@ impl PlantModel {
             refine,
         };
         let info = match self.cfg.integrator {
-            Integrator::Rk4Substeps(n) => self.rk4(sc, x, &span, n)?,
+            Integrator::Rk4Substeps(n) => fixed_steps(self.rk4(sc, x, &span, n)?),
             Integrator::Rk4MaxSubstep(h) => {
                 let ns = ((dt / h) * (1.0 - 1e-12)).ceil().max(1.0) as usize;
-                self.rk4(sc, x, &span, ns)?
+                fixed_steps(self.rk4(sc, x, &span, ns)?)
             }
-            Integrator::Ros2MaxSubstep(hmax) => self.ros2(sc, x, &span, hmax)?,
+            Integrator::Ros2MaxSubstep(hmax) => fixed_steps(self.ros2(sc, x, &span, hmax)?),
             Integrator::Dp45 {
                 rtol,
                 atol,
@@ -96,20 +113,18 @@ impl PlantModel {
         Ok(info)
     }
 
-    /// Classical RK4 with `ns` equal substeps (times the refinement, capped by
-    /// [`MAX_SUBSTEPS_PER_STEP`]); modes decided at each substep's start.
+    /// Classical RK4 with `ns` equal substeps (times the refinement, [`Span::refined`]);
+    /// modes decided at each substep's start. Returns the substeps taken.
     fn rk4(
         &self,
         sc: &mut PlantWorkspace,
         x: &mut [f64],
         span: &Span<'_>,
         ns: usize,
-    ) -> Result<StepInfo, PlantError> {
+    ) -> Result<usize, PlantError> {
         let (t0, dt, u, w) = (span.t0, span.dt, span.u, span.w);
         let b = 2 * self.m;
-        let ns = ns
-            .saturating_mul(span.refine)
-            .min(MAX_SUBSTEPS_PER_STEP.max(ns));
+        let ns = span.refined(ns);
         let h = dt / ns as f64;
         for s in 0..ns {
             let t = t0 + s as f64 * h;
@@ -127,22 +142,20 @@ impl PlantModel {
             }
             normalize_quat(&mut x[b + 3..b + 7]);
         }
-        Ok(StepInfo {
-            substeps: ns,
-            ..StepInfo::default()
-        })
+        Ok(ns)
     }
 
     /// ROS2 ([`crate::rosenbrock`]) with the fewest equal substeps no longer than
     /// `hmax` that also turn no joint or the object by more than
-    /// [`ROS2_MAX_TURN_RAD`] at the step's start rates (times the refinement).
+    /// [`ROS2_MAX_TURN_RAD`] at the step's start rates (times the refinement). Returns
+    /// the substeps taken.
     fn ros2(
         &self,
         sc: &mut PlantWorkspace,
         x: &mut [f64],
         span: &Span<'_>,
         hmax: f64,
-    ) -> Result<StepInfo, PlantError> {
+    ) -> Result<usize, PlantError> {
         let (t0, dt, u, w) = (span.t0, span.dt, span.u, span.w);
         let b = 2 * self.m;
         // The explicit part of ROS2 (Heun's method where A is zero) amplifies
@@ -160,9 +173,7 @@ impl PlantModel {
             1.0
         };
         let ns = (((dt / hmax) * (1.0 - 1e-12)).ceil().max(ns_rate).max(1.0)) as usize;
-        let ns = ns
-            .saturating_mul(span.refine)
-            .min(MAX_SUBSTEPS_PER_STEP.max(ns));
+        let ns = span.refined(ns);
         let h = dt / ns as f64;
         for s in 0..ns {
             let t = t0 + s as f64 * h;
@@ -193,10 +204,7 @@ impl PlantModel {
             }
             normalize_quat(&mut x[b + 3..b + 7]);
         }
-        Ok(StepInfo {
-            substeps: ns,
-            ..StepInfo::default()
-        })
+        Ok(ns)
     }
 
     /// Adaptive Dormand–Prince 5(4) from the step size `dp45_h` (left at the last
