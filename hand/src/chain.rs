@@ -1,12 +1,21 @@
 //! One finger's reduced kinematic chain: three actuated revolute joints with the links
-//! locked to them merged into composite rigid bodies, its forward kinematics, point and
-//! CoM Jacobians, and its blocks of M_h, g(q) and C_h q̇ of (2).
+//! locked to them merged into composite rigid bodies, its forward kinematics (into
+//! [`FingerFrames`]), point and CoM Jacobians, and its blocks of M_h, g(q) and C_h q̇ of
+//! (2).
 
 use nalgebra::{Isometry3, Matrix3, Point3, Translation3, Unit, UnitQuaternion, Vector3};
 
-use crate::FingerFrames;
 use crate::FingerSelection;
 use crate::params::FingerData;
+
+/// Per-finger pose results of forward kinematics, filled in place.
+#[derive(Debug, Clone)]
+pub struct FingerFrames {
+    /// Pose of the fingertip base frame F_i in P (`R_PF`, `p_PF`).
+    pub X_PF: Isometry3<f64>,
+    /// Fingertip centre in P, p_t,i = p_f,i + R_f,i p_ft,i.
+    pub p_t_P: Vector3<f64>,
+}
 
 /// Per-finger kinematic state in P (joint origins and axes, body CoMs, inertias).
 #[derive(Debug, Clone)]

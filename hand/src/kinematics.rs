@@ -9,17 +9,6 @@ use crate::model::{check_finite, check_len};
 use crate::{HandError, HandModel, HandWorkspace};
 
 impl HandModel {
-    pub(crate) fn check_ws(&self, ws: &HandWorkspace) -> Result<(), HandError> {
-        check_len("workspace fingers", ws.states.len(), self.n_fingers())?;
-        check_len("workspace frames", ws.frames.len(), self.n_fingers())
-    }
-    pub(crate) fn fk_unchecked(&self, q: &[f64], ws: &mut HandWorkspace) {
-        for (i, ch) in self.chains.iter().enumerate() {
-            ch.fk(&q[3 * i..3 * i + 3], &mut ws.states[i], &mut ws.frames[i]);
-        }
-        ws.q.copy_from_slice(q);
-        ws.dyn_cache.fill(None);
-    }
     /// Forward kinematics for q (length m): fills `ws.frames` (F_i and p_t,i of (6))
     /// and internal link poses used by the Jacobian and dynamics calls.
     pub fn forward_kinematics(&self, q: &[f64], ws: &mut HandWorkspace) -> Result<(), HandError> {

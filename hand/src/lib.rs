@@ -53,10 +53,11 @@ mod params;
 pub mod rng;
 mod sensors;
 
+pub use chain::FingerFrames;
 pub use chol3::Chol3;
 pub use config::{FingerName, FingerSelection, HandConfig, Perturbation};
 pub use ik::{IkOptions, IkSolution};
-pub use model::{FingerFrames, HandModel, HandWorkspace};
+pub use model::{HandModel, HandWorkspace};
 pub use sensors::HandSensors;
 
 use chain::{Chain, FingerState};

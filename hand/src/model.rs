@@ -1,25 +1,17 @@
 //! The constant hand model [`HandModel`]: built from the parameter data and a
 //! [`crate::HandConfig`] (optionally perturbed, for an estimate model), its sizes,
-//! names and limits, and the per-tick workspace [`HandWorkspace`]. Its kinematics are
-//! in `kinematics.rs`, its dynamics in `dynamics.rs`.
+//! names and limits, and the per-tick workspace [`HandWorkspace`] (sized, checked and
+//! filled by the unchecked forward kinematics of every chain). Its public kinematics
+//! are in `kinematics.rs`, its dynamics in `dynamics.rs`.
 
 use nalgebra::{Isometry3, Vector3};
 
-use crate::chain::{Chain, FingerState};
+use crate::chain::{Chain, FingerFrames, FingerState};
 use crate::chol3::Chol3;
 use crate::params::{self, AllegroParams};
 use crate::{
     ALLEGRO_PARAMS_JSON, FINGERTIP_RADIUS_M, FingerName, HandConfig, HandError, Perturbation, rng,
 };
-
-/// Per-finger pose results of forward kinematics, filled in place.
-#[derive(Debug, Clone)]
-pub struct FingerFrames {
-    /// Pose of the fingertip base frame F_i in P (`R_PF`, `p_PF`).
-    pub X_PF: Isometry3<f64>,
-    /// Fingertip centre in P, p_t,i = p_f,i + R_f,i p_ft,i.
-    pub p_t_P: Vector3<f64>,
-}
 
 /// Preallocated buffers for one hand model: per-tick calls allocate nothing.
 #[derive(Debug, Clone)]
@@ -235,5 +227,18 @@ impl HandModel {
             .collect();
         self.fk_unchecked(&q, &mut ws);
         ws
+    }
+
+    pub(crate) fn check_ws(&self, ws: &HandWorkspace) -> Result<(), HandError> {
+        check_len("workspace fingers", ws.states.len(), self.n_fingers())?;
+        check_len("workspace frames", ws.frames.len(), self.n_fingers())
+    }
+
+    pub(crate) fn fk_unchecked(&self, q: &[f64], ws: &mut HandWorkspace) {
+        for (i, ch) in self.chains.iter().enumerate() {
+            ch.fk(&q[3 * i..3 * i + 3], &mut ws.states[i], &mut ws.frames[i]);
+        }
+        ws.q.copy_from_slice(q);
+        ws.dyn_cache.fill(None);
     }
 }
