@@ -119,7 +119,7 @@ impl HandConfig {
     }
 
     /// Checks the configuration; errors name the offending field. (Joint-limit checks of
-    /// the locked angles need the parameters and happen in [`HandModel::allegro`].)
+    /// the locked angles need the parameters and happen in [`crate::HandModel::allegro`].)
     pub fn validate(&self) -> Result<(), HandError> {
         let cfg = |s: String| Err(HandError::Config(s));
         if !(self.length_scale.is_finite() && self.length_scale > 0.0) {

@@ -223,7 +223,7 @@ pub struct QpReport {
 pub enum RowKind {
     /// Row k of (14).
     Wrench(usize),
-    /// Pyramid row r (0..4, [`pyramid_block`] order) of contact i.
+    /// Pyramid row r (0..4, [`crate::friction::pyramid_block`] order) of contact i.
     Pyramid { contact: usize, row: usize },
     /// SOC component r (0..3: s0 = μ̃ f_n − √2ε, s1 = f_x, s2 = f_y) of contact i.
     Soc { contact: usize, row: usize },
@@ -391,7 +391,7 @@ impl GraspForceQp {
     /// frames, `J_h` (3n × m), `g_hat` (m), `u_m` from (12). The result is in
     /// [`Self::z`]. Allocates nothing.
     ///
-    /// Steps: T and Q̂ ([`Self::form_torque_map_and_cost`]), the hard rows, the
+    /// Steps: T and Q̂ (`form_torque_map_and_cost`), the hard rows, the
     /// certified active-set answer (pyramid), else clarabel on the hard QP, else the
     /// soft fallback; every answer passes the check of (14), (17), (18) first.
     pub fn solve(

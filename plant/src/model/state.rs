@@ -43,7 +43,7 @@ pub struct StepInfo {
     pub substeps: usize,
     pub rejected: usize,
     /// 0: the step went as configured; otherwise the substep count was multiplied by
-    /// this factor after the configured one diverged ([`DIVERGENCE_REFINEMENTS`]).
+    /// this factor after the configured one diverged ([`super::DIVERGENCE_REFINEMENTS`]).
     pub refined: usize,
 }
 
