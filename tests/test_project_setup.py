@@ -141,3 +141,21 @@ def test_readme_python_example_runs_as_written(tmp_path, fmu_dir):
     assert len(beta.strip("[ \n").split()) == 3, p.stdout
     assert 0.0 < float(err) < 0.01, p.stdout      # Fig. 6: the error has converged
     assert (tmp_path / "out" / "proposed.csv").stat().st_size > 0
+
+
+def test_runner_crates_depend_on_what_they_are():
+    """The master and the importer carry no CAN and no math crates; the HIL runner is
+    the only runner crate with CAN besides the replay page's joint map (`cargo tree`)."""
+    def deps(crate):
+        p = subprocess.run(["cargo", "tree", "--offline", "-p", crate, "-e", "normal",
+                            "--prefix", "none", "--format", "{p}"],
+                           cwd=REPO, capture_output=True, text=True, timeout=300)
+        assert p.returncode == 0, p.stderr
+        return {line.split()[0] for line in p.stdout.splitlines() if line.strip()}
+    heavy = {"allegro-can", "socketcan", "nalgebra", "hand-model", "blind-grasp",
+             "hand-object-plant", "clarabel"}
+    for crate in ("grasp-master", "grasp-fmi"):
+        got = deps(crate)
+        assert not heavy & got, f"{crate} depends on {sorted(heavy & got)}"
+    assert "fmi" not in deps("grasp-master"), "the master loop needs no FMI importer"
+    assert "allegro-can" in deps("grasp-hil")

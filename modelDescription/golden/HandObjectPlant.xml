@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="HandObjectPlant" instantiationToken="{bb264e06-fc1a-a343-3172-218038dff5d8}" description="Hand-object plant of the tactile blind-grasping paper: Allegro hand (2), object (3), compliant contacts with a Coulomb cap, sensors" version="0.1.0" generationTool="fmi-layer 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="HandObjectPlant" instantiationToken="{28714abc-d71a-4f18-7cd9-3063d804ded9}" description="Hand-object plant of the tactile blind-grasping paper: Allegro hand (2), object (3), compliant contacts with a Coulomb cap, sensors" version="0.1.0" generationTool="fmi-layer 0.1.0" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="HandObjectPlant" canGetAndSetFMUState="true" canSerializeFMUState="true" canHandleVariableCommunicationStepSize="true"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -26,6 +26,9 @@
     <Unit name="N/m">
       <BaseUnit kg="1" s="-2"/>
     </Unit>
+    <Unit name="m/s2">
+      <BaseUnit m="1" s="-2"/>
+    </Unit>
   </UnitDefinitions>
   <TypeDefinitions>
     <Float64Type name="Float64.s" unit="s"/>
@@ -36,6 +39,7 @@
     <Float64Type name="Float64.1" unit="1"/>
     <Float64Type name="Float64.N" unit="N"/>
     <Float64Type name="Float64.N/m" unit="N/m"/>
+    <Float64Type name="Float64.m/s2" unit="m/s2"/>
   </TypeDefinitions>
   <LogCategories>
     <Category name="logEvents" description="Mode changes, clock ticks and other events"/>
@@ -95,6 +99,8 @@
     <Float64 name="length_scale" valueReference="4101" description="Length scale of the hand the plant built (the scenario's hand.length_scale: 10 for paper-sim, 1 for the real Allegro hand); the controller's length_scale must equal it" causality="calculatedParameter" variability="fixed" declaredType="Float64.1"/>
     <Float64 name="mass_scale" valueReference="4102" description="Mass scale of the hand's links the plant built (the scenario's hand.mass_scale); the controller's mass_scale must equal it" causality="calculatedParameter" variability="fixed" declaredType="Float64.1"/>
     <Float64 name="contact_mu" valueReference="4103" description="Friction coefficient of the plant's contacts: the mu override if &gt;= 0, else the scenario's contact.mu" causality="calculatedParameter" variability="fixed" declaredType="Float64.1"/>
+    <Float64 name="sample_period" valueReference="4104" description="The scenario's sample period T_s (sample_period_s): the controller's sample_period for this scenario, and the period the plant's substeps divide" causality="calculatedParameter" variability="fixed" declaredType="Float64.s"/>
+    <Float64 name="gravity" valueReference="4105" description="The scenario's gravitational acceleration |g| (gravity.acceleration_m_per_s2; 0 = no gravity): the controller's gravity for this scenario" causality="calculatedParameter" variability="fixed" declaredType="Float64.m/s2"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="3001" dependencies=""/>
@@ -120,5 +126,7 @@
     <InitialUnknown valueReference="4101"/>
     <InitialUnknown valueReference="4102"/>
     <InitialUnknown valueReference="4103"/>
+    <InitialUnknown valueReference="4104"/>
+    <InitialUnknown valueReference="4105"/>
   </ModelStructure>
 </fmiModelDescription>

@@ -275,7 +275,7 @@ impl std::fmt::Debug for HandObjectPlant {
 }
 
 fn units() -> Vec<md::Unit> {
-    fmi_layer::units::si(&["s", "rad", "rad/s", "m", "1", "N", "N.m", "N/m"])
+    fmi_layer::units::si(&["s", "rad", "rad/s", "m", "1", "N", "N.m", "N/m", "m/s2"])
 }
 
 /// DefaultExperiment of the default scenario: (0, duration, T_s).

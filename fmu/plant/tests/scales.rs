@@ -94,11 +94,17 @@ fn built_in_scenarios_publish_their_sample_period_and_gravity() {
     let path = dir.join("no-gravity.toml");
     let text = ScenarioFile::embedded("paper-sim").expect("embedded");
     let f = ScenarioFile::parse(text, "paper-sim").expect("parses");
-    let g = format!("acceleration_m_per_s2 = {:?}", f.gravity.acceleration_m_per_s2);
+    let g = format!(
+        "acceleration_m_per_s2 = {:?}",
+        f.gravity.acceleration_m_per_s2
+    );
     assert!(text.contains(&g), "paper-sim states |g| as {g}");
     std::fs::write(&path, text.replace(&g, "acceleration_m_per_s2 = 0.0")).expect("write");
     let r = Raw::new(false);
-    assert_eq!(r.set_string(vr::SCENARIO, path.to_str().expect("utf-8")), fmi3OK);
+    assert_eq!(
+        r.set_string(vr::SCENARIO, path.to_str().expect("utf-8")),
+        fmi3OK
+    );
     assert_eq!(r.enter_init(0.0, 1.0), fmi3OK);
     let (st, x) = r.get_f64(vr::GRAVITY, 1);
     assert_eq!((st, x[0]), (fmi3OK, 0.0), "{:?}", r.messages());

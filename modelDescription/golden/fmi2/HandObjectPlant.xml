@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="HandObjectPlant" guid="{726f2462-9c6b-911e-efd7-16d91c7b5c29}" description="Hand-object plant of the tactile blind-grasping paper: Allegro hand (2), object (3), compliant contacts with a Coulomb cap, sensors" version="0.1.0" generationTool="fmi-layer 0.1.0 (FMI 2.0 front end)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="HandObjectPlant" guid="{aee97b1c-748b-cae9-f1e6-ebde6ec741a2}" description="Hand-object plant of the tactile blind-grasping paper: Allegro hand (2), object (3), compliant contacts with a Coulomb cap, sensors" version="0.1.0" generationTool="fmi-layer 0.1.0 (FMI 2.0 front end)" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="HandObjectPlant" canHandleVariableCommunicationStepSize="true" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -25,6 +25,9 @@
     </Unit>
     <Unit name="N/m">
       <BaseUnit kg="1" s="-2"/>
+    </Unit>
+    <Unit name="m/s2">
+      <BaseUnit m="1" s="-2"/>
     </Unit>
   </UnitDefinitions>
   <LogCategories>
@@ -276,6 +279,12 @@
     <ScalarVariable name="contact_mu" valueReference="4103000" description="Friction coefficient of the plant's contacts: the mu override if &gt;= 0, else the scenario's contact.mu" causality="calculatedParameter" variability="fixed">
       <Real unit="1"/>
     </ScalarVariable>
+    <ScalarVariable name="sample_period" valueReference="4104000" description="The scenario's sample period T_s (sample_period_s): the controller's sample_period for this scenario, and the period the plant's substeps divide" causality="calculatedParameter" variability="fixed">
+      <Real unit="s"/>
+    </ScalarVariable>
+    <ScalarVariable name="gravity" valueReference="4105000" description="The scenario's gravitational acceleration |g| (gravity.acceleration_m_per_s2; 0 = no gravity): the controller's gravity for this scenario" causality="calculatedParameter" variability="fixed">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -394,6 +403,8 @@
       <Unknown index="78"/>
       <Unknown index="79"/>
       <Unknown index="80"/>
+      <Unknown index="81"/>
+      <Unknown index="82"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>
