@@ -1,0 +1,145 @@
+//! [`scan_enumerations`]: `fmi-schema` 0.8.0 has no `<Enumeration>` variable type
+//! and skips those elements; a small scan of the same `modelDescription.xml`
+//! recovers them (accessed as Int64, as the standard says).
+
+use super::{VarCausality, VarInfo, VarType};
+
+/// The `<Enumeration>` variables of a modelDescription.xml (a minimal scan:
+/// name, valueReference, causality, variability, `<Dimension start=..>`).
+pub fn scan_enumerations(xml: &str) -> Vec<VarInfo> {
+    let mut out = Vec::new();
+    let Some(mv_start) = xml.find("<ModelVariables") else {
+        return out;
+    };
+    let body = &xml[mv_start..];
+    let body = &body[..body.find("</ModelVariables>").unwrap_or(body.len())];
+    let mut rest = body;
+    while let Some(i) = rest.find("<Enumeration") {
+        rest = &rest[i + "<Enumeration".len()..];
+        if !rest.starts_with(|c: char| c.is_whitespace()) {
+            continue;
+        }
+        let tag_end = rest.find('>').unwrap_or(rest.len());
+        let tag = &rest[..tag_end];
+        let self_closing = tag.ends_with('/');
+        let (name, vr) = match (
+            attr(tag, "name"),
+            attr(tag, "valueReference").and_then(|s| s.parse().ok()),
+        ) {
+            (Some(n), Some(vr)) => (n, vr),
+            _ => continue,
+        };
+        let causality = match attr(tag, "causality").as_deref() {
+            Some("parameter") => VarCausality::Parameter,
+            Some("calculatedParameter") => VarCausality::CalculatedParameter,
+            Some("structuralParameter") => VarCausality::StructuralParameter,
+            Some("input") => VarCausality::Input,
+            Some("output") => VarCausality::Output,
+            Some("independent") => VarCausality::Independent,
+            _ => VarCausality::Local,
+        };
+        let variability = attr(tag, "variability");
+        let is_parameter_like = matches!(
+            variability.as_deref(),
+            Some("constant" | "fixed" | "tunable")
+        );
+        let clocks = attr(tag, "clocks")
+            .map(|s| {
+                s.split_whitespace()
+                    .filter_map(|x| x.parse().ok())
+                    .collect()
+            })
+            .unwrap_or_default();
+        let mut size = 1usize;
+        let mut is_array = false;
+        if !self_closing {
+            let inner_end = rest.find("</Enumeration>").unwrap_or(rest.len());
+            let mut inner = &rest[tag_end.min(inner_end)..inner_end];
+            while let Some(j) = inner.find("<Dimension") {
+                inner = &inner[j + "<Dimension".len()..];
+                let dend = inner.find('>').unwrap_or(inner.len());
+                if let Some(s) = attr(&inner[..dend], "start").and_then(|s| s.parse::<usize>().ok())
+                {
+                    size *= s;
+                    is_array = true;
+                }
+            }
+        }
+        out.push(VarInfo {
+            name,
+            vr,
+            ty: VarType::Enumeration,
+            causality,
+            is_parameter_like,
+            size,
+            is_array,
+            clocks,
+        });
+    }
+    out
+}
+
+fn attr(tag: &str, key: &str) -> Option<String> {
+    let mut rest = tag;
+    while let Some(i) = rest.find(key) {
+        let before_ok = i == 0 || rest[..i].ends_with(|c: char| c.is_whitespace());
+        let after = &rest[i + key.len()..];
+        let after_trim = after.trim_start();
+        if before_ok && after_trim.starts_with('=') {
+            let v = after_trim[1..].trim_start();
+            let q = v.chars().next()?;
+            if q == '"' || q == '\'' {
+                let v = &v[1..];
+                let end = v.find(q)?;
+                return Some(xml_unescape(&v[..end]));
+            }
+        }
+        rest = after;
+    }
+    None
+}
+
+/// An attribute value's text: quick-xml's unescape (the five predefined entities and
+/// character references); a value with a malformed reference is kept as written.
+fn xml_unescape(s: &str) -> String {
+    quick_xml::escape::unescape(s).map_or_else(|_| s.to_owned(), |c| c.into_owned())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn attribute_values_are_unescaped_once() {
+        let tag = r##"<Float64 name="a&lt;/script&gt;&lt;!--&quot;q&quot; &apos;s&apos; &amp;amp; &#x41;&#1;" valueReference="7""##;
+        assert_eq!(
+            attr(tag, "name").as_deref(),
+            Some("a</script><!--\"q\" 's' &amp; A\u{1}")
+        );
+        assert_eq!(attr(tag, "valueReference").as_deref(), Some("7"));
+        // a malformed reference is kept as written
+        assert_eq!(xml_unescape("a &bogus; b"), "a &bogus; b");
+    }
+
+    #[test]
+    fn scans_enumerations_the_schema_crate_skips() {
+        let xml = r#"<fmiModelDescription><ModelVariables>
+            <Float64 name="x" valueReference="1"/>
+            <Enumeration name="law" valueReference="4001" causality="parameter" variability="fixed" declaredType="Law" start="2"/>
+            <Enumeration name="modes" valueReference="7" causality="output">
+              <Dimension start="3"/>
+            </Enumeration>
+            <EnumerationX name="no" valueReference="9"/>
+        </ModelVariables></fmiModelDescription>"#;
+        let e = scan_enumerations(xml);
+        assert_eq!(e.len(), 2);
+        assert_eq!(e[0].name, "law");
+        assert_eq!(e[0].vr, 4001);
+        assert_eq!(e[0].causality, VarCausality::Parameter);
+        assert!(e[0].is_parameter_like);
+        assert_eq!((e[0].size, e[0].is_array), (1, false));
+        assert_eq!(e[1].name, "modes");
+        assert_eq!((e[1].size, e[1].is_array), (3, true));
+        assert_eq!(e[1].causality, VarCausality::Output);
+    }
+}

@@ -1,0 +1,62 @@
+//! [`OutputReader`]: the recorders' outputs read each tick in as few calls as
+//! their types allow.
+
+use fmi::fmi3::GetSet;
+use grasp_master::Result;
+
+use super::{Fmu3Cs, Var, VarType};
+
+/// Output variables read together each tick (the recorders): a run of consecutive
+/// Float64 variables is one `fmi3GetFloat64` call with all their value references,
+/// any other variable its own call; the values keep the variables' order.
+#[derive(Debug, Clone, Default)]
+pub struct OutputReader {
+    groups: Vec<OutputGroup>,
+}
+
+#[derive(Debug, Clone)]
+enum OutputGroup {
+    Float64 {
+        vrs: Vec<u32>,
+        len: usize,
+        first: Var,
+    },
+    Other(Var),
+}
+
+impl OutputReader {
+    pub fn new(vars: &[Var]) -> Self {
+        let mut groups: Vec<OutputGroup> = Vec::new();
+        for &v in vars {
+            match (v.ty, groups.last_mut()) {
+                (VarType::Float64, Some(OutputGroup::Float64 { vrs, len, .. })) => {
+                    vrs.push(v.vr);
+                    *len += v.size;
+                }
+                (VarType::Float64, _) => groups.push(OutputGroup::Float64 {
+                    vrs: vec![v.vr],
+                    len: v.size,
+                    first: v,
+                }),
+                _ => groups.push(OutputGroup::Other(v)),
+            }
+        }
+        Self { groups }
+    }
+
+    /// Appends the values of every variable, in order, to `out`.
+    pub fn read(&self, fmu: &mut Fmu3Cs, out: &mut Vec<f64>) -> Result<()> {
+        for g in &self.groups {
+            match g {
+                OutputGroup::Float64 { vrs, len, first } => {
+                    let start = out.len();
+                    out.resize(start + len, 0.0);
+                    let r = fmu.inst.get_float64(vrs, &mut out[start..]);
+                    fmu.st("fmi3GetFloat64", Some(*first), r)?;
+                }
+                OutputGroup::Other(v) => fmu.get_as_f64(*v, out)?,
+            }
+        }
+        Ok(())
+    }
+}

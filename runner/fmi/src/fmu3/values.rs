@@ -1,0 +1,210 @@
+//! Typed get/set of one (array) variable, each FMI 3.0 type its own pair of calls
+//! (`get_f64`/`set_f64`, ..., `get_string`/`set_string`), and any numeric or
+//! Boolean variable read as f64 ([`Fmu3Cs::get_as_f64`]).
+
+use std::ffi::CString;
+
+use fmi::fmi3::{Fmi3Res, GetSet};
+use grasp_master::{Result, RunnerError};
+
+use super::{Fmu3Cs, Var, VarType};
+
+macro_rules! typed_access {
+    ($get:ident, $set:ident, $rt:ty, $vt:expr, $fget:ident, $fset:ident, $cget:literal, $cset:literal) => {
+        impl Fmu3Cs {
+            #[doc = concat!("`", $cget, "` of one (array) variable into `out` (length = its size).")]
+            pub fn $get(&mut self, v: Var, out: &mut [$rt]) -> Result<()> {
+                self.check(v, $vt, out.len())?;
+                let r = self.inst.$fget(&[v.vr], out);
+                self.st($cget, Some(v), r)
+            }
+            #[doc = concat!("`", $cset, "` of one (array) variable (length = its size).")]
+            pub fn $set(&mut self, v: Var, values: &[$rt]) -> Result<()> {
+                self.check(v, $vt, values.len())?;
+                let r = self.inst.$fset(&[v.vr], values);
+                self.st($cset, Some(v), r)
+            }
+        }
+    };
+}
+
+typed_access!(
+    get_f64,
+    set_f64,
+    f64,
+    VarType::Float64,
+    get_float64,
+    set_float64,
+    "fmi3GetFloat64",
+    "fmi3SetFloat64"
+);
+typed_access!(
+    get_f32,
+    set_f32,
+    f32,
+    VarType::Float32,
+    get_float32,
+    set_float32,
+    "fmi3GetFloat32",
+    "fmi3SetFloat32"
+);
+typed_access!(
+    get_bool,
+    set_bool,
+    bool,
+    VarType::Boolean,
+    get_boolean,
+    set_boolean,
+    "fmi3GetBoolean",
+    "fmi3SetBoolean"
+);
+typed_access!(
+    get_i8,
+    set_i8,
+    i8,
+    VarType::Int8,
+    get_int8,
+    set_int8,
+    "fmi3GetInt8",
+    "fmi3SetInt8"
+);
+typed_access!(
+    get_u8,
+    set_u8,
+    u8,
+    VarType::UInt8,
+    get_uint8,
+    set_uint8,
+    "fmi3GetUInt8",
+    "fmi3SetUInt8"
+);
+typed_access!(
+    get_i16,
+    set_i16,
+    i16,
+    VarType::Int16,
+    get_int16,
+    set_int16,
+    "fmi3GetInt16",
+    "fmi3SetInt16"
+);
+typed_access!(
+    get_u16,
+    set_u16,
+    u16,
+    VarType::UInt16,
+    get_uint16,
+    set_uint16,
+    "fmi3GetUInt16",
+    "fmi3SetUInt16"
+);
+typed_access!(
+    get_i32,
+    set_i32,
+    i32,
+    VarType::Int32,
+    get_int32,
+    set_int32,
+    "fmi3GetInt32",
+    "fmi3SetInt32"
+);
+typed_access!(
+    get_u32,
+    set_u32,
+    u32,
+    VarType::UInt32,
+    get_uint32,
+    set_uint32,
+    "fmi3GetUInt32",
+    "fmi3SetUInt32"
+);
+typed_access!(
+    get_i64,
+    set_i64,
+    i64,
+    VarType::Int64,
+    get_int64,
+    set_int64,
+    "fmi3GetInt64",
+    "fmi3SetInt64"
+);
+typed_access!(
+    get_u64,
+    set_u64,
+    u64,
+    VarType::UInt64,
+    get_uint64,
+    set_uint64,
+    "fmi3GetUInt64",
+    "fmi3SetUInt64"
+);
+impl Fmu3Cs {
+    /// `fmi3SetString` of a scalar String variable.
+    pub fn set_string(&mut self, v: Var, value: &str) -> Result<()> {
+        self.check(v, VarType::String, 1)?;
+        let c = CString::new(value)
+            .map_err(|_| RunnerError::Config(format!("string with a NUL byte: {value:?}")))?;
+        let r = self.inst.set_string(&[v.vr], &[c]);
+        self.st("fmi3SetString", Some(v), r.map(|()| Fmi3Res::OK))
+    }
+
+    /// `fmi3GetString` of a scalar String variable.
+    pub fn get_string(&mut self, v: Var) -> Result<String> {
+        self.check(v, VarType::String, 1)?;
+        let mut out = [CString::default()];
+        let r = self.inst.get_string(&[v.vr], &mut out);
+        self.st("fmi3GetString", Some(v), r.map(|()| Fmi3Res::OK))?;
+        let [s] = out;
+        Ok(s.to_string_lossy().into_owned())
+    }
+
+    /// Read any numeric or Boolean variable and append its elements as f64 to `out`
+    /// (Boolean → 0/1). Used by the recorders.
+    pub fn get_as_f64(&mut self, v: Var, out: &mut Vec<f64>) -> Result<()> {
+        // small variables (flags, statuses: every tick) through a stack buffer
+        const SMALL: usize = 16;
+        macro_rules! via {
+            ($get:ident, $t:ty, $to_f64:expr) => {{
+                let mut small = [<$t>::default(); SMALL];
+                let mut big = Vec::new();
+                let buf = if v.size <= SMALL {
+                    &mut small[..v.size]
+                } else {
+                    big.resize(v.size, <$t>::default());
+                    &mut big[..]
+                };
+                self.$get(v, buf)?;
+                out.extend(buf.iter().map($to_f64));
+            }};
+            ($get:ident, $t:ty) => {
+                via!($get, $t, |x: &$t| *x as f64)
+            };
+        }
+        match v.ty {
+            VarType::Float64 => {
+                let start = out.len();
+                out.resize(start + v.size, 0.0);
+                self.get_f64(v, &mut out[start..])?;
+            }
+            VarType::Float32 => via!(get_f32, f32),
+            VarType::Int8 => via!(get_i8, i8),
+            VarType::UInt8 => via!(get_u8, u8),
+            VarType::Int16 => via!(get_i16, i16),
+            VarType::UInt16 => via!(get_u16, u16),
+            VarType::Int32 => via!(get_i32, i32),
+            VarType::UInt32 => via!(get_u32, u32),
+            VarType::Int64 | VarType::Enumeration => via!(get_i64, i64),
+            VarType::UInt64 => via!(get_u64, u64),
+            VarType::Boolean => via!(get_bool, bool, |b: &bool| f64::from(u8::from(*b))),
+            VarType::String | VarType::Binary | VarType::Clock => {
+                return Err(RunnerError::TypeMismatch {
+                    fmu: self.label.clone(),
+                    name: self.vars[v.index].name.clone(),
+                    actual: v.ty.to_string(),
+                    expected: "a numeric or Boolean type",
+                });
+            }
+        }
+        Ok(())
+    }
+}
