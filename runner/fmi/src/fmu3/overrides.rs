@@ -39,23 +39,7 @@ impl Fmu3Cs {
         let bad = |what: &str| {
             RunnerError::Config(format!("{}: `{name}` = `{text}`: {what}", self.label))
         };
-        let items: Vec<&str> = text
-            .trim()
-            .trim_start_matches('[')
-            .trim_end_matches(']')
-            .split(|c: char| c == ',' || c.is_whitespace())
-            .filter(|s| !s.is_empty())
-            .collect();
-        fn broadcast<T: Clone>(mut xs: Vec<T>, n: usize) -> Option<Vec<T>> {
-            if xs.len() == 1 && n > 1 {
-                let x = xs.pop()?;
-                Some(vec![x; n])
-            } else if xs.len() == n {
-                Some(xs)
-            } else {
-                None
-            }
-        }
+        let items = list_items(text);
         macro_rules! num {
             ($t:ty, $set:ident) => {{
                 let xs: Vec<$t> = items
@@ -95,6 +79,30 @@ impl Fmu3Cs {
     }
 }
 
+/// The items of a list written as text: `[1, 2, 3]`, `1,2,3` or `1 2 3` (brackets
+/// optional, commas and whitespace separate).
+fn list_items(text: &str) -> Vec<&str> {
+    text.trim()
+        .trim_start_matches('[')
+        .trim_end_matches(']')
+        .split(|c: char| c == ',' || c.is_whitespace())
+        .filter(|s| !s.is_empty())
+        .collect()
+}
+
+/// `xs` as the `n` values of a variable: one value is repeated `n` times, `n`
+/// values are kept, any other count is `None`.
+fn broadcast<T: Clone>(mut xs: Vec<T>, n: usize) -> Option<Vec<T>> {
+    if xs.len() == 1 && n > 1 {
+        let x = xs.pop()?;
+        Some(vec![x; n])
+    } else if xs.len() == n {
+        Some(xs)
+    } else {
+        None
+    }
+}
+
 fn parse_num<T: std::str::FromStr>(s: &str) -> Option<T> {
     s.parse().ok()
 }
@@ -110,4 +118,22 @@ fn parse_bool(s: &str) -> Option<bool> {
 /// Parse `true/false/1/0/yes/no/on/off`.
 pub fn parse_bool_text(s: &str) -> Option<bool> {
     parse_bool(s.trim())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn lists_are_split_and_broadcast_to_the_variable_size() {
+        assert_eq!(list_items(" [1, 2 3,,4] "), ["1", "2", "3", "4"]);
+        assert_eq!(list_items("  "), Vec::<&str>::new());
+        assert_eq!(broadcast(vec![7], 3), Some(vec![7, 7, 7]));
+        assert_eq!(broadcast(vec![1, 2, 3], 3), Some(vec![1, 2, 3]));
+        assert_eq!(broadcast(vec![1, 2], 3), None);
+        assert_eq!(broadcast(Vec::<i32>::new(), 1), None);
+        assert_eq!(parse_bool_text(" On "), Some(true));
+        assert_eq!(parse_bool_text("0"), Some(false));
+        assert_eq!(parse_bool_text("maybe"), None);
+    }
 }
