@@ -29,7 +29,8 @@ fn zip_error(path: &Path) -> impl Fn(zip::result::ZipError) -> RunnerError + '_ 
 /// `nominal`, `unbounded`, `relativeQuantity`, all valid FMI 3.0), the same FMU
 /// re-zipped in memory with those attributes removed from the XML, one rejected
 /// attribute at a time. Everything else is parsed as shipped; the removed
-/// attributes are returned (and reported by [`Fmu3Cs::schema_workarounds`]).
+/// attributes are returned (and reported by
+/// [`Fmu3Cs::schema_workarounds`](super::Fmu3Cs::schema_workarounds)).
 pub(super) fn import_tolerant(path: &Path) -> Result<(Fmi3Import, Vec<String>)> {
     match import_as_shipped(path) {
         Ok(i) => return Ok((i, Vec::new())),

@@ -8,9 +8,10 @@ use super::csv_text::push_row;
 use super::{RowSink, create_output_file};
 use crate::error::{Result, RunnerError};
 
-/// Streams rows to a CSV file (the format of [`Recording::write_csv`]) as they
-/// come: memory does not grow with the run. [`CsvSink::create`] opens (and so
-/// checks) the path before the run starts.
+/// Streams rows to a CSV file (the format of
+/// [`Recording::write_csv`](super::Recording::write_csv)) as they come: memory does
+/// not grow with the run. [`CsvSink::create`] opens (and so checks) the path before
+/// the run starts.
 ///
 /// The text is formatted and written on a thread of its own, in blocks of
 /// [`CSV_BLOCK_ROWS`] rows handed over through a channel of [`CSV_BLOCKS_IN_FLIGHT`]:
