@@ -1,0 +1,60 @@
+//! [`Recording`]: one row per tick, every recorded signal a column; CSV out.
+//!
+//! CSV format (shared with the Python master): a header line of column names,
+//! `time,tick,controller.tau[0],...,plant.q[0],...`, then one line per tick with
+//! every float written with Rust's shortest round-trip formatting (`{}`), so a
+//! CSV read back gives the identical f64.
+//!
+//! One file each: the sinks' trait and [`Tee`] (here), the in-memory
+//! [`Recording`] and its CSV reader (`recording.rs`), the streaming [`CsvSink`]
+//! and its writer thread (`csv_sink.rs`), the CSV text of a row (`csv_text.rs`),
+//! `grasp-runner run`'s file with its `.partial` name and signal handling
+//! ([`RunCsv`], `run_csv.rs`), and the checks of output paths before a run
+//! (`output_paths.rs`).
+
+mod csv_sink;
+mod csv_text;
+mod output_paths;
+mod recording;
+mod run_csv;
+
+use crate::error::Result;
+
+pub use csv_sink::{CSV_BLOCK_ROWS, CSV_BLOCKS_IN_FLIGHT, CsvSink};
+pub use output_paths::{check_output_dir, create_output_file};
+pub use recording::{MAX_PREALLOCATED_ROWS, Recording};
+pub use run_csv::RunCsv;
+
+/// Where the master puts its rows, one per tick: in memory ([`Recording`]),
+/// streamed to a CSV file ([`CsvSink`]), folded into a summary, or several of
+/// these at once ([`Tee`]). A streaming sink keeps memory constant whatever the
+/// run length.
+pub trait RowSink {
+    /// The column names, once, before the first row.
+    fn begin(&mut self, columns: &[String]) -> Result<()>;
+    /// One row, `row.len()` = the number of columns.
+    fn push(&mut self, row: &[f64]) -> Result<()>;
+    /// After the last row (also after a failed run: what came out is kept).
+    fn finish(&mut self) -> Result<()> {
+        Ok(())
+    }
+}
+
+/// Two sinks fed the same rows.
+pub struct Tee<'a>(pub &'a mut dyn RowSink, pub &'a mut dyn RowSink);
+
+impl RowSink for Tee<'_> {
+    fn begin(&mut self, columns: &[String]) -> Result<()> {
+        self.0.begin(columns)?;
+        self.1.begin(columns)
+    }
+    fn push(&mut self, row: &[f64]) -> Result<()> {
+        self.0.push(row)?;
+        self.1.push(row)
+    }
+    fn finish(&mut self) -> Result<()> {
+        let a = self.0.finish();
+        let b = self.1.finish();
+        a.and(b)
+    }
+}
