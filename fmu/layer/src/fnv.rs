@@ -16,6 +16,20 @@ pub fn fnv1a64(bytes: &[u8], offset: u64) -> u64 {
     h
 }
 
+/// FNV-1a over the bytes with two offsets, printed as a GUID-like token.
+pub(crate) fn token_of(xml: &str) -> String {
+    let a = fnv1a64(xml.as_bytes(), FNV_OFFSET);
+    let b = fnv1a64(xml.as_bytes(), 0x6c62_272e_07bb_0142);
+    format!(
+        "{{{:08x}-{:04x}-{:04x}-{:04x}-{:012x}}}",
+        a >> 32,
+        (a >> 16) & 0xffff,
+        a & 0xffff,
+        b >> 48,
+        b & 0xffff_ffff_ffff
+    )
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

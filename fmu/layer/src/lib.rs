@@ -63,7 +63,8 @@ pub mod model;
 pub mod units;
 pub mod unload;
 
-pub use crate::core::table::{ClockSpec, FmuDescription, ModelInfo, Start, TableError, Variable};
+pub use crate::core::table::{ClockSpec, FmuDescription, ModelInfo, Start, Variable};
+pub use crate::core::validate::TableError;
 pub use crate::core::values::Values;
 /// The variable table and the value storage (`fmi_layer::table::Start`, ...
 /// in the model crates).

@@ -3,7 +3,8 @@
 //! returns ([`StepResult`], [`DiscreteStatesUpdate`]). Version-neutral: the
 //! FMI 3.0 and FMI 2.0 front ends call the same model through the core.
 
-use crate::core::table::{FmuDescription, ModelInfo, TableError};
+use crate::core::table::{FmuDescription, ModelInfo};
+use crate::core::validate::TableError;
 use crate::core::values::Values;
 use crate::error::ModelError;
 use crate::logger::Logger;

@@ -2,8 +2,8 @@
 //! mode or an FMI version.
 //!
 //! [`Core`] holds the time, every variable's value ([`values`], laid out by the
-//! validated table of [`table`]), the clocks' run-time state ([`clock`]), the
-//! model and its state, and knows how to tick the model's clocks
+//! table of [`table`], checked by [`validate`]), the clocks' run-time state
+//! ([`clock`]), the model and its state, and knows how to tick the model's clocks
 //! (`Core::tick`), step it (`Core::step`), and save and restore all of it
 //! ([`snapshot`], serialised with [`codec`]). It knows neither the FMI 3.0 modes
 //! nor the FMI 2.0 states: the front ends ([`crate::fmi3`], [`crate::fmi2`])
@@ -16,6 +16,7 @@ mod instance;
 pub mod scalar;
 pub mod snapshot;
 pub mod table;
+pub mod validate;
 pub mod values;
 
 pub use instance::Core;

@@ -438,7 +438,9 @@ mod tests {
     fn info() -> &'static ModelInfo {
         let mut d = FmuDescription::new("T", "T");
         d.variables = vec![Variable::float64("x", 4001).parameter().start_f64(&[1.0])];
-        Box::leak(Box::new(ModelInfo::build(d).expect("valid table")))
+        Box::leak(Box::new(
+            crate::core::validate::validated(d).expect("valid table"),
+        ))
     }
 
     fn snapshot(info: &'static ModelInfo) -> Snapshot<u32> {

@@ -1,20 +1,18 @@
 //! The variable table: the one source of truth of an FMU's variables.
 //!
 //! An FMU crate declares its variables once, as a [`FmuDescription`] with a list of
-//! [`Variable`]s. From it the layer
-//! - renders `modelDescription.xml` (spec 2.4) with `ModelVariables` and a derived
-//!   `ModelStructure` (spec 2.4.8: Outputs, ClockedStates, InitialUnknowns),
-//! - derives the `instantiationToken` (spec 2.4.1) as a hash of the XML rendered
-//!   without it, so the binary and the packaged XML always agree,
-//! - dispatches `fmi3Get*`/`fmi3Set*` and checks types, sizes, causality,
+//! [`Variable`]s. The layer checks it ([`crate::core::validate`]) and keeps it as a
+//! [`ModelInfo`] with lookups by value reference, from which
+//! - the front ends render their model descriptions (FMI 3.0:
+//!   [`crate::fmi3::description`], with the `instantiationToken` that
+//!   [`ModelInfo`] carries; FMI 2.0: [`crate::fmi2::table`]),
+//! - the core dispatches `fmi3Get*`/`fmi3Set*` and checks types, sizes, causality,
 //!   variability and clock activity (spec 2.2.6, 2.3).
 //!
 //! Value references are explicit and grouped by role, never derived from
 //! declaration order: `0` the independent variable `time` (added by the layer),
 //! `1xxx` clocks, `2xxx` inputs, `3xxx` outputs, `4xxx` parameters
 //! (parameter, calculatedParameter, structuralParameter), `5xxx` locals.
-
-use std::collections::{HashMap, HashSet};
 
 use model_description as md;
 pub use model_description::{Causality, Initial, IntervalVariability, Variability};
@@ -143,7 +141,8 @@ pub enum Start {
 }
 
 impl Start {
-    fn len(&self) -> usize {
+    /// Number of start values.
+    pub(crate) fn len(&self) -> usize {
         match self {
             Start::Float64(v) => v.len(),
             Start::Int32(v) => v.len(),
@@ -154,7 +153,8 @@ impl Start {
             Start::Binary(v) => v.len(),
         }
     }
-    fn fits(&self, ty: &VarType) -> bool {
+    /// Whether the start values are of the variable type `ty`.
+    pub(crate) fn fits(&self, ty: &VarType) -> bool {
         matches!(
             (self, ty),
             (Start::Float64(_), VarType::Float64)
@@ -461,38 +461,6 @@ impl FmuDescription {
     }
 }
 
-/// Errors found when validating a table.
-#[derive(Debug, Clone, PartialEq, thiserror::Error)]
-pub enum TableError {
-    #[error("duplicate value reference {vr}: {first:?} and {second:?}")]
-    DuplicateValueReference {
-        vr: u32,
-        first: String,
-        second: String,
-    },
-    #[error("duplicate variable name {0:?}")]
-    DuplicateName(String),
-    #[error(
-        "variable {name:?}: value reference {vr} outside its group {group} (1xxx clocks, 2xxx inputs, 3xxx outputs, 4xxx parameters, 5xxx locals)"
-    )]
-    WrongGroup {
-        name: String,
-        vr: u32,
-        group: &'static str,
-    },
-    #[error("variable {name:?}: {reason}")]
-    Invalid { name: String, reason: String },
-    #[error("rendering the model description failed: {0}")]
-    Render(String),
-}
-
-fn invalid(v: &Variable, reason: impl Into<String>) -> TableError {
-    TableError::Invalid {
-        name: v.name.clone(),
-        reason: reason.into(),
-    }
-}
-
 /// Log categories every FMU built on the layer offers (spec 2.4.6).
 pub const LAYER_LOG_CATEGORIES: &[(&str, &str)] = &[
     ("logEvents", "Mode changes, clock ticks and other events"),
@@ -502,7 +470,12 @@ pub const LAYER_LOG_CATEGORIES: &[(&str, &str)] = &[
     ("logStatusFatal", "Messages with status fmi3Fatal"),
 ];
 
-/// A validated table with lookups, the rendered XML and the token.
+/// A validated table with lookups, the model description and its token.
+///
+/// Built by [`crate::core::validate::validated`] (checked, indexed, `xml` and
+/// `instantiation_token` empty) or, for an FMU, by `ModelInfo::build` of the FMI
+/// 3.0 front end ([`crate::fmi3::description`]), which also renders the FMI 3.0
+/// `modelDescription.xml` and its token into it.
 #[derive(Debug)]
 pub struct ModelInfo {
     pub description: FmuDescription,
@@ -511,9 +484,12 @@ pub struct ModelInfo {
     /// `vr_index[vr]` = index into variables + 1 (0: no such reference): a lookup
     /// without a search for the gets and sets of every tick. Dense because
     /// validation keeps every value reference in its group's range (below 6000,
-    /// [`group_of`]): at most 24 KB per FMU type.
+    /// `validate::group_of`): at most 24 KB per FMU type.
     vr_index: Vec<u32>,
+    /// The `instantiationToken` of the FMI 3.0 model description (also the
+    /// identity of a serialised FMU state of either front end).
     pub instantiation_token: String,
+    /// The FMI 3.0 `modelDescription.xml`.
     pub xml: String,
     /// All log category names (layer + model).
     pub log_categories: Vec<String>,
@@ -525,29 +501,36 @@ pub struct ModelInfo {
     pub time_index: usize,
 }
 
+/// The rows of a table: `time` first (added unless the table declares an
+/// independent variable; unit `s` if the table declares it), then the declared
+/// variables in their order.
+pub(crate) fn rows_with_time(description: &FmuDescription) -> Vec<Variable> {
+    let mut variables = Vec::with_capacity(description.variables.len() + 1);
+    if !description
+        .variables
+        .iter()
+        .any(|v| v.causality == Causality::Independent)
+    {
+        variables.push(Variable {
+            causality: Causality::Independent,
+            variability: Variability::Continuous,
+            description: Some("Simulation time".into()),
+            unit: if description.units.iter().any(|u| u.name == "s") {
+                Some("s".into())
+            } else {
+                None
+            },
+            ..Variable::float64("time", TIME_VR)
+        });
+    }
+    variables.extend(description.variables.iter().cloned());
+    variables
+}
+
 impl ModelInfo {
-    /// Validates the table and renders the model description.
-    pub fn build(description: FmuDescription) -> Result<ModelInfo, TableError> {
-        let mut variables = Vec::with_capacity(description.variables.len() + 1);
-        if !description
-            .variables
-            .iter()
-            .any(|v| v.causality == Causality::Independent)
-        {
-            variables.push(Variable {
-                causality: Causality::Independent,
-                variability: Variability::Continuous,
-                description: Some("Simulation time".into()),
-                unit: if description.units.iter().any(|u| u.name == "s") {
-                    Some("s".into())
-                } else {
-                    None
-                },
-                ..Variable::float64("time", TIME_VR)
-            });
-        }
-        variables.extend(description.variables.iter().cloned());
-        validate(&description, &variables)?;
+    /// The lookups of a validated table (`variables` from [`rows_with_time`],
+    /// checked by [`crate::core::validate::validated`]); no model description yet.
+    pub(crate) fn indexed(description: FmuDescription, variables: Vec<Variable>) -> ModelInfo {
         let max_vr = variables
             .iter()
             .map(|v| v.value_reference)
@@ -572,7 +555,7 @@ impl ModelInfo {
             .iter()
             .position(|v| v.causality == Causality::Independent)
             .unwrap_or(0);
-        let mut info = ModelInfo {
+        ModelInfo {
             time_index,
             needs_event_mode: !clock_indices.is_empty(),
             description,
@@ -582,13 +565,7 @@ impl ModelInfo {
             xml: String::new(),
             log_categories,
             clock_indices,
-        };
-        let placeholder = info.model_description("");
-        let unsigned = md::render(&placeholder).map_err(|e| TableError::Render(e.to_string()))?;
-        info.instantiation_token = token_of(&unsigned);
-        let full = info.model_description(&info.instantiation_token);
-        info.xml = md::render(&full).map_err(|e| TableError::Render(e.to_string()))?;
-        Ok(info)
+        }
     }
 
     /// Index of a variable by value reference.
@@ -604,638 +581,6 @@ impl ModelInfo {
     pub fn variable(&self, vr: u32) -> Option<&Variable> {
         self.index_of(vr).map(|i| &self.variables[i])
     }
-
-    /// Builds the schema types of the model description (spec 2.4).
-    pub fn model_description(&self, token: &str) -> md::ModelDescription {
-        let d = &self.description;
-        let mut cats: Vec<md::Category> = LAYER_LOG_CATEGORIES
-            .iter()
-            .map(|(n, desc)| md::Category {
-                name: n.to_string(),
-                description: Some(desc.to_string()),
-            })
-            .collect();
-        cats.extend(d.log_categories.iter().map(|(n, desc)| md::Category {
-            name: n.clone(),
-            description: Some(desc.clone()),
-        }));
-        md::ModelDescription {
-            fmi_version: "3.0".into(),
-            model_name: d.model_name.clone(),
-            instantiation_token: token.to_string(),
-            description: d.description.clone(),
-            author: d.author.clone(),
-            version: d.version.clone(),
-            copyright: None,
-            license: None,
-            generation_tool: Some(format!("fmi-layer {}", env!("CARGO_PKG_VERSION"))),
-            generation_date_and_time: None,
-            variable_naming_convention: Some(md::VariableNamingConvention::Structured),
-            co_simulation: Some(md::CoSimulation {
-                model_identifier: d.model_identifier.clone(),
-                can_get_and_set_fmu_state: true,
-                can_serialize_fmu_state: true,
-                can_handle_variable_communication_step_size: d
-                    .can_handle_variable_communication_step_size,
-                has_event_mode: self.needs_event_mode,
-                ..Default::default()
-            }),
-            unit_definitions: (!d.units.is_empty()).then(|| md::UnitDefinitions {
-                units: d.units.clone(),
-            }),
-            type_definitions: {
-                let types = self.type_definitions();
-                (!types.is_empty()).then_some(md::TypeDefinitions { types })
-            },
-            log_categories: Some(md::LogCategories { categories: cats }),
-            default_experiment: d
-                .default_experiment
-                .map(|(t0, t1, h)| md::DefaultExperiment {
-                    start_time: Some(md::Double(t0)),
-                    stop_time: Some(md::Double(t1)),
-                    tolerance: None,
-                    step_size: Some(md::Double(h)),
-                }),
-            model_variables: md::ModelVariables {
-                variables: self.variables.iter().map(render_variable).collect(),
-            },
-            model_structure: self.model_structure(),
-        }
-    }
-
-    /// The model's type definitions plus one `Float64Type` per unit used by a
-    /// variable (spec 2.4.5). Units are carried by these declared types rather
-    /// than by a `unit` attribute on the variable, which the `fmi` crate's strict
-    /// schema (fmi-schema 0.8) does not accept on `<Float64>`.
-    fn type_definitions(&self) -> Vec<md::TypeDefinition> {
-        let mut types = self.description.type_definitions.clone();
-        for v in &self.variables {
-            if let Some(u) = &v.unit {
-                let name = unit_type_name(u);
-                let exists = types.iter().any(|t| match t {
-                    md::TypeDefinition::Float64Type(f) => f.name == name,
-                    _ => false,
-                });
-                if !exists {
-                    types.push(md::TypeDefinition::Float64Type(md::Float64Type {
-                        name,
-                        unit: Some(u.clone()),
-                        ..Default::default()
-                    }));
-                }
-            }
-        }
-        types
-    }
-
-    /// ModelStructure derived from the table (spec 2.4.8): every output in
-    /// `<Output>`; clocked states (variables with `previous`) in `<ClockedState>`;
-    /// `<InitialUnknown>` for outputs with `initial` approx/calculated that are not
-    /// clocked (output clocks included) and for calculated parameters.
-    fn model_structure(&self) -> md::ModelStructure {
-        let mut ms = md::ModelStructure::default();
-        for v in &self.variables {
-            let vr = v.value_reference;
-            if v.causality == Causality::Output {
-                ms.outputs.push(md::Unknown {
-                    dependencies: v.dependencies.clone().map(md::List),
-                    ..md::Unknown::new(vr)
-                });
-            }
-            if v.previous.is_some() {
-                ms.clocked_states.push(md::Unknown::new(vr));
-            }
-            let is_clock = matches!(v.ty, VarType::Clock(_));
-            let output_unknown = v.causality == Causality::Output
-                && v.clocks.is_empty()
-                && (is_clock
-                    || matches!(
-                        v.effective_initial(),
-                        Some(Initial::Approx | Initial::Calculated)
-                    ));
-            if output_unknown || v.causality == Causality::CalculatedParameter {
-                ms.initial_unknowns.push(md::Unknown::new(vr));
-            }
-        }
-        ms
-    }
-}
-
-/// FNV-1a over the bytes with two offsets, printed as a GUID-like token.
-pub(crate) fn token_of(xml: &str) -> String {
-    use crate::fnv::{FNV_OFFSET, fnv1a64 as fnv};
-    let a = fnv(xml.as_bytes(), FNV_OFFSET);
-    let b = fnv(xml.as_bytes(), 0x6c62_272e_07bb_0142);
-    format!(
-        "{{{:08x}-{:04x}-{:04x}-{:04x}-{:012x}}}",
-        a >> 32,
-        (a >> 16) & 0xffff,
-        a & 0xffff,
-        b >> 48,
-        b & 0xffff_ffff_ffff
-    )
-}
-
-fn group_of(v: &Variable) -> (&'static str, std::ops::RangeInclusive<u32>) {
-    if matches!(v.ty, VarType::Clock(_)) {
-        return ("clocks 1xxx", 1000..=1999);
-    }
-    match v.causality {
-        Causality::Independent => ("independent 0", 0..=0),
-        Causality::Input => ("inputs 2xxx", 2000..=2999),
-        Causality::Output => ("outputs 3xxx", 3000..=3999),
-        Causality::Parameter | Causality::CalculatedParameter | Causality::StructuralParameter => {
-            ("parameters 4xxx", 4000..=4999)
-        }
-        Causality::Local => ("locals 5xxx", 5000..=5999),
-    }
-}
-
-fn validate(d: &FmuDescription, vars: &[Variable]) -> Result<(), TableError> {
-    if d.model_identifier.is_empty()
-        || !d
-            .model_identifier
-            .chars()
-            .all(|c| c.is_ascii_alphanumeric() || c == '_')
-    {
-        return Err(TableError::Invalid {
-            name: d.model_identifier.clone(),
-            reason: "modelIdentifier must be a non-empty C identifier".into(),
-        });
-    }
-    let mut by_vr: HashMap<u32, &Variable> = HashMap::new();
-    let mut names = HashSet::new();
-    for v in vars {
-        if let Some(first) = by_vr.insert(v.value_reference, v) {
-            return Err(TableError::DuplicateValueReference {
-                vr: v.value_reference,
-                first: first.name.clone(),
-                second: v.name.clone(),
-            });
-        }
-        if v.name.is_empty() || !names.insert(v.name.as_str()) {
-            return Err(TableError::DuplicateName(v.name.clone()));
-        }
-    }
-    let units: HashSet<&str> = d.units.iter().map(|u| u.name.as_str()).collect();
-    let enums: HashMap<&str, &md::EnumerationType> = d
-        .type_definitions
-        .iter()
-        .filter_map(|t| match t {
-            md::TypeDefinition::EnumerationType(e) => Some((e.name.as_str(), e)),
-            _ => None,
-        })
-        .collect();
-    let independents = vars
-        .iter()
-        .filter(|v| v.causality == Causality::Independent)
-        .count();
-    if independents != 1 {
-        return Err(TableError::Invalid {
-            name: "time".into(),
-            reason: format!("exactly one independent variable required, found {independents}"),
-        });
-    }
-    for v in vars {
-        let (group, range) = group_of(v);
-        if !range.contains(&v.value_reference) {
-            return Err(TableError::WrongGroup {
-                name: v.name.clone(),
-                vr: v.value_reference,
-                group,
-            });
-        }
-        legal_combination(v)?;
-        if let Some(eu) = &v.element_units {
-            if eu.len() != v.element_count()
-                || !matches!(v.ty, VarType::Float64)
-                || v.unit.is_some()
-            {
-                return Err(invalid(
-                    v,
-                    "element_units needs a Float64 array without unit, one unit per element",
-                ));
-            }
-            if let Some(u) = eu.iter().find(|u| !units.contains(u.as_str())) {
-                return Err(invalid(v, format!("unit {u:?} is not in UnitDefinitions")));
-            }
-        }
-        if let Some(deps) = &v.dependencies {
-            if v.causality != Causality::Output {
-                return Err(invalid(v, "only outputs declare dependencies"));
-            }
-            if let Some(d) = deps.iter().find(|d| {
-                !by_vr
-                    .get(d)
-                    .is_some_and(|x| x.causality == Causality::Input && x.clock_spec().is_none())
-            }) {
-                return Err(invalid(
-                    v,
-                    format!("dependencies refer to {d}, which is not an input variable"),
-                ));
-            }
-        }
-        if let Some(u) = &v.unit {
-            if !units.contains(u.as_str()) {
-                return Err(invalid(v, format!("unit {u:?} is not in UnitDefinitions")));
-            }
-            if !matches!(v.ty, VarType::Float64) {
-                return Err(invalid(v, "only Float64 variables carry a unit"));
-            }
-        }
-        if v.dimensions.contains(&0) {
-            return Err(invalid(v, "array dimensions must be at least 1"));
-        }
-        if let VarType::Enumeration(t) = &v.ty {
-            let Some(e) = enums.get(t.as_str()) else {
-                return Err(invalid(
-                    v,
-                    format!("declaredType {t:?} is not an EnumerationType"),
-                ));
-            };
-            if let Some(Start::Int64(s)) = &v.start
-                && let Some(bad) = s.iter().find(|x| !e.items.iter().any(|i| i.value == **x))
-            {
-                return Err(invalid(v, format!("start {bad} is not an item of {t:?}")));
-            }
-        }
-        for c in &v.clocks {
-            match by_vr.get(c) {
-                Some(cv) if matches!(cv.ty, VarType::Clock(_)) => {}
-                _ => {
-                    return Err(invalid(
-                        v,
-                        format!("clocks= refers to {c}, which is not a Clock"),
-                    ));
-                }
-            }
-        }
-        if !v.clocks.is_empty() && !matches!(v.variability, Variability::Discrete) {
-            return Err(invalid(v, "clocked variables must be discrete"));
-        }
-        if let Some(p) = v.previous
-            && (v.clocks.is_empty() || !by_vr.contains_key(&p))
-        {
-            return Err(invalid(
-                v,
-                "previous= needs a clocked variable and an existing value reference",
-            ));
-        }
-        if let Some(c) = v.clock_spec() {
-            if !v.dimensions.is_empty() || v.start.is_some() || !v.clocks.is_empty() {
-                return Err(invalid(v, "a Clock is a scalar without start or clocks"));
-            }
-            check_clock(v, c, &by_vr)?;
-            continue;
-        }
-        let needs_start = v.causality == Causality::Input
-            || matches!(
-                v.effective_initial(),
-                Some(Initial::Exact | Initial::Approx)
-            );
-        match &v.start {
-            Some(s) => {
-                if !s.fits(&v.ty) {
-                    return Err(invalid(
-                        v,
-                        format!("start values do not fit type {}", v.ty.name()),
-                    ));
-                }
-                if s.len() != v.element_count() {
-                    return Err(invalid(
-                        v,
-                        format!(
-                            "{} start values for {} elements",
-                            s.len(),
-                            v.element_count()
-                        ),
-                    ));
-                }
-                if v.effective_initial() == Some(Initial::Calculated) {
-                    return Err(invalid(v, "initial=calculated must not have a start value"));
-                }
-                if let Start::Float64(x) = s
-                    && let Some(bad) = x.iter().find(|x| {
-                        !x.is_finite()
-                            || v.min.is_some_and(|m| **x < m)
-                            || v.max.is_some_and(|m| **x > m)
-                    })
-                {
-                    return Err(invalid(
-                        v,
-                        format!("start {bad} is not finite or out of range"),
-                    ));
-                }
-                if let (
-                    Start::Binary(b),
-                    VarType::Binary {
-                        max_size: Some(m), ..
-                    },
-                ) = (s, &v.ty)
-                    && b.iter().any(|x| x.len() > *m)
-                {
-                    return Err(invalid(v, "binary start longer than maxSize"));
-                }
-            }
-            None if needs_start => return Err(invalid(v, "a start value is required")),
-            None => {}
-        }
-    }
-    Ok(())
-}
-
-fn check_clock(
-    v: &Variable,
-    c: &ClockSpec,
-    by_vr: &HashMap<u32, &Variable>,
-) -> Result<(), TableError> {
-    use IntervalVariability as I;
-    match (v.causality, c.interval_variability) {
-        (Causality::Input, I::Constant) => {
-            if !c.interval_decimal.is_some_and(|x| x.is_finite() && x > 0.0) {
-                return Err(invalid(v, "a constant clock needs intervalDecimal > 0"));
-            }
-        }
-        (Causality::Input, I::Fixed) => match (c.interval_decimal, c.interval_parameter) {
-            (Some(x), None) if x.is_finite() && x > 0.0 => {}
-            (None, Some(p)) => match by_vr.get(&p) {
-                Some(pv)
-                    if pv.ty == VarType::Float64
-                        && pv.causality == Causality::Parameter
-                        && pv.variability == Variability::Fixed
-                        && pv.dimensions.is_empty() => {}
-                _ => {
-                    return Err(invalid(
-                        v,
-                        format!("interval parameter {p} must be a scalar fixed Float64 parameter"),
-                    ));
-                }
-            },
-            _ => {
-                return Err(invalid(
-                    v,
-                    "a fixed clock needs either intervalDecimal > 0 or an interval parameter",
-                ));
-            }
-        },
-        (Causality::Input | Causality::Output, I::Triggered) => {
-            if c.interval_decimal.is_some() || c.interval_parameter.is_some() {
-                return Err(invalid(v, "a triggered clock has no interval"));
-            }
-        }
-        (cz, iv) => {
-            return Err(invalid(
-                v,
-                format!(
-                    "clocks with causality {cz} and intervalVariability {iv:?} are not supported"
-                ),
-            ));
-        }
-    }
-    if v.variability != Variability::Discrete {
-        return Err(invalid(v, "clocks have variability discrete"));
-    }
-    if !(c.shift_decimal.is_finite() && c.shift_decimal >= 0.0) {
-        return Err(invalid(v, "shiftDecimal must be finite and >= 0"));
-    }
-    if c.resolution == Some(0) {
-        return Err(invalid(v, "resolution must be > 0"));
-    }
-    Ok(())
-}
-
-/// Legal causality/variability/initial combinations (spec 2.4.7.4-5, the table of
-/// combinations; as checked by fmpy's validation).
-fn legal_combination(v: &Variable) -> Result<(), TableError> {
-    use Causality as C;
-    use Variability as V;
-    if matches!(v.ty, VarType::Clock(_)) {
-        return Ok(());
-    }
-    let i = v.effective_initial();
-    let ok = match (v.causality, v.variability, i) {
-        (C::Parameter | C::StructuralParameter, V::Fixed | V::Tunable, Some(Initial::Exact)) => {
-            true
-        }
-        (
-            C::CalculatedParameter,
-            V::Fixed | V::Tunable,
-            Some(Initial::Calculated | Initial::Approx),
-        ) => true,
-        (C::Input, V::Discrete | V::Continuous, Some(Initial::Exact)) => true,
-        (C::Output, V::Constant, Some(Initial::Exact)) => true,
-        (C::Output, V::Discrete | V::Continuous, Some(_)) => true,
-        (C::Local, V::Constant, Some(Initial::Exact)) => true,
-        (C::Local, V::Fixed | V::Tunable, Some(Initial::Calculated | Initial::Approx)) => true,
-        (C::Local, V::Discrete | V::Continuous, Some(_)) => true,
-        (C::Independent, V::Continuous, None) => v.ty == VarType::Float64,
-        _ => false,
-    };
-    if !ok {
-        return Err(invalid(
-            v,
-            format!(
-                "illegal combination causality={} variability={:?} initial={i:?}",
-                v.causality, v.variability
-            ),
-        ));
-    }
-    if v.variability == V::Continuous && v.ty != VarType::Float64 {
-        return Err(invalid(v, "only Float64 variables can be continuous"));
-    }
-    Ok(())
-}
-
-/// Name of the generated `Float64Type` that carries a unit.
-pub fn unit_type_name(unit: &str) -> String {
-    format!("Float64.{unit}")
-}
-
-fn opt_list<T: Clone>(s: &[T]) -> Option<md::List<T>> {
-    Some(md::List(s.to_vec()))
-}
-
-fn render_variable(v: &Variable) -> md::ModelVariable {
-    let clocks = (!v.clocks.is_empty()).then(|| md::List(v.clocks.clone()));
-    let dims: Vec<md::Dimension> = v
-        .dimensions
-        .iter()
-        .map(|&n| md::Dimension {
-            start: Some(n as u64),
-            value_reference: None,
-        })
-        .collect();
-    let causality = Some(v.causality);
-    let variability = Some(v.variability);
-    let description = v.description.clone();
-    let name = v.name.clone();
-    let value_reference = v.value_reference;
-    macro_rules! int_var {
-        ($variant:ident, $start:ident) => {{
-            let start = match &v.start {
-                Some(Start::$start(s)) => opt_list(s),
-                _ => None,
-            };
-            md::ModelVariable::$variant(md::IntegerVariable {
-                name,
-                value_reference,
-                description,
-                causality,
-                variability,
-                can_handle_multiple_set_per_time_instant: None,
-                clocks,
-                declared_type: None,
-                intermediate_update: None,
-                previous: v.previous,
-                initial: v.initial,
-                quantity: None,
-                min: None,
-                max: None,
-                start,
-                dimensions: dims,
-            })
-        }};
-    }
-    match &v.ty {
-        VarType::Float64 => md::ModelVariable::Float64(md::FloatVariable {
-            name,
-            value_reference,
-            description,
-            causality,
-            variability,
-            can_handle_multiple_set_per_time_instant: None,
-            clocks,
-            declared_type: v.unit.as_deref().map(unit_type_name),
-            intermediate_update: None,
-            previous: v.previous,
-            initial: v.initial,
-            quantity: None,
-            unit: None,
-            display_unit: None,
-            relative_quantity: None,
-            unbounded: None,
-            min: v.min.map(md::Double),
-            max: v.max.map(md::Double),
-            nominal: None,
-            start: match &v.start {
-                Some(Start::Float64(s)) => opt_list(s),
-                _ => None,
-            },
-            derivative: None,
-            reinit: None,
-            dimensions: dims,
-        }),
-        VarType::Int32 => int_var!(Int32, Int32),
-        VarType::Int64 => int_var!(Int64, Int64),
-        VarType::UInt64 => int_var!(UInt64, UInt64),
-        VarType::Boolean => md::ModelVariable::Boolean(md::BooleanVariable {
-            name,
-            value_reference,
-            description,
-            causality,
-            variability,
-            can_handle_multiple_set_per_time_instant: None,
-            clocks,
-            declared_type: None,
-            intermediate_update: None,
-            previous: v.previous,
-            initial: v.initial,
-            start: match &v.start {
-                Some(Start::Boolean(s)) => opt_list(s),
-                _ => None,
-            },
-            dimensions: dims,
-        }),
-        VarType::String => md::ModelVariable::String(md::StringVariable {
-            name,
-            value_reference,
-            description,
-            causality,
-            variability,
-            can_handle_multiple_set_per_time_instant: None,
-            clocks,
-            declared_type: None,
-            intermediate_update: None,
-            previous: v.previous,
-            initial: v.initial,
-            dimensions: dims,
-            start: match &v.start {
-                Some(Start::String(s)) => s
-                    .iter()
-                    .map(|x| md::StartValue { value: x.clone() })
-                    .collect(),
-                _ => Vec::new(),
-            },
-        }),
-        VarType::Binary {
-            mime_type,
-            max_size,
-        } => md::ModelVariable::Binary(md::BinaryVariable {
-            name,
-            value_reference,
-            description,
-            causality,
-            variability,
-            can_handle_multiple_set_per_time_instant: None,
-            clocks,
-            declared_type: None,
-            intermediate_update: None,
-            previous: v.previous,
-            initial: v.initial,
-            mime_type: mime_type.clone(),
-            max_size: max_size.map(|m| m as u64),
-            dimensions: dims,
-            start: match &v.start {
-                Some(Start::Binary(s)) => s
-                    .iter()
-                    .map(|x| md::StartValue {
-                        value: md::to_hex(x),
-                    })
-                    .collect(),
-                _ => Vec::new(),
-            },
-        }),
-        VarType::Enumeration(t) => md::ModelVariable::Enumeration(md::EnumerationVariable {
-            name,
-            value_reference,
-            description,
-            causality,
-            variability,
-            can_handle_multiple_set_per_time_instant: None,
-            clocks,
-            declared_type: Some(t.clone()),
-            intermediate_update: None,
-            previous: v.previous,
-            initial: v.initial,
-            quantity: None,
-            min: None,
-            max: None,
-            start: match &v.start {
-                Some(Start::Int64(s)) => opt_list(s),
-                _ => None,
-            },
-            dimensions: dims,
-        }),
-        VarType::Clock(c) => md::ModelVariable::Clock(md::ClockVariable {
-            name,
-            value_reference,
-            description,
-            causality,
-            variability,
-            can_handle_multiple_set_per_time_instant: None,
-            clocks: None,
-            declared_type: None,
-            can_be_deactivated: c.can_be_deactivated.then_some(true),
-            priority: c.priority,
-            interval_variability: c.interval_variability,
-            interval_decimal: c.interval_decimal.map(md::Double),
-            shift_decimal: (c.shift_decimal != 0.0).then_some(md::Double(c.shift_decimal)),
-            supports_fraction: c.resolution.map(|_| true),
-            resolution: c.resolution,
-            interval_counter: None,
-            shift_counter: None,
-        }),
-    }
 }
 
 #[cfg(test)]
@@ -1250,7 +595,8 @@ mod tests {
             Variable::float64("y", 3999).output(),
             Variable::float64("k", 4000).parameter().start_f64(&[1.0]),
         ];
-        let info = ModelInfo::build(d).expect("valid table");
+        let rows = rows_with_time(&d);
+        let info = ModelInfo::indexed(d, rows);
         assert_eq!(info.vr_index.len(), 4001);
         for (i, v) in info.variables.iter().enumerate() {
             assert_eq!(info.index_of(v.value_reference), Some(i), "{}", v.name);

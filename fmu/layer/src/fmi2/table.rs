@@ -20,7 +20,8 @@ use model_description as md;
 use model_description::fmi2 as md2;
 use model_description::{Causality, Initial};
 
-use crate::table::{ModelInfo, VarType, Variable, token_of};
+use crate::fnv::token_of;
+use crate::table::{ModelInfo, VarType, Variable};
 use crate::values::Slot;
 
 /// The FMI 2.0 base type of a scalar.

@@ -1,7 +1,9 @@
-//! The FMI 3.0 Co-Simulation front end: the mode state machine over the core
-//! ([`instance`]), the bodies of the `fmi3*` entry points ([`ffi`]) and the
-//! macro that exports them from a cdylib ([`crate::export_fmi3_functions!`]).
+//! The FMI 3.0 Co-Simulation front end: the model description of a table
+//! ([`description`]), the mode state machine over the core ([`instance`]), the
+//! bodies of the `fmi3*` entry points ([`ffi`]) and the macro that exports them
+//! from a cdylib ([`crate::export_fmi3_functions!`]).
 
+pub mod description;
 mod exports;
 pub mod ffi;
 pub mod instance;
