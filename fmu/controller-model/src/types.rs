@@ -1,0 +1,104 @@
+//! The units and enumeration types of the controller FMU's variable table: the
+//! SI units its variables use, and the three enumerations (`Law`,
+//! `FrictionCone`, `Cost`) with their item values and `EnumerationType`s.
+
+use fmi_layer::model_description as md;
+
+/// Items of the `Law` enumeration.
+pub mod law {
+    pub const CONVENTIONAL_CENTROID: i64 = 0;
+    pub const CONVENTIONAL_GFO: i64 = 1;
+    pub const PROPOSED: i64 = 2;
+}
+
+/// Items of the `FrictionCone` enumeration.
+pub mod friction_cone {
+    pub const PYRAMID: i64 = 0;
+    pub const EXACT: i64 = 1;
+}
+
+/// Items of the `Cost` enumeration.
+pub mod cost {
+    pub const TORQUE: i64 = 0;
+    pub const INTERNAL_FORCE: i64 = 1;
+}
+
+/// The units of the table's variables (SI, `fmi_layer::units`).
+pub(crate) fn units() -> Vec<md::Unit> {
+    fmi_layer::units::si(&["s", "rad", "m", "1", "N", "N.m", "m/s2"])
+}
+
+fn enum_type(name: &str, desc: &str, items: &[(&str, i64, &str)]) -> md::TypeDefinition {
+    md::TypeDefinition::EnumerationType(md::EnumerationType {
+        name: name.into(),
+        description: Some(desc.into()),
+        quantity: None,
+        items: items
+            .iter()
+            .map(|(n, v, d)| md::EnumerationItem {
+                name: (*n).into(),
+                value: *v,
+                description: Some((*d).into()),
+            })
+            .collect(),
+    })
+}
+
+/// The `EnumerationType`s of the parameters `law`, `friction_cone` and `cost`.
+pub(crate) fn type_definitions() -> Vec<md::TypeDefinition> {
+    vec![
+        enum_type(
+            "Law",
+            "Control law",
+            &[
+                (
+                    "conventional_centroid",
+                    law::CONVENTIONAL_CENTROID,
+                    "A: pseudo-inverse (11) with the centroid squeeze (13)",
+                ),
+                (
+                    "conventional_gfo",
+                    law::CONVENTIONAL_GFO,
+                    "B: grasp-force optimisation (19), (20) with epsilon = 0, alpha = 0",
+                ),
+                (
+                    "proposed",
+                    law::PROPOSED,
+                    "C: (19), (20) with the margin epsilon and the rolling angle alpha",
+                ),
+            ],
+        ),
+        enum_type(
+            "FrictionCone",
+            "Friction constraint of (20)",
+            &[
+                (
+                    "pyramid",
+                    friction_cone::PYRAMID,
+                    "the paper's inscribed 4-sided pyramid (17)",
+                ),
+                (
+                    "exact",
+                    friction_cone::EXACT,
+                    "second-order cone with margin sqrt(2) epsilon",
+                ),
+            ],
+        ),
+        enum_type(
+            "Cost",
+            "Cost of (20)",
+            &[
+                (
+                    "torque",
+                    cost::TORQUE,
+                    "minimise actuator torque (the paper's)",
+                ),
+                (
+                    "internal_force",
+                    cost::INTERNAL_FORCE,
+                    "minimise contact force",
+                ),
+            ],
+        ),
+    ]
+}
