@@ -459,6 +459,24 @@ impl FmuDescription {
             variables: Vec::new(),
         }
     }
+
+    /// The log categories of a model description (spec 2.4.6, the same element
+    /// in FMI 3.0 and 2.0): the layer's ([`LAYER_LOG_CATEGORIES`]), then the
+    /// model's.
+    pub(crate) fn log_category_list(&self) -> Vec<md::Category> {
+        let mut cats: Vec<md::Category> = LAYER_LOG_CATEGORIES
+            .iter()
+            .map(|(n, desc)| md::Category {
+                name: n.to_string(),
+                description: Some(desc.to_string()),
+            })
+            .collect();
+        cats.extend(self.log_categories.iter().map(|(n, desc)| md::Category {
+            name: n.clone(),
+            description: Some(desc.clone()),
+        }));
+        cats
+    }
 }
 
 /// Log categories every FMU built on the layer offers (spec 2.4.6).

@@ -350,17 +350,7 @@ impl Info2 {
             .iter()
             .filter_map(|s| self.scalar_variable(s).ok())
             .collect();
-        let mut cats: Vec<md::Category> = crate::table::LAYER_LOG_CATEGORIES
-            .iter()
-            .map(|(n, desc)| md::Category {
-                name: n.to_string(),
-                description: Some(desc.to_string()),
-            })
-            .collect();
-        cats.extend(d.log_categories.iter().map(|(n, desc)| md::Category {
-            name: n.clone(),
-            description: Some(desc.clone()),
-        }));
+        let cats = d.log_category_list();
         let types = self.type_definitions();
         md2::ModelDescription {
             fmi_version: "2.0".into(),

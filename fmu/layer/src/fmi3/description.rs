@@ -8,9 +8,7 @@
 
 use model_description as md;
 
-use crate::core::table::{
-    Causality, FmuDescription, Initial, LAYER_LOG_CATEGORIES, ModelInfo, Start, VarType, Variable,
-};
+use crate::core::table::{Causality, FmuDescription, Initial, ModelInfo, Start, VarType, Variable};
 use crate::core::validate::{TableError, validated};
 use crate::fnv::token_of;
 
@@ -31,17 +29,7 @@ impl ModelInfo {
     /// Builds the schema types of the model description (spec 2.4).
     pub fn model_description(&self, token: &str) -> md::ModelDescription {
         let d = &self.description;
-        let mut cats: Vec<md::Category> = LAYER_LOG_CATEGORIES
-            .iter()
-            .map(|(n, desc)| md::Category {
-                name: n.to_string(),
-                description: Some(desc.to_string()),
-            })
-            .collect();
-        cats.extend(d.log_categories.iter().map(|(n, desc)| md::Category {
-            name: n.clone(),
-            description: Some(desc.clone()),
-        }));
+        let cats = d.log_category_list();
         md::ModelDescription {
             fmi_version: "3.0".into(),
             model_name: d.model_name.clone(),
