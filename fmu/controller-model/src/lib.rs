@@ -43,7 +43,8 @@
 //!
 //! - [`vr`]: value references; [`types`]: units and enumerations (items in
 //!   [`law`], [`friction_cone`], [`cost`]);
-//! - `params`: the parameters as set ([`RawParams`]) and their checks;
+//! - `params`: the sizes [`N`], [`M`], the parameters as set ([`RawParams`])
+//!   and their checks;
 //! - `state`: a tick's [`Outputs`] and [`TickInputs`], the [`Pending`] tick and
 //!   the model state [`ControllerFmuState`];
 //! - `model`: [`BlindGraspController`], its tick logic and its `FmuModel`
@@ -61,14 +62,9 @@ pub mod types;
 pub mod vr;
 
 pub use model::{BlindGraspController, Note};
-pub use params::{MIN_SAMPLE_PERIOD, NO_LIMIT, RawParams};
+pub use params::{M, MIN_SAMPLE_PERIOD, N, NO_LIMIT, RawParams};
 pub use state::{ControllerFmuState, Outputs, Pending, TickInputs};
 pub use types::{cost, friction_cone, law};
-
-/// Number of contacts (fingers) the FMU is built for.
-pub const N: usize = 3;
-/// Number of joints the FMU is built for.
-pub const M: usize = 9;
 
 fmi_layer::describe_fmu!(BlindGraspController, "BlindGraspController");
 fmi_layer::impl_fmi2!(BlindGraspController);

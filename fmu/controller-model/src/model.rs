@@ -12,11 +12,11 @@ use fmi_layer::{
 use hand_model::HandSensors;
 use nalgebra::{DVector, Vector3, Vector6};
 
-use crate::params::{RawParams, arr, param_error};
+use crate::params::{M, N, RawParams, arr, param_error};
 use crate::state::{
     ControllerFmuState, Outputs, Pending, R_NG, R_PFC, R_Q, R_REF, R_VALID, REC, TickInputs,
 };
-use crate::{M, N, docs, status, table, vr};
+use crate::{docs, status, table, vr};
 
 fn same_bits(a: &[f64], b: &[f64]) -> bool {
     a.len() == b.len() && a.iter().zip(b).all(|(x, y)| x.to_bits() == y.to_bits())

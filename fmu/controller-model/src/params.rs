@@ -10,8 +10,13 @@ use fmi_layer::{ModelError, Values};
 use hand_model::{HandConfig, HandModel};
 use serde::{Deserialize, Serialize};
 
-use crate::{M, N, cost, friction_cone, law, vr};
+use crate::types::{cost, friction_cone, law};
+use crate::vr;
 
+/// Number of contacts (fingers) the FMU is built for.
+pub const N: usize = 3;
+/// Number of joints the FMU is built for.
+pub const M: usize = 9;
 /// Torque bounds with |value| ≥ this are "no limit" (±∞ for the law).
 pub const NO_LIMIT: f64 = 1e10;
 /// The smallest `sample_period` [s] (the XML `min`): 100 kHz, 300 times the

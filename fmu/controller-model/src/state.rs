@@ -7,8 +7,8 @@ use blind_grasp::{ControllerState, ParamError, TickOutput};
 use fmi_layer::ModelError;
 use serde::{Deserialize, Serialize};
 
-use crate::params::RawParams;
-use crate::{M, N, status};
+use crate::params::{M, N, RawParams};
+use crate::status;
 
 /// Length of one tick's input record: q, n_g, p_fc, contact_valid, reference.
 pub(crate) const REC: usize = M + 3 + 3 * N + N + 6;

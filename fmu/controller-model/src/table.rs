@@ -6,8 +6,8 @@
 use fmi_layer::table::Start;
 use fmi_layer::{ClockSpec, FmuDescription, Variable};
 
-use crate::params::{MIN_SAMPLE_PERIOD, RawParams};
-use crate::{M, N, types, vr};
+use crate::params::{M, MIN_SAMPLE_PERIOD, N, RawParams};
+use crate::{types, vr};
 
 /// The variable table ([`fmi_layer::FmuModel::description`]).
 pub(crate) fn description() -> FmuDescription {
