@@ -477,6 +477,18 @@ impl FmuDescription {
         }));
         cats
     }
+
+    /// The `DefaultExperiment` element of a model description (the same in FMI
+    /// 3.0 and 2.0): start, stop and step size, no tolerance.
+    pub(crate) fn default_experiment_element(&self) -> Option<md::DefaultExperiment> {
+        self.default_experiment
+            .map(|(t0, t1, h)| md::DefaultExperiment {
+                start_time: Some(md::Double(t0)),
+                stop_time: Some(md::Double(t1)),
+                tolerance: None,
+                step_size: Some(md::Double(h)),
+            })
+    }
 }
 
 /// Log categories every FMU built on the layer offers (spec 2.4.6).

@@ -382,14 +382,7 @@ impl Info2 {
             }),
             type_definitions: (!types.is_empty()).then_some(md2::TypeDefinitions { types }),
             log_categories: Some(md2::LogCategories { categories: cats }),
-            default_experiment: d
-                .default_experiment
-                .map(|(t0, t1, h)| md::DefaultExperiment {
-                    start_time: Some(md::Double(t0)),
-                    stop_time: Some(md::Double(t1)),
-                    tolerance: None,
-                    step_size: Some(md::Double(h)),
-                }),
+            default_experiment: d.default_experiment_element(),
             model_variables: md2::ModelVariables { variables: scalars },
             model_structure: self.model_structure(),
         }

@@ -59,14 +59,7 @@ impl ModelInfo {
                 (!types.is_empty()).then_some(md::TypeDefinitions { types })
             },
             log_categories: Some(md::LogCategories { categories: cats }),
-            default_experiment: d
-                .default_experiment
-                .map(|(t0, t1, h)| md::DefaultExperiment {
-                    start_time: Some(md::Double(t0)),
-                    stop_time: Some(md::Double(t1)),
-                    tolerance: None,
-                    step_size: Some(md::Double(h)),
-                }),
+            default_experiment: d.default_experiment_element(),
             model_variables: md::ModelVariables {
                 variables: self.variables.iter().map(render_variable).collect(),
             },
