@@ -20,7 +20,8 @@ use model_description as md;
 use model_description::fmi2 as md2;
 use model_description::{Causality, Initial};
 
-use crate::table::{ModelInfo, VarType, Variable, token_of};
+use crate::fnv::token_of;
+use crate::table::{ModelInfo, VarType, Variable};
 use crate::values::Slot;
 
 /// The FMI 2.0 base type of a scalar.
@@ -349,17 +350,7 @@ impl Info2 {
             .iter()
             .filter_map(|s| self.scalar_variable(s).ok())
             .collect();
-        let mut cats: Vec<md::Category> = crate::table::LAYER_LOG_CATEGORIES
-            .iter()
-            .map(|(n, desc)| md::Category {
-                name: n.to_string(),
-                description: Some(desc.to_string()),
-            })
-            .collect();
-        cats.extend(d.log_categories.iter().map(|(n, desc)| md::Category {
-            name: n.clone(),
-            description: Some(desc.clone()),
-        }));
+        let cats = d.log_category_list();
         let types = self.type_definitions();
         md2::ModelDescription {
             fmi_version: "2.0".into(),
@@ -391,14 +382,7 @@ impl Info2 {
             }),
             type_definitions: (!types.is_empty()).then_some(md2::TypeDefinitions { types }),
             log_categories: Some(md2::LogCategories { categories: cats }),
-            default_experiment: d
-                .default_experiment
-                .map(|(t0, t1, h)| md::DefaultExperiment {
-                    start_time: Some(md::Double(t0)),
-                    stop_time: Some(md::Double(t1)),
-                    tolerance: None,
-                    step_size: Some(md::Double(h)),
-                }),
+            default_experiment: d.default_experiment_element(),
             model_variables: md2::ModelVariables { variables: scalars },
             model_structure: self.model_structure(),
         }
