@@ -5,6 +5,7 @@ use std::path::Path;
 
 use grasp_master::{HandDims, Result, RunnerError, SampledController, SensorSample};
 
+use crate::coupling::CouplingVars;
 use crate::fmu3::{Fmu3Cs, LoadOptions, OutputReader, Var, VarCausality, VarType};
 use crate::plant::column_names;
 
@@ -108,25 +109,15 @@ impl ControllerFmu {
     pub fn from_fmu(mut fmu: Fmu3Cs, cfg: &ControllerConfig) -> Result<Self> {
         let joints_clock = fmu.var_typed("joints_clock", VarType::Clock)?;
         let contacts_clock = fmu.var_typed("contacts_clock", VarType::Clock)?;
-        let q = fmu.var_typed("q", VarType::Float64)?;
-        let n_g = fmu.var_typed("n_g", VarType::Float64)?;
-        let p_fc = fmu.var_typed("p_fc", VarType::Float64)?;
-        let contact_valid = fmu.var_typed("contact_valid", VarType::Boolean)?;
-        let tau = fmu.var_typed("tau", VarType::Float64)?;
+        let CouplingVars {
+            tau,
+            q,
+            n_g,
+            p_fc,
+            contact_valid,
+            dims,
+        } = CouplingVars::of(&fmu)?;
         let sample_period = fmu.var_typed("sample_period", VarType::Float64)?;
-        let dims = HandDims {
-            n_joints: q.size,
-            n_contacts: contact_valid.size,
-        };
-        if tau.size != dims.n_joints || p_fc.size != 3 * dims.n_contacts || n_g.size != 3 {
-            return Err(RunnerError::Protocol {
-                fmu: fmu.label().to_owned(),
-                what: format!(
-                    "inconsistent sizes: tau {}, q {}, p_fc {}, contact_valid {}, n_g {}",
-                    tau.size, q.size, p_fc.size, contact_valid.size, n_g.size
-                ),
-            });
-        }
         let names: Vec<String> = fmu
             .variables()
             .iter()

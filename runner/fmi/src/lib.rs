@@ -15,6 +15,7 @@
 
 pub mod archive;
 pub mod controller;
+mod coupling;
 pub mod fmi3_raw;
 pub mod fmu3;
 pub mod fmu_cache;

@@ -5,6 +5,7 @@ use std::path::Path;
 
 use grasp_master::{Hand, HandDims, Result, RunnerError, SensorSample};
 
+use crate::coupling::CouplingVars;
 use crate::fmu3::{Fmu3Cs, LoadOptions, OutputReader, Var, VarCausality, VarType};
 
 /// The plant FMU's calculated parameters of the hand's scales (value references
@@ -69,24 +70,14 @@ impl PlantFmuHand {
     }
 
     pub fn from_fmu(mut fmu: Fmu3Cs, cfg: &PlantConfig) -> Result<Self> {
-        let tau = fmu.var_typed("tau", VarType::Float64)?;
-        let q = fmu.var_typed("q", VarType::Float64)?;
-        let n_g = fmu.var_typed("n_g", VarType::Float64)?;
-        let p_fc = fmu.var_typed("p_fc", VarType::Float64)?;
-        let contact_valid = fmu.var_typed("contact_valid", VarType::Boolean)?;
-        let dims = HandDims {
-            n_joints: q.size,
-            n_contacts: contact_valid.size,
-        };
-        if tau.size != dims.n_joints || p_fc.size != 3 * dims.n_contacts || n_g.size != 3 {
-            return Err(RunnerError::Protocol {
-                fmu: fmu.label().to_owned(),
-                what: format!(
-                    "inconsistent sizes: tau {}, q {}, p_fc {}, contact_valid {}, n_g {}",
-                    tau.size, q.size, p_fc.size, contact_valid.size, n_g.size
-                ),
-            });
-        }
+        let CouplingVars {
+            tau,
+            q,
+            n_g,
+            p_fc,
+            contact_valid,
+            dims,
+        } = CouplingVars::of(&fmu)?;
         let outputs = fmu
             .variables()
             .iter()
