@@ -169,6 +169,17 @@ impl<M: Exported> Instance<M> {
         LayerError::error(func, msg)
     }
 
+    /// `nValues` must equal the number of elements of the variables named.
+    fn check_count(&self, func: &str, total: usize, n_values: usize) -> Res {
+        if total == n_values {
+            return Ok(());
+        }
+        Err(self.fail(
+            func,
+            format!("nValues = {n_values} but the variables have {total} elements"),
+        ))
+    }
+
     /// Refuses a call at the C boundary: logs the error of `func` and returns
     /// `fmi3Error`.
     pub(crate) fn refuse(&self, func: &str, msg: impl std::fmt::Display) -> fmi3Status {
@@ -331,15 +342,7 @@ impl<M: Exported> Instance<M> {
     pub fn get_numeric<T: Scalar>(&mut self, func: &str, vrs: &[u32], out: &mut [T]) -> Res {
         self.require(func, Func::GetVariables)?;
         let total = self.check_refs(func, vrs, |s| T::slice(s).is_some(), T::NAME, false)?;
-        if total != out.len() {
-            return Err(self.fail(
-                func,
-                format!(
-                    "nValues = {} but the variables have {total} elements",
-                    out.len()
-                ),
-            ));
-        }
+        self.check_count(func, total, out.len())?;
         self.evaluate_if_dirty(func)?;
         let mut k = 0;
         for i in self.indices(vrs) {
@@ -356,15 +359,7 @@ impl<M: Exported> Instance<M> {
     pub fn set_numeric<T: Scalar>(&mut self, func: &str, vrs: &[u32], vals: &[T]) -> Res {
         self.require(func, Func::SetVariables)?;
         let total = self.check_refs(func, vrs, |s| T::slice(s).is_some(), T::NAME, true)?;
-        if total != vals.len() {
-            return Err(self.fail(
-                func,
-                format!(
-                    "nValues = {} but the variables have {total} elements",
-                    vals.len()
-                ),
-            ));
-        }
+        self.check_count(func, total, vals.len())?;
         let mut k = 0;
         for i in self.indices(vrs) {
             let v = &self.core.info.variables[i];
@@ -394,15 +389,7 @@ impl<M: Exported> Instance<M> {
         self.require(func, Func::GetVariables)?;
         let total =
             self.check_refs(func, vrs, |s| matches!(s, Slot::String(_)), "String", false)?;
-        if total != out.len() {
-            return Err(self.fail(
-                func,
-                format!(
-                    "nValues = {} but the variables have {total} elements",
-                    out.len()
-                ),
-            ));
-        }
+        self.check_count(func, total, out.len())?;
         self.evaluate_if_dirty(func)?;
         let mut k = 0;
         for i in self.indices(vrs) {
@@ -420,15 +407,7 @@ impl<M: Exported> Instance<M> {
     pub fn set_string(&mut self, func: &str, vrs: &[u32], vals: Vec<CString>) -> Res {
         self.require(func, Func::SetVariables)?;
         let total = self.check_refs(func, vrs, |s| matches!(s, Slot::String(_)), "String", true)?;
-        if total != vals.len() {
-            return Err(self.fail(
-                func,
-                format!(
-                    "nValues = {} but the variables have {total} elements",
-                    vals.len()
-                ),
-            ));
-        }
+        self.check_count(func, total, vals.len())?;
         let mut it = vals.into_iter();
         for i in self.indices(vrs) {
             if let Slot::String(v) = &mut self.core.values.slots[i] {
@@ -454,15 +433,7 @@ impl<M: Exported> Instance<M> {
         self.require(func, Func::GetVariables)?;
         let total =
             self.check_refs(func, vrs, |s| matches!(s, Slot::Binary(_)), "Binary", false)?;
-        if total != out.len() {
-            return Err(self.fail(
-                func,
-                format!(
-                    "nValues = {} but the variables have {total} elements",
-                    out.len()
-                ),
-            ));
-        }
+        self.check_count(func, total, out.len())?;
         self.evaluate_if_dirty(func)?;
         let mut k = 0;
         for i in self.indices(vrs) {
@@ -481,15 +452,7 @@ impl<M: Exported> Instance<M> {
     pub fn set_binary(&mut self, func: &str, vrs: &[u32], vals: Vec<Vec<u8>>) -> Res {
         self.require(func, Func::SetVariables)?;
         let total = self.check_refs(func, vrs, |s| matches!(s, Slot::Binary(_)), "Binary", true)?;
-        if total != vals.len() {
-            return Err(self.fail(
-                func,
-                format!(
-                    "nValues = {} but the variables have {total} elements",
-                    vals.len()
-                ),
-            ));
-        }
+        self.check_count(func, total, vals.len())?;
         let mut k = 0;
         for i in self.indices(vrs) {
             let v = &self.core.info.variables[i];
