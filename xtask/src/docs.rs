@@ -91,13 +91,19 @@ impl Summary {
         get(&self.root, "modelName")
     }
 
+    /// `fmiVersion` of the root element.
+    pub fn fmi_version(&self) -> Option<&str> {
+        get(&self.root, "fmiVersion")
+    }
+
     /// `modelIdentifier` of the `<CoSimulation>` element.
     pub fn co_simulation_identifier(&self) -> Option<&str> {
         get(&self.co_simulation, "modelIdentifier")
     }
 
     /// A self-contained HTML page describing the FMU.
-    pub fn to_html(&self, model_identifier: &str) -> String {
+    /// `binaries`: the archive's binary files (`binaries/<platform>/<id>.<ext>`).
+    pub fn to_html(&self, model_identifier: &str, binaries: &[&str]) -> String {
         let title = self.model_name().unwrap_or(model_identifier);
         let mut h = String::new();
         let _ = write!(
@@ -113,10 +119,14 @@ impl Summary {
         }
         let _ = writeln!(
             h,
-            "<p>FMI 3.0 Co-Simulation FMU <code>{}</code>; binary \
-             <code>binaries/x86_64-linux/{}.so</code>.</p>",
+            "<p>FMI {} Co-Simulation FMU <code>{}</code>; binaries: {}.</p>",
+            esc(self.fmi_version().unwrap_or("3.0")),
             esc(model_identifier),
-            esc(model_identifier)
+            binaries
+                .iter()
+                .map(|b| format!("<code>{}</code>", esc(b)))
+                .collect::<Vec<_>>()
+                .join(", ")
         );
         section(&mut h, "Model", &self.root);
         section(&mut h, "Co-Simulation capabilities", &self.co_simulation);
@@ -209,11 +219,18 @@ mod tests {
 
     #[test]
     fn html_is_escaped_and_lists_variables() {
-        let html = Summary::parse(XML).expect("parse").to_html("Gain");
+        let html = Summary::parse(XML).expect("parse").to_html(
+            "Gain",
+            &[
+                "binaries/x86_64-linux/Gain.so",
+                "binaries/x86_64-windows/Gain.dll",
+            ],
+        );
         assert!(html.contains("<title>Gain &amp; co</title>"));
         assert!(html.contains("a &lt;test&gt;"));
         assert!(html.contains("<td>Clock</td><td>c</td><td>1001</td>"));
-        assert!(html.contains("binaries/x86_64-linux/Gain.so"));
+        assert!(html.contains("<code>binaries/x86_64-linux/Gain.so</code>"));
+        assert!(html.contains("<code>binaries/x86_64-windows/Gain.dll</code>"));
     }
 
     #[test]

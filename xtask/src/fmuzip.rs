@@ -44,6 +44,12 @@ impl Entries {
         Ok(())
     }
 
+    /// The paths of the files, sorted.
+    #[cfg(test)]
+    pub fn names(&self) -> impl Iterator<Item = &str> {
+        self.0.keys().map(String::as_str)
+    }
+
     /// All directories that contain a file, sorted, each ending in `/`.
     fn directories(&self) -> Vec<String> {
         let mut dirs = std::collections::BTreeSet::new();
@@ -73,7 +79,8 @@ fn validate_path(path: &str) -> Result<()> {
 }
 
 fn mode_for(path: &str) -> u32 {
-    if path.starts_with("binaries/") && path.ends_with(".so") {
+    let library = [".so", ".dll", ".dylib"].iter().any(|x| path.ends_with(x));
+    if path.starts_with("binaries/") && library {
         EXEC_MODE
     } else {
         FILE_MODE

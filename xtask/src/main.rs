@@ -1,19 +1,25 @@
 //! `cargo xtask <task>`: build tasks of the workspace.
 //!
-//! - `cargo xtask fmu [--check-reproducible]`: release-builds every FMU crate
-//!   listed in `fmus.rs` and writes `<target dir>/fmu/<modelIdentifier>.fmu`
+//! - `cargo xtask fmu [--platforms LIST] [--check-reproducible]`:
+//!   release-builds every FMU crate listed in `fmus.rs` for every platform
+//!   (`platform.rs`: Linux x86_64 and aarch64 against glibc 2.17, Windows
+//!   x86_64, macOS aarch64 and x86_64; by default those this machine can
+//!   build, each other one named with the reason), and writes `<target dir>/fmu/<modelIdentifier>.fmu`
 //!   (FMI 3.0), `<target dir>/fmu/fmi2/<modelIdentifier>.fmu` (FMI 2.0) and the
 //!   SSP 1.0 package `<target dir>/fmu/BlindGraspPaper.ssp` (`ssp.rs`). The
 //!   release build remaps the build machine's directories (cargo home,
 //!   toolchain, checkout, target directory; `package.rs`), so checkouts at
-//!   different paths build byte-identical FMUs. `--check-reproducible` then
-//!   checks that no `.so` contains such a path, zips again, clean-rebuilds the
-//!   FMU crates and the workspace crates they depend on, and compares.
+//!   different paths build byte-identical FMUs. Each FMU carries every
+//!   platform's binary (FMI 2.0: those it has a folder name for).
+//!   `--check-reproducible` then checks that no binary contains such a path,
+//!   zips again, clean-rebuilds the FMU crates and the workspace crates they
+//!   depend on for every platform, and compares.
 
 mod docs;
 mod fmus;
 mod fmuzip;
 mod package;
+mod platform;
 mod ssp;
 
 use std::process::ExitCode;
@@ -25,13 +31,20 @@ const USAGE: &str = "\
 usage: cargo xtask <task>
 
 tasks:
-  fmu [--check-reproducible]   release-build the FMU crates and write
+  fmu [--platforms LIST] [--check-reproducible]
+                               release-build the FMU crates and write
                                <target dir>/fmu/<modelIdentifier>.fmu,
                                <target dir>/fmu/fmi2/<modelIdentifier>.fmu
                                and <target dir>/fmu/BlindGraspPaper.ssp
                                (build-machine paths remapped, so another
-                               checkout path builds the same bytes)
-                               --check-reproducible: then fail if a .so
+                               checkout path builds the same bytes), each
+                               FMU with a binary for every platform built
+                               --platforms LIST: comma-separated among
+                               x86_64-linux, aarch64-linux, x86_64-windows,
+                               aarch64-darwin, x86_64-darwin, or `all`;
+                               each must be buildable here (default: every
+                               platform this machine can build)
+                               --check-reproducible: then fail if a binary
                                contains a build-machine path, zip again,
                                clean-rebuild the FMU crates and the workspace
                                crates they depend on, package again and fail
@@ -42,10 +55,20 @@ fn run(args: &[String]) -> Result<()> {
     match args.first().map(String::as_str) {
         Some("fmu") => {
             let mut opts = package::Options::default();
-            for a in &args[1..] {
+            let mut rest = args[1..].iter();
+            while let Some(a) = rest.next() {
                 match a.as_str() {
                     "--check-reproducible" => opts.check_reproducible = true,
-                    other => return Err(format!("unknown option `{other}`\n{USAGE}").into()),
+                    "--platforms" => {
+                        let list = rest
+                            .next()
+                            .ok_or_else(|| format!("--platforms needs a list\n{USAGE}"))?;
+                        opts.platforms = Some(platform::parse_list(list)?);
+                    }
+                    other => match other.strip_prefix("--platforms=") {
+                        Some(list) => opts.platforms = Some(platform::parse_list(list)?),
+                        None => return Err(format!("unknown option `{other}`\n{USAGE}").into()),
+                    },
                 }
             }
             let written = package::run(fmus::FMUS, opts)?;

@@ -13,17 +13,16 @@ use crate::Result;
 use crate::docs::Summary;
 use crate::fmus::Fmu;
 use crate::fmuzip::{Entries, write_zip};
-
-/// FMI 3.0 platform tuple of the binaries this task packages.
-pub const PLATFORM: &str = "x86_64-linux";
-/// FMI 2.0 platform folder of the same binaries.
-pub const PLATFORM_FMI2: &str = "linux64";
+use crate::platform::{self, Linker, Platform, Toolchains};
 
 /// `documentation/licenses/LICENSE.txt` of every FMU (the workspace licence).
 pub const LICENSE_TXT: &str = include_str!("../../LICENSE.txt");
 
-#[derive(Debug, Default, Clone, Copy)]
+#[derive(Debug, Default, Clone)]
 pub struct Options {
+    /// The platforms asked for (`--platforms`); `None`: every platform this
+    /// machine can build (the others are named with the reason).
+    pub platforms: Option<Vec<&'static Platform>>,
     /// After packaging: check that no `.so` contains a path of this machine
     /// (see [`BuildPaths`]), zip every FMU again from freshly rendered inputs,
     /// then `cargo clean --release -p` the FMU crates and every workspace
@@ -43,6 +42,9 @@ struct BuildPaths {
     /// `(directory, placeholder)`, in the order given to rustc (the last
     /// matching prefix wins, so the more specific ones come last).
     remaps: Vec<(PathBuf, &'static str)>,
+    /// Directories of the linkers' own (zig's installation and caches) that
+    /// rustc does not see, and that no binary may contain either.
+    extra: Vec<PathBuf>,
 }
 
 impl BuildPaths {
@@ -71,7 +73,15 @@ impl BuildPaths {
         }
         add(root.to_path_buf(), ".");
         add(target_dir.to_path_buf(), "./target");
-        BuildPaths { remaps }
+        let mut extra = Vec::new();
+        if let Some(home) = std::env::var_os("HOME").map(PathBuf::from) {
+            extra.push(home.join(".cache/cargo-zigbuild"));
+            extra.push(home.join(".cache/zig"));
+        }
+        if let Some(d) = zig_lib_dir() {
+            extra.push(d);
+        }
+        BuildPaths { remaps, extra }
     }
 
     /// The `--remap-path-prefix` flags.
@@ -87,12 +97,25 @@ impl BuildPaths {
         self.remaps
             .iter()
             .map(|(from, _)| from)
+            .chain(&self.extra)
             .find(|from| {
                 let needle = from.as_os_str().as_encoded_bytes();
                 !needle.is_empty() && bytes.windows(needle.len()).any(|w| w == needle)
             })
             .cloned()
     }
+}
+
+/// Where a `zig` on `PATH` is installed (the venv's `ziglang`, which
+/// cargo-zigbuild runs through `python3 -m ziglang`, lies in the checkout and
+/// is covered by its remapping).
+fn zig_lib_dir() -> Option<PathBuf> {
+    let tools = Toolchains::find(&workspace_root());
+    let zig = std::env::split_paths(&tools.path)
+        .map(|d| d.join("zig"))
+        .find(|f| f.is_file())?;
+    let zig = zig.canonicalize().unwrap_or(zig);
+    zig.parent().map(Path::to_path_buf)
 }
 
 fn rustc_sysroot() -> Option<PathBuf> {
@@ -216,33 +239,130 @@ fn metadata(root: &Path) -> Result<Metadata> {
     })
 }
 
-/// `cargo build --release -p ...` for all FMU crates at once, with the
-/// build-machine paths remapped (see [`encoded_rustflags`]); returns the
-/// `.so` built for each manifest path (from cargo's artifact messages, so
-/// the lib name, profile directory and target directory are cargo's own).
+/// What one platform's build uses: the platform, and whether it is linked
+/// as [`Platform::linker`] says or, for this machine's own platform when
+/// cargo-zigbuild is missing, with the system linker (no glibc floor).
+#[derive(Debug, Clone, Copy)]
+pub struct Plan {
+    pub platform: &'static Platform,
+    pub system_linker: bool,
+}
+
+impl Plan {
+    /// How the binaries were built, in words.
+    pub fn built_by(&self) -> String {
+        if self.system_linker {
+            "cargo, the system linker (glibc floor: this machine's)".into()
+        } else {
+            self.platform.built_by()
+        }
+    }
+}
+
+/// The platforms to build: those asked for (each must be buildable here), or
+/// by default every platform this machine can build. Prints each skipped
+/// platform with the reason; fails if nothing is left.
+pub fn plan(asked: Option<&[&'static Platform]>, tools: &Toolchains) -> Result<Vec<Plan>> {
+    let host = platform::host_tuple();
+    let candidates: Vec<&'static Platform> = match asked {
+        Some(list) => list.to_vec(),
+        None => platform::PLATFORMS.iter().collect(),
+    };
+    let mut plans = Vec::new();
+    let mut refused = Vec::new();
+    for p in candidates {
+        match tools.can_build(p) {
+            Ok(()) => plans.push(Plan {
+                platform: p,
+                system_linker: false,
+            }),
+            // This machine's own platform still builds with the system
+            // linker, without the glibc floor (said so below).
+            Err(why) if p.tuple == host && p.linker == Linker::Zig => {
+                eprintln!(
+                    "xtask: warning: {}: {why}; building it with the system linker: \
+                     the binary needs this machine's glibc, not {}",
+                    p.tuple,
+                    platform::GLIBC_FLOOR
+                );
+                plans.push(Plan {
+                    platform: p,
+                    system_linker: true,
+                });
+            }
+            Err(why) => refused.push(format!("{}: {why}", p.tuple)),
+        }
+    }
+    if asked.is_some() && !refused.is_empty() {
+        return Err(format!(
+            "cannot build the platforms asked for:\n  {}",
+            refused.join("\n  ")
+        )
+        .into());
+    }
+    for r in &refused {
+        eprintln!("xtask: not built: {r}");
+    }
+    if plans.is_empty() {
+        return Err("no platform can be built on this machine".into());
+    }
+    Ok(plans)
+}
+
+/// `cargo build --release --target <triple> -p ...` (or `cargo zigbuild`) for
+/// all FMU crates at once, with the build-machine paths remapped (see
+/// [`encoded_rustflags`]); returns the cdylib built for each manifest path
+/// (from cargo's artifact messages, so the lib name, profile directory and
+/// target directory are cargo's own).
 fn build(
     root: &Path,
     target_dir: &Path,
     paths: &BuildPaths,
     packages: &[&str],
+    plan: &Plan,
+    tools: &Toolchains,
 ) -> Result<BTreeMap<PathBuf, PathBuf>> {
+    let p = plan.platform;
     let mut cmd = Command::new(cargo());
+    let target = if plan.system_linker {
+        p.triple.to_string()
+    } else {
+        p.cargo_target()
+    };
+    let verb = if p.linker == Linker::Zig && !plan.system_linker {
+        "zigbuild"
+    } else {
+        "build"
+    };
     cmd.current_dir(root)
+        .env("PATH", &tools.path)
         .env("CARGO_ENCODED_RUSTFLAGS", encoded_rustflags(paths))
         .env_remove("RUSTFLAGS")
         .args([
-            "build",
+            verb,
             "--release",
             "--message-format=json-render-diagnostics",
-            "--target-dir",
         ])
+        .args(["--target", &target, "--target-dir"])
         .arg(target_dir);
-    for p in packages {
-        cmd.args(["-p", p]);
+    if let Linker::Gcc(cc) = p.linker {
+        let var = format!(
+            "CARGO_TARGET_{}_LINKER",
+            p.triple.to_uppercase().replace('-', "_")
+        );
+        cmd.env(var, cc);
     }
-    eprintln!("xtask: cargo build --release -p {}", packages.join(" -p "));
+    for pkg in packages {
+        cmd.args(["-p", pkg]);
+    }
+    eprintln!(
+        "xtask: {}: cargo {verb} --release --target {target} -p {}",
+        p.tuple,
+        packages.join(" -p ")
+    );
     let stdout = run_checked(&mut cmd)?;
-    let mut sos = BTreeMap::new();
+    let suffix = format!(".{}", p.ext);
+    let mut libs = BTreeMap::new();
     for line in stdout.lines() {
         let line = line?;
         let Ok(msg) = serde_json::from_str::<Value>(&line) else {
@@ -262,19 +382,29 @@ fn build(
         if !is_cdylib {
             continue;
         }
-        if let Some(so) = files
+        if let Some(lib) = files
             .iter()
             .filter_map(Value::as_str)
-            .find(|f| f.ends_with(".so"))
+            .find(|f| f.ends_with(&suffix))
         {
-            sos.insert(PathBuf::from(manifest), PathBuf::from(so));
+            libs.insert(PathBuf::from(manifest), PathBuf::from(lib));
         }
     }
-    Ok(sos)
+    Ok(libs)
 }
 
-/// The files of one FMU archive.
-pub fn entries(fmu: &Fmu, so: &[u8]) -> Result<Entries> {
+/// One platform's binary of an FMU: the platform and the library's bytes.
+pub type Binary<'a> = (&'static Platform, &'a [u8]);
+
+/// The `binaries/` folder of a platform in an FMU of this FMI version, if
+/// the version has a name for it.
+pub fn binary_folder(fmu: &Fmu, p: &Platform) -> Option<&'static str> {
+    if fmu.fmi2 { p.fmi2 } else { Some(p.tuple) }
+}
+
+/// The files of one FMU archive: every binary whose platform has a folder in
+/// the FMU's FMI version, as `binaries/<folder>/<id>.<ext>`.
+pub fn entries(fmu: &Fmu, binaries: &[Binary<'_>]) -> Result<Entries> {
     let id = fmu.model_identifier;
     let xml = (fmu.model_description)()
         .map_err(|e| format!("{}: model_description_xml() failed: {e}", fmu.package))?;
@@ -290,17 +420,116 @@ pub fn entries(fmu: &Fmu, so: &[u8]) -> Result<Entries> {
             .into());
         }
     }
+    let files: Vec<(String, &[u8])> = binaries
+        .iter()
+        .filter_map(|(p, bytes)| {
+            binary_folder(fmu, p).map(|dir| (format!("binaries/{dir}/{id}.{}", p.ext), *bytes))
+        })
+        .collect();
+    if files.is_empty() {
+        return Err(format!("{}: no binary for any platform of the FMU", fmu.package).into());
+    }
     let html = match fmu.documentation {
         Some(f) => f().map_err(|e| format!("{}: documentation_html() failed: {e}", fmu.package))?,
-        None => summary.to_html(id),
+        None => {
+            let names: Vec<&str> = files.iter().map(|(n, _)| n.as_str()).collect();
+            summary.to_html(id, &names)
+        }
     };
     let mut e = Entries::new();
     e.add("modelDescription.xml", xml)?;
-    let platform = if fmu.fmi2 { PLATFORM_FMI2 } else { PLATFORM };
-    e.add(format!("binaries/{platform}/{id}.so"), so)?;
+    for (name, bytes) in files {
+        e.add(name, bytes)?;
+    }
     e.add("documentation/index.html", html)?;
     e.add("documentation/licenses/LICENSE.txt", LICENSE_TXT)?;
     Ok(e)
+}
+
+/// The binaries of one build of every FMU crate: per platform, the library
+/// of each manifest path, read into memory.
+struct Built {
+    plan: Plan,
+    libs: BTreeMap<PathBuf, (PathBuf, Vec<u8>)>,
+}
+
+/// Builds every planned platform (each in turn: one cargo run per platform)
+/// and reads the libraries. A platform that fails does not stop the others;
+/// then the error names every failed platform, and nothing is packaged.
+/// (`build_one` is [`build`] with everything but the plan given.)
+fn build_all(
+    packages: &[&str],
+    manifests: &[PathBuf],
+    plans: &[Plan],
+    mut build_one: impl FnMut(&Plan) -> Result<BTreeMap<PathBuf, PathBuf>>,
+) -> Result<Vec<Built>> {
+    let mut out = Vec::new();
+    let mut failed = Vec::new();
+    for plan in plans {
+        let tuple = plan.platform.tuple;
+        let libs = match build_one(plan) {
+            Ok(l) => l,
+            Err(e) => {
+                eprintln!("xtask: {tuple}: build failed: {e}");
+                failed.push(format!("{tuple}: {e}"));
+                continue;
+            }
+        };
+        let mut read = BTreeMap::new();
+        for (pkg, manifest) in packages.iter().zip(manifests) {
+            let Some(path) = libs.get(manifest) else {
+                failed.push(format!(
+                    "{tuple}: {pkg}: cargo built no cdylib \
+                     (is crate-type = [\"cdylib\", \"rlib\"] set?)"
+                ));
+                continue;
+            };
+            match fs::read(path) {
+                Ok(bytes) => {
+                    read.insert(manifest.clone(), (path.clone(), bytes));
+                }
+                Err(e) => failed.push(format!("{tuple}: {}: {e}", path.display())),
+            }
+        }
+        out.push(Built {
+            plan: *plan,
+            libs: read,
+        });
+    }
+    if !failed.is_empty() {
+        return Err(format!(
+            "{} of {} platform(s) failed; no FMU was written:\n  {}",
+            plans.len()
+                - out
+                    .iter()
+                    .filter(|b| b.libs.len() == packages.len())
+                    .count(),
+            plans.len(),
+            failed.join("\n  ")
+        )
+        .into());
+    }
+    Ok(out)
+}
+
+/// The binaries of one FMU from every platform's build.
+fn binaries_of<'a>(built: &'a [Built], manifest: &Path) -> Result<Vec<Binary<'a>>> {
+    built
+        .iter()
+        .map(|b| {
+            b.libs
+                .get(manifest)
+                .map(|(_, bytes)| (b.plan.platform, bytes.as_slice()))
+                .ok_or_else(|| {
+                    format!(
+                        "{}: no library for {}",
+                        b.plan.platform.tuple,
+                        manifest.display()
+                    )
+                    .into()
+                })
+        })
+        .collect()
 }
 
 pub fn run(fmus: &[Fmu], opts: Options) -> Result<Vec<PathBuf>> {
@@ -315,105 +544,171 @@ pub fn run(fmus: &[Fmu], opts: Options) -> Result<Vec<PathBuf>> {
         manifests.push(m.clone());
     }
     let packages: Vec<&str> = fmus.iter().map(|f| f.package).collect();
+    let tools = Toolchains::find(&root);
+    let plans = plan(opts.platforms.as_deref(), &tools)?;
     // The remapped release build has a target directory of its own: its
     // RUSTFLAGS differ from a plain `cargo build --release`, and in one directory
     // the two would rebuild (overwrite) each other's artifacts every time.
     let build_dir = meta.target_directory.join("fmu-build");
     let remap = BuildPaths::new(&root, &build_dir);
-    let sos = build(&root, &build_dir, &remap, &packages)?;
+    let build_one = |plan: &Plan| build(&root, &build_dir, &remap, &packages, plan, &tools);
+    let built = build_all(&packages, &manifests, &plans, build_one)?;
+    if opts.check_reproducible {
+        for b in &built {
+            for (path, bytes) in b.libs.values() {
+                if let Some(dir) = remap.leaked_in(bytes) {
+                    return Err(format!(
+                        "{}: {} contains the build-machine path {}",
+                        b.plan.platform.tuple,
+                        path.display(),
+                        dir.display()
+                    )
+                    .into());
+                }
+            }
+        }
+    }
 
     let out_dir = meta.target_directory.join("fmu");
     let out_dir2 = out_dir.join("fmi2");
     fs::create_dir_all(&out_dir2).map_err(|e| format!("{}: {e}", out_dir2.display()))?;
+    let fmi2_platforms: Vec<&str> = plans.iter().filter_map(|p| p.platform.fmi2).collect();
     let mut written = Vec::new();
     for (fmu, manifest) in fmus.iter().zip(&manifests) {
-        let so_path = sos.get(manifest).ok_or_else(|| {
-            format!(
-                "{}: cargo built no cdylib (is crate-type = [\"cdylib\", \"rlib\"] set?)",
+        if fmu.fmi2 && fmi2_platforms.is_empty() {
+            eprintln!(
+                "xtask: {}: not written: FMI 2.0 has no folder for any platform built \
+                 (it names x86_64 only: linux64, win64, darwin64)",
                 fmu.package
-            )
-        })?;
-        let so = fs::read(so_path).map_err(|e| format!("{}: {e}", so_path.display()))?;
-        if opts.check_reproducible
-            && let Some(dir) = remap.leaked_in(&so)
-        {
-            return Err(format!(
-                "{}: {} contains the build-machine path {}",
-                fmu.package,
-                so_path.display(),
-                dir.display()
-            )
-            .into());
+            );
+            continue;
         }
-        let bytes = write_zip(&entries(fmu, &so)?)?;
+        let bins = binaries_of(&built, manifest)?;
+        let bytes = write_zip(&entries(fmu, &bins)?)?;
         let dir = if fmu.fmi2 { &out_dir2 } else { &out_dir };
         let path = dir.join(format!("{}.fmu", fmu.model_identifier));
         write_atomically(&path, &bytes)?;
         if opts.check_reproducible {
             // Same inputs rendered and zipped again, and the file read back.
-            let again = write_zip(&entries(fmu, &so)?)?;
+            let again = write_zip(&entries(fmu, &bins)?)?;
             if again != bytes || fs::read(&path)? != bytes {
                 return Err(format!("{}: zipping twice differs", path.display()).into());
             }
         }
         println!("{}", path.display());
-        written.push((fmu, manifest, path, so, bytes));
+        written.push((fmu, manifest, path, bytes));
     }
     let paths: Vec<PathBuf> = written.iter().map(|w| w.2.clone()).collect();
     remove_stale(&out_dir, &paths)?;
     remove_stale(&out_dir2, &paths)?;
-    let ssp = crate::ssp::write(&out_dir, &out_dir2)?;
-    println!("{}", ssp.display());
+    if fmi2_platforms.is_empty() {
+        remove_stale_ssp(&out_dir)?;
+    } else {
+        let ssp = crate::ssp::write(&out_dir, &out_dir2)?;
+        println!("{}", ssp.display());
+    }
+    report(&built, fmus, &manifests);
 
     if opts.check_reproducible {
         let rebuilt = meta.with_workspace_dependencies(&packages);
         eprintln!(
-            "xtask: --check-reproducible: no build-machine path in any .so ({} remapped: {}); \
-             clean rebuild of {}",
-            remap.remaps.len(),
+            "xtask: --check-reproducible: no build-machine path in any binary ({} checked: {}); \
+             clean rebuild of {} for {}",
+            remap.remaps.len() + remap.extra.len(),
             remap
                 .remaps
                 .iter()
                 .map(|(from, to)| format!("{} -> {to}", from.display()))
+                .chain(
+                    remap
+                        .extra
+                        .iter()
+                        .map(|d| format!("{} (not in any)", d.display()))
+                )
                 .collect::<Vec<_>>()
                 .join(", "),
-            rebuilt.join(" ")
+            rebuilt.join(" "),
+            plans
+                .iter()
+                .map(|p| p.platform.tuple)
+                .collect::<Vec<_>>()
+                .join(" ")
         );
-        let mut clean = Command::new(cargo());
-        clean
-            .current_dir(&root)
-            .args(["clean", "--release", "--target-dir"])
-            .arg(&build_dir);
-        for p in &rebuilt {
-            clean.args(["-p", p]);
-        }
-        run_checked(&mut clean)?;
-        let sos = build(&root, &build_dir, &remap, &packages)?;
-        for (fmu, manifest, path, so, bytes) in &written {
-            let so_path = sos
-                .get(*manifest)
-                .ok_or_else(|| format!("{}: no cdylib on rebuild", fmu.package))?;
-            let so2 = fs::read(so_path).map_err(|e| format!("{}: {e}", so_path.display()))?;
-            if &so2 != so {
-                return Err(format!(
-                    "{}: the rebuilt {} differs from the first build",
-                    fmu.package,
-                    so_path.display()
-                )
-                .into());
+        for plan in &plans {
+            let mut clean = Command::new(cargo());
+            clean
+                .current_dir(&root)
+                .args(["clean", "--release", "--target", plan.platform.triple])
+                .arg("--target-dir")
+                .arg(&build_dir);
+            for p in &rebuilt {
+                clean.args(["-p", p]);
             }
-            if &write_zip(&entries(fmu, &so2)?)? != bytes {
+            run_checked(&mut clean)?;
+        }
+        let again = build_all(&packages, &manifests, &plans, build_one)?;
+        for (first, second) in built.iter().zip(&again) {
+            for (manifest, (path, bytes)) in &first.libs {
+                let same = second.libs.get(manifest).is_some_and(|(_, b)| b == bytes);
+                if !same {
+                    return Err(format!(
+                        "{}: the rebuilt {} differs from the first build",
+                        first.plan.platform.tuple,
+                        path.display()
+                    )
+                    .into());
+                }
+            }
+        }
+        for (fmu, manifest, path, bytes) in &written {
+            if &write_zip(&entries(fmu, &binaries_of(&again, manifest)?)?)? != bytes {
                 return Err(format!("{}: repackaging differs", path.display()).into());
             }
             eprintln!(
-                "xtask: {} is reproducible ({} bytes; no build-machine path; zipped twice, \
-                 rebuilt and zipped again)",
+                "xtask: {} is reproducible ({} bytes; no build-machine path in its binaries; \
+                 zipped twice, rebuilt and zipped again)",
                 path.display(),
                 bytes.len()
             );
         }
     }
     Ok(paths)
+}
+
+/// Prints which platforms were built, how, and each binary's size.
+fn report(built: &[Built], fmus: &[Fmu], manifests: &[PathBuf]) {
+    eprintln!("xtask: built {} platform(s):", built.len());
+    for b in built {
+        let sizes: Vec<String> = fmus
+            .iter()
+            .zip(manifests)
+            .filter(|(f, _)| binary_folder(f, b.plan.platform).is_some())
+            .filter_map(|(f, m)| {
+                b.libs.get(m).map(|(_, bytes)| {
+                    let v = if f.fmi2 { " (FMI 2.0)" } else { "" };
+                    format!("{}{v} {} KiB", f.model_identifier, bytes.len() / 1024)
+                })
+            })
+            .collect();
+        eprintln!(
+            "xtask:   {:<15} {} : {}",
+            b.plan.platform.tuple,
+            b.plan.built_by(),
+            sizes.join(", ")
+        );
+    }
+}
+
+/// Removes `BlindGraspPaper*.ssp` when no FMI 2.0 FMU was written this time.
+fn remove_stale_ssp(out_dir: &Path) -> Result<()> {
+    for entry in fs::read_dir(out_dir)? {
+        let path = entry?.path();
+        if path.extension().is_some_and(|x| x == "ssp") {
+            fs::remove_file(&path)?;
+            eprintln!("xtask: removed stale {}", path.display());
+        }
+    }
+    Ok(())
 }
 
 fn write_atomically(path: &Path, bytes: &[u8]) -> Result<()> {
@@ -434,4 +729,113 @@ fn remove_stale(out_dir: &Path, written: &[PathBuf]) -> Result<()> {
         }
     }
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn plans(tuples: &[&str]) -> Vec<Plan> {
+        tuples
+            .iter()
+            .map(|t| Plan {
+                platform: platform::by_tuple(t).expect("known"),
+                system_linker: false,
+            })
+            .collect()
+    }
+
+    #[test]
+    fn one_failing_platform_fails_the_set_and_names_it() {
+        let dir = std::env::temp_dir().join(format!("xtask-build-all-{}", std::process::id()));
+        fs::create_dir_all(&dir).expect("dir");
+        let lib = dir.join("libM.so");
+        fs::write(&lib, b"so").expect("write");
+        let manifests = vec![PathBuf::from("/m/Cargo.toml")];
+        let plans = plans(&["x86_64-linux", "x86_64-windows", "aarch64-linux"]);
+        let mut tried = Vec::new();
+        let e = build_all(&["m"], &manifests, &plans, |p| {
+            tried.push(p.platform.tuple);
+            if p.platform.tuple == "x86_64-windows" {
+                Err("linker `x86_64-w64-mingw32-gcc` failed".into())
+            } else {
+                Ok(BTreeMap::from([(manifests[0].clone(), lib.clone())]))
+            }
+        })
+        .err()
+        .expect("a failed platform is an error")
+        .to_string();
+        // Every platform is tried, so the message names all that failed.
+        assert_eq!(tried, ["x86_64-linux", "x86_64-windows", "aarch64-linux"]);
+        assert!(
+            e.contains("1 of 3 platform(s) failed; no FMU was written"),
+            "{e}"
+        );
+        assert!(e.contains("x86_64-windows: linker"), "{e}");
+        assert!(!e.contains("aarch64-linux:"), "{e}");
+
+        // A build that succeeds but yields no library for a package fails too.
+        let e = build_all(&["m"], &manifests, &plans[..1], |_| Ok(BTreeMap::new()))
+            .err()
+            .expect("missing cdylib")
+            .to_string();
+        assert!(e.contains("x86_64-linux: m: cargo built no cdylib"), "{e}");
+
+        let ok = build_all(&["m"], &manifests, &plans, |_| {
+            Ok(BTreeMap::from([(manifests[0].clone(), lib.clone())]))
+        })
+        .expect("all built");
+        assert_eq!(ok.len(), 3);
+        let bins = binaries_of(&ok, &manifests[0]).expect("binaries");
+        assert_eq!(bins.len(), 3);
+        fs::remove_dir_all(&dir).ok();
+    }
+
+    #[test]
+    fn fmi2_archives_carry_only_the_platforms_fmi2_names() {
+        let fmu = crate::fmus::FMUS
+            .iter()
+            .find(|f| f.fmi2)
+            .expect("an FMI 2.0 FMU");
+        let fmu3 = crate::fmus::FMUS
+            .iter()
+            .find(|f| !f.fmi2)
+            .expect("an FMI 3.0 FMU");
+        let all: Vec<Binary<'_>> = platform::PLATFORMS.iter().map(|p| (p, &b"x"[..])).collect();
+        let names = |f: &Fmu| -> Vec<String> {
+            entries(f, &all)
+                .expect("entries")
+                .names()
+                .filter(|n| n.starts_with("binaries/"))
+                .map(str::to_string)
+                .collect()
+        };
+        let id = fmu.model_identifier;
+        assert_eq!(
+            names(fmu),
+            [
+                format!("binaries/darwin64/{id}.dylib"),
+                format!("binaries/linux64/{id}.so"),
+                format!("binaries/win64/{id}.dll"),
+            ]
+        );
+        let id3 = fmu3.model_identifier;
+        assert_eq!(
+            names(fmu3),
+            [
+                format!("binaries/aarch64-darwin/{id3}.dylib"),
+                format!("binaries/aarch64-linux/{id3}.so"),
+                format!("binaries/x86_64-darwin/{id3}.dylib"),
+                format!("binaries/x86_64-linux/{id3}.so"),
+                format!("binaries/x86_64-windows/{id3}.dll"),
+            ]
+        );
+        // An FMI 2.0 FMU with no platform it can name is refused.
+        let arm = [(
+            platform::by_tuple("aarch64-linux").expect("known"),
+            &b"x"[..],
+        )];
+        let e = entries(fmu, &arm).expect_err("refused").to_string();
+        assert!(e.contains("no binary for any platform"), "{e}");
+    }
 }
