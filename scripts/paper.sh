@@ -16,8 +16,11 @@ export FMU_DIR
 # System libraries the build needs (libclang for bindgen), installed on a
 # fresh machine when possible; a clear message otherwise.
 bash scripts/setup-deps.sh
+# The project's venv: fmpy for the studies, and zig (PyPI ziglang and
+# cargo-zigbuild), the linker of the Linux and macOS builds of the FMUs.
+bash scripts/venv.sh
 
-echo "==> cargo xtask fmu"
+echo "==> cargo xtask fmu (every platform this machine can build)"
 cargo xtask fmu
 
 echo

@@ -8,14 +8,14 @@ from xml.etree import ElementTree
 
 from fmpy.validation import validate_fmu
 
+from binfmt import PLATFORMS
+
 # The FMUs `cargo xtask fmu` must produce. Add one line per new FMU.
 EXPECTED_FMUS = [
     "ClockedGain",
     "BlindGraspController",
     "HandObjectPlant",
 ]
-
-PLATFORM = "x86_64-linux"
 
 
 def test_expected_fmus_are_packaged(fmu_dir: Path):
@@ -40,7 +40,8 @@ def test_archive_layout(packaged_fmu: Path):
         assert cs is not None, "not a Co-Simulation FMU"
         model_identifier = cs.get("modelIdentifier")
         assert model_identifier == fmu.stem, "file name differs from modelIdentifier"
-        assert f"binaries/{PLATFORM}/{model_identifier}.so" in names
+        for platform, (ext, _, _) in PLATFORMS.items():
+            assert f"binaries/{platform}/{model_identifier}.{ext}" in names
         assert "documentation/index.html" in names
         for info in z.infolist():
             assert info.date_time == (1980, 1, 1, 0, 0, 0), info.filename
