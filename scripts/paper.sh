@@ -19,6 +19,7 @@ bash scripts/setup-deps.sh
 
 echo "==> cargo xtask fmu"
 cargo xtask fmu
+bash scripts/venv.sh >/dev/null; bash scripts/wheel.sh  # the pip-installable wheel with the FMUs: <target dir>/wheels/
 
 echo
 echo "FMUs in $FMU_DIR:"

@@ -1,7 +1,15 @@
 """blindgrasp_cosim: an fmpy co-simulation master for the BlindGraspController and
 HandObjectPlant FMUs (FMI 3.0 Co-Simulation; the controller is clocked).
 
-Quick use::
+Quick use, with the FMUs bundled in the wheel (``scripts/wheel.sh``)::
+
+    import blindgrasp_cosim as b
+    print(b.run(scenario="paper-sim", law="proposed", t_end=1.0))   # a short summary
+    b.fmu_path("controller")                  # BlindGraspController.fmu (FMI 3.0)
+    b.fmu_path("plant", fmi_version=2)        # fmi2/HandObjectPlant.fmu
+    b.fmu_path("ssp")                         # BlindGraspPaper.ssp
+
+With FMUs of your own (paths)::
 
     from blindgrasp_cosim import PAPER_CONTROLLER_PARAMETERS, run
     r = run("target/fmu/BlindGraspController.fmu", "target/fmu/HandObjectPlant.fmu",
@@ -30,11 +38,12 @@ See ``python/README.md``.
 from .cosim import (LAW_NAMES, PAPER_CONTROLLER_PARAMETERS, TABLE_II_CONTROLLER_PARAMETERS, CoSimState, CoSimulation,
                     ScaleMismatchError, law_value, n_steps, published_scales, run,
                     save_restore_rerun)
+from .bundled import FmusNotBundledError, bundled_files, fmu_path
 from .fmu import Block, Fmu3, FmuError, call_status
 from .results import Results
 from .resume import ResumeError
 
 __all__ = ["run", "save_restore_rerun", "PAPER_CONTROLLER_PARAMETERS", "TABLE_II_CONTROLLER_PARAMETERS", "CoSimulation", "CoSimState", "Results", "Fmu3",
            "Block", "FmuError", "call_status", "law_value", "n_steps", "LAW_NAMES", "ScaleMismatchError",
-           "published_scales", "ResumeError"]
+           "published_scales", "ResumeError", "fmu_path", "bundled_files", "FmusNotBundledError"]
 __version__ = "0.1.0"

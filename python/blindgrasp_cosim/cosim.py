@@ -27,6 +27,7 @@ from typing import Mapping
 import numpy as np
 from fmpy.fmi1 import FMICallException
 
+from . import bundled as _bundled
 from . import resume as _resume
 from .fmu import Fmu3, FmuError
 from .results import Results
@@ -134,6 +135,14 @@ def _check_role(fmu: Fmu3, arg: str, needs, other: str) -> None:
                          f"{', '.join(missing)}{hint}")
 
 
+def _bundled_fmu(arg: str, name: str):
+    """The bundled FMU for an FMU argument left out (None)."""
+    try:
+        return _bundled.fmu_path(name)
+    except _bundled.FmusNotBundledError as e:
+        raise _bundled.FmusNotBundledError(f"{arg} not given, so the bundled one is used, but {e}") from None
+
+
 def n_steps(t0: float, period: float, t_end: float) -> int:
     """Communication steps of the tick grid (same rule as the Rust runner)."""
     if not (math.isfinite(period) and period > 0):
@@ -158,8 +167,9 @@ class CoSimulation:
 
     Parameters
     ----------
-    controller_fmu, plant_fmu : str
-        Paths of ``BlindGraspController.fmu`` and ``HandObjectPlant.fmu``.
+    controller_fmu, plant_fmu : str or path-like or None
+        Paths of ``BlindGraspController.fmu`` and ``HandObjectPlant.fmu``; None
+        (default) = the FMI 3.0 FMUs bundled in the wheel (:func:`fmu_path`).
     scenario : str or None
         The plant's ``scenario`` (a built-in name or a file path); None = default.
     law : int or str or None
@@ -193,7 +203,7 @@ class CoSimulation:
     ``contact_mu``: the ``mu`` override if >= 0, else the scenario's).
     """
 
-    def __init__(self, controller_fmu, plant_fmu, scenario: str | None = "paper-sim",
+    def __init__(self, controller_fmu=None, plant_fmu=None, scenario: str | None = "paper-sim",
                  law=None, friction_enforced: bool | None = False,
                  controller_parameters: Mapping | None = None,
                  plant_parameters: Mapping | None = None,
@@ -224,6 +234,10 @@ class CoSimulation:
         self._options = _resume.run_identity(scenario, law, friction_enforced, controller_parameters,
                                              plant_parameters, parameters, self.t0, self.t_end,
                                              tactile_hook)
+        if controller_fmu is None:
+            controller_fmu = _bundled_fmu("controller_fmu", "controller")
+        if plant_fmu is None:
+            plant_fmu = _bundled_fmu("plant_fmu", "plant")
         try:
             self._setup(controller_fmu, plant_fmu, scenario, law, friction_enforced,
                         controller_parameters, plant_parameters, parameters, bool(logging_on))
@@ -361,6 +375,16 @@ class CoSimulation:
             self.plant_scales = published_scales(p, "plant_fmu")
             self.contact_mu = float(p.get("contact_mu")) if "contact_mu" in p.vars else None
         check_scales(ctl_scales, self.plant_scales, scenario)
+        # what the run is, as the FMUs have it (defaults included), for Results.info
+        law_now = int(c.get("law")) if "law" in c.vars else law
+        self.info = {
+            "scenario": p.get("scenario") if "scenario" in p.vars else scenario,
+            "law": LAW_NAMES[law_now] if law_now in range(len(LAW_NAMES)) else law_now,
+            "friction_enforced": (bool(p.get("friction_enforced")) if "friction_enforced" in p.vars
+                                  else friction_enforced),
+            "t0": self.t0, "t_end": self.t_end, "sample_period": self.sample_period,
+            "contact_mu": self.contact_mu,
+        }
 
         self.n_steps = n_steps(self.t0, self.sample_period, self.t_end)
         # rows are allocated as the run goes (doubling), not for t_end up front:
@@ -465,7 +489,7 @@ class CoSimulation:
 
     def results(self) -> Results:
         """The rows recorded so far (after :meth:`resume_from`: from the saved tick on)."""
-        return Results(self.columns, self.data[self._first: self.k].copy())
+        return Results(self.columns, self.data[self._first: self.k].copy(), info=self.info)
 
     def tick_at(self, t: float) -> int:
         """The tick k with ``t_k = t`` (within 1e-9 ticks); a time off the tick grid,
@@ -617,13 +641,19 @@ TABLE_II_CONTROLLER_PARAMETERS = {
 }
 
 
-def run(controller_fmu, plant_fmu, scenario: str | None = "paper-sim", law="proposed",
+def run(controller_fmu=None, plant_fmu=None, scenario: str | None = "paper-sim", law="proposed",
         friction_enforced: bool | None = False, t_end: float = 15.0,
         parameters: Mapping | None = None, controller_parameters: Mapping | None = None,
         plant_parameters: Mapping | None = None, t0: float = 0.0,
         logging_on: bool = False, tactile_hook=None, reuse_extracted: bool = False,
         save_state_to=None, save_at: float | None = None, resume_from=None) -> Results:
     """Co-simulate the pair from ``t0`` to ``t_end`` and return every output.
+
+    ``controller_fmu``, ``plant_fmu``: paths of the two FMI 3.0 FMUs; left out, the
+    ones bundled in the wheel (``fmu_path("controller")``, ``fmu_path("plant")``)::
+
+        import blindgrasp_cosim as b
+        print(b.run(scenario="paper-sim", law="proposed", t_end=1.0))   # a summary
 
     ``save_state_to=DIR, save_at=T``: run up to the tick at T (excluded), save both
     FMU states to DIR and return the rows before T. ``resume_from=DIR`` (with the
@@ -663,7 +693,7 @@ def run(controller_fmu, plant_fmu, scenario: str | None = "paper-sim", law="prop
         return cs.results()
 
 
-def save_restore_rerun(controller_fmu, plant_fmu, t_save: float = 5.0, **kwargs):
+def save_restore_rerun(controller_fmu=None, plant_fmu=None, t_save: float = 5.0, **kwargs):
     """Run to ``t_save``, save both FMU states, run on to ``t_end`` (result A),
     restore, rerun to ``t_end`` (result B). Returns ``(A, B, k_save)``; A and B
     should be identical."""
