@@ -144,7 +144,7 @@ class Results:
             mu = i.get("contact_mu")
             if mu is not None:
                 over = int(np.sum(np.any(b >= mu, axis=1)))
-                line += f"; mu = {_num(mu)}: beta >= mu at {_ticks(over)} of {n}"
+                line += f"; mu = {_num(mu)}: beta >= mu at {over} of {_ticks(n)}"
             tension = int(np.sum(np.any(np.isposinf(b), axis=1)))
             line += f"; beta = inf (tension) at {_ticks(tension)}"
             lines.append(line)
