@@ -28,10 +28,11 @@ if [[ -n "${CARGO_TARGET_DIR:-}" ]]; then
 fi
 TARGET="${CARGO_TARGET_DIR:-$ROOT/target}"
 FMU_DIR="${FMU_DIR:-$TARGET/fmu}"
-FMU_DIR="$(cd "$FMU_DIR" 2>/dev/null && pwd)" || {
-    echo "wheel.sh: no FMU directory ${FMU_DIR}: build the FMUs with \`cargo xtask fmu\` (or set FMU_DIR)" >&2
+[[ -d "$FMU_DIR" ]] || {
+    echo "wheel.sh: no FMU directory $FMU_DIR: build the FMUs with \`cargo xtask fmu\` (or set FMU_DIR)" >&2
     exit 1
 }
+FMU_DIR="$(cd "$FMU_DIR" && pwd)"
 PY="$ROOT/.venv/bin/python"
 STAGE="$TARGET/wheel-build"
 OUT="$TARGET/wheels"
