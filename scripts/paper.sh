@@ -22,6 +22,7 @@ bash scripts/venv.sh
 
 echo "==> cargo xtask fmu (every platform this machine can build)"
 cargo xtask fmu
+bash scripts/wheel.sh  # the pip-installable wheel with the FMUs: <target dir>/wheels/
 
 echo
 echo "FMUs in $FMU_DIR:"
