@@ -1,8 +1,9 @@
-//! The SSP 1.0 package `BlindGraspPaper.ssp`: the FMI 2.0 controller and plant
-//! as the components `controller` and `plant` of one system, their connections,
-//! and two parameter sets.
+//! The SSP 1.0 packages `BlindGraspPaper.ssp`, `BlindGraspPaper-paper.ssp` and
+//! `BlindGraspPaper-margin.ssp`: the FMI 2.0 controller and plant as the
+//! components `controller` and `plant` of one system, their connections, and
+//! the parameter sets.
 //!
-//! Contents (a reproducible zip like the FMUs):
+//! Contents of each (a reproducible zip like the FMUs):
 //! - `SystemStructure.ssd`: the system `BlindGraspPaper`, components `controller`
 //!   (`resources/BlindGraspController.fmu`) and `plant`
 //!   (`resources/HandObjectPlant.fmu`), one connector per FMI 2.0 input and
@@ -11,21 +12,34 @@
 //!   (`tau[i]`), derived from the model descriptions (an input of one component
 //!   is connected to the output of the other with the same name), and the
 //!   default experiment 0–15 s;
-//! - `resources/{controller,plant}_{paper,margin}.ssv`: the parameter sets, one
-//!   file per component and set, bound to the component by
-//!   `<ssd:ParameterBinding>`.
+//! - `resources/{controller,plant}_<set>.ssv`: the parameter sets, one file per
+//!   component and set, bound to the component by `<ssd:ParameterBinding>`.
 //!
-//! The sets: `paper` is Table I as the paper job runs it: every Real and Boolean
-//! parameter of the controller at its start value (the FMU's defaults are Table I)
-//! but `joint_limit_tolerance = -1` (the paper's model has no joint limits), the
-//! plant on `paper-sim` with bonded contacts (`friction_enforced = false`, the
-//! paper's method). `margin` is the same with the margin-study friction margin
-//! ε = [`MARGIN_EPSILON`]. The enumerations keep their start values (law
-//! `proposed`, `pyramid` cone, `torque` cost).
+//! The sets ([`SETS`]): `paper` (the default) is Table I as the paper job runs
+//! it: every Real, Integer and Boolean parameter of the controller at its start
+//! value (the FMU's defaults are Table I) but `joint_limit_tolerance = -1` (the
+//! paper's model has no joint limits), the plant on `paper-sim` with bonded
+//! contacts (`friction_enforced = false`, the paper's method). `margin` is the
+//! same with the margin-study friction margin ε = [`MARGIN_EPSILON`]. The
+//! controller's enumerations are set through their FMI 2.0 Integer forms
+//! (`law_code = 2` proposed, `friction_cone_code = 0` pyramid, `cost_code = 0`
+//! torque; the same parameters as `law`, `friction_cone`, `cost`, see
+//! `fmi_layer::fmi2::Scalar2::integer_form`), since libcosim ignores FMI 2.0
+//! Enumerations; the Enumeration scalars are not in the sets.
 //!
-//! Ecos selects one set by name (`EcosSimulation.init(parameter_set="margin")`).
-//! A tool that applies every binding of a component in document order ends
-//! with `paper` (it is listed last).
+//! Which set an engine applies, by package ([`packages`]):
+//!
+//! | package | bindings of each component | selects by name (Ecos) | takes the first (libcosim) | applies all in order |
+//! |---|---|---|---|---|
+//! | `BlindGraspPaper.ssp` | `paper`, `margin` | the named set | `paper` | ends on `margin`: use a one-set package |
+//! | `BlindGraspPaper-paper.ssp` | `paper` | `paper` | `paper` | `paper` |
+//! | `BlindGraspPaper-margin.ssp` | `margin` | `margin` | `margin` | `margin` |
+//!
+//! A one-set package is the same system with only that set's two `.ssv` files
+//! and bindings (the `.ssv` files byte-identical to the full package's), so an
+//! engine without set selection is given the set the user wants by file.
+//! Ecos selects by name (`EcosSimulation.init(parameter_set="margin")` on
+//! `BlindGraspPaper.ssp`).
 //!
 //! The XML is written with quick-xml's [`Writer`] (events and its
 //! `create_element` builder), which escapes every attribute value (`<`, `>`, `&`,
@@ -54,6 +68,7 @@ pub const SSP_NAME: &str = "BlindGraspPaper.ssp";
 #[derive(Debug, Clone, PartialEq)]
 enum Value {
     Real(f64),
+    Integer(i32),
     Boolean(bool),
     String(String),
 }
@@ -68,8 +83,8 @@ fn type_name(k: &md2::ScalarKind) -> Option<&'static str> {
     }
 }
 
-/// The controller's set: Real and Boolean parameters at their start values,
-/// with overrides.
+/// The controller's set: Real, Integer and Boolean parameters at their start
+/// values, with overrides.
 fn controller_set(md: &md2::ModelDescription, epsilon: Option<f64>) -> Vec<(String, Value)> {
     let mut out = Vec::new();
     for v in &md.model_variables.variables {
@@ -85,6 +100,13 @@ fn controller_set(md: &md2::ModelDescription, epsilon: Option<f64>) -> Vec<(Stri
             },
             md2::ScalarKind::Boolean(b) => match b.start {
                 Some(s) => Value::Boolean(s),
+                None => continue,
+            },
+            // the Integer forms of the enumerations (`law_code`, ...): the
+            // enumerations themselves are not set (libcosim ignores FMI 2.0
+            // Enumerations), their Integer forms are the same parameters
+            md2::ScalarKind::Integer(i) => match i.start {
+                Some(s) => Value::Integer(s),
                 None => continue,
             },
             _ => continue,
@@ -204,6 +226,7 @@ fn ssv(set: &str, params: &[(String, Value)]) -> Result<String> {
     for (name, v) in params {
         let (tag, value) = match v {
             Value::Real(x) => ("ssv:Real", format_f64(*x)),
+            Value::Integer(i) => ("ssv:Integer", i.to_string()),
             Value::Boolean(b) => ("ssv:Boolean", b.to_string()),
             Value::String(t) => ("ssv:String", t.clone()),
         };
@@ -361,12 +384,44 @@ fn model_description_of(fmu: &[u8]) -> Result<md2::ModelDescription> {
     Ok(md2::parse(&xml)?)
 }
 
-/// The archive's entries from the two FMI 2.0 FMUs' bytes.
+/// One parameter set: its name and the controller's friction margin ε (`None`:
+/// the FMU's start value, Table I).
+type Set = (&'static str, Option<f64>);
+
+/// The parameter sets, the default first: an engine that applies the first
+/// binding of a component (libcosim) gets `paper`.
+pub const SETS: [Set; 2] = [("paper", None), ("margin", Some(MARGIN_EPSILON))];
+
+/// File name of the package holding only the parameter set `set`:
+/// `BlindGraspPaper-margin.ssp`.
+pub fn single_set_name(set: &str) -> String {
+    format!("{}-{set}.ssp", SSP_NAME.trim_end_matches(".ssp"))
+}
+
+/// The packages written by [`write`]: (file name, its sets in binding order).
+/// [`SSP_NAME`] holds every set, the default `paper` first; one package per set
+/// holds only that set, for an engine that cannot select a set by name.
+pub fn packages() -> Vec<(String, Vec<Set>)> {
+    let mut out = vec![(SSP_NAME.to_string(), SETS.to_vec())];
+    for set in SETS {
+        out.push((single_set_name(set.0), vec![set]));
+    }
+    out
+}
+
+/// The archive's entries from the two FMI 2.0 FMUs' bytes, with every set
+/// ([`SETS`], the default first).
 pub fn entries(controller_fmu: &[u8], plant_fmu: &[u8]) -> Result<Entries> {
+    entries_with_sets(controller_fmu, plant_fmu, &SETS)
+}
+
+/// The archive's entries with the parameter sets `sets`, bound in that order.
+fn entries_with_sets(controller_fmu: &[u8], plant_fmu: &[u8], sets: &[Set]) -> Result<Entries> {
+    if sets.is_empty() {
+        return Err("an SSP package without a parameter set".into());
+    }
     let cmd = model_description_of(controller_fmu)?;
     let pmd = model_description_of(plant_fmu)?;
-    // listed first to last; a tool applying all bindings in order ends on `paper`
-    let sets: [(&str, Option<f64>); 2] = [("margin", Some(MARGIN_EPSILON)), ("paper", None)];
     let cset = controller_set(&cmd, None);
     let pset = plant_set();
     let controller = Component {
@@ -403,7 +458,7 @@ pub fn entries(controller_fmu: &[u8], plant_fmu: &[u8]) -> Result<Entries> {
     )?;
     e.add("resources/BlindGraspController.fmu", controller_fmu)?;
     e.add("resources/HandObjectPlant.fmu", plant_fmu)?;
-    for (set, eps) in sets {
+    for &(set, eps) in sets {
         e.add(
             format!("resources/controller_{set}.ssv"),
             ssv(set, &controller_set(&cmd, eps))?,
@@ -413,21 +468,28 @@ pub fn entries(controller_fmu: &[u8], plant_fmu: &[u8]) -> Result<Entries> {
     Ok(e)
 }
 
-/// Writes `<out_dir>/BlindGraspPaper.ssp` from the FMI 2.0 FMUs in `fmi2_dir`.
+/// Writes the packages of [`packages`] into `out_dir` from the FMI 2.0 FMUs in
+/// `fmi2_dir`: `BlindGraspPaper.ssp` (every set, `paper` first; its path is
+/// returned) and `BlindGraspPaper-<set>.ssp` for each set.
 pub fn write(out_dir: &Path, fmi2_dir: &Path) -> Result<PathBuf> {
     let read = |n: &str| -> Result<Vec<u8>> {
         let p = fmi2_dir.join(n);
         fs::read(&p).map_err(|e| format!("{}: {e}", p.display()).into())
     };
-    let bytes = write_zip(&entries(
-        &read("BlindGraspController.fmu")?,
-        &read("HandObjectPlant.fmu")?,
-    )?)?;
-    let path = out_dir.join(SSP_NAME);
-    let tmp = path.with_extension("ssp.tmp");
-    fs::write(&tmp, &bytes).map_err(|e| format!("{}: {e}", tmp.display()))?;
-    fs::rename(&tmp, &path).map_err(|e| format!("{}: {e}", path.display()))?;
-    Ok(path)
+    let controller = read("BlindGraspController.fmu")?;
+    let plant = read("HandObjectPlant.fmu")?;
+    let mut main = None;
+    for (name, sets) in packages() {
+        let bytes = write_zip(&entries_with_sets(&controller, &plant, &sets)?)?;
+        let path = out_dir.join(&name);
+        let tmp = path.with_extension("ssp.tmp");
+        fs::write(&tmp, &bytes).map_err(|e| format!("{}: {e}", tmp.display()))?;
+        fs::rename(&tmp, &path).map_err(|e| format!("{}: {e}", path.display()))?;
+        if name == SSP_NAME {
+            main = Some(path);
+        }
+    }
+    main.ok_or_else(|| format!("{SSP_NAME} is not among the packages").into())
 }
 
 #[cfg(test)]
@@ -553,6 +615,194 @@ mod tests {
              \x20   <ssv:Parameter name=\"scenario\"><ssv:String value=\"paper-sim\"/></ssv:Parameter>\n\
              \x20 </ssv:Parameters>\n\
              </ssv:ParameterSet>\n"
+        );
+    }
+
+    /// An FMU zip holding only `modelDescription.xml` (what [`entries`] reads).
+    fn fmu_with(xml: String) -> Vec<u8> {
+        let mut e = Entries::new();
+        e.add("modelDescription.xml", xml).expect("entry");
+        write_zip(&e).expect("zips")
+    }
+
+    fn pair() -> (Vec<u8>, Vec<u8>) {
+        (
+            fmu_with(blind_grasp_controller_model::model_description_xml_fmi2()),
+            fmu_with(hand_object_plant_model::model_description_xml_fmi2()),
+        )
+    }
+
+    /// (archive path, text) of every entry of a package, the FMUs left out.
+    fn texts(e: &Entries) -> Vec<(String, String)> {
+        let bytes = write_zip(e).expect("zips");
+        let mut z = zip::ZipArchive::new(std::io::Cursor::new(bytes)).expect("a zip");
+        let mut out = Vec::new();
+        for i in 0..z.len() {
+            let mut f = z.by_index(i).expect("entry");
+            let name = f.name().to_string();
+            if f.is_dir() || name.ends_with(".fmu") {
+                continue;
+            }
+            let mut t = String::new();
+            std::io::Read::read_to_string(&mut f, &mut t).expect("utf-8");
+            out.push((name, t));
+        }
+        out
+    }
+
+    fn text<'a>(t: &'a [(String, String)], name: &str) -> &'a str {
+        t.iter()
+            .find(|(n, _)| n == name)
+            .map(|(_, x)| x.as_str())
+            .unwrap_or_else(|| panic!("{name} not in {:?}", t.iter().map(|(n, _)| n).collect::<Vec<_>>()))
+    }
+
+    /// The `source` of every `<ssd:ParameterBinding>` in document order.
+    fn bindings(ssd: &str) -> Vec<String> {
+        attributes(ssd)
+            .into_iter()
+            .filter(|(e, k, _)| e == "ssd:ParameterBinding" && k == "source")
+            .map(|(_, _, v)| v)
+            .collect()
+    }
+
+    /// The (name, type element, value) of every parameter of a set.
+    fn set_values(ssv: &str) -> Vec<(String, String, String)> {
+        let a = attributes(ssv);
+        let mut out = Vec::new();
+        for w in a.windows(2) {
+            if w[0].0 == "ssv:Parameter" && w[0].1 == "name" && w[1].1 == "value" {
+                out.push((w[0].2.clone(), w[1].0.clone(), w[1].2.clone()));
+            }
+        }
+        out
+    }
+
+    fn value_of(ssv: &str, name: &str) -> (String, String) {
+        set_values(ssv)
+            .into_iter()
+            .find(|(n, _, _)| n == name)
+            .map(|(_, t, v)| (t, v))
+            .unwrap_or_else(|| panic!("{name} not in the set"))
+    }
+
+    #[test]
+    fn the_default_package_binds_every_set_with_paper_first() {
+        let (c, p) = pair();
+        let t = texts(&entries(&c, &p).expect("entries"));
+        assert_eq!(
+            bindings(text(&t, "SystemStructure.ssd")),
+            [
+                "resources/controller_paper.ssv",
+                "resources/controller_margin.ssv",
+                "resources/plant_paper.ssv",
+                "resources/plant_margin.ssv",
+            ]
+        );
+        let paper = text(&t, "resources/controller_paper.ssv");
+        let margin = text(&t, "resources/controller_margin.ssv");
+        let start = md2::parse(&blind_grasp_controller_model::model_description_xml_fmi2())
+            .expect("parses")
+            .model_variables
+            .variables
+            .into_iter()
+            .find_map(|v| match (v.name.as_str(), v.kind) {
+                ("epsilon", md2::ScalarKind::Real(r)) => r.start.map(|s| s.0),
+                _ => None,
+            })
+            .expect("epsilon has a start value");
+        assert_ne!(start, MARGIN_EPSILON);
+        assert_eq!(
+            value_of(paper, "epsilon"),
+            ("ssv:Real".to_string(), format_f64(start))
+        );
+        assert_eq!(
+            value_of(margin, "epsilon"),
+            ("ssv:Real".to_string(), format_f64(MARGIN_EPSILON))
+        );
+        for set in [paper, margin] {
+            assert_eq!(value_of(set, "joint_limit_tolerance").1, "-1");
+        }
+    }
+
+    #[test]
+    fn one_package_per_set_holds_only_that_set() {
+        let names: Vec<(String, Vec<&str>)> = packages()
+            .into_iter()
+            .map(|(n, s)| (n, s.iter().map(|(x, _)| *x).collect()))
+            .collect();
+        assert_eq!(
+            names,
+            [
+                ("BlindGraspPaper.ssp".to_string(), vec!["paper", "margin"]),
+                ("BlindGraspPaper-paper.ssp".to_string(), vec!["paper"]),
+                ("BlindGraspPaper-margin.ssp".to_string(), vec!["margin"]),
+            ]
+        );
+        let (c, p) = pair();
+        for (set, other, epsilon) in [("paper", "margin", None), ("margin", "paper", Some(MARGIN_EPSILON))] {
+            let (_, sets) = packages()
+                .into_iter()
+                .find(|(n, _)| *n == single_set_name(set))
+                .expect("a package of the set");
+            let t = texts(&entries_with_sets(&c, &p, &sets).expect("entries"));
+            assert_eq!(
+                bindings(text(&t, "SystemStructure.ssd")),
+                [
+                    format!("resources/controller_{set}.ssv"),
+                    format!("resources/plant_{set}.ssv"),
+                ]
+            );
+            let files: Vec<&str> = t.iter().map(|(n, _)| n.as_str()).collect();
+            assert!(
+                !files.iter().any(|n| n.contains(other)),
+                "{set}: {files:?}"
+            );
+            let cset = text(&t, &format!("resources/controller_{set}.ssv"));
+            assert!(has(&attributes(cset), "ssv:ParameterSet", "name", set));
+            if let Some(e) = epsilon {
+                assert_eq!(value_of(cset, "epsilon").1, format_f64(e));
+            }
+            // the same set in the package of all sets, byte for byte
+            let all = texts(&entries(&c, &p).expect("entries"));
+            for f in [format!("resources/controller_{set}.ssv"), format!("resources/plant_{set}.ssv")] {
+                assert_eq!(text(&t, &f), text(&all, &f), "{f}");
+            }
+        }
+        assert!(entries_with_sets(&c, &p, &[]).is_err());
+    }
+
+    /// The controller's enumerations are set through their FMI 2.0 Integer forms
+    /// (`law_code` ...), which are parameter connectors of type Integer; the
+    /// Enumeration scalars themselves are neither set nor connectors.
+    #[test]
+    fn the_sets_set_the_integer_forms_of_the_enumerations() {
+        let (c, p) = pair();
+        let t = texts(&entries(&c, &p).expect("entries"));
+        let ssd = text(&t, "SystemStructure.ssd");
+        let a = attributes(ssd);
+        for set in ["paper", "margin"] {
+            let cset = text(&t, &format!("resources/controller_{set}.ssv"));
+            // start values: law proposed (2), pyramid (0), torque (0)
+            for (name, value) in [("law_code", "2"), ("friction_cone_code", "0"), ("cost_code", "0")] {
+                assert_eq!(
+                    value_of(cset, name),
+                    ("ssv:Integer".to_string(), value.to_string()),
+                    "{set} {name}"
+                );
+                assert!(has(&a, "ssd:Connector", "name", name), "{name}");
+            }
+            for name in ["law", "friction_cone", "cost"] {
+                assert!(!set_values(cset).iter().any(|(n, _, _)| n == name), "{name}");
+                assert!(!has(&a, "ssd:Connector", "name", name), "{name}");
+            }
+        }
+        // the connector of law_code is a parameter of type Integer
+        let i = ssd.find("name=\"law_code\"").expect("law_code connector");
+        let line = ssd[i..].lines().next().expect("a line");
+        assert!(
+            line.contains("kind=\"parameter\"") && line.contains("<ssc:Integer/>"),
+            "{line}"
         );
     }
 }

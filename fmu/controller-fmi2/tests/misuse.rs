@@ -363,3 +363,60 @@ fn forged_states_with_a_recomputed_checksum_are_refused_naming_the_field() {
         fmi2FreeInstance(c2);
     }
 }
+
+/// The Integer forms of the enumerations (`law_code`, `friction_cone_code`,
+/// `cost_code`, value reference = the Enumeration's + 500) are the same
+/// parameters: a write through either is the value of both, the last write wins
+/// (also within one `fmi2SetInteger` call), non-items are refused through either.
+#[test]
+fn integer_forms_are_the_enumerations() {
+    let _g = SERIAL.lock().unwrap_or_else(|e| e.into_inner());
+    take_log();
+    let cb = callbacks();
+    let c = instantiate(&cb);
+    let get = |vr: u32| -> i32 {
+        let mut x = [i32::MIN];
+        // SAFETY: live instance, valid pointers.
+        let st = unsafe { fmi2GetInteger(c, &vr, 1, x.as_mut_ptr()) };
+        assert_eq!(st, fmi2OK, "{vr}: {:?}", take_log());
+        x[0]
+    };
+    let set = |vrs: &[u32], xs: &[i32]| -> fmi2Status {
+        // SAFETY: live instance, valid pointers of equal length.
+        unsafe { fmi2SetInteger(c, vrs.as_ptr(), vrs.len(), xs.as_ptr()) }
+    };
+    for (e, start) in [("law", 2), ("friction_cone", 0), ("cost", 0)] {
+        let (ve, vi) = (vr_of(e), vr_of(&format!("{e}_code")));
+        assert_eq!(vi, ve + 500, "{e}");
+        assert_eq!((get(ve), get(vi)), (start, start), "{e}: start values");
+    }
+    let (law, code) = (vr_of("law"), vr_of("law_code"));
+    assert_eq!(set(&[code], &[0]), fmi2OK);
+    assert_eq!((get(law), get(code)), (0, 0), "written through law_code");
+    assert_eq!(set(&[law], &[1]), fmi2OK);
+    assert_eq!((get(law), get(code)), (1, 1), "written through law");
+    assert_eq!(set(&[law, code], &[2, 0]), fmi2OK);
+    assert_eq!((get(law), get(code)), (0, 0), "the last of one call");
+    assert_eq!(set(&[code, law], &[1, 2]), fmi2OK);
+    assert_eq!((get(law), get(code)), (2, 2), "the last of one call");
+    assert_error(set(&[code], &[7]), "not an item");
+    assert_error(set(&[code], &[-1]), "law_code");
+    assert_eq!(get(law), 2, "a refused write changes nothing");
+    let fc = vr_of("friction_cone_code");
+    assert_eq!(set(&[fc], &[1]), fmi2OK);
+    assert_eq!(get(vr_of("friction_cone")), 1);
+    // an Integer, not a Real
+    let mut r = [0.0];
+    // SAFETY: live instance, valid pointers.
+    unsafe {
+        assert_error(fmi2GetReal(c, &code, 1, r.as_mut_ptr()), "law_code");
+        assert_eq!(fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0), fmi2OK);
+        assert_eq!(fmi2EnterInitializationMode(c), fmi2OK);
+        assert_eq!(fmi2ExitInitializationMode(c), fmi2OK, "{:?}", take_log());
+        // fixed parameters: no longer settable through either name
+        assert_error(fmi2SetInteger(c, &code, 1, [0].as_ptr()), "law_code");
+        assert_error(fmi2SetInteger(c, &law, 1, [0].as_ptr()), "law");
+        assert_eq!(get(code), 2);
+        fmi2FreeInstance(c);
+    }
+}

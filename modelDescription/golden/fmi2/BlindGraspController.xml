@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="BlindGraspController" guid="{c0de7b13-ad48-7c8e-7858-4db0bea1133f}" description="Tactile blind-grasping controller (Shaw-Cortez et al., RA-L 2018): task frame (6, 7), PID (12), laws A (11, 13) and B/C (19, 20)" version="0.1.0" generationTool="fmi-layer 0.1.0 (FMI 2.0 front end)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="BlindGraspController" guid="{057befe5-4699-e636-44e6-6c42e1cc095f}" description="Tactile blind-grasping controller (Shaw-Cortez et al., RA-L 2018): task frame (6, 7), PID (12), laws A (11, 13) and B/C (19, 20)" version="0.1.0" generationTool="fmi-layer 0.1.0 (FMI 2.0 front end)" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="BlindGraspController" canHandleVariableCommunicationStepSize="true" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -425,6 +425,15 @@
     </ScalarVariable>
     <ScalarVariable name="tangent_rotation" valueReference="4021000" description="Rotation of each contact frame's tangent axes about the contact normal, |value| &lt;= pi; 0 = primary tangent axis along the palm's z (the paper does not specify the tangent axes; the friction pyramid of (17) turns with them)" causality="parameter" variability="fixed">
       <Real unit="rad" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="law_code" valueReference="4001500" description="Control law (Integer form of the Enumeration law: 0 = conventional_centroid, 1 = conventional_gfo, 2 = proposed; the same parameter as law, the last write of either is its value)" causality="parameter" variability="fixed">
+      <Integer min="0" max="2" start="2"/>
+    </ScalarVariable>
+    <ScalarVariable name="friction_cone_code" valueReference="4012500" description="Friction constraint of (20) (Integer form of the Enumeration friction_cone: 0 = pyramid, 1 = exact; the same parameter as friction_cone, the last write of either is its value)" causality="parameter" variability="fixed">
+      <Integer min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="cost_code" valueReference="4013500" description="Cost of (20) (Integer form of the Enumeration cost: 0 = torque, 1 = internal_force; the same parameter as cost, the last write of either is its value)" causality="parameter" variability="fixed">
+      <Integer min="0" max="1" start="0"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

@@ -11,6 +11,15 @@
 //!   refused on set and saturated on get), Boolean → Boolean, String → String,
 //!   Enumeration → Enumeration of a `SimpleType`. Clocks and Binary variables have
 //!   no FMI 2.0 counterpart and are left out; so is the independent variable.
+//! - Integer forms: every Enumeration *parameter* is also an Integer scalar
+//!   `<name>_code` (`law_code` beside `law`), listed after all other scalars,
+//!   for importers that do not support FMI 2.0 enumerations (libcosim ignores
+//!   them). Its value reference is `1000 · vr + 500 + k` (FMI 2.0 forbids an
+//!   Integer alias of an Enumeration, so it is a scalar of its own), `min`/`max`
+//!   are the smallest and largest item values, its description lists the items.
+//!   Both scalars read and write the *same* value of the table: a write through
+//!   either is checked as an enumeration item and becomes the parameter's value
+//!   (the last write wins), a read of either returns it. See [`Scalar2::integer_form`].
 //! - ModelStructure: every output in `<Outputs>` with `dependencies` mapped to
 //!   scalar indices (see [`Info2::build`] for FMUs with clocks),
 //!   `<InitialUnknowns>` for outputs with `initial` approx/calculated and
@@ -57,7 +66,20 @@ pub struct Scalar2 {
     /// Row-major element index.
     pub element: usize,
     pub kind: Kind,
+    /// The Integer form `<name>_code` of an Enumeration parameter: the same
+    /// value as the Enumeration scalar of (`var`, `element`), under its own value
+    /// reference (`1000 · vr + INTEGER_FORM_OFFSET + k`) and kind Integer. One value,
+    /// two names: no second storage, so nothing to reconcile, nothing new in
+    /// the FMU state; of two writes the last one is the value.
+    pub integer_form: bool,
 }
+
+/// Offset of the Integer forms' value references in their variable's block:
+/// `law` is 4001000, `law_code` 4001500.
+pub const INTEGER_FORM_OFFSET: u32 = 500;
+
+/// Suffix of the Integer form's name: `law` → `law_code`.
+pub const INTEGER_FORM_SUFFIX: &str = "_code";
 
 /// The validated FMI 2.0 view of an FMU, built once per FMU type.
 #[derive(Debug)]
@@ -139,8 +161,46 @@ impl Info2 {
                     var: i,
                     element: k,
                     kind,
+                    integer_form: false,
                 });
             }
+        }
+        // the Integer forms of the Enumeration parameters, after every other scalar
+        // (the indices of the others stay what they were without them)
+        for (i, v) in info.variables.iter().enumerate() {
+            let enum_parameter = matches!(v.ty, VarType::Enumeration(_))
+                && matches!(
+                    v.causality,
+                    Causality::Parameter | Causality::StructuralParameter
+                );
+            if !enum_parameter {
+                continue;
+            }
+            if v.element_count() > INTEGER_FORM_OFFSET as usize {
+                return Err(format!(
+                    "{}: an Enumeration array of more than {INTEGER_FORM_OFFSET} elements has no Integer form",
+                    v.name
+                ));
+            }
+            let name = format!("{}{INTEGER_FORM_SUFFIX}", v.name);
+            for k in 0..v.element_count() {
+                scalars.push(Scalar2 {
+                    name: element_name(&name, &v.dimensions, k),
+                    value_reference: value_reference(v.value_reference, k) + INTEGER_FORM_OFFSET,
+                    var: i,
+                    element: k,
+                    kind: Kind::Integer,
+                    integer_form: true,
+                });
+            }
+        }
+        let mut names: Vec<&str> = scalars.iter().map(|s| s.name.as_str()).collect();
+        names.sort_unstable();
+        if let Some(w) = names.windows(2).find(|w| w[0] == w[1]) {
+            return Err(format!(
+                "two FMI 2 scalars are named {:?} (a variable named like an Integer form `<enumeration>{INTEGER_FORM_SUFFIX}`?)",
+                w[0]
+            ));
         }
         let mut by_vr: Vec<(u32, usize)> = scalars
             .iter()
@@ -209,6 +269,19 @@ impl Info2 {
                 start: with_start.then_some(x[k]),
                 ..Default::default()
             }),
+            (Slot::Int64(x), Kind::Integer) if s.integer_form => {
+                let items = self.items_of(v).ok_or_else(|| bad("of an unknown enumeration"))?;
+                md2::ScalarKind::Integer(md2::Integer {
+                    declared_type: None,
+                    min: items.iter().map(|i| i.value).min().and_then(to_i32),
+                    max: items.iter().map(|i| i.value).max().and_then(to_i32),
+                    start: if with_start {
+                        Some(to_i32(x[k]).ok_or_else(|| bad("outside fmi2Integer"))?)
+                    } else {
+                        None
+                    },
+                })
+            }
             (Slot::Int64(x), Kind::Integer) => md2::ScalarKind::Integer(md2::Integer {
                 start: if with_start {
                     Some(to_i32(x[k]).ok_or_else(|| bad("outside fmi2Integer"))?)
@@ -250,15 +323,57 @@ impl Info2 {
             }
             _ => return Err(format!("{}: storage and FMI 2 type differ", s.name)),
         };
+        let description = if s.integer_form {
+            Some(self.integer_form_description(s, v)?)
+        } else {
+            v.description.clone()
+        };
         Ok(md2::ScalarVariable {
             name: s.name.clone(),
             value_reference: s.value_reference,
-            description: v.description.clone(),
+            description,
             causality: Some(causality2(v.causality)),
             variability: Some(v.variability),
             initial: v.initial,
             kind,
         })
+    }
+
+    /// The items of an Enumeration variable's `EnumerationType`.
+    fn items_of(&self, v: &Variable) -> Option<&[md::EnumerationItem]> {
+        let VarType::Enumeration(t) = &v.ty else {
+            return None;
+        };
+        self.info
+            .description
+            .type_definitions
+            .iter()
+            .find_map(|d| match d {
+                md::TypeDefinition::EnumerationType(e) if &e.name == t => Some(e.items.as_slice()),
+                _ => None,
+            })
+    }
+
+    /// `"<description> (Integer form of the Enumeration law: 0 = a, 1 = b; the same
+    /// parameter as law, the last write of either is its value)"`.
+    fn integer_form_description(&self, s: &Scalar2, v: &Variable) -> Result<String, String> {
+        let items = self
+            .items_of(v)
+            .ok_or_else(|| format!("{}: not an enumeration", s.name))?;
+        let list: Vec<String> = items
+            .iter()
+            .map(|i| format!("{} = {}", i.value, i.name))
+            .collect();
+        let of = element_name(&v.name, &v.dimensions, s.element);
+        let head = v
+            .description
+            .as_ref()
+            .map(|d| format!("{d} "))
+            .unwrap_or_default();
+        Ok(format!(
+            "{head}(Integer form of the Enumeration {of}: {}; the same parameter as {of}, the last write of either is its value)",
+            list.join(", ")
+        ))
     }
 
     fn type_definitions(&self) -> Vec<md2::SimpleType> {
@@ -295,7 +410,9 @@ impl Info2 {
             self.scalars
                 .iter()
                 .enumerate()
-                .filter(|(_, s)| self.info.variables[s.var].value_reference == vr3)
+                .filter(|(_, s)| {
+                    !s.integer_form && self.info.variables[s.var].value_reference == vr3
+                })
                 .map(|(i, _)| (i + 1) as u32)
                 .collect()
         };
