@@ -326,7 +326,7 @@ def test_libcosim_is_the_jacobi_coupling(margin_sample_period, fmu_dir: Path):
     assert rel < 1e-9 and dp < 1e-12
 
 
-@pytest.mark.xfail(strict=True, reason=(
+@pytest.mark.xfail(strict=True, raises=AssertionError, reason=(
     "libcosim couples Jacobi, like Ecos: the plant integrates each period with the torque of the "
     "previous tick (one T_s = 3 ms more delay than the clocked pair). With that delay the margin run "
     "needs more friction than mu = 0.9 at 196 / 222 / 196 of 5000 samples and contacts go into "

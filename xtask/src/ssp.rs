@@ -409,13 +409,8 @@ pub fn packages() -> Vec<(String, Vec<Set>)> {
     out
 }
 
-/// The archive's entries from the two FMI 2.0 FMUs' bytes, with every set
-/// ([`SETS`], the default first).
-pub fn entries(controller_fmu: &[u8], plant_fmu: &[u8]) -> Result<Entries> {
-    entries_with_sets(controller_fmu, plant_fmu, &SETS)
-}
-
-/// The archive's entries with the parameter sets `sets`, bound in that order.
+/// The archive's entries from the two FMI 2.0 FMUs' bytes with the parameter
+/// sets `sets`, bound in that order.
 fn entries_with_sets(controller_fmu: &[u8], plant_fmu: &[u8], sets: &[Set]) -> Result<Entries> {
     if sets.is_empty() {
         return Err("an SSP package without a parameter set".into());
@@ -618,7 +613,13 @@ mod tests {
         );
     }
 
-    /// An FMU zip holding only `modelDescription.xml` (what [`entries`] reads).
+    /// The entries of the package of every set.
+    fn entries(controller_fmu: &[u8], plant_fmu: &[u8]) -> Result<Entries> {
+        entries_with_sets(controller_fmu, plant_fmu, &SETS)
+    }
+
+    /// An FMU zip holding only `modelDescription.xml` (what
+    /// [`entries_with_sets`] reads).
     fn fmu_with(xml: String) -> Vec<u8> {
         let mut e = Entries::new();
         e.add("modelDescription.xml", xml).expect("entry");
@@ -654,7 +655,12 @@ mod tests {
         t.iter()
             .find(|(n, _)| n == name)
             .map(|(_, x)| x.as_str())
-            .unwrap_or_else(|| panic!("{name} not in {:?}", t.iter().map(|(n, _)| n).collect::<Vec<_>>()))
+            .unwrap_or_else(|| {
+                panic!(
+                    "{name} not in {:?}",
+                    t.iter().map(|(n, _)| n).collect::<Vec<_>>()
+                )
+            })
     }
 
     /// The `source` of every `<ssd:ParameterBinding>` in document order.
@@ -740,7 +746,10 @@ mod tests {
             ]
         );
         let (c, p) = pair();
-        for (set, other, epsilon) in [("paper", "margin", None), ("margin", "paper", Some(MARGIN_EPSILON))] {
+        for (set, other, epsilon) in [
+            ("paper", "margin", None),
+            ("margin", "paper", Some(MARGIN_EPSILON)),
+        ] {
             let (_, sets) = packages()
                 .into_iter()
                 .find(|(n, _)| *n == single_set_name(set))
@@ -754,10 +763,7 @@ mod tests {
                 ]
             );
             let files: Vec<&str> = t.iter().map(|(n, _)| n.as_str()).collect();
-            assert!(
-                !files.iter().any(|n| n.contains(other)),
-                "{set}: {files:?}"
-            );
+            assert!(!files.iter().any(|n| n.contains(other)), "{set}: {files:?}");
             let cset = text(&t, &format!("resources/controller_{set}.ssv"));
             assert!(has(&attributes(cset), "ssv:ParameterSet", "name", set));
             if let Some(e) = epsilon {
@@ -765,7 +771,10 @@ mod tests {
             }
             // the same set in the package of all sets, byte for byte
             let all = texts(&entries(&c, &p).expect("entries"));
-            for f in [format!("resources/controller_{set}.ssv"), format!("resources/plant_{set}.ssv")] {
+            for f in [
+                format!("resources/controller_{set}.ssv"),
+                format!("resources/plant_{set}.ssv"),
+            ] {
                 assert_eq!(text(&t, &f), text(&all, &f), "{f}");
             }
         }
@@ -784,7 +793,11 @@ mod tests {
         for set in ["paper", "margin"] {
             let cset = text(&t, &format!("resources/controller_{set}.ssv"));
             // start values: law proposed (2), pyramid (0), torque (0)
-            for (name, value) in [("law_code", "2"), ("friction_cone_code", "0"), ("cost_code", "0")] {
+            for (name, value) in [
+                ("law_code", "2"),
+                ("friction_cone_code", "0"),
+                ("cost_code", "0"),
+            ] {
                 assert_eq!(
                     value_of(cset, name),
                     ("ssv:Integer".to_string(), value.to_string()),
@@ -793,7 +806,10 @@ mod tests {
                 assert!(has(&a, "ssd:Connector", "name", name), "{name}");
             }
             for name in ["law", "friction_cone", "cost"] {
-                assert!(!set_values(cset).iter().any(|(n, _, _)| n == name), "{name}");
+                assert!(
+                    !set_values(cset).iter().any(|(n, _, _)| n == name),
+                    "{name}"
+                );
                 assert!(!has(&a, "ssd:Connector", "name", name), "{name}");
             }
         }

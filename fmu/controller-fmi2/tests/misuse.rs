@@ -374,6 +374,12 @@ fn integer_forms_are_the_enumerations() {
     take_log();
     let cb = callbacks();
     let c = instantiate(&cb);
+    // SAFETY: live instance. (Reads need Initialization Mode; fixed parameters
+    // can still be set there.)
+    unsafe {
+        assert_eq!(fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0), fmi2OK);
+        assert_eq!(fmi2EnterInitializationMode(c), fmi2OK);
+    }
     let get = |vr: u32| -> i32 {
         let mut x = [i32::MIN];
         // SAFETY: live instance, valid pointers.
@@ -410,8 +416,6 @@ fn integer_forms_are_the_enumerations() {
     // SAFETY: live instance, valid pointers.
     unsafe {
         assert_error(fmi2GetReal(c, &code, 1, r.as_mut_ptr()), "law_code");
-        assert_eq!(fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0), fmi2OK);
-        assert_eq!(fmi2EnterInitializationMode(c), fmi2OK);
         assert_eq!(fmi2ExitInitializationMode(c), fmi2OK, "{:?}", take_log());
         // fixed parameters: no longer settable through either name
         assert_error(fmi2SetInteger(c, &code, 1, [0].as_ptr()), "law_code");

@@ -270,7 +270,9 @@ impl Info2 {
                 ..Default::default()
             }),
             (Slot::Int64(x), Kind::Integer) if s.integer_form => {
-                let items = self.items_of(v).ok_or_else(|| bad("of an unknown enumeration"))?;
+                let items = self
+                    .items_of(v)
+                    .ok_or_else(|| bad("of an unknown enumeration"))?;
                 md2::ScalarKind::Integer(md2::Integer {
                     declared_type: None,
                     min: items.iter().map(|i| i.value).min().and_then(to_i32),
@@ -524,4 +526,87 @@ pub trait Exported2: crate::model::Exported {
 pub fn build_info2<M: crate::model::Exported>() -> Result<Info2, String> {
     let info = M::info().map_err(|e| format!("invalid variable table: {e}"))?;
     Info2::build(info)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::table::{FmuDescription, Start, rows_with_time};
+
+    /// A table with the enumeration `Mode` (items 1 `a`, 5 `c`), leaked for the
+    /// `'static` the view borrows.
+    fn info(variables: Vec<Variable>) -> &'static ModelInfo {
+        let item = |name: &str, value| md::EnumerationItem {
+            name: name.into(),
+            value,
+            description: None,
+        };
+        let mut d = FmuDescription::new("Forms", "Forms");
+        d.type_definitions = vec![md::TypeDefinition::EnumerationType(md::EnumerationType {
+            name: "Mode".into(),
+            description: None,
+            quantity: None,
+            items: vec![item("a", 1), item("c", 5)],
+        })];
+        d.variables = variables;
+        let rows = rows_with_time(&d);
+        Box::leak(Box::new(ModelInfo::indexed(d, rows)))
+    }
+
+    fn mode() -> Variable {
+        Variable::enumeration("mode", 4001, "Mode")
+            .parameter()
+            .start(Start::Int64(vec![5]))
+            .description("Mode")
+    }
+
+    #[test]
+    fn an_enumeration_parameter_has_an_integer_form_after_every_other_scalar() {
+        let i2 = Info2::build(info(vec![
+            mode(),
+            Variable::enumeration("state", 3001, "Mode").output(),
+            Variable::float64("k", 4002).parameter().start_f64(&[1.0]),
+        ]))
+        .expect("builds");
+        let names: Vec<&str> = i2.scalars.iter().map(|s| s.name.as_str()).collect();
+        assert_eq!(names, ["mode", "state", "k", "mode_code"]);
+        let form = i2.scalar(4_001_500).expect("mode_code by value reference");
+        let e = i2.scalar(4_001_000).expect("mode");
+        assert_eq!(
+            (form.name.as_str(), form.kind),
+            ("mode_code", Kind::Integer)
+        );
+        assert!(form.integer_form && !e.integer_form);
+        assert_eq!((form.var, form.element), (e.var, e.element), "one value");
+        let line = i2
+            .xml
+            .lines()
+            .skip_while(|l| !l.contains("name=\"mode_code\""))
+            .take(2)
+            .collect::<Vec<_>>()
+            .join("\n");
+        assert!(line.contains("valueReference=\"4001500\""), "{line}");
+        assert!(line.contains("1 = a, 5 = c"), "{line}");
+        assert!(line.contains("causality=\"parameter\""), "{line}");
+        assert!(
+            line.contains("<Integer min=\"1\" max=\"5\" start=\"5\"/>"),
+            "{line}"
+        );
+        assert!(
+            !i2.xml.contains("state_code"),
+            "outputs have no Integer form"
+        );
+    }
+
+    #[test]
+    fn a_variable_named_like_an_integer_form_is_refused() {
+        let e = Info2::build(info(vec![
+            mode(),
+            Variable::int32("mode_code", 4002)
+                .parameter()
+                .start(Start::Int32(vec![0])),
+        ]))
+        .expect_err("two scalars named mode_code");
+        assert!(e.contains("\"mode_code\""), "{e}");
+    }
 }
