@@ -6,7 +6,9 @@
 //!   x86_64, macOS aarch64 and x86_64; by default those this machine can
 //!   build, each other one named with the reason), and writes `<target dir>/fmu/<modelIdentifier>.fmu`
 //!   (FMI 3.0), `<target dir>/fmu/fmi2/<modelIdentifier>.fmu` (FMI 2.0) and the
-//!   SSP 1.0 package `<target dir>/fmu/BlindGraspPaper.ssp` (`ssp.rs`). The
+//!   SSP 1.0 packages `<target dir>/fmu/BlindGraspPaper.ssp` (every parameter
+//!   set, `paper` first) and `BlindGraspPaper-<set>.ssp` (one set each)
+//!   (`ssp.rs`). The
 //!   release build remaps the build machine's directories (cargo home,
 //!   toolchain, checkout, target directory; `package.rs`), so checkouts at
 //!   different paths build byte-identical FMUs. Each FMU carries every
@@ -36,6 +38,7 @@ tasks:
                                <target dir>/fmu/<modelIdentifier>.fmu,
                                <target dir>/fmu/fmi2/<modelIdentifier>.fmu
                                and <target dir>/fmu/BlindGraspPaper.ssp
+                               (+ BlindGraspPaper-<set>.ssp, one set each)
                                (build-machine paths remapped, so another
                                checkout path builds the same bytes), each
                                FMU with a binary for every platform built
