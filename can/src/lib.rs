@@ -1,6 +1,7 @@
 //! Allegro Hand v4 CAN protocol, transports and HIL building blocks.
 //!
 //! * [`frame`]: [`CanFrame`], the frame type of every transport;
+//! * [`lsbus`]: the FMI-LS-BUS 1.0.0 CAN bus operations (encode/decode, no I/O);
 //! * [`protocol`]: encode/decode of every v4 message and of the project's
 //!   tactile frames ([`protocol::tactile`]); CONFIG is deliberately not
 //!   encodable;
@@ -18,6 +19,7 @@
 
 pub mod dbc;
 pub mod frame;
+pub mod lsbus;
 pub mod protocol;
 pub mod scaling;
 pub mod session;
