@@ -10,12 +10,17 @@
 //! * §4.2 "Layered Standard Bus Protocol" (`low-cut-layered-standard-bus-protocol`):
 //!   every operation is a 4-byte OP code, a 4-byte total length (OP code +
 //!   length + arguments), then the arguments; numbers are little-endian;
-//! * §4.3.4 "Tx/Rx Data Variables" (`low-cut-tx-rx-data-variables`): one
+//! * §4.3.3 "Tx/Rx Data Variables" (`low-cut-tx-rx-data-variables`): one
 //!   Binary value holds zero, one or several operations, one after another;
 //!   an empty value is legal and holds none;
-//! * §4.4.1 "CAN, CAN FD, CAN XL" (`low-cut-can`), table
+//! * §4.5.1 "CAN, CAN FD, CAN XL" (`low-cut-can`), table
 //!   `table-operation-content-can` and the detailed tables of
-//!   §4.4.1.2 "Operations" (`low-cut-can-operations`): the operations below.
+//!   §4.5.1.2 "Operations" (`low-cut-can-operations`): the operations below;
+//! * §4.2.3 "Basic Type Definitions": booleans are one byte, FALSE 0x00, TRUE 0x01.
+//!
+//! (Numbers as the 1.0.0 document numbers them: chapter 4 "Network
+//! Abstraction (Low-Cut)", §4.5 "Bus-Specific Details"; the anchors in
+//! backquotes are the document's own ids.)
 //!
 //! | op | code | length | arguments after the 8-byte header |
 //! |---|---|---|---|
@@ -54,7 +59,7 @@ use std::ops::Range;
 use crate::frame::{CanFrame, MAX_STANDARD_ID};
 
 /// The MIME type of the `Tx_Data`/`Rx_Data` variables of a CAN bus terminal
-/// (§4.3.5 "MIME Types", table `table-mime-types`).
+/// (§4.3.4 "MIME Types", table `table-mime-types`).
 pub const MIME_TYPE: &str = "application/org.fmi-standard.fmi-ls-bus.can; version=\"1.0.0\"";
 
 /// Size of the operation header: OP code (4 bytes) and total length (4 bytes), §4.2.
@@ -76,25 +81,25 @@ pub const CAN_FD_DATA_LENGTHS: [usize; 16] =
 
 /// OP codes (table `table-operation-content-can`; Format Error: §4.2.1).
 pub mod op_code {
-    /// Format Error, common to all bus types (§4.2.1).
+    /// Format Error, common to all bus types (§4.2.1; listed for CAN in §4.5.1.2.3).
     pub const FORMAT_ERROR: u32 = 0x01;
-    /// CAN Transmit (table `table-can-transmit-operation`).
+    /// CAN Transmit (§4.5.1.2.1, table `table-can-transmit-operation`).
     pub const CAN_TRANSMIT: u32 = 0x10;
-    /// CAN FD Transmit (table `table-can-fd-transmit-operation`).
+    /// CAN FD Transmit (§4.5.1.2.1, table `table-can-fd-transmit-operation`).
     pub const CAN_FD_TRANSMIT: u32 = 0x11;
-    /// CAN XL Transmit (table `table-can-xl-transmit-operation`).
+    /// CAN XL Transmit (§4.5.1.2.1, table `table-can-xl-transmit-operation`).
     pub const CAN_XL_TRANSMIT: u32 = 0x12;
-    /// Confirm (table `table-can-confirm-operation`).
+    /// Confirm (§4.5.1.2.2, table `table-can-confirm-operation`).
     pub const CONFIRM: u32 = 0x20;
-    /// Arbitration Lost (table `table-can-arbitration-lost-error-operation`).
+    /// Arbitration Lost (§4.5.1.2.4, table `table-can-arbitration-lost-error-operation`).
     pub const ARBITRATION_LOST: u32 = 0x30;
-    /// Bus Error (table `table-can-bus-error-operation`).
+    /// Bus Error (§4.5.1.2.5, table `table-can-bus-error-operation`).
     pub const BUS_ERROR: u32 = 0x31;
-    /// Configuration (table `table-can-configuration-operation`).
+    /// Configuration (§4.5.1.2.6, table `table-can-configuration-operation`).
     pub const CONFIGURATION: u32 = 0x40;
-    /// Status (table `table-can-status-operation`).
+    /// Status (§4.5.1.2.7, table `table-can-status-operation`).
     pub const STATUS: u32 = 0x41;
-    /// Wakeup (table `table-can-wakeup-operation`).
+    /// Wakeup (§4.5.1.2.8, table `table-can-wakeup-operation`).
     pub const WAKEUP: u32 = 0x42;
 }
 
@@ -467,7 +472,6 @@ pub fn encode(op: &Operation<'_>, out: &mut Vec<u8>) -> Result<usize, InvalidOpe
     op.validate()?;
     let len = op.encoded_len();
     out.reserve(len);
-    let start = out.len();
     out.extend_from_slice(&op.op_code().to_le_bytes());
     // `validate` bounds every length far below u32::MAX (65535 + 10 at most).
     out.extend_from_slice(&(len as u32).to_le_bytes());
@@ -522,7 +526,6 @@ pub fn encode(op: &Operation<'_>, out: &mut Vec<u8>) -> Result<usize, InvalidOpe
         Operation::Status(s) => out.push(s.to_u8()),
         Operation::Wakeup => {}
     }
-    debug_assert_eq!(out.len() - start, len);
     Ok(len)
 }
 

@@ -4,9 +4,9 @@
 //! `fmi-ls-bus` crate (rust-fmi).
 //!
 //! Section references are to FMI-LS-BUS 1.0.0 (tag v1.0.0 of
-//! modelica/fmi-ls-bus): §4.2 "Layered Standard Bus Protocol", §4.4.1 "CAN,
+//! modelica/fmi-ls-bus): §4.2 "Layered Standard Bus Protocol", §4.5.1 "CAN,
 //! CAN FD, CAN XL" with its table `table-operation-content-can` and the
-//! detailed tables of §4.4.1.2 "Operations".
+//! detailed tables of §4.5.1.2 "Operations".
 
 use allegro_can::CanFrame;
 use allegro_can::lsbus::{
@@ -182,7 +182,7 @@ fn golden() -> Vec<(&'static str, Operation<'static>, Vec<u8>)> {
 
 #[test]
 fn mime_type_is_the_1_0_0_one() {
-    // §4.3.5 table-mime-types
+    // §4.3.4 table-mime-types
     assert_eq!(
         lsbus::MIME_TYPE,
         r#"application/org.fmi-standard.fmi-ls-bus.can; version="1.0.0""#
@@ -250,7 +250,7 @@ fn several_operations_in_one_value_and_the_empty_value() {
         at += bytes.len();
     }
     assert!(d.next().is_none());
-    // §4.3.4: an empty Tx_Data holds no operation
+    // §4.3.3: an empty Tx_Data holds no operation
     assert_eq!(lsbus::decode(&[]).count(), 0);
     let mut empty = Vec::new();
     assert_eq!(lsbus::encode_all(&[], &mut empty), Ok(0));
@@ -986,6 +986,12 @@ mod cross {
     //! * Configuration CAN_FD_BAUDRATE / CAN_XL_BAUDRATE: it cannot encode
     //!   them (`todo!()`) and rejects them on decode;
     //! * Format Error: not implemented.
+    //!
+    //! Seen in its source, not exercised here (a test would only pin its
+    //! bugs): its reader indexes `buffer[pos..pos + Length]` and so panics on
+    //! a Length past the end of the value, and on an unknown OP code it
+    //! returns an error without advancing, so a reader loop cannot go on.
+    //! It accepts any non-zero boolean byte; ours rejects all but 0x00/0x01.
     use super::*;
     use fmi_ls_bus::can::{
         LsBusCanArbitrationLostBehavior as TheirAlb, LsBusCanErrorCode as TheirCode,
