@@ -115,16 +115,54 @@ pub struct Built {
     pub model_description_xml: fn() -> String,
 }
 
-/// `target/<profile>/lib<id>.so`, next to the test executable's `deps/`; refuses a
-/// cdylib older than the crate's rlib (`cargo test` rebuilds the rlib, not the
-/// cdylib).
+/// The FMI 3.0 platform tuple of this build, `<arch>-<sys>`: the folder
+/// `binaries/<tuple>/` of an FMU that holds this platform's binary
+/// (`x86_64-linux`, `aarch64-linux`, `x86_64-windows`, `aarch64-darwin`, ...).
+///
+/// # Panics
+/// On an architecture or operating system the FMI 3.0 standard names no tuple for.
+pub fn fmi3_platform() -> String {
+    let arch = match std::env::consts::ARCH {
+        "x86" => "x86",
+        "x86_64" => "x86_64",
+        "arm" => "aarch32",
+        "aarch64" => "aarch64",
+        other => panic!("no FMI 3.0 platform tuple for the architecture {other}"),
+    };
+    let sys = match std::env::consts::OS {
+        "linux" => "linux",
+        "windows" => "windows",
+        "macos" => "darwin",
+        other => panic!("no FMI 3.0 platform tuple for the operating system {other}"),
+    };
+    format!("{arch}-{sys}")
+}
+
+/// `binaries/<platform>/<id>.<so|dll|dylib>`: where an FMI 3.0 FMU holds the
+/// binary of this build's platform ([`fmi3_platform`]).
+pub fn fmi3_binary_entry(model_identifier: &str) -> String {
+    format!(
+        "binaries/{}/{model_identifier}{}",
+        fmi3_platform(),
+        std::env::consts::DLL_SUFFIX
+    )
+}
+
+/// `target/[<triple>/]<profile>/lib<id>.so` (`<id>.dll` on Windows, `lib<id>.dylib`
+/// on macOS), next to the test executable's `deps/`; refuses a cdylib older than
+/// the crate's rlib (`cargo test` rebuilds the rlib, not the cdylib).
 pub fn cdylib_path(b: &Built) -> PathBuf {
     let exe = std::env::current_exe().expect("current_exe");
     let profile_dir = exe
         .parent()
         .and_then(Path::parent)
         .expect("target/<profile>/deps/<test>");
-    let so = profile_dir.join(format!("lib{}.so", b.model_identifier));
+    let so = profile_dir.join(format!(
+        "{}{}{}",
+        std::env::consts::DLL_PREFIX,
+        b.model_identifier,
+        std::env::consts::DLL_SUFFIX
+    ));
     let hint = format!(
         "run `cargo build -p {0}` before `cargo test -p {0}`",
         b.package
@@ -169,16 +207,16 @@ pub fn temp_dir(prefix: &str, tag: &str) -> PathBuf {
     d
 }
 
-/// The packaged FMU from `$FMU_DIR` (default `<repo>/target/fmu`) if it exists
-/// and matches this build; otherwise one assembled in `dir` from the built
-/// cdylib and the rendered modelDescription.xml.
+/// The packaged FMU from `$FMU_DIR` (default `<repo>/target/fmu`) if it exists,
+/// matches this build and holds this platform's binary; otherwise one assembled
+/// in `dir` from the built cdylib and the rendered modelDescription.xml.
 pub fn fmu_file(b: &Built, dir: &Path) -> PathBuf {
     let repo = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../..");
     let fmu_dir = std::env::var_os("FMU_DIR").map_or(repo.join("target/fmu"), PathBuf::from);
     let name = format!("{}.fmu", b.model_identifier);
     let xml = (b.model_description_xml)();
     let packaged = fmu_dir.join(&name);
-    if packaged.is_file() && packaged_matches(&packaged, &xml) {
+    if packaged.is_file() && packaged_matches(&packaged, &xml, b.model_identifier) {
         return packaged;
     }
     let path = dir.join(&name);
@@ -188,11 +226,8 @@ pub fn fmu_file(b: &Built, dir: &Path) -> PathBuf {
         .compression_method(zip::CompressionMethod::Deflated);
     z.start_file("modelDescription.xml", opts).expect("zip");
     z.write_all(xml.as_bytes()).expect("zip");
-    z.start_file(
-        format!("binaries/x86_64-linux/{}.so", b.model_identifier),
-        opts,
-    )
-    .expect("zip");
+    z.start_file(fmi3_binary_entry(b.model_identifier), opts)
+        .expect("zip");
     z.write_all(&std::fs::read(cdylib_path(b)).expect("read cdylib"))
         .expect("zip");
     z.finish().expect("zip");
@@ -242,13 +277,16 @@ pub fn assert_xml_matches_golden(xml: &str, relative: &str) {
     }
 }
 
-fn packaged_matches(fmu: &Path, xml: &str) -> bool {
+fn packaged_matches(fmu: &Path, xml: &str, model_identifier: &str) -> bool {
     let Ok(f) = std::fs::File::open(fmu) else {
         return false;
     };
     let Ok(mut z) = zip::ZipArchive::new(f) else {
         return false;
     };
+    if z.by_name(&fmi3_binary_entry(model_identifier)).is_err() {
+        return false;
+    }
     let Ok(mut md) = z.by_name("modelDescription.xml") else {
         return false;
     };

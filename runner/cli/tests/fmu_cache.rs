@@ -21,6 +21,23 @@ fn scratch(name: &str) -> PathBuf {
     d
 }
 
+/// `binaries/<platform>/HandObjectPlant.<so|dll|dylib>`: the plant FMU's binary of
+/// this build's platform (the FMI 3.0 tuple `<arch>-<sys>`).
+fn plant_binary() -> String {
+    let arch = match std::env::consts::ARCH {
+        "arm" => "aarch32",
+        a => a,
+    };
+    let sys = match std::env::consts::OS {
+        "macos" => "darwin",
+        o => o,
+    };
+    format!(
+        "binaries/{arch}-{sys}/HandObjectPlant{}",
+        std::env::consts::DLL_SUFFIX
+    )
+}
+
 fn write_zip(path: &Path, files: &[(&str, &[u8])]) {
     let mut z = zip::ZipWriter::new(std::fs::File::create(path).unwrap());
     for (name, data) in files {
@@ -73,13 +90,14 @@ fn imports_through_the_cache_repair_a_damaged_entry_and_prune_old_ones() {
     let key = fmu_cache::key(&fmu).unwrap();
     let so = root
         .join(&key)
-        .join("fmu/binaries/x86_64-linux/HandObjectPlant.so");
+        .join("fmu")
+        .join(plant_binary());
     let first = fmu_cache::import(&fmu, &root).unwrap();
     assert!(so.is_file());
     assert!(
         first
             .archive_path()
-            .join("binaries/x86_64-linux/HandObjectPlant.so")
+            .join(plant_binary())
             .is_file()
     );
     let entries = std::fs::read_dir(&root)
@@ -123,7 +141,8 @@ fn a_tampered_binary_of_the_same_size_is_never_used() {
     let key = fmu_cache::key(&fmu).unwrap();
     let so = root
         .join(&key)
-        .join("fmu/binaries/x86_64-linux/HandObjectPlant.so");
+        .join("fmu")
+        .join(plant_binary());
     drop(fmu_cache::import(&fmu, &root).unwrap());
     let original = std::fs::read(&so).unwrap();
     let mut tampered = original.clone();
@@ -135,7 +154,7 @@ fn a_tampered_binary_of_the_same_size_is_never_used() {
     let used = std::fs::read(
         again
             .archive_path()
-            .join("binaries/x86_64-linux/HandObjectPlant.so"),
+            .join(plant_binary()),
     )
     .unwrap();
     assert!(used == original, "the tampered binary was used");

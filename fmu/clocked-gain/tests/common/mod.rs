@@ -53,7 +53,7 @@ pub fn fmu_file(dir: &Path) -> PathBuf {
     z.start_file("modelDescription.xml", opts).expect("zip");
     z.write_all(ClockedGain::model_description_xml().as_bytes())
         .expect("zip");
-    z.start_file("binaries/x86_64-linux/ClockedGain.so", opts)
+    z.start_file(fmu_testkit::fmi3_binary_entry("ClockedGain"), opts)
         .expect("zip");
     z.write_all(&std::fs::read(cdylib_path()).expect("read cdylib"))
         .expect("zip");
@@ -68,6 +68,9 @@ fn packaged_matches(fmu: &Path) -> bool {
     let Ok(mut z) = zip::ZipArchive::new(f) else {
         return false;
     };
+    if z.by_name(&fmu_testkit::fmi3_binary_entry("ClockedGain")).is_err() {
+        return false;
+    }
     let Ok(mut md) = z.by_name("modelDescription.xml") else {
         return false;
     };
