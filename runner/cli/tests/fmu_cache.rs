@@ -88,18 +88,10 @@ fn imports_through_the_cache_repair_a_damaged_entry_and_prune_old_ones() {
         std::fs::write(e.join("manifest"), "1 x\n").unwrap();
     }
     let key = fmu_cache::key(&fmu).unwrap();
-    let so = root
-        .join(&key)
-        .join("fmu")
-        .join(plant_binary());
+    let so = root.join(&key).join("fmu").join(plant_binary());
     let first = fmu_cache::import(&fmu, &root).unwrap();
     assert!(so.is_file());
-    assert!(
-        first
-            .archive_path()
-            .join(plant_binary())
-            .is_file()
-    );
+    assert!(first.archive_path().join(plant_binary()).is_file());
     let entries = std::fs::read_dir(&root)
         .unwrap()
         .filter(|e| {
@@ -139,10 +131,7 @@ fn a_tampered_binary_of_the_same_size_is_never_used() {
     };
     let root = scratch("tamper");
     let key = fmu_cache::key(&fmu).unwrap();
-    let so = root
-        .join(&key)
-        .join("fmu")
-        .join(plant_binary());
+    let so = root.join(&key).join("fmu").join(plant_binary());
     drop(fmu_cache::import(&fmu, &root).unwrap());
     let original = std::fs::read(&so).unwrap();
     let mut tampered = original.clone();
@@ -151,12 +140,7 @@ fn a_tampered_binary_of_the_same_size_is_never_used() {
     std::fs::write(&so, &tampered).unwrap();
     assert_eq!(std::fs::metadata(&so).unwrap().len(), original.len() as u64);
     let again = fmu_cache::import(&fmu, &root).unwrap();
-    let used = std::fs::read(
-        again
-            .archive_path()
-            .join(plant_binary()),
-    )
-    .unwrap();
+    let used = std::fs::read(again.archive_path().join(plant_binary())).unwrap();
     assert!(used == original, "the tampered binary was used");
     assert!(
         std::fs::read(&so).unwrap() == original,

@@ -68,7 +68,9 @@ fn packaged_matches(fmu: &Path) -> bool {
     let Ok(mut z) = zip::ZipArchive::new(f) else {
         return false;
     };
-    if z.by_name(&fmu_testkit::fmi3_binary_entry("ClockedGain")).is_err() {
+    if z.by_name(&fmu_testkit::fmi3_binary_entry("ClockedGain"))
+        .is_err()
+    {
         return false;
     }
     let Ok(mut md) = z.by_name("modelDescription.xml") else {
