@@ -89,7 +89,7 @@ def hosts(tmp_path_factory):
     src = HOSTS / "pair_host.c"
     flags = ["-std=c99", "-O2", "-Wall", "-Wextra", "-pedantic", "-Werror"]
     hostcfg.run([gcc, *flags, "-o", str(d / "pair_host"), str(src), "-ldl"], 300)
-    hostcfg.run([mingw, *flags, "-o", str(d / "pair_host.exe"), str(src)], 300)
+    hostcfg.run([mingw, *flags, "-o", str(d / "pair_host.exe"), str(src), "-lpsapi"], 300)
     probe = HOSTS / "libm_probe.c"
     hostcfg.run([gcc, *flags, "-o", str(d / "libm_probe"), str(probe), "-lm"], 300)
     hostcfg.run([mingw, *flags, "-o", str(d / "libm_probe.exe"), str(probe)], 300)
@@ -231,3 +231,39 @@ def test_dll_imports_and_exports(fmu_dir, tmp_path, version, mid):
                          f"{sorted(want - got)}, extra {sorted(got - want)}")
     other = "fmi3" if version == 2 else "fmi2"
     assert not any(e.startswith(other) for e in exports), f"{dll.name} exports {other}* symbols"
+
+
+LOAD_CYCLES = 150
+
+
+@pytest.mark.parametrize("version", [3, 2], ids=["fmi3", "fmi2"])
+def test_load_unload_keeps_memory_flat(fmu_dir, hosts, wine, version, tmp_path):
+    """``LOAD_CYCLES`` x (LoadLibrary, instantiate, free, FreeLibrary) of both
+    DLLs under wine, after 20 warm-up cycles: private bytes grow by less than
+    2 MB (the layer's DllMain frees the tables at FreeLibrary: without it, 70 KB a
+    load, 21 MB here). The same loop over the Linux libraries, for comparison.
+    Kept below about 270 cycles: under wine 8.0 a process that loads the pair
+    more often aborts with Rust std's "out of TLS indexes" (see the report of
+    issue #26)."""
+    win, lin = WIN[version]
+    lin_libs, fmus = packaged(fmu_dir, version, lin, tmp_path / lin)
+    win_libs, _ = packaged(fmu_dir, version, win, tmp_path / win)
+    growth = {}
+    for name, libs, conv in (("linux", lin_libs, str), ("windows", win_libs, winpath)):
+        cfg, out = tmp_path / f"{name}-loads.cfg", tmp_path / f"{name}-loads.out"
+        hostcfg.write_config(cfg, version, {m: conv(p) for m, p in libs.items()}, fmus, 0.003,
+                             CONTROLLER, PLANT, loads=LOAD_CYCLES)
+        if name == "linux":
+            r = hostcfg.run([str(hosts / "pair_host"), str(cfg), str(out)], 600)
+        else:
+            wine64, env = wine
+            r = hostcfg.run([wine64, str(hosts / "pair_host.exe"), winpath(cfg), winpath(out)],
+                            WINE_TIMEOUT, env=env, cwd=str(hosts))
+        line = next(x for x in r.stdout.splitlines() if x.startswith("loads "))
+        n, before, after = (int(x) for x in line.split()[1:4])
+        assert n == LOAD_CYCLES and before > 0, line
+        growth[name] = after - before
+        print(f"\nFMI {version}.0 {name}: {n} load/instantiate/free/unload cycles of both "
+              f"libraries: memory {before // 1024} -> {after // 1024} KiB")
+    for name, g in growth.items():
+        assert g < 2 << 20, f"{name}: memory grew by {g // 1024} KiB over {LOAD_CYCLES} cycles"

@@ -54,6 +54,19 @@
 
 #ifdef _WIN32
 #include <windows.h>
+#include <psapi.h>
+/* private bytes of this process (wine and Windows alike) */
+static size_t memory_bytes(void) {
+    PROCESS_MEMORY_COUNTERS c;
+    c.cb = sizeof c;
+    return GetProcessMemoryInfo(GetCurrentProcess(), &c, sizeof c) ? (size_t)c.PagefileUsage : 0;
+}
+/* the lowest free TLS index: grows by the indexes a load leaves allocated */
+static unsigned long tls_probe(void) {
+    DWORD i = TlsAlloc();
+    if (i != TLS_OUT_OF_INDEXES) TlsFree(i);
+    return (unsigned long)i;
+}
 typedef HMODULE lib_handle;
 typedef void (*any_fn)(void);
 static lib_handle lib_open(const char *path) { return LoadLibraryA(path); }
@@ -66,6 +79,16 @@ static const char *lib_error(void) {
 }
 #else
 #include <dlfcn.h>
+/* resident set of this process (pages of /proc/self/statm x 4096) */
+static size_t memory_bytes(void) {
+    unsigned long size = 0, resident = 0;
+    FILE *f = fopen("/proc/self/statm", "r");
+    if (!f) return 0;
+    if (fscanf(f, "%lu %lu", &size, &resident) != 2) resident = 0;
+    fclose(f);
+    return (size_t)resident * 4096u;
+}
+static unsigned long tls_probe(void) { return 0; }
 typedef void *lib_handle;
 typedef void (*any_fn)(void);
 static lib_handle lib_open(const char *path) { return dlopen(path, RTLD_NOW | RTLD_LOCAL); }
@@ -688,26 +711,40 @@ static void run2(const config *c, FILE *out) {
     }
 }
 
-/* load, instantiate, free, unload each library `loads` times (the Windows
- * unload path: FreeLibrary with no instance alive) */
+/* load, instantiate, free, unload each library `loads` times (the unload
+ * path: dlclose / FreeLibrary with no instance alive), after 20 warm-up cycles */
+static void load_cycle(const config *c);
 static void load_cycles(const config *c) {
-    for (long i = 0; i < c->loads; i++) {
-        for (int s = 0; s < 2; s++) {
-            if (c->fmi == 3) {
-                fmu3 m;
-                memset(&m, 0, sizeof m);
-                load3(&m, c->lib[s]);
-                instantiate3(&m, c, s, s == CTL);
-                m.free_instance(m.inst);
-                if (lib_close(m.lib) != 0) die("unloading %s failed", side_name[s]);
-            } else {
-                fmu2 m;
-                memset(&m, 0, sizeof m);
-                load2(&m, c->lib[s]);
-                instantiate2(&m, c, s);
-                m.free_instance(m.inst);
-                if (lib_close(m.lib) != 0) die("unloading %s failed", side_name[s]);
-            }
+    if (c->loads <= 0) return;
+    /* warm-up: what the C runtime and the loader keep after the first cycles */
+    for (int i = 0; i < 20; i++) load_cycle(c);
+    size_t before = memory_bytes();
+    unsigned long tls_before = tls_probe();
+    for (long i = 0; i < c->loads; i++) load_cycle(c);
+    size_t after = memory_bytes();
+    unsigned long tls_after = tls_probe();
+    /* on stdout: "loads N bytes_before bytes_after tls_before tls_after" */
+    printf("loads %ld %lu %lu %lu %lu\n", c->loads, (unsigned long)before, (unsigned long)after,
+           tls_before, tls_after);
+    fflush(stdout);
+}
+
+static void load_cycle(const config *c) {
+    for (int s = 0; s < 2; s++) {
+        if (c->fmi == 3) {
+            fmu3 m;
+            memset(&m, 0, sizeof m);
+            load3(&m, c->lib[s]);
+            instantiate3(&m, c, s, s == CTL);
+            m.free_instance(m.inst);
+            if (lib_close(m.lib) != 0) die("unloading %s failed", side_name[s]);
+        } else {
+            fmu2 m;
+            memset(&m, 0, sizeof m);
+            load2(&m, c->lib[s]);
+            instantiate2(&m, c, s);
+            m.free_instance(m.inst);
+            if (lib_close(m.lib) != 0) die("unloading %s failed", side_name[s]);
         }
     }
 }

@@ -8,8 +8,8 @@
 //!
 //! Instead the layer keeps them in a [`LoadCell`], built on first use, and the
 //! cdylib crate's export macro registers a destructor of the library (an ELF
-//! `.fini_array` entry, Mach-O `__mod_term_func`) that frees them when the
-//! dynamic loader unloads the library ([`at_unload`]). The references handed
+//! `.fini_array` entry, Mach-O `__mod_term_func`, Windows `DllMain`) that frees
+//! them when the dynamic loader unloads the library ([`at_unload`]). The references handed
 //! out by [`LoadCell::get_or_init`] are `'static` for the rest of the library's
 //! life; the destructor frees only while no instance exists (the count of
 //! [`LiveGuard`]s is zero), so a process that exits with instances still alive
@@ -202,9 +202,31 @@ pub fn loaded_dynamically() -> bool {
     }
 }
 
+/// Whether this code lives in a dynamically loaded object rather than in the
+/// main executable (Windows: the module that holds this function is not the
+/// process's executable module).
+#[cfg(windows)]
+pub fn loaded_dynamically() -> bool {
+    type Hmodule = *mut std::ffi::c_void;
+    unsafe extern "system" {
+        fn GetModuleHandleExW(flags: u32, name: *const u16, module: *mut Hmodule) -> i32;
+        fn GetModuleHandleW(name: *const u16) -> Hmodule;
+    }
+    // GET_MODULE_HANDLE_EX_FLAG_UNCHANGED_REFCOUNT | ..._FROM_ADDRESS
+    const FLAGS: u32 = 0x2 | 0x4;
+    let here = loaded_dynamically as fn() -> bool as *const u16;
+    let mut module: Hmodule = std::ptr::null_mut();
+    // SAFETY: with FROM_ADDRESS the name is an address inside a module, only
+    // read by the loader; module is written on success. No reference is taken.
+    let found = unsafe { GetModuleHandleExW(FLAGS, here, &mut module) } != 0;
+    // SAFETY: a null name asks for the executable's module; no side effects.
+    let exe = unsafe { GetModuleHandleW(std::ptr::null()) };
+    found && !module.is_null() && module != exe
+}
+
 /// Whether this code lives in a dynamically loaded object (other systems:
 /// never assumed, so the destructor frees nothing there).
-#[cfg(not(target_os = "linux"))]
+#[cfg(not(any(target_os = "linux", windows)))]
 pub fn loaded_dynamically() -> bool {
     false
 }
@@ -364,8 +386,13 @@ unsafe impl GlobalAlloc for LoadAllocator {
 /// Registers `$f` (an `extern "C" fn()`) as a destructor of the shared
 /// library: run by the dynamic loader when the library is unloaded (and at
 /// process exit). ELF targets use `.fini_array`, Apple targets
-/// `__DATA,__mod_term_func`; elsewhere nothing is registered (the tables then
-/// live until the process ends, as a `static` would).
+/// `__DATA,__mod_term_func`, Windows the DLL's `DllMain` at
+/// `DLL_PROCESS_DETACH` with a null `lpReserved` (`FreeLibrary`; at process
+/// exit it is not null and nothing is freed, as the process's memory goes
+/// anyway); elsewhere nothing is registered (the tables then live until the
+/// process ends, as a `static` would). On Windows the loader runs the DLL's
+/// TLS callbacks (the Rust standard library's thread-local destructors)
+/// before `DllMain`, so those are done when `$f` frees.
 #[doc(hidden)]
 #[macro_export]
 macro_rules! __register_unload {
@@ -386,6 +413,24 @@ macro_rules! __register_unload {
             unsafe(link_section = "__DATA,__mod_term_func")
         )]
         static __FMI_LAYER_UNLOAD: extern "C" fn() = $f;
+
+        /// The DLL's entry point (called by the C runtime's `DllMainCRTStartup`):
+        /// `$f` when `FreeLibrary` unloads the DLL; always succeeds.
+        #[cfg(windows)]
+        #[unsafe(no_mangle)]
+        #[allow(non_snake_case)]
+        pub extern "system" fn DllMain(
+            _module: *mut ::std::ffi::c_void,
+            reason: u32,
+            reserved: *mut ::std::ffi::c_void,
+        ) -> i32 {
+            const DLL_PROCESS_DETACH: u32 = 0;
+            if reason == DLL_PROCESS_DETACH && reserved.is_null() {
+                // $f never panics out (`at_unload` contains it)
+                $f();
+            }
+            1
+        }
     };
 }
 
