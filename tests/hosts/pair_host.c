@@ -43,6 +43,11 @@
  * 754 bits (booleans as 0.0 or 1.0), written by this file, not by printf, so
  * the C runtime's formatting cannot differ between the builds.
  *
+ * With "loads K", before the run: one line on stdout, "loads K memory_before
+ * memory_after tls_before tls_after heap_before heap_after" around K load
+ * cycles (memory: resident set on Linux, private bytes on Windows; heap:
+ * glibc's heap in use, 0 elsewhere).
+ *
  * Exit status: 0 on success, 1 with a message on stderr otherwise.
  */
 #include <stdint.h>
@@ -67,6 +72,7 @@ static unsigned long tls_probe(void) {
     if (i != TLS_OUT_OF_INDEXES) TlsFree(i);
     return (unsigned long)i;
 }
+static size_t heap_bytes(void) { return 0; }
 typedef HMODULE lib_handle;
 typedef void (*any_fn)(void);
 static lib_handle lib_open(const char *path) { return LoadLibraryA(path); }
@@ -89,6 +95,17 @@ static size_t memory_bytes(void) {
     return (size_t)resident * 4096u;
 }
 static unsigned long tls_probe(void) { return 0; }
+#if defined(__GLIBC__) && (__GLIBC__ > 2 || __GLIBC_MINOR__ >= 33)
+#include <malloc.h>
+/* the C heap in use (glibc): unlike the resident set, not inflated by an
+ * emulator's code cache (qemu-user translates every load's code anew) */
+static size_t heap_bytes(void) {
+    struct mallinfo2 m = mallinfo2();
+    return m.uordblks + m.hblkhd;
+}
+#else
+static size_t heap_bytes(void) { return 0; }
+#endif
 typedef void *lib_handle;
 typedef void (*any_fn)(void);
 static lib_handle lib_open(const char *path) { return dlopen(path, RTLD_NOW | RTLD_LOCAL); }
@@ -718,14 +735,16 @@ static void load_cycles(const config *c) {
     if (c->loads <= 0) return;
     /* warm-up: what the C runtime and the loader keep after the first cycles */
     for (int i = 0; i < 20; i++) load_cycle(c);
-    size_t before = memory_bytes();
+    size_t before = memory_bytes(), heap_before = heap_bytes();
     unsigned long tls_before = tls_probe();
     for (long i = 0; i < c->loads; i++) load_cycle(c);
-    size_t after = memory_bytes();
+    size_t after = memory_bytes(), heap_after = heap_bytes();
     unsigned long tls_after = tls_probe();
-    /* on stdout: "loads N bytes_before bytes_after tls_before tls_after" */
-    printf("loads %ld %lu %lu %lu %lu\n", c->loads, (unsigned long)before, (unsigned long)after,
-           tls_before, tls_after);
+    /* on stdout: "loads N memory_before memory_after tls_before tls_after
+     * heap_before heap_after" (bytes; the lowest free TLS index) */
+    printf("loads %ld %lu %lu %lu %lu %lu %lu\n", c->loads, (unsigned long)before,
+           (unsigned long)after, tls_before, tls_after, (unsigned long)heap_before,
+           (unsigned long)heap_after);
     fflush(stdout);
 }
 
