@@ -3,11 +3,13 @@
 # (before pytest: tests/test_aarch64.py uses the aarch64 grasp-runner built here;
 # tests/test_windows.py builds its own C hosts):
 #
-#   1. aarch64-unknown-linux-gnu: the FMU crates' cdylibs (debug), then their
-#      test suites (the ones that load a cdylib through fmu/testkit) under
-#      qemu-aarch64 (the runner of .cargo/config.toml);
-#   2. aarch64-unknown-linux-gnu: grasp-runner --release, the binary
+#   1. aarch64-unknown-linux-gnu: grasp-runner --release, the binary
 #      tests/test_aarch64.py runs under qemu against the packaged FMUs;
+#   2. aarch64-unknown-linux-gnu: the FMU crates' cdylibs, then their test
+#      suites (the ones that load a cdylib through fmu/testkit) under
+#      qemu-aarch64 (the runner of .cargo/config.toml), both --release: they
+#      share the runner's dependencies (clarabel, nalgebra, fmi...) instead
+#      of a second, debug build of them;
 #   3. x86_64-pc-windows-gnu: clippy of fmi-layer (its Windows branch, DllMain).
 #
 # The release cross builds of the FMUs themselves are `cargo xtask fmu`'s.
@@ -15,11 +17,17 @@
 # gcc-mingw-w64-x86-64, libclang-dev (bindgen of fmi-sys); rustup targets
 # aarch64-unknown-linux-gnu and x86_64-pc-windows-gnu.
 #
-# Under qemu the FMU crates' load_unload_cycles_keep_memory_flat tests are
-# skipped: they measure the resident set, which qemu-user's cache of translated
-# code inflates by about 45 KB a dlopen (no leak: the guest's heap stays flat);
-# tests/test_aarch64.py checks the aarch64 libraries' load/unload cycles on
-# glibc's heap instead. Works from any directory; honours CARGO_TARGET_DIR.
+# Skipped under qemu (SKIP below):
+# - load_unload_cycles_keep_memory_flat (5 crates) and clocked-gain's
+#   instantiate_free_1000_times_and_8_threads_without_growth: they measure the
+#   resident set, which qemu-user's cache of translated code inflates (about
+#   45 KB a dlopen; +2.2 MB for the 8 threads' second round, limit 2 MB); the
+#   guest's heap stays flat: tests/test_aarch64.py checks the aarch64
+#   libraries' load/unload cycles on glibc's heap (mallinfo2) instead;
+# - plant-fmi2's fmi_crate_loads_both_fmi2_builds_and_closes_the_loop: FMI 2.0
+#   names no aarch64 Linux platform (the fmi crate looks in binaries/linux64/,
+#   which holds the x86_64 build).
+# Works from any directory; honours CARGO_TARGET_DIR.
 set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 if [[ -n "${CARGO_TARGET_DIR:-}" ]]; then
@@ -52,19 +60,21 @@ export CARGO_INCREMENTAL="${CARGO_INCREMENTAL:-0}"
 export BINDGEN_EXTRA_CLANG_ARGS_aarch64_unknown_linux_gnu="${BINDGEN_EXTRA_CLANG_ARGS_aarch64_unknown_linux_gnu:---sysroot=$SYSROOT}"
 
 ARM=aarch64-unknown-linux-gnu
+SKIP=(--skip load_unload_cycles_keep_memory_flat
+      --skip instantiate_free_1000_times_and_8_threads_without_growth
+      --skip fmi_crate_loads_both_fmi2_builds_and_closes_the_loop)
 FMU_CRATES=(-p clocked-gain-fmu -p blind-grasp-controller-fmu -p hand-object-plant-fmu
             -p blind-grasp-controller-fmi2 -p hand-object-plant-fmi2)
 
 t0=$SECONDS
-step "$ARM: cargo build ${FMU_CRATES[*]} (the cdylibs the tests load)"
-cargo build --target "$ARM" "${FMU_CRATES[@]}"
-
-step "$ARM: cargo test ${FMU_CRATES[*]} under qemu-aarch64"
-cargo test --no-fail-fast --target "$ARM" "${FMU_CRATES[@]}" -- \
-    --skip load_unload_cycles_keep_memory_flat
-
 step "$ARM: cargo build --release -p grasp-runner (for tests/test_aarch64.py)"
 cargo build --release --target "$ARM" -p grasp-runner
+
+step "$ARM: cargo build --release ${FMU_CRATES[*]} (the cdylibs the tests load)"
+cargo build --release --target "$ARM" "${FMU_CRATES[@]}"
+
+step "$ARM: cargo test --release ${FMU_CRATES[*]} under qemu-aarch64"
+cargo test --release --no-fail-fast --target "$ARM" "${FMU_CRATES[@]}" -- "${SKIP[@]}"
 
 step "x86_64-pc-windows-gnu: cargo clippy -p fmi-layer -- -D warnings"
 cargo clippy --target x86_64-pc-windows-gnu -p fmi-layer -- -D warnings

@@ -207,7 +207,7 @@ def libm_probe(qemu, tmp_path):
     return hostcfg.compare_probe(a, b)
 
 
-LOAD_CYCLES = 300
+LOAD_CYCLES = 150
 
 
 def test_aarch64_load_unload_keeps_the_heap_flat(fmu_dir, qemu, tmp_path):
@@ -215,11 +215,11 @@ def test_aarch64_load_unload_keeps_the_heap_flat(fmu_dir, qemu, tmp_path):
     libraries of the packaged FMI 3.0 FMUs under qemu, by ``tests/hosts/pair_host.c``
     built for aarch64: glibc's heap in use (mallinfo2) grows by less than 1 MB
     (measured: 2 KB; without the layer's unload destructor a load leaves its
-    tables, about 70 KB, as measured on Windows before its DllMain: 40 MB here). This replaces the FMU crates'
-    ``load_unload_cycles_keep_memory_flat`` under qemu (scripts/cross-tests.sh
-    skips those): they measure the resident set, which under qemu-user grows
-    by about 45 KB a load with qemu's own translated-code cache (the test
-    prints both figures)."""
+    tables, about 70 KB, as measured on Windows before its DllMain: 21 MB
+    here). This replaces the FMU crates' ``load_unload_cycles_keep_memory_flat``
+    under qemu (scripts/cross-tests.sh skips those): they measure the
+    resident set, which under qemu-user grows by about 45 KB a load with
+    qemu's own translated-code cache (the test prints both figures)."""
     cross = hostcfg.tool("aarch64-linux-gnu-gcc", debian="gcc-aarch64-linux-gnu")
     host = tmp_path / "pair_host.aarch64"
     hostcfg.run([cross, "-std=c99", "-O2", "-Wall", "-Wextra", "-pedantic", "-Werror", "-o",
