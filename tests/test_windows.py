@@ -141,7 +141,7 @@ def run_both(fmu_dir, hosts, wine, version, tmp_path, loads=0):
 
 
 @pytest.mark.parametrize("version", [3, 2], ids=["fmi3", "fmi2"])
-def test_windows_pair_is_bit_identical_to_linux(fmu_dir, hosts, wine, version, tmp_path):
+def test_windows_pair_matches_linux(fmu_dir, hosts, wine, version, tmp_path):
     cols, (ticks_l, rows_l), (ticks_w, rows_w) = run_both(fmu_dir, hosts, wine, version, tmp_path)
     n_expected = int(T_END / 0.003 + 1e-9) + (1 if version == 3 else 0)
     assert ticks_l == list(range(n_expected)), "the Linux run did not record every tick"
