@@ -8,7 +8,10 @@
 #   4. cargo xtask fmu          (release build + <target dir>/fmu/*.fmu;
 #                                before cargo test: Rust tests load the FMUs)
 #   5. cargo build --workspace (the cdylibs the importer tests load), cargo test --workspace
-#   6. .venv/bin/pytest tests/
+#   6. scripts/cross-tests.sh (the aarch64 runner and the FMU test suites under
+#      qemu-aarch64; clippy of the layer's Windows branch)
+#   7. .venv/bin/pytest tests/ (with the Windows host under wine, the aarch64
+#      runner under qemu, the wheel in a clean venv)
 #
 # Stops at the first failing step with a non-zero exit. Works from any
 # directory; honours CARGO_TARGET_DIR and FMU_DIR.
@@ -48,6 +51,9 @@ cargo build --workspace
 
 step "cargo test --workspace"
 cargo test --workspace
+
+step "cross-platform cargo steps (aarch64 under qemu, Windows clippy)"
+bash scripts/cross-tests.sh
 
 step ".venv/bin/pytest tests/ (FMU_DIR=$FMU_DIR)"
 .venv/bin/pytest tests/
