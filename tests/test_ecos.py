@@ -13,14 +13,13 @@ beta stays below mu = 0.9 at every contact for the whole run."""
 
 from __future__ import annotations
 
-import contextlib
-import os
-import tempfile
 import time
 from pathlib import Path
 
 import numpy as np
 import pytest
+
+from fdcapture import fd1_captured
 
 ecospy = pytest.importorskip("ecospy", reason="ecospy is pinned in requirements.txt")  # noqa: F841
 
@@ -59,20 +58,7 @@ class EcosRunFailed(AssertionError):
     the check is ours: the controller ticked every period and the plant moved."""
 
 
-@contextlib.contextmanager
-def _fd1_captured():
-    """Ecos's log (C++, on file descriptor 1) into a list of lines."""
-    lines: list[str] = []
-    with tempfile.TemporaryFile(mode="w+b") as f:
-        saved = os.dup(1)
-        os.dup2(f.fileno(), 1)
-        try:
-            yield lines
-        finally:
-            os.dup2(saved, 1)
-            os.close(saved)
-            f.seek(0)
-            lines.extend(f.read().decode("utf-8", "replace").splitlines())
+_fd1_captured = fd1_captured  # the engine's log (C++, on file descriptor 1)
 
 
 def _fmu_errors(lines: list[str]) -> list[str]:

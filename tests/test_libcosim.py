@@ -22,16 +22,15 @@ neither slip nor open, so beta is what "held" means)."""
 
 from __future__ import annotations
 
-import contextlib
-import os
 import sys
-import tempfile
 import time
 import zipfile
 from pathlib import Path
 
 import numpy as np
 import pytest
+
+from fdcapture import fd1_captured
 
 try:
     from libcosimpy.CosimEnums import CosimVariableType
@@ -69,21 +68,7 @@ def _ssp(fmu_dir: Path, name: str) -> Path:
     return p
 
 
-@contextlib.contextmanager
-def _fd1_captured():
-    """libcosim's log (C++, on file descriptor 1) into a list of lines."""
-    lines: list[str] = []
-    sys.stdout.flush()
-    with tempfile.TemporaryFile(mode="w+b") as f:
-        saved = os.dup(1)
-        os.dup2(f.fileno(), 1)
-        try:
-            yield lines
-        finally:
-            os.dup2(saved, 1)
-            os.close(saved)
-            f.seek(0)
-            lines.extend(f.read().decode("utf-8", "replace").splitlines())
+_fd1_captured = fd1_captured  # the engine's log (C++, on file descriptor 1)
 
 
 class LibcosimRunFailed(AssertionError):

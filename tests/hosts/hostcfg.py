@@ -9,11 +9,15 @@ import os
 import shutil
 import struct
 import subprocess
+import sys
 import zipfile
 from pathlib import Path
 
 import pytest
 from fmpy import read_model_description
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "python"))
+from blindgrasp_cosim.fmu import variable_size  # noqa: E402  (the master's own array sizing)
 
 HOSTS = Path(__file__).resolve().parent
 MODELS = ("BlindGraspController", "HandObjectPlant")
@@ -69,18 +73,6 @@ def _by_name(md):
     return {v.name: v for v in md.modelVariables}
 
 
-def _size(v) -> int:
-    n = 1
-    for d in v.dimensions or []:
-        if d.start is not None:
-            n *= int(d.start)
-        elif d.variable is not None and d.variable.start is not None:
-            n *= int(d.variable.start)
-        else:
-            raise ValueError(f"{v.name}: cannot size dimension {d}")
-    return n
-
-
 class Signal:
     """One variable of an FMU as the host addresses it: its value references
     (one per array in FMI 3.0, one per element in FMI 2.0) and element count."""
@@ -90,7 +82,7 @@ class Signal:
         byname = _by_name(md)
         if md.fmiVersion.startswith("3"):
             v = byname[name]
-            self.vrs, self.n, self.type = [v.valueReference], _size(v), v.type
+            self.vrs, self.n, self.type = [v.valueReference], variable_size(v), v.type
             self.columns = ([f"{name}[{i}]" for i in range(self.n)] if v.dimensions else [name])
         else:
             els = [byname[name]] if name in byname else []
