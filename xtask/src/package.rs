@@ -276,9 +276,10 @@ pub fn plan(asked: Option<&[&'static Platform]>, tools: &Toolchains) -> Result<V
                 platform: p,
                 system_linker: false,
             }),
-            // This machine's own platform still builds with the system
-            // linker, without the glibc floor (said so below).
-            Err(why) if p.tuple == host && p.linker == Linker::Zig => {
+            // By default, this machine's own platform still builds with the
+            // system linker, without the glibc floor (said so below); a
+            // platform asked for by name must build as documented.
+            Err(why) if asked.is_none() && p.tuple == host && p.linker == Linker::Zig => {
                 eprintln!(
                     "xtask: warning: {}: {why}; building it with the system linker: \
                      the binary needs this machine's glibc, not {}",
@@ -789,6 +790,34 @@ mod tests {
         let bins = binaries_of(&ok, &manifests[0]).expect("binaries");
         assert_eq!(bins.len(), 3);
         fs::remove_dir_all(&dir).ok();
+    }
+
+    #[test]
+    fn without_zig_only_the_default_run_falls_back_to_the_system_linker() {
+        let no_zig = Toolchains {
+            zigbuild: None,
+            path: std::env::var_os("PATH").unwrap_or_default(),
+        };
+        let host = platform::by_tuple(&platform::host_tuple()).expect("a known host");
+        let plans = plan(None, &no_zig).expect("the host still builds");
+        let own = plans
+            .iter()
+            .find(|p| p.platform == host)
+            .expect("the host platform is planned");
+        assert!(own.system_linker, "{own:?}");
+        assert!(own.built_by().contains("system linker"));
+        for p in &plans {
+            // No zig: every other zig platform is left out.
+            assert!(
+                p.platform == host || p.platform.linker != Linker::Zig,
+                "{p:?}"
+            );
+        }
+        let e = plan(Some(&[host]), &no_zig)
+            .expect_err("asked by name: refused")
+            .to_string();
+        assert!(e.contains("cannot build the platforms asked for"), "{e}");
+        assert!(e.contains("cargo-zigbuild not found"), "{e}");
     }
 
     #[test]
