@@ -19,7 +19,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from fdcapture import fd1_captured
+from engines import fd1_captured, run_problems
 
 ecospy = pytest.importorskip("ecospy", reason="ecospy is pinned in requirements.txt")  # noqa: F841
 
@@ -83,16 +83,8 @@ def run_checked(sim, steps: int, step_size: float, parameter_set: str | None = N
     for ln in log:
         print(ln)
     errors = _fmu_errors(log)
-    expected = int(np.ceil(steps * step_size / T_S - 1e-9))
-    why = []
-    if not ok:
-        why.append("Ecos could not initialise")
-    if ticks != expected:
-        why.append(f"the controller ticked {ticks} times in {steps} steps of {step_size} s, not {expected}")
-    if q1 == q0:
-        why.append("the plant's joints did not move")
-    if errors:
-        why.append(f"{len(errors)} FMU error line(s)")
+    why = [] if ok else ["Ecos could not initialise"]
+    why += run_problems(ticks, steps, step_size, T_S, q0, q1, errors)
     if why:
         raise EcosRunFailed("; ".join(why) + "".join(f"\n  {e}" for e in errors[:5]))
     return wall, start

@@ -30,7 +30,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from fdcapture import fd1_captured
+from engines import fd1_captured, run_problems
 
 try:
     from libcosimpy.CosimEnums import CosimVariableType
@@ -170,14 +170,8 @@ def run_checked(ssp: Path, step_size: float, t_end: float):
     why = []
     if len(rows) != steps:
         why.append(f"libcosim stopped after {len(rows)} of {steps} steps: {r.ex.status()}")
-    expected = int(np.ceil(steps * step_size / T_S - 1e-9))
     ticks = int(rows[-1, 1]) if len(rows) else 0
-    if ticks != expected:
-        why.append(f"the controller ticked {ticks} times in {steps} steps of {step_size} s, not {expected}")
-    if q1 == q0:
-        why.append("the plant's joints did not move")
-    if errors:
-        why.append(f"{len(errors)} FMU error line(s)")
+    why += run_problems(ticks, steps, step_size, T_S, q0, q1, errors)
     if why:
         raise LibcosimRunFailed("; ".join(why) + "".join(f"\n  {e}" for e in errors[:5]))
     print(f"libcosim, {ssp.name}, {t_end} s at {step_size} s: wall {wall + wall_more:.2f} s")
