@@ -12,7 +12,9 @@
 //! bus). Deadlines and frame timestamps are on that clock.
 
 pub mod memory;
+#[cfg(all(feature = "transports", target_os = "linux"))]
 pub mod socketcan;
+#[cfg(feature = "transports")]
 pub mod udp;
 
 use std::time::Duration;
@@ -153,6 +155,7 @@ impl<T: Transport + ?Sized> Transport for Box<T> {
 }
 
 /// Remaining time until `deadline`, at least 1 µs (socket timeouts cannot be 0).
+#[cfg(feature = "transports")]
 pub(crate) fn remaining(now: Duration, deadline: Duration) -> Duration {
     deadline
         .checked_sub(now)
