@@ -1,6 +1,8 @@
 //! Allegro Hand v4 CAN protocol, transports and HIL building blocks.
 //!
 //! * [`frame`]: [`CanFrame`], the frame type of every transport;
+//! * [`joint_map`]: the joint-mapping file (controller joints and contacts ↔
+//!   the hand's 16 joints and 4 tactile fingers, locked joints, torque → duty);
 //! * [`lsbus`]: the FMI-LS-BUS 1.0.0 CAN bus operations (encode/decode, no I/O);
 //! * [`protocol`]: encode/decode of every v4 message and of the project's
 //!   tactile frames ([`protocol::tactile`]); CONFIG is deliberately not
@@ -19,6 +21,7 @@
 
 pub mod dbc;
 pub mod frame;
+pub mod joint_map;
 pub mod lsbus;
 pub mod protocol;
 pub mod scaling;

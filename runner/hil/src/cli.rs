@@ -17,7 +17,7 @@ use serde_json::{Value, json};
 use grasp_fmi::{ControllerConfig, ControllerFmu, Fmu3Cs, LoadOptions};
 use grasp_master::{HandDims, Result, RunnerError, SampledController};
 
-use crate::map::{JointMap, MAX_KD_NMS_PER_RAD, MAX_KP_NM_PER_RAD};
+use crate::map::{JointMap, JointMapFile, MAX_KD_NMS_PER_RAD, MAX_KP_NM_PER_RAD};
 use crate::scenario::ScenarioCheck;
 use crate::{
     HilControllerFmu, HilOptions, HilReport, HilStop, HoldController, LatencyStats,

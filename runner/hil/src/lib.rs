@@ -53,7 +53,7 @@ use grasp_fmi::{ControllerFmu, Fmu3Cs};
 use grasp_master::record::Recording;
 use grasp_master::{HandDims, Result, RunnerError, SampledController, SensorSample};
 
-use crate::map::{HAND_JOINTS, JointMap};
+use crate::map::{HAND_JOINTS, JointMap, JointMapFile};
 
 pub mod cli;
 pub mod map;

@@ -11,8 +11,8 @@ use blind_grasp::friction::{effective_friction, linearised_friction};
 use blind_grasp::geometry::{TangentRule, contact_frame};
 use grasp_hil::map::{HAND_JOINTS, JointMap};
 use grasp_law::{LawKind, fmu_value};
+use grasp_master::Result;
 use grasp_master::record::Recording;
-use grasp_master::{Result, RunnerError};
 use hand_model::{HandConfig, HandModel};
 use hand_object_plant::ScenarioFile;
 use hand_object_plant::scenario::ObjectSection;
@@ -137,10 +137,10 @@ fn hand_of(rec: &Recording, opts: &ReplayOptions) -> Result<DrawnHand> {
                 "--joint-map",
                 grasp_master::input::MAX_SMALL_INPUT_BYTES,
             )?;
-            Some(JointMap::from_toml(&text).map_err(|e| match e {
-                RunnerError::Config(m) => bad(format!("--joint-map {}: {m}", p.display())),
-                e => e,
-            })?)
+            Some(
+                JointMap::from_toml(&text)
+                    .map_err(|e| bad(format!("--joint-map {}: {e}", p.display())))?,
+            )
         }
         None => None,
     };
