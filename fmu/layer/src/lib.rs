@@ -63,7 +63,7 @@ pub mod model;
 pub mod units;
 pub mod unload;
 
-pub use crate::core::table::{ClockSpec, FmuDescription, ModelInfo, Start, Variable};
+pub use crate::core::table::{BusTerminal, ClockSpec, FmuDescription, ModelInfo, Start, Variable};
 pub use crate::core::validate::TableError;
 pub use crate::core::values::Values;
 /// The variable table and the value storage (`fmi_layer::table::Start`, ...

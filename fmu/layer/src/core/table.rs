@@ -439,6 +439,32 @@ pub struct FmuDescription {
     /// valid `resourcePath`.
     pub needs_resources: bool,
     pub variables: Vec<Variable>,
+    /// FMI-LS-BUS network terminals (FMI 3.0 only): rendered into
+    /// `terminalsAndIcons/terminalsAndIcons.xml`, with the layered standard's
+    /// manifest, when not empty.
+    pub bus_terminals: Vec<BusTerminal>,
+}
+
+/// One FMI-LS-BUS 1.0 network terminal (`terminalKind =
+/// "org.fmi-ls-bus.network-terminal"`, `matchingRule =
+/// "org.fmi-ls-bus.transceiver"`): the names of its four member variables and
+/// of the optional configuration terminal's `BusNotification` parameter.
+#[derive(Debug, Clone, PartialEq)]
+pub struct BusTerminal {
+    /// The network's name (the terminal's `name`), e.g. `CAN`.
+    pub name: String,
+    pub description: Option<String>,
+    /// Binary input clocked by `rx_clock`.
+    pub rx_data: String,
+    /// Triggered input clock.
+    pub rx_clock: String,
+    /// Binary output clocked by `tx_clock`.
+    pub tx_data: String,
+    /// The clock of `tx_data`.
+    pub tx_clock: String,
+    /// Boolean parameter, member `BusNotification` of the nested configuration
+    /// terminal.
+    pub bus_notification: Option<String>,
 }
 
 impl FmuDescription {
@@ -457,6 +483,7 @@ impl FmuDescription {
             can_handle_variable_communication_step_size: true,
             needs_resources: false,
             variables: Vec::new(),
+            bus_terminals: Vec::new(),
         }
     }
 
