@@ -1,5 +1,7 @@
 //! Allegro Hand v4 CAN protocol, transports and HIL building blocks.
 //!
+//! * [`cycle_map`]: a complete position set → the controller's inputs, its
+//!   torques → duty (the HIL loop and the controller FMU's bus terminal);
 //! * [`frame`]: [`CanFrame`], the frame type of every transport;
 //! * [`joint_map`]: the joint-mapping file (controller joints and contacts ↔
 //!   the hand's 16 joints and 4 tactile fingers, locked joints, torque → duty);
@@ -19,6 +21,7 @@
 #![deny(clippy::unwrap_used)]
 #![cfg_attr(test, allow(clippy::unwrap_used))]
 
+pub mod cycle_map;
 pub mod dbc;
 pub mod frame;
 pub mod joint_map;

@@ -40,6 +40,7 @@ use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::Duration;
 
+use allegro_can::cycle_map::CycleMemory;
 use allegro_can::protocol::{Codec, Periods};
 use allegro_can::session::{
     Event, HandSession, SafeStopReport, SessionConfig, SessionCounters, StopReason, Watchdog,
@@ -750,9 +751,7 @@ fn cycle_loop<T: Transport>(
     sensors.n_g = opts.n_g;
     let mut tau = vec![0.0; dims.n_joints];
     let mut tau16 = [0.0; HAND_JOINTS];
-    let mut q_prev: Option<([f64; HAND_JOINTS], Duration)> = None;
-    let mut qd16 = [0.0; HAND_JOINTS];
-    let mut last_tactile: Option<(u8, Duration)> = None;
+    let mut memory = CycleMemory::default();
     let mut row: Vec<f64> = Vec::new();
     loop {
         if stop.load(Ordering::SeqCst) {
@@ -790,34 +789,15 @@ fn cycle_loop<T: Transport>(
         if let Some(r) = st.watchdog.tripped() {
             return HilStop::Hand(r);
         }
-        // sensors
-        map.fmu_q(&c.q_rad, &mut sensors.q);
-        sensors.contacts_fresh = false;
-        if let Some(t) = &c.tactile
-            && last_tactile != Some((t.seq, t.at))
-        {
-            last_tactile = Some((t.seq, t.at));
-            sensors.contacts_fresh = true;
-            for (i, &finger) in map.fmu_contacts.iter().enumerate() {
-                let s = &t.fingers[finger];
-                let p = s.p_fc_m();
-                for (dst, x) in sensors.p_fc[3 * i..3 * i + 3].iter_mut().zip(p) {
-                    *dst = x * map.length_scale;
-                }
-                sensors.contact_valid[i] = s.valid;
-            }
-        }
-        match q_prev {
-            Some((qp, tp)) => {
-                let dt = c.completed_at.saturating_sub(tp).as_secs_f64();
-                let dt = if dt > 0.25 * ts { dt } else { ts };
-                for j in 0..HAND_JOINTS {
-                    qd16[j] = (c.q_rad[j] - qp[j]) / dt;
-                }
-            }
-            None => qd16 = [0.0; HAND_JOINTS],
-        }
-        q_prev = Some((c.q_rad, c.completed_at));
+        // sensors (and q̇ for the locked joints' PD)
+        sensors.contacts_fresh = memory.inputs(
+            map,
+            ts,
+            &c,
+            &mut sensors.q,
+            &mut sensors.p_fc,
+            &mut sensors.contact_valid,
+        );
         // controller tick (joints_clock, contacts_clock when fresh)
         let k = st.cycles;
         let t = k as f64 * ts;
@@ -833,8 +813,7 @@ fn cycle_loop<T: Transport>(
             st.watchdog.trip(StopReason::ControllerFailure);
             return HilStop::Hand(StopReason::ControllerFailure);
         }
-        map.hand_torques(&tau, &c.q_rad, &qd16, &mut tau16);
-        let cmd = match map.torque.to_duty(&tau16) {
+        let cmd = match memory.duty(map, &tau, &c, &mut tau16) {
             Ok(cmd) => cmd,
             Err(e) => {
                 st.detail = Some(format!("torque map at tick {k}: {e}"));
