@@ -37,7 +37,7 @@ pub mod error_class {
 }
 
 /// How serious an error frame is, for the watchdog.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 pub enum BusErrorKind {
     /// The controller went bus-off: nothing can be sent any more.
     BusOff,

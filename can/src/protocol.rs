@@ -45,7 +45,8 @@ pub mod msg {
 }
 
 /// Allegro device id, 0..=3 (stored in the hand; 0 by default).
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default, serde::Serialize, serde::Deserialize)]
+#[serde(try_from = "u8", into = "u8")]
 pub struct DeviceId(u8);
 
 impl DeviceId {
@@ -67,6 +68,19 @@ impl DeviceId {
     }
 }
 
+impl TryFrom<u8> for DeviceId {
+    type Error = ProtocolError;
+    fn try_from(id: u8) -> Result<Self, ProtocolError> {
+        Self::new(id)
+    }
+}
+
+impl From<DeviceId> for u8 {
+    fn from(d: DeviceId) -> u8 {
+        d.0
+    }
+}
+
 /// The CAN id of message `msg_id` for `device`.
 pub fn can_id(msg_id: u32, device: DeviceId) -> u32 {
     (msg_id << 2) | u32::from(device.0)
@@ -78,7 +92,7 @@ pub fn split_id(id: u32) -> (u32, DeviceId) {
 }
 
 /// The four fingers in Allegro bus order (finger 1..4).
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord, serde::Serialize, serde::Deserialize)]
 pub enum Finger {
     /// Finger 1: index, joints 0–3.
     Index = 0,
@@ -137,7 +151,7 @@ impl Periods {
 }
 
 /// STATUS byte (also the last byte of INFORMATION).
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default, serde::Serialize, serde::Deserialize)]
 pub struct Status(pub u8);
 
 impl Status {
@@ -205,7 +219,7 @@ impl Information {
 }
 
 /// One tactile sample of one finger (project-defined frame, see [`tactile`]).
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 pub struct TactileSample {
     /// Finger.
     pub finger: Finger,
@@ -389,7 +403,7 @@ fn put_i16s(v: &[i16]) -> [u8; 8] {
 }
 
 /// Encoder/decoder for one hand (device id) and one tactile sensor (sensor id).
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default, serde::Serialize, serde::Deserialize)]
 pub struct Codec {
     /// Allegro device id.
     pub device: DeviceId,

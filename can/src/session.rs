@@ -14,7 +14,7 @@ use crate::transport::{Transport, TransportError};
 
 /// One complete tactile sample: the 4 fingers' frames with the same sequence
 /// number.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 pub struct TactileSet {
     /// The sequence number.
     pub seq: u8,
@@ -61,7 +61,7 @@ pub enum Event {
 }
 
 /// Why a HIL loop stopped (or must stop).
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub enum StopReason {
     /// No complete position set within the watchdog's deadline.
     FeedbackTimeout {
@@ -124,7 +124,7 @@ impl std::fmt::Display for StopReason {
 }
 
 /// Frame counters of a [`HandSession`].
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 pub struct SessionCounters {
     /// Every frame given to the session.
     pub frames: u64,
@@ -153,7 +153,7 @@ pub struct SessionCounters {
 }
 
 /// How the session judges frames.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct SessionConfig {
     /// Device ids.
     pub codec: Codec,
@@ -186,7 +186,8 @@ impl Default for SessionConfig {
 
 /// Collects the 4 POSITION frames of a cycle (and tactile samples), ignores
 /// and counts corrupt frames, and reports faults.
-#[derive(Clone, Debug)]
+/// Plain data (serde): a controller FMU keeps it in its FMU state.
+#[derive(Clone, Debug, serde::Serialize, serde::Deserialize)]
 pub struct HandSession {
     cfg: SessionConfig,
     partial: [Option<[i16; 4]>; 4],
@@ -197,6 +198,8 @@ pub struct HandSession {
     tactile: Option<TactileSet>,
     status: Option<Status>,
     counters: SessionCounters,
+    /// Diagnostic only; not kept in a serialised state.
+    #[serde(skip)]
     last_corrupt: Option<DecodeError>,
 }
 
@@ -381,7 +384,7 @@ impl HandSession {
 }
 
 /// Trips when no complete position set arrived for `max_missed` periods.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Watchdog {
     period: Duration,
     max_missed: u32,
