@@ -45,7 +45,9 @@ pub mod msg {
 }
 
 /// Allegro device id, 0..=3 (stored in the hand; 0 by default).
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default, serde::Serialize, serde::Deserialize)]
+#[derive(
+    Clone, Copy, Debug, PartialEq, Eq, Hash, Default, serde::Serialize, serde::Deserialize,
+)]
 #[serde(try_from = "u8", into = "u8")]
 pub struct DeviceId(u8);
 
@@ -92,7 +94,9 @@ pub fn split_id(id: u32) -> (u32, DeviceId) {
 }
 
 /// The four fingers in Allegro bus order (finger 1..4).
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord, serde::Serialize, serde::Deserialize)]
+#[derive(
+    Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord, serde::Serialize, serde::Deserialize,
+)]
 pub enum Finger {
     /// Finger 1: index, joints 0–3.
     Index = 0,

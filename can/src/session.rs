@@ -187,7 +187,7 @@ impl Default for SessionConfig {
 /// Collects the 4 POSITION frames of a cycle (and tactile samples), ignores
 /// and counts corrupt frames, and reports faults.
 /// Plain data (serde): a controller FMU keeps it in its FMU state.
-#[derive(Clone, Debug, serde::Serialize, serde::Deserialize)]
+#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct HandSession {
     cfg: SessionConfig,
     partial: [Option<[i16; 4]>; 4],

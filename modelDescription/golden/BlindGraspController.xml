@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="BlindGraspController" instantiationToken="{1617266b-2c0f-cd86-6437-d97759cfdeb3}" description="Tactile blind-grasping controller (Shaw-Cortez et al., RA-L 2018): task frame (6, 7), PID (12), laws A (11, 13) and B/C (19, 20)" version="0.1.0" generationTool="fmi-layer 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="BlindGraspController" instantiationToken="{f5f0fcb1-4e8c-5925-fd85-1f8e1750279c}" description="Tactile blind-grasping controller (Shaw-Cortez et al., RA-L 2018): task frame (6, 7), PID (12), laws A (11, 13) and B/C (19, 20)" version="0.1.0" generationTool="fmi-layer 0.1.0" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="BlindGraspController" canGetAndSetFMUState="true" canSerializeFMUState="true" canHandleVariableCommunicationStepSize="true" hasEventMode="true"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -34,6 +34,10 @@
       <Item name="pyramid" value="0" description="the paper's inscribed 4-sided pyramid (17)"/>
       <Item name="exact" value="1" description="second-order cone with margin sqrt(2) epsilon"/>
     </EnumerationType>
+    <EnumerationType name="Coupling" description="Which interface feeds a control tick">
+      <Item name="arrays" value="1" description="the clocked arrays: joints_clock with q and n_g, contacts_clock with p_fc and contact_valid"/>
+      <Item name="bus" value="2" description="the CAN bus terminal (FMI-LS-BUS 1.0): Allegro v4 frames in CAN.Rx_Data, SET_TORQUE frames out in CAN.Tx_Data"/>
+    </EnumerationType>
     <EnumerationType name="Cost" description="Cost of (20)">
       <Item name="torque" value="0" description="minimise actuator torque (the paper's)"/>
       <Item name="internal_force" value="1" description="minimise contact force"/>
@@ -58,6 +62,8 @@
     <Float64 name="time" valueReference="0" description="Simulation time" causality="independent" variability="continuous" declaredType="Float64.s"/>
     <Clock name="joints_clock" valueReference="1001" description="Control tick: the law runs once per tick; interval = sample_period" causality="input" variability="discrete" intervalVariability="fixed" supportsFraction="true" resolution="1000000"/>
     <Clock name="contacts_clock" valueReference="1002" description="A tactile sample arrives: p_fc and contact_valid are latched for the next control ticks" causality="input" variability="discrete" intervalVariability="triggered"/>
+    <Clock name="CAN.Rx_Clock" valueReference="1003" description="CAN bus terminal (coupling = bus): CAN.Rx_Data carries bus operations" causality="input" variability="discrete" intervalVariability="triggered"/>
+    <Clock name="CAN.Tx_Clock" valueReference="1004" description="CAN bus terminal: CAN.Tx_Data carries this FMU's frames (SET_TORQUE answering a position set, the safe stop)" causality="output" variability="discrete" intervalVariability="triggered"/>
     <Float64 name="q" valueReference="2001" description="Joint angles" causality="input" variability="discrete" clocks="1001" declaredType="Float64.rad" start="0 0 0 0 0 0 0 0 0">
       <Dimension start="9"/>
     </Float64>
@@ -73,6 +79,9 @@
     <Float64 name="reference" valueReference="2005" description="Task set-point r = (p_a [m], gamma_a [rad]) in P; used when hold_initial_pose is false" causality="input" variability="continuous" start="0 0 0 0 0 0">
       <Dimension start="6"/>
     </Float64>
+    <Binary name="CAN.Rx_Data" valueReference="2006" description="FMI-LS-BUS CAN bus operations received: the hand's POSITION, TACTILE, STATUS frames as CAN Transmit (coupling = bus)" causality="input" variability="discrete" clocks="1003" mimeType="application/org.fmi-standard.fmi-ls-bus.can; version=&quot;1.0.0&quot;" maxSize="98304">
+      <Start value=""/>
+    </Binary>
     <Float64 name="tau" valueReference="3001" description="Joint torques of this control tick" causality="output" variability="discrete" clocks="1001" declaredType="Float64.N.m">
       <Dimension start="9"/>
     </Float64>
@@ -91,6 +100,15 @@
     <Int32 name="solver_status" valueReference="3006" description="Status of the last tick: -1 no tick, 0 solved, 1-2 relaxed fallback, 10-13 QP unsolvable, 20-29 input rejected, 30 non-finite law output (see the documentation)" causality="output" variability="discrete"/>
     <UInt64 name="tick_count" valueReference="3007" description="Number of control ticks (including the current one while joints_clock is active)" causality="output" variability="discrete"/>
     <Float64 name="contact_sample_age" valueReference="3008" description="Time from the latched tactile sample to the last control tick; -1 = no sample yet" causality="output" variability="discrete" declaredType="Float64.s"/>
+    <Binary name="CAN.Tx_Data" valueReference="3009" description="FMI-LS-BUS CAN bus operations sent: SET_PERIOD and SERVO_ON before the first answer, SET_TORQUE x 4 per answered position set, the safe stop" causality="output" variability="discrete" clocks="1004" mimeType="application/org.fmi-standard.fmi-ls-bus.can; version=&quot;1.0.0&quot;"/>
+    <Int32 name="bus_duty" valueReference="3010" description="Duty of the last SET_TORQUE frames sent, 16 joints in bus order (index 0-3, middle 4-7, ring 8-11, thumb 12-15); 0 before the first and after the safe stop" causality="output" variability="discrete">
+      <Dimension start="16"/>
+    </Int32>
+    <UInt64 name="bus_counters" valueReference="3011" description="CAN bus terminal counters, in this order: rx_values, rx_operations, can_frames, format_errors, unusable_frames, notifications, cycles, superseded_cycles, ignored_after_stop, tx_values, tx_frames, clamped_cycles, corrupt_frames, foreign_frames" causality="output" variability="discrete">
+      <Dimension start="14"/>
+    </UInt64>
+    <Int32 name="bus_state" valueReference="3012" description="CAN bus terminal: 0 not used (coupling = arrays), 1 waiting for the first position set, 2 answering, 3 stopped (safe stop sent)" causality="output" variability="discrete"/>
+    <Int32 name="bus_stop_reason" valueReference="3013" description="Why the terminal stopped: 0 running, 1 watchdog (no complete position set for bus_watchdog_periods periods), 2 CAN error frame or LS-BUS bus-off / error-passive, 3 hand STATUS fault, 4 CONFIG seen, 5 controller failure (torque not mappable), 6 position sets faster than the period" causality="output" variability="discrete"/>
     <Enumeration name="law" valueReference="4001" description="Control law" causality="parameter" variability="fixed" declaredType="Law" start="2"/>
     <Float64 name="sample_period" valueReference="4002" description="T_s: interval of joints_clock (&gt;= 1e-5 s)" causality="parameter" variability="fixed" declaredType="Float64.s" min="1E-5" start="0.003"/>
     <Float64 name="Kp" valueReference="4003" description="Diagonal of K_p (12)" causality="parameter" variability="fixed" start="10.02 10.02 10.02 10.02 10.02 10.02">
@@ -122,8 +140,20 @@
     <Float64 name="gravity" valueReference="4018" description="Gravity magnitude used with n_g for the gravity compensation g_hat" causality="parameter" variability="fixed" declaredType="Float64.m/s2" start="9.81"/>
     <Float64 name="joint_limit_tolerance" valueReference="4020" description="q outside the Allegro joint limits by more than this is rejected (status 21); &lt; 0: no joint-range check (the paper's simulation has no joint limits)" causality="parameter" variability="fixed" declaredType="Float64.rad" start="0.05"/>
     <Float64 name="tangent_rotation" valueReference="4021" description="Rotation of each contact frame's tangent axes about the contact normal, |value| &lt;= pi; 0 = primary tangent axis along the palm's z (the paper does not specify the tangent axes; the friction pyramid of (17) turns with them)" causality="parameter" variability="fixed" declaredType="Float64.rad" start="0"/>
+    <Enumeration name="coupling" valueReference="4022" description="Which interface feeds a control tick: arrays (joints_clock, contacts_clock) or bus (the CAN terminal CAN.*)" causality="parameter" variability="fixed" declaredType="Coupling" start="1"/>
+    <String name="bus_joint_map" valueReference="4023" description="coupling = bus: the joint-mapping file's TOML text (the HIL runner's --joint-map format): FMU joints and contacts on the hand's 16 joints and 4 tactile fingers, locked joints, torque scale and duty table; empty (the start value) = the emulated 10x paper hand's map, examples/hil/paper_sim_joint_map.toml" causality="parameter" variability="fixed">
+      <Start value=""/>
+    </String>
+    <Int32 name="bus_device_id" valueReference="4024" description="coupling = bus: the Allegro hand's CAN device id" causality="parameter" variability="fixed" start="0"/>
+    <Int32 name="bus_tactile_id" valueReference="4025" description="coupling = bus: the tactile sensor's device id" causality="parameter" variability="fixed" start="0"/>
+    <Int32 name="bus_watchdog_periods" valueReference="4026" description="coupling = bus: the safe stop follows when no complete position set arrived for this many sample periods (FMU time)" causality="parameter" variability="fixed" start="5"/>
+    <Float64 name="bus_gravity_direction" valueReference="4027" description="coupling = bus: unit gravity direction in the palm frame P, every tick's n_g (a fixed mount; the bus carries no gravity)" causality="parameter" variability="fixed" declaredType="Float64.1" start="0 0 -1">
+      <Dimension start="3"/>
+    </Float64>
+    <Boolean name="CAN.BusNotification" valueReference="4028" description="FMI-LS-BUS configuration terminal: bus notifications (Confirm, Bus Error per transmit) requested; must be false (the FMU neither needs nor produces them)" causality="parameter" variability="fixed" start="false"/>
   </ModelVariables>
   <ModelStructure>
+    <Output valueReference="1004"/>
     <Output valueReference="3001" dependencies="2001 2002 2003 2004 2005"/>
     <Output valueReference="3002" dependencies="2001 2002 2003 2004 2005"/>
     <Output valueReference="3003" dependencies="2001 2002 2003 2004 2005"/>
@@ -132,6 +162,12 @@
     <Output valueReference="3006" dependencies="2001 2002 2003 2004 2005"/>
     <Output valueReference="3007" dependencies="2001 2002 2003 2004 2005"/>
     <Output valueReference="3008" dependencies="2001 2002 2003 2004 2005"/>
+    <Output valueReference="3009"/>
+    <Output valueReference="3010"/>
+    <Output valueReference="3011"/>
+    <Output valueReference="3012"/>
+    <Output valueReference="3013"/>
+    <InitialUnknown valueReference="1004"/>
     <InitialUnknown valueReference="3002"/>
     <InitialUnknown valueReference="3003"/>
     <InitialUnknown valueReference="3004"/>
@@ -139,5 +175,9 @@
     <InitialUnknown valueReference="3006"/>
     <InitialUnknown valueReference="3007"/>
     <InitialUnknown valueReference="3008"/>
+    <InitialUnknown valueReference="3010"/>
+    <InitialUnknown valueReference="3011"/>
+    <InitialUnknown valueReference="3012"/>
+    <InitialUnknown valueReference="3013"/>
   </ModelStructure>
 </fmiModelDescription>

@@ -52,6 +52,7 @@
 //! - `table`: the variable table; `docs`: the documentation page;
 //!   [`status`]: the `solver_status` codes.
 
+pub mod bus;
 mod docs;
 mod model;
 mod params;

@@ -12,6 +12,10 @@ use fmi_layer::{
 use hand_model::HandSensors;
 use nalgebra::{DVector, Vector3, Vector6};
 
+use allegro_can::joint_map::HAND_JOINTS;
+use allegro_can::session::StopReason;
+
+use crate::bus::{self, BusCounters, BusNote, BusPending, BusSetup, BusState, Received};
 use crate::params::{M, N, RawParams, arr, param_error};
 use crate::state::{
     ControllerFmuState, Outputs, Pending, R_NG, R_PFC, R_Q, R_REF, R_VALID, REC, TickInputs,
@@ -64,6 +68,10 @@ pub struct BlindGraspController {
     sensors: HandSensors,
     /// A pending-tick buffer kept across ticks (no allocation per tick).
     spare: Option<Pending>,
+    /// The CAN bus terminal's set-up (`coupling = bus`), built from `st.raw`.
+    bus: Option<BusSetup>,
+    /// A pending bus buffer kept across ticks.
+    bus_spare: Option<BusPending>,
 }
 
 impl std::fmt::Debug for BlindGraspController {
@@ -95,19 +103,36 @@ impl BlindGraspController {
                 n_g_P: Vector3::zeros(),
             },
             spare: None,
+            bus: None,
+            bus_spare: None,
         }
     }
 
     /// Validates the parameters and builds the controller
     /// (`fmi3ExitInitializationMode`); errors name the parameter.
     pub fn configure(&mut self, raw: &RawParams) -> Result<(), ModelError> {
+        self.configure_at(raw, 0.0)
+    }
+
+    /// [`BlindGraspController::configure`] at FMU time `t0` (the bus
+    /// terminal's watchdog counts from it).
+    pub fn configure_at(&mut self, raw: &RawParams, t0: f64) -> Result<(), ModelError> {
         let (params, hand) = raw.to_setup()?;
+        let bus = raw.bus.setup(raw.sample_period, M, N)?;
         let ctl = Controller::new(hand, params).map_err(param_error)?;
         self.st.law = Some(ctl.initial_state());
         self.st.raw = Some(raw.clone());
         self.st.pending = None;
+        self.st.bus = bus.as_ref().map(|b| BusState::new(b, t0));
+        self.st.bus_pending = None;
+        self.bus = bus;
         self.ctl = Some(ctl);
         Ok(())
+    }
+
+    /// The bus terminal's committed state (`coupling = bus`).
+    pub fn bus_state(&self) -> Option<&BusState> {
+        self.st.bus.as_ref()
     }
 
     /// The committed (held) outputs.
@@ -136,11 +161,16 @@ impl BlindGraspController {
             Some(raw) => {
                 if self.ctl.is_none() || self.st.raw.as_ref() != Some(raw) {
                     let (params, hand) = raw.to_setup()?;
+                    let bus = raw.bus.setup(raw.sample_period, M, N)?;
                     let ctl = Controller::new(hand, params).map_err(param_error)?;
                     self.ctl = Some(ctl);
+                    self.bus = bus;
                 }
             }
-            None => self.ctl = None,
+            None => {
+                self.ctl = None;
+                self.bus = None;
+            }
         }
         self.st.clone_from(s);
         Ok(())
@@ -295,6 +325,142 @@ impl BlindGraspController {
         Ok(())
     }
 
+    /// `coupling = bus`, `CAN.Rx_Clock` active: processes `CAN.Rx_Data` into a
+    /// pending terminal state (from the committed one, so that an evaluation
+    /// repeated in the same Event Mode gives the same answer), runs the control
+    /// tick a complete position set asks for, writes `CAN.Tx_Data` and ticks
+    /// `CAN.Tx_Clock` when there is something to send.
+    fn bus_evaluate(&mut self, cx: &mut Context<'_>) -> Result<(), ModelError> {
+        let Some(setup) = self.bus.take() else {
+            return Err(ModelError::new("the CAN bus terminal is not configured"));
+        };
+        let r = self.bus_evaluate_with(&setup, cx);
+        self.bus = Some(setup);
+        r
+    }
+
+    fn bus_evaluate_with(
+        &mut self,
+        setup: &BusSetup,
+        cx: &mut Context<'_>,
+    ) -> Result<(), ModelError> {
+        let Some(committed) = self.st.bus.as_ref() else {
+            return Err(ModelError::new("the CAN bus terminal has no state"));
+        };
+        let mut p = match self.bus_spare.take() {
+            Some(mut p) => {
+                p.state.clone_from(committed);
+                p.contacts = None;
+                p.tx.clear();
+                p.note = None;
+                p
+            }
+            None => BusPending {
+                state: committed.clone(),
+                contacts: None,
+                tx: Vec::new(),
+                note: None,
+            },
+        };
+        let time = cx.time;
+        let received = p
+            .state
+            .receive(cx.values.binary(vr::RX_DATA, 0)?, time, &mut p.note);
+        match received {
+            Received::Nothing => {}
+            Received::Fault(r) => p.state.stop_with(setup, r, &mut p.tx)?,
+            Received::Cycle(c) => {
+                let mut q = [0.0; M];
+                let (mut pf, mut valid) = (self.st.latched_p_fc, self.st.latched_valid);
+                let fresh = p.state.memory.inputs(
+                    &setup.map,
+                    setup.period_s,
+                    &c,
+                    &mut q,
+                    &mut pf,
+                    &mut valid,
+                );
+                let inp = TickInputs {
+                    q,
+                    n_g: setup.n_g,
+                    contacts: fresh.then_some((pf, valid)),
+                    reference: arr(cx.values.f64s(vr::REFERENCE)?)?,
+                };
+                let tau = self.control_tick(time, &inp)?.tau;
+                let mut tau16 = [0.0; HAND_JOINTS];
+                match p.state.memory.duty(&setup.map, &tau, &c, &mut tau16) {
+                    Ok(cmd) => p.state.answer(setup, &cmd, &mut p.tx)?,
+                    Err(e) => {
+                        p.note.get_or_insert_with(|| {
+                            BusNote(format!("the torques of the tick at t = {time}: {e}"))
+                        });
+                        p.state
+                            .stop_with(setup, StopReason::ControllerFailure, &mut p.tx)?;
+                    }
+                }
+                p.contacts = inp.contacts;
+            }
+        }
+        cx.values.set_binary(vr::TX_DATA, 0, &p.tx)?;
+        cx.values.set_output_clock(vr::TX_CLOCK, !p.tx.is_empty())?;
+        if let Some(old) = self.st.bus_pending.replace(p) {
+            self.bus_spare = Some(old);
+        }
+        Ok(())
+    }
+
+    /// Commits the pending bus state (`fmi3UpdateDiscreteStates`), logging what
+    /// it noted.
+    fn bus_commit(&mut self, cx: &mut Context<'_>) -> Result<(), ModelError> {
+        if let Some(mut p) = self.st.bus_pending.take() {
+            if let Some(n) = p.note.take() {
+                cx.warn(&n.0);
+            }
+            if let Some(b) = self.st.bus.as_mut() {
+                if let (Some(r), None) = (&p.state.stop, &b.stop) {
+                    cx.warn(&format!(
+                        "CAN bus terminal: safe stop sent at t = {}: {r}",
+                        cx.time
+                    ));
+                }
+                std::mem::swap(b, &mut p.state);
+            }
+            self.bus_spare = Some(p);
+        }
+        if self.bus.is_some() {
+            cx.values.set_binary(vr::TX_DATA, 0, &[])?;
+        }
+        Ok(())
+    }
+
+    fn write_bus_outputs(&self, v: &mut Values) -> Result<(), ModelError> {
+        let st = self
+            .st
+            .bus_pending
+            .as_ref()
+            .map(|p| &p.state)
+            .or(self.st.bus.as_ref());
+        match st {
+            Some(b) => {
+                v.set_i32s(vr::BUS_DUTY, &b.duty16())?;
+                v.set_u64s(vr::BUS_COUNTERS, &b.counters.to_array())?;
+                v.set_i32s(vr::BUS_STATE, &[b.state_code()])?;
+                v.set_i32s(vr::BUS_STOP_REASON, &[bus::stop_code(b.stop.as_ref())])?;
+            }
+            None => {
+                let c = BusCounters {
+                    rx_values: self.st.arrays_rx_ignored,
+                    ..BusCounters::default()
+                };
+                v.set_i32s(vr::BUS_DUTY, &[0; HAND_JOINTS])?;
+                v.set_u64s(vr::BUS_COUNTERS, &c.to_array())?;
+                v.set_i32s(vr::BUS_STATE, &[bus::state_code::INACTIVE])?;
+                v.set_i32s(vr::BUS_STOP_REASON, &[0])?;
+            }
+        }
+        Ok(())
+    }
+
     fn contacts_of(v: &Values) -> Result<([f64; 3 * N], [bool; N]), ModelError> {
         let p = arr(v.f64s(vr::P_FC)?)?;
         let b = v.bools(vr::CONTACT_VALID)?;
@@ -324,6 +490,18 @@ impl FmuModel for BlindGraspController {
 
     fn evaluate(&mut self, cx: &mut Context<'_>) -> Result<(), ModelError> {
         let joints = cx.values.clock_active(vr::JOINTS_CLOCK)? && self.ctl.is_some();
+        if self.bus.is_some() {
+            if joints || cx.values.clock_active(vr::CONTACTS_CLOCK)? {
+                return Err(ModelError::new(
+                    "joints_clock or contacts_clock ticked with coupling = bus: the ticks come from \
+                     the CAN bus terminal (CAN.Rx_Clock, CAN.Rx_Data); set coupling = arrays to \
+                     drive the controller through the arrays",
+                ));
+            }
+            if cx.values.clock_active(vr::RX_CLOCK)? {
+                self.bus_evaluate(cx)?;
+            }
+        }
         if joints {
             let v = &*cx.values;
             let contacts = if v.clock_active(vr::CONTACTS_CLOCK)? {
@@ -339,6 +517,7 @@ impl FmuModel for BlindGraspController {
             };
             self.control_tick(cx.time, &inp)?;
         }
+        self.write_bus_outputs(cx.values)?;
         self.write_outputs(cx.values, joints)
     }
 
@@ -351,33 +530,81 @@ impl FmuModel for BlindGraspController {
             // computes the tick if no evaluation did (no-op otherwise)
             self.evaluate(cx)?;
         }
-        let contacts = if cx.values.clock_active(vr::CONTACTS_CLOCK)? {
-            Some(Self::contacts_of(cx.values)?)
+        let rx = cx.values.clock_active(vr::RX_CLOCK)?;
+        let contacts = if self.bus.is_some() {
+            if rx {
+                // processes the value if no evaluation did (the same answer otherwise)
+                self.bus_evaluate(cx)?;
+            }
+            self.st.bus_pending.as_ref().and_then(|p| p.contacts)
         } else {
-            None
+            if rx {
+                self.st.arrays_rx_ignored += 1;
+                if self.st.arrays_rx_ignored == 1 {
+                    cx.warn("CAN.Rx_Clock ticked with coupling = arrays: CAN.Rx_Data is ignored (counted in bus_counters); set coupling = bus to use the CAN terminal");
+                }
+            }
+            if cx.values.clock_active(vr::CONTACTS_CLOCK)? {
+                Some(Self::contacts_of(cx.values)?)
+            } else {
+                None
+            }
         };
         let note = self.commit(cx.time, contacts);
         Self::note(cx, note);
+        self.bus_commit(cx)?;
+        self.write_bus_outputs(cx.values)?;
         self.write_outputs(cx.values, false)?;
         Ok(DiscreteStatesUpdate::default())
     }
 
     fn exit_initialization_mode(&mut self, cx: &mut Context<'_>) -> Result<(), ModelError> {
         let raw = RawParams::from_values(cx.values)?;
-        self.configure(&raw)?;
+        self.configure_at(&raw, cx.time)?;
         cx.log_event(&format!(
             "controller configured: law {}, T_s = {} s, length scale {}, mass scale {}",
             raw.law, raw.sample_period, raw.length_scale, raw.mass_scale
         ));
+        if let Some(b) = &self.bus {
+            cx.log_event(&format!(
+                "coupling = bus: the CAN terminal answers position sets of device {} (tactile {}), period {} ms, safe stop after {} periods without one",
+                b.codec.device.get(),
+                b.codec.tactile_device.get(),
+                b.period_ms,
+                b.watchdog_periods
+            ));
+        }
+        self.write_bus_outputs(cx.values)?;
         self.write_outputs(cx.values, false)
     }
 
-    fn do_step(&mut self, cx: &mut Context<'_>, _step_size: f64) -> Result<StepResult, ModelError> {
-        if self.st.pending.is_some() {
+    fn do_step(&mut self, cx: &mut Context<'_>, step_size: f64) -> Result<StepResult, ModelError> {
+        if self.st.pending.is_some() || self.st.bus_pending.is_some() {
             cx.warn("fmi3UpdateDiscreteStates was not called after the control tick: committed at fmi3DoStep");
-            let note = self.commit(cx.time, None);
+            let contacts = self.st.bus_pending.as_ref().and_then(|p| p.contacts);
+            let note = self.commit(cx.time, contacts);
             Self::note(cx, note);
+            self.bus_commit(cx)?;
             self.write_outputs(cx.values, false)?;
+        }
+        // the bus terminal's watchdog on the FMU's time: the safe stop goes out
+        // at the end of this step (a triggered CAN.Tx_Clock, eventHandlingNeeded)
+        let end = cx.time + step_size;
+        if let (Some(setup), Some(b)) = (self.bus.as_ref(), self.st.bus.as_mut())
+            && let Some(r) = b.check_watchdog(end)
+        {
+            let mut tx = Vec::new();
+            b.stop_with(setup, r, &mut tx)?;
+            cx.values.set_binary(vr::TX_DATA, 0, &tx)?;
+            cx.activate_output_clock(vr::TX_CLOCK)?;
+            cx.warn(&format!(
+                "CAN bus terminal: safe stop sent at t = {end}: {r}"
+            ));
+            self.write_bus_outputs(cx.values)?;
+            return Ok(StepResult {
+                event_handling_needed: true,
+                ..StepResult::default()
+            });
         }
         Ok(StepResult::default())
     }

@@ -53,6 +53,8 @@ pub struct RawParams {
     pub tangent_rotation: f64,
     /// The `reference` input at `fmi3ExitInitializationMode`.
     pub reference: [f64; 6],
+    /// The CAN bus terminal's parameters (`coupling`, `bus_*`).
+    pub bus: crate::bus::BusParams,
 }
 
 impl Default for RawParams {
@@ -81,6 +83,7 @@ impl Default for RawParams {
             joint_limit_tolerance: t.joint_limit_tol,
             tangent_rotation: t.tangent_rule.rotation_rad,
             reference: [0.0; 6],
+            bus: crate::bus::BusParams::default(),
         }
     }
 }
@@ -146,6 +149,7 @@ impl RawParams {
             joint_limit_tolerance: v.f64(vr::JOINT_LIMIT_TOLERANCE)?,
             tangent_rotation: v.f64(vr::TANGENT_ROTATION)?,
             reference: arr(v.f64s(vr::REFERENCE)?)?,
+            bus: crate::bus::BusParams::from_values(v)?,
         })
     }
 

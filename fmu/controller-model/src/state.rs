@@ -131,6 +131,13 @@ pub struct ControllerFmuState {
     /// Status of the current logged episode (SOLVED when none).
     pub episode: i32,
     pub episode_start: u64,
+    /// The CAN bus terminal's committed state (`Some` iff configured with
+    /// `coupling = bus`).
+    pub bus: Option<crate::bus::BusState>,
+    /// A processed `CAN.Rx_Data` value of the current Event Mode.
+    pub bus_pending: Option<crate::bus::BusPending>,
+    /// `CAN.Rx_Data` values received with `coupling = arrays` (ignored).
+    pub arrays_rx_ignored: u64,
 }
 
 impl Default for ControllerFmuState {
@@ -146,6 +153,9 @@ impl Default for ControllerFmuState {
             pending: None,
             episode: status::SOLVED,
             episode_start: 0,
+            bus: None,
+            bus_pending: None,
+            arrays_rx_ignored: 0,
         }
     }
 }
@@ -232,6 +242,13 @@ impl ControllerFmuState {
             && !t.is_finite()
         {
             return bad("latch_time", format!("= {t} is not finite"));
+        }
+        let bus_mode = self.raw.as_ref().is_some_and(|r| r.bus.is_bus());
+        if self.bus.is_some() != bus_mode || (self.bus_pending.is_some() && self.bus.is_none()) {
+            return bad(
+                "bus",
+                "does not match the `coupling` parameter of the state".into(),
+            );
         }
         if self.raw.is_none() && self.tick_count != 0 {
             return bad(

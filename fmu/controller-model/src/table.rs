@@ -3,11 +3,18 @@
 //! parameters' starts are [`RawParams::default`]). The layer renders both
 //! model descriptions and the documentation page from it.
 
+use allegro_can::joint_map::HAND_JOINTS;
+use allegro_can::lsbus::MIME_TYPE;
 use fmi_layer::table::Start;
-use fmi_layer::{ClockSpec, FmuDescription, Variable};
+use fmi_layer::{BusTerminal, ClockSpec, FmuDescription, Variable};
 
+use crate::bus::COUNTER_NAMES;
 use crate::params::{M, MIN_SAMPLE_PERIOD, N, RawParams};
 use crate::{types, vr};
+
+/// Largest `CAN.Rx_Data` value accepted [bytes]: 4096 CAN Transmit operations
+/// of 8 data bytes, about 400 periods of the hand's 10 frames.
+pub const RX_MAX_BYTES: usize = 4096 * 24;
 
 /// The variable table ([`fmi_layer::FmuModel::description`]).
 pub(crate) fn description() -> FmuDescription {
@@ -23,6 +30,15 @@ pub(crate) fn description() -> FmuDescription {
     d.units = types::units();
     d.type_definitions = types::type_definitions();
     d.log_categories = vec![];
+    d.bus_terminals = vec![BusTerminal {
+        name: "CAN".into(),
+        description: Some("The Allegro Hand v4's CAN bus (coupling = bus)".into()),
+        rx_data: "CAN.Rx_Data".into(),
+        rx_clock: "CAN.Rx_Clock".into(),
+        tx_data: "CAN.Tx_Data".into(),
+        tx_clock: "CAN.Tx_Clock".into(),
+        bus_notification: Some("CAN.BusNotification".into()),
+    }];
     d.variables = vec![
         Variable::clock(
             "joints_clock",
@@ -32,6 +48,11 @@ pub(crate) fn description() -> FmuDescription {
         .description("Control tick: the law runs once per tick; interval = sample_period"),
         Variable::clock("contacts_clock", CONTACTS_CLOCK, ClockSpec::triggered())
             .description("A tactile sample arrives: p_fc and contact_valid are latched for the next control ticks"),
+        Variable::clock("CAN.Rx_Clock", RX_CLOCK, ClockSpec::triggered())
+            .description("CAN bus terminal (coupling = bus): CAN.Rx_Data carries bus operations"),
+        Variable::clock("CAN.Tx_Clock", TX_CLOCK, ClockSpec::triggered())
+            .output()
+            .description("CAN bus terminal: CAN.Tx_Data carries this FMU's frames (SET_TORQUE answering a position set, the safe stop)"),
         Variable::float64("q", Q)
             .input()
             .discrete()
@@ -74,6 +95,12 @@ pub(crate) fn description() -> FmuDescription {
             .element_units(&["m", "m", "m", "rad", "rad", "rad"])
             .start_f64(&d0.reference)
             .description("Task set-point r = (p_a [m], gamma_a [rad]) in P; used when hold_initial_pose is false"),
+        Variable::binary("CAN.Rx_Data", RX_DATA, Some(MIME_TYPE), Some(RX_MAX_BYTES))
+            .input()
+            .discrete()
+            .clocked_by(&[RX_CLOCK])
+            .start(Start::Binary(vec![vec![]]))
+            .description("FMI-LS-BUS CAN bus operations received: the hand's POSITION, TACTILE, STATUS frames as CAN Transmit (coupling = bus)"),
         Variable::float64("tau", TAU)
             .output()
             .depends_on(&[Q, N_G, P_FC, CONTACT_VALID, REFERENCE])
@@ -126,6 +153,32 @@ pub(crate) fn description() -> FmuDescription {
             .discrete()
             .unit("s")
             .description("Time from the latched tactile sample to the last control tick; -1 = no sample yet"),
+        Variable::binary("CAN.Tx_Data", TX_DATA, Some(MIME_TYPE), None)
+            .output()
+            .discrete()
+            .clocked_by(&[TX_CLOCK])
+            .description("FMI-LS-BUS CAN bus operations sent: SET_PERIOD and SERVO_ON before the first answer, SET_TORQUE x 4 per answered position set, the safe stop"),
+        Variable::int32("bus_duty", BUS_DUTY)
+            .output()
+            .discrete()
+            .dims(&[HAND_JOINTS])
+            .description("Duty of the last SET_TORQUE frames sent, 16 joints in bus order (index 0-3, middle 4-7, ring 8-11, thumb 12-15); 0 before the first and after the safe stop"),
+        Variable::uint64("bus_counters", BUS_COUNTERS)
+            .output()
+            .discrete()
+            .dims(&[COUNTER_NAMES.len()])
+            .description(&format!(
+                "CAN bus terminal counters, in this order: {}",
+                COUNTER_NAMES.join(", ")
+            )),
+        Variable::int32("bus_state", BUS_STATE)
+            .output()
+            .discrete()
+            .description("CAN bus terminal: 0 not used (coupling = arrays), 1 waiting for the first position set, 2 answering, 3 stopped (safe stop sent)"),
+        Variable::int32("bus_stop_reason", BUS_STOP_REASON)
+            .output()
+            .discrete()
+            .description("Why the terminal stopped: 0 running, 1 watchdog (no complete position set for bus_watchdog_periods periods), 2 CAN error frame or LS-BUS bus-off / error-passive, 3 hand STATUS fault, 4 CONFIG seen, 5 controller failure (torque not mappable), 6 position sets faster than the period"),
         Variable::enumeration("law", LAW, "Law")
             .parameter()
             .start(Start::Int64(vec![d0.law]))
@@ -229,6 +282,39 @@ pub(crate) fn description() -> FmuDescription {
             .unit("rad")
             .start_f64(&[d0.tangent_rotation])
             .description("Rotation of each contact frame's tangent axes about the contact normal, |value| <= pi; 0 = primary tangent axis along the palm's z (the paper does not specify the tangent axes; the friction pyramid of (17) turns with them)"),
+        Variable::enumeration("coupling", COUPLING, "Coupling")
+            .parameter()
+            .start(Start::Int64(vec![d0.bus.coupling]))
+            .description("Which interface feeds a control tick: arrays (joints_clock, contacts_clock) or bus (the CAN terminal CAN.*)"),
+        Variable::string("bus_joint_map", BUS_JOINT_MAP)
+            .parameter()
+            .start(Start::String(vec![d0.bus.joint_map.clone()]))
+            .description("coupling = bus: the joint-mapping file's TOML text (the HIL runner's --joint-map format): FMU joints and contacts on the hand's 16 joints and 4 tactile fingers, locked joints, torque scale and duty table; empty (the start value) = the emulated 10x paper hand's map, examples/hil/paper_sim_joint_map.toml"),
+        Variable::int32("bus_device_id", BUS_DEVICE_ID)
+            .parameter()
+            .range(0.0, 3.0)
+            .start(Start::Int32(vec![d0.bus.device_id]))
+            .description("coupling = bus: the Allegro hand's CAN device id"),
+        Variable::int32("bus_tactile_id", BUS_TACTILE_ID)
+            .parameter()
+            .range(0.0, 3.0)
+            .start(Start::Int32(vec![d0.bus.tactile_id]))
+            .description("coupling = bus: the tactile sensor's device id"),
+        Variable::int32("bus_watchdog_periods", BUS_WATCHDOG_PERIODS)
+            .parameter()
+            .range(1.0, 1000.0)
+            .start(Start::Int32(vec![d0.bus.watchdog_periods]))
+            .description("coupling = bus: the safe stop follows when no complete position set arrived for this many sample periods (FMU time)"),
+        Variable::float64("bus_gravity_direction", BUS_GRAVITY_DIRECTION)
+            .parameter()
+            .dims(&[3])
+            .unit("1")
+            .start_f64(&d0.bus.gravity_direction)
+            .description("coupling = bus: unit gravity direction in the palm frame P, every tick's n_g (a fixed mount; the bus carries no gravity)"),
+        Variable::boolean("CAN.BusNotification", BUS_NOTIFICATION)
+            .parameter()
+            .start(Start::Boolean(vec![d0.bus.bus_notification]))
+            .description("FMI-LS-BUS configuration terminal: bus notifications (Confirm, Bus Error per transmit) requested; must be false (the FMU neither needs nor produces them)"),
     ];
     d
 }

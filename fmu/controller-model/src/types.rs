@@ -44,7 +44,8 @@ fn enum_type(name: &str, desc: &str, items: &[(&str, i64, &str)]) -> md::TypeDef
     })
 }
 
-/// The `EnumerationType`s of the parameters `law`, `friction_cone` and `cost`.
+/// The `EnumerationType`s of the parameters `law`, `friction_cone`, `coupling`
+/// and `cost`.
 pub(crate) fn type_definitions() -> Vec<md::TypeDefinition> {
     vec![
         enum_type(
@@ -81,6 +82,22 @@ pub(crate) fn type_definitions() -> Vec<md::TypeDefinition> {
                     "exact",
                     friction_cone::EXACT,
                     "second-order cone with margin sqrt(2) epsilon",
+                ),
+            ],
+        ),
+        enum_type(
+            "Coupling",
+            "Which interface feeds a control tick",
+            &[
+                (
+                    "arrays",
+                    crate::bus::COUPLING_ARRAYS,
+                    "the clocked arrays: joints_clock with q and n_g, contacts_clock with p_fc and contact_valid",
+                ),
+                (
+                    "bus",
+                    crate::bus::COUPLING_BUS,
+                    "the CAN bus terminal (FMI-LS-BUS 1.0): Allegro v4 frames in CAN.Rx_Data, SET_TORQUE frames out in CAN.Tx_Data",
                 ),
             ],
         ),

@@ -29,7 +29,10 @@ fn rendered_xml_parses_strictly_and_round_trips() {
         .iter()
         .map(|u| u.value_reference)
         .collect();
-    assert_eq!(outs, (3001..=3008).collect::<Vec<_>>());
+    // the CAN terminal's Tx clock (1004) is an output too
+    let mut want = vec![1004];
+    want.extend(3001..=3013);
+    assert_eq!(outs, want);
     // clocked tau is not an InitialUnknown; the held outputs are
     let iu: Vec<u32> = md
         .model_structure
@@ -37,7 +40,9 @@ fn rendered_xml_parses_strictly_and_round_trips() {
         .iter()
         .map(|u| u.value_reference)
         .collect();
-    assert_eq!(iu, (3002..=3008).collect::<Vec<_>>());
+    let mut want = vec![1004];
+    want.extend((3002..=3008).chain(3010..=3013));
+    assert_eq!(iu, want);
 }
 
 #[test]
