@@ -462,6 +462,61 @@ macro_rules! raw_driver {
                     )
                 }
             }
+            /// `fmi3DoStep`; returns the status and `eventHandlingNeeded`.
+            pub fn do_step_event(&self, t: f64, h: f64) -> (fmi3Status, bool) {
+                let (mut ev, mut term, mut early, mut last) = (false, false, false, 0.0);
+                // SAFETY: live instance, valid out-pointers.
+                let s = unsafe {
+                    fmu::fmi3DoStep(
+                        self.inst, t, h, true, &mut ev, &mut term, &mut early, &mut last,
+                    )
+                };
+                (s, ev)
+            }
+            /// `fmi3GetClock` of one clock.
+            pub fn get_clock(&self, vr: u32) -> (fmi3Status, bool) {
+                let mut on = false;
+                // SAFETY: live instance, valid buffers.
+                let s = unsafe { fmu::fmi3GetClock(self.inst, &vr, 1, &mut on) };
+                (s, on)
+            }
+            /// `fmi3SetBinary` of one scalar Binary variable.
+            pub fn set_binary(&self, vr: u32, v: &[u8]) -> fmi3Status {
+                let p = v.as_ptr();
+                let n = v.len();
+                // SAFETY: live instance, valid buffers.
+                unsafe { fmu::fmi3SetBinary(self.inst, &vr, 1, &n, &p, 1) }
+            }
+            /// `fmi3GetBinary` of one scalar Binary variable (copied).
+            pub fn get_binary(&self, vr: u32) -> (fmi3Status, Vec<u8>) {
+                let mut n = 0usize;
+                let mut p: fmi3Binary = null();
+                // SAFETY: live instance, valid out-pointers.
+                let s = unsafe { fmu::fmi3GetBinary(self.inst, &vr, 1, &mut n, &mut p, 1) };
+                let v = if p.is_null() || n == 0 {
+                    Vec::new()
+                } else {
+                    // SAFETY: the FMU's buffer of n bytes, valid until the next call.
+                    unsafe { std::slice::from_raw_parts(p, n) }.to_vec()
+                };
+                (s, v)
+            }
+            /// The elements of a UInt64 variable.
+            pub fn u64s(&self, vr: u32, k: usize) -> Vec<u64> {
+                let mut v = vec![0u64; k];
+                // SAFETY: live instance, valid buffers.
+                let s = unsafe { fmu::fmi3GetUInt64(self.inst, &vr, 1, v.as_mut_ptr(), k) };
+                assert_eq!(s, fmi3OK, "get {vr}: {:?}", self.messages());
+                v
+            }
+            /// The elements of an Int32 variable.
+            pub fn i32s(&self, vr: u32, k: usize) -> Vec<i32> {
+                let mut v = vec![0i32; k];
+                // SAFETY: live instance, valid buffers.
+                let s = unsafe { fmu::fmi3GetInt32(self.inst, &vr, 1, v.as_mut_ptr(), k) };
+                assert_eq!(s, fmi3OK, "get {vr}: {:?}", self.messages());
+                v
+            }
             pub fn get_state(&self) -> fmi3FMUState {
                 let mut s: fmi3FMUState = null_mut();
                 // SAFETY: live instance, valid out-pointer.
