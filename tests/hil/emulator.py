@@ -472,7 +472,10 @@ def read_log(path: str | os.PathLike) -> list[dict]:
         return [json.loads(line) for line in f if line.strip()]
 
 
-def main(argv=None) -> int:
+def main(argv=None, bus: can.BusABC | None = None) -> int:
+    """The emulator's command line; ``bus``: a python-can bus to speak on instead
+    of the loopback UDP bus of ``--port`` (e.g. a ``virtual`` bus behind the CAN
+    bridge, tests/hil/test_bridge.py)."""
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--port", type=int, default=loopbus.DEFAULT_PORT)
     ap.add_argument("--group", default=loopbus.DEFAULT_GROUP)
@@ -534,7 +537,8 @@ def main(argv=None) -> int:
         a.tactile = True
         a.tactile_first = True
 
-    bus = loopbus.open_bus(a.port, a.group)
+    if bus is None:
+        bus = loopbus.open_bus(a.port, a.group)
     emu = HandEmulator(
         bus, model, device=a.device_id, hand=a.hand, fw_version=a.fw_version, hw_version=a.hw_version,
         duty_per_nm=a.duty_per_nm, tactile=a.tactile, log_path=a.log,
