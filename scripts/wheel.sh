@@ -114,7 +114,7 @@ with zipfile.ZipFile(whl) as z:
         with open(f"{fmu_dir}/{f}", "rb") as src:
             if hashlib.sha256(z.read(arc)).digest() != hashlib.sha256(src.read()).digest():
                 sys.exit(f"wheel.sh: {arc} differs from {fmu_dir}/{f}")
-    for m in ("__init__.py", "bundled.py", "cosim.py"):
+    for m in ("__init__.py", "bundled.py", "cosim.py", "canbridge.py", "loopbus.py"):
         if f"blindgrasp_cosim/{m}" not in names:
             sys.exit(f"wheel.sh: blindgrasp_cosim/{m} is not in {whl}")
 EOF
