@@ -46,8 +46,6 @@ sys.path.insert(0, str(HERE))
 sys.path.insert(0, str(HERE.parents[1] / "python"))
 import emulator  # noqa: E402
 
-SET_TORQUE_BASE = 0x180
-
 
 def _emit(obj: dict):
     print(json.dumps(obj), flush=True)

@@ -427,8 +427,10 @@ def test_config_towards_the_hand_is_dropped_unless_allowed(allow, capfd):
         assert s["down"]["config_dropped"] == 1 and s["down"]["forwarded"] == 1
 
 
-def test_config_drop_is_logged_on_stderr(tmp_path):
-    """The CLI path: a log line per dropped CONFIG frame, the summary at SIGTERM, status 0."""
+@pytest.mark.parametrize("sig", [signal.SIGTERM, signal.SIGINT], ids=["SIGTERM", "SIGINT"])
+def test_config_drop_is_logged_on_stderr_and_a_signal_stops_cleanly(tmp_path, sig):
+    """The CLI path: a log line per dropped CONFIG frame; SIGTERM / SIGINT: the summary,
+    status 0."""
     port = unique_port()
     bridge = subprocess.Popen([*BRIDGE, "--interface", "virtual", "--channel", "cfg", "--udp-port", str(port),
                                "--stats", str(tmp_path / "s.json")],
@@ -440,14 +442,15 @@ def test_config_drop_is_logged_on_stderr(tmp_path):
             host.send(_msg(0x1A0))
         time.sleep(0.5)
         host.shutdown()
-        bridge.send_signal(signal.SIGTERM)
+        bridge.send_signal(sig)
         out, err = bridge.communicate(timeout=30)
     finally:
         _kill(bridge)
     assert bridge.returncode == 0, err
     assert err.count("CONFIG frame 0x1a0 towards the hand dropped") == 3, err
     s = _pick(_json_lines(out), "canbridge")
-    assert s["stop_reason"] == "signal SIGTERM" and s["down"]["config_dropped"] == 3, s
+    assert s["stop_reason"] == f"signal {sig.name}" and s["down"]["config_dropped"] == 3, s
+    assert "Traceback" not in err, err
     assert json.loads((tmp_path / "s.json").read_text())["canbridge"] == s
 
 
