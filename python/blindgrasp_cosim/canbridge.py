@@ -780,7 +780,7 @@ def main(argv=None) -> int:
     signal.signal(signal.SIGTERM, on_signal)
     try:
         bridge = open_bridge(a)
-    except (can.CanError, OSError, ValueError, ImportError, TypeError) as e:
+    except Exception as e:  # noqa: BLE001 - every interface has its own errors (drivers, usb, serial)
         print(f"canbridge: cannot open {a.interface}:{a.channel} (or UDP port {a.udp_port}): "
               f"{type(e).__name__}: {e}", file=sys.stderr, flush=True)
         return EXIT_OPEN_FAILED

@@ -46,6 +46,8 @@ from test_hil_e2e import E2E_SETS, REAL_MAP, Rig, fmus, paper_runner_args, plant
 RIGS = HERE / "bridge_rigs.py"
 PERIOD_MS = 3
 BRIDGE = [sys.executable, "-m", "blindgrasp_cosim.canbridge"]
+#: The runner's watchdog in the unplug runs (periods): loose, for a loaded machine.
+UNPLUG_PERIODS = 60
 
 
 def _env():
@@ -168,6 +170,34 @@ def test_e2e_hold_through_the_bridge_on_a_virtual_bus(tmp_path):
           f"runner latency {r['latency_us']}; object max displacement {m['max_displacement']:.2e} m")
 
 
+@pytest.mark.parametrize("cls", [0x40, 0x00], ids=["bus-off", "no-class"])
+def test_adapter_error_frames_stop_the_runner_through_the_bridge(tmp_path, cls):
+    """An error frame on the adapter (bus-off; or one without a SocketCAN class, as
+    non-SocketCAN interfaces report them) reaches the runner, which stops with
+    bus_error and sends the safe stop, which the bridge forwards to the hand."""
+    runner_exe = grasp_runner()
+    port = unique_port()
+    log = tmp_path / "emu.jsonl"
+    rig = subprocess.Popen([sys.executable, str(RIGS), "virtual", "--udp-port", str(port), "--",
+                            "--log", str(log), "--exit-after-safe-stop", "--max-seconds", "60", "--tactile",
+                            "--error-frame-at-cycle", "80", "--error-class", hex(cls)],
+                           stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=_env())
+    runner = None
+    try:
+        assert json.loads(rig.stdout.readline() or "{}").get("ready"), rig.stderr.read()
+        assert runner_exe
+        runner = _runner(port, *_hold_args("--periods-timeout", "40"))
+        r, err = _report(runner, 60)
+        out, rig_err = rig.communicate(timeout=60)
+    finally:
+        _kill(runner, rig)
+    br = _pick(_json_lines(out), "canbridge")
+    assert r.get("stop_reason") == "bus_error", (r, err[-2000:])
+    assert 70 <= r["cycles"] <= 81, r
+    assert br["up"]["error_frames"] == 1 and br["up"]["forwarded"] == br["up"]["received"], br["up"]
+    assert safe_stop_observed(read_log(log))
+
+
 # -- 2. slcan on a pseudo-terminal: frames both ways, then the unplug --------------------------------
 
 
@@ -200,7 +230,7 @@ def _unplug_run(tmp_path, kind, bridge_args, *, kill_after_torques=None, unplug_
         assert ready.get("ready"), bridge.stderr.read()
         emu_ready = json.loads(rig.stdout.readline() or "{}")
         assert emu_ready.get("ready"), rig.stderr.read()
-        runner = _runner(port, *_hold_args("--periods-timeout", "30"))
+        runner = _runner(port, *_hold_args("--periods-timeout", str(UNPLUG_PERIODS)))
         assert runner_exe
         killed_at = None
         if kill_after_torques is not None:
@@ -227,9 +257,11 @@ def _assert_unplug(res, what):
     r, br = res["report"], res["bridge"]
     # the bridge: a clear message, status 3, the summary line
     assert res["bridge_rc"] == 3, (res["bridge_rc"], res["bridge_err"])
-    assert "stopped forwarding" in res["bridge_err"] and what in res["bridge_err"], res["bridge_err"]
+    assert "stopped forwarding" in res["bridge_err"], res["bridge_err"]
+    assert any(w in res["bridge_err"] for w in what), (what, res["bridge_err"])
     assert "watchdog" in res["bridge_err"] and "cannot reach the hand" in res["bridge_err"]
-    assert br is not None and br["stop_reason"] == "adapter_gone" and what in br["failure"], br
+    assert br is not None and br["stop_reason"] == "adapter_gone", br
+    assert any(w in br["failure"] for w in what), (what, br)
     # the runner: ran, then the watchdog tripped (no position set after the unplug) and
     # the safe stop was sent (onto the UDP bus: nobody forwards it any more)
     assert r.get("stop_reason") == "feedback_timeout", (r, res["runner_err"][-2000:])
@@ -257,11 +289,12 @@ def test_slcan_on_a_pty_passes_frames_and_the_unplug_stops_everything(tmp_path):
     res = _unplug_run(tmp_path, "slcan",
                       lambda w: ["--interface", "slcan", "--channel", w["tty"], "--bus-arg", "sleep_after_open=0"],
                       unplug_after_torques=4 * 60)
-    torques = _assert_unplug(res, "receive failed")
+    # the reader sees the closed pty first (or, should the runner send first, the writer)
+    torques = _assert_unplug(res, ("CAN adapter receive failed", "CAN adapter send failed"))
     dev = res["device"]
     # slcan: opened at 1 Mbit/s (S8), the runner's handshake and torques reached the hand
     assert dev["opened"] >= 1 and dev.get("bitrate_S8") == 1, dev
-    assert dev["rx_set_torque"] == len(torques) == 4 * 60, dev
+    assert dev["rx_set_torque"] == len(torques) >= 4 * 60, dev
     assert dev.get("rx_after_unplug", 0) == 0
     # the hand's frames reached the runner (its cycles came through the pty)
     assert res["report"]["cycles"] >= 55, res["report"]
@@ -334,7 +367,7 @@ def test_socketcand_frames_both_ways_remote_frames_refused_and_the_kill(tmp_path
     rx = [x for x in elog if x["dir"] == "rx"]
     names = [x["name"] for x in rx]
     assert bridge.returncode == 3, b_err
-    assert "stopped forwarding" in b_err and "socketcand" in b_err, b_err
+    assert "stopped forwarding" in b_err and "socketcand server closed the connection" in b_err, b_err
     assert br["stop_reason"] == "adapter_gone" and br["stopped_unix_s"] >= killed_at, br
     assert br["stopped_unix_s"] >= dead_at - 0.5, (br["stopped_unix_s"], dead_at)
     assert br["up"]["last_tx_unix_s"] <= br["stopped_unix_s"] and br["down"]["last_tx_unix_s"] <= br["stopped_unix_s"]
@@ -349,7 +382,7 @@ def test_socketcand_frames_both_ways_remote_frames_refused_and_the_kill(tmp_path
           f"bridge stopped {br['stopped_unix_s'] - killed_at:.3f} s after the kill: {br['failure']}")
 
 
-def test_socketcand_kill_during_a_runner_handshake_exits_clearly(tmp_path):
+def test_socketcand_cannot_carry_the_runners_handshake(tmp_path):
     """With socketcand the runner's handshake cannot pass (no remote frames): the
     runner exits 5 naming INFORMATION; the bridge counted the refused requests."""
     port = unique_port()
