@@ -209,14 +209,15 @@ def _require_pyserial():
                     "(requirements.txt pins it; rebuild the venv with scripts/venv.sh)")
 
 
-def _unplug_run(tmp_path, kind, bridge_args, *, kill_after_torques=None, unplug_after_torques=None):
+def _unplug_run(tmp_path, kind, bridge_args, *, unplug_after_torques):
     """The emulator on a fake adapter, the bridge as its own process, the runner's hold
     controller; the adapter is pulled after some torque frames. Returns what each saw."""
     runner_exe = grasp_runner()
     port = unique_port()
     log = tmp_path / f"emu-{kind}.jsonl"
-    extra = [] if unplug_after_torques is None else ["--unplug-after-torques", str(unplug_after_torques)]
-    rig = subprocess.Popen([sys.executable, str(RIGS), kind, *extra, "--", "--log", str(log), "--tactile", "--tactile-first",
+    rig = subprocess.Popen([sys.executable, str(RIGS), kind, "--unplug-after-torques", str(unplug_after_torques),
+                            "--", "--log", str(log),
+                            "--tactile", "--tactile-first",
                             "--lockstep", "--max-seconds", "60"],
                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=_env())
     bridge = runner = None
@@ -232,15 +233,6 @@ def _unplug_run(tmp_path, kind, bridge_args, *, kill_after_torques=None, unplug_
         assert emu_ready.get("ready"), rig.stderr.read()
         runner = _runner(port, *_hold_args("--periods-timeout", str(UNPLUG_PERIODS)))
         assert runner_exe
-        killed_at = None
-        if kill_after_torques is not None:
-            deadline = time.monotonic() + 60
-            while time.monotonic() < deadline and runner.poll() is None:
-                if log.exists() and len(_torques(read_log(log))) >= kill_after_torques:
-                    break
-                time.sleep(0.02)
-            killed_at = time.time()
-            rig.kill()
         b_out, b_err = bridge.communicate(timeout=60)
         r, r_err = _report(runner, 60)
         rig_out, rig_err = rig.communicate(timeout=60)
@@ -249,7 +241,7 @@ def _unplug_run(tmp_path, kind, bridge_args, *, kill_after_torques=None, unplug_
     rig_lines = _json_lines(rig_out)
     return dict(report=r, runner_rc=runner.returncode, runner_err=r_err, bridge_rc=bridge.returncode,
                 bridge_err=b_err, bridge=_pick(_json_lines(b_out), "canbridge"), log=read_log(log),
-                device=_pick(rig_lines, "device"), unplugged_at=_pick(rig_lines, "unplugged_at") or killed_at,
+                device=_pick(rig_lines, "device"), unplugged_at=_pick(rig_lines, "unplugged_at"),
                 rig_err=rig_err, bridge_log=read_log(tmp_path / "bridge.jsonl"))
 
 
@@ -320,7 +312,8 @@ def test_socketcand_frames_both_ways_remote_frames_refused_and_the_kill(tmp_path
     INFORMATION) cannot pass; a UDP host of the test's own plays the runner here."""
     port = unique_port()
     log = tmp_path / "emu.jsonl"
-    rig = subprocess.Popen([sys.executable, str(RIGS), "socketcand", "--", "--log", str(log), "--tactile", "--tactile-first",
+    rig = subprocess.Popen([sys.executable, str(RIGS), "socketcand", "--", "--log", str(log),
+                            "--tactile", "--tactile-first",
                             "--max-seconds", "60"],
                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=_env())
     bridge = host = None
