@@ -68,12 +68,9 @@ impl HandFrames {
         }
         self.seq = self.seq.wrapping_add(1);
         let c = self.counts(q);
-        for finger in 0..4 {
+        for (finger, counts) in c.into_iter().enumerate() {
             let f = Finger::from_index(finger).expect("finger");
-            out.push(self.codec.encode(&Message::Position {
-                finger: f,
-                counts: c[finger],
-            }));
+            out.push(self.codec.encode(&Message::Position { finger: f, counts }));
         }
         out
     }
@@ -407,7 +404,8 @@ fn the_array_clocks_are_refused_with_coupling_bus() {
 
 #[test]
 fn bad_bus_parameters_are_refused_naming_the_parameter() {
-    let cases: Vec<(&dyn Fn(&Raw), &str)> = vec![
+    type Setter<'a> = &'a dyn Fn(&Raw);
+    let cases: Vec<(Setter, &str)> = vec![
         (
             &|r: &Raw| {
                 r.set_string(vr::BUS_JOINT_MAP, "fmu_joints = [0, 0]");
