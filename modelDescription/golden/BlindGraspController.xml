@@ -150,7 +150,7 @@
     <Float64 name="bus_gravity_direction" valueReference="4027" description="coupling = bus: unit gravity direction in the palm frame P, every tick's n_g (a fixed mount; the bus carries no gravity)" causality="parameter" variability="fixed" declaredType="Float64.1" start="0 0 -1">
       <Dimension start="3"/>
     </Float64>
-    <Boolean name="CAN.BusNotification" valueReference="4028" description="FMI-LS-BUS configuration terminal: bus notifications (Confirm, Bus Error per transmit) requested; must be false (the FMU neither needs nor produces them)" causality="parameter" variability="fixed" start="false"/>
+    <Boolean name="CAN.BusNotifications" valueReference="4028" description="FMI-LS-BUS configuration terminal: bus notifications (Confirm, Bus Error per transmit) requested; must be false (the FMU neither needs nor produces them)" causality="parameter" variability="fixed" start="false"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="1004"/>

@@ -186,7 +186,7 @@ impl BusParams {
         }
         if self.bus_notification {
             return Err(bad(
-                "CAN.BusNotification",
+                "CAN.BusNotifications",
                 "true asks for bus notifications (Confirm, Bus Error for each transmit); this FMU \
                  neither needs nor produces them: leave it false",
             ));

@@ -37,7 +37,7 @@ pub(crate) fn description() -> FmuDescription {
         rx_clock: "CAN.Rx_Clock".into(),
         tx_data: "CAN.Tx_Data".into(),
         tx_clock: "CAN.Tx_Clock".into(),
-        bus_notification: Some("CAN.BusNotification".into()),
+        bus_notification: Some("CAN.BusNotifications".into()),
     }];
     d.variables = vec![
         Variable::clock(
@@ -311,7 +311,7 @@ pub(crate) fn description() -> FmuDescription {
             .unit("1")
             .start_f64(&d0.bus.gravity_direction)
             .description("coupling = bus: unit gravity direction in the palm frame P, every tick's n_g (a fixed mount; the bus carries no gravity)"),
-        Variable::boolean("CAN.BusNotification", BUS_NOTIFICATION)
+        Variable::boolean("CAN.BusNotifications", BUS_NOTIFICATION)
             .parameter()
             .start(Start::Boolean(vec![d0.bus.bus_notification]))
             .description("FMI-LS-BUS configuration terminal: bus notifications (Confirm, Bus Error per transmit) requested; must be false (the FMU neither needs nor produces them)"),

@@ -428,7 +428,7 @@ fn bad_bus_parameters_are_refused_naming_the_parameter() {
             &|r: &Raw| {
                 r.set_bool(vr::BUS_NOTIFICATION, &[true]);
             },
-            "CAN.BusNotification",
+            "CAN.BusNotifications",
         ),
     ];
     for (set, name) in cases {
