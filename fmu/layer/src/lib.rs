@@ -34,8 +34,9 @@
 //!    the *model crate* (an rlib: the model type, its variable table, no C
 //!    symbols). It implements [`Exported`] and the packaging contract:
 //!    `pub const MODEL_IDENTIFIER: &str`, `pub fn model_description_xml() ->
-//!    String`, `pub fn instantiation_token() -> String` and `pub fn
-//!    documentation_html() -> String` (add [`impl_fmi2!`] for the FMI 2.0 view).
+//!    String`, `pub fn instantiation_token() -> String`, `pub fn
+//!    documentation_html() -> String` and `pub fn fmi3_bus_files() ->
+//!    Vec<(String, String)>` (add [`impl_fmi2!`] for the FMI 2.0 view).
 //! 4. The FMU binary is a separate *cdylib crate* of a few lines over the model
 //!    crate, with the FMI model identifier as its lib name: it invokes
 //!    `fmi_layer::export_fmi3_functions!(model_crate::MyModel);`, which emits all
@@ -89,7 +90,9 @@ pub fn default_documentation_html(info: &ModelInfo) -> String {
 /// - the packaging contract: `pub const MODEL_IDENTIFIER: &str`,
 ///   `pub fn model_description_xml() -> String` (panics if the table is invalid:
 ///   a packaging-time error), `pub fn instantiation_token() -> String`,
-///   `pub fn documentation_html() -> String`.
+///   `pub fn documentation_html() -> String`, `pub fn fmi3_bus_files() ->
+///   Vec<(String, String)>` (the FMI-LS-BUS terminal and manifest files,
+///   empty without bus terminals).
 ///
 /// The first argument is the model type; the second the model identifier literal
 /// (it must equal `FmuDescription::model_identifier`, checked at instantiation and
@@ -149,6 +152,28 @@ macro_rules! describe_fmu {
         pub fn instantiation_token() -> ::std::string::String {
             match <$model as $crate::Exported>::info() {
                 Ok(i) => i.instantiation_token.clone(),
+                Err(e) => panic!("invalid variable table: {e}"),
+            }
+        }
+
+        /// The FMI-LS-BUS files to package in the FMI 3.0 FMU beside
+        /// `modelDescription.xml`, as `(archive path, text)`:
+        /// `terminalsAndIcons/terminalsAndIcons.xml` and
+        /// `extra/org.fmi-standard.fmi-ls-bus/fmi-ls-manifest.xml` when the
+        /// table declares bus terminals, none otherwise
+        /// (`fmi_layer::fmi3::terminals`).
+        ///
+        /// # Panics
+        /// If the variable table is invalid (a build-time error of the FMU crate).
+        pub fn fmi3_bus_files() -> ::std::vec::Vec<(::std::string::String, ::std::string::String)> {
+            match <$model as $crate::Exported>::info() {
+                Ok(i) => match i.fmi3_bus_files() {
+                    Ok(files) => files
+                        .into_iter()
+                        .map(|(path, text)| (path.to_string(), text))
+                        .collect(),
+                    Err(e) => panic!("bus terminal files: {e}"),
+                },
                 Err(e) => panic!("invalid variable table: {e}"),
             }
         }

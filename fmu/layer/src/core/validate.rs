@@ -1,17 +1,21 @@
 //! The checks of a variable table (spec 2.4.7, the FMI 3.0 rules the layer
 //! supports): value references in their groups, unique names and references,
 //! legal causality/variability/initial combinations, units and enumerations
-//! declared, start values that fit, clocks the layer can run. [`validated`] is
-//! the one way from an [`FmuDescription`] to a [`ModelInfo`].
+//! declared, start values that fit, clocks the layer can run, and the
+//! FMI-LS-BUS network terminals ([`FmuDescription::bus_terminals`]: members
+//! that exist with the types, causalities, clocks and MIME type the layered
+//! standard asks for). [`validated`] is the one way from an
+//! [`FmuDescription`] to a [`ModelInfo`].
 
 use std::collections::{HashMap, HashSet};
 
 use model_description as md;
 
 use crate::core::table::{
-    Causality, ClockSpec, FmuDescription, Initial, IntervalVariability, ModelInfo, Start, VarType,
-    Variability, Variable, rows_with_time,
+    BusTerminal, Causality, ClockSpec, FmuDescription, Initial, IntervalVariability, ModelInfo,
+    Start, VarType, Variability, Variable, rows_with_time,
 };
+use crate::fmi3::terminals::{BUS_NOTIFICATION_MEMBER, CAN_MIME_TYPE};
 
 /// Errors found when validating a table.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
@@ -36,6 +40,10 @@ pub enum TableError {
     Invalid { name: String, reason: String },
     #[error("rendering the model description failed: {0}")]
     Render(String),
+    /// An FMI-LS-BUS network terminal ([`FmuDescription::bus_terminals`])
+    /// that the layered standard does not allow.
+    #[error("bus terminal {terminal:?}: {reason}")]
+    BusTerminal { terminal: String, reason: String },
 }
 
 fn invalid(v: &Variable, reason: impl Into<String>) -> TableError {
@@ -261,7 +269,151 @@ fn validate(d: &FmuDescription, vars: &[Variable]) -> Result<(), TableError> {
             None => {}
         }
     }
+    check_bus_terminals(&d.bus_terminals, vars)
+}
+
+/// The FMI-LS-BUS 1.0 rules of the network terminals (§4.3 "Variables",
+/// §4.4.1 "Bus Terminal"): one terminal per network (distinct, non-empty
+/// names); Event Mode (`hasEventMode`, which the layer declares when the table
+/// has clocks); `Rx_Data` a Binary input and `Tx_Data` a Binary output, each
+/// scalar, of the CAN 1.0.0 MIME type and clocked by exactly its terminal's
+/// clock; `Rx_Clock` a triggered input clock; `Tx_Clock` a triggered output
+/// clock or a time-based input clock; `BusNotification` a scalar Boolean
+/// parameter; no variable in two terminals (or twice in one).
+fn check_bus_terminals(terminals: &[BusTerminal], vars: &[Variable]) -> Result<(), TableError> {
+    if terminals.is_empty() {
+        return Ok(());
+    }
+    let by_name: HashMap<&str, &Variable> = vars.iter().map(|v| (v.name.as_str(), v)).collect();
+    let has_event_mode = vars.iter().any(|v| v.clock_spec().is_some());
+    // variable name -> (terminal, member) of its first use
+    let mut used: HashMap<&str, (&str, &str)> = HashMap::new();
+    let mut names = HashSet::new();
+    for t in terminals {
+        let fail = |reason: String| TableError::BusTerminal {
+            terminal: t.name.clone(),
+            reason,
+        };
+        if t.name.is_empty() {
+            return Err(fail("the terminal needs a name (the network's)".into()));
+        }
+        if !names.insert(t.name.as_str()) {
+            return Err(fail("two terminals of this name: one per network".into()));
+        }
+        if !has_event_mode {
+            return Err(fail(
+                "a bus terminal needs Event Mode (hasEventMode = true), but the table declares no clock"
+                    .into(),
+            ));
+        }
+        let mut members: Vec<(&str, &str)> = t.members().to_vec();
+        if let Some(n) = &t.bus_notification {
+            members.push((BUS_NOTIFICATION_MEMBER, n.as_str()));
+        }
+        let mut found: HashMap<&str, &Variable> = HashMap::new();
+        for &(member, name) in &members {
+            let Some(v) = by_name.get(name) else {
+                return Err(fail(format!("member {member}: no variable named {name:?}")));
+            };
+            if let Some((t0, m0)) = used.insert(name, (t.name.as_str(), member)) {
+                return Err(fail(format!(
+                    "member {member}: variable {name:?} is already member {m0} of terminal {t0:?} \
+                     (a variable belongs to one terminal, once)"
+                )));
+            }
+            found.insert(member, v);
+        }
+        let member = |m: &str| {
+            found
+                .get(m)
+                .copied()
+                .ok_or_else(|| fail(format!("no member {m}")))
+        };
+        let rx_clock = member("Rx_Clock")?;
+        let tx_clock = member("Tx_Clock")?;
+        let wrong = |m: &str, v: &Variable, want: &str| {
+            fail(format!(
+                "member {m}: {:?} is {} {} (causality {}), it must be {want}",
+                v.name,
+                v.ty.name(),
+                if v.dimensions.is_empty() {
+                    "scalar"
+                } else {
+                    "array"
+                },
+                causality_attribute(v.causality)
+            ))
+        };
+        match rx_clock.clock_spec() {
+            Some(c)
+                if rx_clock.causality == Causality::Input
+                    && c.interval_variability == IntervalVariability::Triggered => {}
+            _ => return Err(wrong("Rx_Clock", rx_clock, "a triggered input Clock")),
+        }
+        match tx_clock.clock_spec() {
+            Some(c)
+                if (tx_clock.causality == Causality::Output
+                    && c.interval_variability == IntervalVariability::Triggered)
+                    || (tx_clock.causality == Causality::Input && c.is_periodic()) => {}
+            _ => {
+                return Err(wrong(
+                    "Tx_Clock",
+                    tx_clock,
+                    "a triggered output Clock or a time-based input Clock",
+                ));
+            }
+        }
+        for (m, causality, clock) in [
+            ("Rx_Data", Causality::Input, rx_clock),
+            ("Tx_Data", Causality::Output, tx_clock),
+        ] {
+            let v = member(m)?;
+            let want = format!("a scalar Binary {}", causality_attribute(causality));
+            let VarType::Binary { mime_type, .. } = &v.ty else {
+                return Err(wrong(m, v, &want));
+            };
+            if v.causality != causality || !v.dimensions.is_empty() {
+                return Err(wrong(m, v, &want));
+            }
+            if mime_type.as_deref() != Some(CAN_MIME_TYPE) {
+                return Err(fail(format!(
+                    "member {m}: {:?} has mimeType {mime_type:?}, it must be {CAN_MIME_TYPE:?}",
+                    v.name
+                )));
+            }
+            if v.clocks != [clock.value_reference] {
+                return Err(fail(format!(
+                    "member {m}: {:?} is clocked by {:?}, it must be clocked by {:?} ({}) alone",
+                    v.name, v.clocks, clock.name, clock.value_reference
+                )));
+            }
+        }
+        if let Some(v) = found.get(BUS_NOTIFICATION_MEMBER).copied()
+            && (v.ty != VarType::Boolean
+                || v.causality != Causality::Parameter
+                || !v.dimensions.is_empty())
+        {
+            return Err(wrong(
+                BUS_NOTIFICATION_MEMBER,
+                v,
+                "a scalar Boolean parameter",
+            ));
+        }
+    }
     Ok(())
+}
+
+/// The `causality` attribute's value in the XML.
+fn causality_attribute(c: Causality) -> &'static str {
+    match c {
+        Causality::Parameter => "parameter",
+        Causality::CalculatedParameter => "calculatedParameter",
+        Causality::StructuralParameter => "structuralParameter",
+        Causality::Input => "input",
+        Causality::Output => "output",
+        Causality::Local => "local",
+        Causality::Independent => "independent",
+    }
 }
 
 /// The clock attributes the layer supports (spec 2.4.7.4, 2.2.8).
@@ -365,4 +517,317 @@ fn legal_combination(v: &Variable) -> Result<(), TableError> {
         return Err(invalid(v, "only Float64 variables can be continuous"));
     }
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A valid table with one CAN terminal: VR 1001/1002 the clocks, 2001
+    /// Rx_Data, 3001 Tx_Data, 4001 BusNotification.
+    fn bus_table() -> FmuDescription {
+        let mut d = FmuDescription::new("Bus", "Bus");
+        d.variables = vec![
+            Variable::clock("CAN.Rx_Clock", 1001, ClockSpec::triggered()),
+            Variable::clock("CAN.Tx_Clock", 1002, ClockSpec::triggered()).output(),
+            Variable::binary("CAN.Rx_Data", 2001, Some(CAN_MIME_TYPE), None)
+                .input()
+                .discrete()
+                .clocked_by(&[1001])
+                .start(Start::Binary(vec![vec![]])),
+            Variable::binary("CAN.Tx_Data", 3001, Some(CAN_MIME_TYPE), None)
+                .output()
+                .discrete()
+                .clocked_by(&[1002]),
+            Variable::boolean("CAN.BusNotification", 4001)
+                .parameter()
+                .start(Start::Boolean(vec![false])),
+            Variable::float64("period", 4002)
+                .parameter()
+                .start_f64(&[0.01]),
+            Variable::clock("tick", 1003, ClockSpec::fixed_from_parameter(4002)),
+            Variable::binary("other", 2002, None, None)
+                .input()
+                .discrete()
+                .start(Start::Binary(vec![vec![]])),
+        ];
+        d.bus_terminals = vec![BusTerminal {
+            name: "CAN".into(),
+            description: None,
+            rx_data: "CAN.Rx_Data".into(),
+            rx_clock: "CAN.Rx_Clock".into(),
+            tx_data: "CAN.Tx_Data".into(),
+            tx_clock: "CAN.Tx_Clock".into(),
+            bus_notification: Some("CAN.BusNotification".into()),
+        }];
+        d
+    }
+
+    /// The reason of the bus-terminal refusal of `d` (panics on any other
+    /// outcome).
+    fn refusal(d: FmuDescription) -> String {
+        match validated(d) {
+            Err(TableError::BusTerminal { terminal, reason }) => {
+                assert_eq!(terminal, "CAN");
+                reason
+            }
+            other => panic!("expected a bus-terminal refusal, got {other:?}"),
+        }
+    }
+
+    fn var<'a>(d: &'a mut FmuDescription, name: &str) -> &'a mut Variable {
+        d.variables
+            .iter_mut()
+            .find(|v| v.name == name)
+            .expect("variable")
+    }
+
+    #[test]
+    fn a_valid_terminal_is_accepted_also_without_configuration_and_with_a_time_based_tx_clock() {
+        validated(bus_table()).expect("valid");
+        let mut d = bus_table();
+        d.bus_terminals[0].bus_notification = None;
+        validated(d).expect("no configuration terminal");
+        // Tx_Clock a time-based input clock (§4.3.1.1)
+        let mut d = bus_table();
+        let tx = var(&mut d, "CAN.Tx_Clock");
+        *tx = Variable::clock("CAN.Tx_Clock", 1002, ClockSpec::constant(0.001));
+        validated(d).expect("time-based input Tx_Clock");
+    }
+
+    #[test]
+    fn a_missing_member_variable_is_refused_by_name() {
+        for (set, name) in [
+            (0, "CAN.Rx_Datum"),
+            (1, "CAN.Rx_Clk"),
+            (2, "CAN.TxData"),
+            (3, "CAN.Tx_Clk"),
+            (4, "CAN.Notification"),
+        ] {
+            let mut d = bus_table();
+            let t = &mut d.bus_terminals[0];
+            match set {
+                0 => t.rx_data = name.into(),
+                1 => t.rx_clock = name.into(),
+                2 => t.tx_data = name.into(),
+                3 => t.tx_clock = name.into(),
+                _ => t.bus_notification = Some(name.into()),
+            }
+            let r = refusal(d);
+            assert!(r.contains(&format!("no variable named {name:?}")), "{r}");
+        }
+    }
+
+    #[test]
+    fn rx_data_must_be_a_scalar_binary_input() {
+        let mut d = bus_table();
+        d.bus_terminals[0].rx_data = "other".into();
+        // Binary input, but unclocked and without the MIME type
+        let r = refusal(d);
+        assert!(
+            r.contains("member Rx_Data") && r.contains("mimeType None"),
+            "{r}"
+        );
+        let mut d = bus_table();
+        d.bus_terminals[0].rx_data = "period".into();
+        let r = refusal(d);
+        assert!(r.contains("it must be a scalar Binary input"), "{r}");
+        let mut d = bus_table();
+        d.bus_terminals[0].rx_data = "CAN.Tx_Data".into();
+        d.bus_terminals[0].tx_data = "CAN.Rx_Data".into();
+        let r = refusal(d);
+        assert!(
+            r.contains("member Rx_Data") && r.contains("it must be a scalar Binary input"),
+            "{r}"
+        );
+    }
+
+    #[test]
+    fn tx_data_must_be_a_scalar_binary_output() {
+        let mut d = bus_table();
+        let tx = var(&mut d, "CAN.Tx_Data");
+        *tx = Variable::binary("CAN.Tx_Data", 5001, Some(CAN_MIME_TYPE), None)
+            .local()
+            .discrete()
+            .clocked_by(&[1002]);
+        let r = refusal(d);
+        assert!(
+            r.contains("member Tx_Data") && r.contains("it must be a scalar Binary output"),
+            "{r}"
+        );
+        let mut d = bus_table();
+        let tx = var(&mut d, "CAN.Tx_Data");
+        tx.dimensions = vec![2];
+        let r = refusal(d);
+        assert!(r.contains("is Binary array"), "{r}");
+    }
+
+    #[test]
+    fn the_data_members_need_the_can_mime_type() {
+        for (name, mime) in [
+            ("CAN.Rx_Data", None),
+            ("CAN.Tx_Data", Some("application/octet-stream")),
+            (
+                "CAN.Tx_Data",
+                Some("application/org.fmi-standard.fmi-ls-bus.can; version=\"1.0.0-rc.1\""),
+            ),
+        ] {
+            let mut d = bus_table();
+            if let VarType::Binary { mime_type, .. } = &mut var(&mut d, name).ty {
+                *mime_type = mime.map(str::to_string);
+            }
+            let r = refusal(d);
+            assert!(
+                r.contains(&format!(
+                    "{name:?} has mimeType {mime:?}, it must be {CAN_MIME_TYPE:?}"
+                )),
+                "{r}"
+            );
+        }
+    }
+
+    #[test]
+    fn the_data_members_must_be_clocked_by_their_clock_alone() {
+        for (name, clocks) in [
+            ("CAN.Rx_Data", vec![1002]),
+            ("CAN.Rx_Data", vec![1001, 1003]),
+            ("CAN.Tx_Data", vec![1001]),
+        ] {
+            let mut d = bus_table();
+            var(&mut d, name).clocks = clocks.clone();
+            let r = refusal(d);
+            assert!(
+                r.contains(&format!("{name:?} is clocked by {clocks:?}")) && r.contains("alone"),
+                "{r}"
+            );
+        }
+        let mut d = bus_table();
+        var(&mut d, "CAN.Tx_Data").clocks.clear();
+        let r = refusal(d);
+        assert!(r.contains("is clocked by []"), "{r}");
+    }
+
+    #[test]
+    fn rx_clock_must_be_a_triggered_input_clock() {
+        let mut d = bus_table();
+        d.bus_terminals[0].rx_clock = "tick".into();
+        var(&mut d, "CAN.Rx_Data").clocks = vec![1003];
+        let r = refusal(d);
+        assert!(r.contains("it must be a triggered input Clock"), "{r}");
+        let mut d = bus_table();
+        d.bus_terminals[0].rx_clock = "CAN.Tx_Clock".into();
+        d.bus_terminals[0].tx_clock = "CAN.Rx_Clock".into();
+        let r = refusal(d);
+        assert!(
+            r.contains("member Rx_Clock") && r.contains("causality output"),
+            "{r}"
+        );
+        let mut d = bus_table();
+        d.bus_terminals[0].rx_clock = "period".into();
+        let r = refusal(d);
+        assert!(r.contains("\"period\" is Float64 scalar"), "{r}");
+    }
+
+    #[test]
+    fn tx_clock_must_be_a_triggered_output_or_time_based_input_clock() {
+        // a triggered input clock is neither
+        let mut d = bus_table();
+        let tx = var(&mut d, "CAN.Tx_Clock");
+        *tx = Variable::clock("CAN.Tx_Clock", 1002, ClockSpec::triggered());
+        let r = refusal(d);
+        assert!(
+            r.contains("member Tx_Clock")
+                && r.contains("a triggered output Clock or a time-based input Clock"),
+            "{r}"
+        );
+        let mut d = bus_table();
+        d.bus_terminals[0].tx_clock = "other".into();
+        let r = refusal(d);
+        assert!(
+            r.contains("member Tx_Clock") && r.contains("is Binary"),
+            "{r}"
+        );
+    }
+
+    #[test]
+    fn bus_notification_must_be_a_boolean_parameter() {
+        let mut d = bus_table();
+        d.bus_terminals[0].bus_notification = Some("period".into());
+        let r = refusal(d);
+        assert!(
+            r.contains("member BusNotification") && r.contains("a scalar Boolean parameter"),
+            "{r}"
+        );
+        let mut d = bus_table();
+        d.variables.push(
+            Variable::boolean("flag", 2003)
+                .input()
+                .discrete()
+                .start(Start::Boolean(vec![false])),
+        );
+        d.bus_terminals[0].bus_notification = Some("flag".into());
+        let r = refusal(d);
+        assert!(r.contains("causality input"), "{r}");
+    }
+
+    #[test]
+    fn no_variable_in_two_terminals_or_twice_in_one() {
+        let mut d = bus_table();
+        let mut second = d.bus_terminals[0].clone();
+        second.name = "CAN2".into();
+        second.bus_notification = None;
+        d.bus_terminals.push(second);
+        match validated(d) {
+            Err(TableError::BusTerminal { terminal, reason }) => {
+                assert_eq!(terminal, "CAN2");
+                assert!(
+                    reason.contains("member Rx_Clock: variable \"CAN.Rx_Clock\" is already member Rx_Clock of terminal \"CAN\""),
+                    "{reason}"
+                );
+            }
+            other => panic!("{other:?}"),
+        }
+        let mut d = bus_table();
+        d.bus_terminals[0].bus_notification = Some("CAN.Rx_Data".into());
+        let r = refusal(d);
+        assert!(
+            r.contains(
+                "member BusNotification: variable \"CAN.Rx_Data\" is already member Rx_Data"
+            ),
+            "{r}"
+        );
+    }
+
+    #[test]
+    fn terminal_names_are_distinct_and_not_empty() {
+        let mut d = bus_table();
+        let mut second = d.bus_terminals[0].clone();
+        second.rx_data = "x".into();
+        d.bus_terminals.push(second);
+        let r = refusal(d);
+        assert!(r.contains("two terminals of this name"), "{r}");
+        let mut d = bus_table();
+        d.bus_terminals[0].name = String::new();
+        match validated(d) {
+            Err(TableError::BusTerminal { terminal, reason }) => {
+                assert_eq!(terminal, "");
+                assert!(reason.contains("needs a name"), "{reason}");
+            }
+            other => panic!("{other:?}"),
+        }
+    }
+
+    #[test]
+    fn a_terminal_needs_event_mode() {
+        let mut d = FmuDescription::new("NoClocks", "NoClocks");
+        d.variables = vec![
+            Variable::binary("CAN.Rx_Data", 2001, Some(CAN_MIME_TYPE), None)
+                .input()
+                .discrete()
+                .start(Start::Binary(vec![vec![]])),
+        ];
+        d.bus_terminals = bus_table().bus_terminals;
+        let r = refusal(d);
+        assert!(r.contains("hasEventMode = true"), "{r}");
+    }
 }
