@@ -250,31 +250,120 @@ pub fn assert_matches_golden(b: &Built) {
 /// naming the first line that drifted; with `UPDATE_GOLDEN` set it first writes
 /// `xml` there.
 pub fn assert_xml_matches_golden(xml: &str, relative: &str) {
-    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-        .join("../../modelDescription/golden")
-        .join(relative);
-    if std::env::var_os("UPDATE_GOLDEN").is_some() {
-        if let Some(dir) = path.parent() {
-            std::fs::create_dir_all(dir).expect("mkdir golden");
-        }
-        std::fs::write(&path, xml).expect("write golden");
+    assert_text_matches_golden(xml, &golden_dir().join(relative), "modelDescription.xml");
+}
+
+/// `modelDescription/golden/` of the repository.
+fn golden_dir() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../modelDescription/golden")
+}
+
+/// Asserts that `text` equals the file `path`, naming the first line that
+/// drifted (`what` names the rendered file); with `UPDATE_GOLDEN` set it first
+/// writes `text` there.
+fn assert_text_matches_golden(text: &str, path: &Path, what: &str) {
+    if let Err(e) = text_matches_golden(text, path, what, update_golden()) {
+        panic!("{e}");
     }
-    let golden = std::fs::read_to_string(&path)
-        .unwrap_or_else(|e| panic!("{}: {e} (run with UPDATE_GOLDEN=1 once)", path.display()));
-    if golden != xml {
+}
+
+fn update_golden() -> bool {
+    std::env::var_os("UPDATE_GOLDEN").is_some()
+}
+
+/// [`assert_text_matches_golden`] as a result; `update` writes `text` first.
+fn text_matches_golden(text: &str, path: &Path, what: &str, update: bool) -> Result<(), String> {
+    if update {
+        if let Some(dir) = path.parent() {
+            std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
+        }
+        std::fs::write(path, text).map_err(|e| format!("{}: {e}", path.display()))?;
+    }
+    let golden = std::fs::read_to_string(path)
+        .map_err(|e| format!("{}: {e} (run with UPDATE_GOLDEN=1 once)", path.display()))?;
+    if golden != text {
         let line = golden
             .lines()
-            .zip(xml.lines())
+            .zip(text.lines())
             .position(|(a, b)| a != b)
-            .map_or(golden.lines().count().min(xml.lines().count()), |i| i);
-        panic!(
-            "modelDescription.xml drifted from {} at line {}:\n golden:   {:?}\n rendered: {:?}\n(run with UPDATE_GOLDEN=1 if intended)",
+            .map_or(golden.lines().count().min(text.lines().count()), |i| i);
+        return Err(format!(
+            "{what} drifted from {} at line {}:\n golden:   {:?}\n rendered: {:?}\n(run with UPDATE_GOLDEN=1 if intended)",
             path.display(),
             line + 1,
             golden.lines().nth(line),
-            xml.lines().nth(line)
-        );
+            text.lines().nth(line)
+        ));
     }
+    Ok(())
+}
+
+/// Every file under `dir` (recursively), as paths relative to it with `/`,
+/// sorted; empty if `dir` does not exist.
+fn files_under(dir: &Path) -> Vec<String> {
+    fn walk(root: &Path, dir: &Path, out: &mut Vec<String>) {
+        let Ok(entries) = std::fs::read_dir(dir) else {
+            return;
+        };
+        for e in entries.flatten() {
+            let p = e.path();
+            if p.is_dir() {
+                walk(root, &p, out);
+            } else if let Ok(rel) = p.strip_prefix(root) {
+                let parts: Vec<String> = rel
+                    .components()
+                    .map(|c| c.as_os_str().to_string_lossy().into_owned())
+                    .collect();
+                out.push(parts.join("/"));
+            }
+        }
+    }
+    let mut out = Vec::new();
+    walk(dir, dir, &mut out);
+    out.sort();
+    out
+}
+
+/// Asserts that the files an FMI 3.0 FMU packages beside its
+/// modelDescription.xml (`files`: `(archive path, text)`, the model crate's
+/// `fmi3_bus_files()`: the FMI-LS-BUS `terminalsAndIcons.xml` and manifest)
+/// equal the committed golden copies `modelDescription/golden/<id>/<archive
+/// path>`, naming the first line that drifted, and that no other file lies in
+/// that folder (a golden copy of a file the FMU no longer carries). With
+/// `UPDATE_GOLDEN` set it first writes them there and removes the others.
+pub fn assert_fmi3_files_match_golden(model_identifier: &str, files: &[(String, String)]) {
+    let dir = golden_dir().join(model_identifier);
+    if let Err(e) = files_match_golden(&dir, files, update_golden()) {
+        panic!("{model_identifier}: {e}");
+    }
+}
+
+/// [`assert_fmi3_files_match_golden`] for the golden folder `dir`, as a result.
+fn files_match_golden(dir: &Path, files: &[(String, String)], update: bool) -> Result<(), String> {
+    let rendered: Vec<&str> = files.iter().map(|(p, _)| p.as_str()).collect();
+    if update {
+        for stale in files_under(dir) {
+            if !rendered.contains(&stale.as_str()) {
+                std::fs::remove_file(dir.join(&stale))
+                    .map_err(|e| format!("removing the stale {stale}: {e}"))?;
+            }
+        }
+    }
+    for (path, text) in files {
+        text_matches_golden(text, &dir.join(path), path, update)?;
+    }
+    let extra: Vec<String> = files_under(dir)
+        .into_iter()
+        .filter(|f| !rendered.contains(&f.as_str()))
+        .collect();
+    if !extra.is_empty() {
+        return Err(format!(
+            "{}: golden copies of files that are not rendered: {extra:?} \
+             (run with UPDATE_GOLDEN=1 if intended)",
+            dir.display()
+        ));
+    }
+    Ok(())
 }
 
 fn packaged_matches(fmu: &Path, xml: &str, model_identifier: &str) -> bool {
@@ -588,4 +677,35 @@ pub fn damaged_states(good: &[u8]) -> Vec<(String, Vec<u8>)> {
         out.push(("format version + 1".into(), v));
     }
     out
+}
+
+#[cfg(test)]
+mod golden_tests {
+    use super::*;
+
+    #[test]
+    fn golden_files_drift_missing_and_stale_copies_are_refused() {
+        let dir = temp_dir("testkit", "golden");
+        let files = vec![
+            ("a/one.xml".to_string(), "<one/>\n".to_string()),
+            ("two.xml".to_string(), "<two>\n  x\n</two>\n".to_string()),
+        ];
+        let e = files_match_golden(&dir, &files, false).expect_err("no golden copy yet");
+        assert!(e.contains("run with UPDATE_GOLDEN=1 once"), "{e}");
+        files_match_golden(&dir, &files, true).expect("written");
+        files_match_golden(&dir, &files, false).expect("matches");
+        let mut drifted = files.clone();
+        drifted[1].1 = "<two>\n  y\n</two>\n".into();
+        let e = files_match_golden(&dir, &drifted, false).expect_err("drift");
+        assert!(
+            e.contains("two.xml drifted from") && e.contains("at line 2"),
+            "{e}"
+        );
+        // a file no longer rendered leaves a stale golden copy
+        let e = files_match_golden(&dir, &files[1..], false).expect_err("stale");
+        assert!(e.contains("not rendered: [\"a/one.xml\"]"), "{e}");
+        files_match_golden(&dir, &files[1..], true).expect("stale copy removed");
+        assert_eq!(files_under(&dir), ["two.xml"]);
+        std::fs::remove_dir_all(&dir).ok();
+    }
 }
