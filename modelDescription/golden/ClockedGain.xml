@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="ClockedGain" instantiationToken="{f062f38a-85d2-4c5e-45da-884afc2f4f57}" description="Clocked gain: test fixture of the FMI layer" version="0.1.0" generationTool="fmi-layer 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="ClockedGain" instantiationToken="{d6eb6f3b-fe2e-213f-1e68-deba070cf9ce}" description="Clocked gain: test fixture of the FMI layer" version="0.1.0" generationTool="fmi-layer 0.1.0" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="ClockedGain" canGetAndSetFMUState="true" canSerializeFMUState="true" canHandleVariableCommunicationStepSize="true" hasEventMode="true"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -58,6 +58,13 @@
     <Float64 name="sample_rate" valueReference="4006" description="1 / sample_period" causality="calculatedParameter" variability="fixed" declaredType="Float64.Hz"/>
     <Float64 name="offset_latched" valueReference="5001" description="offset_in as of the last trigger_clock tick" causality="local" variability="discrete" initial="exact" start="0"/>
     <Float64 name="acc" valueReference="5002" description="Clocked state: running sum of y[0]" causality="local" variability="discrete" clocks="1001" previous="5002" initial="exact" start="0"/>
+    <Clock name="CAN.Rx_Clock" valueReference="1004" description="FMI-LS-BUS: ticks when CAN.Rx_Data carries bus operations" causality="input" variability="discrete" intervalVariability="triggered"/>
+    <Clock name="CAN.Tx_Clock" valueReference="1005" description="FMI-LS-BUS: ticks when CAN.Tx_Data carries the echo" causality="output" variability="discrete" intervalVariability="triggered"/>
+    <Binary name="CAN.Rx_Data" valueReference="2005" description="FMI-LS-BUS CAN bus operations received" causality="input" variability="discrete" clocks="1004" mimeType="application/org.fmi-standard.fmi-ls-bus.can; version=&quot;1.0.0&quot;">
+      <Start value=""/>
+    </Binary>
+    <Binary name="CAN.Tx_Data" valueReference="3007" description="The CAN Transmit operations received, identifier + 1" causality="output" variability="discrete" clocks="1005" mimeType="application/org.fmi-standard.fmi-ls-bus.can; version=&quot;1.0.0&quot;"/>
+    <Boolean name="CAN.BusNotification" valueReference="4007" description="FMI-LS-BUS bus notifications (Confirm): not supported, must be false" causality="parameter" variability="fixed" start="false"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="1003"/>
@@ -67,6 +74,8 @@
     <Output valueReference="3004"/>
     <Output valueReference="3005"/>
     <Output valueReference="3006"/>
+    <Output valueReference="1005"/>
+    <Output valueReference="3007"/>
     <ClockedState valueReference="5002"/>
     <InitialUnknown valueReference="1003"/>
     <InitialUnknown valueReference="3002"/>
@@ -74,5 +83,6 @@
     <InitialUnknown valueReference="3005"/>
     <InitialUnknown valueReference="3006"/>
     <InitialUnknown valueReference="4006"/>
+    <InitialUnknown valueReference="1005"/>
   </ModelStructure>
 </fmiModelDescription>

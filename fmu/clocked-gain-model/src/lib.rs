@@ -20,6 +20,21 @@
 //! and at a `trigger_clock` tick: `offset_latched ← offset_in`,
 //! `frame_out ← frame_in`, `trigger_count ← trigger_count + 1`.
 //!
+//! FMI-LS-BUS 1.0 CAN network terminal `CAN` (FMI 3.0, the masters' LS-BUS
+//! peer): `CAN.Rx_Clock` (VR 1004, triggered input clock) with `CAN.Rx_Data`
+//! (VR 2005, Binary input, CAN 1.0.0 MIME type), `CAN.Tx_Clock` (VR 1005,
+//! triggered output clock) with `CAN.Tx_Data` (VR 3007, Binary output) and the
+//! configuration parameter `CAN.BusNotification` (VR 4007, fixed, false; true
+//! is refused at `fmi3ExitInitializationMode`: the fixture neither sends nor
+//! expects Confirm operations). In an Event Mode in which `CAN.Rx_Clock` is
+//! active, every CAN Transmit operation (op code 0x10) of `CAN.Rx_Data` is sent
+//! back on `CAN.Tx_Data` with the identifier + 1 (wrapped within its 11 or 29
+//! bits; Ide, Rtr and Data unchanged), in order, and `CAN.Tx_Clock` ticks in the
+//! same Event Mode, so the master can read the echo at once. Other operations
+//! are ignored; malformed ones (a bad length, a CAN Transmit with an invalid
+//! field) are skipped with a warning (a framing error ends the value). No
+//! operation arrives: no tick.
+//!
 //! Test hooks (fixture only): `label = "panic"` makes the model panic and
 //! `label = "error"` makes it return an error at its next evaluation.
 //!
@@ -29,8 +44,8 @@
 use fmi_layer::model_description as md;
 use fmi_layer::table::{Initial, Start};
 use fmi_layer::{
-    ClockSpec, Context, DiscreteStatesUpdate, FmuDescription, FmuModel, InstantiateContext,
-    ModelError, StepResult, Variable,
+    BusTerminal, ClockSpec, Context, DiscreteStatesUpdate, FmuDescription, FmuModel,
+    InstantiateContext, ModelError, StepResult, Variable,
 };
 
 /// Value references, grouped by role (1xxx clocks, 2xxx inputs, 3xxx outputs,
@@ -39,22 +54,27 @@ pub mod vr {
     pub const SAMPLE_CLOCK: u32 = 1001;
     pub const TRIGGER_CLOCK: u32 = 1002;
     pub const THRESHOLD_CLOCK: u32 = 1003;
+    pub const CAN_RX_CLOCK: u32 = 1004;
+    pub const CAN_TX_CLOCK: u32 = 1005;
     pub const U: u32 = 2001;
     pub const OFFSET_IN: u32 = 2002;
     pub const ENABLE: u32 = 2003;
     pub const FRAME_IN: u32 = 2004;
+    pub const CAN_RX_DATA: u32 = 2005;
     pub const Y: u32 = 3001;
     pub const Y_HELD: u32 = 3002;
     pub const TICK_COUNT: u32 = 3003;
     pub const Y_SUM: u32 = 3004;
     pub const FRAME_OUT: u32 = 3005;
     pub const TRIGGER_COUNT: u32 = 3006;
+    pub const CAN_TX_DATA: u32 = 3007;
     pub const SAMPLE_PERIOD: u32 = 4001;
     pub const GAIN: u32 = 4002;
     pub const LABEL: u32 = 4003;
     pub const MODE: u32 = 4004;
     pub const THRESHOLD: u32 = 4005;
     pub const SAMPLE_RATE: u32 = 4006;
+    pub const CAN_BUS_NOTIFICATION: u32 = 4007;
     pub const OFFSET_LATCHED: u32 = 5001;
     pub const ACC: u32 = 5002;
 }
@@ -68,12 +88,90 @@ pub mod mode {
     pub const NEGATE: i64 = 2;
 }
 
+/// The MIME type of `CAN.Rx_Data` and `CAN.Tx_Data` (FMI-LS-BUS 1.0 CAN).
+pub use fmi_layer::fmi3::terminals::CAN_MIME_TYPE;
+
 /// The fixture model. All variables live in the layer's value store; the model
 /// itself only counts its evaluations (to show that FMU state covers model-owned
 /// state too).
 #[derive(Debug, Default)]
 pub struct ClockedGain {
     evaluations: u64,
+    /// Scratch: the `CAN.Tx_Data` being built (not state: rebuilt from
+    /// `CAN.Rx_Data` at every evaluation; kept to reuse its allocation).
+    tx: Vec<u8>,
+}
+
+/// What [`echo_can_transmits`] did with one `Rx_Data` value.
+#[derive(Debug, Default, Clone, Copy, PartialEq, Eq)]
+pub struct Echo {
+    /// CAN Transmit operations sent back.
+    pub echoed: usize,
+    /// Well-framed operations of other kinds, ignored.
+    pub ignored: usize,
+    /// Malformed operations skipped (a framing error counts once and ends the
+    /// value).
+    pub malformed: usize,
+}
+
+/// FMI-LS-BUS op code of CAN Transmit (FMI-LS-BUS 1.0, CAN operations).
+const CAN_TRANSMIT: u32 = 0x10;
+/// Fixed part of a CAN Transmit: OP code, Length, ID, Ide, Rtr, Data Length.
+const CAN_TRANSMIT_FIXED: usize = 16;
+
+fn le_u32(b: &[u8], at: usize) -> Option<u32> {
+    b.get(at..at + 4)
+        .and_then(|x| x.try_into().ok())
+        .map(u32::from_le_bytes)
+}
+
+/// Appends to `tx` every CAN Transmit of the bus operations in `rx`, with the
+/// identifier + 1 (wrapped within 11 bits, or 29 bits when Ide is set) and
+/// Ide, Rtr and Data as received; other operations are ignored, malformed
+/// ones skipped by their Length (a framing error ends the walk).
+pub fn echo_can_transmits(rx: &[u8], tx: &mut Vec<u8>) -> Echo {
+    let mut n = Echo::default();
+    let mut pos = 0;
+    while pos < rx.len() {
+        let op = &rx[pos..];
+        let (Some(code), Some(len)) = (le_u32(op, 0), le_u32(op, 4)) else {
+            n.malformed += 1;
+            break;
+        };
+        let len = len as usize;
+        if len < 8 || len > op.len() {
+            n.malformed += 1;
+            break;
+        }
+        pos += len;
+        if code != CAN_TRANSMIT {
+            n.ignored += 1;
+            continue;
+        }
+        let op = &op[..len];
+        let (Some(id), Some(&ide), Some(&rtr), Some(dl)) = (
+            le_u32(op, 8),
+            op.get(12),
+            op.get(13),
+            op.get(14..16).map(|d| u16::from_le_bytes([d[0], d[1]])),
+        ) else {
+            n.malformed += 1;
+            continue;
+        };
+        let width = if ide == 1 { 0x1FFF_FFFF } else { 0x7FF };
+        let dl = usize::from(dl);
+        if ide > 1 || rtr > 1 || id > width || dl > 8 || CAN_TRANSMIT_FIXED + dl != len {
+            n.malformed += 1;
+            continue;
+        }
+        let echo_id = if id == width { 0 } else { id + 1 };
+        tx.extend_from_slice(&CAN_TRANSMIT.to_le_bytes());
+        tx.extend_from_slice(&(len as u32).to_le_bytes());
+        tx.extend_from_slice(&echo_id.to_le_bytes());
+        tx.extend_from_slice(&op[12..]);
+        n.echoed += 1;
+    }
+    n
 }
 
 fn units() -> Vec<md::Unit> {
@@ -228,7 +326,29 @@ impl FmuModel for ClockedGain {
                 .start_f64(&[0.0])
                 .description("Clocked state: running sum of y[0]"),
         ];
+        d.variables.extend(can_terminal_variables());
+        d.bus_terminals = vec![BusTerminal {
+            name: "CAN".into(),
+            description: Some(
+                "CAN echo: every CAN Transmit received is sent back with the identifier + 1".into(),
+            ),
+            rx_data: "CAN.Rx_Data".into(),
+            rx_clock: "CAN.Rx_Clock".into(),
+            tx_data: "CAN.Tx_Data".into(),
+            tx_clock: "CAN.Tx_Clock".into(),
+            bus_notification: Some("CAN.BusNotification".into()),
+        }];
         d
+    }
+
+    fn exit_initialization_mode(&mut self, cx: &mut Context<'_>) -> Result<(), ModelError> {
+        if cx.values.bool(vr::CAN_BUS_NOTIFICATION)? {
+            return Err(ModelError::new(
+                "CAN.BusNotification = true is not supported: this FMU neither sends nor expects \
+                 Confirm operations (set it false)",
+            ));
+        }
+        Ok(())
     }
 
     fn instantiate(_cx: &InstantiateContext<'_>) -> Result<Self, ModelError> {
@@ -269,6 +389,21 @@ impl FmuModel for ClockedGain {
                 v.set_f64s(Y_SUM, &[sum])?;
             }
         }
+        let echo = v.clock_active(CAN_RX_CLOCK)? && {
+            self.tx.clear();
+            let n = echo_can_transmits(v.binary(CAN_RX_DATA, 0)?, &mut self.tx);
+            if n.malformed > 0 {
+                cx.warn(&format!(
+                    "CAN.Rx_Data: {} malformed bus operation(s) skipped ({} echoed, {} ignored)",
+                    n.malformed, n.echoed, n.ignored
+                ));
+            }
+            n.echoed > 0
+        };
+        if echo {
+            cx.values.set_binary(CAN_TX_DATA, 0, &self.tx)?;
+        }
+        cx.values.set_output_clock(CAN_TX_CLOCK, echo)?;
         Ok(())
     }
 
@@ -318,6 +453,33 @@ impl FmuModel for ClockedGain {
         self.evaluations = *state;
         Ok(())
     }
+}
+
+/// The variables of the `CAN` bus terminal (FMI 3.0 only).
+fn can_terminal_variables() -> Vec<Variable> {
+    use vr::*;
+    vec![
+        Variable::clock("CAN.Rx_Clock", CAN_RX_CLOCK, ClockSpec::triggered())
+            .description("FMI-LS-BUS: ticks when CAN.Rx_Data carries bus operations"),
+        Variable::clock("CAN.Tx_Clock", CAN_TX_CLOCK, ClockSpec::triggered())
+            .output()
+            .description("FMI-LS-BUS: ticks when CAN.Tx_Data carries the echo"),
+        Variable::binary("CAN.Rx_Data", CAN_RX_DATA, Some(CAN_MIME_TYPE), None)
+            .input()
+            .discrete()
+            .clocked_by(&[CAN_RX_CLOCK])
+            .start(Start::Binary(vec![vec![]]))
+            .description("FMI-LS-BUS CAN bus operations received"),
+        Variable::binary("CAN.Tx_Data", CAN_TX_DATA, Some(CAN_MIME_TYPE), None)
+            .output()
+            .discrete()
+            .clocked_by(&[CAN_TX_CLOCK])
+            .description("The CAN Transmit operations received, identifier + 1"),
+        Variable::boolean("CAN.BusNotification", CAN_BUS_NOTIFICATION)
+            .parameter()
+            .start(Start::Boolean(vec![false]))
+            .description("FMI-LS-BUS bus notifications (Confirm): not supported, must be false"),
+    ]
 }
 
 impl ClockedGain {

@@ -30,7 +30,11 @@ fn rendered_xml_parses_strictly_and_round_trips() {
         .iter()
         .map(|u| u.value_reference)
         .collect();
-    assert_eq!(outs, vec![1003, 3001, 3002, 3003, 3004, 3005, 3006]);
+    // ... then the CAN terminal's Tx_Clock and Tx_Data (declared last)
+    assert_eq!(
+        outs,
+        vec![1003, 3001, 3002, 3003, 3004, 3005, 3006, 1005, 3007]
+    );
     let iu: Vec<u32> = md
         .model_structure
         .initial_unknowns
@@ -38,7 +42,8 @@ fn rendered_xml_parses_strictly_and_round_trips() {
         .map(|u| u.value_reference)
         .collect();
     // output clock, unclocked outputs, calculated parameter; not the clocked y / y_sum
-    assert_eq!(iu, vec![1003, 3002, 3003, 3005, 3006, 4006]);
+    // (and the CAN terminal's output clock Tx_Clock, not its clocked Tx_Data)
+    assert_eq!(iu, vec![1003, 3002, 3003, 3005, 3006, 4006, 1005]);
     let cs_: Vec<u32> = md
         .model_structure
         .clocked_states
