@@ -16,6 +16,9 @@
 //! - optionally `pub fn documentation_html() -> String` (or a `Result`): use
 //!   the `documentation` form of [`fmu!`]; without it an index.html is
 //!   generated from the modelDescription.
+//! - for an FMI 3.0 build, `pub fn fmi3_bus_files() -> Vec<(String, String)>`:
+//!   the FMI-LS-BUS files packaged beside modelDescription.xml (`(archive
+//!   path, text)`, empty without bus terminals).
 
 /// One FMU: its cdylib package and what its model crate renders.
 #[derive(Debug, Clone, Copy)]
@@ -25,9 +28,15 @@ pub struct Fmu {
     pub model_identifier: &'static str,
     pub model_description: fn() -> Result<String, String>,
     pub documentation: Option<fn() -> Result<String, String>>,
+    /// Further files of the archive, `(path, text)`: the FMI-LS-BUS terminal
+    /// and manifest files of an FMI 3.0 FMU with bus terminals (none for FMI 2.0).
+    pub extra_files: fn() -> Result<Files, String>,
     /// FMI 2.0 build: packaged as `fmi2/<id>.fmu` with `binaries/linux64/`.
     pub fmi2: bool,
 }
+
+/// Files of an archive as `(path inside the archive, text)`.
+pub type Files = Vec<(String, String)>;
 
 /// Accepts both `String` and `Result<String, E>` from the model crates.
 pub trait IntoText {
@@ -49,7 +58,7 @@ impl<E: std::fmt::Display> IntoText for Result<String, E> {
 /// Calls a model crate's function; a panic (the layer's
 /// `model_description_xml()` panics on an invalid variable table) becomes an
 /// error instead of aborting the task.
-pub fn guarded(f: impl FnOnce() -> Result<String, String>) -> Result<String, String> {
+pub fn guarded<T>(f: impl FnOnce() -> Result<T, String>) -> Result<T, String> {
     std::panic::catch_unwind(std::panic::AssertUnwindSafe(f)).unwrap_or_else(|p| {
         let msg = p
             .downcast_ref::<&str>()
@@ -66,18 +75,23 @@ pub fn guarded(f: impl FnOnce() -> Result<String, String>) -> Result<String, Str
 /// crate's `model_description_xml_fmi2()`.
 macro_rules! fmu {
     ($package:literal, $krate:path) => {
-        fmu!(@xml model_description_xml, false, $package, $krate)
+        fmu!(@xml model_description_xml, false, $package, $krate, || {
+            guarded(|| {
+                use $krate as k;
+                Ok(k::fmi3_bus_files())
+            })
+        })
     };
     ($package:literal, $krate:path, documentation) => {
         fmu!(@docs fmu!($package, $krate), $krate)
     };
     (fmi2 $package:literal, $krate:path) => {
-        fmu!(@xml model_description_xml_fmi2, true, $package, $krate)
+        fmu!(@xml model_description_xml_fmi2, true, $package, $krate, || Ok(Vec::new()))
     };
     (fmi2 $package:literal, $krate:path, documentation) => {
         fmu!(@docs fmu!(fmi2 $package, $krate), $krate)
     };
-    (@xml $xml:ident, $fmi2:literal, $package:literal, $krate:path) => {
+    (@xml $xml:ident, $fmi2:literal, $package:literal, $krate:path, $files:expr) => {
         Fmu {
             package: $package,
             model_identifier: {
@@ -91,6 +105,7 @@ macro_rules! fmu {
                 })
             },
             documentation: None,
+            extra_files: $files,
             fmi2: $fmi2,
         }
     };
@@ -164,6 +179,9 @@ mod tests {
         pub fn documentation_html() -> String {
             "<html>docs</html>".into()
         }
+        pub fn fmi3_bus_files() -> Vec<(String, String)> {
+            vec![("extra/x/y.xml".into(), "<y/>".into())]
+        }
     }
 
     #[test]
@@ -185,12 +203,24 @@ mod tests {
             Ok("<fmiModelDescription fmiVersion=\"2.0\"/>".into())
         );
         assert!(FMI2.documentation.is_some());
+        assert_eq!(
+            (DOCS.extra_files)(),
+            Ok(vec![("extra/x/y.xml".into(), "<y/>".into())])
+        );
+        // FMI 2.0 builds carry no FMI 3.0 layered-standard files
+        assert_eq!((FMI2.extra_files)(), Ok(vec![]));
     }
 
     #[test]
     fn panics_become_errors() {
-        let e = guarded(|| panic!("invalid variable table: x")).expect_err("error");
+        let e = guarded(|| -> Result<String, String> { panic!("invalid variable table: x") })
+            .expect_err("error");
         assert!(e.contains("invalid variable table: x"), "{e}");
+        let e = guarded(|| -> Result<Vec<(String, String)>, String> {
+            panic!("bus terminal files: y")
+        })
+        .expect_err("error");
+        assert!(e.contains("bus terminal files: y"), "{e}");
     }
 
     #[test]

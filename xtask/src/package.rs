@@ -404,7 +404,10 @@ pub fn binary_folder(fmu: &Fmu, p: &Platform) -> Option<&'static str> {
 }
 
 /// The files of one FMU archive: every binary whose platform has a folder in
-/// the FMU's FMI version, as `binaries/<folder>/<id>.<ext>`.
+/// the FMU's FMI version, as `binaries/<folder>/<id>.<ext>`, and, for an FMI
+/// 3.0 FMU with bus terminals, `terminalsAndIcons/terminalsAndIcons.xml` and
+/// `extra/org.fmi-standard.fmi-ls-bus/fmi-ls-manifest.xml` (the model
+/// crate's `fmi3_bus_files()`; zipped like every other entry).
 pub fn entries(fmu: &Fmu, binaries: &[Binary<'_>]) -> Result<Entries> {
     let id = fmu.model_identifier;
     let xml = (fmu.model_description)()
@@ -437,8 +440,20 @@ pub fn entries(fmu: &Fmu, binaries: &[Binary<'_>]) -> Result<Entries> {
             summary.to_html(id, &names)
         }
     };
+    let extra = (fmu.extra_files)()
+        .map_err(|e| format!("{}: fmi3_bus_files() failed: {e}", fmu.package))?;
+    if fmu.fmi2 && !extra.is_empty() {
+        return Err(format!(
+            "{}: an FMI 2.0 FMU carries no FMI 3.0 layered-standard files",
+            fmu.package
+        )
+        .into());
+    }
     let mut e = Entries::new();
     e.add("modelDescription.xml", xml)?;
+    for (name, text) in extra {
+        e.add(name, text)?;
+    }
     for (name, bytes) in files {
         e.add(name, bytes)?;
     }
@@ -866,5 +881,69 @@ mod tests {
         )];
         let e = entries(fmu, &arm).expect_err("refused").to_string();
         assert!(e.contains("no binary for any platform"), "{e}");
+    }
+
+    #[test]
+    fn fmi3_fmus_with_bus_terminals_carry_the_ls_bus_files_zipped_like_the_rest() {
+        use std::io::Read;
+        const LS: [&str; 2] = [
+            "extra/org.fmi-standard.fmi-ls-bus/fmi-ls-manifest.xml",
+            "terminalsAndIcons/terminalsAndIcons.xml",
+        ];
+        let all: Vec<Binary<'_>> = platform::PLATFORMS.iter().map(|p| (p, &b"x"[..])).collect();
+        let mut fixture = None;
+        for f in crate::fmus::FMUS {
+            let files = (f.extra_files)().expect("files");
+            let e = entries(f, &all).expect("entries");
+            let has: Vec<bool> = LS.iter().map(|n| e.names().any(|x| x == *n)).collect();
+            if f.fmi2 {
+                assert!(files.is_empty(), "{}", f.package);
+                assert_eq!(has, [false, false], "{}", f.package);
+                continue;
+            }
+            assert_eq!(has, [!files.is_empty(); 2], "{}", f.package);
+            if f.model_identifier == "ClockedGain" {
+                fixture = Some((files, e));
+            }
+        }
+        let (files, e) = fixture.expect("the ClockedGain fixture is listed");
+        assert_eq!(files.len(), 2, "the fixture has a bus terminal");
+        let bytes = write_zip(&e).expect("zip");
+        assert_eq!(
+            write_zip(&e).expect("zip"),
+            bytes,
+            "same entries, same bytes"
+        );
+        let mut ar = zip::ZipArchive::new(std::io::Cursor::new(bytes)).expect("zip");
+        for (path, text) in &files {
+            let mut z = ar.by_name(path).expect("entry");
+            let t = z.last_modified().expect("time");
+            assert_eq!(
+                (
+                    t.year(),
+                    t.month(),
+                    t.day(),
+                    t.hour(),
+                    t.minute(),
+                    t.second()
+                ),
+                (1980, 1, 1, 0, 0, 0)
+            );
+            assert_eq!(z.unix_mode().map(|m| m & 0o777), Some(0o644), "{path}");
+            let mut s = String::new();
+            z.read_to_string(&mut s).expect("utf-8");
+            assert_eq!(&s, text);
+        }
+        // an FMI 2.0 FMU with such files is refused
+        let fmu2 = crate::fmus::FMUS
+            .iter()
+            .find(|f| f.fmi2)
+            .expect("an FMI 2.0 FMU");
+        let bad = Fmu {
+            extra_files: || Ok(vec![("terminalsAndIcons/x.xml".into(), "<x/>".into())]),
+            ..*fmu2
+        };
+        let err = entries(&bad, &all).expect_err("refused").to_string();
+        assert!(err.contains("an FMI 2.0 FMU carries no FMI 3.0"), "{err}");
     }
 }
