@@ -108,6 +108,11 @@ fn the_terminals_file_parses_with_the_fmi_crate_and_resolves_every_member() {
         config.members[0].member.variable_name,
         "CAN.BusNotification"
     );
+    // FMI-LS-BUS 1.0.0, CAN "Bus Notification Parameter": memberName = "BusNotifications"
+    assert_eq!(
+        config.members[0].member.member_name.as_deref(),
+        Some("BusNotifications")
+    );
     let manifest = &files[1].1;
     for attr in [
         "xmlns:fmi-ls=\"http://fmi-standard.org/fmi-ls-manifest\"",

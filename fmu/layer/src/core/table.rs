@@ -448,7 +448,7 @@ pub struct FmuDescription {
 /// One FMI-LS-BUS 1.0 network terminal (`terminalKind =
 /// "org.fmi-ls-bus.network-terminal"`, `matchingRule =
 /// "org.fmi-ls-bus.transceiver"`): the names of its four member variables and
-/// of the optional configuration terminal's `BusNotification` parameter.
+/// of the optional configuration terminal's bus notification parameter.
 #[derive(Debug, Clone, PartialEq)]
 pub struct BusTerminal {
     /// The network's name (the terminal's `name`), e.g. `CAN`.
@@ -462,7 +462,7 @@ pub struct BusTerminal {
     pub tx_data: String,
     /// The clock of `tx_data`.
     pub tx_clock: String,
-    /// Boolean parameter, member `BusNotification` of the nested configuration
+    /// Boolean fixed parameter, member `BusNotifications` of the nested configuration
     /// terminal.
     pub bus_notification: Option<String>,
 }

@@ -278,8 +278,10 @@ fn validate(d: &FmuDescription, vars: &[Variable]) -> Result<(), TableError> {
 /// has clocks); `Rx_Data` a Binary input and `Tx_Data` a Binary output, each
 /// scalar, of the CAN 1.0.0 MIME type and clocked by exactly its terminal's
 /// clock; `Rx_Clock` a triggered input clock; `Tx_Clock` a triggered output
-/// clock or a time-based input clock; `BusNotification` a scalar Boolean
-/// parameter; no variable in two terminals (or twice in one).
+/// clock or a time-based input clock; the bus notification parameter
+/// (member `BusNotifications`) a scalar Boolean fixed parameter (the CAN
+/// section's "Bus Notification Parameter"); no variable in two terminals (or
+/// twice in one).
 fn check_bus_terminals(terminals: &[BusTerminal], vars: &[Variable]) -> Result<(), TableError> {
     if terminals.is_empty() {
         return Ok(());
@@ -391,12 +393,13 @@ fn check_bus_terminals(terminals: &[BusTerminal], vars: &[Variable]) -> Result<(
         if let Some(v) = found.get(BUS_NOTIFICATION_MEMBER).copied()
             && (v.ty != VarType::Boolean
                 || v.causality != Causality::Parameter
+                || v.variability != Variability::Fixed
                 || !v.dimensions.is_empty())
         {
             return Err(wrong(
                 BUS_NOTIFICATION_MEMBER,
                 v,
-                "a scalar Boolean parameter",
+                "a scalar Boolean parameter of variability fixed",
             ));
         }
     }
@@ -755,7 +758,7 @@ mod tests {
         d.bus_terminals[0].bus_notification = Some("period".into());
         let r = refusal(d);
         assert!(
-            r.contains("member BusNotification") && r.contains("a scalar Boolean parameter"),
+            r.contains("member BusNotifications") && r.contains("a scalar Boolean parameter"),
             "{r}"
         );
         let mut d = bus_table();
@@ -768,6 +771,11 @@ mod tests {
         d.bus_terminals[0].bus_notification = Some("flag".into());
         let r = refusal(d);
         assert!(r.contains("causality input"), "{r}");
+        // tunable: the standard's parameter is fixed
+        let mut d = bus_table();
+        var(&mut d, "CAN.BusNotification").variability = Variability::Tunable;
+        let r = refusal(d);
+        assert!(r.contains("of variability fixed"), "{r}");
     }
 
     #[test]
@@ -792,7 +800,7 @@ mod tests {
         let r = refusal(d);
         assert!(
             r.contains(
-                "member BusNotification: variable \"CAN.Rx_Data\" is already member Rx_Data"
+                "member BusNotifications: variable \"CAN.Rx_Data\" is already member Rx_Data"
             ),
             "{r}"
         );

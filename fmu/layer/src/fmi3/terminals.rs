@@ -8,11 +8,15 @@
 //!   (`terminalKind="org.fmi-ls-bus.network-terminal"`,
 //!   `matchingRule="org.fmi-ls-bus.transceiver"`, FMI-LS-BUS 1.0 §4.4.1 "Bus
 //!   Terminal") with its four members `Rx_Clock`, `Rx_Data`, `Tx_Clock`,
-//!   `Tx_Data` (`variableKind="signal"`) and, when the entry names a
-//!   `BusNotification` parameter, the nested configuration terminal
+//!   `Tx_Data` (`variableKind="signal"`) and, when the entry names a bus
+//!   notification parameter, the nested configuration terminal
 //!   (`name="Configuration"`,
 //!   `terminalKind="org.fmi-ls-bus.network-terminal.configuration"`,
-//!   `matchingRule="bus"`, §4.4.1.1);
+//!   `matchingRule="bus"`, §4.4.1.1) with that parameter as member
+//!   `BusNotifications` (the CAN section's "Bus Notification Parameter":
+//!   `memberName = "BusNotifications"`, Boolean, parameter, fixed, start
+//!   false; the chapter-4 example file spells it `BusNotification`, the
+//!   normative CAN text is followed);
 //! - `extra/org.fmi-standard.fmi-ls-bus/fmi-ls-manifest.xml`: the layered
 //!   standard's manifest (FMI 3.0 spec 2.5 `fmi3LayeredStandardManifest.xsd`,
 //!   the LS-BUS root element `fmi3LayeredStandardBusManifest.xsd`): the three
@@ -67,8 +71,10 @@ pub const FMI_LS_NAMESPACE: &str = "http://fmi-standard.org/fmi-ls-manifest";
 
 /// The member names of a bus terminal, in the order they are written.
 pub const MEMBER_NAMES: [&str; 4] = ["Rx_Clock", "Rx_Data", "Tx_Clock", "Tx_Data"];
-/// The member name of the configuration terminal's parameter.
-pub const BUS_NOTIFICATION_MEMBER: &str = "BusNotification";
+/// The member name of the configuration terminal's bus notification
+/// parameter (FMI-LS-BUS 1.0.0, CAN "Bus Notification Parameter":
+/// `memberName = "BusNotifications"`).
+pub const BUS_NOTIFICATION_MEMBER: &str = "BusNotifications";
 
 impl BusTerminal {
     /// The four members as `(memberName, variableName)`, in
@@ -246,7 +252,7 @@ mod tests {
       <TerminalMemberVariable variableName="CAN.Tx_Clock" memberName="Tx_Clock" variableKind="signal"/>
       <TerminalMemberVariable variableName="CAN.Tx_Data" memberName="Tx_Data" variableKind="signal"/>
       <Terminal terminalKind="org.fmi-ls-bus.network-terminal.configuration" name="Configuration" matchingRule="bus">
-        <TerminalMemberVariable variableName="CAN.BusNotification" memberName="BusNotification" variableKind="signal"/>
+        <TerminalMemberVariable variableName="CAN.BusNotification" memberName="BusNotifications" variableKind="signal"/>
       </Terminal>
     </Terminal>
     <Terminal terminalKind="org.fmi-ls-bus.network-terminal" name="Aux" matchingRule="org.fmi-ls-bus.transceiver" description="a &lt;CAN&gt; bus &amp; more">

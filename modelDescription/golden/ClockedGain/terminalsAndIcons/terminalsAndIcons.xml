@@ -7,7 +7,7 @@
       <TerminalMemberVariable variableName="CAN.Tx_Clock" memberName="Tx_Clock" variableKind="signal"/>
       <TerminalMemberVariable variableName="CAN.Tx_Data" memberName="Tx_Data" variableKind="signal"/>
       <Terminal terminalKind="org.fmi-ls-bus.network-terminal.configuration" name="Configuration" matchingRule="bus">
-        <TerminalMemberVariable variableName="CAN.BusNotification" memberName="BusNotification" variableKind="signal"/>
+        <TerminalMemberVariable variableName="CAN.BusNotification" memberName="BusNotifications" variableKind="signal"/>
       </Terminal>
     </Terminal>
   </Terminals>
