@@ -64,3 +64,17 @@ fn documentation_lists_every_status_code() {
         assert!(h.contains(&format!("<td>{c}</td><td>{t}</td>")), "{c}");
     }
 }
+
+#[test]
+fn lsbus_files_match_golden_copies() {
+    let files = BlindGraspController::fmi3_bus_files();
+    let paths: Vec<&str> = files.iter().map(|(p, _)| p.as_str()).collect();
+    assert_eq!(
+        paths,
+        [
+            "terminalsAndIcons/terminalsAndIcons.xml",
+            "extra/org.fmi-standard.fmi-ls-bus/fmi-ls-manifest.xml"
+        ]
+    );
+    fmu_testkit::assert_fmi3_files_match_golden("BlindGraspController", &files);
+}
