@@ -26,12 +26,26 @@
 //! - Outputs are sensed once per build (Initialization Mode) and once after each
 //!   `fmi3DoStep` (the sensor noise generator, when on, advances once per sample).
 //! - FMU state ([`PlantFmuState`]): the plain-data `PlantState` (bit-exact, no
-//!   scratch) and the parameters it was built from; the layer serialises it.
+//!   scratch), the parameters it was built from and the bus node's state; the
+//!   layer serialises it.
+//! - FMI 3.0 only: the FMI-LS-BUS CAN terminal `CAN` (the hand's bus node,
+//!   [`bus`]), active with `coupling = bus`: torques from the host's SET_TORQUE
+//!   frames instead of `tau`, TACTILE and POSITION frames on `CAN.Tx_Data` at
+//!   t = 0 and at the end of each `fmi3DoStep` that reaches a sample instant
+//!   (`eventHandlingNeeded`). With `coupling = arrays` (the default) the terminal
+//!   is inert: Rx values are counted and ignored, `CAN.Tx_Clock` never ticks.
+//!   The FMI 2.0 build has none of these variables.
 
+pub mod bus;
+
+use allegro_can::Codec;
+use allegro_can::joint_map::JointMap;
+use bus::{BusConfig, BusNode};
 use fmi_layer::model_description as md;
 use fmi_layer::table::Start;
 use fmi_layer::{
-    Context, FmuDescription, FmuModel, InstantiateContext, ModelError, StepResult, Values, Variable,
+    BusTerminal, ClockSpec, Context, DiscreteStatesUpdate, FmuDescription, FmuModel,
+    InstantiateContext, ModelError, StepResult, Values, Variable,
 };
 use hand_model::HandSensors;
 use hand_object_plant::scenario::{CompliantIntegrator, IntegratorSection, WrenchSection};
@@ -70,7 +84,30 @@ pub mod vr {
     pub const CONTACT_MU: u32 = 4103;
     pub const SAMPLE_PERIOD: u32 = 4104;
     pub const GRAVITY: u32 = 4105;
+    /// The CAN bus terminal (FMI 3.0 only).
+    pub const CAN_RX_CLOCK: u32 = 1001;
+    pub const CAN_TX_CLOCK: u32 = 1002;
+    pub const CAN_RX_DATA: u32 = 2101;
+    pub const CAN_TX_DATA: u32 = 3101;
+    pub const BUS_COUNTERS: u32 = 3102;
+    pub const CAN_BUS_NOTIFICATION: u32 = 4201;
+    pub const COUPLING: u32 = 4202;
+    pub const BUS_JOINT_MAP: u32 = 4203;
+    pub const BUS_DEVICE_ID: u32 = 4204;
+    pub const BUS_TACTILE_ID: u32 = 4205;
 }
+
+/// Items of the `Coupling` enumeration (parameter `coupling`).
+pub mod coupling {
+    /// `tau` in, the sensor arrays out (the default); the bus terminal is inert.
+    pub const ARRAYS: i64 = 1;
+    /// The hand's CAN bus node: torques from SET_TORQUE, frames out on `CAN.Tx_Data`.
+    pub const BUS: i64 = 2;
+}
+
+/// The start value of `bus_joint_map`: the joint-mapping file of the emulated
+/// paper hand (`examples/hil/paper_sim_joint_map.toml`).
+pub const DEFAULT_BUS_JOINT_MAP: &str = include_str!("../../../examples/hil/paper_sim_joint_map.toml");
 
 /// The scenario built when `scenario` keeps its start value.
 pub const DEFAULT_SCENARIO: &str = "paper-sim";
@@ -133,6 +170,59 @@ impl Key {
         }
         o.join(", ")
     }
+}
+
+/// The parameters of the bus terminal.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct BusKey {
+    coupling: i64,
+    joint_map: String,
+    device_id: i32,
+    tactile_id: i32,
+    bus_notification: bool,
+}
+
+impl BusKey {
+    fn from_values(v: &Values) -> Result<BusKey, ModelError> {
+        Ok(BusKey {
+            coupling: v.i64(vr::COUPLING)?,
+            joint_map: v.string(vr::BUS_JOINT_MAP, 0)?.to_string(),
+            device_id: v.i32(vr::BUS_DEVICE_ID)?,
+            tactile_id: v.i32(vr::BUS_TACTILE_ID)?,
+            bus_notification: v.bool(vr::CAN_BUS_NOTIFICATION)?,
+        })
+    }
+
+    /// The start values (arrays coupling, the paper map, ids 0).
+    fn start() -> BusKey {
+        BusKey {
+            coupling: coupling::ARRAYS,
+            joint_map: DEFAULT_BUS_JOINT_MAP.to_string(),
+            device_id: 0,
+            tactile_id: 0,
+            bus_notification: false,
+        }
+    }
+}
+
+/// Checks the bus parameters (in either coupling) and builds the bus node's
+/// configuration for `coupling = bus`.
+fn build_bus(k: &BusKey, sample_period_s: f64) -> Result<Option<(BusConfig, JointMap)>, ModelError> {
+    if k.bus_notification {
+        return Err(ModelError::new(
+            "parameter `CAN.BusNotification` = true: this plant neither produces nor expects bus notifications (CAN Confirm operations); leave it false",
+        ));
+    }
+    let map = JointMap::from_toml(&k.joint_map)
+        .map_err(|e| ModelError::new(format!("parameter `bus_joint_map`: {e}")))?;
+    map.check_sizes(M, N)
+        .map_err(|e| ModelError::new(format!("parameter `bus_joint_map`: {e}")))?;
+    let codec = Codec {
+        device: bus::device_id("bus_device_id", k.device_id).map_err(ModelError::new)?,
+        tactile_device: bus::device_id("bus_tactile_id", k.tactile_id).map_err(ModelError::new)?,
+    };
+    Ok((k.coupling == coupling::BUS)
+        .then(|| (BusConfig::new(&map, codec, sample_period_s), map)))
 }
 
 /// Reads, overrides and builds the scenario of `key`.
@@ -263,6 +353,19 @@ pub struct HandObjectPlant {
     started: bool,
     /// The outputs show the current state (false right after instantiation).
     outputs_written: bool,
+    /// The bus parameters of the last `fmi3ExitInitializationMode`.
+    bus_key: BusKey,
+    /// The bus node's configuration (`coupling = bus` after initialization).
+    bus_cfg: Option<BusConfig>,
+    bus: BusNode,
+    /// Index of the next sample instant with a report (t0 + k T_s).
+    next_report: u64,
+    /// The start time (the sample instants count from it).
+    start_time_s: f64,
+    /// The Tx value's buffer (not part of the FMU state).
+    tx: Vec<u8>,
+    /// An Rx value in `coupling = arrays` was logged (once per instance).
+    rx_ignored_logged: bool,
 }
 
 impl std::fmt::Debug for HandObjectPlant {
@@ -272,6 +375,88 @@ impl std::fmt::Debug for HandObjectPlant {
             .field("t_s", &self.state.t_s)
             .finish_non_exhaustive()
     }
+}
+
+/// The `Coupling` enumeration type (parameter `coupling`).
+fn coupling_type() -> md::TypeDefinition {
+    let item = |name: &str, value, d: &str| md::EnumerationItem {
+        name: name.into(),
+        value,
+        description: Some(d.into()),
+    };
+    md::TypeDefinition::EnumerationType(md::EnumerationType {
+        name: "Coupling".into(),
+        description: Some("How the plant is coupled to its controller".into()),
+        quantity: None,
+        items: vec![
+            item(
+                "arrays",
+                coupling::ARRAYS,
+                "tau in, sensor arrays out; the CAN terminal is inert",
+            ),
+            item(
+                "bus",
+                coupling::BUS,
+                "the hand's CAN bus node: torques from SET_TORQUE frames, TACTILE and POSITION frames out",
+            ),
+        ],
+    })
+}
+
+/// The CAN bus terminal's variables and parameters (FMI 3.0 only).
+fn bus_variables() -> Vec<Variable> {
+    use vr::*;
+    let mime = Some(allegro_can::lsbus::MIME_TYPE);
+    vec![
+        Variable::clock("CAN.Rx_Clock", CAN_RX_CLOCK, ClockSpec::triggered())
+            .description("Ticks when the host's bus operations arrive in CAN.Rx_Data"),
+        Variable::clock("CAN.Tx_Clock", CAN_TX_CLOCK, ClockSpec::triggered())
+            .output()
+            .description("Ticks when CAN.Tx_Data holds the hand's frames: at t = 0 and at the end of each fmi3DoStep that reaches a sample instant k T_s (coupling = bus)"),
+        Variable::binary("CAN.Rx_Data", CAN_RX_DATA, mime, None)
+            .input()
+            .discrete()
+            .clocked_by(&[CAN_RX_CLOCK])
+            .start(Start::Binary(vec![vec![]]))
+            .description("The host's frames: zero or more FMI-LS-BUS CAN operations (SERVO_ON, SERVO_OFF, SET_TORQUE, SET_PERIOD, RTR INFORMATION/SERIAL are acted on)"),
+        Variable::binary("CAN.Tx_Data", CAN_TX_DATA, mime, None)
+            .output()
+            .discrete()
+            .clocked_by(&[CAN_TX_CLOCK])
+            .depends_on(&[])
+            .description("The hand's frames of one sample: 4 TACTILE, then 4 POSITION CAN Transmit operations (and pending RTR replies)"),
+        Variable::uint64("bus_counters", BUS_COUNTERS)
+            .output()
+            .discrete()
+            .dims(&[bus::N_COUNTERS])
+            .depends_on(&[])
+            .description("The bus node's counters: rx_values, rx_ignored, operations, format_errors, ops_ignored, can_frames, bad_frames, foreign_frames, config_frames, set_torque, commands, rtr_requests, hand_frames, tx_values, tx_frames (fmu/INTERFACE.md)"),
+        Variable::boolean("CAN.BusNotification", CAN_BUS_NOTIFICATION)
+            .parameter()
+            .start(Start::Boolean(vec![false]))
+            .description("FMI-LS-BUS bus notifications (Confirm operations): not supported, must stay false (true is refused at fmi3ExitInitializationMode)"),
+        Variable::enumeration("coupling", COUPLING, "Coupling")
+            .parameter()
+            .start(Start::Int64(vec![coupling::ARRAYS]))
+            .description("arrays: tau in, sensor arrays out (the CAN terminal inert); bus: the hand's CAN bus node (tau ignored)"),
+        Variable::string("bus_joint_map", BUS_JOINT_MAP)
+            .parameter()
+            .start(Start::String(vec![DEFAULT_BUS_JOINT_MAP.into()]))
+            .description("Text of the HIL joint-mapping file (TOML, as examples/hil/*.toml): FMU joints and contacts on the hand's 16 joints and 4 tactile fingers, locked joints, torque and length scales; checked at fmi3ExitInitializationMode"),
+        Variable::int32("bus_device_id", BUS_DEVICE_ID)
+            .parameter()
+            .range(0.0, 3.0)
+            .start(Start::Int32(vec![0]))
+            .description("The hand's Allegro device id 0..3 (the low two bits of its CAN ids)"),
+        Variable::int32("bus_tactile_id", BUS_TACTILE_ID)
+            .parameter()
+            .range(0.0, 3.0)
+            .start(Start::Int32(vec![0]))
+            .description("The tactile sensors' id 0..3 (the low two bits of the TACTILE ids 0x540..0x54F)"),
+    ]
+    .into_iter()
+    .map(Variable::fmi3_only)
+    .collect()
 }
 
 fn units() -> Vec<md::Unit> {
@@ -302,6 +487,13 @@ impl HandObjectPlant {
             scenario,
             started: false,
             outputs_written: false,
+            bus_key: BusKey::start(),
+            bus_cfg: None,
+            bus: BusNode::default(),
+            next_report: 0,
+            start_time_s: 0.0,
+            tx: Vec::with_capacity(512),
+            rx_ignored_logged: false,
         })
     }
 
@@ -405,6 +597,59 @@ impl HandObjectPlant {
     pub fn state(&self) -> &PlantState {
         &self.state
     }
+
+    /// The bus node (tests).
+    pub fn bus_node(&self) -> &BusNode {
+        &self.bus
+    }
+
+    /// Writes one report (and pending replies) to `CAN.Tx_Data` and ticks
+    /// `CAN.Tx_Clock`, from the outputs as they are now.
+    fn send_report(&mut self, v: &mut Values) -> Result<(), ModelError> {
+        let Some(cfg) = &self.bus_cfg else {
+            return Ok(());
+        };
+        if !self.bus.has_report() {
+            return Ok(());
+        }
+        self.tx.clear();
+        self.bus.encode_report(
+            cfg,
+            v.f64s(vr::Q)?,
+            v.f64s(vr::P_FC)?,
+            v.bools(vr::CONTACT_VALID)?,
+            &mut self.tx,
+        );
+        v.set_binary(vr::CAN_TX_DATA, 0, &self.tx)?;
+        v.activate_output_clock(vr::CAN_TX_CLOCK)?;
+        v.set_u64s(vr::BUS_COUNTERS, &self.bus.counters)
+    }
+
+    /// At the end of a step to `t_end`: the report of the sample instant it
+    /// reached (none if it ends before the next one).
+    fn report_if_due(&mut self, cx: &mut Context<'_>, t_end: f64) -> Result<(), ModelError> {
+        let Some(cfg) = &self.bus_cfg else {
+            return Ok(());
+        };
+        let ts = cfg.sample_period_s;
+        #[allow(clippy::cast_precision_loss)]
+        let due = self.start_time_s + self.next_report as f64 * ts;
+        let tol = 1e-6 * ts;
+        if t_end < due - tol {
+            return Ok(());
+        }
+        if t_end > due + tol {
+            cx.warn(&format!(
+                "fmi3DoStep to t = {t_end} stepped over the sample instant t = {due}: the report of that instant is sent at t = {t_end} (step to the sample instants k T_s, T_s = {ts} s)"
+            ));
+        }
+        let k = ((t_end - self.start_time_s) / ts + 1e-6).floor();
+        #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)]
+        {
+            self.next_report = k.max(0.0) as u64 + 1;
+        }
+        self.send_report(cx.values)
+    }
 }
 
 /// The plant FMU's model state (the [`FmuModel::State`]): plain data.
@@ -416,6 +661,14 @@ pub struct PlantFmuState {
     pub started: bool,
     /// The plant state (bit-exact).
     pub plant: PlantState,
+    /// The bus parameters the bus node was built from.
+    pub bus_key: BusKey,
+    /// The bus node (servo, duty, reports, counters).
+    pub bus: BusNode,
+    /// Index of the next sample instant with a report.
+    pub next_report: u64,
+    /// The start time the sample instants count from.
+    pub start_time_s: f64,
 }
 
 impl FmuModel for HandObjectPlant {
@@ -429,6 +682,7 @@ impl FmuModel for HandObjectPlant {
         d.version = Some(env!("CARGO_PKG_VERSION").into());
         d.default_experiment = Some(default_experiment());
         d.units = units();
+        d.type_definitions = vec![coupling_type()];
         d.variables = vec![
             Variable::float64("tau", TAU)
                 .input()
@@ -553,6 +807,19 @@ impl FmuModel for HandObjectPlant {
                 .unit("m/s2")
                 .description("The scenario's gravitational acceleration |g| (gravity.acceleration_m_per_s2; 0 = no gravity): the controller's gravity for this scenario"),
         ];
+        d.variables.extend(bus_variables());
+        d.bus_terminals.push(BusTerminal {
+            name: "CAN".into(),
+            description: Some(
+                "The Allegro hand's CAN bus (FMI-LS-BUS 1.0.0): the plant as the hand's node (coupling = bus)"
+                    .into(),
+            ),
+            rx_data: "CAN.Rx_Data".into(),
+            rx_clock: "CAN.Rx_Clock".into(),
+            tx_data: "CAN.Tx_Data".into(),
+            tx_clock: "CAN.Tx_Clock".into(),
+            bus_notification: Some("CAN.BusNotification".into()),
+        });
         d
     }
 
@@ -570,13 +837,69 @@ impl FmuModel for HandObjectPlant {
 
     fn exit_initialization_mode(&mut self, cx: &mut Context<'_>) -> Result<(), ModelError> {
         self.ensure_loaded(cx)?;
+        let key = BusKey::from_values(cx.values)?;
+        let ts = self.scenario.file.sample_period_s;
+        let built = build_bus(&key, ts)?;
+        if let Some((_, map)) = &built {
+            if let HandKind::Allegro(h) = self.scenario.model.hand() {
+                let c = h.config();
+                if map.length_scale != c.length_scale || map.mass_scale != c.mass_scale {
+                    cx.warn(&format!(
+                        "parameter `bus_joint_map`: scale.length = {}, scale.mass = {} but the plant's hand has length_scale = {}, mass_scale = {}: the tactile frames and torques are scaled by the map's values",
+                        map.length_scale, map.mass_scale, c.length_scale, c.mass_scale
+                    ));
+                }
+            }
+            cx.log_event(&format!(
+                "coupling = bus: the plant is the hand's CAN node (device {}, tactile {}), reports every T_s = {ts} s",
+                key.device_id, key.tactile_id
+            ));
+        }
+        self.bus_cfg = built.map(|(c, _)| c);
+        self.bus_key = key;
+        self.bus = BusNode::default();
         self.state.t_s = cx.time;
+        self.start_time_s = cx.time;
+        self.next_report = 1;
         self.started = true;
-        Ok(())
+        // the report of t = 0 (coupling = bus), seen in the first Event Mode
+        self.send_report(cx.values)?;
+        cx.values.set_u64s(vr::BUS_COUNTERS, &self.bus.counters)
+    }
+
+    fn update_discrete_states(
+        &mut self,
+        cx: &mut Context<'_>,
+    ) -> Result<DiscreteStatesUpdate, ModelError> {
+        if !cx.values.clock_active(vr::CAN_RX_CLOCK)? {
+            return Ok(DiscreteStatesUpdate::default());
+        }
+        match &self.bus_cfg {
+            Some(cfg) => {
+                let value = cx.values.binary(vr::CAN_RX_DATA, 0)?;
+                let logger = &*cx;
+                self.bus.receive(cfg, value, &mut |l| logger.warn(l));
+            }
+            None => {
+                self.bus.counters[bus::counter::RX_IGNORED] += 1;
+                if !self.rx_ignored_logged {
+                    self.rx_ignored_logged = true;
+                    cx.warn(
+                        "CAN.Rx_Data ignored: coupling = arrays (set the parameter `coupling` to bus to drive the plant over the CAN terminal); counted in bus_counters (rx_ignored)",
+                    );
+                }
+            }
+        }
+        cx.values.set_u64s(vr::BUS_COUNTERS, &self.bus.counters)?;
+        Ok(DiscreteStatesUpdate::default())
     }
 
     fn do_step(&mut self, cx: &mut Context<'_>, step_size: f64) -> Result<StepResult, ModelError> {
-        self.input.u_Nm.copy_from_slice(cx.values.f64s(vr::TAU)?);
+        match &self.bus_cfg {
+            // coupling = bus: the torques of the last SET_TORQUE frames (tau ignored)
+            Some(cfg) => self.bus.torques(cfg, self.input.u_Nm.as_mut_slice()),
+            None => self.input.u_Nm.copy_from_slice(cx.values.f64s(vr::TAU)?),
+        }
         // A step the plant cannot integrate (even with the finer substeps it tries
         // itself, hand_object_plant::DIVERGENCE_REFINEMENTS) leaves its state as it
         // was: fmi3Discard, the instance alive, the reason logged. Never a dead
@@ -596,6 +919,9 @@ impl FmuModel for HandObjectPlant {
             });
         }
         self.write_outputs(cx.values)?;
+        // coupling = bus: the hand's frames at a sample instant (Tx_Clock ticks,
+        // so the layer returns eventHandlingNeeded)
+        self.report_if_due(cx, cx.time + step_size)?;
         Ok(StepResult::default())
     }
 
@@ -606,6 +932,10 @@ impl FmuModel for HandObjectPlant {
             key: self.key.clone(),
             started: self.started,
             plant: self.state.clone(),
+            bus_key: self.bus_key.clone(),
+            bus: self.bus.clone(),
+            next_report: self.next_report,
+            start_time_s: self.start_time_s,
         }
     }
 
@@ -621,8 +951,26 @@ impl FmuModel for HandObjectPlant {
             .model
             .check_state(&s.plant)
             .map_err(|e| ModelError::new(format!("FMU state: plant state: {e}")))?;
+        if !s.start_time_s.is_finite() {
+            return Err(ModelError::new(format!(
+                "FMU state: start time {} is not finite",
+                s.start_time_s
+            )));
+        }
+        let bus_cfg = if s.started {
+            build_bus(&s.bus_key, self.scenario.file.sample_period_s)
+                .map_err(|e| ModelError::new(format!("FMU state: {e}")))?
+                .map(|(c, _)| c)
+        } else {
+            None
+        };
         self.state.clone_from(&s.plant);
         self.started = s.started;
+        self.bus_cfg = bus_cfg;
+        self.bus_key = s.bus_key.clone();
+        self.bus.clone_from(&s.bus);
+        self.next_report = s.next_report;
+        self.start_time_s = s.start_time_s;
         // the layer restores the output values with the state
         self.outputs_written = true;
         Ok(())
@@ -644,7 +992,8 @@ fn documentation() -> String {
 <li>Overrides: <code>friction_enforced</code> (always applied; false = the paper's method, bonded contacts), <code>mu</code> (&lt; 0 = scenario's), <code>disturbance</code> with <code>disturbance_override</code>, <code>contact_stiffness</code> (normal k_n; &lt;= 0 = scenario's), <code>substeps</code> (&lt;= 0 = scenario's), <code>implicit_contacts</code> (true: friction-enforced contacts on the linearly implicit ROS2, 1 ms or T_s/substeps substeps; the contact modes are damped).</li>\n\
 <li>Calculated parameters: <code>length_scale</code> and <code>mass_scale</code> of the hand the plant built, <code>contact_mu</code>, the friction coefficient its contacts use, and the scenario's <code>sample_period</code> and <code>gravity</code>; readable in Initialization Mode (after the parameters are set) and after it, so that a master checks the controller's scales against the plant's without reading the scenario file. A scenario that cannot be built makes the read an fmi3Error naming the reason.</li>\n\
 <li>Frames: q, p_fc (fingertip base frames F_i) and n_g (palm frame P) are what the controller needs; the scenario's paper frame only positions the grasp, gravity and the wrench.</li>\n\
-<li>FMU state: the full plant state, bit-exact.</li>\n</ul>\n";
+<li>FMU state: the full plant state, bit-exact, and the CAN bus node's state.</li>\n\
+<li>CAN bus terminal (FMI 3.0, FMI-LS-BUS 1.0.0, network <code>CAN</code>): with <code>coupling</code> = bus the plant is the Allegro hand's bus node: the torques come from the SET_TORQUE frames on <code>CAN.Rx_Data</code> (while SERVO_ON; <code>tau</code> is ignored), and <code>CAN.Tx_Data</code> carries 4 TACTILE and 4 POSITION frames at t = 0 and at each sample instant (the end of fmi3DoStep, eventHandlingNeeded). <code>bus_joint_map</code> maps the FMU's joints and contacts onto the hand's; <code>bus_counters</code> count what arrived and what was ignored.</li>\n</ul>\n";
     table.replacen("</body>", &format!("{notes}</body>"), 1)
 }
 

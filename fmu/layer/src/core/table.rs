@@ -201,6 +201,10 @@ pub struct Variable {
     /// of metres and radians): one unit per element. FMI 3.0 has one unit per
     /// variable and renders none for these; the FMI 2.0 scalars carry them.
     pub element_units: Option<Vec<String>>,
+    /// An FMI 3.0-only variable (such as an FMI-LS-BUS terminal's parameters):
+    /// the FMI 2.0 view leaves it out, like Binary variables and clocks; the
+    /// model sees its start value there.
+    pub fmi3_only: bool,
 }
 
 impl Variable {
@@ -233,6 +237,7 @@ impl Variable {
             accepts_non_finite: false,
             dependencies: None,
             element_units: None,
+            fmi3_only: false,
         }
     }
     /// A Float64 variable.
@@ -372,6 +377,11 @@ impl Variable {
     /// One unit per element (see [`Variable::element_units`]).
     pub fn element_units(mut self, units: &[&str]) -> Self {
         self.element_units = Some(units.iter().map(|u| u.to_string()).collect());
+        self
+    }
+    /// Leaves the variable out of the FMI 2.0 view ([`Variable::fmi3_only`]).
+    pub fn fmi3_only(mut self) -> Self {
+        self.fmi3_only = true;
         self
     }
     /// `previous` value reference (a clocked state, spec 2.4.8 ClockedState).

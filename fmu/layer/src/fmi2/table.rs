@@ -10,7 +10,9 @@
 //!   Int64 and UInt64 → Integer (values outside the `fmi2Integer` range are
 //!   refused on set and saturated on get), Boolean → Boolean, String → String,
 //!   Enumeration → Enumeration of a `SimpleType`. Clocks and Binary variables have
-//!   no FMI 2.0 counterpart and are left out; so is the independent variable.
+//!   no FMI 2.0 counterpart and are left out; so are the independent variable and
+//!   the variables marked FMI 3.0-only (`Variable::fmi3_only`, e.g. a bus
+//!   terminal's parameters).
 //! - Integer forms: every Enumeration *parameter* is also an Integer scalar
 //!   `<name>_code` (`law_code` beside `law`), listed after all other scalars,
 //!   for importers that do not support FMI 2.0 enumerations (libcosim ignores
@@ -150,7 +152,7 @@ impl Info2 {
     pub fn build(info: &'static ModelInfo) -> Result<Info2, String> {
         let mut scalars = Vec::new();
         for (i, v) in info.variables.iter().enumerate() {
-            if v.causality == Causality::Independent {
+            if v.causality == Causality::Independent || v.fmi3_only {
                 continue;
             }
             let Some(kind) = kind_of(v) else { continue };
@@ -168,7 +170,8 @@ impl Info2 {
         // the Integer forms of the Enumeration parameters, after every other scalar
         // (the indices of the others stay what they were without them)
         for (i, v) in info.variables.iter().enumerate() {
-            let enum_parameter = matches!(v.ty, VarType::Enumeration(_))
+            let enum_parameter = !v.fmi3_only
+                && matches!(v.ty, VarType::Enumeration(_))
                 && matches!(
                     v.causality,
                     Causality::Parameter | Causality::StructuralParameter
