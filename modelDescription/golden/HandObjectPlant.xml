@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="HandObjectPlant" instantiationToken="{28714abc-d71a-4f18-7cd9-3063d804ded9}" description="Hand-object plant of the tactile blind-grasping paper: Allegro hand (2), object (3), compliant contacts with a Coulomb cap, sensors" version="0.1.0" generationTool="fmi-layer 0.1.0" variableNamingConvention="structured">
-  <CoSimulation modelIdentifier="HandObjectPlant" canGetAndSetFMUState="true" canSerializeFMUState="true" canHandleVariableCommunicationStepSize="true"/>
+<fmiModelDescription fmiVersion="3.0" modelName="HandObjectPlant" instantiationToken="{d70fb551-8046-884b-5dcf-9d653b41bfb0}" description="Hand-object plant of the tactile blind-grasping paper: Allegro hand (2), object (3), compliant contacts with a Coulomb cap, sensors" version="0.1.0" generationTool="fmi-layer 0.1.0" variableNamingConvention="structured">
+  <CoSimulation modelIdentifier="HandObjectPlant" canGetAndSetFMUState="true" canSerializeFMUState="true" canHandleVariableCommunicationStepSize="true" hasEventMode="true"/>
   <UnitDefinitions>
     <Unit name="s">
       <BaseUnit s="1"/>
@@ -31,6 +31,10 @@
     </Unit>
   </UnitDefinitions>
   <TypeDefinitions>
+    <EnumerationType name="Coupling" description="How the plant is coupled to its controller">
+      <Item name="arrays" value="1" description="tau in, sensor arrays out; the CAN terminal is inert"/>
+      <Item name="bus" value="2" description="the hand's CAN bus node: torques from SET_TORQUE frames, TACTILE and POSITION frames out"/>
+    </EnumerationType>
     <Float64Type name="Float64.s" unit="s"/>
     <Float64Type name="Float64.N.m" unit="N.m"/>
     <Float64Type name="Float64.rad" unit="rad"/>
@@ -101,6 +105,67 @@
     <Float64 name="contact_mu" valueReference="4103" description="Friction coefficient of the plant's contacts: the mu override if &gt;= 0, else the scenario's contact.mu" causality="calculatedParameter" variability="fixed" declaredType="Float64.1"/>
     <Float64 name="sample_period" valueReference="4104" description="The scenario's sample period T_s (sample_period_s): the controller's sample_period for this scenario, and the period the plant's substeps divide" causality="calculatedParameter" variability="fixed" declaredType="Float64.s"/>
     <Float64 name="gravity" valueReference="4105" description="The scenario's gravitational acceleration |g| (gravity.acceleration_m_per_s2; 0 = no gravity): the controller's gravity for this scenario" causality="calculatedParameter" variability="fixed" declaredType="Float64.m/s2"/>
+    <Clock name="CAN.Rx_Clock" valueReference="1001" description="Ticks when the host's bus operations arrive in CAN.Rx_Data" causality="input" variability="discrete" intervalVariability="triggered"/>
+    <Clock name="CAN.Tx_Clock" valueReference="1002" description="Ticks when CAN.Tx_Data holds the hand's frames: at t = 0 and at the end of each fmi3DoStep that reaches a sample instant k T_s (coupling = bus)" causality="output" variability="discrete" intervalVariability="triggered"/>
+    <Binary name="CAN.Rx_Data" valueReference="2101" description="The host's frames: zero or more FMI-LS-BUS CAN operations (SERVO_ON, SERVO_OFF, SET_TORQUE, SET_PERIOD, RTR INFORMATION/SERIAL are acted on)" causality="input" variability="discrete" clocks="1001" mimeType="application/org.fmi-standard.fmi-ls-bus.can; version=&quot;1.0.0&quot;">
+      <Start value=""/>
+    </Binary>
+    <Binary name="CAN.Tx_Data" valueReference="3101" description="The hand's frames of one sample: 4 TACTILE, then 4 POSITION CAN Transmit operations (and pending RTR replies)" causality="output" variability="discrete" clocks="1002" mimeType="application/org.fmi-standard.fmi-ls-bus.can; version=&quot;1.0.0&quot;"/>
+    <UInt64 name="bus_counters" valueReference="3102" description="The bus node's counters: rx_values, rx_ignored, operations, format_errors, ops_ignored, can_frames, bad_frames, foreign_frames, config_frames, set_torque, commands, rtr_requests, hand_frames, tx_values, tx_frames (fmu/INTERFACE.md)" causality="output" variability="discrete">
+      <Dimension start="15"/>
+    </UInt64>
+    <Boolean name="CAN.BusNotification" valueReference="4201" description="FMI-LS-BUS bus notifications (Confirm operations): not supported, must stay false (true is refused at fmi3ExitInitializationMode)" causality="parameter" variability="fixed" start="false"/>
+    <Enumeration name="coupling" valueReference="4202" description="arrays: tau in, sensor arrays out (the CAN terminal inert); bus: the hand's CAN bus node (tau ignored)" causality="parameter" variability="fixed" declaredType="Coupling" start="1"/>
+    <String name="bus_joint_map" valueReference="4203" description="Text of the HIL joint-mapping file (TOML, as examples/hil/*.toml): FMU joints and contacts on the hand's 16 joints and 4 tactile fingers, locked joints, torque and length scales; checked at fmi3ExitInitializationMode" causality="parameter" variability="fixed">
+      <Start value="# Joint-mapping file for the EMULATED paper hand: `grasp-runner hil` against
+# tests/hil/emulator.py --model plant-fmu (HandObjectPlant, scenario paper-sim:
+# the Allegro scaled 10x in length and in link mass). The emulator reads this file too.
+#
+# The bus always carries real-Allegro ranges. Angles do not scale with length,
+# so positions are the same on both sides; torques and contact locations do:
+#   bus torque [N m]  = FMU tau / scale.torque   (10x lengths and masses: the hand's
+#                       own torques, m g L and m L^2 qdd, are 100x the real hand's)
+#   tactile p_fc [m]  = FMU p_fc / scale.length  (fits the +-0.327 m tactile frame)
+# The runner divides/multiplies, the emulator multiplies/divides back.
+description = &quot;emulated 10x paper hand (index, middle, thumb; j3, j7, ring, j15 locked)&quot;
+
+fmu_joints = [0, 1, 2, 4, 5, 6, 12, 13, 14]
+fmu_contacts = [0, 1, 3]
+
+[scale]
+length = 10.0
+mass = 10.0
+torque = 100.0
+
+[torque]
+# 0.7 N m on the bus = 70 N m on the 10x hand. The duty limits are the 1200 cap,
+# not the driver's per-joint table (which is for the real motors).
+duty_per_nm = 1200.0
+max_nm = [0.7, 0.7, 0.7, 0.7, 0.7, 0.7, 0.7, 0.7, 0.7, 0.7, 0.7, 0.7, 0.7, 0.7, 0.7, 0.7]
+duty_limit = [1200, 1200, 1200, 1200, 1200, 1200, 1200, 1200, 1200, 1200, 1200, 1200, 1200, 1200, 1200, 1200]
+
+[locked]
+kp_nm_per_rad = 0.6
+kd_nms_per_rad = 0.02
+joints = [
+    { joint = 3, angle_deg = 45.0 },
+    { joint = 7, angle_deg = 45.0 },
+    { joint = 8, angle_deg = 0.0 },
+    { joint = 9, angle_deg = -10.0 },
+    { joint = 10, angle_deg = 45.0 },
+    { joint = 11, angle_deg = 45.0 },
+    { joint = 15, angle_deg = 45.0 },
+]
+
+# No [gravity]: n_g comes from the scenario (--scenario paper-sim).
+
+[session]
+max_step_rad = 0.2
+require_tactile = true
+"/>
+    </String>
+    <Int32 name="bus_device_id" valueReference="4204" description="The hand's Allegro device id 0..3 (the low two bits of its CAN ids)" causality="parameter" variability="fixed" start="0"/>
+    <Int32 name="bus_tactile_id" valueReference="4205" description="The tactile sensors' id 0..3 (the low two bits of the TACTILE ids 0x540..0x54F)" causality="parameter" variability="fixed" start="0"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="3001" dependencies=""/>
@@ -113,6 +178,9 @@
     <Output valueReference="3008" dependencies=""/>
     <Output valueReference="3009" dependencies=""/>
     <Output valueReference="3010" dependencies=""/>
+    <Output valueReference="1002"/>
+    <Output valueReference="3101" dependencies=""/>
+    <Output valueReference="3102" dependencies=""/>
     <InitialUnknown valueReference="3001"/>
     <InitialUnknown valueReference="3002"/>
     <InitialUnknown valueReference="3003"/>
@@ -128,5 +196,7 @@
     <InitialUnknown valueReference="4103"/>
     <InitialUnknown valueReference="4104"/>
     <InitialUnknown valueReference="4105"/>
+    <InitialUnknown valueReference="1002"/>
+    <InitialUnknown valueReference="3102"/>
   </ModelStructure>
 </fmiModelDescription>

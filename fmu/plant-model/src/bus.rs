@@ -231,7 +231,10 @@ pub fn position_counts(q_rad: f64) -> i16 {
 
 /// The emulator's TACTILE counts of a contact coordinate in FMU metres.
 pub fn tactile_counts(p_m: f64, length_scale: f64) -> i16 {
-    let p = py_max(-TACTILE_LIMIT_M, py_min(TACTILE_LIMIT_M, p_m / length_scale));
+    let p = py_max(
+        -TACTILE_LIMIT_M,
+        py_min(TACTILE_LIMIT_M, p_m / length_scale),
+    );
     counts(p, protocol::tactile::LSB_M)
 }
 
@@ -428,10 +431,7 @@ impl BusNode {
                     continue;
                 };
                 if let Some(c) = contacts.get_mut(finger) {
-                    *c = (
-                        [0, 1, 2].map(|a| tactile_counts(p[a], cfg.length_scale)),
-                        v,
-                    );
+                    *c = ([0, 1, 2].map(|a| tactile_counts(p[a], cfg.length_scale)), v);
                 }
             }
             for (finger, (p_fc, valid)) in Finger::ALL.into_iter().zip(contacts) {
@@ -635,9 +635,12 @@ mod tests {
         let cfg = cfg();
         let c = cfg.codec;
         let mut node = BusNode::default();
-        let duty = [[100, -200, 300, 7], [-1200, 1200, 1, -1], [5, 5, 5, 5], [
-            -33, 77, 999, 11,
-        ]];
+        let duty = [
+            [100, -200, 300, 7],
+            [-1200, 1200, 1, -1],
+            [5, 5, 5, 5],
+            [-33, 77, 999, 11],
+        ];
         // servo off: the duty is kept, the torques are zero
         rx(&mut node, &cfg, &msgs(&c, &set_torque(duty)));
         assert_eq!(torques(&node, &cfg), vec![0.0; 9]);
@@ -665,10 +668,17 @@ mod tests {
         let c = cfg.codec;
         let mut node = BusNode::default();
         assert!(node.reporting);
-        rx(&mut node, &cfg, &msgs(&c, &[Message::SetPeriod(Periods::OFF)]));
+        rx(
+            &mut node,
+            &cfg,
+            &msgs(&c, &[Message::SetPeriod(Periods::OFF)]),
+        );
         assert!(!node.reporting && !node.has_report());
         let mut out = Vec::new();
-        assert_eq!(node.encode_report(&cfg, &[0.0; 9], &[0.0; 9], &[false; 3], &mut out), 0);
+        assert_eq!(
+            node.encode_report(&cfg, &[0.0; 9], &[0.0; 9], &[false; 3], &mut out),
+            0
+        );
         assert!(out.is_empty());
         let l = rx(
             &mut node,
@@ -682,7 +692,10 @@ mod tests {
             &msgs(&c, &[Message::SetPeriod(Periods::position_only(5))]),
         );
         assert!(node.reporting);
-        assert!(l[0].contains("every 5 ms") && l[0].contains("T_s = 3 ms"), "{l:?}");
+        assert!(
+            l[0].contains("every 5 ms") && l[0].contains("T_s = 3 ms"),
+            "{l:?}"
+        );
     }
 
     #[test]
@@ -704,7 +717,10 @@ mod tests {
         );
         assert!(node.has_report());
         let mut out = Vec::new();
-        assert_eq!(node.encode_report(&cfg, &[0.0; 9], &[0.0; 9], &[false; 3], &mut out), 2);
+        assert_eq!(
+            node.encode_report(&cfg, &[0.0; 9], &[0.0; 9], &[false; 3], &mut out),
+            2
+        );
         let frames: Vec<Message> = lsbus::decode(&out)
             .map(|op| match op.expect("op") {
                 Operation::CanTransmit(t) => c.decode(&t.to_frame().expect("frame")).expect("msg"),
@@ -728,10 +744,16 @@ mod tests {
         rx(
             &mut node,
             &cfg,
-            &msgs(&c, &[Message::ServoOn, Message::SetTorque {
-                finger: Finger::Index,
-                duty: [10, 20, 30, 40],
-            }]),
+            &msgs(
+                &c,
+                &[
+                    Message::ServoOn,
+                    Message::SetTorque {
+                        finger: Finger::Index,
+                        duty: [10, 20, 30, 40],
+                    },
+                ],
+            ),
         );
         let before = torques(&node, &cfg);
         let base = node.counters;

@@ -107,7 +107,8 @@ pub mod coupling {
 
 /// The start value of `bus_joint_map`: the joint-mapping file of the emulated
 /// paper hand (`examples/hil/paper_sim_joint_map.toml`).
-pub const DEFAULT_BUS_JOINT_MAP: &str = include_str!("../../../examples/hil/paper_sim_joint_map.toml");
+pub const DEFAULT_BUS_JOINT_MAP: &str =
+    include_str!("../../../examples/hil/paper_sim_joint_map.toml");
 
 /// The scenario built when `scenario` keeps its start value.
 pub const DEFAULT_SCENARIO: &str = "paper-sim";
@@ -207,7 +208,10 @@ impl BusKey {
 
 /// Checks the bus parameters (in either coupling) and builds the bus node's
 /// configuration for `coupling = bus`.
-fn build_bus(k: &BusKey, sample_period_s: f64) -> Result<Option<(BusConfig, JointMap)>, ModelError> {
+fn build_bus(
+    k: &BusKey,
+    sample_period_s: f64,
+) -> Result<Option<(BusConfig, JointMap)>, ModelError> {
     if k.bus_notification {
         return Err(ModelError::new(
             "parameter `CAN.BusNotification` = true: this plant neither produces nor expects bus notifications (CAN Confirm operations); leave it false",
@@ -221,8 +225,7 @@ fn build_bus(k: &BusKey, sample_period_s: f64) -> Result<Option<(BusConfig, Join
         device: bus::device_id("bus_device_id", k.device_id).map_err(ModelError::new)?,
         tactile_device: bus::device_id("bus_tactile_id", k.tactile_id).map_err(ModelError::new)?,
     };
-    Ok((k.coupling == coupling::BUS)
-        .then(|| (BusConfig::new(&map, codec, sample_period_s), map)))
+    Ok((k.coupling == coupling::BUS).then(|| (BusConfig::new(&map, codec, sample_period_s), map)))
 }
 
 /// Reads, overrides and builds the scenario of `key`.

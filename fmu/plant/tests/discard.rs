@@ -12,12 +12,12 @@ const T_S: f64 = 0.003;
 
 #[test]
 fn a_diverging_step_is_discarded_with_the_state_intact_and_the_instance_alive() {
-    let r = Raw::new(false);
+    let r = Raw::new(true);
     assert_eq!(r.enter_init(0.0, 15.0), fmi3OK);
     // bonded contacts (the paper's method): a legal but absurd torque drives the
     // fingers against their bonds until the integration fails
     assert_eq!(r.set_bool(vr::FRICTION_ENFORCED, &[false]), fmi3OK);
-    assert_eq!(r.exit_init(), fmi3OK, "{:?}", r.messages());
+    assert_eq!(r.exit_init_to_step(), fmi3OK, "{:?}", r.messages());
     assert_eq!(r.set_f64(vr::TAU, &[1e12; M]), fmi3OK);
     let mut t = 0.0;
     let mut discarded = None;
@@ -67,10 +67,10 @@ fn step_terminate(r: &Raw, t: f64, h: f64) -> (fmi_layer::abi::fmi3Status, bool)
 
 #[test]
 fn the_same_step_discarded_again_ends_the_run_with_terminate_simulation() {
-    let r = Raw::new(false);
+    let r = Raw::new(true);
     assert_eq!(r.enter_init(0.0, 15.0), fmi3OK);
     assert_eq!(r.set_bool(vr::FRICTION_ENFORCED, &[false]), fmi3OK);
-    assert_eq!(r.exit_init(), fmi3OK, "{:?}", r.messages());
+    assert_eq!(r.exit_init_to_step(), fmi3OK, "{:?}", r.messages());
     assert_eq!(r.set_f64(vr::TAU, &[1e12; M]), fmi3OK);
     let mut t = 0.0;
     for _ in 0..400 {
@@ -115,9 +115,9 @@ fn the_same_step_discarded_again_ends_the_run_with_terminate_simulation() {
 #[test]
 fn the_plant_integrates_at_large_start_times() {
     let run = |t0: f64| {
-        let r = Raw::new(false);
+        let r = Raw::new(true);
         assert_eq!(r.enter_init(t0, t0 + 15.0), fmi3OK);
-        assert_eq!(r.exit_init(), fmi3OK, "{:?}", r.messages());
+        assert_eq!(r.exit_init_to_step(), fmi3OK, "{:?}", r.messages());
         for k in 0..100 {
             let (t, t1) = (t0 + k as f64 * T_S, t0 + (k + 1) as f64 * T_S);
             assert_eq!(
@@ -147,9 +147,9 @@ fn the_plant_integrates_at_large_start_times() {
 
 #[test]
 fn a_step_below_the_time_resolution_is_refused() {
-    let r = Raw::new(false);
+    let r = Raw::new(true);
     assert_eq!(r.enter_init(1e12, 1e12 + 15.0), fmi3OK);
-    assert_eq!(r.exit_init(), fmi3OK, "{:?}", r.messages());
+    assert_eq!(r.exit_init_to_step(), fmi3OK, "{:?}", r.messages());
     assert_eq!(r.do_step(1e12, 1e-6), fmi3Error);
     assert!(
         r.messages()

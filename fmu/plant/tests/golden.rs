@@ -22,7 +22,7 @@ fn rendered_xml_parses_strictly_and_round_trips() {
     assert_eq!(model_description::render(&md).expect("render"), xml);
     let cs = md.co_simulation.as_ref().expect("CoSimulation");
     assert_eq!(cs.model_identifier, HandObjectPlant::MODEL_IDENTIFIER);
-    assert!(!cs.has_event_mode, "no clocks: no Event Mode");
+    assert!(cs.has_event_mode, "the CAN terminal's clocks: Event Mode");
     assert!(cs.can_get_and_set_fmu_state && cs.can_serialize_fmu_state);
     assert!(cs.can_handle_variable_communication_step_size);
     let outs: Vec<u32> = md
@@ -31,15 +31,22 @@ fn rendered_xml_parses_strictly_and_round_trips() {
         .iter()
         .map(|u| u.value_reference)
         .collect();
-    assert_eq!(outs, (3001..=3010).collect::<Vec<_>>());
+    // the sensor outputs, then the CAN terminal's Tx clock, Tx data and counters
+    let want: Vec<u32> = (3001..=3010).chain([1002, 3101, 3102]).collect();
+    assert_eq!(outs, want);
     let iu: Vec<u32> = md
         .model_structure
         .initial_unknowns
         .iter()
         .map(|u| u.value_reference)
         .collect();
-    // the outputs and the calculated parameters (length_scale, mass_scale, contact_mu)
-    let want: Vec<u32> = (3001..=3010).chain(4101..=4105).collect();
+    // the outputs and the calculated parameters (length_scale, mass_scale, contact_mu,
+    // sample_period, gravity), the Tx clock and the bus counters (CAN.Tx_Data is
+    // clocked: no initial value)
+    let want: Vec<u32> = (3001..=3010)
+        .chain(4101..=4105)
+        .chain([1002, 3102])
+        .collect();
     assert_eq!(iu, want);
     let de = md.default_experiment.as_ref().expect("DefaultExperiment");
     assert_eq!(de.stop_time.map(|d| d.0), Some(15.0));

@@ -25,7 +25,7 @@ fn fmi_crate_runs_paper_sim() {
     let import: Fmi3Import = fmi::import::from_path(&fmu).expect("import");
     assert_eq!(import.model_description().model_name, "HandObjectPlant");
     let mut inst = import
-        .instantiate_cs("plant", false, true, false, false, &[])
+        .instantiate_cs("plant", false, true, true, false, &[])
         .expect("instantiate");
     Common::enter_initialization_mode(&mut inst, None, 0.0, Some(15.0)).expect("init");
     let mut q0 = [0.0; M];
@@ -33,6 +33,8 @@ fn fmi_crate_runs_paper_sim() {
         .expect("q in Initialization Mode");
     assert!(finite(&q0) && q0.iter().any(|x| *x != 0.0), "{q0:?}");
     Common::exit_initialization_mode(&mut inst).expect("exit init");
+    // the plant has clocks (its CAN terminal): eventModeUsed, Event Mode at t0
+    inst.enter_step_mode().expect("step mode");
 
     // a gravity-free hold is not the point: zero torque for a few steps
     inst.set_float64(&[vr::TAU], &[0.0; M]).expect("tau");
@@ -109,7 +111,7 @@ fn fmi_crate_bad_scenario_is_an_error_not_a_crash() {
     let fmu = common::fmu_file(&dir);
     let import: Fmi3Import = fmi::import::from_path(&fmu).expect("import");
     let mut inst = import
-        .instantiate_cs("plant", false, true, false, false, &[])
+        .instantiate_cs("plant", false, true, true, false, &[])
         .expect("instantiate");
     inst.set_string(
         &[vr::SCENARIO],
@@ -133,7 +135,7 @@ fn error_message(r: &Raw) -> String {
 
 #[test]
 fn bad_scenarios_and_overrides_name_the_field() {
-    let r = Raw::new(false);
+    let r = Raw::new(true);
     assert_eq!(r.set_string(vr::SCENARIO, "no-such-scenario"), fmi3OK);
     assert_eq!(r.enter_init(0.0, 1.0), fmi3OK);
     assert_eq!(r.exit_init(), fmi3Error);
@@ -143,7 +145,7 @@ fn bad_scenarios_and_overrides_name_the_field() {
         "{m}"
     );
 
-    let r = Raw::new(false);
+    let r = Raw::new(true);
     assert_eq!(r.set_f64(vr::MU, &[0.0]), fmi3OK);
     assert_eq!(r.enter_init(0.0, 1.0), fmi3OK);
     assert_eq!(r.exit_init(), fmi3Error);
@@ -157,7 +159,7 @@ fn bad_scenarios_and_overrides_name_the_field() {
         .expect("embedded")
         .replace("sample_period_s = 0.003", "sample_period_s = -1.0");
     std::fs::write(&path, text).expect("write");
-    let r = Raw::new(false);
+    let r = Raw::new(true);
     assert_eq!(
         r.set_string(vr::SCENARIO, path.to_str().expect("utf8")),
         fmi3OK
@@ -202,11 +204,11 @@ fn bits(rows: &[Vec<f64>]) -> Vec<Vec<u64>> {
 
 #[test]
 fn fmu_state_round_trip_is_bit_exact() {
-    let r = Raw::new(false);
+    let r = Raw::new(true);
     // with friction enforced and tactile noise off: the default scenario
     assert_eq!(r.set_bool(vr::FRICTION_ENFORCED, &[true]), fmi3OK);
     assert_eq!(r.enter_init(0.0, 15.0), fmi3OK);
-    assert_eq!(r.exit_init(), fmi3OK, "{:?}", r.messages());
+    assert_eq!(r.exit_init_to_step(), fmi3OK, "{:?}", r.messages());
     run(&r, 0.0, 20);
     let s = r.get_state();
     let t1 = 20.0 * T_S;
@@ -218,10 +220,10 @@ fn fmu_state_round_trip_is_bit_exact() {
     // serialised into another instance (built with other parameters)
     let bytes = r.serialize(s);
     r.free_state(s);
-    let r2 = Raw::new(false);
+    let r2 = Raw::new(true);
     assert_eq!(r2.set_f64(vr::MU, &[0.5]), fmi3OK);
     assert_eq!(r2.enter_init(0.0, 15.0), fmi3OK);
-    assert_eq!(r2.exit_init(), fmi3OK);
+    assert_eq!(r2.exit_init_to_step(), fmi3OK);
     let (st, s2) = r2.deserialize(&bytes);
     assert_eq!(st, fmi3OK);
     assert_eq!(r2.set_state(s2), fmi3OK, "{:?}", r2.messages());
@@ -233,37 +235,37 @@ fn fmu_state_round_trip_is_bit_exact() {
 #[test]
 fn overrides_change_the_plant() {
     // substeps only change the integration; disturbance_override replaces the wrench
-    let base = Raw::new(false);
+    let base = Raw::new(true);
     assert_eq!(base.enter_init(0.0, 1.0), fmi3OK);
-    assert_eq!(base.exit_init(), fmi3OK);
+    assert_eq!(base.exit_init_to_step(), fmi3OK);
     let a = run(&base, 0.0, 10);
-    let r = Raw::new(false);
+    let r = Raw::new(true);
     assert_eq!(r.set_bool(vr::DISTURBANCE_OVERRIDE, &[true]), fmi3OK);
     assert_eq!(
         r.set_f64(vr::DISTURBANCE, &[0.0, 0.0, -1.0, 0.0, 0.0, 0.0]),
         fmi3OK
     );
     assert_eq!(r.enter_init(0.0, 1.0), fmi3OK);
-    assert_eq!(r.exit_init(), fmi3OK);
+    assert_eq!(r.exit_init_to_step(), fmi3OK);
     // paper-sim's own wrench is this step: identical
     assert_eq!(bits(&a), bits(&run(&r, 0.0, 10)));
-    let r = Raw::new(false);
+    let r = Raw::new(true);
     assert_eq!(r.set_bool(vr::DISTURBANCE_OVERRIDE, &[true]), fmi3OK);
     assert_eq!(r.set_f64(vr::DISTURBANCE, &[0.0; 6]), fmi3OK);
     assert_eq!(r.enter_init(0.0, 1.0), fmi3OK);
-    assert_eq!(r.exit_init(), fmi3OK);
+    assert_eq!(r.exit_init_to_step(), fmi3OK);
     assert_ne!(bits(&a), bits(&run(&r, 0.0, 10)));
     // the scenario's own value (bonded_max_substep_s = T_s: one substep per period)
-    let r = Raw::new(false);
+    let r = Raw::new(true);
     assert_eq!(r.set_i32(vr::SUBSTEPS, 1), fmi3OK);
     assert_eq!(r.enter_init(0.0, 1.0), fmi3OK);
-    assert_eq!(r.exit_init(), fmi3OK);
+    assert_eq!(r.exit_init_to_step(), fmi3OK);
     assert_eq!(bits(&a), bits(&run(&r, 0.0, 10)));
     // another value: the same motion to within the integration error, not the same bits
-    let r = Raw::new(false);
+    let r = Raw::new(true);
     assert_eq!(r.set_i32(vr::SUBSTEPS, 4), fmi3OK);
     assert_eq!(r.enter_init(0.0, 1.0), fmi3OK);
-    assert_eq!(r.exit_init(), fmi3OK);
+    assert_eq!(r.exit_init_to_step(), fmi3OK);
     let b = run(&r, 0.0, 10);
     assert_ne!(bits(&a), bits(&b));
     for (ra, rb) in a.iter().zip(&b) {
@@ -284,11 +286,11 @@ fn overrides_change_the_plant() {
 fn implicit_contacts_integrate_the_compliant_contacts_with_ros2() {
     use hand_object_plant::{Integrator, PlantInput, Scenario};
     let mk = |enforced: bool, implicit: bool| {
-        let r = Raw::new(false);
+        let r = Raw::new(true);
         assert_eq!(r.set_bool(vr::FRICTION_ENFORCED, &[enforced]), fmi3OK);
         assert_eq!(r.set_bool(vr::IMPLICIT_CONTACTS, &[implicit]), fmi3OK);
         assert_eq!(r.enter_init(0.0, 1.0), fmi3OK);
-        assert_eq!(r.exit_init(), fmi3OK, "{:?}", r.messages());
+        assert_eq!(r.exit_init_to_step(), fmi3OK, "{:?}", r.messages());
         run(&r, 0.0, 10)
     };
     let (rk4, ros2) = (mk(true, false), mk(true, true));

@@ -48,7 +48,7 @@ fn errors(r: &Raw) -> String {
 fn check_through_the_run(r: &Raw, want: (f64, f64, f64), what: &str) {
     assert_eq!(r.enter_init(0.0, 1.0), fmi3OK);
     assert_eq!(published(r), want, "{what}: Initialization Mode");
-    assert_eq!(r.exit_init(), fmi3OK, "{what}: {:?}", r.messages());
+    assert_eq!(r.exit_init_to_step(), fmi3OK, "{what}: {:?}", r.messages());
     assert_eq!(published(r), want, "{what}: after initialization");
     assert_eq!(r.set_f64(vr::TAU, &[0.0; M]), fmi3OK);
     assert_eq!(r.do_step(0.0, T_S), fmi3OK, "{what}: {:?}", r.messages());
@@ -60,13 +60,13 @@ fn built_in_scenarios_publish_their_scales_and_friction() {
     let mut seen = Vec::new();
     for name in Scenario::names() {
         let want = file_values(ScenarioFile::embedded(name).expect("embedded"));
-        let r = Raw::new(false);
+        let r = Raw::new(true);
         assert_eq!(r.set_string(vr::SCENARIO, name), fmi3OK);
         check_through_the_run(&r, want, name);
         seen.push(want);
     }
     // the start value `scenario` = "paper-sim": the paper's 10x hand
-    let r = Raw::new(false);
+    let r = Raw::new(true);
     check_through_the_run(&r, (10.0, 10.0, 0.9), "default scenario");
     // the real-size hand is among the built-ins: the values are per scenario
     assert!(seen.contains(&(10.0, 10.0, 0.9)), "{seen:?}");
@@ -79,10 +79,10 @@ fn built_in_scenarios_publish_their_sample_period_and_gravity() {
         let f = ScenarioFile::parse(ScenarioFile::embedded(name).expect("embedded"), name)
             .expect("parses");
         let want = [f.sample_period_s, f.gravity.acceleration_m_per_s2];
-        let r = Raw::new(false);
+        let r = Raw::new(true);
         assert_eq!(r.set_string(vr::SCENARIO, name), fmi3OK);
         assert_eq!(r.enter_init(0.0, 1.0), fmi3OK);
-        assert_eq!(r.exit_init(), fmi3OK, "{name}: {:?}", r.messages());
+        assert_eq!(r.exit_init_to_step(), fmi3OK, "{name}: {:?}", r.messages());
         for (v, w) in [vr::SAMPLE_PERIOD, vr::GRAVITY].into_iter().zip(want) {
             let (st, x) = r.get_f64(v, 1);
             assert_eq!(st, fmi3OK, "{name}: value reference {v}");
@@ -100,7 +100,7 @@ fn built_in_scenarios_publish_their_sample_period_and_gravity() {
     );
     assert!(text.contains(&g), "paper-sim states |g| as {g}");
     std::fs::write(&path, text.replace(&g, "acceleration_m_per_s2 = 0.0")).expect("write");
-    let r = Raw::new(false);
+    let r = Raw::new(true);
     assert_eq!(
         r.set_string(vr::SCENARIO, path.to_str().expect("utf-8")),
         fmi3OK
@@ -113,11 +113,11 @@ fn built_in_scenarios_publish_their_sample_period_and_gravity() {
 
 #[test]
 fn contact_mu_is_the_override_when_set() {
-    let r = Raw::new(false);
+    let r = Raw::new(true);
     assert_eq!(r.set_f64(vr::MU, &[0.35]), fmi3OK);
     check_through_the_run(&r, (10.0, 10.0, 0.35), "mu = 0.35");
     // < 0: the scenario's
-    let r = Raw::new(false);
+    let r = Raw::new(true);
     assert_eq!(r.set_string(vr::SCENARIO, "experiment-box"), fmi3OK);
     assert_eq!(r.set_f64(vr::MU, &[-1.0]), fmi3OK);
     let (_, _, box_mu) = file_values(ScenarioFile::embedded("experiment-box").expect("embedded"));
@@ -136,7 +136,7 @@ fn a_scenario_file_with_other_scales_publishes_them() {
     let want = file_values(&text);
     assert_eq!(want, (9.5, 3.0, 0.75), "the edits apply");
     std::fs::write(&path, &text).expect("write");
-    let r = Raw::new(false);
+    let r = Raw::new(true);
     assert_eq!(
         r.set_string(vr::SCENARIO, path.to_str().expect("utf-8")),
         fmi3OK
@@ -144,7 +144,7 @@ fn a_scenario_file_with_other_scales_publishes_them() {
     check_through_the_run(&r, want, "other-scales.toml");
 
     // set in Initialization Mode after a read of the default: rebuilt at the next read
-    let r = Raw::new(false);
+    let r = Raw::new(true);
     assert_eq!(r.enter_init(0.0, 1.0), fmi3OK);
     assert_eq!(published(&r), (10.0, 10.0, 0.9));
     assert_eq!(
@@ -152,14 +152,14 @@ fn a_scenario_file_with_other_scales_publishes_them() {
         fmi3OK
     );
     assert_eq!(published(&r), want, "rebuilt in Initialization Mode");
-    assert_eq!(r.exit_init(), fmi3OK, "{:?}", r.messages());
+    assert_eq!(r.exit_init_to_step(), fmi3OK, "{:?}", r.messages());
     assert_eq!(published(&r), want);
 
     // an FMU state carries them: restored into an instance built on paper-sim
     let bytes = r.serialized_state();
-    let r2 = Raw::new(false);
+    let r2 = Raw::new(true);
     assert_eq!(r2.enter_init(0.0, 1.0), fmi3OK);
-    assert_eq!(r2.exit_init(), fmi3OK);
+    assert_eq!(r2.exit_init_to_step(), fmi3OK);
     assert_eq!(published(&r2), (10.0, 10.0, 0.9));
     let (st, s) = r2.deserialize(&bytes);
     assert_eq!(st, fmi3OK);
@@ -185,7 +185,7 @@ fn a_scenario_that_cannot_be_built_makes_the_read_an_error() {
         ("no-such-scenario", "no-such-scenario"),
         (broken.as_str(), "length_scale"),
     ] {
-        let r = Raw::new(false);
+        let r = Raw::new(true);
         assert_eq!(r.enter_init(0.0, 1.0), fmi3OK);
         // first the default scenario, built and read
         assert_eq!(published(&r), (10.0, 10.0, 0.9));
@@ -214,7 +214,7 @@ fn a_scenario_that_cannot_be_built_makes_the_read_an_error() {
                 "{scenario}: value reference {v} read {x:?} with status {st}"
             );
         }
-        assert_ne!(r.exit_init(), fmi3OK);
+        assert_ne!(r.exit_init_to_step(), fmi3OK);
     }
     let _ = std::fs::remove_dir_all(&dir);
 }

@@ -11,9 +11,9 @@ use fmi_layer::abi::fmi3OK;
 const T_S: f64 = 0.003;
 
 fn started() -> Raw {
-    let r = Raw::new(false);
+    let r = Raw::new(true);
     assert_eq!(r.enter_init(0.0, 15.0), fmi3OK);
-    assert_eq!(r.exit_init(), fmi3OK, "{:?}", r.messages());
+    assert_eq!(r.exit_init_to_step(), fmi3OK, "{:?}", r.messages());
     let tau: Vec<f64> = (0..M).map(|j| 0.01 * (j as f64 - 4.0)).collect();
     assert_eq!(r.set_f64(vr::TAU, &tau), fmi3OK);
     r
@@ -44,5 +44,5 @@ fn corrupted_truncated_other_version_and_extended_states_are_refused() {
         assert_eq!(r.do_step(k as f64 * T_S, T_S), fmi3OK, "{:?}", r.messages());
     }
     let good = r.serialized_state();
-    r.assert_only_intact_state_accepted(&good, false);
+    r.assert_only_intact_state_accepted(&good, true);
 }

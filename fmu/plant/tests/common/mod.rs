@@ -28,4 +28,16 @@ pub fn fmu_file(dir: &Path) -> PathBuf {
 /// A driver over the exported C ABI (FMU state, intervals).
 pub mod raw {
     fmu_testkit::raw_driver!(HandObjectPlant);
+
+    impl Raw {
+        /// `fmi3ExitInitializationMode`, then `fmi3EnterStepMode`: the plant has
+        /// clocks (its CAN terminal), so it is instantiated with eventModeUsed and
+        /// is in Event Mode after initialization.
+        pub fn exit_init_to_step(&self) -> fmi3Status {
+            match self.exit_init() {
+                s if s == fmi3OK => self.enter_step(),
+                s => s,
+            }
+        }
+    }
 }
