@@ -66,7 +66,9 @@ class PlantFmuModel:
     def __init__(self, fmu_path, joint_map_path, scenario: str | None = "paper-sim",
                  friction_enforced: bool | None = None, parameters: dict | None = None):
         self.map = load_joint_map(joint_map_path)
-        self.fmu = Fmu3(fmu_path, "plant", event_mode_used=False)
+        # the plant has clocks (its CAN terminal, inert with coupling = arrays):
+        # FMI 3.0 asks for eventModeUsed; Event Mode at t0, then Step Mode
+        self.fmu = Fmu3(fmu_path, "plant", event_mode_used=True)
         f = self.fmu
         if scenario is not None:
             f.set("scenario", scenario)
@@ -81,6 +83,8 @@ class PlantFmuModel:
                              f"{len(self.map['fmu_joints'])} joints, {len(self.map['fmu_contacts'])} contacts")
         f.slave.enterInitializationMode(startTime=0.0)
         f.slave.exitInitializationMode()
+        f.update_discrete_states_until_settled()
+        f.slave.fmi3EnterStepMode(f.slave.component)
         self.t = 0.0
         self.steps = 0
         self._tau = f.block(["tau"])

@@ -7,7 +7,9 @@
  * It couples BlindGraspController and HandObjectPlant with the call sequence
  * of the project's masters:
  *   FMI 3.0 (python/blindgrasp_cosim/cosim.py): controller instantiated with
- *     eventModeUsed, plant without; Initialization Mode; then per tick k:
+ *     eventModeUsed, so is the plant (its CAN terminal has clocks: after
+ *     fmi3ExitInitializationMode it goes to Step Mode); Initialization Mode;
+ *     then per tick k:
  *     [fmi3EnterEventMode (not at k = 0)], fmi3SetClock(joints_clock,
  *     contacts_clock), set q, n_g, p_fc, contact_valid, get tau,
  *     fmi3UpdateDiscreteStates until settled, fmi3EnterStepMode, record,
@@ -521,7 +523,7 @@ static void run3(const config *c, FILE *out) {
     load3(&ctl, c->lib[CTL]);
     load3(&plant, c->lib[PLANT]);
     instantiate3(&ctl, c, CTL, true);
-    instantiate3(&plant, c, PLANT, false);
+    instantiate3(&plant, c, PLANT, true); /* it has clocks too (its CAN terminal) */
     for (size_t i = 0; i < c->nparams; i++) set_param3(both[c->params[i].side], &c->params[i]);
     double t0 = 0.0, t_end = c->period * (double)c->steps;
     check(ctl.enter_init(ctl.inst, false, 0.0, t0, true, t_end), "fmi3EnterInitializationMode");
@@ -533,6 +535,7 @@ static void run3(const config *c, FILE *out) {
     check(ctl.exit_init(ctl.inst), "fmi3ExitInitializationMode"); /* now in Event Mode */
     check(plant.enter_init(plant.inst, false, 0.0, t0, true, t_end), "fmi3EnterInitializationMode");
     check(plant.exit_init(plant.inst), "fmi3ExitInitializationMode");
+    check(plant.enter_step(plant.inst), "fmi3EnterStepMode"); /* from Event Mode at t0 */
 
     bool on[8];
     for (size_t i = 0; i < c->nclocks; i++) on[i] = true;
@@ -754,7 +757,7 @@ static void load_cycle(const config *c) {
             fmu3 m;
             memset(&m, 0, sizeof m);
             load3(&m, c->lib[s]);
-            instantiate3(&m, c, s, s == CTL);
+            instantiate3(&m, c, s, true); /* both FMUs have clocks */
             m.free_instance(m.inst);
             if (lib_close(m.lib) != 0) die("unloading %s failed", side_name[s]);
         } else {

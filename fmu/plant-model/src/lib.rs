@@ -1,6 +1,7 @@
 #![deny(clippy::unwrap_used)]
 //! `HandObjectPlant`: the hand-object plant of the `hand-object-plant` crate as an
-//! FMI 3.0 Co-Simulation FMU without clocks (the public interface is
+//! FMI 3.0 Co-Simulation FMU whose only clocks are those of its CAN bus terminal
+//! (so it needs `eventModeUsed`; the public interface is
 //! `fmu/INTERFACE.md`).
 //!
 //! This crate is the FMU's model library (no C symbols): the model type, its
@@ -990,7 +991,7 @@ fn documentation() -> String {
         Err(e) => format!("<p>invalid variable table: {e}</p>"),
     };
     let notes = "<h2>Notes</h2>\n<ul>\n\
-<li>Co-Simulation without clocks; any communication step size. The scenario's RK4 substeps per sample period T_s become a maximum substep T_s/substeps.</li>\n\
+<li>Co-Simulation with Event Mode (the CAN terminal's triggered clocks, so instantiate with eventModeUsed = true; after fmi3ExitInitializationMode the plant is in Event Mode); any communication step size. The scenario's RK4 substeps per sample period T_s become a maximum substep T_s/substeps.</li>\n\
 <li><code>scenario</code>: a built-in name (paper-sim, experiment-sphere, experiment-box) or a TOML file path. Built at instantiation with the start values and rebuilt in Initialization Mode / at fmi3ExitInitializationMode when a parameter changed; errors are fmi3Error with a log naming the file and field.</li>\n\
 <li>Overrides: <code>friction_enforced</code> (always applied; false = the paper's method, bonded contacts), <code>mu</code> (&lt; 0 = scenario's), <code>disturbance</code> with <code>disturbance_override</code>, <code>contact_stiffness</code> (normal k_n; &lt;= 0 = scenario's), <code>substeps</code> (&lt;= 0 = scenario's), <code>implicit_contacts</code> (true: friction-enforced contacts on the linearly implicit ROS2, 1 ms or T_s/substeps substeps; the contact modes are damped).</li>\n\
 <li>Calculated parameters: <code>length_scale</code> and <code>mass_scale</code> of the hand the plant built, <code>contact_mu</code>, the friction coefficient its contacts use, and the scenario's <code>sample_period</code> and <code>gravity</code>; readable in Initialization Mode (after the parameters are set) and after it, so that a master checks the controller's scales against the plant's without reading the scenario file. A scenario that cannot be built makes the read an fmi3Error naming the reason.</li>\n\

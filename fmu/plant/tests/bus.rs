@@ -427,7 +427,8 @@ fn fmu_state_round_trip_in_bus_coupling() {
 
 #[test]
 fn refused_bus_parameters_name_themselves() {
-    let cases: [(&dyn Fn(&Raw) -> fmi3Status, &str); 3] = [
+    type Setter<'a> = &'a dyn Fn(&Raw) -> fmi3Status;
+    let cases: [(Setter<'_>, &str); 3] = [
         (
             &|r: &Raw| r.set_bool(vr::CAN_BUS_NOTIFICATION, &[true]),
             "CAN.BusNotification",
