@@ -382,11 +382,22 @@ impl Info2 {
     }
 
     fn type_definitions(&self) -> Vec<md2::SimpleType> {
+        // a type that only FMI 3.0-only variables use is left out with them
+        let fmi3_only_type = |name: &str| {
+            let mut users = self
+                .info
+                .variables
+                .iter()
+                .filter(|v| matches!(&v.ty, VarType::Enumeration(t) if t == name))
+                .peekable();
+            users.peek().is_some() && users.all(|v| v.fmi3_only)
+        };
         self.info
             .description
             .type_definitions
             .iter()
             .filter_map(|t| match t {
+                md::TypeDefinition::EnumerationType(e) if fmi3_only_type(&e.name) => None,
                 md::TypeDefinition::EnumerationType(e) => Some(md2::SimpleType {
                     name: e.name.clone(),
                     description: e.description.clone(),
