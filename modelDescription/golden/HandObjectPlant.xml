@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="HandObjectPlant" instantiationToken="{d70fb551-8046-884b-5dcf-9d653b41bfb0}" description="Hand-object plant of the tactile blind-grasping paper: Allegro hand (2), object (3), compliant contacts with a Coulomb cap, sensors" version="0.1.0" generationTool="fmi-layer 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="HandObjectPlant" instantiationToken="{45c8b827-8954-b74c-dd33-d889de84334d}" description="Hand-object plant of the tactile blind-grasping paper: Allegro hand (2), object (3), compliant contacts with a Coulomb cap, sensors" version="0.1.0" generationTool="fmi-layer 0.1.0" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="HandObjectPlant" canGetAndSetFMUState="true" canSerializeFMUState="true" canHandleVariableCommunicationStepSize="true" hasEventMode="true"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -114,7 +114,7 @@
     <UInt64 name="bus_counters" valueReference="3102" description="The bus node's counters: rx_values, rx_ignored, operations, format_errors, ops_ignored, can_frames, bad_frames, foreign_frames, config_frames, set_torque, commands, rtr_requests, hand_frames, tx_values, tx_frames (fmu/INTERFACE.md)" causality="output" variability="discrete">
       <Dimension start="15"/>
     </UInt64>
-    <Boolean name="CAN.BusNotification" valueReference="4201" description="FMI-LS-BUS bus notifications (Confirm operations): not supported, must stay false (true is refused at fmi3ExitInitializationMode)" causality="parameter" variability="fixed" start="false"/>
+    <Boolean name="CAN.BusNotifications" valueReference="4201" description="FMI-LS-BUS bus notifications (Confirm operations): not supported, must stay false (true is refused at fmi3ExitInitializationMode)" causality="parameter" variability="fixed" start="false"/>
     <Enumeration name="coupling" valueReference="4202" description="arrays: tau in, sensor arrays out (the CAN terminal inert); bus: the hand's CAN bus node (tau ignored)" causality="parameter" variability="fixed" declaredType="Coupling" start="1"/>
     <String name="bus_joint_map" valueReference="4203" description="Text of the HIL joint-mapping file (TOML, as examples/hil/*.toml): FMU joints and contacts on the hand's 16 joints and 4 tactile fingers, locked joints, torque and length scales; checked at fmi3ExitInitializationMode" causality="parameter" variability="fixed">
       <Start value="# Joint-mapping file for the EMULATED paper hand: `grasp-runner hil` against

@@ -215,7 +215,7 @@ fn build_bus(
 ) -> Result<Option<(BusConfig, JointMap)>, ModelError> {
     if k.bus_notification {
         return Err(ModelError::new(
-            "parameter `CAN.BusNotification` = true: this plant neither produces nor expects bus notifications (CAN Confirm operations); leave it false",
+            "parameter `CAN.BusNotifications` = true: this plant neither produces nor expects bus notifications (CAN Confirm operations); leave it false",
         ));
     }
     let map = JointMap::from_toml(&k.joint_map)
@@ -435,7 +435,7 @@ fn bus_variables() -> Vec<Variable> {
             .dims(&[bus::N_COUNTERS])
             .depends_on(&[])
             .description("The bus node's counters: rx_values, rx_ignored, operations, format_errors, ops_ignored, can_frames, bad_frames, foreign_frames, config_frames, set_torque, commands, rtr_requests, hand_frames, tx_values, tx_frames (fmu/INTERFACE.md)"),
-        Variable::boolean("CAN.BusNotification", CAN_BUS_NOTIFICATION)
+        Variable::boolean("CAN.BusNotifications", CAN_BUS_NOTIFICATION)
             .parameter()
             .start(Start::Boolean(vec![false]))
             .description("FMI-LS-BUS bus notifications (Confirm operations): not supported, must stay false (true is refused at fmi3ExitInitializationMode)"),
@@ -822,7 +822,7 @@ impl FmuModel for HandObjectPlant {
             rx_clock: "CAN.Rx_Clock".into(),
             tx_data: "CAN.Tx_Data".into(),
             tx_clock: "CAN.Tx_Clock".into(),
-            bus_notification: Some("CAN.BusNotification".into()),
+            bus_notification: Some("CAN.BusNotifications".into()),
         });
         d
     }

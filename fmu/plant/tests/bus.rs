@@ -431,7 +431,7 @@ fn refused_bus_parameters_name_themselves() {
     let cases: [(Setter<'_>, &str); 3] = [
         (
             &|r: &Raw| r.set_bool(vr::CAN_BUS_NOTIFICATION, &[true]),
-            "CAN.BusNotification",
+            "CAN.BusNotifications",
         ),
         (
             &|r: &Raw| r.set_string(vr::BUS_JOINT_MAP, "fmu_joints = [0, 1]"),
