@@ -162,7 +162,8 @@ pub(crate) fn description() -> FmuDescription {
             .output()
             .discrete()
             .dims(&[HAND_JOINTS])
-            .description("Duty of the last SET_TORQUE frames sent, 16 joints in bus order (index 0-3, middle 4-7, ring 8-11, thumb 12-15); 0 before the first and after the safe stop"),
+            .description("Duty of the last SET_TORQUE frames sent, 16 joints in bus order (index 0-3, middle 4-7, ring 8-11, thumb 12-15); 0 before the first and after the safe stop")
+            .fmi3_only(),
         Variable::uint64("bus_counters", BUS_COUNTERS)
             .output()
             .discrete()
@@ -170,15 +171,18 @@ pub(crate) fn description() -> FmuDescription {
             .description(&format!(
                 "CAN bus terminal counters, in this order: {}",
                 COUNTER_NAMES.join(", ")
-            )),
+            ))
+            .fmi3_only(),
         Variable::int32("bus_state", BUS_STATE)
             .output()
             .discrete()
-            .description("CAN bus terminal: 0 not used (coupling = arrays), 1 waiting for the first position set, 2 answering, 3 stopped (safe stop sent)"),
+            .description("CAN bus terminal: 0 not used (coupling = arrays), 1 waiting for the first position set, 2 answering, 3 stopped (safe stop sent)")
+            .fmi3_only(),
         Variable::int32("bus_stop_reason", BUS_STOP_REASON)
             .output()
             .discrete()
-            .description("Why the terminal stopped: 0 running, 1 watchdog (no complete position set for bus_watchdog_periods periods), 2 CAN error frame or LS-BUS bus-off / error-passive, 3 hand STATUS fault, 4 CONFIG seen, 5 controller failure (torque not mappable), 6 position sets faster than the period"),
+            .description("Why the terminal stopped: 0 running, 1 watchdog (no complete position set for bus_watchdog_periods periods), 2 CAN error frame or LS-BUS bus-off / error-passive, 3 hand STATUS fault, 4 CONFIG seen, 5 controller failure (torque not mappable), 6 position sets faster than the period")
+            .fmi3_only(),
         Variable::enumeration("law", LAW, "Law")
             .parameter()
             .start(Start::Int64(vec![d0.law]))
@@ -285,36 +289,43 @@ pub(crate) fn description() -> FmuDescription {
         Variable::enumeration("coupling", COUPLING, "Coupling")
             .parameter()
             .start(Start::Int64(vec![d0.bus.coupling]))
-            .description("Which interface feeds a control tick: arrays (joints_clock, contacts_clock) or bus (the CAN terminal CAN.*)"),
+            .description("Which interface feeds a control tick: arrays (joints_clock, contacts_clock) or bus (the CAN terminal CAN.*)")
+            .fmi3_only(),
         Variable::string("bus_joint_map", BUS_JOINT_MAP)
             .parameter()
             .start(Start::String(vec![d0.bus.joint_map.clone()]))
-            .description("coupling = bus: the joint-mapping file's TOML text (the HIL runner's --joint-map format): FMU joints and contacts on the hand's 16 joints and 4 tactile fingers, locked joints, torque scale and duty table; empty (the start value) = the emulated 10x paper hand's map, examples/hil/paper_sim_joint_map.toml"),
+            .description("coupling = bus: the joint-mapping file's TOML text (the HIL runner's --joint-map format): FMU joints and contacts on the hand's 16 joints and 4 tactile fingers, locked joints, torque scale and duty table; empty (the start value) = the emulated 10x paper hand's map, examples/hil/paper_sim_joint_map.toml")
+            .fmi3_only(),
         Variable::int32("bus_device_id", BUS_DEVICE_ID)
             .parameter()
             .range(0.0, 3.0)
             .start(Start::Int32(vec![d0.bus.device_id]))
-            .description("coupling = bus: the Allegro hand's CAN device id"),
+            .description("coupling = bus: the Allegro hand's CAN device id")
+            .fmi3_only(),
         Variable::int32("bus_tactile_id", BUS_TACTILE_ID)
             .parameter()
             .range(0.0, 3.0)
             .start(Start::Int32(vec![d0.bus.tactile_id]))
-            .description("coupling = bus: the tactile sensor's device id"),
+            .description("coupling = bus: the tactile sensor's device id")
+            .fmi3_only(),
         Variable::int32("bus_watchdog_periods", BUS_WATCHDOG_PERIODS)
             .parameter()
             .range(1.0, 1000.0)
             .start(Start::Int32(vec![d0.bus.watchdog_periods]))
-            .description("coupling = bus: the safe stop follows when no complete position set arrived for this many sample periods (FMU time)"),
+            .description("coupling = bus: the safe stop follows when no complete position set arrived for this many sample periods (FMU time)")
+            .fmi3_only(),
         Variable::float64("bus_gravity_direction", BUS_GRAVITY_DIRECTION)
             .parameter()
             .dims(&[3])
             .unit("1")
             .start_f64(&d0.bus.gravity_direction)
-            .description("coupling = bus: unit gravity direction in the palm frame P, every tick's n_g (a fixed mount; the bus carries no gravity)"),
+            .description("coupling = bus: unit gravity direction in the palm frame P, every tick's n_g (a fixed mount; the bus carries no gravity)")
+            .fmi3_only(),
         Variable::boolean("CAN.BusNotifications", BUS_NOTIFICATION)
             .parameter()
             .start(Start::Boolean(vec![d0.bus.bus_notification]))
-            .description("FMI-LS-BUS configuration terminal: bus notifications (Confirm, Bus Error per transmit) requested; must be false (the FMU neither needs nor produces them)"),
+            .description("FMI-LS-BUS configuration terminal: bus notifications (Confirm, Bus Error per transmit) requested; must be false (the FMU neither needs nor produces them)")
+            .fmi3_only(),
     ];
     d
 }

@@ -499,3 +499,48 @@ fn arrays_coupling_keeps_the_terminal_inert() {
         .collect();
     assert_eq!(ids[4..], [0x081, 0x085, 0x089, 0x08D]);
 }
+
+/// The plant's clocks are all triggered (its bus terminal): an importer that
+/// does not use Event Mode (as before the terminal) still runs it with the
+/// arrays; in bus mode the Tx reports it cannot read are dropped with one
+/// warning, never left as an active clock in Step Mode.
+#[test]
+fn the_plant_runs_without_event_mode() {
+    let r = Raw::new(false);
+    assert_eq!(r.enter_init(0.0, 1.0), fmi3OK, "{:?}", r.messages());
+    assert_eq!(r.exit_init(), fmi3OK, "{:?}", r.messages());
+    for k in 0..3 {
+        assert_eq!(
+            r.do_step(k as f64 * 0.003, 0.003),
+            fmi3OK,
+            "{:?}",
+            r.messages()
+        );
+    }
+    let q = r.f64s(vr::Q, M);
+    assert!(q.iter().all(|x| x.is_finite()));
+    let b = Raw::new(false);
+    assert_eq!(b.set_i64(vr::COUPLING, coupling::BUS), fmi3OK);
+    assert_eq!(b.enter_init(0.0, 1.0), fmi3OK);
+    assert_eq!(b.exit_init(), fmi3OK, "{:?}", b.messages());
+    for k in 0..3 {
+        assert_eq!(
+            b.do_step(k as f64 * 0.003, 0.003),
+            fmi3OK,
+            "{:?}",
+            b.messages()
+        );
+    }
+    let warned = b
+        .messages()
+        .iter()
+        .filter(|(_, m)| m.contains("output clock ticked"))
+        .count();
+    assert_eq!(warned, 1, "{:?}", b.messages());
+    // a state taken now is restorable (no clock left active in Step Mode)
+    let saved = b.serialized_state();
+    let (s, st) = b.deserialize(&saved);
+    assert_eq!(s, fmi3OK, "{:?}", b.messages());
+    assert_eq!(b.set_state(st), fmi3OK);
+    b.free_state(st);
+}

@@ -562,8 +562,13 @@ pub struct ModelInfo {
     pub log_categories: Vec<String>,
     /// Indices of clock variables.
     pub clock_indices: Vec<usize>,
-    /// The model uses clocks: `eventModeUsed` must be true.
+    /// The model uses clocks: `hasEventMode = true`.
     pub needs_event_mode: bool,
+    /// An input clock is time-based (the importer must tick it in Event
+    /// Mode): `eventModeUsed` must be true. An FMU whose clocks are all
+    /// triggered (a bus terminal) also runs without Event Mode, its clocked
+    /// variables unused.
+    pub requires_event_mode: bool,
     /// Index of the independent variable (`time`).
     pub time_index: usize,
 }
@@ -625,6 +630,10 @@ impl ModelInfo {
         ModelInfo {
             time_index,
             needs_event_mode: !clock_indices.is_empty(),
+            requires_event_mode: clock_indices.iter().any(|&i| {
+                let v = &variables[i];
+                v.causality == Causality::Input && v.clock_spec().is_some_and(|c| c.is_periodic())
+            }),
             description,
             variables,
             vr_index,

@@ -195,9 +195,9 @@ pub unsafe fn instantiate_co_simulation<M: Exported>(
                 Err(e) => return bad(format!("resourcePath: {e}")),
             }
         };
-        if info.needs_event_mode && !event_mode_used {
+        if info.requires_event_mode && !event_mode_used {
             return bad(
-                "the FMU has clocks and needs Event Mode: instantiate with eventModeUsed = fmi3True"
+                "the FMU has periodic input clocks and needs Event Mode: instantiate with eventModeUsed = fmi3True"
                     .into(),
             );
         }

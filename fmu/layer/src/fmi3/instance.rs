@@ -134,6 +134,8 @@ pub struct Instance<M: Exported> {
     pub(crate) core: Core<M>,
     pub(crate) mode: Mode,
     pub(crate) event_mode_used: bool,
+    /// The warning that an output clock ticked without Event Mode was logged.
+    lost_clock_warned: bool,
     /// FMU states handed out and not yet freed.
     pub(crate) states: Registry<Snapshot<M::State>>,
 }
@@ -154,6 +156,7 @@ impl<M: Exported> Instance<M> {
             core,
             mode: Mode::Instantiated,
             event_mode_used,
+            lost_clock_warned: false,
             states: Registry::default(),
         }
     }
@@ -765,6 +768,19 @@ impl<M: Exported> Instance<M> {
             return Ok((r, fmi3Discard));
         }
         if !self.event_mode_used {
+            if r.event_handling_needed && self.core.values.any_clock_active() {
+                // an output clock (a bus terminal's Tx) ticked, but this instance
+                // never enters Event Mode: what it clocks cannot be read
+                if !self.lost_clock_warned {
+                    self.lost_clock_warned = true;
+                    self.core.logger.warning(
+                        "an output clock ticked in fmi3DoStep, but the instance was created with \
+                         eventModeUsed = false, so its clocked outputs cannot be read (not logged again); \
+                         instantiate with eventModeUsed = fmi3True to use them",
+                    );
+                }
+                self.core.deactivate_clocks();
+            }
             r.event_handling_needed = false;
         }
         Ok((r, status))
