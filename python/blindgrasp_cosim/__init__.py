@@ -32,10 +32,12 @@ Step by step, with FMU state::
 The coupling: integer ticks t_k = t0 + k*T_s (T_s from fmi3GetIntervalDecimal of
 ``joints_clock`` in Initialization Mode, checked against ``sample_period``);
 Gauss–Seidel, controller first; the spec's Event-Mode call sequence at every tick.
-See ``python/README.md``.
+``coupling="bus"`` (in ``run`` and ``CoSimulation``): the FMUs exchange CAN frames
+through their CAN bus terminals instead (docs/runner.md, "Coupling through the CAN
+bus terminals"). See ``python/README.md``.
 """
 
-from .cosim import (LAW_NAMES, PAPER_CONTROLLER_PARAMETERS, TABLE_II_CONTROLLER_PARAMETERS, CoSimState, CoSimulation,
+from .cosim import (COUPLINGS, LAW_NAMES, BusStopped, PAPER_CONTROLLER_PARAMETERS, TABLE_II_CONTROLLER_PARAMETERS, CoSimState, CoSimulation,
                     ScaleMismatchError, law_value, n_steps, published_scales, run,
                     save_restore_rerun)
 from .bundled import FmusNotBundledError, bundled_files, fmu_path
@@ -45,5 +47,5 @@ from .resume import ResumeError
 
 __all__ = ["run", "save_restore_rerun", "PAPER_CONTROLLER_PARAMETERS", "TABLE_II_CONTROLLER_PARAMETERS", "CoSimulation", "CoSimState", "Results", "Fmu3",
            "Block", "FmuError", "call_status", "law_value", "n_steps", "LAW_NAMES", "ScaleMismatchError",
-           "published_scales", "ResumeError", "fmu_path", "bundled_files", "FmusNotBundledError"]
+           "published_scales", "ResumeError", "COUPLINGS", "BusStopped", "fmu_path", "bundled_files", "FmusNotBundledError"]
 __version__ = "0.1.0"

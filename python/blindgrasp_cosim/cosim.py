@@ -15,6 +15,16 @@ Coupling (the same as the Rust runner, ``grasp-runner``):
 * T_s: ``fmi3GetIntervalDecimal(joints_clock)`` in Initialization Mode, checked
   against the ``sample_period`` parameter (fmpy's ``read_model_description``
   leaves ``intervalDecimal`` None for a ``fixed`` clock).
+
+``coupling="bus"``: the two FMUs exchange CAN frames through their CAN bus
+terminals (FMI-LS-BUS 1.0, ``coupling = bus`` on both) instead of the arrays; the
+loop of the Rust runner's ``grasp_fmi::bus`` (docs/runner.md, "Coupling through
+the CAN bus terminals"): at every t_k, both in Event Mode, the plant's
+``CAN.Tx_Data`` into the controller's ``CAN.Rx_Data``, the controller's
+``CAN.Tx_Data`` into the plant's, ``fmi3UpdateDiscreteStates`` on both, record
+(``controller.tau`` holds ``tau_hold``: the clocked ``tau`` is not readable
+outside its clock), ``fmi3EnterStepMode``, ``fmi3DoStep`` plant then controller,
+``fmi3EnterEventMode``. Same columns as the arrays coupling.
 """
 
 from __future__ import annotations
@@ -36,6 +46,31 @@ LAWS = {"conventional-centroid": 0, "conventional-gfo": 1, "proposed": 2,
         "centroid": 0, "gfo": 1}
 LAW_NAMES = ["conventional-centroid", "conventional-gfo", "proposed"]
 TICK_TOLERANCE = 1e-9
+COUPLINGS = {"arrays": 1, "bus": 2}
+#: rounds of the bus exchange per instant before the loop gives up
+MAX_BUS_ROUNDS = 4
+#: the controller's bus_stop_reason codes
+BUS_STOP_REASONS = {
+    0: "running",
+    1: "watchdog: no complete position set for bus_watchdog_periods periods",
+    2: "CAN error frame or LS-BUS bus-off / error-passive",
+    3: "hand STATUS fault",
+    4: "CONFIG frame seen",
+    5: "controller failure (torque not mappable)",
+    6: "position sets faster than the period",
+}
+_CAN = ("CAN.Rx_Clock", "CAN.Rx_Data", "CAN.Tx_Clock", "CAN.Tx_Data")
+
+
+class BusStopped(RuntimeError):
+    """The controller's CAN bus terminal stopped (``bus_state`` = 3, the safe stop
+    sent); ``.reason`` is ``bus_stop_reason``, ``.time`` the instant."""
+
+    def __init__(self, reason: int, time: float):
+        self.reason, self.time = reason, time
+        super().__init__(f"controller: the CAN bus terminal stopped at t = {time} s (bus_state = 3, "
+                         f"the safe stop sent): bus_stop_reason = {reason} "
+                         f"({BUS_STOP_REASONS.get(reason, 'unknown reason')})")
 #: rows preallocated for the recording (it grows by doubling past this)
 _INITIAL_ROWS = 100_000
 
@@ -194,6 +229,13 @@ class CoSimulation:
         plant's. None (default): the controller gets the plant's outputs unchanged.
     reuse_extracted : bool
         Extract each FMU file once per process and keep it (``Fmu3``); for campaigns.
+    coupling : str
+        ``"arrays"`` (default: ``q``, ``tau``, ... through the arrays interface) or
+        ``"bus"`` (the CAN frames through both FMUs' CAN bus terminals; no
+        ``tactile_hook``, no FMU state save/restore).
+    joint_map : str or None
+        With ``coupling="bus"``: the joint-mapping file's *text*, set as
+        ``bus_joint_map`` on both FMUs; None = the FMUs' default (paper-sim map).
 
     Attributes set at initialisation (besides ``sample_period``, ``n_steps``):
     ``plant_scales``, the ``(length_scale, mass_scale)`` the plant FMU publishes for
@@ -209,9 +251,20 @@ class CoSimulation:
                  plant_parameters: Mapping | None = None,
                  parameters: Mapping | None = None,
                  t0: float = 0.0, t_end: float = 15.0, logging_on: bool = False,
-                 tactile_hook=None, reuse_extracted: bool = False):
+                 tactile_hook=None, reuse_extracted: bool = False,
+                 coupling: str = "arrays", joint_map: str | None = None):
         self._closed = True  # until fully set up: close() frees what exists
         self.controller = self.plant = None
+        if coupling not in COUPLINGS:
+            raise ValueError(f"coupling: expected one of {sorted(COUPLINGS)}, got {coupling!r}")
+        self.coupling = coupling
+        if joint_map is not None and not isinstance(joint_map, str):
+            raise TypeError(f"joint_map: expected the joint-mapping file's text (str), got {joint_map!r}")
+        if joint_map is not None and coupling != "bus":
+            raise ValueError("joint_map: only with coupling='bus'")
+        self._joint_map = joint_map
+        if coupling == "bus" and tactile_hook is not None:
+            raise ValueError("tactile_hook: not with coupling='bus' (the tactile values go as CAN frames)")
         if tactile_hook is not None and not callable(tactile_hook):
             raise TypeError(f"tactile_hook: expected a callable or None, got {tactile_hook!r}")
         self.tactile_hook = tactile_hook
@@ -267,7 +320,9 @@ class CoSimulation:
         self.controller = Fmu3(controller_fmu, "controller", event_mode_used=True,
                                logging_on=logging_on, reuse_extracted=self._reuse_extracted)
         _check_role(self.controller, "controller_fmu", _CONTROLLER_NEEDS, "plant")
+        bus = self.coupling == "bus"
         self.plant = Fmu3(plant_fmu, "plant", logging_on=logging_on,
+                          event_mode_used=True if bus else None,
                           reuse_extracted=self._reuse_extracted)
         _check_role(self.plant, "plant_fmu", _PLANT_NEEDS, "controller")
         c, p = self.controller, self.plant
@@ -352,6 +407,28 @@ class CoSimulation:
                 routed = True
             if not routed:
                 raise KeyError(f"parameter {k!r} is in neither FMU")
+        if bus:
+            for fmu, arg in ((c, "controller_fmu"), (p, "plant_fmu")):
+                missing = [n for n in _CAN + ("coupling", "bus_joint_map") if n not in fmu.vars]
+                if missing:
+                    raise ValueError(f"{arg}: {fmu.path} ({fmu.model_identifier}) has no CAN bus "
+                                     f"terminal ({', '.join(missing)}): coupling='bus' needs the "
+                                     f"FMI 3.0 FMUs of this source tree")
+                fmu.set("coupling", COUPLINGS["bus"])
+                if self._joint_map is not None:
+                    fmu.set("bus_joint_map", self._joint_map)
+            self._bus_vr = {(id(f), n): f.vr(n) for f in (c, p) for n in _CAN}
+            self._tau_hold = c.block(["tau_hold"])
+            self._bus_state = c.block(["bus_state"])
+            # the plant first: the controller's gravity direction is the plant's
+            # n_g after its initialisation (as the HIL runner takes the scenario's)
+            with self._fmi(p):
+                p.slave.enterInitializationMode(startTime=self.t0, stopTime=self.t_end)
+                p.slave.exitInitializationMode()  # eventModeUsed: Event Mode at t0
+                self.plant_scales = published_scales(p, "plant_fmu")
+                self.contact_mu = float(p.get("contact_mu")) if "contact_mu" in p.vars else None
+                n_g = p.get("n_g")
+            c.set("bus_gravity_direction", [float(x) for x in n_g])
 
         # -- initialise ------------------------------------------------------------
         with self._fmi(c):
@@ -364,16 +441,24 @@ class CoSimulation:
             self.sample_period = ts_iv if ts_iv is not None else ts_param
             self.interval_from_fmu = ts_iv is not None
             c.slave.exitInitializationMode()  # eventModeUsed: now in Event Mode at t0
-        with self._fmi(p):
-            p.slave.enterInitializationMode(startTime=self.t0, stopTime=self.t_end)
-            p.slave.exitInitializationMode()
-            if p.event_mode_used:
-                p.update_discrete_states_until_settled()
-                p.slave.fmi3EnterStepMode(p.slave.component)
-            # what the plant built from its scenario and overrides (its calculated
-            # parameters), read after initialisation
-            self.plant_scales = published_scales(p, "plant_fmu")
-            self.contact_mu = float(p.get("contact_mu")) if "contact_mu" in p.vars else None
+        if bus:
+            plant_ts = float(p.get("sample_period"))
+            if not math.isclose(plant_ts, self.sample_period, rel_tol=1e-12, abs_tol=0.0):
+                raise ValueError(
+                    f"coupling='bus': the controller's sample_period = {self.sample_period} s, the "
+                    f"plant's = {plant_ts} s; the hand reports once per plant period and the "
+                    f"controller answers each report, so both must be equal")
+        else:
+            with self._fmi(p):
+                p.slave.enterInitializationMode(startTime=self.t0, stopTime=self.t_end)
+                p.slave.exitInitializationMode()
+                if p.event_mode_used:
+                    p.update_discrete_states_until_settled()
+                    p.slave.fmi3EnterStepMode(p.slave.component)
+                # what the plant built from its scenario and overrides (its calculated
+                # parameters), read after initialisation
+                self.plant_scales = published_scales(p, "plant_fmu")
+                self.contact_mu = float(p.get("contact_mu")) if "contact_mu" in p.vars else None
         check_scales(ctl_scales, self.plant_scales, scenario)
         # what the run is, as the FMUs have it (defaults included), for Results.info
         law_now = int(c.get("law")) if "law" in c.vars else law
@@ -383,7 +468,7 @@ class CoSimulation:
             "friction_enforced": (bool(p.get("friction_enforced")) if "friction_enforced" in p.vars
                                   else friction_enforced),
             "t0": self.t0, "t_end": self.t_end, "sample_period": self.sample_period,
-            "contact_mu": self.contact_mu,
+            "contact_mu": self.contact_mu, "coupling": self.coupling,
         }
 
         self.n_steps = n_steps(self.t0, self.sample_period, self.t_end)
@@ -404,7 +489,94 @@ class CoSimulation:
     def time(self, k: int) -> float:
         return self.t0 + k * self.sample_period
 
+    def _grow(self, k: int) -> None:
+        if k >= self.data.shape[0]:
+            rows = min(self.n_steps + 1, max(2 * self.data.shape[0], k + 1))
+            grown = np.full((rows, self.data.shape[1]), np.nan)
+            grown[: self.data.shape[0]] = self.data
+            self.data = grown
+
+    # -- the bus coupling ----------------------------------------------------------
+
+    def _take_tx(self, fmu, known_active: bool) -> tuple[bool, bytes]:
+        """In Event Mode: ``fmi3GetClock(CAN.Tx_Clock)`` (skipped if ``known_active``)
+        and, if it ticked, ``fmi3GetBinary(CAN.Tx_Data)``."""
+        s = fmu.slave
+        active = known_active or bool(s.getClock([self._bus_vr[(id(fmu), "CAN.Tx_Clock")]])[0])
+        if not active:
+            return False, b""
+        value = s.getBinary([self._bus_vr[(id(fmu), "CAN.Tx_Data")]])[0]
+        return True, bytes(value or b"")
+
+    def _deliver(self, fmu, ops: bytes) -> None:
+        """In Event Mode: ``fmi3SetClock(CAN.Rx_Clock)``, ``fmi3SetBinary(CAN.Rx_Data)``."""
+        if not ops:
+            return
+        s = fmu.slave
+        s.setClock([self._bus_vr[(id(fmu), "CAN.Rx_Clock")]], [True])
+        s.setBinary([self._bus_vr[(id(fmu), "CAN.Rx_Data")]], [ops])
+
+    def _exchange(self, t: float) -> None:
+        c, p = self.controller, self.plant
+        p_again = c_again = False
+        for _ in range(MAX_BUS_ROUNDS):
+            _, frames = self._take_tx(p, p_again)
+            self._deliver(c, frames)
+            _, answer = self._take_tx(c, c_again)
+            self._deliver(p, answer)
+            for fmu in (c, p):
+                flags = fmu.update_discrete_states_until_settled()
+                if flags[1]:
+                    raise RuntimeError(f"{fmu.model_identifier}: fmi3UpdateDiscreteStates at t = {t} "
+                                       f"asked to terminate the simulation")
+            p_again = bool(p.slave.getClock([self._bus_vr[(id(p), "CAN.Tx_Clock")]])[0])
+            c_again = bool(c.slave.getClock([self._bus_vr[(id(c), "CAN.Tx_Clock")]])[0])
+            if not (p_again or c_again):
+                return
+        who = "controller" if c_again else "plant"
+        raise RuntimeError(f"{who}: CAN.Tx_Clock still ticks at t = {t} after {MAX_BUS_ROUNDS} "
+                           f"rounds of the bus exchange and fmi3UpdateDiscreteStates")
+
+    def _tick_bus(self) -> None:
+        k = self.k
+        t = self.time(k)
+        self._exchange(t)
+        self._tau[:] = self._tau_hold.read()
+        self._grow(k)
+        row = self.data[k]
+        row[0] = t
+        row[1] = k
+        row[2:2 + self.m] = self._tau
+        for fmu, b, idx in self._blocks:
+            row[idx] = b.read()
+        if int(self._bus_state.read()[0]) == 3:
+            self.k = k + 1  # the row of the stop is kept
+            reason = int(self.controller.get("bus_stop_reason"))
+            raise BusStopped(reason, t)
+
+    def _step_bus(self) -> None:
+        k = self.k
+        t = self.time(k)
+        h = self.time(k + 1) - t
+        for fmu in (self.plant, self.controller):
+            mark = len(fmu.log)
+            try:
+                fmu.slave.fmi3EnterStepMode(fmu.slave.component)
+                _, terminate, early, last = fmu.do_step(t, h)
+            except FMICallException as e:
+                raise fmu.error_from(e, mark) from e
+            if terminate or early:
+                raise RuntimeError(f"{fmu.model_identifier}: doStep at t = {t} asked to terminate "
+                                   f"({terminate}) or returned early ({early}) at {last}")
+        for fmu in (self.plant, self.controller):
+            fmu.slave.fmi3EnterEventMode(fmu.slave.component)
+
+    # -- the arrays coupling ---------------------------------------------------------
+
     def _tick(self) -> None:
+        if self.coupling == "bus":
+            self._tick_bus()
+            return
         k = self.k
         c = self.controller
         f64 = self._p_f64.read()
@@ -427,11 +599,7 @@ class CoSimulation:
         self._in_event_mode = False
         if flags[1]:
             raise RuntimeError(f"controller asked to terminate at t = {self.time(k)}")
-        if k >= self.data.shape[0]:
-            rows = min(self.n_steps + 1, max(2 * self.data.shape[0], k + 1))
-            grown = np.full((rows, self.data.shape[1]), np.nan)
-            grown[: self.data.shape[0]] = self.data
-            self.data = grown
+        self._grow(k)
         row = self.data[k]
         row[0] = self.time(k)
         row[1] = k
@@ -445,6 +613,9 @@ class CoSimulation:
                 row[idx] = b.read()
 
     def _step(self) -> None:
+        if self.coupling == "bus":
+            self._step_bus()
+            return
         k = self.k
         t = self.time(k)
         h = self.time(k + 1) - t
@@ -512,6 +683,8 @@ class CoSimulation:
         (:mod:`blindgrasp_cosim.resume`); returns the manifest. A new process
         continues with :meth:`resume_from`."""
         self._check_open()
+        if self.coupling == "bus":
+            raise RuntimeError("FMU states are not saved or restored with coupling='bus'")
         if self._in_event_mode or not (0 < self.k <= self.n_steps):
             raise RuntimeError(f"save_state_to: only between ticks, after the first and before the "
                                f"last (tick {self.k} of 0..{self.n_steps})")
@@ -544,6 +717,8 @@ class CoSimulation:
         :class:`~blindgrasp_cosim.resume.ResumeError` naming which; bytes the FMU
         refuses raise its :class:`FmuError`."""
         self._check_open()
+        if self.coupling == "bus":
+            raise RuntimeError("FMU states are not saved or restored with coupling='bus'")
         if self.k != 0 or not self._in_event_mode:
             raise RuntimeError("resume_from: only on a new CoSimulation, before any tick")
         m, cs, ps = _resume.read_states(directory)
@@ -570,6 +745,8 @@ class CoSimulation:
     def save_state(self) -> CoSimState:
         """Save both FMU states between ticks (both in Step Mode at ``t_k``)."""
         self._check_open()
+        if self.coupling == "bus":
+            raise RuntimeError("FMU states are not saved or restored with coupling='bus'")
         for f in (self.controller, self.plant):
             if not f.can_get_and_set_fmu_state:
                 raise RuntimeError(f"{f.model_identifier} does not declare canGetAndSetFMUState")
@@ -646,7 +823,8 @@ def run(controller_fmu=None, plant_fmu=None, scenario: str | None = "paper-sim",
         parameters: Mapping | None = None, controller_parameters: Mapping | None = None,
         plant_parameters: Mapping | None = None, t0: float = 0.0,
         logging_on: bool = False, tactile_hook=None, reuse_extracted: bool = False,
-        save_state_to=None, save_at: float | None = None, resume_from=None) -> Results:
+        save_state_to=None, save_at: float | None = None, resume_from=None,
+        coupling: str = "arrays", joint_map: str | None = None) -> Results:
     """Co-simulate the pair from ``t0`` to ``t_end`` and return every output.
 
     ``controller_fmu``, ``plant_fmu``: paths of the two FMI 3.0 FMUs; left out, the
@@ -660,6 +838,10 @@ def run(controller_fmu=None, plant_fmu=None, scenario: str | None = "paper-sim",
     same options as the run that saved): continue from the saved tick to
     ``t_end`` (or to ``save_at``), returning the rows from that tick on; the rows
     are bit for bit those of the uninterrupted run.
+
+    ``coupling="bus"``: the FMUs exchange CAN frames through their CAN bus
+    terminals (``joint_map``: the joint-mapping file's text for both, None = the
+    FMUs' default); see :class:`CoSimulation`.
 
     Example::
 
@@ -677,7 +859,8 @@ def run(controller_fmu=None, plant_fmu=None, scenario: str | None = "paper-sim",
                       controller_parameters=controller_parameters,
                       plant_parameters=plant_parameters, t0=t0, t_end=t_end,
                       logging_on=logging_on, tactile_hook=tactile_hook,
-                      reuse_extracted=reuse_extracted) as cs:
+                      reuse_extracted=reuse_extracted, coupling=coupling,
+                      joint_map=joint_map) as cs:
         if (save_state_to is None) != (save_at is None):
             raise ValueError("save_state_to and save_at go together")
         if resume_from is not None:

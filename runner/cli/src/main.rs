@@ -247,6 +247,15 @@ struct RunArgs {
     /// run that saved them); the recording starts at the saved tick
     #[arg(long, value_name = "DIR")]
     resume: Option<PathBuf>,
+    /// How the FMUs are coupled: `arrays` (q, tau, ... through the arrays
+    /// interface) or `bus` (the hand's and the controller's CAN frames through
+    /// their CAN bus terminals, docs/runner.md) [default: arrays]
+    #[arg(long, value_name = "arrays|bus")]
+    coupling: Option<String>,
+    /// With --coupling bus: a joint-mapping file (docs/hil.md), set as
+    /// `bus_joint_map` on both FMUs [default: the FMUs' own, the paper-sim map]
+    #[arg(long, value_name = "FILE")]
+    joint_map: Option<PathBuf>,
 }
 
 fn main() -> ExitCode {
@@ -427,6 +436,21 @@ fn cmd_run(a: RunArgs) -> Result<()> {
             ("plant", _) => spec.plant_overrides.push((key, value)),
             (s, k) => return Err(cfg_err(format!("unknown setting [{s}] {k}"))),
         }
+    }
+    if let Some(c) = &a.coupling {
+        spec.coupling = c.parse()?;
+    }
+    if let Some(p) = &a.joint_map {
+        if spec.coupling != grasp_fmi::Coupling::Bus {
+            return Err(cfg_err(
+                "--joint-map is the bus coupling's: give --coupling bus".to_owned(),
+            ));
+        }
+        spec.joint_map = Some(grasp_master::input::read_text_checked(
+            p,
+            "joint map",
+            1 << 20,
+        )?);
     }
     // saved states and the save directory are checked before anything runs
     let mut checkpoint = grasp_jobs::resume::RunCheckpoint::new(

@@ -201,6 +201,12 @@ impl ControllerFmu {
         &mut self.fmu
     }
 
+    /// The values recorded as `controller.tau[i]` (the bus coupling records
+    /// `tau_hold` there: the clocked `tau` is not readable outside its clock).
+    pub(crate) fn recorded_tau_mut(&mut self) -> &mut [f64] {
+        &mut self.tau_last
+    }
+
     /// The FMU's serialised state between two ticks (after a step, in Step Mode):
     /// what [`Self::restore_state`] continues from (`grasp_jobs::resume`).
     pub fn save_state(&mut self) -> Result<Vec<u8>> {

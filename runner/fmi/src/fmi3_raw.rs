@@ -202,6 +202,60 @@ impl RawCs {
     }
 }
 
+impl RawCs {
+    /// `fmi3GetBinary` of one scalar Binary variable, its value appended to `out`
+    /// (the `fmi` crate's `get_binary` needs the size in advance; the FMU's
+    /// pointer is valid until its next call, so the bytes are copied at once).
+    pub fn get_binary_into(
+        &mut self,
+        vr: binding::fmi3ValueReference,
+        out: &mut Vec<u8>,
+    ) -> Result<Fmi3Res, Fmi3Error> {
+        let mut size: usize = 0;
+        let mut ptr: *const u8 = std::ptr::null();
+        // SAFETY: one value reference, one size and one pointer slot.
+        let r = res(unsafe {
+            self.binding.fmi3GetBinary(
+                self.ptr,
+                &vr,
+                1,
+                &mut size,
+                (&mut ptr as *mut *const u8).cast(),
+                1,
+            )
+        })?;
+        if size > 0 {
+            if ptr.is_null() {
+                return Err(Fmi3Error::Error);
+            }
+            // SAFETY: the FMU's value is `size` bytes at `ptr`, valid until its next call.
+            out.extend_from_slice(unsafe { std::slice::from_raw_parts(ptr, size) });
+        }
+        Ok(r)
+    }
+
+    /// `fmi3SetBinary` of one scalar Binary variable.
+    pub fn set_binary_one(
+        &mut self,
+        vr: binding::fmi3ValueReference,
+        value: &[u8],
+    ) -> Result<Fmi3Res, Fmi3Error> {
+        let size = value.len();
+        let ptr: *const u8 = value.as_ptr();
+        // SAFETY: one value reference, one size and one pointer, valid for the call.
+        res(unsafe {
+            self.binding.fmi3SetBinary(
+                self.ptr,
+                &vr,
+                1,
+                &size,
+                (&ptr as *const *const u8).cast(),
+                1,
+            )
+        })
+    }
+}
+
 impl Drop for RawCs {
     fn drop(&mut self) {
         // SAFETY: a live instance, freed once.

@@ -9,11 +9,14 @@
 //!   [`grasp_master::SampledController`].
 //! - [`plant::PlantFmuHand`]: the `HandObjectPlant` FMU as a [`grasp_master::Hand`]
 //!   (its hand scales read from the FMU's calculated parameters for the scale check).
+//! - [`bus`]: the pair coupled through their CAN bus terminals (`coupling = bus`,
+//!   FMI-LS-BUS 1.0): [`bus::run_bus_into`].
 //! - [`archive`]: the FMI version an archive declares (an FMI 2.0 build refused by
 //!   name).
 #![deny(clippy::unwrap_used)]
 
 pub mod archive;
+pub mod bus;
 pub mod controller;
 mod coupling;
 pub mod fmi3_raw;
@@ -21,6 +24,7 @@ pub mod fmu3;
 pub mod fmu_cache;
 pub mod plant;
 
+pub use bus::Coupling;
 pub use controller::{ControllerConfig, ControllerFmu};
 pub use fmu3::{Fmu3Cs, LoadOptions, Var, VarType};
 pub use plant::{PlantConfig, PlantFmuHand};

@@ -152,6 +152,25 @@ impl PlantFmuHand {
     pub fn fmu_mut(&mut self) -> &mut Fmu3Cs {
         &mut self.fmu
     }
+
+    /// Initialization Mode from `t0`, then the published scales and μ: the FMU is
+    /// then in Event Mode if it was instantiated with `eventModeUsed`, else in Step
+    /// Mode ([`Hand::start`]; the bus coupling, [`crate::bus`], stays in Event Mode).
+    pub(crate) fn initialise(&mut self, t0: f64, t_end: f64) -> Result<()> {
+        self.fmu.enter_initialization_mode(t0, Some(t_end))?;
+        self.fmu.exit_initialization_mode()?;
+        let [length, mass] = PUBLISHED_SCALES;
+        self.scales = Some((self.published(length)?, self.published(mass)?));
+        self.mu = Some(self.published("contact_mu")?);
+        Ok(())
+    }
+
+    /// The sensors' gravity direction `n_g` (unit, palm frame P) now.
+    pub(crate) fn gravity_direction(&mut self) -> Result<[f64; 3]> {
+        let mut n_g = [0.0; 3];
+        self.fmu.get_f64(self.n_g, &mut n_g)?;
+        Ok(n_g)
+    }
 }
 
 impl Hand for PlantFmuHand {
@@ -165,11 +184,7 @@ impl Hand for PlantFmuHand {
     }
 
     fn start(&mut self, t0: f64, t_end: f64) -> Result<()> {
-        self.fmu.enter_initialization_mode(t0, Some(t_end))?;
-        self.fmu.exit_initialization_mode()?;
-        let [length, mass] = PUBLISHED_SCALES;
-        self.scales = Some((self.published(length)?, self.published(mass)?));
-        self.mu = Some(self.published("contact_mu")?);
+        self.initialise(t0, t_end)?;
         if self.fmu.event_mode_used() {
             // A plant with event mode: settle the initial event, then step.
             self.fmu.update_discrete_states_until_settled(100)?;

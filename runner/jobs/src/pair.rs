@@ -1,11 +1,12 @@
 //! The pair of FMUs as one run: [`RunSpec`] (both FMUs, the law, the scenario,
-//! the overrides), [`LoadedPair`] and [`run_pair`] over the master loop.
+//! the overrides, the coupling), [`LoadedPair`] and [`run_pair`] over the master loop
+//! (the arrays coupling) or the bus loop (`grasp_fmi::bus`).
 
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
 use grasp_fmi::{
-    CONTROLLER_FMU, ControllerConfig, ControllerFmu, PLANT_FMU, PlantConfig, PlantFmuHand,
+    CONTROLLER_FMU, ControllerConfig, ControllerFmu, Coupling, PLANT_FMU, PlantConfig, PlantFmuHand,
 };
 use grasp_law::LawKind;
 use grasp_master::closed_loop::{
@@ -25,6 +26,12 @@ pub struct RunSpec {
     pub t_end: f64,
     pub controller_overrides: Vec<(String, String)>,
     pub plant_overrides: Vec<(String, String)>,
+    /// How the FMUs are coupled: the arrays interface (default) or their CAN bus
+    /// terminals (`grasp_fmi::bus`).
+    pub coupling: Coupling,
+    /// The bus coupling's `bus_joint_map` text, set on both FMUs (`None`: the
+    /// FMUs' default, the paper-sim map).
+    pub joint_map: Option<String>,
 }
 
 impl RunSpec {
@@ -38,6 +45,8 @@ impl RunSpec {
             t_end: 15.0,
             controller_overrides: Vec::new(),
             plant_overrides: Vec::new(),
+            coupling: Coupling::Arrays,
+            joint_map: None,
         }
     }
 }
@@ -70,30 +79,18 @@ pub struct LoadedPair {
     controller: ControllerFmu,
     hand: PlantFmuHand,
     t_end: f64,
+    coupling: Coupling,
 }
 
 impl LoadedPair {
     /// Load both FMUs and apply the spec (bad parameters fail here or at the start).
     pub fn load(spec: &RunSpec) -> Result<Self> {
-        let controller = ControllerFmu::load(
-            &spec.controller_fmu,
-            &ControllerConfig {
-                law: spec.law.map(grasp_law::fmu_value),
-                overrides: spec.controller_overrides.clone(),
-            },
-        )?;
-        let hand = PlantFmuHand::load(
-            &spec.plant_fmu,
-            &PlantConfig {
-                scenario: spec.scenario.clone(),
-                friction_enforced: spec.friction_enforced,
-                overrides: spec.plant_overrides.clone(),
-            },
-        )?;
+        let (controller, hand) = load_both(spec)?;
         Ok(Self {
             controller,
             hand,
             t_end: spec.t_end,
+            coupling: spec.coupling,
         })
     }
 
@@ -108,15 +105,18 @@ impl LoadedPair {
     /// start, if any, and the wall time.
     pub fn run_into(mut self, sink: &mut dyn RowSink) -> Result<(Option<RunnerError>, f64)> {
         let t = Instant::now();
-        let failure = run_closed_loop_into(
-            &mut self.controller,
-            &mut self.hand,
-            &RunOptions {
-                t0: 0.0,
-                t_end: self.t_end,
-            },
-            sink,
-        )?;
+        let opts = RunOptions {
+            t0: 0.0,
+            t_end: self.t_end,
+        };
+        let failure = match self.coupling {
+            Coupling::Arrays => {
+                run_closed_loop_into(&mut self.controller, &mut self.hand, &opts, sink)?
+            }
+            Coupling::Bus => {
+                grasp_fmi::bus::run_bus_into(&mut self.controller, &mut self.hand, &opts, sink)?
+            }
+        };
         Ok((failure, t.elapsed().as_secs_f64()))
     }
 
@@ -127,6 +127,16 @@ impl LoadedPair {
         sink: &mut dyn RowSink,
         cp: &mut dyn Checkpoint<ControllerFmu, PlantFmuHand>,
     ) -> Result<(Option<RunnerError>, f64)> {
+        if self.coupling == Coupling::Bus {
+            if cp.first_tick() > 0 || cp.save_tick().is_some() {
+                return Err(RunnerError::Config(
+                    "--coupling bus: --save-state and --resume are not supported (the \
+                     bus loop has no checkpoint)"
+                        .into(),
+                ));
+            }
+            return self.run_into(sink);
+        }
         let t = Instant::now();
         let failure = run_segment_into(
             &mut self.controller,
@@ -145,34 +155,51 @@ impl LoadedPair {
 /// As [`run_pair`], but a failure after the start keeps the rows recorded up to
 /// it (in [`RunOutput::failure`]).
 pub fn run_pair_partial(spec: &RunSpec) -> Result<RunOutput> {
-    let mut controller = ControllerFmu::load(
-        &spec.controller_fmu,
-        &ControllerConfig {
-            law: spec.law.map(grasp_law::fmu_value),
-            overrides: spec.controller_overrides.clone(),
-        },
-    )?;
-    let mut hand = PlantFmuHand::load(
-        &spec.plant_fmu,
-        &PlantConfig {
-            scenario: spec.scenario.clone(),
-            friction_enforced: spec.friction_enforced,
-            overrides: spec.plant_overrides.clone(),
-        },
-    )?;
+    let (mut controller, mut hand) = load_both(spec)?;
     let t = Instant::now();
-    let (recording, failure) = run_closed_loop_partial(
-        &mut controller,
-        &mut hand,
-        &RunOptions {
-            t0: 0.0,
-            t_end: spec.t_end,
-        },
-    )?;
+    let opts = RunOptions {
+        t0: 0.0,
+        t_end: spec.t_end,
+    };
+    let (recording, failure) = match spec.coupling {
+        Coupling::Arrays => run_closed_loop_partial(&mut controller, &mut hand, &opts)?,
+        Coupling::Bus => {
+            let mut rec = Recording::default();
+            let failure =
+                grasp_fmi::bus::run_bus_into(&mut controller, &mut hand, &opts, &mut rec)?;
+            (rec, failure)
+        }
+    };
     Ok(RunOutput {
         recording,
         failure,
         plant_mu: hand.contact_mu(),
         wall_seconds: t.elapsed().as_secs_f64(),
     })
+}
+
+/// Both FMUs of `spec`, loaded and configured for its coupling.
+fn load_both(spec: &RunSpec) -> Result<(ControllerFmu, PlantFmuHand)> {
+    let ccfg = ControllerConfig {
+        law: spec.law.map(grasp_law::fmu_value),
+        overrides: spec.controller_overrides.clone(),
+    };
+    let pcfg = PlantConfig {
+        scenario: spec.scenario.clone(),
+        friction_enforced: spec.friction_enforced,
+        overrides: spec.plant_overrides.clone(),
+    };
+    match spec.coupling {
+        Coupling::Arrays => Ok((
+            ControllerFmu::load(&spec.controller_fmu, &ccfg)?,
+            PlantFmuHand::load(&spec.plant_fmu, &pcfg)?,
+        )),
+        Coupling::Bus => grasp_fmi::bus::load_bus_pair(
+            &spec.controller_fmu,
+            &ccfg,
+            &spec.plant_fmu,
+            &pcfg,
+            spec.joint_map.as_deref(),
+        ),
+    }
 }

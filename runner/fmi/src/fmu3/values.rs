@@ -158,6 +158,20 @@ impl Fmu3Cs {
         Ok(s.to_string_lossy().into_owned())
     }
 
+    /// `fmi3GetBinary` of a scalar Binary variable, its bytes appended to `out`.
+    pub fn get_binary(&mut self, v: Var, out: &mut Vec<u8>) -> Result<()> {
+        self.check(v, VarType::Binary, 1)?;
+        let r = self.inst.get_binary_into(v.vr, out);
+        self.st("fmi3GetBinary", Some(v), r)
+    }
+
+    /// `fmi3SetBinary` of a scalar Binary variable.
+    pub fn set_binary(&mut self, v: Var, value: &[u8]) -> Result<()> {
+        self.check(v, VarType::Binary, 1)?;
+        let r = self.inst.set_binary_one(v.vr, value);
+        self.st("fmi3SetBinary", Some(v), r)
+    }
+
     /// Read any numeric or Boolean variable and append its elements as f64 to `out`
     /// (Boolean → 0/1). Used by the recorders.
     pub fn get_as_f64(&mut self, v: Var, out: &mut Vec<f64>) -> Result<()> {

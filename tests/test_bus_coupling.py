@@ -1,0 +1,151 @@
+"""The FMU pair coupled through their CAN bus terminals (``coupling = bus``,
+FMI-LS-BUS 1.0, issue #27), through both masters:
+
+* the Rust master (``grasp-runner run --coupling bus``) and the fmpy master
+  (``blindgrasp_cosim.run(coupling="bus")``) give bit-identical recordings;
+* the bus coupling is not the arrays coupling (the bus quantises q to encoder
+  counts, p_fc to 10 um, the torques to duty): the differences over the 15 s
+  paper run are measured, printed and bounded;
+* the paper scenario (15 s) through both: object held, final task error, vs the
+  arrays coupling.
+
+The FMUs come from $FMU_DIR (default target/fmu, ``cargo xtask fmu``): missing,
+the tests skip, under REQUIRE_FMUS=1 they fail.
+"""
+
+from __future__ import annotations
+
+import os
+import pathlib
+import shutil
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+ROOT = pathlib.Path(__file__).resolve().parent.parent
+sys.path.insert(0, str(ROOT / "python"))
+
+from blindgrasp_cosim import PAPER_CONTROLLER_PARAMETERS, Results, run  # noqa: E402
+
+#: The paper job's settings (`grasp-runner paper`): the proposed law, bonded
+#: contacts (the paper's method), no joint-range check.
+PAPER = dict(scenario="paper-sim", law="proposed", friction_enforced=False,
+             controller_parameters=PAPER_CONTROLLER_PARAMETERS)
+RUST_PAPER = ["--scenario", "paper-sim", "--law", "2", "--friction-enforced", "false",
+              *[a for k, v in PAPER_CONTROLLER_PARAMETERS.items() for a in ("--set", f"{k}={v}")]]
+M = 9  # joints of the paper hand
+
+
+def runner_binary() -> pathlib.Path:
+    if os.environ.get("GRASP_RUNNER"):
+        return pathlib.Path(os.environ["GRASP_RUNNER"])
+    tdir = pathlib.Path(os.environ.get("CARGO_TARGET_DIR", ROOT / "target"))
+    for prof in ("release", "debug"):
+        p = tdir / prof / "grasp-runner"
+        if p.is_file():
+            return p
+    cargo = shutil.which("cargo")
+    assert cargo, "neither a grasp-runner binary nor cargo found (set GRASP_RUNNER)"
+    subprocess.run([cargo, "build", "--release", "-q", "-p", "grasp-runner"], cwd=ROOT, check=True)
+    return tdir / "release" / "grasp-runner"
+
+
+def rust_run(fmus, out: pathlib.Path, coupling: str, t_end: float, *extra) -> Results:
+    p = subprocess.run([str(runner_binary()), "run", "--controller", fmus[0], "--plant", fmus[1],
+                        "--coupling", coupling, "--t-end", str(t_end), "--out", str(out),
+                        *RUST_PAPER, *extra], capture_output=True, text=True, cwd=ROOT)
+    assert p.returncode == 0, p.stdout + p.stderr
+    return Results.from_csv(out)
+
+
+def identical(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """Element-wise bit equality (NaN equal to NaN, +inf to +inf)."""
+    return (a == b) | (np.isnan(a) & np.isnan(b))
+
+
+def figures(r: Results) -> dict:
+    """What the paper job reports of one run."""
+    e = r["controller.task_error"]
+    valid = r["plant.contact_valid"].astype(bool)
+    pos = r["plant.object_position"]
+    return dict(
+        held=bool(valid[-1].all()),
+        final_position_error_m=float(np.linalg.norm(e[-1, :3])),
+        final_orientation_error_rad=float(np.linalg.norm(e[-1, 3:])),
+        object_displacement_m=float(np.linalg.norm(pos[-1] - pos[0])),
+        solver_nonzero_ticks=int(np.count_nonzero(r["controller.solver_status"])),
+    )
+
+
+def test_rust_and_fmpy_masters_give_the_same_bus_recording(fmus, tmp_path):
+    """1.5 s of the paper scenario, ``--coupling bus``: every column, every row,
+    bit for bit (the CSV's shortest round-trip text reads back exactly)."""
+    rs = rust_run(fmus, tmp_path / "bus.csv", "bus", 1.5)
+    py = run(*fmus, t_end=1.5, coupling="bus", **PAPER)
+    assert rs.columns == py.columns
+    assert rs.data.shape == py.data.shape == (501, len(py.columns))
+    same = identical(rs.data, py.data)
+    bad = np.argwhere(~same)
+    assert bad.size == 0, (f"first difference at row {bad[0][0]}, column {rs.columns[bad[0][1]]}: "
+                           f"{rs.data[tuple(bad[0])]!r} vs {py.data[tuple(bad[0])]!r}")
+    # the bus was used: the controller answered every position set with torques
+    frames = py["controller.bus_counters"]
+    assert frames[-1].max() > 0
+    duty = py["controller.bus_duty"]
+    assert np.count_nonzero(duty[1:]) > 0
+    # the recorded torque is the controller's held torque, and nonzero
+    assert np.array_equal(py["controller.tau"], py["controller.tau_hold"])
+    assert np.abs(py["controller.tau"][1:]).max() > 0.1
+
+
+@pytest.fixture(scope="module")
+def paper_pair(fmus, tmp_path_factory):
+    """The 15 s paper run, arrays and bus, through the Rust master; the bus run
+    also through fmpy."""
+    d = tmp_path_factory.mktemp("bus15")
+    arrays = rust_run(fmus, d / "arrays.csv", "arrays", 15.0)
+    bus = rust_run(fmus, d / "bus.csv", "bus", 15.0)
+    bus_py = run(*fmus, t_end=15.0, coupling="bus", **PAPER)
+    return arrays, bus, bus_py
+
+
+def test_bus_coupling_differs_from_arrays_by_the_bus_quantisation(paper_pair):
+    """Not identical (the bus quantises q to 2^-14 turn... the Allegro encoder
+    count, p_fc to 10 um / length scale, tau to 1/1200 N m of duty), but close:
+    the bounds are the measured differences' order with a margin (see the
+    printed figures), far below the signals (torques of several N m, the object
+    moving by centimetres)."""
+    arrays, bus, _ = paper_pair
+    assert arrays.columns == bus.columns
+    assert arrays.data.shape == bus.data.shape
+    ta, tb = arrays["controller.tau"], bus["controller.tau"]
+    dtau = np.abs(ta - tb)
+    pa, pb = arrays["plant.object_position"], bus["plant.object_position"]
+    dpos = np.linalg.norm(pa - pb, axis=1)
+    qa, qb = arrays["plant.object_orientation"], bus["plant.object_orientation"]
+    dori = np.abs(qa - qb).max(axis=1)
+    print(f"\nbus vs arrays, 15 s paper run: max |dtau| = {dtau.max():.4g} N m "
+          f"(at t = {bus['time'][np.unravel_index(dtau.argmax(), dtau.shape)[0]]:.3f} s, "
+          f"max |tau| = {np.abs(ta).max():.3g}), mean |dtau| = {dtau.mean():.3g} N m; "
+          f"object position max {dpos.max():.3g} m (final {dpos[-1]:.3g} m), "
+          f"orientation max {dori.max():.3g}")
+    assert not np.array_equal(ta, tb), "the bus changed nothing: it is not in the loop"
+    # the first tick: no torque yet on the bus until the first answer? Both answer at t = 0
+    assert np.abs(tb[0]).max() > 0.0
+    assert dpos.max() < 5e-3, dpos.max()
+    assert dtau.max() < 0.25 * np.abs(ta).max(), (dtau.max(), np.abs(ta).max())
+
+
+def test_paper_run_through_both_masters_bus_vs_arrays(paper_pair):
+    """The paper scenario (15 s, the paper job's settings) over the bus: the Rust
+    and fmpy masters agree bit for bit, the object is held as with the arrays,
+    and the final task error is the arrays run's within the bus quantisation."""
+    arrays, bus, bus_py = paper_pair
+    assert np.all(identical(bus.data, bus_py.data)), "Rust and fmpy bus recordings differ"
+    fa, fb = figures(arrays), figures(bus)
+    print(f"\npaper run 15 s, arrays: {fa}\npaper run 15 s, bus:    {fb}")
+    assert fa["held"] and fb["held"]
+    assert abs(fa["final_position_error_m"] - fb["final_position_error_m"]) < 2e-3
+    assert abs(fa["final_orientation_error_rad"] - fb["final_orientation_error_rad"]) < 2e-2
