@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="BlindGraspController" instantiationToken="{f5f0fcb1-4e8c-5925-fd85-1f8e1750279c}" description="Tactile blind-grasping controller (Shaw-Cortez et al., RA-L 2018): task frame (6, 7), PID (12), laws A (11, 13) and B/C (19, 20)" version="0.1.0" generationTool="fmi-layer 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="BlindGraspController" instantiationToken="{f6e744b4-9006-991e-d4f6-7a26bf3bbeb5}" description="Tactile blind-grasping controller (Shaw-Cortez et al., RA-L 2018): task frame (6, 7), PID (12), laws A (11, 13) and B/C (19, 20)" version="0.1.0" generationTool="fmi-layer 0.1.0" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="BlindGraspController" canGetAndSetFMUState="true" canSerializeFMUState="true" canHandleVariableCommunicationStepSize="true" hasEventMode="true"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -150,7 +150,7 @@
     <Float64 name="bus_gravity_direction" valueReference="4027" description="coupling = bus: unit gravity direction in the palm frame P, every tick's n_g (a fixed mount; the bus carries no gravity)" causality="parameter" variability="fixed" declaredType="Float64.1" start="0 0 -1">
       <Dimension start="3"/>
     </Float64>
-    <Boolean name="CAN.BusNotification" valueReference="4028" description="FMI-LS-BUS configuration terminal: bus notifications (Confirm, Bus Error per transmit) requested; must be false (the FMU neither needs nor produces them)" causality="parameter" variability="fixed" start="false"/>
+    <Boolean name="CAN.BusNotifications" valueReference="4028" description="FMI-LS-BUS configuration terminal: bus notifications (Confirm, Bus Error per transmit) requested; must be false (the FMU neither needs nor produces them)" causality="parameter" variability="fixed" start="false"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="1004"/>

@@ -201,6 +201,10 @@ pub struct Variable {
     /// of metres and radians): one unit per element. FMI 3.0 has one unit per
     /// variable and renders none for these; the FMI 2.0 scalars carry them.
     pub element_units: Option<Vec<String>>,
+    /// An FMI 3.0-only variable (such as an FMI-LS-BUS terminal's parameters):
+    /// the FMI 2.0 view leaves it out, like Binary variables and clocks; the
+    /// model sees its start value there.
+    pub fmi3_only: bool,
 }
 
 impl Variable {
@@ -233,6 +237,7 @@ impl Variable {
             accepts_non_finite: false,
             dependencies: None,
             element_units: None,
+            fmi3_only: false,
         }
     }
     /// A Float64 variable.
@@ -374,6 +379,11 @@ impl Variable {
         self.element_units = Some(units.iter().map(|u| u.to_string()).collect());
         self
     }
+    /// Leaves the variable out of the FMI 2.0 view ([`Variable::fmi3_only`]).
+    pub fn fmi3_only(mut self) -> Self {
+        self.fmi3_only = true;
+        self
+    }
     /// `previous` value reference (a clocked state, spec 2.4.8 ClockedState).
     pub fn previous(mut self, vr: u32) -> Self {
         self.previous = Some(vr);
@@ -448,7 +458,7 @@ pub struct FmuDescription {
 /// One FMI-LS-BUS 1.0 network terminal (`terminalKind =
 /// "org.fmi-ls-bus.network-terminal"`, `matchingRule =
 /// "org.fmi-ls-bus.transceiver"`): the names of its four member variables and
-/// of the optional configuration terminal's `BusNotification` parameter.
+/// of the optional configuration terminal's bus notification parameter.
 #[derive(Debug, Clone, PartialEq)]
 pub struct BusTerminal {
     /// The network's name (the terminal's `name`), e.g. `CAN`.
@@ -462,7 +472,7 @@ pub struct BusTerminal {
     pub tx_data: String,
     /// The clock of `tx_data`.
     pub tx_clock: String,
-    /// Boolean parameter, member `BusNotification` of the nested configuration
+    /// Boolean fixed parameter, member `BusNotifications` of the nested configuration
     /// terminal.
     pub bus_notification: Option<String>,
 }
