@@ -156,3 +156,24 @@ def test_paper_run_through_both_masters_bus_vs_arrays(paper_pair):
     assert fa["held"] and fb["held"]
     assert fb["final_position_error_m"] < 5e-3 and fb["final_orientation_error_rad"] < 5e-3, fb
     assert fb["solver_nonzero_ticks"] == 0
+
+
+def test_a_safe_stop_ends_the_run_in_both_masters_naming_the_reason(fmus, tmp_path):
+    """The hand on another device id (plant ``bus_device_id`` = 1): the controller
+    (device 0) sees no position set, its watchdog (5 periods) sends the safe stop
+    and the run ends with an error naming ``bus_stop_reason``, in both masters,
+    after the same rows."""
+    from blindgrasp_cosim import BusStopped
+
+    out = tmp_path / "wd.csv"
+    p = subprocess.run([str(runner_binary()), "run", "--controller", fmus[0], "--plant", fmus[1],
+                        "--coupling", "bus", "--t-end", "1", "--out", str(out),
+                        "--plant-set", "bus_device_id=1"], capture_output=True, text=True, cwd=ROOT)
+    assert p.returncode == 1, p.stdout + p.stderr
+    assert "the CAN bus terminal stopped" in p.stderr and "bus_stop_reason = 1 (watchdog" in p.stderr, p.stderr
+    partial = Results.from_csv(tmp_path / "wd.csv.partial")
+    with pytest.raises(BusStopped, match=r"bus_stop_reason = 1 \(watchdog") as e:
+        run(*fmus, t_end=1.0, coupling="bus", plant_parameters={"bus_device_id": 1})
+    assert e.value.reason == 1 and e.value.time == partial["time"][-1]
+    assert partial["controller.bus_state"][-1] == 3
+    assert len(partial) == 7  # t_0 .. t_6: the watchdog's 5 periods after the first instant, + 1
