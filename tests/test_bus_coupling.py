@@ -177,3 +177,14 @@ def test_a_safe_stop_ends_the_run_in_both_masters_naming_the_reason(fmus, tmp_pa
     assert e.value.reason == 1 and e.value.time == partial["time"][-1]
     assert partial["controller.bus_state"][-1] == 3
     assert len(partial) == 7  # t_0 .. t_6: the watchdog's 5 periods after the first instant, + 1
+
+
+@pytest.mark.parametrize("args, message", [
+    (["--coupling", "buss"], "coupling `buss`: expected `arrays` or `bus`"),
+    (["--joint-map", "examples/hil/paper_sim_joint_map.toml"], "--joint-map is the bus coupling's"),
+    (["--coupling", "bus", "--save-state", "out/never", "--at", "0.03"], "--save-state and --resume are not supported"),
+])
+def test_bus_options_refused_before_the_run(fmus, args, message):
+    p = subprocess.run([str(runner_binary()), "run", "--controller", fmus[0], "--plant", fmus[1],
+                        "--t-end", "0.1", "--out", "none", *args], capture_output=True, text=True, cwd=ROOT)
+    assert p.returncode == 1 and message in p.stderr, p.stderr

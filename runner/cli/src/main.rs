@@ -440,6 +440,12 @@ fn cmd_run(a: RunArgs) -> Result<()> {
     if let Some(c) = &a.coupling {
         spec.coupling = c.parse()?;
     }
+    if spec.coupling == grasp_fmi::Coupling::Bus && (a.save_state.is_some() || a.resume.is_some()) {
+        return Err(cfg_err(
+            "--coupling bus: --save-state and --resume are not supported (the bus loop has no \
+             checkpoint)",
+        ));
+    }
     if let Some(p) = &a.joint_map {
         if spec.coupling != grasp_fmi::Coupling::Bus {
             return Err(cfg_err(
