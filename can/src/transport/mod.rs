@@ -14,6 +14,57 @@
 pub mod memory;
 #[cfg(all(feature = "transports", target_os = "linux"))]
 pub mod socketcan;
+/// SocketCAN off Linux: the same names, and every open refused with
+/// [`TransportError::Unsupported`] saying what to use instead.
+#[cfg(all(feature = "transports", not(target_os = "linux")))]
+pub mod socketcan {
+    use std::time::Duration;
+
+    use super::{Transport, TransportError, TransportStats};
+    use crate::frame::CanFrame;
+
+    /// Why SocketCAN cannot be opened here.
+    pub const LINUX_ONLY: &str =
+        "SocketCAN is Linux-only; use --bus udp with the python-can bridge";
+
+    /// Always [`TransportError::Unsupported`] ([`LINUX_ONLY`]).
+    pub fn probe() -> Result<(), TransportError> {
+        Err(TransportError::Unsupported(LINUX_ONLY.into()))
+    }
+
+    /// Never constructed off Linux ([`SocketCanBus::open`] refuses).
+    #[derive(Debug)]
+    pub struct SocketCanBus {
+        never: std::convert::Infallible,
+    }
+
+    impl SocketCanBus {
+        /// Always [`TransportError::Unsupported`] ([`LINUX_ONLY`]).
+        pub fn open(_iface: &str) -> Result<Self, TransportError> {
+            Err(TransportError::Unsupported(LINUX_ONLY.into()))
+        }
+
+        /// The interface name.
+        pub fn iface(&self) -> &str {
+            match self.never {}
+        }
+    }
+
+    impl Transport for SocketCanBus {
+        fn send(&mut self, _frame: &CanFrame) -> Result<(), TransportError> {
+            match self.never {}
+        }
+        fn recv_until(&mut self, _deadline: Duration) -> Result<Option<CanFrame>, TransportError> {
+            match self.never {}
+        }
+        fn now(&self) -> Duration {
+            match self.never {}
+        }
+        fn stats(&self) -> TransportStats {
+            match self.never {}
+        }
+    }
+}
 #[cfg(feature = "transports")]
 pub mod udp;
 

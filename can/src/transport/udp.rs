@@ -211,6 +211,7 @@ pub fn decode_datagram(bytes: &[u8]) -> Datagram {
 /// Sleeps until `sock` is readable or `timeout` has passed (`ppoll`, nanosecond
 /// timeout on the high-resolution timers). A signal ends the wait early (the
 /// caller loops and checks its deadline).
+#[cfg(not(windows))]
 fn wait_readable(sock: &UdpSocket, timeout: Duration) -> Result<(), TransportError> {
     use std::os::fd::AsRawFd;
     let mut pfd = libc::pollfd {
@@ -228,6 +229,38 @@ fn wait_readable(sock: &UdpSocket, timeout: Duration) -> Result<(), TransportErr
         let e = std::io::Error::last_os_error();
         if e.kind() != std::io::ErrorKind::Interrupted {
             return Err(TransportError::io("udp_multicast ppoll", e));
+        }
+    }
+    Ok(())
+}
+
+/// Windows: sleeps until `sock` is readable or `timeout` has passed (`WSAPoll`;
+/// Windows has no `ppoll`). `WSAPoll` counts in whole milliseconds: the timeout is
+/// rounded up, so the wait never ends before the deadline it was computed for (a
+/// frame ends it at once); a deadline may pass by up to 1 ms plus the system
+/// timer's granularity (15.6 ms on a stock Windows, 1 ms under wine).
+#[cfg(windows)]
+fn wait_readable(sock: &UdpSocket, timeout: Duration) -> Result<(), TransportError> {
+    use std::os::windows::io::AsRawSocket;
+    use windows_sys::Win32::Networking::WinSock::{
+        POLLRDNORM, SOCKET, SOCKET_ERROR, WSAEINTR, WSAGetLastError, WSAPOLLFD, WSAPoll,
+    };
+    let mut pfd = WSAPOLLFD {
+        fd: sock.as_raw_socket() as SOCKET,
+        events: POLLRDNORM,
+        revents: 0,
+    };
+    let ms = i32::try_from(timeout.as_nanos().div_ceil(1_000_000)).unwrap_or(i32::MAX);
+    // SAFETY: one valid WSAPOLLFD for a socket this bus owns.
+    let rc = unsafe { WSAPoll(&mut pfd, 1, ms) };
+    if rc == SOCKET_ERROR {
+        // SAFETY: no arguments; the calling thread's last Winsock error.
+        let code = unsafe { WSAGetLastError() };
+        if code != WSAEINTR {
+            return Err(TransportError::io(
+                "udp_multicast WSAPoll",
+                std::io::Error::from_raw_os_error(code),
+            ));
         }
     }
     Ok(())
@@ -262,6 +295,10 @@ impl UdpMulticastBus {
             .map_err(|e| TransportError::io(ctx("socket"), e))?;
         rx.set_reuse_address(true)
             .map_err(|e| TransportError::io(ctx("SO_REUSEADDR"), e))?;
+        // Windows has no SO_REUSEPORT: its SO_REUSEADDR alone lets every node bind
+        // the port (under wine it is the host's SO_REUSEADDR, which shares a UDP port
+        // with the Linux nodes, whose sockets have SO_REUSEADDR too).
+        #[cfg(not(windows))]
         rx.set_reuse_port(true)
             .map_err(|e| TransportError::io(ctx("SO_REUSEPORT"), e))?;
         rx.bind(&SocketAddrV4::new(Ipv4Addr::UNSPECIFIED, cfg.port).into())
@@ -270,7 +307,8 @@ impl UdpMulticastBus {
             .map_err(|e| TransportError::io(ctx("join group"), e))?;
         // Always non-blocking: a blocking wait is `ppoll` with a nanosecond timeout
         // (SO_RCVTIMEO counts in scheduler ticks, so a receive deadline, i.e. the
-        // HIL watchdog's, could pass by up to a tick: 4 ms at HZ = 250).
+        // HIL watchdog's, could pass by up to a tick: 4 ms at HZ = 250). On Windows
+        // the wait is `WSAPoll` (milliseconds, see `wait_readable`).
         rx.set_nonblocking(true)
             .map_err(|e| TransportError::io(ctx("non-blocking"), e))?;
         let tx = Socket::new(Domain::IPV4, Type::DGRAM, Some(Protocol::UDP))

@@ -254,7 +254,9 @@ fn main() -> ExitCode {
     if !matches!(cli.command, Command::Hil(_)) {
         // `grasp-runner run ... | head -1`: a closed stdout ends the process quietly
         // by SIGPIPE (status 141 in a shell), as a filter's should, instead of a panic
-        // in `println!` (the HIL runner keeps Rust's default: it must stop the hand)
+        // in `println!` (the HIL runner keeps Rust's default: it must stop the hand);
+        // Windows has no SIGPIPE (a closed pipe is a write error there)
+        #[cfg(unix)]
         let _ = signal_hook::flag::register_conditional_default(
             signal_hook::consts::SIGPIPE,
             std::sync::Arc::new(std::sync::atomic::AtomicBool::new(true)),

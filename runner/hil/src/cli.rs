@@ -37,11 +37,14 @@ pub fn check_bus_spec(spec: &str) -> Result<()> {
         };
     }
     if let Some(iface) = spec.strip_prefix("socketcan:") {
-        return if iface.is_empty() {
-            Err(err("socketcan needs an interface, e.g. socketcan:can0"))
-        } else {
-            Ok(())
-        };
+        if iface.is_empty() {
+            return Err(err("socketcan needs an interface, e.g. socketcan:can0"));
+        }
+        // off Linux: refused here, before any file is read
+        #[cfg(not(target_os = "linux"))]
+        return Err(err(allegro_can::transport::socketcan::LINUX_ONLY));
+        #[cfg(target_os = "linux")]
+        return Ok(());
     }
     Err(err("expected udp, udp:PORT or socketcan:IFACE"))
 }
@@ -212,6 +215,7 @@ pub struct RealtimeApplied {
     pub cpu: Option<usize>,
 }
 
+#[cfg(target_os = "linux")]
 fn errno_text(e: &std::io::Error) -> String {
     match e.raw_os_error() {
         Some(libc::EPERM) => format!("{e} (EPERM)"),
@@ -222,6 +226,7 @@ fn errno_text(e: &std::io::Error) -> String {
 }
 
 /// CPUs this process may run on (sched_getaffinity).
+#[cfg(target_os = "linux")]
 fn allowed_cpus() -> Vec<usize> {
     // SAFETY: a zeroed cpu_set_t is a valid empty set; the size is its own.
     unsafe {
@@ -239,6 +244,7 @@ fn allowed_cpus() -> Vec<usize> {
 /// the user asked for and the process may not have is an error naming the right
 /// it needs: the user asked for it explicitly, so running without it would give
 /// figures that are not what was asked for.
+#[cfg(target_os = "linux")]
 pub fn apply_realtime(realtime: bool, priority: u8, cpu: Option<usize>) -> Result<RealtimeApplied> {
     let mut done = RealtimeApplied::default();
     if let Some(c) = cpu {
@@ -293,6 +299,24 @@ pub fn apply_realtime(realtime: bool, priority: u8, cpu: Option<usize>) -> Resul
         done.fifo_priority = Some(priority);
     }
     Ok(done)
+}
+
+/// Off Linux there is no SCHED_FIFO, mlockall or sched_setaffinity: `--cpu` and
+/// `--realtime` are refused (nothing sent), naming what they need.
+#[cfg(not(target_os = "linux"))]
+pub fn apply_realtime(realtime: bool, priority: u8, cpu: Option<usize>) -> Result<RealtimeApplied> {
+    let _ = priority;
+    if let Some(c) = cpu {
+        return Err(RunnerError::Config(format!(
+            "--cpu {c}: sched_setaffinity is Linux-only; run without --cpu"
+        )));
+    }
+    if realtime {
+        return Err(RunnerError::Config(
+            "--realtime: SCHED_FIFO and mlockall are Linux-only; run without --realtime".into(),
+        ));
+    }
+    Ok(RealtimeApplied::default())
 }
 
 /// Opens `--out` for the recording, before anything is sent: an existing path that
@@ -428,11 +452,22 @@ pub fn cmd_hil(cli: HilArgs) -> Result<u8> {
     // one terminates the process at once).
     let stop = Arc::new(AtomicBool::new(false));
     let which = Arc::new(AtomicUsize::new(0));
+    #[cfg(not(windows))]
     for sig in [signal_hook::consts::SIGTERM, signal_hook::consts::SIGINT] {
         signal_hook::flag::register_conditional_shutdown(sig, 130, Arc::clone(&stop))?;
         signal_hook::flag::register_usize(sig, Arc::clone(&which), sig as usize)?;
         signal_hook::flag::register(sig, Arc::clone(&stop))?;
     }
+    // Windows: Ctrl-C / Ctrl-Break as SIGINT (grasp_master::ctrl_c: signal-hook's
+    // SIGINT does not work under wine); a second one ends the process with 130
+    #[cfg(windows)]
+    let _ctrl_c = {
+        let (stop, which) = (Arc::clone(&stop), Arc::clone(&which));
+        grasp_master::ctrl_c::on_ctrl_c(move || {
+            which.store(grasp_master::ctrl_c::SIGINT as usize, Ordering::SeqCst);
+            stop.store(true, Ordering::SeqCst);
+        })?
+    };
     let signal_status = || {
         let n = which.load(Ordering::SeqCst);
         exit::SIGNAL_BASE.saturating_add(u8::try_from(n).unwrap_or(0))

@@ -67,11 +67,17 @@ pub fn read_text_checked(path: &Path, kind: &str, limit: u64) -> Result<String> 
 }
 
 pub fn file_kind(m: &std::fs::Metadata) -> &'static str {
-    use std::os::unix::fs::FileTypeExt;
     let t = m.file_type();
     if t.is_dir() {
-        "a directory"
-    } else if t.is_fifo() {
+        return "a directory";
+    }
+    file_kind_special(t)
+}
+
+#[cfg(unix)]
+fn file_kind_special(t: std::fs::FileType) -> &'static str {
+    use std::os::unix::fs::FileTypeExt;
+    if t.is_fifo() {
         "a FIFO"
     } else if t.is_char_device() {
         "a character device"
@@ -82,6 +88,12 @@ pub fn file_kind(m: &std::fs::Metadata) -> &'static str {
     } else {
         "not a file"
     }
+}
+
+/// Windows has no FIFOs or device nodes in the file system the std API sees.
+#[cfg(not(unix))]
+fn file_kind_special(_t: std::fs::FileType) -> &'static str {
+    "not a file"
 }
 
 /// Control characters escaped (`\u{1b}` for ESC) and the text cut at `max` chars

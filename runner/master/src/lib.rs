@@ -16,6 +16,8 @@
 
 pub mod closed_loop;
 pub mod controller;
+#[cfg(windows)]
+pub mod ctrl_c;
 pub mod error;
 pub mod hand;
 pub mod input;

@@ -23,7 +23,12 @@ pub struct RunCsv {
     target: PathBuf,
     in_place: bool,
     signal: std::sync::Arc<std::sync::atomic::AtomicUsize>,
+    #[cfg(not(windows))]
     handlers: Vec<signal_hook::SigId>,
+    /// Windows: Ctrl-C through the console control handler ([`crate::ctrl_c`]).
+    #[cfg(windows)]
+    #[allow(dead_code)] // held for its Drop
+    handlers: crate::ctrl_c::Registration,
     last_time: f64,
 }
 
@@ -68,6 +73,7 @@ impl RunCsv {
 
 impl Drop for RunCsv {
     fn drop(&mut self) {
+        #[cfg(not(windows))]
         for h in self.handlers.drain(..) {
             signal_hook::low_level::unregister(h);
         }
@@ -141,6 +147,7 @@ fn open_sink(path: &Path) -> Result<(CsvSink, bool)> {
 
 /// SIGINT and SIGTERM handled: the first sets `signal` to its number, the second
 /// ends the process (exit status 130). Returns the handlers to unregister.
+#[cfg(not(windows))]
 fn handle_signals(
     signal: &std::sync::Arc<std::sync::atomic::AtomicUsize>,
 ) -> Result<Vec<signal_hook::SigId>> {
@@ -164,4 +171,21 @@ fn handle_signals(
         );
     }
     Ok(handlers)
+}
+
+/// Windows: Ctrl-C (and Ctrl-Break) as SIGINT, through the console control handler
+/// (signal-hook's SIGINT does not work under wine, see [`crate::ctrl_c`]): the first
+/// sets `signal`, the second ends the process (exit status 130).
+#[cfg(windows)]
+fn handle_signals(
+    signal: &std::sync::Arc<std::sync::atomic::AtomicUsize>,
+) -> Result<crate::ctrl_c::Registration> {
+    let signal = std::sync::Arc::clone(signal);
+    crate::ctrl_c::on_ctrl_c(move || {
+        signal.store(
+            crate::ctrl_c::SIGINT as usize,
+            std::sync::atomic::Ordering::SeqCst,
+        );
+    })
+    .map_err(|e| RunnerError::Config(format!("cannot handle Ctrl-C: {e}")))
 }
