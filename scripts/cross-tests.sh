@@ -10,11 +10,17 @@
 #      qemu-aarch64 (the runner of .cargo/config.toml), both --release: they
 #      share the runner's dependencies (clarabel, nalgebra, fmi...) instead
 #      of a second, debug build of them;
-#   3. x86_64-pc-windows-gnu: clippy of fmi-layer (its Windows branch, DllMain).
+#   3. x86_64-pc-windows-gnu: clippy of fmi-layer (its Windows branch, DllMain),
+#      allegro-can (the UDP bus's WSAPoll, the SocketCAN refusal) and grasp-master
+#      (Ctrl-C through SetConsoleCtrlHandler);
+#   4. x86_64-pc-windows-gnu: grasp-runner --release, the binary
+#      tests/test_windows_runner.py runs under wine64 (HIL against the emulator,
+#      the paper co-simulation against the Linux runner's CSV).
 #
 # The release cross builds of the FMUs themselves are `cargo xtask fmu`'s.
 # Needs (Debian): gcc-aarch64-linux-gnu, libc6-dev-arm64-cross, qemu-user,
-# gcc-mingw-w64-x86-64, libclang-dev (bindgen of fmi-sys); rustup targets
+# gcc-mingw-w64-x86-64, libclang-dev (bindgen of fmi-sys, also for Windows: it
+# takes mm_malloc.h from mingw-w64 gcc's own include directory, see below); rustup targets
 # aarch64-unknown-linux-gnu and x86_64-pc-windows-gnu.
 #
 # Skipped under qemu (SKIP below):
@@ -58,6 +64,9 @@ done
 export CARGO_INCREMENTAL="${CARGO_INCREMENTAL:-0}"
 # bindgen (fmi-sys) parses the C headers for the target: the cross sysroot's
 export BINDGEN_EXTRA_CLANG_ARGS_aarch64_unknown_linux_gnu="${BINDGEN_EXTRA_CLANG_ARGS_aarch64_unknown_linux_gnu:---sysroot=$SYSROOT}"
+# for Windows, libclang reads mingw-w64's headers, whose malloc.h includes the
+# compiler's mm_malloc.h, which libclang does not find on its own
+export BINDGEN_EXTRA_CLANG_ARGS_x86_64_pc_windows_gnu="${BINDGEN_EXTRA_CLANG_ARGS_x86_64_pc_windows_gnu:--isystem $(x86_64-w64-mingw32-gcc -print-file-name=include)}"
 
 ARM=aarch64-unknown-linux-gnu
 SKIP=(--skip load_unload_cycles_keep_memory_flat
@@ -76,7 +85,13 @@ cargo build --release --target "$ARM" "${FMU_CRATES[@]}"
 step "$ARM: cargo test --release ${FMU_CRATES[*]} under qemu-aarch64"
 cargo test --release --no-fail-fast --target "$ARM" "${FMU_CRATES[@]}" -- "${SKIP[@]}"
 
-step "x86_64-pc-windows-gnu: cargo clippy -p fmi-layer -- -D warnings"
-cargo clippy --target x86_64-pc-windows-gnu -p fmi-layer -- -D warnings
+WIN=x86_64-pc-windows-gnu
+step "$WIN: cargo clippy -p fmi-layer -p allegro-can -p grasp-master -- -D warnings"
+cargo clippy --target "$WIN" -p fmi-layer -p allegro-can -p grasp-master -- -D warnings
+
+step "$WIN: cargo build --release -p grasp-runner (for tests/test_windows_runner.py)"
+t1=$SECONDS
+cargo build --release --target "$WIN" -p grasp-runner
+echo "the Windows runner: $((SECONDS - t1)) s"
 
 step "cross tests passed ($((SECONDS - t0)) s)"
