@@ -19,7 +19,9 @@ The Windows runner is not built here (a cross build is minutes):
   (zero torque on the 4 fingers, SET_PERIOD 0, SERVO_OFF).
 * Ctrl-C: SIGINT to the wine process (wine turns it into CTRL_C_EVENT; the
   runner's console control handler, not signal-hook on Windows, see
-  runner/hil/src/cli.rs) ends the run with the safe stop and status 130.
+  runner/master/src/ctrl_c.rs) ends the run with the safe stop and status 130;
+  during ``grasp-runner run`` it ends the run with the rows so far in
+  ``<out>.partial`` and status 130.
 * ``--bus socketcan:can0``, ``--realtime`` and ``--cpu`` on Windows: refused
   (exit 1, nothing sent) with the messages of docs/hil.md ("On Windows").
 * Co-simulation: ``grasp-runner.exe run`` of the FMU pair (the Windows DLLs of
@@ -405,3 +407,33 @@ def test_windows_runner_paper_run_matches_linux(fmu_dir, wine, runner_exe, tmp_p
             assert nd == 0, f"{name} differs between Windows and Linux ({nd} rows)"
     too_far = {k: v for k, v in stats.items() if v[1] > REL_BOUND * max(v[2], 1e-300)}
     assert not too_far, "Windows vs Linux beyond the bound:\n" + hostcfg.table(too_far)
+
+
+def test_ctrl_c_under_wine_ends_a_run_with_its_partial_file(fmu_dir, wine, runner_exe, tmp_path):
+    """`grasp-runner run` under wine, SIGINT (Ctrl-C) mid-run: the rows so far in
+    `<out>.partial`, the message, status 130 (as on Linux)."""
+    wine64, env = wine
+    out = tmp_path / "long.csv"
+    p = subprocess.Popen(
+        [wine64, str(runner_exe), "run", "--fmu-dir", winpath(fmu_dir), "--law", "2",
+         "--friction-enforced", "false", "--t-end", "3600", "--set", "joint_limit_tolerance=-1",
+         "--out", winpath(out)],
+        stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=env, cwd=str(tmp_path))
+    partial = tmp_path / "long.csv.partial"
+    try:
+        deadline = time.monotonic() + 300
+        while time.monotonic() < deadline and p.poll() is None:
+            if partial.exists() and partial.stat().st_size > 100_000:
+                break
+            time.sleep(0.1)
+        p.send_signal(signal.SIGINT)
+        _, err = p.communicate(timeout=120)
+    finally:
+        if p.poll() is None:
+            p.kill()
+            p.communicate()
+    assert p.returncode == 130, (p.returncode, err[-3000:])
+    assert "interrupted by SIGINT after the row of t = " in err, err
+    assert partial.is_file() and not out.exists()
+    rows = partial.read_text().splitlines()
+    assert rows[0].startswith("time,") and len(rows) > 10, rows[:2]
