@@ -13,7 +13,7 @@ The Windows runner is not built here (a cross build is minutes):
   Windows process (wine's Winsock over the host's sockets: SO_REUSEADDR, no
   SO_REUSEPORT; the receive deadline by WSAPoll) and the Linux emulator share the
   group 239.74.163.2 on 127.0.0.1. Asserted: the report line (completed, 300
-  cycles, no missed cycle, safe stop complete, exit 0) and the emulator's frame
+  cycles, each with its latency, safe stop complete, exit 0) and the emulator's frame
   log: the handshake, every position set sent after SERVO_ON answered by
   SET_TORQUE of the 4 fingers before the next set, and the safe stop at the end
   (zero torque on the 4 fingers, SET_PERIOD 0, SERVO_OFF).
@@ -22,6 +22,8 @@ The Windows runner is not built here (a cross build is minutes):
   runner/master/src/ctrl_c.rs) ends the run with the safe stop and status 130;
   during ``grasp-runner run`` it ends the run with the rows so far in
   ``<out>.partial`` and status 130.
+* The executable: PE32+ x86-64 console program importing only DLLs of
+  tests/hosts/windows_dlls.txt (every Windows 10+ has them).
 * ``--bus socketcan:can0``, ``--realtime`` and ``--cpu`` on Windows: refused
   (exit 1, nothing sent) with the messages of docs/hil.md ("On Windows").
 * Co-simulation: ``grasp-runner.exe run`` of the FMU pair (the Windows DLLs of
@@ -46,7 +48,8 @@ prefix is the test's own (a temporary directory), WINEDEBUG=-all, every wine cal
 has a timeout, and ``wineserver -k`` ends it.
 
 Tools (Debian): wine64, gcc-mingw-w64-x86-64 (the stand-in DLL; the runner's
-cross build), python-can and cantools (the emulator, requirements.txt). Missing
+cross build), binutils-mingw-w64-x86-64 (objdump: the imported DLLs), python-can
+and cantools (the emulator, requirements.txt). Missing
 tools or binaries skip, or fail with REQUIRE_FMUS=1 (the test command).
 """
 
