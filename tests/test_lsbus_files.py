@@ -41,7 +41,7 @@ from conftest import REPO_ROOT, locate_fmu_dir
 
 # The FMI 3.0 FMUs that must have an FMI-LS-BUS terminal. Add the controller
 # and the plant once theirs exist.
-EXPECTED_BUS_FMUS = ["ClockedGain", "BlindGraspController"]
+EXPECTED_BUS_FMUS = ["ClockedGain", "BlindGraspController", "HandObjectPlant"]
 
 TERMINALS_PATH = "terminalsAndIcons/terminalsAndIcons.xml"
 MANIFEST_PATH = "extra/org.fmi-standard.fmi-ls-bus/fmi-ls-manifest.xml"

@@ -78,3 +78,17 @@ fn documentation_names_the_overrides() {
         assert!(h.contains(s), "{s}");
     }
 }
+
+#[test]
+fn lsbus_files_match_golden_copies() {
+    let files = HandObjectPlant::fmi3_bus_files();
+    let paths: Vec<&str> = files.iter().map(|(p, _)| p.as_str()).collect();
+    assert_eq!(
+        paths,
+        [
+            "terminalsAndIcons/terminalsAndIcons.xml",
+            "extra/org.fmi-standard.fmi-ls-bus/fmi-ls-manifest.xml"
+        ]
+    );
+    fmu_testkit::assert_fmi3_files_match_golden("HandObjectPlant", &files);
+}
