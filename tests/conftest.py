@@ -81,3 +81,24 @@ def fmus():
             pytest.fail(msg)
         pytest.skip(msg)
     return str(ctrl), str(plant)
+
+
+def runner_binary() -> Path:
+    """The Rust runner: $GRASP_RUNNER, else target/{release,debug}/grasp-runner,
+    else built with cargo (release)."""
+    import shutil
+    import subprocess
+
+    if os.environ.get("GRASP_RUNNER"):
+        return Path(os.environ["GRASP_RUNNER"])
+    tdir = Path(os.environ.get("CARGO_TARGET_DIR", REPO_ROOT / "target"))
+    for prof in ("release", "debug"):
+        p = tdir / prof / "grasp-runner"
+        if p.is_file():
+            return p
+    cargo = shutil.which("cargo")
+    assert cargo, "neither a grasp-runner binary nor cargo found (set GRASP_RUNNER)"
+    subprocess.run([cargo, "build", "--release", "-q", "-p", "grasp-runner"], cwd=REPO_ROOT,
+                   check=True)
+    return tdir / "release" / "grasp-runner"
+

@@ -142,18 +142,7 @@ def test_aarch64_runner_paper_run_matches_x86_64(fmu_dir, qemu, tmp_path):
     assert head_a == head_x, "the two runs wrote different columns"
     assert len(rows_a) == len(rows_x) == 5001, f"{len(rows_x)} and {len(rows_a)} rows"
     print(f"\npaper run 15 s: x86_64 {t_x86:.1f} s, aarch64 under qemu {t_arm:.1f} s")
-    stats = {}
-    for j, name in enumerate(head_x):
-        nd, dmax, xmax = 0, 0.0, 0.0
-        for rx, ra in zip(rows_x, rows_a):
-            a, b = _value(rx[j]), _value(ra[j])
-            if math.isfinite(a):
-                xmax = max(xmax, abs(a))
-            if rx[j] != ra[j]:
-                nd += 1
-                d = abs(a - b)
-                dmax = max(dmax, d) if math.isfinite(d) else math.inf
-        stats[name] = (nd, dmax, xmax, 0)
+    stats = hostcfg.column_stats(head_x, rows_x, rows_a)
     differing = {k: v for k, v in stats.items() if v[0]}
     print(f"{len(differing)} of {len(head_x)} columns differ:\n" + hostcfg.table(differing))
     bases = {h.split("[", 1)[0] for h in head_x}

@@ -17,7 +17,6 @@ from __future__ import annotations
 
 import os
 import pathlib
-import shutil
 import subprocess
 import sys
 
@@ -28,6 +27,7 @@ ROOT = pathlib.Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT / "python"))
 
 from blindgrasp_cosim import PAPER_CONTROLLER_PARAMETERS, Results, run  # noqa: E402
+from conftest import runner_binary  # noqa: E402
 
 #: The paper job's settings (`grasp-runner paper`): the proposed law, bonded
 #: contacts (the paper's method), no joint-range check.
@@ -36,20 +36,6 @@ PAPER = dict(scenario="paper-sim", law="proposed", friction_enforced=False,
 RUST_PAPER = ["--scenario", "paper-sim", "--law", "2", "--friction-enforced", "false",
               *[a for k, v in PAPER_CONTROLLER_PARAMETERS.items() for a in ("--set", f"{k}={v}")]]
 M = 9  # joints of the paper hand
-
-
-def runner_binary() -> pathlib.Path:
-    if os.environ.get("GRASP_RUNNER"):
-        return pathlib.Path(os.environ["GRASP_RUNNER"])
-    tdir = pathlib.Path(os.environ.get("CARGO_TARGET_DIR", ROOT / "target"))
-    for prof in ("release", "debug"):
-        p = tdir / prof / "grasp-runner"
-        if p.is_file():
-            return p
-    cargo = shutil.which("cargo")
-    assert cargo, "neither a grasp-runner binary nor cargo found (set GRASP_RUNNER)"
-    subprocess.run([cargo, "build", "--release", "-q", "-p", "grasp-runner"], cwd=ROOT, check=True)
-    return tdir / "release" / "grasp-runner"
 
 
 def rust_run(fmus, out: pathlib.Path, coupling: str, t_end: float, *extra) -> Results:

@@ -45,7 +45,6 @@ import functools
 import math
 import os
 import pathlib
-import shutil
 import subprocess
 import sys
 import time
@@ -59,6 +58,7 @@ sys.path.insert(0, str(ROOT / "python"))
 from blindgrasp_cosim import (PAPER_CONTROLLER_PARAMETERS, CoSimulation, Results,  # noqa: E402
                               call_status, run, save_restore_rerun)
 from blindgrasp_cosim.fmu import ERROR  # noqa: E402
+from conftest import runner_binary  # noqa: E402
 
 T_END = 15.0
 PAPER_MU = 0.9  # Table I; used when the plant's `mu` parameter defers to its scenario
@@ -273,24 +273,10 @@ def test_implicit_contacts_parameter_follows_rk4_through_fmpy(fmus):
     assert bool(r_ros2["plant.contact_valid"][-1].all())
 
 
-def _runner_binary():
-    if os.environ.get("GRASP_RUNNER"):
-        return pathlib.Path(os.environ["GRASP_RUNNER"])
-    tdir = pathlib.Path(os.environ.get("CARGO_TARGET_DIR", ROOT / "target"))
-    for prof in ("release", "debug"):
-        p = tdir / prof / "grasp-runner"
-        if p.is_file():
-            return p
-    cargo = shutil.which("cargo")
-    assert cargo, "neither a grasp-runner binary nor cargo found (set GRASP_RUNNER)"
-    subprocess.run([cargo, "build", "--release", "-q", "-p", "grasp-runner"], cwd=ROOT, check=True)
-    return tdir / "release" / "grasp-runner"
-
-
 def test_the_two_masters_agree(fmus, tmp_path):
     out = tmp_path / "rust.csv"
     t = time.perf_counter()
-    subprocess.run([str(_runner_binary()), "run", "--controller", fmus[0], "--plant", fmus[1],
+    subprocess.run([str(runner_binary()), "run", "--controller", fmus[0], "--plant", fmus[1],
                     "--law", str(LAWS[MECH_LAW]), "--scenario", SCENARIO,
                     "--friction-enforced", str(MECH_FRICTION).lower(),
                     "--t-end", str(T_END), "--out", str(out)]

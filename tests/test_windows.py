@@ -51,9 +51,7 @@ Missing tools or binaries skip, or fail with REQUIRE_FMUS=1 (the test command).
 
 from __future__ import annotations
 
-import os
 import re
-import subprocess
 import sys
 from pathlib import Path
 
@@ -101,17 +99,7 @@ def hosts(tmp_path_factory):
 @pytest.fixture(scope="module")
 def wine(tmp_path_factory):
     """(wine64, environment) with a prefix of this test's own, ended at teardown."""
-    wine64 = hostcfg.tool("wine64", "/usr/lib/wine/wine64", "wine", env="WINE", debian="wine64")
-    server = hostcfg.tool("wineserver", "/usr/lib/wine/wineserver64", env="WINESERVER",
-                          debian="wine64")
-    env = dict(os.environ, WINEPREFIX=str(tmp_path_factory.mktemp("wineprefix")),
-               WINEDEBUG="-all", WINEDLLOVERRIDES="mscoree,mshtml=", WINEARCH="win64",
-               DISPLAY="")
-    try:
-        hostcfg.run([wine64, "wineboot", "--init"], WINE_TIMEOUT, env=env)
-        yield wine64, env
-    finally:
-        subprocess.run([server, "-k"], env=env, timeout=120, capture_output=True)
+    yield from hostcfg.wine_prefix(tmp_path_factory, WINE_TIMEOUT)
 
 
 def packaged(fmu_dir: Path, version: int, platform: str, dest: Path):

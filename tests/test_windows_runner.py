@@ -127,17 +127,7 @@ def host_runner() -> Path:
 @pytest.fixture(scope="module")
 def wine(tmp_path_factory):
     """(wine64, environment) with a prefix of this test's own, ended at teardown."""
-    wine64 = hostcfg.tool("wine64", "/usr/lib/wine/wine64", "wine", env="WINE", debian="wine64")
-    server = hostcfg.tool("wineserver", "/usr/lib/wine/wineserver64", env="WINESERVER",
-                          debian="wine64")
-    env = dict(os.environ, WINEPREFIX=str(tmp_path_factory.mktemp("wineprefix")),
-               WINEDEBUG="-all", WINEDLLOVERRIDES="mscoree,mshtml=", WINEARCH="win64",
-               DISPLAY="")
-    try:
-        hostcfg.run([wine64, "wineboot", "--init"], WINE_TIMEOUT, env=env)
-        yield wine64, env
-    finally:
-        subprocess.run([server, "-k"], env=env, timeout=120, capture_output=True)
+    yield from hostcfg.wine_prefix(tmp_path_factory, WINE_TIMEOUT)
 
 
 @pytest.fixture(scope="module")
@@ -387,18 +377,7 @@ def test_windows_runner_paper_run_matches_linux(fmu_dir, wine, runner_exe, tmp_p
     tau = [j for j, h in enumerate(head_l) if h.startswith("controller.tau")]
     assert tau and any(_value(r[j]) != 0.0 for r in rows_l for j in tau), "no torque at all"
     print(f"\npaper run {T_END} s: Linux {t_lin:.1f} s, Windows under wine {t_win:.1f} s")
-    stats = {}
-    for j, name in enumerate(head_l):
-        nd, dmax, xmax = 0, 0.0, 0.0
-        for rl, rw in zip(rows_l, rows_w):
-            a, b = _value(rl[j]), _value(rw[j])
-            if math.isfinite(a):
-                xmax = max(xmax, abs(a))
-            if rl[j] != rw[j]:
-                nd += 1
-                d = abs(a - b)
-                dmax = max(dmax, d) if math.isfinite(d) else math.inf
-        stats[name] = (nd, dmax, xmax, 0)
+    stats = hostcfg.column_stats(head_l, rows_l, rows_w)
     differing = {k: v for k, v in stats.items() if v[0]}
     worst = max((v[1] / v[2] for v in stats.values() if v[2] > 0), default=0.0)
     print(f"{len(differing)} of {len(head_l)} columns differ; largest difference relative to "

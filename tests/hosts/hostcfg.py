@@ -253,3 +253,41 @@ def run(cmd, timeout, env=None, cwd=None) -> subprocess.CompletedProcess:
         raise AssertionError(f"{cmd[0]} failed ({r.returncode}):\n{r.stdout[-4000:]}\n"
                              f"{r.stderr[-4000:]}")
     return r
+
+
+def wine_prefix(tmp_path_factory, timeout: float):
+    """A generator for a module-scoped fixture: (wine64, environment) with a
+    prefix of the test module's own, its wineserver ended at teardown."""
+    wine64 = tool("wine64", "/usr/lib/wine/wine64", "wine", env="WINE", debian="wine64")
+    server = tool("wineserver", "/usr/lib/wine/wineserver64", env="WINESERVER", debian="wine64")
+    env = dict(os.environ, WINEPREFIX=str(tmp_path_factory.mktemp("wineprefix")),
+               WINEDEBUG="-all", WINEDLLOVERRIDES="mscoree,mshtml=", WINEARCH="win64",
+               DISPLAY="")
+    try:
+        run([wine64, "wineboot", "--init"], timeout, env=env)
+        yield wine64, env
+    finally:
+        subprocess.run([server, "-k"], env=env, timeout=120, capture_output=True)
+
+
+def _value(s: str) -> float:
+    return float(s) if s else math.nan
+
+
+def column_stats(head: list[str], rows_a: list[list[str]], rows_b: list[list[str]]) -> dict:
+    """Per column of two CSV recordings (same columns, same rows): (rows whose
+    text differs, largest absolute difference, largest finite |value| of a, 0)."""
+    stats = {}
+    for j, name in enumerate(head):
+        nd, dmax, xmax = 0, 0.0, 0.0
+        for ra, rb in zip(rows_a, rows_b):
+            a, b = _value(ra[j]), _value(rb[j])
+            if math.isfinite(a):
+                xmax = max(xmax, abs(a))
+            if ra[j] != rb[j]:
+                nd += 1
+                d = abs(a - b)
+                dmax = max(dmax, d) if math.isfinite(d) else math.inf
+        stats[name] = (nd, dmax, xmax, 0)
+    return stats
+
