@@ -36,13 +36,10 @@ use allegro_can::session::{
 use fmi_layer::{ModelError, Values};
 use serde::{Deserialize, Serialize};
 
-use crate::params::N;
 use crate::vr;
 
-/// `coupling`: the clocked arrays feed a tick (the default).
-pub const COUPLING_ARRAYS: i64 = 1;
-/// `coupling`: the CAN bus terminal feeds a tick.
-pub const COUPLING_BUS: i64 = 2;
+/// `coupling`'s values (the enumeration `Coupling`).
+pub use crate::types::coupling::{ARRAYS as COUPLING_ARRAYS, BUS as COUPLING_BUS};
 
 /// The joint map `bus_joint_map = ""` (its start value) stands for: the
 /// emulated 10× paper hand's (`examples/hil/paper_sim_joint_map.toml`). The
@@ -160,7 +157,12 @@ impl BusParams {
             device_id: v.i32(vr::BUS_DEVICE_ID)?,
             tactile_id: v.i32(vr::BUS_TACTILE_ID)?,
             watchdog_periods: v.i32(vr::BUS_WATCHDOG_PERIODS)?,
-            gravity_direction: crate::params::arr(g)?,
+            gravity_direction: g.try_into().map_err(|_| {
+                ModelError::new(format!(
+                    "bus_gravity_direction: expected 3 values, got {}",
+                    g.len()
+                ))
+            })?,
             bus_notification: v.bool(vr::BUS_NOTIFICATION)?,
         })
     }
@@ -553,19 +555,4 @@ impl BusState {
         }
         out
     }
-}
-
-/// A processed `CAN.Rx_Data` value not yet committed (`fmi3UpdateDiscreteStates`
-/// commits it): the terminal's next state, the contacts its tick latches and
-/// the bytes of `CAN.Tx_Data`.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct BusPending {
-    pub state: BusState,
-    /// A fresh tactile sample (p_fc in m, valid flags) to latch.
-    pub contacts: Option<([f64; 3 * N], [bool; N])>,
-    /// `CAN.Tx_Data`.
-    pub tx: Vec<u8>,
-    /// The first problem worth a log line (logged at the commit).
-    #[serde(skip)]
-    pub note: Option<BusNote>,
 }

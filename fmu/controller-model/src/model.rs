@@ -15,10 +15,11 @@ use nalgebra::{DVector, Vector3, Vector6};
 use allegro_can::joint_map::HAND_JOINTS;
 use allegro_can::session::StopReason;
 
-use crate::bus::{self, BusCounters, BusNote, BusPending, BusSetup, BusState, Received};
+use crate::bus::{self, BusCounters, BusNote, BusSetup, BusState, Received};
 use crate::params::{M, N, RawParams, arr, param_error};
 use crate::state::{
-    ControllerFmuState, Outputs, Pending, R_NG, R_PFC, R_Q, R_REF, R_VALID, REC, TickInputs,
+    BusPending, ControllerFmuState, Outputs, Pending, R_NG, R_PFC, R_Q, R_REF, R_VALID, REC,
+    TickInputs,
 };
 use crate::{docs, status, table, vr};
 

@@ -135,7 +135,7 @@ pub struct ControllerFmuState {
     /// `coupling = bus`).
     pub bus: Option<crate::bus::BusState>,
     /// A processed `CAN.Rx_Data` value of the current Event Mode.
-    pub bus_pending: Option<crate::bus::BusPending>,
+    pub bus_pending: Option<BusPending>,
     /// `CAN.Rx_Data` values received with `coupling = arrays` (ignored).
     pub arrays_rx_ignored: u64,
 }
@@ -258,4 +258,19 @@ impl ControllerFmuState {
         }
         Ok(())
     }
+}
+
+/// A processed `CAN.Rx_Data` value not yet committed (`fmi3UpdateDiscreteStates`
+/// commits it): the terminal's next state, the contacts its tick latches and
+/// the bytes of `CAN.Tx_Data`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct BusPending {
+    pub state: crate::bus::BusState,
+    /// A fresh tactile sample (p_fc in m, valid flags) to latch.
+    pub contacts: Option<([f64; 3 * N], [bool; N])>,
+    /// `CAN.Tx_Data`.
+    pub tx: Vec<u8>,
+    /// The first problem worth a log line (logged at the commit).
+    #[serde(skip)]
+    pub note: Option<crate::bus::BusNote>,
 }

@@ -1,6 +1,6 @@
 //! The units and enumeration types of the controller FMU's variable table: the
-//! SI units its variables use, and the three enumerations (`Law`,
-//! `FrictionCone`, `Cost`) with their item values and `EnumerationType`s.
+//! SI units its variables use, and the four enumerations (`Law`,
+//! `FrictionCone`, `Coupling`, `Cost`) with their item values and `EnumerationType`s.
 
 use fmi_layer::model_description as md;
 
@@ -15,6 +15,14 @@ pub mod law {
 pub mod friction_cone {
     pub const PYRAMID: i64 = 0;
     pub const EXACT: i64 = 1;
+}
+
+/// Items of the `Coupling` enumeration (the parameter `coupling`).
+pub mod coupling {
+    /// The clocked arrays feed a tick (the default).
+    pub const ARRAYS: i64 = 1;
+    /// The CAN bus terminal feeds a tick.
+    pub const BUS: i64 = 2;
 }
 
 /// Items of the `Cost` enumeration.
@@ -91,12 +99,12 @@ pub(crate) fn type_definitions() -> Vec<md::TypeDefinition> {
             &[
                 (
                     "arrays",
-                    crate::bus::COUPLING_ARRAYS,
+                    coupling::ARRAYS,
                     "the clocked arrays: joints_clock with q and n_g, contacts_clock with p_fc and contact_valid",
                 ),
                 (
                     "bus",
-                    crate::bus::COUPLING_BUS,
+                    coupling::BUS,
                     "the CAN bus terminal (FMI-LS-BUS 1.0): Allegro v4 frames in CAN.Rx_Data, SET_TORQUE frames out in CAN.Tx_Data",
                 ),
             ],

@@ -455,6 +455,16 @@ pub struct FmuDescription {
     pub bus_terminals: Vec<BusTerminal>,
 }
 
+/// The MIME type of the `Rx_Data`/`Tx_Data` members of a CAN bus terminal
+/// (FMI-LS-BUS 1.0 §4.3.4, table `table-mime-types`); equal to
+/// `allegro_can::lsbus::MIME_TYPE` (checked in the fixture's tests).
+pub const CAN_MIME_TYPE: &str = "application/org.fmi-standard.fmi-ls-bus.can; version=\"1.0.0\"";
+
+/// The member name of the configuration terminal's bus notification
+/// parameter (FMI-LS-BUS 1.0.0, CAN "Bus Notification Parameter":
+/// `memberName = "BusNotifications"`).
+pub const BUS_NOTIFICATION_MEMBER: &str = "BusNotifications";
+
 /// One FMI-LS-BUS 1.0 network terminal (`terminalKind =
 /// "org.fmi-ls-bus.network-terminal"`, `matchingRule =
 /// "org.fmi-ls-bus.transceiver"`): the names of its four member variables and

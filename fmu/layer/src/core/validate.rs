@@ -11,11 +11,11 @@ use std::collections::{HashMap, HashSet};
 
 use model_description as md;
 
+use crate::core::table::{BUS_NOTIFICATION_MEMBER, CAN_MIME_TYPE};
 use crate::core::table::{
     BusTerminal, Causality, ClockSpec, FmuDescription, Initial, IntervalVariability, ModelInfo,
     Start, VarType, Variability, Variable, rows_with_time,
 };
-use crate::fmi3::terminals::{BUS_NOTIFICATION_MEMBER, CAN_MIME_TYPE};
 
 /// Errors found when validating a table.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]

@@ -36,16 +36,13 @@ use quick_xml::events::{BytesDecl, BytesEnd, BytesStart, Event};
 use crate::core::table::{BusTerminal, ModelInfo};
 use crate::core::validate::TableError;
 
+pub use crate::core::table::{BUS_NOTIFICATION_MEMBER, CAN_MIME_TYPE};
+
 /// Where the terminals file lies in the FMU archive (FMI 3.0 spec 2.4.9).
 pub const TERMINALS_AND_ICONS_PATH: &str = "terminalsAndIcons/terminalsAndIcons.xml";
 /// Where the FMI-LS-BUS manifest lies in the FMU archive (FMI 3.0 spec 2.5:
 /// `extra/<fmi-ls-name>/fmi-ls-manifest.xml`).
 pub const LS_BUS_MANIFEST_PATH: &str = "extra/org.fmi-standard.fmi-ls-bus/fmi-ls-manifest.xml";
-
-/// The MIME type of the `Rx_Data`/`Tx_Data` members of a CAN bus terminal
-/// (FMI-LS-BUS 1.0 §4.3.4, table `table-mime-types`); equal to
-/// `allegro_can::lsbus::MIME_TYPE` (checked in the fixture's tests).
-pub const CAN_MIME_TYPE: &str = "application/org.fmi-standard.fmi-ls-bus.can; version=\"1.0.0\"";
 
 /// `terminalKind` of a bus terminal.
 pub const NETWORK_TERMINAL_KIND: &str = "org.fmi-ls-bus.network-terminal";
@@ -71,10 +68,6 @@ pub const FMI_LS_NAMESPACE: &str = "http://fmi-standard.org/fmi-ls-manifest";
 
 /// The member names of a bus terminal, in the order they are written.
 pub const MEMBER_NAMES: [&str; 4] = ["Rx_Clock", "Rx_Data", "Tx_Clock", "Tx_Data"];
-/// The member name of the configuration terminal's bus notification
-/// parameter (FMI-LS-BUS 1.0.0, CAN "Bus Notification Parameter":
-/// `memberName = "BusNotifications"`).
-pub const BUS_NOTIFICATION_MEMBER: &str = "BusNotifications";
 
 impl BusTerminal {
     /// The four members as `(memberName, variableName)`, in
