@@ -246,6 +246,18 @@ pub const CASES: &[Case] = &[
     case("run", "--at", run!("--at", "0.01"), Refused("--save-state")),
     case(
         "run",
+        "--coupling",
+        run!("--coupling", "wire"),
+        Refused("coupling"),
+    ),
+    case(
+        "run",
+        "--joint-map",
+        run!("--coupling", "bus", "--joint-map", "{D}/fifo"),
+        Refused("not a regular file"),
+    ),
+    case(
+        "run",
         "--resume",
         run!("--resume", "{D}/no-saved-state"),
         Refused("no-saved-state"),
