@@ -225,8 +225,11 @@ def test_fmu_state_round_trip(fmi2_path):
 @pytest.mark.parametrize("mid,deps", [("HandObjectPlant", ""), ("BlindGraspController", "2001 2002 2003 2004 2005")])
 def test_fmi3_outputs_declare_dependencies(fmu_dir, mid, deps):
     """FMI 3.0 builds: the plant has no direct feedthrough from tau; the
-    controller's outputs depend on its (clocked) inputs."""
+    controller's outputs depend on its (clocked) inputs. The CAN bus terminal's
+    outputs (``CAN.*``, ``bus_*``) are left out: they answer ``CAN.Rx_Data``."""
     with zipfile.ZipFile(fmu_dir / f"{mid}.fmu") as z:
         root = ElementTree.fromstring(z.read("modelDescription.xml"))
-    outs = root.find("ModelStructure").findall("Output")
+    names = {v.get("valueReference"): v.get("name") for v in root.find("ModelVariables")}
+    outs = [o for o in root.find("ModelStructure").findall("Output")
+            if not names[o.get("valueReference")].startswith(("CAN.", "bus_"))]
     assert outs and all(o.get("dependencies") == deps for o in outs), [o.attrib for o in outs]
