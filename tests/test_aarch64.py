@@ -57,7 +57,6 @@ sys.path.insert(0, str(Path(__file__).resolve().parent / "hosts"))
 import hostcfg  # noqa: E402
 from hostcfg import HOSTS, MODELS  # noqa: E402
 
-ROOT = Path(__file__).resolve().parent.parent
 SYSROOT = os.environ.get("AARCH64_SYSROOT", "/usr/aarch64-linux-gnu")
 T_END = "15"
 #: the paper's simulation has no joint limits (the controller's default 0.05 rad
@@ -72,26 +71,9 @@ EXACT = ("time", "tick", "plant.contact_valid", "plant.slipping", "controller.so
          "controller.tick_count", "controller.contact_sample_age")
 
 
-def target_dir() -> Path:
-    t = Path(os.environ.get("CARGO_TARGET_DIR", ROOT / "target"))
-    return t if t.is_absolute() else ROOT / t
-
-
-def host_runner() -> Path:
-    if os.environ.get("GRASP_RUNNER"):
-        return Path(os.environ["GRASP_RUNNER"])
-    for prof in ("release", "debug"):
-        p = target_dir() / prof / "grasp-runner"
-        if p.is_file():
-            return p
-    hostcfg.missing(f"no grasp-runner in {target_dir()}/{{release,debug}}: "
-                    f"`cargo build -p grasp-runner` (or set GRASP_RUNNER)")
-    raise AssertionError("unreachable")
-
-
 def aarch64_runner() -> Path:
     p = Path(os.environ.get("GRASP_RUNNER_AARCH64",
-                            target_dir() / "aarch64-unknown-linux-gnu" / "release" / "grasp-runner"))
+                            hostcfg.target_dir() / "aarch64-unknown-linux-gnu" / "release" / "grasp-runner"))
     if not p.is_file():
         hostcfg.missing(f"{p} is missing: run scripts/cross-tests.sh (or set GRASP_RUNNER_AARCH64)")
     return p
@@ -131,7 +113,7 @@ def test_aarch64_runner_paper_run_matches_x86_64(fmu_dir, qemu, tmp_path):
            "--t-end", T_END, *PAPER_SET]
     x86, arm = tmp_path / "x86_64.csv", tmp_path / "aarch64.csv"
     t = time.perf_counter()
-    hostcfg.run([str(host_runner()), *cmd, "--out", str(x86)], 900, cwd=str(tmp_path))
+    hostcfg.run([str(hostcfg.host_runner()), *cmd, "--out", str(x86)], 900, cwd=str(tmp_path))
     t_x86 = time.perf_counter() - t
     t = time.perf_counter()
     hostcfg.run([*qemu, str(aarch64_runner()), *cmd, "--out", str(arm)], QEMU_TIMEOUT,
@@ -160,7 +142,7 @@ def test_aarch64_runner_paper_run_matches_x86_64(fmu_dir, qemu, tmp_path):
         # preloaded into both runs they are bit-identical.
         shims = build_hypot_shims(tmp_path)
         x86_s, arm_s = tmp_path / "x86_64-shim.csv", tmp_path / "aarch64-shim.csv"
-        hostcfg.run([str(host_runner()), *cmd, "--out", str(x86_s)], 900, cwd=str(tmp_path),
+        hostcfg.run([str(hostcfg.host_runner()), *cmd, "--out", str(x86_s)], 900, cwd=str(tmp_path),
                     env=dict(os.environ, LD_PRELOAD=str(shims[0])))
         hostcfg.run([*qemu, "-E", f"LD_PRELOAD={shims[1]}", str(aarch64_runner()), *cmd,
                      "--out", str(arm_s)], QEMU_TIMEOUT, cwd=str(tmp_path))

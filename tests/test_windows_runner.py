@@ -99,29 +99,12 @@ def winpath(p: Path) -> str:
     return "Z:" + str(Path(p).resolve()).replace("/", "\\")
 
 
-def target_dir() -> Path:
-    t = Path(os.environ.get("CARGO_TARGET_DIR", ROOT / "target"))
-    return t if t.is_absolute() else ROOT / t
-
-
 def windows_runner() -> Path:
     p = Path(os.environ.get("GRASP_RUNNER_WINDOWS",
-                            target_dir() / "x86_64-pc-windows-gnu" / "release" / "grasp-runner.exe"))
+                            hostcfg.target_dir() / "x86_64-pc-windows-gnu" / "release" / "grasp-runner.exe"))
     if not p.is_file():
         hostcfg.missing(f"{p} is missing: run scripts/cross-tests.sh (or set GRASP_RUNNER_WINDOWS)")
     return p
-
-
-def host_runner() -> Path:
-    if os.environ.get("GRASP_RUNNER"):
-        return Path(os.environ["GRASP_RUNNER"])
-    for prof in ("release", "debug"):
-        p = target_dir() / prof / "grasp-runner"
-        if p.is_file():
-            return p
-    hostcfg.missing(f"no grasp-runner in {target_dir()}/{{release,debug}}: "
-                    f"`cargo build -p grasp-runner` (or set GRASP_RUNNER)")
-    raise AssertionError("unreachable")
 
 
 @pytest.fixture(scope="module")
@@ -361,7 +344,7 @@ def test_windows_runner_paper_run_matches_linux(fmu_dir, wine, runner_exe, tmp_p
                                tmp_path / "dll")
     lin, win = tmp_path / "linux.csv", tmp_path / "windows.csv"
     t = time.perf_counter()
-    hostcfg.run([str(host_runner()), "run", "--fmu-dir", str(fmu_dir), *PAPER, "--out", str(lin)],
+    hostcfg.run([str(hostcfg.host_runner()), "run", "--fmu-dir", str(fmu_dir), *PAPER, "--out", str(lin)],
                 900, cwd=str(tmp_path))
     t_lin = time.perf_counter() - t
     t = time.perf_counter()

@@ -558,16 +558,7 @@ class CoSimulation:
         k = self.k
         t = self.time(k)
         h = self.time(k + 1) - t
-        for fmu in (self.plant, self.controller):
-            mark = len(fmu.log)
-            try:
-                fmu.slave.fmi3EnterStepMode(fmu.slave.component)
-                _, terminate, early, last = fmu.do_step(t, h)
-            except FMICallException as e:
-                raise fmu.error_from(e, mark) from e
-            if terminate or early:
-                raise RuntimeError(f"{fmu.model_identifier}: doStep at t = {t} asked to terminate "
-                                   f"({terminate}) or returned early ({early}) at {last}")
+        self._step_both(t, h, enter_step_mode=True)
         for fmu in (self.plant, self.controller):
             fmu.slave.fmi3EnterEventMode(fmu.slave.component)
 
@@ -620,9 +611,17 @@ class CoSimulation:
         t = self.time(k)
         h = self.time(k + 1) - t
         self._p_tau.write(self._tau)  # Gauss–Seidel: the plant gets tau_k first
+        self._step_both(t, h)
+
+    def _step_both(self, t: float, h: float, enter_step_mode: bool = False) -> None:
+        """fmi3DoStep(t, h) on the plant, then the controller (each entering Step
+        Mode first when asked); a failed call is that FMU's error with its own log,
+        a step that terminates or returns early is an error."""
         for fmu in (self.plant, self.controller):
             mark = len(fmu.log)
             try:
+                if enter_step_mode:
+                    fmu.slave.fmi3EnterStepMode(fmu.slave.component)
                 _, terminate, early, last = fmu.do_step(t, h)
             except FMICallException as e:
                 # this FMU's call failed: its own reason, never the other's log

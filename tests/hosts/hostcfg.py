@@ -291,3 +291,26 @@ def column_stats(head: list[str], rows_a: list[list[str]], rows_b: list[list[str
         stats[name] = (nd, dmax, xmax, 0)
     return stats
 
+
+ROOT = Path(__file__).resolve().parents[2]
+
+
+def target_dir() -> Path:
+    """Cargo's target directory ($CARGO_TARGET_DIR, relative to the checkout)."""
+    t = Path(os.environ.get("CARGO_TARGET_DIR", ROOT / "target"))
+    return t if t.is_absolute() else ROOT / t
+
+
+def host_runner() -> Path:
+    """This machine's grasp-runner: $GRASP_RUNNER, else target/{release,debug};
+    missing (a failure under REQUIRE_FMUS) when there is none."""
+    if os.environ.get("GRASP_RUNNER"):
+        return Path(os.environ["GRASP_RUNNER"])
+    for prof in ("release", "debug"):
+        p = target_dir() / prof / "grasp-runner"
+        if p.is_file():
+            return p
+    missing(f"no grasp-runner in {target_dir()}/{{release,debug}}: "
+            f"`cargo build -p grasp-runner` (or set GRASP_RUNNER)")
+    raise AssertionError("unreachable")
+
