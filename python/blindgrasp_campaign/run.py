@@ -31,6 +31,7 @@ from pathlib import Path
 import numpy as np
 
 from .spec import PARAMS, RunSpec
+from .tactile import TactileModel, tactile_model  # noqa: F401 (re-exported)
 
 REPO = Path(__file__).resolve().parents[2]
 SCENARIO_DIR = REPO / "examples" / "scenarios"
@@ -156,51 +157,6 @@ def fmu_settings(params: dict, cache_dir: Path):
     fe = bool(params.get("friction_enforced", PARAMS["friction_enforced"].default))
     t_end = float(params.get("t_end", PARAMS["t_end"].default))
     return law, fe, t_end, reading_scenario(params, cache_dir), ctrl, plant
-
-
-# -- tactile measurement model ----------------------------------------------------------------
-
-
-class TactileModel:
-    """p̃_fc = p_fc + b_i + N(0, σ² I) per tick and contact (the plant's own noise model,
-    done here so that bias directions, dropouts and seeds are per run); with probability
-    ``dropout`` per tick and contact the sample is lost and the controller gets the last
-    delivered one again (a stale sample). Seeded: the same seed gives the same errors."""
-
-    def __init__(self, noise_m: float, bias_m: float, dropout: float, seed: int,
-                 n: int = N_CONTACTS):
-        self.noise_m, self.bias_m, self.dropout = float(noise_m), float(bias_m), float(dropout)
-        self.rng = np.random.default_rng(seed)
-        d = self.rng.normal(size=(n, 3))
-        d /= np.linalg.norm(d, axis=1, keepdims=True)
-        self.bias = self.bias_m * d
-        self.last = None
-        self.dropped = 0
-        self.ticks = 0
-
-    @property
-    def active(self) -> bool:
-        return self.noise_m > 0 or self.bias_m > 0 or self.dropout > 0
-
-    def __call__(self, k, t, p_fc, valid):
-        n = p_fc.shape[0]
-        meas = p_fc + self.bias
-        if self.noise_m > 0:
-            meas += self.noise_m * self.rng.standard_normal((n, 3))
-        meas = np.where(valid[:, None], meas, p_fc)  # an invalid contact carries no reading
-        if self.dropout > 0 and self.last is not None:
-            lost = self.rng.random(n) < self.dropout
-            meas[lost] = self.last[lost]
-            self.dropped += int(lost.sum())
-        self.ticks += 1
-        self.last = meas.copy()
-        p_fc[:] = meas
-
-
-def tactile_model(params: dict, seed: int) -> TactileModel | None:
-    m = TactileModel(params.get("tactile_noise_m", 0.0), params.get("tactile_bias_m", 0.0),
-                     params.get("tactile_dropout", 0.0), seed)
-    return m if m.active else None
 
 
 # -- metrics ----------------------------------------------------------------------------------

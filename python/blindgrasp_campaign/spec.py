@@ -152,6 +152,19 @@ _PARAMS = [
     Param("tactile_dropout", "tactile", "float",
           "probability per tick and contact that the tactile sample is lost (the controller "
           "gets the last delivered one)", 0.0, 1.0, default=0.0),
+    Param("tactile_burst_len", "tactile", "int",
+          "ticks a dropout event lasts for its contact (1: independent dropouts per tick); "
+          "events start at the rate that loses the fraction tactile_dropout of the samples",
+          1, 100000, default=1),
+    Param("tactile_lost_contact", "tactile", "choice",
+          "a contact whose tactile samples are lost (stale: the controller keeps the last "
+          "delivered location) from tactile_lost_at_s for tactile_lost_for_s",
+          choices=("none", "index", "middle", "thumb"), default="none"),
+    Param("tactile_lost_at_s", "tactile", "float", "start of the lost contact's interval [s]",
+          0.0, 120.0, default=0.0),
+    Param("tactile_lost_for_s", "tactile", "float",
+          "length of the lost contact's interval [s] (default: to the end of any run)",
+          0.0, 120.0, default=120.0),
 ]
 PARAMS: dict[str, Param] = {p.name: p for p in _PARAMS}
 

@@ -14,6 +14,8 @@ from pathlib import Path
 
 import numpy as np
 
+from .tactile import KNEE_ANALYSES, KNEE_STUDIES
+
 EPS_GRID = [0.3, 0.45, 0.6, 0.8, 1.0, 1.25, 1.5, 2.0, 3.0]
 PAPER_EPS = 0.3
 # Fig. 7b: gfo exceeds μ "as the step acts, and between t = 0.29 s and t = 2.61 s"
@@ -132,7 +134,7 @@ def torque(small=False):
 
 STUDIES = {"smoke": smoke, "throughput": throughput, "readings": readings,
            "ts-sweep": ts_sweep, "tactile": tactile, "tactile-boundary": tactile_boundary,
-           "torque": torque}
+           "torque": torque, **KNEE_STUDIES}
 
 
 # -- analyses --------------------------------------------------------------------------------
@@ -450,7 +452,7 @@ def analyse_generic(df, out: Path) -> str:
 
 
 ANALYSES = {"readings": analyse_readings, "ts-sweep": analyse_ts, "tactile": analyse_tactile,
-            "tactile-boundary": analyse_tactile, "torque": analyse_torque}
+            "tactile-boundary": analyse_tactile, "torque": analyse_torque, **KNEE_ANALYSES}
 
 
 def analyse(study: str, df, out: Path) -> str:

@@ -1,0 +1,400 @@
+"""The tactile measurement model and the tactile knee studies (issue #28, item 7).
+
+The model (:class:`TactileModel`, built per run by :func:`tactile_model`) sits between
+the plant's ``p_fc``/``contact_valid`` outputs and the controller's inputs (the fmpy
+master's ``tactile_hook``): noise, a bias, dropouts (single ticks or bursts) and a lost
+contact. The knee studies (:func:`knee_paper`, :func:`knee_allegro`) raise each error
+until the grasp slips; :func:`analyse_knee` draws the slip probability with its 95 %
+Wilson interval and marks the knee.
+"""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+import numpy as np
+
+#: the contacts in the order of the FMUs' arrays (c1, c2, c3)
+CONTACT_NAMES = ("index", "middle", "thumb")
+
+
+def burst_start_probability(dropout: float, burst_len: int) -> float:
+    """The probability q per tick that a contact not in a burst starts one, such that
+    the long-run fraction of lost samples is ``dropout``.
+
+    A burst loses ``L = burst_len`` consecutive ticks, its start tick included; the
+    contact is then available again and may start the next burst at once. A renewal
+    cycle is a geometric wait G ~ Geom(q) (E G = 1/q ticks, the last of them the start)
+    followed by L − 1 more lost ticks: E[cycle] = 1/q + L − 1 ticks of which L are lost,
+    so the fraction is d = L / (1/q + L − 1) and
+
+        q = d / (L (1 − d) + d).
+
+    L = 1 gives q = d: independent dropouts per tick (the model before bursts)."""
+    d, L = float(dropout), int(burst_len)
+    if not 0.0 <= d <= 1.0 or L < 1:
+        raise ValueError(f"dropout {d} must be in [0, 1] and burst_len {L} >= 1")
+    if d == 0.0:
+        return 0.0
+    return d / (L * (1.0 - d) + d)
+
+
+class TactileModel:
+    """p̃_fc = p_fc + b_i + N(0, σ² I) per tick and contact (the plant's own noise model,
+    done here so that bias directions, dropouts and seeds are per run). A sample that is
+    lost is *stale*: the controller gets the last delivered one again. Samples are lost
+
+    * by dropouts: with ``burst_len = 1`` with probability ``dropout`` per tick and
+      contact; with ``burst_len = L > 1`` a contact not in a burst starts one with
+      probability :func:`burst_start_probability` per tick, and the burst loses L
+      consecutive ticks of that contact (long-run fraction lost: ``dropout``);
+    * by a lost contact: the contact ``lost_contact`` (0, 1, 2 or None) delivers nothing
+      for lost_at_s ≤ t < lost_at_s + lost_for_s.
+
+    The first tick is always delivered (before it there is nothing to repeat). An
+    invalid contact passes through unchanged (it carries no reading). Seeded: the same
+    seed gives the same errors; the random stream of noise, bias and single-tick
+    dropouts is the one of the model before bursts and lost contacts (the burst state
+    draws the same one uniform per tick and contact; the lost contact draws nothing).
+
+    Counters: ``ticks``; ``dropped`` (stale samples delivered, either cause, each sample
+    once); ``bursts`` (dropout events started); ``lost_ticks`` (stale by the lost
+    contact). ``stale`` is the (n,) mask of the last tick's stale samples."""
+
+    def __init__(self, noise_m: float, bias_m: float, dropout: float, seed: int,
+                 n: int = len(CONTACT_NAMES), burst_len: int = 1,
+                 lost_contact: int | None = None, lost_at_s: float = 0.0,
+                 lost_for_s: float = 0.0):
+        self.noise_m, self.bias_m, self.dropout = float(noise_m), float(bias_m), float(dropout)
+        self.rng = np.random.default_rng(seed)
+        d = self.rng.normal(size=(n, 3))
+        d /= np.linalg.norm(d, axis=1, keepdims=True)
+        self.bias = self.bias_m * d
+        self.burst_len = int(burst_len)
+        self.start_probability = burst_start_probability(self.dropout, self.burst_len)
+        if lost_contact is not None and not 0 <= int(lost_contact) < n:
+            raise ValueError(f"lost_contact {lost_contact} is not one of the {n} contacts")
+        self.lost_contact = None if lost_contact is None else int(lost_contact)
+        self.lost_at_s, self.lost_for_s = float(lost_at_s), float(lost_for_s)
+        self._left = np.zeros(n, dtype=np.int64)  # ticks of the current burst still to lose
+        self.last = None
+        self.stale = np.zeros(n, dtype=bool)
+        self.dropped = 0
+        self.bursts = 0
+        self.lost_ticks = 0
+        self.ticks = 0
+
+    @property
+    def active(self) -> bool:
+        return (self.noise_m > 0 or self.bias_m > 0 or self.dropout > 0
+                or (self.lost_contact is not None and self.lost_for_s > 0))
+
+    def _dropouts(self, n: int) -> np.ndarray:
+        u = self.rng.random(n)
+        if self.burst_len == 1:
+            return u < self.dropout
+        in_burst = self._left > 0
+        start = ~in_burst & (u < self.start_probability)
+        self._left[in_burst] -= 1
+        self._left[start] = self.burst_len - 1
+        self.bursts += int(start.sum())
+        return in_burst | start
+
+    def _contact_lost(self, t: float) -> bool:
+        # half-open [lost_at, lost_at + lost_for); 1e-9 s absorbs the round-off of t_k
+        return (self.lost_contact is not None and self.lost_for_s > 0
+                and self.lost_at_s - 1e-9 <= t < self.lost_at_s + self.lost_for_s - 1e-9)
+
+    def __call__(self, k, t, p_fc, valid):
+        n = p_fc.shape[0]
+        meas = p_fc + self.bias
+        if self.noise_m > 0:
+            meas += self.noise_m * self.rng.standard_normal((n, 3))
+        meas = np.where(valid[:, None], meas, p_fc)  # an invalid contact carries no reading
+        stale = np.zeros(n, dtype=bool)
+        if self.last is not None:
+            if self.dropout > 0:
+                stale |= self._dropouts(n)
+            if self._contact_lost(t):
+                stale[self.lost_contact] = True
+                self.lost_ticks += 1
+            meas[stale] = self.last[stale]
+            self.dropped += int(stale.sum())
+        self.stale = stale
+        self.ticks += 1
+        self.last = meas.copy()
+        p_fc[:] = meas
+
+
+def tactile_model(params: dict, seed: int) -> TactileModel | None:
+    """The run's model, None when its parameters add no error."""
+    lost = params.get("tactile_lost_contact", "none")
+    m = TactileModel(params.get("tactile_noise_m", 0.0), params.get("tactile_bias_m", 0.0),
+                     params.get("tactile_dropout", 0.0), seed,
+                     burst_len=params.get("tactile_burst_len", 1),
+                     lost_contact=None if lost == "none" else CONTACT_NAMES.index(lost),
+                     lost_at_s=params.get("tactile_lost_at_s", 0.0),
+                     lost_for_s=params.get("tactile_lost_for_s", LOST_FOR_DEFAULT_S))
+    return m if m.active else None
+
+
+#: `tactile_lost_for_s` default: the longest run (`t_end` ≤ 120 s), i.e. to the end
+LOST_FOR_DEFAULT_S = 120.0
+
+
+# -- the knee studies ----------------------------------------------------------------------------
+
+#: the dropout fraction of the burst levels (bursts of L ticks losing half of the samples;
+#: L = 1 is the independent dropout at 0.5, the burst curve's first point)
+KNEE_BURST_DROPOUT = 0.5
+#: the margin ε of both hands: the paper hand's boundary value (study (c) "boundary") and
+#: Table II's own ε
+KNEE_EPSILON = 1.25
+#: run lengths: the paper hand's transient ends at about 9 s (the largest ‖e_p‖ per
+#: 0.5 s falls from 0.1 m at 6 s to below 2 cm from 9 s on, β settles at 0.40), the
+#: real hand's by 4 s (β within 0.1 % of its final 0.379 from 4 s, ‖e_p‖ within 1 %)
+KNEE_T_END_S = {"paper-10x": 10.0, "allegro": 6.0}
+#: the lost contact's start is drawn per run, uniform in [0, this] [s]
+KNEE_LOST_AT_MAX_S = {"paper-10x": 5.0, "allegro": 3.0}
+#: to the end of the run (longer than any KNEE_T_END_S)
+KNEE_LOST_WHOLE_S = 10.0
+
+KNEE_GRIDS = {
+    # the paper's 10x hand: fingertip radius 0.12 m
+    "paper-10x": {
+        "full": {"noise": [0.0, 0.005, 0.01, 0.015, 0.02, 0.03, 0.05, 0.1],
+                 "bias": [0.002, 0.005, 0.01, 0.02, 0.05, 0.1],
+                 "dropout": [0.3, 0.6, 0.8, 0.9, 0.95, 0.99],
+                 "burst": [1, 3, 10, 30, 100, 300, 1000],
+                 "lost_index_for": [0.1, 0.3, 1.0, 3.0, KNEE_LOST_WHOLE_S],
+                 "lost_whole": ["middle", "thumb"]},
+        "small": {"noise": [0.0, 0.01, 0.02, 0.05], "bias": [0.02], "dropout": [0.9],
+                  "burst": [30], "lost_index_for": [KNEE_LOST_WHOLE_S], "lost_whole": []},
+    },
+    # the real hand at scale 1: fingertip radius 0.012 m
+    "allegro": {
+        "full": {"noise": [0.0, 0.0005, 0.001, 0.0013, 0.0016, 0.002, 0.003, 0.005, 0.012,
+                           0.02],
+                 "bias": [0.002, 0.005, 0.008, 0.012, 0.02],
+                 "dropout": [0.3, 0.9, 0.99],
+                 "burst": [1, 30, 300, 1000],
+                 "lost_index_for": [0.3, KNEE_LOST_WHOLE_S],
+                 "lost_whole": ["middle", "thumb"]},
+        "small": {"noise": [0.0, 0.001, 0.002, 0.005], "bias": [0.012], "dropout": [0.99],
+                  "burst": [300], "lost_index_for": [KNEE_LOST_WHOLE_S], "lost_whole": []},
+    },
+}
+KNEE_SEEDS = {"full": 200, "small": 8}
+
+
+def knee_spec(hand: str, small: bool = False) -> dict:
+    """The knee study of one hand: each error alone, raised past the grasp's breaking
+    point, proposed law, ε = 1.25, bonded, ``KNEE_SEEDS`` runs per level. Each run draws
+    its own `tactile_lost_at_s` (uniform; used by the lost-contact levels only, so that
+    their runs differ) and so has its own seed: ``samples`` runs per level, no replicates."""
+    size = "small" if small else "full"
+    g = KNEE_GRIDS[hand][size]
+    grids = [{"tactile_noise_m": g["noise"]},
+             {"tactile_bias_m": g["bias"]},
+             {"tactile_dropout": g["dropout"]},
+             {"tactile_dropout": [KNEE_BURST_DROPOUT], "tactile_burst_len": g["burst"]},
+             {"tactile_lost_contact": ["index"], "tactile_lost_for_s": g["lost_index_for"]}]
+    if g["lost_whole"]:
+        grids.append({"tactile_lost_contact": g["lost_whole"],
+                      "tactile_lost_for_s": [KNEE_LOST_WHOLE_S]})
+    short = "paper" if hand == "paper-10x" else "allegro"
+    return {"name": f"tactile-knee-{short}" + ("-small" if small else ""),
+            "description": f"tactile errors to the breaking point, {hand}, ε = {KNEE_EPSILON}",
+            "seed": 29 if hand == "paper-10x" else 31, "samples": KNEE_SEEDS[size],
+            "base": {"hand": hand, "law": "proposed", "epsilon": KNEE_EPSILON,
+                     "t_end": KNEE_T_END_S[hand]},
+            "grid": grids,
+            "random": {"tactile_lost_at_s": {"uniform": [0.0, KNEE_LOST_AT_MAX_S[hand]]}}}
+
+
+def knee_paper(small: bool = False) -> dict:
+    return knee_spec("paper-10x", small)
+
+
+def knee_allegro(small: bool = False) -> dict:
+    return knee_spec("allegro", small)
+
+
+# -- the knee analysis ---------------------------------------------------------------------------
+
+
+def slipped(df):
+    """The slip verdict of each completed row: the one place the knee studies read it.
+    ``slipped`` is the campaign's column (on main: some tick with β > μ or tension at a
+    valid contact, or the compliant model slipping; with the recount's metrics it is
+    the tolerance verdict β > μ(1 + 10⁻³) or tension); a table without it falls back
+    to ``time_above_mu_any > 0``. Failed rows (ok = false) give False here: they are
+    counted apart, never as slips."""
+    ok = df["ok"].astype(bool)
+    if "slipped" in df.columns:
+        s = df["slipped"].where(ok, False).fillna(False).astype(bool)
+    else:
+        s = (df["time_above_mu_any"].where(ok, 0.0).fillna(0.0) > 0)
+    return s & ok
+
+
+def wilson(s: int, n: int, z: float = 1.96) -> tuple[float, float]:
+    """The 95 % Wilson score interval of s successes in n trials ((nan, nan) for n = 0)."""
+    if n == 0:
+        return float("nan"), float("nan")
+    p = s / n
+    d = 1 + z * z / n
+    c = (p + z * z / (2 * n)) / d
+    h = z * math.sqrt(p * (1 - p) / n + z * z / (4 * n * n)) / d
+    return max(0.0, c - h), min(1.0, c + h)
+
+
+def knee_kind(r) -> tuple[str, float, str]:
+    """(kind, level, unit) of a knee-study row (its p_ columns)."""
+    lost = r.get("p_tactile_lost_contact", "none")
+    if isinstance(lost, str) and lost != "none":
+        return f"lost {lost}", float(r["p_tactile_lost_for_s"]), "s"
+    d = float(r.get("p_tactile_dropout", 0.0) or 0.0)
+    if float(r.get("p_tactile_bias_m", 0.0) or 0.0) > 0:
+        return "bias", float(r["p_tactile_bias_m"]), "m"
+    if d > 0 and (int(r.get("p_tactile_burst_len", 1) or 1) > 1 or d == KNEE_BURST_DROPOUT):
+        return "burst", float(r.get("p_tactile_burst_len", 1) or 1), "ticks"
+    if d > 0:
+        return "dropout", d, "p"
+    return "noise", float(r.get("p_tactile_noise_m", 0.0) or 0.0), "m"
+
+
+KIND_ORDER = ("noise", "bias", "dropout", "burst", "lost index", "lost middle", "lost thumb")
+
+
+def knee_table(df):
+    """One row per (kind, level): runs, failed (ok = false, apart), completed, slipped,
+    p = slipped / completed with its Wilson interval, p_fail = failed / runs with its
+    interval, p_break = (slipped + failed) / runs with its interval, medians of the
+    final errors and of the largest β, and `knee` / `knee_break` on the lowest level of
+    each kind whose interval excludes 0."""
+    import pandas as pd
+
+    df = df.copy()
+    kl = df.apply(lambda r: knee_kind(r), axis=1, result_type="expand")
+    df["kind"], df["level"], df["unit"] = kl[0], kl[1], kl[2]
+    df["_slip"] = slipped(df)
+    df["_ok"] = df["ok"].astype(bool)
+    has_stable = "stable" in df.columns
+    rows = []
+    for (kind, level), g in df.groupby(["kind", "level"], sort=False):
+        okg = g[g["_ok"]]
+        n, runs = len(okg), len(g)
+        s, f = int(okg["_slip"].sum()), runs - len(okg)
+        lo, hi = wilson(s, n)
+        flo, fhi = wilson(f, runs)
+        blo, bhi = wilson(s + f, runs)
+        beta = okg[[c for c in ("max_beta_c1", "max_beta_c2", "max_beta_c3") if c in okg]]
+        rec = {"kind": kind, "level": level, "unit": g["unit"].iloc[0], "runs": runs,
+               "failed": f, "completed": n, "slipped": s,
+               "p": s / n if n else float("nan"), "ci_lo": lo, "ci_hi": hi,
+               "p_fail": f / runs if runs else float("nan"), "fail_ci_lo": flo,
+               "fail_ci_hi": fhi, "p_break": (s + f) / runs if runs else float("nan"),
+               "break_ci_lo": blo, "break_ci_hi": bhi,
+               "final_e_p_median_m": float(okg["final_position_error_m"].median()) if n else float("nan"),
+               "final_e_o_median_rad": float(okg["final_orientation_error_rad"].median()) if n else float("nan"),
+               "max_beta_median": float(beta.max(axis=1).median()) if n else float("nan")}
+        if has_stable:
+            rec["stable"] = int(okg["stable"].fillna(False).astype(bool).sum())
+        rows.append(rec)
+    t = pd.DataFrame(rows)
+    if t.empty:
+        return t
+    t["_k"] = t["kind"].map(lambda k: KIND_ORDER.index(k) if k in KIND_ORDER else len(KIND_ORDER))
+    t = t.sort_values(["_k", "level"]).drop(columns="_k").reset_index(drop=True)
+    t["knee"] = False
+    t["knee_break"] = False
+    for kind, g in t.groupby("kind", sort=False):
+        for col, lo in (("knee", "ci_lo"), ("knee_break", "break_ci_lo")):
+            hit = g[g[lo] > 0]
+            if len(hit):
+                t.loc[hit.index[0], col] = True
+    return t
+
+
+def knees(t) -> dict:
+    """{kind: (knee level or None, knee_break level or None)} of a :func:`knee_table`."""
+    out = {}
+    for kind, g in t.groupby("kind", sort=False):
+        k = g[g["knee"]]["level"]
+        b = g[g["knee_break"]]["level"]
+        out[kind] = (float(k.iloc[0]) if len(k) else None, float(b.iloc[0]) if len(b) else None)
+    return out
+
+
+def _fmt_level(level: float, unit: str) -> str:
+    if unit == "m":
+        return f"{level * 1e3:g} mm"
+    if unit == "ticks":
+        return f"{level:g}"
+    if unit == "s":
+        return "to end" if level >= KNEE_LOST_WHOLE_S else f"{level:g} s"
+    return f"{level:g}"
+
+
+def analyse_knee(df, out: Path) -> str:
+    """The knee study's table (``tactile_knee_table.csv``, Markdown) and figure
+    (``tactile_knee.png``/``.svg``): per kind, the slip probability of the completed runs
+    with its 95 % Wilson interval as error bars (drawn at 0 too), the failed runs' and the
+    breakdown's (slip or failed) probabilities beside it, the knee marked."""
+    from .studies import _md, _plt
+
+    t = knee_table(df)
+    out = Path(out)
+    t.to_csv(out / "tactile_knee_table.csv", index=False)
+    hands = sorted(df["p_hand"].dropna().unique()) if "p_hand" in df else []
+    kinds = [k for k in KIND_ORDER if k in set(t["kind"])] + \
+        [k for k in dict.fromkeys(t["kind"]) if k not in KIND_ORDER]
+    plt = _plt()
+    fig, axs = plt.subplots(1, max(1, len(kinds)), figsize=(3.3 * max(1, len(kinds)), 4.2),
+                            sharey=True, squeeze=False)
+    for ax, kind in zip(axs[0], kinds):
+        g = t[t["kind"] == kind].reset_index(drop=True)
+        x = np.arange(len(g))
+        for dx, (p, lo, hi, label, c, m) in zip((-0.12, 0.0, 0.12), (
+                ("p", "ci_lo", "ci_hi", "P(slip | completed)", "C0", "o"),
+                ("p_fail", "fail_ci_lo", "fail_ci_hi", "P(failed run)", "C3", "x"),
+                ("p_break", "break_ci_lo", "break_ci_hi", "P(slip or failed)", "C2", "s"))):
+            y = g[p].to_numpy(float)
+            ax.errorbar(x + dx, y, yerr=[y - g[lo].to_numpy(float), g[hi].to_numpy(float) - y],
+                        fmt=m, color=c, capsize=3, ms=4, lw=1, label=label)
+        for col, c, ls in (("knee", "C0", "--"), ("knee_break", "C2", ":")):
+            k = g.index[g[col]]
+            if len(k):
+                ax.axvline(k[0], color=c, ls=ls, lw=1.2)
+                ax.annotate("knee" if col == "knee" else "knee (slip or failed)",
+                            (k[0], 1.02 if col == "knee" else 0.92), color=c, fontsize=7,
+                            ha="center")
+        ax.set_xticks(x, [_fmt_level(v, u) for v, u in zip(g["level"], g["unit"])],
+                      rotation=60, fontsize=7)
+        ax.set_ylim(-0.05, 1.1)
+        ax.set_title(kind, fontsize=9)
+        ax.grid(True, alpha=0.3)
+    axs[0][0].set_ylabel("probability (95 % Wilson interval)")
+    axs[0][-1].legend(fontsize=7, loc="center right")
+    seeds = int(t["runs"].max()) if len(t) else 0
+    fig.suptitle(f"Tactile errors to the breaking point: {', '.join(hands)}, proposed law, "
+                 f"ε = {KNEE_EPSILON:g} (bonded), up to {seeds} runs per level", fontsize=10)
+    fig.tight_layout()
+    fig.savefig(out / "tactile_knee.png", dpi=110)
+    fig.savefig(out / "tactile_knee.svg")
+    plt.close(fig)
+    lines = [f"knees ({', '.join(hands)}): " + "; ".join(
+        f"{k}: slip {_fmt_level(a, t[t['kind'] == k]['unit'].iloc[0]) if a is not None else 'none'}"
+        f", slip or failed {_fmt_level(b, t[t['kind'] == k]['unit'].iloc[0]) if b is not None else 'none'}"
+        for k, (a, b) in knees(t).items()), ""]
+    cols = [c for c in t.columns if c not in ("fail_ci_lo", "fail_ci_hi")]
+    return "\n".join(lines) + _md(t, cols, {
+        "p": ".3f", "ci_lo": ".3f", "ci_hi": ".3f", "p_fail": ".3f", "p_break": ".3f",
+        "break_ci_lo": ".3f", "break_ci_hi": ".3f", "final_e_p_median_m": ".3g",
+        "final_e_o_median_rad": ".3g", "max_beta_median": ".3g", "level": "g"})
+
+
+KNEE_STUDIES = {"tactile-knee-paper": knee_paper, "tactile-knee-allegro": knee_allegro}
+KNEE_ANALYSES = {"tactile-knee-paper": analyse_knee, "tactile-knee-allegro": analyse_knee}
