@@ -280,9 +280,10 @@ def test_knee_specs(study, small):
     assert all(len(s) == seeds for s in per_level.values())
     assert len({s for v in per_level.values() for s in v}) == len(runs)  # a seed per run
     kinds = {k for k, _ in per_level}
-    assert {"noise", "bias", "dropout", "burst", "lost index"} <= kinds
+    assert {"noise", "bias", "dropout", "burst"} <= kinds
+    assert any(k.startswith("lost ") for k in kinds)
     if not small:
-        assert {"lost middle", "lost thumb"} <= kinds
+        assert {"lost index", "lost middle", "lost thumb"} <= kinds
         radius = 0.12 if hand == "paper-10x" else 0.012
         assert max(lv for k, lv in per_level if k == "noise") >= 0.8 * radius
         assert max(lv for k, lv in per_level if k == "dropout") == 0.99

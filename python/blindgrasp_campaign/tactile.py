@@ -161,28 +161,29 @@ KNEE_LOST_AT_MAX_S = {"paper-10x": 5.0, "allegro": 3.0}
 KNEE_LOST_WHOLE_S = 10.0
 
 KNEE_GRIDS = {
-    # the paper's 10x hand: fingertip radius 0.12 m
+    # the paper's 10x hand: fingertip radius 0.12 m (noise and bias stop at the
+    # parameters' domain, 0.1 m; every run fails from 0.05 m on in the probe)
     "paper-10x": {
-        "full": {"noise": [0.0, 0.005, 0.01, 0.015, 0.02, 0.03, 0.05, 0.1],
-                 "bias": [0.002, 0.005, 0.01, 0.02, 0.05, 0.1],
-                 "dropout": [0.3, 0.6, 0.8, 0.9, 0.95, 0.99],
-                 "burst": [1, 3, 10, 30, 100, 300, 1000],
-                 "lost_index_for": [0.1, 0.3, 1.0, 3.0, KNEE_LOST_WHOLE_S],
+        "full": {"noise": [0.0, 0.005, 0.01, 0.0125, 0.015, 0.0175, 0.02, 0.03, 0.05, 0.1],
+                 "bias": [0.001, 0.002, 0.003, 0.005, 0.01, 0.02, 0.05, 0.1],
+                 "dropout": [0.3, 0.6, 0.7, 0.8, 0.9, 0.95, 0.99],
+                 "burst": [1, 10, 20, 30, 50, 100, 300, 1000],
+                 "lost_index_for": [0.3, 1.0, 3.0, KNEE_LOST_WHOLE_S],
                  "lost_whole": ["middle", "thumb"]},
-        "small": {"noise": [0.0, 0.01, 0.02, 0.05], "bias": [0.02], "dropout": [0.9],
-                  "burst": [30], "lost_index_for": [KNEE_LOST_WHOLE_S], "lost_whole": []},
+        "small": {"noise": [0.0, 0.01, 0.015, 0.02], "bias": [0.005], "dropout": [0.8],
+                  "burst": [100], "lost_index_for": [], "lost_whole": ["thumb"]},
     },
     # the real hand at scale 1: fingertip radius 0.012 m
     "allegro": {
-        "full": {"noise": [0.0, 0.0005, 0.001, 0.0013, 0.0016, 0.002, 0.003, 0.005, 0.012,
-                           0.02],
-                 "bias": [0.002, 0.005, 0.008, 0.012, 0.02],
+        "full": {"noise": [0.0, 0.0005, 0.001, 0.0012, 0.0014, 0.0016, 0.0018, 0.002, 0.003,
+                           0.005, 0.012, 0.02],
+                 "bias": [0.002, 0.005, 0.006, 0.007, 0.008, 0.01, 0.012, 0.02],
                  "dropout": [0.3, 0.9, 0.99],
                  "burst": [1, 30, 300, 1000],
                  "lost_index_for": [0.3, KNEE_LOST_WHOLE_S],
                  "lost_whole": ["middle", "thumb"]},
-        "small": {"noise": [0.0, 0.001, 0.002, 0.005], "bias": [0.012], "dropout": [0.99],
-                  "burst": [300], "lost_index_for": [KNEE_LOST_WHOLE_S], "lost_whole": []},
+        "small": {"noise": [0.0, 0.001, 0.0016, 0.002], "bias": [0.008], "dropout": [0.99],
+                  "burst": [1000], "lost_index_for": [], "lost_whole": ["thumb"]},
     },
 }
 KNEE_SEEDS = {"full": 200, "small": 8}
@@ -198,8 +199,9 @@ def knee_spec(hand: str, small: bool = False) -> dict:
     grids = [{"tactile_noise_m": g["noise"]},
              {"tactile_bias_m": g["bias"]},
              {"tactile_dropout": g["dropout"]},
-             {"tactile_dropout": [KNEE_BURST_DROPOUT], "tactile_burst_len": g["burst"]},
-             {"tactile_lost_contact": ["index"], "tactile_lost_for_s": g["lost_index_for"]}]
+             {"tactile_dropout": [KNEE_BURST_DROPOUT], "tactile_burst_len": g["burst"]}]
+    if g["lost_index_for"]:
+        grids.append({"tactile_lost_contact": ["index"], "tactile_lost_for_s": g["lost_index_for"]})
     if g["lost_whole"]:
         grids.append({"tactile_lost_contact": g["lost_whole"],
                       "tactile_lost_for_s": [KNEE_LOST_WHOLE_S]})
@@ -367,21 +369,23 @@ def analyse_knee(df, out: Path) -> str:
         for col, c, ls in (("knee", "C0", "--"), ("knee_break", "C2", ":")):
             k = g.index[g[col]]
             if len(k):
-                ax.axvline(k[0], color=c, ls=ls, lw=1.2)
+                ax.axvline(k[0], color=c, ls=ls, lw=1.0, alpha=0.5, zorder=0)
                 ax.annotate("knee" if col == "knee" else "knee (slip or failed)",
                             (k[0], 1.02 if col == "knee" else 0.92), color=c, fontsize=7,
                             ha="center")
         ax.set_xticks(x, [_fmt_level(v, u) for v, u in zip(g["level"], g["unit"])],
                       rotation=60, fontsize=7)
+        ax.set_xlim(-0.5, len(g) - 0.5)
         ax.set_ylim(-0.05, 1.1)
         ax.set_title(kind, fontsize=9)
         ax.grid(True, alpha=0.3)
     axs[0][0].set_ylabel("probability (95 % Wilson interval)")
-    axs[0][-1].legend(fontsize=7, loc="center right")
+    handles, labels = axs[0][0].get_legend_handles_labels()
+    fig.legend(handles, labels, fontsize=8, loc="lower center", ncol=3)
     seeds = int(t["runs"].max()) if len(t) else 0
     fig.suptitle(f"Tactile errors to the breaking point: {', '.join(hands)}, proposed law, "
                  f"ε = {KNEE_EPSILON:g} (bonded), up to {seeds} runs per level", fontsize=10)
-    fig.tight_layout()
+    fig.tight_layout(rect=(0, 0.07, 1, 1))
     fig.savefig(out / "tactile_knee.png", dpi=110)
     fig.savefig(out / "tactile_knee.svg")
     plt.close(fig)
