@@ -119,6 +119,154 @@ def test_readings_reach_the_fmus_as_parameters_and_scenarios(tmp_path):
     assert "experiment-box-nogravity" in pathlib.Path(scen).read_text()
 
 
+# -- metrics on hand-made recordings (defs28 items 1-3) ------------------------------------
+
+def _recording(n=400, ts=0.01, beta=None, fn=1.0, planned=None, valid=None, status=None,
+               err=None, force=None):
+    """A Results with the signals metrics() reads: constant forces unless given."""
+    from blindgrasp_cosim import Results
+
+    t = np.arange(n) * ts
+    sig = {"time": t[:, None], "controller.tau": np.zeros((n, 9)),
+           "controller.task_error": np.zeros((n, 6)) if err is None else err,
+           "controller.planned_contact_forces": np.tile([0.0, 0.0, 1.0], (n, 3))
+           if planned is None else planned,
+           "controller.solver_status": np.zeros((n, 1)) if status is None else status[:, None],
+           "plant.contact_force": np.tile([0.0, 0.0, fn], (n, 3)) if force is None else force,
+           "plant.contact_valid": np.ones((n, 3)) if valid is None else valid,
+           "plant.required_friction": np.zeros((n, 3)) if beta is None else beta,
+           "plant.slipping": np.zeros((n, 3)), "plant.object_position": np.zeros((n, 3))}
+    cols, data = [], []
+    for k, a in sig.items():
+        scalar = k in ("time", "controller.solver_status")  # scalar signals: no index
+        cols += [k] if scalar else [f"{k}[{j}]" for j in range(a.shape[1])]
+        data.append(a)
+    return Results(cols, np.hstack(data))
+
+
+CTRL = {"law": "proposed", "mu_hat": 0.9, "rolling_angle": 0.0, "epsilon": 0.3,
+        "epsilon_used": 0.3, "mu_tilde": 0.9}
+
+
+def test_a_beta_just_over_mu_within_the_tolerance_is_not_slip_and_tension_is_counted_apart():
+    from blindgrasp_campaign.run import SLIP_TOLERANCE, metrics
+
+    mu, n = 0.9, 400
+    beta = np.full((n, 3), 0.5)
+    beta[10:20, 0] = mu * (1 + 0.5 * SLIP_TOLERANCE)  # within δ: not above μ
+    beta[30:35, 1] = mu * (1 + 2 * SLIP_TOLERANCE)    # above μ(1+δ), below 1.01 μ
+    beta[40:42, 1] = mu * 1.02                         # above 1.01 μ, below 1.05 μ
+    beta[50:53, 2] = np.inf                            # tension: its own count
+    beta[60:61, 0] = mu * 1.06
+    m = metrics(_recording(n, beta=beta), mu, CTRL)
+    ts = 0.01
+    assert m["time_above_mu_raw_c1"] == pytest.approx(11 * ts)
+    assert m["time_above_mu_c1"] == pytest.approx(1 * ts)  # only the 1.06 μ tick
+    assert m["time_above_mu_0p1pct_c1"] == pytest.approx(1 * ts)
+    assert m["time_above_mu_5pct_c1"] == pytest.approx(1 * ts)
+    assert m["first_above_mu_c1"] == pytest.approx(0.60)
+    assert m["time_above_mu_c2"] == pytest.approx(7 * ts)
+    assert m["time_above_mu_1pct_c2"] == pytest.approx(2 * ts)
+    assert m["time_above_mu_5pct_c2"] == 0.0
+    assert m["max_excess_c2"] == pytest.approx(0.02 * mu)
+    assert m["max_excess_c3"] == pytest.approx(0.5 - mu)  # finite β only: negative
+    assert m["time_above_mu_c3"] == 0.0 and m["time_above_mu_raw_c3"] == 0.0
+    assert m["tension_time_c3"] == pytest.approx(3 * ts) and m["tension_time_c1"] == 0.0
+    assert m["tension_time_any"] == pytest.approx(3 * ts)
+    assert m["time_above_mu_any"] == pytest.approx((1 + 7 + 3) * ts)  # above or tension
+    assert m["last_above_mu_1pct_any"] == pytest.approx(0.60)
+    assert m["slipped"]
+    # only the within-δ excursion: no slip
+    beta2 = np.full((n, 3), 0.5)
+    beta2[10:20, 0] = mu * (1 + 0.5 * SLIP_TOLERANCE)
+    m2 = metrics(_recording(n, beta=beta2), mu, CTRL)
+    assert m2["time_above_mu_any"] == 0.0 and not m2["slipped"]
+    assert m2["time_above_mu_raw_any"] == pytest.approx(10 * ts)
+    # an invalid contact in "tension" is not tension
+    valid = np.ones((n, 3))
+    valid[:, 2] = 0
+    m3 = metrics(_recording(n, beta=beta, valid=valid), mu, CTRL)
+    assert m3["tension_time_c3"] == 0.0
+
+
+def test_a_tension_run_with_bounded_states_is_stable_and_a_growing_error_is_not():
+    from blindgrasp_campaign.run import metrics
+
+    n, ts = 400, 0.01  # 4 s
+    t = np.arange(n) * ts
+    err = np.zeros((n, 6))
+    err[:, 0] = 0.02 * np.exp(-t)  # decaying position error
+    beta = np.full((n, 3), 0.3)
+    beta[100:300, 1] = np.inf      # a pulling contact for 2 s
+    m = metrics(_recording(n, beta=beta, err=err), 0.9, CTRL)
+    assert m["stable"] and not m["finite"] and m["slipped"]
+    grow = err.copy()
+    grow[:, 3] = 1e-3 * np.exp(t)  # orientation error growing past the first second's peak
+    assert not metrics(_recording(n, beta=beta, err=grow), 0.9, CTRL)["stable"]
+    small = err.copy()
+    small[:, 3] = 1e-3 * t  # grows, but stays below the 1e-2 rad floor
+    assert metrics(_recording(n, beta=beta, err=small), 0.9, CTRL)["stable"]
+    nan_tau = _recording(n, beta=beta, err=err)
+    nan_tau.data[200, nan_tau.columns.index("controller.tau[4]")] = np.nan
+    assert not metrics(nan_tau, 0.9, CTRL)["stable"]
+    valid = np.ones((n, 3))
+    valid[-1, 0] = 0
+    assert not metrics(_recording(n, beta=beta, err=err, valid=valid), 0.9, CTRL)["stable"]
+
+
+def test_eps0_on_a_hand_made_recording():
+    from blindgrasp_campaign.run import cone_margin, metrics
+
+    n, mu = 50, 0.9
+    planned = np.tile([0.0, 0.0, 2.0], (n, 3))  # m(z) = 0.9 * 2 / √2
+    planned[20, 3:6] = [0.3, 0.4, 2.0]           # m(z) = (1.8 - 0.5) / √2 at row 20, c2
+    force = np.tile([0.0, 0.0, 2.0], (n, 3))
+    # the force that acted after row 20's plan (row 21), contact 2: far less margin
+    force[21, 3:6] = [0.6, 0.8, 1.5]              # m = (1.35 - 1.0) / √2
+    rec = _recording(n, planned=planned, force=force)
+    m = metrics(rec, mu, CTRL)
+    want = ((1.8 - 0.5) - (1.35 - 1.0)) / np.sqrt(2)
+    assert m["eps0"] == pytest.approx(want) and m["eps0_t"] == pytest.approx(20 * 0.01)
+    # row 21's own plan against row 22 gains margin: the plan (row 21) is unchanged
+    assert m["min_planned_margin"] == pytest.approx(1.3 / np.sqrt(2))
+    assert cone_margin(np.array([3.0, 4.0, 10.0]), 0.9) == pytest.approx(4.0 / np.sqrt(2))
+    assert m["assumption9"] and m["epsilon_used"] == 0.3 and m["mu_hat_used"] == 0.9
+    # ε = 0.3 < eps0: the claim says nothing; ε >= eps0 with slip: a counterexample
+    beta = np.zeros((n, 3))
+    beta[30, 0] = 1.0
+    rec2 = _recording(n, planned=planned, beta=beta, force=force)
+    m2 = metrics(rec2, mu, CTRL)
+    assert not m2["theorem2_counterexample"] and m2["eps0"] > 0.3
+    big = dict(CTRL, epsilon=2.0, epsilon_used=2.0, mu_hat=1.0)
+    m3 = metrics(rec2, mu, big)
+    assert m3["theorem2_counterexample"]
+    assert "mu_hat 1 > mu 0.9" in m3["theorem2_failed_assumption"]
+    assert "planned margin below epsilon" in m3["theorem2_failed_assumption"]
+    assert not m3["assumption9"]
+    # a contact invalid at one of the two rows: that pair does not count
+    valid = np.ones((n, 3))
+    valid[21, 1] = 0
+    m4 = metrics(_recording(n, planned=planned, valid=valid, force=force), mu, CTRL)
+    assert m4["eps0"] == pytest.approx(0.0, abs=1e-12)
+
+
+def test_the_controller_settings_are_what_the_fmu_ran_with(fmus, tmp_path):
+    from blindgrasp_campaign.run import (controller_theorem2_settings, fmu_settings,
+                                         fmu_start_values)
+
+    starts = fmu_start_values(fmus[0])
+    assert starts["mu_hat"] == 0.9 and starts["epsilon"] == 0.3 and starts["rolling_angle"] == 0
+    law, _, _, _, ctrl, _ = fmu_settings({"law": "proposed", "rolling_angle": 0.1}, tmp_path)
+    s = controller_theorem2_settings(law, ctrl, starts)
+    assert s["epsilon_used"] == 0.3 and s["mu_tilde"] == pytest.approx(np.tan(np.arctan(0.9) - 0.1))
+    law, _, _, _, ctrl, _ = fmu_settings({"law": "gfo", "epsilon": 1.5}, tmp_path)
+    s = controller_theorem2_settings(law, ctrl, starts)
+    assert s["epsilon_used"] == 0.0 and s["mu_tilde"] == 0.9  # law B: ε = 0, α = 0
+    law, _, _, _, ctrl, _ = fmu_settings({"hand": "allegro"}, tmp_path)
+    s = controller_theorem2_settings(law, ctrl, starts)
+    assert s["mu_hat"] == 2.5 and s["epsilon_used"] == 1.25  # Table II
+
+
 # -- campaigns through the FMUs ------------------------------------------------------------
 
 SMALL = {"name": "t-small", "seed": 5, "base": {"t_end": 0.06},
@@ -180,7 +328,9 @@ def test_the_rust_engine_gives_the_python_engines_metrics_and_extracts_the_fmus_
     b = read_results(tmp_path / "rs").sort_values("run_id").reset_index(drop=True)
     assert list(a["run_id"]) == list(b["run_id"]) and len(a) == 4
     for col in ["max_beta_c1", "max_beta_c2", "max_beta_c3", "time_above_mu_any",
-                "final_position_error_m", "final_orientation_error_rad", "max_abs_tau_Nm",
+                "time_above_mu_raw_any", "time_above_mu_1pct_c2", "tension_time_any",
+                "max_excess_c1", "eps0", "eps0_t", "min_planned_margin", "stable",
+                "theorem2_counterexample", "epsilon_used", "final_position_error_m", "final_orientation_error_rad", "max_abs_tau_Nm",
                 "solver_status_hist", "n_ticks"]:
         assert list(a[col]) == list(b[col]), col
     # four runs, two FMUs: each extracted once into the campaign's cache

@@ -7,10 +7,11 @@ printed (run with ``-s`` to see them). Skips ONLY if an FMU file is missing
 (REQUIRE_FMUS=1 makes that a failure); everything else is a failure.
 
 Criteria and tolerances:
-- β ≤ μ "at every contact for all 15 s": max β ≤ μ + 1e-9 over all ticks.
+- β ≤ μ "at every contact for all 15 s": max β ≤ μ (1 + δ) over all ticks, δ =
+  SLIP_TOLERANCE = 1e-3 (relative; blindgrasp_campaign.run, the campaigns' slip criterion).
 - errors converge: the final ‖e_p‖, ‖e_o‖ are below 5 % of their peaks, and
   over the last second they are no larger than over the second before.
-- "exceeds μ": max β > μ (centroid at contacts 1 and 2; gfo at any contact
+- "exceeds μ": max β > μ (1 + δ) (centroid at contacts 1 and 2; gfo at any contact
   after t = 0, when the step disturbance hits).
 - gfo and proposed errors "coincide": max |e_gfo − e_prop| ≤ 1 % of max |e_prop|
   over the first 5 s and ≤ 15 % over the 15 s, per component group (position,
@@ -58,6 +59,7 @@ sys.path.insert(0, str(ROOT / "python"))
 from blindgrasp_cosim import (PAPER_CONTROLLER_PARAMETERS, CoSimulation, Results,  # noqa: E402
                               call_status, run, save_restore_rerun)
 from blindgrasp_cosim.fmu import ERROR  # noqa: E402
+from blindgrasp_campaign.run import SLIP_TOLERANCE  # noqa: E402
 from conftest import runner_binary  # noqa: E402
 
 T_END = 15.0
@@ -165,10 +167,10 @@ MECH_LAW, MECH_FRICTION = "proposed", False
 def test_proposed_keeps_beta_below_mu(fmus, mu):
     r = sim(fmus, "proposed")
     b, t = beta(r), r["time"]
-    above = np.max(b, axis=1) > mu
+    above = np.max(b, axis=1) > mu * (1 + SLIP_TOLERANCE)
     print(f"proposed (eps 0.3): max beta per contact {b.max(axis=0)} vs mu {mu}; above mu for "
           f"{above.sum() * (t[1] - t[0]):.3f} s")
-    assert b.max() <= mu + 1e-9, f"max β {b.max(axis=0)} > μ = {mu}"
+    assert b.max() <= mu * (1 + SLIP_TOLERANCE), f"max β {b.max(axis=0)} > μ (1 + δ), μ = {mu}"
 
 
 def test_proposed_errors_converge(fmus):
@@ -185,7 +187,7 @@ def test_proposed_with_a_larger_margin_never_exceeds_mu(fmus, mu):
     b = beta(r)
     print(f"proposed (eps 1.5): max beta per contact {b.max(axis=0)} vs mu {mu}")
     assert np.all(np.isfinite(b)), "every contact pushes (no pulling bond) at every tick"
-    assert b.max() <= mu + 1e-9, f"max β {b.max(axis=0)} > μ = {mu}"
+    assert b.max() <= mu * (1 + SLIP_TOLERANCE), f"max β {b.max(axis=0)} > μ (1 + δ), μ = {mu}"
     ep, eo = err_norms(r)
     _assert_converges("proposed eps 1.5 |e_p| [m]", ep, r)
     _assert_converges("proposed eps 1.5 |e_o| [rad]", eo, r)
@@ -195,13 +197,14 @@ def test_centroid_exceeds_mu_at_contacts_1_and_2(fmus, mu):
     b = beta(sim(fmus, "centroid"))
     mx = np.max(b, axis=0)
     print(f"centroid: max beta per contact {mx} vs mu {mu}")
-    assert mx[0] > mu and mx[1] > mu, f"centroid max β {mx} should exceed μ = {mu} at contacts 1 and 2"
+    lim = mu * (1 + SLIP_TOLERANCE)
+    assert mx[0] > lim and mx[1] > lim, f"centroid max β {mx} should exceed μ (1 + δ), μ = {mu}, at contacts 1 and 2"
 
 
 def test_gfo_exceeds_mu_after_the_disturbance(fmus, mu):
     r = sim(fmus, "gfo")
     b, t = beta(r), r["time"]
-    above = np.max(b, axis=1) > mu
+    above = np.max(b, axis=1) > mu * (1 + SLIP_TOLERANCE)
     print(f"gfo: max beta per contact {np.max(b, axis=0)}; "
           f"above mu for {above.sum() * (t[1] - t[0]):.3f} s, first at "
           f"{t[above][0] if above.any() else None} s")

@@ -205,9 +205,114 @@ def tactile_model(params: dict, seed: int) -> TactileModel | None:
 
 # -- metrics ----------------------------------------------------------------------------------
 
+#: The relative slip tolerance δ (issue #28): a contact is "above μ" at a tick when its β is
+#: finite and β > μ (1 + δ). 1000x the round-off of β (~1e-6) and below any physically
+#: meaningful difference (friction coefficients are not known to 0.1 %); a settled bonded
+#: grasp on the pyramid's edge sits within 1e-3 of μ by construction when μ̂ = μ, α = 0.
+SLIP_TOLERANCE = 1e-3
+#: The graded thresholds reported beside the criterion: column suffix -> relative excess.
+GRADES = (("0p1pct", 1e-3), ("1pct", 1e-2), ("5pct", 5e-2))
+#: The controller parameters the metrics need (Theorem 2): law, ε, μ̂, α.
+THEOREM2_PARAMETERS = ("mu_hat", "rolling_angle", "epsilon")
+CONVENTIONAL_LAWS = ("centroid", "gfo", "conventional-centroid", "conventional-gfo")
 
-def metrics(r, mu: float) -> dict:
-    """The row's metrics from a recording (:class:`blindgrasp_cosim.Results`)."""
+
+def effective_friction(mu_hat: float, alpha: float) -> float:
+    """μ̃ = tan(atan μ̂ − α) (control/src/friction.rs ``effective_friction``); NaN where the
+    controller refuses the pair (μ̂ <= 0, α < 0, or an empty cone)."""
+    if not (math.isfinite(mu_hat) and mu_hat > 0 and math.isfinite(alpha) and alpha >= 0):
+        return float("nan")
+    ang = math.atan(mu_hat) - alpha
+    return math.tan(ang) if ang > 0 else float("nan")
+
+
+def controller_theorem2_settings(law: str, ctrl: dict, defaults: dict) -> dict:
+    """What the controller ran with, for Theorem 2: ``law``, ``mu_hat``, ``rolling_angle``,
+    ``epsilon`` (the set values ``ctrl``, else the FMU's start values ``defaults``), and the
+    effective ``epsilon_used``, ``mu_tilde`` of its QP (control/src/params.rs
+    ``effective_margin_and_friction``: the conventional laws run with ε = 0 and μ̃ = μ̂;
+    the proposed law with ε and tan(atan μ̂ − α))."""
+    out = {"law": str(law)}
+    for k in THEOREM2_PARAMETERS:
+        v = ctrl.get(k, defaults.get(k))
+        if v is None:
+            raise KeyError(f"the controller parameter {k!r} has no value and no start value")
+        out[k] = float(v)
+    if out["law"] in CONVENTIONAL_LAWS:
+        out["epsilon_used"], out["mu_tilde"] = 0.0, out["mu_hat"]
+    else:
+        out["epsilon_used"] = out["epsilon"]
+        out["mu_tilde"] = effective_friction(out["mu_hat"], out["rolling_angle"])
+    return out
+
+
+_START_VALUES: dict = {}
+
+
+def fmu_start_values(fmu_path) -> dict:
+    """The start values of the controller FMU's Float64 parameters (its modelDescription.xml),
+    cached per file and modification time."""
+    import xml.etree.ElementTree as ET
+    import zipfile
+
+    p = Path(fmu_path)
+    key = (str(p.resolve()), p.stat().st_mtime_ns)
+    if key not in _START_VALUES:
+        with zipfile.ZipFile(p) as z:
+            root = ET.fromstring(z.read("modelDescription.xml"))
+        vals = {}
+        for v in root.iter("Float64"):
+            if v.get("causality") == "parameter" and v.get("start") is not None:
+                parts = v.get("start").split()
+                vals[v.get("name")] = float(parts[0]) if len(parts) == 1 else [float(x) for x in parts]
+        _START_VALUES.clear()
+        _START_VALUES[key] = vals
+    return _START_VALUES[key]
+
+
+def cone_margin(f, mu_tilde: float):
+    """m(f) = (μ̃ f_n − ‖(f_x, f_y)‖)/√2 of contact forces ``f`` (..., 3) in a contact frame:
+    >= ε when the pyramid (17) Λ(μ̃′)z >= ε holds, >= 0 inside the μ̃ cone."""
+    f = np.asarray(f, dtype=float)
+    return (mu_tilde * f[..., 2] - np.hypot(f[..., 0], f[..., 1])) / math.sqrt(2.0)
+
+
+def _times(t, mask):
+    return (float(t[mask][0]), float(t[mask][-1])) if mask.any() else (float("nan"), float("nan"))
+
+
+def _window_masks(t):
+    """(first, last) windows of the stability check: the first and the last second, or
+    the first and the last half of a run shorter than 2 s."""
+    span = float(t[-1] - t[0]) if len(t) else 0.0
+    w = 1.0 if span >= 2.0 else span / 2.0
+    return t <= t[0] + w, t >= t[-1] - w
+
+
+def is_stable(r, ok: bool = True) -> bool:
+    """defs28 item 2: the run completed, every recorded signal except
+    ``plant.required_friction`` is finite at every row, every contact is valid at the end,
+    and over the last second max ‖e_p‖ <= max(peak ‖e_p‖ over the first second, 1e-3 m),
+    max ‖e_o‖ <= max(peak over the first second, 1e-2 rad) (last half against first half
+    for runs shorter than 2 s). β = +inf in tension is not instability."""
+    if not ok or len(r) == 0:
+        return False
+    keep = [i for i, c in enumerate(r.columns) if not c.startswith("plant.required_friction")]
+    if not np.isfinite(r.data[:, keep]).all():
+        return False
+    if not (r["plant.contact_valid"][-1] > 0.5).all():
+        return False
+    t = r["time"]
+    e = r["controller.task_error"]
+    ep, eo = np.linalg.norm(e[:, :3], axis=1), np.linalg.norm(e[:, 3:6], axis=1)
+    first, last = _window_masks(t)
+    return bool(ep[last].max() <= max(ep[first].max(), 1e-3)
+                and eo[last].max() <= max(eo[first].max(), 1e-2))
+
+
+def metrics(r, mu: float, controller: dict) -> dict:
+    """The row's metrics from a recording (:class:`blindgrasp_cosim.Results`); ``controller``
+    is :func:`controller_theorem2_settings` of the run (what the controller ran with)."""
     t = r["time"]
     n_ticks = len(t)
     ts = float(t[1] - t[0]) if n_ticks > 1 else float("nan")
@@ -215,23 +320,40 @@ def metrics(r, mu: float) -> dict:
     f = r["plant.contact_force"]
     valid = r["plant.contact_valid"] > 0.5
     out = {"n_ticks": n_ticks, "sample_period_s": ts, "mu": mu}
+    bound = mu * (1.0 + SLIP_TOLERANCE)
     any_above = np.zeros(n_ticks, bool)
+    any_tension = np.zeros(n_ticks, bool)
+    any_grade = {g: np.zeros(n_ticks, bool) for g, _ in GRADES}
+    any_raw = np.zeros(n_ticks, bool)
     for i in range(beta.shape[1]):
         b = beta[:, i]
         fin = np.isfinite(b)
-        above = fin & (b > mu)
-        tension = (~fin & ~np.isnan(b)) | (f[:, 3 * i + 2] < 0)
-        any_above |= above | (tension & valid[:, i])
+        above = fin & (b > bound)
+        raw = fin & (b > mu)
+        tension = valid[:, i] & np.isposinf(b)
+        any_above |= above & valid[:, i]
+        any_tension |= tension
+        any_raw |= raw & valid[:, i]
         c = f"c{i + 1}"
         out[f"max_beta_{c}"] = float(b[fin].max()) if fin.any() else float("nan")
+        out[f"max_excess_{c}"] = float((b[fin] - mu).max()) if fin.any() else float("nan")
         out[f"time_above_mu_{c}"] = float(above.sum() * ts)
-        out[f"first_above_mu_{c}"] = float(t[above][0]) if above.any() else float("nan")
-        out[f"last_above_mu_{c}"] = float(t[above][-1]) if above.any() else float("nan")
+        out[f"time_above_mu_raw_{c}"] = float(raw.sum() * ts)
+        for g, rel in GRADES:
+            m = fin & (b > mu * (1.0 + rel))
+            any_grade[g] |= m & valid[:, i]
+            out[f"time_above_mu_{g}_{c}"] = float(m.sum() * ts)
+        out[f"first_above_mu_{c}"], out[f"last_above_mu_{c}"] = _times(t, above)
         out[f"tension_time_{c}"] = float(tension.sum() * ts)
         out[f"invalid_ticks_{c}"] = int((~valid[:, i]).sum())
-    out["time_above_mu_any"] = float(any_above.sum() * ts)
-    out["first_above_mu_any"] = float(t[any_above][0]) if any_above.any() else float("nan")
-    out["last_above_mu_any"] = float(t[any_above][-1]) if any_above.any() else float("nan")
+    slip_ticks = any_above | any_tension
+    out["time_above_mu_any"] = float(slip_ticks.sum() * ts)
+    out["first_above_mu_any"], out["last_above_mu_any"] = _times(t, slip_ticks)
+    out["tension_time_any"] = float(any_tension.sum() * ts)
+    out["time_above_mu_raw_any"] = float(any_raw.sum() * ts)
+    for g, _ in GRADES:
+        out[f"time_above_mu_{g}_any"] = float(any_grade[g].sum() * ts)
+    out["last_above_mu_1pct_any"] = _times(t, any_grade["1pct"])[1]
     slipping = r["plant.slipping"] > 0.5
     out["slipping_time"] = float(slipping.any(axis=1).sum() * ts)
     e = r["controller.task_error"]
@@ -252,9 +374,56 @@ def metrics(r, mu: float) -> dict:
     out["solver_nonzero_ticks"] = int((st != 0).sum())
     out["solver_fallback_ticks"] = int(np.isin(st, (1, 2)).sum())
     out["solver_failed_ticks"] = int((st >= 10).sum())
-    # slip: above μ or in tension (bonded model), or really slipping (compliant model)
+    # slip: above μ (1 + δ) or in tension (bonded model), or really slipping (compliant model)
     out["slipped"] = bool(out["time_above_mu_any"] > 0 or out["slipping_time"] > 0)
     out["finite"] = bool(np.isfinite(r.data).all())
+    out["stable"] = is_stable(r)
+    out.update(theorem2(r, mu, controller, valid, st, out["time_above_mu_any"] > 0))
+    return out
+
+
+def theorem2(r, mu, controller, valid, status, slipped) -> dict:
+    """defs28 item 3: eps0 = max over k, i of m(z_k,i) − m(f_k+1,i) (the plan of row k
+    against the plant's contact force of row k + 1, contacts valid at both rows; only the
+    recorded instants: between-sample excursions are not seen), its time, the smallest
+    planned margin on ticks with solver status 0, Assumption 9, and Theorem 2's claim."""
+    t = r["time"]
+    mt = float(controller["mu_tilde"])
+    eps = float(controller["epsilon_used"])
+    n = valid.shape[1]
+    z = r["controller.planned_contact_forces"].reshape(len(t), n, 3)
+    f = r["plant.contact_force"].reshape(len(t), n, 3)
+    mz = cone_margin(z, mt)
+    out = {"epsilon_used": eps, "mu_hat_used": float(controller["mu_hat"]), "mu_tilde_used": mt}
+    eps0, eps0_t = float("nan"), float("nan")
+    if len(t) > 1:
+        loss = mz[:-1] - cone_margin(f[1:], mt)
+        pair = valid[:-1] & valid[1:] & np.isfinite(loss)
+        if pair.any():
+            k, i = np.unravel_index(np.argmax(np.where(pair, loss, -np.inf)), loss.shape)
+            eps0, eps0_t = float(loss[k, i]), float(t[k])
+    out["eps0"], out["eps0_t"] = eps0, eps0_t
+    planned = valid & (status == 0)[:, None] & np.isfinite(mz)
+    out["min_planned_margin"] = float(mz[planned].min()) if planned.any() else float("nan")
+    out["assumption9"] = bool(controller["mu_hat"] <= mu)
+    ce = bool(math.isfinite(eps0) and eps >= eps0 and slipped)
+    out["theorem2_counterexample"] = ce
+    why = []
+    if ce:
+        if not out["assumption9"]:
+            why.append(f"mu_hat {controller['mu_hat']:g} > mu {mu:g}")
+        nz = int((status != 0).sum())
+        if nz:
+            why.append(f"solver status != 0 at {nz} ticks (the QP relaxed (17))")
+        below = valid & (mz < eps - 1e-9 * (1.0 + abs(eps)))
+        if below.any():
+            why.append(f"planned margin below epsilon at {int(below.any(axis=1).sum())} ticks")
+        inv = int((~valid).any(axis=1).sum())
+        if inv:
+            why.append(f"an invalid contact at {inv} ticks")
+        if not why:
+            why.append("none found (A9 holds, (17) held at every tick, contacts valid)")
+    out["theorem2_failed_assumption"] = "; ".join(why)
     return out
 
 
@@ -335,7 +504,9 @@ def simulate(run: RunSpec, fmus, cache_dir: Path, engine: str = "python", runner
         r, extra = _simulate_rust(run.params, run.seed, fmus, cache_dir, runner)
     else:
         raise ValueError(f"unknown engine {engine!r}")
-    m = metrics(r, scenario_mu(run.params))
+    law, _, _, _, ctrl, _ = fmu_settings(run.params, cache_dir)
+    settings = controller_theorem2_settings(law, ctrl, fmu_start_values(fmus[0]))
+    m = metrics(r, scenario_mu(run.params), settings)
     m.update(extra)
     return r, m
 
@@ -355,11 +526,15 @@ def failed_row(run: RunSpec, error: str, wall_s: float = float("nan")) -> dict:
 
 
 def trace_table(r):
-    """A compact per-run trace: time, β, task error, object position, solver status."""
+    """A compact per-run trace: time, β, task error, object position, the plant's contact
+    forces and the controller's planned ones (eps0 can be recomputed from it), contact
+    validity, solver status."""
     cols = {"time": r["time"]}
     for name, sig in (("beta", "plant.required_friction"), ("task_error", "controller.task_error"),
                       ("object_position", "plant.object_position"),
-                      ("contact_force", "plant.contact_force")):
+                      ("contact_force", "plant.contact_force"),
+                      ("planned_contact_force", "controller.planned_contact_forces"),
+                      ("contact_valid", "plant.contact_valid")):
         a = r[sig]
         for j in range(a.shape[1]):
             cols[f"{name}_{j}"] = a[:, j]
@@ -373,13 +548,18 @@ def trace_table(r):
 METRIC_KEYS = (
     "n_ticks", "sample_period_s", "mu",
     *[f"{m}_c{i}" for i in range(1, N_CONTACTS + 1)
-      for m in ("max_beta", "time_above_mu", "first_above_mu", "last_above_mu",
-                "tension_time", "invalid_ticks")],
-    "time_above_mu_any", "first_above_mu_any", "last_above_mu_any", "slipping_time",
+      for m in ("max_beta", "max_excess", "time_above_mu", "time_above_mu_raw",
+                "time_above_mu_0p1pct", "time_above_mu_1pct", "time_above_mu_5pct",
+                "first_above_mu", "last_above_mu", "tension_time", "invalid_ticks")],
+    "time_above_mu_any", "first_above_mu_any", "last_above_mu_any", "tension_time_any",
+    "time_above_mu_raw_any", "time_above_mu_0p1pct_any", "time_above_mu_1pct_any",
+    "time_above_mu_5pct_any", "last_above_mu_1pct_any", "slipping_time",
     "final_position_error_m", "final_orientation_error_rad", "peak_position_error_m",
     "peak_orientation_error_rad", "converged", "object_displacement_m",
     "contacts_valid_at_end", "max_abs_tau_Nm", "solver_status_hist", "solver_nonzero_ticks",
-    "solver_fallback_ticks", "solver_failed_ticks", "slipped", "finite", "tactile_dropped")
+    "solver_fallback_ticks", "solver_failed_ticks", "slipped", "finite", "stable",
+    "epsilon_used", "mu_hat_used", "mu_tilde_used", "eps0", "eps0_t", "min_planned_margin",
+    "assumption9", "theorem2_counterexample", "theorem2_failed_assumption", "tactile_dropped")
 #: the largest row file read (a row is a few kB)
 MAX_ROW_BYTES = 1 << 20
 
