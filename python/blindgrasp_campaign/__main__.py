@@ -1,5 +1,11 @@
 """Command line: ``python -m blindgrasp_campaign STUDY|--spec FILE [options]``.
 
+Also ``python -m blindgrasp_campaign regenerate [--data DIR] [--docs FILE] [--figures DIR]
+[--check]`` (every study's table and figure from the published data: 0 done, 1 a table
+differs (``--check``), 2 a missing marker or bad data) and ``python -m blindgrasp_campaign
+publish OUT_DIR [--data DIR] [--study STUDY]`` (copy a finished campaign's results.parquet
+into the published data, with its manifest).
+
 Every option takes effect or is refused with a message saying why (an option that
 another one makes pointless, such as ``--workers`` with ``--scheduler``, is refused,
 not ignored). Exit status: 0 done (failed runs are rows, listed); 2 refused before
@@ -68,7 +74,8 @@ def _timeout(text: str) -> float:
 def build_parser() -> argparse.ArgumentParser:
     ap = argparse.ArgumentParser(prog="campaign", description=__doc__,
                                  formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("study", nargs="?", help=f"one of {sorted(studies.STUDIES)}")
+    ap.add_argument("study", nargs="?", help=f"one of {sorted(studies.STUDIES)} (or the "
+                    "commands regenerate, publish: see their --help)")
     ap.add_argument("--spec", help="a campaign spec file (.toml, or .json) instead of a study")
     ap.add_argument("--small", action="store_true",
                     help="the study's small version (main job); not with --spec")
@@ -161,9 +168,73 @@ def main(argv=None) -> int:
         signal.signal(signal.SIGTERM, previous)
 
 
+def build_regenerate_parser() -> argparse.ArgumentParser:
+    from . import regenerate as rg
+
+    ap = argparse.ArgumentParser(
+        prog="campaign regenerate",
+        description="Rebuild every study's table (into the docs page, between "
+                    "<!-- generated:STUDY:begin --> and <!-- generated:STUDY:end -->) and "
+                    "figure from the published results.parquet files.")
+    ap.add_argument("--data", default=str(rg.DATA_DIR),
+                    help="published data: <data>/<study>/results.parquet and campaign.json")
+    ap.add_argument("--docs", default=str(rg.DOCS_PAGE), help="the page holding the markers")
+    ap.add_argument("--figures", default=str(rg.FIGURES_DIR), help="where the figures go")
+    ap.add_argument("--check", action="store_true",
+                    help="rewrite nothing; exit 1 naming the first table that differs")
+    ap.add_argument("--study", action="append", choices=rg.PUBLISHED, default=None,
+                    help="only this study (repeatable; default: every study with data)")
+    return ap
+
+
+def build_publish_parser() -> argparse.ArgumentParser:
+    from . import regenerate as rg
+
+    ap = argparse.ArgumentParser(
+        prog="campaign publish",
+        description="Copy a finished campaign's results.parquet into the published data "
+                    "(<data>/<study>/) and write its manifest (campaign.json).")
+    ap.add_argument("out", help="the campaign's output directory (--out of the run)")
+    ap.add_argument("--data", default=str(rg.DATA_DIR), help="published data directory")
+    ap.add_argument("--study", default=None, choices=rg.PUBLISHED,
+                    help="the study (default: the campaign's name without -small)")
+    return ap
+
+
+def _regenerate_main(argv) -> int:
+    from . import regenerate as rg
+
+    a = build_regenerate_parser().parse_args(argv)
+    try:
+        code, msg = rg.regenerate(a.data, a.docs, a.figures, check=a.check, only=a.study)
+    except rg.RegenerateError as e:
+        print(f"error: {e}", file=sys.stderr)
+        return 2
+    print(msg, file=sys.stderr if code else sys.stdout)
+    return code
+
+
+def _publish_main(argv) -> int:
+    from . import regenerate as rg
+
+    a = build_publish_parser().parse_args(argv)
+    try:
+        dest = rg.publish(a.out, a.data, a.study)
+    except rg.RegenerateError as e:
+        print(f"error: {e}", file=sys.stderr)
+        return 2
+    print(f"published {dest / rg.RESULTS} and {dest / rg.MANIFEST}")
+    return 0
+
+
 def _main(argv) -> int:
+    args = list(sys.argv[1:] if argv is None else argv)
+    if args and args[0] == "regenerate":
+        return _regenerate_main(args[1:])
+    if args and args[0] == "publish":
+        return _publish_main(args[1:])
     ap = build_parser()
-    a = ap.parse_args(argv)
+    a = ap.parse_args(args)
     _check_combinations(ap, a)
     if a.list_parameters:
         print(describe_parameters())

@@ -14,6 +14,8 @@ from pathlib import Path
 
 import numpy as np
 
+from .run import SLIP_TOLERANCE
+
 EPS_GRID = [0.3, 0.45, 0.6, 0.8, 1.0, 1.25, 1.5, 2.0, 3.0]
 PAPER_EPS = 0.3
 # Fig. 7b: gfo exceeds μ "as the step acts, and between t = 0.29 s and t = 2.61 s"
@@ -163,23 +165,136 @@ def _plt():
     return plt
 
 
+#: reproducible SVGs (no creation date in the file)
+SVG_METADATA = {"Date": None}
+#: the colour of "run failed" marks (never a data series' colour)
+FAILED_COLOUR = "k"
+#: data-series colours: no red (red is not used at all, "not stable" is grey)
+SERIES_COLOURS = ["#1f77b4", "#2ca02c", "#9467bd", "#ff7f0e", "#8c564b", "#17becf", "#e377c2",
+                  "#7f7f7f", "#bcbd22", "#393b79"]
+#: the offset that lets a time of 0 show on a log axis
+LOG_FLOOR_S = 1e-3
+
+
+def _save(fig, out: Path, stem: str) -> None:
+    fig.savefig(out / f"{stem}.png", dpi=110, bbox_inches="tight")
+    fig.savefig(out / f"{stem}.svg", bbox_inches="tight", metadata=SVG_METADATA)
+
+
+def _legend_panel(fig, axs, where="right", ncol=1):
+    """One legend for every series of ``axs`` (deduplicated by label), outside the axes."""
+    handles, labels = [], []
+    for ax in np.atleast_1d(axs).ravel():
+        for h, lab in zip(*ax.get_legend_handles_labels()):
+            if lab not in labels and not lab.startswith("_"):
+                handles.append(h)
+                labels.append(lab)
+    if not any(lab.startswith("run failed") for lab in labels):
+        from matplotlib.lines import Line2D
+        handles.append(Line2D([], [], ls="none", marker="x", color=FAILED_COLOUR, mew=2))
+        labels.append("run failed (x at the axis edge): none here")
+    if where == "right":
+        fig.legend(handles, labels, loc="center left", bbox_to_anchor=(1.0, 0.5), fontsize=8,
+                   ncol=ncol, frameon=False)
+    else:
+        fig.legend(handles, labels, loc="upper center", bbox_to_anchor=(0.5, 0.0), fontsize=8,
+                   ncol=ncol, frameon=False)
+
+
+def _eps_axis(ax, values):
+    """A log ε axis with its ticks at the grid's values, written plainly (0.3, not 3×10⁻¹)."""
+    import matplotlib.ticker as mticker
+    ax.set_xscale("log")
+    vals = sorted({float(v) for v in values if np.isfinite(float(v)) and float(v) > 0})
+    if vals:
+        ax.xaxis.set_major_locator(mticker.FixedLocator(vals))
+        ax.xaxis.set_major_formatter(mticker.FuncFormatter(lambda v, _: f"{v:g}"))
+        ax.xaxis.set_minor_formatter(mticker.NullFormatter())
+        ax.tick_params(axis="x", labelsize=7 if len(vals) > 8 else 9)
+
+
+def _series(ax, x, y, ok, **kw):
+    """A line through the ok points only (NaN breaks the line at a failed run: never
+    bridged), and an 'x' at the bottom edge of the axes for each failed run."""
+    x = np.asarray(x, float)
+    y = np.where(np.asarray(ok, bool), np.asarray(y, float), np.nan)
+    line, = ax.plot(x, y, **kw)
+    _failed_marks(ax, x[~np.asarray(ok, bool)])
+    return line
+
+
+def _failed_marks(ax, xs):
+    if len(xs):
+        import matplotlib.transforms as mtransforms
+        tr = mtransforms.blended_transform_factory(ax.transData, ax.transAxes)
+        ax.plot(xs, np.zeros(len(xs)), ls="none", marker="x", ms=8, mew=2, color=FAILED_COLOUR,
+                transform=tr, clip_on=False, label="run failed (x at the axis edge)", zorder=5)
+
+
+def _flag(df, col):
+    """A boolean column of ok rows (False where the run failed or the column is missing)."""
+    if col not in df:
+        return df["ok"] & False
+    return df["ok"].astype(bool) & df[col].fillna(False).astype(bool)
+
+
+def _num(df, col):
+    return df[col].astype(float) if col in df else np.full(len(df), np.nan)
+
+
+def _no_slip(df):
+    """No slip (defs28 item 1): no valid contact above μ (1 + δ) nor in tension, whole run."""
+    return df["ok"].astype(bool) & (_num(df, "time_above_mu_any") == 0)
+
+
+def theorem2_line(df) -> str:
+    """Theorem 2's claim over the ok runs: the runs with ε >= eps0 (ε the controller's
+    effective margin) and which of them still slipped (a counterexample), with the failed
+    assumption; expected none where A9 (μ̂ <= μ) holds."""
+    okd = df[df["ok"].astype(bool)]
+    if "eps0" not in okd or not len(okd):
+        return "Theorem 2: no ok run with eps0."
+    e0 = okd["eps0"].astype(float)
+    covered = okd[np.isfinite(e0) & (okd["epsilon_used"].astype(float) >= e0)]
+    slipped = covered[covered["time_above_mu_any"].astype(float) > 0]
+    a9 = int(okd["assumption9"].astype(bool).sum())
+    rng = (f"eps0 {e0.min():.3g} .. {e0.max():.3g} N" if np.isfinite(e0).any() else "eps0 NaN")
+    text = (f"Theorem 2 (ε ≥ eps0 ⇒ no slip; eps0 = the largest loss of cone margin from a "
+            f"plan to the force that acted, recorded instants only): {len(covered)} of "
+            f"{len(okd)} ok runs have ε ≥ eps0 ({rng}); {len(slipped)} of them slipped; "
+            f"A9 (μ̂ ≤ μ) holds in {a9} of {len(okd)}.")
+    if len(slipped):
+        cases = "; ".join(f"{r['run_id']}: {r.get('theorem2_failed_assumption', '')}"
+                          for _, r in slipped.head(5).iterrows())
+        text += f" Slipped with ε ≥ eps0: {cases}" + (" ..." if len(slipped) > 5 else "")
+    return text
+
+
 def _law(df):
     return df["p_law"].replace({"conventional-centroid": "centroid", "conventional-gfo": "gfo"})
 
 
-def analyse_readings(df, out: Path) -> str:
-    """Per reading: Fig. 6 (proposed ε = 0.3 errors converge), 7a (centroid β > μ at
-    contacts 1 and 2), 7b (gfo β > μ after the step; window: first exceedance at the
-    step, t ≤ 0.01 s, and none after 2.61 s + 0.5 s), 7c (proposed ε = 0.3: β ≤ μ and
-    no tension at every contact for the whole run), smallest ε of the grid from which
-    on (it and every larger grid value) 7c holds."""
+def _max_c(r, m):
+    return float(np.nanmax([float(r[f"{m}_c{i}"]) for i in (1, 2, 3)]))
+
+
+def analyse_readings(df, out: Path, stem: str = "readings") -> str:
+    """Per reading: Fig. 6 (proposed ε = 0.3 errors converge), 7a (centroid β > μ (1 + δ)
+    at contacts 1 and 2), 7b (gfo above μ (1 + δ) after the step; window: first exceedance
+    at the step, t ≤ 0.01 s, and none after 2.61 s + 0.5 s; its last time above 1.01 μ
+    beside it), 7c (proposed ε = 0.3: no contact above μ (1 + δ) nor in tension for the
+    whole run), smallest ε of the grid from which on (it and every larger grid value) 7c
+    holds; eps0 beside ε; then the laws' rows with the graded over-μ times."""
+    import pandas as pd
     df = df.copy()
     df["law"] = _law(df)
     df["rotation_deg"] = np.round(np.degrees(df["p_tangent_rotation"].astype(float)), 6)
+    df["no_slip"] = _no_slip(df)
     keys = ["p_gravity_on", "p_hand_mass_scale", "p_friction_cone", "rotation_deg"]
-    rows = []
+    names = ["gravity", "mass_scale", "cone", "rotation_deg"]
+    rows, law_rows = [], []
     for key, g in df.groupby(keys, dropna=False):
-        rec = dict(zip(["gravity", "mass_scale", "cone", "rotation_deg"], key))
+        rec = dict(zip(names, key))
         prop = g[g["law"] == "proposed"].sort_values("p_epsilon")
         cen, gfo = g[g["law"] == "centroid"], g[g["law"] == "gfo"]
         p03 = prop[np.isclose(prop["p_epsilon"].astype(float), PAPER_EPS)]
@@ -189,7 +304,8 @@ def analyse_readings(df, out: Path) -> str:
         rec["fig6"] = bool(p03["converged"].iloc[0]) if ok1(p03) else "run failed"
         if ok1(cen):
             c = cen.iloc[0]
-            rec["fig7a"] = bool(c["max_beta_c1"] > c["mu"] and c["max_beta_c2"] > c["mu"])
+            lim = c["mu"] * (1 + SLIP_TOLERANCE)
+            rec["fig7a"] = bool(c["max_beta_c1"] > lim and c["max_beta_c2"] > lim)
         else:
             rec["fig7a"] = "run failed"
         if ok1(gfo):
@@ -200,15 +316,15 @@ def analyse_readings(df, out: Path) -> str:
                                        and r["last_above_mu_any"] <= FIG7B_WINDOW[1] + FIG7B_SLACK_S)
             rec["gfo_above_mu_s"] = float(r["time_above_mu_any"])
             rec["gfo_last_above_s"] = float(r["last_above_mu_any"])
+            rec["gfo_last_above_1pct_s"] = float(r["last_above_mu_1pct_any"])
         else:
             rec["fig7b"] = rec["fig7b_window"] = "run failed"
             rec["gfo_above_mu_s"] = rec["gfo_last_above_s"] = float("nan")
-        holds = {}
-        for _, r in prop.iterrows():
-            holds[float(r["p_epsilon"])] = bool(r["ok"] and r["time_above_mu_any"] == 0
-                                                and r["finite"])
+            rec["gfo_last_above_1pct_s"] = float("nan")
+        holds = {float(r["p_epsilon"]): bool(r["no_slip"]) for _, r in prop.iterrows()}
         rec["fig7c"] = holds.get(PAPER_EPS, "run failed") if ok1(p03) else "run failed"
         rec["prop03_above_mu_s"] = float(p03["time_above_mu_any"].iloc[0]) if ok1(p03) else float("nan")
+        rec["prop03_eps0"] = float(p03["eps0"].iloc[0]) if ok1(p03) else float("nan")
         eps_sorted = sorted(holds)
         smallest = float("nan")
         for i, e in enumerate(eps_sorted):
@@ -216,88 +332,102 @@ def analyse_readings(df, out: Path) -> str:
                 smallest = e
                 break
         rec["smallest_eps_7c"] = smallest
-        rec["eps_max"] = max(eps_sorted) if eps_sorted else float("nan")
-        rec["failed_runs"] = int((~g["ok"]).sum())
+        okp = prop[prop["ok"].astype(bool)]
+        e0 = okp["eps0"].astype(float) if len(okp) else pd.Series(dtype=float)
+        rec["eps0_max"] = float(e0.max()) if len(e0) else float("nan")
+        cov = okp[np.isfinite(e0) & (okp["p_epsilon"].astype(float) >= e0)]
+        rec["t2_covered"] = len(cov)
+        rec["t2_slipped"] = int((~cov["no_slip"]).sum())
+        rec["failed_runs"] = int((~g["ok"].astype(bool)).sum())
         rows.append(rec)
-    import pandas as pd
+        for law, sub in (("centroid", cen), ("gfo", gfo), ("proposed 0.3", p03)):
+            lr = dict(zip(names, key), law=law)
+            if ok1(sub):
+                r = sub.iloc[0]
+                lr.update({"eps_used": float(r["epsilon_used"]), "eps0": float(r["eps0"]),
+                           "above_mu_s": float(r["time_above_mu_any"]),
+                           "raw_s": float(r["time_above_mu_raw_any"]),
+                           "gt_0.1pct_s": float(r["time_above_mu_0p1pct_any"]),
+                           "gt_1pct_s": float(r["time_above_mu_1pct_any"]),
+                           "gt_5pct_s": float(r["time_above_mu_5pct_any"]),
+                           "tension_s": float(r["tension_time_any"]),
+                           "max_excess": _max_c(r, "max_excess"), "stable": bool(r["stable"])})
+            else:
+                lr.update({"eps_used": float("nan"), "eps0": float("nan"), "above_mu_s": "run failed"})
+            law_rows.append(lr)
     t = pd.DataFrame(rows)
-    t.to_csv(out / "readings_table.csv", index=False)
-    # figure: time above μ of the proposed law against ε per reading
+    lt = pd.DataFrame(law_rows)
+    t.to_csv(out / f"{stem}_table.csv", index=False)
+    lt.to_csv(out / f"{stem}_laws_table.csv", index=False)
+    _readings_figure(df, out, stem)
+    cols = ["gravity", "mass_scale", "cone", "rotation_deg", "fig6", "fig7a", "fig7b", "fig7b_window",
+            "gfo_above_mu_s", "gfo_last_above_s", "gfo_last_above_1pct_s", "fig7c",
+            "prop03_above_mu_s", "prop03_eps0", "smallest_eps_7c", "eps0_max", "t2_covered",
+            "t2_slipped", "failed_runs"]
+    f3 = {c: ".3f" for c in ("gfo_above_mu_s", "gfo_last_above_s", "gfo_last_above_1pct_s",
+                             "prop03_above_mu_s", "prop03_eps0", "eps0_max")}
+    lcols = [c for c in ["gravity", "mass_scale", "cone", "rotation_deg", "law", "eps_used", "eps0",
+                         "above_mu_s", "raw_s", "gt_0.1pct_s", "gt_1pct_s", "gt_5pct_s",
+                         "tension_s", "max_excess", "stable"] if c in lt]
+    lf = {c: ".3f" for c in ("eps0", "above_mu_s", "raw_s", "gt_0.1pct_s", "gt_1pct_s",
+                             "gt_5pct_s", "tension_s")}
+    lf.update(eps_used="g", max_excess=".3g")
+    return (_md(t, cols, dict(f3, smallest_eps_7c="g")) + "\n\n" + theorem2_line(df)
+            + "\n\nThe laws' rows (centroid, gfo, proposed ε = 0.3): time above μ (1 + δ) or in "
+            "tension (above_mu_s), with no tolerance (raw_s), above 1.001 μ, 1.01 μ, 1.05 μ, in "
+            "tension, and max β − μ over the contacts:\n\n" + _md(lt, lcols, lf))
+
+
+def _readings_figure(df, out, stem):
     plt = _plt()
-    fig, axs = plt.subplots(1, 2, figsize=(11, 4.2), sharey=True)
-    # colour: the mass scale; line: solid pyramid, dashed exact cone; markers: the
-    # pyramid's rotation (o 0°, s 15°, ^ 30°, D 45°)
-    scales = sorted(df["p_hand_mass_scale"].dropna().unique())
-    cmap = plt.get_cmap("viridis")
-    colour = {m: cmap(i / max(len(scales) - 1, 1)) for i, m in enumerate(scales)}
+    fig, axs = plt.subplots(1, 2, figsize=(11, 4.4), sharey=True)
+    # colour: the mass scale; line: solid pyramid, dashed exact cone, dotted rotated
+    # pyramid; markers: the pyramid's rotation (o 0°, s 15°, ^ 30°, D 45°)
+    scales = sorted(df["p_hand_mass_scale"].dropna().astype(float).unique())
+    colour = {m: SERIES_COLOURS[i % len(SERIES_COLOURS)] for i, m in enumerate(scales)}
     markers = {0.0: "o", 15.0: "s", 30.0: "^", 45.0: "D"}
     for ax, grav in zip(axs, [True, False]):
-        sub = df[(df["law"] == "proposed") & (df["p_gravity_on"] == grav) & df["ok"]]
+        sub = df[(df["law"] == "proposed") & (df["p_gravity_on"] == grav)]
         for (ms, cone, rot), g in sub.groupby(["p_hand_mass_scale", "p_friction_cone",
                                                "rotation_deg"], dropna=False):
             g = g.sort_values("p_epsilon")
             ls = "--" if cone != "pyramid" else (":" if rot else "-")
             label = f"mass x{ms:g}, {cone}" + (f" {rot:g}°" if rot else "")
-            ax.plot(g["p_epsilon"], g["time_above_mu_any"] + 1e-3, ls=ls,
-                    marker=markers.get(float(rot), "x"), ms=4,
-                    color=colour.get(ms, "k"), label=label)
-        ax.set_xscale("log")
+            _series(ax, g["p_epsilon"], _num(g, "time_above_mu_any") + LOG_FLOOR_S, g["ok"],
+                    ls=ls, marker=markers.get(float(rot), "v"), ms=4,
+                    color=colour.get(float(ms), "0.3"), label=label)
+        _eps_axis(ax, df["p_epsilon"].dropna())
         ax.set_yscale("log")
         ax.set_xlabel("ε [N]")
         ax.set_title("gravity on (current reading)" if grav else "no gravity (Table I literal)")
-        ax.axvline(PAPER_EPS, color="k", lw=0.8, ls=":")
+        ax.axvline(PAPER_EPS, color="0.4", lw=0.8, ls=":", label=f"paper's ε = {PAPER_EPS:g}")
         ax.grid(True, which="both", alpha=0.3)
-    axs[0].set_ylabel("time with β > μ or tension, any contact [s] (+1 ms)")
-    axs[1].legend(fontsize=7, ncol=2)
+    axs[0].set_ylabel("time above μ(1+δ) or in tension, any contact [s]\n(+1 ms so that 0 shows)")
+    _legend_panel(fig, axs)
     fig.suptitle("Study (a): proposed law, time outside the friction cone vs ε (15 s, bonded)")
     fig.tight_layout()
-    fig.savefig(out / "readings.png", dpi=110)
-    fig.savefig(out / "readings.svg")
+    _save(fig, out, stem)
     plt.close(fig)
-    cols = ["gravity", "mass_scale", "cone", "rotation_deg", "fig6", "fig7a", "fig7b", "fig7b_window",
-            "gfo_above_mu_s", "gfo_last_above_s", "fig7c", "prop03_above_mu_s",
-            "smallest_eps_7c", "failed_runs"]
-    return _md(t, cols, {"gfo_above_mu_s": ".3f", "gfo_last_above_s": ".3f",
-                         "prop03_above_mu_s": ".3f", "smallest_eps_7c": "g"})
 
 
-def analyse_ts(df, out: Path) -> str:
-    """Per T_s: no-slip (β ≤ μ, no tension, whole run), stability (finite and the
-    errors converge: final ≤ 5 % of peak, not growing over the last second)."""
+def analyse_ts(df, out: Path, stem: str = "ts_sweep") -> str:
+    """Per T_s: no slip (no valid contact above μ (1 + δ) nor in tension, whole run),
+    stable (defs28 item 2: ok, every signal but β finite, contacts valid at the end, the
+    task error over the last second within the first second's peak or 1 mm / 0.01 rad;
+    β = +inf in tension is not instability), converged (stricter, separate: final error
+    ≤ 5 % of peak, not growing over the last second); eps0 beside ε."""
     import pandas as pd
     df = df.sort_values(["p_epsilon", "p_sample_period"]).copy()
     df["Ts_ms"] = df["p_sample_period"].astype(float) * 1e3
-    df["no_slip"] = df["ok"] & (df["time_above_mu_any"] == 0)
-    df["stable"] = df["ok"] & df["finite"] & df["converged"]
-    t = df[["p_epsilon", "Ts_ms", "ok", "no_slip", "stable", "time_above_mu_any",
-            "final_position_error_m", "final_orientation_error_rad", "peak_position_error_m",
-            "solver_nonzero_ticks", "error"]].rename(columns={"p_epsilon": "epsilon"})
-    t.to_csv(out / "ts_sweep_table.csv", index=False)
-    plt = _plt()
-    fig, axs = plt.subplots(1, 2, figsize=(11, 4.2))
-    for e, g in df.groupby("p_epsilon"):
-        okg = g[g["ok"]]
-        axs[0].plot(okg["Ts_ms"], okg["time_above_mu_any"] + 1e-3, marker="o", label=f"ε = {e:g}")
-        axs[1].plot(okg["Ts_ms"], okg["final_position_error_m"], marker="o", label=f"ε = {e:g} ‖e_p‖")
-        axs[1].plot(okg["Ts_ms"], okg["final_orientation_error_rad"], marker="s", ls="--",
-                    label=f"ε = {e:g} ‖e_o‖")
-        bad = g[~g["stable"]]
-        for _, r in bad.iterrows():
-            axs[1].axvline(r["Ts_ms"], color="r", alpha=0.25)
-    axs[0].set_yscale("log")
-    axs[0].set_xlabel("T_s [ms]")
-    axs[0].set_ylabel("time with β > μ or tension [s] (+1 ms)")
-    axs[1].set_yscale("log")
-    axs[1].set_xlabel("T_s [ms]")
-    axs[1].set_ylabel("final error [m], [rad] (red: not stable/failed)")
-    for ax in axs:
-        ax.grid(True, which="both", alpha=0.3)
-        ax.legend(fontsize=8)
-    fig.suptitle("Study (b): sampling time sweep, proposed law (15 s, bonded)")
-    fig.tight_layout()
-    fig.savefig(out / "ts_sweep.png", dpi=110)
-    fig.savefig(out / "ts_sweep.svg")
-    plt.close(fig)
+    df["no_slip"] = _no_slip(df)
+    df["stable"] = _flag(df, "stable")
+    df["converged"] = _flag(df, "converged")
+    t = df[["p_epsilon", "Ts_ms", "ok", "no_slip", "stable", "converged", "eps0",
+            "time_above_mu_any", "tension_time_any", "final_position_error_m",
+            "final_orientation_error_rad", "peak_position_error_m", "solver_nonzero_ticks",
+            "error"]].rename(columns={"p_epsilon": "epsilon"})
+    t.to_csv(out / f"{stem}_table.csv", index=False)
+    _ts_figure(df, out, stem)
     summ = []
     for e, g in df.groupby("p_epsilon"):
         g = g.sort_values("Ts_ms")
@@ -309,10 +439,47 @@ def analyse_ts(df, out: Path) -> str:
                      "largest T_s, stable at it and below [ms]": _largest_prefix(g, "stable"),
                      "first T_s not stable [ms]": unst.min() if len(unst) else float("nan")})
     s = pd.DataFrame(summ)
-    return _md(s, list(s.columns)) + "\n\n" + _md(t.drop(columns=["error"]), [c for c in t.columns if c != "error"],
-                                                   {"time_above_mu_any": ".3f", "final_position_error_m": ".3g",
-                                                    "final_orientation_error_rad": ".3g",
-                                                    "peak_position_error_m": ".3g"})
+    return (_md(s, list(s.columns)) + "\n\n" + theorem2_line(df) + "\n\n"
+            + _md(t.drop(columns=["error"]), [c for c in t.columns if c != "error"],
+                  {"eps0": ".3f", "time_above_mu_any": ".3f", "tension_time_any": ".3f",
+                   "final_position_error_m": ".3g", "final_orientation_error_rad": ".3g",
+                   "peak_position_error_m": ".3g"}))
+
+
+def _ts_figure(df, out, stem):
+    plt = _plt()
+    fig, axs = plt.subplots(1, 2, figsize=(11, 4.4))
+    for j, (e, g) in enumerate(df.groupby("p_epsilon")):
+        col = SERIES_COLOURS[j % len(SERIES_COLOURS)]  # colour = ε, nothing else
+        ok = g["ok"].astype(bool)
+        _series(axs[0], g["Ts_ms"], _num(g, "time_above_mu_any") + LOG_FLOOR_S, ok, marker="o",
+                color=col, label=f"ε = {e:g}")
+        _series(axs[1], g["Ts_ms"], _num(g, "final_position_error_m"), ok, marker="o", color=col,
+                label=f"ε = {e:g}")
+        _series(axs[1], g["Ts_ms"], _num(g, "final_orientation_error_rad"), ok, marker="s",
+                ls="--", color=col, mfc="none", label=f"_ε = {e:g} e_o")
+        bad = g[ok & ~g["stable"]]
+        if len(bad):
+            import matplotlib.transforms as mtransforms
+            tr = mtransforms.blended_transform_factory(axs[1].transData, axs[1].transAxes)
+            axs[1].plot(bad["Ts_ms"], np.ones(len(bad)), ls="none", marker="v", ms=8,
+                        color=col, mec="k", transform=tr, clip_on=False,
+                        label=f"not stable, ε = {e:g} (▼ at the top edge)")
+    axs[1].plot([], [], "k-o", label="final ‖e_p‖ [m] (solid, filled)")
+    axs[1].plot([], [], "k--s", mfc="none", label="final ‖e_o‖ [rad] (dashed, open)")
+    axs[0].set_yscale("log")
+    axs[0].set_xlabel("T_s [ms]")
+    axs[0].set_ylabel("time above μ(1+δ) or in tension [s]\n(+1 ms so that 0 shows)")
+    axs[1].set_yscale("log")
+    axs[1].set_xlabel("T_s [ms]")
+    axs[1].set_ylabel("final error [m] or [rad] (log)")
+    for ax in axs:
+        ax.grid(True, which="both", alpha=0.3)
+    _legend_panel(fig, axs)
+    fig.suptitle("Study (b): sampling time sweep, proposed law (15 s, bonded)")
+    fig.tight_layout()
+    _save(fig, out, stem)
+    plt.close(fig)
 
 
 def _largest_prefix(g, col):
@@ -332,55 +499,78 @@ def _level(r):
     return "noise", float(r["p_tactile_noise_m"]) * 1e3
 
 
-def analyse_tactile(df, out: Path) -> str:
-    """Per level: slip probability (fraction of seeds with β > μ or tension at some
-    tick) with a 95 % Wilson interval, final errors (median, 95th percentile), failed
-    runs."""
+def analyse_tactile(df, out: Path, stem: str = "tactile") -> str:
+    """Per level: slip probability (fraction of seeds with a valid contact above μ (1 + δ)
+    or in tension at some tick) with a 95 % Wilson interval, final errors (median, 95th
+    percentile), eps0 (median), failed runs."""
     import pandas as pd
     df = df.copy()
     lv = df.apply(_level, axis=1, result_type="expand")
     df["kind"], df["level"] = lv[0], lv[1]
     rows = []
     for (k, l), g in df.groupby(["kind", "level"]):
-        okg = g[g["ok"]]
+        okg = g[g["ok"].astype(bool)]
         n = len(okg)
-        s = int(okg["slipped"].sum())
+        s = int(okg["slipped"].astype(bool).sum())
         lo, hi = _wilson(s, n)
         rows.append({"kind": k, "level": l, "unit": {"noise": "mm σ", "bias": "mm", "dropout": "p"}[k],
-                     "runs": len(g), "failed": int((~g["ok"]).sum()), "slip_prob": s / n if n else float("nan"),
+                     "runs": len(g), "failed": int((~g["ok"].astype(bool)).sum()),
+                     "slip_prob": s / n if n else float("nan"),
                      "ci95_lo": lo, "ci95_hi": hi,
                      "final_e_p_median_m": float(okg["final_position_error_m"].median()),
                      "final_e_p_p95_m": float(okg["final_position_error_m"].quantile(0.95)),
                      "final_e_o_median_rad": float(okg["final_orientation_error_rad"].median()),
                      "max_beta_median": float(okg[["max_beta_c1", "max_beta_c2", "max_beta_c3"]].max(axis=1).median()),
+                     "eps0_median": float(okg["eps0"].astype(float).median()),
                      "solver_nonzero_ticks_mean": float(okg["solver_nonzero_ticks"].mean())})
     t = pd.DataFrame(rows)
-    t.to_csv(out / "tactile_table.csv", index=False)
-    plt = _plt()
-    fig, axs = plt.subplots(1, 3, figsize=(13, 4))
-    for ax, k in zip(axs, ["noise", "bias", "dropout"]):
-        base = t[(t["kind"] == "noise") & (t["level"] == 0)]
-        sub = pd.concat([base.assign(kind=k), t[t["kind"] == k]]).sort_values("level")
-        ax.errorbar(sub["level"], sub["slip_prob"], yerr=[sub["slip_prob"] - sub["ci95_lo"],
-                    sub["ci95_hi"] - sub["slip_prob"]], marker="o", capsize=3, label="P(slip)")
-        ax.set_ylim(-0.05, 1.05)
-        ax.set_xlabel({"noise": "noise σ [mm]", "bias": "bias [mm]", "dropout": "dropout probability"}[k])
-        ax.set_ylabel("slip probability (95 % CI)")
-        ax2 = ax.twinx()
-        ax2.plot(sub["level"], sub["final_e_p_median_m"] * 1e3, "s--", color="C1", label="median final ‖e_p‖")
-        ax2.set_ylabel("median final ‖e_p‖ [mm]", color="C1")
-        ax.grid(True, alpha=0.3)
-        ax.set_title(k)
-    eps = ", ".join(f"{e:g}" for e in sorted(df["p_epsilon"].dropna().unique()))
-    fig.suptitle(f"Study (c): tactile errors, proposed law ε = {eps} (bonded); seeds per level in the table")
-    fig.tight_layout()
-    fig.savefig(out / "tactile.png", dpi=110)
-    fig.savefig(out / "tactile.svg")
-    plt.close(fig)
+    t.to_csv(out / f"{stem}_table.csv", index=False)
+    _tactile_figure(df, t, out, stem)
     return _md(t, list(t.columns), {"slip_prob": ".3f", "ci95_lo": ".3f", "ci95_hi": ".3f",
                                     "final_e_p_median_m": ".3g", "final_e_p_p95_m": ".3g",
                                     "final_e_o_median_rad": ".3g", "max_beta_median": ".3g",
-                                    "solver_nonzero_ticks_mean": ".1f"})
+                                    "eps0_median": ".3f",
+                                    "solver_nonzero_ticks_mean": ".1f"}) + "\n\n" + theorem2_line(df)
+
+
+def _tactile_figure(df, t, out, stem):
+    import pandas as pd
+    plt = _plt()
+    fig, axs = plt.subplots(2, 3, figsize=(13, 6.4), sharex="col")
+    for j, k in enumerate(["noise", "bias", "dropout"]):
+        ax, ax2 = axs[0, j], axs[1, j]
+        base = t[(t["kind"] == "noise") & (t["level"] == 0)]
+        sub = pd.concat([base.assign(kind=k), t[t["kind"] == k]]).drop_duplicates("level")
+        sub = sub.sort_values("level")
+        x = sub["level"].to_numpy(float)
+        p, lo, hi = (sub[c].to_numpy(float) for c in ("slip_prob", "ci95_lo", "ci95_hi"))
+        ax.fill_between(x, lo, hi, color=SERIES_COLOURS[0], alpha=0.2, lw=0,
+                        label="95 % Wilson interval")
+        ax.errorbar(x, p, yerr=[p - lo, hi - p], marker="o", capsize=4, elinewidth=1.5,
+                    color=SERIES_COLOURS[0], label="P(slip) over the seeds")
+        ax.set_ylim(-0.05, 1.05)
+        ax.set_ylabel("slip probability")
+        ax.grid(True, alpha=0.3)
+        ax.set_title(k)
+        for _, r in sub[sub["failed"] > 0].iterrows():
+            ax.annotate(f"{int(r['failed'])} failed", (r["level"], 1.0), fontsize=7,
+                        ha="center", va="bottom")
+        med = sub["final_e_p_median_m"].to_numpy(float) * 1e3
+        ax2.plot(x, med, "s-", color=SERIES_COLOURS[1], label="median final ‖e_p‖ over the seeds")
+        ax2.set_ylim(0, max(np.nanmax(med) * 1.15, 1e-6) if np.isfinite(med).any() else 1.0)
+        if np.isfinite(med).any() and np.nanmin(med) > 0:
+            rel = (np.nanmax(med) - np.nanmin(med)) / np.nanmin(med)
+            ax2.text(0.02, 0.05, f"range {np.nanmin(med):.3g}–{np.nanmax(med):.3g} mm "
+                     f"(+{100 * rel:.1f} %)", transform=ax2.transAxes, fontsize=8)
+        ax2.set_ylabel("median final ‖e_p‖ [mm] (from 0)")
+        ax2.set_xlabel({"noise": "noise σ [mm]", "bias": "bias [mm]", "dropout": "dropout probability"}[k])
+        ax2.grid(True, alpha=0.3)
+    _legend_panel(fig, axs, where="below", ncol=3)
+    eps = ", ".join(f"{e:g}" for e in sorted(df["p_epsilon"].dropna().astype(float).unique()))
+    fig.suptitle(f"Study (c): tactile errors, proposed law ε = {eps} (bonded); seeds per level in the table")
+    fig.tight_layout()
+    _save(fig, out, stem)
+    plt.close(fig)
 
 
 def _wilson(s, n, z=1.96):
@@ -393,56 +583,63 @@ def _wilson(s, n, z=1.96):
     return max(0.0, c - h), min(1.0, c + h)
 
 
-def analyse_torque(df, out: Path) -> str:
-    """Per torque limit and ε: no slip (β ≤ μ, no tension) and inside (18) with the
-    full ε (every tick solver status 0: the QP held (14), (17), (18); status 2 = ε had
-    to be reduced, ≥ 10 = the box could not hold). The ε range: grid values where both
-    hold."""
+def analyse_torque(df, out: Path, stem: str = "torque") -> str:
+    """Per torque limit and ε: no slip (no valid contact above μ (1 + δ) nor in tension)
+    and inside (18) with the full ε (every tick solver status 0: the QP held (14), (17),
+    (18); status 2 = ε had to be reduced, ≥ 10 = the box could not hold). The ε range:
+    grid values where both hold. eps0 beside ε."""
     import pandas as pd
     df = df.sort_values(["p_hand", "p_tau_limit", "p_epsilon"]).copy()
-    df["no_slip"] = df["ok"] & (df["time_above_mu_any"] == 0)
-    df["inside_18"] = df["ok"] & (df["solver_nonzero_ticks"] == 0)
-    t = df[["p_hand", "p_tau_limit", "p_epsilon", "ok", "no_slip", "inside_18", "time_above_mu_any",
-            "max_abs_tau_Nm", "solver_fallback_ticks", "solver_failed_ticks", "solver_status_hist",
-            "final_position_error_m", "object_displacement_m"]].rename(
+    df["no_slip"] = _no_slip(df)
+    df["inside_18"] = df["ok"].astype(bool) & (_num(df, "solver_nonzero_ticks") == 0)
+    t = df[["p_hand", "p_tau_limit", "p_epsilon", "eps0", "ok", "no_slip", "inside_18",
+            "time_above_mu_any", "tension_time_any", "max_abs_tau_Nm", "solver_fallback_ticks",
+            "solver_failed_ticks", "solver_status_hist", "final_position_error_m",
+            "object_displacement_m"]].rename(
         columns={"p_hand": "hand", "p_tau_limit": "tau_limit_Nm", "p_epsilon": "epsilon"})
-    t.to_csv(out / "torque_table.csv", index=False)
+    t.to_csv(out / f"{stem}_table.csv", index=False)
     summ = []
     for (hand, lim), g in df.groupby(["p_hand", "p_tau_limit"]):
         both = g[g["no_slip"] & g["inside_18"]]["p_epsilon"]
         summ.append({"hand": hand, "tau_limit_Nm": lim, "ε with no slip and inside (18)":
                      ", ".join(f"{e:g}" for e in both) or "none"})
+    _torque_figure(df, out, stem)
+    s = pd.DataFrame(summ)
+    return (_md(s, list(s.columns)) + "\n\n" + theorem2_line(df) + "\n\n"
+            + _md(t, list(t.columns), {"eps0": ".3f", "time_above_mu_any": ".3f",
+                                       "tension_time_any": ".3f", "max_abs_tau_Nm": ".3g",
+                                       "final_position_error_m": ".3g",
+                                       "object_displacement_m": ".3g"}))
+
+
+def _torque_figure(df, out, stem):
     plt = _plt()
-    fig, axs = plt.subplots(1, 2, figsize=(11, 4.2))
-    for (hand, lim), g in df.groupby(["p_hand", "p_tau_limit"]):
-        okg = g[g["ok"]]
+    fig, axs = plt.subplots(1, 2, figsize=(11, 4.4))
+    for j, ((hand, lim), g) in enumerate(df.groupby(["p_hand", "p_tau_limit"])):
         label = f"{hand}, |τ| ≤ {lim:g} N m"
         ls = "-" if hand == "paper-10x" else "--"
-        axs[0].plot(okg["p_epsilon"], okg["time_above_mu_any"] + 1e-3, marker="o", ls=ls,
-                    label=label)
-        axs[1].plot(okg["p_epsilon"], okg["solver_nonzero_ticks"] / okg["n_ticks"], marker="o",
-                    ls=ls, label=label)
+        col = SERIES_COLOURS[j % len(SERIES_COLOURS)]
+        ok = g["ok"].astype(bool)
+        _series(axs[0], g["p_epsilon"], _num(g, "time_above_mu_any") + LOG_FLOOR_S, ok,
+                marker="o", ls=ls, color=col, label=label)
+        _series(axs[1], g["p_epsilon"], _num(g, "solver_nonzero_ticks") / _num(g, "n_ticks"), ok,
+                marker="o", ls=ls, color=col, label=label)
     axs[0].set_yscale("log")
-    axs[0].set_ylabel("time with β > μ or tension [s] (+1 ms)")
+    axs[0].set_ylabel("time above μ(1+δ) or in tension [s]\n(+1 ms so that 0 shows)")
     axs[1].set_ylabel("share of ticks with solver status ≠ 0")
+    axs[1].set_ylim(-0.02, 1.02)
     for ax in axs:
-        ax.set_xscale("log")
+        _eps_axis(ax, df["p_epsilon"].dropna())
         ax.set_xlabel("ε [N]")
         ax.grid(True, which="both", alpha=0.3)
-        ax.legend(fontsize=8)
+    _legend_panel(fig, axs)
     fig.suptitle("Study (d): ε against the torque box (18), proposed law (bonded)")
     fig.tight_layout()
-    fig.savefig(out / "torque.png", dpi=110)
-    fig.savefig(out / "torque.svg")
+    _save(fig, out, stem)
     plt.close(fig)
-    s = pd.DataFrame(summ)
-    return _md(s, list(s.columns)) + "\n\n" + _md(t, list(t.columns), {"time_above_mu_any": ".3f",
-                                                                     "max_abs_tau_Nm": ".3g",
-                                                                     "final_position_error_m": ".3g",
-                                                                     "object_displacement_m": ".3g"})
 
 
-def analyse_generic(df, out: Path) -> str:
+def analyse_generic(df, out: Path, stem: str = "generic") -> str:
     cols = [c for c in ["run_id", "ok", "p_law", "p_epsilon", "p_tactile_noise_m", "time_above_mu_any",
                         "final_position_error_m", "wall_s", "error"] if c in df.columns]
     return _md(df.head(40), cols, {"time_above_mu_any": ".3f", "final_position_error_m": ".3g",
@@ -453,9 +650,20 @@ ANALYSES = {"readings": analyse_readings, "ts-sweep": analyse_ts, "tactile": ana
             "tactile-boundary": analyse_tactile, "torque": analyse_torque}
 
 
+def study_key(name: str) -> str:
+    """The analysis key of a study or campaign name (``readings-small`` -> ``readings``)."""
+    return name[:-len("-small")] if name.endswith("-small") else name
+
+
+def figure_stem(study: str) -> str:
+    """The file stem of a study's figure and tables (``ts-sweep`` -> ``ts_sweep``)."""
+    return study_key(study).replace("-", "_")
+
+
 def analyse(study: str, df, out: Path) -> str:
-    fn = ANALYSES.get(study.replace("-small", ""), analyse_generic)
-    text = fn(df, out)
+    key = study_key(study)
+    fn = ANALYSES.get(key, analyse_generic)
+    text = fn(df, out, figure_stem(key))
     (out / "table.md").write_text(text + "\n")
     return text
 
