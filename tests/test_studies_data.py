@@ -174,7 +174,10 @@ def test_a_failed_run_breaks_the_line_and_is_marked():
                            marker="o", label="s")
     y = np.asarray(line.get_ydata(), float)
     assert np.isnan(y[1]) and np.isfinite(y[[0, 2, 3]]).all()  # NaN: the line breaks there
-    marks = [ln for ln in ax.get_lines() if ln.get_label().startswith("run failed")]
+    marks = [ln for ln in ax.get_lines() if ln.get_gid() == "failed-run"]
     assert len(marks) == 1 and list(marks[0].get_xdata()) == [2.0]
-    assert marks[0].get_marker() == "x"
+    assert marks[0].get_marker() == "x" and marks[0].get_color() == line.get_color()
+    studies._legend_panel(fig, ax)
+    assert "run failed: x at the axis edge, in its series' colour" in [
+        t.get_text() for t in fig.legends[0].get_texts()]
     plt.close(fig)

@@ -172,6 +172,16 @@ FAILED_COLOUR = "k"
 #: data-series colours: no red (red is not used at all, "not stable" is grey)
 SERIES_COLOURS = ["#1f77b4", "#2ca02c", "#9467bd", "#ff7f0e", "#8c564b", "#17becf", "#e377c2",
                   "#7f7f7f", "#bcbd22", "#393b79"]
+#: markers of the series of a panel (with decreasing sizes, so that coinciding series stay
+#: visible: an open large marker around a smaller one)
+SERIES_MARKERS = ["o", "s", "^", "D", "v", "P", "X", "<", ">", "*"]
+
+
+def _marker(j):
+    return {"marker": SERIES_MARKERS[j % len(SERIES_MARKERS)], "ms": max(10 - 1.6 * j, 3.5),
+            "mfc": "none", "mew": 1.4}
+
+
 #: the offset that lets a time of 0 show on a log axis
 LOG_FLOOR_S = 1e-3
 
@@ -189,10 +199,11 @@ def _legend_panel(fig, axs, where="right", ncol=1):
             if lab not in labels and not lab.startswith("_"):
                 handles.append(h)
                 labels.append(lab)
-    if not any(lab.startswith("run failed") for lab in labels):
-        from matplotlib.lines import Line2D
-        handles.append(Line2D([], [], ls="none", marker="x", color=FAILED_COLOUR, mew=2))
-        labels.append("run failed (x at the axis edge): none here")
+    from matplotlib.lines import Line2D
+    failed = any(getattr(ax, "_failed_runs_marked", False) for ax in np.atleast_1d(axs).ravel())
+    handles.append(Line2D([], [], ls="none", marker="x", color=FAILED_COLOUR, mew=2))
+    labels.append("run failed: x at the axis edge, in its series' colour" if failed
+                  else "run failed (x at the axis edge): none here")
     if where == "right":
         fig.legend(handles, labels, loc="center left", bbox_to_anchor=(1.0, 0.5), fontsize=8,
                    ncol=ncol, frameon=False)
@@ -215,20 +226,24 @@ def _eps_axis(ax, values):
 
 def _series(ax, x, y, ok, **kw):
     """A line through the ok points only (NaN breaks the line at a failed run: never
-    bridged), and an 'x' at the bottom edge of the axes for each failed run."""
+    bridged), and an 'x' in the series' colour at the bottom edge of the axes for each
+    failed run."""
     x = np.asarray(x, float)
-    y = np.where(np.asarray(ok, bool), np.asarray(y, float), np.nan)
+    ok = np.asarray(ok, bool)
+    y = np.where(ok, np.asarray(y, float), np.nan)
     line, = ax.plot(x, y, **kw)
-    _failed_marks(ax, x[~np.asarray(ok, bool)])
+    _failed_marks(ax, x[~ok], line.get_color())
     return line
 
 
-def _failed_marks(ax, xs):
+def _failed_marks(ax, xs, colour=FAILED_COLOUR):
     if len(xs):
         import matplotlib.transforms as mtransforms
         tr = mtransforms.blended_transform_factory(ax.transData, ax.transAxes)
-        ax.plot(xs, np.zeros(len(xs)), ls="none", marker="x", ms=8, mew=2, color=FAILED_COLOUR,
-                transform=tr, clip_on=False, label="run failed (x at the axis edge)", zorder=5)
+        mark, = ax.plot(xs, np.zeros(len(xs)), ls="none", marker="x", ms=9, mew=2.5, color=colour,
+                        transform=tr, clip_on=False, label="_run failed", zorder=5)
+        mark.set_gid("failed-run")
+        ax._failed_runs_marked = True
 
 
 def _flag(df, col):
@@ -393,9 +408,12 @@ def _readings_figure(df, out, stem):
             g = g.sort_values("p_epsilon")
             ls = "--" if cone != "pyramid" else (":" if rot else "-")
             label = f"mass x{ms:g}, {cone}" + (f" {rot:g}°" if rot else "")
+            # the pyramid's open markers are larger than the exact cone's filled ones, so
+            # that coinciding series stay visible
+            pyr = cone == "pyramid"
             _series(ax, g["p_epsilon"], _num(g, "time_above_mu_any") + LOG_FLOOR_S, g["ok"],
-                    ls=ls, marker=markers.get(float(rot), "v"), ms=4,
-                    color=colour.get(float(ms), "0.3"), label=label)
+                    ls=ls, marker=markers.get(float(rot), "v"), ms=7 if pyr else 3.5,
+                    mfc="none" if pyr else None, color=colour.get(float(ms), "0.3"), label=label)
         _eps_axis(ax, df["p_epsilon"].dropna())
         ax.set_yscale("log")
         ax.set_xlabel("ε [N]")
@@ -419,6 +437,8 @@ def analyse_ts(df, out: Path, stem: str = "ts_sweep") -> str:
     import pandas as pd
     df = df.sort_values(["p_epsilon", "p_sample_period"]).copy()
     df["Ts_ms"] = df["p_sample_period"].astype(float) * 1e3
+    if not np.isfinite(df["Ts_ms"]).any():
+        raise ValueError("no run sets sample_period: not a T_s sweep")
     df["no_slip"] = _no_slip(df)
     df["stable"] = _flag(df, "stable")
     df["converged"] = _flag(df, "converged")
@@ -452,12 +472,13 @@ def _ts_figure(df, out, stem):
     for j, (e, g) in enumerate(df.groupby("p_epsilon")):
         col = SERIES_COLOURS[j % len(SERIES_COLOURS)]  # colour = ε, nothing else
         ok = g["ok"].astype(bool)
+        ms = max(8 - 2.5 * j, 3.5)  # coinciding series: a large marker around a smaller one
         _series(axs[0], g["Ts_ms"], _num(g, "time_above_mu_any") + LOG_FLOOR_S, ok, marker="o",
+                ms=ms, mfc="none", mew=1.4, color=col, label=f"ε = {e:g}")
+        _series(axs[1], g["Ts_ms"], _num(g, "final_position_error_m"), ok, marker="o", ms=ms,
                 color=col, label=f"ε = {e:g}")
-        _series(axs[1], g["Ts_ms"], _num(g, "final_position_error_m"), ok, marker="o", color=col,
-                label=f"ε = {e:g}")
         _series(axs[1], g["Ts_ms"], _num(g, "final_orientation_error_rad"), ok, marker="s",
-                ls="--", color=col, mfc="none", label=f"_ε = {e:g} e_o")
+                ms=ms, ls="--", color=col, mfc="none", label=f"_ε = {e:g} e_o")
         bad = g[ok & ~g["stable"]]
         if len(bad):
             import matplotlib.transforms as mtransforms
@@ -621,9 +642,9 @@ def _torque_figure(df, out, stem):
         col = SERIES_COLOURS[j % len(SERIES_COLOURS)]
         ok = g["ok"].astype(bool)
         _series(axs[0], g["p_epsilon"], _num(g, "time_above_mu_any") + LOG_FLOOR_S, ok,
-                marker="o", ls=ls, color=col, label=label)
+                ls=ls, color=col, label=label, **_marker(j))
         _series(axs[1], g["p_epsilon"], _num(g, "solver_nonzero_ticks") / _num(g, "n_ticks"), ok,
-                marker="o", ls=ls, color=col, label=label)
+                ls=ls, color=col, label=label, **_marker(j))
     axs[0].set_yscale("log")
     axs[0].set_ylabel("time above μ(1+δ) or in tension [s]\n(+1 ms so that 0 shows)")
     axs[1].set_ylabel("share of ticks with solver status ≠ 0")
