@@ -178,6 +178,9 @@ def test_a_failed_run_breaks_the_line_and_is_marked():
     assert len(marks) == 1 and list(marks[0].get_xdata()) == [2.0]
     assert marks[0].get_marker() == "x" and marks[0].get_color() == line.get_color()
     studies._legend_panel(fig, ax)
-    assert "run failed: x at the axis edge, in its series' colour" in [
-        t.get_text() for t in fig.legends[0].get_texts()]
+    texts = [t.get_text() for t in fig.legends[0].get_texts()]
+    assert any(t.startswith("run failed: x in the bottom strip, in its series' colour") for t in texts)
+    # the marks get a strip of their own below the data
+    studies._failed_strip(ax)
+    assert ax.get_ylim()[0] < 1.0 - 0.05 * 3.0
     plt.close(fig)

@@ -369,7 +369,8 @@ def run_campaign(campaign: Campaign, out_dir, fmus, *, workers: int | None = Non
                 client.close()
                 if cluster is not None:
                     cluster.close()
-    missing = [r.run_id for r in runs if r.run_id not in stored_ids(out, runs)]
+    stored = stored_ids(out, runs)  # once: per run it was quadratic in the campaign's size
+    missing = [r.run_id for r in runs if r.run_id not in stored]
     if missing:
         raise CampaignError(f"campaign {campaign.name}: {len(missing)} run(s) not done (the "
                             f"client lost the scheduler {MAX_RECONNECTS + 1} times); run the "

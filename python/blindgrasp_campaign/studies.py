@@ -162,13 +162,16 @@ def _plt():
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
+    matplotlib.rcParams["svg.hashsalt"] = "blindgrasp-studies"  # reproducible SVG ids
     return plt
 
 
 #: reproducible SVGs (no creation date in the file)
 SVG_METADATA = {"Date": None}
-#: the colour of "run failed" marks (never a data series' colour)
+#: the colour of the legend's "run failed" entry (the marks take their series' colour)
 FAILED_COLOUR = "k"
+#: the height of one row of failed-run marks, in axes fractions
+FAILED_STEP = 0.035
 #: data-series colours: no red (red is not used at all, "not stable" is grey)
 SERIES_COLOURS = ["#1f77b4", "#2ca02c", "#9467bd", "#ff7f0e", "#8c564b", "#17becf", "#e377c2",
                   "#7f7f7f", "#bcbd22", "#393b79"]
@@ -186,7 +189,23 @@ def _marker(j):
 LOG_FLOOR_S = 1e-3
 
 
+def _failed_strip(ax) -> None:
+    """Lower the y limit of a panel with failed-run marks so that the marks sit in a strip
+    of their own below every data point."""
+    n = getattr(ax, "_failed_runs_marked", 0)
+    if not n:
+        return
+    f = FAILED_STEP * (n + 1)
+    lo, hi = ax.get_ylim()
+    log = ax.get_yscale() == "log"
+    a, b = (math.log10(lo), math.log10(hi)) if log else (lo, hi)
+    a2 = (a - f * b) / (1 - f)
+    ax.set_ylim(10 ** a2 if log else a2, hi)
+
+
 def _save(fig, out: Path, stem: str) -> None:
+    for ax in fig.axes:
+        _failed_strip(ax)
     fig.savefig(out / f"{stem}.png", dpi=110, bbox_inches="tight")
     fig.savefig(out / f"{stem}.svg", bbox_inches="tight", metadata=SVG_METADATA)
 
@@ -200,10 +219,11 @@ def _legend_panel(fig, axs, where="right", ncol=1):
                 handles.append(h)
                 labels.append(lab)
     from matplotlib.lines import Line2D
-    failed = any(getattr(ax, "_failed_runs_marked", False) for ax in np.atleast_1d(axs).ravel())
+    failed = any(getattr(ax, "_failed_runs_marked", 0) for ax in np.atleast_1d(axs).ravel())
     handles.append(Line2D([], [], ls="none", marker="x", color=FAILED_COLOUR, mew=2))
-    labels.append("run failed: x at the axis edge, in its series' colour" if failed
-                  else "run failed (x at the axis edge): none here")
+    labels.append("run failed: x in the bottom strip, in its series' colour (one row per series)"
+                  if failed
+                  else "run failed (x in a bottom strip): none here")
     if where == "right":
         fig.legend(handles, labels, loc="center left", bbox_to_anchor=(1.0, 0.5), fontsize=8,
                    ncol=ncol, frameon=False)
@@ -224,7 +244,7 @@ def _eps_axis(ax, values):
         ax.tick_params(axis="x", labelsize=7 if len(vals) > 8 else 9)
 
 
-def _series(ax, x, y, ok, **kw):
+def _series(ax, x, y, ok, mark_failed=True, **kw):
     """A line through the ok points only (NaN breaks the line at a failed run: never
     bridged), and an 'x' in the series' colour at the bottom edge of the axes for each
     failed run."""
@@ -232,18 +252,24 @@ def _series(ax, x, y, ok, **kw):
     ok = np.asarray(ok, bool)
     y = np.where(ok, np.asarray(y, float), np.nan)
     line, = ax.plot(x, y, **kw)
-    _failed_marks(ax, x[~ok], line.get_color())
+    if mark_failed:
+        _failed_marks(ax, x[~ok], line.get_color())
     return line
 
 
 def _failed_marks(ax, xs, colour=FAILED_COLOUR):
+    """x marks in a strip at the bottom of the panel (:func:`_failed_strip`, below every
+    data point); each further series with failed runs one row higher (a column of x where
+    several series failed at the same x)."""
     if len(xs):
         import matplotlib.transforms as mtransforms
+        level = getattr(ax, "_failed_runs_marked", 0)
         tr = mtransforms.blended_transform_factory(ax.transData, ax.transAxes)
-        mark, = ax.plot(xs, np.zeros(len(xs)), ls="none", marker="x", ms=9, mew=2.5, color=colour,
-                        transform=tr, clip_on=False, label="_run failed", zorder=5)
+        mark, = ax.plot(xs, np.full(len(xs), FAILED_STEP * (level + 0.5)), ls="none", marker="x", ms=7,
+                        mew=2.2, color=colour, transform=tr, clip_on=False, label="_run failed",
+                        zorder=5)
         mark.set_gid("failed-run")
-        ax._failed_runs_marked = True
+        ax._failed_runs_marked = level + 1
 
 
 def _flag(df, col):
@@ -478,7 +504,8 @@ def _ts_figure(df, out, stem):
         _series(axs[1], g["Ts_ms"], _num(g, "final_position_error_m"), ok, marker="o", ms=ms,
                 color=col, label=f"ε = {e:g}")
         _series(axs[1], g["Ts_ms"], _num(g, "final_orientation_error_rad"), ok, marker="s",
-                ms=ms, ls="--", color=col, mfc="none", label=f"_ε = {e:g} e_o")
+                ms=ms, ls="--", color=col, mfc="none", label=f"_ε = {e:g} e_o",
+                mark_failed=False)  # the e_p series of the same runs marks them
         bad = g[ok & ~g["stable"]]
         if len(bad):
             import matplotlib.transforms as mtransforms
