@@ -161,26 +161,26 @@ KNEE_LOST_AT_MAX_S = {"paper-10x": 5.0, "allegro": 3.0}
 KNEE_LOST_WHOLE_S = 10.0
 
 KNEE_GRIDS = {
-    # the paper's 10x hand: fingertip radius 0.12 m (noise and bias stop at the
-    # parameters' domain, 0.1 m; every run fails from 0.05 m on in the probe)
+    # the paper's 10x hand: fingertip radius 0.12 m. The levels are those of the probe
+    # (20 seeds a level) near and past its knees, so that 200 seeds a level fit on two
+    # cores (every probe run failed from 0.05 m of noise on)
     "paper-10x": {
-        "full": {"noise": [0.0, 0.005, 0.01, 0.0125, 0.015, 0.0175, 0.02, 0.03, 0.05, 0.1],
-                 "bias": [0.001, 0.002, 0.003, 0.005, 0.01, 0.02, 0.05, 0.1],
-                 "dropout": [0.3, 0.6, 0.7, 0.8, 0.9, 0.95, 0.99],
-                 "burst": [1, 10, 20, 30, 50, 100, 300, 1000],
-                 "lost_index_for": [0.3, 1.0, 3.0, KNEE_LOST_WHOLE_S],
+        "full": {"noise": [0.0, 0.01, 0.0125, 0.015, 0.0175, 0.02, 0.05],
+                 "bias": [0.001, 0.002, 0.003, 0.005, 0.01],
+                 "dropout": [0.6, 0.8, 0.9, 0.99],
+                 "burst": [1, 30, 100, 300],
+                 "lost_index_for": [1.0, KNEE_LOST_WHOLE_S],
                  "lost_whole": ["middle", "thumb"]},
         "small": {"noise": [0.0, 0.01, 0.015, 0.02], "bias": [0.005], "dropout": [0.8],
                   "burst": [100], "lost_index_for": [], "lost_whole": ["thumb"]},
     },
     # the real hand at scale 1: fingertip radius 0.012 m
     "allegro": {
-        "full": {"noise": [0.0, 0.0005, 0.001, 0.0012, 0.0014, 0.0016, 0.0018, 0.002, 0.003,
-                           0.005, 0.012, 0.02],
-                 "bias": [0.002, 0.005, 0.006, 0.007, 0.008, 0.01, 0.012, 0.02],
-                 "dropout": [0.3, 0.9, 0.99],
-                 "burst": [1, 30, 300, 1000],
-                 "lost_index_for": [0.3, KNEE_LOST_WHOLE_S],
+        "full": {"noise": [0.0, 0.001, 0.0012, 0.0014, 0.0016, 0.002],
+                 "bias": [0.005, 0.006, 0.007, 0.008, 0.01],
+                 "dropout": [0.99],
+                 "burst": [1000],
+                 "lost_index_for": [KNEE_LOST_WHOLE_S],
                  "lost_whole": ["middle", "thumb"]},
         "small": {"noise": [0.0, 0.001, 0.0016, 0.002], "bias": [0.008], "dropout": [0.99],
                   "burst": [1000], "lost_index_for": [], "lost_whole": ["thumb"]},
