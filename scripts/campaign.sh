@@ -5,7 +5,8 @@
 #   scripts/campaign.sh STUDY|--spec FILE --scheduler ADDRESS [--connect-timeout SECONDS]
 #   scripts/campaign.sh --spec FILE.toml [...]
 #   scripts/campaign.sh --list-parameters | STUDY --print-spec
-# STUDY: smoke, throughput, readings, ts-sweep, tactile, tactile-boundary, torque. Writes
+# STUDY: smoke, throughput, readings, ts-sweep, tactile, tactile-boundary, torque,
+# tactile-knee-paper, tactile-knee-allegro. Writes
 # DIR/results.parquet (default out/campaign/<name>), DIR/table.md and the study's
 # figure. Restartable: a second call with the same DIR skips the completed runs
 # (--retry-failed reruns the failed ones). An option that would have no effect is

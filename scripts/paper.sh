@@ -61,7 +61,7 @@ echo "experiments in $EXP_DIR"
 # Tables, Parquet results and figures in $OUT_DIR/studies/<study>/ (cleared first:
 # the main job recomputes; a campaign's own restart is for scripts/campaign.sh).
 # ---------------------------------------------------------------------------------
-for study in readings ts-sweep tactile torque; do
+for study in readings ts-sweep tactile torque tactile-knee-paper tactile-knee-allegro; do
     rm -rf "$OUT_DIR/studies/$study"
     echo
     echo "==> scripts/campaign.sh $study --small --workers 2 --out $OUT_DIR/studies/$study"
