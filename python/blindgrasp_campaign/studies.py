@@ -593,11 +593,21 @@ def _tactile_figure(df, t, out, stem):
         x = sub["level"].to_numpy(float)
         p, lo, hi = (sub[c].to_numpy(float) for c in ("slip_prob", "ci95_lo", "ci95_hi"))
         ax.fill_between(x, lo, hi, color=SERIES_COLOURS[0], alpha=0.2, lw=0,
-                        label="95 % Wilson interval")
-        ax.errorbar(x, p, yerr=[p - lo, hi - p], marker="o", capsize=4, elinewidth=1.5,
-                    color=SERIES_COLOURS[0], label="P(slip) over the seeds")
-        ax.set_ylim(-0.05, 1.05)
-        ax.set_ylabel("slip probability")
+                        label="95 % Wilson interval (band and bars)")
+        ax.errorbar(x, p, yerr=[p - lo, hi - p], marker="o", capsize=5, capthick=1.5,
+                    elinewidth=2, color=SERIES_COLOURS[0], label="P(slip) over the seeds")
+        if np.isfinite(hi).any():
+            zero = np.nan_to_num(p, nan=1.0) == 0
+            what = (f"P(slip) = 0 at every level; 95 % upper bound {np.nanmin(hi):.2g}–{np.nanmax(hi):.2g}"
+                    if zero.all() else
+                    f"P(slip) {np.nanmin(p):.2g}–{np.nanmax(p):.2g}; 95 % bounds "
+                    f"{np.nanmin(lo):.2g}–{np.nanmax(hi):.2g}")
+            ax.text(0.02, 0.96, what, transform=ax.transAxes, fontsize=7.5, va="top")
+        # the axis from 0 up to a little above the largest upper bound (at most 1): an
+        # interval near 0 stays visible; the scale is in the label
+        top = min(1.0, max(0.05, 1.3 * float(np.nanmax(hi)))) if np.isfinite(hi).any() else 1.0
+        ax.set_ylim(-0.04 * top, top)
+        ax.set_ylabel(f"slip probability (axis 0–{top:.2g})")
         ax.grid(True, alpha=0.3)
         ax.set_title(k)
         for _, r in sub[sub["failed"] > 0].iterrows():
