@@ -36,8 +36,8 @@ def _require_data():
     if missing:
         pytest.fail(f"{DATA}: no published data for {', '.join(missing)}: run the full campaigns "
                     "(scripts/campaign.sh STUDY --workers 2 --out out/campaign/STUDY), then "
-                    "python -m blindgrasp_campaign publish out/campaign/STUDY and "
-                    "python -m blindgrasp_campaign regenerate, and commit docs/studies/data")
+                    "scripts/campaign.sh publish out/campaign/STUDY and "
+                    "scripts/campaign.sh regenerate, and commit docs/studies/data")
 
 
 # -- the markers ---------------------------------------------------------------------------
