@@ -327,12 +327,13 @@ def test_the_rust_engine_gives_the_python_engines_metrics_and_extracts_the_fmus_
     a = read_results(tmp_path / "py").sort_values("run_id").reset_index(drop=True)
     b = read_results(tmp_path / "rs").sort_values("run_id").reset_index(drop=True)
     assert list(a["run_id"]) == list(b["run_id"]) and len(a) == 4
-    for col in ["max_beta_c1", "max_beta_c2", "max_beta_c3", "time_above_mu_any",
-                "time_above_mu_raw_any", "time_above_mu_1pct_c2", "tension_time_any",
-                "max_excess_c1", "eps0", "eps0_t", "min_planned_margin", "stable",
-                "theorem2_counterexample", "epsilon_used", "final_position_error_m", "final_orientation_error_rad", "max_abs_tau_Nm",
-                "solver_status_hist", "n_ticks"]:
-        assert list(a[col]) == list(b[col]), col
+    from blindgrasp_campaign.run import METRIC_KEYS
+
+    for col in METRIC_KEYS:  # every metric, the new ones (eps0, stable, graded times) too
+        x, y = list(a[col]), list(b[col])
+        same = [u == v or (isinstance(u, float) and isinstance(v, float) and u != u and v != v)
+                for u, v in zip(x, y)]
+        assert all(same), (col, x, y)
     # four runs, two FMUs: each extracted once into the campaign's cache
     cache = tmp_path / "rs" / "fmu-cache"
     entries = sorted(p.name for p in cache.iterdir())
