@@ -71,6 +71,28 @@ struct ExperimentsArgs {
     /// Duration of each run [s]
     #[arg(long, value_name = "S", default_value_t = 10.0)]
     t_end: f64,
+    /// The r_x sweep of the translation task (glasses case, proposed law, Table II
+    /// unchanged): comma-separated r_x values [m], or `none`; the table says for each
+    /// whether it translates (held, final errors within v_p, v_o), the largest r_x
+    /// that works, the first that fails and why (the controller's solver_status and,
+    /// for a joint out of range, the joint) [default: 0.002,0.004,...,0.03]
+    #[arg(long, value_name = "LIST")]
+    rx_sweep: Option<String>,
+}
+
+/// `--rx-sweep`'s values [m]: finite, > 0; `none` = no sweep.
+fn rx_sweep_values(s: &str) -> Result<Vec<f64>> {
+    if s.trim() == "none" {
+        return Ok(Vec::new());
+    }
+    s.split(',')
+        .map(|v| match v.trim().parse::<f64>() {
+            Ok(x) if x.is_finite() && x > 0.0 && x <= 1.0 => Ok(x),
+            _ => Err(cfg_err(format!(
+                "--rx-sweep: each value an r_x in (0, 1] m, comma-separated, or `none`; got `{v}`"
+            ))),
+        })
+        .collect()
 }
 
 /// `replay`'s own options, passed through to its parser (see --help).
@@ -355,6 +377,9 @@ fn cmd_experiments(a: ExperimentsArgs) -> Result<()> {
     let fmu_dir = a.fmu_dir.unwrap_or_else(grasp_master::default_fmu_dir);
     let mut o = ExperimentOptions::new(fmu_dir, a.out);
     o.t_end = a.t_end;
+    if let Some(v) = &a.rx_sweep {
+        o.rx_sweep = rx_sweep_values(v)?;
+    }
     check_output_dir(&o.out_dir)?;
     let (_, table) = experiments_job(&o)?;
     print!("{table}");
@@ -487,7 +512,14 @@ fn cmd_run(a: RunArgs) -> Result<()> {
                 .unwrap_or(paper::PAPER_MU)
         }
     };
-    let mut summary = SummaryBuilder::new(mu_v);
+    // the controller's friction settings of this run (its law, its settings, else
+    // the FMU's defaults): Theorem 2's eps0 in the summary
+    let friction = grasp_jobs::slip::ControllerFriction::from_settings(
+        spec.law.unwrap_or(grasp_law::LawKind::Proposed),
+        &spec.controller_overrides,
+    )
+    .ok();
+    let mut summary = SummaryBuilder::with_friction(mu_v, friction);
     let (failure, wall) = match csv.as_mut() {
         Some(c) => pair.run_segment_into(&mut Tee(c, &mut summary), &mut checkpoint)?,
         None => pair.run_segment_into(&mut summary, &mut checkpoint)?,
@@ -528,15 +560,25 @@ fn cmd_run(a: RunArgs) -> Result<()> {
     println!("{rows} ticks in {wall:.3} s wall -> {written}");
     for (i, c) in s.contacts.iter().enumerate() {
         let tension = if c.tension_ticks > 0 {
-            format!(" (tension, beta = inf, at {} tick(s))", c.tension_ticks)
+            format!(
+                ", tension (beta = inf) {:.3} s ({} tick(s))",
+                c.tension_time, c.tension_ticks
+            )
         } else {
             String::new()
         };
         println!(
-            "contact {}: max beta {:.4} (mu {mu_v}), {:.3} s above mu{tension}{}",
+            "contact {}: max beta {:.4} (mu {mu_v}), {:.3} s above mu (beta > mu (1 + {})), \
+             > 1.01 mu {:.3} s, > 1.05 mu {:.3} s, > mu raw {:.3} s, max excess {}{tension}{}",
             i + 1,
             c.max_beta,
             c.time_above_mu,
+            grasp_jobs::slip::SLIP_TOLERANCE,
+            c.time_above_graded[1],
+            c.time_above_graded[2],
+            c.time_above_mu_raw,
+            c.max_excess
+                .map_or("NaN".to_owned(), |x| format!("{x:+.4}")),
             if c.lost_at_end {
                 ", lost at the end"
             } else {
@@ -544,6 +586,17 @@ fn cmd_run(a: RunArgs) -> Result<()> {
             }
         );
     }
+    println!(
+        "slipped: {}; stable: {}{}",
+        if s.slip.slipped() { "yes" } else { "no" },
+        if s.slip.stable(true) { "yes" } else { "no" },
+        if s.slip.bounded {
+            String::new()
+        } else {
+            format!(" ({})", s.slip.unbounded_why)
+        }
+    );
+    println!("{}", paper::theorem2_line(&s.slip));
     if let Some(t) = s.dropped_at {
         println!(
             "object dropped: a contact lost from t = {t:.3} s to the end; object displacement {:.3e} m",

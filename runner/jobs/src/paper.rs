@@ -11,6 +11,7 @@ use grasp_master::{Result, RunnerError};
 use grasp_replay::{ReplayOptions, apply_controller_settings, write_job_page};
 
 use crate::pair::{RunSpec, run_pair_partial};
+use crate::slip::{ContactSlip, ControllerFriction, SlipBuilder, SlipReport, csv_opt};
 use crate::svg::{COLORS, Figure, Panel, Series};
 
 /// The paper's μ (Table I), used for the β plots when neither `--mu` nor a plant
@@ -49,27 +50,8 @@ pub fn write_paper_page(
     write_job_page(out_dir, csv_name, o, rec)
 }
 
-/// Per-contact friction figures of one run.
-#[derive(Debug, Clone, PartialEq)]
-pub struct ContactSummary {
-    /// max β_i over the run, +∞ included (a bonded contact in tension); NaN
-    /// samples are left out and counted in `nan_ticks`. NaN if no sample.
-    pub max_beta: f64,
-    /// Time with β_i > μ [s] (ticks above μ × T_s); β = +∞ (tension) counts.
-    pub time_above_mu: f64,
-    /// First time β_i > μ (tension included), if ever.
-    pub first_above_mu: Option<f64>,
-    /// Ticks with β_i = +∞: f_n ≤ 0 < ‖f_t‖, the contact pulls (tension).
-    pub tension_ticks: usize,
-    /// First time of tension, if ever.
-    pub first_tension: Option<f64>,
-    /// Ticks with β_i NaN (not counted anywhere else).
-    pub nan_ticks: usize,
-    /// Ticks where `contact_valid` was false.
-    pub invalid_ticks: usize,
-    /// `contact_valid` false at the last tick: the contact was lost.
-    pub lost_at_end: bool,
-}
+/// Per-contact friction figures of one run (the slip metric, [`crate::slip`]).
+pub type ContactSummary = ContactSlip;
 
 /// What the table shows for one run.
 #[derive(Debug, Clone, PartialEq)]
@@ -88,6 +70,8 @@ pub struct Summary {
     /// object was dropped (the task error is then the controller's last valid
     /// one, not the object's, so the table says "dropped" instead of a number).
     pub dropped_at: Option<f64>,
+    /// The slip metric, stability (apart from the run's completion) and Theorem 2.
+    pub slip: SlipReport,
 }
 
 impl Summary {
@@ -101,23 +85,15 @@ fn norm(xs: impl Iterator<Item = f64>) -> f64 {
     xs.map(|x| x * x).sum::<f64>().sqrt()
 }
 
-/// Builds a [`Summary`] row by row (a [`RowSink`]): constant memory, so a run of
-/// any length can be summarised while it streams to disk.
+/// Builds a [`Summary`] row by row (a [`RowSink`]): memory bounded by two seconds
+/// of rows, so a run of any length can be summarised while it streams to disk.
 #[derive(Debug, Clone)]
 pub struct SummaryBuilder {
     mu: f64,
-    time: Option<usize>,
-    beta: Vec<usize>,
-    valid: Vec<usize>,
+    slip: SlipBuilder,
     err: Vec<usize>,
     pos: Vec<usize>,
     status: Option<usize>,
-    n: usize,
-    t_first: f64,
-    t_last: f64,
-    contacts: Vec<ContactSummary>,
-    above_ticks: Vec<usize>,
-    lost_since: Vec<Option<f64>>,
     last_err: Vec<f64>,
     pos_first: Vec<f64>,
     pos_last: Vec<f64>,
@@ -126,21 +102,21 @@ pub struct SummaryBuilder {
 }
 
 impl SummaryBuilder {
+    /// A summary against the true μ, with no controller settings (no Theorem 2
+    /// figures).
     pub fn new(mu: f64) -> Self {
+        Self::with_friction(mu, None)
+    }
+
+    /// A summary against the true μ with the controller's friction settings
+    /// (Theorem 2's ε₀ and its check).
+    pub fn with_friction(mu: f64, friction: Option<ControllerFriction>) -> Self {
         Self {
             mu,
-            time: None,
-            beta: Vec::new(),
-            valid: Vec::new(),
+            slip: SlipBuilder::new(mu, friction),
             err: Vec::new(),
             pos: Vec::new(),
             status: None,
-            n: 0,
-            t_first: f64::NAN,
-            t_last: f64::NAN,
-            contacts: Vec::new(),
-            above_ticks: Vec::new(),
-            lost_since: Vec::new(),
             last_err: Vec::new(),
             pos_first: Vec::new(),
             pos_last: Vec::new(),
@@ -157,26 +133,12 @@ impl SummaryBuilder {
 
     /// Rows seen so far.
     pub fn rows(&self) -> usize {
-        self.n
+        self.slip.rows()
     }
 
     /// The summary of the rows seen so far.
     pub fn summary(&self) -> Result<Summary> {
-        if self.time.is_none() {
-            return Err(RunnerError::Config("recording has no column time".into()));
-        }
-        if self.n == 0 {
-            return Err(RunnerError::Config("empty recording".into()));
-        }
-        let ts = if self.n > 1 {
-            (self.t_last - self.t_first) / (self.n - 1) as f64
-        } else {
-            0.0
-        };
-        let mut contacts = self.contacts.clone();
-        for (c, &k) in contacts.iter_mut().zip(&self.above_ticks) {
-            c.time_above_mu = k as f64 * ts;
-        }
+        let slip = self.slip.report()?;
         let (fp, fo) = if self.last_err.len() >= 6 {
             (
                 norm(self.last_err[0..3].iter().copied()),
@@ -195,20 +157,20 @@ impl SummaryBuilder {
         } else {
             f64::NAN
         };
-        let dropped_at = self
-            .lost_since
+        let dropped_at = slip
+            .contacts
             .iter()
-            .flatten()
-            .copied()
+            .filter_map(|c| c.lost_since)
             .fold(None, |a: Option<f64>, t| Some(a.map_or(t, |a| a.min(t))));
         Ok(Summary {
             mu: self.mu,
-            contacts,
+            contacts: slip.contacts.clone(),
             final_position_error: fp,
             final_orientation_error: fo,
             final_object_displacement: disp,
             solver_nonzero_ticks: self.solver_nonzero_ticks,
             dropped_at,
+            slip,
         })
     }
 }
@@ -226,28 +188,10 @@ fn array_columns(columns: &[String], prefix: &str) -> Vec<usize> {
 
 impl RowSink for SummaryBuilder {
     fn begin(&mut self, columns: &[String]) -> Result<()> {
-        self.time = columns.iter().position(|c| c == "time");
-        self.beta = array_columns(columns, "plant.required_friction");
-        self.valid = array_columns(columns, "plant.contact_valid");
+        self.slip.begin(columns)?;
         self.err = array_columns(columns, "controller.task_error");
         self.pos = array_columns(columns, "plant.object_position");
         self.status = columns.iter().position(|c| c == "controller.solver_status");
-        let nc = self.beta.len();
-        self.contacts = vec![
-            ContactSummary {
-                max_beta: f64::NAN,
-                time_above_mu: 0.0,
-                first_above_mu: None,
-                tension_ticks: 0,
-                first_tension: None,
-                nan_ticks: 0,
-                invalid_ticks: 0,
-                lost_at_end: false,
-            };
-            nc
-        ];
-        self.above_ticks = vec![0; nc];
-        self.lost_since = vec![None; nc];
         self.last_err = vec![f64::NAN; self.err.len()];
         self.pos_first = vec![f64::NAN; self.pos.len()];
         self.pos_last = vec![f64::NAN; self.pos.len()];
@@ -255,54 +199,17 @@ impl RowSink for SummaryBuilder {
     }
 
     fn push(&mut self, row: &[f64]) -> Result<()> {
-        let Some(ti) = self.time else {
-            return Err(RunnerError::Config("recording has no column time".into()));
-        };
-        let t = row[ti];
-        if self.n == 0 {
-            self.t_first = t;
+        let first = self.slip.rows() == 0;
+        self.slip.push(row)?;
+        if first {
             for (f, &j) in self.pos_first.iter_mut().zip(&self.pos) {
                 *f = row[j];
             }
         }
-        self.t_last = t;
-        self.n += 1;
         if let Some(si) = self.status {
             let code = row[si];
             if code.is_finite() {
                 *self.status_hist.entry(code as i64).or_default() += 1;
-            }
-        }
-        let mu = self.mu;
-        for (i, &j) in self.beta.iter().enumerate() {
-            let b = row[j];
-            let c = &mut self.contacts[i];
-            if b.is_nan() {
-                c.nan_ticks += 1;
-            } else {
-                c.max_beta = if c.max_beta.is_nan() {
-                    b
-                } else {
-                    c.max_beta.max(b)
-                };
-                if b > mu {
-                    self.above_ticks[i] += 1;
-                    c.first_above_mu.get_or_insert(t);
-                }
-                if b == f64::INFINITY {
-                    c.tension_ticks += 1;
-                    c.first_tension.get_or_insert(t);
-                }
-            }
-            if let Some(&v) = self.valid.get(i).map(|&vj| &row[vj]) {
-                let lost = v == 0.0;
-                if lost {
-                    c.invalid_ticks += 1;
-                    self.lost_since[i].get_or_insert(t);
-                } else {
-                    self.lost_since[i] = None;
-                }
-                c.lost_at_end = lost;
             }
         }
         for (e, &j) in self.last_err.iter_mut().zip(&self.err) {
@@ -324,7 +231,16 @@ impl Summary {
     /// Compute from a recording with the runner's column names (the same
     /// figures as a [`SummaryBuilder`] fed while the run streams).
     pub fn from_recording(rec: &Recording, mu: f64) -> Result<Self> {
-        let mut b = SummaryBuilder::new(mu);
+        Self::from_recording_with(rec, mu, None)
+    }
+
+    /// As [`Summary::from_recording`] with the controller's friction settings.
+    pub fn from_recording_with(
+        rec: &Recording,
+        mu: f64,
+        friction: Option<ControllerFriction>,
+    ) -> Result<Self> {
+        let mut b = SummaryBuilder::with_friction(mu, friction);
         b.begin(rec.columns())?;
         for i in 0..rec.n_rows() {
             b.push(rec.row(i))?;
@@ -462,7 +378,9 @@ pub fn paper_job(opts: &PaperOptions) -> Result<(Vec<PaperRun>, String)> {
                         mu,
                         &out.recording,
                     )?;
-                    let summary = Summary::from_recording(&out.recording, mu)?;
+                    let friction =
+                        ControllerFriction::from_settings(law, &spec.controller_overrides)?;
+                    let summary = Summary::from_recording_with(&out.recording, mu, Some(friction))?;
                     eprintln!(
                         "ran law {name}, friction_enforced = {fe}: {:.2} s wall",
                         out.wall_seconds
@@ -520,10 +438,55 @@ pub fn paper_job(opts: &PaperOptions) -> Result<(Vec<PaperRun>, String)> {
     }
 }
 
-/// The table: per law and contact, max β against μ, time above μ, final errors.
+fn opt3(x: Option<f64>) -> String {
+    x.map_or("-".to_owned(), |t| format!("{t:.3}"))
+}
+
+fn yes_no(b: bool) -> &'static str {
+    if b { "yes" } else { "NO" }
+}
+
+/// The run's Theorem 2 line: ε beside ε₀, where ε₀ was, the smallest planned
+/// margin, Assumption 9 and the verdict.
+pub fn theorem2_line(slip: &SlipReport) -> String {
+    let t = &slip.theorem2;
+    let eps = t
+        .friction
+        .and_then(|f| f.epsilon)
+        .map_or("- (no QP margin)".to_owned(), |e| format!("{e} N"));
+    let a9 = match (t.assumption9, t.friction) {
+        (Some(a), Some(f)) => format!(
+            "A9 (mu_hat {} <= mu {}): {}",
+            f.mu_hat,
+            slip.mu,
+            if a { "yes" } else { "NO, violated" }
+        ),
+        _ => "A9: -".to_owned(),
+    };
+    format!(
+        "eps = {eps}, eps0 = {} N at t = {} s ({} pairs), min planned margin {} N, {a9}, Theorem 2 counterexample: {}",
+        t.eps0.map_or("NaN".to_owned(), |e| format!("{e:.4}")),
+        opt3(t.eps0_t),
+        t.pairs,
+        t.min_planned_margin
+            .map_or("NaN".to_owned(), |e| format!("{e:.4}")),
+        slip.theorem2_verdict()
+    )
+}
+
+/// The table: per law and contact, max β against μ (with [`crate::slip::SLIP_TOLERANCE`]),
+/// the graded times, tension apart, final errors; per run stability and Theorem 2's
+/// ε₀ beside ε; beside each bonded run, the slip the friction-enforced model shows on
+/// the same run.
 pub fn format_table(runs: &[PaperRun], mu: f64, mu_source: &str, failures: &[String]) -> String {
     let mut s = String::new();
     let _ = writeln!(s, "mu = {mu} (from {mu_source})");
+    let _ = writeln!(
+        s,
+        "above mu: beta finite and beta > mu (1 + {}); tension (valid contact, beta = inf) counted apart; \
+         t>1% / t>5%: beta > 1.01 mu / 1.05 mu; raw: beta > mu, no tolerance; exc: max (beta - mu)",
+        crate::slip::SLIP_TOLERANCE
+    );
     for fe in [false, true] {
         let these: Vec<&PaperRun> = runs.iter().filter(|r| r.friction_enforced == fe).collect();
         if these.is_empty() {
@@ -540,23 +503,25 @@ pub fn format_table(runs: &[PaperRun], mu: f64, mu_source: &str, failures: &[Str
         );
         let _ = writeln!(
             s,
-            "{:<22} {:>3} {:>9} {:>6} {:>10} {:>9} {:>12} {:>12} {:>12} {:>8}",
+            "{:<22} {:>1} {:>9} {:>7} {:>8} {:>8} {:>8} {:>8} {:>8} {:>8} {:>8} {:>10} {:>10} {:>10} {:>6}",
             "law",
             "c",
             "max beta",
             "<=mu",
-            "t>mu [s]",
+            "t>mu[s]",
+            "t>1%",
+            "t>5%",
+            "raw",
+            "tens[s]",
+            "exc",
             "first>mu",
             "|e_p| [m]",
-            "|e_o| [rad]",
+            "|e_o|[rad]",
             "|dp_o| [m]",
-            "wall [s]"
+            "wall"
         );
         for r in these {
             for (i, c) in r.summary.contacts.iter().enumerate() {
-                let first = c
-                    .first_above_mu
-                    .map_or("-".to_owned(), |t| format!("{t:.3}"));
                 let (ep, eo, dp, wall) = if i == 0 {
                     let err = |x: f64| {
                         if r.summary.dropped() {
@@ -578,14 +543,14 @@ pub fn format_table(runs: &[PaperRun], mu: f64, mu_source: &str, failures: &[Str
                     "lost"
                 } else if c.tension_ticks > 0 {
                     "tension"
-                } else if c.max_beta <= mu {
+                } else if c.above_ticks == 0 {
                     "yes"
                 } else {
                     "NO"
                 };
                 let _ = writeln!(
                     s,
-                    "{:<22} {:>3} {:>9.4} {:>6} {:>10.3} {:>9} {:>12} {:>12} {:>12} {:>8}",
+                    "{:<22} {:>1} {:>9.4} {:>7} {:>8.3} {:>8.3} {:>8.3} {:>8.3} {:>8.3} {:>8} {:>8} {:>10} {:>10} {:>10} {:>6}",
                     if i == 0 {
                         run_label(r.law, r.epsilon)
                     } else {
@@ -595,7 +560,13 @@ pub fn format_table(runs: &[PaperRun], mu: f64, mu_source: &str, failures: &[Str
                     c.max_beta,
                     verdict,
                     c.time_above_mu,
-                    first,
+                    c.time_above_graded[1],
+                    c.time_above_graded[2],
+                    c.time_above_mu_raw,
+                    c.tension_time,
+                    c.max_excess
+                        .map_or("NaN".to_owned(), |x| format!("{x:+.4}")),
+                    opt3(c.first_above_mu),
                     ep,
                     eo,
                     dp,
@@ -606,7 +577,7 @@ pub fn format_table(runs: &[PaperRun], mu: f64, mu_source: &str, failures: &[Str
                 if let Some(t) = c.first_tension {
                     let _ = writeln!(
                         s,
-                        "{:<22}     contact {}: tension (beta = inf, counted above mu) at {} tick(s) from t = {t:.3} s",
+                        "{:<22}   contact {}: tension (beta = inf) at {} tick(s) from t = {t:.3} s",
                         "",
                         i + 1,
                         c.tension_ticks
@@ -615,27 +586,64 @@ pub fn format_table(runs: &[PaperRun], mu: f64, mu_source: &str, failures: &[Str
                 if c.nan_ticks > 0 {
                     let _ = writeln!(
                         s,
-                        "{:<22}     contact {}: beta NaN at {} tick(s)",
+                        "{:<22}   contact {}: beta NaN at {} tick(s)",
                         "",
                         i + 1,
                         c.nan_ticks
                     );
                 }
             }
+            let slip = &r.summary.slip;
+            let stable = slip.stable(r.failure.is_none());
+            let _ = writeln!(
+                s,
+                "{:<22}   slipped: {}; stable: {}{}",
+                "",
+                if slip.slipped() { "yes" } else { "no" },
+                yes_no(stable),
+                if stable {
+                    String::new()
+                } else if r.failure.is_some() {
+                    " (the run did not complete)".to_owned()
+                } else {
+                    format!(" ({})", slip.unbounded_why)
+                }
+            );
+            let _ = writeln!(s, "{:<22}   {}", "", theorem2_line(slip));
+            if !fe {
+                match same_run_friction_enforced(runs, r) {
+                    Some(o) => {
+                        let _ = writeln!(
+                            s,
+                            "{:<22}   friction-enforced model, same run: slipping {:.3} s, |dp_o| {:.3e} m{}",
+                            "",
+                            o.summary.slip.slipping_time,
+                            o.summary.final_object_displacement,
+                            o.summary
+                                .dropped_at
+                                .map_or(String::new(), |t| format!(", dropped at {t:.3} s"))
+                        );
+                    }
+                    None => {
+                        let _ =
+                            writeln!(s, "{:<22}   friction-enforced model, same run: not run", "");
+                    }
+                }
+            }
             if let Some(t) = r.summary.dropped_at {
                 let _ = writeln!(
                     s,
-                    "{:<22}     DROPPED: a contact lost from t = {t:.3} s to the end (errors not reported)",
+                    "{:<22}   DROPPED: a contact lost from t = {t:.3} s to the end (errors not reported)",
                     ""
                 );
             }
             if let Some(f) = &r.failure {
-                let _ = writeln!(s, "{:<22}     run {f} (figures are at that time)", "");
+                let _ = writeln!(s, "{:<22}   run {f} (figures are at that time)", "");
             }
             if r.summary.solver_nonzero_ticks > 0 {
                 let _ = writeln!(
                     s,
-                    "{:<22}     solver_status != 0 at {} tick(s)",
+                    "{:<22}   solver_status != 0 at {} tick(s)",
                     "", r.summary.solver_nonzero_ticks
                 );
             }
@@ -647,13 +655,35 @@ pub fn format_table(runs: &[PaperRun], mu: f64, mu_source: &str, failures: &[Str
     s
 }
 
+/// The friction-enforced run of the same law and ε as the bonded run `r`, if run.
+pub fn same_run_friction_enforced<'a>(runs: &'a [PaperRun], r: &PaperRun) -> Option<&'a PaperRun> {
+    runs.iter().find(|o| {
+        o.friction_enforced
+            && o.law == r.law
+            && o.epsilon.map(f64::to_bits) == r.epsilon.map(f64::to_bits)
+    })
+}
+
+/// The columns of `summary.csv`, one row per run and contact.
+pub const SUMMARY_CSV_COLUMNS: &str = "law,law_name,epsilon_override,friction_enforced,contact,mu,max_beta,time_above_mu,first_above_mu,tension_ticks,first_tension,invalid_ticks,lost_at_end,dropped_at,final_position_error,final_orientation_error,final_object_displacement,wall_seconds,\
+last_above_mu,tension_time,time_above_mu_0p1pct,time_above_mu_1pct,time_above_mu_5pct,time_above_mu_raw,max_excess,\
+time_above_mu_any,slipped,slipping_time,stable,mu_hat,rolling_angle,mu_tilde,epsilon,eps0,eps0_t,min_planned_margin,assumption9,theorem2_counterexample,failed_assumptions,\
+fe_slipping_time,fe_final_object_displacement";
+
 fn write_summary_csv(runs: &[PaperRun], path: &Path) -> Result<()> {
-    let mut s = String::from(
-        "law,law_name,epsilon_override,friction_enforced,contact,mu,max_beta,time_above_mu,first_above_mu,tension_ticks,first_tension,invalid_ticks,lost_at_end,dropped_at,final_position_error,final_orientation_error,final_object_displacement,wall_seconds\n",
-    );
+    let mut s = format!("{SUMMARY_CSV_COLUMNS}\n");
+    let opt = |x: Option<f64>| x.map_or(String::new(), |t| t.to_string());
     for r in runs {
+        let slip = &r.summary.slip;
+        let t2 = &slip.theorem2;
+        let f = t2.friction;
+        let fe_same = if r.friction_enforced {
+            None
+        } else {
+            same_run_friction_enforced(runs, r)
+        };
         for (i, c) in r.summary.contacts.iter().enumerate() {
-            let _ = writeln!(
+            let _ = write!(
                 s,
                 "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}",
                 fmu_value(r.law),
@@ -664,18 +694,53 @@ fn write_summary_csv(runs: &[PaperRun], path: &Path) -> Result<()> {
                 r.summary.mu,
                 c.max_beta,
                 c.time_above_mu,
-                c.first_above_mu.map_or(String::new(), |t| t.to_string()),
+                opt(c.first_above_mu),
                 c.tension_ticks,
-                c.first_tension.map_or(String::new(), |t| t.to_string()),
+                opt(c.first_tension),
                 c.invalid_ticks,
                 c.lost_at_end,
-                r.summary
-                    .dropped_at
-                    .map_or(String::new(), |t| t.to_string()),
+                opt(r.summary.dropped_at),
                 r.summary.final_position_error,
                 r.summary.final_orientation_error,
                 r.summary.final_object_displacement,
                 r.wall_seconds
+            );
+            let _ = write!(
+                s,
+                ",{},{},{},{},{},{},{}",
+                opt(c.last_above_mu),
+                c.tension_time,
+                c.time_above_graded[0],
+                c.time_above_graded[1],
+                c.time_above_graded[2],
+                c.time_above_mu_raw,
+                csv_opt(c.max_excess)
+            );
+            let _ = writeln!(
+                s,
+                ",{},{},{},{},{},{},{},{},{},{},{},{},{},\"{}\",{},{}",
+                slip.time_above_mu_any,
+                slip.slipped(),
+                slip.slipping_time,
+                slip.stable(r.failure.is_none()),
+                csv_opt(f.map(|f| f.mu_hat)),
+                csv_opt(f.map(|f| f.rolling_angle)),
+                csv_opt(t2.mu_tilde),
+                csv_opt(f.and_then(|f| f.epsilon)),
+                csv_opt(t2.eps0),
+                csv_opt(t2.eps0_t),
+                csv_opt(t2.min_planned_margin),
+                t2.assumption9.map_or(String::new(), |a| a.to_string()),
+                slip.theorem2_counterexample()
+                    .map_or(String::new(), |a| a.to_string()),
+                slip.failed_assumptions()
+                    .join("; ")
+                    .replace(['"', ','], " "),
+                fe_same.map_or(String::new(), |o| o.summary.slip.slipping_time.to_string()),
+                fe_same.map_or(String::new(), |o| o
+                    .summary
+                    .final_object_displacement
+                    .to_string())
             );
         }
     }

@@ -130,7 +130,7 @@ fn the_recording_streams_and_the_streamed_summary_equals_the_stored_one() {
 }
 
 #[test]
-fn summary_counts_tension_as_above_mu_and_reports_a_drop() {
+fn summary_counts_tension_apart_from_above_mu_and_reports_a_drop() {
     let cols: Vec<String> = [
         "time",
         "plant.required_friction[0]",
@@ -149,10 +149,15 @@ fn summary_counts_tension_as_above_mu_and_reports_a_drop() {
     let s = Summary::from_recording(&r, 0.9).unwrap();
     let c0 = &s.contacts[0];
     assert_eq!(c0.max_beta, f64::INFINITY);
-    assert_eq!(c0.first_above_mu, Some(0.003));
+    // above mu: finite beta only (16 at t = 0.006); tension (inf at 0.003) apart
+    assert_eq!(c0.first_above_mu, Some(0.006));
     assert_eq!(c0.first_tension, Some(0.003));
     assert_eq!(c0.tension_ticks, 1);
-    assert!((c0.time_above_mu - 2.0 * 0.003).abs() < 1e-12);
+    assert!((c0.time_above_mu - 0.003).abs() < 1e-12);
+    assert!((c0.tension_time - 0.003).abs() < 1e-12);
+    // both fail the no-slip criterion
+    assert!(s.slip.slipped());
+    assert!((s.slip.time_above_mu_any - 2.0 * 0.003).abs() < 1e-12);
     let c1 = &s.contacts[1];
     assert_eq!(c1.nan_ticks, 1);
     assert!(c1.lost_at_end);

@@ -220,3 +220,36 @@ fn ros2_scenario_file_runs_through_the_plant_fmu() {
     assert!(dp <= 2e-5, "object positions {dp:e} m apart");
     assert!(de <= 2e-5, "position errors {de:e} m apart");
 }
+
+/// The slip metric's controller defaults (μ̂, α, ε used when a run sets none) are the
+/// controller FMU's own start values.
+#[test]
+fn the_slip_metrics_controller_defaults_are_the_fmus_start_values() {
+    use fmi::schema::fmi3::{AbstractVariableTrait, Variable};
+    let Some((c, _)) = pair() else { return };
+    let fmu =
+        grasp_fmi::Fmu3Cs::load(&c, "controller", &grasp_fmi::LoadOptions::default()).unwrap();
+    let start = |name: &str| -> f64 {
+        fmu.model_description()
+            .model_variables
+            .variables
+            .iter()
+            .find_map(|v| match v {
+                Variable::Float64(f) if f.name() == name => {
+                    f.start.as_ref().and_then(|s| s.first().copied())
+                }
+                _ => None,
+            })
+            .unwrap_or_else(|| panic!("no Float64 {name} with a start value"))
+    };
+    assert_eq!(start("mu_hat"), grasp_jobs::slip::DEFAULT_MU_HAT);
+    assert_eq!(
+        start("rolling_angle"),
+        grasp_jobs::slip::DEFAULT_ROLLING_ANGLE_RAD
+    );
+    assert_eq!(start("epsilon"), grasp_jobs::slip::DEFAULT_EPSILON_N);
+    assert_eq!(
+        start("joint_limit_tolerance"),
+        grasp_jobs::experiments::JOINT_LIMIT_TOLERANCE_RAD
+    );
+}

@@ -297,6 +297,22 @@ pub const CASES: &[Case] = &[
         &["experiments", "--t-end", "0", "--out", "{D}/e1"],
         Refused("--t-end"),
     ),
+    case(
+        "experiments",
+        "--rx-sweep",
+        &[
+            "experiments",
+            "--fmu-dir",
+            "{FMU_DIR}",
+            "--t-end",
+            "0.02",
+            "--rx-sweep",
+            "0.004",
+            "--out",
+            "{D}/e2",
+        ],
+        Effect("e2/summary.txt", "first that fails: 0.004 m"),
+    ),
     // replay (its own parser: grasp_replay::OPTIONS)
     case(
         "replay",

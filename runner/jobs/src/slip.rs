@@ -1,0 +1,1055 @@
+//! The slip metric of a run (issue #28's definitions, one implementation for the
+//! paper job, the experiments job and `grasp-runner run`'s summary):
+//!
+//! - per contact, "above μ" with the tolerance [`SLIP_TOLERANCE`] (β finite and
+//!   β > μ(1 + δ)), tension (a valid contact with β = +∞) counted apart, the graded
+//!   times above 1.001 μ, 1.01 μ, 1.05 μ ([`GRADES`]), the time above μ with no
+//!   tolerance, the largest excess β − μ and the first/last time above μ;
+//! - the run [`SlipReport::slipped`]: some valid contact above μ or in tension;
+//! - [`SlipReport::stable`]: the run completed, every recorded signal but β finite,
+//!   every contact valid at the end, the task error bounded (last second against the
+//!   first second); β = +∞ in tension is not instability;
+//! - Theorem 2's ε₀ ((23)–(24)): the largest drop of the cone margin
+//!   m(f) = (μ̃ f_n − ‖f_t‖)/√2 from the plan of row k
+//!   (`controller.planned_contact_forces`) to the force that acted over that period
+//!   (`plant.contact_force` of row k + 1), with the check ε ≥ ε₀ ⇒ no slip.
+//!
+//! Only the recorded instants are seen: an excursion between two samples is not.
+//! Everything is computed row by row ([`SlipBuilder`] is a [`RowSink`]) in memory
+//! bounded by two seconds of rows, whatever the run's length.
+
+use std::collections::VecDeque;
+
+use grasp_law::LawKind;
+use grasp_master::Result;
+use grasp_master::RunnerError;
+use grasp_master::record::{Recording, RowSink};
+
+/// δ, the relative slip tolerance: a contact is above μ when β > μ(1 + δ). 1000×
+/// the round-off of β (~1e-6) and below any physically meaningful difference
+/// (friction coefficients are not known to 0.1 %); a settled bonded grasp on the
+/// pyramid's edge sits within 1e-3 of μ by construction when μ̂ = μ, α = 0.
+pub const SLIP_TOLERANCE: f64 = 1e-3;
+
+/// The graded levels reported beside the verdict: time with β > (1 + g) μ for each g
+/// (the CSV columns `time_above_mu_0p1pct`, `time_above_mu_1pct`, `time_above_mu_5pct`).
+pub const GRADES: [f64; 3] = [1e-3, 1e-2, 5e-2];
+
+/// Suffixes of the graded CSV columns, in [`GRADES`] order.
+pub const GRADE_NAMES: [&str; 3] = ["0p1pct", "1pct", "5pct"];
+
+/// The controller FMU's default `mu_hat` (Table I; `fmu/INTERFACE.md`, checked against
+/// the FMU's modelDescription by the jobs' FMU tests).
+pub const DEFAULT_MU_HAT: f64 = 0.9;
+/// The controller FMU's default `rolling_angle` α [rad] (Table I).
+pub const DEFAULT_ROLLING_ANGLE_RAD: f64 = 0.0;
+/// The controller FMU's default `epsilon` ε [N] (Table I).
+pub const DEFAULT_EPSILON_N: f64 = 0.3;
+
+/// The task-error floor of [`SlipReport::stable`] for the position [m] ...
+pub const STABLE_POSITION_FLOOR_M: f64 = 1e-3;
+/// ... and for the orientation [rad].
+pub const STABLE_ORIENTATION_FLOOR_RAD: f64 = 1e-2;
+
+/// The friction settings the controller ran with: μ̂, α and the margin ε of (17).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ControllerFriction {
+    pub mu_hat: f64,
+    /// α [rad].
+    pub rolling_angle: f64,
+    /// The friction margin of the law's QP [N]: the `epsilon` setting for the
+    /// proposed law, 0 for conventional-gfo ((20) with ε = 0), `None` for
+    /// conventional-centroid (no QP, no margin).
+    pub epsilon: Option<f64>,
+}
+
+impl ControllerFriction {
+    /// From a run's law and controller settings (`name=value`, the last one of a
+    /// name counts, as when they are set on the FMU in order); settings not given
+    /// are the controller FMU's defaults ([`DEFAULT_MU_HAT`] ...).
+    pub fn from_settings(law: LawKind, overrides: &[(String, String)]) -> Result<Self> {
+        let setting = |k: &str| -> Result<Option<f64>> {
+            match overrides.iter().rev().find(|(n, _)| n == k) {
+                None => Ok(None),
+                Some((_, v)) => v.trim().parse::<f64>().map(Some).map_err(|_| {
+                    RunnerError::Config(format!("controller setting {k}={v}: not a number"))
+                }),
+            }
+        };
+        let mu_hat = setting("mu_hat")?.unwrap_or(DEFAULT_MU_HAT);
+        let rolling_angle = setting("rolling_angle")?.unwrap_or(DEFAULT_ROLLING_ANGLE_RAD);
+        let epsilon = match law {
+            LawKind::Proposed => Some(setting("epsilon")?.unwrap_or(DEFAULT_EPSILON_N)),
+            LawKind::ConventionalGfo => Some(0.0),
+            LawKind::ConventionalCentroid => None,
+        };
+        Ok(Self {
+            mu_hat,
+            rolling_angle,
+            epsilon,
+        })
+    }
+
+    /// μ̃ = tan(atan μ̂ − α) (`blind_grasp::friction::effective_friction`); NaN when
+    /// the settings give no cone.
+    pub fn mu_tilde(&self) -> f64 {
+        blind_grasp::friction::effective_friction(self.mu_hat, self.rolling_angle)
+            .unwrap_or(f64::NAN)
+    }
+}
+
+/// The cone margin m(f) = (μ̃ f_n − ‖(f_x, f_y)‖)/√2 of a contact force
+/// f = (f_x, f_y, f_n) in its contact frame (independent of the tangent axes).
+/// m(f) ≥ 0 ⇔ f inside the μ̃ cone (β ≤ μ̃); the pyramid (17) Λ z ≥ ε gives m(z) ≥ ε.
+pub fn cone_margin(f: [f64; 3], mu_tilde: f64) -> f64 {
+    (mu_tilde * f[2] - f[0].hypot(f[1])) * std::f64::consts::FRAC_1_SQRT_2
+}
+
+/// "Above μ" at a tick: β finite and β > μ(1 + [`SLIP_TOLERANCE`]).
+pub fn above_mu(beta: f64, mu: f64) -> bool {
+    beta.is_finite() && beta > mu * (1.0 + SLIP_TOLERANCE)
+}
+
+/// The slip figures of one contact.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ContactSlip {
+    /// max β over the run, +∞ included (tension); NaN samples left out; NaN if none.
+    pub max_beta: f64,
+    /// Ticks above μ (β finite, β > μ(1 + δ)) and their time [s].
+    pub above_ticks: usize,
+    pub time_above_mu: f64,
+    pub first_above_mu: Option<f64>,
+    pub last_above_mu: Option<f64>,
+    /// Ticks of tension (valid contact, β = +∞) and their time [s]; never in the
+    /// counts above.
+    pub tension_ticks: usize,
+    pub tension_time: f64,
+    pub first_tension: Option<f64>,
+    /// Time with β > (1 + g) μ for each g of [`GRADES`] [s] (finite β only).
+    pub time_above_graded: [f64; 3],
+    /// Time with β > μ, no tolerance [s] (finite β only; earlier versions' count).
+    pub time_above_mu_raw: f64,
+    /// max over finite β of β − μ (may be negative); `None` if no finite β.
+    pub max_excess: Option<f64>,
+    /// Ticks with β NaN.
+    pub nan_ticks: usize,
+    /// Ticks where `contact_valid` was false.
+    pub invalid_ticks: usize,
+    /// `contact_valid` false at the last tick.
+    pub lost_at_end: bool,
+    /// The time from which the contact stayed invalid to the end, if it did.
+    pub lost_since: Option<f64>,
+    /// Ticks with `plant.slipping` true (the friction-enforced model's real slip).
+    pub slipping_ticks: usize,
+}
+
+impl ContactSlip {
+    fn new() -> Self {
+        Self {
+            max_beta: f64::NAN,
+            above_ticks: 0,
+            time_above_mu: 0.0,
+            first_above_mu: None,
+            last_above_mu: None,
+            tension_ticks: 0,
+            tension_time: 0.0,
+            first_tension: None,
+            time_above_graded: [0.0; 3],
+            time_above_mu_raw: 0.0,
+            max_excess: None,
+            nan_ticks: 0,
+            invalid_ticks: 0,
+            lost_at_end: false,
+            lost_since: None,
+            slipping_ticks: 0,
+        }
+    }
+
+    /// Never above μ and never in tension.
+    pub fn no_slip(&self) -> bool {
+        self.above_ticks == 0 && self.tension_ticks == 0
+    }
+}
+
+/// Theorem 2's figures of a run ((23)–(24)).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Theorem2 {
+    /// The friction settings the controller ran with, if known.
+    pub friction: Option<ControllerFriction>,
+    /// μ̃ = tan(atan μ̂ − α).
+    pub mu_tilde: Option<f64>,
+    /// ε₀ = max over (k, i) of m(z_k,i) − m(f_k+1,i); `None` if no pair.
+    pub eps0: Option<f64>,
+    /// t_k of that maximum [s].
+    pub eps0_t: Option<f64>,
+    /// Pairs (k, i) counted.
+    pub pairs: usize,
+    /// min over (k, i) of m(z_k,i) on ticks with solver status 0.
+    pub min_planned_margin: Option<f64>,
+    /// Ticks whose plan (a valid contact with a non-zero planned force) had a margin
+    /// below ε (up to round-off, 1e-9 N).
+    pub low_margin_ticks: usize,
+    /// Ticks with solver status ≠ 0 (the QP relaxed (14)/(17), or no law output).
+    pub relaxed_ticks: usize,
+    /// Ticks with some contact invalid.
+    pub invalid_ticks: usize,
+    /// Rows with a valid contact above μ or in tension that no plan was paired with
+    /// (the first row, or no non-zero plan of that contact at the row before).
+    pub unpaired_slip_ticks: usize,
+    /// μ̂ ≤ μ (Assumption 9).
+    pub assumption9: Option<bool>,
+}
+
+impl Theorem2 {
+    /// ε ≥ ε₀ (the theorem's hypothesis), if both are known.
+    pub fn margin_covers(&self) -> Option<bool> {
+        let eps = self.friction?.epsilon?;
+        Some(eps >= self.eps0?)
+    }
+}
+
+/// The slip metric, stability and Theorem 2 of one run.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SlipReport {
+    pub mu: f64,
+    /// T_s from the rows' times [s].
+    pub sample_period: f64,
+    pub rows: usize,
+    pub contacts: Vec<ContactSlip>,
+    /// Time with some valid contact above μ or in tension [s].
+    pub time_above_mu_any: f64,
+    pub first_above_mu_any: Option<f64>,
+    pub last_above_mu_any: Option<f64>,
+    /// Time with some contact really slipping (`plant.slipping`) [s].
+    pub slipping_time: f64,
+    /// Every signal but β finite at every row, every contact valid at the end, the
+    /// task error bounded (see [`SlipReport::stable`]); the run's completion is not
+    /// part of it.
+    pub bounded: bool,
+    /// Why `bounded` is false ("" when it holds).
+    pub unbounded_why: String,
+    pub theorem2: Theorem2,
+}
+
+impl SlipReport {
+    /// Some valid contact above μ or in tension at some tick (the no-slip criterion
+    /// fails).
+    pub fn slipped(&self) -> bool {
+        self.time_above_mu_any > 0.0 || self.first_above_mu_any.is_some()
+    }
+
+    /// Stable (apart from β): the run completed and [`SlipReport::bounded`].
+    pub fn stable(&self, completed: bool) -> bool {
+        completed && self.bounded
+    }
+
+    /// ε ≥ ε₀ and the run slipped: a counterexample to Theorem 2's claim as
+    /// measured; `None` when ε or ε₀ is unknown.
+    pub fn theorem2_counterexample(&self) -> Option<bool> {
+        self.theorem2.margin_covers().map(|c| c && self.slipped())
+    }
+
+    /// The assumptions of Theorem 2 that failed in this run (empty if none did).
+    pub fn failed_assumptions(&self) -> Vec<String> {
+        let t = &self.theorem2;
+        let mut out = Vec::new();
+        if t.assumption9 == Some(false)
+            && let Some(f) = t.friction
+        {
+            out.push(format!(
+                "mu_hat {} > mu {} (Assumption 9)",
+                f.mu_hat, self.mu
+            ));
+        }
+        if t.low_margin_ticks > 0 {
+            out.push(format!(
+                "planned margin below eps at {} tick(s) (the QP relaxed (17))",
+                t.low_margin_ticks
+            ));
+        }
+        if t.relaxed_ticks > 0 {
+            out.push(format!("solver_status != 0 at {} tick(s)", t.relaxed_ticks));
+        }
+        if t.invalid_ticks > 0 {
+            out.push(format!("a contact invalid at {} tick(s)", t.invalid_ticks));
+        }
+        if t.unpaired_slip_ticks > 0 {
+            out.push(format!(
+                "slip at {} row(s) with no plan before them (first row or no planned force)",
+                t.unpaired_slip_ticks
+            ));
+        }
+        out
+    }
+
+    /// The text of the Theorem 2 verdict: "-" (not applicable), "no", or "YES: ...".
+    pub fn theorem2_verdict(&self) -> String {
+        match self.theorem2_counterexample() {
+            None => "-".to_owned(),
+            Some(false) => "no".to_owned(),
+            Some(true) => {
+                let f = self.failed_assumptions();
+                if f.is_empty() {
+                    "YES: no assumption failed".to_owned()
+                } else {
+                    format!("YES: {}", f.join("; "))
+                }
+            }
+        }
+    }
+}
+
+fn array_columns(columns: &[String], prefix: &str) -> Vec<usize> {
+    let mut out = Vec::new();
+    for i in 0.. {
+        match columns.iter().position(|c| *c == format!("{prefix}[{i}]")) {
+            Some(j) => out.push(j),
+            None => break,
+        }
+    }
+    out
+}
+
+/// A row's task error norms (t, ‖e_p‖, ‖e_o‖).
+type ErrRow = (f64, f64, f64);
+
+/// Builds a [`SlipReport`] row by row.
+#[derive(Debug, Clone)]
+pub struct SlipBuilder {
+    mu: f64,
+    friction: Option<ControllerFriction>,
+    mu_tilde: f64,
+    // columns
+    time: Option<usize>,
+    beta: Vec<usize>,
+    valid: Vec<usize>,
+    slipping: Vec<usize>,
+    err: Vec<usize>,
+    planned: Vec<usize>,
+    force: Vec<usize>,
+    status: Option<usize>,
+    finite_cols: Vec<(usize, String)>,
+    // state
+    n: usize,
+    t_first: f64,
+    t_last: f64,
+    contacts: Vec<ContactSlip>,
+    above: Vec<usize>,
+    tension: Vec<usize>,
+    graded: Vec<[usize; 3]>,
+    raw: Vec<usize>,
+    any_ticks: usize,
+    first_any: Option<f64>,
+    last_any: Option<f64>,
+    slipping_any: usize,
+    nonfinite: Option<(String, f64)>,
+    prefix: Vec<ErrRow>,
+    window: VecDeque<ErrRow>,
+    last_valid: Vec<bool>,
+    /// The previous row's planned margins (None: no pair possible) and time.
+    prev_plan: Vec<Option<f64>>,
+    prev_t: f64,
+    thm: Theorem2,
+}
+
+/// The part of a run the stability check compares: its first second (or half).
+const STABLE_WINDOW_S: f64 = 1.0;
+/// Slack of the window bounds against the time grid's round-off [s].
+const TIME_SLACK_S: f64 = 1e-9;
+/// Round-off allowed on the planned margin against ε [N].
+const MARGIN_ROUNDOFF_N: f64 = 1e-9;
+
+impl SlipBuilder {
+    /// `mu`: the plant's true μ; `friction`: the controller's settings (`None`:
+    /// no Theorem 2 figures but the slip counts).
+    pub fn new(mu: f64, friction: Option<ControllerFriction>) -> Self {
+        let mu_tilde = friction.map_or(f64::NAN, |f| f.mu_tilde());
+        Self {
+            mu,
+            friction,
+            mu_tilde,
+            time: None,
+            beta: Vec::new(),
+            valid: Vec::new(),
+            slipping: Vec::new(),
+            err: Vec::new(),
+            planned: Vec::new(),
+            force: Vec::new(),
+            status: None,
+            finite_cols: Vec::new(),
+            n: 0,
+            t_first: f64::NAN,
+            t_last: f64::NAN,
+            contacts: Vec::new(),
+            above: Vec::new(),
+            tension: Vec::new(),
+            graded: Vec::new(),
+            raw: Vec::new(),
+            any_ticks: 0,
+            first_any: None,
+            last_any: None,
+            slipping_any: 0,
+            nonfinite: None,
+            prefix: Vec::new(),
+            window: VecDeque::new(),
+            last_valid: Vec::new(),
+            prev_plan: Vec::new(),
+            prev_t: f64::NAN,
+            thm: Theorem2 {
+                friction,
+                mu_tilde: friction.map(|f| f.mu_tilde()).filter(|m| m.is_finite()),
+                eps0: None,
+                eps0_t: None,
+                pairs: 0,
+                min_planned_margin: None,
+                low_margin_ticks: 0,
+                relaxed_ticks: 0,
+                invalid_ticks: 0,
+                unpaired_slip_ticks: 0,
+                assumption9: friction.map(|f| f.mu_hat <= mu),
+            },
+        }
+    }
+
+    /// Rows seen so far.
+    pub fn rows(&self) -> usize {
+        self.n
+    }
+
+    /// The report of the rows seen so far.
+    pub fn report(&self) -> Result<SlipReport> {
+        if self.time.is_none() {
+            return Err(RunnerError::Config("recording has no column time".into()));
+        }
+        if self.n == 0 {
+            return Err(RunnerError::Config("empty recording".into()));
+        }
+        let ts = if self.n > 1 {
+            (self.t_last - self.t_first) / (self.n - 1) as f64
+        } else {
+            0.0
+        };
+        let mut contacts = self.contacts.clone();
+        for (i, c) in contacts.iter_mut().enumerate() {
+            c.above_ticks = self.above[i];
+            c.time_above_mu = self.above[i] as f64 * ts;
+            c.tension_ticks = self.tension[i];
+            c.tension_time = self.tension[i] as f64 * ts;
+            c.time_above_mu_raw = self.raw[i] as f64 * ts;
+            for g in 0..GRADES.len() {
+                c.time_above_graded[g] = self.graded[i][g] as f64 * ts;
+            }
+        }
+        let (bounded, why) = self.boundedness(&contacts);
+        Ok(SlipReport {
+            mu: self.mu,
+            sample_period: ts,
+            rows: self.n,
+            contacts,
+            time_above_mu_any: self.any_ticks as f64 * ts,
+            first_above_mu_any: self.first_any,
+            last_above_mu_any: self.last_any,
+            slipping_time: self.slipping_any as f64 * ts,
+            bounded,
+            unbounded_why: why,
+            theorem2: self.thm.clone(),
+        })
+    }
+
+    fn boundedness(&self, contacts: &[ContactSlip]) -> (bool, String) {
+        let mut why = Vec::new();
+        if let Some((c, t)) = &self.nonfinite {
+            why.push(format!("{c} not finite at t = {t:.3} s"));
+        }
+        let lost: Vec<usize> = contacts
+            .iter()
+            .enumerate()
+            .filter(|(_, c)| c.lost_at_end)
+            .map(|(i, _)| i + 1)
+            .collect();
+        if !lost.is_empty() {
+            why.push(format!("contact(s) {lost:?} invalid at the end"));
+        }
+        if self.err.len() < 6 {
+            why.push("no task_error recorded".to_owned());
+        } else {
+            let d = self.t_last - self.t_first;
+            let (first, last): (Vec<ErrRow>, Vec<ErrRow>) = if d >= 2.0 * STABLE_WINDOW_S {
+                (
+                    self.prefix
+                        .iter()
+                        .filter(|r| r.0 - self.t_first <= STABLE_WINDOW_S + TIME_SLACK_S)
+                        .copied()
+                        .collect(),
+                    self.window
+                        .iter()
+                        .filter(|r| r.0 >= self.t_last - STABLE_WINDOW_S - TIME_SLACK_S)
+                        .copied()
+                        .collect(),
+                )
+            } else {
+                let h = d / 2.0;
+                (
+                    self.prefix
+                        .iter()
+                        .filter(|r| r.0 - self.t_first <= h + TIME_SLACK_S)
+                        .copied()
+                        .collect(),
+                    self.prefix
+                        .iter()
+                        .filter(|r| r.0 >= self.t_last - h - TIME_SLACK_S)
+                        .copied()
+                        .collect(),
+                )
+            };
+            let peak = |rows: &[ErrRow], f: fn(&ErrRow) -> f64| {
+                rows.iter().map(f).fold(f64::NEG_INFINITY, |a, x| {
+                    if x.is_nan() { f64::NAN } else { a.max(x) }
+                })
+            };
+            let (p0, o0) = (peak(&first, |r| r.1), peak(&first, |r| r.2));
+            let (p1, o1) = (peak(&last, |r| r.1), peak(&last, |r| r.2));
+            let bp = p0.max(STABLE_POSITION_FLOOR_M);
+            let bo = o0.max(STABLE_ORIENTATION_FLOOR_RAD);
+            // NaN fails both comparisons
+            if !(p1 <= bp) {
+                why.push(format!(
+                    "max |e_p| of the last part {p1:.3e} m > {bp:.3e} m (first part's peak or floor)"
+                ));
+            }
+            if !(o1 <= bo) {
+                why.push(format!(
+                    "max |e_o| of the last part {o1:.3e} rad > {bo:.3e} rad (first part's peak or floor)"
+                ));
+            }
+        }
+        (why.is_empty(), why.join("; "))
+    }
+}
+
+fn norm3(row: &[f64], cols: &[usize]) -> f64 {
+    cols.iter().map(|&j| row[j] * row[j]).sum::<f64>().sqrt()
+}
+
+impl RowSink for SlipBuilder {
+    fn begin(&mut self, columns: &[String]) -> Result<()> {
+        self.time = columns.iter().position(|c| c == "time");
+        self.beta = array_columns(columns, "plant.required_friction");
+        self.valid = array_columns(columns, "plant.contact_valid");
+        self.slipping = array_columns(columns, "plant.slipping");
+        self.err = array_columns(columns, "controller.task_error");
+        self.planned = array_columns(columns, "controller.planned_contact_forces");
+        self.force = array_columns(columns, "plant.contact_force");
+        self.status = columns.iter().position(|c| c == "controller.solver_status");
+        self.finite_cols = columns
+            .iter()
+            .enumerate()
+            .filter(|(_, c)| !c.starts_with("plant.required_friction"))
+            .map(|(j, c)| (j, c.clone()))
+            .collect();
+        let nc = self.beta.len();
+        self.contacts = vec![ContactSlip::new(); nc];
+        self.above = vec![0; nc];
+        self.tension = vec![0; nc];
+        self.graded = vec![[0; 3]; nc];
+        self.raw = vec![0; nc];
+        self.last_valid = vec![true; nc];
+        self.prev_plan = vec![None; nc];
+        Ok(())
+    }
+
+    fn push(&mut self, row: &[f64]) -> Result<()> {
+        let Some(ti) = self.time else {
+            return Err(RunnerError::Config("recording has no column time".into()));
+        };
+        let t = row[ti];
+        if self.n == 0 {
+            self.t_first = t;
+        }
+        self.t_last = t;
+        self.n += 1;
+        let mu = self.mu;
+        if self.nonfinite.is_none()
+            && let Some((_, c)) = self.finite_cols.iter().find(|(j, _)| !row[*j].is_finite())
+        {
+            self.nonfinite = Some((c.clone(), t));
+        }
+        // per contact: β, validity, slipping
+        let nc = self.beta.len();
+        let mut any = false;
+        let mut any_invalid = false;
+        let mut slip_here = vec![false; nc];
+        for i in 0..nc {
+            let b = row[self.beta[i]];
+            let valid = self.valid.get(i).is_none_or(|&j| row[j] != 0.0);
+            let c = &mut self.contacts[i];
+            if b.is_nan() {
+                c.nan_ticks += 1;
+            } else {
+                c.max_beta = if c.max_beta.is_nan() {
+                    b
+                } else {
+                    c.max_beta.max(b)
+                };
+            }
+            if b.is_finite() {
+                if above_mu(b, mu) {
+                    self.above[i] += 1;
+                    c.first_above_mu.get_or_insert(t);
+                    c.last_above_mu = Some(t);
+                }
+                for (g, &lvl) in GRADES.iter().enumerate() {
+                    if b > mu * (1.0 + lvl) {
+                        self.graded[i][g] += 1;
+                    }
+                }
+                if b > mu {
+                    self.raw[i] += 1;
+                }
+                let ex = b - mu;
+                c.max_excess = Some(c.max_excess.map_or(ex, |m| m.max(ex)));
+            }
+            let tension = valid && b == f64::INFINITY;
+            if tension {
+                self.tension[i] += 1;
+                c.first_tension.get_or_insert(t);
+            }
+            if valid && (tension || above_mu(b, mu)) {
+                any = true;
+                slip_here[i] = true;
+            }
+            if !valid {
+                c.invalid_ticks += 1;
+                any_invalid = true;
+                c.lost_since.get_or_insert(t);
+            } else {
+                c.lost_since = None;
+            }
+            c.lost_at_end = !valid;
+            self.last_valid[i] = valid;
+        }
+        if any {
+            self.any_ticks += 1;
+            self.first_any.get_or_insert(t);
+            self.last_any = Some(t);
+        }
+        let mut slipping_now = false;
+        for (i, &j) in self.slipping.iter().enumerate() {
+            if row[j] != 0.0 {
+                slipping_now = true;
+                if let Some(c) = self.contacts.get_mut(i) {
+                    c.slipping_ticks += 1;
+                }
+            }
+        }
+        if slipping_now {
+            self.slipping_any += 1;
+        }
+        // the task error's windows
+        if self.err.len() >= 6 {
+            let e = (t, norm3(row, &self.err[0..3]), norm3(row, &self.err[3..6]));
+            if t - self.t_first <= 2.0 * STABLE_WINDOW_S + TIME_SLACK_S {
+                self.prefix.push(e);
+            }
+            self.window.push_back(e);
+            while self
+                .window
+                .front()
+                .is_some_and(|r| r.0 < t - STABLE_WINDOW_S - TIME_SLACK_S)
+            {
+                self.window.pop_front();
+            }
+        }
+        // Theorem 2: the previous row's plan against this row's force
+        let status = self.status.map(|j| row[j]);
+        if any_invalid {
+            self.thm.invalid_ticks += 1;
+        }
+        if status.is_some_and(|s| s != 0.0) {
+            self.thm.relaxed_ticks += 1;
+        }
+        let have_forces = self.force.len() == 3 * nc && self.planned.len() == 3 * nc;
+        let mt = self.mu_tilde;
+        let mut plan_now = vec![None; nc];
+        let mut low_margin = false;
+        for i in 0..nc {
+            let valid = self.last_valid[i];
+            let paired = have_forces && mt.is_finite() && valid && self.prev_plan[i].is_some();
+            if paired {
+                let f = [
+                    row[self.force[3 * i]],
+                    row[self.force[3 * i + 1]],
+                    row[self.force[3 * i + 2]],
+                ];
+                let m_act = cone_margin(f, mt);
+                if let Some(m_plan) = self.prev_plan[i] {
+                    let loss = m_plan - m_act;
+                    if loss.is_finite() {
+                        self.thm.pairs += 1;
+                        if self.thm.eps0.is_none_or(|e| loss > e) {
+                            self.thm.eps0 = Some(loss);
+                            self.thm.eps0_t = Some(self.prev_t);
+                        }
+                    }
+                }
+            }
+            if have_forces && mt.is_finite() && valid {
+                let z = [
+                    row[self.planned[3 * i]],
+                    row[self.planned[3 * i + 1]],
+                    row[self.planned[3 * i + 2]],
+                ];
+                if z.iter().any(|x| *x != 0.0) && z.iter().all(|x| x.is_finite()) {
+                    let m = cone_margin(z, mt);
+                    plan_now[i] = Some(m);
+                    if status == Some(0.0) {
+                        self.thm.min_planned_margin =
+                            Some(self.thm.min_planned_margin.map_or(m, |x| x.min(m)));
+                    }
+                    if let Some(eps) = self.friction.and_then(|f| f.epsilon)
+                        && m < eps - MARGIN_ROUNDOFF_N
+                    {
+                        low_margin = true;
+                    }
+                }
+            }
+        }
+        let unpaired = (0..nc).any(|i| {
+            slip_here[i] && !(have_forces && mt.is_finite() && self.prev_plan[i].is_some())
+        });
+        if unpaired {
+            self.thm.unpaired_slip_ticks += 1;
+        }
+        if low_margin {
+            self.thm.low_margin_ticks += 1;
+        }
+        self.prev_plan = plan_now;
+        self.prev_t = t;
+        Ok(())
+    }
+}
+
+impl SlipReport {
+    /// The report of a whole recording.
+    pub fn from_recording(
+        rec: &Recording,
+        mu: f64,
+        friction: Option<ControllerFriction>,
+    ) -> Result<Self> {
+        let mut b = SlipBuilder::new(mu, friction);
+        b.begin(rec.columns())?;
+        for i in 0..rec.n_rows() {
+            b.push(rec.row(i))?;
+        }
+        b.report()
+    }
+}
+
+/// A number for a CSV cell: `NaN` for `None`.
+pub fn csv_opt(x: Option<f64>) -> String {
+    x.map_or("NaN".to_owned(), |v| v.to_string())
+}
+
+#[cfg(test)]
+mod tests {
+    #![allow(clippy::unwrap_used)]
+    use super::*;
+
+    const TS: f64 = 0.003;
+
+    /// A one-contact recording: β, the planned and the actual force per row, with
+    /// the other signals (valid, task error, status) given per row.
+    struct Rows {
+        cols: Vec<String>,
+        rows: Vec<Vec<f64>>,
+    }
+
+    impl Rows {
+        fn new() -> Self {
+            let mut cols = vec!["time".to_owned(), "controller.solver_status".to_owned()];
+            for i in 0..6 {
+                cols.push(format!("controller.task_error[{i}]"));
+            }
+            for i in 0..3 {
+                cols.push(format!("controller.planned_contact_forces[{i}]"));
+            }
+            cols.push("plant.contact_valid[0]".to_owned());
+            for i in 0..3 {
+                cols.push(format!("plant.contact_force[{i}]"));
+            }
+            cols.push("plant.required_friction[0]".to_owned());
+            Self {
+                cols,
+                rows: Vec::new(),
+            }
+        }
+        /// One row: plan z, force f, β computed from f (as the plant does).
+        fn push(&mut self, z: [f64; 3], f: [f64; 3], valid: bool, ep: f64, status: f64) {
+            let beta = if f[2] <= 0.0 {
+                if f[0].hypot(f[1]) > 0.0 {
+                    f64::INFINITY
+                } else {
+                    0.0
+                }
+            } else {
+                f[0].hypot(f[1]) / f[2]
+            };
+            self.push_beta(z, f, beta, valid, ep, status);
+        }
+        fn push_beta(
+            &mut self,
+            z: [f64; 3],
+            f: [f64; 3],
+            beta: f64,
+            valid: bool,
+            ep: f64,
+            status: f64,
+        ) {
+            let k = self.rows.len();
+            let mut r = vec![k as f64 * TS, status, ep, 0.0, 0.0, 0.0, 0.0, 0.0];
+            r.extend(z);
+            r.push(if valid { 1.0 } else { 0.0 });
+            r.extend(f);
+            r.push(beta);
+            self.rows.push(r);
+        }
+        fn rec(&self) -> Recording {
+            let mut r = Recording::new(self.cols.clone(), self.rows.len());
+            for row in &self.rows {
+                r.push_row(row).unwrap();
+            }
+            r
+        }
+    }
+
+    fn proposed(mu_hat: f64, eps: f64) -> ControllerFriction {
+        ControllerFriction {
+            mu_hat,
+            rolling_angle: 0.0,
+            epsilon: Some(eps),
+        }
+    }
+
+    #[test]
+    fn the_tolerance_separates_the_pyramid_edge_from_real_excess() {
+        let mu = 0.9;
+        for (factor, above) in [(1.0 + 5e-4, false), (1.002, true)] {
+            let mut r = Rows::new();
+            // f on the pyramid edge of mu: |f_t| = beta f_n
+            let fn_ = 2.0;
+            let ft = factor * mu * fn_;
+            for _ in 0..4 {
+                r.push(
+                    [0.0, 0.0, 1.0],
+                    [ft / 2f64.sqrt(), ft / 2f64.sqrt(), fn_],
+                    true,
+                    0.0,
+                    0.0,
+                );
+            }
+            let s = SlipReport::from_recording(&r.rec(), mu, None).unwrap();
+            let c = &s.contacts[0];
+            assert_eq!(c.above_ticks, if above { 4 } else { 0 }, "factor {factor}");
+            assert_eq!(s.slipped(), above, "factor {factor}");
+            // with no tolerance both are above
+            assert!(
+                (c.time_above_mu_raw - 4.0 * TS).abs() < 1e-12,
+                "{}",
+                c.time_above_mu_raw
+            );
+            // graded: 1.002 mu is above 1.001 mu, below 1.01 mu
+            assert_eq!(c.time_above_graded[0] > 0.0, above);
+            assert_eq!(c.time_above_graded[1], 0.0);
+            let ex = c.max_excess.unwrap();
+            assert!((ex - (factor - 1.0) * mu).abs() < 1e-12, "{ex}");
+        }
+    }
+
+    #[test]
+    fn tension_is_counted_apart_and_is_slip_but_not_instability() {
+        let mu = 0.9;
+        let mut r = Rows::new();
+        // 1 s + of rows (stable window), one tension tick in the middle
+        let n = 800;
+        for k in 0..n {
+            let f = if k == 400 {
+                [0.1, 0.0, -0.5]
+            } else {
+                [0.1, 0.0, 1.0]
+            };
+            r.push(
+                [0.0, 0.0, 1.0],
+                f,
+                true,
+                1e-3 * (-(k as f64) * TS).exp(),
+                0.0,
+            );
+        }
+        let s = SlipReport::from_recording(&r.rec(), mu, None).unwrap();
+        let c = &s.contacts[0];
+        assert_eq!(c.max_beta, f64::INFINITY);
+        assert_eq!(c.tension_ticks, 1);
+        assert_eq!(c.above_ticks, 0, "tension is not in the above-mu count");
+        assert_eq!(c.time_above_graded, [0.0; 3]);
+        assert_eq!(c.time_above_mu_raw, 0.0);
+        assert_eq!(c.first_tension, Some(400.0 * TS));
+        assert!(s.slipped(), "tension fails the no-slip criterion");
+        assert!((s.time_above_mu_any - TS).abs() < 1e-12);
+        assert!(s.bounded, "{}", s.unbounded_why);
+        assert!(s.stable(true));
+        assert!(
+            !s.stable(false),
+            "a run that did not complete is not stable"
+        );
+    }
+
+    #[test]
+    fn a_growing_error_or_a_nan_signal_or_a_lost_contact_is_not_stable() {
+        let mk = |ep: &dyn Fn(usize) -> f64, lose_last: bool, nan_at: Option<usize>| {
+            let mut r = Rows::new();
+            let n = 1000;
+            for k in 0..n {
+                let mut f = [0.1, 0.0, 1.0];
+                if nan_at == Some(k) {
+                    f[0] = f64::NAN;
+                }
+                r.push([0.0, 0.0, 1.0], f, !(lose_last && k == n - 1), ep(k), 0.0);
+            }
+            SlipReport::from_recording(&r.rec(), 0.9, None).unwrap()
+        };
+        let steady = mk(&|_| 2e-3, false, None);
+        assert!(steady.bounded, "{}", steady.unbounded_why);
+        let growing = mk(&|k| 2e-3 * (1.0 + k as f64 / 100.0), false, None);
+        assert!(!growing.bounded);
+        assert!(
+            growing.unbounded_why.contains("e_p"),
+            "{}",
+            growing.unbounded_why
+        );
+        // small errors under the floor are fine even when they grow
+        let tiny = mk(&|k| 1e-6 * (1.0 + k as f64 / 100.0), false, None);
+        assert!(tiny.bounded, "{}", tiny.unbounded_why);
+        let lost = mk(&|_| 2e-3, true, None);
+        assert!(!lost.bounded && lost.unbounded_why.contains("invalid at the end"));
+        let nan = mk(&|_| 2e-3, false, Some(10));
+        assert!(!nan.bounded && nan.unbounded_why.contains("plant.contact_force[0]"));
+        // beta NaN / inf is not a signal of the check
+        let mut r = Rows::new();
+        for k in 0..10 {
+            r.push_beta(
+                [0.0, 0.0, 1.0],
+                [0.0, 0.0, 1.0],
+                if k == 3 { f64::NAN } else { 0.0 },
+                true,
+                0.0,
+                0.0,
+            );
+        }
+        let s = SlipReport::from_recording(&r.rec(), 0.9, None).unwrap();
+        assert!(s.bounded, "{}", s.unbounded_why);
+        assert_eq!(s.contacts[0].nan_ticks, 1);
+    }
+
+    #[test]
+    fn eps0_of_a_constructed_plan_and_force_pair_is_the_hand_computed_value() {
+        // mu_hat = 1, alpha = 0: mu_tilde = 1; m(f) = (f_n - |f_t|)/sqrt2
+        let fr = proposed(1.0, 0.3);
+        let s2 = 2f64.sqrt();
+        let mut r = Rows::new();
+        // row 0: plan (0,0,1.5) m = 1.5/sqrt2; force irrelevant (no plan before it)
+        r.push([0.0, 0.0, 1.5], [0.0, 0.0, 2.0], true, 0.0, 0.0);
+        // row 1: force (0.6, 0.8, 2): |f_t| = 1 -> m = 1/sqrt2; loss = 0.5/sqrt2
+        //        plan (3,4,6): m = (6-5)/sqrt2 = 1/sqrt2
+        r.push([3.0, 4.0, 6.0], [0.6, 0.8, 2.0], true, 0.0, 0.0);
+        // row 2: force (0, 0, 0.2): m = 0.2/sqrt2, loss = 0.8/sqrt2 (the max)
+        //        plan (0,0,1): m = 1/sqrt2
+        r.push([0.0, 0.0, 1.0], [0.0, 0.0, 0.2], true, 0.0, 0.0);
+        // row 3: force (0,0,1): loss 0
+        r.push([0.0, 0.0, 1.0], [0.0, 0.0, 1.0], true, 0.0, 0.0);
+        let s = SlipReport::from_recording(&r.rec(), 1.0, Some(fr)).unwrap();
+        let t = &s.theorem2;
+        assert_eq!(t.pairs, 3);
+        let eps0 = t.eps0.unwrap();
+        assert!((eps0 - 0.8 / s2).abs() < 1e-12, "{eps0}");
+        assert_eq!(t.eps0_t, Some(TS), "the plan's time, row 1");
+        let mpm = t.min_planned_margin.unwrap();
+        assert!((mpm - 1.0 / s2).abs() < 1e-12, "{mpm}");
+        assert_eq!(t.assumption9, Some(true));
+        // eps = 0.3 < eps0 = 0.566: not a counterexample (the hypothesis fails)
+        assert_eq!(t.margin_covers(), Some(false));
+        assert_eq!(s.theorem2_counterexample(), Some(false));
+        // margin of the conventional centroid law: no eps, no verdict
+        let c = ControllerFriction {
+            epsilon: None,
+            ..fr
+        };
+        let s = SlipReport::from_recording(&r.rec(), 1.0, Some(c)).unwrap();
+        assert_eq!(s.theorem2_counterexample(), None);
+        assert!((s.theorem2.eps0.unwrap() - 0.8 / s2).abs() < 1e-12);
+    }
+
+    #[test]
+    fn a_counterexample_names_the_failed_assumption() {
+        // mu_hat 2.5 against mu 1.0 (Table II's setting): plan deep in the 2.5 cone,
+        // force at beta = 2 (inside mu_tilde, above mu): eps0 <= 0, eps >= eps0, slipped
+        let fr = proposed(2.5, 1.25);
+        let mut r = Rows::new();
+        for _ in 0..5 {
+            r.push([2.0, 0.0, 1.0], [2.0, 0.0, 1.0], true, 0.0, 0.0);
+        }
+        let s = SlipReport::from_recording(&r.rec(), 1.0, Some(fr)).unwrap();
+        assert!(s.slipped());
+        assert_eq!(s.theorem2.assumption9, Some(false));
+        assert!(s.theorem2.eps0.unwrap().abs() < 1e-12);
+        assert_eq!(s.theorem2_counterexample(), Some(true));
+        let v = s.theorem2_verdict();
+        assert!(v.contains("mu_hat 2.5 > mu 1 (Assumption 9)"), "{v}");
+        // the plan's margin (2.5 - 2)/sqrt2 = 0.354 < eps = 1.25: (17) was relaxed
+        assert!(v.contains("planned margin below eps at 5 tick(s)"), "{v}");
+        assert!(v.contains("slip at 1 row(s) with no plan"), "{v}");
+        // the same with mu = 2.5 and a plan that meets eps: no slip, no counterexample
+        let mut r = Rows::new();
+        for _ in 0..5 {
+            r.push([0.1, 0.0, 1.0], [0.1, 0.0, 1.0], true, 0.0, 0.0);
+        }
+        let s = SlipReport::from_recording(&r.rec(), 2.5, Some(proposed(2.5, 0.5))).unwrap();
+        assert!(!s.slipped());
+        assert_eq!(s.theorem2_counterexample(), Some(false));
+        assert!(
+            s.failed_assumptions().is_empty(),
+            "{:?}",
+            s.failed_assumptions()
+        );
+    }
+
+    #[test]
+    fn settings_come_from_the_overrides_last_one_wins() {
+        let o = |v: &[(&str, &str)]| -> Vec<(String, String)> {
+            v.iter()
+                .map(|(a, b)| ((*a).to_owned(), (*b).to_owned()))
+                .collect()
+        };
+        let f = ControllerFriction::from_settings(LawKind::Proposed, &[]).unwrap();
+        assert_eq!(f, proposed(DEFAULT_MU_HAT, DEFAULT_EPSILON_N));
+        let f = ControllerFriction::from_settings(
+            LawKind::Proposed,
+            &o(&[("epsilon", "1.5"), ("mu_hat", "2.5"), ("epsilon", "1.25")]),
+        )
+        .unwrap();
+        assert_eq!((f.mu_hat, f.epsilon), (2.5, Some(1.25)));
+        assert!((f.mu_tilde() - 2.5).abs() < 1e-12);
+        let g =
+            ControllerFriction::from_settings(LawKind::ConventionalGfo, &o(&[("epsilon", "1")]))
+                .unwrap();
+        assert_eq!(g.epsilon, Some(0.0));
+        let c = ControllerFriction::from_settings(LawKind::ConventionalCentroid, &[]).unwrap();
+        assert_eq!(c.epsilon, None);
+        let a =
+            ControllerFriction::from_settings(LawKind::Proposed, &o(&[("rolling_angle", "0.1")]))
+                .unwrap();
+        assert!((a.mu_tilde() - (0.9f64.atan() - 0.1).tan()).abs() < 1e-12);
+        assert!(
+            ControllerFriction::from_settings(LawKind::Proposed, &o(&[("mu_hat", "x")])).is_err()
+        );
+    }
+}
