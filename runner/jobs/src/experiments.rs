@@ -213,9 +213,12 @@ fn inf_norm(xs: impl Iterator<Item = f64>) -> f64 {
     )
 }
 
+/// A hand's joint limits [rad] (lower, upper) in q order and the joints' names.
+pub type JointLimits = (Vec<(f64, f64)>, Vec<String>);
+
 /// The joint limits of a scenario's hand (as the controller checks them) with the
 /// joints' names.
-pub fn joint_limits(object: &str) -> Result<(Vec<(f64, f64)>, Vec<String>)> {
+pub fn joint_limits(object: &str) -> Result<JointLimits> {
     let cfg = grasp_replay::scenario::load_scenario(object)?.hand_config();
     let m = hand_model::HandModel::allegro(&cfg)
         .map_err(|e| RunnerError::Config(format!("hand model of {object}: {e}")))?;
@@ -230,7 +233,7 @@ impl ExperimentSummary {
         mu: f64,
         failure: Option<&str>,
         friction: Option<ControllerFriction>,
-        limits: Option<&(Vec<(f64, f64)>, Vec<String>)>,
+        limits: Option<&JointLimits>,
     ) -> Result<Self> {
         let missing = |c: &str| RunnerError::Config(format!("recording has no column {c}"));
         let time = rec.column("time").ok_or_else(|| missing("time"))?;
@@ -848,7 +851,9 @@ pub fn format_table_with(
          Tasks: rotate r_psi = {R_PSI_RAD} rad, translate r_x = {R_X_M} m (chosen). \
          Dropped = from the first time the object moved > {DROP_DISPLACEMENT_M} m or no contact \
          was valid (dropped [s]); fall = height fallen along gravity at the end.\n\
-         above mu: beta > mu (1 + {}), tension (beta = inf) apart; A9 = Assumption 9, mu^ <= mu.\n\
+         above mu: beta > mu (1 + {}), tension (beta = inf) apart; slip = plant.slipping (real slip; \
+         the compliant contacts cap beta at mu, so above-mu counts stay 0); A9 = Assumption 9, mu^ <= mu; \
+         stable: see grasp_jobs::slip; eps0: Theorem 2's (23)-(24); T2cx: eps >= eps0 and slipped.\n\
          Support plane: {}.",
         crate::slip::SLIP_TOLERANCE,
         if support_plane {
@@ -873,7 +878,7 @@ pub fn format_table_with(
         let _ = writeln!(s, "\n{}", set.title());
         let _ = writeln!(
             s,
-            "{:<7} {:<22} {:<10} {:>5} {:>4} {:>4} {:>7} {:>8} {:>8} {:>8} {:>8} {:>10} {:>5} {:>10} {:>5} {:>8} {:>9} {:>6} {:>8} {:>4} {:>9} {:>6}",
+            "{:<7} {:<22} {:<10} {:>5} {:>4} {:>4} {:>7} {:>8} {:>8} {:>8} {:>8} {:>8} {:>10} {:>5} {:>10} {:>5} {:>8} {:>9} {:>6} {:>8} {:>4} {:>9} {:>6}",
             "object",
             "law",
             "task",
@@ -885,6 +890,7 @@ pub fn format_table_with(
             "maxbeta",
             "t>mu[s]",
             "tens[s]",
+            "slip[s]",
             "|e_p|inf",
             "<=v_p",
             "|e_o|inf",
@@ -903,7 +909,7 @@ pub fn format_table_with(
             let a9 = t2.assumption9.unwrap_or(false);
             let _ = writeln!(
                 s,
-                "{:<7} {:<22} {:<10} {:>5} {:>4} {:>4} {:>7} {:>8} {:>8} {:>8.3} {:>8.3} {:>10.3e} {:>5} {:>10.3e} {:>5} {:>8} {:>9.3e} {:>6} {:>8} {:>4} {:>9} {:>6.2}",
+                "{:<7} {:<22} {:<10} {:>5} {:>4} {:>4} {:>7} {:>8} {:>8} {:>8.3} {:>8.3} {:>8.3} {:>10.3e} {:>5} {:>10.3e} {:>5} {:>8} {:>9.3e} {:>6} {:>8} {:>4} {:>9} {:>6.2}",
                 short_object(&r.object),
                 grasp_law::name(r.law),
                 r.task.name(),
@@ -919,6 +925,7 @@ pub fn format_table_with(
                 fmt_beta(m.max_beta),
                 m.time_above_mu,
                 m.tension_time,
+                m.time_slipping,
                 m.final_e_p_inf,
                 yes_no(m.final_e_p_inf <= V_P_M),
                 m.final_e_o_inf,
@@ -940,6 +947,9 @@ pub fn format_table_with(
             }
             if let Some(w) = m.rejection_reason() {
                 let _ = writeln!(s, "{:<7}   {w}", "");
+            }
+            if m.held && !m.stable {
+                let _ = writeln!(s, "{:<7}   not stable: {}", "", m.slip.unbounded_why);
             }
             if m.slip.theorem2_counterexample() == Some(true) {
                 let _ = writeln!(s, "{:<7}   Theorem 2: {}", "", m.slip.theorem2_verdict());

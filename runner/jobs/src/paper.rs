@@ -597,9 +597,14 @@ pub fn format_table(runs: &[PaperRun], mu: f64, mu_source: &str, failures: &[Str
             let stable = slip.stable(r.failure.is_none());
             let _ = writeln!(
                 s,
-                "{:<22}   slipped: {}; stable: {}{}",
+                "{:<22}   slipped (above mu or tension): {};{} stable: {}{}",
                 "",
                 if slip.slipped() { "yes" } else { "no" },
+                if fe {
+                    format!(" plant.slipping (real slip) {:.3} s;", slip.slipping_time)
+                } else {
+                    String::new()
+                },
                 yes_no(stable),
                 if stable {
                     String::new()

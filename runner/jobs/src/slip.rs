@@ -511,13 +511,12 @@ impl SlipBuilder {
             let (p1, o1) = (peak(&last, |r| r.1), peak(&last, |r| r.2));
             let bp = p0.max(STABLE_POSITION_FLOOR_M);
             let bo = o0.max(STABLE_ORIENTATION_FLOOR_RAD);
-            // NaN fails both comparisons
-            if !(p1 <= bp) {
+            if p1.is_nan() || p1 > bp {
                 why.push(format!(
                     "max |e_p| of the last part {p1:.3e} m > {bp:.3e} m (first part's peak or floor)"
                 ));
             }
-            if !(o1 <= bo) {
+            if o1.is_nan() || o1 > bo {
                 why.push(format!(
                     "max |e_o| of the last part {o1:.3e} rad > {bo:.3e} rad (first part's peak or floor)"
                 ));
