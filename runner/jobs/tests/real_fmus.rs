@@ -253,3 +253,55 @@ fn the_slip_metrics_controller_defaults_are_the_fmus_start_values() {
         grasp_jobs::experiments::JOINT_LIMIT_TOLERANCE_RAD
     );
 }
+
+/// The paper job on a short run: the summary CSV has the slip metric's columns, the
+/// bonded run carries the friction-enforced run's slip beside it, and the proposed
+/// law's planned margin meets ε = 0.3 on the ticks the QP solved.
+#[test]
+fn the_paper_job_reports_eps0_beside_epsilon_and_the_friction_enforced_slip() {
+    let Some((c, _)) = pair() else { return };
+    let dir = tempfile::tempdir().unwrap();
+    let mut o = grasp_jobs::paper::PaperOptions::new(
+        c.parent().unwrap().to_path_buf(),
+        dir.path().to_path_buf(),
+    );
+    o.t_end = 0.3;
+    o.laws = vec![LawKind::Proposed];
+    o.margin_study.clear();
+    let (runs, table) = grasp_jobs::paper::paper_job(&o).unwrap();
+    assert_eq!(runs.len(), 2);
+    let bonded = runs.iter().find(|r| !r.friction_enforced).unwrap();
+    let t2 = &bonded.summary.slip.theorem2;
+    assert_eq!(t2.friction.and_then(|f| f.epsilon), Some(0.3));
+    assert_eq!(t2.assumption9, Some(true));
+    let eps0 = t2.eps0.unwrap();
+    assert!(eps0.is_finite() && t2.pairs > 0, "{t2:?}");
+    let mpm = t2.min_planned_margin.unwrap();
+    assert!(mpm >= 0.3 - 1e-6, "min planned margin {mpm} below eps");
+    assert!(table.contains(&format!("eps0 = {eps0:.4} N")), "{table}");
+    assert!(
+        table.contains("friction-enforced model, same run: slipping"),
+        "{table}"
+    );
+    let csv = std::fs::read_to_string(dir.path().join("summary.csv")).unwrap();
+    let mut lines = csv.lines();
+    assert_eq!(lines.next(), Some(grasp_jobs::paper::SUMMARY_CSV_COLUMNS));
+    let cols: Vec<&str> = grasp_jobs::paper::SUMMARY_CSV_COLUMNS.split(',').collect();
+    let at = |row: &str, name: &str| -> String {
+        let i = cols.iter().position(|c| *c == name).unwrap();
+        row.split(',').nth(i).unwrap().to_owned()
+    };
+    let rows: Vec<&str> = lines.collect();
+    assert_eq!(rows.len(), 6, "2 runs x 3 contacts");
+    let bonded_row = rows
+        .iter()
+        .find(|r| at(r, "friction_enforced") == "false")
+        .unwrap();
+    assert_eq!(at(bonded_row, "eps0").parse::<f64>().unwrap(), eps0);
+    assert!(!at(bonded_row, "fe_slipping_time").is_empty());
+    let fe_row = rows
+        .iter()
+        .find(|r| at(r, "friction_enforced") == "true")
+        .unwrap();
+    assert!(at(fe_row, "fe_slipping_time").is_empty());
+}
