@@ -184,6 +184,8 @@ pub struct ExperimentSummary {
     pub final_e_o_inf: f64,
     /// e_ψ at the last tick [rad].
     pub final_e_psi: f64,
+    /// e_x at the last tick [m] (the translation task's own component).
+    pub final_e_x: f64,
     /// ‖p_o(t_end) − p_o(0)‖ [m].
     pub displacement_m: f64,
     /// The first time the object counts as dropped: displaced more than
@@ -337,6 +339,7 @@ impl ExperimentSummary {
             final_e_p_inf,
             final_e_o_inf,
             final_e_psi: last(&err[5]),
+            final_e_x: last(&err[0]),
             displacement_m,
             dropped_at,
             fall_m,
@@ -768,6 +771,12 @@ fn yes_no(b: bool) -> &'static str {
     if b { "yes" } else { "no" }
 }
 
+/// The fraction of r_x the object covered: (r_x − e_x(t_end)) / r_x.
+pub fn covered(r: &ExperimentRun) -> f64 {
+    let rx = r.case.r_x.unwrap_or(R_X_M);
+    (rx - r.summary.final_e_x) / rx
+}
+
 /// The r_x sweep's verdict: the largest r_x that works (held, final errors within
 /// v_p and v_o, as every smaller one), the first that fails and why.
 pub fn rx_sweep_verdict(runs: &[ExperimentRun]) -> Option<String> {
@@ -797,11 +806,17 @@ pub fn rx_sweep_verdict(runs: &[ExperimentRun]) -> Option<String> {
         Some(k) => {
             let f = sweep[k];
             if k > 0 {
-                let _ = write!(
-                    s,
-                    "largest r_x that translates: {} m; ",
-                    sweep[k - 1].case.r_x.unwrap_or(f64::NAN)
-                );
+                let ok = sweep[k - 1];
+                let rx = ok.case.r_x.unwrap_or(f64::NAN);
+                let _ = write!(s, "largest r_x that translates: {rx} m");
+                if rx <= V_P_M {
+                    let _ = write!(
+                        s,
+                        " (r_x <= v_p = {V_P_M} m: within v_p from t = 0 already; it covered {:.0} % of r_x)",
+                        100.0 * covered(ok)
+                    );
+                }
+                s.push_str("; ");
             } else {
                 s.push_str("no r_x of the sweep translates; ");
             }
@@ -947,6 +962,16 @@ pub fn format_table_with(
             }
             if let Some(w) = m.rejection_reason() {
                 let _ = writeln!(s, "{:<7}   {w}", "");
+            }
+            if r.case.set == CaseSet::RxSweep {
+                let _ = writeln!(
+                    s,
+                    "{:<7}   translates (held, |e_p|inf <= v_p): {}; covered {:.0} % of r_x (e_x = {:.3e} m at the end)",
+                    "",
+                    yes_no(m.task_done()),
+                    100.0 * covered(r),
+                    m.final_e_x
+                );
             }
             if m.held && !m.stable {
                 let _ = writeln!(s, "{:<7}   not stable: {}", "", m.slip.unbounded_why);

@@ -307,11 +307,11 @@ pub const CASES: &[Case] = &[
             "--t-end",
             "0.02",
             "--rx-sweep",
-            "0.004",
+            "0.008",
             "--out",
             "{D}/e2",
         ],
-        Effect("e2/summary.txt", "first that fails: 0.004 m"),
+        Effect("e2/summary.txt", "first that fails: 0.008 m"),
     ),
     // replay (its own parser: grasp_replay::OPTIONS)
     case(
