@@ -45,7 +45,8 @@ pub use hand::{HandKind, PointFingers};
 pub use hold::HoldingController;
 pub use model::{
     ContactState, DIVERGENCE_REFINEMENTS, Integrator, PlantConfig, PlantInput, PlantModel,
-    PlantState, PlantWorkspace, StepInfo, TactileNoise, WrenchEvent,
+    PlantState, PlantWorkspace, SUPPORT_DAMPING_RATIO, StepInfo, SupportContactState, SupportPlane,
+    TactileNoise, WrenchEvent, rise_scale, smooth_step,
 };
 pub use object::{ObjectParams, ObjectState, Shape};
 pub use scenario::{Scenario, ScenarioFile};

@@ -12,7 +12,7 @@ use serde::{Deserialize, Serialize};
 use crate::grasp::{GraspReport, GraspSpec, PaperFrame, rot_xyz, solve_grasp};
 use crate::{
     ContactParams, HandKind, HoldingController, Integrator, ObjectParams, PlantConfig, PlantError,
-    PlantModel, PlantState, Shape, TactileNoise, WrenchEvent,
+    PlantModel, PlantState, Shape, SupportPlane, TactileNoise, WrenchEvent,
 };
 
 /// The embedded scenario files, by name.
@@ -101,6 +101,42 @@ pub struct ScenarioFile {
     pub paper_frame: PaperFrameSection,
     pub grasp: GraspSection,
     pub hold: HoldSection,
+    /// The optional support plane under the object (absent: none, as in every
+    /// shipped scenario).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub support: Option<SupportSection>,
+    /// Rise time T_r [s] of the disturbances: w_e, τ_e and the object's weight are
+    /// scaled by s(t/T_r) = 3u² − 2u³ (0, the default: the step at t = 0).
+    #[serde(default, skip_serializing_if = "is_zero")]
+    pub disturbance_rise_time_s: f64,
+}
+
+fn is_zero(v: &f64) -> bool {
+    *v == 0.0
+}
+
+/// The support plane (`[support]`, [`crate::SupportPlane`]): fixed in the world, normal
+/// against gravity, `depth_m` below the object's lowest point at t = 0.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SupportSection {
+    /// Gap along gravity between the object's lowest point at t = 0 and the plane
+    /// [m] (default [`SUPPORT_DEPTH_PER_LENGTH_SCALE_M`] × `hand.length_scale`).
+    #[serde(default)]
+    pub depth_m: Option<f64>,
+    /// Object–plane friction coefficient (default [`SUPPORT_MU_DEFAULT`]).
+    #[serde(default = "support_mu_default")]
+    pub mu: f64,
+}
+
+/// Default support-plane gap per unit of the hand's length scale [m]: 0.02 m for the
+/// real hand, 0.2 m for the paper's 10× one.
+pub const SUPPORT_DEPTH_PER_LENGTH_SCALE_M: f64 = 0.02;
+/// Default object–plane friction coefficient.
+pub const SUPPORT_MU_DEFAULT: f64 = 0.5;
+
+fn support_mu_default() -> f64 {
+    SUPPORT_MU_DEFAULT
 }
 
 /// Fixed-size arrays read exactly: serde's `[f64; N]` takes the first N elements
@@ -513,15 +549,18 @@ impl ScenarioFile {
                 },
             })
             .collect();
+        // The bonded contacts' coarse substeps only without the support plane, whose
+        // compliant contacts need the compliant ones (`substeps` / `max_substep_s`).
+        let bonded_integrator = !self.contact.friction_enforced && self.support.is_none();
         let integrator = match self.integrator {
             IntegratorSection::Rk4 {
                 bonded_substeps: Some(n),
                 ..
-            } if !self.contact.friction_enforced => Integrator::Rk4Substeps(n),
+            } if bonded_integrator => Integrator::Rk4Substeps(n),
             IntegratorSection::Rk4 {
                 bonded_max_substep_s: Some(h),
                 ..
-            } if !self.contact.friction_enforced => Integrator::Rk4MaxSubstep(h),
+            } if bonded_integrator => Integrator::Rk4MaxSubstep(h),
             IntegratorSection::Rk4 {
                 substeps: Some(n),
                 max_substep_s: None,
@@ -568,7 +607,7 @@ impl ScenarioFile {
         if matches!(integrator, Integrator::Rk4Substeps(0)) {
             return Err(self.err(
                 label,
-                if self.contact.friction_enforced {
+                if !bonded_integrator {
                     "integrator.substeps"
                 } else {
                     "integrator.bonded_substeps (or substeps)"
@@ -590,7 +629,38 @@ impl ScenarioFile {
                 bias_F_m: Vector3::from(s.tactile_bias_m),
                 seed: s.seed,
             },
+            disturbance_rise_time_s: self.disturbance_rise_time_s,
+            // placed under the initial object by `Scenario::build`
+            support: None,
         };
+        let tr = self.disturbance_rise_time_s;
+        if !(tr.is_finite() && tr >= 0.0) {
+            return Err(self.err(label, "disturbance_rise_time_s", "must be finite and >= 0"));
+        }
+        if let Some(sup) = &self.support {
+            if !(sup.mu.is_finite() && sup.mu >= 0.0) {
+                return Err(self.err(label, "support.mu", "must be finite and >= 0"));
+            }
+            if let Some(d) = sup.depth_m
+                && !d.is_finite()
+            {
+                return Err(self.err(label, "support.depth_m", "must be finite"));
+            }
+            if cfg.gravity_P_m_per_s2 == Vector3::zeros() {
+                return Err(self.err(
+                    label,
+                    "support",
+                    "the support plane is normal to gravity: it needs gravity.acceleration_m_per_s2 > 0",
+                ));
+            }
+            if matches!(integrator, Integrator::Ros2MaxSubstep(_)) {
+                return Err(self.err(
+                    label,
+                    "support",
+                    "the support plane's contacts are not in ROS2's linearisation: integrate with integrator.compliant = \"rk4\" (the plant FMU: implicit_contacts = false)",
+                ));
+            }
+        }
         Ok(cfg)
     }
 
@@ -661,7 +731,7 @@ impl Scenario {
 
     /// Builds from a parsed file: hand model, plant model, IK initial grasp.
     pub fn build(file: ScenarioFile, label: &str) -> Result<Self, PlantError> {
-        let cfg = file.plant_config(label)?;
+        let mut cfg = file.plant_config(label)?;
         let hand = HandModel::allegro(&file.hand_config()).map_err(|e| PlantError::Scenario {
             file: label.into(),
             msg: format!("hand: {e}"),
@@ -674,6 +744,25 @@ impl Scenario {
                     o => o.to_string(),
                 },
             })?;
+        if let Some(sup) = &file.support {
+            let depth = sup
+                .depth_m
+                .unwrap_or(SUPPORT_DEPTH_PER_LENGTH_SCALE_M * file.hand.length_scale);
+            let o = &grasp.object;
+            let plane = SupportPlane::below(
+                &cfg.object.shape,
+                &o.p_P_m,
+                o.q_PO.to_rotation_matrix().matrix(),
+                &(-cfg.gravity_P_m_per_s2),
+                depth,
+                sup.mu,
+            )
+            .map_err(|e| PlantError::Scenario {
+                file: label.into(),
+                msg: e.to_string(),
+            })?;
+            cfg.support = Some(plane);
+        }
         let model = PlantModel::new(cfg, HandKind::Allegro(Box::new(hand))).map_err(|e| {
             PlantError::Scenario {
                 file: label.into(),

@@ -49,7 +49,9 @@ use fmi_layer::{
     InstantiateContext, ModelError, StepResult, Values, Variable,
 };
 use hand_model::HandSensors;
-use hand_object_plant::scenario::{CompliantIntegrator, IntegratorSection, WrenchSection};
+use hand_object_plant::scenario::{
+    CompliantIntegrator, IntegratorSection, SupportSection, WrenchSection,
+};
 use hand_object_plant::{HandKind, PlantInput, PlantState, PlantWorkspace, Scenario, ScenarioFile};
 use serde::{Deserialize, Serialize};
 
@@ -79,6 +81,10 @@ pub mod vr {
     pub const SUBSTEPS: u32 = 4006;
     pub const DISTURBANCE_OVERRIDE: u32 = 4007;
     pub const IMPLICIT_CONTACTS: u32 = 4008;
+    pub const SUPPORT_PLANE: u32 = 4009;
+    pub const SUPPORT_DEPTH: u32 = 4010;
+    pub const SUPPORT_MU: u32 = 4011;
+    pub const DISTURBANCE_RISE_TIME: u32 = 4012;
     /// Calculated parameters: what the plant built from its scenario and overrides.
     pub const LENGTH_SCALE: u32 = 4101;
     pub const MASS_SCALE: u32 = 4102;
@@ -125,6 +131,10 @@ pub struct Key {
     contact_stiffness: f64,
     substeps: i32,
     implicit_contacts: bool,
+    support_plane: bool,
+    support_depth: f64,
+    support_mu: f64,
+    disturbance_rise_time: f64,
 }
 
 impl Key {
@@ -140,6 +150,10 @@ impl Key {
             contact_stiffness: v.f64(vr::CONTACT_STIFFNESS)?,
             substeps: v.i32(vr::SUBSTEPS)?,
             implicit_contacts: v.bool(vr::IMPLICIT_CONTACTS)?,
+            support_plane: v.bool(vr::SUPPORT_PLANE)?,
+            support_depth: v.f64(vr::SUPPORT_DEPTH)?,
+            support_mu: v.f64(vr::SUPPORT_MU)?,
+            disturbance_rise_time: v.f64(vr::DISTURBANCE_RISE_TIME)?,
         })
     }
 
@@ -169,6 +183,18 @@ impl Key {
         }
         if self.implicit_contacts {
             o.push("implicit_contacts = true (integrator.compliant = \"ros2\")".into());
+        }
+        if self.support_plane {
+            o.push(format!(
+                "support_plane = true, support_depth = {}, support_mu = {} ([support])",
+                self.support_depth, self.support_mu
+            ));
+        }
+        if self.disturbance_rise_time != 0.0 {
+            o.push(format!(
+                "disturbance_rise_time = {} (disturbance_rise_time_s)",
+                self.disturbance_rise_time
+            ));
         }
         o.join(", ")
     }
@@ -274,6 +300,14 @@ fn apply_overrides(file: &mut ScenarioFile, key: &Key) {
     if key.contact_stiffness > 0.0 {
         file.contact.k_n_N_per_m = key.contact_stiffness;
     }
+    // the parameter decides, like friction_enforced: false = no plane
+    file.support = key.support_plane.then(|| SupportSection {
+        depth_m: (key.support_depth >= 0.0).then_some(key.support_depth),
+        mu: key.support_mu,
+    });
+    if key.disturbance_rise_time != 0.0 {
+        file.disturbance_rise_time_s = key.disturbance_rise_time;
+    }
     if key.disturbance_override {
         file.wrench
             .retain(|w| !matches!(w, WrenchSection::Step { t_s, .. } if *t_s == 0.0));
@@ -290,6 +324,9 @@ fn apply_overrides(file: &mut ScenarioFile, key: &Key) {
     // IMPLICIT_CONTACTS_MAX_SUBSTEP_S (not the scenario's RK4 substep, which is sized
     // for RK4); a scenario already on ROS2 keeps its own substep.
     let fe = key.friction_enforced;
+    // bonded contacts' coarse substeps only without the support plane (its compliant
+    // contacts need the compliant substeps, as `ScenarioFile::plant_config`)
+    let bonded = !fe && !key.support_plane;
     let file_ros2 = matches!(
         file.integrator,
         IntegratorSection::Rk4 {
@@ -312,11 +349,11 @@ fn apply_overrides(file: &mut ScenarioFile, key: &Key) {
         IntegratorSection::Rk4 {
             bonded_max_substep_s: Some(h),
             ..
-        } if !fe => Some(h),
+        } if bonded => Some(h),
         IntegratorSection::Rk4 {
             bonded_substeps: Some(n),
             ..
-        } if !fe => per_period(n),
+        } if bonded => per_period(n),
         IntegratorSection::Rk4 {
             substeps: Some(n),
             max_substep_s: None,
@@ -790,6 +827,25 @@ impl FmuModel for HandObjectPlant {
                 .parameter()
                 .start(Start::Boolean(vec![false]))
                 .description("true: friction-enforced contacts are integrated by the linearly implicit ROS2 (contact modes damped, about 9x faster than RK4), substeps of at most T_s/substeps if substeps > 0, else 1 ms; false: the scenario's integrator"),
+            Variable::boolean("support_plane", SUPPORT_PLANE)
+                .parameter()
+                .start(Start::Boolean(vec![false]))
+                .description("true: a support plane (table) under the object, fixed in the world, normal against gravity, support_depth below the object's lowest point at t = 0; its contacts (the box's 8 corners, the sphere) are compliant with Coulomb friction support_mu and act in both contact models; the compliant RK4 substeps are used then (also with bonded contacts); not with implicit_contacts. false: no plane"),
+            Variable::float64("support_depth", SUPPORT_DEPTH)
+                .parameter()
+                .unit("m")
+                .start_f64(&[-1.0])
+                .description("Gap along gravity between the object's lowest point at t = 0 and the support plane; < 0 = 0.02 m x the hand's length scale (paper-sim 0.2 m, the experiment scenarios 0.02 m); used when support_plane is true"),
+            Variable::float64("support_mu", SUPPORT_MU)
+                .parameter()
+                .unit("1")
+                .start_f64(&[0.5])
+                .description("Object-plane friction coefficient of the support plane (>= 0); used when support_plane is true"),
+            Variable::float64("disturbance_rise_time", DISTURBANCE_RISE_TIME)
+                .parameter()
+                .unit("s")
+                .start_f64(&[0.0])
+                .description("Rise time T_r of the disturbances (Assumption 6: continuously differentiable): for T_r > 0 the external wrench w_e, the joint disturbance tau_e = -b qd and the object's weight are scaled by s(t/T_r), s(u) = 3u^2 - 2u^3 on [0, 1], 1 after; 0 = the scenario's (a step at t = 0 in every shipped one); < 0 is refused"),
             Variable::float64("length_scale", LENGTH_SCALE)
                 .calculated_parameter()
                 .unit("1")
@@ -994,6 +1050,7 @@ fn documentation() -> String {
 <li>Co-Simulation with Event Mode (the CAN terminal's triggered clocks, so instantiate with eventModeUsed = true; after fmi3ExitInitializationMode the plant is in Event Mode); any communication step size. The scenario's RK4 substeps per sample period T_s become a maximum substep T_s/substeps.</li>\n\
 <li><code>scenario</code>: a built-in name (paper-sim, experiment-sphere, experiment-box) or a TOML file path. Built at instantiation with the start values and rebuilt in Initialization Mode / at fmi3ExitInitializationMode when a parameter changed; errors are fmi3Error with a log naming the file and field.</li>\n\
 <li>Overrides: <code>friction_enforced</code> (always applied; false = the paper's method, bonded contacts), <code>mu</code> (&lt; 0 = scenario's), <code>disturbance</code> with <code>disturbance_override</code>, <code>contact_stiffness</code> (normal k_n; &lt;= 0 = scenario's), <code>substeps</code> (&lt;= 0 = scenario's), <code>implicit_contacts</code> (true: friction-enforced contacts on the linearly implicit ROS2, 1 ms or T_s/substeps substeps; the contact modes are damped).</li>\n\
+<li>Support plane: <code>support_plane</code> (true: a table under the object, fixed in the world, normal against gravity, <code>support_depth</code> below the object's lowest point at t = 0, &lt; 0 = 0.02 m times the hand's length scale; compliant contacts of the box's corners or the sphere with Coulomb friction <code>support_mu</code>, in both contact models, on the compliant RK4 substeps). Smooth onset: <code>disturbance_rise_time</code> T_r &gt; 0 scales w_e, tau_e and the object's weight by s(t/T_r) = 3u^2 - 2u^3 (0 = the step at t = 0).</li>\n\
 <li>Calculated parameters: <code>length_scale</code> and <code>mass_scale</code> of the hand the plant built, <code>contact_mu</code>, the friction coefficient its contacts use, and the scenario's <code>sample_period</code> and <code>gravity</code>; readable in Initialization Mode (after the parameters are set) and after it, so that a master checks the controller's scales against the plant's without reading the scenario file. A scenario that cannot be built makes the read an fmi3Error naming the reason.</li>\n\
 <li>Frames: q, p_fc (fingertip base frames F_i) and n_g (palm frame P) are what the controller needs; the scenario's paper frame only positions the grasp, gravity and the wrench.</li>\n\
 <li>FMU state: the full plant state, bit-exact, and the CAN bus node's state.</li>\n\
@@ -1018,6 +1075,10 @@ mod tests {
             contact_stiffness: -1.0,
             substeps,
             implicit_contacts: false,
+            support_plane: false,
+            support_depth: -1.0,
+            support_mu: 0.5,
+            disturbance_rise_time: 0.0,
         }
     }
 

@@ -74,6 +74,10 @@ fn documentation_names_the_overrides() {
         "disturbance_override",
         "substeps",
         "implicit_contacts",
+        "support_plane",
+        "support_depth",
+        "support_mu",
+        "disturbance_rise_time",
     ] {
         assert!(h.contains(s), "{s}");
     }

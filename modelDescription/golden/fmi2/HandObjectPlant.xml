@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="HandObjectPlant" guid="{aee97b1c-748b-cae9-f1e6-ebde6ec741a2}" description="Hand-object plant of the tactile blind-grasping paper: Allegro hand (2), object (3), compliant contacts with a Coulomb cap, sensors" version="0.1.0" generationTool="fmi-layer 0.1.0 (FMI 2.0 front end)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="HandObjectPlant" guid="{6fed16f2-719f-b343-5c28-2554ce74877a}" description="Hand-object plant of the tactile blind-grasping paper: Allegro hand (2), object (3), compliant contacts with a Coulomb cap, sensors" version="0.1.0" generationTool="fmi-layer 0.1.0 (FMI 2.0 front end)" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="HandObjectPlant" canHandleVariableCommunicationStepSize="true" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -270,6 +270,18 @@
     <ScalarVariable name="implicit_contacts" valueReference="4008000" description="true: friction-enforced contacts are integrated by the linearly implicit ROS2 (contact modes damped, about 9x faster than RK4), substeps of at most T_s/substeps if substeps &gt; 0, else 1 ms; false: the scenario's integrator" causality="parameter" variability="fixed">
       <Boolean start="false"/>
     </ScalarVariable>
+    <ScalarVariable name="support_plane" valueReference="4009000" description="true: a support plane (table) under the object, fixed in the world, normal against gravity, support_depth below the object's lowest point at t = 0; its contacts (the box's 8 corners, the sphere) are compliant with Coulomb friction support_mu and act in both contact models; the compliant RK4 substeps are used then (also with bonded contacts); not with implicit_contacts. false: no plane" causality="parameter" variability="fixed">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="support_depth" valueReference="4010000" description="Gap along gravity between the object's lowest point at t = 0 and the support plane; &lt; 0 = 0.02 m x the hand's length scale (paper-sim 0.2 m, the experiment scenarios 0.02 m); used when support_plane is true" causality="parameter" variability="fixed">
+      <Real unit="m" start="-1"/>
+    </ScalarVariable>
+    <ScalarVariable name="support_mu" valueReference="4011000" description="Object-plane friction coefficient of the support plane (&gt;= 0); used when support_plane is true" causality="parameter" variability="fixed">
+      <Real unit="1" start="0.5"/>
+    </ScalarVariable>
+    <ScalarVariable name="disturbance_rise_time" valueReference="4012000" description="Rise time T_r of the disturbances (Assumption 6: continuously differentiable): for T_r &gt; 0 the external wrench w_e, the joint disturbance tau_e = -b qd and the object's weight are scaled by s(t/T_r), s(u) = 3u^2 - 2u^3 on [0, 1], 1 after; 0 = the scenario's (a step at t = 0 in every shipped one); &lt; 0 is refused" causality="parameter" variability="fixed">
+      <Real unit="s" start="0"/>
+    </ScalarVariable>
     <ScalarVariable name="length_scale" valueReference="4101000" description="Length scale of the hand the plant built (the scenario's hand.length_scale: 10 for paper-sim, 1 for the real Allegro hand); the controller's length_scale must equal it" causality="calculatedParameter" variability="fixed">
       <Real unit="1"/>
     </ScalarVariable>
@@ -400,11 +412,11 @@
       <Unknown index="62"/>
       <Unknown index="63"/>
       <Unknown index="64"/>
-      <Unknown index="78"/>
-      <Unknown index="79"/>
-      <Unknown index="80"/>
-      <Unknown index="81"/>
       <Unknown index="82"/>
+      <Unknown index="83"/>
+      <Unknown index="84"/>
+      <Unknown index="85"/>
+      <Unknown index="86"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

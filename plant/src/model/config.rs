@@ -2,7 +2,9 @@
 //! joint damping and armature, the external wrench schedule w_e (3) ([`WrenchEvent`],
 //! [`PlantModel::wrench_at`]), the integrator and its limits ([`Integrator`],
 //! [`MAX_SUBSTEPS_PER_STEP`], [`DIVERGENCE_REFINEMENTS`]) and the tactile noise, with
-//! their validation.
+//! their validation; the optional support plane under the object ([`SupportPlane`])
+//! and the smooth onset of the disturbances ([`PlantConfig::disturbance_rise_time_s`],
+//! [`rise_scale`]).
 
 use nalgebra::{Vector3, Vector6};
 
@@ -101,6 +103,159 @@ pub struct PlantConfig {
     pub wrench: Vec<WrenchEvent>,
     pub integrator: Integrator,
     pub tactile: TactileNoise,
+    /// Rise time T_r [s] of the disturbances (Assumption 6 of the paper: continuously
+    /// differentiable): for T_r > 0 the external wrench w_e, the joint disturbance
+    /// τ_e = −b q̇ and the object's weight m_o g are scaled by s(t/T_r)
+    /// ([`rise_scale`]); 0 = no scaling (the step at t = 0).
+    pub disturbance_rise_time_s: f64,
+    /// The optional support plane (a table under the object); `None` = no plane.
+    pub support: Option<SupportPlane>,
+}
+
+/// s(u) = 3u² − 2u³ on [0, 1], 0 before, 1 after: the smooth onset of the disturbances
+/// (value and slope continuous, s(0) = 0, s(1) = 1, s'(0) = s'(1) = 0).
+#[inline]
+pub fn smooth_step(u: f64) -> f64 {
+    if u <= 0.0 {
+        0.0
+    } else if u >= 1.0 {
+        1.0
+    } else {
+        u * u * (3.0 - 2.0 * u)
+    }
+}
+
+/// The disturbances' scale at time t for the rise time `rise_time_s`: s(t/T_r)
+/// ([`smooth_step`]) for T_r > 0, exactly 1 for T_r = 0.
+#[inline]
+pub fn rise_scale(rise_time_s: f64, t: f64) -> f64 {
+    if rise_time_s > 0.0 {
+        smooth_step(t / rise_time_s)
+    } else {
+        1.0
+    }
+}
+
+/// The support plane: a table fixed in P (the world), normal against gravity in the
+/// scenario, that carries the object when the fingers do not.
+///
+/// Contact model (per support point: the box's 8 corners, the sphere's lowest point):
+/// gap g = n·p − h, penetration δ = max(0, −g), δ̇ = −n·v of the object's material
+/// point at p;
+///
+/// - normal: f_n = max(0, k_n δ^e + d_n δ̇): the elastic law of the fingertip contacts
+///   (their k_n and exponent e, [`ContactParams`]) so that the plane's contact modes
+///   are as fast as the fingertip-object ones (≈ 1.3 kHz for k_n = 10⁶ N/m and the paper
+///   box) and resolved by the same RK4 substeps (T_s/24), with a linear dashpot
+///   d_n = 2 ζ √(k_n m_o / N) (N = 4 corners of a box face, 1 for a sphere; ζ =
+///   [`SUPPORT_DAMPING_RATIO`]) instead of the fingertips' Hunt–Crossley damping:
+///   Hunt–Crossley's restitution tends to 1 at low impact speed, so a dropped object
+///   would go on bouncing for seconds; ζ = 0.5 gives a restitution of about 0.16 and
+///   keeps the overdamped rocking modes of a resting box inside RK4's stability region;
+/// - tangential: the stick anchor and Coulomb cap of the fingertip contacts (their k_t
+///   and d_t, `crate::contact`) with μ = `mu`, always enforced: anchor s in P, ṡ = v_t
+///   (the plane's velocity relative to the object point, tangential), f_t = k_t s + d_t
+///   v_t, capped at μ f_n with the anchor return-mapped at each substep's start. Below
+///   the cap the tangential motion is elastic only: no creep.
+///
+/// The force n f_n + f_t acts on the object at p (an extra wrench of (3)), in both
+/// contact models of the fingertips.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SupportPlane {
+    /// Unit normal n of the plane in P, pointing to the object's side.
+    pub normal_P: Vector3<f64>,
+    /// h: the plane is {p : n·p = h} [m].
+    pub offset_m: f64,
+    /// Object–plane friction coefficient μ_s.
+    pub mu: f64,
+}
+
+/// Damping ratio ζ of the support plane's normal dashpot ([`SupportPlane`]).
+pub const SUPPORT_DAMPING_RATIO: f64 = 0.5;
+
+impl SupportPlane {
+    /// The plane with unit normal `normal_P` (any length > 0 accepted, normalised) at
+    /// `depth_m` along −n below the lowest support point of `shape` at the pose
+    /// (`p_o`, `R_PO`): the gap between the object's lowest point and the plane.
+    pub fn below(
+        shape: &crate::object::Shape,
+        p_o: &Vector3<f64>,
+        R_PO: &nalgebra::Matrix3<f64>,
+        normal_P: &Vector3<f64>,
+        depth_m: f64,
+        mu: f64,
+    ) -> Result<Self, PlantError> {
+        let nn = normal_P.norm();
+        if !(finite3(normal_P) && nn > 0.0) {
+            return Err(PlantError::Config(
+                "support: the plane normal (against gravity) must be finite and non-zero: a support plane needs gravity".into(),
+            ));
+        }
+        if !depth_m.is_finite() {
+            return Err(PlantError::Config("support.depth_m: must be finite".into()));
+        }
+        let n = normal_P / nn;
+        let lowest = support_points(shape)
+            .iter()
+            .map(|c| support_gap_point(shape, p_o, R_PO, c, &n))
+            .fold(f64::INFINITY, f64::min);
+        Ok(Self {
+            normal_P: n,
+            offset_m: lowest - depth_m,
+            mu,
+        })
+    }
+
+    fn validate(&self) -> Result<(), PlantError> {
+        let n = self.normal_P.norm();
+        if !(finite3(&self.normal_P) && (n - 1.0).abs() < 1e-9) {
+            return Err(PlantError::Config(
+                "support.normal_P: must be a unit vector".into(),
+            ));
+        }
+        if !self.offset_m.is_finite() {
+            return Err(PlantError::Config(
+                "support.offset_m: must be finite".into(),
+            ));
+        }
+        if !(self.mu.is_finite() && self.mu >= 0.0) {
+            return Err(PlantError::Config(
+                "support.mu: must be finite and >= 0".into(),
+            ));
+        }
+        Ok(())
+    }
+}
+
+/// The support points of a shape in O: the box's 8 corners; for a sphere one entry
+/// (its centre, the point of contact being the lowest point along n).
+pub(crate) fn support_points(shape: &crate::object::Shape) -> Vec<Vector3<f64>> {
+    match *shape {
+        crate::object::Shape::Box { size_m } => {
+            let h = size_m * 0.5;
+            (0..8)
+                .map(|k| {
+                    let sg = |b: usize| if k & b != 0 { 1.0 } else { -1.0 };
+                    Vector3::new(sg(1) * h.x, sg(2) * h.y, sg(4) * h.z)
+                })
+                .collect()
+        }
+        crate::object::Shape::Sphere { .. } => vec![Vector3::zeros()],
+    }
+}
+
+/// n·p of the support point `c_O` (for a sphere: its lowest point along n).
+fn support_gap_point(
+    shape: &crate::object::Shape,
+    p_o: &Vector3<f64>,
+    R_PO: &nalgebra::Matrix3<f64>,
+    c_O: &Vector3<f64>,
+    n: &Vector3<f64>,
+) -> f64 {
+    match *shape {
+        crate::object::Shape::Box { .. } => n.dot(&(p_o + R_PO * c_O)),
+        crate::object::Shape::Sphere { radius_m } => n.dot(p_o) - radius_m,
+    }
 }
 
 impl PlantConfig {
@@ -126,6 +281,20 @@ impl PlantConfig {
         }
         validate_wrench(&self.wrench)?;
         self.integrator.validate()?;
+        let tr = self.disturbance_rise_time_s;
+        if !(tr.is_finite() && tr >= 0.0) {
+            return Err(PlantError::Config(
+                "disturbance_rise_time_s: must be finite and >= 0".into(),
+            ));
+        }
+        if let Some(sp) = &self.support {
+            sp.validate()?;
+            if matches!(self.integrator, Integrator::Ros2MaxSubstep(_)) {
+                return Err(PlantError::Config(
+                    "support: the support plane's contacts are not in ROS2's linearisation: integrate with RK4 (integrator.compliant = \"rk4\", the plant FMU's implicit_contacts = false)".into(),
+                ));
+            }
+        }
         let t = self.tactile;
         if !(t.std_m.is_finite() && t.std_m >= 0.0 && finite3(&t.bias_F_m)) {
             return Err(PlantError::Config(
@@ -203,8 +372,24 @@ pub(super) fn finite3(v: &Vector3<f64>) -> bool {
 }
 
 impl PlantModel {
-    /// The external wrench schedule w_e(t) (3) in P.
+    /// The external wrench w_e(t) (3) in P: the schedule times the onset scale
+    /// [`PlantModel::disturbance_scale`].
     pub fn wrench_at(&self, t: f64) -> Vector6<f64> {
+        let w = self.wrench_schedule_at(t);
+        if self.cfg.disturbance_rise_time_s > 0.0 {
+            w * self.disturbance_scale(t)
+        } else {
+            w
+        }
+    }
+
+    /// The disturbances' onset scale s(t/T_r) at time t ([`rise_scale`]; 1 for T_r = 0).
+    pub fn disturbance_scale(&self, t: f64) -> f64 {
+        rise_scale(self.cfg.disturbance_rise_time_s, t)
+    }
+
+    /// The external wrench schedule (3) in P as written (before the onset scale).
+    pub fn wrench_schedule_at(&self, t: f64) -> Vector6<f64> {
         let mut w = Vector6::zeros();
         for e in &self.cfg.wrench {
             match *e {

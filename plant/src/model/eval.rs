@@ -7,13 +7,13 @@
 
 use nalgebra::{Isometry3, Matrix3, Quaternion, UnitQuaternion, Vector3, Vector6};
 
-use super::{EvalScratch, Integrator, PlantModel};
+use super::{EvalScratch, Integrator, PlantModel, PlantState};
 use crate::PlantError;
 use crate::bond::{self, Bond, ObjectFree};
 use crate::contact::{ContactReport, Mode, contact_frame, required_friction};
 use crate::contact_lin::ContactLin;
 use crate::hand::{self, HandScratch};
-use crate::object::{Proximity, proximity};
+use crate::object::{Proximity, Shape, proximity};
 
 /// The object's pose and twist at one stage, read from the ODE vector x.
 struct ObjectKinematics {
@@ -23,6 +23,16 @@ struct ObjectKinematics {
     v_o: Vector3<f64>,
     /// ω_o in P.
     w_o: Vector3<f64>,
+}
+
+/// One touching support-plane point before its friction decision.
+struct SupportPoint {
+    /// p − p_o in P.
+    r: Vector3<f64>,
+    /// Normal force f_n ≥ 0.
+    f_n: f64,
+    /// Tangential velocity of the plane relative to the object point, in P.
+    v_t: Vector3<f64>,
 }
 
 impl ObjectKinematics {
@@ -49,6 +59,8 @@ struct Eval<'a> {
     /// u − τ_c: the joint torques less the contact torques summed so far.
     tau: &'a mut [f64],
     modes: &'a mut [Mode],
+    /// The support plane's point modes.
+    sup_modes: &'a mut [Mode],
     reports: Option<&'a mut [ContactReport]>,
     /// Decide the stick/slip modes (start of a substep).
     decide: bool,
@@ -61,6 +73,8 @@ struct Eval<'a> {
     T: Vector3<f64>,
     /// Some contact is bonded (the free accelerations q̈_free are computed).
     any_bond: bool,
+    /// The joint damping b of τ_e = −b q̇ at this stage, times the onset scale.
+    damping: f64,
 }
 
 impl PlantModel {
@@ -83,11 +97,21 @@ impl PlantModel {
         decide: bool,
         reports: Option<&mut [ContactReport]>,
     ) -> Result<(), PlantError> {
-        let EvalScratch { hs, tau, modes } = es;
+        let EvalScratch {
+            hs,
+            tau,
+            modes,
+            sup_modes,
+        } = es;
         let m = self.m;
         let ob = ObjectKinematics::read(x, 2 * m);
         hand::kinematics(&self.hand, &x[..m], hs)?;
         let (F, T) = self.applied_wrench(t, w_extra);
+        let damping = if self.cfg.disturbance_rise_time_s > 0.0 {
+            self.cfg.joint_damping_Nms_per_rad * self.disturbance_scale(t)
+        } else {
+            self.cfg.joint_damping_Nms_per_rad
+        };
         tau.copy_from_slice(u);
         // the contact geometry the ROS2 integrator linearises, at the substep start
         // (`crate::rosenbrock`)
@@ -99,6 +123,7 @@ impl PlantModel {
             hs,
             tau,
             modes,
+            sup_modes,
             reports,
             decide,
             linearize,
@@ -106,7 +131,11 @@ impl PlantModel {
             F,
             T,
             any_bond: false,
+            damping,
         };
+        for j in 0..self.sup_pts_O.len() {
+            ev.support_contact(j);
+        }
         for i in 0..self.n {
             ev.contact(i)?;
         }
@@ -125,13 +154,81 @@ impl PlantModel {
     }
 
     /// The wrench on the object before any contact, (3): gravity m_o g at the centre
-    /// of mass plus w_e(t) and the input's extra wrench; (force, torque) in P.
+    /// of mass plus w_e(t) and the input's extra wrench; (force, torque) in P. With a
+    /// rise time T_r > 0 the weight and w_e are scaled by s(t/T_r) (not the input's
+    /// extra wrench, which the master shapes itself).
     fn applied_wrench(&self, t: f64, w_extra: &Vector6<f64>) -> (Vector3<f64>, Vector3<f64>) {
         let g_P = self.cfg.gravity_P_m_per_s2;
         let we = self.wrench_at(t) + w_extra;
-        let F = g_P * self.cfg.object.mass_kg + we.fixed_rows::<3>(0);
+        let weight = if self.cfg.disturbance_rise_time_s > 0.0 {
+            g_P * (self.cfg.object.mass_kg * self.disturbance_scale(t))
+        } else {
+            g_P * self.cfg.object.mass_kg
+        };
+        let F = weight + we.fixed_rows::<3>(0);
         let T = we.fixed_rows::<3>(3).into_owned();
         (F, T)
+    }
+
+    /// Support-plane point j at the object pose and twist `ob`: `None` when it does
+    /// not touch the plane, else its offset, normal force and tangential velocity
+    /// ([`super::SupportPlane`]).
+    fn support_point(&self, j: usize, ob: &ObjectKinematics) -> Option<SupportPoint> {
+        let sp = self.cfg.support.as_ref()?;
+        let n = sp.normal_P;
+        let r = match self.cfg.object.shape {
+            Shape::Box { .. } => ob.R * self.sup_pts_O[j],
+            Shape::Sphere { radius_m } => -n * radius_m,
+        };
+        let gap = n.dot(&(ob.p_o + r)) - sp.offset_m;
+        if gap >= 0.0 {
+            return None;
+        }
+        let delta = -gap;
+        // the plane's velocity relative to the object's material point at p; δ̇ = n·v_rel
+        let v_rel = -(ob.v_o + ob.w_o.cross(&r));
+        let delta_dot = n.dot(&v_rel);
+        let cp = &self.cfg.contact;
+        let el = if cp.exponent == 1.0 {
+            cp.k_n * delta
+        } else {
+            cp.k_n * delta.powf(cp.exponent)
+        };
+        Some(SupportPoint {
+            r,
+            f_n: (el + self.sup_d_n * delta_dot).max(0.0),
+            v_t: v_rel - n * delta_dot,
+        })
+    }
+
+    /// The support plane's force on the object at `st` [N, in P] (zero without a
+    /// plane): the sum over its touching points, each tangential force within its cone
+    /// μ_s f_n.
+    pub fn support_force(&self, st: &PlantState) -> Vector3<f64> {
+        let mut F = Vector3::zeros();
+        let Some(sp) = self.cfg.support.as_ref() else {
+            return F;
+        };
+        let o = &st.object;
+        let ob = ObjectKinematics {
+            p_o: o.p_P_m,
+            R: *o.q_PO.to_rotation_matrix().matrix(),
+            v_o: o.v_P_m_per_s,
+            w_o: o.w_P_rad_per_s,
+        };
+        let cp = &self.cfg.contact;
+        for (j, c) in st.support.iter().enumerate() {
+            if let Some(pt) = self.support_point(j, &ob) {
+                let mut f_t = c.anchor_P_m * cp.k_t + pt.v_t * cp.d_t;
+                let cap = sp.mu * pt.f_n;
+                let nrm = f_t.norm();
+                if nrm > cap && nrm > 0.0 {
+                    f_t *= cap / nrm;
+                }
+                F += sp.normal_P * pt.f_n + f_t;
+            }
+        }
+        F
     }
 
     /// The report of one touching contact with force `Fi` (finger on object, P).
@@ -184,6 +281,50 @@ impl Eval<'_> {
     fn anchor_O(&self, i: usize) -> Vector3<f64> {
         let ai = self.anchor_index(i);
         Vector3::new(self.x[ai], self.x[ai + 1], self.x[ai + 2])
+    }
+
+    /// Support-plane point j ([`super::SupportPlane`]): the penalty normal force, the
+    /// stick anchor with the Coulomb cap μ_s f_n (decided and return-mapped at a
+    /// substep's start, as the fingertip contacts), the anchor rate ṡ = v_t, the force
+    /// on the object. An open point has no force and its anchor at rest (reset when
+    /// deciding).
+    fn support_contact(&mut self, j: usize) {
+        let md = self.model;
+        let ai = md.support_index() + 3 * j;
+        let (Some(sp), Some(pt)) = (md.cfg.support.as_ref(), md.support_point(j, &self.ob)) else {
+            self.dx[ai..ai + 3].fill(0.0);
+            if self.decide {
+                self.x[ai..ai + 3].fill(0.0);
+                self.sup_modes[j] = Mode::Open;
+            }
+            return;
+        };
+        let cp = &md.cfg.contact;
+        let s_P = Vector3::new(self.x[ai], self.x[ai + 1], self.x[ai + 2]);
+        let mut f_t = s_P * cp.k_t + pt.v_t * cp.d_t;
+        let cap = sp.mu * pt.f_n;
+        let ft_norm = f_t.norm();
+        if self.decide {
+            if ft_norm > cap {
+                let f_cap = if ft_norm > 0.0 {
+                    f_t * (cap / ft_norm)
+                } else {
+                    f_t
+                };
+                let s_new = (f_cap - pt.v_t * cp.d_t) / cp.k_t;
+                self.x[ai..ai + 3].copy_from_slice(s_new.as_slice());
+                f_t = f_cap;
+                self.sup_modes[j] = Mode::Slip;
+            } else {
+                self.sup_modes[j] = Mode::Stick;
+            }
+        } else if self.sup_modes[j] == Mode::Slip && ft_norm > 0.0 {
+            f_t *= cap / ft_norm;
+        }
+        let F = sp.normal_P * pt.f_n + f_t;
+        self.F += F;
+        self.T += pt.r.cross(&F);
+        self.dx[ai..ai + 3].copy_from_slice(pt.v_t.as_slice());
     }
 
     /// Fingertip frame F_i, tip centre c_i and its proximity to the object.
@@ -359,7 +500,7 @@ impl Eval<'_> {
             &md.hand,
             &self.x[m..2 * m],
             &md.cfg.gravity_P_m_per_s2,
-            md.cfg.joint_damping_Nms_per_rad,
+            self.damping,
             md.cfg.joint_armature_kgm2,
             hs,
             &mut tau_free,
@@ -569,7 +710,7 @@ impl Eval<'_> {
                 &md.hand,
                 &self.x[m..2 * m],
                 &md.cfg.gravity_P_m_per_s2,
-                md.cfg.joint_damping_Nms_per_rad,
+                self.damping,
                 md.cfg.joint_armature_kgm2,
                 self.hs,
                 self.tau,

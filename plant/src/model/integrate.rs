@@ -67,9 +67,7 @@ impl PlantModel {
     ) -> Result<StepInfo, PlantError> {
         self.pack(st, x);
         let t0 = st.t_s;
-        for i in 0..self.n {
-            sc.es.modes[i] = st.contacts[i].mode;
-        }
+        self.modes_in(st, &mut sc.es);
         let span = Span {
             t0,
             dt,

@@ -4,8 +4,10 @@
 //! compliant contacts ([`crate::rosenbrock`], opt-in) or adaptive Dormand–Prince 5(4)
 //! (the reference, what Matlab's ode45 is).
 //!
-//! State layout of the flat ODE vector x (length 2m + 13 + 3n):
-//! `q (m) | q̇ (m) | p_o (3) | quaternion w,x,y,z (4) | v_o (3) | ω_o in P (3) | anchors in O (3n)`.
+//! State layout of the flat ODE vector x (length 2m + 13 + 3n + 3k):
+//! `q (m) | q̇ (m) | p_o (3) | quaternion w,x,y,z (4) | v_o (3) | ω_o in P (3) | anchors in O (3n)
+//! | support anchors in P (3k)`, k the support plane's points (0 without a plane, 8
+//! for a box, 1 for a sphere: [`SupportPlane`]).
 //!
 //! Stick/slip modes are decided at the start of each substep (return-mapping the
 //! anchors of contacts whose trial force left the cone) and frozen within it.
@@ -39,6 +41,10 @@ pub struct PlantModel {
     m: usize,
     r_tip: f64,
     hemi_F: Vec<Option<Vector3<f64>>>,
+    /// The support plane's points in O ([`SupportPlane`]; empty without a plane).
+    sup_pts_O: Vec<Vector3<f64>>,
+    /// The support plane's normal dashpot d_n [N s/m] ([`SupportPlane`]).
+    sup_d_n: f64,
     /// Identity of the hand this model was built with (unique per [`PlantModel::new`],
     /// shared by its clones): a workspace of another model is re-sized and its
     /// kinematics cache dropped, never reused.
@@ -59,12 +65,28 @@ impl PlantModel {
             return Err(PlantError::Config("hand: need m = 3n joints".into()));
         }
         let hemi_F = (0..n).map(|i| hand.hemisphere_axis_F(i)).collect();
+        let (sup_pts_O, sup_d_n) = match &cfg.support {
+            Some(_) => {
+                let shape = &cfg.object.shape;
+                let resting = match shape {
+                    crate::object::Shape::Box { .. } => 4.0,
+                    crate::object::Shape::Sphere { .. } => 1.0,
+                };
+                let d = 2.0
+                    * SUPPORT_DAMPING_RATIO
+                    * (cfg.contact.k_n * cfg.object.mass_kg / resting).sqrt();
+                (config::support_points(shape), d)
+            }
+            None => (Vec::new(), 0.0),
+        };
         Ok(Self {
             r_tip: hand.fingertip_radius(),
             hand,
             n,
             m,
             hemi_F,
+            sup_pts_O,
+            sup_d_n,
             cfg,
             id: NEXT_MODEL_ID.fetch_add(1, std::sync::atomic::Ordering::Relaxed),
         })
@@ -105,9 +127,7 @@ impl PlantModel {
         self.pack(st, &mut x);
         let mut uz = std::mem::take(&mut sc.y); // scratch for u = 0
         uz.fill(0.0);
-        for i in 0..self.n {
-            sc.es.modes[i] = st.contacts[i].mode;
-        }
+        self.modes_in(st, &mut sc.es);
         let r = self.eval(
             st.t_s,
             &mut x,
@@ -121,9 +141,7 @@ impl PlantModel {
         sc.y = uz;
         if r.is_ok() {
             self.unpack(&x, st);
-            for i in 0..self.n {
-                st.contacts[i].mode = sc.es.modes[i];
-            }
+            self.modes_out(&sc.es, st);
             st.reports.copy_from_slice(&sc.reports);
         }
         sc.x = x;
@@ -184,9 +202,7 @@ impl PlantModel {
                     self.unpack(&x, state);
                     state.t_s += dt_s;
                     state.dp45_h_s = dp45_h;
-                    for i in 0..self.n {
-                        state.contacts[i].mode = ws.es.modes[i];
-                    }
+                    self.modes_out(&ws.es, state);
                     state.reports.copy_from_slice(&ws.reports);
                     break;
                 }

@@ -37,6 +37,15 @@ pub struct ContactState {
     pub mode: Mode,
 }
 
+/// Persistent state of one support-plane point ([`super::SupportPlane`]).
+#[derive(Debug, Clone, Copy, PartialEq, Default, serde::Serialize, serde::Deserialize)]
+pub struct SupportContactState {
+    /// Tangential anchor (elastic tangential displacement plane vs object point) in P
+    /// [m].
+    pub anchor_P_m: Vector3<f64>,
+    pub mode: Mode,
+}
+
 /// What one step did.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct StepInfo {
@@ -66,6 +75,9 @@ pub struct PlantState {
     pub rng: u64,
     /// Last accepted DP45 step size (reference integrator).
     pub dp45_h_s: f64,
+    /// The support plane's points (empty without a plane).
+    #[serde(default)]
+    pub support: Vec<SupportContactState>,
 }
 
 /// Per-step scratch of the plant: buffers only, sized for one model
@@ -94,10 +106,17 @@ pub(super) struct EvalScratch {
     pub(super) hs: HandScratch,
     pub(super) tau: Vec<f64>,
     pub(super) modes: Vec<Mode>,
+    /// The support plane's point modes.
+    pub(super) sup_modes: Vec<Mode>,
 }
 
 impl PlantModel {
     pub(super) fn nx(&self) -> usize {
+        2 * self.m + 13 + 3 * self.n + 3 * self.sup_pts_O.len()
+    }
+
+    /// Index of the first support anchor in x.
+    pub(super) fn support_index(&self) -> usize {
         2 * self.m + 13 + 3 * self.n
     }
 
@@ -119,6 +138,7 @@ impl PlantModel {
             reports: vec![ContactReport::default(); self.n],
             rng: self.cfg.tactile.seed,
             dp45_h_s: 1e-4,
+            support: vec![SupportContactState::default(); self.sup_pts_O.len()],
         };
         self.check_vec("q", q)?;
         self.check_vec("qd", qd)?;
@@ -138,6 +158,7 @@ impl PlantModel {
                 hs: HandScratch::new(&self.hand),
                 tau: vec![0.0; self.m],
                 modes: vec![Mode::Open; self.n],
+                sup_modes: vec![Mode::Open; self.sup_pts_O.len()],
             },
             x: vec![0.0; nx],
             tmp: vec![0.0; nx],
@@ -167,14 +188,23 @@ impl PlantModel {
         for (what, got) in [
             ("state.contacts", st.contacts.len()),
             ("state.reports", st.reports.len()),
+            ("state.support", st.support.len()),
         ] {
-            if got != self.n {
+            let expected = if what == "state.support" {
+                self.sup_pts_O.len()
+            } else {
+                self.n
+            };
+            if got != expected {
                 return Err(PlantError::Length {
                     what,
-                    expected: self.n,
+                    expected,
                     got,
                 });
             }
+        }
+        if st.support.iter().any(|c| !finite3(&c.anchor_P_m)) {
+            return Err(PlantError::NonFinite("state.support anchors".into()));
         }
         self.check_vec("state.q", &st.q)?;
         self.check_vec("state.qd", &st.qd)?;
@@ -228,6 +258,10 @@ impl PlantModel {
         for (i, c) in st.contacts.iter().enumerate() {
             x[b + 13 + 3 * i..b + 16 + 3 * i].copy_from_slice(c.anchor_O_m.as_slice());
         }
+        let sb = self.support_index();
+        for (j, c) in st.support.iter().enumerate() {
+            x[sb + 3 * j..sb + 3 * j + 3].copy_from_slice(c.anchor_P_m.as_slice());
+        }
     }
 
     pub(super) fn unpack(&self, x: &[f64], st: &mut PlantState) {
@@ -243,6 +277,30 @@ impl PlantModel {
         o.w_P_rad_per_s = Vector3::from_column_slice(&x[b + 10..b + 13]);
         for (i, c) in st.contacts.iter_mut().enumerate() {
             c.anchor_O_m = Vector3::from_column_slice(&x[b + 13 + 3 * i..b + 16 + 3 * i]);
+        }
+        let sb = self.support_index();
+        for (j, c) in st.support.iter_mut().enumerate() {
+            c.anchor_P_m = Vector3::from_column_slice(&x[sb + 3 * j..sb + 3 * j + 3]);
+        }
+    }
+
+    /// Copies the contact and support modes of `st` into the evaluation scratch.
+    pub(super) fn modes_in(&self, st: &PlantState, es: &mut EvalScratch) {
+        for i in 0..self.n {
+            es.modes[i] = st.contacts[i].mode;
+        }
+        for (m, c) in es.sup_modes.iter_mut().zip(&st.support) {
+            *m = c.mode;
+        }
+    }
+
+    /// Copies the modes the evaluation decided into `st`.
+    pub(super) fn modes_out(&self, es: &EvalScratch, st: &mut PlantState) {
+        for i in 0..self.n {
+            st.contacts[i].mode = es.modes[i];
+        }
+        for (c, m) in st.support.iter_mut().zip(&es.sup_modes) {
+            c.mode = *m;
         }
     }
 }

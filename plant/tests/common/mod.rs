@@ -52,6 +52,8 @@ pub fn config(
         wrench,
         integrator: Integrator::Rk4Substeps(12),
         tactile: TactileNoise::default(),
+        disturbance_rise_time_s: 0.0,
+        support: None,
     }
 }
 
