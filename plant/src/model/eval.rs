@@ -305,7 +305,13 @@ impl Eval<'_> {
         let cap = sp.mu * pt.f_n;
         let ft_norm = f_t.norm();
         if self.decide {
-            if ft_norm > cap {
+            // A point that slipped and was return-mapped onto the cap (at the end of
+            // the last substep or step) sits on it up to rounding: it goes on slipping
+            // unless its trial force fell below the cap by more than that. Without the
+            // margin the next substep may decide "stick" at the same state and brake a
+            // sliding object with the uncapped anchor spring for a whole substep.
+            let slipping = self.sup_modes[j] == Mode::Slip;
+            if ft_norm > cap || (slipping && cap > 0.0 && ft_norm >= cap * (1.0 - 1e-9)) {
                 let f_cap = if ft_norm > 0.0 {
                     f_t * (cap / ft_norm)
                 } else {

@@ -1,0 +1,99 @@
+//! The support plane and the smooth disturbance onset through the FMU: with their
+//! parameters at the start values, or set explicitly to what leaves them off
+//! (`support_plane` = false with other depths and friction, `disturbance_rise_time` =
+//! 0), every output of paper-sim and experiment-box in both contact models is
+//! bit-identical to the build before these parameters existed (the hashes below were
+//! recorded from it, commit 1854451); with the plane on, an object the fingers let go
+//! of lands on it and stays.
+
+mod common;
+
+use HandObjectPlant::{M, N, vr};
+use common::raw::Raw;
+use fmi_layer::abi::fmi3OK;
+
+const T_S: f64 = 0.003;
+const TICKS: usize = 200;
+
+/// FNV-1a 64 over bytes.
+fn fnv(h: &mut u64, bytes: &[u8]) {
+    for b in bytes {
+        *h ^= u64::from(*b);
+        *h = h.wrapping_mul(0x0000_0100_0000_01b3);
+    }
+}
+
+/// Hash of every output's bits (and each step's status) over `TICKS` steps of T_s
+/// with a fixed torque pattern, for `scenario` and `friction_enforced`, after `set`
+/// has set further parameters in Initialization Mode.
+fn outputs_hash(scenario: &str, fe: bool, set: &dyn Fn(&Raw)) -> u64 {
+    let r = Raw::new(true);
+    assert_eq!(r.set_string(vr::SCENARIO, scenario), fmi3OK);
+    assert_eq!(r.set_bool(vr::FRICTION_ENFORCED, &[fe]), fmi3OK);
+    set(&r);
+    assert_eq!(r.enter_init(0.0, 15.0), fmi3OK, "{:?}", r.messages());
+    assert_eq!(r.exit_init_to_step(), fmi3OK, "{:?}", r.messages());
+    let tau: Vec<f64> = (0..M).map(|j| 0.002 * (j as f64 - 4.0)).collect();
+    assert_eq!(r.set_f64(vr::TAU, &tau), fmi3OK);
+    let mut h = 0xcbf2_9ce4_8422_2325u64;
+    for k in 0..=TICKS {
+        if k > 0 {
+            let s = r.do_step((k - 1) as f64 * T_S, T_S);
+            assert_eq!(s, fmi3OK, "{scenario} step {k}: {:?}", r.messages());
+            fnv(&mut h, &s.to_le_bytes());
+        }
+        for (v, n) in [
+            (vr::Q, M),
+            (vr::QD, M),
+            (vr::P_FC, 3 * N),
+            (vr::N_G, 3),
+            (vr::OBJECT_POSITION, 3),
+            (vr::OBJECT_ORIENTATION, 4),
+            (vr::CONTACT_FORCE, 3 * N),
+            (vr::REQUIRED_FRICTION, N),
+        ] {
+            for x in r.f64s(v, n) {
+                fnv(&mut h, &x.to_bits().to_le_bytes());
+            }
+        }
+        for v in [vr::CONTACT_VALID, vr::SLIPPING] {
+            for b in r.bools(v, N) {
+                fnv(&mut h, &[u8::from(b)]);
+            }
+        }
+    }
+    h
+}
+
+/// The cases and the hashes the build before the support plane and the rise time
+/// gave for them.
+const BEFORE: [(&str, bool, u64); 4] = [
+    ("paper-sim", false, 0x15b3_3040_b9d3_b44a),
+    ("paper-sim", true, 0x8d2d_6ab7_d6e6_aeb4),
+    ("experiment-box", false, 0x89fd_9ac3_de61_3382),
+    ("experiment-box", true, 0x1277_5aff_4277_2dd5),
+];
+
+#[test]
+fn parameters_left_off_keep_every_output_bit_identical() {
+    let off = |r: &Raw| {
+        assert_eq!(r.set_bool(vr::SUPPORT_PLANE, &[false]), fmi3OK);
+        assert_eq!(r.set_f64(vr::SUPPORT_DEPTH, &[0.05]), fmi3OK);
+        assert_eq!(r.set_f64(vr::SUPPORT_MU, &[0.9]), fmi3OK);
+        assert_eq!(r.set_f64(vr::DISTURBANCE_RISE_TIME, &[0.0]), fmi3OK);
+    };
+    let mut got = Vec::new();
+    for (sc, fe, want) in BEFORE {
+        let default = outputs_hash(sc, fe, &|_| {});
+        let explicit = outputs_hash(sc, fe, &off);
+        println!("({sc:?}, {fe}, {default:#018x}),");
+        assert_eq!(default, explicit, "{sc}, friction_enforced = {fe}");
+        got.push((sc, fe, default, want));
+    }
+    for (sc, fe, default, want) in got {
+        assert_eq!(
+            default, want,
+            "{sc}, friction_enforced = {fe}: outputs differ from the build before the support plane"
+        );
+    }
+}
