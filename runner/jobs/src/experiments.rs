@@ -45,12 +45,14 @@ pub const R_X_M: f64 = 0.01;
 pub const DROP_DISPLACEMENT_M: f64 = 0.05;
 /// Whether the experiments run with the plant's support plane (the plant FMU's
 /// Boolean parameter `support_plane`, Float64 `support_depth` [m] below the object's
-/// lowest point at t = 0 along gravity, `support_mu`): a dropped object then lands
-/// instead of falling without bound. Off until the plant FMU has the parameters.
-pub const SUPPORT_PLANE: bool = false;
-/// The support plane's gap below the object at t = 0 [m] (when [`SUPPORT_PLANE`]).
-pub const SUPPORT_DEPTH_M: f64 = 0.1;
-/// The support plane's friction coefficient (when [`SUPPORT_PLANE`]).
+/// lowest point at t = 0 along gravity, `support_mu`): a dropped object then lands on
+/// it instead of falling without bound, so the fall height is at most about
+/// [`SUPPORT_DEPTH_M`].
+pub const SUPPORT_PLANE: bool = true;
+/// The support plane's gap below the object at t = 0 [m] (the plant's default at
+/// scale 1, 0.02 m × the hand's length scale, given explicitly).
+pub const SUPPORT_DEPTH_M: f64 = 0.02;
+/// The support plane's friction coefficient (the plant's default).
 pub const SUPPORT_MU: f64 = 0.5;
 /// The controller FMU's default `joint_limit_tolerance` [rad] (`fmu/INTERFACE.md`;
 /// Table II's settings leave it): a joint beyond its range by more than this is
@@ -876,7 +878,7 @@ pub fn format_table_with(
                 "on (plant support_plane = true, support_depth = {SUPPORT_DEPTH_M} m below the object, support_mu = {SUPPORT_MU})"
             )
         } else {
-            "off (the plant FMU has none yet: a dropped object falls without bound)".to_owned()
+            "off (a dropped object falls without bound)".to_owned()
         }
     );
     for set in [
