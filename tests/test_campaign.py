@@ -212,6 +212,11 @@ def test_a_tension_run_with_bounded_states_is_stable_and_a_growing_error_is_not(
     valid = np.ones((n, 3))
     valid[-1, 0] = 0
     assert not metrics(_recording(n, beta=beta, err=err, valid=valid), 0.9, CTRL)["stable"]
+    # an error that starts at zero and settles (a reference step, the rotate task) is
+    # bounded: the last quarter is compared with everything before it
+    settle = np.zeros((n, 6))
+    settle[:, 0] = 0.006 * (1.0 - np.exp(-3.0 * t))
+    assert metrics(_recording(n, beta=beta, err=settle), 0.9, CTRL)["stable"]
 
 
 def test_eps0_on_a_hand_made_recording():

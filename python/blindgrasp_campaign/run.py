@@ -237,21 +237,29 @@ def _times(t, mask):
     return (float(t[mask][0]), float(t[mask][-1])) if mask.any() else (float("nan"), float("nan"))
 
 
+#: the stability check compares the task error after this fraction of the run (its
+#: last quarter) with the error before it
+STABLE_SPLIT = 0.75
+#: the last quarter may exceed the earlier part's peak by this fraction: an error that
+#: settles from below onto its final value (a reference step) is bounded
+STABLE_GROWTH = 0.05
+
+
 def _window_masks(t):
-    """(first, last) windows of the stability check: the first and the last second, or
-    the first and the last half of a run shorter than 2 s."""
-    span = float(t[-1] - t[0]) if len(t) else 0.0
-    w = 1.0 if span >= 2.0 else span / 2.0
-    return t <= t[0] + w, t >= t[-1] - w
+    """(earlier, last) parts of the stability check: the last quarter of the run and
+    the three quarters before it."""
+    split = t[0] + STABLE_SPLIT * (t[-1] - t[0])
+    last = t >= split - 1e-9
+    return ~last, last
 
 
 def is_stable(r, ok: bool = True) -> bool:
-    """defs28 item 2: the run completed, every recorded signal except
+    """Stable, apart from β: the run completed, every recorded signal except
     ``plant.required_friction`` is finite at every row, every contact is valid at the end,
-    and over the last second max ‖e_p‖ <= max(peak ‖e_p‖ over the first second, 1e-3 m),
-    max ‖e_o‖ <= max(peak over the first second, 1e-2 rad) (last half against first half
-    for runs shorter than 2 s). β = +inf in tension is not instability."""
-    if not ok or len(r) == 0:
+    and the task error is bounded: its largest ‖e_p‖ over the last quarter of the run is
+    at most 5 % above that of the three quarters before (or of 1 mm, whichever is
+    more), the same for ‖e_o‖ (or 0.01 rad). β = +inf in tension is not instability."""
+    if not ok or len(r) < 2:
         return False
     keep = [i for i, c in enumerate(r.columns) if not c.startswith("plant.required_friction")]
     if not np.isfinite(r.data[:, keep]).all():
@@ -262,8 +270,9 @@ def is_stable(r, ok: bool = True) -> bool:
     e = r["controller.task_error"]
     ep, eo = np.linalg.norm(e[:, :3], axis=1), np.linalg.norm(e[:, 3:6], axis=1)
     first, last = _window_masks(t)
-    return bool(ep[last].max() <= max(ep[first].max(), 1e-3)
-                and eo[last].max() <= max(eo[first].max(), 1e-2))
+    g = 1.0 + STABLE_GROWTH
+    return bool(ep[last].max() <= g * max(ep[first].max(), 1e-3)
+                and eo[last].max() <= g * max(eo[first].max(), 1e-2))
 
 
 def metrics(r, mu: float, controller: dict) -> dict:

@@ -457,8 +457,9 @@ def _readings_figure(df, out, stem):
 
 def analyse_ts(df, out: Path, stem: str = "ts_sweep") -> str:
     """Per T_s: no slip (no valid contact above μ (1 + δ) nor in tension, whole run),
-    stable (defs28 item 2: ok, every signal but β finite, contacts valid at the end, the
-    task error over the last second within the first second's peak or 1 mm / 0.01 rad;
+    stable (ok, every signal but β finite, contacts valid at the end, the task error's
+    largest value over the last quarter within that of the three quarters before, or
+    1 mm / 0.01 rad;
     β = +inf in tension is not instability), converged (stricter, separate: final error
     ≤ 5 % of peak, not growing over the last second); eps0 beside ε."""
     import pandas as pd

@@ -7,18 +7,17 @@
 //!   tolerance, the largest excess β − μ and the first/last time above μ;
 //! - the run [`SlipReport::slipped`]: some valid contact above μ or in tension;
 //! - [`SlipReport::stable`]: the run completed, every recorded signal but β finite,
-//!   every contact valid at the end, the task error bounded (last second against the
-//!   first second); β = +∞ in tension is not instability;
+//!   every contact valid at the end, the task error bounded (its largest value over
+//!   the last quarter of the run at most 5 % above its peak over the three quarters
+//!   before, or a floor of 1 mm / 0.01 rad); β = +∞ in tension is not instability;
 //! - Theorem 2's ε₀ ((23)–(24)): the largest drop of the cone margin
 //!   m(f) = (μ̃ f_n − ‖f_t‖)/√2 from the plan of row k
 //!   (`controller.planned_contact_forces`) to the force that acted over that period
 //!   (`plant.contact_force` of row k + 1), with the check ε ≥ ε₀ ⇒ no slip.
 //!
 //! Only the recorded instants are seen: an excursion between two samples is not.
-//! Everything is computed row by row ([`SlipBuilder`] is a [`RowSink`]) in memory
-//! bounded by two seconds of rows, whatever the run's length.
-
-use std::collections::VecDeque;
+//! Everything is computed row by row ([`SlipBuilder`] is a [`RowSink`]); of each row
+//! only the time and the two task-error norms are kept (16 bytes per row).
 
 use grasp_law::LawKind;
 use grasp_master::Result;
@@ -343,8 +342,7 @@ pub struct SlipBuilder {
     last_any: Option<f64>,
     slipping_any: usize,
     nonfinite: Option<(String, f64)>,
-    prefix: Vec<ErrRow>,
-    window: VecDeque<ErrRow>,
+    errs: Vec<ErrRow>,
     last_valid: Vec<bool>,
     /// The previous row's planned margins (None: no pair possible) and time.
     prev_plan: Vec<Option<f64>>,
@@ -352,8 +350,12 @@ pub struct SlipBuilder {
     thm: Theorem2,
 }
 
-/// The part of a run the stability check compares: its first second (or half).
-const STABLE_WINDOW_S: f64 = 1.0;
+/// The stability check compares the task error after this fraction of the run (its
+/// last quarter) with the error before it.
+const STABLE_SPLIT: f64 = 0.75;
+/// The last quarter may exceed the earlier part's peak by this fraction: an error
+/// that settles from below onto its final value (a reference step) is bounded.
+const STABLE_GROWTH: f64 = 0.05;
 /// Slack of the window bounds against the time grid's round-off [s].
 const TIME_SLACK_S: f64 = 1e-9;
 /// Round-off allowed on the planned margin against ε [N].
@@ -390,8 +392,7 @@ impl SlipBuilder {
             last_any: None,
             slipping_any: 0,
             nonfinite: None,
-            prefix: Vec::new(),
-            window: VecDeque::new(),
+            errs: Vec::new(),
             last_valid: Vec::new(),
             prev_plan: Vec::new(),
             prev_t: f64::NAN,
@@ -473,35 +474,9 @@ impl SlipBuilder {
         if self.err.len() < 6 {
             why.push("no task_error recorded".to_owned());
         } else {
-            let d = self.t_last - self.t_first;
-            let (first, last): (Vec<ErrRow>, Vec<ErrRow>) = if d >= 2.0 * STABLE_WINDOW_S {
-                (
-                    self.prefix
-                        .iter()
-                        .filter(|r| r.0 - self.t_first <= STABLE_WINDOW_S + TIME_SLACK_S)
-                        .copied()
-                        .collect(),
-                    self.window
-                        .iter()
-                        .filter(|r| r.0 >= self.t_last - STABLE_WINDOW_S - TIME_SLACK_S)
-                        .copied()
-                        .collect(),
-                )
-            } else {
-                let h = d / 2.0;
-                (
-                    self.prefix
-                        .iter()
-                        .filter(|r| r.0 - self.t_first <= h + TIME_SLACK_S)
-                        .copied()
-                        .collect(),
-                    self.prefix
-                        .iter()
-                        .filter(|r| r.0 >= self.t_last - h - TIME_SLACK_S)
-                        .copied()
-                        .collect(),
-                )
-            };
+            let split = self.t_first + STABLE_SPLIT * (self.t_last - self.t_first);
+            let (first, last): (Vec<ErrRow>, Vec<ErrRow>) =
+                self.errs.iter().partition(|r| r.0 < split - TIME_SLACK_S);
             let peak = |rows: &[ErrRow], f: fn(&ErrRow) -> f64| {
                 rows.iter().map(f).fold(f64::NEG_INFINITY, |a, x| {
                     if x.is_nan() { f64::NAN } else { a.max(x) }
@@ -509,16 +484,16 @@ impl SlipBuilder {
             };
             let (p0, o0) = (peak(&first, |r| r.1), peak(&first, |r| r.2));
             let (p1, o1) = (peak(&last, |r| r.1), peak(&last, |r| r.2));
-            let bp = p0.max(STABLE_POSITION_FLOOR_M);
-            let bo = o0.max(STABLE_ORIENTATION_FLOOR_RAD);
+            let bp = (1.0 + STABLE_GROWTH) * p0.max(STABLE_POSITION_FLOOR_M);
+            let bo = (1.0 + STABLE_GROWTH) * o0.max(STABLE_ORIENTATION_FLOOR_RAD);
             if p1.is_nan() || p1 > bp {
                 why.push(format!(
-                    "max |e_p| of the last part {p1:.3e} m > {bp:.3e} m (first part's peak or floor)"
+                    "max |e_p| of the last part {p1:.3e} m > {bp:.3e} m (the earlier part's peak or floor, +5 %)"
                 ));
             }
             if o1.is_nan() || o1 > bo {
                 why.push(format!(
-                    "max |e_o| of the last part {o1:.3e} rad > {bo:.3e} rad (first part's peak or floor)"
+                    "max |e_o| of the last part {o1:.3e} rad > {bo:.3e} rad (the earlier part's peak or floor, +5 %)"
                 ));
             }
         }
@@ -644,20 +619,10 @@ impl RowSink for SlipBuilder {
         if slipping_now {
             self.slipping_any += 1;
         }
-        // the task error's windows
+        // the task error, for the stability check
         if self.err.len() >= 6 {
             let e = (t, norm3(row, &self.err[0..3]), norm3(row, &self.err[3..6]));
-            if t - self.t_first <= 2.0 * STABLE_WINDOW_S + TIME_SLACK_S {
-                self.prefix.push(e);
-            }
-            self.window.push_back(e);
-            while self
-                .window
-                .front()
-                .is_some_and(|r| r.0 < t - STABLE_WINDOW_S - TIME_SLACK_S)
-            {
-                self.window.pop_front();
-            }
+            self.errs.push(e);
         }
         // Theorem 2: the previous row's plan against this row's force
         let status = self.status.map(|j| row[j]);
@@ -918,6 +883,9 @@ mod tests {
         };
         let steady = mk(&|_| 2e-3, false, None);
         assert!(steady.bounded, "{}", steady.unbounded_why);
+        // an error that starts at zero and settles (the rotate task) is bounded
+        let settling = mk(&|k| 6e-3 * (1.0 - (-(k as f64) / 100.0).exp()), false, None);
+        assert!(settling.bounded, "{}", settling.unbounded_why);
         let growing = mk(&|k| 2e-3 * (1.0 + k as f64 / 100.0), false, None);
         assert!(!growing.bounded);
         assert!(
