@@ -1162,6 +1162,56 @@ mod tests {
         }
     }
 
+    /// The support plane's compliant contacts: bonded runs get the compliant RK4
+    /// substeps (T_s/24, not the bonded 3 ms), the plane sits support_depth (< 0:
+    /// 0.02 m x length scale 10) below the box's lowest corner, ROS2 is refused.
+    #[test]
+    fn support_plane_takes_the_compliant_substeps() {
+        let mut k = key(false, 0);
+        k.support_plane = true;
+        assert_eq!(max_substep(&k), Some(0.003 / 24.0));
+        let sc = build(&k).expect("builds");
+        let sp = sc.model.config().support.expect("a plane");
+        let o = &sc.initial.object;
+        let low = SupportPlaneLow::of(&sc);
+        assert!((sp.offset_m - (low - 0.2)).abs() < 1e-12, "{sp:?} {low}");
+        assert_eq!(sc.initial.support.len(), 8);
+        assert!(o.p_P_m.iter().all(|v| v.is_finite()));
+        k.support_depth = 0.05;
+        let sp = build(&k)
+            .expect("builds")
+            .model
+            .config()
+            .support
+            .expect("plane");
+        assert!((sp.offset_m - (low - 0.05)).abs() < 1e-12);
+        k.friction_enforced = true;
+        k.implicit_contacts = true;
+        let e = build(&k).expect_err("ROS2 with the plane");
+        assert!(format!("{e:?}").contains("ROS2"), "{e:?}");
+    }
+
+    /// n·p of the box's lowest corner at t = 0, n against gravity.
+    struct SupportPlaneLow;
+    impl SupportPlaneLow {
+        fn of(sc: &Scenario) -> f64 {
+            let n = -sc.model.config().gravity_P_m_per_s2.normalize();
+            let o = &sc.initial.object;
+            let h = nalgebra::Vector3::new(1.0, 0.165, 0.165);
+            (0..8)
+                .map(|k| {
+                    let c =
+                        nalgebra::Vector3::from_fn(
+                            |a, _| {
+                                if k & (1 << a) != 0 { h[a] } else { -h[a] }
+                            },
+                        );
+                    n.dot(&(o.p_P_m + o.q_PO * c))
+                })
+                .fold(f64::INFINITY, f64::min)
+        }
+    }
+
     /// Both bonded keys at once: left for the plant to refuse (not resolved here).
     #[test]
     fn conflicting_bonded_keys_reach_the_plant() {

@@ -97,3 +97,62 @@ fn parameters_left_off_keep_every_output_bit_identical() {
         );
     }
 }
+
+fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
+    [
+        a[1] * b[2] - a[2] * b[1],
+        a[2] * b[0] - a[0] * b[2],
+        a[0] * b[1] - a[1] * b[0],
+    ]
+}
+
+fn dot(a: [f64; 3], b: [f64; 3]) -> f64 {
+    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
+}
+
+/// n·p of the paper box's lowest corner along n = −n_g, from the outputs.
+fn lowest(r: &Raw) -> f64 {
+    let ng = r.f64s(vr::N_G, 3);
+    let p = r.f64s(vr::OBJECT_POSITION, 3);
+    let q = r.f64s(vr::OBJECT_ORIENTATION, 4);
+    let (w, u) = (q[0], [q[1], q[2], q[3]]);
+    let n = [-ng[0], -ng[1], -ng[2]];
+    let h = [1.0, 0.165, 0.165];
+    (0..8)
+        .map(|k| {
+            let c: [f64; 3] = std::array::from_fn(|a| if k & (1 << a) != 0 { h[a] } else { -h[a] });
+            // R c = c + 2w (u × c) + 2 u × (u × c)
+            let uc = cross(u, c);
+            let uuc = cross(u, uc);
+            let rc: [f64; 3] = std::array::from_fn(|a| c[a] + 2.0 * w * uc[a] + 2.0 * uuc[a]);
+            dot(n, [p[0] + rc[0], p[1] + rc[1], p[2] + rc[2]])
+        })
+        .fold(f64::INFINITY, f64::min)
+}
+
+/// paper-sim with friction enforced and no torques: the limp hand lets the box go.
+/// Without the plane it falls; with it (0.2 m = 0.02 m × length scale 10 below the
+/// box's lowest corner) it is caught there and rests on it.
+#[test]
+fn the_plane_catches_the_dropped_paper_box() {
+    let drop = |plane: bool| {
+        let r = Raw::new(true);
+        assert_eq!(r.set_bool(vr::FRICTION_ENFORCED, &[true]), fmi3OK);
+        assert_eq!(r.set_bool(vr::SUPPORT_PLANE, &[plane]), fmi3OK);
+        assert_eq!(r.enter_init(0.0, 15.0), fmi3OK, "{:?}", r.messages());
+        assert_eq!(r.exit_init_to_step(), fmi3OK, "{:?}", r.messages());
+        let l0 = lowest(&r);
+        for k in 0..500 {
+            let s = r.do_step(k as f64 * T_S, T_S);
+            assert_eq!(s, fmi3OK, "step {k}: {:?}", r.messages());
+        }
+        let (l1, v) = (lowest(&r), r.f64s(vr::OBJECT_POSITION, 3));
+        println!("plane {plane}: lowest corner {l0:.4} -> {l1:.6}, centre {v:?}");
+        l1 - l0
+    };
+    let fall = drop(false);
+    let caught = drop(true);
+    assert!(fall < -1.0, "without the plane the box falls: {fall} m");
+    // on the plane: 0.2 m down, less the static penetration (< 1 µm)
+    assert!((caught + 0.2).abs() < 1e-4, "caught at {caught} m");
+}
