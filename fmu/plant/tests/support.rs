@@ -3,7 +3,8 @@
 //! (`support_plane` = false with other depths and friction, `disturbance_rise_time` =
 //! 0), every output of paper-sim and experiment-box in both contact models is
 //! bit-identical to the build before these parameters existed (the hashes below were
-//! recorded from it, commit 1854451); with the plane on, an object the fingers let go
+//! recorded from it, commit 1854451, with serde_json's `float_roundtrip` on, as in
+//! the packaged FMUs: see this crate's Cargo.toml); with the plane on, an object the fingers let go
 //! of lands on it and stays.
 
 mod common;
@@ -68,10 +69,10 @@ fn outputs_hash(scenario: &str, fe: bool, set: &dyn Fn(&Raw)) -> u64 {
 /// The cases and the hashes the build before the support plane and the rise time
 /// gave for them.
 const BEFORE: [(&str, bool, u64); 4] = [
-    ("paper-sim", false, 0x15b3_3040_b9d3_b44a),
-    ("paper-sim", true, 0x8d2d_6ab7_d6e6_aeb4),
-    ("experiment-box", false, 0x89fd_9ac3_de61_3382),
-    ("experiment-box", true, 0x1277_5aff_4277_2dd5),
+    ("paper-sim", false, 0x2044_016b_2efe_9a3f),
+    ("paper-sim", true, 0x7c59_5970_567c_0019),
+    ("experiment-box", false, 0x83c5_9881_0a91_55dc),
+    ("experiment-box", true, 0xaea0_5d63_77d3_9184),
 ];
 
 #[test]
