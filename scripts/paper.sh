@@ -44,6 +44,15 @@ cargo run --release --quiet -p grasp-runner -- paper --fmu-dir "$FMU_DIR" --out 
 echo
 echo "results in $OUT_DIR"
 
+# Assumption 6 tested (docs/studies.md, "The recount's criteria"): Fig. 7c with the
+# disturbance's onset smooth over five samples (the plant's disturbance_rise_time =
+# 15 ms), the proposed law at Table I's epsilon = 0.3 and, bracketing Theorem 2's
+# eps0 of this run, at 1.0 and 1.1 N. Bonded contacts. In $OUT_DIR/onset.
+echo
+echo "==> grasp-runner paper --laws 2 --friction off --plant-set disturbance_rise_time=0.015 --out $OUT_DIR/onset"
+cargo run --release --quiet -p grasp-runner -- paper --fmu-dir "$FMU_DIR" --out "$OUT_DIR/onset" \
+    --laws 2 --friction off --margin-study 1.0,1.1 --plant-set disturbance_rise_time=0.015
+
 # The experiments of Section IV-B on the real-size hand (scale 1, Table II,
 # friction enforced): centroid and proposed on the thermos lid and the glasses
 # case, rotation and translation tasks, a range of true mu. Table, CSVs and the

@@ -193,6 +193,54 @@ def test_proposed_with_a_larger_margin_never_exceeds_mu(fmus, mu):
     _assert_converges("proposed eps 1.5 |e_o| [rad]", eo, r)
 
 
+#: Assumption 6 (disturbances continuously differentiable): the plant's smooth onset,
+#: w_e, tau_e and the box's weight rising as 3u^2 - 2u^3 over five samples
+ONSET_RISE_TIME_S = 0.015
+
+
+@functools.lru_cache(maxsize=None)
+def _onset(ctrl, plant, epsilon):
+    params = dict(PAPER_CONTROLLER_PARAMETERS, epsilon=epsilon)
+    return run(ctrl, plant, scenario=SCENARIO, law=LAWS["proposed"], friction_enforced=False,
+               t_end=T_END, controller_parameters=params,
+               plant_parameters={"disturbance_rise_time": ONSET_RISE_TIME_S})
+
+
+def _onset_slip(fmus, mu, epsilon):
+    """(slipped, eps0) of the smooth-onset Fig. 7c run: a valid contact above mu (1 + delta)
+    or in tension at some tick; eps0 from the campaigns' Theorem 2 metric."""
+    from blindgrasp_campaign.run import controller_theorem2_settings, fmu_start_values, metrics
+
+    r = _onset(fmus[0], fmus[1], epsilon)
+    ctrl = controller_theorem2_settings("proposed", dict(PAPER_CONTROLLER_PARAMETERS,
+                                                         epsilon=epsilon),
+                                        fmu_start_values(fmus[0]))
+    m = metrics(r, mu, ctrl)
+    print(f"smooth onset {ONSET_RISE_TIME_S} s, eps {epsilon}: time above mu or in tension "
+          f"{m['time_above_mu_any']:.3f} s, eps0 {m['eps0']:.4f} N at t = {m['eps0_t']:.3f} s")
+    return m["time_above_mu_any"] > 0, m["eps0"]
+
+
+@pytest.mark.xfail(strict=True, reason="with the disturbance's onset smooth over five samples "
+                   "(Assumption 6 holds) epsilon = 0.3 still lets contact 2 exceed mu for "
+                   "~0.40 s: eps0 = 1.03 N, the margin lost between plan and force in the "
+                   "transient, is larger than 0.3 N")
+def test_with_a_smooth_onset_epsilon_0_3_keeps_beta_below_mu(fmus, mu):
+    slipped, _ = _onset_slip(fmus, mu, 0.3)
+    assert not slipped
+
+
+def test_with_a_smooth_onset_theorem2s_bound_separates_slip_from_no_slip(fmus, mu):
+    """Theorem 2 computed: on the smooth-onset run the margin lost between a plan and the
+    force that acted is eps0 = 1.03 N; epsilon = 1.0 < eps0 slips, epsilon = 1.1 >= eps0
+    does not (the bound is tight to 0.1 N here)."""
+    slip_lo, eps0_lo = _onset_slip(fmus, mu, 1.0)
+    slip_hi, eps0_hi = _onset_slip(fmus, mu, 1.1)
+    assert 1.0 < eps0_hi <= 1.1, f"eps0 {eps0_hi} N not between the two margins"
+    assert slip_lo, "epsilon = 1.0 < eps0 should slip"
+    assert not slip_hi, "epsilon = 1.1 >= eps0 should not slip (Theorem 2)"
+
+
 def test_centroid_exceeds_mu_at_contacts_1_and_2(fmus, mu):
     b = beta(sim(fmus, "centroid"))
     mx = np.max(b, axis=0)
