@@ -38,7 +38,8 @@ FIGURES_DIR = REPO / "docs" / "studies"
 RESULTS = "results.parquet"
 MANIFEST = "campaign.json"
 #: the studies whose data are published (each has a block in the docs page)
-PUBLISHED = ("readings", "ts-sweep", "tactile", "tactile-boundary", "torque")
+PUBLISHED = ("readings", "ts-sweep", "tactile", "tactile-boundary", "torque",
+             "tactile-knee-paper", "tactile-knee-allegro")
 
 
 class RegenerateError(Exception):

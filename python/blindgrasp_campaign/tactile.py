@@ -340,16 +340,16 @@ def _fmt_level(level: float, unit: str) -> str:
     return f"{level:g}"
 
 
-def analyse_knee(df, out: Path) -> str:
+def analyse_knee(df, out: Path, stem: str = "tactile_knee") -> str:
     """The knee study's table (``tactile_knee_table.csv``, Markdown) and figure
     (``tactile_knee.png``/``.svg``): per kind, the slip probability of the completed runs
     with its 95 % Wilson interval as error bars (drawn at 0 too), the failed runs' and the
     breakdown's (slip or failed) probabilities beside it, the knee marked."""
-    from .studies import _md, _plt
+    from .studies import _md, _plt, _save
 
     t = knee_table(df)
     out = Path(out)
-    t.to_csv(out / "tactile_knee_table.csv", index=False)
+    t.to_csv(out / f"{stem}_table.csv", index=False)
     hands = sorted(df["p_hand"].dropna().unique()) if "p_hand" in df else []
     kinds = [k for k in KIND_ORDER if k in set(t["kind"])] + \
         [k for k in dict.fromkeys(t["kind"]) if k not in KIND_ORDER]
@@ -386,8 +386,7 @@ def analyse_knee(df, out: Path) -> str:
     fig.suptitle(f"Tactile errors to the breaking point: {', '.join(hands)}, proposed law, "
                  f"ε = {KNEE_EPSILON:g} (bonded), up to {seeds} runs per level", fontsize=10)
     fig.tight_layout(rect=(0, 0.07, 1, 1))
-    fig.savefig(out / "tactile_knee.png", dpi=110)
-    fig.savefig(out / "tactile_knee.svg")
+    _save(fig, out, stem)
     plt.close(fig)
     lines = [f"knees ({', '.join(hands)}): " + "; ".join(
         f"{k}: slip {_fmt_level(a, t[t['kind'] == k]['unit'].iloc[0]) if a is not None else 'none'}"
