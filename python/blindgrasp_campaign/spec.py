@@ -136,6 +136,15 @@ _PARAMS = [
     Param("implicit_contacts", "plant", "bool",
           "true: friction-enforced contacts on the linearly implicit ROS2 (about 9x faster, "
           "contact modes damped, impacts inelastic); false: the scenario's RK4"),
+    Param("disturbance_rise_time", "plant", "float",
+          "onset of w_e, tau_e and the object's weight as 3u^2 - 2u^3 over this time [s] "
+          "(Assumption 6); 0: the scenario's step at t = 0", 0.0, 120.0),
+    Param("support_plane", "plant", "bool",
+          "true: a table plane under the object (friction enforced) catches a dropped one"),
+    Param("support_depth", "plant", "float",
+          "gap along gravity from the object's lowest point at t = 0 down to the table [m]",
+          0.0, 100.0),
+    Param("support_mu", "plant", "float", "object-table friction coefficient", 0.0, 10.0),
     # readings of the paper's unknowns (edit the scenario file and the controller's model)
     Param("gravity_on", "reading", "bool",
           "true: gravity acts on box and hand and the controller compensates it; "
