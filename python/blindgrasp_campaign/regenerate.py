@@ -39,7 +39,7 @@ RESULTS = "results.parquet"
 MANIFEST = "campaign.json"
 #: the studies whose data are published (each has a block in the docs page)
 PUBLISHED = ("readings", "ts-sweep", "tactile", "tactile-boundary", "torque",
-             "tactile-knee-paper", "tactile-knee-allegro")
+             "tactile-knee-paper", "tactile-knee-allegro", "mass-fine", "readings-fe")
 
 
 class RegenerateError(Exception):

@@ -343,7 +343,9 @@ def metrics(r, mu: float, controller: dict) -> dict:
     out["slipped"] = bool(out["time_above_mu_any"] > 0 or out["slipping_time"] > 0)
     out["finite"] = bool(np.isfinite(r.data).all())
     out["stable"] = is_stable(r)
-    out.update(theorem2(r, mu, controller, valid, st, out["time_above_mu_any"] > 0))
+    # Theorem 2's claim is about slip of either kind: above μ (1 + δ) or in tension
+    # (bonded), or a contact really slipping (friction enforced)
+    out.update(theorem2(r, mu, controller, valid, st, out["slipped"]))
     return out
 
 

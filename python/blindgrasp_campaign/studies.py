@@ -82,6 +82,37 @@ def readings(small=False):
                      dict(rotated, law=["proposed"], epsilon=eps)]}
 
 
+MASS_FINE = [2.0, 2.1, 2.2, 2.3, 2.4, 2.5, 2.6, 2.7, 2.8, 2.9, 3.0]
+READINGS_FE_MASSES = [1.5, 2.0, 3.0, 5.0, 10.0, 20.0, 50.0, 100.0]
+
+
+def mass_fine(small=False):
+    """(f) the hand's mass scale between 2 and 3 in steps of 0.1, gravity on and off,
+    pyramid at 0°, the three laws (the proposed one over the ε grid), 15 s, bonded:
+    study (a)'s criteria where its readings change most."""
+    masses = [2.0, 3.0] if small else MASS_FINE
+    eps = [0.3, 1.5] if small else EPS_GRID
+    g = {"gravity_on": [True, False], "hand_mass_scale": masses, "friction_cone": ["pyramid"]}
+    return {"name": "mass-fine" + ("-small" if small else ""),
+            "description": "mass scale 2-3 in steps of 0.1 x laws x epsilon, 15 s, bonded",
+            "seed": 37, "base": {"t_end": 15.0, "substeps": STUDY_SUBSTEPS},
+            "grid": [dict(g, law=["centroid", "gfo"]), dict(g, law=["proposed"], epsilon=eps)]}
+
+
+def readings_fe(small=False):
+    """(g) study (a)'s readings with real slip (friction_enforced = true: compliant
+    contacts with a Coulomb cap), gravity on and off x the mass scale, pyramid at 0°,
+    the three laws (the proposed one over the ε grid), 15 s, the scenario's own
+    compliant substeps."""
+    masses = [10.0] if small else READINGS_FE_MASSES
+    eps = [0.3, 1.5] if small else EPS_GRID
+    g = {"gravity_on": [True, False], "hand_mass_scale": masses, "friction_cone": ["pyramid"]}
+    return {"name": "readings-fe" + ("-small" if small else ""),
+            "description": "the readings with real slip x laws x epsilon, 15 s, friction enforced",
+            "seed": 41, "base": {"t_end": 15.0, "friction_enforced": True},
+            "grid": [dict(g, law=["centroid", "gfo"]), dict(g, law=["proposed"], epsilon=eps)]}
+
+
 def ts_sweep(small=False):
     ts = [0.001, 0.003, 0.006, 0.01] if small else \
         [0.0005, 0.001, 0.002, 0.003, 0.004, 0.005, 0.00525, 0.0055, 0.00575, 0.006, 0.007,
@@ -135,7 +166,8 @@ def torque(small=False):
 
 STUDIES = {"smoke": smoke, "throughput": throughput, "readings": readings,
            "ts-sweep": ts_sweep, "tactile": tactile, "tactile-boundary": tactile_boundary,
-           "torque": torque, **KNEE_STUDIES}
+           "torque": torque, "mass-fine": mass_fine, "readings-fe": readings_fe,
+           **KNEE_STUDIES}
 
 
 # -- analyses --------------------------------------------------------------------------------
@@ -175,7 +207,7 @@ FAILED_COLOUR = "k"
 FAILED_STEP = 0.035
 #: data-series colours: no red (red is not used at all, "not stable" is grey)
 SERIES_COLOURS = ["#1f77b4", "#2ca02c", "#9467bd", "#ff7f0e", "#8c564b", "#17becf", "#e377c2",
-                  "#7f7f7f", "#bcbd22", "#393b79"]
+                  "#7f7f7f", "#bcbd22", "#393b79", "#d62728", "#ff9896"]
 #: markers of the series of a panel (with decreasing sizes, so that coinciding series stay
 #: visible: an open large marker around a smaller one)
 SERIES_MARKERS = ["o", "s", "^", "D", "v", "P", "X", "<", ">", "*"]
@@ -285,8 +317,11 @@ def _num(df, col):
 
 
 def _no_slip(df):
-    """No slip (defs28 item 1): no valid contact above μ (1 + δ) nor in tension, whole run."""
-    return df["ok"].astype(bool) & (_num(df, "time_above_mu_any") == 0)
+    """No slip: no valid contact above μ (1 + δ) nor in tension, and (friction-enforced
+    runs) no contact really slipping, over the whole run."""
+    real = _num(df, "slipping_time")
+    return (df["ok"].astype(bool) & (_num(df, "time_above_mu_any") == 0)
+            & ~(np.nan_to_num(real, nan=0.0) > 0))
 
 
 def theorem2_line(df) -> str:
@@ -298,7 +333,7 @@ def theorem2_line(df) -> str:
         return "Theorem 2: no ok run with eps0."
     e0 = okd["eps0"].astype(float)
     covered = okd[np.isfinite(e0) & (okd["epsilon_used"].astype(float) >= e0)]
-    slipped = covered[covered["time_above_mu_any"].astype(float) > 0]
+    slipped = covered[~_no_slip(covered)]
     a9 = int(okd["assumption9"].astype(bool).sum())
     rng = (f"eps0 {e0.min():.3g} .. {e0.max():.3g} N" if np.isfinite(e0).any() else "eps0 NaN")
     text = (f"Theorem 2 (ε ≥ eps0 ⇒ no slip; eps0 = the largest loss of cone margin from a "
@@ -706,7 +741,85 @@ def analyse_generic(df, out: Path, stem: str = "generic") -> str:
                                    "wall_s": ".3f"})
 
 
-ANALYSES = {"readings": analyse_readings, "ts-sweep": analyse_ts, "tactile": analyse_tactile,
+def analyse_readings_fe(df, out: Path, stem: str = "readings_fe") -> str:
+    """Study (g), real slip: per reading, whether the centroid law and gfo slip (some
+    contact slipping, `slipping_time` > 0) and keep the box (every contact valid at the
+    end), whether the proposed law at ε = 0.3 has no slip and keeps it (Fig. 7c with
+    real slip), the smallest ε of the grid from which on the proposed law has no slip
+    and keeps the box, and ε₀ of the ε = 0.3 run. Failed runs are named."""
+    import pandas as pd
+    df = df.copy()
+    df["law"] = _law(df)
+    df["no_slip"] = _no_slip(df)
+    held = df["ok"].astype(bool) & df["contacts_valid_at_end"].fillna(False).astype(bool)
+    df["held"] = held
+    df["ok_7c"] = df["no_slip"] & df["held"]
+    rows = []
+    for key, g in df.groupby(["p_gravity_on", "p_hand_mass_scale"], dropna=False):
+        rec = {"gravity": key[0], "mass_scale": key[1]}
+        for law in ("centroid", "gfo"):
+            x = g[g["law"] == law]
+            if len(x) == 1 and bool(x["ok"].iloc[0]):
+                r = x.iloc[0]
+                rec[f"{law}_slip_s"] = float(r["slipping_time"])
+                rec[f"{law}_held"] = bool(r["held"])
+            else:
+                rec[f"{law}_slip_s"], rec[f"{law}_held"] = float("nan"), "run failed"
+        prop = g[g["law"] == "proposed"].sort_values("p_epsilon")
+        p03 = prop[np.isclose(prop["p_epsilon"].astype(float), PAPER_EPS)]
+        if len(p03) == 1 and bool(p03["ok"].iloc[0]):
+            r = p03.iloc[0]
+            rec["fig7c_real"] = bool(r["ok_7c"])
+            rec["prop03_slip_s"] = float(r["slipping_time"])
+            rec["prop03_held"] = bool(r["held"])
+            rec["prop03_eps0"] = float(r["eps0"])
+        else:
+            rec["fig7c_real"] = rec["prop03_held"] = "run failed"
+            rec["prop03_slip_s"] = rec["prop03_eps0"] = float("nan")
+        holds = {float(r["p_epsilon"]): bool(r["ok_7c"]) for _, r in prop.iterrows()}
+        eps_sorted = sorted(holds)
+        rec["smallest_eps_real"] = next((e for i, e in enumerate(eps_sorted)
+                                         if all(holds[x] for x in eps_sorted[i:])), float("nan"))
+        rec["failed_runs"] = int((~g["ok"].astype(bool)).sum())
+        rows.append(rec)
+    t = pd.DataFrame(rows)
+    t.to_csv(out / f"{stem}_table.csv", index=False)
+    plt = _plt()
+    fig, axs = plt.subplots(1, 2, figsize=(11, 4), sharey=True)
+    for ax, grav in zip(axs, (True, False)):
+        sub = df[(df["law"] == "proposed") & (df["p_gravity_on"] == grav)]
+        for i, (m, g) in enumerate(sub.groupby("p_hand_mass_scale")):
+            g = g.sort_values("p_epsilon")
+            y = np.where(g["ok"].astype(bool), g["slipping_time"].astype(float), np.nan) + 1e-3
+            ax.plot(g["p_epsilon"].astype(float), y, marker="o", color=f"C{i}",
+                    label=f"mass x{m:g}")
+            bad = g[~g["held"]]
+            ax.plot(bad["p_epsilon"].astype(float), np.full(len(bad), 20.0), "v", color=f"C{i}",
+                    ms=7, label="box lost (▼ at the top)" if i == 0 else None)
+            failed = g[~g["ok"].astype(bool)]
+            if len(failed):
+                ax.plot(failed["p_epsilon"].astype(float), np.full(len(failed), 1.2e-4), "x",
+                        color=f"C{i}", label="run failed (x at the bottom)")
+        ax.set_xscale("log")
+        ax.set_yscale("log")
+        ax.set_ylim(1e-4, 40)
+        ax.set_xlabel("ε [N]")
+        ax.set_title("gravity on" if grav else "no gravity (Table I literal)")
+        ax.grid(True, which="both", alpha=0.3)
+    axs[0].set_ylabel("real slip time, any contact [s] (+1 ms so that 0 shows)")
+    _legend_panel(fig, axs)
+    fig.suptitle("Study (g): proposed law with real slip (friction enforced), 15 s")
+    _save(fig, out, stem)
+    plt.close(fig)
+    cols = ["gravity", "mass_scale", "centroid_slip_s", "centroid_held", "gfo_slip_s", "gfo_held",
+            "fig7c_real", "prop03_slip_s", "prop03_held", "prop03_eps0", "smallest_eps_real",
+            "failed_runs"]
+    f3 = {c: ".3f" for c in ("centroid_slip_s", "gfo_slip_s", "prop03_slip_s", "prop03_eps0")}
+    return _md(t, cols, dict(f3, smallest_eps_real="g")) + "\n\n" + theorem2_line(df)
+
+
+ANALYSES = {"readings": analyse_readings, "mass-fine": analyse_readings,
+            "readings-fe": analyse_readings_fe, "ts-sweep": analyse_ts, "tactile": analyse_tactile,
             "tactile-boundary": analyse_tactile, "torque": analyse_torque, **KNEE_ANALYSES}
 
 

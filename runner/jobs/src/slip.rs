@@ -242,10 +242,13 @@ impl SlipReport {
         completed && self.bounded
     }
 
-    /// ε ≥ ε₀ and the run slipped: a counterexample to Theorem 2's claim as
-    /// measured; `None` when ε or ε₀ is unknown.
+    /// ε ≥ ε₀ and the run slipped (above μ or in tension, or, in the
+    /// friction-enforced model, a contact really slipping): a counterexample to
+    /// Theorem 2's claim as measured; `None` when ε or ε₀ is unknown.
     pub fn theorem2_counterexample(&self) -> Option<bool> {
-        self.theorem2.margin_covers().map(|c| c && self.slipped())
+        self.theorem2
+            .margin_covers()
+            .map(|c| c && (self.slipped() || self.slipping_time > 0.0))
     }
 
     /// The assumptions of Theorem 2 that failed in this run (empty if none did).
