@@ -484,7 +484,8 @@ def _readings_figure(df, out, stem):
         ax.grid(True, which="both", alpha=0.3)
     axs[0].set_ylabel("time above μ(1+δ) or in tension, any contact [s]\n(+1 ms so that 0 shows)")
     _legend_panel(fig, axs)
-    fig.suptitle("Study (a): proposed law, time outside the friction cone vs ε (15 s, bonded)")
+    study = "(f)" if stem.startswith("mass_fine") else "(a)"
+    fig.suptitle(f"Study {study}: proposed law, time outside the friction cone vs ε (15 s, bonded)")
     fig.tight_layout()
     _save(fig, out, stem)
     plt.close(fig)
@@ -786,26 +787,27 @@ def analyse_readings_fe(df, out: Path, stem: str = "readings_fe") -> str:
     t.to_csv(out / f"{stem}_table.csv", index=False)
     plt = _plt()
     fig, axs = plt.subplots(1, 2, figsize=(11, 4), sharey=True)
+    masses = sorted(df["p_hand_mass_scale"].dropna().astype(float).unique())
+    colour = {m: SERIES_COLOURS[i % len(SERIES_COLOURS)] for i, m in enumerate(masses)}
     for ax, grav in zip(axs, (True, False)):
         sub = df[(df["law"] == "proposed") & (df["p_gravity_on"] == grav)]
-        for i, (m, g) in enumerate(sub.groupby("p_hand_mass_scale")):
+        for m, g in sub.groupby("p_hand_mass_scale"):
             g = g.sort_values("p_epsilon")
-            y = np.where(g["ok"].astype(bool), g["slipping_time"].astype(float), np.nan) + 1e-3
-            ax.plot(g["p_epsilon"].astype(float), y, marker="o", color=f"C{i}",
-                    label=f"mass x{m:g}")
-            bad = g[~g["held"]]
-            ax.plot(bad["p_epsilon"].astype(float), np.full(len(bad), 20.0), "v", color=f"C{i}",
-                    ms=7, label="box lost (▼ at the top)" if i == 0 else None)
-            failed = g[~g["ok"].astype(bool)]
-            if len(failed):
-                ax.plot(failed["p_epsilon"].astype(float), np.full(len(failed), 1.2e-4), "x",
-                        color=f"C{i}", label="run failed (x at the bottom)")
-        ax.set_xscale("log")
+            col = colour[float(m)]
+            ok = g["ok"].astype(bool)
+            y = np.where(ok, g["slipping_time"].astype(float), np.nan) + 1e-3
+            ax.plot(g["p_epsilon"].astype(float), y, marker="o", color=col, label=f"mass x{m:g}")
+            lost = g[ok & ~g["held"]]
+            ax.plot(lost["p_epsilon"].astype(float), np.full(len(lost), 20.0), "v", color=col,
+                    ms=7, label="_lost")
+            _failed_marks(ax, g.loc[~ok, "p_epsilon"].astype(float).to_numpy(), col)
+        _eps_axis(ax, df["p_epsilon"].dropna())
         ax.set_yscale("log")
         ax.set_ylim(1e-4, 40)
         ax.set_xlabel("ε [N]")
         ax.set_title("gravity on" if grav else "no gravity (Table I literal)")
         ax.grid(True, which="both", alpha=0.3)
+    axs[0].plot([], [], "v", color="0.3", ms=7, label="box lost: ▼ at the top, in the series' colour")
     axs[0].set_ylabel("real slip time, any contact [s] (+1 ms so that 0 shows)")
     _legend_panel(fig, axs)
     fig.suptitle("Study (g): proposed law with real slip (friction enforced), 15 s")
