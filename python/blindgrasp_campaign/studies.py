@@ -16,6 +16,7 @@ import numpy as np
 
 from .run import SLIP_TOLERANCE
 from .tactile import KNEE_ANALYSES, KNEE_STUDIES
+from .tactile import wilson as _wilson
 
 EPS_GRID = [0.3, 0.45, 0.6, 0.8, 1.0, 1.25, 1.5, 2.0, 3.0]
 PAPER_EPS = 0.3
@@ -669,14 +670,6 @@ def _tactile_figure(df, t, out, stem):
     plt.close(fig)
 
 
-def _wilson(s, n, z=1.96):
-    if n == 0:
-        return float("nan"), float("nan")
-    p = s / n
-    d = 1 + z * z / n
-    c = (p + z * z / (2 * n)) / d
-    h = z * math.sqrt(p * (1 - p) / n + z * z / (4 * n * n)) / d
-    return max(0.0, c - h), min(1.0, c + h)
 
 
 def analyse_torque(df, out: Path, stem: str = "torque") -> str:
