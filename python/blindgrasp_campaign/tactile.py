@@ -345,7 +345,7 @@ def analyse_knee(df, out: Path, stem: str = "tactile_knee") -> str:
     (``tactile_knee.png``/``.svg``): per kind, the slip probability of the completed runs
     with its 95 % Wilson interval as error bars (drawn at 0 too), the failed runs' and the
     breakdown's (slip or failed) probabilities beside it, the knee marked."""
-    from .studies import _md, _plt, _save
+    from .figures import _md, _plt, _save
 
     t = knee_table(df)
     out = Path(out)
