@@ -24,7 +24,12 @@ if [[ -n "${CARGO_TARGET_DIR:-}" ]]; then
 fi
 cd "$ROOT"
 
-step() { printf '\n==> %s\n' "$*"; }
+# Each step names the disk left: a full disk otherwise shows up as a wall of
+# unrelated test errors (fixtures that cannot unpack an FMU).
+step() {
+    printf '\n==> %s   [disk free: %s]\n' "$*" \
+        "$(df -h --output=avail "${CARGO_TARGET_DIR:-$ROOT}" 2>/dev/null | tail -1 | tr -d ' ')"
+}
 export FMU_DIR="${FMU_DIR:-${CARGO_TARGET_DIR:-$ROOT/target}/fmu}"
 # The FMUs are packaged before the tests run: a test that cannot find one fails.
 export REQUIRE_FMUS=1
