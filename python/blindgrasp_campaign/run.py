@@ -94,6 +94,11 @@ def reading_scenario(params: dict, cache_dir: Path) -> str:
         edits["gravity"] = False
     if "hand_mass_scale" in params:
         edits["hand_mass_scale"] = float(params["hand_mass_scale"])
+    if int(params.get("palm_frame", -1)) >= 0:
+        edits["palm_frame"] = int(params["palm_frame"])
+    offset = (float(params.get("object_offset_y_m", 0.0)), float(params.get("object_offset_z_m", 0.0)))
+    if offset != (0.0, 0.0):
+        edits["object_offset"] = offset
     if not edits:
         return base
     doc = scenario_doc(base)
@@ -107,6 +112,21 @@ def reading_scenario(params: dict, cache_dir: Path) -> str:
     if "hand_mass_scale" in edits:
         doc["hand"]["mass_scale"] = edits["hand_mass_scale"]
         doc["name"] = doc["name"] + f"-mass{edits['hand_mass_scale']:g}"
+    if "palm_frame" in edits:
+        from .spec import palm_frames
+        k = edits["palm_frame"]
+        f = palm_frames()[k]
+        doc["paper_frame"] = {"rpy_rad": [float(x) for x in f["rpy_rad"]],
+                              "origin_in_palm_m": [float(x) for x in f["origin_in_palm_m"]]}
+        doc["name"] = doc["name"] + f"-frame{k}"
+    if "object_offset" in edits:
+        dy, dz = edits["object_offset"]
+        g = doc["grasp"]
+        # p_o + R_xyz(γ_a) (0, dy, dz): the offset in the task frame A of (6), (7), in P
+        R = _rot_xyz(g["task_orientation_rad"])
+        g["object_position_m"] = [float(x) for x in np.asarray(g["object_position_m"], float)
+                                  + R @ np.array([0.0, dy, dz])]
+        doc["name"] = doc["name"] + f"-offset{dy:g},{dz:g}"
     text = to_toml(doc)
     path = cache_dir / f"scenario-{hashlib.sha1(text.encode()).hexdigest()[:12]}.toml"
     if not path.exists():
@@ -115,6 +135,15 @@ def reading_scenario(params: dict, cache_dir: Path) -> str:
         tmp.write_text(text)
         os.replace(tmp, path)
     return str(path)
+
+
+def _rot_xyz(g) -> np.ndarray:
+    """R_x(γ1) R_y(γ2) R_z(γ3) of (7) (plant/src/grasp.rs ``rot_xyz``)."""
+    (c1, c2, c3), (s1, s2, s3) = np.cos(g), np.sin(g)
+    rx = np.array([[1, 0, 0], [0, c1, -s1], [0, s1, c1]])
+    ry = np.array([[c2, 0, s2], [0, 1, 0], [-s2, 0, c2]])
+    rz = np.array([[c3, -s3, 0], [s3, c3, 0], [0, 0, 1]])
+    return rx @ ry @ rz
 
 
 def hand_scenario(params: dict) -> str:
@@ -126,6 +155,10 @@ def scenario_mu(params: dict) -> float:
     if "mu" in params:
         return float(params["mu"])
     return float(scenario_doc(hand_scenario(params))["contact"]["mu"])
+
+
+#: the controller FMU's enumeration `tangent_reference` (fmu/INTERFACE.md)
+TANGENT_REFERENCE_VALUES = {"palm": 0, "task_normal": 1}
 
 
 def fmu_settings(params: dict, cache_dir: Path):
@@ -145,6 +178,8 @@ def fmu_settings(params: dict, cache_dir: Path):
                 ctrl[k] = {"pyramid": 0, "exact": 1}[v]
             elif k == "cost":
                 ctrl[k] = {"torque": 0, "internal_force": 1}[v]
+            elif k == "tangent_reference":
+                ctrl[k] = TANGENT_REFERENCE_VALUES[v]
             else:
                 ctrl[k] = v
         elif p.target == "plant":

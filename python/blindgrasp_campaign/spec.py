@@ -126,6 +126,10 @@ _PARAMS = [
           "rotation of the contact frames' tangent axes (and so of the friction pyramid) "
           "about the normal [rad]; 0 = primary axis along the palm's z", 0.0, math.pi / 2,
           default=0.0),
+    Param("tangent_reference", "controller", "choice",
+          "the contact frames' primary tangent axis: palm = the palm's z (the FMU's default); "
+          "task_normal = the normal rho_z of the fingertips' plane (the same relative to the "
+          "grasp in every palm frame)", choices=("palm", "task_normal"), default="palm"),
     Param("tau_limit", "controller", "float",
           "symmetric joint torque bound −tau_limit ≤ τ_j ≤ tau_limit in (18) [N m]", 0.0, 1e9, lo_open=True),
     # plant FMU parameters
@@ -152,6 +156,16 @@ _PARAMS = [
     Param("hand_mass_scale", "reading", "float",
           "hand link-mass scale of plant and controller model (the paper's '10x scaled model')",
           0.0, 1e4, lo_open=True),
+    Param("palm_frame", "reading", "int",
+          "the paper's frame P on the hand: -1 = the scenario's own [paper_frame]; k >= 0 = "
+          "frame k of the seeded search examples/scenarios/paper-sim-frames.json (hand = "
+          "paper-10x; `grasp-runner frames`)", -1, 999, default=-1),
+    Param("object_offset_y_m", "reading", "float",
+          "the object's centre moved along the task frame's rho_y (the box's long axis) from "
+          "the scenario's p_o [m]; the contacts stay where they are", -2.0, 2.0, default=0.0),
+    Param("object_offset_z_m", "reading", "float",
+          "the object's centre moved along the task frame's rho_z (normal to the fingertips' "
+          "plane) from the scenario's p_o [m]", -2.0, 2.0, default=0.0),
     # tactile measurement model, between the plant's outputs and the controller's inputs
     Param("tactile_noise_m", "tactile", "float",
           "contact-location noise, N(0, σ²) per component per tick [m]", 0.0, 0.1, default=0.0),
@@ -395,11 +409,34 @@ def validate(raw: Mapping) -> Campaign:
             for te in values.get("t_end", [PARAMS["t_end"].default]):
                 if te < ts:
                     raise SpecError("t_end", f"t_end = {te} is shorter than sample_period {ts}")
+    for gi, g in enumerate(grids):
+        gv = {**{k: [v] for k, v in base.items()}, **g}
+        frames = [f for f in gv.get("palm_frame", []) if f >= 0]
+        if frames:
+            where = "grid.palm_frame" if "palm_frame" in g else "base.palm_frame"
+            if any(h != "paper-10x" for h in gv.get("hand", [PARAMS["hand"].default])):
+                raise SpecError(where, "the palm frames of the search are the paper-sim "
+                                       "scenario's: palm_frame >= 0 needs hand = paper-10x")
+            n_frames = len(palm_frames())
+            if max(frames) >= n_frames:
+                raise SpecError(where, f"frame {max(frames)} does not exist: the search file "
+                                       f"has {n_frames} (0 .. {n_frames - 1})")
     plain = json.loads(canonical(dict(raw)))
     c = Campaign(name, desc, seed, replicates, samples, traces, base, grid, random, plain)
     c.grids = grids
     c.expand()  # refuses colliding runs now, not at the first run
     return c
+
+
+#: The palm frames of the seeded search (`grasp-runner frames --seed 2026 --keep 20`), for
+#: the paper-sim scenario; the campaign parameter ``palm_frame`` indexes them.
+PALM_FRAMES_FILE = Path(__file__).resolve().parents[2] / "examples" / "scenarios" / "paper-sim-frames.json"
+
+
+def palm_frames() -> list[dict]:
+    """The accepted frames of :data:`PALM_FRAMES_FILE` (``rpy_rad``, ``origin_in_palm_m``, ...)."""
+    with open(PALM_FRAMES_FILE, encoding="utf-8") as f:
+        return json.load(f)["frames"]
 
 
 def read_spec_text(path: str | Path) -> str:

@@ -16,6 +16,8 @@ import numpy as np
 
 from .run import SLIP_TOLERANCE
 from .tactile import KNEE_ANALYSES, KNEE_STUDIES
+from . import unknowns
+from .unknowns import laws_grid
 from .tactile import wilson as _wilson
 from .figures import (_md, _plt, SVG_METADATA, FAILED_COLOUR, FAILED_STEP, SERIES_COLOURS, SERIES_MARKERS, _marker, LOG_FLOOR_S, _failed_strip, _save, _legend_panel, _eps_axis, _series, _failed_marks)  # noqa: F401 (the studies' helpers)
 
@@ -78,10 +80,7 @@ def readings(small=False):
     return {"name": "readings" + ("-small" if small else ""),
             "description": "readings of the paper's unknowns x laws x epsilon, 15 s, bonded",
             "seed": 11, "base": {"t_end": 15.0, "substeps": STUDY_SUBSTEPS},
-            "grid": [dict(g, law=["centroid", "gfo"]),
-                     dict(g, law=["proposed"], epsilon=eps),
-                     dict(rotated, law=["centroid", "gfo"]),
-                     dict(rotated, law=["proposed"], epsilon=eps)]}
+            "grid": laws_grid(g, eps) + laws_grid(rotated, eps)}
 
 
 MASS_FINE = [2.0, 2.1, 2.2, 2.3, 2.4, 2.5, 2.6, 2.7, 2.8, 2.9, 3.0]
@@ -98,7 +97,7 @@ def mass_fine(small=False):
     return {"name": "mass-fine" + ("-small" if small else ""),
             "description": "mass scale 2-3 in steps of 0.1 x laws x epsilon, 15 s, bonded",
             "seed": 37, "base": {"t_end": 15.0, "substeps": STUDY_SUBSTEPS},
-            "grid": [dict(g, law=["centroid", "gfo"]), dict(g, law=["proposed"], epsilon=eps)]}
+            "grid": laws_grid(g, eps)}
 
 
 def readings_fe(small=False):
@@ -112,7 +111,7 @@ def readings_fe(small=False):
     return {"name": "readings-fe" + ("-small" if small else ""),
             "description": "the readings with real slip x laws x epsilon, 15 s, friction enforced",
             "seed": 41, "base": {"t_end": 15.0, "friction_enforced": True},
-            "grid": [dict(g, law=["centroid", "gfo"]), dict(g, law=["proposed"], epsilon=eps)]}
+            "grid": laws_grid(g, eps)}
 
 
 def ts_sweep(small=False):
@@ -166,10 +165,20 @@ def torque(small=False):
                      {"hand": ["allegro"], "tau_limit": real, "epsilon": real_eps}]}
 
 
+def palm_frames(small=False):
+    """(h) the palm frames of the seeded search x the tangent-axis rule (unknowns.py)."""
+    return unknowns.palm_frames_study(EPS_GRID, STUDY_SUBSTEPS, small)
+
+
+def object_offset(small=False):
+    """(i) the object's offset from the grasp along ρ_y and ρ_z (unknowns.py)."""
+    return unknowns.object_offset_study(EPS_GRID, STUDY_SUBSTEPS, small)
+
+
 STUDIES = {"smoke": smoke, "throughput": throughput, "readings": readings,
            "ts-sweep": ts_sweep, "tactile": tactile, "tactile-boundary": tactile_boundary,
            "torque": torque, "mass-fine": mass_fine, "readings-fe": readings_fe,
-           **KNEE_STUDIES}
+           "palm-frames": palm_frames, "object-offset": object_offset, **KNEE_STUDIES}
 
 
 # -- analyses --------------------------------------------------------------------------------
@@ -232,13 +241,33 @@ def analyse_readings(df, out: Path, stem: str = "readings") -> str:
     beside it), 7c (proposed ε = 0.3: no contact above μ (1 + δ) nor in tension for the
     whole run), smallest ε of the grid from which on (it and every larger grid value) 7c
     holds; eps0 beside ε; then the laws' rows with the graded over-μ times."""
-    import pandas as pd
+    df = _readings_frame(df)
+    t, lt = readings_rows(df, READINGS_KEYS)
+    t.to_csv(out / f"{stem}_table.csv", index=False)
+    lt.to_csv(out / f"{stem}_laws_table.csv", index=False)
+    _readings_figure(df, out, stem)
+    return _readings_text(df, t, lt, list(READINGS_KEYS.values()))
+
+
+#: study (a)'s groups: column -> name in the tables
+READINGS_KEYS = {"p_gravity_on": "gravity", "p_hand_mass_scale": "mass_scale",
+                 "p_friction_cone": "cone", "rotation_deg": "rotation_deg"}
+
+
+def _readings_frame(df):
     df = df.copy()
     df["law"] = _law(df)
     df["rotation_deg"] = np.round(np.degrees(df["p_tangent_rotation"].astype(float)), 6)
     df["no_slip"] = _no_slip(df)
-    keys = ["p_gravity_on", "p_hand_mass_scale", "p_friction_cone", "rotation_deg"]
-    names = ["gravity", "mass_scale", "cone", "rotation_deg"]
+    return df
+
+
+def readings_rows(df, keys: dict):
+    """Study (a)'s verdicts per group of ``keys`` (column -> name): the table of the
+    claims and the laws' rows (``df`` from :func:`_readings_frame`)."""
+    import pandas as pd
+    names = list(keys.values())
+    keys = list(keys)
     rows, law_rows = [], []
     for key, g in df.groupby(keys, dropna=False):
         rec = dict(zip(names, key))
@@ -302,18 +331,17 @@ def analyse_readings(df, out: Path, stem: str = "readings") -> str:
             else:
                 lr.update({"eps_used": float("nan"), "eps0": float("nan"), "above_mu_s": "run failed"})
             law_rows.append(lr)
-    t = pd.DataFrame(rows)
-    lt = pd.DataFrame(law_rows)
-    t.to_csv(out / f"{stem}_table.csv", index=False)
-    lt.to_csv(out / f"{stem}_laws_table.csv", index=False)
-    _readings_figure(df, out, stem)
-    cols = ["gravity", "mass_scale", "cone", "rotation_deg", "fig6", "fig7a", "fig7b", "fig7b_window",
+    return pd.DataFrame(rows), pd.DataFrame(law_rows)
+
+
+def _readings_text(df, t, lt, names) -> str:
+    cols = names + ["fig6", "fig7a", "fig7b", "fig7b_window",
             "gfo_above_mu_s", "gfo_last_above_s", "gfo_last_above_1pct_s", "fig7c",
             "prop03_above_mu_s", "prop03_eps0", "smallest_eps_7c", "eps0_max", "t2_covered",
             "t2_slipped", "failed_runs"]
     f3 = {c: ".3f" for c in ("gfo_above_mu_s", "gfo_last_above_s", "gfo_last_above_1pct_s",
                              "prop03_above_mu_s", "prop03_eps0", "eps0_max")}
-    lcols = [c for c in ["gravity", "mass_scale", "cone", "rotation_deg", "law", "eps_used", "eps0",
+    lcols = [c for c in names + ["law", "eps_used", "eps0",
                          "above_mu_s", "raw_s", "gt_0.1pct_s", "gt_1pct_s", "gt_5pct_s",
                          "tension_s", "max_excess", "stable"] if c in lt]
     lf = {c: ".3f" for c in ("eps0", "above_mu_s", "raw_s", "gt_0.1pct_s", "gt_1pct_s",
@@ -682,7 +710,46 @@ def analyse_readings_fe(df, out: Path, stem: str = "readings_fe") -> str:
     return _md(t, cols, dict(f3, smallest_eps_real="g")) + "\n\n" + theorem2_line(df)
 
 
+def _analyse_unknown(df, out: Path, stem: str, kind: str) -> str:
+    """(h), (i): study (a)'s verdicts per frame or offset (and rule, reading), then the
+    counts over the groups, the rules compared (h), the figure."""
+    keys = unknowns.FRAME_KEYS if kind == "frame" else unknowns.OFFSET_KEYS
+    df = _readings_frame(df)
+    t, lt = readings_rows(df, keys)
+    t.to_csv(out / f"{stem}_table.csv", index=False)
+    lt.to_csv(out / f"{stem}_laws_table.csv", index=False)
+    by = ["gravity", "rule"] if kind == "frame" else ["gravity"]
+    counts = unknowns.claim_counts(t, kind, by)
+    counts.to_csv(out / f"{stem}_counts.csv", index=False)
+    extra = ""
+    if kind == "frame":
+        unknowns.frames_figure(t, out, stem)
+        diff = unknowns.rule_differences(t)
+        extra = ("\n\nFrames whose verdict differs between the rules palm and task_normal:\n\n"
+                 + _md(diff, list(diff.columns)))
+        group_text = "palm frames of the search (not the scenario's own)"
+    else:
+        unknowns.offsets_figure(t, out, stem)
+        group_text = "offsets other than (0, 0)"
+    cols = list(keys.values()) + ["fig6", "fig7a", "fig7b", "fig7b_window", "fig7c",
+                                  "gfo_last_above_1pct_s", "prop03_eps0", "smallest_eps_7c",
+                                  "t2_slipped", "failed_runs"]
+    return (unknowns.summary_text(counts, kind, group_text, extra) + "\n\n"
+            + theorem2_line(df) + f"\n\nPer group (the laws' rows: {stem}_laws_table.csv):\n\n"
+            + _md(t, cols, {"gfo_last_above_1pct_s": ".3f", "prop03_eps0": ".3f",
+                            "smallest_eps_7c": "g"}))
+
+
+def analyse_palm_frames(df, out: Path, stem: str = "palm_frames") -> str:
+    return _analyse_unknown(df, out, stem, "frame")
+
+
+def analyse_object_offset(df, out: Path, stem: str = "object_offset") -> str:
+    return _analyse_unknown(df, out, stem, "offset")
+
+
 ANALYSES = {"readings": analyse_readings, "mass-fine": analyse_readings,
+            "palm-frames": analyse_palm_frames, "object-offset": analyse_object_offset,
             "readings-fe": analyse_readings_fe, "ts-sweep": analyse_ts, "tactile": analyse_tactile,
             "tactile-boundary": analyse_tactile, "torque": analyse_torque, **KNEE_ANALYSES}
 

@@ -57,6 +57,46 @@ enum Command {
     /// A replay page (self-contained HTML) of a recorded run.
     #[command(long_about = grasp_replay::USAGE)]
     Replay(ReplayArgs),
+    /// The seeded search for palm frames (a scenario's `[paper_frame]`) under which
+    /// its grasp is reachable; writes the accepted frames as JSON (docs/studies.md,
+    /// study (h)).
+    #[command(long_about = FRAMES_LONG_ABOUT)]
+    Frames(FramesArgs),
+}
+
+const FRAMES_LONG_ABOUT: &str = "The seeded search for palm frames under which a scenario's \
+grasp is reachable. The paper does not say where its frame P sits on the hand; a \
+scenario's [paper_frame] places it. Each candidate draws a uniform rotation and a task \
+centroid uniform in a cube (half-width --half-width x the hand's length scale) about the \
+fingertips' centroid at the nominal joint angles, and is accepted when the scenario builds \
+(IK reachable, every contact touching), every contact is on its fingertip's hemisphere \
+(at least 0.1 rad inside its rim) and every joint is at least --min-joint-margin inside its limits. The same seed gives the \
+same frames. Output: JSON with the accepted frames (rpy_rad, origin_in_palm_m, the grasp's \
+joint angles and margins, gravity in the palm frame) and the counts of rejected candidates.";
+
+#[derive(Debug, Args)]
+struct FramesArgs {
+    /// An embedded scenario name or a scenario file [default: paper-sim]
+    #[arg(long, value_name = "NAME|FILE", default_value = "paper-sim")]
+    scenario: String,
+    /// Seed of the candidate stream
+    #[arg(long, default_value_t = 1)]
+    seed: u64,
+    /// Candidates drawn at most
+    #[arg(long, default_value_t = 20_000)]
+    samples: usize,
+    /// Stop after this many accepted frames
+    #[arg(long, default_value_t = 20)]
+    keep: usize,
+    /// Half-width of the cube of task centroids per unit of length scale [m]
+    #[arg(long, value_name = "M", default_value_t = 0.05, value_parser = finite)]
+    half_width: f64,
+    /// Smallest accepted joint-limit margin [rad]
+    #[arg(long, value_name = "RAD", default_value_t = 0.1, value_parser = finite)]
+    min_joint_margin: f64,
+    /// Output JSON file, or `-` for stdout
+    #[arg(long, value_name = "FILE.json|-", default_value = "-")]
+    out: String,
 }
 
 /// `experiments`' options.
@@ -315,6 +355,46 @@ fn real_main(cli: Cli) -> Result<ExitCode> {
         Command::Hil(a) => grasp_hil::cli::cmd_hil(a).map(ExitCode::from),
         Command::Experiments(a) => cmd_experiments(a).map(|()| ExitCode::SUCCESS),
         Command::Replay(a) => grasp_replay::cmd_replay(&a.args).map(|()| ExitCode::SUCCESS),
+        Command::Frames(a) => cmd_frames(a).map(|()| ExitCode::SUCCESS),
+    }
+}
+
+fn cmd_frames(a: FramesArgs) -> Result<()> {
+    use hand_object_plant::ScenarioFile;
+    use hand_object_plant::frames::{FrameSearch, search_paper_frames};
+    let plant_err = |e: hand_object_plant::PlantError| cfg_err(e.to_string());
+    let text = match ScenarioFile::embedded(&a.scenario) {
+        Some(t) => t.to_string(),
+        None => hand_object_plant::scenario::read_scenario_text(std::path::Path::new(
+            &a.scenario,
+        ))
+        .map_err(plant_err)?,
+    };
+    let file = ScenarioFile::parse(&text, &a.scenario).map_err(plant_err)?;
+    let opts = FrameSearch {
+        seed: a.seed,
+        samples: a.samples,
+        keep: a.keep,
+        half_width_per_length_scale_m: a.half_width,
+        min_joint_margin_rad: a.min_joint_margin,
+        ..FrameSearch::default()
+    };
+    let report = search_paper_frames(&file, &opts).map_err(plant_err)?;
+    let json = serde_json::to_string_pretty(&report)
+        .map_err(|e| cfg_err(format!("frames: JSON: {e}")))?;
+    eprintln!(
+        "frames: {} accepted of {} candidates ({} not reachable, {} off a hemisphere or near a joint limit)",
+        report.frames.len(),
+        report.candidates_drawn,
+        report.rejected_unbuilt,
+        report.rejected_grasp
+    );
+    if a.out == "-" {
+        println!("{json}");
+        Ok(())
+    } else {
+        std::fs::write(&a.out, json + "\n")
+            .map_err(|e| cfg_err(format!("frames: writing {}: {e}", a.out)))
     }
 }
 
