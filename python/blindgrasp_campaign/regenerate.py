@@ -39,7 +39,8 @@ RESULTS = "results.parquet"
 MANIFEST = "campaign.json"
 #: the studies whose data are published (each has a block in the docs page)
 PUBLISHED = ("readings", "ts-sweep", "tactile", "tactile-boundary", "torque",
-             "tactile-knee-paper", "tactile-knee-allegro", "mass-fine", "readings-fe")
+             "tactile-knee-paper", "tactile-knee-allegro", "mass-fine", "readings-fe",
+             "palm-frames", "object-offset")
 
 
 class RegenerateError(Exception):

@@ -73,36 +73,42 @@ def _is_baseline(t, kind: str):
         t["offset_z_m"].astype(float), 0.0)
 
 
+CLAIM_NAMES = {"fig6": "Fig. 6", "fig7a": "Fig. 7a", "fig7b": "Fig. 7b",
+               "fig7b_window": "Fig. 7b window", "fig7c": "Fig. 7c (ε = 0.3)"}
+
+
 def claim_counts(t, kind: str, by: list[str]):
-    """Per ``by`` group of the per-group table ``t``: for each claim, the groups (not the
-    baseline) where it holds, of those whose runs completed, with the Wilson interval,
-    and the baseline's verdict; the groups that failed; the range of the smallest ε of
-    7c."""
+    """Per ``by`` group of the per-group table ``t`` and per claim: the groups (not the
+    baseline) where it holds, of those whose runs completed, with the Wilson interval;
+    the groups whose run failed; the baseline's verdict. Then one row for the smallest
+    ε of 7c (min .. median .. max over the groups where some ε holds; how many have
+    none) and one for Theorem 2's counterexamples."""
     import pandas as pd
     rows = []
     for key, g in t.groupby(by, dropna=False):
         key = key if isinstance(key, tuple) else (key,)
         base = g[_is_baseline(g, kind)]
         rest = g[~_is_baseline(g, kind)]
-        rec = dict(zip(by, key))
-        rec["groups"] = len(rest)
         for c in CLAIMS:
             vals = rest[c]
             done = vals[vals.map(lambda v: isinstance(v, (bool, np.bool_)))]
             k, n = int(done.astype(bool).sum()), len(done)
             lo, hi = wilson(k, n)
-            rec[c] = f"{k}/{n} [{lo:.2f}, {hi:.2f}]" if n else "0/0"
-            rec[f"{c}_failed"] = len(vals) - n
-            rec[f"{c}_baseline"] = base[c].iloc[0] if len(base) else "not run"
+            rows.append({**dict(zip(by, key)), "claim": CLAIM_NAMES[c],
+                         "holds": f"{k} of {n}" + (f" [{lo:.2f}, {hi:.2f}]" if n else ""),
+                         "run_failed": len(vals) - n,
+                         "baseline": base[c].iloc[0] if len(base) else "not run"})
         e = rest["smallest_eps_7c"].astype(float)
         fin = e[np.isfinite(e)]
-        rec["smallest_eps_7c"] = (f"{fin.min():g} .. {fin.median():g} .. {fin.max():g}"
-                                  if len(fin) else "none")
-        rec["no_eps_holds"] = int((~np.isfinite(e)).sum())
-        rec["smallest_eps_7c_baseline"] = (float(base["smallest_eps_7c"].iloc[0])
-                                           if len(base) else float("nan"))
-        rec["t2_slipped"] = int(g["t2_slipped"].sum())
-        rows.append(rec)
+        be = float(base["smallest_eps_7c"].iloc[0]) if len(base) else float("nan")
+        rows.append({**dict(zip(by, key)), "claim": "smallest ε with 7c [N]",
+                     "holds": (f"{fin.min():g} .. {fin.median():g} .. {fin.max():g}"
+                               if len(fin) else "none")
+                     + f"; none of the grid in {int((~np.isfinite(e)).sum())} of {len(e)}",
+                     "run_failed": "", "baseline": f"{be:g}"})
+        rows.append({**dict(zip(by, key)), "claim": "Theorem 2: ε ≥ ε₀ and slipped",
+                     "holds": f"{int(rest['t2_slipped'].sum())} runs", "run_failed": "",
+                     "baseline": f"{int(base['t2_slipped'].sum())} runs" if len(base) else ""})
     return pd.DataFrame(rows)
 
 
@@ -227,20 +233,25 @@ def offsets_figure(t, out: Path, stem: str):
         for _, r in sub.iterrows():
             e = float(r["smallest_eps_7c"])
             txt = f"{e:g}" if np.isfinite(e) else "none"
+            nf = int(r["failed_runs"])
+            if nf:
+                txt += f"\n({nf} failed)"
             ax.text(r["offset_y_m"], r["offset_z_m"], txt, ha="center", va="center", fontsize=9,
                     bbox={"boxstyle": "round", "fc": "white" if np.isfinite(e) else "0.85",
                           "ec": "0.5"})
         ax.set_xlim(min(ys) - 0.12, max(ys) + 0.12)
-        ax.set_ylim(min(zs) - 0.025, max(zs) + 0.025)
+        ax.set_ylim(min(zs) - 0.03, max(zs) + 0.03)
         ax.set_xticks(ys)
         ax.set_yticks(zs)
         ax.set_xlabel("offset along ρ_y (the box's long axis) [m]")
         ax.set_ylabel("offset along ρ_z [m]")
-        ax.set_title(f"{reading}: smallest ε of the grid with 7c holding [N]", fontsize=10)
+        ax.set_title(f"{reading}: smallest ε of the grid with 7c holding [N]\n"
+                     "(a failed run counts as not holding)", fontsize=10)
         ax.grid(True, alpha=0.2)
         _verdict_matrix(axs[1][col], sub, "pt", pts, f"{reading}: the claims per offset")
-        axs[1][col].set_xticks(range(len(pts)), [f"{y:g}\n{z:g}" for y, z in pts], fontsize=6)
-        axs[1][col].set_xlabel("offset (ρ_y over ρ_z) [m]")
+        axs[1][col].set_xticks(range(len(pts)), [f"{y:+.1f}, {z:+.2f}" for y, z in pts],
+                               fontsize=7, rotation=90)
+        axs[1][col].set_xlabel("offset (ρ_y, ρ_z) [m]")
     handles = [plt.Line2D([], [], marker="o", color="#1f77b4", ls="none", label="claim holds"),
                plt.Line2D([], [], marker="o", color="#1f77b4", mfc="none", ls="none",
                           label="claim fails"),
@@ -254,8 +265,7 @@ def offsets_figure(t, out: Path, stem: str):
 
 def summary_text(counts, kind: str, group_text: str, extra: str = "") -> str:
     by = ["gravity", "rule"] if kind == "frame" else ["gravity"]
-    cols = by + ["groups"] + [x for c in CLAIMS for x in (c, f"{c}_baseline", f"{c}_failed")] + [
-        "smallest_eps_7c", "smallest_eps_7c_baseline", "no_eps_holds", "t2_slipped"]
-    return (f"Counts over the {group_text} (holding / completed, 95 % Wilson interval), the "
-            "baseline's verdict beside each:\n\n" + _md(counts, cols, {"smallest_eps_7c_baseline": "g"})
-            + extra)
+    cols = by + ["claim", "holds", "run_failed", "baseline"]
+    return (f"Counts over the {group_text}: holding of completed, with the 95 % Wilson "
+            "interval; the groups whose run failed; the baseline's verdict:\n\n"
+            + _md(counts, cols) + extra)
