@@ -115,8 +115,7 @@ pub fn search_paper_frames(
     opts: &FrameSearch,
 ) -> Result<FrameSearchReport, PlantError> {
     let bad = |m: &str| PlantError::Config(format!("frame search: {m}"));
-    if !(opts.half_width_per_length_scale_m.is_finite()
-        && opts.half_width_per_length_scale_m > 0.0)
+    if !(opts.half_width_per_length_scale_m.is_finite() && opts.half_width_per_length_scale_m > 0.0)
     {
         return Err(bad("half_width_per_length_scale_m must be > 0"));
     }

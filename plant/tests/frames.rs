@@ -10,7 +10,10 @@ fn paper_sim() -> ScenarioFile {
 }
 
 fn committed() -> serde_json::Value {
-    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../examples/scenarios/paper-sim-frames.json");
+    let path = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../examples/scenarios/paper-sim-frames.json"
+    );
     let text = std::fs::read_to_string(path).expect("the committed frames file");
     serde_json::from_str(&text).expect("JSON")
 }
@@ -30,8 +33,14 @@ fn the_committed_frames_are_the_searchs_output_for_seed_2026() {
     let r = search_paper_frames(&paper_sim(), &opts).expect("search");
     assert_eq!(r.frames.len(), 2);
     for (f, want) in r.frames.iter().zip(frames) {
-        assert_eq!(f.candidate as u64, want["candidate"].as_u64().expect("candidate"));
-        for (k, got) in [("rpy_rad", f.rpy_rad), ("origin_in_palm_m", f.origin_in_palm_m)] {
+        assert_eq!(
+            f.candidate as u64,
+            want["candidate"].as_u64().expect("candidate")
+        );
+        for (k, got) in [
+            ("rpy_rad", f.rpy_rad),
+            ("origin_in_palm_m", f.origin_in_palm_m),
+        ] {
             for (x, w) in got.iter().zip(want[k].as_array().expect(k)) {
                 let w = w.as_f64().expect("number");
                 assert!((x - w).abs() <= 1e-12 * (1.0 + w.abs()), "{k}: {x} vs {w}");
@@ -53,7 +62,12 @@ fn every_accepted_frame_meets_the_criteria_and_builds() {
     };
     let file = paper_sim();
     let r = search_paper_frames(&file, &opts).expect("search");
-    assert_eq!(r.frames.len(), 2, "2 frames within {} candidates", opts.samples);
+    assert_eq!(
+        r.frames.len(),
+        2,
+        "2 frames within {} candidates",
+        opts.samples
+    );
     assert_eq!(
         r.candidates_drawn,
         r.rejected_unbuilt + r.rejected_grasp + r.frames.len()

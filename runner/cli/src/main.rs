@@ -89,10 +89,12 @@ struct FramesArgs {
     #[arg(long, default_value_t = 20)]
     keep: usize,
     /// Half-width of the cube of task centroids per unit of length scale [m]
-    #[arg(long, value_name = "M", default_value_t = 0.05, value_parser = finite)]
+    #[arg(long, value_name = "M", default_value_t = 0.05, value_parser = finite,
+          allow_negative_numbers = true)]
     half_width: f64,
     /// Smallest accepted joint-limit margin [rad]
-    #[arg(long, value_name = "RAD", default_value_t = 0.1, value_parser = finite)]
+    #[arg(long, value_name = "RAD", default_value_t = 0.1, value_parser = finite,
+          allow_negative_numbers = true)]
     min_joint_margin: f64,
     /// Output JSON file, or `-` for stdout
     #[arg(long, value_name = "FILE.json|-", default_value = "-")]
@@ -365,12 +367,22 @@ fn cmd_frames(a: FramesArgs) -> Result<()> {
     let plant_err = |e: hand_object_plant::PlantError| cfg_err(e.to_string());
     let text = match ScenarioFile::embedded(&a.scenario) {
         Some(t) => t.to_string(),
-        None => hand_object_plant::scenario::read_scenario_text(std::path::Path::new(
-            &a.scenario,
-        ))
-        .map_err(plant_err)?,
+        None => hand_object_plant::scenario::read_scenario_text(std::path::Path::new(&a.scenario))
+            .map_err(plant_err)?,
     };
     let file = ScenarioFile::parse(&text, &a.scenario).map_err(plant_err)?;
+    if a.half_width <= 0.0 {
+        return Err(cfg_err(format!(
+            "--half-width: must be > 0, got {}",
+            a.half_width
+        )));
+    }
+    if a.min_joint_margin < 0.0 {
+        return Err(cfg_err(format!(
+            "--min-joint-margin: must be >= 0, got {}",
+            a.min_joint_margin
+        )));
+    }
     let opts = FrameSearch {
         seed: a.seed,
         samples: a.samples,
@@ -380,8 +392,8 @@ fn cmd_frames(a: FramesArgs) -> Result<()> {
         ..FrameSearch::default()
     };
     let report = search_paper_frames(&file, &opts).map_err(plant_err)?;
-    let json = serde_json::to_string_pretty(&report)
-        .map_err(|e| cfg_err(format!("frames: JSON: {e}")))?;
+    let json =
+        serde_json::to_string_pretty(&report).map_err(|e| cfg_err(format!("frames: JSON: {e}")))?;
     eprintln!(
         "frames: {} accepted of {} candidates ({} not reachable, {} off a hemisphere or near a joint limit)",
         report.frames.len(),
@@ -393,8 +405,7 @@ fn cmd_frames(a: FramesArgs) -> Result<()> {
         println!("{json}");
         Ok(())
     } else {
-        std::fs::write(&a.out, json + "\n")
-            .map_err(|e| cfg_err(format!("frames: writing {}: {e}", a.out)))
+        std::fs::write(&a.out, json + "\n").map_err(|e| cfg_err(format!("--out {}: {e}", a.out)))
     }
 }
 

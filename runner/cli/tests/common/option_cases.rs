@@ -511,4 +511,47 @@ pub const CASES: &[Case] = &[
         Refused("--rt-priority"),
     ),
     case("hil", "--cpu", &["hil", "--cpu", "99999"], Refused("--cpu")),
+    // frames
+    case(
+        "frames",
+        "--scenario",
+        &["frames", "--scenario", "{D}/none.toml"],
+        Refused("{D}/none.toml"),
+    ),
+    case(
+        "frames",
+        "--seed",
+        &["frames", "--seed", "2026", "--keep", "1", "--out", "{D}/f.json"],
+        Effect("f.json", "\"candidate\": 218"),
+    ),
+    case(
+        "frames",
+        "--samples",
+        &["frames", "--samples", "3", "--out", "-"],
+        Effect("-", "\"candidates_drawn\": 3"),
+    ),
+    case(
+        "frames",
+        "--keep",
+        &["frames", "--keep", "0", "--out", "-"],
+        Effect("-", "\"frames\": []"),
+    ),
+    case(
+        "frames",
+        "--half-width",
+        &["frames", "--half-width", "0"],
+        Refused("--half-width"),
+    ),
+    case(
+        "frames",
+        "--min-joint-margin",
+        &["frames", "--min-joint-margin", "-1"],
+        Refused("--min-joint-margin"),
+    ),
+    case(
+        "frames",
+        "--out",
+        &["frames", "--keep", "0", "--out", "/dev/full"],
+        Refused("--out"),
+    ),
 ];
