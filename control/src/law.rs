@@ -11,7 +11,9 @@ use nalgebra::{DMatrix, DVector, Matrix3, Matrix6, Vector3, Vector6};
 
 use crate::error::{InputError, ParamError};
 use crate::friction::required_friction;
-use crate::geometry::{TangentRule, contact_frame, manipulation_matrix, task_frame};
+use crate::geometry::{
+    TangentAxes, TangentReference, TangentRule, contact_frame_on, manipulation_matrix, task_frame,
+};
 use crate::params::{ControllerParams, LawKind, SafeOutput};
 use crate::pid::{Pid, PidState};
 use crate::qp::{GfoSpec, GraspForceQp, QpFailure, QpReport, QpStatus};
@@ -235,6 +237,8 @@ pub struct ControlLaw {
     radius: f64,
     radius_tol: f64,
     rule: TangentRule,
+    /// `rule.palm_axes()`, normalised once at construction.
+    palm_axes: TangentAxes,
     safe: SafeOutput,
     tau_min: Vec<f64>,
     tau_max: Vec<f64>,
@@ -435,6 +439,7 @@ impl ControlLaw {
             radius: fingertip_radius,
             radius_tol: params.contact_radius_tol,
             rule: params.tangent_rule,
+            palm_axes: params.tangent_rule.palm_axes(),
             safe: params.safe_output,
             tau_min,
             tau_max,
@@ -521,7 +526,9 @@ impl ControlLaw {
         self.out.f_c.as_mut_slice().fill(0.0);
     }
 
-    fn validate(&mut self, s: &GraspSample<'_>) -> Result<(), InputError> {
+    /// The tick's sizes, finiteness and Jacobian structure (the contact frames are
+    /// [`Self::contact_frames`]).
+    fn validate(&self, s: &GraspSample<'_>) -> Result<(), InputError> {
         let (n, m) = (self.n, self.m);
         let len = |what, expected, got| {
             if expected == got {
@@ -557,13 +564,24 @@ impl ControlLaw {
                 return Err(InputError::JacobianStructure);
             }
         }
-        for i in 0..n {
-            self.R_pc[i] = contact_frame(
+        Ok(())
+    }
+
+    /// The contact frames C_i of this tick into `R_pc` on this tick's reference axes
+    /// ([`TangentRule::axes`]).
+    fn contact_frames(
+        &mut self,
+        s: &GraspSample<'_>,
+        axes: &TangentAxes,
+    ) -> Result<(), InputError> {
+        for i in 0..self.n {
+            self.R_pc[i] = contact_frame_on(
                 &s.p_t[i],
                 &s.p_c[i],
                 self.radius,
                 self.radius_tol,
                 &self.rule,
+                axes,
             )?;
         }
         Ok(())
@@ -591,7 +609,19 @@ impl ControlLaw {
         if let Err(e) = self.validate(s) {
             return self.reject(st, e);
         }
-        let tf = match task_frame(s.p_t) {
+        // The task frame (6), (7), computed once: its ρ_z, ρ_y are the tangent rule's
+        // axes under `TangentReference::TaskNormal`. Under `Palm` a contact-frame error
+        // is reported before a task-frame error, as always.
+        let tf = task_frame(s.p_t);
+        let axes = match (self.rule.reference, &tf) {
+            (TangentReference::Palm, _) => self.palm_axes,
+            (TangentReference::TaskNormal, Ok(tf)) => TangentAxes::of_task_frame(tf),
+            (TangentReference::TaskNormal, Err(e)) => return self.reject(st, *e),
+        };
+        if let Err(e) = self.contact_frames(s, &axes) {
+            return self.reject(st, e);
+        }
+        let tf = match tf {
             Ok(tf) => tf,
             Err(e) => return self.reject(st, e),
         };

@@ -6,6 +6,7 @@ mod common;
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::sync::atomic::{AtomicUsize, Ordering};
 
+use blind_grasp::geometry::TangentReference;
 use blind_grasp::{
     ControlCore, ControllerParams, FrictionModel, GraspSample, LawKind, QpMethod, QpSettings,
     TorqueLimits,
@@ -89,6 +90,18 @@ fn ticks_allocate_nothing_of_their_own() {
         let rep = c.output().diagnostics.qp.unwrap();
         assert!(rep.hard_status.is_none(), "clarabel ran: {rep:?}");
         assert_eq!(k, 0, "active-set ticks allocated {k} times in 100 ticks");
+        // the same with the task-normal tangent rule (ρ of the tick's task frame)
+        let mut p_tn = p.clone();
+        p_tn.tangent_rule.reference = TangentReference::TaskNormal;
+        let mut c = ControlCore::new(&p_tn, n, 3 * n, Some(block_mask(n)), 0.012).unwrap();
+        c.step(&s);
+        let k = count(|| {
+            for _ in 0..100 {
+                c.step(&s);
+            }
+        });
+        assert!(c.output().status.is_law_output(), "{:?}", c.output().status);
+        assert_eq!(k, 0, "task-normal ticks allocated {k} times in 100 ticks");
         // laws B/C on clarabel (exact cone, or the pyramid forced to clarabel): every
         // allocation comes from inside clarabel's solve (its timers); compare one tick
         // with a bare clarabel re-solve of the same data
