@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="BlindGraspController" instantiationToken="{f6e744b4-9006-991e-d4f6-7a26bf3bbeb5}" description="Tactile blind-grasping controller (Shaw-Cortez et al., RA-L 2018): task frame (6, 7), PID (12), laws A (11, 13) and B/C (19, 20)" version="0.1.0" generationTool="fmi-layer 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="BlindGraspController" instantiationToken="{073d0922-95f4-cddf-f6b4-b3a98498fdfa}" description="Tactile blind-grasping controller (Shaw-Cortez et al., RA-L 2018): task frame (6, 7), PID (12), laws A (11, 13) and B/C (19, 20)" version="0.1.0" generationTool="fmi-layer 0.1.0" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="BlindGraspController" canGetAndSetFMUState="true" canSerializeFMUState="true" canHandleVariableCommunicationStepSize="true" hasEventMode="true"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -41,6 +41,10 @@
     <EnumerationType name="Cost" description="Cost of (20)">
       <Item name="torque" value="0" description="minimise actuator torque (the paper's)"/>
       <Item name="internal_force" value="1" description="minimise contact force"/>
+    </EnumerationType>
+    <EnumerationType name="TangentReference" description="Reference axes of the contact frames' tangent axes (the friction pyramid (17) has its edges along t_x +- t_y)">
+      <Item name="palm" value="0" description="fixed to the palm: t_x is the palm's z projected on the tangent plane (the palm's y when the normal is within acos(0.9) of z)"/>
+      <Item name="task_normal" value="1" description="fixed to the grasp: t_x is the task frame's rho_z of (6), (7) (the fingertip triangle's normal) projected on the tangent plane (rho_y when the normal is within acos(0.9) of rho_z)"/>
     </EnumerationType>
     <Float64Type name="Float64.s" unit="s"/>
     <Float64Type name="Float64.rad" unit="rad"/>
@@ -139,7 +143,7 @@
     <Float64 name="mass_scale" valueReference="4019" description="Link-mass scale of the controller's hand model (10 the paper's simulation, 1 the real hand); inertias scale by mass_scale * length_scale^2" causality="parameter" variability="fixed" declaredType="Float64.1" start="10"/>
     <Float64 name="gravity" valueReference="4018" description="Gravity magnitude used with n_g for the gravity compensation g_hat" causality="parameter" variability="fixed" declaredType="Float64.m/s2" start="9.81"/>
     <Float64 name="joint_limit_tolerance" valueReference="4020" description="q outside the Allegro joint limits by more than this is rejected (status 21); &lt; 0: no joint-range check (the paper's simulation has no joint limits)" causality="parameter" variability="fixed" declaredType="Float64.rad" start="0.05"/>
-    <Float64 name="tangent_rotation" valueReference="4021" description="Rotation of each contact frame's tangent axes about the contact normal, |value| &lt;= pi; 0 = primary tangent axis along the palm's z (the paper does not specify the tangent axes; the friction pyramid of (17) turns with them)" causality="parameter" variability="fixed" declaredType="Float64.rad" start="0"/>
+    <Float64 name="tangent_rotation" valueReference="4021" description="Rotation of each contact frame's tangent axes about the contact normal, |value| &lt;= pi; 0 = the axes of tangent_reference unturned (palm: primary tangent axis along the palm's z; the paper does not specify the tangent axes; the friction pyramid of (17) turns with them)" causality="parameter" variability="fixed" declaredType="Float64.rad" start="0"/>
     <Enumeration name="coupling" valueReference="4022" description="Which interface feeds a control tick: arrays (joints_clock, contacts_clock) or bus (the CAN terminal CAN.*)" causality="parameter" variability="fixed" declaredType="Coupling" start="1"/>
     <String name="bus_joint_map" valueReference="4023" description="coupling = bus: the joint-mapping file's TOML text (the HIL runner's --joint-map format): FMU joints and contacts on the hand's 16 joints and 4 tactile fingers, locked joints, torque scale and duty table; empty (the start value) = the emulated 10x paper hand's map, examples/hil/paper_sim_joint_map.toml" causality="parameter" variability="fixed">
       <Start value=""/>
@@ -151,6 +155,7 @@
       <Dimension start="3"/>
     </Float64>
     <Boolean name="CAN.BusNotifications" valueReference="4028" description="FMI-LS-BUS configuration terminal: bus notifications (Confirm, Bus Error per transmit) requested; must be false (the FMU neither needs nor produces them)" causality="parameter" variability="fixed" start="false"/>
+    <Enumeration name="tangent_reference" valueReference="4029" description="Reference of each contact frame's tangent axes, before tangent_rotation: palm (the palm's z, fixed to the hand) or task_normal (the task frame's rho_z of (6), fixed to the grasp: the friction pyramids of (17) do not turn with the hand's pose relative to the grasp)" causality="parameter" variability="fixed" declaredType="TangentReference" start="0"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="1004"/>

@@ -365,7 +365,7 @@ fn forged_states_with_a_recomputed_checksum_are_refused_naming_the_field() {
 }
 
 /// The Integer forms of the enumerations (`law_code`, `friction_cone_code`,
-/// `cost_code`, value reference = the Enumeration's + 500) are the same
+/// `cost_code`, `tangent_reference_code`, value reference = the Enumeration's + 500) are the same
 /// parameters: a write through either is the value of both, the last write wins
 /// (also within one `fmi2SetInteger` call), non-items are refused through either.
 #[test]
@@ -391,7 +391,12 @@ fn integer_forms_are_the_enumerations() {
         // SAFETY: live instance, valid pointers of equal length.
         unsafe { fmi2SetInteger(c, vrs.as_ptr(), vrs.len(), xs.as_ptr()) }
     };
-    for (e, start) in [("law", 2), ("friction_cone", 0), ("cost", 0)] {
+    for (e, start) in [
+        ("law", 2),
+        ("friction_cone", 0),
+        ("cost", 0),
+        ("tangent_reference", 0),
+    ] {
         let (ve, vi) = (vr_of(e), vr_of(&format!("{e}_code")));
         assert_eq!(vi, ve + 500, "{e}");
         assert_eq!((get(ve), get(vi)), (start, start), "{e}: start values");
@@ -411,6 +416,10 @@ fn integer_forms_are_the_enumerations() {
     let fc = vr_of("friction_cone_code");
     assert_eq!(set(&[fc], &[1]), fmi2OK);
     assert_eq!(get(vr_of("friction_cone")), 1);
+    let tr = vr_of("tangent_reference_code");
+    assert_eq!(set(&[tr], &[1]), fmi2OK);
+    assert_eq!(get(vr_of("tangent_reference")), 1);
+    assert_error(set(&[tr], &[2]), "tangent_reference_code");
     // an Integer, not a Real
     let mut r = [0.0];
     // SAFETY: live instance, valid pointers.

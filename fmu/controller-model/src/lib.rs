@@ -42,7 +42,7 @@
 //! # Files
 //!
 //! - [`vr`]: value references; [`types`]: units and enumerations (items in
-//!   [`law`], [`friction_cone`], [`cost`]);
+//!   [`law`], [`friction_cone`], [`cost`], [`tangent_reference`]);
 //! - `params`: the sizes [`N`], [`M`], the parameters as set ([`RawParams`])
 //!   and their checks;
 //! - `state`: a tick's [`Outputs`] and [`TickInputs`], the [`Pending`] tick and
@@ -65,7 +65,7 @@ pub mod vr;
 pub use model::{BlindGraspController, Note};
 pub use params::{M, MIN_SAMPLE_PERIOD, N, NO_LIMIT, RawParams};
 pub use state::{ControllerFmuState, Outputs, Pending, TickInputs};
-pub use types::{cost, friction_cone, law};
+pub use types::{cost, friction_cone, law, tangent_reference};
 
 fmi_layer::describe_fmu!(BlindGraspController, "BlindGraspController");
 fmi_layer::impl_fmi2!(BlindGraspController);

@@ -3,6 +3,7 @@
 //! translation into `blind-grasp`'s [`ControllerParams`] and hand model, with
 //! errors that name the FMU parameter.
 
+use blind_grasp::geometry::TangentReference;
 use blind_grasp::{
     ControllerParams, CostKind, FrictionModel, IntegralStop, LawKind, ParamError, TorqueLimits,
 };
@@ -10,7 +11,7 @@ use fmi_layer::{ModelError, Values};
 use hand_model::{HandConfig, HandModel};
 use serde::{Deserialize, Serialize};
 
-use crate::types::{cost, friction_cone, law};
+use crate::types::{cost, friction_cone, law, tangent_reference};
 use crate::vr;
 
 /// Number of contacts (fingers) the FMU is built for.
@@ -51,6 +52,8 @@ pub struct RawParams {
     pub joint_limit_tolerance: f64,
     /// Rotation of the contact frames' tangent axes about the normal [rad].
     pub tangent_rotation: f64,
+    /// Where the tangent axes come from: `tangent_reference::PALM` or `TASK_NORMAL`.
+    pub tangent_reference: i64,
     /// The `reference` input at `fmi3ExitInitializationMode`.
     pub reference: [f64; 6],
     /// The CAN bus terminal's parameters (`coupling`, `bus_*`).
@@ -82,6 +85,7 @@ impl Default for RawParams {
             gravity: t.gravity,
             joint_limit_tolerance: t.joint_limit_tol,
             tangent_rotation: t.tangent_rule.rotation_rad,
+            tangent_reference: tangent_reference::PALM,
             reference: [0.0; 6],
             bus: crate::bus::BusParams::default(),
         }
@@ -148,6 +152,7 @@ impl RawParams {
             gravity: v.f64(vr::GRAVITY)?,
             joint_limit_tolerance: v.f64(vr::JOINT_LIMIT_TOLERANCE)?,
             tangent_rotation: v.f64(vr::TANGENT_ROTATION)?,
+            tangent_reference: v.i64(vr::TANGENT_REFERENCE)?,
             reference: arr(v.f64s(vr::REFERENCE)?)?,
             bus: crate::bus::BusParams::from_values(v)?,
         })
@@ -245,6 +250,15 @@ impl RawParams {
         p.joint_limit_tol = if jt < 0.0 { f64::INFINITY } else { jt };
         p.reference = (!self.hold_initial_pose).then_some(self.reference);
         p.tangent_rule.rotation_rad = self.tangent_rotation;
+        p.tangent_rule.reference = match self.tangent_reference {
+            tangent_reference::PALM => TangentReference::Palm,
+            tangent_reference::TASK_NORMAL => TangentReference::TaskNormal,
+            x => {
+                return Err(ModelError::new(format!(
+                    "invalid parameter `tangent_reference` = {x}: 0 palm or 1 task_normal"
+                )));
+            }
+        };
         p.validate().map_err(param_error)?;
         // `HandConfig::validate` (inside `HandModel::allegro`) checks both scales
         // (finite, > 0); its message names the parameter.

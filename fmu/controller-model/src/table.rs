@@ -285,7 +285,7 @@ pub(crate) fn description() -> FmuDescription {
             .parameter()
             .unit("rad")
             .start_f64(&[d0.tangent_rotation])
-            .description("Rotation of each contact frame's tangent axes about the contact normal, |value| <= pi; 0 = primary tangent axis along the palm's z (the paper does not specify the tangent axes; the friction pyramid of (17) turns with them)"),
+            .description("Rotation of each contact frame's tangent axes about the contact normal, |value| <= pi; 0 = the axes of tangent_reference unturned (palm: primary tangent axis along the palm's z; the paper does not specify the tangent axes; the friction pyramid of (17) turns with them)"),
         Variable::enumeration("coupling", COUPLING, "Coupling")
             .parameter()
             .start(Start::Int64(vec![d0.bus.coupling]))
@@ -326,6 +326,10 @@ pub(crate) fn description() -> FmuDescription {
             .start(Start::Boolean(vec![d0.bus.bus_notification]))
             .description("FMI-LS-BUS configuration terminal: bus notifications (Confirm, Bus Error per transmit) requested; must be false (the FMU neither needs nor produces them)")
             .fmi3_only(),
+        Variable::enumeration("tangent_reference", TANGENT_REFERENCE, "TangentReference")
+            .parameter()
+            .start(Start::Int64(vec![d0.tangent_reference]))
+            .description("Reference of each contact frame's tangent axes, before tangent_rotation: palm (the palm's z, fixed to the hand) or task_normal (the task frame's rho_z of (6), fixed to the grasp: the friction pyramids of (17) do not turn with the hand's pose relative to the grasp)"),
     ];
     d
 }

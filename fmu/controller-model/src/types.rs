@@ -1,6 +1,7 @@
 //! The units and enumeration types of the controller FMU's variable table: the
-//! SI units its variables use, and the four enumerations (`Law`,
-//! `FrictionCone`, `Coupling`, `Cost`) with their item values and `EnumerationType`s.
+//! SI units its variables use, and the five enumerations (`Law`,
+//! `FrictionCone`, `Coupling`, `Cost`, `TangentReference`) with their item values
+//! and `EnumerationType`s.
 
 use fmi_layer::model_description as md;
 
@@ -31,6 +32,16 @@ pub mod cost {
     pub const INTERNAL_FORCE: i64 = 1;
 }
 
+/// Items of the `TangentReference` enumeration (the parameter `tangent_reference`):
+/// where the contact frames' tangent axes come from (`blind_grasp::geometry::TangentReference`).
+/// Numbered from 0 like the law's other option enumerations (`FrictionCone`, `Cost`).
+pub mod tangent_reference {
+    /// Palm-fixed: the primary axis is the palm's z, the secondary the palm's y (the default).
+    pub const PALM: i64 = 0;
+    /// Grasp-fixed: the primary axis is the task frame's ρ_z (6), the secondary ρ_y.
+    pub const TASK_NORMAL: i64 = 1;
+}
+
 /// The units of the table's variables (SI, `fmi_layer::units`).
 pub(crate) fn units() -> Vec<md::Unit> {
     fmi_layer::units::si(&["s", "rad", "m", "1", "N", "N.m", "m/s2"])
@@ -52,8 +63,8 @@ fn enum_type(name: &str, desc: &str, items: &[(&str, i64, &str)]) -> md::TypeDef
     })
 }
 
-/// The `EnumerationType`s of the parameters `law`, `friction_cone`, `coupling`
-/// and `cost`.
+/// The `EnumerationType`s of the parameters `law`, `friction_cone`, `coupling`,
+/// `cost` and `tangent_reference`.
 pub(crate) fn type_definitions() -> Vec<md::TypeDefinition> {
     vec![
         enum_type(
@@ -122,6 +133,22 @@ pub(crate) fn type_definitions() -> Vec<md::TypeDefinition> {
                     "internal_force",
                     cost::INTERNAL_FORCE,
                     "minimise contact force",
+                ),
+            ],
+        ),
+        enum_type(
+            "TangentReference",
+            "Reference axes of the contact frames' tangent axes (the friction pyramid (17) has its edges along t_x +- t_y)",
+            &[
+                (
+                    "palm",
+                    tangent_reference::PALM,
+                    "fixed to the palm: t_x is the palm's z projected on the tangent plane (the palm's y when the normal is within acos(0.9) of z)",
+                ),
+                (
+                    "task_normal",
+                    tangent_reference::TASK_NORMAL,
+                    "fixed to the grasp: t_x is the task frame's rho_z of (6), (7) (the fingertip triangle's normal) projected on the tangent plane (rho_y when the normal is within acos(0.9) of rho_z)",
                 ),
             ],
         ),

@@ -240,6 +240,53 @@ fn invalid_parameters_fail_exit_initialization_naming_the_parameter() {
     }
 }
 
+/// `tangent_reference` through the C ABI: the value set reaches the law (the paper's
+/// initial grasp, where the palm's z and the task frame's ρ_z differ), `palm` is the
+/// default bit for bit, and a value outside the enumeration is refused at the set.
+#[test]
+fn tangent_reference_is_set_through_the_abi_and_reaches_the_law() {
+    use BlindGraspController::tangent_reference::{PALM, TASK_NORMAL};
+    let s = sensors();
+    let run = |reference: Option<i64>| -> Vec<Vec<f64>> {
+        let r = started(|r| {
+            if let Some(x) = reference {
+                assert_eq!(r.set_i64(vr::TANGENT_REFERENCE, x), fmi3OK);
+            }
+        });
+        (0..5)
+            .map(|k| {
+                let (tau, st) = tick(&r, &s, k, k == 0, true);
+                assert_eq!(st, status::SOLVED, "tick {k}");
+                tau
+            })
+            .collect()
+    };
+    let (default, palm, task) = (run(None), run(Some(PALM)), run(Some(TASK_NORMAL)));
+    assert_eq!(bits(&default), bits(&palm), "the start value is palm");
+    let d = default
+        .iter()
+        .flatten()
+        .zip(task.iter().flatten())
+        .map(|(a, b)| (a - b).abs())
+        .fold(0.0, f64::max);
+    assert!(
+        d > 1e-6,
+        "task_normal did not reach the law (max tau diff {d})"
+    );
+    // not an item: refused at the set, the value unchanged
+    let r = Raw::new(true);
+    assert_eq!(r.enter_init(0.0, 1.0), fmi3OK);
+    assert_eq!(r.set_i64(vr::TANGENT_REFERENCE, 2), fmi3Error);
+    assert!(
+        r.messages()
+            .iter()
+            .any(|(st, m)| *st == fmi3Error && m.contains("tangent_reference")),
+        "{:?}",
+        r.messages()
+    );
+    assert_eq!(r.exit_init(), fmi3OK, "{:?}", r.messages());
+}
+
 #[test]
 fn bad_statuses_give_a_safe_tau_and_are_logged_once_per_episode() {
     let s = sensors();

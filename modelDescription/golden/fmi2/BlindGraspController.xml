@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="BlindGraspController" guid="{057befe5-4699-e636-44e6-6c42e1cc095f}" description="Tactile blind-grasping controller (Shaw-Cortez et al., RA-L 2018): task frame (6, 7), PID (12), laws A (11, 13) and B/C (19, 20)" version="0.1.0" generationTool="fmi-layer 0.1.0 (FMI 2.0 front end)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="BlindGraspController" guid="{36842006-bc40-0242-dc17-d49c454a22b1}" description="Tactile blind-grasping controller (Shaw-Cortez et al., RA-L 2018): task frame (6, 7), PID (12), laws A (11, 13) and B/C (19, 20)" version="0.1.0" generationTool="fmi-layer 0.1.0 (FMI 2.0 front end)" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="BlindGraspController" canHandleVariableCommunicationStepSize="true" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -42,6 +42,12 @@
       <Enumeration>
         <Item name="torque" value="0" description="minimise actuator torque (the paper's)"/>
         <Item name="internal_force" value="1" description="minimise contact force"/>
+      </Enumeration>
+    </SimpleType>
+    <SimpleType name="TangentReference" description="Reference axes of the contact frames' tangent axes (the friction pyramid (17) has its edges along t_x +- t_y)">
+      <Enumeration>
+        <Item name="palm" value="0" description="fixed to the palm: t_x is the palm's z projected on the tangent plane (the palm's y when the normal is within acos(0.9) of z)"/>
+        <Item name="task_normal" value="1" description="fixed to the grasp: t_x is the task frame's rho_z of (6), (7) (the fingertip triangle's normal) projected on the tangent plane (rho_y when the normal is within acos(0.9) of rho_z)"/>
       </Enumeration>
     </SimpleType>
   </TypeDefinitions>
@@ -423,8 +429,11 @@
     <ScalarVariable name="joint_limit_tolerance" valueReference="4020000" description="q outside the Allegro joint limits by more than this is rejected (status 21); &lt; 0: no joint-range check (the paper's simulation has no joint limits)" causality="parameter" variability="fixed">
       <Real unit="rad" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="tangent_rotation" valueReference="4021000" description="Rotation of each contact frame's tangent axes about the contact normal, |value| &lt;= pi; 0 = primary tangent axis along the palm's z (the paper does not specify the tangent axes; the friction pyramid of (17) turns with them)" causality="parameter" variability="fixed">
+    <ScalarVariable name="tangent_rotation" valueReference="4021000" description="Rotation of each contact frame's tangent axes about the contact normal, |value| &lt;= pi; 0 = the axes of tangent_reference unturned (palm: primary tangent axis along the palm's z; the paper does not specify the tangent axes; the friction pyramid of (17) turns with them)" causality="parameter" variability="fixed">
       <Real unit="rad" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="tangent_reference" valueReference="4029000" description="Reference of each contact frame's tangent axes, before tangent_rotation: palm (the palm's z, fixed to the hand) or task_normal (the task frame's rho_z of (6), fixed to the grasp: the friction pyramids of (17) do not turn with the hand's pose relative to the grasp)" causality="parameter" variability="fixed">
+      <Enumeration declaredType="TangentReference" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="law_code" valueReference="4001500" description="Control law (Integer form of the Enumeration law: 0 = conventional_centroid, 1 = conventional_gfo, 2 = proposed; the same parameter as law, the last write of either is its value)" causality="parameter" variability="fixed">
       <Integer min="0" max="2" start="2"/>
@@ -433,6 +442,9 @@
       <Integer min="0" max="1" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="cost_code" valueReference="4013500" description="Cost of (20) (Integer form of the Enumeration cost: 0 = torque, 1 = internal_force; the same parameter as cost, the last write of either is its value)" causality="parameter" variability="fixed">
+      <Integer min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="tangent_reference_code" valueReference="4029500" description="Reference of each contact frame's tangent axes, before tangent_rotation: palm (the palm's z, fixed to the hand) or task_normal (the task frame's rho_z of (6), fixed to the grasp: the friction pyramids of (17) do not turn with the hand's pose relative to the grasp) (Integer form of the Enumeration tangent_reference: 0 = palm, 1 = task_normal; the same parameter as tangent_reference, the last write of either is its value)" causality="parameter" variability="fixed">
       <Integer min="0" max="1" start="0"/>
     </ScalarVariable>
   </ModelVariables>
