@@ -16,8 +16,9 @@
 //!   axis least aligned with n_c, projected; t₂ = n_c × t₁), rotated into P; its
 //!   normal part f_n < 0 marks a contact in tension; β = `plant.required_friction`;
 //! - the planned forces `controller.planned_contact_forces` [N], given in the
-//!   controller's contact frames C_i (`blind_grasp::geometry::contact_frame` with
-//!   the default tangent rule), rotated into P, and the pyramid (17)
+//!   controller's contact frames C_i (`blind_grasp::geometry::contact_frame_on` with
+//!   the tangent rule of `tangent_reference` and `tangent_rotation`), rotated into P,
+//!   and the pyramid (17)
 //!   Λ(μ̃′) z ≥ ε with μ̃′ = (√2/2) tan(atan μ̂ − α) (15)–(16) when the law is the
 //!   gfo (ε = 0) or proposed one;
 //! - the curves: β per contact and `controller.task_error` (e_p [m], e_o [rad]).
@@ -36,6 +37,7 @@ use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
 use blind_grasp::friction::effective_friction;
+pub use blind_grasp::geometry::TangentReference;
 use nalgebra::{Matrix3, Vector3};
 use serde::Serialize;
 
@@ -80,6 +82,9 @@ pub struct ReplayOptions {
     /// The controller's `tangent_rotation` [rad] (default 0): the contact frames that
     /// the planned forces and the pyramid are drawn in.
     pub tangent_rotation: f64,
+    /// The controller's `tangent_reference` (default palm): where those frames'
+    /// tangent axes come from.
+    pub tangent_reference: TangentReference,
     /// True μ for the cones and the β colours (default: the scenario's).
     pub mu: Option<f64>,
     /// HIL joint-map file: maps `hand.q[0..16]` to the FMU's joints and gives the
@@ -103,6 +108,7 @@ impl Default for ReplayOptions {
             mu_hat: 0.9,
             rolling_angle: 0.0,
             tangent_rotation: 0.0,
+            tangent_reference: TangentReference::Palm,
             mu: None,
             joint_map: None,
             max_frames: 1500,
@@ -470,14 +476,17 @@ pub fn replay_file(csv: &Path, out: &Path, opts: &ReplayOptions) -> Result<()> {
 pub const USAGE: &str = "
   grasp-runner replay <recording.csv> [-o|--out PAGE.html] [--scenario NAME|FILE]
                       [--law N|NAME] [--epsilon E] [--mu MU] [--mu-hat MU] [--alpha RAD]
-                      [--tangent-rotation RAD] [--joint-map FILE] [--max-frames N] [--title TEXT]
+                      [--tangent-rotation RAD] [--tangent-reference palm|task_normal]
+                      [--joint-map FILE] [--max-frames N] [--title TEXT]
       One self-contained HTML page (three.js, opens offline) replaying a recording
       of `run`, `paper`, the Python master or `hil`: the hand from the recorded q,
       the object, contact points, measured forces, friction cones, planned forces
       and the pyramid (17), beta and error curves. Defaults: --out <recording>.html,
       --scenario paper-sim (hand scale, object, mu), law and epsilon from a paper-job
       file name (law2-proposed-eps1.5-...), else epsilon 0.3 (Table I); mu-hat 0.9,
-      alpha 0, tangent rotation 0 (as the controller's parameters); --max-frames 1500 (3D frames kept; the curves keep every tick).
+      alpha 0, tangent rotation 0, tangent reference palm (as the controller's parameters;
+      task_normal or 1: the tangent axes from the task frame's rho_z, as the controller's
+      tangent_reference = task_normal); --max-frames 1500 (3D frames kept; the curves keep every tick).
       A `hil` recording needs --joint-map (hand.q -> the FMU's joints).
 ";
 
@@ -493,6 +502,7 @@ pub const OPTIONS: &[&str] = &[
     "--mu-hat",
     "--alpha",
     "--tangent-rotation",
+    "--tangent-reference",
     "--joint-map",
     "--max-frames",
     "--title",
@@ -538,6 +548,17 @@ pub fn cmd_replay(args: &[String]) -> Result<()> {
             "--mu-hat" => o.mu_hat = num(a, it.next())?,
             "--alpha" => o.rolling_angle = num(a, it.next())?,
             "--tangent-rotation" => o.tangent_rotation = num(a, it.next())?,
+            "--tangent-reference" => {
+                let v = it
+                    .next()
+                    .ok_or_else(|| bad("--tangent-reference needs a value"))?;
+                o.tangent_reference = tangent_reference(v).ok_or_else(|| {
+                    bad(format!(
+                        "--tangent-reference {}: palm (0) or task_normal (1), the controller's tangent_reference",
+                        grasp_master::input::quote_for_message(v, 60)
+                    ))
+                })?
+            }
             "--joint-map" => {
                 o.joint_map = Some(
                     it.next()
@@ -585,8 +606,19 @@ pub fn cmd_replay(args: &[String]) -> Result<()> {
     Ok(())
 }
 
-/// Controller settings of a run as the page needs them: ε, μ̂ and α from the
-/// `name=value` overrides (the last one wins), where set.
+/// The controller FMU's `tangent_reference` by item name or value (`palm` = 0,
+/// `task_normal` = 1).
+pub fn tangent_reference(v: &str) -> Option<TangentReference> {
+    match v.trim() {
+        "palm" | "0" => Some(TangentReference::Palm),
+        "task_normal" | "1" => Some(TangentReference::TaskNormal),
+        _ => None,
+    }
+}
+
+/// Controller settings of a run as the page needs them: ε, μ̂, α, the tangent
+/// rotation and reference from the `name=value` overrides (the last one wins),
+/// where set.
 pub fn apply_controller_settings(o: &mut ReplayOptions, overrides: &[(String, String)]) {
     let setting = |k: &str| {
         overrides
@@ -601,6 +633,17 @@ pub fn apply_controller_settings(o: &mut ReplayOptions, overrides: &[(String, St
     }
     if let Some(x) = setting("rolling_angle") {
         o.rolling_angle = x;
+    }
+    if let Some(x) = setting("tangent_rotation") {
+        o.tangent_rotation = x;
+    }
+    if let Some(r) = overrides
+        .iter()
+        .rev()
+        .find(|(n, _)| n == "tangent_reference")
+        .and_then(|(_, v)| tangent_reference(v))
+    {
+        o.tangent_reference = r;
     }
 }
 
@@ -762,6 +805,82 @@ mod tests {
             "{:?}",
             d.notes
         );
+    }
+
+    /// The planned forces are drawn in the controller's contact frames of the run's
+    /// `tangent_reference`: with `task_normal` the tangent t_x is the task frame's ρ_z
+    /// (6) projected on each tangent plane, with `palm` the palm's z projected; the
+    /// option, the overrides of a job and the command line all set it.
+    #[test]
+    fn planned_forces_follow_the_tangent_reference() {
+        let s = Scenario::by_name("paper-sim").expect("scenario");
+        let model = HandModel::allegro(&s.file.hand_config()).expect("model");
+        let mut ws = model.workspace();
+        model.forward_kinematics(&s.initial.q, &mut ws).expect("fk");
+        let mut cols = q_cols();
+        cols.extend((0..9).map(|i| format!("plant.p_fc[{i}]")));
+        cols.extend((0..9).map(|i| format!("controller.planned_contact_forces[{i}]")));
+        let c: Vec<&str> = cols.iter().map(String::as_str).collect();
+        let mut row = vec![0.0];
+        row.extend(s.initial.q.iter());
+        for rep in &s.initial.reports {
+            row.extend(rep.p_fc_F_m.iter());
+        }
+        for _ in 0..3 {
+            row.extend([1.0, 0.5, 2.0]);
+        }
+        let rec = tiny(&c, &[row]);
+        let tx_of = |o: &ReplayOptions| {
+            let d = page_data(&rec, o).expect("page");
+            let tx: Vec<f64> = d.frames.tx.expect("tx").into_iter().flatten().collect();
+            assert_eq!(tx.len(), 9);
+            tx
+        };
+        let p: Vec<Vector3<f64>> = ws.frames.iter().map(|f| f.p_t_P).collect();
+        let rho_z = (p[2] - p[0]).cross(&(p[1] - p[0])).normalize();
+        let rho_y = (p[0] - p[1]).normalize();
+        // t_x: the primary axis a projected, the secondary b when |a·n| > 0.9
+        let want = |a: Vector3<f64>, b: Vector3<f64>, i: usize| {
+            let f = &ws.frames[i];
+            let pc = f
+                .X_PF
+                .transform_point(&s.initial.reports[i].p_fc_F_m.into())
+                .coords;
+            let n = (pc - f.p_t_P).normalize();
+            let a = if a.dot(&n).abs() > 0.9 { b } else { a };
+            (a - n * a.dot(&n)).normalize()
+        };
+        let palm = tx_of(&ReplayOptions::default());
+        let mut o = ReplayOptions {
+            tangent_reference: TangentReference::TaskNormal,
+            ..ReplayOptions::default()
+        };
+        let task = tx_of(&o);
+        for i in 0..3 {
+            let (a, b) = (want(Vector3::z(), Vector3::y(), i), want(rho_z, rho_y, i));
+            for k in 0..3 {
+                assert!((palm[3 * i + k] - a[k]).abs() < 1e-4, "palm {i}");
+                assert!((task[3 * i + k] - b[k]).abs() < 1e-4, "task_normal {i}");
+            }
+            assert!((a - b).norm() > 0.1, "contact {i}: the rules agree here");
+        }
+        // a job's overrides, as names or values
+        for v in ["task_normal", "1"] {
+            let mut j = ReplayOptions::default();
+            apply_controller_settings(&mut j, &[("tangent_reference".into(), v.into())]);
+            assert_eq!(j.tangent_reference, TangentReference::TaskNormal, "{v}");
+        }
+        o.tangent_reference = TangentReference::Palm;
+        apply_controller_settings(&mut o, &[("tangent_reference".into(), "wrist".into())]);
+        assert_eq!(
+            o.tangent_reference,
+            TangentReference::Palm,
+            "not an item: kept"
+        );
+        let e = cmd_replay(&["--tangent-reference".into(), "wrist".into()])
+            .expect_err("not an item")
+            .to_string();
+        assert!(e.contains("--tangent-reference"), "{e}");
     }
 
     #[test]

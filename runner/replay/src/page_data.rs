@@ -8,7 +8,7 @@
 //! in the order the page shows them.
 
 use blind_grasp::friction::{effective_friction, linearised_friction};
-use blind_grasp::geometry::{TangentRule, contact_frame};
+use blind_grasp::geometry::{TangentRule, contact_frame_on};
 use grasp_hil::map::{HAND_JOINTS, JointMap};
 use grasp_law::{LawKind, fmu_value};
 use grasp_master::Result;
@@ -394,8 +394,10 @@ fn frames_of(
     let mut ws = model.workspace();
     let rule = TangentRule {
         rotation_rad: opts.tangent_rotation,
+        reference: opts.tangent_reference,
         ..TangentRule::default()
     };
+    let mut p_t: Vec<Vector3<f64>> = Vec::with_capacity(nf);
     let radius = model.fingertip_radius();
     let mut fmags: Vec<f64> = Vec::new();
     for (fi, &k) in ticks.iter().enumerate() {
@@ -426,6 +428,15 @@ fn frames_of(
                 }
             }
         }
+        // this frame's reference axes of the controller's tangent rule (task_normal:
+        // the task frame's rho_z, rho_y of the fingertip centres; none if undefined)
+        let axes = if fk_ok {
+            p_t.clear();
+            p_t.extend(ws.frames.iter().take(nf).map(|f| f.p_t_P));
+            rule.axes_of(&p_t).ok()
+        } else {
+            None
+        };
         let mut r_po: Option<Matrix3<f64>> = None;
         if let (Some(op), Some(oq), Some(vp), Some(vq)) =
             (obj_pos, obj_quat, fr.obj_pos.as_mut(), fr.obj_quat.as_mut())
@@ -491,8 +502,8 @@ fn frames_of(
                 v.push(beta_json(b[i][k]));
             }
             if let (Some(vp), Some(vt), Some(pl)) = (fr.planned.as_mut(), fr.tx.as_mut(), planned) {
-                let rc = pc_n.and_then(|(pc, _, pt)| {
-                    contact_frame(&pt, &pc, radius, f64::INFINITY, &rule).ok()
+                let rc = pc_n.zip(axes.as_ref()).and_then(|((pc, _, pt), axes)| {
+                    contact_frame_on(&pt, &pc, radius, f64::INFINITY, &rule, axes).ok()
                 });
                 let z = Vector3::new(pl[3 * i][k], pl[3 * i + 1][k], pl[3 * i + 2][k]);
                 push3(vp, rc.map(|r| r * z));

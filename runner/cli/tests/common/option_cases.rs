@@ -370,6 +370,12 @@ pub const CASES: &[Case] = &[
     ),
     case(
         "replay",
+        "--tangent-reference",
+        &["replay", "rec.csv", "--tangent-reference", "wrist"],
+        Refused("--tangent-reference"),
+    ),
+    case(
+        "replay",
         "--joint-map",
         &["replay", "rec.csv", "--joint-map", "{D}/fifo"],
         Refused("not a regular file"),
