@@ -249,6 +249,46 @@ def test_centroid_exceeds_mu_at_contacts_1_and_2(fmus, mu):
     assert mx[0] > lim and mx[1] > lim, f"centroid max β {mx} should exceed μ (1 + δ), μ = {mu}, at contacts 1 and 2"
 
 
+#: Fig. 7b: gfo exceeds mu "as the step acts, and between t = 0.29 s and t = 2.61 s"; the
+#: studies' rule: the first exceedance at the step (t <= 0.01 s), the last by 2.61 + 0.5 s
+FIG7B_LAST_S = 2.61 + 0.5
+
+
+@functools.lru_cache(maxsize=None)
+def _gfo(ctrl, plant, tangent_reference):
+    params = dict(PAPER_CONTROLLER_PARAMETERS, tangent_reference=tangent_reference)
+    return run(ctrl, plant, scenario=SCENARIO, law=LAWS["gfo"], friction_enforced=False,
+               t_end=T_END, controller_parameters=params)
+
+
+def _gfo_window(fmus, mu, tangent_reference):
+    """(first, last) time a valid contact is above mu (1 + delta) or in tension in gfo."""
+    r = _gfo(fmus[0], fmus[1], tangent_reference)
+    b, t = beta(r), r["time"]
+    valid = r["plant.contact_valid"] > 0.5
+    above = (valid & ((b > mu * (1 + SLIP_TOLERANCE)) | ~np.isfinite(b))).any(axis=1)
+    first, last = float(t[above][0]), float(t[above][-1])
+    print(f"gfo, tangent_reference {tangent_reference}: above mu from {first:.3f} s to "
+          f"{last:.3f} s, {above.sum() * (t[1] - t[0]):.3f} s in all")
+    return first, last
+
+
+@pytest.mark.xfail(strict=True, reason="with the controller's default tangent axes (the palm's "
+                   "z) gfo's contact 2 stays above mu (1 + delta) until t = 15 s (above 1.01 mu "
+                   "until 12.2 s), far past Fig. 7b's 2.61 s (docs/studies.md, (a) and (h))")
+def test_gfo_exceeds_mu_only_inside_fig7bs_window(fmus, mu):
+    first, last = _gfo_window(fmus, mu, 0)
+    assert first <= 0.01 and last <= FIG7B_LAST_S
+
+
+def test_with_tangent_axes_fixed_to_the_grasp_gfos_exceedance_ends_inside_fig7bs_window(fmus, mu):
+    """Study (h): with tangent_reference = task_normal (the pyramid fixed to the grasp, not
+    to the palm) gfo exceeds mu from the step until t = 2.32 s, inside Fig. 7b's window."""
+    first, last = _gfo_window(fmus, mu, 1)
+    assert first <= 0.01, f"the first exceedance at {first} s, not at the step"
+    assert last <= FIG7B_LAST_S, f"the last exceedance at {last} s, after the window"
+
+
 def test_gfo_exceeds_mu_after_the_disturbance(fmus, mu):
     r = sim(fmus, "gfo")
     b, t = beta(r), r["time"]

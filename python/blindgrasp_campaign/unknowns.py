@@ -194,13 +194,13 @@ def frames_figure(t, out: Path, stem: str):
             ax.plot(x, e, "os"[k], color=colours[rule], ls="none", mfc="none", mew=1.4,
                     label=f"rule {rule}")
             none = ~np.isfinite(e)
-            ax.plot(x[none], np.full(none.sum(), 1.15), "^", color=colours[rule], ms=7,
+            ax.plot(x[none], np.full(none.sum(), 1.04), "^", color=colours[rule], ms=7,
                     transform=ax.get_xaxis_transform(), clip_on=False, label="_none")
         ax.set_xticks(range(len(frames)), labels, fontsize=7)
         ax.set_xlabel("palm frame (own = the scenario's; k = search frame k)")
         ax.set_ylabel("smallest ε of the grid with 7c holding [N]")
-        ax.set_yscale("log")
-        ax.grid(True, which="both", alpha=0.3)
+        ax.set_ylim(0.0, max(3.2, 1.07 * eps_max))
+        ax.grid(True, alpha=0.3)
     axs[2][0].plot([], [], "^", color="0.3", label="no ε of the grid holds (▲ above the axes)")
     handles = [plt.Line2D([], [], marker="o", color="#1f77b4", ls="none", label="claim holds"),
                plt.Line2D([], [], marker="o", color="#1f77b4", mfc="none", ls="none",
