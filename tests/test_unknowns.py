@@ -78,6 +78,10 @@ def test_the_tangent_rule_reaches_the_controller_as_its_enumeration_value(tmp_pa
     ({"grid": {"palm_frame": [0, 20]}}, "grid.palm_frame", "has 20"),
     ({"base": {"hand": "allegro"}, "grid": {"palm_frame": [3]}}, "grid.palm_frame", "paper-10x"),
     ({"grid": {"palm_frame": [-2]}}, "palm_frame", ">= -1"),
+    ({"samples": 3, "random": {"palm_frame": {"integers": [0, 25]}}}, "random.palm_frame",
+     "has 20"),
+    ({"base": {"hand": "allegro"}, "samples": 2, "random": {"palm_frame": {"choice": [1, 2]}}},
+     "random.palm_frame", "paper-10x"),
     ({"grid": {"tangent_reference": ["rho_z"]}}, "tangent_reference", "one of"),
     ({"grid": {"object_offset_y_m": [float("nan")]}}, "object_offset_y_m", "finite"),
 ])

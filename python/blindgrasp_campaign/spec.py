@@ -409,11 +409,16 @@ def validate(raw: Mapping) -> Campaign:
             for te in values.get("t_end", [PARAMS["t_end"].default]):
                 if te < ts:
                     raise SpecError("t_end", f"t_end = {te} is shorter than sample_period {ts}")
-    for gi, g in enumerate(grids):
-        gv = {**{k: [v] for k, v in base.items()}, **g}
+    drawn = {}
+    for k, (kind, arg, _) in random.items():
+        # the values a [random] draw can take: a choice's list, an integer range's ends
+        drawn[k] = list(arg) if kind in ("choice", "integers") else []
+    for g in grids:
+        gv = {**{k: [v] for k, v in base.items()}, **g, **drawn}
         frames = [f for f in gv.get("palm_frame", []) if f >= 0]
         if frames:
-            where = "grid.palm_frame" if "palm_frame" in g else "base.palm_frame"
+            where = ("random.palm_frame" if "palm_frame" in drawn else "grid.palm_frame"
+                     if "palm_frame" in g else "base.palm_frame")
             if any(h != "paper-10x" for h in gv.get("hand", [PARAMS["hand"].default])):
                 raise SpecError(where, "the palm frames of the search are the paper-sim "
                                        "scenario's: palm_frame >= 0 needs hand = paper-10x")
