@@ -241,8 +241,11 @@ def test_hil_under_wine_answers_every_position_set(hil_run):
         assert hs.index(a) < hs.index(b), hs
     sets = [i for i in _position_sets(log) if i > servo_on]
     # the runner ticks once per set (lockstep: the hand waits for the 4 torques), so
-    # the hand sent HIL_CYCLES sets, or one more if it was quicker than the safe stop
-    assert len(sets) in (HIL_CYCLES, HIL_CYCLES + 1), len(sets)
+    # the hand sent HIL_CYCLES sets, and up to two more if it was quicker than the
+    # safe stop: one answering the last cycle's torques and one answering the safe
+    # stop's 4 zero torques (also a complete SET_TORQUE set to the lockstep), sent
+    # before SET_PERIOD 0 reached it (seen once under wine on a loaded machine: 302)
+    assert HIL_CYCLES <= len(sets) <= HIL_CYCLES + 2, len(sets)
     fingers = [f"SET_TORQUE_F{f}" for f in range(1, 5)]
     answers = [[r["name"] for r in log[a + 1:b] if r["dir"] == "rx"
                 and (r["name"] or "").startswith("SET_TORQUE")]
