@@ -30,7 +30,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .spec import PARAMS, RunSpec
+from .spec import PARAMS, RunSpec, palm_frames
 from .tactile import TactileModel, tactile_model  # noqa: F401 (re-exported)
 
 REPO = Path(__file__).resolve().parents[2]
@@ -113,7 +113,6 @@ def reading_scenario(params: dict, cache_dir: Path) -> str:
         doc["hand"]["mass_scale"] = edits["hand_mass_scale"]
         doc["name"] = doc["name"] + f"-mass{edits['hand_mass_scale']:g}"
     if "palm_frame" in edits:
-        from .spec import palm_frames
         k = edits["palm_frame"]
         f = palm_frames()[k]
         doc["paper_frame"] = {"rpy_rad": [float(x) for x in f["rpy_rad"]],

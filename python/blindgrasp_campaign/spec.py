@@ -25,6 +25,7 @@ raises :class:`SpecError` naming the field (``grid.epsilon[2]``,
 
 from __future__ import annotations
 
+import functools
 import hashlib
 import itertools
 import json
@@ -438,10 +439,12 @@ def validate(raw: Mapping) -> Campaign:
 PALM_FRAMES_FILE = Path(__file__).resolve().parents[2] / "examples" / "scenarios" / "paper-sim-frames.json"
 
 
-def palm_frames() -> list[dict]:
-    """The accepted frames of :data:`PALM_FRAMES_FILE` (``rpy_rad``, ``origin_in_palm_m``, ...)."""
+@functools.lru_cache(maxsize=1)
+def palm_frames() -> tuple[dict, ...]:
+    """The accepted frames of :data:`PALM_FRAMES_FILE` (``rpy_rad``, ``origin_in_palm_m``,
+    ...), read once per process (each run's scenario and the spec check index them)."""
     with open(PALM_FRAMES_FILE, encoding="utf-8") as f:
-        return json.load(f)["frames"]
+        return tuple(json.load(f)["frames"])
 
 
 def read_spec_text(path: str | Path) -> str:

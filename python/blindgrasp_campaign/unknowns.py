@@ -141,24 +141,30 @@ def rule_differences(t):
     return pd.DataFrame(rows)
 
 
-def _mark(v):
-    """(marker, filled) of a verdict: ● holds, ○ fails, × the run failed."""
-    if isinstance(v, (bool, np.bool_)):
-        return ("o", bool(v))
-    return ("x", False)
+#: the colour of the verdict marks (● holds, ○ fails; × a failed run in FAILED_COLOUR)
+VERDICT_COLOUR = "#1f77b4"
+
+
+def _verdict_handles(plt) -> list:
+    """The legend entries of :func:`_verdict_matrix`'s marks."""
+    return [plt.Line2D([], [], marker="o", color=VERDICT_COLOUR, ls="none", label="claim holds"),
+            plt.Line2D([], [], marker="o", color=VERDICT_COLOUR, mfc="none", ls="none",
+                       label="claim fails"),
+            plt.Line2D([], [], marker="x", color=FAILED_COLOUR, ls="none", label="run failed")]
 
 
 def _verdict_matrix(ax, sub, xcol, xs, title):
+    """The claims (rows) per group ``xs`` of column ``xcol`` (columns): ● holds, ○ fails,
+    × the run failed (a verdict that is not a bool)."""
     for j, c in enumerate(CLAIMS):
         for i, x in enumerate(xs):
             r = sub[sub[xcol] == x]
             v = r[c].iloc[0] if len(r) else "not run"
-            m, filled = _mark(v)
-            if m == "x":
-                ax.plot(i, j, "x", color=FAILED_COLOUR, ms=7, mew=1.5)
+            if isinstance(v, (bool, np.bool_)):
+                ax.plot(i, j, "o", ms=8, mew=1.3, color=VERDICT_COLOUR,
+                        mfc=VERDICT_COLOUR if v else "none")
             else:
-                ax.plot(i, j, "o", ms=8, mew=1.3, color="#1f77b4",
-                        mfc="#1f77b4" if filled else "none")
+                ax.plot(i, j, "x", color=FAILED_COLOUR, ms=7, mew=1.5)
     ax.set_yticks(range(len(CLAIMS)), ["Fig. 6", "Fig. 7a", "Fig. 7b", "7b window", "Fig. 7c"])
     ax.set_ylim(-0.6, len(CLAIMS) - 0.4)
     ax.set_title(title, fontsize=10)
@@ -202,10 +208,7 @@ def frames_figure(t, out: Path, stem: str):
         ax.set_ylim(0.0, max(3.2, 1.07 * eps_max))
         ax.grid(True, alpha=0.3)
     axs[2][0].plot([], [], "^", color="0.3", label="no ε of the grid holds (▲ above the axes)")
-    handles = [plt.Line2D([], [], marker="o", color="#1f77b4", ls="none", label="claim holds"),
-               plt.Line2D([], [], marker="o", color="#1f77b4", mfc="none", ls="none",
-                          label="claim fails"),
-               plt.Line2D([], [], marker="x", color=FAILED_COLOUR, ls="none", label="run failed")]
+    handles = _verdict_handles(plt)
     h2, l2 = axs[2][0].get_legend_handles_labels()
     fig.legend(handles + h2, [h.get_label() for h in handles] + l2, loc="lower center",
                ncol=3, fontsize=8, frameon=False)
@@ -252,10 +255,7 @@ def offsets_figure(t, out: Path, stem: str):
         axs[1][col].set_xticks(range(len(pts)), [f"{y:+.1f}, {z:+.2f}" for y, z in pts],
                                fontsize=7, rotation=90)
         axs[1][col].set_xlabel("offset (ρ_y, ρ_z) [m]")
-    handles = [plt.Line2D([], [], marker="o", color="#1f77b4", ls="none", label="claim holds"),
-               plt.Line2D([], [], marker="o", color="#1f77b4", mfc="none", ls="none",
-                          label="claim fails"),
-               plt.Line2D([], [], marker="x", color=FAILED_COLOUR, ls="none", label="run failed")]
+    handles = _verdict_handles(plt)
     fig.legend(handles=handles, loc="lower center", ncol=3, fontsize=8, frameon=False)
     fig.suptitle("Study (i): the paper's claims over the object's offset (mass x10, bonded, 15 s)")
     fig.tight_layout(rect=(0, 0.05, 1, 0.96))
