@@ -365,12 +365,9 @@ fn cmd_frames(a: FramesArgs) -> Result<()> {
     use hand_object_plant::ScenarioFile;
     use hand_object_plant::frames::{FrameSearch, search_paper_frames};
     let plant_err = |e: hand_object_plant::PlantError| cfg_err(e.to_string());
-    let text = match ScenarioFile::embedded(&a.scenario) {
-        Some(t) => t.to_string(),
-        None => hand_object_plant::scenario::read_scenario_text(std::path::Path::new(&a.scenario))
-            .map_err(plant_err)?,
-    };
-    let file = ScenarioFile::parse(&text, &a.scenario).map_err(plant_err)?;
+    // a built-in name or a file, resolved as the plant FMU resolves its `scenario`
+    let (text, label) = grasp_replay::scenario::scenario_text(&a.scenario)?;
+    let file = ScenarioFile::parse(&text, &label).map_err(plant_err)?;
     if a.half_width <= 0.0 {
         return Err(cfg_err(format!(
             "--half-width: must be > 0, got {}",
