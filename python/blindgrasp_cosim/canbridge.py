@@ -251,6 +251,7 @@ class LaneStats:
         self.error_frames = 0
         self.torque_in = 0
         self.torque_out = 0
+        self.torque_send_failed = 0
         self.queue_max = 0
         self.first_rx: float | None = None
         self.last_rx: float | None = None
@@ -263,7 +264,8 @@ class LaneStats:
                     config_forwarded=self.config_forwarded, queue_dropped=self.queue_dropped,
                     send_failed=self.send_failed, not_sent_at_stop=self.not_sent_at_stop,
                     malformed=self.malformed, error_frames=self.error_frames,
-                    set_torque_in=self.torque_in, set_torque_out=self.torque_out, queue_max=self.queue_max,
+                    set_torque_in=self.torque_in, set_torque_out=self.torque_out,
+                    set_torque_send_failed=self.torque_send_failed, queue_max=self.queue_max,
                     first_rx_unix_s=self.first_rx, last_rx_unix_s=self.last_rx, last_tx_unix_s=self.last_tx,
                     latency_us=self.latency.summary())
 
@@ -531,6 +533,10 @@ class Lane:
             self.dst.send(msg, timeout=b.send_timeout_s)
         except Exception as e:  # noqa: BLE001 - every interface has its own errors
             st.send_failed += 1
+            if torque:
+                # a send that raised may still have put the frame on the wire (slcan writes
+                # the line, then a flush fails when the device goes away): counted apart
+                st.torque_send_failed += 1
             self.consecutive_send_failures += 1
             b.log.frame(now, self.name, msg, "send_failed", error=f"{type(e).__name__}: {e}")
             b.event(f"{self.name} lane: send to the {self.dst_side} failed, frame {msg.arbitration_id:#05x} "

@@ -276,10 +276,13 @@ def _assert_unplug(res, what):
     assert rx_after == [], rx_after[:3]
     assert not safe_stop_observed(res["log"])
     # no frame forwarded after the failure; every torque frame the hand got came once
-    # from the runner
-    assert br["down"]["last_tx_unix_s"] <= br["stopped_unix_s"]
-    assert br["down"]["set_torque_out"] <= br["down"]["set_torque_in"]
-    assert len(torques) <= br["down"]["set_torque_out"]
+    # from the runner. The send at the unplug may raise after its bytes went out (slcan's
+    # flush fails on the closed pty), so it counts apart; only that one send can fail
+    d = br["down"]
+    assert d["last_tx_unix_s"] <= br["stopped_unix_s"]
+    assert d["set_torque_send_failed"] <= 1, d
+    assert d["set_torque_out"] + d["set_torque_send_failed"] <= d["set_torque_in"], d
+    assert len(torques) <= d["set_torque_out"] + d["set_torque_send_failed"], d
     return torques
 
 
@@ -599,6 +602,7 @@ def test_a_failed_send_is_counted_and_never_repeated():
     assert calls == [bytes([k] * 8) for k in range(4)]  # the failed one was not sent again
     assert [bytes(m.data)[0] for m in got] == [0, 2, 3]
     assert s["down"]["send_failed"] == 4 and s["down"]["set_torque_out"] == 3 and s["down"]["set_torque_in"] == 7
+    assert s["down"]["set_torque_send_failed"] == 4
     assert s["stop_reason"] == "adapter_gone" and "3 sends in a row failed" in s["failure"], s
 
 
