@@ -57,7 +57,7 @@ pub use chain::FingerFrames;
 pub use chol3::Chol3;
 pub use config::{FingerName, FingerSelection, HandConfig, Perturbation};
 pub use ik::{IkOptions, IkSolution};
-pub use model::{HandModel, HandWorkspace};
+pub use model::{BodyExport, ChainExport, HandModel, HandWorkspace, pose_arrays};
 pub use sensors::HandSensors;
 
 use chain::{Chain, FingerState};

@@ -242,3 +242,79 @@ impl HandModel {
         ws.dyn_cache.fill(None);
     }
 }
+
+/// One composite body of a reduced finger chain as plain data, for building the same
+/// hand in another engine (the MuJoCo plant, `python/blindgrasp_mujoco`): the frame of
+/// actuated joint k in the previous body's frame (P for k = 0) before the joint turns
+/// (the locked joints before it folded in), the joint's axis in that frame, its limits
+/// and name, and the composite body (the joint's link and the links locked to it) with
+/// its mass, centre of mass and rotational inertia about the centre of mass, in the
+/// body's frame. Scaled as the model is (lengths × `length_scale`, masses ×
+/// `mass_scale`).
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct BodyExport {
+    pub joint_name: String,
+    pub pos_m: [f64; 3],
+    pub quat_wxyz: [f64; 4],
+    pub axis: [f64; 3],
+    pub lower_rad: f64,
+    pub upper_rad: f64,
+    pub mass_kg: f64,
+    pub com_m: [f64; 3],
+    pub inertia_kgm2: [[f64; 3]; 3],
+}
+
+/// One finger's reduced chain as plain data ([`BodyExport`] per actuated joint, in q
+/// order), the fingertip base frame F_i in the last body's frame, and the fingertip
+/// centre p_ft,i in F_i.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct ChainExport {
+    pub finger: FingerName,
+    pub bodies: Vec<BodyExport>,
+    pub fingertip_frame_pos_m: [f64; 3],
+    pub fingertip_frame_quat_wxyz: [f64; 4],
+    pub fingertip_centre_F_m: [f64; 3],
+}
+
+/// An isometry's translation and rotation (w, x, y, z) as arrays.
+pub fn pose_arrays(x: &Isometry3<f64>) -> ([f64; 3], [f64; 4]) {
+    let t = x.translation.vector;
+    let q = x.rotation.quaternion();
+    ([t.x, t.y, t.z], [q.w, q.i, q.j, q.k])
+}
+
+impl HandModel {
+    /// Finger i's chain as plain data ([`ChainExport`]); `None` if there is no finger i.
+    pub fn chain_export(&self, finger: usize) -> Option<ChainExport> {
+        let c = self.chains.get(finger)?;
+        let v = |x: &Vector3<f64>| [x.x, x.y, x.z];
+        let bodies = (0..3)
+            .map(|k| {
+                let (pos_m, quat_wxyz) = pose_arrays(&c.X_prev[k]);
+                let b = &c.body[k];
+                let (lower_rad, upper_rad) = self.limits[3 * finger + k];
+                BodyExport {
+                    joint_name: self.joint_names[3 * finger + k].clone(),
+                    pos_m,
+                    quat_wxyz,
+                    axis: v(&c.axis[k].into_inner()),
+                    lower_rad,
+                    upper_rad,
+                    mass_kg: b.mass,
+                    com_m: v(&b.com),
+                    inertia_kgm2: std::array::from_fn(|r| {
+                        std::array::from_fn(|s| b.inertia[(r, s)])
+                    }),
+                }
+            })
+            .collect();
+        let (fingertip_frame_pos_m, fingertip_frame_quat_wxyz) = pose_arrays(&c.X_BF);
+        Some(ChainExport {
+            finger: self.config.fingers[finger].finger,
+            bodies,
+            fingertip_frame_pos_m,
+            fingertip_frame_quat_wxyz,
+            fingertip_centre_F_m: v(&c.p_ft_F),
+        })
+    }
+}

@@ -29,6 +29,7 @@
 pub mod bond;
 pub mod contact;
 mod contact_lin;
+pub mod export;
 pub mod frames;
 pub mod grasp;
 pub mod hand;

@@ -62,6 +62,27 @@ enum Command {
     /// study (h)).
     #[command(long_about = FRAMES_LONG_ABOUT)]
     Frames(FramesArgs),
+    /// Writes a scenario as plain data for another physics engine (the MuJoCo plant of
+    /// python/blindgrasp_mujoco): the hand's chains, the object, the initial grasp and
+    /// forward-kinematics samples of the project's hand model, as JSON
+    MujocoData(MujocoDataArgs),
+}
+
+/// `mujoco-data`'s options.
+#[derive(Debug, Args)]
+struct MujocoDataArgs {
+    /// An embedded scenario name or a scenario file [default: paper-sim]
+    #[arg(long, value_name = "NAME|FILE", default_value = "paper-sim")]
+    scenario: String,
+    /// Forward-kinematics samples at random joint angles (besides the initial grasp)
+    #[arg(long, default_value_t = 20)]
+    fk_samples: usize,
+    /// Seed of those joint angles
+    #[arg(long, default_value_t = 1)]
+    seed: u64,
+    /// Output JSON file, or `-` for stdout
+    #[arg(long, value_name = "FILE.json|-", default_value = "-")]
+    out: String,
 }
 
 const FRAMES_LONG_ABOUT: &str = "The seeded search for palm frames under which a scenario's \
@@ -358,6 +379,35 @@ fn real_main(cli: Cli) -> Result<ExitCode> {
         Command::Experiments(a) => cmd_experiments(a).map(|()| ExitCode::SUCCESS),
         Command::Replay(a) => grasp_replay::cmd_replay(&a.args).map(|()| ExitCode::SUCCESS),
         Command::Frames(a) => cmd_frames(a).map(|()| ExitCode::SUCCESS),
+        Command::MujocoData(a) => cmd_mujoco_data(a).map(|()| ExitCode::SUCCESS),
+    }
+}
+
+fn cmd_mujoco_data(a: MujocoDataArgs) -> Result<()> {
+    use hand_object_plant::Scenario;
+    let plant_err = |e: hand_object_plant::PlantError| cfg_err(e.to_string());
+    if a.fk_samples > 100_000 {
+        return Err(cfg_err(format!(
+            "--fk-samples: at most 100000, got {}",
+            a.fk_samples
+        )));
+    }
+    let (text, label) = grasp_replay::scenario::scenario_text(&a.scenario)?;
+    let sc = Scenario::from_toml(&text, &label).map_err(plant_err)?;
+    let data =
+        hand_object_plant::export::scene_export(&sc, a.fk_samples, a.seed).map_err(plant_err)?;
+    let json = serde_json::to_string_pretty(&data)
+        .map_err(|e| cfg_err(format!("mujoco-data: JSON: {e}")))?;
+    write_json_out(&a.out, json)
+}
+
+/// `json` to stdout (`-`) or to the file `out`.
+fn write_json_out(out: &str, json: String) -> Result<()> {
+    if out == "-" {
+        println!("{json}");
+        Ok(())
+    } else {
+        std::fs::write(out, json + "\n").map_err(|e| cfg_err(format!("--out {out}: {e}")))
     }
 }
 
@@ -398,12 +448,7 @@ fn cmd_frames(a: FramesArgs) -> Result<()> {
         report.rejected_unbuilt,
         report.rejected_grasp
     );
-    if a.out == "-" {
-        println!("{json}");
-        Ok(())
-    } else {
-        std::fs::write(&a.out, json + "\n").map_err(|e| cfg_err(format!("--out {}: {e}", a.out)))
-    }
+    write_json_out(&a.out, json)
 }
 
 fn cfg_err(what: impl Into<String>) -> RunnerError {
