@@ -560,4 +560,29 @@ pub const CASES: &[Case] = &[
         &["frames", "--keep", "0", "--out", "/dev/full"],
         Refused("--out"),
     ),
+    // mujoco-data
+    case(
+        "mujoco-data",
+        "--scenario",
+        &["mujoco-data", "--scenario", "experiment-box", "--out", "-"],
+        Effect("-", "\"shape\": \"box\""),
+    ),
+    case(
+        "mujoco-data",
+        "--fk-samples",
+        &["mujoco-data", "--fk-samples", "100001"],
+        Refused("--fk-samples"),
+    ),
+    case(
+        "mujoco-data",
+        "--seed",
+        &["mujoco-data", "--seed", "77", "--out", "{D}/m.json"],
+        Effect("m.json", "\"fk_seed\": 77"),
+    ),
+    case(
+        "mujoco-data",
+        "--out",
+        &["mujoco-data", "--out", "/dev/full"],
+        Refused("--out"),
+    ),
 ];
