@@ -29,6 +29,13 @@ Step by step, with FMU state::
         cs.restore_state(s)
         b = cs.run()                          # identical to a
 
+A Python plant in place of the plant FMU (the contract: ``PythonPlant``;
+``FmuPlant`` wraps the plant FMU as one, e.g. as a reference)::
+
+    from blindgrasp_cosim import FmuPlant, run
+    with FmuPlant(plant_fmu, scenario="paper-sim", friction_enforced=False) as p:
+        r = run(controller_fmu, plant=p, t_end=1.0)   # the caller closes p
+
 The coupling: integer ticks t_k = t0 + k*T_s (T_s from fmi3GetIntervalDecimal of
 ``joints_clock`` in Initialization Mode, checked against ``sample_period``);
 Gauss–Seidel, controller first; the spec's Event-Mode call sequence at every tick.
@@ -42,10 +49,12 @@ from .cosim import (COUPLINGS, LAW_NAMES, BusStopped, PAPER_CONTROLLER_PARAMETER
                     save_restore_rerun)
 from .bundled import FmusNotBundledError, bundled_files, fmu_path
 from .fmu import Block, Fmu3, FmuError, call_status
+from .plant import FmuPlant, PythonPlant
 from .results import Results
 from .resume import ResumeError
 
 __all__ = ["run", "save_restore_rerun", "PAPER_CONTROLLER_PARAMETERS", "TABLE_II_CONTROLLER_PARAMETERS", "CoSimulation", "CoSimState", "Results", "Fmu3",
            "Block", "FmuError", "call_status", "law_value", "n_steps", "LAW_NAMES", "ScaleMismatchError",
-           "published_scales", "ResumeError", "COUPLINGS", "BusStopped", "fmu_path", "bundled_files", "FmusNotBundledError"]
+           "published_scales", "ResumeError", "COUPLINGS", "BusStopped", "fmu_path", "bundled_files", "FmusNotBundledError",
+           "PythonPlant", "FmuPlant"]
 __version__ = "0.1.0"

@@ -25,6 +25,13 @@ the CAN bus terminals"): at every t_k, both in Event Mode, the plant's
 (``controller.tau`` holds ``tau_hold``: the clocked ``tau`` is not readable
 outside its clock), ``fmi3EnterStepMode``, ``fmi3DoStep`` plant then controller,
 ``fmi3EnterEventMode``. Same columns as the arrays coupling.
+
+``plant=obj``: a Python object in place of the plant FMU (the contract:
+:class:`blindgrasp_cosim.plant.PythonPlant`; :class:`~blindgrasp_cosim.plant.FmuPlant`
+wraps the plant FMU as one). The controller FMU is driven as above (arrays
+coupling): per tick ``q, n_g, p_fc, valid = plant.sensors()`` → controller tick →
+record (``plant.values()`` as ``plant.<name>[i]`` in ``plant.outputs`` order) →
+``plant.set_tau(tau)`` → ``plant.do_step(t_k, h_k)`` → controller ``fmi3DoStep``.
 """
 
 from __future__ import annotations
@@ -38,6 +45,7 @@ import numpy as np
 from fmpy.fmi1 import FMICallException
 
 from . import bundled as _bundled
+from . import plant as _plant
 from . import resume as _resume
 from .fmu import Fmu3, FmuError
 from .results import Results
@@ -102,6 +110,28 @@ class ScaleMismatchError(ValueError):
 
 #: The plant FMU's default scenario (INTERFACE.md).
 DEFAULT_SCENARIO = "paper-sim"
+
+
+
+class _Default:
+    """A keyword's default that tells "left out" from "given" (shown as its value)."""
+
+    __slots__ = ("value",)
+
+    def __init__(self, value):
+        self.value = value
+
+    def __repr__(self):
+        return repr(self.value)
+
+
+#: ``scenario`` and ``friction_enforced`` left out (with ``plant=`` they must be)
+_SCENARIO_DEFAULT = _Default(DEFAULT_SCENARIO)
+_FRICTION_DEFAULT = _Default(False)
+
+#: What the master says to FMU-state calls with a Python plant.
+_NO_FMU_STATES = ("FMU states need the plant FMU: this CoSimulation runs a Python plant "
+                  "(plant=), whose state the master cannot save or restore")
 
 #: What the scale check reads from both FMUs: the controller's parameters and the
 #: plant's calculated parameters of these names (fmu/INTERFACE.md).
@@ -236,25 +266,64 @@ class CoSimulation:
     joint_map : str or None
         With ``coupling="bus"``: the joint-mapping file's *text*, set as
         ``bus_joint_map`` on both FMUs; None = the FMUs' default (paper-sim map).
+    plant : PythonPlant or None
+        A Python object in place of the plant FMU (keyword only; the contract is
+        :class:`blindgrasp_cosim.plant.PythonPlant`, e.g.
+        :class:`~blindgrasp_cosim.plant.FmuPlant` or a MuJoCo plant). ``plant_fmu``
+        must then be None, and ``scenario``, ``friction_enforced``,
+        ``plant_parameters``, ``coupling="bus"`` and ``joint_map`` must be left out
+        (``ValueError``: the Python plant was built with its own scenario);
+        ``parameters`` go to the controller only. The object is checked before the
+        controller FMU is loaded (a missing member: ``TypeError``; ``outputs``
+        without ``q``/``p_fc``/``contact_valid``/``n_g`` or of sizes other than the
+        controller's m, 3n, n, 3: ``ValueError``; both name the member);
+        ``plant.initialize(t0, t_end)`` runs after the controller's initialisation,
+        then its ``length_scale``/``mass_scale`` are checked against the controller's
+        (:class:`ScaleMismatchError`) and its ``sample_period``, unless None, against
+        the controller's (``ValueError``). The tick sequence and the controller's
+        columns are those of the plant FMU (arrays coupling); the plant's columns
+        are ``plant.<name>[i]`` in ``plant.outputs`` order. An exception of the
+        plant's ``sensors``, ``values``, ``set_tau`` or ``do_step`` becomes a
+        ``RuntimeError`` "plant: ... at t = ..." (the original as its cause). FMU
+        state calls (``save_state``, ``restore_state``, ``save_state_to``,
+        ``resume_from``) raise ``RuntimeError``. The caller owns the object:
+        :meth:`close` frees the controller FMU only and never calls
+        ``plant.close()``; after an error the plant is left at the end of its last
+        completed ``do_step`` (``plant_time``).
 
     Attributes set at initialisation (besides ``sample_period``, ``n_steps``):
     ``plant_scales``, the ``(length_scale, mass_scale)`` the plant FMU publishes for
     the hand it built, checked against the controller's before the first tick
     (:class:`ScaleMismatchError`; an FMU that publishes none is a ``ValueError``);
     ``contact_mu``, the friction coefficient of the plant's contacts (its
-    ``contact_mu``: the ``mu`` override if >= 0, else the scenario's).
+    ``contact_mu``: the ``mu`` override if >= 0, else the scenario's). With a
+    Python plant both come from the object (``plant.length_scale``,
+    ``plant.mass_scale``, ``plant.contact_mu``), ``plant`` is the object and
+    ``plant_time`` the time it has reached.
     """
 
-    def __init__(self, controller_fmu=None, plant_fmu=None, scenario: str | None = "paper-sim",
-                 law=None, friction_enforced: bool | None = False,
+    def __init__(self, controller_fmu=None, plant_fmu=None,
+                 scenario: str | None = _SCENARIO_DEFAULT,
+                 law=None, friction_enforced: bool | None = _FRICTION_DEFAULT,
                  controller_parameters: Mapping | None = None,
                  plant_parameters: Mapping | None = None,
                  parameters: Mapping | None = None,
                  t0: float = 0.0, t_end: float = 15.0, logging_on: bool = False,
                  tactile_hook=None, reuse_extracted: bool = False,
-                 coupling: str = "arrays", joint_map: str | None = None):
+                 coupling: str = "arrays", joint_map: str | None = None, *, plant=None):
         self._closed = True  # until fully set up: close() frees what exists
         self.controller = self.plant = None
+        self._python_plant = plant is not None
+        if plant is not None:
+            self._init_python_plant(plant, controller_fmu, plant_fmu, scenario, law,
+                                    friction_enforced, controller_parameters, plant_parameters,
+                                    parameters, t0, t_end, logging_on, tactile_hook,
+                                    reuse_extracted, coupling, joint_map)
+            return
+        if scenario is _SCENARIO_DEFAULT:
+            scenario = DEFAULT_SCENARIO
+        if friction_enforced is _FRICTION_DEFAULT:
+            friction_enforced = False
         if coupling not in COUPLINGS:
             raise ValueError(f"coupling: expected one of {sorted(COUPLINGS)}, got {coupling!r}")
         self.coupling = coupling
@@ -298,6 +367,239 @@ class CoSimulation:
             self._free_all()
             raise
         self._closed = False
+
+    # -- a Python plant (plant=) ---------------------------------------------------------
+
+    def _init_python_plant(self, plant, controller_fmu, plant_fmu, scenario, law, friction_enforced,
+                           controller_parameters, plant_parameters, parameters, t0, t_end,
+                           logging_on, tactile_hook, reuse_extracted, coupling, joint_map):
+        """``__init__`` with ``plant=``: the argument checks, then :meth:`_setup_python`."""
+        own = "the Python plant (plant=) was built with its own scenario"
+        if plant_fmu is not None:
+            raise ValueError(f"plant_fmu and plant: give one of them, not both ({own}; plant= "
+                             f"takes the place of the plant FMU)")
+        for name, given in (("scenario", scenario is not _SCENARIO_DEFAULT),
+                            ("friction_enforced", friction_enforced is not _FRICTION_DEFAULT),
+                            ("plant_parameters", plant_parameters is not None),
+                            ("joint_map", joint_map is not None)):
+            if given:
+                raise ValueError(f"{name}: not with plant= ({own}, contact model and parameters: "
+                                 f"give {name} to the plant, not to the master)")
+        if coupling not in COUPLINGS:
+            raise ValueError(f"coupling: expected one of {sorted(COUPLINGS)}, got {coupling!r}")
+        if coupling != "arrays":
+            raise ValueError(f"coupling={coupling!r}: not with plant= ({own} and no CAN bus "
+                             f"terminal; a Python plant couples through the arrays)")
+        self.coupling = "arrays"
+        self._joint_map = None
+        if tactile_hook is not None and not callable(tactile_hook):
+            raise TypeError(f"tactile_hook: expected a callable or None, got {tactile_hook!r}")
+        self.tactile_hook = tactile_hook
+        self._reuse_extracted = bool(reuse_extracted)
+        self.t0, self.t_end = _check_time("t0", t0), _check_time("t_end", t_end)
+        if self.t_end < self.t0:
+            raise ValueError(f"t_end: must be >= t0, got t0 = {self.t0}, t_end = {self.t_end}")
+        if not isinstance(logging_on, (bool, np.bool_)):
+            raise TypeError(f"logging_on: expected True or False, got {logging_on!r}")
+        law = None if law is None else law_value(law)
+        controller_parameters = _check_mapping("controller_parameters", controller_parameters)
+        parameters = _check_mapping("parameters", parameters)
+        outputs = _plant.check_structure(plant)
+        self._options = None  # no FMU states to save or resume
+        if controller_fmu is None:
+            controller_fmu = _bundled_fmu("controller_fmu", "controller")
+        try:
+            self._setup_python(controller_fmu, plant, outputs, law, controller_parameters,
+                               parameters, bool(logging_on))
+        except BaseException:
+            self._free_all()
+            raise
+        self._closed = False
+
+    def _setup_python(self, controller_fmu, plant, outputs, law, controller_parameters,
+                      parameters, logging_on):
+        self.controller = c = Fmu3(controller_fmu, "controller", event_mode_used=True,
+                                   logging_on=logging_on, reuse_extracted=self._reuse_extracted)
+        _check_role(c, "controller_fmu", _CONTROLLER_NEEDS, "plant")
+        self.m = c.size("q")
+        self.n = c.size("contact_valid")
+        for name, size in (("tau", self.m), ("p_fc", 3 * self.n), ("n_g", 3)):
+            if c.size(name) != size:
+                raise ValueError(f"{c.model_identifier}.{name}: size {c.size(name)}, expected {size}")
+        _plant.check_against_controller(plant, outputs, self.m, self.n)
+        self._c_in_f64 = c.block(["q", "n_g", "p_fc"])
+        self._c_in_bool = c.block(["contact_valid"])
+        self._c_tau = c.block(["tau"])
+        self._clocks = ["joints_clock", "contacts_clock"]
+
+        # -- columns: those of the FMU path for the controller, then the plant's outputs
+        columns = ["time", "tick"] + [f"controller.tau[{i}]" for i in range(self.m)]
+        self._blocks = []
+        names = c.outputs(clocked=False)
+        by_type, col_of = {}, {}
+        for nme in names:
+            t = c.variable(nme).type
+            by_type.setdefault("Int64" if t == "Enumeration" else t, []).append(nme)
+            col_of[nme] = np.arange(len(columns), len(columns) + c.size(nme))
+            if c.is_array(nme):
+                columns.extend(f"controller.{nme}[{i}]" for i in range(c.size(nme)))
+            else:
+                columns.append(f"controller.{nme}")
+        for group in by_type.values():
+            self._blocks.append((c, c.block(group), np.concatenate([col_of[g] for g in group])))
+        start = len(columns)
+        for nme, size, _ in outputs:
+            columns.extend(f"plant.{nme}[{i}]" for i in range(size))
+        self._py_cols = slice(start, len(columns))
+        self._py_n_values = len(columns) - start
+        self.columns = columns
+
+        # -- parameters: the controller's only
+        if law is not None:
+            c.set("law", law)
+        for k, v in controller_parameters.items():
+            c.set(k, v)
+        for k, v in parameters.items():
+            if k not in c.vars:
+                raise KeyError(f"parameter {k!r}: the controller has no such variable (with plant=, "
+                               f"parameters go to the controller only)")
+            c.set(k, v)
+
+        # -- initialise: the controller (as with the plant FMU), then the plant
+        with self._fmi(c):
+            c.slave.enterInitializationMode(startTime=self.t0, stopTime=self.t_end)
+            ctl_scales = published_scales(c, "controller_fmu")
+            ts_param = float(c.get("sample_period"))
+            ts_iv = c.interval_decimal("joints_clock")
+            if ts_iv is not None and not math.isclose(ts_iv, ts_param, rel_tol=1e-12, abs_tol=0.0):
+                raise RuntimeError(f"getIntervalDecimal(joints_clock) = {ts_iv} but sample_period = {ts_param}")
+            self.sample_period = ts_iv if ts_iv is not None else ts_param
+            self.interval_from_fmu = ts_iv is not None
+            c.slave.exitInitializationMode()  # eventModeUsed: now in Event Mode at t0
+        self.plant = plant
+        try:
+            plant.initialize(self.t0, self.t_end)
+        except Exception as e:
+            raise RuntimeError(f"plant: {type(plant).__name__}.initialize(t0 = {self.t0}, t_end = "
+                               f"{self.t_end}) failed at t = {self.t0} s: {type(e).__name__}: {e}") from e
+        self.plant_time = self.t0
+
+        def number(name, none_ok):
+            v = getattr(plant, name)
+            if v is None and none_ok:
+                return None
+            if isinstance(v, (bool, np.bool_)) or not isinstance(v, numbers.Real) or not math.isfinite(v):
+                raise TypeError(f"plant ({type(plant).__name__}).{name}: expected a finite number"
+                                f"{' or None' if none_ok else ''} after initialize(), got {v!r}")
+            return float(v)
+
+        self.plant_scales = (number("length_scale", False), number("mass_scale", False))
+        plant_ts = number("sample_period", True)
+        self.contact_mu = number("contact_mu", True)
+        check_scales(ctl_scales, self.plant_scales, plant.scenario)
+        if plant_ts is not None and not math.isclose(plant_ts, self.sample_period, rel_tol=1e-12,
+                                                     abs_tol=0.0):
+            raise ValueError(f"sample_period: the controller's sample_period = {self.sample_period} s, "
+                             f"the plant's (plant.sample_period) = {plant_ts} s; they must be equal")
+        law_now = int(c.get("law")) if "law" in c.vars else law
+        fe = plant.friction_enforced
+        self.info = {
+            "scenario": plant.scenario,
+            "law": LAW_NAMES[law_now] if law_now in range(len(LAW_NAMES)) else law_now,
+            "friction_enforced": None if fe is None else bool(fe),
+            "t0": self.t0, "t_end": self.t_end, "sample_period": self.sample_period,
+            "contact_mu": self.contact_mu, "coupling": "arrays", "plant": "python",
+        }
+        self.n_steps = n_steps(self.t0, self.sample_period, self.t_end)
+        self.data = np.full((min(self.n_steps + 1, _INITIAL_ROWS), len(columns)), np.nan)
+        self.k = 0
+        self._first = 0
+        self._in_event_mode = True
+        self._tau = np.zeros(self.m)
+        self._loop_fmus = (c,)
+        # the Python plant's loop (the FMU path's _tick/_step stay as they are)
+        self._tick = self._tick_python
+        self._step = self._step_python
+
+    def _plant_error(self, what: str, k: int, e: Exception) -> RuntimeError:
+        return RuntimeError(f"plant: {type(self.plant).__name__}.{what} failed at t = {self.time(k)} s "
+                            f"(tick {k}): {type(e).__name__}: {e}")
+
+    def _tick_python(self) -> None:
+        k = self.k
+        t = self.time(k)
+        m, n, pl = self.m, self.n, self.plant
+        try:
+            q, n_g, p_fc, valid = pl.sensors()
+        except Exception as e:
+            raise self._plant_error("sensors()", k, e) from e
+        q, n_g, p_fc = (np.asarray(x, dtype=np.float64) for x in (q, n_g, p_fc))
+        valid = np.asarray(valid)
+        for name, x, shape in (("q", q, (m,)), ("n_g", n_g, (3,)), ("p_fc", p_fc, (3 * n,)),
+                               ("contact_valid", valid, (n,))):
+            if x.shape != shape:
+                raise ValueError(f"plant ({type(pl).__name__}).sensors(): {name} has shape {x.shape} "
+                                 f"at t = {t} s, expected {shape}")
+        if valid.dtype != np.bool_:
+            raise TypeError(f"plant ({type(pl).__name__}).sensors(): contact_valid is {valid.dtype} "
+                            f"at t = {t} s, expected bool")
+        if self.tactile_hook is not None:
+            valid = np.array(valid, dtype=bool)
+            p3 = np.array(p_fc, dtype=np.float64).reshape(n, 3)
+            self.tactile_hook(k, t, p3, valid)
+            p_fc = p3.ravel()
+        sens = np.concatenate((q, n_g, p_fc))
+        cin, cbool, ctau = self._c_in_f64, self._c_in_bool, self._c_tau
+
+        def io():
+            cin.write(sens)
+            cbool.write(valid)
+            self._tau[:] = ctau.read()
+
+        flags = self.controller.clock_tick(self._clocks, io, in_event_mode=self._in_event_mode)
+        self._in_event_mode = False
+        if flags[1]:
+            raise RuntimeError(f"controller asked to terminate at t = {t}")
+        try:
+            vals = pl.values()
+        except Exception as e:
+            raise self._plant_error("values()", k, e) from e
+        vals = np.asarray(vals, dtype=np.float64)
+        if vals.shape != (self._py_n_values,):
+            raise ValueError(f"plant ({type(pl).__name__}).values(): shape {vals.shape} at t = {t} s, "
+                             f"expected ({self._py_n_values},) (the sizes in plant.outputs)")
+        self._grow(k)
+        row = self.data[k]
+        row[0] = t
+        row[1] = k
+        row[2:2 + m] = self._tau
+        for _, b, idx in self._blocks:
+            row[idx] = b.read()
+        row[self._py_cols] = vals
+
+    def _step_python(self) -> None:
+        k = self.k
+        t = self.time(k)
+        h = self.time(k + 1) - t
+        pl = self.plant
+        try:
+            pl.set_tau(self._tau.copy())  # Gauss–Seidel: the plant gets tau_k first
+        except Exception as e:
+            raise self._plant_error("set_tau(tau)", k, e) from e
+        try:
+            pl.do_step(t, h)
+        except Exception as e:
+            raise self._plant_error(f"do_step(t = {t}, h = {h})", k, e) from e
+        self.plant_time = t + h
+        c = self.controller
+        mark = len(c.log)
+        try:
+            _, terminate, early, last = c.do_step(t, h)
+        except FMICallException as e:
+            raise c.error_from(e, mark) from e
+        if terminate or early:
+            raise RuntimeError(f"{c.model_identifier}: doStep at t = {t} asked to terminate "
+                               f"({terminate}) or returned early ({early}) at {last}")
 
     @contextlib.contextmanager
     def _fmi(self, *fmus):
@@ -468,8 +770,9 @@ class CoSimulation:
             "friction_enforced": (bool(p.get("friction_enforced")) if "friction_enforced" in p.vars
                                   else friction_enforced),
             "t0": self.t0, "t_end": self.t_end, "sample_period": self.sample_period,
-            "contact_mu": self.contact_mu, "coupling": self.coupling,
+            "contact_mu": self.contact_mu, "coupling": self.coupling, "plant": "fmu",
         }
+        self._loop_fmus = (c, p)  # the FMUs a tick calls
 
         self.n_steps = n_steps(self.t0, self.sample_period, self.t_end)
         # rows are allocated as the run goes (doubling), not for t_end up front:
@@ -638,7 +941,7 @@ class CoSimulation:
             raise TypeError(f"k_stop: expected a tick number, got {k_stop!r}")
         if not (self.k <= k_stop <= self.n_steps):
             raise ValueError(f"k_stop: cannot advance from tick {self.k} to {k_stop} (n_steps {self.n_steps})")
-        with self._fmi(self.controller, self.plant):
+        with self._fmi(*self._loop_fmus):
             while self.k < k_stop:
                 self._tick()
                 self._step()
@@ -652,7 +955,7 @@ class CoSimulation:
         """Run to ``t_end`` (including the last tick) and return the results."""
         self.advance_to_tick(self.n_steps)
         if self.k == self.n_steps:
-            with self._fmi(self.controller, self.plant):
+            with self._fmi(*self._loop_fmus):
                 self._tick()
             self.k += 1
         return self.results()
@@ -682,6 +985,8 @@ class CoSimulation:
         (:mod:`blindgrasp_cosim.resume`); returns the manifest. A new process
         continues with :meth:`resume_from`."""
         self._check_open()
+        if self._python_plant:
+            raise RuntimeError(_NO_FMU_STATES)
         if self.coupling == "bus":
             raise RuntimeError("FMU states are not saved or restored with coupling='bus'")
         if self._in_event_mode or not (0 < self.k <= self.n_steps):
@@ -716,6 +1021,8 @@ class CoSimulation:
         :class:`~blindgrasp_cosim.resume.ResumeError` naming which; bytes the FMU
         refuses raise its :class:`FmuError`."""
         self._check_open()
+        if self._python_plant:
+            raise RuntimeError(_NO_FMU_STATES)
         if self.coupling == "bus":
             raise RuntimeError("FMU states are not saved or restored with coupling='bus'")
         if self.k != 0 or not self._in_event_mode:
@@ -744,6 +1051,8 @@ class CoSimulation:
     def save_state(self) -> CoSimState:
         """Save both FMU states between ticks (both in Step Mode at ``t_k``)."""
         self._check_open()
+        if self._python_plant:
+            raise RuntimeError(_NO_FMU_STATES)
         if self.coupling == "bus":
             raise RuntimeError("FMU states are not saved or restored with coupling='bus'")
         for f in (self.controller, self.plant):
@@ -757,6 +1066,8 @@ class CoSimulation:
     def restore_state(self, s: CoSimState) -> None:
         """Restore a saved state; the recording is cut back to its tick."""
         self._check_open()
+        if self._python_plant:
+            raise RuntimeError(_NO_FMU_STATES)
         if not isinstance(s, CoSimState):
             raise TypeError(f"s: expected a CoSimState from save_state(), got {type(s).__name__}")
         self.controller.slave.setFMUState(s.controller_state)
@@ -768,6 +1079,8 @@ class CoSimulation:
 
     def free_state(self, s: CoSimState) -> None:
         self._check_open()
+        if self._python_plant:
+            raise RuntimeError(_NO_FMU_STATES)
         if not isinstance(s, CoSimState):
             raise TypeError(f"s: expected a CoSimState from save_state(), got {type(s).__name__}")
         self.controller.slave.freeFMUState(s.controller_state)
@@ -782,7 +1095,8 @@ class CoSimulation:
         self._free_all()
 
     def _free_all(self) -> None:
-        for f in (self.controller, self.plant):
+        # a Python plant belongs to the caller: never closed here
+        for f in ((self.controller,) if self._python_plant else (self.controller, self.plant)):
             if f is None or f.freed:
                 continue
             try:
@@ -817,13 +1131,13 @@ TABLE_II_CONTROLLER_PARAMETERS = {
 }
 
 
-def run(controller_fmu=None, plant_fmu=None, scenario: str | None = "paper-sim", law="proposed",
-        friction_enforced: bool | None = False, t_end: float = 15.0,
+def run(controller_fmu=None, plant_fmu=None, scenario: str | None = _SCENARIO_DEFAULT,
+        law="proposed", friction_enforced: bool | None = _FRICTION_DEFAULT, t_end: float = 15.0,
         parameters: Mapping | None = None, controller_parameters: Mapping | None = None,
         plant_parameters: Mapping | None = None, t0: float = 0.0,
         logging_on: bool = False, tactile_hook=None, reuse_extracted: bool = False,
         save_state_to=None, save_at: float | None = None, resume_from=None,
-        coupling: str = "arrays", joint_map: str | None = None) -> Results:
+        coupling: str = "arrays", joint_map: str | None = None, *, plant=None) -> Results:
     """Co-simulate the pair from ``t0`` to ``t_end`` and return every output.
 
     ``controller_fmu``, ``plant_fmu``: paths of the two FMI 3.0 FMUs; left out, the
@@ -842,6 +1156,17 @@ def run(controller_fmu=None, plant_fmu=None, scenario: str | None = "paper-sim",
     terminals (``joint_map``: the joint-mapping file's text for both, None = the
     FMUs' default); see :class:`CoSimulation`.
 
+    ``plant=obj``: a Python plant in place of the plant FMU (``plant_fmu`` None;
+    no ``scenario``, ``friction_enforced``, ``plant_parameters``, ``coupling="bus"``,
+    ``joint_map``, ``save_state_to``, ``save_at``, ``resume_from``); see
+    :class:`CoSimulation` and :class:`blindgrasp_cosim.plant.PythonPlant`. The caller
+    owns ``obj`` and closes it::
+
+        from blindgrasp_cosim import FmuPlant, run
+        with FmuPlant("target/fmu/HandObjectPlant.fmu", scenario="paper-sim") as p:
+            r = run("target/fmu/BlindGraspController.fmu", plant=p, t_end=1.0,
+                    controller_parameters=PAPER_CONTROLLER_PARAMETERS)
+
     Example::
 
         from blindgrasp_cosim import run
@@ -853,13 +1178,15 @@ def run(controller_fmu=None, plant_fmu=None, scenario: str | None = "paper-sim",
         e = r["controller.task_error"]             # (N+1, 6)
         r.to_csv("out/proposed.csv")
     """
+    if plant is not None and not (save_state_to is None and save_at is None and resume_from is None):
+        raise RuntimeError(f"save_state_to / save_at / resume_from: {_NO_FMU_STATES}")
     with CoSimulation(controller_fmu, plant_fmu, scenario=scenario, law=law,
                       friction_enforced=friction_enforced, parameters=parameters,
                       controller_parameters=controller_parameters,
                       plant_parameters=plant_parameters, t0=t0, t_end=t_end,
                       logging_on=logging_on, tactile_hook=tactile_hook,
                       reuse_extracted=reuse_extracted, coupling=coupling,
-                      joint_map=joint_map) as cs:
+                      joint_map=joint_map, plant=plant) as cs:
         if (save_state_to is None) != (save_at is None):
             raise ValueError("save_state_to and save_at go together")
         if resume_from is not None:
