@@ -19,8 +19,9 @@ class Results:
     ``r["time"]`` → times. ``r.signals()`` lists the signal names.
 
     ``r.info``: what the run was (``scenario``, ``law``, ``friction_enforced``,
-    ``t0``, ``t_end``, ``sample_period``, ``contact_mu``), as the FMUs had them after
-    initialisation; empty for results read from a CSV. ``print(r)`` shows
+    ``t0``, ``t_end``, ``sample_period``, ``contact_mu``, ``coupling``, and ``plant``:
+    ``"fmu"`` or ``"python"`` for a Python plant), as the FMUs (or the Python plant) had
+    them after initialisation; empty for results read from a CSV. ``print(r)`` shows
     :meth:`summary`."""
 
     def __init__(self, columns, data, info=None):
