@@ -445,24 +445,130 @@ def test_without_torque_the_lid_falls_away_along_gravity():
 
 
 def test_the_hold_keeps_the_lid_in_the_hand_for_1_s():
-    """The project's initial grasp held by the joint-space hold (blindgrasp_mujoco.hold:
-    PD to q0, gravity compensation, the squeeze J^T f of the initial contact forces),
-    K_p = 50 N m/rad, K_d = 0.2 N m s/rad, sampled every MuJoCo step (0.5 ms): the lid
-    stays within 3 mm of its initial position for 1 s, every contact stays valid, and
-    beta stays below mu once the hold acts (t >= 50 ms; the outputs at t = 0 are
-    sensed under zero torque, where the lid starts to slide: beta = mu). (The scenario files' hold gains, 2 N m/rad at 3 ms, do not
-    hold the lid in MuJoCo: it is squeezed out within 0.2 s; stiffer gains at 3 ms
-    are unstable with the fingers' small inertias.)"""
-    d = copy.deepcopy(load_scene("experiment-sphere"))
-    d["sample_period_s"] = 0.0005
-    p = MujocoPlant(d)
-    r = run_hold(p, 1.0, kp=50.0, kd=0.2, record=["object_position", "contact_valid", "required_friction"])
+    """The project's initial grasp held as the project's HoldingController does
+    (blindgrasp_mujoco.hold: PD to q0 with the scenario file's gains K_p = 2 N m/rad,
+    K_d = 0.005 N m s/rad, gravity compensation, the squeeze J^T f of the initial
+    contact forces), sampled every T_s = 3 ms: the lid stays within 0.1 mm of its
+    initial position for 1 s (the project's plant: < 0.1 mm creep over 9 s,
+    plant/tests/scale1.rs), every contact stays valid and sticks, and beta stays below
+    mu once the hold acts (t >= 50 ms; the outputs at t = 0 are sensed under zero
+    torque, where the lid starts to slide: beta = mu)."""
+    p = MujocoPlant("experiment-sphere")
+    r = run_hold(p, 1.0, record=["object_position", "contact_valid", "required_friction", "slipping"])
     disp = r["displacement"]
     beta = r["required_friction"][r["time"] >= 0.05]
     print(
-        f"\nhold, 1 s: max displacement {disp.max() * 1e3:.3f} mm, final {disp[-1] * 1e3:.3f} mm, "
-        f"max beta from 50 ms {beta.max():.3f} (mu = {p.contact_mu})"
+        f"\nhold, 1 s: max displacement {disp.max() * 1e3:.4f} mm, final {disp[-1] * 1e3:.4f} mm, "
+        f"max beta from 50 ms {beta.max():.3f} (mu = {p.contact_mu}), "
+        f"slipping samples {int(r['slipping'].sum())}"
     )
-    assert disp.max() < 3e-3, f"the lid moved {disp.max() * 1e3:.3f} mm"
+    assert disp.max() < 1e-4, f"the lid moved {disp.max() * 1e3:.3f} mm"
     assert r["contact_valid"].all()
-    assert beta.max() < 0.9 * p.contact_mu
+    assert not r["slipping"][r["time"] >= 0.05].any()
+    assert beta.max() < 0.5 * p.contact_mu
+
+
+def test_from_mjcf_with_a_moved_palm_reports_in_the_palm_frame(tmp_path):
+    """The written model with the palm (and so the whole hand), the object and gravity
+    moved by one rigid transform of the world: with ``palm_body="palm"`` every output
+    is the same as the generated plant's (in P) to rounding (the moved model as an
+    ``MjSpec``, in full precision: the written MJCF's 6 digits move the object by ~1e-6 m,
+    the size of the initial penetrations)."""
+    ref = MujocoPlant("experiment-sphere")
+    spec = ref.spec.copy()
+    q_W = np.array([0.8, 0.3, -0.4, 0.33])
+    q_W /= np.linalg.norm(q_W)
+    R_W = quat_mat(q_W)
+    t_W = np.array([0.3, -0.2, 1.1])
+    spec.body("palm").pos = list(t_W)
+    spec.body("palm").quat = list(q_W)
+    ob = spec.body("object")
+    qo = np.zeros(4)
+    mujoco.mju_mulQuat(qo, q_W, np.asarray(ob.quat, dtype=float))
+    ob.pos = list(R_W @ np.asarray(ob.pos, dtype=float) + t_W)
+    ob.quat = list(qo)
+    spec.option.gravity = list(R_W @ np.asarray(spec.option.gravity, dtype=float))
+    user = MujocoPlant.from_mjcf(spec, **mjcf_args(ref), palm_body="palm", q0=ref.scene["q0_rad"])
+    lay = np.cumsum([0] + [s for _, s, _ in ref.outputs])
+    tau = HoldController(ref).torques()
+    ref.reset()
+    for p in (ref, user):
+        p.set_tau(tau)
+        p.do_step(0.0, 0.003)
+    e = np.abs(user.values() - ref.values())
+    per = {nm: float(e[lay[k] : lay[k + 1]].max()) for k, (nm, _, _) in enumerate(ref.outputs)}
+    print("\nmoved palm vs generated after one period, max difference per output:", per)
+    for nm, bound in per.items():
+        assert bound < 1e-8, f"{nm}: {bound:.3e}"
+
+
+def test_wrench_events_push_the_free_object():
+    """Wrench events (xfrc_applied at the CoM, in P): no gravity, the object away from
+    the hand, a step of F at t = 6 ms and a ramp of F2 over [0, 30 ms]: the object's
+    position is the double integral of (F + F2 s(t)) / m, to the first order of the
+    timestep (bound 2 % of the displacement)."""
+    d = copy.deepcopy(load_scene("experiment-sphere"))
+    d["gravity_P_m_per_s2"] = [0.0, 0.0, 0.0]
+    d["object"]["position_P_m"] = [1.0, 1.0, 1.0]
+    F = np.array([0.2, -0.1, 0.05])
+    F2 = np.array([0.0, 0.3, 0.0])
+    d["wrench"] = [
+        {"kind": "step", "t0_s": 0.006, "t1_s": 0.006, "w": [*F, 0.0, 0.0, 0.0]},
+        {"kind": "ramp", "t0_s": 0.0, "t1_s": 0.03, "w": [*F2, 0.0, 0.0, 0.0]},
+    ]
+    p = MujocoPlant(d)
+    m = d["object"]["mass_kg"]
+    for k in range(20):
+        p.set_tau(np.zeros(9))
+        p.do_step(k * 0.003, 0.003)
+    T = 0.06
+    # step: F/m (T - 6 ms)^2 / 2; ramp: F2/m (t^3 / (6 t1) for t <= t1, then held)
+    t1 = 0.03
+    ramp = t1**2 / 6 + t1 / 2 * (T - t1) + (T - t1) ** 2 / 2
+    want = F / m * (T - 0.006) ** 2 / 2 + F2 / m * ramp
+    got = p.output("object_position") - np.array([1.0, 1.0, 1.0])
+    e = np.linalg.norm(got - want)
+    print(f"\nwrench events: displacement {got}, expected {want}, difference {e:.2e} m")
+    assert e < 0.02 * np.linalg.norm(want)
+    assert not p.output("contact_valid").any()
+
+
+def test_support_plane_catches_the_falling_lid():
+    """A support plane (the scene's optional `support`) 2 cm below the lid, normal
+    against gravity: with zero torque the lid falls onto it and stays on it, 2 cm
+    below its start along n_g (within 0.1 mm: the contact's penetration), at most
+    rolling slowly (no rolling friction: the spin the fingers gave it stays)."""
+    d = copy.deepcopy(load_scene("experiment-sphere"))
+    g = np.asarray(d["gravity_P_m_per_s2"])
+    n = -g / np.linalg.norm(g)
+    p0 = np.asarray(d["object"]["position_P_m"])
+    r = d["object"]["radius_m"]
+    d["support"] = {"normal_P": list(n), "offset_m": float(n @ p0 - r - 0.02), "mu": 0.5}
+    p = MujocoPlant(d)
+    res = run_hold(p, 1.0, hold=False, record=["object_position"])
+    drop = float((p0 - res["object_position"][-1]) @ n)
+    v = p.data.qvel[p._obj_dadr : p._obj_dadr + 3]
+    print(
+        f"\nsupport plane: the lid dropped {drop * 1e3:.3f} mm along gravity, speed "
+        f"{np.linalg.norm(v):.2e} m/s, normal speed {abs(v @ n):.1e} m/s"
+    )
+    assert abs(drop - 0.02) < 1e-4 and np.linalg.norm(v) < 1e-2 and abs(v @ n) < 1e-4
+
+
+def test_disturbance_rise_time_scales_the_weight():
+    """disturbance_rise_time_s = T_r > 0: the object's weight rises as s(t/T_r) =
+    3u^2 - 2u^3 (plant FMU 4012): away from the hand the object falls 0.15 g T_r^2 in
+    T_r (free fall: 0.5 g T_r^2), within 2 %."""
+    d = copy.deepcopy(load_scene("experiment-sphere"))
+    d["object"]["position_P_m"] = [1.0, 1.0, 1.0]
+    d["disturbance_rise_time_s"] = 0.09
+    p = MujocoPlant(d)
+    for k in range(30):
+        p.set_tau(np.zeros(9))
+        p.do_step(k * 0.003, 0.003)
+    g = np.asarray(d["gravity_P_m_per_s2"])
+    want = 0.15 * g * 0.09**2
+    got = p.output("object_position") - 1.0
+    print(f"\nrise time: fell {np.linalg.norm(got) * 1e3:.4f} mm, expected {np.linalg.norm(want) * 1e3:.4f} mm")
+    assert np.linalg.norm(got - want) < 0.02 * np.linalg.norm(want)
+    assert np.allclose(p.model.dof_damping[p._dadr], d["joint_damping_Nms_per_rad"])

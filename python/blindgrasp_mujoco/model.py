@@ -9,9 +9,11 @@ fingertip centre. The object is a free body (box or sphere) with the data's mass
 principal inertia. Collisions are explicit contact pairs only: fingertip-object (and
 object-support plane when the scene has one), with
 
-- ``condim`` 3: point contact with Coulomb friction and no torsional friction, the
-  project's contact model (its compliant model and its bonds carry forces only, no
-  contact torque);
+- ``condim`` 3: point contact with isotropic Coulomb friction and no torsional
+  friction, the project's contact model (its compliant model and its bonds carry
+  forces only, no contact torque; the paper's point contact with friction). condim 4
+  (``condim=4``) adds torsional friction (coefficient 5 mm x length scale), which the
+  project's plant does not have;
 - elliptic friction cones (the true cone (1) of the paper, not a pyramid);
 - the no-slip pass (``noslip_iterations``), which removes the soft constraints'
   creep within the cone;
@@ -30,9 +32,10 @@ import mujoco
 import numpy as np
 
 #: Contact solver reference (time constant [s], damping ratio) of the fingertip and
-#: support contacts; MuJoCo's default is (0.02, 1), too soft for a 51 g lid held by
-#: ~1 N contacts (mm of penetration). 2 ms needs timestep <= 1 ms (MuJoCo clamps the
-#: time constant to 2 timesteps).
+#: support contacts. MuJoCo's default (0.02, 1) lets the held 51 g lid sink 0.46-0.71 mm
+#: into the fingertips (0.35 mm drift in 1 s); 2 ms gives 7.5-15 um (the project's
+#: compliant contacts: ~1 um at k_n = 1e6 N/m) and 5.5 um drift. It needs timestep
+#: <= 1 ms (MuJoCo clamps the time constant to 2 timesteps).
 DEFAULT_SOLREF = (0.002, 1.0)
 #: Contact impedance (MuJoCo's default).
 DEFAULT_SOLIMP = (0.9, 0.95, 0.001, 0.5, 2.0)
@@ -224,7 +227,9 @@ def build_spec(
     og.rgba = [0.2, 0.5, 0.9, 0.8]
     names.object_geoms.append("object_geom")
 
-    fr = [mu_c, 0.005 * ls if condim == 4 else 0.0, 0.0001, 0.0, 0.0]
+    # a pair's friction: (tangent 1, tangent 2, torsional, rolling 1, rolling 2);
+    # isotropic sliding mu, the torsional coefficient [m] only used with condim 4
+    fr = [mu_c, mu_c, 0.005 * ls, 0.0, 0.0]
     for g in names.fingertip_geoms:
         spec.add_pair(
             name=f"{g}_object",
@@ -253,7 +258,7 @@ def build_spec(
             geomname1="support",
             geomname2="object_geom",
             condim=3,
-            friction=[float(sup["mu"]), 0.0, 0.0001, 0.0, 0.0],
+            friction=[float(sup["mu"]), float(sup["mu"]), 0.0, 0.0, 0.0],
             solref=list(solref),
             solimp=list(solimp),
         )

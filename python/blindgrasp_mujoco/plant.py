@@ -156,7 +156,7 @@ class MujocoPlant:
     @classmethod
     def from_mjcf(
         cls,
-        path: str | Path,
+        path: str | Path | mujoco.MjSpec,
         *,
         joint_names: list[str],
         fingertip_geoms: list[str],
@@ -176,8 +176,9 @@ class MujocoPlant:
         slip_threshold_m_per_s: float | None = None,
         wrench: list[dict] | None = None,
     ) -> "MujocoPlant":
-        """The same plant on a user's MuJoCo scene (an MJCF file with the hand and the
-        object).
+        """The same plant on a user's MuJoCo scene: an MJCF file (or an ``MjSpec``)
+        with the hand and the object. The model's own options (timestep unless given,
+        contact settings, solver) are kept.
 
         - ``joint_names``: the controller's q order (3 per finger, finger by finger);
           hinge or slide joints. The torques are applied as generalised forces
@@ -203,7 +204,9 @@ class MujocoPlant:
 
         Missing names are one ``ValueError`` naming each.
         """
-        path = Path(path)
+        given_spec = isinstance(path, mujoco.MjSpec)
+        given_spec_obj = path
+        path = Path(path.modelname or "MjSpec") if given_spec else Path(path)
         n = len(fingertip_geoms)
         if len(joint_names) != 3 * n or len(fingertip_frames) != n:
             raise ValueError(
@@ -211,7 +214,7 @@ class MujocoPlant:
                 f"{n} fingertip_geoms, {len(fingertip_frames)} fingertip_frames"
             )
         try:
-            spec = mujoco.MjSpec.from_file(str(path))
+            spec = given_spec_obj if given_spec else mujoco.MjSpec.from_file(str(path))
             if timestep is not None:
                 spec.option.timestep = float(timestep)
             model = spec.compile()
