@@ -5,6 +5,11 @@
 (``scenes/*.json``, written by ``grasp-runner mujoco-data``) with ``mujoco.MjSpec``;
 ``MujocoPlant.from_mjcf(...)`` puts the controller on a user's own MuJoCo scene.
 A ``MujocoPlant`` is a Python plant for ``blindgrasp_cosim`` (``plant=``).
+
+Modules: ``scene`` (the scene data and its checks), ``model`` (the MjSpec model),
+``plant`` (``MujocoPlant``), ``hold`` (a joint-space holding controller for tests and
+checks, as plant/src/hold.rs); ``python -m blindgrasp_mujoco SCENE --write-mjcf FILE``
+writes the generated model as MJCF.
 """
 
 from .model import DEFAULT_SOLIMP, DEFAULT_SOLREF, ModelNames, build_spec
