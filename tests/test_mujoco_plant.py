@@ -93,9 +93,9 @@ def test_forward_kinematics_matches_the_projects_at_every_sample(plants):
 
 def test_initial_sensors_match_the_projects_initial_grasp(plants):
     """At t = 0 (q0, the object's pose from the data): every contact touches and is
-    valid, and p_fc is the project's contact point in F_i up to the difference of the
-    two contact models' penetrations (the project's ~1e-6 m; MuJoCo's contact point is
-    the same penetration midpoint of the same geometry): bound 1e-6 x length scale."""
+    valid, and p_fc is the project's contact point in F_i: both take the midpoint of
+    the same penetration of the same geometry (p = c + (r - delta/2) n_c; MuJoCo's
+    contact position), so they agree to rounding: bound 1e-12 x length scale."""
     for name, p in plants.items():
         p.reset()
         q, n_g, p_fc, valid = p.sensors()
@@ -106,7 +106,7 @@ def test_initial_sensors_match_the_projects_initial_grasp(plants):
         g = np.asarray(p.scene["gravity_P_m_per_s2"])
         e_g = np.abs(n_g - g / np.linalg.norm(g)).max()
         print(f"\n{name}: p_fc at t = 0 vs the project's: {e:.3e} m; n_g {e_g:.1e}")
-        assert e < 1e-6 * p.length_scale, f"{name}: p_fc residual {e:.3e} m"
+        assert e < 1e-12 * p.length_scale, f"{name}: p_fc residual {e:.3e} m"
         assert e_g < 1e-15
         pos = p.output("object_position")
         assert np.array_equal(pos, p.scene["object"]["position_P_m"])
