@@ -22,7 +22,7 @@ from .plant import (
     contact_frame,
     required_friction,
 )
-from .scene import SHIPPED, SceneError, load_scene, validate_scene
+from .scene import SHIPPED, SceneError, load_scene, validate_scene, with_support_plane
 
 __all__ = [
     "DEFAULT_IMPRATIO",
@@ -40,4 +40,5 @@ __all__ = [
     "load_scene",
     "required_friction",
     "validate_scene",
+    "with_support_plane",
 ]

@@ -93,8 +93,12 @@ def build_spec(
     solimp=DEFAULT_SOLIMP,
     visual_links: bool = True,
     integrator: str = "implicitfast",
+    joint_stops: bool = True,
 ) -> tuple[mujoco.MjSpec, ModelNames]:
-    """The scene (already validated) as an ``MjSpec`` and the names the plant reads."""
+    """The scene (already validated) as an ``MjSpec`` and the names the plant reads.
+    ``joint_stops``: the hinges are limited to the Allegro ranges (MuJoCo's joint-limit
+    constraints, as the real hand's mechanical stops); False leaves them free, as the
+    project's plant (which has no joint stops) does."""
     if condim not in (3, 4):
         raise ValueError(f"condim must be 3 or 4, got {condim}")
     ls = float(scene["length_scale"])
@@ -150,7 +154,8 @@ def build_spec(
                 type=mujoco.mjtJoint.mjJNT_HINGE,
                 axis=list(bd["axis"]),
                 range=[bd["lower_rad"], bd["upper_rad"]],
-                limited=mujoco.mjtLimited.mjLIMITED_TRUE,
+                limited=mujoco.mjtLimited.mjLIMITED_TRUE if joint_stops
+                else mujoco.mjtLimited.mjLIMITED_FALSE,
                 damping=b,
                 armature=arm,
             )

@@ -112,6 +112,7 @@ class MujocoPlant:
         integrator: str = "implicitfast",
         slip_threshold_m_per_s: float | None = None,
         visual_links: bool = True,
+        joint_stops: bool = True,
     ):
         data = load_scene(scene)
         _check_timestep(timestep, data["sample_period_s"])
@@ -126,6 +127,7 @@ class MujocoPlant:
             solimp=solimp,
             visual_links=visual_links,
             integrator=integrator,
+            joint_stops=joint_stops,
         )
         self.scene = data
         ls = float(data["length_scale"])

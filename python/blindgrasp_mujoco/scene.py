@@ -8,11 +8,14 @@ SI units.
 
 from __future__ import annotations
 
+import copy
 import json
 import math
 from importlib import resources
 from pathlib import Path
 from typing import Any
+
+import numpy as np
 
 FORMAT = "blindgrasp-scene"
 VERSION = 1
@@ -208,3 +211,37 @@ def validate_scene(d: dict, where: str = "scene data") -> None:
                 _fail(where, sp + key, f"must be a list of {n} entries")
             for i, e in enumerate(v):
                 _vec(e, size, where, f"{sp}{key}[{i}]")
+
+
+def with_support_plane(scene: str | Path | dict, depth_m: float | None = None,
+                       mu: float = 0.5) -> dict:
+    """The scene data with a support plane (a table) under the object, as the plant FMU's
+    ``support_plane`` parameter places it (plant/src/model/config.rs,
+    ``SupportPlane::below``): normal against gravity, ``depth_m`` below the object's
+    lowest point at t = 0 along gravity (None: 0.02 m x the length scale), object-plane
+    friction ``mu``. A scene without gravity cannot have one (ValueError)."""
+    data = copy.deepcopy(load_scene(scene))
+    g = np.asarray(data["gravity_P_m_per_s2"], dtype=float)
+    if not (np.all(np.isfinite(g)) and np.linalg.norm(g) > 0.0):
+        raise ValueError("support plane: the plane's normal is against gravity, and this scene "
+                         "has none")
+    depth = 0.02 * float(data["length_scale"]) if depth_m is None else float(depth_m)
+    if not math.isfinite(depth):
+        raise ValueError(f"support plane: depth_m must be finite, got {depth_m}")
+    if not (math.isfinite(mu) and mu >= 0.0):
+        raise ValueError(f"support plane: mu must be finite and >= 0, got {mu}")
+    n = -g / np.linalg.norm(g)
+    o = data["object"]
+    p = np.asarray(o["position_P_m"], dtype=float)
+    if o["shape"] == "sphere":
+        lowest = float(n @ p) - float(o["radius_m"])
+    else:
+        w, x, y, z = (float(v) for v in o["quat_PO_wxyz"])
+        R = np.array([[1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)],
+                      [2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)],
+                      [2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)]])
+        h = 0.5 * np.asarray(o["size_m"], dtype=float)
+        corners = [np.array([sx, sy, sz]) * h for sx in (-1, 1) for sy in (-1, 1) for sz in (-1, 1)]
+        lowest = min(float(n @ (p + R @ c)) for c in corners)
+    data["support"] = {"normal_P": [float(v) for v in n], "offset_m": lowest - depth, "mu": float(mu)}
+    return data
