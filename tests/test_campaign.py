@@ -378,3 +378,40 @@ def test_a_killed_worker_loses_no_completed_run_and_runs_none_twice(fmus, tmp_pa
     # the killed worker's completed runs are still in the table, from that worker
     assert (df["worker_pid"] == killed[0]).any()
     print(f"killed worker {killed[0]}; executions {len(ex)}, workers {sorted(pids)}; {s}")
+
+
+# -- plant = "mujoco" ------------------------------------------------------------------------
+
+@pytest.mark.parametrize("raw, field, what", [
+    ({"name": "x", "base": {"plant": "mujoco"}}, "base.plant", "friction_enforced = true"),
+    ({"name": "x", "base": {"friction_enforced": True}, "grid": {"plant": ["fmu", "mujoco"],
+      "substeps": [12]}}, "grid.plant", "substeps"),
+    ({"name": "x", "base": {"plant": "bullet"}}, "base.plant", "bullet"),
+])
+def test_a_mujoco_spec_the_engine_cannot_run_is_refused(raw, field, what):
+    with pytest.raises(SpecError) as e:
+        validate(raw)
+    assert e.value.field == field and what in str(e.value)
+
+
+def test_plant_mujoco_runs_a_study_on_the_mujoco_plant(fmus, tmp_path):
+    """The same small grid on both engines: every run completes on MuJoCo, its rows have
+    the campaign's metrics, and the plant parameter `mu` reaches the MuJoCo plant; the
+    rust engine refuses the spec before any run."""
+    spec = {"name": "t-mujoco", "seed": 4,
+            "base": {"t_end": 0.3, "hand": "allegro", "friction_enforced": True, "law": "proposed"},
+            "grid": {"plant": ["fmu", "mujoco"], "mu": [0.8, 1.2]}}
+    c = validate(spec)
+    s = run_campaign(c, tmp_path / "m", fmus, workers=1, progress=False)
+    assert s["runs"] == 4 and s["failed_total"] == 0, s
+    df = read_results(tmp_path / "m").set_index(["p_plant", "p_mu"]).sort_index()
+    assert df["ok"].all() and (df["n_ticks"] == 101).all()
+    assert list(df["mu"]) == [0.8, 1.2, 0.8, 1.2]
+    for mu in (0.8, 1.2):
+        fmu, mj = df.loc[("fmu", mu)], df.loc[("mujoco", mu)]
+        # the same grasp on both engines: held, contacts valid, the object within 0.1 mm
+        assert mj["contacts_valid_at_end"] and fmu["contacts_valid_at_end"]
+        assert abs(mj["object_displacement_m"] - fmu["object_displacement_m"]) < 1e-4
+    with pytest.raises(ValueError, match="no MuJoCo plant"):
+        run_campaign(c, tmp_path / "r", fmus, workers=1, engine="rust", runner="unused",
+                     progress=False)

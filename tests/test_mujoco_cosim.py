@@ -139,3 +139,24 @@ def test_a_mujoco_plant_the_master_cannot_use_is_refused(fmus):
             pl.set_tau(np.array([0, 0, 0, 0, np.inf, 0, 0, 0, 0.0]))
     finally:
         pl.close()
+
+
+def _sphere_rotate(fmus, timestep, t_end=0.5):
+    return sbs.run_case("mujoco", "experiment-sphere", "proposed", "rotate", fmus, t_end=t_end,
+                        mujoco_options={"timestep": timestep})
+
+
+def test_the_mujoco_results_agree_from_1_ms_to_the_default_half_ms(fmus):
+    coarse, default = _sphere_rotate(fmus, 0.001), _sphere_rotate(fmus, 0.0005)
+    assert coarse["held"] and default["held"]
+    for k, tol in (("final_e_p_inf_m", 5e-5), ("final_e_o_inf_rad", 5e-4), ("displacement_m", 5e-5)):
+        assert abs(coarse[k] - default[k]) < tol, (k, coarse[k], default[k])
+
+
+@pytest.mark.xfail(strict=True, reason=(
+    "not converged below the default step: at 0.25 ms a period-2 oscillation of the torques "
+    "grows and the lid is flung (dropped at 0.108 s), in every MuJoCo setting tried (no-slip "
+    "pass on or off, impratio 1 or 10, Euler/implicit/implicitfast, solref 0.25-4 ms); "
+    "docs/mujoco.md, 'The time step'"))
+def test_halving_the_default_step_keeps_the_lid_held(fmus):
+    assert _sphere_rotate(fmus, 0.00025)["held"]

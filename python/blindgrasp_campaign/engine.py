@@ -300,6 +300,9 @@ def run_campaign(campaign: Campaign, out_dir, fmus, *, workers: int | None = Non
     connect_timeout = check_connect_timeout(connect_timeout)
     out = Path(out_dir).resolve()
     runs = campaign.expand()
+    if engine == "rust" and any(r.params.get("plant") == "mujoco" for r in runs):
+        raise ValueError("engine rust: the Rust runner has no MuJoCo plant; plant = mujoco "
+                         "runs on engine python")
     prepare_out(campaign, out)
     have = stored_rows(out, runs, warn)
     retried = retire_failed(out, have) if retry_failed else []

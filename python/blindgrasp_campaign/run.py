@@ -449,11 +449,72 @@ def _simulate_python(params, seed, fmus, cache_dir):
 
     law, fe, t_end, scen, ctrl, plant = fmu_settings(params, cache_dir)
     hook = tactile_model(params, seed)
-    r = run(fmus[0], fmus[1], scenario=scen, law=law, friction_enforced=fe, t_end=t_end,
-            controller_parameters=ctrl, plant_parameters=plant, tactile_hook=hook,
-            reuse_extracted=True)
+    if params.get("plant", PARAMS["plant"].default) == "mujoco":
+        mj = mujoco_plant(scen, plant, cache_dir)
+        try:
+            r = run(fmus[0], plant=mj, law=law, t_end=t_end, controller_parameters=ctrl,
+                    tactile_hook=hook, reuse_extracted=True)
+        finally:
+            mj.close()
+    else:
+        r = run(fmus[0], fmus[1], scenario=scen, law=law, friction_enforced=fe, t_end=t_end,
+                controller_parameters=ctrl, plant_parameters=plant, tactile_hook=hook,
+                reuse_extracted=True)
     extra = {"tactile_dropped": hook.dropped if hook else 0}
     return r, extra
+
+
+def mujoco_scene(scenario: str, cache_dir: Path):
+    """The MuJoCo plant's scene data of a run's scenario: the shipped file of a built-in
+    name, else ``grasp-runner mujoco-data`` of the scenario file (a reading), cached by
+    the file's content in ``cache_dir`` (``GRASP_RUNNER`` names the binary, else
+    ``target/release/grasp-runner`` or ``target/debug/grasp-runner`` of this checkout)."""
+    from blindgrasp_mujoco.scene import SHIPPED
+
+    if scenario in SHIPPED:
+        return scenario
+    text = Path(scenario).read_bytes()
+    out = Path(cache_dir) / f"mujoco-{hashlib.sha1(text).hexdigest()[:12]}.json"
+    if out.exists():
+        return str(out)
+    runner = os.environ.get("GRASP_RUNNER")
+    if not runner:
+        for build in ("release", "debug"):
+            cand = REPO / "target" / build / "grasp-runner"
+            if cand.is_file():
+                runner = str(cand)
+                break
+    if not runner:
+        raise FileNotFoundError("plant = mujoco with a scenario reading needs grasp-runner "
+                                "(mujoco-data) to export it: set GRASP_RUNNER or build it "
+                                "(cargo build --release -p grasp-runner)")
+    tmp = out.with_suffix(f".{os.getpid()}.tmp")
+    p = subprocess.run([runner, "mujoco-data", "--scenario", scenario, "--fk-samples", "0",
+                        "--out", str(tmp)], capture_output=True, text=True)
+    if p.returncode != 0:
+        raise RuntimeError(f"grasp-runner mujoco-data exit {p.returncode}: {p.stderr.strip()[-400:]}")
+    os.replace(tmp, out)
+    return str(out)
+
+
+def mujoco_plant(scenario: str, plant: dict, cache_dir: Path):
+    """The MuJoCo plant of a run: its scene (:func:`mujoco_scene`), the plant parameters
+    it shares with the plant FMU (``mu``; ``support_plane``, ``support_depth``,
+    ``support_mu``; ``disturbance_rise_time``; spec.MUJOCO_REFUSED are refused there)."""
+    from blindgrasp_mujoco import MujocoPlant
+    from blindgrasp_mujoco.scene import load_scene, with_support_plane
+
+    data = load_scene(mujoco_scene(scenario, cache_dir))
+    if plant.get("support_plane"):
+        depth = plant.get("support_depth", -1.0)
+        data = with_support_plane(data, None if depth < 0 else depth, plant.get("support_mu", 0.5))
+    if plant.get("disturbance_rise_time", 0.0) > 0:
+        data = dict(data, disturbance_rise_time_s=float(plant["disturbance_rise_time"]))
+    unused = sorted(set(plant) - {"mu", "support_plane", "support_depth", "support_mu",
+                                  "disturbance_rise_time"})
+    if unused:
+        raise ValueError(f"plant = mujoco: no use for {', '.join(unused)}")
+    return MujocoPlant(data, mu=plant.get("mu"))
 
 
 def _arg(v) -> str:
@@ -489,6 +550,8 @@ def _simulate_rust(params, seed, fmus, cache_dir, runner):
 
     if tactile_model(params, 0) is not None:  # a tactile error, not merely a default value
         raise ValueError("the rust engine has no tactile measurement model: use engine python")
+    if params.get("plant", PARAMS["plant"].default) == "mujoco":
+        raise ValueError("the rust engine has no MuJoCo plant: plant = mujoco needs engine python")
     with tempfile.TemporaryDirectory(prefix="campaign-run-") as d:
         csv = Path(d) / "run.csv"
         cmd = rust_command(params, fmus, runner, cache_dir, csv)

@@ -110,6 +110,10 @@ _PARAMS = [
     Param("friction_enforced", "run", "bool",
           "plant contact model: false = bonded (the paper's method), true = real slip",
           default=False),
+    Param("plant", "run", "choice",
+          "the physics engine: fmu = the project's plant FMU; mujoco = the MuJoCo plant "
+          "(python/blindgrasp_mujoco; friction enforced, python engine only)",
+          choices=("fmu", "mujoco"), default="fmu"),
     # controller FMU parameters
     Param("epsilon", "controller", "float", "friction-cone margin ε [N]", 0.0, 1e3),
     Param("sample_period", "controller", "float", "T_s [s]", 0.0, 0.1, lo_open=True),
@@ -416,6 +420,17 @@ def validate(raw: Mapping) -> Campaign:
         drawn[k] = list(arg) if kind in ("choice", "integers") else []
     for g in grids:
         gv = {**{k: [v] for k, v in base.items()}, **g, **drawn}
+        if "mujoco" in gv.get("plant", []):
+            where = ("random.plant" if "plant" in drawn else "grid.plant" if "plant" in g
+                     else "base.plant")
+            if False in gv.get("friction_enforced", [PARAMS["friction_enforced"].default]):
+                raise SpecError(where, "plant = mujoco has no bonded contacts (MuJoCo's enforce "
+                                       "friction): set friction_enforced = true")
+            fmu_only = sorted(k for k in gv if k in MUJOCO_REFUSED)
+            if fmu_only:
+                raise SpecError(where, f"plant = mujoco: {', '.join(fmu_only)} "
+                                       f"{'is a parameter' if len(fmu_only) == 1 else 'are parameters'}"
+                                       f" of the plant FMU's contact model only")
         frames = [f for f in gv.get("palm_frame", []) if f >= 0]
         if frames:
             where = ("random.palm_frame" if "palm_frame" in drawn else "grid.palm_frame"
@@ -433,6 +448,10 @@ def validate(raw: Mapping) -> Campaign:
     c.expand()  # refuses colliding runs now, not at the first run
     return c
 
+
+#: Plant FMU parameters that mean nothing to the MuJoCo plant (its own contact model):
+#: refused with ``plant = mujoco``.
+MUJOCO_REFUSED = ("substeps", "contact_stiffness", "implicit_contacts")
 
 #: The palm frames of the seeded search (`grasp-runner frames --seed 2026 --keep 20`), for
 #: the paper-sim scenario; the campaign parameter ``palm_frame`` indexes them.

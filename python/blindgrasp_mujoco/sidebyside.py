@@ -240,6 +240,20 @@ def table(rows) -> str:
     return "\n".join(lines)
 
 
+def cost_table(rows) -> str:
+    """Per engine, over the runs of this invocation: the median wall time of the plant's
+    ``do_step`` per 3 ms period and of a whole co-simulation (controller FMU, master and
+    plant) per simulated second."""
+    lines = ["| engine | runs | plant per period, median [µs] | co-simulation per simulated s, "
+             "median [ms] |", "|---|---|---|---|"]
+    for eng in dict.fromkeys(r["engine"] for r in rows):
+        rs = [r for r in rows if r["engine"] == eng and r.get("periods")]
+        per = [r["plant_step_s"] / r["periods"] * 1e6 for r in rs]
+        run_s = [r["wall_s"] / (r["periods"] * 0.003) * 1e3 for r in rs]
+        lines.append(f"| {eng} | {len(rs)} | {np.median(per):.0f} | {np.median(run_s):.0f} |")
+    return "\n".join(lines)
+
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(prog="python -m blindgrasp_mujoco.sidebyside", description=__doc__,
                                  formatter_class=argparse.RawDescriptionHelpFormatter)
@@ -251,6 +265,12 @@ def main(argv=None) -> int:
     ap.add_argument("--tasks", nargs="+", default=list(TASKS), choices=TASKS)
     ap.add_argument("--engines", nargs="+", default=list(DEFAULT_ENGINES), choices=ENGINES)
     ap.add_argument("--timestep", type=float, default=None, help="MuJoCo time step [s]")
+    ap.add_argument("--impratio", type=float, default=None, help="MuJoCo's impratio")
+    ap.add_argument("--condim", type=int, default=None, choices=(3, 4),
+                    help="MuJoCo's contact dimension (3: point contact with friction; 4: and "
+                         "torsional friction)")
+    ap.add_argument("--noslip-iterations", type=int, default=None,
+                    help="MuJoCo's no-slip iterations (0: no no-slip pass)")
     ap.add_argument("--no-paper-sim", dest="paper_sim", action="store_false",
                     help="leave out the paper's simulation (paper-sim, the three laws, 15 s)")
     a = ap.parse_args(argv)
@@ -259,7 +279,9 @@ def main(argv=None) -> int:
     fmus = _find_fmus(a.fmu_dir)
     out = Path(a.out)
     out.mkdir(parents=True, exist_ok=True)
-    opts = {} if a.timestep is None else {"timestep": a.timestep}
+    opts = {k: v for k, v in (("timestep", a.timestep), ("impratio", a.impratio),
+                              ("noslip_iterations", a.noslip_iterations),
+                              ("condim", a.condim)) if v is not None}
     rows = []
     cases = [(obj, law, task, a.t_end) for obj in a.objects for law in a.laws for task in a.tasks]
     if a.paper_sim:
@@ -270,7 +292,7 @@ def main(argv=None) -> int:
             print(f"{eng:6s} {obj} {law} {task}: held {row.get('held')} "
                   f"({row.get('why', '')}), {row['wall_s']:.2f} s", flush=True)
             rows.append(row)
-    md = table(rows)
+    md = table(rows) + "\n\n" + cost_table(rows)
     (out / "engines.md").write_text(md + "\n")
     (out / "engines.json").write_text(json.dumps(rows, indent=1, default=float) + "\n")
     print(md)
