@@ -83,6 +83,16 @@ done
 for f in "${bundle[@]}"; do
     install -m 644 "$FMU_DIR/$f" "$STAGE/src/blindgrasp_cosim/fmus/$f"
 done
+# the MuJoCo plant and its shipped scenes (the side-by-side needs a checkout's
+# blindgrasp_campaign, so it stays out)
+mkdir -p "$STAGE/src/blindgrasp_mujoco/scenes"
+for f in "$ROOT"/python/blindgrasp_mujoco/*.py; do
+    [[ "$(basename "$f")" == sidebyside.py ]] && continue
+    install -m 644 "$f" "$STAGE/src/blindgrasp_mujoco/"
+done
+for f in "$ROOT"/python/blindgrasp_mujoco/scenes/*.json; do
+    install -m 644 "$f" "$STAGE/src/blindgrasp_mujoco/scenes/"
+done
 
 # -- build ---------------------------------------------------------------------------------
 export SOURCE_DATE_EPOCH="${SOURCE_DATE_EPOCH:-315532800}"

@@ -165,6 +165,12 @@ def test_wheel_holds_the_package_and_exactly_the_bundled_fmus(wheel):
         for m in ("__init__.py", "bundled.py", "cosim.py", "fmu.py", "results.py", "resume.py"):
             assert f"blindgrasp_cosim/{m}" in names
         assert not any(n.startswith("blindgrasp_campaign/") or n.endswith(".pyc") for n in names)
+        # the MuJoCo plant and its scenes, without the side-by-side (it needs a checkout)
+        for m in ("__init__.py", "plant.py", "model.py", "scene.py", "hold.py",
+                  "scenes/experiment-sphere.json", "scenes/experiment-box.json",
+                  "scenes/paper-sim.json"):
+            assert f"blindgrasp_mujoco/{m}" in names, m
+        assert "blindgrasp_mujoco/sidebyside.py" not in names
         wheel_meta = z.read(f"blindgrasp_cosim-{checkout_pkg.__version__}.dist-info/WHEEL").decode()
         assert "Tag: py3-none-any" in wheel_meta and "Root-Is-Purelib: true" in wheel_meta
         meta = z.read(f"blindgrasp_cosim-{checkout_pkg.__version__}.dist-info/METADATA").decode()
