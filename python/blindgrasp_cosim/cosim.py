@@ -47,7 +47,7 @@ from fmpy.fmi1 import FMICallException
 from . import bundled as _bundled
 from . import plant as _plant
 from . import resume as _resume
-from .fmu import Fmu3, FmuError
+from .fmu import Fmu3, FmuError, release
 from .results import Results
 
 LAWS = {"conventional-centroid": 0, "conventional-gfo": 1, "proposed": 2,
@@ -466,16 +466,7 @@ class CoSimulation:
             c.set(k, v)
 
         # -- initialise: the controller (as with the plant FMU), then the plant
-        with self._fmi(c):
-            c.slave.enterInitializationMode(startTime=self.t0, stopTime=self.t_end)
-            ctl_scales = published_scales(c, "controller_fmu")
-            ts_param = float(c.get("sample_period"))
-            ts_iv = c.interval_decimal("joints_clock")
-            if ts_iv is not None and not math.isclose(ts_iv, ts_param, rel_tol=1e-12, abs_tol=0.0):
-                raise RuntimeError(f"getIntervalDecimal(joints_clock) = {ts_iv} but sample_period = {ts_param}")
-            self.sample_period = ts_iv if ts_iv is not None else ts_param
-            self.interval_from_fmu = ts_iv is not None
-            c.slave.exitInitializationMode()  # eventModeUsed: now in Event Mode at t0
+        ctl_scales = self._initialize_controller(c)
         self.plant = plant
         try:
             plant.initialize(self.t0, self.t_end)
@@ -520,6 +511,23 @@ class CoSimulation:
         # the Python plant's loop (the FMU path's _tick/_step stay as they are)
         self._tick = self._tick_python
         self._step = self._step_python
+
+    def _initialize_controller(self, c: Fmu3):
+        """The controller through Initialization Mode: T_s from
+        ``fmi3GetIntervalDecimal(joints_clock)``, checked against ``sample_period``
+        (``self.sample_period``, ``self.interval_from_fmu``); returns its published
+        (length_scale, mass_scale). It ends in Event Mode at t0 (eventModeUsed)."""
+        with self._fmi(c):
+            c.slave.enterInitializationMode(startTime=self.t0, stopTime=self.t_end)
+            ctl_scales = published_scales(c, "controller_fmu")
+            ts_param = float(c.get("sample_period"))
+            ts_iv = c.interval_decimal("joints_clock")
+            if ts_iv is not None and not math.isclose(ts_iv, ts_param, rel_tol=1e-12, abs_tol=0.0):
+                raise RuntimeError(f"getIntervalDecimal(joints_clock) = {ts_iv} but sample_period = {ts_param}")
+            self.sample_period = ts_iv if ts_iv is not None else ts_param
+            self.interval_from_fmu = ts_iv is not None
+            c.slave.exitInitializationMode()  # eventModeUsed: now in Event Mode at t0
+        return ctl_scales
 
     def _plant_error(self, what: str, k: int, e: Exception) -> RuntimeError:
         return RuntimeError(f"plant: {type(self.plant).__name__}.{what} failed at t = {self.time(k)} s "
@@ -733,16 +741,7 @@ class CoSimulation:
             c.set("bus_gravity_direction", [float(x) for x in n_g])
 
         # -- initialise ------------------------------------------------------------
-        with self._fmi(c):
-            c.slave.enterInitializationMode(startTime=self.t0, stopTime=self.t_end)
-            ctl_scales = published_scales(c, "controller_fmu")
-            ts_param = float(c.get("sample_period"))
-            ts_iv = c.interval_decimal("joints_clock")
-            if ts_iv is not None and not math.isclose(ts_iv, ts_param, rel_tol=1e-12, abs_tol=0.0):
-                raise RuntimeError(f"getIntervalDecimal(joints_clock) = {ts_iv} but sample_period = {ts_param}")
-            self.sample_period = ts_iv if ts_iv is not None else ts_param
-            self.interval_from_fmu = ts_iv is not None
-            c.slave.exitInitializationMode()  # eventModeUsed: now in Event Mode at t0
+        ctl_scales = self._initialize_controller(c)
         if bus:
             plant_ts = float(p.get("sample_period"))
             if not math.isclose(plant_ts, self.sample_period, rel_tol=1e-12, abs_tol=0.0):
@@ -1097,13 +1096,7 @@ class CoSimulation:
     def _free_all(self) -> None:
         # a Python plant belongs to the caller: never closed here
         for f in ((self.controller,) if self._python_plant else (self.controller, self.plant)):
-            if f is None or f.freed:
-                continue
-            try:
-                f.terminate()
-            except Exception:
-                pass
-            f.free()
+            release(f)
 
     def __enter__(self):
         return self

@@ -446,3 +446,15 @@ def extracted(path: str):
 
 def nan_to_none(x: float):
     return None if x is None or (isinstance(x, float) and math.isnan(x)) else x
+
+
+def release(f: Fmu3 | None) -> None:
+    """Terminate and free an instance (None or already freed: nothing). A failing
+    ``fmi3Terminate`` is ignored: the instance is being let go either way."""
+    if f is None or f.freed:
+        return
+    try:
+        f.terminate()
+    except Exception:
+        pass
+    f.free()

@@ -28,7 +28,7 @@ from typing import Protocol, Sequence, runtime_checkable
 import numpy as np
 from fmpy.fmi1 import FMICallException
 
-from .fmu import Fmu3
+from .fmu import Fmu3, release
 
 #: The outputs every Python plant has: name -> (size as a function of (m, n), type).
 REQUIRED_OUTPUTS = {
@@ -372,14 +372,7 @@ class FmuPlant:
 
     def close(self) -> None:
         """Terminate and free the FMU instance (idempotent)."""
-        f = self.fmu
-        if f is None or f.freed:
-            return
-        try:
-            f.terminate()
-        except Exception:
-            pass
-        f.free()
+        release(self.fmu)
 
     def __enter__(self):
         return self
