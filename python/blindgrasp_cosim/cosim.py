@@ -334,14 +334,8 @@ class CoSimulation:
         self._joint_map = joint_map
         if coupling == "bus" and tactile_hook is not None:
             raise ValueError("tactile_hook: not with coupling='bus' (the tactile values go as CAN frames)")
-        if tactile_hook is not None and not callable(tactile_hook):
-            raise TypeError(f"tactile_hook: expected a callable or None, got {tactile_hook!r}")
-        self.tactile_hook = tactile_hook
-        self._reuse_extracted = bool(reuse_extracted)
         # -- argument checks, before any FMU is loaded ---------------------------------
-        self.t0, self.t_end = _check_time("t0", t0), _check_time("t_end", t_end)
-        if self.t_end < self.t0:
-            raise ValueError(f"t_end: must be >= t0, got t0 = {self.t0}, t_end = {self.t_end}")
+        self._take_common(tactile_hook, reuse_extracted, t0, t_end)
         if scenario is not None and not isinstance(scenario, str):
             raise TypeError(f"scenario: expected a name or a path as str, got {scenario!r}")
         if friction_enforced is not None and not isinstance(friction_enforced, (bool, np.bool_)):
@@ -392,13 +386,7 @@ class CoSimulation:
                              f"terminal; a Python plant couples through the arrays)")
         self.coupling = "arrays"
         self._joint_map = None
-        if tactile_hook is not None and not callable(tactile_hook):
-            raise TypeError(f"tactile_hook: expected a callable or None, got {tactile_hook!r}")
-        self.tactile_hook = tactile_hook
-        self._reuse_extracted = bool(reuse_extracted)
-        self.t0, self.t_end = _check_time("t0", t0), _check_time("t_end", t_end)
-        if self.t_end < self.t0:
-            raise ValueError(f"t_end: must be >= t0, got t0 = {self.t0}, t_end = {self.t_end}")
+        self._take_common(tactile_hook, reuse_extracted, t0, t_end)
         if not isinstance(logging_on, (bool, np.bool_)):
             raise TypeError(f"logging_on: expected True or False, got {logging_on!r}")
         law = None if law is None else law_value(law)
@@ -511,6 +499,17 @@ class CoSimulation:
         # the Python plant's loop (the FMU path's _tick/_step stay as they are)
         self._tick = self._tick_python
         self._step = self._step_python
+
+    def _take_common(self, tactile_hook, reuse_extracted, t0, t_end) -> None:
+        """The arguments both plant kinds take, checked: ``tactile_hook``,
+        ``reuse_extracted``, ``t0`` <= ``t_end``."""
+        if tactile_hook is not None and not callable(tactile_hook):
+            raise TypeError(f"tactile_hook: expected a callable or None, got {tactile_hook!r}")
+        self.tactile_hook = tactile_hook
+        self._reuse_extracted = bool(reuse_extracted)
+        self.t0, self.t_end = _check_time("t0", t0), _check_time("t_end", t_end)
+        if self.t_end < self.t0:
+            raise ValueError(f"t_end: must be >= t0, got t0 = {self.t0}, t_end = {self.t_end}")
 
     def _initialize_controller(self, c: Fmu3):
         """The controller through Initialization Mode: T_s from
