@@ -44,10 +44,10 @@ from typing import Mapping
 import numpy as np
 from fmpy.fmi1 import FMICallException
 
-from . import bundled as _bundled
 from . import plant as _plant
 from . import resume as _resume
-from .fmu import Fmu3, FmuError, release
+from .fmu import SCALE_NAMES, Fmu3, FmuError, published_scales, release
+from .roles import _CONTROLLER_NEEDS, _PLANT_NEEDS, _bundled_fmu, _check_mapping, _check_role
 from .results import Results
 
 LAWS = {"conventional-centroid": 0, "conventional-gfo": 1, "proposed": 2,
@@ -133,25 +133,6 @@ _FRICTION_DEFAULT = _Default(False)
 _NO_FMU_STATES = ("FMU states need the plant FMU: this CoSimulation runs a Python plant "
                   "(plant=), whose state the master cannot save or restore")
 
-#: What the scale check reads from both FMUs: the controller's parameters and the
-#: plant's calculated parameters of these names (fmu/INTERFACE.md).
-SCALE_NAMES = ("length_scale", "mass_scale")
-
-
-def published_scales(fmu: Fmu3, arg: str):
-    """(length_scale, mass_scale) an FMU publishes (the controller's parameters, the
-    plant's calculated parameters). An FMU without them cannot be checked: that is a
-    ``ValueError`` saying so, never a skipped check."""
-    missing = [n for n in SCALE_NAMES if n not in fmu.vars]
-    if missing:
-        raise ValueError(
-            f"{arg}: {fmu.path} ({fmu.model_identifier}) has no {', '.join(missing)}: the "
-            f"scale check of controller and plant cannot run (an older build? the plant "
-            f"publishes them since its calculated parameters 4101/4102; rebuild with "
-            f"`cargo xtask fmu`)")
-    return float(fmu.get("length_scale")), float(fmu.get("mass_scale"))
-
-
 def check_scales(controller_scales, plant_scales, scenario) -> None:
     """Raise :class:`ScaleMismatchError` naming both values if they differ."""
     (cl, cm), (pl, pm) = controller_scales, plant_scales
@@ -170,42 +151,6 @@ def _check_time(name: str, x) -> float:
     if not math.isfinite(x):
         raise ValueError(f"{name}: must be finite, got {x}")
     return x
-
-
-def _check_mapping(name: str, m) -> Mapping:
-    if m is None:
-        return {}
-    if not isinstance(m, Mapping):
-        raise TypeError(f"{name}: expected a dict of name -> value, got {type(m).__name__}")
-    for k in m:
-        if not isinstance(k, str):
-            raise TypeError(f"{name}: parameter names are strings, got {k!r}")
-    return m
-
-
-#: Variables each role needs: a controller FMU and a plant FMU given the wrong
-#: way round (or another FMU) are refused before anything runs.
-_CONTROLLER_NEEDS = ("joints_clock", "contacts_clock", "law", "sample_period", "q", "tau",
-                     "p_fc", "n_g", "contact_valid")
-_PLANT_NEEDS = ("scenario", "friction_enforced", "tau", "q", "p_fc", "n_g", "contact_valid")
-
-
-def _check_role(fmu: Fmu3, arg: str, needs, other: str) -> None:
-    missing = [n for n in needs if n not in fmu.vars]
-    if missing:
-        hint = (f" (it looks like the {other}: were the two FMUs swapped?)"
-                if all(n in fmu.vars for n in (_PLANT_NEEDS if other == "plant" else _CONTROLLER_NEEDS))
-                else "")
-        raise ValueError(f"{arg}: {fmu.path} ({fmu.model_identifier}) has no "
-                         f"{', '.join(missing)}{hint}")
-
-
-def _bundled_fmu(arg: str, name: str):
-    """The bundled FMU for an FMU argument left out (None)."""
-    try:
-        return _bundled.fmu_path(name)
-    except _bundled.FmusNotBundledError as e:
-        raise _bundled.FmusNotBundledError(f"{arg} not given, so the bundled one is used, but {e}") from None
 
 
 def n_steps(t0: float, period: float, t_end: float) -> int:

@@ -458,3 +458,22 @@ def release(f: Fmu3 | None) -> None:
     except Exception:
         pass
     f.free()
+
+
+#: What the scale check reads from both FMUs: the controller's parameters and the
+#: plant's calculated parameters of these names (fmu/INTERFACE.md).
+SCALE_NAMES = ("length_scale", "mass_scale")
+
+
+def published_scales(fmu: Fmu3, arg: str):
+    """(length_scale, mass_scale) an FMU publishes (the controller's parameters, the
+    plant's calculated parameters). An FMU without them cannot be checked: that is a
+    ``ValueError`` saying so, never a skipped check."""
+    missing = [n for n in SCALE_NAMES if n not in fmu.vars]
+    if missing:
+        raise ValueError(
+            f"{arg}: {fmu.path} ({fmu.model_identifier}) has no {', '.join(missing)}: the "
+            f"scale check of controller and plant cannot run (an older build? the plant "
+            f"publishes them since its calculated parameters 4101/4102; rebuild with "
+            f"`cargo xtask fmu`)")
+    return float(fmu.get("length_scale")), float(fmu.get("mass_scale"))

@@ -28,7 +28,8 @@ from typing import Protocol, Sequence, runtime_checkable
 import numpy as np
 from fmpy.fmi1 import FMICallException
 
-from .fmu import Fmu3, release
+from . import roles as _roles
+from .fmu import Fmu3, published_scales, release
 
 #: The outputs every Python plant has: name -> (size as a function of (m, n), type).
 REQUIRED_OUTPUTS = {
@@ -232,22 +233,21 @@ class FmuPlant:
                  friction_enforced: bool | None = False, parameters=None, *,
                  check_sample_period: bool = True, logging_on: bool = False,
                  reuse_extracted: bool = False):
-        from . import cosim as _cosim  # cosim does not import this module at load time
 
         if scenario is not None and not isinstance(scenario, str):
             raise TypeError(f"scenario: expected a name or a path as str, got {scenario!r}")
         if friction_enforced is not None and not isinstance(friction_enforced, (bool, np.bool_)):
             raise TypeError(f"friction_enforced: expected True, False or None, got {friction_enforced!r}")
-        parameters = _cosim._check_mapping("parameters", parameters)
+        parameters = _roles._check_mapping("parameters", parameters)
         if plant_fmu is None:
-            plant_fmu = _cosim._bundled_fmu("plant_fmu", "plant")
+            plant_fmu = _roles._bundled_fmu("plant_fmu", "plant")
         self._check_ts = bool(check_sample_period)
         self.fmu = None
         fmu = Fmu3(plant_fmu, "plant", logging_on=bool(logging_on),
                    reuse_extracted=bool(reuse_extracted))
         self.fmu = fmu
         try:
-            _cosim._check_role(fmu, "plant_fmu", _cosim._PLANT_NEEDS, "controller")
+            _roles._check_role(fmu, "plant_fmu", _roles._PLANT_NEEDS, "controller")
             if scenario is not None:
                 fmu.set("scenario", scenario)
             if friction_enforced is not None:
@@ -306,7 +306,6 @@ class FmuPlant:
         if self._initialized:
             raise RuntimeError("FmuPlant.initialize: already initialised (once per instance)")
         p = self.fmu
-        from .cosim import published_scales
 
         def init():
             p.slave.enterInitializationMode(startTime=t0, stopTime=t_end)
