@@ -41,8 +41,9 @@ import numpy as np
 from .model import DEFAULT_SOLIMP, DEFAULT_SOLREF, ModelNames, build_spec
 from .scene import load_scene
 
-#: Default MuJoCo timestep [s]: 6 steps per 3 ms sample period (convergence:
-#: scripts/mujoco_plant_check.py).
+#: Default MuJoCo timestep [s]: 6 steps per 3 ms sample period. The plant alone
+#: converges in it (scripts/mujoco_plant_check.py); under the controller FMU the results
+#: agree from 1 ms to 0.5 ms but not below (docs/mujoco.md, "The time step").
 DEFAULT_TIMESTEP = 0.0005
 DEFAULT_NOSLIP_ITERATIONS = 20
 DEFAULT_IMPRATIO = 10.0
