@@ -155,8 +155,27 @@ def test_the_mujoco_results_agree_from_1_ms_to_the_default_half_ms(fmus):
 
 @pytest.mark.xfail(strict=True, reason=(
     "not converged below the default step: at 0.25 ms a period-2 oscillation of the torques "
-    "grows and the lid is flung (dropped at 0.108 s), in every MuJoCo setting tried (no-slip "
-    "pass on or off, impratio 1 or 10, Euler/implicit/implicitfast, solref 0.25-4 ms); "
-    "docs/mujoco.md, 'The time step'"))
+    "grows and the lid is flung (dropped at 0.108 s), in every MuJoCo contact and solver "
+    "setting tried; it is the orientation D term of (12) at Table II's K_d,o = 0.05 against "
+    "the lid's inertia (next test); docs/mujoco.md, 'The time step'"))
 def test_halving_the_default_step_keeps_the_lid_held(fmus):
     assert _sphere_rotate(fmus, 0.00025)["held"]
+
+
+def test_at_a_quarter_ms_the_lid_is_held_once_the_orientation_d_gain_is_halved(fmus):
+    """The fast mode of the xfail above is the sampled orientation D term: K_d,o T_s / 2 =
+    7.5e-5 kg m^2 is above the lid's own inertia (4.2e-5, a thin shell). Halving K_d,o
+    (or setting it to 0) holds the lid at 0.25 ms; setting K_d,p to 0 does not."""
+    from blindgrasp_cosim import TABLE_II_CONTROLLER_PARAMETERS as T2
+
+    def hold(kd):
+        pl = MujocoPlant("experiment-sphere", timestep=0.00025)
+        try:
+            r = run(fmus[0], plant=pl, law="proposed", t_end=0.6,
+                    controller_parameters=dict(T2, hold_initial_pose=True, Kd=kd))
+        finally:
+            pl.close()
+        return bool((r["plant.contact_valid"] > 0.5).all())
+
+    assert hold([0.005] * 3 + [0.025] * 3)
+    assert not hold([0.0] * 3 + [0.05] * 3)
