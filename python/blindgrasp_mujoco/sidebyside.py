@@ -42,6 +42,8 @@ DROP_DISPLACEMENT_M = 0.05
 SUPPORT_DEPTH_M = 0.02
 SUPPORT_MU = 0.5
 T_END_S = 10.0
+#: the experiments job's r_x sweep (glasses case, proposed law) [m]
+RX_SWEEP_M = (0.002, 0.004, 0.006, 0.008, 0.01, 0.012, 0.015, 0.02, 0.03)
 #: the paper's simulation (the 10x hand and its box): the paper job's controller settings
 #: and task, the three laws, 15 s, friction enforced (MuJoCo has no bonded contacts)
 PAPER_SIM = "paper-sim"
@@ -49,12 +51,13 @@ PAPER_LAWS = ("conventional-centroid", "conventional-gfo", "proposed")
 PAPER_T_END_S = 15.0
 
 
-def delta_r(task: str) -> np.ndarray:
+def delta_r(task: str, r_x_m: float = R_X_M) -> np.ndarray:
+    """Δr = (r_x, 0, 0, 0, 0, r_ψ) of the task (the experiments job's)."""
     d = np.zeros(6)
     if task == "rotate":
         d[5] = R_PSI_RAD
     elif task == "translate":
-        d[0] = R_X_M
+        d[0] = r_x_m
     else:
         raise ValueError(f"task: rotate or translate, got {task!r}")
     return d
@@ -174,8 +177,10 @@ def summary(r, mu: float, controller: dict, failure: str | None = None) -> dict:
     }
 
 
-def run_case(engine, obj, law, task, fmus, t_end=T_END_S, mujoco_options=None, out_dir=None):
-    """One experiment on one engine: the row of the table."""
+def run_case(engine, obj, law, task, fmus, t_end=T_END_S, mujoco_options=None, out_dir=None,
+             r_x_m: float = R_X_M):
+    """One experiment on one engine: the row of the table (``r_x_m``: the translation's
+    r_x)."""
     from blindgrasp_campaign.run import controller_theorem2_settings, fmu_start_values
     from blindgrasp_cosim import run
 
@@ -184,7 +189,7 @@ def run_case(engine, obj, law, task, fmus, t_end=T_END_S, mujoco_options=None, o
         ctrl = controller_settings(obj)
     else:
         x0 = initial_task_state(engine, obj, law, fmus, mujoco_options)
-        ref = x0 + delta_r(task)
+        ref = x0 + delta_r(task, r_x_m)
         ctrl = controller_settings(obj, hold_initial_pose=False, reference=[float(x) for x in ref])
     plant = _TimedPlant(make_plant(engine, obj, fmus, mujoco_options))
     failure = None
@@ -199,6 +204,7 @@ def run_case(engine, obj, law, task, fmus, t_end=T_END_S, mujoco_options=None, o
         plant.close()
     wall = time.perf_counter() - t_wall
     row = {"engine": engine, "object": obj, "law": law, "task": task, "mu": mu,
+           "r_x_m": r_x_m if task == "translate" else None,
            "wall_s": wall, "plant_step_s": plant.step_s, "periods": plant.steps}
     if r is None:
         row.update(held=False, why=f"run failed: {failure}")
@@ -206,7 +212,8 @@ def run_case(engine, obj, law, task, fmus, t_end=T_END_S, mujoco_options=None, o
     settings = controller_theorem2_settings(law, ctrl, fmu_start_values(fmus[0]))
     row.update(summary(r, mu, settings))
     if out_dir is not None:
-        r.to_csv(Path(out_dir) / f"{engine}-{obj.removeprefix('experiment-')}-{law}-{task}.csv")
+        rx = f"-rx{r_x_m:g}" if task == "translate" and r_x_m != R_X_M else ""
+        r.to_csv(Path(out_dir) / f"{engine}-{obj.removeprefix('experiment-')}-{law}-{task}{rx}.csv")
     return row
 
 
@@ -230,7 +237,8 @@ def table(rows) -> str:
         per = r["plant_step_s"] / r["periods"] * 1e6 if r.get("periods") else float("nan")
         held = "yes" if r.get("held") else f"no ({r.get('why', '')})"
         lines.append(
-            f"| {r['object'].removeprefix('experiment-')} | {r['law']} | {r['task']} | {r['engine']} "
+            f"| {r['object'].removeprefix('experiment-')} | {r['law']} | {r['task']}"
+            f"{'' if r.get('r_x_m') in (None, R_X_M) else ' r_x = %g' % r['r_x_m']} | {r['engine']} "
             f"| {held} | {_f(r.get('max_beta'))} | {_f(r.get('time_above_mu_s'))} "
             f"| {_f(1e3 * r['final_e_p_inf_m']) if 'final_e_p_inf_m' in r else '-'} "
             f"| {_f(r.get('final_e_o_inf_rad'))} "
@@ -271,6 +279,9 @@ def main(argv=None) -> int:
                          "torsional friction)")
     ap.add_argument("--noslip-iterations", type=int, default=None,
                     help="MuJoCo's no-slip iterations (0: no no-slip pass)")
+    ap.add_argument("--rx-sweep", action="store_true",
+                    help="also the r_x sweep of the glasses case's translation (proposed law; "
+                         "0.002 ... 0.03 m, the experiments job's)")
     ap.add_argument("--no-paper-sim", dest="paper_sim", action="store_false",
                     help="leave out the paper's simulation (paper-sim, the three laws, 15 s)")
     a = ap.parse_args(argv)
@@ -283,13 +294,17 @@ def main(argv=None) -> int:
                               ("noslip_iterations", a.noslip_iterations),
                               ("condim", a.condim)) if v is not None}
     rows = []
-    cases = [(obj, law, task, a.t_end) for obj in a.objects for law in a.laws for task in a.tasks]
+    cases = [(obj, law, task, a.t_end, R_X_M) for obj in a.objects for law in a.laws
+             for task in a.tasks]
     if a.paper_sim:
-        cases += [(PAPER_SIM, law, "paper", PAPER_T_END_S) for law in PAPER_LAWS]
-    for obj, law, task, t_end in cases:
+        cases += [(PAPER_SIM, law, "paper", PAPER_T_END_S, R_X_M) for law in PAPER_LAWS]
+    if a.rx_sweep:
+        cases += [("experiment-box", "proposed", "translate", a.t_end, rx) for rx in RX_SWEEP_M
+                  if rx != R_X_M]
+    for obj, law, task, t_end, rx in cases:
         for eng in a.engines:
-            row = run_case(eng, obj, law, task, fmus, t_end, opts, out)
-            print(f"{eng:6s} {obj} {law} {task}: held {row.get('held')} "
+            row = run_case(eng, obj, law, task, fmus, t_end, opts, out, r_x_m=rx)
+            print(f"{eng:6s} {obj} {law} {task}{'' if task != 'translate' else f' r_x {rx:g}'}: held {row.get('held')} "
                   f"({row.get('why', '')}), {row['wall_s']:.2f} s", flush=True)
             rows.append(row)
     md = table(rows) + "\n\n" + cost_table(rows)
