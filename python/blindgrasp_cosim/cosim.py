@@ -543,15 +543,7 @@ class CoSimulation:
         except Exception as e:
             raise self._plant_error(f"do_step(t = {t}, h = {h})", k, e) from e
         self.plant_time = t + h
-        c = self.controller
-        mark = len(c.log)
-        try:
-            _, terminate, early, last = c.do_step(t, h)
-        except FMICallException as e:
-            raise c.error_from(e, mark) from e
-        if terminate or early:
-            raise RuntimeError(f"{c.model_identifier}: doStep at t = {t} asked to terminate "
-                               f"({terminate}) or returned early ({early}) at {last}")
+        self._step_fmus((self.controller,), t, h)
 
     @contextlib.contextmanager
     def _fmi(self, *fmus):
@@ -860,10 +852,14 @@ class CoSimulation:
         self._step_both(t, h)
 
     def _step_both(self, t: float, h: float, enter_step_mode: bool = False) -> None:
-        """fmi3DoStep(t, h) on the plant, then the controller (each entering Step
-        Mode first when asked); a failed call is that FMU's error with its own log,
-        a step that terminates or returns early is an error."""
-        for fmu in (self.plant, self.controller):
+        """fmi3DoStep(t, h) on the plant, then the controller (:meth:`_step_fmus`)."""
+        self._step_fmus((self.plant, self.controller), t, h, enter_step_mode)
+
+    def _step_fmus(self, fmus, t: float, h: float, enter_step_mode: bool = False) -> None:
+        """fmi3DoStep(t, h) on each of ``fmus`` in order (each entering Step Mode first
+        when asked); a failed call is that FMU's error with its own log, a step that
+        terminates or returns early is an error."""
+        for fmu in fmus:
             mark = len(fmu.log)
             try:
                 if enter_step_mode:
