@@ -17,6 +17,8 @@ from typing import Any
 
 import numpy as np
 
+from .model import quat_to_mat
+
 FORMAT = "blindgrasp-scene"
 VERSION = 1
 
@@ -236,10 +238,7 @@ def with_support_plane(scene: str | Path | dict, depth_m: float | None = None,
     if o["shape"] == "sphere":
         lowest = float(n @ p) - float(o["radius_m"])
     else:
-        w, x, y, z = (float(v) for v in o["quat_PO_wxyz"])
-        R = np.array([[1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)],
-                      [2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)],
-                      [2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)]])
+        R = quat_to_mat(o["quat_PO_wxyz"])
         h = 0.5 * np.asarray(o["size_m"], dtype=float)
         corners = [np.array([sx, sy, sz]) * h for sx in (-1, 1) for sy in (-1, 1) for sz in (-1, 1)]
         lowest = min(float(n @ (p + R @ c)) for c in corners)
