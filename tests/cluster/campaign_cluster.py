@@ -62,22 +62,28 @@ def sha256(path: Path) -> str:
 
 @dataclass
 class Execution:
-    what: str  # start | done | stored
+    what: str  # start | done (a worker's log), stored (the client's)
     run_id: str
-    pid: int
+    pid: int | None
     t: float
     host: str
 
 
 def read_log(path: Path, host: str) -> list[Execution]:
-    """The whole lines ``WHAT RUN_ID PID TIME`` of an execution log ([] if none)."""
+    """The lines of an execution log ([] if none): ``start|done RUN_ID PID TIME`` (a
+    worker's) and ``stored RUN_ID TIME`` (the client's); a line of another shape is an
+    error (the logs are written with O_APPEND, whole lines)."""
     if not path.is_file():
         return []
     out = []
-    for line in path.read_text().splitlines():
+    for n, line in enumerate(path.read_text().splitlines(), 1):
         f = line.split()
         if len(f) == 4:
             out.append(Execution(f[0], f[1], int(f[2]), float(f[3]), host))
+        elif len(f) == 3:
+            out.append(Execution(f[0], f[1], None, float(f[2]), host))
+        else:
+            raise ValueError(f"{path}:{n}: not an execution log line: {line!r}")
     return out
 
 
@@ -229,21 +235,16 @@ class CampaignCluster:
         return {"fstype": lines[0].strip() if lines else "", "names": lines[1:]}
 
     def cached_fmus(self, w: str) -> dict:
-        """{FMU name: True if a file in ``w``'s cache has its bytes or a path naming its
-        sha256} for the client's FMU copies."""
-        files = [p for p in self.cache(w).rglob("*") if p.is_file()] if self.cache(w).is_dir() else []
-        hashes = {}
-        for p in files:
-            if p.stat().st_size > 0:
-                hashes.setdefault(p.stat().st_size, []).append(p)
+        """{FMU name: True if ``w``'s cache holds it by content}: a file with its bytes, or
+        a path naming its sha256 (an FMU unpacked under its hash)."""
+        cache = self.cache(w)
+        paths = list(cache.rglob("*")) if cache.is_dir() else []
         got = {}
         for n in FMU_NAMES:
             src = self.fmu_copy / n
-            h = sha256(src)
-            by_name = any(h in str(p.relative_to(self.cache(w))) for p in self.cache(w).rglob("*")) \
-                if self.cache(w).is_dir() else False
-            by_bytes = any(sha256(p) == h for p in hashes.get(src.stat().st_size, []))
-            got[n] = by_name or by_bytes
+            h, size = sha256(src), src.stat().st_size
+            got[n] = any(h in str(p.relative_to(cache)) for p in paths) or any(
+                p.is_file() and p.stat().st_size == size and sha256(p) == h for p in paths)
         return got
 
     def counts(self, run_ids: list[str]) -> dict:

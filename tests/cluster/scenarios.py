@@ -52,7 +52,7 @@ def clean(cl: CampaignCluster) -> dict:
                cached={w: cl.cached_fmus(w) for w in cl.worker_names},
                worker_pids={w: {e.pid for e in cl.executions() if e.host == w}
                             for w in cl.worker_names},
-               client_log_pids={e.pid for e in cl.executions() if e.host == "client"},
+               client_log_pids={e.pid for e in cl.executions() if e.host == "client"} - {None},
                client_log_whats=sorted({e.what for e in cl.executions() if e.host == "client"}))
     return res
 
