@@ -102,3 +102,12 @@ def runner_binary() -> Path:
                    check=True)
     return tdir / "release" / "grasp-runner"
 
+
+
+@pytest.fixture(autouse=True)
+def _campaign_worker_files(tmp_path, monkeypatch):
+    """Each test's campaign workers (LocalCluster processes inherit the environment) get
+    a cache of their own and log their executions (start/done lines) to
+    ``tmp_path/worker-executions.log``: the client's output directory is never theirs."""
+    monkeypatch.setenv("BLINDGRASP_WORKER_CACHE", str(tmp_path / "worker-cache"))
+    monkeypatch.setenv("BLINDGRASP_EXECUTION_LOG", str(tmp_path / "worker-executions.log"))

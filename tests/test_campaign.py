@@ -22,8 +22,11 @@ from blindgrasp_campaign.__main__ import main as campaign_main  # noqa: E402
 from blindgrasp_campaign.run import TactileModel  # noqa: E402
 
 
-def _executions(out, with_time=False):
-    lines = (pathlib.Path(out) / "executions.log").read_text().split()
+def _executions(out=None, with_time=False):
+    """The workers' start/done lines (conftest: ``$BLINDGRASP_EXECUTION_LOG``); the client's
+    ``out/executions.log`` has only its ``stored`` lines."""
+    log = pathlib.Path(os.environ["BLINDGRASP_EXECUTION_LOG"])
+    lines = log.read_text().split() if log.exists() else []
     recs = [lines[i:i + 4] for i in range(0, len(lines), 4)]
     if with_time:
         return [(w, rid, int(pid), float(t)) for w, rid, pid, t in recs]
@@ -339,8 +342,8 @@ def test_the_rust_engine_gives_the_python_engines_metrics_and_extracts_the_fmus_
         same = [u == v or (isinstance(u, float) and isinstance(v, float) and u != u and v != v)
                 for u, v in zip(x, y)]
         assert all(same), (col, x, y)
-    # four runs, two FMUs: each extracted once into the campaign's cache
-    cache = tmp_path / "rs" / "fmu-cache"
+    # four runs, two FMUs: each extracted once into the worker's cache
+    cache = pathlib.Path(os.environ["BLINDGRASP_WORKER_CACHE"]) / "fmu-cache"
     entries = sorted(p.name for p in cache.iterdir())
     assert len(entries) == 2 and all(len(n) == 16 for n in entries), entries
 

@@ -568,7 +568,7 @@ def test_sigterm_mid_campaign_says_so_and_closes_the_cluster(fmus, tmp_path):
                          stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=env,
                          cwd=ROOT)
     try:
-        log = tmp_path / "o" / "executions.log"
+        log = pathlib.Path(os.environ["BLINDGRASP_EXECUTION_LOG"])
         for _ in range(600):  # until the first run has started (a worker is up)
             if log.exists() and log.read_text():
                 break

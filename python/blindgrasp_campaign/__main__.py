@@ -29,7 +29,7 @@ from pathlib import Path
 from . import studies
 from .engine import (DEFAULT_CONNECT_TIMEOUT_S, MAX_CONNECT_TIMEOUT_S, MAX_WORKERS_PER_CORE,
                      CampaignError, OutDirError, SchedulerUnreachable, check_workers,
-                     read_results, run_campaign)
+                     cost_lines, read_results, run_campaign)
 from .run import REPO
 from .spec import SpecError, describe_parameters, load, validate
 
@@ -265,7 +265,9 @@ def _main(argv) -> int:
             print(f"error: {f} not found (cargo xtask fmu)", file=sys.stderr)
             return 2
     runner = a.runner or str(REPO / "target" / "release" / "grasp-runner")
-    if engine == "rust" and not (os.path.isfile(runner) and os.access(runner, os.X_OK)):
+    # on a cluster the runner is the worker's (--runner, else its GRASP_RUNNER or checkout)
+    if (engine == "rust" and not a.scheduler
+            and not (os.path.isfile(runner) and os.access(runner, os.X_OK))):
         print(f"error: --runner {runner}: not an executable file"
               + ("" if a.runner else " (cargo build --release -p grasp-runner)"), file=sys.stderr)
         return 2
@@ -275,7 +277,8 @@ def _main(argv) -> int:
     print(f"campaign {campaign.name}: {n} runs, engine {engine}, {where}, out {out}", flush=True)
     try:
         s = run_campaign(campaign, out, fmus, workers=a.workers, scheduler=a.scheduler,
-                         engine=engine, runner=runner, progress=not a.no_progress,
+                         engine=engine, runner=a.runner if a.scheduler else runner,
+                         progress=not a.no_progress,
                          retry_failed=a.retry_failed,
                          connect_timeout=a.connect_timeout or DEFAULT_CONNECT_TIMEOUT_S)
     except OutDirError as e:
@@ -297,6 +300,8 @@ def _main(argv) -> int:
         print(f"ran {s['ran']} run(s) ({s['skipped_stored']} already stored{retried}) in "
               f"{s['wall_s']:.1f} s = {s['runs_per_s']:.2f} runs/s on {s['workers']} worker(s); "
               f"failed: {s['failed_total']} of {s['runs']}")
+        for line in cost_lines(s):
+            print(line)
     else:
         print(f"nothing to run: all {s['skipped_stored']} run(s) stored; "
               f"failed: {s['failed_total']} of {s['runs']}")

@@ -6,30 +6,39 @@ processes, one thread each) or connects to ``scheduler`` (an address such as
 the rows as they complete (progress bar on stderr). Then it writes
 ``out_dir/results.parquet``, one row per run of the campaign.
 
-Durability and restarts: a task writes its row to ``out_dir/rows/<run_id>.json``
-(atomic rename) before it returns, and a task whose row exists returns it without
-running again. So
+Nothing is shared but the scheduler: the client is the one writer of ``out_dir``. It
+sends the FMUs to the workers by content (:mod:`.transport`: their bytes with their hash,
+unpacked once per worker into the worker's own cache), sends each run's other inputs
+(its scenario reading as text, the true μ, a MuJoCo scene) with the run, and stores the
+rows (and with ``traces`` the traces) that come back: ``out_dir/rows/<run_id>.json`` and
+``out_dir/traces/<run_id>.parquet``, each written whole (temporary file, fsync, rename).
 
-* a restarted campaign (same spec, same ``out_dir``) skips every completed run;
-* a worker that dies in the middle of a campaign loses only the run it was doing,
-  which the scheduler gives to another worker; a completed run whose result was
-  still in the dead worker's memory is read back from its row, not run twice;
+Durability and restarts:
+
+* a restarted campaign (same spec, same ``out_dir``, same FMUs) skips every stored run;
+  FMUs that differ from the ones the stored rows were made with are refused
+  (:class:`OutDirError`: the stored rows belong to the old ones);
+* a worker that dies in the middle of a campaign loses only what it was running (and a
+  result the client had not fetched yet), which the scheduler gives to another worker;
+  every run is stored once, by the client;
+* a client that dies loses only the runs in flight; the same command continues;
 * a run that fails is a row with ``ok = False`` and the error, and a run whose
   worker died more often than the scheduler allows (a crash in the run itself) is
   a row with ``ok = False`` and ``error = "KilledWorker: ..."``; a restart keeps
   these unless ``retry_failed`` (their rows then move to ``rows/failed/``);
 * a stored file that is not a complete row of its run (empty, truncated, not a row,
   another run's: :func:`blindgrasp_campaign.run.row_problem`) is named in a warning,
-  renamed to ``<run_id>.json.bad`` and the run redone.
+  renamed to ``<run_id>.json.bad`` and the run redone;
+* a row the client cannot store (a full disk) stops the campaign with a
+  :class:`CampaignError` naming the file; nothing half-written is left, and every row
+  stored before it stays.
 
 ``workers`` is 1 to :data:`MAX_WORKERS_PER_CORE` per core (None: one per core);
 a ``scheduler`` must answer and have a worker within ``connect_timeout`` s
 (:class:`SchedulerUnreachable` otherwise); an output directory that cannot hold the
-campaign is an :class:`OutDirError`, raised before anything runs.
-
-On a cluster, ``out_dir`` and the FMU files must be on a filesystem that every
-worker sees at the same path (the usual shared home or project directory), and the
-workers need this package and its requirements (the project's venv).
+campaign is an :class:`OutDirError`, raised before anything runs. Every worker must run
+the client's version of this package (checked before anything is submitted, and again
+by each run: :class:`WorkerMismatch`, no row written).
 """
 
 from __future__ import annotations
@@ -43,8 +52,10 @@ from typing import Callable
 
 import numpy as np
 
-from .run import execute, failed_row, read_row, set_aside, store_row
+from .run import StoreError, execute, write_atomic, failed_row, read_row, run_inputs, set_aside, store_row
 from .spec import Campaign
+from .transport import (FmuBlob, WorkerMismatch, _identity_of, campaign_key, describe,
+                        held_results, identity, read_fmu, release_held)
 
 SPEC_FILE = "campaign.json"
 #: workers of a LocalCluster: at most this many per core (more only oversubscribe the
@@ -65,6 +76,10 @@ class OutDirError(CampaignError):
 
 class SchedulerUnreachable(CampaignError):
     """The Dask scheduler did not answer within the connect timeout."""
+
+
+class WorkerRefused(CampaignError):
+    """A worker without the package or with another version of it than the client's."""
 
 
 def max_workers() -> int:
@@ -93,9 +108,10 @@ def check_connect_timeout(t) -> float:
     return t
 
 
-def prepare_out(campaign: Campaign, out: Path) -> None:
+def prepare_out(campaign: Campaign, out: Path, fmu_hashes: dict | None = None) -> None:
     """Create ``out`` (or check it) for ``campaign``: a writable directory holding no other
-    campaign. :class:`OutDirError` naming the path otherwise, before anything runs."""
+    campaign, and no rows made with other FMUs than ``fmu_hashes`` ({file name: sha256}).
+    :class:`OutDirError` naming the path otherwise, before anything runs."""
     if out.exists() and not out.is_dir():
         raise OutDirError(f"output directory {out}: exists and is not a directory")
     try:
@@ -138,10 +154,31 @@ def prepare_out(campaign: Campaign, out: Path) -> None:
                 f"(hash {have.get('spec_hash')} != {campaign.spec_hash}"
                 + (f"; it differs in {', '.join(diff)}" if diff and old else "")
                 + "): use another --out or remove it")
+        old = have.get("fmus")
+        if fmu_hashes and old != fmu_hashes:
+            rows = out / "rows"
+            if isinstance(old, dict) and rows.is_dir() and any(rows.glob("*.json")):
+                changed = sorted(k for k in set(old) | set(fmu_hashes)
+                                 if old.get(k) != fmu_hashes.get(k))
+                raise OutDirError(
+                    f"{out}: its stored rows were made with other FMUs ("
+                    + "; ".join(f"{k}: {str(old.get(k))[:12]}... now {str(fmu_hashes.get(k))[:12]}..."
+                                for k in changed)
+                    + "): the stored rows belong to the old ones; use another --out, or "
+                    "remove it to redo the campaign with these")
+            _write_spec(f, dict(have, fmus=fmu_hashes))
     else:
-        tmp = out / f".{SPEC_FILE}.{os.getpid()}.tmp"
-        tmp.write_text(json.dumps(want, indent=1, sort_keys=True))
+        _write_spec(f, dict(want, fmus=fmu_hashes) if fmu_hashes else want)
+
+
+def _write_spec(f: Path, doc: dict) -> None:
+    tmp = f.with_name(f".{SPEC_FILE}.{os.getpid()}.tmp")
+    try:
+        tmp.write_text(json.dumps(doc, indent=1, sort_keys=True))
         os.replace(tmp, f)
+    except OSError as e:
+        tmp.unlink(missing_ok=True)
+        raise OutDirError(f"{f}: cannot write it: {e.strerror or e}") from None
 
 
 _prepare_out = prepare_out
@@ -273,20 +310,62 @@ def make_client(workers: int | None = None, scheduler: str | None = None,
     return Client(cluster), cluster
 
 
+def check_workers_identity(client) -> int:
+    """The number of workers, after checking that each runs the client's package
+    (:func:`transport.identity`); :class:`WorkerRefused` naming the worker and both
+    versions otherwise (a worker without the package cannot even load the check)."""
+    mine = identity()
+    got = client.run(identity, on_error="return")
+    bad = []
+    for addr, ident in sorted(got.items()):
+        if isinstance(ident, BaseException):
+            bad.append(f"{addr}: cannot load the package ({type(ident).__name__}: "
+                       f"{' '.join(str(ident).split())[:200]})")
+        elif ident != mine:
+            bad.append(f"{addr}: {describe(ident)}")
+    if bad:
+        raise WorkerRefused("workers refused, nothing submitted: the client runs "
+                            f"blindgrasp_campaign {describe(mine)}, but " + "; ".join(bad)
+                            + ": install the client's version (the project's python/ and venv) "
+                            "on every worker")
+    return len(got)
+
+
+def _refusal(res) -> str | None:
+    """The message of a task error that means the worker cannot run the campaign at all
+    (another package, none): the campaign stops, no row is stored for it."""
+    if isinstance(res, WorkerMismatch):
+        return str(res)
+    if isinstance(res, ImportError) and "blindgrasp" in str(res):
+        return f"a worker cannot load the package ({type(res).__name__}: {res})"
+    return None
+
+
+def _blob_futures(client, blobs):
+    """The FMU blobs as Dask task results (one copy per worker that needs one; recomputed
+    from the task if the worker holding it dies)."""
+    import warnings
+
+    with warnings.catch_warnings():  # "large object in the task graph": that is the point
+        warnings.simplefilter("ignore")
+        return [client.submit(_identity_of, b, key=f"fmu-{b.sha256[:24]}", pure=False)
+                for b in blobs]
+
+
 def run_campaign(campaign: Campaign, out_dir, fmus, *, workers: int | None = None,
                  scheduler: str | None = None, engine: str = "python", runner=None,
                  progress: bool = True, on_row: Callable | None = None, client=None,
                  retry_failed: bool = False,
                  connect_timeout: float = DEFAULT_CONNECT_TIMEOUT_S, warn=None) -> dict:
     """Run every run of ``campaign`` that ``out_dir`` does not hold yet; write
-    ``results.parquet``. Returns a summary dict (counts, wall time, runs/s).
+    ``results.parquet``. Returns a summary dict (counts, wall time, runs/s, cost).
 
     A stored failed run (``ok = False``) counts as done unless ``retry_failed``: then
     its row moves to ``rows/failed/`` and the run is redone. A stored file that is not
     a complete row is set aside (``.bad``, with a warning through ``warn``, default
     stderr) and its run redone.
 
-    ``on_row(n_done, row, client)`` is called after each completed row (tests use it
+    ``on_row(n_done, row, client)`` is called after each stored row (tests use it
     to kill a worker in the middle)."""
     from concurrent.futures import CancelledError
 
@@ -303,11 +382,17 @@ def run_campaign(campaign: Campaign, out_dir, fmus, *, workers: int | None = Non
     if engine == "rust" and any(r.params.get("plant") == "mujoco" for r in runs):
         raise ValueError("engine rust: the Rust runner has no MuJoCo plant; plant = mujoco "
                          "runs on engine python")
-    prepare_out(campaign, out)
+    blobs: list[FmuBlob] = []
+    for f in fmus:
+        try:
+            blobs.append(read_fmu(f))
+        except (OSError, ValueError) as e:
+            raise CampaignError(f"FMU {f}: cannot read it: {getattr(e, 'strerror', None) or e}") from None
+    prepare_out(campaign, out, {b.name: b.sha256 for b in blobs})
     have = stored_rows(out, runs, warn)
     retried = retire_failed(out, have) if retry_failed else []
     todo = [r for r in runs if r.run_id not in have]
-    fmus = tuple(str(Path(f).resolve()) for f in fmus)
+    cache = out / "scenarios"  # the client's own: scenario readings, MuJoCo scene exports
     t0 = time.perf_counter()
     n_workers = None
     own = client is None
@@ -315,12 +400,37 @@ def run_campaign(campaign: Campaign, out_dir, fmus, *, workers: int | None = Non
     n_fail = 0
     n = 0
     interrupted = 0
+    costs = []
     if todo:
+        try:
+            inputs = {r.run_id: run_inputs(r.params, cache) for r in todo}
+        except Exception as e:
+            raise CampaignError(f"campaign {campaign.name}: cannot prepare the runs' inputs: "
+                                f"{type(e).__name__}: {' '.join(str(e).split())[:300]}") from None
         if own:
             client, cluster = make_client(workers, scheduler, connect_timeout)
         bar = _bar(len(todo), campaign.name, progress)
+        futs = []
         try:
-            n_workers = len(client.scheduler_info().get("workers", {}))
+            n_workers = check_workers_identity(client)
+            expect = identity()
+            hold = campaign_key(campaign.spec_hash, out)
+
+            def store(r, row, trace):
+                nonlocal n, n_fail
+                try:
+                    store_row(out, row, trace)
+                except StoreError as e:
+                    raise CampaignError(f"campaign {campaign.name} stopped: {e.strerror}; "
+                                        f"the {n} row(s) stored before it are kept, the same "
+                                        "command continues once there is room") from None
+                release_held(client, hold, r.run_id)
+                costs.append((row.get("wall_s"), row.get("sim_s"), row.get("metrics_s")))
+                n_fail += 0 if row.get("ok") else 1
+                n += 1
+                if on_row is not None:
+                    on_row(n, row, client)
+                bar.update(1)
             for attempt in range(MAX_RECONNECTS + 1):
                 if attempt:  # the client lost the scheduler: reconnect, submit the rest
                     now = stored_ids(out, todo)
@@ -330,12 +440,25 @@ def run_campaign(campaign: Campaign, out_dir, fmus, *, workers: int | None = Non
                     client.close()
                     client = (Client(cluster) if cluster is not None
                               else connect_scheduler(scheduler, connect_timeout))
+                    check_workers_identity(client)
+                # what runs of an earlier client of this campaign completed meanwhile
+                held = held_results(client, hold)
+                for r in [r for r in todo if r.run_id in held]:
+                    res = held[r.run_id]
+                    if isinstance(res.get("row"), dict) and res["row"].get("run_id") == r.run_id:
+                        store(r, res["row"], res.get("trace"))
+                if held:
+                    now = stored_ids(out, todo)
+                    todo = [r for r in todo if r.run_id not in now]
+                if not todo:
+                    break
+                blob_futs = _blob_futures(client, blobs)
                 by_key = {}
                 futs = []
                 for r in todo:
-                    fut = client.submit(execute, r, fmus, str(out), engine, runner,
-                                        campaign.traces, key=f"run-{campaign.name}-{r.run_id}",
-                                        pure=False)
+                    fut = client.submit(execute, r, inputs[r.run_id], blob_futs, engine, runner,
+                                        campaign.traces, expect, hold,
+                                        key=f"run-{hold}-{r.run_id}", pure=False)
                     by_key[fut.key] = r
                     futs.append(fut)
                 interrupted = 0
@@ -346,28 +469,30 @@ def run_campaign(campaign: Campaign, out_dir, fmus, *, workers: int | None = Non
                         r = by_key[fut.key]
                         if isinstance(res, CancelledError):
                             # not the run's failure: the client lost the scheduler; the
-                            # run stays to do (its row, if it completed, is stored)
+                            # run stays to do
                             interrupted += 1
                             continue
+                        why = _refusal(res)
+                        if why:
+                            raise WorkerRefused(f"campaign {campaign.name} stopped, run "
+                                                f"{r.run_id} not stored: {why}")
+                        trace = None
                         if isinstance(res, BaseException) or fut.status == "error":
                             # KilledWorker (the run's worker died too often) or a failure
                             # outside execute()
                             row = failed_row(r, f"{type(res).__name__}: {res}"[:2000])
                             row["engine"] = engine
-                            store_row(out, row)
                         else:
-                            row = res
-                        n_fail += 0 if row.get("ok") else 1
-                        n += 1
-                        if on_row is not None:
-                            on_row(n, row, client)
+                            row, trace = res["row"], res["trace"]
+                        store(r, row, trace)
                         fut.release()
-                        bar.update(1)
                     bar.set_postfix(failed=n_fail, refresh=False)
                 if not interrupted:
                     break
         finally:
             bar.close()
+            for f in futs:
+                f.cancel()
             if own:
                 client.close()
                 if cluster is not None:
@@ -379,15 +504,50 @@ def run_campaign(campaign: Campaign, out_dir, fmus, *, workers: int | None = Non
                             f"client lost the scheduler {MAX_RECONNECTS + 1} times); run the "
                             "same command again to continue")
     wall = time.perf_counter() - t0
-    table = write_results(out, runs)
+    try:
+        table = write_results(out, runs)
+    except StoreError as e:
+        raise CampaignError(f"campaign {campaign.name}: every row is stored, but {e.strerror}; "
+                            "the same command writes it once there is room") from None
     summary = {"campaign": campaign.name, "runs": len(runs), "skipped_stored": len(have),
                "ran": len(runs) - len(have), "retried_failed": len(retried),
                "failed_now": n_fail, "failed_total": int((~table["ok"]).sum()),
                "wall_s": wall,
                "runs_per_s": ((len(runs) - len(have)) / wall) if len(runs) > len(have) else float("nan"),
-               "workers": n_workers, "engine": engine, "out": str(out)}
-    (out / "last_summary.json").write_text(json.dumps(summary, indent=1))
+               "workers": n_workers, "engine": engine, "out": str(out), **cost_summary(costs, wall, n_workers)}
+    try:
+        (out / "last_summary.json").write_text(json.dumps(summary, indent=1))
+    except OSError as e:
+        raise CampaignError(f"{out / 'last_summary.json'}: cannot write it: {e.strerror or e}") from None
     return summary
+
+
+def cost_summary(costs, wall: float, n_workers) -> dict:
+    """Where the time went, from the rows of this session: the median wall of a run in
+    its worker, of its co-simulation (``sim_s``: the FMUs' instantiation and the loop)
+    and of its metrics; the workers' busy fraction (the rest is scheduling, transfer and
+    the client's stores)."""
+    def med(i):
+        v = [c[i] for c in costs if isinstance(c[i], (int, float)) and c[i] == c[i]]
+        return float(np.median(v)) if v else float("nan")
+
+    busy = sum(c[0] for c in costs if isinstance(c[0], (int, float)) and c[0] == c[0])
+    cap = wall * n_workers if n_workers else float("nan")
+    return {"run_wall_median_s": med(0), "run_sim_median_s": med(1),
+            "run_metrics_median_s": med(2), "worker_busy_s": busy,
+            "worker_busy_fraction": busy / cap if cap and cap == cap and cap > 0 else float("nan")}
+
+
+def cost_lines(s: dict) -> list[str]:
+    """The summary's cost, for people (:func:`cost_summary`)."""
+    if not s.get("ran") or s.get("run_wall_median_s") != s.get("run_wall_median_s"):
+        return []
+    w, sim, m = s["run_wall_median_s"], s["run_sim_median_s"], s["run_metrics_median_s"]
+    rest = w - (sim if sim == sim else 0.0) - (m if m == m else 0.0)
+    return [f"per run in a worker (median): {w * 1e3:.1f} ms = co-simulation {sim * 1e3:.1f} ms"
+            f" + metrics {m * 1e3:.1f} ms + inputs/cache/trace {rest * 1e3:.1f} ms",
+            f"workers busy {100 * s['worker_busy_fraction']:.0f} % of {s['workers']} x "
+            f"{s['wall_s']:.1f} s; the rest: scheduling, transfer, the client's stores"]
 
 
 def _bar(total, name, on):
@@ -422,9 +582,11 @@ def write_results(out: Path, runs):
     df["ok"] = df["ok"].astype(bool)
     if "error" in df:
         df["error"] = df["error"].fillna("").astype(str)
-    tmp = out / ".results.parquet.tmp"
-    df.to_parquet(tmp, index=False)
-    os.replace(tmp, out / "results.parquet")
+    import io
+
+    buf = io.BytesIO()
+    df.to_parquet(buf, index=False)
+    write_atomic(out / "results.parquet", buf.getvalue())
     return df
 
 

@@ -16,6 +16,8 @@ Two engines do the co-simulation:
 
 from __future__ import annotations
 
+import copy
+import functools
 import hashlib
 import json
 import math
@@ -81,6 +83,12 @@ def to_toml(doc: dict) -> str:
 
 
 def scenario_doc(name: str = BASE_SCENARIO) -> dict:
+    """A built-in scenario's document (a fresh copy: callers edit it)."""
+    return copy.deepcopy(_scenario_doc(name))
+
+
+@functools.lru_cache(maxsize=8)
+def _scenario_doc(name: str) -> dict:
     with open(SCENARIO_DIR / f"{name}.toml", "rb") as f:
         return tomllib.load(f)
 
@@ -88,6 +96,21 @@ def scenario_doc(name: str = BASE_SCENARIO) -> dict:
 def reading_scenario(params: dict, cache_dir: Path) -> str:
     """The plant's ``scenario`` for a run: the built-in name when no reading changes it,
     else a TOML file (content-addressed in ``cache_dir``) with the reading applied."""
+    text = reading_text(params)
+    if text is None:
+        return hand_scenario(params)
+    path = cache_dir / f"scenario-{hashlib.sha1(text.encode()).hexdigest()[:12]}.toml"
+    if not path.exists():
+        cache_dir.mkdir(parents=True, exist_ok=True)
+        tmp = path.with_suffix(f".{os.getpid()}.tmp")
+        tmp.write_text(text)
+        os.replace(tmp, path)
+    return str(path)
+
+
+def reading_text(params: dict) -> str | None:
+    """The TOML text of a run's scenario reading (:func:`reading_scenario`), or None when
+    the run uses its hand's built-in scenario unchanged."""
     base = hand_scenario(params)
     edits = {}
     if params.get("gravity_on", True) is False:
@@ -100,7 +123,7 @@ def reading_scenario(params: dict, cache_dir: Path) -> str:
     if offset != (0.0, 0.0):
         edits["object_offset"] = offset
     if not edits:
-        return base
+        return None
     doc = scenario_doc(base)
     if edits.get("gravity") is False:
         # No gravity term, but a defined n_g: the plant derives its n_g output from the
@@ -126,14 +149,7 @@ def reading_scenario(params: dict, cache_dir: Path) -> str:
         g["object_position_m"] = [float(x) for x in np.asarray(g["object_position_m"], float)
                                   + R @ np.array([0.0, dy, dz])]
         doc["name"] = doc["name"] + f"-offset{dy:g},{dz:g}"
-    text = to_toml(doc)
-    path = cache_dir / f"scenario-{hashlib.sha1(text.encode()).hexdigest()[:12]}.toml"
-    if not path.exists():
-        cache_dir.mkdir(parents=True, exist_ok=True)
-        tmp = path.with_suffix(f".{os.getpid()}.tmp")
-        tmp.write_text(text)
-        os.replace(tmp, path)
-    return str(path)
+    return to_toml(doc)
 
 
 def _rot_xyz(g) -> np.ndarray:
@@ -160,8 +176,10 @@ def scenario_mu(params: dict) -> float:
 TANGENT_REFERENCE_VALUES = {"palm": 0, "task_normal": 1}
 
 
-def fmu_settings(params: dict, cache_dir: Path):
-    """(law, friction_enforced, t_end, scenario, controller parameters, plant parameters)."""
+def fmu_settings(params: dict, cache_dir: Path, scenario: str | None = None):
+    """(law, friction_enforced, t_end, scenario, controller parameters, plant parameters);
+    ``scenario`` is the run's scenario already resolved (a worker's file of the text the
+    client sent, :func:`run_inputs`), else :func:`reading_scenario` in ``cache_dir``."""
     from blindgrasp_cosim import PAPER_CONTROLLER_PARAMETERS, TABLE_II_CONTROLLER_PARAMETERS
 
     ctrl = dict(PAPER_CONTROLLER_PARAMETERS)
@@ -190,7 +208,8 @@ def fmu_settings(params: dict, cache_dir: Path):
     law = params.get("law", PARAMS["law"].default)
     fe = bool(params.get("friction_enforced", PARAMS["friction_enforced"].default))
     t_end = float(params.get("t_end", PARAMS["t_end"].default))
-    return law, fe, t_end, reading_scenario(params, cache_dir), ctrl, plant
+    scen = scenario if scenario is not None else reading_scenario(params, cache_dir)
+    return law, fe, t_end, scen, ctrl, plant
 
 
 # -- metrics ----------------------------------------------------------------------------------
@@ -444,13 +463,13 @@ def _converges(t, en) -> bool:
 # -- the engines ------------------------------------------------------------------------------
 
 
-def _simulate_python(params, seed, fmus, cache_dir):
+def _simulate_python(params, seed, fmus, cache_dir, scenario=None, mujoco_scene=None):
     from blindgrasp_cosim import run
 
-    law, fe, t_end, scen, ctrl, plant = fmu_settings(params, cache_dir)
+    law, fe, t_end, scen, ctrl, plant = fmu_settings(params, cache_dir, scenario)
     hook = tactile_model(params, seed)
     if params.get("plant", PARAMS["plant"].default) == "mujoco":
-        mj = mujoco_plant(scen, plant, cache_dir)
+        mj = mujoco_plant(scen, plant, cache_dir, mujoco_scene)
         try:
             r = run(fmus[0], plant=mj, law=law, t_end=t_end, controller_parameters=ctrl,
                     tactile_hook=hook, reuse_extracted=True)
@@ -497,14 +516,15 @@ def mujoco_scene(scenario: str, cache_dir: Path):
     return str(out)
 
 
-def mujoco_plant(scenario: str, plant: dict, cache_dir: Path):
-    """The MuJoCo plant of a run: its scene (:func:`mujoco_scene`), the plant parameters
+def mujoco_plant(scenario: str, plant: dict, cache_dir: Path, scene: str | None = None):
+    """The MuJoCo plant of a run: its scene (``scene``, a file or a shipped name already
+    resolved, else :func:`mujoco_scene` of ``scenario``), the plant parameters
     it shares with the plant FMU (``mu``; ``support_plane``, ``support_depth``,
     ``support_mu``; ``disturbance_rise_time``; spec.MUJOCO_REFUSED are refused there)."""
     from blindgrasp_mujoco import MujocoPlant
     from blindgrasp_mujoco.scene import load_scene, with_support_plane
 
-    data = load_scene(mujoco_scene(scenario, cache_dir))
+    data = load_scene(scene if scene is not None else mujoco_scene(scenario, cache_dir))
     if plant.get("support_plane"):
         depth = plant.get("support_depth", -1.0)
         data = with_support_plane(data, None if depth < 0 else depth, plant.get("support_mu", 0.5))
@@ -523,8 +543,8 @@ def _arg(v) -> str:
     return repr(float(v)) if isinstance(v, float) else str(v)
 
 
-def rust_command(params, fmus, runner, cache_dir, out_csv):
-    law, fe, t_end, scen, ctrl, plant = fmu_settings(params, cache_dir)
+def rust_command(params, fmus, runner, cache_dir, out_csv, scenario=None):
+    law, fe, t_end, scen, ctrl, plant = fmu_settings(params, cache_dir, scenario)
     cmd = [str(runner), "run", "--controller", str(fmus[0]), "--plant", str(fmus[1]),
            "--law", str(law), "--scenario", scen, "--friction-enforced", _arg(fe),
            "--t-end", _arg(t_end), "--out", str(out_csv)]
@@ -545,7 +565,7 @@ def rust_env(cache_dir):
     return env
 
 
-def _simulate_rust(params, seed, fmus, cache_dir, runner):
+def _simulate_rust(params, seed, fmus, cache_dir, runner, scenario=None):
     from blindgrasp_cosim import Results
 
     if tactile_model(params, 0) is not None:  # a tactile error, not merely a default value
@@ -554,25 +574,69 @@ def _simulate_rust(params, seed, fmus, cache_dir, runner):
         raise ValueError("the rust engine has no MuJoCo plant: plant = mujoco needs engine python")
     with tempfile.TemporaryDirectory(prefix="campaign-run-") as d:
         csv = Path(d) / "run.csv"
-        cmd = rust_command(params, fmus, runner, cache_dir, csv)
+        cmd = rust_command(params, fmus, runner, cache_dir, csv, scenario)
         p = subprocess.run(cmd, capture_output=True, text=True, env=rust_env(cache_dir))
         if p.returncode != 0:
             raise RuntimeError(f"grasp-runner exit {p.returncode}: {p.stderr.strip()[-400:]}")
         return Results.from_csv(csv), {"tactile_dropped": 0}
 
 
-def simulate(run: RunSpec, fmus, cache_dir: Path, engine: str = "python", runner=None):
-    """(Results, metrics row) of one run; raises if the co-simulation fails."""
+def run_inputs(params: dict, cache_dir: Path) -> dict:
+    """What a worker needs of a run besides its parameters and the FMUs, made on the client
+    and sent by content (the workers share no files with it): the scenario (a built-in name,
+    or the TOML text of the reading), the true μ the metrics use, and for ``plant = mujoco``
+    the scene (a shipped name, or its JSON exported here by ``grasp-runner mujoco-data``
+    into ``cache_dir``, the client's own cache)."""
+    text = reading_text(params)
+    out = {"mu": scenario_mu(params)}
+    if text is None:
+        out["scenario"] = hand_scenario(params)
+    else:
+        out["scenario_toml"] = text
+    if params.get("plant", PARAMS["plant"].default) == "mujoco":
+        scen = out.get("scenario") or reading_scenario(params, cache_dir)
+        scene = mujoco_scene(scen, cache_dir)
+        from blindgrasp_mujoco.scene import SHIPPED
+
+        out["mujoco_scene"] = scene if scene in SHIPPED else {"json": Path(scene).read_text()}
+    return out
+
+
+def resolve_inputs(inputs: dict, cache: Path) -> tuple[str, str | None]:
+    """(scenario, mujoco scene) of a run's :func:`run_inputs` on the worker: names stay
+    names, texts become files of the worker's cache."""
+    from .transport import local_text
+
+    scen = inputs.get("scenario")
+    if scen is None:
+        scen = local_text(inputs["scenario_toml"], "scenario", ".toml", cache)
+    scene = inputs.get("mujoco_scene")
+    if isinstance(scene, dict):
+        scene = local_text(scene["json"], "mujoco", ".json", cache)
+    return scen, scene
+
+
+def simulate(run: RunSpec, fmus, cache_dir: Path, engine: str = "python", runner=None,
+             inputs: dict | None = None):
+    """(Results, metrics row) of one run; raises if the co-simulation fails. ``inputs``:
+    :func:`run_inputs` (sent by the client), else made here in ``cache_dir``."""
+    if inputs is None:
+        inputs = run_inputs(run.params, cache_dir)
+    scen, scene = resolve_inputs(inputs, cache_dir)
+    t = time.perf_counter()
     if engine == "python":
-        r, extra = _simulate_python(run.params, run.seed, fmus, cache_dir)
+        r, extra = _simulate_python(run.params, run.seed, fmus, cache_dir, scen, scene)
     elif engine == "rust":
-        r, extra = _simulate_rust(run.params, run.seed, fmus, cache_dir, runner)
+        r, extra = _simulate_rust(run.params, run.seed, fmus, cache_dir, runner, scen)
     else:
         raise ValueError(f"unknown engine {engine!r}")
-    law, _, _, _, ctrl, _ = fmu_settings(run.params, cache_dir)
+    t_sim = time.perf_counter() - t
+    law, _, _, _, ctrl, _ = fmu_settings(run.params, cache_dir, scen)
     settings = controller_theorem2_settings(law, ctrl, fmu_start_values(fmus[0]))
-    m = metrics(r, scenario_mu(run.params), settings)
+    m = metrics(r, float(inputs["mu"]), settings)
     m.update(extra)
+    m["sim_s"] = t_sim
+    m["metrics_s"] = time.perf_counter() - t - t_sim
     return r, m
 
 
@@ -716,52 +780,123 @@ def _warn(msg: str) -> None:
     print(msg, file=sys.stderr, flush=True)
 
 
-def execute(run: RunSpec, fmus, out_dir: str, engine: str = "python", runner=None,
-            traces: bool = False) -> dict:
-    """Run one co-simulation unless its row is already stored, store the row atomically
-    in ``out_dir/rows/<run_id>.json`` and return it. Failures are rows with ok = False.
-    A stored file that is not a complete row of this run is set aside and the run redone."""
-    out = Path(out_dir)
-    rows = out / "rows"
-    done = rows / f"{run.run_id}.json"
-    row, bad = read_row(done, run)
-    if row is not None:  # completed before (a restart, or a result lost with a worker)
-        row["_from_store"] = True
-        return row
-    if bad:
-        set_aside(done, bad)
-    _log(out, "start", run.run_id)
+def execute(run: RunSpec, inputs: dict, blobs, engine: str = "python", runner=None,
+            traces: bool = False, expect: dict | None = None, hold: str | None = None) -> dict:
+    """One run on a worker: ``{"row": row, "trace": parquet bytes or None}``. The worker
+    writes nothing of the client's: the FMUs (``blobs``, :class:`transport.FmuBlob`) and
+    the inputs (:func:`run_inputs`) go into its own cache, the row and the trace go back
+    to the client, which stores them. A failed co-simulation is a row with ok = False;
+    a worker with another package than the client's (``expect``) raises
+    :class:`transport.WorkerMismatch` (no row: the client stops the campaign).
+
+    ``hold`` (the campaign's key): the result is also left on the scheduler
+    (:func:`transport.hold_result`) before it is returned, so that a run whose worker dies
+    before the client fetched its result, or whose client died meanwhile, is not run
+    again: a repeated task returns the held result."""
+    from .transport import check_identity, held_result, hold_result, local_fmu, log_execution, \
+        worker_cache_dir
+
+    check_identity(expect)
+    if hold:
+        held = held_result(hold, run.run_id)
+        if held is not None:
+            return held
+    cache = worker_cache_dir()
+    trace = None
+    log_execution("start", run.run_id)
     t = time.perf_counter()
     try:
-        r, m = simulate(run, fmus, out / "scenarios", engine, runner)
+        fmus = tuple(local_fmu(b, cache) for b in blobs)
+        r, m = simulate(run, fmus, cache / "scenarios", engine,
+                        worker_runner(runner) if engine == "rust" else None, inputs)
         row = base_row(run)
         row.update(ok=True, error="", **m)
         if traces:
-            import pyarrow as pa
-            import pyarrow.parquet as pq
-
-            tdir = out / "traces"
-            tdir.mkdir(parents=True, exist_ok=True)
-            tmp = tdir / f".{run.run_id}.{os.getpid()}.tmp"
-            pq.write_table(pa.table(trace_table(r)), tmp)
-            os.replace(tmp, tdir / f"{run.run_id}.parquet")
+            trace = trace_bytes(r)
     except Exception as e:  # a failed run is a row, never a lost run
         tb = traceback.format_exception_only(type(e), e)[-1].strip()
         row = failed_row(run, tb[:2000])
     row["wall_s"] = time.perf_counter() - t
     row["worker_pid"] = os.getpid()
     row["engine"] = engine
-    store_row(out, row)
-    _log(out, "done", run.run_id)
-    return row
+    res = {"row": row, "trace": trace}
+    if hold:
+        hold_result(hold, run.run_id, res)
+    log_execution("done", run.run_id)  # completed and handed over
+    return res
 
 
-def store_row(out: Path, row: dict) -> None:
+def worker_runner(hint=None) -> str:
+    """The worker's ``grasp-runner``: ``hint`` (the client's ``--runner``, which must then
+    be an executable file on the worker), else ``$GRASP_RUNNER``, else target/release or
+    target/debug of the checkout this package is imported from; FileNotFoundError naming
+    what was looked for otherwise."""
+    if hint:
+        if os.path.isfile(hint) and os.access(hint, os.X_OK):
+            return str(hint)
+        raise FileNotFoundError(f"engine rust: runner {hint}: not an executable file on this worker")
+    cands = [c for c in (os.environ.get("GRASP_RUNNER"),
+                         str(REPO / "target" / "release" / "grasp-runner"),
+                         str(REPO / "target" / "debug" / "grasp-runner")) if c]
+    for c in cands:
+        if os.path.isfile(c) and os.access(c, os.X_OK):
+            return c
+    raise FileNotFoundError("engine rust: no grasp-runner on this worker (looked for "
+                            + ", ".join(cands) + "): set GRASP_RUNNER in the worker's "
+                            "environment or build it (cargo build --release -p grasp-runner)")
+
+
+def trace_bytes(r) -> bytes:
+    """:func:`trace_table` as Parquet bytes (what a worker sends back with ``--traces``)."""
+    import pyarrow as pa
+    import pyarrow.parquet as pq
+
+    buf = pa.BufferOutputStream()
+    pq.write_table(pa.table(trace_table(r)), buf)
+    return buf.getvalue().to_pybytes()
+
+
+class StoreError(OSError):
+    """The client could not store a row or a file (a full disk, no permission): the
+    message names the file; nothing half-written is left."""
+
+
+def write_atomic(dest: Path, data: bytes) -> None:
+    """``dest`` replaced by ``data`` in one rename, or :class:`StoreError` naming ``dest``
+    with the temporary file removed (``dest`` keeps its old content, or stays absent)."""
+    tmp = dest.with_name(f".{dest.name}.{os.getpid()}.tmp")
+    try:
+        with open(tmp, "wb") as f:
+            f.write(data)
+            f.flush()
+            os.fsync(f.fileno())
+        os.replace(tmp, dest)
+    except OSError as e:
+        try:
+            os.unlink(tmp)
+        except OSError:
+            pass
+        raise StoreError(e.errno, f"{dest}: cannot store it: {e.strerror or e}") from None
+
+
+def store_row(out: Path, row: dict, trace: bytes | None = None) -> None:
+    """The client stores a run: its trace (if any) first, then its row, each whole or not
+    at all, then a ``stored`` line in ``executions.log``. The row is what makes the run
+    done, so a crash between the two leaves the run to do, never a row without its trace."""
     rows = out / "rows"
-    rows.mkdir(parents=True, exist_ok=True)
-    tmp = rows / f".{row['run_id']}.{os.getpid()}.tmp"
-    tmp.write_text(json.dumps(row, default=_jsonable))
-    os.replace(tmp, rows / f"{row['run_id']}.json")
+    try:
+        rows.mkdir(parents=True, exist_ok=True)
+        if trace is not None:
+            (out / "traces").mkdir(parents=True, exist_ok=True)
+    except OSError as e:
+        raise StoreError(e.errno, f"{rows}: cannot create it: {e.strerror or e}") from None
+    if trace is not None:
+        write_atomic(out / "traces" / f"{row['run_id']}.parquet", trace)
+    write_atomic(rows / f"{row['run_id']}.json", json.dumps(row, default=_jsonable).encode())
+    try:
+        _log(out, "stored", row["run_id"])
+    except OSError:
+        pass  # the log is a diagnostic; the row is stored
 
 
 def _jsonable(o):
@@ -771,7 +906,7 @@ def _jsonable(o):
 
 
 def _log(out: Path, what: str, run_id: str) -> None:
-    """One line per start/finish in ``executions.log`` (O_APPEND: whole lines)."""
+    """One line per row the client stored, in its ``executions.log`` (O_APPEND)."""
     line = f"{what} {run_id} {os.getpid()} {time.time():.6f}\n".encode()
     fd = os.open(out / "executions.log", os.O_WRONLY | os.O_APPEND | os.O_CREAT, 0o644)
     try:
