@@ -95,6 +95,8 @@ def check_reruns_bounded(cl: CampaignCluster, res: dict, hosts: int = 1):
     why = f"{scenarios.summary(res)}\n{cl.diagnostics()}"
     assert set(res["run_twice"]) <= set(res["in_flight"]), why
     assert len(res["run_twice"]) <= MAX_IN_FLIGHT_PER_HOST * hosts, why
+    # nor was any other run even started again
+    assert set(res["started_twice"]) <= set(res["in_flight"]), why
 
 
 def test_clean_campaign_on_separate_hosts(cluster):
@@ -102,7 +104,8 @@ def test_clean_campaign_on_separate_hosts(cluster):
     res = scenarios.clean(cl)
     check_stored_once(cl, res)
     why = f"{scenarios.summary(res)}\n{cl.diagnostics()}"
-    assert res["run_twice"] == [] and res["executed_once"] == res["runs"], why
+    assert res["run_twice"] == res["started_twice"] == [], why
+    assert res["executed_once"] == res["runs"], why
     # the workers could not see the client's files, before or after the campaign
     for w in cl.worker_names:
         for view in (res["views_before"][w], res["views_after"][w]):

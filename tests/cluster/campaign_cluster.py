@@ -259,6 +259,7 @@ class CampaignCluster:
         failed = sorted(frame.loc[~frame["ok"].astype(bool), "run_id"])
         ex = self.executions()
         done = Counter(e.run_id for e in ex if e.what == "done")
+        started = Counter(e.run_id for e in ex if e.what == "start")
         stored_lines = Counter(e.run_id for e in ex if e.what == "stored")
         in_table = Counter(table)
         want = set(run_ids)
@@ -276,6 +277,8 @@ class CampaignCluster:
             "done_lines": sum(done.values()),
             "executed_once": sum(1 for r in run_ids if done[r] == 1),
             "run_twice": sorted(r for r in run_ids if done[r] > 1),
+            # a run started again (its first execution killed, or repeated)
+            "started_twice": sorted(r for r in run_ids if started[r] > 1),
             "never_done": sorted(r for r in run_ids if done[r] == 0),
             "lost": sorted(r for r in run_ids if r not in rows),
             "done_by_host": dict(Counter(e.host for e in ex if e.what == "done")),
@@ -308,7 +311,7 @@ class CampaignCluster:
             self._files.clear()
 
 
-def spec_text(name: str, n: int = 24, t_end: float = 4.0) -> str:
+def spec_text(name: str, n: int = 24, t_end: float = 2.0) -> str:
     """A campaign of ``n`` runs: a grid over the friction-cone margin ε, paper-sim defaults."""
     eps = [round(0.2 + 0.1 * i, 3) for i in range(n)]
     return (f'name = "{name}"\nseed = 7\n[base]\nt_end = {t_end}\n'

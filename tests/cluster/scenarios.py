@@ -99,7 +99,9 @@ def restart_client(cl: CampaignCluster) -> dict:
     time.sleep(1.0)  # the scheduler drops the dead client's tasks (a started one runs on)
     stored_at_restart = cl.stored_rows()
     t_restart = time.time()
+    t1 = time.monotonic()
     rc2 = _finish(cl, cl.start_client(spec, 2), 2)
+    second_s = time.monotonic() - t1
     ex = cl.executions()
     started_before = {e.run_id for e in ex if e.what == "start" and e.t < t_restart
                       and e.host != "client"}
@@ -107,7 +109,7 @@ def restart_client(cl: CampaignCluster) -> dict:
                            and e.host != "client"} & stored_at_restart)
     res = cl.counts(ids)
     res.update(name="restart client", rc=rc2, rc_first=rc1, wall_s=time.monotonic() - t0,
-               fault_at_s=t_fault, rows_at_fault=len(stored_at_restart),
+               fault_at_s=t_fault, rows_at_fault=len(stored_at_restart), second_s=second_s,
                in_flight=sorted(started_before - stored_at_restart),
                rerun_stored=rerun_stored, client2_log=cl.client_log(2))
     return res
@@ -117,8 +119,8 @@ SCENARIOS = {"clean": clean, "kill": kill_worker, "link": link_down, "restart": 
 
 #: the counts a report shows
 SHOWN = ("runs", "rows", "failed", "parquet_rows", "stored_lines", "stored_once", "done_lines",
-         "executed_once", "run_twice", "lost", "in_flight", "rows_at_fault", "done_by_host",
-         "rerun_stored", "wall_s")
+         "executed_once", "run_twice", "started_twice", "lost", "in_flight", "rows_at_fault", "done_by_host",
+         "rerun_stored", "fault_at_s", "second_s", "wall_s")
 
 
 def summary(res: dict) -> str:
