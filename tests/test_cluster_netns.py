@@ -39,9 +39,9 @@ from cluster.campaign_cluster import FMU_NAMES, CampaignCluster  # noqa: E402
 from cluster.netns import unavailable  # noqa: E402
 from conftest import locate_fmu_dir  # noqa: E402
 
-#: a run stays on one worker thread: at most the one it runs and the one queued behind
-#: it (worker-saturation 1.1 of one thread) and one finished whose result was not
-#: fetched yet are on a host when it fails
+#: runs a failing host may leave to be done again: a worker of one thread holds the one it
+#: runs and one queued behind it (the scheduler's worker-saturation 1.1), and finished
+#: ones whose results the client has not fetched yet (one, on a client keeping up)
 MAX_IN_FLIGHT_PER_HOST = 3
 
 

@@ -129,6 +129,10 @@ class CampaignCluster:
         missing = [n for n in FMU_NAMES if not (self.fmu_src / n).is_file()]
         if missing:
             raise FileNotFoundError(f"{missing} not in {self.fmu_src}: run `cargo xtask fmu`")
+        for p in (self.root, REPO / "python"):
+            if p.resolve().is_relative_to(self.fmu_src):
+                raise ValueError(f"the FMU directory {self.fmu_src} holds {p}: the workers, "
+                                 "which must not see the FMUs' directory, need it")
         self.fmu_copy.mkdir(parents=True)
         for n in FMU_NAMES:
             shutil.copyfile(self.fmu_src / n, self.fmu_copy / n)
