@@ -395,6 +395,7 @@ def run_campaign(campaign: Campaign, out_dir, fmus, *, workers: int | None = Non
     cache = out / "scenarios"  # the client's own: scenario readings, MuJoCo scene exports
     t0 = time.perf_counter()
     n_workers = None
+    t_started = None
     own = client is None
     cluster = None
     n_fail = 0
@@ -413,6 +414,7 @@ def run_campaign(campaign: Campaign, out_dir, fmus, *, workers: int | None = Non
         futs = []
         try:
             n_workers = check_workers_identity(client)
+            t_started = time.perf_counter()
             expect = identity()
             hold = campaign_key(campaign.spec_hash, out)
 
@@ -514,7 +516,9 @@ def run_campaign(campaign: Campaign, out_dir, fmus, *, workers: int | None = Non
                "failed_now": n_fail, "failed_total": int((~table["ok"]).sum()),
                "wall_s": wall,
                "runs_per_s": ((len(runs) - len(have)) / wall) if len(runs) > len(have) else float("nan"),
-               "workers": n_workers, "engine": engine, "out": str(out), **cost_summary(costs, wall, n_workers)}
+               "workers": n_workers, "engine": engine, "out": str(out),
+               "start_s": (t_started - t0) if t_started else 0.0,
+               **cost_summary(costs, wall - ((t_started - t0) if t_started else 0.0), n_workers)}
     try:
         (out / "last_summary.json").write_text(json.dumps(summary, indent=1))
     except OSError as e:
@@ -533,7 +537,9 @@ def cost_summary(costs, wall: float, n_workers) -> dict:
 
     busy = sum(c[0] for c in costs if isinstance(c[0], (int, float)) and c[0] == c[0])
     cap = wall * n_workers if n_workers else float("nan")
-    return {"run_wall_median_s": med(0), "run_sim_median_s": med(1),
+    return {"running_s": wall,
+            "runs_per_s_running": len(costs) / wall if costs and wall > 0 else float("nan"),
+            "run_wall_median_s": med(0), "run_sim_median_s": med(1),
             "run_metrics_median_s": med(2), "worker_busy_s": busy,
             "worker_busy_fraction": busy / cap if cap and cap == cap and cap > 0 else float("nan")}
 
@@ -544,10 +550,12 @@ def cost_lines(s: dict) -> list[str]:
         return []
     w, sim, m = s["run_wall_median_s"], s["run_sim_median_s"], s["run_metrics_median_s"]
     rest = w - (sim if sim == sim else 0.0) - (m if m == m else 0.0)
-    return [f"per run in a worker (median): {w * 1e3:.1f} ms = co-simulation {sim * 1e3:.1f} ms"
+    return [f"start (cluster, inputs, the workers' check) {s['start_s']:.1f} s, then "
+            f"{s['runs_per_s_running']:.2f} runs/s for {s['running_s']:.1f} s",
+            f"per run in a worker (median): {w * 1e3:.1f} ms = co-simulation {sim * 1e3:.1f} ms"
             f" + metrics {m * 1e3:.1f} ms + inputs/cache/trace {rest * 1e3:.1f} ms",
             f"workers busy {100 * s['worker_busy_fraction']:.0f} % of {s['workers']} x "
-            f"{s['wall_s']:.1f} s; the rest: scheduling, transfer, the client's stores"]
+            f"{s['running_s']:.1f} s; the rest: scheduling, transfer, the client's stores"]
 
 
 def _bar(total, name, on):
