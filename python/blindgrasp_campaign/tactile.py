@@ -3,7 +3,9 @@
 The model (:class:`TactileModel`, built per run by :func:`tactile_model`) sits between
 the plant's ``p_fc``/``contact_valid`` outputs and the controller's inputs (the fmpy
 master's ``tactile_hook``): noise, a bias, dropouts (single ticks or bursts) and a lost
-contact. The knee studies (:func:`knee_paper`, :func:`knee_allegro`) raise each error
+contact. Its draws do not depend on the simulation: :meth:`TactileModel.table` makes
+them in advance into a :class:`TactileTable` that the Rust master applies
+(``grasp-runner run --tactile-table``) with the hook's results bit for bit. The knee studies (:func:`knee_paper`, :func:`knee_allegro`) raise each error
 until the grasp slips; :func:`analyse_knee` draws the slip probability with its 95 %
 Wilson interval and marks the knee.
 """
@@ -126,6 +128,106 @@ class TactileModel:
         self.last = meas.copy()
         p_fc[:] = meas
 
+    def table(self, times) -> TactileTable:
+        """What this model as the hook would do at the ticks of ``times`` (t_0 .. t_{N-1}
+        [s], the master's tick times: the lost contact's interval is read off them)
+        given the same seed: its draws in the hook's order, per tick the noise (n, 3)
+        if ``noise_m`` > 0, then from the second tick on the dropout uniforms (n) if
+        ``dropout`` > 0. The model must be fresh (no tick run) and is left unchanged
+        (the draws are made on a copy). An inactive model (:attr:`active` false, the
+        one :func:`tactile_model` gives None for and no hook runs) gives the identity:
+        bias and e −0.0, nothing stale."""
+        import copy
+
+        if self.ticks or self.last is not None:
+            raise ValueError(f"table: the model has run {self.ticks} tick(s); a table "
+                             f"starts at tick 0 (build a fresh model with the same seed)")
+        times = np.asarray(times, dtype=np.float64)
+        if times.ndim != 1 or times.size == 0:
+            raise ValueError(f"table: times must be a non-empty 1-d array, got shape {times.shape}")
+        n = self.bias.shape[0]
+        e = np.full((times.size, n, 3), -0.0)
+        stale = np.zeros((times.size, n), dtype=bool)
+        if not self.active:
+            return TactileTable(np.full((n, 3), -0.0), e, stale, 0, 0, 0)
+        m = copy.deepcopy(self)
+        for k, t in enumerate(times):
+            if m.noise_m > 0:
+                e[k] = m.noise_m * m.rng.standard_normal((n, 3))
+            if k > 0:
+                if m.dropout > 0:
+                    stale[k] |= m._dropouts(n)
+                if m._contact_lost(float(t)):
+                    stale[k, m.lost_contact] = True
+                    m.lost_ticks += 1
+                m.dropped += int(stale[k].sum())
+        return TactileTable(self.bias.copy(), e, stale, m.dropped, m.bursts, m.lost_ticks)
+
+
+class TactileTable:
+    """What a :class:`TactileModel` hook does over a run, its random draws made in
+    advance (:meth:`TactileModel.table`): the Rust master's ``grasp-runner run
+    --tactile-table`` applies it (``grasp_master::tactile``) with the results of the
+    hook bit for bit. Per tick k and contact i::
+
+        meas_i = valid_i ? (p_fc_i + bias_i) + e[k, i] : p_fc_i     (this order of f64 ops)
+        k >= 1 and stale[k, i]:  meas_i = last_i                    (the last delivered)
+        last = meas
+
+    ``bias`` (n, 3) [m]; ``e`` (N, n, 3) [m], the term the hook adds after the bias
+    (``noise_m * standard_normal``; −0.0 where the hook adds nothing, x + (−0.0) = x
+    for every x); ``stale`` (N, n) bool. The counters are those the hook reports
+    after these N ticks; none depends on the simulation (``dropped`` counts the stale
+    samples whether the contact is valid or not, :meth:`dropped_over` for a shorter
+    run)."""
+
+    def __init__(self, bias, e, stale, dropped: int, bursts: int, lost_ticks: int):
+        self.bias = np.asarray(bias, dtype=np.float64)
+        self.e = np.asarray(e, dtype=np.float64)
+        self.stale = np.asarray(stale, dtype=bool)
+        n = self.bias.shape[0]
+        if self.bias.shape != (n, 3) or self.e.shape[1:] != (n, 3) or \
+                self.stale.shape != self.e.shape[:2]:
+            raise ValueError(f"shapes: bias {self.bias.shape}, e {self.e.shape}, "
+                             f"stale {self.stale.shape}")
+        self.dropped, self.bursts, self.lost_ticks = int(dropped), int(bursts), int(lost_ticks)
+
+    @property
+    def n_contacts(self) -> int:
+        return self.bias.shape[0]
+
+    @property
+    def n_ticks(self) -> int:
+        return self.e.shape[0]
+
+    def dropped_over(self, ticks: int) -> int:
+        """The hook's ``dropped`` after the first ``ticks`` ticks."""
+        return int(self.stale[:ticks].sum())
+
+    def apply(self, k: int, p_fc: np.ndarray, valid: np.ndarray, last):
+        """The perturbation at tick k (numpy; what the Rust master does): returns
+        (meas, last) for the (n, 3) ``p_fc`` and the (n,) ``valid`` of the tick and the
+        ``last`` returned at tick k − 1 (None at tick 0)."""
+        meas = np.where(valid[:, None], (p_fc + self.bias) + self.e[k], p_fc)
+        if last is not None:
+            meas[self.stale[k]] = last[self.stale[k]]
+        return meas, meas.copy()
+
+    def table_bytes(self) -> bytes:
+        """The layout of ``grasp_master::tactile`` (little-endian f64, no header): the
+        bias, 3n values (contact-major: contact 0's x, y, z, then contact 1's, ...),
+        then per tick k = 0 .. N−1 e[k] (3n values, same order) and the stale mask
+        (n values, 0.0 or 1.0): 8 (3n + 4nN) bytes."""
+        ticks = np.concatenate((self.e.reshape(self.n_ticks, -1),
+                                self.stale.astype(np.float64)), axis=1)
+        return (self.bias.astype("<f8").tobytes() + ticks.astype("<f8").tobytes())
+
+    def write_table(self, path) -> Path:
+        """:meth:`table_bytes` into ``path`` (for ``grasp-runner run --tactile-table``)."""
+        path = Path(path)
+        path.write_bytes(self.table_bytes())
+        return path
+
 
 def tactile_model(params: dict, seed: int) -> TactileModel | None:
     """The run's model, None when its parameters add no error."""
@@ -137,6 +239,13 @@ def tactile_model(params: dict, seed: int) -> TactileModel | None:
                      lost_at_s=params.get("tactile_lost_at_s", 0.0),
                      lost_for_s=params.get("tactile_lost_for_s", LOST_FOR_DEFAULT_S))
     return m if m.active else None
+
+
+def tactile_table(params: dict, seed: int, times) -> TactileTable | None:
+    """The table of the run's model (:func:`tactile_model`) over the tick times
+    ``times``, None when its parameters add no error."""
+    m = tactile_model(params, seed)
+    return None if m is None else m.table(times)
 
 
 #: `tactile_lost_for_s` default: the longest run (`t_end` ≤ 120 s), i.e. to the end

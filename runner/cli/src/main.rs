@@ -341,6 +341,11 @@ struct RunArgs {
     /// `bus_joint_map` on both FMUs [default: the FMUs' own, the paper-sim map]
     #[arg(long, value_name = "FILE")]
     joint_map: Option<PathBuf>,
+    /// A tactile measurement perturbation of the controller's p_fc: the table of
+    /// the campaign's tactile model (layout: grasp_master::tactile; made by
+    /// TactileModel.table in python/blindgrasp_campaign/tactile.py)
+    #[arg(long, value_name = "FILE", conflicts_with_all = ["save_state", "resume"])]
+    tactile_table: Option<PathBuf>,
 }
 
 fn main() -> ExitCode {
@@ -528,6 +533,11 @@ fn boolean(flag: &str, s: &str) -> Result<bool> {
         .ok_or_else(|| cfg_err(format!("{flag}: not a boolean: {s}")))
 }
 
+fn tactile_bytes(p: &std::path::Path) -> Result<Vec<u8>> {
+    let max = grasp_master::tactile::MAX_TACTILE_TABLE_BYTES;
+    grasp_master::input::read_bytes_checked(p, "tactile table", max)
+}
+
 fn cmd_run(a: RunArgs) -> Result<()> {
     let mut spec = RunSpec::new(&grasp_master::default_fmu_dir());
     let mut out = String::from("out/run.csv");
@@ -624,6 +634,7 @@ fn cmd_run(a: RunArgs) -> Result<()> {
         a.resume.as_deref(),
         a.save_state.as_deref().zip(a.at),
     )?;
+    let tactile = a.tactile_table.as_deref().map(tactile_bytes).transpose()?;
     // the output file is created before anything runs (a bad path costs no run)
     let mut csv = if out == "none" {
         None
@@ -637,7 +648,12 @@ fn cmd_run(a: RunArgs) -> Result<()> {
     if let Some(s) = &spec.scenario {
         grasp_replay::scenario::scenario_text(s)?;
     }
-    let pair = LoadedPair::load(&spec)?;
+    let mut pair = LoadedPair::load(&spec)?;
+    if let Some(b) = &tactile {
+        let table =
+            grasp_master::tactile::TactileTable::from_bytes_for_contacts(b, pair.n_contacts());
+        pair.set_tactile(table?)?;
+    }
     let mu_v = match mu_opt.or(pair.plant_mu()) {
         Some(m) => m,
         None => {

@@ -1,6 +1,6 @@
 //! The pair of FMUs as one run: [`RunSpec`] (both FMUs, the law, the scenario,
-//! the overrides, the coupling), [`LoadedPair`] and [`run_pair`] over the master loop
-//! (the arrays coupling) or the bus loop (`grasp_fmi::bus`).
+//! the overrides, the coupling, a tactile table), [`LoadedPair`] and [`run_pair`]
+//! over the master loop (the arrays coupling) or the bus loop (`grasp_fmi::bus`).
 
 use std::path::{Path, PathBuf};
 use std::time::Instant;
@@ -9,10 +9,9 @@ use grasp_fmi::{
     CONTROLLER_FMU, ControllerConfig, ControllerFmu, Coupling, PLANT_FMU, PlantConfig, PlantFmuHand,
 };
 use grasp_law::LawKind;
-use grasp_master::closed_loop::{
-    Checkpoint, RunOptions, run_closed_loop_into, run_closed_loop_partial, run_segment_into,
-};
+use grasp_master::closed_loop::{Checkpoint, NoCheckpoint, RunOptions, run_segment_tactile_into};
 use grasp_master::record::{Recording, RowSink};
+use grasp_master::tactile::TactileTable;
 use grasp_master::{Result, RunnerError};
 
 /// One co-simulation of the controller FMU with the plant FMU.
@@ -32,6 +31,10 @@ pub struct RunSpec {
     /// The bus coupling's `bus_joint_map` text, set on both FMUs (`None`: the
     /// FMUs' default, the paper-sim map).
     pub joint_map: Option<String>,
+    /// A tactile measurement perturbation of the controller's p_fc
+    /// (`grasp_master::tactile`; the arrays coupling only, a run from t0 that saves
+    /// no states, the table covering every tick).
+    pub tactile: Option<TactileTable>,
 }
 
 impl RunSpec {
@@ -47,6 +50,7 @@ impl RunSpec {
             plant_overrides: Vec::new(),
             coupling: Coupling::Arrays,
             joint_map: None,
+            tactile: None,
         }
     }
 }
@@ -80,6 +84,7 @@ pub struct LoadedPair {
     hand: PlantFmuHand,
     t_end: f64,
     coupling: Coupling,
+    tactile: Option<TactileTable>,
 }
 
 impl LoadedPair {
@@ -91,6 +96,7 @@ impl LoadedPair {
             hand,
             t_end: spec.t_end,
             coupling: spec.coupling,
+            tactile: spec.tactile.clone(),
         })
     }
 
@@ -98,6 +104,21 @@ impl LoadedPair {
     /// run stopped before the plant was initialised).
     pub fn plant_mu(&self) -> Option<f64> {
         self.hand.contact_mu()
+    }
+
+    /// The hand's number of contacts (what a tactile table must be made for).
+    pub fn n_contacts(&self) -> usize {
+        grasp_master::Hand::dims(&self.hand).n_contacts
+    }
+
+    /// Sets the run's tactile table (as [`RunSpec::tactile`]; a table read from a
+    /// file once the hand's contacts are known, [`Self::n_contacts`]).
+    pub fn set_tactile(&mut self, table: TactileTable) -> Result<()> {
+        if self.coupling == Coupling::Bus {
+            return Err(RunnerError::Config(TACTILE_NOT_BUS.into()));
+        }
+        self.tactile = Some(table);
+        Ok(())
     }
 
     /// Run from 0 to `t_end`, each row into `sink` as it comes (memory does not
@@ -110,9 +131,14 @@ impl LoadedPair {
             t_end: self.t_end,
         };
         let failure = match self.coupling {
-            Coupling::Arrays => {
-                run_closed_loop_into(&mut self.controller, &mut self.hand, &opts, sink)?
-            }
+            Coupling::Arrays => run_segment_tactile_into(
+                &mut self.controller,
+                &mut self.hand,
+                &opts,
+                sink,
+                &mut NoCheckpoint,
+                self.tactile.as_ref(),
+            )?,
             Coupling::Bus => {
                 grasp_fmi::bus::run_bus_into(&mut self.controller, &mut self.hand, &opts, sink)?
             }
@@ -138,7 +164,7 @@ impl LoadedPair {
             return self.run_into(sink);
         }
         let t = Instant::now();
-        let failure = run_segment_into(
+        let failure = run_segment_tactile_into(
             &mut self.controller,
             &mut self.hand,
             &RunOptions {
@@ -147,6 +173,7 @@ impl LoadedPair {
             },
             sink,
             cp,
+            self.tactile.as_ref(),
         )?;
         Ok((failure, t.elapsed().as_secs_f64()))
     }
@@ -161,13 +188,18 @@ pub fn run_pair_partial(spec: &RunSpec) -> Result<RunOutput> {
         t0: 0.0,
         t_end: spec.t_end,
     };
-    let (recording, failure) = match spec.coupling {
-        Coupling::Arrays => run_closed_loop_partial(&mut controller, &mut hand, &opts)?,
+    let mut recording = Recording::default();
+    let failure = match spec.coupling {
+        Coupling::Arrays => run_segment_tactile_into(
+            &mut controller,
+            &mut hand,
+            &opts,
+            &mut recording,
+            &mut NoCheckpoint,
+            spec.tactile.as_ref(),
+        )?,
         Coupling::Bus => {
-            let mut rec = Recording::default();
-            let failure =
-                grasp_fmi::bus::run_bus_into(&mut controller, &mut hand, &opts, &mut rec)?;
-            (rec, failure)
+            grasp_fmi::bus::run_bus_into(&mut controller, &mut hand, &opts, &mut recording)?
         }
     };
     Ok(RunOutput {
@@ -178,8 +210,14 @@ pub fn run_pair_partial(spec: &RunSpec) -> Result<RunOutput> {
     })
 }
 
+const TACTILE_NOT_BUS: &str =
+    "tactile table: not with --coupling bus (the tactile values go as CAN frames)";
+
 /// Both FMUs of `spec`, loaded and configured for its coupling.
 fn load_both(spec: &RunSpec) -> Result<(ControllerFmu, PlantFmuHand)> {
+    if spec.tactile.is_some() && spec.coupling == Coupling::Bus {
+        return Err(RunnerError::Config(TACTILE_NOT_BUS.into()));
+    }
     let ccfg = ControllerConfig {
         law: spec.law.map(grasp_law::fmu_value),
         overrides: spec.controller_overrides.clone(),

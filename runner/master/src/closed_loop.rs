@@ -2,7 +2,8 @@
 //!
 //! Per tick k, t_k = t0 + k·T_s (integer ticks, [`TickGrid`]):
 //!
-//! 1. `hand.read_sensors()`: q, n_g, p_fc, contact_valid at t_k;
+//! 1. `hand.read_sensors()`: q, n_g, p_fc, contact_valid at t_k (then, with a
+//!    [`TactileTable`], its perturbation of p_fc: [`crate::tactile`]);
 //! 2. `controller.tick()`: for the FMU, Event Mode → `fmi3SetClock(joints_clock,
 //!    contacts_clock)` → set q, n_g, p_fc, contact_valid → get `tau` while the clocks
 //!    are active → `fmi3UpdateDiscreteStates` until settled → `fmi3EnterStepMode`;
@@ -22,6 +23,7 @@ use crate::error::{Result, RunnerError};
 use crate::hand::{Hand, SensorSample};
 use crate::record::{Recording, RowSink};
 use crate::schedule::TickGrid;
+use crate::tactile::TactileTable;
 
 /// Time span of a run.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -167,6 +169,26 @@ where
     C: SampledController + ?Sized,
     H: Hand + ?Sized,
 {
+    run_segment_tactile_into(controller, hand, opts, sink, cp, None)
+}
+
+/// [`run_segment_into`] with the controller's p_fc perturbed by `tactile` at every
+/// tick ([`crate::tactile`]; the recording keeps the hand's values). The table must
+/// cover every tick of the run and the run must start at tick 0 and not save its
+/// states (the perturbation's last delivered values are not saved): errors before
+/// the first tick otherwise.
+pub fn run_segment_tactile_into<C, H>(
+    controller: &mut C,
+    hand: &mut H,
+    opts: &RunOptions,
+    sink: &mut dyn RowSink,
+    cp: &mut dyn Checkpoint<C, H>,
+    tactile: Option<&TactileTable>,
+) -> Result<Option<RunnerError>>
+where
+    C: SampledController + ?Sized,
+    H: Hand + ?Sized,
+{
     let (dc, dh) = (controller.dims(), hand.dims());
     if dc != dh {
         return Err(RunnerError::Config(format!(
@@ -179,6 +201,16 @@ where
         check_scales(controller, hand)?;
         let grid = TickGrid::new(opts.t0, ts, opts.t_end)?;
         cp.check_grid(&grid)?;
+        if let Some(t) = tactile {
+            if cp.first_tick() > 0 || cp.save_tick().is_some() {
+                return Err(RunnerError::Config(
+                    "tactile table: not in a run resumed from saved states or saving them \
+                     (--resume, --save-state: its last delivered values are not saved)"
+                        .into(),
+                ));
+            }
+            t.check_run(dh.n_contacts, grid.n_steps() + 1)?;
+        }
         if cp.first_tick() > 0 {
             cp.restore(controller, hand)?;
         }
@@ -203,6 +235,7 @@ where
     let mut row: Vec<f64> = Vec::with_capacity(columns.len());
     let (first, save_at) = (cp.first_tick(), cp.save_tick());
     let mut rows = 0u64;
+    let mut measured = tactile.map(TactileTable::start);
     let result = (|| -> Result<()> {
         for k in first..=grid.n_steps() {
             if save_at == Some(k) {
@@ -210,6 +243,9 @@ where
             }
             let t = grid.time(k);
             hand.read_sensors(&mut sensors)?;
+            if let Some(m) = measured.as_mut() {
+                m.apply(k, &mut sensors)?;
+            }
             controller.tick(k, t, &sensors, &mut tau)?;
             row.clear();
             row.push(t);

@@ -10,6 +10,8 @@
 //!   Gauss–Seidel), recording every output each tick ([`record::Recording`], CSV),
 //!   with a [`closed_loop::Checkpoint`] for a run split across processes.
 //! - [`schedule::TickGrid`]: t_k = t0 + k·T_s, never accumulated.
+//! - [`tactile::TactileTable`]: a precomputed tactile measurement perturbation
+//!   (noise, bias, stale samples) between the hand's p_fc and the controller.
 //! - [`input`]: checked reads of every input file; [`error::RunnerError`]: the one
 //!   error type of the runner's crates.
 #![deny(clippy::unwrap_used)]
@@ -23,6 +25,7 @@ pub mod hand;
 pub mod input;
 pub mod record;
 pub mod schedule;
+pub mod tactile;
 
 /// The default FMU directory: `$FMU_DIR` if set; else `target/fmu` in the
 /// current directory if it exists; else `target/fmu` of the source tree this
