@@ -29,7 +29,7 @@ sys.path.insert(0, str(ROOT / "python"))
 
 from blindgrasp_campaign.run import fmu_settings, rust_command, rust_env  # noqa: E402
 from blindgrasp_campaign.tactile import (  # noqa: E402
-    TactileModel, TactileTable, tactile_model, tactile_table)
+    TactileModel, TactileTable, tactile_model, tactile_table, tick_times)
 from conftest import runner_binary  # noqa: E402
 
 T_END = 0.3
@@ -150,6 +150,8 @@ def test_the_runner_with_the_table_records_the_fmpy_hooks_run_bit_for_bit(runs):
     py, rs, py0, rs0 = runs["py"], runs["rs"], runs["py0"], runs["rs0"]
     assert rs.columns == py.columns and rs.data.shape == py.data.shape
     assert py["time"][-1] == pytest.approx(T_END) and len(py) == runs["table"].n_ticks
+    # the tick times can be had before the run: the grid's
+    assert (bits(tick_times(T_END, py.info["sample_period"])) == bits(py["time"])).all()
     # the CSV is exact: without a tactile model the two masters agree bit for bit
     assert rs0.columns == py0.columns and _same(rs0.data, py0.data).all()
     bad = np.argwhere(~_same(rs.data, py.data))

@@ -241,6 +241,16 @@ def tactile_model(params: dict, seed: int) -> TactileModel | None:
     return m if m.active else None
 
 
+def tick_times(t_end: float, sample_period: float, t0: float = 0.0) -> np.ndarray:
+    """t_0 .. t_N of the masters' tick grid (t_k = t0 + k T_s, N by the grid's rule,
+    ``blindgrasp_cosim.cosim.n_steps``): the times the hook sees, for :meth:`TactileModel.table`
+    of a run not yet made (``sample_period``: the controller's, e.g. the recording's
+    ``info["sample_period"]``)."""
+    from blindgrasp_cosim.cosim import n_steps
+
+    return np.array([t0 + k * sample_period for k in range(n_steps(t0, sample_period, t_end) + 1)])
+
+
 def tactile_table(params: dict, seed: int, times) -> TactileTable | None:
     """The table of the run's model (:func:`tactile_model`) over the tick times
     ``times``, None when its parameters add no error."""
