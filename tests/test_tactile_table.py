@@ -12,6 +12,7 @@ bit for bit.
   too; the runner's CSV is shortest round-trip text, and the run without a table is
   bit-identical to the fmpy master's run without a hook), the counters equal, and the
   controller's output differs from the undisturbed run's;
+- the same with contacts turning invalid (the real hand losing its grasp, 0.5 s);
 - the table of a model without errors changes nothing (the CSV byte for byte);
 - refusals: a short table, a table of the wrong length, with --coupling bus, with
   --resume / --save-state.
@@ -203,3 +204,23 @@ def test_the_runner_refuses_tables_it_cannot_apply(fmus, runs):
         p = _rust_run(fmus, PARAMS, cache, d / "x.csv", "--tactile-table", str(runs["path"]),
                       *extra, check=False)
         assert p.returncode != 0 and "tactile" in p.stderr, (extra, p.stderr)
+
+
+def test_invalid_contacts_pass_as_in_the_hook(fmus, tmp_path):
+    # the real hand (fingertip radius 0.012 m) under the same errors loses its grasp:
+    # contacts turn invalid (from about 0.13 s on) and the hook passes them unchanged
+    from blindgrasp_cosim import Results
+
+    params = dict(PARAMS, hand="allegro", t_end=0.5)
+    py, hook = _python_run(fmus, params, SEED, tmp_path)
+    invalid = int((py["plant.contact_valid"] == 0).sum())
+    assert invalid > 0
+    table = tactile_table(params, SEED, py["time"])
+    p = _rust_run(fmus, params, tmp_path, tmp_path / "rs.csv", "--tactile-table",
+                  str(table.write_table(tmp_path / "t.bin")), check=False)
+    # the runner writes the whole recording, then refuses a run whose controller
+    # rejected most ticks (the fmpy master reports no such verdict)
+    assert p.returncode == 0 or "rejected or failed" in p.stderr, p.stderr
+    rs = Results.from_csv(tmp_path / "rs.csv")
+    assert rs.data.shape == py.data.shape and _same(rs.data, py.data).all()
+    assert hook.dropped == table.dropped > 0
