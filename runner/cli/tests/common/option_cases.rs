@@ -258,6 +258,12 @@ pub const CASES: &[Case] = &[
     ),
     case(
         "run",
+        "--tactile-table",
+        run!("--tactile-table", "{D}/fifo"),
+        Refused("tactile table {D}/fifo: not a regular file"),
+    ),
+    case(
+        "run",
         "--resume",
         run!("--resume", "{D}/no-saved-state"),
         Refused("no-saved-state"),
