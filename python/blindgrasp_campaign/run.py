@@ -523,11 +523,15 @@ def _arg(v) -> str:
     return repr(float(v)) if isinstance(v, float) else str(v)
 
 
-def rust_command(params, fmus, runner, cache_dir, out_csv):
+def rust_command(params, fmus, runner, cache_dir, out_csv=None):
+    """``grasp-runner run`` of a run (with ``--out out_csv`` if given); ``[2:]`` of it
+    without ``--out`` is the request of ``grasp-runner serve``."""
     law, fe, t_end, scen, ctrl, plant = fmu_settings(params, cache_dir)
     cmd = [str(runner), "run", "--controller", str(fmus[0]), "--plant", str(fmus[1]),
            "--law", str(law), "--scenario", scen, "--friction-enforced", _arg(fe),
-           "--t-end", _arg(t_end), "--out", str(out_csv)]
+           "--t-end", _arg(t_end)]
+    if out_csv is not None:
+        cmd += ["--out", str(out_csv)]
     for k, v in ctrl.items():
         cmd += ["--set", f"{k}={_arg(v)}"]
     for k, v in plant.items():
@@ -546,19 +550,17 @@ def rust_env(cache_dir):
 
 
 def _simulate_rust(params, seed, fmus, cache_dir, runner):
-    from blindgrasp_cosim import Results
+    """The run on this worker's ``grasp-runner serve`` (:mod:`.serve`: one long-lived
+    runner per worker process, the FMUs loaded once; the recording comes back as
+    float64 values, the same as ``grasp-runner run``'s CSV)."""
+    from .serve import run_on_server
 
     if tactile_model(params, 0) is not None:  # a tactile error, not merely a default value
         raise ValueError("the rust engine has no tactile measurement model: use engine python")
     if params.get("plant", PARAMS["plant"].default) == "mujoco":
         raise ValueError("the rust engine has no MuJoCo plant: plant = mujoco needs engine python")
-    with tempfile.TemporaryDirectory(prefix="campaign-run-") as d:
-        csv = Path(d) / "run.csv"
-        cmd = rust_command(params, fmus, runner, cache_dir, csv)
-        p = subprocess.run(cmd, capture_output=True, text=True, env=rust_env(cache_dir))
-        if p.returncode != 0:
-            raise RuntimeError(f"grasp-runner exit {p.returncode}: {p.stderr.strip()[-400:]}")
-        return Results.from_csv(csv), {"tactile_dropped": 0}
+    args = rust_command(params, fmus, runner, cache_dir)[2:]
+    return run_on_server(runner, rust_env(cache_dir), args), {"tactile_dropped": 0}
 
 
 def simulate(run: RunSpec, fmus, cache_dir: Path, engine: str = "python", runner=None):

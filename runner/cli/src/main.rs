@@ -18,6 +18,7 @@ use grasp_master::record::{RunCsv, Tee, check_output_dir};
 use grasp_master::{Result, RunnerError};
 
 mod config;
+mod serve;
 
 #[derive(Debug, Parser)]
 #[command(
@@ -66,7 +67,27 @@ enum Command {
     /// python/blindgrasp_mujoco): the hand's chains, the object, the initial grasp and
     /// forward-kinematics samples of the project's hand model, as JSON
     MujocoData(MujocoDataArgs),
+    /// Runs for a long-lived client: one request per stdin line (JSON
+    /// `{"args": [...]}` with `run`'s arguments, no --out), each answered on stdout
+    /// (a JSON line, then the recording as little-endian f64); the FMUs stay loaded
+    /// between requests
+    #[command(long_about = SERVE_LONG_ABOUT)]
+    Serve,
 }
+
+const SERVE_LONG_ABOUT: &str = "\
+Runs for a long-lived client (the campaign's rust engine): reads one request per
+line from stdin, JSON {\"args\": [...]} where args are exactly the arguments of
+`grasp-runner run` (--out, --save-state and --resume are refused), runs it
+without writing a file and answers on stdout with one JSON line
+
+    {\"ok\": true, \"columns\": [...], \"rows\": N, \"wall_s\": x, \"load_s\": y}
+
+followed by exactly N*len(columns) little-endian f64 values (row-major; the
+values of `run`'s CSV, bit for bit), or {\"ok\": false, \"error\": \"...\"} where
+`run` would fail (also for a bad request line, or one over 1 MiB; the server
+goes on). End of input: exit 0. The FMUs are imported once per server and kept
+loaded between requests. Logs go to stderr.";
 
 /// `mujoco-data`'s options.
 #[derive(Debug, Args)]
@@ -380,6 +401,7 @@ fn real_main(cli: Cli) -> Result<ExitCode> {
         Command::Replay(a) => grasp_replay::cmd_replay(&a.args).map(|()| ExitCode::SUCCESS),
         Command::Frames(a) => cmd_frames(a).map(|()| ExitCode::SUCCESS),
         Command::MujocoData(a) => cmd_mujoco_data(a).map(|()| ExitCode::SUCCESS),
+        Command::Serve => serve::cmd_serve().map(|()| ExitCode::SUCCESS),
     }
 }
 
@@ -528,9 +550,24 @@ fn boolean(flag: &str, s: &str) -> Result<bool> {
         .ok_or_else(|| cfg_err(format!("{flag}: not a boolean: {s}")))
 }
 
-fn cmd_run(a: RunArgs) -> Result<()> {
+/// `run`'s options resolved (the config file, then the command line): the run and
+/// what `run` does around it. Shared by `run` and `serve` (one request = one `run`'s
+/// arguments).
+pub(crate) struct RunPlan {
+    pub(crate) spec: RunSpec,
+    /// `--out` / `out` if given (`run`'s default: out/run.csv).
+    pub(crate) out: Option<String>,
+    mu: Option<f64>,
+    save_state: Option<PathBuf>,
+    at: Option<f64>,
+    resume: Option<PathBuf>,
+}
+
+/// Every option of `run` checked and applied to a [`RunSpec`] (nothing runs, no
+/// file is written; the config file and a joint map are read).
+pub(crate) fn run_plan(a: RunArgs) -> Result<RunPlan> {
     let mut spec = RunSpec::new(&grasp_master::default_fmu_dir());
-    let mut out = String::from("out/run.csv");
+    let mut out: Option<String> = None;
     let mut mu_opt: Option<f64> = None;
     // (section, key, value): the config file first, then the command line
     let mut entries: Vec<(String, String, String)> = Vec::new();
@@ -590,7 +627,7 @@ fn cmd_run(a: RunArgs) -> Result<()> {
             ("", "t_end") => {
                 spec.t_end = seconds(&value).map_err(|e| cfg_err(format!("t_end: {e}")))?
             }
-            ("", "out") => out = value,
+            ("", "out") => out = Some(value),
             ("", "mu") => mu_opt = Some(mu(&value).map_err(|e| cfg_err(format!("mu: {e}")))?),
             ("controller", _) => spec.controller_overrides.push((key, value)),
             ("plant", _) => spec.plant_overrides.push((key, value)),
@@ -618,41 +655,75 @@ fn cmd_run(a: RunArgs) -> Result<()> {
             1 << 20,
         )?);
     }
+    Ok(RunPlan {
+        spec,
+        out,
+        mu: mu_opt,
+        save_state: a.save_state,
+        at: a.at,
+        resume: a.resume,
+    })
+}
+
+impl RunPlan {
+    /// The saved states and the save directory, checked before anything runs.
+    pub(crate) fn checkpoint(&self) -> Result<grasp_jobs::resume::RunCheckpoint> {
+        grasp_jobs::resume::RunCheckpoint::new(
+            &self.spec,
+            self.resume.as_deref(),
+            self.save_state.as_deref().zip(self.at),
+        )
+    }
+
+    /// Checks the FMUs (FMI 3.0) and the scenario, loads the pair and makes the
+    /// summary of the run (its μ: `mu`, else the plant's, else the scenario's).
+    pub(crate) fn load(&self) -> Result<(LoadedPair, SummaryBuilder, f64)> {
+        let spec = &self.spec;
+        // `run` imports FMI 3.0: an FMI 2.0 build is named as such, not a schema error
+        grasp_fmi::archive::require_fmi3(&spec.controller_fmu, "--controller")?;
+        grasp_fmi::archive::require_fmi3(&spec.plant_fmu, "--plant")?;
+        // a scenario path goes through the plant's checked reader before the FMUs load
+        if let Some(s) = &spec.scenario {
+            grasp_replay::scenario::scenario_text(s)?;
+        }
+        let pair = LoadedPair::load(spec)?;
+        let mu_v = match self.mu.or(pair.plant_mu()) {
+            Some(m) => m,
+            None => grasp_jobs::experiments::scenario_mu(
+                spec.scenario.as_deref().unwrap_or("paper-sim"),
+            )
+            .unwrap_or(paper::PAPER_MU),
+        };
+        // the controller's friction settings of this run (its law, its settings, else
+        // the FMU's defaults): Theorem 2's eps0 in the summary
+        let friction = grasp_jobs::slip::ControllerFriction::from_settings(
+            spec.law.unwrap_or(grasp_law::LawKind::Proposed),
+            &spec.controller_overrides,
+        )
+        .ok();
+        Ok((pair, SummaryBuilder::with_friction(mu_v, friction), mu_v))
+    }
+}
+
+/// The checks of a complete run's summary that make `run` fail after the run (the
+/// summary itself, and a controller that rejected or failed most ticks).
+pub(crate) fn check_completed_run(summary: &SummaryBuilder) -> Result<()> {
+    summary.summary()?;
+    grasp_jobs::experiments::check_histogram(&summary.status_histogram())
+}
+
+fn cmd_run(a: RunArgs) -> Result<()> {
+    let plan = run_plan(a)?;
+    let out = plan.out.clone().unwrap_or_else(|| "out/run.csv".to_owned());
     // saved states and the save directory are checked before anything runs
-    let mut checkpoint = grasp_jobs::resume::RunCheckpoint::new(
-        &spec,
-        a.resume.as_deref(),
-        a.save_state.as_deref().zip(a.at),
-    )?;
+    let mut checkpoint = plan.checkpoint()?;
     // the output file is created before anything runs (a bad path costs no run)
     let mut csv = if out == "none" {
         None
     } else {
         Some(RunCsv::create(std::path::Path::new(&out))?)
     };
-    // `run` imports FMI 3.0: an FMI 2.0 build is named as such, not a schema error
-    grasp_fmi::archive::require_fmi3(&spec.controller_fmu, "--controller")?;
-    grasp_fmi::archive::require_fmi3(&spec.plant_fmu, "--plant")?;
-    // a scenario path goes through the plant's checked reader before the FMUs load
-    if let Some(s) = &spec.scenario {
-        grasp_replay::scenario::scenario_text(s)?;
-    }
-    let pair = LoadedPair::load(&spec)?;
-    let mu_v = match mu_opt.or(pair.plant_mu()) {
-        Some(m) => m,
-        None => {
-            grasp_jobs::experiments::scenario_mu(spec.scenario.as_deref().unwrap_or("paper-sim"))
-                .unwrap_or(paper::PAPER_MU)
-        }
-    };
-    // the controller's friction settings of this run (its law, its settings, else
-    // the FMU's defaults): Theorem 2's eps0 in the summary
-    let friction = grasp_jobs::slip::ControllerFriction::from_settings(
-        spec.law.unwrap_or(grasp_law::LawKind::Proposed),
-        &spec.controller_overrides,
-    )
-    .ok();
-    let mut summary = SummaryBuilder::with_friction(mu_v, friction);
+    let (pair, mut summary, mu_v) = plan.load()?;
     let (failure, wall) = match csv.as_mut() {
         Some(c) => pair.run_segment_into(&mut Tee(c, &mut summary), &mut checkpoint)?,
         None => pair.run_segment_into(&mut summary, &mut checkpoint)?,
@@ -662,12 +733,12 @@ fn cmd_run(a: RunArgs) -> Result<()> {
             "resumed at tick {} (t = {} s) from {}",
             m.tick,
             m.time,
-            a.resume
+            plan.resume
                 .as_ref()
                 .map_or(String::new(), |d| d.display().to_string())
         );
     }
-    if let (Some(m), Some(d)) = (&checkpoint.saved, &a.save_state) {
+    if let (Some(m), Some(d)) = (&checkpoint.saved, &plan.save_state) {
         println!(
             "saved the FMU states at tick {} (t = {} s) to {}; continue with --resume {}",
             m.tick,

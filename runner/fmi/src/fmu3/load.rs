@@ -31,7 +31,7 @@ impl Fmu3Cs {
     /// and build the variable table.
     pub fn load(path: &Path, instance_name: &str, opts: &LoadOptions) -> Result<Self> {
         fmu_log::install();
-        let (import, schema_workarounds) = import_tolerant(path)?;
+        let (import, schema_workarounds) = crate::import_cache::import_with(path, import_tolerant)?;
         let md = import.model_description();
         let cs = md
             .co_simulation

@@ -64,7 +64,8 @@ pub struct Fmu3Cs {
     event_mode_used: bool,
     can_get_and_set_fmu_state: bool,
     schema_workarounds: Vec<String>,
-    import: Fmi3Import,
+    /// Shared with [`crate::import_cache`] when that is installed.
+    import: std::sync::Arc<Fmi3Import>,
 }
 
 impl std::fmt::Debug for Fmu3Cs {
