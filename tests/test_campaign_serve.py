@@ -17,9 +17,9 @@ import pytest
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "python"))
-sys.path.insert(0, str(ROOT / "tests"))
+sys.path.insert(0, str(ROOT / "tests" / "hil"))
 
-from conftest import runner_binary  # noqa: E402
+from rustbin import grasp_runner  # noqa: E402
 
 from blindgrasp_campaign import studies, validate  # noqa: E402
 from blindgrasp_campaign.run import METRIC_KEYS, rust_command, rust_env, simulate  # noqa: E402
@@ -30,7 +30,7 @@ from blindgrasp_cosim import Results  # noqa: E402
 
 @pytest.fixture(scope="module")
 def runner():
-    r = runner_binary()
+    r = grasp_runner()  # GRASP_RUNNER, else the current debug build (cargo build)
     p = subprocess.run([str(r), "serve", "--help"], capture_output=True, text=True)
     assert p.returncode == 0 and "--out" in p.stdout, \
         f"{r} has no `serve` (an old build? set GRASP_RUNNER or rebuild): {p.stderr[-300:]}"
@@ -56,13 +56,16 @@ def test_the_recording_is_the_csv_paths_bit_for_bit(runner, fmus, tmp_path):
         a = Results.from_csv(csv)
         s = RunnerServer(runner, env)
         try:
-            b = s.run(args)
+            # the first run imports the FMUs, the second reuses the import and the
+            # loaded libraries (fresh instances): both give the CSV's values
+            b, again = s.run(args), s.run(args)
         finally:
             s.close()
         assert s.proc.returncode == 0
-        assert b.columns == a.columns and b.data.shape == a.data.shape == (101, len(a.columns))
-        assert np.array_equal(_bits(a.data), _bits(b.data)), params
-        assert b.wall_s > 0 and b.load_s > 0
+        for r in (b, again):
+            assert r.columns == a.columns and r.data.shape == a.data.shape == (101, len(a.columns))
+            assert np.array_equal(_bits(a.data), _bits(r.data)), params
+            assert r.wall_s > 0 and r.load_s > 0
     # every value of a CSV row is a float the recording has: the CSV's own text
     text = csv.read_text().splitlines()
     assert text[0].split(",") == b.columns

@@ -29,6 +29,8 @@ import numpy as np
 
 #: the server's answer header is one line of at most this many bytes
 MAX_HEADER_BYTES = 16 << 20
+#: the answer pipe's capacity asked for (Linux: /proc/sys/fs/pipe-max-size, 1 MiB by default)
+PIPE_BYTES = 1 << 20
 #: the stderr kept for an error message
 STDERR_TAIL = 2000
 
@@ -56,6 +58,7 @@ class RunnerServer:
                                      stdout=subprocess.PIPE, stderr=self._stderr, env=env)
         self._buf = bytearray()
         self.runs = 0
+        _widen_pipe(self.proc.stdout.fileno())
 
     # -- state ------------------------------------------------------------------------
 
@@ -189,6 +192,20 @@ class RunnerServer:
         r.wall_s = float(head.get("wall_s", float("nan")))
         r.load_s = float(head.get("load_s", float("nan")))
         return r
+
+
+def _widen_pipe(fd: int) -> None:
+    """The answer pipe at ``PIPE_BYTES`` where Linux allows it: a 15 s run's recording
+    (11.7 MB) then crosses in a dozen hand-overs between the two processes instead of
+    about 180 of the default 64 KiB, each a wait for the other side to be scheduled
+    (on a busy machine it doubled a run's time)."""
+    import fcntl
+
+    if hasattr(fcntl, "F_SETPIPE_SZ"):
+        try:
+            fcntl.fcntl(fd, fcntl.F_SETPIPE_SZ, PIPE_BYTES)
+        except OSError:  # above /proc/sys/fs/pipe-max-size: the default stays
+            pass
 
 
 # -- one server per worker process and thread ---------------------------------------------
