@@ -142,7 +142,12 @@ class RunnerServer:
         fd = self.proc.stdout.fileno()
         while have < n:
             self._wait_readable(deadline)
-            k = os.readv(fd, [view[have:]])
+            if hasattr(os, "readv"):
+                k = os.readv(fd, [view[have:]])
+            else:  # Windows: no readv (and no select on pipes: no timeout there)
+                chunk = os.read(fd, min(n - have, 1 << 20))
+                k = len(chunk)
+                view[have:have + k] = chunk
             if k == 0:
                 return None
             have += k
