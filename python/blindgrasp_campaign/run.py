@@ -7,8 +7,12 @@ Two engines do the co-simulation:
   process. The tactile measurement model (noise, bias, dropouts) runs here, as the
   master's ``tactile_hook`` between the plant's ``p_fc``/``contact_valid`` outputs and
   the controller's inputs.
-* ``rust``: ``grasp-runner run`` as a subprocess per run (the ``fmi`` crate importer);
-  no tactile model (a spec that sets one is refused for this engine).
+* ``rust``: the Rust master of ``grasp-runner`` (the ``fmi`` crate importer), one
+  long-lived ``grasp-runner serve`` per worker process (:mod:`.serve`: the FMUs loaded
+  once, the recording back as float64 values). The tactile model goes with each run as
+  a table of its random parts (:meth:`TactileModel.table`), applied by the Rust master
+  where the fmpy master applies the hook: the rows are the python engine's, value for
+  value (tests/test_campaign_serve.py, every study's small version). No MuJoCo plant.
 
 :func:`execute` never raises for a failed co-simulation: the row then has
 ``ok = False`` and ``error`` says why.
@@ -543,11 +547,15 @@ def _arg(v) -> str:
     return repr(float(v)) if isinstance(v, float) else str(v)
 
 
-def rust_command(params, fmus, runner, cache_dir, out_csv, scenario=None):
+def rust_command(params, fmus, runner, cache_dir, out_csv=None, scenario=None):
+    """``grasp-runner run`` of a run (with ``--out out_csv`` if given); ``[2:]`` of it
+    without ``--out`` is the request of ``grasp-runner serve``."""
     law, fe, t_end, scen, ctrl, plant = fmu_settings(params, cache_dir, scenario)
     cmd = [str(runner), "run", "--controller", str(fmus[0]), "--plant", str(fmus[1]),
            "--law", str(law), "--scenario", scen, "--friction-enforced", _arg(fe),
-           "--t-end", _arg(t_end), "--out", str(out_csv)]
+           "--t-end", _arg(t_end)]
+    if out_csv is not None:
+        cmd += ["--out", str(out_csv)]
     for k, v in ctrl.items():
         cmd += ["--set", f"{k}={_arg(v)}"]
     for k, v in plant.items():
@@ -566,19 +574,35 @@ def rust_env(cache_dir):
 
 
 def _simulate_rust(params, seed, fmus, cache_dir, runner, scenario=None):
-    from blindgrasp_cosim import Results
+    """The run on this worker's ``grasp-runner serve`` (:mod:`.serve`: one long-lived
+    runner per worker process, the FMUs loaded once; the recording comes back as
+    float64 values, the same as ``grasp-runner run``'s CSV). The tactile model's random
+    parts go with it as a table (:meth:`TactileModel.table`, ``--tactile-table``), which
+    the Rust master applies as the fmpy master applies the hook: the same recording."""
+    from .serve import run_on_server
+    from .tactile import tactile_table, tick_times
 
-    if tactile_model(params, 0) is not None:  # a tactile error, not merely a default value
-        raise ValueError("the rust engine has no tactile measurement model: use engine python")
     if params.get("plant", PARAMS["plant"].default) == "mujoco":
         raise ValueError("the rust engine has no MuJoCo plant: plant = mujoco needs engine python")
-    with tempfile.TemporaryDirectory(prefix="campaign-run-") as d:
-        csv = Path(d) / "run.csv"
-        cmd = rust_command(params, fmus, runner, cache_dir, csv, scenario)
-        p = subprocess.run(cmd, capture_output=True, text=True, env=rust_env(cache_dir))
-        if p.returncode != 0:
-            raise RuntimeError(f"grasp-runner exit {p.returncode}: {p.stderr.strip()[-400:]}")
-        return Results.from_csv(csv), {"tactile_dropped": 0}
+    args = rust_command(params, fmus, runner, cache_dir, None, scenario)[2:]
+    law, _, t_end, _, ctrl, _ = fmu_settings(params, cache_dir, scenario)
+    period = ctrl.get("sample_period", fmu_start_values(fmus[0]).get("sample_period"))
+    table = tactile_table(params, seed, tick_times(t_end, float(period)))
+    if table is None:
+        return run_on_server(runner, rust_env(cache_dir), args), {"tactile_dropped": 0}
+    fd, path = tempfile.mkstemp(prefix="tactile-", suffix=".f64", dir=_mkdir(cache_dir))
+    try:
+        with os.fdopen(fd, "wb") as f:
+            f.write(table.table_bytes())
+        r = run_on_server(runner, rust_env(cache_dir), [*args, "--tactile-table", path])
+    finally:
+        os.unlink(path)
+    return r, {"tactile_dropped": table.dropped}
+
+
+def _mkdir(d: Path) -> Path:
+    Path(d).mkdir(parents=True, exist_ok=True)
+    return Path(d)
 
 
 def run_inputs(params: dict, cache_dir: Path) -> dict:
