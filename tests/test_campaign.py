@@ -348,9 +348,15 @@ def test_the_rust_engine_gives_the_python_engines_metrics_and_extracts_the_fmus_
     assert len(entries) == 2 and all(len(n) == 16 for n in entries), entries
 
 
-def test_a_killed_worker_loses_no_completed_run_and_runs_none_twice(fmus, tmp_path):
-    c = validate({"name": "t-kill", "seed": 9, "replicates": 12,
+@pytest.mark.parametrize("replicates", [12, 40])
+def test_a_killed_worker_loses_no_completed_run_and_runs_none_twice(fmus, tmp_path, replicates):
+    """24 runs (one per task) and 80 (five per task: the killed task's completed runs are
+    taken from the scheduler, the others run once on the other worker)."""
+    from blindgrasp_campaign.engine import batch_size
+
+    c = validate({"name": "t-kill", "seed": 9, "replicates": replicates,
                   "base": {"t_end": 0.15}, "grid": {"epsilon": [0.5, 1.5]}})
+    assert batch_size(2 * replicates, 2) == (1 if replicates == 12 else 5)
     out = tmp_path / "k"
     killed = []
 
@@ -367,11 +373,20 @@ def test_a_killed_worker_loses_no_completed_run_and_runs_none_twice(fmus, tmp_pa
     assert killed, "the test did not kill a worker"
     df = read_results(out)
     runs = c.expand()
-    assert len(df) == len(runs) == 24 and set(df["run_id"]) == {r.run_id for r in runs}
+    assert len(df) == len(runs) == 2 * replicates and set(df["run_id"]) == {r.run_id for r in runs}
     assert df["ok"].all(), df.loc[~df["ok"], "error"].tolist()
     ex = _executions(out)
     done = [rid for w, rid, _ in ex if w == "done"]
-    assert sorted(done) == sorted(r.run_id for r in runs), "a run completed twice or never"
+    import collections
+
+    twice = sorted(k for k, v in collections.Counter(done).items() if v > 1)
+    never = sorted({r.run_id for r in runs} - set(done))
+    assert not twice, f"completed twice: {twice}"
+    # a run with no `done` line was completed and handed over by the killed worker, which
+    # died before its log line (its row, with that worker's pid, is stored and ok)
+    by_id = df.set_index("run_id")
+    assert len(never) <= 1 and all(by_id.loc[i, "worker_pid"] == killed[0] for i in never), \
+        (never, killed)
     pids = {pid for _, _, pid in ex}
     assert killed[0] in pids, "the killed worker had run nothing"
     # runs completed after the kill, by the other worker(s)

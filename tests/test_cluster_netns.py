@@ -74,7 +74,8 @@ def cluster():
         assert not root.exists()
 
 
-def check_stored_once(cl: CampaignCluster, res: dict, exact_stored_lines: bool = True):
+def check_stored_once(cl: CampaignCluster, res: dict, exact_stored_lines: bool = True,
+                      faulted: bool = False):
     """Every run stored exactly once, none lost, none stored that is not the campaign's."""
     why = f"{scenarios.summary(res)}\n{cl.diagnostics()}"
     print(scenarios.summary(res))
@@ -86,8 +87,13 @@ def check_stored_once(cl: CampaignCluster, res: dict, exact_stored_lines: bool =
     assert res["stored_more"] == [], why
     if exact_stored_lines:
         assert res["stored_once"] == res["runs"], why
-    # every stored row came from an execution on a worker
-    assert res["never_done"] == [], why
+    # every stored row came from an execution on a worker; on a host killed or cut off,
+    # the run it had completed and handed over to the scheduler just before (held there,
+    # stored once, not run again) may lack its `done` line
+    if faulted:
+        assert set(res["never_done"]) <= set(res["in_flight"]) and len(res["never_done"]) <= 1, why
+    else:
+        assert res["never_done"] == [], why
 
 
 def check_reruns_bounded(cl: CampaignCluster, res: dict, hosts: int = 1):
@@ -123,7 +129,7 @@ def test_clean_campaign_on_separate_hosts(cluster):
 def test_worker_host_killed_mid_campaign(cluster):
     cl = cluster
     res = scenarios.kill_worker(cl, "w1")
-    check_stored_once(cl, res)
+    check_stored_once(cl, res, faulted=True)
     assert res["killed_pids"] >= 2  # the nanny and its worker
     assert res["rows_at_fault"] < res["runs"]
     check_reruns_bounded(cl, res)
@@ -132,7 +138,7 @@ def test_worker_host_killed_mid_campaign(cluster):
 def test_worker_link_down_mid_campaign(cluster):
     cl = cluster
     res = scenarios.link_down(cl, "w1")
-    check_stored_once(cl, res)
+    check_stored_once(cl, res, faulted=True)
     assert res["rows_at_fault"] < res["runs"]
     check_reruns_bounded(cl, res)
 

@@ -224,3 +224,25 @@ def test_invalid_contacts_pass_as_in_the_hook(fmus, tmp_path):
     rs = Results.from_csv(tmp_path / "rs.csv")
     assert rs.data.shape == py.data.shape and _same(rs.data, py.data).all()
     assert hook.dropped == table.dropped > 0
+
+
+@pytest.mark.parametrize("kw", [
+    dict(noise_m=0.002, bias_m=0.001, dropout=0.0),
+    dict(noise_m=0.0, bias_m=0.0, dropout=0.2),
+    dict(noise_m=0.0, bias_m=0.003, dropout=0.3, burst_len=5),
+    dict(noise_m=0.001, bias_m=0.0, dropout=0.0, lost_contact=2, lost_at_s=0.1, lost_for_s=0.05),
+    dict(noise_m=0.0, bias_m=0.0, dropout=0.1, burst_len=3, lost_contact=0, lost_at_s=0.0,
+         lost_for_s=0.2),
+])
+def test_a_model_of_one_stream_draws_its_table_at_once_with_the_tick_loops_values(kw):
+    """The fast path of TactileModel.table (noise or dropouts, not both: all the draws of
+    a run at once) gives the tick loop's table exactly: the values, the masks, the counters."""
+    times = tick_times(0.6, 0.003)
+    for seed in (1, 77):
+        a = TactileModel(seed=seed, **kw).table(times)
+        b = TactileModel(seed=seed, **kw).table(times, _force_loop=True)
+        assert np.array_equal(a.bias, b.bias) and np.array_equal(a.stale, b.stale)
+        assert a.e.tobytes() == b.e.tobytes()  # -0.0 and all
+        assert (a.dropped, a.bursts, a.lost_ticks) == (b.dropped, b.bursts, b.lost_ticks)
+        assert a.table_bytes() == b.table_bytes()
+    assert b.dropped > 0 or kw["dropout"] == 0 and "lost_contact" not in kw

@@ -47,15 +47,16 @@ import json
 import os
 import tempfile
 import time
+import uuid
 from pathlib import Path
 from typing import Callable
 
 import numpy as np
 
-from .run import StoreError, execute, write_atomic, failed_row, read_row, run_inputs, set_aside, store_row
+from .run import StoreError, execute_batch, write_atomic, failed_row, read_row, run_inputs, set_aside, store_row
 from .spec import Campaign
 from .transport import (FmuBlob, WorkerMismatch, _identity_of, campaign_key, describe,
-                        held_results, identity, read_fmu, release_held)
+                        held_batches, held_results, identity, read_fmu, release_held)
 
 SPEC_FILE = "campaign.json"
 #: workers of a LocalCluster: at most this many per core (more only oversubscribe the
@@ -341,6 +342,16 @@ def _refusal(res) -> str | None:
     return None
 
 
+#: runs per task at most: a task's own cost (scheduling, messages) shared by this many
+MAX_BATCH = 16
+
+
+def batch_size(n_runs: int, n_workers) -> int:
+    """Runs per task: about eight tasks per worker in all, 1 to :data:`MAX_BATCH` (a
+    short campaign keeps one run per task, so that a fault costs a single run)."""
+    return max(1, min(MAX_BATCH, n_runs // (8 * max(1, n_workers or 1))))
+
+
 def _blob_futures(client, blobs):
     """The FMU blobs as Dask task results (one copy per worker that needs one; recomputed
     from the task if the worker holding it dies)."""
@@ -426,7 +437,6 @@ def run_campaign(campaign: Campaign, out_dir, fmus, *, workers: int | None = Non
                     raise CampaignError(f"campaign {campaign.name} stopped: {e.strerror}; "
                                         f"the {n} row(s) stored before it are kept, the same "
                                         "command continues once there is room") from None
-                release_held(client, hold, r.run_id)
                 costs.append((row.get("wall_s"), row.get("sim_s"), row.get("metrics_s")))
                 n_fail += 0 if row.get("ok") else 1
                 n += 1
@@ -449,44 +459,69 @@ def run_campaign(campaign: Campaign, out_dir, fmus, *, workers: int | None = Non
                     res = held[r.run_id]
                     if isinstance(res.get("row"), dict) and res["row"].get("run_id") == r.run_id:
                         store(r, res["row"], res.get("trace"))
+                for b in held_batches(client, hold):
+                    release_held(client, hold, b)
                 if held:
                     now = stored_ids(out, todo)
                     todo = [r for r in todo if r.run_id not in now]
                 if not todo:
                     break
                 blob_futs = _blob_futures(client, blobs)
+                session = uuid.uuid4().hex[:8]
                 by_key = {}
-                futs = []
-                for r in todo:
-                    fut = client.submit(execute, r, inputs[r.run_id], blob_futs, engine, runner,
-                                        campaign.traces, expect, hold,
-                                        key=f"run-{hold}-{r.run_id}", pure=False)
-                    by_key[fut.key] = r
-                    futs.append(fut)
+
+                def submit(batch_runs):
+                    bid = f"{session}-{len(by_key)}"
+                    fut = client.submit(execute_batch, bid, batch_runs,
+                                        [inputs[r.run_id] for r in batch_runs], blob_futs,
+                                        engine, runner, campaign.traces, expect, hold,
+                                        key=f"runs-{hold}-{bid}", pure=False)
+                    by_key[fut.key] = (bid, batch_runs)
+                    return fut
+
+                size = batch_size(len(todo), n_workers)
+                futs = [submit(todo[i:i + size]) for i in range(0, len(todo), size)]
                 interrupted = 0
-                # results fetched in batches (one round trip for many completed runs)
+                # results fetched in batches (one round trip for many completed tasks)
                 done = as_completed(futs, with_results=True, raise_errors=False)
-                for batch in done.batches():
-                    for fut, res in batch:
-                        r = by_key[fut.key]
+                for got in done.batches():
+                    for fut, res in got:
+                        bid, batch_runs = by_key[fut.key]
                         if isinstance(res, CancelledError):
-                            # not the run's failure: the client lost the scheduler; the
-                            # run stays to do
+                            # not the runs' failure: the client lost the scheduler; the
+                            # runs stay to do
                             interrupted += 1
                             continue
                         why = _refusal(res)
                         if why:
                             raise WorkerRefused(f"campaign {campaign.name} stopped, run "
-                                                f"{r.run_id} not stored: {why}")
-                        trace = None
+                                                f"{batch_runs[0].run_id} not stored: {why}")
                         if isinstance(res, BaseException) or fut.status == "error":
-                            # KilledWorker (the run's worker died too often) or a failure
-                            # outside execute()
-                            row = failed_row(r, f"{type(res).__name__}: {res}"[:2000])
-                            row["engine"] = engine
+                            # KilledWorker (a worker died on this task too often) or a
+                            # failure outside execute(): the task's completed runs are
+                            # held; of several runs, each other one is tried alone (the
+                            # culprit becomes its own failed row); one run fails
+                            kept = held_results(client, hold) if hold else {}
+                            rest = []
+                            for r in batch_runs:
+                                k = kept.get(r.run_id)
+                                if isinstance(k, dict) and isinstance(k.get("row"), dict):
+                                    store(r, k["row"], k.get("trace"))
+                                elif len(batch_runs) > 1:
+                                    rest.append(r)
+                                else:
+                                    row = failed_row(r, f"{type(res).__name__}: {res}"[:2000])
+                                    row["engine"] = engine
+                                    store(r, row, None)
+                            for r in rest:
+                                f = submit([r])
+                                futs.append(f)
+                                done.add(f)
                         else:
-                            row, trace = res["row"], res["trace"]
-                        store(r, row, trace)
+                            for r, one in zip(batch_runs, res):
+                                store(r, one["row"], one["trace"])
+                        if hold:
+                            release_held(client, hold, bid)
                         fut.release()
                     bar.set_postfix(failed=n_fail, refresh=False)
                 if not interrupted:

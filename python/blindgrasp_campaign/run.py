@@ -805,26 +805,16 @@ def _warn(msg: str) -> None:
 
 
 def execute(run: RunSpec, inputs: dict, blobs, engine: str = "python", runner=None,
-            traces: bool = False, expect: dict | None = None, hold: str | None = None) -> dict:
+            traces: bool = False, expect: dict | None = None, log_done: bool = True) -> dict:
     """One run on a worker: ``{"row": row, "trace": parquet bytes or None}``. The worker
     writes nothing of the client's: the FMUs (``blobs``, :class:`transport.FmuBlob`) and
     the inputs (:func:`run_inputs`) go into its own cache, the row and the trace go back
     to the client, which stores them. A failed co-simulation is a row with ok = False;
     a worker with another package than the client's (``expect``) raises
-    :class:`transport.WorkerMismatch` (no row: the client stops the campaign).
-
-    ``hold`` (the campaign's key): the result is also left on the scheduler
-    (:func:`transport.hold_result`) before it is returned, so that a run whose worker dies
-    before the client fetched its result, or whose client died meanwhile, is not run
-    again: a repeated task returns the held result."""
-    from .transport import check_identity, held_result, hold_result, local_fmu, log_execution, \
-        worker_cache_dir
+    :class:`transport.WorkerMismatch` (no row: the client stops the campaign)."""
+    from .transport import check_identity, local_fmu, log_execution, worker_cache_dir
 
     check_identity(expect)
-    if hold:
-        held = held_result(hold, run.run_id)
-        if held is not None:
-            return held
     cache = worker_cache_dir()
     trace = None
     log_execution("start", run.run_id)
@@ -843,11 +833,33 @@ def execute(run: RunSpec, inputs: dict, blobs, engine: str = "python", runner=No
     row["wall_s"] = time.perf_counter() - t
     row["worker_pid"] = os.getpid()
     row["engine"] = engine
-    res = {"row": row, "trace": trace}
-    if hold:
-        hold_result(hold, run.run_id, res)
-    log_execution("done", run.run_id)  # completed and handed over
-    return res
+    if log_done:
+        log_execution("done", run.run_id)
+    return {"row": row, "trace": trace}
+
+
+def execute_batch(batch: str, runs, inputs, blobs, engine: str = "python", runner=None,
+                  traces: bool = False, expect: dict | None = None,
+                  hold: str | None = None) -> list[dict]:
+    """Several runs in one task (:func:`execute` each; one task's overhead for all).
+    ``hold`` (the campaign's key): each run's result is left on the scheduler as it
+    completes (:func:`transport.hold_result`, under the batch ``batch``), so that when
+    the worker dies, or the client, the completed runs of the batch are not run again:
+    the repeated task, or the next client, takes them from there."""
+    from .transport import check_identity, held_batch, hold_result, log_execution
+
+    check_identity(expect)
+    held = held_batch(hold, batch) if hold else {}
+    out = []
+    for run, inp in zip(runs, inputs):
+        res = held.get(run.run_id)
+        if res is None:
+            res = execute(run, inp, blobs, engine, runner, traces, None, log_done=not hold)
+            if hold:
+                hold_result(hold, batch, run.run_id, res)
+                log_execution("done", run.run_id)  # completed and handed over
+        out.append(res)
+    return out
 
 
 def worker_runner(hint=None) -> str:

@@ -128,7 +128,7 @@ class TactileModel:
         self.last = meas.copy()
         p_fc[:] = meas
 
-    def table(self, times) -> TactileTable:
+    def table(self, times, _force_loop: bool = False) -> TactileTable:
         """What this model as the hook would do at the ticks of ``times`` (t_0 .. t_{N-1}
         [s], the master's tick times: the lost contact's interval is read off them)
         given the same seed: its draws in the hook's order, per tick the noise (n, 3)
@@ -151,6 +151,8 @@ class TactileModel:
         if not self.active:
             return TactileTable(np.full((n, 3), -0.0), e, stale, 0, 0, 0)
         m = copy.deepcopy(self)
+        if not (m.noise_m > 0 and m.dropout > 0) and not _force_loop:
+            return m._table_one_stream(times, e, stale)
         for k, t in enumerate(times):
             if m.noise_m > 0:
                 e[k] = m.noise_m * m.rng.standard_normal((n, 3))
@@ -162,6 +164,36 @@ class TactileModel:
                     m.lost_ticks += 1
                 m.dropped += int(stale[k].sum())
         return TactileTable(self.bias.copy(), e, stale, m.dropped, m.bursts, m.lost_ticks)
+
+
+    def _table_one_stream(self, times, e, stale) -> TactileTable:
+        """:meth:`table` of a model (a fresh copy) that draws one kind per tick, noise or
+        dropout uniforms, not both: the per-tick draws are then one stream, and numpy's
+        Generator gives the same values drawn at once as drawn a tick at a time (tested
+        against the tick loop in tests/test_tactile_table.py)."""
+        N, n = stale.shape
+        if self.noise_m > 0:
+            e[:] = self.noise_m * self.rng.standard_normal((N, n, 3))
+        if self.dropout > 0 and N > 1:
+            u = self.rng.random((N - 1, n))
+            if self.burst_len == 1:
+                stale[1:] = u < self.dropout
+            else:
+                left = self._left
+                for k in range(1, N):
+                    in_burst = left > 0
+                    start = ~in_burst & (u[k - 1] < self.start_probability)
+                    left[in_burst] -= 1
+                    left[start] = self.burst_len - 1
+                    self.bursts += int(start.sum())
+                    stale[k] = in_burst | start
+        if self.lost_contact is not None and self.lost_for_s > 0 and N > 1:
+            t = times[1:]
+            lost = (self.lost_at_s - 1e-9 <= t) & (t < self.lost_at_s + self.lost_for_s - 1e-9)
+            stale[1:, self.lost_contact] |= lost
+            self.lost_ticks += int(lost.sum())
+        self.dropped = int(stale[1:].sum())
+        return TactileTable(self.bias.copy(), e, stale, self.dropped, self.bursts, self.lost_ticks)
 
 
 class TactileTable:

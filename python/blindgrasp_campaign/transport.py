@@ -187,25 +187,35 @@ def _worker_client():
     return get_client()
 
 
-def held_result(key: str, run_id: str):
-    """The result a run of ``key`` left on the scheduler (None if none, or stored)."""
-    v = _worker_client().get_metadata([HOLD_ROOT, key, run_id], default=None)
-    return v if isinstance(v, dict) else None
+def held_batch(key: str, batch: str) -> dict:
+    """{run_id: result} a batch of ``key`` left on the scheduler (worker side)."""
+    v = _worker_client().get_metadata([HOLD_ROOT, key, batch], default=None)
+    return {k: r for k, r in v.items() if isinstance(r, dict)} if isinstance(v, dict) else {}
 
 
-def hold_result(key: str, run_id: str, res: dict) -> None:
-    _worker_client().set_metadata([HOLD_ROOT, key, run_id], res)
+def hold_result(key: str, batch: str, run_id: str, res: dict) -> None:
+    _worker_client().set_metadata([HOLD_ROOT, key, batch, run_id], res)
 
 
 def held_results(client, key: str) -> dict:
     """{run_id: result} of ``key`` held on the scheduler and not stored yet (client)."""
     v = client.get_metadata([HOLD_ROOT, key], default={})
-    return {k: r for k, r in v.items() if isinstance(r, dict)} if isinstance(v, dict) else {}
+    out = {}
+    for b in v.values() if isinstance(v, dict) else ():
+        if isinstance(b, dict):
+            out.update((k, r) for k, r in b.items() if isinstance(r, dict))
+    return out
 
 
-def release_held(client, key: str, run_id: str) -> None:
-    """The client stored ``run_id``: its held result is dropped from the scheduler."""
-    client.set_metadata([HOLD_ROOT, key, run_id], STORED)
+def held_batches(client, key: str) -> list[str]:
+    """The batches of ``key`` whose results wait on the scheduler (client)."""
+    v = client.get_metadata([HOLD_ROOT, key], default={})
+    return [b for b, r in v.items() if isinstance(r, dict)] if isinstance(v, dict) else []
+
+
+def release_held(client, key: str, batch: str) -> None:
+    """The client stored a batch: its held results are dropped from the scheduler."""
+    client.set_metadata([HOLD_ROOT, key, batch], STORED)
 
 
 def campaign_key(spec_hash: str, out: Path) -> str:
