@@ -900,7 +900,9 @@ class StoreError(OSError):
 def write_atomic(dest: Path, data: bytes) -> None:
     """``dest`` replaced by ``data`` in one rename, or :class:`StoreError` naming ``dest``
     with the temporary file removed (``dest`` keeps its old content, or stays absent)."""
-    tmp = dest.with_name(f".{dest.name}.{os.getpid()}.tmp")
+    import threading
+
+    tmp = dest.with_name(f".{dest.name}.{os.getpid()}.{threading.get_ident()}.tmp")
     try:
         with open(tmp, "wb") as f:
             f.write(data)

@@ -87,25 +87,17 @@ def worker_cache_dir() -> Path:
 
 def _write_once(dest: Path, data: bytes, sha256: str) -> Path:
     """``dest`` holding ``data`` (hash ``sha256``): kept if it is already there and
-    whole, else written to a temporary name, checked and renamed (a concurrent writer
-    of the same content is harmless)."""
+    whole, else checked and written whole (:func:`run.write_atomic`; a concurrent
+    writer of the same content is harmless)."""
     if dest.is_file() and dest.stat().st_size == len(data):
         return dest
     dest.parent.mkdir(parents=True, exist_ok=True)
     if hashlib.sha256(data).hexdigest() != sha256:
         raise ValueError(f"{dest.name}: the received bytes do not have the hash "
                          f"{sha256[:12]}... they were sent with")
-    fd, tmp = tempfile.mkstemp(prefix=f".{dest.name}.", dir=dest.parent)
-    try:
-        with os.fdopen(fd, "wb") as f:
-            f.write(data)
-        os.replace(tmp, dest)
-    except BaseException:
-        try:
-            os.unlink(tmp)
-        except FileNotFoundError:
-            pass
-        raise
+    from .run import write_atomic  # the client's own: temporary name, fsync, rename
+
+    write_atomic(dest, data)
     return dest
 
 
