@@ -53,10 +53,11 @@ from typing import Callable
 
 import numpy as np
 
-from .run import StoreError, execute_batch, write_atomic, failed_row, read_row, run_inputs, set_aside, store_row
+from .run import execute_batch, failed_row, read_row, run_inputs, set_aside, store_row
 from .spec import Campaign
-from .transport import (FmuBlob, WorkerMismatch, _identity_of, campaign_key, describe,
-                        held_batches, held_results, identity, read_fmu, release_held)
+from .transport import (FmuBlob, StoreError, WorkerMismatch, _identity_of, campaign_key, describe,
+                        held_batches, held_results, identity, read_fmu, release_held,
+                        write_atomic)
 
 SPEC_FILE = "campaign.json"
 #: workers of a LocalCluster: at most this many per core (more only oversubscribe the

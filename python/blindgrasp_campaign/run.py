@@ -38,6 +38,7 @@ import numpy as np
 
 from .spec import PARAMS, RunSpec, palm_frames
 from .tactile import TactileModel, tactile_model  # noqa: F401 (re-exported)
+from .transport import StoreError, write_atomic
 
 REPO = Path(__file__).resolve().parents[2]
 SCENARIO_DIR = REPO / "examples" / "scenarios"
@@ -890,31 +891,6 @@ def trace_bytes(r) -> bytes:
     buf = pa.BufferOutputStream()
     pq.write_table(pa.table(trace_table(r)), buf)
     return buf.getvalue().to_pybytes()
-
-
-class StoreError(OSError):
-    """The client could not store a row or a file (a full disk, no permission): the
-    message names the file; nothing half-written is left."""
-
-
-def write_atomic(dest: Path, data: bytes) -> None:
-    """``dest`` replaced by ``data`` in one rename, or :class:`StoreError` naming ``dest``
-    with the temporary file removed (``dest`` keeps its old content, or stays absent)."""
-    import threading
-
-    tmp = dest.with_name(f".{dest.name}.{os.getpid()}.{threading.get_ident()}.tmp")
-    try:
-        with open(tmp, "wb") as f:
-            f.write(data)
-            f.flush()
-            os.fsync(f.fileno())
-        os.replace(tmp, dest)
-    except OSError as e:
-        try:
-            os.unlink(tmp)
-        except OSError:
-            pass
-        raise StoreError(e.errno, f"{dest}: cannot store it: {e.strerror or e}") from None
 
 
 def store_row(out: Path, row: dict, trace: bytes | None = None) -> None:

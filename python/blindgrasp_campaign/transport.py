@@ -77,6 +77,31 @@ def _identity_of(blob: FmuBlob) -> FmuBlob:
     return blob
 
 
+class StoreError(OSError):
+    """The client could not store a row or a file (a full disk, no permission): the
+    message names the file; nothing half-written is left."""
+
+
+def write_atomic(dest: Path, data: bytes) -> None:
+    """``dest`` replaced by ``data`` in one rename, or :class:`StoreError` naming ``dest``
+    with the temporary file removed (``dest`` keeps its old content, or stays absent)."""
+    import threading
+
+    tmp = dest.with_name(f".{dest.name}.{os.getpid()}.{threading.get_ident()}.tmp")
+    try:
+        with open(tmp, "wb") as f:
+            f.write(data)
+            f.flush()
+            os.fsync(f.fileno())
+        os.replace(tmp, dest)
+    except OSError as e:
+        try:
+            os.unlink(tmp)
+        except OSError:
+            pass
+        raise StoreError(e.errno, f"{dest}: cannot store it: {e.strerror or e}") from None
+
+
 def worker_cache_dir() -> Path:
     d = os.environ.get(CACHE_ENV)
     if d:
@@ -87,7 +112,7 @@ def worker_cache_dir() -> Path:
 
 def _write_once(dest: Path, data: bytes, sha256: str) -> Path:
     """``dest`` holding ``data`` (hash ``sha256``): kept if it is already there and
-    whole, else checked and written whole (:func:`run.write_atomic`; a concurrent
+    whole, else checked and written whole (:func:`write_atomic`; a concurrent
     writer of the same content is harmless)."""
     if dest.is_file() and dest.stat().st_size == len(data):
         return dest
@@ -95,8 +120,6 @@ def _write_once(dest: Path, data: bytes, sha256: str) -> Path:
     if hashlib.sha256(data).hexdigest() != sha256:
         raise ValueError(f"{dest.name}: the received bytes do not have the hash "
                          f"{sha256[:12]}... they were sent with")
-    from .run import write_atomic  # the client's own: temporary name, fsync, rename
-
     write_atomic(dest, data)
     return dest
 
