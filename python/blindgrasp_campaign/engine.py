@@ -438,7 +438,8 @@ def run_campaign(campaign: Campaign, out_dir, fmus, *, workers: int | None = Non
                     raise CampaignError(f"campaign {campaign.name} stopped: {e.strerror}; "
                                         f"the {n} row(s) stored before it are kept, the same "
                                         "command continues once there is room") from None
-                costs.append((row.get("wall_s"), row.get("sim_s"), row.get("metrics_s")))
+                costs.append((row.get("wall_s"), row.get("sim_s"), row.get("metrics_s"),
+                               row.get("loop_s"), row.get("load_s")))
                 n_fail += 0 if row.get("ok") else 1
                 n += 1
                 if on_row is not None:
@@ -576,7 +577,8 @@ def cost_summary(costs, wall: float, n_workers) -> dict:
     return {"running_s": wall,
             "runs_per_s_running": len(costs) / wall if costs and wall > 0 else float("nan"),
             "run_wall_median_s": med(0), "run_sim_median_s": med(1),
-            "run_metrics_median_s": med(2), "worker_busy_s": busy,
+            "run_metrics_median_s": med(2), "run_loop_median_s": med(3),
+            "run_load_median_s": med(4), "worker_busy_s": busy,
             "worker_busy_fraction": busy / cap if cap and cap == cap and cap > 0 else float("nan")}
 
 
@@ -586,10 +588,13 @@ def cost_lines(s: dict) -> list[str]:
         return []
     w, sim, m = s["run_wall_median_s"], s["run_sim_median_s"], s["run_metrics_median_s"]
     rest = w - (sim if sim == sim else 0.0) - (m if m == m else 0.0)
+    loop, load = s.get("run_loop_median_s", float("nan")), s.get("run_load_median_s", float("nan"))
+    inner = (f" (the master's loop {loop * 1e3:.1f} ms, the FMUs' load {load * 1e3:.1f} ms, the "
+             f"rest the recording's transfer)" if loop == loop and load == load else "")
     return [f"start (cluster, inputs, the workers' check) {s['start_s']:.1f} s, then "
             f"{s['runs_per_s_running']:.2f} runs/s for {s['running_s']:.1f} s",
             f"per run in a worker (median): {w * 1e3:.1f} ms = co-simulation {sim * 1e3:.1f} ms"
-            f" + metrics {m * 1e3:.1f} ms + inputs/cache/trace {rest * 1e3:.1f} ms",
+            f"{inner} + metrics {m * 1e3:.1f} ms + inputs/cache/trace {rest * 1e3:.1f} ms",
             f"workers busy {100 * s['worker_busy_fraction']:.0f} % of {s['workers']} x "
             f"{s['running_s']:.1f} s; the rest: scheduling, transfer, the client's stores"]
 

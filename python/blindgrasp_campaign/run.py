@@ -590,7 +590,8 @@ def _simulate_rust(params, seed, fmus, cache_dir, runner, scenario=None):
     period = ctrl.get("sample_period", fmu_start_values(fmus[0]).get("sample_period"))
     table = tactile_table(params, seed, tick_times(t_end, float(period)))
     if table is None:
-        return run_on_server(runner, rust_env(cache_dir), args), {"tactile_dropped": 0}
+        r = run_on_server(runner, rust_env(cache_dir), args)
+        return r, {"tactile_dropped": 0, "loop_s": r.wall_s, "load_s": r.load_s}
     fd, path = tempfile.mkstemp(prefix="tactile-", suffix=".f64", dir=_mkdir(cache_dir))
     try:
         with os.fdopen(fd, "wb") as f:
@@ -598,7 +599,7 @@ def _simulate_rust(params, seed, fmus, cache_dir, runner, scenario=None):
         r = run_on_server(runner, rust_env(cache_dir), [*args, "--tactile-table", path])
     finally:
         os.unlink(path)
-    return r, {"tactile_dropped": table.dropped}
+    return r, {"tactile_dropped": table.dropped, "loop_s": r.wall_s, "load_s": r.load_s}
 
 
 def _mkdir(d: Path) -> Path:
