@@ -428,7 +428,8 @@ def run_campaign(campaign: Campaign, out_dir, fmus, *, workers: int | None = Non
             n_workers = check_workers_identity(client)
             t_started = time.perf_counter()
             expect = identity()
-            hold = campaign_key(campaign.spec_hash, out)
+            # results held under this key belong to this spec, these FMUs and this --out
+            hold = campaign_key(campaign.spec_hash + "".join(b.sha256[:16] for b in blobs), out)
 
             def store(r, row, trace):
                 nonlocal n, n_fail

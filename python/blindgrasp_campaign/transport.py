@@ -234,8 +234,9 @@ def release_held(client, key: str, batch: str) -> None:
 
 
 def campaign_key(spec_hash: str, out: Path) -> str:
-    """The key of a campaign's held results: its spec and the client's output directory
-    (two clients of one spec writing to two places do not take each other's rows)."""
+    """The key of a campaign's held results: its spec (and the caller's FMU hashes in it)
+    and the client's output directory (two clients of one spec writing to two places do
+    not take each other's rows, nor a client with other FMUs the old ones')."""
     import socket
 
     where = f"{socket.gethostname()}:{Path(out).resolve()}"
