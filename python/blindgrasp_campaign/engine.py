@@ -174,13 +174,10 @@ def prepare_out(campaign: Campaign, out: Path, fmu_hashes: dict | None = None) -
 
 
 def _write_spec(f: Path, doc: dict) -> None:
-    tmp = f.with_name(f".{SPEC_FILE}.{os.getpid()}.tmp")
     try:
-        tmp.write_text(json.dumps(doc, indent=1, sort_keys=True))
-        os.replace(tmp, f)
-    except OSError as e:
-        tmp.unlink(missing_ok=True)
-        raise OutDirError(f"{f}: cannot write it: {e.strerror or e}") from None
+        write_atomic(f, json.dumps(doc, indent=1, sort_keys=True).encode())
+    except StoreError as e:
+        raise OutDirError(e.strerror) from None
 
 
 _prepare_out = prepare_out
@@ -558,9 +555,9 @@ def run_campaign(campaign: Campaign, out_dir, fmus, *, workers: int | None = Non
                "start_s": (t_started - t0) if t_started else 0.0,
                **cost_summary(costs, wall - ((t_started - t0) if t_started else 0.0), n_workers)}
     try:
-        (out / "last_summary.json").write_text(json.dumps(summary, indent=1))
-    except OSError as e:
-        raise CampaignError(f"{out / 'last_summary.json'}: cannot write it: {e.strerror or e}") from None
+        write_atomic(out / "last_summary.json", json.dumps(summary, indent=1).encode())
+    except StoreError as e:
+        raise CampaignError(e.strerror) from None
     return summary
 
 

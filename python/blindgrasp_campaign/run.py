@@ -107,9 +107,7 @@ def reading_scenario(params: dict, cache_dir: Path) -> str:
     path = cache_dir / f"scenario-{hashlib.sha1(text.encode()).hexdigest()[:12]}.toml"
     if not path.exists():
         cache_dir.mkdir(parents=True, exist_ok=True)
-        tmp = path.with_suffix(f".{os.getpid()}.tmp")
-        tmp.write_text(text)
-        os.replace(tmp, path)
+        write_atomic(path, text.encode())
     return str(path)
 
 

@@ -57,35 +57,37 @@ def clean(cl: CampaignCluster) -> dict:
     return res
 
 
-def kill_worker(cl: CampaignCluster, host: str = "w1") -> dict:
-    spec, ids = _spec(cl, "cluster-kill")
+def _host_fault(cl: CampaignCluster, spec_name: str, name: str, host: str, fault,
+                in_flight_after_finish: bool) -> dict:
+    """A campaign with ``fault(host)`` once FAULT_AFTER_ROWS rows are stored: its counts,
+    and ``in_flight`` the runs started on ``host`` and not stored at the fault (read at
+    once for a dead host, whose log is complete; after the campaign for a cut-off one,
+    which goes on with what it was given)."""
+    spec, ids = _spec(cl, spec_name)
     t0 = time.monotonic()
     proc = cl.start_client(spec)
     before = cl.wait_rows(FAULT_AFTER_ROWS, proc)
     t_fault = time.monotonic() - t0
-    killed = cl.lab.kill_host(host)
-    in_flight = _started_on(cl, host) - before  # its log is complete: the host is dead
+    extra = fault(host)
+    in_flight = None if in_flight_after_finish else _started_on(cl, host) - before
     rc = _finish(cl, proc)
+    if in_flight is None:
+        in_flight = _started_on(cl, host) - before
     res = cl.counts(ids)
-    res.update(name=f"kill {host}", rc=rc, wall_s=time.monotonic() - t0, fault_at_s=t_fault,
-               rows_at_fault=len(before), killed_pids=len(killed), in_flight=sorted(in_flight))
+    res.update(name=f"{name} {host}", rc=rc, wall_s=time.monotonic() - t0, fault_at_s=t_fault,
+               rows_at_fault=len(before), in_flight=sorted(in_flight), **extra)
     return res
+
+
+def kill_worker(cl: CampaignCluster, host: str = "w1") -> dict:
+    return _host_fault(cl, "cluster-kill", "kill", host,
+                       lambda h: {"killed_pids": len(cl.lab.kill_host(h))},
+                       in_flight_after_finish=False)
 
 
 def link_down(cl: CampaignCluster, host: str = "w1") -> dict:
-    spec, ids = _spec(cl, "cluster-link")
-    t0 = time.monotonic()
-    proc = cl.start_client(spec)
-    before = cl.wait_rows(FAULT_AFTER_ROWS, proc)
-    t_fault = time.monotonic() - t0
-    cl.lab.link(host, up=False)
-    rc = _finish(cl, proc)
-    # the cut host goes on with what it was given: all of it counts as in flight
-    in_flight = _started_on(cl, host) - before
-    res = cl.counts(ids)
-    res.update(name=f"link down {host}", rc=rc, wall_s=time.monotonic() - t0,
-               fault_at_s=t_fault, rows_at_fault=len(before), in_flight=sorted(in_flight))
-    return res
+    return _host_fault(cl, "cluster-link", "link down", host,
+                       lambda h: cl.lab.link(h, up=False) or {}, in_flight_after_finish=True)
 
 
 def restart_client(cl: CampaignCluster) -> dict:
