@@ -10,8 +10,10 @@ solve, so the fingertips start on the box faces.
 
 Prints one line per engine and writes a bar chart (``--figure``). The project's
 plant is timed by its own example (``plant/examples/paper_hold.rs``), passed in
-as measured medians: ``--plant-bonded-ms``, ``--plant-compliant-ms`` (RK4) and
-``--plant-compliant-ros2-ms`` (the linearly implicit ROS2, 1 ms substeps).
+as measured medians: ``--plant-bonded-ms``, ``--plant-compliant-trapezoidal-ms``
+(the adaptive trapezoidal Rosenbrock-W method, the default), ``--plant-compliant-ms``
+(RK4, 24 substeps per period) and ``--plant-compliant-ros2-ms`` (the linearly
+implicit ROS2, 1 ms substeps).
 
 Run by ``scripts/bench-mujoco.sh`` (its own venv from requirements-mujoco.txt).
 """
@@ -129,6 +131,7 @@ def main():
     ap.add_argument("--plant-bonded-ms", type=float, default=None)
     ap.add_argument("--plant-compliant-ms", type=float, default=None)
     ap.add_argument("--plant-compliant-ros2-ms", type=float, default=None)
+    ap.add_argument("--plant-compliant-trapezoidal-ms", type=float, default=None)
     ap.add_argument("--figure", default=None)
     a = ap.parse_args()
     runs = [run_once() for _ in range(a.reps)]
@@ -141,6 +144,9 @@ def main():
     rows = [("MuJoCo (elliptic, no-slip, 2 ms)", med)]
     if a.plant_bonded_ms is not None:
         rows.append(("this plant, bonded (paper's method)", a.plant_bonded_ms))
+    if a.plant_compliant_trapezoidal_ms is not None:
+        rows.append(("this plant, compliant (slip), trapezoidal (default)",
+                     a.plant_compliant_trapezoidal_ms))
     if a.plant_compliant_ms is not None:
         rows.append(("this plant, compliant (slip), RK4", a.plant_compliant_ms))
     if a.plant_compliant_ros2_ms is not None:

@@ -63,11 +63,29 @@ fn main() {
         Err(_) => text,
     };
     let mut sc = Scenario::from_toml(&text, "paper-sim-5N").unwrap();
+    // PAPER_HOLD_RK4=1: compliant contacts on RK4 with the scenario's 24 substeps per
+    // period (the default before the trapezoidal method; PAPER_HOLD_SUBSTEPS=N sets N)
+    if !bonded && std::env::var_os("PAPER_HOLD_RK4").is_some() {
+        let n = std::env::var("PAPER_HOLD_SUBSTEPS")
+            .ok()
+            .and_then(|v| v.parse().ok())
+            .unwrap_or(24);
+        sc.model = sc.model.with_integrator(Integrator::Rk4Substeps(n));
+    }
     // PAPER_HOLD_ROS2=H: the linearly implicit ROS2 with substeps of at most H seconds
     if let Ok(h) = std::env::var("PAPER_HOLD_ROS2") {
         sc.model = sc
             .model
             .with_integrator(Integrator::Ros2MaxSubstep(h.parse().unwrap()));
+    }
+    // PAPER_HOLD_TRAP=TOL_M,TOL_RAD,HMAX: the trapezoidal Rosenbrock-W method
+    if let Ok(v) = std::env::var("PAPER_HOLD_TRAP") {
+        let p: Vec<f64> = v.split(',').map(|x| x.parse().unwrap()).collect();
+        sc.model = sc.model.with_integrator(Integrator::Trapezoidal {
+            tol_m: p[0],
+            tol_rad: p[1],
+            h_max_s: p[2],
+        });
     }
     let reps: usize = std::env::var("PAPER_HOLD_REPS")
         .ok()
@@ -102,10 +120,17 @@ fn main() {
             walls[reps - 1].as_secs_f64() * 1e3
         );
     }
+    eprintln!(
+        "substeps per period (accepted and rejected, mean): {:.2}",
+        SUBSTEPS.load(std::sync::atomic::Ordering::Relaxed) as f64 / (reps * sc.n_periods()) as f64
+    );
     if let Some(path) = out {
         std::fs::write(path, log).unwrap();
     }
 }
+
+/// Substeps taken (accepted and rejected) over all runs.
+static SUBSTEPS: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
 
 /// One 15 s run: wall time, the bit fingerprint, the final state and (with `log`) the
 /// object position of every period.
@@ -124,7 +149,11 @@ fn run(sc: &Scenario, log_positions: bool) -> (std::time::Duration, u64, PlantSt
     let t0 = std::time::Instant::now();
     for _ in 0..sc.n_periods() {
         h.torques(&sc.model, &s, &mut ws, &mut u.u_Nm).unwrap();
-        sc.model.step(&mut s, &mut ws, &u, dt).unwrap();
+        let info = sc.model.step(&mut s, &mut ws, &u, dt).unwrap();
+        SUBSTEPS.fetch_add(
+            info.substeps + info.rejected,
+            std::sync::atomic::Ordering::Relaxed,
+        );
         s.q.iter().chain(&s.qd).for_each(|&x| mix(x));
         s.object.p_P_m.iter().for_each(|&x| mix(x));
         s.object.q_PO.coords.iter().for_each(|&x| mix(x));

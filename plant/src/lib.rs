@@ -13,7 +13,9 @@
 //!   state: `model.step(&mut state, &mut ws, &input, dt)`.
 //! - [`PlantModel::step`] advances by any dt with fixed-step RK4 substeps
 //!   (deterministic, allocation-free), the linearly implicit ROS2 for stiff compliant
-//!   contacts ([`rosenbrock`], opt-in, as deterministic) or the adaptive
+//!   contacts ([`rosenbrock`], opt-in, as deterministic), its adaptive trapezoidal
+//!   variant that keeps the contact modes and the restitution ([`trapezoidal`], the
+//!   shipped scenarios' default for compliant contacts) or the adaptive
 //!   Dormand–Prince 5(4) reference.
 //! - [`scenario::Scenario`] loads the TOML scenario files (`examples/scenarios/`),
 //!   embedded by name or read from a path, and builds the model and an initial grasp
@@ -37,6 +39,7 @@ pub mod hold;
 pub mod model;
 pub mod object;
 pub mod rosenbrock;
+pub mod trapezoidal;
 /// The seeded generator of the sensor noise (SplitMix64, shared with
 /// `hand-model`).
 pub use hand_model::rng;

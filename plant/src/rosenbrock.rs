@@ -55,6 +55,9 @@ use crate::object::ObjectParams;
 
 /// γ of ROS2: 1 + 1/√2 (L-stability).
 pub const GAMMA: f64 = 1.0 + std::f64::consts::FRAC_1_SQRT_2;
+/// γ of the trapezoidal variant ([`crate::trapezoidal`]): 1/2, the stability function
+/// of the trapezoidal rule (A-stable, |R(iy)| = 1: no numerical damping).
+pub const GAMMA_TRAPEZOIDAL: f64 = 0.5;
 
 /// Buffers of the ROS2 solve (sized for n contacts), kept in the plant workspace.
 #[derive(Debug, Clone, Default)]
@@ -113,11 +116,18 @@ impl Ros2Scratch {
         }
     }
 
-    /// Linearises the contacts and factors I + B W at the start `x` of a substep of
-    /// `h` seconds (after the right-hand side there wrote `setup.hs.lin`).
-    pub fn factor(&mut self, setup: &Setup<'_>, x: &[f64], h: f64) -> Result<(), PlantError> {
+    /// Linearises the contacts and factors I + B W (B with `gamma` · h) at the start
+    /// `x` of a substep of `h` seconds (after the right-hand side there wrote
+    /// `setup.hs.lin`).
+    pub fn factor(
+        &mut self,
+        setup: &Setup<'_>,
+        x: &[f64],
+        h: f64,
+        gamma: f64,
+    ) -> Result<(), PlantError> {
         let b0 = setup.b;
-        let gh = GAMMA * h;
+        let gh = gamma * h;
         let cp = setup.contact;
         self.gh = gh;
         self.k_t = cp.k_t;

@@ -277,7 +277,13 @@ pub enum IntegratorSection {
     /// `compliant = "ros2"` integrates the compliant contacts (`friction_enforced =
     /// true`) with the linearly implicit ROS2 method instead (`crate::rosenbrock`),
     /// with `max_substep_s`, or T_s / `substeps`, as its maximum substep; bonded
-    /// contacts stay on RK4.
+    /// contacts stay on RK4. `compliant = "trapezoidal"` integrates them with the
+    /// trapezoidal Rosenbrock-W method (`crate::trapezoidal`), adaptive, with substeps
+    /// of at most `trapezoidal_max_substep_s` (default T_s / 2) and the position
+    /// tolerances `tol_m` ([`DEFAULT_TRAPEZOIDAL_TOL_M`]) and `tol_rad` (default `tol_m`
+    /// over the hand's length, 0.1 m × `hand.length_scale`); `substeps` or
+    /// `max_substep_s` are then RK4's, used where the trapezoidal method is not: with
+    /// the support plane, whose contacts it does not linearise.
     Rk4 {
         #[serde(default)]
         substeps: Option<usize>,
@@ -289,6 +295,12 @@ pub enum IntegratorSection {
         bonded_max_substep_s: Option<f64>,
         #[serde(default, skip_serializing_if = "CompliantIntegrator::is_rk4")]
         compliant: CompliantIntegrator,
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        tol_m: Option<f64>,
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        tol_rad: Option<f64>,
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        trapezoidal_max_substep_s: Option<f64>,
     },
     Dp45 {
         rtol: f64,
@@ -308,7 +320,15 @@ pub enum CompliantIntegrator {
     /// The linearly implicit Rosenbrock-W method ROS2: the contact springs and
     /// dampers implicit, substeps sized for the motion rather than the contact modes.
     Ros2,
+    /// ROS2's stages with γ = 1/2 (the trapezoidal rule's stability: no numerical
+    /// damping) and substeps chosen by the trapezoidal rule's local error
+    /// (`crate::trapezoidal`): the contact modes are resolved where they ring.
+    Trapezoidal,
 }
+
+/// Default position tolerance of the trapezoidal integrator [m]: 10⁻⁹ m, 1 mN of
+/// contact force at k_n = 10⁶ N/m.
+pub const DEFAULT_TRAPEZOIDAL_TOL_M: f64 = 1e-9;
 
 impl CompliantIntegrator {
     fn is_rk4(&self) -> bool {
@@ -552,6 +572,22 @@ impl ScenarioFile {
         // The bonded contacts' coarse substeps only without the support plane, whose
         // compliant contacts need the compliant ones (`substeps` / `max_substep_s`).
         let bonded_integrator = !self.contact.friction_enforced && self.support.is_none();
+        if let IntegratorSection::Rk4 {
+            compliant,
+            tol_m,
+            tol_rad,
+            trapezoidal_max_substep_s,
+            ..
+        } = &self.integrator
+            && *compliant != CompliantIntegrator::Trapezoidal
+            && (tol_m.is_some() || tol_rad.is_some() || trapezoidal_max_substep_s.is_some())
+        {
+            return Err(self.err(
+                label,
+                "integrator",
+                "tol_m, tol_rad and trapezoidal_max_substep_s belong to compliant = \"trapezoidal\"",
+            ));
+        }
         let integrator = match self.integrator {
             IntegratorSection::Rk4 {
                 bonded_substeps: Some(n),
@@ -561,6 +597,35 @@ impl ScenarioFile {
                 bonded_max_substep_s: Some(h),
                 ..
             } if bonded_integrator => Integrator::Rk4MaxSubstep(h),
+            IntegratorSection::Rk4 {
+                compliant: CompliantIntegrator::Trapezoidal,
+                substeps,
+                max_substep_s,
+                tol_m,
+                tol_rad,
+                trapezoidal_max_substep_s,
+                ..
+            } if self.contact.friction_enforced && self.support.is_none() => {
+                // RK4's keys stay valid for the runs that use them (the support plane)
+                match (substeps, max_substep_s) {
+                    (Some(n), None) => Integrator::Rk4Substeps(n),
+                    (None, Some(h)) => Integrator::Rk4MaxSubstep(h),
+                    _ => {
+                        return Err(self.err(
+                            label,
+                            "integrator",
+                            "rk4 needs exactly one of `substeps` and `max_substep_s`",
+                        ));
+                    }
+                }
+                .validate()?;
+                let tol_m = tol_m.unwrap_or(DEFAULT_TRAPEZOIDAL_TOL_M);
+                Integrator::Trapezoidal {
+                    tol_m,
+                    tol_rad: tol_rad.unwrap_or(tol_m / (0.1 * self.hand.length_scale)),
+                    h_max_s: trapezoidal_max_substep_s.unwrap_or(0.5 * self.sample_period_s),
+                }
+            }
             IntegratorSection::Rk4 {
                 substeps: Some(n),
                 max_substep_s: None,
@@ -653,7 +718,7 @@ impl ScenarioFile {
                     "the support plane is normal to gravity: it needs gravity.acceleration_m_per_s2 > 0",
                 ));
             }
-            if matches!(integrator, Integrator::Ros2MaxSubstep(_)) {
+            if integrator.linearises_contacts() {
                 return Err(self.err(
                     label,
                     "support",

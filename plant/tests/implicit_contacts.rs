@@ -159,7 +159,12 @@ fn ros2_follows_fast_free_fingers() {
 /// RK4 (`bonded_max_substep_s`), and without the key the compliant contacts do too.
 #[test]
 fn scenario_key_selects_ros2_for_compliant_contacts_only() {
-    let base = ScenarioFile::embedded("paper-sim").unwrap();
+    let shipped = ScenarioFile::embedded("paper-sim").unwrap();
+    // the shipped file's compliant contacts are on the trapezoidal method; without the
+    // key they are on RK4
+    let trapezoidal = "compliant = \"trapezoidal\"\n";
+    assert!(shipped.contains(trapezoidal));
+    let base = &shipped.replace(trapezoidal, "");
     let build = |text: &str, enforced: bool| {
         let mut f = ScenarioFile::parse(text, "p").unwrap();
         f.contact.friction_enforced = enforced;

@@ -28,14 +28,22 @@ fn hold(sc: &Scenario, steps: usize, mut f: impl FnMut(usize, &PlantState)) -> P
     st
 }
 
+/// `n` RK4 substeps per period for the compliant contacts too (not the file's
+/// trapezoidal method).
 fn set_substeps(f: &mut ScenarioFile, n: usize) {
-    if let IntegratorSection::Rk4 { substeps, .. } = &mut f.integrator {
+    if let IntegratorSection::Rk4 {
+        substeps,
+        compliant,
+        ..
+    } = &mut f.integrator
+    {
         *substeps = Some(n);
+        *compliant = scenario::CompliantIntegrator::Rk4;
     }
 }
 
 /// The compliant contacts on the linearly implicit ROS2 with 1 ms substeps
-/// (`compliant = "ros2"`) instead of the file's RK4.
+/// (`compliant = "ros2"`) instead of the file's trapezoidal method.
 fn set_ros2(f: &mut ScenarioFile) {
     if let IntegratorSection::Rk4 {
         substeps,
@@ -51,29 +59,32 @@ fn set_ros2(f: &mut ScenarioFile) {
 }
 
 /// Both objects, friction enforced: after 1 s of settling the held object creeps less
-/// than 0.1 mm over the following 9 s, and no contact slips; with RK4 and with ROS2.
+/// than 0.1 mm over the following 9 s, and no contact slips; with the file's
+/// trapezoidal method, with RK4 (24 substeps) and with ROS2.
 #[test]
 fn scale1_held_grasps_do_not_creep_in_10_s() {
-    for (name, ros2) in [
-        ("experiment-sphere", false),
-        ("experiment-box", false),
-        ("experiment-sphere", true),
-        ("experiment-box", true),
-    ] {
-        let sc = scenario(name, |f| {
-            if ros2 {
-                set_ros2(f)
-            }
+    for name in ["experiment-sphere", "experiment-box"] {
+        for kind in ["trapezoidal", "RK4", "ROS2"] {
+            scale1_hold_without_creep(name, kind);
+        }
+    }
+}
+
+fn scale1_hold_without_creep(name: &str, kind: &str) {
+    {
+        let sc = scenario(name, |f| match kind {
+            "RK4" => set_substeps(f, 24),
+            "ROS2" => set_ros2(f),
+            _ => {}
         });
-        assert_eq!(
-            matches!(sc.model.config().integrator, Integrator::Ros2MaxSubstep(_)),
-            ros2
-        );
-        let name = if ros2 {
-            format!("{name} (ROS2)")
-        } else {
-            name.to_owned()
+        let got = match sc.model.config().integrator {
+            Integrator::Ros2MaxSubstep(_) => "ROS2",
+            Integrator::Rk4Substeps(24) => "RK4",
+            Integrator::Trapezoidal { .. } => "trapezoidal",
+            other => panic!("{other:?}"),
         };
+        assert_eq!(got, kind);
+        let name = format!("{name} ({kind})");
         assert_eq!(sc.file.hand.length_scale, 1.0);
         assert!(sc.file.contact.friction_enforced);
         let settle = 333;
@@ -124,20 +135,28 @@ fn scale1_halving_the_substep_changes_the_pose_at_10_s_by_less_than_0_1_mm() {
             let dq = qa.angle_to(&qb);
             println!("{name} bonded={bonded}: |dp_o| {dp:.3e} m, angle {dq:.3e} rad");
             assert!(dp < 1e-4, "{name} bonded={bonded}: {dp}");
+            if !bonded {
+                // the file's trapezoidal method against RK4/48
+                let st = hold(&scenario(name, |_| {}), 3334, |_, _| {});
+                let dt = (st.object.p_P_m - pb).norm();
+                println!("{name} trapezoidal against RK4/48: |dp_o| {dt:.3e} m");
+                assert!(dt < 1e-4, "{name} trapezoidal: {dt}");
+            }
         }
     }
 }
 
 /// A ramped pull on the held glasses case: with friction enforced the first slip
 /// is at the step (±1) where the bonded model's β first reaches μ; with the compliant
-/// contacts on RK4 and on ROS2.
+/// contacts on the file's trapezoidal method, on RK4 and on ROS2.
 #[test]
 fn scale1_slip_starts_at_the_step_where_beta_reaches_mu() {
-    slip_onset(false);
-    slip_onset(true);
+    slip_onset("trapezoidal");
+    slip_onset("RK4");
+    slip_onset("ROS2");
 }
 
-fn slip_onset(ros2: bool) {
+fn slip_onset(kind: &str) {
     let ramp = |f: &mut ScenarioFile| {
         f.wrench = vec![hand_object_plant::scenario::WrenchSection::Ramp {
             t0_s: 0.0,
@@ -147,8 +166,10 @@ fn slip_onset(ros2: bool) {
     };
     let capped = scenario("experiment-box", |f| {
         ramp(f);
-        if ros2 {
-            set_ros2(f);
+        match kind {
+            "RK4" => set_substeps(f, 24),
+            "ROS2" => set_ros2(f),
+            _ => {}
         }
     });
     let bonded = scenario("experiment-box", |f| {
@@ -176,7 +197,7 @@ fn slip_onset(ros2: bool) {
     });
     let (tc, ts) = (t_cross.unwrap(), t_slip.unwrap());
     println!(
-        "ros2 = {ros2}: beta reaches mu at step {tc} (bonded), first slip at step {ts}, beta before {beta_before:.4}"
+        "{kind}: beta reaches mu at step {tc} (bonded), first slip at step {ts}, beta before {beta_before:.4}"
     );
     assert!((tc as i64 - ts as i64).abs() <= 1, "onset {tc} vs {ts}");
     assert!(beta_before <= mu && beta_before > mu - 0.05);
@@ -233,7 +254,7 @@ fn unbounded_work_is_refused_and_scenario_paths_must_be_small_regular_files() {
         assert!(e.contains(field), "{to}: {e}");
     }
     let dp = base.replace(
-        "kind = \"rk4\"\nsubsteps = 24\nbonded_substeps = 4",
+        "kind = \"rk4\"\nsubsteps = 24\nbonded_substeps = 4\ncompliant = \"trapezoidal\"",
         "kind = \"dp45\"\nrtol = 1e-300\natol = 1e-300\nh_max_s = 1e-3\nh_min_s = 1e-300",
     );
     assert_ne!(dp, base);

@@ -271,6 +271,9 @@ fn rolling_fingertip_contact_points_match_the_geometry() {
         bonded_substeps: None,
         bonded_max_substep_s: None,
         compliant: Default::default(),
+        tol_m: None,
+        tol_rad: None,
+        trapezoidal_max_substep_s: None,
     };
     let sc = Scenario::build(f, "p").unwrap();
     let mut cfg = sc.model.config().clone();

@@ -334,6 +334,13 @@ fn apply_overrides(file: &mut ScenarioFile, key: &Key) {
             ..
         }
     );
+    let file_trapezoidal = matches!(
+        file.integrator,
+        IntegratorSection::Rk4 {
+            compliant: CompliantIntegrator::Trapezoidal,
+            ..
+        }
+    );
     let switch = fe && key.implicit_contacts && !file_ros2;
     let ts = file.sample_period_s;
     let per_period = |n: usize| (n >= 1 && ts.is_finite() && ts > 0.0).then(|| ts / n as f64);
@@ -363,7 +370,18 @@ fn apply_overrides(file: &mut ScenarioFile, key: &Key) {
     };
     if let Some(h) = max_substep {
         // the contact model is decided by now: the compliant integrator only matters
-        // with friction enforced
+        // with friction enforced. A scenario on the trapezoidal method keeps it (and
+        // its keys) unless `substeps` or `implicit_contacts` asks for fixed substeps.
+        let keep_trapezoidal = fe && file_trapezoidal && key.substeps <= 0 && !switch;
+        let (tol_m, tol_rad, trapezoidal_max_substep_s) = match file.integrator {
+            IntegratorSection::Rk4 {
+                tol_m,
+                tol_rad,
+                trapezoidal_max_substep_s,
+                ..
+            } if keep_trapezoidal => (tol_m, tol_rad, trapezoidal_max_substep_s),
+            _ => (None, None, None),
+        };
         file.integrator = IntegratorSection::Rk4 {
             substeps: None,
             max_substep_s: Some(h),
@@ -371,9 +389,14 @@ fn apply_overrides(file: &mut ScenarioFile, key: &Key) {
             bonded_max_substep_s: None,
             compliant: if fe && (file_ros2 || key.implicit_contacts) {
                 CompliantIntegrator::Ros2
+            } else if keep_trapezoidal {
+                CompliantIntegrator::Trapezoidal
             } else {
                 CompliantIntegrator::Rk4
             },
+            tol_m,
+            tol_rad,
+            trapezoidal_max_substep_s,
         };
     }
 }
@@ -818,7 +841,7 @@ impl FmuModel for HandObjectPlant {
             Variable::int32("substeps", SUBSTEPS)
                 .parameter()
                 .start(Start::Int32(vec![0]))
-                .description("RK4 substeps per sample period T_s (maximum substep T_s/substeps for any step size); <= 0 = the scenario's integrator"),
+                .description("RK4 substeps per sample period T_s (maximum substep T_s/substeps for any step size; friction-enforced contacts then leave the scenario's trapezoidal method for fixed RK4 substeps); <= 0 = the scenario's integrator"),
             Variable::boolean("disturbance_override", DISTURBANCE_OVERRIDE)
                 .parameter()
                 .start(Start::Boolean(vec![false]))
@@ -826,7 +849,7 @@ impl FmuModel for HandObjectPlant {
             Variable::boolean("implicit_contacts", IMPLICIT_CONTACTS)
                 .parameter()
                 .start(Start::Boolean(vec![false]))
-                .description("true: friction-enforced contacts are integrated by the linearly implicit ROS2 (contact modes damped, about 9x faster than RK4), substeps of at most T_s/substeps if substeps > 0, else 1 ms; false: the scenario's integrator"),
+                .description("true: friction-enforced contacts are integrated by the linearly implicit ROS2 (contact modes damped, impacts inelastic), substeps of at most T_s/substeps if substeps > 0, else 1 ms; false: the scenario's integrator (the shipped scenarios: the adaptive trapezoidal Rosenbrock-W method, which keeps the contact modes and the restitution)"),
             Variable::boolean("support_plane", SUPPORT_PLANE)
                 .parameter()
                 .start(Start::Boolean(vec![false]))
@@ -1049,7 +1072,7 @@ fn documentation() -> String {
     let notes = "<h2>Notes</h2>\n<ul>\n\
 <li>Co-Simulation with Event Mode (the CAN terminal's triggered clocks, so instantiate with eventModeUsed = true; after fmi3ExitInitializationMode the plant is in Event Mode); any communication step size. The scenario's RK4 substeps per sample period T_s become a maximum substep T_s/substeps.</li>\n\
 <li><code>scenario</code>: a built-in name (paper-sim, experiment-sphere, experiment-box) or a TOML file path. Built at instantiation with the start values and rebuilt in Initialization Mode / at fmi3ExitInitializationMode when a parameter changed; errors are fmi3Error with a log naming the file and field.</li>\n\
-<li>Overrides: <code>friction_enforced</code> (always applied; false = the paper's method, bonded contacts), <code>mu</code> (&lt; 0 = scenario's), <code>disturbance</code> with <code>disturbance_override</code>, <code>contact_stiffness</code> (normal k_n; &lt;= 0 = scenario's), <code>substeps</code> (&lt;= 0 = scenario's), <code>implicit_contacts</code> (true: friction-enforced contacts on the linearly implicit ROS2, 1 ms or T_s/substeps substeps; the contact modes are damped).</li>\n\
+<li>Overrides: <code>friction_enforced</code> (always applied; false = the paper's method, bonded contacts), <code>mu</code> (&lt; 0 = scenario's), <code>disturbance</code> with <code>disturbance_override</code>, <code>contact_stiffness</code> (normal k_n; &lt;= 0 = scenario's), <code>substeps</code> (RK4 substeps per T_s; &lt;= 0 = scenario's: friction-enforced contacts on the adaptive trapezoidal Rosenbrock-W method, which keeps the contact modes and the restitution), <code>implicit_contacts</code> (true: friction-enforced contacts on the linearly implicit ROS2, 1 ms or T_s/substeps substeps; the contact modes are damped).</li>\n\
 <li>Support plane: <code>support_plane</code> (true: a table under the object, fixed in the world, normal against gravity, <code>support_depth</code> below the object's lowest point at t = 0, &lt; 0 = 0.02 m times the hand's length scale; compliant contacts of the box's corners or the sphere with Coulomb friction <code>support_mu</code>, in both contact models, on the compliant RK4 substeps). Smooth onset: <code>disturbance_rise_time</code> T_r &gt; 0 scales w_e, tau_e and the object's weight by s(t/T_r) = 3u^2 - 2u^3 (0 = the step at t = 0).</li>\n\
 <li>Calculated parameters: <code>length_scale</code> and <code>mass_scale</code> of the hand the plant built, <code>contact_mu</code>, the friction coefficient its contacts use, and the scenario's <code>sample_period</code> and <code>gravity</code>; readable in Initialization Mode (after the parameters are set) and after it, so that a master checks the controller's scales against the plant's without reading the scenario file. A scenario that cannot be built makes the read an fmi3Error naming the reason.</li>\n\
 <li>Frames: q, p_fc (fingertip base frames F_i) and n_g (palm frame P) are what the controller needs; the scenario's paper frame only positions the grasp, gravity and the wrench.</li>\n\
@@ -1128,16 +1151,24 @@ mod tests {
 
     /// The compliant integrator each override leaves. A scenario on ROS2 keeps it (and
     /// its substep) under `substeps` and `implicit_contacts`; `implicit_contacts` puts
-    /// an RK4 scenario's compliant contacts on ROS2 with 1 ms substeps (not the
-    /// 0.125 ms sized for RK4), or T_s / `substeps`; bonded contacts stay on RK4.
+    /// the shipped scenario's compliant contacts (the trapezoidal method) on ROS2 with
+    /// 1 ms substeps (not the 0.125 ms sized for RK4), or T_s / `substeps`, and
+    /// `substeps` alone on RK4; bonded contacts stay on RK4.
     #[test]
     fn overrides_choose_the_compliant_integrator() {
-        use hand_object_plant::Integrator::{Rk4MaxSubstep, Ros2MaxSubstep};
+        use hand_object_plant::Integrator::{Rk4MaxSubstep, Ros2MaxSubstep, Trapezoidal};
         let ros2 = |t: &str| {
-            t.replace(
+            t.replace("compliant = \"trapezoidal\"\n", "").replace(
                 "substeps = 24",
                 "compliant = \"ros2\"\nmax_substep_s = 0.0005",
             )
+        };
+        // the shipped scenario's default: the trapezoidal method, tol 1e-9 m, tol_rad
+        // 1e-9 m / (0.1 m x length scale 10), substeps of at most T_s / 2
+        let trapezoidal = Trapezoidal {
+            tol_m: 1e-9,
+            tol_rad: 1e-9 / (0.1 * 10.0),
+            h_max_s: 0.0015,
         };
         let same = |t: &str| t.to_owned();
         let edits: [&dyn Fn(&str) -> String; 2] = [&same, &ros2];
@@ -1148,7 +1179,8 @@ mod tests {
             (true, true, 0, true, Ros2MaxSubstep(0.0005)),
             (true, false, 0, false, Rk4MaxSubstep(0.003)),
             (true, false, 4, true, Rk4MaxSubstep(0.003 / 4.0)),
-            (false, true, 0, false, Rk4MaxSubstep(0.003 / 24.0)),
+            (false, true, 0, false, trapezoidal),
+            (false, true, 4, false, Rk4MaxSubstep(0.003 / 4.0)),
             (false, true, 0, true, Ros2MaxSubstep(1e-3)),
             (false, true, 6, true, Ros2MaxSubstep(0.003 / 6.0)),
             (false, false, 0, true, Rk4MaxSubstep(0.003)),

@@ -60,6 +60,17 @@ pub enum Integrator {
     /// compliant contacts, the fewest equal substeps no longer than `max_substep_s`:
     /// second order, with the contact springs and dampers treated implicitly.
     Ros2MaxSubstep(f64),
+    /// The trapezoidal Rosenbrock-W method for compliant contacts
+    /// ([`crate::trapezoidal`]): ROS2's two stages with γ = 1/2 (A-stable, no numerical
+    /// damping), the contact springs and dampers implicit, substeps chosen by the local
+    /// error of the positions, at most `tol_m` [m] for the object's position and the
+    /// contact anchors and `tol_rad` [rad] for the joints and the object's attitude,
+    /// and at most `h_max_s` long.
+    Trapezoidal {
+        tol_m: f64,
+        tol_rad: f64,
+        h_max_s: f64,
+    },
     /// Adaptive Dormand–Prince 5(4) with mixed error tolerance atol + rtol |x|.
     Dp45 {
         rtol: f64,
@@ -289,7 +300,7 @@ impl PlantConfig {
         }
         if let Some(sp) = &self.support {
             sp.validate()?;
-            if matches!(self.integrator, Integrator::Ros2MaxSubstep(_)) {
+            if self.integrator.linearises_contacts() {
                 return Err(PlantError::Config(
                     "support: the support plane's contacts are not in ROS2's linearisation: integrate with RK4 (integrator.compliant = \"rk4\", the plant FMU's implicit_contacts = false)".into(),
                 ));
@@ -306,9 +317,18 @@ impl PlantConfig {
 }
 
 impl Integrator {
+    /// Whether the integrator treats the contacts implicitly (ROS2 and its trapezoidal
+    /// variant): the right-hand side then linearises them at each substep's start.
+    pub fn linearises_contacts(&self) -> bool {
+        matches!(
+            self,
+            Integrator::Ros2MaxSubstep(_) | Integrator::Trapezoidal { .. }
+        )
+    }
+
     /// Substep counts, sizes and DP45 tolerances within their bounds
     /// ([`MAX_SUBSTEPS_PER_STEP`], [`MIN_SUBSTEP_S`], [`DP45_MIN_TOL`]).
-    fn validate(&self) -> Result<(), PlantError> {
+    pub(crate) fn validate(&self) -> Result<(), PlantError> {
         match *self {
             Integrator::Rk4Substeps(n) if !(1..=MAX_SUBSTEPS_PER_STEP).contains(&n) => {
                 return Err(PlantError::Config(format!(
@@ -320,6 +340,21 @@ impl Integrator {
             {
                 return Err(PlantError::Config(format!(
                     "integrator.max_substep_s: must be finite and >= {MIN_SUBSTEP_S} s"
+                )));
+            }
+            Integrator::Trapezoidal {
+                tol_m,
+                tol_rad,
+                h_max_s,
+            } if !(tol_m.is_finite()
+                && tol_m > 0.0
+                && tol_rad.is_finite()
+                && tol_rad > 0.0
+                && h_max_s.is_finite()
+                && h_max_s >= MIN_SUBSTEP_S) =>
+            {
+                return Err(PlantError::Config(format!(
+                    "integrator (trapezoidal): tol_m and tol_rad must be finite and > 0, max_substep_s finite and >= {MIN_SUBSTEP_S} s"
                 )));
             }
             Integrator::Dp45 {

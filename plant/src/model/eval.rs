@@ -7,7 +7,7 @@
 
 use nalgebra::{Isometry3, Matrix3, Quaternion, UnitQuaternion, Vector3, Vector6};
 
-use super::{EvalScratch, Integrator, PlantModel, PlantState};
+use super::{EvalScratch, PlantModel, PlantState};
 use crate::PlantError;
 use crate::bond::{self, Bond, ObjectFree};
 use crate::contact::{ContactReport, Mode, contact_frame, required_friction};
@@ -84,7 +84,8 @@ impl PlantModel {
     /// contacts get their anchor reset, contacts whose trial force exceeds the cone are
     /// return-mapped (x is modified) and set to slip; otherwise modes are frozen.
     /// With `reports`, the per-contact reports are filled and `dx` is left partly
-    /// unwritten (callers with reports never read it).
+    /// unwritten (callers with reports never read it), except under the trapezoidal
+    /// integrator, which reads it.
     #[allow(clippy::too_many_arguments)]
     pub(super) fn eval(
         &self,
@@ -115,7 +116,7 @@ impl PlantModel {
         tau.copy_from_slice(u);
         // the contact geometry the ROS2 integrator linearises, at the substep start
         // (`crate::rosenbrock`)
-        let linearize = decide && matches!(self.cfg.integrator, Integrator::Ros2MaxSubstep(_));
+        let linearize = decide && self.cfg.integrator.linearises_contacts();
         let mut ev = Eval {
             model: self,
             x,
@@ -142,10 +143,13 @@ impl PlantModel {
         if ev.any_bond {
             ev.bond_forces()?;
         }
-        if ev.reports.is_some() {
+        if ev.reports.is_some()
+            && !matches!(self.cfg.integrator, super::Integrator::Trapezoidal { .. })
+        {
             // Report-only evaluation (end of a step, `refresh`): the derivative is never
             // read, so the dynamics are skipped; only their input checks are kept so that
-            // the same errors surface.
+            // the same errors surface. (The trapezoidal integrator's last right-hand
+            // side of a step is also its error estimate's: it reads the derivative.)
             return hand::check_dynamics_inputs(&self.hand, &ev.x[m..2 * m], ev.tau);
         }
         ev.hand_accelerations()?;

@@ -1,14 +1,15 @@
 //! The integrators of [`PlantModel::step`] over the right-hand side of
 //! [`super::eval`]: fixed-step classical RK4, the linearly implicit ROS2 for stiff
-//! compliant contacts ([`crate::rosenbrock`]) and adaptive Dormand–Prince 5(4) (the
-//! reference); each integrates one step of the flat ODE vector x and the end of the
+//! compliant contacts ([`crate::rosenbrock`]), its adaptive trapezoidal variant
+//! ([`crate::trapezoidal`], the shipped scenarios' default for compliant contacts) and
+//! adaptive Dormand–Prince 5(4) (the reference); each integrates one step of the flat ODE vector x and the end of the
 //! step decides the contact modes and fills the reports.
 
 use nalgebra::Vector6;
 
 use super::{
-    Integrator, MAX_SUBSTEPS_PER_STEP, PlantInput, PlantModel, PlantState, PlantWorkspace,
-    ROS2_MAX_TURN_RAD, StepInfo,
+    Integrator, MAX_SUBSTEPS_PER_STEP, MIN_SUBSTEP_S, PlantInput, PlantModel, PlantState,
+    PlantWorkspace, ROS2_MAX_TURN_RAD, StepInfo,
 };
 use crate::PlantError;
 
@@ -82,6 +83,11 @@ impl PlantModel {
                 fixed_steps(self.rk4(sc, x, &span, ns)?)
             }
             Integrator::Ros2MaxSubstep(hmax) => fixed_steps(self.ros2(sc, x, &span, hmax)?),
+            Integrator::Trapezoidal {
+                tol_m,
+                tol_rad,
+                h_max_s,
+            } => self.trapezoidal(sc, x, &span, dp45_h, tol_m, tol_rad, h_max_s)?,
             Integrator::Dp45 {
                 rtol,
                 atol,
@@ -97,6 +103,10 @@ impl PlantModel {
                 self.dp45(sc, x, &span, dp45_h, p)?
             }
         };
+        if matches!(self.cfg.integrator, Integrator::Trapezoidal { .. }) {
+            // its last right-hand side decided the modes and reported at t0 + dt
+            return Ok(info);
+        }
         // end of step: decide modes (return map) and report at t0 + dt
         self.eval(
             t0 + dt,
@@ -187,7 +197,7 @@ impl PlantModel {
                 contact: &self.cfg.contact,
                 b,
             };
-            sc.ros2.factor(&setup, x, h)?;
+            sc.ros2.factor(&setup, x, h, crate::rosenbrock::GAMMA)?;
             sc.ros2.solve(&sc.es.hs.lin, self.m, f, k1);
             // stage 2
             axpy_to(&mut sc.tmp, x, h, k1);
@@ -203,6 +213,159 @@ impl PlantModel {
             normalize_quat(&mut x[b + 3..b + 7]);
         }
         Ok(ns)
+    }
+
+    /// The trapezoidal Rosenbrock-W method ([`crate::trapezoidal`]): pairs of equal
+    /// ROS2 substeps with γ = 1/2, each pair accepted when the local error of the
+    /// trapezoidal rule, h³/12 · x⃛ with x⃛ from the second difference of the
+    /// right-hand side over the pair, is within the tolerances on the positions;
+    /// otherwise integrated again from the pair's start with a shorter substep.
+    /// `h_state` carries the proposed substep from step to step (in the plant state).
+    #[allow(clippy::too_many_arguments)]
+    fn trapezoidal(
+        &self,
+        sc: &mut PlantWorkspace,
+        x: &mut [f64],
+        span: &Span<'_>,
+        h_state: &mut f64,
+        tol_m: f64,
+        tol_rad: f64,
+        h_max_s: f64,
+    ) -> Result<StepInfo, PlantError> {
+        use crate::trapezoidal::{GROW_MAX, H_FLOOR_S, SAFETY, SHRINK_MIN, sticking};
+        let (t0, dt, u, w) = (span.t0, span.dt, span.u, span.w);
+        let m = self.m;
+        let b = 2 * m;
+        let t_end = t0 + dt;
+        // a divergence retry (refine > 1) caps the substep further
+        let mut h_cap = (h_max_s / span.refine as f64).min(0.5 * dt);
+        // the explicit part's rate limit, as in ROS2 (ROS2_MAX_TURN_RAD)
+        let rate = x[m..b]
+            .iter()
+            .chain(&x[b + 10..b + 13])
+            .fold(0.0f64, |a, v| a.max(v.abs()));
+        if rate > 0.0 && rate.is_finite() {
+            h_cap = h_cap.min(ROS2_MAX_TURN_RAD / rate);
+        }
+        let h_cap = h_cap.max(MIN_SUBSTEP_S);
+        let mut h = if h_state.is_finite() && *h_state > 0.0 {
+            h_state.min(h_cap)
+        } else {
+            h_cap
+        };
+        let mut info = StepInfo::default();
+        let mut t = t0;
+        let n = self.n;
+        let [k1, k2, f, xs, fa, fb, fc] = &mut sc.k;
+        let tol = crate::trapezoidal::PositionTolerances { m, tol_m, tol_rad };
+        // f at the start with the modes decided (and the contacts linearised) there
+        self.eval(t, x, w, u, &mut sc.es, fa, true, None)?;
+        while t_end - t > 1e-15 * t_end.abs().max(1.0) {
+            if info.substeps + info.rejected >= MAX_SUBSTEPS_PER_STEP {
+                return Err(PlantError::Diverged(
+                    "trapezoidal: more substeps in one step than MAX_SUBSTEPS_PER_STEP",
+                ));
+            }
+            let rem = t_end - t;
+            let pairs = ((rem / (2.0 * h)) * (1.0 - 1e-12)).ceil().max(1.0);
+            let hh = rem / (2.0 * pairs);
+            xs.copy_from_slice(x);
+            sc.saved_modes[..n].copy_from_slice(&sc.es.modes);
+            sc.saved_modes[n..].copy_from_slice(&sc.es.sup_modes);
+            // substep 1 from f(x) = fa, substep 2 from f(x₁) = fb, then fc = f(x₂)
+            let mut stages = Stages {
+                k1,
+                k2,
+                f,
+                tmp: &mut sc.tmp,
+            };
+            let mut stick = sticking(&sc.es.modes);
+            self.trapezoidal_substep(&mut sc.es, &mut sc.ros2, &mut stages, x, t, hh, span, fa)?;
+            self.eval(t + hh, x, w, u, &mut sc.es, fb, true, None)?;
+            stick &= sticking(&sc.es.modes);
+            self.trapezoidal_substep(
+                &mut sc.es,
+                &mut sc.ros2,
+                &mut stages,
+                x,
+                t + hh,
+                hh,
+                span,
+                fb,
+            )?;
+            // the last pair's end is the step's: its reports are the step's
+            let last = pairs <= 1.0;
+            let t_c = if last { t_end } else { t + 2.0 * hh };
+            let reports = last.then_some(&mut sc.reports[..]);
+            self.eval(t_c, x, w, u, &mut sc.es, fc, true, reports)?;
+            stick &= sticking(&sc.es.modes);
+            let err = crate::trapezoidal::error_ratio(&tol, stick, hh, fa, fb, fc);
+            if err <= 1.0 || (hh <= H_FLOOR_S && err.is_finite()) {
+                t = t_c;
+                info.substeps += 2;
+                std::mem::swap(fa, fc);
+                let fac = if err > 0.0 {
+                    (SAFETY * err.powf(-1.0 / 3.0)).min(GROW_MAX)
+                } else {
+                    GROW_MAX
+                };
+                h = (hh * fac).min(h_cap);
+            } else {
+                info.rejected += 2;
+                if !err.is_finite() {
+                    return Err(PlantError::Diverged(
+                        "trapezoidal: non-finite error estimate",
+                    ));
+                }
+                x.copy_from_slice(xs);
+                sc.es.modes.copy_from_slice(&sc.saved_modes[..n]);
+                sc.es.sup_modes.copy_from_slice(&sc.saved_modes[n..]);
+                h = (hh * (SAFETY * err.powf(-1.0 / 3.0)).max(SHRINK_MIN)).max(H_FLOOR_S);
+                // the linearisation at the pair's start again
+                self.eval(t, x, w, u, &mut sc.es, fa, true, None)?;
+            }
+        }
+        *h_state = h;
+        Ok(info)
+    }
+
+    /// One ROS2 substep of `h` with γ = 1/2 from `x`, where the last deciding
+    /// right-hand side wrote `f0` = f(t, x) and the contact linearisation.
+    #[allow(clippy::too_many_arguments)]
+    fn trapezoidal_substep(
+        &self,
+        es: &mut super::state::EvalScratch,
+        ros2: &mut crate::rosenbrock::Ros2Scratch,
+        st: &mut Stages<'_>,
+        x: &mut [f64],
+        t: f64,
+        h: f64,
+        span: &Span<'_>,
+        f0: &[f64],
+    ) -> Result<(), PlantError> {
+        let b = 2 * self.m;
+        let setup = crate::rosenbrock::Setup {
+            hand: &self.hand,
+            hs: &es.hs,
+            armature: self.cfg.joint_armature_kgm2,
+            object: &self.cfg.object,
+            contact: &self.cfg.contact,
+            b,
+        };
+        ros2.factor(&setup, x, h, crate::rosenbrock::GAMMA_TRAPEZOIDAL)?;
+        ros2.solve(&es.hs.lin, self.m, f0, st.k1);
+        axpy_to(st.tmp, x, h, st.k1);
+        self.eval(t + h, st.tmp, span.w, span.u, es, st.f, false, None)?;
+        for (fj, k1j) in st.f.iter_mut().zip(&*st.k1) {
+            *fj -= 2.0 * k1j;
+        }
+        ros2.solve(&es.hs.lin, self.m, st.f, st.k2);
+        let (h1, h2) = (1.5 * h, 0.5 * h);
+        for ((xj, a), c) in x.iter_mut().zip(&*st.k1).zip(&*st.k2) {
+            *xj += h1 * a + h2 * c;
+        }
+        normalize_quat(&mut x[b + 3..b + 7]);
+        Ok(())
     }
 
     /// Adaptive Dormand–Prince 5(4) from the step size `dp45_h` (left at the last
@@ -298,6 +461,14 @@ impl PlantModel {
         *dp45_h = h;
         Ok(info)
     }
+}
+
+/// The stage buffers of a trapezoidal substep.
+struct Stages<'a> {
+    k1: &'a mut [f64],
+    k2: &'a mut [f64],
+    f: &'a mut [f64],
+    tmp: &'a mut [f64],
 }
 
 /// `out = x + a k` (RK4 stage arguments), bounds-check free.

@@ -214,6 +214,7 @@ impl PlantModel {
                         Integrator::Rk4Substeps(_)
                             | Integrator::Rk4MaxSubstep(_)
                             | Integrator::Ros2MaxSubstep(_)
+                            | Integrator::Trapezoidal { .. }
                     ) => {}
                 Err(_) => break,
             }

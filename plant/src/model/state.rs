@@ -73,7 +73,8 @@ pub struct PlantState {
     pub reports: Vec<ContactReport>,
     /// Tactile noise generator state.
     pub rng: u64,
-    /// Last accepted DP45 step size (reference integrator).
+    /// The adaptive integrators' step size carried from step to step: DP45's last
+    /// accepted step, the trapezoidal method's proposed substep.
     pub dp45_h_s: f64,
     /// The support plane's points (empty without a plane).
     #[serde(default)]
@@ -97,6 +98,9 @@ pub struct PlantWorkspace {
     pub(super) y: Vec<f64>,
     pub(super) reports: Vec<ContactReport>,
     pub(super) ros2: crate::rosenbrock::Ros2Scratch,
+    /// The contact and support-point modes at the start of a trapezoidal pair
+    /// (restored when the pair is rejected).
+    pub(super) saved_modes: Vec<Mode>,
 }
 
 /// What one right-hand side evaluation writes besides the derivative: the hand's
@@ -166,6 +170,7 @@ impl PlantModel {
             y: vec![0.0; nx],
             reports: vec![ContactReport::default(); self.n],
             ros2: crate::rosenbrock::Ros2Scratch::new(self.n),
+            saved_modes: vec![Mode::Open; self.n + self.sup_pts_O.len()],
         }
     }
 

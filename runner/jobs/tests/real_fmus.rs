@@ -178,7 +178,7 @@ fn ros2_scenario_file_runs_through_the_plant_fmu() {
     let file = dir.join("paper-sim-ros2.toml");
     std::fs::write(
         &file,
-        text.replace(
+        text.replace("compliant = \"trapezoidal\"\n", "").replace(
             "\nsubsteps = 24\n",
             "\ncompliant = \"ros2\"\nmax_substep_s = 0.001\n",
         ),

@@ -1,0 +1,181 @@
+//! The trapezoidal Rosenbrock-W integrator of compliant contacts
+//! (`hand_object_plant::trapezoidal`) against RK4 with many substeps as the
+//! reference: the model's restitution at impact, the paper hold's path, the slip
+//! onset's step, no creep below the cone, and the ringing of the contact forces.
+#![allow(non_snake_case)]
+mod common;
+use common::*;
+use hand_object_plant::*;
+use nalgebra::{UnitQuaternion, Vector3, Vector6};
+
+/// The default trapezoidal settings of the paper scenario at `tol_m`.
+fn trapezoidal(tol_m: f64, tol_rad: f64) -> Integrator {
+    Integrator::Trapezoidal {
+        tol_m,
+        tol_rad,
+        h_max_s: 0.0015,
+    }
+}
+
+/// One point fingertip (0.05 kg, stiff contacts k_n = 10⁶ N/m, Hunt–Crossley c_r =
+/// 0.2 s/m) driven at 0.05 m/s into the fixed box face from 0.1 mm away, no gravity,
+/// integrated in communication steps of `dt`: the tip's velocity after 40 ms, long
+/// after the impact (about 0.3 ms, inside one step), away from the face.
+fn impact(integrator: Integrator, dt: f64) -> f64 {
+    let mut cp = contact(0.9, true);
+    cp.k_n = 1e6;
+    cp.k_t = 1e6;
+    let mut obj = paper_box();
+    obj.fixed = true;
+    let mut cfg = config(obj, cp, Vector3::zeros(), vec![]);
+    cfg.integrator = integrator;
+    let model = PlantModel::new(cfg, point_hand(3)).unwrap();
+    let v0 = 0.05;
+    let y1 = 0.165 + R_TIP + 1e-4;
+    let q = vec![0.0, y1, 0.0, 5.0, 5.0, 5.0, -5.0, -5.0, -5.0];
+    let mut qd = vec![0.0; 9];
+    qd[1] = -v0;
+    let o = ObjectState::at_rest(Vector3::zeros(), UnitQuaternion::identity());
+    let mut st = model.initial_state(&q, &qd, o).unwrap();
+    let mut ws = model.workspace();
+    let inp = PlantInput::zeros(9);
+    let n = (0.04 / dt).round() as usize;
+    for _ in 0..n {
+        model.step(&mut st, &mut ws, &inp, dt).unwrap();
+        assert!(
+            st.qd[1].abs() <= v0 * (1.0 + 1e-6),
+            "tip faster than it came"
+        );
+    }
+    assert!(
+        st.q[1] > y1 - 1e-4,
+        "the tip did not come back off the face"
+    );
+    st.qd[1]
+}
+
+/// The rebound of the near-elastic impact is the model's: within 1 % of RK4 at 10 µs
+/// substeps (0.0495 m/s; measured 0.06 % off with 1 ms communication steps), with 1 ms
+/// and 3 ms communication steps, where ROS2 at 1 ms makes it inelastic (0.0002 m/s).
+#[test]
+fn impact_rebounds_at_the_models_restitution() {
+    let v_ref = impact(Integrator::Rk4MaxSubstep(1e-5), 1e-3);
+    assert!(v_ref > 0.045 && v_ref < 0.05, "reference rebound {v_ref}");
+    for dt in [1e-3, 3e-3] {
+        let v = impact(trapezoidal(1e-9, 1e-9), dt);
+        eprintln!("rebound: RK4 10 µs {v_ref} m/s, trapezoidal (dt {dt} s) {v} m/s");
+        assert!(
+            (v - v_ref).abs() <= 0.01 * v_ref,
+            "dt {dt}: rebound {v} m/s against {v_ref} m/s"
+        );
+    }
+    let v_ros2 = impact(Integrator::Ros2MaxSubstep(1e-3), 1e-3);
+    assert!(
+        v_ros2.abs() < 0.01 * v_ref,
+        "ROS2 damps the impact: {v_ros2}"
+    );
+}
+
+/// paper-sim with friction enforced and a 5 N squeeze under the joint-space holding
+/// controller, `periods` periods, and optionally an extra wrench on the object growing
+/// linearly at `ramp_N_per_s` along x (P) from t = 0: per period the object position
+/// and the contact modes.
+fn paper_hold(
+    integrator: Integrator,
+    periods: usize,
+    ramp_N_per_s: f64,
+) -> (Vec<Vector3<f64>>, Vec<Vec<Mode>>, Vec<Vec<Vector3<f64>>>) {
+    let text = scenario::ScenarioFile::embedded("paper-sim")
+        .unwrap()
+        .replace("normal_force_N = 0.5", "normal_force_N = 5.0");
+    let mut sc = Scenario::from_toml(&text, "paper-sim-5N").unwrap();
+    sc.model = sc.model.with_integrator(integrator);
+    let mut hold = sc.holding_controller().unwrap();
+    let mut st = sc.initial.clone();
+    let mut ws = sc.model.workspace();
+    let mut inp = PlantInput::zeros(sc.model.n_joints());
+    let (mut path, mut modes, mut points) = (vec![], vec![], vec![]);
+    for k in 0..periods {
+        hold.torques(&sc.model, &st, &mut ws, &mut inp.u_Nm)
+            .unwrap();
+        let t = k as f64 * 0.003;
+        inp.w_extra_P = Vector6::new(ramp_N_per_s * t, 0.0, 0.0, 0.0, 0.0, 0.0);
+        sc.model.step(&mut st, &mut ws, &inp, 0.003).unwrap();
+        path.push(st.object.p_P_m);
+        modes.push(st.contacts.iter().map(|c| c.mode).collect());
+        points.push(st.reports.iter().map(|r| r.p_fc_F_m).collect());
+    }
+    (path, modes, points)
+}
+
+fn max_distance(a: &[Vector3<f64>], b: &[Vector3<f64>]) -> f64 {
+    a.iter()
+        .zip(b)
+        .map(|(x, y)| (x - y).norm())
+        .fold(0.0, f64::max)
+}
+
+/// 0.6 s of the holding run (the contact transient when the controller takes over is
+/// where integrators differ most): the object's path within 3e-7 m of RK4 with 48
+/// substeps per period (measured 1.6e-7 m at tol_m = 1e-9, 4.1e-8 m at 1e-10; RK4/24
+/// is within 1.3e-8 m, ROS2 at 1 ms 1.4e-6 m).
+#[test]
+fn paper_hold_follows_the_rk4_reference() {
+    let n = 200;
+    let (reference, _, _) = paper_hold(Integrator::Rk4Substeps(48), n, 0.0);
+    let (path, _, _) = paper_hold(trapezoidal(1e-9, 1e-9), n, 0.0);
+    let d = max_distance(&path, &reference);
+    eprintln!("trapezoidal: object path within {d:e} m of RK4/48");
+    assert!(d <= 3e-7, "{d:e} m");
+}
+
+/// An extra force along the box's long axis grows at 20 N/s until the grasp slips: the
+/// first period in which a contact slips is that of RK4 with 96 substeps (ROS2 at 1 ms
+/// finds it one period late), and over the 0.1 s after it, while the box slides
+/// 32 mm, the path stays closer to RK4/96's than RK4/48's does (measured 0.12 mm
+/// against 0.96 mm).
+#[test]
+fn slip_onset_comes_at_the_same_step_as_with_rk4() {
+    let n = 80;
+    let first_slip = |modes: &[Vec<Mode>]| modes.iter().position(|m| m.contains(&Mode::Slip));
+    let (p_ref, m_ref, _) = paper_hold(Integrator::Rk4Substeps(96), n, 20.0);
+    let (p48, _, _) = paper_hold(Integrator::Rk4Substeps(48), n, 20.0);
+    let (p, m, _) = paper_hold(trapezoidal(1e-9, 1e-9), n, 20.0);
+    let k_ref = first_slip(&m_ref).expect("the ramp makes the grasp slip within the run");
+    eprintln!(
+        "first slipping period: RK4/96 {k_ref}, trapezoidal {:?}",
+        first_slip(&m)
+    );
+    assert_eq!(first_slip(&m), Some(k_ref));
+    let end = k_ref + 33;
+    assert!(end < n);
+    let slid = (p_ref[end] - p_ref[k_ref]).norm();
+    let d = max_distance(&p[..=end], &p_ref[..=end]);
+    let d48 = max_distance(&p48[..=end], &p_ref[..=end]);
+    eprintln!("slid {slid:e} m in 0.1 s; trapezoidal {d:e} m, RK4/48 {d48:e} m off RK4/96");
+    assert!(slid > 0.01, "the box did not slide: {slid} m");
+    assert!(d < d48, "{d:e} m against RK4/48's {d48:e} m");
+}
+
+/// Held below the cone (no ramp) from 0.5 s to 1.5 s, the contact points on the
+/// fingertips move as they do with RK4/24 (the grasp rolls slowly under the holding
+/// controller, by 2.0 mm in that second) to within 1e-7 m (measured 1.7e-8 m), with
+/// every contact sticking: the method adds no creep of its own.
+#[test]
+fn no_creep_below_the_cone() {
+    let n = 500;
+    let moved = |points: &[Vec<Vector3<f64>>]| -> Vec<f64> {
+        let (a, b) = (&points[166], &points[n - 1]);
+        a.iter().zip(b).map(|(x, y)| (x - y).norm()).collect()
+    };
+    let (_, m_ref, pts_ref) = paper_hold(Integrator::Rk4Substeps(24), n, 0.0);
+    let (_, m, pts) = paper_hold(trapezoidal(1e-9, 1e-9), n, 0.0);
+    assert!(m_ref.iter().chain(&m).all(|p| !p.contains(&Mode::Slip)));
+    for (i, (d, d_ref)) in moved(&pts).into_iter().zip(moved(&pts_ref)).enumerate() {
+        eprintln!("contact {i}: moved {d:e} m (RK4/24: {d_ref:e} m) in 1 s");
+        assert!(
+            (d - d_ref).abs() <= 1e-7,
+            "contact {i}: {d:e} m against {d_ref:e} m"
+        );
+    }
+}
