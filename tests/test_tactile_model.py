@@ -376,3 +376,35 @@ def test_lost_contact_through_the_fmus(fmus, tmp_path):
     _, m = simulate(RunSpec("x", 0, p, 4), fmus, tmp_path)
     assert m["tactile_dropped"] == 20  # t = 0.090 ... 0.147 s at T_s = 3 ms
     assert m["n_ticks"] == 101
+
+
+def test_the_knee_analysis_reports_theorem2_and_summarises_many_flagged_runs(tmp_path):
+    """The knee studies' blocks carry Theorem 2's line, as every study's: per level
+    eps0's median, the runs with ε ≥ eps0 and those of them that slipped; past
+    ``T2_LISTED`` flagged runs the line counts their failed assumptions instead of
+    listing them (and counts the runs with none failed, the counterexamples)."""
+    pytest.importorskip("matplotlib")
+    from blindgrasp_campaign.studies import T2_LISTED, theorem2_line
+
+    df = _rows([{"p_tactile_noise_m": 0.0}, {"p_tactile_noise_m": 0.02}], ["h" * 4, "s" * 8])
+    df["epsilon_used"] = 1.25
+    df["eps0"] = [1.0] * 4 + [1.1] * 6 + [2.0] * 2  # two slips below eps0: not flagged
+    df["assumption9"] = False
+    df["run_id"] = [f"r{i}" for i in range(len(df))]
+    why = (["mu_hat 2.5 > mu 1"] * 3
+           + [f"mu_hat 2.5 > mu 1; solver status != 0 at {n} ticks (the QP relaxed (17))"
+              for n in (4, 9)] + ["none found (A9 holds, (17) held at every tick, contacts valid)"])
+    df["theorem2_failed_assumption"] = [""] * 4 + why + ["", ""]
+    t = knee_table(df).set_index("level")
+    assert list(t["eps0_median"]) == [1.0, 1.1] and list(t["t2_covered"]) == [4, 6]
+    assert list(t["t2_covered_slipped"]) == [0, 6]
+    line = theorem2_line(df)
+    assert T2_LISTED < 6 and "10 of 12 ok runs have ε ≥ eps0" in line and "6 of them slipped" in line
+    assert "Of the 6 that slipped with ε ≥ eps0, 1 have every assumption met" in line
+    assert "mu_hat 2.5 > mu 1: 5 runs, 3 with it alone (e.g. r4)" in line
+    assert "solver status != 0 at 4–9 ticks (the QP relaxed (17)): 2 runs, 0 with it alone" in line
+    assert "r5:" not in line  # summarised, not listed
+    assert line in tm.analyse_knee(df, tmp_path)
+    # up to T2_LISTED flagged runs are still listed one by one
+    few = df.iloc[:4 + T2_LISTED - 1]
+    assert "Slipped with ε ≥ eps0: r4: mu_hat 2.5 > mu 1;" in theorem2_line(few)

@@ -425,8 +425,9 @@ def knee_table(df):
     """One row per (kind, level): runs, failed (ok = false, apart), completed, slipped,
     p = slipped / completed with its Wilson interval, p_fail = failed / runs with its
     interval, p_break = (slipped + failed) / runs with its interval, medians of the
-    final errors and of the largest β, and `knee` / `knee_break` on the lowest level of
-    each kind whose interval excludes 0."""
+    final errors and of the largest β, Theorem 2's eps0 (median), the completed runs
+    with ε ≥ eps0 and how many of them slipped (where the table has eps0), and `knee` /
+    `knee_break` on the lowest level of each kind whose interval excludes 0."""
     import pandas as pd
 
     df = df.copy()
@@ -435,6 +436,7 @@ def knee_table(df):
     df["_slip"] = slipped(df)
     df["_ok"] = df["ok"].astype(bool)
     has_stable = "stable" in df.columns
+    has_eps0 = "eps0" in df.columns and "epsilon_used" in df.columns
     rows = []
     for (kind, level), g in df.groupby(["kind", "level"], sort=False):
         okg = g[g["_ok"]]
@@ -455,6 +457,14 @@ def knee_table(df):
                "max_beta_median": float(beta.max(axis=1).median()) if n else float("nan")}
         if has_stable:
             rec["stable"] = int(okg["stable"].fillna(False).astype(bool).sum())
+        if has_eps0:
+            # Theorem 2 per level: eps0's median, the completed runs with ε ≥ eps0
+            # ("covered") and how many of those slipped
+            e0 = okg["eps0"].astype(float)
+            cov = np.isfinite(e0) & (okg["epsilon_used"].astype(float) >= e0)
+            rec["eps0_median"] = float(e0.median()) if n else float("nan")
+            rec["t2_covered"] = int(cov.sum())
+            rec["t2_covered_slipped"] = int((cov & okg["_slip"]).sum())
         rows.append(rec)
     t = pd.DataFrame(rows)
     if t.empty:
@@ -495,7 +505,8 @@ def analyse_knee(df, out: Path, stem: str = "tactile_knee") -> str:
     """The knee study's table (``tactile_knee_table.csv``, Markdown) and figure
     (``tactile_knee.png``/``.svg``): per kind, the slip probability of the completed runs
     with its 95 % Wilson interval as error bars (drawn at 0 too), the failed runs' and the
-    breakdown's (slip or failed) probabilities beside it, the knee marked."""
+    breakdown's (slip or failed) probabilities beside it, the knee marked; after the
+    table, Theorem 2's line over the completed runs (as every study's)."""
     from .figures import _md, _plt, _save
 
     t = knee_table(df)
@@ -542,12 +553,15 @@ def analyse_knee(df, out: Path, stem: str = "tactile_knee") -> str:
     lines = [f"knees ({', '.join(hands)}): " + "; ".join(
         f"{k}: slip {_fmt_level(a, t[t['kind'] == k]['unit'].iloc[0]) if a is not None else 'none'}"
         f", slip or failed {_fmt_level(b, t[t['kind'] == k]['unit'].iloc[0]) if b is not None else 'none'}"
-        for k, (a, b) in knees(t).items()), ""]
+        for k, (a, b) in knees(t).items()), "", ""]
     cols = [c for c in t.columns if c not in ("fail_ci_lo", "fail_ci_hi")]
+    from .studies import theorem2_line
+
     return "\n".join(lines) + _md(t, cols, {
         "p": ".3f", "ci_lo": ".3f", "ci_hi": ".3f", "p_fail": ".3f", "p_break": ".3f",
         "break_ci_lo": ".3f", "break_ci_hi": ".3f", "final_e_p_median_m": ".3g",
-        "final_e_o_median_rad": ".3g", "max_beta_median": ".3g", "level": "g"})
+        "final_e_o_median_rad": ".3g", "max_beta_median": ".3g", "level": "g",
+        "eps0_median": ".3f"}) + "\n\n" + theorem2_line(df)
 
 
 KNEE_STUDIES = {"tactile-knee-paper": knee_paper, "tactile-knee-allegro": knee_allegro}
