@@ -126,3 +126,47 @@ def test_proposed_law_rotates_the_glasses_case_at_scale_1(fmus):
     assert np.linalg.norm(pos[-1] - pos[0]) < 0.05
     assert abs(e[0, 5] + 0.1) < 1e-3
     assert np.abs(e[-500:, 3:]).max() <= 0.07
+
+
+# The experiments job's translation case (runner/jobs/src/experiments.rs, `run_case`):
+# the glasses case, the proposed law, Table II, friction enforced, the support plane
+# 0.02 m under the object (friction 0.5), r = x(0) + (r_x, 0, 0, 0, 0, 0) with the job's
+# r_x = 0.01 m (twice v_p), 10 s.
+R_X_M = 0.01
+V_P_M, V_O_RAD = 0.005, 0.07
+DROP_DISPLACEMENT_M = 0.05
+SUPPORT_PLANE = {"support_plane": True, "support_depth": 0.02, "support_mu": 0.5}
+
+
+@pytest.mark.xfail(strict=True, raises=AssertionError, reason=(
+    "Section IV-B: the proposed law translates the glasses case. On this project's plant, "
+    "which has no joint stops, the middle finger's joint_6.0 leaves its range (below its "
+    "lower limit -0.174 rad by more than the controller's 0.05 rad tolerance) at about "
+    "3.01 s for the experiments job's r_x = 0.01 m: the controller rejects its inputs (solver status "
+    "21) and the grasp is lost. MuJoCo with the Allegro's joint stops completes the move up "
+    "to r_x = 0.015 m (docs/mujoco.md)."))
+def test_proposed_law_translates_the_glasses_case_at_scale_1(fmus):
+    """The paper's claim, by the experiments job's criterion (`task_done`): the case is
+    held to the end (every contact valid, never displaced by more than 0.05 m) and the
+    final errors are within v_p and v_o, with the controller's law output on every tick."""
+    c, p = fmus
+    probe = run(c, p, scenario="experiment-box", law="proposed", friction_enforced=True,
+                t_end=0.003, controller_parameters={**TABLE_II, "hold_initial_pose": True},
+                plant_parameters=SUPPORT_PLANE)
+    x0 = np.asarray(probe["controller.task_state"])[0]
+    r = run(c, p, scenario="experiment-box", law="proposed", friction_enforced=True,
+            t_end=10.0, plant_parameters=SUPPORT_PLANE,
+            controller_parameters={**TABLE_II, "hold_initial_pose": False,
+                                   "reference": list(x0 + [R_X_M, 0, 0, 0, 0, 0])})
+    t = np.asarray(r["time"])
+    status = np.asarray(r["controller.solver_status"])
+    valid = np.asarray(r["plant.contact_valid"]) > 0.5
+    e = np.asarray(r["controller.task_error"])
+    pos = np.asarray(r["plant.object_position"])
+    rejected = ~np.isin(status.astype(int), (0, 1, 2))
+    first = f"t = {t[np.argmax(rejected)]:.3f} s, status {int(status[np.argmax(rejected)])}" \
+        if rejected.any() else "none"
+    assert not rejected.any(), f"the controller rejected {int(rejected.sum())} ticks, first {first}"
+    disp = np.linalg.norm(pos - pos[0], axis=1)
+    assert valid[-1].all() and disp.max() <= DROP_DISPLACEMENT_M, (valid[-1], disp.max())
+    assert np.abs(e[-1, :3]).max() <= V_P_M and np.abs(e[-1, 3:]).max() <= V_O_RAD, e[-1]
