@@ -179,6 +179,8 @@ def test_plant_holds_the_box(ecos_run):
     print(f"Ecos margin: object displacement at 15 s {disp * 1e3:.2f} mm, max beta {np.max(beta, axis=0)}")
     assert np.all(np.isfinite(rows[:, 3 + 2 * N:6 + 2 * N]))
     assert np.all(np.isfinite(beta))
+    # stricter than the slip metric (β > μ (1 + δ), δ = 1e-3; slip.rs above_mu): a held
+    # margin run stays far inside the cone (max β 0.60 at μ = 0.9)
     assert np.max(beta) < MU, f"beta reaches {np.max(beta, axis=0)} (mu = {MU})"
 
 
@@ -200,6 +202,8 @@ def test_at_half_the_sample_period_the_plant_holds_the_box(fmu_dir):
     assert np.all(np.isfinite(beta)), "a contact in tension"
     disp = np.linalg.norm(rows[-1, 3 + 2 * N:6 + 2 * N] - applied["start"])
     print(f"Ecos at T_s/2: max beta {np.max(beta, axis=0)}, object displacement {disp * 1e3:.2f} mm")
+    # stricter than the slip metric (β > μ (1 + δ), δ = 1e-3; slip.rs above_mu): a held
+    # margin run stays far inside the cone (max β 0.60 at μ = 0.9)
     assert np.max(beta) < MU, f"beta reaches {np.max(beta, axis=0)} (mu = {MU})"
     valid = rows[:, 3:3 + N]
     assert np.all(valid == 1.0), "a contact opened"

@@ -274,6 +274,8 @@ def test_at_half_the_sample_period_the_plant_holds_the_box(margin_half_period):
     disp = np.linalg.norm(rows[-1, POSITION] - start)
     print(f"libcosim margin at T_s/2: max beta {np.max(beta, axis=0)}, "
           f"object displacement {disp * 1e3:.2f} mm, wall {wall:.2f} s")
+    # stricter than the slip metric (β > μ (1 + δ), δ = 1e-3; slip.rs above_mu): a held
+    # margin run stays far inside the cone (max β 0.60 at μ = 0.9)
     assert np.max(beta) < MU, f"beta reaches {np.max(beta, axis=0)} (mu = {MU})"
     assert np.all(rows[:, VALID] == 1.0), "a contact opened"
     assert np.all(rows[:, SLIPPING] == 0.0), "a contact slipped"
@@ -316,6 +318,8 @@ def test_at_the_sample_period_the_plant_holds_the_box(margin_sample_period):
     print(f"libcosim margin at T_s: max beta {np.max(beta, axis=0)}, "
           f"samples with beta >= mu: {np.sum(~(beta < MU), axis=0)}")
     assert np.all(np.isfinite(beta)), "a contact in tension"
+    # stricter than the slip metric (β > μ (1 + δ), δ = 1e-3; slip.rs above_mu): a held
+    # margin run stays far inside the cone (max β 0.60 at μ = 0.9)
     assert np.max(beta) < MU, f"beta reaches {np.max(beta, axis=0)} (mu = {MU})"
 
 

@@ -107,6 +107,8 @@ fn proposed_law_holds_the_object_for_one_second() {
     );
     assert!(r.diverged_at.is_none());
     assert_eq!(r.not_solved, 0);
+    // Stricter than the jobs' slip metric (runner/jobs/src/slip.rs `above_mu`, β > μ(1 + δ),
+    // δ = SLIP_TOLERANCE = 1e-3): a held grasp here stays well inside the cone.
     assert!(
         r.max_beta.iter().all(|b| *b <= mu),
         "beta {:?} > mu {mu}",
