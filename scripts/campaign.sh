@@ -5,8 +5,11 @@
 #   scripts/campaign.sh STUDY|--spec FILE --scheduler ADDRESS [--connect-timeout SECONDS]
 #   scripts/campaign.sh --spec FILE.toml [...]
 #   scripts/campaign.sh --list-parameters | STUDY --print-spec
+#   scripts/campaign.sh regenerate [--check] [--study STUDY]   (tables and figures from docs/studies/data)
+#   scripts/campaign.sh publish OUT_DIR [--study STUDY]        (a finished campaign into docs/studies/data)
 # STUDY: smoke, throughput, readings, ts-sweep, tactile, tactile-boundary, torque,
-# tactile-knee-paper, tactile-knee-allegro. Writes
+# tactile-knee-paper, tactile-knee-allegro, mass-fine, readings-fe, palm-frames,
+# object-offset (docs/studies.md (a)-(i)). Writes
 # DIR/results.parquet (default out/campaign/<name>), DIR/table.md and the study's
 # figure. Restartable: a second call with the same DIR skips the completed runs
 # (--retry-failed reruns the failed ones). An option that would have no effect is
