@@ -408,3 +408,21 @@ def test_the_knee_analysis_reports_theorem2_and_summarises_many_flagged_runs(tmp
     # up to T2_LISTED flagged runs are still listed one by one
     few = df.iloc[:4 + T2_LISTED - 1]
     assert "Slipped with ε ≥ eps0: r4: mu_hat 2.5 > mu 1;" in theorem2_line(few)
+
+
+def test_the_knee_table_leaves_runs_without_a_law_output_out_of_the_error_medians():
+    """A run whose controller rejected its inputs on every tick but at most the first
+    reports task_error's start value 0 (or e(0)) as its final error, which nothing
+    measured: the table counts such runs (`no_law_output`) and leaves them out of the
+    final-error medians (the real hand at a bias of 10 mm: 106 of 170)."""
+    df = _rows([{"p_tactile_bias_m": 0.01}], ["s" * 5])
+    df["solver_status_hist"] = ['{"22": 318, "24": 1683}', '{"0": 1, "22": 318, "24": 1682}',
+                                '{"0": 2001}', '{"0": 1500, "24": 501}', '{"2": 2001}']
+    df["final_position_error_m"] = [0.0, 0.0, 0.004, 0.006, 0.008]
+    df["final_orientation_error_rad"] = [0.0, 0.0, 0.01, 0.02, 0.03]
+    r = knee_table(df).iloc[0]
+    assert r["no_law_output"] == 2 and r["completed"] == 5 and r["slipped"] == 5
+    assert r["final_e_p_median_m"] == 0.006 and r["final_e_o_median_rad"] == 0.02
+    # without the histogram every completed run counts
+    r2 = knee_table(df.drop(columns="solver_status_hist")).iloc[0]
+    assert r2["final_e_p_median_m"] == 0.004 and "no_law_output" in r2 and r2["no_law_output"] == 0

@@ -421,11 +421,27 @@ def knee_kind(r) -> tuple[str, float, str]:
 KIND_ORDER = ("noise", "bias", "dropout", "burst", "lost index", "lost middle", "lost thumb")
 
 
+def _law_ticks(df):
+    """Per row, the ticks whose ``solver_status`` was a law output (0–2), from
+    ``solver_status_hist`` (a JSON object code -> ticks)."""
+    import json
+
+    def count(h):
+        try:
+            d = json.loads(h) if isinstance(h, str) else {}
+        except ValueError:
+            return 0
+        return sum(int(v) for k, v in d.items() if k in ("0", "1", "2"))
+    return df["solver_status_hist"].map(count)
+
+
 def knee_table(df):
     """One row per (kind, level): runs, failed (ok = false, apart), completed, slipped,
     p = slipped / completed with its Wilson interval, p_fail = failed / runs with its
-    interval, p_break = (slipped + failed) / runs with its interval, medians of the
-    final errors and of the largest β, Theorem 2's eps0 (median), the completed runs
+    interval, p_break = (slipped + failed) / runs with its interval, `no_law_output`
+    (completed runs whose controller rejected its inputs on every tick but at most the
+    first), medians of the final errors (over the other completed runs) and of the
+    largest β, Theorem 2's eps0 (median), the completed runs
     with ε ≥ eps0 and how many of them slipped (where the table has eps0), and `knee` /
     `knee_break` on the lowest level of each kind whose interval excludes 0."""
     import pandas as pd
@@ -436,10 +452,17 @@ def knee_table(df):
     df["_slip"] = slipped(df)
     df["_ok"] = df["ok"].astype(bool)
     has_stable = "stable" in df.columns
+    # the runs whose controller computed a task error after its first tick: a tick that
+    # rejects its inputs (status 2x) keeps task_error at the last committed tick's value
+    # (fmu/INTERFACE.md), and before any committed tick at its start value 0, so a run
+    # rejected on every tick but at most the first reports a "final error" of 0 (or
+    # e(0)) that nothing measured; the error medians leave these runs out
+    df["_acted"] = _law_ticks(df) >= 2 if "solver_status_hist" in df.columns else True
     has_eps0 = "eps0" in df.columns and "epsilon_used" in df.columns
     rows = []
     for (kind, level), g in df.groupby(["kind", "level"], sort=False):
         okg = g[g["_ok"]]
+        acted = okg[okg["_acted"]]
         n, runs = len(okg), len(g)
         s, f = int(okg["_slip"].sum()), runs - len(okg)
         lo, hi = wilson(s, n)
@@ -452,8 +475,9 @@ def knee_table(df):
                "p_fail": f / runs if runs else float("nan"), "fail_ci_lo": flo,
                "fail_ci_hi": fhi, "p_break": (s + f) / runs if runs else float("nan"),
                "break_ci_lo": blo, "break_ci_hi": bhi,
-               "final_e_p_median_m": float(okg["final_position_error_m"].median()) if n else float("nan"),
-               "final_e_o_median_rad": float(okg["final_orientation_error_rad"].median()) if n else float("nan"),
+               "no_law_output": int((~okg["_acted"]).sum()),
+               "final_e_p_median_m": float(acted["final_position_error_m"].median()) if len(acted) else float("nan"),
+               "final_e_o_median_rad": float(acted["final_orientation_error_rad"].median()) if len(acted) else float("nan"),
                "max_beta_median": float(beta.max(axis=1).median()) if n else float("nan")}
         if has_stable:
             rec["stable"] = int(okg["stable"].fillna(False).astype(bool).sum())
