@@ -5,7 +5,7 @@
 #   scripts/campaign.sh STUDY|--spec FILE --scheduler ADDRESS [--connect-timeout SECONDS]
 #   scripts/campaign.sh --spec FILE.toml [...]
 #   scripts/campaign.sh --list-parameters | STUDY --print-spec
-#   scripts/campaign.sh regenerate [--check] [--study STUDY]   (tables and figures from docs/studies/data)
+#   scripts/campaign.sh regenerate [--check [--figures-too]] [--study STUDY]  (tables, figures from docs/studies/data)
 #   scripts/campaign.sh publish OUT_DIR [--study STUDY]        (a finished campaign into docs/studies/data)
 # STUDY: smoke, throughput, readings, ts-sweep, tactile, tactile-boundary, torque,
 # tactile-knee-paper, tactile-knee-allegro, mass-fine, readings-fe, palm-frames,

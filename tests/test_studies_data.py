@@ -4,6 +4,8 @@
   (``python -m blindgrasp_campaign regenerate --check`` against the repo);
 - a table edited by hand, or a changed parquet file, makes that check fail naming the
   study (on a copy of the committed data and page in a temporary directory);
+- the committed figures are byte for byte what the committed data give (``--check
+  --figures-too``), and a changed or missing figure fails that check naming it;
 - the marker rewriting changes only the text between the markers and names a missing
   or misplaced marker;
 - a figure breaks its lines at a failed run and marks it (never bridged).
@@ -108,6 +110,18 @@ def test_the_committed_tables_are_what_the_committed_data_give():
         assert not man["campaign"].endswith("-small"), f"{s}: the published data are the small campaign's"
 
 
+def test_the_committed_figures_are_what_the_committed_data_give():
+    """Every figure in docs/studies/ is byte for byte the one the committed data give
+    (``regenerate --check --figures-too``; the figures are reproducible: fixed SVG ids
+    and metadata, the pinned matplotlib's rendering)."""
+    _require_data()
+    env = dict(os.environ, PYTHONPATH=str(ROOT / "python"), MPLBACKEND="Agg")
+    p = subprocess.run([sys.executable, "-m", "blindgrasp_campaign", "regenerate", "--check",
+                        "--figures-too"], cwd=ROOT, capture_output=True, text=True, env=env)
+    assert p.returncode == 0, p.stdout + p.stderr
+    assert "tables and figures of" in p.stdout, p.stdout
+
+
 @pytest.fixture
 def published(tmp_path):
     """A copy of the committed data and page (the test above checks that they agree)."""
@@ -138,6 +152,29 @@ def test_a_table_edited_by_hand_fails_the_check(published, capsys):
     err = capsys.readouterr().err
     assert "the table of ts-sweep" in err and f"line {k + 1}" in err, err
     assert page.read_text() == before  # --check rewrites nothing
+
+
+def test_a_changed_or_missing_figure_fails_the_figure_check(published, capsys, tmp_path):
+    data, page = published
+    figs = tmp_path / "figures"
+    figs.mkdir()
+    for ext in ("png", "svg"):
+        shutil.copyfile(ROOT / "docs" / "studies" / f"ts_sweep.{ext}", figs / f"ts_sweep.{ext}")
+    args = ["regenerate", "--data", str(data), "--docs", str(page), "--figures", str(figs),
+            "--check", "--study", "ts-sweep"]
+    assert campaign_main(args + ["--figures-too"]) == 0
+    svg = figs / "ts_sweep.svg"
+    svg.write_bytes(svg.read_bytes().replace(b"</svg>", b"<!-- edited --></svg>"))
+    capsys.readouterr()
+    assert campaign_main(args + ["--figures-too"]) == 1
+    assert f"{svg} (differs)" in capsys.readouterr().err
+    assert campaign_main(args) == 0  # the tables alone still agree
+    (figs / "ts_sweep.png").unlink()
+    assert campaign_main(args + ["--figures-too"]) == 1
+    assert "ts_sweep.png (missing)" in capsys.readouterr().err
+    # --figures-too without --check is refused (nothing rewritten)
+    assert campaign_main([a for a in args if a != "--check"] + ["--figures-too"]) == 2
+    assert b"<!-- edited -->" in svg.read_bytes()
 
 
 def test_a_changed_parquet_fails_the_check(published, capsys, tmp_path):

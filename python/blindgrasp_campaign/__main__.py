@@ -1,7 +1,7 @@
 """Command line: ``python -m blindgrasp_campaign STUDY|--spec FILE [options]``.
 
 Also ``python -m blindgrasp_campaign regenerate [--data DIR] [--docs FILE] [--figures DIR]
-[--check]`` (every study's table and figure from the published data: 0 done, 1 a table
+[--check [--figures-too]]`` (every study's table and figure from the published data: 0 done, 1 a table
 differs (``--check``), 2 a missing marker or bad data) and ``python -m blindgrasp_campaign
 publish OUT_DIR [--data DIR] [--study STUDY]`` (copy a finished campaign's results.parquet
 into the published data, with its manifest).
@@ -182,6 +182,9 @@ def build_regenerate_parser() -> argparse.ArgumentParser:
     ap.add_argument("--figures", default=str(rg.FIGURES_DIR), help="where the figures go")
     ap.add_argument("--check", action="store_true",
                     help="rewrite nothing; exit 1 naming the first table that differs")
+    ap.add_argument("--figures-too", action="store_true",
+                    help="with --check: also exit 1 naming the first committed figure (in "
+                         "--figures) that is not byte for byte the one the data give")
     ap.add_argument("--study", action="append", choices=rg.PUBLISHED, default=None,
                     help="only this study (repeatable; default: every study with data)")
     return ap
@@ -206,7 +209,11 @@ def _regenerate_main(argv) -> int:
 
     a = build_regenerate_parser().parse_args(argv)
     try:
-        code, msg = rg.regenerate(a.data, a.docs, a.figures, check=a.check, only=a.study)
+        if a.figures_too and not a.check:
+            print("error: --figures-too goes with --check", file=sys.stderr)
+            return 2
+        code, msg = rg.regenerate(a.data, a.docs, a.figures, check=a.check, only=a.study,
+                                  check_figures=a.figures_too)
     except rg.RegenerateError as e:
         print(f"error: {e}", file=sys.stderr)
         return 2

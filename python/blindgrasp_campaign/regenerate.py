@@ -11,7 +11,9 @@ Layout (``docs/studies/data`` by default)::
 table goes into the docs page between the markers ``<!-- generated:STUDY:begin -->``
 and ``<!-- generated:STUDY:end -->`` (only the text between them is rewritten), each
 figure into the figures directory as ``<stem>.png`` / ``<stem>.svg``. With ``check`` it
-rewrites nothing and reports the first table that differs from what the data give.
+rewrites nothing and reports the first table that differs from what the data give (and,
+with ``check_figures``, the first figure that is not byte for byte the one built from the
+data).
 Every generated block names its parquet file with its SHA-256, so a changed parquet is a
 changed table.
 """
@@ -204,11 +206,14 @@ def generated(study: str, data_dir, figures_dir, link_base: Path) -> str:
 
 
 def regenerate(data_dir=DATA_DIR, docs=DOCS_PAGE, figures_dir=FIGURES_DIR,
-               check: bool = False, only=None) -> tuple[int, str]:
+               check: bool = False, only=None, check_figures: bool = False) -> tuple[int, str]:
     """Rebuild every study's table (into ``docs`` between its markers) and figure (into
     ``figures_dir``) from ``data_dir``. Returns (0, what was done), or with ``check``
     (nothing rewritten, figures built in a temporary directory) (1, the first study
-    whose table differs). ``only``: these studies alone (each must have data).
+    whose table differs); with ``check_figures`` too, (1, the first figure in
+    ``figures_dir`` that is not byte for byte the one built from the data (the figures
+    are reproducible: fixed SVG ids and metadata, the pinned matplotlib's own
+    rendering)). ``only``: these studies alone (each must have data).
     :class:`RegenerateError` for a missing marker, a marker without data, or a bad data
     directory."""
     docs = Path(docs)
@@ -237,15 +242,32 @@ def regenerate(data_dir=DATA_DIR, docs=DOCS_PAGE, figures_dir=FIGURES_DIR,
                 if old != body:
                     return 1, f"{docs}: the table of {s} is not what {Path(data_dir) / s / RESULTS} " \
                               f"gives: {_first_difference(old, body)} (run regenerate without --check)"
+                if check_figures and (bad := _figure_difference(s, figs, Path(figures_dir))):
+                    return 1, f"{bad}: not what {Path(data_dir) / s / RESULTS} gives (run " \
+                              "regenerate without --check)"
             new = replace_block(new, s, body, str(docs))
     if check:
-        return 0, f"{docs}: the tables of {', '.join(have)} are what the data give"
+        what = "tables and figures" if check_figures else "tables"
+        return 0, f"{docs}: the {what} of {', '.join(have)} are what the data give"
     if new != text:
         tmp = docs.with_name(f".{docs.name}.{os.getpid()}.tmp")
         tmp.write_text(new)
         os.replace(tmp, docs)
     return 0, (f"{docs}: tables of {', '.join(have)} regenerated"
                + ("" if new != text else " (unchanged)") + f"; figures in {figures_dir}")
+
+
+def _figure_difference(study: str, built: Path, committed: Path) -> str | None:
+    """The first committed figure file of ``study`` (png, svg) that is missing or differs
+    from the one built from the data, as "path (why)", or None."""
+    stem = studies.figure_stem(study)
+    for ext in ("png", "svg"):
+        c = committed / f"{stem}.{ext}"
+        if not c.is_file():
+            return f"{c} (missing)"
+        if c.read_bytes() != (built / f"{stem}.{ext}").read_bytes():
+            return f"{c} (differs)"
+    return None
 
 
 def _first_difference(old: str, new: str) -> str:
