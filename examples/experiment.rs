@@ -1,9 +1,13 @@
 //! Section IV-B of the paper linked as libraries: Table II's controller on the real-size
 //! (scale 1) Allegro plant, the reference r = x(0) + Δr with Δr = (r_x, 0, 0, 0, 0, r_ψ),
 //! and the figures the experiments job reports (held or dropped, max β, time above μ,
-//! final errors against v_p and v_o, object displacement).
+//! final errors against v_p and v_o, object displacement). "Above μ" is the jobs' one
+//! slip rule, [`grasp_jobs::slip::above_mu`]: β finite and β > μ(1 + δ) with δ =
+//! [`grasp_jobs::slip::SLIP_TOLERANCE`]; a contact in tension (β = +∞) is counted
+//! apart, as the experiments job does.
 
 use blind_grasp::{Controller, ControllerParams, IntegralStop, LawKind};
+use grasp_jobs::slip::above_mu;
 use hand_model::{HandConfig, HandModel};
 use hand_object_plant::{PlantInput, Scenario};
 use nalgebra::Vector6;
@@ -96,8 +100,10 @@ pub struct ExperimentResult {
     pub held: bool,
     /// max β_i over the run (∞ if a bonded contact pulled).
     pub max_beta: Vec<f64>,
-    /// Time with β_i > μ [s].
+    /// Time with β_i > μ(1 + δ), β_i finite ([`above_mu`]) [s].
     pub time_above_mu: Vec<f64>,
+    /// Time with contact i active and in tension (β_i = +∞) [s].
+    pub tension_time: Vec<f64>,
     /// Time with the contact slipping (Coulomb cap active) [s].
     pub time_slipping: Vec<f64>,
     pub mu: f64,
@@ -125,11 +131,12 @@ impl std::fmt::Display for ExperimentResult {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         write!(
             f,
-            "{} max beta {:.3?} (mu {}) above mu {:.3?} s slipping {:.3?} s |e_p|inf {:.2e} m |e_o|inf {:.2e} rad e_psi {:.3e} moved {:.3e} m rejected {}/{} lost {:?} p_o {:.7?}",
+            "{} max beta {:.3?} (mu {}) above mu {:.3?} s tension {:.3?} s slipping {:.3?} s |e_p|inf {:.2e} m |e_o|inf {:.2e} rad e_psi {:.3e} moved {:.3e} m rejected {}/{} lost {:?} p_o {:.7?}",
             if self.held { "held" } else { "DROPPED" },
             self.max_beta,
             self.mu,
             self.time_above_mu,
+            self.tension_time,
             self.time_slipping,
             self.final_e_p_inf,
             self.final_e_o_inf,
@@ -190,6 +197,7 @@ pub fn run(
         held: true,
         max_beta: vec![0.0; n],
         time_above_mu: vec![0.0; n],
+        tension_time: vec![0.0; n],
         time_slipping: vec![0.0; n],
         mu,
         final_e_p_inf: f64::NAN,
@@ -247,8 +255,10 @@ pub fn run(
                 r.first_contact_lost_s = Some(t + ts);
             }
             r.max_beta[i] = r.max_beta[i].max(c.beta);
-            if c.beta > mu {
+            if above_mu(c.beta, mu) {
                 r.time_above_mu[i] += ts;
+            } else if c.active && c.beta == f64::INFINITY {
+                r.tension_time[i] += ts;
             }
             if c.slipping {
                 r.time_slipping[i] += ts;
