@@ -2,7 +2,9 @@
 ``length_scale``/``mass_scale`` do not match the scales the plant FMU publishes for
 its scenario is refused before the first tick with both values named (a plant that
 publishes none is an error, not a skipped check), and the glasses case is rotated with Table
-II's gains (the same set-up as ``grasp-runner experiments``)."""
+II's gains (the same set-up as ``grasp-runner experiments``). Its translation by the
+experiments job's r_x = 0.01 m is a strict expected failure on this plant (a joint leaves
+its range; the plant has no joint stops)."""
 
 import os
 import pathlib
@@ -141,10 +143,10 @@ SUPPORT_PLANE = {"support_plane": True, "support_depth": 0.02, "support_mu": 0.5
 @pytest.mark.xfail(strict=True, raises=AssertionError, reason=(
     "Section IV-B: the proposed law translates the glasses case. On this project's plant, "
     "which has no joint stops, the middle finger's joint_6.0 leaves its range (below its "
-    "lower limit -0.174 rad by more than the controller's 0.05 rad tolerance) at about "
-    "3.01 s for the experiments job's r_x = 0.01 m: the controller rejects its inputs (solver status "
-    "21) and the grasp is lost. MuJoCo with the Allegro's joint stops completes the move up "
-    "to r_x = 0.015 m (docs/mujoco.md)."))
+    "lower limit -0.174 rad by more than the controller's 0.05 rad tolerance) for the "
+    "experiments job's r_x = 0.01 m: the controller rejects its inputs from t = 2.91 s "
+    "(solver status 21) and the grasp is lost at 3.01 s. MuJoCo with the Allegro's joint "
+    "stops completes the move up to r_x = 0.015 m (docs/mujoco.md)."))
 def test_proposed_law_translates_the_glasses_case_at_scale_1(fmus):
     """The paper's claim, by the experiments job's criterion (`task_done`): the case is
     held to the end (every contact valid, never displaced by more than 0.05 m) and the
