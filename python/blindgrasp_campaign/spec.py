@@ -139,12 +139,15 @@ _PARAMS = [
           "symmetric joint torque bound −tau_limit ≤ τ_j ≤ tau_limit in (18) [N m]", 0.0, 1e9, lo_open=True),
     # plant FMU parameters
     Param("mu", "plant", "float", "true friction coefficient μ", 0.0, 10.0, lo_open=True),
-    Param("substeps", "plant", "int", "RK4 substeps per T_s of the scenario", 1, 10000),
+    Param("substeps", "plant", "int",
+          "RK4 substeps per T_s (friction-enforced contacts then on fixed RK4 substeps, "
+          "not the scenario's trapezoidal method)", 1, 10000),
     Param("contact_stiffness", "plant", "float", "normal stiffness k_n [N/m]", 0.0, 1e12,
           lo_open=True),
     Param("implicit_contacts", "plant", "bool",
-          "true: friction-enforced contacts on the linearly implicit ROS2 (about 9x faster, "
-          "contact modes damped, impacts inelastic); false: the scenario's RK4"),
+          "true: friction-enforced contacts on the linearly implicit ROS2 (contact modes "
+          "damped, impacts inelastic); false: the scenario's integrator (the adaptive "
+          "trapezoidal method, which keeps them)"),
     Param("disturbance_rise_time", "plant", "float",
           "onset of w_e, tau_e and the object's weight as 3u^2 - 2u^3 over this time [s] "
           "(Assumption 6); 0: the scenario's step at t = 0", 0.0, 120.0),

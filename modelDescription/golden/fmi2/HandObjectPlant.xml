@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="HandObjectPlant" guid="{6fed16f2-719f-b343-5c28-2554ce74877a}" description="Hand-object plant of the tactile blind-grasping paper: Allegro hand (2), object (3), compliant contacts with a Coulomb cap, sensors" version="0.1.0" generationTool="fmi-layer 0.1.0 (FMI 2.0 front end)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="HandObjectPlant" guid="{899d5e6f-d4d9-2129-ccf2-949ae14a0fcc}" description="Hand-object plant of the tactile blind-grasping paper: Allegro hand (2), object (3), compliant contacts with a Coulomb cap, sensors" version="0.1.0" generationTool="fmi-layer 0.1.0 (FMI 2.0 front end)" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="HandObjectPlant" canHandleVariableCommunicationStepSize="true" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -261,13 +261,13 @@
     <ScalarVariable name="contact_stiffness" valueReference="4005000" description="Normal contact stiffness override (contact.k_n_N_per_m); &lt;= 0 = the scenario's" causality="parameter" variability="fixed">
       <Real unit="N/m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="substeps" valueReference="4006000" description="RK4 substeps per sample period T_s (maximum substep T_s/substeps for any step size); &lt;= 0 = the scenario's integrator" causality="parameter" variability="fixed">
+    <ScalarVariable name="substeps" valueReference="4006000" description="RK4 substeps per sample period T_s (maximum substep T_s/substeps for any step size; friction-enforced contacts then leave the scenario's trapezoidal method for fixed RK4 substeps); &lt;= 0 = the scenario's integrator" causality="parameter" variability="fixed">
       <Integer start="0"/>
     </ScalarVariable>
     <ScalarVariable name="disturbance_override" valueReference="4007000" description="true: `disturbance` replaces the scenario's step wrench at t = 0; false: the scenario's wrench schedule" causality="parameter" variability="fixed">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="implicit_contacts" valueReference="4008000" description="true: friction-enforced contacts are integrated by the linearly implicit ROS2 (contact modes damped, about 9x faster than RK4), substeps of at most T_s/substeps if substeps &gt; 0, else 1 ms; false: the scenario's integrator" causality="parameter" variability="fixed">
+    <ScalarVariable name="implicit_contacts" valueReference="4008000" description="true: friction-enforced contacts are integrated by the linearly implicit ROS2 (contact modes damped, impacts inelastic), substeps of at most T_s/substeps if substeps &gt; 0, else 1 ms; false: the scenario's integrator (the shipped scenarios: the adaptive trapezoidal Rosenbrock-W method, which keeps the contact modes and the restitution)" causality="parameter" variability="fixed">
       <Boolean start="false"/>
     </ScalarVariable>
     <ScalarVariable name="support_plane" valueReference="4009000" description="true: a support plane (table) under the object, fixed in the world, normal against gravity, support_depth below the object's lowest point at t = 0; its contacts (the box's 8 corners, the sphere) are compliant with Coulomb friction support_mu and act in both contact models; the compliant RK4 substeps are used then (also with bonded contacts); not with implicit_contacts. false: no plane" causality="parameter" variability="fixed">
