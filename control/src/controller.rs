@@ -1,7 +1,7 @@
 //! The thin hand-model layer: sensors → kinematics → [`ControlCore`].
 
-use hand_model::{HandModel, HandSensors, HandWorkspace};
-use nalgebra::{DMatrix, DVector, Point3, Vector3, Vector6};
+use hand_model::{HandModel, HandSensors};
+use nalgebra::{DMatrix, DVector, Vector3, Vector6};
 
 use crate::error::{InputError, ParamError};
 use crate::law::{ControlCore, ControllerState, GraspSample, TickOutput};
@@ -16,7 +16,6 @@ const P_FC_MAX_M: f64 = 1.0e3;
 /// p_c,i = p_f,i + R_f,i p_fc,i, Ĵ_h at the contact points, ĝ(q, g·n_g), then the law.
 pub struct Controller {
     hand: HandModel,
-    ws: HandWorkspace,
     core: ControlCore,
     limits: Vec<(f64, f64)>,
     joint_tol: f64,
@@ -67,9 +66,7 @@ impl Controller {
                 limits.len()
             )));
         }
-        let ws = hand.workspace();
         Ok(Self {
-            ws,
             core,
             limits,
             joint_tol: params.joint_limit_tol,
@@ -158,19 +155,19 @@ impl Controller {
         if !ngn.is_finite() || ngn < 1e-9 {
             return Err(InputError::GravityDirection);
         }
-        self.hand
-            .forward_kinematics(s.q.as_slice(), &mut self.ws)
-            .map_err(|_| InputError::HandModel)?;
-        for i in 0..n {
-            let fr = &self.ws.frames[i];
-            self.p_t[i] = fr.p_t_P;
-            self.p_c[i] = fr.X_PF.transform_point(&Point3::from(s.p_fc_F[i])).coords;
-        }
-        self.hand
-            .contact_jacobian(&self.ws, &s.p_fc_F, &mut self.J_h)
-            .map_err(|_| InputError::HandModel)?;
+        // one pass over the fingers: p_t, p_c, Ĵ_h and ĝ(q, g·n_g)
         let g_P = ng * (self.gravity / ngn);
-        self.hand.gravity_torques(&mut self.ws, &g_P, &mut self.g);
+        self.hand
+            .contact_kinematics(
+                s.q.as_slice(),
+                &s.p_fc_F,
+                &g_P,
+                &mut self.p_t,
+                &mut self.p_c,
+                &mut self.J_h,
+                &mut self.g,
+            )
+            .map_err(|_| InputError::HandModel)?;
         Ok(())
     }
 

@@ -139,6 +139,19 @@ impl Chain {
 
     /// Forward kinematics of one finger for its three joint angles.
     pub(crate) fn fk(&self, q: &[f64], st: &mut FingerState, fr: &mut FingerFrames) {
+        self.fk_with::<true>(q, st, fr);
+    }
+
+    /// [`Chain::fk`]; with `INERTIA = false` the rotated inertias `st.Iw` are not
+    /// computed (left as they were): for the kinematics-only callers (J_h, g), which
+    /// never read them. Every other quantity is computed by the same operations.
+    #[inline]
+    pub(crate) fn fk_with<const INERTIA: bool>(
+        &self,
+        q: &[f64],
+        st: &mut FingerState,
+        fr: &mut FingerFrames,
+    ) {
         let mut T = Isometry3::identity();
         for k in 0..3 {
             // T_j = T X_prev,k (the palm frame is the identity for k = 0); then the joint
@@ -158,7 +171,9 @@ impl Chain {
             let R = *T.rotation.to_rotation_matrix().matrix();
             st.z[k] = R * self.axis[k].into_inner();
             st.com[k] = R * self.body[k].com + T.translation.vector;
-            st.Iw[k] = congruence_sym(&R, &self.body[k].inertia);
+            if INERTIA {
+                st.Iw[k] = congruence_sym(&R, &self.body[k].inertia);
+            }
         }
         fr.X_PF = T * self.X_BF;
         fr.p_t_P = (fr.X_PF * Point3::from(self.p_ft_F)).coords;

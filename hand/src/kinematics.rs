@@ -2,9 +2,9 @@
 //! (6)), the contact Jacobian J_h, the distal links' point Jacobians and their
 //! velocity-product accelerations J̇_v q̇.
 
-use nalgebra::{DMatrix, Matrix3, Point3, Vector3};
+use nalgebra::{DMatrix, DVector, Isometry3, Matrix3, Point3, Vector3};
 
-use crate::chain::Chain;
+use crate::chain::{Chain, FingerFrames, FingerState};
 use crate::model::{check_finite, check_len};
 use crate::{HandError, HandModel, HandWorkspace};
 
@@ -40,6 +40,55 @@ impl HandModel {
             let p = (ws.frames[i].X_PF * Point3::from(p_fc_F[i])).coords;
             let (Jv, _) = Chain::point_jac(&ws.states[i], &p);
             J_h.fixed_view_mut::<3, 3>(3 * i, 3 * i).copy_from(&Jv);
+        }
+        Ok(())
+    }
+    /// The controller's kinematics of one tick in one pass over the fingers: for each
+    /// finger i the forward kinematics (F_i, the tip centre p_t,i of (6)), the
+    /// contact point p_c,i = p_f,i + R_f,i p_fc,i, its rows of the contact Jacobian
+    /// J_h (3n × m, block diagonal; see [`Self::contact_jacobian`]) and its joints'
+    /// gravity torques g(q) for `g_P` (see [`Self::gravity_torques`]). The same
+    /// numbers, bit for bit, as `forward_kinematics`, `contact_jacobian` and
+    /// `gravity_torques` in turn, without the rotated inertias of the dynamics and
+    /// without a workspace. Allocates nothing.
+    #[allow(clippy::too_many_arguments)]
+    pub fn contact_kinematics(
+        &self,
+        q: &[f64],
+        p_fc_F: &[Vector3<f64>],
+        g_P: &Vector3<f64>,
+        p_t: &mut [Vector3<f64>],
+        p_c: &mut [Vector3<f64>],
+        J_h: &mut DMatrix<f64>,
+        g: &mut DVector<f64>,
+    ) -> Result<(), HandError> {
+        let n = self.n_fingers();
+        check_len("q", q.len(), self.n_joints())?;
+        check_finite("q", q)?;
+        check_len("p_fc_F", p_fc_F.len(), n)?;
+        for p in p_fc_F {
+            check_finite("p_fc_F", p.as_slice())?;
+        }
+        check_len("p_t", p_t.len(), n)?;
+        check_len("p_c", p_c.len(), n)?;
+        check_len("J_h rows", J_h.nrows(), 3 * n)?;
+        check_len("J_h columns", J_h.ncols(), 3 * n)?;
+        check_len("g", g.len(), 3 * n)?;
+        J_h.as_mut_slice().fill(0.0);
+        let mut st = FingerState::default();
+        let mut fr = FingerFrames {
+            X_PF: Isometry3::identity(),
+            p_t_P: Vector3::zeros(),
+        };
+        for (i, ch) in self.chains.iter().enumerate() {
+            ch.fk_with::<false>(&q[3 * i..3 * i + 3], &mut st, &mut fr);
+            p_t[i] = fr.p_t_P;
+            let p = (fr.X_PF * Point3::from(p_fc_F[i])).coords;
+            p_c[i] = p;
+            let (Jv, _) = Chain::point_jac(&st, &p);
+            J_h.fixed_view_mut::<3, 3>(3 * i, 3 * i).copy_from(&Jv);
+            g.fixed_rows_mut::<3>(3 * i)
+                .copy_from(&ch.gravity(&st, g_P));
         }
         Ok(())
     }

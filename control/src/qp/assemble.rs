@@ -14,13 +14,54 @@ impl GraspForceQp {
     pub(super) fn form_torque_map_and_cost(&mut self, R_pc: &[Matrix3<f64>], J_h: &DMatrix<f64>) {
         let nz = 3 * self.n;
         // T = Jᵀ R_pc (block i of columns: J[rows of i, :]ᵀ R_i)
-        for (i, R) in R_pc.iter().enumerate() {
-            let Ji = J_h.fixed_rows::<3>(3 * i);
-            let mut Tb = self.T.fixed_columns_mut::<3>(3 * i);
-            Ji.tr_mul_to(R, &mut Tb);
+        if self.block_tick {
+            // only the 3 × 3 blocks T_i = J_iᵀ R_i (joints 3i..3i+3, contact i) are
+            // non-zero; each entry as the dense product sums it, (a + b) + c
+            let (m, j) = (self.m, J_h.as_slice());
+            let t = self.T.as_mut_slice();
+            t.fill(0.0);
+            for (i, R) in R_pc.iter().enumerate() {
+                let r0 = 3 * i;
+                for jt in r0..r0 + 3 {
+                    let col = &j[jt * nz + r0..jt * nz + r0 + 3];
+                    for c in 0..3 {
+                        t[(r0 + c) * m + jt] =
+                            col[0] * R[(0, c)] + col[1] * R[(1, c)] + col[2] * R[(2, c)];
+                    }
+                }
+            }
+        } else {
+            for (i, R) in R_pc.iter().enumerate() {
+                let Ji = J_h.fixed_rows::<3>(3 * i);
+                let mut Tb = self.T.fixed_columns_mut::<3>(3 * i);
+                Ji.tr_mul_to(R, &mut Tb);
+            }
         }
         // Q̂
         match self.cost {
+            CostKind::MinTorque if self.block_tick => {
+                // Ĵ_h block diagonal (finger i's joints 3i..3i+3 move contact i only):
+                // T and Q = TᵀT are block diagonal, Q_i = T_iᵀ T_i with T_i the 3 × 3
+                // block of joints 3i..3i+3 and contact i. Each entry is the sum over
+                // the three non-zero terms, in the order of the dense sum below (the
+                // dense sum adds exact zeros elsewhere): bit-identical to it.
+                let m = self.m;
+                let t = self.T.as_slice();
+                let q = self.Q.as_mut_slice();
+                q.fill(0.0);
+                for i in 0..self.n {
+                    let j0 = 3 * i;
+                    for a in j0..j0 + 3 {
+                        let ca = &t[a * m + j0..a * m + j0 + 3];
+                        for b in a..j0 + 3 {
+                            let cb = &t[b * m + j0..b * m + j0 + 3];
+                            let v = 0.0 + ca[0] * cb[0] + ca[1] * cb[1] + ca[2] * cb[2];
+                            q[b * nz + a] = v;
+                            q[a * nz + b] = v;
+                        }
+                    }
+                }
+            }
             CostKind::MinTorque => {
                 // Q = TᵀT: entry (a, b) is the dot product of columns a and b of T,
                 // contiguous in its column-major storage; the lower triangle mirrors
@@ -57,7 +98,8 @@ impl GraspForceQp {
     /// the friction rows (17), each scaled to unit 2-norm.
     pub(super) fn assemble_hard(&mut self, W: &DMatrix<f64>, g: &DVector<f64>, u_m: &Vector6<f64>) {
         let nz = 3 * self.n;
-        self.A_h.as_mut_slice().fill(0.0);
+        // Every tick writes the same entries of A_h (the wrench and torque rows whole,
+        // the friction rows' fixed pattern); the others stay at the construction's 0.
         // squared row norms of W (6 × nz) and T (m × nz), one pass over each
         // column-major storage (a strided `row(r).norm()` per row cost several times more)
         let mut w_norm2 = [0.0; 6];
@@ -73,18 +115,25 @@ impl GraspForceQp {
                 *acc += v * v;
             }
         }
+        // into the row-major a_rows ((r, c) at r·nz + c), read from the column-major
+        // storage slices of W and T: indexing the matrices entry by entry cost
+        // several times more, and the active-set solver takes rows
+        let a = self.a_rows.as_mut_slice();
+        let w = W.as_slice();
         for r in 0..6 {
             let s = row_scale(w_norm2[r].sqrt());
-            for c in 0..nz {
-                self.A_h[(r, c)] = W[(r, c)] * s;
+            for (c, v) in a[r * nz..(r + 1) * nz].iter_mut().enumerate() {
+                *v = w[c * 6 + r] * s;
             }
             self.b_h[r] = u_m[r] * s;
         }
+        let t = self.T.as_slice();
         for (k, &(j, upper)) in self.torque_rows.iter().enumerate() {
             let s = row_scale(self.t_row_norm[j].sqrt());
             let sign = if upper { 1.0 } else { -1.0 };
-            for c in 0..nz {
-                self.A_h[(6 + k, c)] = sign * self.T[(j, c)] * s;
+            let r = 6 + k;
+            for (c, v) in a[r * nz..(r + 1) * nz].iter_mut().enumerate() {
+                *v = sign * t[c * m + j] * s;
             }
             self.b_h[6 + k] = if upper {
                 (self.tau_max[j] - g[j]) * s
@@ -94,7 +143,7 @@ impl GraspForceQp {
         }
         let f0 = 6 + self.torque_rows.len();
         fill_friction_rows(
-            &mut self.A_h,
+            &mut |r, c, v| a[r * nz + c] = v,
             &mut self.b_h,
             f0,
             self.n,
@@ -104,6 +153,24 @@ impl GraspForceQp {
             self.epsilon,
             None,
         );
+        self.a_h_synced = false;
+    }
+
+    /// Copies the hard rows into the column-major A_h that clarabel's gather, the
+    /// polish and the soft rows read (only when clarabel runs).
+    pub(super) fn sync_a_h(&mut self) {
+        if self.a_h_synced {
+            return;
+        }
+        let nz = 3 * self.n;
+        let rows = self.A_h.nrows();
+        let ah = self.A_h.as_mut_slice();
+        for (r, row) in self.a_rows.chunks_exact(nz).enumerate() {
+            for (c, v) in row.iter().enumerate() {
+                ah[c * rows + r] = *v;
+            }
+        }
+        self.a_h_synced = true;
     }
 
     /// The soft fallback's rows from the hard ones (already scaled): ±(14) with the
@@ -140,8 +207,9 @@ impl GraspForceQp {
             self.b_s[row + k] = self.b_h[6 + k];
         }
         let f0 = row + k_tau;
+        let a_s = &mut self.A_s;
         fill_friction_rows(
-            &mut self.A_s,
+            &mut |r, c, v| a_s[(r, c)] = v,
             &mut self.b_s,
             f0,
             self.n,
@@ -179,7 +247,7 @@ impl GraspForceQp {
 
 #[allow(clippy::too_many_arguments)]
 fn fill_friction_rows(
-    A: &mut DMatrix<f64>,
+    put: &mut impl FnMut(usize, usize, f64),
     b: &mut [f64],
     f0: usize,
     n: usize,
@@ -198,10 +266,10 @@ fn fill_friction_rows(
                 let r0 = f0 + 4 * i;
                 for r in 0..4 {
                     for c in 0..3 {
-                        A[(r0 + r, 3 * i + c)] = -L[(r, c)] * s;
+                        put(r0 + r, 3 * i + c, -L[(r, c)] * s);
                     }
                     if let Some(sc) = sigma_col {
-                        A[(r0 + r, sc)] = -s;
+                        put(r0 + r, sc, -s);
                     }
                     b[r0 + r] = -eps * s;
                 }
@@ -212,14 +280,14 @@ fn fill_friction_rows(
             let e = soc_margin(eps);
             for i in 0..n {
                 let r0 = f0 + 3 * i;
-                A[(r0, 3 * i + 2)] = -mu_tilde;
+                put(r0, 3 * i + 2, -mu_tilde);
                 b[r0] = -e;
                 if let Some(sc) = sigma_col {
-                    A[(r0, sc)] = -std::f64::consts::SQRT_2;
+                    put(r0, sc, -std::f64::consts::SQRT_2);
                 }
-                A[(r0 + 1, 3 * i)] = -1.0;
+                put(r0 + 1, 3 * i, -1.0);
                 b[r0 + 1] = 0.0;
-                A[(r0 + 2, 3 * i + 1)] = -1.0;
+                put(r0 + 2, 3 * i + 1, -1.0);
                 b[r0 + 2] = 0.0;
             }
         }

@@ -61,7 +61,21 @@ impl GraspForceQp {
                 return false;
             }
         }
-        self.T.mul_to(&self.z, &mut self.tz);
+        if self.block_tick {
+            // T block diagonal: the three non-zero terms of each row, in the order
+            // of the dense product (which adds exact zeros elsewhere)
+            let (m, t, z) = (self.m, self.T.as_slice(), self.z.as_slice());
+            for j in 0..m {
+                let c0 = 3 * (j / 3);
+                let mut acc = 0.0;
+                for c in c0..c0 + 3 {
+                    acc += t[c * m + j] * z[c];
+                }
+                self.tz[j] = acc;
+            }
+        } else {
+            self.T.mul_to(&self.z, &mut self.tz);
+        }
         for j in 0..self.m {
             let tau = self.tz[j] + g[j];
             let lo = self.tau_min[j];
@@ -78,9 +92,11 @@ impl GraspForceQp {
 }
 
 fn row_dot(M: &DMatrix<f64>, r: usize, v: &DVector<f64>) -> f64 {
+    // on the column-major storage ((r, c) at c·rows + r)
+    let rows = M.nrows();
     let mut acc = 0.0;
-    for (c, x) in v.iter().enumerate() {
-        acc += M[(r, c)] * x;
+    for (col, x) in M.as_slice().chunks_exact(rows).zip(v.as_slice()) {
+        acc += col[r] * x;
     }
     acc
 }

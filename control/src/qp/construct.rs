@@ -58,6 +58,8 @@ impl GraspForceQp {
             }
             None => DMatrix::from_element(nz, m, true),
         };
+        let block_jh =
+            m == nz && (0..nz).all(|r| (0..m).all(|j| !jh_mask[(r, j)] || r / 3 == j / 3));
         let t_mask = torque_map_mask(&jh_mask, n, m);
         let q_mask = cost_mask(&t_mask, cost);
         let torque_rows = torque_rows(&tau_min, &tau_max);
@@ -101,9 +103,13 @@ impl GraspForceQp {
             a_nz_s: vec![0.0; soft_s.a_entries.len()],
             hard_s,
             soft_s,
+            block_jh,
+            block_tick: false,
             T: DMatrix::zeros(m, nz),
             Q: DMatrix::zeros(nz, nz),
+            a_rows: vec![0.0; rows_h * nz],
             A_h: DMatrix::zeros(rows_h, nz),
+            a_h_synced: true,
             b_h: vec![0.0; rows_h],
             A_s: DMatrix::zeros(rows_s, cols_s),
             b_s: vec![0.0; rows_s],

@@ -253,10 +253,20 @@ pub struct GraspForceQp {
     soft: DefaultSolver<f64>,
     hard_s: Structure,
     soft_s: Structure,
+    /// Ĵ_h's structural mask is block diagonal: m = 3n and joints 3i..3i+3 move
+    /// contact i only (the hand model's Jacobian).
+    block_jh: bool,
+    /// This tick's Ĵ_h is exactly zero off those blocks (T, Q̂ block diagonal).
+    block_tick: bool,
     // per-tick buffers
     T: DMatrix<f64>,
     Q: DMatrix<f64>,
+    /// The hard rows, row-major (rows × 3n): what [`Self::assemble_hard`] writes.
+    a_rows: Vec<f64>,
+    /// The hard rows, column-major, copied from `a_rows` when clarabel runs.
     A_h: DMatrix<f64>,
+    /// Whether `A_h` holds this tick's `a_rows`.
+    a_h_synced: bool,
     b_h: Vec<f64>,
     A_s: DMatrix<f64>,
     b_s: Vec<f64>,
@@ -422,6 +432,7 @@ impl GraspForceQp {
             self.z.fill(0.0);
             return report;
         }
+        self.block_tick = self.block_jh && off_block_zero(J_h, self.n);
         self.form_torque_map_and_cost(R_pc, J_h);
         self.assemble_hard(W, g_hat, u_m);
         self.polished = false;
@@ -451,6 +462,7 @@ impl GraspForceQp {
         u_m: &Vector6<f64>,
         report: &mut QpReport,
     ) -> bool {
+        self.sync_a_h();
         gather(&self.A_h, &self.hard_s.a_entries, &mut self.a_nz_h);
         gather(&self.Q, &self.hard_s.p_entries, &mut self.p_nz_h);
         let ok = self.push_hard();
@@ -558,8 +570,8 @@ impl GraspForceQp {
         for r in 0..rows {
             let sign = if r < 6 { 1.0 } else { -1.0 };
             let row = a.row_mut(r);
-            for (c, v) in row.iter_mut().enumerate() {
-                *v = sign * self.A_h[(r, c)];
+            for (v, x) in row.iter_mut().zip(&self.a_rows[r * nz..(r + 1) * nz]) {
+                *v = sign * x;
             }
             a.b_mut()[r] = sign * self.b_h[r];
         }
@@ -587,4 +599,19 @@ impl GraspForceQp {
             (self.soft_s.rows, self.soft_s.cols),
         ]
     }
+}
+
+/// Whether Ĵ_h (3n × 3n) is exactly zero off its 3 × 3 diagonal blocks (contact i,
+/// joints 3i..3i+3).
+fn off_block_zero(J_h: &DMatrix<f64>, n: usize) -> bool {
+    let nz = 3 * n;
+    if J_h.shape() != (nz, nz) {
+        return false;
+    }
+    let s = J_h.as_slice();
+    (0..nz).all(|c| {
+        let col = &s[c * nz..(c + 1) * nz];
+        let b = 3 * (c / 3);
+        col[..b].iter().chain(&col[b + 3..]).all(|&v| v == 0.0)
+    })
 }
