@@ -60,9 +60,16 @@ impl ActiveSetQp {
     fn certificate_n(&mut self, n: usize) -> KktCertificate {
         let mut c = KktCertificate::default();
         // H x − Σ λ_i n_i
+        let block = self.block3;
         for p in 0..n {
+            // H block diagonal: the other terms are exact zeros (see `cholesky`)
+            let (k0, k1) = if block {
+                (3 * (p / 3), 3 * (p / 3) + 3)
+            } else {
+                (0, n)
+            };
             let mut s = 0.0;
-            for k in 0..n {
+            for k in k0..k1 {
                 s += self.h[p + k * n] * self.x[k];
             }
             self.work[p] = s;

@@ -120,7 +120,7 @@ impl ActiveSetQp {
         for c in 0..n {
             self.work.fill(0.0);
             self.work[c] = 1.0;
-            Self::l_solve(&self.l, n, &mut self.work);
+            Self::l_solve_h(&self.l, self.block3, n, &mut self.work);
             // w = L⁻¹ e_c is column c of L⁻¹ → row c of L⁻ᵀ
             for p in 0..n {
                 self.j[c + p * n] = self.work[p];

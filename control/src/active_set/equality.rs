@@ -17,11 +17,22 @@ impl ActiveSetQp {
             return false;
         }
         let tiny = 1e-14 * dmax;
+        // H block diagonal in 3 × 3 blocks (the grasp QP's Q̂ when Ĵ_h is, one block
+        // per contact): so is L, its off-block entries are exact zeros, and the
+        // loops visit the blocks only. The dense loops would subtract exact zero
+        // products there, which changes no sum: the same L, bit for bit.
+        self.block3 = n % 3 == 0 && block3_diagonal(&self.h, n);
+        let block = self.block3;
         let l = &mut self.l;
         l.fill(0.0);
         for c in 0..n {
+            let (k0, r1) = if block {
+                (3 * (c / 3), 3 * (c / 3) + 3)
+            } else {
+                (0, n)
+            };
             let mut s = self.h[c + c * n];
-            for k in 0..c {
+            for k in k0..c {
                 s -= l[c + k * n] * l[c + k * n];
             }
             if !(s > tiny && s.is_finite()) {
@@ -29,15 +40,49 @@ impl ActiveSetQp {
             }
             let piv = s.sqrt();
             l[c + c * n] = piv;
-            for rr in c + 1..n {
+            for rr in c + 1..r1 {
                 let mut s = self.h[rr + c * n];
-                for k in 0..c {
+                for k in k0..c {
                     s -= l[rr + k * n] * l[c + k * n];
                 }
                 l[rr + c * n] = s / piv;
             }
         }
         true
+    }
+
+    /// Forward substitution L y = v in place with the factor of H ([`Self::cholesky`]):
+    /// within the 3 × 3 blocks only when L is block diagonal.
+    #[inline(always)]
+    pub(super) fn l_solve_h(l: &[f64], block3: bool, n: usize, v: &mut [f64]) {
+        if block3 {
+            for i in 0..n {
+                let mut s = v[i];
+                for k in 3 * (i / 3)..i {
+                    s -= l[i + k * n] * v[k];
+                }
+                v[i] = s / l[i + i * n];
+            }
+        } else {
+            Self::l_solve(l, n, v);
+        }
+    }
+
+    /// Back substitution Lᵀ y = v in place with the factor of H, blocks only when L is
+    /// block diagonal (see [`Self::l_solve_h`]).
+    #[inline(always)]
+    pub(super) fn lt_solve_h(l: &[f64], block3: bool, n: usize, v: &mut [f64]) {
+        if block3 {
+            for i in (0..n).rev() {
+                let mut s = v[i];
+                for k in i + 1..3 * (i / 3) + 3 {
+                    s -= l[k + i * n] * v[k];
+                }
+                v[i] = s / l[i + i * n];
+            }
+        } else {
+            Self::lt_solve(l, n, v);
+        }
     }
 
     /// Forward substitution L y = v in place.
@@ -83,7 +128,7 @@ impl ActiveSetQp {
             let i = self.set[t];
             let (vcol, _) = self.v[t * n..].split_at_mut(n);
             vcol.copy_from_slice(&self.a[i * n..(i + 1) * n]);
-            Self::l_solve(&self.l, n, vcol);
+            Self::l_solve_h(&self.l, self.block3, n, vcol);
         }
         // M = Vᵀ V (k × k, column-major with stride k), Cholesky in place (lower)
         let mut mmax: f64 = 0.0;
@@ -134,7 +179,7 @@ impl ActiveSetQp {
                 self.work[p] += self.v[p + t * n] * yt;
             }
         }
-        Self::lt_solve(&self.l, n, &mut self.work);
+        Self::lt_solve_h(&self.l, self.block3, n, &mut self.work);
         self.x.copy_from_slice(&self.work);
         self.lam.fill(0.0);
         for t in 0..k {
@@ -148,4 +193,13 @@ impl ActiveSetQp {
         self.lam.fill(0.0);
         true
     }
+}
+
+/// Whether the column-major n × n `h` is exactly zero off its 3 × 3 diagonal blocks.
+fn block3_diagonal(h: &[f64], n: usize) -> bool {
+    (0..n).all(|c| {
+        let b = 3 * (c / 3);
+        let col = &h[c * n..(c + 1) * n];
+        col[..b].iter().chain(&col[b + 3..]).all(|&v| v == 0.0)
+    })
 }

@@ -222,6 +222,8 @@ pub struct ActiveSetQp {
     m: Vec<f64>,
     y: Vec<f64>,
     fault: Option<ActiveSetFault>,
+    /// H (so L) is block diagonal in 3 × 3 blocks this solve (see `cholesky`).
+    block3: bool,
 }
 
 impl std::fmt::Debug for ActiveSetQp {
@@ -269,6 +271,7 @@ impl ActiveSetQp {
             m: vec![0.0; nn],
             y: vec![0.0; nv],
             fault: None,
+            block3: false,
         }
     }
 
@@ -287,6 +290,14 @@ impl ActiveSetQp {
     /// Row i's normal n_i (length nv).
     pub fn row_mut(&mut self, i: usize) -> &mut [f64] {
         &mut self.a[i * self.nv..(i + 1) * self.nv]
+    }
+    /// Every row's normal, row-major (`rows × nv`; row i at `i·nv..(i+1)·nv`).
+    pub fn row_data_mut(&mut self) -> &mut [f64] {
+        &mut self.a
+    }
+    /// Every row's normal, row-major (see [`Self::row_data_mut`]).
+    pub fn row_data(&self) -> &[f64] {
+        &self.a
     }
     /// Row i's normal.
     pub fn row(&self, i: usize) -> &[f64] {

@@ -110,15 +110,37 @@ impl GraspForceQp {
         }
         let m = self.m;
         self.t_row_norm.fill(0.0);
-        for col in self.T.as_slice().chunks_exact(m) {
-            for (acc, v) in self.t_row_norm.iter_mut().zip(col) {
-                *acc += v * v;
+        if self.block_tick {
+            // T block diagonal: row j's three non-zero entries (the others add 0)
+            let t = self.T.as_slice();
+            for (j, acc) in self.t_row_norm.iter_mut().enumerate() {
+                let c0 = 3 * (j / 3);
+                for c in c0..c0 + 3 {
+                    let v = t[c * m + j];
+                    *acc += v * v;
+                }
+            }
+        } else {
+            for col in self.T.as_slice().chunks_exact(m) {
+                for (acc, v) in self.t_row_norm.iter_mut().zip(col) {
+                    *acc += v * v;
+                }
             }
         }
         // into the row-major a_rows ((r, c) at r·nz + c), read from the column-major
         // storage slices of W and T: indexing the matrices entry by entry cost
         // several times more, and the active-set solver takes rows
-        let a = self.a_rows.as_mut_slice();
+        // With the active-set solver the rows go straight into its storage, as it
+        // takes them (n_iᵀz ≥ b_i: the rows after the six equalities negated);
+        // `rows_in_aset` says which.
+        let into_aset = self.uses_active_set();
+        self.rows_in_aset = into_aset;
+        let a = match self.aset.as_mut() {
+            Some(x) if into_aset => x.row_data_mut(),
+            _ => self.a_rows.as_mut_slice(),
+        };
+        // the sign of row r in `a`: −1 for the inequality rows in the solver's storage
+        let neg = if into_aset { -1.0 } else { 1.0 };
         let w = W.as_slice();
         for r in 0..6 {
             let s = row_scale(w_norm2[r].sqrt());
@@ -132,8 +154,18 @@ impl GraspForceQp {
             let s = row_scale(self.t_row_norm[j].sqrt());
             let sign = if upper { 1.0 } else { -1.0 };
             let r = 6 + k;
-            for (c, v) in a[r * nz..(r + 1) * nz].iter_mut().enumerate() {
-                *v = sign * t[c * m + j] * s;
+            let row = &mut a[r * nz..(r + 1) * nz];
+            if self.block_tick {
+                // T block diagonal: the entries off joint j's block are zero
+                row.fill(0.0);
+                let c0 = 3 * (j / 3);
+                for c in c0..c0 + 3 {
+                    row[c] = neg * (sign * t[c * m + j] * s);
+                }
+            } else {
+                for (c, v) in row.iter_mut().enumerate() {
+                    *v = neg * (sign * t[c * m + j] * s);
+                }
             }
             self.b_h[6 + k] = if upper {
                 (self.tau_max[j] - g[j]) * s
@@ -143,7 +175,7 @@ impl GraspForceQp {
         }
         let f0 = 6 + self.torque_rows.len();
         fill_friction_rows(
-            &mut |r, c, v| a[r * nz + c] = v,
+            &mut |r, c, v| a[r * nz + c] = neg * v,
             &mut self.b_h,
             f0,
             self.n,
@@ -165,9 +197,14 @@ impl GraspForceQp {
         let nz = 3 * self.n;
         let rows = self.A_h.nrows();
         let ah = self.A_h.as_mut_slice();
-        for (r, row) in self.a_rows.chunks_exact(nz).enumerate() {
+        let (a, neg) = match self.aset.as_ref() {
+            Some(x) if self.rows_in_aset => (x.row_data(), -1.0),
+            _ => (self.a_rows.as_slice(), 1.0),
+        };
+        for (r, row) in a.chunks_exact(nz).enumerate() {
+            let sign = if r < 6 { 1.0 } else { neg };
             for (c, v) in row.iter().enumerate() {
-                ah[c * rows + r] = *v;
+                ah[c * rows + r] = sign * *v;
             }
         }
         self.a_h_synced = true;

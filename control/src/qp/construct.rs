@@ -110,6 +110,7 @@ impl GraspForceQp {
             a_rows: vec![0.0; rows_h * nz],
             A_h: DMatrix::zeros(rows_h, nz),
             a_h_synced: true,
+            rows_in_aset: false,
             b_h: vec![0.0; rows_h],
             A_s: DMatrix::zeros(rows_s, cols_s),
             b_s: vec![0.0; rows_s],

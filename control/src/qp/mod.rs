@@ -265,7 +265,10 @@ pub struct GraspForceQp {
     a_rows: Vec<f64>,
     /// The hard rows, column-major, copied from `a_rows` when clarabel runs.
     A_h: DMatrix<f64>,
-    /// Whether `A_h` holds this tick's `a_rows`.
+    /// Whether this tick's hard rows were written into the active-set solver's row
+    /// storage (signed as it takes them) instead of `a_rows`.
+    rows_in_aset: bool,
+    /// Whether `A_h` holds this tick's hard rows.
     a_h_synced: bool,
     b_h: Vec<f64>,
     A_s: DMatrix<f64>,
@@ -569,9 +572,11 @@ impl GraspForceQp {
         a.h_mut().copy_from_slice(self.Q.as_slice());
         for r in 0..rows {
             let sign = if r < 6 { 1.0 } else { -1.0 };
-            let row = a.row_mut(r);
-            for (v, x) in row.iter_mut().zip(&self.a_rows[r * nz..(r + 1) * nz]) {
-                *v = sign * x;
+            if !self.rows_in_aset {
+                let row = a.row_mut(r);
+                for (v, x) in row.iter_mut().zip(&self.a_rows[r * nz..(r + 1) * nz]) {
+                    *v = sign * x;
+                }
             }
             a.b_mut()[r] = sign * self.b_h[r];
         }
