@@ -990,3 +990,62 @@ fn armature_zero_is_bit_identical_and_positive_armature_adds_to_the_diagonal() {
             .is_err()
     );
 }
+
+/// `contact_kinematics` (one pass, no inertias) gives the numbers of
+/// `forward_kinematics`, the frames, `contact_jacobian` and `gravity_torques` in turn,
+/// bit for bit, and refuses what they refuse.
+#[test]
+fn contact_kinematics_is_the_three_calls_bit_for_bit() {
+    for cfg in [
+        HandConfig::paper_default(10.0),
+        HandConfig::paper_default(1.0),
+    ] {
+        let m = model(&cfg);
+        let n = m.n_fingers();
+        let mut rng = Lcg(7);
+        let mut ws = m.workspace();
+        let (mut p_t, mut p_c) = (vec![Vector3::zeros(); n], vec![Vector3::zeros(); n]);
+        let (mut J, mut g) = (DMatrix::zeros(3 * n, 3 * n), DVector::zeros(3 * n));
+        let (mut J2, mut g2) = (DMatrix::zeros(3 * n, 3 * n), DVector::zeros(3 * n));
+        for _ in 0..50 {
+            let q = rng.q(&m);
+            let p_fc: Vec<Vector3<f64>> =
+                (0..n).map(|_| Vector3::from_vec(rng.v(3, 0.01))).collect();
+            let g_P = Vector3::from_vec(rng.v(3, 9.81));
+            m.contact_kinematics(&q, &p_fc, &g_P, &mut p_t, &mut p_c, &mut J, &mut g)
+                .unwrap();
+            m.forward_kinematics(&q, &mut ws).unwrap();
+            m.contact_jacobian(&ws, &p_fc, &mut J2).unwrap();
+            m.gravity_torques(&mut ws, &g_P, &mut g2);
+            for i in 0..n {
+                let fr = &ws.frames[i];
+                let pc = fr
+                    .X_PF
+                    .transform_point(&nalgebra::Point3::from(p_fc[i]))
+                    .coords;
+                assert_eq!(p_t[i], fr.p_t_P, "p_t of finger {i}");
+                assert_eq!(p_c[i], pc, "p_c of finger {i}");
+            }
+            let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+            assert_eq!(bits(J.as_slice()), bits(J2.as_slice()), "J_h");
+            assert_eq!(bits(g.as_slice()), bits(g2.as_slice()), "g");
+        }
+        let mut q = m.nominal_q();
+        q[0] = f64::NAN;
+        let p_fc = vec![Vector3::zeros(); n];
+        let g_P = Vector3::new(0.0, 0.0, -9.81);
+        assert!(
+            m.contact_kinematics(&q, &p_fc, &g_P, &mut p_t, &mut p_c, &mut J, &mut g)
+                .is_err()
+        );
+        let q = m.nominal_q();
+        assert!(
+            m.contact_kinematics(&q[1..], &p_fc, &g_P, &mut p_t, &mut p_c, &mut J, &mut g)
+                .is_err()
+        );
+        assert!(
+            m.contact_kinematics(&q, &p_fc[1..], &g_P, &mut p_t, &mut p_c, &mut J, &mut g)
+                .is_err()
+        );
+    }
+}

@@ -21,7 +21,7 @@ impl ActiveSetQp {
         // per contact): so is L, its off-block entries are exact zeros, and the
         // loops visit the blocks only. The dense loops would subtract exact zero
         // products there, which changes no sum: the same L, bit for bit.
-        self.block3 = n % 3 == 0 && block3_diagonal(&self.h, n);
+        self.block3 = n.is_multiple_of(3) && block3_diagonal(&self.h, n);
         let block = self.block3;
         let l = &mut self.l;
         l.fill(0.0);
