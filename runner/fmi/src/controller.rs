@@ -6,7 +6,7 @@ use std::path::Path;
 use grasp_master::{HandDims, Result, RunnerError, SampledController, SensorSample};
 
 use crate::coupling::CouplingVars;
-use crate::fmu3::{Fmu3Cs, LoadOptions, OutputReader, Var, VarCausality, VarType};
+use crate::fmu3::{F64Group, Fmu3Cs, LoadOptions, OutputReader, Var, VarCausality, VarType};
 use crate::plant::column_names;
 
 /// Settings of the controller FMU, applied before initialisation.
@@ -24,11 +24,14 @@ pub struct ControllerFmu {
     dims: HandDims,
     joints_clock: Var,
     contacts_clock: Var,
-    q: Var,
-    n_g: Var,
-    p_fc: Var,
     contact_valid: Var,
     tau: Var,
+    /// `q`, `n_g`, `p_fc` in one `fmi3SetFloat64` (a tick with a tactile sample),
+    /// and `q`, `n_g` (one without).
+    inputs_all: F64Group,
+    inputs_joints: F64Group,
+    /// The values of `inputs_all`, concatenated.
+    input_buf: Vec<f64>,
     sample_period: Var,
     /// The clocked `tau` of the last tick (recorded as `controller.tau[i]`).
     tau_last: Vec<f64>,
@@ -140,14 +143,16 @@ impl ControllerFmu {
         for (k, val) in &cfg.overrides {
             fmu.set_override(k, val, &["q", "n_g", "p_fc", "contact_valid"])?;
         }
+        let inputs_all = fmu.f64_group(&[q, n_g, p_fc])?;
+        let inputs_joints = fmu.f64_group(&[q, n_g])?;
         Ok(Self {
+            input_buf: vec![0.0; inputs_all.len()],
+            inputs_all,
+            inputs_joints,
             fmu,
             dims,
             joints_clock,
             contacts_clock,
-            q,
-            n_g,
-            p_fc,
             contact_valid,
             tau,
             sample_period,
@@ -257,14 +262,33 @@ impl SampledController for ControllerFmu {
         } else {
             &clocks_both[..1]
         };
-        let (q, n_g, p_fc, valid, tau_v) =
-            (self.q, self.n_g, self.p_fc, self.contact_valid, self.tau);
+        // the clocked inputs concatenated for one fmi3SetFloat64 (q, n_g[, p_fc])
+        let g = if s.contacts_fresh {
+            &self.inputs_all
+        } else {
+            &self.inputs_joints
+        };
+        let buf = &mut self.input_buf[..g.len()];
+        let m = s.q.len();
+        let got = m + 3 + if s.contacts_fresh { s.p_fc.len() } else { 0 };
+        if got != buf.len() {
+            return Err(RunnerError::SizeMismatch {
+                fmu: self.fmu.label().to_owned(),
+                name: "q, n_g, p_fc".into(),
+                expected: buf.len(),
+                got,
+            });
+        }
+        buf[..m].copy_from_slice(&s.q);
+        buf[m..m + 3].copy_from_slice(&s.n_g);
+        if s.contacts_fresh {
+            buf[m + 3..].copy_from_slice(&s.p_fc);
+        }
+        let (valid, tau_v) = (self.contact_valid, self.tau);
         let relative = &mut self.relative;
         let flags = self.fmu.clock_tick(self.in_event_mode, clocks, |f| {
-            f.set_f64(q, &s.q)?;
-            f.set_f64(n_g, &s.n_g)?;
+            f.set_f64_group(g, buf)?;
             if s.contacts_fresh {
-                f.set_f64(p_fc, &s.p_fc)?;
                 f.set_bool(valid, &s.contact_valid)?;
             }
             if let Some(r) = relative.as_mut() {

@@ -6,7 +6,7 @@ use std::path::Path;
 use grasp_master::{Hand, HandDims, Result, RunnerError, SensorSample};
 
 use crate::coupling::CouplingVars;
-use crate::fmu3::{Fmu3Cs, LoadOptions, OutputReader, Var, VarCausality, VarType};
+use crate::fmu3::{F64Group, Fmu3Cs, LoadOptions, OutputReader, Var, VarCausality, VarType};
 
 /// The plant FMU's calculated parameters of the hand's scales (value references
 /// 4101, 4102; `fmu/INTERFACE.md`).
@@ -33,18 +33,36 @@ pub(crate) fn column_names(fmu: &Fmu3Cs, v: Var, prefix: &str, out: &mut Vec<Str
     }
 }
 
+/// The first element of each sensor variable in the values of the plant's outputs.
+#[derive(Debug, Clone, Copy)]
+struct SensorOffsets {
+    q: usize,
+    n_g: usize,
+    p_fc: usize,
+    contact_valid: usize,
+}
+
 /// The `HandObjectPlant` FMU as a [`Hand`] (Co-Simulation, no clocks, any step).
 pub struct PlantFmuHand {
     fmu: Fmu3Cs,
     dims: HandDims,
     tau: Var,
-    q: Var,
     n_g: Var,
-    p_fc: Var,
     contact_valid: Var,
     /// Every numeric output, by value reference (recorded each tick).
     outputs: Vec<Var>,
     reader: OutputReader,
+    /// Where the sensors are in the outputs' values (`None`: not all of them are
+    /// outputs; then they are read on their own).
+    sensor_offsets: Option<SensorOffsets>,
+    /// `q`, `n_g`, `p_fc` in one `fmi3GetFloat64` (when `sensor_offsets` is `None`).
+    sensor_group: F64Group,
+    sensor_buf: Vec<f64>,
+    /// The outputs' values as the last [`Hand::read_sensors`] read them, and
+    /// whether they are still those of now (no call on the FMU since): then
+    /// [`Hand::read_diagnostics`] records them without reading them again.
+    outputs_now: Vec<f64>,
+    outputs_fresh: bool,
     /// The published `contact_mu`, read after initialisation.
     mu: Option<f64>,
     /// The hand's `length_scale` and `mass_scale` as the plant FMU publishes them
@@ -101,15 +119,28 @@ impl PlantFmuHand {
         for (k, val) in &cfg.overrides {
             fmu.set_override(k, val, &["tau"])?;
         }
+        let reader = OutputReader::new(&outputs);
+        let sensor_offsets = (|| {
+            Some(SensorOffsets {
+                q: reader.offset_of(q.vr)?,
+                n_g: reader.offset_of(n_g.vr)?,
+                p_fc: reader.offset_of(p_fc.vr)?,
+                contact_valid: reader.offset_of(contact_valid.vr)?,
+            })
+        })();
+        let sensor_group = fmu.f64_group(&[q, n_g, p_fc])?;
         Ok(Self {
             fmu,
             dims,
             tau,
-            q,
             n_g,
-            p_fc,
             contact_valid,
-            reader: OutputReader::new(&outputs),
+            outputs_now: Vec::with_capacity(reader.len()),
+            outputs_fresh: false,
+            sensor_offsets,
+            sensor_buf: vec![0.0; sensor_group.len()],
+            sensor_group,
+            reader,
             outputs,
             mu: None,
             scales: None,
@@ -133,6 +164,7 @@ impl PlantFmuHand {
     /// initialisation. A plant FMU that does not publish it is an error: what needs
     /// the value (a check of the controller against the plant) cannot run.
     pub fn published(&mut self, name: &str) -> Result<f64> {
+        self.outputs_fresh = false;
         if !self.fmu.has(name) {
             return Err(RunnerError::Protocol {
                 fmu: self.fmu.label().to_owned(),
@@ -150,6 +182,7 @@ impl PlantFmuHand {
     }
 
     pub fn fmu_mut(&mut self) -> &mut Fmu3Cs {
+        self.outputs_fresh = false;
         &mut self.fmu
     }
 
@@ -157,6 +190,7 @@ impl PlantFmuHand {
     /// then in Event Mode if it was instantiated with `eventModeUsed`, else in Step
     /// Mode ([`Hand::start`]; the bus coupling, [`crate::bus`], stays in Event Mode).
     pub(crate) fn initialise(&mut self, t0: f64, t_end: f64) -> Result<()> {
+        self.outputs_fresh = false;
         self.fmu.enter_initialization_mode(t0, Some(t_end))?;
         self.fmu.exit_initialization_mode()?;
         let [length, mass] = PUBLISHED_SCALES;
@@ -167,6 +201,7 @@ impl PlantFmuHand {
 
     /// The sensors' gravity direction `n_g` (unit, palm frame P) now.
     pub(crate) fn gravity_direction(&mut self) -> Result<[f64; 3]> {
+        self.outputs_fresh = false;
         let mut n_g = [0.0; 3];
         self.fmu.get_f64(self.n_g, &mut n_g)?;
         Ok(n_g)
@@ -184,6 +219,7 @@ impl Hand for PlantFmuHand {
     }
 
     fn start(&mut self, t0: f64, t_end: f64) -> Result<()> {
+        self.outputs_fresh = false;
         self.initialise(t0, t_end)?;
         if self.fmu.event_mode_used() {
             // A plant with event mode: settle the initial event, then step.
@@ -193,22 +229,64 @@ impl Hand for PlantFmuHand {
         Ok(())
     }
 
+    /// Reads every output (what [`Hand::read_diagnostics`] records next, the
+    /// sensors among them) in the recorder's calls and takes the sensors from
+    /// those values: the plant's outputs are read once per period, not twice.
     fn read_sensors(&mut self, out: &mut SensorSample) -> Result<()> {
-        self.fmu.get_f64(self.q, &mut out.q)?;
-        self.fmu.get_f64(self.n_g, &mut out.n_g)?;
-        self.fmu.get_f64(self.p_fc, &mut out.p_fc)?;
-        self.fmu
-            .get_bool(self.contact_valid, &mut out.contact_valid)?;
+        self.outputs_fresh = false;
         // The simulated tactile sensors deliver a sample every control period.
         out.contacts_fresh = true;
+        let (m, n) = (self.dims.n_joints, self.dims.n_contacts);
+        for (name, got, expected) in [
+            ("q", out.q.len(), m),
+            ("p_fc", out.p_fc.len(), 3 * n),
+            ("contact_valid", out.contact_valid.len(), n),
+        ] {
+            if got != expected {
+                return Err(RunnerError::SizeMismatch {
+                    fmu: self.fmu.label().to_owned(),
+                    name: name.to_owned(),
+                    expected,
+                    got,
+                });
+            }
+        }
+        let Some(o) = self.sensor_offsets else {
+            let vals = &mut self.sensor_buf;
+            self.fmu.get_f64_group(&self.sensor_group, vals)?;
+            let g = &self.sensor_group;
+            out.q.copy_from_slice(&vals[g.span(0)]);
+            out.n_g.copy_from_slice(&vals[g.span(1)]);
+            out.p_fc.copy_from_slice(&vals[g.span(2)]);
+            return self
+                .fmu
+                .get_bool(self.contact_valid, &mut out.contact_valid);
+        };
+        self.outputs_now.clear();
+        self.reader.read(&mut self.fmu, &mut self.outputs_now)?;
+        let v = &self.outputs_now;
+        out.q.copy_from_slice(&v[o.q..o.q + m]);
+        out.n_g.copy_from_slice(&v[o.n_g..o.n_g + 3]);
+        out.p_fc.copy_from_slice(&v[o.p_fc..o.p_fc + 3 * n]);
+        // a Boolean output is recorded as 0 or 1 (`Fmu3Cs::get_as_f64`)
+        for (b, x) in out
+            .contact_valid
+            .iter_mut()
+            .zip(&v[o.contact_valid..o.contact_valid + n])
+        {
+            *b = *x != 0.0;
+        }
+        self.outputs_fresh = true;
         Ok(())
     }
 
     fn apply_torque(&mut self, tau: &[f64]) -> Result<()> {
+        self.outputs_fresh = false;
         self.fmu.set_f64(self.tau, tau)
     }
 
     fn advance(&mut self, t: f64, h: f64) -> Result<()> {
+        self.outputs_fresh = false;
         let s = self.fmu.do_step(t, h)?;
         if s.terminate_simulation || s.early_return {
             return Err(RunnerError::Protocol {
@@ -231,10 +309,16 @@ impl Hand for PlantFmuHand {
     }
 
     fn read_diagnostics(&mut self, out: &mut Vec<f64>) -> Result<()> {
+        if std::mem::take(&mut self.outputs_fresh) {
+            // read by read_sensors, nothing called on the FMU since
+            out.extend_from_slice(&self.outputs_now);
+            return Ok(());
+        }
         self.reader.read(&mut self.fmu, out)
     }
 
     fn stop(&mut self) -> Result<()> {
+        self.outputs_fresh = false;
         self.fmu.terminate()
     }
 }

@@ -50,6 +50,7 @@ pub use outputs::OutputReader;
 pub use overrides::parse_bool_text;
 pub use status::fmi_status;
 pub use tolerant_import::strip_attribute;
+pub use values::F64Group;
 pub use vars::{Var, VarCausality, VarInfo, VarType};
 
 /// One FMI 3.0 Co-Simulation instance with a name → value-reference table.

@@ -12,6 +12,10 @@ use super::{Fmu3Cs, Var, VarType};
 #[derive(Debug, Clone, Default)]
 pub struct OutputReader {
     groups: Vec<OutputGroup>,
+    /// Each variable's value reference and its first element in the values read.
+    offsets: Vec<(u32, usize)>,
+    /// The number of values one [`Self::read`] appends.
+    len: usize,
 }
 
 #[derive(Debug, Clone)]
@@ -27,7 +31,11 @@ enum OutputGroup {
 impl OutputReader {
     pub fn new(vars: &[Var]) -> Self {
         let mut groups: Vec<OutputGroup> = Vec::new();
+        let mut offsets = Vec::with_capacity(vars.len());
+        let mut len = 0;
         for &v in vars {
+            offsets.push((v.vr, len));
+            len += v.size;
             match (v.ty, groups.last_mut()) {
                 (VarType::Float64, Some(OutputGroup::Float64 { vrs, len, .. })) => {
                     vrs.push(v.vr);
@@ -41,7 +49,27 @@ impl OutputReader {
                 _ => groups.push(OutputGroup::Other(v)),
             }
         }
-        Self { groups }
+        Self {
+            groups,
+            offsets,
+            len,
+        }
+    }
+
+    /// Where the values of the variable with value reference `vr` start in what
+    /// [`Self::read`] appends (`None`: not one of the variables read).
+    pub fn offset_of(&self, vr: u32) -> Option<usize> {
+        self.offsets.iter().find(|(r, _)| *r == vr).map(|&(_, o)| o)
+    }
+
+    /// The number of values [`Self::read`] appends.
+    pub fn len(&self) -> usize {
+        self.len
+    }
+
+    /// Whether [`Self::read`] appends nothing.
+    pub fn is_empty(&self) -> bool {
+        self.len == 0
     }
 
     /// Appends the values of every variable, in order, to `out`.

@@ -222,3 +222,86 @@ impl Fmu3Cs {
         Ok(())
     }
 }
+
+/// Several Float64 variables read or written in one `fmi3GetFloat64` /
+/// `fmi3SetFloat64` call (their value references in the given order, their
+/// elements concatenated): the per-tick coupling variables, one FMI call per set
+/// of them instead of one per variable. Checked once, when made
+/// ([`Fmu3Cs::f64_group`]).
+#[derive(Debug, Clone)]
+pub struct F64Group {
+    vrs: Vec<u32>,
+    /// Each variable's first element in the concatenated values, and its size.
+    spans: Vec<(usize, usize)>,
+    len: usize,
+    first: Var,
+}
+
+impl F64Group {
+    /// The number of elements of all the variables together.
+    pub fn len(&self) -> usize {
+        self.len
+    }
+
+    /// Whether the group has no elements.
+    pub fn is_empty(&self) -> bool {
+        self.len == 0
+    }
+
+    /// The elements of the group's `i`th variable within the concatenated values.
+    pub fn span(&self, i: usize) -> std::ops::Range<usize> {
+        let (start, n) = self.spans[i];
+        start..start + n
+    }
+}
+
+impl Fmu3Cs {
+    /// A [`F64Group`] of `vars` (each must be Float64; at least one).
+    pub fn f64_group(&self, vars: &[Var]) -> Result<F64Group> {
+        let Some(&first) = vars.first() else {
+            return Err(RunnerError::Config("an empty group of variables".into()));
+        };
+        let mut spans = Vec::with_capacity(vars.len());
+        let mut len = 0;
+        for &v in vars {
+            self.check(v, VarType::Float64, v.size)?;
+            spans.push((len, v.size));
+            len += v.size;
+        }
+        Ok(F64Group {
+            vrs: vars.iter().map(|v| v.vr).collect(),
+            spans,
+            len,
+            first,
+        })
+    }
+
+    /// One `fmi3GetFloat64` of every variable of `g` into `out` (length = `g.len()`).
+    pub fn get_f64_group(&mut self, g: &F64Group, out: &mut [f64]) -> Result<()> {
+        self.check_group(g, out.len())?;
+        let r = self.inst.get_float64(&g.vrs, out);
+        self.st("fmi3GetFloat64", Some(g.first), r)
+    }
+
+    /// One `fmi3SetFloat64` of every variable of `g` (length = `g.len()`).
+    pub fn set_f64_group(&mut self, g: &F64Group, values: &[f64]) -> Result<()> {
+        self.check_group(g, values.len())?;
+        let r = self.inst.set_float64(&g.vrs, values);
+        self.st("fmi3SetFloat64", Some(g.first), r)
+    }
+
+    fn check_group(&self, g: &F64Group, len: usize) -> Result<()> {
+        if len == g.len {
+            return Ok(());
+        }
+        Err(RunnerError::SizeMismatch {
+            fmu: self.label.clone(),
+            name: format!(
+                "{} and the rest of its group",
+                self.vars[g.first.index].name
+            ),
+            expected: g.len,
+            got: len,
+        })
+    }
+}
