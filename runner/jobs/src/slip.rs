@@ -546,7 +546,9 @@ impl RowSink for SlipBuilder {
         self.t_last = t;
         self.n += 1;
         let mu = self.mu;
+        // a row of finite numbers (almost every row) is one pass over the row
         if self.nonfinite.is_none()
+            && !row.iter().fold(true, |all, x| all & x.is_finite())
             && let Some((_, c)) = self.finite_cols.iter().find(|(j, _)| !row[*j].is_finite())
         {
             self.nonfinite = Some((c.clone(), t));

@@ -305,3 +305,61 @@ fn the_paper_job_reports_eps0_beside_epsilon_and_the_friction_enforced_slip() {
         .unwrap();
     assert!(at(fe_row, "fe_slipping_time").is_empty());
 }
+
+/// The plant's outputs are read once per period: `read_sensors` reads every output
+/// and takes the sensors from those values, and the `read_diagnostics` that follows
+/// records them without reading again. Both must be what the FMU gives when each
+/// variable is read on its own, and a `read_diagnostics` after a step must read the
+/// new values, not the kept ones.
+#[test]
+fn the_plant_outputs_read_once_are_the_fmus_values() {
+    let Some((_, p)) = pair() else { return };
+    let mut hand = PlantFmuHand::load(&p, &PlantConfig::default()).unwrap();
+    hand.start(0.0, 1.0).unwrap();
+    let d = hand.dims();
+    let direct = |hand: &mut PlantFmuHand| {
+        let f = hand.fmu_mut();
+        let mut q = vec![0.0; d.n_joints];
+        let mut n_g = [0.0; 3];
+        let mut p_fc = vec![0.0; 3 * d.n_contacts];
+        let mut valid = vec![false; d.n_contacts];
+        let v = f.var("q").unwrap();
+        f.get_f64(v, &mut q).unwrap();
+        let v = f.var("n_g").unwrap();
+        f.get_f64(v, &mut n_g).unwrap();
+        let v = f.var("p_fc").unwrap();
+        f.get_f64(v, &mut p_fc).unwrap();
+        let v = f.var("contact_valid").unwrap();
+        f.get_bool(v, &mut valid).unwrap();
+        (q, n_g, p_fc, valid)
+    };
+    for step in 0..3 {
+        let mut s = SensorSample::zeros(d);
+        hand.read_sensors(&mut s).unwrap();
+        let mut kept = Vec::new();
+        hand.read_diagnostics(&mut kept).unwrap();
+        let mut again = Vec::new();
+        hand.read_diagnostics(&mut again).unwrap();
+        assert_eq!(
+            kept, again,
+            "step {step}: kept outputs differ from a new read"
+        );
+        assert!(!kept.is_empty());
+        let (q, n_g, p_fc, valid) = direct(&mut hand);
+        assert_eq!(s.q, q, "step {step}");
+        assert_eq!(s.n_g, n_g, "step {step}");
+        assert_eq!(s.p_fc, p_fc, "step {step}");
+        assert_eq!(s.contact_valid, valid, "step {step}");
+        assert!(s.contacts_fresh);
+        // a torque and a step: the next reads must see the new state
+        hand.apply_torque(&vec![0.05; d.n_joints]).unwrap();
+        hand.advance(step as f64 * 0.003, 0.003).unwrap();
+        let mut after = Vec::new();
+        hand.read_diagnostics(&mut after).unwrap();
+        assert_ne!(
+            after, kept,
+            "step {step}: the outputs did not change over a step"
+        );
+    }
+    hand.stop().unwrap();
+}

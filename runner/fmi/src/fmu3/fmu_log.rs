@@ -80,7 +80,9 @@ pub fn take_reason() -> String {
 /// Forgets this thread's messages (after a call that succeeded).
 pub fn clear() {
     MESSAGES.with(|m| {
-        if let Ok(mut m) = m.try_borrow_mut() {
+        if let Ok(mut m) = m.try_borrow_mut()
+            && !m.is_empty()
+        {
             m.clear();
         }
     });
