@@ -201,6 +201,7 @@ fn ros2_scenario_file_runs_through_the_plant_fmu() {
         let last: Vec<f64> = pos.iter().map(|c| *c.last().unwrap()).collect();
         (s, last)
     };
+    // the shipped scenario: its compliant contacts on the trapezoidal method
     let (rk4, p_rk4) = run("paper-sim");
     let (ros2, p_ros2) = run(file.to_str().unwrap());
     std::fs::remove_dir_all(&dir).ok();
@@ -219,6 +220,44 @@ fn ros2_scenario_file_runs_through_the_plant_fmu() {
     eprintln!("after 1 s: object {dp:e} m apart, position errors {de:e} m apart");
     assert!(dp <= 2e-5, "object positions {dp:e} m apart");
     assert!(de <= 2e-5, "position errors {de:e} m apart");
+}
+
+/// The contact ringing that sets the largest β (plant/README.md): the proposed law
+/// with ε = 1.5 and friction enforced, the first 0.1 s, where the sampled contact
+/// forces ring and contact 1 touches the cone (t = 0.009 s). The shipped scenario's
+/// trapezoidal method gives RK4/48's largest β per contact to 0.01 (measured over
+/// 15 s: 0.900, 0.865, 0.391 against 0.900, 0.862, 0.391); the plant FMU's ROS2
+/// (`implicit_contacts`) damps the ringing and stays far below on contact 1.
+#[test]
+fn the_default_integrator_keeps_the_ringing_that_sets_the_largest_beta() {
+    let Some((c, p)) = pair() else { return };
+    let run = |plant: &[(&str, &str)]| {
+        let mut spec = RunSpec::new(std::path::Path::new("."));
+        spec.controller_fmu = c.clone();
+        spec.plant_fmu = p.clone();
+        spec.law = Some(LawKind::Proposed);
+        spec.scenario = Some("paper-sim".into());
+        spec.friction_enforced = Some(true);
+        spec.t_end = 0.1;
+        for (k, v) in [("epsilon", "1.5"), ("joint_limit_tolerance", "-1")] {
+            spec.controller_overrides.push((k.into(), v.into()));
+        }
+        for (k, v) in plant {
+            spec.plant_overrides.push(((*k).into(), (*v).into()));
+        }
+        let out = run_pair(&spec).unwrap();
+        let s = Summary::from_recording(&out.recording, 0.9).unwrap();
+        s.contacts.iter().map(|c| c.max_beta).collect::<Vec<_>>()
+    };
+    let trapezoidal = run(&[]);
+    let rk4 = run(&[("substeps", "48")]);
+    let ros2 = run(&[("implicit_contacts", "true")]);
+    eprintln!("max beta over 0.1 s: trapezoidal {trapezoidal:?}, RK4/48 {rk4:?}, ROS2 {ros2:?}");
+    for (i, (a, b)) in trapezoidal.iter().zip(&rk4).enumerate() {
+        assert!((a - b).abs() <= 0.01, "contact {}: {a} against {b}", i + 1);
+    }
+    assert!(rk4[0] > 0.85, "RK4/48's ringing: {}", rk4[0]);
+    assert!(ros2[0] < rk4[0] - 0.2, "ROS2 damps it: {}", ros2[0]);
 }
 
 /// The slip metric's controller defaults (μ̂, α, ε used when a run sets none) are the
