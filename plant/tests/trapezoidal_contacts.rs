@@ -76,15 +76,15 @@ fn impact_rebounds_at_the_models_restitution() {
     );
 }
 
+/// Per period: the object position, the contact modes, the contact points on the
+/// fingertips.
+type HoldRun = (Vec<Vector3<f64>>, Vec<Vec<Mode>>, Vec<Vec<Vector3<f64>>>);
+
 /// paper-sim with friction enforced and a 5 N squeeze under the joint-space holding
 /// controller, `periods` periods, and optionally an extra wrench on the object growing
 /// linearly at `ramp_N_per_s` along x (P) from t = 0: per period the object position
 /// and the contact modes.
-fn paper_hold(
-    integrator: Integrator,
-    periods: usize,
-    ramp_N_per_s: f64,
-) -> (Vec<Vector3<f64>>, Vec<Vec<Mode>>, Vec<Vec<Vector3<f64>>>) {
+fn paper_hold(integrator: Integrator, periods: usize, ramp_N_per_s: f64) -> HoldRun {
     let text = scenario::ScenarioFile::embedded("paper-sim")
         .unwrap()
         .replace("normal_force_N = 0.5", "normal_force_N = 5.0");
