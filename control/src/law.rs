@@ -553,16 +553,21 @@ impl ControlLaw {
         if !fin3(s.p_c) {
             return Err(InputError::NonFinite("contact point p_c"));
         }
-        if !s.J_h.as_slice().iter().all(|x| x.is_finite()) {
+        // one pass over Ĵ_h: finite, and |entry| ≤ 1e-12 off its structure (the
+        // errors in the order finite Ĵ_h, finite ĝ, structure)
+        let (mut finite, mut structured) = (true, true);
+        for (v, &mk) in s.J_h.as_slice().iter().zip(self.jh_mask.as_slice()) {
+            finite &= v.is_finite();
+            structured &= mk || v.abs() <= 1e-12;
+        }
+        if !finite {
             return Err(InputError::NonFinite("J_h"));
         }
         if !s.g_hat.as_slice().iter().all(|x| x.is_finite()) {
             return Err(InputError::NonFinite("g_hat"));
         }
-        for (v, &mk) in s.J_h.as_slice().iter().zip(self.jh_mask.as_slice()) {
-            if !mk && v.abs() > 1e-12 {
-                return Err(InputError::JacobianStructure);
-            }
+        if !structured {
+            return Err(InputError::JacobianStructure);
         }
         Ok(())
     }

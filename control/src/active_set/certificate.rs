@@ -75,9 +75,16 @@ impl ActiveSetQp {
             self.work[p] = s;
             c.hx_scale = c.hx_scale.max(s.abs());
         }
+        let x = &self.x[..n];
         for i in 0..self.rows {
             let li = self.lam[i];
-            let res = self.dot_row(i, &self.x) - self.b[i];
+            // n_iᵀx with the dimension a constant (same order as `dot_row`)
+            let row = &self.a[i * n..(i + 1) * n];
+            let mut acc = 0.0;
+            for (r, v) in row.iter().zip(x) {
+                acc += r * v;
+            }
+            let res = acc - self.b[i];
             c.b_scale = c.b_scale.max(self.b[i].abs());
             c.lambda_scale = c.lambda_scale.max(li.abs());
             if i < self.n_eq {
@@ -88,8 +95,7 @@ impl ActiveSetQp {
                 c.complementarity = c.complementarity.max((li * res).abs());
             }
             if li != 0.0 {
-                let row = &self.a[i * n..(i + 1) * n];
-                for (w, v) in self.work.iter_mut().zip(row) {
+                for (w, v) in self.work[..n].iter_mut().zip(row) {
                     *w -= li * v;
                 }
             }

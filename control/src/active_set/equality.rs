@@ -8,7 +8,16 @@ impl ActiveSetQp {
     /// H = L Lᵀ into `l` (lower, column-major); false if a pivot is ≤ 1e-14 · max H_ii
     /// or not finite.
     pub(super) fn cholesky(&mut self) -> bool {
-        let n = self.nv;
+        // the laws' sizes with a constant dimension (inner loops unrolled)
+        match self.nv {
+            9 => self.cholesky_n(9),
+            12 => self.cholesky_n(12),
+            n => self.cholesky_n(n),
+        }
+    }
+
+    #[inline(always)]
+    fn cholesky_n(&mut self, n: usize) -> bool {
         let mut dmax: f64 = 0.0;
         for i in 0..n {
             dmax = dmax.max(self.h[i + i * n]);
@@ -21,7 +30,8 @@ impl ActiveSetQp {
         // per contact): so is L, its off-block entries are exact zeros, and the
         // loops visit the blocks only. The dense loops would subtract exact zero
         // products there, which changes no sum: the same L, bit for bit.
-        self.block3 = n.is_multiple_of(3) && block3_diagonal(&self.h, n);
+        debug_assert!(!self.h_block3_known || block3_diagonal(&self.h, n));
+        self.block3 = self.h_block3_known || (n.is_multiple_of(3) && block3_diagonal(&self.h, n));
         let block = self.block3;
         let l = &mut self.l;
         l.fill(0.0);

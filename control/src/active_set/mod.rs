@@ -224,6 +224,9 @@ pub struct ActiveSetQp {
     fault: Option<ActiveSetFault>,
     /// H (so L) is block diagonal in 3 × 3 blocks this solve (see `cholesky`).
     block3: bool,
+    /// The caller's promise that H is exactly zero off its 3 × 3 diagonal blocks
+    /// (see [`Self::set_h_block3`]): `cholesky` skips its scan of H.
+    h_block3_known: bool,
 }
 
 impl std::fmt::Debug for ActiveSetQp {
@@ -272,6 +275,7 @@ impl ActiveSetQp {
             y: vec![0.0; nv],
             fault: None,
             block3: false,
+            h_block3_known: false,
         }
     }
 
@@ -286,6 +290,14 @@ impl ActiveSetQp {
     /// H, column-major nv × nv (only read as a symmetric matrix: both triangles).
     pub fn h_mut(&mut self) -> &mut [f64] {
         &mut self.h
+    }
+    /// Declares that H, as written through [`Self::h_mut`] for the next solve, is
+    /// exactly zero off its 3 × 3 diagonal blocks (the grasp QP's Q̂ formed from its
+    /// blocks), so that the Cholesky step need not scan H for it. `false` (the
+    /// default) makes it scan. A precondition, not a guess: the factor and the
+    /// certificate's H x then visit the blocks only (debug builds check it).
+    pub fn set_h_block3(&mut self, known: bool) {
+        self.h_block3_known = known && self.nv.is_multiple_of(3);
     }
     /// Row i's normal n_i (length nv).
     pub fn row_mut(&mut self, i: usize) -> &mut [f64] {

@@ -88,9 +88,20 @@ impl GraspForceQp {
         } else {
             1.0
         };
-        // on the storage slice: nalgebra's matrix iterator is several times slower
-        for v in self.Q.as_mut_slice() {
-            *v *= scale;
+        if self.block_tick && self.cost == CostKind::MinTorque && scale.is_finite() {
+            // block diagonal: the off-block entries are exact zeros (0 · scale = 0)
+            let q = self.Q.as_mut_slice();
+            for c in 0..nz {
+                let b = 3 * (c / 3);
+                for v in &mut q[c * nz + b..c * nz + b + 3] {
+                    *v *= scale;
+                }
+            }
+        } else {
+            // on the storage slice: nalgebra's matrix iterator is several times slower
+            for v in self.Q.as_mut_slice() {
+                *v *= scale;
+            }
         }
     }
 

@@ -570,6 +570,11 @@ impl GraspForceQp {
             return false;
         };
         a.h_mut().copy_from_slice(self.Q.as_slice());
+        // Q̂ formed from its 3 × 3 blocks only (`form_torque_map_and_cost`), or I
+        a.set_h_block3(
+            (self.block_tick && self.cost == CostKind::MinTorque)
+                || self.cost == CostKind::MinForce,
+        );
         for r in 0..rows {
             let sign = if r < 6 { 1.0 } else { -1.0 };
             if !self.rows_in_aset {
