@@ -140,15 +140,20 @@ impl ActiveSetQp {
             vcol.copy_from_slice(&self.a[i * n..(i + 1) * n]);
             Self::l_solve_h(&self.l, self.block3, n, vcol);
         }
-        // M = Vᵀ V (k × k, column-major with stride k), Cholesky in place (lower)
+        // M = Vᵀ V (k × k) and its Cholesky factor L_M in place, stored by rows (the
+        // lower triangle's row r at r·k..r·k + r + 1): the factor's and the forward
+        // substitution's sums run along contiguous rows, in the textbook order
+        // (columns of V as contiguous slices likewise)
         let mut mmax: f64 = 0.0;
         for c in 0..k {
+            let vc = &self.v[c * n..(c + 1) * n];
             for rr in c..k {
+                let vr = &self.v[rr * n..(rr + 1) * n];
                 let mut s = 0.0;
-                for p in 0..n {
-                    s += self.v[p + rr * n] * self.v[p + c * n];
+                for (a, b) in vr.iter().zip(vc) {
+                    s += a * b;
                 }
-                self.m[rr + c * k] = s;
+                self.m[c + rr * k] = s;
             }
             mmax = mmax.max(self.m[c + c * k]);
         }
@@ -157,36 +162,54 @@ impl ActiveSetQp {
         }
         let tiny = (self.tol.dependence * self.tol.dependence) * mmax;
         for c in 0..k {
-            let mut s = self.m[c + c * k];
-            for p in 0..c {
-                s -= self.m[c + p * k] * self.m[c + p * k];
+            let (_, from_c) = self.m.split_at_mut(c * k);
+            let (row_c, below) = from_c.split_at_mut(k);
+            let mut s = row_c[c];
+            for v in &row_c[..c] {
+                s -= v * v;
             }
             if !(s > tiny && s.is_finite()) {
                 return false;
             }
             let piv = s.sqrt();
-            self.m[c + c * k] = piv;
+            row_c[c] = piv;
+            let lc = &row_c[..c];
             for rr in c + 1..k {
-                let mut s = self.m[rr + c * k];
-                for p in 0..c {
-                    s -= self.m[rr + p * k] * self.m[c + p * k];
+                let row_r = &mut below[(rr - c - 1) * k..(rr - c) * k];
+                let mut s = row_r[c];
+                for (a, b) in row_r[..c].iter().zip(lc) {
+                    s -= a * b;
                 }
-                self.m[rr + c * k] = s / piv;
+                row_r[c] = s / piv;
             }
         }
-        // y = M⁻¹ b_set
+        // y = M⁻¹ b_set: L_M w = b, then L_Mᵀ y = w
         for t in 0..k {
             self.y[t] = self.b[self.set[t]];
         }
-        Self::l_solve(&self.m, k, &mut self.y[..k]);
-        // (stride k for M: l_solve/lt_solve index with n = k)
-        Self::lt_solve(&self.m, k, &mut self.y[..k]);
+        let y = &mut self.y[..k];
+        for i in 0..k {
+            let row = &self.m[i * k..i * k + i + 1];
+            let mut s = y[i];
+            for (a, b) in row[..i].iter().zip(&y[..i]) {
+                s -= a * b;
+            }
+            y[i] = s / row[i];
+        }
+        for i in (0..k).rev() {
+            let mut s = y[i];
+            for j in i + 1..k {
+                s -= self.m[i + j * k] * y[j];
+            }
+            y[i] = s / self.m[i + i * k];
+        }
         // x = L⁻ᵀ V y
         self.work.fill(0.0);
         for t in 0..k {
             let yt = self.y[t];
-            for p in 0..n {
-                self.work[p] += self.v[p + t * n] * yt;
+            let vt = &self.v[t * n..(t + 1) * n];
+            for (w, a) in self.work[..n].iter_mut().zip(vt) {
+                *w += a * yt;
             }
         }
         Self::lt_solve_h(&self.l, self.block3, n, &mut self.work);

@@ -375,12 +375,19 @@ impl ActiveSetQp {
                 self.set[k] = i;
                 k += 1;
             }
+            // the set's rows n_eq ≤ i < rows in increasing order, from the set bits
             let mut fits = true;
-            for i in self.n_eq..self.rows {
-                if warm.contains(i) {
+            'words: for (w, &word) in warm.active.iter().enumerate() {
+                let mut bits = word;
+                while bits != 0 {
+                    let i = 64 * w + bits.trailing_zeros() as usize;
+                    bits &= bits - 1;
+                    if i < self.n_eq || i >= self.rows {
+                        continue;
+                    }
                     if k == self.nv {
                         fits = false;
-                        break;
+                        break 'words;
                     }
                     self.set[k] = i;
                     k += 1;
