@@ -198,8 +198,8 @@ impl ActiveSetQp {
         }
         for i in (0..k).rev() {
             let mut s = y[i];
-            for j in i + 1..k {
-                s -= self.m[i + j * k] * y[j];
+            for (j, yj) in y.iter().enumerate().skip(i + 1) {
+                s -= self.m[i + j * k] * yj;
             }
             y[i] = s / self.m[i + i * k];
         }
