@@ -1,10 +1,12 @@
-//! Counting global allocator: a tick allocates nothing of its own.
+//! Counting global allocator: a tick allocates nothing of its own. Allocations are
+//! counted per thread, so the test harness's own threads (which may allocate while a
+//! tick runs, e.g. on a loaded machine) are not blamed on the tick.
 #![allow(non_snake_case, clippy::needless_range_loop)]
 
 mod common;
 
 use std::alloc::{GlobalAlloc, Layout, System};
-use std::sync::atomic::{AtomicUsize, Ordering};
+use std::cell::Cell;
 
 use blind_grasp::geometry::TangentReference;
 use blind_grasp::{
@@ -14,18 +16,27 @@ use blind_grasp::{
 use common::{Rng, block_mask, random_grasp};
 
 struct Counting;
-static ALLOCS: AtomicUsize = AtomicUsize::new(0);
+thread_local! {
+    // const-initialised, no destructor: reading it never allocates
+    static ALLOCS: Cell<usize> = const { Cell::new(0) };
+}
+
+fn bump() {
+    // `try_with`: a thread being torn down has no slot left; its allocations are not
+    // a tick's
+    let _ = ALLOCS.try_with(|c| c.set(c.get() + 1));
+}
 
 unsafe impl GlobalAlloc for Counting {
     unsafe fn alloc(&self, l: Layout) -> *mut u8 {
-        ALLOCS.fetch_add(1, Ordering::Relaxed);
+        bump();
         unsafe { System.alloc(l) }
     }
     unsafe fn dealloc(&self, p: *mut u8, l: Layout) {
         unsafe { System.dealloc(p, l) }
     }
     unsafe fn realloc(&self, p: *mut u8, l: Layout, s: usize) -> *mut u8 {
-        ALLOCS.fetch_add(1, Ordering::Relaxed);
+        bump();
         unsafe { System.realloc(p, l, s) }
     }
 }
@@ -33,13 +44,14 @@ unsafe impl GlobalAlloc for Counting {
 #[global_allocator]
 static A: Counting = Counting;
 
+/// Allocations made by this thread while `f` runs.
 fn count<F: FnOnce()>(f: F) -> usize {
-    let a = ALLOCS.load(Ordering::SeqCst);
+    let a = ALLOCS.with(Cell::get);
     f();
-    ALLOCS.load(Ordering::SeqCst) - a
+    ALLOCS.with(Cell::get) - a
 }
 
-// One test function only: the counter is global and tests run in parallel threads.
+// One test function (the ticks run on this thread; the count is this thread's).
 #[test]
 fn ticks_allocate_nothing_of_their_own() {
     for n in [3usize, 4] {
