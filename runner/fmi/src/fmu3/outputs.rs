@@ -8,7 +8,9 @@ use super::{Fmu3Cs, Var, VarType};
 
 /// Output variables read together each tick (the recorders): a run of consecutive
 /// Float64 variables is one `fmi3GetFloat64` call with all their value references,
-/// any other variable its own call; the values keep the variables' order.
+/// a run of consecutive Int32 (UInt64) variables one `fmi3GetInt32`
+/// (`fmi3GetUInt64`) call, any other variable its own call; the values keep the
+/// variables' order.
 #[derive(Debug, Clone, Default)]
 pub struct OutputReader {
     groups: Vec<OutputGroup>,
@@ -25,8 +27,18 @@ enum OutputGroup {
         len: usize,
         first: Var,
     },
+    /// Int32 (`u64: false`) or UInt64 (`u64: true`) variables in one call.
+    Ints {
+        u64: bool,
+        vrs: Vec<u32>,
+        len: usize,
+        first: Var,
+    },
     Other(Var),
 }
+
+/// Values read through a stack buffer up to this many elements (an integer group).
+const SMALL: usize = 64;
 
 impl OutputReader {
     pub fn new(vars: &[Var]) -> Self {
@@ -42,6 +54,19 @@ impl OutputReader {
                     *len += v.size;
                 }
                 (VarType::Float64, _) => groups.push(OutputGroup::Float64 {
+                    vrs: vec![v.vr],
+                    len: v.size,
+                    first: v,
+                }),
+                (
+                    VarType::Int32 | VarType::UInt64,
+                    Some(OutputGroup::Ints { u64, vrs, len, .. }),
+                ) if *u64 == (v.ty == VarType::UInt64) => {
+                    vrs.push(v.vr);
+                    *len += v.size;
+                }
+                (VarType::Int32 | VarType::UInt64, _) => groups.push(OutputGroup::Ints {
+                    u64: v.ty == VarType::UInt64,
                     vrs: vec![v.vr],
                     len: v.size,
                     first: v,
@@ -81,6 +106,42 @@ impl OutputReader {
                     out.resize(start + len, 0.0);
                     let r = fmu.inst.get_float64(vrs, &mut out[start..]);
                     fmu.st("fmi3GetFloat64", Some(*first), r)?;
+                }
+                OutputGroup::Ints {
+                    u64: false,
+                    vrs,
+                    len,
+                    first,
+                } => {
+                    let mut small = [0i32; SMALL];
+                    let mut big = Vec::new();
+                    let buf = if *len <= SMALL {
+                        &mut small[..*len]
+                    } else {
+                        big.resize(*len, 0);
+                        &mut big[..]
+                    };
+                    let r = fmu.inst.get_int32(vrs, buf);
+                    fmu.st("fmi3GetInt32", Some(*first), r)?;
+                    out.extend(buf.iter().map(|&x| f64::from(x)));
+                }
+                OutputGroup::Ints {
+                    u64: true,
+                    vrs,
+                    len,
+                    first,
+                } => {
+                    let mut small = [0u64; SMALL];
+                    let mut big = Vec::new();
+                    let buf = if *len <= SMALL {
+                        &mut small[..*len]
+                    } else {
+                        big.resize(*len, 0);
+                        &mut big[..]
+                    };
+                    let r = fmu.inst.get_uint64(vrs, buf);
+                    fmu.st("fmi3GetUInt64", Some(*first), r)?;
+                    out.extend(buf.iter().map(|&x| x as f64));
                 }
                 OutputGroup::Other(v) => fmu.get_as_f64(*v, out)?,
             }
