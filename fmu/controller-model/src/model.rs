@@ -73,6 +73,14 @@ pub struct BlindGraspController {
     bus: Option<BusSetup>,
     /// A pending bus buffer kept across ticks.
     bus_spare: Option<BusPending>,
+    /// What [`Self::write_outputs`] last wrote into the values, if they still
+    /// hold it: the `tick_count` written and whether `tau` was. Cleared
+    /// whenever the outputs it stands for may change (a new pending tick, a
+    /// restored or new configuration), so that each output is written once.
+    written: Option<(u64, bool)>,
+    /// `coupling = arrays`: the `bus_counters.rx_values` last written with the
+    /// (otherwise constant) bus outputs, if the values still hold them.
+    bus_written: Option<u64>,
 }
 
 impl std::fmt::Debug for BlindGraspController {
@@ -106,6 +114,8 @@ impl BlindGraspController {
             spare: None,
             bus: None,
             bus_spare: None,
+            written: None,
+            bus_written: None,
         }
     }
 
@@ -128,6 +138,8 @@ impl BlindGraspController {
         self.st.bus_pending = None;
         self.bus = bus;
         self.ctl = Some(ctl);
+        self.written = None;
+        self.bus_written = None;
         Ok(())
     }
 
@@ -158,6 +170,8 @@ impl BlindGraspController {
     /// current ones. A refused state changes nothing; the error names the field.
     pub fn restore(&mut self, s: &ControllerFmuState) -> Result<(), ModelError> {
         s.check()?;
+        self.written = None;
+        self.bus_written = None;
         match &s.raw {
             Some(raw) => {
                 if self.ctl.is_none() || self.st.raw.as_ref() != Some(raw) {
@@ -254,6 +268,7 @@ impl BlindGraspController {
         };
         p.time = time;
         p.record = rec;
+        self.written = None;
         let out = apply(ctl, &mut p.law, &mut self.sensors, hold, &rec);
         p.out = Outputs::of(out, age, &self.st.held);
         self.st.pending = Some(p);
@@ -268,9 +283,10 @@ impl BlindGraspController {
         contacts: Option<([f64; 3 * N], [bool; N])>,
     ) -> Option<Note> {
         let mut note = None;
-        if let Some(p) = self.st.pending.take() {
+        if let Some(mut p) = self.st.pending.take() {
             if let Some(law) = self.st.law.as_mut() {
-                law.clone_from(&p.law);
+                // the spare's law is overwritten by the next compute (clone_from)
+                std::mem::swap(law, &mut p.law);
             }
             self.st.held = p.out;
             let k = self.st.tick_count;
@@ -308,11 +324,22 @@ impl BlindGraspController {
         note
     }
 
-    fn write_outputs(&self, v: &mut Values, joints_active: bool) -> Result<(), ModelError> {
+    /// Writes the outputs: the pending tick's (`tau` too) while `joints_clock`
+    /// ticks, else the held ones. Skipped if the values already hold them: a
+    /// pending tick written with `tick_count + 1` and then committed is the held
+    /// output with the new `tick_count` (the same values).
+    fn write_outputs(&mut self, v: &mut Values, joints_active: bool) -> Result<(), ModelError> {
         let (o, count) = match (&self.st.pending, joints_active) {
             (Some(p), true) => (&p.out, self.st.tick_count + 1),
             _ => (&self.st.held, self.st.tick_count),
         };
+        if let Some((c, tau)) = self.written
+            && c == count
+            && (tau || !joints_active)
+        {
+            return Ok(());
+        }
+        self.written = None;
         if joints_active {
             v.set_f64s(vr::TAU, &o.tau)?;
         }
@@ -323,6 +350,7 @@ impl BlindGraspController {
         v.set_i32s(vr::SOLVER_STATUS, &[o.solver_status])?;
         v.set_u64s(vr::TICK_COUNT, &[count])?;
         v.set_f64s(vr::CONTACT_SAMPLE_AGE, &[o.contact_sample_age])?;
+        self.written = Some((count, joints_active));
         Ok(())
     }
 
@@ -434,7 +462,7 @@ impl BlindGraspController {
         Ok(())
     }
 
-    fn write_bus_outputs(&self, v: &mut Values) -> Result<(), ModelError> {
+    fn write_bus_outputs(&mut self, v: &mut Values) -> Result<(), ModelError> {
         let st = self
             .st
             .bus_pending
@@ -443,12 +471,15 @@ impl BlindGraspController {
             .or(self.st.bus.as_ref());
         match st {
             Some(b) => {
+                self.bus_written = None;
                 v.set_i32s(vr::BUS_DUTY, &b.duty16())?;
                 v.set_u64s(vr::BUS_COUNTERS, &b.counters.to_array())?;
                 v.set_i32s(vr::BUS_STATE, &[b.state_code()])?;
                 v.set_i32s(vr::BUS_STOP_REASON, &[bus::stop_code(b.stop.as_ref())])?;
             }
+            None if self.bus_written == Some(self.st.arrays_rx_ignored) => {}
             None => {
+                self.bus_written = None;
                 let c = BusCounters {
                     rx_values: self.st.arrays_rx_ignored,
                     ..BusCounters::default()
@@ -457,6 +488,7 @@ impl BlindGraspController {
                 v.set_u64s(vr::BUS_COUNTERS, &c.to_array())?;
                 v.set_i32s(vr::BUS_STATE, &[bus::state_code::INACTIVE])?;
                 v.set_i32s(vr::BUS_STOP_REASON, &[0])?;
+                self.bus_written = Some(self.st.arrays_rx_ignored);
             }
         }
         Ok(())
