@@ -158,7 +158,11 @@ def main():
         matplotlib.use("Agg")
         import matplotlib.pyplot as plt
         fig, ax = plt.subplots(figsize=(7, 3))
-        ax.barh([r[0] for r in rows], [r[1] for r in rows], color=["C2", "C0", "C1", "C3"][:len(rows)])
+        # one colour per engine setting: MuJoCo grey, then one each for the plant's
+        colours = {"MuJoCo": "0.45", "bonded": "C0", "trapezoidal": "C1", "RK4": "C3",
+                   "ROS2": "C4"}
+        colour = [next((c for k, c in colours.items() if k in name), "C7") for name, _ in rows]
+        ax.barh([r[0] for r in rows], [r[1] for r in rows], color=colour)
         for i, (_, ms) in enumerate(rows):
             ax.text(ms, i, f" {ms:.0f} ms", va="center")
         ax.set_xlabel("wall time for 15 s simulated [ms], median, one run")
