@@ -11,26 +11,7 @@ use nalgebra::{UnitQuaternion, Vector3};
 /// controller (the `paper_hold` benchmark), `periods` periods: the object position after
 /// every period.
 fn paper_hold(integrator: Integrator, periods: usize) -> Vec<Vector3<f64>> {
-    let text = scenario::ScenarioFile::embedded("paper-sim")
-        .unwrap()
-        .replace("normal_force_N = 0.5", "normal_force_N = 5.0");
-    let mut sc = Scenario::from_toml(&text, "paper-sim-5N").unwrap();
-    assert!(sc.model.config().contact.friction_enforced);
-    sc.model = sc.model.with_integrator(integrator);
-    let mut hold = sc.holding_controller().unwrap();
-    let mut st = sc.initial.clone();
-    let mut out = Vec::with_capacity(periods);
-    run_hold(&sc.model, &mut st, &mut hold, 0.003, periods, |_, s| {
-        out.push(s.object.p_P_m)
-    });
-    out
-}
-
-fn max_distance(a: &[Vector3<f64>], b: &[Vector3<f64>]) -> f64 {
-    a.iter()
-        .zip(b)
-        .map(|(x, y)| (x - y).norm())
-        .fold(0.0, f64::max)
+    paper_hold_run(integrator, periods, 0.0).0
 }
 
 /// 0.6 s of the holding run (the contact transient when the controller takes over

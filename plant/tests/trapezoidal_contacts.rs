@@ -6,7 +6,7 @@
 mod common;
 use common::*;
 use hand_object_plant::*;
-use nalgebra::{UnitQuaternion, Vector3, Vector6};
+use nalgebra::{UnitQuaternion, Vector3};
 
 /// The default trapezoidal settings of the paper scenario at `tol_m`.
 fn trapezoidal(tol_m: f64, tol_rad: f64) -> Integrator {
@@ -76,45 +76,6 @@ fn impact_rebounds_at_the_models_restitution() {
     );
 }
 
-/// Per period: the object position, the contact modes, the contact points on the
-/// fingertips.
-type HoldRun = (Vec<Vector3<f64>>, Vec<Vec<Mode>>, Vec<Vec<Vector3<f64>>>);
-
-/// paper-sim with friction enforced and a 5 N squeeze under the joint-space holding
-/// controller, `periods` periods, and optionally an extra wrench on the object growing
-/// linearly at `ramp_N_per_s` along x (P) from t = 0: per period the object position
-/// and the contact modes.
-fn paper_hold(integrator: Integrator, periods: usize, ramp_N_per_s: f64) -> HoldRun {
-    let text = scenario::ScenarioFile::embedded("paper-sim")
-        .unwrap()
-        .replace("normal_force_N = 0.5", "normal_force_N = 5.0");
-    let mut sc = Scenario::from_toml(&text, "paper-sim-5N").unwrap();
-    sc.model = sc.model.with_integrator(integrator);
-    let mut hold = sc.holding_controller().unwrap();
-    let mut st = sc.initial.clone();
-    let mut ws = sc.model.workspace();
-    let mut inp = PlantInput::zeros(sc.model.n_joints());
-    let (mut path, mut modes, mut points) = (vec![], vec![], vec![]);
-    for k in 0..periods {
-        hold.torques(&sc.model, &st, &mut ws, &mut inp.u_Nm)
-            .unwrap();
-        let t = k as f64 * 0.003;
-        inp.w_extra_P = Vector6::new(ramp_N_per_s * t, 0.0, 0.0, 0.0, 0.0, 0.0);
-        sc.model.step(&mut st, &mut ws, &inp, 0.003).unwrap();
-        path.push(st.object.p_P_m);
-        modes.push(st.contacts.iter().map(|c| c.mode).collect());
-        points.push(st.reports.iter().map(|r| r.p_fc_F_m).collect());
-    }
-    (path, modes, points)
-}
-
-fn max_distance(a: &[Vector3<f64>], b: &[Vector3<f64>]) -> f64 {
-    a.iter()
-        .zip(b)
-        .map(|(x, y)| (x - y).norm())
-        .fold(0.0, f64::max)
-}
-
 /// 0.6 s of the holding run (the contact transient when the controller takes over is
 /// where integrators differ most): the object's path within 3e-7 m of RK4 with 48
 /// substeps per period (measured 1.6e-7 m at tol_m = 1e-9, 4.1e-8 m at 1e-10; RK4/24
@@ -122,8 +83,8 @@ fn max_distance(a: &[Vector3<f64>], b: &[Vector3<f64>]) -> f64 {
 #[test]
 fn paper_hold_follows_the_rk4_reference() {
     let n = 200;
-    let (reference, _, _) = paper_hold(Integrator::Rk4Substeps(48), n, 0.0);
-    let (path, _, _) = paper_hold(trapezoidal(1e-9, 1e-9), n, 0.0);
+    let (reference, _, _) = paper_hold_run(Integrator::Rk4Substeps(48), n, 0.0);
+    let (path, _, _) = paper_hold_run(trapezoidal(1e-9, 1e-9), n, 0.0);
     let d = max_distance(&path, &reference);
     eprintln!("trapezoidal: object path within {d:e} m of RK4/48");
     assert!(d <= 3e-7, "{d:e} m");
@@ -138,9 +99,9 @@ fn paper_hold_follows_the_rk4_reference() {
 fn slip_onset_comes_at_the_same_step_as_with_rk4() {
     let n = 80;
     let first_slip = |modes: &[Vec<Mode>]| modes.iter().position(|m| m.contains(&Mode::Slip));
-    let (p_ref, m_ref, _) = paper_hold(Integrator::Rk4Substeps(96), n, 20.0);
-    let (p48, _, _) = paper_hold(Integrator::Rk4Substeps(48), n, 20.0);
-    let (p, m, _) = paper_hold(trapezoidal(1e-9, 1e-9), n, 20.0);
+    let (p_ref, m_ref, _) = paper_hold_run(Integrator::Rk4Substeps(96), n, 20.0);
+    let (p48, _, _) = paper_hold_run(Integrator::Rk4Substeps(48), n, 20.0);
+    let (p, m, _) = paper_hold_run(trapezoidal(1e-9, 1e-9), n, 20.0);
     let k_ref = first_slip(&m_ref).expect("the ramp makes the grasp slip within the run");
     eprintln!(
         "first slipping period: RK4/96 {k_ref}, trapezoidal {:?}",
@@ -168,8 +129,8 @@ fn no_creep_below_the_cone() {
         let (a, b) = (&points[166], &points[n - 1]);
         a.iter().zip(b).map(|(x, y)| (x - y).norm()).collect()
     };
-    let (_, m_ref, pts_ref) = paper_hold(Integrator::Rk4Substeps(24), n, 0.0);
-    let (_, m, pts) = paper_hold(trapezoidal(1e-9, 1e-9), n, 0.0);
+    let (_, m_ref, pts_ref) = paper_hold_run(Integrator::Rk4Substeps(24), n, 0.0);
+    let (_, m, pts) = paper_hold_run(trapezoidal(1e-9, 1e-9), n, 0.0);
     assert!(m_ref.iter().chain(&m).all(|p| !p.contains(&Mode::Slip)));
     for (i, (d, d_ref)) in moved(&pts).into_iter().zip(moved(&pts_ref)).enumerate() {
         eprintln!("contact {i}: moved {d:e} m (RK4/24: {d_ref:e} m) in 1 s");

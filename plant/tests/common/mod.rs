@@ -96,3 +96,42 @@ pub fn run_hold(
         f(k, st);
     }
 }
+
+/// Per period: the object position, the contact modes, the contact points on the
+/// fingertips.
+pub type HoldRun = (Vec<Vector3<f64>>, Vec<Vec<Mode>>, Vec<Vec<Vector3<f64>>>);
+
+/// paper-sim with friction enforced and a 5 N squeeze under the joint-space holding
+/// controller, `periods` periods, and optionally an extra wrench on the object growing
+/// linearly at `ramp_N_per_s` along x (P) from t = 0: per period the object position
+/// and the contact modes.
+pub fn paper_hold_run(integrator: Integrator, periods: usize, ramp_N_per_s: f64) -> HoldRun {
+    let text = scenario::ScenarioFile::embedded("paper-sim")
+        .unwrap()
+        .replace("normal_force_N = 0.5", "normal_force_N = 5.0");
+    let mut sc = Scenario::from_toml(&text, "paper-sim-5N").unwrap();
+    sc.model = sc.model.with_integrator(integrator);
+    let mut hold = sc.holding_controller().unwrap();
+    let mut st = sc.initial.clone();
+    let mut ws = sc.model.workspace();
+    let mut inp = PlantInput::zeros(sc.model.n_joints());
+    let (mut path, mut modes, mut points) = (vec![], vec![], vec![]);
+    for k in 0..periods {
+        hold.torques(&sc.model, &st, &mut ws, &mut inp.u_Nm)
+            .unwrap();
+        let t = k as f64 * 0.003;
+        inp.w_extra_P = Vector6::new(ramp_N_per_s * t, 0.0, 0.0, 0.0, 0.0, 0.0);
+        sc.model.step(&mut st, &mut ws, &inp, 0.003).unwrap();
+        path.push(st.object.p_P_m);
+        modes.push(st.contacts.iter().map(|c| c.mode).collect());
+        points.push(st.reports.iter().map(|r| r.p_fc_F_m).collect());
+    }
+    (path, modes, points)
+}
+
+pub fn max_distance(a: &[Vector3<f64>], b: &[Vector3<f64>]) -> f64 {
+    a.iter()
+        .zip(b)
+        .map(|(x, y)| (x - y).norm())
+        .fold(0.0, f64::max)
+}
