@@ -140,3 +140,19 @@ fn no_creep_below_the_cone() {
         );
     }
 }
+
+/// A tolerance far below the default (10⁻¹¹ m) through the slip of the load ramp and
+/// the box's fall: the stick/slip switches are discontinuities the error estimate
+/// cannot resolve, so pairs are accepted at the 1 µs floor, and the next substep never
+/// proposed below it. (Before, a pair split from a floor-sized substep could come out
+/// a rounding above the floor, be rejected, and be proposed at the floor again until a
+/// step exceeded MAX_SUBSTEPS_PER_STEP, at t = 0.53 s.) The run of 1.2 s completes, with
+/// the slip at RK4/96's period.
+#[test]
+fn a_tight_tolerance_through_the_slip_completes() {
+    let n = 400;
+    let (_, m, _) = paper_hold_run(trapezoidal(1e-11, 1e-11), n, 20.0);
+    let (_, m_ref, _) = paper_hold_run(Integrator::Rk4Substeps(96), n, 20.0);
+    let first = |modes: &[Vec<Mode>]| modes.iter().position(|m| m.contains(&Mode::Slip));
+    assert_eq!(first(&m), first(&m_ref));
+}

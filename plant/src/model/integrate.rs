@@ -300,16 +300,22 @@ impl PlantModel {
             self.eval(t_c, x, w, u, &mut sc.es, fc, true, reports)?;
             stick &= sticking(&sc.es.modes);
             let err = crate::trapezoidal::error_ratio(&tol, stick, hh, fa, fb, fc);
-            if err <= 1.0 || (hh <= H_FLOOR_S && err.is_finite()) {
+            // (the pair's equal split of the remainder may exceed a floor-sized h by
+            // rounding)
+            let at_floor = hh <= H_FLOOR_S * (1.0 + 1e-6);
+            if err <= 1.0 || (at_floor && err.is_finite()) {
                 t = t_c;
                 info.substeps += 2;
                 std::mem::swap(fa, fc);
+                // a pair accepted at the floor with err > 1 shrinks the next one by
+                // SHRINK_MIN at most, and never below the floor (else the substeps
+                // could shrink without bound and exhaust MAX_SUBSTEPS_PER_STEP)
                 let fac = if err > 0.0 {
-                    (SAFETY * err.powf(-1.0 / 3.0)).min(GROW_MAX)
+                    (SAFETY * err.powf(-1.0 / 3.0)).clamp(SHRINK_MIN, GROW_MAX)
                 } else {
                     GROW_MAX
                 };
-                h = (hh * fac).min(h_cap);
+                h = (hh * fac).max(H_FLOOR_S).min(h_cap);
             } else {
                 info.rejected += 2;
                 if !err.is_finite() {
