@@ -579,7 +579,7 @@ def analyse_knee(df, out: Path, stem: str = "tactile_knee") -> str:
         f", slip or failed {_fmt_level(b, t[t['kind'] == k]['unit'].iloc[0]) if b is not None else 'none'}"
         for k, (a, b) in knees(t).items()), "", ""]
     cols = [c for c in t.columns if c not in ("fail_ci_lo", "fail_ci_hi")]
-    from .studies import theorem2_line
+    from .theorem2 import theorem2_line
 
     return "\n".join(lines) + _md(t, cols, {
         "p": ".3f", "ci_lo": ".3f", "ci_hi": ".3f", "p_fail": ".3f", "p_break": ".3f",
