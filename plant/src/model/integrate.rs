@@ -185,32 +185,18 @@ impl PlantModel {
         let h = dt / ns as f64;
         for s in 0..ns {
             let t = t0 + s as f64 * h;
-            let [k1, k2, f, ..] = &mut sc.k;
+            let [k1, k2, f, f0, ..] = &mut sc.k;
             // stage 1: modes decided (and anchors return-mapped) at x, the
             // contacts linearised there, I − γhA factored
-            self.eval(t, x, w, u, &mut sc.es, f, true, None)?;
-            let setup = crate::rosenbrock::Setup {
-                hand: &self.hand,
-                hs: &sc.es.hs,
-                armature: self.cfg.joint_armature_kgm2,
-                object: &self.cfg.object,
-                contact: &self.cfg.contact,
-                b,
+            self.eval(t, x, w, u, &mut sc.es, f0, true, None)?;
+            let mut stages = Stages {
+                k1,
+                k2,
+                f,
+                tmp: &mut sc.tmp,
             };
-            sc.ros2.factor(&setup, x, h, crate::rosenbrock::GAMMA)?;
-            sc.ros2.solve(&sc.es.hs.lin, self.m, f, k1);
-            // stage 2
-            axpy_to(&mut sc.tmp, x, h, k1);
-            self.eval(t + h, &mut sc.tmp, w, u, &mut sc.es, f, false, None)?;
-            for (fj, k1j) in f.iter_mut().zip(&*k1) {
-                *fj -= 2.0 * k1j;
-            }
-            sc.ros2.solve(&sc.es.hs.lin, self.m, f, k2);
-            let (h1, h2) = (1.5 * h, 0.5 * h);
-            for ((xj, a), c) in x.iter_mut().zip(&*k1).zip(&*k2) {
-                *xj += h1 * a + h2 * c;
-            }
-            normalize_quat(&mut x[b + 3..b + 7]);
+            let g = crate::rosenbrock::GAMMA;
+            self.ros2_substep(&mut sc.es, &mut sc.ros2, &mut stages, x, t, h, span, f0, g)?;
         }
         Ok(ns)
     }
@@ -280,10 +266,11 @@ impl PlantModel {
                 tmp: &mut sc.tmp,
             };
             let mut stick = sticking(&sc.es.modes);
-            self.trapezoidal_substep(&mut sc.es, &mut sc.ros2, &mut stages, x, t, hh, span, fa)?;
+            let g = crate::rosenbrock::GAMMA_TRAPEZOIDAL;
+            self.ros2_substep(&mut sc.es, &mut sc.ros2, &mut stages, x, t, hh, span, fa, g)?;
             self.eval(t + hh, x, w, u, &mut sc.es, fb, true, None)?;
             stick &= sticking(&sc.es.modes);
-            self.trapezoidal_substep(
+            self.ros2_substep(
                 &mut sc.es,
                 &mut sc.ros2,
                 &mut stages,
@@ -292,6 +279,7 @@ impl PlantModel {
                 hh,
                 span,
                 fb,
+                g,
             )?;
             // the last pair's end is the step's: its reports are the step's
             let last = pairs <= 1.0;
@@ -335,10 +323,11 @@ impl PlantModel {
         Ok(info)
     }
 
-    /// One ROS2 substep of `h` with γ = 1/2 from `x`, where the last deciding
-    /// right-hand side wrote `f0` = f(t, x) and the contact linearisation.
+    /// One ROS2 substep ([`crate::rosenbrock`]) of `h` with `gamma` from `x`, where the
+    /// last deciding right-hand side wrote `f0` = f(t, x) and the contact
+    /// linearisation: ROS2's own (γ = 1 + 1/√2) and the trapezoidal method's (γ = 1/2).
     #[allow(clippy::too_many_arguments)]
-    fn trapezoidal_substep(
+    fn ros2_substep(
         &self,
         es: &mut super::state::EvalScratch,
         ros2: &mut crate::rosenbrock::Ros2Scratch,
@@ -348,6 +337,7 @@ impl PlantModel {
         h: f64,
         span: &Span<'_>,
         f0: &[f64],
+        gamma: f64,
     ) -> Result<(), PlantError> {
         let b = 2 * self.m;
         let setup = crate::rosenbrock::Setup {
@@ -358,7 +348,7 @@ impl PlantModel {
             contact: &self.cfg.contact,
             b,
         };
-        ros2.factor(&setup, x, h, crate::rosenbrock::GAMMA_TRAPEZOIDAL)?;
+        ros2.factor(&setup, x, h, gamma)?;
         ros2.solve(&es.hs.lin, self.m, f0, st.k1);
         axpy_to(st.tmp, x, h, st.k1);
         self.eval(t + h, st.tmp, span.w, span.u, es, st.f, false, None)?;
