@@ -67,7 +67,9 @@ fn outputs_hash(scenario: &str, fe: bool, set: &dyn Fn(&Raw)) -> u64 {
 }
 
 /// The cases and the hashes the build before the support plane and the rise time
-/// gave for them.
+/// gave for them. Friction-enforced cases run with `substeps = 24`: RK4 with the
+/// substeps of the build before (T_s / 24), as the scenarios then integrated compliant
+/// contacts; their default is now the trapezoidal method, which gives other bits.
 const BEFORE: [(&str, bool, u64); 4] = [
     ("paper-sim", false, 0x2044_016b_2efe_9a3f),
     ("paper-sim", true, 0x7c59_5970_567c_0019),
@@ -85,8 +87,16 @@ fn parameters_left_off_keep_every_output_bit_identical() {
     };
     let mut got = Vec::new();
     for (sc, fe, want) in BEFORE {
-        let default = outputs_hash(sc, fe, &|_| {});
-        let explicit = outputs_hash(sc, fe, &off);
+        let rk4 = |r: &Raw| {
+            if fe {
+                assert_eq!(r.set_i32(vr::SUBSTEPS, 24), fmi3OK);
+            }
+        };
+        let default = outputs_hash(sc, fe, &rk4);
+        let explicit = outputs_hash(sc, fe, &|r| {
+            rk4(r);
+            off(r)
+        });
         println!("({sc:?}, {fe}, {default:#018x}),");
         assert_eq!(default, explicit, "{sc}, friction_enforced = {fe}");
         got.push((sc, fe, default, want));
