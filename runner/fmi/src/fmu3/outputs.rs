@@ -112,40 +112,48 @@ impl OutputReader {
                     vrs,
                     len,
                     first,
-                } => {
-                    let mut small = [0i32; SMALL];
-                    let mut big = Vec::new();
-                    let buf = if *len <= SMALL {
-                        &mut small[..*len]
-                    } else {
-                        big.resize(*len, 0);
-                        &mut big[..]
-                    };
+                } => read_ints::<i32>(*len, out, f64::from, |buf| {
                     let r = fmu.inst.get_int32(vrs, buf);
-                    fmu.st("fmi3GetInt32", Some(*first), r)?;
-                    out.extend(buf.iter().map(|&x| f64::from(x)));
-                }
+                    fmu.st("fmi3GetInt32", Some(*first), r)
+                })?,
                 OutputGroup::Ints {
                     u64: true,
                     vrs,
                     len,
                     first,
-                } => {
-                    let mut small = [0u64; SMALL];
-                    let mut big = Vec::new();
-                    let buf = if *len <= SMALL {
-                        &mut small[..*len]
-                    } else {
-                        big.resize(*len, 0);
-                        &mut big[..]
-                    };
-                    let r = fmu.inst.get_uint64(vrs, buf);
-                    fmu.st("fmi3GetUInt64", Some(*first), r)?;
-                    out.extend(buf.iter().map(|&x| x as f64));
-                }
+                } => read_ints::<u64>(
+                    *len,
+                    out,
+                    |x| x as f64,
+                    |buf| {
+                        let r = fmu.inst.get_uint64(vrs, buf);
+                        fmu.st("fmi3GetUInt64", Some(*first), r)
+                    },
+                )?,
                 OutputGroup::Other(v) => fmu.get_as_f64(*v, out)?,
             }
         }
         Ok(())
     }
+}
+
+/// Reads `len` integers through `get` into a stack buffer (a heap one above `SMALL`)
+/// and appends them to `out` as f64.
+fn read_ints<T: Copy + Default>(
+    len: usize,
+    out: &mut Vec<f64>,
+    to_f64: impl Fn(T) -> f64,
+    get: impl FnOnce(&mut [T]) -> Result<()>,
+) -> Result<()> {
+    let mut small = [T::default(); SMALL];
+    let mut big = Vec::new();
+    let buf = if len <= SMALL {
+        &mut small[..len]
+    } else {
+        big.resize(len, T::default());
+        &mut big[..]
+    };
+    get(buf)?;
+    out.extend(buf.iter().map(|&x| to_f64(x)));
+    Ok(())
 }
