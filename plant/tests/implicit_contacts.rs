@@ -5,7 +5,7 @@
 mod common;
 use common::*;
 use hand_object_plant::*;
-use nalgebra::{UnitQuaternion, Vector3};
+use nalgebra::Vector3;
 
 /// paper-sim with friction enforced and a 5 N squeeze, under the joint-space holding
 /// controller (the `paper_hold` benchmark), `periods` periods: the object position after
@@ -42,23 +42,10 @@ fn ros2_follows_the_rk4_reference_on_the_paper_hold() {
 /// rebound (0.049 m/s with RK4 at 10 µs; 0.029 m/s with ROS2 at 0.1 ms).
 #[test]
 fn ros2_contact_onset_inside_a_substep_gains_no_energy() {
-    let mut cp = contact(0.9, true);
-    cp.k_n = 1e6;
-    cp.k_t = 1e6;
-    let mut obj = paper_box();
-    obj.fixed = true;
-    let mut cfg = config(obj, cp, Vector3::zeros(), vec![]);
-    cfg.integrator = Integrator::Ros2MaxSubstep(1e-3);
-    let model = PlantModel::new(cfg, point_hand(3)).unwrap();
     // finger 1 starts 0.1 mm off the +y face and moves in at 0.05 m/s (closes within
     // the second substep); fingers 2 and 3 far away
-    let v0 = 0.05;
-    let y1 = 0.165 + R_TIP + 1e-4;
-    let q = vec![0.0, y1, 0.0, 5.0, 5.0, 5.0, -5.0, -5.0, -5.0];
-    let mut qd = vec![0.0; 9];
-    qd[1] = -v0;
-    let o = ObjectState::at_rest(Vector3::zeros(), UnitQuaternion::identity());
-    let mut st = model.initial_state(&q, &qd, o).unwrap();
+    let (model, mut st) = tip_impact(Integrator::Ros2MaxSubstep(1e-3));
+    let v0 = IMPACT_V0;
     let mut ws = model.workspace();
     let inp = PlantInput::zeros(9);
     let (mut touched, mut f_max) = (false, 0.0f64);

@@ -6,7 +6,7 @@
 mod common;
 use common::*;
 use hand_object_plant::*;
-use nalgebra::{UnitQuaternion, Vector3};
+use nalgebra::Vector3;
 
 /// The default trapezoidal settings of the paper scenario at `tol_m`.
 fn trapezoidal(tol_m: f64, tol_rad: f64) -> Integrator {
@@ -22,21 +22,8 @@ fn trapezoidal(tol_m: f64, tol_rad: f64) -> Integrator {
 /// integrated in communication steps of `dt`: the tip's velocity after 40 ms, long
 /// after the impact (about 0.3 ms, inside one step), away from the face.
 fn impact(integrator: Integrator, dt: f64) -> f64 {
-    let mut cp = contact(0.9, true);
-    cp.k_n = 1e6;
-    cp.k_t = 1e6;
-    let mut obj = paper_box();
-    obj.fixed = true;
-    let mut cfg = config(obj, cp, Vector3::zeros(), vec![]);
-    cfg.integrator = integrator;
-    let model = PlantModel::new(cfg, point_hand(3)).unwrap();
-    let v0 = 0.05;
-    let y1 = 0.165 + R_TIP + 1e-4;
-    let q = vec![0.0, y1, 0.0, 5.0, 5.0, 5.0, -5.0, -5.0, -5.0];
-    let mut qd = vec![0.0; 9];
-    qd[1] = -v0;
-    let o = ObjectState::at_rest(Vector3::zeros(), UnitQuaternion::identity());
-    let mut st = model.initial_state(&q, &qd, o).unwrap();
+    let (model, mut st) = tip_impact(integrator);
+    let (v0, y1) = (IMPACT_V0, IMPACT_Y0);
     let mut ws = model.workspace();
     let inp = PlantInput::zeros(9);
     let n = (0.04 / dt).round() as usize;

@@ -135,3 +135,27 @@ pub fn max_distance(a: &[Vector3<f64>], b: &[Vector3<f64>]) -> f64 {
         .map(|(x, y)| (x - y).norm())
         .fold(0.0, f64::max)
 }
+
+/// Speed of the tip in [`tip_impact`] [m/s] and its start 0.1 mm off the +y face [m].
+pub const IMPACT_V0: f64 = 0.05;
+pub const IMPACT_Y0: f64 = 0.165 + R_TIP + 1e-4;
+
+/// One point fingertip (0.05 kg, stiff contacts k_n = k_t = 10⁶ N/m) starting 0.1 mm
+/// off the fixed box's +y face and moving in at [`IMPACT_V0`], fingers 2 and 3 far
+/// away, no gravity: the model under `integrator` and its initial state.
+pub fn tip_impact(integrator: Integrator) -> (PlantModel, PlantState) {
+    let mut cp = contact(0.9, true);
+    cp.k_n = 1e6;
+    cp.k_t = 1e6;
+    let mut obj = paper_box();
+    obj.fixed = true;
+    let mut cfg = config(obj, cp, Vector3::zeros(), vec![]);
+    cfg.integrator = integrator;
+    let model = PlantModel::new(cfg, point_hand(3)).unwrap();
+    let q = vec![0.0, IMPACT_Y0, 0.0, 5.0, 5.0, 5.0, -5.0, -5.0, -5.0];
+    let mut qd = vec![0.0; 9];
+    qd[1] = -IMPACT_V0;
+    let o = ObjectState::at_rest(Vector3::zeros(), UnitQuaternion::identity());
+    let st = model.initial_state(&q, &qd, o).unwrap();
+    (model, st)
+}
