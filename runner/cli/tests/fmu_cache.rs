@@ -123,7 +123,8 @@ fn imports_through_the_cache_repair_a_damaged_entry_and_prune_old_ones() {
 }
 
 /// Issue 24: the manifest compared sizes only, so a tampered binary of the same
-/// size was used. The content hash makes it a damaged entry, extracted again.
+/// size was used. The write shows in the file's modification time, which the manifest
+/// records: a damaged entry, extracted again.
 #[test]
 fn a_tampered_binary_of_the_same_size_is_never_used() {
     let Some(fmu) = common::fmu("HandObjectPlant") else {
@@ -146,6 +147,40 @@ fn a_tampered_binary_of_the_same_size_is_never_used() {
         std::fs::read(&so).unwrap() == original,
         "the entry was not repaired"
     );
+    drop(again);
+    let _ = std::fs::remove_dir_all(&root);
+}
+
+/// A cached file replaced by another of the same size and modification time (a
+/// rename over it) has another inode: a damaged entry, extracted again.
+#[test]
+fn a_binary_replaced_with_its_time_kept_is_never_used() {
+    let Some(fmu) = common::fmu("HandObjectPlant") else {
+        return;
+    };
+    let root = scratch("replaced");
+    let key = fmu_cache::key(&fmu).unwrap();
+    let so = root.join(&key).join("fmu").join(plant_binary());
+    drop(fmu_cache::import(&fmu, &root).unwrap());
+    let original = std::fs::read(&so).unwrap();
+    let before = std::fs::metadata(&so).unwrap().modified().unwrap();
+    assert_eq!(before, std::time::UNIX_EPOCH + fmu_cache::STAMP);
+    let mut tampered = original.clone();
+    let mid = tampered.len() / 2;
+    tampered[mid] ^= 0xff;
+    let side = root.join("side.so");
+    std::fs::write(&side, &tampered).unwrap();
+    std::fs::File::options()
+        .write(true)
+        .open(&side)
+        .unwrap()
+        .set_modified(before)
+        .unwrap();
+    std::fs::rename(&side, &so).unwrap();
+    assert_eq!(std::fs::metadata(&so).unwrap().modified().unwrap(), before);
+    let again = fmu_cache::import(&fmu, &root).unwrap();
+    let used = std::fs::read(again.archive_path().join(plant_binary())).unwrap();
+    assert!(used == original, "the replaced binary was used");
     drop(again);
     let _ = std::fs::remove_dir_all(&root);
 }

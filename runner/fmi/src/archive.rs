@@ -32,13 +32,31 @@ pub fn fmi_version(fmu: &Path, option: &str) -> Result<Option<String>> {
     let Ok(md) = z.by_name("modelDescription.xml") else {
         return Ok(None);
     };
+    // The attribute is on the root element, near the start: inflate only up to a
+    // little past its name (the whole file only when the name is not in it).
+    const KEY: &[u8] = b"fmiVersion";
+    let mut md = md.take(MAX_MODEL_DESCRIPTION_BYTES);
     let mut xml = Vec::new();
-    if md
-        .take(MAX_MODEL_DESCRIPTION_BYTES)
-        .read_to_end(&mut xml)
-        .is_err()
-    {
-        return Ok(None);
+    let mut chunk = [0u8; 4096];
+    let mut at: Option<usize> = None;
+    loop {
+        let n = match md.read(&mut chunk) {
+            Ok(0) => break,
+            Ok(n) => n,
+            Err(e) if e.kind() == std::io::ErrorKind::Interrupted => continue,
+            Err(_) => return Ok(None),
+        };
+        let from = xml.len().saturating_sub(KEY.len() - 1);
+        xml.extend_from_slice(&chunk[..n]);
+        if at.is_none() {
+            at = xml[from..]
+                .windows(KEY.len())
+                .position(|w| w == KEY)
+                .map(|i| from + i);
+        }
+        if at.is_some_and(|i| xml.len() >= i + KEY.len() + 256) {
+            break;
+        }
     }
     let xml = String::from_utf8_lossy(&xml);
     let Some(i) = xml.find("fmiVersion") else {
@@ -66,5 +84,44 @@ pub fn require_fmi3(fmu: &Path, option: &str) -> Result<()> {
             fmu.display()
         ))),
         _ => Ok(()),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::io::Write;
+
+    type Res<T> = std::result::Result<T, Box<dyn std::error::Error>>;
+
+    fn version(xml: &str) -> Res<Option<String>> {
+        let dir = tempfile::tempdir()?;
+        let path = dir.path().join("a.fmu");
+        let mut z = zip::ZipWriter::new(std::fs::File::create(&path)?);
+        z.start_file(
+            "modelDescription.xml",
+            zip::write::SimpleFileOptions::default(),
+        )?;
+        z.write_all(xml.as_bytes())?;
+        z.finish()?;
+        Ok(fmi_version(&path, "--plant")?)
+    }
+
+    #[test]
+    fn the_version_is_read_wherever_the_attribute_is() -> Res<()> {
+        let tail = "<ModelVariables/>".repeat(4000);
+        let xml = format!("<fmiModelDescription fmiVersion=\"3.0\">{tail}");
+        assert_eq!(version(&xml)?.as_deref(), Some("3.0"));
+        // past the first chunks, and split across a chunk boundary for some length
+        for pad in [4090, 4095, 4100, 20_000] {
+            let pad_s = "x".repeat(pad);
+            let xml = format!("<!--{pad_s}--><fmiModelDescription fmiVersion = '2.0'>{tail}");
+            assert_eq!(version(&xml)?.as_deref(), Some("2.0"), "pad {pad}");
+        }
+        assert_eq!(version(&format!("<fmiModelDescription>{tail}"))?, None);
+        assert_eq!(version("<fmiModelDescription fmiVersion>")?, None);
+        // an unterminated value is quoted as it stands, cut for the message
+        assert!(version("<a fmiVersion=\"3.0")?.is_some_and(|v| v.contains("3.0")));
+        Ok(())
     }
 }

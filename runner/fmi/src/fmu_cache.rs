@@ -10,11 +10,18 @@
 //!
 //! The key is the archive's length and, for each entry of its central directory, the
 //! name, CRC-32 and uncompressed size: a rebuilt FMU with any changed byte in any file
-//! gets a new key. An entry is used only once it is complete and intact: its manifest
-//! lists every file with its size and a 64-bit FNV-1a-style hash of its content, both
-//! checked at each use, so a file changed in the cache (a tampered `.so` of the same
-//! size) makes the entry damaged, and a damaged entry is extracted again, never used.
-//! It is published by an atomic rename, so
+//! gets a new key. An entry is used only once it is complete and intact. When it is
+//! extracted, every file's modification time is set to [`STAMP`], and its manifest
+//! lists every file with its size, inode number and modification time as the file
+//! system then reports them; all three are checked at each use, which reads no file's
+//! content. A write to a cached file (a tampered `.so` of the same size, a truncated
+//! one) gives it the time of the write, a file replaced by another (a rename over it,
+//! a new copy) has another inode, so either makes the entry damaged, and a damaged
+//! entry is extracted again, never used. (What this does not see: someone who writes
+//! a file and then sets its time back to [`STAMP`] on purpose; they could as well
+//! rewrite the manifest, so no check kept inside the cache stops them. Checking a
+//! content hash of the ~5 MB at each use, as before, cost about 4 M instructions and
+//! a millisecond and a half per run.) It is published by an atomic rename, so
 //! concurrent runners never see a half-written entry. At most [`MAX_ENTRIES`] entries
 //! are kept (the least recently used are removed). Any failure of the cache falls back
 //! to the plain import, with a warning in the log.
@@ -34,6 +41,14 @@ pub const ENV: &str = "GRASP_RUNNER_FMU_CACHE";
 pub const MAX_ENTRIES: usize = 16;
 
 const MANIFEST: &str = "manifest";
+
+/// The first line of a manifest in this format (an older manifest, with content
+/// hashes and no header, is not complete: its entry is extracted again).
+const MANIFEST_HEADER: &str = "grasp-runner fmu cache 2";
+
+/// The modification time every extracted file is given (2000-01-01T00:00:00Z), so
+/// that any later write to it shows in its time, whatever the clock's resolution.
+pub const STAMP: std::time::Duration = std::time::Duration::from_secs(946_684_800);
 
 /// The cache directory from [`ENV`], if set.
 pub fn dir_from_env() -> Option<PathBuf> {
@@ -95,25 +110,34 @@ pub fn import(path: &Path, root: &Path) -> Result<Fmi3Import, Error> {
     Fmi3Import::new(tmp, &xml).map_err(Error::Import)
 }
 
-/// Whether `entry` holds every file of its manifest with its size and content hash
-/// (a manifest of an older format, without hashes, is not complete).
+/// Whether `entry` holds every file of its manifest with its size, inode number and
+/// modification time (a manifest of an older format is not complete).
 fn complete(entry: &Path) -> bool {
     let Ok(text) = fs::read_to_string(entry.join(MANIFEST)) else {
         return false;
     };
+    let mut lines = text.lines();
+    if lines.next() != Some(MANIFEST_HEADER) {
+        return false;
+    }
     let fmu = entry.join("fmu");
     let mut n = 0;
-    for line in text.lines() {
-        let mut parts = line.splitn(3, ' ');
-        let (Some(size), Some(hash), Some(rel)) = (parts.next(), parts.next(), parts.next()) else {
+    for line in lines {
+        let mut parts = line.splitn(4, ' ');
+        let (Some(size), Some(ino), Some(mtime), Some(rel)) =
+            (parts.next(), parts.next(), parts.next(), parts.next())
+        else {
             return false;
         };
-        let (Ok(size), Ok(hash)) = (size.parse::<u64>(), u64::from_str_radix(hash, 16)) else {
+        let (Ok(size), Ok(ino), Ok(mtime)) = (
+            size.parse::<u64>(),
+            ino.parse::<u64>(),
+            mtime.parse::<i128>(),
+        ) else {
             return false;
         };
-        let path = fmu.join(rel);
-        let ok = fs::symlink_metadata(&path).is_ok_and(|m| m.is_file() && m.len() == size)
-            && content_hash(&path).is_ok_and(|h| h == hash);
+        let ok = fs::symlink_metadata(fmu.join(rel))
+            .is_ok_and(|m| m.is_file() && stamp_of(&m) == (size, ino, mtime));
         if !ok {
             return false;
         }
@@ -122,46 +146,15 @@ fn complete(entry: &Path) -> bool {
     n > 0
 }
 
-/// A 64-bit FNV-1a-style hash of a file's content (the manifest's check of damage:
-/// a changed byte changes it; not a defence against someone who can also rewrite
-/// the manifest). Eight bytes per step (little-endian words, then the tail bytes
-/// and the length), so checking the two FMUs' ~5 MB at each use costs about a
-/// millisecond.
-pub fn content_hash(path: &Path) -> io::Result<u64> {
-    use std::io::Read;
-    const PRIME: u64 = 0x0000_0100_0000_01b3;
-    let mut f = fs::File::open(path)?;
-    let mut h: u64 = 0xcbf2_9ce4_8422_2325;
-    let mut buf = vec![0u8; 1 << 16];
-    let mut len: u64 = 0;
-    loop {
-        // fill the buffer (words never straddle two reads)
-        let mut n = 0;
-        while n < buf.len() {
-            match f.read(&mut buf[n..]) {
-                Ok(0) => break,
-                Ok(k) => n += k,
-                Err(e) if e.kind() == io::ErrorKind::Interrupted => {}
-                Err(e) => return Err(e),
-            }
-        }
-        len += n as u64;
-        let mut words = buf[..n].chunks_exact(8);
-        for w in &mut words {
-            let mut b = [0u8; 8];
-            b.copy_from_slice(w);
-            h ^= u64::from_le_bytes(b);
-            h = h.wrapping_mul(PRIME);
-        }
-        for &b in words.remainder() {
-            h ^= u64::from(b);
-            h = h.wrapping_mul(PRIME);
-        }
-        if n < buf.len() {
-            h ^= len;
-            return Ok(h.wrapping_mul(PRIME));
-        }
-    }
+/// A file's size, inode number and modification time [ns since the epoch], as the
+/// manifest records them.
+fn stamp_of(m: &fs::Metadata) -> (u64, u64, i128) {
+    use std::os::unix::fs::MetadataExt;
+    (
+        m.len(),
+        m.ino(),
+        i128::from(m.mtime()) * 1_000_000_000 + i128::from(m.mtime_nsec()),
+    )
 }
 
 /// Extracts `path` into a staging directory in `root`, writes its manifest, and
@@ -174,7 +167,7 @@ fn populate(path: &Path, root: &Path, entry: &Path) -> io::Result<()> {
     let fmu = stage.path().join("fmu");
     let mut archive = zip::ZipArchive::new(fs::File::open(path)?).map_err(io::Error::other)?;
     archive.extract(&fmu).map_err(io::Error::other)?;
-    let mut manifest = String::new();
+    let mut manifest = format!("{MANIFEST_HEADER}\n");
     list_files(&fmu, &fmu, &mut manifest)?;
     fs::write(stage.path().join(MANIFEST), manifest)?;
     if complete(entry) {
@@ -195,8 +188,8 @@ fn populate(path: &Path, root: &Path, entry: &Path) -> io::Result<()> {
     }
 }
 
-/// One manifest line (`<size> <content hash, hex> <relative path>`) per regular file under
-/// `dir`.
+/// One manifest line (`<size> <inode> <modification time, ns> <relative path>`) per
+/// regular file under `dir`, after setting the file's modification time to [`STAMP`].
 fn list_files(base: &Path, dir: &Path, out: &mut String) -> io::Result<()> {
     for e in fs::read_dir(dir)? {
         let e = e?;
@@ -212,8 +205,12 @@ fn list_files(base: &Path, dir: &Path, out: &mut String) -> io::Result<()> {
             if rel.contains('\n') {
                 return Err(io::Error::other("a file name with a line break"));
             }
-            let hash = content_hash(&p)?;
-            out.push_str(&format!("{} {hash:016x} {rel}\n", e.metadata()?.len()));
+            fs::File::options()
+                .write(true)
+                .open(&p)?
+                .set_modified(std::time::UNIX_EPOCH + STAMP)?;
+            let (size, ino, mtime) = stamp_of(&fs::symlink_metadata(&p)?);
+            out.push_str(&format!("{size} {ino} {mtime} {rel}\n"));
         }
     }
     Ok(())

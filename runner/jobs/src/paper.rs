@@ -11,7 +11,9 @@ use grasp_master::{Result, RunnerError};
 use grasp_replay::{ReplayOptions, apply_controller_settings, write_job_page};
 
 use crate::pair::{RunSpec, run_pair_partial};
-use crate::slip::{ContactSlip, ControllerFriction, SlipBuilder, SlipReport, csv_opt};
+use crate::slip::{
+    ContactSlip, ControllerFriction, SlipBuilder, SlipReport, array_columns, csv_opt,
+};
 use crate::svg::{COLORS, Figure, Panel, Series};
 
 /// The paper's μ (Table I), used for the β plots when neither `--mu` nor a plant
@@ -173,17 +175,6 @@ impl SummaryBuilder {
             slip,
         })
     }
-}
-
-fn array_columns(columns: &[String], prefix: &str) -> Vec<usize> {
-    let mut out = Vec::new();
-    for i in 0.. {
-        match columns.iter().position(|c| *c == format!("{prefix}[{i}]")) {
-            Some(j) => out.push(j),
-            None => break,
-        }
-    }
-    out
 }
 
 impl RowSink for SummaryBuilder {

@@ -301,10 +301,16 @@ impl SlipReport {
     }
 }
 
-fn array_columns(columns: &[String], prefix: &str) -> Vec<usize> {
+/// The columns `prefix[0]`, `prefix[1]`, ... of a recording, in index order, up to
+/// the first index that is missing. Each name is formatted once (formatting it per
+/// compared column cost 5 M instructions a run, more than the FMUs' import).
+pub(crate) fn array_columns(columns: &[String], prefix: &str) -> Vec<usize> {
     let mut out = Vec::new();
+    let mut name = String::new();
     for i in 0.. {
-        match columns.iter().position(|c| *c == format!("{prefix}[{i}]")) {
+        name.clear();
+        let _ = std::fmt::Write::write_fmt(&mut name, format_args!("{prefix}[{i}]"));
+        match columns.iter().position(|c| *c == name) {
             Some(j) => out.push(j),
             None => break,
         }
