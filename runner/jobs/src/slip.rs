@@ -318,6 +318,20 @@ pub(crate) fn array_columns(columns: &[String], prefix: &str) -> Vec<usize> {
     out
 }
 
+/// The sum of `row` in four interleaved partial sums: finite exactly when every
+/// value is finite and the sum does not overflow.
+fn finite_sum(row: &[f64]) -> f64 {
+    let mut acc = [0.0f64; 4];
+    let mut chunks = row.chunks_exact(4);
+    for c in &mut chunks {
+        for k in 0..4 {
+            acc[k] += c[k];
+        }
+    }
+    let tail: f64 = chunks.remainder().iter().sum();
+    (acc[0] + acc[1]) + (acc[2] + acc[3]) + tail
+}
+
 /// A row's task error norms (t, ‖e_p‖, ‖e_o‖).
 type ErrRow = (f64, f64, f64);
 
@@ -355,6 +369,9 @@ pub struct SlipBuilder {
     last_valid: Vec<bool>,
     /// The previous row's planned margins (None: no pair possible) and time.
     prev_plan: Vec<Option<f64>>,
+    // per-row scratch (kept to not allocate per row)
+    slip_here: Vec<bool>,
+    plan_now: Vec<Option<f64>>,
     prev_t: f64,
     thm: Theorem2,
 }
@@ -404,6 +421,8 @@ impl SlipBuilder {
             errs: Vec::new(),
             last_valid: Vec::new(),
             prev_plan: Vec::new(),
+            slip_here: Vec::new(),
+            plan_now: Vec::new(),
             prev_t: f64::NAN,
             thm: Theorem2 {
                 friction,
@@ -538,6 +557,8 @@ impl RowSink for SlipBuilder {
         self.raw = vec![0; nc];
         self.last_valid = vec![true; nc];
         self.prev_plan = vec![None; nc];
+        self.slip_here = vec![false; nc];
+        self.plan_now = vec![None; nc];
         Ok(())
     }
 
@@ -552,9 +573,11 @@ impl RowSink for SlipBuilder {
         self.t_last = t;
         self.n += 1;
         let mu = self.mu;
-        // a row of finite numbers (almost every row) is one pass over the row
+        // a row of finite numbers (almost every row) is one pass over the row: a sum
+        // is finite only if every term is (a sum that overflows is searched, and
+        // nothing is found)
         if self.nonfinite.is_none()
-            && !row.iter().fold(true, |all, x| all & x.is_finite())
+            && !finite_sum(row).is_finite()
             && let Some((_, c)) = self.finite_cols.iter().find(|(j, _)| !row[*j].is_finite())
         {
             self.nonfinite = Some((c.clone(), t));
@@ -563,7 +586,9 @@ impl RowSink for SlipBuilder {
         let nc = self.beta.len();
         let mut any = false;
         let mut any_invalid = false;
-        let mut slip_here = vec![false; nc];
+        let mut slip_here = std::mem::take(&mut self.slip_here);
+        slip_here.clear();
+        slip_here.resize(nc, false);
         for i in 0..nc {
             let b = row[self.beta[i]];
             let valid = self.valid.get(i).is_none_or(|&j| row[j] != 0.0);
@@ -645,7 +670,9 @@ impl RowSink for SlipBuilder {
         }
         let have_forces = self.force.len() == 3 * nc && self.planned.len() == 3 * nc;
         let mt = self.mu_tilde;
-        let mut plan_now = vec![None; nc];
+        let mut plan_now = std::mem::take(&mut self.plan_now);
+        plan_now.clear();
+        plan_now.resize(nc, None);
         let mut low_margin = false;
         for i in 0..nc {
             let valid = self.last_valid[i];
@@ -698,7 +725,8 @@ impl RowSink for SlipBuilder {
         if low_margin {
             self.thm.low_margin_ticks += 1;
         }
-        self.prev_plan = plan_now;
+        self.plan_now = std::mem::replace(&mut self.prev_plan, plan_now);
+        self.slip_here = slip_here;
         self.prev_t = t;
         Ok(())
     }
@@ -795,6 +823,37 @@ mod tests {
             }
             r
         }
+    }
+
+    /// The one-pass check of a row for non-finite values: a NaN or an infinity
+    /// outside β is named, an infinite β (tension) is not, and finite values whose
+    /// sum overflows are not mistaken for one.
+    #[test]
+    fn a_non_finite_value_is_named_and_an_overflowing_sum_is_not() {
+        let ok = |r: &Rows| SlipReport::from_recording(&r.rec(), 0.9, None).unwrap();
+        let z = [0.1, 0.0, 1.0];
+        let mut r = Rows::new();
+        for _ in 0..9 {
+            r.push(z, [0.1, 0.0, 1.0], true, 0.0, 0.0);
+        }
+        assert!(ok(&r).bounded, "{}", ok(&r).unbounded_why);
+        let mut huge = r.rows.clone();
+        r.push(z, [f64::MAX, f64::MAX, 1.0], true, 0.0, 0.0);
+        r.push(z, [0.1, -0.0, -1.0], true, 0.0, 0.0); // tension: beta = inf
+        let rep = ok(&r);
+        assert!(rep.bounded, "{}", rep.unbounded_why);
+        huge.push(r.rows[9].clone());
+        huge[9][13] = f64::NAN; // plant.contact_force[1]
+        r.rows = huge;
+        let rep = ok(&r);
+        assert!(!rep.bounded);
+        assert!(
+            rep.unbounded_why
+                .contains("plant.contact_force[1] not finite at t = 0.027 s"),
+            "{}",
+            rep.unbounded_why
+        );
+        assert!((finite_sum(&[1.0, 2.0, 3.0, 4.0, 5.0]) - 15.0).abs() == 0.0);
     }
 
     fn proposed(mu_hat: f64, eps: f64) -> ControllerFriction {
