@@ -1,6 +1,7 @@
 //! The KKT certificate of an answer (step 4 of a solve), computed from (x, λ) and the
 //! problem data alone, and the deliberate faults that tests of the certificate inject.
 
+use super::equality::{DENSE, max_from_zero};
 use super::{ActiveSetFault, ActiveSetQp};
 
 /// Residuals of the KKT conditions of the returned (x, λ), from the problem data.
@@ -50,10 +51,96 @@ impl ActiveSetQp {
     /// KKT residuals of (x, λ) from H, the rows and b.
     pub fn certificate(&mut self) -> KktCertificate {
         match self.nv {
-            9 => self.certificate_n(9),
-            12 => self.certificate_n(12),
+            9 => self.certificate_c::<9>(),
+            12 => self.certificate_c::<12>(),
             n => self.certificate_n(n),
         }
+    }
+
+    /// [`Self::certificate`] for `nv = N`: the same sums in the same order as
+    /// [`Self::certificate_n`]; a row declared zero off its block
+    /// ([`Self::set_rows_block3`]) enters n_iᵀx and Σ λ_i n_i by its block only (the
+    /// skipped terms are exact zeros, so the residuals are the same, bit for bit).
+    fn certificate_c<const N: usize>(&self) -> KktCertificate {
+        let mut c = KktCertificate::default();
+        let (h, _) = self.h.as_chunks::<N>();
+        let (a, _) = self.a.as_chunks::<N>();
+        let mut x = [0.0; N];
+        x.copy_from_slice(&self.x[..N]);
+        // a non-finite x: the dense sums (0 · ∞ = NaN) decide
+        let sparse = self.rows_block3 && x.iter().all(|v| v.is_finite());
+        // H x − Σ λ_i n_i
+        let mut w = [0.0; N];
+        for p in 0..N {
+            let s = if self.block3 {
+                let k0 = 3 * (p / 3);
+                0.0 + h[k0][p] * x[k0] + h[k0 + 1][p] * x[k0 + 1] + h[k0 + 2][p] * x[k0 + 2]
+            } else {
+                let mut s = 0.0;
+                for k in 0..N {
+                    s += h[k][p] * x[k];
+                }
+                s
+            };
+            w[p] = s;
+            c.hx_scale = max_from_zero(c.hx_scale, s.abs());
+        }
+        let (x3, _) = x.as_chunks::<3>();
+        let (w3, _) = w.as_chunks_mut::<3>();
+        for (i, row) in a.iter().enumerate().take(self.rows) {
+            let li = self.lam[i];
+            // (a non-finite λ_i too: 0 · ∞ in its dense Σ λ_i n_i)
+            let b = if sparse && li.is_finite() {
+                self.row_block[i]
+            } else {
+                DENSE
+            };
+            let acc = if b == DENSE {
+                let mut acc = 0.0;
+                for k in 0..N {
+                    acc += row[k] * x[k];
+                }
+                acc
+            } else {
+                let (r3, _) = row.as_chunks::<3>();
+                let (r, xb) = (&r3[b], &x3[b]);
+                0.0 + r[0] * xb[0] + r[1] * xb[1] + r[2] * xb[2]
+            };
+            let res = acc - self.b[i];
+            c.b_scale = max_from_zero(c.b_scale, self.b[i].abs());
+            c.lambda_scale = max_from_zero(c.lambda_scale, li.abs());
+            if i < self.n_eq {
+                c.primal = max_from_zero(c.primal, res.abs());
+            } else {
+                c.primal = max_from_zero(c.primal, -res);
+                c.dual = max_from_zero(c.dual, -li);
+                c.complementarity = max_from_zero(c.complementarity, (li * res).abs());
+            }
+            if li != 0.0 {
+                if b == DENSE {
+                    for k in 0..N {
+                        w3.as_flattened_mut()[k] -= li * row[k];
+                    }
+                } else {
+                    let (r3, _) = row.as_chunks::<3>();
+                    let (r, wb) = (&r3[b], &mut w3[b]);
+                    wb[0] -= li * r[0];
+                    wb[1] -= li * r[1];
+                    wb[2] -= li * r[2];
+                }
+            }
+        }
+        for v in &w {
+            c.stationarity = max_from_zero(c.stationarity, v.abs());
+        }
+        if !(c.primal.is_finite()
+            && c.dual.is_finite()
+            && c.stationarity.is_finite()
+            && c.complementarity.is_finite())
+        {
+            c.primal = f64::INFINITY;
+        }
+        c
     }
 
     #[inline(always)]

@@ -227,6 +227,11 @@ pub struct ActiveSetQp {
     /// The caller's promise that H is exactly zero off its 3 × 3 diagonal blocks
     /// (see [`Self::set_h_block3`]): `cholesky` skips its scan of H.
     h_block3_known: bool,
+    /// Row i's 3 × 3 column block ([`Self::set_row_blocks`]; `DENSE`: none).
+    row_block: Vec<usize>,
+    /// The caller's promise that every row with a block is exactly zero off it this
+    /// solve (see [`Self::set_rows_block3`]).
+    rows_block3: bool,
 }
 
 impl std::fmt::Debug for ActiveSetQp {
@@ -276,6 +281,8 @@ impl ActiveSetQp {
             fault: None,
             block3: false,
             h_block3_known: false,
+            row_block: vec![equality::DENSE; rows],
+            rows_block3: false,
         }
     }
 
@@ -298,6 +305,32 @@ impl ActiveSetQp {
     /// certificate's H x then visit the blocks only (debug builds check it).
     pub fn set_h_block3(&mut self, known: bool) {
         self.h_block3_known = known && self.nv.is_multiple_of(3);
+    }
+    /// Declares, once, which rows can be zero off one 3 × 3 column block:
+    /// `blocks[i] = Some(b)` for a row whose non-zeros lie in columns 3b..3b+3 (the
+    /// grasp QP's torque row of a finger's joint, a contact's pyramid rows), `None`
+    /// for a dense row. Used only in the solves declared by [`Self::set_rows_block3`].
+    /// Ignored unless `nv` is a multiple of 3 and every block lies inside 0..nv.
+    pub fn set_row_blocks(&mut self, blocks: &[Option<usize>]) {
+        let ok = self.nv.is_multiple_of(3)
+            && blocks.len() == self.rows
+            && blocks
+                .iter()
+                .all(|b| b.is_none_or(|b| 3 * b + 3 <= self.nv));
+        for (rb, b) in self.row_block.iter_mut().zip(blocks) {
+            *rb = match b {
+                Some(b) if ok => *b,
+                _ => equality::DENSE,
+            };
+        }
+    }
+    /// Declares that the rows, as written for the next solve, are exactly zero off
+    /// the blocks of [`Self::set_row_blocks`], so that the row products of the solve
+    /// on the warm set and of the certificate visit the blocks only (the skipped
+    /// terms are exact zeros: the same sums, bit for bit). A precondition, not a
+    /// guess (debug builds check it); `false` (the default) treats every row as dense.
+    pub fn set_rows_block3(&mut self, known: bool) {
+        self.rows_block3 = known;
     }
     /// Row i's normal n_i (length nv).
     pub fn row_mut(&mut self, i: usize) -> &mut [f64] {
@@ -358,6 +391,7 @@ impl ActiveSetQp {
             certificate: KktCertificate::default(),
             certified: false,
         };
+        debug_assert!(!self.rows_block3 || self.rows_zero_off_blocks());
         if !self.cholesky() {
             rep.status = AsStatus::NotPositiveDefinite;
             *warm = QpWarmStart::cold();
@@ -435,7 +469,19 @@ impl ActiveSetQp {
         rep
     }
 
-    // ---------------------------------------------------------------- Goldfarb–Idnani
+    /// Whether every row with a block is exactly zero off it (the debug check of
+    /// [`Self::set_rows_block3`]).
+    fn rows_zero_off_blocks(&self) -> bool {
+        (0..self.rows).all(|i| {
+            let b = self.row_block[i];
+            b == equality::DENSE
+                || self
+                    .row(i)
+                    .iter()
+                    .enumerate()
+                    .all(|(c, &v)| c / 3 == b || v == 0.0)
+        })
+    }
 }
 
 #[cfg(test)]

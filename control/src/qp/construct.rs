@@ -82,6 +82,7 @@ impl GraspForceQp {
         }
 
         let (rows_h, rows_s, cols_s) = (hard_s.rows, soft_s.rows, soft_s.cols);
+        let blocks = row_blocks(&row_kinds, block_jh);
         Ok(Self {
             n,
             m,
@@ -123,7 +124,10 @@ impl GraspForceQp {
             kkt_rhs: DVector::zeros(nz + rows_h),
             active: Vec::with_capacity(rows_h),
             polished: false,
-            aset: active_set_solver(friction, nz, rows_h, &settings),
+            aset: active_set_solver(friction, nz, rows_h, &settings).map(|mut a| {
+                a.set_row_blocks(&blocks);
+                a
+            }),
             warm: QpWarmStart::cold(),
         })
     }
@@ -149,6 +153,21 @@ fn active_set_solver(
             },
         )
     })
+}
+
+/// The 3 × 3 column block each hard row can be non-zero in (see
+/// [`ActiveSetQp::set_row_blocks`]): a contact's pyramid rows (17) its own block, a
+/// torque row (18) its joint's finger's block when Ĵ_h is block diagonal, the wrench
+/// rows (14) none.
+fn row_blocks(row_kinds: &[RowKind], block_jh: bool) -> Vec<Option<usize>> {
+    row_kinds
+        .iter()
+        .map(|k| match *k {
+            RowKind::Pyramid { contact, .. } => Some(contact),
+            RowKind::Torque { joint, .. } if block_jh => Some(joint / 3),
+            _ => None,
+        })
+        .collect()
 }
 
 /// Checks the spec's sizes (n ≥ 3 contacts, m ≥ 1 joints), μ̃ > 0 and ε ≥ 0 of (17),

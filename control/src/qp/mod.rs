@@ -585,6 +585,9 @@ impl GraspForceQp {
             }
             a.b_mut()[r] = sign * self.b_h[r];
         }
+        // the torque rows are zero off their finger's block when this tick's Ĵ_h is
+        // (and have no block otherwise), the pyramid rows always
+        a.set_rows_block3(self.block_tick || !self.block_jh);
         let rep = a.solve(&mut self.warm);
         report.active_set = Some(rep);
         report.iterations = rep.steps;
