@@ -34,15 +34,48 @@ impl ActiveSetQp {
         self.block3 = self.h_block3_known || (n.is_multiple_of(3) && block3_diagonal(&self.h, n));
         let block = self.block3;
         let l = &mut self.l;
+        if block {
+            // the blocks one by one, the dense loops' operations within each (k from
+            // the block's first column); the off-block entries stay exact zeros
+            if !self.l_off_blocks_zero {
+                l.fill(0.0);
+                self.l_off_blocks_zero = true;
+            }
+            let h = &self.h;
+            for r0 in (0..n).step_by(3) {
+                let at = |r: usize, c: usize| r + c * n;
+                let s = h[at(r0, r0)];
+                if !(s > tiny && s.is_finite()) {
+                    return false;
+                }
+                let p0 = s.sqrt();
+                let l10 = h[at(r0 + 1, r0)] / p0;
+                let l20 = h[at(r0 + 2, r0)] / p0;
+                let s = h[at(r0 + 1, r0 + 1)] - l10 * l10;
+                if !(s > tiny && s.is_finite()) {
+                    return false;
+                }
+                let p1 = s.sqrt();
+                let l21 = (h[at(r0 + 2, r0 + 1)] - l20 * l10) / p1;
+                let s = h[at(r0 + 2, r0 + 2)] - l20 * l20 - l21 * l21;
+                if !(s > tiny && s.is_finite()) {
+                    return false;
+                }
+                let p2 = s.sqrt();
+                l[at(r0, r0)] = p0;
+                l[at(r0 + 1, r0)] = l10;
+                l[at(r0 + 2, r0)] = l20;
+                l[at(r0 + 1, r0 + 1)] = p1;
+                l[at(r0 + 2, r0 + 1)] = l21;
+                l[at(r0 + 2, r0 + 2)] = p2;
+            }
+            return true;
+        }
         l.fill(0.0);
+        self.l_off_blocks_zero = false;
         for c in 0..n {
-            let (k0, r1) = if block {
-                (3 * (c / 3), 3 * (c / 3) + 3)
-            } else {
-                (0, n)
-            };
             let mut s = self.h[c + c * n];
-            for k in k0..c {
+            for k in 0..c {
                 s -= l[c + k * n] * l[c + k * n];
             }
             if !(s > tiny && s.is_finite()) {
@@ -50,9 +83,9 @@ impl ActiveSetQp {
             }
             let piv = s.sqrt();
             l[c + c * n] = piv;
-            for rr in c + 1..r1 {
+            for rr in c + 1..n {
                 let mut s = self.h[rr + c * n];
-                for k in k0..c {
+                for k in 0..c {
                     s -= l[rr + k * n] * l[c + k * n];
                 }
                 l[rr + c * n] = s / piv;

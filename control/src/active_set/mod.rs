@@ -227,6 +227,9 @@ pub struct ActiveSetQp {
     /// The caller's promise that H is exactly zero off its 3 × 3 diagonal blocks
     /// (see [`Self::set_h_block3`]): `cholesky` skips its scan of H.
     h_block3_known: bool,
+    /// L is exactly zero off its 3 × 3 diagonal blocks (the last factor was a block
+    /// one, which writes the blocks only).
+    l_off_blocks_zero: bool,
     /// Row i's 3 × 3 column block ([`Self::set_row_blocks`]; `DENSE`: none).
     row_block: Vec<usize>,
     /// The caller's promise that every row with a block is exactly zero off it this
@@ -281,6 +284,7 @@ impl ActiveSetQp {
             fault: None,
             block3: false,
             h_block3_known: false,
+            l_off_blocks_zero: false,
             row_block: vec![equality::DENSE; rows],
             rows_block3: false,
         }

@@ -15,22 +15,12 @@ impl GraspForceQp {
         let nz = 3 * self.n;
         // T = Jᵀ R_pc (block i of columns: J[rows of i, :]ᵀ R_i)
         if self.block_tick {
-            // only the 3 × 3 blocks T_i = J_iᵀ R_i (joints 3i..3i+3, contact i) are
-            // non-zero; each entry as the dense product sums it, (a + b) + c
-            let (m, j) = (self.m, J_h.as_slice());
-            let t = self.T.as_mut_slice();
-            t.fill(0.0);
-            for (i, R) in R_pc.iter().enumerate() {
-                let r0 = 3 * i;
-                for jt in r0..r0 + 3 {
-                    let col = &j[jt * nz + r0..jt * nz + r0 + 3];
-                    for c in 0..3 {
-                        t[(r0 + c) * m + jt] =
-                            col[0] * R[(0, c)] + col[1] * R[(1, c)] + col[2] * R[(2, c)];
-                    }
-                }
+            self.form_blocks(R_pc, J_h);
+            if self.cost == CostKind::MinTorque {
+                return;
             }
         } else {
+            self.off_blocks_zero = false;
             for (i, R) in R_pc.iter().enumerate() {
                 let Ji = J_h.fixed_rows::<3>(3 * i);
                 let mut Tb = self.T.fixed_columns_mut::<3>(3 * i);
@@ -39,29 +29,6 @@ impl GraspForceQp {
         }
         // Q̂
         match self.cost {
-            CostKind::MinTorque if self.block_tick => {
-                // Ĵ_h block diagonal (finger i's joints 3i..3i+3 move contact i only):
-                // T and Q = TᵀT are block diagonal, Q_i = T_iᵀ T_i with T_i the 3 × 3
-                // block of joints 3i..3i+3 and contact i. Each entry is the sum over
-                // the three non-zero terms, in the order of the dense sum below (the
-                // dense sum adds exact zeros elsewhere): bit-identical to it.
-                let m = self.m;
-                let t = self.T.as_slice();
-                let q = self.Q.as_mut_slice();
-                q.fill(0.0);
-                for i in 0..self.n {
-                    let j0 = 3 * i;
-                    for a in j0..j0 + 3 {
-                        let ca = &t[a * m + j0..a * m + j0 + 3];
-                        for b in a..j0 + 3 {
-                            let cb = &t[b * m + j0..b * m + j0 + 3];
-                            let v = 0.0 + ca[0] * cb[0] + ca[1] * cb[1] + ca[2] * cb[2];
-                            q[b * nz + a] = v;
-                            q[a * nz + b] = v;
-                        }
-                    }
-                }
-            }
             CostKind::MinTorque => {
                 // Q = TᵀT: entry (a, b) is the dot product of columns a and b of T,
                 // contiguous in its column-major storage; the lower triangle mirrors
@@ -88,18 +55,81 @@ impl GraspForceQp {
         } else {
             1.0
         };
-        if self.block_tick && self.cost == CostKind::MinTorque && scale.is_finite() {
-            // block diagonal: the off-block entries are exact zeros (0 · scale = 0)
-            let q = self.Q.as_mut_slice();
+        // on the storage slice: nalgebra's matrix iterator is several times slower
+        for v in self.Q.as_mut_slice() {
+            *v *= scale;
+        }
+    }
+
+    /// [`Self::form_torque_map_and_cost`] when this tick's Ĵ_h is exactly zero off
+    /// its 3 × 3 blocks (finger i's joints 3i..3i+3 move contact i only): T and, for
+    /// the minimum torque cost, Q = TᵀT are block diagonal, T_i = J_iᵀ R_i and
+    /// Q_i = T_iᵀ T_i, and so are formed, traced and scaled by their blocks (the
+    /// off-block entries stay exact zeros); the squared row norms of T for
+    /// [`Self::assemble_hard`] come from the same blocks. Each entry is the sum of its
+    /// three non-zero terms in the order of the dense sums (which add exact zeros
+    /// elsewhere), so everything is the same, bit for bit.
+    fn form_blocks(&mut self, R_pc: &[Matrix3<f64>], J_h: &DMatrix<f64>) {
+        let nz = 3 * self.n;
+        let min_torque = self.cost == CostKind::MinTorque;
+        if !self.off_blocks_zero {
+            self.T.as_mut_slice().fill(0.0);
+            self.Q.as_mut_slice().fill(0.0);
+            self.off_blocks_zero = true;
+        }
+        let (j, t, q) = (J_h.as_slice(), self.T.as_mut_slice(), self.Q.as_mut_slice());
+        let mut tr = 0.0;
+        for (i, R) in R_pc.iter().enumerate() {
+            let r0 = 3 * i;
+            let r = R.as_slice(); // (row, col) at 3 col + row
+            // tb[c][jt] = T(r0 + jt, r0 + c) = column jt of J_i dotted with column c of R_i
+            let mut tb = [[0.0; 3]; 3];
+            for jt in 0..3 {
+                let o = (r0 + jt) * nz + r0;
+                let col = &j[o..o + 3];
+                for (c, tc) in tb.iter_mut().enumerate() {
+                    tc[jt] = col[0] * r[3 * c] + col[1] * r[3 * c + 1] + col[2] * r[3 * c + 2];
+                }
+            }
+            for (c, tc) in tb.iter().enumerate() {
+                let o = (r0 + c) * nz + r0;
+                t[o..o + 3].copy_from_slice(tc);
+            }
+            for (jt, n2) in self.t_row_norm[r0..r0 + 3].iter_mut().enumerate() {
+                *n2 = 0.0 + tb[0][jt] * tb[0][jt] + tb[1][jt] * tb[1][jt] + tb[2][jt] * tb[2][jt];
+            }
+            self.t_blocks[i] = tb;
+            if min_torque {
+                for a in 0..3 {
+                    for b in a..3 {
+                        let (ca, cb) = (&tb[a], &tb[b]);
+                        let v = 0.0 + ca[0] * cb[0] + ca[1] * cb[1] + ca[2] * cb[2];
+                        q[(r0 + b) * nz + r0 + a] = v;
+                        q[(r0 + a) * nz + r0 + b] = v;
+                    }
+                    // tr Q̂ in the order of its diagonal
+                    tr += q[(r0 + a) * nz + r0 + a];
+                }
+            }
+        }
+        if !min_torque {
+            return;
+        }
+        let scale = if tr > 0.0 && tr.is_finite() {
+            1.0 / tr
+        } else {
+            1.0
+        };
+        if scale.is_finite() {
+            // the blocks only: the off-block entries are exact zeros (0 · scale = 0)
             for c in 0..nz {
-                let b = 3 * (c / 3);
-                for v in &mut q[c * nz + b..c * nz + b + 3] {
+                let o = c * nz + 3 * (c / 3);
+                for v in &mut q[o..o + 3] {
                     *v *= scale;
                 }
             }
         } else {
-            // on the storage slice: nalgebra's matrix iterator is several times slower
-            for v in self.Q.as_mut_slice() {
+            for v in q.iter_mut() {
                 *v *= scale;
             }
         }
@@ -120,18 +150,9 @@ impl GraspForceQp {
             }
         }
         let m = self.m;
-        self.t_row_norm.fill(0.0);
-        if self.block_tick {
-            // T block diagonal: row j's three non-zero entries (the others add 0)
-            let t = self.T.as_slice();
-            for (j, acc) in self.t_row_norm.iter_mut().enumerate() {
-                let c0 = 3 * (j / 3);
-                for c in c0..c0 + 3 {
-                    let v = t[c * m + j];
-                    *acc += v * v;
-                }
-            }
-        } else {
+        if !self.block_tick {
+            // (on a block tick, `form_blocks` has them)
+            self.t_row_norm.fill(0.0);
             for col in self.T.as_slice().chunks_exact(m) {
                 for (acc, v) in self.t_row_norm.iter_mut().zip(col) {
                     *acc += v * v;
@@ -145,6 +166,11 @@ impl GraspForceQp {
         // takes them (n_iᵀz ≥ b_i: the rows after the six equalities negated);
         // `rows_in_aset` says which.
         let into_aset = self.uses_active_set();
+        if self.rows_in_aset != into_aset {
+            // the other storage: its rows are written whole first
+            self.torque_rows_off_zero = false;
+            self.friction_rows_written = false;
+        }
         self.rows_in_aset = into_aset;
         let a = match self.aset.as_mut() {
             Some(x) if into_aset => x.row_data_mut(),
@@ -161,18 +187,24 @@ impl GraspForceQp {
             self.b_h[r] = u_m[r] * s;
         }
         let t = self.T.as_slice();
+        let block = self.block_tick;
         for (k, &(j, upper)) in self.torque_rows.iter().enumerate() {
             let s = row_scale(self.t_row_norm[j].sqrt());
             let sign = if upper { 1.0 } else { -1.0 };
             let r = 6 + k;
             let row = &mut a[r * nz..(r + 1) * nz];
-            if self.block_tick {
-                // T block diagonal: the entries off joint j's block are zero
-                row.fill(0.0);
-                let c0 = 3 * (j / 3);
-                for c in c0..c0 + 3 {
-                    row[c] = neg * (sign * t[c * m + j] * s);
+            if block {
+                // T block diagonal: the entries off joint j's block are zero (still
+                // zero from the last tick when that was a block tick too)
+                if !self.torque_rows_off_zero {
+                    row.fill(0.0);
                 }
+                let (i, jt) = (j / 3, j % 3);
+                let tb = &self.t_blocks[i];
+                let rb = &mut row[3 * i..3 * i + 3];
+                rb[0] = neg * (sign * tb[0][jt] * s);
+                rb[1] = neg * (sign * tb[1][jt] * s);
+                rb[2] = neg * (sign * tb[2][jt] * s);
             } else {
                 for (c, v) in row.iter_mut().enumerate() {
                     *v = neg * (sign * t[c * m + j] * s);
@@ -184,18 +216,24 @@ impl GraspForceQp {
                 (g[j] - self.tau_min[j]) * s
             };
         }
-        let f0 = 6 + self.torque_rows.len();
-        fill_friction_rows(
-            &mut |r, c, v| a[r * nz + c] = neg * v,
-            &mut self.b_h,
-            f0,
-            self.n,
-            self.friction,
-            self.mu_prime,
-            self.mu_tilde,
-            self.epsilon,
-            None,
-        );
+        self.torque_rows_off_zero = block;
+        // the friction rows (17) and their right-hand sides are constant: written
+        // once (their entries off the pattern stay the construction's 0)
+        if !self.friction_rows_written {
+            let f0 = 6 + self.torque_rows.len();
+            fill_friction_rows(
+                &mut |r, c, v| a[r * nz + c] = neg * v,
+                &mut self.b_h,
+                f0,
+                self.n,
+                self.friction,
+                self.mu_prime,
+                self.mu_tilde,
+                self.epsilon,
+                None,
+            );
+            self.friction_rows_written = true;
+        }
         self.a_h_synced = false;
     }
 

@@ -106,6 +106,15 @@ impl GraspForceQp {
             soft_s,
             block_jh,
             block_tick: false,
+            off_blocks_zero: false,
+            off_block_mask: if block_jh {
+                super::off_block_mask(n)
+            } else {
+                Vec::new()
+            },
+            t_blocks: vec![[[0.0; 3]; 3]; n],
+            torque_rows_off_zero: false,
+            friction_rows_written: false,
             T: DMatrix::zeros(m, nz),
             Q: DMatrix::zeros(nz, nz),
             a_rows: vec![0.0; rows_h * nz],

@@ -258,6 +258,20 @@ pub struct GraspForceQp {
     block_jh: bool,
     /// This tick's Ĵ_h is exactly zero off those blocks (T, Q̂ block diagonal).
     block_tick: bool,
+    /// T and Q are exactly zero off their 3 × 3 diagonal blocks (the last formation
+    /// was a block tick's, `form_blocks`, which writes the blocks only).
+    off_blocks_zero: bool,
+    /// [`off_block_mask`] of n (empty unless `block_jh`).
+    off_block_mask: Vec<u64>,
+    /// The 3 × 3 blocks of T of the last block tick, `t_blocks[i][c][jt]` = T(3i + jt,
+    /// 3i + c).
+    t_blocks: Vec<[[f64; 3]; 3]>,
+    /// The torque rows in the hard rows' storage are exactly zero off their joint's
+    /// block (the last tick was a block tick).
+    torque_rows_off_zero: bool,
+    /// The constant friction rows and their right-hand sides are in the hard rows'
+    /// storage and `b_h`.
+    friction_rows_written: bool,
     // per-tick buffers
     T: DMatrix<f64>,
     Q: DMatrix<f64>,
@@ -435,7 +449,7 @@ impl GraspForceQp {
             self.z.fill(0.0);
             return report;
         }
-        self.block_tick = self.block_jh && off_block_zero(J_h, self.n);
+        self.block_tick = self.block_jh && off_block_zero(J_h, &self.off_block_mask);
         self.form_torque_map_and_cost(R_pc, J_h);
         self.assemble_hard(W, g_hat, u_m);
         self.polished = false;
@@ -575,15 +589,21 @@ impl GraspForceQp {
             (self.block_tick && self.cost == CostKind::MinTorque)
                 || self.cost == CostKind::MinForce,
         );
-        for r in 0..rows {
-            let sign = if r < 6 { 1.0 } else { -1.0 };
-            if !self.rows_in_aset {
+        if !self.rows_in_aset {
+            for r in 0..rows {
+                let sign = if r < 6 { 1.0 } else { -1.0 };
                 let row = a.row_mut(r);
                 for (v, x) in row.iter_mut().zip(&self.a_rows[r * nz..(r + 1) * nz]) {
                     *v = sign * x;
                 }
             }
-            a.b_mut()[r] = sign * self.b_h[r];
+        }
+        let (b_eq, b_in) = a.b_mut().split_at_mut(6);
+        for (b, x) in b_eq.iter_mut().zip(&self.b_h) {
+            *b = 1.0 * x;
+        }
+        for (b, x) in b_in.iter_mut().zip(&self.b_h[6..]) {
+            *b = -1.0 * x;
         }
         // the torque rows are zero off their finger's block when this tick's Ĵ_h is
         // (and have no block otherwise), the pyramid rows always
@@ -615,16 +635,31 @@ impl GraspForceQp {
 }
 
 /// Whether Ĵ_h (3n × 3n) is exactly zero off its 3 × 3 diagonal blocks (contact i,
-/// joints 3i..3i+3).
-fn off_block_zero(J_h: &DMatrix<f64>, n: usize) -> bool {
-    let nz = 3 * n;
-    if J_h.shape() != (nz, nz) {
+/// joints 3i..3i+3). `off` is [`off_block_mask`] of n: one pass over the storage, an
+/// entry's bits shifted past the sign (zero for ±0 only, NaN included) and masked.
+fn off_block_zero(J_h: &DMatrix<f64>, off: &[u64]) -> bool {
+    let s = J_h.as_slice();
+    if s.len() != off.len() {
         return false;
     }
-    let s = J_h.as_slice();
-    (0..nz).all(|c| {
-        let col = &s[c * nz..(c + 1) * nz];
-        let b = 3 * (c / 3);
-        col[..b].iter().chain(&col[b + 3..]).all(|&v| v == 0.0)
-    })
+    let mut acc = 0u64;
+    for (v, m) in s.iter().zip(off) {
+        acc |= (v.to_bits() << 1) & m;
+    }
+    acc == 0
+}
+
+/// All ones at the entries of a column-major 3n × 3n matrix off its 3 × 3 diagonal
+/// blocks, zero on them (for [`off_block_zero`]).
+pub(super) fn off_block_mask(n: usize) -> Vec<u64> {
+    let nz = 3 * n;
+    (0..nz * nz)
+        .map(|k| {
+            if (k % nz) / 3 == (k / nz) / 3 {
+                0
+            } else {
+                u64::MAX
+            }
+        })
+        .collect()
 }
