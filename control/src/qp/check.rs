@@ -27,9 +27,16 @@ impl GraspForceQp {
         eps: f64,
     ) -> bool {
         let tol = self.settings.verify_tol;
+        // W z, the six rows in one pass over W's columns (each row's sum in order)
+        let mut wz = [0.0; 6];
+        for (col, x) in W.as_slice().chunks_exact(6).zip(self.z.as_slice()) {
+            for (acc, w) in wz.iter_mut().zip(col) {
+                *acc += w * x;
+            }
+        }
         let mut worst: f64 = 0.0;
         for r in 0..6 {
-            let v = row_dot(W, r, &self.z) - u_m[r];
+            let v = wz[r] - u_m[r];
             if v.is_nan() || v.abs() > tol * (1.0 + u_m[r].abs()) {
                 return false;
             }
@@ -42,49 +49,54 @@ impl GraspForceQp {
     /// Checks friction with margin `eps` and the torque box on `self.z`.
     pub(super) fn verify_constraints(&mut self, g: &DVector<f64>, eps: f64) -> bool {
         let tol = self.settings.verify_tol;
-        if !self.z.iter().all(|v| v.is_finite()) {
+        let z = self.z.as_slice();
+        if !z.iter().all(|v| v.is_finite()) {
             return false;
         }
-        for i in 0..self.n {
-            let f = Vector3::new(self.z[3 * i], self.z[3 * i + 1], self.z[3 * i + 2]);
-            let ok = match self.friction {
-                FrictionModel::Pyramid => {
-                    let lz = pyramid_block(self.mu_prime) * f;
-                    lz.iter().all(|&v| v >= eps - tol * (1.0 + eps))
+        match self.friction {
+            FrictionModel::Pyramid => {
+                let L = pyramid_block(self.mu_prime);
+                let lo = eps - tol * (1.0 + eps);
+                for f in z.chunks_exact(3) {
+                    let lz = L * Vector3::new(f[0], f[1], f[2]);
+                    if !lz.iter().all(|&v| v >= lo) {
+                        return false;
+                    }
                 }
-                FrictionModel::SecondOrderCone => {
-                    let e = soc_margin(eps);
-                    crate::friction::soc_slack(&f, self.mu_tilde, e) >= -tol * (1.0 + e)
+            }
+            FrictionModel::SecondOrderCone => {
+                let e = soc_margin(eps);
+                for f in z.chunks_exact(3) {
+                    let f = Vector3::new(f[0], f[1], f[2]);
+                    if !(crate::friction::soc_slack(&f, self.mu_tilde, e) >= -tol * (1.0 + e)) {
+                        return false;
+                    }
                 }
-            };
-            if !ok {
-                return false;
             }
         }
+        let torque_ok = |tau: f64, lo: f64, hi: f64| {
+            (tau >= lo - tol * (1.0 + lo.abs()) || lo == f64::NEG_INFINITY)
+                && (tau <= hi + tol * (1.0 + hi.abs()) || hi == f64::INFINITY)
+        };
         if self.block_tick {
-            // T block diagonal: the three non-zero terms of each row, in the order
-            // of the dense product (which adds exact zeros elsewhere)
-            let (m, t, z) = (self.m, self.T.as_slice(), self.z.as_slice());
-            for j in 0..m {
-                let c0 = 3 * (j / 3);
-                let mut acc = 0.0;
-                for c in c0..c0 + 3 {
-                    acc += t[c * m + j] * z[c];
+            // T block diagonal: the three non-zero terms of each row (its block of the
+            // last `form_blocks`), in the order of the dense product (which adds
+            // exact zeros elsewhere)
+            for (i, (tb, zb)) in self.t_blocks.iter().zip(z.chunks_exact(3)).enumerate() {
+                for jt in 0..3 {
+                    let j = 3 * i + jt;
+                    let tz = 0.0 + tb[0][jt] * zb[0] + tb[1][jt] * zb[1] + tb[2][jt] * zb[2];
+                    if !torque_ok(tz + g[j], self.tau_min[j], self.tau_max[j]) {
+                        return false;
+                    }
                 }
-                self.tz[j] = acc;
             }
         } else {
             self.T.mul_to(&self.z, &mut self.tz);
-        }
-        for j in 0..self.m {
-            let tau = self.tz[j] + g[j];
-            let lo = self.tau_min[j];
-            let hi = self.tau_max[j];
-            if !(tau >= lo - tol * (1.0 + lo.abs()) || lo == f64::NEG_INFINITY) {
-                return false;
-            }
-            if !(tau <= hi + tol * (1.0 + hi.abs()) || hi == f64::INFINITY) {
-                return false;
+            for j in 0..self.m {
+                if !torque_ok(self.tz[j] + g[j], self.tau_min[j], self.tau_max[j]) {
+                    return false;
+                }
             }
         }
         true
