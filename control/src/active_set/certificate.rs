@@ -118,8 +118,8 @@ impl ActiveSetQp {
             }
             if li != 0.0 {
                 if b == DENSE {
-                    for k in 0..N {
-                        w3.as_flattened_mut()[k] -= li * row[k];
+                    for (wk, rk) in w3.as_flattened_mut().iter_mut().zip(row) {
+                        *wk -= li * rk;
                     }
                 } else {
                     let (r3, _) = row.as_chunks::<3>();

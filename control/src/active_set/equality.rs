@@ -250,8 +250,8 @@ impl ActiveSetQp {
         let tiny = (self.tol.dependence * self.tol.dependence) * mmax;
         for c in 0..K {
             let mut s = m[c][c];
-            for j in 0..c {
-                s -= m[c][j] * m[c][j];
+            for v in &m[c][..c] {
+                s -= v * v;
             }
             if !(s > tiny && s.is_finite()) {
                 return false;
@@ -260,8 +260,8 @@ impl ActiveSetQp {
             m[c][c] = piv;
             for rr in c + 1..K {
                 let mut s = m[rr][c];
-                for j in 0..c {
-                    s -= m[rr][j] * m[c][j];
+                for (a, b) in m[rr][..c].iter().zip(&m[c][..c]) {
+                    s -= a * b;
                 }
                 m[rr][c] = s / piv;
             }

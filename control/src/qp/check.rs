@@ -68,7 +68,8 @@ impl GraspForceQp {
                 let e = soc_margin(eps);
                 for f in z.chunks_exact(3) {
                     let f = Vector3::new(f[0], f[1], f[2]);
-                    if !(crate::friction::soc_slack(&f, self.mu_tilde, e) >= -tol * (1.0 + e)) {
+                    let ok = crate::friction::soc_slack(&f, self.mu_tilde, e) >= -tol * (1.0 + e);
+                    if !ok {
                         return false;
                     }
                 }
@@ -83,6 +84,8 @@ impl GraspForceQp {
             // last `form_blocks`), in the order of the dense product (which adds
             // exact zeros elsewhere)
             for (i, (tb, zb)) in self.t_blocks.iter().zip(z.chunks_exact(3)).enumerate() {
+                // jt indexes the blocks' rows (tb[c][jt]), not tb
+                #[allow(clippy::needless_range_loop)]
                 for jt in 0..3 {
                     let j = 3 * i + jt;
                     let tz = 0.0 + tb[0][jt] * zb[0] + tb[1][jt] * zb[1] + tb[2][jt] * zb[2];
