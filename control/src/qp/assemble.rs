@@ -178,21 +178,23 @@ impl GraspForceQp {
         };
         // the sign of row r in `a`: −1 for the inequality rows in the solver's storage
         let neg = if into_aset { -1.0 } else { 1.0 };
-        let w = W.as_slice();
-        for r in 0..6 {
+        // W's columns as arrays of six (the rows' entries of column c)
+        let (w, _) = W.as_slice().as_chunks::<6>();
+        let (a_w, a_rest) = a.split_at_mut(6 * nz);
+        for (r, row) in a_w.chunks_exact_mut(nz).enumerate() {
             let s = row_scale(w_norm2[r].sqrt());
-            for (c, v) in a[r * nz..(r + 1) * nz].iter_mut().enumerate() {
-                *v = w[c * 6 + r] * s;
+            for (v, col) in row.iter_mut().zip(w) {
+                *v = col[r] * s;
             }
             self.b_h[r] = u_m[r] * s;
         }
         let t = self.T.as_slice();
         let block = self.block_tick;
-        for (k, &(j, upper)) in self.torque_rows.iter().enumerate() {
+        let k_tau = self.torque_rows.len();
+        let torque = self.torque_rows.iter().zip(a_rest.chunks_exact_mut(nz));
+        for ((&(j, upper), row), bk) in torque.zip(&mut self.b_h[6..6 + k_tau]) {
             let s = row_scale(self.t_row_norm[j].sqrt());
             let sign = if upper { 1.0 } else { -1.0 };
-            let r = 6 + k;
-            let row = &mut a[r * nz..(r + 1) * nz];
             if block {
                 // T block diagonal: the entries off joint j's block are zero (still
                 // zero from the last tick when that was a block tick too)
@@ -210,7 +212,7 @@ impl GraspForceQp {
                     *v = neg * (sign * t[c * m + j] * s);
                 }
             }
-            self.b_h[6 + k] = if upper {
+            *bk = if upper {
                 (self.tau_max[j] - g[j]) * s
             } else {
                 (g[j] - self.tau_min[j]) * s

@@ -614,9 +614,7 @@ impl GraspForceQp {
         if rep.status != AsStatus::Optimal || !rep.certified {
             return false;
         }
-        for (zi, xi) in self.z.iter_mut().zip(a.x()).take(nz) {
-            *zi = *xi;
-        }
+        self.z.as_mut_slice().copy_from_slice(&a.x()[..nz]);
         true
     }
 
