@@ -68,7 +68,7 @@ pub struct BlindGraspController {
     ctl: Option<Controller>,
     sensors: HandSensors,
     /// A pending-tick buffer kept across ticks (no allocation per tick).
-    spare: Option<Pending>,
+    spare: Option<Box<Pending>>,
     /// The CAN bus terminal's set-up (`coupling = bus`), built from `st.raw`.
     bus: Option<BusSetup>,
     /// A pending bus buffer kept across ticks.
@@ -196,8 +196,7 @@ impl BlindGraspController {
         self.st.pending.as_ref().map(|p| &p.out)
     }
 
-    fn record_of(&self, inp: &TickInputs) -> [f64; REC] {
-        let mut rec = [0.0; REC];
+    fn record_of(&self, inp: &TickInputs, rec: &mut [f64; REC]) {
         rec[R_Q..R_Q + M].copy_from_slice(&inp.q);
         rec[R_NG..R_NG + 3].copy_from_slice(&inp.n_g);
         let (p, valid) = inp
@@ -208,7 +207,6 @@ impl BlindGraspController {
             rec[R_VALID + i] = if valid[i] { 1.0 } else { 0.0 };
         }
         rec[R_REF..R_REF + 6].copy_from_slice(&inp.reference);
-        rec
     }
 
     /// Computes the control tick at `time` into the pending output (once per tick;
@@ -220,7 +218,8 @@ impl BlindGraspController {
                 "control tick before fmi3ExitInitializationMode",
             ));
         }
-        let rec = self.record_of(inp);
+        let mut rec = [0.0; REC];
+        self.record_of(inp, &mut rec);
         let age = if inp.contacts.is_some() {
             0.0
         } else {
@@ -239,9 +238,9 @@ impl BlindGraspController {
                         p.time
                     )));
                 }
-                self.compute(time, rec, age)?;
+                self.compute(time, &rec, age)?;
             }
-            None => self.compute(time, rec, age)?,
+            None => self.compute(time, &rec, age)?,
         }
         match &self.st.pending {
             Some(p) => Ok(&p.out),
@@ -249,28 +248,30 @@ impl BlindGraspController {
         }
     }
 
-    fn compute(&mut self, time: f64, rec: [f64; REC], age: f64) -> Result<(), ModelError> {
+    fn compute(&mut self, time: f64, rec: &[f64; REC], age: f64) -> Result<(), ModelError> {
         let hold = self.st.raw.as_ref().is_none_or(|r| r.hold_initial_pose);
         let (Some(ctl), Some(committed)) = (self.ctl.as_mut(), self.st.law.as_ref()) else {
             return Err(ModelError::new("the controller is not configured"));
         };
+        // the tick is computed in the spare buffer, in place
         let mut p = match self.spare.take() {
             Some(mut p) => {
                 p.law.clone_from(committed);
                 p
             }
-            None => Pending {
+            None => Box::new(Pending {
                 time,
-                record: rec,
+                record: *rec,
                 out: Outputs::default(),
                 law: committed.clone(),
-            },
+            }),
         };
         p.time = time;
-        p.record = rec;
+        p.record = *rec;
         self.written = None;
-        let out = apply(ctl, &mut p.law, &mut self.sensors, hold, &rec);
-        p.out = Outputs::of(out, age, &self.st.held);
+        let Pending { law, out, .. } = &mut *p;
+        let tick = apply(ctl, law, &mut self.sensors, hold, rec);
+        out.set_of(tick, age, &self.st.held);
         self.st.pending = Some(p);
         Ok(())
     }

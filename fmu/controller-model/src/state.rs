@@ -44,17 +44,16 @@ impl Default for Outputs {
 }
 
 impl Outputs {
-    /// From a tick's output; any non-finite value makes tau and the diagnostics zero
+    /// From a tick's output, written in place (the pending tick's buffer; every
+    /// field is set); any non-finite value makes tau and the diagnostics zero
     /// with status [`status::NON_FINITE_OUTPUT`]. A tick that rejected its inputs
     /// computes no task frame: `task_state` and `task_error` keep the committed
     /// outputs `held` (part of the FMU state), not the law's scratch of whatever tick
     /// it last computed (which an FMU-state restore does not carry).
-    pub(crate) fn of(out: &TickOutput, age: f64, held: &Outputs) -> Outputs {
-        let mut o = Outputs {
-            solver_status: status::code_of(&out.status),
-            contact_sample_age: age,
-            ..Outputs::default()
-        };
+    pub(crate) fn set_of(&mut self, out: &TickOutput, age: f64, held: &Outputs) {
+        let o = self;
+        o.solver_status = status::code_of(&out.status);
+        o.contact_sample_age = age;
         let rejected = matches!(out.status, blind_grasp::TickStatus::InvalidInput(_));
         let (x, e) = if rejected {
             (held.task_state, held.task_error)
@@ -80,9 +79,12 @@ impl Outputs {
             o.task_error = e;
             o.planned_contact_forces.copy_from_slice(out.z.as_slice());
         } else {
+            o.tau = [0.0; M];
+            o.task_state = [0.0; 6];
+            o.task_error = [0.0; 6];
+            o.planned_contact_forces = [0.0; 3 * N];
             o.solver_status = status::NON_FINITE_OUTPUT;
         }
-        o
     }
 }
 
@@ -127,7 +129,9 @@ pub struct ControllerFmuState {
     /// The committed outputs.
     pub held: Outputs,
     pub tick_count: u64,
-    pub pending: Option<Pending>,
+    /// Boxed, so that computing and committing a tick move a pointer, not the
+    /// tick (the serialised state is that of the tick itself).
+    pub pending: Option<Box<Pending>>,
     /// Status of the current logged episode (SOLVED when none).
     pub episode: i32,
     pub episode_start: u64,

@@ -57,6 +57,7 @@ impl<T> LoadCell<T> {
 
     /// The value, built by `f` on the first call (one thread builds it, the
     /// others wait for it).
+    #[inline]
     pub fn get_or_init(&'static self, f: impl FnOnce() -> T) -> &'static T {
         let p = self.ptr.load(Ordering::Acquire);
         if !p.is_null() {
@@ -64,6 +65,13 @@ impl<T> LoadCell<T> {
             // freed only by `free`, whose contract excludes later use.
             return unsafe { &*p };
         }
+        self.init_slow(f)
+    }
+
+    /// The first call of [`LoadCell::get_or_init`] (and any that races it).
+    #[cold]
+    #[inline(never)]
+    fn init_slow(&'static self, f: impl FnOnce() -> T) -> &'static T {
         let _g = self.init.lock().unwrap_or_else(|e| e.into_inner());
         let p = self.ptr.load(Ordering::Acquire);
         if !p.is_null() {

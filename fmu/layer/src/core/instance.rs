@@ -151,10 +151,18 @@ impl<M: Exported> Core<M> {
     }
 
     /// The index of a value reference.
+    #[inline]
     pub(crate) fn lookup(&self, func: &str, vr: u32) -> Res<usize> {
-        self.info
-            .index_of(vr)
-            .ok_or_else(|| self.fail(func, format!("unknown value reference {vr}")))
+        match self.info.index_of(vr) {
+            Some(i) => Ok(i),
+            None => Err(self.unknown(func, vr)),
+        }
+    }
+
+    /// The refusal of an unknown value reference.
+    #[cold]
+    pub(crate) fn unknown(&self, func: &str, vr: u32) -> LayerError {
+        self.fail(func, format!("unknown value reference {vr}"))
     }
 
     /// Whether a clock of the clocked variable `v` is active.

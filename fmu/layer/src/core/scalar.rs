@@ -14,6 +14,12 @@ pub trait Scalar: Copy + 'static {
     fn check(&self, _v: &Variable, _info: &ModelInfo) -> Result<(), String> {
         Ok(())
     }
+    /// Checks the values to be set into variable `v`: the first refusal of
+    /// [`Scalar::check`]. The types override it with a pass that only tests
+    /// what `v` constrains (the gets and sets of every tick).
+    fn check_all(vals: &[Self], v: &Variable, info: &ModelInfo) -> Result<(), String> {
+        vals.iter().try_for_each(|x| x.check(v, info))
+    }
 }
 
 macro_rules! unsupported_scalar {
@@ -61,6 +67,17 @@ impl Scalar for f64 {
         }
         check_range(*self, v)
     }
+    #[inline]
+    fn check_all(vals: &[Self], v: &Variable, info: &ModelInfo) -> Result<(), String> {
+        // without bounds only non-finite values can be refused
+        if v.min.is_none()
+            && v.max.is_none()
+            && (v.accepts_non_finite || vals.iter().all(|x| x.is_finite()))
+        {
+            return Ok(());
+        }
+        vals.iter().try_for_each(|x| x.check(v, info))
+    }
 }
 
 impl Scalar for i32 {
@@ -79,6 +96,13 @@ impl Scalar for i32 {
     }
     fn check(&self, v: &Variable, _: &ModelInfo) -> Result<(), String> {
         check_range(f64::from(*self), v)
+    }
+    #[inline]
+    fn check_all(vals: &[Self], v: &Variable, info: &ModelInfo) -> Result<(), String> {
+        if v.min.is_none() && v.max.is_none() {
+            return Ok(());
+        }
+        vals.iter().try_for_each(|x| x.check(v, info))
     }
 }
 
@@ -131,6 +155,13 @@ impl Scalar for u64 {
     fn check(&self, v: &Variable, _: &ModelInfo) -> Result<(), String> {
         #[allow(clippy::cast_precision_loss)]
         check_range(*self as f64, v)
+    }
+    #[inline]
+    fn check_all(vals: &[Self], v: &Variable, info: &ModelInfo) -> Result<(), String> {
+        if v.min.is_none() && v.max.is_none() {
+            return Ok(());
+        }
+        vals.iter().try_for_each(|x| x.check(v, info))
     }
 }
 

@@ -75,6 +75,7 @@ pub struct Values {
 macro_rules! numeric_accessors {
     ($get:ident, $get_mut:ident, $set:ident, $scalar:ident, $t:ty, $variant:ident) => {
         /// The elements of a variable of this type.
+        #[inline]
         pub fn $get(&self, vr: u32) -> Result<&[$t], ModelError> {
             match self.slot(vr)? {
                 Slot::$variant(v) => Ok(v),
@@ -82,6 +83,7 @@ macro_rules! numeric_accessors {
             }
         }
         /// The elements of a variable of this type, mutable.
+        #[inline]
         pub fn $get_mut(&mut self, vr: u32) -> Result<&mut [$t], ModelError> {
             let i = self.index(vr)?;
             match &mut self.slots[i] {
@@ -90,6 +92,7 @@ macro_rules! numeric_accessors {
             }
         }
         /// Overwrites all elements (the slice length must match).
+        #[inline]
         pub fn $set(&mut self, vr: u32, values: &[$t]) -> Result<(), ModelError> {
             let dst = self.$get_mut(vr)?;
             if dst.len() != values.len() {
@@ -103,6 +106,7 @@ macro_rules! numeric_accessors {
             Ok(())
         }
         /// The first (or only) element.
+        #[inline]
         pub fn $scalar(&self, vr: u32) -> Result<$t, ModelError> {
             self.$get(vr)?
                 .first()
@@ -121,12 +125,14 @@ impl Values {
         }
     }
 
+    #[inline]
     pub(crate) fn index(&self, vr: u32) -> Result<usize, ModelError> {
         self.info
             .index_of(vr)
             .ok_or_else(|| ModelError::new(format!("unknown value reference {vr}")))
     }
 
+    #[inline]
     fn slot(&self, vr: u32) -> Result<&Slot, ModelError> {
         Ok(&self.slots[self.index(vr)?])
     }
@@ -187,6 +193,7 @@ impl Values {
     }
 
     /// Whether a clock is active.
+    #[inline]
     pub fn clock_active(&self, vr: u32) -> Result<bool, ModelError> {
         match self.slot(vr)? {
             Slot::Clock { active, .. } => Ok(*active),

@@ -300,20 +300,27 @@ impl<M: Exported> Instance<M> {
     }
 
     /// Validates the references of a get or set and returns the total number of
-    /// elements (spec 2.2.6.2: `nValues` is the sum of the sizes).
+    /// elements (spec 2.2.6.2: `nValues` is the sum of the sizes). `len` is the
+    /// number of elements of a slot of the wanted type (`None`: another type);
+    /// a slot holds exactly its variable's elements (the table's start values,
+    /// the fixed-length writes of the model and the checked shapes of a
+    /// restored state keep it so), so its length is the variable's size.
     fn check_refs(
         &self,
         func: &str,
         vrs: &[u32],
-        fits: impl Fn(&Slot) -> bool,
+        len: impl Fn(&Slot) -> Option<usize>,
         type_name: &str,
         set: bool,
     ) -> Res<usize> {
+        let info = self.core.info;
         let mut total = 0usize;
         for &vr in vrs {
-            let i = self.core.lookup(func, vr)?;
-            let v = &self.core.info.variables[i];
-            if !fits(&self.core.values.slots[i]) {
+            let Some(i) = info.index_of(vr) else {
+                return Err(self.core.unknown(func, vr));
+            };
+            let v = &info.variables[i];
+            let Some(n) = len(&self.core.values.slots[i]) else {
                 return Err(self.fail(
                     func,
                     format!(
@@ -322,13 +329,13 @@ impl<M: Exported> Instance<M> {
                         v.ty.name()
                     ),
                 ));
-            }
+            };
             if set {
                 self.check_settable(func, v)?;
-            } else {
+            } else if !v.clocks.is_empty() {
                 self.check_gettable(func, v)?;
             }
-            total += v.element_count();
+            total += n;
         }
         Ok(total)
     }
@@ -344,7 +351,7 @@ impl<M: Exported> Instance<M> {
     /// `fmi3Get{Float64,...}` (spec 2.2.6.2).
     pub fn get_numeric<T: Scalar>(&mut self, func: &str, vrs: &[u32], out: &mut [T]) -> Res {
         self.require(func, Func::GetVariables)?;
-        let total = self.check_refs(func, vrs, |s| T::slice(s).is_some(), T::NAME, false)?;
+        let total = self.check_refs(func, vrs, |s| T::slice(s).map(<[T]>::len), T::NAME, false)?;
         self.check_count(func, total, out.len())?;
         self.evaluate_if_dirty(func)?;
         let mut k = 0;
@@ -361,16 +368,15 @@ impl<M: Exported> Instance<M> {
     /// within min/max, enumeration items) before any is written.
     pub fn set_numeric<T: Scalar>(&mut self, func: &str, vrs: &[u32], vals: &[T]) -> Res {
         self.require(func, Func::SetVariables)?;
-        let total = self.check_refs(func, vrs, |s| T::slice(s).is_some(), T::NAME, true)?;
+        let total = self.check_refs(func, vrs, |s| T::slice(s).map(<[T]>::len), T::NAME, true)?;
         self.check_count(func, total, vals.len())?;
+        let info = self.core.info;
         let mut k = 0;
         for i in self.indices(vrs) {
-            let v = &self.core.info.variables[i];
-            let n = v.element_count();
-            for x in &vals[k..k + n] {
-                if let Err(why) = x.check(v, self.core.info) {
-                    return Err(self.fail(func, format!("{:?}: {why}", v.name)));
-                }
+            let v = &info.variables[i];
+            let n = T::slice(&self.core.values.slots[i]).map_or(0, <[T]>::len);
+            if let Err(why) = T::check_all(&vals[k..k + n], v, info) {
+                return Err(self.fail(func, format!("{:?}: {why}", v.name)));
             }
             k += n;
         }
@@ -390,8 +396,16 @@ impl<M: Exported> Instance<M> {
     /// instance is freed.
     pub fn get_string(&mut self, func: &str, vrs: &[u32], out: &mut [fmi3String]) -> Res {
         self.require(func, Func::GetVariables)?;
-        let total =
-            self.check_refs(func, vrs, |s| matches!(s, Slot::String(_)), "String", false)?;
+        let total = self.check_refs(
+            func,
+            vrs,
+            |s| match s {
+                Slot::String(v) => Some(v.len()),
+                _ => None,
+            },
+            "String",
+            false,
+        )?;
         self.check_count(func, total, out.len())?;
         self.evaluate_if_dirty(func)?;
         let mut k = 0;
@@ -409,7 +423,16 @@ impl<M: Exported> Instance<M> {
     /// `fmi3SetString` with the strings already copied.
     pub fn set_string(&mut self, func: &str, vrs: &[u32], vals: Vec<CString>) -> Res {
         self.require(func, Func::SetVariables)?;
-        let total = self.check_refs(func, vrs, |s| matches!(s, Slot::String(_)), "String", true)?;
+        let total = self.check_refs(
+            func,
+            vrs,
+            |s| match s {
+                Slot::String(v) => Some(v.len()),
+                _ => None,
+            },
+            "String",
+            true,
+        )?;
         self.check_count(func, total, vals.len())?;
         let mut it = vals.into_iter();
         for i in self.indices(vrs) {
@@ -434,8 +457,16 @@ impl<M: Exported> Instance<M> {
         out: &mut [fmi3Binary],
     ) -> Res {
         self.require(func, Func::GetVariables)?;
-        let total =
-            self.check_refs(func, vrs, |s| matches!(s, Slot::Binary(_)), "Binary", false)?;
+        let total = self.check_refs(
+            func,
+            vrs,
+            |s| match s {
+                Slot::Binary(v) => Some(v.len()),
+                _ => None,
+            },
+            "Binary",
+            false,
+        )?;
         self.check_count(func, total, out.len())?;
         self.evaluate_if_dirty(func)?;
         let mut k = 0;
@@ -454,16 +485,29 @@ impl<M: Exported> Instance<M> {
     /// `fmi3SetBinary` with the bytes already copied.
     pub fn set_binary(&mut self, func: &str, vrs: &[u32], vals: Vec<Vec<u8>>) -> Res {
         self.require(func, Func::SetVariables)?;
-        let total = self.check_refs(func, vrs, |s| matches!(s, Slot::Binary(_)), "Binary", true)?;
+        let total = self.check_refs(
+            func,
+            vrs,
+            |s| match s {
+                Slot::Binary(v) => Some(v.len()),
+                _ => None,
+            },
+            "Binary",
+            true,
+        )?;
         self.check_count(func, total, vals.len())?;
         let mut k = 0;
         for i in self.indices(vrs) {
             let v = &self.core.info.variables[i];
+            let n = match &self.core.values.slots[i] {
+                Slot::Binary(b) => b.len(),
+                _ => 0,
+            };
             if let VarType::Binary {
                 max_size: Some(m), ..
             } = v.ty
             {
-                for b in &vals[k..k + v.element_count()] {
+                for b in &vals[k..k + n] {
                     if b.len() > m {
                         return Err(self.fail(
                             func,
@@ -472,7 +516,7 @@ impl<M: Exported> Instance<M> {
                     }
                 }
             }
-            k += v.element_count();
+            k += n;
         }
         let mut it = vals.into_iter();
         for i in self.indices(vrs) {
