@@ -6,79 +6,84 @@ use grasp_master::Result;
 
 use super::{Fmu3Cs, Var, VarType};
 
-/// Output variables read together each tick (the recorders): a run of consecutive
-/// Float64 variables is one `fmi3GetFloat64` call with all their value references,
-/// a run of consecutive Int32 (UInt64) variables one `fmi3GetInt32`
-/// (`fmi3GetUInt64`) call, any other variable its own call; the values keep the
-/// variables' order.
+/// Output variables read together each tick (the recorders): every Float64
+/// variable in one `fmi3GetFloat64` call with all their value references, every
+/// Int32 (UInt64, Boolean) variable in one `fmi3GetInt32` (`fmi3GetUInt64`,
+/// `fmi3GetBoolean`) call, any other variable its own call; the values are
+/// placed in the variables' order, whatever the order of the calls (a get has
+/// no effect on the values of another, FMI 3.0 2.2.6.2).
 #[derive(Debug, Clone, Default)]
 pub struct OutputReader {
-    groups: Vec<OutputGroup>,
+    f64s: Option<TypeGroup>,
+    i32s: Option<TypeGroup>,
+    u64s: Option<TypeGroup>,
+    bools: Option<TypeGroup>,
+    /// Variables of the other types, each with its first element in the values.
+    others: Vec<(Var, usize)>,
     /// Each variable's value reference and its first element in the values read.
     offsets: Vec<(u32, usize)>,
     /// The number of values one [`Self::read`] appends.
     len: usize,
 }
 
+/// The variables of one type, read in one call.
 #[derive(Debug, Clone)]
-enum OutputGroup {
-    Float64 {
-        vrs: Vec<u32>,
-        len: usize,
-        first: Var,
-    },
-    /// Int32 (`u64: false`) or UInt64 (`u64: true`) variables in one call.
-    Ints {
-        u64: bool,
-        vrs: Vec<u32>,
-        len: usize,
-        first: Var,
-    },
-    Other(Var),
+struct TypeGroup {
+    vrs: Vec<u32>,
+    /// Runs of the call's values that are consecutive in the values read: (first
+    /// element in the call's values, first element in the values read, length).
+    runs: Vec<(usize, usize, usize)>,
+    len: usize,
+    first: Var,
 }
 
-/// Values read through a stack buffer up to this many elements (an integer group).
+impl TypeGroup {
+    fn push(group: &mut Option<TypeGroup>, v: Var, offset: usize) {
+        let g = group.get_or_insert_with(|| TypeGroup {
+            vrs: Vec::new(),
+            runs: Vec::new(),
+            len: 0,
+            first: v,
+        });
+        g.vrs.push(v.vr);
+        match g.runs.last_mut() {
+            Some((src, dst, n)) if *src + *n == g.len && *dst + *n == offset => *n += v.size,
+            _ => g.runs.push((g.len, offset, v.size)),
+        }
+        g.len += v.size;
+    }
+
+    /// Places the call's values `got` (as f64) into `dst` (the values read).
+    fn scatter<T: Copy>(&self, got: &[T], dst: &mut [f64], to_f64: impl Fn(T) -> f64) {
+        for &(s, d, n) in &self.runs {
+            for (o, &x) in dst[d..d + n].iter_mut().zip(&got[s..s + n]) {
+                *o = to_f64(x);
+            }
+        }
+    }
+}
+
+/// Values read through a stack buffer up to this many elements (an integer or
+/// Boolean group).
 const SMALL: usize = 64;
 
 impl OutputReader {
     pub fn new(vars: &[Var]) -> Self {
-        let mut groups: Vec<OutputGroup> = Vec::new();
-        let mut offsets = Vec::with_capacity(vars.len());
-        let mut len = 0;
+        let mut r = Self::default();
+        r.offsets.reserve(vars.len());
         for &v in vars {
-            offsets.push((v.vr, len));
-            len += v.size;
-            match (v.ty, groups.last_mut()) {
-                (VarType::Float64, Some(OutputGroup::Float64 { vrs, len, .. })) => {
-                    vrs.push(v.vr);
-                    *len += v.size;
-                }
-                (VarType::Float64, _) => groups.push(OutputGroup::Float64 {
-                    vrs: vec![v.vr],
-                    len: v.size,
-                    first: v,
-                }),
-                (
-                    VarType::Int32 | VarType::UInt64,
-                    Some(OutputGroup::Ints { u64, vrs, len, .. }),
-                ) if *u64 == (v.ty == VarType::UInt64) => {
-                    vrs.push(v.vr);
-                    *len += v.size;
-                }
-                (VarType::Int32 | VarType::UInt64, _) => groups.push(OutputGroup::Ints {
-                    u64: v.ty == VarType::UInt64,
-                    vrs: vec![v.vr],
-                    len: v.size,
-                    first: v,
-                }),
-                _ => groups.push(OutputGroup::Other(v)),
+            let offset = r.len;
+            r.offsets.push((v.vr, offset));
+            r.len += v.size;
+            match v.ty {
+                VarType::Float64 => TypeGroup::push(&mut r.f64s, v, offset),
+                VarType::Int32 => TypeGroup::push(&mut r.i32s, v, offset),
+                VarType::UInt64 => TypeGroup::push(&mut r.u64s, v, offset),
+                VarType::Boolean => TypeGroup::push(&mut r.bools, v, offset),
+                _ => r.others.push((v, offset)),
             }
         }
-        Self {
-            groups,
-            offsets,
-            len,
-        }
+        r
     }
 
     /// Where the values of the variable with value reference `vr` start in what
@@ -99,61 +104,89 @@ impl OutputReader {
 
     /// Appends the values of every variable, in order, to `out`.
     pub fn read(&self, fmu: &mut Fmu3Cs, out: &mut Vec<f64>) -> Result<()> {
-        for g in &self.groups {
-            match g {
-                OutputGroup::Float64 { vrs, len, first } => {
-                    let start = out.len();
-                    out.resize(start + len, 0.0);
-                    let r = fmu.inst.get_float64(vrs, &mut out[start..]);
-                    fmu.st("fmi3GetFloat64", Some(*first), r)?;
-                }
-                OutputGroup::Ints {
-                    u64: false,
-                    vrs,
-                    len,
-                    first,
-                } => read_ints::<i32>(*len, out, f64::from, |buf| {
-                    let r = fmu.inst.get_int32(vrs, buf);
-                    fmu.st("fmi3GetInt32", Some(*first), r)
-                })?,
-                OutputGroup::Ints {
-                    u64: true,
-                    vrs,
-                    len,
-                    first,
-                } => read_ints::<u64>(
-                    *len,
-                    out,
-                    |x| x as f64,
-                    |buf| {
-                        let r = fmu.inst.get_uint64(vrs, buf);
-                        fmu.st("fmi3GetUInt64", Some(*first), r)
-                    },
-                )?,
-                OutputGroup::Other(v) => fmu.get_as_f64(*v, out)?,
+        let start = out.len();
+        // the Float64 values are read behind the row, then placed (unless they
+        // are the row already: one run at its start)
+        let direct = self
+            .f64s
+            .as_ref()
+            .is_some_and(|g| g.runs.len() == 1 && g.runs[0].1 == 0);
+        let extra = match &self.f64s {
+            Some(g) if !direct => g.len,
+            _ => 0,
+        };
+        out.resize(start + self.len + extra, 0.0);
+        let (row, tail) = out[start..].split_at_mut(self.len);
+        if let Some(g) = &self.f64s {
+            let buf = if direct {
+                &mut row[..g.len]
+            } else {
+                &mut tail[..]
+            };
+            let r = fmu.inst.get_float64(&g.vrs, buf);
+            fmu.st("fmi3GetFloat64", Some(g.first), r)?;
+            if !direct {
+                g.scatter(tail, row, |x| x);
+            }
+        }
+        if let Some(g) = &self.i32s {
+            read_into::<i32>(g, row, f64::from, |buf| {
+                let r = fmu.inst.get_int32(&g.vrs, buf);
+                fmu.st("fmi3GetInt32", Some(g.first), r)
+            })?;
+        }
+        if let Some(g) = &self.u64s {
+            read_into::<u64>(
+                g,
+                row,
+                |x| x as f64,
+                |buf| {
+                    let r = fmu.inst.get_uint64(&g.vrs, buf);
+                    fmu.st("fmi3GetUInt64", Some(g.first), r)
+                },
+            )?;
+        }
+        if let Some(g) = &self.bools {
+            read_into::<bool>(
+                g,
+                row,
+                |b| f64::from(u8::from(b)),
+                |buf| {
+                    let r = fmu.inst.get_boolean(&g.vrs, buf);
+                    fmu.st("fmi3GetBoolean", Some(g.first), r)
+                },
+            )?;
+        }
+        out.truncate(start + self.len);
+        if !self.others.is_empty() {
+            let mut vals = Vec::new();
+            for &(v, offset) in &self.others {
+                vals.clear();
+                fmu.get_as_f64(v, &mut vals)?;
+                out[start + offset..start + offset + vals.len()].copy_from_slice(&vals);
             }
         }
         Ok(())
     }
 }
 
-/// Reads `len` integers through `get` into a stack buffer (a heap one above `SMALL`)
-/// and appends them to `out` as f64.
-fn read_ints<T: Copy + Default>(
-    len: usize,
-    out: &mut Vec<f64>,
+/// Reads the group's values through `get` into a stack buffer (a heap one above
+/// `SMALL`) and places them into `row` as f64.
+fn read_into<T: Copy + Default>(
+    g: &TypeGroup,
+    row: &mut [f64],
     to_f64: impl Fn(T) -> f64,
     get: impl FnOnce(&mut [T]) -> Result<()>,
 ) -> Result<()> {
     let mut small = [T::default(); SMALL];
     let mut big = Vec::new();
-    let buf = if len <= SMALL {
-        &mut small[..len]
+    let buf = if g.len <= SMALL {
+        &mut small[..g.len]
     } else {
-        big.resize(len, T::default());
+        big.resize(g.len, T::default());
         &mut big[..]
     };
     get(buf)?;
-    out.extend(buf.iter().map(|&x| to_f64(x)));
+    g.scatter(buf, row, to_f64);
     Ok(())
 }
