@@ -560,8 +560,11 @@ impl FmuModel for BlindGraspController {
         cx: &mut Context<'_>,
     ) -> Result<DiscreteStatesUpdate, ModelError> {
         let joints = cx.values.clock_active(vr::JOINTS_CLOCK)? && self.ctl.is_some();
-        if joints {
-            // computes the tick if no evaluation did (no-op otherwise)
+        if joints && self.st.pending.is_none() {
+            // computes the tick if no evaluation did: the layer evaluates the
+            // outputs before this call whenever an input or clock changed
+            // (`Core::update_discrete_states`), so a pending tick is that of
+            // the current inputs, and evaluating again would only compare them
             self.evaluate(cx)?;
         }
         let rx = cx.values.clock_active(vr::RX_CLOCK)?;

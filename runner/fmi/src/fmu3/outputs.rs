@@ -126,7 +126,9 @@ impl OutputReader {
             let r = fmu.inst.get_float64(&g.vrs, buf);
             fmu.st("fmi3GetFloat64", Some(g.first), r)?;
             if !direct {
-                g.scatter(tail, row, |x| x);
+                for &(s, d, n) in &g.runs {
+                    row[d..d + n].copy_from_slice(&tail[s..s + n]);
+                }
             }
         }
         if let Some(g) = &self.i32s {
