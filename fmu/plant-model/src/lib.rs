@@ -634,26 +634,26 @@ impl HandObjectPlant {
         let st = &self.state;
         v.set_f64s(vr::Q, s.q.as_slice())?;
         v.set_f64s(vr::QD, s.qd.as_slice())?;
-        let mut p = [0.0; 3 * N];
-        let mut f = [0.0; 3 * N];
-        let mut beta = [0.0; N];
-        let mut slip = [false; N];
-        for i in 0..N {
-            p[3 * i..3 * i + 3].copy_from_slice(s.p_fc_F[i].as_slice());
-            let r = &st.reports[i];
-            f[3 * i..3 * i + 3].copy_from_slice(r.f_C_N.as_slice());
-            beta[i] = r.beta;
-            slip[i] = r.slipping;
-        }
-        v.set_f64s(vr::P_FC, &p)?;
+        // the per-contact outputs written in place, element by element
+        let reports = &st.reports[..N];
+        fill(v.f64s_mut(vr::P_FC)?, "p_fc", 3, |i| s.p_fc_F[i / 3][i % 3])?;
         v.set_bools(vr::CONTACT_VALID, &s.contact_valid)?;
         v.set_f64s(vr::N_G, s.n_g_P.as_slice())?;
         v.set_f64s(vr::OBJECT_POSITION, st.object.p_P_m.as_slice())?;
         let q = st.object.q_PO.quaternion();
         v.set_f64s(vr::OBJECT_ORIENTATION, &[q.w, q.i, q.j, q.k])?;
-        v.set_f64s(vr::CONTACT_FORCE, &f)?;
-        v.set_f64s(vr::REQUIRED_FRICTION, &beta)?;
-        v.set_bools(vr::SLIPPING, &slip)?;
+        fill(v.f64s_mut(vr::CONTACT_FORCE)?, "contact_force", 3, |i| {
+            reports[i / 3].f_C_N[i % 3]
+        })?;
+        fill(
+            v.f64s_mut(vr::REQUIRED_FRICTION)?,
+            "required_friction",
+            1,
+            |i| reports[i].beta,
+        )?;
+        fill(v.bools_mut(vr::SLIPPING)?, "slipping", 1, |i| {
+            reports[i].slipping
+        })?;
         Ok(())
     }
 
@@ -733,6 +733,27 @@ pub struct PlantFmuState {
     pub next_report: u64,
     /// The start time the sample instants count from.
     pub start_time_s: f64,
+}
+
+/// Writes `x(i)` into every element of an output of `per_contact` elements per
+/// contact (N contacts); a variable of another size is an error.
+fn fill<T>(
+    dst: &mut [T],
+    name: &str,
+    per_contact: usize,
+    x: impl Fn(usize) -> T,
+) -> Result<(), ModelError> {
+    if dst.len() != per_contact * N {
+        return Err(ModelError::new(format!(
+            "{name}: {} elements, not {}",
+            dst.len(),
+            per_contact * N
+        )));
+    }
+    for (i, d) in dst.iter_mut().enumerate() {
+        *d = x(i);
+    }
+    Ok(())
 }
 
 impl FmuModel for HandObjectPlant {

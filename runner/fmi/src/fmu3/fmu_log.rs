@@ -6,7 +6,7 @@
 //! last messages of Warning level or worse, drained when a call fails, holds the
 //! failing call's reason even with several runs on parallel threads.
 
-use std::cell::RefCell;
+use std::cell::{Cell, RefCell};
 use std::collections::VecDeque;
 
 /// Messages kept per thread (the oldest are dropped).
@@ -15,6 +15,9 @@ const KEPT: usize = 16;
 thread_local! {
     static MESSAGES: RefCell<VecDeque<(log::Level, String)>> =
         const { RefCell::new(VecDeque::new()) };
+    /// Whether `MESSAGES` may hold a message (a flag without a destructor: the
+    /// check after every successful call is a plain thread-local read).
+    static HELD: Cell<bool> = const { Cell::new(false) };
 }
 
 struct Capture;
@@ -34,6 +37,7 @@ impl log::Log for Capture {
                     m.pop_front();
                 }
                 m.push_back((r.level(), text));
+                HELD.with(|h| h.set(true));
             }
         });
     }
@@ -56,6 +60,7 @@ pub fn install() {
 /// The messages logged on this thread since the last call, errors first
 /// (warnings only if there was no error), joined with `; `; clears them.
 pub fn take_reason() -> String {
+    HELD.with(|h| h.set(false));
     MESSAGES.with(|m| {
         let Ok(mut m) = m.try_borrow_mut() else {
             return String::new();
@@ -78,7 +83,12 @@ pub fn take_reason() -> String {
 }
 
 /// Forgets this thread's messages (after a call that succeeded).
+#[inline]
 pub fn clear() {
+    if !HELD.with(Cell::get) {
+        return;
+    }
+    HELD.with(|h| h.set(false));
     MESSAGES.with(|m| {
         if let Ok(mut m) = m.try_borrow_mut()
             && !m.is_empty()

@@ -10,77 +10,100 @@ use super::{Fmu3Cs, Var, VarType};
 /// variable in one `fmi3GetFloat64` call with all their value references, every
 /// Int32 (UInt64, Boolean) variable in one `fmi3GetInt32` (`fmi3GetUInt64`,
 /// `fmi3GetBoolean`) call, any other variable its own call; the values are
-/// placed in the variables' order, whatever the order of the calls (a get has
+/// appended in the variables' order, whatever the order of the calls (a get has
 /// no effect on the values of another, FMI 3.0 2.2.6.2).
 #[derive(Debug, Clone, Default)]
 pub struct OutputReader {
-    f64s: Option<TypeGroup>,
-    i32s: Option<TypeGroup>,
-    u64s: Option<TypeGroup>,
-    bools: Option<TypeGroup>,
-    /// Variables of the other types, each with its first element in the values.
-    others: Vec<(Var, usize)>,
+    f64s: TypeGroup<f64>,
+    i32s: TypeGroup<i32>,
+    u64s: TypeGroup<u64>,
+    bools: TypeGroup<bool>,
+    /// Variables of the other types, read by [`Fmu3Cs::get_as_f64`].
+    others: Vec<Var>,
+    /// The values in the variables' order: runs of consecutive values of one
+    /// group's call.
+    plan: Vec<Run>,
     /// Each variable's value reference and its first element in the values read.
     offsets: Vec<(u32, usize)>,
     /// The number of values one [`Self::read`] appends.
     len: usize,
 }
 
-/// The variables of one type, read in one call.
+/// The variables of one type, read in one call into `buf` (kept: no allocation
+/// and no zeroing per read).
 #[derive(Debug, Clone)]
-struct TypeGroup {
+struct TypeGroup<T> {
     vrs: Vec<u32>,
-    /// Runs of the call's values that are consecutive in the values read: (first
-    /// element in the call's values, first element in the values read, length).
-    runs: Vec<(usize, usize, usize)>,
-    len: usize,
-    first: Var,
+    buf: Vec<T>,
+    first: Option<Var>,
 }
 
-impl TypeGroup {
-    fn push(group: &mut Option<TypeGroup>, v: Var, offset: usize) {
-        let g = group.get_or_insert_with(|| TypeGroup {
+impl<T> Default for TypeGroup<T> {
+    fn default() -> Self {
+        Self {
             vrs: Vec::new(),
-            runs: Vec::new(),
-            len: 0,
-            first: v,
-        });
-        g.vrs.push(v.vr);
-        match g.runs.last_mut() {
-            Some((src, dst, n)) if *src + *n == g.len && *dst + *n == offset => *n += v.size,
-            _ => g.runs.push((g.len, offset, v.size)),
-        }
-        g.len += v.size;
-    }
-
-    /// Places the call's values `got` (as f64) into `dst` (the values read).
-    fn scatter<T: Copy>(&self, got: &[T], dst: &mut [f64], to_f64: impl Fn(T) -> f64) {
-        for &(s, d, n) in &self.runs {
-            for (o, &x) in dst[d..d + n].iter_mut().zip(&got[s..s + n]) {
-                *o = to_f64(x);
-            }
+            buf: Vec::new(),
+            first: None,
         }
     }
 }
 
-/// Values read through a stack buffer up to this many elements (an integer or
-/// Boolean group).
-const SMALL: usize = 64;
+impl<T: Copy + Default> TypeGroup<T> {
+    /// Adds a variable; the run of the values it appends.
+    fn push(&mut self, v: Var) -> (usize, usize) {
+        self.first.get_or_insert(v);
+        self.vrs.push(v.vr);
+        let start = self.buf.len();
+        self.buf.resize(start + v.size, T::default());
+        (start, v.size)
+    }
+}
+
+/// Which group's values a run of the row takes.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Source {
+    F64,
+    I32,
+    U64,
+    Bool,
+    /// The `k`th of `others`.
+    Other(usize),
+}
+
+/// `len` values of a group's call, from its element `start`.
+#[derive(Debug, Clone, Copy)]
+struct Run {
+    source: Source,
+    start: usize,
+    len: usize,
+}
 
 impl OutputReader {
     pub fn new(vars: &[Var]) -> Self {
         let mut r = Self::default();
         r.offsets.reserve(vars.len());
         for &v in vars {
-            let offset = r.len;
-            r.offsets.push((v.vr, offset));
+            r.offsets.push((v.vr, r.len));
             r.len += v.size;
-            match v.ty {
-                VarType::Float64 => TypeGroup::push(&mut r.f64s, v, offset),
-                VarType::Int32 => TypeGroup::push(&mut r.i32s, v, offset),
-                VarType::UInt64 => TypeGroup::push(&mut r.u64s, v, offset),
-                VarType::Boolean => TypeGroup::push(&mut r.bools, v, offset),
-                _ => r.others.push((v, offset)),
+            let (source, (start, len)) = match v.ty {
+                VarType::Float64 => (Source::F64, r.f64s.push(v)),
+                VarType::Int32 => (Source::I32, r.i32s.push(v)),
+                VarType::UInt64 => (Source::U64, r.u64s.push(v)),
+                VarType::Boolean => (Source::Bool, r.bools.push(v)),
+                _ => {
+                    r.others.push(v);
+                    (Source::Other(r.others.len() - 1), (0, v.size))
+                }
+            };
+            match r.plan.last_mut() {
+                Some(last)
+                    if last.source == source
+                        && !matches!(source, Source::Other(_))
+                        && last.start + last.len == start =>
+                {
+                    last.len += len;
+                }
+                _ => r.plan.push(Run { source, start, len }),
             }
         }
         r
@@ -103,92 +126,37 @@ impl OutputReader {
     }
 
     /// Appends the values of every variable, in order, to `out`.
-    pub fn read(&self, fmu: &mut Fmu3Cs, out: &mut Vec<f64>) -> Result<()> {
-        let start = out.len();
-        // the Float64 values are read behind the row, then placed (unless they
-        // are the row already: one run at its start)
-        let direct = self
-            .f64s
-            .as_ref()
-            .is_some_and(|g| g.runs.len() == 1 && g.runs[0].1 == 0);
-        let extra = match &self.f64s {
-            Some(g) if !direct => g.len,
-            _ => 0,
-        };
-        out.resize(start + self.len + extra, 0.0);
-        let (row, tail) = out[start..].split_at_mut(self.len);
-        if let Some(g) = &self.f64s {
-            let buf = if direct {
-                &mut row[..g.len]
-            } else {
-                &mut tail[..]
-            };
-            let r = fmu.inst.get_float64(&g.vrs, buf);
-            fmu.st("fmi3GetFloat64", Some(g.first), r)?;
-            if !direct {
-                for &(s, d, n) in &g.runs {
-                    row[d..d + n].copy_from_slice(&tail[s..s + n]);
+    pub fn read(&mut self, fmu: &mut Fmu3Cs, out: &mut Vec<f64>) -> Result<()> {
+        if let Some(first) = self.f64s.first {
+            let r = fmu.inst.get_float64(&self.f64s.vrs, &mut self.f64s.buf);
+            fmu.st("fmi3GetFloat64", Some(first), r)?;
+        }
+        if let Some(first) = self.i32s.first {
+            let r = fmu.inst.get_int32(&self.i32s.vrs, &mut self.i32s.buf);
+            fmu.st("fmi3GetInt32", Some(first), r)?;
+        }
+        if let Some(first) = self.u64s.first {
+            let r = fmu.inst.get_uint64(&self.u64s.vrs, &mut self.u64s.buf);
+            fmu.st("fmi3GetUInt64", Some(first), r)?;
+        }
+        if let Some(first) = self.bools.first {
+            let r = fmu.inst.get_boolean(&self.bools.vrs, &mut self.bools.buf);
+            fmu.st("fmi3GetBoolean", Some(first), r)?;
+        }
+        out.reserve(self.len);
+        for run in &self.plan {
+            let span = run.start..run.start + run.len;
+            match run.source {
+                Source::F64 => out.extend_from_slice(&self.f64s.buf[span]),
+                Source::I32 => out.extend(self.i32s.buf[span].iter().map(|&x| f64::from(x))),
+                Source::U64 => out.extend(self.u64s.buf[span].iter().map(|&x| x as f64)),
+                // a Boolean output is recorded as 0 or 1
+                Source::Bool => {
+                    out.extend(self.bools.buf[span].iter().map(|&b| f64::from(u8::from(b))))
                 }
-            }
-        }
-        if let Some(g) = &self.i32s {
-            read_into::<i32>(g, row, f64::from, |buf| {
-                let r = fmu.inst.get_int32(&g.vrs, buf);
-                fmu.st("fmi3GetInt32", Some(g.first), r)
-            })?;
-        }
-        if let Some(g) = &self.u64s {
-            read_into::<u64>(
-                g,
-                row,
-                |x| x as f64,
-                |buf| {
-                    let r = fmu.inst.get_uint64(&g.vrs, buf);
-                    fmu.st("fmi3GetUInt64", Some(g.first), r)
-                },
-            )?;
-        }
-        if let Some(g) = &self.bools {
-            read_into::<bool>(
-                g,
-                row,
-                |b| f64::from(u8::from(b)),
-                |buf| {
-                    let r = fmu.inst.get_boolean(&g.vrs, buf);
-                    fmu.st("fmi3GetBoolean", Some(g.first), r)
-                },
-            )?;
-        }
-        out.truncate(start + self.len);
-        if !self.others.is_empty() {
-            let mut vals = Vec::new();
-            for &(v, offset) in &self.others {
-                vals.clear();
-                fmu.get_as_f64(v, &mut vals)?;
-                out[start + offset..start + offset + vals.len()].copy_from_slice(&vals);
+                Source::Other(k) => fmu.get_as_f64(self.others[k], out)?,
             }
         }
         Ok(())
     }
-}
-
-/// Reads the group's values through `get` into a stack buffer (a heap one above
-/// `SMALL`) and places them into `row` as f64.
-fn read_into<T: Copy + Default>(
-    g: &TypeGroup,
-    row: &mut [f64],
-    to_f64: impl Fn(T) -> f64,
-    get: impl FnOnce(&mut [T]) -> Result<()>,
-) -> Result<()> {
-    let mut small = [T::default(); SMALL];
-    let mut big = Vec::new();
-    let buf = if g.len <= SMALL {
-        &mut small[..g.len]
-    } else {
-        big.resize(g.len, T::default());
-        &mut big[..]
-    };
-    get(buf)?;
-    g.scatter(buf, row, to_f64);
-    Ok(())
 }
