@@ -102,7 +102,7 @@ macro_rules! numeric_accessors {
                     dst.len()
                 )));
             }
-            dst.copy_from_slice(values);
+            crate::core::scalar::copy_values(dst, values);
             Ok(())
         }
         /// The first (or only) element.

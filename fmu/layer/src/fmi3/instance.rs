@@ -15,7 +15,7 @@ use std::ffi::CString;
 use crate::abi::*;
 use crate::boundary::Registry;
 use crate::core::Core;
-use crate::core::scalar::Scalar;
+use crate::core::scalar::{Scalar, copy_values};
 use crate::core::snapshot::Snapshot;
 use crate::core::table::{ModelInfo, VarType, Variable};
 use crate::core::values::Slot;
@@ -357,7 +357,7 @@ impl<M: Exported> Instance<M> {
         let mut k = 0;
         for i in self.indices(vrs) {
             if let Some(src) = T::slice(&self.core.values.slots[i]) {
-                out[k..k + src.len()].copy_from_slice(src);
+                copy_values(&mut out[k..k + src.len()], src);
                 k += src.len();
             }
         }
@@ -384,7 +384,7 @@ impl<M: Exported> Instance<M> {
         for i in self.indices(vrs) {
             if let Some(dst) = T::slice_mut(&mut self.core.values.slots[i]) {
                 let n = dst.len();
-                dst.copy_from_slice(&vals[k..k + n]);
+                copy_values(dst, &vals[k..k + n]);
                 k += n;
             }
         }
