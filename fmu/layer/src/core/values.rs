@@ -60,9 +60,25 @@ impl Slot {
     }
 }
 
+#[cold]
+#[inline(never)]
 fn type_error(info: &ModelInfo, vr: u32, wanted: &str) -> ModelError {
     let ty = info.variable(vr).map_or("?", |v| v.ty.name());
     ModelError::new(format!("value reference {vr} is {ty}, not {wanted}"))
+}
+
+#[cold]
+#[inline(never)]
+fn unknown(vr: u32) -> ModelError {
+    ModelError::new(format!("unknown value reference {vr}"))
+}
+
+#[cold]
+#[inline(never)]
+fn length_error(vr: u32, got: usize, elements: usize) -> ModelError {
+    ModelError::new(format!(
+        "value reference {vr}: {got} values for {elements} elements"
+    ))
 }
 
 /// All values of an instance, indexed like [`ModelInfo::variables`].
@@ -96,11 +112,7 @@ macro_rules! numeric_accessors {
         pub fn $set(&mut self, vr: u32, values: &[$t]) -> Result<(), ModelError> {
             let dst = self.$get_mut(vr)?;
             if dst.len() != values.len() {
-                return Err(ModelError::new(format!(
-                    "value reference {vr}: {} values for {} elements",
-                    values.len(),
-                    dst.len()
-                )));
+                return Err(length_error(vr, values.len(), dst.len()));
             }
             crate::core::scalar::copy_values(dst, values);
             Ok(())
@@ -127,9 +139,10 @@ impl Values {
 
     #[inline]
     pub(crate) fn index(&self, vr: u32) -> Result<usize, ModelError> {
-        self.info
-            .index_of(vr)
-            .ok_or_else(|| ModelError::new(format!("unknown value reference {vr}")))
+        match self.info.index_of(vr) {
+            Some(i) => Ok(i),
+            None => Err(unknown(vr)),
+        }
     }
 
     #[inline]
