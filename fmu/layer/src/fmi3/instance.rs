@@ -351,6 +351,9 @@ impl<M: Exported> Instance<M> {
     /// `fmi3Get{Float64,...}` (spec 2.2.6.2).
     pub fn get_numeric<T: Scalar>(&mut self, func: &str, vrs: &[u32], out: &mut [T]) -> Res {
         self.require(func, Func::GetVariables)?;
+        if !self.needs_evaluation() && self.copy_up_to_date(vrs, out) {
+            return Ok(());
+        }
         let total = self.check_refs(func, vrs, |s| T::slice(s).map(<[T]>::len), T::NAME, false)?;
         self.check_count(func, total, out.len())?;
         self.evaluate_if_dirty(func)?;
@@ -362,6 +365,43 @@ impl<M: Exported> Instance<M> {
             }
         }
         Ok(())
+    }
+
+    /// Whether a get would evaluate the outputs first ([`Instance::evaluate_if_dirty`]).
+    fn needs_evaluation(&self) -> bool {
+        self.core.dirty
+            && matches!(
+                self.mode,
+                Mode::InitializationMode | Mode::EventMode | Mode::StepMode
+            )
+    }
+
+    /// A get of outputs that are up to date in one pass, checking while it
+    /// copies: `false` (the values in `out` then undefined) at the first
+    /// reference the checked path would look at more closely (unknown, of
+    /// another type, clocked) or if the sizes do not add up to `out`; that path
+    /// then answers the call (its refusal, or the values of a clocked
+    /// variable that may be read now).
+    fn copy_up_to_date<T: Scalar>(&self, vrs: &[u32], out: &mut [T]) -> bool {
+        let info = self.core.info;
+        let mut k = 0;
+        for &vr in vrs {
+            let Some(i) = info.index_of(vr) else {
+                return false;
+            };
+            if !info.variables[i].clocks.is_empty() {
+                return false;
+            }
+            let Some(src) = T::slice(&self.core.values.slots[i]) else {
+                return false;
+            };
+            let Some(dst) = out.get_mut(k..k + src.len()) else {
+                return false;
+            };
+            copy_values(dst, src);
+            k += src.len();
+        }
+        k == out.len()
     }
 
     /// `fmi3Set{Float64,...}` (spec 2.2.6.2): all values are checked (finite,
