@@ -108,6 +108,7 @@ macro_rules! describe_fmu {
             > = $crate::unload::LoadCell::new();
 
             impl $crate::Exported for $model {
+                #[inline]
                 fn info()
                 -> ::std::result::Result<&'static $crate::ModelInfo, &'static $crate::TableError>
                 {

@@ -175,6 +175,7 @@ impl<M: Exported> Core<M> {
     }
 
     /// The index and specification of clock `vr`.
+    #[inline]
     pub(crate) fn clock_index(&self, func: &str, vr: u32) -> Res<(usize, &'static ClockSpec)> {
         let i = self.lookup(func, vr)?;
         let info: &'static ModelInfo = self.info;

@@ -256,6 +256,7 @@ impl<M: Exported> Instance<M> {
 
     /// May variable `v` be written now? (spec 2.2.6 and the tables of allowed
     /// function calls in 2.3 and 4.2: causality, variability and mode).
+    #[inline]
     fn check_settable(&self, func: &str, v: &Variable) -> Res {
         let m = self.mode;
         let deny = |why: &str| Err(self.fail(func, format!("cannot set {:?}: {why}", v.name)));
