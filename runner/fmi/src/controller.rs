@@ -39,6 +39,11 @@ pub struct ControllerFmu {
     outputs: Vec<Var>,
     reader: OutputReader,
     in_event_mode: bool,
+    /// The `contact_valid` the FMU holds (set at an earlier tick, nothing else
+    /// set it since): a tick with the same flags does not set them again (a
+    /// variable keeps its value until it is set, FMI 3.0 2.2.6; the tick
+    /// computes with the same inputs). `None`: unknown, set at the next tick.
+    valid_held: Option<Vec<bool>>,
     /// `length_scale`, `mass_scale`, read in Initialization Mode.
     scales: Option<(f64, f64)>,
     /// `reference` = x(0) + Δr, latched at the first tick that computes x.
@@ -160,6 +165,7 @@ impl ControllerFmu {
             reader: OutputReader::new(&outputs),
             outputs,
             in_event_mode: false,
+            valid_held: None,
             scales: None,
             relative: None,
         })
@@ -203,6 +209,7 @@ impl ControllerFmu {
     }
 
     pub fn fmu_mut(&mut self) -> &mut Fmu3Cs {
+        self.valid_held = None;
         &mut self.fmu
     }
 
@@ -221,6 +228,7 @@ impl ControllerFmu {
     /// Restore a state saved by [`Self::save_state`] into this started instance:
     /// the FMU is then in Step Mode, the next tick enters Event Mode.
     pub fn restore_state(&mut self, bytes: &[u8]) -> Result<()> {
+        self.valid_held = None;
         self.fmu.restore_state(bytes)?;
         self.in_event_mode = false;
         Ok(())
@@ -233,6 +241,7 @@ impl SampledController for ControllerFmu {
     }
 
     fn start(&mut self, t0: f64, t_end: f64) -> Result<f64> {
+        self.valid_held = None;
         self.fmu.enter_initialization_mode(t0, Some(t_end))?;
         // The fmi crate has no fmi3GetIntervalDecimal: the interval of the `fixed`
         // periodic joints_clock is the parameter sample_period (INTERFACE.md).
@@ -286,9 +295,15 @@ impl SampledController for ControllerFmu {
         }
         let (valid, tau_v) = (self.contact_valid, self.tau);
         let relative = &mut self.relative;
+        // the flags are set only when they differ from those the FMU holds
+        let set_valid =
+            s.contacts_fresh && self.valid_held.as_deref() != Some(&s.contact_valid[..]);
+        if set_valid {
+            self.valid_held = None;
+        }
         let flags = self.fmu.clock_tick(self.in_event_mode, clocks, |f| {
             f.set_f64_group(g, buf)?;
-            if s.contacts_fresh {
+            if set_valid {
                 f.set_bool(valid, &s.contact_valid)?;
             }
             if let Some(r) = relative.as_mut() {
@@ -296,6 +311,9 @@ impl SampledController for ControllerFmu {
             }
             f.get_f64(tau_v, tau)
         })?;
+        if set_valid {
+            self.valid_held = Some(s.contact_valid.clone());
+        }
         self.in_event_mode = false;
         self.tau_last.copy_from_slice(tau);
         if flags.terminate_simulation {

@@ -132,24 +132,34 @@ impl Fmu3Cs {
         Ok(v)
     }
 
+    #[inline]
     pub(super) fn check(&self, v: Var, ty: VarType, len: usize) -> Result<()> {
         let ok = v.ty == ty || (ty == VarType::Int64 && v.ty == VarType::Enumeration);
+        if ok && len == v.size {
+            return Ok(());
+        }
+        Err(self.check_error(v, ty, len))
+    }
+
+    /// Why [`Self::check`] refuses (built out of line: the calls of every tick
+    /// pass).
+    #[cold]
+    #[inline(never)]
+    fn check_error(&self, v: Var, ty: VarType, len: usize) -> RunnerError {
+        let ok = v.ty == ty || (ty == VarType::Int64 && v.ty == VarType::Enumeration);
         if !ok {
-            return Err(RunnerError::TypeMismatch {
+            return RunnerError::TypeMismatch {
                 fmu: self.label.clone(),
                 name: self.vars[v.index].name.clone(),
                 actual: v.ty.to_string(),
                 expected: ty.name(),
-            });
+            };
         }
-        if len != v.size {
-            return Err(RunnerError::SizeMismatch {
-                fmu: self.label.clone(),
-                name: self.vars[v.index].name.clone(),
-                expected: v.size,
-                got: len,
-            });
+        RunnerError::SizeMismatch {
+            fmu: self.label.clone(),
+            name: self.vars[v.index].name.clone(),
+            expected: v.size,
+            got: len,
         }
-        Ok(())
     }
 }
