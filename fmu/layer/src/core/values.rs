@@ -60,9 +60,25 @@ impl Slot {
     }
 }
 
+#[cold]
+#[inline(never)]
 fn type_error(info: &ModelInfo, vr: u32, wanted: &str) -> ModelError {
     let ty = info.variable(vr).map_or("?", |v| v.ty.name());
     ModelError::new(format!("value reference {vr} is {ty}, not {wanted}"))
+}
+
+#[cold]
+#[inline(never)]
+fn unknown(vr: u32) -> ModelError {
+    ModelError::new(format!("unknown value reference {vr}"))
+}
+
+#[cold]
+#[inline(never)]
+fn length_error(vr: u32, got: usize, elements: usize) -> ModelError {
+    ModelError::new(format!(
+        "value reference {vr}: {got} values for {elements} elements"
+    ))
 }
 
 /// All values of an instance, indexed like [`ModelInfo::variables`].
@@ -75,6 +91,7 @@ pub struct Values {
 macro_rules! numeric_accessors {
     ($get:ident, $get_mut:ident, $set:ident, $scalar:ident, $t:ty, $variant:ident) => {
         /// The elements of a variable of this type.
+        #[inline]
         pub fn $get(&self, vr: u32) -> Result<&[$t], ModelError> {
             match self.slot(vr)? {
                 Slot::$variant(v) => Ok(v),
@@ -82,6 +99,7 @@ macro_rules! numeric_accessors {
             }
         }
         /// The elements of a variable of this type, mutable.
+        #[inline]
         pub fn $get_mut(&mut self, vr: u32) -> Result<&mut [$t], ModelError> {
             let i = self.index(vr)?;
             match &mut self.slots[i] {
@@ -90,19 +108,17 @@ macro_rules! numeric_accessors {
             }
         }
         /// Overwrites all elements (the slice length must match).
+        #[inline]
         pub fn $set(&mut self, vr: u32, values: &[$t]) -> Result<(), ModelError> {
             let dst = self.$get_mut(vr)?;
             if dst.len() != values.len() {
-                return Err(ModelError::new(format!(
-                    "value reference {vr}: {} values for {} elements",
-                    values.len(),
-                    dst.len()
-                )));
+                return Err(length_error(vr, values.len(), dst.len()));
             }
-            dst.copy_from_slice(values);
+            crate::core::scalar::copy_values(dst, values);
             Ok(())
         }
         /// The first (or only) element.
+        #[inline]
         pub fn $scalar(&self, vr: u32) -> Result<$t, ModelError> {
             self.$get(vr)?
                 .first()
@@ -121,12 +137,15 @@ impl Values {
         }
     }
 
+    #[inline]
     pub(crate) fn index(&self, vr: u32) -> Result<usize, ModelError> {
-        self.info
-            .index_of(vr)
-            .ok_or_else(|| ModelError::new(format!("unknown value reference {vr}")))
+        match self.info.index_of(vr) {
+            Some(i) => Ok(i),
+            None => Err(unknown(vr)),
+        }
     }
 
+    #[inline]
     fn slot(&self, vr: u32) -> Result<&Slot, ModelError> {
         Ok(&self.slots[self.index(vr)?])
     }
@@ -187,6 +206,7 @@ impl Values {
     }
 
     /// Whether a clock is active.
+    #[inline]
     pub fn clock_active(&self, vr: u32) -> Result<bool, ModelError> {
         match self.slot(vr)? {
             Slot::Clock { active, .. } => Ok(*active),

@@ -15,7 +15,7 @@ use std::ffi::CString;
 use crate::abi::*;
 use crate::boundary::Registry;
 use crate::core::Core;
-use crate::core::scalar::Scalar;
+use crate::core::scalar::{Scalar, copy_values};
 use crate::core::snapshot::Snapshot;
 use crate::core::table::{ModelInfo, VarType, Variable};
 use crate::core::values::Slot;
@@ -256,6 +256,7 @@ impl<M: Exported> Instance<M> {
 
     /// May variable `v` be written now? (spec 2.2.6 and the tables of allowed
     /// function calls in 2.3 and 4.2: causality, variability and mode).
+    #[inline]
     fn check_settable(&self, func: &str, v: &Variable) -> Res {
         let m = self.mode;
         let deny = |why: &str| Err(self.fail(func, format!("cannot set {:?}: {why}", v.name)));
@@ -300,20 +301,27 @@ impl<M: Exported> Instance<M> {
     }
 
     /// Validates the references of a get or set and returns the total number of
-    /// elements (spec 2.2.6.2: `nValues` is the sum of the sizes).
+    /// elements (spec 2.2.6.2: `nValues` is the sum of the sizes). `len` is the
+    /// number of elements of a slot of the wanted type (`None`: another type);
+    /// a slot holds exactly its variable's elements (the table's start values,
+    /// the fixed-length writes of the model and the checked shapes of a
+    /// restored state keep it so), so its length is the variable's size.
     fn check_refs(
         &self,
         func: &str,
         vrs: &[u32],
-        fits: impl Fn(&Slot) -> bool,
+        len: impl Fn(&Slot) -> Option<usize>,
         type_name: &str,
         set: bool,
     ) -> Res<usize> {
+        let info = self.core.info;
         let mut total = 0usize;
         for &vr in vrs {
-            let i = self.core.lookup(func, vr)?;
-            let v = &self.core.info.variables[i];
-            if !fits(&self.core.values.slots[i]) {
+            let Some(i) = info.index_of(vr) else {
+                return Err(self.core.unknown(func, vr));
+            };
+            let v = &info.variables[i];
+            let Some(n) = len(&self.core.values.slots[i]) else {
                 return Err(self.fail(
                     func,
                     format!(
@@ -322,13 +330,13 @@ impl<M: Exported> Instance<M> {
                         v.ty.name()
                     ),
                 ));
-            }
+            };
             if set {
                 self.check_settable(func, v)?;
-            } else {
+            } else if !v.clocks.is_empty() {
                 self.check_gettable(func, v)?;
             }
-            total += v.element_count();
+            total += n;
         }
         Ok(total)
     }
@@ -344,33 +352,72 @@ impl<M: Exported> Instance<M> {
     /// `fmi3Get{Float64,...}` (spec 2.2.6.2).
     pub fn get_numeric<T: Scalar>(&mut self, func: &str, vrs: &[u32], out: &mut [T]) -> Res {
         self.require(func, Func::GetVariables)?;
-        let total = self.check_refs(func, vrs, |s| T::slice(s).is_some(), T::NAME, false)?;
+        if !self.needs_evaluation() && self.copy_up_to_date(vrs, out) {
+            return Ok(());
+        }
+        let total = self.check_refs(func, vrs, |s| T::slice(s).map(<[T]>::len), T::NAME, false)?;
         self.check_count(func, total, out.len())?;
         self.evaluate_if_dirty(func)?;
         let mut k = 0;
         for i in self.indices(vrs) {
             if let Some(src) = T::slice(&self.core.values.slots[i]) {
-                out[k..k + src.len()].copy_from_slice(src);
+                copy_values(&mut out[k..k + src.len()], src);
                 k += src.len();
             }
         }
         Ok(())
     }
 
+    /// Whether a get would evaluate the outputs first ([`Instance::evaluate_if_dirty`]).
+    fn needs_evaluation(&self) -> bool {
+        self.core.dirty
+            && matches!(
+                self.mode,
+                Mode::InitializationMode | Mode::EventMode | Mode::StepMode
+            )
+    }
+
+    /// A get of outputs that are up to date in one pass, checking while it
+    /// copies: `false` (the values in `out` then undefined) at the first
+    /// reference the checked path would look at more closely (unknown, of
+    /// another type, clocked) or if the sizes do not add up to `out`; that path
+    /// then answers the call (its refusal, or the values of a clocked
+    /// variable that may be read now).
+    fn copy_up_to_date<T: Scalar>(&self, vrs: &[u32], out: &mut [T]) -> bool {
+        let info = self.core.info;
+        let mut k = 0;
+        for &vr in vrs {
+            let Some(i) = info.index_of(vr) else {
+                return false;
+            };
+            if !info.variables[i].clocks.is_empty() {
+                return false;
+            }
+            let Some(src) = T::slice(&self.core.values.slots[i]) else {
+                return false;
+            };
+            let Some(dst) = out.get_mut(k..k + src.len()) else {
+                return false;
+            };
+            copy_values(dst, src);
+            k += src.len();
+        }
+        k == out.len()
+    }
+
     /// `fmi3Set{Float64,...}` (spec 2.2.6.2): all values are checked (finite,
     /// within min/max, enumeration items) before any is written.
     pub fn set_numeric<T: Scalar>(&mut self, func: &str, vrs: &[u32], vals: &[T]) -> Res {
         self.require(func, Func::SetVariables)?;
-        let total = self.check_refs(func, vrs, |s| T::slice(s).is_some(), T::NAME, true)?;
+        let total = self.check_refs(func, vrs, |s| T::slice(s).map(<[T]>::len), T::NAME, true)?;
         self.check_count(func, total, vals.len())?;
+        let info = self.core.info;
         let mut k = 0;
         for i in self.indices(vrs) {
-            let v = &self.core.info.variables[i];
-            let n = v.element_count();
-            for x in &vals[k..k + n] {
-                if let Err(why) = x.check(v, self.core.info) {
-                    return Err(self.fail(func, format!("{:?}: {why}", v.name)));
-                }
+            let v = &info.variables[i];
+            let n = T::slice(&self.core.values.slots[i]).map_or(0, <[T]>::len);
+            if let Err(why) = T::check_all(&vals[k..k + n], v, info) {
+                return Err(self.fail(func, format!("{:?}: {why}", v.name)));
             }
             k += n;
         }
@@ -378,7 +425,7 @@ impl<M: Exported> Instance<M> {
         for i in self.indices(vrs) {
             if let Some(dst) = T::slice_mut(&mut self.core.values.slots[i]) {
                 let n = dst.len();
-                dst.copy_from_slice(&vals[k..k + n]);
+                copy_values(dst, &vals[k..k + n]);
                 k += n;
             }
         }
@@ -390,8 +437,16 @@ impl<M: Exported> Instance<M> {
     /// instance is freed.
     pub fn get_string(&mut self, func: &str, vrs: &[u32], out: &mut [fmi3String]) -> Res {
         self.require(func, Func::GetVariables)?;
-        let total =
-            self.check_refs(func, vrs, |s| matches!(s, Slot::String(_)), "String", false)?;
+        let total = self.check_refs(
+            func,
+            vrs,
+            |s| match s {
+                Slot::String(v) => Some(v.len()),
+                _ => None,
+            },
+            "String",
+            false,
+        )?;
         self.check_count(func, total, out.len())?;
         self.evaluate_if_dirty(func)?;
         let mut k = 0;
@@ -409,7 +464,16 @@ impl<M: Exported> Instance<M> {
     /// `fmi3SetString` with the strings already copied.
     pub fn set_string(&mut self, func: &str, vrs: &[u32], vals: Vec<CString>) -> Res {
         self.require(func, Func::SetVariables)?;
-        let total = self.check_refs(func, vrs, |s| matches!(s, Slot::String(_)), "String", true)?;
+        let total = self.check_refs(
+            func,
+            vrs,
+            |s| match s {
+                Slot::String(v) => Some(v.len()),
+                _ => None,
+            },
+            "String",
+            true,
+        )?;
         self.check_count(func, total, vals.len())?;
         let mut it = vals.into_iter();
         for i in self.indices(vrs) {
@@ -434,8 +498,16 @@ impl<M: Exported> Instance<M> {
         out: &mut [fmi3Binary],
     ) -> Res {
         self.require(func, Func::GetVariables)?;
-        let total =
-            self.check_refs(func, vrs, |s| matches!(s, Slot::Binary(_)), "Binary", false)?;
+        let total = self.check_refs(
+            func,
+            vrs,
+            |s| match s {
+                Slot::Binary(v) => Some(v.len()),
+                _ => None,
+            },
+            "Binary",
+            false,
+        )?;
         self.check_count(func, total, out.len())?;
         self.evaluate_if_dirty(func)?;
         let mut k = 0;
@@ -454,16 +526,29 @@ impl<M: Exported> Instance<M> {
     /// `fmi3SetBinary` with the bytes already copied.
     pub fn set_binary(&mut self, func: &str, vrs: &[u32], vals: Vec<Vec<u8>>) -> Res {
         self.require(func, Func::SetVariables)?;
-        let total = self.check_refs(func, vrs, |s| matches!(s, Slot::Binary(_)), "Binary", true)?;
+        let total = self.check_refs(
+            func,
+            vrs,
+            |s| match s {
+                Slot::Binary(v) => Some(v.len()),
+                _ => None,
+            },
+            "Binary",
+            true,
+        )?;
         self.check_count(func, total, vals.len())?;
         let mut k = 0;
         for i in self.indices(vrs) {
             let v = &self.core.info.variables[i];
+            let n = match &self.core.values.slots[i] {
+                Slot::Binary(b) => b.len(),
+                _ => 0,
+            };
             if let VarType::Binary {
                 max_size: Some(m), ..
             } = v.ty
             {
-                for b in &vals[k..k + v.element_count()] {
+                for b in &vals[k..k + n] {
                     if b.len() > m {
                         return Err(self.fail(
                             func,
@@ -472,7 +557,7 @@ impl<M: Exported> Instance<M> {
                     }
                 }
             }
-            k += v.element_count();
+            k += n;
         }
         let mut it = vals.into_iter();
         for i in self.indices(vrs) {

@@ -6,79 +6,107 @@ use grasp_master::Result;
 
 use super::{Fmu3Cs, Var, VarType};
 
-/// Output variables read together each tick (the recorders): a run of consecutive
-/// Float64 variables is one `fmi3GetFloat64` call with all their value references,
-/// a run of consecutive Int32 (UInt64) variables one `fmi3GetInt32`
-/// (`fmi3GetUInt64`) call, any other variable its own call; the values keep the
-/// variables' order.
+/// Output variables read together each tick (the recorders): every Float64
+/// variable in one `fmi3GetFloat64` call with all their value references, every
+/// Int32 (UInt64, Boolean) variable in one `fmi3GetInt32` (`fmi3GetUInt64`,
+/// `fmi3GetBoolean`) call, any other variable its own call; the values are
+/// appended in the variables' order, whatever the order of the calls (a get has
+/// no effect on the values of another, FMI 3.0 2.2.6.2).
 #[derive(Debug, Clone, Default)]
 pub struct OutputReader {
-    groups: Vec<OutputGroup>,
+    f64s: TypeGroup<f64>,
+    i32s: TypeGroup<i32>,
+    u64s: TypeGroup<u64>,
+    bools: TypeGroup<bool>,
+    /// Variables of the other types, read by [`Fmu3Cs::get_as_f64`].
+    others: Vec<Var>,
+    /// The values in the variables' order: runs of consecutive values of one
+    /// group's call.
+    plan: Vec<Run>,
     /// Each variable's value reference and its first element in the values read.
     offsets: Vec<(u32, usize)>,
     /// The number of values one [`Self::read`] appends.
     len: usize,
 }
 
+/// The variables of one type, read in one call into `buf` (kept: no allocation
+/// and no zeroing per read).
 #[derive(Debug, Clone)]
-enum OutputGroup {
-    Float64 {
-        vrs: Vec<u32>,
-        len: usize,
-        first: Var,
-    },
-    /// Int32 (`u64: false`) or UInt64 (`u64: true`) variables in one call.
-    Ints {
-        u64: bool,
-        vrs: Vec<u32>,
-        len: usize,
-        first: Var,
-    },
-    Other(Var),
+struct TypeGroup<T> {
+    vrs: Vec<u32>,
+    buf: Vec<T>,
+    first: Option<Var>,
 }
 
-/// Values read through a stack buffer up to this many elements (an integer group).
-const SMALL: usize = 64;
+impl<T> Default for TypeGroup<T> {
+    fn default() -> Self {
+        Self {
+            vrs: Vec::new(),
+            buf: Vec::new(),
+            first: None,
+        }
+    }
+}
+
+impl<T: Copy + Default> TypeGroup<T> {
+    /// Adds a variable; the run of the values it appends.
+    fn push(&mut self, v: Var) -> (usize, usize) {
+        self.first.get_or_insert(v);
+        self.vrs.push(v.vr);
+        let start = self.buf.len();
+        self.buf.resize(start + v.size, T::default());
+        (start, v.size)
+    }
+}
+
+/// Which group's values a run of the row takes.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Source {
+    F64,
+    I32,
+    U64,
+    Bool,
+    /// The `k`th of `others`.
+    Other(usize),
+}
+
+/// `len` values of a group's call, from its element `start`.
+#[derive(Debug, Clone, Copy)]
+struct Run {
+    source: Source,
+    start: usize,
+    len: usize,
+}
 
 impl OutputReader {
     pub fn new(vars: &[Var]) -> Self {
-        let mut groups: Vec<OutputGroup> = Vec::new();
-        let mut offsets = Vec::with_capacity(vars.len());
-        let mut len = 0;
+        let mut r = Self::default();
+        r.offsets.reserve(vars.len());
         for &v in vars {
-            offsets.push((v.vr, len));
-            len += v.size;
-            match (v.ty, groups.last_mut()) {
-                (VarType::Float64, Some(OutputGroup::Float64 { vrs, len, .. })) => {
-                    vrs.push(v.vr);
-                    *len += v.size;
+            r.offsets.push((v.vr, r.len));
+            r.len += v.size;
+            let (source, (start, len)) = match v.ty {
+                VarType::Float64 => (Source::F64, r.f64s.push(v)),
+                VarType::Int32 => (Source::I32, r.i32s.push(v)),
+                VarType::UInt64 => (Source::U64, r.u64s.push(v)),
+                VarType::Boolean => (Source::Bool, r.bools.push(v)),
+                _ => {
+                    r.others.push(v);
+                    (Source::Other(r.others.len() - 1), (0, v.size))
                 }
-                (VarType::Float64, _) => groups.push(OutputGroup::Float64 {
-                    vrs: vec![v.vr],
-                    len: v.size,
-                    first: v,
-                }),
-                (
-                    VarType::Int32 | VarType::UInt64,
-                    Some(OutputGroup::Ints { u64, vrs, len, .. }),
-                ) if *u64 == (v.ty == VarType::UInt64) => {
-                    vrs.push(v.vr);
-                    *len += v.size;
+            };
+            match r.plan.last_mut() {
+                Some(last)
+                    if last.source == source
+                        && !matches!(source, Source::Other(_))
+                        && last.start + last.len == start =>
+                {
+                    last.len += len;
                 }
-                (VarType::Int32 | VarType::UInt64, _) => groups.push(OutputGroup::Ints {
-                    u64: v.ty == VarType::UInt64,
-                    vrs: vec![v.vr],
-                    len: v.size,
-                    first: v,
-                }),
-                _ => groups.push(OutputGroup::Other(v)),
+                _ => r.plan.push(Run { source, start, len }),
             }
         }
-        Self {
-            groups,
-            offsets,
-            len,
-        }
+        r
     }
 
     /// Where the values of the variable with value reference `vr` start in what
@@ -98,62 +126,37 @@ impl OutputReader {
     }
 
     /// Appends the values of every variable, in order, to `out`.
-    pub fn read(&self, fmu: &mut Fmu3Cs, out: &mut Vec<f64>) -> Result<()> {
-        for g in &self.groups {
-            match g {
-                OutputGroup::Float64 { vrs, len, first } => {
-                    let start = out.len();
-                    out.resize(start + len, 0.0);
-                    let r = fmu.inst.get_float64(vrs, &mut out[start..]);
-                    fmu.st("fmi3GetFloat64", Some(*first), r)?;
+    pub fn read(&mut self, fmu: &mut Fmu3Cs, out: &mut Vec<f64>) -> Result<()> {
+        if let Some(first) = self.f64s.first {
+            let r = fmu.inst.get_float64(&self.f64s.vrs, &mut self.f64s.buf);
+            fmu.st("fmi3GetFloat64", Some(first), r)?;
+        }
+        if let Some(first) = self.i32s.first {
+            let r = fmu.inst.get_int32(&self.i32s.vrs, &mut self.i32s.buf);
+            fmu.st("fmi3GetInt32", Some(first), r)?;
+        }
+        if let Some(first) = self.u64s.first {
+            let r = fmu.inst.get_uint64(&self.u64s.vrs, &mut self.u64s.buf);
+            fmu.st("fmi3GetUInt64", Some(first), r)?;
+        }
+        if let Some(first) = self.bools.first {
+            let r = fmu.inst.get_boolean(&self.bools.vrs, &mut self.bools.buf);
+            fmu.st("fmi3GetBoolean", Some(first), r)?;
+        }
+        out.reserve(self.len);
+        for run in &self.plan {
+            let span = run.start..run.start + run.len;
+            match run.source {
+                Source::F64 => out.extend_from_slice(&self.f64s.buf[span]),
+                Source::I32 => out.extend(self.i32s.buf[span].iter().map(|&x| f64::from(x))),
+                Source::U64 => out.extend(self.u64s.buf[span].iter().map(|&x| x as f64)),
+                // a Boolean output is recorded as 0 or 1
+                Source::Bool => {
+                    out.extend(self.bools.buf[span].iter().map(|&b| f64::from(u8::from(b))))
                 }
-                OutputGroup::Ints {
-                    u64: false,
-                    vrs,
-                    len,
-                    first,
-                } => read_ints::<i32>(*len, out, f64::from, |buf| {
-                    let r = fmu.inst.get_int32(vrs, buf);
-                    fmu.st("fmi3GetInt32", Some(*first), r)
-                })?,
-                OutputGroup::Ints {
-                    u64: true,
-                    vrs,
-                    len,
-                    first,
-                } => read_ints::<u64>(
-                    *len,
-                    out,
-                    |x| x as f64,
-                    |buf| {
-                        let r = fmu.inst.get_uint64(vrs, buf);
-                        fmu.st("fmi3GetUInt64", Some(*first), r)
-                    },
-                )?,
-                OutputGroup::Other(v) => fmu.get_as_f64(*v, out)?,
+                Source::Other(k) => fmu.get_as_f64(self.others[k], out)?,
             }
         }
         Ok(())
     }
-}
-
-/// Reads `len` integers through `get` into a stack buffer (a heap one above `SMALL`)
-/// and appends them to `out` as f64.
-fn read_ints<T: Copy + Default>(
-    len: usize,
-    out: &mut Vec<f64>,
-    to_f64: impl Fn(T) -> f64,
-    get: impl FnOnce(&mut [T]) -> Result<()>,
-) -> Result<()> {
-    let mut small = [T::default(); SMALL];
-    let mut big = Vec::new();
-    let buf = if len <= SMALL {
-        &mut small[..len]
-    } else {
-        big.resize(len, T::default());
-        &mut big[..]
-    };
-    get(buf)?;
-    out.extend(buf.iter().map(|&x| to_f64(x)));
-    Ok(())
 }
