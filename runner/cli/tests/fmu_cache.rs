@@ -153,6 +153,7 @@ fn a_tampered_binary_of_the_same_size_is_never_used() {
 
 /// A cached file replaced by another of the same size and modification time (a
 /// rename over it) has another inode: a damaged entry, extracted again.
+#[cfg(unix)]
 #[test]
 fn a_binary_replaced_with_its_time_kept_is_never_used() {
     let Some(fmu) = common::fmu("HandObjectPlant") else {
@@ -182,6 +183,83 @@ fn a_binary_replaced_with_its_time_kept_is_never_used() {
     let used = std::fs::read(again.archive_path().join(plant_binary())).unwrap();
     assert!(used == original, "the replaced binary was used");
     drop(again);
+    let _ = std::fs::remove_dir_all(&root);
+}
+
+/// An import directory holds what the importer and the FMU read (the model
+/// description, the binaries, the resources), the entry's own files, and nothing
+/// else: no documentation, no `extra/`. `binaries/` is a link to the entry's, the
+/// resources a directory of the import's own (an FMU may write there).
+#[cfg(unix)]
+#[test]
+fn an_import_links_the_description_the_binaries_and_the_resources() {
+    use std::os::unix::fs::MetadataExt;
+    let Some(fmu) = common::fmu("HandObjectPlant") else {
+        return;
+    };
+    let root = scratch("layout");
+    // the plant FMU with resources added
+    let with = root.join("with-resources.fmu");
+    let mut src = zip::ZipArchive::new(std::fs::File::open(&fmu).unwrap()).unwrap();
+    let mut z = zip::ZipWriter::new(std::fs::File::create(&with).unwrap());
+    for i in 0..src.len() {
+        z.raw_copy_file(src.by_index(i).unwrap()).unwrap();
+    }
+    z.start_file(
+        "resources/tables/gains.txt",
+        zip::write::SimpleFileOptions::default(),
+    )
+    .unwrap();
+    z.write_all(b"1 2 3").unwrap();
+    z.finish().unwrap();
+    let import = fmu_cache::import(&with, &root).unwrap();
+    let dir = import.archive_path().to_path_buf();
+    let mut top: Vec<String> = std::fs::read_dir(&dir)
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .collect();
+    top.sort();
+    assert_eq!(top, ["binaries", "modelDescription.xml", "resources"]);
+    let entry = root.join(fmu_cache::key(&with).unwrap()).join("fmu");
+    assert!(
+        std::fs::symlink_metadata(dir.join("binaries"))
+            .unwrap()
+            .is_symlink()
+    );
+    assert_eq!(
+        std::fs::canonicalize(dir.join("binaries")).unwrap(),
+        std::fs::canonicalize(entry.join("binaries")).unwrap()
+    );
+    assert!(dir.join(plant_binary()).is_file());
+    assert!(
+        !std::fs::symlink_metadata(dir.join("resources"))
+            .unwrap()
+            .is_symlink()
+    );
+    assert_eq!(
+        std::fs::read(dir.join("resources/tables/gains.txt")).unwrap(),
+        b"1 2 3"
+    );
+    // the cached files themselves, not copies
+    for f in ["modelDescription.xml", "resources/tables/gains.txt"] {
+        assert_eq!(
+            std::fs::metadata(dir.join(f)).unwrap().ino(),
+            std::fs::metadata(entry.join(f)).unwrap().ino(),
+            "{f}"
+        );
+    }
+    assert!(
+        import
+            .instantiate_cs("plant", false, false, false, false, &[])
+            .is_ok()
+    );
+    drop(import);
+    assert!(!dir.exists(), "the import directory outlived its import");
+    assert!(
+        entry.join(plant_binary()).is_file(),
+        "the removal followed the link"
+    );
+    assert!(entry.join("resources/tables/gains.txt").is_file());
     let _ = std::fs::remove_dir_all(&root);
 }
 

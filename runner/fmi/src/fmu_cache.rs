@@ -104,7 +104,7 @@ pub fn import(path: &Path, root: &Path) -> Result<Fmi3Import, Error> {
         .prefix("fmi-rs")
         .tempdir_in(root)
         .map_err(|e| io_err("creating the import directory", e))?;
-    link_tree(&entry.join("fmu"), tmp.path()).map_err(|e| io_err("linking the FMU", e))?;
+    link_import(&entry.join("fmu"), &key, tmp.path()).map_err(|e| io_err("linking the FMU", e))?;
     let xml = fs::read_to_string(tmp.path().join("modelDescription.xml"))
         .map_err(|e| io_err("reading modelDescription.xml", e))?;
     Fmi3Import::new(tmp, &xml).map_err(Error::Import)
@@ -146,15 +146,19 @@ fn complete(entry: &Path) -> bool {
     n > 0
 }
 
-/// A file's size, inode number and modification time [ns since the epoch], as the
-/// manifest records them.
+/// A file's size, inode number (0 where there is none) and modification time [ns
+/// since the epoch; -1 before it], as the manifest records them.
 fn stamp_of(m: &fs::Metadata) -> (u64, u64, i128) {
-    use std::os::unix::fs::MetadataExt;
-    (
-        m.len(),
-        m.ino(),
-        i128::from(m.mtime()) * 1_000_000_000 + i128::from(m.mtime_nsec()),
-    )
+    #[cfg(unix)]
+    let ino = std::os::unix::fs::MetadataExt::ino(m);
+    #[cfg(not(unix))]
+    let ino = 0;
+    let mtime = m
+        .modified()
+        .ok()
+        .and_then(|t| t.duration_since(std::time::UNIX_EPOCH).ok())
+        .map_or(-1, |d| d.as_nanos() as i128);
+    (m.len(), ino, mtime)
 }
 
 /// Extracts `path` into a staging directory in `root`, writes its manifest, and
@@ -216,6 +220,63 @@ fn list_files(base: &Path, dir: &Path, out: &mut String) -> io::Result<()> {
     Ok(())
 }
 
+/// Makes the import directory `to` (in the cache's root, beside the entry `key`) of
+/// what the importer and the FMU read from the extracted FMU `fmu`:
+/// `modelDescription.xml` hard-linked, `binaries/` a relative symbolic link to the
+/// entry's (on Unix; elsewhere this platform's `binaries/<platform>/` linked file by
+/// file), and `resources/`, the one directory an FMU is told of and may write in,
+/// made anew with its files hard-linked. Documentation, sources, `extra/` and icons
+/// are left out: each directory made here is made and removed again in every run
+/// (on this project's ext4 machine, 0.1–0.3 ms each with its removal), and a
+/// five-platform FMU had a dozen.
+fn link_import(fmu: &Path, key: &str, to: &Path) -> io::Result<()> {
+    link_file(
+        &fmu.join("modelDescription.xml"),
+        &to.join("modelDescription.xml"),
+    )?;
+    if fmu.join("binaries").is_dir() {
+        link_binaries(fmu, key, to)?;
+    }
+    let resources = fmu.join("resources");
+    if resources.is_dir() {
+        fs::create_dir(to.join("resources"))?;
+        link_tree(&resources, &to.join("resources"))?;
+    }
+    Ok(())
+}
+
+#[cfg(unix)]
+fn link_binaries(_fmu: &Path, key: &str, to: &Path) -> io::Result<()> {
+    let target = Path::new("..").join(key).join("fmu").join("binaries");
+    std::os::unix::fs::symlink(target, to.join("binaries"))
+}
+
+#[cfg(not(unix))]
+fn link_binaries(fmu: &Path, _key: &str, to: &Path) -> io::Result<()> {
+    match fmi::fmi3::platform_folder(std::env::consts::OS, std::env::consts::ARCH) {
+        Ok(platform) => {
+            let sub = Path::new("binaries").join(platform);
+            if fmu.join(&sub).is_dir() {
+                fs::create_dir_all(to.join(&sub))?;
+                link_tree(&fmu.join(&sub), &to.join(&sub))?;
+            }
+            Ok(())
+        }
+        Err(_) => {
+            fs::create_dir(to.join("binaries"))?;
+            link_tree(&fmu.join("binaries"), &to.join("binaries"))
+        }
+    }
+}
+
+/// Hard-links `src` as `dst` (a copy where the file system refuses the link).
+fn link_file(src: &Path, dst: &Path) -> io::Result<()> {
+    if fs::hard_link(src, dst).is_err() {
+        fs::copy(src, dst)?;
+    }
+    Ok(())
+}
+
 /// Recreates the tree `from` under `to`: directories made, files hard-linked (copied
 /// where the file system refuses the link).
 fn link_tree(from: &Path, to: &Path) -> io::Result<()> {
@@ -226,8 +287,8 @@ fn link_tree(from: &Path, to: &Path) -> io::Result<()> {
         if t.is_dir() {
             fs::create_dir_all(&dst)?;
             link_tree(&src, &dst)?;
-        } else if t.is_file() && fs::hard_link(&src, &dst).is_err() {
-            fs::copy(&src, &dst)?;
+        } else if t.is_file() {
+            link_file(&src, &dst)?;
         }
     }
     Ok(())
