@@ -437,16 +437,7 @@ impl<M: Exported> Instance<M> {
     /// instance is freed.
     pub fn get_string(&mut self, func: &str, vrs: &[u32], out: &mut [fmi3String]) -> Res {
         self.require(func, Func::GetVariables)?;
-        let total = self.check_refs(
-            func,
-            vrs,
-            |s| match s {
-                Slot::String(v) => Some(v.len()),
-                _ => None,
-            },
-            "String",
-            false,
-        )?;
+        let total = self.check_refs(func, vrs, string_len, "String", false)?;
         self.check_count(func, total, out.len())?;
         self.evaluate_if_dirty(func)?;
         let mut k = 0;
@@ -464,16 +455,7 @@ impl<M: Exported> Instance<M> {
     /// `fmi3SetString` with the strings already copied.
     pub fn set_string(&mut self, func: &str, vrs: &[u32], vals: Vec<CString>) -> Res {
         self.require(func, Func::SetVariables)?;
-        let total = self.check_refs(
-            func,
-            vrs,
-            |s| match s {
-                Slot::String(v) => Some(v.len()),
-                _ => None,
-            },
-            "String",
-            true,
-        )?;
+        let total = self.check_refs(func, vrs, string_len, "String", true)?;
         self.check_count(func, total, vals.len())?;
         let mut it = vals.into_iter();
         for i in self.indices(vrs) {
@@ -498,16 +480,7 @@ impl<M: Exported> Instance<M> {
         out: &mut [fmi3Binary],
     ) -> Res {
         self.require(func, Func::GetVariables)?;
-        let total = self.check_refs(
-            func,
-            vrs,
-            |s| match s {
-                Slot::Binary(v) => Some(v.len()),
-                _ => None,
-            },
-            "Binary",
-            false,
-        )?;
+        let total = self.check_refs(func, vrs, binary_len, "Binary", false)?;
         self.check_count(func, total, out.len())?;
         self.evaluate_if_dirty(func)?;
         let mut k = 0;
@@ -526,16 +499,7 @@ impl<M: Exported> Instance<M> {
     /// `fmi3SetBinary` with the bytes already copied.
     pub fn set_binary(&mut self, func: &str, vrs: &[u32], vals: Vec<Vec<u8>>) -> Res {
         self.require(func, Func::SetVariables)?;
-        let total = self.check_refs(
-            func,
-            vrs,
-            |s| match s {
-                Slot::Binary(v) => Some(v.len()),
-                _ => None,
-            },
-            "Binary",
-            true,
-        )?;
+        let total = self.check_refs(func, vrs, binary_len, "Binary", true)?;
         self.check_count(func, total, vals.len())?;
         let mut k = 0;
         for i in self.indices(vrs) {
@@ -935,4 +899,20 @@ fn to_counter(x: f64, r: u64) -> u64 {
     #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)]
     let c = (x * r as f64).round() as u64;
     c
+}
+
+/// The number of strings a String slot holds (`None`: another type).
+fn string_len(s: &Slot) -> Option<usize> {
+    match s {
+        Slot::String(v) => Some(v.len()),
+        _ => None,
+    }
+}
+
+/// The number of values a Binary slot holds (`None`: another type).
+fn binary_len(s: &Slot) -> Option<usize> {
+    match s {
+        Slot::Binary(v) => Some(v.len()),
+        _ => None,
+    }
 }
