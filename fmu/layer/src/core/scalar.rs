@@ -22,22 +22,6 @@ pub trait Scalar: Copy + 'static {
     }
 }
 
-/// `dst.copy_from_slice(src)` (equal lengths) without a call into the C
-/// library's `memcpy` for the short variables of every tick (up to 16
-/// elements: a copy of constant size, inlined).
-#[inline]
-pub(crate) fn copy_values<T: Copy>(dst: &mut [T], src: &[T]) {
-    macro_rules! fixed {
-        ($($n:literal)*) => {
-            match src.len() {
-                $($n if dst.len() == $n => dst[..$n].copy_from_slice(&src[..$n]),)*
-                _ => dst.copy_from_slice(src),
-            }
-        };
-    }
-    fixed!(1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16)
-}
-
 macro_rules! unsupported_scalar {
     ($($t:ty => $n:literal),*) => {$(
         impl Scalar for $t {

@@ -114,7 +114,7 @@ macro_rules! numeric_accessors {
             if dst.len() != values.len() {
                 return Err(length_error(vr, values.len(), dst.len()));
             }
-            crate::core::scalar::copy_values(dst, values);
+            copy_values(dst, values);
             Ok(())
         }
         /// The first (or only) element.
@@ -265,4 +265,20 @@ impl Values {
             *x = t;
         }
     }
+}
+
+/// `dst.copy_from_slice(src)` (equal lengths) without a call into the C
+/// library's `memcpy` for the short variables of every tick (up to 16
+/// elements: a copy of constant size, inlined).
+#[inline]
+pub(crate) fn copy_values<T: Copy>(dst: &mut [T], src: &[T]) {
+    macro_rules! fixed {
+        ($($n:literal)*) => {
+            match src.len() {
+                $($n if dst.len() == $n => dst[..$n].copy_from_slice(&src[..$n]),)*
+                _ => dst.copy_from_slice(src),
+            }
+        };
+    }
+    fixed!(1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16)
 }
