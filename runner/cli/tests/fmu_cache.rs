@@ -10,9 +10,24 @@ use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
-use fmi::fmi3::Fmi3Model;
-use fmi::traits::FmiImport;
+use grasp_fmi::fmi3_raw::RawCs;
 use grasp_fmi::fmu_cache;
+use grasp_fmi::import::Import;
+
+/// An instance of `import` (the plant FMU) can be made and freed.
+fn instantiates(import: &Import) -> bool {
+    RawCs::instantiate(import, "plant", false, false).is_ok()
+}
+
+/// The names in `dir`.
+fn names_in(dir: &Path) -> Vec<String> {
+    let mut n: Vec<String> = std::fs::read_dir(dir)
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .collect();
+    n.sort();
+    n
+}
 
 fn scratch(name: &str) -> PathBuf {
     let d = std::env::temp_dir().join(format!("grasp-fmu-cache-{name}-{}", std::process::id()));
@@ -91,7 +106,8 @@ fn imports_through_the_cache_repair_a_damaged_entry_and_prune_old_ones() {
     let so = root.join(&key).join("fmu").join(plant_binary());
     let first = fmu_cache::import(&fmu, &root).unwrap();
     assert!(so.is_file());
-    assert!(first.archive_path().join(plant_binary()).is_file());
+    // an FMU without resources is read where the entry holds it
+    assert_eq!(first.archive_path(), root.join(&key).join("fmu"));
     let entries = std::fs::read_dir(&root)
         .unwrap()
         .filter(|e| {
@@ -102,22 +118,19 @@ fn imports_through_the_cache_repair_a_damaged_entry_and_prune_old_ones() {
     assert!(entries <= fmu_cache::MAX_ENTRIES, "{entries} entries kept");
     assert!(root.join(&key).is_dir(), "the entry in use was pruned");
     // an instance of the cached import works
-    let inst = first.instantiate_cs("plant", false, false, false, false, &[]);
-    assert!(inst.is_ok());
-    drop(inst);
-    let tmp = first.archive_path().to_path_buf();
+    assert!(instantiates(&first));
     drop(first);
-    assert!(!tmp.exists(), "the import directory outlived its import");
     assert!(so.is_file(), "dropping an import removed the cached file");
+    assert!(
+        names_in(&root).iter().all(|n| n.len() == 16),
+        "an import left a directory: {:?}",
+        names_in(&root)
+    );
     // a damaged entry (a truncated binary) is not used but extracted again
     std::fs::write(&so, b"truncated").unwrap();
     let second = fmu_cache::import(&fmu, &root).unwrap();
     assert!(std::fs::metadata(&so).unwrap().len() > 1_000_000);
-    assert!(
-        second
-            .instantiate_cs("plant", false, false, false, false, &[])
-            .is_ok()
-    );
+    assert!(instantiates(&second));
     drop(second);
     let _ = std::fs::remove_dir_all(&root);
 }
@@ -186,10 +199,11 @@ fn a_binary_replaced_with_its_time_kept_is_never_used() {
     let _ = std::fs::remove_dir_all(&root);
 }
 
-/// An import directory holds what the importer and the FMU read (the model
-/// description, the binaries, the resources), the entry's own files, and nothing
-/// else: no documentation, no `extra/`. `binaries/` is a link to the entry's, the
-/// resources a directory of the import's own (an FMU may write there).
+/// An FMU with resources gets an import directory of its own, which holds what the
+/// importer and the FMU read (the model description, the binaries, the resources),
+/// the entry's own files, and nothing else: no documentation, no `extra/`.
+/// `binaries/` is a link to the entry's, the resources a directory of the import's
+/// own (an FMU may write there). It is removed with the import.
 #[cfg(unix)]
 #[test]
 fn an_import_links_the_description_the_binaries_and_the_resources() {
@@ -214,13 +228,12 @@ fn an_import_links_the_description_the_binaries_and_the_resources() {
     z.finish().unwrap();
     let import = fmu_cache::import(&with, &root).unwrap();
     let dir = import.archive_path().to_path_buf();
-    let mut top: Vec<String> = std::fs::read_dir(&dir)
-        .unwrap()
-        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
-        .collect();
-    top.sort();
-    assert_eq!(top, ["binaries", "modelDescription.xml", "resources"]);
+    assert_eq!(
+        names_in(&dir),
+        ["binaries", "modelDescription.xml", "resources"]
+    );
     let entry = root.join(fmu_cache::key(&with).unwrap()).join("fmu");
+    assert_ne!(dir, entry);
     assert!(
         std::fs::symlink_metadata(dir.join("binaries"))
             .unwrap()
@@ -248,11 +261,7 @@ fn an_import_links_the_description_the_binaries_and_the_resources() {
             "{f}"
         );
     }
-    assert!(
-        import
-            .instantiate_cs("plant", false, false, false, false, &[])
-            .is_ok()
-    );
+    assert!(instantiates(&import));
     drop(import);
     assert!(!dir.exists(), "the import directory outlived its import");
     assert!(

@@ -26,7 +26,8 @@ pub fn fmi_version(fmu: &Path, option: &str) -> Result<Option<String>> {
     let Ok(f) = std::fs::File::open(fmu) else {
         return Ok(None);
     };
-    let Ok(mut z) = zip::ZipArchive::new(f) else {
+    // buffered: the central directory is read in a few calls, not one per field
+    let Ok(mut z) = zip::ZipArchive::new(std::io::BufReader::new(f)) else {
         return Ok(None);
     };
     let Ok(md) = z.by_name("modelDescription.xml") else {

@@ -3,7 +3,7 @@
 //!
 //! The `fmi` crate 0.8.0 keeps its instance pointer private and has no
 //! `fmi3GetFMUState`/`fmi3SerializeFMUState` (they are compiled out), so the
-//! runner instantiates through the same bindings itself (`Fmi3Import::binding`,
+//! runner instantiates through the same bindings itself ([`Import::binding`],
 //! one `dlopen` of the FMU's library) and implements the crate's `GetSet`,
 //! `Common` and `CoSimulation` traits the way the crate does; [`crate::fmu3`]
 //! uses it in place of `InstanceCS`. Messages go to the `log` crate exactly as
@@ -15,9 +15,9 @@
 use std::ffi::{CStr, CString};
 
 use fmi::EventFlags;
-use fmi::fmi3::import::Fmi3Import;
 use fmi::fmi3::{CoSimulation, Common, Fmi3Error, Fmi3Res, GetSet, VariableDependency, binding};
-use fmi::traits::FmiImport;
+
+use crate::import::Import;
 
 /// A raw status as the `fmi` crate's result (an unknown value is `Fatal`).
 fn res(s: binding::fmi3Status) -> Result<Fmi3Res, Fmi3Error> {
@@ -74,7 +74,7 @@ impl RawCs {
     /// `fmi3InstantiateCoSimulation` of the import's CoSimulation model, no
     /// intermediate variables.
     pub fn instantiate(
-        import: &Fmi3Import,
+        import: &Import,
         instance_name: &str,
         logging_on: bool,
         event_mode_used: bool,
@@ -89,7 +89,7 @@ impl RawCs {
         let name = cstr(instance_name)?;
         let token = cstr(&md.instantiation_token)?;
         // the same resource path as the `fmi` crate passes
-        let resources = import.canonical_resource_path_string();
+        let resources = import.resource_path()?;
         let resources = cstr(&resources)?;
         if binding.fmi3InstantiateCoSimulation.is_err() || binding.fmi3FreeInstance.is_err() {
             return Err(fmi::Error::Instantiation);

@@ -3,14 +3,17 @@
 //! The `fmi` crate imports an FMU by inflating the whole archive into a new temporary
 //! directory, about 5 MB and 20 ms for this project's two FMUs, in every run. For a
 //! campaign that starts one runner process per run, that is a large share of a short
-//! run. With the cache, each archive is extracted once into `DIR/<key>/fmu/`, and every
-//! import hard-links those files into a fresh temporary directory inside `DIR` (the
-//! same file system; a copy where linking fails), which the `fmi` crate then owns and
-//! removes as before.
+//! run. With the cache, each archive is extracted once into `DIR/<key>/fmu/`. An FMU
+//! without a `resources/` directory (this project's two) is then imported where the
+//! entry holds it: nothing is made or removed per run ([`crate::import`]). One with
+//! resources gets an import directory of its own inside `DIR` ([`link_import`]: the
+//! FMU is told that directory and may write in it), removed with the import.
 //!
-//! The key is the archive's length and, for each entry of its central directory, the
-//! name, CRC-32 and uncompressed size: a rebuilt FMU with any changed byte in any file
-//! gets a new key. An entry is used only once it is complete and intact. When it is
+//! The key is the archive's length and its central directory, which holds each
+//! entry's name, CRC-32 and sizes, hashed: a rebuilt FMU with any changed byte in any
+//! file gets a new key. The directory is found from the end record in two reads of
+//! the file; an archive where that does not work (ZIP64, data before the archive) is
+//! keyed by the names, CRC-32s and sizes the `zip` crate reads. An entry is used only once it is complete and intact. When it is
 //! extracted, every file's modification time is set to [`STAMP`], and its manifest
 //! lists every file with its size, inode number and modification time as the file
 //! system then reports them; all three are checked at each use, which reads no file's
@@ -31,8 +34,7 @@ use std::hash::{Hash, Hasher};
 use std::io;
 use std::path::{Path, PathBuf};
 
-use fmi::fmi3::import::Fmi3Import;
-use fmi::traits::FmiImport;
+use crate::import::Import;
 
 /// The environment variable naming the cache directory (unset or empty: no cache).
 pub const ENV: &str = "GRASP_RUNNER_FMU_CACHE";
@@ -57,22 +59,81 @@ pub fn dir_from_env() -> Option<PathBuf> {
         .map(PathBuf::from)
 }
 
-/// The cache key of an archive: its length and each central-directory entry's name,
-/// CRC-32 and size, hashed (16 hex digits).
+/// The cache key of an archive: its length and its central directory (which holds
+/// each entry's name, CRC-32 and sizes), hashed (16 hex digits). Two reads of the
+/// file; an archive whose directory is not found that way (ZIP64, a prefix before
+/// the archive) is keyed by each entry's name, CRC-32 and size as the `zip` crate
+/// reads them.
 pub fn key(path: &Path) -> io::Result<String> {
-    let file = fs::File::open(path)?;
+    let mut file = fs::File::open(path)?;
     let len = file.metadata()?.len();
-    let mut archive = zip::ZipArchive::new(file).map_err(io::Error::other)?;
     let mut h = std::collections::hash_map::DefaultHasher::new();
     len.hash(&mut h);
-    archive.len().hash(&mut h);
-    for i in 0..archive.len() {
-        let f = archive.by_index_raw(i).map_err(io::Error::other)?;
-        f.name().hash(&mut h);
-        f.crc32().hash(&mut h);
-        f.size().hash(&mut h);
+    match central_directory(&mut file, len)? {
+        Some(cd) => cd.hash(&mut h),
+        None => {
+            let mut archive =
+                zip::ZipArchive::new(io::BufReader::new(file)).map_err(io::Error::other)?;
+            archive.len().hash(&mut h);
+            for i in 0..archive.len() {
+                let f = archive.by_index_raw(i).map_err(io::Error::other)?;
+                f.name().hash(&mut h);
+                f.crc32().hash(&mut h);
+                f.size().hash(&mut h);
+            }
+        }
     }
     Ok(format!("{:016x}", h.finish()))
+}
+
+/// The bytes of a zip archive's central directory, found from its end-of-central-
+/// directory record (`None` where that needs ZIP64 or does not add up; the caller
+/// then reads the archive with the `zip` crate).
+fn central_directory(file: &mut fs::File, len: u64) -> io::Result<Option<Vec<u8>>> {
+    use std::io::{Read, Seek, SeekFrom};
+    const EOCD: [u8; 4] = *b"PK\x05\x06";
+    const EOCD_LEN: usize = 22;
+    const CENTRAL: [u8; 4] = *b"PK\x01\x02";
+    let tail_len = len.min((EOCD_LEN + u16::MAX as usize) as u64);
+    let tail_at = len - tail_len;
+    let mut tail = vec![0u8; tail_len as usize];
+    file.seek(SeekFrom::Start(tail_at))?;
+    file.read_exact(&mut tail)?;
+    let u16_at = |b: &[u8], i: usize| u16::from_le_bytes([b[i], b[i + 1]]);
+    let u32_at = |b: &[u8], i: usize| u32::from_le_bytes([b[i], b[i + 1], b[i + 2], b[i + 3]]);
+    // the last record whose comment runs exactly to the end of the file
+    let Some(at) = (0..tail.len().saturating_sub(EOCD_LEN - 1))
+        .rev()
+        .find(|&i| {
+            tail[i..i + 4] == EOCD
+                && i + EOCD_LEN + usize::from(u16_at(&tail, i + 20)) == tail.len()
+        })
+    else {
+        return Ok(None);
+    };
+    let entries = u16_at(&tail, at + 10);
+    let (size, offset) = (u32_at(&tail, at + 12), u32_at(&tail, at + 16));
+    let eocd_pos = tail_at + at as u64;
+    if entries == u16::MAX || size == u32::MAX || offset == u32::MAX {
+        return Ok(None); // ZIP64
+    }
+    let (size, offset) = (u64::from(size), u64::from(offset));
+    if offset + size != eocd_pos {
+        return Ok(None); // a prefix or a gap before the record
+    }
+    let cd = if offset >= tail_at {
+        let from = (offset - tail_at) as usize;
+        tail[from..from + size as usize].to_vec()
+    } else {
+        let mut cd = vec![0u8; size as usize];
+        file.seek(SeekFrom::Start(offset))?;
+        file.read_exact(&mut cd)?;
+        cd
+    };
+    if entries > 0 && cd.get(..4) != Some(&CENTRAL[..]) {
+        return Ok(None);
+    }
+    Ok(Some(cd))
 }
 
 /// Why [`import`] failed.
@@ -84,8 +145,11 @@ pub enum Error {
     Import(fmi::Error),
 }
 
-/// Imports `path` through the cache in `root` (created if missing).
-pub fn import(path: &Path, root: &Path) -> Result<Fmi3Import, Error> {
+/// Imports `path` through the cache in `root` (created if missing): an FMU without a
+/// `resources/` directory is read where the entry holds it (no directory is made or
+/// removed per run); one with resources gets an import directory of its own
+/// ([`link_import`]), since the FMU is told that directory and may write in it.
+pub fn import(path: &Path, root: &Path) -> Result<Import, Error> {
     let io_err = |what: &str, e: io::Error| Error::Cache(format!("{what}: {e}"));
     fs::create_dir_all(root).map_err(|e| io_err("creating the cache directory", e))?;
     let key = key(path).map_err(|e| io_err("reading the archive", e))?;
@@ -100,14 +164,18 @@ pub fn import(path: &Path, root: &Path) -> Result<Fmi3Import, Error> {
             .open(entry.join(MANIFEST))
             .and_then(|f| f.set_modified(std::time::SystemTime::now()));
     }
+    let fmu = entry.join("fmu");
+    let xml = fs::read_to_string(fmu.join("modelDescription.xml"))
+        .map_err(|e| io_err("reading modelDescription.xml", e))?;
+    if !fmu.join("resources").exists() {
+        return Import::kept(fmu, &xml).map_err(Error::Import);
+    }
     let tmp = tempfile::Builder::new()
         .prefix("fmi-rs")
         .tempdir_in(root)
         .map_err(|e| io_err("creating the import directory", e))?;
-    link_import(&entry.join("fmu"), &key, tmp.path()).map_err(|e| io_err("linking the FMU", e))?;
-    let xml = fs::read_to_string(tmp.path().join("modelDescription.xml"))
-        .map_err(|e| io_err("reading modelDescription.xml", e))?;
-    Fmi3Import::new(tmp, &xml).map_err(Error::Import)
+    link_import(&fmu, &key, tmp.path()).map_err(|e| io_err("linking the FMU", e))?;
+    Import::temp(tmp, &xml).map_err(Error::Import)
 }
 
 /// Whether `entry` holds every file of its manifest with its size, inode number and
@@ -320,5 +388,83 @@ fn prune(root: &Path, keep: &str) {
     let excess = entries.len() + 1 - MAX_ENTRIES;
     for (_, p) in entries.into_iter().take(excess) {
         let _ = fs::remove_dir_all(p);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::io::Write;
+
+    type Res<T> = std::result::Result<T, Box<dyn std::error::Error>>;
+
+    fn zip_bytes(comment: &str) -> Res<Vec<u8>> {
+        zip_with(comment, b"abc")
+    }
+
+    /// A stored (uncompressed) archive of two files, the second holding `so`.
+    fn zip_with(comment: &str, so: &[u8]) -> Res<Vec<u8>> {
+        let mut z = zip::ZipWriter::new(io::Cursor::new(Vec::new()));
+        for (name, data) in [("modelDescription.xml", &b"<x/>"[..]), ("b/m.so", so)] {
+            let stored = zip::write::SimpleFileOptions::default()
+                .compression_method(zip::CompressionMethod::Stored);
+            z.start_file(name, stored)?;
+            z.write_all(data)?;
+        }
+        z.set_comment(comment);
+        Ok(z.finish()?.into_inner())
+    }
+
+    fn cd_of(bytes: &[u8]) -> Res<Option<Vec<u8>>> {
+        let dir = tempfile::tempdir()?;
+        let path = dir.path().join("a.fmu");
+        fs::write(&path, bytes)?;
+        let mut f = fs::File::open(&path)?;
+        Ok(central_directory(&mut f, bytes.len() as u64)?)
+    }
+
+    #[test]
+    fn the_central_directory_is_found_from_the_end_or_not_at_all() -> Res<()> {
+        let plain = zip_bytes("")?;
+        let cd = cd_of(&plain)?.ok_or("no directory found")?;
+        assert_eq!(&cd[..4], b"PK\x01\x02");
+        // both names are in it, and it ends where the end record starts
+        let text = String::from_utf8_lossy(&cd);
+        assert!(text.contains("modelDescription.xml") && text.contains("b/m.so"));
+        let eocd = plain.len() - 22;
+        assert_eq!(&plain[eocd - cd.len()..eocd], &cd[..]);
+        // an archive comment, even one holding the record's signature, is skipped
+        let commented = zip_bytes("a comment with PK\u{5}\u{6} in it")?;
+        assert_eq!(cd_of(&commented)?.as_deref(), Some(&cd[..]));
+        // data before the archive: the offsets do not add up, the zip crate reads it
+        let mut prefixed = b"#!/bin/sh\n".to_vec();
+        prefixed.extend_from_slice(&plain);
+        assert_eq!(cd_of(&prefixed)?, None);
+        // not an archive; nothing at all
+        assert_eq!(cd_of(b"not a zip, not at all")?, None);
+        assert_eq!(cd_of(b"")?, None);
+        Ok(())
+    }
+
+    #[test]
+    fn a_prefixed_archive_is_keyed_through_the_zip_crate() -> Res<()> {
+        let dir = tempfile::tempdir()?;
+        let (a, b) = (dir.path().join("a.fmu"), dir.path().join("b.fmu"));
+        let prefixed = |so: &[u8]| -> Res<Vec<u8>> {
+            let mut p = b"#!/bin/sh\n".to_vec();
+            p.extend_from_slice(&zip_with("", so)?);
+            Ok(p)
+        };
+        // one byte of a file changed, the same length
+        let (pa, pb) = (prefixed(b"abc")?, prefixed(b"abd")?);
+        assert_eq!(pa.len(), pb.len());
+        fs::write(&a, &pa)?;
+        fs::write(&b, &pb)?;
+        assert_eq!(cd_of(&pa)?, None, "not the fast path");
+        let (ka, kb) = (key(&a)?, key(&b)?);
+        assert_eq!(ka.len(), 16);
+        assert_ne!(ka, kb);
+        assert_eq!(ka, key(&a)?);
+        Ok(())
     }
 }

@@ -19,9 +19,9 @@ use std::sync::Arc;
 use std::time::SystemTime;
 
 use fmi::fmi3::binding::Fmi3Binding;
-use fmi::fmi3::import::Fmi3Import;
-use fmi::traits::FmiImport;
 use grasp_master::Result;
+
+use crate::import::Import;
 
 /// Imports kept at most.
 pub const MAX_IMPORTS: usize = 8;
@@ -34,7 +34,7 @@ struct Entry {
     // Field order matters: the extra library handle is closed before the import's
     // directory (with the library) is removed.
     _library: Option<Fmi3Binding>,
-    import: Arc<Fmi3Import>,
+    import: Arc<Import>,
     workarounds: Vec<String>,
 }
 
@@ -79,8 +79,8 @@ fn key(path: &Path) -> Option<Key> {
 /// miss). A failed import is not cached.
 pub(crate) fn import_with(
     path: &Path,
-    import: impl FnOnce(&Path) -> Result<(Fmi3Import, Vec<String>)>,
-) -> Result<(Arc<Fmi3Import>, Vec<String>)> {
+    import: impl FnOnce(&Path) -> Result<(Import, Vec<String>)>,
+) -> Result<(Arc<Import>, Vec<String>)> {
     let installed = CACHE.with(|c| c.borrow().is_some());
     let key = if installed { key(path) } else { None };
     let Some(key) = key else {

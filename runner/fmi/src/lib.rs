@@ -4,8 +4,9 @@
 //! - [`fmu3::Fmu3Cs`]: one FMI 3.0 Co-Simulation instance, variables by name,
 //!   arrays, clocks, the spec's clock-tick call sequence ([`fmu3::Fmu3Cs::clock_tick`]);
 //!   [`fmi3_raw`]: the FMU-state calls the crate does not wrap.
-//! - [`fmu_cache`]: the opt-in cache of extracted FMUs; [`import_cache`]: the
-//!   in-process cache of imported FMUs of a long-lived runner.
+//! - [`import::Import`]: an imported FMU (its directory and its parsed model
+//!   description); [`fmu_cache`]: the opt-in cache of extracted FMUs;
+//!   [`import_cache`]: the in-process cache of imported FMUs of a long-lived runner.
 //! - [`controller::ControllerFmu`]: the `BlindGraspController` FMU as a
 //!   [`grasp_master::SampledController`].
 //! - [`plant::PlantFmuHand`]: the `HandObjectPlant` FMU as a [`grasp_master::Hand`]
@@ -23,6 +24,7 @@ mod coupling;
 pub mod fmi3_raw;
 pub mod fmu3;
 pub mod fmu_cache;
+pub mod import;
 pub mod import_cache;
 pub mod plant;
 

@@ -9,7 +9,6 @@ use fmi::fmi3::schema::{
     AbstractVariableTrait, ArrayableVariableTrait, Causality, Dimension, Fmi3ModelDescription,
     Variability, Variable,
 };
-use fmi::traits::FmiImport;
 use grasp_master::{Result, RunnerError};
 
 use super::enumerations::scan_enumerations;

@@ -38,10 +38,8 @@ mod vars;
 
 use std::collections::HashMap;
 
-use fmi::fmi3::import::Fmi3Import;
-use fmi::traits::FmiImport;
-
 use crate::fmi3_raw::RawCs;
+use crate::import::Import;
 
 pub use enumerations::scan_enumerations;
 pub use load::LoadOptions;
@@ -66,7 +64,7 @@ pub struct Fmu3Cs {
     can_get_and_set_fmu_state: bool,
     schema_workarounds: Vec<String>,
     /// Shared with [`crate::import_cache`] when that is installed.
-    import: std::sync::Arc<Fmi3Import>,
+    import: std::sync::Arc<Import>,
 }
 
 impl std::fmt::Debug for Fmu3Cs {

@@ -1,7 +1,6 @@
 //! The FMU state of an instance, serialised and restored (the calls the `fmi`
 //! crate does not wrap, in [`crate::fmi3_raw`]).
 
-use fmi::traits::FmiImport;
 use grasp_master::{Result, RunnerError};
 
 use super::{Fmu3Cs, fmu_log};

@@ -7,6 +7,8 @@ use std::path::Path;
 use fmi::fmi3::import::Fmi3Import;
 use grasp_master::{Result, RunnerError};
 
+use crate::import::Import;
+
 /// The error of an FMU at `path` that the `fmi` crate could not import.
 pub(super) fn load_error(path: &Path) -> impl Fn(fmi::Error) -> RunnerError + '_ {
     |source: fmi::Error| RunnerError::Load {
@@ -31,7 +33,7 @@ fn zip_error(path: &Path) -> impl Fn(zip::result::ZipError) -> RunnerError + '_ 
 /// attribute at a time. Everything else is parsed as shipped; the removed
 /// attributes are returned (and reported by
 /// [`Fmu3Cs::schema_workarounds`](super::Fmu3Cs::schema_workarounds)).
-pub(super) fn import_tolerant(path: &Path) -> Result<(Fmi3Import, Vec<String>)> {
+pub(super) fn import_tolerant(path: &Path) -> Result<(Import, Vec<String>)> {
     match import_as_shipped(path) {
         Ok(i) => return Ok((i, Vec::new())),
         Err(e) if unknown_field(&format!("{e:?}")).is_some() => {}
@@ -52,12 +54,12 @@ pub(super) fn import_tolerant(path: &Path) -> Result<(Fmi3Import, Vec<String>)> 
     let zipped = rezip(&mut archive, &xml, path)?;
     let import = fmi::import::new::<_, Fmi3Import>(std::io::Cursor::new(zipped))
         .map_err(load_error(path))?;
-    Ok((import, removed))
+    Ok((import.into(), removed))
 }
 
 /// `fmi::import::from_path`, through [`crate::fmu_cache`] when it is on (a cache
 /// that fails is warned about and bypassed).
-fn import_as_shipped(path: &Path) -> std::result::Result<Fmi3Import, fmi::Error> {
+fn import_as_shipped(path: &Path) -> std::result::Result<Import, fmi::Error> {
     match crate::fmu_cache::dir_from_env() {
         Some(root) => match crate::fmu_cache::import(path, &root) {
             Ok(i) => Ok(i),
@@ -68,10 +70,10 @@ fn import_as_shipped(path: &Path) -> std::result::Result<Fmi3Import, fmi::Error>
                     root.display(),
                     crate::fmu_cache::ENV
                 );
-                fmi::import::from_path::<Fmi3Import>(path)
+                fmi::import::from_path::<Fmi3Import>(path).map(Import::from)
             }
         },
-        None => fmi::import::from_path::<Fmi3Import>(path),
+        None => fmi::import::from_path::<Fmi3Import>(path).map(Import::from),
     }
 }
 
