@@ -707,12 +707,21 @@ impl RunPlan {
                 grasp_master::tactile::TactileTable::from_bytes_for_contacts(b, pair.n_contacts());
             pair.set_tactile(table?)?;
         }
-        let mu_v = match self.mu.or(pair.plant_mu()) {
+        let mu_v = match self.mu {
             Some(m) => m,
-            None => grasp_jobs::experiments::scenario_mu(
-                spec.scenario.as_deref().unwrap_or("paper-sim"),
-            )
-            .unwrap_or(paper::PAPER_MU),
+            None => {
+                // the plant's rule (its `mu` parameter if >= 0, else the scenario's),
+                // checked against what the plant publishes once it is initialised
+                let m = match plant_mu_parameter(&spec.plant_overrides) {
+                    Some(m) => m,
+                    None => grasp_jobs::experiments::scenario_mu(
+                        spec.scenario.as_deref().unwrap_or("paper-sim"),
+                    )
+                    .unwrap_or(paper::PAPER_MU),
+                };
+                pair.expect_plant_mu(m);
+                m
+            }
         };
         // the controller's friction settings of this run (its law, its settings, else
         // the FMU's defaults): Theorem 2's eps0 in the summary
@@ -723,6 +732,13 @@ impl RunPlan {
         .ok();
         Ok((pair, SummaryBuilder::with_friction(mu_v, friction), mu_v))
     }
+}
+
+/// The plant's `mu` parameter as `--plant-set` gives it (the last one), if it is a
+/// number >= 0 (the plant's override of its scenario's μ; below 0: the scenario's).
+fn plant_mu_parameter(overrides: &[(String, String)]) -> Option<f64> {
+    let (_, v) = overrides.iter().rev().find(|(k, _)| k == "mu")?;
+    v.trim().parse::<f64>().ok().filter(|m| *m >= 0.0)
 }
 
 fn cmd_run(a: RunArgs) -> Result<()> {

@@ -174,3 +174,40 @@ fn a_very_long_run_streams_in_constant_memory() {
     assert!(b < 400 * 1024, "RSS {b} KiB");
     assert!(b <= a + 16 * 1024, "RSS grew from {a} to {b} KiB");
 }
+
+/// The summary of `run` judges slip against the plant's μ: its `mu` parameter when
+/// `--plant-set mu=...` gives one (>= 0), else the scenario's; `--mu` overrides both.
+/// (The summary used the scenario's μ whatever the plant was given.)
+#[test]
+fn the_summary_judges_against_the_plants_mu() {
+    let (Some(c), Some(p)) = (
+        common::fmu("BlindGraspController"),
+        common::fmu("HandObjectPlant"),
+    ) else {
+        return;
+    };
+    let (c, p) = (c.to_string_lossy(), p.to_string_lossy());
+    let mu_of = |extra: &[&str]| {
+        let mut args = vec![
+            "run",
+            "--controller",
+            &*c,
+            "--plant",
+            &*p,
+            "--t-end",
+            "0.01",
+            "--out",
+            "none",
+        ];
+        args.extend_from_slice(extra);
+        let (code, out, err) = run(&args);
+        assert_eq!(code, 0, "{extra:?}: {err}");
+        let line = out.lines().find(|l| l.starts_with("contact 1:")).unwrap();
+        let at = line.find("(mu ").unwrap() + 4;
+        line[at..line[at..].find(')').unwrap() + at].to_owned()
+    };
+    assert_eq!(mu_of(&[]), "0.9");
+    assert_eq!(mu_of(&["--plant-set", "mu=0.5"]), "0.5");
+    assert_eq!(mu_of(&["--plant-set", "mu=-1"]), "0.9");
+    assert_eq!(mu_of(&["--plant-set", "mu=0.5", "--mu", "0.8"]), "0.8");
+}

@@ -85,6 +85,8 @@ pub struct LoadedPair {
     t_end: f64,
     coupling: Coupling,
     tactile: Option<TactileTable>,
+    /// The μ the run's summary uses, to be the plant's ([`Self::expect_plant_mu`]).
+    expected_mu: Option<f64>,
 }
 
 impl LoadedPair {
@@ -97,13 +99,28 @@ impl LoadedPair {
             t_end: spec.t_end,
             coupling: spec.coupling,
             tactile: spec.tactile.clone(),
+            expected_mu: None,
         })
     }
 
-    /// The plant's contact μ as its FMU publishes it (`contact_mu`; `None` if the
-    /// run stopped before the plant was initialised).
-    pub fn plant_mu(&self) -> Option<f64> {
-        self.hand.contact_mu()
+    /// The run's summary uses `mu` as the plant's contact μ: once the plant is
+    /// initialised, the μ its FMU publishes (`contact_mu`) must be that (relative
+    /// 1e-12), else the run's failure names both (a summary against another μ than
+    /// the plant's is never reported as the run's).
+    pub fn expect_plant_mu(&mut self, mu: f64) {
+        self.expected_mu = Some(mu);
+    }
+
+    /// The failure of [`Self::expect_plant_mu`], if the plant published another μ.
+    fn plant_mu_mismatch(&self) -> Option<RunnerError> {
+        let (want, got) = (self.expected_mu?, self.hand.contact_mu()?);
+        let same = (want - got).abs() <= 1e-12 * want.abs().max(got.abs());
+        (!same).then(|| {
+            RunnerError::Config(format!(
+                "the summary's mu = {want} is not the plant's contact mu = {got} (its \
+                 `contact_mu`); give the summary's with --mu"
+            ))
+        })
     }
 
     /// The hand's number of contacts (what a tactile table must be made for).
@@ -143,6 +160,7 @@ impl LoadedPair {
                 grasp_fmi::bus::run_bus_into(&mut self.controller, &mut self.hand, &opts, sink)?
             }
         };
+        let failure = failure.or_else(|| self.plant_mu_mismatch());
         Ok((failure, t.elapsed().as_secs_f64()))
     }
 
@@ -175,6 +193,7 @@ impl LoadedPair {
             cp,
             self.tactile.as_ref(),
         )?;
+        let failure = failure.or_else(|| self.plant_mu_mismatch());
         Ok((failure, t.elapsed().as_secs_f64()))
     }
 }
