@@ -373,13 +373,20 @@ fn an_fmi2_fmu_given_to_run_is_named_as_such() {
         return;
     }
     let d = tempfile::tempdir().unwrap();
-    for (flag, args) in [
-        ("--controller", [c2.to_str().unwrap(), p.to_str().unwrap()]),
-        ("--plant", [c.to_str().unwrap(), p2.to_str().unwrap()]),
-    ] {
-        let o = run_in(
-            d.path(),
-            &[
+    // through the FMU cache too, with the FMI 2.0 archives already extracted in it
+    // (the version is then read from the entry, not the archive)
+    let cache = d.path().join("cache");
+    for f in [&c2, &p2] {
+        assert!(grasp_fmi::fmu_cache::import(f, &cache).is_err());
+        assert!(grasp_fmi::fmu_cache::key(f).is_ok_and(|k| cache.join(k).is_dir()));
+    }
+    for through_cache in [false, true] {
+        for (flag, args) in [
+            ("--controller", [c2.to_str().unwrap(), p.to_str().unwrap()]),
+            ("--plant", [c.to_str().unwrap(), p2.to_str().unwrap()]),
+        ] {
+            let mut cmd = runner();
+            cmd.args([
                 "run",
                 "--controller",
                 args[0],
@@ -387,15 +394,23 @@ fn an_fmi2_fmu_given_to_run_is_named_as_such() {
                 args[1],
                 "--out",
                 "none",
-            ],
-        );
-        assert_ne!(o.code, Some(0));
-        assert!(
-            o.stderr.contains(flag) && o.stderr.contains("FMI 2.0") && o.stderr.contains("FMI 3.0"),
-            "{flag}: {}",
-            o.stderr
-        );
-        assert!(!o.stderr.contains("SimpleType"), "{}", o.stderr);
+            ])
+            .current_dir(d.path())
+            .env_remove(grasp_fmi::fmu_cache::ENV);
+            if through_cache {
+                cmd.env(grasp_fmi::fmu_cache::ENV, &cache);
+            }
+            let o = common::run_bounded(&mut cmd, d.path(), "grasp-runner run (FMI 2.0)", HANG);
+            assert_ne!(o.code, Some(0));
+            assert!(
+                o.stderr.contains(flag)
+                    && o.stderr.contains("FMI 2.0")
+                    && o.stderr.contains("FMI 3.0"),
+                "{flag}, through the cache {through_cache}: {}",
+                o.stderr
+            );
+            assert!(!o.stderr.contains("SimpleType"), "{}", o.stderr);
+        }
     }
 }
 

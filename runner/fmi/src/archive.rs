@@ -12,7 +12,8 @@ const MAX_MODEL_DESCRIPTION_BYTES: u64 = 16 << 20;
 
 /// The `fmiVersion` an FMU archive declares, if it can be read (a path that is
 /// not a regular file is refused by name; an unreadable archive is `Ok(None)`, for
-/// the importer to report).
+/// the importer to report). With the FMU cache on and a complete entry for the
+/// archive, its extracted `modelDescription.xml` is read instead of the archive.
 pub fn fmi_version(fmu: &Path, option: &str) -> Result<Option<String>> {
     let meta = std::fs::metadata(fmu)
         .map_err(|e| RunnerError::Config(format!("{option} {}: {e}", fmu.display())))?;
@@ -22,6 +23,9 @@ pub fn fmi_version(fmu: &Path, option: &str) -> Result<Option<String>> {
             fmu.display(),
             file_kind(&meta)
         )));
+    }
+    if let Some(md) = crate::fmu_cache::cached_model_description(fmu) {
+        return Ok(version_in(md));
     }
     let Ok(f) = std::fs::File::open(fmu) else {
         return Ok(None);
@@ -33,8 +37,13 @@ pub fn fmi_version(fmu: &Path, option: &str) -> Result<Option<String>> {
     let Ok(md) = z.by_name("modelDescription.xml") else {
         return Ok(None);
     };
-    // The attribute is on the root element, near the start: inflate only up to a
-    // little past its name (the whole file only when the name is not in it).
+    Ok(version_in(md))
+}
+
+/// The `fmiVersion` attribute in the model description `md` reads, if there is one.
+/// The attribute is on the root element, near the start: `md` is read only up to a
+/// little past its name (to its end only when the name is not in it).
+fn version_in(md: impl Read) -> Option<String> {
     const KEY: &[u8] = b"fmiVersion";
     let mut md = md.take(MAX_MODEL_DESCRIPTION_BYTES);
     let mut xml = Vec::new();
@@ -45,7 +54,7 @@ pub fn fmi_version(fmu: &Path, option: &str) -> Result<Option<String>> {
             Ok(0) => break,
             Ok(n) => n,
             Err(e) if e.kind() == std::io::ErrorKind::Interrupted => continue,
-            Err(_) => return Ok(None),
+            Err(_) => return None,
         };
         let from = xml.len().saturating_sub(KEY.len() - 1);
         xml.extend_from_slice(&chunk[..n]);
@@ -60,18 +69,12 @@ pub fn fmi_version(fmu: &Path, option: &str) -> Result<Option<String>> {
         }
     }
     let xml = String::from_utf8_lossy(&xml);
-    let Some(i) = xml.find("fmiVersion") else {
-        return Ok(None);
-    };
+    let i = xml.find("fmiVersion")?;
     let rest = xml[i + "fmiVersion".len()..].trim_start();
-    let Some(rest) = rest.strip_prefix('=') else {
-        return Ok(None);
-    };
+    let rest = rest.strip_prefix('=')?;
     let rest = rest.trim_start();
-    let Some(q) = rest.chars().next().filter(|c| *c == '"' || *c == '\'') else {
-        return Ok(None);
-    };
-    Ok(rest[1..].split(q).next().map(|v| quote_for_message(v, 20)))
+    let q = rest.chars().next().filter(|c| *c == '"' || *c == '\'')?;
+    rest[1..].split(q).next().map(|v| quote_for_message(v, 20))
 }
 
 /// Refuses an FMU that is not an FMI 3.0 one (`run`, `paper` and `experiments`

@@ -136,6 +136,18 @@ fn central_directory(file: &mut fs::File, len: u64) -> io::Result<Option<Vec<u8>
     Ok(Some(cd))
 }
 
+/// The extracted `modelDescription.xml` of `path`, opened, when the cache is on
+/// ([`ENV`]) and holds a complete entry for the archive (`None` otherwise: the caller
+/// reads the archive). Nothing is extracted or changed.
+pub fn cached_model_description(path: &Path) -> Option<fs::File> {
+    let root = dir_from_env()?;
+    let entry = root.join(key(path).ok()?);
+    if !complete(&entry) {
+        return None;
+    }
+    fs::File::open(entry.join("fmu").join("modelDescription.xml")).ok()
+}
+
 /// Why [`import`] failed.
 #[derive(Debug)]
 pub enum Error {
