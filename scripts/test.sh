@@ -26,9 +26,12 @@ cd "$ROOT"
 
 # Each step names the disk left: a full disk otherwise shows up as a wall of
 # unrelated test errors (fixtures that cannot unpack an FMU).
+# Each also names the time since the command started (the whole must stay under an
+# hour on a fresh 2-core machine; the figures say which step grew).
 step() {
-    printf '\n==> %s   [disk free: %s]\n' "$*" \
-        "$(df -h --output=avail "${CARGO_TARGET_DIR:-$ROOT}" 2>/dev/null | tail -1 | tr -d ' ')"
+    printf '\n==> %s   [disk free: %s, %d min %02d s in]\n' "$*" \
+        "$(df -h --output=avail "${CARGO_TARGET_DIR:-$ROOT}" 2>/dev/null | tail -1 | tr -d ' ')" \
+        $((SECONDS / 60)) $((SECONDS % 60))
 }
 export FMU_DIR="${FMU_DIR:-${CARGO_TARGET_DIR:-$ROOT/target}/fmu}"
 # The FMUs are packaged before the tests run: a test that cannot find one fails.
