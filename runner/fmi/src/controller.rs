@@ -3,6 +3,7 @@
 
 use std::path::Path;
 
+use grasp_master::record::ColumnKind;
 use grasp_master::{HandDims, Result, RunnerError, SampledController, SensorSample};
 
 use crate::coupling::CouplingVars;
@@ -35,7 +36,9 @@ pub struct ControllerFmu {
     sample_period: Var,
     /// The clocked `tau` of the last tick (recorded as `controller.tau[i]`).
     tau_last: Vec<f64>,
-    /// Every output that is not clocked (readable in Step Mode), by value reference.
+    /// Every output that is not clocked (readable in Step Mode), by value
+    /// reference: those recorded, all of them unless the sinks want fewer
+    /// ([`SampledController::select_record`]).
     outputs: Vec<Var>,
     reader: OutputReader,
     in_event_mode: bool,
@@ -343,6 +346,32 @@ impl SampledController for ControllerFmu {
             column_names(&self.fmu, *v, "controller", &mut names);
         }
         names
+    }
+
+    fn record_kinds(&self) -> Vec<ColumnKind> {
+        let mut kinds = vec![ColumnKind::Real; self.tau.size];
+        for v in &self.outputs {
+            kinds.extend(std::iter::repeat_n(v.ty.column_kind(), v.size));
+        }
+        kinds
+    }
+
+    /// Keeps the outputs with a wanted column (read whole: an FMI get reads a
+    /// variable's every element) and reads only those from now on; `tau` (the
+    /// tick's value, no FMI call) is always recorded.
+    fn select_record(&mut self, wanted: &[bool]) -> Result<Vec<String>> {
+        let mut at = self.tau.size;
+        let mut kept = Vec::with_capacity(self.outputs.len());
+        for v in &self.outputs {
+            let cols = at..at + v.size;
+            at += v.size;
+            if wanted.get(cols).is_none_or(|w| w.iter().any(|&x| x)) {
+                kept.push(*v);
+            }
+        }
+        self.reader = OutputReader::new(&kept);
+        self.outputs = kept;
+        Ok(self.record_names())
     }
 
     fn hand_model_scales(&self) -> Option<(f64, f64)> {

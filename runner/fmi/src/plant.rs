@@ -3,6 +3,7 @@
 
 use std::path::Path;
 
+use grasp_master::record::ColumnKind;
 use grasp_master::{Hand, HandDims, Result, RunnerError, SensorSample};
 
 use crate::coupling::CouplingVars;
@@ -42,6 +43,20 @@ struct SensorOffsets {
     contact_valid: usize,
 }
 
+impl SensorOffsets {
+    /// Where `q`, `n_g`, `p_fc`, `contact_valid` (in that order) are in what
+    /// `reader` reads (`None`: not all of them are read).
+    fn of(reader: &OutputReader, sensors: &[Var; 4]) -> Option<Self> {
+        let [q, n_g, p_fc, contact_valid] = sensors.map(|v| reader.offset_of(v.vr));
+        Some(Self {
+            q: q?,
+            n_g: n_g?,
+            p_fc: p_fc?,
+            contact_valid: contact_valid?,
+        })
+    }
+}
+
 /// The `HandObjectPlant` FMU as a [`Hand`] (Co-Simulation, no clocks, any step).
 pub struct PlantFmuHand {
     fmu: Fmu3Cs,
@@ -49,8 +64,12 @@ pub struct PlantFmuHand {
     tau: Var,
     n_g: Var,
     contact_valid: Var,
-    /// Every numeric output, by value reference (recorded each tick).
+    /// Every numeric output, by value reference (recorded each tick): all of
+    /// them unless the sinks want fewer ([`Hand::select_diagnostics`]).
     outputs: Vec<Var>,
+    /// `q`, `n_g`, `p_fc`, `contact_valid`: always among `outputs` when they are
+    /// outputs (the sensors are taken from the outputs' values).
+    sensors: [Var; 4],
     reader: OutputReader,
     /// Where the sensors are in the outputs' values (`None`: not all of them are
     /// outputs; then they are read on their own).
@@ -120,14 +139,8 @@ impl PlantFmuHand {
             fmu.set_override(k, val, &["tau"])?;
         }
         let reader = OutputReader::new(&outputs);
-        let sensor_offsets = (|| {
-            Some(SensorOffsets {
-                q: reader.offset_of(q.vr)?,
-                n_g: reader.offset_of(n_g.vr)?,
-                p_fc: reader.offset_of(p_fc.vr)?,
-                contact_valid: reader.offset_of(contact_valid.vr)?,
-            })
-        })();
+        let sensors = [q, n_g, p_fc, contact_valid];
+        let sensor_offsets = SensorOffsets::of(&reader, &sensors);
         let sensor_group = fmu.f64_group(&[q, n_g, p_fc])?;
         Ok(Self {
             fmu,
@@ -142,6 +155,7 @@ impl PlantFmuHand {
             sensor_group,
             reader,
             outputs,
+            sensors,
             mu: None,
             scales: None,
             // the FMU's default scenario is paper-sim (INTERFACE.md)
@@ -306,6 +320,36 @@ impl Hand for PlantFmuHand {
             column_names(&self.fmu, *v, "plant", &mut names);
         }
         names
+    }
+
+    fn diagnostic_kinds(&self) -> Vec<ColumnKind> {
+        let mut kinds = Vec::new();
+        for v in &self.outputs {
+            kinds.extend(std::iter::repeat_n(v.ty.column_kind(), v.size));
+        }
+        kinds
+    }
+
+    /// Keeps the outputs with a wanted column (read whole) and the sensors (read
+    /// with them each period), and reads only those from now on.
+    fn select_diagnostics(&mut self, wanted: &[bool]) -> Result<Vec<String>> {
+        self.outputs_fresh = false;
+        let mut at = 0;
+        let mut kept = Vec::with_capacity(self.outputs.len());
+        for v in &self.outputs {
+            let cols = at..at + v.size;
+            at += v.size;
+            if self.sensors.iter().any(|s| s.vr == v.vr)
+                || wanted.get(cols).is_none_or(|w| w.iter().any(|&x| x))
+            {
+                kept.push(*v);
+            }
+        }
+        self.reader = OutputReader::new(&kept);
+        self.sensor_offsets = SensorOffsets::of(&self.reader, &self.sensors);
+        self.outputs_now = Vec::with_capacity(self.reader.len());
+        self.outputs = kept;
+        Ok(self.diagnostic_names())
     }
 
     fn read_diagnostics(&mut self, out: &mut Vec<f64>) -> Result<()> {

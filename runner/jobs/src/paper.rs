@@ -6,7 +6,7 @@ use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
 use grasp_law::{LawKind, fmu_value};
-use grasp_master::record::{Recording, RowSink};
+use grasp_master::record::{ColumnKind, Recording, RowSink};
 use grasp_master::{Result, RunnerError};
 use grasp_replay::{ReplayOptions, apply_controller_settings, write_job_page};
 
@@ -178,6 +178,12 @@ impl SummaryBuilder {
 }
 
 impl RowSink for SummaryBuilder {
+    /// The columns of the slip metric (every real column, and the integer
+    /// columns it and the summary read: `controller.solver_status`, ...).
+    fn wants(&self, name: &str, kind: ColumnKind) -> bool {
+        self.slip.wants(name, kind)
+    }
+
     fn begin(&mut self, columns: &[String]) -> Result<()> {
         self.slip.begin(columns)?;
         self.err = array_columns(columns, "controller.task_error");

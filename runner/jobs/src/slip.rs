@@ -22,7 +22,7 @@
 use grasp_law::LawKind;
 use grasp_master::Result;
 use grasp_master::RunnerError;
-use grasp_master::record::{Recording, RowSink};
+use grasp_master::record::{ColumnKind, Recording, RowSink};
 
 /// δ, the relative slip tolerance: a contact is above μ when β > μ(1 + δ). 1000×
 /// the round-off of β (~1e-6) and below any physically meaningful difference
@@ -318,6 +318,25 @@ pub(crate) fn array_columns(columns: &[String], prefix: &str) -> Vec<usize> {
     out
 }
 
+/// The integer arrays the slip metric reads (`prefix[i]`).
+const WANTED_INTEGER_ARRAYS: [&str; 2] = ["plant.contact_valid", "plant.slipping"];
+
+/// Whether the slip metric or the run's summary ([`crate::paper::SummaryBuilder`])
+/// reads the column: every real column (the finiteness check of
+/// [`SlipReport::bounded`] covers each one; an integer column is finite by
+/// construction, so leaving one out changes nothing), `time`, and of the integer
+/// columns `controller.solver_status`, `plant.contact_valid[i]` and
+/// `plant.slipping[i]`. The figures from the rows of these columns only are
+/// those from the full rows.
+pub(crate) fn summary_wants(name: &str, kind: ColumnKind) -> bool {
+    kind == ColumnKind::Real
+        || name == "time"
+        || name == "controller.solver_status"
+        || WANTED_INTEGER_ARRAYS
+            .iter()
+            .any(|p| name.strip_prefix(p).is_some_and(|r| r.starts_with('[')))
+}
+
 /// The sum of `row` in four interleaved partial sums: finite exactly when every
 /// value is finite and the sum does not overflow.
 fn finite_sum(row: &[f64]) -> f64 {
@@ -534,6 +553,10 @@ fn norm3(row: &[f64], cols: &[usize]) -> f64 {
 }
 
 impl RowSink for SlipBuilder {
+    fn wants(&self, name: &str, kind: ColumnKind) -> bool {
+        summary_wants(name, kind)
+    }
+
     fn begin(&mut self, columns: &[String]) -> Result<()> {
         self.time = columns.iter().position(|c| c == "time");
         self.beta = array_columns(columns, "plant.required_friction");

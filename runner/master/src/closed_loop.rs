@@ -21,7 +21,7 @@
 use crate::controller::SampledController;
 use crate::error::{Result, RunnerError};
 use crate::hand::{Hand, SensorSample};
-use crate::record::{Recording, RowSink};
+use crate::record::{ColumnKind, Recording, RowSink};
 use crate::schedule::TickGrid;
 use crate::tactile::TactileTable;
 
@@ -80,6 +80,41 @@ where
         )));
     }
     Ok(())
+}
+
+/// The columns of the rows: `time`, `tick`, the controller's and the hand's
+/// recorded signals, each side asked to leave out the columns `sink` does not
+/// want ([`RowSink::wants`]; a summary with no file reads a few integer
+/// columns only), and asked nothing when the sink wants them all.
+fn recorded_columns<C, H>(
+    controller: &mut C,
+    hand: &mut H,
+    sink: &dyn RowSink,
+) -> Result<Vec<String>>
+where
+    C: SampledController + ?Sized,
+    H: Hand + ?Sized,
+{
+    let wanted = |names: &[String], kinds: &[ColumnKind]| -> Option<Vec<bool>> {
+        let w: Vec<bool> = names
+            .iter()
+            .enumerate()
+            .map(|(i, n)| sink.wants(n, kinds.get(i).copied().unwrap_or(ColumnKind::Real)))
+            .collect();
+        (!w.iter().all(|&x| x)).then_some(w)
+    };
+    let mut columns = vec!["time".to_owned(), "tick".to_owned()];
+    let names = controller.record_names();
+    match wanted(&names, &controller.record_kinds()) {
+        None => columns.extend(names),
+        Some(w) => columns.extend(controller.select_record(&w)?),
+    }
+    let names = hand.diagnostic_names();
+    match wanted(&names, &hand.diagnostic_kinds()) {
+        None => columns.extend(names),
+        Some(w) => columns.extend(hand.select_diagnostics(&w)?),
+    }
+    Ok(columns)
 }
 
 /// Run the closed loop over [t0, t_end] and return the recording
@@ -225,9 +260,14 @@ where
         }
     };
 
-    let mut columns = vec!["time".to_owned(), "tick".to_owned()];
-    columns.extend(controller.record_names());
-    columns.extend(hand.diagnostic_names());
+    let columns = match recorded_columns(controller, hand, sink) {
+        Ok(c) => c,
+        Err(e) => {
+            let _ = controller.stop();
+            let _ = hand.stop();
+            return Err(e);
+        }
+    };
     sink.begin(&columns)?;
 
     let mut sensors = SensorSample::zeros(dh);

@@ -10,6 +10,7 @@
 
 use crate::error::Result;
 use crate::hand::{HandDims, SensorSample};
+use crate::record::ColumnKind;
 
 /// A discrete-time controller closed over a [`crate::hand::Hand`].
 pub trait SampledController {
@@ -22,6 +23,19 @@ pub trait SampledController {
     fn advance(&mut self, t: f64, h: f64) -> Result<()>;
     /// Names of the signals recorded each tick (`controller.tau[0]`, ...).
     fn record_names(&self) -> Vec<String>;
+    /// The kind of each column of [`Self::record_names`], in order (default:
+    /// every one [`ColumnKind::Real`]).
+    fn record_kinds(&self) -> Vec<ColumnKind> {
+        vec![ColumnKind::Real; self.record_names().len()]
+    }
+    /// From now on record only (at least) the columns of [`Self::record_names`]
+    /// whose `wanted` is true (a controller may keep more: a variable is read
+    /// whole); returns the names of the columns [`Self::record`] appends from
+    /// then on, which [`Self::record_names`] then also says. Default: every
+    /// column, as before.
+    fn select_record(&mut self, _wanted: &[bool]) -> Result<Vec<String>> {
+        Ok(self.record_names())
+    }
     /// (length_scale, mass_scale) of the controller's hand model, if known (after
     /// `start`): checked against the hand's before the first tick.
     fn hand_model_scales(&self) -> Option<(f64, f64)> {

@@ -6,6 +6,7 @@
 //! (`examples/paper_linked.rs`).
 
 use crate::error::Result;
+use crate::record::ColumnKind;
 
 /// Sizes shared by controller and hand.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -61,6 +62,19 @@ pub trait Hand {
     /// Names of the extra signals recorded each tick (`plant.object_position[0]`, ...).
     fn diagnostic_names(&self) -> Vec<String> {
         Vec::new()
+    }
+    /// The kind of each column of [`Hand::diagnostic_names`], in order (default:
+    /// every one [`ColumnKind::Real`]).
+    fn diagnostic_kinds(&self) -> Vec<ColumnKind> {
+        vec![ColumnKind::Real; self.diagnostic_names().len()]
+    }
+    /// From now on record only (at least) the columns of
+    /// [`Hand::diagnostic_names`] whose `wanted` is true; returns the names of the
+    /// columns [`Hand::read_diagnostics`] appends from then on (as
+    /// [`SampledController::select_record`](crate::SampledController::select_record)).
+    /// Default: every column.
+    fn select_diagnostics(&mut self, _wanted: &[bool]) -> Result<Vec<String>> {
+        Ok(self.diagnostic_names())
     }
     /// Append the diagnostic values, in [`Hand::diagnostic_names`] order.
     fn read_diagnostics(&mut self, _out: &mut Vec<f64>) -> Result<()> {

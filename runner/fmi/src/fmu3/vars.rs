@@ -2,6 +2,7 @@
 //! causalities a master tells apart, and the resolved handle ([`Var`]) that the
 //! per-tick calls check by type tag and length only.
 
+use grasp_master::record::ColumnKind;
 use grasp_master::{Result, RunnerError};
 
 use super::Fmu3Cs;
@@ -50,6 +51,16 @@ impl VarType {
     /// Whether [`Fmu3Cs::get_as_f64`] can read it (numbers and booleans).
     pub fn is_numeric(self) -> bool {
         !matches!(self, VarType::String | VarType::Binary | VarType::Clock)
+    }
+
+    /// The kind of a recorded column of this type: Float32 and Float64 are
+    /// [`ColumnKind::Real`], every other numeric or Boolean type
+    /// [`ColumnKind::Integer`] (finite as f64 by construction).
+    pub fn column_kind(self) -> ColumnKind {
+        match self {
+            VarType::Float32 | VarType::Float64 => ColumnKind::Real,
+            _ => ColumnKind::Integer,
+        }
     }
 }
 

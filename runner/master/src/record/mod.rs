@@ -25,6 +25,16 @@ pub use output_paths::{check_output_dir, create_output_file};
 pub use recording::{MAX_PREALLOCATED_ROWS, Recording};
 pub use run_csv::RunCsv;
 
+/// What a recorded column holds, as far as a sink that reads only some columns
+/// cares ([`RowSink::wants`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum ColumnKind {
+    /// A real number (Float64, Float32): it may be NaN or infinite.
+    Real,
+    /// An integer, a Boolean (0 or 1) or an enumeration: finite by construction.
+    Integer,
+}
+
 /// Where the master puts its rows, one per tick: in memory ([`Recording`]),
 /// streamed to a CSV file ([`CsvSink`]), folded into a summary, or several of
 /// these at once ([`Tee`]). A streaming sink keeps memory constant whatever the
@@ -34,6 +44,14 @@ pub trait RowSink {
     fn begin(&mut self, columns: &[String]) -> Result<()>;
     /// One row, `row.len()` = the number of columns.
     fn push(&mut self, row: &[f64]) -> Result<()>;
+    /// Whether the sink reads the column `name` (of `kind`) at all. The loop may
+    /// leave out of the rows the columns no sink wants (and the FMUs' reads of
+    /// them), at the granularity of a variable: a sink still gets, and must
+    /// accept, columns it does not want. Default: every column (a file, a
+    /// recording).
+    fn wants(&self, _name: &str, _kind: ColumnKind) -> bool {
+        true
+    }
     /// After the last row (also after a failed run: what came out is kept).
     fn finish(&mut self) -> Result<()> {
         Ok(())
@@ -51,6 +69,9 @@ impl RowSink for Tee<'_> {
     fn push(&mut self, row: &[f64]) -> Result<()> {
         self.0.push(row)?;
         self.1.push(row)
+    }
+    fn wants(&self, name: &str, kind: ColumnKind) -> bool {
+        self.0.wants(name, kind) || self.1.wants(name, kind)
     }
     fn finish(&mut self) -> Result<()> {
         let a = self.0.finish();
