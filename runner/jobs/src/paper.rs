@@ -100,7 +100,9 @@ pub struct SummaryBuilder {
     pos_first: Vec<f64>,
     pos_last: Vec<f64>,
     solver_nonzero_ticks: usize,
-    status_hist: std::collections::BTreeMap<i64, usize>,
+    /// (status code, ticks), in the order the codes first came (a handful of
+    /// codes: found by a scan, the last one first).
+    status_hist: Vec<(i64, usize)>,
 }
 
 impl SummaryBuilder {
@@ -123,14 +125,16 @@ impl SummaryBuilder {
             pos_first: Vec::new(),
             pos_last: Vec::new(),
             solver_nonzero_ticks: 0,
-            status_hist: std::collections::BTreeMap::new(),
+            status_hist: Vec::new(),
         }
     }
 
     /// The controller's `solver_status` histogram of the rows seen so far
     /// (status code, ticks), in code order.
     pub fn status_histogram(&self) -> Vec<(i64, usize)> {
-        self.status_hist.iter().map(|(&c, &n)| (c, n)).collect()
+        let mut h = self.status_hist.clone();
+        h.sort_unstable_by_key(|&(c, _)| c);
+        h
     }
 
     /// Rows seen so far.
@@ -206,7 +210,11 @@ impl RowSink for SummaryBuilder {
         if let Some(si) = self.status {
             let code = row[si];
             if code.is_finite() {
-                *self.status_hist.entry(code as i64).or_default() += 1;
+                let code = code as i64;
+                match self.status_hist.iter_mut().rev().find(|(c, _)| *c == code) {
+                    Some((_, n)) => *n += 1,
+                    None => self.status_hist.push((code, 1)),
+                }
             }
         }
         for (e, &j) in self.last_err.iter_mut().zip(&self.err) {

@@ -362,12 +362,13 @@ pub struct SlipBuilder {
     mu_tilde: f64,
     // columns
     time: Option<usize>,
-    beta: Vec<usize>,
-    valid: Vec<usize>,
+    /// Per contact (one per `plant.required_friction[i]`).
+    cols: Vec<ContactCols>,
     slipping: Vec<usize>,
     err: Vec<usize>,
-    planned: Vec<usize>,
-    force: Vec<usize>,
+    /// Every contact has its `plant.contact_force` and
+    /// `controller.planned_contact_forces` columns (Theorem 2's pairs).
+    have_forces: bool,
     status: Option<usize>,
     finite_cols: Vec<(usize, String)>,
     // state
@@ -375,24 +376,41 @@ pub struct SlipBuilder {
     t_first: f64,
     t_last: f64,
     contacts: Vec<ContactSlip>,
-    above: Vec<usize>,
-    tension: Vec<usize>,
-    graded: Vec<[usize; 3]>,
-    raw: Vec<usize>,
+    /// Per contact, beside `contacts`.
+    acc: Vec<ContactAcc>,
     any_ticks: usize,
     first_any: Option<f64>,
     last_any: Option<f64>,
     slipping_any: usize,
     nonfinite: Option<(String, f64)>,
     errs: Vec<ErrRow>,
-    last_valid: Vec<bool>,
-    /// The previous row's planned margins (None: no pair possible) and time.
-    prev_plan: Vec<Option<f64>>,
-    // per-row scratch (kept to not allocate per row)
-    slip_here: Vec<bool>,
-    plan_now: Vec<Option<f64>>,
+    /// The previous row's time.
     prev_t: f64,
     thm: Theorem2,
+}
+
+/// One contact's columns of a row.
+#[derive(Debug, Clone)]
+struct ContactCols {
+    /// `plant.required_friction[i]`.
+    beta: usize,
+    /// `plant.contact_valid[i]` (`None`: not recorded, the contact counts as valid).
+    valid: Option<usize>,
+    /// `plant.contact_force[3i..3i+3]` and `controller.planned_contact_forces[3i..3i+3]`
+    /// (used when [`SlipBuilder::have_forces`]).
+    force: [usize; 3],
+    planned: [usize; 3],
+}
+
+/// One contact's counts of the rows seen so far.
+#[derive(Debug, Clone, Default)]
+struct ContactAcc {
+    above: usize,
+    tension: usize,
+    graded: [usize; 3],
+    raw: usize,
+    /// The previous row's planned margin (`None`: no pair possible).
+    prev_plan: Option<f64>,
 }
 
 /// The stability check compares the task error after this fraction of the run (its
@@ -416,32 +434,23 @@ impl SlipBuilder {
             friction,
             mu_tilde,
             time: None,
-            beta: Vec::new(),
-            valid: Vec::new(),
+            cols: Vec::new(),
             slipping: Vec::new(),
             err: Vec::new(),
-            planned: Vec::new(),
-            force: Vec::new(),
+            have_forces: false,
             status: None,
             finite_cols: Vec::new(),
             n: 0,
             t_first: f64::NAN,
             t_last: f64::NAN,
             contacts: Vec::new(),
-            above: Vec::new(),
-            tension: Vec::new(),
-            graded: Vec::new(),
-            raw: Vec::new(),
+            acc: Vec::new(),
             any_ticks: 0,
             first_any: None,
             last_any: None,
             slipping_any: 0,
             nonfinite: None,
             errs: Vec::new(),
-            last_valid: Vec::new(),
-            prev_plan: Vec::new(),
-            slip_here: Vec::new(),
-            plan_now: Vec::new(),
             prev_t: f64::NAN,
             thm: Theorem2 {
                 friction,
@@ -478,14 +487,14 @@ impl SlipBuilder {
             0.0
         };
         let mut contacts = self.contacts.clone();
-        for (i, c) in contacts.iter_mut().enumerate() {
-            c.above_ticks = self.above[i];
-            c.time_above_mu = self.above[i] as f64 * ts;
-            c.tension_ticks = self.tension[i];
-            c.tension_time = self.tension[i] as f64 * ts;
-            c.time_above_mu_raw = self.raw[i] as f64 * ts;
+        for (c, a) in contacts.iter_mut().zip(&self.acc) {
+            c.above_ticks = a.above;
+            c.time_above_mu = a.above as f64 * ts;
+            c.tension_ticks = a.tension;
+            c.tension_time = a.tension as f64 * ts;
+            c.time_above_mu_raw = a.raw as f64 * ts;
             for g in 0..GRADES.len() {
-                c.time_above_graded[g] = self.graded[i][g] as f64 * ts;
+                c.time_above_graded[g] = a.graded[g] as f64 * ts;
             }
         }
         let (bounded, why) = self.boundedness(&contacts);
@@ -559,12 +568,12 @@ impl RowSink for SlipBuilder {
 
     fn begin(&mut self, columns: &[String]) -> Result<()> {
         self.time = columns.iter().position(|c| c == "time");
-        self.beta = array_columns(columns, "plant.required_friction");
-        self.valid = array_columns(columns, "plant.contact_valid");
+        let beta = array_columns(columns, "plant.required_friction");
+        let valid = array_columns(columns, "plant.contact_valid");
         self.slipping = array_columns(columns, "plant.slipping");
         self.err = array_columns(columns, "controller.task_error");
-        self.planned = array_columns(columns, "controller.planned_contact_forces");
-        self.force = array_columns(columns, "plant.contact_force");
+        let planned = array_columns(columns, "controller.planned_contact_forces");
+        let force = array_columns(columns, "plant.contact_force");
         self.status = columns.iter().position(|c| c == "controller.solver_status");
         self.finite_cols = columns
             .iter()
@@ -572,19 +581,31 @@ impl RowSink for SlipBuilder {
             .filter(|(_, c)| !c.starts_with("plant.required_friction"))
             .map(|(j, c)| (j, c.clone()))
             .collect();
-        let nc = self.beta.len();
+        let nc = beta.len();
+        self.have_forces = force.len() == 3 * nc && planned.len() == 3 * nc;
+        let three = |v: &[usize], i: usize| -> [usize; 3] {
+            if self.have_forces {
+                [v[3 * i], v[3 * i + 1], v[3 * i + 2]]
+            } else {
+                [0; 3]
+            }
+        };
+        self.cols = (0..nc)
+            .map(|i| ContactCols {
+                beta: beta[i],
+                valid: valid.get(i).copied(),
+                force: three(&force, i),
+                planned: three(&planned, i),
+            })
+            .collect();
         self.contacts = vec![ContactSlip::new(); nc];
-        self.above = vec![0; nc];
-        self.tension = vec![0; nc];
-        self.graded = vec![[0; 3]; nc];
-        self.raw = vec![0; nc];
-        self.last_valid = vec![true; nc];
-        self.prev_plan = vec![None; nc];
-        self.slip_here = vec![false; nc];
-        self.plan_now = vec![None; nc];
+        self.acc = vec![ContactAcc::default(); nc];
         Ok(())
     }
 
+    /// One pass over the contacts: the slip counts of each, then Theorem 2's pair
+    /// of the previous row's plan with this row's force and this row's plan (the
+    /// figures, and their order over the contacts, as two passes would give).
     fn push(&mut self, row: &[f64]) -> Result<()> {
         let Some(ti) = self.time else {
             return Err(RunnerError::Config("recording has no column time".into()));
@@ -605,17 +626,21 @@ impl RowSink for SlipBuilder {
         {
             self.nonfinite = Some((c.clone(), t));
         }
-        // per contact: β, validity, slipping
-        let nc = self.beta.len();
+        // the thresholds as `above_mu` and the graded levels compute them
+        let above_level = mu * (1.0 + SLIP_TOLERANCE);
+        let graded_levels = GRADES.map(|lvl| mu * (1.0 + lvl));
+        let status = self.status.map(|j| row[j]);
+        let mt = self.mu_tilde;
+        let pairing = self.have_forces && mt.is_finite();
+        let eps = self.friction.and_then(|f| f.epsilon);
         let mut any = false;
         let mut any_invalid = false;
-        let mut slip_here = std::mem::take(&mut self.slip_here);
-        slip_here.clear();
-        slip_here.resize(nc, false);
-        for i in 0..nc {
-            let b = row[self.beta[i]];
-            let valid = self.valid.get(i).is_none_or(|&j| row[j] != 0.0);
-            let c = &mut self.contacts[i];
+        let mut low_margin = false;
+        let mut unpaired = false;
+        for ((c, a), cols) in self.contacts.iter_mut().zip(&mut self.acc).zip(&self.cols) {
+            // per contact: β, validity, slipping
+            let b = row[cols.beta];
+            let valid = cols.valid.is_none_or(|j| row[j] != 0.0);
             if b.is_nan() {
                 c.nan_ticks += 1;
             } else {
@@ -625,32 +650,31 @@ impl RowSink for SlipBuilder {
                     c.max_beta.max(b)
                 };
             }
+            let above = b.is_finite() && b > above_level;
             if b.is_finite() {
-                if above_mu(b, mu) {
-                    self.above[i] += 1;
+                if above {
+                    a.above += 1;
                     c.first_above_mu.get_or_insert(t);
                     c.last_above_mu = Some(t);
                 }
-                for (g, &lvl) in GRADES.iter().enumerate() {
-                    if b > mu * (1.0 + lvl) {
-                        self.graded[i][g] += 1;
+                for (n, &level) in a.graded.iter_mut().zip(&graded_levels) {
+                    if b > level {
+                        *n += 1;
                     }
                 }
                 if b > mu {
-                    self.raw[i] += 1;
+                    a.raw += 1;
                 }
                 let ex = b - mu;
                 c.max_excess = Some(c.max_excess.map_or(ex, |m| m.max(ex)));
             }
             let tension = valid && b == f64::INFINITY;
             if tension {
-                self.tension[i] += 1;
+                a.tension += 1;
                 c.first_tension.get_or_insert(t);
             }
-            if valid && (tension || above_mu(b, mu)) {
-                any = true;
-                slip_here[i] = true;
-            }
+            let slip_here = valid && (tension || above);
+            any |= slip_here;
             if !valid {
                 c.invalid_ticks += 1;
                 any_invalid = true;
@@ -659,7 +683,40 @@ impl RowSink for SlipBuilder {
                 c.lost_since = None;
             }
             c.lost_at_end = !valid;
-            self.last_valid[i] = valid;
+            // Theorem 2: the previous row's plan against this row's force
+            let prev_plan = a.prev_plan;
+            let mut plan_now = None;
+            if pairing && valid {
+                if let Some(m_plan) = prev_plan {
+                    let f = cols.force.map(|j| row[j]);
+                    let loss = m_plan - cone_margin(f, mt);
+                    if loss.is_finite() {
+                        self.thm.pairs += 1;
+                        if self.thm.eps0.is_none_or(|e| loss > e) {
+                            self.thm.eps0 = Some(loss);
+                            self.thm.eps0_t = Some(self.prev_t);
+                        }
+                    }
+                }
+                let z = cols.planned.map(|j| row[j]);
+                if z.iter().any(|x| *x != 0.0) && z.iter().all(|x| x.is_finite()) {
+                    let m = cone_margin(z, mt);
+                    plan_now = Some(m);
+                    if status == Some(0.0) {
+                        self.thm.min_planned_margin =
+                            Some(self.thm.min_planned_margin.map_or(m, |x| x.min(m)));
+                    }
+                    if let Some(eps) = eps
+                        && m < eps - MARGIN_ROUNDOFF_N
+                    {
+                        low_margin = true;
+                    }
+                }
+            }
+            if slip_here && !(pairing && prev_plan.is_some()) {
+                unpaired = true;
+            }
+            a.prev_plan = plan_now;
         }
         if any {
             self.any_ticks += 1;
@@ -683,73 +740,18 @@ impl RowSink for SlipBuilder {
             let e = (t, norm3(row, &self.err[0..3]), norm3(row, &self.err[3..6]));
             self.errs.push(e);
         }
-        // Theorem 2: the previous row's plan against this row's force
-        let status = self.status.map(|j| row[j]);
         if any_invalid {
             self.thm.invalid_ticks += 1;
         }
         if status.is_some_and(|s| s != 0.0) {
             self.thm.relaxed_ticks += 1;
         }
-        let have_forces = self.force.len() == 3 * nc && self.planned.len() == 3 * nc;
-        let mt = self.mu_tilde;
-        let mut plan_now = std::mem::take(&mut self.plan_now);
-        plan_now.clear();
-        plan_now.resize(nc, None);
-        let mut low_margin = false;
-        for i in 0..nc {
-            let valid = self.last_valid[i];
-            let paired = have_forces && mt.is_finite() && valid && self.prev_plan[i].is_some();
-            if paired {
-                let f = [
-                    row[self.force[3 * i]],
-                    row[self.force[3 * i + 1]],
-                    row[self.force[3 * i + 2]],
-                ];
-                let m_act = cone_margin(f, mt);
-                if let Some(m_plan) = self.prev_plan[i] {
-                    let loss = m_plan - m_act;
-                    if loss.is_finite() {
-                        self.thm.pairs += 1;
-                        if self.thm.eps0.is_none_or(|e| loss > e) {
-                            self.thm.eps0 = Some(loss);
-                            self.thm.eps0_t = Some(self.prev_t);
-                        }
-                    }
-                }
-            }
-            if have_forces && mt.is_finite() && valid {
-                let z = [
-                    row[self.planned[3 * i]],
-                    row[self.planned[3 * i + 1]],
-                    row[self.planned[3 * i + 2]],
-                ];
-                if z.iter().any(|x| *x != 0.0) && z.iter().all(|x| x.is_finite()) {
-                    let m = cone_margin(z, mt);
-                    plan_now[i] = Some(m);
-                    if status == Some(0.0) {
-                        self.thm.min_planned_margin =
-                            Some(self.thm.min_planned_margin.map_or(m, |x| x.min(m)));
-                    }
-                    if let Some(eps) = self.friction.and_then(|f| f.epsilon)
-                        && m < eps - MARGIN_ROUNDOFF_N
-                    {
-                        low_margin = true;
-                    }
-                }
-            }
-        }
-        let unpaired = (0..nc).any(|i| {
-            slip_here[i] && !(have_forces && mt.is_finite() && self.prev_plan[i].is_some())
-        });
         if unpaired {
             self.thm.unpaired_slip_ticks += 1;
         }
         if low_margin {
             self.thm.low_margin_ticks += 1;
         }
-        self.plan_now = std::mem::replace(&mut self.prev_plan, plan_now);
-        self.slip_here = slip_here;
         self.prev_t = t;
         Ok(())
     }
