@@ -402,3 +402,81 @@ fn the_plant_outputs_read_once_are_the_fmus_values() {
     }
     hand.stop().unwrap();
 }
+
+/// The run's summary alone as the sink (`grasp-runner run --out none`): the FMUs
+/// read only the variables of the columns it wants (every real one, and of the
+/// integer ones `solver_status`, `contact_valid`, `slipping`; the plant's sensors
+/// always), and the summary is that of the run recorded whole.
+#[test]
+fn the_summary_alone_has_fewer_columns_read_and_the_same_figures() {
+    use grasp_jobs::pair::LoadedPair;
+    use grasp_jobs::paper::SummaryBuilder;
+    use grasp_master::record::{ColumnKind, Recording, RowSink, Tee};
+
+    /// The summary, keeping the columns it was given.
+    struct Seen(SummaryBuilder, Vec<String>);
+    impl RowSink for Seen {
+        fn begin(&mut self, columns: &[String]) -> grasp_master::Result<()> {
+            self.1 = columns.to_vec();
+            self.0.begin(columns)
+        }
+        fn push(&mut self, row: &[f64]) -> grasp_master::Result<()> {
+            self.0.push(row)
+        }
+        fn wants(&self, name: &str, kind: ColumnKind) -> bool {
+            self.0.wants(name, kind)
+        }
+    }
+
+    let Some((c, p)) = pair() else { return };
+    let mut spec = RunSpec::new(std::path::Path::new("."));
+    spec.controller_fmu = c;
+    spec.plant_fmu = p;
+    spec.law = Some(LawKind::ConventionalCentroid);
+    spec.friction_enforced = Some(true);
+    spec.t_end = 0.3;
+    let mut rec = Recording::default();
+    let mut whole = SummaryBuilder::new(0.9);
+    let (failure, _) = LoadedPair::load(&spec)
+        .unwrap()
+        .run_into(&mut Tee(&mut rec, &mut whole))
+        .unwrap();
+    assert!(failure.is_none(), "{failure:?}");
+    let mut alone = Seen(SummaryBuilder::new(0.9), Vec::new());
+    let (failure, _) = LoadedPair::load(&spec)
+        .unwrap()
+        .run_into(&mut alone)
+        .unwrap();
+    assert!(failure.is_none(), "{failure:?}");
+    let (all, seen) = (rec.columns(), &alone.1);
+    for gone in [
+        "controller.tick_count",
+        "controller.bus_duty[0]",
+        "controller.bus_counters[0]",
+        "plant.bus_counters[0]",
+    ] {
+        assert!(all.iter().any(|c| c == gone), "{gone} not recorded");
+        assert!(
+            !seen.iter().any(|c| c == gone),
+            "{gone} read for the summary"
+        );
+    }
+    for kept in [
+        "controller.tau[0]",
+        "controller.solver_status",
+        "controller.contact_sample_age",
+        "plant.q[0]",
+        "plant.contact_valid[2]",
+        "plant.slipping[0]",
+        "plant.required_friction[2]",
+    ] {
+        assert!(seen.iter().any(|c| c == kept), "{kept} not read");
+    }
+    assert!(seen.iter().all(|c| all.contains(c)));
+    assert_eq!(alone.0.rows(), rec.n_rows());
+    assert_eq!(
+        format!("{:?}", alone.0.summary().unwrap()),
+        format!("{:?}", whole.summary().unwrap())
+    );
+    assert_eq!(alone.0.status_histogram(), whole.status_histogram());
+}

@@ -7,7 +7,10 @@
 //! 2. `controller.tick()`: for the FMU, Event Mode → `fmi3SetClock(joints_clock,
 //!    contacts_clock)` → set q, n_g, p_fc, contact_valid → get `tau` while the clocks
 //!    are active → `fmi3UpdateDiscreteStates` until settled → `fmi3EnterStepMode`;
-//! 3. record t_k, k, the controller's outputs (read in Step Mode) and the hand's;
+//! 3. record t_k, k, the controller's outputs (read in Step Mode) and the hand's
+//!    (those of a variable some sink wants, [`RowSink::wants`]: a file gets every
+//!    column, the summary of `--out none` every real one and the integer ones it
+//!    reads);
 //! 4. `hand.apply_torque(tau_k)` and then `hand.advance(t_k, h)`,
 //!    `controller.advance(t_k, h)` over [t_k, t_{k+1}].
 //!

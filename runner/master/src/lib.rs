@@ -7,7 +7,9 @@
 //! - [`controller::SampledController`]: a controller updated once per tick (the
 //!   controller FMU, the control law linked as a library).
 //! - [`closed_loop::run_closed_loop`]: the master loop (integer ticks,
-//!   Gauss–Seidel), recording every output each tick ([`record::Recording`], CSV),
+//!   Gauss–Seidel), recording every output each tick ([`record::Recording`], CSV;
+//!   a sink that reads fewer columns, the run's summary, has only those read:
+//!   [`record::RowSink::wants`]),
 //!   with a [`closed_loop::Checkpoint`] for a run split across processes.
 //! - [`schedule::TickGrid`]: t_k = t0 + k·T_s, never accumulated.
 //! - [`tactile::TactileTable`]: a precomputed tactile measurement perturbation

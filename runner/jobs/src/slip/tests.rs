@@ -330,3 +330,87 @@ fn settings_come_from_the_overrides_last_one_wins() {
     assert!((a.mu_tilde() - (0.9f64.atan() - 0.1).tan()).abs() < 1e-12);
     assert!(ControllerFriction::from_settings(LawKind::Proposed, &o(&[("mu_hat", "x")])).is_err());
 }
+
+/// The columns the summary wants (`summary_wants`): every real column, `time`,
+/// `controller.solver_status`, `plant.contact_valid[i]`, `plant.slipping[i]`, and
+/// no other integer column; the summary of the rows cut to those columns is the
+/// summary of the full rows, a NaN in a real column and a slipping contact
+/// included.
+#[test]
+fn the_summary_of_the_wanted_columns_is_the_summary_of_all_of_them() {
+    use crate::paper::SummaryBuilder;
+    let mut r = Rows::new();
+    let z = [0.1, 0.0, 1.0];
+    for k in 0..40 {
+        let f = if k == 20 {
+            [2.0, 0.0, 1.0]
+        } else {
+            [0.1, 0.0, 1.0]
+        };
+        r.push(z, f, k != 30, 1e-3 * f64::from(k), f64::from(k % 3));
+    }
+    r.rows[25][2] = f64::NAN; // controller.task_error[0]
+    // integer columns the summary does not read, and a slipping flag it does
+    let extra = [
+        ("controller.tick_count", ColumnKind::Integer),
+        ("controller.bus_duty[0]", ColumnKind::Integer),
+        ("plant.bus_counters[0]", ColumnKind::Integer),
+        ("plant.slipping[0]", ColumnKind::Integer),
+        ("plant.object_position[0]", ColumnKind::Real),
+    ];
+    for (name, _) in extra {
+        r.cols.push(name.to_owned());
+    }
+    for (k, row) in r.rows.iter_mut().enumerate() {
+        row.extend([k as f64, 3.0, 1e19, f64::from(u8::from(k == 7)), 0.5]);
+    }
+    let kind = |name: &str| match name {
+        "controller.solver_status" | "plant.contact_valid[0]" => ColumnKind::Integer,
+        n => extra
+            .iter()
+            .find(|(e, _)| *e == n)
+            .map_or(ColumnKind::Real, |&(_, k)| k),
+    };
+    let full = SummaryBuilder::with_friction(0.9, Some(proposed(0.9, 0.3)));
+    let keep: Vec<bool> = r.cols.iter().map(|c| full.wants(c, kind(c))).collect();
+    let dropped: Vec<&str> = (r.cols.iter().zip(&keep))
+        .filter(|(_, k)| !**k)
+        .map(|(c, _)| c.as_str())
+        .collect();
+    assert_eq!(
+        dropped,
+        [
+            "controller.tick_count",
+            "controller.bus_duty[0]",
+            "plant.bus_counters[0]"
+        ]
+    );
+    let summary = |cols: &[String], rows: &[Vec<f64>]| {
+        let mut b = SummaryBuilder::with_friction(0.9, Some(proposed(0.9, 0.3)));
+        b.begin(cols).unwrap();
+        for row in rows {
+            b.push(row).unwrap();
+        }
+        (b.summary().unwrap(), b.status_histogram())
+    };
+    let cut = |v: &[f64]| -> Vec<f64> {
+        v.iter()
+            .zip(&keep)
+            .filter(|(_, k)| **k)
+            .map(|(x, _)| *x)
+            .collect()
+    };
+    let cols: Vec<String> = (r.cols.iter().zip(&keep))
+        .filter(|(_, k)| **k)
+        .map(|(c, _)| c.clone())
+        .collect();
+    let rows: Vec<Vec<f64>> = r.rows.iter().map(|row| cut(row)).collect();
+    let (a, ha) = summary(&r.cols, &r.rows);
+    let (b, hb) = summary(&cols, &rows);
+    assert_eq!(format!("{a:?}"), format!("{b:?}"));
+    assert_eq!(ha, hb);
+    assert_eq!(ha, [(0, 14), (1, 13), (2, 13)]);
+    assert!(!a.slip.bounded && a.slip.unbounded_why.contains("controller.task_error[0]"));
+    assert_eq!(a.contacts[0].slipping_ticks, 1);
+    assert!(a.slip.slipped());
+}

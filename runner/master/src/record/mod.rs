@@ -5,7 +5,8 @@
 //! every float written with Rust's shortest round-trip formatting (`{}`), so a
 //! CSV read back gives the identical f64.
 //!
-//! One file each: the sinks' trait and [`Tee`] (here), the in-memory
+//! One file each: the sinks' trait with the columns a sink reads
+//! ([`RowSink::wants`], [`ColumnKind`]) and [`Tee`] (here), the in-memory
 //! [`Recording`] and its CSV reader (`recording.rs`), the streaming [`CsvSink`]
 //! and its writer thread (`csv_sink.rs`), the CSV text of a row (`csv_text.rs`),
 //! `grasp-runner run`'s file with its `.partial` name and signal handling
