@@ -2,6 +2,10 @@
 //! writes it ([`push_f64`]).
 
 /// Appends one CSV line (the values comma-separated, then a newline) to `out`.
+///
+/// Not inlined: inlined into the writer thread's loop (as the crate's code
+/// generation units happen to split) it took 3 % more instructions a row.
+#[inline(never)]
 pub(super) fn push_row(out: &mut Vec<u8>, row: &[f64]) {
     for (k, x) in row.iter().enumerate() {
         if k > 0 {
