@@ -3,7 +3,7 @@
 use std::ffi::CString;
 use std::path::PathBuf;
 
-use model_description::{Causality, IntervalVariability};
+use model_description::IntervalVariability;
 
 use crate::core::clock::{ClockRuntime, MAX_ROUNDING_FRACTION, resolvable, time_tolerance};
 use crate::core::snapshot::Snapshot;
@@ -141,12 +141,21 @@ impl<M: Exported> Core<M> {
         })
     }
 
-    /// Re-evaluates the outputs if an input changed since the last evaluation.
+    /// Re-evaluates the outputs if an input changed since the last evaluation
+    /// (the test inlined: most calls find them up to date).
+    #[inline(always)]
     pub(crate) fn evaluate(&mut self, func: &str) -> Res {
         if self.dirty {
-            self.call_model(func, |m, cx| m.evaluate(cx))?;
-            self.dirty = false;
+            return self.evaluate_now(func);
         }
+        Ok(())
+    }
+
+    /// The evaluation of [`Core::evaluate`].
+    #[inline(never)]
+    fn evaluate_now(&mut self, func: &str) -> Res {
+        self.call_model(func, |m, cx| m.evaluate(cx))?;
+        self.dirty = false;
         Ok(())
     }
 
@@ -175,16 +184,28 @@ impl<M: Exported> Core<M> {
     }
 
     /// The index and specification of clock `vr`.
-    #[inline]
+    #[inline(always)]
     pub(crate) fn clock_index(&self, func: &str, vr: u32) -> Res<(usize, &'static ClockSpec)> {
-        let i = self.lookup(func, vr)?;
         let info: &'static ModelInfo = self.info;
-        match &info.variables[i].ty {
-            VarType::Clock(c) => Ok((i, c)),
-            other => Err(self.fail(
+        if let Some(i) = info.index_of(vr)
+            && let VarType::Clock(c) = &info.variables[i].ty
+        {
+            return Ok((i, c));
+        }
+        Err(self.not_a_clock(func, vr))
+    }
+
+    /// The refusal of [`Core::clock_index`]: an unknown reference, or one of
+    /// another type.
+    #[cold]
+    #[inline(never)]
+    fn not_a_clock(&self, func: &str, vr: u32) -> LayerError {
+        match self.info.variable(vr) {
+            None => self.unknown(func, vr),
+            Some(v) => self.fail(
                 func,
-                format!("value reference {vr} is {}, not a Clock", other.name()),
-            )),
+                format!("value reference {vr} is {}, not a Clock", v.ty.name()),
+            ),
         }
     }
 
@@ -388,14 +409,11 @@ impl<M: Exported> Core<M> {
     /// before `t_end`: its name and time.
     pub(crate) fn tick_inside(&self, t: f64, t_end: f64) -> Option<(&'static str, f64)> {
         let info: &'static ModelInfo = self.info;
-        for &i in &info.clock_indices {
+        for &i in &info.periodic_input_clocks {
             let v = &info.variables[i];
             let VarType::Clock(spec) = &v.ty else {
                 continue;
             };
-            if !spec.is_periodic() || v.causality != Causality::Input {
-                continue;
-            }
             let Some(period) = self.clocks[i]
                 .interval
                 .or(spec.interval_decimal)

@@ -572,6 +572,10 @@ pub struct ModelInfo {
     pub log_categories: Vec<String>,
     /// Indices of clock variables.
     pub clock_indices: Vec<usize>,
+    /// Indices of the periodic (`constant` or `fixed` interval) input clocks,
+    /// the ones the importer must tick (`Core::tick_inside` looks at these
+    /// at every `fmi3DoStep`).
+    pub periodic_input_clocks: Vec<usize>,
     /// The model uses clocks: `hasEventMode = true`.
     pub needs_event_mode: bool,
     /// An input clock is time-based (the importer must tick it in Event
@@ -637,13 +641,19 @@ impl ModelInfo {
             .iter()
             .position(|v| v.causality == Causality::Independent)
             .unwrap_or(0);
+        let periodic_input_clocks: Vec<usize> = clock_indices
+            .iter()
+            .copied()
+            .filter(|&i| {
+                let v = &variables[i];
+                v.causality == Causality::Input && v.clock_spec().is_some_and(|c| c.is_periodic())
+            })
+            .collect();
         ModelInfo {
             time_index,
             needs_event_mode: !clock_indices.is_empty(),
-            requires_event_mode: clock_indices.iter().any(|&i| {
-                let v = &variables[i];
-                v.causality == Causality::Input && v.clock_spec().is_some_and(|c| c.is_periodic())
-            }),
+            requires_event_mode: !periodic_input_clocks.is_empty(),
+            periodic_input_clocks,
             description,
             variables,
             vr_index,

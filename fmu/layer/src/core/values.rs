@@ -270,7 +270,7 @@ impl Values {
 /// `dst.copy_from_slice(src)` (equal lengths) without a call into the C
 /// library's `memcpy` for the short variables of every tick (up to 16
 /// elements: a copy of constant size, inlined).
-#[inline]
+#[inline(always)]
 pub(crate) fn copy_values<T: Copy>(dst: &mut [T], src: &[T]) {
     macro_rules! fixed {
         ($($n:literal)*) => {

@@ -21,8 +21,7 @@ impl ModelInfo {
         let placeholder = info.model_description("");
         let unsigned = md::render(&placeholder).map_err(|e| TableError::Render(e.to_string()))?;
         info.instantiation_token = token_of(&unsigned);
-        let full = info.model_description(&info.instantiation_token);
-        info.xml = md::render(&full).map_err(|e| TableError::Render(e.to_string()))?;
+        info.xml = signed(&unsigned, &info.instantiation_token)?;
         Ok(info)
     }
 
@@ -123,6 +122,33 @@ impl ModelInfo {
         }
         ms
     }
+}
+
+/// The model description rendered without a token (`unsigned`, whose hash
+/// the token is) with `token` put into its `instantiationToken` attribute:
+/// the bytes a second rendering with the token would give (the attribute
+/// is the root element's third, its empty value the first
+/// `instantiationToken=""` in the text: an attribute value before it holds
+/// no `"` unescaped; the token itself needs no escaping), without rendering
+/// the description again at every load of the library.
+fn signed(unsigned: &str, token: &str) -> Result<String, TableError> {
+    const EMPTY: &str = "instantiationToken=\"\"";
+    if token.contains(['"', '&', '<']) {
+        return Err(TableError::Render(format!(
+            "instantiationToken {token:?} needs escaping"
+        )));
+    }
+    let Some(at) = unsigned.find(EMPTY) else {
+        return Err(TableError::Render(
+            "the unsigned model description has no empty instantiationToken".into(),
+        ));
+    };
+    let attr = at + EMPTY.len() - 1;
+    let mut xml = String::with_capacity(unsigned.len() + token.len());
+    xml.push_str(&unsigned[..attr]);
+    xml.push_str(token);
+    xml.push_str(&unsigned[attr..]);
+    Ok(xml)
 }
 
 /// Name of the generated `Float64Type` that carries a unit.
@@ -314,5 +340,50 @@ fn render_variable(v: &Variable) -> md::ModelVariable {
             interval_counter: None,
             shift_counter: None,
         }),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::{FmuDescription, Variable};
+
+    /// `ModelInfo::build` signs the unsigned rendering in place: the bytes
+    /// equal a rendering of the description with the token, also when the
+    /// model's texts spell the empty attribute or need escaping.
+    #[test]
+    fn the_signed_xml_is_the_rendering_with_the_token() {
+        let mut d = FmuDescription::new("Signed", "Signed instantiationToken=\"\" & <co>");
+        d.description = Some("instantiationToken=\"\" in a description".into());
+        d.variables = vec![
+            Variable::float64("u", 2001)
+                .input()
+                .start_f64(&[0.0])
+                .description("instantiationToken=\"\""),
+            Variable::float64("y", 3001).output(),
+        ];
+        let info = ModelInfo::build(d).expect("valid");
+        let rendered = md::render(&info.model_description(&info.instantiation_token)).expect("xml");
+        assert_eq!(info.xml, rendered);
+        assert_eq!(
+            info.xml.matches(info.instantiation_token.as_str()).count(),
+            1,
+            "{}",
+            info.xml
+        );
+        let unsigned = md::render(&info.model_description("")).expect("xml");
+        assert_eq!(info.instantiation_token, token_of(&unsigned));
+        assert_ne!(info.xml, unsigned);
+    }
+
+    #[test]
+    fn a_token_that_would_need_escaping_is_refused() {
+        let unsigned = "<a instantiationToken=\"\"/>";
+        assert_eq!(
+            signed(unsigned, "{1}").expect("signed"),
+            "<a instantiationToken=\"{1}\"/>"
+        );
+        assert!(signed(unsigned, "a\"b").is_err());
+        assert!(signed("<a/>", "{1}").is_err());
     }
 }

@@ -256,10 +256,10 @@ impl<M: Exported> Instance<M> {
 
     /// May variable `v` be written now? (spec 2.2.6 and the tables of allowed
     /// function calls in 2.3 and 4.2: causality, variability and mode).
-    #[inline]
+    #[inline(always)]
     fn check_settable(&self, func: &str, v: &Variable) -> Res {
         let m = self.mode;
-        let deny = |why: &str| Err(self.fail(func, format!("cannot set {:?}: {why}", v.name)));
+        let deny = |why: &str| Err(self.cannot_set(func, v, why));
         if v.variability == Variability::Constant {
             return deny("it is constant");
         }
@@ -298,6 +298,13 @@ impl<M: Exported> Instance<M> {
             Causality::CalculatedParameter => deny("it is a calculated parameter"),
             Causality::Independent => deny("it is the independent variable"),
         }
+    }
+
+    /// The refusal of [`Instance::check_settable`].
+    #[cold]
+    #[inline(never)]
+    fn cannot_set(&self, func: &str, v: &Variable, why: &str) -> LayerError {
+        self.fail(func, format!("cannot set {:?}: {why}", v.name))
     }
 
     /// Validates the references of a get or set and returns the total number of
