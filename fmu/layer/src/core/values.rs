@@ -91,7 +91,7 @@ pub struct Values {
 macro_rules! numeric_accessors {
     ($get:ident, $get_mut:ident, $set:ident, $scalar:ident, $t:ty, $variant:ident) => {
         /// The elements of a variable of this type.
-        #[inline]
+        #[inline(always)]
         pub fn $get(&self, vr: u32) -> Result<&[$t], ModelError> {
             match self.slot(vr)? {
                 Slot::$variant(v) => Ok(v),
@@ -99,7 +99,7 @@ macro_rules! numeric_accessors {
             }
         }
         /// The elements of a variable of this type, mutable.
-        #[inline]
+        #[inline(always)]
         pub fn $get_mut(&mut self, vr: u32) -> Result<&mut [$t], ModelError> {
             let i = self.index(vr)?;
             match &mut self.slots[i] {
@@ -108,7 +108,7 @@ macro_rules! numeric_accessors {
             }
         }
         /// Overwrites all elements (the slice length must match).
-        #[inline]
+        #[inline(always)]
         pub fn $set(&mut self, vr: u32, values: &[$t]) -> Result<(), ModelError> {
             let dst = self.$get_mut(vr)?;
             if dst.len() != values.len() {
@@ -137,7 +137,7 @@ impl Values {
         }
     }
 
-    #[inline]
+    #[inline(always)]
     pub(crate) fn index(&self, vr: u32) -> Result<usize, ModelError> {
         match self.info.index_of(vr) {
             Some(i) => Ok(i),
@@ -145,7 +145,7 @@ impl Values {
         }
     }
 
-    #[inline]
+    #[inline(always)]
     fn slot(&self, vr: u32) -> Result<&Slot, ModelError> {
         Ok(&self.slots[self.index(vr)?])
     }
@@ -206,7 +206,7 @@ impl Values {
     }
 
     /// Whether a clock is active.
-    #[inline]
+    #[inline(always)]
     pub fn clock_active(&self, vr: u32) -> Result<bool, ModelError> {
         match self.slot(vr)? {
             Slot::Clock { active, .. } => Ok(*active),

@@ -124,6 +124,40 @@ impl Func {
             ],
         }
     }
+
+    /// [`Func::allowed_modes`] as a bit set (bit `Mode::to_u8` per mode),
+    /// computed at compile time.
+    #[inline(always)]
+    pub const fn allowed_mask(self) -> u8 {
+        const fn mask(f: Func) -> u8 {
+            let modes = f.allowed_modes();
+            let mut m = 0u8;
+            let mut i = 0;
+            while i < modes.len() {
+                m |= 1 << modes[i] as u8;
+                i += 1;
+            }
+            m
+        }
+        const MASKS: [u8; 15] = [
+            mask(Func::GetVariables),
+            mask(Func::SetVariables),
+            mask(Func::GetClock),
+            mask(Func::SetClock),
+            mask(Func::GetIntervalOrShift),
+            mask(Func::SetIntervalOrShift),
+            mask(Func::EnterInitializationMode),
+            mask(Func::ExitInitializationMode),
+            mask(Func::EnterEventMode),
+            mask(Func::UpdateDiscreteStates),
+            mask(Func::EnterStepMode),
+            mask(Func::DoStep),
+            mask(Func::Terminate),
+            mask(Func::Reset),
+            mask(Func::GetSetFmuState),
+        ];
+        MASKS[self as usize]
+    }
 }
 
 /// An FMU instance: the core and the FMI 3.0 mode. `#[repr(C)]` so the magic
@@ -190,8 +224,20 @@ impl<M: Exported> Instance<M> {
     }
 
     /// Checks on entry that `func` (of the group `f`) is allowed in the current
-    /// mode ([`Func::allowed_modes`]).
+    /// mode ([`Func::allowed_modes`], as a bit set: a test, not a search, on
+    /// every call).
+    #[inline(always)]
     pub(crate) fn require(&self, func: &str, f: Func) -> Res {
+        if f.allowed_mask() & (1 << self.mode.to_u8()) != 0 {
+            return Ok(());
+        }
+        self.refuse_mode(func, f)
+    }
+
+    /// The refusal of [`Instance::require`].
+    #[cold]
+    #[inline(never)]
+    fn refuse_mode(&self, func: &str, f: Func) -> Res {
         let allowed = f.allowed_modes();
         if allowed.contains(&self.mode) {
             Ok(())
@@ -921,5 +967,48 @@ fn binary_len(s: &Slot) -> Option<usize> {
     match s {
         Slot::Binary(v) => Some(v.len()),
         _ => None,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The bit set `require` tests is the table of allowed modes, for every
+    /// function group and mode.
+    #[test]
+    fn the_mode_masks_are_the_table() {
+        use Func::*;
+        let funcs = [
+            GetVariables,
+            SetVariables,
+            GetClock,
+            SetClock,
+            GetIntervalOrShift,
+            SetIntervalOrShift,
+            EnterInitializationMode,
+            ExitInitializationMode,
+            EnterEventMode,
+            UpdateDiscreteStates,
+            EnterStepMode,
+            DoStep,
+            Terminate,
+            Reset,
+            GetSetFmuState,
+        ];
+        let mut allowed_somewhere = 0;
+        for f in funcs {
+            for m in 0..=u8::MAX {
+                let Some(mode) = Mode::from_u8(m) else {
+                    assert!(m >= 7, "{m}");
+                    continue;
+                };
+                let bit = f.allowed_mask() & (1 << mode.to_u8()) != 0;
+                assert_eq!(bit, f.allowed_modes().contains(&mode), "{f:?} in {mode:?}");
+                allowed_somewhere += usize::from(bit);
+            }
+            assert_eq!(f.allowed_mask() >> 7, 0, "{f:?}");
+        }
+        assert!(allowed_somewhere > funcs.len());
     }
 }
