@@ -159,15 +159,6 @@ impl<M: Exported> Core<M> {
         Ok(())
     }
 
-    /// The index of a value reference.
-    #[inline]
-    pub(crate) fn lookup(&self, func: &str, vr: u32) -> Res<usize> {
-        match self.info.index_of(vr) {
-            Some(i) => Ok(i),
-            None => Err(self.unknown(func, vr)),
-        }
-    }
-
     /// The refusal of an unknown value reference.
     #[cold]
     pub(crate) fn unknown(&self, func: &str, vr: u32) -> LayerError {
