@@ -322,3 +322,31 @@ fn a_run_through_the_cache_writes_the_same_csv() {
     assert!(names.iter().all(|n| n.len() == 16), "{names:?}");
     let _ = std::fs::remove_dir_all(&d);
 }
+
+/// An FMU without resources is imported in place, told a resource path inside the
+/// entry that does not exist. One that made that directory (and wrote there) has
+/// changed the entry: the next import extracts it again, without the directory.
+#[test]
+fn a_resources_directory_made_in_an_entry_in_place_is_damage() {
+    let Some(fmu) = common::fmu("HandObjectPlant") else {
+        return;
+    };
+    let root = scratch("made-resources");
+    let import = fmu_cache::import(&fmu, &root).unwrap();
+    let entry = root.join(fmu_cache::key(&fmu).unwrap()).join("fmu");
+    assert_eq!(import.archive_path(), entry);
+    assert!(!entry.join("resources").exists());
+    // what an FMU writing at its resource path would leave
+    std::fs::create_dir_all(entry.join("resources")).unwrap();
+    std::fs::write(entry.join("resources/state.txt"), b"left by a run").unwrap();
+    drop(import);
+    let again = fmu_cache::import(&fmu, &root).unwrap();
+    assert_eq!(again.archive_path(), entry);
+    assert!(
+        !entry.join("resources").exists(),
+        "the entry with a made resources directory was used"
+    );
+    assert!(instantiates(&again));
+    drop(again);
+    let _ = std::fs::remove_dir_all(&root);
+}

@@ -5,7 +5,9 @@
 //! campaign that starts one runner process per run, that is a large share of a short
 //! run. With the cache, each archive is extracted once into `DIR/<key>/fmu/`. An FMU
 //! without a `resources/` directory (this project's two) is then imported where the
-//! entry holds it: nothing is made or removed per run ([`crate::import`]). One with
+//! entry holds it: nothing is made or removed per run ([`crate::import`]; a
+//! `resources/` directory that appears in such an entry later, made by an FMU at the
+//! resource path it was told, makes the entry damaged). One with
 //! resources gets an import directory of its own inside `DIR` ([`link_import`]: the
 //! FMU is told that directory and may write in it), removed with the import.
 //!
@@ -191,7 +193,9 @@ pub fn import(path: &Path, root: &Path) -> Result<Import, Error> {
 }
 
 /// Whether `entry` holds every file of its manifest with its size, inode number and
-/// modification time (a manifest of an older format is not complete).
+/// modification time (a manifest of an older format is not complete), and, if the
+/// FMU has no resources, still no `resources/` directory (an FMU imported in place
+/// that made one, at the resource path it was told, damaged the entry).
 fn complete(entry: &Path) -> bool {
     let Ok(text) = fs::read_to_string(entry.join(MANIFEST)) else {
         return false;
@@ -202,6 +206,7 @@ fn complete(entry: &Path) -> bool {
     }
     let fmu = entry.join("fmu");
     let mut n = 0;
+    let mut resources = false;
     for line in lines {
         let mut parts = line.splitn(4, ' ');
         let (Some(size), Some(ino), Some(mtime), Some(rel)) =
@@ -221,9 +226,10 @@ fn complete(entry: &Path) -> bool {
         if !ok {
             return false;
         }
+        resources |= rel.starts_with("resources/") || rel.starts_with("resources\\");
         n += 1;
     }
-    n > 0
+    n > 0 && (resources || fs::symlink_metadata(fmu.join("resources")).is_err())
 }
 
 /// A file's size, inode number (0 where there is none) and modification time [ns
