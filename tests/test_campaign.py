@@ -359,12 +359,24 @@ def test_a_killed_worker_loses_no_completed_run_and_runs_none_twice(fmus, tmp_pa
     assert batch_size(2 * replicates, 2) == (1 if replicates == 12 else 5)
     out = tmp_path / "k"
     killed = []
+    stored = set()
 
     def kill_one(n_done, row, client):
+        stored.add(row["run_id"])
         if n_done == 4 and not killed:
             pids = client.run(os.getpid)  # {worker address: pid}
-            busy = sorted(pids.values())
-            victim = busy[0]
+            # the victim is a worker that has completed runs (which must then be in the
+            # table, from it), preferably one with completed runs not stored yet (the
+            # runs of its task the scheduler hands over); picking a worker by its pid
+            # alone sometimes killed one that had completed nothing, and the last
+            # assertion below then had nothing to find
+            done = {}
+            for w, rid, pid in _executions():
+                if w == "done":
+                    done.setdefault(pid, set()).add(rid)
+            completed = sorted(p for p in pids.values() if done.get(p))
+            handing_over = [p for p in completed if done[p] - stored]
+            victim = (handing_over or completed or sorted(pids.values()))[0]
             os.kill(victim, signal.SIGKILL)
             killed.append(victim)
             killed.append(time.time())
