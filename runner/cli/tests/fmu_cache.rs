@@ -350,3 +350,41 @@ fn a_resources_directory_made_in_an_entry_in_place_is_damage() {
     drop(again);
     let _ = std::fs::remove_dir_all(&root);
 }
+
+/// An archive with an empty `resources/` directory: its entry is complete (the
+/// manifest records that the archive had the directory), so a second import uses
+/// it as it is instead of extracting it again; each import has a directory of its
+/// own (the FMU may write in its resources).
+#[cfg(unix)]
+#[test]
+fn an_empty_resources_directory_is_part_of_the_entry() {
+    use std::os::unix::fs::MetadataExt;
+    let Some(fmu) = common::fmu("HandObjectPlant") else {
+        return;
+    };
+    let root = scratch("empty-resources");
+    let with = root.join("empty-resources.fmu");
+    let mut src = zip::ZipArchive::new(std::fs::File::open(&fmu).unwrap()).unwrap();
+    let mut z = zip::ZipWriter::new(std::fs::File::create(&with).unwrap());
+    for i in 0..src.len() {
+        z.raw_copy_file(src.by_index(i).unwrap()).unwrap();
+    }
+    z.add_directory("resources/", zip::write::SimpleFileOptions::default())
+        .unwrap();
+    z.finish().unwrap();
+    let entry = root.join(fmu_cache::key(&with).unwrap()).join("fmu");
+    let first = fmu_cache::import(&with, &root).unwrap();
+    assert!(entry.join("resources").is_dir());
+    assert_ne!(first.archive_path(), entry);
+    let ino = std::fs::metadata(entry.join(plant_binary())).unwrap().ino();
+    drop(first);
+    let second = fmu_cache::import(&with, &root).unwrap();
+    assert_eq!(
+        std::fs::metadata(entry.join(plant_binary())).unwrap().ino(),
+        ino,
+        "the entry was extracted again"
+    );
+    assert!(instantiates(&second));
+    drop(second);
+    let _ = std::fs::remove_dir_all(&root);
+}

@@ -46,9 +46,10 @@ pub const MAX_ENTRIES: usize = 16;
 
 const MANIFEST: &str = "manifest";
 
-/// The first line of a manifest in this format (an older manifest, with content
-/// hashes and no header, is not complete: its entry is extracted again).
-const MANIFEST_HEADER: &str = "grasp-runner fmu cache 2";
+/// The first line of a manifest in this format (an older manifest is not complete:
+/// its entry is extracted again). The second says whether the archive had a
+/// `resources/` directory (`resources 1`) or not (`resources 0`).
+const MANIFEST_HEADER: &str = "grasp-runner fmu cache 3";
 
 /// The modification time every extracted file is given (2000-01-01T00:00:00Z), so
 /// that any later write to it shows in its time, whatever the clock's resolution.
@@ -194,8 +195,8 @@ pub fn import(path: &Path, root: &Path) -> Result<Import, Error> {
 
 /// Whether `entry` holds every file of its manifest with its size, inode number and
 /// modification time (a manifest of an older format is not complete), and, if the
-/// FMU has no resources, still no `resources/` directory (an FMU imported in place
-/// that made one, at the resource path it was told, damaged the entry).
+/// archive had no `resources/` directory, still none (an FMU imported in place that
+/// made one, at the resource path it was told, damaged the entry).
 fn complete(entry: &Path) -> bool {
     let Ok(text) = fs::read_to_string(entry.join(MANIFEST)) else {
         return false;
@@ -205,8 +206,12 @@ fn complete(entry: &Path) -> bool {
         return false;
     }
     let fmu = entry.join("fmu");
+    match lines.next() {
+        Some("resources 1") => {}
+        Some("resources 0") if fs::symlink_metadata(fmu.join("resources")).is_err() => {}
+        _ => return false,
+    }
     let mut n = 0;
-    let mut resources = false;
     for line in lines {
         let mut parts = line.splitn(4, ' ');
         let (Some(size), Some(ino), Some(mtime), Some(rel)) =
@@ -226,10 +231,9 @@ fn complete(entry: &Path) -> bool {
         if !ok {
             return false;
         }
-        resources |= rel.starts_with("resources/") || rel.starts_with("resources\\");
         n += 1;
     }
-    n > 0 && (resources || fs::symlink_metadata(fmu.join("resources")).is_err())
+    n > 0
 }
 
 /// A file's size, inode number (0 where there is none) and modification time [ns
@@ -257,7 +261,8 @@ fn populate(path: &Path, root: &Path, entry: &Path) -> io::Result<()> {
     let fmu = stage.path().join("fmu");
     let mut archive = zip::ZipArchive::new(fs::File::open(path)?).map_err(io::Error::other)?;
     archive.extract(&fmu).map_err(io::Error::other)?;
-    let mut manifest = format!("{MANIFEST_HEADER}\n");
+    let resources = u8::from(fmu.join("resources").is_dir());
+    let mut manifest = format!("{MANIFEST_HEADER}\nresources {resources}\n");
     list_files(&fmu, &fmu, &mut manifest)?;
     fs::write(stage.path().join(MANIFEST), manifest)?;
     if complete(entry) {
