@@ -7,7 +7,10 @@ use grasp_master::record::ColumnKind;
 use grasp_master::{HandDims, Result, RunnerError, SampledController, SensorSample};
 
 use crate::coupling::CouplingVars;
-use crate::fmu3::{F64Group, Fmu3Cs, LoadOptions, OutputReader, Var, VarCausality, VarType};
+use crate::fmu3::{
+    F64Group, Fmu3Cs, LoadOptions, OutputReader, Var, VarCausality, VarType, column_kinds,
+    wanted_vars,
+};
 use crate::plant::column_names;
 
 /// Settings of the controller FMU, applied before initialisation.
@@ -350,9 +353,7 @@ impl SampledController for ControllerFmu {
 
     fn record_kinds(&self) -> Vec<ColumnKind> {
         let mut kinds = vec![ColumnKind::Real; self.tau.size];
-        for v in &self.outputs {
-            kinds.extend(std::iter::repeat_n(v.ty.column_kind(), v.size));
-        }
+        kinds.extend(column_kinds(&self.outputs));
         kinds
     }
 
@@ -360,15 +361,7 @@ impl SampledController for ControllerFmu {
     /// variable's every element) and reads only those from now on; `tau` (the
     /// tick's value, no FMI call) is always recorded.
     fn select_record(&mut self, wanted: &[bool]) -> Result<Vec<String>> {
-        let mut at = self.tau.size;
-        let mut kept = Vec::with_capacity(self.outputs.len());
-        for v in &self.outputs {
-            let cols = at..at + v.size;
-            at += v.size;
-            if wanted.get(cols).is_none_or(|w| w.iter().any(|&x| x)) {
-                kept.push(*v);
-            }
-        }
+        let kept = wanted_vars(&self.outputs, wanted, self.tau.size, |_| false);
         self.reader = OutputReader::new(&kept);
         self.outputs = kept;
         Ok(self.record_names())

@@ -7,7 +7,10 @@ use grasp_master::record::ColumnKind;
 use grasp_master::{Hand, HandDims, Result, RunnerError, SensorSample};
 
 use crate::coupling::CouplingVars;
-use crate::fmu3::{F64Group, Fmu3Cs, LoadOptions, OutputReader, Var, VarCausality, VarType};
+use crate::fmu3::{
+    F64Group, Fmu3Cs, LoadOptions, OutputReader, Var, VarCausality, VarType, column_kinds,
+    wanted_vars,
+};
 
 /// The plant FMU's calculated parameters of the hand's scales (value references
 /// 4101, 4102; `fmu/INTERFACE.md`).
@@ -323,28 +326,17 @@ impl Hand for PlantFmuHand {
     }
 
     fn diagnostic_kinds(&self) -> Vec<ColumnKind> {
-        let mut kinds = Vec::new();
-        for v in &self.outputs {
-            kinds.extend(std::iter::repeat_n(v.ty.column_kind(), v.size));
-        }
-        kinds
+        column_kinds(&self.outputs).collect()
     }
 
     /// Keeps the outputs with a wanted column (read whole) and the sensors (read
     /// with them each period), and reads only those from now on.
     fn select_diagnostics(&mut self, wanted: &[bool]) -> Result<Vec<String>> {
         self.outputs_fresh = false;
-        let mut at = 0;
-        let mut kept = Vec::with_capacity(self.outputs.len());
-        for v in &self.outputs {
-            let cols = at..at + v.size;
-            at += v.size;
-            if self.sensors.iter().any(|s| s.vr == v.vr)
-                || wanted.get(cols).is_none_or(|w| w.iter().any(|&x| x))
-            {
-                kept.push(*v);
-            }
-        }
+        let sensors = self.sensors;
+        let kept = wanted_vars(&self.outputs, wanted, 0, |v| {
+            sensors.iter().any(|s| s.vr == v.vr)
+        });
         self.reader = OutputReader::new(&kept);
         self.sensor_offsets = SensorOffsets::of(&self.reader, &self.sensors);
         self.outputs_now = Vec::with_capacity(self.reader.len());

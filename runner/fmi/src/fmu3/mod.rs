@@ -44,7 +44,7 @@ use crate::import::Import;
 pub use enumerations::scan_enumerations;
 pub use load::LoadOptions;
 pub use modes::StepResult;
-pub use outputs::OutputReader;
+pub use outputs::{OutputReader, column_kinds, wanted_vars};
 pub use overrides::parse_bool_text;
 pub use status::fmi_status;
 pub use tolerant_import::strip_attribute;

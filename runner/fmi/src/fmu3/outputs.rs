@@ -3,6 +3,7 @@
 
 use fmi::fmi3::GetSet;
 use grasp_master::Result;
+use grasp_master::record::ColumnKind;
 
 use super::{Fmu3Cs, Var, VarType};
 
@@ -159,4 +160,32 @@ impl OutputReader {
         }
         Ok(())
     }
+}
+
+/// The kind of each recorded column of `vars`, element by element.
+pub fn column_kinds(vars: &[Var]) -> impl Iterator<Item = ColumnKind> + '_ {
+    vars.iter()
+        .flat_map(|v| std::iter::repeat_n(v.ty.column_kind(), v.size))
+}
+
+/// The variables of `vars` to read for a sink that wants the columns `wanted`
+/// (the columns of `vars` starting at `wanted[first]`): those with a wanted column,
+/// or for which `keep` holds, each whole (an FMI get reads every element of a
+/// variable); a column past the end of `wanted` counts as wanted.
+pub fn wanted_vars(
+    vars: &[Var],
+    wanted: &[bool],
+    first: usize,
+    keep: impl Fn(&Var) -> bool,
+) -> Vec<Var> {
+    let mut at = first;
+    let mut kept = Vec::with_capacity(vars.len());
+    for v in vars {
+        let cols = at..at + v.size;
+        at += v.size;
+        if keep(v) || wanted.get(cols).is_none_or(|w| w.iter().any(|&x| x)) {
+            kept.push(*v);
+        }
+    }
+    kept
 }
