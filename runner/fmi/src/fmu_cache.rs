@@ -183,14 +183,14 @@ pub fn import(path: &Path, root: &Path) -> Result<Import, Error> {
     let xml = fs::read_to_string(fmu.join("modelDescription.xml"))
         .map_err(|e| io_err("reading modelDescription.xml", e))?;
     if !fmu.join("resources").exists() {
-        return Import::kept(fmu, &xml).map_err(Error::Import);
+        return Import::kept(fmu, xml).map_err(Error::Import);
     }
     let tmp = tempfile::Builder::new()
         .prefix("fmi-rs")
         .tempdir_in(root)
         .map_err(|e| io_err("creating the import directory", e))?;
     link_import(&fmu, &key, tmp.path()).map_err(|e| io_err("linking the FMU", e))?;
-    Import::temp(tmp, &xml).map_err(Error::Import)
+    Import::temp(tmp, xml).map_err(Error::Import)
 }
 
 /// Whether `entry` holds every file of its manifest with its size, inode number and

@@ -31,6 +31,8 @@ enum Inner {
     Dir {
         dir: Dir,
         model_description: Box<Fmi3ModelDescription>,
+        /// The text it was parsed from.
+        xml: String,
     },
 }
 
@@ -53,24 +55,35 @@ impl From<Fmi3Import> for Import {
 impl Import {
     /// The import of the FMU extracted in `dir` (removed when the import is dropped),
     /// its description parsed from `xml`.
-    pub fn temp(dir: tempfile::TempDir, xml: &str) -> Result<Self, fmi::Error> {
+    pub fn temp(dir: tempfile::TempDir, xml: String) -> Result<Self, fmi::Error> {
         Self::dir(Dir::Temp(dir), xml)
     }
 
     /// The import of the FMU extracted in `dir`, which the caller keeps (nothing is
     /// removed when the import is dropped), its description parsed from `xml`.
-    pub fn kept(dir: PathBuf, xml: &str) -> Result<Self, fmi::Error> {
+    pub fn kept(dir: PathBuf, xml: String) -> Result<Self, fmi::Error> {
         Self::dir(Dir::Kept(dir), xml)
     }
 
-    fn dir(dir: Dir, xml: &str) -> Result<Self, fmi::Error> {
-        let model_description = Box::new(Fmi3ModelDescription::deserialize(xml)?);
+    fn dir(dir: Dir, xml: String) -> Result<Self, fmi::Error> {
+        let model_description = Box::new(Fmi3ModelDescription::deserialize(&xml)?);
         Ok(Self {
             inner: Inner::Dir {
                 dir,
                 model_description,
+                xml,
             },
         })
+    }
+
+    /// The text of `modelDescription.xml` (read again from the directory only for
+    /// the `fmi` crate's import, which keeps none).
+    pub fn model_description_xml(&self) -> std::io::Result<std::borrow::Cow<'_, str>> {
+        match &self.inner {
+            Inner::Dir { xml, .. } => Ok(std::borrow::Cow::Borrowed(xml)),
+            Inner::Fmi(i) => std::fs::read_to_string(i.archive_path().join("modelDescription.xml"))
+                .map(std::borrow::Cow::Owned),
+        }
     }
 
     /// The directory of the extracted FMU (`modelDescription.xml`, `binaries/`, ...).
@@ -143,7 +156,7 @@ mod tests {
     fn a_kept_directory_is_left_and_a_temporary_one_removed()
     -> Result<(), Box<dyn std::error::Error>> {
         let kept = tempfile::tempdir()?;
-        let i = Import::kept(kept.path().to_path_buf(), XML)?;
+        let i = Import::kept(kept.path().to_path_buf(), XML.into())?;
         assert_eq!(i.archive_path(), kept.path());
         assert_eq!(i.model_description().instantiation_token, "{t}");
         assert_eq!(
@@ -157,7 +170,7 @@ mod tests {
 
         let temp = tempfile::tempdir()?;
         let path = temp.path().to_path_buf();
-        let i = Import::temp(temp, XML)?;
+        let i = Import::temp(temp, XML.into())?;
         assert_eq!(i.archive_path(), path);
         drop(i);
         assert!(!path.exists(), "a temporary import directory is removed");
@@ -168,8 +181,8 @@ mod tests {
     fn a_description_that_does_not_parse_is_an_error_and_no_library_is_a_load_error()
     -> Result<(), Box<dyn std::error::Error>> {
         let dir = tempfile::tempdir()?;
-        assert!(Import::kept(dir.path().to_path_buf(), "<fmiModelDescription").is_err());
-        let i = Import::kept(dir.path().to_path_buf(), XML)?;
+        assert!(Import::kept(dir.path().to_path_buf(), "<fmiModelDescription".into()).is_err());
+        let i = Import::kept(dir.path().to_path_buf(), XML.into())?;
         assert!(
             i.binding("m").is_err(),
             "no binaries/: the library does not load"

@@ -43,12 +43,13 @@ impl Fmu3Cs {
         let has_event_mode = cs.has_event_mode.unwrap_or(false);
         let can_get_and_set_fmu_state = cs.can_get_and_set_fmu_state.unwrap_or(false);
         let event_mode_used = opts.event_mode_used.unwrap_or(has_event_mode);
-        let xml_path = import.archive_path().join("modelDescription.xml");
 
         let mut inst = RawCs::instantiate(&import, instance_name, opts.logging_on, event_mode_used)
             .map_err(load_error(path))?;
         let mut vars = variable_table(md, &mut inst, instance_name)?;
-        add_enumerations(&mut vars, &xml_path);
+        if let Ok(xml) = import.model_description_xml() {
+            add_enumerations(&mut vars, &xml);
+        }
         let by_name = vars
             .iter()
             .enumerate()
@@ -137,12 +138,10 @@ fn var_row(v: &Variable, resolve: &mut dyn FnMut(u32) -> Result<usize>) -> Resul
 
 /// Enumerations: invisible to fmi-schema 0.8.0, recovered from the XML (those of
 /// a name not in the table yet).
-fn add_enumerations(vars: &mut Vec<VarInfo>, xml_path: &Path) {
-    if let Ok(xml) = std::fs::read_to_string(xml_path) {
-        for e in scan_enumerations(&xml) {
-            if !vars.iter().any(|v| v.name == e.name) {
-                vars.push(e);
-            }
+fn add_enumerations(vars: &mut Vec<VarInfo>, xml: &str) {
+    for e in scan_enumerations(xml) {
+        if !vars.iter().any(|v| v.name == e.name) {
+            vars.push(e);
         }
     }
 }
