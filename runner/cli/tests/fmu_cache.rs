@@ -53,6 +53,17 @@ fn plant_binary() -> String {
     )
 }
 
+/// `fmu` copied entry by entry into `to`, with what `add` writes after them.
+fn fmu_with(fmu: &Path, to: &Path, add: impl FnOnce(&mut zip::ZipWriter<std::fs::File>)) {
+    let mut src = zip::ZipArchive::new(std::fs::File::open(fmu).unwrap()).unwrap();
+    let mut z = zip::ZipWriter::new(std::fs::File::create(to).unwrap());
+    for i in 0..src.len() {
+        z.raw_copy_file(src.by_index(i).unwrap()).unwrap();
+    }
+    add(&mut z);
+    z.finish().unwrap();
+}
+
 fn write_zip(path: &Path, files: &[(&str, &[u8])]) {
     let mut z = zip::ZipWriter::new(std::fs::File::create(path).unwrap());
     for (name, data) in files {
@@ -214,18 +225,14 @@ fn an_import_links_the_description_the_binaries_and_the_resources() {
     let root = scratch("layout");
     // the plant FMU with resources added
     let with = root.join("with-resources.fmu");
-    let mut src = zip::ZipArchive::new(std::fs::File::open(&fmu).unwrap()).unwrap();
-    let mut z = zip::ZipWriter::new(std::fs::File::create(&with).unwrap());
-    for i in 0..src.len() {
-        z.raw_copy_file(src.by_index(i).unwrap()).unwrap();
-    }
-    z.start_file(
-        "resources/tables/gains.txt",
-        zip::write::SimpleFileOptions::default(),
-    )
-    .unwrap();
-    z.write_all(b"1 2 3").unwrap();
-    z.finish().unwrap();
+    fmu_with(&fmu, &with, |z| {
+        z.start_file(
+            "resources/tables/gains.txt",
+            zip::write::SimpleFileOptions::default(),
+        )
+        .unwrap();
+        z.write_all(b"1 2 3").unwrap();
+    });
     let import = fmu_cache::import(&with, &root).unwrap();
     let dir = import.archive_path().to_path_buf();
     assert_eq!(
@@ -364,14 +371,10 @@ fn an_empty_resources_directory_is_part_of_the_entry() {
     };
     let root = scratch("empty-resources");
     let with = root.join("empty-resources.fmu");
-    let mut src = zip::ZipArchive::new(std::fs::File::open(&fmu).unwrap()).unwrap();
-    let mut z = zip::ZipWriter::new(std::fs::File::create(&with).unwrap());
-    for i in 0..src.len() {
-        z.raw_copy_file(src.by_index(i).unwrap()).unwrap();
-    }
-    z.add_directory("resources/", zip::write::SimpleFileOptions::default())
-        .unwrap();
-    z.finish().unwrap();
+    fmu_with(&fmu, &with, |z| {
+        z.add_directory("resources/", zip::write::SimpleFileOptions::default())
+            .unwrap();
+    });
     let entry = root.join(fmu_cache::key(&with).unwrap()).join("fmu");
     let first = fmu_cache::import(&with, &root).unwrap();
     assert!(entry.join("resources").is_dir());
