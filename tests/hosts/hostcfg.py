@@ -255,6 +255,30 @@ def run(cmd, timeout, env=None, cwd=None) -> subprocess.CompletedProcess:
     return r
 
 
+def boot_prefix(wine64: str, server: str, env: dict, timeout: float, attempts: int = 3):
+    """``wineboot --init`` in ``env``'s prefix, tried again after the prefix's
+    wineserver has ended if it fails.
+
+    With wine64 alone (no 32-bit wine) the first boot of a new prefix always
+    reports the missing ``syswow64\\rundll32.exe`` and exits 0 here. On a CI
+    machine it once exited 1 with "ShellExecuteEx failed: Internal error"
+    while a second prefix booted fine in the same run; the cause was not
+    reproduced. A second boot of the same prefix, once its wineserver has
+    ended, is what a user would do. Every failure is kept and shown if none
+    succeeds; the tests then check the FMUs under wine, not this step."""
+    failures = []
+    for _ in range(attempts):
+        try:
+            run([wine64, "wineboot", "--init"], timeout, env=env)
+            return
+        except AssertionError as e:
+            failures.append(str(e))
+            print(f"wineboot failed, trying again once the wineserver has ended:\n{e}",
+                  file=sys.stderr)
+            subprocess.run([server, "-w"], env=env, timeout=timeout, capture_output=True)
+    raise AssertionError(f"wineboot failed {attempts} times:\n" + "\n---\n".join(failures))
+
+
 def wine_prefix(tmp_path_factory, timeout: float):
     """A generator for a module-scoped fixture: (wine64, environment) with a
     prefix of the test module's own, its wineserver ended at teardown."""
@@ -264,7 +288,7 @@ def wine_prefix(tmp_path_factory, timeout: float):
                WINEDEBUG="-all", WINEDLLOVERRIDES="mscoree,mshtml=", WINEARCH="win64",
                DISPLAY="")
     try:
-        run([wine64, "wineboot", "--init"], timeout, env=env)
+        boot_prefix(wine64, server, env, timeout)
         yield wine64, env
     finally:
         subprocess.run([server, "-k"], env=env, timeout=120, capture_output=True)
