@@ -211,3 +211,55 @@ fn the_summary_judges_against_the_plants_mu() {
     assert_eq!(mu_of(&["--plant-set", "mu=-1"]), "0.9");
     assert_eq!(mu_of(&["--plant-set", "mu=0.5", "--mu", "0.8"]), "0.8");
 }
+
+/// An Enumeration parameter is set by an item's name as by its value; a name of
+/// no item is refused, listing the items. (`--set tangent_reference=task_normal`
+/// was refused as "not a list of i64".)
+#[test]
+fn an_enumeration_is_set_by_its_items_name() {
+    let (Some(c), Some(p)) = (
+        common::fmu("BlindGraspController"),
+        common::fmu("HandObjectPlant"),
+    ) else {
+        return;
+    };
+    let (c, p) = (c.to_string_lossy(), p.to_string_lossy());
+    let dir = tempfile::tempdir().unwrap();
+    let csv_of = |value: &str| {
+        let out = dir.path().join(format!("{value}.csv"));
+        let set = format!("tangent_reference={value}");
+        let out_s = out.to_string_lossy();
+        let (code, _, err) = run(&[
+            "run",
+            "--controller",
+            &c,
+            "--plant",
+            &p,
+            "--t-end",
+            "0.006",
+            "--set",
+            &set,
+            "--out",
+            &out_s,
+        ]);
+        (code, err, std::fs::read(&out).unwrap_or_default())
+    };
+    let (code, err, by_name) = csv_of("task_normal");
+    assert_eq!(code, 0, "{err}");
+    let (code, err, by_value) = csv_of("1");
+    assert_eq!(code, 0, "{err}");
+    assert_eq!(by_name, by_value, "task_normal and 1 run differently");
+    let (code, err, palm) = csv_of("palm");
+    assert_eq!(code, 0, "{err}");
+    assert_ne!(
+        palm, by_value,
+        "the setting changed nothing the run records"
+    );
+    let (code, err, _) = csv_of("grasp");
+    assert_ne!(code, 0);
+    assert!(
+        err.contains("`grasp` is neither an integer nor an item of TangentReference")
+            && err.contains("palm = 0, task_normal = 1"),
+        "{err}"
+    );
+}

@@ -1,6 +1,8 @@
 //! [`scan_enumerations`]: `fmi-schema` 0.8.0 has no `<Enumeration>` variable type
 //! and skips those elements; a small scan of the same `modelDescription.xml`
-//! recovers them (accessed as Int64, as the standard says).
+//! recovers them (accessed as Int64, as the standard says), and
+//! [`enumeration_items`] the items of their declared type, so that a user may set
+//! one by an item's name.
 
 use super::{VarCausality, VarInfo, VarType};
 
@@ -79,6 +81,52 @@ pub fn scan_enumerations(xml: &str) -> Vec<VarInfo> {
     out
 }
 
+/// The declared type's name and its items (name, value), in XML order, of the
+/// `<Enumeration>` variable `var` of a modelDescription.xml; `None` if there is no
+/// such variable, it declares no type, or `<TypeDefinitions>` has no
+/// `<EnumerationType>` of that name.
+pub fn enumeration_items(xml: &str, var: &str) -> Option<(String, Vec<(String, i64)>)> {
+    let variables = &xml[xml.find("<ModelVariables")?..];
+    let declared = tags(variables, "Enumeration")
+        .find(|t| attr(t, "name").as_deref() == Some(var))
+        .and_then(|t| attr(t, "declaredType"))?;
+    let mut types = &xml[..xml.find("<ModelVariables").unwrap_or(xml.len())];
+    types = &types[types.find("<TypeDefinitions")?..];
+    let mut rest = types;
+    while let Some(i) = rest.find("<EnumerationType") {
+        rest = &rest[i + "<EnumerationType".len()..];
+        let tag = &rest[..rest.find('>').unwrap_or(rest.len())];
+        if !tag.starts_with(|c: char| c.is_whitespace())
+            || attr(tag, "name").as_deref() != Some(declared.as_str())
+        {
+            continue;
+        }
+        let body = &rest[..rest.find("</EnumerationType>").unwrap_or(rest.len())];
+        let items = tags(body, "Item")
+            .filter_map(|t| Some((attr(t, "name")?, attr(t, "value")?.trim().parse().ok()?)))
+            .collect();
+        return Some((declared, items));
+    }
+    None
+}
+
+/// The attribute text of every `<{element} ...>` start tag in `text` (not those of
+/// a longer element name that begins the same).
+fn tags<'a>(text: &'a str, element: &str) -> impl Iterator<Item = &'a str> {
+    let open = format!("<{element}");
+    let mut rest = text;
+    std::iter::from_fn(move || {
+        loop {
+            let i = rest.find(&open)?;
+            rest = &rest[i + open.len()..];
+            if rest.starts_with(|c: char| c.is_whitespace()) {
+                let end = rest.find('>').unwrap_or(rest.len());
+                return Some(&rest[..end]);
+            }
+        }
+    })
+}
+
 fn attr(tag: &str, key: &str) -> Option<String> {
     let mut rest = tag;
     while let Some(i) = rest.find(key) {
@@ -119,6 +167,35 @@ mod tests {
         assert_eq!(attr(tag, "valueReference").as_deref(), Some("7"));
         // a malformed reference is kept as written
         assert_eq!(xml_unescape("a &bogus; b"), "a &bogus; b");
+    }
+
+    #[test]
+    fn an_enumerations_items_are_found_by_its_declared_type() {
+        let xml = r#"<fmiModelDescription><TypeDefinitions>
+            <EnumerationTypeX name="Side"><Item name="no" value="9"/></EnumerationTypeX>
+            <EnumerationType name="Law"><Item name="centroid" value="0"/></EnumerationType>
+            <EnumerationType name="Side" quantity="q">
+              <Item name="palm" value="0" description="a &gt; b"/>
+              <Item name="task_normal" value=" 1 "/>
+              <ItemX name="no" value="5"/>
+            </EnumerationType>
+          </TypeDefinitions><ModelVariables>
+            <Enumeration name="law" valueReference="1" declaredType="Law"/>
+            <EnumerationX name="side" valueReference="2" declaredType="Law"/>
+            <Enumeration name="side" valueReference="3" declaredType="Side" start="0"/>
+            <Enumeration name="bare" valueReference="4"/>
+            <Enumeration name="lost" valueReference="5" declaredType="Missing"/>
+        </ModelVariables></fmiModelDescription>"#;
+        let (ty, items) = enumeration_items(xml, "side").expect("side's items");
+        assert_eq!(ty, "Side");
+        assert_eq!(
+            items,
+            [("palm".to_owned(), 0), ("task_normal".to_owned(), 1)]
+        );
+        assert_eq!(enumeration_items(xml, "law").map(|(_, i)| i.len()), Some(1));
+        assert_eq!(enumeration_items(xml, "bare"), None);
+        assert_eq!(enumeration_items(xml, "lost"), None);
+        assert_eq!(enumeration_items(xml, "none"), None);
     }
 
     #[test]

@@ -61,7 +61,13 @@ impl Fmu3Cs {
             VarType::UInt16 => num!(u16, set_u16),
             VarType::Int32 => num!(i32, set_i32),
             VarType::UInt32 => num!(u32, set_u32),
-            VarType::Int64 | VarType::Enumeration => num!(i64, set_i64),
+            VarType::Int64 => num!(i64, set_i64),
+            VarType::Enumeration => {
+                let xs = self.enumeration_values(name, &items, &bad)?;
+                let xs = broadcast(xs, v.size)
+                    .ok_or_else(|| bad(&format!("expected {} value(s)", v.size)))?;
+                self.set_i64(v, &xs)
+            }
             VarType::UInt64 => num!(u64, set_u64),
             VarType::Boolean => {
                 let xs: Vec<bool> = items
@@ -76,6 +82,46 @@ impl Fmu3Cs {
             VarType::String => self.set_string(v, text.trim().trim_matches('"')),
             VarType::Binary | VarType::Clock => Err(bad("cannot be set from text")),
         }
+    }
+}
+
+impl Fmu3Cs {
+    /// An Enumeration's values from text: each item an integer or the name of an
+    /// item of the variable's declared type (`tangent_reference=task_normal`).
+    fn enumeration_values(
+        &self,
+        name: &str,
+        items: &[&str],
+        bad: &dyn Fn(&str) -> RunnerError,
+    ) -> Result<Vec<i64>> {
+        if let Some(xs) = items.iter().map(|s| parse_num::<i64>(s)).collect() {
+            return Ok(xs);
+        }
+        let declared = self
+            .import
+            .model_description_xml()
+            .ok()
+            .and_then(|xml| super::enumerations::enumeration_items(&xml, name));
+        let Some((ty, known)) = declared else {
+            return Err(bad(
+                "not a list of integers (the enumeration's type has no items)",
+            ));
+        };
+        items
+            .iter()
+            .map(|s| {
+                parse_num::<i64>(s)
+                    .or_else(|| known.iter().find(|(n, _)| n == s).map(|(_, x)| *x))
+                    .ok_or_else(|| {
+                        let names: Vec<String> =
+                            known.iter().map(|(n, x)| format!("{n} = {x}")).collect();
+                        bad(&format!(
+                            "`{s}` is neither an integer nor an item of {ty} ({})",
+                            names.join(", ")
+                        ))
+                    })
+            })
+            .collect()
     }
 }
 
