@@ -130,10 +130,7 @@ fn rss_kib(pid: u32) -> Option<u64> {
 
 #[test]
 fn a_very_long_run_streams_in_constant_memory() {
-    let (Some(c), Some(p)) = (
-        common::fmu("BlindGraspController"),
-        common::fmu("HandObjectPlant"),
-    ) else {
+    let Some((c, p)) = common::pair() else {
         return;
     };
     let mut child = runner()
@@ -180,10 +177,7 @@ fn a_very_long_run_streams_in_constant_memory() {
 /// (The summary used the scenario's μ whatever the plant was given.)
 #[test]
 fn the_summary_judges_against_the_plants_mu() {
-    let (Some(c), Some(p)) = (
-        common::fmu("BlindGraspController"),
-        common::fmu("HandObjectPlant"),
-    ) else {
+    let Some((c, p)) = common::pair() else {
         return;
     };
     let (c, p) = (c.to_string_lossy(), p.to_string_lossy());
@@ -217,10 +211,7 @@ fn the_summary_judges_against_the_plants_mu() {
 /// was refused as "not a list of i64".)
 #[test]
 fn an_enumeration_is_set_by_its_items_name() {
-    let (Some(c), Some(p)) = (
-        common::fmu("BlindGraspController"),
-        common::fmu("HandObjectPlant"),
-    ) else {
+    let Some((c, p)) = common::pair() else {
         return;
     };
     let (c, p) = (c.to_string_lossy(), p.to_string_lossy());

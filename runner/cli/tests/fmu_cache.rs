@@ -281,10 +281,7 @@ fn an_import_links_the_description_the_binaries_and_the_resources() {
 
 #[test]
 fn a_run_through_the_cache_writes_the_same_csv() {
-    let (Some(c), Some(p)) = (
-        common::fmu("BlindGraspController"),
-        common::fmu("HandObjectPlant"),
-    ) else {
+    let Some((c, p)) = common::pair() else {
         return;
     };
     let d = scratch("run");

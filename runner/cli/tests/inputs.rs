@@ -66,16 +66,9 @@ fn bad_inputs(d: &Path) -> Vec<(&'static str, PathBuf, &'static str)> {
     ]
 }
 
-fn fmus() -> Option<(PathBuf, PathBuf)> {
-    Some((
-        common::fmu("BlindGraspController")?,
-        common::fmu("HandObjectPlant")?,
-    ))
-}
-
 #[test]
 fn run_refuses_scenario_paths_that_are_not_bounded_regular_text_files() {
-    let Some((c, p)) = fmus() else {
+    let Some((c, p)) = common::pair() else {
         return;
     };
     let d = tempfile::tempdir().unwrap();
@@ -142,7 +135,7 @@ fn replay_refuses_inputs_that_are_not_bounded_regular_files() {
 
 /// A short recording of `run` (the replay tests' input), or `None` without FMUs.
 fn recording(d: &Path) -> Option<String> {
-    let (c, p) = fmus()?;
+    let (c, p) = common::pair()?;
     let o = run_in(
         d,
         &[
@@ -266,7 +259,7 @@ fn wait_for_rows(p: &Path, child: &mut Child) {
 
 #[test]
 fn sigint_and_sigterm_finish_the_row_and_leave_a_file_marked_partial() {
-    let Some((c, p)) = fmus() else {
+    let Some((c, p)) = common::pair() else {
         return;
     };
     let d = tempfile::tempdir().unwrap();
@@ -332,7 +325,7 @@ fn sigint_and_sigterm_finish_the_row_and_leave_a_file_marked_partial() {
 
 #[test]
 fn a_closed_stdout_ends_the_run_quietly_not_with_a_panic() {
-    let Some((c, p)) = fmus() else {
+    let Some((c, p)) = common::pair() else {
         return;
     };
     let d = tempfile::tempdir().unwrap();
@@ -360,7 +353,7 @@ fn a_closed_stdout_ends_the_run_quietly_not_with_a_panic() {
 
 #[test]
 fn an_fmi2_fmu_given_to_run_is_named_as_such() {
-    let Some((c, p)) = fmus() else {
+    let Some((c, p)) = common::pair() else {
         return;
     };
     let fmi2 = c.parent().unwrap().join("fmi2");
@@ -419,7 +412,7 @@ fn an_fmi2_fmu_given_to_run_is_named_as_such() {
 /// `<out>.partial` behind.
 #[test]
 fn a_run_failing_before_its_first_row_leaves_no_partial_file() {
-    let Some((c, p)) = fmus() else {
+    let Some((c, p)) = common::pair() else {
         return;
     };
     let d = tempfile::tempdir().unwrap();

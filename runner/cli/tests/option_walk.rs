@@ -27,10 +27,7 @@ fn run(d: &Path, argv: &[String]) -> (Option<i32>, String, String) {
 
 #[test]
 fn every_option_takes_effect_or_is_refused_with_a_message() {
-    let (Some(c), Some(p)) = (
-        common::fmu("BlindGraspController"),
-        common::fmu("HandObjectPlant"),
-    ) else {
+    let Some((c, p)) = common::pair() else {
         return;
     };
     let tmp = tempfile::tempdir().unwrap();

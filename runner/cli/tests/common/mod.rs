@@ -97,3 +97,9 @@ pub fn run_bounded(
         .expect("spawn");
     wait_bounded(child, what, dir, hang)
 }
+
+/// The controller and plant FMUs, or `None` as [`fmu`] says (a skip, or a
+/// failure under `REQUIRE_FMUS=1`).
+pub fn pair() -> Option<(PathBuf, PathBuf)> {
+    Some((fmu("BlindGraspController")?, fmu("HandObjectPlant")?))
+}
