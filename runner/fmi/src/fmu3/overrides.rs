@@ -104,7 +104,7 @@ impl Fmu3Cs {
             .and_then(|xml| super::enumerations::enumeration_items(&xml, name));
         let Some((ty, known)) = declared else {
             return Err(bad(
-                "not a list of integers (the enumeration's type has no items)",
+                "not a list of integers, and the description lists no items for it",
             ));
         };
         items
