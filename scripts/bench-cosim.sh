@@ -21,8 +21,15 @@
 #           loop).
 # Prints the medians of each and the median of the per-pair ratios cosim/linked.
 #
+# With CACHES=1 it times nothing: it runs each side once under valgrind's
+# cachegrind (a simulation of the caches and the branch predictor; the same
+# counts on a busy machine) and prints instructions, L1 misses and mispredicted
+# branches of both and their ratios (docs/performance.md, "Why the wall clock's
+# ratio stays above the instructions' ratio"). Needs valgrind.
+#
 #   scripts/bench-cosim.sh                 # 21 pairs
 #   PAIRS=41 scripts/bench-cosim.sh
+#   CACHES=1 scripts/bench-cosim.sh        # the cache simulation of one run each
 #   RUNNER=... LINKED=... FMU_DIR=... scripts/bench-cosim.sh   # other builds
 set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -44,12 +51,46 @@ fi
 CACHE="$(mktemp -d)"
 LOG="$(mktemp)"
 trap 'rm -rf "$CACHE" "$LOG"' EXIT
-cosim() {
-    GRASP_RUNNER_FMU_CACHE="$CACHE" "$RUNNER" run \
-        --controller "$FMU_DIR/BlindGraspController.fmu" --plant "$FMU_DIR/HandObjectPlant.fmu" \
-        --law 2 --friction-enforced false --t-end 15 --set joint_limit_tolerance=-1 --out none
-}
+COSIM=("$RUNNER" run
+    --controller "$FMU_DIR/BlindGraspController.fmu" --plant "$FMU_DIR/HandObjectPlant.fmu"
+    --law 2 --friction-enforced false --t-end 15 --set joint_limit_tolerance=-1 --out none)
+cosim() { GRASP_RUNNER_FMU_CACHE="$CACHE" "${COSIM[@]}"; }
 linked() { "$LINKED" 2 1; }
+
+if [[ ${CACHES:-0} == 1 ]]; then
+    command -v valgrind >/dev/null || { echo "CACHES=1 needs valgrind" >&2; exit 1; }
+    cosim >/dev/null   # fills the FMU cache (not simulated)
+    sim() {
+        local side=$1
+        shift
+        valgrind --tool=cachegrind --cache-sim=yes --branch-sim=yes \
+            --cachegrind-out-file=/dev/null "$@" >/dev/null 2>"$LOG.$side" ||
+            { echo "$side failed under cachegrind:" >&2; cat "$LOG.$side" >&2; exit 1; }
+    }
+    GRASP_RUNNER_FMU_CACHE="$CACHE" sim cosim "${COSIM[@]}"
+    sim linked "$LINKED" 2 1
+    python3 - "$LOG.cosim" "$LOG.linked" <<'PY'
+import re, sys
+def counts(path):
+    text = open(path).read()
+    def grab(label):
+        pattern = r"\s+".join(map(re.escape, label.split()))
+        m = re.search(r"==\d+==\s+" + pattern + r":\s+([\d,]+)", text)
+        if not m:
+            sys.exit(f"no {label!r} in the cachegrind output {path}")
+        return int(m.group(1).replace(",", ""))
+    return {"instructions": grab("I refs"), "L1 instruction misses": grab("I1  misses"),
+            "L1 data misses (read + write)": grab("D1  misses"),
+            "conditional + indirect branches": grab("Branches"),
+            "mispredicted branches": grab("Mispredicts")}
+c, l = counts(sys.argv[1]), counts(sys.argv[2])
+print(f"{'':34s} {'co-simulation':>15s} {'paper_linked':>15s} {'ratio':>7s}")
+for k in c:
+    print(f"{k:34s} {c[k]:15,d} {l[k]:15,d} {c[k] / l[k]:7.3f}")
+PY
+    rm -f "$LOG.cosim" "$LOG.linked"
+    exit 0
+fi
 
 # seconds since the epoch, nanosecond resolution
 now() { date +%s.%N; }
