@@ -98,6 +98,25 @@ pub enum Func {
 }
 
 impl Func {
+    /// Every function group, in declaration order (`Func::ALL[i] as usize == i`).
+    pub const ALL: [Func; 15] = [
+        Func::GetVariables,
+        Func::SetVariables,
+        Func::GetClock,
+        Func::SetClock,
+        Func::GetIntervalOrShift,
+        Func::SetIntervalOrShift,
+        Func::EnterInitializationMode,
+        Func::ExitInitializationMode,
+        Func::EnterEventMode,
+        Func::UpdateDiscreteStates,
+        Func::EnterStepMode,
+        Func::DoStep,
+        Func::Terminate,
+        Func::Reset,
+        Func::GetSetFmuState,
+    ];
+
     /// The modes in which the function may be called: the spec's state-machine
     /// tables, written once. Every other mode refuses the call with `fmi3Error`
     /// (`fmi3Fatal` in [`Mode::Fatal`]) and changes nothing.
@@ -139,23 +158,15 @@ impl Func {
             }
             m
         }
-        const MASKS: [u8; 15] = [
-            mask(Func::GetVariables),
-            mask(Func::SetVariables),
-            mask(Func::GetClock),
-            mask(Func::SetClock),
-            mask(Func::GetIntervalOrShift),
-            mask(Func::SetIntervalOrShift),
-            mask(Func::EnterInitializationMode),
-            mask(Func::ExitInitializationMode),
-            mask(Func::EnterEventMode),
-            mask(Func::UpdateDiscreteStates),
-            mask(Func::EnterStepMode),
-            mask(Func::DoStep),
-            mask(Func::Terminate),
-            mask(Func::Reset),
-            mask(Func::GetSetFmuState),
-        ];
+        const MASKS: [u8; Func::ALL.len()] = {
+            let mut masks = [0u8; Func::ALL.len()];
+            let mut i = 0;
+            while i < Func::ALL.len() {
+                masks[Func::ALL[i] as usize] = mask(Func::ALL[i]);
+                i += 1;
+            }
+            masks
+        };
         MASKS[self as usize]
     }
 }

@@ -6,24 +6,13 @@ use super::*;
 /// function group and mode.
 #[test]
 fn the_mode_masks_are_the_table() {
-    use Func::*;
-    let funcs = [
-        GetVariables,
-        SetVariables,
-        GetClock,
-        SetClock,
-        GetIntervalOrShift,
-        SetIntervalOrShift,
-        EnterInitializationMode,
-        ExitInitializationMode,
-        EnterEventMode,
-        UpdateDiscreteStates,
-        EnterStepMode,
-        DoStep,
-        Terminate,
-        Reset,
-        GetSetFmuState,
-    ];
+    let funcs = Func::ALL;
+    for (i, f) in funcs.iter().enumerate() {
+        assert_eq!(
+            *f as usize, i,
+            "Func::ALL out of declaration order at {f:?}"
+        );
+    }
     let mut allowed_somewhere = 0;
     for f in funcs {
         for m in 0..=u8::MAX {
