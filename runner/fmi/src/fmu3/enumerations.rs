@@ -15,14 +15,7 @@ pub fn scan_enumerations(xml: &str) -> Vec<VarInfo> {
     };
     let body = &xml[mv_start..];
     let body = &body[..body.find("</ModelVariables>").unwrap_or(body.len())];
-    let mut rest = body;
-    while let Some(i) = rest.find("<Enumeration") {
-        rest = &rest[i + "<Enumeration".len()..];
-        if !rest.starts_with(|c: char| c.is_whitespace()) {
-            continue;
-        }
-        let tag_end = rest.find('>').unwrap_or(rest.len());
-        let tag = &rest[..tag_end];
+    for (tag, after) in elements(body, "Enumeration") {
         let self_closing = tag.ends_with('/');
         let (name, vr) = match (
             attr(tag, "name"),
@@ -55,8 +48,7 @@ pub fn scan_enumerations(xml: &str) -> Vec<VarInfo> {
         let mut size = 1usize;
         let mut is_array = false;
         if !self_closing {
-            let inner_end = rest.find("</Enumeration>").unwrap_or(rest.len());
-            let mut inner = &rest[tag_end.min(inner_end)..inner_end];
+            let mut inner = &after[..after.find("</Enumeration>").unwrap_or(after.len())];
             while let Some(j) = inner.find("<Dimension") {
                 inner = &inner[j + "<Dimension".len()..];
                 let dend = inner.find('>').unwrap_or(inner.len());
@@ -87,32 +79,24 @@ pub fn scan_enumerations(xml: &str) -> Vec<VarInfo> {
 /// `<EnumerationType>` of that name.
 pub fn enumeration_items(xml: &str, var: &str) -> Option<(String, Vec<(String, i64)>)> {
     let variables = &xml[xml.find("<ModelVariables")?..];
-    let declared = tags(variables, "Enumeration")
-        .find(|t| attr(t, "name").as_deref() == Some(var))
-        .and_then(|t| attr(t, "declaredType"))?;
-    let mut types = &xml[..xml.find("<ModelVariables").unwrap_or(xml.len())];
-    types = &types[types.find("<TypeDefinitions")?..];
-    let mut rest = types;
-    while let Some(i) = rest.find("<EnumerationType") {
-        rest = &rest[i + "<EnumerationType".len()..];
-        let tag = &rest[..rest.find('>').unwrap_or(rest.len())];
-        if !tag.starts_with(|c: char| c.is_whitespace())
-            || attr(tag, "name").as_deref() != Some(declared.as_str())
-        {
-            continue;
-        }
-        let body = &rest[..rest.find("</EnumerationType>").unwrap_or(rest.len())];
-        let items = tags(body, "Item")
-            .filter_map(|t| Some((attr(t, "name")?, attr(t, "value")?.trim().parse().ok()?)))
-            .collect();
-        return Some((declared, items));
-    }
-    None
+    let declared = elements(variables, "Enumeration")
+        .find(|(t, _)| attr(t, "name").as_deref() == Some(var))
+        .and_then(|(t, _)| attr(t, "declaredType"))?;
+    let types = &xml[..xml.find("<ModelVariables").unwrap_or(xml.len())];
+    let types = &types[types.find("<TypeDefinitions")?..];
+    let (_, after) = elements(types, "EnumerationType")
+        .find(|(t, _)| attr(t, "name").as_deref() == Some(declared.as_str()))?;
+    let body = &after[..after.find("</EnumerationType>").unwrap_or(after.len())];
+    let items = elements(body, "Item")
+        .filter_map(|(t, _)| Some((attr(t, "name")?, attr(t, "value")?.trim().parse().ok()?)))
+        .collect();
+    Some((declared, items))
 }
 
-/// The attribute text of every `<{element} ...>` start tag in `text` (not those of
-/// a longer element name that begins the same).
-fn tags<'a>(text: &'a str, element: &str) -> impl Iterator<Item = &'a str> {
+/// Every `<{element} ...>` start tag in `text` (not those of a longer element name
+/// that begins the same): its attribute text (up to `>`, a closing `/` included)
+/// and the text after it.
+fn elements<'a>(text: &'a str, element: &str) -> impl Iterator<Item = (&'a str, &'a str)> {
     let open = format!("<{element}");
     let mut rest = text;
     std::iter::from_fn(move || {
@@ -121,7 +105,9 @@ fn tags<'a>(text: &'a str, element: &str) -> impl Iterator<Item = &'a str> {
             rest = &rest[i + open.len()..];
             if rest.starts_with(|c: char| c.is_whitespace()) {
                 let end = rest.find('>').unwrap_or(rest.len());
-                return Some(&rest[..end]);
+                let tag = &rest[..end];
+                rest = &rest[(end + 1).min(rest.len())..];
+                return Some((tag, rest));
             }
         }
     })
